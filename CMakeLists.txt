@@ -1,0 +1,71 @@
+cmake_minimum_required(VERSION 3.25)
+
+# C is enabled because PCL's CMake config loads VTK's, which needs MPI::MPI_C (see docs/BUILDING.md).
+project(rampart VERSION 0.1.0 LANGUAGES C CXX
+        DESCRIPTION "Environment augmentation for modular robots (Tosun et al., ICRA 2018)")
+
+option(RAMPART_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(RAMPART_BUILD_BENCHMARKS "Build the Google Benchmark programs under bench/" ON)
+option(RAMPART_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
+option(RAMPART_WITH_PCL "Build the PCL point-cloud adapter (rampart::map_pcl)" ON)
+option(RAMPART_WITH_OCTOMAP "Build the OctoMap adapter (rampart::map_octomap)" ON)
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(GNUInstallDirs)
+include(RampartHelpers)
+
+set(CMAKE_CXX_VISIBILITY_PRESET hidden)
+set(CMAKE_VISIBILITY_INLINES_HIDDEN ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(fmt REQUIRED)
+find_package(PNG REQUIRED)
+find_package(Threads REQUIRED)
+
+if(RAMPART_WITH_PCL)
+  # PCL -> VTK -> MPI::MPI_C: find MPI first or the generate step fails (PLATFORM.md).
+  find_package(MPI COMPONENTS C)
+  find_package(PCL 1.12 REQUIRED COMPONENTS common io sample_consensus segmentation)
+endif()
+if(RAMPART_WITH_OCTOMAP)
+  find_package(octomap REQUIRED)
+endif()
+
+configure_file(cmake/config.hpp.in "${CMAKE_BINARY_DIR}/include/rampart/config.hpp" @ONLY)
+
+add_subdirectory(src)
+add_subdirectory(apps/rampart)
+
+if(RAMPART_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+if(RAMPART_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()
+if(RAMPART_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
+endif()
+
+# --- installable package: find_package(rampart) -------------------------------------------------
+include(CMakePackageConfigHelpers)
+install(DIRECTORY include/rampart DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES "${CMAKE_BINARY_DIR}/include/rampart/config.hpp"
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/rampart)
+install(EXPORT rampartTargets NAMESPACE rampart::
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rampart)
+configure_package_config_file(cmake/rampartConfig.cmake.in
+  "${CMAKE_BINARY_DIR}/rampartConfig.cmake"
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rampart)
+write_basic_package_version_file("${CMAKE_BINARY_DIR}/rampartConfigVersion.cmake"
+  COMPATIBILITY SameMinorVersion)
+install(FILES "${CMAKE_BINARY_DIR}/rampartConfig.cmake" "${CMAKE_BINARY_DIR}/rampartConfigVersion.cmake"
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rampart)

@@ -1,0 +1,8 @@
+add_executable(rampart_cli
+  main.cpp
+  map_commands.cpp)
+set_target_properties(rampart_cli PROPERTIES OUTPUT_NAME rampart)
+target_include_directories(rampart_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(rampart_cli PRIVATE rampart::common rampart::map_convert rampart::viz CLI11::CLI11)
+rampart_set_warnings(rampart_cli)
+install(TARGETS rampart_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

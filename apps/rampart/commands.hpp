@@ -1,0 +1,16 @@
+// Each module's subcommands register themselves on the top-level CLI11 app.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <vector>
+
+namespace rampart::cli {
+
+/** Work to run after parsing: the selected subcommand's body. */
+using Action = std::function<int()>;
+
+/** Registers `rampart map …`. Sets *action when one of its subcommands is selected. */
+void AddMapCommands(CLI::App& app, Action* action);
+
+}  // namespace rampart::cli

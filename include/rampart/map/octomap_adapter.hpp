@@ -1,0 +1,29 @@
+/** @file
+ * OctoMap adapter (target rampart::map_octomap, built when RAMPART_WITH_OCTOMAP): `.bt` and `.ot` files
+ * into elevation maps.
+ */
+#pragma once
+
+#include <filesystem>
+#include <optional>
+
+#include "rampart/map/elevation_map.hpp"
+
+namespace rampart::map {
+
+struct OctoMapOptions {
+  std::optional<double> resolution_m;  ///< map cell side; default: the tree's leaf size
+  std::optional<double> z_min_m;       ///< voxels whose centre is below are ignored
+  std::optional<double> z_max_m;       ///< ceiling cut: voxels whose centre is above are ignored
+};
+
+/**
+ * Each cell's height is the top of the highest occupied voxel (centre below the ceiling cut) over it;
+ * cells with no occupied voxel stay unknown. Coarse leaves (pruned inner nodes) cover every cell under
+ * them. `.bt` files are read with OcTree::readBinary (ColorOcTree binaries too), `.ot` with
+ * AbstractOcTree::read.
+ * @throws InputError naming the file if it is missing, truncated, corrupt, or holds no occupied voxel.
+ */
+ElevationMap ReadOctoMap(const std::filesystem::path& path, const OctoMapOptions& options = {});
+
+}  // namespace rampart::map

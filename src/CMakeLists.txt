@@ -1,0 +1,4 @@
+# One folder per module; arrows of docs/ARCHITECTURE.md (and DESIGN.md) say which may use which.
+add_subdirectory(common)
+add_subdirectory(map)
+add_subdirectory(viz)

@@ -1,0 +1,55 @@
+#include "rampart/common/yaml.hpp"
+
+#include <algorithm>
+
+#include "rampart/common/file.hpp"
+
+namespace rampart {
+
+YamlFile YamlFile::Load(const std::filesystem::path& path) {
+  return Parse(ReadFileToString(path), path.string());
+}
+
+YamlFile YamlFile::Parse(const std::string& text, const std::string& source) {
+  try {
+    YAML::Node root = YAML::Load(text);
+    return YamlFile(std::move(root), source);
+  } catch (const YAML::Exception& e) {
+    SourceLocation where{source, e.mark.line + 1, e.mark.column + 1};
+    if (e.mark.is_null()) where = SourceLocation{source};
+    throw InputError(where, "invalid YAML: " + e.msg);
+  }
+}
+
+SourceLocation YamlFile::Where(const YAML::Node& node) const {
+  const YAML::Mark m = node.Mark();
+  if (m.is_null()) return SourceLocation{source_};
+  return SourceLocation{source_, m.line + 1, m.column + 1};
+}
+
+void YamlFile::RequireMap(const YAML::Node& node, const std::string& what) const {
+  if (!node.IsMap()) RAMPART_THROW(Where(node), "{} must be a mapping of keys to values", what);
+}
+
+void YamlFile::RequireSequence(const YAML::Node& node, const std::string& what) const {
+  if (!node.IsSequence()) RAMPART_THROW(Where(node), "{} must be a list", what);
+}
+
+YAML::Node YamlFile::Child(const YAML::Node& node, const std::string& key) const {
+  if (!node.IsMap()) RAMPART_THROW(Where(node), "expected a mapping with field '{}'", key);
+  return node[key];
+}
+
+void YamlFile::RejectUnknownKeys(const YAML::Node& node, const std::vector<std::string>& allowed) const {
+  if (!node.IsMap()) return;
+  for (const auto& kv : node) {
+    const std::string key = kv.first.as<std::string>();
+    if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
+      std::string list;
+      for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+      RAMPART_THROW(Where(kv.first), "unknown field '{}' (expected one of: {})", key, list);
+    }
+  }
+}
+
+}  // namespace rampart

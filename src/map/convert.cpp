@@ -1,0 +1,80 @@
+#include "rampart/map/convert.hpp"
+
+#include "rampart/common/error.hpp"
+#include "rampart/common/file.hpp"
+#include "rampart/common/log.hpp"
+#include "rampart/config.hpp"
+#include "rampart/map/io.hpp"
+#if RAMPART_WITH_PCL
+#include "rampart/map/pcl_adapter.hpp"
+#endif
+#if RAMPART_WITH_OCTOMAP
+#include "rampart/map/octomap_adapter.hpp"
+#endif
+
+namespace rampart::map {
+
+std::vector<std::string> SupportedMapExtensions() {
+  std::vector<std::string> exts{"yaml", "yml"};
+  if (RAMPART_WITH_PCL) exts.insert(exts.end(), {"pcd", "ply"});
+  if (RAMPART_WITH_OCTOMAP) exts.insert(exts.end(), {"bt", "ot"});
+  return exts;
+}
+
+ElevationMap LoadMap(const std::filesystem::path& path, const LoadOptions& o) {
+  const std::string ext = LowerExtension(path);
+  const SourceLocation where{path.string()};
+  if (ext == "yaml" || ext == "yml") {
+    RAMPART_THROW_IF(o.resolution_m || o.z_min_m || o.z_max_m || o.level_floor, where,
+                     "--resolution, --z-min, --z-max and --level-floor apply to point clouds and "
+                     "OctoMaps, not to a native .yaml map");
+    return ReadNativeMap(path);
+  }
+  if (ext == "pcd" || ext == "ply") {
+#if RAMPART_WITH_PCL
+    PointCloud cloud = ReadPointCloud(path);
+    RAMPART_THROW_IF(cloud.empty(), where, "the point cloud has no points");
+    if (o.level_floor) {
+      const FloorFit fit = LevelFloor(cloud);
+      spdlog::info("{}: levelled the floor plane ({} inliers)", path.string(), fit.inliers);
+    }
+    CloudGridOptions g;
+    g.resolution_m = o.resolution_m.value_or(0.02);
+    g.z_min_m = o.z_min_m;
+    g.z_max_m = o.z_max_m;
+    g.rule = o.rule;
+    g.min_points_per_cell = o.min_points_per_cell;
+    CloudGridStats stats;
+    try {
+      ElevationMap map = GridPointCloud(cloud, g, &stats);
+      RAMPART_THROW_IF(stats.cells_known == 0, where,
+                       "no cell has {} or more points: every cell is unknown (try a coarser "
+                       "--resolution)",
+                       g.min_points_per_cell);
+      return map;
+    } catch (const InputError& e) {
+      if (e.where().source == path.string()) throw;
+      throw InputError(where, e.what());
+    }
+#else
+    RAMPART_THROW(where, "this build of rampart has no PCL adapter (RAMPART_WITH_PCL=OFF)");
+#endif
+  }
+  if (ext == "bt" || ext == "ot") {
+#if RAMPART_WITH_OCTOMAP
+    RAMPART_THROW_IF(o.level_floor, where, "--level-floor applies to point clouds, not OctoMaps");
+    OctoMapOptions oo;
+    oo.resolution_m = o.resolution_m;
+    oo.z_min_m = o.z_min_m;
+    oo.z_max_m = o.z_max_m;
+    return ReadOctoMap(path, oo);
+#else
+    RAMPART_THROW(where, "this build of rampart has no OctoMap adapter (RAMPART_WITH_OCTOMAP=OFF)");
+#endif
+  }
+  std::string list;
+  for (const auto& e : SupportedMapExtensions()) list += (list.empty() ? "." : ", .") + e;
+  RAMPART_THROW(where, "unsupported map format '.{}' (expected one of {})", ext, list);
+}
+
+}  // namespace rampart::map

@@ -1,0 +1,110 @@
+#include "rampart/map/octomap_adapter.hpp"
+
+#include <octomap/ColorOcTree.h>
+#include <octomap/OcTree.h>
+
+#include <algorithm>
+#include <fstream>
+#include <memory>
+
+#include "rampart/common/error.hpp"
+#include "rampart/common/file.hpp"
+
+namespace rampart::map {
+
+namespace {
+
+std::unique_ptr<octomap::AbstractOccupancyOcTree> ReadTree(const std::filesystem::path& path) {
+  const std::string ext = LowerExtension(path);
+  RAMPART_THROW_IF(ext != "bt" && ext != "ot", SourceLocation{path.string()},
+                   "expected an OctoMap .bt or .ot file, got '.{}'", ext);
+  RequireRegularFile(path);
+  std::ifstream in(path, std::ios::binary);
+  RAMPART_THROW_IF(!in, SourceLocation{path.string()}, "cannot open for reading");
+  if (ext == "ot") {
+    std::unique_ptr<octomap::AbstractOcTree> tree(octomap::AbstractOcTree::read(in));
+    auto* occ = dynamic_cast<octomap::AbstractOccupancyOcTree*>(tree.get());
+    RAMPART_THROW_IF(!occ, SourceLocation{path.string()},
+                     "not a readable occupancy OctoMap (.ot) file: bad header or data");
+    tree.release();
+    return std::unique_ptr<octomap::AbstractOccupancyOcTree>(occ);
+  }
+  // .bt: "# Octomap OcTree binary file" header; a ColorOcTree written as binary reads as an OcTree,
+  // since binary files store occupancy only.
+  std::string first_line;
+  std::getline(in, first_line);
+  RAMPART_THROW_IF(first_line.rfind("# Octomap OcTree binary file", 0) != 0,
+                   (SourceLocation{path.string(), 1}),
+                   "not an OctoMap binary file (expected the '# Octomap OcTree binary file' header)");
+  in.seekg(0);
+  auto tree = std::make_unique<octomap::OcTree>(0.1);
+  RAMPART_THROW_IF(!tree->readBinary(in), SourceLocation{path.string()},
+                   "corrupt or truncated OctoMap binary data");
+  return tree;
+}
+
+template <typename Tree>
+ElevationMap Rasterise(const Tree& tree, const std::filesystem::path& path, const OctoMapOptions& o) {
+  const double leaf = tree.getResolution();
+  const double res = o.resolution_m.value_or(leaf);
+  RAMPART_THROW_IF(!(std::isfinite(res) && res > 0), SourceLocation{"--resolution"},
+                   "must be a positive number of metres, got {}", res);
+  const double zlo = o.z_min_m.value_or(-INFINITY);
+  const double zhi = o.z_max_m.value_or(INFINITY);
+  RAMPART_THROW_IF(zhi < zlo, SourceLocation{"--z-max"}, "must not be below --z-min ({} < {})", zhi,
+                   zlo);
+
+  // extent of the occupied voxels that pass the cut
+  Position2 lo(INFINITY, INFINITY), hi(-INFINITY, -INFINITY);
+  std::size_t occupied = 0;
+  for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it) {
+    if (!tree.isNodeOccupied(*it)) continue;
+    const double z = it.getZ();
+    if (z < zlo || z > zhi) continue;
+    const double half = it.getSize() / 2;
+    lo = lo.cwiseMin(Position2(it.getX() - half, it.getY() - half));
+    hi = hi.cwiseMax(Position2(it.getX() + half, it.getY() + half));
+    ++occupied;
+  }
+  RAMPART_THROW_IF(occupied == 0, SourceLocation{path.string()},
+                   "no occupied voxel between z = {} and z = {} m", zlo, zhi);
+  ElevationMap map = ElevationMap::Covering(lo, hi, res);
+  auto heights = map.heights();
+  for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it) {
+    if (!tree.isNodeOccupied(*it)) continue;
+    const double z = it.getZ();
+    if (z < zlo || z > zhi) continue;
+    const double half = it.getSize() / 2;
+    const float top = static_cast<float>(z + half);
+    // every map cell whose centre lies under the voxel's footprint; a voxel smaller than a cell marks
+    // the cell containing its centre
+    Index amin, bmax;
+    if (2 * half < res) {
+      amin = bmax = map.UncheckedIndexAt(Position2(it.getX(), it.getY()));
+    } else {
+      amin = map.UncheckedIndexAt(Position2(it.getX() - half + res / 2, it.getY() - half + res / 2));
+      bmax = map.UncheckedIndexAt(Position2(it.getX() + half - res / 2, it.getY() + half - res / 2));
+    }
+    amin = amin.max(Index(0, 0));
+    bmax = bmax.min(Index(map.size_x() - 1, map.size_y() - 1));
+    for (int iy = amin.y(); iy <= bmax.y(); ++iy) {
+      for (int ix = amin.x(); ix <= bmax.x(); ++ix) {
+        float& h = heights[map.LinearIndex(ix, iy)];
+        if (std::isnan(h) || top > h) h = top;
+      }
+    }
+  }
+  return map;
+}
+
+}  // namespace
+
+ElevationMap ReadOctoMap(const std::filesystem::path& path, const OctoMapOptions& options) {
+  std::unique_ptr<octomap::AbstractOccupancyOcTree> tree = ReadTree(path);
+  if (auto* t = dynamic_cast<octomap::OcTree*>(tree.get())) return Rasterise(*t, path, options);
+  if (auto* t = dynamic_cast<octomap::ColorOcTree*>(tree.get())) return Rasterise(*t, path, options);
+  RAMPART_THROW(SourceLocation{path.string()}, "unsupported OctoMap tree type '{}'",
+                tree->getTreeType());
+}
+
+}  // namespace rampart::map

@@ -1,0 +1,3 @@
+rampart_add_library(viz
+  SOURCES canvas.cpp font.cpp map_render.cpp
+  PUBLIC_DEPS rampart::map)

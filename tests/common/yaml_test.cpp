@@ -1,0 +1,51 @@
+#include "rampart/common/yaml.hpp"
+
+#include <gtest/gtest.h>
+
+namespace rampart {
+namespace {
+
+template <typename F>
+std::string ErrorOf(F&& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+TEST(YamlFile, ReadsTypedFields) {
+  const YamlFile dut = YamlFile::Parse("resolution: 0.05\nname: ledge\norigin: [1, 2]\n", "m.yaml");
+  EXPECT_DOUBLE_EQ(dut.Required<double>(dut.root(), "resolution"), 0.05);
+  EXPECT_EQ(dut.Required<std::string>(dut.root(), "name"), "ledge");
+  EXPECT_EQ(dut.Sequence<double>(dut.root(), "origin", 2), (std::vector<double>{1, 2}));
+  EXPECT_FALSE(dut.Optional<int>(dut.root(), "absent").has_value());
+}
+
+TEST(YamlFile, NamesLineAndColumnOfAWrongType) {
+  const YamlFile dut = YamlFile::Parse("a: 1\nresolution: fine\n", "m.yaml");
+  EXPECT_EQ(ErrorOf([&] { dut.Required<double>(dut.root(), "resolution"); }),
+            "m.yaml:2:13: field 'resolution' must be a number, got 'fine'");
+}
+
+TEST(YamlFile, NamesAMissingField) {
+  const YamlFile dut = YamlFile::Parse("a: 1\n", "m.yaml");
+  EXPECT_EQ(ErrorOf([&] { dut.Required<double>(dut.root(), "resolution"); }),
+            "m.yaml:1:1: missing field 'resolution'");
+}
+
+TEST(YamlFile, ReportsSyntaxErrorsWithTheirLine) {
+  const std::string e = ErrorOf([] { YamlFile::Parse("a: [1, 2\nb: 3\n", "bad.yaml"); });
+  EXPECT_EQ(e.rfind("bad.yaml:", 0), 0u) << e;
+  EXPECT_NE(e.find("invalid YAML"), std::string::npos) << e;
+}
+
+TEST(YamlFile, RejectsUnknownKeysListingTheKnownOnes) {
+  const YamlFile dut = YamlFile::Parse("image: a.png\nresolutoin: 1\n", "m.yaml");
+  EXPECT_EQ(ErrorOf([&] { dut.RejectUnknownKeys(dut.root(), {"image", "resolution"}); }),
+            "m.yaml:2:1: unknown field 'resolutoin' (expected one of: image, resolution)");
+}
+
+}  // namespace
+}  // namespace rampart
