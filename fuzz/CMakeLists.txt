@@ -1,0 +1,14 @@
+# libFuzzer targets (configure with the `fuzz` preset: clang, RAMPART_BUILD_FUZZERS=ON). `make fuzz` runs
+# each for FUZZ_SECONDS. A target is one file fuzz/<name>_fuzz.cpp defining LLVMFuzzerTestOneInput; its
+# seed corpus is fuzz/corpus/<name>/ (optional).
+function(rampart_add_fuzzer name)
+  cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
+  add_executable(fuzz_${name} ${name}_fuzz.cpp)
+  target_link_libraries(fuzz_${name} PRIVATE ${ARG_DEPS})
+  target_compile_options(fuzz_${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+  set_target_properties(fuzz_${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/fuzz")
+endfunction()
+
+# Instrument the libraries too (coverage feedback), without libFuzzer's main.
+add_compile_options(-fsanitize=fuzzer-no-link,address,undefined)
