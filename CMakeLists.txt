@@ -39,6 +39,12 @@ endif()
 
 configure_file(cmake/config.hpp.in "${CMAKE_BINARY_DIR}/include/rampart/config.hpp" @ONLY)
 
+if(RAMPART_BUILD_FUZZERS)
+  # coverage feedback for libFuzzer in every library, sanitizers everywhere (the fuzz preset only)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 add_subdirectory(src)
 add_subdirectory(apps/rampart)
 

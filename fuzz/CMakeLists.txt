@@ -5,10 +5,6 @@ function(rampart_add_fuzzer name)
   cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
   add_executable(fuzz_${name} ${name}_fuzz.cpp)
   target_link_libraries(fuzz_${name} PRIVATE ${ARG_DEPS})
-  target_compile_options(fuzz_${name} PRIVATE -fsanitize=fuzzer,address,undefined)
   target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer,address,undefined)
   set_target_properties(fuzz_${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/fuzz")
 endfunction()
-
-# Instrument the libraries too (coverage feedback), without libFuzzer's main.
-add_compile_options(-fsanitize=fuzzer-no-link,address,undefined)
