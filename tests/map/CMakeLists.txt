@@ -1,1 +1,9 @@
+rampart_add_test(map_tests
+  SOURCES elevation_map_test.cpp grid_sampler_test.cpp native_io_test.cpp point_cloud_test.cpp
+  DEPS rampart::map
+  LABELS map)
 
+rampart_add_test(map_real_data_tests
+  SOURCES real_data_test.cpp
+  DEPS rampart::map_convert
+  LABELS "map;real-data")
