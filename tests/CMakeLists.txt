@@ -1,6 +1,6 @@
 # Test support: a main() whose listener fails any test that logs an unexpected warning (MuJoCo's habit),
 # and helpers to find test data.
-add_library(rampart_test_support STATIC support/test_main.cpp support/test_support.cpp)
+add_library(rampart_test_support STATIC support/test_main.cpp support/test_support.cpp support/run_cli.cpp)
 target_include_directories(rampart_test_support PUBLIC ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(rampart_test_support PUBLIC rampart::common GTest::gtest)
 target_compile_definitions(rampart_test_support PUBLIC

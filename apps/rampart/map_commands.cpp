@@ -1,5 +1,6 @@
 // rampart map info | convert | render
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include <chrono>
 #include <cstdio>
@@ -60,12 +61,17 @@ int Info(const MapArgs& a) {
   const map::ElevationMap m = map::LoadMap(a.input, ToLoadOptions(a));
   const map::HeightStats s = m.Stats();
   if (a.json) {
-    std::printf(
-        "{\"file\": \"%s\", \"size\": [%d, %d], \"resolution_m\": %.6g, \"origin_m\": [%.6g, %.6g], "
-        "\"extent_m\": [%.6g, %.6g], \"height_min_m\": %.6g, \"height_max_m\": %.6g, "
-        "\"unknown_fraction\": %.6f}\n",
-        a.input.c_str(), m.size_x(), m.size_y(), m.resolution(), m.origin().x(), m.origin().y(),
-        m.length().x(), m.length().y(), s.min_m, s.max_m, s.unknown_fraction());
+    const nlohmann::ordered_json j = {
+        {"file", a.input},
+        {"size", {m.size_x(), m.size_y()}},
+        {"resolution_m", m.resolution()},
+        {"origin_m", {m.origin().x(), m.origin().y()}},
+        {"extent_m", {m.length().x(), m.length().y()}},
+        {"height_min_m", s.min_m},
+        {"height_max_m", s.max_m},
+        {"unknown_fraction", s.unknown_fraction()},
+        {"layers", m.LayerNames()}};
+    std::printf("%s\n", j.dump().c_str());
     return 0;
   }
   std::printf("file:        %s\n", a.input.c_str());
@@ -101,6 +107,13 @@ int Convert(const MapArgs& a) {
 int Render(const MapArgs& a) {
   RAMPART_THROW_IF(LowerExtension(a.output) != "png", SourceLocation{a.output},
                    "the output must be a .png");
+  if (LowerExtension(a.input) == "yaml" || LowerExtension(a.input) == "yml") {
+    // the native map's own height image is <stem>.png beside it: never draw over it
+    const std::filesystem::path own = std::filesystem::path(a.input).replace_extension(".png");
+    std::error_code ec;
+    RAMPART_THROW_IF(std::filesystem::equivalent(own, a.output, ec), SourceLocation{a.output},
+                     "is the height image of {}; choose another output name", a.input);
+  }
   const map::ElevationMap m = map::LoadMap(a.input, ToLoadOptions(a));
   viz::MapRenderOptions o;
   o.pixels_per_cell = a.pixels_per_cell;

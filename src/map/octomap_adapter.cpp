@@ -4,7 +4,14 @@
 #include <octomap/OcTree.h>
 
 #include <algorithm>
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cstdio>
 #include <fstream>
+#include <mutex>
+#include <iostream>
+#include <sstream>
 #include <memory>
 
 #include "rampart/common/error.hpp"
@@ -14,6 +21,42 @@ namespace rampart::map {
 
 namespace {
 
+// liboctomap announces every tree it reads on std::cerr and reports corrupt data with fprintf(stderr);
+// rampart reports problems itself, in one line. While a tree is read, both the C++ stream and file
+// descriptor 2 point at /dev/null. (Process-wide, hence the mutex: reads are short and rare.)
+class SilenceStderr {
+ public:
+  SilenceStderr() : lock_(Mutex()), saved_buf_(std::cerr.rdbuf(sink_.rdbuf())) {
+    std::fflush(stderr);
+    saved_fd_ = ::dup(STDERR_FILENO);
+    const int devnull = ::open("/dev/null", O_WRONLY);
+    if (devnull >= 0) {
+      ::dup2(devnull, STDERR_FILENO);
+      ::close(devnull);
+    }
+  }
+  ~SilenceStderr() {
+    std::fflush(stderr);
+    if (saved_fd_ >= 0) {
+      ::dup2(saved_fd_, STDERR_FILENO);
+      ::close(saved_fd_);
+    }
+    std::cerr.rdbuf(saved_buf_);
+  }
+  SilenceStderr(const SilenceStderr&) = delete;
+  SilenceStderr& operator=(const SilenceStderr&) = delete;
+
+ private:
+  static std::mutex& Mutex() {
+    static std::mutex m;
+    return m;
+  }
+  std::lock_guard<std::mutex> lock_;
+  std::ostringstream sink_;
+  std::streambuf* saved_buf_;
+  int saved_fd_ = -1;
+};
+
 std::unique_ptr<octomap::AbstractOccupancyOcTree> ReadTree(const std::filesystem::path& path) {
   const std::string ext = LowerExtension(path);
   RAMPART_THROW_IF(ext != "bt" && ext != "ot", SourceLocation{path.string()},
@@ -22,6 +65,7 @@ std::unique_ptr<octomap::AbstractOccupancyOcTree> ReadTree(const std::filesystem
   std::ifstream in(path, std::ios::binary);
   RAMPART_THROW_IF(!in, SourceLocation{path.string()}, "cannot open for reading");
   if (ext == "ot") {
+    SilenceStderr quiet;
     std::unique_ptr<octomap::AbstractOcTree> tree(octomap::AbstractOcTree::read(in));
     auto* occ = dynamic_cast<octomap::AbstractOccupancyOcTree*>(tree.get());
     RAMPART_THROW_IF(!occ, SourceLocation{path.string()},
@@ -38,6 +82,7 @@ std::unique_ptr<octomap::AbstractOccupancyOcTree> ReadTree(const std::filesystem
                    "not an OctoMap binary file (expected the '# Octomap OcTree binary file' header)");
   in.seekg(0);
   auto tree = std::make_unique<octomap::OcTree>(0.1);
+  SilenceStderr quiet;
   RAMPART_THROW_IF(!tree->readBinary(in), SourceLocation{path.string()},
                    "corrupt or truncated OctoMap binary data");
   return tree;

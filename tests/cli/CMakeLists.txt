@@ -1,1 +1,6 @@
-
+rampart_add_test(cli_map_tests
+  SOURCES map_cli_test.cpp
+  DEPS rampart::map nlohmann_json::nlohmann_json
+  LABELS cli)
+# the tests run the tool: build it first
+add_dependencies(cli_map_tests rampart_cli)
