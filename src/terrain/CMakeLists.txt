@@ -1,4 +1,4 @@
 # Traversable regions and the region adjacency graph (paper §III-A preprocessing).
 rampart_add_library(terrain
-  SOURCES regions.cpp
-  PUBLIC_DEPS rampart::map)
+  SOURCES regions.cpp report.cpp
+  PUBLIC_DEPS rampart::map nlohmann_json::nlohmann_json)
