@@ -1,0 +1,141 @@
+/** @file
+ * Scenarios: a YAML file describing a world, the robot, its sensors, faults and a seed.
+ *
+ * @code{.yaml}
+ *   name: experiment2
+ *   seed: 7
+ *   task: ../tasks/experiment2.task        # relative to this file; must exist (not interpreted
+ * here) library: ../library/smores.yaml        # robot design library; must exist (not interpreted
+ * here) structures: ../library/structures.yaml # optional; must exist if given time_limit_s: 1800
+ *   world:
+ *     floor_color: [185, 185, 180]
+ *     objects:
+ *       - {type: table, name: left, center: [0, 0], size: [0.9, 0.6, 0.74]}
+ *       - {type: wedge, name: w1, center: [0.2, 0.1], yaw_deg: 90, tag: 1}   # rests on the table
+ *       - {type: block, name: b1, center: [0.2, -0.1], tag: 3}
+ *       - {type: box, center: [2, 0], size: [0.3, 0.3, 0.3], color: [90, 90, 200]}
+ *       - {type: wall, center: [0, 2], size: [4, 0.05, 0.5]}
+ *       - {type: desk, name: drawers, center: [1.5, 0], size: [0.45, 0.4, 0.7], yaw_deg: 180,
+ *          drawers: [{bottom: 0.03, height: 0.14, contents: 0.12}, {bottom: 0.19, height: 0.14}]}
+ *       - {type: label, color: pink, center: [1.27, 0, 0.6], size: [0.1, 0.06], facing_deg: 180}
+ *       - {type: goal_zone, color: pink, center: [1.0, 0], size: [0.2, 0.2]}
+ *   robot: {pose: [-0.2, 0, 0], configuration: Car, modules: 3}
+ *   materials: [w1, b1]
+ *   sensors: {front: {width: 320, height: 240}, odometry: {scale_sigma: 0.01}}
+ *   faults:
+ *     - {kind: perception.missed_detection, probability: 0.02}
+ * @endcode
+ *
+ * Every problem is an InputError naming the file and line: unknown keys or object types, negative
+ * or zero sizes, overlapping solids, a robot starting inside a solid, a missing task or library
+ * file, an unknown fault kind, a probability outside [0, 1].
+ */
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "rampart/common/error.hpp"
+#include "rampart/common/geometry.hpp"
+#include "rampart/planner/types.hpp"
+#include "rampart/sim/world.hpp"
+
+namespace rampart::sim {
+
+/** The paper's failure categories (Table I). */
+enum class FaultCategory { kPerception, kNavigation, kHardware, kSetup };
+
+/** Faults the simulator can inject; each belongs to one category. */
+enum class FaultKind {
+  kMissedDetection,        ///< perception: a label or tag in view is washed out (glare) in a frame
+  kFalseDetection,         ///< perception: a spurious patch of a label colour appears in a frame
+  kFeaturePoseError,       ///< perception: a frame's camera pose is off (calibration/sync error)
+  kDrift,                  ///< navigation: a behaviour's odometry slips beyond tolerance
+  kEncoderMiscalibration,  ///< hardware: the arm's encoders are off for the run; placements err
+  kLostCommand,            ///< hardware: a wireless command is lost and the behaviour aborts
+  kMisplacedObject,        ///< setup: a piece starts away from where the scenario says
+};
+
+/** "perception.missed_detection" and so on. */
+const char* FaultKindName(FaultKind kind);
+FaultCategory CategoryOf(FaultKind kind);
+const char* FaultCategoryName(FaultCategory category);
+
+struct FaultSpec {
+  FaultKind kind = FaultKind::kMissedDetection;
+  double probability = 0.0;  ///< per frame / per behaviour / per run, see docs/simulation.md
+  double magnitude = 1.0;    ///< scales the fault's effect (1 = the default size)
+};
+
+/** The front RGB-D camera (Orbbec Astra Mini: 60 x 49.5 degree field of view, 0.6 - 5 m, 640 x
+ * 480). */
+struct FrontCameraSpec {
+  int width = 640;
+  int height = 480;
+  double hfov_rad = 1.0471975511965976;        ///< 60 degrees
+  double pitch_down_rad = 0.2617993877991494;  ///< 15 degrees below horizontal
+  double mount_height_m = 0.05;                ///< above the robot's ground
+  double mount_forward_m = 0.045;
+  planner::DepthNoiseModel noise;  ///< Astra-like structured-light model
+  double color_noise = 2.0;        ///< standard deviation of colour noise, 8-bit levels
+};
+
+/** The downward webcam on the 40 cm stem: its footprint on the robot's ground is 1 m wide and 0.75
+ * m deep, starting at the front of the sensor module. */
+struct DownCameraSpec {
+  int width = 640;
+  int height = 480;
+  double footprint_width_m = 1.0;
+  double footprint_depth_m = 0.75;
+  double color_noise = 2.0;
+};
+
+/** Odometry drift: per-run scale errors plus a random walk per metre driven and per radian turned.
+ */
+struct OdometrySpec {
+  double scale_sigma = 0.01;            ///< std of the distance scale error (fraction)
+  double yaw_scale_sigma = 0.01;        ///< std of the turn scale error (fraction)
+  double xy_noise_per_sqrt_m = 0.004;   ///< std of the position random walk, m per sqrt(m) driven
+  double yaw_noise_per_sqrt_m = 0.004;  ///< std of the heading random walk, rad per sqrt(m)
+  double correction_gain = 0.7;         ///< weight of a tag re-observation in the pose correction
+};
+
+struct SensorSpec {
+  FrontCameraSpec front;
+  DownCameraSpec down;
+  OdometrySpec odometry;
+};
+
+struct RobotSpec {
+  Pose2 pose;        ///< true start pose
+  double z_m = 0.0;  ///< height of the ground it starts on (computed if not given)
+  std::string configuration = "Car";
+  int modules = 3;
+  SourceLocation where;
+};
+
+struct Scenario {
+  std::filesystem::path file;
+  std::string name;
+  std::uint64_t seed = 1;
+  std::filesystem::path task_file;     ///< resolved; exists (interpreted by the task module)
+  std::filesystem::path library_file;  ///< resolved; exists (interpreted by the library module)
+  std::optional<std::filesystem::path> structures_file;
+  double time_limit_s = 1800.0;
+  WorldModel world;
+  RobotSpec robot;
+  std::vector<std::string> materials;  ///< names of the pieces the robot starts with
+  SensorSpec sensors;
+  std::vector<FaultSpec> faults;
+};
+
+/** Loads and validates a scenario. @throws InputError naming file:line for any problem. */
+Scenario LoadScenario(const std::filesystem::path& path);
+/** The same from text; relative files resolve against @p base_dir. */
+Scenario ParseScenario(const std::string& text, const std::string& source,
+                       const std::filesystem::path& base_dir);
+
+}  // namespace rampart::sim

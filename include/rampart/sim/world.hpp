@@ -1,0 +1,209 @@
+/** @file
+ * The simulated world: solids (boxes and wedges, upright, rotated about z only), coloured labels
+ * painted on surfaces, AprilTags textured onto the faces of blocks and wedges, desks whose drawers
+ * open.
+ *
+ * MuJoCo's split: WorldModel is what a scenario describes and never changes during a run; the
+ * mutable part (where each piece is, how far each drawer is open, which piece the robot carries) is
+ * WorldState. World joins them and answers the geometric queries the renderer and the physics ask:
+ * ray casts and the height of the surface under a point.
+ *
+ * Frames: world z up, metres, radians. A solid's local frame has its origin at the centre of its
+ * bottom face, x along yaw. A wedge rises along local +x: its cross-section is the right triangle
+ * (-sx/2, 0), (sx/2, 0), (sx/2, sz) in local (x, z), extruded along y.
+ */
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "rampart/common/error.hpp"
+#include "rampart/common/geometry.hpp"
+
+namespace rampart::sim {
+
+/** Facts from the paper (§III-B, §IV) that the physics enforces. */
+namespace paper {
+inline constexpr double kModuleSide_m = 0.080;   ///< SMORES-EP module: 80 mm cube
+inline constexpr double kModuleMass_kg = 0.473;  ///< 473 g
+inline constexpr double kBlockSide_m = 0.080;    ///< block: 80 mm cube
+inline constexpr double kBlockMass_kg = 0.162;   ///< 162 g
+inline constexpr double kWedgeSide_m = 0.080;    ///< wedge: right prism, two 80 mm sides
+inline constexpr double kWedgeMass_kg = 0.142;   ///< 142 g
+inline constexpr double kMaxBridgeLength_m =
+    0.480;  ///< longer cannot carry 3 modules at its centre
+inline constexpr double kMaxRampIncline_rad = 0.7853981633974483;  ///< 45 degrees
+inline constexpr int kMinModulesForRamp = 3;         ///< driving up a wedge needs 3 or more modules
+inline constexpr double kCommandRate_hz = 20.0;      ///< commands reach a module at about 20 Hz
+inline constexpr double kDownCameraStem_m = 0.40;    ///< the downward webcam's stem
+inline constexpr double kSensorBodyHeight_m = 0.07;  ///< sensor module body 90 x 70 x 70 mm
+inline constexpr double kSensorBodyLength_m = 0.09;
+}  // namespace paper
+
+struct Rgb8 {
+  std::uint8_t r = 0, g = 0, b = 0;
+  bool operator==(const Rgb8&) const = default;
+};
+
+enum class Shape { kBox, kWedge };
+
+/** What a solid is, for rules that care (pieces move; furniture does not). */
+enum class SolidKind { kFurniture, kBlock, kWedge, kDrawerPart };
+
+/** An upright solid. */
+struct Solid {
+  Shape shape = Shape::kBox;
+  SolidKind kind = SolidKind::kFurniture;
+  Position2 center;                 ///< centre of the bottom face, world x, y
+  double z_bottom_m = 0.0;          ///< world z of the bottom face
+  Eigen::Vector3d size_m{0, 0, 0};  ///< extent along local x, y, z
+  double yaw_rad = 0.0;
+  Rgb8 color{160, 160, 160};
+  /** AprilTag (tag36h11) on the top face of a block or the incline of a wedge; -1 if none. */
+  int tag_id = -1;
+  /** Index of the scenario object this solid belongs to. */
+  int object = -1;
+  /** Index into WorldState::pieces for blocks and wedges, else -1. */
+  int piece = -1;
+
+  double z_top_m() const { return z_bottom_m + size_m.z(); }
+  /** Height of the top surface at world point @p p, or nullopt outside the footprint. */
+  std::optional<double> TopAt(const Position2& p) const;
+  /** World x, y of the footprint's four corners, counter-clockwise. */
+  std::array<Position2, 4> FootprintCorners() const;
+};
+
+/** Side length of the black square of a tag textured on an 80 mm face: the 10-cell tag36h11 image
+ * (with its white border) spans 70 mm, so 8 cells = 56 mm (AprilTag's "tag size"). */
+inline constexpr double kTagImageSide_m = 0.070;
+inline constexpr double kTagSize_m = 0.056;
+
+/** A flat coloured rectangle painted on a surface (the pink drawer label, the pink goal zone). */
+struct Label {
+  std::string name;
+  std::string color_name;  ///< e.g. "pink"
+  Rgb8 color{255, 105, 180};
+  Eigen::Vector3d center{0, 0, 0};  ///< world, on the surface
+  Eigen::Vector3d normal{0, 0, 1};  ///< outward normal of the surface it is painted on
+  Eigen::Vector3d axis_u{1, 0, 0};  ///< in-plane axis of the first side
+  double half_u_m = 0.0;
+  double half_v_m = 0.0;
+  bool is_goal_zone = false;
+};
+
+/** A drawer of a desk; it slides along the desk's local +x. */
+struct Drawer {
+  double bottom_m = 0.0;    ///< height of the drawer's bottom above the desk's base
+  double height_m = 0.0;    ///< front panel height
+  double contents_m = 0.0;  ///< height of what is inside, above the drawer's bottom (0: empty)
+};
+
+/** A desk: a cabinet with drawers on its +x face. */
+struct Desk {
+  std::string name;
+  Position2 center;
+  double z_bottom_m = 0.0;
+  Eigen::Vector3d size_m{0, 0, 0};
+  double yaw_rad = 0.0;
+  Rgb8 color{120, 120, 130};
+  std::vector<Drawer> drawers;
+  int object = -1;
+};
+
+/** A block or wedge: movable, tagged. */
+struct PieceSpec {
+  std::string name;
+  SolidKind kind = SolidKind::kBlock;  ///< kBlock or kWedge
+  int tag_id = -1;
+  Rgb8 color{205, 170, 125};
+  int object = -1;
+};
+
+/** Where a piece is now. */
+struct PiecePose {
+  Position2 center;
+  double z_bottom_m = 0.0;
+  double yaw_rad = 0.0;
+  bool carried = false;  ///< held by the robot (it moves with the robot)
+  int assembly = -1;     ///< pieces with the same id are joined by their magnets
+};
+
+/** The read-only description of a world. */
+struct WorldModel {
+  Rgb8 floor_color{185, 185, 180};
+  std::vector<Solid> fixed;  ///< furniture, walls, boxes, tables
+  std::vector<Desk> desks;
+  std::vector<PieceSpec> pieces;
+  std::vector<Label> labels;
+  /** Initial state of the pieces (scenario positions). */
+  std::vector<PiecePose> initial_pieces;
+  /** Names of every object (by object index) and where the scenario declared it. */
+  std::vector<std::string> object_names;
+  std::vector<SourceLocation> object_where;
+};
+
+/** The mutable part of a world. */
+struct WorldState {
+  std::vector<PiecePose> pieces;
+  std::vector<std::vector<double>> drawer_open_m;  ///< [desk][drawer] how far pulled out
+};
+
+/** A ray-cast result. */
+struct RayHit {
+  double t = 0.0;                   ///< distance along the (unit) ray, metres
+  Eigen::Vector3d point{0, 0, 0};   ///< world
+  Eigen::Vector3d normal{0, 0, 1};  ///< outward, world
+  Rgb8 albedo;                      ///< surface colour before shading (tag texture, label applied)
+  int solid = -1;                   ///< index into World::solids(), -1 for the floor
+};
+
+/** Model + state + the derived list of solids. Copyable (a run's snapshot). */
+class World {
+ public:
+  World() = default;
+  explicit World(WorldModel model);
+
+  const WorldModel& model() const { return model_; }
+  const WorldState& state() const { return state_; }
+  /** Changes the state; call Rebuild() after (done by the setters below). */
+  WorldState& mutable_state() { return state_; }
+  void Rebuild();
+
+  /** Every solid now: fixed ones, desks and their drawers, and the pieces. */
+  const std::vector<Solid>& solids() const { return solids_; }
+
+  /** Nearest hit of the ray origin + t * dir (dir unit) with t in (t_min, t_max]; the floor is z =
+   * 0. Solids of piece @p skip_piece are ignored (-1: none). */
+  std::optional<RayHit> Cast(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir,
+                             double t_min, double t_max, int skip_piece = -1) const;
+
+  /**
+   * Height of the highest top surface over @p p (0 for the bare floor), ignoring the pieces of
+   * assembly
+   * @p skip_assembly and carried pieces. This is the 2.5D ground truth the map is compared with.
+   */
+  double SurfaceHeight(const Position2& p, int skip_assembly = -1) const;
+  /** Highest top surface over @p p that is at most @p below_z_m (what something at that height
+   * would rest on), ignoring carried pieces and the pieces of @p skip_assembly. */
+  double SupportBelow(const Position2& p, double below_z_m, int skip_assembly = -1) const;
+
+  /** Index of the piece whose tag is @p tag_id, or -1. */
+  int PieceWithTag(int tag_id) const;
+
+  /** The tag36h11 bit of cell (col, row) of tag @p id's 10 x 10 image: true for white. */
+  static bool TagCellIsWhite(int id, int col, int row);
+
+ private:
+  Rgb8 Albedo(const Solid& s, const Eigen::Vector3d& p_world, const Eigen::Vector3d& n_local) const;
+  Rgb8 ApplyLabels(Rgb8 c, const Eigen::Vector3d& p, const Eigen::Vector3d& n) const;
+
+  WorldModel model_;
+  WorldState state_;
+  std::vector<Solid> solids_;
+};
+
+}  // namespace rampart::sim

@@ -1,0 +1,542 @@
+#include "rampart/sim/scenario.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+
+#include "rampart/common/file.hpp"
+#include "rampart/common/units.hpp"
+#include "rampart/common/yaml.hpp"
+
+namespace rampart::sim {
+
+namespace {
+
+struct FaultName {
+  FaultKind kind;
+  const char* name;
+  FaultCategory category;
+};
+constexpr FaultName kFaultNames[] = {
+    {FaultKind::kMissedDetection, "perception.missed_detection", FaultCategory::kPerception},
+    {FaultKind::kFalseDetection, "perception.false_detection", FaultCategory::kPerception},
+    {FaultKind::kFeaturePoseError, "perception.feature_pose_error", FaultCategory::kPerception},
+    {FaultKind::kDrift, "navigation.drift", FaultCategory::kNavigation},
+    {FaultKind::kEncoderMiscalibration, "hardware.encoder_miscalibration",
+     FaultCategory::kHardware},
+    {FaultKind::kLostCommand, "hardware.lost_command", FaultCategory::kHardware},
+    {FaultKind::kMisplacedObject, "setup.misplaced_object", FaultCategory::kSetup},
+};
+
+const std::map<std::string, Rgb8>& NamedColors() {
+  static const std::map<std::string, Rgb8> colors = {
+      {"pink", {255, 105, 180}},  {"green", {40, 170, 60}},   {"blue", {40, 80, 200}},
+      {"orange", {250, 140, 20}}, {"yellow", {240, 220, 40}}, {"red", {200, 30, 30}},
+  };
+  return colors;
+}
+
+// 2D separating-axis test of two oriented rectangles shrunk by `tol` on each side.
+bool FootprintsOverlap(const Solid& a, const Solid& b, double tol) {
+  const auto ca = a.FootprintCorners(), cb = b.FootprintCorners();
+  auto separated_along = [&](const Position2& axis) {
+    double amin = 1e300, amax = -1e300, bmin = 1e300, bmax = -1e300;
+    for (const auto& p : ca) {
+      amin = std::min(amin, p.dot(axis));
+      amax = std::max(amax, p.dot(axis));
+    }
+    for (const auto& p : cb) {
+      bmin = std::min(bmin, p.dot(axis));
+      bmax = std::max(bmax, p.dot(axis));
+    }
+    return amax - tol <= bmin + tol || bmax - tol <= amin + tol;
+  };
+  for (const Solid* s : {&a, &b}) {
+    const Position2 ux(std::cos(s->yaw_rad), std::sin(s->yaw_rad));
+    const Position2 uy(-ux.y(), ux.x());
+    if (separated_along(ux) || separated_along(uy)) return false;
+  }
+  return true;
+}
+
+bool SolidsOverlap(const Solid& a, const Solid& b) {
+  constexpr double kTol = 1e-3;
+  if (a.z_top_m() - kTol <= b.z_bottom_m || b.z_top_m() - kTol <= a.z_bottom_m) return false;
+  return FootprintsOverlap(a, b, kTol);
+}
+
+class Parser {
+ public:
+  Parser(const YamlFile& file, std::filesystem::path base) : f_(file), base_(std::move(base)) {}
+
+  Scenario Run() {
+    const YAML::Node& root = f_.root();
+    f_.RequireMap(root, "a scenario");
+    f_.RejectUnknownKeys(root, {"name", "seed", "task", "library", "structures", "time_limit_s",
+                                "world", "robot", "materials", "sensors", "faults"});
+    Scenario s;
+    s.file = f_.source();
+    s.name = f_.Optional<std::string>(root, "name").value_or("scenario");
+    s.seed = f_.Optional<std::uint64_t>(root, "seed").value_or(1);
+    s.task_file = ExistingFile(root, "task", "task file");
+    s.library_file = ExistingFile(root, "library", "robot design library");
+    if (root["structures"])
+      s.structures_file = ExistingFile(root, "structures", "structure library");
+    s.time_limit_s = f_.Optional<double>(root, "time_limit_s").value_or(1800.0);
+    RAMPART_THROW_IF(!(s.time_limit_s > 0), f_.Where(root["time_limit_s"]),
+                     "time_limit_s must be positive, got {}", s.time_limit_s);
+    const YAML::Node world = root["world"];
+    if (!world) RAMPART_THROW(f_.Where(root), "missing field 'world'");
+    ParseWorld(world, &s.world);
+    const YAML::Node robot = root["robot"];
+    if (!robot) RAMPART_THROW(f_.Where(root), "missing field 'robot'");
+    s.robot = ParseRobot(robot, s.world);
+    if (root["materials"]) {
+      const YAML::Node mats = root["materials"];
+      f_.RequireSequence(mats, "'materials'");
+      for (const auto& m : mats) {
+        const std::string name = f_.As<std::string>(m, "materials");
+        const bool known = std::any_of(s.world.pieces.begin(), s.world.pieces.end(),
+                                       [&](const PieceSpec& p) { return p.name == name; });
+        RAMPART_THROW_IF(!known, f_.Where(m), "material '{}' is not a block or wedge of the world",
+                         name);
+        s.materials.push_back(name);
+      }
+    }
+    if (root["sensors"]) s.sensors = ParseSensors(root["sensors"]);
+    if (root["faults"]) s.faults = ParseFaults(root["faults"]);
+    return s;
+  }
+
+ private:
+  std::filesystem::path ExistingFile(const YAML::Node& node, const std::string& key,
+                                     const std::string& what) {
+    const std::string rel = f_.Required<std::string>(node, key);
+    std::filesystem::path p(rel);
+    if (p.is_relative()) p = base_ / p;
+    std::error_code ec;
+    RAMPART_THROW_IF(!std::filesystem::is_regular_file(p, ec), f_.Where(node[key]),
+                     "{} '{}' does not exist (looked for {})", what, rel, p.string());
+    return p;
+  }
+
+  YAML::Node Req(const YAML::Node& node, const std::string& key) {
+    const YAML::Node child = node[key];
+    if (!child) RAMPART_THROW(f_.Where(node), "missing field '{}'", key);
+    return child;
+  }
+  double Positive(const YAML::Node& node, const std::string& what) {
+    const double v = f_.As<double>(node, what);
+    RAMPART_THROW_IF(!(v > 0) || !std::isfinite(v), f_.Where(node), "{} must be positive, got {}",
+                     what, node.Scalar());
+    return v;
+  }
+  double NonNegative(const YAML::Node& node, const std::string& what) {
+    const double v = f_.As<double>(node, what);
+    RAMPART_THROW_IF(!(v >= 0) || !std::isfinite(v), f_.Where(node),
+                     "{} must not be negative, got {}", what, node.Scalar());
+    return v;
+  }
+  Rgb8 Color(const YAML::Node& node, const std::string& what) {
+    if (node.IsScalar()) {
+      const auto& named = NamedColors();
+      const auto it = named.find(node.Scalar());
+      if (it == named.end()) {
+        std::string list;
+        for (const auto& [k, v] : named) list += (list.empty() ? "" : ", ") + k;
+        RAMPART_THROW(f_.Where(node), "unknown colour '{}' (known: {}, or [r, g, b])",
+                      node.Scalar(), list);
+      }
+      return it->second;
+    }
+    RAMPART_THROW_IF(!node.IsSequence() || node.size() != 3, f_.Where(node),
+                     "{} must be a colour name or [r, g, b]", what);
+    Rgb8 c;
+    std::uint8_t* out[3] = {&c.r, &c.g, &c.b};
+    for (int i = 0; i < 3; ++i) {
+      const int v = f_.As<int>(node[i], what);
+      RAMPART_THROW_IF(v < 0 || v > 255, f_.Where(node[i]), "{} components must be 0..255, got {}",
+                       what, v);
+      *out[i] = static_cast<std::uint8_t>(v);
+    }
+    return c;
+  }
+  std::vector<double> Numbers(const YAML::Node& node, const std::string& key, int min_n,
+                              int max_n) {
+    const YAML::Node child = node[key];
+    if (!child) RAMPART_THROW(f_.Where(node), "missing field '{}'", key);
+    RAMPART_THROW_IF(!child.IsSequence() || static_cast<int>(child.size()) < min_n ||
+                         static_cast<int>(child.size()) > max_n,
+                     f_.Where(child), "field '{}' must be a list of {} numbers", key,
+                     min_n == max_n ? std::to_string(min_n)
+                                    : std::to_string(min_n) + " or " + std::to_string(max_n));
+    std::vector<double> out;
+    for (const auto& item : child) out.push_back(f_.As<double>(item, key));
+    return out;
+  }
+  std::vector<double> Size(const YAML::Node& node, int n) {
+    const YAML::Node child = node["size"];
+    std::vector<double> v = Numbers(node, "size", n, n);
+    for (int i = 0; i < n; ++i) {
+      RAMPART_THROW_IF(!(v[i] > 0), f_.Where(child[i]),
+                       "size must be positive in every dimension, got {}", child[i].Scalar());
+    }
+    return v;
+  }
+  double YawDeg(const YAML::Node& node, const std::string& key = "yaw_deg") {
+    return DegToRad(f_.Optional<double>(node, key).value_or(0.0));
+  }
+
+  void ParseWorld(const YAML::Node& world, WorldModel* w) {
+    f_.RequireMap(world, "'world'");
+    f_.RejectUnknownKeys(world, {"floor_color", "objects"});
+    if (world["floor_color"]) w->floor_color = Color(world["floor_color"], "floor_color");
+    const YAML::Node objects = world["objects"];
+    if (!objects) RAMPART_THROW(f_.Where(world), "missing field 'objects'");
+    f_.RequireSequence(objects, "'objects'");
+    std::set<int> tags;
+    std::map<std::string, int> names;
+    // pieces are placed after the furniture so that they can rest on it
+    std::vector<YAML::Node> piece_nodes;
+    std::vector<YAML::Node> zone_nodes;
+    for (const auto& o : objects) {
+      f_.RequireMap(o, "an object");
+      const std::string type = f_.Required<std::string>(o, "type");
+      const int index = static_cast<int>(w->object_names.size());
+      std::string name = f_.Optional<std::string>(o, "name").value_or(type + std::to_string(index));
+      RAMPART_THROW_IF(names.count(name), f_.Where(o["name"] ? o["name"] : o),
+                       "duplicate object name '{}'", name);
+      names[name] = index;
+      w->object_names.push_back(name);
+      w->object_where.push_back(f_.Where(o));
+      if (type == "table" || type == "box" || type == "wall") {
+        f_.RejectUnknownKeys(o, {"type", "name", "center", "size", "yaw_deg", "color"});
+        const auto c = Numbers(o, "center", 2, 3);
+        const auto sz = Size(o, 3);
+        Solid s;
+        s.center = {c[0], c[1]};
+        s.z_bottom_m = c.size() > 2 ? c[2] : 0.0;
+        s.size_m = {sz[0], sz[1], sz[2]};
+        s.yaw_rad = YawDeg(o);
+        s.color = type == "table"  ? Rgb8{150, 115, 80}
+                  : type == "wall" ? Rgb8{215, 212, 205}
+                                   : Rgb8{110, 120, 150};
+        if (o["color"]) s.color = Color(o["color"], "color");
+        s.object = index;
+        w->fixed.push_back(s);
+      } else if (type == "desk") {
+        f_.RejectUnknownKeys(o, {"type", "name", "center", "size", "yaw_deg", "color", "drawers"});
+        const auto c = Numbers(o, "center", 2, 3);
+        const auto sz = Size(o, 3);
+        Desk d;
+        d.name = name;
+        d.center = {c[0], c[1]};
+        d.z_bottom_m = c.size() > 2 ? c[2] : 0.0;
+        d.size_m = {sz[0], sz[1], sz[2]};
+        d.yaw_rad = YawDeg(o);
+        if (o["color"]) d.color = Color(o["color"], "color");
+        d.object = index;
+        if (o["drawers"]) {
+          f_.RequireSequence(o["drawers"], "'drawers'");
+          double last_top = 0.0;
+          for (const auto& dn : o["drawers"]) {
+            f_.RejectUnknownKeys(dn, {"bottom", "height", "contents"});
+            Drawer dr;
+            dr.bottom_m = NonNegative(Req(dn, "bottom"), "drawer bottom");
+            dr.height_m = Positive(Req(dn, "height"), "drawer height");
+            if (dn["contents"]) dr.contents_m = NonNegative(dn["contents"], "drawer contents");
+            RAMPART_THROW_IF(dr.contents_m > dr.height_m, f_.Where(dn),
+                             "drawer contents ({} m) are taller than the drawer ({} m)",
+                             dr.contents_m, dr.height_m);
+            RAMPART_THROW_IF(dr.bottom_m < last_top - 1e-9, f_.Where(dn),
+                             "drawer overlaps the one below it (bottom {} m < {} m)", dr.bottom_m,
+                             last_top);
+            RAMPART_THROW_IF(dr.bottom_m + dr.height_m > d.size_m.z() + 1e-9, f_.Where(dn),
+                             "drawer top ({} m) is above the desk ({} m)",
+                             dr.bottom_m + dr.height_m, d.size_m.z());
+            last_top = dr.bottom_m + dr.height_m;
+            d.drawers.push_back(dr);
+          }
+        }
+        w->desks.push_back(d);
+      } else if (type == "block" || type == "wedge") {
+        f_.RejectUnknownKeys(o, {"type", "name", "center", "yaw_deg", "color", "tag"});
+        PieceSpec p;
+        p.name = name;
+        p.kind = type == "block" ? SolidKind::kBlock : SolidKind::kWedge;
+        p.object = index;
+        if (o["color"]) p.color = Color(o["color"], "color");
+        if (o["tag"]) {
+          p.tag_id = f_.As<int>(o["tag"], "tag");
+          RAMPART_THROW_IF(p.tag_id < 0 || p.tag_id >= 587, f_.Where(o["tag"]),
+                           "tag must be a tag36h11 id in 0..586, got {}", p.tag_id);
+          RAMPART_THROW_IF(tags.count(p.tag_id), f_.Where(o["tag"]),
+                           "tag {} is already on another piece", p.tag_id);
+          tags.insert(p.tag_id);
+        }
+        w->pieces.push_back(p);
+        piece_nodes.push_back(o);
+      } else if (type == "label") {
+        f_.RejectUnknownKeys(o, {"type", "name", "center", "size", "facing_deg", "color"});
+        const auto c = Numbers(o, "center", 3, 3);
+        const auto sz = Size(o, 2);
+        Label l;
+        l.name = name;
+        const YAML::Node col = Req(o, "color");
+        l.color = Color(col, "color");
+        l.color_name = col.IsScalar() ? col.Scalar() : "custom";
+        const double facing = DegToRad(f_.Required<double>(o, "facing_deg"));
+        l.center = {c[0], c[1], c[2]};
+        l.normal = {std::cos(facing), std::sin(facing), 0.0};
+        l.axis_u = {-std::sin(facing), std::cos(facing), 0.0};
+        l.half_u_m = sz[0] / 2;
+        l.half_v_m = sz[1] / 2;
+        w->labels.push_back(l);
+      } else if (type == "goal_zone") {
+        f_.RejectUnknownKeys(o, {"type", "name", "center", "size", "yaw_deg", "color"});
+        zone_nodes.push_back(o);
+        w->labels.push_back(Label{});
+        w->labels.back().name = name;
+      } else {
+        RAMPART_THROW(f_.Where(o["type"]),
+                      "unknown object type '{}' (expected one of: table, box, wall, desk, block, "
+                      "wedge, label, goal_zone)",
+                      type);
+      }
+    }
+    // pieces rest on what is under them (in order, so they can stack)
+    World scratch(*w);
+    for (std::size_t i = 0; i < piece_nodes.size(); ++i) {
+      const YAML::Node& o = piece_nodes[i];
+      const auto c = Numbers(o, "center", 2, 3);
+      PiecePose pose;
+      pose.center = {c[0], c[1]};
+      pose.yaw_rad = YawDeg(o);
+      if (c.size() > 2) {
+        pose.z_bottom_m = c[2];
+      } else {
+        Solid probe;
+        probe.center = pose.center;
+        probe.yaw_rad = pose.yaw_rad;
+        probe.size_m = {paper::kBlockSide_m, paper::kBlockSide_m, paper::kBlockSide_m};
+        double z = 0.0;
+        for (const auto& corner : probe.FootprintCorners()) {
+          z = std::max(z, scratch.SurfaceHeight(pose.center + 0.98 * (corner - pose.center)));
+        }
+        z = std::max(z, scratch.SurfaceHeight(pose.center));
+        pose.z_bottom_m = z;
+      }
+      w->initial_pieces.push_back(pose);
+      WorldModel partial = *w;
+      partial.pieces.resize(w->initial_pieces.size());
+      scratch = World(partial);
+    }
+    // goal zones are painted on the surface under their centre
+    std::size_t zone = 0;
+    for (auto& l : w->labels) {
+      if (!l.name.empty() && l.color_name.empty() && zone < zone_nodes.size()) {
+        const YAML::Node& o = zone_nodes[zone++];
+        const auto c = Numbers(o, "center", 2, 2);
+        const auto sz = Size(o, 2);
+        const YAML::Node col = Req(o, "color");
+        l.color = Color(col, "color");
+        l.color_name = col.IsScalar() ? col.Scalar() : "custom";
+        const double yaw = YawDeg(o);
+        l.center = {c[0], c[1], scratch.SurfaceHeight({c[0], c[1]})};
+        l.normal = {0, 0, 1};
+        l.axis_u = {std::cos(yaw), std::sin(yaw), 0};
+        l.half_u_m = sz[0] / 2;
+        l.half_v_m = sz[1] / 2;
+        l.is_goal_zone = true;
+      }
+    }
+    CheckOverlaps(World(*w), *w);
+  }
+
+  void CheckOverlaps(const World& world, const WorldModel& w) {
+    const auto& solids = world.solids();
+    for (std::size_t i = 0; i < solids.size(); ++i) {
+      for (std::size_t j = i + 1; j < solids.size(); ++j) {
+        const Solid& a = solids[i];
+        const Solid& b = solids[j];
+        if (a.object == b.object) continue;  // a desk and its own drawers
+        if (a.kind == SolidKind::kDrawerPart || b.kind == SolidKind::kDrawerPart) {
+          if (a.object == b.object) continue;
+        }
+        if (!SolidsOverlap(a, b)) continue;
+        const int later = std::max(a.object, b.object), earlier = std::min(a.object, b.object);
+        RAMPART_THROW(w.object_where[later],
+                      "object '{}' overlaps object '{}' (declared at line {})",
+                      w.object_names[later], w.object_names[earlier], w.object_where[earlier].line);
+      }
+    }
+  }
+
+  RobotSpec ParseRobot(const YAML::Node& node, const WorldModel& w) {
+    f_.RequireMap(node, "'robot'");
+    f_.RejectUnknownKeys(node, {"pose", "z", "configuration", "modules"});
+    RobotSpec r;
+    r.where = f_.Where(node);
+    const auto p = Numbers(node, "pose", 3, 3);
+    r.pose = Pose2(p[0], p[1], DegToRad(p[2]));
+    r.configuration = f_.Optional<std::string>(node, "configuration").value_or("Car");
+    r.modules = f_.Optional<int>(node, "modules").value_or(3);
+    RAMPART_THROW_IF(r.modules < 1 || r.modules > 40, f_.Where(node["modules"]),
+                     "modules must be 1..40, got {}", r.modules);
+    // the cluster: the sensor module at the pose, modules in a row behind it
+    Solid body;
+    const double length = paper::kSensorBodyLength_m + r.modules * paper::kModuleSide_m;
+    body.center = r.pose * Position2(paper::kSensorBodyLength_m / 2 - length / 2, 0.0);
+    body.yaw_rad = r.pose.yaw();
+    body.size_m = {length, paper::kModuleSide_m, paper::kModuleSide_m - 0.01};
+    const World world(w);
+    if (node["z"]) {
+      r.z_m = f_.As<double>(node["z"], "z");
+    } else {
+      // it stands on the surface under the sensor module; a cluster straddling a step is inside it
+      r.z_m = world.SurfaceHeight(r.pose.translation());
+    }
+    body.z_bottom_m = r.z_m + 0.005;
+    for (const Solid& s : world.solids()) {
+      if (SolidsOverlap(body, s)) {
+        RAMPART_THROW(r.where, "the robot starts inside object '{}' (declared at line {})",
+                      w.object_names[s.object], w.object_where[s.object].line);
+      }
+    }
+    RAMPART_THROW_IF(
+        r.z_m > 1e-6 &&
+            std::abs(world.SupportBelow(r.pose.translation(), r.z_m + 1e-6) - r.z_m) > 1e-3,
+        r.where, "the robot at z = {} m stands on nothing", r.z_m);
+    return r;
+  }
+
+  SensorSpec ParseSensors(const YAML::Node& node) {
+    f_.RequireMap(node, "'sensors'");
+    f_.RejectUnknownKeys(node, {"front", "down", "odometry"});
+    SensorSpec s;
+    if (const YAML::Node n = node["front"]) {
+      f_.RejectUnknownKeys(n, {"width", "height", "hfov_deg", "pitch_deg", "noise_a", "noise_b",
+                               "noise_c", "min_range", "max_range", "color_noise"});
+      auto& c = s.front;
+      if (n["width"]) c.width = static_cast<int>(Positive(n["width"], "width"));
+      if (n["height"]) c.height = static_cast<int>(Positive(n["height"], "height"));
+      if (n["hfov_deg"]) c.hfov_rad = DegToRad(Positive(n["hfov_deg"], "hfov_deg"));
+      if (n["pitch_deg"]) c.pitch_down_rad = DegToRad(f_.As<double>(n["pitch_deg"], "pitch_deg"));
+      if (n["noise_a"]) c.noise.a_m = NonNegative(n["noise_a"], "noise_a");
+      if (n["noise_b"]) c.noise.b_per_m = NonNegative(n["noise_b"], "noise_b");
+      if (n["noise_c"]) c.noise.c_m = NonNegative(n["noise_c"], "noise_c");
+      if (n["min_range"]) c.noise.min_m = Positive(n["min_range"], "min_range");
+      if (n["max_range"]) c.noise.max_m = Positive(n["max_range"], "max_range");
+      if (n["color_noise"]) c.color_noise = NonNegative(n["color_noise"], "color_noise");
+      RAMPART_THROW_IF(c.noise.max_m <= c.noise.min_m, f_.Where(n),
+                       "max_range must exceed min_range");
+      RAMPART_THROW_IF(c.width > 4096 || c.height > 4096, f_.Where(n),
+                       "camera resolution above 4096 pixels");
+    }
+    if (const YAML::Node n = node["down"]) {
+      f_.RejectUnknownKeys(n, {"width", "height", "color_noise"});
+      if (n["width"]) s.down.width = static_cast<int>(Positive(n["width"], "width"));
+      if (n["height"]) s.down.height = static_cast<int>(Positive(n["height"], "height"));
+      if (n["color_noise"]) s.down.color_noise = NonNegative(n["color_noise"], "color_noise");
+      RAMPART_THROW_IF(s.down.width > 4096 || s.down.height > 4096, f_.Where(n),
+                       "camera resolution above 4096 pixels");
+    }
+    if (const YAML::Node n = node["odometry"]) {
+      f_.RejectUnknownKeys(n, {"scale_sigma", "yaw_scale_sigma", "xy_noise_per_sqrt_m",
+                               "yaw_noise_per_sqrt_m", "correction_gain"});
+      auto& o = s.odometry;
+      if (n["scale_sigma"]) o.scale_sigma = NonNegative(n["scale_sigma"], "scale_sigma");
+      if (n["yaw_scale_sigma"])
+        o.yaw_scale_sigma = NonNegative(n["yaw_scale_sigma"], "yaw_scale_sigma");
+      if (n["xy_noise_per_sqrt_m"])
+        o.xy_noise_per_sqrt_m = NonNegative(n["xy_noise_per_sqrt_m"], "xy_noise_per_sqrt_m");
+      if (n["yaw_noise_per_sqrt_m"])
+        o.yaw_noise_per_sqrt_m = NonNegative(n["yaw_noise_per_sqrt_m"], "yaw_noise_per_sqrt_m");
+      if (n["correction_gain"]) {
+        o.correction_gain = NonNegative(n["correction_gain"], "correction_gain");
+        RAMPART_THROW_IF(o.correction_gain > 1, f_.Where(n["correction_gain"]),
+                         "correction_gain must be in [0, 1]");
+      }
+    }
+    return s;
+  }
+
+  std::vector<FaultSpec> ParseFaults(const YAML::Node& node) {
+    f_.RequireSequence(node, "'faults'");
+    std::vector<FaultSpec> out;
+    for (const auto& n : node) {
+      f_.RequireMap(n, "a fault");
+      f_.RejectUnknownKeys(n, {"kind", "probability", "magnitude"});
+      const std::string kind = f_.Required<std::string>(n, "kind");
+      FaultSpec spec;
+      bool found = false;
+      for (const auto& fn : kFaultNames) {
+        if (kind == fn.name) {
+          spec.kind = fn.kind;
+          found = true;
+        }
+      }
+      if (!found) {
+        std::string list;
+        for (const auto& fn : kFaultNames)
+          list += (list.empty() ? "" : ", ") + std::string(fn.name);
+        RAMPART_THROW(f_.Where(n["kind"]), "unknown fault kind '{}' (expected one of: {})", kind,
+                      list);
+      }
+      spec.probability = f_.Required<double>(n, "probability");
+      RAMPART_THROW_IF(!(spec.probability >= 0 && spec.probability <= 1),
+                       f_.Where(n["probability"]), "probability must be in [0, 1], got {}",
+                       spec.probability);
+      if (n["magnitude"]) spec.magnitude = NonNegative(n["magnitude"], "magnitude");
+      out.push_back(spec);
+    }
+    return out;
+  }
+
+  const YamlFile& f_;
+  std::filesystem::path base_;
+};
+
+}  // namespace
+
+const char* FaultKindName(FaultKind kind) {
+  for (const auto& fn : kFaultNames) {
+    if (fn.kind == kind) return fn.name;
+  }
+  return "unknown";
+}
+
+FaultCategory CategoryOf(FaultKind kind) {
+  for (const auto& fn : kFaultNames) {
+    if (fn.kind == kind) return fn.category;
+  }
+  return FaultCategory::kSetup;
+}
+
+const char* FaultCategoryName(FaultCategory category) {
+  switch (category) {
+    case FaultCategory::kPerception:
+      return "perception";
+    case FaultCategory::kNavigation:
+      return "navigation";
+    case FaultCategory::kHardware:
+      return "hardware";
+    case FaultCategory::kSetup:
+      return "setup";
+  }
+  return "unknown";
+}
+
+Scenario LoadScenario(const std::filesystem::path& path) {
+  const YamlFile file = YamlFile::Load(path);
+  return Parser(file, path.parent_path()).Run();
+}
+
+Scenario ParseScenario(const std::string& text, const std::string& source,
+                       const std::filesystem::path& base_dir) {
+  const YamlFile file = YamlFile::Parse(text, source);
+  return Parser(file, base_dir).Run();
+}
+
+}  // namespace rampart::sim

@@ -1,0 +1,324 @@
+#include "rampart/sim/world.hpp"
+
+#include <apriltag/apriltag.h>
+#include <apriltag/tag36h11.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <mutex>
+
+namespace rampart::sim {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// world -> local (origin at the centre of the bottom face, x along yaw)
+Eigen::Vector3d ToLocal(const Solid& s, const Eigen::Vector3d& p) {
+  const double c = std::cos(s.yaw_rad), sn = std::sin(s.yaw_rad);
+  const double dx = p.x() - s.center.x(), dy = p.y() - s.center.y();
+  return {c * dx + sn * dy, -sn * dx + c * dy, p.z() - s.z_bottom_m};
+}
+Eigen::Vector3d DirToLocal(const Solid& s, const Eigen::Vector3d& d) {
+  const double c = std::cos(s.yaw_rad), sn = std::sin(s.yaw_rad);
+  return {c * d.x() + sn * d.y(), -sn * d.x() + c * d.y(), d.z()};
+}
+Eigen::Vector3d DirToWorld(const Solid& s, const Eigen::Vector3d& d) {
+  const double c = std::cos(s.yaw_rad), sn = std::sin(s.yaw_rad);
+  return {c * d.x() - sn * d.y(), sn * d.x() + c * d.y(), d.z()};
+}
+
+// A convex solid as half-spaces n . p <= d in local coordinates (at most 6).
+struct Planes {
+  std::array<Eigen::Vector3d, 6> n;
+  std::array<double, 6> d;
+  int count = 0;
+};
+
+Planes PlanesOf(const Solid& s) {
+  Planes P;
+  const double hx = s.size_m.x() / 2, hy = s.size_m.y() / 2, sz = s.size_m.z();
+  auto add = [&](Eigen::Vector3d n, double d) {
+    P.n[P.count] = n;
+    P.d[P.count] = d;
+    ++P.count;
+  };
+  add({0, 0, -1}, 0);
+  add({0, 1, 0}, hy);
+  add({0, -1, 0}, hy);
+  add({1, 0, 0}, hx);
+  if (s.shape == Shape::kBox) {
+    add({-1, 0, 0}, hx);
+    add({0, 0, 1}, sz);
+  } else {
+    // incline z <= sz * (x + hx) / (2 hx)  <=>  -sz x + 2hx z <= sz hx
+    const Eigen::Vector3d n(-sz, 0, 2 * hx);
+    const double len = n.norm();
+    add(n / len, sz * hx / len);
+  }
+  return P;
+}
+
+// Ray/convex-polyhedron intersection (Haines, Graphics Gems II): entering t and the entering plane.
+bool IntersectConvex(const Planes& P, const Eigen::Vector3d& o, const Eigen::Vector3d& d,
+                     double* t_hit, int* plane_hit) {
+  double t_near = -kInf, t_far = kInf;
+  int near_plane = -1;
+  for (int i = 0; i < P.count; ++i) {
+    const double vn = P.n[i].dot(d);
+    const double vd = P.d[i] - P.n[i].dot(o);
+    if (std::abs(vn) < 1e-15) {
+      if (vd < 0) return false;  // parallel and outside
+      continue;
+    }
+    const double t = vd / vn;
+    if (vn < 0) {  // entering
+      if (t > t_near) {
+        t_near = t;
+        near_plane = i;
+      }
+    } else if (t < t_far) {
+      t_far = t;
+    }
+    if (t_near > t_far) return false;
+  }
+  if (near_plane < 0) return false;
+  *t_hit = t_near;
+  *plane_hit = near_plane;
+  return true;
+}
+
+// tag36h11 images, 10 x 10 cells each, computed once for every code.
+struct TagTable {
+  int count = 0;
+  std::vector<std::uint8_t> white;  // count * 100
+};
+
+const TagTable& Tags() {
+  static TagTable table;
+  static std::once_flag once;
+  std::call_once(once, [] {
+    apriltag_family_t* fam = tag36h11_create();
+    table.count = static_cast<int>(fam->ncodes);
+    table.white.assign(static_cast<std::size_t>(table.count) * 100, 1);
+    for (int id = 0; id < table.count; ++id) {
+      image_u8_t* im = apriltag_to_image(fam, id);
+      for (int r = 0; r < 10 && r < im->height; ++r) {
+        for (int c = 0; c < 10 && c < im->width; ++c) {
+          table.white[static_cast<std::size_t>(id) * 100 + r * 10 + c] =
+              im->buf[r * im->stride + c] > 127 ? 1 : 0;
+        }
+      }
+      image_u8_destroy(im);
+    }
+    tag36h11_destroy(fam);
+  });
+  return table;
+}
+
+}  // namespace
+
+bool World::TagCellIsWhite(int id, int col, int row) {
+  const TagTable& t = Tags();
+  if (id < 0 || id >= t.count || col < 0 || row < 0 || col > 9 || row > 9) return true;
+  return t.white[static_cast<std::size_t>(id) * 100 + row * 10 + col] != 0;
+}
+
+std::optional<double> Solid::TopAt(const Position2& p) const {
+  const Eigen::Vector3d l = ToLocal(*this, {p.x(), p.y(), 0.0});
+  const double hx = size_m.x() / 2, hy = size_m.y() / 2;
+  if (std::abs(l.x()) > hx || std::abs(l.y()) > hy) return std::nullopt;
+  if (shape == Shape::kBox) return z_top_m();
+  return z_bottom_m + size_m.z() * (l.x() + hx) / size_m.x();
+}
+
+std::array<Position2, 4> Solid::FootprintCorners() const {
+  const double hx = size_m.x() / 2, hy = size_m.y() / 2;
+  const Pose2 pose(center, yaw_rad);
+  return {pose * Position2(-hx, -hy), pose * Position2(hx, -hy), pose * Position2(hx, hy),
+          pose * Position2(-hx, hy)};
+}
+
+World::World(WorldModel model) : model_(std::move(model)) {
+  state_.pieces = model_.initial_pieces;
+  state_.drawer_open_m.resize(model_.desks.size());
+  for (std::size_t i = 0; i < model_.desks.size(); ++i) {
+    state_.drawer_open_m[i].assign(model_.desks[i].drawers.size(), 0.0);
+  }
+  Rebuild();
+}
+
+void World::Rebuild() {
+  solids_ = model_.fixed;
+  for (std::size_t di = 0; di < model_.desks.size(); ++di) {
+    const Desk& desk = model_.desks[di];
+    Solid cab;
+    cab.center = desk.center;
+    cab.z_bottom_m = desk.z_bottom_m;
+    cab.size_m = desk.size_m;
+    cab.yaw_rad = desk.yaw_rad;
+    cab.color = desk.color;
+    cab.object = desk.object;
+    solids_.push_back(cab);
+    const Pose2 frame(desk.center, desk.yaw_rad);
+    const double sx = desk.size_m.x(), sy = desk.size_m.y();
+    const double depth = sx - 0.03, width = sy - 0.04;
+    for (std::size_t k = 0; k < desk.drawers.size(); ++k) {
+      const Drawer& dr = desk.drawers[k];
+      const double o = state_.drawer_open_m[di][k];
+      const double z0 = desk.z_bottom_m + dr.bottom_m;
+      auto part = [&](double x0, double x1, double y0, double y1, double zb, double h, Rgb8 col) {
+        Solid s;
+        s.kind = SolidKind::kDrawerPart;
+        s.center = frame * Position2((x0 + x1) / 2, (y0 + y1) / 2);
+        s.z_bottom_m = zb;
+        s.size_m = {x1 - x0, y1 - y0, h};
+        s.yaw_rad = desk.yaw_rad;
+        s.color = col;
+        s.object = desk.object;
+        solids_.push_back(s);
+      };
+      const Rgb8 front{static_cast<std::uint8_t>(std::min(255, desk.color.r + 25)),
+                       static_cast<std::uint8_t>(std::min(255, desk.color.g + 25)),
+                       static_cast<std::uint8_t>(std::min(255, desk.color.b + 25))};
+      const double xf = sx / 2 + o;  // front face of the drawer box
+      part(xf, xf + 0.02, -(sy - 0.01) / 2, (sy - 0.01) / 2, z0, dr.height_m, front);
+      if (o > 1e-3) {
+        const double xb = xf - depth;
+        const double wall = std::max(0.02, dr.height_m - 0.02);
+        part(xb, xf, -width / 2, width / 2, z0, 0.01, desk.color);                        // bottom
+        part(xb, xf, -width / 2, -width / 2 + 0.01, z0 + 0.01, wall - 0.01, desk.color);  // sides
+        part(xb, xf, width / 2 - 0.01, width / 2, z0 + 0.01, wall - 0.01, desk.color);
+        part(xb, xb + 0.01, -width / 2 + 0.01, width / 2 - 0.01, z0 + 0.01, wall - 0.01,
+             desk.color);  // back
+        if (dr.contents_m > 0.01) {
+          part(xb + 0.01, xf, -width / 2 + 0.01, width / 2 - 0.01, z0 + 0.01, dr.contents_m - 0.01,
+               Rgb8{225, 220, 200});
+        }
+      }
+    }
+  }
+  for (std::size_t i = 0; i < model_.pieces.size(); ++i) {
+    const PieceSpec& spec = model_.pieces[i];
+    const PiecePose& pose = state_.pieces[i];
+    Solid s;
+    s.shape = spec.kind == SolidKind::kWedge ? Shape::kWedge : Shape::kBox;
+    s.kind = spec.kind;
+    s.center = pose.center;
+    s.z_bottom_m = pose.z_bottom_m;
+    s.size_m = {paper::kBlockSide_m, paper::kBlockSide_m, paper::kBlockSide_m};
+    s.yaw_rad = pose.yaw_rad;
+    s.color = spec.color;
+    s.tag_id = spec.tag_id;
+    s.object = spec.object;
+    s.piece = static_cast<int>(i);
+    solids_.push_back(s);
+  }
+}
+
+int World::PieceWithTag(int tag_id) const {
+  for (std::size_t i = 0; i < model_.pieces.size(); ++i) {
+    if (model_.pieces[i].tag_id == tag_id) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+std::optional<RayHit> World::Cast(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir,
+                                  double t_min, double t_max, int skip_piece) const {
+  double best = t_max;
+  int best_solid = -1;
+  int best_plane = -1;
+  bool floor = false;
+  if (dir.z() < -1e-12) {
+    const double t = -origin.z() / dir.z();
+    if (t > t_min && t <= best) {
+      best = t;
+      floor = true;
+    }
+  }
+  for (std::size_t i = 0; i < solids_.size(); ++i) {
+    const Solid& s = solids_[i];
+    if (skip_piece >= 0 && s.piece == skip_piece) continue;
+    const Planes P = PlanesOf(s);
+    double t;
+    int plane;
+    if (IntersectConvex(P, ToLocal(s, origin), DirToLocal(s, dir), &t, &plane) && t > t_min &&
+        t < best) {
+      best = t;
+      best_solid = static_cast<int>(i);
+      best_plane = plane;
+      floor = false;
+    }
+  }
+  if (!floor && best_solid < 0) return std::nullopt;
+  RayHit hit;
+  hit.t = best;
+  hit.point = origin + best * dir;
+  if (floor) {
+    hit.normal = {0, 0, 1};
+    hit.albedo = ApplyLabels(model_.floor_color, hit.point, hit.normal);
+    return hit;
+  }
+  const Solid& s = solids_[best_solid];
+  const Eigen::Vector3d n_local = PlanesOf(s).n[best_plane];
+  hit.solid = best_solid;
+  hit.normal = DirToWorld(s, n_local);
+  hit.albedo = ApplyLabels(Albedo(s, hit.point, n_local), hit.point, hit.normal);
+  return hit;
+}
+
+Rgb8 World::Albedo(const Solid& s, const Eigen::Vector3d& p_world,
+                   const Eigen::Vector3d& n_local) const {
+  if (s.tag_id < 0) return s.color;
+  const Eigen::Vector3d l = ToLocal(s, p_world);
+  double along, lateral = l.y();
+  if (s.shape == Shape::kBox) {
+    if (n_local.z() < 0.99) return s.color;  // tag on the top face only
+    along = l.x();
+  } else {
+    if (n_local.z() < 0.5 || n_local.x() > -0.1) return s.color;  // the incline
+    const Eigen::Vector3d e = Eigen::Vector3d(s.size_m.x(), 0, s.size_m.z()).normalized();
+    along = (l - Eigen::Vector3d(0, 0, s.size_m.z() / 2)).dot(e);
+  }
+  // tag image: columns along the face's +x (up the incline), rows along -y; 7 mm cells
+  const double cell = kTagImageSide_m / 10.0;
+  const int col = static_cast<int>(std::floor((along + kTagImageSide_m / 2) / cell));
+  const int row = static_cast<int>(std::floor((kTagImageSide_m / 2 - lateral) / cell));
+  if (col < 0 || col > 9 || row < 0 || row > 9) return s.color;
+  return TagCellIsWhite(s.tag_id, col, row) ? Rgb8{235, 235, 235} : Rgb8{20, 20, 20};
+}
+
+Rgb8 World::ApplyLabels(Rgb8 c, const Eigen::Vector3d& p, const Eigen::Vector3d& n) const {
+  for (const Label& label : model_.labels) {
+    if (n.dot(label.normal) < 0.7) continue;
+    const Eigen::Vector3d d = p - label.center;
+    if (std::abs(d.dot(label.normal)) > 0.004) continue;
+    const Eigen::Vector3d v = label.normal.cross(label.axis_u);
+    if (std::abs(d.dot(label.axis_u)) <= label.half_u_m && std::abs(d.dot(v)) <= label.half_v_m) {
+      return label.color;
+    }
+  }
+  return c;
+}
+
+double World::SurfaceHeight(const Position2& p, int skip_assembly) const {
+  return SupportBelow(p, kInf, skip_assembly);
+}
+
+double World::SupportBelow(const Position2& p, double below_z_m, int skip_assembly) const {
+  double h = 0.0;
+  for (const Solid& s : solids_) {
+    if (s.piece >= 0) {
+      const PiecePose& pp = state_.pieces[s.piece];
+      if (pp.carried) continue;
+      if (skip_assembly >= 0 && pp.assembly == skip_assembly) continue;
+    }
+    if (s.z_top_m() <= h) continue;
+    const std::optional<double> top = s.TopAt(p);
+    if (top && *top > h && *top <= below_z_m + 1e-9) h = *top;
+  }
+  return h;
+}
+
+}  // namespace rampart::sim
