@@ -1,0 +1,360 @@
+// rampart mission viewer: loads a mission log (docs/mission-log.md) and shows what the robot saw, decided
+// and built. window.__rampart exposes the state for tests (tests/web/e2e.mjs).
+import './style.css';
+import { LogError, checkLog, decodeAll, findLog, parseText } from './log.js';
+import { MissionScene, sampleIndex } from './scene.js';
+import { ControllerGraph } from './graph.js';
+
+const $ = (id) => document.getElementById(id);
+
+const KIND_LABELS = {
+  controller_state: 'controller', action: 'action', behaviour: 'behaviour', reconfiguration: 'reconfiguration',
+  perception: 'perception', structure_decision: 'decision', structure: 'structure', piece: 'piece', fault: 'fault',
+  recovery: 'recovery', verdict: 'verdict', note: 'note',
+};
+// hidden by default: they repeat what the controller and structure entries say at a finer grain
+const KINDS_OFF = new Set(['behaviour']);
+
+const hook = { status: 'loading', message: null };
+window.__rampart = hook;
+
+function showMessage(title, detail) {
+  $('message-title').textContent = title;
+  $('message-detail').textContent = detail;
+  $('message').hidden = false;
+  $('message').classList.add('error');
+  document.body.dataset.status = 'error';
+  hook.status = 'error';
+  hook.message = `${title}: ${detail}`;
+}
+
+function fmtTime(t) {
+  return `${t.toFixed(1)} s`;
+}
+
+class Viewer {
+  constructor(log) {
+    this.log = log;
+    this.decoded = decodeAll(log);
+    this.t0 = log.timeline[0].t_s;
+    this.t1 = log.timeline[log.timeline.length - 1].t_s;
+    for (const e of log.events) this.t1 = Math.max(this.t1, e.t_s);
+    this.time = this.t0;
+    this.playing = false;
+    this.selectedFeature = null;
+    this.scene = new MissionScene($('canvas-host'), log, this.decoded);
+    this.graph = new ControllerGraph($('graph'), $('state-detail'));
+    this.setupHeader();
+    this.setupViewControls();
+    this.setupTimeline();
+    this.setupControllers();
+    this.setTime(this.t0);
+    this.loop();
+  }
+
+  setupHeader() {
+    $('mission-name').textContent = this.log.mission.name + (this.log.mission.seed !== undefined ? ` · seed ${this.log.mission.seed}` : '');
+    const v = this.log.verdict;
+    const verdict = $('verdict');
+    if (v) {
+      verdict.textContent = `${v.outcome.replace('_', ' ')} — ${v.reason}`;
+      verdict.classList.add(v.outcome);
+    } else {
+      verdict.textContent = 'no verdict';
+    }
+  }
+
+  setupViewControls() {
+    const select = $('map-select');
+    const add = (value, text) => {
+      const o = document.createElement('option');
+      o.value = value;
+      o.textContent = text;
+      select.appendChild(o);
+    };
+    const robotMaps = this.log.maps.filter((m) => m.source === 'robot');
+    if (this.log.world.map && this.decoded.maps.has(this.log.world.map)) add('world', 'world (ground truth)');
+    if (robotMaps.length) add('robot-latest', "robot's fused map (at this time)");
+    for (const m of this.log.maps) add(`map:${m.id}`, `${m.label || m.id} (t = ${m.t_s.toFixed(1)} s)`);
+    select.addEventListener('change', () => this.refresh());
+    $('colour-select').addEventListener('change', () => this.refresh());
+    $('show-features').addEventListener('change', () => this.refresh());
+    $('show-path').addEventListener('change', () => this.scene.setVisible('path', $('show-path').checked));
+    $('show-objects').addEventListener('change', () => this.scene.setVisible('objects', $('show-objects').checked));
+  }
+
+  setupTimeline() {
+    const scrub = $('scrubber');
+    scrub.min = this.t0;
+    scrub.max = this.t1;
+    scrub.step = Math.max((this.t1 - this.t0) / 2000, 0.01);
+    scrub.addEventListener('input', () => {
+      this.playing = false;
+      this.updatePlay();
+      this.setTime(Number(scrub.value));
+    });
+    $('play').addEventListener('click', () => {
+      if (!this.playing && this.time >= this.t1) this.setTime(this.t0);
+      this.playing = !this.playing;
+      this.updatePlay();
+    });
+    const kinds = [...new Set(this.log.events.map((e) => e.kind))];
+    this.kindOn = new Map(kinds.map((k) => [k, !KINDS_OFF.has(k)]));
+    for (const k of kinds) {
+      const label = document.createElement('label');
+      label.className = `filter kind-${k}`;
+      const box = document.createElement('input');
+      box.type = 'checkbox';
+      box.checked = this.kindOn.get(k);
+      box.dataset.kind = k;
+      box.addEventListener('change', () => {
+        this.kindOn.set(k, box.checked);
+        this.applyFilters();
+      });
+      label.append(box, ` ${KIND_LABELS[k] || k}`);
+      $('filters').appendChild(label);
+    }
+    const list = $('events');
+    this.items = this.log.events.map((e, i) => {
+      const li = document.createElement('li');
+      li.className = `event kind-${e.kind}`;
+      li.dataset.kind = e.kind;
+      li.dataset.t = e.t_s;
+      li.dataset.index = i;
+      if (e.phase) li.dataset.phase = e.phase;
+      if (e.status) li.dataset.status = e.status;
+      const time = document.createElement('span');
+      time.className = 'time';
+      time.textContent = fmtTime(e.t_s);
+      const kind = document.createElement('span');
+      kind.className = 'kind';
+      kind.textContent = KIND_LABELS[e.kind] || e.kind;
+      const text = document.createElement('span');
+      text.className = 'summary';
+      text.textContent = e.summary;
+      li.append(time, kind, text);
+      if (e.reason) li.title = e.reason;
+      li.addEventListener('click', () => {
+        this.playing = false;
+        this.updatePlay();
+        this.setTime(e.t_s);
+        if (e.feature) this.selectedFeature = e.feature;
+        this.refresh();
+      });
+      list.appendChild(li);
+      return li;
+    });
+    this.applyFilters();
+  }
+
+  applyFilters() {
+    this.log.events.forEach((e, i) => {
+      this.items[i].hidden = !this.kindOn.get(e.kind);
+    });
+  }
+
+  setupControllers() {
+    const select = $('controller-select');
+    for (const c of this.log.controllers) {
+      const o = document.createElement('option');
+      o.value = c.id;
+      o.textContent = c.label ? `${c.id} — ${c.label}` : c.id;
+      select.appendChild(o);
+    }
+    select.addEventListener('change', () => {
+      this.graph.show(this.log.controllers.find((c) => c.id === select.value));
+      this.refresh();
+    });
+    this.graph.show(this.log.controllers[0]);
+  }
+
+  updatePlay() {
+    $('play').textContent = this.playing ? '❚❚ pause' : '▶ play';
+  }
+
+  /** The characterization in force at time t (latest at or before t), else null. */
+  characterizationAt(t) {
+    let best = null;
+    for (const c of this.decoded.chars) if (c.t_s <= t && (!best || c.t_s >= best.t_s)) best = c;
+    return best;
+  }
+
+  mapFor(t) {
+    const choice = $('map-select').value;
+    const maps = this.decoded.maps;
+    if (choice === 'world') return maps.get(this.log.world.map);
+    if (choice.startsWith('map:')) return maps.get(choice.slice(4));
+    // the robot's latest map at time t; before its first map, that first map
+    const robot = [...maps.values()].filter((m) => m.source === 'robot').sort((a, b) => a.t_s - b.t_s);
+    let best = robot[0] || null;
+    for (const m of robot) if (m.t_s <= t) best = m;
+    return best;
+  }
+
+  setTime(t) {
+    this.time = Math.min(this.t1, Math.max(this.t0, t));
+    $('scrubber').value = this.time;
+    $('clock').textContent = `${fmtTime(this.time)} / ${fmtTime(this.t1)}`;
+    const pose = this.scene.setTime(this.time);
+    hook.time = this.time;
+    hook.robot = { x: pose[0], y: pose[1], z: pose[2], yaw: pose[5] };
+    this.refresh();
+  }
+
+  refresh() {
+    const t = this.time;
+    const char = this.characterizationAt(t) || (this.decoded.chars.length && $('colour-select').value === 'regions' ? this.decoded.chars[0] : null);
+    this.scene.setTerrain(this.mapFor(t), char, $('colour-select').value);
+    this.scene.setFeatures(this.characterizationAt(t), $('show-features').checked, this.selectedFeature);
+    this.updateFeatureList(this.characterizationAt(t));
+    this.updateStatus();
+    this.updateEvents();
+    this.scene.render();
+  }
+
+  updateFeatureList(char) {
+    const host = $('feature-list');
+    const key = char ? char.id : '';
+    if (host.dataset.key === key && host.dataset.sel === String(this.selectedFeature)) return;
+    host.dataset.key = key;
+    host.dataset.sel = String(this.selectedFeature);
+    host.textContent = '';
+    if (!char) {
+      host.textContent = 'no characterization yet';
+      return;
+    }
+    const head = document.createElement('div');
+    head.textContent = `${char.id}: ${char.regions.regions.length} regions, ${char.features.length} features`;
+    host.appendChild(head);
+    for (const f of char.features) {
+      const row = document.createElement('div');
+      row.className = `feature${f.id === this.selectedFeature ? ' selected' : ''}`;
+      const deg = (f.pose[2] * 180 / Math.PI).toFixed(0);
+      row.textContent = `${f.id} ${f.template} at (${f.pose[0].toFixed(2)}, ${f.pose[1].toFixed(2)}) ${deg}° · regions ${f.regions[0]}→${f.regions[1]} · log P ${f.score.log_likelihood.toFixed(1)} > ${f.score.log_threshold.toFixed(1)}`;
+      row.addEventListener('click', () => {
+        this.selectedFeature = f.id === this.selectedFeature ? null : f.id;
+        this.refresh();
+      });
+      host.appendChild(row);
+    }
+  }
+
+  updateStatus() {
+    const s = this.log.timeline[sampleIndex(this.log.timeline, this.time)];
+    this.sample = s;
+    const rows = [
+      ['time', fmtTime(this.time)],
+      ['position', `(${hook.robot.x.toFixed(2)}, ${hook.robot.y.toFixed(2)}, ${hook.robot.z.toFixed(2)}) m, ${(hook.robot.yaw * 180 / Math.PI).toFixed(0)}°`],
+      ['configuration', s.configuration],
+      ['controllers', s.controllers.map((c) => `${c.controller}: ${c.state}`).join(' · ') || '—'],
+      ['action', s.action || '—'],
+      ['behaviour', s.behaviour || '—'],
+      ['carrying', s.carried.join(', ') || 'nothing'],
+      ['placed', s.pieces.filter((p) => p.state === 'placed').map((p) => p.id).join(', ') || 'nothing'],
+    ];
+    const dl = $('status');
+    dl.textContent = '';
+    for (const [k, v] of rows) {
+      const dt = document.createElement('dt');
+      dt.textContent = k;
+      const dd = document.createElement('dd');
+      dd.textContent = v;
+      dd.dataset.field = k;
+      dl.append(dt, dd);
+    }
+    const shown = this.graph.controller;
+    const running = shown && s.controllers.find((c) => c.controller === shown.id);
+    this.graph.highlight(running ? running.state : null);
+    hook.controllerState = running ? running.state : null;
+  }
+
+  updateEvents() {
+    let current = -1;
+    this.log.events.forEach((e, i) => {
+      if (e.t_s <= this.time + 1e-9 && this.kindOn.get(e.kind)) current = i;
+    });
+    if (current === this.currentEvent) return;
+    if (this.currentEvent >= 0) this.items[this.currentEvent].classList.remove('current');
+    this.currentEvent = current;
+    this.log.events.forEach((e, i) => this.items[i].classList.toggle('past', e.t_s <= this.time + 1e-9));
+    if (current >= 0) {
+      this.items[current].classList.add('current');
+      if (this.playing) this.items[current].scrollIntoView({ block: 'nearest' });
+    }
+  }
+
+  loop() {
+    let last = performance.now();
+    const step = (now) => {
+      const dt = (now - last) / 1000;
+      last = now;
+      if (this.playing) {
+        const next = this.time + dt * Number($('speed').value);
+        this.setTime(next);
+        if (next >= this.t1) {
+          this.playing = false;
+          this.updatePlay();
+        }
+      } else {
+        this.scene.render();
+      }
+      requestAnimationFrame(step);
+    };
+    requestAnimationFrame(step);
+  }
+}
+
+function start(log) {
+  checkLog(log);
+  const viewer = new Viewer(log);
+  hook.viewer = viewer;
+  hook.duration = viewer.t1 - viewer.t0;
+  hook.t0 = viewer.t0;
+  hook.t1 = viewer.t1;
+  hook.setTime = (t) => viewer.setTime(t);
+  hook.robotPosition = () => [hook.robot.x, hook.robot.y, hook.robot.z];
+  hook.status = 'ready';
+  document.body.dataset.status = 'ready';
+}
+
+function fail(e) {
+  if (e instanceof LogError) showMessage(e.title, e.detail);
+  else showMessage('The viewer failed', e && e.message ? e.message : String(e));
+  if (!(e instanceof LogError)) console.error(e); // a bug in the viewer, not a bad log
+}
+
+$('file-input').addEventListener('change', async (ev) => {
+  const file = ev.target.files[0];
+  if (!file) return;
+  // a fresh page state is simplest: keep the text and reload with it in sessionStorage
+  try {
+    const text = await file.text();
+    if (hook.status !== 'ready') {
+      $('message').hidden = true;
+      start(parseText(text, file.name));
+      return;
+    }
+    sessionStorage.setItem('rampart-mission-text', text);
+    sessionStorage.setItem('rampart-mission-name', file.name);
+    location.reload();
+  } catch (e) {
+    fail(e);
+  }
+});
+
+(async () => {
+  try {
+    const text = sessionStorage.getItem('rampart-mission-text');
+    if (text !== null) {
+      const name = sessionStorage.getItem('rampart-mission-name') || 'the chosen file';
+      sessionStorage.removeItem('rampart-mission-text');
+      sessionStorage.removeItem('rampart-mission-name');
+      start(parseText(text, name));
+      return;
+    }
+    const { log } = await findLog();
+    start(log);
+  } catch (e) {
+    fail(e);
+  }
+})();
