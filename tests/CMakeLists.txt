@@ -9,5 +9,6 @@ rampart_set_warnings(rampart_test_support)
 
 add_subdirectory(common)
 add_subdirectory(map)
+add_subdirectory(terrain)
 add_subdirectory(cli)
 add_subdirectory(install)

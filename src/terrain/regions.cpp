@@ -1,4 +1,5 @@
-// Traversable regions (paper §III-A preprocessing). See regions.hpp for the definition of each step.
+// Traversable regions (paper §III-A preprocessing). See regions.hpp for the definition of each
+// step.
 #include "rampart/terrain/regions.hpp"
 
 #include <algorithm>
@@ -45,8 +46,8 @@ void DistanceTransform1D(const std::vector<double>& f, int n, std::vector<double
   }
 }
 
-// Squared distance (in cells²) from each cell to the nearest cell where obstacle[i] holds; the outside of
-// the map counts as obstacle.
+// Squared distance (in cells²) from each cell to the nearest cell where obstacle[i] holds; the
+// outside of the map counts as obstacle.
 std::vector<double> SquaredDistanceToObstacle(const std::vector<bool>& obstacle, int nx, int ny) {
   // pad by one cell of obstacle on every side
   const int px = nx + 2, py = ny + 2;
@@ -76,7 +77,8 @@ std::vector<double> SquaredDistanceToObstacle(const std::vector<bool>& obstacle,
   std::vector<double> out(static_cast<std::size_t>(nx) * ny);
   for (int iy = 0; iy < ny; ++iy) {
     for (int ix = 0; ix < nx; ++ix) {
-      out[static_cast<std::size_t>(iy) * nx + ix] = g[static_cast<std::size_t>(iy + 1) * px + ix + 1];
+      out[static_cast<std::size_t>(iy) * nx + ix] =
+          g[static_cast<std::size_t>(iy + 1) * px + ix + 1];
     }
   }
   return out;
@@ -152,7 +154,7 @@ RegionMap SegmentRegions(const map::ElevationMap& m, const RobotCapability& cap)
                t[static_cast<std::size_t>(y0) * (nx + 1) + x0];
       };
       const double c = box(cnt);
-      const double window = double(2 * ks + 1) * (2 * ks + 1);
+      const double window = double(y1 - y0) * (x1 - x0);  // the part inside the map
       if (c > 0 && 2.0 * c >= window) s[lin(ix, iy)] = box(sum) / c;
     }
   }

@@ -1,6 +1,6 @@
 /** @file
- * The regions of a RegionMap as JSON (the `rampart regions --json` and `rampart characterize --json`
- * formats; docs/characterization.md describes every field).
+ * The regions of a RegionMap as JSON (the `rampart regions --json` and `rampart characterize
+ * --json` formats; docs/characterization.md describes every field).
  */
 #pragma once
 
