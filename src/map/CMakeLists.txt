@@ -8,7 +8,7 @@ rampart_add_library(map
 set(convert_deps rampart::map)
 if(RAMPART_WITH_PCL)
   rampart_add_library(map_pcl
-    SOURCES pcl_adapter.cpp
+    SOURCES pcl_adapter.cpp cloud_header.cpp
     PUBLIC_DEPS rampart::map
     PRIVATE_DEPS pcl_common pcl_io pcl_sample_consensus pcl_segmentation)
   target_include_directories(rampart_map_pcl SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})

@@ -15,6 +15,7 @@
 #include <cstdlib>
 
 #include "rampart/common/error.hpp"
+#include "map/cloud_header_internal.hpp"
 #include "rampart/common/file.hpp"
 
 namespace rampart::map {
@@ -36,7 +37,9 @@ PointCloud ReadPointCloud(const std::filesystem::path& path) {
   const std::string ext = LowerExtension(path);
   RAMPART_THROW_IF(ext != "pcd" && ext != "ply", SourceLocation{path.string()},
                    "expected a .pcd or .ply point cloud, got '.{}'", ext);
-  RequireRegularFile(path);
+  const std::string problem = ext == "pcd" ? internal::CheckPcdHeader(ReadFileToString(path))
+                                           : internal::CheckPlyHeader(ReadFileToString(path));
+  RAMPART_THROW_IF(!problem.empty(), SourceLocation{path.string()}, "{}", problem);
   pcl::PCLPointCloud2 blob;
   int rc = -1;
   {

@@ -7,3 +7,10 @@ rampart_add_test(map_real_data_tests
   SOURCES real_data_test.cpp
   DEPS rampart::map_convert
   LABELS "map;real-data")
+
+if(RAMPART_WITH_PCL)
+  rampart_add_test(map_pcl_tests
+    SOURCES pcl_adapter_test.cpp
+    DEPS rampart::map_pcl
+    LABELS map)
+endif()
