@@ -9,19 +9,19 @@ nlohmann::json CharacterizationToJson(const Characterization& c, const terrain::
   nlohmann::json features = nlohmann::json::array();
   for (const Feature& f : c.features) {
     const Template& t = templates[f.template_index];
-    features.push_back({{"template", f.template_name},
-                        {"kind", t.kind},
-                        {"structure", t.structure},
-                        {"x", f.pose.x()},
-                        {"y", f.pose.y()},
-                        {"yaw", f.pose.yaw()},
-                        {"score", f.score},
-                        {"regions", {f.first_region, f.second_region}},
-                        {"ends_m",
-                         {{f.first_end_m.x(), f.first_end_m.y()},
-                          {f.second_end_m.x(), f.second_end_m.y()}}},
-                        {"orientation", f.orientation},
-                        {"log_likelihood", f.log_likelihood}});
+    features.push_back(
+        {{"template", f.template_name},
+         {"kind", t.kind},
+         {"structure", t.structure},
+         {"x", f.pose.x()},
+         {"y", f.pose.y()},
+         {"yaw", f.pose.yaw()},
+         {"score", f.score},
+         {"regions", {f.first_region, f.second_region}},
+         {"ends_m",
+          {{f.first_end_m.x(), f.first_end_m.y()}, {f.second_end_m.x(), f.second_end_m.y()}}},
+         {"orientation", f.orientation},
+         {"log_likelihood", f.log_likelihood}});
   }
   nlohmann::json groups = nlohmann::json::array();
   for (const FeatureGroup& g : c.groups) {

@@ -1,5 +1,6 @@
-// The template search of paper §III-A: the reference loop and the fast search. Both follow the sampling
-// semantics stated in search.hpp; everything they share lives here so that they cannot drift apart.
+// The template search of paper §III-A: the reference loop and the fast search. Both follow the
+// sampling semantics stated in search.hpp; everything they share lives here so that they cannot
+// drift apart.
 #include "rampart/characterize/search.hpp"
 
 #include <algorithm>
@@ -21,12 +22,12 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// Margin below log α^M under which a bound prunes: far above the rounding of a sum of M terms in another
-// order, far below any difference that matters.
+// Margin below log α^M under which a bound prunes: far above the rounding of a sum of M terms in
+// another order, far below any difference that matters.
 constexpr double kPruneMargin = 1e-9;
 
-// One template at one orientation: where each of its cells, its reference and its ends fall relative to
-// the anchor cell.
+// One template at one orientation: where each of its cells, its reference and its ends fall
+// relative to the anchor cell.
 struct Placement {
   int orientation = 0;
   double yaw = 0;
@@ -55,8 +56,8 @@ float HeightOrUnknown(const map::ElevationMap& m, const map::Index& c) {
   return m.IsInside(c) ? m.at(c) : map::kUnknown;
 }
 
-// log P of the heights @p h (k order) relative to @p href, in storage order: the one definition of the
-// score both searches use.
+// log P of the heights @p h (k order) relative to @p href, in storage order: the one definition of
+// the score both searches use.
 double ExactLogLikelihood(const Template& t, const float* h, float href) {
   double sum = 0;
   for (int k = 0; k < t.size(); ++k) {
@@ -116,9 +117,9 @@ void Finish(Characterization& c) {
     });
     g.best_score = c.features[g.members.front()].score;
   }
-  std::stable_sort(c.groups.begin(), c.groups.end(), [](const FeatureGroup& a, const FeatureGroup& b) {
-    return a.best_score > b.best_score;
-  });
+  std::stable_sort(
+      c.groups.begin(), c.groups.end(),
+      [](const FeatureGroup& a, const FeatureGroup& b) { return a.best_score > b.best_score; });
 }
 
 // Common set-up of both searches; returns false (with a warning) when nothing can be found.
@@ -229,8 +230,7 @@ void SearchOne(const map::ElevationMap& m, const terrain::RegionMap& regions,
       const int first = (iv.x0 + stride - 1) / stride * stride;
       for (int ax = first; ax < iv.x1; ax += stride) {
         const map::Index anchor(ax, ay);
-        const bool inside =
-            rows_inside && ax + p.min_offset.x() >= 0 && ax + p.max_offset.x() < nx;
+        const bool inside = rows_inside && ax + p.min_offset.x() >= 0 && ax + p.max_offset.x() < nx;
         const std::int64_t base = static_cast<std::int64_t>(ay) * nx + ax;
         const float href = inside ? heights[base + ref_linear] : HeightOrUnknown(m, anchor + p.ref);
         if (std::isnan(href)) continue;
@@ -249,7 +249,8 @@ void SearchOne(const map::ElevationMap& m, const terrain::RegionMap& regions,
         if (r < M) continue;
         // exact pass in storage order, as the reference
         for (int k = 0; k < M; ++k) {
-          sample[k] = inside ? heights[base + p.linear[k]] : HeightOrUnknown(m, anchor + p.offsets[k]);
+          sample[k] =
+              inside ? heights[base + p.linear[k]] : HeightOrUnknown(m, anchor + p.offsets[k]);
         }
         const double log_p = ExactLogLikelihood(t, sample.data(), href);
         w.cells_evaluated += M;

@@ -19,7 +19,9 @@ namespace {
 constexpr double kNegInf = -std::numeric_limits<double>::infinity();
 
 // log(1 / (1 + exp(-z))), stable for large |z|
-double LogSigmoid(double z) { return z >= 0 ? -std::log1p(std::exp(-z)) : z - std::log1p(std::exp(z)); }
+double LogSigmoid(double z) {
+  return z >= 0 ? -std::log1p(std::exp(-z)) : z - std::log1p(std::exp(z));
+}
 double Sigmoid(double z) { return 1.0 / (1.0 + std::exp(-z)); }
 
 }  // namespace
@@ -169,7 +171,8 @@ Template ParseTemplate(const std::string& text, const std::string& source) {
     }
     l.unknown = f.Optional<double>(fn, "unknown").value_or(default_unknown);
     RAMPART_THROW_IF(!(l.unknown >= 0 && l.unknown <= 1), f.Where(fn["unknown"]),
-                     "function '{}': unknown must be a probability in [0, 1], got {}", sym, l.unknown);
+                     "function '{}': unknown must be a probability in [0, 1], got {}", sym,
+                     l.unknown);
     legend[sym[0]] = l;
   }
 

@@ -1,22 +1,25 @@
 /** @file
  * The exhaustive template search of environment characterization (paper §III-A).
  *
- * For every candidate position on a grid over the map and every orientation on a grid of angles, the map
- * is sampled under the rotated template, P = ∏ l_i(h_i) is evaluated in log space (paper eq. 2), the pose
- * is accepted when P > α^M, and kept only when the template's two ends lie in two different traversable
- * regions ("candidate poses are only valid if the ends of the feature connect two traversable regions").
+ * For every candidate position on a grid over the map and every orientation on a grid of angles,
+ * the map is sampled under the rotated template, P = ∏ l_i(h_i) is evaluated in log space (paper
+ * eq. 2), the pose is accepted when P > α^M, and kept only when the template's two ends lie in two
+ * different traversable regions ("candidate poses are only valid if the ends of the feature connect
+ * two traversable regions").
  *
  * Sampling semantics, identical in both implementations below:
  *  - candidate positions are the centres of the map cells (ix, iy) with ix and iy multiples of
- *    SearchOptions::position_stride; orientation o of N is yaw_o = 2π o / N (the template's body x axis);
- *  - template cell k reads the map cell anchor + offset_k, offset_k = floor(0.5 + R(yaw_o) c_k / res) where
- *    c_k is the cell's body-frame centre (map::RotatedGridSampler); cells outside the map read unknown;
- *  - h_i = height(cell i) - height(reference cell), in double; an unknown reference rejects the pose;
- *    an unknown cell contributes log of its function's unknown likelihood;
- *  - log P = Σ_k log l_k(h_k) summed in storage order k = 0 … M-1 with Likelihood::Log; accepted iff
- *    log P > M log α;
- *  - the ends read the region ids of the map cells under the first and second end cells; the pose is valid
- *    iff both are regions and they differ.
+ *    SearchOptions::position_stride; orientation o of N is yaw_o = 2π o / N (the template's body x
+ * axis);
+ *  - template cell k reads the map cell anchor + offset_k, offset_k = floor(0.5 + R(yaw_o) c_k /
+ * res) where c_k is the cell's body-frame centre (map::RotatedGridSampler); cells outside the map
+ * read unknown;
+ *  - h_i = height(cell i) - height(reference cell), in double; an unknown reference rejects the
+ * pose; an unknown cell contributes log of its function's unknown likelihood;
+ *  - log P = Σ_k log l_k(h_k) summed in storage order k = 0 … M-1 with Likelihood::Log; accepted
+ * iff log P > M log α;
+ *  - the ends read the region ids of the map cells under the first and second end cells; the pose
+ * is valid iff both are regions and they differ.
  *
  * Both implementations return the same features, bit for bit, in the same canonical order
  * (template, anchor iy, anchor ix, orientation).
@@ -51,16 +54,17 @@ struct SearchOptions {
 
 /** One accepted, valid feature pose. */
 struct Feature {
-  int template_index = 0;   ///< into the template list searched
+  int template_index = 0;  ///< into the template list searched
   std::string template_name;
-  /** x, y: world position of the template's centre (its anchor cell's centre), metres; yaw: direction
-   * from the first end to the second (ledge: bottom towards top; gap: across), radians in [-π, π). */
+  /** x, y: world position of the template's centre (its anchor cell's centre), metres; yaw:
+   * direction from the first end to the second (ledge: bottom towards top; gap: across), radians in
+   * [-π, π). */
   Pose2 pose;
-  int orientation = 0;      ///< index o of the orientation grid
+  int orientation = 0;          ///< index o of the orientation grid
   double template_yaw_rad = 0;  ///< yaw_o, the template body x axis
-  map::Index anchor{0, 0};  ///< map cell under the template centre
-  double log_likelihood = 0;  ///< log P
-  double score = 0;           ///< P^(1/M), the geometric mean of the cell likelihoods
+  map::Index anchor{0, 0};      ///< map cell under the template centre
+  double log_likelihood = 0;    ///< log P
+  double score = 0;             ///< P^(1/M), the geometric mean of the cell likelihoods
   std::int32_t first_region = terrain::kNoRegion;
   std::int32_t second_region = terrain::kNoRegion;
   Position2 first_end_m{0, 0};   ///< centre of the map cell under the first end
@@ -89,26 +93,28 @@ struct SearchStats {
 };
 
 struct Characterization {
-  std::vector<Feature> features;    ///< canonical order: template, anchor iy, anchor ix, orientation
-  std::vector<FeatureGroup> groups; ///< best score first
+  std::vector<Feature> features;  ///< canonical order: template, anchor iy, anchor ix, orientation
+  std::vector<FeatureGroup> groups;  ///< best score first
   SearchStats stats;
 };
 
 /**
- * The fast search: per-orientation precomputed cell offsets; candidate anchors restricted up front to
- * those whose two ends fall in two different regions (run-length intersection of region rows); cells
- * visited most-selective first with a cheap upper bound on each log-likelihood, stopping as soon as the
- * running bound falls below log α^M; survivors scored exactly in storage order; work spread over
- * options.threads threads. Same result as CharacterizeReference.
+ * The fast search: per-orientation precomputed cell offsets; candidate anchors restricted up front
+ * to those whose two ends fall in two different regions (run-length intersection of region rows);
+ * cells visited most-selective first with a cheap upper bound on each log-likelihood, stopping as
+ * soon as the running bound falls below log α^M; survivors scored exactly in storage order; work
+ * spread over options.threads threads. Same result as CharacterizeReference.
  *
  * A map with no traversable region logs a warning and returns no feature.
  * @pre @p regions was segmented from @p map (same size).
  * @throws InputError for invalid options.
  */
 Characterization Characterize(const map::ElevationMap& map, const terrain::RegionMap& regions,
-                              std::span<const Template> templates, const SearchOptions& options = {});
+                              std::span<const Template> templates,
+                              const SearchOptions& options = {});
 
-/** The paper's loop written plainly: every position, every orientation, every cell, then the ends. */
+/** The paper's loop written plainly: every position, every orientation, every cell, then the ends.
+ */
 Characterization CharacterizeReference(const map::ElevationMap& map,
                                        const terrain::RegionMap& regions,
                                        std::span<const Template> templates,

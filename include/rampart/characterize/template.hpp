@@ -1,15 +1,16 @@
 /** @file
- * Feature templates (paper §III-A, Fig. 2): a grid of M cells, each with a likelihood function l_i(h) of
- * the height h it sees, P(X ∈ F) = ∏ l_i(h_i) (paper eq. 2).
+ * Feature templates (paper §III-A, Fig. 2): a grid of M cells, each with a likelihood function
+ * l_i(h) of the height h it sees, P(X ∈ F) = ∏ l_i(h_i) (paper eq. 2).
  *
- * Heights are taken relative to a reference cell of the template (h_i = map height under cell i minus
- * the map height under the reference cell), so a ledge on a table is found like a ledge on the floor.
+ * Heights are taken relative to a reference cell of the template (h_i = map height under cell i
+ * minus the map height under the reference cell), so a ledge on a table is found like a ledge on
+ * the floor.
  *
- * Frames: the template lies in a body frame whose origin is the centre of its grid; cell (i, j) — column i
- * along body +x, row j along body +y — has its centre at ((i - (nx-1)/2) * cell_m, (j - (ny-1)/2) *
- * cell_m), and cells are stored k = j * nx + i (as map::SampleGrid). The cell size is independent of the
- * map's resolution; WithCellSize rescales a template (paper: "features of different size can be searched
- * for by changing the cell size").
+ * Frames: the template lies in a body frame whose origin is the centre of its grid; cell (i, j) —
+ * column i along body +x, row j along body +y — has its centre at ((i - (nx-1)/2) * cell_m, (j -
+ * (ny-1)/2) * cell_m), and cells are stored k = j * nx + i (as map::SampleGrid). The cell size is
+ * independent of the map's resolution; WithCellSize rescales a template (paper: "features of
+ * different size can be searched for by changing the cell size").
  *
  * The YAML format (docs/characterization.md has a full example):
  * @code
@@ -22,11 +23,13 @@
  *   functions:                 # one single-character symbol per likelihood function
  *     F: {type: band, low_m: -0.02, high_m: 0.02, width_m: 0.003}
  *     T: {type: band, low_m: 0.12, high_m: 0.20, width_m: 0.003, unknown: 0.5}
- *   grid:                      # equal-length strings of symbols; the FIRST line is the TOP row (+y)
+ *   grid:                      # equal-length strings of symbols; the FIRST line is the TOP row
+ * (+y)
  *     - FFFFTTTT
  *     - FFFFTTTT
  *   reference: [0, 1]          # [column, line]: line counted from the top of `grid`, 0-based
- *   ends: [[0, 1], [7, 1]]     # the first and second end, the cells whose regions the feature links
+ *   ends: [[0, 1], [7, 1]]     # the first and second end, the cells whose regions the feature
+ * links
  * @endcode
  *
  * Likelihood functions of the height h relative to the reference, all with values in [0, 1]:
@@ -60,15 +63,16 @@ struct Likelihood {
   /** l(h) in [0, 1]. */
   double Evaluate(double h) const;
   /**
-   * log l(h), computed stably (log-sigmoid as -log1p(exp(-z))); -inf where l is 0. This is the single
-   * definition both searches use, so their scores agree bit for bit.
+   * log l(h), computed stably (log-sigmoid as -log1p(exp(-z))); -inf where l is 0. This is the
+   * single definition both searches use, so their scores agree bit for bit.
    */
   double Log(double h) const;
   /** log of the unknown likelihood. */
   double LogUnknown() const;
   /**
-   * A cheap upper bound of Log(h): exact for gaussian and constant; for a logistic with argument z it is
-   * min(0, z) (since -log(1 + e^-z) <= min(0, z)); for a band the sum of its two logistic bounds.
+   * A cheap upper bound of Log(h): exact for gaussian and constant; for a logistic with argument z
+   * it is min(0, z) (since -log(1 + e^-z) <= min(0, z)); for a band the sum of its two logistic
+   * bounds.
    */
   double LogUpperBound(double h) const;
 };
@@ -81,8 +85,8 @@ struct Template {
   std::string description;
   std::string source;  ///< the file it was read from
   double cell_m = 0.05;
-  int nx = 1;  ///< columns (body x)
-  int ny = 1;  ///< rows (body y)
+  int nx = 1;                     ///< columns (body x)
+  int ny = 1;                     ///< rows (body y)
   std::vector<Likelihood> cells;  ///< k = j * nx + i
   std::vector<char> symbols;      ///< the grid symbol of each cell, for pictures
   map::Index reference{0, 0};     ///< (i, j) of the reference cell
@@ -103,15 +107,15 @@ struct Template {
 };
 
 /** Parses a template from YAML text; @p source names it in messages.
- * @throws InputError with file, line and column for malformed YAML, a ragged grid, an unknown symbol or
- *         function type, a non-positive width or sigma, a likelihood outside [0, 1], a reference or end
- *         outside the grid, or a cell size <= 0. */
+ * @throws InputError with file, line and column for malformed YAML, a ragged grid, an unknown
+ * symbol or function type, a non-positive width or sigma, a likelihood outside [0, 1], a reference
+ * or end outside the grid, or a cell size <= 0. */
 Template ParseTemplate(const std::string& yaml_text, const std::string& source);
 /** Reads one template file. @throws InputError as ParseTemplate, or naming a missing file. */
 Template LoadTemplate(const std::filesystem::path& path);
 /**
- * Reads templates from files and directories (every *.yaml / *.yml in a directory, by name). The result
- * is in the order given, directories sorted.
+ * Reads templates from files and directories (every *.yaml / *.yml in a directory, by name). The
+ * result is in the order given, directories sorted.
  * @throws InputError for a bad file, an empty directory, or two templates with the same name.
  */
 std::vector<Template> LoadTemplates(const std::vector<std::filesystem::path>& paths);
