@@ -1,5 +1,6 @@
 add_executable(rampart_cli
   main.cpp
+  view_commands.cpp
   map_commands.cpp)
 set_target_properties(rampart_cli PROPERTIES OUTPUT_NAME rampart)
 target_include_directories(rampart_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -13,4 +13,7 @@ using Action = std::function<int()>;
 /** Registers `rampart map …`. Sets *action when one of its subcommands is selected. */
 void AddMapCommands(CLI::App& app, Action* action);
 
+/** Registers `rampart view DIR` (serve a mission viewer directory on localhost). */
+void AddViewCommands(CLI::App& app, Action* action);
+
 }  // namespace rampart::cli

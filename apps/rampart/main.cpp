@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
 
   rampart::cli::Action action;
   rampart::cli::AddMapCommands(app, &action);
+  rampart::cli::AddViewCommands(app, &action);
 
   try {
     app.parse(argc, argv);

@@ -80,7 +80,7 @@ class Parser {
     s.name = f_.Optional<std::string>(root, "name").value_or("scenario");
     s.seed = f_.Optional<std::uint64_t>(root, "seed").value_or(1);
     s.task_file = ExistingFile(root, "task", "task file");
-    s.library_file = ExistingFile(root, "library", "robot design library");
+    if (root["library"]) s.library_file = ExistingFile(root, "library", "robot design library");
     if (root["structures"])
       s.structures_file = ExistingFile(root, "structures", "structure library");
     s.time_limit_s = f_.Optional<double>(root, "time_limit_s").value_or(1800.0);
@@ -306,7 +306,9 @@ class Parser {
       }
     }
     // pieces rest on what is under them (in order, so they can stack)
-    World scratch(*w);
+    WorldModel furniture = *w;
+    furniture.pieces.clear();
+    World scratch(furniture);
     for (std::size_t i = 0; i < piece_nodes.size(); ++i) {
       const YAML::Node& o = piece_nodes[i];
       const auto c = Numbers(o, "center", 2, 3);

@@ -20,24 +20,24 @@ Eigen::Vector3d ToLocal(const Solid& s, const Eigen::Vector3d& p) {
   const double dx = p.x() - s.center.x(), dy = p.y() - s.center.y();
   return {c * dx + sn * dy, -sn * dx + c * dy, p.z() - s.z_bottom_m};
 }
-Eigen::Vector3d DirToLocal(const Solid& s, const Eigen::Vector3d& d) {
-  const double c = std::cos(s.yaw_rad), sn = std::sin(s.yaw_rad);
-  return {c * d.x() + sn * d.y(), -sn * d.x() + c * d.y(), d.z()};
-}
 Eigen::Vector3d DirToWorld(const Solid& s, const Eigen::Vector3d& d) {
   const double c = std::cos(s.yaw_rad), sn = std::sin(s.yaw_rad);
   return {c * d.x() - sn * d.y(), sn * d.x() + c * d.y(), d.z()};
 }
 
-// A convex solid as half-spaces n . p <= d in local coordinates (at most 6).
-struct Planes {
-  std::array<Eigen::Vector3d, 6> n;
-  std::array<double, 6> d;
-  int count = 0;
-};
+using Planes = ConvexPlanes;
 
 Planes PlanesOf(const Solid& s) {
   Planes P;
+  P.cos_yaw = std::cos(s.yaw_rad);
+  P.sin_yaw = std::sin(s.yaw_rad);
+  {
+    const double hx = s.size_m.x() / 2, hy = s.size_m.y() / 2;
+    const double ex = std::abs(P.cos_yaw) * hx + std::abs(P.sin_yaw) * hy;
+    const double ey = std::abs(P.sin_yaw) * hx + std::abs(P.cos_yaw) * hy;
+    P.aabb_min = {s.center.x() - ex, s.center.y() - ey, s.z_bottom_m};
+    P.aabb_max = {s.center.x() + ex, s.center.y() + ey, s.z_top_m()};
+  }
   const double hx = s.size_m.x() / 2, hy = s.size_m.y() / 2, sz = s.size_m.z();
   auto add = [&](Eigen::Vector3d n, double d) {
     P.n[P.count] = n;
@@ -141,6 +141,8 @@ std::array<Position2, 4> Solid::FootprintCorners() const {
 }
 
 World::World(WorldModel model) : model_(std::move(model)) {
+  RAMPART_DEMAND(model_.initial_pieces.size() == model_.pieces.size(), "{} pieces, {} poses",
+                 model_.pieces.size(), model_.initial_pieces.size());
   state_.pieces = model_.initial_pieces;
   state_.drawer_open_m.resize(model_.desks.size());
   for (std::size_t i = 0; i < model_.desks.size(); ++i) {
@@ -215,6 +217,9 @@ void World::Rebuild() {
     s.piece = static_cast<int>(i);
     solids_.push_back(s);
   }
+  planes_.clear();
+  planes_.reserve(solids_.size());
+  for (const Solid& s : solids_) planes_.push_back(PlanesOf(s));
 }
 
 int World::PieceWithTag(int tag_id) const {
@@ -237,14 +242,29 @@ std::optional<RayHit> World::Cast(const Eigen::Vector3d& origin, const Eigen::Ve
       floor = true;
     }
   }
+  const Eigen::Vector3d inv(1.0 / dir.x(), 1.0 / dir.y(), 1.0 / dir.z());
   for (std::size_t i = 0; i < solids_.size(); ++i) {
     const Solid& s = solids_[i];
     if (skip_piece >= 0 && s.piece == skip_piece) continue;
-    const Planes P = PlanesOf(s);
+    const Planes& P = planes_[i];
+    // bounding-box slab test first
+    double t0 = t_min, t1 = best;
+    for (int a = 0; a < 3; ++a) {
+      double ta = (P.aabb_min[a] - origin[a]) * inv[a];
+      double tb = (P.aabb_max[a] - origin[a]) * inv[a];
+      if (ta > tb) std::swap(ta, tb);
+      t0 = std::max(t0, ta);
+      t1 = std::min(t1, tb);
+    }
+    if (!(t0 <= t1)) continue;
+    const double dx = origin.x() - s.center.x(), dy = origin.y() - s.center.y();
+    const Eigen::Vector3d o_local(P.cos_yaw * dx + P.sin_yaw * dy, -P.sin_yaw * dx + P.cos_yaw * dy,
+                                  origin.z() - s.z_bottom_m);
+    const Eigen::Vector3d d_local(P.cos_yaw * dir.x() + P.sin_yaw * dir.y(),
+                                  -P.sin_yaw * dir.x() + P.cos_yaw * dir.y(), dir.z());
     double t;
     int plane;
-    if (IntersectConvex(P, ToLocal(s, origin), DirToLocal(s, dir), &t, &plane) && t > t_min &&
-        t < best) {
+    if (IntersectConvex(P, o_local, d_local, &t, &plane) && t > t_min && t < best) {
       best = t;
       best_solid = static_cast<int>(i);
       best_plane = plane;
@@ -257,19 +277,21 @@ std::optional<RayHit> World::Cast(const Eigen::Vector3d& origin, const Eigen::Ve
   hit.point = origin + best * dir;
   if (floor) {
     hit.normal = {0, 0, 1};
-    hit.albedo = ApplyLabels(model_.floor_color, hit.point, hit.normal);
-    return hit;
+    hit.albedo = model_.floor_color;
+  } else {
+    const Solid& s = solids_[best_solid];
+    const Eigen::Vector3d n_local = planes_[best_solid].n[best_plane];
+    hit.solid = best_solid;
+    hit.normal = DirToWorld(s, n_local);
+    hit.albedo = Albedo(s, hit.point, n_local, &hit.tag_id);
   }
-  const Solid& s = solids_[best_solid];
-  const Eigen::Vector3d n_local = PlanesOf(s).n[best_plane];
-  hit.solid = best_solid;
-  hit.normal = DirToWorld(s, n_local);
-  hit.albedo = ApplyLabels(Albedo(s, hit.point, n_local), hit.point, hit.normal);
+  hit.label = LabelAt(hit.point, hit.normal);
+  if (hit.label >= 0) hit.albedo = model_.labels[hit.label].color;
   return hit;
 }
 
-Rgb8 World::Albedo(const Solid& s, const Eigen::Vector3d& p_world,
-                   const Eigen::Vector3d& n_local) const {
+Rgb8 World::Albedo(const Solid& s, const Eigen::Vector3d& p_world, const Eigen::Vector3d& n_local,
+                   int* tag) const {
   if (s.tag_id < 0) return s.color;
   const Eigen::Vector3d l = ToLocal(s, p_world);
   double along, lateral = l.y();
@@ -286,20 +308,22 @@ Rgb8 World::Albedo(const Solid& s, const Eigen::Vector3d& p_world,
   const int col = static_cast<int>(std::floor((along + kTagImageSide_m / 2) / cell));
   const int row = static_cast<int>(std::floor((kTagImageSide_m / 2 - lateral) / cell));
   if (col < 0 || col > 9 || row < 0 || row > 9) return s.color;
+  *tag = s.tag_id;
   return TagCellIsWhite(s.tag_id, col, row) ? Rgb8{235, 235, 235} : Rgb8{20, 20, 20};
 }
 
-Rgb8 World::ApplyLabels(Rgb8 c, const Eigen::Vector3d& p, const Eigen::Vector3d& n) const {
-  for (const Label& label : model_.labels) {
+int World::LabelAt(const Eigen::Vector3d& p, const Eigen::Vector3d& n) const {
+  for (std::size_t i = 0; i < model_.labels.size(); ++i) {
+    const Label& label = model_.labels[i];
     if (n.dot(label.normal) < 0.7) continue;
     const Eigen::Vector3d d = p - label.center;
     if (std::abs(d.dot(label.normal)) > 0.004) continue;
     const Eigen::Vector3d v = label.normal.cross(label.axis_u);
     if (std::abs(d.dot(label.axis_u)) <= label.half_u_m && std::abs(d.dot(v)) <= label.half_v_m) {
-      return label.color;
+      return static_cast<int>(i);
     }
   }
-  return c;
+  return -1;
 }
 
 double World::SurfaceHeight(const Position2& p, int skip_assembly) const {

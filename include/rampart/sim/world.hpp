@@ -15,6 +15,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <array>
 #include <cstdint>
 #include <optional>
@@ -159,6 +160,18 @@ struct RayHit {
   Eigen::Vector3d normal{0, 0, 1};  ///< outward, world
   Rgb8 albedo;                      ///< surface colour before shading (tag texture, label applied)
   int solid = -1;                   ///< index into World::solids(), -1 for the floor
+  int tag_id = -1;                  ///< the tag whose image the point lies on, -1 if none
+  int label = -1;                   ///< index into WorldModel::labels painted there, -1 if none
+};
+
+/** A convex solid as half-spaces n . p <= d in its local frame (at most 6), with its yaw's cos/sin.
+ */
+struct ConvexPlanes {
+  std::array<Eigen::Vector3d, 6> n;
+  std::array<double, 6> d;
+  int count = 0;
+  double cos_yaw = 1.0, sin_yaw = 0.0;
+  Eigen::Vector3d aabb_min{0, 0, 0}, aabb_max{0, 0, 0};  ///< world bounding box
 };
 
 /** Model + state + the derived list of solids. Copyable (a run's snapshot). */
@@ -198,12 +211,14 @@ class World {
   static bool TagCellIsWhite(int id, int col, int row);
 
  private:
-  Rgb8 Albedo(const Solid& s, const Eigen::Vector3d& p_world, const Eigen::Vector3d& n_local) const;
-  Rgb8 ApplyLabels(Rgb8 c, const Eigen::Vector3d& p, const Eigen::Vector3d& n) const;
+  Rgb8 Albedo(const Solid& s, const Eigen::Vector3d& p_world, const Eigen::Vector3d& n_local,
+              int* tag) const;
+  int LabelAt(const Eigen::Vector3d& p, const Eigen::Vector3d& n) const;
 
   WorldModel model_;
   WorldState state_;
   std::vector<Solid> solids_;
+  std::vector<ConvexPlanes> planes_;
 };
 
 }  // namespace rampart::sim

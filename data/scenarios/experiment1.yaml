@@ -1,0 +1,34 @@
+# The world of the paper's Experiment I (§V-A): metal office drawers marked with a pink label; the
+# lowest drawer holds contents up to 16 cm, a ledge no configuration can climb; a ramp (two wedges and a
+# block, assembled) stands on the floor nearby. Units: metres, degrees.
+name: experiment1
+seed: 2018
+task: tasks/experiment1.task
+time_limit_s: 2400
+world:
+  floor_color: [150, 150, 160]
+  objects:
+    - type: desk
+      name: drawers
+      center: [2.0, 0.0]
+      size: [0.5, 0.45, 0.72]
+      yaw_deg: 180
+      drawers:
+        - {bottom: 0.04, height: 0.14, contents: 0.12}
+        - {bottom: 0.20, height: 0.14, contents: 0.05}
+        - {bottom: 0.36, height: 0.14}
+        - {bottom: 0.52, height: 0.16}
+    - {type: label, name: drawer_label, color: pink, center: [1.73, 0.0, 0.60], size: [0.10, 0.06], facing_deg: 180}
+    - {type: wedge, name: ramp_low, center: [0.9, -0.8], yaw_deg: 0, tag: 11}
+    - {type: block, name: ramp_block, center: [0.98, -0.8], tag: 12}
+    - {type: wedge, name: ramp_high, center: [0.98, -0.8], yaw_deg: 0, tag: 13}
+    - {type: wall, name: back_wall, center: [2.5, 0.0], size: [0.05, 4.0, 1.2]}
+    - {type: box, name: bin, center: [1.6, 1.0], size: [0.3, 0.3, 0.35], color: [60, 90, 140]}
+robot:
+  pose: [0.6, 0.0, 0]
+  configuration: Car
+  modules: 3
+materials: [ramp_low, ramp_block, ramp_high]
+sensors:
+  front: {width: 320, height: 240}
+faults: []

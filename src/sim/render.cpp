@@ -1,0 +1,137 @@
+#include "rampart/sim/render.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace rampart::sim {
+
+planner::CameraIntrinsics FrontIntrinsics(const FrontCameraSpec& spec) {
+  planner::CameraIntrinsics K;
+  K.width = spec.width;
+  K.height = spec.height;
+  K.fx = K.fy = (spec.width / 2.0) / std::tan(spec.hfov_rad / 2.0);
+  K.cx = (spec.width - 1) / 2.0;
+  K.cy = (spec.height - 1) / 2.0;
+  return K;
+}
+
+namespace {
+double DownCameraHeight() { return paper::kSensorBodyHeight_m + paper::kDownCameraStem_m; }
+}  // namespace
+
+planner::CameraIntrinsics DownIntrinsics(const DownCameraSpec& spec) {
+  // ground footprint x in [front, front + depth] ahead, y in [-width/2, width/2]
+  const double h = DownCameraHeight();
+  const double front = paper::kSensorBodyLength_m / 2.0;
+  planner::CameraIntrinsics K;
+  K.width = spec.width;
+  K.height = spec.height;
+  K.fx = spec.width * h / spec.footprint_width_m;
+  K.fy = spec.height * h / spec.footprint_depth_m;
+  K.cx = (spec.width - 1) / 2.0;
+  // image row -0.5 (top edge) sees x = front + depth; camera y = -x_robot
+  K.cy = -0.5 + K.fy * (front + spec.footprint_depth_m) / h;
+  return K;
+}
+
+Eigen::Isometry3d FrontCameraInRobot(const FrontCameraSpec& spec) {
+  const double c = std::cos(spec.pitch_down_rad), s = std::sin(spec.pitch_down_rad);
+  Eigen::Matrix3d R;
+  R.col(0) = Eigen::Vector3d(0, -1, 0);   // image right = robot right
+  R.col(1) = Eigen::Vector3d(-s, 0, -c);  // image down
+  R.col(2) = Eigen::Vector3d(c, 0, -s);   // optical axis, pitched down
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = R;
+  T.translation() = Eigen::Vector3d(spec.mount_forward_m, 0, spec.mount_height_m);
+  return T;
+}
+
+Eigen::Isometry3d DownCameraInRobot(const DownCameraSpec&) {
+  Eigen::Matrix3d R;
+  R.col(0) = Eigen::Vector3d(0, -1, 0);
+  R.col(1) = Eigen::Vector3d(-1, 0, 0);  // image down = backwards
+  R.col(2) = Eigen::Vector3d(0, 0, -1);  // looking down
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = R;
+  T.translation() = Eigen::Vector3d(0, 0, DownCameraHeight());
+  return T;
+}
+
+Eigen::Isometry3d RobotInWorld(const Pose2& pose, double z_m) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = Eigen::AngleAxisd(pose.yaw(), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  T.translation() = Eigen::Vector3d(pose.x(), pose.y(), z_m);
+  return T;
+}
+
+void Render(const World& world, const planner::CameraIntrinsics& K,
+            const Eigen::Isometry3d& world_from_camera, const planner::DepthNoiseModel& noise,
+            double color_noise, Rng& rng, const RenderEffects& effects, planner::ColorImage* color,
+            planner::DepthImage* depth) {
+  const int W = K.width, H = K.height;
+  if (color) {
+    color->width = W;
+    color->height = H;
+    color->rgb.assign(static_cast<std::size_t>(W) * H * 3, 0);
+  }
+  if (depth) {
+    depth->width = W;
+    depth->height = H;
+    depth->depth_m.assign(static_cast<std::size_t>(W) * H, std::numeric_limits<float>::quiet_NaN());
+  }
+  const Eigen::Matrix3d R = world_from_camera.linear();
+  const Eigen::Vector3d origin = world_from_camera.translation();
+  const Eigen::Vector3d light = Eigen::Vector3d(0.3, 0.4, 1.0).normalized();
+  const Rgb8 sky{235, 240, 250};
+  auto is_in = [](const std::vector<int>& v, int x) {
+    return x >= 0 && std::find(v.begin(), v.end(), x) != v.end();
+  };
+  const double t_max = depth ? noise.max_m * 3.0 : 50.0;
+  for (int v = 0; v < H; ++v) {
+    for (int u = 0; u < W; ++u) {
+      const Eigen::Vector3d ray_cam = K.Ray(u, v);  // z = 1
+      const double norm = ray_cam.norm();
+      const Eigen::Vector3d dir = R * (ray_cam / norm);
+      const std::optional<RayHit> hit = world.Cast(origin, dir, 1e-4, t_max);
+      double shade = 1.0;
+      Rgb8 c = sky;
+      if (hit) {
+        c = hit->albedo;
+        if (is_in(effects.glare_tags, hit->tag_id) || is_in(effects.glare_labels, hit->label)) {
+          c = Rgb8{250, 250, 250};
+        }
+        shade = 0.55 + 0.45 * std::max(0.0, hit->normal.dot(light));
+        if (depth) {
+          const double z = hit->t / norm;  // camera-frame depth
+          if (z >= noise.min_m && z <= noise.max_m) {
+            depth->at(u, v) = static_cast<float>(z + rng.Normal(0.0, noise.Sigma(z)));
+          }
+        }
+      }
+      if (color) {
+        std::uint8_t* px = color->at(u, v);
+        const double ch[3] = {double(c.r), double(c.g), double(c.b)};
+        for (int k = 0; k < 3; ++k) {
+          double x = ch[k] * shade;
+          if (color_noise > 0) x += rng.Normal(0.0, color_noise);
+          px[k] = static_cast<std::uint8_t>(std::clamp(std::lround(x), 0L, 255L));
+        }
+      }
+    }
+  }
+  if (color) {
+    for (const auto& p : effects.patches) {
+      for (int v = std::max(0, p.v0); v < std::min(H, p.v0 + p.h); ++v) {
+        for (int u = std::max(0, p.u0); u < std::min(W, p.u0 + p.w); ++u) {
+          std::uint8_t* px = color->at(u, v);
+          px[0] = p.color.r;
+          px[1] = p.color.g;
+          px[2] = p.color.b;
+        }
+      }
+    }
+  }
+}
+
+}  // namespace rampart::sim

@@ -1,0 +1,156 @@
+#include "rampart/sim/scenario.hpp"
+
+#include <gtest/gtest.h>
+
+#include "sim_test_support.hpp"
+
+namespace rampart::sim {
+namespace {
+
+using testing::ErrorOf;
+using testing::Parse;
+using testing::ScenarioText;
+
+const std::string kTable = "    - {type: table, name: t, center: [0, 0], size: [1, 1, 0.5]}\n";
+
+TEST(Scenario, LoadsTheShippedExperimentTwoWorld) {
+  const Scenario dut =
+      LoadScenario(rampart::testing::SourceDir() / "data/scenarios/experiment2.yaml");
+  EXPECT_EQ(dut.name, "experiment2");
+  ASSERT_EQ(dut.world.fixed.size(), 3u);
+  const Solid& left = dut.world.fixed[0];
+  const Solid& right = dut.world.fixed[1];
+  // the gap between the tables is the paper's 16 cm
+  EXPECT_NEAR((right.center.x() - right.size_m.x() / 2) - (left.center.x() + left.size_m.x() / 2),
+              0.16, 1e-9);
+  ASSERT_EQ(dut.world.pieces.size(), 3u);
+  // the pieces rest on the left table
+  for (const PiecePose& p : dut.world.initial_pieces) EXPECT_NEAR(p.z_bottom_m, 0.74, 1e-9);
+  EXPECT_NEAR(dut.robot.z_m, 0.74, 1e-9);
+  EXPECT_EQ(dut.materials.size(), 3u);
+  ASSERT_EQ(dut.world.labels.size(), 1u);
+  EXPECT_TRUE(dut.world.labels[0].is_goal_zone);
+  EXPECT_NEAR(dut.world.labels[0].center.z(), 0.74, 1e-9);
+}
+
+TEST(Scenario, LoadsTheShippedExperimentOneWorlds) {
+  for (const char* name : {"experiment1.yaml", "experiment1-empty.yaml"}) {
+    const Scenario dut = LoadScenario(rampart::testing::SourceDir() / "data/scenarios" / name);
+    ASSERT_EQ(dut.world.desks.size(), 1u) << name;
+    EXPECT_EQ(dut.world.desks[0].drawers.size(), 4u);
+    // the ramp's upper wedge stands on its block
+    EXPECT_NEAR(dut.world.initial_pieces[2].z_bottom_m, 0.08, 1e-9);
+  }
+}
+
+TEST(Scenario, ParsesFaultsAndSensors) {
+  const Scenario dut =
+      Parse(ScenarioText(kTable, "{pose: [0, 0, 90], modules: 4}",
+                         "faults:\n  - {kind: hardware.lost_command, probability: 0.25}\n"
+                         "sensors: {front: {width: 160, height: 120, max_range: 3.5}, odometry: "
+                         "{scale_sigma: 0.02}}\n"));
+  ASSERT_EQ(dut.faults.size(), 1u);
+  EXPECT_EQ(dut.faults[0].kind, FaultKind::kLostCommand);
+  EXPECT_EQ(CategoryOf(dut.faults[0].kind), FaultCategory::kHardware);
+  EXPECT_DOUBLE_EQ(dut.faults[0].probability, 0.25);
+  EXPECT_EQ(dut.sensors.front.width, 160);
+  EXPECT_DOUBLE_EQ(dut.sensors.front.noise.max_m, 3.5);
+  EXPECT_DOUBLE_EQ(dut.sensors.odometry.scale_sigma, 0.02);
+  EXPECT_EQ(dut.robot.modules, 4);
+  EXPECT_NEAR(dut.robot.pose.yaw(), kPi / 2, 1e-12);
+  EXPECT_NEAR(dut.robot.z_m, 0.5, 1e-12);  // it stands on the table
+}
+
+TEST(Scenario, RejectsAnUnknownObjectTypeWithItsLine) {
+  const std::string e = ErrorOf([] {
+    Parse(ScenarioText(kTable + "    - {type: trampoline, center: [3, 3], size: [1, 1, 1]}\n",
+                       "{pose: [0, 0, 0]}"));
+  });
+  EXPECT_EQ(
+      e,
+      "s.yaml:7:14: unknown object type 'trampoline' (expected one of: table, box, wall, desk, "
+      "block, wedge, label, goal_zone)");
+}
+
+TEST(Scenario, RejectsOverlappingSolidsNamingBoth) {
+  const std::string e = ErrorOf([] {
+    Parse(ScenarioText(
+        kTable + "    - {type: box, name: crate, center: [0.4, 0], size: [0.5, 0.5, 0.3]}\n",
+        "{pose: [-2, 0, 0]}"));
+  });
+  EXPECT_EQ(e, "s.yaml:7:7: object 'crate' overlaps object 't' (declared at line 6)");
+}
+
+TEST(Scenario, AcceptsABoxStandingOnATable) {
+  EXPECT_NO_THROW(Parse(
+      ScenarioText(kTable + "    - {type: box, center: [0.2, 0, 0.5], size: [0.2, 0.2, 0.2]}\n",
+                   "{pose: [-2, 0, 0]}")));
+}
+
+TEST(Scenario, RejectsARobotStartingInsideASolid) {
+  // the sensor module stands on the floor in front of the table, its modules reach into the table
+  const std::string e = ErrorOf([] { Parse(ScenarioText(kTable, "{pose: [0.6, 0, 0]}")); });
+  EXPECT_EQ(e, "s.yaml:7:8: the robot starts inside object 't' (declared at line 6)");
+}
+
+TEST(Scenario, RejectsAMissingTaskFile) {
+  const std::string e = ErrorOf([] {
+    Parse("name: x\ntask: nowhere.task\nworld: {objects: []}\nrobot: {pose: [0, 0, 0]}\n");
+  });
+  EXPECT_EQ(e.rfind("s.yaml:2:7: task file 'nowhere.task' does not exist", 0), 0u) << e;
+}
+
+TEST(Scenario, RejectsANegativeSize) {
+  const std::string e = ErrorOf([] {
+    Parse(ScenarioText("    - {type: box, center: [2, 2], size: [0.3, -0.2, 0.3]}\n",
+                       "{pose: [0, 0, 0]}"));
+  });
+  EXPECT_EQ(e, "s.yaml:6:47: size must be positive in every dimension, got -0.2");
+}
+
+TEST(Scenario, RejectsAnUnknownFaultKindListingTheKnownOnes) {
+  const std::string e = ErrorOf([] {
+    Parse(ScenarioText(kTable, "{pose: [-2, 0, 0]}",
+                       "faults:\n  - {kind: cosmic.ray, probability: 0.1}\n"));
+  });
+  EXPECT_EQ(e.rfind("s.yaml:9:12: unknown fault kind 'cosmic.ray' (expected one of: "
+                    "perception.missed_detection, ",
+                    0),
+            0u)
+      << e;
+}
+
+TEST(Scenario, RejectsAProbabilityOutsideTheUnitInterval) {
+  const std::string e = ErrorOf([] {
+    Parse(ScenarioText(kTable, "{pose: [-2, 0, 0]}",
+                       "faults:\n  - {kind: navigation.drift, probability: 1.5}\n"));
+  });
+  EXPECT_EQ(e, "s.yaml:9:43: probability must be in [0, 1], got 1.5");
+}
+
+TEST(Scenario, RejectsAnUnknownTopLevelKey) {
+  const std::string e =
+      ErrorOf([] { Parse(ScenarioText(kTable, "{pose: [-2, 0, 0]}", "gravity: 9.8\n")); });
+  EXPECT_EQ(e.rfind("s.yaml:8:1: unknown field 'gravity'", 0), 0u) << e;
+}
+
+TEST(Scenario, RejectsAMaterialThatIsNotAPiece) {
+  const std::string e =
+      ErrorOf([] { Parse(ScenarioText(kTable, "{pose: [-2, 0, 0]}", "materials: [t]\n")); });
+  EXPECT_EQ(e, "s.yaml:8:13: material 't' is not a block or wedge of the world");
+}
+
+TEST(Scenario, RejectsDrawerContentsTallerThanTheDrawer) {
+  const std::string e = ErrorOf([] {
+    Parse(
+        ScenarioText("    - {type: desk, center: [2, 0], size: [0.5, 0.4, 0.7], drawers: [{bottom: "
+                     "0.05, height: 0.1, contents: 0.2}]}\n",
+                     "{pose: [0, 0, 0]}"));
+  });
+  EXPECT_EQ(e.rfind("s.yaml:6:", 0), 0u) << e;
+  EXPECT_NE(e.find("drawer contents (0.2 m) are taller than the drawer (0.1 m)"), std::string::npos)
+      << e;
+}
+
+}  // namespace
+}  // namespace rampart::sim
