@@ -13,6 +13,9 @@ using Action = std::function<int()>;
 /** Registers `rampart map …`. Sets *action when one of its subcommands is selected. */
 void AddMapCommands(CLI::App& app, Action* action);
 
+/** Registers `rampart synth SPEC …` (GR(1) synthesis). Sets *action when selected. */
+void AddSynthCommands(CLI::App& app, Action* action);
+
 /** Registers `rampart view DIR` (serve a mission viewer directory on localhost). */
 void AddViewCommands(CLI::App& app, Action* action);
 

@@ -1,0 +1,273 @@
+#include "synth/bdd_internal.hpp"
+
+#include <fmt/format.h>
+
+#include <set>
+
+#include "rampart/common/error.hpp"
+
+namespace rampart::synth::internal {
+
+namespace {
+
+std::mutex& BuddyMutex() {
+  static std::mutex m;
+  return m;
+}
+
+// BuDDy prints on every garbage collection and resize unless told not to.
+void SilentGbc(int, bddGbcStat*) {}
+void SilentResize(int, int) {}
+
+// BuDDy's default error handler prints and calls exit(); errors here mean a bug (or memory
+// exhaustion), which we report as such. Throwing through BuDDy's C frames is not safe, so print and
+// abort.
+void OnBuddyError(int code) {
+  std::fprintf(stderr, "rampart: internal error in BuDDy: %s\n", bdd_errstring(code));
+  std::abort();
+}
+
+}  // namespace
+
+BddManager::BddManager(int num_vars, int initial_nodes, int cache_size) : lock_(BuddyMutex()) {
+  bdd_init(initial_nodes, cache_size);
+  bdd_error_hook(OnBuddyError);
+  bdd_gbc_hook(SilentGbc);
+  bdd_resize_hook(SilentResize);
+  bdd_reorder_verbose(0);
+  bdd_setmaxincrease(1 << 22);
+  bdd_setminfreenodes(30);
+  bdd_setcacheratio(8);
+  bdd_setvarnum(num_vars < 2 ? 2 : num_vars);
+}
+
+BddManager::~BddManager() {
+  bdd_autoreorder(BDD_REORDER_NONE);
+  bdd_done();
+}
+
+void BddManager::EnableReordering() {
+  const int n = bdd_varnum();
+  for (int v = 0; v + 1 < n; v += 2) bdd_intaddvarblock(v, v + 1, BDD_REORDER_FIXED);
+  bdd_autoreorder(BDD_REORDER_SIFT);
+}
+
+void BddManager::DisableReordering() { bdd_autoreorder(BDD_REORDER_NONE); }
+
+long BddManager::NodesInUse() const { return bdd_getnodenum(); }
+
+// --- encoding
+// ---------------------------------------------------------------------------------------
+
+namespace {
+int CountBits(const Specification& spec) {
+  int n = 0;
+  for (const auto& v : spec.variables()) n += v.NumBits();
+  return n;
+}
+}  // namespace
+
+SymbolicGame::SymbolicGame(const Specification& spec, bool reordering)
+    : mgr_(std::make_unique<BddManager>(2 * CountBits(spec))),
+      spec_(spec),
+      bits_(EncodingBits(spec)) {
+  spec.Validate();
+  std::set<std::string> names;
+  for (const auto& b : bits_) {
+    if (!names.insert(b.name).second) {
+      throw InputError(
+          spec.variable(b.variable).where,
+          fmt::format("encoding bit '{}' of variable '{}' clashes with another variable's "
+                      "name",
+                      b.name, spec.variable(b.variable).name));
+    }
+  }
+  int k = 0;
+  for (const auto& v : spec.variables()) {
+    first_bit_.push_back(k);
+    k += v.NumBits();
+  }
+  to_next_ = bdd_newpair();
+  to_cur_ = bdd_newpair();
+  cur_in = cur_out = next_in = next_out = bddtrue;
+  for (int b = 0; b < num_bits(); ++b) {
+    bdd_setpair(to_next_, Cur(b), Next(b));
+    bdd_setpair(to_cur_, Next(b), Cur(b));
+    if (bits_[static_cast<std::size_t>(b)].owner == Player::kEnvironment) {
+      cur_in &= bdd_ithvar(Cur(b));
+      next_in &= bdd_ithvar(Next(b));
+    } else {
+      cur_out &= bdd_ithvar(Cur(b));
+      next_out &= bdd_ithvar(Next(b));
+    }
+  }
+  cur_all = cur_in & cur_out;
+  next_all = next_in & next_out;
+  if (reordering) mgr_->EnableReordering();
+}
+
+SymbolicGame::~SymbolicGame() {
+  memo_.clear();
+  int_memo_.clear();
+  bdd_freepair(to_next_);
+  bdd_freepair(to_cur_);
+}
+
+bdd SymbolicGame::Encode(const Formula& f) {
+  const auto it = memo_.find(f.id());
+  if (it != memo_.end()) return it->second;
+  bdd r;
+  switch (f.kind()) {
+    case Formula::Kind::kTrue:
+      r = bddtrue;
+      break;
+    case Formula::Kind::kFalse:
+      r = bddfalse;
+      break;
+    case Formula::Kind::kVar: {
+      const int b = first_bit_[static_cast<std::size_t>(f.var())];
+      r = bdd_ithvar(f.primed() ? Next(b) : Cur(b));
+      break;
+    }
+    case Formula::Kind::kNot:
+      r = !Encode(f.lhs());
+      break;
+    case Formula::Kind::kAnd:
+      r = Encode(f.lhs()) & Encode(f.rhs());
+      break;
+    case Formula::Kind::kOr:
+      r = Encode(f.lhs()) | Encode(f.rhs());
+      break;
+    case Formula::Kind::kXor:
+      r = Encode(f.lhs()) ^ Encode(f.rhs());
+      break;
+    case Formula::Kind::kImplies:
+      r = bdd_imp(Encode(f.lhs()), Encode(f.rhs()));
+      break;
+    case Formula::Kind::kIff:
+      r = bdd_biimp(Encode(f.lhs()), Encode(f.rhs()));
+      break;
+    case Formula::Kind::kCompare: {
+      std::vector<bdd> a = EncodeInt(f.int_lhs());
+      std::vector<bdd> b = EncodeInt(f.int_rhs());
+      const std::size_t w = std::max(a.size(), b.size());
+      a.resize(w, bddfalse);
+      b.resize(w, bddfalse);
+      const CompareOp op = f.compare_op();
+      if (op == CompareOp::kEq || op == CompareOp::kNe) {
+        bdd eq = bddtrue;
+        for (std::size_t i = 0; i < w; ++i) eq &= bdd_biimp(a[i], b[i]);
+        r = op == CompareOp::kEq ? eq : !eq;
+      } else {
+        // lhs < rhs (or <=), scanning from the least significant bit: at each bit the higher bit
+        // decides unless the two are equal there.
+        const bool swap = op == CompareOp::kGt || op == CompareOp::kGe;
+        const bool strict = op == CompareOp::kLt || op == CompareOp::kGt;
+        const std::vector<bdd>& x = swap ? b : a;
+        const std::vector<bdd>& y = swap ? a : b;
+        bdd lt = strict ? bddfalse : bddtrue;
+        for (std::size_t i = 0; i < w; ++i) lt = ((!x[i]) & y[i]) | (bdd_biimp(x[i], y[i]) & lt);
+        r = lt;
+      }
+      break;
+    }
+  }
+  memo_.emplace(f.id(), r);
+  return r;
+}
+
+std::vector<bdd> SymbolicGame::EncodeInt(const IntExpr& e) {
+  const auto it = int_memo_.find(e.id());
+  if (it != int_memo_.end()) return it->second;
+  std::vector<bdd> r;
+  auto constant = [](std::int64_t v) {
+    std::vector<bdd> bitsv;
+    while (v > 0) {
+      bitsv.push_back((v & 1) ? bddtrue : bddfalse);
+      v >>= 1;
+    }
+    return bitsv;
+  };
+  auto add = [](std::vector<bdd> a, std::vector<bdd> b) {
+    const std::size_t w = std::max(a.size(), b.size());
+    a.resize(w, bddfalse);
+    b.resize(w, bddfalse);
+    std::vector<bdd> s;
+    bdd carry = bddfalse;
+    for (std::size_t i = 0; i < w; ++i) {
+      s.push_back(a[i] ^ b[i] ^ carry);
+      carry = (a[i] & b[i]) | (carry & (a[i] | b[i]));
+    }
+    s.push_back(carry);
+    return s;
+  };
+  switch (e.kind()) {
+    case IntExpr::Kind::kConst:
+      r = constant(e.value());
+      break;
+    case IntExpr::Kind::kVar: {
+      const Variable& v = spec_.variable(e.var());
+      const int b0 = first_bit_[static_cast<std::size_t>(e.var())];
+      for (int i = 0; i < v.NumBits(); ++i)
+        r.push_back(bdd_ithvar(e.primed() ? Next(b0 + i) : Cur(b0 + i)));
+      if (v.lo != 0) r = add(r, constant(v.lo));
+      break;
+    }
+    case IntExpr::Kind::kAdd:
+      r = add(EncodeInt(e.lhs()), EncodeInt(e.rhs()));
+      break;
+  }
+  int_memo_.emplace(e.id(), r);
+  return r;
+}
+
+bdd SymbolicGame::RangeLimits(Player owner, bool next) {
+  bdd all = bddtrue;
+  for (std::size_t vi = 0; vi < spec_.variables().size(); ++vi) {
+    const Variable& v = spec_.variables()[vi];
+    if (v.owner != owner || v.kind != Variable::Kind::kInteger) continue;
+    const int n = v.NumBits();
+    const std::uint64_t count = static_cast<std::uint64_t>(v.hi - v.lo) + 1;
+    if (n < 64 && (std::uint64_t{1} << n) == count) continue;
+    // offset < count, from the least significant bit up (slugs' construction)
+    bdd lt = bddfalse;
+    for (int i = 0; i < n; ++i) {
+      const int b = first_bit_[vi] + i;
+      const bdd x = bdd_ithvar(next ? Next(b) : Cur(b));
+      lt = ((count >> i) & 1) ? ((!x) | lt) : ((!x) & lt);
+    }
+    all &= lt;
+  }
+  return all;
+}
+
+bdd SymbolicGame::CurCube(const std::vector<bool>& values) const {
+  bdd c = bddtrue;
+  for (int b = num_bits() - 1; b >= 0; --b) {
+    c &= values[static_cast<std::size_t>(b)] ? bdd_ithvar(Cur(b)) : bdd_nithvar(Cur(b));
+  }
+  return c;
+}
+
+bdd SymbolicGame::NextCube(const std::vector<bool>& values, std::optional<Player> owner) const {
+  bdd c = bddtrue;
+  for (int b = num_bits() - 1; b >= 0; --b) {
+    if (owner && bits_[static_cast<std::size_t>(b)].owner != *owner) continue;
+    c &= values[static_cast<std::size_t>(b)] ? bdd_ithvar(Next(b)) : bdd_nithvar(Next(b));
+  }
+  return c;
+}
+
+void SymbolicGame::ReadCube(const bdd& cube, bool next, std::vector<bool>* values) const {
+  values->assign(bits_.size(), false);
+  bdd n = cube;
+  while (n != bddtrue && n != bddfalse) {
+    const int v = bdd_var(n);
+    const bdd lo = bdd_low(n);
+    const bool one = lo == bddfalse;
+    if ((v % 2 == 1) == next) (*values)[static_cast<std::size_t>(v / 2)] = one;
+    n = one ? bdd_high(n) : lo;
+  }
+}
+
+}  // namespace rampart::synth::internal

@@ -1,0 +1,96 @@
+// BuDDy behind an RAII owner, and the symbolic form of a GR(1) game.
+//
+// BuDDy keeps one global manager per process (bdd_init/bdd_done) and is not thread-safe. BddManager
+// is its only owner: constructing one takes a process-wide lock and initialises BuDDy, destroying
+// it shuts BuDDy down and releases the lock. Every `bdd` value must die before its manager, so
+// classes hold the manager as their first member.
+#pragma once
+
+#include <bdd.h>
+
+#include <memory>
+#include <mutex>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "rampart/synth/spec.hpp"
+#include "rampart/synth/strategy.hpp"
+
+namespace rampart::synth::internal {
+
+class BddManager {
+ public:
+  /** Initialises BuDDy with @p num_vars variables. Blocks while another manager is alive. */
+  explicit BddManager(int num_vars, int initial_nodes = 1 << 20, int cache_size = 1 << 18);
+  ~BddManager();
+  BddManager(const BddManager&) = delete;
+  BddManager& operator=(const BddManager&) = delete;
+
+  /** Makes consecutive pairs (2k, 2k+1) reorder as blocks and turns on automatic sifting. */
+  void EnableReordering();
+  void DisableReordering();
+  long NodesInUse() const;
+
+ private:
+  std::unique_lock<std::mutex> lock_;
+};
+
+/**
+ * The specification as BDDs. Bit k of the encoding (EncodingBits order) is BuDDy variable 2k for
+ * its current value and 2k+1 for its next value: current and next interleaved, so that renaming
+ * between them is a shift by one level and the transition relations stay small.
+ */
+class SymbolicGame {
+  // First member: constructed before and destroyed after every bdd below.
+  std::unique_ptr<BddManager> mgr_;
+
+ public:
+  /** @throws InputError if the specification is invalid or two encoding bits share a name. */
+  explicit SymbolicGame(const Specification& spec, bool reordering = false);
+  ~SymbolicGame();
+  SymbolicGame(const SymbolicGame&) = delete;
+  SymbolicGame& operator=(const SymbolicGame&) = delete;
+
+  const Specification& spec() const { return spec_; }
+  const std::vector<EncodingBit>& bits() const { return bits_; }
+  int num_bits() const { return static_cast<int>(bits_.size()); }
+  BddManager& manager() { return *mgr_; }
+
+  static int Cur(int bit) { return 2 * bit; }
+  static int Next(int bit) { return 2 * bit + 1; }
+
+  /** The BDD of @p f: current values on even variables, next values on odd ones. */
+  bdd Encode(const Formula& f);
+  /** The implicit range limits of the integer variables of @p owner: for current (init) or next
+   * (trans) values. TRUE when every range is a power of two. */
+  bdd RangeLimits(Player owner, bool next);
+
+  bdd ToNext(const bdd& cur) const { return bdd_replace(cur, to_next_); }
+  bdd ToCur(const bdd& next) const { return bdd_replace(next, to_cur_); }
+
+  // Cubes for quantification.
+  bdd cur_in, cur_out, cur_all, next_in, next_out, next_all;
+
+  /** A full-valuation cube of the current variables from @p values (EncodingBits order). */
+  bdd CurCube(const std::vector<bool>& values) const;
+  /** A cube over the next variables of @p owner's bits from @p values. */
+  bdd NextCube(const std::vector<bool>& values, std::optional<Player> owner = std::nullopt) const;
+  /** Reads a satisfying assignment (a cube from bdd_satoneset) into @p values for the variables it
+   * fixes;
+   * @p next chooses next (odd) or current (even) variables. Unfixed bits become false. */
+  void ReadCube(const bdd& cube, bool next, std::vector<bool>* values) const;
+
+ private:
+  std::vector<bdd> EncodeInt(const IntExpr& e);
+
+  const Specification& spec_;
+  std::vector<EncodingBit> bits_;
+  std::vector<int> first_bit_;  // per variable
+  bddPair* to_next_ = nullptr;
+  bddPair* to_cur_ = nullptr;
+  std::unordered_map<const void*, bdd> memo_;
+  std::unordered_map<const void*, std::vector<bdd>> int_memo_;
+};
+
+}  // namespace rampart::synth::internal

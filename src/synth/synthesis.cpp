@@ -1,0 +1,665 @@
+// GR(1) realizability (the three nested fixpoints), explicit strategy and counter-strategy
+// extraction, and unrealizability explanations. The maths is in rampart/synth/synthesis.hpp.
+#include "rampart/synth/synthesis.hpp"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <deque>
+#include <unordered_map>
+
+#include "rampart/common/log.hpp"
+#include "synth/bdd_internal.hpp"
+
+namespace rampart::synth {
+
+namespace {
+
+using internal::SymbolicGame;
+using Clock = std::chrono::steady_clock;
+
+double Since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+/** The sections as BDDs, conjoined (liveness kept separate). */
+struct Game {
+  bdd env_init, sys_init, env_trans, sys_trans;
+  std::vector<bdd> env_live, sys_live;
+};
+
+/** BDDs of every system formula, so that explanations can recombine subsets cheaply. */
+struct Encoded {
+  std::vector<bdd> props[kNumSections];
+  bdd env_init_limits, sys_init_limits, env_trans_limits, sys_trans_limits;
+};
+
+Encoded EncodeAll(SymbolicGame& g) {
+  Encoded e;
+  for (int s = 0; s < kNumSections; ++s) {
+    for (const Property& p : g.spec().section(static_cast<Section>(s)))
+      e.props[s].push_back(g.Encode(p.formula));
+  }
+  e.env_init_limits = g.RangeLimits(Player::kEnvironment, false);
+  e.env_trans_limits = g.RangeLimits(Player::kEnvironment, true);
+  e.sys_init_limits = g.RangeLimits(Player::kSystem, false);
+  e.sys_trans_limits = g.RangeLimits(Player::kSystem, true);
+  return e;
+}
+
+/** @p keep masks the system formulas (per section index) that are used; nullptr = all. */
+Game MakeGame(const Encoded& e, const std::vector<bool>* keep_sys_init = nullptr,
+              const std::vector<bool>* keep_sys_trans = nullptr,
+              const std::vector<bool>* keep_sys_live = nullptr) {
+  auto conj = [](const std::vector<bdd>& v, bdd start, const std::vector<bool>* keep) {
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      if (!keep || (*keep)[i]) start &= v[i];
+    }
+    return start;
+  };
+  Game g;
+  g.env_init = conj(e.props[static_cast<int>(Section::kEnvInit)], e.env_init_limits, nullptr);
+  g.sys_init = conj(e.props[static_cast<int>(Section::kSysInit)], e.sys_init_limits, keep_sys_init);
+  g.env_trans = conj(e.props[static_cast<int>(Section::kEnvTrans)], e.env_trans_limits, nullptr);
+  g.sys_trans =
+      conj(e.props[static_cast<int>(Section::kSysTrans)], e.sys_trans_limits, keep_sys_trans);
+  g.env_live = e.props[static_cast<int>(Section::kEnvLiveness)];
+  const auto& sl = e.props[static_cast<int>(Section::kSysLiveness)];
+  for (std::size_t i = 0; i < sl.size(); ++i) {
+    if (!keep_sys_live || (*keep_sys_live)[i]) g.sys_live.push_back(sl[i]);
+  }
+  // an empty liveness section means []<>TRUE (slugs)
+  if (g.env_live.empty()) g.env_live.push_back(bddtrue);
+  if (g.sys_live.empty()) g.sys_live.push_back(bddtrue);
+  return g;
+}
+
+// --- the system's fixpoint
+// -------------------------------------------------------------------------
+
+class Solver {
+ public:
+  Solver(SymbolicGame& sg, const Game& game, const SynthesisOptions& o)
+      : sg_(sg), g_(game), o_(o) {}
+
+  /** One entry of the last outer iteration: goal j, rank r, assumption i, X_{j,r,i}, Y_{j,r-1}. */
+  struct Layer {
+    int assumption;
+    bdd x;
+    bdd y_prev;
+  };
+
+  bool Run(bool early, SynthesisStats* stats) {
+    const int nj = static_cast<int>(g_.sys_live.size());
+    const int ni = static_cast<int>(g_.env_live.size());
+    std::vector<bdd> not_a(static_cast<std::size_t>(ni));
+    for (int i = 0; i < ni; ++i)
+      not_a[static_cast<std::size_t>(i)] = !g_.env_live[static_cast<std::size_t>(i)];
+    // recycled X values per (j, r, i)
+    std::vector<std::vector<std::vector<bdd>>> prev(static_cast<std::size_t>(nj)),
+        cur(static_cast<std::size_t>(nj));
+    bdd z = bddtrue;
+    const auto t0 = Clock::now();
+    double next_report_s = 2.0;
+    for (;;) {
+      ++stats->outer_iterations;
+      layers_.assign(static_cast<std::size_t>(nj), {});
+      const bdd zp = sg_.ToNext(z);
+      bdd znext = bddtrue;
+      for (int j = 0; j < nj; ++j) {
+        auto& cj = cur[static_cast<std::size_t>(j)];
+        cj.clear();
+        const bdd reach_goal = g_.sys_live[static_cast<std::size_t>(j)] & zp;
+        bdd y = bddfalse;
+        for (int r = 0;; ++r) {
+          const bdd live = reach_goal | sg_.ToNext(y);
+          bdd ynew = y;
+          cj.emplace_back();
+          for (int i = 0; i < ni; ++i) {
+            const auto& pj = prev[static_cast<std::size_t>(j)];
+            const bool recycled = o_.fixpoint_recycling && r < static_cast<int>(pj.size());
+            bdd x =
+                recycled ? pj[static_cast<std::size_t>(r)][static_cast<std::size_t>(i)] : bddtrue;
+            for (;;) {
+              bdd xn = Cox(live | (sg_.ToNext(x) & not_a[static_cast<std::size_t>(i)]));
+              if (recycled) xn &= x;
+              if (xn == x) break;
+              x = xn;
+            }
+            cj.back().push_back(x);
+            ynew |= x;
+            layers_[static_cast<std::size_t>(j)].push_back(Layer{i, x, y});
+          }
+          if (ynew == y) break;
+          y = ynew;
+        }
+        znext &= y;
+        if (early && !InitHolds(znext)) {
+          stats->terminated_early = true;
+          winning_ = znext;
+          return false;
+        }
+      }
+      if (o_.progress && Since(t0) > next_report_s) {
+        // long runs only: a line every few seconds
+        spdlog::info("synth: outer iteration {} ({:.1f} s, {} BDD nodes)", stats->outer_iterations,
+                     Since(t0), bdd_getnodenum());
+        next_report_s = Since(t0) + 5.0;
+      }
+      std::swap(prev, cur);
+      if (znext == z) break;
+      z = znext;
+    }
+    winning_ = z;
+    return InitHolds(z);
+  }
+
+  bool InitHolds(const bdd& w) const {
+    if (o_.semantics == InitSemantics::kRobotics) {
+      return bdd_imp(g_.env_init & g_.sys_init, w) == bddtrue;
+    }
+    return bdd_forall(bdd_imp(g_.env_init, bdd_exist(g_.sys_init & w, sg_.cur_out)), sg_.cur_in) ==
+           bddtrue;
+  }
+
+  const bdd& winning() const { return winning_; }
+
+  Strategy Extract(bool* truncated) {
+    const int nj = static_cast<int>(g_.sys_live.size());
+    const bdd wp = sg_.ToNext(winning_);
+    // positional strategy per goal: each (state, next input) takes the first layer that answers it
+    std::vector<bdd> strat(static_cast<std::size_t>(nj), bddfalse);
+    for (int j = 0; j < nj; ++j) {
+      const bdd goal = g_.sys_live[static_cast<std::size_t>(j)] & wp;
+      bdd covered = bddfalse;
+      for (const Layer& l : layers_[static_cast<std::size_t>(j)]) {
+        const bdd t = g_.sys_trans &
+                      (goal | sg_.ToNext(l.y_prev) |
+                       (sg_.ToNext(l.x) & !g_.env_live[static_cast<std::size_t>(l.assumption)]));
+        const bdd cases = bdd_exist(t, sg_.next_out) & !covered;
+        strat[static_cast<std::size_t>(j)] |= cases & t;
+        covered |= cases;
+      }
+    }
+    Strategy s;
+    s.kind = Strategy::Kind::kSystem;
+    s.bits = sg_.bits();
+    for (const auto& v : sg_.spec().variables()) s.variable_names.push_back(v.name);
+
+    std::unordered_map<std::string, int> index;
+    std::deque<int> todo;
+    auto key = [](const std::vector<bool>& v, int goal) {
+      std::string k(v.size(), '0');
+      for (std::size_t b = 0; b < v.size(); ++b) k[b] = v[b] ? '1' : '0';
+      return k + ":" + std::to_string(goal);
+    };
+    auto intern = [&](const std::vector<bool>& v, int goal, bool initial) {
+      const std::string k = key(v, goal);
+      const auto it = index.find(k);
+      if (it != index.end()) return it->second;
+      const int id = static_cast<int>(s.states.size());
+      StrategyState st;
+      st.values = v;
+      st.goal = goal;
+      st.initial = initial;
+      s.states.push_back(std::move(st));
+      index.emplace(k, id);
+      todo.push_back(id);
+      return id;
+    };
+
+    // initial states: slugs' default needs one good initial output per allowed initial input; the
+    // robotics semantics needs every state allowed by both initial conditions
+    std::vector<bool> vals;
+    const bdd init = winning_ & g_.env_init & g_.sys_init;
+    if (o_.semantics == InitSemantics::kRobotics) {
+      bdd todo_init = init;
+      while (todo_init != bddfalse && static_cast<int>(s.states.size()) < o_.max_strategy_states) {
+        const bdd m = bdd_satoneset(todo_init, sg_.cur_all, bddfalse);
+        sg_.ReadCube(m, false, &vals);
+        intern(vals, 0, true);
+        todo_init &= !m;
+      }
+      if (todo_init != bddfalse) *truncated = true;
+    } else {
+      bdd inputs = bdd_exist(init, sg_.cur_out);
+      while (inputs != bddfalse && static_cast<int>(s.states.size()) < o_.max_strategy_states) {
+        const bdd in = bdd_satoneset(inputs, sg_.cur_in, bddfalse);
+        const bdd m = bdd_satoneset(init & in, sg_.cur_all, bddfalse);
+        sg_.ReadCube(m, false, &vals);
+        intern(vals, 0, true);
+        inputs &= !in;
+      }
+      if (inputs != bddfalse) *truncated = true;
+    }
+
+    std::vector<bool> next_vals;
+    while (!todo.empty()) {
+      const int id = todo.front();
+      todo.pop_front();
+      const std::vector<bool> v = s.states[static_cast<std::size_t>(id)].values;
+      const int j = s.states[static_cast<std::size_t>(id)].goal;
+      const bdd sc = sg_.CurCube(v);
+      bdd options =
+          bdd_restrict(strat[static_cast<std::size_t>(j)], sc) & bdd_restrict(g_.env_trans, sc);
+      while (options != bddfalse) {
+        const bdd m = bdd_satoneset(options, sg_.next_all, bddfalse);
+        sg_.ReadCube(m, true, &next_vals);
+        const bdd full = sc & m;
+        int ng = j;
+        bool first = true;
+        while ((ng != j || first) &&
+               bdd_restrict(g_.sys_live[static_cast<std::size_t>(ng)], full) == bddtrue) {
+          ng = (ng + 1) % nj;
+          first = false;
+        }
+        options &= !sg_.NextCube(next_vals, Player::kEnvironment);
+        if (static_cast<int>(s.states.size()) >= o_.max_strategy_states &&
+            index.find(key(next_vals, ng)) == index.end()) {
+          *truncated = true;
+          continue;
+        }
+        const int t = intern(next_vals, ng, false);
+        s.states[static_cast<std::size_t>(id)].successors.push_back(t);
+      }
+    }
+    s.truncated = *truncated;
+    return s;
+  }
+
+ private:
+  bdd Cox(const bdd& t) const {
+    return bdd_appall(g_.env_trans, bdd_appex(g_.sys_trans, t, bddop_and, sg_.next_out), bddop_imp,
+                      sg_.next_in);
+  }
+
+  SymbolicGame& sg_;
+  const Game& g_;
+  const SynthesisOptions& o_;
+  bdd winning_;
+  std::vector<std::vector<Layer>> layers_;
+};
+
+// --- the environment's fixpoint and counter-strategy ---------------------------------------------
+
+class EnvSolver {
+ public:
+  EnvSolver(SymbolicGame& sg, const Game& game, const SynthesisOptions& o)
+      : sg_(sg), g_(game), o_(o) {}
+
+  /** Computes ¬W with every layer the counter-strategy needs. */
+  void Run() {
+    const int nj = static_cast<int>(g_.sys_live.size());
+    const int ni = static_cast<int>(g_.env_live.size());
+    z_.assign(1, bddfalse);  // z_[0] = ∅, z_[r] after r iterations
+    for (;;) {
+      const bdd zp = sg_.ToNext(z_.back());
+      RankData rd;
+      bdd znew = z_.back();
+      for (int j = 0; j < nj; ++j) {
+        const bdd escape = (!g_.sys_live[static_cast<std::size_t>(j)]) | zp;
+        bdd y = bddtrue;
+        std::vector<std::vector<bdd>> layers;
+        for (;;) {
+          const bdd yp = sg_.ToNext(y);
+          bdd ynew = bddtrue;
+          layers.assign(static_cast<std::size_t>(ni), {});
+          for (int i = 0; i < ni; ++i) {
+            bdd x = bddfalse;
+            for (;;) {
+              const bdd xn =
+                  CpreEnv(escape & yp & (g_.env_live[static_cast<std::size_t>(i)] | sg_.ToNext(x)));
+              if (xn == x) break;
+              layers[static_cast<std::size_t>(i)].push_back(xn);
+              x = xn;
+            }
+            ynew &= x;
+          }
+          if (ynew == y) break;
+          y = ynew;
+        }
+        rd.y.push_back(y);
+        rd.x.push_back(std::move(layers));
+        znew |= y;
+      }
+      if (znew == z_.back()) break;
+      z_.push_back(znew);
+      ranks_.push_back(std::move(rd));
+    }
+  }
+
+  bdd losing() const { return z_.back(); }
+
+  Strategy Extract(bool* truncated) {
+    const int nj = static_cast<int>(g_.sys_live.size());
+    const int ni = static_cast<int>(g_.env_live.size());
+    Strategy s;
+    s.kind = Strategy::Kind::kEnvironment;
+    s.bits = sg_.bits();
+    for (const auto& v : sg_.spec().variables()) s.variable_names.push_back(v.name);
+    const bdd lose = losing();
+
+    std::unordered_map<std::string, int> index;
+    std::deque<int> todo;
+    auto intern = [&](const std::vector<bool>& v, int j, int i, bool initial, bool stuck) {
+      std::string k(v.size(), '0');
+      for (std::size_t b = 0; b < v.size(); ++b) k[b] = v[b] ? '1' : '0';
+      k += fmt::format(":{}:{}:{}", j, i, stuck ? 1 : 0);
+      const auto it = index.find(k);
+      if (it != index.end()) return it->second;
+      const int id = static_cast<int>(s.states.size());
+      StrategyState st;
+      st.values = v;
+      st.goal = j;
+      st.env_goal = i;
+      st.initial = initial;
+      st.system_stuck = stuck;
+      s.states.push_back(std::move(st));
+      index.emplace(k, id);
+      if (!stuck) todo.push_back(id);
+      return id;
+    };
+
+    std::vector<bool> vals;
+    // initial states
+    if (o_.semantics == InitSemantics::kRobotics) {
+      bdd todo_init = g_.env_init & g_.sys_init & lose;
+      while (todo_init != bddfalse &&
+             static_cast<int>(s.states.size()) < o_.max_answers_per_state) {
+        const bdd m = bdd_satoneset(todo_init, sg_.cur_all, bddfalse);
+        sg_.ReadCube(m, false, &vals);
+        const bdd sc = sg_.CurCube(vals);
+        const int r = Rank(sc);
+        intern(vals, FirstGoal(sc, r), 0, true, false);
+        todo_init &= !m;
+      }
+      if (todo_init != bddfalse) *truncated = true;
+    } else {
+      const bdd bad_in = g_.env_init & bdd_forall(bdd_imp(g_.sys_init, lose), sg_.cur_out);
+      RAMPART_DEMAND(bad_in != bddfalse, "counter-strategy asked for a realizable specification");
+      const bdd in = bdd_satoneset(bad_in, sg_.cur_in, bddfalse);
+      bdd outs = g_.sys_init & in;
+      if (outs == bddfalse) {
+        sg_.ReadCube(in, false, &vals);
+        intern(vals, 0, 0, true, true);
+      }
+      while (outs != bddfalse && static_cast<int>(s.states.size()) < o_.max_answers_per_state) {
+        const bdd m = bdd_satoneset(outs, sg_.cur_all, bddfalse);
+        sg_.ReadCube(m, false, &vals);
+        const bdd sc = sg_.CurCube(vals);
+        intern(vals, FirstGoal(sc, Rank(sc)), 0, true, false);
+        outs &= !m;
+      }
+      if (outs != bddfalse) *truncated = true;
+    }
+
+    std::vector<bool> nv;
+    while (!todo.empty()) {
+      const int id = todo.front();
+      todo.pop_front();
+      const std::vector<bool> v = s.states[static_cast<std::size_t>(id)].values;
+      const int j = s.states[static_cast<std::size_t>(id)].goal;
+      const int i = s.states[static_cast<std::size_t>(id)].env_goal;
+      const bdd sc = sg_.CurCube(v);
+      const int r = Rank(sc);
+      s.states[static_cast<std::size_t>(id)].rank = r;
+      const RankData& rd = ranks_[static_cast<std::size_t>(r - 1)];
+      const auto& layers = rd.x[static_cast<std::size_t>(j)][static_cast<std::size_t>(i)];
+      int k = 0;
+      while (k < static_cast<int>(layers.size()) &&
+             bdd_restrict(layers[static_cast<std::size_t>(k)], sc) != bddtrue) {
+        ++k;
+      }
+      RAMPART_DEMAND(k < static_cast<int>(layers.size()),
+                     "counter-strategy state outside its layer");
+      const bdd xprev = k == 0 ? bddfalse : layers[static_cast<std::size_t>(k - 1)];
+      const bdd target = ((!g_.sys_live[static_cast<std::size_t>(j)]) |
+                          sg_.ToNext(z_[static_cast<std::size_t>(r - 1)])) &
+                         sg_.ToNext(rd.y[static_cast<std::size_t>(j)]) &
+                         (g_.env_live[static_cast<std::size_t>(i)] | sg_.ToNext(xprev));
+      const bdd moves = bdd_restrict(g_.env_trans, sc) &
+                        bdd_restrict(bdd_appall(g_.sys_trans, target, bddop_imp, sg_.next_out), sc);
+      RAMPART_DEMAND(moves != bddfalse, "counter-strategy has no move");
+      const bdd in = bdd_satoneset(moves, sg_.next_in, bddfalse);
+      bdd answers = bdd_restrict(g_.sys_trans, sc & in);
+      if (answers == bddfalse) {
+        sg_.ReadCube(in, true, &nv);
+        const int t = intern(nv, j, i, false, true);
+        s.states[static_cast<std::size_t>(id)].successors.push_back(t);
+        continue;
+      }
+      int count = 0;
+      while (answers != bddfalse) {
+        if (count++ >= o_.max_answers_per_state ||
+            static_cast<int>(s.states.size()) >= o_.max_strategy_states) {
+          *truncated = true;
+          break;
+        }
+        const bdd m = bdd_satoneset(answers, sg_.next_out, bddfalse);
+        answers &= !m;
+        sg_.ReadCube(in & m, true, &nv);
+        const bdd full = sc & in & m;
+        int ni2 = i;
+        if (bdd_restrict(g_.env_live[static_cast<std::size_t>(i)], full) == bddtrue)
+          ni2 = (i + 1) % ni;
+        const bdd nsc = sg_.CurCube(nv);
+        const int nr = Rank(nsc);
+        int nj2 = j;
+        if (bdd_restrict(ranks_[static_cast<std::size_t>(nr - 1)].y[static_cast<std::size_t>(j)],
+                         nsc) != bddtrue) {
+          nj2 = FirstGoal(nsc, nr);
+          ni2 = 0;
+        }
+        (void)nj;
+        const int t = intern(nv, nj2, ni2, false, false);
+        s.states[static_cast<std::size_t>(id)].successors.push_back(t);
+      }
+    }
+    s.truncated = *truncated;
+    return s;
+  }
+
+ private:
+  struct RankData {
+    std::vector<bdd> y;                            // per j
+    std::vector<std::vector<std::vector<bdd>>> x;  // per j, i, k
+  };
+
+  bdd CpreEnv(const bdd& t) const {
+    return bdd_appex(g_.env_trans, bdd_appall(g_.sys_trans, t, bddop_imp, sg_.next_out), bddop_and,
+                     sg_.next_in);
+  }
+  /** Smallest r ≥ 1 with the state in z_[r]. */
+  int Rank(const bdd& sc) const {
+    int lo = 1, hi = static_cast<int>(z_.size()) - 1;
+    RAMPART_DEMAND(hi >= 1 && bdd_restrict(z_.back(), sc) == bddtrue,
+                   "state is not losing for the system");
+    while (lo < hi) {
+      const int mid = (lo + hi) / 2;
+      if (bdd_restrict(z_[static_cast<std::size_t>(mid)], sc) == bddtrue) {
+        hi = mid;
+      } else {
+        lo = mid + 1;
+      }
+    }
+    return lo;
+  }
+  int FirstGoal(const bdd& sc, int r) const {
+    const RankData& rd = ranks_[static_cast<std::size_t>(r - 1)];
+    for (std::size_t j = 0; j < rd.y.size(); ++j) {
+      if (bdd_restrict(rd.y[j], sc) == bddtrue) return static_cast<int>(j);
+    }
+    RAMPART_DEMAND(false, "losing state with no blocked goal");
+    return 0;
+  }
+
+  SymbolicGame& sg_;
+  const Game& g_;
+  const SynthesisOptions& o_;
+  std::vector<bdd> z_;
+  std::vector<RankData> ranks_;
+};
+
+}  // namespace
+
+SynthesisResult Synthesize(const Specification& spec, const SynthesisOptions& options) {
+  const auto t0 = Clock::now();
+  SynthesisResult result;
+  SymbolicGame sg(spec, options.dynamic_reordering);
+  const Encoded enc = EncodeAll(sg);
+  const Game game = MakeGame(enc);
+  result.stats.bdd_vars = 2 * sg.num_bits();
+  {
+    Solver solver(sg, game, options);
+    const bool early = options.early_termination && !options.extract_counterstrategy;
+    result.realizable = solver.Run(early, &result.stats);
+    if (result.realizable && options.extract_strategy) {
+      if (options.dynamic_reordering) sg.manager().DisableReordering();
+      bool truncated = false;
+      result.strategy = solver.Extract(&truncated);
+    }
+    if (!result.realizable && options.extract_counterstrategy) {
+      EnvSolver env(sg, game, options);
+      env.Run();
+      RAMPART_DEMAND(env.losing() == !solver.winning(),
+                     "the environment's fixpoint is not the complement of the system's");
+      if (options.dynamic_reordering) sg.manager().DisableReordering();
+      bool truncated = false;
+      result.counterstrategy = env.Extract(&truncated);
+    }
+  }
+  result.stats.peak_nodes = sg.manager().NodesInUse();
+  result.stats.seconds = Since(t0);
+  return result;
+}
+
+namespace {
+
+std::string Located(const Property& p) {
+  return p.where.source.empty() && p.where.line == 0
+             ? p.text
+             : fmt::format("{}: {}", p.where.ToString(), p.text);
+}
+
+// A run of the counter-strategy: follow first successors until a state repeats or the system is
+// stuck.
+std::string DescribeRun(const Specification& spec, const Strategy& cs,
+                        const std::vector<const Property*>& live) {
+  std::string out;
+  const auto init = cs.InitialStates();
+  if (init.empty()) return "  (the counter-strategy has no initial state)\n";
+  std::vector<int> path;
+  std::unordered_map<int, int> seen;
+  int s = init.front();
+  while (seen.find(s) == seen.end() && path.size() < 12) {
+    seen[s] = static_cast<int>(path.size());
+    path.push_back(s);
+    const auto& st = cs.states[static_cast<std::size_t>(s)];
+    if (st.system_stuck || st.successors.empty()) break;
+    s = st.successors.front();
+  }
+  for (std::size_t k = 0; k < path.size(); ++k) {
+    const auto& st = cs.states[static_cast<std::size_t>(path[k])];
+    auto in = cs.Values(spec, path[k], Player::kEnvironment);
+    std::string ins;
+    for (const auto& [n, v] : in) ins += fmt::format("{}{}={}", ins.empty() ? "" : ", ", n, v);
+    if (st.system_stuck) {
+      out +=
+          fmt::format("  step {}: the environment sets {} and the system has no allowed answer\n",
+                      k, ins.empty() ? "(no inputs)" : ins);
+      return out;
+    }
+    auto outv = cs.Values(spec, path[k], Player::kSystem);
+    std::string outs;
+    for (const auto& [n, v] : outv) outs += fmt::format("{}{}={}", outs.empty() ? "" : ", ", n, v);
+    out += fmt::format("  step {}: inputs {}; the system answers {}\n", k, ins.empty() ? "-" : ins,
+                       outs.empty() ? "-" : outs);
+  }
+  const auto& last = cs.states[static_cast<std::size_t>(path.back())];
+  if (!last.successors.empty() && seen.count(last.successors.front())) {
+    const int j = last.goal;
+    out += fmt::format("  ... and from step {} it repeats forever", seen[last.successors.front()]);
+    if (j >= 0 && j < static_cast<int>(live.size()) && live[static_cast<std::size_t>(j)]) {
+      out += fmt::format(", so the system never again reaches the goal {}",
+                         Located(*live[static_cast<std::size_t>(j)]));
+    }
+    out += "\n";
+  } else if (!last.successors.empty()) {
+    out += "  ... (the environment goes on; see the counter-strategy for the whole behaviour)\n";
+  }
+  return out;
+}
+
+}  // namespace
+
+Explanation Explain(const Specification& spec, const SynthesisOptions& options,
+                    double budget_seconds) {
+  const auto t0 = Clock::now();
+  Explanation ex;
+  SymbolicGame sg(spec, options.dynamic_reordering);
+  const Encoded enc = EncodeAll(sg);
+  std::vector<bool> keep[kNumSections];
+  const Section sys_sections[] = {Section::kSysLiveness, Section::kSysTrans, Section::kSysInit};
+  for (Section s : sys_sections) keep[static_cast<int>(s)].assign(spec.section(s).size(), true);
+  auto game_of = [&] {
+    return MakeGame(enc, &keep[static_cast<int>(Section::kSysInit)],
+                    &keep[static_cast<int>(Section::kSysTrans)],
+                    &keep[static_cast<int>(Section::kSysLiveness)]);
+  };
+  auto realizable = [&](const Game& g) {
+    SynthesisStats st;
+    Solver solver(sg, g, options);
+    return solver.Run(true, &st);
+  };
+  RAMPART_THROW_IF(realizable(game_of()), (SourceLocation{}),
+                   "the specification is realizable: nothing to explain");
+  // deletion-based minimal unsatisfiable core: drop each formula whose removal keeps it
+  // unrealizable
+  for (Section s : sys_sections) {
+    auto& k = keep[static_cast<int>(s)];
+    for (std::size_t i = 0; i < k.size(); ++i) {
+      if (Since(t0) > budget_seconds) {
+        ex.minimal = false;
+        break;
+      }
+      k[i] = false;
+      if (realizable(game_of())) k[i] = true;
+    }
+  }
+  for (Section s : {Section::kSysInit, Section::kSysTrans, Section::kSysLiveness}) {
+    const auto& k = keep[static_cast<int>(s)];
+    for (std::size_t i = 0; i < k.size(); ++i) {
+      if (k[i]) ex.core.push_back({s, static_cast<int>(i)});
+    }
+  }
+  // how the environment wins against the core
+  const Game core = game_of();
+  {
+    SynthesisOptions o = options;
+    EnvSolver env(sg, core, o);
+    env.Run();
+    bool truncated = false;
+    ex.counterstrategy = env.Extract(&truncated);
+  }
+  std::vector<const Property*> live;
+  for (std::size_t i = 0; i < spec.section(Section::kSysLiveness).size(); ++i) {
+    if (keep[static_cast<int>(Section::kSysLiveness)][i])
+      live.push_back(&spec.section(Section::kSysLiveness)[i]);
+  }
+  std::string text =
+      fmt::format("these {} guarantee(s) cannot all be met{}:\n", ex.core.size(),
+                  ex.minimal ? " (dropping any one of them makes the specification realizable)"
+                             : " (search stopped at its time budget: the set may not be minimal)");
+  if (ex.core.empty())
+    text = "the environment wins even against no system formula but the integer range limits:\n";
+  for (const auto& c : ex.core) {
+    text += fmt::format("  [{}] {}\n", SectionName(c.section),
+                        Located(spec.section(c.section)[static_cast<std::size_t>(c.index)]));
+  }
+  text += "an environment behaviour that defeats them:\n";
+  text += DescribeRun(spec, *ex.counterstrategy, live);
+  ex.text = std::move(text);
+  return ex;
+}
+
+}  // namespace rampart::synth
