@@ -27,6 +27,7 @@ find_package(spdlog REQUIRED)
 find_package(fmt REQUIRED)
 find_package(PNG REQUIRED)
 find_package(Threads REQUIRED)
+find_package(apriltag REQUIRED)  # perception, sim (Debian's libapriltag-dev)
 
 if(RAMPART_WITH_PCL)
   # PCL -> VTK -> MPI::MPI_C: find MPI first or the generate step fails (PLATFORM.md).
@@ -47,6 +48,7 @@ endif()
 
 add_subdirectory(src)
 add_subdirectory(apps/rampart)
+add_subdirectory(web)  # the mission viewer (npm + Vite), docs/viewer.md
 
 if(RAMPART_BUILD_TESTS)
   enable_testing()

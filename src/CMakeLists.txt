@@ -2,6 +2,7 @@
 add_subdirectory(common)
 add_subdirectory(map)
 add_subdirectory(planner_interfaces)
+add_subdirectory(perception)
 add_subdirectory(terrain)
 add_subdirectory(characterize)
 add_subdirectory(synth)

@@ -1,5 +1,4 @@
 # The simulated world, robot, sensors and faults (docs/simulation.md).
-find_package(apriltag REQUIRED)
 rampart_add_library(sim
   SOURCES world.cpp scenario.cpp render.cpp
   PUBLIC_DEPS rampart::planner_interfaces rampart::map
