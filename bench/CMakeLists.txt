@@ -8,3 +8,13 @@ function(rampart_add_benchmark name)
   target_compile_definitions(bench_${name} PRIVATE RAMPART_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   rampart_set_warnings(bench_${name})
 endfunction()
+
+rampart_add_benchmark(characterize
+  SOURCES characterize_bench.cpp ${PROJECT_SOURCE_DIR}/tests/characterize/scenes.cpp
+  DEPS rampart::characterize)
+target_include_directories(bench_characterize PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+
+if(RAMPART_WITH_PCL AND RAMPART_WITH_OCTOMAP)
+  rampart_add_benchmark(map SOURCES map_bench.cpp DEPS rampart::map_convert ${OCTOMAP_LIBRARIES})
+  target_include_directories(bench_map SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
+endif()

@@ -79,10 +79,17 @@ PointCloud ReadPointCloud(const std::filesystem::path& path) {
 }
 
 FloorFit LevelFloor(PointCloud& cloud, const LevelOptions& options) {
+  // RANSAC runs on an evenly strided subsample: the dominant plane of 30 000 points is the dominant
+  // plane of the cloud, found about 10x faster on a Kinect frame
   auto pcl_cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
-  pcl_cloud->reserve(cloud.size());
+  std::size_t finite = 0;
+  for (const auto& p : cloud) finite += p.allFinite();
+  const std::size_t stride = std::max<std::size_t>(1, finite / options.max_ransac_points);
+  pcl_cloud->reserve(finite / stride + 1);
+  std::size_t k = 0;
   for (const auto& p : cloud) {
-    if (p.allFinite()) pcl_cloud->push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
+    if (!p.allFinite()) continue;
+    if (k++ % stride == 0) pcl_cloud->push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
   }
   RAMPART_THROW_IF(pcl_cloud->size() < 3, SourceLocation{"--level-floor"},
                    "needs at least 3 finite points, the cloud has {}", pcl_cloud->size());
@@ -127,7 +134,12 @@ FloorFit LevelFloor(PointCloud& cloud, const LevelOptions& options) {
       }
       FloorFit fit;
       fit.plane << n, d;
-      fit.inliers = inliers.indices.size();
+      for (const auto& p : cloud) {
+        if (p.allFinite() &&
+            std::abs(n.dot(p.cast<double>()) + d) <= options.distance_threshold_m) {
+          ++fit.inliers;
+        }
+      }
       // rotation taking n to +z, then shift so the plane is z = 0
       const Eigen::Quaterniond q = Eigen::Quaterniond::FromTwoVectors(n, Eigen::Vector3d::UnitZ());
       Eigen::Matrix4d t = Eigen::Matrix4d::Identity();

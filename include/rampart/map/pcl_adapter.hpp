@@ -18,7 +18,7 @@ PointCloud ReadPointCloud(const std::filesystem::path& path);
 
 struct FloorFit {
   Eigen::Vector4d plane;          ///< n·p + d = 0 with |n| = 1, n pointing up after levelling
-  std::size_t inliers = 0;        ///< points within the RANSAC threshold
+  std::size_t inliers = 0;        ///< points of the whole cloud within the RANSAC threshold
   Eigen::Matrix4d transform;      ///< applied to the cloud: puts the plane at z = 0, normal +z
 };
 
@@ -26,6 +26,7 @@ struct LevelOptions {
   double distance_threshold_m = 0.03;  ///< RANSAC inlier distance
   int max_iterations = 1000;
   std::uint64_t seed = 1;              ///< RANSAC is randomised; seeded for reproducibility
+  std::size_t max_ransac_points = 30000;  ///< RANSAC sees an even subsample of at most this many
 };
 
 /**
