@@ -1,9 +1,8 @@
 // Map conversion throughput on the real scans: OctoMap -> elevation map, PCD -> elevation map.
-// The baselines in the same run are the readers alone (liboctomap's readBinary, PCL's loadPCDFile), so the
-// figures say how much the gridding adds on top of just reading the file.
+// The baselines in the same run are the readers alone (liboctomap's readBinary, PCL's loadPCDFile),
+// so the figures say how much the gridding adds on top of just reading the file.
 #include <benchmark/benchmark.h>
 #include <octomap/OcTree.h>
-
 #include <spdlog/spdlog.h>
 
 #include <fstream>
@@ -16,7 +15,9 @@
 
 namespace {
 
-std::string Real(const char* name) { return std::string(RAMPART_SOURCE_DIR) + "/data/real/" + name; }
+std::string Real(const char* name) {
+  return std::string(RAMPART_SOURCE_DIR) + "/data/real/" + name;
+}
 
 void BM_OctoMapReadBinaryOnly(benchmark::State& state) {
   std::size_t leaves = 0;
@@ -48,8 +49,9 @@ void BM_OctoMapToElevationMap(benchmark::State& state) {
     auto m = rampart::map::ReadOctoMap(Real("freiburg1_360.bt"), o);
     benchmark::DoNotOptimize(m.heights().data());
   }
-  state.counters["leaves/s"] = benchmark::Counter(
-      static_cast<double>(tree.getNumLeafNodes()) * state.iterations(), benchmark::Counter::kIsRate);
+  state.counters["leaves/s"] =
+      benchmark::Counter(static_cast<double>(tree.getNumLeafNodes()) * state.iterations(),
+                         benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_OctoMapToElevationMap)->Unit(benchmark::kMillisecond);
 
@@ -92,12 +94,14 @@ void BM_LevelledKinectFrameToElevationMap(benchmark::State& state) {
 }
 BENCHMARK(BM_LevelledKinectFrameToElevationMap)->Unit(benchmark::kMillisecond);
 
-/** Gridding alone, on N synthetic points over 10 m x 10 m at 2 cm (the part rampart wrote itself). */
+/** Gridding alone, on N synthetic points over 10 m x 10 m at 2 cm (the part rampart wrote itself).
+ */
 void BM_GridPointCloud(benchmark::State& state) {
   rampart::Rng rng(1);
   rampart::map::PointCloud cloud(static_cast<std::size_t>(state.range(0)));
   for (auto& p : cloud) {
-    p = Eigen::Vector3f(static_cast<float>(rng.Uniform(0, 10)), static_cast<float>(rng.Uniform(0, 10)),
+    p = Eigen::Vector3f(static_cast<float>(rng.Uniform(0, 10)),
+                        static_cast<float>(rng.Uniform(0, 10)),
                         static_cast<float>(rng.Uniform(0, 1)));
   }
   rampart::map::CloudGridOptions o;
@@ -106,8 +110,8 @@ void BM_GridPointCloud(benchmark::State& state) {
     auto m = rampart::map::GridPointCloud(cloud, o);
     benchmark::DoNotOptimize(m.heights().data());
   }
-  state.counters["points/s"] = benchmark::Counter(static_cast<double>(cloud.size()) * state.iterations(),
-                                                  benchmark::Counter::kIsRate);
+  state.counters["points/s"] = benchmark::Counter(
+      static_cast<double>(cloud.size()) * state.iterations(), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_GridPointCloud)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
 

@@ -10,7 +10,8 @@
 
 int main(int argc, char** argv) {
   CLI::App app{
-      "rampart: decide when, where and how a modular robot should build a ramp or a bridge to finish its "
+      "rampart: decide when, where and how a modular robot should build a ramp or a bridge to "
+      "finish its "
       "task (Tosun et al., ICRA 2018)."};
   app.set_version_flag("--version", std::string("rampart ") + RAMPART_VERSION);
   app.require_subcommand(1);

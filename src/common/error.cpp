@@ -23,7 +23,8 @@ InputError::InputError(const std::string& problem)
 
 namespace internal {
 void ThrowInternal(const char* condition, const char* file, int line, const std::string& detail) {
-  std::string message = fmt::format("rampart internal error: ({}) failed at {}:{}", condition, file, line);
+  std::string message =
+      fmt::format("rampart internal error: ({}) failed at {}:{}", condition, file, line);
   if (!detail.empty()) message += ": " + detail;
   throw InternalError(message);
 }

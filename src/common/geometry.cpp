@@ -26,7 +26,9 @@ Pose2 Pose2::Inverse() const {
   return Pose2(-c * x_ - s * y_, s * x_ - c * y_, -yaw_);
 }
 
-std::string Pose2::ToString() const { return fmt::format("({:.3f}, {:.3f}, {:.3f})", x_, y_, yaw_); }
+std::string Pose2::ToString() const {
+  return fmt::format("({:.3f}, {:.3f}, {:.3f})", x_, y_, yaw_);
+}
 
 bool IsApprox(const Pose2& a, const Pose2& b, double tol_m, double tol_rad) {
   return (a.translation() - b.translation()).norm() <= tol_m &&

@@ -39,16 +39,18 @@ void Progress::MaybeDraw(bool force) {
   if (!enabled_) return;
   const auto now = std::chrono::steady_clock::now();
   const auto since = now - last_;
-  // redraw a terminal line 10 times a second; log a plain line every 5 s; say nothing for short work
+  // redraw a terminal line 10 times a second; log a plain line every 5 s; say nothing for short
+  // work
   if (!force && since < (tty_ ? std::chrono::milliseconds(100) : std::chrono::seconds(5))) return;
   if (!force && !drawn_ && now - start_ < std::chrono::seconds(1)) return;
   last_ = now;
   drawn_ = true;
-  const double pct = total_ ? 100.0 * static_cast<double>(done_) / static_cast<double>(total_) : 100.0;
+  const double pct =
+      total_ ? 100.0 * static_cast<double>(done_) / static_cast<double>(total_) : 100.0;
   const double secs = std::chrono::duration<double>(now - start_).count();
   std::fprintf(stderr, "%s%s: %5.1f%% (%llu/%llu) %.1fs%s", tty_ ? "\r" : "", label_.c_str(), pct,
-               static_cast<unsigned long long>(done_), static_cast<unsigned long long>(total_), secs,
-               tty_ ? "" : "\n");
+               static_cast<unsigned long long>(done_), static_cast<unsigned long long>(total_),
+               secs, tty_ ? "" : "\n");
   std::fflush(stderr);
 }
 

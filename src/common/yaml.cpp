@@ -40,7 +40,8 @@ YAML::Node YamlFile::Child(const YAML::Node& node, const std::string& key) const
   return node[key];
 }
 
-void YamlFile::RejectUnknownKeys(const YAML::Node& node, const std::vector<std::string>& allowed) const {
+void YamlFile::RejectUnknownKeys(const YAML::Node& node,
+                                 const std::vector<std::string>& allowed) const {
   if (!node.IsMap()) return;
   for (const auto& kv : node) {
     const std::string key = kv.first.as<std::string>();

@@ -56,8 +56,8 @@ std::string CheckPcdHeader(const std::string& bytes) {
       data_kind = w[1];
       break;
     }
-    static const char* kKnown[] = {"VERSION", "FIELDS", "COLUMNS", "SIZE", "TYPE", "COUNT", "WIDTH",
-                                   "HEIGHT", "VIEWPOINT", "POINTS"};
+    static const char* kKnown[] = {"VERSION", "FIELDS", "COLUMNS", "SIZE",      "TYPE",
+                                   "COUNT",   "WIDTH",  "HEIGHT",  "VIEWPOINT", "POINTS"};
     bool known = false;
     for (const char* k : kKnown) known |= (w[0] == k);
     if (!known) return fmt::format("not a PCD header line: '{}'", line.substr(0, 40));
@@ -80,22 +80,25 @@ std::string CheckPcdHeader(const std::string& bytes) {
                          keys["SIZE"][i]);
     }
     const std::string& t = keys["TYPE"][i];
-    if (t != "F" && t != "I" && t != "U") return fmt::format("field type '{}' (expected F, I or U)", t);
+    if (t != "F" && t != "I" && t != "U")
+      return fmt::format("field type '{}' (expected F, I or U)", t);
     if (t == "F" && size != 4 && size != 8) return "a float field must have size 4 or 8";
-    if (keys.count("COUNT") && (!ParseU64(keys["COUNT"][i], &count) || count == 0 || count > 4096)) {
+    if (keys.count("COUNT") &&
+        (!ParseU64(keys["COUNT"][i], &count) || count == 0 || count > 4096)) {
       return fmt::format("field {} has count '{}'", keys["FIELDS"][i], keys["COUNT"][i]);
     }
     point_bytes += size * count;
     values_per_point += count;
   }
   std::uint64_t width = 0, height = 0, points = 0;
-  if (keys["WIDTH"].size() != 1 || !ParseU64(keys["WIDTH"][0], &width) || keys["HEIGHT"].size() != 1 ||
-      !ParseU64(keys["HEIGHT"][0], &height) || keys["POINTS"].size() != 1 ||
-      !ParseU64(keys["POINTS"][0], &points)) {
+  if (keys["WIDTH"].size() != 1 || !ParseU64(keys["WIDTH"][0], &width) ||
+      keys["HEIGHT"].size() != 1 || !ParseU64(keys["HEIGHT"][0], &height) ||
+      keys["POINTS"].size() != 1 || !ParseU64(keys["POINTS"][0], &points)) {
     return "WIDTH, HEIGHT and POINTS must be non-negative integers";
   }
   if (width > kMaxPoints || height > kMaxPoints || width * height != points) {
-    return fmt::format("WIDTH x HEIGHT ({} x {}) does not equal POINTS ({})", width, height, points);
+    return fmt::format("WIDTH x HEIGHT ({} x {}) does not equal POINTS ({})", width, height,
+                       points);
   }
   if (points > kMaxPoints) return fmt::format("{} points is more than this reader accepts", points);
   if (points == 0) return "the cloud has no points";
@@ -117,12 +120,14 @@ std::string CheckPcdHeader(const std::string& bytes) {
         char* stop = nullptr;
         std::strtod(v.c_str(), &stop);
         if (stop == v.c_str() || *stop != '\0') {
-          return fmt::format("point {} has a value '{}' that is not a number", seen + 1, v.substr(0, 20));
+          return fmt::format("point {} has a value '{}' that is not a number", seen + 1,
+                             v.substr(0, 20));
         }
       }
       ++seen;
     }
-    if (seen < points) return fmt::format("truncated: {} points, the header promises {}", seen, points);
+    if (seen < points)
+      return fmt::format("truncated: {} points, the header promises {}", seen, points);
     return {};
   }
   if (data_kind == "binary") {
@@ -138,8 +143,8 @@ std::string CheckPcdHeader(const std::string& bytes) {
     std::memcpy(&compressed, bytes.data() + pos, 4);
     std::memcpy(&uncompressed, bytes.data() + pos + 4, 4);
     if (uncompressed != points * point_bytes) {
-      return fmt::format("compressed data unpacks to {} bytes, the header promises {}", uncompressed,
-                         points * point_bytes);
+      return fmt::format("compressed data unpacks to {} bytes, the header promises {}",
+                         uncompressed, points * point_bytes);
     }
     if (compressed == 0 || compressed > remaining - 8) {
       return fmt::format("truncated: {} bytes of compressed data, the file holds {}", compressed,
@@ -147,7 +152,8 @@ std::string CheckPcdHeader(const std::string& bytes) {
     }
     return {};
   }
-  return fmt::format("unknown DATA kind '{}' (expected ascii, binary or binary_compressed)", data_kind);
+  return fmt::format("unknown DATA kind '{}' (expected ascii, binary or binary_compressed)",
+                     data_kind);
 }
 
 std::string CheckPlyHeader(const std::string& bytes) {
@@ -168,7 +174,8 @@ std::string CheckPlyHeader(const std::string& bytes) {
   auto type_size = [](const std::string& t) -> int {
     if (t == "char" || t == "uchar" || t == "int8" || t == "uint8") return 1;
     if (t == "short" || t == "ushort" || t == "int16" || t == "uint16") return 2;
-    if (t == "int" || t == "uint" || t == "float" || t == "int32" || t == "uint32" || t == "float32") {
+    if (t == "int" || t == "uint" || t == "float" || t == "int32" || t == "uint32" ||
+        t == "float32") {
       return 4;
     }
     if (t == "double" || t == "float64") return 8;
@@ -188,8 +195,8 @@ std::string CheckPlyHeader(const std::string& bytes) {
     }
     if (w[0] == "comment" || w[0] == "obj_info") continue;
     if (w[0] == "format") {
-      if (w.size() != 3 || (w[1] != "ascii" && w[1] != "binary_little_endian" &&
-                            w[1] != "binary_big_endian")) {
+      if (w.size() != 3 ||
+          (w[1] != "ascii" && w[1] != "binary_little_endian" && w[1] != "binary_big_endian")) {
         return fmt::format("malformed format line '{}'", line.substr(0, 60));
       }
       format = w[1];
@@ -204,7 +211,8 @@ std::string CheckPlyHeader(const std::string& bytes) {
       if (elements.empty()) return "a property before any element";
       Element& e = elements.back();
       if (w.size() == 5 && w[1] == "list") {
-        if (!type_size(w[2]) || !type_size(w[3])) return fmt::format("unknown list type in '{}'", line);
+        if (!type_size(w[2]) || !type_size(w[3]))
+          return fmt::format("unknown list type in '{}'", line);
         e.has_list = true;
         e.props.push_back(w[4]);
       } else if (w.size() == 3 && type_size(w[1])) {
@@ -258,10 +266,11 @@ std::string CheckPlyHeader(const std::string& bytes) {
     if (&e == vertex) break;
   }
   if (need > remaining) {
-    return fmt::format("truncated: {} bytes of binary data, the header promises at least {}", remaining,
-                       need);
+    return fmt::format("truncated: {} bytes of binary data, the header promises at least {}",
+                       remaining, need);
   }
-  // PCL's PLY reader mishandles list elements after the vertices; accept only fixed-size files there
+  // PCL's PLY reader mishandles list elements after the vertices; accept only fixed-size files
+  // there
   for (const auto& e : elements) {
     if (e.has_list) return "binary PLY with face/list elements is not supported (vertices only)";
   }

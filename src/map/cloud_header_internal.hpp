@@ -1,8 +1,9 @@
 // Header checks for PCD and PLY files, done before PCL's readers see a file.
 //
-// PCL 1.13's readers trust their input: an empty PCD or a PLY with a bogus header crashes them (found by
-// fuzz/map_pcd_fuzz.cpp and fuzz/map_ply_fuzz.cpp). These checks parse the header by hand and make sure
-// the data it promises is there, so that every file PCL reads is at least self-consistent.
+// PCL 1.13's readers trust their input: an empty PCD or a PLY with a bogus header crashes them
+// (found by fuzz/map_pcd_fuzz.cpp and fuzz/map_ply_fuzz.cpp). These checks parse the header by hand
+// and make sure the data it promises is there, so that every file PCL reads is at least
+// self-consistent.
 #pragma once
 
 #include <string>

@@ -12,8 +12,8 @@ ElevationMap::ElevationMap(int size_x, int size_y, double resolution_m, const Po
                    "must be a positive number of metres, got {}", resolution_m);
   RAMPART_THROW_IF(size_x < 0 || size_y < 0, SourceLocation{"map size"},
                    "must not be negative, got {} x {}", size_x, size_y);
-  RAMPART_THROW_IF(static_cast<double>(size_x) * size_y > double(1u << 31), SourceLocation{"map size"},
-                   "{} x {} cells is more than 2^31", size_x, size_y);
+  RAMPART_THROW_IF(static_cast<double>(size_x) * size_y > double(1u << 31),
+                   SourceLocation{"map size"}, "{} x {} cells is more than 2^31", size_x, size_y);
   RAMPART_THROW_IF(!origin_m.allFinite(), SourceLocation{"origin"}, "must be finite");
   heights_.assign(num_cells(), kUnknown);
 }
@@ -22,9 +22,10 @@ ElevationMap ElevationMap::Covering(const Position2& min_m, const Position2& max
                                     double resolution_m) {
   RAMPART_THROW_IF(!(std::isfinite(resolution_m) && resolution_m > 0), SourceLocation{"resolution"},
                    "must be a positive number of metres, got {}", resolution_m);
-  RAMPART_THROW_IF(!(min_m.allFinite() && max_m.allFinite()) || (max_m.array() < min_m.array()).any(),
-                   SourceLocation{"extent"}, "invalid rectangle [{}, {}] x [{}, {}]", min_m.x(),
-                   max_m.x(), min_m.y(), max_m.y());
+  RAMPART_THROW_IF(
+      !(min_m.allFinite() && max_m.allFinite()) || (max_m.array() < min_m.array()).any(),
+      SourceLocation{"extent"}, "invalid rectangle [{}, {}] x [{}, {}]", min_m.x(), max_m.x(),
+      min_m.y(), max_m.y());
   const double nx = std::ceil((max_m.x() - min_m.x()) / resolution_m - 1e-9);
   const double ny = std::ceil((max_m.y() - min_m.y()) / resolution_m - 1e-9);
   RAMPART_THROW_IF(nx * ny > double(1u << 31), SourceLocation{"extent"},

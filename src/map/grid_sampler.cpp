@@ -59,7 +59,8 @@ void RotatedGridSampler::SampleAtCell(const Index& anchor, std::span<float> out)
 
 void RotatedGridSampler::SampleNearest(const Position2& position, std::span<float> out) const {
   RAMPART_ASSERT(out.size() == rotated_.size());
-  for (std::size_t k = 0; k < rotated_.size(); ++k) out[k] = map_->HeightNearest(position + rotated_[k]);
+  for (std::size_t k = 0; k < rotated_.size(); ++k)
+    out[k] = map_->HeightNearest(position + rotated_[k]);
 }
 
 void RotatedGridSampler::SampleBilinear(const Position2& position, std::span<float> out) const {

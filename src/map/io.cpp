@@ -31,8 +31,8 @@ ElevationMap ReadNativeMap(const fs::path& yaml_path) {
                    "origin must be [x, y] (or ROS's [x, y, yaw]), got {} elements", origin.size());
   RAMPART_THROW_IF(origin.size() == 3 && origin[2] != 0.0, file.Where(root["origin"]),
                    "a rotated origin (yaw {}) is not supported; yaw must be 0", origin[2]);
-  RAMPART_THROW_IF(!std::isfinite(origin[0]) || !std::isfinite(origin[1]), file.Where(root["origin"]),
-                   "origin must be finite");
+  RAMPART_THROW_IF(!std::isfinite(origin[0]) || !std::isfinite(origin[1]),
+                   file.Where(root["origin"]), "origin must be finite");
   RAMPART_THROW_IF(!(std::isfinite(hmin) && std::isfinite(hmax) && hmax > hmin),
                    file.Where(root["height_max"]),
                    "height_max ({}) must be a number greater than height_min ({})", hmax, hmin);
@@ -90,7 +90,8 @@ void WriteNativeMap(const fs::path& yaml_path, const ElevationMap& map,
   png_path.replace_extension(".png");
   std::ostringstream yaml;
   yaml.precision(17);
-  yaml << "image: " << png_path.filename().string() << "  # 16-bit PNG; image row 0 is the largest y\n"
+  yaml << "image: " << png_path.filename().string()
+       << "  # 16-bit PNG; image row 0 is the largest y\n"
        << "resolution: " << map.resolution() << "  # metres per cell\n"
        << "origin: [" << map.origin().x() << ", " << map.origin().y()
        << "]  # world x, y of the lower-left corner of the lower-left cell\n"

@@ -1,18 +1,17 @@
 #include "rampart/map/octomap_adapter.hpp"
 
+#include <fcntl.h>
 #include <octomap/ColorOcTree.h>
 #include <octomap/OcTree.h>
-
-#include <algorithm>
-#include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
-#include <mutex>
 #include <iostream>
-#include <sstream>
 #include <memory>
+#include <mutex>
+#include <sstream>
 
 #include "rampart/common/error.hpp"
 #include "rampart/common/file.hpp"
@@ -21,9 +20,10 @@ namespace rampart::map {
 
 namespace {
 
-// liboctomap announces every tree it reads on std::cerr and reports corrupt data with fprintf(stderr);
-// rampart reports problems itself, in one line. While a tree is read, both the C++ stream and file
-// descriptor 2 point at /dev/null. (Process-wide, hence the mutex: reads are short and rare.)
+// liboctomap announces every tree it reads on std::cerr and reports corrupt data with
+// fprintf(stderr); rampart reports problems itself, in one line. While a tree is read, both the C++
+// stream and file descriptor 2 point at /dev/null. (Process-wide, hence the mutex: reads are short
+// and rare.)
 class SilenceStderr {
  public:
   SilenceStderr() : lock_(Mutex()), saved_buf_(std::cerr.rdbuf(sink_.rdbuf())) {
@@ -77,9 +77,9 @@ std::unique_ptr<octomap::AbstractOccupancyOcTree> ReadTree(const std::filesystem
   // since binary files store occupancy only.
   std::string first_line;
   std::getline(in, first_line);
-  RAMPART_THROW_IF(first_line.rfind("# Octomap OcTree binary file", 0) != 0,
-                   (SourceLocation{path.string(), 1}),
-                   "not an OctoMap binary file (expected the '# Octomap OcTree binary file' header)");
+  RAMPART_THROW_IF(
+      first_line.rfind("# Octomap OcTree binary file", 0) != 0, (SourceLocation{path.string(), 1}),
+      "not an OctoMap binary file (expected the '# Octomap OcTree binary file' header)");
   in.seekg(0);
   auto tree = std::make_unique<octomap::OcTree>(0.1);
   SilenceStderr quiet;
@@ -89,7 +89,8 @@ std::unique_ptr<octomap::AbstractOccupancyOcTree> ReadTree(const std::filesystem
 }
 
 template <typename Tree>
-ElevationMap Rasterise(const Tree& tree, const std::filesystem::path& path, const OctoMapOptions& o) {
+ElevationMap Rasterise(const Tree& tree, const std::filesystem::path& path,
+                       const OctoMapOptions& o) {
   const double leaf = tree.getResolution();
   const double res = o.resolution_m.value_or(leaf);
   RAMPART_THROW_IF(!(std::isfinite(res) && res > 0), SourceLocation{"--resolution"},
@@ -121,14 +122,16 @@ ElevationMap Rasterise(const Tree& tree, const std::filesystem::path& path, cons
     if (z < zlo || z > zhi) continue;
     const double half = it.getSize() / 2;
     const float top = static_cast<float>(z + half);
-    // every map cell whose centre lies under the voxel's footprint; a voxel smaller than a cell marks
-    // the cell containing its centre
+    // every map cell whose centre lies under the voxel's footprint; a voxel smaller than a cell
+    // marks the cell containing its centre
     Index amin, bmax;
     if (2 * half < res) {
       amin = bmax = map.UncheckedIndexAt(Position2(it.getX(), it.getY()));
     } else {
-      amin = map.UncheckedIndexAt(Position2(it.getX() - half + res / 2, it.getY() - half + res / 2));
-      bmax = map.UncheckedIndexAt(Position2(it.getX() + half - res / 2, it.getY() + half - res / 2));
+      amin =
+          map.UncheckedIndexAt(Position2(it.getX() - half + res / 2, it.getY() - half + res / 2));
+      bmax =
+          map.UncheckedIndexAt(Position2(it.getX() + half - res / 2, it.getY() + half - res / 2));
     }
     amin = amin.max(Index(0, 0));
     bmax = bmax.min(Index(map.size_x() - 1, map.size_y() - 1));
@@ -147,7 +150,8 @@ ElevationMap Rasterise(const Tree& tree, const std::filesystem::path& path, cons
 ElevationMap ReadOctoMap(const std::filesystem::path& path, const OctoMapOptions& options) {
   std::unique_ptr<octomap::AbstractOccupancyOcTree> tree = ReadTree(path);
   if (auto* t = dynamic_cast<octomap::OcTree*>(tree.get())) return Rasterise(*t, path, options);
-  if (auto* t = dynamic_cast<octomap::ColorOcTree*>(tree.get())) return Rasterise(*t, path, options);
+  if (auto* t = dynamic_cast<octomap::ColorOcTree*>(tree.get()))
+    return Rasterise(*t, path, options);
   RAMPART_THROW(SourceLocation{path.string()}, "unsupported OctoMap tree type '{}'",
                 tree->getTreeType());
 }

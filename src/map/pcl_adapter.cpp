@@ -14,8 +14,8 @@
 #include <Eigen/Geometry>
 #include <cstdlib>
 
-#include "rampart/common/error.hpp"
 #include "map/cloud_header_internal.hpp"
+#include "rampart/common/error.hpp"
 #include "rampart/common/file.hpp"
 
 namespace rampart::map {
@@ -96,7 +96,8 @@ FloorFit LevelFloor(PointCloud& cloud, const LevelOptions& options) {
 
   // RANSAC: largest plane first; the floor is the largest one that is not a wall. Remove each
   // candidate's inliers and retry a few times if the largest plane is near vertical.
-  std::srand(static_cast<unsigned>(options.seed));  // PCL's SAC uses rand(); seed it for repeatability
+  std::srand(
+      static_cast<unsigned>(options.seed));  // PCL's SAC uses rand(); seed it for repeatability
   pcl::SACSegmentation<pcl::PointXYZ> seg;
   seg.setOptimizeCoefficients(true);
   seg.setModelType(pcl::SACMODEL_PLANE);
@@ -104,8 +105,8 @@ FloorFit LevelFloor(PointCloud& cloud, const LevelOptions& options) {
   seg.setDistanceThreshold(options.distance_threshold_m);
   seg.setMaxIterations(options.max_iterations);
 
-  // a camera looks roughly level: "up" is -y in a camera frame (y down), +z in a world frame. We accept
-  // the largest plane whose normal is within 45° of either guess' axis line.
+  // a camera looks roughly level: "up" is -y in a camera frame (y down), +z in a world frame. We
+  // accept the largest plane whose normal is within 45° of either guess' axis line.
   const std::size_t n_total = pcl_cloud->size();
   auto remaining = pcl_cloud;
   for (int attempt = 0; attempt < 5 && remaining->size() >= 3; ++attempt) {

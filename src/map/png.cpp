@@ -25,8 +25,9 @@ RgbImage::RgbImage(int w, int h, std::uint8_t r, std::uint8_t g, std::uint8_t b)
 
 namespace {
 
-// libpng reports errors through a callback that must not return; we longjmp back to the setjmp in the
-// reading function, which holds only trivially-destructible state between setjmp and the read calls.
+// libpng reports errors through a callback that must not return; we longjmp back to the setjmp in
+// the reading function, which holds only trivially-destructible state between setjmp and the read
+// calls.
 struct ErrorState {
   char message[256] = {0};
 };
@@ -49,8 +50,8 @@ enum class Want { kGray16, kRgb8 };
 
 // Decodes into `out16` or `out8`, already sized by the caller's lambda once the header is known.
 // Returns an empty string on success, the problem otherwise.
-std::string Decode(std::FILE* fp, Want want, int* width, int* height, std::vector<std::uint16_t>* out16,
-                   std::vector<std::uint8_t>* out8) {
+std::string Decode(std::FILE* fp, Want want, int* width, int* height,
+                   std::vector<std::uint16_t>* out16, std::vector<std::uint8_t>* out8) {
   png_byte sig[8];
   if (std::fread(sig, 1, 8, fp) != 8 || png_sig_cmp(sig, 0, 8) != 0) {
     return "not a PNG file (bad signature)";
@@ -91,7 +92,8 @@ std::string Decode(std::FILE* fp, Want want, int* width, int* height, std::vecto
     if (color == PNG_COLOR_TYPE_GRAY_ALPHA) png_set_strip_alpha(png);
     if (depth < 8) png_set_expand_gray_1_2_4_to_8(png);
     if (depth <= 8) png_set_expand_16(png);
-    if constexpr (std::endian::native == std::endian::little) png_set_swap(png);  // PNG is big-endian
+    if constexpr (std::endian::native == std::endian::little)
+      png_set_swap(png);  // PNG is big-endian
   } else {
     if (depth == 16) png_set_strip_16(png);
     if (color == PNG_COLOR_TYPE_PALETTE) png_set_palette_to_rgb(png);
@@ -112,7 +114,8 @@ std::string Decode(std::FILE* fp, Want want, int* width, int* height, std::vecto
     }
   } else {
     out8->assign(static_cast<std::size_t>(w) * h * 3, 0);
-    for (png_uint_32 y = 0; y < h; ++y) (*rows)[y] = out8->data() + static_cast<std::size_t>(y) * w * 3;
+    for (png_uint_32 y = 0; y < h; ++y)
+      (*rows)[y] = out8->data() + static_cast<std::size_t>(y) * w * 3;
   }
   png_read_image(png, rows->data());
   png_read_end(png, nullptr);
@@ -131,7 +134,8 @@ FilePtr OpenForReading(const std::filesystem::path& path) {
 std::string Encode(std::FILE* fp, int width, int height, int bit_depth, int color_type,
                    const std::uint8_t* data, std::size_t row_bytes, bool swap16) {
   ErrorState state;
-  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &state, OnPngError, OnPngWarning);
+  png_structp png =
+      png_create_write_struct(PNG_LIBPNG_VER_STRING, &state, OnPngError, OnPngWarning);
   if (!png) return "out of memory";
   png_infop info = png_create_info_struct(png);
   if (!info) {
@@ -156,8 +160,8 @@ std::string Encode(std::FILE* fp, int width, int height, int bit_depth, int colo
   return {};
 }
 
-void WritePng(const std::filesystem::path& path, int width, int height, int bit_depth, int color_type,
-              const std::uint8_t* data, std::size_t row_bytes, bool swap16) {
+void WritePng(const std::filesystem::path& path, int width, int height, int bit_depth,
+              int color_type, const std::uint8_t* data, std::size_t row_bytes, bool swap16) {
   RAMPART_THROW_IF(width <= 0 || height <= 0, SourceLocation{path.string()},
                    "cannot write an empty {} x {} image", width, height);
   AtomicFile file(path);
@@ -188,7 +192,8 @@ Gray16Image ReadPngGray16(const std::filesystem::path& path) {
 RgbImage ReadPngRgb(const std::filesystem::path& path) {
   FilePtr fp = OpenForReading(path);
   RgbImage img;
-  const std::string problem = Decode(fp.get(), Want::kRgb8, &img.width, &img.height, nullptr, &img.rgb);
+  const std::string problem =
+      Decode(fp.get(), Want::kRgb8, &img.width, &img.height, nullptr, &img.rgb);
   RAMPART_THROW_IF(!problem.empty(), SourceLocation{path.string()}, "{}", problem);
   return img;
 }

@@ -48,7 +48,8 @@ ElevationMap GridPointCloud(std::span<const Eigen::Vector3f> points, const Cloud
     hi = hi.cwiseMax(p.head<2>().cast<double>());
   }
   RAMPART_THROW_IF(s.points_used == 0, SourceLocation{"point cloud"},
-                   "no finite point within the z crop [{}, {}] (of {} points)", zlo, zhi, s.points_in);
+                   "no finite point within the z crop [{}, {}] (of {} points)", zlo, zhi,
+                   s.points_in);
 
   // align the grid to whole cells so maps of overlapping clouds share cell boundaries
   const double r = o.resolution_m;

@@ -1,10 +1,10 @@
-// A 5 x 7 bitmap font for labels in rendered pictures (legends, scale bars, ids). Glyphs are drawn as
-// seven rows of five characters, '#' for ink, so they can be read and checked in the source.
-#include "rampart/viz/canvas.hpp"
-
+// A 5 x 7 bitmap font for labels in rendered pictures (legends, scale bars, ids). Glyphs are drawn
+// as seven rows of five characters, '#' for ink, so they can be read and checked in the source.
 #include <array>
 #include <cctype>
 #include <string_view>
+
+#include "rampart/viz/canvas.hpp"
 
 namespace rampart::viz {
 
@@ -80,7 +80,9 @@ const Glyph* Find(char c) {
 
 }  // namespace
 
-int TextWidth(std::string_view text, int scale) { return static_cast<int>(text.size()) * 6 * scale; }
+int TextWidth(std::string_view text, int scale) {
+  return static_cast<int>(text.size()) * 6 * scale;
+}
 
 void DrawText(map::RgbImage& img, int x, int y, std::string_view text, Rgb color, int scale) {
   for (char c : text) {

@@ -45,11 +45,12 @@ map::RgbImage RenderElevationMap(const map::ElevationMap& m, const MapRenderOpti
 
   const int longest = std::max(m.size_x(), m.size_y());
   const int ppc = o.pixels_per_cell.value_or(std::clamp(1000 / std::max(1, longest), 1, 32));
-  RAMPART_THROW_IF(ppc < 1 || ppc > 64, SourceLocation{"pixels per cell"}, "must be in 1..64, got {}",
-                   ppc);
+  RAMPART_THROW_IF(ppc < 1 || ppc > 64, SourceLocation{"pixels per cell"},
+                   "must be in 1..64, got {}", ppc);
   const int map_w = m.size_x() * ppc, map_h = m.size_y() * ppc;
   const int width = kMargin + map_w + kMargin + (o.legend ? kLegendWidth : 0);
-  const int height = kMargin + std::max(map_h, o.legend ? 160 : 0) + (o.scale_bar ? kBottomBand : kMargin);
+  const int height =
+      kMargin + std::max(map_h, o.legend ? 160 : 0) + (o.scale_bar ? kBottomBand : kMargin);
   map::RgbImage img(width, height, 255, 255, 255);
 
   MapFrame frame;
@@ -136,7 +137,8 @@ map::RgbImage RenderElevationMap(const map::ElevationMap& m, const MapRenderOpti
     FillRect(img, kMargin, by - 4, 2, 13, kBlack);
     FillRect(img, kMargin + bar_px - 2, by - 4, 2, 13, kBlack);
     DrawText(img, kMargin + bar_px + 8, by - 1, FormatLength(bar_m), kBlack);
-    const std::string info = fmt::format("{} x {} cells, {:g} cm", m.size_x(), m.size_y(), res * 100);
+    const std::string info =
+        fmt::format("{} x {} cells, {:g} cm", m.size_x(), m.size_y(), res * 100);
     const int ix = std::max(kMargin + bar_px + 80, kMargin + map_w - TextWidth(info));
     DrawText(img, ix, by - 1, info, kBlack);
   }

@@ -1,4 +1,5 @@
-// `rampart map …` as a user runs it: outputs, exit codes, messages, and no partial files on failure.
+// `rampart map …` as a user runs it: outputs, exit codes, messages, and no partial files on
+// failure.
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -19,7 +20,8 @@ using testing::RunCli;
 fs::path Real(const std::string& name) { return testing::SourceDir() / "data" / "real" / name; }
 
 bool DirHoldsOnly(const fs::path& dir, std::size_t n) {
-  return static_cast<std::size_t>(std::distance(fs::directory_iterator(dir), fs::directory_iterator())) == n;
+  return static_cast<std::size_t>(
+             std::distance(fs::directory_iterator(dir), fs::directory_iterator())) == n;
 }
 
 TEST(MapCli, HelpExplainsEveryCommand) {
@@ -28,7 +30,8 @@ TEST(MapCli, HelpExplainsEveryCommand) {
   EXPECT_NE(r.out.find("map"), std::string::npos);
   const auto c = RunCli({"map", "convert", "--help"});
   EXPECT_EQ(c.exit_code, 0);
-  for (const char* flag : {"--resolution", "--z-min", "--z-max", "--level-floor", "--cell-height"}) {
+  for (const char* flag :
+       {"--resolution", "--z-min", "--z-max", "--level-floor", "--cell-height"}) {
     EXPECT_NE(c.out.find(flag), std::string::npos) << flag;
   }
 }
@@ -36,9 +39,8 @@ TEST(MapCli, HelpExplainsEveryCommand) {
 #if RAMPART_WITH_OCTOMAP
 TEST(MapCli, ConvertsTheOfficeOctoMapAndRendersIt) {
   const fs::path dir = testing::TempDir();
-  const auto conv =
-      RunCli({"map", "convert", Real("freiburg1_360.bt").string(), (dir / "office.yaml").string(),
-              "--z-max", "2.0"});
+  const auto conv = RunCli({"map", "convert", Real("freiburg1_360.bt").string(),
+                            (dir / "office.yaml").string(), "--z-max", "2.0"});
   ASSERT_EQ(conv.exit_code, 0) << conv.err;
   EXPECT_NE(conv.out.find("wrote"), std::string::npos);
   const map::ElevationMap m = map::ReadNativeMap(dir / "office.yaml");
@@ -51,7 +53,8 @@ TEST(MapCli, ConvertsTheOfficeOctoMapAndRendersIt) {
   EXPECT_EQ(j.at("size")[0].get<int>(), m.size_x());
   EXPECT_LE(j.at("height_max_m").get<double>(), 2.05);
 
-  const auto render = RunCli({"map", "render", (dir / "office.yaml").string(), (dir / "pic.png").string()});
+  const auto render =
+      RunCli({"map", "render", (dir / "office.yaml").string(), (dir / "pic.png").string()});
   ASSERT_EQ(render.exit_code, 0) << render.err;
   const map::RgbImage pic = map::ReadPngRgb(dir / "pic.png");
   EXPECT_GT(pic.width, m.size_x());
@@ -84,10 +87,12 @@ TEST(MapCli, CorruptInputsLeaveNoOutputBehind) {
   WriteFileAtomically(dir / "cut.bt", bt.substr(0, bt.size() / 3));
   const std::string pcd = ReadFileToString(Real("room_scan1.pcd"));
   WriteFileAtomically(dir / "cut.pcd", pcd.substr(0, pcd.size() / 2));
-  WriteFileAtomically(dir / "bad.ply", "ply\nformat ascii 1.0\nelement vertex 5\nproperty float x\n"
-                                       "property float y\nproperty float z\nend_header\n1 2 3\n4 5\n");
-  WriteFileAtomically(dir / "garbage.bt", "# Octomap OcTree binary file\nid OcTree\nsize 99\nres 0.1\n"
-                                          "data\n\x01\x02\x03");
+  WriteFileAtomically(dir / "bad.ply",
+                      "ply\nformat ascii 1.0\nelement vertex 5\nproperty float x\n"
+                      "property float y\nproperty float z\nend_header\n1 2 3\n4 5\n");
+  WriteFileAtomically(dir / "garbage.bt",
+                      "# Octomap OcTree binary file\nid OcTree\nsize 99\nres 0.1\n"
+                      "data\n\x01\x02\x03");
   for (const char* name : {"cut.bt", "cut.pcd", "bad.ply", "garbage.bt"}) {
     const auto r = RunCli({"map", "convert", (dir / name).string(), (out / "m.yaml").string()});
     const bool needs_adapter = std::string(name).find(".bt") != std::string::npos

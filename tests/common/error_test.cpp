@@ -19,7 +19,9 @@ TEST(InputError, OmitsUnknownParts) {
 }
 
 TEST(ErrorMacros, ThrowIfFormatsTheMessage) {
-  auto f = [](int n) { RAMPART_THROW_IF(n < 0, SourceLocation{"--count"}, "must be >= 0, got {}", n); };
+  auto f = [](int n) {
+    RAMPART_THROW_IF(n < 0, SourceLocation{"--count"}, "must be >= 0, got {}", n);
+  };
   EXPECT_NO_THROW(f(1));
   try {
     f(-4);

@@ -27,7 +27,8 @@ TEST(AtomicFile, ReplacesTheTargetOnCommit) {
   WriteFileAtomically(target, "first");
   WriteFileAtomically(target, "second");
   EXPECT_EQ(ReadFileToString(target), "second");
-  EXPECT_EQ(std::distance(fs::directory_iterator(target.parent_path()), fs::directory_iterator()), 1);
+  EXPECT_EQ(std::distance(fs::directory_iterator(target.parent_path()), fs::directory_iterator()),
+            1);
 }
 
 TEST(AtomicFile, AFailingWriterLeavesTheOldFile) {

@@ -43,7 +43,9 @@ TEST(YamlFile, ReportsSyntaxErrorsWithTheirLine) {
 
 TEST(YamlFile, RejectsUnknownKeysListingTheKnownOnes) {
   const YamlFile dut = YamlFile::Parse("image: a.png\nresolutoin: 1\n", "m.yaml");
-  EXPECT_EQ(ErrorOf([&] { dut.RejectUnknownKeys(dut.root(), {"image", "resolution"}); }),
+  EXPECT_EQ(ErrorOf([&] {
+              dut.RejectUnknownKeys(dut.root(), {"image", "resolution"});
+            }),
             "m.yaml:2:1: unknown field 'resolutoin' (expected one of: image, resolution)");
 }
 

@@ -30,7 +30,8 @@ TEST(ElevationMap, ConvertsBetweenIndicesAndPositions) {
   EXPECT_FALSE(dut.IndexAt(Position2(0.99, 0.0)).has_value());
   EXPECT_TRUE(dut.CellCenter(Index(3, 2)).isApprox(Position2(1.35, -0.25)));
   for (int iy = 0; iy < 5; ++iy) {
-    for (int ix = 0; ix < 10; ++ix) EXPECT_TRUE((*dut.IndexAt(dut.CellCenter(Index(ix, iy))) == Index(ix, iy)).all());
+    for (int ix = 0; ix < 10; ++ix)
+      EXPECT_TRUE((*dut.IndexAt(dut.CellCenter(Index(ix, iy))) == Index(ix, iy)).all());
   }
   EXPECT_EQ(dut.LinearIndex(3, 2), 23u);
 }

@@ -32,8 +32,8 @@ TEST(RotatedGridSampler, GatherAtCellsEqualsPointLookupsAtEveryYaw) {
           EXPECT_TRUE(std::isnan(fast[i]));
         } else {
           // the same cell is read, except where a sample lies within rounding of a cell edge
-          const Position2 p = map.CellCenter(anchor) + Pose2(0, 0, yaw) * grid.CellCenter(i % grid.nx,
-                                                                                           i / grid.nx);
+          const Position2 p =
+              map.CellCenter(anchor) + Pose2(0, 0, yaw) * grid.CellCenter(i % grid.nx, i / grid.nx);
           const Eigen::Vector2d f = (p - map.origin()) / map.resolution();
           const bool on_edge = std::abs(f.x() - std::round(f.x())) < 1e-9 ||
                                std::abs(f.y() - std::round(f.y())) < 1e-9;
@@ -79,7 +79,8 @@ TEST(RotatedGridSampler, SamplesOutsideTheMapAreUnknown) {
 TEST(RotatedGridSampler, BilinearSamplesFollowASlope) {
   ElevationMap map(40, 40, 0.05);
   for (int iy = 0; iy < 40; ++iy) {
-    for (int ix = 0; ix < 40; ++ix) map.at(ix, iy) = static_cast<float>(map.CellCenter(Index(ix, iy)).x());
+    for (int ix = 0; ix < 40; ++ix)
+      map.at(ix, iy) = static_cast<float>(map.CellCenter(Index(ix, iy)).x());
   }
   const RotatedGridSampler dut(map, SampleGrid::Centered(3, 3, 0.2), kPi / 6);
   std::vector<float> out(9);

@@ -1,5 +1,3 @@
-#include "rampart/map/io.hpp"
-
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -7,6 +5,7 @@
 #include "rampart/common/error.hpp"
 #include "rampart/common/file.hpp"
 #include "rampart/common/random.hpp"
+#include "rampart/map/io.hpp"
 #include "rampart/map/png.hpp"
 #include "support/test_support.hpp"
 
@@ -114,8 +113,9 @@ TEST_F(NativeMapBadInput, NamesAWrongTypedFieldWithItsLine) {
 TEST_F(NativeMapBadInput, RejectsANonPositiveResolution) {
   const fs::path p =
       Yaml("image: good.png\nresolution: -0.1\norigin: [0, 0]\nheight_min: 0\nheight_max: 1\n");
-  EXPECT_EQ(ErrorOf(p), p.string() +
-                            ":2:13: resolution must be a positive number of metres per cell, got -0.1");
+  EXPECT_EQ(
+      ErrorOf(p),
+      p.string() + ":2:13: resolution must be a positive number of metres per cell, got -0.1");
   const fs::path z =
       Yaml("image: good.png\nresolution: 0\norigin: [0, 0]\nheight_min: 0\nheight_max: 1\n");
   EXPECT_NE(ErrorOf(z).find("resolution must be a positive"), std::string::npos);
@@ -183,7 +183,8 @@ TEST_F(NativeMapBadInput, RejectsAHeaderClaimingAnAbsurdSize) {
       Yaml("image: huge.png\nresolution: 0.1\norigin: [0, 0]\nheight_min: 0\nheight_max: 1\n");
   const std::string e = ErrorOf(p);
   EXPECT_EQ(e.rfind((dir_ / "huge.png").string() + ":", 0), 0u) << e;
-  EXPECT_TRUE(e.find("too large") != std::string::npos || e.find("corrupt") != std::string::npos) << e;
+  EXPECT_TRUE(e.find("too large") != std::string::npos || e.find("corrupt") != std::string::npos)
+      << e;
 }
 
 TEST_F(NativeMapBadInput, RejectsAMapThatIsAllUnknown) {

@@ -1,5 +1,6 @@
-// The PCL adapter's reading of PCD and PLY files, and the header checks that keep PCL's readers from
-// crashing on bad files (each case below was a crash found by fuzz/map_pcd_fuzz.cpp or map_ply_fuzz.cpp).
+// The PCL adapter's reading of PCD and PLY files, and the header checks that keep PCL's readers
+// from crashing on bad files (each case below was a crash found by fuzz/map_pcd_fuzz.cpp or
+// map_ply_fuzz.cpp).
 #include "rampart/map/pcl_adapter.hpp"
 
 #include <gtest/gtest.h>
@@ -15,7 +16,8 @@ namespace {
 namespace fs = std::filesystem;
 
 const char* kPcdHeader =
-    "# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 3\nHEIGHT 1\n"
+    "# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 3\nHEIGHT "
+    "1\n"
     "VIEWPOINT 0 0 0 1 0 0 0\nPOINTS 3\n";
 
 TEST(PclAdapter, ReadsAnAsciiPcd) {
@@ -28,9 +30,10 @@ TEST(PclAdapter, ReadsAnAsciiPcd) {
 
 TEST(PclAdapter, ReadsAnAsciiPly) {
   const fs::path p = testing::TempDir() / "tri.ply";
-  WriteFileAtomically(p,
-                      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
-                      "property float z\nend_header\n0 0 0\n1 0 0\n0 1 0.5\n");
+  WriteFileAtomically(
+      p,
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+      "property float z\nend_header\n0 0 0\n1 0 0\n0 1 0.5\n");
   const PointCloud dut = ReadPointCloud(p);
   ASSERT_EQ(dut.size(), 3u);
   EXPECT_FLOAT_EQ(dut[1].x(), 1.0f);
@@ -52,7 +55,8 @@ TEST(CloudHeader, RejectsWhatCrashedPcl) {
   EXPECT_EQ(CheckPcdHeader(""), "empty file");
   EXPECT_EQ(CheckPcdHeader(" \n" + std::string(kPcdHeader) + "DATA ascii\n0 0 0\n1 0 0\n0 1 0\n"),
             "blank or indented line in the header");
-  EXPECT_EQ(CheckPcdHeader("\v\n" + std::string(kPcdHeader)), "blank or indented line in the header");
+  EXPECT_EQ(CheckPcdHeader("\v\n" + std::string(kPcdHeader)),
+            "blank or indented line in the header");
   EXPECT_EQ(CheckPcdHeader(std::string(kPcdHeader) + "DATA ascii\n0 0 0\n1 0 0\n0 1\n"),
             "point 3 has 2 values, the header promises 3");
   EXPECT_EQ(CheckPcdHeader(std::string(kPcdHeader) + "DATA ascii\n0 0 0\n1 0 0\n"),
@@ -76,8 +80,9 @@ TEST(CloudHeader, ChecksPlyHeaders) {
   EXPECT_EQ(CheckPlyHeader(head + std::string(10, '\0')),
             "truncated: 10 bytes of binary data, the header promises at least 24");
   EXPECT_EQ(CheckPlyHeader("plyyply\n&"), "not a PLY file (expected 'ply' on the first line)");
-  EXPECT_EQ(CheckPlyHeader("ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nend_header\n1\n"),
-            "the vertices have no x, y, z properties");
+  EXPECT_EQ(
+      CheckPlyHeader("ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nend_header\n1\n"),
+      "the vertices have no x, y, z properties");
   EXPECT_EQ(CheckPlyHeader("ply\nformat ascii 1.0\nelement vertex 1\n"),
             "the header has no end_header line");
 }

@@ -22,7 +22,8 @@ TEST(GridPointCloud, HighestRuleTakesTheTopPoint) {
 }
 
 TEST(GridPointCloud, LowestClusterRuleIgnoresOverhangsAndSparseNoise) {
-  // a floor cell under a desk: five floor points, four desk-top points 0.75 m above, one stray point
+  // a floor cell under a desk: five floor points, four desk-top points 0.75 m above, one stray
+  // point
   PointCloud cloud;
   for (int i = 0; i < 5; ++i) cloud.emplace_back(0.005f + 0.002f * i, 0.01f, 0.001f * i);
   for (int i = 0; i < 4; ++i) cloud.emplace_back(0.01f, 0.005f + 0.002f * i, 0.75f);
@@ -37,8 +38,11 @@ TEST(GridPointCloud, LowestClusterRuleIgnoresOverhangsAndSparseNoise) {
 }
 
 TEST(GridPointCloud, SparseCellsStayUnknown) {
-  const PointCloud cloud{{0.01f, 0.01f, 0.0f}, {0.011f, 0.01f, 0.0f}, {0.05f, 0.01f, 0.2f},
-                         {0.051f, 0.01f, 0.2f}, {0.052f, 0.01f, 0.2f}};
+  const PointCloud cloud{{0.01f, 0.01f, 0.0f},
+                         {0.011f, 0.01f, 0.0f},
+                         {0.05f, 0.01f, 0.2f},
+                         {0.051f, 0.01f, 0.2f},
+                         {0.052f, 0.01f, 0.2f}};
   CloudGridOptions o;
   o.resolution_m = 0.02;
   o.min_points_per_cell = 3;
@@ -49,7 +53,8 @@ TEST(GridPointCloud, SparseCellsStayUnknown) {
 
 TEST(GridPointCloud, CropsByHeightAndSkipsNonFinitePoints) {
   const float nan = std::numeric_limits<float>::quiet_NaN();
-  const PointCloud cloud{{0.0f, 0.0f, 0.1f}, {0.0f, 0.0f, 2.5f}, {nan, 0.0f, 0.0f}, {1.0f, 1.0f, 3.0f}};
+  const PointCloud cloud{
+      {0.0f, 0.0f, 0.1f}, {0.0f, 0.0f, 2.5f}, {nan, 0.0f, 0.0f}, {1.0f, 1.0f, 3.0f}};
   CloudGridOptions o;
   o.resolution_m = 0.1;
   o.min_points_per_cell = 1;

@@ -36,7 +36,8 @@ double ModeIn(const ElevationMap& m, double lo, double hi) {
     if (std::isnan(h) || h < lo || h >= hi) continue;
     ++counts[static_cast<int>((h - lo) / 0.01)];
   }
-  const int best = static_cast<int>(std::max_element(counts.begin(), counts.end()) - counts.begin());
+  const int best =
+      static_cast<int>(std::max_element(counts.begin(), counts.end()) - counts.begin());
   return lo + (best + 0.5) * 0.01;
 }
 
@@ -137,7 +138,8 @@ TEST(RealOfficeFrame, LevelledFloorIsFlatAtZero) {
   const ElevationMap dut = LoadMap(Real("office1.pcd"), o);
   EXPECT_NEAR(ModeIn(dut, -0.3, 0.3), 0.0, 0.02);
   // The Kinect's depth is quantised (steps of 4-8 cm at the 3-5 m this floor is seen from), so the
-  // levelled floor comes in layers about 7 cm apart; flat means no tilt and residuals of that order.
+  // levelled floor comes in layers about 7 cm apart; flat means no tilt and residuals of that
+  // order.
   const PlaneFit fit = FitPlane(dut, -0.1, 0.1);
   EXPECT_GT(fit.cells, 5000u);
   EXPECT_LT(fit.tilt_rad, 0.02) << "tilt " << fit.tilt_rad << " rad";

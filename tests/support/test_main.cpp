@@ -1,5 +1,6 @@
-// main() for every rampart test binary: logging goes through a sink that counts warnings, and a listener
-// fails any test that logged a warning it did not declare with rampart::testing::ExpectWarnings.
+// main() for every rampart test binary: logging goes through a sink that counts warnings, and a
+// listener fails any test that logged a warning it did not declare with
+// rampart::testing::ExpectWarnings.
 #include <gtest/gtest.h>
 #include <spdlog/sinks/base_sink.h>
 #include <spdlog/sinks/stdout_color_sinks.h>
@@ -40,7 +41,8 @@ int main(int argc, char** argv) {
   ::testing::InitGoogleTest(&argc, argv);
   auto stderr_sink = std::make_shared<spdlog::sinks::stderr_color_sink_mt>();
   auto counting = std::make_shared<CountingSink>();
-  auto logger = std::make_shared<spdlog::logger>("rampart", spdlog::sinks_init_list{stderr_sink, counting});
+  auto logger =
+      std::make_shared<spdlog::logger>("rampart", spdlog::sinks_init_list{stderr_sink, counting});
   logger->set_level(spdlog::level::info);
   spdlog::register_logger(logger);
   spdlog::set_default_logger(logger);

@@ -1,10 +1,10 @@
 // Helpers shared by rampart's tests.
 #pragma once
 
+#include <spdlog/spdlog.h>
+
 #include <filesystem>
 #include <string>
-
-#include <spdlog/spdlog.h>
 
 namespace rampart::testing {
 
@@ -14,8 +14,8 @@ std::filesystem::path SourceDir();
 std::filesystem::path TempDir();
 
 /**
- * Declares, for the scope of the object, that the test expects warnings: the listener in test_main.cpp
- * otherwise fails any test that logs at warning level or above.
+ * Declares, for the scope of the object, that the test expects warnings: the listener in
+ * test_main.cpp otherwise fails any test that logs at warning level or above.
  */
 class ExpectWarnings {
  public:

@@ -1,8 +1,9 @@
 /** @file
  * Errors, in the three tiers of Drake's drake_assert.h:
  *
- *  - bad user input (a file, a flag, a spec) throws rampart::InputError, whose message names the source
- *    (file), the line and column when known, and what was expected. Use RAMPART_THROW_IF / RAMPART_THROW.
+ *  - bad user input (a file, a flag, a spec) throws rampart::InputError, whose message names the
+ * source (file), the line and column when known, and what was expected. Use RAMPART_THROW_IF /
+ * RAMPART_THROW.
  *  - an invariant of rampart's own code that must hold in every build: RAMPART_DEMAND(cond), which
  *    throws rampart::InternalError (a bug in rampart, never the user's fault).
  *  - a debug-only check on a hot path: RAMPART_ASSERT(cond), compiled out when NDEBUG is defined.
@@ -62,16 +63,17 @@ namespace internal {
 #define RAMPART_THROW(where, ...) throw ::rampart::InputError((where), ::fmt::format(__VA_ARGS__))
 
 /** Throws rampart::InputError at @p where when @p cond holds. */
-#define RAMPART_THROW_IF(cond, where, ...)  \
-  do {                                      \
+#define RAMPART_THROW_IF(cond, where, ...)       \
+  do {                                           \
     if (cond) RAMPART_THROW(where, __VA_ARGS__); \
   } while (false)
 
 /** Always-on invariant check: throws rampart::InternalError naming the condition, file and line. */
-#define RAMPART_DEMAND(cond, ...)                                                          \
-  do {                                                                                     \
-    if (!(cond)) ::rampart::internal::ThrowInternal(#cond, __FILE__, __LINE__,             \
-                                                    ::fmt::format("" __VA_ARGS__));        \
+#define RAMPART_DEMAND(cond, ...)                                        \
+  do {                                                                   \
+    if (!(cond))                                                         \
+      ::rampart::internal::ThrowInternal(#cond, __FILE__, __LINE__,      \
+                                         ::fmt::format("" __VA_ARGS__)); \
   } while (false)
 
 #ifdef NDEBUG

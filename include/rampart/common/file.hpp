@@ -1,8 +1,8 @@
 /** @file
  * Files: reading whole files with clear errors, and writing outputs atomically.
  *
- * Every output rampart writes goes to a temporary file beside the target and is renamed over it only when
- * complete, so a failed or interrupted command never leaves a partial output behind.
+ * Every output rampart writes goes to a temporary file beside the target and is renamed over it
+ * only when complete, so a failed or interrupted command never leaves a partial output behind.
  */
 #pragma once
 
@@ -14,7 +14,8 @@
 
 namespace rampart {
 
-/** Reads a whole file. @throws InputError naming the file if it is missing, a directory or unreadable. */
+/** Reads a whole file. @throws InputError naming the file if it is missing, a directory or
+ * unreadable. */
 std::string ReadFileToString(const std::filesystem::path& path);
 
 /** Throws InputError naming @p path unless it exists and is a regular file. */
@@ -24,8 +25,9 @@ void RequireRegularFile(const std::filesystem::path& path);
 std::string LowerExtension(const std::filesystem::path& path);
 
 /**
- * A temporary file that becomes @p target on Commit(). If Commit() is never called (an exception, an
- * early return) the destructor removes the temporary. The parent directory is created if missing.
+ * A temporary file that becomes @p target on Commit(). If Commit() is never called (an exception,
+ * an early return) the destructor removes the temporary. The parent directory is created if
+ * missing.
  *
  * @code
  *   AtomicFile out(path);

@@ -1,6 +1,7 @@
 /** @file
- * Planar geometry in the world frame: positions in metres, angles in radians, counter-clockwise positive,
- * yaw measured from the world +x axis. Semantic aliases follow grid_map (Position, Length).
+ * Planar geometry in the world frame: positions in metres, angles in radians, counter-clockwise
+ * positive, yaw measured from the world +x axis. Semantic aliases follow grid_map (Position,
+ * Length).
  */
 #pragma once
 
@@ -29,8 +30,8 @@ inline double WrapAngle(double angle_rad) {
 inline double AngleDifference(double a_rad, double b_rad) { return WrapAngle(a_rad - b_rad); }
 
 /**
- * A rigid transform in SE(2): rotation by yaw_rad then translation by (x_m, y_m). As a pose it places a
- * body frame in the world: p_world = pose * p_body.
+ * A rigid transform in SE(2): rotation by yaw_rad then translation by (x_m, y_m). As a pose it
+ * places a body frame in the world: p_world = pose * p_body.
  */
 class Pose2 {
  public:

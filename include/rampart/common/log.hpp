@@ -1,8 +1,8 @@
 /** @file
  * Logging (spdlog) to stderr, and a progress line for long work.
  *
- * stdout is for results (a verdict, a table, JSON); everything else — warnings, progress, diagnostics —
- * goes to stderr so that scripts can pipe stdout.
+ * stdout is for results (a verdict, a table, JSON); everything else — warnings, progress,
+ * diagnostics — goes to stderr so that scripts can pipe stdout.
  */
 #pragma once
 
@@ -20,8 +20,9 @@ enum class Verbosity { kQuiet, kNormal, kVerbose };
 void SetupLogging(Verbosity verbosity);
 
 /**
- * A progress line on stderr, "label: 42% (420/1000)", redrawn in place on a terminal and printed at most
- * every few seconds otherwise. Silent when logging is quiet. Finish() (or the destructor) ends the line.
+ * A progress line on stderr, "label: 42% (420/1000)", redrawn in place on a terminal and printed at
+ * most every few seconds otherwise. Silent when logging is quiet. Finish() (or the destructor) ends
+ * the line.
  */
 class Progress {
  public:

@@ -1,9 +1,10 @@
 /** @file
- * A seeded random number generator whose streams are identical on every platform and standard library.
+ * A seeded random number generator whose streams are identical on every platform and standard
+ * library.
  *
- * std::normal_distribution and friends are implementation-defined, so a simulation that used them would
- * not replay bit for bit elsewhere. Rng draws from std::mt19937_64 (whose output the standard fixes) and
- * implements its own distributions.
+ * std::normal_distribution and friends are implementation-defined, so a simulation that used them
+ * would not replay bit for bit elsewhere. Rng draws from std::mt19937_64 (whose output the standard
+ * fixes) and implements its own distributions.
  */
 #pragma once
 
@@ -31,8 +32,8 @@ class Rng {
   /** True with probability @p p. */
   bool Bernoulli(double p) { return Uniform01() < p; }
 
-  /** An independent generator for a named sub-stream, so that adding draws to one component does not
-   * shift the random numbers of another. */
+  /** An independent generator for a named sub-stream, so that adding draws to one component does
+   * not shift the random numbers of another. */
   Rng Fork(std::uint64_t stream_id);
 
   std::uint64_t NextU64() { return engine_(); }

@@ -1,7 +1,7 @@
 /** @file
- * Units. rampart works in SI: metres, radians, seconds, kilograms. Quantities carry their unit in their
- * name (height_m, yaw_rad) or doc comment; these helpers and literals convert at the boundaries
- * (files, flags, messages) so the core never sees millimetres or degrees.
+ * Units. rampart works in SI: metres, radians, seconds, kilograms. Quantities carry their unit in
+ * their name (height_m, yaw_rad) or doc comment; these helpers and literals convert at the
+ * boundaries (files, flags, messages) so the core never sees millimetres or degrees.
  */
 #pragma once
 
@@ -16,9 +16,13 @@ inline constexpr double MmToM(double mm) { return mm * 1e-3; }
 namespace literals {
 /** 80_mm == 0.08 (metres). */
 inline constexpr double operator""_mm(long double v) { return static_cast<double>(v) * 1e-3; }
-inline constexpr double operator""_mm(unsigned long long v) { return static_cast<double>(v) * 1e-3; }
+inline constexpr double operator""_mm(unsigned long long v) {
+  return static_cast<double>(v) * 1e-3;
+}
 inline constexpr double operator""_cm(long double v) { return static_cast<double>(v) * 1e-2; }
-inline constexpr double operator""_cm(unsigned long long v) { return static_cast<double>(v) * 1e-2; }
+inline constexpr double operator""_cm(unsigned long long v) {
+  return static_cast<double>(v) * 1e-2;
+}
 inline constexpr double operator""_m(long double v) { return static_cast<double>(v); }
 inline constexpr double operator""_m(unsigned long long v) { return static_cast<double>(v); }
 /** 45_deg == pi/4 (radians). */

@@ -33,7 +33,8 @@ constexpr const char* YamlTypeName() {
 
 class YamlFile {
  public:
-  /** Parses @p path. @throws InputError with line and column on a syntax error or a missing file. */
+  /** Parses @p path. @throws InputError with line and column on a syntax error or a missing file.
+   */
   static YamlFile Load(const std::filesystem::path& path);
   /** Parses text; @p source names it in messages. */
   static YamlFile Parse(const std::string& text, const std::string& source);
@@ -73,8 +74,8 @@ class YamlFile {
     try {
       return node.as<T>();
     } catch (const YAML::Exception&) {
-      RAMPART_THROW(Where(node), "field '{}' must be {}, got '{}'", what, internal::YamlTypeName<T>(),
-                    node.Scalar());
+      RAMPART_THROW(Where(node), "field '{}' must be {}, got '{}'", what,
+                    internal::YamlTypeName<T>(), node.Scalar());
     }
   }
 
@@ -99,7 +100,8 @@ class YamlFile {
   void RejectUnknownKeys(const YAML::Node& node, const std::vector<std::string>& allowed) const;
 
  private:
-  YamlFile(YAML::Node root, std::string source) : root_(std::move(root)), source_(std::move(source)) {}
+  YamlFile(YAML::Node root, std::string source)
+      : root_(std::move(root)), source_(std::move(source)) {}
   YAML::Node Child(const YAML::Node& node, const std::string& key) const;
 
   YAML::Node root_;

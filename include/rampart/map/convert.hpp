@@ -1,6 +1,8 @@
 /** @file
- * One entry point for every map file rampart reads, chosen by extension (target rampart::map_convert):
- * `.yaml` native maps, `.pcd`/`.ply` point clouds (PCL adapter), `.bt`/`.ot` OctoMaps (OctoMap adapter).
+ * One entry point for every map file rampart reads, chosen by extension (target
+ * rampart::map_convert):
+ * `.yaml` native maps, `.pcd`/`.ply` point clouds (PCL adapter), `.bt`/`.ot` OctoMaps (OctoMap
+ * adapter).
  */
 #pragma once
 
@@ -18,7 +20,7 @@ struct LoadOptions {
   std::optional<double> resolution_m;  ///< clouds: default 0.02 m; OctoMaps: default leaf size
   std::optional<double> z_min_m;
   std::optional<double> z_max_m;
-  bool level_floor = false;            ///< clouds: fit and level the dominant floor plane first
+  bool level_floor = false;  ///< clouds: fit and level the dominant floor plane first
   CellHeightRule rule = CellHeightRule::kLowestClusterTop;
   int min_points_per_cell = 3;
 };
@@ -27,8 +29,8 @@ struct LoadOptions {
 std::vector<std::string> SupportedMapExtensions();
 
 /**
- * Loads any supported map file. Options that do not apply to the format (e.g. --level-floor for a .yaml)
- * are rejected rather than ignored.
+ * Loads any supported map file. Options that do not apply to the format (e.g. --level-floor for a
+ * .yaml) are rejected rather than ignored.
  * @throws InputError naming the file for an unsupported extension or any problem of the reader.
  */
 ElevationMap LoadMap(const std::filesystem::path& path, const LoadOptions& options = {});

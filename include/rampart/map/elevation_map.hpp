@@ -2,9 +2,11 @@
  * ElevationMap: a 2.5D grid of heights, the map every other module of rampart reads.
  *
  * Frames and units (as grid_map_core, but with a lower-left origin as ROS map_server):
- *  - the map lies in the world's horizontal plane; heights are world z in metres; NaN means unknown;
- *  - cell (ix, iy) covers [origin.x + ix*res, origin.x + (ix+1)*res) × [origin.y + iy*res, …): ix grows
- *    along +x, iy along +y, and `origin` is the world position of the lower-left corner of cell (0, 0);
+ *  - the map lies in the world's horizontal plane; heights are world z in metres; NaN means
+ * unknown;
+ *  - cell (ix, iy) covers [origin.x + ix*res, origin.x + (ix+1)*res) × [origin.y + iy*res, …): ix
+ * grows along +x, iy along +y, and `origin` is the world position of the lower-left corner of cell
+ * (0, 0);
  *  - storage is row-major by iy: the linear index of (ix, iy) is iy * size_x + ix.
  *
  * Besides heights a map may carry named float layers of the same shape (e.g. kVarianceLayer,
@@ -38,10 +40,10 @@ inline constexpr const char* kCountLayer = "count";        ///< number of observ
 
 /** Summary statistics of the height layer. */
 struct HeightStats {
-  std::size_t cells = 0;    ///< all cells
-  std::size_t known = 0;    ///< cells with a finite height
-  float min_m = kUnknown;   ///< lowest known height, NaN if none
-  float max_m = kUnknown;   ///< highest known height, NaN if none
+  std::size_t cells = 0;   ///< all cells
+  std::size_t known = 0;   ///< cells with a finite height
+  float min_m = kUnknown;  ///< lowest known height, NaN if none
+  float max_m = kUnknown;  ///< highest known height, NaN if none
   double unknown_fraction() const { return cells ? 1.0 - double(known) / double(cells) : 1.0; }
 };
 
@@ -51,8 +53,8 @@ class ElevationMap {
   ElevationMap() = default;
   /**
    * A map of size_x × size_y cells, every height unknown.
-   * @throws InputError if resolution_m is not finite and positive, or a size is negative or so large
-   *         that the map would exceed 2^31 cells.
+   * @throws InputError if resolution_m is not finite and positive, or a size is negative or so
+   * large that the map would exceed 2^31 cells.
    */
   ElevationMap(int size_x, int size_y, double resolution_m, const Position2& origin_m = {0, 0});
 
@@ -89,7 +91,8 @@ class ElevationMap {
   }
   /** World position of the centre of cell @p index (defined outside the map too). */
   Position2 CellCenter(const Index& index) const {
-    return {origin_.x() + (index.x() + 0.5) * resolution_, origin_.y() + (index.y() + 0.5) * resolution_};
+    return {origin_.x() + (index.x() + 0.5) * resolution_,
+            origin_.y() + (index.y() + 0.5) * resolution_};
   }
   std::size_t LinearIndex(int ix, int iy) const {
     return static_cast<std::size_t>(iy) * size_x_ + ix;
@@ -108,9 +111,9 @@ class ElevationMap {
   /** Height of the cell containing @p p; NaN outside the map or where unknown. */
   float HeightNearest(const Position2& p) const;
   /**
-   * Bilinear interpolation between the four cell centres around @p p. Where some of the four are unknown
-   * the known ones are averaged with renormalised weights; NaN when the known ones all have zero weight
-   * (e.g. all four unknown) or @p p is outside the map.
+   * Bilinear interpolation between the four cell centres around @p p. Where some of the four are
+   * unknown the known ones are averaged with renormalised weights; NaN when the known ones all have
+   * zero weight (e.g. all four unknown) or @p p is outside the map.
    */
   float HeightBilinear(const Position2& p) const;
 

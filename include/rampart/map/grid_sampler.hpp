@@ -1,17 +1,18 @@
 /** @file
  * Sampling an ElevationMap under a rotated grid — the inner loop of environment characterization.
  *
- * A SampleGrid is nx × ny square cells of side cell_m laid out in a body frame: cell (i, j) has its centre
- * at body position (x0 + i*cell_m, y0 + j*cell_m). Placed at a pose (x, y, yaw), cell (i, j) samples the
- * map at p = (x, y) + R(yaw) * body(i, j).
+ * A SampleGrid is nx × ny square cells of side cell_m laid out in a body frame: cell (i, j) has its
+ * centre at body position (x0 + i*cell_m, y0 + j*cell_m). Placed at a pose (x, y, yaw), cell (i, j)
+ * samples the map at p = (x, y) + R(yaw) * body(i, j).
  *
- * RotatedGridSampler precomputes, for one grid and one yaw, where each sample falls relative to an anchor
- * cell, so that sampling at every cell of the map is a gather of M values with no trigonometry:
+ * RotatedGridSampler precomputes, for one grid and one yaw, where each sample falls relative to an
+ * anchor cell, so that sampling at every cell of the map is a gather of M values with no
+ * trigonometry:
  *  - anchor poses sit on cell centres; the nearest cell of sample k is anchor + offset_k, where
- *    offset_k = floor(0.5 + R(yaw) * body_k / resolution) — exactly the cell that contains p, computed
- *    once instead of per pose;
- *  - when the whole footprint of offsets lies inside the map the gather is unchecked; near the border
- *    out-of-map samples read as NaN.
+ *    offset_k = floor(0.5 + R(yaw) * body_k / resolution) — exactly the cell that contains p,
+ * computed once instead of per pose;
+ *  - when the whole footprint of offsets lies inside the map the gather is unchecked; near the
+ * border out-of-map samples read as NaN.
  */
 #pragma once
 
@@ -24,9 +25,9 @@
 namespace rampart::map {
 
 struct SampleGrid {
-  int nx = 1;             ///< cells along body x
-  int ny = 1;             ///< cells along body y
-  double cell_m = 0.01;   ///< cell side, metres (independent of the map's resolution)
+  int nx = 1;                         ///< cells along body x
+  int ny = 1;                         ///< cells along body y
+  double cell_m = 0.01;               ///< cell side, metres (independent of the map's resolution)
   Position2 first_center_body{0, 0};  ///< body-frame centre of cell (0, 0)
 
   int size() const { return nx * ny; }
@@ -63,7 +64,8 @@ class RotatedGridSampler {
            anchor.y() + max_offset_.y() < map_->size_y();
   }
 
-  /** Nearest-cell samples of the grid placed on the centre of cell @p anchor. out.size() == grid.size(). */
+  /** Nearest-cell samples of the grid placed on the centre of cell @p anchor. out.size() ==
+   * grid.size(). */
   void SampleAtCell(const Index& anchor, std::span<float> out) const;
 
   /** Nearest-cell samples of the grid placed at any world position (yaw as constructed). */

@@ -1,5 +1,6 @@
 /** @file
- * rampart's native map format: a YAML sidecar and a 16-bit greyscale PNG, in ROS map_server's convention.
+ * rampart's native map format: a YAML sidecar and a 16-bit greyscale PNG, in ROS map_server's
+ * convention.
  *
  * @code{.yaml}
  *   image: office.png     # 16-bit PNG, relative to the YAML file; image row 0 is the largest y
@@ -10,8 +11,8 @@
  * @endcode
  *
  * Precision: pixel value v in 1..65535 stands for height_min + (v - 1) * q with
- * q = (height_max - height_min) / 65534; a written map reads back within q / 2 of every known height
- * (for a 2.5 m range, q is 38 µm). Unknown (NaN) cells are pixel 0 and read back as NaN.
+ * q = (height_max - height_min) / 65534; a written map reads back within q / 2 of every known
+ * height (for a 2.5 m range, q is 38 µm). Unknown (NaN) cells are pixel 0 and read back as NaN.
  * `origin` may also have a third element (a yaw, ROS style) which must be 0.
  */
 #pragma once
@@ -29,16 +30,17 @@ inline double NativeQuantum(double height_min_m, double height_max_m) {
 }
 
 struct NativeWriteOptions {
-  /** Height range written to the YAML; by default the map's known range (widened if it is a point). */
+  /** Height range written to the YAML; by default the map's known range (widened if it is a point).
+   */
   std::optional<double> height_min_m;
   std::optional<double> height_max_m;
 };
 
 /**
  * Reads a native map (the YAML file; the PNG it names is found relative to it).
- * @throws InputError naming the file (and line for YAML problems) for a missing or wrong-typed field,
- *         resolution <= 0, height_max <= height_min, a missing, corrupt or non-greyscale image, or a map
- *         whose every cell is unknown.
+ * @throws InputError naming the file (and line for YAML problems) for a missing or wrong-typed
+ * field, resolution <= 0, height_max <= height_min, a missing, corrupt or non-greyscale image, or a
+ * map whose every cell is unknown.
  */
 ElevationMap ReadNativeMap(const std::filesystem::path& yaml_path);
 

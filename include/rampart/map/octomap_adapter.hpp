@@ -1,6 +1,6 @@
 /** @file
- * OctoMap adapter (target rampart::map_octomap, built when RAMPART_WITH_OCTOMAP): `.bt` and `.ot` files
- * into elevation maps.
+ * OctoMap adapter (target rampart::map_octomap, built when RAMPART_WITH_OCTOMAP): `.bt` and `.ot`
+ * files into elevation maps.
  */
 #pragma once
 
@@ -18,11 +18,12 @@ struct OctoMapOptions {
 };
 
 /**
- * Each cell's height is the top of the highest occupied voxel (centre below the ceiling cut) over it;
- * cells with no occupied voxel stay unknown. Coarse leaves (pruned inner nodes) cover every cell under
- * them. `.bt` files are read with OcTree::readBinary (ColorOcTree binaries too), `.ot` with
- * AbstractOcTree::read.
- * @throws InputError naming the file if it is missing, truncated, corrupt, or holds no occupied voxel.
+ * Each cell's height is the top of the highest occupied voxel (centre below the ceiling cut) over
+ * it; cells with no occupied voxel stay unknown. Coarse leaves (pruned inner nodes) cover every
+ * cell under them. `.bt` files are read with OcTree::readBinary (ColorOcTree binaries too), `.ot`
+ * with AbstractOcTree::read.
+ * @throws InputError naming the file if it is missing, truncated, corrupt, or holds no occupied
+ * voxel.
  */
 ElevationMap ReadOctoMap(const std::filesystem::path& path, const OctoMapOptions& options = {});
 

@@ -1,8 +1,8 @@
 /** @file
  * PNG images in and out (libpng): 16-bit grey for height images, 8-bit RGB for renders.
  *
- * Readers check the header before allocating: an image wider or taller than kMaxPngSide pixels, or with
- * more than kMaxPngPixels pixels, is rejected as corrupt rather than allocated.
+ * Readers check the header before allocating: an image wider or taller than kMaxPngSide pixels, or
+ * with more than kMaxPngPixels pixels, is rejected as corrupt rather than allocated.
  */
 #pragma once
 
@@ -46,8 +46,8 @@ struct RgbImage {
 
 /**
  * Reads a greyscale PNG as 16-bit values (8-bit images are scaled by 257 so 255 -> 65535).
- * @throws InputError naming the file if it is missing, not a PNG, truncated, not greyscale, or absurdly
- *         large.
+ * @throws InputError naming the file if it is missing, not a PNG, truncated, not greyscale, or
+ * absurdly large.
  */
 Gray16Image ReadPngGray16(const std::filesystem::path& path);
 /** Reads any PNG as 8-bit RGB (grey is replicated, alpha dropped, 16-bit reduced). */

@@ -1,6 +1,6 @@
 /** @file
- * Rendering an ElevationMap as a picture: heights on a colour ramp with hillshading, unknown cells as a
- * grey checker, a legend of the ramp in metres and a scale bar. North (+y) is up.
+ * Rendering an ElevationMap as a picture: heights on a colour ramp with hillshading, unknown cells
+ * as a grey checker, a legend of the ramp in metres and a scale bar. North (+y) is up.
  */
 #pragma once
 
@@ -22,9 +22,10 @@ struct MapRenderOptions {
   bool scale_bar = true;  ///< a bar of a round length under the map
 };
 
-/** Where the map lies in a rendered picture, so callers can draw over it (regions, features, paths). */
+/** Where the map lies in a rendered picture, so callers can draw over it (regions, features,
+ * paths). */
 struct MapFrame {
-  int x0 = 0, y0 = 0;     ///< pixel of the map's upper-left corner (min x, max y)
+  int x0 = 0, y0 = 0;  ///< pixel of the map's upper-left corner (min x, max y)
   int pixels_per_cell = 1;
   int size_x = 0, size_y = 0;
   double resolution_m = 1;
