@@ -19,6 +19,11 @@ packages=(
   libpcl-dev liboctomap-dev libapriltag-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev python3
+  # web viewer tests (tests/web): Debian's Chromium, driven headless by npm's playwright-core (it never
+  # downloads a browser of its own); node and npm come with the machine
+  chromium
+  # mission log schema validation (tests/viz): docs/mission-log.schema.json with python3-jsonschema
+  python3-jsonschema
 )
 
 missing=()
