@@ -7,6 +7,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <map>
 #include <numeric>
 #include <thread>
@@ -194,6 +195,115 @@ struct Worker {
   std::uint64_t cells_evaluated = 0;
 };
 
+// Likelihood::LogUpperBound in one branch-free form, so the hot loop needs no switch:
+//   bound(h) = min(0, s1 h + o1) + min(0, s2 h + o2) - g (h - c)² + k,
+// and, for an unknown height, log of the unknown likelihood. Gaussian: g = 1/(2σ²); rising: s1 =
+// 1/w; falling: s1 = -1/w; band: both; constant: k = log(value). The rounding differs from
+// Likelihood::Log by far less than kPruneMargin.
+struct Bound {
+  double s1 = 0, o1 = 0, s2 = 0, o2 = 0, g = 0, c = 0, k = 0, unknown = 0;
+  std::int64_t linear = 0;
+  map::Index offset{0, 0};
+
+  double operator()(double h) const {
+    const double d = h - c;
+    return std::min(0.0, s1 * h + o1) + std::min(0.0, s2 * h + o2) - g * d * d + k;
+  }
+};
+
+// Bound in float for the vectorised pre-filter.
+struct FloatBound {
+  float s1, o1, s2, o2, g, c, k;
+  std::int64_t linear;
+};
+constexpr int kPrefilter = 2;
+
+FloatBound ToFloat(const Bound& b) {
+  return {float(b.s1), float(b.o1), float(b.s2), float(b.o2),
+          float(b.g),  float(b.c),  float(b.k),  b.linear};
+}
+
+Bound MakeBound(const Likelihood& l) {
+  Bound b;
+  b.unknown = l.LogUnknown();
+  switch (l.type) {
+    case LikelihoodType::kGaussian:
+      b.g = 0.5 / (l.w * l.w);
+      b.c = l.a;
+      break;
+    case LikelihoodType::kRising:
+      b.s1 = 1.0 / l.w;
+      b.o1 = -l.a / l.w;
+      break;
+    case LikelihoodType::kFalling:
+      b.s1 = -1.0 / l.w;
+      b.o1 = l.a / l.w;
+      break;
+    case LikelihoodType::kBand:
+      b.s1 = 1.0 / l.w;
+      b.o1 = -l.a / l.w;
+      b.s2 = -1.0 / l.w;
+      b.o2 = l.b / l.w;
+      break;
+    case LikelihoodType::kConstant:
+      b.k = l.Log(0.0);
+      break;
+  }
+  return b;
+}
+
+// The order in which the fast search visits a template's cells: most selective first. Selectivity
+// is judged on typical scenes where the two ends differ (the only poses the search evaluates): flat
+// ground, and a step of height Δ half-way between the ends for Δ in ±{4, 8, 16, 24, 40, 75, 150}
+// cm. Greedily, the next cell is the one whose bound removes most of the scenes not yet ruled out.
+// Any order gives the same result (the bounds are exact upper bounds); this one makes the early
+// exit come early.
+std::vector<int> SelectiveOrder(const Template& t, double log_threshold) {
+  const int M = t.size();
+  const Position2 e1 = t.CellCenter(t.first_end), e2 = t.CellCenter(t.second_end);
+  const Position2 axis = e2 - e1;
+  std::vector<bool> far(M);
+  for (int j = 0; j < t.ny; ++j) {
+    for (int i = 0; i < t.nx; ++i) {
+      far[j * t.nx + i] = (t.CellCenter({i, j}) - e1).dot(axis) > 0.5 * axis.squaredNorm();
+    }
+  }
+  std::vector<double> steps = {0.0};
+  for (double d : {0.04, 0.08, 0.16, 0.24, 0.40, 0.75, 1.5}) {
+    steps.push_back(d);
+    steps.push_back(-d);
+  }
+  const std::size_t S = steps.size();
+  std::vector<double> acc(S, 0.0);
+  std::vector<bool> used(M, false);
+  std::vector<int> order;
+  order.reserve(M);
+  const auto bound = [&](int k, std::size_t s) {
+    return t.cells[k].LogUpperBound(far[k] ? steps[s] : 0.0);
+  };
+  while (static_cast<int>(order.size()) < M) {
+    int pick = -1;
+    double best_gain = -1, best_flat = 0;
+    for (int k = 0; k < M; ++k) {
+      if (used[k]) continue;
+      double gain = 0;
+      for (std::size_t s = 0; s < S; ++s) {
+        if (acc[s] >= log_threshold) gain += std::min(10.0, -bound(k, s));
+      }
+      const double flat = bound(k, 0);
+      if (gain > best_gain + 1e-12 || (std::abs(gain - best_gain) <= 1e-12 && flat < best_flat)) {
+        pick = k;
+        best_gain = gain;
+        best_flat = flat;
+      }
+    }
+    used[pick] = true;
+    order.push_back(pick);
+    for (std::size_t s = 0; s < S; ++s) acc[s] += bound(pick, s);
+  }
+  return order;
+}
+
 void SearchOne(const map::ElevationMap& m, const terrain::RegionMap& regions,
                const std::vector<std::vector<Run>>& runs, const Template& t, int ti, int o,
                const SearchOptions& opt, Worker& w) {
@@ -204,62 +314,133 @@ void SearchOne(const map::ElevationMap& m, const terrain::RegionMap& regions,
   const int nx = m.size_x(), ny = m.size_y();
   const float* heights = m.heights().data();
 
-  // most selective cells first: those least likely on flat ground
-  std::vector<int> order(M);
-  std::iota(order.begin(), order.end(), 0);
-  std::vector<double> flat(M);
-  for (int k = 0; k < M; ++k) flat[k] = t.cells[k].LogUpperBound(0.0);
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return flat[a] < flat[b]; });
-  std::vector<std::int64_t> ordered_linear(M);
-  std::vector<map::Index> ordered_offsets(M);
-  std::vector<const Likelihood*> ordered_cells(M);
+  const std::vector<int> order = SelectiveOrder(t, log_threshold);
+  std::vector<Bound> bounds(M);
   for (int r = 0; r < M; ++r) {
-    ordered_linear[r] = p.linear[order[r]];
-    ordered_offsets[r] = p.offsets[order[r]];
-    ordered_cells[r] = &t.cells[order[r]];
+    bounds[r] = MakeBound(t.cells[order[r]]);
+    bounds[r].linear = p.linear[order[r]];
+    bounds[r].offset = p.offsets[order[r]];
   }
   const std::int64_t ref_linear = p.linear[t.CellIndex(t.reference)];
+  std::vector<float> sample(M);
+
+  // the exact score of a pose that survived the bounds, in storage order as the reference
+  const auto score = [&](const map::Index& anchor, bool inside, std::int64_t base, float href) {
+    for (int k = 0; k < M; ++k) {
+      sample[k] = inside ? heights[base + p.linear[k]] : HeightOrUnknown(m, anchor + p.offsets[k]);
+    }
+    w.cells_evaluated += M;
+    const double log_p = ExactLogLikelihood(t, sample.data(), href);
+    if (!(log_p > log_threshold)) return;
+    const std::int32_t r1 = regions.RegionAt(anchor.x() + p.end1.x(), anchor.y() + p.end1.y());
+    const std::int32_t r2 = regions.RegionAt(anchor.x() + p.end2.x(), anchor.y() + p.end2.y());
+    RAMPART_ASSERT(r1 != terrain::kNoRegion && r2 != terrain::kNoRegion && r1 != r2);
+    w.features.push_back(MakeFeature(m, t, ti, p, anchor, log_p, r1, r2));
+  };
+
+  // an anchor near the border: every read checked
+  const auto border = [&](int ax, int ay) {
+    const map::Index anchor(ax, ay);
+    const float href = HeightOrUnknown(m, anchor + p.ref);
+    if (std::isnan(href)) return;
+    ++w.poses_evaluated;
+    double bound = 0;
+    for (int r = 0; r < M; ++r) {
+      const float h = HeightOrUnknown(m, anchor + bounds[r].offset);
+      bound += std::isnan(h) ? bounds[r].unknown : bounds[r](double(h) - double(href));
+      if (bound < prune_below) {
+        w.cells_evaluated += r + 1;
+        return;
+      }
+    }
+    w.cells_evaluated += M;
+    score(anchor, false, 0, href);
+  };
 
   std::vector<Run> intervals;
-  std::vector<float> sample(M);
   const int stride = opt.position_stride;
+  const Bound* const bounds_end = bounds.data() + M;
+  // the pre-filter: the first cells' bounds in float
+  std::vector<FloatBound> prefilter;
+  for (int r = 0; r < std::min(M, kPrefilter); ++r) prefilter.push_back(ToFloat(bounds[r]));
+  const double cut = prune_below - 1e-3 * (1.0 + std::abs(prune_below));
+  const float prefilter_cut = static_cast<float>(cut);
+  std::vector<std::uint8_t> keep(nx);
   for (int ay = 0; ay < ny; ay += stride) {
     CandidateIntervals(runs, nx, ny, ay, p.end1, p.end2, intervals);
     const bool rows_inside = ay + p.min_offset.y() >= 0 && ay + p.max_offset.y() < ny;
+    // anchors whose whole footprint is inside the map
+    const int in_lo = rows_inside ? -p.min_offset.x() : nx;
+    const int in_hi = rows_inside ? nx - p.max_offset.x() : nx;
     for (const Run& iv : intervals) {
-      const int first = (iv.x0 + stride - 1) / stride * stride;
-      for (int ax = first; ax < iv.x1; ax += stride) {
-        const map::Index anchor(ax, ay);
-        const bool inside = rows_inside && ax + p.min_offset.x() >= 0 && ax + p.max_offset.x() < nx;
-        const std::int64_t base = static_cast<std::int64_t>(ay) * nx + ax;
-        const float href = inside ? heights[base + ref_linear] : HeightOrUnknown(m, anchor + p.ref);
-        if (std::isnan(href)) continue;
-        ++w.poses_evaluated;
-        // bound pass, most selective first
+      int ax = (iv.x0 + stride - 1) / stride * stride;
+      for (; ax < iv.x1 && ax < in_lo; ax += stride) border(ax, ay);
+      const int hi = std::min(iv.x1, in_hi);
+      std::uint64_t evaluated = 0, cells = 0;
+      const std::int64_t row = static_cast<std::int64_t>(ay) * nx;
+      // the exact bound loop for one interior anchor whose reference is known
+      const auto interior = [&](int x, float href) {
+        const std::int64_t base = row + x;
+        const float* const at = heights + base;
+        const double ref = href;
         double bound = 0;
-        int r = 0;
-        for (; r < M; ++r) {
-          const float h = inside ? heights[base + ordered_linear[r]]
-                                 : HeightOrUnknown(m, anchor + ordered_offsets[r]);
-          const Likelihood& l = *ordered_cells[r];
-          bound += std::isnan(h) ? l.LogUnknown() : l.LogUpperBound(double(h) - double(href));
+        const Bound* b = bounds.data();
+        for (; b != bounds_end; ++b) {
+          const float h = at[b->linear];
+          bound += std::isnan(h) ? b->unknown : (*b)(double(h) - ref);
           if (bound < prune_below) break;
         }
-        w.cells_evaluated += std::min(r + 1, M);
-        if (r < M) continue;
-        // exact pass in storage order, as the reference
-        for (int k = 0; k < M; ++k) {
-          sample[k] =
-              inside ? heights[base + p.linear[k]] : HeightOrUnknown(m, anchor + p.offsets[k]);
+        if (b != bounds_end) {
+          cells += (b - bounds.data()) + 1;
+          return;
         }
-        const double log_p = ExactLogLikelihood(t, sample.data(), href);
-        w.cells_evaluated += M;
-        if (!(log_p > log_threshold)) continue;
-        const std::int32_t r1 = regions.RegionAt(ax + p.end1.x(), ay + p.end1.y());
-        const std::int32_t r2 = regions.RegionAt(ax + p.end2.x(), ay + p.end2.y());
-        RAMPART_ASSERT(r1 != terrain::kNoRegion && r2 != terrain::kNoRegion && r1 != r2);
-        w.features.push_back(MakeFeature(m, t, ti, p, anchor, log_p, r1, r2));
+        cells += M;
+        score(map::Index(x, ay), true, base, href);
+      };
+      if (stride == 1 && hi > ax) {
+        // a vectorisable pre-filter over the interval: the bound of the first kPrefilter cells in
+        // float (with a margin far above float rounding); the scalar loop visits only the survivors
+        const float* const ref_at = heights + row + ref_linear;
+        for (int x = ax; x < hi; ++x) {
+          keep[x] = static_cast<std::uint8_t>(ref_at[x] == ref_at[x]);  // known reference
+          evaluated += keep[x];
+        }
+        for (const FloatBound& fb : prefilter) {
+          const float* const cell_at = heights + row + fb.linear;
+          for (int x = ax; x < hi; ++x) {
+            const float d = cell_at[x] - ref_at[x];
+            const float e = d - fb.c;
+            const float v = std::min(0.0f, fb.s1 * d + fb.o1) + std::min(0.0f, fb.s2 * d + fb.o2) -
+                            fb.g * e * e + fb.k;
+            // NaN (an unknown cell) compares false: kept for the exact loop to decide
+            keep[x] &= static_cast<std::uint8_t>(!(v < prefilter_cut));
+          }
+        }
+        cells += evaluated * prefilter.size();
+        int x = ax;
+        while (x < hi) {
+          if (x + 8 <= hi) {
+            std::uint64_t word;
+            std::memcpy(&word, keep.data() + x, 8);
+            if (word == 0) {
+              x += 8;
+              continue;
+            }
+          }
+          if (keep[x]) interior(x, ref_at[x]);
+          ++x;
+        }
+        ax = hi;
       }
+      for (; ax < hi; ax += stride) {
+        const float href = heights[row + ax + ref_linear];
+        if (std::isnan(href)) continue;
+        ++evaluated;
+        interior(ax, href);
+      }
+      w.poses_evaluated += evaluated;
+      w.cells_evaluated += cells;
+      for (; ax < iv.x1; ax += stride) border(ax, ay);
     }
   }
 }
