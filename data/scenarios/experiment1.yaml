@@ -18,7 +18,7 @@ world:
         - {bottom: 0.20, height: 0.14, contents: 0.05}
         - {bottom: 0.36, height: 0.14}
         - {bottom: 0.52, height: 0.16}
-    - {type: label, name: drawer_label, color: pink, center: [1.73, 0.0, 0.60], size: [0.10, 0.06], facing_deg: 180}
+    - {type: label, name: drawer_label, color: pink, center: [1.73, 0.0, 0.43], size: [0.10, 0.06], facing_deg: 180}
     - {type: wedge, name: ramp_low, center: [0.9, -0.8], yaw_deg: 0, tag: 11}
     - {type: block, name: ramp_block, center: [0.98, -0.8], tag: 12}
     - {type: wedge, name: ramp_high, center: [0.98, -0.8], yaw_deg: 0, tag: 13}

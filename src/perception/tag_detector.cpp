@@ -7,10 +7,17 @@
 #include <apriltag/tag36h11.h>
 
 #include <cmath>
+#include <cstdlib>
 
 #include "rampart/common/error.hpp"
 
 namespace rampart::perception {
+
+namespace {
+// Debian's libapriltag 3.3 does not export matd_destroy; a matd_t is one calloc'd block (a flexible
+// array member), which is what matd_destroy frees.
+void FreeMatd(matd_t* m) { std::free(m); }
+}  // namespace
 
 struct TagDetector::Impl {
   apriltag_family_t* family = nullptr;
@@ -83,8 +90,8 @@ std::vector<TagDetection> TagDetector::Detect(const planner::GreyImage& image,
     d.camera_from_tag.linear() = R;
     d.camera_from_tag.translation() =
         Eigen::Vector3d(MATD_EL(pose.t, 0, 0), MATD_EL(pose.t, 1, 0), MATD_EL(pose.t, 2, 0));
-    matd_destroy(pose.R);
-    matd_destroy(pose.t);
+    FreeMatd(pose.R);
+    FreeMatd(pose.t);
     d.world_from_tag = world_from_camera * d.camera_from_tag;
     out.push_back(d);
   }

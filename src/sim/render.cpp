@@ -68,7 +68,7 @@ Eigen::Isometry3d RobotInWorld(const Pose2& pose, double z_m) {
 void Render(const World& world, const planner::CameraIntrinsics& K,
             const Eigen::Isometry3d& world_from_camera, const planner::DepthNoiseModel& noise,
             double color_noise, Rng& rng, const RenderEffects& effects, planner::ColorImage* color,
-            planner::DepthImage* depth) {
+            planner::DepthImage* depth, int supersample) {
   const int W = K.width, H = K.height;
   if (color) {
     color->width = W;
@@ -90,30 +90,40 @@ void Render(const World& world, const planner::CameraIntrinsics& K,
   const double t_max = depth ? noise.max_m * 3.0 : 50.0;
   for (int v = 0; v < H; ++v) {
     for (int u = 0; u < W; ++u) {
-      const Eigen::Vector3d ray_cam = K.Ray(u, v);  // z = 1
-      const double norm = ray_cam.norm();
-      const Eigen::Vector3d dir = R * (ray_cam / norm);
-      const std::optional<RayHit> hit = world.Cast(origin, dir, 1e-4, t_max);
-      double shade = 1.0;
-      Rgb8 c = sky;
-      if (hit) {
-        c = hit->albedo;
-        if (is_in(effects.glare_tags, hit->tag_id) || is_in(effects.glare_labels, hit->label)) {
-          c = Rgb8{250, 250, 250};
-        }
-        shade = 0.55 + 0.45 * std::max(0.0, hit->normal.dot(light));
-        if (depth) {
-          const double z = hit->t / norm;  // camera-frame depth
-          if (z >= noise.min_m && z <= noise.max_m) {
-            depth->at(u, v) = static_cast<float>(z + rng.Normal(0.0, noise.Sigma(z)));
+      const int n = color ? std::max(1, supersample) : 1;
+      double acc[3] = {0, 0, 0};
+      for (int sj = 0; sj < n; ++sj) {
+        for (int si = 0; si < n; ++si) {
+          const double du = n == 1 ? 0.0 : (si + 0.5) / n - 0.5;
+          const double dv = n == 1 ? 0.0 : (sj + 0.5) / n - 0.5;
+          const Eigen::Vector3d ray_cam = K.Ray(u + du, v + dv);  // z = 1
+          const double norm = ray_cam.norm();
+          const Eigen::Vector3d dir = R * (ray_cam / norm);
+          const std::optional<RayHit> hit = world.Cast(origin, dir, 1e-4, t_max);
+          double shade = 1.0;
+          Rgb8 c = sky;
+          if (hit) {
+            c = hit->albedo;
+            if (is_in(effects.glare_tags, hit->tag_id) || is_in(effects.glare_labels, hit->label)) {
+              c = Rgb8{250, 250, 250};
+            }
+            shade = 0.55 + 0.45 * std::max(0.0, hit->normal.dot(light));
+            if (depth && si == 0 && sj == 0) {
+              const double z = hit->t / norm;  // camera-frame depth
+              if (z >= noise.min_m && z <= noise.max_m) {
+                depth->at(u, v) = static_cast<float>(z + rng.Normal(0.0, noise.Sigma(z)));
+              }
+            }
           }
+          acc[0] += c.r * shade;
+          acc[1] += c.g * shade;
+          acc[2] += c.b * shade;
         }
       }
       if (color) {
         std::uint8_t* px = color->at(u, v);
-        const double ch[3] = {double(c.r), double(c.g), double(c.b)};
         for (int k = 0; k < 3; ++k) {
-          double x = ch[k] * shade;
+          double x = acc[k] / (n * n);
           if (color_noise > 0) x += rng.Normal(0.0, color_noise);
           px[k] = static_cast<std::uint8_t>(std::clamp(std::lround(x), 0L, 255L));
         }

@@ -46,11 +46,13 @@ struct RenderEffects {
  * is hit (the sky). Colour is the surface albedo (tag texture and labels applied) under a fixed
  * light, plus Gaussian noise of @p color_noise levels. Noise draws come from @p rng in pixel order
  * (deterministic).
- * @p skip_piece: a piece that is not rendered (-1: none).
+ * With @p supersample = n > 1 the colour of a pixel is the mean of n x n rays spread over it (a box
+ * filter, as a real lens and sensor integrate light); depth always comes from the pixel's centre
+ * ray.
  */
 void Render(const World& world, const planner::CameraIntrinsics& K,
             const Eigen::Isometry3d& world_from_camera, const planner::DepthNoiseModel& noise,
             double color_noise, Rng& rng, const RenderEffects& effects, planner::ColorImage* color,
-            planner::DepthImage* depth);
+            planner::DepthImage* depth, int supersample = 1);
 
 }  // namespace rampart::sim

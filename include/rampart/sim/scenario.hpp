@@ -76,7 +76,7 @@ struct FrontCameraSpec {
   int width = 640;
   int height = 480;
   double hfov_rad = 1.0471975511965976;        ///< 60 degrees
-  double pitch_down_rad = 0.2617993877991494;  ///< 15 degrees below horizontal
+  double pitch_down_rad = 0.0;  ///< optical axis below horizontal (level by default)
   double mount_height_m = 0.05;                ///< above the robot's ground
   double mount_forward_m = 0.045;
   planner::DepthNoiseModel noise;  ///< Astra-like structured-light model
@@ -91,6 +91,7 @@ struct DownCameraSpec {
   double footprint_width_m = 1.0;
   double footprint_depth_m = 0.75;
   double color_noise = 2.0;
+  int supersample = 2;  ///< rays per pixel side (anti-aliasing, as a real sensor integrates light)
 };
 
 /** Odometry drift: per-run scale errors plus a random walk per metre driven and per radian turned.
