@@ -29,9 +29,11 @@ export async function findLog(win = window) {
     return { log: parseText(await fetchText(url), url), source: url };
   }
   if (win.RAMPART_MISSION !== undefined) return { log: win.RAMPART_MISSION, source: 'mission.js' };
-  if (win.RAMPART_MISSION_SCRIPT_ERROR) {
+  if (win.RAMPART_MISSION_SCRIPT_ERROR || (win.RAMPART_MISSION_LOADED && !win.RAMPART_MISSION_LOAD_FAILED)) {
+    // the script was there but did not define the log: it is cut short or damaged
+    const why = win.RAMPART_MISSION_SCRIPT_ERROR ? ` (${win.RAMPART_MISSION_SCRIPT_ERROR})` : '';
     throw new LogError('The mission log is truncated or corrupt',
-      `mission.js could not be read (${win.RAMPART_MISSION_SCRIPT_ERROR}). Re-write the viewer directory.`);
+      `mission.js did not define the mission${why}. Write the directory again with \`rampart view DIR --log mission.json\` or re-run the mission.`);
   }
   if (!fromFile) {
     let text;
