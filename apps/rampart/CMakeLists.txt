@@ -2,11 +2,13 @@ add_executable(rampart_cli
   main.cpp
   view_commands.cpp
   map_commands.cpp
+  characterize_commands.cpp
   synth_commands.cpp)
 set_target_properties(rampart_cli PROPERTIES OUTPUT_NAME rampart)
 target_include_directories(rampart_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rampart_cli PRIVATE rampart::common rampart::map_convert rampart::viz CLI11::CLI11
   nlohmann_json::nlohmann_json)
 target_link_libraries(rampart_cli PRIVATE rampart::synth)
+target_link_libraries(rampart_cli PRIVATE rampart::characterize)
 rampart_set_warnings(rampart_cli)
 install(TARGETS rampart_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -16,6 +16,9 @@ void AddMapCommands(CLI::App& app, Action* action);
 /** Registers `rampart synth SPEC …` (GR(1) synthesis). Sets *action when selected. */
 void AddSynthCommands(CLI::App& app, Action* action);
 
+/** Registers `rampart regions MAP` and `rampart characterize MAP` (paper §III-A). */
+void AddCharacterizeCommands(CLI::App& app, Action* action);
+
 /** Registers `rampart view DIR` (serve a mission viewer directory on localhost). */
 void AddViewCommands(CLI::App& app, Action* action);
 

@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
 
   rampart::cli::Action action;
   rampart::cli::AddMapCommands(app, &action);
+  rampart::cli::AddCharacterizeCommands(app, &action);
   rampart::cli::AddViewCommands(app, &action);
   rampart::cli::AddSynthCommands(app, &action);
 
