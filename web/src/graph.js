@@ -66,8 +66,9 @@ export class ControllerGraph {
     const pos = new Map();
     layers.forEach((row, d) => {
       row.forEach((s, k) => {
-        const x = (W / (row.length + 1)) * (k + 1);
-        pos.set(s.id, [x, 22 + d * rowH]);
+        const w = Math.min(nodeW, W / row.length - 8);
+        const x = (W / row.length) * (k + 0.5);
+        pos.set(s.id, [x, 22 + d * rowH, w]);
       });
     });
     const H = 22 + layers.length * rowH;
@@ -76,12 +77,12 @@ export class ControllerGraph {
     const marker = el('marker', { id: 'arrow', viewBox: '0 0 10 10', refX: 9, refY: 5, markerWidth: 6, markerHeight: 6, orient: 'auto-start-reverse' }, defs);
     el('path', { d: 'M 0 0 L 10 5 L 0 10 z', fill: '#555' }, marker);
     for (const s of controller.states) {
-      const [x0, y0] = pos.get(s.id);
+      const [x0, y0, w0] = pos.get(s.id);
       for (const next of s.successors) {
         if (!pos.has(next)) continue;
-        const [x1, y1] = pos.get(next);
+        const [x1, y1, w1] = pos.get(next);
         if (next === s.id) {
-          el('path', { d: `M ${x0 + nodeW / 2 - 8} ${y0 - 6} c 22 -16 22 28 0 12`, fill: 'none', stroke: '#999', 'marker-end': 'url(#arrow)' }, svg);
+          el('path', { d: `M ${x0 + w0 / 2 - 8} ${y0 - 6} c 22 -16 22 28 0 12`, fill: 'none', stroke: '#999', 'marker-end': 'url(#arrow)' }, svg);
           continue;
         }
         const down = y1 > y0;
@@ -89,17 +90,18 @@ export class ControllerGraph {
         const ey = y1 + (down ? -nodeH / 2 : nodeH / 2);
         const bend = down ? 0 : 60 + 10 * Math.abs(y1 - y0) / rowH;
         const d = bend === 0 ? `M ${x0} ${sy} L ${x1} ${ey}`
-          : `M ${x0 - nodeW / 2} ${y0} C ${x0 - nodeW / 2 - bend} ${y0}, ${x1 - nodeW / 2 - bend} ${y1}, ${x1 - nodeW / 2} ${y1}`;
+          : `M ${x0 - w0 / 2} ${y0} C ${x0 - w0 / 2 - bend} ${y0}, ${x1 - w1 / 2 - bend} ${y1}, ${x1 - w1 / 2} ${y1}`;
         el('path', { d, fill: 'none', stroke: '#555', 'marker-end': 'url(#arrow)' }, svg);
       }
     }
     for (const s of controller.states) {
-      const [x, y] = pos.get(s.id);
-      const g = el('g', { class: 'state', 'data-state': s.id, transform: `translate(${x - nodeW / 2}, ${y - nodeH / 2})` }, svg);
-      el('rect', { width: nodeW, height: nodeH, rx: 6, ry: 6 }, g);
-      const text = el('text', { x: nodeW / 2, y: nodeH / 2 + 4, 'text-anchor': 'middle' }, g);
-      const label = stateLabel(controller, s);
-      text.textContent = `${s.id}: ${label.length > 22 ? `${label.slice(0, 21)}…` : label}`;
+      const [x, y, w] = pos.get(s.id);
+      const g = el('g', { class: 'state', 'data-state': s.id, transform: `translate(${x - w / 2}, ${y - nodeH / 2})` }, svg);
+      el('rect', { width: w, height: nodeH, rx: 6, ry: 6 }, g);
+      const text = el('text', { x: w / 2, y: nodeH / 2 + 4, 'text-anchor': 'middle' }, g);
+      const label = `${s.id}: ${stateLabel(controller, s)}`;
+      const fit = Math.max(3, Math.floor(w / 6.2));
+      text.textContent = label.length > fit ? `${label.slice(0, fit - 1)}…` : label;
       el('title', {}, g).textContent = `state ${s.id}${s.rank !== undefined ? ` (rank ${s.rank})` : ''}\ntrue: ${s.true.join(', ') || '—'}\nsuccessors: ${s.successors.join(', ')}`;
       if (controller.initial.includes(s.id)) g.classList.add('initial');
       this.nodes.set(s.id, g);

@@ -2,7 +2,7 @@
 // and built. window.__rampart exposes the state for tests (tests/web/e2e.mjs).
 import './style.css';
 import { LogError, checkLog, decodeAll, findLog, parseText } from './log.js';
-import { MissionScene, sampleIndex } from './scene.js';
+import { FEATURE_COLOURS, MissionScene, NO_REGION_COLOUR, REGION_COLOURS, sampleIndex } from './scene.js';
 import { ControllerGraph } from './graph.js';
 
 const $ = (id) => document.getElementById(id);
@@ -204,12 +204,51 @@ class Viewer {
   refresh() {
     const t = this.time;
     const char = this.characterizationAt(t) || (this.decoded.chars.length && $('colour-select').value === 'regions' ? this.decoded.chars[0] : null);
-    this.scene.setTerrain(this.mapFor(t), char, $('colour-select').value);
+    const map = this.mapFor(t);
+    this.scene.setTerrain(map, char, $('colour-select').value);
+    this.updateLegend(map, char, $('colour-select').value);
     this.scene.setFeatures(this.characterizationAt(t), $('show-features').checked, this.selectedFeature);
     this.updateFeatureList(this.characterizationAt(t));
     this.updateStatus();
     this.updateEvents();
     this.scene.render();
+  }
+
+  updateLegend(map, char, mode) {
+    const key = `${map && map.id}|${char && char.id}|${mode}`;
+    const host = $('legend');
+    if (host.dataset.key === key) return;
+    host.dataset.key = key;
+    host.textContent = '';
+    const hex = (c) => `#${c.toString(16).padStart(6, '0')}`;
+    const row = (colour, text) => {
+      const div = document.createElement('div');
+      const sw = document.createElement('span');
+      sw.className = 'swatch';
+      sw.style.background = colour;
+      div.append(sw, text);
+      host.appendChild(div);
+    };
+    const title = document.createElement('div');
+    title.textContent = map ? `terrain: ${map.label}` : 'no map';
+    host.appendChild(title);
+    if (mode === 'regions' && char) {
+      for (const r of char.regions.regions) {
+        row(r.traversable ? hex(REGION_COLOURS[r.id % REGION_COLOURS.length]) : hex(NO_REGION_COLOUR),
+          `region ${r.id}${r.label ? ` (${r.label})` : ''}${r.traversable ? '' : ', not traversable'}`);
+      }
+      row(hex(NO_REGION_COLOUR), `no region (${char.id})`);
+    } else if (this.scene.heightRange) {
+      const div = document.createElement('div');
+      const ramp = document.createElement('span');
+      ramp.className = 'ramp';
+      const [lo, hi] = this.scene.heightRange;
+      div.append(`${lo.toFixed(2)} m`, ramp, `${hi.toFixed(2)} m`);
+      host.appendChild(div);
+    }
+    const templates = new Set(this.decoded.chars.flatMap((c) => c.features.map((f) => f.template)));
+    for (const t of templates) row(hex(FEATURE_COLOURS[t] || 0x9467bd), `${t} feature (arrow: its orientation)`);
+    row('#d62728', 'path travelled (grey: still to come)');
   }
 
   updateFeatureList(char) {

@@ -5,8 +5,9 @@ import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { LogError } from './log.js';
 
 const MODULE_COLOURS = [0xf28e2b, 0x4e79a7, 0x59a14f, 0xe15759, 0xb07aa1, 0x76b7b2, 0xedc948, 0xff9da7];
-const REGION_COLOURS = [0x4e79a7, 0x59a14f, 0xedc948, 0xb07aa1, 0x76b7b2, 0xf28e2b, 0x9c755f, 0xff9da7];
-const FEATURE_COLOURS = { gap: 0xe15759, ledge: 0x17becf };
+export const REGION_COLOURS = [0x4e79a7, 0x59a14f, 0xedc948, 0xb07aa1, 0x76b7b2, 0xf28e2b, 0x9c755f, 0xff9da7];
+export const NO_REGION_COLOUR = 0x8c8c91;
+export const FEATURE_COLOURS = { gap: 0xe15759, ledge: 0x17becf };
 
 /** Index of the last sample whose time is <= t (0 if t is before the first). */
 export function sampleIndex(timeline, t) {
@@ -155,6 +156,7 @@ export class MissionScene {
     if (key === this.terrainKey) return;
     this.terrainKey = key;
     this.terrainGroup.clear();
+    this.heightRange = null;
     if (!map) return;
     const { nx, ny, res, ox, oy, heights } = map;
     const positions = new Float32Array(nx * ny * 3);
@@ -167,6 +169,7 @@ export class MissionScene {
         hi = Math.max(hi, h);
       }
     }
+    this.heightRange = [lo, hi];
     const c = new THREE.Color();
     const regionsByCell = char && colourMode === 'regions' ? char : null;
     const traversable = new Map();
@@ -182,7 +185,7 @@ export class MissionScene {
           const cell = char.mapData.cellAt(x, y);
           const rid = cell >= 0 ? char.regionIds[cell] : -1;
           if (rid >= 0 && traversable.get(rid) !== false) c.setHex(REGION_COLOURS[rid % REGION_COLOURS.length]);
-          else c.setRGB(0.55, 0.55, 0.57);
+          else c.setHex(NO_REGION_COLOUR);
         } else {
           heightColour(h, lo, hi, c);
         }
