@@ -24,6 +24,11 @@ endfunction()
 function(rampart_set_warnings target)
   target_compile_options(${target} PRIVATE
     $<$<COMPILE_LANG_AND_ID:CXX,GNU,Clang>:-Wall -Wextra -Wpedantic>)
+  # GCC 12 reports -Wrestrict inside libstdc++'s own std::string operator+ at -O2 (GCC bug 105329, fixed
+  # in GCC 13): a false positive in a system header that code cannot avoid, so GCC 12 builds switch it off.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    target_compile_options(${target} PRIVATE -Wno-restrict)
+  endif()
 endfunction()
 
 # rampart_add_test(<name> SOURCES ... DEPS ... [LABELS ...])
