@@ -75,9 +75,9 @@ struct FaultSpec {
 struct FrontCameraSpec {
   int width = 640;
   int height = 480;
-  double hfov_rad = 1.0471975511965976;        ///< 60 degrees
-  double pitch_down_rad = 0.0;  ///< optical axis below horizontal (level by default)
-  double mount_height_m = 0.05;                ///< above the robot's ground
+  double hfov_rad = 1.0471975511965976;  ///< 60 degrees
+  double pitch_down_rad = 0.0;           ///< optical axis below horizontal (level by default)
+  double mount_height_m = 0.05;          ///< above the robot's ground
   double mount_forward_m = 0.045;
   planner::DepthNoiseModel noise;  ///< Astra-like structured-light model
   double color_noise = 2.0;        ///< standard deviation of colour noise, 8-bit levels

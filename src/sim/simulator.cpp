@@ -1,0 +1,940 @@
+#include "rampart/sim/simulator.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include "rampart/common/log.hpp"
+#include "rampart/common/units.hpp"
+#include "rampart/perception/tag_detector.hpp"
+#include "rampart/perception/tag_localizer.hpp"
+
+namespace rampart::sim {
+
+namespace {
+
+constexpr double kDt = 1.0 / paper::kCommandRate_hz;
+constexpr double kBump_m = 0.015;       // steps any cluster drives over
+constexpr double kWheelSpan_m = 0.015;  // half the span the wheels bridge
+constexpr double kEasySlope_rad = 12.0 * kPi / 180.0;
+constexpr double kRampAlign_rad = 15.0 * kPi / 180.0;
+constexpr double kMaxDescent_m = 0.12;
+constexpr double kSensorFront_m = paper::kSensorBodyLength_m / 2.0;
+
+// FNV-1a over raw bytes
+struct Hasher {
+  std::uint64_t h = 1469598103934665603ull;
+  void Bytes(const void* p, std::size_t n) {
+    const auto* b = static_cast<const unsigned char*>(p);
+    for (std::size_t i = 0; i < n; ++i) {
+      h ^= b[i];
+      h *= 1099511628211ull;
+    }
+  }
+  void D(double x) { Bytes(&x, sizeof x); }
+  void I(std::int64_t x) { Bytes(&x, sizeof x); }
+};
+
+// Whether the pose (in the robot frame) of a target is in the arm's reach.
+bool InReach(const Position2& p_robot) {
+  return p_robot.x() >= kSensorFront_m - 0.01 && p_robot.x() <= kSensorFront_m + 0.40 &&
+         std::abs(p_robot.y()) <= 0.20;
+}
+
+}  // namespace
+
+double Simulator::LedgeClimbLimit(int modules) {
+  if (modules >= 4) return 0.08;
+  if (modules >= 2) return 0.04;
+  return kBump_m;
+}
+
+Simulator::Simulator(const Scenario& scenario, std::optional<std::uint64_t> seed)
+    : scenario_(scenario),
+      world_(scenario.world),
+      rng_motion_(0),
+      rng_sensor_(0),
+      rng_fault_(0),
+      rng_place_(0) {
+  Rng root(seed.value_or(scenario.seed));
+  rng_motion_ = root.Fork(1);
+  rng_sensor_ = root.Fork(2);
+  rng_fault_ = root.Fork(3);
+  rng_place_ = root.Fork(4);
+  Rng rng_setup = root.Fork(5);
+  pose_ = scenario.robot.pose;
+  z_ = scenario.robot.z_m;
+  configuration_ = scenario.robot.configuration;
+  modules_ = scenario.robot.modules;
+  est_pose_ = pose_;  // the map's frame is where the robot starts
+  const OdometrySpec& odo = scenario.sensors.odometry;
+  odo_scale_err_ = rng_setup.Normal(0.0, odo.scale_sigma);
+  odo_yaw_scale_err_ = rng_setup.Normal(0.0, odo.yaw_scale_sigma);
+  est_z_bias_ = rng_setup.Normal(0.0, 0.002);
+  status_.state = planner::BehaviourStatus::State::kIdle;
+  // every piece starts as its own structure
+  for (std::size_t i = 0; i < world_.state().pieces.size(); ++i) {
+    world_.mutable_state().pieces[i].assembly = next_assembly_++;
+  }
+  overlong_bridge_.assign(static_cast<std::size_t>(next_assembly_), false);
+  // faults drawn once per run
+  double magnitude = 1.0;
+  if (Fault(FaultKind::kMisplacedObject, &magnitude) && !world_.state().pieces.empty()) {
+    const int i = static_cast<int>(
+        rng_setup.UniformInt(0, static_cast<std::int64_t>(world_.state().pieces.size()) - 1));
+    PiecePose& p = world_.mutable_state().pieces[i];
+    const Position2 d(rng_setup.Normal(0, 0.05 * magnitude), rng_setup.Normal(0, 0.05 * magnitude));
+    const double dyaw = rng_setup.Normal(0, DegToRad(15.0) * magnitude);
+    p.center += d;
+    p.yaw_rad = WrapAngle(p.yaw_rad + dyaw);
+    world_.Rebuild();
+    LogFault(FaultKind::kMisplacedObject,
+             fmt::format("piece '{}' set up {:.3f} m and {:.1f} deg away from its scenario pose",
+                         scenario_.world.pieces[i].name, d.norm(), RadToDeg(dyaw)));
+  }
+  if (Fault(FaultKind::kEncoderMiscalibration, &magnitude)) {
+    encoder_fault_ = true;
+    encoder_bias_m_ = (rng_setup.Bernoulli(0.5) ? 1 : -1) * 0.03 * magnitude;
+    encoder_bias_rad_ = (rng_setup.Bernoulli(0.5) ? 1 : -1) * DegToRad(8.0) * magnitude;
+    LogFault(FaultKind::kEncoderMiscalibration,
+             fmt::format("arm encoders off: placements err by {:.3f} m and {:.1f} deg",
+                         encoder_bias_m_, RadToDeg(encoder_bias_rad_)));
+  }
+  perception::TagDetectorOptions topt;
+  tag_detector_ = std::make_unique<perception::TagDetector>(topt);
+  landmarks_ = std::make_unique<perception::TagLandmarks>();
+}
+
+Simulator::~Simulator() = default;
+
+// --- faults ---------------------------------------------------------------------------------
+
+bool Simulator::Fault(FaultKind kind, double* magnitude) {
+  for (const FaultSpec& f : scenario_.faults) {
+    if (f.kind != kind) continue;
+    // one draw per declared fault, whatever its probability, so streams stay aligned
+    const bool hit = rng_fault_.Bernoulli(f.probability);
+    if (hit) {
+      if (magnitude) *magnitude = f.magnitude;
+      return true;
+    }
+  }
+  return false;
+}
+
+void Simulator::LogFault(FaultKind kind, std::string detail) {
+  faults_.push_back({time_s_, kind, std::move(detail)});
+  spdlog::debug("sim: t={:.2f} s fault {}: {}", time_s_, FaultKindName(kind),
+                faults_.back().detail);
+}
+
+// --- behaviours -----------------------------------------------------------------------------
+
+void Simulator::Fail(planner::FailureReason reason, std::string message) {
+  status_.state = planner::BehaviourStatus::State::kFailed;
+  status_.failure = reason;
+  status_.message = std::move(message);
+  status_.finished_s = time_s_;
+  queue_.clear();
+  lost_command_at_s_.reset();
+  slip_at_s_.reset();
+  Localise();
+}
+
+void Simulator::Succeed() {
+  status_.state = planner::BehaviourStatus::State::kSucceeded;
+  status_.failure = planner::FailureReason::kNone;
+  status_.finished_s = time_s_;
+  lost_command_at_s_.reset();
+  slip_at_s_.reset();
+  Localise();
+}
+
+void Simulator::QueueGoTo(const Pose2& target_est) {
+  Primitive go;
+  go.kind = Primitive::Kind::kGoTo;
+  go.waypoint = target_est.translation();
+  queue_.push_back(go);
+  Primitive turn;
+  turn.kind = Primitive::Kind::kTurn;
+  turn.target_yaw = target_est.yaw();
+  queue_.push_back(turn);
+}
+
+void Simulator::Start(const planner::BehaviourCommand& command) {
+  using planner::FailureReason;
+  if (status_.running()) {
+    // refuse without disturbing the running behaviour
+    spdlog::debug("sim: Start({}) refused: a behaviour is running", planner::CommandName(command));
+    return;
+  }
+  status_ = planner::BehaviourStatus{};
+  status_.state = planner::BehaviourStatus::State::kRunning;
+  status_.started_s = time_s_;
+  queue_.clear();
+  if (fallen_) {
+    Fail(FailureReason::kFell, "the robot has fallen and cannot move");
+    return;
+  }
+  if (time_s_ >= scenario_.time_limit_s) {
+    Fail(FailureReason::kTimeLimit,
+         fmt::format("time limit of {} s reached", scenario_.time_limit_s));
+    return;
+  }
+  const bool motion = std::holds_alternative<planner::DriveAlongPath>(command) ||
+                      std::holds_alternative<planner::ClimbRamp>(command) ||
+                      std::holds_alternative<planner::CrossBridge>(command) ||
+                      std::holds_alternative<planner::ClimbLedge>(command) ||
+                      std::holds_alternative<planner::DescendLedge>(command) ||
+                      std::holds_alternative<planner::TurnInPlace>(command);
+  auto straight = [&](double distance, double speed, bool up, bool down) {
+    Primitive p;
+    p.kind = Primitive::Kind::kStraight;
+    p.remaining_m = distance;
+    p.speed_mps = speed;
+    p.ledge_up = up;
+    p.ledge_down = down;
+    queue_.push_back(p);
+  };
+  auto act = [&](double seconds, std::function<bool()> begin, std::function<void()> end) {
+    Primitive p;
+    p.kind = Primitive::Kind::kAct;
+    p.remaining_s = seconds;
+    p.begin = std::move(begin);
+    p.end = std::move(end);
+    queue_.push_back(std::move(p));
+  };
+  if (const auto* c = std::get_if<planner::DriveAlongPath>(&command)) {
+    if (c->waypoints.empty() || !(c->speed_mps > 0)) {
+      Fail(FailureReason::kInvalidCommand, "drive needs waypoints and a positive speed");
+      return;
+    }
+    for (const Position2& w : c->waypoints) {
+      Primitive go;
+      go.kind = Primitive::Kind::kGoTo;
+      go.waypoint = w;
+      go.speed_mps = std::min(c->speed_mps, 0.2);
+      queue_.push_back(go);
+    }
+    if (c->final_yaw_rad) {
+      Primitive turn;
+      turn.kind = Primitive::Kind::kTurn;
+      turn.target_yaw = *c->final_yaw_rad;
+      queue_.push_back(turn);
+    }
+  } else if (const auto* c = std::get_if<planner::ClimbRamp>(&command)) {
+    QueueGoTo(c->start);
+    straight(c->distance_m, timing_.climb_speed_mps, false, false);
+  } else if (const auto* c = std::get_if<planner::CrossBridge>(&command)) {
+    QueueGoTo(c->start);
+    straight(c->distance_m, timing_.climb_speed_mps, false, false);
+  } else if (const auto* c = std::get_if<planner::ClimbLedge>(&command)) {
+    QueueGoTo(c->start);
+    straight(c->distance_m, timing_.climb_speed_mps, true, false);
+  } else if (const auto* c = std::get_if<planner::DescendLedge>(&command)) {
+    QueueGoTo(c->start);
+    straight(c->distance_m, timing_.climb_speed_mps, false, true);
+  } else if (const auto* c = std::get_if<planner::TurnInPlace>(&command)) {
+    Primitive turn;
+    turn.kind = Primitive::Kind::kTurn;
+    turn.target_yaw = c->yaw_rad;
+    queue_.push_back(turn);
+  } else if (const auto* c = std::get_if<planner::PickUp>(&command)) {
+    const int tag = c->tag_id;
+    act(
+        timing_.pick_up_s, [this, tag] { return (DoPickUp(tag), status_.running()); }, [] {});
+  } else if (const auto* c = std::get_if<planner::Place>(&command)) {
+    const Pose2 target = c->target;
+    act(
+        timing_.place_s,
+        [this] {
+          if (carried_assembly_ < 0) {
+            Fail(FailureReason::kNotCarrying, "place: the robot carries nothing");
+            return false;
+          }
+          return true;
+        },
+        [this, target] { DoPlace(target); });
+  } else if (const auto* c = std::get_if<planner::OpenDrawer>(&command)) {
+    const double pull = c->pull_m;
+    if (!(pull > 0) || pull > 0.6) {
+      Fail(FailureReason::kInvalidCommand, "openDrawer: pull must be in (0, 0.6] m");
+      return;
+    }
+    act(
+        timing_.attach_s, [] { return true; }, [this, pull] { DoOpenDrawer(pull); });
+  } else if (const auto* c = std::get_if<planner::Reconfigure>(&command)) {
+    const std::string name = c->configuration;
+    if (name.empty()) {
+      Fail(FailureReason::kInvalidCommand, "reconfigure: empty configuration name");
+      return;
+    }
+    act(
+        timing_.reconfigure_s, [] { return true; }, [this, name] { configuration_ = name; });
+  }
+  // hardware and navigation faults of this behaviour
+  double magnitude = 1.0;
+  if (Fault(FaultKind::kLostCommand)) {
+    lost_command_at_s_ = time_s_ + rng_fault_.Uniform(0.5, 4.0);
+  }
+  if (motion && Fault(FaultKind::kDrift, &magnitude)) {
+    slip_at_s_ = time_s_ + rng_fault_.Uniform(0.5, 5.0);
+    (void)magnitude;
+  }
+  if (queue_.empty() && status_.running()) Succeed();
+}
+
+void Simulator::Cancel() {
+  if (status_.running()) Fail(planner::FailureReason::kCancelled, "cancelled");
+}
+
+void Simulator::WaitFor(double duration_s) {
+  const std::int64_t n = std::max<std::int64_t>(1, std::llround(duration_s / kDt));
+  for (std::int64_t i = 0; i < n; ++i) Tick();
+}
+
+void Simulator::Tick() {
+  time_s_ += kDt;
+  ++ticks_;
+  if (!status_.running()) return;
+  if (time_s_ >= scenario_.time_limit_s) {
+    Fail(planner::FailureReason::kTimeLimit,
+         fmt::format("time limit of {} s reached", scenario_.time_limit_s));
+    return;
+  }
+  if (lost_command_at_s_ && time_s_ >= *lost_command_at_s_) {
+    LogFault(FaultKind::kLostCommand, "a wireless command was lost; the behaviour aborted");
+    Fail(planner::FailureReason::kLostCommand, "a command to a module was lost");
+    return;
+  }
+  if (slip_at_s_ && time_s_ >= *slip_at_s_) {
+    slip_at_s_.reset();
+    const double along = rng_fault_.Normal(0.0, 0.06), lateral = rng_fault_.Normal(0.0, 0.03);
+    const double dyaw = rng_fault_.Normal(0.0, DegToRad(8.0));
+    pose_ = pose_ * Pose2(along, lateral, dyaw);  // the estimate does not see the slip
+    LogFault(FaultKind::kDrift,
+             fmt::format("wheels slipped: {:.3f} m, {:.3f} m, {:.1f} deg unseen by "
+                         "odometry",
+                         along, lateral, RadToDeg(dyaw)));
+  }
+  double dt = kDt;
+  while (dt > 1e-12 && status_.running() && !queue_.empty()) {
+    Primitive& p = queue_.front();
+    bool done = false;
+    switch (p.kind) {
+      case Primitive::Kind::kGoTo: {
+        // resolve into a turn and a straight run, from where the robot believes it is
+        const Position2 d = p.waypoint - est_pose_.translation();
+        const double dist = d.norm();
+        Primitive turn, run;
+        turn.kind = Primitive::Kind::kTurn;
+        turn.target_yaw = dist > 1e-3 ? std::atan2(d.y(), d.x()) : est_pose_.yaw();
+        run.kind = Primitive::Kind::kStraight;
+        run.remaining_m = dist;
+        run.speed_mps = p.speed_mps;
+        queue_.pop_front();
+        queue_.push_front(run);
+        queue_.push_front(turn);
+        continue;
+      }
+      case Primitive::Kind::kTurn: {
+        const double err = AngleDifference(p.target_yaw, est_pose_.yaw());
+        const double step = timing_.turn_rate_radps * dt;
+        if (std::abs(err) <= step) {
+          MoveOdometry(0.0, err / (1.0 + odo_yaw_scale_err_));
+          done = true;
+          dt = 0;
+        } else {
+          MoveOdometry(0.0, std::copysign(step, err) / (1.0 + odo_yaw_scale_err_));
+          dt = 0;
+        }
+        break;
+      }
+      case Primitive::Kind::kStraight:
+        done = StepStraight(p, dt);
+        dt = 0;
+        break;
+      case Primitive::Kind::kAct:
+        if (!p.begun) {
+          p.begun = true;
+          if (p.begin && !p.begin()) return;
+        }
+        if (p.remaining_s <= dt + 1e-12) {
+          dt -= p.remaining_s;
+          auto end = std::move(p.end);
+          queue_.pop_front();
+          if (end) end();
+          if (!status_.running()) return;
+          continue;
+        }
+        p.remaining_s -= dt;
+        dt = 0;
+        break;
+    }
+    if (!status_.running()) return;
+    if (done) queue_.pop_front();
+  }
+  UpdateCarried();
+  since_localise_s_ += kDt;
+  if (since_localise_s_ >= timing_.localise_period_s) Localise();
+  if (status_.running() && queue_.empty()) Succeed();
+}
+
+// The highest surface under the wheels around @p p (a span bridges narrow gaps), ignoring what the
+// robot carries.
+double Simulator::WheelSupport(const Position2& p) const {
+  const Position2 u = pose_.Heading();
+  double h = 0;
+  for (const double s : {-kWheelSpan_m, 0.0, kWheelSpan_m}) {
+    h = std::max(h, world_.SurfaceHeight(p + s * u, carried_assembly_));
+  }
+  return h;
+}
+
+bool Simulator::StepStraight(Primitive& p, double dt) {
+  using planner::FailureReason;
+  const double dir = p.remaining_m >= 0 ? 1.0 : -1.0;
+  // odometry says we moved ds_est; the wheels really moved ds_est / (1 + scale error)
+  double ds_est = std::min(std::abs(p.remaining_m), p.speed_mps * dt);
+  const double ds = dir * ds_est / (1.0 + odo_scale_err_);
+  const Pose2 next = pose_ * Pose2(ds, 0.0, 0.0);
+  if (dir > 0) {
+    // the physics under the front of the sensor module
+    const Position2 u = pose_.Heading();
+    const Position2 front = next * Position2(kSensorFront_m + 0.005, 0.0);
+    const double h_new = WheelSupport(front);
+    const double rise_window = WheelSupport(front) - WheelSupport(front - 0.02 * u);
+    const double delta = h_new - z_;
+    if (delta > kBump_m) {
+      const double incline = std::atan2(rise_window, 0.02);
+      const bool slope = rise_window <= 0.02 * std::tan(paper::kMaxRampIncline_rad + 0.01) &&
+                         delta <= rise_window + kBump_m;
+      if (slope && incline > kEasySlope_rad) {
+        if (modules_ < paper::kMinModulesForRamp) {
+          Fail(FailureReason::kTooFewModules,
+               fmt::format("a {:.0f} deg incline needs {} or more modules; the cluster has {}",
+                           RadToDeg(incline), paper::kMinModulesForRamp, modules_));
+          return false;
+        }
+        // the ramp's rise direction must be near the heading (the wedges' funnelled walls)
+        for (const Solid& s : world_.solids()) {
+          if (s.shape != Shape::kWedge || !s.TopAt(front)) continue;
+          if (world_.state().pieces[s.piece].carried) continue;
+          const double mis = std::abs(AngleDifference(s.yaw_rad, pose_.yaw()));
+          if (mis > kRampAlign_rad) {
+            Fail(FailureReason::kTooSteep,
+                 fmt::format("the ramp is misaligned by {:.0f} deg (tolerance {:.0f} deg)",
+                             RadToDeg(mis), RadToDeg(kRampAlign_rad)));
+            return false;
+          }
+        }
+      } else if (!slope) {
+        const double limit = p.ledge_up ? LedgeClimbLimit(modules_) : kBump_m;
+        if (delta > limit) {
+          Fail(FailureReason::kBlockedByLedge,
+               fmt::format("a ledge of {:.3f} m stops the robot (limit {:.3f} m for {} modules)",
+                           delta, limit, modules_));
+          return false;
+        }
+        p.remaining_m += 0;  // the climb costs time: the robot pauses while lifting its front
+      }
+    } else if (delta < -kBump_m) {
+      const double fall = -delta;
+      const bool slope = -rise_window <= 0.02 * std::tan(paper::kMaxRampIncline_rad + 0.01) &&
+                         fall <= -rise_window + kBump_m;
+      if (!slope && !(p.ledge_down && fall <= kMaxDescent_m)) {
+        Fail(FailureReason::kDropAhead,
+             fmt::format("an edge of {:.3f} m ahead; the robot stops", fall));
+        return false;
+      }
+    }
+    // an over-long bridge gives way under the cluster (§III-B)
+    for (const Solid& s : world_.solids()) {
+      if (s.piece < 0 || !s.TopAt(front)) continue;
+      const PiecePose& pp = world_.state().pieces[s.piece];
+      if (pp.carried || pp.assembly < 0) continue;
+      if (std::abs(*s.TopAt(front) - h_new) > 1e-6) continue;
+      if (overlong_bridge_[pp.assembly]) {
+        const int a = pp.assembly;
+        for (PiecePose& q : world_.mutable_state().pieces) {
+          if (q.assembly == a) q.z_bottom_m = 0.0;
+        }
+        world_.Rebuild();
+        for (PiecePose& q : world_.mutable_state().pieces) {
+          if (q.assembly == a) q.z_bottom_m = world_.SupportBelow(q.center, 10.0, a);
+        }
+        world_.Rebuild();
+        events_.push_back({time_s_, "a bridge longer than 480 mm collapsed under the robot"});
+        pose_ = next;
+        z_ = world_.SurfaceHeight(pose_.translation());
+        fallen_ = true;
+        Fail(FailureReason::kStructureCollapsed,
+             "the bridge gave way under the cluster (longer than 480 mm)");
+        return false;
+      }
+    }
+    z_ = h_new;
+  } else {
+    z_ = WheelSupport(next * Position2(kSensorFront_m, 0.0));
+  }
+  pose_ = next;
+  MoveOdometry(ds, 0.0);
+  p.remaining_m -= dir * ds_est;
+  return std::abs(p.remaining_m) < 1e-9;
+}
+
+void Simulator::MoveOdometry(double ds_true, double dyaw_true) {
+  const OdometrySpec& o = scenario_.sensors.odometry;
+  if (dyaw_true != 0.0) pose_ = Pose2(pose_.translation(), pose_.yaw() + dyaw_true);
+  const double ds_meas = ds_true * (1.0 + odo_scale_err_);
+  const double dyaw_meas = dyaw_true * (1.0 + odo_yaw_scale_err_);
+  const double travel = std::abs(ds_true) + 0.1 * std::abs(dyaw_true);
+  const double sq = std::sqrt(travel);
+  const double nx = travel > 0 ? rng_motion_.Normal(0.0, o.xy_noise_per_sqrt_m * sq) : 0.0;
+  const double nyaw = travel > 0 ? rng_motion_.Normal(0.0, o.yaw_noise_per_sqrt_m * sq) : 0.0;
+  est_pose_ = est_pose_ * Pose2(ds_meas + nx, 0.0, dyaw_meas + nyaw);
+  const double s2 =
+      o.xy_noise_per_sqrt_m * o.xy_noise_per_sqrt_m * travel + std::pow(o.scale_sigma * ds_true, 2);
+  est_cov_(0, 0) += s2;
+  est_cov_(1, 1) += s2 + std::pow(ds_true * std::sqrt(est_cov_(2, 2)), 2);
+  est_cov_(2, 2) += o.yaw_noise_per_sqrt_m * o.yaw_noise_per_sqrt_m * travel +
+                    std::pow(o.yaw_scale_sigma * dyaw_true, 2);
+}
+
+// --- manipulation ---------------------------------------------------------------------------
+
+void Simulator::DoPickUp(int tag_id) {
+  using planner::FailureReason;
+  if (carried_assembly_ >= 0) {
+    Fail(FailureReason::kAlreadyCarrying, "pickUp: the robot already carries a piece");
+    return;
+  }
+  const int piece = world_.PieceWithTag(tag_id);
+  if (piece < 0) {
+    Fail(FailureReason::kNothingInReach,
+         fmt::format("pickUp: no piece with tag {} in reach", tag_id));
+    return;
+  }
+  const PiecePose& pp = world_.state().pieces[piece];
+  const Position2 rel = pose_.ToBody(pp.center);
+  const double dz = pp.z_bottom_m - z_;
+  if (!InReach(rel) || dz > 0.1 || dz < -0.1) {
+    Fail(FailureReason::kNothingInReach,
+         fmt::format("pickUp: no piece with tag {} in reach", tag_id));
+    return;
+  }
+  // the whole magnet-joined structure comes along; nothing may rest on top of it
+  carried_assembly_ = pp.assembly;
+  carried_offsets_.assign(world_.state().pieces.size(), Pose2());
+  for (std::size_t i = 0; i < world_.state().pieces.size(); ++i) {
+    PiecePose& q = world_.mutable_state().pieces[i];
+    if (q.assembly != carried_assembly_) continue;
+    q.carried = true;
+    carried_offsets_[i] = Pose2(pose_.ToBody(q.center), q.yaw_rad - pose_.yaw());
+    q.z_bottom_m = q.z_bottom_m - z_ + 0.01;  // lifted 1 cm, relative to the robot's ground
+    landmarks_->Forget(scenario_.world.pieces[i].tag_id);
+  }
+  UpdateCarried();
+}
+
+void Simulator::UpdateCarried() {
+  if (carried_assembly_ < 0) return;
+  bool moved = false;
+  for (std::size_t i = 0; i < world_.state().pieces.size(); ++i) {
+    PiecePose& q = world_.mutable_state().pieces[i];
+    if (!q.carried) continue;
+    const Pose2 w = pose_ * carried_offsets_[i];
+    q.center = w.translation();
+    q.yaw_rad = w.yaw();
+    moved = true;
+  }
+  if (moved) world_.Rebuild();
+}
+
+void Simulator::DoPlace(const Pose2& target_est) {
+  using planner::FailureReason;
+  // where the robot believes the target is, relative to itself; the arm puts it there in reality
+  const Pose2 rel = est_pose_.Inverse() * target_est;
+  if (!InReach(rel.translation())) {
+    Fail(FailureReason::kInvalidCommand,
+         fmt::format("place: target {} is out of the arm's reach", target_est.ToString()));
+    return;
+  }
+  const double sigma_m = 0.004, sigma_rad = DegToRad(1.5);
+  Pose2 err(rng_place_.Normal(0, sigma_m), rng_place_.Normal(0, sigma_m),
+            rng_place_.Normal(0, sigma_rad));
+  if (encoder_fault_)
+    err = Pose2(err.x() + encoder_bias_m_, err.y(), err.yaw() + encoder_bias_rad_);
+  const Pose2 placed = pose_ * rel * err;
+  // the carried structure keeps its shape; its reference piece (lowest index) goes to `placed`
+  int ref = -1;
+  for (std::size_t i = 0; i < world_.state().pieces.size(); ++i) {
+    if (world_.state().pieces[i].carried) {
+      ref = static_cast<int>(i);
+      break;
+    }
+  }
+  RAMPART_DEMAND(ref >= 0);
+  const Pose2 ref_off = carried_offsets_[ref];
+  const Pose2 robot_after = placed * ref_off.Inverse();  // a virtual robot pose that puts ref there
+  std::vector<PiecePose> backup = world_.state().pieces;
+  const int a = carried_assembly_;
+  double base = 0.0;
+  for (std::size_t i = 0; i < world_.state().pieces.size(); ++i) {
+    PiecePose& q = world_.mutable_state().pieces[i];
+    if (!q.carried) continue;
+    const Pose2 w = robot_after * carried_offsets_[i];
+    q.center = w.translation();
+    q.yaw_rad = w.yaw();
+    q.carried = false;
+  }
+  world_.Rebuild();
+  // resting height: the highest support under any of the structure's bottom faces
+  double lift = -1e9;
+  for (std::size_t i = 0; i < world_.state().pieces.size(); ++i) {
+    const PiecePose& q = world_.state().pieces[i];
+    if (q.assembly != a) continue;
+    const double rel_z = q.z_bottom_m - 0.01;  // bottom relative to the robot's ground when carried
+    Solid probe;
+    probe.center = q.center;
+    probe.yaw_rad = q.yaw_rad;
+    probe.size_m = {paper::kBlockSide_m, paper::kBlockSide_m, paper::kBlockSide_m};
+    for (const auto& c : probe.FootprintCorners()) {
+      const Position2 pt = q.center + 0.95 * (c - q.center);
+      lift = std::max(lift, world_.SupportBelow(pt, z_ + rel_z + 0.2, a) - rel_z);
+    }
+    lift = std::max(lift, world_.SupportBelow(q.center, z_ + rel_z + 0.2, a) - rel_z);
+  }
+  base = lift;
+  for (PiecePose& q : world_.mutable_state().pieces) {
+    if (q.assembly == a) q.z_bottom_m = base + (q.z_bottom_m - 0.01);
+  }
+  world_.Rebuild();
+  // refuse a placement into a solid (the structure would intersect something)
+  for (const Solid& s : world_.solids()) {
+    if (s.piece >= 0 && world_.state().pieces[s.piece].assembly == a) continue;
+    for (const Solid& t : world_.solids()) {
+      if (t.piece < 0 || world_.state().pieces[t.piece].assembly != a) continue;
+      const bool z_overlap = s.z_top_m() > t.z_bottom_m + 2e-3 && t.z_top_m() > s.z_bottom_m + 2e-3;
+      if (!z_overlap) continue;
+      // a coarse footprint test: centre distance against half diagonals
+      const double reach = 0.5 * std::hypot(s.size_m.x(), s.size_m.y()) + 0.5 * 0.08 * 0.9;
+      if ((s.center - t.center).norm() >= reach) continue;
+      bool inside = false;
+      for (const auto& c : t.FootprintCorners()) {
+        const Position2 pt = t.center + 0.9 * (c - t.center);
+        if (s.TopAt(pt)) inside = true;
+      }
+      if (s.TopAt(t.center)) inside = true;
+      if (inside) {
+        world_.mutable_state().pieces = backup;
+        world_.Rebuild();
+        UpdateCarried();
+        Fail(FailureReason::kPlacementBlocked, "place: the target is occupied");
+        return;
+      }
+    }
+  }
+  carried_assembly_ = -1;
+  // magnets join faces that touch: merge with structures whose pieces abut this one
+  for (std::size_t i = 0; i < world_.state().pieces.size(); ++i) {
+    const PiecePose qi = world_.state().pieces[i];
+    if (qi.assembly != a) continue;
+    for (std::size_t j = 0; j < world_.state().pieces.size(); ++j) {
+      const PiecePose qj = world_.state().pieces[j];
+      if (qj.assembly == a || qj.carried) continue;
+      const double d = (qi.center - qj.center).norm();
+      const double dz = std::abs(qi.z_bottom_m - qj.z_bottom_m);
+      const double dyaw = std::abs(std::remainder(qi.yaw_rad - qj.yaw_rad, kPi / 2));
+      if (std::abs(d - paper::kBlockSide_m) < 0.012 && dz < 0.01 && dyaw < DegToRad(10)) {
+        const int other = qj.assembly;
+        for (PiecePose& q : world_.mutable_state().pieces) {
+          if (q.assembly == other) q.assembly = a;
+        }
+      }
+    }
+  }
+  SettleAssembly(a);
+}
+
+// Support of a rigid structure: the supported points of its bottom faces must surround its centre
+// of mass, else it tips and falls; a structure resting on two separate supports is a bridge, which
+// must not be longer than 480 mm to carry the robot.
+void Simulator::SettleAssembly(int a) {
+  std::vector<Position2> supported;
+  Position2 com(0, 0);
+  double mass = 0;
+  Position2 axis(1, 0);
+  double smin = 1e9, smax = -1e9;
+  for (std::size_t i = 0; i < world_.state().pieces.size(); ++i) {
+    const PiecePose& q = world_.state().pieces[i];
+    if (q.assembly != a) continue;
+    const bool wedge = scenario_.world.pieces[i].kind == SolidKind::kWedge;
+    const double m = wedge ? paper::kWedgeMass_kg : paper::kBlockMass_kg;
+    const Pose2 frame(q.center, q.yaw_rad);
+    com += m * (frame * Position2(wedge ? paper::kWedgeSide_m / 6 : 0.0, 0.0));
+    mass += m;
+    axis = frame.Heading();
+    for (int gx = -2; gx <= 2; ++gx) {
+      for (int gy = -2; gy <= 2; ++gy) {
+        const Position2 pt = frame * Position2(gx * 0.019, gy * 0.019);
+        const double under = world_.SupportBelow(pt, q.z_bottom_m + 1e-4, a);
+        if (std::abs(under - q.z_bottom_m) < 2e-3) supported.push_back(pt);
+      }
+    }
+  }
+  com /= mass;
+  bool stable = false;
+  if (!supported.empty()) {
+    const Position2 perp(-axis.y(), axis.x());
+    double amin = 1e9, amax = -1e9, pmin = 1e9, pmax = -1e9;
+    for (const Position2& s : supported) {
+      amin = std::min(amin, s.dot(axis));
+      amax = std::max(amax, s.dot(axis));
+      pmin = std::min(pmin, s.dot(perp));
+      pmax = std::max(pmax, s.dot(perp));
+    }
+    stable = com.dot(axis) >= amin - 1e-9 && com.dot(axis) <= amax + 1e-9 &&
+             com.dot(perp) >= pmin - 1e-9 && com.dot(perp) <= pmax + 1e-9;
+    // a bridge: supports on two sides of an unsupported middle
+    std::vector<double> along;
+    for (const Position2& s : supported) along.push_back(s.dot(axis));
+    std::sort(along.begin(), along.end());
+    bool gap = false;
+    for (std::size_t k = 1; k < along.size(); ++k) gap |= along[k] - along[k - 1] > 0.03;
+    for (std::size_t i = 0; i < world_.state().pieces.size(); ++i) {
+      const PiecePose& q = world_.state().pieces[i];
+      if (q.assembly != a) continue;
+      const double c = q.center.dot(axis);
+      smin = std::min(smin, c - paper::kBlockSide_m / 2);
+      smax = std::max(smax, c + paper::kBlockSide_m / 2);
+    }
+    if (static_cast<std::size_t>(a) >= overlong_bridge_.size())
+      overlong_bridge_.resize(a + 1, false);
+    overlong_bridge_[a] = gap && (smax - smin) > paper::kMaxBridgeLength_m + 1e-9;
+  }
+  if (stable) return;
+  // it falls: every piece drops onto what is under it
+  for (PiecePose& q : world_.mutable_state().pieces) {
+    if (q.assembly == a) q.z_bottom_m = -10.0;
+  }
+  world_.Rebuild();
+  for (PiecePose& q : world_.mutable_state().pieces) {
+    if (q.assembly == a) q.z_bottom_m = world_.SurfaceHeight(q.center, a);
+  }
+  world_.Rebuild();
+  events_.push_back(
+      {time_s_, fmt::format("a structure of assembly {} was not supported and fell", a)});
+}
+
+void Simulator::DoOpenDrawer(double pull_m) {
+  using planner::FailureReason;
+  const auto& desks = scenario_.world.desks;
+  for (std::size_t di = 0; di < desks.size(); ++di) {
+    const Desk& d = desks[di];
+    const Pose2 frame(d.center, d.yaw_rad);
+    const Position2 front_mid = frame * Position2(d.size_m.x() / 2 + 0.02, 0.0);
+    for (std::size_t k = 0; k < d.drawers.size(); ++k) {
+      const Drawer& dr = d.drawers[k];
+      const double open = world_.state().drawer_open_m[di][k];
+      const Position2 face = front_mid + open * frame.Heading();
+      const Position2 rel = pose_.ToBody(face);
+      const double lateral = pose_.ToBody(face).y();
+      const bool facing = std::abs(AngleDifference(d.yaw_rad + kPi, pose_.yaw())) < DegToRad(30);
+      const double bottom = d.z_bottom_m + dr.bottom_m, top = bottom + dr.height_m;
+      const bool height_ok = bottom < z_ + 0.18 && top > z_ + 0.02;
+      if (!facing || !height_ok || rel.x() < kSensorFront_m - 0.02 ||
+          rel.x() > kSensorFront_m + 0.15 || std::abs(lateral) > d.size_m.y() / 2) {
+        continue;
+      }
+      const double max_open = 0.9 * (d.size_m.x() - 0.03);
+      const double pulled = std::min(pull_m, max_open - open);
+      if (pulled <= 1e-3) continue;
+      // attach, then drive backwards pulling the drawer
+      world_.mutable_state().drawer_open_m[di][k] = open + pulled;
+      world_.Rebuild();
+      Primitive back;
+      back.kind = Primitive::Kind::kStraight;
+      back.remaining_m = -pulled;
+      back.speed_mps = timing_.climb_speed_mps;
+      queue_.push_front(back);
+      return;
+    }
+  }
+  Fail(FailureReason::kNothingInReach, "openDrawer: no closed drawer front in reach");
+}
+
+// --- estimation -----------------------------------------------------------------------------
+
+void Simulator::Localise() {
+  since_localise_s_ = 0.0;
+  if (!localisation_on_ || !tag_detector_) return;
+  // the localiser reads the webcam at half resolution (as AprilTag's quad_decimate = 2 would)
+  DownCameraSpec spec = scenario_.sensors.down;
+  spec.width = std::max(16, spec.width / 2);
+  spec.height = std::max(12, spec.height / 2);
+  spec.supersample = 1;
+  const planner::CameraIntrinsics K = DownIntrinsics(spec);
+  const Eigen::Isometry3d robot_from_camera = DownCameraInRobot(spec);
+  planner::ColorImage image;
+  Render(world_, K, RobotInWorld(pose_, z_) * robot_from_camera, {}, spec.color_noise, rng_sensor_,
+         {}, &image, nullptr, 1);
+  const auto detections = tag_detector_->Detect(perception::ToGrey(image), K,
+                                                RobotInWorld(est_pose_, z_) * robot_from_camera);
+  ++localisation_frames_;
+  std::vector<perception::TagObservation> obs =
+      perception::ToRobotFrame(detections, robot_from_camera);
+  // tags of carried pieces move with the robot: they say nothing about drift
+  obs.erase(std::remove_if(obs.begin(), obs.end(),
+                           [&](const perception::TagObservation& o) {
+                             const int p = world_.PieceWithTag(o.id);
+                             return p >= 0 && world_.state().pieces[p].carried;
+                           }),
+            obs.end());
+  int n = 0;
+  const double gain = scenario_.sensors.odometry.correction_gain;
+  est_pose_ = landmarks_->Update(est_pose_, obs, gain, &n);
+  if (n > 0) {
+    ++corrections_;
+    est_cov_ *= (1.0 - gain) * (1.0 - gain);
+  }
+}
+
+planner::PoseEstimate Simulator::EstimatedPose() const {
+  planner::PoseEstimate e;
+  e.pose = est_pose_;
+  e.z_m = z_ + est_z_bias_;
+  e.covariance = est_cov_;
+  e.stamp_s = time_s_;
+  return e;
+}
+
+planner::RobotState Simulator::State() const {
+  planner::RobotState s;
+  s.configuration = configuration_;
+  s.module_count = modules_;
+  if (carried_assembly_ >= 0) {
+    for (std::size_t i = 0; i < world_.state().pieces.size(); ++i) {
+      if (world_.state().pieces[i].carried) {
+        s.carried_tag = scenario_.world.pieces[i].tag_id;
+        break;
+      }
+    }
+  }
+  return s;
+}
+
+// --- sensors --------------------------------------------------------------------------------
+
+Eigen::Isometry3d Simulator::PerturbedEstimate(const Eigen::Isometry3d& T, const char* camera) {
+  double magnitude = 1.0;
+  if (!Fault(FaultKind::kFeaturePoseError, &magnitude)) return T;
+  const double yaw = rng_fault_.Normal(0, DegToRad(3.0) * magnitude);
+  const double pitch = rng_fault_.Normal(0, DegToRad(2.0) * magnitude);
+  const Eigen::Vector3d dt(rng_fault_.Normal(0, 0.02 * magnitude),
+                           rng_fault_.Normal(0, 0.02 * magnitude), 0.0);
+  Eigen::Isometry3d out = T;
+  out.linear() = (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
+                  Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()))
+                     .toRotationMatrix() *
+                 T.linear();
+  out.translation() += dt;
+  LogFault(FaultKind::kFeaturePoseError,
+           fmt::format("{} frame's pose off by {:.1f} deg yaw, {:.1f} deg pitch, {:.3f} m", camera,
+                       RadToDeg(yaw), RadToDeg(pitch), dt.norm()));
+  return out;
+}
+
+RenderEffects Simulator::FrameEffects(bool front, int width, int height) {
+  RenderEffects fx;
+  if (Fault(FaultKind::kMissedDetection)) {
+    const auto& m = scenario_.world;
+    const std::size_t n = m.labels.size() + m.pieces.size();
+    if (n > 0) {
+      const auto k =
+          static_cast<std::size_t>(rng_fault_.UniformInt(0, static_cast<std::int64_t>(n) - 1));
+      if (k < m.labels.size()) {
+        fx.glare_labels.push_back(static_cast<int>(k));
+        LogFault(FaultKind::kMissedDetection,
+                 fmt::format("glare over label '{}'", m.labels[k].name));
+      } else {
+        const int tag = m.pieces[k - m.labels.size()].tag_id;
+        fx.glare_tags.push_back(tag);
+        LogFault(FaultKind::kMissedDetection, fmt::format("glare over tag {}", tag));
+      }
+    }
+  }
+  if (front && Fault(FaultKind::kFalseDetection)) {
+    RenderEffects::Patch p;
+    p.w = std::max(4, width / 25);
+    p.h = std::max(3, height / 25);
+    p.u0 = static_cast<int>(rng_fault_.UniformInt(0, std::max(0, width - p.w)));
+    p.v0 = static_cast<int>(rng_fault_.UniformInt(0, std::max(0, height - p.h)));
+    p.color = {255, 105, 180};
+    fx.patches.push_back(p);
+    LogFault(FaultKind::kFalseDetection,
+             fmt::format("a pink reflection at pixel ({}, {}) of the front camera", p.u0, p.v0));
+  }
+  return fx;
+}
+
+planner::RgbdFrame Simulator::CaptureFront() {
+  const FrontCameraSpec& spec = scenario_.sensors.front;
+  planner::RgbdFrame f;
+  f.stamp_s = time_s_;
+  f.intrinsics = FrontIntrinsics(spec);
+  f.noise = spec.noise;
+  const Eigen::Isometry3d mount = FrontCameraInRobot(spec);
+  const RenderEffects fx = FrameEffects(true, spec.width, spec.height);
+  Render(world_, f.intrinsics, RobotInWorld(pose_, z_) * mount, spec.noise, spec.color_noise,
+         rng_sensor_, fx, &f.color, &f.depth);
+  f.world_from_camera =
+      PerturbedEstimate(RobotInWorld(est_pose_, z_ + est_z_bias_) * mount, "front");
+  return f;
+}
+
+planner::DownFrame Simulator::CaptureDown() {
+  const DownCameraSpec& spec = scenario_.sensors.down;
+  planner::DownFrame f;
+  f.stamp_s = time_s_;
+  f.intrinsics = DownIntrinsics(spec);
+  const Eigen::Isometry3d mount = DownCameraInRobot(spec);
+  const RenderEffects fx = FrameEffects(false, spec.width, spec.height);
+  Render(world_, f.intrinsics, RobotInWorld(pose_, z_) * mount, {}, spec.color_noise, rng_sensor_,
+         fx, &f.color, nullptr, spec.supersample);
+  f.world_from_camera =
+      PerturbedEstimate(RobotInWorld(est_pose_, z_ + est_z_bias_) * mount, "down");
+  return f;
+}
+
+std::uint64_t Simulator::StateHash() const {
+  Hasher h;
+  h.D(time_s_);
+  h.I(ticks_);
+  for (const Pose2& p : {pose_, est_pose_}) {
+    h.D(p.x());
+    h.D(p.y());
+    h.D(p.yaw());
+  }
+  h.D(z_);
+  for (const PiecePose& p : world_.state().pieces) {
+    h.D(p.center.x());
+    h.D(p.center.y());
+    h.D(p.z_bottom_m);
+    h.D(p.yaw_rad);
+    h.I(p.assembly);
+  }
+  for (const auto& d : world_.state().drawer_open_m) {
+    for (const double o : d) h.D(o);
+  }
+  for (const FaultEvent& f : faults_) {
+    h.D(f.time_s);
+    h.I(static_cast<int>(f.kind));
+    h.Bytes(f.detail.data(), f.detail.size());
+  }
+  h.I(static_cast<int>(status_.state));
+  h.I(static_cast<int>(status_.failure));
+  return h.h;
+}
+
+}  // namespace rampart::sim
