@@ -12,8 +12,8 @@ const KIND_LABELS = {
   perception: 'perception', structure_decision: 'decision', structure: 'structure', piece: 'piece', fault: 'fault',
   recovery: 'recovery', verdict: 'verdict', note: 'note',
 };
-// hidden by default: they repeat what the controller and structure entries say at a finer grain
-const KINDS_OFF = new Set(['behaviour']);
+// kinds whose entries start hidden (the filter boxes above the list turn any kind on or off)
+const KINDS_OFF = new Set([]);
 
 const hook = { status: 'loading', message: null };
 window.__rampart = hook;
@@ -48,6 +48,7 @@ class Viewer {
     this.setupViewControls();
     this.setupTimeline();
     this.setupControllers();
+    this.setupPictures();
     this.setTime(this.t0);
     this.loop();
   }
@@ -166,6 +167,32 @@ class Viewer {
       this.refresh();
     });
     this.graph.show(this.log.controllers[0]);
+  }
+
+  setupPictures() {
+    const pictures = this.log.pictures || [];
+    $('pictures-panel').hidden = pictures.length === 0;
+    for (const p of pictures) {
+      const a = document.createElement('a');
+      a.href = p.path;
+      a.target = '_blank';
+      a.className = 'picture';
+      const img = document.createElement('img');
+      img.src = p.path;
+      img.alt = p.caption || p.path;
+      img.loading = 'lazy';
+      const cap = document.createElement('span');
+      cap.textContent = `${p.t_s !== undefined ? `${fmtTime(p.t_s)} · ` : ''}${p.caption || p.path}`;
+      a.append(img, cap);
+      if (p.t_s !== undefined) {
+        a.addEventListener('click', (ev) => {
+          if (ev.ctrlKey || ev.metaKey) return;
+          ev.preventDefault();
+          this.setTime(p.t_s);
+        });
+      }
+      $('pictures').appendChild(a);
+    }
   }
 
   updatePlay() {
@@ -318,7 +345,7 @@ class Viewer {
     this.log.events.forEach((e, i) => this.items[i].classList.toggle('past', e.t_s <= this.time + 1e-9));
     if (current >= 0) {
       this.items[current].classList.add('current');
-      if (this.playing) this.items[current].scrollIntoView({ block: 'nearest' });
+      this.items[current].scrollIntoView({ block: 'nearest' });
     }
   }
 

@@ -143,7 +143,7 @@ export class MissionScene {
     const size = box.getSize(new THREE.Vector3());
     const span = Math.max(size.x, size.y, 0.5);
     this.controls.target.copy(centre);
-    this.camera.position.set(centre.x - 0.15 * span, centre.y - 0.95 * span, centre.z + 0.75 * span);
+    this.camera.position.set(centre.x - 0.1 * span, centre.y - 0.7 * span, centre.z + 0.55 * span);
     this.camera.near = span / 500;
     this.camera.far = span * 50;
     this.camera.updateProjectionMatrix();
