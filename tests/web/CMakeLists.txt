@@ -9,3 +9,10 @@ add_test(NAME web.viewer_e2e
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run-e2e.sh $<TARGET_FILE:rampart_cli> ${CMAKE_BINARY_DIR}
           ${RAMPART_E2E_MISSION})
 set_tests_properties(web.viewer_e2e PROPERTIES TIMEOUT 300 LABELS web SKIP_RETURN_CODE 77)
+
+# rampart view's bad input and its HTTP server (standard-library Python, no npm or browser needed)
+find_program(RAMPART_PYTHON3 python3)
+add_test(NAME web.view_cli
+  COMMAND ${RAMPART_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/view_cli_test.py $<TARGET_FILE:rampart_cli>
+          ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test-tmp/web-view-cli)
+set_tests_properties(web.view_cli PROPERTIES TIMEOUT 120 LABELS "web;cli")
