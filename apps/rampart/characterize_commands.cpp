@@ -146,6 +146,18 @@ int Characterize(const CharArgs& a) {
   return 0;
 }
 
+int Templates(const CharArgs& a) {
+  std::vector<std::filesystem::path> paths(a.templates.begin(), a.templates.end());
+  const std::vector<characterize::Template> templates =
+      paths.empty() ? characterize::LoadShippedTemplates() : characterize::LoadTemplates(paths);
+  for (const characterize::Template& t : templates) {
+    std::printf("%-12s %-6s for %-12s %2d x %d cells of %3.0f mm  %s\n", t.name.c_str(),
+                t.kind.c_str(), t.structure.c_str(), t.nx, t.ny, t.cell_m * 1000, t.source.c_str());
+    if (a.png) viz::WriteTemplatePng(std::filesystem::path(*a.png) / (t.name + ".png"), t);
+  }
+  return 0;
+}
+
 }  // namespace
 
 void AddCharacterizeCommands(CLI::App& app, Action* action) {
@@ -173,6 +185,13 @@ void AddCharacterizeCommands(CLI::App& app, Action* action) {
   ch->add_option("--json", args->json, "Write features, groups, regions and statistics as JSON");
   ch->add_option("--png", args->png, "Write a picture: regions, features red, first ends pink");
   ch->callback([=] { *action = [=] { return Characterize(*args); }; });
+
+  CLI::App* tl =
+      app.add_subcommand("templates", "List feature templates; draw them with --png-dir");
+  tl->add_option("TEMPLATES", args->templates,
+                 "Template files or directories (default: the shipped set)");
+  tl->add_option("--png-dir", args->png, "Write <name>.png, a picture of each template, here");
+  tl->callback([=] { *action = [=] { return Templates(*args); }; });
 }
 
 }  // namespace rampart::cli

@@ -35,4 +35,15 @@ void WriteCharacterizationPng(const std::filesystem::path& path, const map::Elev
                               const characterize::Characterization& result,
                               const MapRenderOptions& options = {});
 
+/**
+ * A picture of a template for documentation: one square per cell coloured by the height its
+ * function prefers (grey: don't care), its symbol, the reference cell outlined in black, the first
+ * end in pink and the second in red, an arrow from first to second end, and a legend of the
+ * functions.
+ */
+map::RgbImage RenderTemplate(const characterize::Template& tmpl, int pixels_per_cell = 40);
+
+/** Renders and writes a PNG atomically. */
+void WriteTemplatePng(const std::filesystem::path& path, const characterize::Template& tmpl);
+
 }  // namespace rampart::viz
