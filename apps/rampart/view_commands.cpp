@@ -70,7 +70,7 @@ fs::path TargetToRelative(std::string target) {
   target = target.substr(0, target.find_first_of("?#"));
   std::string decoded;
   for (std::size_t i = 0; i < target.size(); ++i) {
-    if (target[i] == '%' && i + 2 < target.size() + 0 && HexValue(target[i + 1]) >= 0 &&
+    if (target[i] == '%' && i + 2 < target.size() && HexValue(target[i + 1]) >= 0 &&
         HexValue(target[i + 2]) >= 0) {
       decoded += static_cast<char>(HexValue(target[i + 1]) * 16 + HexValue(target[i + 2]));
       i += 2;

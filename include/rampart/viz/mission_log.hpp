@@ -225,17 +225,23 @@ struct LogEvent {
   nlohmann::json fields = nlohmann::json::object();
 };
 
+/** A controller (LogController::id) moved to @p state. */
 LogEvent MakeControllerStateEvent(double t_s, const std::string& controller, int state,
                                   std::string summary);
+/** An action started, completed or failed. */
 LogEvent MakeActionEvent(double t_s, const std::string& action, EventStatus status,
                          std::string summary);
+/** The library behaviour of @p configuration carrying out @p action (empty: none). */
 LogEvent MakeBehaviourEvent(double t_s, const std::string& behaviour,
                             const std::string& configuration, const std::string& action,
                             EventStatus status, std::string summary);
+/** A reconfiguration from one configuration to another. */
 LogEvent MakeReconfigurationEvent(double t_s, const std::string& from, const std::string& to,
                                   EventStatus status, std::string summary);
 /** @p what is one of map_fused, characterized, detected, lost. */
 LogEvent MakePerceptionEvent(double t_s, const std::string& what, std::string summary);
+/** The choice of @p structure over @p feature (may be empty) from @p pieces, and why (paper
+ * §III-C). */
 LogEvent MakeStructureDecisionEvent(double t_s, const std::string& structure,
                                     const std::string& feature,
                                     const std::vector<std::string>& pieces,
@@ -249,6 +255,7 @@ LogEvent MakePieceEvent(double t_s, const std::string& piece, const std::string&
 /** @p category: perception, navigation, hardware or setup (the paper's Table I). */
 LogEvent MakeFaultEvent(double t_s, const std::string& category, const std::string& fault,
                         std::string summary);
+/** What was done about a fault (@p action: e.g. "re-perceive and retry pickUpBlock"). */
 LogEvent MakeRecoveryEvent(double t_s, const std::string& action, std::string summary);
 
 /** How the mission ended. */
