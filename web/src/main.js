@@ -99,6 +99,21 @@ class Viewer {
       this.playing = !this.playing;
       this.updatePlay();
     });
+    // marks under the scrubber for the moments that matter most; click one to jump there
+    const span = this.t1 - this.t0 || 1;
+    for (const e of this.log.events) {
+      if (!['structure_decision', 'structure', 'fault', 'reconfiguration', 'verdict'].includes(e.kind)) continue;
+      const tick = document.createElement('span');
+      tick.className = `tick kind-${e.kind}`;
+      tick.style.left = `${(100 * (e.t_s - this.t0)) / span}%`;
+      tick.title = `${fmtTime(e.t_s)} ${e.summary}`;
+      tick.addEventListener('click', () => {
+        this.playing = false;
+        this.updatePlay();
+        this.setTime(e.t_s);
+      });
+      $('ticks').appendChild(tick);
+    }
     const kinds = [...new Set(this.log.events.map((e) => e.kind))];
     this.kindOn = new Map(kinds.map((k) => [k, !KINDS_OFF.has(k)]));
     for (const k of kinds) {
@@ -276,6 +291,7 @@ class Viewer {
     const templates = new Set(this.decoded.chars.flatMap((c) => c.features.map((f) => f.template)));
     for (const t of templates) row(hex(FEATURE_COLOURS[t] || 0x9467bd), `${t} feature (arrow: its orientation)`);
     row('#d62728', 'path travelled (grey: still to come)');
+    if (this.log.timeline.some((x) => x.believed_pose)) row('#1565c0', 'where the robot believed it was');
   }
 
   updateFeatureList(char) {

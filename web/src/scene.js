@@ -109,6 +109,7 @@ export class MissionScene {
     this.buildObjects();
     this.buildPath();
     this.buildRobot();
+    this.buildBelief();
     this.buildPieces();
     this.frame();
     this.resize();
@@ -295,6 +296,18 @@ export class MissionScene {
     });
   }
 
+  buildBelief() {
+    this.believed = new THREE.Group();
+    const ring = new THREE.Mesh(new THREE.RingGeometry(0.07, 0.085, 40),
+      new THREE.MeshBasicMaterial({ color: 0x1565c0, transparent: true, opacity: 0.8, side: THREE.DoubleSide }));
+    const heading = new THREE.Mesh(new THREE.PlaneGeometry(0.06, 0.012),
+      new THREE.MeshBasicMaterial({ color: 0x1565c0, side: THREE.DoubleSide }));
+    heading.position.x = 0.1;
+    this.believed.add(ring, heading);
+    this.believed.name = 'believed-pose';
+    this.robotGroup.add(this.believed);
+  }
+
   buildPieces() {
     this.pieceMeshes = new Map();
     for (const p of this.log.pieces) {
@@ -335,6 +348,14 @@ export class MissionScene {
     }
     this.travelled.geometry.setDrawRange(0, i + 1);
     this.robotPose = lerpPose(a.pose, b.pose, f);
+    // where the robot believed it was: a ring whose distance from the modules is its localization error
+    if (a.believed_pose) {
+      this.believed.visible = true;
+      applyPose(this.believed, lerpPose(a.believed_pose, (b.believed_pose || a.believed_pose), f));
+      this.believed.position.z += 0.003;
+    } else {
+      this.believed.visible = false;
+    }
     return this.robotPose;
   }
 
