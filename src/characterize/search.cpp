@@ -223,6 +223,25 @@ FloatBound ToFloat(const Bound& b) {
           float(b.g),  float(b.c),  float(b.k),  b.linear};
 }
 
+// The pre-filter over @p n consecutive anchors: keep[x] = the reference is known and the float
+// bound of the first two cells is not below @p cut. An unknown cell gives NaN, which is kept for
+// the exact loop. Built for AVX2 too where the platform can pick an implementation at load time.
+#if defined(__x86_64__) && defined(__linux__) && defined(__GNUC__)
+__attribute__((target_clones("avx2", "default")))
+#endif
+void Prefilter(const float* ref, const float* c0, const float* c1, FloatBound b0, FloatBound b1, int n,
+               float cut, std::uint8_t* keep) {
+  for (int x = 0; x < n; ++x) {
+    const float d0 = c0[x] - ref[x], d1 = c1[x] - ref[x];
+    const float e0 = d0 - b0.c, e1 = d1 - b1.c;
+    const float v0 = std::min(0.0f, b0.s1 * d0 + b0.o1) + std::min(0.0f, b0.s2 * d0 + b0.o2) -
+                     b0.g * e0 * e0 + b0.k;
+    const float v1 = std::min(0.0f, b1.s1 * d1 + b1.o1) + std::min(0.0f, b1.s2 * d1 + b1.o2) -
+                     b1.g * e1 * e1 + b1.k;
+    keep[x] = static_cast<std::uint8_t>((ref[x] == ref[x]) & !(v0 + v1 < cut));
+  }
+}
+
 Bound MakeBound(const Likelihood& l) {
   Bound b;
   b.unknown = l.LogUnknown();
@@ -363,6 +382,9 @@ void SearchOne(const map::ElevationMap& m, const terrain::RegionMap& regions,
   // the pre-filter: the first cells' bounds in float
   std::vector<FloatBound> prefilter;
   for (int r = 0; r < std::min(M, kPrefilter); ++r) prefilter.push_back(ToFloat(bounds[r]));
+  while (static_cast<int>(prefilter.size()) < kPrefilter) {  // a one-cell template: a zero bound
+    prefilter.push_back(FloatBound{0, 0, 0, 0, 0, 0, 0, prefilter.front().linear});
+  }
   const double cut = prune_below - 1e-3 * (1.0 + std::abs(prune_below));
   const float prefilter_cut = static_cast<float>(cut);
   std::vector<std::uint8_t> keep(nx);
@@ -401,22 +423,11 @@ void SearchOne(const map::ElevationMap& m, const terrain::RegionMap& regions,
         // a vectorisable pre-filter over the interval: the bound of the first kPrefilter cells in
         // float (with a margin far above float rounding); the scalar loop visits only the survivors
         const float* const ref_at = heights + row + ref_linear;
-        for (int x = ax; x < hi; ++x) {
-          keep[x] = static_cast<std::uint8_t>(ref_at[x] == ref_at[x]);  // known reference
-          evaluated += keep[x];
-        }
-        for (const FloatBound& fb : prefilter) {
-          const float* const cell_at = heights + row + fb.linear;
-          for (int x = ax; x < hi; ++x) {
-            const float d = cell_at[x] - ref_at[x];
-            const float e = d - fb.c;
-            const float v = std::min(0.0f, fb.s1 * d + fb.o1) + std::min(0.0f, fb.s2 * d + fb.o2) -
-                            fb.g * e * e + fb.k;
-            // NaN (an unknown cell) compares false: kept for the exact loop to decide
-            keep[x] &= static_cast<std::uint8_t>(!(v < prefilter_cut));
-          }
-        }
-        cells += evaluated * prefilter.size();
+        Prefilter(ref_at + ax, heights + row + prefilter[0].linear + ax,
+                  heights + row + prefilter[1].linear + ax, prefilter[0], prefilter[1], hi - ax,
+                  prefilter_cut, keep.data() + ax);
+        evaluated += hi - ax;  // every anchor of the interval was (partly) evaluated
+        cells += static_cast<std::uint64_t>(hi - ax) * kPrefilter;
         int x = ax;
         while (x < hi) {
           if (x + 8 <= hi) {

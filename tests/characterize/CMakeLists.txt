@@ -10,3 +10,10 @@ if(RAMPART_WITH_OCTOMAP)
     DEPS rampart::characterize rampart::map_convert
     LABELS characterize)
 endif()
+
+# the tool itself
+rampart_add_test(characterize_cli_tests
+  SOURCES cli_test.cpp scenes.cpp
+  DEPS rampart::map nlohmann_json::nlohmann_json
+  LABELS characterize cli)
+add_dependencies(characterize_cli_tests rampart_cli)
