@@ -16,3 +16,9 @@ add_test(NAME web.view_cli
   COMMAND ${RAMPART_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/view_cli_test.py $<TARGET_FILE:rampart_cli>
           ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test-tmp/web-view-cli)
 set_tests_properties(web.view_cli PROPERTIES TIMEOUT 120 LABELS "web;cli")
+
+# the viewer's log decoding and graph layout, with node's test runner (no npm install needed)
+add_test(NAME web.viewer_unit
+  COMMAND sh -c "command -v node >/dev/null || { echo 'SKIPPED: node is not installed'; exit 77; }; exec node --test \"$0\""
+          ${CMAKE_CURRENT_SOURCE_DIR}/viewer_unit.test.mjs)
+set_tests_properties(web.viewer_unit PROPERTIES TIMEOUT 60 LABELS web SKIP_RETURN_CODE 77)
