@@ -17,6 +17,19 @@ planner::CameraIntrinsics FrontIntrinsics(const FrontCameraSpec& spec) {
 }
 
 namespace {
+// Standard normal samples for colour noise, drawn once from a fixed stream; a frame picks them with
+// its own random bits (about four times cheaper than a normal draw per channel, and as
+// reproducible).
+const std::vector<float>& NormalTable() {
+  static const std::vector<float> table = [] {
+    Rng rng(0x5eed);
+    std::vector<float> t(4096);
+    for (float& x : t) x = static_cast<float>(rng.Normal());
+    return t;
+  }();
+  return table;
+}
+
 double DownCameraHeight() { return paper::kSensorBodyHeight_m + paper::kDownCameraStem_m; }
 }  // namespace
 
@@ -88,6 +101,7 @@ void Render(const World& world, const planner::CameraIntrinsics& K,
     return x >= 0 && std::find(v.begin(), v.end(), x) != v.end();
   };
   const double t_max = depth ? noise.max_m * 3.0 : 50.0;
+  const std::vector<float>& table = NormalTable();
   for (int v = 0; v < H; ++v) {
     for (int u = 0; u < W; ++u) {
       const int n = color ? std::max(1, supersample) : 1;
@@ -122,10 +136,11 @@ void Render(const World& world, const planner::CameraIntrinsics& K,
       }
       if (color) {
         std::uint8_t* px = color->at(u, v);
+        const std::uint64_t bits = color_noise > 0 ? rng.NextU64() : 0;
         for (int k = 0; k < 3; ++k) {
           double x = acc[k] / (n * n);
-          if (color_noise > 0) x += rng.Normal(0.0, color_noise);
-          px[k] = static_cast<std::uint8_t>(std::clamp(std::lround(x), 0L, 255L));
+          if (color_noise > 0) x += color_noise * table[(bits >> (12 * k)) & 4095];
+          px[k] = static_cast<std::uint8_t>(std::clamp(x + 0.5, 0.0, 255.0));
         }
       }
     }

@@ -260,11 +260,21 @@ class Parser {
           }
         }
         w->desks.push_back(d);
-      } else if (type == "block" || type == "wedge") {
-        f_.RejectUnknownKeys(o, {"type", "name", "center", "yaw_deg", "color", "tag"});
+      } else if (type == "block" || type == "wedge" || type == "plank") {
+        if (type == "plank") {
+          f_.RejectUnknownKeys(o, {"type", "name", "center", "size", "yaw_deg", "color", "tag"});
+        } else {
+          f_.RejectUnknownKeys(o, {"type", "name", "center", "yaw_deg", "color", "tag"});
+        }
         PieceSpec p;
         p.name = name;
-        p.kind = type == "block" ? SolidKind::kBlock : SolidKind::kWedge;
+        p.kind = type == "block"   ? SolidKind::kBlock
+                 : type == "wedge" ? SolidKind::kWedge
+                                   : SolidKind::kPlank;
+        if (type == "plank") {
+          const auto sz = Size(o, 3);
+          p.size_m = {sz[0], sz[1], sz[2]};
+        }
         p.object = index;
         if (o["color"]) p.color = Color(o["color"], "color");
         if (o["tag"]) {
@@ -301,7 +311,7 @@ class Parser {
       } else {
         RAMPART_THROW(f_.Where(o["type"]),
                       "unknown object type '{}' (expected one of: table, box, wall, desk, block, "
-                      "wedge, label, goal_zone)",
+                      "wedge, plank, label, goal_zone)",
                       type);
       }
     }
@@ -321,7 +331,7 @@ class Parser {
         Solid probe;
         probe.center = pose.center;
         probe.yaw_rad = pose.yaw_rad;
-        probe.size_m = {paper::kBlockSide_m, paper::kBlockSide_m, paper::kBlockSide_m};
+        probe.size_m = w->pieces[i].size_m;
         double z = 0.0;
         for (const auto& corner : probe.FootprintCorners()) {
           z = std::max(z, scratch.SurfaceHeight(pose.center + 0.98 * (corner - pose.center)));

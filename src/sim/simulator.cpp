@@ -100,6 +100,13 @@ Simulator::Simulator(const Scenario& scenario, std::optional<std::uint64_t> seed
              fmt::format("arm encoders off: placements err by {:.3f} m and {:.1f} deg",
                          encoder_bias_m_, RadToDeg(encoder_bias_rad_)));
   }
+  // pieces that touch are joined by their magnets; what is not supported falls
+  for (int a = 0; a < next_assembly_; ++a) JoinAbutting(a);
+  for (int a = 0; a < next_assembly_; ++a) {
+    const bool used = std::any_of(world_.state().pieces.begin(), world_.state().pieces.end(),
+                                  [a](const PiecePose& q) { return q.assembly == a; });
+    if (used) SettleAssembly(a);
+  }
   perception::TagDetectorOptions topt;
   tag_detector_ = std::make_unique<perception::TagDetector>(topt);
   landmarks_ = std::make_unique<perception::TagLandmarks>();
@@ -405,38 +412,63 @@ bool Simulator::StepStraight(Primitive& p, double dt) {
     const double h_new = WheelSupport(front);
     const double rise_window = WheelSupport(front) - WheelSupport(front - 0.02 * u);
     const double delta = h_new - z_;
+    const double run = std::abs(ds);
+    // rises of the last ticks that were each too small to count as a step: a steep face climbed in
+    // small steps is still a wall
+    p.recent_rise[p.recent_next] = 0.0;
     if (delta > kBump_m) {
-      const double incline = std::atan2(rise_window, 0.02);
-      const bool slope = rise_window <= 0.02 * std::tan(paper::kMaxRampIncline_rad + 0.01) &&
-                         delta <= rise_window + kBump_m;
-      if (slope && incline > kEasySlope_rad) {
-        if (modules_ < paper::kMinModulesForRamp) {
-          Fail(FailureReason::kTooFewModules,
-               fmt::format("a {:.0f} deg incline needs {} or more modules; the cluster has {}",
-                           RadToDeg(incline), paper::kMinModulesForRamp, modules_));
+      // a step: only the ledge behaviour lifts the front over it, within the cluster's limit
+      const double limit = p.ledge_up ? LedgeClimbLimit(modules_) : kBump_m;
+      if (delta > limit) {
+        Fail(FailureReason::kBlockedByLedge,
+             fmt::format("a ledge of {:.3f} m stops the robot (limit {:.3f} m for {} modules)",
+                         delta, limit, modules_));
+        return false;
+      }
+      p.ledge_up = false;  // one ledge per behaviour
+      Primitive pause;     // lifting the front over the ledge takes time
+      pause.kind = Primitive::Kind::kAct;
+      pause.remaining_s = timing_.ledge_climb_s;
+      queue_.push_front(pause);
+    } else if (delta > run * std::tan(kEasySlope_rad) &&
+               delta <= run * std::tan(paper::kMaxRampIncline_rad + 0.01) + 1e-9) {
+      // driving up an incline; a wedge's own slope names it
+      double incline = std::atan2(rise_window, 0.02);
+      const Solid* wedge = nullptr;
+      for (const Solid& s : world_.solids()) {
+        if (s.shape != Shape::kWedge || s.piece < 0 || world_.state().pieces[s.piece].carried)
+          continue;
+        const Position2 ahead = front + kWheelSpan_m * u;
+        if (s.TopAt(ahead) || s.TopAt(front)) {
+          wedge = &s;
+          incline = std::atan2(s.size_m.z(), s.size_m.x());
+        }
+      }
+      if (modules_ < paper::kMinModulesForRamp) {
+        Fail(FailureReason::kTooFewModules,
+             fmt::format("a {:.0f} deg incline needs {} or more modules; the cluster has {}",
+                         RadToDeg(incline), paper::kMinModulesForRamp, modules_));
+        return false;
+      }
+      // the ramp's rise direction must be near the heading (the wedges' funnelled walls)
+      if (wedge) {
+        const double mis = std::abs(AngleDifference(wedge->yaw_rad, pose_.yaw()));
+        if (mis > kRampAlign_rad) {
+          Fail(FailureReason::kTooSteep,
+               fmt::format("the ramp is misaligned by {:.0f} deg (tolerance {:.0f} deg)",
+                           RadToDeg(mis), RadToDeg(kRampAlign_rad)));
           return false;
         }
-        // the ramp's rise direction must be near the heading (the wedges' funnelled walls)
-        for (const Solid& s : world_.solids()) {
-          if (s.shape != Shape::kWedge || !s.TopAt(front)) continue;
-          if (world_.state().pieces[s.piece].carried) continue;
-          const double mis = std::abs(AngleDifference(s.yaw_rad, pose_.yaw()));
-          if (mis > kRampAlign_rad) {
-            Fail(FailureReason::kTooSteep,
-                 fmt::format("the ramp is misaligned by {:.0f} deg (tolerance {:.0f} deg)",
-                             RadToDeg(mis), RadToDeg(kRampAlign_rad)));
-            return false;
-          }
-        }
-      } else if (!slope) {
-        const double limit = p.ledge_up ? LedgeClimbLimit(modules_) : kBump_m;
-        if (delta > limit) {
-          Fail(FailureReason::kBlockedByLedge,
-               fmt::format("a ledge of {:.3f} m stops the robot (limit {:.3f} m for {} modules)",
-                           delta, limit, modules_));
-          return false;
-        }
-        p.remaining_m += 0;  // the climb costs time: the robot pauses while lifting its front
+      }
+    } else if (delta > 1e-9) {
+      p.recent_rise[p.recent_next] = delta;
+      double sum = 0;
+      for (const double r : p.recent_rise) sum += r;
+      if (sum > kBump_m) {
+        Fail(FailureReason::kBlockedByLedge,
+             fmt::format("a face steeper than 45 deg ({:.3f} m within a few cm) stops the robot",
+                         sum));
+        return false;
       }
     } else if (delta < -kBump_m) {
       const double fall = -delta;
@@ -473,6 +505,7 @@ bool Simulator::StepStraight(Primitive& p, double dt) {
         return false;
       }
     }
+    p.recent_next = (p.recent_next + 1) % p.recent_rise.size();
     z_ = h_new;
   } else {
     z_ = WheelSupport(next * Position2(kSensorFront_m, 0.0));
@@ -525,6 +558,7 @@ void Simulator::DoPickUp(int tag_id) {
   }
   // the whole magnet-joined structure comes along; nothing may rest on top of it
   carried_assembly_ = pp.assembly;
+  carried_at_.reset();
   carried_offsets_.assign(world_.state().pieces.size(), Pose2());
   for (std::size_t i = 0; i < world_.state().pieces.size(); ++i) {
     PiecePose& q = world_.mutable_state().pieces[i];
@@ -539,6 +573,8 @@ void Simulator::DoPickUp(int tag_id) {
 
 void Simulator::UpdateCarried() {
   if (carried_assembly_ < 0) return;
+  if (carried_at_ && IsApprox(*carried_at_, pose_, 1e-12, 1e-12)) return;
+  carried_at_ = pose_;
   bool moved = false;
   for (std::size_t i = 0; i < world_.state().pieces.size(); ++i) {
     PiecePose& q = world_.mutable_state().pieces[i];
@@ -548,7 +584,10 @@ void Simulator::UpdateCarried() {
     q.yaw_rad = w.yaw();
     moved = true;
   }
-  if (moved) world_.Rebuild();
+  if (moved) {
+    world_.Rebuild();
+    ++world_version_;
+  }
 }
 
 void Simulator::DoPlace(const Pose2& target_est) {
@@ -598,7 +637,7 @@ void Simulator::DoPlace(const Pose2& target_est) {
     Solid probe;
     probe.center = q.center;
     probe.yaw_rad = q.yaw_rad;
-    probe.size_m = {paper::kBlockSide_m, paper::kBlockSide_m, paper::kBlockSide_m};
+    probe.size_m = scenario_.world.pieces[i].size_m;
     for (const auto& c : probe.FootprintCorners()) {
       const Position2 pt = q.center + 0.95 * (c - q.center);
       lift = std::max(lift, world_.SupportBelow(pt, z_ + rel_z + 0.2, a) - rel_z);
@@ -636,17 +675,27 @@ void Simulator::DoPlace(const Pose2& target_est) {
     }
   }
   carried_assembly_ = -1;
-  // magnets join faces that touch: merge with structures whose pieces abut this one
+  ++world_version_;
+  JoinAbutting(a);
+  SettleAssembly(a);
+}
+
+// Magnets join faces that touch (blocks front and back, wedges' back faces, §III-B): structures
+// whose 80 mm pieces abut, level and square to each other, become one.
+void Simulator::JoinAbutting(int a) {
+  const auto& specs = scenario_.world.pieces;
   for (std::size_t i = 0; i < world_.state().pieces.size(); ++i) {
     const PiecePose qi = world_.state().pieces[i];
-    if (qi.assembly != a) continue;
+    if (qi.assembly != a || specs[i].kind == SolidKind::kPlank) continue;
     for (std::size_t j = 0; j < world_.state().pieces.size(); ++j) {
       const PiecePose qj = world_.state().pieces[j];
-      if (qj.assembly == a || qj.carried) continue;
+      if (qj.assembly == a || qj.carried || specs[j].kind == SolidKind::kPlank) continue;
       const double d = (qi.center - qj.center).norm();
       const double dz = std::abs(qi.z_bottom_m - qj.z_bottom_m);
       const double dyaw = std::abs(std::remainder(qi.yaw_rad - qj.yaw_rad, kPi / 2));
-      if (std::abs(d - paper::kBlockSide_m) < 0.012 && dz < 0.01 && dyaw < DegToRad(10)) {
+      const bool side = std::abs(d - paper::kBlockSide_m) < 0.012 && dz < 0.01;
+      const bool stacked = d < 0.012 && std::abs(dz - paper::kBlockSide_m) < 0.01;
+      if ((side || stacked) && dyaw < DegToRad(10)) {
         const int other = qj.assembly;
         for (PiecePose& q : world_.mutable_state().pieces) {
           if (q.assembly == other) q.assembly = a;
@@ -654,7 +703,6 @@ void Simulator::DoPlace(const Pose2& target_est) {
       }
     }
   }
-  SettleAssembly(a);
 }
 
 // Support of a rigid structure: the supported points of its bottom faces must surround its centre
@@ -669,15 +717,20 @@ void Simulator::SettleAssembly(int a) {
   for (std::size_t i = 0; i < world_.state().pieces.size(); ++i) {
     const PiecePose& q = world_.state().pieces[i];
     if (q.assembly != a) continue;
-    const bool wedge = scenario_.world.pieces[i].kind == SolidKind::kWedge;
-    const double m = wedge ? paper::kWedgeMass_kg : paper::kBlockMass_kg;
+    const PieceSpec& spec = scenario_.world.pieces[i];
+    const bool wedge = spec.kind == SolidKind::kWedge;
+    // MDF pieces (§III-B); a plank of the same material, 700 kg/m^3
+    const double m = wedge                            ? paper::kWedgeMass_kg
+                     : spec.kind == SolidKind::kBlock ? paper::kBlockMass_kg
+                                                      : 700.0 * spec.size_m.prod();
     const Pose2 frame(q.center, q.yaw_rad);
-    com += m * (frame * Position2(wedge ? paper::kWedgeSide_m / 6 : 0.0, 0.0));
+    com += m * (frame * Position2(wedge ? spec.size_m.x() / 6 : 0.0, 0.0));
     mass += m;
     axis = frame.Heading();
-    for (int gx = -2; gx <= 2; ++gx) {
+    for (int gx = -4; gx <= 4; ++gx) {
       for (int gy = -2; gy <= 2; ++gy) {
-        const Position2 pt = frame * Position2(gx * 0.019, gy * 0.019);
+        const Position2 pt =
+            frame * Position2(gx * 0.95 * spec.size_m.x() / 8, gy * 0.95 * spec.size_m.y() / 4);
         const double under = world_.SupportBelow(pt, q.z_bottom_m + 1e-4, a);
         if (std::abs(under - q.z_bottom_m) < 2e-3) supported.push_back(pt);
       }
@@ -705,9 +758,14 @@ void Simulator::SettleAssembly(int a) {
     for (std::size_t i = 0; i < world_.state().pieces.size(); ++i) {
       const PiecePose& q = world_.state().pieces[i];
       if (q.assembly != a) continue;
-      const double c = q.center.dot(axis);
-      smin = std::min(smin, c - paper::kBlockSide_m / 2);
-      smax = std::max(smax, c + paper::kBlockSide_m / 2);
+      Solid fp;
+      fp.center = q.center;
+      fp.yaw_rad = q.yaw_rad;
+      fp.size_m = scenario_.world.pieces[i].size_m;
+      for (const auto& c : fp.FootprintCorners()) {
+        smin = std::min(smin, c.dot(axis));
+        smax = std::max(smax, c.dot(axis));
+      }
     }
     if (static_cast<std::size_t>(a) >= overlong_bridge_.size())
       overlong_bridge_.resize(a + 1, false);
@@ -769,10 +827,16 @@ void Simulator::DoOpenDrawer(double pull_m) {
 void Simulator::Localise() {
   since_localise_s_ = 0.0;
   if (!localisation_on_ || !tag_detector_) return;
-  // the localiser reads the webcam at half resolution (as AprilTag's quad_decimate = 2 would)
+  // a robot that has not moved since the last look learns nothing new
+  if (last_localised_ && (pose_.translation() - last_localised_->translation()).norm() < 0.03 &&
+      std::abs(AngleDifference(pose_.yaw(), last_localised_->yaw())) < 0.05 &&
+      world_version_ == last_localised_version_) {
+    return;
+  }
+  last_localised_ = pose_;
+  last_localised_version_ = world_version_;
+  // the localiser reads the webcam without anti-aliasing (cheaper; the planner's frames have it)
   DownCameraSpec spec = scenario_.sensors.down;
-  spec.width = std::max(16, spec.width / 2);
-  spec.height = std::max(12, spec.height / 2);
   spec.supersample = 1;
   const planner::CameraIntrinsics K = DownIntrinsics(spec);
   const Eigen::Isometry3d robot_from_camera = DownCameraInRobot(spec);

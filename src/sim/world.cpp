@@ -209,7 +209,7 @@ void World::Rebuild() {
     s.kind = spec.kind;
     s.center = pose.center;
     s.z_bottom_m = pose.z_bottom_m;
-    s.size_m = {paper::kBlockSide_m, paper::kBlockSide_m, paper::kBlockSide_m};
+    s.size_m = spec.size_m;
     s.yaw_rad = pose.yaw_rad;
     s.color = spec.color;
     s.tag_id = spec.tag_id;

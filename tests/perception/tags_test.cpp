@@ -116,24 +116,44 @@ TEST(TagDetector, FindsTagsFromTheRobotOnATableAtTheSameWorkingDistance) {
   EXPECT_EQ(ids, (std::set<int>{1, 2, 3, 4, 5}));
 }
 
-TEST(TagLandmarks, ReobservingATagPullsADriftedEstimateBack) {
+TEST(TagLandmarks, ReobservingTwoTagsPullsADriftedEstimateBack) {
   TagLandmarks dut;
-  // first sighting, estimate == truth: the tag is 0.4 m ahead
   const Pose2 start(1.0, 2.0, 0.3);
-  const TagObservation first{7, Pose2(0.4, 0.0, 0.1)};
-  EXPECT_TRUE(IsApprox(dut.Update(start, {first}, 0.7), start));
-  EXPECT_TRUE(dut.Knows(7));
-  // the robot really turned back to the same pose, but odometry says it is 5 cm and 3 degrees off
+  const std::vector<TagObservation> seen = {{7, Pose2(0.4, 0.1, 0.1)}, {8, Pose2(0.5, -0.2, 2.0)}};
+  EXPECT_TRUE(IsApprox(dut.Update(start, seen, 0.7), start));
+  EXPECT_TRUE(dut.Knows(7) && dut.Knows(8));
+  // the robot really is back at the start, but odometry says it is 5 cm and 3 degrees off
   const Pose2 drifted(1.05, 1.98, 0.35);
   int n = 0;
-  const Pose2 corrected = dut.Update(drifted, {first}, 1.0, &n);
-  EXPECT_EQ(n, 1);
+  const Pose2 corrected = dut.Update(drifted, seen, 1.0, &n);
+  EXPECT_EQ(n, 2);
   EXPECT_TRUE(IsApprox(corrected, start, 1e-9, 1e-9)) << corrected.ToString();
-  const Pose2 half = dut.Update(drifted, {first}, 0.5);
+  const Pose2 half = dut.Update(drifted, seen, 0.5);
   EXPECT_NEAR((half.translation() - start.translation()).norm(),
               0.5 * (drifted.translation() - start.translation()).norm(), 1e-9);
   dut.Forget(7);
   EXPECT_FALSE(dut.Knows(7));
+}
+
+TEST(TagLandmarks, OneTagCorrectsThePositionAndHalfTheHeading) {
+  TagLandmarks dut;
+  const Pose2 start(0.0, 0.0, 0.0);
+  dut.Update(start, {{3, Pose2(0.4, 0.0, 0.0)}}, 1.0);
+  // drifted 4 cm along x, heading right: the tag is seen where it was
+  const Pose2 corrected = dut.Update(Pose2(0.04, 0.0, 0.0), {{3, Pose2(0.4, 0.0, 0.0)}}, 1.0);
+  EXPECT_TRUE(IsApprox(corrected, start, 1e-9, 1e-9)) << corrected.ToString();
+  // heading off by 0.1 rad: the tag's orientation pulls it half way back
+  const Pose2 turned = dut.Update(Pose2(0.0, 0.0, 0.1), {{3, Pose2(0.4, 0.0, 0.0)}}, 1.0);
+  EXPECT_NEAR(turned.yaw(), 0.05, 1e-9);
+}
+
+TEST(TagLandmarks, IgnoresAnImplausibleJump) {
+  TagLandmarks dut(0.25, 0.35);
+  dut.Update(Pose2(0, 0, 0), {{3, Pose2(0.4, 0.0, 0.0)}}, 1.0);
+  int n = -1;
+  const Pose2 e(0.0, 0.0, 0.0);
+  EXPECT_TRUE(IsApprox(dut.Update(e, {{3, Pose2(0.9, 0.0, 0.0)}}, 1.0, &n), e));
+  EXPECT_EQ(n, 0);
 }
 
 }  // namespace

@@ -69,7 +69,7 @@ TEST(Scenario, RejectsAnUnknownObjectTypeWithItsLine) {
   EXPECT_EQ(
       e,
       "s.yaml:7:14: unknown object type 'trampoline' (expected one of: table, box, wall, desk, "
-      "block, wedge, label, goal_zone)");
+      "block, wedge, plank, label, goal_zone)");
 }
 
 TEST(Scenario, RejectsOverlappingSolidsNamingBoth) {

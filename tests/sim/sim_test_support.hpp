@@ -22,8 +22,9 @@ inline std::filesystem::path ScenarioDir() {
  */
 inline std::string ScenarioText(const std::string& objects, const std::string& robot,
                                 const std::string& extra = "") {
-  return "name: test\nseed: 5\ntask: t.task\nworld:\n  objects:\n" + objects + "robot: " + robot +
-         "\n" + extra;
+  return "name: test\nseed: 5\ntask: t.task\nworld:\n  objects:" +
+         (objects.empty() ? std::string(" []\n") : "\n" + objects) + "robot: " + robot + "\n" +
+         extra;
 }
 
 inline Scenario Parse(const std::string& text) {

@@ -30,6 +30,8 @@ std::vector<TagObservation> ToRobotFrame(const std::vector<TagDetection>& detect
 
 class TagLandmarks {
  public:
+  TagLandmarks(double max_jump_m = 0.25, double max_jump_rad = 0.35)
+      : max_jump_m_(max_jump_m), max_jump_rad_(max_jump_rad) {}
   /** Stores first sightings, and returns the corrected estimate of @p robot_estimate from the tags
    * seen before (unchanged if none). @p gain in [0, 1]. */
   Pose2 Update(const Pose2& robot_estimate, const std::vector<TagObservation>& observations,
@@ -41,6 +43,8 @@ class TagLandmarks {
 
  private:
   std::map<int, Pose2> landmarks_;
+  double max_jump_m_;
+  double max_jump_rad_;
 };
 
 }  // namespace rampart::perception

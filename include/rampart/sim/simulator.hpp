@@ -24,6 +24,7 @@
  */
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <deque>
 #include <functional>
@@ -55,8 +56,10 @@ struct Primitive {
   double target_yaw = 0.0;   ///< kTurn: heading to reach by the estimate
   double remaining_m = 0.0;  ///< kStraight: distance left by odometry (negative: backwards)
   double speed_mps = 0.08;
-  bool ledge_up = false;     ///< kStraight: may climb a ledge within the cluster's limit
-  bool ledge_down = false;   ///< kStraight: may descend a ledge
+  bool ledge_up = false;    ///< kStraight: may climb a ledge within the cluster's limit
+  bool ledge_down = false;  ///< kStraight: may descend a ledge
+  std::array<double, 12> recent_rise{};  ///< kStraight: small rises of the last ticks
+  std::size_t recent_next = 0;
   double remaining_s = 0.0;  ///< kAct: time left
   bool begun = false;
   std::function<bool()> begin;  ///< kAct: checks and starts; false = the behaviour failed
@@ -150,6 +153,7 @@ class Simulator final : public planner::RobotInterface, public planner::SensorIn
   void DoOpenDrawer(double pull_m);
   void UpdateCarried();
   void SettleAssembly(int assembly);
+  void JoinAbutting(int assembly);
   void Localise();
   bool Fault(FaultKind kind, double* magnitude = nullptr);
   void LogFault(FaultKind kind, std::string detail);
@@ -170,6 +174,7 @@ class Simulator final : public planner::RobotInterface, public planner::SensorIn
   int modules_ = 3;
   int carried_assembly_ = -1;
   std::vector<Pose2> carried_offsets_;  ///< per piece, in the robot frame (when carried)
+  std::optional<Pose2> carried_at_;     ///< robot pose the carried pieces were last moved to
   bool fallen_ = false;
   // the estimate
   Pose2 est_pose_;
@@ -187,6 +192,8 @@ class Simulator final : public planner::RobotInterface, public planner::SensorIn
   double since_localise_s_ = 0.0;
   bool localisation_on_ = true;
   int localisation_frames_ = 0;
+  std::optional<Pose2> last_localised_;  ///< true pose at the last look (to skip needless looks)
+  std::int64_t world_version_ = 0, last_localised_version_ = -1;
   int corrections_ = 0;
   std::vector<bool> overlong_bridge_;  ///< per assembly id
   int next_assembly_ = 0;

@@ -53,7 +53,7 @@ struct Rgb8 {
 enum class Shape { kBox, kWedge };
 
 /** What a solid is, for rules that care (pieces move; furniture does not). */
-enum class SolidKind { kFurniture, kBlock, kWedge, kDrawerPart };
+enum class SolidKind { kFurniture, kBlock, kWedge, kPlank, kDrawerPart };
 
 /** An upright solid. */
 struct Solid {
@@ -115,10 +115,12 @@ struct Desk {
   int object = -1;
 };
 
-/** A block or wedge: movable, tagged. */
+/** A block, wedge or plank: movable, tagged. Blocks and wedges have the paper's 80 mm size; a plank
+ * (a board of any size, for experiments beyond the paper's pieces) has its own. */
 struct PieceSpec {
   std::string name;
-  SolidKind kind = SolidKind::kBlock;  ///< kBlock or kWedge
+  SolidKind kind = SolidKind::kBlock;  ///< kBlock, kWedge or kPlank
+  Eigen::Vector3d size_m{0.08, 0.08, 0.08};
   int tag_id = -1;
   Rgb8 color{205, 170, 125};
   int object = -1;

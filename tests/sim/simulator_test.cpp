@@ -1,0 +1,302 @@
+#include "rampart/sim/simulator.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <set>
+
+#include "sim_test_support.hpp"
+
+namespace rampart::sim {
+namespace {
+
+using planner::BehaviourStatus;
+using planner::FailureReason;
+using testing::Parse;
+using testing::ScenarioText;
+
+// Two tables 0.74 m high with a gap between them: left [-1, 0], right [gap, gap + 1] along x.
+std::string Tables(double gap) {
+  return fmt::format(
+      "    - {{type: table, name: left, center: [-0.5, 0], size: [1.0, 0.8, 0.74]}}\n"
+      "    - {{type: table, name: right, center: [{}, 0], size: [1.0, 0.8, 0.74]}}\n",
+      gap + 0.5);
+}
+
+// Drives from x = -0.45 on the left table straight across toward the right table.
+BehaviourStatus CrossTheGap(Simulator& dut, double distance) {
+  return dut.RunToCompletion(planner::CrossBridge{Pose2(-0.35, 0, 0), distance});
+}
+
+TEST(Simulator, CrossesASixteenCentimetreGapOnTheTwoFortyMillimetreBridge) {
+  // the paper's bridge: wedge, block, wedge (240 mm), resting 40 mm on each table
+  const Scenario s = Parse(ScenarioText(
+      Tables(0.16) +
+          "    - {type: wedge, name: up, center: [0.0, 0, 0.74], tag: 1}\n"
+          "    - {type: block, name: mid, center: [0.08, 0, 0.74], tag: 2}\n"
+          "    - {type: wedge, name: down, center: [0.16, 0, 0.74], yaw_deg: 180, tag: 3}\n",
+      "{pose: [-0.45, 0, 0], modules: 3}"));
+  Simulator dut(s);
+  EXPECT_TRUE(dut.events().empty()) << dut.events()[0].what;  // the bridge stands
+  const BehaviourStatus status = CrossTheGap(dut, 0.75);
+  ASSERT_TRUE(status.succeeded()) << status.message;
+  EXPECT_GT(dut.TruePose().x(), 0.3);  // on the right table
+  EXPECT_NEAR(dut.TrueZ(), 0.74, 1e-9);
+}
+
+TEST(Simulator, DoesNotCrossOnAOneTwentyMillimetreBridge) {
+  // a 120 mm plank cannot rest on both tables: it falls into the gap, and the robot stops at the
+  // edge
+  const Scenario s = Parse(ScenarioText(
+      Tables(0.16) +
+          "    - {type: plank, name: short, center: [0.08, 0, 0.74], size: [0.12, 0.08, 0.02]}\n",
+      "{pose: [-0.45, 0, 0], modules: 3}"));
+  Simulator dut(s);
+  ASSERT_EQ(dut.events().size(), 1u);
+  EXPECT_LT(dut.world().state().pieces[0].z_bottom_m, 0.01);  // on the floor
+  const BehaviourStatus status = CrossTheGap(dut, 0.75);
+  EXPECT_EQ(status.failure, FailureReason::kDropAhead) << status.message;
+  EXPECT_LT(dut.TruePose().x(), 0.0);
+  EXPECT_NEAR(dut.TrueZ(), 0.74, 1e-9);
+}
+
+TEST(Simulator, ABridgeLongerThanFourHundredEightyMillimetresCollapses) {
+  const Scenario s = Parse(ScenarioText(
+      Tables(0.40) +
+          "    - {type: plank, name: long, center: [0.20, 0, 0.74], size: [0.56, 0.1, 0.01]}\n",
+      "{pose: [-0.45, 0, 0], modules: 3}"));
+  Simulator dut(s);
+  EXPECT_TRUE(dut.events().empty());  // it rests on both tables until loaded
+  const BehaviourStatus status = CrossTheGap(dut, 0.9);
+  EXPECT_EQ(status.failure, FailureReason::kStructureCollapsed) << status.message;
+  EXPECT_TRUE(dut.fallen());
+  EXPECT_EQ(dut.RunToCompletion(planner::TurnInPlace{1.0}).failure, FailureReason::kFell);
+}
+
+// A wedge on the floor against a platform as high as the wedge.
+std::string WedgeToPlatform() {
+  return "    - {type: wedge, name: ramp, center: [0.5, 0], tag: 4}\n"
+         "    - {type: box, name: platform, center: [0.79, 0], size: [0.5, 0.6, 0.08]}\n";
+}
+
+TEST(Simulator, ThreeModulesClimbAFortyFiveDegreeWedge) {
+  Simulator dut(Parse(ScenarioText(WedgeToPlatform(), "{pose: [0.2, 0, 0], modules: 3}")));
+  const BehaviourStatus status = dut.RunToCompletion(planner::ClimbRamp{Pose2(0.3, 0, 0), 0.4});
+  ASSERT_TRUE(status.succeeded()) << status.message;
+  EXPECT_NEAR(dut.TrueZ(), 0.08, 1e-9);
+}
+
+TEST(Simulator, TwoModulesCannotClimbAFortyFiveDegreeWedge) {
+  Simulator dut(Parse(ScenarioText(WedgeToPlatform(), "{pose: [0.2, 0, 0], modules: 2}")));
+  const BehaviourStatus status = dut.RunToCompletion(planner::ClimbRamp{Pose2(0.3, 0, 0), 0.4});
+  EXPECT_EQ(status.failure, FailureReason::kTooFewModules);
+  EXPECT_EQ(status.message, "a 45 deg incline needs 3 or more modules; the cluster has 2");
+  EXPECT_LT(dut.TrueZ(), 0.01);  // it stopped at the foot
+}
+
+TEST(Simulator, AMisalignedRampCannotBeClimbed) {
+  Simulator dut(
+      Parse(ScenarioText("    - {type: wedge, name: ramp, center: [0.5, 0], yaw_deg: 30, tag: 4}\n",
+                         "{pose: [0.2, 0, 0], modules: 3}")));
+  const BehaviourStatus status = dut.RunToCompletion(planner::ClimbRamp{Pose2(0.3, 0, 0), 0.4});
+  EXPECT_EQ(status.failure, FailureReason::kTooSteep) << status.message;
+}
+
+TEST(Simulator, ALedgeTooHighStopsTheRobot) {
+  const std::string box =
+      "    - {type: box, name: step, center: [1.0, 0], size: [0.4, 0.6, 0.06]}\n";
+  {
+    Simulator dut(Parse(ScenarioText(box, "{pose: [0.2, 0, 0], modules: 3}")));
+    const BehaviourStatus status =
+        dut.RunToCompletion(planner::DriveAlongPath{{{1.0, 0.0}}, std::nullopt});
+    EXPECT_EQ(status.failure, FailureReason::kBlockedByLedge) << status.message;
+    EXPECT_NEAR(dut.TruePose().x() + 0.045, 0.8, 0.03);  // stopped at the ledge
+  }
+  {
+    // four modules climb 6 cm with the ledge behaviour
+    Simulator dut(Parse(ScenarioText(box, "{pose: [0.2, 0, 0], modules: 4}")));
+    const BehaviourStatus status = dut.RunToCompletion(planner::ClimbLedge{Pose2(0.6, 0, 0), 0.4});
+    ASSERT_TRUE(status.succeeded()) << status.message;
+    EXPECT_NEAR(dut.TrueZ(), 0.06, 1e-9);
+  }
+}
+
+TEST(Simulator, PicksUpAndPlacesAPieceWhereTheRobotBelievesTheTargetIs) {
+  Scenario s = Parse(ScenarioText("    - {type: block, name: b, center: [0.45, 0], tag: 7}\n",
+                                  "{pose: [0.2, 0, 0], modules: 3}"));
+  Simulator dut(s);
+  ASSERT_TRUE(dut.RunToCompletion(planner::PickUp{7}).succeeded());
+  EXPECT_EQ(dut.State().carried_tag, 7);
+  const Pose2 target = dut.EstimatedPose().pose * Pose2(0.3, 0.1, 0.5);
+  const BehaviourStatus status = dut.RunToCompletion(planner::Place{target});
+  ASSERT_TRUE(status.succeeded()) << status.message;
+  EXPECT_EQ(dut.State().carried_tag, -1);
+  const PiecePose& p = dut.world().state().pieces[0];
+  const Pose2 truth = dut.TruePose() * dut.EstimatedPose().pose.Inverse() * target;
+  EXPECT_LT((p.center - truth.translation()).norm(), 0.015);
+  EXPECT_LT(std::abs(AngleDifference(p.yaw_rad, truth.yaw())), 0.1);
+  EXPECT_NEAR(p.z_bottom_m, 0.0, 1e-9);
+  EXPECT_EQ(dut.RunToCompletion(planner::Place{target}).failure, FailureReason::kNotCarrying);
+}
+
+TEST(Simulator, EncoderMiscalibrationSpoilsPlacements) {
+  Scenario s = Parse(ScenarioText(
+      "    - {type: block, name: b, center: [0.45, 0], tag: 7}\n", "{pose: [0.2, 0, 0]}",
+      "faults:\n  - {kind: hardware.encoder_miscalibration, probability: 1}\n"));
+  Simulator dut(s);
+  ASSERT_EQ(dut.faults().size(), 1u);
+  EXPECT_EQ(dut.faults()[0].kind, FaultKind::kEncoderMiscalibration);
+  ASSERT_TRUE(dut.RunToCompletion(planner::PickUp{7}).succeeded());
+  const Pose2 target = dut.EstimatedPose().pose * Pose2(0.3, 0.0, 0.0);
+  ASSERT_TRUE(dut.RunToCompletion(planner::Place{target}).succeeded());
+  const Pose2 truth = dut.TruePose() * dut.EstimatedPose().pose.Inverse() * target;
+  EXPECT_GT((dut.world().state().pieces[0].center - truth.translation()).norm(), 0.02);
+}
+
+TEST(Simulator, OpensTheLowestDrawerAndItsContentsMakeALedge) {
+  Scenario s = LoadScenario(rampart::testing::SourceDir() / "data/scenarios/experiment1.yaml");
+  s.robot.pose = Pose2(1.62, 0.0, 0.0);  // in front of the drawers
+  Simulator dut(s);
+  const BehaviourStatus status = dut.RunToCompletion(planner::OpenDrawer{0.25});
+  ASSERT_TRUE(status.succeeded()) << status.message;
+  EXPECT_NEAR(dut.world().state().drawer_open_m[0][0], 0.25, 1e-9);
+  EXPECT_NEAR(dut.world().state().drawer_open_m[0][1], 0.0, 1e-9);
+  EXPECT_NEAR(dut.TruePose().x(), 1.37, 0.02);  // it backed away pulling
+  // the open drawer's contents are 16 cm up: too high for any cluster
+  EXPECT_NEAR(dut.world().SurfaceHeight({1.55, 0.0}), 0.16, 1e-9);
+  const BehaviourStatus climb = dut.RunToCompletion(planner::ClimbLedge{Pose2(1.3, 0, 0), 0.2});
+  EXPECT_EQ(climb.failure, FailureReason::kBlockedByLedge) << climb.message;
+}
+
+TEST(Simulator, RefusesADrawerOutOfReach) {
+  Simulator dut(LoadScenario(rampart::testing::SourceDir() / "data/scenarios/experiment1.yaml"));
+  EXPECT_EQ(dut.RunToCompletion(planner::OpenDrawer{0.25}).failure, FailureReason::kNothingInReach);
+}
+
+TEST(Simulator, ReconfigurationTakesTime) {
+  Simulator dut(Parse(ScenarioText("", "{pose: [0, 0, 0], configuration: Car}")));
+  const BehaviourStatus status = dut.RunToCompletion(planner::Reconfigure{"Proboscis"});
+  ASSERT_TRUE(status.succeeded());
+  EXPECT_EQ(dut.State().configuration, "Proboscis");
+  EXPECT_NEAR(status.finished_s - status.started_s, dut.timing().reconfigure_s, 0.06);
+}
+
+TEST(Simulator, CommandsRunAtTwentyHertz) {
+  Simulator dut(Parse(ScenarioText("", "{pose: [0, 0, 0]}")));
+  dut.Start(planner::DriveAlongPath{{{0.4, 0.0}}, std::nullopt});
+  dut.WaitFor(1.0);
+  EXPECT_EQ(dut.ticks(), 20);
+  EXPECT_TRUE(dut.Poll().running());
+  dut.Cancel();
+  EXPECT_EQ(dut.Poll().failure, FailureReason::kCancelled);
+}
+
+TEST(Simulator, OdometryDriftsAndTagsCorrectIt) {
+  // tags around a square loop; the robot drives it twice; drift with and without correction
+  std::string objects;
+  int tag = 30;
+  for (const auto& [x, y] : std::vector<std::pair<double, double>>{
+           {0.55, 0.0}, {1.0, 0.45}, {0.45, 1.0}, {0.0, 0.55}, {1.2, 1.2}}) {
+    objects += fmt::format("    - {{type: block, center: [{}, {}], tag: {}}}\n", x, y, tag++);
+  }
+  const std::string extra =
+      "sensors: {odometry: {scale_sigma: 0.03, yaw_scale_sigma: 0.05, xy_noise_per_sqrt_m: 0.01, "
+      "yaw_noise_per_sqrt_m: 0.02}}\n";
+  const Scenario s = Parse(ScenarioText(objects, "{pose: [0.2, 0.2, 0]}", extra));
+  auto loop_error = [&](bool correct) {
+    Simulator dut(s);
+    dut.set_localisation(correct);
+    const planner::DriveAlongPath loop{{{0.8, 0.2},
+                                        {0.8, 0.8},
+                                        {0.2, 0.8},
+                                        {0.2, 0.2},
+                                        {0.8, 0.2},
+                                        {0.8, 0.8},
+                                        {0.2, 0.8},
+                                        {0.2, 0.2}},
+                                       0.0,  // face the first tag again
+                                       0.16};
+    const BehaviourStatus st = dut.RunToCompletion(loop);
+    EXPECT_TRUE(st.succeeded()) << st.message << " at " << dut.TruePose().ToString() << " est "
+                                << dut.EstimatedPose().pose.ToString() << " corr "
+                                << dut.corrections() << " frames " << dut.localisation_frames();
+    if (correct) {
+      EXPECT_GT(dut.corrections(), 0);
+    }
+    return (dut.EstimatedPose().pose.translation() - dut.TruePose().translation()).norm();
+  };
+  const double drifted = loop_error(false), corrected = loop_error(true);
+  EXPECT_GT(drifted, 0.03);
+  EXPECT_LT(corrected, 0.5 * drifted) << corrected << " vs " << drifted;
+}
+
+// A short mission touching every part of the simulator, with every fault likely.
+std::uint64_t ScriptedRun(const Scenario& s, std::uint64_t seed,
+                          std::vector<std::uint8_t>* pixels) {
+  Simulator dut(s, seed);
+  dut.RunToCompletion(planner::DriveAlongPath{{{-0.45, 0.1}}, 0.0});
+  const planner::RgbdFrame front = dut.CaptureFront();
+  const planner::DownFrame down = dut.CaptureDown();
+  pixels->insert(pixels->end(), front.color.rgb.begin(), front.color.rgb.end());
+  pixels->insert(pixels->end(), down.color.rgb.begin(), down.color.rgb.end());
+  const auto* d = reinterpret_cast<const std::uint8_t*>(front.depth.depth_m.data());
+  pixels->insert(pixels->end(), d, d + front.depth.depth_m.size() * sizeof(float));
+  dut.RunToCompletion(planner::PickUp{3});
+  dut.RunToCompletion(planner::TurnInPlace{0.5});
+  return dut.StateHash();
+}
+
+TEST(Simulator, TheSameSeedReproducesARunBitForBit) {
+  Scenario s = LoadScenario(rampart::testing::SourceDir() / "data/scenarios/experiment2.yaml");
+  for (const char* kind :
+       {"perception.missed_detection", "perception.false_detection",
+        "perception.feature_pose_error", "navigation.drift", "hardware.lost_command"}) {
+    FaultSpec f;
+    for (int k = 0; k < 7; ++k) {
+      if (std::string(FaultKindName(static_cast<FaultKind>(k))) == kind)
+        f.kind = static_cast<FaultKind>(k);
+    }
+    f.probability = 0.5;
+    s.faults.push_back(f);
+  }
+  std::vector<std::uint8_t> a, b, c;
+  const std::uint64_t ha = ScriptedRun(s, 42, &a), hb = ScriptedRun(s, 42, &b);
+  const std::uint64_t hc = ScriptedRun(s, 43, &c);
+  EXPECT_EQ(ha, hb);
+  EXPECT_EQ(a, b);
+  EXPECT_NE(ha, hc);
+  EXPECT_NE(a, c);
+}
+
+TEST(Simulator, LogsEachFaultWithItsTimeAndKind) {
+  const Scenario s = Parse(ScenarioText(
+      "    - {type: block, name: b, center: [0.45, 0], tag: 7}\n", "{pose: [0.2, 0, 0]}",
+      "faults:\n"
+      "  - {kind: hardware.lost_command, probability: 1}\n"
+      "  - {kind: perception.feature_pose_error, probability: 1}\n"
+      "  - {kind: perception.missed_detection, probability: 1}\n"
+      "  - {kind: perception.false_detection, probability: 1}\n"
+      "  - {kind: setup.misplaced_object, probability: 1}\n"));
+  Simulator dut(s);
+  ASSERT_EQ(dut.faults().size(), 1u);
+  EXPECT_EQ(CategoryOf(dut.faults()[0].kind), FaultCategory::kSetup);
+  EXPECT_DOUBLE_EQ(dut.faults()[0].time_s, 0.0);
+  const BehaviourStatus status =
+      dut.RunToCompletion(planner::DriveAlongPath{{{0.0, 0.0}}, std::nullopt});
+  EXPECT_EQ(status.failure, FailureReason::kLostCommand);
+  ASSERT_EQ(dut.faults().size(), 2u);
+  EXPECT_EQ(dut.faults()[1].kind, FaultKind::kLostCommand);
+  EXPECT_GT(dut.faults()[1].time_s, 0.4);
+  EXPECT_NEAR(dut.faults()[1].time_s, status.finished_s, 1e-9);
+  dut.CaptureFront();
+  ASSERT_EQ(dut.faults().size(), 5u);
+  std::set<FaultKind> kinds;
+  for (const FaultEvent& f : dut.faults()) kinds.insert(f.kind);
+  EXPECT_TRUE(kinds.count(FaultKind::kFeaturePoseError));
+  EXPECT_TRUE(kinds.count(FaultKind::kMissedDetection));
+  EXPECT_TRUE(kinds.count(FaultKind::kFalseDetection));
+}
+
+}  // namespace
+}  // namespace rampart::sim
