@@ -684,6 +684,14 @@ nlohmann::json ReadMissionLog(const fs::path& path) {
 
 // --- viewer directory -------------------------------------------------------------------------
 
+std::optional<fs::path> LocateViewerAssets() {
+  try {
+    return FindViewerAssets();
+  } catch (const InputError&) {
+    return std::nullopt;
+  }
+}
+
 fs::path FindViewerAssets() {
   std::vector<fs::path> tried;
   if (const char* env = std::getenv("RAMPART_WEB_DIR"); env && *env) {

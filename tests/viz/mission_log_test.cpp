@@ -415,6 +415,11 @@ TEST(WriteViewerDirectory, MissingAssetsGiveAClearError) {
   }
   EXPECT_FALSE(fs::exists(tmp / "out" / "mission.json"));
   EXPECT_THROW(WriteViewerDirectory(tmp / "out2", json::object(), empty), InputError);
+  ::setenv("RAMPART_WEB_DIR", empty.c_str(), 1);
+  EXPECT_FALSE(LocateViewerAssets().has_value());
+  WriteFileAtomically(empty / "index.html", "<html></html>");
+  EXPECT_EQ(LocateViewerAssets(), std::optional<fs::path>(empty));
+  ::unsetenv("RAMPART_WEB_DIR");
 }
 
 }  // namespace

@@ -343,6 +343,10 @@ nlohmann::json ReadMissionLog(const std::filesystem::path& path);
  */
 std::filesystem::path FindViewerAssets();
 
+/** As FindViewerAssets, but nullopt instead of an error when the built viewer is not found (a
+ * caller that then writes only mission.json should say so). */
+std::optional<std::filesystem::path> LocateViewerAssets();
+
 /**
  * Writes @p dir as a self-contained viewer: the page and its assets copied from @p assets, the log
  * as dir/mission.json and as dir/mission.js (which the page reads also from file://). Each file is
