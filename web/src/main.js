@@ -333,6 +333,7 @@ class Viewer {
       ['behaviour', s.behaviour || '—'],
       ['carrying', s.carried.join(', ') || 'nothing'],
       ['placed', s.pieces.filter((p) => p.state === 'placed').map((p) => p.id).join(', ') || 'nothing'],
+      ['structures', this.structuresAt(this.time)],
     ];
     const dl = $('status');
     dl.textContent = '';
@@ -348,6 +349,17 @@ class Viewer {
     const running = shown && s.controllers.find((c) => c.controller === shown.id);
     this.graph.highlight(running ? running.state : null);
     hook.controllerState = running ? running.state : null;
+  }
+
+  /** Each structure decided by time t, with its feature and whether it is placed yet. */
+  structuresAt(t) {
+    const parts = [];
+    for (const st of this.log.structures) {
+      if (st.t_decided_s !== undefined && st.t_decided_s > t) continue;
+      const placed = st.t_placed_s !== undefined && st.t_placed_s <= t;
+      parts.push(`${st.id} (${st.kind}${st.feature ? ` over ${st.feature}` : ''}, ${st.pieces.length} pieces, ${placed ? 'placed' : 'not placed'})`);
+    }
+    return parts.join('; ') || 'none yet';
   }
 
   updateEvents() {
