@@ -258,6 +258,10 @@ function makeBadCopies(viewer, work) {
   log.version = 99;
   fs.writeFileSync(path.join(version, 'mission.json'), JSON.stringify(log));
   fs.writeFileSync(path.join(version, 'mission.js'), `window.RAMPART_MISSION = ${JSON.stringify(log)};\n`);
+  const empty = copy('no-timeline');
+  const short = { ...log, version: 1, timeline: [], verdict: { outcome: 'failed', reason: 'setup: the robot did not start', t_s: 0, category: 'setup' } };
+  fs.writeFileSync(path.join(empty, 'mission.json'), JSON.stringify(short));
+  fs.writeFileSync(path.join(empty, 'mission.js'), `window.RAMPART_MISSION = ${JSON.stringify(short)};\n`);
   return [
     [missing, /No mission log found/, 'missing log'],
     [truncated, /truncated/i, 'truncated log'],
@@ -280,6 +284,16 @@ async function main() {
     const stopped = await server.stop();
     check(stopped.code === 0 && /stopped/.test(stopped.out), 'rampart view stops cleanly on Ctrl-C', JSON.stringify(stopped));
     await checkGoodPage(context, pathToFileURL(path.join(a.viewer, 'index.html')).href, log, a.work, 'file');
+    // a mission that ended before the robot moved: no timeline, but its events and verdict are shown
+    {
+      const { page, errors } = await openPage(context, pathToFileURL(path.join(a.work, 'no-timeline', 'index.html')).href);
+      const state = await page.evaluate(() => [window.__rampart.status, window.__rampart.robotPosition()]);
+      const listed = await page.$$eval('#events li', (lis) => lis.length);
+      const verdict = await page.locator('#verdict').innerText();
+      check(state[0] === 'ready' && state[1] === null && listed === log.events.length && /setup/.test(verdict) && errors.length === 0,
+        'file, no timeline: the events and the verdict are shown without errors', `${state} ${listed} "${verdict}" ${errors.join(' | ')}`);
+      await page.close();
+    }
     for (const [dir, pattern, label] of bad) {
       const s = await serve(a.rampart, dir);
       await checkBadPage(context, s.url, pattern, `served, ${label}`);

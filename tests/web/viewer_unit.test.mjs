@@ -67,7 +67,8 @@ test('wrong format, wrong version, truncated text and bad timelines are refused 
   const log = load();
   log.timeline[5].t_s = -1;
   assert.throws(() => checkLog(log), (e) => /timeline\[5\]\.t_s: times must be numbers that never decrease/.test(e.detail));
-  assert.throws(() => checkLog({ ...load(), timeline: [] }), (e) => /the robot timeline is empty/.test(e.detail));
+  // a mission that ended before the robot moved has no timeline: still a log to show
+  assert.doesNotThrow(() => checkLog({ ...load(), timeline: [] }));
 });
 
 test('controller states are layered by breadth-first depth; unreachable ones come last', () => {

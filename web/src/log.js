@@ -85,7 +85,6 @@ export function checkLog(log) {
   }
   need(log.world && Array.isArray(log.world.objects), 'world.objects', 'expected an array');
   need(log.robot && Array.isArray(log.robot.modules), 'robot.modules', 'expected an array');
-  need(log.timeline.length > 0, 'timeline', 'the robot timeline is empty');
   let last = -Infinity;
   log.timeline.forEach((s, i) => {
     need(typeof s.t_s === 'number' && s.t_s >= last, `timeline[${i}].t_s`, 'times must be numbers that never decrease');

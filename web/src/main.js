@@ -36,9 +36,17 @@ class Viewer {
   constructor(log) {
     this.log = log;
     this.decoded = decodeAll(log);
-    this.t0 = log.timeline[0].t_s;
-    this.t1 = log.timeline[log.timeline.length - 1].t_s;
-    for (const e of log.events) this.t1 = Math.max(this.t1, e.t_s);
+    // the mission's span: the timeline, the events and the verdict (a log may have no timeline at all)
+    this.t0 = Infinity;
+    this.t1 = -Infinity;
+    const span = (t) => {
+      this.t0 = Math.min(this.t0, t);
+      this.t1 = Math.max(this.t1, t);
+    };
+    for (const x of log.timeline) span(x.t_s);
+    for (const e of log.events) span(e.t_s);
+    if (log.verdict) span(log.verdict.t_s);
+    if (!Number.isFinite(this.t0)) this.t0 = this.t1 = 0;
     this.time = this.t0;
     this.playing = false;
     this.selectedFeature = null;
@@ -239,7 +247,7 @@ class Viewer {
     $('clock').textContent = `${fmtTime(this.time)} / ${fmtTime(this.t1)}`;
     const pose = this.scene.setTime(this.time);
     hook.time = this.time;
-    hook.robot = { x: pose[0], y: pose[1], z: pose[2], yaw: pose[5] };
+    hook.robot = pose ? { x: pose[0], y: pose[1], z: pose[2], yaw: pose[5] } : null;
     this.refresh();
   }
 
@@ -322,11 +330,14 @@ class Viewer {
   }
 
   updateStatus() {
-    const s = this.log.timeline[sampleIndex(this.log.timeline, this.time)];
+    const index = sampleIndex(this.log.timeline, this.time);
+    const r = hook.robot;
+    const s = index >= 0 ? this.log.timeline[index]
+      : { configuration: '—', controllers: [], action: null, behaviour: null, carried: [], pieces: [] };
     this.sample = s;
     const rows = [
       ['time', fmtTime(this.time)],
-      ['position', `(${hook.robot.x.toFixed(2)}, ${hook.robot.y.toFixed(2)}, ${hook.robot.z.toFixed(2)}) m, ${(hook.robot.yaw * 180 / Math.PI).toFixed(0)}°`],
+      ['position', r ? `(${r.x.toFixed(2)}, ${r.y.toFixed(2)}, ${r.z.toFixed(2)}) m, ${(r.yaw * 180 / Math.PI).toFixed(0)}°` : 'no timeline in this log'],
       ['configuration', s.configuration],
       ['controllers', s.controllers.map((c) => `${c.controller}: ${c.state}`).join(' · ') || '—'],
       ['action', s.action || '—'],
@@ -406,7 +417,7 @@ function start(log) {
   hook.t0 = viewer.t0;
   hook.t1 = viewer.t1;
   hook.setTime = (t) => viewer.setTime(t);
-  hook.robotPosition = () => [hook.robot.x, hook.robot.y, hook.robot.z];
+  hook.robotPosition = () => (hook.robot ? [hook.robot.x, hook.robot.y, hook.robot.z] : null);
   hook.status = 'ready';
   document.body.dataset.status = 'ready';
 }

@@ -11,6 +11,7 @@ export const FEATURE_COLOURS = { gap: 0xe15759, ledge: 0x17becf };
 
 /** Index of the last sample whose time is <= t (0 if t is before the first). */
 export function sampleIndex(timeline, t) {
+  if (timeline.length === 0) return -1;
   let lo = 0;
   let hi = timeline.length - 1;
   if (t <= timeline[0].t_s) return 0;
@@ -324,6 +325,13 @@ export class MissionScene {
   /** Moves everything to mission time @p t; returns the interpolated robot pose. */
   setTime(t) {
     const tl = this.log.timeline;
+    if (tl.length === 0) {
+      // a mission that ended before the robot moved (e.g. a setup failure): nothing to place
+      for (const mesh of [...this.moduleMeshes.values(), ...this.pieceMeshes.values()]) mesh.visible = false;
+      this.believed.visible = false;
+      this.robotPose = null;
+      return null;
+    }
     const i = sampleIndex(tl, t);
     const a = tl[i];
     const b = tl[Math.min(i + 1, tl.length - 1)];
