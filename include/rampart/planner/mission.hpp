@@ -1,0 +1,118 @@
+/** @file
+ * The mission executor (paper §III-C): synthesizes the task's controller, steps it on the sensed
+ * propositions and carries out the actions of each state. Each action is resolved against the
+ * design library: a behaviour of the current configuration, else a reconfiguration, else
+ * environment augmentation — characterize the robot's own map (§III-A), pick the feature whose two
+ * regions connect the robot's region to the goal's, choose a structure by the pieces seen, the
+ * configuration and the distance from the build point to the goal, run its assembly plan (each
+ * construction action resolved the same way), treat the two regions as connected and go on. When
+ * nothing can help the mission ends "cannot be completed" with the reason.
+ *
+ * The executor talks to the robot only through RobotInterface and SensorInterface: it never reads
+ * a world's ground truth.
+ */
+#pragma once
+
+#include <functional>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "rampart/characterize/search.hpp"
+#include "rampart/characterize/template.hpp"
+#include "rampart/planner/belief.hpp"
+#include "rampart/planner/design.hpp"
+#include "rampart/planner/navigation.hpp"
+#include "rampart/planner/robot_interface.hpp"
+#include "rampart/planner/sensor_interface.hpp"
+#include "rampart/planner/task_controller.hpp"
+#include "rampart/terrain/regions.hpp"
+
+namespace rampart::planner {
+
+/** How a mission ended. */
+enum class Outcome { kCompleted, kCannotComplete, kFailed };
+const char* OutcomeName(Outcome o);
+
+/** One line of what the mission did, as it happens. */
+struct MissionEvent {
+  double t_s = 0;
+  /** controller, action, behaviour, reconfiguration, perception, structure_decision, structure,
+   * piece, recovery, verdict, note */
+  std::string kind;
+  std::string summary;
+  std::string name;    ///< action / behaviour / structure / piece name
+  std::string status;  ///< started, completed, failed; or a phase (picked_up, placed, crossed, …)
+  std::string detail;  ///< extra (reason, configuration, …)
+  int state = -1;      ///< controller state
+};
+
+/** A characterization the executor ran at a decision, kept for pictures and the log. */
+struct CharacterizationSnapshot {
+  double t_s = 0;
+  std::string caption;
+  map::ElevationMap map;
+  terrain::RegionMap regions;
+  characterize::Characterization result;
+  std::int32_t robot_region = terrain::kNoRegion, goal_region = terrain::kNoRegion;
+  int chosen_feature = -1;  ///< index into result.features, or -1
+};
+
+/** A structure built. */
+struct BuiltStructure {
+  std::string design;   ///< e.g. "bridge-240"
+  std::string kind;     ///< bridge / ramp
+  std::string feature;  ///< template name
+  int characterization = -1;
+  int feature_index = -1;
+  std::vector<int> tags;  ///< pieces used, in the structure's order
+  Pose2 pose;             ///< where it was placed (the feature's pose)
+  double z_m = 0;
+  double t_decided_s = 0, t_placed_s = 0;
+  bool used = false;  ///< crossed or climbed
+};
+
+struct MissionOptions {
+  bool recovery = true;          ///< re-perceive and retry failed behaviours
+  int max_retries = 3;           ///< per behaviour
+  int max_explorations = 4;      ///< exploration moves per goal
+  double time_limit_s = 1800.0;  ///< simulated time limit
+  characterize::SearchOptions search;
+  BeliefOptions belief;
+  NavigationOptions navigation;
+  /** Called after every command period of simulated motion (for timeline samples). */
+  std::function<void(double t_s)> on_tick;
+  /** Called for every event as it happens (the CLI prints them). */
+  std::function<void(const MissionEvent&)> on_event;
+};
+
+struct MissionSetup {
+  Task task;
+  DesignLibrary library;
+  std::vector<characterize::Template> templates;
+  /** The augmentation modules the robot owns: tag id -> kind (not where they are). */
+  std::map<int, PieceKind> known_tags;
+};
+
+struct MissionResult {
+  Outcome outcome = Outcome::kFailed;
+  std::string reason;
+  /** For a failed run: what failed as the robot saw it (perception, navigation, hardware, setup). */
+  std::string failure_category;
+  double t_s = 0;
+  TaskController controller;
+  std::vector<MissionEvent> events;
+  std::vector<CharacterizationSnapshot> characterizations;
+  std::vector<BuiltStructure> structures;
+  std::vector<std::string> reconfigurations;  ///< "Car->Arm", …
+  std::map<std::string, int> recoveries;      ///< by kind: retry_pickup, retry_place, replan, …
+  map::ElevationMap final_map;
+  std::vector<std::pair<double, int>> controller_states;  ///< (t, state)
+};
+
+/** Runs the mission to its end (completed, cannot be completed, failed) within the time limit. */
+MissionResult RunMission(RobotInterface& robot, SensorInterface& sensors, const MissionSetup& setup,
+                         const MissionOptions& options = {});
+
+}  // namespace rampart::planner

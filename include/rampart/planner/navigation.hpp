@@ -1,0 +1,58 @@
+/** @file
+ * Navigation on the robot's own map (paper §III-C: the planner drives within traversable regions;
+ * §IV: the robot moves on the map it builds). A grid A* over the cells of the robot's belief map:
+ * known cells level with the ground the robot stands on are free, unknown cells may be crossed at a
+ * higher cost (the robot explores optimistically; the simulator, like the real robot, stops at an
+ * edge it would drive over), everything else is an obstacle inflated by the robot's radius.
+ */
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "rampart/common/geometry.hpp"
+#include "rampart/map/elevation_map.hpp"
+
+namespace rampart::planner {
+
+struct NavigationOptions {
+  double level_tolerance_m = 0.015;  ///< a known cell within this of the ground height is free
+  double robot_radius_m = 0.08;      ///< obstacles are inflated by this
+  double unknown_cost = 4.0;         ///< cost of an unknown cell relative to a known free one
+  bool allow_unknown = true;
+  /** Inpainting: an unknown cell whose known neighbours within this radius are level fills in. */
+  double inpaint_radius_m = 0.05;
+  double inpaint_flatness_m = 0.01;
+};
+
+/** Cell classes of a navigation grid. */
+enum class NavCell : std::uint8_t { kFree, kUnknown, kBlocked };
+
+/** A grid for planning at ground height @p ground_z. Cells listed in @p blocked (linear indices)
+ * are obstacles whatever the map says (edges felt, pieces seen). */
+struct NavGrid {
+  int size_x = 0, size_y = 0;
+  double resolution_m = 0.02;
+  Position2 origin{0, 0};
+  std::vector<NavCell> cells;
+  NavCell At(int ix, int iy) const { return cells[static_cast<std::size_t>(iy) * size_x + ix]; }
+};
+
+/** Fills small holes of @p map (grid_map's inpainting, restricted to level neighbourhoods). */
+map::ElevationMap Inpaint(const map::ElevationMap& map, double radius_m, double flatness_m);
+
+NavGrid BuildNavGrid(const map::ElevationMap& map, double ground_z,
+                     const std::vector<std::uint8_t>& blocked, const NavigationOptions& options);
+
+/**
+ * A* from @p start to the cell nearest @p goal that is not blocked, within @p goal_tolerance_m of
+ * it. 8-connected, octile heuristic. The start cell and its surroundings are always free (the robot
+ * stands there). @returns simplified waypoints (line of sight over non-blocked cells), ending at
+ * the reached cell; nullopt when no path exists.
+ */
+std::optional<std::vector<Position2>> PlanPath(const NavGrid& grid, const Position2& start,
+                                               const Position2& goal, double goal_tolerance_m,
+                                               double unknown_cost, double* cost = nullptr);
+
+}  // namespace rampart::planner

@@ -1,0 +1,800 @@
+#include "rampart/planner/mission.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <set>
+
+#include <fmt/ranges.h>
+
+#include "rampart/common/error.hpp"
+#include "rampart/common/log.hpp"
+
+namespace rampart::planner {
+
+const char* OutcomeName(Outcome o) {
+  switch (o) {
+    case Outcome::kCompleted:
+      return "completed";
+    case Outcome::kCannotComplete:
+      return "cannot be completed";
+    case Outcome::kFailed:
+      return "failed";
+  }
+  return "?";
+}
+
+namespace {
+
+constexpr double kStance_m = 0.30;    // the arm works on targets this far ahead (reach 0.035-0.445)
+constexpr double kAtGoal_m = 0.12;    // a goal position counts as reached within this
+constexpr double kPlaceTol_m = 0.03;  // a placed piece farther than this from its target is redone
+constexpr double kPlaceTolRad = 0.21;  // 12 degrees
+
+/** Ends the mission from deep inside the executor. */
+struct MissionEnd {
+  Outcome outcome;
+  std::string reason;
+  std::string category;
+};
+
+const char* CategoryOfFailure(FailureReason r) {
+  switch (r) {
+    case FailureReason::kLostCommand:
+    case FailureReason::kPlacementBlocked:
+    case FailureReason::kStructureCollapsed:
+    case FailureReason::kFell:
+      return "hardware";
+    case FailureReason::kNothingInReach:
+    case FailureReason::kTooSteep:
+      return "navigation";
+    case FailureReason::kBlockedByLedge:
+    case FailureReason::kDropAhead:
+      return "navigation";
+    default:
+      return "hardware";
+  }
+}
+
+class Executor {
+ public:
+  Executor(RobotInterface& robot, SensorInterface& sensors, const MissionSetup& setup,
+           const MissionOptions& options, MissionResult& result)
+      : robot_(robot),
+        sensors_(sensors),
+        setup_(setup),
+        options_(options),
+        result_(result),
+        belief_(robot.EstimatedPose().pose, setup.known_tags, options.belief) {
+    felt_.assign(belief_.map().num_cells(), 0);
+    configuration_ = robot.State().configuration;
+    modules_ = robot.State().module_count;
+  }
+
+  void Run();
+  const Belief& belief() const { return belief_; }
+
+ private:
+  // --- logging ---------------------------------------------------------------------------------
+  void Emit(std::string kind, std::string summary, std::string name = {}, std::string status = {},
+            std::string detail = {}, int state = -1) {
+    MissionEvent e{robot_.Now(), std::move(kind), std::move(summary), std::move(name),
+                   std::move(status), std::move(detail), state};
+    if (options_.on_event) options_.on_event(e);
+    result_.events.push_back(std::move(e));
+  }
+  [[noreturn]] void End(Outcome o, std::string reason, std::string category = {}) {
+    throw MissionEnd{o, std::move(reason), std::move(category)};
+  }
+  void CheckTime() {
+    if (robot_.Now() >= options_.time_limit_s) {
+      End(Outcome::kFailed, fmt::format("time limit of {:.0f} s reached", options_.time_limit_s),
+          "navigation");
+    }
+  }
+  bool Recover(const std::string& kind, const std::string& why) {
+    if (!options_.recovery) return false;
+    int& n = result_.recoveries[kind];
+    if (n >= options_.max_retries * 4) return false;
+    ++n;
+    Emit("recovery", fmt::format("recovery ({}): {}", kind, why), kind);
+    return true;
+  }
+
+  // --- robot -----------------------------------------------------------------------------------
+  BehaviourStatus Execute(const BehaviourCommand& cmd, const std::string& behaviour,
+                          const std::string& action) {
+    CheckTime();
+    Emit("behaviour", fmt::format("{} ({}) in {}", behaviour, CommandName(cmd), configuration_),
+         behaviour, "started", action);
+    robot_.Start(cmd);
+    BehaviourStatus st = robot_.Poll();
+    double next_tick = robot_.Now();
+    while (st.running()) {
+      robot_.WaitFor(0.05);
+      st = robot_.Poll();
+      if (robot_.Now() >= next_tick) {
+        belief_.MarkFootprint(robot_.EstimatedPose());
+        if (options_.on_tick) options_.on_tick(robot_.Now());
+        next_tick = robot_.Now() + 0.25;
+      }
+    }
+    belief_.MarkFootprint(robot_.EstimatedPose());
+    if (options_.on_tick) options_.on_tick(robot_.Now());
+    if (st.succeeded()) {
+      Emit("behaviour", fmt::format("{} done", behaviour), behaviour, "completed", action);
+    } else {
+      Emit("behaviour",
+           fmt::format("{} failed: {} ({})", behaviour, FailureReasonName(st.failure), st.message),
+           behaviour, "failed", st.message);
+      if (st.failure == FailureReason::kTimeLimit) {
+        End(Outcome::kFailed, fmt::format("time limit of {:.0f} s reached", options_.time_limit_s),
+            "navigation");
+      }
+      if (st.failure == FailureReason::kFell || st.failure == FailureReason::kStructureCollapsed) {
+        End(Outcome::kFailed, fmt::format("the robot fell: {}", st.message), "hardware");
+      }
+    }
+    return st;
+  }
+
+  /** Makes sure the robot is in a configuration with a behaviour for @p property in @p env. */
+  const Behaviour& Ensure(const std::string& property, const std::string& env, double value,
+                          const std::string& action) {
+    Resolution r = Resolve(setup_.library, configuration_, modules_, property, env, value);
+    if (r.kind == Resolution::Kind::kBehaviour) return *r.behaviour;
+    if (r.kind == Resolution::Kind::kReconfigure) {
+      Emit("reconfiguration", fmt::format("reconfigure {} -> {}: {}", configuration_, r.configuration, r.reason),
+           r.configuration, "started", configuration_);
+      for (int attempt = 0;; ++attempt) {
+        const BehaviourStatus st = Execute(Reconfigure{r.configuration}, "reconfigure", action);
+        if (st.succeeded()) break;
+        if (!Recover("retry_reconfigure", st.message) || attempt > options_.max_retries) {
+          End(Outcome::kFailed, fmt::format("reconfiguration to {} failed: {}", r.configuration, st.message),
+              CategoryOfFailure(st.failure));
+        }
+      }
+      result_.reconfigurations.push_back(configuration_ + "->" + r.configuration);
+      Emit("reconfiguration", fmt::format("now {}", r.configuration), r.configuration, "completed",
+           configuration_);
+      configuration_ = r.configuration;
+      return *r.behaviour;
+    }
+    End(Outcome::kCannotComplete, r.reason);
+  }
+
+  // --- perception ------------------------------------------------------------------------------
+  void Observe() { belief_.Observe(sensors_, robot_.EstimatedPose()); }
+
+  void LookAround(int steps) {
+    const double yaw0 = robot_.EstimatedPose().pose.yaw();
+    Ensure("turn", "flat", 0, "look around");
+    for (int k = 0; k < steps; ++k) {
+      Observe();
+      const BehaviourStatus st =
+          Execute(TurnInPlace{yaw0 + 2 * kPi * (k + 1) / steps}, "turn", "look around");
+      if (!st.succeeded() && !Recover("retry_turn", st.message)) {
+        End(Outcome::kFailed, "could not turn to look around: " + st.message,
+            CategoryOfFailure(st.failure));
+      }
+    }
+    Observe();
+    Emit("perception",
+         fmt::format("looked around: {} map cells known, {} pieces seen", belief_.KnownCells(),
+                     belief_.pieces().size()),
+         "map_fused");
+  }
+
+  map::ElevationMap WorkingMap() const {
+    return Inpaint(belief_.map(), options_.navigation.inpaint_radius_m,
+                   options_.navigation.inpaint_flatness_m);
+  }
+
+  NavGrid Grid(const map::ElevationMap& m, int ignore_tag = -1) const {
+    std::vector<std::uint8_t> blocked = felt_;
+    // seen pieces are obstacles
+    for (const auto& [tag, p] : belief_.pieces()) {
+      if (p.carried || tag == ignore_tag) continue;
+      const map::Index c = m.UncheckedIndexAt(p.pose.translation());
+      const int r = static_cast<int>(std::ceil(0.06 / m.resolution()));
+      for (int dy = -r; dy <= r; ++dy) {
+        for (int dx = -r; dx <= r; ++dx) {
+          const map::Index i(c.x() + dx, c.y() + dy);
+          if (!m.IsInside(i) || dx * dx + dy * dy > r * r) continue;
+          blocked[m.LinearIndex(i.x(), i.y())] = 1;
+        }
+      }
+    }
+    return BuildNavGrid(m, robot_.EstimatedPose().z_m, blocked, options_.navigation);
+  }
+
+  void FeelEdge() {
+    // the robot stopped at an edge or a step: the cells just ahead are not driveable
+    const Pose2 p = robot_.EstimatedPose().pose;
+    const map::ElevationMap& m = belief_.map();
+    for (double ax = 0.05; ax <= 0.13; ax += 0.01) {
+      for (double ay = -0.10; ay <= 0.10; ay += 0.01) {
+        const auto i = m.IndexAt(p * Position2(ax, ay));
+        if (i) felt_[m.LinearIndex(i->x(), i->y())] = 1;
+      }
+    }
+    Emit("perception", "felt an edge ahead: marked it not driveable", "detected");
+  }
+
+  enum class Reach { kArrived, kNoPath, kStopped };
+
+  /** Drives to within @p tol of @p goal (then turns to @p yaw if given). */
+  Reach DriveTo(const Position2& goal, double tol, std::optional<double> yaw,
+                const std::string& action, int ignore_tag = -1) {
+    for (int attempt = 0; attempt < 6; ++attempt) {
+      const PoseEstimate est = robot_.EstimatedPose();
+      if ((est.pose.translation() - goal).norm() <= tol) {
+        if (yaw && std::abs(AngleDifference(*yaw, est.pose.yaw())) > 0.03) {
+          Ensure("turn", "flat", 0, action);
+          const BehaviourStatus st = Execute(TurnInPlace{*yaw}, "turn", action);
+          if (!st.succeeded()) {
+            if (!Recover("retry_turn", st.message)) {
+              End(Outcome::kFailed, "turn failed: " + st.message, CategoryOfFailure(st.failure));
+            }
+            continue;
+          }
+        }
+        return Reach::kArrived;
+      }
+      const map::ElevationMap m = WorkingMap();
+      const NavGrid g = Grid(m, ignore_tag);
+      const auto path = PlanPath(g, est.pose.translation(), goal, std::max(0.02, tol * 0.8),
+                                 options_.navigation.unknown_cost);
+      if (!path) return Reach::kNoPath;
+      const Behaviour& b = Ensure("drive", "flat", 0, action);
+      DriveAlongPath cmd;
+      cmd.waypoints = *path;
+      cmd.final_yaw_rad = yaw;
+      const BehaviourStatus st = Execute(cmd, b.name, action);
+      if (st.succeeded()) continue;
+      if (st.failure == FailureReason::kDropAhead || st.failure == FailureReason::kBlockedByLedge ||
+          st.failure == FailureReason::kTooSteep) {
+        FeelEdge();
+        Observe();
+        return Reach::kStopped;
+      }
+      if (!Recover("replan", fmt::format("drive failed ({}); re-plan from the new estimate", st.message))) {
+        End(Outcome::kFailed, "drive failed: " + st.message, CategoryOfFailure(st.failure));
+      }
+      Observe();
+    }
+    return Reach::kNoPath;
+  }
+
+  // --- characterization ------------------------------------------------------------------------
+  int Characterize(const std::string& caption, const Position2& goal) {
+    CharacterizationSnapshot snap;
+    snap.t_s = robot_.Now();
+    snap.caption = caption;
+    snap.map = WorkingMap();
+    terrain::RobotCapability cap;
+    snap.regions = terrain::SegmentRegions(snap.map, cap);
+    if (!snap.regions.regions.empty()) {
+      snap.result = characterize::Characterize(snap.map, snap.regions, setup_.templates,
+                                               options_.search);
+    }
+    snap.robot_region = RegionNear(snap.regions, robot_.EstimatedPose().pose.translation(), 0.08);
+    snap.goal_region = RegionNear(snap.regions, goal, 0.15);
+    Emit("perception",
+         fmt::format("characterized the map: {} regions, {} features ({} groups); robot in "
+                     "region {}, goal in region {}",
+                     snap.regions.regions.size(), snap.result.features.size(),
+                     snap.result.groups.size(), snap.robot_region, snap.goal_region),
+         "characterized");
+    result_.characterizations.push_back(std::move(snap));
+    return static_cast<int>(result_.characterizations.size()) - 1;
+  }
+
+  static std::int32_t RegionNear(const terrain::RegionMap& r, const Position2& p, double radius) {
+    std::int32_t best = terrain::kNoRegion;
+    double best_d = std::numeric_limits<double>::infinity();
+    const int n = static_cast<int>(std::ceil(radius / r.resolution_m));
+    const int cx = static_cast<int>(std::floor((p.x() - r.origin_m.x()) / r.resolution_m));
+    const int cy = static_cast<int>(std::floor((p.y() - r.origin_m.y()) / r.resolution_m));
+    for (int dy = -n; dy <= n; ++dy) {
+      for (int dx = -n; dx <= n; ++dx) {
+        const std::int32_t id = r.RegionAt(cx + dx, cy + dy);
+        if (id == terrain::kNoRegion) continue;
+        const double d = std::hypot(dx, dy);
+        if (d < best_d) {
+          best_d = d;
+          best = id;
+        }
+      }
+    }
+    return best;
+  }
+
+  /** Size of the environment a feature stands for: the template's nominal size, from its name
+   * ("gap-160": 0.160 m), else the middle of its structure's range. */
+  static double FeatureSize(const std::string& name) {
+    const auto dash = name.rfind('-');
+    if (dash == std::string::npos) return 0;
+    try {
+      return std::stod(name.substr(dash + 1)) / 1000.0;
+    } catch (const std::exception&) {
+      return 0;
+    }
+  }
+
+  // --- augmentation ----------------------------------------------------------------------------
+  struct Plan {
+    const StructureDesign* design = nullptr;
+    int feature = -1;
+    Pose2 pose;  ///< the structure's frame: x from the robot's region to the goal's
+    std::vector<int> tags;
+    double score = 0;
+  };
+
+  /** Chooses feature and structure (paper §III-C: by the augmentation modules seen, the
+   * configuration, and the distance from the build point to the goal). */
+  std::optional<Plan> Choose(int snap_index, const Position2& goal, std::string* why) {
+    const CharacterizationSnapshot& s = result_.characterizations[snap_index];
+    std::optional<Plan> best;
+    std::vector<std::string> reasons;
+    if (s.robot_region == terrain::kNoRegion || s.goal_region == terrain::kNoRegion) {
+      *why = "the robot's or the goal's region is not known on the map";
+      return std::nullopt;
+    }
+    bool any_feature = false;
+    for (std::size_t fi = 0; fi < s.result.features.size(); ++fi) {
+      const characterize::Feature& f = s.result.features[fi];
+      const bool forward = f.first_region == s.robot_region && f.second_region == s.goal_region;
+      const bool backward = f.first_region == s.goal_region && f.second_region == s.robot_region;
+      if (!forward && !backward) continue;
+      const characterize::Template& t = setup_.templates[f.template_index];
+      // a ledge can only be climbed from its bottom
+      if (t.kind == "ledge" && !forward) continue;
+      any_feature = true;
+      const Pose2 pose(f.pose.translation(), forward ? f.pose.yaw() : f.pose.yaw() + kPi);
+      const double size = FeatureSize(f.template_name);
+      const std::string property = t.kind == "gap" ? "cross" : "climb";
+      const Resolution r = Resolve(setup_.library, configuration_, modules_, property, t.kind, size);
+      if (r.kind != Resolution::Kind::kAugment) continue;
+      for (const StructureDesign& d : setup_.library.structures) {
+        if (d.feature_kind != t.kind || size < d.min_size_m - 1e-9 || size > d.max_size_m + 1e-9)
+          continue;
+        // the configuration must be able to use it
+        const std::string env = d.kind == "bridge" ? "bridge" : "ramp";
+        const std::string use = d.kind == "bridge" ? "crossBridge" : "climbRamp";
+        const Resolution ur = Resolve(setup_.library, configuration_, modules_, use, env,
+                                      d.kind == "bridge" ? d.length_m : 0.7854);
+        if (ur.kind != Resolution::Kind::kBehaviour && ur.kind != Resolution::Kind::kReconfigure) {
+          reasons.push_back(fmt::format("{}: {}", d.name, ur.reason));
+          continue;
+        }
+        std::vector<int> tags;
+        if (!AssignPieces(d, &tags)) {
+          reasons.push_back(fmt::format("{} needs {} wedges and {} blocks; seen {} and {}", d.name,
+                                        d.Count(PieceKind::kWedge), d.Count(PieceKind::kBlock),
+                                        Available(PieceKind::kWedge), Available(PieceKind::kBlock)));
+          continue;
+        }
+        // build point: where the structure goes; its distance to the goal, plus the carrying
+        const double to_goal = (pose.translation() - goal).norm();
+        double carry = 0;
+        for (int tag : tags) carry += (belief_.pieces().at(tag).pose.translation() - pose.translation()).norm();
+        const double score = to_goal + 0.25 * carry + (ur.kind == Resolution::Kind::kReconfigure ? 0.5 : 0) +
+                             0.01 * static_cast<double>(d.pieces.size()) - 0.1 * f.score;
+        if (!best || score < best->score) best = Plan{&d, static_cast<int>(fi), pose, tags, score};
+      }
+    }
+    if (!best) {
+      if (!any_feature) {
+        *why = fmt::format("no feature links the robot's region {} to the goal's region {}",
+                           s.robot_region, s.goal_region);
+      } else {
+        *why = reasons.empty() ? "no structure of the library fits the features found"
+                               : fmt::format("no structure can be built: {}", fmt::join(reasons, "; "));
+      }
+    }
+    return best;
+  }
+
+  int Available(PieceKind k) const {
+    int n = 0;
+    for (const auto& [tag, p] : belief_.pieces()) n += (p.kind == k && !p.used) ? 1 : 0;
+    return n;
+  }
+
+  /** Assigns seen, unused pieces to the design's slots; the lowest tag goes to the slot nearest
+   * the robot (the simulator places a joined structure by its lowest-tagged piece). */
+  bool AssignPieces(const StructureDesign& d, std::vector<int>* tags) const {
+    std::vector<int> wedges, blocks;
+    for (const auto& [tag, p] : belief_.pieces()) {
+      if (p.used) continue;
+      (p.kind == PieceKind::kWedge ? wedges : blocks).push_back(tag);
+    }
+    if (static_cast<int>(wedges.size()) < d.Count(PieceKind::kWedge) ||
+        static_cast<int>(blocks.size()) < d.Count(PieceKind::kBlock))
+      return false;
+    std::sort(wedges.begin(), wedges.end());
+    std::sort(blocks.begin(), blocks.end());
+    // slots in order of increasing x (nearest the robot's side first)
+    std::vector<std::size_t> order(d.pieces.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      return d.pieces[a].pose.x() < d.pieces[b].pose.x();
+    });
+    tags->assign(d.pieces.size(), -1);
+    std::size_t wi = 0, bi = 0;
+    for (std::size_t k : order) {
+      (*tags)[k] = d.pieces[k].kind == PieceKind::kWedge ? wedges[wi++] : blocks[bi++];
+    }
+    return true;
+  }
+
+  void PickUp(int tag, const std::string& action) {
+    for (int attempt = 0;; ++attempt) {
+      const SeenPiece p = belief_.pieces().at(tag);
+      // stand kStance_m from it, facing it, on the side nearest the robot that has room
+      const Position2 here = robot_.EstimatedPose().pose.translation();
+      std::optional<Pose2> stance;
+      double best = std::numeric_limits<double>::infinity();
+      const map::ElevationMap m = WorkingMap();
+      const NavGrid g = Grid(m, tag);
+      for (int k = 0; k < 16; ++k) {
+        const double a = 2 * kPi * k / 16;
+        const Position2 s = p.pose.translation() + kStance_m * Position2(std::cos(a), std::sin(a));
+        const auto idx = m.IndexAt(s);
+        if (!idx || g.At(idx->x(), idx->y()) == NavCell::kBlocked) continue;
+        double cost = 0;
+        if (!PlanPath(g, here, s, 0.02, options_.navigation.unknown_cost, &cost)) continue;
+        cost += g.At(idx->x(), idx->y()) == NavCell::kUnknown ? 0.3 : 0.0;
+        if (cost < best) {
+          best = cost;
+          const Position2 d = p.pose.translation() - s;
+          stance = Pose2(s, std::atan2(d.y(), d.x()));
+        }
+      }
+      if (!stance) End(Outcome::kFailed, fmt::format("no room to reach piece {}", tag), "navigation");
+      if (DriveTo(stance->translation(), 0.02, stance->yaw(), action, tag) != Reach::kArrived) {
+        if (!Recover("replan", fmt::format("could not reach piece {}", tag)) || attempt >= options_.max_retries)
+          End(Outcome::kFailed, fmt::format("could not reach piece {}", tag), "navigation");
+        continue;
+      }
+      Observe();  // re-perceive the piece before grasping
+      const Behaviour& b = Ensure("pickUp", "flat", 0, action);
+      const BehaviourStatus st = Execute(PickUpCmd(tag), b.name, action);
+      if (st.succeeded()) {
+        belief_.mutable_pieces()[tag].carried = true;
+        Emit("piece", fmt::format("picked up {} {}", PieceKindName(p.kind), tag), std::to_string(tag),
+             "picked_up");
+        return;
+      }
+      if (!Recover("retry_pickup", st.message) || attempt >= options_.max_retries) {
+        End(Outcome::kFailed, fmt::format("pick-up of piece {} failed: {}", tag, st.message),
+            st.failure == FailureReason::kNothingInReach ? "perception" : CategoryOfFailure(st.failure));
+      }
+      Observe();
+    }
+  }
+  static BehaviourCommand PickUpCmd(int tag) {
+    planner::PickUp c;
+    c.tag_id = tag;
+    return c;
+  }
+
+  /** Places the carried piece (or structure) so that the piece @p ref_tag lands on @p target,
+   * standing at @p stance. @returns false when it did not land within tolerance (after which the
+   * caller re-picks). */
+  bool PlaceAt(int ref_tag, const Pose2& target, const Pose2& stance, const std::string& action,
+               const std::vector<int>& carried_tags) {
+    for (int attempt = 0;; ++attempt) {
+      if (DriveTo(stance.translation(), 0.02, stance.yaw(), action) != Reach::kArrived) {
+        if (!Recover("replan", "could not reach the placing stance") || attempt >= options_.max_retries)
+          End(Outcome::kFailed, "could not reach the placing stance", "navigation");
+        continue;
+      }
+      const Behaviour& b = Ensure("place", "flat", 0, action);
+      planner::Place cmd;
+      cmd.target = target;
+      const BehaviourStatus st = Execute(cmd, b.name, action);
+      if (st.succeeded()) break;
+      if (!Recover("retry_place", st.message) || attempt >= options_.max_retries) {
+        End(Outcome::kFailed, fmt::format("placing failed: {}", st.message), CategoryOfFailure(st.failure));
+      }
+      Observe();
+    }
+    for (int tag : carried_tags) belief_.mutable_pieces()[tag].carried = false;
+    // re-perceive: where did it land?
+    Observe();
+    const auto it = belief_.pieces().find(ref_tag);
+    if (it == belief_.pieces().end() || robot_.Now() - it->second.seen_s > 0.5) {
+      Emit("perception", fmt::format("placed piece {} not seen afterwards", ref_tag), "lost");
+      return true;  // cannot check; go on
+    }
+    const double err = (it->second.pose.translation() - target.translation()).norm();
+    double yerr = std::abs(AngleDifference(it->second.pose.yaw(), target.yaw()));
+    if (it->second.kind == PieceKind::kBlock) yerr = std::abs(std::remainder(it->second.pose.yaw() - target.yaw(), kPi / 2));
+    Emit("piece", fmt::format("placed {} at {} (error {:.3f} m, {:.1f} deg)", ref_tag,
+                              it->second.pose.ToString(), err, yerr * 180 / kPi),
+         std::to_string(ref_tag), "placed");
+    return err <= kPlaceTol_m && yerr <= kPlaceTolRad;
+  }
+
+  void Build(Plan& plan, int snap, const Position2& goal) {
+    const StructureDesign& d = *plan.design;
+    BuiltStructure built;
+    built.design = d.name;
+    built.kind = d.kind;
+    built.feature = result_.characterizations[snap].result.features[plan.feature].template_name;
+    built.characterization = snap;
+    built.feature_index = plan.feature;
+    built.tags = plan.tags;
+    built.pose = plan.pose;
+    built.t_decided_s = robot_.Now();
+    std::vector<std::string> names;
+    for (std::size_t k = 0; k < d.pieces.size(); ++k)
+      names.push_back(fmt::format("{} {}", PieceKindName(d.pieces[k].kind), plan.tags[k]));
+    Emit("structure_decision",
+         fmt::format("build {} from {} across {} at {} (score {:.2f}; goal {:.2f} m from it)", d.name,
+                     fmt::join(names, ", "), built.feature, plan.pose.ToString(), plan.score,
+                     (plan.pose.translation() - goal).norm()),
+         d.name, "decided", built.feature);
+    result_.structures.push_back(built);
+    const std::size_t si = result_.structures.size() - 1;
+    Emit("structure", fmt::format("assembly of {} started", d.name), d.name, "assembly_started");
+
+    double x_min = 1e9;
+    for (const StructurePiece& p : d.pieces) x_min = std::min(x_min, p.pose.x());
+    // the assembly site: 0.4 m behind the feature (the authors' mission code drove to a point
+    // 0.4 m behind it), on the robot's side
+    const Pose2 site = plan.pose * Pose2(-0.40 - d.length_m / 2, 0, 0);
+    const bool single = d.pieces.size() == 1;
+    std::map<int, Pose2> as_built;  // tag -> pose in the site frame
+    if (!single) {
+      // pieces go down farthest first, so the robot never reaches over what it placed
+      std::vector<std::size_t> order(d.pieces.size());
+      for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+      std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+        if (d.pieces[a].level != d.pieces[b].level) return d.pieces[a].level < d.pieces[b].level;
+        return d.pieces[a].pose.x() > d.pieces[b].pose.x();
+      });
+      for (std::size_t k : order) {
+        const int tag = plan.tags[k];
+        const Pose2 target = site * Pose2(d.pieces[k].pose.x() + 0.003 * d.pieces[k].pose.x() / 0.08,
+                                          d.pieces[k].pose.y(), d.pieces[k].pose.yaw());
+        const Pose2 stance = site * Pose2(d.pieces[k].pose.x() - kStance_m, 0, 0);
+        for (int attempt = 0;; ++attempt) {
+          PickUp(tag, "pickUp" + std::string(PieceKindName(d.pieces[k].kind)));
+          if (PlaceAt(tag, target, stance, "place" + std::string(PieceKindName(d.pieces[k].kind)), {tag})) break;
+          if (!Recover("retry_place", fmt::format("piece {} landed off its target; pick it up again", tag)) ||
+              attempt >= options_.max_retries) {
+            End(Outcome::kFailed, fmt::format("piece {} could not be placed within tolerance", tag), "hardware");
+          }
+        }
+        Emit("piece", fmt::format("attached piece {} to the {}", tag, d.name), std::to_string(tag), "attached");
+      }
+      Emit("structure", fmt::format("{} assembled", d.name), d.name, "assembled");
+    }
+    // carry the whole structure to the feature: pick it up by the piece nearest the robot
+    int near_tag = plan.tags[0];
+    for (std::size_t k = 0; k < d.pieces.size(); ++k) {
+      if (d.pieces[k].pose.x() <= x_min + 1e-9 && d.pieces[k].level == 0) near_tag = plan.tags[k];
+    }
+    const int ref_tag = *std::min_element(plan.tags.begin(), plan.tags.end());
+    for (int attempt = 0;; ++attempt) {
+      // re-perceive the as-built structure
+      Observe();
+      for (std::size_t k = 0; k < d.pieces.size(); ++k) {
+        const auto it = belief_.pieces().find(plan.tags[k]);
+        as_built[plan.tags[k]] = single || it == belief_.pieces().end()
+                                     ? d.pieces[k].pose
+                                     : site.Inverse() * it->second.pose;
+      }
+      // the reference piece's pose in the structure frame, as built
+      Pose2 ref_in_structure = as_built[ref_tag];
+      if (single) ref_in_structure = d.pieces[0].pose;
+      PickUp(near_tag, "pickUpStructure");
+      for (int tag : plan.tags) belief_.mutable_pieces()[tag].carried = true;
+      const Pose2 target = plan.pose * ref_in_structure;
+      const Pose2 stance = plan.pose * Pose2(x_min - kStance_m - (single ? 0.0 : 0.0), 0, 0);
+      if (PlaceAt(ref_tag, target, stance, "placeStructure", plan.tags)) break;
+      if (!Recover("retry_place", fmt::format("{} landed off the feature; pick it up again", d.name)) ||
+          attempt >= options_.max_retries) {
+        End(Outcome::kFailed, fmt::format("{} could not be placed on the feature", d.name), "hardware");
+      }
+    }
+    for (int tag : plan.tags) belief_.mutable_pieces()[tag].used = true;
+    result_.structures[si].t_placed_s = robot_.Now();
+    result_.structures[si].z_m = robot_.EstimatedPose().z_m;
+    Emit("structure", fmt::format("{} placed at {}", d.name, plan.pose.ToString()), d.name, "placed");
+    // the two regions the feature links are now connected: use the structure
+    const std::string env = d.kind == "bridge" ? "bridge" : "ramp";
+    const Behaviour& b = Ensure(d.use_action, env, d.kind == "bridge" ? d.length_m : 0.7854, d.use_action);
+    const Pose2 start = plan.pose * Pose2(x_min - 0.04 - 0.20, 0, 0);
+    for (int attempt = 0;; ++attempt) {
+      if (DriveTo(start.translation(), 0.02, start.yaw(), d.use_action) != Reach::kArrived) {
+        if (!Recover("replan", "could not reach the structure's foot") || attempt >= options_.max_retries)
+          End(Outcome::kFailed, "could not reach the structure's foot", "navigation");
+        continue;
+      }
+      const double dist = 0.20 + d.length_m + (d.kind == "bridge" ? 0.20 : 0.12);
+      BehaviourStatus st;
+      if (d.kind == "bridge") {
+        st = Execute(CrossBridge{start, dist}, b.name, d.use_action);
+      } else {
+        st = Execute(ClimbRamp{start, dist}, b.name, d.use_action);
+      }
+      if (st.succeeded()) break;
+      if (!Recover("retry_" + d.use_action, st.message) || attempt >= options_.max_retries) {
+        End(Outcome::kFailed, fmt::format("{} failed: {}", d.use_action, st.message),
+            st.failure == FailureReason::kTooSteep ? "navigation" : CategoryOfFailure(st.failure));
+      }
+      Observe();
+    }
+    result_.structures[si].used = true;
+    Emit("structure", fmt::format("{} {}", d.kind == "bridge" ? "crossed" : "climbed", d.name), d.name,
+         d.kind == "bridge" ? "crossed" : "climbed");
+    Observe();
+  }
+
+  // --- goals -----------------------------------------------------------------------------------
+  bool Sensed(const TaskGoal& g) {
+    switch (g.kind) {
+      case TaskGoal::Kind::kFind:
+        return belief_.Label(g.color).has_value();
+      case TaskGoal::Kind::kVisit: {
+        const auto l = belief_.Label(g.color);
+        return l && (robot_.EstimatedPose().pose.translation() - l->position.head<2>()).norm() <= kAtGoal_m;
+      }
+      default:
+        return done_.count(g.done) > 0;
+    }
+  }
+
+  void Find(const TaskGoal& g) {
+    if (belief_.Label(g.color)) return;
+    LookAround(16);
+    for (int k = 0; k < options_.max_explorations && !belief_.Label(g.color); ++k) {
+      // explore: drive half a metre where the map is least known, then look around
+      const Pose2 p = robot_.EstimatedPose().pose;
+      const Position2 target = p * Position2(0.5 * std::cos(k * 2.1), 0.5 * std::sin(k * 2.1));
+      Emit("note", fmt::format("exploring towards {:.2f}, {:.2f}", target.x(), target.y()), "explore");
+      DriveTo(target, 0.1, std::nullopt, "explore");
+      LookAround(12);
+    }
+    if (!belief_.Label(g.color)) {
+      End(Outcome::kFailed, fmt::format("the {} {} was never seen", g.color, g.zone ? "zone" : "label"),
+          "perception");
+    }
+    const auto l = belief_.Label(g.color);
+    Emit("perception", fmt::format("{} {} seen at {:.2f}, {:.2f}, {:.2f}", g.color, g.zone ? "zone" : "label",
+                                   l->position.x(), l->position.y(), l->position.z()),
+         "detected");
+  }
+
+  void Visit(const TaskGoal& g) {
+    const auto l = belief_.Label(g.color);
+    if (!l) End(Outcome::kFailed, "the goal is not known", "perception");
+    const Position2 goal = l->position.head<2>();
+    int stops = 0;
+    for (int round = 0; round < 8; ++round) {
+      const Reach r = DriveTo(goal, kAtGoal_m * 0.7, std::nullopt, g.action);
+      if (r == Reach::kArrived) return;
+      if (r == Reach::kStopped) ++stops;
+      // the way is not driveable: is there a feature a structure could augment?
+      LookAround(8);
+      const int snap = Characterize(fmt::format("t = {:.0f} s: the way to the goal is blocked", robot_.Now()), goal);
+      std::string why;
+      std::optional<Plan> plan = Choose(snap, goal, &why);
+      if (plan) {
+        result_.characterizations[snap].chosen_feature = plan->feature;
+        Build(*plan, snap, goal);
+        continue;
+      }
+      Emit("note", "no augmentation possible yet: " + why);
+      if (r == Reach::kNoPath || stops >= 3 || round >= 7) {
+        End(Outcome::kCannotComplete, fmt::format("the goal cannot be reached: {}", why));
+      }
+    }
+    End(Outcome::kCannotComplete, "the goal cannot be reached: no driveable way and no structure helps");
+  }
+
+  RobotInterface& robot_;
+  SensorInterface& sensors_;
+  const MissionSetup& setup_;
+  const MissionOptions& options_;
+  MissionResult& result_;
+  Belief belief_;
+  std::vector<std::uint8_t> felt_;
+  std::string configuration_;
+  int modules_ = 3;
+  std::set<std::string> done_;
+};
+
+void Executor::Run() {
+  const Task& task = setup_.task;
+  result_.controller = SynthesizeTask(task);
+  const TaskController& c = result_.controller;
+  if (!c.realizable) {
+    End(Outcome::kCannotComplete, "the task cannot be synthesized (unrealizable): " + c.explanation);
+  }
+  Emit("controller", fmt::format("synthesized the task controller: {} states", c.strategy->states.size()));
+  synth::StrategyStepper stepper(c.spec, *c.strategy);
+  auto inputs = [&] {
+    synth::Assignment a;
+    for (const TaskGoal& g : task.goals) a[g.done] = Sensed(g) ? 1 : 0;
+    return a;
+  };
+  // the robot stands on its start: that much of its map is known
+  belief_.MarkFootprint(robot_.EstimatedPose());
+  synth::Assignment in;
+  for (const TaskGoal& g : task.goals) in[g.done] = 0;
+  std::optional<synth::Assignment> out = stepper.Start(in);
+  if (!out) End(Outcome::kFailed, "the controller has no initial state for the sensed start");
+  for (int step = 0; step < 100; ++step) {
+    result_.controller_states.emplace_back(robot_.Now(), stepper.current());
+    Emit("controller", fmt::format("controller state {}", stepper.current()), "", "", "", stepper.current());
+    const TaskGoal* active = nullptr;
+    for (const TaskGoal& g : task.goals) {
+      if (out->count(g.action) && out->at(g.action)) active = &g;
+    }
+    if (!active) {
+      if (Sensed(task.goals.back())) return;
+    } else {
+      Emit("action", fmt::format("action {} ({})", active->action, active->text), active->action, "started");
+      switch (active->kind) {
+        case TaskGoal::Kind::kFind:
+          Find(*active);
+          break;
+        case TaskGoal::Kind::kVisit:
+          Visit(*active);
+          break;
+        default:
+          End(Outcome::kCannotComplete,
+              fmt::format("no behaviour for action {} in this planner yet", active->action));
+      }
+      Emit("action", fmt::format("action {} done", active->action), active->action, "completed");
+    }
+    const synth::Assignment sensed = inputs();
+    auto next = stepper.Step(sensed);
+    if (!next) {
+      // the environment did something the controller did not assume: sense again after looking
+      LookAround(8);
+      next = stepper.Step(inputs());
+      if (!next) End(Outcome::kFailed, "the sensed propositions violate the task's assumptions", "perception");
+    }
+    out = next;
+    if (Sensed(task.goals.back())) {
+      result_.controller_states.emplace_back(robot_.Now(), stepper.current());
+      Emit("controller", fmt::format("controller state {}: task done", stepper.current()), "", "", "",
+           stepper.current());
+      return;
+    }
+  }
+  End(Outcome::kFailed, "the controller made no progress in 100 steps");
+}
+
+}  // namespace
+
+MissionResult RunMission(RobotInterface& robot, SensorInterface& sensors, const MissionSetup& setup,
+                         const MissionOptions& options) {
+  MissionResult result;
+  Executor ex(robot, sensors, setup, options, result);
+  try {
+    ex.Run();
+    result.outcome = Outcome::kCompleted;
+    result.reason = "the task is done";
+    result.failure_category = "success";
+  } catch (const MissionEnd& e) {
+    result.outcome = e.outcome;
+    result.reason = e.reason;
+    result.failure_category = e.outcome == Outcome::kFailed ? e.category : "";
+  }
+  result.t_s = robot.Now();
+  result.final_map = ex.belief().map();
+  MissionEvent v{robot.Now(), "verdict", fmt::format("verdict: {} — {}", OutcomeName(result.outcome), result.reason),
+                 OutcomeName(result.outcome), "", result.failure_category, -1};
+  if (options.on_event) options.on_event(v);
+  result.events.push_back(v);
+  return result;
+}
+
+}  // namespace rampart::planner

@@ -1,0 +1,192 @@
+#include "rampart/planner/navigation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <queue>
+
+namespace rampart::planner {
+
+map::ElevationMap Inpaint(const map::ElevationMap& in, double radius_m, double flatness_m) {
+  map::ElevationMap out(in.size_x(), in.size_y(), in.resolution(), in.origin());
+  const int r = std::max(1, static_cast<int>(std::lround(radius_m / in.resolution())));
+  for (int iy = 0; iy < in.size_y(); ++iy) {
+    for (int ix = 0; ix < in.size_x(); ++ix) {
+      const float h = in.at(ix, iy);
+      if (std::isfinite(h)) {
+        out.at(ix, iy) = h;
+        continue;
+      }
+      double lo = 1e9, hi = -1e9, sum = 0;
+      int n = 0, quadrants = 0;
+      bool q[4] = {false, false, false, false};
+      for (int dy = -r; dy <= r; ++dy) {
+        for (int dx = -r; dx <= r; ++dx) {
+          if (dx * dx + dy * dy > r * r) continue;
+          const int jx = ix + dx, jy = iy + dy;
+          if (jx < 0 || jy < 0 || jx >= in.size_x() || jy >= in.size_y()) continue;
+          const float v = in.at(jx, jy);
+          if (!std::isfinite(v)) continue;
+          lo = std::min(lo, static_cast<double>(v));
+          hi = std::max(hi, static_cast<double>(v));
+          sum += v;
+          ++n;
+          q[(dx >= 0 ? 1 : 0) + (dy >= 0 ? 2 : 0)] = true;
+        }
+      }
+      for (bool b : q) quadrants += b ? 1 : 0;
+      // only holes surrounded by a level surface: never extend a surface past its edge
+      if (n >= 3 && quadrants >= 3 && hi - lo <= flatness_m) out.at(ix, iy) = sum / n;
+    }
+  }
+  return out;
+}
+
+NavGrid BuildNavGrid(const map::ElevationMap& m, double ground_z,
+                     const std::vector<std::uint8_t>& blocked, const NavigationOptions& o) {
+  NavGrid g;
+  g.size_x = m.size_x();
+  g.size_y = m.size_y();
+  g.resolution_m = m.resolution();
+  g.origin = m.origin();
+  const std::size_t n = m.num_cells();
+  std::vector<NavCell> raw(n, NavCell::kUnknown);
+  for (int iy = 0; iy < m.size_y(); ++iy) {
+    for (int ix = 0; ix < m.size_x(); ++ix) {
+      const std::size_t i = m.LinearIndex(ix, iy);
+      const float h = m.at(ix, iy);
+      if (!blocked.empty() && blocked[i]) {
+        raw[i] = NavCell::kBlocked;
+      } else if (std::isfinite(h)) {
+        raw[i] = std::abs(h - ground_z) <= o.level_tolerance_m ? NavCell::kFree : NavCell::kBlocked;
+      }
+    }
+  }
+  // inflate obstacles by the robot's radius
+  g.cells = raw;
+  const int r = static_cast<int>(std::ceil(o.robot_radius_m / m.resolution()));
+  for (int iy = 0; iy < m.size_y(); ++iy) {
+    for (int ix = 0; ix < m.size_x(); ++ix) {
+      if (raw[m.LinearIndex(ix, iy)] != NavCell::kBlocked) continue;
+      for (int dy = -r; dy <= r; ++dy) {
+        for (int dx = -r; dx <= r; ++dx) {
+          if (dx * dx + dy * dy > r * r) continue;
+          const int jx = ix + dx, jy = iy + dy;
+          if (jx < 0 || jy < 0 || jx >= m.size_x() || jy >= m.size_y()) continue;
+          g.cells[m.LinearIndex(jx, jy)] = NavCell::kBlocked;
+        }
+      }
+    }
+  }
+  if (!o.allow_unknown) {
+    for (NavCell& c : g.cells) {
+      if (c == NavCell::kUnknown) c = NavCell::kBlocked;
+    }
+  }
+  return g;
+}
+
+namespace {
+
+bool LineFree(const NavGrid& g, int x0, int y0, int x1, int y1) {
+  const int steps = std::max(std::abs(x1 - x0), std::abs(y1 - y0));
+  for (int s = 0; s <= steps; ++s) {
+    const double t = steps == 0 ? 0.0 : static_cast<double>(s) / steps;
+    const int x = static_cast<int>(std::lround(x0 + t * (x1 - x0)));
+    const int y = static_cast<int>(std::lround(y0 + t * (y1 - y0)));
+    if (g.At(x, y) == NavCell::kBlocked) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+std::optional<std::vector<Position2>> PlanPath(const NavGrid& g0, const Position2& start,
+                                               const Position2& goal, double goal_tolerance_m,
+                                               double unknown_cost, double* cost_out) {
+  NavGrid g = g0;
+  auto index = [&](const Position2& p) {
+    return map::Index(static_cast<int>(std::floor((p.x() - g.origin.x()) / g.resolution_m)),
+                      static_cast<int>(std::floor((p.y() - g.origin.y()) / g.resolution_m)));
+  };
+  auto inside = [&](int x, int y) { return x >= 0 && y >= 0 && x < g.size_x && y < g.size_y; };
+  auto center = [&](int x, int y) {
+    return Position2(g.origin.x() + (x + 0.5) * g.resolution_m,
+                     g.origin.y() + (y + 0.5) * g.resolution_m);
+  };
+  const map::Index s = index(start);
+  if (!inside(s.x(), s.y())) return std::nullopt;
+  // the robot stands at the start: the cells under it are free
+  const int clear = static_cast<int>(std::ceil(0.06 / g.resolution_m));
+  for (int dy = -clear; dy <= clear; ++dy) {
+    for (int dx = -clear; dx <= clear; ++dx) {
+      if (inside(s.x() + dx, s.y() + dy))
+        g.cells[static_cast<std::size_t>(s.y() + dy) * g.size_x + s.x() + dx] = NavCell::kFree;
+    }
+  }
+  const std::size_t n = g.cells.size();
+  std::vector<double> dist(n, std::numeric_limits<double>::infinity());
+  std::vector<std::int32_t> parent(n, -1);
+  using Item = std::pair<double, std::int32_t>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
+  auto lin = [&](int x, int y) { return static_cast<std::int32_t>(y * g.size_x + x); };
+  auto h = [&](int x, int y) {
+    const Position2 d = center(x, y) - goal;
+    return std::max(0.0, d.norm() - goal_tolerance_m) / g.resolution_m;
+  };
+  dist[lin(s.x(), s.y())] = 0;
+  open.push({h(s.x(), s.y()), lin(s.x(), s.y())});
+  std::int32_t reached = -1;
+  while (!open.empty()) {
+    const auto [f, c] = open.top();
+    open.pop();
+    const int cx = c % g.size_x, cy = c / g.size_x;
+    if (f - h(cx, cy) > dist[c] + 1e-9) continue;
+    if ((center(cx, cy) - goal).norm() <= goal_tolerance_m) {
+      reached = c;
+      break;
+    }
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dx = -1; dx <= 1; ++dx) {
+        if (dx == 0 && dy == 0) continue;
+        const int nx = cx + dx, ny = cy + dy;
+        if (!inside(nx, ny)) continue;
+        const NavCell cell = g.At(nx, ny);
+        if (cell == NavCell::kBlocked) continue;
+        // no corner cutting
+        if (dx != 0 && dy != 0 &&
+            (g.At(cx + dx, cy) == NavCell::kBlocked || g.At(cx, cy + dy) == NavCell::kBlocked))
+          continue;
+        const double step = (dx != 0 && dy != 0) ? std::sqrt(2.0) : 1.0;
+        const double w = cell == NavCell::kUnknown ? unknown_cost : 1.0;
+        const std::int32_t nc = lin(nx, ny);
+        const double d = dist[c] + step * w;
+        if (d < dist[nc]) {
+          dist[nc] = d;
+          parent[nc] = c;
+          open.push({d + h(nx, ny), nc});
+        }
+      }
+    }
+  }
+  if (reached < 0) return std::nullopt;
+  if (cost_out) *cost_out = dist[reached] * g.resolution_m;
+  std::vector<std::int32_t> cells;
+  for (std::int32_t c = reached; c >= 0; c = parent[c]) cells.push_back(c);
+  std::reverse(cells.begin(), cells.end());
+  // simplify: keep a cell only when the straight line from the last kept one is not free
+  std::vector<Position2> way;
+  std::size_t anchor = 0;
+  for (std::size_t k = 1; k < cells.size(); ++k) {
+    const int ax = cells[anchor] % g.size_x, ay = cells[anchor] / g.size_x;
+    const int bx = cells[k] % g.size_x, by = cells[k] / g.size_x;
+    if (!LineFree(g, ax, ay, bx, by)) {
+      anchor = k - 1;
+      way.push_back(center(cells[anchor] % g.size_x, cells[anchor] / g.size_x));
+    }
+  }
+  way.push_back(center(cells.back() % g.size_x, cells.back() / g.size_x));
+  return way;
+}
+
+}  // namespace rampart::planner
