@@ -134,6 +134,8 @@ class Viewer {
       box.addEventListener('change', () => {
         this.kindOn.set(k, box.checked);
         this.applyFilters();
+        this.currentEvent = undefined;
+        this.updateEvents();
       });
       label.append(box, ` ${KIND_LABELS[k] || k}`);
       $('filters').appendChild(label);
@@ -374,14 +376,45 @@ class Viewer {
   }
 
   updateEvents() {
+    const events = this.log.events;
+    const t = this.time + 1e-9;
+    // events are in time order (docs/mission-log.md): the past ones are a prefix, found by bisection
+    let lo = 0;
+    let hi = events.length;
+    if (this.eventsSorted === undefined) this.eventsSorted = events.every((e, i) => i === 0 || events[i - 1].t_s <= e.t_s);
+    if (this.eventsSorted) {
+      while (lo < hi) {
+        const mid = (lo + hi) >> 1;
+        if (events[mid].t_s <= t) lo = mid + 1;
+        else hi = mid;
+      }
+    }
+    const boundary = lo; // first event in the future
     let current = -1;
-    this.log.events.forEach((e, i) => {
-      if (e.t_s <= this.time + 1e-9 && this.kindOn.get(e.kind)) current = i;
-    });
-    if (current === this.currentEvent) return;
+    if (this.eventsSorted) {
+      for (let i = boundary - 1; i >= 0; --i) {
+        if (this.kindOn.get(events[i].kind)) {
+          current = i;
+          break;
+        }
+      }
+    } else {
+      events.forEach((e, i) => {
+        if (e.t_s <= t && this.kindOn.get(e.kind)) current = i;
+      });
+    }
+    if (current === this.currentEvent && boundary === this.pastBoundary) return;
     if (this.currentEvent >= 0) this.items[this.currentEvent].classList.remove('current');
     this.currentEvent = current;
-    this.log.events.forEach((e, i) => this.items[i].classList.toggle('past', e.t_s <= this.time + 1e-9));
+    if (this.eventsSorted) {
+      // only the entries between the old and the new boundary change
+      const from = Math.min(this.pastBoundary ?? 0, boundary);
+      const to = Math.max(this.pastBoundary ?? events.length, boundary);
+      for (let i = from; i < to; ++i) this.items[i].classList.toggle('past', i < boundary);
+      this.pastBoundary = boundary;
+    } else {
+      events.forEach((e, i) => this.items[i].classList.toggle('past', e.t_s <= t));
+    }
     if (current >= 0) {
       this.items[current].classList.add('current');
       this.items[current].scrollIntoView({ block: 'nearest' });
@@ -400,9 +433,8 @@ class Viewer {
           this.playing = false;
           this.updatePlay();
         }
-      } else {
-        this.scene.render();
       }
+      this.scene.draw();
       requestAnimationFrame(step);
     };
     requestAnimationFrame(step);

@@ -93,6 +93,9 @@ export class MissionScene {
     this.camera.up.set(0, 0, 1);
     this.controls = new OrbitControls(this.camera, renderer.domElement);
     this.controls.enableDamping = false;
+    // draw only when something changed: a software-rendered page (no GPU) stays idle between changes
+    this.dirty = true;
+    this.controls.addEventListener('change', () => { this.dirty = true; });
     this.scene.add(new THREE.HemisphereLight(0xffffff, 0x667788, 1.6));
     const sun = new THREE.DirectionalLight(0xffffff, 1.8);
     sun.position.set(-1, -2, 4);
@@ -128,7 +131,15 @@ export class MissionScene {
     this.render();
   }
 
+  /** Marks the view for drawing at the next animation frame. */
   render() {
+    this.dirty = true;
+  }
+
+  /** Draws if anything changed since the last draw. */
+  draw() {
+    if (!this.dirty) return;
+    this.dirty = false;
     this.renderer.render(this.scene, this.camera);
   }
 
