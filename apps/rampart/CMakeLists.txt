@@ -1,5 +1,6 @@
 add_executable(rampart_cli
   main.cpp
+  sim_commands.cpp
   view_commands.cpp
   map_commands.cpp
   characterize_commands.cpp
@@ -10,5 +11,6 @@ target_link_libraries(rampart_cli PRIVATE rampart::common rampart::map_convert r
   nlohmann_json::nlohmann_json)
 target_link_libraries(rampart_cli PRIVATE rampart::synth)
 target_link_libraries(rampart_cli PRIVATE rampart::characterize)
+target_link_libraries(rampart_cli PRIVATE rampart::sim rampart::perception)
 rampart_set_warnings(rampart_cli)
 install(TARGETS rampart_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

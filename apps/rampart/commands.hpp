@@ -21,5 +21,7 @@ void AddCharacterizeCommands(CLI::App& app, Action* action);
 
 /** Registers `rampart view DIR` (serve a mission viewer directory on localhost). */
 void AddViewCommands(CLI::App& app, Action* action);
+/** Registers `rampart sim render|map SCENARIO` (the simulator's sensors and perception). */
+void AddSimCommands(CLI::App& app, Action* action);
 
 }  // namespace rampart::cli
