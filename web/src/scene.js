@@ -193,7 +193,9 @@ export class MissionScene {
         const x = ox + (ix + 0.5) * res;
         const y = oy + (iy + 0.5) * res;
         const h = heights[i];
-        positions.set([x, y, Number.isFinite(h) ? h : 0], 3 * i);
+        positions[3 * i] = x;
+        positions[3 * i + 1] = y;
+        positions[3 * i + 2] = Number.isFinite(h) ? h : 0;
         if (regionsByCell) {
           const cell = char.mapData.cellAt(x, y);
           const rid = cell >= 0 ? char.regionIds[cell] : -1;
@@ -202,10 +204,13 @@ export class MissionScene {
         } else {
           heightColour(h, lo, hi, c);
         }
-        colours.set([c.r, c.g, c.b], 3 * i);
+        colours[3 * i] = c.r;
+        colours[3 * i + 1] = c.g;
+        colours[3 * i + 2] = c.b;
       }
     }
-    const index = [];
+    const index = new Uint32Array(6 * Math.max(0, nx - 1) * Math.max(0, ny - 1));
+    let n = 0;
     const known = (i) => Number.isFinite(heights[i]);
     for (let iy = 0; iy + 1 < ny; ++iy) {
       for (let ix = 0; ix + 1 < nx; ++ix) {
@@ -213,13 +218,20 @@ export class MissionScene {
         const b = a + 1;
         const d = a + nx;
         const e = d + 1;
-        if (known(a) && known(b) && known(d) && known(e)) index.push(a, b, e, a, e, d);
+        if (known(a) && known(b) && known(d) && known(e)) {
+          index[n++] = a;
+          index[n++] = b;
+          index[n++] = e;
+          index[n++] = a;
+          index[n++] = e;
+          index[n++] = d;
+        }
       }
     }
     const g = new THREE.BufferGeometry();
     g.setAttribute('position', new THREE.BufferAttribute(positions, 3));
     g.setAttribute('color', new THREE.BufferAttribute(colours, 3));
-    g.setIndex(index);
+    g.setIndex(new THREE.BufferAttribute(index.subarray(0, n), 1));
     g.computeVertexNormals();
     const mesh = new THREE.Mesh(g, new THREE.MeshLambertMaterial({ vertexColors: true, side: THREE.DoubleSide }));
     mesh.name = `terrain:${map.id}`;
