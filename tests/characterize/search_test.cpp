@@ -212,6 +212,23 @@ TEST(Characterize, LowerAlphaAcceptsMoreAndMoreThreadsChangeNothing) {
   EXPECT_LT(a.stats.poses_evaluated, a.stats.poses_total / 10);
 }
 
+TEST(Characterize, StrideAndOrientationGridAgreeWithTheReference) {
+  map::ElevationMap m = rampart::testing::TwoTablesScene();
+  AddNoise(m, 0.005, 0.05, 99);
+  const terrain::RegionMap regions = terrain::SegmentRegions(m);
+  SearchOptions o;
+  o.position_stride = 3;
+  o.orientations = 7;
+  const Characterization dut = Characterize(m, regions, Shipped(), o);
+  EXPECT_FALSE(dut.features.empty());
+  for (const Feature& f : dut.features) {
+    EXPECT_EQ(f.anchor.x() % 3, 0);
+    EXPECT_EQ(f.anchor.y() % 3, 0);
+    EXPECT_NEAR(f.template_yaw_rad, WrapAngle(2 * kPi * f.orientation / 7), 1e-12);
+  }
+  ExpectSameFeatures(dut, CharacterizeReference(m, regions, Shipped(), o));
+}
+
 TEST(Characterize, ScoreIsTheGeometricMeanOfTheCellLikelihoods) {
   const map::ElevationMap m = rampart::testing::DrawerScene(true);
   const terrain::RegionMap regions = terrain::SegmentRegions(m);

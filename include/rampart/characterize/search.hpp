@@ -82,8 +82,10 @@ struct FeatureGroup {
 };
 
 struct SearchStats {
-  std::uint64_t poses_total = 0;      ///< positions × orientations × templates
-  std::uint64_t poses_evaluated = 0;  ///< poses whose likelihood was (at least partly) evaluated
+  std::uint64_t poses_total = 0;  ///< positions × orientations × templates
+  /** Poses whose likelihood was (at least partly) evaluated: every pose for the reference; for the
+   * fast search, those whose ends lie in two different regions. */
+  std::uint64_t poses_evaluated = 0;
   std::uint64_t cells_evaluated = 0;  ///< cell likelihoods (or bounds) computed
   std::uint64_t map_cells = 0;
   int templates = 0;
@@ -99,11 +101,13 @@ struct Characterization {
 };
 
 /**
- * The fast search: per-orientation precomputed cell offsets; candidate anchors restricted up front
- * to those whose two ends fall in two different regions (run-length intersection of region rows);
- * cells visited most-selective first with a cheap upper bound on each log-likelihood, stopping as
- * soon as the running bound falls below log α^M; survivors scored exactly in storage order; work
- * spread over options.threads threads. Same result as CharacterizeReference.
+ * The fast search (docs/characterization.md, "The search"): per-(template, orientation) precomputed
+ * cell offsets; candidate anchors restricted up front to those whose two ends fall in two different
+ * regions (run-length intersection of region rows); a vectorised float pre-filter on the two most
+ * selective cells over each anchor interval; then the cells in a greedy most-selective-first order
+ * with a cheap upper bound on each log-likelihood, stopping as soon as the running bound falls
+ * below log α^M; survivors scored exactly in storage order with Likelihood::Log; work items spread
+ * over options.threads threads. Returns the same features as CharacterizeReference, bit for bit.
  *
  * A map with no traversable region logs a warning and returns no feature.
  * @pre @p regions was segmented from @p map (same size).
