@@ -21,6 +21,10 @@ void AddCharacterizeCommands(CLI::App& app, Action* action);
 
 /** Registers `rampart view DIR` (serve a mission viewer directory on localhost). */
 void AddViewCommands(CLI::App& app, Action* action);
+/** Registers `rampart task compile|synth TASK` (the task language, paper §III-C). */
+void AddTaskCommands(CLI::App& app, Action* action);
+/** Registers `rampart library check` and `rampart structures list|design` (paper §III-C). */
+void AddLibraryCommands(CLI::App& app, Action* action);
 /** Registers `rampart sim render|map SCENARIO` (the simulator's sensors and perception). */
 void AddSimCommands(CLI::App& app, Action* action);
 

@@ -24,6 +24,8 @@ int main(int argc, char** argv) {
   rampart::cli::AddMapCommands(app, &action);
   rampart::cli::AddCharacterizeCommands(app, &action);
   rampart::cli::AddViewCommands(app, &action);
+  rampart::cli::AddTaskCommands(app, &action);
+  rampart::cli::AddLibraryCommands(app, &action);
   rampart::cli::AddSimCommands(app, &action);
   rampart::cli::AddSynthCommands(app, &action);
 

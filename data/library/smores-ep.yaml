@@ -57,6 +57,7 @@ behaviours:
   - {name: climbBridge, configuration: Arm, properties: [drive, cross, crossBridge],
      environment: {type: bridge, length_m: [0, 0.48]}}
   - {name: drive, configuration: Arm, properties: [drive, goTo], environment: {type: flat}}
+  - {name: pressButton, configuration: Arm, properties: [pressButton, push], environment: {type: flat}}
   - {name: openDrawer, configuration: ShortSnake, properties: [openDrawer], environment: {type: drawer}}
   - {name: spin, configuration: ShortSnake, properties: [spin], environment: {type: flat}}
   - {name: bend, configuration: ShortSnake, properties: [bend], environment: {type: flat}}
@@ -88,3 +89,4 @@ actions:
   go_a: {properties: [goTo], environment: {type: flat}}
   go_b: {properties: [goTo], environment: {type: flat}}
   take_photo: {properties: [inspect], environment: {type: flat}}
+  press_button: {properties: [pressButton], environment: {type: flat}}

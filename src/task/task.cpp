@@ -281,6 +281,8 @@ class Compiler {
   SourceLocation LineStart() const { return At(line_->number, line_->tokens.front().column); }
   const Token& Peek(int ahead = 0) const {
     const auto i = std::min(pos_ + static_cast<std::size_t>(ahead), line_->tokens.size() - 1);
+    // a sentence part ends at limit_ (e.g. the condition before "and reset on")
+    if (i >= limit_) return line_->tokens.back();
     return line_->tokens[i];
   }
   const Token& Next() {
@@ -671,7 +673,16 @@ class Compiler {
     ExpectWord("on");
     // conditions refer to the current step: memory remembers what has happened
     past_seen_ = false;
+    for (std::size_t i = pos_; i + 1 < line_->tokens.size(); ++i) {
+      if (line_->tokens[i].lower == "and" && line_->tokens[i + 1].lower == "reset") {
+        limit_ = i;
+        break;
+      }
+    }
+    if (AtEnd()) Expected("a condition after 'set on'");
     Formula set = Disjunction(Context::kInit, true);
+    if (!AtEnd()) Expected("'and reset on …' or the end of the sentence");
+    limit_ = static_cast<std::size_t>(-1);
     std::optional<Formula> reset;
     if (AcceptWord("and")) {
       ExpectWord("reset");
@@ -903,6 +914,7 @@ class Compiler {
   std::vector<std::string> forbidden_;
   const Line* line_ = nullptr;
   std::size_t pos_ = 0;
+  std::size_t limit_ = static_cast<std::size_t>(-1);
   bool past_seen_ = false;
 };
 
