@@ -27,5 +27,7 @@ void AddTaskCommands(CLI::App& app, Action* action);
 void AddLibraryCommands(CLI::App& app, Action* action);
 /** Registers `rampart sim render|map SCENARIO` (the simulator's sensors and perception). */
 void AddSimCommands(CLI::App& app, Action* action);
+/** Registers `rampart run SCENARIO` and `rampart batch SCENARIO` (the planner, paper §V). */
+void AddRunCommands(CLI::App& app, Action* action);
 
 }  // namespace rampart::cli

@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
   rampart::cli::AddLibraryCommands(app, &action);
   rampart::cli::AddSimCommands(app, &action);
   rampart::cli::AddSynthCommands(app, &action);
+  rampart::cli::AddRunCommands(app, &action);
 
   try {
     app.parse(argc, argv);

@@ -2,7 +2,7 @@
 # two wedges and a block, a pink goal zone on the right table. Units: metres, degrees.
 name: experiment2
 seed: 2018
-task: tasks/experiment2.task
+task: tasks/reach-pink-zone.task
 time_limit_s: 1800
 world:
   floor_color: [170, 170, 165]

@@ -1,0 +1,549 @@
+// `rampart run SCENARIO` and `rampart batch SCENARIO`: the paper's experiments end to end (§V):
+// the simulator (sim) stands in for the robot, the planner perceives, decides, builds and reports.
+#include <algorithm>
+#include <atomic>
+#include <cstdio>
+#include <filesystem>
+#include <fmt/format.h>
+#include <map>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "commands.hpp"
+#include "rampart/common/error.hpp"
+#include "rampart/common/log.hpp"
+#include "rampart/map/png.hpp"
+#include "rampart/planner/mission.hpp"
+#include "rampart/sim/simulator.hpp"
+#include "rampart/viz/canvas.hpp"
+#include "rampart/viz/feature_render.hpp"
+#include "rampart/viz/map_render.hpp"
+#include "rampart/viz/mission_log.hpp"
+#include "run_mission.hpp"
+
+namespace rampart::cli {
+
+namespace {
+
+std::string Hex(const sim::Rgb8& c) { return fmt::format("#{:02x}{:02x}{:02x}", c.r, c.g, c.b); }
+
+/** The world's true elevation map over the planner's map extent (for the log and pictures). */
+map::ElevationMap TruthMap(const sim::World& world, const map::ElevationMap& like) {
+  map::ElevationMap m(like.size_x(), like.size_y(), like.resolution(), like.origin());
+  for (int iy = 0; iy < m.size_y(); ++iy) {
+    for (int ix = 0; ix < m.size_x(); ++ix) {
+      m.at(ix, iy) = static_cast<float>(world.SurfaceHeight(m.CellCenter({ix, iy})));
+    }
+  }
+  return m;
+}
+
+/** A top-down picture of the world now: true heights, pieces, the robot (for the key-moment strip,
+ * paper Figs. 7 and 8). */
+map::RgbImage Moment(const sim::Simulator& sim, const map::ElevationMap& extent,
+                     const std::string& caption) {
+  // crop to the area around the robot and the objects: 2.4 m square centred between robot and
+  // the mean of the pieces
+  const map::ElevationMap truth = TruthMap(sim.world(), extent);
+  viz::MapRenderOptions opt;
+  opt.pixels_per_cell = 2;
+  opt.legend = false;
+  viz::MapFrame frame;
+  map::RgbImage img = viz::RenderElevationMap(truth, opt, &frame);
+  const Pose2 p = sim.TruePose();
+  // the robot: a dark rectangle with its heading
+  const Position2 c0 = p * Position2(-0.12, -0.05), c1 = p * Position2(0.05, 0.05);
+  for (double ax = -0.12; ax <= 0.05; ax += 0.005) {
+    for (double ay = -0.05; ay <= 0.05; ay += 0.005) {
+      const Eigen::Vector2d px = frame.ToPixel(p * Position2(ax, ay));
+      const int x = static_cast<int>(px.x()), y = static_cast<int>(px.y());
+      if (x >= 0 && y >= 0 && x < img.width && y < img.height) {
+        std::uint8_t* q = img.at(x, y);
+        q[0] = ax > 0.02 ? 250 : 30;
+        q[1] = ax > 0.02 ? 60 : 30;
+        q[2] = ax > 0.02 ? 60 : 40;
+      }
+    }
+  }
+  (void)c0;
+  (void)c1;
+  viz::DrawText(img, 6, 6, caption, viz::kBlack, 2);
+  return img;
+}
+
+map::RgbImage Strip(const std::vector<map::RgbImage>& panels) {
+  if (panels.empty()) return map::RgbImage(1, 1, 255, 255, 255);
+  int w = 0, h = 0;
+  for (const auto& p : panels) {
+    w += p.width + 6;
+    h = std::max(h, p.height);
+  }
+  map::RgbImage out(w, h, 255, 255, 255);
+  int x0 = 0;
+  for (const auto& p : panels) {
+    for (int y = 0; y < p.height; ++y) {
+      std::copy(p.at(0, y), p.at(0, y) + 3 * p.width, out.at(x0, y));
+    }
+    x0 += p.width + 6;
+  }
+  return out;
+}
+
+}  // namespace
+
+RunOutput RunScenario(const std::filesystem::path& scenario_path, std::optional<std::uint64_t> seed,
+                      const RunSettings& settings) {
+  const sim::Scenario scenario = sim::LoadScenario(scenario_path);
+  planner::MissionSetup setup;
+  setup.task = planner::LoadTask(scenario.task_file);
+  setup.library = planner::DefaultDesignLibrary();
+  setup.templates = characterize::LoadShippedTemplates();
+  // the robot knows which tag is on which of its augmentation modules, not where they are
+  for (const std::string& name : scenario.materials) {
+    for (const sim::PieceSpec& p : scenario.world.pieces) {
+      if (p.name != name || p.tag_id < 0) continue;
+      setup.known_tags[p.tag_id] =
+          p.kind == sim::SolidKind::kWedge ? planner::PieceKind::kWedge : planner::PieceKind::kBlock;
+    }
+  }
+  sim::Simulator sim(scenario, seed);
+  RunOutput out;
+  out.seed = seed.value_or(scenario.seed);
+  viz::MissionLog& log = out.log;
+  log.name = scenario.name;
+  log.scenario = scenario_path.string();
+  log.seed = static_cast<std::int64_t>(out.seed);
+  log.task = fmt::format("{}", fmt::join([&] {
+                                  std::vector<std::string> s;
+                                  for (const auto& g : setup.task.goals) s.push_back(g.text);
+                                  return s;
+                                }(),
+                                "; "));
+  log.time_limit_s = scenario.time_limit_s;
+  log.robot_name = "SMORES-EP cluster";
+  const int modules = scenario.robot.modules;
+  for (int i = 0; i < modules; ++i) log.modules.push_back({fmt::format("m{}", i), "smores", {0.08, 0.08, 0.08}});
+  log.modules.push_back({"sensor", "sensor", {0.09, 0.07, 0.07}});
+  for (const auto& c : setup.library.configurations) {
+    viz::LogConfiguration lc;
+    lc.name = c.name;
+    for (int i = 0; i < modules; ++i) {
+      viz::Pose3 off{-0.04 - 0.08 * i, 0, 0.04, 0, 0, 0};
+      if (c.name == "Arm" && i == 0) off = {-0.04, 0, 0.12, 0, 0, 0};
+      lc.modules.push_back({fmt::format("m{}", i), off});
+    }
+    lc.modules.push_back({"sensor", {0.045, 0, 0.035, 0, 0, 0}});
+    for (const auto& b : c.behaviours) lc.behaviours.push_back(b.name);
+    log.configurations.push_back(lc);
+  }
+  const auto& model = scenario.world;
+  for (std::size_t i = 0; i < model.pieces.size(); ++i) {
+    const auto& p = model.pieces[i];
+    viz::LogPiece lp;
+    lp.id = p.name;
+    lp.kind = p.kind == sim::SolidKind::kWedge ? viz::LogPiece::Kind::kWedge : viz::LogPiece::Kind::kBlock;
+    lp.size_m = {p.size_m.x(), p.size_m.y(), p.size_m.z()};
+    if (p.tag_id >= 0) lp.tags.push_back(p.tag_id);
+    log.pieces.push_back(lp);
+  }
+  for (const sim::Solid& s : model.fixed) {
+    viz::LogWorldObject o;
+    const std::string name = s.object >= 0 ? model.object_names[s.object] : "object";
+    o.id = fmt::format("{}#{}", name, log.objects.size());
+    o.kind = name.find("table") != std::string::npos  ? "table"
+             : name.find("wall") != std::string::npos ? "wall"
+                                                      : "box";
+    o.label = name;
+    o.pose = {s.center.x(), s.center.y(), s.z_bottom_m, 0, 0, s.yaw_rad};
+    o.size_m = {s.size_m.x(), s.size_m.y(), s.size_m.z()};
+    o.color = Hex(s.color);
+    log.objects.push_back(o);
+  }
+  for (const sim::Desk& d : model.desks) {
+    log.objects.push_back({fmt::format("{}#{}", d.name, log.objects.size()), "desk", d.name,
+                           {d.center.x(), d.center.y(), d.z_bottom_m, 0, 0, d.yaw_rad},
+                           {d.size_m.x(), d.size_m.y(), d.size_m.z()}, Hex(d.color)});
+  }
+  for (const sim::Label& l : model.labels) {
+    const double yaw = std::atan2(l.axis_u.y(), l.axis_u.x());
+    log.objects.push_back({fmt::format("{}#{}", l.name.empty() ? "label" : l.name, log.objects.size()),
+                           l.is_goal_zone ? "goal_zone" : "label", l.color_name + (l.is_goal_zone ? " goal zone" : " label"),
+                           {l.center.x(), l.center.y(), l.center.z(), 0, 0, yaw},
+                           {2 * l.half_u_m, 2 * l.half_v_m, 0}, Hex(l.color)});
+  }
+  std::map<int, std::string> piece_of_tag;
+  for (const auto& p : model.pieces) piece_of_tag[p.tag_id] = p.name;
+
+  // the mission, sampling the truth for the timeline as it goes
+  planner::MissionOptions options;
+  options.recovery = settings.recovery;
+  options.time_limit_s = scenario.time_limit_s;
+  options.search.threads = settings.threads;
+  std::vector<std::pair<std::string, double>> moments;  // caption, time
+  std::vector<map::RgbImage> panels;
+  map::ElevationMap extent = map::ElevationMap::Covering(
+      scenario.robot.pose.translation() + options.belief.map_min,
+      scenario.robot.pose.translation() + options.belief.map_max, 0.02);
+  std::string current_action, current_behaviour;
+  std::vector<std::string> controller_stack = {"task"};
+  int controller_state = 0;
+  double last_sample = -1;
+  auto sample = [&](double t) {
+    if (t - last_sample < 0.5 && last_sample >= 0) return;
+    last_sample = t;
+    viz::LogSample s;
+    s.t_s = t;
+    s.pose = viz::Pose3::FromPose2(sim.TruePose(), sim.TrueZ());
+    const planner::PoseEstimate est = sim.EstimatedPose();
+    s.believed_pose = viz::Pose3::FromPose2(est.pose, est.z_m);
+    s.configuration = sim.State().configuration;
+    s.controllers.push_back({"task", controller_state});
+    if (!current_action.empty()) s.action = current_action;
+    if (!current_behaviour.empty()) s.behaviour = current_behaviour;
+    const auto& st = sim.world().state();
+    for (std::size_t i = 0; i < st.pieces.size(); ++i) {
+      viz::LogSample::PieceAt pa;
+      pa.id = model.pieces[i].name;
+      pa.pose = {st.pieces[i].center.x(), st.pieces[i].center.y(),
+                 st.pieces[i].z_bottom_m + (st.pieces[i].carried ? sim.TrueZ() : 0.0), 0, 0,
+                 st.pieces[i].yaw_rad};
+      pa.state = st.pieces[i].carried ? viz::LogSample::PieceAt::State::kCarried
+                                      : viz::LogSample::PieceAt::State::kFree;
+      if (st.pieces[i].carried) s.carried.push_back(pa.id);
+      s.pieces.push_back(pa);
+    }
+    log.timeline.push_back(std::move(s));
+  };
+  options.on_tick = [&](double t) { sample(t); };
+  auto moment = [&](const std::string& caption) {
+    if (!settings.pictures) return;
+    panels.push_back(Moment(sim, extent, caption));
+    moments.emplace_back(caption, sim.Now());
+  };
+  moment("start");
+  std::size_t faults_seen = 0;
+  options.on_event = [&](const planner::MissionEvent& e) {
+    // faults the simulator logged since the last event (ground truth, for the log only)
+    for (; faults_seen < sim.faults().size(); ++faults_seen) {
+      const sim::FaultEvent& f = sim.faults()[faults_seen];
+      log.events.push_back(viz::MakeFaultEvent(
+          std::max(f.time_s, log.events.empty() ? 0.0 : log.events.back().t_s),
+          sim::FaultCategoryName(sim::CategoryOf(f.kind)), sim::FaultKindName(f.kind), f.detail));
+      if (settings.print) std::printf("[%7.1f s] FAULT %s: %s\n", f.time_s, sim::FaultKindName(f.kind), f.detail.c_str());
+    }
+    sample(e.t_s);
+    const double t = std::max(e.t_s, log.events.empty() ? 0.0 : log.events.back().t_s);
+    if (settings.print) std::printf("[%7.1f s] %-18s %s\n", e.t_s, e.kind.c_str(), e.summary.c_str());
+    std::fflush(stdout);
+    using viz::EventStatus;
+    auto status = [&](const std::string& s) {
+      return s == "completed" ? EventStatus::kCompleted : s == "failed" ? EventStatus::kFailed : EventStatus::kStarted;
+    };
+    if (e.kind == "controller") {
+      if (e.state >= 0) {
+        controller_state = e.state;
+        log.events.push_back(viz::MakeControllerStateEvent(t, "task", e.state, e.summary));
+      } else {
+        log.events.push_back({t, viz::EventKind::kNote, e.summary, nlohmann::json::object()});
+      }
+    } else if (e.kind == "action") {
+      current_action = e.status == "started" ? e.name : "";
+      log.events.push_back(viz::MakeActionEvent(t, e.name, status(e.status), e.summary));
+    } else if (e.kind == "behaviour") {
+      current_behaviour = e.status == "started" ? e.name : "";
+      log.events.push_back(viz::MakeBehaviourEvent(t, e.name, sim.State().configuration,
+                                                   e.detail, status(e.status), e.summary));
+    } else if (e.kind == "reconfiguration") {
+      log.events.push_back(viz::MakeReconfigurationEvent(
+          t, e.status == "started" ? e.detail : e.detail, e.name, status(e.status), e.summary));
+    } else if (e.kind == "perception") {
+      log.events.push_back(viz::MakePerceptionEvent(t, e.name.empty() ? "detected" : e.name, e.summary));
+    } else if (e.kind == "structure_decision") {
+      log.events.push_back({t, viz::EventKind::kNote, e.summary, nlohmann::json::object()});
+    } else if (e.kind == "structure") {
+      log.events.push_back({t, viz::EventKind::kNote, e.summary, nlohmann::json::object()});
+      if (e.status == "placed") moment("placed " + e.name);
+      if (e.status == "crossed" || e.status == "climbed") moment(e.status + " " + e.name);
+      if (e.status == "assembled") moment("assembled " + e.name);
+    } else if (e.kind == "piece") {
+      log.events.push_back({t, viz::EventKind::kNote, e.summary, nlohmann::json::object()});
+      if (e.status == "picked_up" && panels.size() < 3) moment("picking up");
+    } else if (e.kind == "recovery") {
+      log.events.push_back(viz::MakeRecoveryEvent(t, e.name, e.summary));
+    } else if (e.kind != "verdict") {
+      log.events.push_back({t, viz::EventKind::kNote, e.summary, nlohmann::json::object()});
+    }
+  };
+  out.result = planner::RunMission(sim, sim, setup, options);
+  sample(sim.Now() + 1.0);
+  moment("done");
+  const planner::MissionResult& r = out.result;
+  // faults after the last event
+  for (; faults_seen < sim.faults().size(); ++faults_seen) {
+    const sim::FaultEvent& f = sim.faults()[faults_seen];
+    log.events.push_back(viz::MakeFaultEvent(std::max(f.time_s, log.events.empty() ? 0.0 : log.events.back().t_s),
+                                             sim::FaultCategoryName(sim::CategoryOf(f.kind)),
+                                             sim::FaultKindName(f.kind), f.detail));
+  }
+  for (const sim::FaultEvent& f : sim.faults()) out.faults.push_back(sim::FaultCategoryName(sim::CategoryOf(f.kind)));
+  // the run's category in the paper's Table I
+  if (r.outcome == planner::Outcome::kCompleted) {
+    out.category = "success";
+  } else if (r.outcome == planner::Outcome::kCannotComplete) {
+    out.category = "cannot";
+  } else {
+    // the first fault the simulator injected names the category (as the paper's authors
+    // diagnosed their runs); without one, what the robot itself saw
+    out.category = out.faults.empty() ? (r.failure_category.empty() ? "hardware" : r.failure_category)
+                                      : out.faults.front();
+  }
+  // maps and characterizations
+  log.maps.push_back({"world", viz::LogMap::Source::kWorld, 0.0, "ground truth", TruthMap(sim.world(), extent),
+                      viz::HeightEncoding::kUint16, {}});
+  log.world_map = "world";
+  for (std::size_t i = 0; i < r.characterizations.size(); ++i) {
+    const planner::CharacterizationSnapshot& s = r.characterizations[i];
+    const std::string map_id = fmt::format("robot-{}", i);
+    log.maps.push_back({map_id, viz::LogMap::Source::kRobot, s.t_s, s.caption, s.map,
+                        viz::HeightEncoding::kUint16, {}});
+    viz::LogCharacterization c;
+    c.id = fmt::format("char-{}", i);
+    c.t_s = s.t_s;
+    c.map_id = map_id;
+    c.region_of_cell = s.regions.cell_region;
+    for (const terrain::Region& reg : s.regions.regions) {
+      c.regions.push_back({reg.id, true, static_cast<std::size_t>(reg.cells), reg.height_m, fmt::format("region {}", reg.id)});
+    }
+    if (s.robot_region >= 0) c.robot_region = s.robot_region;
+    if (s.goal_region >= 0) c.goal_region = s.goal_region;
+    // the chosen feature and the best of every group
+    std::vector<std::size_t> keep;
+    for (const auto& g : s.result.groups) keep.push_back(g.members.front());
+    if (s.chosen_feature >= 0) keep.push_back(static_cast<std::size_t>(s.chosen_feature));
+    std::sort(keep.begin(), keep.end());
+    keep.erase(std::unique(keep.begin(), keep.end()), keep.end());
+    for (std::size_t fi : keep) {
+      const characterize::Feature& f = s.result.features[fi];
+      const characterize::Template& t = setup.templates[f.template_index];
+      viz::LogFeature lf;
+      lf.id = fmt::format("char-{}-f{}", i, fi);
+      lf.template_name = f.template_name;
+      lf.pose = f.pose;
+      lf.log_likelihood = f.log_likelihood;
+      lf.log_threshold = t.size() * std::log(options.search.alpha);
+      lf.score_cells = t.size();
+      lf.regions = {f.first_region, f.second_region};
+      lf.size_m = std::array<double, 2>{t.nx * t.cell_m, t.ny * t.cell_m};
+      for (const Position2& p : characterize::FeatureCellCenters(t, f)) {
+        const auto idx = s.map.IndexAt(p);
+        if (idx) lf.cells.push_back(static_cast<std::uint32_t>(s.map.LinearIndex(idx->x(), idx->y())));
+      }
+      std::sort(lf.cells.begin(), lf.cells.end());
+      lf.cells.erase(std::unique(lf.cells.begin(), lf.cells.end()), lf.cells.end());
+      c.features.push_back(lf);
+    }
+    log.characterizations.push_back(std::move(c));
+  }
+  log.maps.push_back({"robot-final", viz::LogMap::Source::kRobot, r.t_s, "the robot's map at the end",
+                      r.final_map, viz::HeightEncoding::kUint16, {}});
+  // the task controller
+  if (r.controller.strategy) {
+    viz::LogController lc;
+    lc.id = "task";
+    lc.label = "task controller";
+    for (const auto& v : r.controller.spec.variables()) {
+      lc.propositions.push_back({v.name, v.owner == synth::Player::kEnvironment});
+    }
+    const synth::Strategy& st = *r.controller.strategy;
+    lc.initial = st.InitialStates();
+    for (std::size_t i = 0; i < st.states.size(); ++i) {
+      viz::LogController::State s;
+      s.id = static_cast<int>(i);
+      s.rank = st.states[i].goal;
+      for (std::size_t v = 0; v < r.controller.spec.variables().size(); ++v) {
+        if (st.Value(r.controller.spec, static_cast<int>(i), static_cast<int>(v)))
+          s.true_propositions.push_back(r.controller.spec.variables()[v].name);
+      }
+      s.label = fmt::format("{}", fmt::join(s.true_propositions, ", "));
+      s.successors = st.states[i].successors;
+      lc.states.push_back(std::move(s));
+    }
+    log.controllers.push_back(std::move(lc));
+  }
+  for (std::size_t i = 0; i < r.structures.size(); ++i) {
+    const planner::BuiltStructure& b = r.structures[i];
+    viz::LogStructure ls;
+    ls.id = fmt::format("structure-{}", i);
+    ls.kind = b.kind;
+    ls.library_entry = b.design;
+    if (b.characterization >= 0) {
+      ls.characterization = fmt::format("char-{}", b.characterization);
+      ls.feature = fmt::format("char-{}-f{}", b.characterization, b.feature_index);
+    }
+    for (int tag : b.tags) ls.pieces.push_back(piece_of_tag[tag]);
+    if (b.t_placed_s > 0) ls.placed_pose = viz::Pose3::FromPose2(b.pose, b.z_m);
+    ls.t_decided_s = b.t_decided_s;
+    if (b.t_placed_s > 0) ls.t_placed_s = b.t_placed_s;
+    log.structures.push_back(ls);
+  }
+  viz::LogVerdict v;
+  v.outcome = r.outcome == planner::Outcome::kCompleted        ? viz::LogVerdict::Outcome::kCompleted
+              : r.outcome == planner::Outcome::kCannotComplete ? viz::LogVerdict::Outcome::kCannotComplete
+                                                               : viz::LogVerdict::Outcome::kFailed;
+  v.reason = r.reason;
+  v.t_s = std::max(r.t_s, log.events.empty() ? 0.0 : log.events.back().t_s);
+  v.category = out.category == "cannot" ? "" : out.category;
+  log.events.push_back({v.t_s, viz::EventKind::kVerdict, fmt::format("verdict: {}", r.reason),
+                        nlohmann::json{{"outcome", r.outcome == planner::Outcome::kCompleted ? "completed"
+                                                   : r.outcome == planner::Outcome::kCannotComplete ? "cannot_complete"
+                                                                                                   : "failed"}}});
+  log.verdict = v;
+  out.panels = std::move(panels);
+  out.moments = std::move(moments);
+  return out;
+}
+
+void WriteRunOutputs(const std::filesystem::path& dir, RunOutput& out,
+                     const std::vector<characterize::Template>& templates) {
+  std::filesystem::create_directories(dir);
+  const planner::MissionResult& r = out.result;
+  for (std::size_t i = 0; i < r.characterizations.size(); ++i) {
+    const auto& s = r.characterizations[i];
+    const std::string name = fmt::format("characterized-{}.png", i);
+    viz::WriteCharacterizationPng(dir / name, s.map, s.regions, templates, s.result);
+    out.log.pictures.push_back({viz::LogPicture::Kind::kCharacterizedMap, name, s.t_s, s.caption,
+                                fmt::format("char-{}", i)});
+  }
+  if (!out.panels.empty()) {
+    map::WritePngRgb(dir / "moments.png", Strip(out.panels));
+    out.log.pictures.push_back({viz::LogPicture::Kind::kKeyMoment, "moments.png", std::nullopt,
+                                "key moments: start, picking up, placing, crossing or climbing, done", ""});
+  }
+  try {
+    viz::WriteViewerDirectory(dir, out.log);
+  } catch (const InputError& e) {
+    // no built viewer: the log alone
+    spdlog::info("run: {}; writing mission.json alone", e.what());
+    viz::WriteMissionLog(dir / "mission.json", out.log);
+  }
+}
+
+void AddRunCommands(CLI::App& app, Action* action) {
+  auto* run = app.add_subcommand("run", "Run a scenario end to end: perceive, decide, build, report (paper §V)");
+  static std::string scenario;
+  static std::optional<std::uint64_t> seed;
+  static std::string out_dir;
+  static bool no_recovery = false;
+  static bool quiet = false;
+  run->add_option("SCENARIO", scenario, "scenario YAML (data/scenarios/…)")->required();
+  run->add_option("--seed", seed, "seed (default: the scenario's)");
+  run->add_option("--out", out_dir, "write DIR/mission.json, a viewer and PNG pictures");
+  run->add_flag("--no-recovery", no_recovery, "do not retry failed behaviours");
+  run->add_flag("--quiet", quiet, "print only the verdict");
+  run->callback([action] {
+    *action = [] {
+      RunSettings settings;
+      settings.recovery = !no_recovery;
+      settings.print = !quiet;
+      settings.pictures = !out_dir.empty();
+      RunOutput out = RunScenario(scenario, seed, settings);
+      if (!out_dir.empty()) {
+        WriteRunOutputs(out_dir, out, characterize::LoadShippedTemplates());
+        std::printf("mission log: %s\npictures: %s/characterized-*.png, %s/moments.png\nviewer: rampart view %s\n",
+                    (std::filesystem::path(out_dir) / "mission.json").string().c_str(), out_dir.c_str(),
+                    out_dir.c_str(), out_dir.c_str());
+      }
+      std::printf("verdict: %s: %s (%.1f s simulated)\n", planner::OutcomeName(out.result.outcome),
+                  out.result.reason.c_str(), out.result.t_s);
+      switch (out.result.outcome) {
+        case planner::Outcome::kCompleted:
+          return 0;
+        case planner::Outcome::kCannotComplete:
+          return 3;
+        case planner::Outcome::kFailed:
+          return 1;
+      }
+      return 1;
+    };
+  });
+
+  auto* batch = app.add_subcommand("batch", "Run many seeds of a scenario; print the paper's Table I outcome table");
+  static int runs = 20;
+  static std::uint64_t first_seed = 1;
+  static int jobs = 2;
+  static bool batch_no_recovery = false;
+  static std::string batch_scenario;
+  batch->add_option("SCENARIO", batch_scenario, "scenario YAML")->required();
+  batch->add_option("--runs", runs, "number of runs")->check(CLI::Range(1, 100000));
+  batch->add_option("--seed", first_seed, "first seed (runs use seed, seed+1, …)");
+  batch->add_option("--jobs", jobs, "parallel runs")->check(CLI::Range(1, 64));
+  batch->add_flag("--no-recovery", batch_no_recovery, "do not retry failed behaviours");
+  batch->callback([action] {
+    *action = [] {
+      RunSettings settings;
+      settings.recovery = !batch_no_recovery;
+      settings.print = false;
+      settings.pictures = false;
+      settings.threads = 1;
+      (void)sim::LoadScenario(batch_scenario);  // bad input fails here, before any thread starts
+      const BatchTable t = RunBatch(batch_scenario, runs, first_seed, jobs, settings);
+      std::printf("%s", FormatBatchTable(t).c_str());
+      return 0;
+    };
+  });
+}
+
+BatchTable RunBatch(const std::filesystem::path& scenario, int runs, std::uint64_t first_seed, int jobs,
+                    const RunSettings& settings) {
+  BatchTable t;
+  t.scenario = scenario.filename().string();
+  t.runs = runs;
+  std::mutex mu;
+  std::atomic<int> next{0};
+  std::vector<std::string> cat(static_cast<std::size_t>(runs));
+  std::vector<std::string> reason(static_cast<std::size_t>(runs));
+  auto worker = [&] {
+    for (int i = next++; i < runs; i = next++) {
+      std::string c, why;
+      try {
+        RunOutput o = RunScenario(scenario, first_seed + static_cast<std::uint64_t>(i), settings);
+        c = o.category;
+        why = o.result.reason;
+      } catch (const std::exception& e) {
+        c = "error";
+        why = e.what();
+      }
+      std::lock_guard<std::mutex> lock(mu);
+      cat[static_cast<std::size_t>(i)] = c;
+      reason[static_cast<std::size_t>(i)] = why;
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int j = 0; j < std::max(1, std::min(jobs, runs)); ++j) pool.emplace_back(worker);
+  for (auto& th : pool) th.join();
+  for (int i = 0; i < runs; ++i) {
+    ++t.counts[cat[static_cast<std::size_t>(i)]];
+    if (cat[static_cast<std::size_t>(i)] != "success")
+      t.failures.push_back({first_seed + static_cast<std::uint64_t>(i), cat[static_cast<std::size_t>(i)],
+                            reason[static_cast<std::size_t>(i)]});
+  }
+  return t;
+}
+
+std::string FormatBatchTable(const BatchTable& t) {
+  std::string s = fmt::format("{}: {} runs\n", t.scenario, t.runs);
+  s += fmt::format("{:<12} {:>6} {:>7}\n", "outcome", "runs", "share");
+  for (const char* k : {"success", "perception", "navigation", "hardware", "setup", "cannot", "error"}) {
+    const auto it = t.counts.find(k);
+    const int n = it == t.counts.end() ? 0 : it->second;
+    if (n == 0 && (std::string(k) == "cannot" || std::string(k) == "error")) continue;
+    s += fmt::format("{:<12} {:>6} {:>6.1f}%\n", k, n, 100.0 * n / std::max(1, t.runs));
+  }
+  for (const auto& f : t.failures) s += fmt::format("  seed {}: {}: {}\n", f.seed, f.category, f.reason);
+  return s;
+}
+
+}  // namespace rampart::cli

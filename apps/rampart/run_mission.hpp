@@ -1,0 +1,61 @@
+// Running a scenario end to end (sim + planner) and batches of seeds, for `rampart run`/`batch`,
+// the integration tests and the recovery benchmark.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "rampart/characterize/template.hpp"
+#include "rampart/map/png.hpp"
+#include "rampart/planner/mission.hpp"
+#include "rampart/viz/mission_log.hpp"
+
+namespace rampart::cli {
+
+struct RunSettings {
+  bool recovery = true;
+  bool print = true;     ///< print the mission as it happens
+  bool pictures = true;  ///< render key moments
+  int threads = 2;       ///< characterization threads
+};
+
+/** One run: the planner's result, the mission log, the pictures, the Table I category. */
+struct RunOutput {
+  std::uint64_t seed = 0;
+  planner::MissionResult result;
+  viz::MissionLog log;
+  /** success, perception, navigation, hardware, setup (a failed run), or cannot (a verdict). */
+  std::string category;
+  std::vector<std::string> faults;  ///< categories of the faults injected, in order
+  std::vector<map::RgbImage> panels;
+  std::vector<std::pair<std::string, double>> moments;
+};
+
+/** Loads @p scenario, runs the mission in the simulator. @throws InputError on bad input. */
+RunOutput RunScenario(const std::filesystem::path& scenario, std::optional<std::uint64_t> seed,
+                      const RunSettings& settings);
+
+/** Writes DIR/mission.json (a viewer directory when the viewer is built) and the PNG pictures. */
+void WriteRunOutputs(const std::filesystem::path& dir, RunOutput& out,
+                     const std::vector<characterize::Template>& templates);
+
+struct BatchTable {
+  std::string scenario;
+  int runs = 0;
+  std::map<std::string, int> counts;  ///< by category
+  struct Failure {
+    std::uint64_t seed;
+    std::string category, reason;
+  };
+  std::vector<Failure> failures;
+};
+
+BatchTable RunBatch(const std::filesystem::path& scenario, int runs, std::uint64_t first_seed,
+                    int jobs, const RunSettings& settings);
+std::string FormatBatchTable(const BatchTable& t);
+
+}  // namespace rampart::cli
