@@ -1,2 +1,11 @@
-rampart_add_test(sim_tests SOURCES scenario_test.cpp render_test.cpp simulator_test.cpp DEPS
-                     rampart::sim LABELS sim)
+rampart_add_test(sim_tests
+  SOURCES scenario_test.cpp render_test.cpp simulator_test.cpp
+  DEPS rampart::sim
+  LABELS sim)
+
+rampart_add_test(sim_cli_tests
+  SOURCES sim_cli_test.cpp
+  DEPS rampart::map
+  LABELS "sim;cli")
+# the tests run the tool: build it first
+add_dependencies(sim_cli_tests rampart_cli)
