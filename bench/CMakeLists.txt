@@ -14,6 +14,8 @@ rampart_add_benchmark(characterize
   DEPS rampart::characterize)
 target_include_directories(bench_characterize PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 
+rampart_add_benchmark(sim SOURCES sim_bench.cpp DEPS rampart::sim rampart::perception)
+
 if(RAMPART_WITH_PCL AND RAMPART_WITH_OCTOMAP)
   rampart_add_benchmark(map SOURCES map_bench.cpp DEPS rampart::map_convert ${OCTOMAP_LIBRARIES})
   target_include_directories(bench_map SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
