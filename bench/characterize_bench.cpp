@@ -89,7 +89,7 @@ void BM_Reference(benchmark::State& state) {
   if (!same) state.SkipWithError("the fast search and the reference differ");
   Report(state, c);
 }
-BENCHMARK(BM_Reference)->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Reference)->Iterations(1)->Repetitions(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // Scaling with map cells: square offices of 2.5, 5 and 10 m (the layout scaled), 2 threads.
 void BM_FastMapSize(benchmark::State& state) {

@@ -52,17 +52,39 @@ std::array<Eigen::Vector2d, 4> CellCorners(const MapFrame& f, const Position2& c
 
 }  // namespace
 
+std::vector<std::size_t> FeaturesToDraw(std::span<const characterize::Template> templates,
+                                        const characterize::Characterization& result) {
+  std::vector<std::size_t> out;
+  for (const characterize::FeatureGroup& g : result.groups) {
+    const characterize::Template& t = templates[g.template_index];
+    const double spacing = std::min(t.nx, t.ny) * t.cell_m;
+    std::vector<Position2> kept;
+    for (std::size_t i : g.members) {  // best first
+      const Position2 c = result.features[i].pose.translation();
+      bool near = false;
+      for (const Position2& k : kept) near |= (c - k).norm() < spacing;
+      if (near) continue;
+      kept.push_back(c);
+      out.push_back(i);
+    }
+  }
+  return out;
+}
+
 void DrawFeatures(map::RgbImage& img, const MapFrame& f,
                   std::span<const characterize::Template> templates,
                   const characterize::Characterization& result) {
+  const std::vector<std::size_t> chosen = FeaturesToDraw(templates, result);
   // red cells first, then every first end in pink on top so the directions stay visible
-  for (const characterize::Feature& feature : result.features) {
+  for (std::size_t i : chosen) {
+    const characterize::Feature& feature = result.features[i];
     const characterize::Template& t = templates[feature.template_index];
     for (const Position2& c : characterize::FeatureCellCenters(t, feature)) {
-      FillConvex(img, CellCorners(f, c, feature.template_yaw_rad, t.cell_m), kFeatureRed, 0.6);
+      FillConvex(img, CellCorners(f, c, feature.template_yaw_rad, t.cell_m), kFeatureRed, 0.45);
     }
   }
-  for (const characterize::Feature& feature : result.features) {
+  for (std::size_t i : chosen) {
+    const characterize::Feature& feature = result.features[i];
     const characterize::Template& t = templates[feature.template_index];
     const std::vector<Position2> cells = characterize::FeatureCellCenters(t, feature);
     FillConvex(img,
@@ -79,6 +101,7 @@ map::RgbImage RenderCharacterization(const map::ElevationMap& m, const terrain::
   map::RgbImage img = RenderElevationMap(m, o, &frame);
   DrawRegions(img, frame, r);
   DrawFeatures(img, frame, templates, result);
+  DrawRegionLabels(img, frame, r);  // on top of the features
   return img;
 }
 

@@ -31,6 +31,10 @@ void DrawRegions(map::RgbImage& img, const MapFrame& f, const terrain::RegionMap
       }
     }
   }
+  DrawRegionLabels(img, f, r);
+}
+
+void DrawRegionLabels(map::RgbImage& img, const MapFrame& f, const terrain::RegionMap& r) {
   for (const terrain::Region& region : r.regions) {
     const Eigen::Vector2d p = f.ToPixel(region.centroid_m);
     const std::string label = fmt::format("{}", region.id);

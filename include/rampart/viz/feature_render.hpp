@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <span>
+#include <vector>
 
 #include "rampart/characterize/search.hpp"
 #include "rampart/viz/region_render.hpp"
@@ -16,7 +17,17 @@ namespace rampart::viz {
 inline constexpr Rgb kFeatureRed{220, 30, 30};
 inline constexpr Rgb kFeaturePink{255, 130, 200};
 
-/** Draws every feature of @p result over @p img (rendered with @p frame). */
+/**
+ * The features worth drawing: per group, best first, each feature whose centre is at least the
+ * template's width (its shorter side) from every one already chosen — the paper's figure shows a
+ * few features along an edge, not the hundreds of overlapping poses the exhaustive search accepts
+ * there.
+ */
+std::vector<std::size_t> FeaturesToDraw(std::span<const characterize::Template> templates,
+                                        const characterize::Characterization& result);
+
+/** Draws the features FeaturesToDraw picks over @p img (rendered with @p frame): template cells in
+ * red, the first end's cell in pink. */
 void DrawFeatures(map::RgbImage& img, const MapFrame& frame,
                   std::span<const characterize::Template> templates,
                   const characterize::Characterization& result);

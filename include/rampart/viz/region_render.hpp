@@ -20,6 +20,10 @@ Rgb RegionColor(std::int32_t id);
  * @pre @p regions has the size of the map @p frame was rendered from. */
 void DrawRegions(map::RgbImage& img, const MapFrame& frame, const terrain::RegionMap& regions);
 
+/** Writes each region's id at its centroid (DrawRegions does too; call again after drawing over
+ * it). */
+void DrawRegionLabels(map::RgbImage& img, const MapFrame& frame, const terrain::RegionMap& regions);
+
 /** Renders @p map and draws its regions. */
 map::RgbImage RenderRegions(const map::ElevationMap& map, const terrain::RegionMap& regions,
                             const MapRenderOptions& options = {}, MapFrame* frame = nullptr);
