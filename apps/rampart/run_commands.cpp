@@ -49,7 +49,7 @@ map::RgbImage Moment(const sim::Simulator& sim, const map::ElevationMap& extent,
   // the mean of the pieces
   const map::ElevationMap truth = TruthMap(sim.world(), extent);
   viz::MapRenderOptions opt;
-  opt.pixels_per_cell = 2;
+  opt.pixels_per_cell = 3;
   opt.legend = false;
   viz::MapFrame frame;
   map::RgbImage img = viz::RenderElevationMap(truth, opt, &frame);
@@ -70,7 +70,13 @@ map::RgbImage Moment(const sim::Simulator& sim, const map::ElevationMap& extent,
   }
   (void)c0;
   (void)c1;
-  viz::DrawText(img, 6, 6, caption, viz::kBlack, 2);
+  for (int y = 0; y < std::min(img.height, 22); ++y) {
+    for (int x = 0; x < img.width; ++x) {
+      std::uint8_t* q = img.at(x, y);
+      q[0] = q[1] = q[2] = 255;
+    }
+  }
+  viz::DrawText(img, 6, 4, caption, viz::kBlack, 2);
   return img;
 }
 
@@ -187,6 +193,17 @@ RunOutput RunScenario(const std::filesystem::path& scenario_path, std::optional<
   map::ElevationMap extent = map::ElevationMap::Covering(
       scenario.robot.pose.translation() + options.belief.map_min,
       scenario.robot.pose.translation() + options.belief.map_max, 0.02);
+  // the key-moment pictures show the scene: the robot's start, the pieces, the labels
+  Position2 lo = scenario.robot.pose.translation(), hi = lo;
+  auto grow = [&](const Position2& p) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  };
+  for (const auto& p : model.initial_pieces) grow(p.center);
+  for (const auto& l : model.labels) grow(l.center.head<2>());
+  for (const auto& d : model.desks) grow(d.center);
+  const map::ElevationMap scene = map::ElevationMap::Covering(lo - Position2(0.45, 0.45),
+                                                              hi + Position2(0.45, 0.45), 0.01);
   std::string current_action, current_behaviour;
   std::vector<std::string> controller_stack = {"task"};
   int controller_state = 0;
@@ -220,11 +237,12 @@ RunOutput RunScenario(const std::filesystem::path& scenario_path, std::optional<
   options.on_tick = [&](double t) { sample(t); };
   auto moment = [&](const std::string& caption) {
     if (!settings.pictures) return;
-    panels.push_back(Moment(sim, extent, caption));
+    panels.push_back(Moment(sim, scene, caption));
     moments.emplace_back(caption, sim.Now());
   };
   moment("start");
   std::size_t faults_seen = 0;
+  int structures_decided = 0;
   options.on_event = [&](const planner::MissionEvent& e) {
     // faults the simulator logged since the last event (ground truth, for the log only)
     for (; faults_seen < sim.faults().size(); ++faults_seen) {
@@ -262,14 +280,21 @@ RunOutput RunScenario(const std::filesystem::path& scenario_path, std::optional<
     } else if (e.kind == "perception") {
       log.events.push_back(viz::MakePerceptionEvent(t, e.name.empty() ? "detected" : e.name, e.summary));
     } else if (e.kind == "structure_decision") {
-      log.events.push_back({t, viz::EventKind::kNote, e.summary, nlohmann::json::object()});
+      std::vector<std::string> names;
+      for (int tag : e.tags) names.push_back(piece_of_tag[tag]);
+      log.events.push_back(viz::MakeStructureDecisionEvent(
+          t, fmt::format("structure-{}", structures_decided++),
+          fmt::format("char-{}-f{}", e.characterization, e.feature), names, e.summary, e.summary));
+      log.events.back().fields["characterization"] = fmt::format("char-{}", e.characterization);
     } else if (e.kind == "structure") {
-      log.events.push_back({t, viz::EventKind::kNote, e.summary, nlohmann::json::object()});
+      log.events.push_back(viz::MakeStructureEvent(t, fmt::format("structure-{}", structures_decided - 1),
+                                                   e.status, e.summary));
       if (e.status == "placed") moment("placed " + e.name);
       if (e.status == "crossed" || e.status == "climbed") moment(e.status + " " + e.name);
       if (e.status == "assembled") moment("assembled " + e.name);
     } else if (e.kind == "piece") {
-      log.events.push_back({t, viz::EventKind::kNote, e.summary, nlohmann::json::object()});
+      log.events.push_back(viz::MakePieceEvent(t, e.tags.empty() ? e.name : piece_of_tag[e.tags.front()],
+                                               e.status, e.summary));
       if (e.status == "picked_up" && panels.size() < 3) moment("picking up");
     } else if (e.kind == "recovery") {
       log.events.push_back(viz::MakeRecoveryEvent(t, e.name, e.summary));
@@ -397,7 +422,7 @@ RunOutput RunScenario(const std::filesystem::path& scenario_path, std::optional<
   v.t_s = std::max(r.t_s, log.events.empty() ? 0.0 : log.events.back().t_s);
   v.category = out.category == "cannot" ? "" : out.category;
   log.events.push_back({v.t_s, viz::EventKind::kVerdict, fmt::format("verdict: {}", r.reason),
-                        nlohmann::json{{"outcome", r.outcome == planner::Outcome::kCompleted ? "completed"
+                        nlohmann::json{{"reason", r.reason}, {"outcome", r.outcome == planner::Outcome::kCompleted ? "completed"
                                                    : r.outcome == planner::Outcome::kCannotComplete ? "cannot_complete"
                                                                                                    : "failed"}}});
   log.verdict = v;

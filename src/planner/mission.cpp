@@ -80,6 +80,9 @@ class Executor {
             std::string detail = {}, int state = -1) {
     MissionEvent e{robot_.Now(), std::move(kind), std::move(summary), std::move(name),
                    std::move(status), std::move(detail), state};
+    EmitEvent(std::move(e));
+  }
+  void EmitEvent(MissionEvent e) {
     if (options_.on_event) options_.on_event(e);
     result_.events.push_back(std::move(e));
   }
@@ -342,7 +345,9 @@ class Executor {
       return std::nullopt;
     }
     bool any_feature = false;
-    for (std::size_t fi = 0; fi < s.result.features.size(); ++fi) {
+    // one feature per group of equivalent ones (same template, same regions): its best match
+    for (const characterize::FeatureGroup& group : s.result.groups) {
+      const std::size_t fi = group.members.front();
       const characterize::Feature& f = s.result.features[fi];
       const bool forward = f.first_region == s.robot_region && f.second_region == s.goal_region;
       const bool backward = f.first_region == s.goal_region && f.second_region == s.robot_region;
@@ -463,8 +468,8 @@ class Executor {
       const BehaviourStatus st = Execute(PickUpCmd(tag), b.name, action);
       if (st.succeeded()) {
         belief_.mutable_pieces()[tag].carried = true;
-        Emit("piece", fmt::format("picked up {} {}", PieceKindName(p.kind), tag), std::to_string(tag),
-             "picked_up");
+        EmitEvent({robot_.Now(), "piece", fmt::format("picked up {} {}", PieceKindName(p.kind), tag),
+                   std::to_string(tag), "picked_up", "", -1, -1, -1, {tag}});
         return;
       }
       if (!Recover("retry_pickup", st.message) || attempt >= options_.max_retries) {
@@ -512,9 +517,10 @@ class Executor {
     const double err = (it->second.pose.translation() - target.translation()).norm();
     double yerr = std::abs(AngleDifference(it->second.pose.yaw(), target.yaw()));
     if (it->second.kind == PieceKind::kBlock) yerr = std::abs(std::remainder(it->second.pose.yaw() - target.yaw(), kPi / 2));
-    Emit("piece", fmt::format("placed {} at {} (error {:.3f} m, {:.1f} deg)", ref_tag,
-                              it->second.pose.ToString(), err, yerr * 180 / kPi),
-         std::to_string(ref_tag), "placed");
+    EmitEvent({robot_.Now(), "piece",
+               fmt::format("placed {} at {} (error {:.3f} m, {:.1f} deg)", ref_tag,
+                           it->second.pose.ToString(), err, yerr * 180 / kPi),
+               std::to_string(ref_tag), "placed", "", -1, -1, -1, {ref_tag}});
     return err <= kPlaceTol_m && yerr <= kPlaceTolRad;
   }
 
@@ -532,11 +538,12 @@ class Executor {
     std::vector<std::string> names;
     for (std::size_t k = 0; k < d.pieces.size(); ++k)
       names.push_back(fmt::format("{} {}", PieceKindName(d.pieces[k].kind), plan.tags[k]));
-    Emit("structure_decision",
+    MissionEvent decision{robot_.Now(), "structure_decision",
          fmt::format("build {} from {} across {} at {} (score {:.2f}; goal {:.2f} m from it)", d.name,
                      fmt::join(names, ", "), built.feature, plan.pose.ToString(), plan.score,
                      (plan.pose.translation() - goal).norm()),
-         d.name, "decided", built.feature);
+         d.name, "decided", built.feature, -1, snap, plan.feature, plan.tags};
+    EmitEvent(decision);
     result_.structures.push_back(built);
     const std::size_t si = result_.structures.size() - 1;
     Emit("structure", fmt::format("assembly of {} started", d.name), d.name, "assembly_started");
@@ -569,7 +576,8 @@ class Executor {
             End(Outcome::kFailed, fmt::format("piece {} could not be placed within tolerance", tag), "hardware");
           }
         }
-        Emit("piece", fmt::format("attached piece {} to the {}", tag, d.name), std::to_string(tag), "attached");
+        EmitEvent({robot_.Now(), "piece", fmt::format("attached piece {} to the {}", tag, d.name),
+                   std::to_string(tag), "attached", "", -1, -1, -1, {tag}});
       }
       Emit("structure", fmt::format("{} assembled", d.name), d.name, "assembled");
     }
@@ -790,8 +798,9 @@ MissionResult RunMission(RobotInterface& robot, SensorInterface& sensors, const 
   }
   result.t_s = robot.Now();
   result.final_map = ex.belief().map();
-  MissionEvent v{robot.Now(), "verdict", fmt::format("verdict: {} — {}", OutcomeName(result.outcome), result.reason),
-                 OutcomeName(result.outcome), "", result.failure_category, -1};
+  MissionEvent v{robot.Now(), "verdict",
+                 fmt::format("verdict: {} — {}", OutcomeName(result.outcome), result.reason),
+                 OutcomeName(result.outcome), "", result.failure_category, -1, -1, -1, {}};
   if (options.on_event) options.on_event(v);
   result.events.push_back(v);
   return result;

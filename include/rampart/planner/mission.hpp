@@ -46,6 +46,9 @@ struct MissionEvent {
   std::string status;  ///< started, completed, failed; or a phase (picked_up, placed, crossed, …)
   std::string detail;  ///< extra (reason, configuration, …)
   int state = -1;      ///< controller state
+  int characterization = -1;  ///< structure_decision: index into MissionResult::characterizations
+  int feature = -1;           ///< structure_decision: index into its features
+  std::vector<int> tags;      ///< structure_decision: the pieces chosen; piece: the piece
 };
 
 /** A characterization the executor ran at a decision, kept for pictures and the log. */
