@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <limits>
+#include <vector>
 
 #include "rampart/common/error.hpp"
 
@@ -35,8 +37,24 @@ void DrawRegions(map::RgbImage& img, const MapFrame& f, const terrain::RegionMap
 }
 
 void DrawRegionLabels(map::RgbImage& img, const MapFrame& f, const terrain::RegionMap& r) {
+  // each label on a cell of its region: the centroid, or the region's cell nearest to it (a floor
+  // around a table has its centroid on the table)
+  std::vector<Position2> at(r.regions.size());
+  std::vector<double> best(r.regions.size(), std::numeric_limits<double>::infinity());
+  for (int iy = 0; iy < r.size_y; ++iy) {
+    for (int ix = 0; ix < r.size_x; ++ix) {
+      const std::int32_t id = r.RegionAt(ix, iy);
+      if (id == terrain::kNoRegion) continue;
+      const Position2 c = r.origin_m + Position2(ix + 0.5, iy + 0.5) * r.resolution_m;
+      const double d = (c - r.regions[id].centroid_m).squaredNorm();
+      if (d < best[id]) {
+        best[id] = d;
+        at[id] = c;
+      }
+    }
+  }
   for (const terrain::Region& region : r.regions) {
-    const Eigen::Vector2d p = f.ToPixel(region.centroid_m);
+    const Eigen::Vector2d p = f.ToPixel(at[region.id]);
     const std::string label = fmt::format("{}", region.id);
     const int w = TextWidth(label, 2);
     const int x = static_cast<int>(std::lround(p.x())) - w / 2;
