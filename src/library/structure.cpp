@@ -211,9 +211,7 @@ std::vector<Position2> MagnetNormals(const Piece& p) {
 
 std::string PieceName(const Structure& s, int i) {
   const Piece& p = s.pieces[static_cast<std::size_t>(i)];
-  std::string n = fmt::format("piece {} ({})", i + 1, PieceKindName(p.kind));
-  if (p.where.line > 0) n += " at " + p.where.ToString();
-  return n;
+  return fmt::format("piece {} ({})", i + 1, PieceKindName(p.kind));
 }
 
 }  // namespace
@@ -649,6 +647,12 @@ Structure ParseStructure(const YamlFile& f, const std::vector<characterize::Temp
   }
   s.placement.approach_in_feature =
       s.placement.structure_in_feature * Pose2(-DesignOptions{}.approach_distance_m, 0, 0);
+  // a piece that cannot be placed is reported at its own line
+  for (int i = 0; i < static_cast<int>(s.pieces.size()); ++i) {
+    const std::string why = internal::PlacementProblem(s, i);
+    RAMPART_THROW_IF(!why.empty(), s.pieces[static_cast<std::size_t>(i)].where,
+                     "structure '{}' cannot be built: {}", s.name, why);
+  }
   const auto problems = CheckStructure(s);
   RAMPART_THROW_IF(!problems.empty(), f.Where(root), "structure '{}' cannot be built: {}", s.name,
                    problems.front());

@@ -1,0 +1,298 @@
+#include "rampart/library/structure.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+
+#include "rampart/common/error.hpp"
+#include "rampart/common/units.hpp"
+#include "rampart/library/builder.hpp"
+#include "rampart/synth/check.hpp"
+#include "rampart/synth/synthesis.hpp"
+#include "support/test_support.hpp"
+
+namespace rampart::library {
+namespace {
+
+using ::testing::HasSubstr;
+
+std::string ErrorOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "no InputError";
+  return "";
+}
+
+void ExpectSamePieces(const Structure& a, const Structure& b) {
+  ASSERT_EQ(a.pieces.size(), b.pieces.size()) << a.name << " vs " << b.name;
+  for (std::size_t i = 0; i < a.pieces.size(); ++i) {
+    EXPECT_EQ(a.pieces[i].kind, b.pieces[i].kind) << i;
+    EXPECT_NEAR(a.pieces[i].x_m, b.pieces[i].x_m, 1e-9) << i;
+    EXPECT_NEAR(a.pieces[i].y_m, b.pieces[i].y_m, 1e-9) << i;
+    EXPECT_NEAR(a.pieces[i].z_m, b.pieces[i].z_m, 1e-9) << i;
+    EXPECT_NEAR(std::cos(a.pieces[i].yaw_rad), std::cos(b.pieces[i].yaw_rad), 1e-9) << i;
+  }
+}
+
+TEST(StructureLibrary, ShipsRampsForEveryLedgeTemplateAndThePapersBridge) {
+  const StructureLibrary dut = StructureLibrary::LoadShipped();
+  for (const auto& t : characterize::LoadShippedTemplates()) {
+    const Structure* s = dut.ForTemplate(t.name);
+    ASSERT_NE(s, nullptr) << t.name;
+    EXPECT_EQ(s->name, t.structure) << "template " << t.name << " names its structure";
+  }
+  const Structure* bridge = dut.Find("bridge-160");
+  ASSERT_NE(bridge, nullptr);
+  EXPECT_EQ(bridge->Bill().wedges, 2);
+  EXPECT_EQ(bridge->Bill().blocks, 1);
+  EXPECT_NEAR(bridge->Bill().mass_kg, 2 * 0.142 + 0.162, 1e-12);
+  EXPECT_NEAR(bridge->length_m, 0.24, 1e-12);
+}
+
+TEST(StructureLibrary, GeneratedStructuresEqualTheHandWrittenOnes) {
+  const StructureLibrary shipped = StructureLibrary::LoadShipped();
+  for (const double h : {0.08, 0.16, 0.24}) {
+    const Structure dut = DesignRamp(h, {});
+    ExpectSamePieces(dut, *shipped.Find(fmt::format("ramp-{:.0f}", h * 1000)));
+  }
+  for (const double w : {0.08, 0.16, 0.24, 0.32}) {
+    const Structure dut = DesignBridge(w, {});
+    ExpectSamePieces(dut, *shipped.Find(fmt::format("bridge-{:.0f}", w * 1000)));
+  }
+}
+
+TEST(StructureLibrary, CandidatesAreTheStructuresThatFitTheFeatureAndTheMaterials) {
+  const StructureLibrary dut = StructureLibrary::LoadShipped();
+  Materials experiment2;  // two wedges and one block (paper §IV-B)
+  experiment2.blocks = 1;
+  experiment2.wedges = 2;
+  const auto gap = dut.CandidatesFor("gap", 0.16, experiment2);
+  ASSERT_EQ(gap.size(), 1u);
+  EXPECT_EQ(gap[0]->name, "bridge-160");
+  EXPECT_TRUE(dut.CandidatesFor("gap", 0.30, experiment2).empty());
+  const auto ledge = dut.CandidatesFor("ledge", 0.15, Materials{});
+  ASSERT_EQ(ledge.size(), 1u);
+  EXPECT_EQ(ledge[0]->name, "ramp-160");
+  EXPECT_EQ(dut.CandidatesFor("ledge", 0, Materials{}).size(), 3u);
+  EXPECT_EQ(dut.CandidatesFor("ledge", 0, Materials{})[0]->name, "ramp-80");  // fewest pieces
+}
+
+TEST(DesignRamp, RampsAcrossHeightsAreBuildableWithTheRightBillAndIncline) {
+  for (int mm = 50; mm <= 720; mm += 35) {
+    const double h = mm / 1000.0;
+    SCOPED_TRACE(h);
+    const Structure dut = DesignRamp(h, {});
+    const int n = static_cast<int>(std::lround(h / 0.08));
+    EXPECT_EQ(dut.Bill().wedges, n);
+    EXPECT_EQ(dut.Bill().blocks, n * (n - 1) / 2);
+    EXPECT_LE(dut.incline_rad, DegToRad(45) + 1e-12);
+    EXPECT_LE(std::abs(dut.height_m - h), 0.04 + 1e-12);
+    EXPECT_NEAR(dut.length_m, n * 0.08, 1e-12);
+    EXPECT_TRUE(CheckStructure(dut).empty());
+    // its template accepts the ledge it was designed for
+    const characterize::Template& t = dut.feature;
+    EXPECT_EQ(t.kind, "ledge");
+    const characterize::Likelihood& top =
+        t.cells[static_cast<std::size_t>(t.CellIndex(t.second_end))];
+    EXPECT_GE(top.Evaluate(h), 0.5 - 1e-9);  // inside its band, or on its edge
+    EXPECT_GT(top.Evaluate(n * 0.08), 0.95);
+    EXPECT_LT(top.Evaluate(n * 0.08 + 0.08), 0.05);
+    EXPECT_LT(top.Evaluate(n * 0.08 - 0.08), 0.05);
+    // placed with its top against the ledge, approached from 0.4 m behind its foot
+    EXPECT_NEAR(dut.placement.structure_in_feature.x(), -dut.length_m, 1e-12);
+    EXPECT_NEAR(dut.placement.approach_in_feature.x(), -dut.length_m - 0.4, 1e-12);
+    EXPECT_EQ(dut.placement.traverse_action, "climbRamp");
+  }
+}
+
+TEST(DesignBridge, BridgesAcrossWidthsRestOnBothSidesAndAreAtMost480mm) {
+  for (int mm = 20; mm <= 400; mm += 20) {
+    const double w = mm / 1000.0;
+    SCOPED_TRACE(w);
+    const Structure dut = DesignBridge(w, {});
+    EXPECT_EQ(dut.Bill().wedges, 2);
+    EXPECT_NEAR(dut.length_m, (dut.Bill().blocks + 2) * 0.08, 1e-12);
+    EXPECT_LE(dut.length_m, 0.48 + 1e-12);
+    EXPECT_GE(dut.span_m, w);
+    EXPECT_GE(dut.support_m, 0.02 - 1e-12);
+    EXPECT_NEAR(dut.length_m, dut.span_m + 2 * dut.support_m, 1e-12);
+    // the fewest blocks: one block less would not rest on both sides
+    if (dut.Bill().blocks > 0) {
+      EXPECT_LT(dut.length_m - 0.08, dut.span_m + 2 * 0.02 - 1e-9);
+    }
+    EXPECT_TRUE(CheckStructure(dut).empty());
+    EXPECT_EQ(dut.feature.kind, "gap");
+    EXPECT_NEAR(dut.placement.structure_in_feature.x(), -dut.length_m / 2, 1e-12);
+    EXPECT_EQ(dut.placement.traverse_action, "crossBridge");
+  }
+}
+
+TEST(DesignBridge, ThePapersGapGetsThePapersBridge) {
+  const Structure dut = DesignBridge(0.16, {});
+  EXPECT_EQ(dut.Bill().blocks, 1);
+  EXPECT_EQ(dut.Bill().wedges, 2);
+  EXPECT_EQ(dut.pieces[0].kind, PieceKind::kWedge);
+  EXPECT_EQ(dut.pieces[1].kind, PieceKind::kBlock);
+  EXPECT_EQ(dut.pieces[2].kind, PieceKind::kWedge);
+}
+
+TEST(DesignBridge, RefusesBridgesLongerThan480mm) {
+  EXPECT_THAT(ErrorOf([] { DesignBridge(0.45, {}); }),
+              HasSubstr("--gap: a bridge over a 0.45 m gap"));
+  EXPECT_THAT(ErrorOf([] { DesignBridge(0.45, {}); }),
+              HasSubstr("bridges longer than 0.48 m cannot carry three modules"));
+  EXPECT_NO_THROW(DesignBridge(0.40, {}));
+}
+
+TEST(DesignRamp, RefusesSteepWedgesMissingMaterialsAndNonsense) {
+  Materials steep;
+  steep.geometry.wedge_run_m = 0.04;
+  EXPECT_THAT(ErrorOf([&] { DesignRamp(0.16, steep); }),
+              HasSubstr("63.4° incline: no cluster drives up an incline steeper than 45°"));
+  EXPECT_THAT(ErrorOf([&] { DesignBridge(0.16, steep); }), HasSubstr("steeper than 45°"));
+  Materials few;
+  few.blocks = 2;
+  few.wedges = 5;
+  EXPECT_THAT(ErrorOf([&] { DesignRamp(0.24, few); }),
+              HasSubstr("a ramp for 0.24 m needs 3 block(s) and 3 wedge(s); only 2 block(s) "
+                        "available"));
+  Materials none;
+  none.wedges = 1;
+  EXPECT_THAT(ErrorOf([&] { DesignBridge(0.16, none); }), HasSubstr("only 1 wedge(s) available"));
+  EXPECT_THAT(ErrorOf([] { DesignRamp(-0.1, {}); }), HasSubstr("must be a positive number"));
+  EXPECT_THAT(ErrorOf([] { DesignRamp(0.03, {}); }), HasSubstr("climbs without a ramp"));
+  EXPECT_THAT(ErrorOf([] { DesignBridge(0, {}); }), HasSubstr("must be a positive number"));
+}
+
+TEST(AssemblyPlan, IsARealizableControllerThatPassesTheIndependentCheck) {
+  const Structure s = DesignRamp(0.24, {});
+  const synth::Specification dut = s.AssemblyPlan();
+  synth::SynthesisOptions o;
+  o.semantics = synth::InitSemantics::kRobotics;
+  const auto r = synth::Synthesize(dut, o);
+  ASSERT_TRUE(r.realizable);
+  const auto check = synth::CheckStrategy(dut, *r.strategy, o.semantics);
+  EXPECT_TRUE(check.ok()) << check.ToString();
+  EXPECT_EQ(s.Steps().size(), 12u);
+  EXPECT_EQ(s.Steps()[0].action, "pickUpBlock");
+  EXPECT_EQ(s.Steps()[5].action, "placeWedge");
+  EXPECT_EQ(s.Steps()[5].piece, 2);
+}
+
+TEST(IdealBuilder, BuildsEveryGeneratedStructureInPlanOrder) {
+  std::vector<Structure> all;
+  for (int mm = 60; mm <= 480; mm += 60) all.push_back(DesignRamp(mm / 1000.0, {}));
+  for (int mm = 40; mm <= 400; mm += 40) all.push_back(DesignBridge(mm / 1000.0, {}));
+  std::uint64_t seed = 7;
+  for (const Structure& s : all) {
+    SCOPED_TRACE(s.name);
+    Materials exact;
+    exact.blocks = s.Bill().blocks;
+    exact.wedges = s.Bill().wedges;
+    const BuildReport dut = BuildWithIdealBuilder(s, exact, ++seed);
+    EXPECT_TRUE(dut.ok()) << (dut.problems.empty() ? "" : dut.problems.front());
+    ASSERT_EQ(dut.placed.size(), s.pieces.size());
+    for (std::size_t i = 0; i < dut.placed.size(); ++i)
+      EXPECT_EQ(dut.placed[i], static_cast<int>(i));
+    EXPECT_EQ(dut.actions.size(), s.Steps().size());
+    EXPECT_GE(dut.controller_steps, static_cast<int>(s.Steps().size()));
+  }
+}
+
+TEST(IdealBuilder, CatchesAPieceThatWouldFloatAndStockThatRunsOut) {
+  Structure s = DesignRamp(0.16, {});
+  std::swap(s.pieces[0], s.pieces[2]);  // the top wedge first: it rests on nothing
+  const BuildReport floating = BuildWithIdealBuilder(s, {});
+  EXPECT_FALSE(floating.ok());
+  ASSERT_FALSE(floating.problems.empty());
+  EXPECT_THAT(floating.problems.front(), HasSubstr("rests on nothing"));
+  EXPECT_FALSE(CheckStructure(s).empty());
+
+  const Structure bridge = DesignBridge(0.16, {});
+  Materials short_of_wedges;
+  short_of_wedges.wedges = 1;
+  const BuildReport dut = BuildWithIdealBuilder(bridge, short_of_wedges);
+  EXPECT_FALSE(dut.ok());
+  EXPECT_THAT(dut.problems.front(), HasSubstr("no wedge left in stock"));
+}
+
+TEST(CheckStructure, RejectsOverlapsUnjoinedPiecesAndLongBridges) {
+  Structure s = DesignBridge(0.16, {});
+  s.pieces[1].x_m = 0.10;  // overlaps the first wedge
+  EXPECT_THAT(CheckStructure(s).front(), HasSubstr("piece 2 (block) overlaps piece 1 (wedge)"));
+  Structure t = DesignBridge(0.16, {});
+  t.pieces[2].yaw_rad = 0;  // its magnet face points away from the block
+  EXPECT_THAT(CheckStructure(t).front(), HasSubstr("piece 3 (wedge) joins no piece"));
+  Structure u = DesignBridge(0.16, {});
+  u.length_m = 0.56;
+  EXPECT_THAT(CheckStructure(u).front(), HasSubstr("cannot carry three modules"));
+}
+
+TEST(Templates, GeneratedTemplatesRoundTripThroughTheCharacterizationFormat) {
+  for (const Structure& s : {DesignRamp(0.40, {}), DesignBridge(0.30, {})}) {
+    const characterize::Template& t = s.feature;
+    const characterize::Template dut = characterize::ParseTemplate(TemplateToYaml(t), "again");
+    EXPECT_EQ(dut.name, t.name);
+    EXPECT_EQ(dut.structure, s.name);
+    ASSERT_EQ(dut.size(), t.size());
+    EXPECT_EQ(dut.symbols, t.symbols);
+    EXPECT_TRUE((dut.reference == t.reference).all());
+    EXPECT_TRUE((dut.second_end == t.second_end).all());
+    for (int k = 0; k < t.size(); ++k) {
+      for (const double h : {-0.1, 0.0, 0.08, 0.4}) {
+        EXPECT_DOUBLE_EQ(dut.cells[static_cast<std::size_t>(k)].Evaluate(h),
+                         t.cells[static_cast<std::size_t>(k)].Evaluate(h));
+      }
+    }
+  }
+}
+
+TEST(Templates, GeneratedGapTemplateMatchesTheShippedOneForThePapersGap) {
+  const characterize::Template dut = DesignBridge(0.16, {}).feature;
+  const characterize::Template shipped =
+      characterize::LoadTemplate(characterize::ShippedTemplateDir() / "gap-160.yaml");
+  EXPECT_EQ(dut.symbols, shipped.symbols);
+  EXPECT_DOUBLE_EQ(dut.cell_m, shipped.cell_m);
+}
+
+TEST(StructureFiles, AreWrittenAndReadBack) {
+  const Structure s = DesignBridge(0.30, {});
+  const auto dir = testing::TempDir();
+  std::ofstream(dir / "bridge.yaml") << StructureToYaml(s);
+  std::ofstream(dir / "gap.yaml") << TemplateToYaml(s.feature);
+  const StructureLibrary dut = StructureLibrary::Load(
+      {dir / "bridge.yaml"}, characterize::LoadTemplates({dir / "gap.yaml"}));
+  ASSERT_EQ(dut.structures().size(), 1u);
+  ExpectSamePieces(dut.structures()[0], s);
+  EXPECT_NEAR(dut.structures()[0].span_m, s.span_m, 1e-12);
+}
+
+TEST(StructureFiles, BadFilesNameTheFileLineAndProblem) {
+  const auto dir = testing::TempDir();
+  const auto templates = characterize::LoadShippedTemplates();
+  auto load = [&](const std::string& text) {
+    std::ofstream(dir / "s.yaml") << text;
+    return ErrorOf([&] { StructureLibrary::Load({dir / "s.yaml"}, templates); });
+  };
+  const std::string head = "name: s\nkind: bridge\ntemplate: gap-160\ntarget_m: 0.16\n";
+  EXPECT_THAT(load("name: s\nkind: bridge\ntemplate: gap-999\ntarget_m: 0.16\npieces: []\n"),
+              HasSubstr("s.yaml:3:11: unknown template 'gap-999'"));
+  EXPECT_THAT(load("name: s\nkind: ramp\ntemplate: gap-160\ntarget_m: 0.16\npieces: []\n"),
+              HasSubstr("a ramp augments a ledge but template 'gap-160' is of kind 'gap'"));
+  EXPECT_THAT(load(head + "pieces:\n  - {kind: plank, at: [0, 0, 0]}\n"),
+              HasSubstr("s.yaml:6:12: unknown piece kind 'plank'"));
+  EXPECT_THAT(load(head + "pieces:\n  - {kind: block, at: [0.04, 0, 0.08]}\n"),
+              HasSubstr("s.yaml:6:5: structure 's' cannot be built: piece 1 (block) at z = 0.080 "
+                        "m rests on nothing"));
+  EXPECT_THAT(load(head + "pieces:\n  - {kind: wedge, at: [0.04, 0, 0]}\n"),
+              HasSubstr("rests only"));
+  EXPECT_THAT(load(head + "colour: red\npieces: []\n"), HasSubstr("colour"));
+}
+
+}  // namespace
+}  // namespace rampart::library
