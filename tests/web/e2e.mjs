@@ -195,6 +195,13 @@ async function checkGoodPage(context, url, log, work, label) {
     check(Math.abs(current - entries[placed].t) < 1e-6, `${label}: the entry at that time is highlighted`);
   }
 
+  // the right arrow key steps to the next listed event
+  await page.locator('#events li').nth(0).click();
+  await page.keyboard.press('ArrowRight');
+  const stepped = await page.evaluate(() => window.__rampart.time);
+  const nextT = entries.map((e) => e.t).find((t) => t > entries[0].t + 1e-6);
+  check(nextT !== undefined && Math.abs(stepped - nextT) < 1e-6, `${label}: the right arrow steps to the next event`, `${stepped} vs ${nextT}`);
+
   const max = await page.$eval('#scrubber', (s) => s.max);
   await page.locator('#scrubber').fill(String(max));
   const end = await page.evaluate(() => [window.__rampart.time, window.__rampart.robotPosition()]);

@@ -122,6 +122,26 @@ class Viewer {
       });
       $('ticks').appendChild(tick);
     }
+    // keys: space plays or pauses, left and right arrows step to the previous or next listed event
+    document.addEventListener('keydown', (ev) => {
+      const tag = ev.target && ev.target.tagName;
+      if (tag === 'SELECT' || (tag === 'INPUT' && ev.target.type !== 'range')) return;
+      if (ev.key === ' ') {
+        ev.preventDefault();
+        $('play').click();
+      } else if (ev.key === 'ArrowRight' || ev.key === 'ArrowLeft') {
+        ev.preventDefault();
+        const forward = ev.key === 'ArrowRight';
+        const shown = this.log.events.filter((e) => this.kindOn.get(e.kind));
+        const next = forward ? shown.find((e) => e.t_s > this.time + 1e-6)
+          : [...shown].reverse().find((e) => e.t_s < this.time - 1e-6);
+        if (next) {
+          this.playing = false;
+          this.updatePlay();
+          this.setTime(next.t_s);
+        }
+      }
+    });
     const kinds = [...new Set(this.log.events.map((e) => e.kind))];
     this.kindOn = new Map(kinds.map((k) => [k, !KINDS_OFF.has(k)]));
     for (const k of kinds) {
