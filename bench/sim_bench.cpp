@@ -3,6 +3,9 @@
 #include <benchmark/benchmark.h>
 
 #include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <optional>
 
 #include "rampart/map/elevation_map.hpp"
 #include "rampart/perception/color_blobs.hpp"
@@ -102,7 +105,13 @@ void BM_ExperimentTwo(benchmark::State& state) {
     const perception::TagDetector tags;
     bool ok = true;
     auto run = [&](const planner::BehaviourCommand& c) {
-      if (ok) ok = RunPerceiving(sim, fusion, c, &frames).succeeded();
+      if (!ok) return;
+      const planner::BehaviourStatus st = RunPerceiving(sim, fusion, c, &frames);
+      ok = st.succeeded();
+      if (!ok && std::getenv("RAMPART_BENCH_VERBOSE")) {
+        std::fprintf(stderr, "run %d: %s failed at t=%.1f s: %s\n", runs, planner::CommandName(c),
+                     sim.Now(), st.message.c_str());
+      }
     };
     for (int k = 0; k < 12; ++k) {
       run(planner::TurnInPlace{2 * kPi * k / 12});
@@ -110,32 +119,47 @@ void BM_ExperimentTwo(benchmark::State& state) {
       ++frames;
     }
     run(planner::TurnInPlace{0.0});
-    const auto look_down = [&] {
-      benchmark::DoNotOptimize(tags.Detect(sim.CaptureDown()));
+    // the downward camera finds a tag's piece: its estimated pose (visual servoing, as on
+    // SMORES-EP)
+    const auto find_tag = [&](int id) -> std::optional<Pose2> {
       ++frames;
+      for (const auto& d : tags.Detect(sim.CaptureDown())) {
+        if (d.id == id) return Pose2(d.world_from_tag.translation().head<2>(), d.yaw_rad());
+      }
+      return std::nullopt;
     };
-    // assemble: wedge up, block, wedge down in a row ending at the table's edge
+    // assemble: wedge up, block, wedge down in a row ending at the table's edge; each piece is set
+    // against the one before as the downward camera sees it
     const struct {
       Pose2 approach;
       int tag;
       Pose2 stand;
+      int against;  // tag of the piece to set it against, -1: the first
       Pose2 target;
     } steps[] = {
-        {Pose2(-0.55, 0.28, 0), 1, Pose2(-0.50, 0.0, 0), Pose2(-0.20, 0.0, 0)},
-        {Pose2(-0.37, 0.28, 0), 3, Pose2(-0.42, 0.0, 0), Pose2(-0.12, 0.0, 0)},
-        {Pose2(-0.55, -0.28, 0), 2, Pose2(-0.34, 0.0, 0), Pose2(-0.04, 0.0, kPi)},
+        {Pose2(-0.55, 0.28, 0), 1, Pose2(-0.50, 0.0, 0), -1, Pose2(-0.20, 0.0, 0)},
+        {Pose2(-0.37, 0.28, 0), 3, Pose2(-0.42, 0.0, 0), 1, Pose2(0.08, 0.0, 0)},
+        {Pose2(-0.55, -0.28, 0), 2, Pose2(-0.34, 0.0, 0), 3, Pose2(0.08, 0.0, kPi)},
     };
     for (const auto& st : steps) {
       run(planner::DriveAlongPath{{st.approach.translation()}, st.approach.yaw()});
-      look_down();
+      if (ok && !find_tag(st.tag)) ok = false;
       run(planner::PickUp{st.tag});
       run(planner::DriveAlongPath{{st.stand.translation()}, st.stand.yaw()});
-      look_down();
-      run(planner::Place{st.target});
+      Pose2 target = st.target;
+      if (ok && st.against >= 0) {
+        const std::optional<Pose2> seen = find_tag(st.against);
+        if (seen) {
+          target = *seen * st.target;
+        } else {
+          ok = false;
+        }
+      }
+      run(planner::Place{target});
     }
     // carry the bridge to the gap: grasp it by its block, place the first wedge at the edge
     run(planner::DriveAlongPath{{{-0.45, 0.0}}, 0.0});
-    look_down();
+    if (ok && !find_tag(3)) ok = false;
     run(planner::PickUp{3});
     run(planner::DriveAlongPath{{{-0.25, 0.0}}, 0.0});
     run(planner::Place{Pose2(0.0, 0.0, 0.0)});

@@ -649,6 +649,8 @@ void Simulator::DoPlace(const Pose2& target_est) {
     if (q.assembly == a) q.z_bottom_m = base + (q.z_bottom_m - 0.01);
   }
   world_.Rebuild();
+  // magnets pull a piece set down next to another flush against it (and square to it)
+  SnapToNeighbour(a);
   // refuse a placement into a solid (the structure would intersect something)
   for (const Solid& s : world_.solids()) {
     if (s.piece >= 0 && world_.state().pieces[s.piece].assembly == a) continue;
@@ -678,6 +680,42 @@ void Simulator::DoPlace(const Pose2& target_est) {
   ++world_version_;
   JoinAbutting(a);
   SettleAssembly(a);
+}
+
+void Simulator::SnapToNeighbour(int a) {
+  const auto& specs = scenario_.world.pieces;
+  auto& pieces = world_.mutable_state().pieces;
+  for (std::size_t i = 0; i < pieces.size(); ++i) {
+    if (pieces[i].assembly != a || specs[i].kind == SolidKind::kPlank) continue;
+    for (std::size_t j = 0; j < pieces.size(); ++j) {
+      const PiecePose& qj = pieces[j];
+      if (qj.assembly == a || qj.carried || specs[j].kind == SolidKind::kPlank) continue;
+      const PiecePose& qi = pieces[i];
+      const double d = (qi.center - qj.center).norm();
+      const double dyaw = std::remainder(qi.yaw_rad - qj.yaw_rad, kPi / 2);
+      if (d < 0.06 || d > 0.10 || std::abs(qi.z_bottom_m - qj.z_bottom_m) > 0.01 ||
+          std::abs(dyaw) > DegToRad(10)) {
+        continue;
+      }
+      // the face of j that i is against, and where i sits flush with it
+      const Position2 rel = Pose2(qj.center, qj.yaw_rad).ToBody(qi.center);
+      const Position2 face = std::abs(rel.x()) >= std::abs(rel.y())
+                                 ? Position2(std::copysign(paper::kBlockSide_m, rel.x()), 0.0)
+                                 : Position2(0.0, std::copysign(paper::kBlockSide_m, rel.y()));
+      const Position2 flush = Pose2(qj.center, qj.yaw_rad) * face;
+      // turn the structure about piece i by -dyaw, then move piece i onto `flush`
+      const Pose2 pivot(qi.center, 0.0);
+      const Pose2 move = Pose2(flush, 0.0) * Pose2(0, 0, -dyaw) * pivot.Inverse();
+      for (PiecePose& q : pieces) {
+        if (q.assembly != a) continue;
+        const Pose2 w = move * Pose2(q.center, q.yaw_rad);
+        q.center = w.translation();
+        q.yaw_rad = w.yaw();
+      }
+      world_.Rebuild();
+      return;
+    }
+  }
 }
 
 // Magnets join faces that touch (blocks front and back, wedges' back faces, §III-B): structures
@@ -835,8 +873,11 @@ void Simulator::Localise() {
   }
   last_localised_ = pose_;
   last_localised_version_ = world_version_;
-  // the localiser reads the webcam without anti-aliasing (cheaper; the planner's frames have it)
+  // the localiser reads the webcam at half resolution (as AprilTag's quad_decimate = 2 would),
+  // without anti-aliasing: a quarter of the planner's frame and a sixteenth of its rays
   DownCameraSpec spec = scenario_.sensors.down;
+  spec.width = std::max(16, spec.width / 2);
+  spec.height = std::max(12, spec.height / 2);
   spec.supersample = 1;
   const planner::CameraIntrinsics K = DownIntrinsics(spec);
   const Eigen::Isometry3d robot_from_camera = DownCameraInRobot(spec);

@@ -90,7 +90,7 @@ struct BehaviourTiming {
   double attach_s = 8.0;           ///< magnet engagement on a drawer front
   double reconfigure_s = 45.0;     ///< a sequence of dock/undock steps
   double ledge_climb_s = 10.0;     ///< extra time to lift the front over a ledge
-  double localise_period_s = 1.0;  ///< tag-based drift correction while moving
+  double localise_period_s = 1.5;  ///< tag-based drift correction while moving
 };
 
 class Simulator final : public planner::RobotInterface, public planner::SensorInterface {
@@ -154,6 +154,7 @@ class Simulator final : public planner::RobotInterface, public planner::SensorIn
   void UpdateCarried();
   void SettleAssembly(int assembly);
   void JoinAbutting(int assembly);
+  void SnapToNeighbour(int assembly);
   void Localise();
   bool Fault(FaultKind kind, double* magnitude = nullptr);
   void LogFault(FaultKind kind, std::string detail);
