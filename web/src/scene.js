@@ -113,6 +113,7 @@ export class MissionScene {
     this.buildObjects();
     this.buildPath();
     this.buildRobot();
+    this.buildBody();
     this.buildBelief();
     this.buildPieces();
     this.frame();
@@ -143,15 +144,30 @@ export class MissionScene {
     this.renderer.render(this.scene, this.camera);
   }
 
-  /** Points the camera at the whole world (the world map's extent, else the path). */
+  /**
+   * Points the camera at where the mission happens: the robot's path, the pieces, the goal zone and the
+   * tables (not walls or the floor, which can be much larger), else the world map's extent.
+   */
   frame() {
     const box = new THREE.Box3();
-    const first = this.decoded.maps.get(this.log.world.map) || this.decoded.maps.values().next().value;
-    if (first) {
-      box.expandByPoint(new THREE.Vector3(first.ox, first.oy, 0));
-      box.expandByPoint(new THREE.Vector3(first.ox + first.nx * first.res, first.oy + first.ny * first.res, 0));
-    }
     for (const s of this.log.timeline) box.expandByPoint(new THREE.Vector3(s.pose[0], s.pose[1], s.pose[2]));
+    if (this.log.timeline.length) {
+      for (const p of this.log.timeline[0].pieces) box.expandByPoint(new THREE.Vector3(p.pose[0], p.pose[1], p.pose[2]));
+    }
+    for (const o of this.log.world.objects) {
+      if (o.kind !== 'goal_zone' && o.kind !== 'table' && o.kind !== 'desk' && o.kind !== 'label') continue;
+      box.expandByPoint(new THREE.Vector3(o.pose[0] - o.size_m[0] / 2, o.pose[1] - o.size_m[1] / 2, o.pose[2]));
+      box.expandByPoint(new THREE.Vector3(o.pose[0] + o.size_m[0] / 2, o.pose[1] + o.size_m[1] / 2, o.pose[2] + o.size_m[2]));
+    }
+    if (box.isEmpty()) {
+      const first = this.decoded.maps.get(this.log.world.map) || this.decoded.maps.values().next().value;
+      if (first) {
+        box.expandByPoint(new THREE.Vector3(first.ox, first.oy, 0));
+        box.expandByPoint(new THREE.Vector3(first.ox + first.nx * first.res, first.oy + first.ny * first.res, 0));
+      } else {
+        box.expandByPoint(new THREE.Vector3(0, 0, 0));
+      }
+    }
     const centre = box.getCenter(new THREE.Vector3());
     const size = box.getSize(new THREE.Vector3());
     const span = Math.max(size.x, size.y, 0.5);
@@ -320,6 +336,20 @@ export class MissionScene {
     });
   }
 
+  /** What stands for the robot when a sample has no module poses: a body with an arrow for its heading. */
+  buildBody() {
+    this.body = new THREE.Group();
+    const box = new THREE.Mesh(new THREE.BoxGeometry(0.16, 0.16, 0.08).translate(0, 0, 0.04),
+      new THREE.MeshLambertMaterial({ color: 0xf28e2b }));
+    box.add(new THREE.LineSegments(new THREE.EdgesGeometry(box.geometry), new THREE.LineBasicMaterial({ color: 0x111111 })));
+    const nose = new THREE.Mesh(new THREE.ConeGeometry(0.03, 0.06, 12).rotateZ(-Math.PI / 2).translate(0.11, 0, 0.04),
+      new THREE.MeshLambertMaterial({ color: 0x333333 }));
+    this.body.add(box, nose);
+    this.body.name = 'robot-body';
+    this.body.visible = false;
+    this.robotGroup.add(this.body);
+  }
+
   buildBelief() {
     this.believed = new THREE.Group();
     const ring = new THREE.Mesh(new THREE.RingGeometry(0.07, 0.085, 40),
@@ -352,6 +382,7 @@ export class MissionScene {
       // a mission that ended before the robot moved (e.g. a setup failure): nothing to place
       for (const mesh of [...this.moduleMeshes.values(), ...this.pieceMeshes.values()]) mesh.visible = false;
       this.believed.visible = false;
+      this.body.visible = false;
       this.robotPose = null;
       return null;
     }
@@ -379,6 +410,8 @@ export class MissionScene {
     }
     this.travelled.geometry.setDrawRange(0, i + 1);
     this.robotPose = lerpPose(a.pose, b.pose, f);
+    this.body.visible = a.modules.length === 0;
+    if (this.body.visible) applyPose(this.body, this.robotPose);
     // where the robot believed it was: a ring whose distance from the modules is its localization error
     if (a.believed_pose) {
       this.believed.visible = true;
