@@ -19,3 +19,6 @@ endif()
 if(RAMPART_WITH_OCTOMAP)
   rampart_add_fuzzer(map_octomap DEPS rampart::map_octomap)
 endif()
+
+# simulator scenarios
+rampart_add_fuzzer(scenario DEPS rampart::sim)
