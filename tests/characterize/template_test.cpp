@@ -90,7 +90,9 @@ TEST(Likelihood, FunctionsHaveTheDocumentedShapes) {
   for (const Likelihood* l : {&gauss, &rising, &falling, &band, &any}) {
     for (double h = -1.0; h <= 1.0; h += 0.01) {
       const double v = l->Evaluate(h);
-      if (v > 1e-300) EXPECT_NEAR(l->Log(h), std::log(v), 1e-9 * (1 + std::abs(std::log(v))));
+      if (v > 1e-300) {
+        EXPECT_NEAR(l->Log(h), std::log(v), 1e-9 * (1 + std::abs(std::log(v))));
+      }
       EXPECT_GE(l->LogUpperBound(h), l->Log(h));
       EXPECT_LE(l->LogUpperBound(h), 0.0);
     }
