@@ -171,6 +171,10 @@ export class MissionScene {
     const centre = box.getCenter(new THREE.Vector3());
     const size = box.getSize(new THREE.Vector3());
     const span = Math.max(size.x, size.y, 0.5);
+    // look at the surface the robot drives on, not half-way down the tables' legs
+    if (this.log.timeline.length) {
+      centre.z = this.log.timeline.reduce((sum, x) => sum + x.pose[2], 0) / this.log.timeline.length;
+    }
     this.controls.target.copy(centre);
     this.camera.position.set(centre.x - 0.1 * span, centre.y - 0.7 * span, centre.z + 0.55 * span);
     this.camera.near = span / 500;
