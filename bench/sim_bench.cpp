@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <optional>
 
 #include "rampart/map/elevation_map.hpp"
@@ -94,10 +95,11 @@ planner::BehaviourStatus RunPerceiving(sim::Simulator& sim, perception::Elevatio
 void BM_ExperimentTwo(benchmark::State& state) {
   const sim::Scenario s = Load("experiment2.yaml");
   const bool localise = state.range(0) != 0;
-  double sim_s = 0, wall_s = 0;
+  double sim_s = 0, wall_s = 0, cpu_s = 0;
   int succeeded = 0, runs = 0, frames = 0;
   for (auto _ : state) {
     const auto t0 = std::chrono::steady_clock::now();
+    const std::clock_t c0 = std::clock();
     sim::Simulator sim(s, 1000 + runs);
     sim.set_localisation(localise);
     map::ElevationMap m = map::ElevationMap::Covering({-2, -2}, {2.5, 2}, 0.02);
@@ -174,9 +176,13 @@ void BM_ExperimentTwo(benchmark::State& state) {
     ++runs;
     sim_s += sim.Now();
     wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    cpu_s += double(std::clock() - c0) / CLOCKS_PER_SEC;
   }
   state.counters["sim_s"] = sim_s / runs;
   state.counters["faster_than_real_time"] = sim_s / wall_s;
+  // on a shared machine wall time includes waiting for the CPU; the run is single-threaded, so CPU
+  // time is what it takes on an idle core
+  state.counters["faster_than_real_time_cpu"] = sim_s / cpu_s;
   state.counters["frames"] = double(frames) / runs;
   state.counters["success"] = double(succeeded) / runs;
 }
