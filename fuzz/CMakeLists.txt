@@ -22,3 +22,8 @@ endif()
 
 # simulator scenarios
 rampart_add_fuzzer(scenario DEPS rampart::sim)
+
+# task language and libraries
+rampart_add_fuzzer(task_parser DEPS rampart::task)
+rampart_add_fuzzer(library_yaml DEPS rampart::library)
+rampart_add_fuzzer(library_structure DEPS rampart::library)
