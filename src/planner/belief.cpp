@@ -78,7 +78,8 @@ void Belief::Observe(SensorInterface& sensors, const PoseEstimate& estimate) {
       if (z.head<2>().norm() > 0.3) yaw = std::atan2(z.y(), z.x());
     }
     SeenPiece& s = pieces_[d.id];
-    if (s.tag_id < 0 || s.carried || front.stamp_s - s.seen_s > 1.0 || s.sightings == 0) {
+    if (s.carried) continue;  // in the robot's grip: not where it will be
+    if (s.tag_id < 0 || front.stamp_s - s.seen_s > 1.0 || s.sightings == 0) {
       // first sighting or a fresh look after the piece may have moved: take it as it is
       s.sightings = 0;
     }
@@ -92,7 +93,6 @@ void Belief::Observe(SensorInterface& sensors, const PoseEstimate& estimate) {
     s.pose = Pose2(mean, s.sightings == 0 ? yaw : s.pose.yaw() + w * dyaw);
     s.z_top_m = t.z();
     s.seen_s = front.stamp_s;
-    s.carried = false;
     ++s.sightings;
   }
 }

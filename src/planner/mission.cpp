@@ -79,7 +79,7 @@ class Executor {
   void Emit(std::string kind, std::string summary, std::string name = {}, std::string status = {},
             std::string detail = {}, int state = -1) {
     MissionEvent e{robot_.Now(), std::move(kind), std::move(summary), std::move(name),
-                   std::move(status), std::move(detail), state};
+                   std::move(status), std::move(detail), state, -1, -1, {}};
     EmitEvent(std::move(e));
   }
   void EmitEvent(MissionEvent e) {
@@ -101,6 +101,7 @@ class Executor {
     if (n >= options_.max_retries * 4) return false;
     ++n;
     Emit("recovery", fmt::format("recovery ({}): {}", kind, why), kind);
+    if (kind == "replan") LookAround(6);  // re-perceive before planning again
     return true;
   }
 
@@ -356,8 +357,20 @@ class Executor {
       // a ledge can only be climbed from its bottom
       if (t.kind == "ledge" && !forward) continue;
       any_feature = true;
-      const Pose2 pose(f.pose.translation(), forward ? f.pose.yaw() : f.pose.yaw() + kPi);
-      const double size = FeatureSize(f.template_name);
+      Pose2 pose(f.pose.translation(), forward ? f.pose.yaw() : f.pose.yaw() + kPi);
+      double size = FeatureSize(f.template_name);
+      if (t.kind == "gap") {
+        // measure the gap on the map along the feature's axis: from the last known cell level
+        // with the robot's side to the first known cell level with the goal's side
+        if (const auto m = MeasureGap(s, pose)) {
+          Emit("perception",
+               fmt::format("{} measured {:.3f} m wide along its axis (template nominal {:.3f} m)",
+                           f.template_name, m->first, size),
+               "detected");
+          size = m->first;
+          pose = Pose2(pose * Position2(m->second, 0.0), pose.yaw());
+        }
+      }
       const std::string property = t.kind == "gap" ? "cross" : "climb";
       const Resolution r = Resolve(setup_.library, configuration_, modules_, property, t.kind, size);
       if (r.kind != Resolution::Kind::kAugment) continue;
@@ -391,14 +404,53 @@ class Executor {
     }
     if (!best) {
       if (!any_feature) {
-        *why = fmt::format("no feature links the robot's region {} to the goal's region {}",
-                           s.robot_region, s.goal_region);
+        std::vector<std::string> names;
+        for (const characterize::Template& t : setup_.templates) names.push_back(t.name);
+        *why = fmt::format(
+            "no feature links the robot's region {} to the goal's region {}: none of the "
+            "templates ({}) matches what lies between them, so no structure of the library "
+            "applies",
+            s.robot_region, s.goal_region, fmt::join(names, ", "));
       } else {
         *why = reasons.empty() ? "no structure of the library fits the features found"
                                : fmt::format("no structure can be built: {}", fmt::join(reasons, "; "));
       }
     }
     return best;
+  }
+
+  /** Width of the gap along @p axis and the offset of its middle from the axis origin. */
+  std::optional<std::pair<double, double>> MeasureGap(const CharacterizationSnapshot& s,
+                                                      const Pose2& axis) const {
+    const map::ElevationMap& m = s.map;
+    const double z0 = robot_.EstimatedPose().z_m;
+    const double zg = s.goal_region >= 0 ? s.regions.regions[s.goal_region].height_m : z0;
+    auto level = [&](double x, double z) {
+      const auto i = m.IndexAt(axis * Position2(x, 0.0));
+      if (!i) return false;
+      if (felt_[m.LinearIndex(i->x(), i->y())]) return false;
+      const float h = m.at(*i);
+      return std::isfinite(h) && std::abs(h - z) < 0.03;
+    };
+    const double step = m.resolution() / 2;
+    double x0 = 0, x1 = 0;
+    bool f0 = false, f1 = false;
+    for (double x = 0; x > -0.6; x -= step) {
+      if (level(x, z0)) {
+        x0 = x;
+        f0 = true;
+        break;
+      }
+    }
+    for (double x = 0; x < 0.6; x += step) {
+      if (level(x, zg)) {
+        x1 = x;
+        f1 = true;
+        break;
+      }
+    }
+    if (!f0 || !f1) return std::nullopt;
+    return std::make_pair(x1 - x0, 0.5 * (x0 + x1));
   }
 
   int Available(PieceKind k) const {
@@ -468,6 +520,7 @@ class Executor {
       const BehaviourStatus st = Execute(PickUpCmd(tag), b.name, action);
       if (st.succeeded()) {
         belief_.mutable_pieces()[tag].carried = true;
+        ClearUnder(tag);
         EmitEvent({robot_.Now(), "piece", fmt::format("picked up {} {}", PieceKindName(p.kind), tag),
                    std::to_string(tag), "picked_up", "", -1, -1, -1, {tag}});
         return;
@@ -477,6 +530,20 @@ class Executor {
             st.failure == FailureReason::kNothingInReach ? "perception" : CategoryOfFailure(st.failure));
       }
       Observe();
+    }
+  }
+  /** The robot lifted piece @p tag: where it stood is now the ground it stood on. */
+  void ClearUnder(int tag) {
+    const SeenPiece& p = belief_.pieces().at(tag);
+    map::ElevationMap& m = belief_.mutable_map();
+    const float z = static_cast<float>(robot_.EstimatedPose().z_m);
+    const map::Index c = m.UncheckedIndexAt(p.pose.translation());
+    const int r = static_cast<int>(std::ceil(0.07 / m.resolution()));
+    for (int dy = -r; dy <= r; ++dy) {
+      for (int dx = -r; dx <= r; ++dx) {
+        const map::Index i(c.x() + dx, c.y() + dy);
+        if (m.IsInside(i) && dx * dx + dy * dy <= r * r && std::isfinite(m.at(i))) m.at(i) = z;
+      }
     }
   }
   static BehaviourCommand PickUpCmd(int tag) {
@@ -600,7 +667,10 @@ class Executor {
       Pose2 ref_in_structure = as_built[ref_tag];
       if (single) ref_in_structure = d.pieces[0].pose;
       PickUp(near_tag, "pickUpStructure");
-      for (int tag : plan.tags) belief_.mutable_pieces()[tag].carried = true;
+      for (int tag : plan.tags) {
+        belief_.mutable_pieces()[tag].carried = true;
+        ClearUnder(tag);
+      }
       const Pose2 target = plan.pose * ref_in_structure;
       const Pose2 stance = plan.pose * Pose2(x_min - kStance_m - (single ? 0.0 : 0.0), 0, 0);
       if (PlaceAt(ref_tag, target, stance, "placeStructure", plan.tags)) break;

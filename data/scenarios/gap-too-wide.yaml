@@ -1,0 +1,25 @@
+# Beyond the paper: Experiment II's tables 50 cm apart. No bridge of the paper's pieces can span it
+# (a bridge longer than 480 mm cannot carry three modules at its centre, paper §III-B), and no gap
+# template matches it, so the mission ends "cannot be completed" with the reason. Units: metres, degrees.
+name: gap-too-wide
+seed: 2018
+task: tasks/reach-pink-zone.task
+time_limit_s: 1800
+world:
+  floor_color: [170, 170, 165]
+  objects:
+    - {type: table, name: left_table, center: [-0.5, 0.0], size: [1.0, 0.8, 0.74]}
+    - {type: table, name: right_table, center: [1.0, 0.0], size: [1.0, 0.8, 0.74]}
+    - {type: wedge, name: wedge_a, center: [-0.30, 0.28], yaw_deg: 0, tag: 1}
+    - {type: wedge, name: wedge_b, center: [-0.30, -0.28], yaw_deg: 180, tag: 2}
+    - {type: block, name: block_a, center: [-0.12, 0.28], tag: 3}
+    - {type: goal_zone, name: goal, color: pink, center: [1.05, 0.0], size: [0.25, 0.25]}
+    - {type: wall, name: back_wall, center: [0.1, 1.5], size: [4.0, 0.05, 1.2]}
+robot:
+  pose: [-0.62, 0.0, 0]
+  configuration: Car
+  modules: 3
+materials: [wedge_a, wedge_b, block_a]
+sensors:
+  front: {width: 320, height: 240}
+faults: []

@@ -1,0 +1,6 @@
+# Scenario runs end to end through `rampart run` / `rampart batch` (fixed seeds).
+rampart_add_test(integration_scenarios
+  SOURCES scenarios_test.cpp
+  DEPS nlohmann_json::nlohmann_json
+  LABELS integration)
+add_dependencies(integration_scenarios rampart_cli)

@@ -1,0 +1,152 @@
+// The shipped scenarios end to end (paper §V): `rampart run` with the scenario's fixed seed, then
+// the verdict, exit status and the decisions recorded in mission.json.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <regex>
+#include <string>
+#include <vector>
+
+#include "support/run_cli.hpp"
+#include "support/test_support.hpp"
+
+namespace rampart {
+namespace {
+
+struct ScenarioRun {
+  testing::CliResult cli;
+  nlohmann::json log;
+  std::filesystem::path dir;
+};
+
+ScenarioRun RunScenario(const std::string& scenario, const std::vector<std::string>& extra = {}) {
+  ScenarioRun r;
+  r.dir = testing::TempDir() / "out";
+  std::vector<std::string> args = {"run", (testing::SourceDir() / scenario).string(), "--out",
+                                   r.dir.string(), "--quiet"};
+  args.insert(args.end(), extra.begin(), extra.end());
+  r.cli = testing::RunCli(args);
+  std::ifstream in(r.dir / "mission.json");
+  if (in) r.log = nlohmann::json::parse(in);
+  return r;
+}
+
+std::vector<nlohmann::json> Events(const nlohmann::json& log, const std::string& kind) {
+  std::vector<nlohmann::json> out;
+  for (const auto& e : log["events"]) {
+    if (e["kind"] == kind) out.push_back(e);
+  }
+  return out;
+}
+
+bool SchemaValid(const std::filesystem::path& log) {
+  const std::string cmd = "python3 -c \"import json,jsonschema,sys; "
+                          "jsonschema.validate(json.load(open(sys.argv[1])), "
+                          "json.load(open(sys.argv[2])))\" '" +
+                          log.string() + "' '" +
+                          (testing::SourceDir() / "docs/mission-log.schema.json").string() + "'";
+  return std::system(cmd.c_str()) == 0;
+}
+
+TEST(Experiment2, BuildsTheBridgeFromTheThreePiecesCrossesAndReachesTheGoal) {
+  const ScenarioRun dut = RunScenario("data/scenarios/experiment2.yaml");
+  ASSERT_EQ(dut.cli.exit_code, 0) << dut.cli.out << dut.cli.err;
+  EXPECT_NE(dut.cli.out.find("verdict: completed"), std::string::npos);
+  ASSERT_TRUE(dut.log.is_object());
+  EXPECT_EQ(dut.log["verdict"]["outcome"], "completed");
+  // the decision: a bridge of the library across a gap feature, from the two wedges and the block
+  const auto decisions = Events(dut.log, "structure_decision");
+  ASSERT_EQ(decisions.size(), 1u);
+  ASSERT_EQ(dut.log["structures"].size(), 1u);
+  const auto& s = dut.log["structures"][0];
+  EXPECT_EQ(s["kind"], "bridge");
+  EXPECT_EQ(s["library_entry"], "bridge-240");
+  std::vector<std::string> pieces = s["pieces"];
+  std::sort(pieces.begin(), pieces.end());
+  EXPECT_EQ(pieces, (std::vector<std::string>{"block_a", "wedge_a", "wedge_b"}));
+  EXPECT_TRUE(s.contains("placed_pose"));
+  const std::string feature = decisions[0]["feature"];
+  EXPECT_NE(feature.find("char-"), std::string::npos);
+  bool gap = false;
+  for (const auto& c : dut.log["characterizations"])
+    for (const auto& f : c["features"])
+      if (f["id"] == feature) gap = std::string(f["template"]).rfind("gap", 0) == 0;
+  EXPECT_TRUE(gap) << "the chosen feature is a gap";
+  // reconfigurations: to pick up and place, then back to cross
+  std::vector<std::string> reconf;
+  for (const auto& e : Events(dut.log, "reconfiguration"))
+    if (e["status"] == "completed") reconf.push_back(std::string(e["from"]) + "->" + std::string(e["to"]));
+  EXPECT_EQ(reconf, (std::vector<std::string>{"Car->Arm", "Arm->Car"}));
+  // phases in order
+  std::vector<std::string> phases;
+  for (const auto& e : Events(dut.log, "structure")) phases.push_back(e["phase"]);
+  EXPECT_EQ(phases, (std::vector<std::string>{"assembly_started", "assembled", "placed", "crossed"}));
+  EXPECT_TRUE(std::filesystem::exists(dut.dir / "moments.png"));
+  EXPECT_TRUE(std::filesystem::exists(dut.dir / "characterized-0.png"));
+  EXPECT_TRUE(SchemaValid(dut.dir / "mission.json"));
+}
+
+TEST(NoBuild, AGoalOnTheRobotsOwnTableIsReachedWithoutBuilding) {
+  const ScenarioRun dut = RunScenario("data/scenarios/no-build.yaml");
+  ASSERT_EQ(dut.cli.exit_code, 0) << dut.cli.out << dut.cli.err;
+  EXPECT_TRUE(Events(dut.log, "structure_decision").empty());
+  EXPECT_TRUE(dut.log["structures"].empty());
+  EXPECT_TRUE(SchemaValid(dut.dir / "mission.json"));
+}
+
+TEST(GapTooWide, EndsCannotBeCompletedWithTheReason) {
+  const ScenarioRun dut = RunScenario("data/scenarios/gap-too-wide.yaml");
+  ASSERT_EQ(dut.cli.exit_code, 3) << dut.cli.out << dut.cli.err;
+  EXPECT_EQ(dut.log["verdict"]["outcome"], "cannot_complete");
+  EXPECT_NE(std::string(dut.log["verdict"]["reason"]).find("no feature links"), std::string::npos);
+  EXPECT_TRUE(dut.log["structures"].empty());
+}
+
+TEST(WideGapBridge, ChoosesTheFourPieceBridgeForA24cmGap) {
+  const ScenarioRun dut = RunScenario("data/scenarios/wide-gap-bridge.yaml");
+  ASSERT_EQ(dut.cli.exit_code, 0) << dut.cli.out << dut.cli.err;
+  ASSERT_EQ(dut.log["structures"].size(), 1u);
+  EXPECT_EQ(dut.log["structures"][0]["library_entry"], "bridge-320");
+  EXPECT_EQ(dut.log["structures"][0]["pieces"].size(), 4u);
+}
+
+TEST(BadInput, AnUnrealizableTaskIsAVerdictWithItsExplanation) {
+  const ScenarioRun dut = RunScenario("tests/integration/data/unrealizable.yaml");
+  EXPECT_EQ(dut.cli.exit_code, 3) << dut.cli.out << dut.cli.err;
+  EXPECT_NE(dut.cli.out.find("unrealizable"), std::string::npos) << dut.cli.out;
+  EXPECT_NE(dut.cli.out.find("visit_pink_zone"), std::string::npos) << dut.cli.out;
+}
+
+TEST(BadInput, ASentenceOutsideTheTaskLanguageIsExit2WithFileAndLine) {
+  const ScenarioRun dut = RunScenario("tests/integration/data/bad-sentence.yaml");
+  EXPECT_EQ(dut.cli.exit_code, 2);
+  EXPECT_NE(dut.cli.err.find("bad-sentence.task:2"), std::string::npos) << dut.cli.err;
+  EXPECT_FALSE(std::filesystem::exists(dut.dir / "mission.json"));
+}
+
+TEST(BadInput, AnUnknownScenarioKeyIsExit2) {
+  const ScenarioRun dut = RunScenario("tests/integration/data/unknown-key.yaml");
+  EXPECT_EQ(dut.cli.exit_code, 2);
+  EXPECT_NE(dut.cli.err.find("flavour"), std::string::npos) << dut.cli.err;
+}
+
+TEST(Batch, TwentySeedsOfExperiment2AddUpInThePapersCategories) {
+  const testing::CliResult dut =
+      testing::RunCli({"batch", (testing::SourceDir() / "data/scenarios/experiment2.yaml").string(),
+                       "--runs", "20", "--seed", "1", "--jobs", "2"});
+  ASSERT_EQ(dut.exit_code, 0) << dut.err;
+  int total = 0;
+  for (const char* k : {"success", "perception", "navigation", "hardware", "setup"}) {
+    const std::regex row(std::string("\\n") + k + "\\s+(\\d+)\\s");
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(dut.out, m, row)) << k << "\n" << dut.out;
+    total += std::stoi(m[1]);
+  }
+  EXPECT_EQ(total, 20) << dut.out;
+  EXPECT_NE(dut.out.find("20 runs"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace rampart
