@@ -208,6 +208,18 @@ class Parser {
 }  // namespace
 
 DesignLibrary DesignLibrary::Parse(const std::string& yaml_text, const std::string& source) {
+  // yaml-cpp throws for shapes the readers do not expect (a map used as a key, found by fuzzing in
+  // YamlFile::RejectUnknownKeys): those are bad input too
+  try {
+    return ParseUnchecked(yaml_text, source);
+  } catch (const YAML::Exception& e) {
+    RAMPART_THROW((SourceLocation{source, e.mark.line + 1, e.mark.column + 1}),
+                  "unexpected YAML structure: {}", e.msg);
+  }
+}
+
+DesignLibrary DesignLibrary::ParseUnchecked(const std::string& yaml_text,
+                                            const std::string& source) {
   const YamlFile f = YamlFile::Parse(yaml_text, source);
   const Parser p(f);
   const YAML::Node& root = f.root();

@@ -681,7 +681,14 @@ StructureLibrary StructureLibrary::Load(const std::vector<std::filesystem::path>
     }
     for (const auto& file : files) {
       const YamlFile f = YamlFile::Load(file);
-      Structure s = ParseStructure(f, templates, geometry);
+      Structure s;
+      try {
+        s = ParseStructure(f, templates, geometry);
+      } catch (const YAML::Exception& e) {
+        // shapes the reader does not expect (a map used as a key, found by fuzzing)
+        RAMPART_THROW((SourceLocation{file.string(), e.mark.line + 1, e.mark.column + 1}),
+                      "unexpected YAML structure: {}", e.msg);
+      }
       if (const Structure* prev = lib.Find(s.name)) {
         RAMPART_THROW(f.Where(f.root()["name"]), "duplicate structure '{}' (first in {})", s.name,
                       prev->source);

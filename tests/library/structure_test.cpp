@@ -294,5 +294,20 @@ TEST(StructureFiles, BadFilesNameTheFileLineAndProblem) {
   EXPECT_THAT(load(head + "colour: red\npieces: []\n"), HasSubstr("colour"));
 }
 
+// Found by fuzzing: a flow map used as a key made yaml-cpp throw past the reader.
+TEST(StructureFiles, AMapUsedAsAKeyIsBadInputNotACrash) {
+  const auto path = testing::SourceDir() / "tests/data/library/structure-map-as-key.yaml";
+  const std::string e =
+      ErrorOf([&] { StructureLibrary::Load({path}, characterize::LoadShippedTemplates()); });
+  EXPECT_THAT(e, HasSubstr("structure-map-as-key.yaml:10:"));
+}
+
+TEST(DesignLibrary, AMapUsedAsAKeyIsBadInputNotACrash) {
+  const std::string e = ErrorOf([] {
+    DesignLibrary::Parse("name: x\nconfigurations:\n  - {name: A, [1, 2]: 3}\n", "k.yaml");
+  });
+  EXPECT_THAT(e, HasSubstr("k.yaml:3:"));
+}
+
 }  // namespace
 }  // namespace rampart::library

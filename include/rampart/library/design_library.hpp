@@ -246,6 +246,8 @@ class DesignLibrary {
   terrain::RobotCapability Capability(const std::string& configuration) const;
 
  private:
+  static DesignLibrary ParseUnchecked(const std::string& yaml_text, const std::string& source);
+
   std::string name_;
   std::string source_;
   Module module_;

@@ -1,0 +1,11 @@
+# The paper's bridge (Experiment II): two wedges and a block over the 16 cm gap between two tables
+# (template g!p-160: 120-200 mm).
+name: bridge-160
+kind: bridge
+template: gap-160
+target_m: 0.16
+description: "thedge down"
+pieces:                        # assembly order; x across the gap
+  - {kind: wedge, at: [5.04, 0, 0]}
+  - {kind: block, at:  0, [1.1 a we0]}
+  - {kind: wedge, at: [0.20, 0, 0], yaw_deg: 180}
