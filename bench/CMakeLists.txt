@@ -15,6 +15,7 @@ rampart_add_benchmark(characterize
 target_include_directories(bench_characterize PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 
 rampart_add_benchmark(sim SOURCES sim_bench.cpp DEPS rampart::sim rampart::perception)
+target_include_directories(bench_sim PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 
 if(RAMPART_WITH_PCL AND RAMPART_WITH_OCTOMAP)
   rampart_add_benchmark(map SOURCES map_bench.cpp DEPS rampart::map_convert ${OCTOMAP_LIBRARIES})

@@ -14,6 +14,7 @@
 #include "rampart/perception/tag_detector.hpp"
 #include "rampart/sim/scenario.hpp"
 #include "rampart/sim/simulator.hpp"
+#include "sim/experiment_two.hpp"
 
 namespace rampart {
 namespace {
@@ -74,24 +75,6 @@ void BM_DetectBlobs(benchmark::State& state) {
 }
 BENCHMARK(BM_DetectBlobs)->Unit(benchmark::kMillisecond);
 
-// Runs a behaviour while perceiving as a planner would: a front frame fused every 2 s.
-planner::BehaviourStatus RunPerceiving(sim::Simulator& sim, perception::ElevationFusion& fusion,
-                                       const planner::BehaviourCommand& cmd, int* frames) {
-  sim.Start(cmd);
-  int ticks = 0;
-  while (sim.Poll().running()) {
-    sim.WaitFor(0.05);
-    if (++ticks % 40 == 0) {
-      fusion.Fuse(sim.CaptureFront());
-      ++*frames;
-    }
-  }
-  return sim.Poll();
-}
-
-// Experiment II scripted as its controller would run it (§V-B): look around, assemble the bridge
-// from two wedges and a block, carry it to the gap, place it, reconfigure, cross, reach the pink
-// zone.
 void BM_ExperimentTwo(benchmark::State& state) {
   const sim::Scenario s = Load("experiment2.yaml");
   const bool localise = state.range(0) != 0;
@@ -104,74 +87,12 @@ void BM_ExperimentTwo(benchmark::State& state) {
     sim.set_localisation(localise);
     map::ElevationMap m = map::ElevationMap::Covering({-2, -2}, {2.5, 2}, 0.02);
     perception::ElevationFusion fusion(&m);
-    const perception::TagDetector tags;
-    bool ok = true;
-    auto run = [&](const planner::BehaviourCommand& c) {
-      if (!ok) return;
-      const planner::BehaviourStatus st = RunPerceiving(sim, fusion, c, &frames);
-      ok = st.succeeded();
-      if (!ok && std::getenv("RAMPART_BENCH_VERBOSE")) {
-        std::fprintf(stderr, "run %d: %s failed at t=%.1f s: %s\n", runs, planner::CommandName(c),
-                     sim.Now(), st.message.c_str());
-      }
-    };
-    for (int k = 0; k < 12; ++k) {
-      run(planner::TurnInPlace{2 * kPi * k / 12});
-      fusion.Fuse(sim.CaptureFront());
-      ++frames;
+    const sim::testing::ScriptResult r = sim::testing::RunExperimentTwo(sim, fusion);
+    if (!r.ok && std::getenv("RAMPART_BENCH_VERBOSE")) {
+      std::fprintf(stderr, "run %d failed at t=%.1f s: %s\n", runs, sim.Now(), r.failure.c_str());
     }
-    run(planner::TurnInPlace{0.0});
-    // the downward camera finds a tag's piece: its estimated pose (visual servoing, as on
-    // SMORES-EP)
-    const auto find_tag = [&](int id) -> std::optional<Pose2> {
-      ++frames;
-      for (const auto& d : tags.Detect(sim.CaptureDown())) {
-        if (d.id == id) return Pose2(d.world_from_tag.translation().head<2>(), d.yaw_rad());
-      }
-      return std::nullopt;
-    };
-    // assemble: wedge up, block, wedge down in a row ending at the table's edge; each piece is set
-    // against the one before as the downward camera sees it
-    const struct {
-      Pose2 approach;
-      int tag;
-      Pose2 stand;
-      int against;  // tag of the piece to set it against, -1: the first
-      Pose2 target;
-    } steps[] = {
-        {Pose2(-0.55, 0.28, 0), 1, Pose2(-0.50, 0.0, 0), -1, Pose2(-0.20, 0.0, 0)},
-        {Pose2(-0.37, 0.28, 0), 3, Pose2(-0.42, 0.0, 0), 1, Pose2(0.08, 0.0, 0)},
-        {Pose2(-0.55, -0.28, 0), 2, Pose2(-0.34, 0.0, 0), 3, Pose2(0.08, 0.0, kPi)},
-    };
-    for (const auto& st : steps) {
-      run(planner::DriveAlongPath{{st.approach.translation()}, st.approach.yaw()});
-      if (ok && !find_tag(st.tag)) ok = false;
-      run(planner::PickUp{st.tag});
-      run(planner::DriveAlongPath{{st.stand.translation()}, st.stand.yaw()});
-      Pose2 target = st.target;
-      if (ok && st.against >= 0) {
-        const std::optional<Pose2> seen = find_tag(st.against);
-        if (seen) {
-          target = *seen * st.target;
-        } else {
-          ok = false;
-        }
-      }
-      run(planner::Place{target});
-    }
-    // carry the bridge to the gap: grasp it by its block, place the first wedge at the edge
-    run(planner::DriveAlongPath{{{-0.45, 0.0}}, 0.0});
-    if (ok && !find_tag(3)) ok = false;
-    run(planner::PickUp{3});
-    run(planner::DriveAlongPath{{{-0.25, 0.0}}, 0.0});
-    run(planner::Place{Pose2(0.0, 0.0, 0.0)});
-    run(planner::Reconfigure{"Arm"});
-    run(planner::CrossBridge{Pose2(-0.35, 0.0, 0.0), 0.9});
-    run(planner::DriveAlongPath{{{0.75, 0.0}}, std::nullopt});
-    const auto blobs = perception::DetectBlobs(sim.CaptureFront(), {perception::PinkClass()});
-    benchmark::DoNotOptimize(blobs);
-    ++frames;
-    const bool reached = ok && sim.TruePose().x() > 0.55 && std::abs(sim.TrueZ() - 0.74) < 1e-6;
+    frames += r.frames;
+    const bool reached = r.ok && sim.TruePose().x() > 0.55 && std::abs(sim.TrueZ() - 0.74) < 1e-6;
     succeeded += reached ? 1 : 0;
     ++runs;
     sim_s += sim.Now();

@@ -628,6 +628,9 @@ void Simulator::DoPlace(const Pose2& target_est) {
     q.carried = false;
   }
   world_.Rebuild();
+  // magnets pull a piece set down next to another flush against it (and square to it); the
+  // structure's heights are still relative to the robot's ground
+  SnapToNeighbour(a, z_ - 0.01);
   // resting height: the highest support under any of the structure's bottom faces
   double lift = -1e9;
   for (std::size_t i = 0; i < world_.state().pieces.size(); ++i) {
@@ -649,8 +652,6 @@ void Simulator::DoPlace(const Pose2& target_est) {
     if (q.assembly == a) q.z_bottom_m = base + (q.z_bottom_m - 0.01);
   }
   world_.Rebuild();
-  // magnets pull a piece set down next to another flush against it (and square to it)
-  SnapToNeighbour(a);
   // refuse a placement into a solid (the structure would intersect something)
   for (const Solid& s : world_.solids()) {
     if (s.piece >= 0 && world_.state().pieces[s.piece].assembly == a) continue;
@@ -682,7 +683,7 @@ void Simulator::DoPlace(const Pose2& target_est) {
   SettleAssembly(a);
 }
 
-void Simulator::SnapToNeighbour(int a) {
+void Simulator::SnapToNeighbour(int a, double z_offset) {
   const auto& specs = scenario_.world.pieces;
   auto& pieces = world_.mutable_state().pieces;
   for (std::size_t i = 0; i < pieces.size(); ++i) {
@@ -693,7 +694,7 @@ void Simulator::SnapToNeighbour(int a) {
       const PiecePose& qi = pieces[i];
       const double d = (qi.center - qj.center).norm();
       const double dyaw = std::remainder(qi.yaw_rad - qj.yaw_rad, kPi / 2);
-      if (d < 0.06 || d > 0.10 || std::abs(qi.z_bottom_m - qj.z_bottom_m) > 0.01 ||
+      if (d < 0.06 || d > 0.10 || std::abs(qi.z_bottom_m + z_offset - qj.z_bottom_m) > 0.02 ||
           std::abs(dyaw) > DegToRad(10)) {
         continue;
       }

@@ -6,6 +6,8 @@
 #include <cstring>
 #include <set>
 
+#include "experiment_two.hpp"
+#include "rampart/perception/elevation_fusion.hpp"
 #include "sim_test_support.hpp"
 
 namespace rampart::sim {
@@ -296,6 +298,27 @@ TEST(Simulator, LogsEachFaultWithItsTimeAndKind) {
   EXPECT_TRUE(kinds.count(FaultKind::kFeaturePoseError));
   EXPECT_TRUE(kinds.count(FaultKind::kMissedDetection));
   EXPECT_TRUE(kinds.count(FaultKind::kFalseDetection));
+}
+
+TEST(Simulator, ExperimentTwoBuildsTheBridgeAndCrossesTheGapWithIdealOdometry) {
+  Scenario s = LoadScenario(rampart::testing::SourceDir() / "data/scenarios/experiment2.yaml");
+  s.sensors.odometry = OdometrySpec{0, 0, 0, 0, 0.7};
+  Simulator dut(s);
+  map::ElevationMap m = map::ElevationMap::Covering({-2, -2}, {2.5, 2}, 0.02);
+  perception::ElevationFusion fusion(&m);
+  const testing::ScriptResult r = testing::RunExperimentTwo(dut, fusion);
+  ASSERT_TRUE(r.ok) << r.failure << " at t=" << dut.Now();
+  // the three pieces are one structure resting on both tables across the gap
+  const auto& pieces = dut.world().state().pieces;
+  EXPECT_EQ(pieces[0].assembly, pieces[1].assembly);
+  EXPECT_EQ(pieces[1].assembly, pieces[2].assembly);
+  for (const PiecePose& p : pieces) EXPECT_NEAR(p.z_bottom_m, 0.74, 1e-9);
+  EXPECT_LT(pieces[0].center.x(), 0.04);  // the up wedge reaches back over the left table
+  EXPECT_GT(pieces[1].center.x(), 0.12);  // the down wedge over the right one
+  EXPECT_GT(dut.TruePose().x(), 0.55);    // on the right table, at the goal
+  EXPECT_NEAR(dut.TrueZ(), 0.74, 1e-9);
+  EXPECT_EQ(dut.State().configuration, "Arm");
+  EXPECT_GE(r.pink_blobs, 1);
 }
 
 }  // namespace

@@ -154,7 +154,7 @@ class Simulator final : public planner::RobotInterface, public planner::SensorIn
   void UpdateCarried();
   void SettleAssembly(int assembly);
   void JoinAbutting(int assembly);
-  void SnapToNeighbour(int assembly);
+  void SnapToNeighbour(int assembly, double z_offset);
   void Localise();
   bool Fault(FaultKind kind, double* magnitude = nullptr);
   void LogFault(FaultKind kind, std::string detail);
