@@ -153,8 +153,9 @@ struct RobotState {
  * The abstract robot. Implementations are single-threaded: call from one thread.
  *
  * Contract:
- *  - Start() begins a behaviour and returns at once; it replaces nothing: @pre !Poll().running()
- *    (else the new command is refused with kInvalidCommand).
+ *  - Start() begins a behaviour and returns at once. @pre !Poll().running(): a Start() while a
+ *    behaviour runs is ignored and the running one goes on (Cancel() it first to replace it).
+ *    Arguments out of range end the new behaviour at once with kInvalidCommand.
  *  - Poll() reports the current behaviour's state; once it is kSucceeded or kFailed it stays so
  * until the next Start().
  *  - WaitFor(dt) lets dt seconds pass (a hardware backend sleeps; the simulator advances its
