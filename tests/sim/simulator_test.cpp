@@ -190,8 +190,12 @@ TEST(Simulator, CommandsRunAtTwentyHertz) {
   dut.WaitFor(1.0);
   EXPECT_EQ(dut.ticks(), 20);
   EXPECT_TRUE(dut.Poll().running());
+  // a second Start while one runs is ignored
+  dut.Start(planner::Reconfigure{"Snake"});
+  EXPECT_TRUE(dut.Poll().running());
   dut.Cancel();
   EXPECT_EQ(dut.Poll().failure, FailureReason::kCancelled);
+  EXPECT_NE(dut.State().configuration, "Snake");
 }
 
 TEST(Simulator, OdometryDriftsAndTagsCorrectIt) {
