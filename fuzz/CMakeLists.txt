@@ -20,6 +20,9 @@ if(RAMPART_WITH_OCTOMAP)
   rampart_add_fuzzer(map_octomap DEPS rampart::map_octomap)
 endif()
 
+# feature templates (characterization)
+rampart_add_fuzzer(characterize_template DEPS rampart::characterize)
+
 # simulator scenarios
 rampart_add_fuzzer(scenario DEPS rampart::sim)
 
