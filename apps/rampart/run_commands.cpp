@@ -320,10 +320,15 @@ RunOutput RunScenario(const std::filesystem::path& scenario_path, std::optional<
   } else if (r.outcome == planner::Outcome::kCannotComplete) {
     out.category = "cannot";
   } else {
-    // the first fault the simulator injected names the category (as the paper's authors
-    // diagnosed their runs); without one, what the robot itself saw
-    out.category = out.faults.empty() ? (r.failure_category.empty() ? "hardware" : r.failure_category)
-                                      : out.faults.front();
+    // diagnose the run as the paper's authors did theirs: what the robot saw failing, confirmed
+    // by a fault of that category the simulator injected; else the last fault injected before
+    // the end (the proximate cause); else what the robot saw
+    const std::string seen = r.failure_category.empty() ? "hardware" : r.failure_category;
+    if (std::find(out.faults.begin(), out.faults.end(), seen) != out.faults.end() || out.faults.empty()) {
+      out.category = seen;
+    } else {
+      out.category = out.faults.back();
+    }
   }
   // maps and characterizations
   log.maps.push_back({"world", viz::LogMap::Source::kWorld, 0.0, "ground truth", TruthMap(sim.world(), extent),
@@ -375,6 +380,9 @@ RunOutput RunScenario(const std::filesystem::path& scenario_path, std::optional<
   log.maps.push_back({"robot-final", viz::LogMap::Source::kRobot, r.t_s, "the robot's map at the end",
                       r.final_map, viz::HeightEncoding::kUint16, {}});
   // the task controller
+  if (!r.controller.strategy) {
+    for (auto& s : log.timeline) s.controllers.clear();
+  }
   if (r.controller.strategy) {
     viz::LogController lc;
     lc.id = "task";

@@ -212,14 +212,14 @@ class Executor {
     return BuildNavGrid(m, robot_.EstimatedPose().z_m, blocked, options_.navigation);
   }
 
-  void FeelEdge() {
+  void FeelEdge(bool step_up) {
     // the robot stopped at an edge or a step: the cells just ahead are not driveable
     const Pose2 p = robot_.EstimatedPose().pose;
     const map::ElevationMap& m = belief_.map();
     for (double ax = 0.05; ax <= 0.13; ax += 0.01) {
       for (double ay = -0.10; ay <= 0.10; ay += 0.01) {
         const auto i = m.IndexAt(p * Position2(ax, ay));
-        if (i) felt_[m.LinearIndex(i->x(), i->y())] = 1;
+        if (i) felt_[m.LinearIndex(i->x(), i->y())] = step_up ? 2 : 1;
       }
     }
     Emit("perception", "felt an edge ahead: marked it not driveable", "detected");
@@ -258,7 +258,7 @@ class Executor {
       if (st.succeeded()) continue;
       if (st.failure == FailureReason::kDropAhead || st.failure == FailureReason::kBlockedByLedge ||
           st.failure == FailureReason::kTooSteep) {
-        FeelEdge();
+        FeelEdge(st.failure != FailureReason::kDropAhead);
         Observe();
         return Reach::kStopped;
       }
@@ -545,6 +545,15 @@ class Executor {
         if (m.IsInside(i) && dx * dx + dy * dy <= r * r && std::isfinite(m.at(i))) m.at(i) = z;
       }
     }
+    // a step felt where the piece stood was the piece
+    const int rf = static_cast<int>(std::ceil(0.16 / m.resolution()));
+    for (int dy = -rf; dy <= rf; ++dy) {
+      for (int dx = -rf; dx <= rf; ++dx) {
+        const map::Index i(c.x() + dx, c.y() + dy);
+        if (m.IsInside(i) && dx * dx + dy * dy <= rf * rf && felt_[m.LinearIndex(i.x(), i.y())] == 2)
+          felt_[m.LinearIndex(i.x(), i.y())] = 0;
+      }
+    }
   }
   static BehaviourCommand PickUpCmd(int tag) {
     planner::PickUp c;
@@ -558,9 +567,20 @@ class Executor {
   bool PlaceAt(int ref_tag, const Pose2& target, const Pose2& stance, const std::string& action,
                const std::vector<int>& carried_tags) {
     for (int attempt = 0;; ++attempt) {
-      if (DriveTo(stance.translation(), 0.02, stance.yaw(), action) != Reach::kArrived) {
-        if (!Recover("replan", "could not reach the placing stance") || attempt >= options_.max_retries)
-          End(Outcome::kFailed, "could not reach the placing stance", "navigation");
+      // the arm reaches 0.035-0.445 m ahead: a stance up to 6 cm off still places the piece
+      Reach reach = DriveTo(stance.translation(), 0.02, stance.yaw(), action);
+      if (reach == Reach::kNoPath) reach = DriveTo(stance.translation(), 0.06, stance.yaw(), action);
+      if (reach != Reach::kArrived) {
+        const map::ElevationMap m = WorkingMap();
+        const NavGrid g = Grid(m);
+        const auto i = m.IndexAt(stance.translation());
+        const char* cls = !i ? "outside the map"
+                          : g.At(i->x(), i->y()) == NavCell::kBlocked ? "blocked"
+                          : g.At(i->x(), i->y()) == NavCell::kUnknown ? "unknown" : "free";
+        const std::string why = fmt::format("could not reach the placing stance {} (its cell is {})",
+                                            stance.ToString(), cls);
+        if (!Recover("replan", why) || attempt >= options_.max_retries)
+          End(Outcome::kFailed, why, "navigation");
         continue;
       }
       const Behaviour& b = Ensure("place", "flat", 0, action);
