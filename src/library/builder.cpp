@@ -15,18 +15,24 @@ namespace internal {
 std::string PlacementProblem(const Structure& s, int i);  // structure.cpp
 }
 
+synth::Strategy SynthesizeAssemblyPlan(const Structure& structure,
+                                       const synth::Specification& plan) {
+  synth::SynthesisOptions so;
+  so.semantics = synth::InitSemantics::kRobotics;
+  synth::SynthesisResult result = synth::Synthesize(plan, so);
+  RAMPART_THROW_IF(!result.realizable || !result.strategy, SourceLocation{structure.source},
+                   "the assembly plan of '{}' is unrealizable", structure.name);
+  return std::move(*result.strategy);
+}
+
 BuildReport BuildWithIdealBuilder(const Structure& structure, const Materials& stock,
                                   std::uint64_t seed, double p_finish,
                                   const DesignOptions& options) {
   (void)options;
   BuildReport report;
   const synth::Specification spec = structure.AssemblyPlan();
-  synth::SynthesisOptions so;
-  so.semantics = synth::InitSemantics::kRobotics;
-  const synth::SynthesisResult result = synth::Synthesize(spec, so);
-  RAMPART_THROW_IF(!result.realizable || !result.strategy, SourceLocation{structure.source},
-                   "the assembly plan of '{}' is unrealizable", structure.name);
-  report.strategy_states = static_cast<int>(result.strategy->states.size());
+  const synth::Strategy strategy = SynthesizeAssemblyPlan(structure, spec);
+  report.strategy_states = static_cast<int>(strategy.states.size());
   const std::vector<AssemblyStep> steps = structure.Steps();
 
   // the build site: what is placed, what the builder carries, what is left in stock
@@ -36,7 +42,7 @@ BuildReport BuildWithIdealBuilder(const Structure& structure, const Materials& s
   int blocks_left = stock.blocks, wedges_left = stock.wedges;
   Rng rng(seed);
 
-  synth::StrategyStepper dut(spec, *result.strategy);
+  synth::StrategyStepper dut(spec, strategy);
   std::optional<synth::Assignment> out = dut.Start({{"done", 0}});
   RAMPART_THROW_IF(!out, SourceLocation{structure.source},
                    "the assembly plan of '{}' has no initial state", structure.name);

@@ -12,8 +12,19 @@
 #include <vector>
 
 #include "rampart/library/structure.hpp"
+#include "rampart/synth/strategy.hpp"
 
 namespace rampart::library {
+
+/**
+ * A: the assembly plan's controller (paper §III-C: "itself a high-level task controller"),
+ * synthesized from Structure::AssemblyPlan() with LTLMoP's robotics semantics. Run it with
+ * synth::StrategyStepper: give `done`, read `step` (an index into Structure::Steps()) and the
+ * active construction action. @throws InputError if the plan is unrealizable (a bug in the plan
+ * generator).
+ */
+synth::Strategy SynthesizeAssemblyPlan(const Structure& structure,
+                                       const synth::Specification& plan);
 
 /** What the ideal builder did. */
 struct BuildReport {
