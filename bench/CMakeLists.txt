@@ -15,6 +15,12 @@ rampart_add_benchmark(characterize
 target_include_directories(bench_characterize PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 
 rampart_add_benchmark(sim SOURCES sim_bench.cpp DEPS rampart::sim rampart::perception)
+
+# The planner's calibration / recovery benchmark (docs/RESULTS.md): whole missions in the simulator.
+rampart_add_benchmark(planner
+  SOURCES planner_bench.cpp ${PROJECT_SOURCE_DIR}/apps/rampart/run_commands.cpp
+  DEPS rampart::planner rampart::sim rampart::viz CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_include_directories(bench_planner PRIVATE ${PROJECT_SOURCE_DIR}/apps/rampart)
 target_include_directories(bench_sim PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 
 if(RAMPART_WITH_PCL AND RAMPART_WITH_OCTOMAP)

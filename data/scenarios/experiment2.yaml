@@ -21,4 +21,13 @@ robot:
 materials: [wedge_a, wedge_b, block_a]
 sensors:
   front: {width: 320, height: 240}
-faults: []
+# Default noise and fault rates (docs/RESULTS.md): per frame for perception, per behaviour for drift
+# and lost commands, per run for encoder mis-calibration and set-up errors.
+faults:
+  - {kind: perception.missed_detection, probability: 0.01}
+  - {kind: perception.false_detection, probability: 0.004}
+  - {kind: perception.feature_pose_error, probability: 0.003}
+  - {kind: navigation.drift, probability: 0.003}
+  - {kind: hardware.lost_command, probability: 0.006}
+  - {kind: hardware.encoder_miscalibration, probability: 0.15}
+  - {kind: setup.misplaced_object, probability: 0.12, magnitude: 2.0}
