@@ -1,10 +1,11 @@
 // `rampart run SCENARIO` and `rampart batch SCENARIO`: the paper's experiments end to end (§V):
 // the simulator (sim) stands in for the robot, the planner perceives, decides, builds and reports.
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <atomic>
 #include <cstdio>
 #include <filesystem>
-#include <fmt/format.h>
 #include <map>
 #include <mutex>
 #include <optional>
@@ -111,8 +112,8 @@ RunOutput RunScenario(const std::filesystem::path& scenario_path, std::optional<
   for (const std::string& name : scenario.materials) {
     for (const sim::PieceSpec& p : scenario.world.pieces) {
       if (p.name != name || p.tag_id < 0) continue;
-      setup.known_tags[p.tag_id] =
-          p.kind == sim::SolidKind::kWedge ? planner::PieceKind::kWedge : planner::PieceKind::kBlock;
+      setup.known_tags[p.tag_id] = p.kind == sim::SolidKind::kWedge ? planner::PieceKind::kWedge
+                                                                    : planner::PieceKind::kBlock;
     }
   }
   sim::Simulator sim(scenario, seed);
@@ -122,16 +123,18 @@ RunOutput RunScenario(const std::filesystem::path& scenario_path, std::optional<
   log.name = scenario.name;
   log.scenario = scenario_path.string();
   log.seed = static_cast<std::int64_t>(out.seed);
-  log.task = fmt::format("{}", fmt::join([&] {
-                                  std::vector<std::string> s;
-                                  for (const auto& g : setup.task.goals) s.push_back(g.text);
-                                  return s;
-                                }(),
-                                "; "));
+  log.task = fmt::format("{}", fmt::join(
+                                   [&] {
+                                     std::vector<std::string> s;
+                                     for (const auto& g : setup.task.goals) s.push_back(g.text);
+                                     return s;
+                                   }(),
+                                   "; "));
   log.time_limit_s = scenario.time_limit_s;
   log.robot_name = "SMORES-EP cluster";
   const int modules = scenario.robot.modules;
-  for (int i = 0; i < modules; ++i) log.modules.push_back({fmt::format("m{}", i), "smores", {0.08, 0.08, 0.08}});
+  for (int i = 0; i < modules; ++i)
+    log.modules.push_back({fmt::format("m{}", i), "smores", {0.08, 0.08, 0.08}});
   log.modules.push_back({"sensor", "sensor", {0.09, 0.07, 0.07}});
   for (const auto& c : setup.library.configurations) {
     viz::LogConfiguration lc;
@@ -150,7 +153,8 @@ RunOutput RunScenario(const std::filesystem::path& scenario_path, std::optional<
     const auto& p = model.pieces[i];
     viz::LogPiece lp;
     lp.id = p.name;
-    lp.kind = p.kind == sim::SolidKind::kWedge ? viz::LogPiece::Kind::kWedge : viz::LogPiece::Kind::kBlock;
+    lp.kind = p.kind == sim::SolidKind::kWedge ? viz::LogPiece::Kind::kWedge
+                                               : viz::LogPiece::Kind::kBlock;
     lp.size_m = {p.size_m.x(), p.size_m.y(), p.size_m.z()};
     if (p.tag_id >= 0) lp.tags.push_back(p.tag_id);
     log.pieces.push_back(lp);
@@ -169,16 +173,22 @@ RunOutput RunScenario(const std::filesystem::path& scenario_path, std::optional<
     log.objects.push_back(o);
   }
   for (const sim::Desk& d : model.desks) {
-    log.objects.push_back({fmt::format("{}#{}", d.name, log.objects.size()), "desk", d.name,
+    log.objects.push_back({fmt::format("{}#{}", d.name, log.objects.size()),
+                           "desk",
+                           d.name,
                            {d.center.x(), d.center.y(), d.z_bottom_m, 0, 0, d.yaw_rad},
-                           {d.size_m.x(), d.size_m.y(), d.size_m.z()}, Hex(d.color)});
+                           {d.size_m.x(), d.size_m.y(), d.size_m.z()},
+                           Hex(d.color)});
   }
   for (const sim::Label& l : model.labels) {
     const double yaw = std::atan2(l.axis_u.y(), l.axis_u.x());
-    log.objects.push_back({fmt::format("{}#{}", l.name.empty() ? "label" : l.name, log.objects.size()),
-                           l.is_goal_zone ? "goal_zone" : "label", l.color_name + (l.is_goal_zone ? " goal zone" : " label"),
-                           {l.center.x(), l.center.y(), l.center.z(), 0, 0, yaw},
-                           {2 * l.half_u_m, 2 * l.half_v_m, 0}, Hex(l.color)});
+    log.objects.push_back(
+        {fmt::format("{}#{}", l.name.empty() ? "label" : l.name, log.objects.size()),
+         l.is_goal_zone ? "goal_zone" : "label",
+         l.color_name + (l.is_goal_zone ? " goal zone" : " label"),
+         {l.center.x(), l.center.y(), l.center.z(), 0, 0, yaw},
+         {2 * l.half_u_m, 2 * l.half_v_m, 0},
+         Hex(l.color)});
   }
   std::map<int, std::string> piece_of_tag;
   for (const auto& p : model.pieces) piece_of_tag[p.tag_id] = p.name;
@@ -190,9 +200,9 @@ RunOutput RunScenario(const std::filesystem::path& scenario_path, std::optional<
   options.search.threads = settings.threads;
   std::vector<std::pair<std::string, double>> moments;  // caption, time
   std::vector<map::RgbImage> panels;
-  map::ElevationMap extent = map::ElevationMap::Covering(
-      scenario.robot.pose.translation() + options.belief.map_min,
-      scenario.robot.pose.translation() + options.belief.map_max, 0.02);
+  map::ElevationMap extent =
+      map::ElevationMap::Covering(scenario.robot.pose.translation() + options.belief.map_min,
+                                  scenario.robot.pose.translation() + options.belief.map_max, 0.02);
   // the key-moment pictures show the scene: the robot's start, the pieces, the labels
   Position2 lo = scenario.robot.pose.translation(), hi = lo;
   auto grow = [&](const Position2& p) {
@@ -202,8 +212,8 @@ RunOutput RunScenario(const std::filesystem::path& scenario_path, std::optional<
   for (const auto& p : model.initial_pieces) grow(p.center);
   for (const auto& l : model.labels) grow(l.center.head<2>());
   for (const auto& d : model.desks) grow(d.center);
-  const map::ElevationMap scene = map::ElevationMap::Covering(lo - Position2(0.45, 0.45),
-                                                              hi + Position2(0.45, 0.45), 0.01);
+  const map::ElevationMap scene =
+      map::ElevationMap::Covering(lo - Position2(0.45, 0.45), hi + Position2(0.45, 0.45), 0.01);
   std::string current_action, current_behaviour;
   std::vector<std::string> controller_stack = {"task"};
   int controller_state = 0;
@@ -224,8 +234,11 @@ RunOutput RunScenario(const std::filesystem::path& scenario_path, std::optional<
     for (std::size_t i = 0; i < st.pieces.size(); ++i) {
       viz::LogSample::PieceAt pa;
       pa.id = model.pieces[i].name;
-      pa.pose = {st.pieces[i].center.x(), st.pieces[i].center.y(),
-                 st.pieces[i].z_bottom_m + (st.pieces[i].carried ? sim.TrueZ() : 0.0), 0, 0,
+      pa.pose = {st.pieces[i].center.x(),
+                 st.pieces[i].center.y(),
+                 st.pieces[i].z_bottom_m + (st.pieces[i].carried ? sim.TrueZ() : 0.0),
+                 0,
+                 0,
                  st.pieces[i].yaw_rad};
       pa.state = st.pieces[i].carried ? viz::LogSample::PieceAt::State::kCarried
                                       : viz::LogSample::PieceAt::State::kFree;
@@ -250,15 +263,20 @@ RunOutput RunScenario(const std::filesystem::path& scenario_path, std::optional<
       log.events.push_back(viz::MakeFaultEvent(
           std::max(f.time_s, log.events.empty() ? 0.0 : log.events.back().t_s),
           sim::FaultCategoryName(sim::CategoryOf(f.kind)), sim::FaultKindName(f.kind), f.detail));
-      if (settings.print) std::printf("[%7.1f s] FAULT %s: %s\n", f.time_s, sim::FaultKindName(f.kind), f.detail.c_str());
+      if (settings.print)
+        std::printf("[%7.1f s] FAULT %s: %s\n", f.time_s, sim::FaultKindName(f.kind),
+                    f.detail.c_str());
     }
     sample(e.t_s);
     const double t = std::max(e.t_s, log.events.empty() ? 0.0 : log.events.back().t_s);
-    if (settings.print) std::printf("[%7.1f s] %-18s %s\n", e.t_s, e.kind.c_str(), e.summary.c_str());
+    if (settings.print)
+      std::printf("[%7.1f s] %-18s %s\n", e.t_s, e.kind.c_str(), e.summary.c_str());
     std::fflush(stdout);
     using viz::EventStatus;
     auto status = [&](const std::string& s) {
-      return s == "completed" ? EventStatus::kCompleted : s == "failed" ? EventStatus::kFailed : EventStatus::kStarted;
+      return s == "completed" ? EventStatus::kCompleted
+             : s == "failed"  ? EventStatus::kFailed
+                              : EventStatus::kStarted;
     };
     if (e.kind == "controller") {
       if (e.state >= 0) {
@@ -272,13 +290,14 @@ RunOutput RunScenario(const std::filesystem::path& scenario_path, std::optional<
       log.events.push_back(viz::MakeActionEvent(t, e.name, status(e.status), e.summary));
     } else if (e.kind == "behaviour") {
       current_behaviour = e.status == "started" ? e.name : "";
-      log.events.push_back(viz::MakeBehaviourEvent(t, e.name, sim.State().configuration,
-                                                   e.detail, status(e.status), e.summary));
+      log.events.push_back(viz::MakeBehaviourEvent(t, e.name, sim.State().configuration, e.detail,
+                                                   status(e.status), e.summary));
     } else if (e.kind == "reconfiguration") {
       log.events.push_back(viz::MakeReconfigurationEvent(
           t, e.status == "started" ? e.detail : e.detail, e.name, status(e.status), e.summary));
     } else if (e.kind == "perception") {
-      log.events.push_back(viz::MakePerceptionEvent(t, e.name.empty() ? "detected" : e.name, e.summary));
+      log.events.push_back(
+          viz::MakePerceptionEvent(t, e.name.empty() ? "detected" : e.name, e.summary));
     } else if (e.kind == "structure_decision") {
       std::vector<std::string> names;
       for (int tag : e.tags) names.push_back(piece_of_tag[tag]);
@@ -287,14 +306,14 @@ RunOutput RunScenario(const std::filesystem::path& scenario_path, std::optional<
           fmt::format("char-{}-f{}", e.characterization, e.feature), names, e.summary, e.summary));
       log.events.back().fields["characterization"] = fmt::format("char-{}", e.characterization);
     } else if (e.kind == "structure") {
-      log.events.push_back(viz::MakeStructureEvent(t, fmt::format("structure-{}", structures_decided - 1),
-                                                   e.status, e.summary));
+      log.events.push_back(viz::MakeStructureEvent(
+          t, fmt::format("structure-{}", structures_decided - 1), e.status, e.summary));
       if (e.status == "placed") moment("placed " + e.name);
       if (e.status == "crossed" || e.status == "climbed") moment(e.status + " " + e.name);
       if (e.status == "assembled") moment("assembled " + e.name);
     } else if (e.kind == "piece") {
-      log.events.push_back(viz::MakePieceEvent(t, e.tags.empty() ? e.name : piece_of_tag[e.tags.front()],
-                                               e.status, e.summary));
+      log.events.push_back(viz::MakePieceEvent(
+          t, e.tags.empty() ? e.name : piece_of_tag[e.tags.front()], e.status, e.summary));
       if (e.status == "picked_up" && panels.size() < 3) moment("picking up");
     } else if (e.kind == "recovery") {
       log.events.push_back(viz::MakeRecoveryEvent(t, e.name, e.summary));
@@ -309,11 +328,12 @@ RunOutput RunScenario(const std::filesystem::path& scenario_path, std::optional<
   // faults after the last event
   for (; faults_seen < sim.faults().size(); ++faults_seen) {
     const sim::FaultEvent& f = sim.faults()[faults_seen];
-    log.events.push_back(viz::MakeFaultEvent(std::max(f.time_s, log.events.empty() ? 0.0 : log.events.back().t_s),
-                                             sim::FaultCategoryName(sim::CategoryOf(f.kind)),
-                                             sim::FaultKindName(f.kind), f.detail));
+    log.events.push_back(viz::MakeFaultEvent(
+        std::max(f.time_s, log.events.empty() ? 0.0 : log.events.back().t_s),
+        sim::FaultCategoryName(sim::CategoryOf(f.kind)), sim::FaultKindName(f.kind), f.detail));
   }
-  for (const sim::FaultEvent& f : sim.faults()) out.faults.push_back(sim::FaultCategoryName(sim::CategoryOf(f.kind)));
+  for (const sim::FaultEvent& f : sim.faults())
+    out.faults.push_back(sim::FaultCategoryName(sim::CategoryOf(f.kind)));
   // the run's category in the paper's Table I
   if (r.outcome == planner::Outcome::kCompleted) {
     out.category = "success";
@@ -324,28 +344,40 @@ RunOutput RunScenario(const std::filesystem::path& scenario_path, std::optional<
     // by a fault of that category the simulator injected; else the last fault injected before
     // the end (the proximate cause); else what the robot saw
     const std::string seen = r.failure_category.empty() ? "hardware" : r.failure_category;
-    if (std::find(out.faults.begin(), out.faults.end(), seen) != out.faults.end() || out.faults.empty()) {
+    if (std::find(out.faults.begin(), out.faults.end(), seen) != out.faults.end() ||
+        out.faults.empty()) {
       out.category = seen;
     } else {
       out.category = out.faults.back();
     }
   }
   // maps and characterizations
-  log.maps.push_back({"world", viz::LogMap::Source::kWorld, 0.0, "ground truth", TruthMap(sim.world(), extent),
-                      viz::HeightEncoding::kUint16, {}});
+  log.maps.push_back({"world",
+                      viz::LogMap::Source::kWorld,
+                      0.0,
+                      "ground truth",
+                      TruthMap(sim.world(), extent),
+                      viz::HeightEncoding::kUint16,
+                      {}});
   log.world_map = "world";
   for (std::size_t i = 0; i < r.characterizations.size(); ++i) {
     const planner::CharacterizationSnapshot& s = r.characterizations[i];
     const std::string map_id = fmt::format("robot-{}", i);
-    log.maps.push_back({map_id, viz::LogMap::Source::kRobot, s.t_s, s.caption, s.map,
-                        viz::HeightEncoding::kUint16, {}});
+    log.maps.push_back({map_id,
+                        viz::LogMap::Source::kRobot,
+                        s.t_s,
+                        s.caption,
+                        s.map,
+                        viz::HeightEncoding::kUint16,
+                        {}});
     viz::LogCharacterization c;
     c.id = fmt::format("char-{}", i);
     c.t_s = s.t_s;
     c.map_id = map_id;
     c.region_of_cell = s.regions.cell_region;
     for (const terrain::Region& reg : s.regions.regions) {
-      c.regions.push_back({reg.id, true, static_cast<std::size_t>(reg.cells), reg.height_m, fmt::format("region {}", reg.id)});
+      c.regions.push_back({reg.id, true, static_cast<std::size_t>(reg.cells), reg.height_m,
+                           fmt::format("region {}", reg.id)});
     }
     if (s.robot_region >= 0) c.robot_region = s.robot_region;
     if (s.goal_region >= 0) c.goal_region = s.goal_region;
@@ -369,7 +401,8 @@ RunOutput RunScenario(const std::filesystem::path& scenario_path, std::optional<
       lf.size_m = std::array<double, 2>{t.nx * t.cell_m, t.ny * t.cell_m};
       for (const Position2& p : characterize::FeatureCellCenters(t, f)) {
         const auto idx = s.map.IndexAt(p);
-        if (idx) lf.cells.push_back(static_cast<std::uint32_t>(s.map.LinearIndex(idx->x(), idx->y())));
+        if (idx)
+          lf.cells.push_back(static_cast<std::uint32_t>(s.map.LinearIndex(idx->x(), idx->y())));
       }
       std::sort(lf.cells.begin(), lf.cells.end());
       lf.cells.erase(std::unique(lf.cells.begin(), lf.cells.end()), lf.cells.end());
@@ -377,8 +410,13 @@ RunOutput RunScenario(const std::filesystem::path& scenario_path, std::optional<
     }
     log.characterizations.push_back(std::move(c));
   }
-  log.maps.push_back({"robot-final", viz::LogMap::Source::kRobot, r.t_s, "the robot's map at the end",
-                      r.final_map, viz::HeightEncoding::kUint16, {}});
+  log.maps.push_back({"robot-final",
+                      viz::LogMap::Source::kRobot,
+                      r.t_s,
+                      "the robot's map at the end",
+                      r.final_map,
+                      viz::HeightEncoding::kUint16,
+                      {}});
   // the task controller
   if (!r.controller.strategy) {
     for (auto& s : log.timeline) s.controllers.clear();
@@ -423,16 +461,20 @@ RunOutput RunScenario(const std::filesystem::path& scenario_path, std::optional<
     log.structures.push_back(ls);
   }
   viz::LogVerdict v;
-  v.outcome = r.outcome == planner::Outcome::kCompleted        ? viz::LogVerdict::Outcome::kCompleted
-              : r.outcome == planner::Outcome::kCannotComplete ? viz::LogVerdict::Outcome::kCannotComplete
-                                                               : viz::LogVerdict::Outcome::kFailed;
+  v.outcome = r.outcome == planner::Outcome::kCompleted ? viz::LogVerdict::Outcome::kCompleted
+              : r.outcome == planner::Outcome::kCannotComplete
+                  ? viz::LogVerdict::Outcome::kCannotComplete
+                  : viz::LogVerdict::Outcome::kFailed;
   v.reason = r.reason;
   v.t_s = std::max(r.t_s, log.events.empty() ? 0.0 : log.events.back().t_s);
   v.category = out.category == "cannot" ? "" : out.category;
-  log.events.push_back({v.t_s, viz::EventKind::kVerdict, fmt::format("verdict: {}", r.reason),
-                        nlohmann::json{{"reason", r.reason}, {"outcome", r.outcome == planner::Outcome::kCompleted ? "completed"
-                                                   : r.outcome == planner::Outcome::kCannotComplete ? "cannot_complete"
-                                                                                                   : "failed"}}});
+  log.events.push_back(
+      {v.t_s, viz::EventKind::kVerdict, fmt::format("verdict: {}", r.reason),
+       nlohmann::json{
+           {"reason", r.reason},
+           {"outcome", r.outcome == planner::Outcome::kCompleted        ? "completed"
+                       : r.outcome == planner::Outcome::kCannotComplete ? "cannot_complete"
+                                                                        : "failed"}}});
   log.verdict = v;
   out.panels = std::move(panels);
   out.moments = std::move(moments);
@@ -452,8 +494,9 @@ void WriteRunOutputs(const std::filesystem::path& dir, RunOutput& out,
   }
   if (!out.panels.empty()) {
     map::WritePngRgb(dir / "moments.png", Strip(out.panels));
-    out.log.pictures.push_back({viz::LogPicture::Kind::kKeyMoment, "moments.png", std::nullopt,
-                                "key moments: start, picking up, placing, crossing or climbing, done", ""});
+    out.log.pictures.push_back(
+        {viz::LogPicture::Kind::kKeyMoment, "moments.png", std::nullopt,
+         "key moments: start, picking up, placing, crossing or climbing, done", ""});
   }
   try {
     viz::WriteViewerDirectory(dir, out.log);
@@ -465,7 +508,8 @@ void WriteRunOutputs(const std::filesystem::path& dir, RunOutput& out,
 }
 
 void AddRunCommands(CLI::App& app, Action* action) {
-  auto* run = app.add_subcommand("run", "Run a scenario end to end: perceive, decide, build, report (paper §V)");
+  auto* run = app.add_subcommand(
+      "run", "Run a scenario end to end: perceive, decide, build, report (paper §V)");
   static std::string scenario;
   static std::optional<std::uint64_t> seed;
   static std::string out_dir;
@@ -485,9 +529,11 @@ void AddRunCommands(CLI::App& app, Action* action) {
       RunOutput out = RunScenario(scenario, seed, settings);
       if (!out_dir.empty()) {
         WriteRunOutputs(out_dir, out, characterize::LoadShippedTemplates());
-        std::printf("mission log: %s\npictures: %s/characterized-*.png, %s/moments.png\nviewer: rampart view %s\n",
-                    (std::filesystem::path(out_dir) / "mission.json").string().c_str(), out_dir.c_str(),
-                    out_dir.c_str(), out_dir.c_str());
+        std::printf(
+            "mission log: %s\npictures: %s/characterized-*.png, %s/moments.png\nviewer: rampart "
+            "view %s\n",
+            (std::filesystem::path(out_dir) / "mission.json").string().c_str(), out_dir.c_str(),
+            out_dir.c_str(), out_dir.c_str());
       }
       std::printf("verdict: %s: %s (%.1f s simulated)\n", planner::OutcomeName(out.result.outcome),
                   out.result.reason.c_str(), out.result.t_s);
@@ -503,7 +549,8 @@ void AddRunCommands(CLI::App& app, Action* action) {
     };
   });
 
-  auto* batch = app.add_subcommand("batch", "Run many seeds of a scenario; print the paper's Table I outcome table");
+  auto* batch = app.add_subcommand(
+      "batch", "Run many seeds of a scenario; print the paper's Table I outcome table");
   static int runs = 20;
   static std::uint64_t first_seed = 1;
   static int jobs = 2;
@@ -529,8 +576,8 @@ void AddRunCommands(CLI::App& app, Action* action) {
   });
 }
 
-BatchTable RunBatch(const std::filesystem::path& scenario, int runs, std::uint64_t first_seed, int jobs,
-                    const RunSettings& settings) {
+BatchTable RunBatch(const std::filesystem::path& scenario, int runs, std::uint64_t first_seed,
+                    int jobs, const RunSettings& settings) {
   BatchTable t;
   t.scenario = scenario.filename().string();
   t.runs = runs;
@@ -560,8 +607,8 @@ BatchTable RunBatch(const std::filesystem::path& scenario, int runs, std::uint64
   for (int i = 0; i < runs; ++i) {
     ++t.counts[cat[static_cast<std::size_t>(i)]];
     if (cat[static_cast<std::size_t>(i)] != "success")
-      t.failures.push_back({first_seed + static_cast<std::uint64_t>(i), cat[static_cast<std::size_t>(i)],
-                            reason[static_cast<std::size_t>(i)]});
+      t.failures.push_back({first_seed + static_cast<std::uint64_t>(i),
+                            cat[static_cast<std::size_t>(i)], reason[static_cast<std::size_t>(i)]});
   }
   return t;
 }
@@ -569,13 +616,15 @@ BatchTable RunBatch(const std::filesystem::path& scenario, int runs, std::uint64
 std::string FormatBatchTable(const BatchTable& t) {
   std::string s = fmt::format("{}: {} runs\n", t.scenario, t.runs);
   s += fmt::format("{:<12} {:>6} {:>7}\n", "outcome", "runs", "share");
-  for (const char* k : {"success", "perception", "navigation", "hardware", "setup", "cannot", "error"}) {
+  for (const char* k :
+       {"success", "perception", "navigation", "hardware", "setup", "cannot", "error"}) {
     const auto it = t.counts.find(k);
     const int n = it == t.counts.end() ? 0 : it->second;
     if (n == 0 && (std::string(k) == "cannot" || std::string(k) == "error")) continue;
     s += fmt::format("{:<12} {:>6} {:>6.1f}%\n", k, n, 100.0 * n / std::max(1, t.runs));
   }
-  for (const auto& f : t.failures) s += fmt::format("  seed {}: {}: {}\n", f.seed, f.category, f.reason);
+  for (const auto& f : t.failures)
+    s += fmt::format("  seed {}: {}: {}\n", f.seed, f.category, f.reason);
   return s;
 }
 

@@ -6,9 +6,7 @@
 
 namespace rampart::planner {
 
-const char* PieceKindName(PieceKind kind) {
-  return kind == PieceKind::kWedge ? "wedge" : "block";
-}
+const char* PieceKindName(PieceKind kind) { return kind == PieceKind::kWedge ? "wedge" : "block"; }
 
 Belief::Belief(const Pose2& start, const std::map<int, PieceKind>& known_tags,
                BeliefOptions options)

@@ -21,12 +21,11 @@ DesignLibrary DefaultDesignLibrary() {
   DesignLibrary lib;
   // paper §III-B/C and the SMORES-EP code of that period: a ramp needs 3 or more modules; a bridge
   // carries the cluster up to 480 mm; ledges only within the configuration's small limit
-  lib.configurations.push_back(
-      {"Car",
-       {{"drive", "drive", "flat", 0.0, 1},
-        {"climbRamp", "climbRamp", "ramp", 0.7854, 3},
-        {"crossBridge", "crossBridge", "bridge", 0.48, 3},
-        {"turn", "turn", "flat", 0.0, 1}}});
+  lib.configurations.push_back({"Car",
+                                {{"drive", "drive", "flat", 0.0, 1},
+                                 {"climbRamp", "climbRamp", "ramp", 0.7854, 3},
+                                 {"crossBridge", "crossBridge", "bridge", 0.48, 3},
+                                 {"turn", "turn", "flat", 0.0, 1}}});
   lib.configurations.push_back({"Arm",
                                 {{"drive", "drive", "flat", 0.0, 1},
                                  {"pickUp", "pickUp", "flat", 0.0, 2},
@@ -78,8 +77,14 @@ DesignLibrary DefaultDesignLibrary() {
                              {K::kWedge, Pose2(2 * b, 0, kPi), 0}},
                             "crossBridge"});
   // ramps against a ledge whose edge is at x = 0 (the ledge template's centre), rising along +x
-  lib.structures.push_back({"ramp-80", "ramp", "ledge", 0.04, 0.12, b,
-                            {{K::kWedge, Pose2(-0.5 * b, 0, 0), 0}}, "climbRamp"});
+  lib.structures.push_back({"ramp-80",
+                            "ramp",
+                            "ledge",
+                            0.04,
+                            0.12,
+                            b,
+                            {{K::kWedge, Pose2(-0.5 * b, 0, 0), 0}},
+                            "climbRamp"});
   lib.structures.push_back({"ramp-160",
                             "ramp",
                             "ledge",

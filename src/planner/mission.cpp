@@ -1,11 +1,11 @@
 #include "rampart/planner/mission.hpp"
 
+#include <fmt/ranges.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <set>
-
-#include <fmt/ranges.h>
 
 #include "rampart/common/error.hpp"
 #include "rampart/common/log.hpp"
@@ -78,8 +78,16 @@ class Executor {
   // --- logging ---------------------------------------------------------------------------------
   void Emit(std::string kind, std::string summary, std::string name = {}, std::string status = {},
             std::string detail = {}, int state = -1) {
-    MissionEvent e{robot_.Now(), std::move(kind), std::move(summary), std::move(name),
-                   std::move(status), std::move(detail), state, -1, -1, {}};
+    MissionEvent e{robot_.Now(),
+                   std::move(kind),
+                   std::move(summary),
+                   std::move(name),
+                   std::move(status),
+                   std::move(detail),
+                   state,
+                   -1,
+                   -1,
+                   {}};
     EmitEvent(std::move(e));
   }
   void EmitEvent(MissionEvent e) {
@@ -148,13 +156,15 @@ class Executor {
     Resolution r = Resolve(setup_.library, configuration_, modules_, property, env, value);
     if (r.kind == Resolution::Kind::kBehaviour) return *r.behaviour;
     if (r.kind == Resolution::Kind::kReconfigure) {
-      Emit("reconfiguration", fmt::format("reconfigure {} -> {}: {}", configuration_, r.configuration, r.reason),
+      Emit("reconfiguration",
+           fmt::format("reconfigure {} -> {}: {}", configuration_, r.configuration, r.reason),
            r.configuration, "started", configuration_);
       for (int attempt = 0;; ++attempt) {
         const BehaviourStatus st = Execute(Reconfigure{r.configuration}, "reconfigure", action);
         if (st.succeeded()) break;
         if (!Recover("retry_reconfigure", st.message) || attempt > options_.max_retries) {
-          End(Outcome::kFailed, fmt::format("reconfiguration to {} failed: {}", r.configuration, st.message),
+          End(Outcome::kFailed,
+              fmt::format("reconfiguration to {} failed: {}", r.configuration, st.message),
               CategoryOfFailure(st.failure));
         }
       }
@@ -262,7 +272,8 @@ class Executor {
         Observe();
         return Reach::kStopped;
       }
-      if (!Recover("replan", fmt::format("drive failed ({}); re-plan from the new estimate", st.message))) {
+      if (!Recover("replan",
+                   fmt::format("drive failed ({}); re-plan from the new estimate", st.message))) {
         End(Outcome::kFailed, "drive failed: " + st.message, CategoryOfFailure(st.failure));
       }
       Observe();
@@ -279,8 +290,8 @@ class Executor {
     terrain::RobotCapability cap;
     snap.regions = terrain::SegmentRegions(snap.map, cap);
     if (!snap.regions.regions.empty()) {
-      snap.result = characterize::Characterize(snap.map, snap.regions, setup_.templates,
-                                               options_.search);
+      snap.result =
+          characterize::Characterize(snap.map, snap.regions, setup_.templates, options_.search);
     }
     snap.robot_region = RegionNear(snap.regions, robot_.EstimatedPose().pose.translation(), 0.08);
     snap.goal_region = RegionNear(snap.regions, goal, 0.15);
@@ -372,7 +383,8 @@ class Executor {
         }
       }
       const std::string property = t.kind == "gap" ? "cross" : "climb";
-      const Resolution r = Resolve(setup_.library, configuration_, modules_, property, t.kind, size);
+      const Resolution r =
+          Resolve(setup_.library, configuration_, modules_, property, t.kind, size);
       if (r.kind != Resolution::Kind::kAugment) continue;
       for (const StructureDesign& d : setup_.library.structures) {
         if (d.feature_kind != t.kind || size < d.min_size_m - 1e-9 || size > d.max_size_m + 1e-9)
@@ -390,14 +402,17 @@ class Executor {
         if (!AssignPieces(d, &tags)) {
           reasons.push_back(fmt::format("{} needs {} wedges and {} blocks; seen {} and {}", d.name,
                                         d.Count(PieceKind::kWedge), d.Count(PieceKind::kBlock),
-                                        Available(PieceKind::kWedge), Available(PieceKind::kBlock)));
+                                        Available(PieceKind::kWedge),
+                                        Available(PieceKind::kBlock)));
           continue;
         }
         // build point: where the structure goes; its distance to the goal, plus the carrying
         const double to_goal = (pose.translation() - goal).norm();
         double carry = 0;
-        for (int tag : tags) carry += (belief_.pieces().at(tag).pose.translation() - pose.translation()).norm();
-        const double score = to_goal + 0.25 * carry + (ur.kind == Resolution::Kind::kReconfigure ? 0.5 : 0) +
+        for (int tag : tags)
+          carry += (belief_.pieces().at(tag).pose.translation() - pose.translation()).norm();
+        const double score = to_goal + 0.25 * carry +
+                             (ur.kind == Resolution::Kind::kReconfigure ? 0.5 : 0) +
                              0.01 * static_cast<double>(d.pieces.size()) - 0.1 * f.score;
         if (!best || score < best->score) best = Plan{&d, static_cast<int>(fi), pose, tags, score};
       }
@@ -412,8 +427,9 @@ class Executor {
             "applies",
             s.robot_region, s.goal_region, fmt::join(names, ", "));
       } else {
-        *why = reasons.empty() ? "no structure of the library fits the features found"
-                               : fmt::format("no structure can be built: {}", fmt::join(reasons, "; "));
+        *why = reasons.empty()
+                   ? "no structure of the library fits the features found"
+                   : fmt::format("no structure can be built: {}", fmt::join(reasons, "; "));
       }
     }
     return best;
@@ -509,9 +525,11 @@ class Executor {
           stance = Pose2(s, std::atan2(d.y(), d.x()));
         }
       }
-      if (!stance) End(Outcome::kFailed, fmt::format("no room to reach piece {}", tag), "navigation");
+      if (!stance)
+        End(Outcome::kFailed, fmt::format("no room to reach piece {}", tag), "navigation");
       if (DriveTo(stance->translation(), 0.02, stance->yaw(), action, tag) != Reach::kArrived) {
-        if (!Recover("replan", fmt::format("could not reach piece {}", tag)) || attempt >= options_.max_retries)
+        if (!Recover("replan", fmt::format("could not reach piece {}", tag)) ||
+            attempt >= options_.max_retries)
           End(Outcome::kFailed, fmt::format("could not reach piece {}", tag), "navigation");
         continue;
       }
@@ -521,13 +539,22 @@ class Executor {
       if (st.succeeded()) {
         belief_.mutable_pieces()[tag].carried = true;
         ClearUnder(tag);
-        EmitEvent({robot_.Now(), "piece", fmt::format("picked up {} {}", PieceKindName(p.kind), tag),
-                   std::to_string(tag), "picked_up", "", -1, -1, -1, {tag}});
+        EmitEvent({robot_.Now(),
+                   "piece",
+                   fmt::format("picked up {} {}", PieceKindName(p.kind), tag),
+                   std::to_string(tag),
+                   "picked_up",
+                   "",
+                   -1,
+                   -1,
+                   -1,
+                   {tag}});
         return;
       }
       if (!Recover("retry_pickup", st.message) || attempt >= options_.max_retries) {
         End(Outcome::kFailed, fmt::format("pick-up of piece {} failed: {}", tag, st.message),
-            st.failure == FailureReason::kNothingInReach ? "perception" : CategoryOfFailure(st.failure));
+            st.failure == FailureReason::kNothingInReach ? "perception"
+                                                         : CategoryOfFailure(st.failure));
       }
       Observe();
     }
@@ -550,7 +577,8 @@ class Executor {
     for (int dy = -rf; dy <= rf; ++dy) {
       for (int dx = -rf; dx <= rf; ++dx) {
         const map::Index i(c.x() + dx, c.y() + dy);
-        if (m.IsInside(i) && dx * dx + dy * dy <= rf * rf && felt_[m.LinearIndex(i.x(), i.y())] == 2)
+        if (m.IsInside(i) && dx * dx + dy * dy <= rf * rf &&
+            felt_[m.LinearIndex(i.x(), i.y())] == 2)
           felt_[m.LinearIndex(i.x(), i.y())] = 0;
       }
     }
@@ -569,16 +597,18 @@ class Executor {
     for (int attempt = 0;; ++attempt) {
       // the arm reaches 0.035-0.445 m ahead: a stance up to 6 cm off still places the piece
       Reach reach = DriveTo(stance.translation(), 0.02, stance.yaw(), action);
-      if (reach == Reach::kNoPath) reach = DriveTo(stance.translation(), 0.06, stance.yaw(), action);
+      if (reach == Reach::kNoPath)
+        reach = DriveTo(stance.translation(), 0.06, stance.yaw(), action);
       if (reach != Reach::kArrived) {
         const map::ElevationMap m = WorkingMap();
         const NavGrid g = Grid(m);
         const auto i = m.IndexAt(stance.translation());
-        const char* cls = !i ? "outside the map"
+        const char* cls = !i                                          ? "outside the map"
                           : g.At(i->x(), i->y()) == NavCell::kBlocked ? "blocked"
-                          : g.At(i->x(), i->y()) == NavCell::kUnknown ? "unknown" : "free";
-        const std::string why = fmt::format("could not reach the placing stance {} (its cell is {})",
-                                            stance.ToString(), cls);
+                          : g.At(i->x(), i->y()) == NavCell::kUnknown ? "unknown"
+                                                                      : "free";
+        const std::string why = fmt::format(
+            "could not reach the placing stance {} (its cell is {})", stance.ToString(), cls);
         if (!Recover("replan", why) || attempt >= options_.max_retries)
           End(Outcome::kFailed, why, "navigation");
         continue;
@@ -589,7 +619,8 @@ class Executor {
       const BehaviourStatus st = Execute(cmd, b.name, action);
       if (st.succeeded()) break;
       if (!Recover("retry_place", st.message) || attempt >= options_.max_retries) {
-        End(Outcome::kFailed, fmt::format("placing failed: {}", st.message), CategoryOfFailure(st.failure));
+        End(Outcome::kFailed, fmt::format("placing failed: {}", st.message),
+            CategoryOfFailure(st.failure));
       }
       Observe();
     }
@@ -603,11 +634,19 @@ class Executor {
     }
     const double err = (it->second.pose.translation() - target.translation()).norm();
     double yerr = std::abs(AngleDifference(it->second.pose.yaw(), target.yaw()));
-    if (it->second.kind == PieceKind::kBlock) yerr = std::abs(std::remainder(it->second.pose.yaw() - target.yaw(), kPi / 2));
-    EmitEvent({robot_.Now(), "piece",
+    if (it->second.kind == PieceKind::kBlock)
+      yerr = std::abs(std::remainder(it->second.pose.yaw() - target.yaw(), kPi / 2));
+    EmitEvent({robot_.Now(),
+               "piece",
                fmt::format("placed {} at {} (error {:.3f} m, {:.1f} deg)", ref_tag,
                            it->second.pose.ToString(), err, yerr * 180 / kPi),
-               std::to_string(ref_tag), "placed", "", -1, -1, -1, {ref_tag}});
+               std::to_string(ref_tag),
+               "placed",
+               "",
+               -1,
+               -1,
+               -1,
+               {ref_tag}});
     return err <= kPlaceTol_m && yerr <= kPlaceTolRad;
   }
 
@@ -625,11 +664,19 @@ class Executor {
     std::vector<std::string> names;
     for (std::size_t k = 0; k < d.pieces.size(); ++k)
       names.push_back(fmt::format("{} {}", PieceKindName(d.pieces[k].kind), plan.tags[k]));
-    MissionEvent decision{robot_.Now(), "structure_decision",
-         fmt::format("build {} from {} across {} at {} (score {:.2f}; goal {:.2f} m from it)", d.name,
-                     fmt::join(names, ", "), built.feature, plan.pose.ToString(), plan.score,
-                     (plan.pose.translation() - goal).norm()),
-         d.name, "decided", built.feature, -1, snap, plan.feature, plan.tags};
+    MissionEvent decision{
+        robot_.Now(),
+        "structure_decision",
+        fmt::format("build {} from {} across {} at {} (score {:.2f}; goal {:.2f} m from it)",
+                    d.name, fmt::join(names, ", "), built.feature, plan.pose.ToString(), plan.score,
+                    (plan.pose.translation() - goal).norm()),
+        d.name,
+        "decided",
+        built.feature,
+        -1,
+        snap,
+        plan.feature,
+        plan.tags};
     EmitEvent(decision);
     result_.structures.push_back(built);
     const std::size_t si = result_.structures.size() - 1;
@@ -652,19 +699,32 @@ class Executor {
       });
       for (std::size_t k : order) {
         const int tag = plan.tags[k];
-        const Pose2 target = site * Pose2(d.pieces[k].pose.x() + 0.003 * d.pieces[k].pose.x() / 0.08,
-                                          d.pieces[k].pose.y(), d.pieces[k].pose.yaw());
+        const Pose2 target =
+            site * Pose2(d.pieces[k].pose.x() + 0.003 * d.pieces[k].pose.x() / 0.08,
+                         d.pieces[k].pose.y(), d.pieces[k].pose.yaw());
         const Pose2 stance = site * Pose2(d.pieces[k].pose.x() - kStance_m, 0, 0);
         for (int attempt = 0;; ++attempt) {
           PickUp(tag, "pickUp" + std::string(PieceKindName(d.pieces[k].kind)));
-          if (PlaceAt(tag, target, stance, "place" + std::string(PieceKindName(d.pieces[k].kind)), {tag})) break;
-          if (!Recover("retry_place", fmt::format("piece {} landed off its target; pick it up again", tag)) ||
+          if (PlaceAt(tag, target, stance, "place" + std::string(PieceKindName(d.pieces[k].kind)),
+                      {tag}))
+            break;
+          if (!Recover("retry_place",
+                       fmt::format("piece {} landed off its target; pick it up again", tag)) ||
               attempt >= options_.max_retries) {
-            End(Outcome::kFailed, fmt::format("piece {} could not be placed within tolerance", tag), "hardware");
+            End(Outcome::kFailed, fmt::format("piece {} could not be placed within tolerance", tag),
+                "hardware");
           }
         }
-        EmitEvent({robot_.Now(), "piece", fmt::format("attached piece {} to the {}", tag, d.name),
-                   std::to_string(tag), "attached", "", -1, -1, -1, {tag}});
+        EmitEvent({robot_.Now(),
+                   "piece",
+                   fmt::format("attached piece {} to the {}", tag, d.name),
+                   std::to_string(tag),
+                   "attached",
+                   "",
+                   -1,
+                   -1,
+                   -1,
+                   {tag}});
       }
       Emit("structure", fmt::format("{} assembled", d.name), d.name, "assembled");
     }
@@ -694,22 +754,27 @@ class Executor {
       const Pose2 target = plan.pose * ref_in_structure;
       const Pose2 stance = plan.pose * Pose2(x_min - kStance_m - (single ? 0.0 : 0.0), 0, 0);
       if (PlaceAt(ref_tag, target, stance, "placeStructure", plan.tags)) break;
-      if (!Recover("retry_place", fmt::format("{} landed off the feature; pick it up again", d.name)) ||
+      if (!Recover("retry_place",
+                   fmt::format("{} landed off the feature; pick it up again", d.name)) ||
           attempt >= options_.max_retries) {
-        End(Outcome::kFailed, fmt::format("{} could not be placed on the feature", d.name), "hardware");
+        End(Outcome::kFailed, fmt::format("{} could not be placed on the feature", d.name),
+            "hardware");
       }
     }
     for (int tag : plan.tags) belief_.mutable_pieces()[tag].used = true;
     result_.structures[si].t_placed_s = robot_.Now();
     result_.structures[si].z_m = robot_.EstimatedPose().z_m;
-    Emit("structure", fmt::format("{} placed at {}", d.name, plan.pose.ToString()), d.name, "placed");
+    Emit("structure", fmt::format("{} placed at {}", d.name, plan.pose.ToString()), d.name,
+         "placed");
     // the two regions the feature links are now connected: use the structure
     const std::string env = d.kind == "bridge" ? "bridge" : "ramp";
-    const Behaviour& b = Ensure(d.use_action, env, d.kind == "bridge" ? d.length_m : 0.7854, d.use_action);
+    const Behaviour& b =
+        Ensure(d.use_action, env, d.kind == "bridge" ? d.length_m : 0.7854, d.use_action);
     const Pose2 start = plan.pose * Pose2(x_min - 0.04 - 0.20, 0, 0);
     for (int attempt = 0;; ++attempt) {
       if (DriveTo(start.translation(), 0.02, start.yaw(), d.use_action) != Reach::kArrived) {
-        if (!Recover("replan", "could not reach the structure's foot") || attempt >= options_.max_retries)
+        if (!Recover("replan", "could not reach the structure's foot") ||
+            attempt >= options_.max_retries)
           End(Outcome::kFailed, "could not reach the structure's foot", "navigation");
         continue;
       }
@@ -728,8 +793,8 @@ class Executor {
       Observe();
     }
     result_.structures[si].used = true;
-    Emit("structure", fmt::format("{} {}", d.kind == "bridge" ? "crossed" : "climbed", d.name), d.name,
-         d.kind == "bridge" ? "crossed" : "climbed");
+    Emit("structure", fmt::format("{} {}", d.kind == "bridge" ? "crossed" : "climbed", d.name),
+         d.name, d.kind == "bridge" ? "crossed" : "climbed");
     Observe();
   }
 
@@ -740,7 +805,8 @@ class Executor {
         return belief_.Label(g.color).has_value();
       case TaskGoal::Kind::kVisit: {
         const auto l = belief_.Label(g.color);
-        return l && (robot_.EstimatedPose().pose.translation() - l->position.head<2>()).norm() <= kAtGoal_m;
+        return l && (robot_.EstimatedPose().pose.translation() - l->position.head<2>()).norm() <=
+                        kAtGoal_m;
       }
       default:
         return done_.count(g.done) > 0;
@@ -754,17 +820,20 @@ class Executor {
       // explore: drive half a metre where the map is least known, then look around
       const Pose2 p = robot_.EstimatedPose().pose;
       const Position2 target = p * Position2(0.5 * std::cos(k * 2.1), 0.5 * std::sin(k * 2.1));
-      Emit("note", fmt::format("exploring towards {:.2f}, {:.2f}", target.x(), target.y()), "explore");
+      Emit("note", fmt::format("exploring towards {:.2f}, {:.2f}", target.x(), target.y()),
+           "explore");
       DriveTo(target, 0.1, std::nullopt, "explore");
       LookAround(12);
     }
     if (!belief_.Label(g.color)) {
-      End(Outcome::kFailed, fmt::format("the {} {} was never seen", g.color, g.zone ? "zone" : "label"),
+      End(Outcome::kFailed,
+          fmt::format("the {} {} was never seen", g.color, g.zone ? "zone" : "label"),
           "perception");
     }
     const auto l = belief_.Label(g.color);
-    Emit("perception", fmt::format("{} {} seen at {:.2f}, {:.2f}, {:.2f}", g.color, g.zone ? "zone" : "label",
-                                   l->position.x(), l->position.y(), l->position.z()),
+    Emit("perception",
+         fmt::format("{} {} seen at {:.2f}, {:.2f}, {:.2f}", g.color, g.zone ? "zone" : "label",
+                     l->position.x(), l->position.y(), l->position.z()),
          "detected");
   }
 
@@ -779,7 +848,8 @@ class Executor {
       if (r == Reach::kStopped) ++stops;
       // the way is not driveable: is there a feature a structure could augment?
       LookAround(8);
-      const int snap = Characterize(fmt::format("t = {:.0f} s: the way to the goal is blocked", robot_.Now()), goal);
+      const int snap = Characterize(
+          fmt::format("t = {:.0f} s: the way to the goal is blocked", robot_.Now()), goal);
       std::string why;
       std::optional<Plan> plan = Choose(snap, goal, &why);
       if (plan) {
@@ -792,7 +862,8 @@ class Executor {
         End(Outcome::kCannotComplete, fmt::format("the goal cannot be reached: {}", why));
       }
     }
-    End(Outcome::kCannotComplete, "the goal cannot be reached: no driveable way and no structure helps");
+    End(Outcome::kCannotComplete,
+        "the goal cannot be reached: no driveable way and no structure helps");
   }
 
   RobotInterface& robot_;
@@ -812,9 +883,11 @@ void Executor::Run() {
   result_.controller = SynthesizeTask(task);
   const TaskController& c = result_.controller;
   if (!c.realizable) {
-    End(Outcome::kCannotComplete, "the task cannot be synthesized (unrealizable): " + c.explanation);
+    End(Outcome::kCannotComplete,
+        "the task cannot be synthesized (unrealizable): " + c.explanation);
   }
-  Emit("controller", fmt::format("synthesized the task controller: {} states", c.strategy->states.size()));
+  Emit("controller",
+       fmt::format("synthesized the task controller: {} states", c.strategy->states.size()));
   synth::StrategyStepper stepper(c.spec, *c.strategy);
   auto inputs = [&] {
     synth::Assignment a;
@@ -829,7 +902,8 @@ void Executor::Run() {
   if (!out) End(Outcome::kFailed, "the controller has no initial state for the sensed start");
   for (int step = 0; step < 100; ++step) {
     result_.controller_states.emplace_back(robot_.Now(), stepper.current());
-    Emit("controller", fmt::format("controller state {}", stepper.current()), "", "", "", stepper.current());
+    Emit("controller", fmt::format("controller state {}", stepper.current()), "", "", "",
+         stepper.current());
     const TaskGoal* active = nullptr;
     for (const TaskGoal& g : task.goals) {
       if (out->count(g.action) && out->at(g.action)) active = &g;
@@ -837,7 +911,8 @@ void Executor::Run() {
     if (!active) {
       if (Sensed(task.goals.back())) return;
     } else {
-      Emit("action", fmt::format("action {} ({})", active->action, active->text), active->action, "started");
+      Emit("action", fmt::format("action {} ({})", active->action, active->text), active->action,
+           "started");
       switch (active->kind) {
         case TaskGoal::Kind::kFind:
           Find(*active);
@@ -857,13 +932,15 @@ void Executor::Run() {
       // the environment did something the controller did not assume: sense again after looking
       LookAround(8);
       next = stepper.Step(inputs());
-      if (!next) End(Outcome::kFailed, "the sensed propositions violate the task's assumptions", "perception");
+      if (!next)
+        End(Outcome::kFailed, "the sensed propositions violate the task's assumptions",
+            "perception");
     }
     out = next;
     if (Sensed(task.goals.back())) {
       result_.controller_states.emplace_back(robot_.Now(), stepper.current());
-      Emit("controller", fmt::format("controller state {}: task done", stepper.current()), "", "", "",
-           stepper.current());
+      Emit("controller", fmt::format("controller state {}: task done", stepper.current()), "", "",
+           "", stepper.current());
       return;
     }
   }
@@ -888,9 +965,16 @@ MissionResult RunMission(RobotInterface& robot, SensorInterface& sensors, const 
   }
   result.t_s = robot.Now();
   result.final_map = ex.belief().map();
-  MissionEvent v{robot.Now(), "verdict",
+  MissionEvent v{robot.Now(),
+                 "verdict",
                  fmt::format("verdict: {} — {}", OutcomeName(result.outcome), result.reason),
-                 OutcomeName(result.outcome), "", result.failure_category, -1, -1, -1, {}};
+                 OutcomeName(result.outcome),
+                 "",
+                 result.failure_category,
+                 -1,
+                 -1,
+                 -1,
+                 {}};
   if (options.on_event) options.on_event(v);
   result.events.push_back(v);
   return result;

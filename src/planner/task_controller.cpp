@@ -60,7 +60,10 @@ Task ParseTask(const std::string& text, const std::string& source) {
                                  : TaskGoal::Kind::kInspectDrawer;
       g.drawer = k;
       g.action = fmt::format("{}_drawer{}", w[0], k);
-      g.done = fmt::format("{}_drawer{}", w[0] == "open" ? "opened" : w[0] == "climb" ? "on" : "inspected",
+      g.done = fmt::format("{}_drawer{}",
+                           w[0] == "open"    ? "opened"
+                           : w[0] == "climb" ? "on"
+                                             : "inspected",
                            k);
     } else if (w[0] == "always" && w.size() == 3 && w[1] == "not") {
       task.forbidden.push_back(w[2]);
@@ -100,14 +103,17 @@ synth::Specification TaskSpecification(const Task& task) {
   using synth::Section;
   synth::Specification spec;
   std::vector<int> done, act;
-  for (const TaskGoal& g : task.goals) done.push_back(spec.AddBoolean(g.done, Player::kEnvironment));
+  for (const TaskGoal& g : task.goals)
+    done.push_back(spec.AddBoolean(g.done, Player::kEnvironment));
   for (const TaskGoal& g : task.goals) act.push_back(spec.AddBoolean(g.action, Player::kSystem));
   const std::size_t n = task.goals.size();
   for (std::size_t i = 0; i < n; ++i) {
     const Formula d = Formula::Var(done[i]), dn = Formula::Var(done[i], true);
-    spec.Add(Section::kEnvInit, Formula::Not(d), {}, fmt::format("Env starts with not {}", task.goals[i].done));
+    spec.Add(Section::kEnvInit, Formula::Not(d), {},
+             fmt::format("Env starts with not {}", task.goals[i].done));
     // once done, a goal stays done; goals are done in order
-    spec.Add(Section::kEnvTrans, Formula::Implies(d, dn), {}, fmt::format("{} stays true", task.goals[i].done));
+    spec.Add(Section::kEnvTrans, Formula::Implies(d, dn), {},
+             fmt::format("{} stays true", task.goals[i].done));
     if (i > 0) {
       spec.Add(Section::kEnvTrans, Formula::Implies(dn, Formula::Var(done[i - 1], true)), {},
                fmt::format("{} only after {}", task.goals[i].done, task.goals[i - 1].done));
@@ -115,13 +121,16 @@ synth::Specification TaskSpecification(const Task& task) {
     // a goal completes only while its action is on (the robot's doing, not luck)
     spec.Add(Section::kEnvTrans,
              Formula::Implies(Formula::And(Formula::Not(d), dn), Formula::Var(act[i])), {},
-             fmt::format("{} becomes true only while doing {}", task.goals[i].done, task.goals[i].action));
+             fmt::format("{} becomes true only while doing {}", task.goals[i].done,
+                         task.goals[i].action));
     // the action is on exactly while its goal is the first not yet done
     Formula first = Formula::Not(dn);
     if (i > 0) first = Formula::And(Formula::Var(done[i - 1], true), first);
-    spec.Add(Section::kSysTrans, Formula::Iff(Formula::Var(act[i], true), first), {},
-             fmt::format("do {} if and only if {} is next", task.goals[i].action, task.goals[i].done));
-    spec.Add(Section::kSysInit, Formula::Iff(Formula::Var(act[i]), i == 0 ? Formula::True() : Formula::False()));
+    spec.Add(
+        Section::kSysTrans, Formula::Iff(Formula::Var(act[i], true), first), {},
+        fmt::format("do {} if and only if {} is next", task.goals[i].action, task.goals[i].done));
+    spec.Add(Section::kSysInit,
+             Formula::Iff(Formula::Var(act[i]), i == 0 ? Formula::True() : Formula::False()));
     // an action held on eventually completes (the environment's fairness)
     spec.Add(Section::kEnvLiveness, Formula::Or(Formula::Not(Formula::Var(act[i])), d), {},
              fmt::format("{} eventually completes", task.goals[i].action));
@@ -131,7 +140,8 @@ synth::Specification TaskSpecification(const Task& task) {
       if (task.goals[i].action != f) continue;
       spec.Add(Section::kSysTrans, Formula::Not(Formula::Var(act[i], true)), {},
                fmt::format("always not {}", f));
-      spec.Add(Section::kSysInit, Formula::Not(Formula::Var(act[i])), {}, fmt::format("always not {}", f));
+      spec.Add(Section::kSysInit, Formula::Not(Formula::Var(act[i])), {},
+               fmt::format("always not {}", f));
     }
   }
   spec.Add(Section::kSysLiveness, Formula::Var(done[n - 1]), {},

@@ -42,11 +42,11 @@ std::vector<nlohmann::json> Events(const nlohmann::json& log, const std::string&
 }
 
 bool SchemaValid(const std::filesystem::path& log) {
-  const std::string cmd = "python3 -c \"import json,jsonschema,sys; "
-                          "jsonschema.validate(json.load(open(sys.argv[1])), "
-                          "json.load(open(sys.argv[2])))\" '" +
-                          log.string() + "' '" +
-                          (testing::SourceDir() / "docs/mission-log.schema.json").string() + "'";
+  const std::string cmd =
+      "python3 -c \"import json,jsonschema,sys; "
+      "jsonschema.validate(json.load(open(sys.argv[1])), "
+      "json.load(open(sys.argv[2])))\" '" +
+      log.string() + "' '" + (testing::SourceDir() / "docs/mission-log.schema.json").string() + "'";
   return std::system(cmd.c_str()) == 0;
 }
 
@@ -77,12 +77,14 @@ TEST(Experiment2, BuildsTheBridgeFromTheThreePiecesCrossesAndReachesTheGoal) {
   // reconfigurations: to pick up and place, then back to cross
   std::vector<std::string> reconf;
   for (const auto& e : Events(dut.log, "reconfiguration"))
-    if (e["status"] == "completed") reconf.push_back(std::string(e["from"]) + "->" + std::string(e["to"]));
+    if (e["status"] == "completed")
+      reconf.push_back(std::string(e["from"]) + "->" + std::string(e["to"]));
   EXPECT_EQ(reconf, (std::vector<std::string>{"Car->Arm", "Arm->Car"}));
   // phases in order
   std::vector<std::string> phases;
   for (const auto& e : Events(dut.log, "structure")) phases.push_back(e["phase"]);
-  EXPECT_EQ(phases, (std::vector<std::string>{"assembly_started", "assembled", "placed", "crossed"}));
+  EXPECT_EQ(phases,
+            (std::vector<std::string>{"assembly_started", "assembled", "placed", "crossed"}));
   EXPECT_TRUE(std::filesystem::exists(dut.dir / "moments.png"));
   EXPECT_TRUE(std::filesystem::exists(dut.dir / "characterized-0.png"));
   EXPECT_TRUE(SchemaValid(dut.dir / "mission.json"));

@@ -1,6 +1,6 @@
-#include <gtest/gtest.h>
-
 #include "rampart/planner/design.hpp"
+
+#include <gtest/gtest.h>
 
 namespace rampart::planner {
 namespace {

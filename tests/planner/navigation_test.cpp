@@ -1,8 +1,8 @@
+#include "rampart/planner/navigation.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
-
-#include "rampart/planner/navigation.hpp"
 
 namespace rampart::planner {
 namespace {

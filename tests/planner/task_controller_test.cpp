@@ -1,7 +1,8 @@
+#include "rampart/planner/task_controller.hpp"
+
 #include <gtest/gtest.h>
 
 #include "rampart/common/error.hpp"
-#include "rampart/planner/task_controller.hpp"
 #include "rampart/synth/strategy.hpp"
 
 namespace rampart::planner {

@@ -5,8 +5,8 @@
  * seen and where, and the regions and features of its latest characterization (§III-A).
  *
  * Everything here comes from sensor frames and the robot's pose estimate, never from a world's
- * ground truth. The only prior knowledge is what a robot owner knows of the hardware: which AprilTag
- * id is on which kind of piece (block or wedge).
+ * ground truth. The only prior knowledge is what a robot owner knows of the hardware: which
+ * AprilTag id is on which kind of piece (block or wedge).
  */
 #pragma once
 
@@ -34,12 +34,12 @@ const char* PieceKindName(PieceKind kind);
 struct SeenPiece {
   int tag_id = -1;
   PieceKind kind = PieceKind::kBlock;
-  Pose2 pose;              ///< centre of the piece, +x along which a wedge rises (world, estimate)
-  double z_top_m = 0.0;    ///< height of the tag (top of a block, middle of a wedge's incline)
-  double seen_s = 0.0;     ///< when last seen
-  int sightings = 0;       ///< detections fused
-  bool carried = false;    ///< the robot holds it
-  bool used = false;       ///< part of a placed structure
+  Pose2 pose;            ///< centre of the piece, +x along which a wedge rises (world, estimate)
+  double z_top_m = 0.0;  ///< height of the tag (top of a block, middle of a wedge's incline)
+  double seen_s = 0.0;   ///< when last seen
+  int sightings = 0;     ///< detections fused
+  bool carried = false;  ///< the robot holds it
+  bool used = false;     ///< part of a placed structure
 };
 
 /** A coloured label the robot has seen (the pink drawer label, the pink goal zone). */
@@ -67,7 +67,8 @@ struct BeliefOptions {
  */
 class Belief {
  public:
-  Belief(const Pose2& start, const std::map<int, PieceKind>& known_tags, BeliefOptions options = {});
+  Belief(const Pose2& start, const std::map<int, PieceKind>& known_tags,
+         BeliefOptions options = {});
 
   /** Captures and fuses a front and a down frame at the robot's current estimate. */
   void Observe(SensorInterface& sensors, const PoseEstimate& estimate);

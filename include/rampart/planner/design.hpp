@@ -44,18 +44,18 @@ struct Reconfiguration {
 /** One piece of a structure, in the structure's frame (x along the feature's first→second end). */
 struct StructurePiece {
   PieceKind kind = PieceKind::kBlock;
-  Pose2 pose;  ///< centre; a wedge rises along its +x
+  Pose2 pose;     ///< centre; a wedge rises along its +x
   int level = 0;  ///< 0 on the ground, 1 on a block
 };
 
 /** A structure the robot can build (paper: s_n = {F_n, A_n}). */
 struct StructureDesign {
-  std::string name;          ///< e.g. "bridge-240"
-  std::string kind;          ///< "bridge" or "ramp"
-  std::string feature_kind;  ///< the template kind it augments: "gap" or "ledge"
+  std::string name;                       ///< e.g. "bridge-240"
+  std::string kind;                       ///< "bridge" or "ramp"
+  std::string feature_kind;               ///< the template kind it augments: "gap" or "ledge"
   double min_size_m = 0, max_size_m = 0;  ///< gap widths or ledge heights it serves
-  double length_m = 0;       ///< along x
-  std::vector<StructurePiece> pieces;  ///< in placement order
+  double length_m = 0;                    ///< along x
+  std::vector<StructurePiece> pieces;     ///< in placement order
   /** The configuration-level action to use the structure: "crossBridge" or "climbRamp". */
   std::string use_action;
   int Count(PieceKind k) const;

@@ -101,7 +101,8 @@ struct MissionSetup {
 struct MissionResult {
   Outcome outcome = Outcome::kFailed;
   std::string reason;
-  /** For a failed run: what failed as the robot saw it (perception, navigation, hardware, setup). */
+  /** For a failed run: what failed as the robot saw it (perception, navigation, hardware, setup).
+   */
   std::string failure_category;
   double t_s = 0;
   TaskController controller;
