@@ -44,7 +44,9 @@ void YamlFile::RejectUnknownKeys(const YAML::Node& node,
                                  const std::vector<std::string>& allowed) const {
   if (!node.IsMap()) return;
   for (const auto& kv : node) {
-    const std::string key = kv.first.as<std::string>();
+    // a key may itself be a map or a list in YAML ({a: 1}: x); ours are plain names
+    if (!kv.first.IsScalar()) RAMPART_THROW(Where(kv.first), "a field name must be a plain word");
+    const std::string key = kv.first.Scalar();
     if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
       std::string list;
       for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;

@@ -49,5 +49,12 @@ TEST(YamlFile, RejectsUnknownKeysListingTheKnownOnes) {
             "m.yaml:2:1: unknown field 'resolutoin' (expected one of: image, resolution)");
 }
 
+TEST(YamlFile, RejectsAKeyThatIsNotAPlainWord) {
+  // found by fuzzing the library reader: a map used as a key used to escape as a YAML::Exception
+  const YamlFile dut = YamlFile::Parse("? {a: 1}\n: 2\nimage: x\n", "m.yaml");
+  EXPECT_EQ(ErrorOf([&] { dut.RejectUnknownKeys(dut.root(), {"image"}); }),
+            "m.yaml:1:3: a field name must be a plain word");
+}
+
 }  // namespace
 }  // namespace rampart
