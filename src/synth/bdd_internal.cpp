@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <cstdlib>
 #include <set>
 
 #include "rampart/common/error.hpp"
@@ -30,6 +31,8 @@ void OnBuddyError(int code) {
 }  // namespace
 
 BddManager::BddManager(int num_vars, int initial_nodes, int cache_size) : lock_(BuddyMutex()) {
+  if (const char* e = std::getenv("RAMPART_BDD_NODES")) initial_nodes = std::atoi(e);
+  if (const char* e = std::getenv("RAMPART_BDD_CACHE")) cache_size = std::atoi(e);
   bdd_init(initial_nodes, cache_size);
   bdd_error_hook(OnBuddyError);
   bdd_gbc_hook(SilentGbc);
@@ -37,7 +40,8 @@ BddManager::BddManager(int num_vars, int initial_nodes, int cache_size) : lock_(
   bdd_reorder_verbose(0);
   bdd_setmaxincrease(1 << 22);
   bdd_setminfreenodes(30);
-  bdd_setcacheratio(8);
+  bdd_setcacheratio(std::getenv("RAMPART_BDD_RATIO") ? std::atoi(std::getenv("RAMPART_BDD_RATIO"))
+                                                     : 8);
   bdd_setvarnum(num_vars < 2 ? 2 : num_vars);
 }
 
@@ -87,6 +91,7 @@ SymbolicGame::SymbolicGame(const Specification& spec, bool reordering)
     first_bit_.push_back(k);
     k += v.NumBits();
   }
+  encoder_ = std::make_unique<FormulaEncoder>(spec, first_bit_);
   to_next_ = bdd_newpair();
   to_cur_ = bdd_newpair();
   cur_in = cur_out = next_in = next_out = bddtrue;
@@ -107,13 +112,39 @@ SymbolicGame::SymbolicGame(const Specification& spec, bool reordering)
 }
 
 SymbolicGame::~SymbolicGame() {
-  memo_.clear();
-  int_memo_.clear();
+  encoder_.reset();
   bdd_freepair(to_next_);
   bdd_freepair(to_cur_);
 }
 
-bdd SymbolicGame::Encode(const Formula& f) {
+FormulaEncoder::FormulaEncoder(const Specification& spec, std::vector<int> first_bit)
+    : spec_(spec), first_bit_(std::move(first_bit)) {}
+
+bdd SymbolicGame::Encode(const Formula& f) { return encoder_->Encode(f); }
+
+FormulaEncoder SymbolicGame::EncoderFor(const Specification& other) const {
+  std::unordered_map<std::string, int> index;
+  for (std::size_t b = 0; b < bits_.size(); ++b) index[bits_[b].name] = static_cast<int>(b);
+  std::vector<int> first;
+  for (const Variable& v : other.variables()) {
+    const auto names = v.BitNames();
+    int f = -1;
+    for (std::size_t k = 0; k < names.size(); ++k) {
+      const auto it = index.find(names[k]);
+      RAMPART_THROW_IF(it == index.end(), v.where,
+                       "encoding bit '{}' of '{}' is not in the other specification", names[k],
+                       v.name);
+      if (k == 0) f = it->second;
+      RAMPART_THROW_IF(it->second != f + static_cast<int>(k), v.where,
+                       "the encoding bits of '{}' are not consecutive in the other specification",
+                       v.name);
+    }
+    first.push_back(f < 0 ? 0 : f);
+  }
+  return FormulaEncoder(other, std::move(first));
+}
+
+bdd FormulaEncoder::Encode(const Formula& f) {
   const auto it = memo_.find(f.id());
   if (it != memo_.end()) return it->second;
   bdd r;
@@ -126,7 +157,7 @@ bdd SymbolicGame::Encode(const Formula& f) {
       break;
     case Formula::Kind::kVar: {
       const int b = first_bit_[static_cast<std::size_t>(f.var())];
-      r = bdd_ithvar(f.primed() ? Next(b) : Cur(b));
+      r = bdd_ithvar(f.primed() ? SymbolicGame::Next(b) : SymbolicGame::Cur(b));
       break;
     }
     case Formula::Kind::kNot:
@@ -176,7 +207,7 @@ bdd SymbolicGame::Encode(const Formula& f) {
   return r;
 }
 
-std::vector<bdd> SymbolicGame::EncodeInt(const IntExpr& e) {
+std::vector<bdd> FormulaEncoder::EncodeInt(const IntExpr& e) {
   const auto it = int_memo_.find(e.id());
   if (it != int_memo_.end()) return it->second;
   std::vector<bdd> r;
@@ -209,7 +240,8 @@ std::vector<bdd> SymbolicGame::EncodeInt(const IntExpr& e) {
       const Variable& v = spec_.variable(e.var());
       const int b0 = first_bit_[static_cast<std::size_t>(e.var())];
       for (int i = 0; i < v.NumBits(); ++i)
-        r.push_back(bdd_ithvar(e.primed() ? Next(b0 + i) : Cur(b0 + i)));
+        r.push_back(
+            bdd_ithvar(e.primed() ? SymbolicGame::Next(b0 + i) : SymbolicGame::Cur(b0 + i)));
       if (v.lo != 0) r = add(r, constant(v.lo));
       break;
     }
@@ -221,7 +253,7 @@ std::vector<bdd> SymbolicGame::EncodeInt(const IntExpr& e) {
   return r;
 }
 
-bdd SymbolicGame::RangeLimits(Player owner, bool next) {
+bdd FormulaEncoder::RangeLimits(Player owner, bool next) const {
   bdd all = bddtrue;
   for (std::size_t vi = 0; vi < spec_.variables().size(); ++vi) {
     const Variable& v = spec_.variables()[vi];
@@ -233,7 +265,7 @@ bdd SymbolicGame::RangeLimits(Player owner, bool next) {
     bdd lt = bddfalse;
     for (int i = 0; i < n; ++i) {
       const int b = first_bit_[vi] + i;
-      const bdd x = bdd_ithvar(next ? Next(b) : Cur(b));
+      const bdd x = bdd_ithvar(next ? SymbolicGame::Next(b) : SymbolicGame::Cur(b));
       lt = ((count >> i) & 1) ? ((!x) | lt) : ((!x) & lt);
     }
     all &= lt;

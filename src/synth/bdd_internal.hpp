@@ -22,7 +22,7 @@ namespace rampart::synth::internal {
 class BddManager {
  public:
   /** Initialises BuDDy with @p num_vars variables. Blocks while another manager is alive. */
-  explicit BddManager(int num_vars, int initial_nodes = 1 << 20, int cache_size = 1 << 18);
+  explicit BddManager(int num_vars, int initial_nodes = 1 << 22, int cache_size = 1 << 19);
   ~BddManager();
   BddManager(const BddManager&) = delete;
   BddManager& operator=(const BddManager&) = delete;
@@ -34,6 +34,26 @@ class BddManager {
 
  private:
   std::unique_lock<std::mutex> lock_;
+};
+
+/** Encodes the formulas of one specification onto a layout of encoding bits (BuDDy variables 2k,
+ * 2k+1 for bit k), memoising shared subformulas. */
+class FormulaEncoder {
+ public:
+  /** @p first_bit: per variable of @p spec, the layout index of its first encoding bit (its bits
+   * are consecutive). */
+  FormulaEncoder(const Specification& spec, std::vector<int> first_bit);
+  bdd Encode(const Formula& f);
+  /** The implicit range limits (offset < hi−lo+1) of the integer variables of @p owner, for current
+   * or next values. TRUE when every range is a power of two. */
+  bdd RangeLimits(Player owner, bool next) const;
+
+ private:
+  std::vector<bdd> EncodeInt(const IntExpr& e);
+  const Specification& spec_;
+  std::vector<int> first_bit_;
+  std::unordered_map<const void*, bdd> memo_;
+  std::unordered_map<const void*, std::vector<bdd>> int_memo_;
 };
 
 /**
@@ -64,7 +84,10 @@ class SymbolicGame {
   bdd Encode(const Formula& f);
   /** The implicit range limits of the integer variables of @p owner: for current (init) or next
    * (trans) values. TRUE when every range is a power of two. */
-  bdd RangeLimits(Player owner, bool next);
+  bdd RangeLimits(Player owner, bool next) { return encoder_->RangeLimits(owner, next); }
+  /** An encoder for another specification whose encoding bits carry the same names (e.g. a
+   * `.structuredslugs` and the `.slugsin` made of it). @throws InputError if a bit is missing. */
+  FormulaEncoder EncoderFor(const Specification& other) const;
 
   bdd ToNext(const bdd& cur) const { return bdd_replace(cur, to_next_); }
   bdd ToCur(const bdd& next) const { return bdd_replace(next, to_cur_); }
@@ -82,15 +105,12 @@ class SymbolicGame {
   void ReadCube(const bdd& cube, bool next, std::vector<bool>* values) const;
 
  private:
-  std::vector<bdd> EncodeInt(const IntExpr& e);
-
   const Specification& spec_;
   std::vector<EncodingBit> bits_;
   std::vector<int> first_bit_;  // per variable
   bddPair* to_next_ = nullptr;
   bddPair* to_cur_ = nullptr;
-  std::unordered_map<const void*, bdd> memo_;
-  std::unordered_map<const void*, std::vector<bdd>> int_memo_;
+  std::unique_ptr<FormulaEncoder> encoder_;
 };
 
 }  // namespace rampart::synth::internal

@@ -130,8 +130,10 @@ bool SectionAllowsPrimed(Section s, Player owner) {
     case Section::kSysInit:
       return false;
     case Section::kEnvTrans:
-    case Section::kEnvLiveness:
       return owner == Player::kEnvironment;
+    // slugs (a188d83) lets both liveness sections name every next value: a liveness condition is a
+    // set of transitions
+    case Section::kEnvLiveness:
     case Section::kSysTrans:
     case Section::kSysLiveness:
       return true;
@@ -206,8 +208,10 @@ void CheckName(const std::string& name, const SourceLocation& where) {
 int Specification::AddBoolean(const std::string& name, Player owner, SourceLocation where) {
   CheckName(name, where);
   if (auto prev = Find(name)) {
-    RAMPART_THROW(where, "variable '{}' is declared twice (first at {})", name,
-                  variables_[static_cast<std::size_t>(*prev)].where.ToString());
+    const SourceLocation& first = variables_[static_cast<std::size_t>(*prev)].where;
+    RAMPART_THROW_IF(first.source.empty() && first.line == 0, where,
+                     "variable '{}' is declared twice", name);
+    RAMPART_THROW(where, "variable '{}' is declared twice (first at {})", name, first.ToString());
   }
   Variable v;
   v.name = name;

@@ -10,8 +10,8 @@
  * with the initial conditions θ_e (ENV_INIT, over current inputs) and θ_s (SYS_INIT, over current
  * inputs and outputs), the safety conditions ρ_e (ENV_TRANS, over current variables and next
  * inputs) and ρ_s (SYS_TRANS, over current and next variables), and the liveness conditions A_i
- * (ENV_LIVENESS, current variables and next inputs) and G_j (SYS_LIVENESS, current and next
- * variables). An empty liveness section means a single □◇TRUE, as in slugs.
+ * (ENV_LIVENESS, current and next variables, as slugs allows) and G_j (SYS_LIVENESS, current and
+ * next variables). An empty liveness section means a single □◇TRUE, as in slugs.
  *
  * Variables are Boolean or bounded integers `x: lo...hi`. Integers are encoded as slugs encodes
  * them: ⌈log2(hi−lo+1)⌉ bits of the offset x−lo, least significant first, named `x@0.lo.hi`, `x@1`,
@@ -172,8 +172,8 @@ class Specification {
   int NumBits(Player p) const;
 
   /**
-   * Checks every formula against the section rules (ENV_INIT only current inputs; ENV_TRANS and
-   * ENV_LIVENESS no next outputs; SYS_INIT no next values) and the variable kinds (Booleans in
+   * Checks every formula against the section rules (ENV_INIT only current inputs; ENV_TRANS no next
+   * outputs; SYS_INIT no next values) and the variable kinds (Booleans in
    * Boolean positions, integers in integer positions, constants compared with a lone variable
    * inside its range).
    * @throws InputError at the offending formula's location naming the variable and the rule.

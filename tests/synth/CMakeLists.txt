@@ -1,0 +1,42 @@
+rampart_add_test(synth_tests
+  SOURCES parse_test.cpp synthesis_test.cpp conformance_test.cpp
+  DEPS rampart::synth nlohmann_json::nlohmann_json
+  LABELS synth)
+# the conformance test compares BDDs through the internal encoder
+target_include_directories(synth_tests SYSTEM PRIVATE ${RAMPART_BDD_INCLUDE_DIR})
+target_link_libraries(synth_tests PRIVATE ${RAMPART_BDD_LIBRARY})
+
+# rampart synth: the verdict is the first line, exit 0 for both verdicts, 2 for bad input, no partial output
+set(cli $<TARGET_FILE:rampart_cli>)
+set(specs ${PROJECT_SOURCE_DIR}/tests/data)
+set(out ${CMAKE_BINARY_DIR}/test-tmp/synth_cli)
+add_test(NAME synth_cli_realizable_writes_strategies
+  COMMAND sh -c "set -e; rm -rf '${out}'; mkdir -p '${out}'
+    '${cli}' synth '${specs}/synth/counter.structuredslugs' --strategy '${out}/s.aut' --check > '${out}/a.txt'
+    test \"$(head -1 '${out}/a.txt')\" = realizable
+    grep -q '^State 0 with rank 0 -> <target@0.0.4:0' '${out}/s.aut'
+    grep -q 'With successors : ' '${out}/s.aut'
+    '${cli}' synth '${specs}/synth/counter.structuredslugs' --strategy '${out}/s.json' --semantics robotics > /dev/null
+    python3 -c \"import json,sys; d=json.load(open('${out}/s.json')); sys.exit(0 if d['nodes'] else 1)\"
+    '${cli}' synth '${specs}/synth/counter.structuredslugs' --strategy '${out}/s.dot' > /dev/null
+    grep -q 'digraph strategy' '${out}/s.dot'")
+add_test(NAME synth_cli_unrealizable_explains
+  COMMAND sh -c "set -e; rm -rf '${out}u'; mkdir -p '${out}u'
+    '${cli}' synth '${specs}/synth/conflict.structuredslugs' --explain --counterstrategy '${out}u/c.json' > '${out}u/a.txt'
+    test \"$(head -1 '${out}u/a.txt')\" = unrealizable
+    grep -q 'req -> next(grant)' '${out}u/a.txt'
+    grep -q 'system_stuck' '${out}u/c.json'
+    '${cli}' synth '${specs}/slugs/specs/unrealizable1.slugsin' --json > '${out}u/j.txt'
+    test \"$(head -1 '${out}u/j.txt')\" = unrealizable
+    tail -1 '${out}u/j.txt' | python3 -c \"import json,sys; d=json.load(sys.stdin); sys.exit(0 if d['realizable'] is False else 1)\"")
+add_test(NAME synth_cli_bad_input_exits_2
+  COMMAND sh -c "rm -rf '${out}b'; mkdir -p '${out}b'; printf '[INPUT]\\nx: 0...3\\n[ENV_INIT]\\nx = 9\\n' > '${out}b/bad.structuredslugs'
+    '${cli}' synth '${out}b/bad.structuredslugs' --strategy '${out}b/s.json' 2> '${out}b/err.txt'; rc=$?
+    test $rc -eq 2 || exit 1
+    grep -q 'bad.structuredslugs:4:5: 9 is out of the range 0...3' '${out}b/err.txt' || exit 1
+    test ! -e '${out}b/s.json' || exit 1
+    '${cli}' synth '${out}b/missing.slugsin'; test $? -eq 2 || exit 1
+    '${cli}' synth '${specs}/synth/counter.structuredslugs' --strategy '${out}b/s.txt'; test $? -eq 2 || exit 1
+    test ! -e '${out}b/s.txt'")
+set_tests_properties(synth_cli_realizable_writes_strategies synth_cli_unrealizable_explains
+  synth_cli_bad_input_exits_2 PROPERTIES LABELS "synth;cli")
