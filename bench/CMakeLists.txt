@@ -16,6 +16,9 @@ target_include_directories(bench_characterize PRIVATE ${PROJECT_SOURCE_DIR}/test
 
 rampart_add_benchmark(sim SOURCES sim_bench.cpp DEPS rampart::sim rampart::perception)
 
+# GR(1) synthesis over the slugs suite, beside slugs' recorded times (docs/PERFORMANCE.md)
+rampart_add_benchmark(synth SOURCES synth_bench.cpp DEPS rampart::synth)
+
 # The planner's calibration / recovery benchmark (docs/RESULTS.md): whole missions in the simulator.
 rampart_add_benchmark(planner
   SOURCES planner_bench.cpp ${PROJECT_SOURCE_DIR}/apps/rampart/run_commands.cpp
