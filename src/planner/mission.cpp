@@ -518,7 +518,18 @@ class Executor {
         if (!idx || g.At(idx->x(), idx->y()) == NavCell::kBlocked) continue;
         double cost = 0;
         if (!PlanPath(g, here, s, 0.02, options_.navigation.unknown_cost, &cost)) continue;
-        cost += g.At(idx->x(), idx->y()) == NavCell::kUnknown ? 0.3 : 0.0;
+        // prefer standing where the map is known: an unknown stance may be off the table
+        int unknown = 0;
+        const int r = static_cast<int>(std::ceil(0.10 / m.resolution()));
+        for (int dy = -r; dy <= r; ++dy) {
+          for (int dx = -r; dx <= r; ++dx) {
+            const int x = idx->x() + dx, y = idx->y() + dy;
+            if (dx * dx + dy * dy > r * r) continue;
+            if (x < 0 || y < 0 || x >= g.size_x || y >= g.size_y || g.At(x, y) == NavCell::kUnknown)
+              ++unknown;
+          }
+        }
+        cost += 0.02 * unknown;
         if (cost < best) {
           best = cost;
           const Position2 d = p.pose.translation() - s;
