@@ -17,8 +17,8 @@ std::vector<TagObservation> ToRobotFrame(const std::vector<TagDetection>& detect
 }
 
 Pose2 TagLandmarks::Update(const Pose2& robot_estimate,
-                           const std::vector<TagObservation>& observations, double gain,
-                           int* corrections) {
+                           const std::vector<TagObservation>& observations, double gain_xy,
+                           double gain_yaw, int* corrections) {
   // re-observed tags: their stored world positions and where they are seen from the robot
   std::vector<Position2> world, body;
   double sc = 0, ss = 0;
@@ -70,7 +70,10 @@ Pose2 TagLandmarks::Update(const Pose2& robot_estimate,
     if (corrections) *corrections = 0;
     return robot_estimate;
   }
-  return Interpolate(robot_estimate, implied, gain);
+  const Position2 p = robot_estimate.translation() +
+                      gain_xy * (implied.translation() - robot_estimate.translation());
+  return Pose2(
+      p, robot_estimate.yaw() + gain_yaw * AngleDifference(implied.yaw(), robot_estimate.yaw()));
 }
 
 }  // namespace rampart::perception

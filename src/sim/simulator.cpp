@@ -897,12 +897,22 @@ void Simulator::Localise() {
                              return p >= 0 && world_.state().pieces[p].carried;
                            }),
             obs.end());
+  // a filter's gains: the estimate's variance against the measurement's (a tag's position to about
+  // 1 cm; the heading to about 1 degree from two tags' spread, 4 degrees from one tag's image),
+  // capped by the scenario's correction gain
+  int known = 0;
+  for (const auto& o : obs) known += landmarks_->Knows(o.id) ? 1 : 0;
+  const double cap = scenario_.sensors.odometry.correction_gain;
+  const double r_xy = 1e-4, r_yaw = std::pow(DegToRad(known >= 2 ? 1.0 : 4.0), 2);
+  const double p_xy = 0.5 * (est_cov_(0, 0) + est_cov_(1, 1)), p_yaw = est_cov_(2, 2);
+  const double g_xy = std::min(cap, p_xy / (p_xy + r_xy));
+  const double g_yaw = std::min(cap, p_yaw / (p_yaw + r_yaw));
   int n = 0;
-  const double gain = scenario_.sensors.odometry.correction_gain;
-  est_pose_ = landmarks_->Update(est_pose_, obs, gain, &n);
+  est_pose_ = landmarks_->Update(est_pose_, obs, g_xy, g_yaw, &n);
   if (n > 0) {
     ++corrections_;
-    est_cov_ *= (1.0 - gain) * (1.0 - gain);
+    est_cov_.topLeftCorner<2, 2>() *= (1.0 - g_xy);
+    est_cov_(2, 2) *= (1.0 - g_yaw);
   }
 }
 

@@ -54,7 +54,8 @@ inline ScriptResult RunExperimentTwo(Simulator& sim, perception::ElevationFusion
     ++r.frames;
   }
   run(planner::TurnInPlace{0.0});
-  // the downward camera finds a tag's piece: its estimated pose (visual servoing, as on SMORES-EP)
+  // the downward camera finds a tag's piece: its estimated pose (visual servoing, as on SMORES-EP);
+  // a wedge is approached from the side its incline (and tag) faces
   const auto find_tag = [&](int id) -> std::optional<Pose2> {
     ++r.frames;
     for (const auto& d : tags.Detect(sim.CaptureDown())) {
@@ -73,7 +74,7 @@ inline ScriptResult RunExperimentTwo(Simulator& sim, perception::ElevationFusion
   } steps[] = {
       {Pose2(-0.55, 0.28, 0), 1, Pose2(-0.50, 0.0, 0), -1, Pose2(-0.20, 0.0, 0)},
       {Pose2(-0.37, 0.28, 0), 3, Pose2(-0.42, 0.0, 0), 1, Pose2(0.08, 0.0, 0)},
-      {Pose2(-0.55, -0.28, 0), 2, Pose2(-0.34, 0.0, 0), 3, Pose2(0.08, 0.0, kPi)},
+      {Pose2(-0.05, -0.28, kPi), 2, Pose2(-0.34, 0.0, 0), 3, Pose2(0.08, 0.0, kPi)},
   };
   for (const auto& st : steps) {
     run(planner::DriveAlongPath{{st.approach.translation()}, st.approach.yaw()});

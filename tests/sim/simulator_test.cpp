@@ -325,5 +325,35 @@ TEST(Simulator, ExperimentTwoBuildsTheBridgeAndCrossesTheGapWithIdealOdometry) {
   EXPECT_GE(r.pink_blobs, 1);
 }
 
+// Experiment I's mechanics (§V-A) with ideal odometry: open the lowest drawer, fetch the ramp, set
+// it against the drawer's side, climb onto the contents, open the second drawer from there.
+TEST(Simulator, ExperimentOneRampAgainstTheOpenDrawerReachesTheSecondDrawer) {
+  Scenario s = LoadScenario(rampart::testing::SourceDir() / "data/scenarios/experiment1.yaml");
+  s.sensors.odometry = OdometrySpec{0, 0, 0, 0, 0.7};
+  s.robot.pose = Pose2(1.62, 0.0, 0.0);
+  Simulator dut(s);
+  auto run = [&](const planner::BehaviourCommand& c) {
+    const BehaviourStatus st = dut.RunToCompletion(c);
+    EXPECT_TRUE(st.succeeded()) << planner::CommandName(c) << ": " << st.message;
+    return st.succeeded();
+  };
+  ASSERT_TRUE(run(planner::OpenDrawer{0.25}));
+  // the ramp (two wedges and a block, joined) stands at (0.9..1.06, -0.8): grasp it by its block
+  ASSERT_TRUE(run(planner::DriveAlongPath{{{0.70, -0.8}}, 0.0}));
+  ASSERT_TRUE(run(planner::PickUp{12}));
+  // carry it beside the open drawer and set it rising toward +y, its top against the drawer's side
+  ASSERT_TRUE(run(planner::DriveAlongPath{{{1.62, -0.80}, {1.62, -0.575}}, kPi / 2}));
+  ASSERT_TRUE(run(planner::Place{Pose2(1.62, -0.325, kPi / 2)}));
+  const auto& pieces = dut.world().state().pieces;
+  EXPECT_EQ(pieces[0].assembly, pieces[2].assembly);  // still one ramp
+  // climb it onto the drawer's contents, 16 cm up
+  ASSERT_TRUE(run(planner::ClimbRamp{Pose2(1.62, -0.52, kPi / 2), 0.5}));
+  EXPECT_NEAR(dut.TrueZ(), 0.16, 1e-9);
+  // face the desk and open the second drawer from up there
+  ASSERT_TRUE(run(planner::TurnInPlace{0.0}));
+  ASSERT_TRUE(run(planner::OpenDrawer{0.08}));
+  EXPECT_NEAR(dut.world().state().drawer_open_m[0][1], 0.08, 1e-9);
+}
+
 }  // namespace
 }  // namespace rampart::sim

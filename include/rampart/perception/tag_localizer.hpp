@@ -35,7 +35,13 @@ class TagLandmarks {
   /** Stores first sightings, and returns the corrected estimate of @p robot_estimate from the tags
    * seen before (unchanged if none). @p gain in [0, 1]. */
   Pose2 Update(const Pose2& robot_estimate, const std::vector<TagObservation>& observations,
-               double gain, int* corrections = nullptr);
+               double gain, int* corrections = nullptr) {
+    return Update(robot_estimate, observations, gain, gain, corrections);
+  }
+  /** The same with separate gains for the position and the heading (a filter's gains from the
+   * estimate's and the measurement's variances). */
+  Pose2 Update(const Pose2& robot_estimate, const std::vector<TagObservation>& observations,
+               double gain_xy, double gain_yaw, int* corrections);
   /** Drops a landmark (its piece is being moved). */
   void Forget(int id) { landmarks_.erase(id); }
   bool Knows(int id) const { return landmarks_.count(id) > 0; }
