@@ -30,3 +30,7 @@ rampart_add_fuzzer(scenario DEPS rampart::sim)
 rampart_add_fuzzer(task_parser DEPS rampart::task)
 rampart_add_fuzzer(library_yaml DEPS rampart::library)
 rampart_add_fuzzer(library_structure DEPS rampart::library)
+
+# GR(1) specification readers
+rampart_add_fuzzer(synth_slugsin DEPS rampart::synth)
+rampart_add_fuzzer(synth_structured DEPS rampart::synth)

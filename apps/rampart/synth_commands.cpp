@@ -27,6 +27,7 @@ struct SynthArgs {
   bool no_recycling = false;
   bool no_early = false;
   bool reorder = false;
+  bool declaration_order = false;
 };
 
 std::string JsonEscape(const std::string& s) {
@@ -67,6 +68,7 @@ int Run(const SynthArgs& a) {
   o.fixpoint_recycling = !a.no_recycling;
   o.early_termination = !a.no_early;
   o.dynamic_reordering = a.reorder;
+  o.static_variable_order = !a.declaration_order;
   o.progress = true;
   const synth::SynthesisResult r = synth::Synthesize(spec, o);
   std::printf("%s\n", r.realizable ? "realizable" : "unrealizable");
@@ -157,6 +159,9 @@ void AddSynthCommands(CLI::App& app, Action* action) {
   cmd->add_flag("--no-recycling", args->no_recycling,
                 "Disable fixpoint recycling (for measurements)");
   cmd->add_flag("--no-early-termination", args->no_early, "Always compute the full winning region");
+  cmd->add_flag(
+      "--declaration-order", args->declaration_order,
+      "Keep BDD variables in declaration order (no FORCE static order; for measurements)");
   cmd->add_flag("--reorder", args->reorder, "Enable BuDDy's dynamic variable reordering (sifting)");
   cmd->callback([args, action] { *action = [args] { return Run(*args); }; });
 }

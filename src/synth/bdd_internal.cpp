@@ -2,8 +2,10 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <set>
+#include <unordered_set>
 
 #include "rampart/common/error.hpp"
 
@@ -60,6 +62,82 @@ void BddManager::DisableReordering() { bdd_autoreorder(BDD_REORDER_NONE); }
 
 long BddManager::NodesInUse() const { return bdd_getnodenum(); }
 
+namespace {
+void CollectVars(const Formula& f, std::unordered_set<const void*>* seen, std::set<int>* vars);
+void CollectIntVars(const IntExpr& e, std::unordered_set<const void*>* seen, std::set<int>* vars) {
+  if (!seen->insert(e.id()).second) return;
+  if (e.kind() == IntExpr::Kind::kVar) vars->insert(e.var());
+  if (e.kind() == IntExpr::Kind::kAdd) {
+    CollectIntVars(e.lhs(), seen, vars);
+    CollectIntVars(e.rhs(), seen, vars);
+  }
+}
+void CollectVars(const Formula& f, std::unordered_set<const void*>* seen, std::set<int>* vars) {
+  if (!seen->insert(f.id()).second) return;
+  switch (f.kind()) {
+    case Formula::Kind::kTrue:
+    case Formula::Kind::kFalse:
+      return;
+    case Formula::Kind::kVar:
+      vars->insert(f.var());
+      return;
+    case Formula::Kind::kNot:
+      CollectVars(f.lhs(), seen, vars);
+      return;
+    case Formula::Kind::kCompare:
+      CollectIntVars(f.int_lhs(), seen, vars);
+      CollectIntVars(f.int_rhs(), seen, vars);
+      return;
+    default:
+      CollectVars(f.lhs(), seen, vars);
+      CollectVars(f.rhs(), seen, vars);
+  }
+}
+}  // namespace
+
+std::vector<int> ForceOrder(const Specification& spec, int iterations) {
+  const int n = static_cast<int>(spec.variables().size());
+  std::vector<std::vector<int>> edges;
+  for (int s = 0; s < kNumSections; ++s) {
+    for (const Property& p : spec.section(static_cast<Section>(s))) {
+      std::unordered_set<const void*> seen;
+      std::set<int> vars;
+      CollectVars(p.formula, &seen, &vars);
+      if (vars.size() >= 2) edges.emplace_back(vars.begin(), vars.end());
+    }
+  }
+  std::vector<double> pos(static_cast<std::size_t>(n));
+  std::vector<int> order(static_cast<std::size_t>(n));
+  for (int v = 0; v < n; ++v) {
+    pos[static_cast<std::size_t>(v)] = v;
+    order[static_cast<std::size_t>(v)] = v;
+  }
+  for (int it = 0; it < iterations && !edges.empty(); ++it) {
+    std::vector<double> sum(static_cast<std::size_t>(n), 0.0);
+    std::vector<int> count(static_cast<std::size_t>(n), 0);
+    for (const auto& e : edges) {
+      double cog = 0;
+      for (int v : e) cog += pos[static_cast<std::size_t>(v)];
+      cog /= static_cast<double>(e.size());
+      for (int v : e) {
+        sum[static_cast<std::size_t>(v)] += cog;
+        ++count[static_cast<std::size_t>(v)];
+      }
+    }
+    std::vector<double> target(static_cast<std::size_t>(n));
+    for (int v = 0; v < n; ++v) {
+      const auto vs = static_cast<std::size_t>(v);
+      target[vs] = count[vs] ? sum[vs] / count[vs] : pos[vs];
+    }
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+      return target[static_cast<std::size_t>(a)] < target[static_cast<std::size_t>(b)];
+    });
+    for (int r = 0; r < n; ++r)
+      pos[static_cast<std::size_t>(order[static_cast<std::size_t>(r)])] = r;
+  }
+  return order;
+}
+
 // --- encoding
 // ---------------------------------------------------------------------------------------
 
@@ -71,7 +149,7 @@ int CountBits(const Specification& spec) {
 }
 }  // namespace
 
-SymbolicGame::SymbolicGame(const Specification& spec, bool reordering)
+SymbolicGame::SymbolicGame(const Specification& spec, bool reordering, bool static_order)
     : mgr_(std::make_unique<BddManager>(2 * CountBits(spec))),
       spec_(spec),
       bits_(EncodingBits(spec)) {
@@ -90,6 +168,18 @@ SymbolicGame::SymbolicGame(const Specification& spec, bool reordering)
   for (const auto& v : spec.variables()) {
     first_bit_.push_back(k);
     k += v.NumBits();
+  }
+  if (static_order && num_bits() > 1) {
+    // levels follow the FORCE order of the variables; a variable's bits stay together, least
+    // significant first, each current variable directly above its next copy
+    std::vector<int> levels;
+    for (int v : ForceOrder(spec)) {
+      for (int i = 0; i < spec.variable(v).NumBits(); ++i) {
+        levels.push_back(Cur(first_bit_[static_cast<std::size_t>(v)] + i));
+        levels.push_back(Next(first_bit_[static_cast<std::size_t>(v)] + i));
+      }
+    }
+    bdd_setvarorder(levels.data());
   }
   encoder_ = std::make_unique<FormulaEncoder>(spec, first_bit_);
   to_next_ = bdd_newpair();

@@ -38,6 +38,15 @@ class BddManager {
 
 /** Encodes the formulas of one specification onto a layout of encoding bits (BuDDy variables 2k,
  * 2k+1 for bit k), memoising shared subformulas. */
+/**
+ * A static variable order for @p spec by the FORCE heuristic (Aloul, Markov, Sakallah 2003): each
+ * formula is a hyperedge over the variables it mentions; repeatedly move every variable to the mean
+ * centre of gravity of its hyperedges and re-rank. Variables that appear together end up close,
+ * which keeps conjunctions of transition constraints small. @returns a permutation of variable
+ * indices.
+ */
+std::vector<int> ForceOrder(const Specification& spec, int iterations = 40);
+
 class FormulaEncoder {
  public:
   /** @p first_bit: per variable of @p spec, the layout index of its first encoding bit (its bits
@@ -67,7 +76,8 @@ class SymbolicGame {
 
  public:
   /** @throws InputError if the specification is invalid or two encoding bits share a name. */
-  explicit SymbolicGame(const Specification& spec, bool reordering = false);
+  explicit SymbolicGame(const Specification& spec, bool reordering = false,
+                        bool static_order = false);
   ~SymbolicGame();
   SymbolicGame(const SymbolicGame&) = delete;
   SymbolicGame& operator=(const SymbolicGame&) = delete;

@@ -506,7 +506,7 @@ class EnvSolver {
 SynthesisResult Synthesize(const Specification& spec, const SynthesisOptions& options) {
   const auto t0 = Clock::now();
   SynthesisResult result;
-  SymbolicGame sg(spec, options.dynamic_reordering);
+  SymbolicGame sg(spec, options.dynamic_reordering, options.static_variable_order);
   const Encoded enc = EncodeAll(sg);
   const Game game = MakeGame(enc);
   if (const char* e = std::getenv("RAMPART_REORDER_ONCE")) {
@@ -605,7 +605,7 @@ Explanation Explain(const Specification& spec, const SynthesisOptions& options,
                     double budget_seconds) {
   const auto t0 = Clock::now();
   Explanation ex;
-  SymbolicGame sg(spec, options.dynamic_reordering);
+  SymbolicGame sg(spec, options.dynamic_reordering, options.static_variable_order);
   const Encoded enc = EncodeAll(sg);
   std::vector<bool> keep[kNumSections];
   const Section sys_sections[] = {Section::kSysLiveness, Section::kSysTrans, Section::kSysInit};

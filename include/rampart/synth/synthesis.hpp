@@ -45,6 +45,9 @@ struct SynthesisOptions {
   /** Start each innermost νX from its value in the previous outer iteration (sound because Z only
    * shrinks); see docs/PERFORMANCE.md. */
   bool fixpoint_recycling = true;
+  /** Order the BDD variables by the FORCE heuristic (variables of one formula close together)
+   * instead of declaration order. */
+  bool static_variable_order = true;
   /** BuDDy dynamic variable reordering (sifting over current/next pairs kept adjacent). */
   bool dynamic_reordering = false;
   /** Explicit extraction stops (Strategy::truncated) beyond this many states. */
