@@ -307,6 +307,7 @@ TEST(Simulator, LogsEachFaultWithItsTimeAndKind) {
 TEST(Simulator, ExperimentTwoBuildsTheBridgeAndCrossesTheGapWithIdealOdometry) {
   Scenario s = LoadScenario(rampart::testing::SourceDir() / "data/scenarios/experiment2.yaml");
   s.sensors.odometry = OdometrySpec{0, 0, 0, 0, 0.7};
+  s.faults.clear();  // the mechanics alone
   Simulator dut(s);
   map::ElevationMap m = map::ElevationMap::Covering({-2, -2}, {2.5, 2}, 0.02);
   perception::ElevationFusion fusion(&m);
@@ -330,6 +331,7 @@ TEST(Simulator, ExperimentTwoBuildsTheBridgeAndCrossesTheGapWithIdealOdometry) {
 TEST(Simulator, ExperimentOneRampAgainstTheOpenDrawerReachesTheSecondDrawer) {
   Scenario s = LoadScenario(rampart::testing::SourceDir() / "data/scenarios/experiment1.yaml");
   s.sensors.odometry = OdometrySpec{0, 0, 0, 0, 0.7};
+  s.faults.clear();
   s.robot.pose = Pose2(1.62, 0.0, 0.0);
   Simulator dut(s);
   auto run = [&](const planner::BehaviourCommand& c) {
