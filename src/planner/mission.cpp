@@ -626,7 +626,10 @@ class Executor {
       }
       const Behaviour& b = Ensure("place", "flat", 0, action);
       planner::Place cmd;
-      cmd.target = target;
+      // what the last placements taught about the arm's bias (recovery: mis-calibrated encoders
+      // put every piece off by the same amount)
+      cmd.target = target * place_bias_.Inverse();
+      last_command_ = cmd.target;
       const BehaviourStatus st = Execute(cmd, b.name, action);
       if (st.succeeded()) break;
       if (!Recover("retry_place", st.message) || attempt >= options_.max_retries) {
@@ -642,6 +645,19 @@ class Executor {
     if (it == belief_.pieces().end() || robot_.Now() - it->second.seen_s > 0.5) {
       Emit("perception", fmt::format("placed piece {} not seen afterwards", ref_tag), "lost");
       return true;  // cannot check; go on
+    }
+    if (options_.recovery) {
+      // learn the arm's bias from where the piece landed relative to where it was sent
+      Pose2 observed = it->second.pose;
+      if (it->second.kind == PieceKind::kBlock) {
+        const double d = std::remainder(observed.yaw() - last_command_.yaw(), kPi / 2);
+        observed = Pose2(observed.translation(), last_command_.yaw() + d);
+      }
+      const Pose2 e = last_command_.Inverse() * observed;
+      const double w = 1.0 / (++bias_samples_);
+      place_bias_ = Pose2(place_bias_.x() + w * (e.x() - place_bias_.x()),
+                          place_bias_.y() + w * (e.y() - place_bias_.y()),
+                          place_bias_.yaw() + w * AngleDifference(e.yaw(), place_bias_.yaw()));
     }
     const double err = (it->second.pose.translation() - target.translation()).norm();
     double yerr = std::abs(AngleDifference(it->second.pose.yaw(), target.yaw()));
@@ -659,6 +675,44 @@ class Executor {
                -1,
                {ref_tag}});
     return err <= kPlaceTol_m && yerr <= kPlaceTolRad;
+  }
+
+  /** Where to assemble: 0.4 m behind the feature if there is room; else the nearest spot behind
+   * it (along and across its axis) where every piece and every stance lies on ground the robot
+   * knows (fewest unknown cells, nothing blocked). */
+  Pose2 ChooseSite(const StructureDesign& d, const Pose2& feature, double x_min) const {
+    const map::ElevationMap m = WorkingMap();
+    const NavGrid g = Grid(m);
+    std::optional<Pose2> best;
+    double best_cost = std::numeric_limits<double>::infinity();
+    for (const double back : {0.40, 0.48, 0.56, 0.32, 0.64}) {
+      for (const double side : {0.0, 0.1, -0.1, 0.2, -0.2, 0.3, -0.3}) {
+        const Pose2 site = feature * Pose2(-back - d.length_m / 2, side, 0);
+        int unknown = 0;
+        bool blocked = false;
+        std::vector<Position2> points;
+        for (const StructurePiece& p : d.pieces) {
+          points.push_back(site * p.pose.translation());
+          points.push_back(site * Position2(p.pose.x() - kStance_m, 0));
+        }
+        points.push_back(site * Position2(x_min - kStance_m, 0));
+        for (const Position2& q : points) {
+          const auto i = m.IndexAt(q);
+          if (!i || g.At(i->x(), i->y()) == NavCell::kBlocked) {
+            blocked = true;
+            break;
+          }
+          unknown += g.At(i->x(), i->y()) == NavCell::kUnknown ? 1 : 0;
+        }
+        if (blocked) continue;
+        const double cost = unknown + 2.0 * std::abs(side) + std::abs(back - 0.40);
+        if (cost < best_cost) {
+          best_cost = cost;
+          best = site;
+        }
+      }
+    }
+    return best.value_or(feature * Pose2(-0.40 - d.length_m / 2, 0, 0));
   }
 
   void Build(Plan& plan, int snap, const Position2& goal) {
@@ -697,7 +751,7 @@ class Executor {
     for (const StructurePiece& p : d.pieces) x_min = std::min(x_min, p.pose.x());
     // the assembly site: 0.4 m behind the feature (the authors' mission code drove to a point
     // 0.4 m behind it), on the robot's side
-    const Pose2 site = plan.pose * Pose2(-0.40 - d.length_m / 2, 0, 0);
+    const Pose2 site = ChooseSite(d, plan.pose, x_min);
     const bool single = d.pieces.size() == 1;
     std::map<int, Pose2> as_built;  // tag -> pose in the site frame
     if (!single) {
@@ -887,6 +941,9 @@ class Executor {
   std::string configuration_;
   int modules_ = 3;
   std::set<std::string> done_;
+  Pose2 place_bias_;  ///< the arm's placement error in the target's frame, as observed
+  Pose2 last_command_;
+  int bias_samples_ = 0;
 };
 
 void Executor::Run() {
