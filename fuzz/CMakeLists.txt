@@ -1,12 +1,15 @@
 # libFuzzer targets (configure with the `fuzz` preset: clang, RAMPART_BUILD_FUZZERS=ON). `make fuzz` runs
 # each for FUZZ_SECONDS. A target is one file fuzz/<name>_fuzz.cpp defining LLVMFuzzerTestOneInput; its
 # seed corpus is fuzz/corpus/<name>/ (optional).
+add_custom_target(fuzzers)  # `make fuzz` builds just these, not the tool and the tests
+
 function(rampart_add_fuzzer name)
   cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
   add_executable(fuzz_${name} ${name}_fuzz.cpp)
   target_link_libraries(fuzz_${name} PRIVATE ${ARG_DEPS})
   target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer,address,undefined)
   set_target_properties(fuzz_${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/fuzz")
+  add_dependencies(fuzzers fuzz_${name})
 endfunction()
 
 # map readers
