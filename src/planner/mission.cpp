@@ -30,6 +30,8 @@ constexpr double kStance_m = 0.30;    // the arm works on targets this far ahead
 constexpr double kAtGoal_m = 0.12;    // a goal position counts as reached within this
 constexpr double kPlaceTol_m = 0.03;  // a placed piece farther than this from its target is redone
 constexpr double kPlaceTolRad = 0.21;  // 12 degrees
+constexpr double kJoinTol_m = 0.010;   // a piece of a structure must abut its neighbour this closely
+constexpr double kJoinTolRad = 0.14;   // 8 degrees
 
 /** Ends the mission from deep inside the executor. */
 struct MissionEnd {
@@ -604,7 +606,8 @@ class Executor {
    * standing at @p stance. @returns false when it did not land within tolerance (after which the
    * caller re-picks). */
   bool PlaceAt(int ref_tag, const Pose2& target, const Pose2& stance, const std::string& action,
-               const std::vector<int>& carried_tags) {
+               const std::vector<int>& carried_tags, double tol_m = kPlaceTol_m,
+               double tol_rad = kPlaceTolRad) {
     for (int attempt = 0;; ++attempt) {
       // the arm reaches 0.035-0.445 m ahead: a stance up to 6 cm off still places the piece
       Reach reach = DriveTo(stance.translation(), 0.02, stance.yaw(), action);
@@ -674,7 +677,7 @@ class Executor {
                -1,
                -1,
                {ref_tag}});
-    return err <= kPlaceTol_m && yerr <= kPlaceTolRad;
+    return err <= tol_m && yerr <= tol_rad;
   }
 
   /** Where to assemble: 0.4 m behind the feature if there is room; else the nearest spot behind
@@ -770,8 +773,9 @@ class Executor {
         const Pose2 stance = site * Pose2(d.pieces[k].pose.x() - kStance_m, 0, 0);
         for (int attempt = 0;; ++attempt) {
           PickUp(tag, "pickUp" + std::string(PieceKindName(d.pieces[k].kind)));
+          // pieces join only when they abut within about a centimetre (their magnets)
           if (PlaceAt(tag, target, stance, "place" + std::string(PieceKindName(d.pieces[k].kind)),
-                      {tag}))
+                      {tag}, kJoinTol_m, kJoinTolRad))
             break;
           if (!Recover("retry_place",
                        fmt::format("piece {} landed off its target; pick it up again", tag)) ||
