@@ -30,8 +30,8 @@ constexpr double kStance_m = 0.30;    // the arm works on targets this far ahead
 constexpr double kAtGoal_m = 0.12;    // a goal position counts as reached within this
 constexpr double kPlaceTol_m = 0.03;  // a placed piece farther than this from its target is redone
 constexpr double kPlaceTolRad = 0.21;  // 12 degrees
-constexpr double kJoinTol_m = 0.010;   // a piece of a structure must abut its neighbour this closely
-constexpr double kJoinTolRad = 0.14;   // 8 degrees
+constexpr double kJoinTol_m = 0.010;  // a piece of a structure must abut its neighbour this closely
+constexpr double kJoinTolRad = 0.14;  // 8 degrees
 
 /** Ends the mission from deep inside the executor. */
 struct MissionEnd {
@@ -549,7 +549,9 @@ class Executor {
       Observe();  // re-perceive the piece before grasping
       const Behaviour& b = Ensure("pickUp", "flat", 0, action);
       const BehaviourStatus st = Execute(PickUpCmd(tag), b.name, action);
-      if (st.succeeded()) {
+      // a behaviour that failed after the grasp still holds the piece: the robot knows what it
+      // carries
+      if (st.succeeded() || robot_.State().carried_tag >= 0) {
         belief_.mutable_pieces()[tag].carried = true;
         ClearUnder(tag);
         EmitEvent({robot_.Now(),
@@ -635,6 +637,7 @@ class Executor {
       last_command_ = cmd.target;
       const BehaviourStatus st = Execute(cmd, b.name, action);
       if (st.succeeded()) break;
+      if (robot_.State().carried_tag < 0) break;  // released before the failure: it is down
       if (!Recover("retry_place", st.message) || attempt >= options_.max_retries) {
         End(Outcome::kFailed, fmt::format("placing failed: {}", st.message),
             CategoryOfFailure(st.failure));
