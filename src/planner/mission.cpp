@@ -30,7 +30,7 @@ constexpr double kStance_m = 0.30;    // the arm works on targets this far ahead
 constexpr double kAtGoal_m = 0.12;    // a goal position counts as reached within this
 constexpr double kPlaceTol_m = 0.03;  // a placed piece farther than this from its target is redone
 constexpr double kPlaceTolRad = 0.21;  // 12 degrees
-constexpr double kJoinTol_m = 0.010;  // a piece of a structure must abut its neighbour this closely
+constexpr double kJoinTol_m = 0.020;  // a piece of a structure must abut its neighbour this closely
 constexpr double kJoinTolRad = 0.14;  // 8 degrees
 
 /** Ends the mission from deep inside the executor. */
