@@ -33,8 +33,6 @@ void OnBuddyError(int code) {
 }  // namespace
 
 BddManager::BddManager(int num_vars, int initial_nodes, int cache_size) : lock_(BuddyMutex()) {
-  if (const char* e = std::getenv("RAMPART_BDD_NODES")) initial_nodes = std::atoi(e);
-  if (const char* e = std::getenv("RAMPART_BDD_CACHE")) cache_size = std::atoi(e);
   bdd_init(initial_nodes, cache_size);
   bdd_error_hook(OnBuddyError);
   bdd_gbc_hook(SilentGbc);
@@ -42,8 +40,9 @@ BddManager::BddManager(int num_vars, int initial_nodes, int cache_size) : lock_(
   bdd_reorder_verbose(0);
   bdd_setmaxincrease(1 << 22);
   bdd_setminfreenodes(30);
-  bdd_setcacheratio(std::getenv("RAMPART_BDD_RATIO") ? std::atoi(std::getenv("RAMPART_BDD_RATIO"))
-                                                     : 8);
+  // the operation cache grows with the node table (one entry per 8 nodes): a small cache makes the
+  // fixpoints several times slower (docs/PERFORMANCE.md)
+  bdd_setcacheratio(8);
   bdd_setvarnum(num_vars < 2 ? 2 : num_vars);
 }
 
@@ -150,7 +149,10 @@ int CountBits(const Specification& spec) {
 }  // namespace
 
 SymbolicGame::SymbolicGame(const Specification& spec, bool reordering, bool static_order)
-    : mgr_(std::make_unique<BddManager>(2 * CountBits(spec))),
+    // small games do not need BuDDy's large table (initialising 4M nodes costs ~0.1 s); large ones
+    // do, or garbage collections (which flush the operation cache) dominate
+    : mgr_(std::make_unique<BddManager>(2 * CountBits(spec),
+                                        CountBits(spec) <= 16 ? 1 << 18 : 1 << 22)),
       spec_(spec),
       bits_(EncodingBits(spec)) {
   spec.Validate();

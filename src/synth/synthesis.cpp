@@ -509,14 +509,6 @@ SynthesisResult Synthesize(const Specification& spec, const SynthesisOptions& op
   SymbolicGame sg(spec, options.dynamic_reordering, options.static_variable_order);
   const Encoded enc = EncodeAll(sg);
   const Game game = MakeGame(enc);
-  if (const char* e = std::getenv("RAMPART_REORDER_ONCE")) {
-    const int n = bdd_varnum();
-    for (int v = 0; v + 1 < n; v += 2) bdd_intaddvarblock(v, v + 1, BDD_REORDER_FIXED);
-    const int before = bdd_getnodenum();
-    bdd_reorder(std::atoi(e));
-    if (std::getenv("RAMPART_VERBOSE"))
-      std::fprintf(stderr, "reorder: %d -> %d nodes\n", before, bdd_getnodenum());
-  }
   result.stats.bdd_vars = 2 * sg.num_bits();
   {
     Solver solver(sg, game, options);
