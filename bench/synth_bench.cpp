@@ -9,6 +9,7 @@
 #include <benchmark/benchmark.h>
 #include <poll.h>
 #include <signal.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -31,7 +32,8 @@ struct Row {
 
 struct Outcome {
   std::string verdict = "timeout";  // realizable | unrealizable | timeout | error
-  double seconds = 0;
+  double seconds = 0;               // CPU seconds (user + system) of the child process
+  double wall_seconds = 0;          // wall-clock seconds
 };
 
 std::vector<Row> ReadSuite() {
@@ -64,6 +66,11 @@ Outcome RunIsolated(const std::string& path, double timeout_s) {
   const pid_t pid = fork();
   if (pid == 0) {
     close(fds[0]);
+    // the limit is on CPU time, so that other work on the machine does not turn a solve into a
+    // timeout
+    const rlim_t cpu = static_cast<rlim_t>(timeout_s + 0.999);
+    const rlimit limit{cpu, cpu + 1};
+    setrlimit(RLIMIT_CPU, &limit);
     char buf[64];
     int n = 0;
     try {
@@ -80,7 +87,7 @@ Outcome RunIsolated(const std::string& path, double timeout_s) {
   close(fds[1]);
   Outcome out;
   pollfd p{fds[0], POLLIN, 0};
-  const int ready = poll(&p, 1, static_cast<int>(timeout_s * 1000));
+  const int ready = poll(&p, 1, static_cast<int>(4 * timeout_s * 1000));
   if (ready > 0) {
     char buf[64] = {};
     const ssize_t n = read(fds[0], buf, sizeof buf - 1);
@@ -91,10 +98,18 @@ Outcome RunIsolated(const std::string& path, double timeout_s) {
   } else {
     kill(pid, SIGKILL);
   }
-  waitpid(pid, nullptr, 0);
+  rusage usage{};
+  int status = 0;
+  wait4(pid, &status, 0, &usage);
   close(fds[0]);
-  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  if (out.verdict == "timeout") out.seconds = timeout_s;
+  if (WIFSIGNALED(status)) out.verdict = "timeout";  // SIGXCPU at the CPU limit, or SIGKILL
+  out.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  out.seconds = static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
+                1e-6 * static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+  if (out.verdict == "timeout" || out.verdict.empty()) {
+    out.verdict = "timeout";
+    out.seconds = timeout_s;
+  }
   return out;
 }
 
@@ -112,8 +127,11 @@ void BM_SlugsSuite(benchmark::State& state, Row row) {
   }
   state.counters["slugs_s"] =
       row.slugs_seconds.rfind(">", 0) == 0 ? -1.0 : std::atof(row.slugs_seconds.c_str());
+  state.counters["wall_s"] = out.wall_seconds;
   state.counters["solved"] = out.verdict == "realizable" || out.verdict == "unrealizable";
-  const bool agrees = row.verdict == "unknown" || out.verdict == row.verdict;
+  // a timeout is not a disagreement: it is reported as such
+  const bool agrees =
+      row.verdict == "unknown" || out.verdict == "timeout" || out.verdict == row.verdict;
   state.counters["agrees"] = agrees;
   state.SetLabel(out.verdict + (agrees ? "" : " MISMATCH (expected " + row.verdict + ")"));
   Results().push_back({row, out});
@@ -122,7 +140,8 @@ void BM_SlugsSuite(benchmark::State& state, Row row) {
 void PrintSummary() {
   double slugs_total = 0, ours_on_slugs = 0;
   int slugs_solved = 0, ours_solved_there = 0, beyond = 0, mismatches = 0;
-  std::printf("\n%-70s %10s %10s  %s\n", "specification", "slugs s", "rampart s", "verdict");
+  std::printf("\n%-70s %10s %10s  %s\n", "specification", "slugs s", "rampart s",
+              "verdict (rampart: CPU s)");
   for (const auto& [row, out] : Results()) {
     std::printf("%-70s %10s %10.2f  %s%s\n", row.spec.c_str(), row.slugs_seconds.c_str(),
                 out.seconds, out.verdict.c_str(),
