@@ -1,3 +1,3 @@
 rampart_add_library(common
-  SOURCES error.cpp file.cpp geometry.cpp log.cpp random.cpp yaml.cpp
+  SOURCES error.cpp file.cpp geometry.cpp log.cpp random.cpp text.cpp yaml.cpp
   PUBLIC_DEPS Eigen3::Eigen fmt::fmt spdlog::spdlog yaml-cpp)

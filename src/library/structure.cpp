@@ -11,6 +11,7 @@
 #include <set>
 
 #include "rampart/common/file.hpp"
+#include "rampart/common/text.hpp"
 #include "rampart/common/units.hpp"
 #include "rampart/common/yaml.hpp"
 
@@ -533,20 +534,12 @@ std::string LikelihoodYaml(const characterize::Likelihood& l) {
   return fmt::format("{{{}, unknown: {}}}", s, Num(l.unknown));
 }
 
-std::string Quote(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  return out + "\"";
-}
 }  // namespace
 
 std::string TemplateToYaml(const characterize::Template& t) {
   std::string s = fmt::format("name: {}\nkind: {}\n", t.name, t.kind);
   if (!t.structure.empty()) s += "structure: " + t.structure + "\n";
-  if (!t.description.empty()) s += "description: " + Quote(t.description) + "\n";
+  if (!t.description.empty()) s += "description: " + QuoteJson(t.description) + "\n";
   s += fmt::format("cell_size_m: {}\nunknown_likelihood: 1\nfunctions:\n", Num(t.cell_m));
   std::map<char, const characterize::Likelihood*> functions;
   for (int k = 0; k < t.size(); ++k) {
@@ -570,7 +563,7 @@ std::string TemplateToYaml(const characterize::Template& t) {
 std::string StructureToYaml(const Structure& st) {
   std::string s = fmt::format("name: {}\nkind: {}\ntemplate: {}\ntarget_m: {}\n", st.name,
                               StructureKindName(st.kind), st.feature.name, Num(st.target_m));
-  if (!st.description.empty()) s += "description: " + Quote(st.description) + "\n";
+  if (!st.description.empty()) s += "description: " + QuoteJson(st.description) + "\n";
   s += "pieces:\n";
   for (const Piece& p : st.pieces) {
     s += fmt::format("  - {{kind: {}, at: [{}, {}, {}]", PieceKindName(p.kind), Num(p.x_m),

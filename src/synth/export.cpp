@@ -4,24 +4,14 @@
 
 #include "rampart/common/error.hpp"
 #include "rampart/common/file.hpp"
+#include "rampart/common/text.hpp"
 
 namespace rampart::synth {
-
-namespace {
-std::string JsonString(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  return out + "\"";
-}
-}  // namespace
 
 std::string ToJson(const Strategy& s) {
   std::string out = "{\"version\": 0,\n \"slugs\": \"0.0.1\",\n\n \"variables\": [";
   for (std::size_t b = 0; b < s.bits.size(); ++b)
-    out += (b ? ", " : "") + JsonString(s.bits[b].name);
+    out += (b ? ", " : "") + QuoteJson(s.bits[b].name);
   out += "],\n\n \"nodes\": {\n";
   for (std::size_t i = 0; i < s.states.size(); ++i) {
     const StrategyState& st = s.states[i];

@@ -2,17 +2,14 @@
 
 #include <gtest/gtest.h>
 
+#include "support/test_support.hpp"
+
 namespace rampart {
 namespace {
 
 template <typename F>
 std::string ErrorOf(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no error)";
+  return testing::InputErrorOf(std::forward<F>(f));
 }
 
 TEST(YamlFile, ReadsTypedFields) {

@@ -34,12 +34,7 @@ inline Scenario Parse(const std::string& text) {
 /** The message of the InputError @p f throws, or "(no error)". */
 template <typename F>
 std::string ErrorOf(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no error)";
+  return rampart::testing::InputErrorOf(std::forward<F>(f));
 }
 
 }  // namespace rampart::sim::testing

@@ -6,7 +6,20 @@
 #include <filesystem>
 #include <string>
 
+#include "rampart/common/error.hpp"
+
 namespace rampart::testing {
+
+/** The message of the InputError @p f throws, or "(no error)" if it throws none. */
+template <typename F>
+std::string InputErrorOf(F&& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
 
 /** The source tree (for data/ and tests/data/). */
 std::filesystem::path SourceDir();

@@ -5,18 +5,12 @@
 
 #include "rampart/common/error.hpp"
 #include "rampart/synth/spec.hpp"
+#include "support/test_support.hpp"
 
 namespace rampart::synth {
 namespace {
 
-std::string ErrorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+std::string ErrorOf(const std::function<void()>& f) { return testing::InputErrorOf(f); }
 
 std::string SlugsinError(const std::string& text) {
   return ErrorOf([&] { ParseSlugsin(text, "t.slugsin"); });
