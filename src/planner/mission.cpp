@@ -32,6 +32,7 @@ constexpr double kPlaceTol_m = 0.03;  // a placed piece farther than this from i
 constexpr double kPlaceTolRad = 0.21;  // 12 degrees
 constexpr double kJoinTol_m = 0.020;  // a piece of a structure must abut its neighbour this closely
 constexpr double kJoinTolRad = 0.14;  // 8 degrees
+constexpr double kLooseTol_m = 0.05;  // against a neighbour that could not be seen
 
 /** Ends the mission from deep inside the executor. */
 struct MissionEnd {
@@ -375,10 +376,16 @@ class Executor {
       if (t.kind == "gap") {
         // measure the gap on the map along the feature's axis: from the last known cell level
         // with the robot's side to the first known cell level with the goal's side
+        // the template's orientations are coarse (30 degree steps): turn the axis square to the
+        // edges the map shows, so that the structure crosses the gap the shortest way
+        const double yaw0 = pose.yaw();
+        pose = SquareToEdges(s, pose);
         if (const auto m = MeasureGap(s, pose)) {
           Emit("perception",
-               fmt::format("{} measured {:.3f} m wide along its axis (template nominal {:.3f} m)",
-                           f.template_name, m->first, size),
+               fmt::format("{} measured {:.3f} m wide along its axis, turned {:.1f} deg square to "
+                           "its edges (template nominal {:.3f} m)",
+                           f.template_name, m->first, AngleDifference(pose.yaw(), yaw0) * 180 / kPi,
+                           size),
                "detected");
           size = m->first;
           pose = Pose2(pose * Position2(m->second, 0.0), pose.yaw());
@@ -437,38 +444,91 @@ class Executor {
     return best;
   }
 
-  /** Width of the gap along @p axis and the offset of its middle from the axis origin. */
-  std::optional<std::pair<double, double>> MeasureGap(const CharacterizationSnapshot& s,
-                                                      const Pose2& axis) const {
+  /** Where the gap's two edges cross the line @p lateral_m to the side of @p axis (along its x):
+   * the last cell level with the robot's ground before the gap and the first level with the goal's
+   * side after it (either may be missing). */
+  std::pair<std::optional<double>, std::optional<double>> GapEdges(
+      const CharacterizationSnapshot& s, const Pose2& axis, double lateral_m) const {
     const map::ElevationMap& m = s.map;
     const double z0 = robot_.EstimatedPose().z_m;
     const double zg = s.goal_region >= 0 ? s.regions.regions[s.goal_region].height_m : z0;
     auto level = [&](double x, double z) {
-      const auto i = m.IndexAt(axis * Position2(x, 0.0));
+      const auto i = m.IndexAt(axis * Position2(x, lateral_m));
       if (!i) return false;
       if (felt_[m.LinearIndex(i->x(), i->y())]) return false;
       const float h = m.at(*i);
       return std::isfinite(h) && std::abs(h - z) < 0.03;
     };
     const double step = m.resolution() / 2;
-    double x0 = 0, x1 = 0;
-    bool f0 = false, f1 = false;
-    for (double x = 0; x > -0.6; x -= step) {
-      if (level(x, z0)) {
-        x0 = x;
-        f0 = true;
-        break;
-      }
+    std::optional<double> x0, x1;
+    for (double x = 0; x > -0.6 && !x0; x -= step) {
+      if (level(x, z0)) x0 = x;
     }
-    for (double x = 0; x < 0.6; x += step) {
-      if (level(x, zg)) {
-        x1 = x;
-        f1 = true;
-        break;
-      }
+    for (double x = 0; x < 0.6 && !x1; x += step) {
+      if (level(x, zg)) x1 = x;
     }
-    if (!f0 || !f1) return std::nullopt;
-    return std::make_pair(x1 - x0, 0.5 * (x0 + x1));
+    return {x0, x1};
+  }
+
+  /** @p axis turned so that its x is square to the gap's edges. Each edge's slope is fitted
+   * (least squares) to where it crosses lines beside the axis, within 16 cm of it; an edge counts
+   * when it was found on at least 7 lines spanning 12 cm or more and fits a straight line within
+   * 1 cm RMS (the robot's own side is often known only along the strip it drove). Turned by at
+   * most 45 degrees, else left as it is. */
+  Pose2 SquareToEdges(const CharacterizationSnapshot& s, Pose2 axis) const {
+    for (int pass = 0; pass < 2; ++pass) {
+      std::vector<double> l0, e0, l1, e1;
+      for (double lat = -0.16; lat <= 0.16 + 1e-9; lat += 0.02) {
+        const auto [x0, x1] = GapEdges(s, axis, lat);
+        if (x0) {
+          l0.push_back(lat);
+          e0.push_back(*x0);
+        }
+        if (x1) {
+          l1.push_back(lat);
+          e1.push_back(*x1);
+        }
+      }
+      // slope dx/dl of an edge, if it is a good straight line
+      auto slope = [](const std::vector<double>& l,
+                      const std::vector<double>& x) -> std::optional<double> {
+        const std::size_t n = l.size();
+        if (n < 7 || l.back() - l.front() < 0.12 - 1e-9) return std::nullopt;
+        double ml = 0, mx = 0;
+        for (std::size_t i = 0; i < n; ++i) {
+          ml += l[i];
+          mx += x[i];
+        }
+        ml /= n;
+        mx /= n;
+        double num = 0, den = 0;
+        for (std::size_t i = 0; i < n; ++i) {
+          num += (l[i] - ml) * (x[i] - mx);
+          den += (l[i] - ml) * (l[i] - ml);
+        }
+        const double b = num / den;
+        double ss = 0;
+        for (std::size_t i = 0; i < n; ++i) ss += std::pow(x[i] - mx - b * (l[i] - ml), 2);
+        if (std::sqrt(ss / n) > 0.01) return std::nullopt;
+        return b;
+      };
+      const auto b0 = slope(l0, e0), b1 = slope(l1, e1);
+      if (!b0 && !b1) return axis;
+      const double b = b0 && b1 ? 0.5 * (*b0 + *b1) : b0 ? *b0 : *b1;
+      // an edge crossing (x(l), l) runs along (dx/dl, 1): its normal is turned by -atan(dx/dl)
+      const double turn = -std::atan(b);
+      if (std::abs(turn) > kPi / 4) return axis;
+      axis = Pose2(axis.translation(), axis.yaw() + turn);
+    }
+    return axis;
+  }
+
+  /** Width of the gap along @p axis and the offset of its middle from the axis origin. */
+  std::optional<std::pair<double, double>> MeasureGap(const CharacterizationSnapshot& s,
+                                                      const Pose2& axis) const {
+    const auto [x0, x1] = GapEdges(s, axis, 0.0);
+    if (!x0 || !x1) return std::nullopt;
+    return std::make_pair(*x1 - *x0, 0.5 * (*x0 + *x1));
   }
 
   int Available(PieceKind k) const {
@@ -604,12 +664,24 @@ class Executor {
     return c;
   }
 
+  /** When a re-perceived placement teaches the arm's bias: always; only when it landed off
+   * target (a piece that abuts a seen neighbour was pulled flush by the magnets, which hides the
+   * arm's error); never. */
+  enum class Learn { kAlways, kIfOff, kNever };
+
+  /** What a placement's re-perception found. */
+  struct PlaceCheck {
+    bool landed = false;  ///< within tolerance of the target (or not seen: cannot be checked)
+    bool seen = false;    ///< the piece was re-perceived after its release
+  };
+
   /** Places the carried piece (or structure) so that the piece @p ref_tag lands on @p target,
-   * standing at @p stance. @returns false when it did not land within tolerance (after which the
-   * caller re-picks). */
-  bool PlaceAt(int ref_tag, const Pose2& target, const Pose2& stance, const std::string& action,
-               const std::vector<int>& carried_tags, double tol_m = kPlaceTol_m,
-               double tol_rad = kPlaceTolRad) {
+   * standing at @p stance. @returns landed false when it did not land within tolerance (after
+   * which the caller re-picks). */
+  PlaceCheck PlaceAt(int ref_tag, const Pose2& target, const Pose2& stance,
+                     const std::string& action, const std::vector<int>& carried_tags,
+                     double tol_m = kPlaceTol_m, double tol_rad = kPlaceTolRad,
+                     Learn learn = Learn::kAlways) {
     for (int attempt = 0;; ++attempt) {
       // the arm reaches 0.035-0.445 m ahead: a stance up to 6 cm off still places the piece
       Reach reach = DriveTo(stance.translation(), 0.02, stance.yaw(), action);
@@ -645,14 +717,32 @@ class Executor {
       Observe();
     }
     for (int tag : carried_tags) belief_.mutable_pieces()[tag].carried = false;
-    // re-perceive: where did it land?
+    // re-perceive: where did it land? (a missed detection is retried with fresh frames)
     Observe();
-    const auto it = belief_.pieces().find(ref_tag);
-    if (it == belief_.pieces().end() || robot_.Now() - it->second.seen_s > 0.5) {
-      Emit("perception", fmt::format("placed piece {} not seen afterwards", ref_tag), "lost");
-      return true;  // cannot check; go on
+    auto fresh = [&] {
+      const auto it = belief_.pieces().find(ref_tag);
+      return it != belief_.pieces().end() && robot_.Now() - it->second.seen_s <= 0.5;
+    };
+    for (int look = 0; look < 2 && !fresh(); ++look) Observe();
+    if (!fresh()) {
+      // its tag faces away (a wedge's incline seen from behind) or is hidden: the best estimate
+      // of where it is is where it was sent, moved by the arm's bias learnt so far
+      SeenPiece& s = belief_.mutable_pieces()[ref_tag];
+      s.pose = last_command_ * place_bias_;
+      s.sightings = 0;
+      Emit("perception",
+           fmt::format("placed piece {} not seen afterwards; taken to be at {}", ref_tag,
+                       s.pose.ToString()),
+           "lost");
+      return {true, false};  // cannot check; go on
     }
-    if (options_.recovery) {
+    const auto it = belief_.pieces().find(ref_tag);
+    const double err = (it->second.pose.translation() - target.translation()).norm();
+    double yerr = std::abs(AngleDifference(it->second.pose.yaw(), target.yaw()));
+    if (it->second.kind == PieceKind::kBlock)
+      yerr = std::abs(std::remainder(it->second.pose.yaw() - target.yaw(), kPi / 2));
+    const bool landed = err <= tol_m && yerr <= tol_rad;
+    if (options_.recovery && (learn == Learn::kAlways || (learn == Learn::kIfOff && !landed))) {
       // learn the arm's bias from where the piece landed relative to where it was sent
       Pose2 observed = it->second.pose;
       if (it->second.kind == PieceKind::kBlock) {
@@ -660,15 +750,15 @@ class Executor {
         observed = Pose2(observed.translation(), last_command_.yaw() + d);
       }
       const Pose2 e = last_command_.Inverse() * observed;
-      const double w = 1.0 / (++bias_samples_);
-      place_bias_ = Pose2(place_bias_.x() + w * (e.x() - place_bias_.x()),
-                          place_bias_.y() + w * (e.y() - place_bias_.y()),
-                          place_bias_.yaw() + w * AngleDifference(e.yaw(), place_bias_.yaw()));
+      // an error this large is no encoder bias (a piece pulled by another's magnets, a
+      // structure set down by another piece than thought): not learnt
+      if (e.translation().norm() <= 0.06 && std::abs(e.yaw()) <= 0.35) {
+        const double w = 1.0 / (++bias_samples_);
+        place_bias_ = Pose2(place_bias_.x() + w * (e.x() - place_bias_.x()),
+                            place_bias_.y() + w * (e.y() - place_bias_.y()),
+                            place_bias_.yaw() + w * AngleDifference(e.yaw(), place_bias_.yaw()));
+      }
     }
-    const double err = (it->second.pose.translation() - target.translation()).norm();
-    double yerr = std::abs(AngleDifference(it->second.pose.yaw(), target.yaw()));
-    if (it->second.kind == PieceKind::kBlock)
-      yerr = std::abs(std::remainder(it->second.pose.yaw() - target.yaw(), kPi / 2));
     EmitEvent({robot_.Now(),
                "piece",
                fmt::format("placed {} at {} (error {:.3f} m, {:.1f} deg)", ref_tag,
@@ -680,7 +770,7 @@ class Executor {
                -1,
                -1,
                {ref_tag}});
-    return err <= tol_m && yerr <= tol_rad;
+    return {landed, true};
   }
 
   /** Where to assemble: 0.4 m behind the feature if there is room; else the nearest spot behind
@@ -721,6 +811,106 @@ class Executor {
     return best.value_or(feature * Pose2(-0.40 - d.length_m / 2, 0, 0));
   }
 
+  /** The slot already placed that slot @p k of @p d joins (the nearest one, beside or under it),
+   * if any. */
+  static std::optional<std::size_t> PlacedNeighbour(const StructureDesign& d, std::size_t k,
+                                                    const std::vector<std::size_t>& placed) {
+    std::optional<std::size_t> best;
+    double best_d = 0.09;  // 80 mm pieces: a neighbour's centre is one side length away
+    for (const std::size_t j : placed) {
+      const double dz = 0.08 * (d.pieces[k].level - d.pieces[j].level);
+      const double dist =
+          std::hypot((d.pieces[k].pose.translation() - d.pieces[j].pose.translation()).norm(), dz);
+      if (dist <= best_d) {
+        best_d = dist;
+        best = j;
+      }
+    }
+    return best;
+  }
+
+  /** Where slot @p k goes so that it abuts slot @p j (piece @p tag_j) where the robot last saw
+   * that piece, with 3 mm to spare for the magnets to close. A block, square under quarter turns,
+   * is sent in the quarter turn nearest its neighbour's heading, so that an arm error fixed in
+   * the gripper's frame (mis-calibrated encoders) moves both pieces alike (unless
+   * @p as_designed: then its yaw is the design's). */
+  Pose2 AgainstNeighbour(const StructureDesign& d, const Pose2& site, std::size_t j, int tag_j,
+                         std::size_t k, bool as_designed = false) const {
+    const SeenPiece& n = belief_.pieces().at(tag_j);
+    const double expected = site.yaw() + d.pieces[j].pose.yaw();
+    const double nb_yaw = n.kind == PieceKind::kBlock
+                              ? expected + std::remainder(n.pose.yaw() - expected, kPi / 2)
+                              : n.pose.yaw();
+    const Pose2 nb(n.pose.translation(), nb_yaw);
+    const Pose2 rel = d.pieces[j].pose.Inverse() * d.pieces[k].pose;
+    Position2 t = rel.translation();
+    if (t.norm() > 0.04) t *= (t.norm() + 0.003) / t.norm();
+    Pose2 target = nb * Pose2(t, rel.yaw());
+    if (d.pieces[k].kind == PieceKind::kBlock && !as_designed) {
+      target = Pose2(target.translation(), nb_yaw + std::remainder(target.yaw() - nb_yaw, kPi / 2));
+    }
+    return target;
+  }
+
+  /** After lifting a structure by @p near_tag: turns a little and looks, and @returns the pieces
+   * of @p tags still lying where they were (the joint to them did not hold); the pieces that came
+   * along turned with the robot. A piece whose tag cannot be seen from here is not listed. */
+  std::vector<int> LeftBehind(const std::vector<int>& tags, int near_tag, const Pose2& frame,
+                              const std::map<int, Pose2>& as_built) {
+    Ensure("turn", "flat", 0, "check the lift");
+    const double yaw = robot_.EstimatedPose().pose.yaw();
+    const BehaviourStatus st = Execute(TurnInPlace{yaw + 0.35}, "turn", "check the lift");
+    if (!st.succeeded()) return {};
+    std::vector<int> left;
+    for (int look = 0; look < 2; ++look) {
+      Observe();
+      for (int tag : tags) {
+        if (tag == near_tag || std::count(left.begin(), left.end(), tag)) continue;
+        const SeenPiece& p = belief_.pieces().at(tag);
+        if (robot_.Now() - p.seen_s > 0.5) continue;
+        if ((p.pose.translation() - (frame * as_built.at(tag)).translation()).norm() < 0.03)
+          left.push_back(tag);
+      }
+    }
+    return left;
+  }
+
+  /** Sets the carried part of a structure (@p tags but @p left) down against the part that
+   * stayed behind: one carried piece beside a piece left behind goes against it as the robot
+   * sees it now, the rest of the carried part moves with it rigidly. */
+  void Rejoin(const StructureDesign& d, const std::vector<int>& tags, const std::vector<int>& left,
+              const Pose2& frame, const std::map<int, Pose2>& as_built) {
+    std::vector<int> carried;
+    std::vector<std::size_t> left_slots;
+    for (std::size_t k = 0; k < tags.size(); ++k) {
+      if (std::count(left.begin(), left.end(), tags[k])) {
+        left_slots.push_back(k);
+      } else {
+        carried.push_back(tags[k]);
+      }
+    }
+    for (int tag : carried) {
+      belief_.mutable_pieces()[tag].carried = true;
+      ClearUnder(tag);
+    }
+    auto slot = [&](int tag) {
+      return static_cast<std::size_t>(std::find(tags.begin(), tags.end(), tag) - tags.begin());
+    };
+    std::optional<Pose2> move;
+    for (int c : carried) {
+      if (const auto l = PlacedNeighbour(d, slot(c), left_slots)) {
+        const Pose2 desired = AgainstNeighbour(d, frame, *l, tags[*l], slot(c), true);
+        move = desired * (frame * as_built.at(c)).Inverse();
+        break;
+      }
+    }
+    const int ref = *std::min_element(carried.begin(), carried.end());
+    const Pose2 now = frame * as_built.at(ref);
+    const Pose2 target = move ? *move * now : now;
+    const Pose2 stance = frame * Pose2(d.pieces[slot(ref)].pose.x() - kStance_m, 0, 0);
+    PlaceAt(ref, target, stance, "rejoin", carried, kJoinTol_m, kJoinTolRad, Learn::kIfOff);
+  }
+
   void Build(Plan& plan, int snap, const Position2& goal) {
     const StructureDesign& d = *plan.design;
     BuiltStructure built;
@@ -759,7 +949,9 @@ class Executor {
     // 0.4 m behind it), on the robot's side
     const Pose2 site = ChooseSite(d, plan.pose, x_min);
     const bool single = d.pieces.size() == 1;
-    std::map<int, Pose2> as_built;  // tag -> pose in the site frame
+    std::map<int, Pose2> as_built;    // tag -> pose in the site frame
+    std::vector<std::size_t> placed;  // slots placed so far
+    std::set<int> seen_placed;        // tags re-perceived after their placement
     if (!single) {
       // pieces go down farthest first, so the robot never reaches over what it placed
       std::vector<std::size_t> order(d.pieces.size());
@@ -770,16 +962,36 @@ class Executor {
       });
       for (std::size_t k : order) {
         const int tag = plan.tags[k];
-        const Pose2 target =
-            site * Pose2(d.pieces[k].pose.x() + 0.003 * d.pieces[k].pose.x() / 0.08,
-                         d.pieces[k].pose.y(), d.pieces[k].pose.yaw());
-        const Pose2 stance = site * Pose2(d.pieces[k].pose.x() - kStance_m, 0, 0);
+        const StructurePiece& piece = d.pieces[k];
+        const std::string kind = PieceKindName(piece.kind);
+        const Pose2 stance = site * Pose2(piece.pose.x() - kStance_m, 0, 0);
         for (int attempt = 0;; ++attempt) {
-          PickUp(tag, "pickUp" + std::string(PieceKindName(d.pieces[k].kind)));
-          // pieces join only when they abut within about a centimetre (their magnets)
-          if (PlaceAt(tag, target, stance, "place" + std::string(PieceKindName(d.pieces[k].kind)),
-                      {tag}, kJoinTol_m, kJoinTolRad))
+          PickUp(tag, "pickUp" + kind);
+          // each piece goes against the neighbour actually placed, as the robot re-perceived it,
+          // not against its planned slot: magnets join only faces that abut (§III-B)
+          const std::optional<std::size_t> nb = PlacedNeighbour(d, k, placed);
+          Pose2 target = site * Pose2(piece.pose.x() + 0.003 * piece.pose.x() / 0.08,
+                                      piece.pose.y(), piece.pose.yaw());
+          if (nb) target = AgainstNeighbour(d, site, *nb, plan.tags[*nb], k);
+          // a neighbour whose tag faces away was never seen: the joint cannot be checked, and a
+          // piece that landed near it was likely pulled against it by the magnets (picking it up
+          // again would lift both): it is only checked loosely against the target
+          const bool checkable = nb && seen_placed.count(plan.tags[*nb]) > 0;
+          const double tol_m = !nb ? kPlaceTol_m : checkable ? kJoinTol_m : kLooseTol_m;
+          const double tol_rad = !nb ? kPlaceTolRad : checkable ? kJoinTolRad : kPlaceTolRad;
+          const PlaceCheck c = PlaceAt(tag, target, stance, "place" + kind, {tag}, tol_m, tol_rad,
+                                       checkable ? Learn::kIfOff : Learn::kAlways);
+          if (c.landed) {
+            placed.push_back(k);
+            if (c.seen) seen_placed.insert(tag);
+            if (nb && !checkable && c.seen) {
+              // the unseen neighbour is where this piece, now seen, says it abuts
+              SeenPiece& n = belief_.mutable_pieces()[plan.tags[*nb]];
+              n.pose = AgainstNeighbour(d, site, k, tag, *nb, true);
+              n.sightings = 0;
+            }
             break;
+          }
           if (!Recover("retry_place",
                        fmt::format("piece {} landed off its target; pick it up again", tag)) ||
               attempt >= options_.max_retries) {
@@ -806,26 +1018,54 @@ class Executor {
       if (d.pieces[k].pose.x() <= x_min + 1e-9 && d.pieces[k].level == 0) near_tag = plan.tags[k];
     }
     const int ref_tag = *std::min_element(plan.tags.begin(), plan.tags.end());
+    Pose2 frame = site;  // where the structure's frame is now, as the robot believes
     for (int attempt = 0;; ++attempt) {
-      // re-perceive the as-built structure
+      // re-perceive the as-built structure (its shape in its own frame)
       Observe();
       for (std::size_t k = 0; k < d.pieces.size(); ++k) {
         const auto it = belief_.pieces().find(plan.tags[k]);
-        as_built[plan.tags[k]] = single || it == belief_.pieces().end()
-                                     ? d.pieces[k].pose
-                                     : site.Inverse() * it->second.pose;
+        Pose2 p = single || it == belief_.pieces().end() ? d.pieces[k].pose
+                                                         : frame.Inverse() * it->second.pose;
+        if (d.pieces[k].kind == PieceKind::kBlock) {
+          // a block's tag gives its yaw only modulo a quarter turn
+          p = Pose2(p.translation(), d.pieces[k].pose.yaw() +
+                                         std::remainder(p.yaw() - d.pieces[k].pose.yaw(), kPi / 2));
+        }
+        as_built[plan.tags[k]] = p;
       }
       // the reference piece's pose in the structure frame, as built
       Pose2 ref_in_structure = as_built[ref_tag];
       if (single) ref_in_structure = d.pieces[0].pose;
       PickUp(near_tag, "pickUpStructure");
+      if (!single) {
+        const std::vector<int> left = LeftBehind(plan.tags, near_tag, frame, as_built);
+        if (!left.empty()) {
+          // the magnets did not hold a joint: set what came along against what stayed
+          if (!Recover("rejoin",
+                       fmt::format("pieces {} stayed behind when the {} was lifted; set the "
+                                   "rest against them again",
+                                   fmt::join(left, ", "), d.name)) ||
+              attempt >= options_.max_retries) {
+            End(Outcome::kFailed, fmt::format("the {} does not hold together", d.name), "hardware");
+          }
+          Rejoin(d, plan.tags, left, frame, as_built);
+          continue;
+        }
+      }
       for (int tag : plan.tags) {
         belief_.mutable_pieces()[tag].carried = true;
         ClearUnder(tag);
       }
       const Pose2 target = plan.pose * ref_in_structure;
-      const Pose2 stance = plan.pose * Pose2(x_min - kStance_m - (single ? 0.0 : 0.0), 0, 0);
-      if (PlaceAt(ref_tag, target, stance, "placeStructure", plan.tags)) break;
+      const Pose2 stance = plan.pose * Pose2(x_min - kStance_m, 0, 0);
+      const PlaceCheck c = PlaceAt(ref_tag, target, stance, "placeStructure", plan.tags);
+      // the structure's frame follows its reference piece; pieces not seen now follow it
+      frame = c.seen ? belief_.pieces().at(ref_tag).pose * ref_in_structure.Inverse() : plan.pose;
+      for (int tag : plan.tags) {
+        SeenPiece& p = belief_.mutable_pieces()[tag];
+        if (robot_.Now() - p.seen_s > 0.5) p.pose = frame * as_built[tag];
+      }
+      if (c.landed) break;
       if (!Recover("retry_place",
                    fmt::format("{} landed off the feature; pick it up again", d.name)) ||
           attempt >= options_.max_retries) {
