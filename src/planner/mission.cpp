@@ -471,10 +471,10 @@ class Executor {
   }
 
   /** @p axis turned so that its x is square to the gap's edges. Each edge's slope is fitted
-   * (least squares) to where it crosses lines beside the axis, within 16 cm of it; an edge counts
-   * when it was found on at least 7 lines spanning 12 cm or more and fits a straight line within
-   * 1 cm RMS (the robot's own side is often known only along the strip it drove). Turned by at
-   * most 45 degrees, else left as it is. */
+   * (least squares, outliers dropped) to where it crosses lines beside the axis, within 16 cm
+   * of it; an edge counts when it was found on at least 6 lines spanning 10 cm or more and fits
+   * a straight line within 8 mm RMS (the robot's own side is often known only along the strip it
+   * drove). Turned by at most 45 degrees, else left as it is. */
   Pose2 SquareToEdges(const CharacterizationSnapshot& s, Pose2 axis) const {
     for (int pass = 0; pass < 2; ++pass) {
       std::vector<double> l0, e0, l1, e1;
@@ -489,28 +489,42 @@ class Executor {
           e1.push_back(*x1);
         }
       }
-      // slope dx/dl of an edge, if it is a good straight line
-      auto slope = [](const std::vector<double>& l,
-                      const std::vector<double>& x) -> std::optional<double> {
-        const std::size_t n = l.size();
-        if (n < 7 || l.back() - l.front() < 0.12 - 1e-9) return std::nullopt;
-        double ml = 0, mx = 0;
-        for (std::size_t i = 0; i < n; ++i) {
-          ml += l[i];
-          mx += x[i];
+      // slope dx/dl of an edge, if it is a good straight line: a least-squares fit, refitted
+      // without the points more than 1.5 cm off it (a hole in the map makes the edge look
+      // farther)
+      auto slope = [](std::vector<double> l, std::vector<double> x) -> std::optional<double> {
+        double b = 0;
+        for (int fit = 0; fit < 3; ++fit) {
+          const std::size_t n = l.size();
+          if (n < 6 || l.back() - l.front() < 0.10 - 1e-9) return std::nullopt;
+          double ml = 0, mx = 0;
+          for (std::size_t i = 0; i < n; ++i) {
+            ml += l[i];
+            mx += x[i];
+          }
+          ml /= n;
+          mx /= n;
+          double num = 0, den = 0;
+          for (std::size_t i = 0; i < n; ++i) {
+            num += (l[i] - ml) * (x[i] - mx);
+            den += (l[i] - ml) * (l[i] - ml);
+          }
+          b = num / den;
+          std::vector<double> kl, kx;
+          double ss = 0;
+          for (std::size_t i = 0; i < n; ++i) {
+            const double r = x[i] - mx - b * (l[i] - ml);
+            ss += r * r;
+            if (std::abs(r) <= 0.015) {
+              kl.push_back(l[i]);
+              kx.push_back(x[i]);
+            }
+          }
+          if (std::sqrt(ss / n) <= 0.008) return b;
+          l = std::move(kl);
+          x = std::move(kx);
         }
-        ml /= n;
-        mx /= n;
-        double num = 0, den = 0;
-        for (std::size_t i = 0; i < n; ++i) {
-          num += (l[i] - ml) * (x[i] - mx);
-          den += (l[i] - ml) * (l[i] - ml);
-        }
-        const double b = num / den;
-        double ss = 0;
-        for (std::size_t i = 0; i < n; ++i) ss += std::pow(x[i] - mx - b * (l[i] - ml), 2);
-        if (std::sqrt(ss / n) > 0.01) return std::nullopt;
-        return b;
+        return std::nullopt;
       };
       const auto b0 = slope(l0, e0), b1 = slope(l1, e1);
       if (!b0 && !b1) return axis;
@@ -852,6 +866,25 @@ class Executor {
     return target;
   }
 
+  /** The axis of a structure as built, in the frame of @p as_built: through its nearest and
+   * farthest ground pieces (x from the robot's side), placed so that the design's pieces would
+   * lie on it where the design puts them. */
+  static Pose2 AxisAsBuilt(const StructureDesign& d, const std::vector<int>& tags,
+                           const std::map<int, Pose2>& as_built) {
+    std::size_t lo = 0, hi = 0;
+    for (std::size_t k = 0; k < d.pieces.size(); ++k) {
+      if (d.pieces[k].level != 0) continue;
+      if (d.pieces[k].pose.x() < d.pieces[lo].pose.x()) lo = k;
+      if (d.pieces[k].pose.x() > d.pieces[hi].pose.x()) hi = k;
+    }
+    const Position2 a = as_built.at(tags[lo]).translation(),
+                    b = as_built.at(tags[hi]).translation();
+    if (lo == hi || (b - a).norm() < 0.04) return Pose2();
+    const double yaw = std::atan2(b.y() - a.y(), b.x() - a.x());
+    const double mid = 0.5 * (d.pieces[lo].pose.x() + d.pieces[hi].pose.x());
+    return Pose2(0.5 * (a + b), yaw) * Pose2(-mid, 0, 0);
+  }
+
   /** After lifting a structure by @p near_tag: turns a little and looks, and @returns the pieces
    * of @p tags still lying where they were (the joint to them did not hold); the pieces that came
    * along turned with the robot. A piece whose tag cannot be seen from here is not listed. */
@@ -1019,6 +1052,7 @@ class Executor {
     }
     const int ref_tag = *std::min_element(plan.tags.begin(), plan.tags.end());
     Pose2 frame = site;  // where the structure's frame is now, as the robot believes
+    Pose2 axis;          // the structure's axis as built, in that frame
     for (int attempt = 0;; ++attempt) {
       // re-perceive the as-built structure (its shape in its own frame)
       Observe();
@@ -1036,6 +1070,9 @@ class Executor {
       // the reference piece's pose in the structure frame, as built
       Pose2 ref_in_structure = as_built[ref_tag];
       if (single) ref_in_structure = d.pieces[0].pose;
+      // the structure's own axis as built (from its nearest to its farthest piece): that axis,
+      // not the site's, goes onto the feature
+      axis = single ? Pose2() : AxisAsBuilt(d, plan.tags, as_built);
       PickUp(near_tag, "pickUpStructure");
       if (!single) {
         const std::vector<int> left = LeftBehind(plan.tags, near_tag, frame, as_built);
@@ -1056,11 +1093,12 @@ class Executor {
         belief_.mutable_pieces()[tag].carried = true;
         ClearUnder(tag);
       }
-      const Pose2 target = plan.pose * ref_in_structure;
+      const Pose2 target = plan.pose * axis.Inverse() * ref_in_structure;
       const Pose2 stance = plan.pose * Pose2(x_min - kStance_m, 0, 0);
       const PlaceCheck c = PlaceAt(ref_tag, target, stance, "placeStructure", plan.tags);
       // the structure's frame follows its reference piece; pieces not seen now follow it
-      frame = c.seen ? belief_.pieces().at(ref_tag).pose * ref_in_structure.Inverse() : plan.pose;
+      frame = c.seen ? belief_.pieces().at(ref_tag).pose * ref_in_structure.Inverse()
+                     : plan.pose * axis.Inverse();
       for (int tag : plan.tags) {
         SeenPiece& p = belief_.mutable_pieces()[tag];
         if (robot_.Now() - p.seen_s > 0.5) p.pose = frame * as_built[tag];
@@ -1082,7 +1120,8 @@ class Executor {
     const std::string env = d.kind == "bridge" ? "bridge" : "ramp";
     const Behaviour& b =
         Ensure(d.use_action, env, d.kind == "bridge" ? d.length_m : 0.7854, d.use_action);
-    const Pose2 start = plan.pose * Pose2(x_min - 0.04 - 0.20, 0, 0);
+    // drive on along the structure as it lies, as the robot last saw it
+    const Pose2 start = frame * axis * Pose2(x_min - 0.04 - 0.20, 0, 0);
     for (int attempt = 0;; ++attempt) {
       if (DriveTo(start.translation(), 0.02, start.yaw(), d.use_action) != Reach::kArrived) {
         if (!Recover("replan", "could not reach the structure's foot") ||
