@@ -1,5 +1,6 @@
 #include "rampart/planner/belief.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "rampart/common/log.hpp"
@@ -40,27 +41,134 @@ void Belief::MarkFootprint(const PoseEstimate& estimate) {
   }
 }
 
+namespace {
+
+bool InClass(const std::uint8_t* rgb, const perception::ColorClass& c) {
+  // the YUV of perception/color_blobs.hpp (BT.601 with offsets)
+  const double r = rgb[0], g = rgb[1], b = rgb[2];
+  const double y = 0.299 * r + 0.587 * g + 0.114 * b;
+  const double u = -0.169 * r - 0.331 * g + 0.5 * b + 128.0;
+  const double v = 0.5 * r - 0.419 * g - 0.081 * b + 128.0;
+  return y >= c.y_min && y <= c.y_max && u >= c.u_min && u <= c.u_max && v >= c.v_min &&
+         v <= c.v_max;
+}
+
+/** The blob's extent on the ground plane and the median depth of its pixels, when the whole blob
+ * is in the frame: not touching the image border, (almost) every pixel with a depth.
+ *
+ * A level blob (a zone painted on a surface: its pixels' heights agree within 3 cm) is seen at a
+ * grazing angle from the robot's low camera, where one pixel row covers centimetres of the
+ * surface (12 cm at 1.3 m from a camera 5 cm above it): the extent is the union of the pixels'
+ * footprints, each pixel's four corners cast onto the blob's plane, so that an edge lying between
+ * a pink row and the next is not cut to the pink row's centre. Other blobs (a label on a vertical
+ * face) take their pixels' back-projected points. */
+std::optional<std::pair<Extent2, double>> BlobExtent(const RgbdFrame& f, const perception::Blob& b,
+                                                     const perception::ColorClass& cls,
+                                                     double max_missing) {
+  const int W = f.color.width, H = f.color.height;
+  if (b.u_min <= 0 || b.v_min <= 0 || b.u_max >= W - 1 || b.v_max >= H - 1) return std::nullopt;
+  std::vector<Eigen::Vector3d> points;
+  std::vector<std::pair<int, int>> pixels;
+  std::vector<double> zs, heights;
+  int missing = 0;
+  for (int v = b.v_min; v <= b.v_max; ++v) {
+    for (int u = b.u_min; u <= b.u_max; ++u) {
+      if (!InClass(f.color.at(u, v), cls)) continue;
+      const float z = f.depth.at(u, v);
+      if (!std::isfinite(z)) {
+        ++missing;
+        continue;
+      }
+      points.push_back(f.world_from_camera * (f.intrinsics.Ray(u, v) * z));
+      pixels.emplace_back(u, v);
+      zs.push_back(z);
+      heights.push_back(points.back().z());
+    }
+  }
+  const std::size_t n = points.size();
+  if (n < 4 || missing > max_missing * static_cast<double>(n + missing)) return std::nullopt;
+  auto quantile = [](std::vector<double> a, double q) {
+    const std::size_t i = static_cast<std::size_t>(q * static_cast<double>(a.size() - 1));
+    std::nth_element(a.begin(), a.begin() + static_cast<std::ptrdiff_t>(i), a.end());
+    return a[i];
+  };
+  const double plane_z = quantile(heights, 0.5);
+  const bool level = quantile(heights, 0.95) - quantile(heights, 0.05) < 0.03;
+  const Eigen::Vector3d origin = f.world_from_camera.translation();
+  std::vector<double> xs, ys;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!level) {
+      xs.push_back(points[i].x());
+      ys.push_back(points[i].y());
+      continue;
+    }
+    for (const double du : {-0.5, 0.5}) {
+      for (const double dv : {-0.5, 0.5}) {
+        const Eigen::Vector3d d = f.world_from_camera.linear() *
+                                  f.intrinsics.Ray(pixels[i].first + du, pixels[i].second + dv);
+        const double t = std::abs(d.z()) > 1e-9 ? (plane_z - origin.z()) / d.z() : -1.0;
+        Eigen::Vector3d q = origin + t * d;
+        // a corner ray nearly parallel to the plane: keep the pixel's own point
+        if (t <= 0 || (q - points[i]).norm() > 0.3) q = points[i];
+        xs.push_back(q.x());
+        ys.push_back(q.y());
+      }
+    }
+  }
+  // drop the extreme 1 % on each side (a noisy depth, a mis-classified pixel at the rim)
+  const double x0 = quantile(xs, 0.01), x1 = quantile(xs, 0.99);
+  const double y0 = quantile(ys, 0.01), y1 = quantile(ys, 0.99);
+  return std::make_pair(Extent2{Position2(x0, y0), Position2(x1, y1)}, quantile(zs, 0.5));
+}
+
+}  // namespace
+
+bool InsideZone(const SeenLabel& zone, const Position2& p, double margin_m) {
+  if (!zone.extent) return false;
+  const Extent2& e = *zone.extent;
+  return p.x() >= e.min.x() + margin_m && p.x() <= e.max.x() - margin_m &&
+         p.y() >= e.min.y() + margin_m && p.y() <= e.max.y() - margin_m;
+}
+
 void Belief::Observe(SensorInterface& sensors, const PoseEstimate& estimate) {
   ++frames_;
   const RgbdFrame front = sensors.CaptureFront();
   fusion_.Fuse(front);
   MarkFootprint(estimate);
   // coloured labels (CMVision-style blobs placed with the registered depth)
+  const perception::ColorClass pink = perception::PinkClass();
   const std::vector<perception::Blob> blobs =
-      perception::DetectBlobs(front, {perception::PinkClass()}, options_.min_blob_px);
+      perception::DetectBlobs(front, {pink}, options_.min_blob_px);
   for (const perception::Blob& b : blobs) {
     if (!b.position_world) continue;
     const Eigen::Vector3d p = *b.position_world;
-    bool merged = false;
+    const auto extent = BlobExtent(front, b, pink, options_.max_missing_depth_fraction);
+    SeenLabel* label = nullptr;
     for (SeenLabel& l : labels_) {
       if (l.color != b.color || (l.position - p).head<2>().norm() > 0.3) continue;
       l.position = (l.position * l.sightings + p) / (l.sightings + 1);
       ++l.sightings;
       l.seen_s = front.stamp_s;
-      merged = true;
+      label = &l;
       break;
     }
-    if (!merged) labels_.push_back({b.color, p, 1, front.stamp_s});
+    if (!label) {
+      labels_.push_back({b.color, p, 1, front.stamp_s, std::nullopt, 0.0});
+      label = &labels_.back();
+    }
+    if (extent) {
+      // nearer sightings resolve the extent better: weight by the depth noise at the blob
+      const double s = front.noise.Sigma(extent->second);
+      const double w = 1.0 / (s * s);
+      const double a = w / (label->extent_weight + w);
+      if (!label->extent) {
+        label->extent = extent->first;
+      } else {
+        label->extent->min += a * (extent->first.min - label->extent->min);
+        label->extent->max += a * (extent->first.max - label->extent->max);
+      }
+      label->extent_weight += w;
+    }
   }
   // tagged pieces on the downward camera
   const DownFrame down = sensors.CaptureDown();

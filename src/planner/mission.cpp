@@ -26,9 +26,12 @@ const char* OutcomeName(Outcome o) {
 
 namespace {
 
-constexpr double kStance_m = 0.30;    // the arm works on targets this far ahead (reach 0.035-0.445)
-constexpr double kAtGoal_m = 0.12;    // a goal position counts as reached within this
-constexpr double kPlaceTol_m = 0.03;  // a placed piece farther than this from its target is redone
+constexpr double kStance_m = 0.30;  // the arm works on targets this far ahead (reach 0.035-0.445)
+// "visit ZONE" is done when the robot's centre is inside the zone's perceived extent shrunk by this
+// on every side (at most a quarter of the extent's smaller side, so a small zone has an inside)
+constexpr double kInZoneMargin_m = 0.03;
+constexpr double kZoneViewpoint_m = 0.8;  // re-estimate a far zone from this far (min range 0.6 m)
+constexpr double kPlaceTol_m = 0.03;   // a placed piece farther than this from its target is redone
 constexpr double kPlaceTolRad = 0.21;  // 12 degrees
 constexpr double kJoinTol_m = 0.020;  // a piece of a structure must abut its neighbour this closely
 constexpr double kJoinTolRad = 0.14;  // 8 degrees
@@ -375,6 +378,19 @@ class Executor {
       if (t.kind == "gap") {
         // measure the gap on the map along the feature's axis: from the last known cell level
         // with the robot's side to the first known cell level with the goal's side
+        // the template's best match may cross the gap obliquely (its cells fit a diagonal as
+        // well): turn the axis to where the gap is narrowest, i.e. across its edges
+        double best_width = std::numeric_limits<double>::infinity();
+        Pose2 across = pose;
+        for (int k = -9; k <= 9; ++k) {
+          const Pose2 axis(pose.translation(), pose.yaw() + k * 5.0 * kPi / 180.0);
+          const auto w = MeasureGap(s, axis);
+          if (w && w->first < best_width - 1e-9) {
+            best_width = w->first;
+            across = axis;
+          }
+        }
+        pose = across;
         if (const auto m = MeasureGap(s, pose)) {
           Emit("perception",
                fmt::format("{} measured {:.3f} m wide along its axis (template nominal {:.3f} m)",
@@ -877,8 +893,7 @@ class Executor {
         return belief_.Label(g.color).has_value();
       case TaskGoal::Kind::kVisit: {
         const auto l = belief_.Label(g.color);
-        return l && (robot_.EstimatedPose().pose.translation() - l->position.head<2>()).norm() <=
-                        kAtGoal_m;
+        return l && InsideZone(*l, robot_.EstimatedPose().pose.translation(), ZoneMargin(*l));
       }
       default:
         return done_.count(g.done) > 0;
@@ -909,15 +924,74 @@ class Executor {
          "detected");
   }
 
-  void Visit(const TaskGoal& g) {
+  /** The cell at @p p is known free ground on the current navigation grid. */
+  bool IsFree(const Position2& p) const {
+    const map::ElevationMap m = WorkingMap();
+    const NavGrid g = Grid(m);
+    const auto i = m.IndexAt(p);
+    return i && g.At(i->x(), i->y()) == NavCell::kFree;
+  }
+
+  static double ZoneMargin(const SeenLabel& l) {
+    if (!l.extent) return kInZoneMargin_m;
+    return std::min(kInZoneMargin_m, 0.25 * l.extent->Size().minCoeff());
+  }
+
+  /** Drives into the zone: to its centre as estimated from its perceived extent, first stopping
+   * kZoneViewpoint_m before it (facing it) to see it from nearer when it is far, re-estimating
+   * the centre on every round. */
+  Reach ApproachZone(const TaskGoal& g) {
+    Reach r = Reach::kNoPath;
+    for (int leg = 0; leg < 4; ++leg) {
+      const auto l = belief_.Label(g.color);
+      if (!l) End(Outcome::kFailed, "the goal is not known", "perception");
+      const Position2 here = robot_.EstimatedPose().pose.translation();
+      const Position2 centre = l->Center();
+      if (InsideZone(*l, here, ZoneMargin(*l))) return Reach::kArrived;
+      const Position2 to = centre - here;
+      const Position2 view = centre - kZoneViewpoint_m * to.normalized();
+      if (to.norm() > kZoneViewpoint_m + 0.2 && !viewed_ && IsFree(view)) {
+        viewed_ = true;  // once per visit: later legs re-estimate on the way
+        r = DriveTo(view, 0.08, std::atan2(to.y(), to.x()), g.action);
+        if (r != Reach::kArrived) return r;
+        Observe();
+        Observe();
+        const auto seen = belief_.Label(g.color);
+        Emit("perception",
+             fmt::format("{} zone re-estimated from {:.2f} m: centre {:.2f}, {:.2f}{}", g.color,
+                         kZoneViewpoint_m, seen->Center().x(), seen->Center().y(),
+                         seen->extent
+                             ? fmt::format(", extent {:.2f} x {:.2f} m", seen->extent->Size().x(),
+                                           seen->extent->Size().y())
+                             : std::string()),
+             "detected");
+        continue;
+      }
+      const double tol = l->extent ? std::max(0.02, ZoneMargin(*l)) : 0.05;
+      r = DriveTo(centre, tol, std::nullopt, g.action);
+      if (r != Reach::kArrived) return r;
+    }
     const auto l = belief_.Label(g.color);
-    if (!l) End(Outcome::kFailed, "the goal is not known", "perception");
-    const Position2 goal = l->position.head<2>();
+    if (l && InsideZone(*l, robot_.EstimatedPose().pose.translation(), ZoneMargin(*l)))
+      return Reach::kArrived;
+    if (r == Reach::kArrived) {
+      End(Outcome::kFailed,
+          fmt::format("the robot reached the {} zone's estimated centre but is not inside its "
+                      "perceived extent{}",
+                      g.color, l && l->extent ? "" : " (no complete sighting of the zone)"),
+          "perception");
+    }
+    return r;
+  }
+
+  void Visit(const TaskGoal& g) {
+    if (!belief_.Label(g.color)) End(Outcome::kFailed, "the goal is not known", "perception");
     int stops = 0;
     for (int round = 0; round < 8; ++round) {
-      const Reach r = DriveTo(goal, kAtGoal_m * 0.7, std::nullopt, g.action);
+      const Reach r = ApproachZone(g);
       if (r == Reach::kArrived) return;
       if (r == Reach::kStopped) ++stops;
+      const Position2 goal = belief_.Label(g.color)->Center();
       // the way is not driveable: is there a feature a structure could augment?
       LookAround(8);
       const int snap = Characterize(
@@ -948,7 +1022,8 @@ class Executor {
   std::string configuration_;
   int modules_ = 3;
   std::set<std::string> done_;
-  Pose2 place_bias_;  ///< the arm's placement error in the target's frame, as observed
+  bool viewed_ = false;  ///< the zone was re-estimated from its viewpoint
+  Pose2 place_bias_;     ///< the arm's placement error in the target's frame, as observed
   Pose2 last_command_;
   int bias_samples_ = 0;
 };

@@ -2,6 +2,7 @@
 // the verdict, exit status and the decisions recorded in mission.json.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -50,6 +51,26 @@ bool SchemaValid(const std::filesystem::path& log) {
   return std::system(cmd.c_str()) == 0;
 }
 
+/** The last true pose of the timeline lies inside the world's goal zone (an axis-aligned or
+ * rotated rectangle: its pose and size_m in mission.json come from the scenario's world). */
+void ExpectEndsInsideTheGoalZone(const nlohmann::json& log) {
+  const nlohmann::json* zone = nullptr;
+  for (const auto& o : log["world"]["objects"])
+    if (o["kind"] == "goal_zone") zone = &o;
+  ASSERT_NE(zone, nullptr) << "the log carries the goal zone";
+  ASSERT_FALSE(log["timeline"].empty());
+  const auto& p = log["timeline"].back()["pose"];
+  const double zx = (*zone)["pose"][0], zy = (*zone)["pose"][1], zyaw = (*zone)["pose"][5];
+  const double dx = double(p[0]) - zx, dy = double(p[1]) - zy;
+  const double u = std::cos(zyaw) * dx + std::sin(zyaw) * dy;
+  const double v = -std::sin(zyaw) * dx + std::cos(zyaw) * dy;
+  EXPECT_LE(std::abs(u), double((*zone)["size_m"][0]) / 2)
+      << "true final x " << p[0] << " vs the zone centred at " << zx;
+  EXPECT_LE(std::abs(v), double((*zone)["size_m"][1]) / 2)
+      << "true final y " << p[1] << " vs the zone centred at " << zy;
+  EXPECT_NEAR(double(p[2]), double((*zone)["pose"][2]), 0.02) << "on the zone's surface";
+}
+
 TEST(Experiment2, BuildsTheBridgeFromTheThreePiecesCrossesAndReachesTheGoal) {
   const ScenarioRun dut = RunScenario("data/scenarios/experiment2.yaml");
   ASSERT_EQ(dut.cli.exit_code, 0) << dut.cli.out << dut.cli.err;
@@ -88,6 +109,8 @@ TEST(Experiment2, BuildsTheBridgeFromTheThreePiecesCrossesAndReachesTheGoal) {
   EXPECT_TRUE(std::filesystem::exists(dut.dir / "moments.png"));
   EXPECT_TRUE(std::filesystem::exists(dut.dir / "characterized-0.png"));
   EXPECT_TRUE(SchemaValid(dut.dir / "mission.json"));
+  // the goal test: the robot truly ends inside the 25 cm zone (the simulator's truth in the log)
+  ExpectEndsInsideTheGoalZone(dut.log);
 }
 
 TEST(NoBuild, AGoalOnTheRobotsOwnTableIsReachedWithoutBuilding) {
@@ -96,6 +119,7 @@ TEST(NoBuild, AGoalOnTheRobotsOwnTableIsReachedWithoutBuilding) {
   EXPECT_TRUE(Events(dut.log, "structure_decision").empty());
   EXPECT_TRUE(dut.log["structures"].empty());
   EXPECT_TRUE(SchemaValid(dut.dir / "mission.json"));
+  ExpectEndsInsideTheGoalZone(dut.log);
 }
 
 TEST(GapTooWide, EndsCannotBeCompletedWithTheReason) {

@@ -42,13 +42,41 @@ struct SeenPiece {
   bool used = false;     ///< part of a placed structure
 };
 
+/** An axis-aligned box on the ground plane of the world (estimate) frame, metres. */
+struct Extent2 {
+  Position2 min{0, 0}, max{0, 0};
+  Position2 Center() const { return 0.5 * (min + max); }
+  Position2 Size() const { return max - min; }
+};
+
 /** A coloured label the robot has seen (the pink drawer label, the pink goal zone). */
 struct SeenLabel {
   std::string color;
   Eigen::Vector3d position{0, 0, 0};  ///< world, estimate (mean of sightings)
   int sightings = 0;
   double seen_s = 0.0;
+  /**
+   * The label's extent on the ground plane: the pixels of its blob back-projected through their
+   * depth, from the sightings in which the whole blob was seen (not cut by the image border nor
+   * by the camera's minimum range), averaged with weights 1/sigma(z)^2 of the blob's median depth
+   * so that nearer sightings count more. nullopt until one complete sighting. For a pink zone on
+   * a surface seen at a grazing angle the blob's median-depth position lies toward the near edge
+   * (perspective puts most pixels there); the extent's centre does not.
+   */
+  std::optional<Extent2> extent;
+  double extent_weight = 0.0;  ///< the sum of the weights of the sightings in extent
+  /** The best estimate of the label's centre on the ground plane: the extent's centre when
+   * known, else the mean sighting position. */
+  Position2 Center() const { return extent ? extent->Center() : Position2(position.head<2>()); }
 };
+
+/**
+ * The goal test of "visit ZONE" (paper §V-B: the robot reaches the pink goal zone): the point @p p
+ * (the robot's pose estimate) lies inside the zone's perceived extent shrunk by @p margin_m on
+ * every side. A label without a perceived extent is never reached. A margin larger than half the
+ * extent leaves nothing inside.
+ */
+bool InsideZone(const SeenLabel& zone, const Position2& p, double margin_m);
 
 /** What perception settings the belief uses. */
 struct BeliefOptions {
@@ -57,6 +85,8 @@ struct BeliefOptions {
   Position2 map_max{3.0, 3.0};
   int min_blob_px = 12;
   int min_label_sightings = 2;  ///< a label counts as seen after this many frames saw it
+  /** Fraction of a blob's pixels that may lack depth for the sighting to count as complete. */
+  double max_missing_depth_fraction = 0.02;
   int fusion_stride = 2;
   /** Radius of the disc under the robot marked as known ground at its own height, metres. */
   double footprint_radius_m = 0.10;
