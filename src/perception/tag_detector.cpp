@@ -1,11 +1,10 @@
 #include "rampart/perception/tag_detector.hpp"
 
 #include <apriltag/apriltag.h>
-#include <apriltag/apriltag_pose.h>
-#include <apriltag/common/matd.h>
 #include <apriltag/common/zarray.h>
 #include <apriltag/tag36h11.h>
 
+#include <Eigen/Dense>
 #include <cmath>
 #include <cstdlib>
 
@@ -14,9 +13,121 @@
 namespace rampart::perception {
 
 namespace {
-// Debian's libapriltag 3.3 does not export matd_destroy; a matd_t is one calloc'd block (a flexible
-// array member), which is what matd_destroy frees.
-void FreeMatd(matd_t* m) { std::free(m); }
+
+/** Orthogonal iterations per pose (what the library's estimate_tag_pose ran). */
+constexpr int kPoseIterations = 50;
+
+/** A tag's pose in the camera frame and its object-space error. */
+struct TagPose {
+  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d t = Eigen::Vector3d::Zero();
+  double error = 0.0;
+};
+
+/** The rotation closest to @p M in the Frobenius norm (SVD, det +1). */
+Eigen::Matrix3d NearestRotation(const Eigen::Matrix3d& M) {
+  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(M, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  Eigen::Matrix3d D = Eigen::Matrix3d::Identity();
+  D(2, 2) = (svd.matrixU() * svd.matrixV().transpose()).determinant() < 0 ? -1.0 : 1.0;
+  return svd.matrixU() * D * svd.matrixV().transpose();
+}
+
+/** Object-space error sum_i |(I - F_i)(R p_i + t)|^2 (Lu et al. 2000, eq. 17). */
+double ObjectSpaceError(const std::array<Eigen::Matrix3d, 4>& F,
+                        const std::array<Eigen::Vector3d, 4>& p, const Eigen::Matrix3d& R,
+                        const Eigen::Vector3d& t) {
+  double e = 0;
+  for (int i = 0; i < 4; ++i)
+    e += ((Eigen::Matrix3d::Identity() - F[i]) * (R * p[i] + t)).squaredNorm();
+  return e;
+}
+
+/** Lu, Hager and Mjolsness's orthogonal iteration from @p R: refines R and returns the optimal t
+ * for it; @returns the object-space error. */
+double OrthogonalIteration(const std::array<Eigen::Matrix3d, 4>& F,
+                           const std::array<Eigen::Vector3d, 4>& p, int iterations,
+                           Eigen::Matrix3d& R, Eigen::Vector3d& t) {
+  const Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
+  Eigen::Matrix3d F_mean = Eigen::Matrix3d::Zero();
+  for (const auto& f : F) F_mean += f / 4.0;
+  // t(R) = 1/n (I - 1/n sum F_i)^-1 sum (F_i - I) R p_i
+  const Eigen::Matrix3d G = (I - F_mean).inverse() / 4.0;
+  Eigen::Vector3d p_mean = Eigen::Vector3d::Zero();
+  for (const auto& q : p) p_mean += q / 4.0;
+  auto optimal_t = [&](const Eigen::Matrix3d& rot) {
+    Eigen::Vector3d s = Eigen::Vector3d::Zero();
+    for (int i = 0; i < 4; ++i) s += (F[i] - I) * rot * p[i];
+    return Eigen::Vector3d(G * s);
+  };
+  t = optimal_t(R);
+  double previous = ObjectSpaceError(F, p, R, t);
+  for (int k = 0; k < iterations; ++k) {
+    // project onto the lines of sight, then the absolute orientation of p onto those points
+    std::array<Eigen::Vector3d, 4> q;
+    Eigen::Vector3d q_mean = Eigen::Vector3d::Zero();
+    for (int i = 0; i < 4; ++i) {
+      q[i] = F[i] * (R * p[i] + t);
+      q_mean += q[i] / 4.0;
+    }
+    Eigen::Matrix3d M = Eigen::Matrix3d::Zero();
+    for (int i = 0; i < 4; ++i) M += (q[i] - q_mean) * (p[i] - p_mean).transpose();
+    R = NearestRotation(M);
+    t = optimal_t(R);
+    previous = ObjectSpaceError(F, p, R, t);
+  }
+  return previous;
+}
+
+/**
+ * The pose of a tag of side @p tag_size_m from its four corners (AprilTag 3's order), as the
+ * library's estimate_tag_pose computes it: a homography's pose refined by orthogonal iteration,
+ * then the planar ambiguity's other minimum refined the same way; the one of lower object-space
+ * error wins.
+ */
+TagPose EstimateTagPose(const std::array<Eigen::Vector2d, 4>& corners_px,
+                        const planner::CameraIntrinsics& K, double tag_size_m, int iterations) {
+  // AprilTag 3's corner order and tag frame: x right, y down, z into the tag
+  const double s = tag_size_m / 2;
+  const std::array<Eigen::Vector3d, 4> p = {Eigen::Vector3d(-s, s, 0), Eigen::Vector3d(s, s, 0),
+                                            Eigen::Vector3d(s, -s, 0), Eigen::Vector3d(-s, -s, 0)};
+  std::array<Eigen::Vector3d, 4> v;
+  std::array<Eigen::Matrix3d, 4> F;
+  for (int i = 0; i < 4; ++i) {
+    v[i] = Eigen::Vector3d((corners_px[i].x() - K.cx) / K.fx, (corners_px[i].y() - K.cy) / K.fy, 1);
+    F[i] = v[i] * v[i].transpose() / v[i].squaredNorm();
+  }
+  // initial pose from the plane homography (tag x, y) -> normalized image (DLT, h33 free)
+  Eigen::Matrix<double, 8, 9> A = Eigen::Matrix<double, 8, 9>::Zero();
+  for (int i = 0; i < 4; ++i) {
+    const double X = p[i].x(), Y = p[i].y(), x = v[i].x(), y = v[i].y();
+    A.row(2 * i) << X, Y, 1, 0, 0, 0, -x * X, -x * Y, -x;
+    A.row(2 * i + 1) << 0, 0, 0, X, Y, 1, -y * X, -y * Y, -y;
+  }
+  const Eigen::JacobiSVD<Eigen::Matrix<double, 8, 9>> svd(A, Eigen::ComputeFullV);
+  const Eigen::Matrix<double, 9, 1> h = svd.matrixV().col(8);
+  Eigen::Matrix3d H;
+  H << h(0), h(1), h(2), h(3), h(4), h(5), h(6), h(7), h(8);
+  double scale = 2.0 / (H.col(0).norm() + H.col(1).norm());
+  if (H(2, 2) * scale < 0) scale = -scale;  // the tag is in front of the camera
+  Eigen::Matrix3d R0;
+  R0.col(0) = H.col(0) * scale;
+  R0.col(1) = H.col(1) * scale;
+  R0.col(2) = R0.col(0).cross(R0.col(1));
+  TagPose best;
+  best.R = NearestRotation(R0);
+  best.error = OrthogonalIteration(F, p, iterations, best.R, best.t);
+  // the planar ambiguity (Schweighofer and Pinz 2006): the other local minimum tilts the tag the
+  // other way about the line of sight; start from the normal mirrored about that line
+  const Eigen::Vector3d d = best.t.normalized();
+  const Eigen::Vector3d n = best.R.col(2);
+  const Eigen::Vector3d n_mirror = 2 * n.dot(d) * d - n;
+  TagPose other;
+  other.R = Eigen::Quaterniond::FromTwoVectors(n, n_mirror).toRotationMatrix() * best.R;
+  other.error = OrthogonalIteration(F, p, iterations, other.R, other.t);
+  if (other.error < best.error && other.t.z() > 0) return other;
+  return best;
+}
+
 }  // namespace
 
 struct TagDetector::Impl {
@@ -74,24 +185,13 @@ std::vector<TagDetection> TagDetector::Detect(const planner::GreyImage& image,
     d.decision_margin = det->decision_margin;
     d.center_px = {det->c[0], det->c[1]};
     for (int k = 0; k < 4; ++k) d.corners_px[k] = {det->p[k][0], det->p[k][1]};
-    apriltag_detection_info_t info;
-    info.det = det;
-    info.tagsize = options_.tag_size_m;
-    info.fx = K.fx;
-    info.fy = K.fy;
-    info.cx = K.cx;
-    info.cy = K.cy;
-    apriltag_pose_t pose;
-    d.pose_error = estimate_tag_pose(&info, &pose);
-    Eigen::Matrix3d R;
-    for (int r = 0; r < 3; ++r) {
-      for (int c = 0; c < 3; ++c) R(r, c) = MATD_EL(pose.R, r, c);
-    }
-    d.camera_from_tag.linear() = R;
-    d.camera_from_tag.translation() =
-        Eigen::Vector3d(MATD_EL(pose.t, 0, 0), MATD_EL(pose.t, 1, 0), MATD_EL(pose.t, 2, 0));
-    FreeMatd(pose.R);
-    FreeMatd(pose.t);
+    // our own estimate rather than the library's estimate_tag_pose, whose ambiguity search
+    // writes to stderr ("more than one new minimum found") and is the only pose function Debian's
+    // 3.3 exports
+    const TagPose pose = EstimateTagPose(d.corners_px, K, options_.tag_size_m, kPoseIterations);
+    d.pose_error = pose.error;
+    d.camera_from_tag.linear() = pose.R;
+    d.camera_from_tag.translation() = pose.t;
     d.world_from_tag = world_from_camera * d.camera_from_tag;
     out.push_back(d);
   }

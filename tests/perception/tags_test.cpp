@@ -1,11 +1,21 @@
+#include <apriltag/apriltag.h>
+#include <apriltag/apriltag_pose.h>
+#include <apriltag/common/zarray.h>
+#include <apriltag/tag36h11.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <map>
 #include <set>
+#include <sstream>
 
 #include "rampart/perception/tag_detector.hpp"
 #include "rampart/perception/tag_localizer.hpp"
 #include "render_support.hpp"
+#include "support/test_support.hpp"
 
 namespace rampart::perception {
 namespace {
@@ -114,6 +124,138 @@ TEST(TagDetector, FindsTagsFromTheRobotOnATableAtTheSameWorkingDistance) {
     EXPECT_LT((d.world_from_tag.translation() - truth.translation()).norm(), 0.005);
   }
   EXPECT_EQ(ids, (std::set<int>{1, 2, 3, 4, 5}));
+}
+
+// libapriltag's estimate_tag_pose prints "Error, more than one new minimum found." on stderr when
+// its ambiguity search is unsure; the detector estimates poses itself, silently, as well as the
+// test above demands (both tilts of a wedge's 45-degree incline, from several robot poses).
+TEST(TagDetector, EstimatesPosesFromManyViewpointsWithoutWritingToStderr) {
+  const sim::World world(PiecesOnTheFloor());
+  const TagDetector dut;
+  const Pose2 robots[] = {Pose2(0, 0, 0), Pose2(0.1, 0.05, 0.3), Pose2(0.05, -0.1, -0.4),
+                          Pose2(0.15, 0.0, 0.8)};
+  int poses_checked = 0;
+  std::uint64_t seed = 20;
+  for (const Pose2& robot : robots) {
+    const planner::DownFrame frame =
+        testing::DownFrame(world, sim::DownCameraSpec{}, robot, 0.0, seed++);
+    ::testing::internal::CaptureStderr();
+    const std::vector<TagDetection> found = dut.Detect(frame);
+    const std::string written = ::testing::internal::GetCapturedStderr();
+    EXPECT_EQ(written, "") << "from robot pose " << robot.x() << ", " << robot.y();
+    for (const TagDetection& d : found) {
+      const int piece = world.PieceWithTag(d.id);
+      ASSERT_GE(piece, 0) << "false detection of tag " << d.id;
+      const Eigen::Isometry3d truth = TrueTagPose(world, piece);
+      EXPECT_LT((d.world_from_tag.translation() - truth.translation()).norm(), 0.005)
+          << "tag " << d.id;
+      EXPECT_LT(Eigen::AngleAxisd(truth.linear().transpose() * d.world_from_tag.linear()).angle() *
+                    180 / kPi,
+                6.0)
+          << "tag " << d.id << " from robot pose " << robot.x() << ", " << robot.y();
+      EXPECT_GE(d.pose_error, 0.0);
+      ++poses_checked;
+    }
+  }
+  EXPECT_GE(poses_checked, 12);
+}
+
+// A grey PGM (P5, 8 bit) as the detector's input.
+planner::GreyImage ReadPgm(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string magic;
+  planner::GreyImage g;
+  int maxval = 0;
+  in >> magic >> g.width >> g.height >> maxval;
+  in.get();
+  g.pixels.resize(static_cast<std::size_t>(g.width) * g.height);
+  in.read(reinterpret_cast<char*>(g.pixels.data()), static_cast<std::streamsize>(g.pixels.size()));
+  EXPECT_TRUE(magic == "P5" && maxval == 255 && in) << path;
+  return g;
+}
+
+// The library's own estimate_tag_pose on every detection of @p image: camera_from_tag per tag id,
+// and what it wrote to stderr.
+struct LibraryPose {
+  Eigen::Isometry3d camera_from_tag = Eigen::Isometry3d::Identity();
+  double error = 0.0;  ///< object-space error of the pose it returns
+};
+std::map<int, LibraryPose> LibraryPoses(const planner::GreyImage& image,
+                                        const planner::CameraIntrinsics& K, double tag_size_m,
+                                        std::string* written) {
+  apriltag_family_t* family = tag36h11_create();
+  apriltag_detector_t* detector = apriltag_detector_create();
+  apriltag_detector_add_family(detector, family);
+  detector->quad_decimate = 1.0f;
+  detector->refine_edges = 1;
+  detector->quad_sigma = 0.0f;
+  image_u8_t im{image.width, image.height, image.width,
+                const_cast<std::uint8_t*>(image.pixels.data())};
+  zarray_t* found = apriltag_detector_detect(detector, &im);
+  std::map<int, LibraryPose> poses;
+  ::testing::internal::CaptureStderr();
+  for (int i = 0; i < zarray_size(found); ++i) {
+    apriltag_detection_t* det;
+    zarray_get(found, i, &det);
+    apriltag_detection_info_t info{det, tag_size_m, K.fx, K.fy, K.cx, K.cy};
+    apriltag_pose_t pose;
+    const double error = estimate_tag_pose(&info, &pose);
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c) T.linear()(r, c) = MATD_EL(pose.R, r, c);
+      T.translation()(r) = MATD_EL(pose.t, r, 0);
+    }
+    std::free(pose.R);  // Debian's 3.3 exports no matd_destroy; a matd_t is one calloc'd block
+    std::free(pose.t);
+    poses[det->id] = {T, error};
+  }
+  *written = ::testing::internal::GetCapturedStderr();
+  apriltag_detections_destroy(found);
+  apriltag_detector_destroy(detector);
+  tag36h11_destroy(family);
+  return poses;
+}
+
+// Heading of a tag's x axis in the horizontal plane, seen by the downward camera of a robot at the
+// origin facing +x, degrees.
+double YawDeg(const Eigen::Isometry3d& camera_from_tag) {
+  const Eigen::Matrix3d R =
+      sim::DownCameraInRobot(sim::DownCameraSpec{}).linear() * camera_from_tag.linear();
+  return std::atan2(R(1, 0), R(0, 0)) * 180 / kPi;
+}
+
+// A downward frame (the simulator's half-resolution 320 x 240 camera) from Experiment II, seed 3,
+// on which libapriltag 3.3's estimate_tag_pose prints "Error, more than one new minimum found.":
+// the detector says nothing; its poses are where the library puts the tags and at most as far from
+// the image rays (object-space error) as the library's.
+TEST(TagDetector, IsSilentOnAFrameWhereTheLibrarysPoseSearchWritesToStderr) {
+  const planner::GreyImage image = ReadPgm(
+      rampart::testing::SourceDir() / "tests/data/perception/tag-pose-ambiguity-down-320x240.pgm");
+  planner::CameraIntrinsics K;
+  K.width = 320;
+  K.height = 240;
+  K.fx = K.fy = 150.4;
+  K.cx = 159.5;
+  K.cy = 253.9;
+  const TagDetector dut;
+  std::string library_wrote;
+  const std::map<int, LibraryPose> library =
+      LibraryPoses(image, K, TagDetectorOptions{}.tag_size_m, &library_wrote);
+  EXPECT_NE(library_wrote.find("more than one new minimum"), std::string::npos)
+      << "the frame no longer makes the library write to stderr (a new libapriltag?): '"
+      << library_wrote << "'";
+  ::testing::internal::CaptureStderr();
+  const std::vector<TagDetection> found = dut.Detect(image, K, Eigen::Isometry3d::Identity());
+  EXPECT_EQ(::testing::internal::GetCapturedStderr(), "");
+  ASSERT_EQ(found.size(), library.size());
+  for (const TagDetection& d : found) {
+    ASSERT_TRUE(library.count(d.id)) << "tag " << d.id;
+    const LibraryPose& lib = library.at(d.id);
+    EXPECT_LT((d.camera_from_tag.translation() - lib.camera_from_tag.translation()).norm(), 0.005)
+        << "tag " << d.id;
+    EXPECT_NEAR(YawDeg(d.camera_from_tag), YawDeg(lib.camera_from_tag), 3.0) << "tag " << d.id;
+    EXPECT_LE(d.pose_error, lib.error * (1 + 1e-6)) << "tag " << d.id;
+  }
 }
 
 TEST(TagLandmarks, ReobservingTwoTagsPullsADriftedEstimateBack) {

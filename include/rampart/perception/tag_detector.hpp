@@ -1,8 +1,9 @@
 /** @file
  * AprilTag detection on the downward camera (paper §IV: the webcam on the sensor module's stem
  * tracks AprilTag fiducials on modules, blocks and wedges) with Debian's libapriltag (AprilTag 3,
- * family tag36h11, 8-bit grey input), and each tag's pose by the library's estimate_tag_pose
- * (orthogonal iteration, the better of its two solutions).
+ * family tag36h11, 8-bit grey input), and each tag's pose computed here as the library's
+ * estimate_tag_pose does (orthogonal iteration from the homography's pose and from the planar
+ * ambiguity's other tilt, the better of the two) but without the library writing to stderr.
  *
  * Tag frame (AprilTag 3): origin at the tag centre, x to the right of the tag image, y down the
  * image, z into the tag. A tag seen lying face up has z pointing down.
@@ -35,7 +36,7 @@ struct TagDetection {
   Eigen::Isometry3d camera_from_tag = Eigen::Isometry3d::Identity();
   /** world_from_camera (the frame's estimate) * camera_from_tag. */
   Eigen::Isometry3d world_from_tag = Eigen::Isometry3d::Identity();
-  double pose_error = 0.0;  ///< estimate_tag_pose's object-space error
+  double pose_error = 0.0;  ///< object-space error of the pose (Lu et al. 2000), m^2
   /** Heading of the tag's x axis in the world's horizontal plane, radians. */
   double yaw_rad() const {
     const Eigen::Vector3d x = world_from_tag.linear().col(0);
