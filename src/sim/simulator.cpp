@@ -605,13 +605,15 @@ void Simulator::DoPlace(const Pose2& target_est) {
   if (encoder_fault_)
     err = Pose2(err.x() + encoder_bias_m_, err.y(), err.yaw() + encoder_bias_rad_);
   const Pose2 placed = pose_ * rel * err;
-  // the carried structure keeps its shape; its reference piece (lowest index) goes to `placed`
+  // the carried structure keeps its shape; its reference piece goes to `placed`: the carried piece
+  // with the lowest AprilTag id, the one rule a robot can know too (planner::Place; untagged pieces
+  // count only when none is tagged, then the first in the scenario)
   int ref = -1;
   for (std::size_t i = 0; i < world_.state().pieces.size(); ++i) {
-    if (world_.state().pieces[i].carried) {
-      ref = static_cast<int>(i);
-      break;
-    }
+    if (!world_.state().pieces[i].carried) continue;
+    const int tag = scenario_.world.pieces[i].tag_id;
+    const int ref_tag = ref < 0 ? -1 : scenario_.world.pieces[ref].tag_id;
+    if (ref < 0 || (tag >= 0 && (ref_tag < 0 || tag < ref_tag))) ref = static_cast<int>(i);
   }
   RAMPART_DEMAND(ref >= 0);
   const Pose2 ref_off = carried_offsets_[ref];

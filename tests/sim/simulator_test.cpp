@@ -142,6 +142,36 @@ TEST(Simulator, PicksUpAndPlacesAPieceWhereTheRobotBelievesTheTargetIs) {
   EXPECT_EQ(dut.RunToCompletion(planner::Place{target}).failure, FailureReason::kNotCarrying);
 }
 
+// planner::Place's rule: a joined structure is placed by its lowest-tagged piece, whatever the
+// scenario's order of the pieces and whichever piece was grasped.
+TEST(Simulator, PlacesAJoinedStructureByItsLowestTaggedPiece) {
+  // two abutting blocks (joined by their magnets at the start): the first declared has the higher
+  // tag, so "first in the world" and "lowest tag" disagree
+  Scenario s =
+      Parse(ScenarioText("    - {type: block, name: far, center: [0.53, 0], tag: 9}\n"
+                         "    - {type: block, name: near, center: [0.45, 0], tag: 4}\n",
+                         "{pose: [0.2, 0, 0], modules: 3}"));
+  for (const char* grasp : {"near", "far"}) {
+    SCOPED_TRACE(std::string("grasped by the ") + grasp + " block");
+    Simulator dut(s);
+    ASSERT_EQ(dut.world().state().pieces[0].assembly, dut.world().state().pieces[1].assembly);
+    ASSERT_TRUE(
+        dut.RunToCompletion(planner::PickUp{grasp == std::string("near") ? 4 : 9}).succeeded());
+    const Pose2 target = dut.EstimatedPose().pose * Pose2(0.32, 0.12, 0.6);
+    const BehaviourStatus status = dut.RunToCompletion(planner::Place{target});
+    ASSERT_TRUE(status.succeeded()) << status.message;
+    const Pose2 truth = dut.TruePose() * dut.EstimatedPose().pose.Inverse() * target;
+    const PiecePose& tag4 = dut.world().state().pieces[1];
+    const PiecePose& tag9 = dut.world().state().pieces[0];
+    EXPECT_LT((tag4.center - truth.translation()).norm(), 0.015);
+    EXPECT_LT(std::abs(AngleDifference(tag4.yaw_rad, truth.yaw())), 0.1);
+    // the other block keeps its place in the structure: 8 cm along the structure's +x
+    const Position2 expected = truth * Position2(0.08, 0.0);
+    EXPECT_LT((tag9.center - expected).norm(), 0.015);
+    EXPECT_EQ(tag4.assembly, tag9.assembly);
+  }
+}
+
 TEST(Simulator, EncoderMiscalibrationSpoilsPlacements) {
   Scenario s = Parse(ScenarioText(
       "    - {type: block, name: b, center: [0.45, 0], tag: 7}\n", "{pose: [0.2, 0, 0]}",

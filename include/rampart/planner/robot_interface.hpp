@@ -77,7 +77,13 @@ struct PickUp {
 
 /** Place the carried piece with its centre at @p target (world frame; the piece's +x axis, along
  * which a wedge rises, along target.yaw()). Touching faces with magnets join pieces into one rigid
- * structure. Placement error grows with encoder mis-calibration. */
+ * structure. Placement error grows with encoder mis-calibration.
+ *
+ * A carried structure (pieces joined by their magnets) keeps its shape and is placed by its
+ * **reference piece: the carried piece with the lowest AprilTag id** (whichever piece was grasped);
+ * @p target is that piece's centre and heading, and the others follow at their offsets from it.
+ * (Untagged pieces are a reference only when no carried piece has a tag: then the first declared.)
+ * docs/simulation.md, "Placing a structure". */
 struct Place {
   Pose2 target;
 };
