@@ -5,7 +5,7 @@ import fs from 'node:fs';
 import path from 'node:path';
 import test from 'node:test';
 import { fileURLToPath } from 'node:url';
-import { LogError, checkLog, decodeAll, decodeLayer, decodeRegions, parseText } from '../../web/src/log.js';
+import { LogError, checkLog, controllerStateAt, decodeAll, decodeLayer, decodeRegions, parseText } from '../../web/src/log.js';
 import { layerStates } from '../../web/src/graph.js';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
@@ -78,4 +78,53 @@ test('controller states are layered by breadth-first depth; unreachable ones com
       { id: 3, successors: [3, 0] }, { id: 9, successors: [] }],
   });
   assert.deepEqual([0, 1, 2, 3, 9].map((id) => depth.get(id)), [0, 1, 1, 2, 3]);
+});
+
+// Experiment II, seed 1, as rampart wrote it before samples followed every change: the task controller
+// moved to state 2 at 314.65 s; the samples around it said state 1 (314.4 s) and state 2 only one
+// second later. The viewer highlighted state 1 at the end of the scrubber.
+const realRunTail = () => ({
+  timeline: [
+    { t_s: 313.9, controllers: [{ controller: 'task', state: 1 }] },
+    { t_s: 314.4, controllers: [{ controller: 'task', state: 1 }] },
+    { t_s: 315.65, controllers: [{ controller: 'task', state: 2 }] },
+  ],
+  events: [
+    { t_s: 11.2, kind: 'controller_state', controller: 'task', state: 1 },
+    { t_s: 314.65, kind: 'behaviour', behaviour: 'drive' },
+    { t_s: 314.65, kind: 'controller_state', controller: 'task', state: 2 },
+    { t_s: 314.65, kind: 'verdict' },
+  ],
+});
+
+test('the controller state at a time is the latest of the last sample and the last state event', () => {
+  const log = realRunTail();
+  assert.equal(controllerStateAt(log, 'task', 314.5), 1); // the sample at 314.4 s; no change since
+  assert.equal(controllerStateAt(log, 'task', 314.65), 2); // the event: the change itself
+  assert.equal(controllerStateAt(log, 'task', 315.0), 2); // after the event, before the next sample
+  assert.equal(controllerStateAt(log, 'task', 315.65), 2); // the last sample
+  assert.equal(controllerStateAt(log, 'task', 1e9), 2);
+  assert.equal(controllerStateAt(log, 'task', 0), null); // before anything says it runs
+  assert.equal(controllerStateAt(log, 'assembly-0', 315.0), null); // never running
+});
+
+test('a sample later than the last state event decides, also that a controller stopped', () => {
+  const log = {
+    timeline: [
+      { t_s: 10, controllers: [{ controller: 'task', state: 1 }, { controller: 'plan', state: 4 }] },
+      { t_s: 20, controllers: [{ controller: 'task', state: 1 }] },
+    ],
+    events: [{ t_s: 12, kind: 'controller_state', controller: 'plan', state: 5 }],
+  };
+  assert.equal(controllerStateAt(log, 'plan', 11), 4);
+  assert.equal(controllerStateAt(log, 'plan', 15), 5);
+  assert.equal(controllerStateAt(log, 'plan', 20), null); // the assembly plan ended
+  assert.equal(controllerStateAt({ timeline: [], events: log.events }, 'plan', 13), 5); // no timeline
+});
+
+test('in the hand-made log the highlighted state follows every controller_state event', () => {
+  const log = load();
+  for (const e of log.events.filter((x) => x.kind === 'controller_state')) {
+    assert.equal(controllerStateAt(log, e.controller, e.t_s), e.state, `event at ${e.t_s} s`);
+  }
 });

@@ -177,3 +177,37 @@ export function decodeAll(log) {
   });
   return { maps, chars };
 }
+
+/**
+ * The state of controller @p id at mission time @p t, or null when it is not running then. Two parts
+ * of the log say it: the last timeline sample at or before t (its controllers[] lists what runs; a
+ * controller it does not list is not running) and the last controller_state event of that controller
+ * at or before t. The later of the two wins, the event on a tie: an event is the moment of the change,
+ * while samples come at a steady rate and may lag it (or, taken at the same instant, precede it).
+ */
+export function controllerStateAt(log, id, t) {
+  const tl = log.timeline || [];
+  // the last sample with t_s <= t (samples are in time order)
+  let lo = 0;
+  let hi = tl.length;
+  while (lo < hi) {
+    const mid = (lo + hi) >> 1;
+    if (tl[mid].t_s <= t) lo = mid + 1;
+    else hi = mid;
+  }
+  let state = null;
+  let at = -Infinity;
+  if (lo > 0) {
+    const running = (tl[lo - 1].controllers || []).find((c) => c.controller === id);
+    state = running ? running.state : null;
+    at = tl[lo - 1].t_s;
+  }
+  const events = log.events || [];
+  for (let i = events.length - 1; i >= 0; --i) {
+    const e = events[i];
+    if (e.kind !== 'controller_state' || e.controller !== id || e.t_s > t) continue;
+    if (e.t_s >= at) state = e.state;
+    break;
+  }
+  return state;
+}

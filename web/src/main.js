@@ -1,7 +1,7 @@
 // rampart mission viewer: loads a mission log (docs/mission-log.md) and shows what the robot saw, decided
 // and built. window.__rampart exposes the state for tests (tests/web/e2e.mjs).
 import './style.css';
-import { LogError, checkLog, decodeAll, findLog, parseText } from './log.js';
+import { LogError, checkLog, controllerStateAt, decodeAll, findLog, parseText } from './log.js';
 import { FEATURE_COLOURS, MissionScene, NO_REGION_COLOUR, REGION_COLOURS, sampleIndex } from './scene.js';
 import { ControllerGraph } from './graph.js';
 
@@ -96,7 +96,9 @@ class Viewer {
     const scrub = $('scrubber');
     scrub.min = this.t0;
     scrub.max = this.t1;
-    scrub.step = Math.max((this.t1 - this.t0) / 2000, 0.01);
+    // any value: a fixed step (span / 2000) left the scrubber's end a rounding short of t1, one
+    // sample before the last (the controller's final state was never shown)
+    scrub.step = 'any';
     scrub.addEventListener('input', () => {
       this.playing = false;
       this.updatePlay();
@@ -379,9 +381,9 @@ class Viewer {
       dl.append(dt, dd);
     }
     const shown = this.graph.controller;
-    const running = shown && s.controllers.find((c) => c.controller === shown.id);
-    this.graph.highlight(running ? running.state : null);
-    hook.controllerState = running ? running.state : null;
+    const state = shown ? controllerStateAt(this.log, shown.id, this.time) : null;
+    this.graph.highlight(state);
+    hook.controllerState = state;
   }
 
   /** Each structure decided by time t, with its feature and whether it is placed yet. */
