@@ -16,6 +16,7 @@
 #include "commands.hpp"
 #include "rampart/common/error.hpp"
 #include "rampart/common/log.hpp"
+#include "rampart/library/design_library.hpp"
 #include "rampart/map/png.hpp"
 #include "rampart/planner/mission.hpp"
 #include "rampart/sim/simulator.hpp"
@@ -104,10 +105,12 @@ map::RgbImage Strip(const std::vector<map::RgbImage>& panels) {
 RunOutput RunScenario(const std::filesystem::path& scenario_path, std::optional<std::uint64_t> seed,
                       const RunSettings& settings) {
   const sim::Scenario scenario = sim::LoadScenario(scenario_path);
-  planner::MissionSetup setup;
-  setup.task = planner::LoadTask(scenario.task_file);
-  setup.library = planner::DefaultDesignLibrary();
-  setup.templates = characterize::LoadShippedTemplates();
+  // the task in the task language, compiled against the design library (actions no behaviour
+  // can satisfy are forbidden), its propositions bound by the scenario's `bindings:`
+  planner::MissionSetup setup = planner::LoadMissionSetup(
+      scenario.task_file, scenario.bindings, scenario.file.string(),
+      scenario.library_file.empty() ? library::DesignLibrary::LoadShipped()
+                                    : library::DesignLibrary::Load(scenario.library_file));
   // the robot knows which tag is on which of its augmentation modules, not where they are
   for (const std::string& name : scenario.materials) {
     for (const sim::PieceSpec& p : scenario.world.pieces) {
@@ -123,20 +126,16 @@ RunOutput RunScenario(const std::filesystem::path& scenario_path, std::optional<
   log.name = scenario.name;
   log.scenario = scenario_path.string();
   log.seed = static_cast<std::int64_t>(out.seed);
-  log.task = fmt::format("{}", fmt::join(
-                                   [&] {
-                                     std::vector<std::string> s;
-                                     for (const auto& g : setup.task.goals) s.push_back(g.text);
-                                     return s;
-                                   }(),
-                                   "; "));
+  log.task = fmt::format("{}: sensors {}; actions {}", scenario.task_file.filename().string(),
+                         fmt::join(setup.task.Names(task::PropositionKind::kSensor), ", "),
+                         fmt::join(setup.task.Names(task::PropositionKind::kAction), ", "));
   log.time_limit_s = scenario.time_limit_s;
   log.robot_name = "SMORES-EP cluster";
   const int modules = scenario.robot.modules;
   for (int i = 0; i < modules; ++i)
     log.modules.push_back({fmt::format("m{}", i), "smores", {0.08, 0.08, 0.08}});
   log.modules.push_back({"sensor", "sensor", {0.09, 0.07, 0.07}});
-  for (const auto& c : setup.library.configurations) {
+  for (const auto& c : setup.library.configurations()) {
     viz::LogConfiguration lc;
     lc.name = c.name;
     for (int i = 0; i < modules; ++i) {
@@ -145,7 +144,8 @@ RunOutput RunScenario(const std::filesystem::path& scenario_path, std::optional<
       lc.modules.push_back({fmt::format("m{}", i), off});
     }
     lc.modules.push_back({"sensor", {0.045, 0, 0.035, 0, 0, 0}});
-    for (const auto& b : c.behaviours) lc.behaviours.push_back(b.name);
+    for (const auto& b : setup.library.behaviours())
+      if (b.configuration == c.name) lc.behaviours.push_back(b.name);
     log.configurations.push_back(lc);
   }
   const auto& model = scenario.world;

@@ -2,7 +2,7 @@
 # ledge feature and the mission cannot be completed. Units: metres, degrees.
 name: experiment1-empty
 seed: 2018
-task: tasks/experiment1.task
+task: ../tasks/experiment1.task
 time_limit_s: 2400
 world:
   floor_color: [150, 150, 160]
@@ -31,3 +31,17 @@ materials: [ramp_low, ramp_block, ramp_high]
 sensors:
   front: {width: 320, height: 240}
 faults: []
+# The task's propositions (data/tasks/experiment1.task) bound to what the robot perceives and does
+# (rampart/planner/bindings.hpp).
+bindings:
+  sensors:
+    pink_drawer: {seen: pink label}           # the drawers' label in the robot's belief
+    drawer_open: {done: open_drawer}
+    on_drawer: {done: climb_drawer}
+    second_drawer_open: {done: open_second_drawer}
+  actions:
+    explore: {explore: pink label}
+    open_drawer: {open_drawer: 1}             # the lowest drawer, under the label
+    climb_drawer: {climb_onto: drawer 1}      # onto its contents; a ramp when no one climbs it
+    open_second_drawer: {open_drawer: 2}
+    inspect: {inspect: drawer 2}

@@ -2,7 +2,7 @@
 # two wedges and a block, a pink goal zone on the right table. Units: metres, degrees.
 name: experiment2
 seed: 2018
-task: tasks/reach-pink-zone.task
+task: ../tasks/experiment2.task
 time_limit_s: 1800
 world:
   floor_color: [170, 170, 165]
@@ -31,3 +31,12 @@ faults:
   - {kind: hardware.lost_command, probability: 0.006}
   - {kind: hardware.encoder_miscalibration, probability: 0.15}
   - {kind: setup.misplaced_object, probability: 0.12, magnitude: 2.0}
+# The task's propositions (data/tasks/experiment2.task) bound to what the robot perceives and does
+# (rampart/planner/bindings.hpp).
+bindings:
+  sensors:
+    goal_seen: {seen: pink zone}        # a pink zone in the robot's belief
+    in_goal_zone: {inside: pink zone}   # the robot inside its perceived extent
+  actions:
+    explore: {explore: pink zone}       # look around, explore until it is seen
+    go_to_goal: {go_to: pink zone}      # drive into it; build when the way is not driveable

@@ -2,7 +2,7 @@
 # Units: metres, degrees.
 name: no-build
 seed: 2018
-task: tasks/reach-pink-zone.task
+task: ../tasks/experiment2.task
 time_limit_s: 1800
 world:
   floor_color: [170, 170, 165]
@@ -20,3 +20,12 @@ materials: [wedge_a, block_a]
 sensors:
   front: {width: 320, height: 240}
 faults: []
+# The task's propositions (data/tasks/experiment2.task) bound to what the robot perceives and does
+# (rampart/planner/bindings.hpp).
+bindings:
+  sensors:
+    goal_seen: {seen: pink zone}        # a pink zone in the robot's belief
+    in_goal_zone: {inside: pink zone}   # the robot inside its perceived extent
+  actions:
+    explore: {explore: pink zone}       # look around, explore until it is seen
+    go_to_goal: {go_to: pink zone}      # drive into it; build when the way is not driveable

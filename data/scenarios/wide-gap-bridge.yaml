@@ -3,7 +3,7 @@
 # Units: metres, degrees.
 name: wide-gap-bridge
 seed: 2018
-task: tasks/reach-pink-zone.task
+task: ../tasks/experiment2.task
 time_limit_s: 2400
 world:
   floor_color: [170, 170, 165]
@@ -24,3 +24,12 @@ materials: [wedge_a, wedge_b, block_a, block_b]
 sensors:
   front: {width: 320, height: 240}
 faults: []
+# The task's propositions (data/tasks/experiment2.task) bound to what the robot perceives and does
+# (rampart/planner/bindings.hpp).
+bindings:
+  sensors:
+    goal_seen: {seen: pink zone}        # a pink zone in the robot's belief
+    in_goal_zone: {inside: pink zone}   # the robot inside its perceived extent
+  actions:
+    explore: {explore: pink zone}       # look around, explore until it is seen
+    go_to_goal: {go_to: pink zone}      # drive into it; build when the way is not driveable

@@ -4,11 +4,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
 #include <limits>
 #include <set>
 
 #include "rampart/common/error.hpp"
+#include "rampart/common/file.hpp"
 #include "rampart/common/log.hpp"
+#include "rampart/synth/synthesis.hpp"
 
 namespace rampart::planner {
 
@@ -24,7 +27,133 @@ const char* OutcomeName(Outcome o) {
   return "?";
 }
 
+TaskController SynthesizeTask(const task::CompiledTask& task) {
+  TaskController c;
+  c.spec = task.spec;
+  synth::SynthesisOptions opt;
+  opt.semantics = synth::InitSemantics::kRobotics;  // LTLMoP's --sysInitRoboticsSemantics
+  synth::SynthesisResult r = synth::Synthesize(c.spec, opt);
+  c.realizable = r.realizable;
+  if (r.realizable) {
+    c.strategy = std::move(r.strategy);
+  } else {
+    c.explanation = synth::Explain(c.spec, opt, 10.0).text;
+  }
+  return c;
+}
+
+MissionSetup LoadMissionSetup(const std::filesystem::path& task_file, const YAML::Node& bindings,
+                              const std::string& scenario_source, library::DesignLibrary library) {
+  MissionSetup setup;
+  task::CompileOptions o;
+  const std::string text = ReadFileToString(task_file);
+  o.impossible_actions = library.ImpossibleActions(task::DeclaredActions(text, task_file.string()));
+  setup.task = task::CompileTask(text, task_file.string(), o);
+  setup.bindings = ParseBindings(bindings, scenario_source, setup.task);
+  setup.templates = characterize::LoadShippedTemplates();
+  setup.structures = library::StructureLibrary::LoadShipped(library.pieces());
+  setup.library = std::move(library);
+  return setup;
+}
+
 namespace {
+
+/** A structure as the executor builds it: pieces in the feature's frame (x from the robot's
+ * region to the goal's, origin at the feature's pose), from a library::Structure. */
+struct Design {
+  std::string name;     ///< the structure library's name (bridge-160, ramp-160, ...)
+  std::string kind;     ///< "bridge" or "ramp"
+  double length_m = 0;  ///< along x
+  double incline_deg = 45;
+  std::string use_action;  ///< crossBridge / climbRamp (the structure's traverse action)
+  bool generated = false;  ///< by DesignRamp/DesignBridge for the measured size
+  struct Piece {
+    PieceKind kind = PieceKind::kBlock;
+    Pose2 pose;     ///< centre of the bottom face; a wedge rises along its +x
+    int level = 0;  ///< 0 on the ground, 1 on a block, ...
+  };
+  std::vector<Piece> pieces;  ///< in the library's assembly order
+  int Count(PieceKind k) const {
+    int n = 0;
+    for (const Piece& p : pieces) n += p.kind == k ? 1 : 0;
+    return n;
+  }
+};
+
+Design FromLibrary(const library::Structure& st, bool generated) {
+  Design d;
+  d.name = st.name;
+  d.kind = st.kind == library::StructureKind::kBridge ? "bridge" : "ramp";
+  d.length_m = st.length_m;
+  d.incline_deg = st.incline_rad * 180.0 / kPi;
+  d.use_action = st.placement.traverse_action;
+  d.generated = generated;
+  const double rise = st.geometry.block_side_m;
+  for (const library::Piece& p : st.pieces) {
+    Design::Piece q;
+    q.kind = p.kind == library::PieceKind::kWedge ? PieceKind::kWedge : PieceKind::kBlock;
+    q.pose = st.placement.structure_in_feature * Pose2(p.x_m, p.y_m, p.yaw_rad);
+    q.level = static_cast<int>(std::lround(p.z_m / rise));
+    d.pieces.push_back(q);
+  }
+  return d;
+}
+
+/** "Block", "Wedge": the construction actions are pickUpBlock, placeWedge, ... (library). */
+std::string ActionNoun(PieceKind k) { return k == PieceKind::kWedge ? "Wedge" : "Block"; }
+
+library::ActionRequirement Requirement(const std::string& property) {
+  library::ActionRequirement r;
+  r.action = property;
+  r.properties = {property};
+  return r;
+}
+
+library::Environment Env(const std::string& type, const std::string& parameter = {},
+                         double value = 0) {
+  library::Environment e;
+  e.type = library::Value::Word(type);
+  if (!parameter.empty()) e.parameters[parameter] = library::Value::Number(value);
+  return e;
+}
+
+/** A Boolean formula's value on @p a (current values; tasks have Boolean variables only). */
+bool Evaluate(const synth::Formula& f, const synth::Specification& spec,
+              const synth::Assignment& a) {
+  using K = synth::Formula::Kind;
+  switch (f.kind()) {
+    case K::kTrue:
+      return true;
+    case K::kFalse:
+      return false;
+    case K::kVar: {
+      const auto it = a.find(spec.variable(f.var()).name);
+      return it != a.end() && it->second != 0;
+    }
+    case K::kNot:
+      return !Evaluate(f.lhs(), spec, a);
+    case K::kAnd:
+      return Evaluate(f.lhs(), spec, a) && Evaluate(f.rhs(), spec, a);
+    case K::kOr:
+      return Evaluate(f.lhs(), spec, a) || Evaluate(f.rhs(), spec, a);
+    case K::kXor:
+      return Evaluate(f.lhs(), spec, a) != Evaluate(f.rhs(), spec, a);
+    case K::kImplies:
+      return !Evaluate(f.lhs(), spec, a) || Evaluate(f.rhs(), spec, a);
+    case K::kIff:
+      return Evaluate(f.lhs(), spec, a) == Evaluate(f.rhs(), spec, a);
+    case K::kCompare:
+      return false;
+  }
+  return false;
+}
+
+/** What a bound action is about: a coloured zone or label, the task's action proposition. */
+struct TaskGoal {
+  std::string color = "pink";
+  bool zone = true;    ///< on a horizontal surface (else a label on a vertical face)
+  std::string action;  ///< the task's action proposition
+};
 
 constexpr double kStance_m = 0.30;  // the arm works on targets this far ahead (reach 0.035-0.445)
 // "visit ZONE" is done when the robot's centre is inside the zone's perceived extent shrunk by this
@@ -155,31 +284,42 @@ class Executor {
     return st;
   }
 
-  /** Makes sure the robot is in a configuration with a behaviour for @p property in @p env. */
-  const Behaviour& Ensure(const std::string& property, const std::string& env, double value,
-                          const std::string& action) {
-    Resolution r = Resolve(setup_.library, configuration_, modules_, property, env, value);
-    if (r.kind == Resolution::Kind::kBehaviour) return *r.behaviour;
-    if (r.kind == Resolution::Kind::kReconfigure) {
-      Emit("reconfiguration",
-           fmt::format("reconfigure {} -> {}: {}", configuration_, r.configuration, r.reason),
-           r.configuration, "started", configuration_);
-      for (int attempt = 0;; ++attempt) {
-        const BehaviourStatus st = Execute(Reconfigure{r.configuration}, "reconfigure", action);
-        if (st.succeeded()) break;
-        if (!Recover("retry_reconfigure", st.message) || attempt > options_.max_retries) {
-          End(Outcome::kFailed,
-              fmt::format("reconfiguration to {} failed: {}", r.configuration, st.message),
-              CategoryOfFailure(st.failure));
+  /** Makes sure the robot is in a configuration with a behaviour satisfying @p req in @p env
+   * (paper §III-C, library::DesignLibrary::Resolve: a behaviour of the current configuration, else
+   * the cheapest chain of reconfigurations); none → "cannot be completed" with the library's
+   * reason. */
+  const library::Behaviour& Ensure(const library::ActionRequirement& req,
+                                   const library::Environment& env, const std::string& action) {
+    const library::Resolution r = setup_.library.Resolve(configuration_, req, env);
+    if (r.kind == library::Resolution::Kind::kBehaviour) return *r.behaviour;
+    if (r.kind == library::Resolution::Kind::kReconfigure) {
+      for (const library::Reconfiguration* step : r.path) {
+        Emit("reconfiguration",
+             fmt::format("reconfigure {} -> {}: {} needs {} ({})", configuration_, step->to, action,
+                         r.behaviour->name, r.behaviour->configuration),
+             step->to, "started", configuration_);
+        for (int attempt = 0;; ++attempt) {
+          const BehaviourStatus st = Execute(Reconfigure{step->to}, "reconfigure", action);
+          if (st.succeeded()) break;
+          if (!Recover("retry_reconfigure", st.message) || attempt > options_.max_retries) {
+            End(Outcome::kFailed,
+                fmt::format("reconfiguration to {} failed: {}", step->to, st.message),
+                CategoryOfFailure(st.failure));
+          }
         }
+        result_.reconfigurations.push_back(configuration_ + "->" + step->to);
+        Emit("reconfiguration", fmt::format("now {}", step->to), step->to, "completed",
+             configuration_);
+        configuration_ = step->to;
       }
-      result_.reconfigurations.push_back(configuration_ + "->" + r.configuration);
-      Emit("reconfiguration", fmt::format("now {}", r.configuration), r.configuration, "completed",
-           configuration_);
-      configuration_ = r.configuration;
       return *r.behaviour;
     }
-    End(Outcome::kCannotComplete, r.reason);
+    End(Outcome::kCannotComplete, fmt::format("no behaviour for action {} in environment {}: {}",
+                                              action, env.ToString(), r.reason));
+  }
+  const library::Behaviour& Ensure(const std::string& property, const std::string& env_type,
+                                   const std::string& action) {
+    return Ensure(Requirement(property), Env(env_type), action);
   }
 
   // --- perception ------------------------------------------------------------------------------
@@ -187,7 +327,7 @@ class Executor {
 
   void LookAround(int steps) {
     const double yaw0 = robot_.EstimatedPose().pose.yaw();
-    Ensure("turn", "flat", 0, "look around");
+    Ensure("drive", "flat", "look around");
     for (int k = 0; k < steps; ++k) {
       Observe();
       const BehaviourStatus st =
@@ -249,7 +389,7 @@ class Executor {
       const PoseEstimate est = robot_.EstimatedPose();
       if ((est.pose.translation() - goal).norm() <= tol) {
         if (yaw && std::abs(AngleDifference(*yaw, est.pose.yaw())) > 0.03) {
-          Ensure("turn", "flat", 0, action);
+          Ensure("drive", "flat", action);
           const BehaviourStatus st = Execute(TurnInPlace{*yaw}, "turn", action);
           if (!st.succeeded()) {
             if (!Recover("retry_turn", st.message)) {
@@ -265,7 +405,7 @@ class Executor {
       const auto path = PlanPath(g, est.pose.translation(), goal, std::max(0.02, tol * 0.8),
                                  options_.navigation.unknown_cost);
       if (!path) return Reach::kNoPath;
-      const Behaviour& b = Ensure("drive", "flat", 0, action);
+      const library::Behaviour& b = Ensure("drive", "flat", action);
       DriveAlongPath cmd;
       cmd.waypoints = *path;
       cmd.final_yaw_rad = yaw;
@@ -344,7 +484,7 @@ class Executor {
 
   // --- augmentation ----------------------------------------------------------------------------
   struct Plan {
-    const StructureDesign* design = nullptr;
+    const Design* design = nullptr;  ///< into designs_
     int feature = -1;
     Pose2 pose;  ///< the structure's frame: x from the robot's region to the goal's
     std::vector<int> tags;
@@ -400,19 +540,50 @@ class Executor {
           pose = Pose2(pose * Position2(m->second, 0.0), pose.yaw());
         }
       }
-      const std::string property = t.kind == "gap" ? "cross" : "climb";
-      const Resolution r =
-          Resolve(setup_.library, configuration_, modules_, property, t.kind, size);
-      if (r.kind != Resolution::Kind::kAugment) continue;
-      for (const StructureDesign& d : setup_.library.structures) {
-        if (d.feature_kind != t.kind || size < d.min_size_m - 1e-9 || size > d.max_size_m + 1e-9)
-          continue;
+      if (t.kind == "ledge" && s.goal_region >= 0 && s.robot_region >= 0) {
+        // the ledge's height on the map: the goal region's level above the robot's
+        const double h =
+            s.regions.regions[s.goal_region].height_m - s.regions.regions[s.robot_region].height_m;
+        Emit("perception",
+             fmt::format("{} measured {:.3f} m high (template nominal {:.3f} m)", f.template_name,
+                         h, size),
+             "detected");
+        size = h;
+      }
+      // can the robot do it unaided (library, paper §III-C)? then no structure is needed here
+      const library::Environment here =
+          t.kind == "gap" ? Env("gap", "width_m", size) : Env("ledge", "height_m", size);
+      const library::Resolution r = setup_.library.Resolve(
+          configuration_, Requirement(t.kind == "gap" ? "cross" : "climb"), here);
+      if (r.kind != library::Resolution::Kind::kNone) continue;
+      // structures for a feature of this size from the pieces seen: the library's, and one
+      // generated for the measured size (DesignRamp / DesignBridge)
+      library::Materials have;
+      have.blocks = Available(PieceKind::kBlock);
+      have.wedges = Available(PieceKind::kWedge);
+      have.geometry = setup_.library.pieces();
+      std::vector<const Design*> candidates;
+      for (const library::Structure* st : setup_.structures.CandidatesFor(t.kind, size, have))
+        candidates.push_back(&designs_.emplace_back(FromLibrary(*st, false)));
+      try {
+        const library::Structure g =
+            t.kind == "gap" ? library::DesignBridge(size, have) : library::DesignRamp(size, have);
+        candidates.push_back(&designs_.emplace_back(FromLibrary(g, true)));
+      } catch (const InputError& e) {
+        reasons.push_back(fmt::format(
+            "no {} can be generated for {:.3f} m from {} wedges and {} "
+            "blocks: {}",
+            t.kind == "gap" ? "bridge" : "ramp", size, have.wedges, have.blocks, e.what()));
+      }
+      for (const Design* dp : candidates) {
+        const Design& d = *dp;
         // the configuration must be able to use it
-        const std::string env = d.kind == "bridge" ? "bridge" : "ramp";
-        const std::string use = d.kind == "bridge" ? "crossBridge" : "climbRamp";
-        const Resolution ur = Resolve(setup_.library, configuration_, modules_, use, env,
-                                      d.kind == "bridge" ? d.length_m : 0.7854);
-        if (ur.kind != Resolution::Kind::kBehaviour && ur.kind != Resolution::Kind::kReconfigure) {
+        const library::Environment use_env = d.kind == "bridge"
+                                                 ? Env("bridge", "length_m", d.length_m)
+                                                 : Env("ramp", "incline_deg", d.incline_deg);
+        const library::Resolution ur =
+            setup_.library.Resolve(configuration_, Requirement(d.use_action), use_env);
+        if (ur.kind == library::Resolution::Kind::kNone) {
           reasons.push_back(fmt::format("{}: {}", d.name, ur.reason));
           continue;
         }
@@ -429,9 +600,11 @@ class Executor {
         double carry = 0;
         for (int tag : tags)
           carry += (belief_.pieces().at(tag).pose.translation() - pose.translation()).norm();
+        // a generated structure equal in pieces to a library one loses the tie to it
         const double score = to_goal + 0.25 * carry +
-                             (ur.kind == Resolution::Kind::kReconfigure ? 0.5 : 0) +
-                             0.01 * static_cast<double>(d.pieces.size()) - 0.1 * f.score;
+                             (ur.kind == library::Resolution::Kind::kReconfigure ? 0.5 : 0) +
+                             0.01 * static_cast<double>(d.pieces.size()) - 0.1 * f.score +
+                             (d.generated ? 0.001 : 0.0);
         if (!best || score < best->score) best = Plan{&d, static_cast<int>(fi), pose, tags, score};
       }
     }
@@ -495,7 +668,7 @@ class Executor {
 
   /** Assigns seen, unused pieces to the design's slots; the lowest tag goes to the slot nearest
    * the robot (the simulator places a joined structure by its lowest-tagged piece). */
-  bool AssignPieces(const StructureDesign& d, std::vector<int>* tags) const {
+  bool AssignPieces(const Design& d, std::vector<int>* tags) const {
     std::vector<int> wedges, blocks;
     for (const auto& [tag, p] : belief_.pieces()) {
       if (p.used) continue;
@@ -563,7 +736,7 @@ class Executor {
         continue;
       }
       Observe();  // re-perceive the piece before grasping
-      const Behaviour& b = Ensure("pickUp", "flat", 0, action);
+      const library::Behaviour& b = Ensure(action, "flat", action);
       const BehaviourStatus st = Execute(PickUpCmd(tag), b.name, action);
       // a behaviour that failed after the grasp still holds the piece: the robot knows what it
       // carries
@@ -645,7 +818,7 @@ class Executor {
           End(Outcome::kFailed, why, "navigation");
         continue;
       }
-      const Behaviour& b = Ensure("place", "flat", 0, action);
+      const library::Behaviour& b = Ensure(action, "flat", action);
       planner::Place cmd;
       // what the last placements taught about the arm's bias (recovery: mis-calibrated encoders
       // put every piece off by the same amount)
@@ -702,7 +875,7 @@ class Executor {
   /** Where to assemble: 0.4 m behind the feature if there is room; else the nearest spot behind
    * it (along and across its axis) where every piece and every stance lies on ground the robot
    * knows (fewest unknown cells, nothing blocked). */
-  Pose2 ChooseSite(const StructureDesign& d, const Pose2& feature, double x_min) const {
+  Pose2 ChooseSite(const Design& d, const Pose2& feature, double x_min) const {
     const map::ElevationMap m = WorkingMap();
     const NavGrid g = Grid(m);
     std::optional<Pose2> best;
@@ -713,7 +886,7 @@ class Executor {
         int unknown = 0;
         bool blocked = false;
         std::vector<Position2> points;
-        for (const StructurePiece& p : d.pieces) {
+        for (const Design::Piece& p : d.pieces) {
           points.push_back(site * p.pose.translation());
           points.push_back(site * Position2(p.pose.x() - kStance_m, 0));
         }
@@ -738,7 +911,7 @@ class Executor {
   }
 
   void Build(Plan& plan, int snap, const Position2& goal) {
-    const StructureDesign& d = *plan.design;
+    const Design& d = *plan.design;
     BuiltStructure built;
     built.design = d.name;
     built.kind = d.kind;
@@ -770,7 +943,7 @@ class Executor {
     Emit("structure", fmt::format("assembly of {} started", d.name), d.name, "assembly_started");
 
     double x_min = 1e9;
-    for (const StructurePiece& p : d.pieces) x_min = std::min(x_min, p.pose.x());
+    for (const Design::Piece& p : d.pieces) x_min = std::min(x_min, p.pose.x());
     // the assembly site: 0.4 m behind the feature (the authors' mission code drove to a point
     // 0.4 m behind it), on the robot's side
     const Pose2 site = ChooseSite(d, plan.pose, x_min);
@@ -791,10 +964,10 @@ class Executor {
                          d.pieces[k].pose.y(), d.pieces[k].pose.yaw());
         const Pose2 stance = site * Pose2(d.pieces[k].pose.x() - kStance_m, 0, 0);
         for (int attempt = 0;; ++attempt) {
-          PickUp(tag, "pickUp" + std::string(PieceKindName(d.pieces[k].kind)));
+          PickUp(tag, "pickUp" + ActionNoun(d.pieces[k].kind));
           // pieces join only when they abut within about a centimetre (their magnets)
-          if (PlaceAt(tag, target, stance, "place" + std::string(PieceKindName(d.pieces[k].kind)),
-                      {tag}, kJoinTol_m, kJoinTolRad))
+          if (PlaceAt(tag, target, stance, "place" + ActionNoun(d.pieces[k].kind), {tag},
+                      kJoinTol_m, kJoinTolRad))
             break;
           if (!Recover("retry_place",
                        fmt::format("piece {} landed off its target; pick it up again", tag)) ||
@@ -855,9 +1028,11 @@ class Executor {
     Emit("structure", fmt::format("{} placed at {}", d.name, plan.pose.ToString()), d.name,
          "placed");
     // the two regions the feature links are now connected: use the structure
-    const std::string env = d.kind == "bridge" ? "bridge" : "ramp";
-    const Behaviour& b =
-        Ensure(d.use_action, env, d.kind == "bridge" ? d.length_m : 0.7854, d.use_action);
+    const library::Behaviour& b =
+        Ensure(Requirement(d.use_action),
+               d.kind == "bridge" ? Env("bridge", "length_m", d.length_m)
+                                  : Env("ramp", "incline_deg", d.incline_deg),
+               d.use_action);
     const Pose2 start = plan.pose * Pose2(x_min - 0.04 - 0.20, 0, 0);
     for (int attempt = 0;; ++attempt) {
       if (DriveTo(start.translation(), 0.02, start.yaw(), d.use_action) != Reach::kArrived) {
@@ -887,17 +1062,55 @@ class Executor {
   }
 
   // --- goals -----------------------------------------------------------------------------------
-  bool Sensed(const TaskGoal& g) {
-    switch (g.kind) {
-      case TaskGoal::Kind::kFind:
-        return belief_.Label(g.color).has_value();
-      case TaskGoal::Kind::kVisit: {
-        const auto l = belief_.Label(g.color);
+  /** The value of the task's sensor proposition @p name by its binding (what the robot's belief
+   * says; never the world). */
+  bool Sensed(const std::string& name) {
+    const SensorBinding& b = setup_.bindings.sensors.at(name);
+    switch (b.kind) {
+      case SensorBinding::Kind::kSeen:
+        return belief_.Label(b.object.color).has_value();
+      case SensorBinding::Kind::kInside: {
+        const auto l = belief_.Label(b.object.color);
         return l && InsideZone(*l, robot_.EstimatedPose().pose.translation(), ZoneMargin(*l));
       }
-      default:
-        return done_.count(g.done) > 0;
+      case SensorBinding::Kind::kDone:
+        return done_.count(b.action) > 0;
     }
+    return false;
+  }
+
+  static TaskGoal GoalOf(const std::string& action, const ActionBinding& b) {
+    TaskGoal g;
+    g.action = action;
+    g.color = b.object.color.empty() ? "pink" : b.object.color;
+    g.zone = b.object.kind == BoundObject::Kind::kZone;
+    return g;
+  }
+
+  /** Carries out the task action @p action by its binding: resolved against the design library
+   * first (its `actions:` requirement in the environment it is expected in), then the skill. */
+  void Carry(const std::string& action) {
+    const ActionBinding& b = setup_.bindings.actions.at(action);
+    const library::ActionRequirement req = setup_.library.Requirement(action);
+    const TaskGoal g = GoalOf(action, b);
+    switch (b.kind) {
+      case ActionBinding::Kind::kExplore:
+        Ensure(req, req.environment, action);
+        Find(g);
+        break;
+      case ActionBinding::Kind::kGoTo:
+        Ensure(req, req.environment, action);
+        Visit(g);
+        break;
+      case ActionBinding::Kind::kOpenDrawer:
+      case ActionBinding::Kind::kClimbOnto:
+      case ActionBinding::Kind::kInspect:
+        End(Outcome::kCannotComplete,
+            fmt::format("no behaviour for action {}: the skill '{}' ({}) is not implemented by "
+                        "this executor yet",
+                        action, ActionBindingName(b.kind), b.object.text));
+    }
+    done_.insert(action);
   }
 
   void Find(const TaskGoal& g) {
@@ -1022,14 +1235,15 @@ class Executor {
   std::string configuration_;
   int modules_ = 3;
   std::set<std::string> done_;
-  bool viewed_ = false;  ///< the zone was re-estimated from its viewpoint
-  Pose2 place_bias_;     ///< the arm's placement error in the target's frame, as observed
+  std::deque<Design> designs_;  ///< the structures considered (Plan::design points here)
+  bool viewed_ = false;         ///< the zone was re-estimated from its viewpoint
+  Pose2 place_bias_;            ///< the arm's placement error in the target's frame, as observed
   Pose2 last_command_;
   int bias_samples_ = 0;
 };
 
 void Executor::Run() {
-  const Task& task = setup_.task;
+  const task::CompiledTask& task = setup_.task;
   result_.controller = SynthesizeTask(task);
   const TaskController& c = result_.controller;
   if (!c.realizable) {
@@ -1038,61 +1252,65 @@ void Executor::Run() {
   }
   Emit("controller",
        fmt::format("synthesized the task controller: {} states", c.strategy->states.size()));
+  if (!task.forbidden_actions.empty()) {
+    Emit("note", fmt::format("the design library forbids {} (always not: no behaviour has their "
+                             "properties)",
+                             fmt::join(task.forbidden_actions, ", ")));
+  }
   synth::StrategyStepper stepper(c.spec, *c.strategy);
+  const std::vector<std::string> sensors = task.Names(task::PropositionKind::kSensor);
+  const std::vector<std::string> actions = task.Names(task::PropositionKind::kAction);
   auto inputs = [&] {
     synth::Assignment a;
-    for (const TaskGoal& g : task.goals) a[g.done] = Sensed(g) ? 1 : 0;
+    for (const std::string& s : sensors) a[s] = Sensed(s) ? 1 : 0;
     return a;
+  };
+  // the task is done when the controller's state meets every system goal (SYS_LIVENESS)
+  const auto& goals = c.spec.section(synth::Section::kSysLiveness);
+  auto done = [&](const synth::Assignment& in, const synth::Assignment& out) {
+    synth::Assignment all = in;
+    all.insert(out.begin(), out.end());
+    if (goals.empty()) {
+      return std::none_of(actions.begin(), actions.end(),
+                          [&](const std::string& a) { return out.count(a) && out.at(a); });
+    }
+    return std::all_of(goals.begin(), goals.end(),
+                       [&](const synth::Property& p) { return Evaluate(p.formula, c.spec, all); });
   };
   // the robot stands on its start: that much of its map is known
   belief_.MarkFootprint(robot_.EstimatedPose());
-  synth::Assignment in;
-  for (const TaskGoal& g : task.goals) in[g.done] = 0;
+  synth::Assignment in = inputs();
   std::optional<synth::Assignment> out = stepper.Start(in);
   if (!out) End(Outcome::kFailed, "the controller has no initial state for the sensed start");
   for (int step = 0; step < 100; ++step) {
     result_.controller_states.emplace_back(robot_.Now(), stepper.current());
+    if (done(in, *out)) {
+      Emit("controller", fmt::format("controller state {}: task done", stepper.current()), "", "",
+           "", stepper.current());
+      return;
+    }
     Emit("controller", fmt::format("controller state {}", stepper.current()), "", "", "",
          stepper.current());
-    const TaskGoal* active = nullptr;
-    for (const TaskGoal& g : task.goals) {
-      if (out->count(g.action) && out->at(g.action)) active = &g;
+    for (const std::string& a : actions) {
+      if (!out->count(a) || !out->at(a)) continue;
+      const ActionBinding& b = setup_.bindings.actions.at(a);
+      Emit("action", fmt::format("action {} ({} {})", a, ActionBindingName(b.kind), b.object.text),
+           a, "started");
+      Carry(a);
+      Emit("action", fmt::format("action {} done", a), a, "completed");
     }
-    if (!active) {
-      if (Sensed(task.goals.back())) return;
-    } else {
-      Emit("action", fmt::format("action {} ({})", active->action, active->text), active->action,
-           "started");
-      switch (active->kind) {
-        case TaskGoal::Kind::kFind:
-          Find(*active);
-          break;
-        case TaskGoal::Kind::kVisit:
-          Visit(*active);
-          break;
-        default:
-          End(Outcome::kCannotComplete,
-              fmt::format("no behaviour for action {} in this planner yet", active->action));
-      }
-      Emit("action", fmt::format("action {} done", active->action), active->action, "completed");
-    }
-    const synth::Assignment sensed = inputs();
-    auto next = stepper.Step(sensed);
+    in = inputs();
+    auto next = stepper.Step(in);
     if (!next) {
       // the environment did something the controller did not assume: sense again after looking
       LookAround(8);
-      next = stepper.Step(inputs());
+      in = inputs();
+      next = stepper.Step(in);
       if (!next)
         End(Outcome::kFailed, "the sensed propositions violate the task's assumptions",
             "perception");
     }
     out = next;
-    if (Sensed(task.goals.back())) {
-      result_.controller_states.emplace_back(robot_.Now(), stepper.current());
-      Emit("controller", fmt::format("controller state {}: task done", stepper.current()), "", "",
-           "", stepper.current());
-      return;
-    }
   }
   End(Outcome::kFailed, "the controller made no progress in 100 steps");
 }

@@ -74,7 +74,7 @@ class Parser {
     const YAML::Node& root = f_.root();
     f_.RequireMap(root, "a scenario");
     f_.RejectUnknownKeys(root, {"name", "seed", "task", "library", "structures", "time_limit_s",
-                                "world", "robot", "materials", "sensors", "faults"});
+                                "world", "robot", "materials", "sensors", "faults", "bindings"});
     Scenario s;
     s.file = f_.source();
     s.name = f_.Optional<std::string>(root, "name").value_or("scenario");
@@ -106,6 +106,7 @@ class Parser {
     }
     if (root["sensors"]) s.sensors = ParseSensors(root["sensors"]);
     if (root["faults"]) s.faults = ParseFaults(root["faults"]);
+    if (root["bindings"]) s.bindings = root["bindings"];  // the planner validates it
     return s;
   }
 

@@ -83,7 +83,8 @@ TEST(Experiment2, BuildsTheBridgeFromTheThreePiecesCrossesAndReachesTheGoal) {
   ASSERT_EQ(dut.log["structures"].size(), 1u);
   const auto& s = dut.log["structures"][0];
   EXPECT_EQ(s["kind"], "bridge");
-  EXPECT_EQ(s["library_entry"], "bridge-240");
+  // the structure library's bridge for a 16 cm gap (paper: two wedges and a block)
+  EXPECT_EQ(s["library_entry"], "bridge-160");
   std::vector<std::string> pieces = s["pieces"];
   std::sort(pieces.begin(), pieces.end());
   EXPECT_EQ(pieces, (std::vector<std::string>{"block_a", "wedge_a", "wedge_b"}));
@@ -95,12 +96,13 @@ TEST(Experiment2, BuildsTheBridgeFromTheThreePiecesCrossesAndReachesTheGoal) {
     for (const auto& f : c["features"])
       if (f["id"] == feature) gap = std::string(f["template"]).rfind("gap", 0) == 0;
   EXPECT_TRUE(gap) << "the chosen feature is a gap";
-  // reconfigurations: to pick up and place, then back to cross
+  // reconfigurations: to pick up and place; the shipped design library gives the Arm a
+  // climbBridge behaviour (data/library/smores-ep.yaml), so it crosses without going back to Car
   std::vector<std::string> reconf;
   for (const auto& e : Events(dut.log, "reconfiguration"))
     if (e["status"] == "completed")
       reconf.push_back(std::string(e["from"]) + "->" + std::string(e["to"]));
-  EXPECT_EQ(reconf, (std::vector<std::string>{"Car->Arm", "Arm->Car"}));
+  EXPECT_EQ(reconf, (std::vector<std::string>{"Car->Arm"}));
   // phases in order
   std::vector<std::string> phases;
   for (const auto& e : Events(dut.log, "structure")) phases.push_back(e["phase"]);
@@ -145,7 +147,15 @@ TEST(BadInput, AnUnrealizableTaskIsAVerdictWithItsExplanation) {
   const ScenarioRun dut = RunScenario("tests/integration/data/unrealizable.yaml");
   EXPECT_EQ(dut.cli.exit_code, 3) << dut.cli.out << dut.cli.err;
   EXPECT_NE(dut.cli.out.find("unrealizable"), std::string::npos) << dut.cli.out;
-  EXPECT_NE(dut.cli.out.find("visit_pink_zone"), std::string::npos) << dut.cli.out;
+  EXPECT_NE(dut.cli.out.find("go_to_goal"), std::string::npos) << dut.cli.out;
+}
+
+TEST(BadInput, AMisspeltPropositionInTheBindingsIsExit2WithTheNearestName) {
+  const ScenarioRun dut = RunScenario("tests/integration/data/bad-binding.yaml");
+  EXPECT_EQ(dut.cli.exit_code, 2);
+  EXPECT_NE(dut.cli.err.find("bad-binding.yaml:14:5"), std::string::npos) << dut.cli.err;
+  EXPECT_NE(dut.cli.err.find("did you mean 'in_goal_zone'"), std::string::npos) << dut.cli.err;
+  EXPECT_FALSE(std::filesystem::exists(dut.dir / "mission.json"));
 }
 
 TEST(BadInput, ASentenceOutsideTheTaskLanguageIsExit2WithFileAndLine) {

@@ -13,6 +13,7 @@
  */
 #pragma once
 
+#include <filesystem>
 #include <functional>
 #include <map>
 #include <optional>
@@ -21,12 +22,16 @@
 
 #include "rampart/characterize/search.hpp"
 #include "rampart/characterize/template.hpp"
+#include "rampart/library/design_library.hpp"
+#include "rampart/library/structure.hpp"
 #include "rampart/planner/belief.hpp"
-#include "rampart/planner/design.hpp"
+#include "rampart/planner/bindings.hpp"
 #include "rampart/planner/navigation.hpp"
 #include "rampart/planner/robot_interface.hpp"
 #include "rampart/planner/sensor_interface.hpp"
-#include "rampart/planner/task_controller.hpp"
+#include "rampart/synth/spec.hpp"
+#include "rampart/synth/strategy.hpp"
+#include "rampart/task/task.hpp"
 #include "rampart/terrain/regions.hpp"
 
 namespace rampart::planner {
@@ -90,13 +95,41 @@ struct MissionOptions {
   std::function<void(const MissionEvent&)> on_event;
 };
 
+/**
+ * What the mission starts from: the task compiled by rampart::task (actions the design library
+ * can never satisfy already forbidden, CompileOptions::impossible_actions), the bindings of its
+ * propositions, the robot design library, the structure library (the shipped structures; the
+ * executor adds DesignRamp/DesignBridge structures generated for the sizes it measures) and the
+ * templates characterization searches for.
+ */
 struct MissionSetup {
-  Task task;
-  DesignLibrary library;
+  task::CompiledTask task;
+  Bindings bindings;
+  library::DesignLibrary library;
+  library::StructureLibrary structures;
   std::vector<characterize::Template> templates;
   /** The augmentation modules the robot owns: tag id -> kind (not where they are). */
   std::map<int, PieceKind> known_tags;
 };
+
+/**
+ * Loads what a mission needs from files: the task (compiled against @p library's impossible
+ * actions), the bindings node of the scenario file @p scenario_source, the shipped structures and
+ * templates. @throws InputError (file:line:col) for a bad task or bindings.
+ */
+MissionSetup LoadMissionSetup(const std::filesystem::path& task_file, const YAML::Node& bindings,
+                              const std::string& scenario_source, library::DesignLibrary library);
+
+/** A synthesized task controller (robotics initial semantics, as LTLMoP ran slugs). */
+struct TaskController {
+  synth::Specification spec;
+  std::optional<synth::Strategy> strategy;
+  bool realizable = false;
+  std::string explanation;  ///< unrealizable: why (synth::Explain)
+};
+
+/** Synthesizes @p task's specification; an unrealizable one gets synth::Explain's text. */
+TaskController SynthesizeTask(const task::CompiledTask& task);
 
 struct MissionResult {
   Outcome outcome = Outcome::kFailed;

@@ -32,6 +32,8 @@
  */
 #pragma once
 
+#include <yaml-cpp/yaml.h>
+
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -131,6 +133,9 @@ struct Scenario {
   std::vector<std::string> materials;  ///< names of the pieces the robot starts with
   SensorSpec sensors;
   std::vector<FaultSpec> faults;
+  /** The `bindings:` node (the task's propositions to perception and skills), interpreted by the
+   * planner (rampart/planner/bindings.hpp); null when absent. */
+  YAML::Node bindings;
 };
 
 /** Loads and validates a scenario. @throws InputError naming file:line for any problem. */

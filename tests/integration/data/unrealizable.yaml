@@ -10,3 +10,6 @@ robot:
   pose: [-0.62, 0.0, 0]
   configuration: Car
   modules: 3
+bindings:
+  sensors: {goal_seen: {seen: pink zone}, in_goal_zone: {inside: pink zone}}
+  actions: {explore: {explore: pink zone}, go_to_goal: {go_to: pink zone}}
