@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -267,6 +268,38 @@ LogEvent MakeRecoveryEvent(double t_s, const std::string& action, std::string su
 
 // --- checking ---------------------------------------------------------------------------------
 
+std::vector<LogSample::ModulePose> ModulePosesIn(const LogConfiguration& configuration,
+                                                 const Pose3& body) {
+  auto rotation = [](const Pose3& p) {
+    return Eigen::Matrix3d(Eigen::AngleAxisd(p.yaw_rad, Eigen::Vector3d::UnitZ()) *
+                           Eigen::AngleAxisd(p.pitch_rad, Eigen::Vector3d::UnitY()) *
+                           Eigen::AngleAxisd(p.roll_rad, Eigen::Vector3d::UnitX()));
+  };
+  const Eigen::Matrix3d Rb = rotation(body);
+  const Eigen::Vector3d tb(body.x_m, body.y_m, body.z_m);
+  std::vector<LogSample::ModulePose> out;
+  for (const auto& placement : configuration.modules) {
+    const Pose3& o = placement.offset;
+    const Eigen::Vector3d t = tb + Rb * Eigen::Vector3d(o.x_m, o.y_m, o.z_m);
+    const Eigen::Matrix3d R = Rb * rotation(o);
+    // back to Rz(yaw) Ry(pitch) Rx(roll)
+    const double pitch = std::asin(std::clamp(-R(2, 0), -1.0, 1.0));
+    const double roll = std::atan2(R(2, 1), R(2, 2));
+    const double yaw = std::atan2(R(1, 0), R(0, 0));
+    out.push_back({placement.module, {t.x(), t.y(), t.z(), roll, pitch, yaw}});
+  }
+  return out;
+}
+
+const LogConfiguration* ConfigurationNamed(const MissionLog& log, const std::string& name) {
+  const std::size_t arrow = name.find("->");
+  const std::string base = arrow == std::string::npos ? name : name.substr(0, arrow);
+  for (const auto& c : log.configurations) {
+    if (c.name == base) return &c;
+  }
+  return nullptr;
+}
+
 std::vector<std::string> CheckMissionLog(const MissionLog& log) {
   Checker c;
   c.Require(!log.name.empty(), "name", "the mission has no name");
@@ -432,6 +465,16 @@ std::vector<std::string> CheckMissionLog(const MissionLog& log) {
     }
   }
   if (log.verdict) c.Time(log.verdict->t_s, "verdict.t_s");
+  if (log.verdict && log.verdict->world_check) {
+    const LogWorldCheck& wc = *log.verdict->world_check;
+    c.Require(
+        wc.claimed == "completed" || wc.claimed == "cannot_complete" || wc.claimed == "failed",
+        "verdict.world_check.claimed",
+        fmt::format("\"{}\" is not completed, cannot_complete or failed", wc.claimed));
+    c.Require(!wc.contradicted() || log.verdict->outcome != LogVerdict::Outcome::kCompleted,
+              "verdict.world_check",
+              "the world contradicts the verdict, yet the outcome is completed");
+  }
   for (std::size_t i = 0; i < log.pictures.size(); ++i) {
     c.Require(!log.pictures[i].path.empty(), fmt::format("pictures[{}]", i), "no path");
   }
@@ -589,6 +632,13 @@ nlohmann::json MissionLogToJson(const MissionLog& log) {
   for (const auto& s : log.timeline) {
     json modules = json::array();
     for (const auto& m : s.modules) modules.push_back({{"id", m.id}, {"pose", ToJson(m.pose)}});
+    // no module poses from the planner: the configuration's geometry at the sample's pose
+    if (s.modules.empty()) {
+      if (const LogConfiguration* cfg = ConfigurationNamed(log, s.configuration)) {
+        for (const auto& m : ModulePosesIn(*cfg, s.pose))
+          modules.push_back({{"id", m.id}, {"pose", ToJson(m.pose)}});
+      }
+    }
     json ctls = json::array();
     for (const auto& at : s.controllers)
       ctls.push_back({{"controller", at.controller}, {"state", at.state}});
@@ -625,6 +675,18 @@ nlohmann::json MissionLogToJson(const MissionLog& log) {
               {"reason", log.verdict->reason},
               {"t_s", log.verdict->t_s}};
     if (!log.verdict->category.empty()) v["category"] = log.verdict->category;
+    if (const auto& wc = log.verdict->world_check) {
+      json checks = json::array();
+      for (const auto& c : wc->checks) {
+        json jc = {{"goal", c.goal}, {"what", c.what}, {"holds", c.holds}};
+        if (!c.detail.empty()) jc["detail"] = c.detail;
+        checks.push_back(std::move(jc));
+      }
+      v["world_check"] = {{"claimed", wc->claimed},
+                          {"confirmed", !wc->contradicted()},
+                          {"checks", checks},
+                          {"unchecked", wc->unchecked}};
+    }
     j["verdict"] = v;
   } else {
     j["verdict"] = nullptr;

@@ -233,7 +233,7 @@ MissionLog FullLog() {
       LogEvent{10, EventKind::kVerdict, "done", {{"outcome", "completed"}, {"reason", "at goal"}}},
   };
   log.events[3].fields["map"] = "robot-1";
-  log.verdict = LogVerdict{LogVerdict::Outcome::kCompleted, "at goal", 10, "success"};
+  log.verdict = LogVerdict{LogVerdict::Outcome::kCompleted, "at goal", 10, "success", std::nullopt};
   log.pictures = {
       {LogPicture::Kind::kCharacterizedMap, "char-1.png", 2.5, "characterized map", "char-1"},
       {LogPicture::Kind::kKeyMoment, "moments.png", std::nullopt, "", ""}};
@@ -289,6 +289,72 @@ TEST(MissionLog, HandMadeFixtureIsUpToDateAndValid) {
       << "web/fixtures/experiment2-handmade.json is stale: re-run web/fixtures/make_experiment2.py";
   // the fixture is readable as a log of this version
   EXPECT_EQ(ReadMissionLog(fixture).at("mission").at("name"), "experiment2 (hand-made)");
+}
+
+TEST(MissionLog, SamplesWithoutModulePosesGetThemFromTheirConfiguration) {
+  MissionLog log = FullLog();
+  // a sample the planner wrote without modules, the robot turned a quarter and tilted up 45 degrees
+  // (on a ramp), and one mid-reconfiguration
+  log.timeline[3].modules.clear();
+  log.timeline[3].pose = Pose3{1.0, 2.0, 0.5, 0, -kPi / 4, kPi / 2};
+  log.timeline[4].modules.clear();
+  log.timeline[4].configuration = "Car->Snake";
+  const json j = MissionLogToJson(log);
+  const json& mods = j["timeline"][3]["modules"];
+  ASSERT_EQ(mods.size(), 2u);
+  EXPECT_EQ(mods[0]["id"], "m1");
+  // m1 sits 4 cm ahead and 4 cm up in the body frame: ahead is +y after the quarter turn, and the
+  // 45-degree nose-up pitch lifts "ahead" and tilts "up" backwards
+  const double c = std::sqrt(0.5);
+  const std::vector<double> m1 = mods[0]["pose"].get<std::vector<double>>();
+  EXPECT_NEAR(m1[0], 1.0, 1e-6);
+  EXPECT_NEAR(m1[1], 2.0 + 0.04 * c - 0.04 * c, 1e-6);
+  EXPECT_NEAR(m1[2], 0.5 + 0.04 * c + 0.04 * c, 1e-6);
+  EXPECT_NEAR(m1[4], -kPi / 4, 1e-6);
+  EXPECT_NEAR(m1[5], kPi / 2, 1e-6);
+  // during a reconfiguration the modules keep the configuration being left
+  const json& during = j["timeline"][4]["modules"];
+  ASSERT_EQ(during.size(), 2u);
+  EXPECT_NEAR(during[1]["pose"][0].get<double>(), 0.4 - 0.04, 1e-6);
+  // samples that carry their own module poses keep them
+  EXPECT_EQ(j["timeline"][5]["modules"][0]["pose"][0].get<double>(), 0.54);
+  const fs::path path = testing::TempDir() / "modules.json";
+  WriteMissionLog(path, log);
+  EXPECT_EQ(ValidateAgainstSchema({path}), 0);
+}
+
+TEST(MissionLog, AVerdictTheWorldContradictsIsLoggedAndValidates) {
+  MissionLog log = FullLog();
+  LogWorldCheck wc;
+  wc.claimed = "completed";
+  wc.checks = {{"visit pink zone", "robot_in_zone", false,
+                "the robot is at (0.52, 0.03, 0.74), 0.11 m outside the goal zone"}};
+  wc.unchecked = {"find pink zone"};
+  log.verdict = LogVerdict{LogVerdict::Outcome::kFailed,
+                           "the world contradicts the planner's 'completed'", 10, "perception", wc};
+  const fs::path path = testing::TempDir() / "world-check.json";
+  WriteMissionLog(path, log);
+  EXPECT_EQ(ValidateAgainstSchema({path}), 0);
+  const json v = json::parse(ReadFileToString(path)).at("verdict");
+  EXPECT_EQ(v.at("outcome"), "failed");
+  EXPECT_EQ(v.at("category"), "perception");
+  EXPECT_EQ(v.at("world_check").at("claimed"), "completed");
+  EXPECT_EQ(v.at("world_check").at("confirmed"), false);
+  EXPECT_EQ(v.at("world_check").at("checks")[0].at("what"), "robot_in_zone");
+  EXPECT_EQ(v.at("world_check").at("unchecked")[0], "find pink zone");
+  // a contradicted "completed" left as completed is the writer's caller's bug
+  log.verdict->outcome = LogVerdict::Outcome::kCompleted;
+  EXPECT_THAT(CheckMissionLog(log),
+              ::testing::Contains(::testing::HasSubstr(
+                  "verdict.world_check: the world contradicts the verdict, yet the outcome is "
+                  "completed")));
+  // a confirmed one is fine, and the schema refuses a check without its result
+  log.verdict->world_check->checks[0].holds = true;
+  EXPECT_TRUE(CheckMissionLog(log).empty());
+  json j = MissionLogToJson(log);
+  j["verdict"]["world_check"]["checks"][0].erase("holds");
+  WriteFileAtomically(path, j.dump());
+  EXPECT_EQ(ValidateAgainstSchema({path}), 1);
 }
 
 TEST(MissionLog, HeightsRoundTripThroughBothEncodings) {

@@ -258,6 +258,32 @@ LogEvent MakeFaultEvent(double t_s, const std::string& category, const std::stri
 /** What was done about a fault (@p action: e.g. "re-perceive and retry pickUpBlock"). */
 LogEvent MakeRecoveryEvent(double t_s, const std::string& action, std::string summary);
 
+/**
+ * The world's ground truth set against a verdict: for each goal of the task that the world can
+ * check (in simulation: the robot's true pose inside the goal zone, a drawer truly open), whether
+ * it holds. A mission the planner declared completed whose checks do not all hold is a failed run
+ * (category perception: the robot believed something the world contradicts).
+ */
+struct LogWorldCheck {
+  struct Check {
+    std::string goal;    ///< the task's goal, as written ("visit pink zone")
+    std::string what;    ///< what was checked ("robot_in_zone", "drawer_open", …)
+    bool holds = false;  ///< the world agrees
+    std::string detail;  ///< the measured truth, for a person
+  };
+  std::string
+      claimed;  ///< the planner's outcome before the check: completed, cannot_complete, failed
+  std::vector<Check> checks;
+  std::vector<std::string> unchecked;  ///< goals the world cannot check (e.g. "find pink zone")
+  /** True when a check failed. */
+  bool contradicted() const {
+    for (const auto& c : checks) {
+      if (!c.holds) return true;
+    }
+    return false;
+  }
+};
+
 /** How the mission ended. */
 struct LogVerdict {
   enum class Outcome { kCompleted, kCannotComplete, kFailed };
@@ -265,6 +291,7 @@ struct LogVerdict {
   std::string reason;
   double t_s = 0;
   std::string category;  ///< success, perception, navigation, hardware, setup, or empty
+  std::optional<LogWorldCheck> world_check;  ///< the world's confirmation, when it was checked
 };
 
 /**
@@ -309,6 +336,19 @@ struct MissionLog {
 };
 
 /**
+ * Where each module of @p configuration is when the cluster's body frame is at @p body: module
+ * centre = body ∘ offset (R = Rz(yaw) Ry(pitch) Rx(roll)), in the configuration's order.
+ */
+std::vector<LogSample::ModulePose> ModulePosesIn(const LogConfiguration& configuration,
+                                                 const Pose3& body);
+
+/**
+ * The configuration a sample's `configuration` names, or nullptr: the name itself, or during a
+ * reconfiguration ("Arm->Snake") the one it leaves until it is done.
+ */
+const LogConfiguration* ConfigurationNamed(const MissionLog& log, const std::string& name);
+
+/**
  * What is inconsistent in @p log: unknown ids referenced (maps, modules, pieces, controllers,
  * states, structures), duplicate ids, region layers or feature cells that do not fit their map,
  * times that decrease, a missing name or module. Empty when the log is consistent.
@@ -316,7 +356,8 @@ struct MissionLog {
 std::vector<std::string> CheckMissionLog(const MissionLog& log);
 
 /**
- * The log as JSON in format version 1.
+ * The log as JSON in format version 1. A timeline sample without module poses gets them from its
+ * configuration (ModulePosesIn), so that every written log shows the robot's modules.
  * @throws InternalError listing the problems when CheckMissionLog finds any (the planner filled it
  * wrong).
  */
