@@ -590,6 +590,16 @@ void Simulator::UpdateCarried() {
   }
 }
 
+bool Simulator::RobotInside(const Label& label, double height_tolerance_m) const {
+  // the label's plane: u along its first side, v across, both in the surface
+  const Eigen::Vector3d n = label.normal.normalized();
+  const Eigen::Vector3d u = (label.axis_u - label.axis_u.dot(n) * n).normalized();
+  const Eigen::Vector3d v = n.cross(u);
+  const Eigen::Vector3d d = Eigen::Vector3d(pose_.x(), pose_.y(), z_) - label.center;
+  return std::abs(d.dot(u)) <= label.half_u_m && std::abs(d.dot(v)) <= label.half_v_m &&
+         std::abs(d.dot(n)) <= height_tolerance_m;
+}
+
 void Simulator::DoPlace(const Pose2& target_est) {
   using planner::FailureReason;
   // where the robot believes the target is, relative to itself; the arm puts it there in reality

@@ -172,6 +172,40 @@ TEST(Simulator, PlacesAJoinedStructureByItsLowestTaggedPiece) {
   }
 }
 
+TEST(Simulator, KnowsWhetherTheRobotIsTrulyInsideTheGoalZone) {
+  const std::string world =
+      "    - {type: table, name: t, center: [0.5, 0], size: [1.0, 0.8, 0.74]}\n"
+      "    - {type: goal_zone, name: goal, color: pink, center: [0.7, 0.1], size: [0.25, 0.15]}\n";
+  {
+    Simulator dut(Parse(ScenarioText(world, "{pose: [0.78, 0.05, 0]}")));
+    ASSERT_EQ(dut.world().model().labels.size(), 1u);
+    const Label& zone = dut.world().model().labels[0];
+    ASSERT_TRUE(zone.is_goal_zone);
+    EXPECT_NEAR(dut.TrueZ(), 0.74, 1e-9);
+    EXPECT_TRUE(dut.RobotInside(zone));
+    // 0.1 m further along x is past the zone's 0.125 m half side
+    ASSERT_TRUE(dut.RunToCompletion(planner::DriveAlongPath{{{0.88, 0.05}}, 0.0}).succeeded());
+    EXPECT_FALSE(dut.RobotInside(zone)) << "robot at " << dut.TruePose().ToString();
+  }
+  // across the zone's narrow side: y 0.1 + 0.075 is its edge
+  for (const auto& [y, inside] : {std::pair{0.17, true}, std::pair{0.19, false}}) {
+    Simulator dut(Parse(ScenarioText(world, fmt::format("{{pose: [0.7, {}, 0]}}", y))));
+    EXPECT_EQ(dut.RobotInside(dut.world().model().labels[0]), inside) << "y = " << y;
+  }
+  // under the zone, on the floor: not on its surface
+  {
+    const std::string floor_zone =
+        "    - {type: goal_zone, name: goal, color: pink, center: [0.7, 0.1], size: [0.25, "
+        "0.15]}\n";
+    Simulator dut(Parse(ScenarioText(floor_zone, "{pose: [0.7, 0.1, 0]}")));
+    EXPECT_TRUE(dut.RobotInside(dut.world().model().labels[0]));
+    Label raised = dut.world().model().labels[0];
+    raised.center.z() = 0.74;
+    EXPECT_FALSE(dut.RobotInside(raised));
+    EXPECT_TRUE(dut.RobotInside(raised, 0.75));
+  }
+}
+
 TEST(Simulator, EncoderMiscalibrationSpoilsPlacements) {
   Scenario s = Parse(ScenarioText(
       "    - {type: block, name: b, center: [0.45, 0], tag: 7}\n", "{pose: [0.2, 0, 0]}",

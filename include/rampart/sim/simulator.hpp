@@ -120,6 +120,13 @@ class Simulator final : public planner::RobotInterface, public planner::SensorIn
   Pose2 TruePose() const { return pose_; }
   double TrueZ() const { return z_; }
   bool fallen() const { return fallen_; }
+  /**
+   * Whether the robot's true position (the origin of its body frame, TruePose()) lies inside
+   * @p label's rectangle and on the surface it is painted on: its true height TrueZ() within
+   * @p height_tolerance_m of the label's. The world's own judgement of "the robot is in the goal
+   * zone", for confirming a planner's verdict (docs/simulation.md, "Ground truth").
+   */
+  bool RobotInside(const Label& label, double height_tolerance_m = 0.03) const;
   const std::vector<FaultEvent>& faults() const { return faults_; }
   const std::vector<PhysicsEvent>& events() const { return events_; }
   /** Ticks simulated so far. */
