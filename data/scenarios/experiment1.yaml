@@ -30,7 +30,9 @@ robot:
   modules: 3
 materials: [ramp_low, ramp_block, ramp_high]
 sensors:
-  front: {width: 320, height: 240}
+  # the front camera raised on a stem so that the top of the drawer's contents is seen (from the
+  # default 5 cm a ledge's top is never in view), level
+  front: {width: 320, height: 240, mount_height: 0.30}
 faults: []
 # The task's propositions (data/tasks/experiment1.task) bound to what the robot perceives and does
 # (rampart/planner/bindings.hpp).

@@ -429,13 +429,18 @@ class Parser {
     f_.RejectUnknownKeys(node, {"front", "down", "odometry"});
     SensorSpec s;
     if (const YAML::Node n = node["front"]) {
-      f_.RejectUnknownKeys(n, {"width", "height", "hfov_deg", "pitch_deg", "noise_a", "noise_b",
-                               "noise_c", "min_range", "max_range", "color_noise"});
+      f_.RejectUnknownKeys(n, {"width", "height", "hfov_deg", "pitch_deg", "mount_height",
+                               "noise_a", "noise_b", "noise_c", "min_range", "max_range",
+                               "color_noise"});
       auto& c = s.front;
       if (n["width"]) c.width = static_cast<int>(Positive(n["width"], "width"));
       if (n["height"]) c.height = static_cast<int>(Positive(n["height"], "height"));
       if (n["hfov_deg"]) c.hfov_rad = DegToRad(Positive(n["hfov_deg"], "hfov_deg"));
       if (n["pitch_deg"]) c.pitch_down_rad = DegToRad(f_.As<double>(n["pitch_deg"], "pitch_deg"));
+      // the camera's height above the robot's ground (default 5 cm: a ledge's top is never seen)
+      if (n["mount_height"]) c.mount_height_m = Positive(n["mount_height"], "mount_height");
+      RAMPART_THROW_IF(c.mount_height_m > 1.0, f_.Where(n["mount_height"]),
+                       "mount_height must be at most 1 m, got {}", c.mount_height_m);
       if (n["noise_a"]) c.noise.a_m = NonNegative(n["noise_a"], "noise_a");
       if (n["noise_b"]) c.noise.b_per_m = NonNegative(n["noise_b"], "noise_b");
       if (n["noise_c"]) c.noise.c_m = NonNegative(n["noise_c"], "noise_c");
