@@ -7,7 +7,8 @@ add_executable(rampart_cli
   task_commands.cpp
   library_commands.cpp
   synth_commands.cpp
-  run_commands.cpp)
+  run_commands.cpp
+  world_check.cpp)
 set_target_properties(rampart_cli PROPERTIES OUTPUT_NAME rampart)
 target_include_directories(rampart_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rampart_cli PRIVATE rampart::common rampart::map_convert rampart::viz CLI11::CLI11

@@ -25,6 +25,7 @@
 #include "rampart/viz/map_render.hpp"
 #include "rampart/viz/mission_log.hpp"
 #include "run_mission.hpp"
+#include "world_check.hpp"
 
 namespace rampart::cli {
 
@@ -218,8 +219,9 @@ RunOutput RunScenario(const std::filesystem::path& scenario_path, std::optional<
   std::vector<std::string> controller_stack = {"task"};
   int controller_state = 0;
   double last_sample = -1;
-  auto sample = [&](double t) {
-    if (t - last_sample < 0.5 && last_sample >= 0) return;
+  // a sample every 0.5 s of motion and after every event (a discrete change: docs/mission-log.md)
+  auto sample = [&](double t, bool force = false) {
+    if (!force && t - last_sample < 0.5 && last_sample >= 0) return;
     last_sample = t;
     viz::LogSample s;
     s.t_s = t;
@@ -267,7 +269,6 @@ RunOutput RunScenario(const std::filesystem::path& scenario_path, std::optional<
         std::printf("[%7.1f s] FAULT %s: %s\n", f.time_s, sim::FaultKindName(f.kind),
                     f.detail.c_str());
     }
-    sample(e.t_s);
     const double t = std::max(e.t_s, log.events.empty() ? 0.0 : log.events.back().t_s);
     if (settings.print)
       std::printf("[%7.1f s] %-18s %s\n", e.t_s, e.kind.c_str(), e.summary.c_str());
@@ -320,9 +321,30 @@ RunOutput RunScenario(const std::filesystem::path& scenario_path, std::optional<
     } else if (e.kind != "verdict") {
       log.events.push_back({t, viz::EventKind::kNote, e.summary, nlohmann::json::object()});
     }
+    sample(e.t_s, /*force=*/true);  // the state after the change (controller, pieces, …)
   };
   out.result = planner::RunMission(sim, sim, setup, options);
-  sample(sim.Now() + 1.0);
+  sample(sim.Now(), /*force=*/true);
+  // the world confirms a "completed" or contradicts it (docs/mission-log.md, verdict.world_check)
+  std::optional<viz::LogWorldCheck> world_check;
+  if (out.result.outcome == planner::Outcome::kCompleted) {
+    world_check = CheckAgainstWorld(sim, setup, out.result);
+    if (settings.print) {
+      for (const auto& c : world_check->checks)
+        std::printf("world check: %s: %s: %s\n", c.goal.c_str(), c.holds ? "holds" : "CONTRADICTED",
+                    c.detail.c_str());
+    }
+    if (world_check->contradicted()) {
+      std::string why;
+      for (const auto& c : world_check->checks)
+        if (!c.holds) why += (why.empty() ? "" : "; ") + c.goal + ": " + c.detail;
+      out.result.outcome = planner::Outcome::kFailed;
+      out.result.failure_category = "perception";
+      out.result.reason = fmt::format(
+          "the planner declared the mission completed ({}) but the world contradicts it: {}",
+          out.result.reason, why);
+    }
+  }
   moment("done");
   const planner::MissionResult& r = out.result;
   // faults after the last event
@@ -344,8 +366,10 @@ RunOutput RunScenario(const std::filesystem::path& scenario_path, std::optional<
     // by a fault of that category the simulator injected; else the last fault injected before
     // the end (the proximate cause); else what the robot saw
     const std::string seen = r.failure_category.empty() ? "hardware" : r.failure_category;
-    if (std::find(out.faults.begin(), out.faults.end(), seen) != out.faults.end() ||
-        out.faults.empty()) {
+    if (world_check && world_check->contradicted()) {
+      out.category = "perception";  // the robot believed a goal reached that is not
+    } else if (std::find(out.faults.begin(), out.faults.end(), seen) != out.faults.end() ||
+               out.faults.empty()) {
       out.category = seen;
     } else {
       out.category = out.faults.back();
@@ -468,6 +492,7 @@ RunOutput RunScenario(const std::filesystem::path& scenario_path, std::optional<
   v.reason = r.reason;
   v.t_s = std::max(r.t_s, log.events.empty() ? 0.0 : log.events.back().t_s);
   v.category = out.category == "cannot" ? "" : out.category;
+  v.world_check = world_check;
   log.events.push_back(
       {v.t_s, viz::EventKind::kVerdict, fmt::format("verdict: {}", r.reason),
        nlohmann::json{
