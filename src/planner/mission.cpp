@@ -4,11 +4,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
 #include <limits>
 #include <set>
 
 #include "rampart/common/error.hpp"
+#include "rampart/common/file.hpp"
 #include "rampart/common/log.hpp"
+#include "rampart/synth/synthesis.hpp"
 
 namespace rampart::planner {
 
@@ -24,11 +27,140 @@ const char* OutcomeName(Outcome o) {
   return "?";
 }
 
+TaskController SynthesizeTask(const task::CompiledTask& task) {
+  TaskController c;
+  c.spec = task.spec;
+  synth::SynthesisOptions opt;
+  opt.semantics = synth::InitSemantics::kRobotics;  // LTLMoP's --sysInitRoboticsSemantics
+  synth::SynthesisResult r = synth::Synthesize(c.spec, opt);
+  c.realizable = r.realizable;
+  if (r.realizable) {
+    c.strategy = std::move(r.strategy);
+  } else {
+    c.explanation = synth::Explain(c.spec, opt, 10.0).text;
+  }
+  return c;
+}
+
+MissionSetup LoadMissionSetup(const std::filesystem::path& task_file, const YAML::Node& bindings,
+                              const std::string& scenario_source, library::DesignLibrary library) {
+  MissionSetup setup;
+  task::CompileOptions o;
+  const std::string text = ReadFileToString(task_file);
+  o.impossible_actions = library.ImpossibleActions(task::DeclaredActions(text, task_file.string()));
+  setup.task = task::CompileTask(text, task_file.string(), o);
+  setup.bindings = ParseBindings(bindings, scenario_source, setup.task);
+  setup.templates = characterize::LoadShippedTemplates();
+  setup.structures = library::StructureLibrary::LoadShipped(library.pieces());
+  setup.library = std::move(library);
+  return setup;
+}
+
 namespace {
 
-constexpr double kStance_m = 0.30;    // the arm works on targets this far ahead (reach 0.035-0.445)
-constexpr double kAtGoal_m = 0.12;    // a goal position counts as reached within this
-constexpr double kPlaceTol_m = 0.03;  // a placed piece farther than this from its target is redone
+/** A structure as the executor builds it: pieces in the feature's frame (x from the robot's
+ * region to the goal's, origin at the feature's pose), from a library::Structure. */
+struct Design {
+  std::string name;     ///< the structure library's name (bridge-160, ramp-160, ...)
+  std::string kind;     ///< "bridge" or "ramp"
+  double length_m = 0;  ///< along x
+  double incline_deg = 45;
+  std::string use_action;  ///< crossBridge / climbRamp (the structure's traverse action)
+  bool generated = false;  ///< by DesignRamp/DesignBridge for the measured size
+  struct Piece {
+    PieceKind kind = PieceKind::kBlock;
+    Pose2 pose;     ///< centre of the bottom face; a wedge rises along its +x
+    int level = 0;  ///< 0 on the ground, 1 on a block, ...
+  };
+  std::vector<Piece> pieces;  ///< in the library's assembly order
+  int Count(PieceKind k) const {
+    int n = 0;
+    for (const Piece& p : pieces) n += p.kind == k ? 1 : 0;
+    return n;
+  }
+};
+
+Design FromLibrary(const library::Structure& st, bool generated) {
+  Design d;
+  d.name = st.name;
+  d.kind = st.kind == library::StructureKind::kBridge ? "bridge" : "ramp";
+  d.length_m = st.length_m;
+  d.incline_deg = st.incline_rad * 180.0 / kPi;
+  d.use_action = st.placement.traverse_action;
+  d.generated = generated;
+  const double rise = st.geometry.block_side_m;
+  for (const library::Piece& p : st.pieces) {
+    Design::Piece q;
+    q.kind = p.kind == library::PieceKind::kWedge ? PieceKind::kWedge : PieceKind::kBlock;
+    q.pose = st.placement.structure_in_feature * Pose2(p.x_m, p.y_m, p.yaw_rad);
+    q.level = static_cast<int>(std::lround(p.z_m / rise));
+    d.pieces.push_back(q);
+  }
+  return d;
+}
+
+/** "Block", "Wedge": the construction actions are pickUpBlock, placeWedge, ... (library). */
+std::string ActionNoun(PieceKind k) { return k == PieceKind::kWedge ? "Wedge" : "Block"; }
+
+library::ActionRequirement Requirement(const std::string& property) {
+  library::ActionRequirement r;
+  r.action = property;
+  r.properties = {property};
+  return r;
+}
+
+library::Environment Env(const std::string& type, const std::string& parameter = {},
+                         double value = 0) {
+  library::Environment e;
+  e.type = library::Value::Word(type);
+  if (!parameter.empty()) e.parameters[parameter] = library::Value::Number(value);
+  return e;
+}
+
+/** A Boolean formula's value on @p a (current values; tasks have Boolean variables only). */
+bool Evaluate(const synth::Formula& f, const synth::Specification& spec,
+              const synth::Assignment& a) {
+  using K = synth::Formula::Kind;
+  switch (f.kind()) {
+    case K::kTrue:
+      return true;
+    case K::kFalse:
+      return false;
+    case K::kVar: {
+      const auto it = a.find(spec.variable(f.var()).name);
+      return it != a.end() && it->second != 0;
+    }
+    case K::kNot:
+      return !Evaluate(f.lhs(), spec, a);
+    case K::kAnd:
+      return Evaluate(f.lhs(), spec, a) && Evaluate(f.rhs(), spec, a);
+    case K::kOr:
+      return Evaluate(f.lhs(), spec, a) || Evaluate(f.rhs(), spec, a);
+    case K::kXor:
+      return Evaluate(f.lhs(), spec, a) != Evaluate(f.rhs(), spec, a);
+    case K::kImplies:
+      return !Evaluate(f.lhs(), spec, a) || Evaluate(f.rhs(), spec, a);
+    case K::kIff:
+      return Evaluate(f.lhs(), spec, a) == Evaluate(f.rhs(), spec, a);
+    case K::kCompare:
+      return false;
+  }
+  return false;
+}
+
+/** What a bound action is about: a coloured zone or label, the task's action proposition. */
+struct TaskGoal {
+  std::string color = "pink";
+  bool zone = true;    ///< on a horizontal surface (else a label on a vertical face)
+  std::string action;  ///< the task's action proposition
+};
+
+constexpr double kStance_m = 0.30;  // the arm works on targets this far ahead (reach 0.035-0.445)
+// "visit ZONE" is done when the robot's centre is inside the zone's perceived extent shrunk by this
+// on every side (at most a quarter of the extent's smaller side, so a small zone has an inside)
+constexpr double kInZoneMargin_m = 0.03;
+constexpr double kZoneViewpoint_m = 0.8;  // re-estimate a far zone from this far (min range 0.6 m)
+constexpr double kPlaceTol_m = 0.03;   // a placed piece farther than this from its target is redone
 constexpr double kPlaceTolRad = 0.21;  // 12 degrees
 constexpr double kJoinTol_m = 0.020;  // a piece of a structure must abut its neighbour this closely
 constexpr double kJoinTolRad = 0.14;  // 8 degrees
@@ -153,31 +285,42 @@ class Executor {
     return st;
   }
 
-  /** Makes sure the robot is in a configuration with a behaviour for @p property in @p env. */
-  const Behaviour& Ensure(const std::string& property, const std::string& env, double value,
-                          const std::string& action) {
-    Resolution r = Resolve(setup_.library, configuration_, modules_, property, env, value);
-    if (r.kind == Resolution::Kind::kBehaviour) return *r.behaviour;
-    if (r.kind == Resolution::Kind::kReconfigure) {
-      Emit("reconfiguration",
-           fmt::format("reconfigure {} -> {}: {}", configuration_, r.configuration, r.reason),
-           r.configuration, "started", configuration_);
-      for (int attempt = 0;; ++attempt) {
-        const BehaviourStatus st = Execute(Reconfigure{r.configuration}, "reconfigure", action);
-        if (st.succeeded()) break;
-        if (!Recover("retry_reconfigure", st.message) || attempt > options_.max_retries) {
-          End(Outcome::kFailed,
-              fmt::format("reconfiguration to {} failed: {}", r.configuration, st.message),
-              CategoryOfFailure(st.failure));
+  /** Makes sure the robot is in a configuration with a behaviour satisfying @p req in @p env
+   * (paper §III-C, library::DesignLibrary::Resolve: a behaviour of the current configuration, else
+   * the cheapest chain of reconfigurations); none → "cannot be completed" with the library's
+   * reason. */
+  const library::Behaviour& Ensure(const library::ActionRequirement& req,
+                                   const library::Environment& env, const std::string& action) {
+    const library::Resolution r = setup_.library.Resolve(configuration_, req, env);
+    if (r.kind == library::Resolution::Kind::kBehaviour) return *r.behaviour;
+    if (r.kind == library::Resolution::Kind::kReconfigure) {
+      for (const library::Reconfiguration* step : r.path) {
+        Emit("reconfiguration",
+             fmt::format("reconfigure {} -> {}: {} needs {} ({})", configuration_, step->to, action,
+                         r.behaviour->name, r.behaviour->configuration),
+             step->to, "started", configuration_);
+        for (int attempt = 0;; ++attempt) {
+          const BehaviourStatus st = Execute(Reconfigure{step->to}, "reconfigure", action);
+          if (st.succeeded()) break;
+          if (!Recover("retry_reconfigure", st.message) || attempt > options_.max_retries) {
+            End(Outcome::kFailed,
+                fmt::format("reconfiguration to {} failed: {}", step->to, st.message),
+                CategoryOfFailure(st.failure));
+          }
         }
+        result_.reconfigurations.push_back(configuration_ + "->" + step->to);
+        Emit("reconfiguration", fmt::format("now {}", step->to), step->to, "completed",
+             configuration_);
+        configuration_ = step->to;
       }
-      result_.reconfigurations.push_back(configuration_ + "->" + r.configuration);
-      Emit("reconfiguration", fmt::format("now {}", r.configuration), r.configuration, "completed",
-           configuration_);
-      configuration_ = r.configuration;
       return *r.behaviour;
     }
-    End(Outcome::kCannotComplete, r.reason);
+    End(Outcome::kCannotComplete, fmt::format("no behaviour for action {} in environment {}: {}",
+                                              action, env.ToString(), r.reason));
+  }
+  const library::Behaviour& Ensure(const std::string& property, const std::string& env_type,
+                                   const std::string& action) {
+    return Ensure(Requirement(property), Env(env_type), action);
   }
 
   // --- perception ------------------------------------------------------------------------------
@@ -185,7 +328,7 @@ class Executor {
 
   void LookAround(int steps) {
     const double yaw0 = robot_.EstimatedPose().pose.yaw();
-    Ensure("turn", "flat", 0, "look around");
+    Ensure("drive", "flat", "look around");
     for (int k = 0; k < steps; ++k) {
       Observe();
       const BehaviourStatus st =
@@ -247,7 +390,7 @@ class Executor {
       const PoseEstimate est = robot_.EstimatedPose();
       if ((est.pose.translation() - goal).norm() <= tol) {
         if (yaw && std::abs(AngleDifference(*yaw, est.pose.yaw())) > 0.03) {
-          Ensure("turn", "flat", 0, action);
+          Ensure("drive", "flat", action);
           const BehaviourStatus st = Execute(TurnInPlace{*yaw}, "turn", action);
           if (!st.succeeded()) {
             if (!Recover("retry_turn", st.message)) {
@@ -263,7 +406,7 @@ class Executor {
       const auto path = PlanPath(g, est.pose.translation(), goal, std::max(0.02, tol * 0.8),
                                  options_.navigation.unknown_cost);
       if (!path) return Reach::kNoPath;
-      const Behaviour& b = Ensure("drive", "flat", 0, action);
+      const library::Behaviour& b = Ensure("drive", "flat", action);
       DriveAlongPath cmd;
       cmd.waypoints = *path;
       cmd.final_yaw_rad = yaw;
@@ -342,7 +485,7 @@ class Executor {
 
   // --- augmentation ----------------------------------------------------------------------------
   struct Plan {
-    const StructureDesign* design = nullptr;
+    const Design* design = nullptr;  ///< into designs_
     int feature = -1;
     Pose2 pose;  ///< the structure's frame: x from the robot's region to the goal's
     std::vector<int> tags;
@@ -376,9 +519,22 @@ class Executor {
       if (t.kind == "gap") {
         // measure the gap on the map along the feature's axis: from the last known cell level
         // with the robot's side to the first known cell level with the goal's side
-        // the template's orientations are coarse (30 degree steps): turn the axis square to the
-        // edges the map shows, so that the structure crosses the gap the shortest way
+        // the template's best match may cross the gap obliquely (its cells fit a diagonal as
+        // well): turn the axis to where the gap is narrowest, i.e. across its edges
         const double yaw0 = pose.yaw();
+        double best_width = std::numeric_limits<double>::infinity();
+        Pose2 across = pose;
+        for (int k = -9; k <= 9; ++k) {
+          const Pose2 axis(pose.translation(), pose.yaw() + k * 5.0 * kPi / 180.0);
+          const auto w = MeasureGap(s, axis);
+          if (w && w->first < best_width - 1e-9) {
+            best_width = w->first;
+            across = axis;
+          }
+        }
+        pose = across;
+        // then square it to the edges the map shows (a line fit to each edge, finer than the
+        // 5 degree steps), so that the structure crosses the gap the shortest way
         pose = SquareToEdges(s, pose);
         if (const auto m = MeasureGap(s, pose)) {
           Emit("perception",
@@ -391,19 +547,50 @@ class Executor {
           pose = Pose2(pose * Position2(m->second, 0.0), pose.yaw());
         }
       }
-      const std::string property = t.kind == "gap" ? "cross" : "climb";
-      const Resolution r =
-          Resolve(setup_.library, configuration_, modules_, property, t.kind, size);
-      if (r.kind != Resolution::Kind::kAugment) continue;
-      for (const StructureDesign& d : setup_.library.structures) {
-        if (d.feature_kind != t.kind || size < d.min_size_m - 1e-9 || size > d.max_size_m + 1e-9)
-          continue;
+      if (t.kind == "ledge" && s.goal_region >= 0 && s.robot_region >= 0) {
+        // the ledge's height on the map: the goal region's level above the robot's
+        const double h =
+            s.regions.regions[s.goal_region].height_m - s.regions.regions[s.robot_region].height_m;
+        Emit("perception",
+             fmt::format("{} measured {:.3f} m high (template nominal {:.3f} m)", f.template_name,
+                         h, size),
+             "detected");
+        size = h;
+      }
+      // can the robot do it unaided (library, paper §III-C)? then no structure is needed here
+      const library::Environment here =
+          t.kind == "gap" ? Env("gap", "width_m", size) : Env("ledge", "height_m", size);
+      const library::Resolution r = setup_.library.Resolve(
+          configuration_, Requirement(t.kind == "gap" ? "cross" : "climb"), here);
+      if (r.kind != library::Resolution::Kind::kNone) continue;
+      // structures for a feature of this size from the pieces seen: the library's, and one
+      // generated for the measured size (DesignRamp / DesignBridge)
+      library::Materials have;
+      have.blocks = Available(PieceKind::kBlock);
+      have.wedges = Available(PieceKind::kWedge);
+      have.geometry = setup_.library.pieces();
+      std::vector<const Design*> candidates;
+      for (const library::Structure* st : setup_.structures.CandidatesFor(t.kind, size, have))
+        candidates.push_back(&designs_.emplace_back(FromLibrary(*st, false)));
+      try {
+        const library::Structure g =
+            t.kind == "gap" ? library::DesignBridge(size, have) : library::DesignRamp(size, have);
+        candidates.push_back(&designs_.emplace_back(FromLibrary(g, true)));
+      } catch (const InputError& e) {
+        reasons.push_back(fmt::format(
+            "no {} can be generated for {:.3f} m from {} wedges and {} "
+            "blocks: {}",
+            t.kind == "gap" ? "bridge" : "ramp", size, have.wedges, have.blocks, e.what()));
+      }
+      for (const Design* dp : candidates) {
+        const Design& d = *dp;
         // the configuration must be able to use it
-        const std::string env = d.kind == "bridge" ? "bridge" : "ramp";
-        const std::string use = d.kind == "bridge" ? "crossBridge" : "climbRamp";
-        const Resolution ur = Resolve(setup_.library, configuration_, modules_, use, env,
-                                      d.kind == "bridge" ? d.length_m : 0.7854);
-        if (ur.kind != Resolution::Kind::kBehaviour && ur.kind != Resolution::Kind::kReconfigure) {
+        const library::Environment use_env = d.kind == "bridge"
+                                                 ? Env("bridge", "length_m", d.length_m)
+                                                 : Env("ramp", "incline_deg", d.incline_deg);
+        const library::Resolution ur =
+            setup_.library.Resolve(configuration_, Requirement(d.use_action), use_env);
+        if (ur.kind == library::Resolution::Kind::kNone) {
           reasons.push_back(fmt::format("{}: {}", d.name, ur.reason));
           continue;
         }
@@ -420,9 +607,11 @@ class Executor {
         double carry = 0;
         for (int tag : tags)
           carry += (belief_.pieces().at(tag).pose.translation() - pose.translation()).norm();
+        // a generated structure equal in pieces to a library one loses the tie to it
         const double score = to_goal + 0.25 * carry +
-                             (ur.kind == Resolution::Kind::kReconfigure ? 0.5 : 0) +
-                             0.01 * static_cast<double>(d.pieces.size()) - 0.1 * f.score;
+                             (ur.kind == library::Resolution::Kind::kReconfigure ? 0.5 : 0) +
+                             0.01 * static_cast<double>(d.pieces.size()) - 0.1 * f.score +
+                             (d.generated ? 0.001 : 0.0);
         if (!best || score < best->score) best = Plan{&d, static_cast<int>(fi), pose, tags, score};
       }
     }
@@ -553,7 +742,7 @@ class Executor {
 
   /** Assigns seen, unused pieces to the design's slots; the lowest tag goes to the slot nearest
    * the robot (the simulator places a joined structure by its lowest-tagged piece). */
-  bool AssignPieces(const StructureDesign& d, std::vector<int>* tags) const {
+  bool AssignPieces(const Design& d, std::vector<int>* tags) const {
     std::vector<int> wedges, blocks;
     for (const auto& [tag, p] : belief_.pieces()) {
       if (p.used) continue;
@@ -621,7 +810,7 @@ class Executor {
         continue;
       }
       Observe();  // re-perceive the piece before grasping
-      const Behaviour& b = Ensure("pickUp", "flat", 0, action);
+      const library::Behaviour& b = Ensure(action, "flat", action);
       const BehaviourStatus st = Execute(PickUpCmd(tag), b.name, action);
       // a behaviour that failed after the grasp still holds the piece: the robot knows what it
       // carries
@@ -715,7 +904,7 @@ class Executor {
           End(Outcome::kFailed, why, "navigation");
         continue;
       }
-      const Behaviour& b = Ensure("place", "flat", 0, action);
+      const library::Behaviour& b = Ensure(action, "flat", action);
       planner::Place cmd;
       // what the last placements taught about the arm's bias (recovery: mis-calibrated encoders
       // put every piece off by the same amount)
@@ -790,7 +979,7 @@ class Executor {
   /** Where to assemble: 0.4 m behind the feature if there is room; else the nearest spot behind
    * it (along and across its axis) where every piece and every stance lies on ground the robot
    * knows (fewest unknown cells, nothing blocked). */
-  Pose2 ChooseSite(const StructureDesign& d, const Pose2& feature, double x_min) const {
+  Pose2 ChooseSite(const Design& d, const Pose2& feature, double x_min) const {
     const map::ElevationMap m = WorkingMap();
     const NavGrid g = Grid(m);
     std::optional<Pose2> best;
@@ -801,7 +990,7 @@ class Executor {
         int unknown = 0;
         bool blocked = false;
         std::vector<Position2> points;
-        for (const StructurePiece& p : d.pieces) {
+        for (const Design::Piece& p : d.pieces) {
           points.push_back(site * p.pose.translation());
           points.push_back(site * Position2(p.pose.x() - kStance_m, 0));
         }
@@ -827,7 +1016,7 @@ class Executor {
 
   /** The slot already placed that slot @p k of @p d joins (the nearest one, beside or under it),
    * if any. */
-  static std::optional<std::size_t> PlacedNeighbour(const StructureDesign& d, std::size_t k,
+  static std::optional<std::size_t> PlacedNeighbour(const Design& d, std::size_t k,
                                                     const std::vector<std::size_t>& placed) {
     std::optional<std::size_t> best;
     double best_d = 0.09;  // 80 mm pieces: a neighbour's centre is one side length away
@@ -848,7 +1037,7 @@ class Executor {
    * is sent in the quarter turn nearest its neighbour's heading, so that an arm error fixed in
    * the gripper's frame (mis-calibrated encoders) moves both pieces alike (unless
    * @p as_designed: then its yaw is the design's). */
-  Pose2 AgainstNeighbour(const StructureDesign& d, const Pose2& site, std::size_t j, int tag_j,
+  Pose2 AgainstNeighbour(const Design& d, const Pose2& site, std::size_t j, int tag_j,
                          std::size_t k, bool as_designed = false) const {
     const SeenPiece& n = belief_.pieces().at(tag_j);
     const double expected = site.yaw() + d.pieces[j].pose.yaw();
@@ -869,7 +1058,7 @@ class Executor {
   /** The axis of a structure as built, in the frame of @p as_built: through its nearest and
    * farthest ground pieces (x from the robot's side), placed so that the design's pieces would
    * lie on it where the design puts them. */
-  static Pose2 AxisAsBuilt(const StructureDesign& d, const std::vector<int>& tags,
+  static Pose2 AxisAsBuilt(const Design& d, const std::vector<int>& tags,
                            const std::map<int, Pose2>& as_built) {
     std::size_t lo = 0, hi = 0;
     for (std::size_t k = 0; k < d.pieces.size(); ++k) {
@@ -890,7 +1079,7 @@ class Executor {
    * along turned with the robot. A piece whose tag cannot be seen from here is not listed. */
   std::vector<int> LeftBehind(const std::vector<int>& tags, int near_tag, const Pose2& frame,
                               const std::map<int, Pose2>& as_built) {
-    Ensure("turn", "flat", 0, "check the lift");
+    Ensure("drive", "flat", "check the lift");
     const double yaw = robot_.EstimatedPose().pose.yaw();
     const BehaviourStatus st = Execute(TurnInPlace{yaw + 0.35}, "turn", "check the lift");
     if (!st.succeeded()) return {};
@@ -911,7 +1100,7 @@ class Executor {
   /** Sets the carried part of a structure (@p tags but @p left) down against the part that
    * stayed behind: one carried piece beside a piece left behind goes against it as the robot
    * sees it now, the rest of the carried part moves with it rigidly. */
-  void Rejoin(const StructureDesign& d, const std::vector<int>& tags, const std::vector<int>& left,
+  void Rejoin(const Design& d, const std::vector<int>& tags, const std::vector<int>& left,
               const Pose2& frame, const std::map<int, Pose2>& as_built) {
     std::vector<int> carried;
     std::vector<std::size_t> left_slots;
@@ -941,11 +1130,11 @@ class Executor {
     const Pose2 now = frame * as_built.at(ref);
     const Pose2 target = move ? *move * now : now;
     const Pose2 stance = frame * Pose2(d.pieces[slot(ref)].pose.x() - kStance_m, 0, 0);
-    PlaceAt(ref, target, stance, "rejoin", carried, kJoinTol_m, kJoinTolRad, Learn::kIfOff);
+    PlaceAt(ref, target, stance, "placeStructure", carried, kJoinTol_m, kJoinTolRad, Learn::kIfOff);
   }
 
   void Build(Plan& plan, int snap, const Position2& goal) {
-    const StructureDesign& d = *plan.design;
+    const Design& d = *plan.design;
     BuiltStructure built;
     built.design = d.name;
     built.kind = d.kind;
@@ -977,7 +1166,7 @@ class Executor {
     Emit("structure", fmt::format("assembly of {} started", d.name), d.name, "assembly_started");
 
     double x_min = 1e9;
-    for (const StructurePiece& p : d.pieces) x_min = std::min(x_min, p.pose.x());
+    for (const Design::Piece& p : d.pieces) x_min = std::min(x_min, p.pose.x());
     // the assembly site: 0.4 m behind the feature (the authors' mission code drove to a point
     // 0.4 m behind it), on the robot's side
     const Pose2 site = ChooseSite(d, plan.pose, x_min);
@@ -995,8 +1184,8 @@ class Executor {
       });
       for (std::size_t k : order) {
         const int tag = plan.tags[k];
-        const StructurePiece& piece = d.pieces[k];
-        const std::string kind = PieceKindName(piece.kind);
+        const Design::Piece& piece = d.pieces[k];
+        const std::string kind = ActionNoun(piece.kind);
         const Pose2 stance = site * Pose2(piece.pose.x() - kStance_m, 0, 0);
         for (int attempt = 0;; ++attempt) {
           PickUp(tag, "pickUp" + kind);
@@ -1117,9 +1306,11 @@ class Executor {
     Emit("structure", fmt::format("{} placed at {}", d.name, plan.pose.ToString()), d.name,
          "placed");
     // the two regions the feature links are now connected: use the structure
-    const std::string env = d.kind == "bridge" ? "bridge" : "ramp";
-    const Behaviour& b =
-        Ensure(d.use_action, env, d.kind == "bridge" ? d.length_m : 0.7854, d.use_action);
+    const library::Behaviour& b =
+        Ensure(Requirement(d.use_action),
+               d.kind == "bridge" ? Env("bridge", "length_m", d.length_m)
+                                  : Env("ramp", "incline_deg", d.incline_deg),
+               d.use_action);
     // drive on along the structure as it lies, as the robot last saw it
     const Pose2 start = frame * axis * Pose2(x_min - 0.04 - 0.20, 0, 0);
     for (int attempt = 0;; ++attempt) {
@@ -1150,18 +1341,55 @@ class Executor {
   }
 
   // --- goals -----------------------------------------------------------------------------------
-  bool Sensed(const TaskGoal& g) {
-    switch (g.kind) {
-      case TaskGoal::Kind::kFind:
-        return belief_.Label(g.color).has_value();
-      case TaskGoal::Kind::kVisit: {
-        const auto l = belief_.Label(g.color);
-        return l && (robot_.EstimatedPose().pose.translation() - l->position.head<2>()).norm() <=
-                        kAtGoal_m;
+  /** The value of the task's sensor proposition @p name by its binding (what the robot's belief
+   * says; never the world). */
+  bool Sensed(const std::string& name) {
+    const SensorBinding& b = setup_.bindings.sensors.at(name);
+    switch (b.kind) {
+      case SensorBinding::Kind::kSeen:
+        return belief_.Label(b.object.color).has_value();
+      case SensorBinding::Kind::kInside: {
+        const auto l = belief_.Label(b.object.color);
+        return l && InsideZone(*l, robot_.EstimatedPose().pose.translation(), ZoneMargin(*l));
       }
-      default:
-        return done_.count(g.done) > 0;
+      case SensorBinding::Kind::kDone:
+        return done_.count(b.action) > 0;
     }
+    return false;
+  }
+
+  static TaskGoal GoalOf(const std::string& action, const ActionBinding& b) {
+    TaskGoal g;
+    g.action = action;
+    g.color = b.object.color.empty() ? "pink" : b.object.color;
+    g.zone = b.object.kind == BoundObject::Kind::kZone;
+    return g;
+  }
+
+  /** Carries out the task action @p action by its binding: resolved against the design library
+   * first (its `actions:` requirement in the environment it is expected in), then the skill. */
+  void Carry(const std::string& action) {
+    const ActionBinding& b = setup_.bindings.actions.at(action);
+    const library::ActionRequirement req = setup_.library.Requirement(action);
+    const TaskGoal g = GoalOf(action, b);
+    switch (b.kind) {
+      case ActionBinding::Kind::kExplore:
+        Ensure(req, req.environment, action);
+        Find(g);
+        break;
+      case ActionBinding::Kind::kGoTo:
+        Ensure(req, req.environment, action);
+        Visit(g);
+        break;
+      case ActionBinding::Kind::kOpenDrawer:
+      case ActionBinding::Kind::kClimbOnto:
+      case ActionBinding::Kind::kInspect:
+        End(Outcome::kCannotComplete,
+            fmt::format("no behaviour for action {}: the skill '{}' ({}) is not implemented by "
+                        "this executor yet",
+                        action, ActionBindingName(b.kind), b.object.text));
+    }
+    done_.insert(action);
   }
 
   void Find(const TaskGoal& g) {
@@ -1188,15 +1416,74 @@ class Executor {
          "detected");
   }
 
-  void Visit(const TaskGoal& g) {
+  /** The cell at @p p is known free ground on the current navigation grid. */
+  bool IsFree(const Position2& p) const {
+    const map::ElevationMap m = WorkingMap();
+    const NavGrid g = Grid(m);
+    const auto i = m.IndexAt(p);
+    return i && g.At(i->x(), i->y()) == NavCell::kFree;
+  }
+
+  static double ZoneMargin(const SeenLabel& l) {
+    if (!l.extent) return kInZoneMargin_m;
+    return std::min(kInZoneMargin_m, 0.25 * l.extent->Size().minCoeff());
+  }
+
+  /** Drives into the zone: to its centre as estimated from its perceived extent, first stopping
+   * kZoneViewpoint_m before it (facing it) to see it from nearer when it is far, re-estimating
+   * the centre on every round. */
+  Reach ApproachZone(const TaskGoal& g) {
+    Reach r = Reach::kNoPath;
+    for (int leg = 0; leg < 4; ++leg) {
+      const auto l = belief_.Label(g.color);
+      if (!l) End(Outcome::kFailed, "the goal is not known", "perception");
+      const Position2 here = robot_.EstimatedPose().pose.translation();
+      const Position2 centre = l->Center();
+      if (InsideZone(*l, here, ZoneMargin(*l))) return Reach::kArrived;
+      const Position2 to = centre - here;
+      const Position2 view = centre - kZoneViewpoint_m * to.normalized();
+      if (to.norm() > kZoneViewpoint_m + 0.2 && !viewed_ && IsFree(view)) {
+        viewed_ = true;  // once per visit: later legs re-estimate on the way
+        r = DriveTo(view, 0.08, std::atan2(to.y(), to.x()), g.action);
+        if (r != Reach::kArrived) return r;
+        Observe();
+        Observe();
+        const auto seen = belief_.Label(g.color);
+        Emit("perception",
+             fmt::format("{} zone re-estimated from {:.2f} m: centre {:.2f}, {:.2f}{}", g.color,
+                         kZoneViewpoint_m, seen->Center().x(), seen->Center().y(),
+                         seen->extent
+                             ? fmt::format(", extent {:.2f} x {:.2f} m", seen->extent->Size().x(),
+                                           seen->extent->Size().y())
+                             : std::string()),
+             "detected");
+        continue;
+      }
+      const double tol = l->extent ? std::max(0.02, ZoneMargin(*l)) : 0.05;
+      r = DriveTo(centre, tol, std::nullopt, g.action);
+      if (r != Reach::kArrived) return r;
+    }
     const auto l = belief_.Label(g.color);
-    if (!l) End(Outcome::kFailed, "the goal is not known", "perception");
-    const Position2 goal = l->position.head<2>();
+    if (l && InsideZone(*l, robot_.EstimatedPose().pose.translation(), ZoneMargin(*l)))
+      return Reach::kArrived;
+    if (r == Reach::kArrived) {
+      End(Outcome::kFailed,
+          fmt::format("the robot reached the {} zone's estimated centre but is not inside its "
+                      "perceived extent{}",
+                      g.color, l && l->extent ? "" : " (no complete sighting of the zone)"),
+          "perception");
+    }
+    return r;
+  }
+
+  void Visit(const TaskGoal& g) {
+    if (!belief_.Label(g.color)) End(Outcome::kFailed, "the goal is not known", "perception");
     int stops = 0;
     for (int round = 0; round < 8; ++round) {
-      const Reach r = DriveTo(goal, kAtGoal_m * 0.7, std::nullopt, g.action);
+      const Reach r = ApproachZone(g);
       if (r == Reach::kArrived) return;
       if (r == Reach::kStopped) ++stops;
+      const Position2 goal = belief_.Label(g.color)->Center();
       // the way is not driveable: is there a feature a structure could augment?
       LookAround(8);
       const int snap = Characterize(
@@ -1227,13 +1514,15 @@ class Executor {
   std::string configuration_;
   int modules_ = 3;
   std::set<std::string> done_;
-  Pose2 place_bias_;  ///< the arm's placement error in the target's frame, as observed
+  std::deque<Design> designs_;  ///< the structures considered (Plan::design points here)
+  bool viewed_ = false;         ///< the zone was re-estimated from its viewpoint
+  Pose2 place_bias_;            ///< the arm's placement error in the target's frame, as observed
   Pose2 last_command_;
   int bias_samples_ = 0;
 };
 
 void Executor::Run() {
-  const Task& task = setup_.task;
+  const task::CompiledTask& task = setup_.task;
   result_.controller = SynthesizeTask(task);
   const TaskController& c = result_.controller;
   if (!c.realizable) {
@@ -1242,61 +1531,65 @@ void Executor::Run() {
   }
   Emit("controller",
        fmt::format("synthesized the task controller: {} states", c.strategy->states.size()));
+  if (!task.forbidden_actions.empty()) {
+    Emit("note", fmt::format("the design library forbids {} (always not: no behaviour has their "
+                             "properties)",
+                             fmt::join(task.forbidden_actions, ", ")));
+  }
   synth::StrategyStepper stepper(c.spec, *c.strategy);
+  const std::vector<std::string> sensors = task.Names(task::PropositionKind::kSensor);
+  const std::vector<std::string> actions = task.Names(task::PropositionKind::kAction);
   auto inputs = [&] {
     synth::Assignment a;
-    for (const TaskGoal& g : task.goals) a[g.done] = Sensed(g) ? 1 : 0;
+    for (const std::string& s : sensors) a[s] = Sensed(s) ? 1 : 0;
     return a;
+  };
+  // the task is done when the controller's state meets every system goal (SYS_LIVENESS)
+  const auto& goals = c.spec.section(synth::Section::kSysLiveness);
+  auto done = [&](const synth::Assignment& in, const synth::Assignment& out) {
+    synth::Assignment all = in;
+    all.insert(out.begin(), out.end());
+    if (goals.empty()) {
+      return std::none_of(actions.begin(), actions.end(),
+                          [&](const std::string& a) { return out.count(a) && out.at(a); });
+    }
+    return std::all_of(goals.begin(), goals.end(),
+                       [&](const synth::Property& p) { return Evaluate(p.formula, c.spec, all); });
   };
   // the robot stands on its start: that much of its map is known
   belief_.MarkFootprint(robot_.EstimatedPose());
-  synth::Assignment in;
-  for (const TaskGoal& g : task.goals) in[g.done] = 0;
+  synth::Assignment in = inputs();
   std::optional<synth::Assignment> out = stepper.Start(in);
   if (!out) End(Outcome::kFailed, "the controller has no initial state for the sensed start");
   for (int step = 0; step < 100; ++step) {
     result_.controller_states.emplace_back(robot_.Now(), stepper.current());
+    if (done(in, *out)) {
+      Emit("controller", fmt::format("controller state {}: task done", stepper.current()), "", "",
+           "", stepper.current());
+      return;
+    }
     Emit("controller", fmt::format("controller state {}", stepper.current()), "", "", "",
          stepper.current());
-    const TaskGoal* active = nullptr;
-    for (const TaskGoal& g : task.goals) {
-      if (out->count(g.action) && out->at(g.action)) active = &g;
+    for (const std::string& a : actions) {
+      if (!out->count(a) || !out->at(a)) continue;
+      const ActionBinding& b = setup_.bindings.actions.at(a);
+      Emit("action", fmt::format("action {} ({} {})", a, ActionBindingName(b.kind), b.object.text),
+           a, "started");
+      Carry(a);
+      Emit("action", fmt::format("action {} done", a), a, "completed");
     }
-    if (!active) {
-      if (Sensed(task.goals.back())) return;
-    } else {
-      Emit("action", fmt::format("action {} ({})", active->action, active->text), active->action,
-           "started");
-      switch (active->kind) {
-        case TaskGoal::Kind::kFind:
-          Find(*active);
-          break;
-        case TaskGoal::Kind::kVisit:
-          Visit(*active);
-          break;
-        default:
-          End(Outcome::kCannotComplete,
-              fmt::format("no behaviour for action {} in this planner yet", active->action));
-      }
-      Emit("action", fmt::format("action {} done", active->action), active->action, "completed");
-    }
-    const synth::Assignment sensed = inputs();
-    auto next = stepper.Step(sensed);
+    in = inputs();
+    auto next = stepper.Step(in);
     if (!next) {
       // the environment did something the controller did not assume: sense again after looking
       LookAround(8);
-      next = stepper.Step(inputs());
+      in = inputs();
+      next = stepper.Step(in);
       if (!next)
         End(Outcome::kFailed, "the sensed propositions violate the task's assumptions",
             "perception");
     }
     out = next;
-    if (Sensed(task.goals.back())) {
-      result_.controller_states.emplace_back(robot_.Now(), stepper.current());
-      Emit("controller", fmt::format("controller state {}: task done", stepper.current()), "", "",
-           "", stepper.current());
-      return;
-    }
   }
   End(Outcome::kFailed, "the controller made no progress in 100 steps");
 }

@@ -590,6 +590,16 @@ void Simulator::UpdateCarried() {
   }
 }
 
+bool Simulator::RobotInside(const Label& label, double height_tolerance_m) const {
+  // the label's plane: u along its first side, v across, both in the surface
+  const Eigen::Vector3d n = label.normal.normalized();
+  const Eigen::Vector3d u = (label.axis_u - label.axis_u.dot(n) * n).normalized();
+  const Eigen::Vector3d v = n.cross(u);
+  const Eigen::Vector3d d = Eigen::Vector3d(pose_.x(), pose_.y(), z_) - label.center;
+  return std::abs(d.dot(u)) <= label.half_u_m && std::abs(d.dot(v)) <= label.half_v_m &&
+         std::abs(d.dot(n)) <= height_tolerance_m;
+}
+
 void Simulator::DoPlace(const Pose2& target_est) {
   using planner::FailureReason;
   // where the robot believes the target is, relative to itself; the arm puts it there in reality
@@ -605,13 +615,15 @@ void Simulator::DoPlace(const Pose2& target_est) {
   if (encoder_fault_)
     err = Pose2(err.x() + encoder_bias_m_, err.y(), err.yaw() + encoder_bias_rad_);
   const Pose2 placed = pose_ * rel * err;
-  // the carried structure keeps its shape; its reference piece (lowest index) goes to `placed`
+  // the carried structure keeps its shape; its reference piece goes to `placed`: the carried piece
+  // with the lowest AprilTag id, the one rule a robot can know too (planner::Place; untagged pieces
+  // count only when none is tagged, then the first in the scenario)
   int ref = -1;
   for (std::size_t i = 0; i < world_.state().pieces.size(); ++i) {
-    if (world_.state().pieces[i].carried) {
-      ref = static_cast<int>(i);
-      break;
-    }
+    if (!world_.state().pieces[i].carried) continue;
+    const int tag = scenario_.world.pieces[i].tag_id;
+    const int ref_tag = ref < 0 ? -1 : scenario_.world.pieces[ref].tag_id;
+    if (ref < 0 || (tag >= 0 && (ref_tag < 0 || tag < ref_tag))) ref = static_cast<int>(i);
   }
   RAMPART_DEMAND(ref >= 0);
   const Pose2 ref_off = carried_offsets_[ref];

@@ -2,6 +2,7 @@
 // the verdict, exit status and the decisions recorded in mission.json.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -50,6 +51,26 @@ bool SchemaValid(const std::filesystem::path& log) {
   return std::system(cmd.c_str()) == 0;
 }
 
+/** The last true pose of the timeline lies inside the world's goal zone (an axis-aligned or
+ * rotated rectangle: its pose and size_m in mission.json come from the scenario's world). */
+void ExpectEndsInsideTheGoalZone(const nlohmann::json& log) {
+  const nlohmann::json* zone = nullptr;
+  for (const auto& o : log["world"]["objects"])
+    if (o["kind"] == "goal_zone") zone = &o;
+  ASSERT_NE(zone, nullptr) << "the log carries the goal zone";
+  ASSERT_FALSE(log["timeline"].empty());
+  const auto& p = log["timeline"].back()["pose"];
+  const double zx = (*zone)["pose"][0], zy = (*zone)["pose"][1], zyaw = (*zone)["pose"][5];
+  const double dx = double(p[0]) - zx, dy = double(p[1]) - zy;
+  const double u = std::cos(zyaw) * dx + std::sin(zyaw) * dy;
+  const double v = -std::sin(zyaw) * dx + std::cos(zyaw) * dy;
+  EXPECT_LE(std::abs(u), double((*zone)["size_m"][0]) / 2)
+      << "true final x " << p[0] << " vs the zone centred at " << zx;
+  EXPECT_LE(std::abs(v), double((*zone)["size_m"][1]) / 2)
+      << "true final y " << p[1] << " vs the zone centred at " << zy;
+  EXPECT_NEAR(double(p[2]), double((*zone)["pose"][2]), 0.02) << "on the zone's surface";
+}
+
 TEST(Experiment2, BuildsTheBridgeFromTheThreePiecesCrossesAndReachesTheGoal) {
   const ScenarioRun dut = RunScenario("data/scenarios/experiment2.yaml");
   ASSERT_EQ(dut.cli.exit_code, 0) << dut.cli.out << dut.cli.err;
@@ -62,7 +83,8 @@ TEST(Experiment2, BuildsTheBridgeFromTheThreePiecesCrossesAndReachesTheGoal) {
   ASSERT_EQ(dut.log["structures"].size(), 1u);
   const auto& s = dut.log["structures"][0];
   EXPECT_EQ(s["kind"], "bridge");
-  EXPECT_EQ(s["library_entry"], "bridge-240");
+  // the structure library's bridge for a 16 cm gap (paper: two wedges and a block)
+  EXPECT_EQ(s["library_entry"], "bridge-160");
   std::vector<std::string> pieces = s["pieces"];
   std::sort(pieces.begin(), pieces.end());
   EXPECT_EQ(pieces, (std::vector<std::string>{"block_a", "wedge_a", "wedge_b"}));
@@ -74,12 +96,13 @@ TEST(Experiment2, BuildsTheBridgeFromTheThreePiecesCrossesAndReachesTheGoal) {
     for (const auto& f : c["features"])
       if (f["id"] == feature) gap = std::string(f["template"]).rfind("gap", 0) == 0;
   EXPECT_TRUE(gap) << "the chosen feature is a gap";
-  // reconfigurations: to pick up and place, then back to cross
+  // reconfigurations: to pick up and place; the shipped design library gives the Arm a
+  // climbBridge behaviour (data/library/smores-ep.yaml), so it crosses without going back to Car
   std::vector<std::string> reconf;
   for (const auto& e : Events(dut.log, "reconfiguration"))
     if (e["status"] == "completed")
       reconf.push_back(std::string(e["from"]) + "->" + std::string(e["to"]));
-  EXPECT_EQ(reconf, (std::vector<std::string>{"Car->Arm", "Arm->Car"}));
+  EXPECT_EQ(reconf, (std::vector<std::string>{"Car->Arm"}));
   // phases in order
   std::vector<std::string> phases;
   for (const auto& e : Events(dut.log, "structure")) phases.push_back(e["phase"]);
@@ -88,6 +111,8 @@ TEST(Experiment2, BuildsTheBridgeFromTheThreePiecesCrossesAndReachesTheGoal) {
   EXPECT_TRUE(std::filesystem::exists(dut.dir / "moments.png"));
   EXPECT_TRUE(std::filesystem::exists(dut.dir / "characterized-0.png"));
   EXPECT_TRUE(SchemaValid(dut.dir / "mission.json"));
+  // the goal test: the robot truly ends inside the 25 cm zone (the simulator's truth in the log)
+  ExpectEndsInsideTheGoalZone(dut.log);
 }
 
 TEST(NoBuild, AGoalOnTheRobotsOwnTableIsReachedWithoutBuilding) {
@@ -96,6 +121,7 @@ TEST(NoBuild, AGoalOnTheRobotsOwnTableIsReachedWithoutBuilding) {
   EXPECT_TRUE(Events(dut.log, "structure_decision").empty());
   EXPECT_TRUE(dut.log["structures"].empty());
   EXPECT_TRUE(SchemaValid(dut.dir / "mission.json"));
+  ExpectEndsInsideTheGoalZone(dut.log);
 }
 
 TEST(GapTooWide, EndsCannotBeCompletedWithTheReason) {
@@ -121,7 +147,15 @@ TEST(BadInput, AnUnrealizableTaskIsAVerdictWithItsExplanation) {
   const ScenarioRun dut = RunScenario("tests/integration/data/unrealizable.yaml");
   EXPECT_EQ(dut.cli.exit_code, 3) << dut.cli.out << dut.cli.err;
   EXPECT_NE(dut.cli.out.find("unrealizable"), std::string::npos) << dut.cli.out;
-  EXPECT_NE(dut.cli.out.find("visit_pink_zone"), std::string::npos) << dut.cli.out;
+  EXPECT_NE(dut.cli.out.find("go_to_goal"), std::string::npos) << dut.cli.out;
+}
+
+TEST(BadInput, AMisspeltPropositionInTheBindingsIsExit2WithTheNearestName) {
+  const ScenarioRun dut = RunScenario("tests/integration/data/bad-binding.yaml");
+  EXPECT_EQ(dut.cli.exit_code, 2);
+  EXPECT_NE(dut.cli.err.find("bad-binding.yaml:14:5"), std::string::npos) << dut.cli.err;
+  EXPECT_NE(dut.cli.err.find("did you mean 'in_goal_zone'"), std::string::npos) << dut.cli.err;
+  EXPECT_FALSE(std::filesystem::exists(dut.dir / "mission.json"));
 }
 
 TEST(BadInput, ASentenceOutsideTheTaskLanguageIsExit2WithFileAndLine) {

@@ -142,6 +142,70 @@ TEST(Simulator, PicksUpAndPlacesAPieceWhereTheRobotBelievesTheTargetIs) {
   EXPECT_EQ(dut.RunToCompletion(planner::Place{target}).failure, FailureReason::kNotCarrying);
 }
 
+// planner::Place's rule: a joined structure is placed by its lowest-tagged piece, whatever the
+// scenario's order of the pieces and whichever piece was grasped.
+TEST(Simulator, PlacesAJoinedStructureByItsLowestTaggedPiece) {
+  // two abutting blocks (joined by their magnets at the start): the first declared has the higher
+  // tag, so "first in the world" and "lowest tag" disagree
+  Scenario s =
+      Parse(ScenarioText("    - {type: block, name: far, center: [0.53, 0], tag: 9}\n"
+                         "    - {type: block, name: near, center: [0.45, 0], tag: 4}\n",
+                         "{pose: [0.2, 0, 0], modules: 3}"));
+  for (const char* grasp : {"near", "far"}) {
+    SCOPED_TRACE(std::string("grasped by the ") + grasp + " block");
+    Simulator dut(s);
+    ASSERT_EQ(dut.world().state().pieces[0].assembly, dut.world().state().pieces[1].assembly);
+    ASSERT_TRUE(
+        dut.RunToCompletion(planner::PickUp{grasp == std::string("near") ? 4 : 9}).succeeded());
+    const Pose2 target = dut.EstimatedPose().pose * Pose2(0.32, 0.12, 0.6);
+    const BehaviourStatus status = dut.RunToCompletion(planner::Place{target});
+    ASSERT_TRUE(status.succeeded()) << status.message;
+    const Pose2 truth = dut.TruePose() * dut.EstimatedPose().pose.Inverse() * target;
+    const PiecePose& tag4 = dut.world().state().pieces[1];
+    const PiecePose& tag9 = dut.world().state().pieces[0];
+    EXPECT_LT((tag4.center - truth.translation()).norm(), 0.015);
+    EXPECT_LT(std::abs(AngleDifference(tag4.yaw_rad, truth.yaw())), 0.1);
+    // the other block keeps its place in the structure: 8 cm along the structure's +x
+    const Position2 expected = truth * Position2(0.08, 0.0);
+    EXPECT_LT((tag9.center - expected).norm(), 0.015);
+    EXPECT_EQ(tag4.assembly, tag9.assembly);
+  }
+}
+
+TEST(Simulator, KnowsWhetherTheRobotIsTrulyInsideTheGoalZone) {
+  const std::string world =
+      "    - {type: table, name: t, center: [0.5, 0], size: [1.0, 0.8, 0.74]}\n"
+      "    - {type: goal_zone, name: goal, color: pink, center: [0.7, 0.1], size: [0.25, 0.15]}\n";
+  {
+    Simulator dut(Parse(ScenarioText(world, "{pose: [0.78, 0.05, 0]}")));
+    ASSERT_EQ(dut.world().model().labels.size(), 1u);
+    const Label& zone = dut.world().model().labels[0];
+    ASSERT_TRUE(zone.is_goal_zone);
+    EXPECT_NEAR(dut.TrueZ(), 0.74, 1e-9);
+    EXPECT_TRUE(dut.RobotInside(zone));
+    // 0.1 m further along x is past the zone's 0.125 m half side
+    ASSERT_TRUE(dut.RunToCompletion(planner::DriveAlongPath{{{0.88, 0.05}}, 0.0}).succeeded());
+    EXPECT_FALSE(dut.RobotInside(zone)) << "robot at " << dut.TruePose().ToString();
+  }
+  // across the zone's narrow side: y 0.1 + 0.075 is its edge
+  for (const auto& [y, inside] : {std::pair{0.17, true}, std::pair{0.19, false}}) {
+    Simulator dut(Parse(ScenarioText(world, fmt::format("{{pose: [0.7, {}, 0]}}", y))));
+    EXPECT_EQ(dut.RobotInside(dut.world().model().labels[0]), inside) << "y = " << y;
+  }
+  // under the zone, on the floor: not on its surface
+  {
+    const std::string floor_zone =
+        "    - {type: goal_zone, name: goal, color: pink, center: [0.7, 0.1], size: [0.25, "
+        "0.15]}\n";
+    Simulator dut(Parse(ScenarioText(floor_zone, "{pose: [0.7, 0.1, 0]}")));
+    EXPECT_TRUE(dut.RobotInside(dut.world().model().labels[0]));
+    Label raised = dut.world().model().labels[0];
+    raised.center.z() = 0.74;
+    EXPECT_FALSE(dut.RobotInside(raised));
+    EXPECT_TRUE(dut.RobotInside(raised, 0.75));
+  }
+}
+
 TEST(Simulator, EncoderMiscalibrationSpoilsPlacements) {
   Scenario s = Parse(ScenarioText(
       "    - {type: block, name: b, center: [0.45, 0], tag: 7}\n", "{pose: [0.2, 0, 0]}",
