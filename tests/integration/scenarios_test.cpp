@@ -132,15 +132,31 @@ TEST(GapTooWide, EndsCannotBeCompletedWithTheReason) {
   EXPECT_TRUE(dut.log["structures"].empty());
 }
 
-// Disabled: since the assembly site is chosen on known ground (commit 80a9e4c) the run decides for
-// bridge-320 correctly but then cannot reach the structure's foot at the default seed; see
-// docs/planner.md, "Not done". Run with --gtest_also_run_disabled_tests.
-TEST(WideGapBridge, DISABLED_ChoosesTheFourPieceBridgeForA24cmGap) {
+// Tables 24 cm apart: the gap is measured, the library's four-piece bridge for it (named by the
+// gap it serves) is built from both wedges and both blocks, each piece set against the neighbour
+// the robot re-perceived, carried, placed along the gap's squared axis and crossed.
+TEST(WideGapBridge, ChoosesBuildsAndCrossesTheFourPieceBridgeForA24cmGap) {
   const ScenarioRun dut = RunScenario("data/scenarios/wide-gap-bridge.yaml");
   ASSERT_EQ(dut.cli.exit_code, 0) << dut.cli.out << dut.cli.err;
+  EXPECT_EQ(dut.log["verdict"]["outcome"], "completed");
   ASSERT_EQ(dut.log["structures"].size(), 1u);
-  EXPECT_EQ(dut.log["structures"][0]["library_entry"], "bridge-320");
-  EXPECT_EQ(dut.log["structures"][0]["pieces"].size(), 4u);
+  const auto& s = dut.log["structures"][0];
+  EXPECT_EQ(s["library_entry"], "bridge-240");
+  std::vector<std::string> pieces = s["pieces"];
+  std::sort(pieces.begin(), pieces.end());
+  EXPECT_EQ(pieces, (std::vector<std::string>{"block_a", "block_b", "wedge_a", "wedge_b"}));
+  // the gap was measured at its true width (24 cm) within 2 cm
+  bool measured = false;
+  for (const auto& e : Events(dut.log, "perception")) {
+    const std::string text = e["summary"];
+    std::smatch m;
+    if (std::regex_search(text, m, std::regex("measured ([0-9.]+) m wide"))) {
+      EXPECT_NEAR(std::stod(m[1]), 0.24, 0.02) << text;
+      measured = true;
+    }
+  }
+  EXPECT_TRUE(measured);
+  ExpectEndsInsideTheGoalZone(dut.log);
 }
 
 TEST(BadInput, AnUnrealizableTaskIsAVerdictWithItsExplanation) {
