@@ -545,6 +545,12 @@ class Executor {
                "detected");
           size = m->first;
           pose = Pose2(pose * Position2(m->second, 0.0), pose.yaw());
+        } else {
+          // the template's nominal size is only the middle of a range: a bridge chosen by it may
+          // be as long as the gap and fall in
+          reasons.push_back(fmt::format("the gap of {} at {} could not be measured on the map",
+                                        f.template_name, pose.ToString()));
+          continue;
         }
       }
       if (t.kind == "ledge" && s.goal_region >= 0 && s.robot_region >= 0) {
@@ -584,6 +590,17 @@ class Executor {
       }
       for (const Design* dp : candidates) {
         const Design& d = *dp;
+        // a bridge must rest on both sides: its length beyond the measured gap, shared by the
+        // two edges, at least the library's minimum support (a bridge as long as the gap falls)
+        if (d.kind == "bridge" && t.kind == "gap" &&
+            (d.length_m - size) / 2 < library::DesignOptions{}.min_support_m - 1e-9) {
+          reasons.push_back(
+              fmt::format("{} ({:.3f} m long) would rest {:.3f} m on each side of "
+                          "the {:.3f} m gap, less than {:.3f} m",
+                          d.name, d.length_m, (d.length_m - size) / 2, size,
+                          library::DesignOptions{}.min_support_m));
+          continue;
+        }
         // the configuration must be able to use it
         const library::Environment use_env = d.kind == "bridge"
                                                  ? Env("bridge", "length_m", d.length_m)
@@ -1055,23 +1072,62 @@ class Executor {
     return target;
   }
 
-  /** The axis of a structure as built, in the frame of @p as_built: through its nearest and
-   * farthest ground pieces (x from the robot's side), placed so that the design's pieces would
-   * lie on it where the design puts them. */
-  static Pose2 AxisAsBuilt(const Design& d, const std::vector<int>& tags,
-                           const std::map<int, Pose2>& as_built) {
-    std::size_t lo = 0, hi = 0;
+  /** The frame F of a structure as it lies (least squares, paper-free geometry): F * slot pose
+   * ≈ the pose of the piece in it, over the pieces of @p poses (tag -> pose, any common frame).
+   * The rotation is the mean of the one that best maps the slots' centres onto the pieces'
+   * (2-D Kabsch, when they spread over 4 cm or more) and the pieces' own headings less their
+   * slots' (a block's modulo a quarter turn); the translation maps the slots' centroid onto the
+   * pieces'. @returns nullopt when @p poses holds none of the structure's pieces. */
+  static std::optional<Pose2> FitDesign(const Design& d, const std::vector<int>& tags,
+                                        const std::map<int, Pose2>& poses) {
+    std::vector<std::size_t> ks;
     for (std::size_t k = 0; k < d.pieces.size(); ++k) {
-      if (d.pieces[k].level != 0) continue;
-      if (d.pieces[k].pose.x() < d.pieces[lo].pose.x()) lo = k;
-      if (d.pieces[k].pose.x() > d.pieces[hi].pose.x()) hi = k;
+      if (poses.count(tags[k])) ks.push_back(k);
     }
-    const Position2 a = as_built.at(tags[lo]).translation(),
-                    b = as_built.at(tags[hi]).translation();
-    if (lo == hi || (b - a).norm() < 0.04) return Pose2();
-    const double yaw = std::atan2(b.y() - a.y(), b.x() - a.x());
-    const double mid = 0.5 * (d.pieces[lo].pose.x() + d.pieces[hi].pose.x());
-    return Pose2(0.5 * (a + b), yaw) * Pose2(-mid, 0, 0);
+    if (ks.empty()) return std::nullopt;
+    Position2 dc(0, 0), sc(0, 0);
+    for (std::size_t k : ks) {
+      dc += d.pieces[k].pose.translation();
+      sc += poses.at(tags[k]).translation();
+    }
+    dc /= static_cast<double>(ks.size());
+    sc /= static_cast<double>(ks.size());
+    double cross = 0, dot = 0, spread = 0;
+    for (std::size_t k : ks) {
+      const Position2 a = d.pieces[k].pose.translation() - dc;
+      const Position2 b = poses.at(tags[k]).translation() - sc;
+      cross += a.x() * b.y() - a.y() * b.x();
+      dot += a.dot(b);
+      spread = std::max(spread, a.norm());
+    }
+    // headings: a first estimate from the wedges (or the positions), then blocks near it
+    double ys = 0, yc = 0;
+    std::optional<double> by_position;
+    if (spread >= 0.02) by_position = std::atan2(cross, dot);
+    double ref = by_position.value_or(0.0);
+    bool have_ref = by_position.has_value();
+    for (std::size_t k : ks) {
+      if (d.pieces[k].kind != PieceKind::kWedge) continue;
+      const double r = AngleDifference(poses.at(tags[k]).yaw(), d.pieces[k].pose.yaw());
+      if (!have_ref) {
+        ref = r;
+        have_ref = true;
+      }
+      ys += std::sin(r);
+      yc += std::cos(r);
+    }
+    for (std::size_t k : ks) {
+      if (d.pieces[k].kind != PieceKind::kBlock) continue;
+      const double raw = AngleDifference(poses.at(tags[k]).yaw(), d.pieces[k].pose.yaw());
+      const double r = ref + std::remainder(raw - ref, kPi / 2);
+      ys += std::sin(r);
+      yc += std::cos(r);
+    }
+    const double by_heading = std::atan2(ys, yc);
+    const double yaw =
+        by_position ? *by_position + 0.5 * AngleDifference(by_heading, *by_position) : by_heading;
+    const Eigen::Rotation2Dd rot(yaw);
+    return Pose2(sc - rot * dc, yaw);
   }
 
   /** After lifting a structure by @p near_tag: turns a little and looks, and @returns the pieces
@@ -1171,7 +1227,8 @@ class Executor {
     // 0.4 m behind it), on the robot's side
     const Pose2 site = ChooseSite(d, plan.pose, x_min);
     const bool single = d.pieces.size() == 1;
-    std::map<int, Pose2> as_built;    // tag -> pose in the site frame
+    std::map<int, Pose2> as_built;    // tag -> pose in the structure's frame
+    std::map<int, Pose2> seen_built;  // the same, of the pieces truly seen (not estimated)
     std::vector<std::size_t> placed;  // slots placed so far
     std::set<int> seen_placed;        // tags re-perceived after their placement
     if (!single) {
@@ -1245,6 +1302,7 @@ class Executor {
     for (int attempt = 0;; ++attempt) {
       // re-perceive the as-built structure (its shape in its own frame)
       Observe();
+      seen_built.clear();
       for (std::size_t k = 0; k < d.pieces.size(); ++k) {
         const auto it = belief_.pieces().find(plan.tags[k]);
         Pose2 p = single || it == belief_.pieces().end() ? d.pieces[k].pose
@@ -1255,13 +1313,14 @@ class Executor {
                                          std::remainder(p.yaw() - d.pieces[k].pose.yaw(), kPi / 2));
         }
         as_built[plan.tags[k]] = p;
+        if (it != belief_.pieces().end() && it->second.sightings > 0) seen_built[plan.tags[k]] = p;
       }
       // the reference piece's pose in the structure frame, as built
       Pose2 ref_in_structure = as_built[ref_tag];
       if (single) ref_in_structure = d.pieces[0].pose;
-      // the structure's own axis as built (from its nearest to its farthest piece): that axis,
-      // not the site's, goes onto the feature
-      axis = single ? Pose2() : AxisAsBuilt(d, plan.tags, as_built);
+      // the structure's own frame as built (fitted to the pieces seen): that frame, not the
+      // site's, goes onto the feature
+      axis = single ? Pose2() : FitDesign(d, plan.tags, seen_built).value_or(Pose2());
       PickUp(near_tag, "pickUpStructure");
       if (!single) {
         const std::vector<int> left = LeftBehind(plan.tags, near_tag, frame, as_built);
@@ -1285,9 +1344,23 @@ class Executor {
       const Pose2 target = plan.pose * axis.Inverse() * ref_in_structure;
       const Pose2 stance = plan.pose * Pose2(x_min - kStance_m, 0, 0);
       const PlaceCheck c = PlaceAt(ref_tag, target, stance, "placeStructure", plan.tags);
-      // the structure's frame follows its reference piece; pieces not seen now follow it
-      frame = c.seen ? belief_.pieces().at(ref_tag).pose * ref_in_structure.Inverse()
-                     : plan.pose * axis.Inverse();
+      // where the structure lies now: fitted to the pieces seen after the release (two or more,
+      // or a wedge, whose heading is whole), else by its reference piece, else as sent; pieces
+      // not seen follow it
+      std::map<int, Pose2> fresh;
+      bool wedge_seen = false;
+      for (std::size_t k = 0; k < d.pieces.size(); ++k) {
+        const SeenPiece& p = belief_.pieces().at(plan.tags[k]);
+        if (robot_.Now() - p.seen_s > 0.5 || p.sightings == 0) continue;
+        fresh[plan.tags[k]] = p.pose;
+        wedge_seen = wedge_seen || d.pieces[k].kind == PieceKind::kWedge;
+      }
+      const std::optional<Pose2> lies = !single && (fresh.size() >= 2 || wedge_seen)
+                                            ? FitDesign(d, plan.tags, fresh)
+                                            : std::nullopt;
+      frame = lies     ? *lies * axis.Inverse()
+              : c.seen ? belief_.pieces().at(ref_tag).pose * ref_in_structure.Inverse()
+                       : plan.pose * axis.Inverse();
       for (int tag : plan.tags) {
         SeenPiece& p = belief_.mutable_pieces()[tag];
         if (robot_.Now() - p.seen_s > 0.5) p.pose = frame * as_built[tag];
