@@ -695,44 +695,7 @@ class Executor {
           e1.push_back(*x1);
         }
       }
-      // slope dx/dl of an edge, if it is a good straight line: a least-squares fit, refitted
-      // without the points more than 1.5 cm off it (a hole in the map makes the edge look
-      // farther)
-      auto slope = [](std::vector<double> l, std::vector<double> x) -> std::optional<double> {
-        double b = 0;
-        for (int fit = 0; fit < 3; ++fit) {
-          const std::size_t n = l.size();
-          if (n < 6 || l.back() - l.front() < 0.10 - 1e-9) return std::nullopt;
-          double ml = 0, mx = 0;
-          for (std::size_t i = 0; i < n; ++i) {
-            ml += l[i];
-            mx += x[i];
-          }
-          ml /= n;
-          mx /= n;
-          double num = 0, den = 0;
-          for (std::size_t i = 0; i < n; ++i) {
-            num += (l[i] - ml) * (x[i] - mx);
-            den += (l[i] - ml) * (l[i] - ml);
-          }
-          b = num / den;
-          std::vector<double> kl, kx;
-          double ss = 0;
-          for (std::size_t i = 0; i < n; ++i) {
-            const double r = x[i] - mx - b * (l[i] - ml);
-            ss += r * r;
-            if (std::abs(r) <= 0.015) {
-              kl.push_back(l[i]);
-              kx.push_back(x[i]);
-            }
-          }
-          if (std::sqrt(ss / n) <= 0.008) return b;
-          l = std::move(kl);
-          x = std::move(kx);
-        }
-        return std::nullopt;
-      };
-      const auto b0 = slope(l0, e0), b1 = slope(l1, e1);
+      const auto b0 = FitEdgeSlope(l0, e0), b1 = FitEdgeSlope(l1, e1);
       if (!b0 && !b1) return axis;
       const double b = b0 && b1 ? 0.5 * (*b0 + *b1) : b0 ? *b0 : *b1;
       // an edge crossing (x(l), l) runs along (dx/dl, 1): its normal is turned by -atan(dx/dl)
@@ -1057,77 +1020,22 @@ class Executor {
   Pose2 AgainstNeighbour(const Design& d, const Pose2& site, std::size_t j, int tag_j,
                          std::size_t k, bool as_designed = false) const {
     const SeenPiece& n = belief_.pieces().at(tag_j);
-    const double expected = site.yaw() + d.pieces[j].pose.yaw();
-    const double nb_yaw = n.kind == PieceKind::kBlock
-                              ? expected + std::remainder(n.pose.yaw() - expected, kPi / 2)
-                              : n.pose.yaw();
-    const Pose2 nb(n.pose.translation(), nb_yaw);
-    const Pose2 rel = d.pieces[j].pose.Inverse() * d.pieces[k].pose;
-    Position2 t = rel.translation();
-    if (t.norm() > 0.04) t *= (t.norm() + 0.003) / t.norm();
-    Pose2 target = nb * Pose2(t, rel.yaw());
-    if (d.pieces[k].kind == PieceKind::kBlock && !as_designed) {
-      target = Pose2(target.translation(), nb_yaw + std::remainder(target.yaw() - nb_yaw, kPi / 2));
-    }
-    return target;
+    return AbuttingTarget(n.pose, n.kind == PieceKind::kBlock, site.yaw() + d.pieces[j].pose.yaw(),
+                          d.pieces[j].pose.Inverse() * d.pieces[k].pose,
+                          d.pieces[k].kind == PieceKind::kBlock, as_designed);
   }
 
-  /** The frame F of a structure as it lies (least squares, paper-free geometry): F * slot pose
-   * ≈ the pose of the piece in it, over the pieces of @p poses (tag -> pose, any common frame).
-   * The rotation is the mean of the one that best maps the slots' centres onto the pieces'
-   * (2-D Kabsch, when they spread over 4 cm or more) and the pieces' own headings less their
-   * slots' (a block's modulo a quarter turn); the translation maps the slots' centroid onto the
-   * pieces'. @returns nullopt when @p poses holds none of the structure's pieces. */
+  /** The frame of structure @p d as it lies, fitted to the pieces in @p poses (tag -> pose, any
+   * common frame): FitStructureFrame. */
   static std::optional<Pose2> FitDesign(const Design& d, const std::vector<int>& tags,
                                         const std::map<int, Pose2>& poses) {
-    std::vector<std::size_t> ks;
+    std::vector<SlotSighting> sightings;
     for (std::size_t k = 0; k < d.pieces.size(); ++k) {
-      if (poses.count(tags[k])) ks.push_back(k);
+      const auto it = poses.find(tags[k]);
+      if (it == poses.end()) continue;
+      sightings.push_back({d.pieces[k].pose, it->second, d.pieces[k].kind == PieceKind::kBlock});
     }
-    if (ks.empty()) return std::nullopt;
-    Position2 dc(0, 0), sc(0, 0);
-    for (std::size_t k : ks) {
-      dc += d.pieces[k].pose.translation();
-      sc += poses.at(tags[k]).translation();
-    }
-    dc /= static_cast<double>(ks.size());
-    sc /= static_cast<double>(ks.size());
-    double cross = 0, dot = 0, spread = 0;
-    for (std::size_t k : ks) {
-      const Position2 a = d.pieces[k].pose.translation() - dc;
-      const Position2 b = poses.at(tags[k]).translation() - sc;
-      cross += a.x() * b.y() - a.y() * b.x();
-      dot += a.dot(b);
-      spread = std::max(spread, a.norm());
-    }
-    // headings: a first estimate from the wedges (or the positions), then blocks near it
-    double ys = 0, yc = 0;
-    std::optional<double> by_position;
-    if (spread >= 0.02) by_position = std::atan2(cross, dot);
-    double ref = by_position.value_or(0.0);
-    bool have_ref = by_position.has_value();
-    for (std::size_t k : ks) {
-      if (d.pieces[k].kind != PieceKind::kWedge) continue;
-      const double r = AngleDifference(poses.at(tags[k]).yaw(), d.pieces[k].pose.yaw());
-      if (!have_ref) {
-        ref = r;
-        have_ref = true;
-      }
-      ys += std::sin(r);
-      yc += std::cos(r);
-    }
-    for (std::size_t k : ks) {
-      if (d.pieces[k].kind != PieceKind::kBlock) continue;
-      const double raw = AngleDifference(poses.at(tags[k]).yaw(), d.pieces[k].pose.yaw());
-      const double r = ref + std::remainder(raw - ref, kPi / 2);
-      ys += std::sin(r);
-      yc += std::cos(r);
-    }
-    const double by_heading = std::atan2(ys, yc);
-    const double yaw =
-        by_position ? *by_position + 0.5 * AngleDifference(by_heading, *by_position) : by_heading;
-    const Eigen::Rotation2Dd rot(yaw);
-    return Pose2(sc - rot * dc, yaw);
+    return FitStructureFrame(sightings);
   }
 
   /** After lifting a structure by @p near_tag: turns a little and looks, and @returns the pieces

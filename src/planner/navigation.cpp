@@ -189,4 +189,101 @@ std::optional<std::vector<Position2>> PlanPath(const NavGrid& g0, const Position
   return way;
 }
 
+std::optional<double> FitEdgeSlope(std::vector<double> l, std::vector<double> x) {
+  for (int fit = 0; fit < 3; ++fit) {
+    const std::size_t n = l.size();
+    if (n < 6 || n != x.size() || l.back() - l.front() < 0.10 - 1e-9) return std::nullopt;
+    double ml = 0, mx = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      ml += l[i];
+      mx += x[i];
+    }
+    ml /= static_cast<double>(n);
+    mx /= static_cast<double>(n);
+    double num = 0, den = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      num += (l[i] - ml) * (x[i] - mx);
+      den += (l[i] - ml) * (l[i] - ml);
+    }
+    const double b = num / den;
+    std::vector<double> kl, kx;
+    double ss = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double r = x[i] - mx - b * (l[i] - ml);
+      ss += r * r;
+      if (std::abs(r) <= 0.015) {
+        kl.push_back(l[i]);
+        kx.push_back(x[i]);
+      }
+    }
+    if (std::sqrt(ss / static_cast<double>(n)) <= 0.008) return b;
+    l = std::move(kl);
+    x = std::move(kx);
+  }
+  return std::nullopt;
+}
+
+std::optional<Pose2> FitStructureFrame(const std::vector<SlotSighting>& pieces) {
+  if (pieces.empty()) return std::nullopt;
+  Position2 dc(0, 0), sc(0, 0);
+  for (const SlotSighting& p : pieces) {
+    dc += p.slot.translation();
+    sc += p.seen.translation();
+  }
+  dc /= static_cast<double>(pieces.size());
+  sc /= static_cast<double>(pieces.size());
+  double cross = 0, dot = 0, spread = 0;
+  for (const SlotSighting& p : pieces) {
+    const Position2 a = p.slot.translation() - dc;
+    const Position2 b = p.seen.translation() - sc;
+    cross += a.x() * b.y() - a.y() * b.x();
+    dot += a.dot(b);
+    spread = std::max(spread, a.norm());
+  }
+  std::optional<double> by_position;
+  if (spread >= 0.02) by_position = std::atan2(cross, dot);
+  // headings: the whole ones first (they also fix the reference for the square ones)
+  double ref = by_position.value_or(0.0);
+  bool have_ref = by_position.has_value();
+  double ys = 0, yc = 0;
+  for (const SlotSighting& p : pieces) {
+    if (p.quarter_turn_symmetric) continue;
+    const double r = AngleDifference(p.seen.yaw(), p.slot.yaw());
+    if (!have_ref) {
+      ref = r;
+      have_ref = true;
+    }
+    ys += std::sin(r);
+    yc += std::cos(r);
+  }
+  for (const SlotSighting& p : pieces) {
+    if (!p.quarter_turn_symmetric) continue;
+    const double raw = AngleDifference(p.seen.yaw(), p.slot.yaw());
+    const double r = ref + std::remainder(raw - ref, kPi / 2);
+    ys += std::sin(r);
+    yc += std::cos(r);
+  }
+  const double by_heading = std::atan2(ys, yc);
+  const double yaw =
+      by_position ? *by_position + 0.5 * AngleDifference(by_heading, *by_position) : by_heading;
+  return Pose2(sc - Pose2(0, 0, yaw) * dc, yaw);
+}
+
+Pose2 AbuttingTarget(const Pose2& neighbour_seen, bool neighbour_square,
+                     double neighbour_expected_yaw, const Pose2& relative, bool piece_square,
+                     bool as_designed, double spare_m) {
+  const double nb_yaw =
+      neighbour_square ? neighbour_expected_yaw +
+                             std::remainder(neighbour_seen.yaw() - neighbour_expected_yaw, kPi / 2)
+                       : neighbour_seen.yaw();
+  const Pose2 nb(neighbour_seen.translation(), nb_yaw);
+  Position2 t = relative.translation();
+  if (t.norm() > 0.04) t *= (t.norm() + spare_m) / t.norm();
+  Pose2 target = nb * Pose2(t, relative.yaw());
+  if (piece_square && !as_designed) {
+    target = Pose2(target.translation(), nb_yaw + std::remainder(target.yaw() - nb_yaw, kPi / 2));
+  }
+  return target;
+}
+
 }  // namespace rampart::planner

@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include "rampart/common/units.hpp"
+
 namespace rampart::planner {
 namespace {
 
@@ -60,6 +62,82 @@ TEST(Inpaint, FillsASmallHoleInALevelSurfaceButNotPastItsEdge) {
   EXPECT_FLOAT_EQ(dut.at(20, 20), 0.0f);
   EXPECT_TRUE(std::isnan(dut.at(85, 20)));
   EXPECT_TRUE(std::isnan(dut.at(81, 20)));  // only one side known: an edge, not a hole
+}
+
+}  // namespace
+}  // namespace rampart::planner
+
+namespace rampart::planner {
+namespace {
+
+TEST(FitEdgeSlope, RecoversAnObliqueEdgeDespiteAHoleInTheMap) {
+  std::vector<double> l, x;
+  const double slope = std::tan(DegToRad(20));
+  for (int i = -8; i <= 8; ++i) {
+    l.push_back(0.02 * i);
+    x.push_back(0.10 + slope * 0.02 * i + (i % 2 ? 0.001 : -0.001));
+  }
+  x[3] += 0.04;  // a hole: the edge looks 4 cm farther on one line
+  const auto dut = FitEdgeSlope(l, x);
+  ASSERT_TRUE(dut.has_value());
+  EXPECT_NEAR(*dut, slope, 0.01);
+}
+
+TEST(FitEdgeSlope, RefusesAnEdgeThatIsNotStraightOrTooShort) {
+  std::vector<double> l, x;
+  for (int i = -8; i <= 8; ++i) {
+    l.push_back(0.02 * i);
+    x.push_back(0.5 * std::abs(0.02 * i));  // a corner, not an edge
+  }
+  EXPECT_FALSE(FitEdgeSlope(l, x).has_value());
+  EXPECT_FALSE(FitEdgeSlope({0.0, 0.02, 0.04}, {0.1, 0.1, 0.1}).has_value());
+}
+
+TEST(FitStructureFrame, RecoversABridgeFrameFromItsPiecesWithABlockSeenAQuarterTurnOff) {
+  const Pose2 truth(0.31, -0.12, 0.4);
+  const std::vector<Pose2> slots = {Pose2(-0.08, 0, 0), Pose2(0, 0, 0), Pose2(0.08, 0, kPi)};
+  std::vector<SlotSighting> pieces;
+  for (std::size_t k = 0; k < slots.size(); ++k) {
+    Pose2 seen = truth * slots[k];
+    if (k == 1) seen = Pose2(seen.translation(), seen.yaw() + kPi / 2);  // a block's tag
+    pieces.push_back({slots[k], seen, k == 1});
+  }
+  const auto dut = FitStructureFrame(pieces);
+  ASSERT_TRUE(dut.has_value());
+  EXPECT_NEAR(dut->x(), truth.x(), 1e-9);
+  EXPECT_NEAR(dut->y(), truth.y(), 1e-9);
+  EXPECT_NEAR(AngleDifference(dut->yaw(), truth.yaw()), 0.0, 1e-9);
+  // one wedge alone still gives the whole frame by its heading
+  const auto one = FitStructureFrame({pieces[0]});
+  ASSERT_TRUE(one.has_value());
+  EXPECT_NEAR((one->translation() - truth.translation()).norm(), 0.0, 1e-9);
+  EXPECT_NEAR(AngleDifference(one->yaw(), truth.yaw()), 0.0, 1e-9);
+  EXPECT_FALSE(FitStructureFrame({}).has_value());
+}
+
+TEST(AbuttingTarget, PutsABlockAgainstTheWedgeAsSeenWithTheMagnetsGapToSpare) {
+  // the far wedge of a bridge (slot yaw pi) seen 1 cm and 3 degrees off its slot
+  const Pose2 wedge_slot(0.08, 0, kPi), block_slot(0, 0, 0);
+  const Pose2 seen = Pose2(0.09, 0.004, kPi + DegToRad(3));
+  const Pose2 dut = AbuttingTarget(seen, false, kPi, wedge_slot.Inverse() * block_slot, true);
+  EXPECT_NEAR((dut.translation() - seen.translation()).norm(), 0.083, 1e-9);
+  // the block sits on the wedge's axis, in the wedge's quarter turn
+  EXPECT_NEAR((seen.Inverse() * dut).y(), 0.0, 1e-9);
+  EXPECT_NEAR(AngleDifference(dut.yaw(), seen.yaw()), 0.0, 1e-9);
+}
+
+TEST(AbuttingTarget, AnArmErrorInTheGrippersFrameMovesBlockAndWedgeAlike) {
+  // mis-calibrated encoders: every placement lands 3 cm and 8 degrees off in the target's frame
+  const Pose2 error(0.03, 0.0, DegToRad(8));
+  const Pose2 wedge_cmd(-0.40, 0.0, kPi);
+  const Pose2 rel = Pose2(0.08, 0, kPi).Inverse() * Pose2(0, 0, 0);
+  const Pose2 matched = AbuttingTarget(wedge_cmd, false, kPi, rel, true);
+  const Pose2 designed = AbuttingTarget(wedge_cmd, false, kPi, rel, true, true);
+  const Pose2 wedge = wedge_cmd * error;
+  // sent in the wedge's quarter turn, the block still lands 83 mm from it (the magnets close it)
+  EXPECT_NEAR(((matched * error).translation() - wedge.translation()).norm(), 0.083, 1e-9);
+  // sent as designed (a half turn from the wedge) the error pushes them 6 cm into each other
+  EXPECT_NEAR(((designed * error).translation() - wedge.translation()).norm(), 0.023, 1e-9);
 }
 
 }  // namespace

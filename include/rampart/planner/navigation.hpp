@@ -55,4 +55,46 @@ std::optional<std::vector<Position2>> PlanPath(const NavGrid& grid, const Positi
                                                const Position2& goal, double goal_tolerance_m,
                                                double unknown_cost, double* cost = nullptr);
 
+// --- geometry of what the robot builds (the executor's placing and recovery) ------------------
+
+/**
+ * Slope dx/dl of a straight edge crossed by lines at lateral offsets @p lateral_m (sorted
+ * ascending) at positions @p along_m along them: a least-squares line, refitted up to three times
+ * without the points more than 1.5 cm off it (a hole in a fused map makes an edge look farther).
+ * @returns nullopt when fewer than 6 points spanning 10 cm remain, or the fit's RMS residual
+ * stays above 8 mm (not a straight edge).
+ */
+std::optional<double> FitEdgeSlope(std::vector<double> lateral_m, std::vector<double> along_m);
+
+/** A piece of a structure as placed: its slot in the structure's frame and where it was seen
+ * (any common frame). A block is square: its seen heading is known only modulo a quarter turn. */
+struct SlotSighting {
+  Pose2 slot;
+  Pose2 seen;
+  bool quarter_turn_symmetric = false;
+};
+
+/**
+ * The frame F of a structure as it lies: F * slot ≈ seen over @p pieces, in the least-squares
+ * sense. Its rotation is the mean of the rotation that best maps the slots' centres onto the
+ * pieces' (2-D Kabsch, used when the slots spread 2 cm or more from their centroid) and of the
+ * pieces' headings less their slots' (blocks' reduced to the quarter turn nearest the first
+ * estimate); its translation maps the slots' centroid onto the pieces'.
+ * @returns nullopt for no pieces.
+ */
+std::optional<Pose2> FitStructureFrame(const std::vector<SlotSighting>& pieces);
+
+/**
+ * Where a piece goes to abut a neighbour seen at @p neighbour_seen: @p relative is the piece's
+ * slot in the neighbour's slot frame (from the design), its translation lengthened by @p spare_m
+ * (a gap the magnets close) when it is a side neighbour (more than 4 cm away). A square
+ * neighbour's seen heading is first turned to the quarter turn nearest @p neighbour_expected_yaw
+ * (its slot's heading in the world). A square piece (@p piece_square) is then sent in the
+ * quarter turn nearest the neighbour's heading, unless @p as_designed: an arm error fixed in the
+ * gripper's frame (mis-calibrated encoders) then moves both pieces alike and keeps them abutting.
+ */
+Pose2 AbuttingTarget(const Pose2& neighbour_seen, bool neighbour_square,
+                     double neighbour_expected_yaw, const Pose2& relative, bool piece_square,
+                     bool as_designed = false, double spare_m = 0.003);
+
 }  // namespace rampart::planner
