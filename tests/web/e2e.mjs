@@ -204,7 +204,8 @@ async function checkGoodPage(context, url, log, work, label) {
 
   const max = await page.$eval('#scrubber', (s) => s.max);
   await page.locator('#scrubber').fill(String(max));
-  const end = await page.evaluate(() => [window.__rampart.time, window.__rampart.robotPosition()]);
+  const end = await page.evaluate(() => [window.__rampart.time, window.__rampart.robotPosition(), window.__rampart.t1]);
+  check(end[0] === end[2], `${label}: scrubbed to the end, the time is the mission's end`, `${end[0]} vs ${end[2]}`);
   const goal = goalZone(log);
   check(goal && insideGoal(end[1], goal), `${label}: scrubbed to the end, the robot is in the goal zone on the goal table`,
     `robot at ${end[1].map((v) => v.toFixed(3)).join(', ')}; goal ${goal ? goal.pose.slice(0, 3).join(', ') : 'none'}`);

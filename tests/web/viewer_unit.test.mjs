@@ -5,7 +5,7 @@ import fs from 'node:fs';
 import path from 'node:path';
 import test from 'node:test';
 import { fileURLToPath } from 'node:url';
-import { LogError, checkLog, controllerStateAt, decodeAll, decodeLayer, decodeRegions, parseText } from '../../web/src/log.js';
+import { LogError, checkLog, controllerStateAt, decodeAll, decodeLayer, decodeRegions, parseText, scrubberTime } from '../../web/src/log.js';
 import { layerStates } from '../../web/src/graph.js';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
@@ -127,4 +127,17 @@ test('in the hand-made log the highlighted state follows every controller_state 
   for (const e of log.events.filter((x) => x.kind === 'controller_state')) {
     assert.equal(controllerStateAt(log, e.controller, e.t_s), e.state, `event at ${e.t_s} s`);
   }
+});
+
+test('the scrubber at its end is the mission end, though the input keeps fewer digits', () => {
+  const t1 = 269.65000000002703; // Experiment II seed 1: the last controller_state and the verdict
+  assert.equal(scrubberTime('269.650000000027', 0, t1), t1); // what Chromium's range input gives back
+  assert.equal(scrubberTime(String(t1), 0, t1), t1);
+  assert.equal(scrubberTime('1e-12', 0, t1), 0);
+  assert.equal(scrubberTime('134.5', 0, t1), 134.5);
+  assert.equal(scrubberTime('269.6', 0, t1), 269.6); // 50 ms before the end is not the end
+  assert.equal(scrubberTime('nonsense', 0, t1), 0);
+  const log = realRunTail();
+  log.events[2].t_s = t1;
+  assert.equal(controllerStateAt(log, 'task', scrubberTime('269.650000000027', 0, t1)), 2);
 });

@@ -211,3 +211,17 @@ export function controllerStateAt(log, id, t) {
   }
   return state;
 }
+
+/**
+ * The mission time a scrubber position @p value (the range input's value, a string or number) stands
+ * for. A range input keeps its value to about 15 significant digits, so its end can fall a hair short
+ * of the last event's time t1 (269.650000000027 for 269.65000000002703) and miss what happened then:
+ * values within a microsecond of either end are that end.
+ */
+export function scrubberTime(value, t0, t1) {
+  const t = Number(value);
+  const eps = 1e-6 * Math.max(1, Math.abs(t0), Math.abs(t1));
+  if (!(t > t0 + eps)) return t0;
+  if (t >= t1 - eps) return t1;
+  return t;
+}

@@ -1,7 +1,7 @@
 // rampart mission viewer: loads a mission log (docs/mission-log.md) and shows what the robot saw, decided
 // and built. window.__rampart exposes the state for tests (tests/web/e2e.mjs).
 import './style.css';
-import { LogError, checkLog, controllerStateAt, decodeAll, findLog, parseText } from './log.js';
+import { LogError, checkLog, controllerStateAt, decodeAll, findLog, parseText, scrubberTime } from './log.js';
 import { FEATURE_COLOURS, MissionScene, NO_REGION_COLOUR, REGION_COLOURS, sampleIndex } from './scene.js';
 import { ControllerGraph } from './graph.js';
 
@@ -102,7 +102,7 @@ class Viewer {
     scrub.addEventListener('input', () => {
       this.playing = false;
       this.updatePlay();
-      this.setTime(Number(scrub.value));
+      this.setTime(scrubberTime(scrub.value, this.t0, this.t1));
     });
     $('play').addEventListener('click', () => {
       if (!this.playing && this.time >= this.t1) this.setTime(this.t0);
