@@ -184,6 +184,11 @@ async function checkGoodPage(context, url, log, work, label) {
   check(decided >= 0 && assembled > decided && placed > assembled && crossed > placed,
     `${label}: the timeline lists the decision, the bridge's assembly, its placing and the crossing in order`,
     `indices ${decided}, ${assembled}, ${placed}, ${crossed}`);
+  if (log.verdict && log.verdict.world_check) {
+    const shownVerdict = await page.locator('#verdict').innerText();
+    const expected = log.verdict.world_check.confirmed ? /world: confirmed/ : /world: contradicts/;
+    check(expected.test(shownVerdict), `${label}: the header shows the world's check of the verdict`, shownVerdict);
+  }
   check(entries.some((e) => e.kind === 'controller_state') && entries.some((e) => e.kind === 'action'),
     `${label}: the timeline lists controller states and actions`);
 

@@ -66,8 +66,18 @@ class Viewer {
     const v = this.log.verdict;
     const verdict = $('verdict');
     if (v) {
-      verdict.textContent = `${v.outcome.replace('_', ' ')} — ${v.reason}`;
+      verdict.textContent = `${v.outcome.replace('_', ' ')}${v.category ? ` (${v.category})` : ''} — ${v.reason}`;
       verdict.classList.add(v.outcome);
+      // the world's check of the planner's claim: hover for each check and its measurement
+      const wc = v.world_check;
+      if (wc) {
+        const mark = document.createElement('span');
+        mark.className = `world-check ${wc.confirmed ? 'confirmed' : 'contradicted'}`;
+        mark.textContent = wc.confirmed ? ' · world: confirmed' : ` · world: contradicts "${wc.claimed}"`;
+        mark.title = wc.checks.map((c) => `${c.holds ? '✓' : '✗'} ${c.goal}: ${c.what}${c.detail ? ` — ${c.detail}` : ''}`)
+          .concat(wc.unchecked.map((g) => `· ${g}: not checked`)).join('\n');
+        verdict.appendChild(mark);
+      }
     } else {
       verdict.textContent = 'no verdict';
     }
