@@ -2,6 +2,7 @@
 #include <fmt/format.h>
 
 #include <cstdio>
+#include <limits>
 #include <memory>
 
 #include "commands.hpp"
@@ -28,6 +29,8 @@ struct SynthArgs {
   bool no_early = false;
   bool reorder = false;
   bool declaration_order = false;
+  bool monolithic = false;
+  bool no_safety_shortcut = false;
 };
 
 std::string JsonEscape(const std::string& s) {
@@ -69,6 +72,8 @@ int Run(const SynthArgs& a) {
   o.early_termination = !a.no_early;
   o.dynamic_reordering = a.reorder;
   o.static_variable_order = !a.declaration_order;
+  if (a.monolithic) o.cluster_nodes = std::numeric_limits<int>::max();
+  o.safety_shortcut = !a.no_safety_shortcut;
   o.progress = true;
   const synth::SynthesisResult r = synth::Synthesize(spec, o);
   std::printf("%s\n", r.realizable ? "realizable" : "unrealizable");
@@ -107,6 +112,8 @@ int Run(const SynthArgs& a) {
         JsonEscape(a.spec), r.realizable ? "true" : "false", a.semantics, r.stats.seconds,
         r.stats.outer_iterations, r.stats.terminated_early ? "true" : "false",
         spec.NumBits(synth::Player::kEnvironment), spec.NumBits(synth::Player::kSystem));
+    j += fmt::format(", \"cox_calls\": {}, \"trans_clusters\": {}", r.stats.cox_calls,
+                     r.stats.trans_clusters);
     if (r.strategy) j += fmt::format(", \"strategy_states\": {}", r.strategy->states.size());
     if (r.counterstrategy)
       j += fmt::format(", \"counterstrategy_states\": {}", r.counterstrategy->states.size());
@@ -163,6 +170,10 @@ void AddSynthCommands(CLI::App& app, Action* action) {
       "--declaration-order", args->declaration_order,
       "Keep BDD variables in declaration order (no FORCE static order; for measurements)");
   cmd->add_flag("--reorder", args->reorder, "Enable BuDDy's dynamic variable reordering (sifting)");
+  cmd->add_flag("--monolithic", args->monolithic,
+                "Build each transition relation whole instead of partitioned (for measurements)");
+  cmd->add_flag("--no-safety-shortcut", args->no_safety_shortcut,
+                "Solve pure safety games with the general nested fixpoint (for measurements)");
   cmd->callback([args, action] { *action = [args] { return Run(*args); }; });
 }
 

@@ -347,6 +347,12 @@ std::vector<bdd> FormulaEncoder::EncodeInt(const IntExpr& e) {
 
 bdd FormulaEncoder::RangeLimits(Player owner, bool next) const {
   bdd all = bddtrue;
+  for (const bdd& limit : RangeLimitList(owner, next)) all &= limit;
+  return all;
+}
+
+std::vector<bdd> FormulaEncoder::RangeLimitList(Player owner, bool next) const {
+  std::vector<bdd> all;
   for (std::size_t vi = 0; vi < spec_.variables().size(); ++vi) {
     const Variable& v = spec_.variables()[vi];
     if (v.owner != owner || v.kind != Variable::Kind::kInteger) continue;
@@ -360,7 +366,7 @@ bdd FormulaEncoder::RangeLimits(Player owner, bool next) const {
       const bdd x = bdd_ithvar(next ? SymbolicGame::Next(b) : SymbolicGame::Cur(b));
       lt = ((count >> i) & 1) ? ((!x) | lt) : ((!x) & lt);
     }
-    all &= lt;
+    all.push_back(lt);
   }
   return all;
 }
@@ -392,6 +398,169 @@ void SymbolicGame::ReadCube(const bdd& cube, bool next, std::vector<bool>* value
     if ((v % 2 == 1) == next) (*values)[static_cast<std::size_t>(v / 2)] = one;
     n = one ? bdd_high(n) : lo;
   }
+}
+
+// --- partitioned relations
+// ------------------------------------------------------------------------
+
+namespace {
+// The variables of @p f that are in Q, by a walk over its nodes. (BuDDy's bdd_support keeps a
+// static buffer that bdd_done frees without forgetting it, so it crashes in the second BuDDy
+// session of a process.)
+std::vector<int> SupportIn(const bdd& f, const std::vector<bool>& in_q) {
+  std::vector<bool> seen_var(in_q.size(), false);
+  std::unordered_set<int> seen;
+  std::vector<bdd> todo{f};
+  while (!todo.empty()) {
+    const bdd n = todo.back();
+    todo.pop_back();
+    if (n == bddtrue || n == bddfalse || !seen.insert(n.id()).second) continue;
+    seen_var[static_cast<std::size_t>(bdd_var(n))] = true;
+    todo.push_back(bdd_low(n));
+    todo.push_back(bdd_high(n));
+  }
+  std::vector<int> r;
+  for (std::size_t v = 0; v < in_q.size(); ++v) {
+    if (seen_var[v] && in_q[v]) r.push_back(static_cast<int>(v));
+  }
+  return r;
+}
+}  // namespace
+
+ConjunctivePartition::ConjunctivePartition(const std::vector<bdd>& conjuncts, const bdd& quantified,
+                                           int cluster_nodes)
+    : quantified_(quantified) {
+  const auto nv = static_cast<std::size_t>(bdd_varnum());
+  std::vector<bool> in_q(nv, false);
+  {
+    int* vars = nullptr;
+    int n = 0;
+    bdd_scanset(quantified, vars, n);
+    for (int i = 0; i < n; ++i) in_q[static_cast<std::size_t>(vars[i])] = true;
+    std::free(vars);
+  }
+  std::vector<bdd> cs;
+  for (const bdd& c : conjuncts) {
+    if (c == bddfalse) {
+      cs.assign(1, bddfalse);
+      break;
+    }
+    if (c != bddtrue) cs.push_back(c);
+  }
+  const std::size_t m = cs.size();
+  std::vector<std::vector<int>> sup(m);
+  // occurrences of each Q-variable among the conjuncts not yet scheduled
+  std::vector<int> occ(nv, 0);
+  for (std::size_t k = 0; k < m; ++k) {
+    sup[k] = SupportIn(cs[k], in_q);
+    for (int v : sup[k]) ++occ[static_cast<std::size_t>(v)];
+  }
+  // greedy schedule: most variables freed, then fewest variables brought in, then the most
+  // already in play (keeps related conjuncts together)
+  std::vector<bool> used(m, false), live(nv, false);
+  std::vector<std::size_t> order;
+  for (std::size_t step = 0; step < m; ++step) {
+    std::size_t best = m;
+    long best_score = 0;
+    for (std::size_t k = 0; k < m; ++k) {
+      if (used[k]) continue;
+      long freed = 0, fresh = 0, overlap = 0;
+      for (int v : sup[k]) {
+        const auto vs = static_cast<std::size_t>(v);
+        if (occ[vs] == 1) ++freed;
+        if (live[vs]) {
+          ++overlap;
+        } else {
+          ++fresh;
+        }
+      }
+      const long score = 10000 * freed - 100 * fresh + overlap;
+      if (best == m || score > best_score) {
+        best = k;
+        best_score = score;
+      }
+    }
+    used[best] = true;
+    order.push_back(best);
+    for (int v : sup[best]) {
+      --occ[static_cast<std::size_t>(v)];
+      live[static_cast<std::size_t>(v)] = true;
+    }
+  }
+  // clusters: consecutive conjuncts of the schedule while the conjunction stays small
+  bdd cur = bddtrue;
+  bool open = false;
+  for (std::size_t k : order) {
+    if (!open) {
+      cur = cs[k];
+      open = true;
+      continue;
+    }
+    if (cluster_nodes <= 0) {
+      clusters_.push_back(cur);
+      cur = cs[k];
+      continue;
+    }
+    const bdd merged = cur & cs[k];
+    if (bdd_nodecount(merged) > cluster_nodes) {
+      clusters_.push_back(cur);
+      cur = cs[k];
+    } else {
+      cur = merged;
+    }
+  }
+  if (open) clusters_.push_back(cur);
+  // each Q-variable goes with the last cluster that mentions it
+  std::vector<int> last(nv, -1);
+  for (std::size_t k = 0; k < clusters_.size(); ++k) {
+    for (int v : SupportIn(clusters_[k], in_q))
+      last[static_cast<std::size_t>(v)] = static_cast<int>(k);
+  }
+  cubes_.assign(clusters_.size(), bddtrue);
+  for (std::size_t v = 0; v < nv; ++v) {
+    if (!in_q[v]) continue;
+    if (last[v] < 0) {
+      unused_ &= bdd_ithvar(static_cast<int>(v));
+    } else {
+      cubes_[static_cast<std::size_t>(last[v])] &= bdd_ithvar(static_cast<int>(v));
+    }
+  }
+}
+
+bdd ConjunctivePartition::AndExists(const bdd& t) const {
+  if (clusters_.empty()) return bdd_exist(t, quantified_);
+  bdd acc = bdd_exist(t, unused_);
+  for (std::size_t k = 0; k < clusters_.size(); ++k) {
+    acc = bdd_appex(acc, clusters_[k], bddop_and, cubes_[k]);
+  }
+  return acc;
+}
+
+bdd ConjunctivePartition::ImpliesForall(const bdd& t) const {
+  if (clusters_.empty()) return bdd_forall(t, quantified_);
+  bdd acc = bdd_forall(t, unused_);
+  for (std::size_t k = 0; k < clusters_.size(); ++k) {
+    acc = bdd_appall(clusters_[k], acc, bddop_imp, cubes_[k]);
+  }
+  return acc;
+}
+
+bdd ConjunctivePartition::Conjoin(const bdd& t) const {
+  bdd acc = t;
+  for (const bdd& c : clusters_) acc &= c;
+  return acc;
+}
+
+bdd ConjunctivePartition::Restrict(const bdd& cube) const {
+  bdd acc = bddtrue;
+  for (const bdd& c : clusters_) acc &= bdd_restrict(c, cube);
+  return acc;
+}
+
+long ConjunctivePartition::Nodes() const {
+  long n = 0;
+  for (const bdd& c : clusters_) n += bdd_nodecount(c);
+  return n;
 }
 
 }  // namespace rampart::synth::internal

@@ -56,6 +56,8 @@ class FormulaEncoder {
   /** The implicit range limits (offset < hi−lo+1) of the integer variables of @p owner, for current
    * or next values. TRUE when every range is a power of two. */
   bdd RangeLimits(Player owner, bool next) const;
+  /** The same limits, one BDD per integer variable whose range is not a power of two. */
+  std::vector<bdd> RangeLimitList(Player owner, bool next) const;
 
  private:
   std::vector<bdd> EncodeInt(const IntExpr& e);
@@ -95,6 +97,10 @@ class SymbolicGame {
   /** The implicit range limits of the integer variables of @p owner: for current (init) or next
    * (trans) values. TRUE when every range is a power of two. */
   bdd RangeLimits(Player owner, bool next) { return encoder_->RangeLimits(owner, next); }
+  /** RangeLimits split per integer variable (for partitioned transition relations). */
+  std::vector<bdd> RangeLimitList(Player owner, bool next) {
+    return encoder_->RangeLimitList(owner, next);
+  }
   /** An encoder for another specification whose encoding bits carry the same names (e.g. a
    * `.structuredslugs` and the `.slugsin` made of it). @throws InputError if a bit is missing. */
   FormulaEncoder EncoderFor(const Specification& other) const;
@@ -121,6 +127,47 @@ class SymbolicGame {
   bddPair* to_next_ = nullptr;
   bddPair* to_cur_ = nullptr;
   std::unique_ptr<FormulaEncoder> encoder_;
+};
+
+/**
+ * A conjunction ρ = C_1 ∧ … ∧ C_m kept as clusters, with an early-quantification schedule for a set
+ * Q of variables (the conjunctively partitioned transition relations of Burch, Clarke, Long 1991;
+ * the schedule of Ranjan et al., IWLS 1995). The conjuncts are ordered greedily — next the one that
+ * lets the most variables of Q be quantified (no remaining conjunct mentions them), then the one
+ * that brings the fewest new ones — and consecutive conjuncts are merged while their conjunction
+ * has at most `cluster_nodes` nodes. Variable q ∈ Q is quantified with the last cluster that
+ * mentions it, so that
+ *
+ *     AndExists(t)     = ∃Q. (t ∧ ρ)      = ∃Q_m. (C_m ∧ … ∃Q_1. (C_1 ∧ t))
+ *     ImpliesForall(t) = ∀Q. (ρ → t)      = ∀Q_m. (¬C_m ∨ … ∀Q_1. (¬C_1 ∨ t))
+ *
+ * without ever building ρ whole (valid because no later cluster mentions Q_k).
+ */
+class ConjunctivePartition {
+ public:
+  ConjunctivePartition() = default;
+  /** @p quantified: a cube of the variables Q. @p cluster_nodes ≤ 0 keeps every conjunct alone;
+   * a huge value conjoins everything (the monolithic relation). */
+  ConjunctivePartition(const std::vector<bdd>& conjuncts, const bdd& quantified, int cluster_nodes);
+
+  /** ∃Q. (t ∧ ρ) */
+  bdd AndExists(const bdd& t) const;
+  /** ∀Q. (ρ → t) */
+  bdd ImpliesForall(const bdd& t) const;
+  /** t ∧ ρ (no quantification), conjoined cluster by cluster. */
+  bdd Conjoin(const bdd& t) const;
+  /** ρ with the variables of @p cube fixed (bdd_restrict per cluster, then conjoined). */
+  bdd Restrict(const bdd& cube) const;
+
+  const std::vector<bdd>& clusters() const { return clusters_; }
+  /** Nodes of the clusters together (shared nodes counted once per cluster). */
+  long Nodes() const;
+
+ private:
+  std::vector<bdd> clusters_;
+  std::vector<bdd> cubes_;  // cubes_[k]: Q-variables last mentioned by cluster k
+  bdd quantified_ = bddtrue;
+  bdd unused_ = bddtrue;  // Q-variables no cluster mentions
 };
 
 }  // namespace rampart::synth::internal

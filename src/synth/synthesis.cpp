@@ -23,33 +23,72 @@ double Since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-/** The sections as BDDs, conjoined (liveness kept separate). */
+using internal::ConjunctivePartition;
+
+/** The sections as BDDs: initial conditions conjoined, transition relations partitioned (never
+ * built whole), liveness kept separate. */
 struct Game {
-  bdd env_init, sys_init, env_trans, sys_trans;
+  bdd env_init, sys_init;
+  /** ρ_e, quantifying the next inputs. */
+  ConjunctivePartition env_trans;
+  /** ρ_s, quantifying the next outputs. */
+  ConjunctivePartition sys_trans;
+  /** ρ_e when it fits in one cluster, else TRUE: a care set for ∃out'. Under ∀in'. (ρ_e → …)
+   * only the moves ρ_e allows matter, so cox(T) = ∀in'. (ρ_e → ∃out'. (ρ_s ∧ T ∧ care)) for any
+   * care ⊇ ρ_e; conjoining a small ρ_e first keeps the products of ∃out' small (moving_obstacle
+   * 24x24: 1.5 M nodes → 0.1 M), a large one makes them larger (factory_assembly 5x5: 2.2 M
+   * nodes). */
+  bdd care = bddtrue;
   std::vector<bdd> env_live, sys_live;
 };
+
+/** Splits the top-level conjunctions of @p f (each conjunct becomes a partition candidate). */
+void Conjuncts(const Formula& f, std::vector<const Formula*>* out) {
+  if (f.kind() == Formula::Kind::kAnd) {
+    Conjuncts(f.lhs(), out);
+    Conjuncts(f.rhs(), out);
+  } else {
+    out->push_back(&f);
+  }
+}
 
 /** BDDs of every system formula, so that explanations can recombine subsets cheaply. */
 struct Encoded {
   std::vector<bdd> props[kNumSections];
-  bdd env_init_limits, sys_init_limits, env_trans_limits, sys_trans_limits;
+  /** Per ENV_TRANS / SYS_TRANS property: its top-level conjuncts. */
+  std::vector<std::vector<bdd>> env_trans_parts, sys_trans_parts;
+  bdd env_init_limits, sys_init_limits;
+  std::vector<bdd> env_trans_limits, sys_trans_limits;
 };
 
 Encoded EncodeAll(SymbolicGame& g) {
   Encoded e;
   for (int s = 0; s < kNumSections; ++s) {
-    for (const Property& p : g.spec().section(static_cast<Section>(s)))
-      e.props[s].push_back(g.Encode(p.formula));
+    const auto sec = static_cast<Section>(s);
+    for (const Property& p : g.spec().section(sec)) {
+      if (sec == Section::kEnvTrans || sec == Section::kSysTrans) {
+        std::vector<const Formula*> fs;
+        Conjuncts(p.formula, &fs);
+        std::vector<bdd> parts;
+        for (const Formula* f : fs) parts.push_back(g.Encode(*f));
+        (sec == Section::kEnvTrans ? e.env_trans_parts : e.sys_trans_parts)
+            .push_back(std::move(parts));
+        e.props[s].push_back(bddtrue);  // not needed whole
+      } else {
+        e.props[s].push_back(g.Encode(p.formula));
+      }
+    }
   }
   e.env_init_limits = g.RangeLimits(Player::kEnvironment, false);
-  e.env_trans_limits = g.RangeLimits(Player::kEnvironment, true);
+  e.env_trans_limits = g.RangeLimitList(Player::kEnvironment, true);
   e.sys_init_limits = g.RangeLimits(Player::kSystem, false);
-  e.sys_trans_limits = g.RangeLimits(Player::kSystem, true);
+  e.sys_trans_limits = g.RangeLimitList(Player::kSystem, true);
   return e;
 }
 
 /** @p keep masks the system formulas (per section index) that are used; nullptr = all. */
-Game MakeGame(const Encoded& e, const std::vector<bool>* keep_sys_init = nullptr,
+Game MakeGame(const SymbolicGame& sg, const Encoded& e, int cluster_nodes,
+              const std::vector<bool>* keep_sys_init = nullptr,
               const std::vector<bool>* keep_sys_trans = nullptr,
               const std::vector<bool>* keep_sys_live = nullptr) {
   auto conj = [](const std::vector<bdd>& v, bdd start, const std::vector<bool>* keep) {
@@ -61,9 +100,16 @@ Game MakeGame(const Encoded& e, const std::vector<bool>* keep_sys_init = nullptr
   Game g;
   g.env_init = conj(e.props[static_cast<int>(Section::kEnvInit)], e.env_init_limits, nullptr);
   g.sys_init = conj(e.props[static_cast<int>(Section::kSysInit)], e.sys_init_limits, keep_sys_init);
-  g.env_trans = conj(e.props[static_cast<int>(Section::kEnvTrans)], e.env_trans_limits, nullptr);
-  g.sys_trans =
-      conj(e.props[static_cast<int>(Section::kSysTrans)], e.sys_trans_limits, keep_sys_trans);
+  std::vector<bdd> env = e.env_trans_limits;
+  for (const auto& parts : e.env_trans_parts) env.insert(env.end(), parts.begin(), parts.end());
+  std::vector<bdd> sys = e.sys_trans_limits;
+  for (std::size_t i = 0; i < e.sys_trans_parts.size(); ++i) {
+    if (keep_sys_trans && !(*keep_sys_trans)[i]) continue;
+    sys.insert(sys.end(), e.sys_trans_parts[i].begin(), e.sys_trans_parts[i].end());
+  }
+  g.env_trans = ConjunctivePartition(env, sg.next_in, cluster_nodes);
+  g.sys_trans = ConjunctivePartition(sys, sg.next_out, cluster_nodes);
+  if (g.env_trans.clusters().size() == 1) g.care = g.env_trans.clusters().front();
   g.env_live = e.props[static_cast<int>(Section::kEnvLiveness)];
   const auto& sl = e.props[static_cast<int>(Section::kSysLiveness)];
   for (std::size_t i = 0; i < sl.size(); ++i) {
@@ -93,6 +139,10 @@ class Solver {
   bool Run(bool early, SynthesisStats* stats) {
     const int nj = static_cast<int>(g_.sys_live.size());
     const int ni = static_cast<int>(g_.env_live.size());
+    if (o_.safety_shortcut && nj == 1 && ni == 1 && g_.sys_live[0] == bddtrue &&
+        g_.env_live[0] == bddtrue) {
+      return RunSafety(early, stats);
+    }
     std::vector<bdd> not_a(static_cast<std::size_t>(ni));
     for (int i = 0; i < ni; ++i)
       not_a[static_cast<std::size_t>(i)] = !g_.env_live[static_cast<std::size_t>(i)];
@@ -121,7 +171,10 @@ class Solver {
             const bool recycled = o_.fixpoint_recycling && r < static_cast<int>(pj.size());
             bdd x =
                 recycled ? pj[static_cast<std::size_t>(r)][static_cast<std::size_t>(i)] : bddtrue;
+            // a TRUE assumption (¬A_i = FALSE): νX. cox(live) is cox(live), one step
+            if (not_a[static_cast<std::size_t>(i)] == bddfalse) x = Cox(live);
             for (;;) {
+              if (not_a[static_cast<std::size_t>(i)] == bddfalse) break;
               bdd xn = Cox(live | (sg_.ToNext(x) & not_a[static_cast<std::size_t>(i)]));
               if (recycled) xn &= x;
               if (xn == x) break;
@@ -155,6 +208,37 @@ class Solver {
     return InitHolds(z);
   }
 
+  /**
+   * One system goal and one environment assumption, both TRUE: the game is a safety game and
+   * W = νZ. cox(Z'), one cox per iteration instead of the nested Y and X loops (which would each
+   * need a second cox to see their fixpoint). The layer kept for extraction, X = W with no
+   * previous Y, is the one the nested loops would have found first.
+   */
+  bool RunSafety(bool early, SynthesisStats* stats) {
+    bdd z = bddtrue;
+    const auto t0 = Clock::now();
+    double next_report_s = 2.0;
+    for (;;) {
+      ++stats->outer_iterations;
+      const bdd znext = Cox(sg_.ToNext(z));
+      if (early && !InitHolds(znext)) {
+        stats->terminated_early = true;
+        winning_ = znext;
+        return false;
+      }
+      if (o_.progress && Since(t0) > next_report_s) {
+        spdlog::info("synth: safety iteration {} ({:.1f} s, {} BDD nodes)", stats->outer_iterations,
+                     Since(t0), bdd_getnodenum());
+        next_report_s = Since(t0) + 5.0;
+      }
+      if (znext == z) break;
+      z = znext;
+    }
+    winning_ = z;
+    layers_.assign(1, {Layer{0, z, bddfalse}});
+    return InitHolds(z);
+  }
+
   bool InitHolds(const bdd& w) const {
     if (o_.semantics == InitSemantics::kRobotics) {
       return bdd_imp(g_.env_init & g_.sys_init, w) == bddtrue;
@@ -174,10 +258,10 @@ class Solver {
       const bdd goal = g_.sys_live[static_cast<std::size_t>(j)] & wp;
       bdd covered = bddfalse;
       for (const Layer& l : layers_[static_cast<std::size_t>(j)]) {
-        const bdd t = g_.sys_trans &
-                      (goal | sg_.ToNext(l.y_prev) |
-                       (sg_.ToNext(l.x) & !g_.env_live[static_cast<std::size_t>(l.assumption)]));
-        const bdd cases = bdd_exist(t, sg_.next_out) & !covered;
+        const bdd target = goal | sg_.ToNext(l.y_prev) |
+                           (sg_.ToNext(l.x) & !g_.env_live[static_cast<std::size_t>(l.assumption)]);
+        const bdd t = g_.sys_trans.Conjoin(target);
+        const bdd cases = g_.sys_trans.AndExists(target & g_.care) & !covered;
         strat[static_cast<std::size_t>(j)] |= cases & t;
         covered |= cases;
       }
@@ -242,7 +326,7 @@ class Solver {
       const int j = s.states[static_cast<std::size_t>(id)].goal;
       const bdd sc = sg_.CurCube(v);
       bdd options =
-          bdd_restrict(strat[static_cast<std::size_t>(j)], sc) & bdd_restrict(g_.env_trans, sc);
+          bdd_restrict(strat[static_cast<std::size_t>(j)], sc) & g_.env_trans.Restrict(sc);
       while (options != bddfalse) {
         const bdd m = bdd_satoneset(options, sg_.next_all, bddfalse);
         sg_.ReadCube(m, true, &next_vals);
@@ -269,11 +353,17 @@ class Solver {
   }
 
  private:
+  /** cox(T) = ∀in'. (ρ_e → ∃out'. (ρ_s ∧ T ∧ care)), both over the partitions. */
   bdd Cox(const bdd& t) const {
-    return bdd_appall(g_.env_trans, bdd_appex(g_.sys_trans, t, bddop_and, sg_.next_out), bddop_imp,
-                      sg_.next_in);
+    ++cox_calls_;
+    return g_.env_trans.ImpliesForall(g_.sys_trans.AndExists(t & g_.care));
   }
+  mutable long cox_calls_ = 0;
 
+ public:
+  long cox_calls() const { return cox_calls_; }
+
+ private:
   SymbolicGame& sg_;
   const Game& g_;
   const SynthesisOptions& o_;
@@ -418,11 +508,11 @@ class EnvSolver {
                           sg_.ToNext(z_[static_cast<std::size_t>(r - 1)])) &
                          sg_.ToNext(rd.y[static_cast<std::size_t>(j)]) &
                          (g_.env_live[static_cast<std::size_t>(i)] | sg_.ToNext(xprev));
-      const bdd moves = bdd_restrict(g_.env_trans, sc) &
-                        bdd_restrict(bdd_appall(g_.sys_trans, target, bddop_imp, sg_.next_out), sc);
+      const bdd moves = g_.env_trans.Restrict(sc) &
+                        bdd_restrict(g_.sys_trans.ImpliesForall(target | !g_.care), sc);
       RAMPART_DEMAND(moves != bddfalse, "counter-strategy has no move");
       const bdd in = bdd_satoneset(moves, sg_.next_in, bddfalse);
-      bdd answers = bdd_restrict(g_.sys_trans, sc & in);
+      bdd answers = g_.sys_trans.Restrict(sc & in);
       if (answers == bddfalse) {
         sg_.ReadCube(in, true, &nv);
         const int t = intern(nv, j, i, false, true);
@@ -466,9 +556,9 @@ class EnvSolver {
     std::vector<std::vector<std::vector<bdd>>> x;  // per j, i, k
   };
 
+  /** cpre_env(T) = ∃in'. (ρ_e ∧ ∀out'. (ρ_s → T ∨ ¬care)), over the partitions. */
   bdd CpreEnv(const bdd& t) const {
-    return bdd_appex(g_.env_trans, bdd_appall(g_.sys_trans, t, bddop_imp, sg_.next_out), bddop_and,
-                     sg_.next_in);
+    return g_.env_trans.AndExists(g_.sys_trans.ImpliesForall(t | !g_.care));
   }
   /** Smallest r ≥ 1 with the state in z_[r]. */
   int Rank(const bdd& sc) const {
@@ -508,12 +598,14 @@ SynthesisResult Synthesize(const Specification& spec, const SynthesisOptions& op
   SynthesisResult result;
   SymbolicGame sg(spec, options.dynamic_reordering, options.static_variable_order);
   const Encoded enc = EncodeAll(sg);
-  const Game game = MakeGame(enc);
+  const Game game = MakeGame(sg, enc, options.cluster_nodes);
   result.stats.bdd_vars = 2 * sg.num_bits();
   {
     Solver solver(sg, game, options);
     const bool early = options.early_termination && !options.extract_counterstrategy;
     result.realizable = solver.Run(early, &result.stats);
+    result.stats.cox_calls = solver.cox_calls();
+    result.stats.trans_clusters = static_cast<int>(game.sys_trans.clusters().size());
     if (result.realizable && options.extract_strategy) {
       if (options.dynamic_reordering) sg.manager().DisableReordering();
       bool truncated = false;
@@ -603,7 +695,7 @@ Explanation Explain(const Specification& spec, const SynthesisOptions& options,
   const Section sys_sections[] = {Section::kSysLiveness, Section::kSysTrans, Section::kSysInit};
   for (Section s : sys_sections) keep[static_cast<int>(s)].assign(spec.section(s).size(), true);
   auto game_of = [&] {
-    return MakeGame(enc, &keep[static_cast<int>(Section::kSysInit)],
+    return MakeGame(sg, enc, options.cluster_nodes, &keep[static_cast<int>(Section::kSysInit)],
                     &keep[static_cast<int>(Section::kSysTrans)],
                     &keep[static_cast<int>(Section::kSysLiveness)]);
   };

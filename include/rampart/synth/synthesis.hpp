@@ -48,6 +48,13 @@ struct SynthesisOptions {
   /** Order the BDD variables by the FORCE heuristic (variables of one formula close together)
    * instead of declaration order. */
   bool static_variable_order = true;
+  /** Transition relations are kept as clusters of conjuncts of at most this many BDD nodes, with
+   * early quantification of next values (docs/synth.md); a huge value builds them whole, ≤ 0
+   * keeps every conjunct alone. */
+  int cluster_nodes = 5000;
+  /** With one system goal and one environment assumption, both TRUE (or missing), solve the
+   * safety game W = νZ. cox(Z') directly instead of the three nested fixpoints. */
+  bool safety_shortcut = true;
   /** BuDDy dynamic variable reordering (sifting over current/next pairs kept adjacent). */
   bool dynamic_reordering = false;
   /** Explicit extraction stops (Strategy::truncated) beyond this many states. */
@@ -62,7 +69,9 @@ struct SynthesisStats {
   int outer_iterations = 0;  ///< iterations of νZ
   bool terminated_early = false;
   int bdd_vars = 0;
-  long peak_nodes = 0;  ///< BuDDy nodes in use at the end
+  long peak_nodes = 0;     ///< BuDDy nodes in use at the end
+  long cox_calls = 0;      ///< controllable-predecessor computations of the system's fixpoint
+  int trans_clusters = 0;  ///< clusters of ρ_s
 };
 
 struct SynthesisResult {
