@@ -139,9 +139,17 @@ RunOutput RunScenario(const std::filesystem::path& scenario_path, std::optional<
   for (const auto& c : setup.library.configurations()) {
     viz::LogConfiguration lc;
     lc.name = c.name;
+    // the modules in the library's footprint of the configuration: the sensor module at the front
+    // (x in [0, 0.09]), the SMORES-EP modules behind it in rows across the footprint's width
+    const double side = 0.08;
+    const int rows = std::max(1, static_cast<int>(std::lround(c.footprint_width_m / side)));
+    const int cols = (modules + rows - 1) / rows;
+    const double dx = std::max(side, (c.footprint_length_m - 0.09) / std::max(1, cols));
+    const double dy = std::max(side, c.footprint_width_m / rows);
     for (int i = 0; i < modules; ++i) {
-      viz::Pose3 off{-0.04 - 0.08 * i, 0, 0.04, 0, 0, 0};
-      if (c.name == "Arm" && i == 0) off = {-0.04, 0, 0.12, 0, 0, 0};
+      const int col = i / rows, row = i % rows;
+      viz::Pose3 off{-dx * (col + 0.5), dy * (row - 0.5 * (rows - 1)), 0.04, 0, 0, 0};
+      if (c.name == "Arm" && i == 0) off.z_m = 0.12;  // the arm's module, raised
       lc.modules.push_back({fmt::format("m{}", i), off});
     }
     lc.modules.push_back({"sensor", {0.045, 0, 0.035, 0, 0, 0}});

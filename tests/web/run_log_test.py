@@ -147,7 +147,7 @@ for seed in seeds:
         check(False, f'drift seed {seed}: the log validates', e.message)
 check(len(contradicted) >= 1, 'some drift run is a completed the world contradicts', contradicted)
 
-p = subprocess.run([rampart, 'batch', str(source / drift), '--runs', str(len(seeds)), '--seed', '1', '--jobs', '2'],
+p = subprocess.run([rampart, 'batch', str(source / drift), '--runs', str(len(seeds)), '--seed', '1', '--jobs', '1'],
                    capture_output=True, text=True, timeout=600)
 m = re.search(r'^perception\s+(\d+)', p.stdout, re.M)
 listed = sorted(int(s) for s in re.findall(r'seed (\d+): perception: the planner declared the mission completed', p.stdout))
