@@ -16,6 +16,10 @@ target_include_directories(bench_characterize PRIVATE ${PROJECT_SOURCE_DIR}/test
 
 rampart_add_benchmark(sim SOURCES sim_bench.cpp DEPS rampart::sim rampart::perception)
 
+# tag poses: the detector's own estimate beside libapriltag's estimate_tag_pose (docs/PERFORMANCE.md)
+rampart_add_benchmark(perception SOURCES perception_bench.cpp
+  DEPS rampart::perception rampart::sim apriltag::apriltag)
+
 # GR(1) synthesis over the slugs suite, beside slugs' recorded times (docs/PERFORMANCE.md)
 rampart_add_benchmark(synth SOURCES synth_bench.cpp DEPS rampart::synth)
 

@@ -9,6 +9,7 @@
 #include <cstdlib>
 
 #include "rampart/common/error.hpp"
+#include "tag_pose_internal.hpp"
 
 namespace rampart::perception {
 
@@ -16,13 +17,6 @@ namespace {
 
 /** Orthogonal iterations per pose (what the library's estimate_tag_pose ran). */
 constexpr int kPoseIterations = 50;
-
-/** A tag's pose in the camera frame and its object-space error. */
-struct TagPose {
-  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
-  Eigen::Vector3d t = Eigen::Vector3d::Zero();
-  double error = 0.0;
-};
 
 /** The rotation closest to @p M in the Frobenius norm (SVD, det +1). */
 Eigen::Matrix3d NearestRotation(const Eigen::Matrix3d& M) {
@@ -78,12 +72,10 @@ double OrthogonalIteration(const std::array<Eigen::Matrix3d, 4>& F,
   return previous;
 }
 
-/**
- * The pose of a tag of side @p tag_size_m from its four corners (AprilTag 3's order), as the
- * library's estimate_tag_pose computes it: a homography's pose refined by orthogonal iteration,
- * then the planar ambiguity's other minimum refined the same way; the one of lower object-space
- * error wins.
- */
+}  // namespace
+
+namespace internal {
+
 TagPose EstimateTagPose(const std::array<Eigen::Vector2d, 4>& corners_px,
                         const planner::CameraIntrinsics& K, double tag_size_m, int iterations) {
   // AprilTag 3's corner order and tag frame: x right, y down, z into the tag
@@ -128,7 +120,7 @@ TagPose EstimateTagPose(const std::array<Eigen::Vector2d, 4>& corners_px,
   return best;
 }
 
-}  // namespace
+}  // namespace internal
 
 struct TagDetector::Impl {
   apriltag_family_t* family = nullptr;
@@ -188,7 +180,8 @@ std::vector<TagDetection> TagDetector::Detect(const planner::GreyImage& image,
     // our own estimate rather than the library's estimate_tag_pose, whose ambiguity search
     // writes to stderr ("more than one new minimum found") and is the only pose function Debian's
     // 3.3 exports
-    const TagPose pose = EstimateTagPose(d.corners_px, K, options_.tag_size_m, kPoseIterations);
+    const internal::TagPose pose =
+        internal::EstimateTagPose(d.corners_px, K, options_.tag_size_m, kPoseIterations);
     d.pose_error = pose.error;
     d.camera_from_tag.linear() = pose.R;
     d.camera_from_tag.translation() = pose.t;
