@@ -3,7 +3,10 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cstdlib>
+#include <iterator>
+#include <map>
 #include <set>
 #include <unordered_set>
 
@@ -94,6 +97,10 @@ void CollectVars(const Formula& f, std::unordered_set<const void*>* seen, std::s
 }
 }  // namespace
 
+namespace {
+std::vector<int> Force(int n, const std::vector<std::vector<int>>& edges, int iterations);
+}  // namespace
+
 std::vector<int> ForceOrder(const Specification& spec, int iterations) {
   const int n = static_cast<int>(spec.variables().size());
   std::vector<std::vector<int>> edges;
@@ -105,6 +112,12 @@ std::vector<int> ForceOrder(const Specification& spec, int iterations) {
       if (vars.size() >= 2) edges.emplace_back(vars.begin(), vars.end());
     }
   }
+  return Force(n, edges, iterations);
+}
+
+namespace {
+// FORCE over n items and hyperedges: the permutation of items after the given rounds
+std::vector<int> Force(int n, const std::vector<std::vector<int>>& edges, int iterations) {
   std::vector<double> pos(static_cast<std::size_t>(n));
   std::vector<int> order(static_cast<std::size_t>(n));
   for (int v = 0; v < n; ++v) {
@@ -137,6 +150,174 @@ std::vector<int> ForceOrder(const Specification& spec, int iterations) {
   return order;
 }
 
+// The words of the specification (docs/synth.md): an integer variable's bits, least significant
+// first, or the Booleans `x@0.lo.hi`, `x@1`, … that slugs' compiler makes of an integer `x`.
+struct Words {
+  std::vector<std::vector<int>> bits;    // per word: encoding bits, least significant first
+  std::vector<std::vector<int>> of_var;  // per variable: its words (one, or none if 0 bits)
+};
+
+Words FindWords(const Specification& spec, const std::vector<int>& first_bit) {
+  Words w;
+  w.of_var.resize(spec.variables().size());
+  std::unordered_map<std::string, int> by_base;
+  std::vector<std::vector<std::pair<long, int>>> slugs_bits;  // per word: (index, bit)
+  for (std::size_t v = 0; v < spec.variables().size(); ++v) {
+    const Variable& var = spec.variables()[v];
+    const int nb = var.NumBits();
+    if (nb == 0) continue;
+    const std::size_t at = var.name.find('@');
+    if (var.kind == Variable::Kind::kBoolean && at != std::string::npos && at > 0 &&
+        at + 1 < var.name.size() && std::isdigit(static_cast<unsigned char>(var.name[at + 1]))) {
+      const std::string base =
+          var.name.substr(0, at) + (var.owner == Player::kEnvironment ? "/e" : "/s");
+      const long index = std::strtol(var.name.c_str() + at + 1, nullptr, 10);
+      auto [it, fresh] = by_base.emplace(base, static_cast<int>(slugs_bits.size()));
+      if (fresh) slugs_bits.emplace_back();
+      slugs_bits[static_cast<std::size_t>(it->second)].push_back({index, first_bit[v]});
+      w.of_var[v].push_back(-1 - it->second);  // resolved below
+      continue;
+    }
+    std::vector<int> bits;
+    for (int i = 0; i < nb; ++i) bits.push_back(first_bit[v] + i);
+    w.of_var[v].push_back(static_cast<int>(w.bits.size()));
+    w.bits.push_back(std::move(bits));
+  }
+  std::vector<int> slugs_word(slugs_bits.size());
+  for (std::size_t k = 0; k < slugs_bits.size(); ++k) {
+    std::sort(slugs_bits[k].begin(), slugs_bits[k].end());
+    std::vector<int> bits;
+    for (const auto& [index, b] : slugs_bits[k]) bits.push_back(b);
+    slugs_word[k] = static_cast<int>(w.bits.size());
+    w.bits.push_back(std::move(bits));
+  }
+  for (auto& ws : w.of_var) {
+    for (int& x : ws) {
+      if (x < 0) x = slugs_word[static_cast<std::size_t>(-1 - x)];
+    }
+  }
+  return w;
+}
+
+// Per AST node (memoised by identity): the sorted words it mentions; counts the node towards the
+// pair when it mentions exactly two words of equal width (≥ 2 bits).
+class PairCounter {
+ public:
+  PairCounter(const Words& w) : w_(w) {}
+  const std::vector<int>& Of(const Formula& f) {
+    const auto it = memo_.find(f.id());
+    if (it != memo_.end()) return it->second;
+    std::vector<int> r;
+    switch (f.kind()) {
+      case Formula::Kind::kTrue:
+      case Formula::Kind::kFalse:
+        break;
+      case Formula::Kind::kVar:
+        r = w_.of_var[static_cast<std::size_t>(f.var())];
+        break;
+      case Formula::Kind::kNot:
+        r = Of(f.lhs());
+        break;
+      case Formula::Kind::kCompare:
+        r = Merge(OfInt(f.int_lhs()), OfInt(f.int_rhs()));
+        break;
+      default:
+        r = Merge(Of(f.lhs()), Of(f.rhs()));
+    }
+    Count(r);
+    return memo_.emplace(f.id(), std::move(r)).first->second;
+  }
+  std::map<std::pair<int, int>, int> pairs;
+
+ private:
+  std::vector<int> OfInt(const IntExpr& e) {
+    if (e.kind() == IntExpr::Kind::kVar) return w_.of_var[static_cast<std::size_t>(e.var())];
+    if (e.kind() == IntExpr::Kind::kAdd) return Merge(OfInt(e.lhs()), OfInt(e.rhs()));
+    return {};
+  }
+  static std::vector<int> Merge(const std::vector<int>& a, const std::vector<int>& b) {
+    std::vector<int> r;
+    std::set_union(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(r));
+    return r;
+  }
+  void Count(const std::vector<int>& ws) {
+    int multi[2];
+    int n = 0;
+    for (int x : ws) {
+      if (w_.bits[static_cast<std::size_t>(x)].size() < 2) continue;
+      if (n == 2) return;
+      multi[n++] = x;
+    }
+    if (n == 2 && w_.bits[static_cast<std::size_t>(multi[0])].size() ==
+                      w_.bits[static_cast<std::size_t>(multi[1])].size()) {
+      ++pairs[{multi[0], multi[1]}];
+    }
+  }
+  const Words& w_;
+  std::unordered_map<const void*, std::vector<int>> memo_;
+};
+}  // namespace
+
+std::vector<int> WordInterleavedOrder(const Specification& spec, const std::vector<int>& first_bit,
+                                      int iterations) {
+  const Words w = FindWords(spec, first_bit);
+  const int nw = static_cast<int>(w.bits.size());
+  PairCounter counter(w);
+  for (int s = 0; s < kNumSections; ++s) {
+    for (const Property& p : spec.section(static_cast<Section>(s))) counter.Of(p.formula);
+  }
+  // greedy matching, most shared subformulas first
+  std::vector<std::pair<int, std::pair<int, int>>> ranked;
+  for (const auto& [pr, c] : counter.pairs) ranked.push_back({-c, pr});
+  std::sort(ranked.begin(), ranked.end());
+  std::vector<int> bundle_of(static_cast<std::size_t>(nw), -1);
+  std::vector<std::vector<int>> bundles;  // words
+  for (const auto& [c, pr] : ranked) {
+    const auto a = static_cast<std::size_t>(pr.first), b = static_cast<std::size_t>(pr.second);
+    if (bundle_of[a] >= 0 || bundle_of[b] >= 0) continue;
+    bundle_of[a] = bundle_of[b] = static_cast<int>(bundles.size());
+    bundles.push_back({pr.first, pr.second});
+  }
+  for (int x = 0; x < nw; ++x) {
+    if (bundle_of[static_cast<std::size_t>(x)] >= 0) continue;
+    bundle_of[static_cast<std::size_t>(x)] = static_cast<int>(bundles.size());
+    bundles.push_back({x});
+  }
+  // FORCE over bundles, hyperedges = the top-level conjuncts of every formula
+  std::vector<std::vector<int>> edges;
+  std::vector<const Formula*> stack;
+  for (int s = 0; s < kNumSections; ++s) {
+    for (const Property& p : spec.section(static_cast<Section>(s))) {
+      stack.assign(1, &p.formula);
+      while (!stack.empty()) {
+        const Formula* f = stack.back();
+        stack.pop_back();
+        if (f->kind() == Formula::Kind::kAnd) {
+          stack.push_back(&f->lhs());
+          stack.push_back(&f->rhs());
+          continue;
+        }
+        std::set<int> bs;
+        for (int x : counter.Of(*f)) bs.insert(bundle_of[static_cast<std::size_t>(x)]);
+        if (bs.size() >= 2) edges.emplace_back(bs.begin(), bs.end());
+      }
+    }
+  }
+  std::vector<int> order;
+  for (int b : Force(static_cast<int>(bundles.size()), edges, iterations)) {
+    const auto& ws = bundles[static_cast<std::size_t>(b)];
+    std::size_t width = 0;
+    for (int x : ws) width = std::max(width, w.bits[static_cast<std::size_t>(x)].size());
+    for (std::size_t i = 0; i < width; ++i) {
+      for (int x : ws) {
+        const auto& bits = w.bits[static_cast<std::size_t>(x)];
+        if (i < bits.size()) order.push_back(bits[i]);
+      }
+    }
+  }
+  return order;
+}
+
 // --- encoding
 // ---------------------------------------------------------------------------------------
 
@@ -148,7 +329,8 @@ int CountBits(const Specification& spec) {
 }
 }  // namespace
 
-SymbolicGame::SymbolicGame(const Specification& spec, bool reordering, bool static_order)
+SymbolicGame::SymbolicGame(const Specification& spec, bool reordering, bool static_order,
+                           bool interleave_words)
     // small games do not need BuDDy's large table (initialising 4M nodes costs ~0.1 s); large ones
     // do, or garbage collections (which flush the operation cache) dominate
     : mgr_(std::make_unique<BddManager>(2 * CountBits(spec),
@@ -171,7 +353,16 @@ SymbolicGame::SymbolicGame(const Specification& spec, bool reordering, bool stat
     first_bit_.push_back(k);
     k += v.NumBits();
   }
-  if (static_order && num_bits() > 1) {
+  if (static_order && interleave_words && num_bits() > 1) {
+    // levels follow the FORCE order of the bundles of words; each current variable directly above
+    // its next copy
+    std::vector<int> levels;
+    for (int b : WordInterleavedOrder(spec, first_bit_)) {
+      levels.push_back(Cur(b));
+      levels.push_back(Next(b));
+    }
+    bdd_setvarorder(levels.data());
+  } else if (static_order && num_bits() > 1) {
     // levels follow the FORCE order of the variables; a variable's bits stay together, least
     // significant first, each current variable directly above its next copy
     std::vector<int> levels;

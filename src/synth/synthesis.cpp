@@ -596,7 +596,8 @@ class EnvSolver {
 SynthesisResult Synthesize(const Specification& spec, const SynthesisOptions& options) {
   const auto t0 = Clock::now();
   SynthesisResult result;
-  SymbolicGame sg(spec, options.dynamic_reordering, options.static_variable_order);
+  SymbolicGame sg(spec, options.dynamic_reordering, options.static_variable_order,
+                  options.interleave_words);
   const Encoded enc = EncodeAll(sg);
   const Game game = MakeGame(sg, enc, options.cluster_nodes);
   result.stats.bdd_vars = 2 * sg.num_bits();
@@ -689,7 +690,8 @@ Explanation Explain(const Specification& spec, const SynthesisOptions& options,
                     double budget_seconds) {
   const auto t0 = Clock::now();
   Explanation ex;
-  SymbolicGame sg(spec, options.dynamic_reordering, options.static_variable_order);
+  SymbolicGame sg(spec, options.dynamic_reordering, options.static_variable_order,
+                  options.interleave_words);
   const Encoded enc = EncodeAll(sg);
   std::vector<bool> keep[kNumSections];
   const Section sys_sections[] = {Section::kSysLiveness, Section::kSysTrans, Section::kSysInit};

@@ -48,6 +48,9 @@ struct SynthesisOptions {
   /** Order the BDD variables by the FORCE heuristic (variables of one formula close together)
    * instead of declaration order. */
   bool static_variable_order = true;
+  /** With the static order: interleave the bits of related integers of equal width and order
+   * those pairs by FORCE (docs/synth.md), instead of keeping each variable's bits together. */
+  bool interleave_words = true;
   /** Transition relations are kept as clusters of conjuncts of at most this many BDD nodes, with
    * early quantification of next values (docs/synth.md); a huge value builds them whole, ≤ 0
    * keeps every conjunct alone. */
