@@ -14,11 +14,14 @@ world:
       size: [0.5, 0.45, 0.72]
       yaw_deg: 180
       drawers:
-        - {bottom: 0.04, height: 0.14, contents: 0.12}
+        # the lowest drawer runs on the floor (no gap under it: through a gap the robot's camera
+        # would see the floor under the open drawer and its map would lose the drawer's top)
+        - {bottom: 0.0, height: 0.16, contents: 0.16}
         - {bottom: 0.20, height: 0.14, contents: 0.05}
         - {bottom: 0.36, height: 0.14}
         - {bottom: 0.52, height: 0.16}
     - {type: label, name: drawer_label, color: pink, center: [1.73, 0.0, 0.43], size: [0.10, 0.06], facing_deg: 180}
+    # the ramp, assembled (as in the paper): a wedge, and a wedge on a block
     - {type: wedge, name: ramp_low, center: [0.9, -0.8], yaw_deg: 0, tag: 11}
     - {type: block, name: ramp_block, center: [0.98, -0.8], tag: 12}
     - {type: wedge, name: ramp_high, center: [0.98, -0.8], yaw_deg: 0, tag: 13}

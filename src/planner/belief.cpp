@@ -199,7 +199,36 @@ void Belief::Observe(SensorInterface& sensors, const PoseEstimate& estimate) {
     s.pose = Pose2(mean, s.sightings == 0 ? yaw : s.pose.yaw() + w * dyaw);
     s.z_top_m = t.z();
     s.seen_s = front.stamp_s;
+    s.inferred = false;
     ++s.sightings;
+  }
+  InferHiddenBlocks(estimate.z_m);
+}
+
+void Belief::InferHiddenBlocks(double ground_z) {
+  // a wedge's tag sits mid-incline, 4 cm above its base: a tag a block's height (8 cm) higher
+  // says the wedge rests on a block, whose top face (and tag) the wedge covers
+  for (const auto& [wtag, w] : pieces_) {
+    if (w.kind != PieceKind::kWedge || w.carried || w.sightings == 0) continue;
+    if (w.z_top_m - ground_z < 0.10 || w.z_top_m - ground_z > 0.14) continue;
+    bool covered = false;
+    for (const auto& [tag, p] : pieces_)
+      covered |= p.kind == PieceKind::kBlock &&
+                 (p.pose.translation() - w.pose.translation()).norm() < 0.05;
+    if (covered) continue;
+    for (const auto& [tag, kind] : known_tags_) {
+      if (kind != PieceKind::kBlock || pieces_.count(tag)) continue;
+      SeenPiece b;
+      b.tag_id = tag;
+      b.kind = PieceKind::kBlock;
+      b.pose = w.pose;
+      b.z_top_m = w.z_top_m - 0.04;
+      b.seen_s = w.seen_s;
+      b.sightings = 1;
+      b.inferred = true;
+      pieces_[tag] = b;
+      break;
+    }
   }
 }
 

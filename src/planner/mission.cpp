@@ -159,7 +159,9 @@ constexpr double kStance_m = 0.30;  // the arm works on targets this far ahead (
 // "visit ZONE" is done when the robot's centre is inside the zone's perceived extent shrunk by this
 // on every side (at most a quarter of the extent's smaller side, so a small zone has an inside)
 constexpr double kInZoneMargin_m = 0.03;
-constexpr double kZoneViewpoint_m = 0.8;  // re-estimate a far zone from this far (min range 0.6 m)
+constexpr double kZoneViewpoint_m = 0.8;
+// the arm opens a drawer whose front is 2.5-17 cm ahead of the robot's pose (sensor module front)
+constexpr double kDrawerReach_m = 0.11;  // re-estimate a far zone from this far (min range 0.6 m)
 constexpr double kPlaceTol_m = 0.03;   // a placed piece farther than this from its target is redone
 constexpr double kPlaceTolRad = 0.21;  // 12 degrees
 constexpr double kJoinTol_m = 0.020;  // a piece of a structure must abut its neighbour this closely
@@ -325,13 +327,18 @@ class Executor {
   // --- perception ------------------------------------------------------------------------------
   void Observe() { belief_.Observe(sensors_, robot_.EstimatedPose()); }
 
+  /** Turns a full circle in @p steps, observing at each. Successive look-arounds turn in
+   * alternate directions: a turn's scale error (a per-run odometry error) then cancels instead of
+   * adding up over many circles where no tag corrects the heading. */
   void LookAround(int steps) {
     const double yaw0 = robot_.EstimatedPose().pose.yaw();
+    const double sense = look_sense_;
+    look_sense_ = -look_sense_;
     Ensure("drive", "flat", "look around");
     for (int k = 0; k < steps; ++k) {
       Observe();
       const BehaviourStatus st =
-          Execute(TurnInPlace{yaw0 + 2 * kPi * (k + 1) / steps}, "turn", "look around");
+          Execute(TurnInPlace{yaw0 + sense * 2 * kPi * (k + 1) / steps}, "turn", "look around");
       if (!st.succeeded() && !Recover("retry_turn", st.message)) {
         End(Outcome::kFailed, "could not turn to look around: " + st.message,
             CategoryOfFailure(st.failure));
@@ -353,7 +360,8 @@ class Executor {
     std::vector<std::uint8_t> blocked = felt_;
     // seen pieces are obstacles
     for (const auto& [tag, p] : belief_.pieces()) {
-      if (p.carried || tag == ignore_tag) continue;
+      // a placed structure is terrain now: the map has its heights (level checks block it)
+      if (p.carried || p.used || tag == ignore_tag) continue;
       const map::Index c = m.UncheckedIndexAt(p.pose.translation());
       const int r = static_cast<int>(std::ceil(0.06 / m.resolution()));
       for (int dy = -r; dy <= r; ++dy) {
@@ -549,6 +557,36 @@ class Executor {
                          h, size),
              "detected");
         size = h;
+        // the best match may meet the edge obliquely: turn the axis to where the edge is nearest
+        // (across it), and put the feature's origin on the edge
+        const double top = s.regions.regions[s.goal_region].height_m;
+        double best_d = std::numeric_limits<double>::infinity();
+        Pose2 across = pose;
+        for (int k = -9; k <= 9; ++k) {
+          const double yaw = pose.yaw() + k * 5.0 * kPi / 180.0;
+          const Position2 back = pose * Position2(-0.20, 0.0);
+          const Pose2 ray(back, yaw);
+          for (double x = 0; x < 0.45; x += s.map.resolution() / 2) {
+            const auto i = s.map.IndexAt(ray * Position2(x, 0.0));
+            if (!i) break;
+            const float z = s.map.at(*i);
+            if (std::isfinite(z) && z > top - 0.03) {
+              if (x < best_d - 1e-9) {
+                best_d = x;
+                // the first high cell's near side, not its centre: half a cell further in
+                across = Pose2(ray * Position2(x + s.map.resolution() / 2, 0.0), yaw);
+              }
+              break;
+            }
+          }
+        }
+        if (std::isfinite(best_d)) {
+          Emit("perception",
+               fmt::format("{} edge at {} (best match {})", f.template_name, across.ToString(),
+                           pose.ToString()),
+               "detected");
+          pose = across;
+        }
       }
       // can the robot do it unaided (library, paper §III-C)? then no structure is needed here
       const library::Environment here =
@@ -872,6 +910,27 @@ class Executor {
     return err <= tol_m && yerr <= tol_rad;
   }
 
+  /** The site frame in which the seen pieces @p tags already stand as the design's pieces (within
+   * 3 cm and 15 degrees, a block's yaw modulo 90), or nullopt. */
+  std::optional<Pose2> AssembledSite(const Design& d, const std::vector<int>& tags) const {
+    if (d.pieces.size() < 2) return std::nullopt;
+    const auto ref = belief_.pieces().find(tags[0]);
+    if (ref == belief_.pieces().end()) return std::nullopt;
+    const Pose2 site = ref->second.pose * d.pieces[0].pose.Inverse();
+    for (std::size_t k = 1; k < d.pieces.size(); ++k) {
+      const auto it = belief_.pieces().find(tags[k]);
+      if (it == belief_.pieces().end()) return std::nullopt;
+      const Pose2 want = site * d.pieces[k].pose;
+      const double dyaw = d.pieces[k].kind == PieceKind::kBlock
+                              ? std::remainder(it->second.pose.yaw() - want.yaw(), kPi / 2)
+                              : AngleDifference(it->second.pose.yaw(), want.yaw());
+      if ((it->second.pose.translation() - want.translation()).norm() > 0.03 ||
+          std::abs(dyaw) > 0.26)
+        return std::nullopt;
+    }
+    return site;
+  }
+
   /** Where to assemble: 0.4 m behind the feature if there is room; else the nearest spot behind
    * it (along and across its axis) where every piece and every stance lies on ground the robot
    * knows (fewest unknown cells, nothing blocked). */
@@ -940,16 +999,23 @@ class Executor {
     EmitEvent(decision);
     result_.structures.push_back(built);
     const std::size_t si = result_.structures.size() - 1;
-    Emit("structure", fmt::format("assembly of {} started", d.name), d.name, "assembly_started");
+    // the pieces may already stand assembled as the design (paper §V-A: the ramp was fetched
+    // assembled): then only carry and place it
+    const std::optional<Pose2> assembled = AssembledSite(d, plan.tags);
+    if (!assembled)
+      Emit("structure", fmt::format("assembly of {} started", d.name), d.name, "assembly_started");
 
     double x_min = 1e9;
     for (const Design::Piece& p : d.pieces) x_min = std::min(x_min, p.pose.x());
     // the assembly site: 0.4 m behind the feature (the authors' mission code drove to a point
     // 0.4 m behind it), on the robot's side
-    const Pose2 site = ChooseSite(d, plan.pose, x_min);
+    const Pose2 site = assembled ? *assembled : ChooseSite(d, plan.pose, x_min);
     const bool single = d.pieces.size() == 1;
     std::map<int, Pose2> as_built;  // tag -> pose in the site frame
-    if (!single) {
+    if (assembled) {
+      Emit("structure", fmt::format("{} found already assembled at {}", d.name, site.ToString()),
+           d.name, "assembled");
+    } else if (!single) {
       // pieces go down farthest first, so the robot never reaches over what it placed
       std::vector<std::size_t> order(d.pieces.size());
       for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
@@ -1103,14 +1169,216 @@ class Executor {
         Visit(g);
         break;
       case ActionBinding::Kind::kOpenDrawer:
+        OpenDrawerSkill(action, req, b.object);
+        break;
       case ActionBinding::Kind::kClimbOnto:
+        ClimbOnto(action, req, b.object);
+        break;
       case ActionBinding::Kind::kInspect:
-        End(Outcome::kCannotComplete,
-            fmt::format("no behaviour for action {}: the skill '{}' ({}) is not implemented by "
-                        "this executor yet",
-                        action, ActionBindingName(b.kind), b.object.text));
+        Inspect(action, req, b.object);
+        break;
     }
     done_.insert(action);
+  }
+
+  // --- drawers (paper §V-A) -------------------------------------------------------------------
+  /** The drawers' label: where the drawers are (the only landmark the task names). */
+  SeenLabel DrawerLabel(const std::string& action) {
+    const auto l = belief_.Label("pink");
+    if (!l)
+      End(Outcome::kFailed, fmt::format("{}: the drawers' label is not known", action),
+          "perception");
+    return *l;
+  }
+
+  /** Unit vector from the robot to the label, horizontal (the robot faces the drawers' front). */
+  Position2 TowardLabel(const SeenLabel& l) const {
+    const Position2 d = l.position.head<2>() - robot_.EstimatedPose().pose.translation();
+    return d.norm() > 1e-6 ? Position2(d.normalized()) : Position2(1, 0);
+  }
+
+  /** Drives (on the floor: by the path planner to 0.45 m, then straight in) or only turns and
+   * edges forward (on a drawer's contents) so that the drawer front under the label is
+   * kDrawerReach_m ahead of the robot, facing it. */
+  void ApproachDrawerFront(const std::string& action) {
+    const SeenLabel l = DrawerLabel(action);
+    const Position2 face = l.position.head<2>();
+    Position2 dir = TowardLabel(l);
+    const bool on_floor = robot_.EstimatedPose().z_m < 0.05;
+    if (on_floor && (face - robot_.EstimatedPose().pose.translation()).norm() > 0.5) {
+      const Position2 near = face - 0.45 * dir;
+      if (DriveTo(near, 0.04, std::atan2(dir.y(), dir.x()), action) != Reach::kArrived) {
+        End(Outcome::kFailed, fmt::format("{}: could not reach the drawers' front", action),
+            "navigation");
+      }
+      dir = TowardLabel(l);
+    }
+    // the drawers' normal, as first faced from the floor: near the front (on a drawer's contents)
+    // the direction to the label is no longer square to it
+    if (on_floor && !drawer_normal_) drawer_normal_ = dir;
+    if (drawer_normal_) dir = *drawer_normal_;
+    const double yaw = std::atan2(dir.y(), dir.x());
+    Ensure("drive", "flat", action);
+    if (std::abs(AngleDifference(yaw, robot_.EstimatedPose().pose.yaw())) > 0.03) {
+      const BehaviourStatus st = Execute(TurnInPlace{yaw}, "turn", action);
+      if (!st.succeeded() && !Recover("retry_turn", st.message))
+        End(Outcome::kFailed, "turn failed: " + st.message, CategoryOfFailure(st.failure));
+    }
+    // the last centimetres straight in: the front is an obstacle on the robot's map
+    const Position2 stance = face - kDrawerReach_m * dir;
+    const Position2 here = robot_.EstimatedPose().pose.translation();
+    if ((stance - here).norm() > 0.02) {
+      DriveAlongPath cmd;
+      cmd.waypoints = {stance};
+      cmd.final_yaw_rad = yaw;
+      const BehaviourStatus st = Execute(cmd, "drive", action);
+      if (!st.succeeded() && st.failure != FailureReason::kBlockedByLedge &&
+          !Recover("replan", "drive to the drawer front failed: " + st.message)) {
+        End(Outcome::kFailed, "drive to the drawer front failed: " + st.message,
+            CategoryOfFailure(st.failure));
+      }
+    }
+  }
+
+  /** open_drawer: stand before the drawers' front, resolve the action (the Arm's openDrawer),
+   * pull the drawer open. The simulator, like the arm, opens the lowest closed drawer whose front
+   * is in its 2-18 cm band: drawer 1 from the floor, drawer 2 from drawer 1's contents. */
+  void OpenDrawerSkill(const std::string& action, const library::ActionRequirement& req,
+                       const BoundObject& drawer) {
+    ApproachDrawerFront(action);
+    const library::Behaviour& b = Ensure(req, req.environment, action);
+    const double pull = robot_.EstimatedPose().z_m < 0.05 ? 0.25 : 0.08;
+    for (int attempt = 0;; ++attempt) {
+      const BehaviourStatus st = Execute(planner::OpenDrawer{pull}, b.name, action);
+      if (st.succeeded()) break;
+      if (!Recover("retry_open_drawer", st.message) || attempt >= options_.max_retries)
+        End(Outcome::kFailed,
+            fmt::format("drawer {} could not be opened: {}", drawer.drawer, st.message),
+            st.failure == FailureReason::kNothingInReach ? "navigation"
+                                                         : CategoryOfFailure(st.failure));
+      ApproachDrawerFront(action);
+    }
+    opened_[drawer.drawer] = pull;
+    ForgetSwept(DrawerLabel(action), pull);
+    Emit("perception", fmt::format("drawer {} pulled open {:.2f} m", drawer.drawer, pull),
+         "detected");
+    Observe();
+  }
+
+  /** The drawer came out over the floor in front of it, where the robot stood (its footprint was
+   * marked known ground): forget what the map held there so the drawer is perceived afresh. */
+  void ForgetSwept(const SeenLabel& l, double pull) {
+    map::ElevationMap& m = belief_.mutable_map();
+    const Position2 dir = TowardLabel(l);
+    const Pose2 frame(l.position.head<2>(), std::atan2(dir.y(), dir.x()));
+    for (double ax = -(pull + 0.08); ax <= 0.02; ax += m.resolution() / 2) {
+      for (double ay = -0.30; ay <= 0.30; ay += m.resolution() / 2) {
+        const auto i = m.IndexAt(frame * Position2(ax, ay));
+        if (!i) continue;
+        m.at(*i) = std::numeric_limits<float>::quiet_NaN();
+        felt_[m.LinearIndex(i->x(), i->y())] = 0;
+      }
+    }
+  }
+
+  /** climb_onto drawer N: the top of its contents, before the drawers' front by half the pull,
+   * is the goal. An action no configuration can do there (library: climb in a ledge of the
+   * measured height) is augmented with a ramp: characterize, choose, build, climb (paper §V-A).
+   */
+  void ClimbOnto(const std::string& action, const library::ActionRequirement& req,
+                 const BoundObject& drawer) {
+    const SeenLabel l = DrawerLabel(action);
+    const auto it = opened_.find(drawer.drawer);
+    if (it == opened_.end())
+      End(Outcome::kCannotComplete,
+          fmt::format("{}: drawer {} was never opened, so there is nothing to climb onto", action,
+                      drawer.drawer));
+    const Position2 dir = TowardLabel(l);
+    const Position2 goal = l.position.head<2>() - (it->second / 2 + 0.02) * dir;
+    // the open drawer is nearer than the camera's 0.6 m minimum range: back off to see it
+    const Position2 view = l.position.head<2>() - 1.0 * dir;
+    if (DriveTo(view, 0.06, std::atan2(dir.y(), dir.x()), action) == Reach::kArrived) {
+      Observe();
+      Observe();
+    }
+    for (int round = 0; round < 3; ++round) {
+      LookAround(8);
+      const int snap =
+          Characterize(fmt::format("t = {:.0f} s: drawer {} is open; can the robot climb onto it?",
+                                   robot_.Now(), drawer.drawer),
+                       goal);
+      const CharacterizationSnapshot& s = result_.characterizations[snap];
+      // what the drawer holds: the top of its inside above the robot's ground
+      double rise = 0;
+      if (s.goal_region >= 0 && s.robot_region >= 0)
+        rise =
+            s.regions.regions[s.goal_region].height_m - s.regions.regions[s.robot_region].height_m;
+      if (s.goal_region < 0 || s.goal_region == s.robot_region || rise < 0.08) {
+        End(Outcome::kCannotComplete,
+            fmt::format("no ledge feature: drawer {} holds nothing to climb onto (its inside is "
+                        "{:.2f} m above the floor; {})",
+                        drawer.drawer, rise,
+                        s.goal_region < 0 ? "no region there on the map"
+                                          : "no ledge between the floor and it"));
+      }
+      // can a configuration climb it unaided?
+      const library::ActionRequirement here =
+          library::DesignLibrary::InEnvironment(req, Env("ledge", "height_m", rise));
+      if (setup_.library.Resolve(configuration_, here).kind != library::Resolution::Kind::kNone)
+        End(Outcome::kCannotComplete,
+            fmt::format("{}: climbing a {:.2f} m ledge unaided (ClimbLedge) is not implemented",
+                        action, rise));
+      Emit("note", fmt::format("no configuration climbs drawer {} ({}): augment", drawer.drawer,
+                               here.environment.ToString()));
+      if (Available(PieceKind::kWedge) + Available(PieceKind::kBlock) == 0) FindMaterial();
+      std::string why;
+      std::optional<Plan> plan = Choose(snap, goal, &why);
+      if (plan) {
+        result_.characterizations[snap].chosen_feature = plan->feature;
+        Build(*plan, snap, goal);
+        return;
+      }
+      Emit("note", "no augmentation possible yet: " + why);
+      if (round == 2) End(Outcome::kCannotComplete, fmt::format("{}: {}", action, why));
+    }
+  }
+
+  /** Explores (half-metre moves, looking around after each) until some of the robot's own
+   * augmentation modules are seen; bounded by MissionOptions::max_explorations. */
+  void FindMaterial() {
+    const Position2 from = robot_.EstimatedPose().pose.translation();
+    for (int k = 0; k < options_.max_explorations; ++k) {
+      if (Available(PieceKind::kWedge) + Available(PieceKind::kBlock) > 0) return;
+      const double a = robot_.EstimatedPose().pose.yaw() + kPi / 2 + k * 2.1;
+      const Position2 target = from + 0.5 * Position2(std::cos(a), std::sin(a));
+      Emit("note",
+           fmt::format("looking for augmentation modules towards {:.2f}, {:.2f}", target.x(),
+                       target.y()),
+           "explore");
+      DriveTo(target, 0.1, std::nullopt, "explore");
+      LookAround(8);
+    }
+  }
+
+  /** inspect drawer N: resolve the action (a configuration with inspect in a drawer
+   * environment), face the drawers, look with the front camera. */
+  void Inspect(const std::string& action, const library::ActionRequirement& req,
+               const BoundObject& drawer) {
+    if (inspected_) return;
+    const library::Behaviour& b = Ensure(req, req.environment, action);
+    const SeenLabel l = DrawerLabel(action);
+    const Position2 dir = TowardLabel(l);
+    const BehaviourStatus st = Execute(TurnInPlace{std::atan2(dir.y(), dir.x())}, "turn", action);
+    if (!st.succeeded() && !Recover("retry_turn", st.message))
+      End(Outcome::kFailed, "turn failed: " + st.message, CategoryOfFailure(st.failure));
+    const std::size_t before = belief_.KnownCells();
+    Observe();
+    Observe();
+    inspected_ = true;
+    Emit("perception",
+         fmt::format("inspected drawer {} with {} ({}): {} map cells known ({} new)", drawer.drawer,
+                     b.name, b.configuration, belief_.KnownCells(), belief_.KnownCells() - before),
+         "detected");
   }
 
   void Find(const TaskGoal& g) {
@@ -1182,6 +1450,39 @@ class Executor {
       }
       const double tol = l->extent ? std::max(0.02, ZoneMargin(*l)) : 0.05;
       r = DriveTo(centre, tol, std::nullopt, g.action);
+      if (r == Reach::kNoPath) {
+        const map::ElevationMap m = WorkingMap();
+        const NavGrid grid = Grid(m);
+        auto cls = [&](const Position2& p) {
+          const auto i = m.IndexAt(p);
+          if (!i) return "outside the map";
+          const NavCell c = grid.At(i->x(), i->y());
+          return c == NavCell::kFree ? "free" : c == NavCell::kUnknown ? "unknown" : "blocked";
+        };
+        Emit("note",
+             fmt::format("no path from {:.2f}, {:.2f} ({}) to the zone's centre {:.2f}, "
+                         "{:.2f} ({})",
+                         here.x(), here.y(), cls(here), centre.x(), centre.y(), cls(centre)));
+        // the centre's cell may be blocked on the map (a noisy height seen from afar): any
+        // reachable point inside the zone (its extent less the margin) does, nearest the centre
+        if (l->extent) {
+          const double mg = ZoneMargin(*l) + 0.01;
+          std::optional<Position2> best;
+          for (double x = l->extent->min.x() + mg; x <= l->extent->max.x() - mg; x += 0.02) {
+            for (double y = l->extent->min.y() + mg; y <= l->extent->max.y() - mg; y += 0.02) {
+              const Position2 q(x, y);
+              const auto i = m.IndexAt(q);
+              if (!i || grid.At(i->x(), i->y()) == NavCell::kBlocked) continue;
+              if (!best || (q - centre).norm() < (*best - centre).norm()) best = q;
+            }
+          }
+          if (best) {
+            Emit("note", fmt::format("driving to {:.2f}, {:.2f} inside the zone instead", best->x(),
+                                     best->y()));
+            r = DriveTo(*best, 0.02, std::nullopt, g.action);
+          }
+        }
+      }
       if (r != Reach::kArrived) return r;
     }
     const auto l = belief_.Label(g.color);
@@ -1235,9 +1536,13 @@ class Executor {
   std::string configuration_;
   int modules_ = 3;
   std::set<std::string> done_;
-  std::deque<Design> designs_;  ///< the structures considered (Plan::design points here)
-  bool viewed_ = false;         ///< the zone was re-estimated from its viewpoint
-  Pose2 place_bias_;            ///< the arm's placement error in the target's frame, as observed
+  std::deque<Design> designs_;    ///< the structures considered (Plan::design points here)
+  bool viewed_ = false;           ///< the zone was re-estimated from its viewpoint
+  std::map<int, double> opened_;  ///< drawer (from the floor) -> how far it was pulled, m
+  bool inspected_ = false;
+  std::optional<Position2> drawer_normal_;  ///< unit, from the robot into the drawers' front
+  double look_sense_ = 1.0;                 ///< direction of the next look-around (alternates)
+  Pose2 place_bias_;  ///< the arm's placement error in the target's frame, as observed
   Pose2 last_command_;
   int bias_samples_ = 0;
 };

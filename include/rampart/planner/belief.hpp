@@ -40,6 +40,9 @@ struct SeenPiece {
   int sightings = 0;     ///< detections fused
   bool carried = false;  ///< the robot holds it
   bool used = false;     ///< part of a placed structure
+  /** Not seen: a block of the robot's whose tag no frame has shown, inferred under a wedge that
+   * rests a block's height above the ground (its top face, and tag, covered by the wedge). */
+  bool inferred = false;
 };
 
 /** An axis-aligned box on the ground plane of the world (estimate) frame, metres. */
@@ -113,6 +116,9 @@ class Belief {
   /** The label of @p color seen at least min_label_sightings times, if any. */
   std::optional<SeenLabel> Label(const std::string& color) const;
   int frames() const { return frames_; }
+  /** Adds, for each seen wedge resting a block's height above @p ground_z with no seen block
+   * under it, one of the robot's blocks no frame has shown (SeenPiece::inferred). */
+  void InferHiddenBlocks(double ground_z);
   /** Map cells known now (for "the map changed"). */
   std::size_t KnownCells() const;
 
