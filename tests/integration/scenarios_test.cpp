@@ -115,6 +115,73 @@ TEST(Experiment2, BuildsTheBridgeFromTheThreePiecesCrossesAndReachesTheGoal) {
   ExpectEndsInsideTheGoalZone(dut.log);
 }
 
+std::vector<std::string> Reconfigurations(const nlohmann::json& log) {
+  std::vector<std::string> out;
+  for (const auto& e : Events(log, "reconfiguration"))
+    if (e["status"] == "completed")
+      out.push_back(std::string(e["from"]) + "->" + std::string(e["to"]));
+  return out;
+}
+
+std::string TemplateOf(const nlohmann::json& log, const std::string& feature) {
+  for (const auto& c : log["characterizations"])
+    for (const auto& f : c["features"])
+      if (f["id"] == feature) return f["template"];
+  return "";
+}
+
+TEST(Experiment1, OpensTheDrawerFindsTheLedgeCarriesTheRampClimbsAndOpensTheSecondDrawer) {
+  const ScenarioRun dut = RunScenario("data/scenarios/experiment1.yaml");
+  ASSERT_EQ(dut.cli.exit_code, 0) << dut.cli.out << dut.cli.err;
+  EXPECT_EQ(dut.log["verdict"]["outcome"], "completed");
+  // the decision: a ramp for the 16 cm ledge the open drawer's contents make, from the three
+  // pieces of the assembled ramp (its block inferred under the upper wedge)
+  const auto decisions = Events(dut.log, "structure_decision");
+  ASSERT_EQ(decisions.size(), 1u);
+  EXPECT_EQ(TemplateOf(dut.log, decisions[0]["feature"]).rfind("ledge", 0), 0u)
+      << decisions[0]["feature"];
+  ASSERT_EQ(dut.log["structures"].size(), 1u);
+  const auto& s = dut.log["structures"][0];
+  EXPECT_EQ(s["kind"], "ramp");
+  EXPECT_EQ(s["library_entry"], "ramp-160");
+  std::vector<std::string> pieces = s["pieces"];
+  std::sort(pieces.begin(), pieces.end());
+  EXPECT_EQ(pieces, (std::vector<std::string>{"ramp_block", "ramp_high", "ramp_low"}));
+  // fetched assembled: no assembly, then placed and climbed
+  std::vector<std::string> phases;
+  for (const auto& e : Events(dut.log, "structure")) phases.push_back(e["phase"]);
+  EXPECT_EQ(phases, (std::vector<std::string>{"assembled", "placed", "climbed"}));
+  // Arm to open the drawers, carry and climb (the library's Arm climbs ramps); Car to inspect
+  EXPECT_EQ(Reconfigurations(dut.log), (std::vector<std::string>{"Car->Arm", "Arm->Car"}));
+  // the actions of the task controller, in order
+  std::vector<std::string> actions;
+  for (const auto& e : Events(dut.log, "action"))
+    if (e["status"] == "completed") actions.push_back(e["action"]);
+  EXPECT_EQ(actions, (std::vector<std::string>{"explore", "open_drawer", "climb_drawer",
+                                               "open_second_drawer", "inspect"}));
+  // the robot truly ends up on the drawer's contents, 16 cm up
+  EXPECT_NEAR(double(dut.log["timeline"].back()["pose"][2]), 0.16, 0.01);
+  EXPECT_TRUE(SchemaValid(dut.dir / "mission.json"));
+}
+
+TEST(Experiment1Empty, AnEmptyDrawerMakesNoLedgeSoTheTaskCannotBeCompleted) {
+  const ScenarioRun dut = RunScenario("data/scenarios/experiment1-empty.yaml");
+  ASSERT_EQ(dut.cli.exit_code, 3) << dut.cli.out << dut.cli.err;
+  EXPECT_EQ(dut.log["verdict"]["outcome"], "cannot_complete");
+  const std::string reason = dut.log["verdict"]["reason"];
+  EXPECT_NE(reason.find("no ledge feature"), std::string::npos) << reason;
+  EXPECT_NE(reason.find("holds nothing to climb onto"), std::string::npos) << reason;
+  EXPECT_TRUE(Events(dut.log, "structure_decision").empty());
+  EXPECT_TRUE(dut.log["structures"].empty());
+  // it did open the drawer (as the Arm) before concluding
+  EXPECT_EQ(Reconfigurations(dut.log), (std::vector<std::string>{"Car->Arm"}));
+  bool opened = false;
+  for (const auto& e : Events(dut.log, "action"))
+    opened |= e["action"] == "open_drawer" && e["status"] == "completed";
+  EXPECT_TRUE(opened);
+  EXPECT_TRUE(SchemaValid(dut.dir / "mission.json"));
+}
+
 TEST(NoBuild, AGoalOnTheRobotsOwnTableIsReachedWithoutBuilding) {
   const ScenarioRun dut = RunScenario("data/scenarios/no-build.yaml");
   ASSERT_EQ(dut.cli.exit_code, 0) << dut.cli.out << dut.cli.err;
