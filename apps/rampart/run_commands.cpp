@@ -11,6 +11,7 @@
 #include <optional>
 #include <string>
 #include <thread>
+#include <tuple>
 #include <vector>
 
 #include "commands.hpp"
@@ -227,6 +228,9 @@ RunOutput RunScenario(const std::filesystem::path& scenario_path, std::optional<
   std::vector<std::string> controller_stack = {"task"};
   int controller_state = 0;
   double last_sample = -1;
+  // a reconfiguration under way (from, to, start time): the modules move from layout to layout
+  std::optional<std::tuple<std::string, std::string, double>> reconfiguring;
+  std::map<std::string, std::string> placed_in;  // piece -> structure, once placed or attached
   // a sample every 0.5 s of motion and after every event (a discrete change: docs/mission-log.md)
   auto sample = [&](double t, bool force = false) {
     if (!force && t - last_sample < 0.5 && last_sample >= 0) return;
@@ -237,6 +241,23 @@ RunOutput RunScenario(const std::filesystem::path& scenario_path, std::optional<
     const planner::PoseEstimate est = sim.EstimatedPose();
     s.believed_pose = viz::Pose3::FromPose2(est.pose, est.z_m);
     s.configuration = sim.State().configuration;
+    if (reconfiguring) {
+      const auto& [from, to, t0] = *reconfiguring;
+      const viz::LogConfiguration* a = viz::ConfigurationNamed(log, from);
+      const viz::LogConfiguration* b = viz::ConfigurationNamed(log, to);
+      if (a && b) {
+        s.configuration = from + "->" + to;
+        const double f = std::clamp((t - t0) / sim.timing().reconfigure_s, 0.0, 1.0);
+        const auto pa = viz::ModulePosesIn(*a, s.pose), pb = viz::ModulePosesIn(*b, s.pose);
+        for (std::size_t k = 0; k < pa.size() && k < pb.size(); ++k) {
+          viz::Pose3 q = pa[k].pose;
+          q.x_m += f * (pb[k].pose.x_m - q.x_m);
+          q.y_m += f * (pb[k].pose.y_m - q.y_m);
+          q.z_m += f * (pb[k].pose.z_m - q.z_m);
+          s.modules.push_back({pa[k].id, q});
+        }
+      }
+    }
     s.controllers.push_back({"task", controller_state});
     if (!current_action.empty()) s.action = current_action;
     if (!current_behaviour.empty()) s.behaviour = current_behaviour;
@@ -252,6 +273,10 @@ RunOutput RunScenario(const std::filesystem::path& scenario_path, std::optional<
                  st.pieces[i].yaw_rad};
       pa.state = st.pieces[i].carried ? viz::LogSample::PieceAt::State::kCarried
                                       : viz::LogSample::PieceAt::State::kFree;
+      if (const auto it = placed_in.find(pa.id); it != placed_in.end()) {
+        pa.structure = it->second;
+        if (!st.pieces[i].carried) pa.state = viz::LogSample::PieceAt::State::kPlaced;
+      }
       if (st.pieces[i].carried) s.carried.push_back(pa.id);
       s.pieces.push_back(pa);
     }
@@ -304,6 +329,11 @@ RunOutput RunScenario(const std::filesystem::path& scenario_path, std::optional<
     } else if (e.kind == "reconfiguration") {
       log.events.push_back(viz::MakeReconfigurationEvent(
           t, e.status == "started" ? e.detail : e.detail, e.name, status(e.status), e.summary));
+      if (e.status == "started") {
+        reconfiguring.emplace(e.detail, e.name, e.t_s);
+      } else {
+        reconfiguring.reset();
+      }
     } else if (e.kind == "perception") {
       log.events.push_back(
           viz::MakePerceptionEvent(t, e.name.empty() ? "detected" : e.name, e.summary));
@@ -321,8 +351,10 @@ RunOutput RunScenario(const std::filesystem::path& scenario_path, std::optional<
       if (e.status == "crossed" || e.status == "climbed") moment(e.status + " " + e.name);
       if (e.status == "assembled") moment("assembled " + e.name);
     } else if (e.kind == "piece") {
-      log.events.push_back(viz::MakePieceEvent(
-          t, e.tags.empty() ? e.name : piece_of_tag[e.tags.front()], e.status, e.summary));
+      const std::string piece = e.tags.empty() ? e.name : piece_of_tag[e.tags.front()];
+      log.events.push_back(viz::MakePieceEvent(t, piece, e.status, e.summary));
+      if ((e.status == "placed" || e.status == "attached") && structures_decided > 0)
+        placed_in[piece] = fmt::format("structure-{}", structures_decided - 1);
       if (e.status == "picked_up" && panels.size() < 3) moment("picking up");
     } else if (e.kind == "recovery") {
       log.events.push_back(viz::MakeRecoveryEvent(t, e.name, e.summary));

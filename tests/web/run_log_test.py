@@ -4,7 +4,8 @@
     run_log_test.py RAMPART_BIN SOURCE_DIR WORK_DIR
 
 Experiment II (seed 1): the log validates against docs/mission-log.schema.json; every timeline sample
-has the robot's modules in its configuration; a sample follows every controller_state event with that
+has the robot's modules in its configuration (moving between the two layouts during a reconfiguration);
+at the end the bridge's pieces are placed, in the structure; a sample follows every controller_state event with that
 state; the structure phases assembled, placed and crossed come in that order after the decision; the
 goal_zone object is there; the world confirms the verdict (verdict.world_check) and the last true pose
 is in the goal zone.
@@ -67,19 +68,43 @@ except jsonschema.ValidationError as e:
 
 configs = {c['name']: c for c in log['robot']['configurations']}
 module_ids = [m['id'] for m in log['robot']['modules']]
+
+
+def in_body(pose, body):
+    """A module's centre in the body frame (the log's body poses are level: yaw only)."""
+    dx, dy, dz = pose[0] - body[0], pose[1] - body[1], pose[2] - body[2]
+    c, s_ = math.cos(body[5]), math.sin(body[5])
+    return [c * dx + s_ * dy, -s_ * dx + c * dy, dz]
+
+
 bad = []
+moving = 0
 for i, s in enumerate(log['timeline']):
-    cfg = configs.get(s['configuration'].split('->')[0])
+    names = s['configuration'].split('->')
+    cfgs = [configs.get(n) for n in names]
     ids = [m['id'] for m in s['modules']]
-    if cfg is None or ids != [m['module'] for m in cfg['modules']] or sorted(ids) != sorted(module_ids):
+    if None in cfgs or ids != [m['module'] for m in cfgs[0]['modules']] or sorted(ids) != sorted(module_ids):
         bad.append(f'timeline[{i}] ({s["configuration"]}): modules {ids}')
         continue
-    # each module within its offset's reach of the body, level with it at most a module above
-    for m, placement in zip(s['modules'], cfg['modules']):
-        reach = math.dist(placement['offset'][:3], [0, 0, 0])
-        if abs(math.dist(m['pose'][:3], s['pose'][:3]) - reach) > 1e-4:
-            bad.append(f'timeline[{i}] {m["id"]} at {m["pose"][:3]} is not {reach:.3f} m from the body')
+    # each module at its offset in the body frame; during a reconfiguration A->B between its two offsets
+    for m, a, b in zip(s['modules'], cfgs[0]['modules'], cfgs[-1]['modules']):
+        p = in_body(m['pose'], s['pose'])
+        lo = [min(u, v) - 1e-4 for u, v in zip(a['offset'][:3], b['offset'][:3])]
+        hi = [max(u, v) + 1e-4 for u, v in zip(a['offset'][:3], b['offset'][:3])]
+        if not all(l <= x <= h for l, x, h in zip(lo, p, hi)):
+            bad.append(f'timeline[{i}] ({s["configuration"]}) {m["id"]} at {p} in the body frame, '
+                       f'not at its offset {a["offset"][:3]}' + (f' or towards {b["offset"][:3]}' if len(cfgs) > 1 else ''))
+    moving += len(cfgs) > 1
 check(not bad and len(log['timeline']) > 100, 'every sample has the modules of its configuration', '; '.join(bad[:3]))
+reconfigurations = [e for e in log['events'] if e['kind'] == 'reconfiguration' and e['status'] == 'started']
+check(not reconfigurations or moving >= 10,
+      'during a reconfiguration the samples show the modules moving between the two layouts',
+      f'{len(reconfigurations)} reconfigurations, {moving} samples "A->B"')
+structure = log['structures'][0] if log['structures'] else None
+end_pieces = {p['id']: p for p in log['timeline'][-1]['pieces']}
+check(structure is not None and all(end_pieces[q]['state'] == 'placed' and end_pieces[q].get('structure') == structure['id']
+                                    for q in structure['pieces']),
+      "at the end the structure's pieces are placed, in the structure", json.dumps(list(end_pieces.values()))[:300])
 
 events = log['events']
 states = [e for e in events if e['kind'] == 'controller_state']
