@@ -8,7 +8,8 @@ has the robot's modules in its configuration (moving between the two layouts dur
 at the end the bridge's pieces are placed, in the structure; a sample follows every controller_state event with that
 state; the structure phases assembled, placed and crossed come in that order after the decision; the
 goal_zone object is there; the world confirms the verdict (verdict.world_check) and the last true pose
-is in the goal zone.
+is in the goal zone. Experiment I's drawers (tests/web/data/open-drawer.yaml): the world confirms the
+drawer truly open.
 
 A mission the world contradicts (tests/web/data/drift-off-the-zone.yaml: wheel slip unseen by
 odometry): among seeds 1..3, every run the planner declared completed while the robot is truly outside
@@ -136,6 +137,16 @@ check(wc is not None and wc['claimed'] == 'completed' and wc['confirmed'] and
       [c['what'] for c in wc['checks']] == ['robot_in_zone'] and wc['checks'][0]['holds'],
       'the world confirms the completed verdict (robot_in_zone holds)', json.dumps(wc))
 check(bool(zones) and inside(last['pose'], zones[0]), 'the last true pose is in the goal zone', last['pose'])
+
+# --- the drawer check: Experiment I's world, find the drawers and open the lowest ----------------------
+p, log = run('tests/web/data/open-drawer.yaml', 1, work / 'open-drawer')
+wc = log['verdict'].get('world_check') if log else None
+check(p.returncode == 0 and wc is not None and wc['confirmed'] and
+      [(c['what'], c['holds']) for c in wc['checks']] == [('drawer_open', True)] and
+      re.match(r'drawer 1 is truly open 0\.2[0-9]+ m', wc['checks'][0]['detail']) is not None and
+      wc['unchecked'] == ['pink_drawer (seen pink label)'],
+      'the world confirms the drawer truly open (drawer_open holds; the label sighting is unchecked)',
+      json.dumps(wc) + p.stdout[-300:])
 
 # --- a "completed" the world contradicts ----------------------------------------------------------
 drift = 'tests/web/data/drift-off-the-zone.yaml'

@@ -1,0 +1,44 @@
+# data/scenarios/experiment1.yaml's world with a shorter task: find the drawers and open the lowest one
+# (tests/web/data/open-drawer.task), for the world check of `rampart run` (tests/web/run_log_test.py:
+# the drawer truly open). Units: metres, degrees.
+name: open-drawer
+seed: 2018
+task: open-drawer.task
+time_limit_s: 2400
+world:
+  floor_color: [150, 150, 160]
+  objects:
+    - type: desk
+      name: drawers
+      center: [2.0, 0.0]
+      size: [0.5, 0.45, 0.72]
+      yaw_deg: 180
+      drawers:
+        # the lowest drawer runs on the floor (no gap under it: through a gap the robot's camera
+        # would see the floor under the open drawer and its map would lose the drawer's top)
+        - {bottom: 0.0, height: 0.16, contents: 0.16}
+        - {bottom: 0.20, height: 0.14, contents: 0.05}
+        - {bottom: 0.36, height: 0.14}
+        - {bottom: 0.52, height: 0.16}
+    - {type: label, name: drawer_label, color: pink, center: [1.73, 0.0, 0.43], size: [0.10, 0.06], facing_deg: 180}
+    # the ramp, assembled (as in the paper): a wedge, and a wedge on a block
+    - {type: wedge, name: ramp_low, center: [0.9, -0.8], yaw_deg: 0, tag: 11}
+    - {type: block, name: ramp_block, center: [0.98, -0.8], tag: 12}
+    - {type: wedge, name: ramp_high, center: [0.98, -0.8], yaw_deg: 0, tag: 13}
+    - {type: wall, name: back_wall, center: [2.5, 0.0], size: [0.05, 4.0, 1.2]}
+    - {type: box, name: bin, center: [1.6, 1.0], size: [0.3, 0.3, 0.35], color: [60, 90, 140]}
+robot:
+  pose: [1.0, 0.0, 0]
+  configuration: Car
+  modules: 3
+materials: [ramp_low, ramp_block, ramp_high]
+sensors:
+  front: {width: 320, height: 240, mount_height: 0.30}
+faults: []
+bindings:
+  sensors:
+    pink_drawer: {seen: pink label}
+    drawer_open: {done: open_drawer}
+  actions:
+    explore: {explore: pink label}
+    open_drawer: {open_drawer: 1}
