@@ -16,13 +16,17 @@ target_include_directories(bench_characterize PRIVATE ${PROJECT_SOURCE_DIR}/test
 
 rampart_add_benchmark(sim SOURCES sim_bench.cpp DEPS rampart::sim rampart::perception)
 
+# tag poses: the detector's own estimate beside libapriltag's estimate_tag_pose (docs/PERFORMANCE.md)
+rampart_add_benchmark(perception SOURCES perception_bench.cpp
+  DEPS rampart::perception rampart::sim apriltag::apriltag)
+
 # GR(1) synthesis over the slugs suite, beside slugs' recorded times (docs/PERFORMANCE.md)
 rampart_add_benchmark(synth SOURCES synth_bench.cpp DEPS rampart::synth)
 
 # The planner's calibration / recovery benchmark (docs/RESULTS.md): whole missions in the simulator.
 rampart_add_benchmark(planner
   SOURCES planner_bench.cpp ${PROJECT_SOURCE_DIR}/apps/rampart/run_commands.cpp
-    ${PROJECT_SOURCE_DIR}/apps/rampart/world_check.cpp
+          ${PROJECT_SOURCE_DIR}/apps/rampart/world_check.cpp
   DEPS rampart::planner rampart::sim rampart::viz CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_include_directories(bench_planner PRIVATE ${PROJECT_SOURCE_DIR}/apps/rampart)
 target_include_directories(bench_sim PRIVATE ${PROJECT_SOURCE_DIR}/tests)

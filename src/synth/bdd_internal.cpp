@@ -3,7 +3,10 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cstdlib>
+#include <iterator>
+#include <map>
 #include <set>
 #include <unordered_set>
 
@@ -94,6 +97,10 @@ void CollectVars(const Formula& f, std::unordered_set<const void*>* seen, std::s
 }
 }  // namespace
 
+namespace {
+std::vector<int> Force(int n, const std::vector<std::vector<int>>& edges, int iterations);
+}  // namespace
+
 std::vector<int> ForceOrder(const Specification& spec, int iterations) {
   const int n = static_cast<int>(spec.variables().size());
   std::vector<std::vector<int>> edges;
@@ -105,6 +112,12 @@ std::vector<int> ForceOrder(const Specification& spec, int iterations) {
       if (vars.size() >= 2) edges.emplace_back(vars.begin(), vars.end());
     }
   }
+  return Force(n, edges, iterations);
+}
+
+namespace {
+// FORCE over n items and hyperedges: the permutation of items after the given rounds
+std::vector<int> Force(int n, const std::vector<std::vector<int>>& edges, int iterations) {
   std::vector<double> pos(static_cast<std::size_t>(n));
   std::vector<int> order(static_cast<std::size_t>(n));
   for (int v = 0; v < n; ++v) {
@@ -137,6 +150,174 @@ std::vector<int> ForceOrder(const Specification& spec, int iterations) {
   return order;
 }
 
+// The words of the specification (docs/synth.md): an integer variable's bits, least significant
+// first, or the Booleans `x@0.lo.hi`, `x@1`, … that slugs' compiler makes of an integer `x`.
+struct Words {
+  std::vector<std::vector<int>> bits;    // per word: encoding bits, least significant first
+  std::vector<std::vector<int>> of_var;  // per variable: its words (one, or none if 0 bits)
+};
+
+Words FindWords(const Specification& spec, const std::vector<int>& first_bit) {
+  Words w;
+  w.of_var.resize(spec.variables().size());
+  std::unordered_map<std::string, int> by_base;
+  std::vector<std::vector<std::pair<long, int>>> slugs_bits;  // per word: (index, bit)
+  for (std::size_t v = 0; v < spec.variables().size(); ++v) {
+    const Variable& var = spec.variables()[v];
+    const int nb = var.NumBits();
+    if (nb == 0) continue;
+    const std::size_t at = var.name.find('@');
+    if (var.kind == Variable::Kind::kBoolean && at != std::string::npos && at > 0 &&
+        at + 1 < var.name.size() && std::isdigit(static_cast<unsigned char>(var.name[at + 1]))) {
+      const std::string base =
+          var.name.substr(0, at) + (var.owner == Player::kEnvironment ? "/e" : "/s");
+      const long index = std::strtol(var.name.c_str() + at + 1, nullptr, 10);
+      auto [it, fresh] = by_base.emplace(base, static_cast<int>(slugs_bits.size()));
+      if (fresh) slugs_bits.emplace_back();
+      slugs_bits[static_cast<std::size_t>(it->second)].push_back({index, first_bit[v]});
+      w.of_var[v].push_back(-1 - it->second);  // resolved below
+      continue;
+    }
+    std::vector<int> bits;
+    for (int i = 0; i < nb; ++i) bits.push_back(first_bit[v] + i);
+    w.of_var[v].push_back(static_cast<int>(w.bits.size()));
+    w.bits.push_back(std::move(bits));
+  }
+  std::vector<int> slugs_word(slugs_bits.size());
+  for (std::size_t k = 0; k < slugs_bits.size(); ++k) {
+    std::sort(slugs_bits[k].begin(), slugs_bits[k].end());
+    std::vector<int> bits;
+    for (const auto& [index, b] : slugs_bits[k]) bits.push_back(b);
+    slugs_word[k] = static_cast<int>(w.bits.size());
+    w.bits.push_back(std::move(bits));
+  }
+  for (auto& ws : w.of_var) {
+    for (int& x : ws) {
+      if (x < 0) x = slugs_word[static_cast<std::size_t>(-1 - x)];
+    }
+  }
+  return w;
+}
+
+// Per AST node (memoised by identity): the sorted words it mentions; counts the node towards the
+// pair when it mentions exactly two words of equal width (≥ 2 bits).
+class PairCounter {
+ public:
+  PairCounter(const Words& w) : w_(w) {}
+  const std::vector<int>& Of(const Formula& f) {
+    const auto it = memo_.find(f.id());
+    if (it != memo_.end()) return it->second;
+    std::vector<int> r;
+    switch (f.kind()) {
+      case Formula::Kind::kTrue:
+      case Formula::Kind::kFalse:
+        break;
+      case Formula::Kind::kVar:
+        r = w_.of_var[static_cast<std::size_t>(f.var())];
+        break;
+      case Formula::Kind::kNot:
+        r = Of(f.lhs());
+        break;
+      case Formula::Kind::kCompare:
+        r = Merge(OfInt(f.int_lhs()), OfInt(f.int_rhs()));
+        break;
+      default:
+        r = Merge(Of(f.lhs()), Of(f.rhs()));
+    }
+    Count(r);
+    return memo_.emplace(f.id(), std::move(r)).first->second;
+  }
+  std::map<std::pair<int, int>, int> pairs;
+
+ private:
+  std::vector<int> OfInt(const IntExpr& e) {
+    if (e.kind() == IntExpr::Kind::kVar) return w_.of_var[static_cast<std::size_t>(e.var())];
+    if (e.kind() == IntExpr::Kind::kAdd) return Merge(OfInt(e.lhs()), OfInt(e.rhs()));
+    return {};
+  }
+  static std::vector<int> Merge(const std::vector<int>& a, const std::vector<int>& b) {
+    std::vector<int> r;
+    std::set_union(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(r));
+    return r;
+  }
+  void Count(const std::vector<int>& ws) {
+    int multi[2];
+    int n = 0;
+    for (int x : ws) {
+      if (w_.bits[static_cast<std::size_t>(x)].size() < 2) continue;
+      if (n == 2) return;
+      multi[n++] = x;
+    }
+    if (n == 2 && w_.bits[static_cast<std::size_t>(multi[0])].size() ==
+                      w_.bits[static_cast<std::size_t>(multi[1])].size()) {
+      ++pairs[{multi[0], multi[1]}];
+    }
+  }
+  const Words& w_;
+  std::unordered_map<const void*, std::vector<int>> memo_;
+};
+}  // namespace
+
+std::vector<int> WordInterleavedOrder(const Specification& spec, const std::vector<int>& first_bit,
+                                      int iterations) {
+  const Words w = FindWords(spec, first_bit);
+  const int nw = static_cast<int>(w.bits.size());
+  PairCounter counter(w);
+  for (int s = 0; s < kNumSections; ++s) {
+    for (const Property& p : spec.section(static_cast<Section>(s))) counter.Of(p.formula);
+  }
+  // greedy matching, most shared subformulas first
+  std::vector<std::pair<int, std::pair<int, int>>> ranked;
+  for (const auto& [pr, c] : counter.pairs) ranked.push_back({-c, pr});
+  std::sort(ranked.begin(), ranked.end());
+  std::vector<int> bundle_of(static_cast<std::size_t>(nw), -1);
+  std::vector<std::vector<int>> bundles;  // words
+  for (const auto& [c, pr] : ranked) {
+    const auto a = static_cast<std::size_t>(pr.first), b = static_cast<std::size_t>(pr.second);
+    if (bundle_of[a] >= 0 || bundle_of[b] >= 0) continue;
+    bundle_of[a] = bundle_of[b] = static_cast<int>(bundles.size());
+    bundles.push_back({pr.first, pr.second});
+  }
+  for (int x = 0; x < nw; ++x) {
+    if (bundle_of[static_cast<std::size_t>(x)] >= 0) continue;
+    bundle_of[static_cast<std::size_t>(x)] = static_cast<int>(bundles.size());
+    bundles.push_back({x});
+  }
+  // FORCE over bundles, hyperedges = the top-level conjuncts of every formula
+  std::vector<std::vector<int>> edges;
+  std::vector<const Formula*> stack;
+  for (int s = 0; s < kNumSections; ++s) {
+    for (const Property& p : spec.section(static_cast<Section>(s))) {
+      stack.assign(1, &p.formula);
+      while (!stack.empty()) {
+        const Formula* f = stack.back();
+        stack.pop_back();
+        if (f->kind() == Formula::Kind::kAnd) {
+          stack.push_back(&f->lhs());
+          stack.push_back(&f->rhs());
+          continue;
+        }
+        std::set<int> bs;
+        for (int x : counter.Of(*f)) bs.insert(bundle_of[static_cast<std::size_t>(x)]);
+        if (bs.size() >= 2) edges.emplace_back(bs.begin(), bs.end());
+      }
+    }
+  }
+  std::vector<int> order;
+  for (int b : Force(static_cast<int>(bundles.size()), edges, iterations)) {
+    const auto& ws = bundles[static_cast<std::size_t>(b)];
+    std::size_t width = 0;
+    for (int x : ws) width = std::max(width, w.bits[static_cast<std::size_t>(x)].size());
+    for (std::size_t i = 0; i < width; ++i) {
+      for (int x : ws) {
+        const auto& bits = w.bits[static_cast<std::size_t>(x)];
+        if (i < bits.size()) order.push_back(bits[i]);
+      }
+    }
+  }
+  return order;
+}
+
 // --- encoding
 // ---------------------------------------------------------------------------------------
 
@@ -148,7 +329,8 @@ int CountBits(const Specification& spec) {
 }
 }  // namespace
 
-SymbolicGame::SymbolicGame(const Specification& spec, bool reordering, bool static_order)
+SymbolicGame::SymbolicGame(const Specification& spec, bool reordering, bool static_order,
+                           bool interleave_words)
     // small games do not need BuDDy's large table (initialising 4M nodes costs ~0.1 s); large ones
     // do, or garbage collections (which flush the operation cache) dominate
     : mgr_(std::make_unique<BddManager>(2 * CountBits(spec),
@@ -171,7 +353,16 @@ SymbolicGame::SymbolicGame(const Specification& spec, bool reordering, bool stat
     first_bit_.push_back(k);
     k += v.NumBits();
   }
-  if (static_order && num_bits() > 1) {
+  if (static_order && interleave_words && num_bits() > 1) {
+    // levels follow the FORCE order of the bundles of words; each current variable directly above
+    // its next copy
+    std::vector<int> levels;
+    for (int b : WordInterleavedOrder(spec, first_bit_)) {
+      levels.push_back(Cur(b));
+      levels.push_back(Next(b));
+    }
+    bdd_setvarorder(levels.data());
+  } else if (static_order && num_bits() > 1) {
     // levels follow the FORCE order of the variables; a variable's bits stay together, least
     // significant first, each current variable directly above its next copy
     std::vector<int> levels;
@@ -347,6 +538,12 @@ std::vector<bdd> FormulaEncoder::EncodeInt(const IntExpr& e) {
 
 bdd FormulaEncoder::RangeLimits(Player owner, bool next) const {
   bdd all = bddtrue;
+  for (const bdd& limit : RangeLimitList(owner, next)) all &= limit;
+  return all;
+}
+
+std::vector<bdd> FormulaEncoder::RangeLimitList(Player owner, bool next) const {
+  std::vector<bdd> all;
   for (std::size_t vi = 0; vi < spec_.variables().size(); ++vi) {
     const Variable& v = spec_.variables()[vi];
     if (v.owner != owner || v.kind != Variable::Kind::kInteger) continue;
@@ -360,7 +557,7 @@ bdd FormulaEncoder::RangeLimits(Player owner, bool next) const {
       const bdd x = bdd_ithvar(next ? SymbolicGame::Next(b) : SymbolicGame::Cur(b));
       lt = ((count >> i) & 1) ? ((!x) | lt) : ((!x) & lt);
     }
-    all &= lt;
+    all.push_back(lt);
   }
   return all;
 }
@@ -392,6 +589,169 @@ void SymbolicGame::ReadCube(const bdd& cube, bool next, std::vector<bool>* value
     if ((v % 2 == 1) == next) (*values)[static_cast<std::size_t>(v / 2)] = one;
     n = one ? bdd_high(n) : lo;
   }
+}
+
+// --- partitioned relations
+// ------------------------------------------------------------------------
+
+namespace {
+// The variables of @p f that are in Q, by a walk over its nodes. (BuDDy's bdd_support keeps a
+// static buffer that bdd_done frees without forgetting it, so it crashes in the second BuDDy
+// session of a process.)
+std::vector<int> SupportIn(const bdd& f, const std::vector<bool>& in_q) {
+  std::vector<bool> seen_var(in_q.size(), false);
+  std::unordered_set<int> seen;
+  std::vector<bdd> todo{f};
+  while (!todo.empty()) {
+    const bdd n = todo.back();
+    todo.pop_back();
+    if (n == bddtrue || n == bddfalse || !seen.insert(n.id()).second) continue;
+    seen_var[static_cast<std::size_t>(bdd_var(n))] = true;
+    todo.push_back(bdd_low(n));
+    todo.push_back(bdd_high(n));
+  }
+  std::vector<int> r;
+  for (std::size_t v = 0; v < in_q.size(); ++v) {
+    if (seen_var[v] && in_q[v]) r.push_back(static_cast<int>(v));
+  }
+  return r;
+}
+}  // namespace
+
+ConjunctivePartition::ConjunctivePartition(const std::vector<bdd>& conjuncts, const bdd& quantified,
+                                           int cluster_nodes)
+    : quantified_(quantified) {
+  const auto nv = static_cast<std::size_t>(bdd_varnum());
+  std::vector<bool> in_q(nv, false);
+  {
+    int* vars = nullptr;
+    int n = 0;
+    bdd_scanset(quantified, vars, n);
+    for (int i = 0; i < n; ++i) in_q[static_cast<std::size_t>(vars[i])] = true;
+    std::free(vars);
+  }
+  std::vector<bdd> cs;
+  for (const bdd& c : conjuncts) {
+    if (c == bddfalse) {
+      cs.assign(1, bddfalse);
+      break;
+    }
+    if (c != bddtrue) cs.push_back(c);
+  }
+  const std::size_t m = cs.size();
+  std::vector<std::vector<int>> sup(m);
+  // occurrences of each Q-variable among the conjuncts not yet scheduled
+  std::vector<int> occ(nv, 0);
+  for (std::size_t k = 0; k < m; ++k) {
+    sup[k] = SupportIn(cs[k], in_q);
+    for (int v : sup[k]) ++occ[static_cast<std::size_t>(v)];
+  }
+  // greedy schedule: most variables freed, then fewest variables brought in, then the most
+  // already in play (keeps related conjuncts together)
+  std::vector<bool> used(m, false), live(nv, false);
+  std::vector<std::size_t> order;
+  for (std::size_t step = 0; step < m; ++step) {
+    std::size_t best = m;
+    long best_score = 0;
+    for (std::size_t k = 0; k < m; ++k) {
+      if (used[k]) continue;
+      long freed = 0, fresh = 0, overlap = 0;
+      for (int v : sup[k]) {
+        const auto vs = static_cast<std::size_t>(v);
+        if (occ[vs] == 1) ++freed;
+        if (live[vs]) {
+          ++overlap;
+        } else {
+          ++fresh;
+        }
+      }
+      const long score = 10000 * freed - 100 * fresh + overlap;
+      if (best == m || score > best_score) {
+        best = k;
+        best_score = score;
+      }
+    }
+    used[best] = true;
+    order.push_back(best);
+    for (int v : sup[best]) {
+      --occ[static_cast<std::size_t>(v)];
+      live[static_cast<std::size_t>(v)] = true;
+    }
+  }
+  // clusters: consecutive conjuncts of the schedule while the conjunction stays small
+  bdd cur = bddtrue;
+  bool open = false;
+  for (std::size_t k : order) {
+    if (!open) {
+      cur = cs[k];
+      open = true;
+      continue;
+    }
+    if (cluster_nodes <= 0) {
+      clusters_.push_back(cur);
+      cur = cs[k];
+      continue;
+    }
+    const bdd merged = cur & cs[k];
+    if (bdd_nodecount(merged) > cluster_nodes) {
+      clusters_.push_back(cur);
+      cur = cs[k];
+    } else {
+      cur = merged;
+    }
+  }
+  if (open) clusters_.push_back(cur);
+  // each Q-variable goes with the last cluster that mentions it
+  std::vector<int> last(nv, -1);
+  for (std::size_t k = 0; k < clusters_.size(); ++k) {
+    for (int v : SupportIn(clusters_[k], in_q))
+      last[static_cast<std::size_t>(v)] = static_cast<int>(k);
+  }
+  cubes_.assign(clusters_.size(), bddtrue);
+  for (std::size_t v = 0; v < nv; ++v) {
+    if (!in_q[v]) continue;
+    if (last[v] < 0) {
+      unused_ &= bdd_ithvar(static_cast<int>(v));
+    } else {
+      cubes_[static_cast<std::size_t>(last[v])] &= bdd_ithvar(static_cast<int>(v));
+    }
+  }
+}
+
+bdd ConjunctivePartition::AndExists(const bdd& t) const {
+  if (clusters_.empty()) return bdd_exist(t, quantified_);
+  bdd acc = bdd_exist(t, unused_);
+  for (std::size_t k = 0; k < clusters_.size(); ++k) {
+    acc = bdd_appex(acc, clusters_[k], bddop_and, cubes_[k]);
+  }
+  return acc;
+}
+
+bdd ConjunctivePartition::ImpliesForall(const bdd& t) const {
+  if (clusters_.empty()) return bdd_forall(t, quantified_);
+  bdd acc = bdd_forall(t, unused_);
+  for (std::size_t k = 0; k < clusters_.size(); ++k) {
+    acc = bdd_appall(clusters_[k], acc, bddop_imp, cubes_[k]);
+  }
+  return acc;
+}
+
+bdd ConjunctivePartition::Conjoin(const bdd& t) const {
+  bdd acc = t;
+  for (const bdd& c : clusters_) acc &= c;
+  return acc;
+}
+
+bdd ConjunctivePartition::Restrict(const bdd& cube) const {
+  bdd acc = bddtrue;
+  for (const bdd& c : clusters_) acc &= bdd_restrict(c, cube);
+  return acc;
+}
+
+long ConjunctivePartition::Nodes() const {
+  long n = 0;
+  for (const bdd& c : clusters_) n += bdd_nodecount(c);
+  return n;
 }
 
 }  // namespace rampart::synth::internal

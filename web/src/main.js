@@ -1,7 +1,7 @@
 // rampart mission viewer: loads a mission log (docs/mission-log.md) and shows what the robot saw, decided
 // and built. window.__rampart exposes the state for tests (tests/web/e2e.mjs).
 import './style.css';
-import { LogError, checkLog, controllerStateAt, decodeAll, findLog, parseText } from './log.js';
+import { LogError, checkLog, controllerStateAt, decodeAll, findLog, parseText, scrubberTime } from './log.js';
 import { FEATURE_COLOURS, MissionScene, NO_REGION_COLOUR, REGION_COLOURS, sampleIndex } from './scene.js';
 import { ControllerGraph } from './graph.js';
 
@@ -66,8 +66,18 @@ class Viewer {
     const v = this.log.verdict;
     const verdict = $('verdict');
     if (v) {
-      verdict.textContent = `${v.outcome.replace('_', ' ')} — ${v.reason}`;
+      verdict.textContent = `${v.outcome.replace('_', ' ')}${v.category ? ` (${v.category})` : ''} — ${v.reason}`;
       verdict.classList.add(v.outcome);
+      // the world's check of the planner's claim: hover for each check and its measurement
+      const wc = v.world_check;
+      if (wc) {
+        const mark = document.createElement('span');
+        mark.className = `world-check ${wc.confirmed ? 'confirmed' : 'contradicted'}`;
+        mark.textContent = wc.confirmed ? ' · world: confirmed' : ` · world: contradicts "${wc.claimed}"`;
+        mark.title = wc.checks.map((c) => `${c.holds ? '✓' : '✗'} ${c.goal}: ${c.what}${c.detail ? ` — ${c.detail}` : ''}`)
+          .concat(wc.unchecked.map((g) => `· ${g}: not checked`)).join('\n');
+        verdict.appendChild(mark);
+      }
     } else {
       verdict.textContent = 'no verdict';
     }
@@ -102,7 +112,7 @@ class Viewer {
     scrub.addEventListener('input', () => {
       this.playing = false;
       this.updatePlay();
-      this.setTime(Number(scrub.value));
+      this.setTime(scrubberTime(scrub.value, this.t0, this.t1));
     });
     $('play').addEventListener('click', () => {
       if (!this.playing && this.time >= this.t1) this.setTime(this.t0);
