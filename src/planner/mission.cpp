@@ -447,6 +447,12 @@ class Executor {
           characterize::Characterize(snap.map, snap.regions, setup_.templates, options_.search);
     }
     snap.robot_region = RegionNear(snap.regions, robot_.EstimatedPose().pose.translation(), 0.08);
+    if (snap.robot_region == terrain::kNoRegion) {
+      // the floor right around the robot is nearer than the camera's minimum range (a raised
+      // camera sees it from further still): the nearest region level with the robot's ground
+      snap.robot_region = RegionNear(snap.regions, robot_.EstimatedPose().pose.translation(), 0.9,
+                                     robot_.EstimatedPose().z_m);
+    }
     snap.goal_region = RegionNear(snap.regions, goal, 0.15);
     Emit("perception",
          fmt::format("characterized the map: {} regions, {} features ({} groups); robot in "
@@ -458,7 +464,10 @@ class Executor {
     return static_cast<int>(result_.characterizations.size()) - 1;
   }
 
-  static std::int32_t RegionNear(const terrain::RegionMap& r, const Position2& p, double radius) {
+  /** The region nearest @p p within @p radius; with @p level, only regions whose height is
+   * within 3 cm of it. */
+  static std::int32_t RegionNear(const terrain::RegionMap& r, const Position2& p, double radius,
+                                 std::optional<double> level = std::nullopt) {
     std::int32_t best = terrain::kNoRegion;
     double best_d = std::numeric_limits<double>::infinity();
     const int n = static_cast<int>(std::ceil(radius / r.resolution_m));
@@ -468,6 +477,7 @@ class Executor {
       for (int dx = -n; dx <= n; ++dx) {
         const std::int32_t id = r.RegionAt(cx + dx, cy + dy);
         if (id == terrain::kNoRegion) continue;
+        if (level && std::abs(r.regions[id].height_m - *level) > 0.03) continue;
         const double d = std::hypot(dx, dy);
         if (d < best_d) {
           best_d = d;
@@ -557,30 +567,65 @@ class Executor {
                          h, size),
              "detected");
         size = h;
-        // the best match may meet the edge obliquely: turn the axis to where the edge is nearest
-        // (across it), and put the feature's origin on the edge
         const double top = s.regions.regions[s.goal_region].height_m;
+        // the best match may meet the edge obliquely: fit a line to the edge where parallel rays
+        // across it first meet the top, and turn the axis square to that line
+        auto first_top = [&](const Pose2& ray) -> std::optional<double> {
+          for (double x = 0; x < 0.50; x += s.map.resolution() / 4) {
+            const auto i = s.map.IndexAt(ray * Position2(x, 0.0));
+            if (!i) return std::nullopt;
+            const float z = s.map.at(*i);
+            if (std::isfinite(z) && z > top - 0.03) return x;
+          }
+          return std::nullopt;
+        };
         double best_d = std::numeric_limits<double>::infinity();
         Pose2 across = pose;
-        for (int k = -9; k <= 9; ++k) {
-          const double yaw = pose.yaw() + k * 5.0 * kPi / 180.0;
-          const Position2 back = pose * Position2(-0.20, 0.0);
-          const Pose2 ray(back, yaw);
-          for (double x = 0; x < 0.45; x += s.map.resolution() / 2) {
-            const auto i = s.map.IndexAt(ray * Position2(x, 0.0));
-            if (!i) break;
-            const float z = s.map.at(*i);
-            if (std::isfinite(z) && z > top - 0.03) {
-              if (x < best_d - 1e-9) {
-                best_d = x;
-                // the first high cell's near side, not its centre: half a cell further in
-                across = Pose2(ray * Position2(x + s.map.resolution() / 2, 0.0), yaw);
-              }
-              break;
+        {
+          double so = 0, sx = 0, soo = 0, sox = 0;
+          int n = 0;
+          for (double o = -0.12; o <= 0.12 + 1e-9; o += 0.02) {
+            const auto x = first_top(pose * Pose2(-0.25, o, 0.0));
+            if (!x) continue;
+            so += o;
+            sx += *x - 0.25;
+            soo += o * o;
+            sox += o * (*x - 0.25);
+            ++n;
+          }
+          if (n >= 5) {
+            const double b = (n * sox - so * sx) / (n * soo - so * so);  // x = a + b o
+            const double a0 = (sx - b * so) / n;
+            const Pose2 turned(pose * Position2(a0, 0.0), pose.yaw() + std::atan2(-b, 1.0));
+            if (const auto x = first_top(turned * Pose2(-0.25, 0.0, 0.0))) {
+              best_d = *x;
+              // the first high cell's near side, not its centre: half a cell further in
+              across =
+                  Pose2(turned * Position2(*x - 0.25 + s.map.resolution() / 2, 0.0), turned.yaw());
             }
           }
         }
+        // slide along the edge to in front of the goal, where the edge continues there
+        auto edge_on = [&](const Position2& from, double yaw) -> std::optional<Pose2> {
+          const Pose2 ray(from, yaw);
+          for (double x = 0; x < 0.45; x += s.map.resolution() / 2) {
+            const auto i = s.map.IndexAt(ray * Position2(x, 0.0));
+            if (!i) return std::nullopt;
+            const float z = s.map.at(*i);
+            if (std::isfinite(z) && z > top - 0.03)
+              return Pose2(ray * Position2(x + s.map.resolution() / 2, 0.0), yaw);
+          }
+          return std::nullopt;
+        };
         if (std::isfinite(best_d)) {
+          const double lateral = std::clamp((across.Inverse() * goal).y(), -0.6, 0.6);
+          for (double f : {1.0, 0.75, 0.5, 0.25}) {
+            const auto slid = edge_on(across * Position2(-0.20, f * lateral), across.yaw());
+            if (slid && std::abs((across.Inverse() * slid->translation()).x()) < 0.04) {
+              across = *slid;
+              break;
+            }
+          }
           Emit("perception",
                fmt::format("{} edge at {} (best match {})", f.template_name, across.ToString(),
                            pose.ToString()),
@@ -1078,7 +1123,17 @@ class Executor {
         belief_.mutable_pieces()[tag].carried = true;
         ClearUnder(tag);
       }
-      const Pose2 target = plan.pose * ref_in_structure;
+      // as built the structure may be longer than designed (pieces join within 2 cm): keep its
+      // far end where the design's is (a ramp's top at the ledge, not into it; a bridge stays
+      // centred)
+      double far_design = -1e9, far_built = -1e9;
+      for (std::size_t k = 0; k < d.pieces.size(); ++k) {
+        far_design = std::max(far_design, d.pieces[k].pose.x());
+        far_built = std::max(far_built, as_built[plan.tags[k]].x());
+      }
+      const double longer =
+          single || d.kind != "ramp" ? 0.0 : std::max(0.0, far_built - far_design);
+      const Pose2 target = plan.pose * Pose2(-longer, 0, 0) * ref_in_structure;
       const Pose2 stance = plan.pose * Pose2(x_min - kStance_m - (single ? 0.0 : 0.0), 0, 0);
       if (PlaceAt(ref_tag, target, stance, "placeStructure", plan.tags)) break;
       if (!Recover("retry_place",
@@ -1345,10 +1400,11 @@ class Executor {
 
   /** Explores (half-metre moves, looking around after each) until some of the robot's own
    * augmentation modules are seen; bounded by MissionOptions::max_explorations. */
-  void FindMaterial() {
+  void FindMaterial(bool all = false) {
     const Position2 from = robot_.EstimatedPose().pose.translation();
     for (int k = 0; k < options_.max_explorations; ++k) {
-      if (Available(PieceKind::kWedge) + Available(PieceKind::kBlock) > 0) return;
+      if (!all && Available(PieceKind::kWedge) + Available(PieceKind::kBlock) > 0) return;
+      if (all && belief_.pieces().size() >= belief_.known_tags().size()) return;
       const double a = robot_.EstimatedPose().pose.yaw() + kPi / 2 + k * 2.1;
       const Position2 target = from + 0.5 * Position2(std::cos(a), std::sin(a));
       Emit("note",
@@ -1518,6 +1574,12 @@ class Executor {
         continue;
       }
       Emit("note", "no augmentation possible yet: " + why);
+      if (belief_.pieces().size() < belief_.known_tags().size() && explored_for_material_ < 2) {
+        // some of the robot's own pieces are unseen: look for them, then decide again
+        ++explored_for_material_;
+        FindMaterial(/*all=*/true);
+        continue;
+      }
       if (r == Reach::kNoPath || stops >= 3 || round >= 7) {
         End(Outcome::kCannotComplete, fmt::format("the goal cannot be reached: {}", why));
       }
@@ -1540,6 +1602,7 @@ class Executor {
   bool viewed_ = false;           ///< the zone was re-estimated from its viewpoint
   std::map<int, double> opened_;  ///< drawer (from the floor) -> how far it was pulled, m
   bool inspected_ = false;
+  int explored_for_material_ = 0;           ///< Visit's explorations for unseen pieces
   std::optional<Position2> drawer_normal_;  ///< unit, from the robot into the drawers' front
   double look_sense_ = 1.0;                 ///< direction of the next look-around (alternates)
   Pose2 place_bias_;  ///< the arm's placement error in the target's frame, as observed

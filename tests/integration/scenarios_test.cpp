@@ -199,15 +199,29 @@ TEST(GapTooWide, EndsCannotBeCompletedWithTheReason) {
   EXPECT_TRUE(dut.log["structures"].empty());
 }
 
-// Disabled: since the assembly site is chosen on known ground (commit 80a9e4c) the run decides for
-// bridge-320 correctly but then cannot reach the structure's foot at the default seed; see
-// docs/planner.md, "Not done". Run with --gtest_also_run_disabled_tests.
-TEST(WideGapBridge, DISABLED_ChoosesTheFourPieceBridgeForA24cmGap) {
+TEST(WideGapBridge, ChoosesTheFourPieceBridgeForA24cmGap) {
   const ScenarioRun dut = RunScenario("data/scenarios/wide-gap-bridge.yaml");
   ASSERT_EQ(dut.cli.exit_code, 0) << dut.cli.out << dut.cli.err;
   ASSERT_EQ(dut.log["structures"].size(), 1u);
-  EXPECT_EQ(dut.log["structures"][0]["library_entry"], "bridge-320");
-  EXPECT_EQ(dut.log["structures"][0]["pieces"].size(), 4u);
+  // the structure library's bridge for 240 mm gaps: two wedges and two blocks
+  EXPECT_EQ(dut.log["structures"][0]["library_entry"], "bridge-240");
+  std::vector<std::string> pieces = dut.log["structures"][0]["pieces"];
+  std::sort(pieces.begin(), pieces.end());
+  EXPECT_EQ(pieces, (std::vector<std::string>{"block_a", "block_b", "wedge_a", "wedge_b"}));
+  ExpectEndsInsideTheGoalZone(dut.log);
+}
+
+// Disabled: the decision is right (the ledge measured 0.24 m, ramp-240 from the six pieces) and
+// the ramp is assembled and placed, but the stacked pieces do not end up joined as designed (the
+// upper wedges are left apart, docs/planner.md "Not done"), so the climb meets a 16 cm step. Run
+// with --gtest_also_run_disabled_tests.
+TEST(TallerLedge, DISABLED_BuildsTheTallerRampFromSixPiecesAndClimbsToTheGoal) {
+  const ScenarioRun dut = RunScenario("data/scenarios/taller-ledge.yaml");
+  ASSERT_EQ(dut.cli.exit_code, 0) << dut.cli.out << dut.cli.err;
+  ASSERT_EQ(dut.log["structures"].size(), 1u);
+  EXPECT_EQ(dut.log["structures"][0]["library_entry"], "ramp-240");
+  EXPECT_EQ(dut.log["structures"][0]["pieces"].size(), 6u);
+  ExpectEndsInsideTheGoalZone(dut.log);
 }
 
 TEST(BadInput, AnUnrealizableTaskIsAVerdictWithItsExplanation) {
