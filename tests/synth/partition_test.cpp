@@ -1,0 +1,146 @@
+// The engine's speed-ups must not change results: the partitioned transition relations against the
+// monolithic products they replace, the word-interleaved variable order, the safety-game shortcut
+// and every combination of them on suite specifications (verdicts and checked strategies).
+#include <gtest/gtest.h>
+
+#include <random>
+#include <set>
+
+#include "rampart/synth/check.hpp"
+#include "rampart/synth/parse.hpp"
+#include "rampart/synth/synthesis.hpp"
+#include "support/test_support.hpp"
+#include "synth/bdd_internal.hpp"
+
+namespace rampart::synth {
+namespace {
+
+using internal::BddManager;
+using internal::ConjunctivePartition;
+
+// A random function of a few of the variables 0..n-1 (seeded): a small DNF.
+bdd RandomFunction(std::mt19937* rng, int n, int vars) {
+  std::uniform_int_distribution<int> var(0, n - 1), coin(0, 1);
+  bdd f = bddfalse;
+  for (int term = 0; term < 3; ++term) {
+    bdd t = bddtrue;
+    for (int k = 0; k < vars; ++k) t &= coin(*rng) ? bdd_ithvar(var(*rng)) : bdd_nithvar(var(*rng));
+    f |= t;
+  }
+  return f;
+}
+
+TEST(ConjunctivePartition, QuantifiedProductsEqualTheMonolithicOnes) {
+  constexpr int kVars = 16;
+  BddManager mgr(kVars, 1 << 16, 1 << 12);
+  std::mt19937 rng(7);
+  bdd q = bddtrue;
+  for (int v = 1; v < kVars; v += 2) q &= bdd_ithvar(v);  // the odd ("next") variables
+  for (int trial = 0; trial < 40; ++trial) {
+    std::vector<bdd> conjuncts;
+    bdd whole = bddtrue;
+    for (int k = 0; k < 6; ++k) {
+      conjuncts.push_back(!RandomFunction(&rng, kVars, 2));
+      whole &= conjuncts.back();
+    }
+    const bdd t = RandomFunction(&rng, kVars, 4);
+    for (int cluster_nodes : {0, 20, 1 << 30}) {
+      const ConjunctivePartition dut(conjuncts, q, cluster_nodes);
+      EXPECT_TRUE(dut.AndExists(t) == bdd_exist(t & whole, q)) << trial << " " << cluster_nodes;
+      EXPECT_TRUE(dut.ImpliesForall(t) == bdd_forall(bdd_imp(whole, t), q))
+          << trial << " " << cluster_nodes;
+      EXPECT_TRUE(dut.Conjoin(t) == (t & whole));
+      const bdd cube = bdd_ithvar(0) & bdd_nithvar(2);
+      EXPECT_TRUE(dut.Restrict(cube) == bdd_restrict(whole, cube));
+      if (cluster_nodes == 1 << 30) {
+        EXPECT_LE(dut.clusters().size(), 1u);
+      }
+    }
+  }
+}
+
+TEST(ConjunctivePartition, HandlesNoConjunctsAndFalse) {
+  BddManager mgr(4, 1 << 12, 1 << 10);
+  const bdd q = bdd_ithvar(1) & bdd_ithvar(3);
+  const bdd t = bdd_ithvar(0) & bdd_ithvar(1);
+  const ConjunctivePartition empty({}, q, 100);
+  EXPECT_TRUE(empty.AndExists(t) == bdd_ithvar(0));
+  EXPECT_TRUE(empty.ImpliesForall(t) == bddfalse);
+  const ConjunctivePartition never({bdd_ithvar(2), bddfalse}, q, 100);
+  EXPECT_TRUE(never.AndExists(t) == bddfalse);
+  EXPECT_TRUE(never.ImpliesForall(t) == bddtrue);
+}
+
+TEST(WordInterleavedOrder, InterleavesTheBitsOfComparedIntegers) {
+  // a < b compares two 3-bit integers; c stands alone
+  const Specification spec = ParseStructuredSlugs(
+      "[INPUT]\na: 0...7\nc: 0...7\n[OUTPUT]\nb: 0...7\n[SYS_TRANS]\na < b\nc' = c\n",
+      "t.structuredslugs");
+  std::vector<int> first_bit;
+  int k = 0;
+  for (const auto& v : spec.variables()) {
+    first_bit.push_back(k);
+    k += v.NumBits();
+  }
+  const std::vector<int> dut = internal::WordInterleavedOrder(spec, first_bit);
+  ASSERT_EQ(dut.size(), 9u);
+  EXPECT_EQ(std::set<int>(dut.begin(), dut.end()).size(), 9u);
+  // a is bits 0..2, c bits 3..5, b bits 6..8: a and b alternate, least significant first
+  std::vector<int> ab;
+  for (int b : dut) {
+    if (b < 3 || b >= 6) ab.push_back(b);
+  }
+  EXPECT_EQ(ab, (std::vector<int>{0, 6, 1, 7, 2, 8}));
+}
+
+TEST(WordInterleavedOrder, RegroupsSlugsBitsIntoWords) {
+  // the .slugsin form of two 2-bit integers compared bit by bit: x@0.0.3 x@1 and y@0.0.3 y@1
+  const Specification spec = ParseSlugsin(
+      "[INPUT]\nx@0.0.3\nx@1\n[OUTPUT]\ny@0.0.3\ny@1\n[SYS_TRANS]\n& ! ^ x@0.0.3 y@0.0.3 ! ^ x@1 "
+      "y@1\n",
+      "t.slugsin");
+  const std::vector<int> dut = internal::WordInterleavedOrder(spec, {0, 1, 2, 3});
+  EXPECT_EQ(dut, (std::vector<int>{0, 2, 1, 3}));
+}
+
+// Suite specs that are fast under every combination of the techniques.
+const char* const kSpecs[] = {
+    "simple_safety_example.slugsin",         "firefighting.slugsin",
+    "two_customer_waiter.slugsin",           "baby_network.slugsin",
+    "moving_obstacle_8x8_0glitches.slugsin", "factory_assembly_3x3_1_1errors.slugsin",
+};
+
+TEST(Techniques, DoNotChangeVerdictsOrBreakStrategies) {
+  for (const char* name : kSpecs) {
+    const Specification spec =
+        LoadSpecification(testing::SourceDir() / "tests/data/slugs/specs" / name);
+    SynthesisOptions plain;
+    plain.cluster_nodes = 1 << 30;
+    plain.safety_shortcut = false;
+    plain.interleave_words = false;
+    plain.extract_strategy = false;
+    const bool expected = Synthesize(spec, plain).realizable;
+    // the defaults; monolithic relations; no safety shortcut; every conjunct alone in declared
+    // bit order
+    for (int variant = 0; variant < 4; ++variant) {
+      SynthesisOptions o;
+      if (variant == 1) o.cluster_nodes = 1 << 30;
+      if (variant == 2) o.safety_shortcut = false;
+      if (variant == 3) {
+        o.cluster_nodes = 0;
+        o.interleave_words = false;
+      }
+      o.extract_strategy = true;
+      o.extract_counterstrategy = true;
+      const SynthesisResult dut = Synthesize(spec, o);
+      ASSERT_EQ(dut.realizable, expected) << name << " variant " << variant;
+      const CheckReport report =
+          dut.realizable ? CheckStrategy(spec, *dut.strategy, o.semantics)
+                         : CheckCounterStrategy(spec, *dut.counterstrategy, o.semantics);
+      EXPECT_TRUE(report.ok()) << name << " variant " << variant << ": " << report.ToString();
+    }
+  }
+}
+
+}  // namespace
+}  // namespace rampart::synth
