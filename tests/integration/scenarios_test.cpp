@@ -264,6 +264,13 @@ TEST(Batch, TwentySeedsOfExperiment2AddUpInThePapersCategories) {
     ASSERT_TRUE(std::regex_search(dut.out, m, row)) << k << "\n" << dut.out;
     total += std::stoi(m[1]);
   }
+  // runs that ended with a "cannot be completed" verdict (or an input error) have their own rows,
+  // printed only when there are some
+  for (const char* k : {"cannot", "error"}) {
+    const std::regex row(std::string("\n") + k + "\s+(\d+)\s");
+    std::smatch m;
+    if (std::regex_search(dut.out, m, row)) total += std::stoi(m[1]);
+  }
   EXPECT_EQ(total, 20) << dut.out;
   EXPECT_NE(dut.out.find("20 runs"), std::string::npos);
 }
