@@ -226,6 +226,19 @@ TEST(WideGapBridge, ChoosesBuildsAndCrossesTheFourPieceBridgeForA24cmGap) {
   ExpectEndsInsideTheGoalZone(dut.log);
 }
 
+// Disabled: the decision is right (the ledge measured 0.24 m, ramp-240 from the six pieces) and
+// the ramp is assembled and placed, but the stacked pieces do not end up joined as designed (the
+// upper wedges are left apart, docs/planner.md "Not done"), so the climb meets a 16 cm step. Run
+// with --gtest_also_run_disabled_tests.
+TEST(TallerLedge, DISABLED_BuildsTheTallerRampFromSixPiecesAndClimbsToTheGoal) {
+  const ScenarioRun dut = RunScenario("data/scenarios/taller-ledge.yaml");
+  ASSERT_EQ(dut.cli.exit_code, 0) << dut.cli.out << dut.cli.err;
+  ASSERT_EQ(dut.log["structures"].size(), 1u);
+  EXPECT_EQ(dut.log["structures"][0]["library_entry"], "ramp-240");
+  EXPECT_EQ(dut.log["structures"][0]["pieces"].size(), 6u);
+  ExpectEndsInsideTheGoalZone(dut.log);
+}
+
 TEST(BadInput, AnUnrealizableTaskIsAVerdictWithItsExplanation) {
   const ScenarioRun dut = RunScenario("tests/integration/data/unrealizable.yaml");
   EXPECT_EQ(dut.cli.exit_code, 3) << dut.cli.out << dut.cli.err;
@@ -265,6 +278,13 @@ TEST(Batch, TwentySeedsOfExperiment2AddUpInThePapersCategories) {
     std::smatch m;
     ASSERT_TRUE(std::regex_search(dut.out, m, row)) << k << "\n" << dut.out;
     total += std::stoi(m[1]);
+  }
+  // runs that ended with a "cannot be completed" verdict (or an input error) have their own rows,
+  // printed only when there are some
+  for (const char* k : {"cannot", "error"}) {
+    const std::regex row(std::string("\\n") + k + "\\s+(\\d+)\\s");
+    std::smatch m;
+    if (std::regex_search(dut.out, m, row)) total += std::stoi(m[1]);
   }
   EXPECT_EQ(total, 20) << dut.out;
   EXPECT_NE(dut.out.find("20 runs"), std::string::npos);
