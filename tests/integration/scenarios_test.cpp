@@ -267,7 +267,7 @@ TEST(Batch, TwentySeedsOfExperiment2AddUpInThePapersCategories) {
   // runs that ended with a "cannot be completed" verdict (or an input error) have their own rows,
   // printed only when there are some
   for (const char* k : {"cannot", "error"}) {
-    const std::regex row(std::string("\n") + k + "\s+(\d+)\s");
+    const std::regex row(std::string("\\n") + k + "\\s+(\\d+)\\s");
     std::smatch m;
     if (std::regex_search(dut.out, m, row)) total += std::stoi(m[1]);
   }
