@@ -30,6 +30,7 @@ struct SynthArgs {
   bool reorder = false;
   bool declaration_order = false;
   bool monolithic = false;
+  bool no_interleave = false;
   bool no_safety_shortcut = false;
 };
 
@@ -72,6 +73,7 @@ int Run(const SynthArgs& a) {
   o.early_termination = !a.no_early;
   o.dynamic_reordering = a.reorder;
   o.static_variable_order = !a.declaration_order;
+  o.interleave_words = !a.no_interleave;
   if (a.monolithic) o.cluster_nodes = std::numeric_limits<int>::max();
   o.safety_shortcut = !a.no_safety_shortcut;
   o.progress = true;
@@ -170,6 +172,9 @@ void AddSynthCommands(CLI::App& app, Action* action) {
       "--declaration-order", args->declaration_order,
       "Keep BDD variables in declaration order (no FORCE static order; for measurements)");
   cmd->add_flag("--reorder", args->reorder, "Enable BuDDy's dynamic variable reordering (sifting)");
+  cmd->add_flag("--no-interleave", args->no_interleave,
+                "Keep each integer's bits together in the FORCE order instead of interleaving "
+                "paired integers (for measurements)");
   cmd->add_flag("--monolithic", args->monolithic,
                 "Build each transition relation whole instead of partitioned (for measurements)");
   cmd->add_flag("--no-safety-shortcut", args->no_safety_shortcut,
