@@ -125,3 +125,50 @@ TEST(Belief, ASightingCutByTheMinimumRangeDoesNotShrinkTheExtent) {
 
 }  // namespace
 }  // namespace rampart::planner
+
+namespace rampart::planner {
+namespace {
+
+// Experiment I's ramp fetched assembled: the upper wedge covers its block's tag.
+TEST(Belief, InfersAnUnseenBlockUnderAWedgeRestingABlocksHeightUp) {
+  Belief dut(Pose2(0, 0, 0),
+             {{11, PieceKind::kWedge}, {12, PieceKind::kBlock}, {13, PieceKind::kWedge}});
+  SeenPiece low;
+  low.tag_id = 11;
+  low.kind = PieceKind::kWedge;
+  low.pose = Pose2(0.90, -0.80, 0.0);
+  low.z_top_m = 0.04;  // mid-incline of a wedge on the floor
+  low.sightings = 2;
+  SeenPiece high = low;
+  high.tag_id = 13;
+  high.pose = Pose2(0.98, -0.80, 0.0);
+  high.z_top_m = 0.12;  // a block's height higher
+  dut.mutable_pieces()[11] = low;
+  dut.mutable_pieces()[13] = high;
+  dut.InferHiddenBlocks(0.0);
+  ASSERT_EQ(dut.pieces().count(12), 1u);
+  const SeenPiece& block = dut.pieces().at(12);
+  EXPECT_TRUE(block.inferred);
+  EXPECT_EQ(block.kind, PieceKind::kBlock);
+  EXPECT_NEAR((block.pose.translation() - high.pose.translation()).norm(), 0.0, 1e-9);
+  EXPECT_NEAR(block.z_top_m, 0.08, 1e-9);
+  // once there, it is not inferred twice, and a wedge on the floor infers nothing
+  dut.InferHiddenBlocks(0.0);
+  EXPECT_EQ(dut.pieces().size(), 3u);
+}
+
+TEST(Belief, InfersNoBlockWhenTheRobotOwnsNoUnseenOne) {
+  Belief dut(Pose2(0, 0, 0), {{13, PieceKind::kWedge}});
+  SeenPiece high;
+  high.tag_id = 13;
+  high.kind = PieceKind::kWedge;
+  high.pose = Pose2(0.98, -0.80, 0.0);
+  high.z_top_m = 0.12;
+  high.sightings = 1;
+  dut.mutable_pieces()[13] = high;
+  dut.InferHiddenBlocks(0.0);
+  EXPECT_EQ(dut.pieces().size(), 1u);
+}
+
+}  // namespace
+}  // namespace rampart::planner
