@@ -110,21 +110,12 @@ const std::set<std::string>& Slow() {
   // clang-format off
   static const std::set<std::string> slow = {
       "EvasionOnGrid_basicEvasion.slugsin",
-      "cinderella_stepmother_n5c3_12_by_9.slugsin",
-      "cinderella_stepmother_n5c3_13_by_9.slugsin",
       "cinderella_stepmother_n6c1_14_by_5.slugsin",
-      "cinderella_stepmother_n6c1_15_by_5.slugsin",
       "cinderella_stepmother_n6c1_29_by_10.slugsin",
-      "cinderella_stepmother_n6c2_13_by_6.slugsin",
-      "cinderella_stepmother_n6c2_14_by_6.slugsin",
       "cinderella_stepmother_n7c1_33_by_10.slugsin",
-      "factory_assembly_5x5_2_0errors.slugsin",
       "factory_assembly_5x5_2_10errors.slugsin",
       "factory_assembly_5x5_2_11errors.slugsin",
-      "factory_assembly_5x5_2_1errors.slugsin",
       "factory_assembly_5x6_2_0errors.slugsin",
-      "factory_assembly_7x3_1_0errors.slugsin",
-      "factory_assembly_7x5_2_0errors.slugsin",
       "factory_assembly_7x5_2_10errors.slugsin",
       "factory_assembly_7x5_2_11errors.slugsin",
       "moving_obstacle_128x128_59glitches.slugsin",
@@ -148,11 +139,25 @@ const std::set<std::string>& Slow() {
 // the benchmark).
 const std::set<std::string>& VerdictOnly() {
   static const std::set<std::string> big = {
-      "cinderella_stepmother_n5c2_6_by_4.slugsin",  "cinderella_stepmother_n5c2_7_by_4.slugsin",
-      "moving_obstacle_16x16_3glitches.slugsin",    "moving_obstacle_16x16_4glitches.slugsin",
-      "cinderella_stepmother_n6c3_10_by_6.slugsin", "cinderella_stepmother_n6c3_11_by_6.slugsin",
-      "factory_assembly_5x3_1_4errors.slugsin",     "factory_assembly_5x3_1_5errors.slugsin",
+      "cinderella_stepmother_n5c2_6_by_4.slugsin",
+      "cinderella_stepmother_n5c2_7_by_4.slugsin",
+      "moving_obstacle_16x16_3glitches.slugsin",
+      "moving_obstacle_16x16_4glitches.slugsin",
+      "cinderella_stepmother_n6c3_10_by_6.slugsin",
+      "cinderella_stepmother_n6c3_11_by_6.slugsin",
+      "factory_assembly_5x3_1_4errors.slugsin",
+      "factory_assembly_5x3_1_5errors.slugsin",
       "factory_assembly_5x4_1_0errors.slugsin",
+      // fast since the partitioned relations and the interleaved order (docs/PERFORMANCE.md)
+      "cinderella_stepmother_n5c3_12_by_9.slugsin",
+      "cinderella_stepmother_n5c3_13_by_9.slugsin",
+      "cinderella_stepmother_n6c1_15_by_5.slugsin",
+      "cinderella_stepmother_n6c2_13_by_6.slugsin",
+      "cinderella_stepmother_n6c2_14_by_6.slugsin",
+      "factory_assembly_5x5_2_0errors.slugsin",
+      "factory_assembly_5x5_2_1errors.slugsin",
+      "factory_assembly_7x3_1_0errors.slugsin",
+      "factory_assembly_7x5_2_0errors.slugsin",
   };
   return big;
 }
