@@ -216,8 +216,15 @@ void Belief::InferHiddenBlocks(double ground_z) {
       covered |= p.kind == PieceKind::kBlock &&
                  (p.pose.translation() - w.pose.translation()).norm() < 0.05;
     if (covered) continue;
+    // which of the unseen blocks: the one whose tag is nearest the wedge's (an owner tags the
+    // pieces of one structure in sequence); a guess the later sighting of that tag corrects
+    int pick = -1;
     for (const auto& [tag, kind] : known_tags_) {
       if (kind != PieceKind::kBlock || pieces_.count(tag)) continue;
+      if (pick < 0 || std::abs(tag - wtag) < std::abs(pick - wtag)) pick = tag;
+    }
+    for (const auto& [tag, kind] : known_tags_) {
+      if (tag != pick) continue;
       SeenPiece b;
       b.tag_id = tag;
       b.kind = PieceKind::kBlock;

@@ -511,11 +511,47 @@ class Executor {
 
   /** Chooses feature and structure (paper §III-C: by the augmentation modules seen, the
    * configuration, and the distance from the build point to the goal). */
+  /** Chooses feature and structure towards the goal's region; when no feature links the robot's
+   * region to it (a task that needs two structures: a ramp onto a platform, then a bridge), a
+   * structure onto a region a feature links the robot's to, whose feature lies nearer the goal
+   * than the robot: the next round goes on from there. */
   std::optional<Plan> Choose(int snap_index, const Position2& goal, std::string* why) {
+    const CharacterizationSnapshot& s = result_.characterizations[snap_index];
+    std::optional<Plan> best = ChooseFor(snap_index, goal, s.goal_region, why);
+    if (best || s.robot_region == terrain::kNoRegion) return best;
+    const double here = (robot_.EstimatedPose().pose.translation() - goal).norm();
+    std::set<std::int32_t> tried;
+    for (const characterize::FeatureGroup& group : s.result.groups) {
+      const characterize::Feature& f = s.result.features[group.members.front()];
+      if (f.first_region != s.robot_region || f.second_region == s.goal_region ||
+          f.second_region == s.robot_region || tried.count(f.second_region))
+        continue;
+      if ((f.pose.translation() - goal).norm() > here - 0.2) continue;
+      // only a climb onto a platform (a ledge up to a region well above the robot's): a gap to a
+      // region of the robot's level is as often a gap in the map as in the world
+      if (setup_.templates[f.template_index].kind != "ledge" ||
+          s.regions.regions[f.second_region].height_m - s.regions.regions[s.robot_region].height_m <
+              0.08)
+        continue;
+      tried.insert(f.second_region);
+      std::string w;
+      std::optional<Plan> p = ChooseFor(snap_index, goal, f.second_region, &w);
+      if (p && (!best || p->score < best->score)) {
+        best = p;
+        Emit("note", fmt::format("no structure reaches the goal's region {} from the robot's {}: "
+                                 "first onto region {}, towards the goal",
+                                 s.goal_region, s.robot_region, f.second_region));
+      }
+    }
+    return best;
+  }
+
+  std::optional<Plan> ChooseFor(int snap_index, const Position2& goal, std::int32_t target,
+                                std::string* why) {
     const CharacterizationSnapshot& s = result_.characterizations[snap_index];
     std::optional<Plan> best;
     std::vector<std::string> reasons;
-    if (s.robot_region == terrain::kNoRegion || s.goal_region == terrain::kNoRegion) {
+    if (s.robot_region == terrain::kNoRegion || target == terrain::kNoRegion) {
       *why = "the robot's or the goal's region is not known on the map";
       return std::nullopt;
     }
@@ -524,8 +560,8 @@ class Executor {
     for (const characterize::FeatureGroup& group : s.result.groups) {
       const std::size_t fi = group.members.front();
       const characterize::Feature& f = s.result.features[fi];
-      const bool forward = f.first_region == s.robot_region && f.second_region == s.goal_region;
-      const bool backward = f.first_region == s.goal_region && f.second_region == s.robot_region;
+      const bool forward = f.first_region == s.robot_region && f.second_region == target;
+      const bool backward = f.first_region == target && f.second_region == s.robot_region;
       if (!forward && !backward) continue;
       const characterize::Template& t = setup_.templates[f.template_index];
       // a ledge can only be climbed from its bottom
@@ -542,14 +578,14 @@ class Executor {
         Pose2 across = pose;
         for (int k = -9; k <= 9; ++k) {
           const Pose2 axis(pose.translation(), pose.yaw() + k * 5.0 * kPi / 180.0);
-          const auto w = MeasureGap(s, axis);
+          const auto w = MeasureGap(s, axis, target);
           if (w && w->first < best_width - 1e-9) {
             best_width = w->first;
             across = axis;
           }
         }
         pose = across;
-        if (const auto m = MeasureGap(s, pose)) {
+        if (const auto m = MeasureGap(s, pose, target)) {
           Emit("perception",
                fmt::format("{} measured {:.3f} m wide along its axis (template nominal {:.3f} m)",
                            f.template_name, m->first, size),
@@ -558,16 +594,16 @@ class Executor {
           pose = Pose2(pose * Position2(m->second, 0.0), pose.yaw());
         }
       }
-      if (t.kind == "ledge" && s.goal_region >= 0 && s.robot_region >= 0) {
+      if (t.kind == "ledge" && target >= 0 && s.robot_region >= 0) {
         // the ledge's height on the map: the goal region's level above the robot's
         const double h =
-            s.regions.regions[s.goal_region].height_m - s.regions.regions[s.robot_region].height_m;
+            s.regions.regions[target].height_m - s.regions.regions[s.robot_region].height_m;
         Emit("perception",
              fmt::format("{} measured {:.3f} m high (template nominal {:.3f} m)", f.template_name,
                          h, size),
              "detected");
         size = h;
-        const double top = s.regions.regions[s.goal_region].height_m;
+        const double top = s.regions.regions[target].height_m;
         // the best match may meet the edge obliquely: fit a line to the edge where parallel rays
         // across it first meet the top, and turn the axis square to that line
         auto first_top = [&](const Pose2& ray) -> std::optional<double> {
@@ -579,13 +615,12 @@ class Executor {
           }
           return std::nullopt;
         };
-        double best_d = std::numeric_limits<double>::infinity();
-        Pose2 across = pose;
-        {
+        // the line fit at a pose: the edge square to the fitted line, origin on it
+        auto fit = [&](const Pose2& at) -> std::optional<Pose2> {
           double so = 0, sx = 0, soo = 0, sox = 0;
           int n = 0;
           for (double o = -0.12; o <= 0.12 + 1e-9; o += 0.02) {
-            const auto x = first_top(pose * Pose2(-0.25, o, 0.0));
+            const auto x = first_top(at * Pose2(-0.25, o, 0.0));
             if (!x) continue;
             so += o;
             sx += *x - 0.25;
@@ -593,39 +628,26 @@ class Executor {
             sox += o * (*x - 0.25);
             ++n;
           }
-          if (n >= 5) {
-            const double b = (n * sox - so * sx) / (n * soo - so * so);  // x = a + b o
-            const double a0 = (sx - b * so) / n;
-            const Pose2 turned(pose * Position2(a0, 0.0), pose.yaw() + std::atan2(-b, 1.0));
-            if (const auto x = first_top(turned * Pose2(-0.25, 0.0, 0.0))) {
-              best_d = *x;
-              // the first high cell's near side, not its centre: half a cell further in
-              across =
-                  Pose2(turned * Position2(*x - 0.25 + s.map.resolution() / 2, 0.0), turned.yaw());
-            }
+          if (n < 9) return std::nullopt;  // most rays meet the edge: not at a corner
+          const double b = (n * sox - so * sx) / (n * soo - so * so);  // x = a + b o
+          const double a0 = (sx - b * so) / n;
+          const Pose2 turned(at * Position2(a0, 0.0), at.yaw() + std::atan2(-b, 1.0));
+          const auto x = first_top(turned * Pose2(-0.25, 0.0, 0.0));
+          if (!x) return std::nullopt;
+          // the first high cell's near side, not its centre: half a cell further in
+          return Pose2(turned * Position2(*x - 0.25 + s.map.resolution() / 2, 0.0), turned.yaw());
+        };
+        // slide along the edge to in front of the goal, where the edge continues there, then fit
+        Pose2 across = pose;
+        const double lateral = std::clamp((pose.Inverse() * goal).y(), -0.6, 0.6);
+        for (double fr : {1.0, 0.75, 0.5, 0.25, 0.0}) {
+          const Pose2 at = pose * Pose2(0.0, fr * lateral, 0.0);
+          if (const auto e = fit(at)) {
+            across = *e;
+            break;
           }
         }
-        // slide along the edge to in front of the goal, where the edge continues there
-        auto edge_on = [&](const Position2& from, double yaw) -> std::optional<Pose2> {
-          const Pose2 ray(from, yaw);
-          for (double x = 0; x < 0.45; x += s.map.resolution() / 2) {
-            const auto i = s.map.IndexAt(ray * Position2(x, 0.0));
-            if (!i) return std::nullopt;
-            const float z = s.map.at(*i);
-            if (std::isfinite(z) && z > top - 0.03)
-              return Pose2(ray * Position2(x + s.map.resolution() / 2, 0.0), yaw);
-          }
-          return std::nullopt;
-        };
-        if (std::isfinite(best_d)) {
-          const double lateral = std::clamp((across.Inverse() * goal).y(), -0.6, 0.6);
-          for (double f : {1.0, 0.75, 0.5, 0.25}) {
-            const auto slid = edge_on(across * Position2(-0.20, f * lateral), across.yaw());
-            if (slid && std::abs((across.Inverse() * slid->translation()).x()) < 0.04) {
-              across = *slid;
-              break;
-            }
-          }
+        if (across.translation() != pose.translation()) {
           Emit("perception",
                fmt::format("{} edge at {} (best match {})", f.template_name, across.ToString(),
                            pose.ToString()),
@@ -699,7 +721,7 @@ class Executor {
             "no feature links the robot's region {} to the goal's region {}: none of the "
             "templates ({}) matches what lies between them, so no structure of the library "
             "applies",
-            s.robot_region, s.goal_region, fmt::join(names, ", "));
+            s.robot_region, target, fmt::join(names, ", "));
       } else {
         *why = reasons.empty()
                    ? "no structure of the library fits the features found"
@@ -711,10 +733,11 @@ class Executor {
 
   /** Width of the gap along @p axis and the offset of its middle from the axis origin. */
   std::optional<std::pair<double, double>> MeasureGap(const CharacterizationSnapshot& s,
-                                                      const Pose2& axis) const {
+                                                      const Pose2& axis,
+                                                      std::int32_t target) const {
     const map::ElevationMap& m = s.map;
     const double z0 = robot_.EstimatedPose().z_m;
-    const double zg = s.goal_region >= 0 ? s.regions.regions[s.goal_region].height_m : z0;
+    const double zg = target >= 0 ? s.regions.regions[target].height_m : z0;
     auto level = [&](double x, double z) {
       const auto i = m.IndexAt(axis * Position2(x, 0.0));
       if (!i) return false;
@@ -743,9 +766,20 @@ class Executor {
     return std::make_pair(x1 - x0, 0.5 * (x0 + x1));
   }
 
+  /** The piece rests on the robot's ground (or, a wedge, on a block that does): the arm can
+   * reach it from where the robot drives. A tag's height above its piece's base: a block's top
+   * 8 cm, a wedge's mid-incline 4 cm. */
+  bool OnRobotsGround(const SeenPiece& p) const {
+    const double base = p.z_top_m - (p.kind == PieceKind::kBlock ? 0.08 : 0.04);
+    const double z = robot_.EstimatedPose().z_m;
+    return std::abs(base - z) < 0.03 ||
+           (p.kind == PieceKind::kWedge && std::abs(base - 0.08 - z) < 0.03);
+  }
+
   int Available(PieceKind k) const {
     int n = 0;
-    for (const auto& [tag, p] : belief_.pieces()) n += (p.kind == k && !p.used) ? 1 : 0;
+    for (const auto& [tag, p] : belief_.pieces())
+      n += (p.kind == k && !p.used && OnRobotsGround(p)) ? 1 : 0;
     return n;
   }
 
@@ -754,7 +788,7 @@ class Executor {
   bool AssignPieces(const Design& d, std::vector<int>* tags) const {
     std::vector<int> wedges, blocks;
     for (const auto& [tag, p] : belief_.pieces()) {
-      if (p.used) continue;
+      if (p.used || !OnRobotsGround(p)) continue;
       (p.kind == PieceKind::kWedge ? wedges : blocks).push_back(tag);
     }
     if (static_cast<int>(wedges.size()) < d.Count(PieceKind::kWedge) ||

@@ -224,6 +224,19 @@ TEST(TallerLedge, DISABLED_BuildsTheTallerRampFromSixPiecesAndClimbsToTheGoal) {
   ExpectEndsInsideTheGoalZone(dut.log);
 }
 
+// Disabled: the first half works (no feature links the floor to platform B, so the ramp is
+// carried to platform A's edge and climbed; there the 16 cm gap is found and bridge-160 decided
+// from the pieces on A), but the assembly site chosen on the cramped platform puts a placing
+// stance off its edge ("could not reach the placing stance … blocked"); docs/planner.md.
+TEST(RampAndBridge, DISABLED_ClimbsOntoTheFirstPlatformThenBridgesToTheGoal) {
+  const ScenarioRun dut = RunScenario("data/scenarios/ramp-and-bridge.yaml");
+  ASSERT_EQ(dut.cli.exit_code, 0) << dut.cli.out << dut.cli.err;
+  ASSERT_EQ(dut.log["structures"].size(), 2u);
+  EXPECT_EQ(dut.log["structures"][0]["kind"], "ramp");
+  EXPECT_EQ(dut.log["structures"][1]["kind"], "bridge");
+  ExpectEndsInsideTheGoalZone(dut.log);
+}
+
 TEST(BadInput, AnUnrealizableTaskIsAVerdictWithItsExplanation) {
   const ScenarioRun dut = RunScenario("tests/integration/data/unrealizable.yaml");
   EXPECT_EQ(dut.cli.exit_code, 3) << dut.cli.out << dut.cli.err;
