@@ -43,9 +43,9 @@ BddManager::BddManager(int num_vars, int initial_nodes, int cache_size) : lock_(
   bdd_reorder_verbose(0);
   bdd_setmaxincrease(1 << 22);
   bdd_setminfreenodes(30);
-  // the operation cache grows with the node table (one entry per 8 nodes): a small cache makes the
+  // the operation cache grows with the node table (one entry per 2 nodes): a small cache makes the
   // fixpoints several times slower (docs/PERFORMANCE.md)
-  bdd_setcacheratio(8);
+  bdd_setcacheratio(2);
   bdd_setvarnum(num_vars < 2 ? 2 : num_vars);
 }
 
