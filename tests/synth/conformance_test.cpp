@@ -120,7 +120,6 @@ const std::set<std::string>& Slow() {
       "factory_assembly_7x5_2_11errors.slugsin",
       "moving_obstacle_128x128_59glitches.slugsin",
       "moving_obstacle_128x128_60glitches.slugsin",
-      "moving_obstacle_24x24_7glitches.slugsin",
       "moving_obstacle_24x24_8glitches.slugsin",
       "moving_obstacle_32x32_11glitches.slugsin",
       "moving_obstacle_32x32_12glitches.slugsin",
@@ -158,6 +157,7 @@ const std::set<std::string>& VerdictOnly() {
       "factory_assembly_5x5_2_1errors.slugsin",
       "factory_assembly_7x3_1_0errors.slugsin",
       "factory_assembly_7x5_2_0errors.slugsin",
+      "moving_obstacle_24x24_7glitches.slugsin",
   };
   return big;
 }
