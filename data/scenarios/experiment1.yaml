@@ -36,7 +36,16 @@ sensors:
   # the front camera raised on a stem so that the top of the drawer's contents is seen (from the
   # default 5 cm a ledge's top is never in view), level
   front: {width: 320, height: 240, mount_height: 0.30}
-faults: []
+# Default noise and fault rates: Experiment II's (docs/RESULTS.md), per frame for perception, per
+# behaviour for drift and lost commands, per run for encoder mis-calibration and set-up errors.
+faults:
+  - {kind: perception.missed_detection, probability: 0.01}
+  - {kind: perception.false_detection, probability: 0.004}
+  - {kind: perception.feature_pose_error, probability: 0.003}
+  - {kind: navigation.drift, probability: 0.003}
+  - {kind: hardware.lost_command, probability: 0.006}
+  - {kind: hardware.encoder_miscalibration, probability: 0.15}
+  - {kind: setup.misplaced_object, probability: 0.12, magnitude: 2.0}
 # The task's propositions (data/tasks/experiment1.task) bound to what the robot perceives and does
 # (rampart/planner/bindings.hpp).
 bindings:

@@ -280,10 +280,12 @@ TEST(BadInput, AnUnknownScenarioKeyIsExit2) {
   EXPECT_NE(dut.cli.err.find("flavour"), std::string::npos) << dut.cli.err;
 }
 
-TEST(Batch, TwentySeedsOfExperiment2AddUpInThePapersCategories) {
+// Runs 20 seeds of @p scenario with its default noise and faults and checks that the outcome table
+// accounts for every run in the paper's categories (plus its own `cannot` and `error` rows).
+void ExpectTwentySeedsAddUp(const std::string& scenario) {
   const testing::CliResult dut =
-      testing::RunCli({"batch", (testing::SourceDir() / "data/scenarios/experiment2.yaml").string(),
-                       "--runs", "20", "--seed", "1", "--jobs", "2"});
+      testing::RunCli({"batch", (testing::SourceDir() / scenario).string(), "--runs", "20",
+                       "--seed", "1", "--jobs", "2"});
   ASSERT_EQ(dut.exit_code, 0) << dut.err;
   int total = 0;
   for (const char* k : {"success", "perception", "navigation", "hardware", "setup"}) {
@@ -301,6 +303,14 @@ TEST(Batch, TwentySeedsOfExperiment2AddUpInThePapersCategories) {
   }
   EXPECT_EQ(total, 20) << dut.out;
   EXPECT_NE(dut.out.find("20 runs"), std::string::npos);
+}
+
+TEST(Batch, TwentySeedsOfExperiment2AddUpInThePapersCategories) {
+  ExpectTwentySeedsAddUp("data/scenarios/experiment2.yaml");
+}
+
+TEST(Batch, TwentySeedsOfExperiment1AddUpInThePapersCategories) {
+  ExpectTwentySeedsAddUp("data/scenarios/experiment1.yaml");
 }
 
 }  // namespace
