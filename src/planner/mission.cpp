@@ -1236,6 +1236,16 @@ class Executor {
     PlaceAt(ref, target, stance, "placeStructure", carried, kJoinTol_m, kJoinTolRad, Learn::kIfOff);
   }
 
+  /** Chooses a structure for characterization @p snap (Choose) and, if there is one, marks its
+   * feature chosen and builds it. @returns false with @p why when nothing can be built. */
+  bool ChooseAndBuild(int snap, const Position2& goal, std::string* why) {
+    std::optional<Plan> plan = Choose(snap, goal, why);
+    if (!plan) return false;
+    result_.characterizations[snap].chosen_feature = plan->feature;
+    Build(*plan, snap, goal);
+    return true;
+  }
+
   void Build(Plan& plan, int snap, const Position2& goal) {
     const Design& d = *plan.design;
     BuiltStructure built;
@@ -1682,12 +1692,7 @@ class Executor {
                                here.environment.ToString()));
       if (Available(PieceKind::kWedge) + Available(PieceKind::kBlock) == 0) FindMaterial();
       std::string why;
-      std::optional<Plan> plan = Choose(snap, goal, &why);
-      if (plan) {
-        result_.characterizations[snap].chosen_feature = plan->feature;
-        Build(*plan, snap, goal);
-        return;
-      }
+      if (ChooseAndBuild(snap, goal, &why)) return;
       Emit("note", "no augmentation possible yet: " + why);
       if (round == 2) End(Outcome::kCannotComplete, fmt::format("{}: {}", action, why));
     }
@@ -1862,12 +1867,7 @@ class Executor {
       const int snap = Characterize(
           fmt::format("t = {:.0f} s: the way to the goal is blocked", robot_.Now()), goal);
       std::string why;
-      std::optional<Plan> plan = Choose(snap, goal, &why);
-      if (plan) {
-        result_.characterizations[snap].chosen_feature = plan->feature;
-        Build(*plan, snap, goal);
-        continue;
-      }
+      if (ChooseAndBuild(snap, goal, &why)) continue;
       Emit("note", "no augmentation possible yet: " + why);
       if (belief_.pieces().size() < belief_.known_tags().size() && explored_for_material_ < 2) {
         // some of the robot's own pieces are unseen: look for them, then decide again
