@@ -24,7 +24,9 @@ Belief::Belief(const Pose2& start, const std::map<int, PieceKind>& known_tags,
       known_tags_(known_tags) {}
 
 void Belief::MarkFootprint(const PoseEstimate& estimate) {
-  const double r = options_.footprint_radius_m;
+  const double sigma =
+      std::sqrt(std::max(0.0, std::max(estimate.covariance(0, 0), estimate.covariance(1, 1))));
+  const double r = options_.footprint_radius_m - std::min(sigma, 0.5 * options_.footprint_radius_m);
   const double res = map_.resolution();
   const Position2 c = estimate.pose.translation();
   const int n = static_cast<int>(std::ceil(r / res));
@@ -133,7 +135,18 @@ bool InsideZone(const SeenLabel& zone, const Position2& p, double margin_m) {
 void Belief::Observe(SensorInterface& sensors, const PoseEstimate& estimate) {
   ++frames_;
   const RgbdFrame front = sensors.CaptureFront();
-  fusion_.Fuse(front);
+  last_agreement_ =
+      CompareFrameWithMap(map_, front, options_.fusion_stride, options_.registration_tolerance_m);
+  const bool disagrees = last_agreement_.overlap >= options_.registration_min_overlap &&
+                         last_agreement_.Share() > options_.registration_max_disagreement;
+  if (options_.check_registration && disagrees &&
+      rejected_in_a_row_ < options_.registration_max_rejections) {
+    ++rejected_frames_;
+    ++rejected_in_a_row_;
+  } else {
+    rejected_in_a_row_ = 0;
+    fusion_.Fuse(front);
+  }
   MarkFootprint(estimate);
   // coloured labels (CMVision-style blobs placed with the registered depth)
   const perception::ColorClass pink = perception::PinkClass();
@@ -237,6 +250,46 @@ void Belief::InferHiddenBlocks(double ground_z) {
       break;
     }
   }
+}
+
+FrameAgreement CompareFrameWithMap(const map::ElevationMap& map, const RgbdFrame& frame, int stride,
+                                   double tolerance_m) {
+  FrameAgreement a;
+  const CameraIntrinsics& K = frame.intrinsics;
+  if (frame.depth.width != K.width || frame.depth.height != K.height ||
+      frame.depth.depth_m.size() != std::size_t(K.width) * K.height ||
+      !map.HasLayer(map::kCountLayer))
+    return a;
+  const Eigen::Matrix3d R = frame.world_from_camera.linear();
+  const Eigen::Vector3d t = frame.world_from_camera.translation();
+  std::vector<std::pair<std::size_t, float>> highest;  // cell, highest point of this frame
+  std::vector<std::int32_t> slot(map.num_cells(), -1);
+  stride = std::max(1, stride);
+  for (int v = 0; v < K.height; v += stride) {
+    for (int u = 0; u < K.width; u += stride) {
+      const float d = frame.depth.at(u, v);
+      if (!std::isfinite(d) || d <= 0) continue;
+      const Eigen::Vector3d p = t + static_cast<double>(d) * (R * K.Ray(u, v));
+      const map::Index idx = map.UncheckedIndexAt(p.head<2>());
+      if (!map.IsInside(idx)) continue;
+      const std::size_t i = map.LinearIndex(idx.x(), idx.y());
+      if (slot[i] < 0) {
+        slot[i] = static_cast<std::int32_t>(highest.size());
+        highest.emplace_back(i, static_cast<float>(p.z()));
+      } else {
+        float& h = highest[slot[i]].second;
+        h = std::max(h, static_cast<float>(p.z()));
+      }
+    }
+  }
+  const std::span<const float> heights = map.heights();
+  const std::span<const float> count = map.Layer(map::kCountLayer);
+  for (const auto& [i, z] : highest) {
+    if (!std::isfinite(heights[i]) || !(count[i] >= 2)) continue;
+    ++a.overlap;
+    if (std::abs(z - heights[i]) > tolerance_m) ++a.disagree;
+  }
+  return a;
 }
 
 std::optional<SeenLabel> Belief::Label(const std::string& color) const {

@@ -3,7 +3,9 @@
 #include <fmt/ranges.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdlib>
 #include <deque>
 #include <limits>
 #include <set>
@@ -167,6 +169,9 @@ constexpr double kPlaceTolRad = 0.21;  // 12 degrees
 constexpr double kJoinTol_m = 0.020;  // a piece of a structure must abut its neighbour this closely
 constexpr double kJoinTolRad = 0.14;  // 8 degrees
 constexpr double kLooseTol_m = 0.05;  // against a neighbour that could not be seen
+constexpr double kRunUp_m = 0.20;     // a crossing or climb starts this far before the near end
+// where else it may start when that start is out of reach (recovery: alternative_stance)
+constexpr std::array<double, 3> kAlternativeRunUps_m = {0.26, 0.32, 0.14};
 
 /** Ends the mission from deep inside the executor. */
 struct MissionEnd {
@@ -202,7 +207,7 @@ class Executor {
         setup_(setup),
         options_(options),
         result_(result),
-        belief_(robot.EstimatedPose().pose, setup.known_tags, options.belief) {
+        belief_(robot.EstimatedPose().pose, setup.known_tags, BeliefFor(options)) {
     felt_.assign(belief_.map().num_cells(), 0);
     configuration_ = robot.State().configuration;
     modules_ = robot.State().module_count;
@@ -326,7 +331,30 @@ class Executor {
   }
 
   // --- perception ------------------------------------------------------------------------------
-  void Observe() { belief_.Observe(sensors_, robot_.EstimatedPose()); }
+  /** The belief's settings: the registration check is recovery (on with it, off without). */
+  static BeliefOptions BeliefFor(const MissionOptions& o) {
+    BeliefOptions b = o.belief;
+    b.check_registration = b.check_registration || o.recovery;
+    return b;
+  }
+
+  void Observe() {
+    const int rejected = belief_.rejected_frames();
+    belief_.Observe(sensors_, robot_.EstimatedPose());
+    if (std::getenv("RAMPART_DEBUG_REG"))
+      fmt::print(stderr, "[{:.1f}] reg overlap {} disagree {} share {:.3f}\n", robot_.Now(),
+                 belief_.last_agreement().overlap, belief_.last_agreement().disagree,
+                 belief_.last_agreement().Share());
+    if (belief_.rejected_frames() > rejected) {
+      ++result_.recoveries["reject_frame"];
+      const FrameAgreement& a = belief_.last_agreement();
+      Emit("recovery",
+           fmt::format("recovery (reject_frame): a frame disagrees with the map in {} of {} "
+                       "cells ({:.0f} %): not fused",
+                       a.disagree, a.overlap, 100 * a.Share()),
+           "reject_frame");
+    }
+  }
 
   /** Turns a full circle in @p steps, observing at each. Successive look-arounds turn in
    * alternate directions: a turn's scale error (a per-run odometry error) then cancels instead of
@@ -451,6 +479,14 @@ class Executor {
     if (snap.robot_region == terrain::kNoRegion) {
       // the floor right around the robot is nearer than the camera's minimum range (a raised
       // camera sees it from further still): the nearest region level with the robot's ground
+      // the region the ground under the robot leads to (its trail, level with it), not merely
+      // the nearest: at a gap's edge the far table is nearer than the robot's own table's
+      // region, which starts where the camera's minimum range let it see
+      snap.robot_region =
+          RegionAlongGround(snap.map, snap.regions, robot_.EstimatedPose().pose.translation(),
+                            robot_.EstimatedPose().z_m, 0.9);
+    }
+    if (snap.robot_region == terrain::kNoRegion) {
       snap.robot_region = RegionNear(snap.regions, robot_.EstimatedPose().pose.translation(), 0.9,
                                      robot_.EstimatedPose().z_m);
     }
@@ -463,6 +499,34 @@ class Executor {
          "characterized");
     result_.characterizations.push_back(std::move(snap));
     return static_cast<int>(result_.characterizations.size()) - 1;
+  }
+
+  /** The first region reached from @p p over known cells of @p m level with @p z (within 3 cm),
+   * breadth first, within @p radius; kNoRegion if none. */
+  static std::int32_t RegionAlongGround(const map::ElevationMap& m, const terrain::RegionMap& r,
+                                        const Position2& p, double z, double radius) {
+    const auto start = m.IndexAt(p);
+    if (!start) return terrain::kNoRegion;
+    const int n = static_cast<int>(std::ceil(radius / m.resolution()));
+    std::vector<std::uint8_t> seen(m.num_cells(), 0);
+    std::deque<map::Index> open{*start};
+    seen[m.LinearIndex(start->x(), start->y())] = 1;
+    while (!open.empty()) {
+      const map::Index c = open.front();
+      open.pop_front();
+      const std::int32_t id = r.RegionAt(c.x(), c.y());
+      if (id != terrain::kNoRegion && std::abs(r.regions[id].height_m - z) <= 0.03) return id;
+      for (const auto& [dx, dy] : {std::pair{1, 0}, {-1, 0}, {0, 1}, {0, -1}}) {
+        const map::Index q(c.x() + dx, c.y() + dy);
+        if (!m.IsInside(q) || std::abs(q.x() - start->x()) > n || std::abs(q.y() - start->y()) > n)
+          continue;
+        const std::size_t i = m.LinearIndex(q.x(), q.y());
+        if (seen[i] || !std::isfinite(m.at(q)) || std::abs(m.at(q) - z) > 0.03) continue;
+        seen[i] = 1;
+        open.push_back(q);
+      }
+    }
+    return terrain::kNoRegion;
   }
 
   /** The region nearest @p p within @p radius; with @p level, only regions whose height is
@@ -1236,6 +1300,64 @@ class Executor {
     PlaceAt(ref, target, stance, "placeStructure", carried, kJoinTol_m, kJoinTolRad, Learn::kIfOff);
   }
 
+  /** The frame of structure @p d as it lies, fitted to its pieces seen in the last half second
+   * (two or more, or a wedge, whose heading is whole), or nullopt. */
+  std::optional<Pose2> FitFresh(const Design& d, const std::vector<int>& tags) const {
+    std::map<int, Pose2> fresh;
+    bool wedge_seen = false;
+    for (std::size_t k = 0; k < d.pieces.size(); ++k) {
+      const SeenPiece& p = belief_.pieces().at(tags[k]);
+      if (robot_.Now() - p.seen_s > 0.5 || p.sightings == 0) continue;
+      fresh[tags[k]] = p.pose;
+      wedge_seen = wedge_seen || d.pieces[k].kind == PieceKind::kWedge;
+    }
+    if (fresh.size() < 2 && !wedge_seen) return std::nullopt;
+    return FitDesign(d, tags, fresh);
+  }
+
+  /** Drives to the foot of a placed structure lying at @p lies (its near piece's centre at
+   * @p x_min along its axis), facing along it, from where the robot starts onto it: 20 cm before
+   * its near end. When that start cannot be reached on the robot's map (its cell blocked: the
+   * robot's own footprint, an edge felt there, a piece seen near it), recovery tries starts
+   * further back and nearer along the same axis (`alternative_stance`). @returns the run-up (the
+   * start's distance before the near end) of the start reached, or nullopt. */
+  std::optional<double> ReachFoot(const Pose2& lies, double x_min, const std::string& action) {
+    const Pose2 nominal = lies * Pose2(x_min - 0.04 - kRunUp_m, 0, 0);
+    if (DriveTo(nominal.translation(), 0.02, nominal.yaw(), action) == Reach::kArrived)
+      return kRunUp_m;
+    for (const double run_up : kAlternativeRunUps_m) {
+      const Pose2 start = lies * Pose2(x_min - 0.04 - run_up, 0, 0);
+      if (!Recover("alternative_stance",
+                   fmt::format("the start {} before the structure is out of reach; try {} "
+                               "({:.2f} m before it)",
+                               nominal.ToString(), start.ToString(), run_up)))
+        return std::nullopt;
+      if (DriveTo(start.translation(), 0.02, start.yaw(), action) == Reach::kArrived) return run_up;
+    }
+    return std::nullopt;
+  }
+
+  /** After a crossing or climb stopped on the structure: drives straight back to @p start, the
+   * way it came (the cells of a structure are not level ground on the robot's map, so no path is
+   * planned over them), when the robot stands above the ground @p foot_z of the structure's foot.
+   * Recovery (`back_off`). */
+  void BackOff(const Pose2& start, double foot_z, const std::string& action) {
+    const PoseEstimate est = robot_.EstimatedPose();
+    if (est.z_m - foot_z <= options_.navigation.level_tolerance_m) return;  // DriveTo plans
+    if (!Recover("back_off", fmt::format("stopped on the structure {:.3f} m above its foot; back "
+                                         "down to {}",
+                                         est.z_m - foot_z, start.ToString())))
+      return;
+    Ensure("drive", "flat", action);
+    DriveAlongPath cmd;
+    cmd.waypoints = {start.translation()};
+    cmd.final_yaw_rad = start.yaw();
+    const BehaviourStatus st = Execute(cmd, "drive", action);
+    if (!st.succeeded() && st.failure != FailureReason::kDropAhead &&
+        st.failure != FailureReason::kBlockedByLedge)
+      Observe();
+  }
+
   /** Chooses a structure for characterization @p snap (Choose) and, if there is one, marks its
    * feature chosen and builds it. @returns false with @p why when nothing can be built. */
   bool ChooseAndBuild(int snap, const Position2& goal, std::string* why) {
@@ -1421,17 +1543,7 @@ class Executor {
       // where the structure lies now: fitted to the pieces seen after the release (two or more,
       // or a wedge, whose heading is whole), else by its reference piece, else as sent; pieces
       // not seen follow it
-      std::map<int, Pose2> fresh;
-      bool wedge_seen = false;
-      for (std::size_t k = 0; k < d.pieces.size(); ++k) {
-        const SeenPiece& p = belief_.pieces().at(plan.tags[k]);
-        if (robot_.Now() - p.seen_s > 0.5 || p.sightings == 0) continue;
-        fresh[plan.tags[k]] = p.pose;
-        wedge_seen = wedge_seen || d.pieces[k].kind == PieceKind::kWedge;
-      }
-      const std::optional<Pose2> lies = !single && (fresh.size() >= 2 || wedge_seen)
-                                            ? FitDesign(d, plan.tags, fresh)
-                                            : std::nullopt;
+      const std::optional<Pose2> lies = single ? std::nullopt : FitFresh(d, plan.tags);
       frame = lies     ? *lies * axis.Inverse()
               : c.seen ? belief_.pieces().at(ref_tag).pose * ref_in_structure.Inverse()
                        : plan.pose * axis.Inverse();
@@ -1459,15 +1571,18 @@ class Executor {
                                   : Env("ramp", "incline_deg", d.incline_deg),
                d.use_action);
     // drive on along the structure as it lies, as the robot last saw it
-    const Pose2 start = frame * axis * Pose2(x_min - 0.04 - 0.20, 0, 0);
+    Pose2 lies = frame * axis;
+    const double foot_z = robot_.EstimatedPose().z_m;  // the ground its near end stands on
     for (int attempt = 0;; ++attempt) {
-      if (DriveTo(start.translation(), 0.02, start.yaw(), d.use_action) != Reach::kArrived) {
+      const std::optional<double> run_up = ReachFoot(lies, x_min, d.use_action);
+      if (!run_up) {
         if (!Recover("replan", "could not reach the structure's foot") ||
             attempt >= options_.max_retries)
           End(Outcome::kFailed, "could not reach the structure's foot", "navigation");
         continue;
       }
-      const double dist = 0.20 + d.length_m + (d.kind == "bridge" ? 0.20 : 0.12);
+      const Pose2 start = lies * Pose2(x_min - 0.04 - *run_up, 0, 0);
+      const double dist = *run_up + d.length_m + (d.kind == "bridge" ? 0.20 : 0.12);
       BehaviourStatus st;
       if (d.kind == "bridge") {
         st = Execute(CrossBridge{start, dist}, b.name, d.use_action);
@@ -1479,7 +1594,17 @@ class Executor {
         End(Outcome::kFailed, fmt::format("{} failed: {}", d.use_action, st.message),
             st.failure == FailureReason::kTooSteep ? "navigation" : CategoryOfFailure(st.failure));
       }
+      // stopped on the structure (or before it): back down the way it came, look at the
+      // structure again and go on along where it now lies
+      BackOff(start, foot_z, d.use_action);
       Observe();
+      Observe();
+      if (const std::optional<Pose2> seen = single ? std::nullopt : FitFresh(d, plan.tags)) {
+        lies = *seen;
+      } else if (single) {
+        const SeenPiece& p = belief_.pieces().at(ref_tag);
+        if (robot_.Now() - p.seen_s <= 0.5) lies = p.pose * d.pieces[0].pose.Inverse();
+      }
     }
     result_.structures[si].used = true;
     Emit("structure", fmt::format("{} {}", d.kind == "bridge" ? "crossed" : "climbed", d.name),
@@ -1854,6 +1979,20 @@ class Executor {
     return r;
   }
 
+  /** Recovery when no feature links the robot's region to the goal's (paper §III-C: the map is
+   * re-perceived and re-characterized): the camera sees nothing nearer than 0.6 m, so the edge
+   * the robot stopped at is seen from 0.75 m back, facing the goal, frame after frame (fresh
+   * measurements take over cells a wrong frame corrupted: the fusion's multi-height rule). */
+  void Reperceive(const Position2& goal) {
+    const Position2 here = robot_.EstimatedPose().pose.translation();
+    const Position2 to_goal = (goal - here).normalized();
+    const Position2 view = here - 0.75 * to_goal;
+    const double yaw = std::atan2(to_goal.y(), to_goal.x());
+    if (DriveTo(view, 0.06, yaw, "look again") != Reach::kArrived)
+      DriveTo(here - 0.45 * to_goal, 0.06, yaw, "look again");
+    for (int k = 0; k < 6; ++k) Observe();
+  }
+
   void Visit(const TaskGoal& g) {
     if (!belief_.Label(g.color)) End(Outcome::kFailed, "the goal is not known", "perception");
     int stops = 0;
@@ -1869,6 +2008,13 @@ class Executor {
       std::string why;
       if (ChooseAndBuild(snap, goal, &why)) continue;
       Emit("note", "no augmentation possible yet: " + why);
+      if (why.find("no feature links") != std::string::npos && reperceived_ < 2 &&
+          Recover("reperceive",
+                  "no feature where the way is blocked: look at it again from further back")) {
+        ++reperceived_;
+        Reperceive(goal);
+        continue;
+      }
       if (belief_.pieces().size() < belief_.known_tags().size() && explored_for_material_ < 2) {
         // some of the robot's own pieces are unseen: look for them, then decide again
         ++explored_for_material_;
@@ -1898,6 +2044,7 @@ class Executor {
   std::map<int, double> opened_;  ///< drawer (from the floor) -> how far it was pulled, m
   bool inspected_ = false;
   int explored_for_material_ = 0;           ///< Visit's explorations for unseen pieces
+  int reperceived_ = 0;                     ///< Visit's re-perceptions of a featureless way
   std::optional<Position2> drawer_normal_;  ///< unit, from the robot into the drawers' front
   double look_sense_ = 1.0;                 ///< direction of the next look-around (alternates)
   Pose2 place_bias_;  ///< the arm's placement error in the target's frame, as observed

@@ -91,9 +91,47 @@ struct BeliefOptions {
   /** Fraction of a blob's pixels that may lack depth for the sighting to count as complete. */
   double max_missing_depth_fraction = 0.02;
   int fusion_stride = 2;
-  /** Radius of the disc under the robot marked as known ground at its own height, metres. */
-  double footprint_radius_m = 0.10;
+  /** Radius of the disc about the pose (the sensor module's centre, whose front is 45 mm ahead)
+   * marked as known ground at the robot's height, shrunk by the estimate's position standard
+   * deviation, so that it does not reach past the robot's front: a robot stopped at an edge (its
+   * front 5 mm from it) must not mark the drop ahead as ground, at any heading it turns to there.
+   * (Before: a 10 cm disc, which reached 6 cm into a gap the robot stopped at and turned at (now 1-2 cm), more
+   * with a pose error; on the fused map the gap then narrowed until inpainting joined the two
+   * tables into one region: "no feature links the robot's region to the goal's".) */
+  double footprint_radius_m = 0.05;
+  /** Registration check (recovery): a front frame whose depth disagrees with the map where both
+   * are known (FrameAgreement) beyond what the sensor's noise explains is not fused. Off: every
+   * frame is fused. */
+  bool check_registration = false;
+  /** A cell disagrees when the frame's height is this far from the map's (5 cm: beyond the depth
+   * noise at the camera's 3 m range and a cell's edge effects, within a 2 deg pitch error at
+   * 1.5 m). */
+  double registration_tolerance_m = 0.05;
+  /** A frame is rejected when more than this share of the cells it shares with the map
+   * disagree, out of at least registration_min_overlap cells. */
+  double registration_max_disagreement = 0.08;
+  std::size_t registration_min_overlap = 150;
+  /** After this many frames rejected in a row the next is fused anyway: the map, not the frame,
+   * is then what is out of date (a drifted estimate, a changed world). */
+  int registration_max_rejections = 3;
 };
+
+/** How a depth frame agrees with a map (the registration check of Belief::Observe). */
+struct FrameAgreement {
+  std::size_t overlap = 0;   ///< cells the frame measures that the map already knows well
+  std::size_t disagree = 0;  ///< of those, cells whose heights differ by more than the tolerance
+  double Share() const { return overlap == 0 ? 0.0 : static_cast<double>(disagree) / overlap; }
+};
+
+/** Compares @p frame, back-projected through its estimated pose (every @p stride-th pixel, the
+ * highest point per cell as perception::ElevationFusion takes it), with the cells of @p map that
+ * hold a height fused from two or more measurements (map::kCountLayer): a cell disagrees when the
+ * two heights differ by more than @p tolerance_m. A frame taken from a wrong camera pose (paper
+ * §V: a pose error of the SLAM) shifts or tilts the whole surface it sees, so many cells at edges
+ * and far away disagree; a frame of a world that changed locally (a piece placed) disagrees in a
+ * few cells. */
+FrameAgreement CompareFrameWithMap(const map::ElevationMap& map, const RgbdFrame& frame, int stride,
+                                   double tolerance_m);
 
 /**
  * The belief: updated from frames (Observe), queried by the executor. Not thread-safe.
@@ -116,6 +154,10 @@ class Belief {
   /** The label of @p color seen at least min_label_sightings times, if any. */
   std::optional<SeenLabel> Label(const std::string& color) const;
   int frames() const { return frames_; }
+  /** Front frames not fused because they disagreed with the map (check_registration). */
+  int rejected_frames() const { return rejected_frames_; }
+  /** The agreement of the last front frame with the map before it was fused (or rejected). */
+  const FrameAgreement& last_agreement() const { return last_agreement_; }
   /** Adds, for each seen wedge resting a block's height above @p ground_z with no seen block
    * under it, one of the robot's blocks no frame has shown (SeenPiece::inferred). */
   void InferHiddenBlocks(double ground_z);
@@ -131,6 +173,9 @@ class Belief {
   std::map<int, SeenPiece> pieces_;
   std::vector<SeenLabel> labels_;
   int frames_ = 0;
+  int rejected_frames_ = 0;
+  int rejected_in_a_row_ = 0;
+  FrameAgreement last_agreement_;
 };
 
 }  // namespace rampart::planner
