@@ -24,9 +24,7 @@ Belief::Belief(const Pose2& start, const std::map<int, PieceKind>& known_tags,
       known_tags_(known_tags) {}
 
 void Belief::MarkFootprint(const PoseEstimate& estimate) {
-  const double sigma =
-      std::sqrt(std::max(0.0, std::max(estimate.covariance(0, 0), estimate.covariance(1, 1))));
-  const double r = options_.footprint_radius_m - std::min(sigma, 0.5 * options_.footprint_radius_m);
+  const double r = options_.footprint_radius_m;
   const double res = map_.resolution();
   const Position2 c = estimate.pose.translation();
   const int n = static_cast<int>(std::ceil(r / res));

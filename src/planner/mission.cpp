@@ -381,8 +381,9 @@ class Executor {
   }
 
   map::ElevationMap WorkingMap() const {
-    return Inpaint(belief_.map(), options_.navigation.inpaint_radius_m,
-                   options_.navigation.inpaint_flatness_m);
+    map::ElevationMap m = belief_.map();
+    ForgetFeltDrops(m, felt_);
+    return Inpaint(m, options_.navigation.inpaint_radius_m, options_.navigation.inpaint_flatness_m);
   }
 
   NavGrid Grid(const map::ElevationMap& m, int ignore_tag = -1) const {

@@ -42,6 +42,14 @@ map::ElevationMap Inpaint(const map::ElevationMap& in, double radius_m, double f
   return out;
 }
 
+void ForgetFeltDrops(map::ElevationMap& map, const std::vector<std::uint8_t>& felt) {
+  if (felt.size() != map.num_cells()) return;
+  std::span<float> h = map.heights();
+  for (std::size_t i = 0; i < felt.size(); ++i) {
+    if (felt[i] == 1) h[i] = map::kUnknown;
+  }
+}
+
 NavGrid BuildNavGrid(const map::ElevationMap& m, double ground_z,
                      const std::vector<std::uint8_t>& blocked, const NavigationOptions& o) {
   NavGrid g;

@@ -172,3 +172,105 @@ TEST(Belief, InfersNoBlockWhenTheRobotOwnsNoUnseenOne) {
 
 }  // namespace
 }  // namespace rampart::planner
+
+namespace rampart::planner {
+namespace {
+
+// The table of the other tests (a plane at 0.74 m seen from a camera 5 cm above it), but the frame
+// reports its camera pose pitched by @p pitch_deg: what a camera pose error of the SLAM does
+// (sim's perception.feature_pose_error: up to 2-3 degrees).
+class MisreportedSensors : public SensorInterface {
+ public:
+  explicit MisreportedSensors(double pitch_deg) : pitch_rad_(pitch_deg * kPi / 180.0) {}
+  RgbdFrame CaptureFront() override {
+    RgbdFrame f = plane_.CaptureFront();
+    // turn the reported pose about the camera's own x axis (right): a pitch
+    f.world_from_camera.linear() =
+        f.world_from_camera.linear() *
+        Eigen::AngleAxisd(pitch_rad_, Eigen::Vector3d::UnitX()).toRotationMatrix();
+    return f;
+  }
+  DownFrame CaptureDown() override { return plane_.CaptureDown(); }
+
+ private:
+  PlaneSensors plane_{-0.55, 5.0, 0.0};  // no zone in view
+  double pitch_rad_;
+};
+
+PoseEstimate AtTheTable() {
+  PoseEstimate est;
+  est.pose = Pose2(-0.55, 0, 0);
+  est.z_m = 0.74;
+  return est;
+}
+
+TEST(CompareFrameWithMap, AFrameFromTheSamePoseAgreesEverywhere) {
+  PlaneSensors sensors(-0.55, 5.0, 0.0);
+  Belief map_maker(AtTheTable().pose, {});
+  map_maker.Observe(sensors, AtTheTable());
+  map_maker.Observe(sensors, AtTheTable());
+  const FrameAgreement dut = CompareFrameWithMap(map_maker.map(), sensors.CaptureFront(), 2, 0.05);
+  EXPECT_GT(dut.overlap, 500u);
+  EXPECT_EQ(dut.disagree, 0u);
+}
+
+TEST(CompareFrameWithMap, AFrameWhosePoseIsPitchedByThreeDegreesDisagreesFarAway) {
+  PlaneSensors sensors(-0.55, 5.0, 0.0);
+  MisreportedSensors wrong(3.0);
+  Belief map_maker(AtTheTable().pose, {});
+  map_maker.Observe(sensors, AtTheTable());
+  map_maker.Observe(sensors, AtTheTable());
+  const FrameAgreement dut = CompareFrameWithMap(map_maker.map(), wrong.CaptureFront(), 2, 0.05);
+  EXPECT_GT(dut.overlap, 100u);
+  // 3 degrees tilt a plane by 5 cm at 0.95 m: every cell further away disagrees
+  EXPECT_GT(dut.Share(), 0.3);
+}
+
+TEST(CompareFrameWithMap, AnEmptyMapHasNoOverlap) {
+  PlaneSensors sensors(-0.55, 5.0, 0.0);
+  const Belief empty(AtTheTable().pose, {});
+  const FrameAgreement dut = CompareFrameWithMap(empty.map(), sensors.CaptureFront(), 2, 0.05);
+  EXPECT_EQ(dut.overlap, 0u);
+  EXPECT_EQ(dut.Share(), 0.0);
+}
+
+TEST(Belief, WithTheRegistrationCheckAMisreportedFrameIsNotFusedButAfterThreeInARowItIs) {
+  PlaneSensors sensors(-0.55, 5.0, 0.0);
+  MisreportedSensors wrong(3.0);
+  BeliefOptions o;
+  o.check_registration = true;
+  Belief dut(AtTheTable().pose, {}, o);
+  dut.Observe(sensors, AtTheTable());
+  dut.Observe(sensors, AtTheTable());
+  const std::vector<float> before(dut.map().heights().begin(), dut.map().heights().end());
+  dut.Observe(wrong, AtTheTable());
+  EXPECT_EQ(dut.rejected_frames(), 1);
+  EXPECT_GT(dut.last_agreement().Share(), o.registration_max_disagreement);
+  const std::span<const float> after = dut.map().heights();
+  int changed = 0;
+  for (std::size_t i = 0; i < before.size(); ++i) {
+    const bool both_nan = std::isnan(before[i]) && std::isnan(after[i]);
+    if (!both_nan && before[i] != after[i]) ++changed;
+  }
+  // only the footprint under the robot is marked again (the same heights): nothing changed
+  EXPECT_EQ(changed, 0);
+  dut.Observe(wrong, AtTheTable());
+  dut.Observe(wrong, AtTheTable());
+  EXPECT_EQ(dut.rejected_frames(), 3);
+  dut.Observe(wrong, AtTheTable());  // the fourth in a row: the map, not the frame, is stale
+  EXPECT_EQ(dut.rejected_frames(), 3);
+}
+
+TEST(Belief, WithoutTheRegistrationCheckEveryFrameIsFused) {
+  PlaneSensors sensors(-0.55, 5.0, 0.0);
+  MisreportedSensors wrong(3.0);
+  Belief dut(AtTheTable().pose, {});
+  dut.Observe(sensors, AtTheTable());
+  dut.Observe(sensors, AtTheTable());
+  dut.Observe(wrong, AtTheTable());
+  EXPECT_EQ(dut.rejected_frames(), 0);
+  EXPECT_GT(dut.last_agreement().Share(), 0.3) << "the disagreement is measured all the same";
+}
+
+}  // namespace
+}  // namespace rampart::planner

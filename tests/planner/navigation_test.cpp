@@ -70,6 +70,34 @@ TEST(Inpaint, FillsASmallHoleInALevelSurfaceButNotPastItsEdge) {
 namespace rampart::planner {
 namespace {
 
+// Two tables 14 cm apart (x < 1.0 and x >= 1.14), the gap between them unseen; the robot stood
+// at the near edge and marked its footprint as ground 8 cm into the gap (a 10 cm disc, a pose
+// error), and felt the drop ahead of it.
+TEST(ForgetFeltDrops, ReopensAGapTheFootprintNarrowedSoInpaintingCannotCloseIt) {
+  map::ElevationMap m(100, 60, 0.02, {0, 0});
+  for (int iy = 0; iy < m.size_y(); ++iy) {
+    for (int ix = 0; ix < m.size_x(); ++ix) {
+      const double x = (ix + 0.5) * 0.02;
+      if (x < 1.0 || x >= 1.14) m.at(ix, iy) = 0.74f;
+    }
+  }
+  std::vector<std::uint8_t> felt(m.num_cells(), 0);
+  for (int iy = 25; iy < 35; ++iy) {
+    for (int ix = 50; ix < 54; ++ix) m.at(ix, iy) = 0.74f;  // the footprint, 8 cm into the gap
+    for (int ix = 50; ix < 57; ++ix) felt[m.LinearIndex(ix, iy)] = 1;
+  }
+  felt[m.LinearIndex(10, 10)] = 2;  // a step felt elsewhere stays as it is
+  const map::ElevationMap closed = Inpaint(m, 0.05, 0.02);
+  EXPECT_TRUE(std::isfinite(closed.at(55, 30))) << "the 6 cm left of the gap fills in";
+  map::ElevationMap dut = m;
+  ForgetFeltDrops(dut, felt);
+  EXPECT_TRUE(std::isnan(dut.at(51, 30)));
+  EXPECT_FLOAT_EQ(dut.at(49, 30), 0.74f) << "the table the robot stood on stays";
+  EXPECT_FLOAT_EQ(dut.at(10, 10), 0.74f);
+  const map::ElevationMap open = Inpaint(dut, 0.05, 0.02);
+  for (int ix = 50; ix < 57; ++ix) EXPECT_TRUE(std::isnan(open.at(ix, 30))) << ix;
+}
+
 TEST(FitEdgeSlope, RecoversAnObliqueEdgeDespiteAHoleInTheMap) {
   std::vector<double> l, x;
   const double slope = std::tan(DegToRad(20));

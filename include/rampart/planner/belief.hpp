@@ -91,14 +91,11 @@ struct BeliefOptions {
   /** Fraction of a blob's pixels that may lack depth for the sighting to count as complete. */
   double max_missing_depth_fraction = 0.02;
   int fusion_stride = 2;
-  /** Radius of the disc about the pose (the sensor module's centre, whose front is 45 mm ahead)
-   * marked as known ground at the robot's height, shrunk by the estimate's position standard
-   * deviation, so that it does not reach past the robot's front: a robot stopped at an edge (its
-   * front 5 mm from it) must not mark the drop ahead as ground, at any heading it turns to there.
-   * (Before: a 10 cm disc, which reached 6 cm into a gap the robot stopped at and turned at (now 1-2 cm), more
-   * with a pose error; on the fused map the gap then narrowed until inpainting joined the two
-   * tables into one region: "no feature links the robot's region to the goal's".) */
-  double footprint_radius_m = 0.05;
+  /** Radius of the disc under the robot marked as known ground at its own height, metres. It
+   * reaches past the robot's front (45 mm ahead of the pose): at an edge the robot stopped at,
+   * the cells it felt to be a drop are forgotten again on the executor's working map
+   * (ForgetFeltDrops). */
+  double footprint_radius_m = 0.10;
   /** Registration check (recovery): a front frame whose depth disagrees with the map where both
    * are known (FrameAgreement) beyond what the sensor's noise explains is not fused. Off: every
    * frame is fused. */

@@ -42,6 +42,14 @@ struct NavGrid {
 /** Fills small holes of @p map (grid_map's inpainting, restricted to level neighbourhoods). */
 map::ElevationMap Inpaint(const map::ElevationMap& map, double radius_m, double flatness_m);
 
+/** Marks the cells of @p map the robot felt to be a drop (@p felt == 1 at a cell's linear index;
+ * 2, a step up, and 0 are left) unknown again: the footprint the belief marks as ground while the
+ * robot stood and turned at an edge reaches past the robot's front, over the drop; left there,
+ * it narrows a gap on the map (and inpainting may then close it, joining two tables into one
+ * region). The camera never sees the cells right in front of the robot (0.6 m minimum range), so
+ * what the robot felt there is all it knows. @p felt must have one entry per cell of @p map. */
+void ForgetFeltDrops(map::ElevationMap& map, const std::vector<std::uint8_t>& felt);
+
 NavGrid BuildNavGrid(const map::ElevationMap& map, double ground_z,
                      const std::vector<std::uint8_t>& blocked, const NavigationOptions& options);
 
