@@ -166,7 +166,8 @@ constexpr double kPlaceTol_m = 0.03;   // a placed piece farther than this from 
 constexpr double kPlaceTolRad = 0.21;  // 12 degrees
 constexpr double kJoinTol_m = 0.020;  // a piece of a structure must abut its neighbour this closely
 constexpr double kJoinTolRad = 0.14;  // 8 degrees
-constexpr double kLooseTol_m = 0.05;  // against a neighbour that could not be seen
+constexpr double kRampBackOff_m = 0.01;  // a ramp refused by its ledge is set this much back
+constexpr double kLooseTol_m = 0.05;     // against a neighbour that could not be seen
 
 /** Ends the mission from deep inside the executor. */
 struct MissionEnd {
@@ -358,11 +359,16 @@ class Executor {
   }
 
   NavGrid Grid(const map::ElevationMap& m, int ignore_tag = -1) const {
+    return Grid(m, std::vector<int>{ignore_tag});
+  }
+  NavGrid Grid(const map::ElevationMap& m, const std::vector<int>& ignore_tags) const {
     std::vector<std::uint8_t> blocked = felt_;
     // seen pieces are obstacles
     for (const auto& [tag, p] : belief_.pieces()) {
       // a placed structure is terrain now: the map has its heights (level checks block it)
-      if (p.carried || p.used || tag == ignore_tag) continue;
+      if (p.carried || p.used ||
+          std::find(ignore_tags.begin(), ignore_tags.end(), tag) != ignore_tags.end())
+        continue;
       const map::Index c = m.UncheckedIndexAt(p.pose.translation());
       const int r = static_cast<int>(std::ceil(0.06 / m.resolution()));
       for (int dy = -r; dy <= r; ++dy) {
@@ -724,6 +730,13 @@ class Executor {
                                         Available(PieceKind::kBlock)));
           continue;
         }
+        // an assembly site where every piece and stance of the plan is on ground the robot can
+        // stand on, and a stance from which to place the structure on the feature
+        std::string no_site;
+        if (!SiteFor(d, tags, pose, &no_site)) {
+          reasons.push_back(no_site);
+          continue;
+        }
         // build point: where the structure goes; its distance to the goal, plus the carrying
         const double to_goal = (pose.translation() - goal).norm();
         double carry = 0;
@@ -978,11 +991,13 @@ class Executor {
 
   /** Places the carried piece (or structure) so that the piece @p ref_tag lands on @p target,
    * standing at @p stance. @returns landed false when it did not land within tolerance (after
-   * which the caller re-picks). */
-  PlaceCheck PlaceAt(int ref_tag, const Pose2& target, const Pose2& stance,
-                     const std::string& action, const std::vector<int>& carried_tags,
-                     double tol_m = kPlaceTol_m, double tol_rad = kPlaceTolRad,
-                     Learn learn = Learn::kAlways) {
+   * which the caller re-picks). With a @p blocked_step (a ramp against its ledge), a placement the
+   * target's solid refused (the structure would go into the ledge: the robot's estimate has
+   * drifted toward it) is retried with the target moved by that step each time. */
+  PlaceCheck PlaceAt(int ref_tag, Pose2 target, Pose2 stance, const std::string& action,
+                     const std::vector<int>& carried_tags, double tol_m = kPlaceTol_m,
+                     double tol_rad = kPlaceTolRad, Learn learn = Learn::kAlways,
+                     std::optional<Pose2> blocked_step = std::nullopt) {
     for (int attempt = 0;; ++attempt) {
       // the arm reaches 0.035-0.445 m ahead: a stance up to 6 cm off still places the piece
       Reach reach = DriveTo(stance.translation(), 0.02, stance.yaw(), action);
@@ -1014,6 +1029,14 @@ class Executor {
       if (!Recover("retry_place", st.message) || attempt >= options_.max_retries) {
         End(Outcome::kFailed, fmt::format("placing failed: {}", st.message),
             CategoryOfFailure(st.failure));
+      }
+      if (blocked_step && st.failure == FailureReason::kPlacementBlocked) {
+        // the stance moves with the target: the arm's reach from it stays the same
+        const Pose2 moved = target * *blocked_step;
+        stance = moved * target.Inverse() * stance;
+        target = moved;
+        Emit("note",
+             fmt::format("the target was in the way: placing at {} instead", target.ToString()));
       }
       Observe();
     }
@@ -1096,41 +1119,99 @@ class Executor {
   }
 
   /** Where to assemble: 0.4 m behind the feature if there is room; else the nearest spot behind
-   * it (along and across its axis) where every piece and every stance lies on ground the robot
-   * knows (fewest unknown cells, nothing blocked). */
-  Pose2 ChooseSite(const Design& d, const Pose2& feature, double x_min) const {
+   * it (along and across its axis, the site turned by up to 90 degrees from it) where every piece
+   * and every stance of the plan lies on ground the robot can stand on: no piece or stance on a
+   * blocked cell (an edge, a drop, an obstacle, a piece) or off the map, the fewest unknown
+   * cells. The structure is carried to the feature afterwards, so the site need not face it.
+   * @returns nullopt with @p why when no candidate site fits (a platform too small, say). */
+  std::optional<Pose2> ChooseSite(const Design& d, const Pose2& feature, double x_min,
+                                  std::string* why) const {
     const map::ElevationMap m = WorkingMap();
     const NavGrid g = Grid(m);
     std::optional<Pose2> best;
     double best_cost = std::numeric_limits<double>::infinity();
-    for (const double back : {0.40, 0.48, 0.56, 0.32, 0.64}) {
+    int tried = 0, off_map = 0, blocked_piece = 0, blocked_stance = 0;
+    for (const double back : {0.40, 0.48, 0.56, 0.32, 0.64, 0.24}) {
       for (const double side : {0.0, 0.1, -0.1, 0.2, -0.2, 0.3, -0.3}) {
-        const Pose2 site = feature * Pose2(-back - d.length_m / 2, side, 0);
-        int unknown = 0;
-        bool blocked = false;
-        std::vector<Position2> points;
-        for (const Design::Piece& p : d.pieces) {
-          points.push_back(site * p.pose.translation());
-          points.push_back(site * Position2(p.pose.x() - kStance_m, 0));
-        }
-        points.push_back(site * Position2(x_min - kStance_m, 0));
-        for (const Position2& q : points) {
-          const auto i = m.IndexAt(q);
-          if (!i || g.At(i->x(), i->y()) == NavCell::kBlocked) {
-            blocked = true;
-            break;
+        for (const double turn : {0.0, kPi / 4, -kPi / 4, kPi / 2, -kPi / 2}) {
+          ++tried;
+          // the site's middle behind the feature, the site turned about it
+          const Position2 mid = feature * Position2(-back - d.length_m / 2, side);
+          const Pose2 site = Pose2(mid, feature.yaw() + turn) * Pose2(-d.length_m / 2, 0, 0);
+          int unknown = 0;
+          bool blocked = false;
+          auto check = [&](const Position2& q, bool stance) {
+            const auto i = m.IndexAt(q);
+            if (!i) {
+              ++off_map;
+              return false;
+            }
+            if (g.At(i->x(), i->y()) == NavCell::kBlocked) {
+              ++(stance ? blocked_stance : blocked_piece);
+              return false;
+            }
+            unknown += g.At(i->x(), i->y()) == NavCell::kUnknown ? 1 : 0;
+            return true;
+          };
+          for (const Design::Piece& p : d.pieces) {
+            if (!check(site * p.pose.translation(), false) ||
+                !check(site * Position2(p.pose.x() - kStance_m, 0), true)) {
+              blocked = true;
+              break;
+            }
           }
-          unknown += g.At(i->x(), i->y()) == NavCell::kUnknown ? 1 : 0;
-        }
-        if (blocked) continue;
-        const double cost = unknown + 2.0 * std::abs(side) + std::abs(back - 0.40);
-        if (cost < best_cost) {
-          best_cost = cost;
-          best = site;
+          if (blocked || !check(site * Position2(x_min - kStance_m, 0), true)) continue;
+          const double cost =
+              unknown + 2.0 * std::abs(side) + std::abs(back - 0.40) + 0.5 * std::abs(turn);
+          if (cost < best_cost) {
+            best_cost = cost;
+            best = site;
+          }
         }
       }
     }
-    return best.value_or(feature * Pose2(-0.40 - d.length_m / 2, 0, 0));
+    if (!best && why)
+      *why = fmt::format(
+          "no assembly site for {} behind the feature at {}: of {} candidate sites, every one "
+          "puts a piece or a placing stance on a blocked cell ({} stances, {} pieces) or off "
+          "the map ({})",
+          d.name, feature.ToString(), tried, blocked_stance, blocked_piece, off_map);
+    return best;
+  }
+
+  /** Whether design @p d from pieces @p tags can be built for the feature at @p feature: its
+   * pieces already stand assembled, or ChooseSite finds an assembly site; and the stance from
+   * which the structure is placed on the feature is not blocked. Else false with @p why. */
+  bool SiteFor(const Design& d, const std::vector<int>& tags, const Pose2& feature,
+               std::string* why) const {
+    double x_min = 1e9;
+    for (const Design::Piece& p : d.pieces) x_min = std::min(x_min, p.pose.x());
+    if (d.pieces.size() > 1 && !AssembledSite(d, tags) && !ChooseSite(d, feature, x_min, why))
+      return false;
+    // by then the pieces of @p tags have been lifted: their cells are the ground they lay on
+    map::ElevationMap m = WorkingMap();
+    const float z = static_cast<float>(robot_.EstimatedPose().z_m);
+    for (int tag : tags) {
+      const auto it = belief_.pieces().find(tag);
+      if (it == belief_.pieces().end()) continue;
+      const map::Index c = m.UncheckedIndexAt(it->second.pose.translation());
+      const int r = static_cast<int>(std::ceil(0.07 / m.resolution()));
+      for (int dy = -r; dy <= r; ++dy) {
+        for (int dx = -r; dx <= r; ++dx) {
+          const map::Index i(c.x() + dx, c.y() + dy);
+          if (m.IsInside(i) && dx * dx + dy * dy <= r * r && std::isfinite(m.at(i))) m.at(i) = z;
+        }
+      }
+    }
+    const NavGrid g = Grid(m, tags);
+    const Pose2 stance = feature * Pose2(x_min - kStance_m, 0, 0);
+    const auto i = m.IndexAt(stance.translation());
+    if (!i || g.At(i->x(), i->y()) == NavCell::kBlocked) {
+      *why = fmt::format("{}: the stance {} from which it would be placed on the feature is {}",
+                         d.name, stance.ToString(), i ? "blocked" : "off the map");
+      return false;
+    }
+    return true;
   }
 
   /** The slot already placed that slot @p k of @p d joins (the nearest one, beside or under it),
@@ -1286,7 +1367,12 @@ class Executor {
     for (const Design::Piece& p : d.pieces) x_min = std::min(x_min, p.pose.x());
     // the assembly site: 0.4 m behind the feature (the authors' mission code drove to a point
     // 0.4 m behind it), on the robot's side
-    const Pose2 site = assembled ? *assembled : ChooseSite(d, plan.pose, x_min);
+    // (Choose checked that there is one; the map may have grown since)
+    std::string no_site;
+    const std::optional<Pose2> chosen =
+        assembled ? assembled : ChooseSite(d, plan.pose, x_min, &no_site);
+    if (!chosen) End(Outcome::kCannotComplete, no_site, "");
+    const Pose2 site = *chosen;
     const bool single = d.pieces.size() == 1;
     std::map<int, Pose2> as_built;    // tag -> pose in the structure's frame
     std::map<int, Pose2> seen_built;  // the same, of the pieces truly seen (not estimated)
@@ -1417,7 +1503,15 @@ class Executor {
           single || d.kind != "ramp" ? 0.0 : std::max(0.0, far_built - far_design);
       const Pose2 target = plan.pose * Pose2(-longer, 0, 0) * axis.Inverse() * ref_in_structure;
       const Pose2 stance = plan.pose * Pose2(x_min - kStance_m, 0, 0);
-      const PlaceCheck c = PlaceAt(ref_tag, target, stance, "placeStructure", plan.tags);
+      // a ramp that would go into its ledge (the estimate drifted toward it) backs off 1 cm at a
+      // time: the wheels bridge a gap of up to 3 cm between its top and the ledge
+      const std::optional<Pose2> back_off =
+          d.kind == "ramp"
+              ? std::optional<Pose2>(target.Inverse() * plan.pose * Pose2(-kRampBackOff_m, 0, 0) *
+                                     plan.pose.Inverse() * target)
+              : std::nullopt;
+      const PlaceCheck c = PlaceAt(ref_tag, target, stance, "placeStructure", plan.tags,
+                                   kPlaceTol_m, kPlaceTolRad, Learn::kAlways, back_off);
       // where the structure lies now: fitted to the pieces seen after the release (two or more,
       // or a wedge, whose heading is whole), else by its reference piece, else as sent; pieces
       // not seen follow it

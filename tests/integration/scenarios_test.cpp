@@ -226,29 +226,40 @@ TEST(WideGapBridge, ChoosesBuildsAndCrossesTheFourPieceBridgeForA24cmGap) {
   ExpectEndsInsideTheGoalZone(dut.log);
 }
 
-// Disabled: the decision is right (the ledge measured 0.24 m, ramp-240 from the six pieces) and
-// the ramp is assembled and placed, but the stacked pieces do not end up joined as designed (the
-// upper wedges are left apart, docs/planner.md "Not done"), so the climb meets a 16 cm step. Run
-// with --gtest_also_run_disabled_tests.
-TEST(TallerLedge, DISABLED_BuildsTheTallerRampFromSixPiecesAndClimbsToTheGoal) {
+// The pink zone on a 24 cm platform: the ledge measured 0.24 m, ramp-240 (three wedges on stacks
+// of 0, 1 and 2 blocks) built from the six pieces lying apart on the floor, each stacked piece set
+// on the piece below as re-perceived, carried whole to the ledge, placed and climbed.
+TEST(TallerLedge, BuildsTheTallerRampFromSixPiecesAndClimbsToTheGoal) {
   const ScenarioRun dut = RunScenario("data/scenarios/taller-ledge.yaml");
   ASSERT_EQ(dut.cli.exit_code, 0) << dut.cli.out << dut.cli.err;
   ASSERT_EQ(dut.log["structures"].size(), 1u);
   EXPECT_EQ(dut.log["structures"][0]["library_entry"], "ramp-240");
   EXPECT_EQ(dut.log["structures"][0]["pieces"].size(), 6u);
+  std::vector<std::string> phases;
+  for (const auto& e : Events(dut.log, "structure")) phases.push_back(e["phase"]);
+  EXPECT_EQ(phases,
+            (std::vector<std::string>{"assembly_started", "assembled", "placed", "climbed"}));
   ExpectEndsInsideTheGoalZone(dut.log);
 }
 
-// Disabled: the first half works (no feature links the floor to platform B, so the ramp is
-// carried to platform A's edge and climbed; there the 16 cm gap is found and bridge-160 decided
-// from the pieces on A), but the assembly site chosen on the cramped platform puts a placing
-// stance off its edge ("could not reach the placing stance … blocked"); docs/planner.md.
-TEST(RampAndBridge, DISABLED_ClimbsOntoTheFirstPlatformThenBridgesToTheGoal) {
+// Two structures: no feature links the floor to platform B, so the assembled ramp is carried to
+// platform A's edge and climbed; there the 16 cm gap is found and bridge-160 built from the pieces
+// on A at a site where every piece and stance of its plan lies on A (ChooseSite), crossed to B.
+TEST(RampAndBridge, ClimbsOntoTheFirstPlatformThenBridgesToTheGoal) {
   const ScenarioRun dut = RunScenario("data/scenarios/ramp-and-bridge.yaml");
   ASSERT_EQ(dut.cli.exit_code, 0) << dut.cli.out << dut.cli.err;
   ASSERT_EQ(dut.log["structures"].size(), 2u);
   EXPECT_EQ(dut.log["structures"][0]["kind"], "ramp");
   EXPECT_EQ(dut.log["structures"][1]["kind"], "bridge");
+  EXPECT_EQ(dut.log["structures"][0]["library_entry"], "ramp-160");
+  EXPECT_EQ(dut.log["structures"][1]["library_entry"], "bridge-160");
+  std::vector<std::string> pieces = dut.log["structures"][1]["pieces"];
+  std::sort(pieces.begin(), pieces.end());
+  EXPECT_EQ(pieces, (std::vector<std::string>{"block_a", "wedge_a", "wedge_b"}));
+  std::vector<std::string> phases;
+  for (const auto& e : Events(dut.log, "structure")) phases.push_back(e["phase"]);
+  EXPECT_EQ(phases, (std::vector<std::string>{"assembled", "placed", "climbed", "assembly_started",
+                                              "assembled", "placed", "crossed"}));
   ExpectEndsInsideTheGoalZone(dut.log);
 }
 
