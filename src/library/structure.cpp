@@ -738,9 +738,10 @@ std::vector<const Structure*> StructureLibrary::CandidatesFor(const std::string&
   for (const auto& s : structures_) {
     if (s.feature.kind != feature_kind || !available.Enough(s.Bill())) continue;
     if (size_m > 0) {
-      const bool fits = s.kind == StructureKind::kRamp
-                            ? std::abs(s.height_m - size_m) <= options.max_top_step_m + 1e-9
-                            : size_m <= s.span_m + 1e-9;
+      const bool fits =
+          s.kind == StructureKind::kRamp
+              ? std::abs(s.height_m - size_m) <= options.max_top_step_m + 1e-9
+              : size_m <= std::min(s.span_m, s.length_m - 2 * options.min_support_m) + 1e-9;
       if (!fits) continue;
     }
     out.push_back(&s);

@@ -702,14 +702,14 @@ class Executor {
       for (const Design* dp : candidates) {
         const Design& d = *dp;
         // a bridge must rest on both sides: its length beyond the measured gap, shared by the
-        // two edges, at least the library's minimum support (a bridge as long as the gap falls)
+        // two edges, at least the library's minimum support (a bridge as long as the gap falls).
+        // CandidatesFor and DesignBridge already keep to it; this checks what they offered.
         if (d.kind == "bridge" && t.kind == "gap" &&
-            (d.length_m - size) / 2 < library::DesignOptions{}.min_support_m - 1e-9) {
-          reasons.push_back(
-              fmt::format("{} ({:.3f} m long) would rest {:.3f} m on each side of "
-                          "the {:.3f} m gap, less than {:.3f} m",
-                          d.name, d.length_m, (d.length_m - size) / 2, size,
-                          library::DesignOptions{}.min_support_m));
+            (d.length_m - size) / 2 < library::kMinBridgeSupport_m - 1e-9) {
+          reasons.push_back(fmt::format(
+              "{} ({:.3f} m long) would rest {:.3f} m on each side of "
+              "the {:.3f} m gap, less than {:.3f} m",
+              d.name, d.length_m, (d.length_m - size) / 2, size, library::kMinBridgeSupport_m));
           continue;
         }
         // the configuration must be able to use it

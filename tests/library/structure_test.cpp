@@ -82,6 +82,54 @@ TEST(StructureLibrary, CandidatesAreTheStructuresThatFitTheFeatureAndTheMaterial
   EXPECT_EQ(dut.CandidatesFor("ledge", 0, Materials{})[0]->name, "ramp-80");  // fewest pieces
 }
 
+// A bridge is offered only for a gap it rests on by the library's minimum support on both sides
+// (kMinBridgeSupport_m, the planner's check too): never one as long as the gap.
+TEST(StructureLibrary, OffersABridgeOnlyForGapsItRestsOnWithSupportOnBothSides) {
+  const StructureLibrary dut = StructureLibrary::LoadShipped();
+  for (const Structure& s : dut.structures()) {
+    if (s.kind != StructureKind::kBridge) continue;
+    SCOPED_TRACE(s.name);
+    EXPECT_GE(s.support_m, kMinBridgeSupport_m - 1e-12);
+    EXPECT_LE(s.span_m, s.length_m - 2 * kMinBridgeSupport_m + 1e-12);
+    EXPECT_NEAR(s.length_m, s.span_m + 2 * s.support_m, 1e-12);
+  }
+  for (int mm = 10; mm <= 460; mm += 5) {
+    const double gap = mm / 1000.0;
+    SCOPED_TRACE(gap);
+    for (const Structure* c : dut.CandidatesFor("gap", gap, Materials{}))
+      EXPECT_GE((c->length_m - gap) / 2, kMinBridgeSupport_m - 1e-9) << c->name;
+  }
+  Materials two_wedges;
+  two_wedges.wedges = 2;
+  two_wedges.blocks = 0;
+  // bridge-80 is two wedges, 16 cm long: it spans 12 cm, not a 16 cm gap
+  const Structure* b80 = dut.Find("bridge-80");
+  ASSERT_NE(b80, nullptr);
+  EXPECT_NEAR(b80->span_m, 0.12, 1e-9);
+  EXPECT_TRUE(dut.CandidatesFor("gap", 0.16, two_wedges).empty());
+  EXPECT_TRUE(dut.CandidatesFor("gap", 0.13, two_wedges).empty());
+  const auto fits = dut.CandidatesFor("gap", 0.12, two_wedges);
+  ASSERT_EQ(fits.size(), 1u);
+  EXPECT_EQ(fits[0]->name, "bridge-80");
+  // the generator rests the same support on both sides
+  EXPECT_NEAR(DesignOptions{}.min_support_m, kMinBridgeSupport_m, 0);
+}
+
+TEST(StructureLibrary, ABridgeWhoseSpanClaimsItsWholeLengthIsNotOfferedForAGapThatLong) {
+  // a structure added by hand whose span_m says it spans gaps as long as itself
+  Structure wide = DesignBridge(0.08, {});
+  wide.name = "claims-its-length";
+  wide.span_m = wide.length_m;
+  wide.support_m = 0;
+  StructureLibrary dut;
+  dut.Add(wide);
+  EXPECT_TRUE(dut.CandidatesFor("gap", wide.length_m, Materials{}).empty());
+  EXPECT_TRUE(dut.CandidatesFor("gap", wide.length_m - 2 * kMinBridgeSupport_m + 0.005, Materials{})
+                  .empty());
+  EXPECT_EQ(dut.CandidatesFor("gap", wide.length_m - 2 * kMinBridgeSupport_m, Materials{}).size(),
+            1u);
+}
+
 TEST(DesignRamp, RampsAcrossHeightsAreBuildableWithTheRightBillAndIncline) {
   for (int mm = 50; mm <= 720; mm += 35) {
     const double h = mm / 1000.0;

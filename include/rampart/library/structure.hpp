@@ -103,12 +103,17 @@ struct Placement {
   Pose2 ApproachInWorld(const Pose2& feature) const { return feature * approach_in_feature; }
 };
 
+/** The least length a bridge rests on each side of the gap it spans, metres: a bridge of length L
+ * spans gaps up to L - 2 kMinBridgeSupport_m (the structure library, its generator and the
+ * planner's check of a measured gap all use this one figure). */
+inline constexpr double kMinBridgeSupport_m = 0.02;
+
 /** Parameters of the generators and the physical checks. Defaults: paper §III-B. */
 struct DesignOptions {
   double max_bridge_length_m = 0.480;           ///< longer cannot carry three modules at its centre
   double max_incline_rad = 0.7853981633974483;  ///< 45°
   /** A bridge rests at least this far on each side of the widest gap its template accepts. */
-  double min_support_m = 0.02;
+  double min_support_m = kMinBridgeSupport_m;
   /** A ramp's top may lie this far above or below the ledge (the step left for the cluster). */
   double max_top_step_m = 0.04;
   double approach_distance_m = 0.40;  ///< from the structure's near end to the approach point
@@ -215,9 +220,11 @@ class StructureLibrary {
    * Structures that can augment a feature of kind @p feature_kind (template kind: "ledge", "gap")
    * whose size (ledge height, gap width, metres) is @p size_m, and can be built from @p available:
    * ramps whose top ends within options.max_top_step_m of the ledge's height, bridges whose span
-   * covers the gap; fewest pieces first, then shortest. The planner orders these further by its own
-   * criteria (paper §III-C: the current configuration, the distance from the build point to the
-   * goal). A size <= 0 means "unknown": every structure of the kind qualifies.
+   * covers the gap and that rest options.min_support_m on both sides of it (size_m <=
+   * min(span_m, length_m - 2 min_support_m)); fewest pieces first, then shortest. The planner
+   * orders these further by its own criteria (paper §III-C: the current configuration, the distance
+   * from the build point to the goal). A size <= 0 means "unknown": every structure of the kind
+   * qualifies.
    */
   std::vector<const Structure*> CandidatesFor(const std::string& feature_kind, double size_m,
                                               const Materials& available,
