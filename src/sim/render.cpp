@@ -1,7 +1,9 @@
 #include "rampart/sim/render.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 namespace rampart::sim {
@@ -102,6 +104,148 @@ void Render(const World& world, const planner::CameraIntrinsics& K,
   };
   const double t_max = depth ? noise.max_m * 3.0 : 50.0;
   const std::vector<float>& table = NormalTable();
+  // Acceleration (bit-identical to casting every solid, tests/sim/fast_render_test.cpp): the
+  // per-origin work of every ray is done once (RayCaster), and the image is cut into tiles of
+  // kTile x kTile pixels, each with the solids whose bounding box meets the cone of its rays (a
+  // pixel's rays lie within half a pixel of its centre). Pixels are still visited in row order, so
+  // the noise draws come in the same order.
+  constexpr int kTile = 16;
+  const RayCaster caster(world, origin);
+  const int tiles_u = (W + kTile - 1) / kTile, tiles_v = (H + kTile - 1) / kTile;
+  std::vector<std::vector<int>> tile_solids(static_cast<std::size_t>(tiles_u) * tiles_v);
+  // per tile: not uniform, uniform but not yet cast, or uniform with its sample colour below
+  enum : std::uint8_t { kNotUniform, kUniformUnknown, kUniform };
+  std::vector<std::uint8_t> tile_uniform(tile_solids.size(), kNotUniform);
+  struct Sample {
+    Rgb8 c;
+    double shade = 1.0;
+  };
+  std::vector<Sample> tile_sample(tile_solids.size());
+  for (int tv = 0; tv < tiles_v; ++tv) {
+    for (int tu = 0; tu < tiles_u; ++tu) {
+      const double u0 = tu * kTile - 0.5, u1 = std::min(W, (tu + 1) * kTile) - 0.5;
+      const double v0 = tv * kTile - 0.5, v1 = std::min(H, (tv + 1) * kTile) - 0.5;
+      const std::array<Eigen::Vector3d, 4> edges = {R * K.Ray(u0, v0), R * K.Ray(u1, v0),
+                                                    R * K.Ray(u1, v1), R * K.Ray(u0, v1)};
+      const std::size_t t = static_cast<std::size_t>(tv) * tiles_u + tu;
+      caster.SolidsInCone(edges, &tile_solids[t]);
+      // colour only: a tile whose rays all hit one plain surface is coloured from one ray
+      if (!depth && caster.UniformInCone(edges, tile_solids[t], 1e-4, t_max)) {
+        tile_uniform[t] = kUniformUnknown;
+      }
+    }
+  }
+  for (int v = 0; v < H; ++v) {
+    const std::vector<int>* row_tiles = &tile_solids[static_cast<std::size_t>(v / kTile) * tiles_u];
+    const std::size_t row_tile0 = static_cast<std::size_t>(v / kTile) * tiles_u;
+    for (int u = 0; u < W; ++u) {
+      const std::vector<int>& candidates = row_tiles[u / kTile];
+      const int n = color ? std::max(1, supersample) : 1;
+      double acc[3] = {0, 0, 0};
+      std::uint8_t& uniform = tile_uniform[row_tile0 + u / kTile];
+      Sample& sample = tile_sample[row_tile0 + u / kTile];
+      if (uniform == kUniformUnknown) {
+        // the tile's first ray gives the colour of all (and is checked to be what was proven)
+        const double du = n == 1 ? 0.0 : 0.5 / n - 0.5;
+        const Eigen::Vector3d ray_cam = K.Ray(u + du, v + du);
+        const Eigen::Vector3d dir = R * (ray_cam / ray_cam.norm());
+        const std::optional<RayHit> hit = caster.Cast(candidates, dir, 1e-4, t_max);
+        const int expected_solid = candidates.empty() ? -1 : candidates[0];
+        if (hit && hit->solid == expected_solid && hit->tag_id < 0 && hit->label < 0) {
+          sample.c = hit->albedo;
+          sample.shade = 0.55 + 0.45 * std::max(0.0, hit->normal.dot(light));
+          uniform = kUniform;
+        } else {
+          uniform = kNotUniform;
+        }
+      }
+      if (uniform == kUniform) {
+        // what the loop below adds for each of the n x n rays, in the same order
+        for (int k = 0; k < n * n; ++k) {
+          acc[0] += sample.c.r * sample.shade;
+          acc[1] += sample.c.g * sample.shade;
+          acc[2] += sample.c.b * sample.shade;
+        }
+      }
+      for (int sj = 0; sj < n && uniform != kUniform; ++sj) {
+        for (int si = 0; si < n; ++si) {
+          const double du = n == 1 ? 0.0 : (si + 0.5) / n - 0.5;
+          const double dv = n == 1 ? 0.0 : (sj + 0.5) / n - 0.5;
+          const Eigen::Vector3d ray_cam = K.Ray(u + du, v + dv);  // z = 1
+          const double norm = ray_cam.norm();
+          const Eigen::Vector3d dir = R * (ray_cam / norm);
+          const std::optional<RayHit> hit = caster.Cast(candidates, dir, 1e-4, t_max);
+          double shade = 1.0;
+          Rgb8 c = sky;
+          if (hit) {
+            c = hit->albedo;
+            if (is_in(effects.glare_tags, hit->tag_id) || is_in(effects.glare_labels, hit->label)) {
+              c = Rgb8{250, 250, 250};
+            }
+            shade = 0.55 + 0.45 * std::max(0.0, hit->normal.dot(light));
+            if (depth && si == 0 && sj == 0) {
+              const double z = hit->t / norm;  // camera-frame depth
+              if (z >= noise.min_m && z <= noise.max_m) {
+                depth->at(u, v) = static_cast<float>(z + rng.Normal(0.0, noise.Sigma(z)));
+              }
+            }
+          }
+          acc[0] += c.r * shade;
+          acc[1] += c.g * shade;
+          acc[2] += c.b * shade;
+        }
+      }
+      if (color) {
+        std::uint8_t* px = color->at(u, v);
+        const std::uint64_t bits = color_noise > 0 ? rng.NextU64() : 0;
+        for (int k = 0; k < 3; ++k) {
+          double x = acc[k] / (n * n);
+          if (color_noise > 0) x += color_noise * table[(bits >> (12 * k)) & 4095];
+          px[k] = static_cast<std::uint8_t>(std::clamp(x + 0.5, 0.0, 255.0));
+        }
+      }
+    }
+  }
+  if (color) {
+    for (const auto& p : effects.patches) {
+      for (int v = std::max(0, p.v0); v < std::min(H, p.v0 + p.h); ++v) {
+        for (int u = std::max(0, p.u0); u < std::min(W, p.u0 + p.w); ++u) {
+          std::uint8_t* px = color->at(u, v);
+          px[0] = p.color.r;
+          px[1] = p.color.g;
+          px[2] = p.color.b;
+        }
+      }
+    }
+  }
+}
+
+// The first renderer, verbatim but for World::CastBruteForce: the reference of the tests.
+void RenderReference(const World& world, const planner::CameraIntrinsics& K,
+                     const Eigen::Isometry3d& world_from_camera,
+                     const planner::DepthNoiseModel& noise, double color_noise, Rng& rng,
+                     const RenderEffects& effects, planner::ColorImage* color,
+                     planner::DepthImage* depth, int supersample) {
+  const int W = K.width, H = K.height;
+  if (color) {
+    color->width = W;
+    color->height = H;
+    color->rgb.assign(static_cast<std::size_t>(W) * H * 3, 0);
+  }
+  if (depth) {
+    depth->width = W;
+    depth->height = H;
+    depth->depth_m.assign(static_cast<std::size_t>(W) * H, std::numeric_limits<float>::quiet_NaN());
+  }
+  const Eigen::Matrix3d R = world_from_camera.linear();
+  const Eigen::Vector3d origin = world_from_camera.translation();
+  const Eigen::Vector3d light = Eigen::Vector3d(0.3, 0.4, 1.0).normalized();
+  const Rgb8 sky{235, 240, 250};
+  auto is_in = [](const std::vector<int>& v, int x) {
+    return x >= 0 && std::find(v.begin(), v.end(), x) != v.end();
+  };
+  const double t_max = depth ? noise.max_m * 3.0 : 50.0;
+  const std::vector<float>& table = NormalTable();
   for (int v = 0; v < H; ++v) {
     for (int u = 0; u < W; ++u) {
       const int n = color ? std::max(1, supersample) : 1;
@@ -113,7 +257,7 @@ void Render(const World& world, const planner::CameraIntrinsics& K,
           const Eigen::Vector3d ray_cam = K.Ray(u + du, v + dv);  // z = 1
           const double norm = ray_cam.norm();
           const Eigen::Vector3d dir = R * (ray_cam / norm);
-          const std::optional<RayHit> hit = world.Cast(origin, dir, 1e-4, t_max);
+          const std::optional<RayHit> hit = world.CastBruteForce(origin, dir, 1e-4, t_max);
           double shade = 1.0;
           Rgb8 c = sky;
           if (hit) {

@@ -89,6 +89,54 @@ bool IntersectConvex(const Planes& P, const Eigen::Vector3d& o, const Eigen::Vec
   return true;
 }
 
+// IntersectConvex with each plane's offset d_i - n_i . o precomputed for the ray's origin (the
+// same arithmetic, in the same order, so the same bits).
+bool IntersectConvexFrom(const Planes& P, const std::array<double, 6>& offset,
+                         const Eigen::Vector3d& d, double* t_hit, int* plane_hit) {
+  double t_near = -kInf, t_far = kInf;
+  int near_plane = -1;
+  for (int i = 0; i < P.count; ++i) {
+    const double vn = P.n[i].dot(d);
+    const double vd = offset[i];
+    if (std::abs(vn) < 1e-15) {
+      if (vd < 0) return false;  // parallel and outside
+      continue;
+    }
+    const double t = vd / vn;
+    if (vn < 0) {  // entering
+      if (t > t_near) {
+        t_near = t;
+        near_plane = i;
+      }
+    } else if (t < t_far) {
+      t_far = t;
+    }
+    if (t_near > t_far) return false;
+  }
+  if (near_plane < 0) return false;
+  *t_hit = t_near;
+  *plane_hit = near_plane;
+  return true;
+}
+
+// margin of the conservative cone tests: far beyond the rounding of the rays' directions (1e-16)
+constexpr double kConeMargin_m = 1e-6;
+
+// The cone's sides as inward unit normals through its apex; returns how many are not degenerate.
+int ConeSides(const std::array<Eigen::Vector3d, 4>& edges, std::array<Eigen::Vector3d, 4>* side) {
+  const Eigen::Vector3d inside = edges[0] + edges[1] + edges[2] + edges[3];
+  int sides = 0;
+  for (int i = 0; i < 4; ++i) {
+    Eigen::Vector3d n = edges[i].cross(edges[(i + 1) % 4]);
+    const double len = n.norm();
+    if (!(len > 1e-12)) continue;  // degenerate side: it culls nothing
+    n /= len;
+    if (n.dot(inside) < 0) n = -n;
+    (*side)[sides++] = n;
+  }
+  return sides;
+}
+
 // tag36h11 images, 10 x 10 cells each, computed once for every code.
 struct TagTable {
   int count = 0;
@@ -116,6 +164,12 @@ const TagTable& Tags() {
   });
   return table;
 }
+
+// The first renderer's albedo and label lookup, kept verbatim for World::CastBruteForce.
+Rgb8 ReferenceAlbedo(const Solid& s, const Eigen::Vector3d& p_world, const Eigen::Vector3d& n_local,
+                     int* tag);
+int ReferenceLabelAt(const std::vector<Label>& labels, const Eigen::Vector3d& p,
+                     const Eigen::Vector3d& n);
 
 }  // namespace
 
@@ -220,6 +274,8 @@ void World::Rebuild() {
   planes_.clear();
   planes_.reserve(solids_.size());
   for (const Solid& s : solids_) planes_.push_back(PlanesOf(s));
+  label_v_.clear();
+  for (const Label& label : model_.labels) label_v_.push_back(label.normal.cross(label.axis_u));
 }
 
 int World::PieceWithTag(int tag_id) const {
@@ -231,6 +287,277 @@ int World::PieceWithTag(int tag_id) const {
 
 std::optional<RayHit> World::Cast(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir,
                                   double t_min, double t_max, int skip_piece) const {
+  return RayCaster(*this, origin).Cast(dir, t_min, t_max, skip_piece);
+}
+
+RayHit World::MakeHit(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir, double t,
+                      bool floor, int solid, int plane) const {
+  RayHit hit;
+  hit.t = t;
+  hit.point = origin + t * dir;
+  if (floor) {
+    hit.normal = {0, 0, 1};
+    hit.albedo = model_.floor_color;
+  } else {
+    const Planes& P = planes_[solid];
+    const Eigen::Vector3d& n = P.n[plane];
+    hit.solid = solid;
+    // DirToWorld with the solid's cos/sin computed once (the same values)
+    hit.normal = {P.cos_yaw * n.x() - P.sin_yaw * n.y(), P.sin_yaw * n.x() + P.cos_yaw * n.y(),
+                  n.z()};
+    hit.albedo = Albedo(solid, hit.point, n, &hit.tag_id);
+  }
+  hit.label = LabelAt(hit.point, hit.normal);
+  if (hit.label >= 0) hit.albedo = model_.labels[hit.label].color;
+  return hit;
+}
+
+Rgb8 World::Albedo(int solid, const Eigen::Vector3d& p_world, const Eigen::Vector3d& n_local,
+                   int* tag) const {
+  const Solid& s = solids_[solid];
+  if (s.tag_id < 0) return s.color;
+  const Planes& P = planes_[solid];
+  const double dx = p_world.x() - s.center.x(), dy = p_world.y() - s.center.y();
+  const Eigen::Vector3d l(P.cos_yaw * dx + P.sin_yaw * dy, -P.sin_yaw * dx + P.cos_yaw * dy,
+                          p_world.z() - s.z_bottom_m);
+  double along, lateral = l.y();
+  if (s.shape == Shape::kBox) {
+    if (n_local.z() < 0.99) return s.color;  // tag on the top face only
+    along = l.x();
+  } else {
+    if (n_local.z() < 0.5 || n_local.x() > -0.1) return s.color;  // the incline
+    const Eigen::Vector3d e = Eigen::Vector3d(s.size_m.x(), 0, s.size_m.z()).normalized();
+    along = (l - Eigen::Vector3d(0, 0, s.size_m.z() / 2)).dot(e);
+  }
+  // tag image: columns along the face's +x (up the incline), rows along -y; 7 mm cells
+  const double cell = kTagImageSide_m / 10.0;
+  const int col = static_cast<int>(std::floor((along + kTagImageSide_m / 2) / cell));
+  const int row = static_cast<int>(std::floor((kTagImageSide_m / 2 - lateral) / cell));
+  if (col < 0 || col > 9 || row < 0 || row > 9) return s.color;
+  *tag = s.tag_id;
+  return TagCellIsWhite(s.tag_id, col, row) ? Rgb8{235, 235, 235} : Rgb8{20, 20, 20};
+}
+
+int World::LabelAt(const Eigen::Vector3d& p, const Eigen::Vector3d& n) const {
+  for (std::size_t i = 0; i < model_.labels.size(); ++i) {
+    const Label& label = model_.labels[i];
+    if (n.dot(label.normal) < 0.7) continue;
+    const Eigen::Vector3d d = p - label.center;
+    if (std::abs(d.dot(label.normal)) > 0.004) continue;
+    const Eigen::Vector3d& v = label_v_[i];
+    if (std::abs(d.dot(label.axis_u)) <= label.half_u_m && std::abs(d.dot(v)) <= label.half_v_m) {
+      return static_cast<int>(i);
+    }
+  }
+  return -1;
+}
+
+RayCaster::RayCaster(const World& world, const Eigen::Vector3d& origin)
+    : world_(&world), origin_(origin) {
+  const std::size_t n = world.solids_.size();
+  all_.resize(n);
+  o_local_.resize(n);
+  offset_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    all_[i] = static_cast<int>(i);
+    const Solid& s = world.solids_[i];
+    const Planes& P = world.planes_[i];
+    const double dx = origin.x() - s.center.x(), dy = origin.y() - s.center.y();
+    o_local_[i] = Eigen::Vector3d(P.cos_yaw * dx + P.sin_yaw * dy, -P.sin_yaw * dx + P.cos_yaw * dy,
+                                  origin.z() - s.z_bottom_m);
+    offset_[i].fill(0.0);
+    for (int k = 0; k < P.count; ++k) offset_[i][k] = P.d[k] - P.n[k].dot(o_local_[i]);
+  }
+  // LabelAt accepts |d.n| <= 4 mm, |d.u| <= half_u, |d.v| <= half_v: with (u, v, n) orthonormal,
+  // |d| <= sqrt(half_u^2 + half_v^2 + 4 mm^2)
+  for (const Label& label : world.model_.labels) {
+    const bool orthonormal = std::abs(label.normal.norm() - 1) < 1e-9 &&
+                             std::abs(label.axis_u.norm() - 1) < 1e-9 &&
+                             std::abs(label.normal.dot(label.axis_u)) < 1e-9;
+    if (!orthonormal) {
+      label_radius_.clear();
+      break;
+    }
+    label_radius_.push_back(std::sqrt(label.half_u_m * label.half_u_m +
+                                      label.half_v_m * label.half_v_m + 0.004 * 0.004) *
+                                (1 + 1e-6) +
+                            kConeMargin_m);
+  }
+}
+
+bool RayCaster::ConeMissesBox(const std::array<Eigen::Vector3d, 4>& edges, int i, double z_lo,
+                              double z_hi) const {
+  // The part of a downward cone between two heights is the convex hull of its edges' crossings of
+  // those heights (the apex if the upper one is the origin's): a face plane of the solid's box with
+  // all of them outside separates the two.
+  constexpr double m = kConeMargin_m;
+  const Solid& s = world_->solids_[i];
+  const Planes& P = world_->planes_[i];
+  const double oz = origin_.z();
+  const double lo = std::max(z_lo, s.z_bottom_m) - m;
+  const double hi = std::min({z_hi, s.z_top_m() + m, oz});
+  if (hi < lo) return true;
+  std::array<Eigen::Vector2d, 9> pts;
+  int count = 0;
+  auto add = [&](const Eigen::Vector3d& p) {
+    const double dx = p.x() - s.center.x(), dy = p.y() - s.center.y();
+    pts[count++] = {P.cos_yaw * dx + P.sin_yaw * dy, -P.sin_yaw * dx + P.cos_yaw * dy};
+  };
+  for (const double z : {lo, hi}) {
+    if (z >= oz) {
+      add(origin_);
+      continue;
+    }
+    for (const Eigen::Vector3d& e : edges) add(origin_ + ((z - oz) / e.z()) * e);
+  }
+  const double hx = s.size_m.x() / 2 + m, hy = s.size_m.y() / 2 + m;
+  bool px = true, nx = true, py = true, ny = true;
+  for (int k = 0; k < count; ++k) {
+    px = px && pts[k].x() > hx;
+    nx = nx && pts[k].x() < -hx;
+    py = py && pts[k].y() > hy;
+    ny = ny && pts[k].y() < -hy;
+  }
+  return px || nx || py || ny;
+}
+
+bool RayCaster::UniformInCone(const std::array<Eigen::Vector3d, 4>& edges,
+                              std::span<const int> candidates, double t_min, double t_max) const {
+  constexpr double m = kConeMargin_m;
+  std::array<Eigen::Vector3d, 4> side;
+  if (ConeSides(edges, &side) < 4) return false;
+  // no label within reach: each label's sphere wholly outside a side
+  if (label_radius_.size() != world_->model_.labels.size()) return false;
+  for (std::size_t i = 0; i < label_radius_.size(); ++i) {
+    const Eigen::Vector3d c = world_->model_.labels[i].center - origin_;
+    bool out = false;
+    for (int k = 0; k < 4 && !out; ++k) out = side[k].dot(c) < -(label_radius_[i] + m);
+    if (!out) return false;
+  }
+  // every ray points down: -dir.z >= k for unit directions in the cone (the set {d : -d.z >=
+  // k |d|} is a convex cone, and it holds the edges)
+  double k = kInf;
+  for (const Eigen::Vector3d& e : edges) k = std::min(k, -e.z() / e.norm());
+  if (!(k > 1e-9)) return false;
+  const double oz = origin_.z();
+  // The surface: the top face of an untagged box that every edge crosses inside the face (the
+  // crossings of the cone's rays are their convex hull, so every ray enters the box through the
+  // top: each side plane is entered at least m earlier, none is left before), the highest such;
+  // else the floor.
+  int top = -1;
+  for (const int i : candidates) {
+    const Solid& s = world_->solids_[i];
+    if (s.shape != Shape::kBox || s.tag_id >= 0) continue;
+    if (top >= 0 && s.z_top_m() <= world_->solids_[top].z_top_m()) continue;
+    const Planes& P = world_->planes_[i];
+    const Eigen::Vector3d& o = o_local_[i];
+    const double hx = s.size_m.x() / 2, hy = s.size_m.y() / 2, sz = s.size_m.z();
+    // the origin above the top; the top reached within (t_min, t_max) and before the floor
+    // (which is z_top / -dir.z >= z_top farther)
+    if (!(o.z() - sz > t_min + m) || !(s.z_top_m() > m) || !((o.z() - sz) / k < t_max - m)) {
+      continue;
+    }
+    bool inside = true;
+    for (const Eigen::Vector3d& e : edges) {
+      const Eigen::Vector3d d(P.cos_yaw * e.x() + P.sin_yaw * e.y(),
+                              -P.sin_yaw * e.x() + P.cos_yaw * e.y(), e.z());
+      const Eigen::Vector3d p = o + ((sz - o.z()) / d.z()) * d;
+      inside = inside && std::abs(p.x()) < hx - m && std::abs(p.y()) < hy - m;
+    }
+    if (inside) top = i;
+  }
+  double z_surface = 0.0;
+  if (top >= 0) {
+    z_surface = world_->solids_[top].z_top_m();
+  } else if (!(oz > t_min + m) || !(oz / k < t_max - m)) {
+    return false;  // the floor, at t = oz / -dir.z in [oz, oz / k], not within (t_min, t_max]
+  }
+  // no other solid is met above the surface (below it, it is farther than the surface)
+  for (const int i : candidates) {
+    if (i != top && !ConeMissesBox(edges, i, z_surface, oz)) return false;
+  }
+  return true;
+}
+
+void RayCaster::SolidsInCone(const std::array<Eigen::Vector3d, 4>& edges,
+                             std::vector<int>* out) const {
+  out->clear();
+  std::array<Eigen::Vector3d, 4> side;
+  const int sides = ConeSides(edges, &side);
+  bool down = true;
+  for (const Eigen::Vector3d& e : edges) down = down && e.z() < -1e-9 * e.norm();
+  // a solid is out when its whole bounding box is at least 1 um outside one side
+  constexpr double kMargin_m = kConeMargin_m;
+  for (std::size_t i = 0; i < world_->planes_.size(); ++i) {
+    const Planes& P = world_->planes_[i];
+    bool out_of_cone = false;
+    for (int k = 0; k < sides && !out_of_cone; ++k) {
+      const Eigen::Vector3d& n = side[k];
+      double farthest = 0.0;  // max over the box's corners of n . (corner - origin)
+      for (int a = 0; a < 3; ++a) {
+        farthest += n[a] * ((n[a] > 0 ? P.aabb_max[a] : P.aabb_min[a]) - origin_[a]);
+      }
+      out_of_cone = farthest < -kMargin_m;
+    }
+    // a downward cone: also cut to the box's heights (the four sides alone keep boxes that the
+    // cone passes beside, e.g. a table whose edge the camera looks over)
+    if (!out_of_cone && down) out_of_cone = ConeMissesBox(edges, static_cast<int>(i), -kInf, kInf);
+    if (!out_of_cone) out->push_back(static_cast<int>(i));
+  }
+}
+
+std::optional<RayHit> RayCaster::Cast(const Eigen::Vector3d& dir, double t_min, double t_max,
+                                      int skip_piece) const {
+  return Cast(all_, dir, t_min, t_max, skip_piece);
+}
+
+std::optional<RayHit> RayCaster::Cast(std::span<const int> candidates, const Eigen::Vector3d& dir,
+                                      double t_min, double t_max, int skip_piece) const {
+  // World::CastBruteForce's loop over the candidates only, with the per-origin terms precomputed
+  const Eigen::Vector3d& origin = origin_;
+  double best = t_max;
+  int best_solid = -1;
+  int best_plane = -1;
+  bool floor = false;
+  if (dir.z() < -1e-12) {
+    const double t = -origin.z() / dir.z();
+    if (t > t_min && t <= best) {
+      best = t;
+      floor = true;
+    }
+  }
+  const Eigen::Vector3d inv(1.0 / dir.x(), 1.0 / dir.y(), 1.0 / dir.z());
+  for (const int i : candidates) {
+    const Solid& s = world_->solids_[i];
+    if (skip_piece >= 0 && s.piece == skip_piece) continue;
+    const Planes& P = world_->planes_[i];
+    double t0 = t_min, t1 = best;
+    for (int a = 0; a < 3; ++a) {
+      double ta = (P.aabb_min[a] - origin[a]) * inv[a];
+      double tb = (P.aabb_max[a] - origin[a]) * inv[a];
+      if (ta > tb) std::swap(ta, tb);
+      t0 = std::max(t0, ta);
+      t1 = std::min(t1, tb);
+    }
+    if (!(t0 <= t1)) continue;
+    const Eigen::Vector3d d_local(P.cos_yaw * dir.x() + P.sin_yaw * dir.y(),
+                                  -P.sin_yaw * dir.x() + P.cos_yaw * dir.y(), dir.z());
+    double t;
+    int plane;
+    if (IntersectConvexFrom(P, offset_[i], d_local, &t, &plane) && t > t_min && t < best) {
+      best = t;
+      best_solid = i;
+      best_plane = plane;
+      floor = false;
+    }
+  }
+  if (!floor && best_solid < 0) return std::nullopt;
+  return world_->MakeHit(origin, dir, best, floor, best_solid, best_plane);
+}
+
+std::optional<RayHit> World::CastBruteForce(const Eigen::Vector3d& origin,
+                                            const Eigen::Vector3d& dir, double t_min, double t_max,
+                                            int skip_piece) const {
   double best = t_max;
   int best_solid = -1;
   int best_plane = -1;
@@ -283,15 +610,17 @@ std::optional<RayHit> World::Cast(const Eigen::Vector3d& origin, const Eigen::Ve
     const Eigen::Vector3d n_local = planes_[best_solid].n[best_plane];
     hit.solid = best_solid;
     hit.normal = DirToWorld(s, n_local);
-    hit.albedo = Albedo(s, hit.point, n_local, &hit.tag_id);
+    hit.albedo = ReferenceAlbedo(s, hit.point, n_local, &hit.tag_id);
   }
-  hit.label = LabelAt(hit.point, hit.normal);
+  hit.label = ReferenceLabelAt(model_.labels, hit.point, hit.normal);
   if (hit.label >= 0) hit.albedo = model_.labels[hit.label].color;
   return hit;
 }
 
-Rgb8 World::Albedo(const Solid& s, const Eigen::Vector3d& p_world, const Eigen::Vector3d& n_local,
-                   int* tag) const {
+namespace {
+
+Rgb8 ReferenceAlbedo(const Solid& s, const Eigen::Vector3d& p_world, const Eigen::Vector3d& n_local,
+                     int* tag) {
   if (s.tag_id < 0) return s.color;
   const Eigen::Vector3d l = ToLocal(s, p_world);
   double along, lateral = l.y();
@@ -309,12 +638,13 @@ Rgb8 World::Albedo(const Solid& s, const Eigen::Vector3d& p_world, const Eigen::
   const int row = static_cast<int>(std::floor((kTagImageSide_m / 2 - lateral) / cell));
   if (col < 0 || col > 9 || row < 0 || row > 9) return s.color;
   *tag = s.tag_id;
-  return TagCellIsWhite(s.tag_id, col, row) ? Rgb8{235, 235, 235} : Rgb8{20, 20, 20};
+  return World::TagCellIsWhite(s.tag_id, col, row) ? Rgb8{235, 235, 235} : Rgb8{20, 20, 20};
 }
 
-int World::LabelAt(const Eigen::Vector3d& p, const Eigen::Vector3d& n) const {
-  for (std::size_t i = 0; i < model_.labels.size(); ++i) {
-    const Label& label = model_.labels[i];
+int ReferenceLabelAt(const std::vector<Label>& labels, const Eigen::Vector3d& p,
+                     const Eigen::Vector3d& n) {
+  for (std::size_t i = 0; i < labels.size(); ++i) {
+    const Label& label = labels[i];
     if (n.dot(label.normal) < 0.7) continue;
     const Eigen::Vector3d d = p - label.center;
     if (std::abs(d.dot(label.normal)) > 0.004) continue;
@@ -325,6 +655,8 @@ int World::LabelAt(const Eigen::Vector3d& p, const Eigen::Vector3d& n) const {
   }
   return -1;
 }
+
+}  // namespace
 
 double World::SurfaceHeight(const Position2& p, int skip_assembly) const {
   return SupportBelow(p, kInf, skip_assembly);

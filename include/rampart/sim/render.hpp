@@ -55,4 +55,13 @@ void Render(const World& world, const planner::CameraIntrinsics& K,
             double color_noise, Rng& rng, const RenderEffects& effects, planner::ColorImage* color,
             planner::DepthImage* depth, int supersample = 1);
 
+/** Render() as first written: every ray casts every solid (World::CastBruteForce), with no
+ * per-frame acceleration. Slow; the reference that tests and benchmarks compare Render() with
+ * (the same pixels, depths and noise draws, bit for bit). */
+void RenderReference(const World& world, const planner::CameraIntrinsics& K,
+                     const Eigen::Isometry3d& world_from_camera,
+                     const planner::DepthNoiseModel& noise, double color_noise, Rng& rng,
+                     const RenderEffects& effects, planner::ColorImage* color,
+                     planner::DepthImage* depth, int supersample = 1);
+
 }  // namespace rampart::sim

@@ -19,6 +19,7 @@
 #include <array>
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -192,9 +193,17 @@ class World {
   const std::vector<Solid>& solids() const { return solids_; }
 
   /** Nearest hit of the ray origin + t * dir (dir unit) with t in (t_min, t_max]; the floor is z =
-   * 0. Solids of piece @p skip_piece are ignored (-1: none). */
+   * 0. Solids of piece @p skip_piece are ignored (-1: none). Of solids hit at the same t the one
+   * of lowest index wins, and the floor wins a tie with a solid. For many rays from one origin use
+   * RayCaster (the same results, bit for bit, with the per-origin work done once). */
   std::optional<RayHit> Cast(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir,
                              double t_min, double t_max, int skip_piece = -1) const;
+
+  /** The reference implementation of Cast(): every solid's bounding box, then its half-spaces, and
+   * the hit's albedo and label computed as the first renderer did. Slow; kept so that tests can
+   * check that Cast() and RayCaster give bit-identical hits (tests/sim/fast_render_test.cpp). */
+  std::optional<RayHit> CastBruteForce(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir,
+                                       double t_min, double t_max, int skip_piece = -1) const;
 
   /**
    * Height of the highest top surface over @p p (0 for the bare floor), ignoring the pieces of
@@ -213,7 +222,12 @@ class World {
   static bool TagCellIsWhite(int id, int col, int row);
 
  private:
-  Rgb8 Albedo(const Solid& s, const Eigen::Vector3d& p_world, const Eigen::Vector3d& n_local,
+  friend class RayCaster;
+
+  /** The hit record of the nearest surface found by a cast: floor, or solid @p solid's plane. */
+  RayHit MakeHit(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir, double t, bool floor,
+                 int solid, int plane) const;
+  Rgb8 Albedo(int solid, const Eigen::Vector3d& p_world, const Eigen::Vector3d& n_local,
               int* tag) const;
   int LabelAt(const Eigen::Vector3d& p, const Eigen::Vector3d& n) const;
 
@@ -221,6 +235,73 @@ class World {
   WorldState state_;
   std::vector<Solid> solids_;
   std::vector<ConvexPlanes> planes_;
+  /** Per label: normal x axis_u, the second in-plane axis (labels never change). */
+  std::vector<Eigen::Vector3d> label_v_;
+};
+
+/**
+ * Many rays from one origin (a camera's centre) against a World, as World::Cast() casts them but
+ * faster, with bit-identical results: what depends only on the origin (each solid's origin in its
+ * local frame and each half-space's offset d_i - n_i . o) is computed once, and a ray tests only
+ * candidate solids, e.g. those whose bounding box meets the cone of an image tile's rays
+ * (SolidsInCone). Culling is conservative (a solid is left out only when a plane separates it from
+ * the cone with 1 um to spare), and the candidates are tested in index order with
+ * the same arithmetic as World::CastBruteForce, so the nearest hit, its ties and every bit of the
+ * hit record are the same.
+ *
+ * The World must outlive the caster and must not change (Rebuild) while it is used.
+ */
+class RayCaster {
+ public:
+  RayCaster(const World& world, const Eigen::Vector3d& origin);
+
+  const Eigen::Vector3d& origin() const { return origin_; }
+
+  /**
+   * Indices (ascending) of the solids whose bounding box may meet a ray from origin() whose
+   * direction lies in the convex cone spanned by @p edges (four directions in order around the
+   * cone, e.g. an image tile's corner rays, spanning less than a half-space). Any solid a ray of
+   * the cone can hit is in @p out. A solid is left out when its bounding box is at least 1 um
+   * outside one side of the cone or, for a cone of downward rays, when one of its box's side faces
+   * has the cone's part between the box's bottom and top heights at least 1 um outside it.
+   */
+  void SolidsInCone(const std::array<Eigen::Vector3d, 4>& edges, std::vector<int>* out) const;
+
+  /**
+   * Whether every ray from origin() with a direction in the cone of @p edges (as for
+   * SolidsInCone) and t in (t_min, t_max] provably hits the same surface with the same albedo and
+   * normal, no tag image and no label: the top face of an untagged box of @p candidates (the
+   * cone's SolidsInCone), or the floor, with every other candidate's box missed above that
+   * surface. Proven with a 1 um margin on the cone's four edges (the cone is convex, so are the
+   * floor's and the top face's regions, and the cone's part between two heights), so true means
+   * World::Cast of any such ray returns that surface's albedo and normal; false means "not
+   * proven" (each ray must be cast). Used by Render to colour such image tiles from one ray.
+   */
+  bool UniformInCone(const std::array<Eigen::Vector3d, 4>& edges, std::span<const int> candidates,
+                     double t_min, double t_max) const;
+
+  /** World::Cast(origin(), dir, …) over the solids @p candidates only (ascending indices). */
+  std::optional<RayHit> Cast(std::span<const int> candidates, const Eigen::Vector3d& dir,
+                             double t_min, double t_max, int skip_piece = -1) const;
+  /** World::Cast(origin(), dir, …) over every solid. */
+  std::optional<RayHit> Cast(const Eigen::Vector3d& dir, double t_min, double t_max,
+                             int skip_piece = -1) const;
+
+ private:
+  /** Whether no ray of the cone of @p edges (all pointing down) meets the bounding box of solid
+   * @p i between world heights @p z_lo and @p z_hi: a face plane of the box (in its frame) has the
+   * cone's part between those heights at least 1 um outside it. */
+  bool ConeMissesBox(const std::array<Eigen::Vector3d, 4>& edges, int i, double z_lo,
+                     double z_hi) const;
+
+  const World* world_;
+  Eigen::Vector3d origin_;
+  std::vector<int> all_;                       ///< 0 … n-1
+  std::vector<Eigen::Vector3d> o_local_;       ///< origin in each solid's local frame
+  std::vector<std::array<double, 6>> offset_;  ///< per solid, d_i - n_i . o_local
+  /** Per label, the radius of a sphere about its centre holding every point LabelAt() accepts;
+   * empty when a label's axes are not orthonormal (then no cone is proven free of labels). */
+  std::vector<double> label_radius_;
 };
 
 }  // namespace rampart::sim
