@@ -1695,15 +1695,16 @@ class Executor {
   }
 
   /** open_drawer: stand before the drawers' front, resolve the action (the Arm's openDrawer),
-   * pull the drawer open. The simulator, like the arm, opens the lowest closed drawer whose front
-   * is in its 2-18 cm band: drawer 1 from the floor, drawer 2 from drawer 1's contents. */
+   * pull open the drawer the binding names (`open_drawer: N`, its rank from the lowest front):
+   * the arm grips fronts in its 2-18 cm band, so drawer 1 from the floor, drawer 2 from drawer
+   * 1's contents; a drawer out of reach fails, naming it. */
   void OpenDrawerSkill(const std::string& action, const library::ActionRequirement& req,
                        const BoundObject& drawer) {
     ApproachDrawerFront(action);
     const library::Behaviour& b = Ensure(req, req.environment, action);
     const double pull = robot_.EstimatedPose().z_m < 0.05 ? 0.25 : 0.08;
     for (int attempt = 0;; ++attempt) {
-      const BehaviourStatus st = Execute(planner::OpenDrawer{pull}, b.name, action);
+      const BehaviourStatus st = Execute(planner::OpenDrawer{pull, drawer.drawer}, b.name, action);
       if (st.succeeded()) break;
       if (!Recover("retry_open_drawer", st.message) || attempt >= options_.max_retries)
         End(Outcome::kFailed,

@@ -161,6 +161,14 @@ TEST(Experiment1, OpensTheDrawerFindsTheLedgeCarriesTheRampClimbsAndOpensTheSeco
                                                "open_second_drawer", "inspect"}));
   // the robot truly ends up on the drawer's contents, 16 cm up
   EXPECT_NEAR(double(dut.log["timeline"].back()["pose"][2]), 0.16, 0.01);
+  // the bindings name the drawers (`open_drawer: 1`, `open_drawer: 2`) and the robot opened those:
+  // the world check reads how far each is truly open (0.25 m from the floor, 0.08 m from above)
+  std::vector<std::string> details;
+  for (const auto& c : dut.log["verdict"]["world_check"]["checks"])
+    if (c["what"] == "drawer_open") details.push_back(c["detail"]);
+  ASSERT_EQ(details.size(), 2u);
+  EXPECT_NE(details[0].find("drawer 1 is truly open 0.250 m"), std::string::npos) << details[0];
+  EXPECT_NE(details[1].find("drawer 2 is truly open 0.080 m"), std::string::npos) << details[1];
   EXPECT_TRUE(SchemaValid(dut.dir / "mission.json"));
 }
 

@@ -240,6 +240,53 @@ TEST(Simulator, RefusesADrawerOutOfReach) {
   EXPECT_EQ(dut.RunToCompletion(planner::OpenDrawer{0.25}).failure, FailureReason::kNothingInReach);
 }
 
+// Drawers of 7 cm: from the floor the arm's 2-18 cm band reaches the fronts of drawers 1 and 2.
+Scenario TwoFrontsInReach() {
+  return Parse(ScenarioText(
+      "    - {type: desk, name: d, center: [2.0, 0], size: [0.5, 0.45, 0.72], yaw_deg: 180,\n"
+      "       drawers: [{bottom: 0.0, height: 0.07}, {bottom: 0.08, height: 0.07},\n"
+      "                 {bottom: 0.16, height: 0.2}]}\n",
+      "{pose: [1.62, 0, 0]}"));
+}
+
+TEST(Simulator, OpensTheDrawerItIsAskedForNotTheLowestInReach) {
+  Simulator dut(TwoFrontsInReach());
+  const BehaviourStatus status = dut.RunToCompletion(planner::OpenDrawer{0.10, 2});
+  ASSERT_TRUE(status.succeeded()) << status.message;
+  const auto& open = dut.world().state().drawer_open_m[0];
+  EXPECT_NEAR(open[1], 0.10, 1e-9) << "drawer 2 from the bottom";
+  EXPECT_NEAR(open[0], 0.0, 1e-9) << "the lowest stays closed";
+  EXPECT_NEAR(open[2], 0.0, 1e-9);
+}
+
+TEST(Simulator, WithoutADrawerNumberOpensTheLowestClosedFrontInReach) {
+  Simulator dut(TwoFrontsInReach());
+  ASSERT_TRUE(dut.RunToCompletion(planner::OpenDrawer{0.10}).succeeded());
+  EXPECT_NEAR(dut.world().state().drawer_open_m[0][0], 0.10, 1e-9);
+  EXPECT_NEAR(dut.world().state().drawer_open_m[0][1], 0.0, 1e-9);
+}
+
+TEST(Simulator, ADrawerOutOfReachFailsNamingItAndOpensNoOther) {
+  Scenario s = LoadScenario(rampart::testing::SourceDir() / "data/scenarios/experiment1.yaml");
+  s.robot.pose = Pose2(1.62, 0.0, 0.0);  // before the drawers, on the floor
+  Simulator dut(s);
+  // drawer 2's front is 20-34 cm up: out of the arm's band from the floor
+  const BehaviourStatus two = dut.RunToCompletion(planner::OpenDrawer{0.25, 2});
+  EXPECT_EQ(two.failure, FailureReason::kNothingInReach);
+  EXPECT_NE(two.message.find("drawer 2's front (z 0.20-0.34 m) is not in reach"), std::string::npos)
+      << two.message;
+  for (const double open : dut.world().state().drawer_open_m[0]) EXPECT_EQ(open, 0.0);
+  const BehaviourStatus seven = dut.RunToCompletion(planner::OpenDrawer{0.25, 7});
+  EXPECT_EQ(seven.failure, FailureReason::kNothingInReach);
+  EXPECT_NE(seven.message.find("has 4 drawers, not a drawer 7"), std::string::npos)
+      << seven.message;
+  const BehaviourStatus bad = dut.RunToCompletion(planner::OpenDrawer{0.25, -1});
+  EXPECT_EQ(bad.failure, FailureReason::kInvalidCommand) << bad.message;
+  // drawer 1 is the one in reach
+  ASSERT_TRUE(dut.RunToCompletion(planner::OpenDrawer{0.25, 1}).succeeded());
+  EXPECT_NEAR(dut.world().state().drawer_open_m[0][0], 0.25, 1e-9);
+}
+
 TEST(Simulator, ReconfigurationTakesTime) {
   Simulator dut(Parse(ScenarioText("", "{pose: [0, 0, 0], configuration: Car}")));
   const BehaviourStatus status = dut.RunToCompletion(planner::Reconfigure{"Proboscis"});

@@ -88,9 +88,15 @@ struct Place {
   Pose2 target;
 };
 
-/** Attach magnetically to the drawer front straight ahead (within reach) and pull it open. */
+/** Attach magnetically to a drawer front straight ahead (within reach) and pull it open.
+ * @p drawer says which: the drawer's rank among the desk's fronts counted from the lowest (1 = the
+ * lowest), as a task names it (`open_drawer: N`); the command fails with kNothingInReach, naming
+ * the drawer, when that front is not in the arm's reach from where the robot stands (the arm grips
+ * fronts that reach into 2-18 cm above the robot's ground) or is already pulled out as far as it
+ * goes. 0: the lowest closed front in reach. */
 struct OpenDrawer {
   double pull_m = 0.25;  ///< how far to pull, metres
+  int drawer = 0;        ///< 1-based rank from the lowest front; 0: the lowest closed one in reach
 };
 
 /** Reconfigure the cluster into @p configuration (a name from the design library; the simulator

@@ -157,7 +157,7 @@ class Simulator final : public planner::RobotInterface, public planner::SensorIn
   void QueueGoTo(const Pose2& target_est);
   void DoPickUp(int tag_id);
   void DoPlace(const Pose2& target_est);
-  void DoOpenDrawer(double pull_m);
+  void DoOpenDrawer(double pull_m, int drawer);
   void UpdateCarried();
   void SettleAssembly(int assembly);
   void JoinAbutting(int assembly);
