@@ -514,6 +514,10 @@ class Executor {
     Pose2 pose;  ///< the structure's frame: x from the robot's region to the goal's
     std::vector<int> tags;
     double score = 0;
+    /** No structure: the configuration (or one the library reconfigures to) climbs this ledge
+     * of size_m unaided (design is then nullptr). */
+    bool unaided = false;
+    double size_m = 0;
   };
 
   /** Chooses feature and structure (paper §III-C: by the augmentation modules seen, the
@@ -679,7 +683,21 @@ class Executor {
           t.kind == "gap" ? Env("gap", "width_m", size) : Env("ledge", "height_m", size);
       const library::Resolution r = setup_.library.Resolve(
           configuration_, Requirement(t.kind == "gap" ? "cross" : "climb"), here);
-      if (r.kind != library::Resolution::Kind::kNone) continue;
+      if (r.kind != library::Resolution::Kind::kNone) {
+        // a ledge the library climbs (climbUpLedge): climbed unaided, preferred to any structure
+        if (t.kind == "ledge") {
+          const double score = (pose.translation() - goal).norm() - 1.0 - 0.1 * f.score +
+                               (r.kind == library::Resolution::Kind::kReconfigure ? 0.5 : 0.0);
+          if (!best || score < best->score)
+            best = Plan{nullptr, static_cast<int>(fi), pose, {}, score, true, size};
+        } else {
+          reasons.push_back(fmt::format(
+              "the library crosses the {:.3f} m gap of {} unaided, which the executor does not "
+              "do yet",
+              size, f.template_name));
+        }
+        continue;
+      }
       // structures for a feature of this size from the pieces seen: the library's, and one
       // generated for the measured size (DesignRamp / DesignBridge)
       library::Materials have;
@@ -1323,8 +1341,45 @@ class Executor {
     std::optional<Plan> plan = Choose(snap, goal, why);
     if (!plan) return false;
     result_.characterizations[snap].chosen_feature = plan->feature;
-    Build(*plan, snap, goal);
+    if (plan->unaided) {
+      ClimbUnaided(*plan, snap);
+    } else {
+      Build(*plan, snap, goal);
+    }
     return true;
+  }
+
+  /** Climbs the ledge of @p plan without building (paper §III-C: a behaviour of the library
+   * satisfies the action in this environment, possibly after reconfiguring): drives to 0.25 m
+   * before its edge, square to it, and runs the behaviour (ClimbLedge) 0.35 m forward. */
+  void ClimbUnaided(const Plan& plan, int snap) {
+    const std::string& feature =
+        result_.characterizations[snap].result.features[plan.feature].template_name;
+    const library::Environment env = Env("ledge", "height_m", plan.size_m);
+    Emit("note", fmt::format("{} of {:.3f} m at {}: the library climbs it unaided ({}); nothing is "
+                             "built",
+                             feature, plan.size_m, plan.pose.ToString(), env.ToString()));
+    const Pose2 start = plan.pose * Pose2(-0.25, 0, 0);
+    for (int attempt = 0;; ++attempt) {
+      // drive there as a configuration that drives, then become the one that climbs
+      Ensure("drive", "flat", "climb");
+      if (DriveTo(start.translation(), 0.02, start.yaw(), "climb") != Reach::kArrived) {
+        if (!Recover("replan", "could not reach the ledge's foot") ||
+            attempt >= options_.max_retries)
+          End(Outcome::kFailed, "could not reach the ledge's foot", "navigation");
+        continue;
+      }
+      const library::Behaviour& b = Ensure(Requirement("climb"), env, "climb");
+      const BehaviourStatus st =
+          Execute(ClimbLedge{robot_.EstimatedPose().pose, 0.35}, b.name, "climb");
+      if (st.succeeded()) break;
+      if (!Recover("retry_climb", st.message) || attempt >= options_.max_retries)
+        End(Outcome::kFailed, fmt::format("climbing the ledge failed: {}", st.message),
+            CategoryOfFailure(st.failure));
+      Observe();
+    }
+    Emit("note", fmt::format("climbed the {:.3f} m ledge unaided", plan.size_m));
+    Observe();
   }
 
   void Build(Plan& plan, int snap, const Position2& goal) {
@@ -1779,13 +1834,18 @@ class Executor {
       // can a configuration climb it unaided?
       const library::ActionRequirement here =
           library::DesignLibrary::InEnvironment(req, Env("ledge", "height_m", rise));
-      if (setup_.library.Resolve(configuration_, here).kind != library::Resolution::Kind::kNone)
-        End(Outcome::kCannotComplete,
-            fmt::format("{}: climbing a {:.2f} m ledge unaided (ClimbLedge) is not implemented",
-                        action, rise));
-      Emit("note", fmt::format("no configuration climbs drawer {} ({}): augment", drawer.drawer,
-                               here.environment.ToString()));
-      if (Available(PieceKind::kWedge) + Available(PieceKind::kBlock) == 0) FindMaterial();
+      const bool unaided =
+          setup_.library.Resolve(configuration_, here).kind != library::Resolution::Kind::kNone;
+      if (unaided) {
+        // the library climbs it: Choose finds the ledge and ChooseAndBuild climbs it unaided
+        Emit("note", fmt::format("a configuration climbs drawer {} unaided ({})", drawer.drawer,
+                                 here.environment.ToString()));
+      } else {
+        Emit("note", fmt::format("no configuration climbs drawer {} ({}): augment", drawer.drawer,
+                                 here.environment.ToString()));
+      }
+      if (!unaided && Available(PieceKind::kWedge) + Available(PieceKind::kBlock) == 0)
+        FindMaterial();
       std::string why;
       if (ChooseAndBuild(snap, goal, &why)) return;
       Emit("note", "no augmentation possible yet: " + why);

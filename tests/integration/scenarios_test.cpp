@@ -271,6 +271,25 @@ TEST(RampAndBridge, ClimbsOntoTheFirstPlatformThenBridgesToTheGoal) {
   ExpectEndsInsideTheGoalZone(dut.log);
 }
 
+// A 6 cm platform: the design library's Proboscis climbs ledges up to 7 cm (climbUpLedge), so the
+// robot reconfigures, climbs it unaided (the simulator's ClimbLedge) and builds nothing, although
+// a wedge lies nearby.
+TEST(SmallLedge, ClimbsALedgeTheLibraryClimbsUnaidedAndBuildsNothing) {
+  const ScenarioRun dut = RunScenario("data/scenarios/small-ledge.yaml");
+  ASSERT_EQ(dut.cli.exit_code, 0) << dut.cli.out << dut.cli.err;
+  EXPECT_EQ(dut.log["verdict"]["outcome"], "completed");
+  EXPECT_TRUE(Events(dut.log, "structure_decision").empty());
+  EXPECT_TRUE(dut.log["structures"].empty());
+  EXPECT_EQ(Reconfigurations(dut.log),
+            (std::vector<std::string>{"Car->Proboscis", "Proboscis->Car"}));
+  bool climbed = false;
+  for (const auto& e : Events(dut.log, "note"))
+    climbed |= std::string(e["summary"]).find("climbed the 0.06") != std::string::npos;
+  EXPECT_TRUE(climbed);
+  EXPECT_TRUE(SchemaValid(dut.dir / "mission.json"));
+  ExpectEndsInsideTheGoalZone(dut.log);
+}
+
 TEST(BadInput, AnUnrealizableTaskIsAVerdictWithItsExplanation) {
   const ScenarioRun dut = RunScenario("tests/integration/data/unrealizable.yaml");
   EXPECT_EQ(dut.cli.exit_code, 3) << dut.cli.out << dut.cli.err;
