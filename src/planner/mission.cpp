@@ -1136,65 +1136,13 @@ class Executor {
     return site;
   }
 
-  /** Where to assemble: 0.4 m behind the feature if there is room; else the nearest spot behind
-   * it (along and across its axis, the site turned by up to 90 degrees from it) where every piece
-   * and every stance of the plan lies on ground the robot can stand on: no piece or stance on a
-   * blocked cell (an edge, a drop, an obstacle, a piece) or off the map, the fewest unknown
-   * cells. The structure is carried to the feature afterwards, so the site need not face it.
-   * @returns nullopt with @p why when no candidate site fits (a platform too small, say). */
-  std::optional<Pose2> ChooseSite(const Design& d, const Pose2& feature, double x_min,
-                                  std::string* why) const {
+  /** Where to assemble @p d for the feature at @p feature (ChooseAssemblySite on the current
+   * map and grid). @returns nullopt with @p why when no candidate site fits. */
+  std::optional<Pose2> ChooseSite(const Design& d, const Pose2& feature, std::string* why) const {
     const map::ElevationMap m = WorkingMap();
-    const NavGrid g = Grid(m);
-    std::optional<Pose2> best;
-    double best_cost = std::numeric_limits<double>::infinity();
-    int tried = 0, off_map = 0, blocked_piece = 0, blocked_stance = 0;
-    for (const double back : {0.40, 0.48, 0.56, 0.32, 0.64, 0.24}) {
-      for (const double side : {0.0, 0.1, -0.1, 0.2, -0.2, 0.3, -0.3}) {
-        for (const double turn : {0.0, kPi / 4, -kPi / 4, kPi / 2, -kPi / 2}) {
-          ++tried;
-          // the site's middle behind the feature, the site turned about it
-          const Position2 mid = feature * Position2(-back - d.length_m / 2, side);
-          const Pose2 site = Pose2(mid, feature.yaw() + turn) * Pose2(-d.length_m / 2, 0, 0);
-          int unknown = 0;
-          bool blocked = false;
-          auto check = [&](const Position2& q, bool stance) {
-            const auto i = m.IndexAt(q);
-            if (!i) {
-              ++off_map;
-              return false;
-            }
-            if (g.At(i->x(), i->y()) == NavCell::kBlocked) {
-              ++(stance ? blocked_stance : blocked_piece);
-              return false;
-            }
-            unknown += g.At(i->x(), i->y()) == NavCell::kUnknown ? 1 : 0;
-            return true;
-          };
-          for (const Design::Piece& p : d.pieces) {
-            if (!check(site * p.pose.translation(), false) ||
-                !check(site * Position2(p.pose.x() - kStance_m, 0), true)) {
-              blocked = true;
-              break;
-            }
-          }
-          if (blocked || !check(site * Position2(x_min - kStance_m, 0), true)) continue;
-          const double cost =
-              unknown + 2.0 * std::abs(side) + std::abs(back - 0.40) + 0.5 * std::abs(turn);
-          if (cost < best_cost) {
-            best_cost = cost;
-            best = site;
-          }
-        }
-      }
-    }
-    if (!best && why)
-      *why = fmt::format(
-          "no assembly site for {} behind the feature at {}: of {} candidate sites, every one "
-          "puts a piece or a placing stance on a blocked cell ({} stances, {} pieces) or off "
-          "the map ({})",
-          d.name, feature.ToString(), tried, blocked_stance, blocked_piece, off_map);
-    return best;
+    std::vector<Position2> slots;
+    for (const Design::Piece& p : d.pieces) slots.push_back(p.pose.translation());
+    return ChooseAssemblySite(m, Grid(m), slots, d.length_m, feature, kStance_m, d.name, why);
   }
 
   /** Whether design @p d from pieces @p tags can be built for the feature at @p feature: its
@@ -1204,7 +1152,7 @@ class Executor {
                std::string* why) const {
     double x_min = 1e9;
     for (const Design::Piece& p : d.pieces) x_min = std::min(x_min, p.pose.x());
-    if (d.pieces.size() > 1 && !AssembledSite(d, tags) && !ChooseSite(d, feature, x_min, why))
+    if (d.pieces.size() > 1 && !AssembledSite(d, tags) && !ChooseSite(d, feature, why))
       return false;
     // by then the pieces of @p tags have been lifted: their cells are the ground they lay on
     map::ElevationMap m = WorkingMap();
@@ -1424,8 +1372,7 @@ class Executor {
     // 0.4 m behind it), on the robot's side
     // (Choose checked that there is one; the map may have grown since)
     std::string no_site;
-    const std::optional<Pose2> chosen =
-        assembled ? assembled : ChooseSite(d, plan.pose, x_min, &no_site);
+    const std::optional<Pose2> chosen = assembled ? assembled : ChooseSite(d, plan.pose, &no_site);
     if (!chosen) End(Outcome::kCannotComplete, no_site, "");
     const Pose2 site = *chosen;
     const bool single = d.pieces.size() == 1;

@@ -1,5 +1,7 @@
 #include "rampart/planner/navigation.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -284,6 +286,60 @@ Pose2 AbuttingTarget(const Pose2& neighbour_seen, bool neighbour_square,
     target = Pose2(target.translation(), nb_yaw + std::remainder(target.yaw() - nb_yaw, kPi / 2));
   }
   return target;
+}
+
+std::optional<Pose2> ChooseAssemblySite(const map::ElevationMap& map, const NavGrid& grid,
+                                        const std::vector<Position2>& slots, double length_m,
+                                        const Pose2& feature, double stance_m,
+                                        const std::string& name, std::string* why) {
+  double x_min = std::numeric_limits<double>::infinity();
+  for (const Position2& q : slots) x_min = std::min(x_min, q.x());
+  std::optional<Pose2> best;
+  double best_cost = std::numeric_limits<double>::infinity();
+  int tried = 0, off_map = 0, blocked_piece = 0, blocked_stance = 0;
+  for (const double back : {0.40, 0.48, 0.56, 0.32, 0.64, 0.24}) {
+    for (const double side : {0.0, 0.1, -0.1, 0.2, -0.2, 0.3, -0.3}) {
+      for (const double turn : {0.0, kPi / 4, -kPi / 4, kPi / 2, -kPi / 2}) {
+        ++tried;
+        // the structure's middle behind the feature, the site turned about it
+        const Position2 mid = feature * Position2(-back - length_m / 2, side);
+        const Pose2 site = Pose2(mid, feature.yaw() + turn) * Pose2(-length_m / 2, 0, 0);
+        int unknown = 0;
+        auto fits = [&](const Position2& q, bool stance) {
+          const auto i = map.IndexAt(q);
+          if (!i) {
+            ++off_map;
+            return false;
+          }
+          if (grid.At(i->x(), i->y()) == NavCell::kBlocked) {
+            ++(stance ? blocked_stance : blocked_piece);
+            return false;
+          }
+          unknown += grid.At(i->x(), i->y()) == NavCell::kUnknown ? 1 : 0;
+          return true;
+        };
+        bool ok = fits(site * Position2(x_min - stance_m, 0), true);
+        for (std::size_t k = 0; ok && k < slots.size(); ++k) {
+          ok = fits(site * slots[k], false) &&
+               fits(site * Position2(slots[k].x() - stance_m, 0), true);
+        }
+        if (!ok) continue;
+        const double cost =
+            unknown + 2.0 * std::abs(side) + std::abs(back - 0.40) + 0.5 * std::abs(turn);
+        if (cost < best_cost) {
+          best_cost = cost;
+          best = site;
+        }
+      }
+    }
+  }
+  if (!best && why) {
+    *why = fmt::format(
+        "no assembly site for {} behind the feature at {}: of {} candidate sites, every one puts "
+        "a piece or a stance on a blocked cell ({} stances, {} pieces) or off the map ({})",
+        name, feature.ToString(), tried, blocked_stance, blocked_piece, off_map);
+  }
+  return best;
 }
 
 }  // namespace rampart::planner

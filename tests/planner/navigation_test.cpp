@@ -16,6 +16,72 @@ map::ElevationMap Floor() {
   return m;
 }
 
+// A 3 m x 3 m map at 2 cm: the floor 16 cm down, a platform at z = 0 where the robot stands
+// (x0..x1, y0..y1), as platform A of data/scenarios/ramp-and-bridge.yaml.
+map::ElevationMap Platform(double x0, double x1, double y0, double y1) {
+  map::ElevationMap m(150, 150, 0.02, {0, 0});
+  for (int iy = 0; iy < m.size_y(); ++iy) {
+    for (int ix = 0; ix < m.size_x(); ++ix) {
+      const Position2 c = m.CellCenter(map::Index(ix, iy));
+      const bool on = c.x() >= x0 && c.x() <= x1 && c.y() >= y0 && c.y() <= y1;
+      m.at(ix, iy) = on ? 0.0f : -0.16f;
+    }
+  }
+  return m;
+}
+
+// The paper's bridge: three pieces along the site's x; its stances 0.30 m behind each.
+const std::vector<Position2> kBridgeSlots = {{0.04, 0}, {0.12, 0}, {0.20, 0}};
+
+bool Standable(const map::ElevationMap& m, const NavGrid& g, const Position2& p) {
+  const auto i = m.IndexAt(p);
+  return i && g.At(i->x(), i->y()) != NavCell::kBlocked;
+}
+
+TEST(ChooseAssemblySite, OnOpenGroundAssemblesStraightBehindTheFeatureAt40cm) {
+  const map::ElevationMap m = Platform(0.0, 3.0, 0.0, 3.0);
+  const NavGrid g = BuildNavGrid(m, 0.0, {}, {});
+  const Pose2 feature(2.0, 1.5, 0.0);
+  std::string why;
+  const auto dut = ChooseAssemblySite(m, g, kBridgeSlots, 0.24, feature, 0.30, "bridge-160", &why);
+  ASSERT_TRUE(dut) << why;
+  EXPECT_NEAR(dut->x(), 2.0 - 0.40 - 0.24, 1e-9);
+  EXPECT_NEAR(dut->y(), 1.5, 1e-9);
+  EXPECT_NEAR(dut->yaw(), 0.0, 1e-9);
+}
+
+TEST(ChooseAssemblySite, OnASmallPlatformPutsEveryPieceAndStanceOnIt) {
+  // platform A, 0.8 m x 0.9 m; a gap feature met at 40 degrees near its corner (the oblique
+  // match of ramp-and-bridge): straight behind it the first stance is off the platform
+  const map::ElevationMap m = Platform(0.9, 1.7, 1.05, 1.95);
+  const NavGrid g = BuildNavGrid(m, 0.0, {}, {});
+  const Pose2 feature(1.755, 1.317, DegToRad(40));
+  const Pose2 straight = feature * Pose2(-0.40 - 0.24, 0, 0);
+  EXPECT_FALSE(Standable(m, g, straight * Position2(0.04 - 0.30, 0)));
+  std::string why;
+  const auto dut = ChooseAssemblySite(m, g, kBridgeSlots, 0.24, feature, 0.30, "bridge-160", &why);
+  ASSERT_TRUE(dut) << why;
+  for (const Position2& slot : kBridgeSlots) {
+    EXPECT_TRUE(Standable(m, g, *dut * slot)) << "piece at " << (*dut * slot).transpose();
+    const Position2 stance = *dut * Position2(slot.x() - 0.30, 0);
+    EXPECT_TRUE(Standable(m, g, stance)) << "stance at " << stance.transpose();
+    // on the platform itself, not merely an unblocked cell beside it
+    EXPECT_GE(stance.x(), 0.9);
+    EXPECT_LE(stance.y(), 1.95);
+    EXPECT_GE(stance.y(), 1.05);
+  }
+}
+
+TEST(ChooseAssemblySite, NoSiteOnAPlatformTooSmallIsAReason) {
+  const map::ElevationMap m = Platform(1.3, 1.6, 1.35, 1.65);
+  const NavGrid g = BuildNavGrid(m, 0.0, {}, {});
+  std::string why;
+  EXPECT_FALSE(ChooseAssemblySite(m, g, kBridgeSlots, 0.24, Pose2(1.65, 1.5, 0.0), 0.30,
+                                  "bridge-160", &why));
+  EXPECT_NE(why.find("no assembly site for bridge-160"), std::string::npos) << why;
+  EXPECT_NE(why.find("of 210 candidate sites"), std::string::npos) << why;
+}
+
 TEST(PlanPath, GoesAroundAWallAndKeepsTheRobotsRadiusFromIt) {
   map::ElevationMap m = Floor();
   for (int iy = 0; iy < 45; ++iy) m.at(50, iy) = 0.3f;  // a wall with a way round at the top

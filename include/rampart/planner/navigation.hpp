@@ -9,6 +9,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "rampart/common/geometry.hpp"
@@ -96,5 +97,22 @@ std::optional<Pose2> FitStructureFrame(const std::vector<SlotSighting>& pieces);
 Pose2 AbuttingTarget(const Pose2& neighbour_seen, bool neighbour_square,
                      double neighbour_expected_yaw, const Pose2& relative, bool piece_square,
                      bool as_designed = false, double spare_m = 0.003);
+
+/**
+ * Where to assemble a structure whose pieces lie at @p slots (centres in the structure's frame,
+ * x from the robot's side toward the feature) before carrying it to the feature at @p feature:
+ * the structure's middle 0.24-0.64 m behind the feature and up to 0.3 m to its side, the site
+ * turned by 0, ±45° or ±90° from the feature's axis (it is carried afterwards, so it need not
+ * face the feature). A site fits when no piece and no stance of its plan (each piece's placing
+ * stance @p stance_m behind it along the site's x, and the stance behind the nearest slot) lies
+ * on a blocked cell of @p grid (built from @p map) or off the map; of those it takes the one with
+ * the fewest unknown cells, then nearest 0.4 m straight behind the feature (the authors' mission
+ * code drove to a point 0.4 m behind it). @returns nullopt with @p why (naming @p name and how
+ * the candidates failed) when none fits.
+ */
+std::optional<Pose2> ChooseAssemblySite(const map::ElevationMap& map, const NavGrid& grid,
+                                        const std::vector<Position2>& slots, double length_m,
+                                        const Pose2& feature, double stance_m,
+                                        const std::string& name, std::string* why);
 
 }  // namespace rampart::planner
