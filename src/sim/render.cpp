@@ -121,6 +121,7 @@ void Render(const World& world, const planner::CameraIntrinsics& K,
     double shade = 1.0;
   };
   std::vector<Sample> tile_sample(tile_solids.size());
+  std::vector<UniformSurface> tile_surface(tile_solids.size());
   for (int tv = 0; tv < tiles_v; ++tv) {
     for (int tu = 0; tu < tiles_u; ++tu) {
       const double u0 = tu * kTile - 0.5, u1 = std::min(W, (tu + 1) * kTile) - 0.5;
@@ -130,8 +131,11 @@ void Render(const World& world, const planner::CameraIntrinsics& K,
       const std::size_t t = static_cast<std::size_t>(tv) * tiles_u + tu;
       caster.SolidsInCone(edges, &tile_solids[t]);
       // colour only: a tile whose rays all hit one plain surface is coloured from one ray
-      if (!depth && caster.UniformInCone(edges, tile_solids[t], 1e-4, t_max)) {
-        tile_uniform[t] = kUniformUnknown;
+      if (!depth) {
+        if (const auto surface = caster.UniformInCone(edges, tile_solids[t], 1e-4, t_max)) {
+          tile_uniform[t] = kUniformUnknown;
+          tile_surface[t] = *surface;
+        }
       }
     }
   }
@@ -150,9 +154,10 @@ void Render(const World& world, const planner::CameraIntrinsics& K,
         const Eigen::Vector3d ray_cam = K.Ray(u + du, v + du);
         const Eigen::Vector3d dir = R * (ray_cam / ray_cam.norm());
         const std::optional<RayHit> hit = caster.Cast(candidates, dir, 1e-4, t_max);
-        const int expected_solid = candidates.empty() ? -1 : candidates[0];
-        if (hit && hit->solid == expected_solid && hit->tag_id < 0 && hit->label < 0) {
+        const UniformSurface& surface = tile_surface[row_tile0 + u / kTile];
+        if (hit && hit->solid == surface.solid && hit->tag_id < 0 && hit->label == surface.label) {
           sample.c = hit->albedo;
+          if (is_in(effects.glare_labels, hit->label)) sample.c = Rgb8{250, 250, 250};
           sample.shade = 0.55 + 0.45 * std::max(0.0, hit->normal.dot(light));
           uniform = kUniform;
         } else {

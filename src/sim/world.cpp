@@ -368,21 +368,6 @@ RayCaster::RayCaster(const World& world, const Eigen::Vector3d& origin)
     offset_[i].fill(0.0);
     for (int k = 0; k < P.count; ++k) offset_[i][k] = P.d[k] - P.n[k].dot(o_local_[i]);
   }
-  // LabelAt accepts |d.n| <= 4 mm, |d.u| <= half_u, |d.v| <= half_v: with (u, v, n) orthonormal,
-  // |d| <= sqrt(half_u^2 + half_v^2 + 4 mm^2)
-  for (const Label& label : world.model_.labels) {
-    const bool orthonormal = std::abs(label.normal.norm() - 1) < 1e-9 &&
-                             std::abs(label.axis_u.norm() - 1) < 1e-9 &&
-                             std::abs(label.normal.dot(label.axis_u)) < 1e-9;
-    if (!orthonormal) {
-      label_radius_.clear();
-      break;
-    }
-    label_radius_.push_back(std::sqrt(label.half_u_m * label.half_u_m +
-                                      label.half_v_m * label.half_v_m + 0.004 * 0.004) *
-                                (1 + 1e-6) +
-                            kConeMargin_m);
-  }
 }
 
 bool RayCaster::ConeMissesBox(const std::array<Eigen::Vector3d, 4>& edges, int i, double z_lo,
@@ -421,24 +406,16 @@ bool RayCaster::ConeMissesBox(const std::array<Eigen::Vector3d, 4>& edges, int i
   return px || nx || py || ny;
 }
 
-bool RayCaster::UniformInCone(const std::array<Eigen::Vector3d, 4>& edges,
-                              std::span<const int> candidates, double t_min, double t_max) const {
+std::optional<UniformSurface> RayCaster::UniformInCone(const std::array<Eigen::Vector3d, 4>& edges,
+                                                       std::span<const int> candidates,
+                                                       double t_min, double t_max) const {
   constexpr double m = kConeMargin_m;
-  std::array<Eigen::Vector3d, 4> side;
-  if (ConeSides(edges, &side) < 4) return false;
-  // no label within reach: each label's sphere wholly outside a side
-  if (label_radius_.size() != world_->model_.labels.size()) return false;
-  for (std::size_t i = 0; i < label_radius_.size(); ++i) {
-    const Eigen::Vector3d c = world_->model_.labels[i].center - origin_;
-    bool out = false;
-    for (int k = 0; k < 4 && !out; ++k) out = side[k].dot(c) < -(label_radius_[i] + m);
-    if (!out) return false;
-  }
+  const std::optional<UniformSurface> no;
   // every ray points down: -dir.z >= k for unit directions in the cone (the set {d : -d.z >=
   // k |d|} is a convex cone, and it holds the edges)
   double k = kInf;
   for (const Eigen::Vector3d& e : edges) k = std::min(k, -e.z() / e.norm());
-  if (!(k > 1e-9)) return false;
+  if (!(k > 1e-9)) return no;
   const double oz = origin_.z();
   // The surface: the top face of an untagged box that every edge crosses inside the face (the
   // crossings of the cone's rays are their convex hull, so every ray enters the box through the
@@ -470,13 +447,42 @@ bool RayCaster::UniformInCone(const std::array<Eigen::Vector3d, 4>& edges,
   if (top >= 0) {
     z_surface = world_->solids_[top].z_top_m();
   } else if (!(oz > t_min + m) || !(oz / k < t_max - m)) {
-    return false;  // the floor, at t = oz / -dir.z in [oz, oz / k], not within (t_min, t_max]
+    return no;  // the floor, at t = oz / -dir.z in [oz, oz / k], not within (t_min, t_max]
   }
   // no other solid is met above the surface (below it, it is farther than the surface)
   for (const int i : candidates) {
-    if (i != top && !ConeMissesBox(edges, i, z_surface, oz)) return false;
+    if (i != top && !ConeMissesBox(edges, i, z_surface, oz)) return no;
   }
-  return true;
+  // The label LabelAt finds at the hit points, the surface's points in the cone: the convex hull
+  // of the edges' crossings Q, each label's conditions linear in the point. The hit normal is
+  // (+-0, +-0, 1), so its dot product with a label's normal is exactly that normal's z.
+  UniformSurface out;
+  out.solid = top;
+  std::array<Eigen::Vector3d, 4> q;
+  for (int e = 0; e < 4; ++e) q[e] = origin_ + ((z_surface - oz) / edges[e].z()) * edges[e];
+  for (std::size_t i = 0; i < world_->model_.labels.size(); ++i) {
+    const Label& label = world_->model_.labels[i];
+    if (label.normal.z() < 0.7) continue;
+    const std::array<std::pair<const Eigen::Vector3d*, double>, 3> bands = {
+        std::pair{&label.normal, 0.004}, std::pair{&label.axis_u, label.half_u_m},
+        std::pair{&world_->label_v_[i], label.half_v_m}};
+    bool all_in = true, all_out = false;
+    for (const auto& [axis, half] : bands) {
+      bool above = true, below = true;
+      for (const Eigen::Vector3d& p : q) {
+        const double f = (p - label.center).dot(*axis);
+        all_in = all_in && std::abs(f) < half - m;
+        above = above && f > half + m;
+        below = below && f < -half - m;
+      }
+      all_out = all_out || above || below;
+    }
+    if (all_out) continue;
+    if (!all_in) return no;
+    out.label = static_cast<int>(i);
+    break;
+  }
+  return out;
 }
 
 void RayCaster::SolidsInCone(const std::array<Eigen::Vector3d, 4>& edges,

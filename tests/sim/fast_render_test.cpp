@@ -185,7 +185,7 @@ TEST(FastRender, SolidsInConeKeepEverySolidARayOfTheConeHits) {
 
 TEST(FastRender, AConeProvenUniformHasEveryRayOnOnePlainSurface) {
   Rng rng(14);
-  int proven_floor = 0, proven_top = 0, cones = 0;
+  int proven_floor = 0, proven_top = 0, proven_label = 0, cones = 0;
   for (const auto& path : ShippedScenarios()) {
     const Scenario s = LoadScenario(path);
     for (const World& world : WorldsOf(s, rng)) {
@@ -203,7 +203,9 @@ TEST(FastRender, AConeProvenUniformHasEveryRayOnOnePlainSurface) {
           std::vector<int> candidates;
           dut.SolidsInCone(edges, &candidates);
           ++cones;
-          if (!dut.UniformInCone(edges, candidates, 1e-4, 50)) continue;
+          const std::optional<UniformSurface> surface =
+              dut.UniformInCone(edges, candidates, 1e-4, 50);
+          if (!surface) continue;
           std::optional<RayHit> first;
           for (int k = 0; k < 60; ++k) {
             double w[4] = {rng.Uniform(0, 1), rng.Uniform(0, 1), rng.Uniform(0, 1),
@@ -215,7 +217,8 @@ TEST(FastRender, AConeProvenUniformHasEveryRayOnOnePlainSurface) {
             const std::optional<RayHit> hit = world.CastBruteForce(origin, dir, 1e-4, 50);
             ASSERT_TRUE(hit.has_value()) << path.filename();
             EXPECT_EQ(hit->tag_id, -1) << path.filename();
-            EXPECT_EQ(hit->label, -1) << path.filename();
+            ASSERT_EQ(hit->solid, surface->solid) << path.filename();
+            ASSERT_EQ(hit->label, surface->label) << path.filename();
             if (!first) first = hit;
             ASSERT_EQ(hit->solid, first->solid) << path.filename() << " origin "
                                                 << origin.transpose() << " dir " << dir.transpose();
@@ -223,6 +226,7 @@ TEST(FastRender, AConeProvenUniformHasEveryRayOnOnePlainSurface) {
             ASSERT_TRUE(SameBits(hit->normal, first->normal)) << path.filename();
           }
           (first->solid < 0 ? proven_floor : proven_top) += 1;
+          proven_label += first->label >= 0;
         }
       }
     }
@@ -230,6 +234,7 @@ TEST(FastRender, AConeProvenUniformHasEveryRayOnOnePlainSurface) {
   // both kinds are proven, and not everything is
   EXPECT_GT(proven_floor, 20);
   EXPECT_GT(proven_top, 20);
+  EXPECT_GT(proven_label, 0);
   EXPECT_LT(proven_floor + proven_top, cones);
 }
 

@@ -251,6 +251,13 @@ class World {
  *
  * The World must outlive the caster and must not change (Rebuild) while it is used.
  */
+/** What every ray of a cone hits (RayCaster::UniformInCone): a solid's top face (-1: the floor)
+ * and the label painted there (-1: none). */
+struct UniformSurface {
+  int solid = -1;
+  int label = -1;
+};
+
 class RayCaster {
  public:
   RayCaster(const World& world, const Eigen::Vector3d& origin);
@@ -270,15 +277,17 @@ class RayCaster {
   /**
    * Whether every ray from origin() with a direction in the cone of @p edges (as for
    * SolidsInCone) and t in (t_min, t_max] provably hits the same surface with the same albedo and
-   * normal, no tag image and no label: the top face of an untagged box of @p candidates (the
-   * cone's SolidsInCone), or the floor, with every other candidate's box missed above that
-   * surface. Proven with a 1 um margin on the cone's four edges (the cone is convex, so are the
-   * floor's and the top face's regions, and the cone's part between two heights), so true means
-   * World::Cast of any such ray returns that surface's albedo and normal; false means "not
-   * proven" (each ray must be cast). Used by Render to colour such image tiles from one ray.
+   * normal, no tag image, and inside the same label or none: the top face of an untagged box of
+   * @p candidates (the cone's SolidsInCone), or the floor, with every other candidate's box
+   * missed above that surface. Proven with a 1 um margin on the cone's four edges (the cone is
+   * convex, so are the floor's and the top face's regions, the cone's part between two heights,
+   * and each label's region), so a result means World::Cast of any such ray returns that
+   * surface's albedo and normal, and that label; nullopt means "not proven" (each ray must be
+   * cast). Used by Render to colour such image tiles from one ray.
    */
-  bool UniformInCone(const std::array<Eigen::Vector3d, 4>& edges, std::span<const int> candidates,
-                     double t_min, double t_max) const;
+  std::optional<UniformSurface> UniformInCone(const std::array<Eigen::Vector3d, 4>& edges,
+                                              std::span<const int> candidates, double t_min,
+                                              double t_max) const;
 
   /** World::Cast(origin(), dir, …) over the solids @p candidates only (ascending indices). */
   std::optional<RayHit> Cast(std::span<const int> candidates, const Eigen::Vector3d& dir,
@@ -299,9 +308,6 @@ class RayCaster {
   std::vector<int> all_;                       ///< 0 … n-1
   std::vector<Eigen::Vector3d> o_local_;       ///< origin in each solid's local frame
   std::vector<std::array<double, 6>> offset_;  ///< per solid, d_i - n_i . o_local
-  /** Per label, the radius of a sphere about its centre holding every point LabelAt() accepts;
-   * empty when a label's axes are not orthonormal (then no cone is proven free of labels). */
-  std::vector<double> label_radius_;
 };
 
 }  // namespace rampart::sim
