@@ -105,60 +105,80 @@ void Render(const World& world, const planner::CameraIntrinsics& K,
   const double t_max = depth ? noise.max_m * 3.0 : 50.0;
   const std::vector<float>& table = NormalTable();
   // Acceleration (bit-identical to casting every solid, tests/sim/fast_render_test.cpp): the
-  // per-origin work of every ray is done once (RayCaster), and the image is cut into tiles of
-  // kTile x kTile pixels, each with the solids whose bounding box meets the cone of its rays (a
-  // pixel's rays lie within half a pixel of its centre). Pixels are still visited in row order, so
-  // the noise draws come in the same order.
-  constexpr int kTile = 16;
-  const RayCaster caster(world, origin);
-  const int tiles_u = (W + kTile - 1) / kTile, tiles_v = (H + kTile - 1) / kTile;
-  std::vector<std::vector<int>> tile_solids(static_cast<std::size_t>(tiles_u) * tiles_v);
-  // per tile: not uniform, uniform but not yet cast, or uniform with its sample colour below
+  // per-origin work of every ray is done once (RayCaster), and the image is cut into cells (tiles
+  // of kTile x kTile pixels; in colour-only frames a tile not proven uniform is cut again into
+  // kSub x kSub cells), each with the solids that the cone of its rays may meet (a pixel's rays lie
+  // within half a pixel of its centre) and, when every ray of the cell provably hits one plain
+  // surface (UniformInCone), the colour of that surface from one ray. Pixels are still visited in
+  // row order, so the noise draws come in the same order.
+  constexpr int kTile = 16, kSub = 4, kSubs = kTile / kSub;
   enum : std::uint8_t { kNotUniform, kUniformUnknown, kUniform };
-  std::vector<std::uint8_t> tile_uniform(tile_solids.size(), kNotUniform);
-  struct Sample {
-    Rgb8 c;
+  struct Cell {
+    std::vector<int> solids;
+    std::uint8_t uniform = kNotUniform;  // not, proven but not yet cast, proven and cast
+    UniformSurface surface;
+    Rgb8 c;  // the colour and shade of each of its rays, when uniform
     double shade = 1.0;
   };
-  std::vector<Sample> tile_sample(tile_solids.size());
-  std::vector<UniformSurface> tile_surface(tile_solids.size());
+  const RayCaster caster(world, origin);
+  // the cell of pixels [u0, u1) x [v0, v1)
+  auto make_cell = [&](int u0, int u1, int v0, int v1, Cell* cell) {
+    const double a = u0 - 0.5, b = u1 - 0.5, c = v0 - 0.5, d = v1 - 0.5;
+    const std::array<Eigen::Vector3d, 4> edges = {R * K.Ray(a, c), R * K.Ray(b, c), R * K.Ray(b, d),
+                                                  R * K.Ray(a, d)};
+    caster.SolidsInCone(edges, &cell->solids);
+    if (!depth) {  // colour only
+      if (const auto surface = caster.UniformInCone(edges, cell->solids, 1e-4, t_max)) {
+        cell->uniform = kUniformUnknown;
+        cell->surface = *surface;
+      }
+    }
+  };
+  const int tiles_u = (W + kTile - 1) / kTile, tiles_v = (H + kTile - 1) / kTile;
+  std::vector<Cell> tiles(static_cast<std::size_t>(tiles_u) * tiles_v);
+  std::vector<int> first_sub(tiles.size(), -1);  // index into subs of a cut tile's first cell
+  std::vector<Cell> subs;
   for (int tv = 0; tv < tiles_v; ++tv) {
     for (int tu = 0; tu < tiles_u; ++tu) {
-      const double u0 = tu * kTile - 0.5, u1 = std::min(W, (tu + 1) * kTile) - 0.5;
-      const double v0 = tv * kTile - 0.5, v1 = std::min(H, (tv + 1) * kTile) - 0.5;
-      const std::array<Eigen::Vector3d, 4> edges = {R * K.Ray(u0, v0), R * K.Ray(u1, v0),
-                                                    R * K.Ray(u1, v1), R * K.Ray(u0, v1)};
       const std::size_t t = static_cast<std::size_t>(tv) * tiles_u + tu;
-      caster.SolidsInCone(edges, &tile_solids[t]);
-      // colour only: a tile whose rays all hit one plain surface is coloured from one ray
-      if (!depth) {
-        if (const auto surface = caster.UniformInCone(edges, tile_solids[t], 1e-4, t_max)) {
-          tile_uniform[t] = kUniformUnknown;
-          tile_surface[t] = *surface;
+      const int u0 = tu * kTile, u1 = std::min(W, u0 + kTile);
+      const int v0 = tv * kTile, v1 = std::min(H, v0 + kTile);
+      make_cell(u0, u1, v0, v1, &tiles[t]);
+      if (depth || tiles[t].uniform != kNotUniform) continue;
+      first_sub[t] = static_cast<int>(subs.size());
+      subs.resize(subs.size() + kSubs * kSubs);
+      for (int sv = 0; sv < kSubs; ++sv) {
+        for (int su = 0; su < kSubs; ++su) {
+          const int a = u0 + su * kSub, c = v0 + sv * kSub;
+          if (a >= u1 || c >= v1) continue;  // outside the image: never visited
+          make_cell(a, std::min(u1, a + kSub), c, std::min(v1, c + kSub),
+                    &subs[first_sub[t] + sv * kSubs + su]);
         }
       }
     }
   }
   for (int v = 0; v < H; ++v) {
-    const std::vector<int>* row_tiles = &tile_solids[static_cast<std::size_t>(v / kTile) * tiles_u];
     const std::size_t row_tile0 = static_cast<std::size_t>(v / kTile) * tiles_u;
     for (int u = 0; u < W; ++u) {
-      const std::vector<int>& candidates = row_tiles[u / kTile];
+      const std::size_t t = row_tile0 + u / kTile;
+      Cell& cell = first_sub[t] < 0
+                       ? tiles[t]
+                       : subs[first_sub[t] + (v % kTile) / kSub * kSubs + (u % kTile) / kSub];
+      const std::vector<int>& candidates = cell.solids;
       const int n = color ? std::max(1, supersample) : 1;
       double acc[3] = {0, 0, 0};
-      std::uint8_t& uniform = tile_uniform[row_tile0 + u / kTile];
-      Sample& sample = tile_sample[row_tile0 + u / kTile];
+      std::uint8_t& uniform = cell.uniform;
       if (uniform == kUniformUnknown) {
-        // the tile's first ray gives the colour of all (and is checked to be what was proven)
+        // the cell's first ray gives the colour of all (and is checked to be what was proven)
         const double du = n == 1 ? 0.0 : 0.5 / n - 0.5;
         const Eigen::Vector3d ray_cam = K.Ray(u + du, v + du);
         const Eigen::Vector3d dir = R * (ray_cam / ray_cam.norm());
         const std::optional<RayHit> hit = caster.Cast(candidates, dir, 1e-4, t_max);
-        const UniformSurface& surface = tile_surface[row_tile0 + u / kTile];
-        if (hit && hit->solid == surface.solid && hit->tag_id < 0 && hit->label == surface.label) {
-          sample.c = hit->albedo;
-          if (is_in(effects.glare_labels, hit->label)) sample.c = Rgb8{250, 250, 250};
-          sample.shade = 0.55 + 0.45 * std::max(0.0, hit->normal.dot(light));
+        if (hit && hit->solid == cell.surface.solid && hit->tag_id < 0 &&
+            hit->label == cell.surface.label) {
+          cell.c = hit->albedo;
+          if (is_in(effects.glare_labels, hit->label)) cell.c = Rgb8{250, 250, 250};
+          cell.shade = 0.55 + 0.45 * std::max(0.0, hit->normal.dot(light));
           uniform = kUniform;
         } else {
           uniform = kNotUniform;
@@ -167,9 +187,9 @@ void Render(const World& world, const planner::CameraIntrinsics& K,
       if (uniform == kUniform) {
         // what the loop below adds for each of the n x n rays, in the same order
         for (int k = 0; k < n * n; ++k) {
-          acc[0] += sample.c.r * sample.shade;
-          acc[1] += sample.c.g * sample.shade;
-          acc[2] += sample.c.b * sample.shade;
+          acc[0] += cell.c.r * cell.shade;
+          acc[1] += cell.c.g * cell.shade;
+          acc[2] += cell.c.b * cell.shade;
         }
       }
       for (int sj = 0; sj < n && uniform != kUniform; ++sj) {
