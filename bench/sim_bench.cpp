@@ -8,10 +8,12 @@
 #include <ctime>
 #include <optional>
 
+#include "rampart/common/random.hpp"
 #include "rampart/map/elevation_map.hpp"
 #include "rampart/perception/color_blobs.hpp"
 #include "rampart/perception/elevation_fusion.hpp"
 #include "rampart/perception/tag_detector.hpp"
+#include "rampart/sim/render.hpp"
 #include "rampart/sim/scenario.hpp"
 #include "rampart/sim/simulator.hpp"
 #include "sim/experiment_two.hpp"
@@ -40,6 +42,88 @@ void BM_RenderDown(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(sim.CaptureDown());
 }
 BENCHMARK(BM_RenderDown)->Unit(benchmark::kMillisecond);
+
+// The accelerated renderer (Render) against the first, brute-force one (RenderReference, every
+// ray against every solid) on the same frames of shipped worlds, from the scenario's start pose:
+// Arg(0) the accelerated one, Arg(1) the reference. docs/PERFORMANCE.md, ## Rendering.
+struct FrameSetup {
+  sim::World world;
+  planner::CameraIntrinsics K;
+  Eigen::Isometry3d world_from_camera;
+  planner::DepthNoiseModel noise;
+  double color_noise = 0;
+  int supersample = 1;
+  bool depth = false;
+};
+
+FrameSetup DownFrameOf(const char* scenario, bool half_resolution) {
+  const sim::Scenario s = Load(scenario);
+  FrameSetup f{sim::World(s.world), {}, {}, {}, s.sensors.down.color_noise, 1, false};
+  sim::DownCameraSpec spec = s.sensors.down;
+  if (half_resolution) {  // what the simulator's localisation renders
+    spec.width /= 2;
+    spec.height /= 2;
+    spec.supersample = 1;
+  }
+  f.K = sim::DownIntrinsics(spec);
+  f.supersample = spec.supersample;
+  f.world_from_camera =
+      sim::RobotInWorld(s.robot.pose, f.world.SurfaceHeight(s.robot.pose.translation())) *
+      sim::DownCameraInRobot(spec);
+  return f;
+}
+
+FrameSetup FrontFrameOf(const char* scenario) {
+  const sim::Scenario s = Load(scenario);
+  FrameSetup f{sim::World(s.world),         {}, {},  s.sensors.front.noise,
+               s.sensors.front.color_noise, 1,  true};
+  f.K = sim::FrontIntrinsics(s.sensors.front);
+  f.world_from_camera =
+      sim::RobotInWorld(s.robot.pose, f.world.SurfaceHeight(s.robot.pose.translation())) *
+      sim::FrontCameraInRobot(s.sensors.front);
+  return f;
+}
+
+void RenderFrame(benchmark::State& state, const FrameSetup& f) {
+  const bool reference = state.range(0) != 0;
+  planner::ColorImage color;
+  planner::DepthImage depth;
+  Rng rng(7);
+  for (auto _ : state) {
+    (reference ? sim::RenderReference : sim::Render)(f.world, f.K, f.world_from_camera, f.noise,
+                                                     f.color_noise, rng, {}, &color,
+                                                     f.depth ? &depth : nullptr, f.supersample);
+    benchmark::DoNotOptimize(color.rgb.data());
+  }
+  state.counters["rays/s"] =
+      benchmark::Counter(double(f.K.width) * f.K.height * f.supersample * f.supersample,
+                         benchmark::Counter::kIsIterationInvariantRate);
+}
+
+void BM_RenderExperiment2Down(benchmark::State& state) {
+  RenderFrame(state, DownFrameOf("experiment2.yaml", false));
+}
+BENCHMARK(BM_RenderExperiment2Down)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+void BM_RenderExperiment2DownHalf(benchmark::State& state) {
+  RenderFrame(state, DownFrameOf("experiment2.yaml", true));
+}
+BENCHMARK(BM_RenderExperiment2DownHalf)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+void BM_RenderExperiment2Front(benchmark::State& state) {
+  RenderFrame(state, FrontFrameOf("experiment2.yaml"));
+}
+BENCHMARK(BM_RenderExperiment2Front)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+void BM_RenderExperiment1Down(benchmark::State& state) {
+  RenderFrame(state, DownFrameOf("experiment1.yaml", false));
+}
+BENCHMARK(BM_RenderExperiment1Down)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+void BM_RenderExperiment1Front(benchmark::State& state) {
+  RenderFrame(state, FrontFrameOf("experiment1.yaml"));
+}
+BENCHMARK(BM_RenderExperiment1Front)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 void BM_FuseFrame(benchmark::State& state) {
   sim::Simulator sim(Load("experiment1.yaml"));
