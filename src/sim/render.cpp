@@ -174,10 +174,12 @@ void Render(const World& world, const planner::CameraIntrinsics& K,
         const Eigen::Vector3d ray_cam = K.Ray(u + du, v + du);
         const Eigen::Vector3d dir = R * (ray_cam / ray_cam.norm());
         const std::optional<RayHit> hit = caster.Cast(candidates, dir, 1e-4, t_max);
-        if (hit && hit->solid == cell.surface.solid && hit->tag_id < 0 &&
+        if (hit && hit->solid == cell.surface.solid && hit->tag_id == cell.surface.tag &&
             hit->label == cell.surface.label) {
           cell.c = hit->albedo;
-          if (is_in(effects.glare_labels, hit->label)) cell.c = Rgb8{250, 250, 250};
+          if (is_in(effects.glare_tags, hit->tag_id) || is_in(effects.glare_labels, hit->label)) {
+            cell.c = Rgb8{250, 250, 250};
+          }
           cell.shade = 0.55 + 0.45 * std::max(0.0, hit->normal.dot(light));
           uniform = kUniform;
         } else {

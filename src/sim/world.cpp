@@ -406,63 +406,160 @@ bool RayCaster::ConeMissesBox(const std::array<Eigen::Vector3d, 4>& edges, int i
   return px || nx || py || ny;
 }
 
+bool RayCaster::PyramidMissesBox(int i, const std::array<Eigen::Vector3d, 4>& q) const {
+  // the rays from the origin to the crossings q: their convex hull, separated from the solid's
+  // box by one of its face planes with m to spare
+  constexpr double m = kConeMargin_m;
+  const Solid& s = world_->solids_[i];
+  const Planes& P = world_->planes_[i];
+  const double hx = s.size_m.x() / 2 + m, hy = s.size_m.y() / 2 + m, sz = s.size_m.z() + m;
+  bool px = true, nx = true, py = true, ny = true, pz = true, nz = true;
+  for (int k = 0; k < 5; ++k) {
+    const Eigen::Vector3d& p = k < 4 ? q[k] : origin_;
+    const double dx = p.x() - s.center.x(), dy = p.y() - s.center.y();
+    const double x = P.cos_yaw * dx + P.sin_yaw * dy, y = -P.sin_yaw * dx + P.cos_yaw * dy;
+    const double z = p.z() - s.z_bottom_m;
+    px = px && x > hx;
+    nx = nx && x < -hx;
+    py = py && y > hy;
+    ny = ny && y < -hy;
+    pz = pz && z > sz;
+    nz = nz && z < -m;
+  }
+  return px || nx || py || ny || pz || nz;
+}
+
 std::optional<UniformSurface> RayCaster::UniformInCone(const std::array<Eigen::Vector3d, 4>& edges,
                                                        std::span<const int> candidates,
                                                        double t_min, double t_max) const {
   constexpr double m = kConeMargin_m;
   const std::optional<UniformSurface> no;
-  // every ray points down: -dir.z >= k for unit directions in the cone (the set {d : -d.z >=
-  // k |d|} is a convex cone, and it holds the edges)
-  double k = kInf;
-  for (const Eigen::Vector3d& e : edges) k = std::min(k, -e.z() / e.norm());
-  if (!(k > 1e-9)) return no;
   const double oz = origin_.z();
-  // The surface: the top face of an untagged box that every edge crosses inside the face (the
-  // crossings of the cone's rays are their convex hull, so every ray enters the box through the
-  // top: each side plane is entered at least m earlier, none is left before), the highest such;
-  // else the floor.
-  int top = -1;
+  if (!(oz > m)) return no;
+  bool down = true;
+  for (const Eigen::Vector3d& e : edges) down = down && e.z() < -1e-9 * e.norm();
+  // The surface: a face of a candidate that every ray of the cone enters the solid by — each
+  // edge crosses the face's plane (from outside) inside every other half-space of the solid by
+  // m, so each ray's crossing, in the convex hull of those, is too: every other entering plane is
+  // crossed at least m earlier, every leaving one later, and the face is the entering plane
+  // IntersectConvex returns — the nearest such; else the floor.
+  int solid = -1, plane = -1;
+  std::array<Eigen::Vector3d, 4> q;  // the crossings, world
+  double reach = kInf;               // the farthest crossing's distance: the largest t
   for (const int i : candidates) {
     const Solid& s = world_->solids_[i];
-    if (s.shape != Shape::kBox || s.tag_id >= 0) continue;
-    if (top >= 0 && s.z_top_m() <= world_->solids_[top].z_top_m()) continue;
     const Planes& P = world_->planes_[i];
     const Eigen::Vector3d& o = o_local_[i];
-    const double hx = s.size_m.x() / 2, hy = s.size_m.y() / 2, sz = s.size_m.z();
-    // the origin above the top; the top reached within (t_min, t_max) and before the floor
-    // (which is z_top / -dir.z >= z_top farther)
-    if (!(o.z() - sz > t_min + m) || !(s.z_top_m() > m) || !((o.z() - sz) / k < t_max - m)) {
-      continue;
+    for (int k = 0; k < P.count; ++k) {
+      if (!(offset_[i][k] < -(t_min + m))) continue;  // the origin outside, beyond t_min
+      std::array<Eigen::Vector3d, 4> ql;
+      bool ok = true;
+      for (int e = 0; e < 4 && ok; ++e) {
+        const Eigen::Vector3d d(P.cos_yaw * edges[e].x() + P.sin_yaw * edges[e].y(),
+                                -P.sin_yaw * edges[e].x() + P.cos_yaw * edges[e].y(), edges[e].z());
+        const double vn = P.n[k].dot(d);
+        if (!(vn < -1e-9 * d.norm())) {
+          ok = false;
+          break;
+        }
+        ql[e] = o + (offset_[i][k] / vn) * d;
+        for (int j2 = 0; j2 < P.count && ok; ++j2) {
+          ok = j2 == k || P.n[j2].dot(ql[e]) < P.d[j2] - m;
+        }
+      }
+      if (!ok) continue;
+      std::array<Eigen::Vector3d, 4> qw;
+      double r = 0;
+      for (int e = 0; e < 4; ++e) {
+        const Eigen::Vector3d& l = ql[e];
+        qw[e] = {s.center.x() + P.cos_yaw * l.x() - P.sin_yaw * l.y(),
+                 s.center.y() + P.sin_yaw * l.x() + P.cos_yaw * l.y(), s.z_bottom_m + l.z()};
+        r = std::max(r, (qw[e] - origin_).norm());
+      }
+      if (r < reach) {
+        reach = r;
+        solid = i;
+        plane = k;
+        q = qw;
+      }
+      break;  // a convex solid has one face that all the rays enter by
     }
-    bool inside = true;
-    for (const Eigen::Vector3d& e : edges) {
-      const Eigen::Vector3d d(P.cos_yaw * e.x() + P.sin_yaw * e.y(),
-                              -P.sin_yaw * e.x() + P.cos_yaw * e.y(), e.z());
-      const Eigen::Vector3d p = o + ((sz - o.z()) / d.z()) * d;
-      inside = inside && std::abs(p.x()) < hx - m && std::abs(p.y()) < hy - m;
+  }
+  if (solid < 0) {
+    // the floor, at t = oz / -dir.z >= oz
+    if (!down || !(oz > t_min + m)) return no;
+    reach = 0;
+    for (int e = 0; e < 4; ++e) {
+      q[e] = origin_ + (-oz / edges[e].z()) * edges[e];
+      reach = std::max(reach, (q[e] - origin_).norm());
     }
-    if (inside) top = i;
+  } else {
+    // above the floor: reached before it
+    for (const Eigen::Vector3d& p : q) {
+      if (!(p.z() > m)) return no;
+    }
   }
-  double z_surface = 0.0;
-  if (top >= 0) {
-    z_surface = world_->solids_[top].z_top_m();
-  } else if (!(oz > t_min + m) || !(oz / k < t_max - m)) {
-    return no;  // the floor, at t = oz / -dir.z in [oz, oz / k], not within (t_min, t_max]
+  // the largest t over the cone is at a crossing (the distance is convex)
+  if (!(reach < t_max - m)) return no;
+  // no other candidate is met before the surface
+  double qz_min = kInf;
+  for (const Eigen::Vector3d& p : q) qz_min = std::min(qz_min, p.z());
+  for (const int j : candidates) {
+    if (j == solid || PyramidMissesBox(j, q)) continue;
+    if (down && ConeMissesBox(edges, j, qz_min, oz)) continue;
+    return no;
   }
-  // no other solid is met above the surface (below it, it is farther than the surface)
-  for (const int i : candidates) {
-    if (i != top && !ConeMissesBox(edges, i, z_surface, oz)) return no;
+  UniformSurface out;
+  out.solid = solid;
+  // the hit normal as MakeHit computes it
+  Eigen::Vector3d normal(0, 0, 1);
+  if (solid >= 0) {
+    const Solid& s = world_->solids_[solid];
+    const Planes& P = world_->planes_[solid];
+    const Eigen::Vector3d& n = P.n[plane];
+    normal = {P.cos_yaw * n.x() - P.sin_yaw * n.y(), P.sin_yaw * n.x() + P.cos_yaw * n.y(), n.z()};
+    // the tag image (Albedo): on a block's top or a wedge's incline, in 7 mm cells; uniform when
+    // the crossings are all in one cell, or all beyond one side of the image, by m
+    const bool tagged_face =
+        s.tag_id >= 0 &&
+        (s.shape == Shape::kBox ? !(n.z() < 0.99) : !(n.z() < 0.5 || n.x() > -0.1));
+    if (tagged_face) {
+      const double cell = kTagImageSide_m / 10.0, half = kTagImageSide_m / 2;
+      const Eigen::Vector3d incline = Eigen::Vector3d(s.size_m.x(), 0, s.size_m.z()).normalized();
+      std::array<double, 4> col, row;
+      bool a_lo = true, a_hi = true, l_lo = true, l_hi = true;
+      for (int e = 0; e < 4; ++e) {
+        const double dx = q[e].x() - s.center.x(), dy = q[e].y() - s.center.y();
+        const Eigen::Vector3d l(P.cos_yaw * dx + P.sin_yaw * dy, -P.sin_yaw * dx + P.cos_yaw * dy,
+                                q[e].z() - s.z_bottom_m);
+        const double along = s.shape == Shape::kBox
+                                 ? l.x()
+                                 : (l - Eigen::Vector3d(0, 0, s.size_m.z() / 2)).dot(incline);
+        const double lateral = l.y();
+        a_lo = a_lo && along < -half - m;
+        a_hi = a_hi && along > half + m;
+        l_lo = l_lo && lateral < -half - m;
+        l_hi = l_hi && lateral > half + m;
+        col[e] = (along + half) / cell;
+        row[e] = (half - lateral) / cell;
+      }
+      if (!(a_lo || a_hi || l_lo || l_hi)) {
+        const double c0 = std::floor(col[0]), r0 = std::floor(row[0]);
+        if (!(c0 >= 0 && c0 <= 9 && r0 >= 0 && r0 <= 9)) return no;
+        for (int e = 0; e < 4; ++e) {
+          const bool inside = col[e] > c0 + m / cell && col[e] < c0 + 1 - m / cell &&
+                              row[e] > r0 + m / cell && row[e] < r0 + 1 - m / cell;
+          if (!inside) return no;
+        }
+        out.tag = s.tag_id;
+      }
+    }
   }
   // The label LabelAt finds at the hit points, the surface's points in the cone: the convex hull
-  // of the edges' crossings Q, each label's conditions linear in the point. The hit normal is
-  // (+-0, +-0, 1), so its dot product with a label's normal is exactly that normal's z.
-  UniformSurface out;
-  out.solid = top;
-  std::array<Eigen::Vector3d, 4> q;
-  for (int e = 0; e < 4; ++e) q[e] = origin_ + ((z_surface - oz) / edges[e].z()) * edges[e];
+  // of the crossings q, each label's conditions linear in the point.
   for (std::size_t i = 0; i < world_->model_.labels.size(); ++i) {
     const Label& label = world_->model_.labels[i];
-    if (label.normal.z() < 0.7) continue;
+    if (normal.dot(label.normal) < 0.7) continue;
     const std::array<std::pair<const Eigen::Vector3d*, double>, 3> bands = {
         std::pair{&label.normal, 0.004}, std::pair{&label.axis_u, label.half_u_m},
         std::pair{&world_->label_v_[i], label.half_v_m}};

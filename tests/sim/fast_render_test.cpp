@@ -7,6 +7,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <string>
@@ -185,7 +186,7 @@ TEST(FastRender, SolidsInConeKeepEverySolidARayOfTheConeHits) {
 
 TEST(FastRender, AConeProvenUniformHasEveryRayOnOnePlainSurface) {
   Rng rng(14);
-  int proven_floor = 0, proven_top = 0, proven_label = 0, cones = 0;
+  int proven_floor = 0, proven_top = 0, proven_label = 0, proven_tag = 0, cones = 0;
   for (const auto& path : ShippedScenarios()) {
     const Scenario s = LoadScenario(path);
     for (const World& world : WorldsOf(s, rng)) {
@@ -194,10 +195,20 @@ TEST(FastRender, AConeProvenUniformHasEveryRayOnOnePlainSurface) {
         const Eigen::Vector3d origin(pose.x(), pose.y(), z + rng.Uniform(0.05, 0.6));
         const RayCaster dut(world, origin);
         for (int c = 0; c < 40; ++c) {
-          const Eigen::Vector3d axis =
+          Eigen::Vector3d axis =
               Eigen::Vector3d(rng.Normal(0, 0.6), rng.Normal(0, 0.6), -1).normalized();
+          double r = rng.Uniform(0.005, 0.15);
+          if (c % 4 == 0 && !world.model().pieces.empty()) {
+            // a narrow cone (a few pixels of the down camera) at a piece's tag
+            const PiecePose& piece =
+                world.state().pieces[rng.UniformInt(0, world.model().pieces.size() - 1)];
+            const Eigen::Vector3d target(piece.center.x() + rng.Uniform(-0.03, 0.03),
+                                         piece.center.y() + rng.Uniform(-0.03, 0.03),
+                                         piece.z_bottom_m + 0.06);
+            axis = (target - origin).normalized();
+            r = rng.Uniform(0.0005, 0.004);
+          }
           const Eigen::Vector3d a = axis.unitOrthogonal(), b = axis.cross(a);
-          const double r = rng.Uniform(0.005, 0.15);
           const std::array<Eigen::Vector3d, 4> edges = {axis + r * (-a - b), axis + r * (a - b),
                                                         axis + r * (a + b), axis + r * (-a + b)};
           std::vector<int> candidates;
@@ -216,7 +227,7 @@ TEST(FastRender, AConeProvenUniformHasEveryRayOnOnePlainSurface) {
                     .normalized();
             const std::optional<RayHit> hit = world.CastBruteForce(origin, dir, 1e-4, 50);
             ASSERT_TRUE(hit.has_value()) << path.filename();
-            EXPECT_EQ(hit->tag_id, -1) << path.filename();
+            ASSERT_EQ(hit->tag_id, surface->tag) << path.filename();
             ASSERT_EQ(hit->solid, surface->solid) << path.filename();
             ASSERT_EQ(hit->label, surface->label) << path.filename();
             if (!first) first = hit;
@@ -227,6 +238,7 @@ TEST(FastRender, AConeProvenUniformHasEveryRayOnOnePlainSurface) {
           }
           (first->solid < 0 ? proven_floor : proven_top) += 1;
           proven_label += first->label >= 0;
+          proven_tag += first->tag_id >= 0;
         }
       }
     }
@@ -235,6 +247,9 @@ TEST(FastRender, AConeProvenUniformHasEveryRayOnOnePlainSurface) {
   EXPECT_GT(proven_floor, 20);
   EXPECT_GT(proven_top, 20);
   EXPECT_GT(proven_label, 0);
+  EXPECT_GT(proven_tag, 0);
+  std::printf("proven: floor %d, solids %d, labels %d, tag cells %d of %d cones\n", proven_floor,
+              proven_top, proven_label, proven_tag, cones);
   EXPECT_LT(proven_floor + proven_top, cones);
 }
 
@@ -292,7 +307,7 @@ TEST(FastRender, FramesOfEveryShippedWorldAreBitIdenticalToTheBruteForceRenderer
     const Eigen::Isometry3d tilted_mount = FrontCameraInRobot(tilted);
     const Eigen::Isometry3d down_mount = DownCameraInRobot(down);
     RenderEffects fx;
-    fx.glare_tags = {1};
+    fx.glare_tags = {1, 3};
     fx.glare_labels = {0};
     fx.patches.push_back({190, 140, 30, 30, Rgb8{255, 105, 180}});
     int world_index = 0;
@@ -323,6 +338,22 @@ TEST(FastRender, FramesOfEveryShippedWorldAreBitIdenticalToTheBruteForceRenderer
                           what + " down x" + std::to_string(n));
         }
         frames += 4;
+        if (pose_index == 1 && !world.model().pieces.empty()) {
+          // the scenario's own down camera (anti-aliased, full resolution: tag cells span
+          // several 4-pixel cells) just behind a piece, facing it
+          const PiecePose& piece = world.state().pieces.back();
+          const Pose2 behind =
+              Pose2(piece.center, piece.yaw_rad + 0.4) * Pose2(Position2(-0.35, 0.02), 0.0);
+          const DownCameraSpec& spec = s.sensors.down;
+          const Eigen::Isometry3d T =
+              RobotInWorld(behind, piece.z_bottom_m) * DownCameraInRobot(spec);
+          ExpectSameFrame(RenderWith(Render, world, DownIntrinsics(spec), T, {}, 2.0, effects,
+                                     false, spec.supersample, seed),
+                          RenderWith(RenderReference, world, DownIntrinsics(spec), T, {}, 2.0,
+                                     effects, false, spec.supersample, seed),
+                          what + " down at a piece");
+          ++frames;
+        }
       }
       ++world_index;
     }

@@ -251,10 +251,11 @@ class World {
  *
  * The World must outlive the caster and must not change (Rebuild) while it is used.
  */
-/** What every ray of a cone hits (RayCaster::UniformInCone): a solid's top face (-1: the floor)
- * and the label painted there (-1: none). */
+/** What every ray of a cone hits (RayCaster::UniformInCone): one face of a solid (-1: the
+ * floor), one cell of a tag image or none, and the label painted there (-1: none). */
 struct UniformSurface {
   int solid = -1;
+  int tag = -1;  ///< the tag whose image is there, -1 if none
   int label = -1;
 };
 
@@ -277,13 +278,13 @@ class RayCaster {
   /**
    * Whether every ray from origin() with a direction in the cone of @p edges (as for
    * SolidsInCone) and t in (t_min, t_max] provably hits the same surface with the same albedo and
-   * normal, no tag image, and inside the same label or none: the top face of an untagged box of
-   * @p candidates (the cone's SolidsInCone), or the floor, with every other candidate's box
-   * missed above that surface. Proven with a 1 um margin on the cone's four edges (the cone is
-   * convex, so are the floor's and the top face's regions, the cone's part between two heights,
-   * and each label's region), so a result means World::Cast of any such ray returns that
-   * surface's albedo and normal, and that label; nullopt means "not proven" (each ray must be
-   * cast). Used by Render to colour such image tiles from one ray.
+   * normal: one face of a solid of @p candidates (the cone's SolidsInCone) or the floor, in the
+   * same cell of a tag image or in none, inside the same label or none, with every other
+   * candidate's box missed before that surface. Proven with a 1 um margin on the cone's four
+   * edges (the cone is convex, and so are a face, a tag cell, a label's region and the cone's
+   * part before the surface), so a result means World::Cast of any such ray returns that
+   * surface's albedo and normal, that tag and that label; nullopt means "not proven" (each ray
+   * must be cast). Used by Render to colour such image cells from one ray.
    */
   std::optional<UniformSurface> UniformInCone(const std::array<Eigen::Vector3d, 4>& edges,
                                               std::span<const int> candidates, double t_min,
@@ -302,6 +303,9 @@ class RayCaster {
    * cone's part between those heights at least 1 um outside it. */
   bool ConeMissesBox(const std::array<Eigen::Vector3d, 4>& edges, int i, double z_lo,
                      double z_hi) const;
+  /** Whether the convex hull of origin() and the four points @p q (where the cone's edges meet a
+   * surface) is at least 1 um outside a face plane of the bounding box of solid @p i. */
+  bool PyramidMissesBox(int i, const std::array<Eigen::Vector3d, 4>& q) const;
 
   const World* world_;
   Eigen::Vector3d origin_;
