@@ -168,8 +168,9 @@ constexpr double kPlaceTol_m = 0.03;   // a placed piece farther than this from 
 constexpr double kPlaceTolRad = 0.21;  // 12 degrees
 constexpr double kJoinTol_m = 0.020;  // a piece of a structure must abut its neighbour this closely
 constexpr double kJoinTolRad = 0.14;  // 8 degrees
-constexpr double kLooseTol_m = 0.05;  // against a neighbour that could not be seen
-constexpr double kRunUp_m = 0.20;     // a crossing or climb starts this far before the near end
+constexpr double kRampBackOff_m = 0.01;  // a ramp refused by its ledge is set this much back
+constexpr double kLooseTol_m = 0.05;     // against a neighbour that could not be seen
+constexpr double kRunUp_m = 0.20;        // a crossing or climb starts this far before the near end
 // where else it may start when that start is out of reach (recovery: alternative_stance)
 constexpr std::array<double, 3> kAlternativeRunUps_m = {0.26, 0.32, 0.14};
 
@@ -387,11 +388,16 @@ class Executor {
   }
 
   NavGrid Grid(const map::ElevationMap& m, int ignore_tag = -1) const {
+    return Grid(m, std::vector<int>{ignore_tag});
+  }
+  NavGrid Grid(const map::ElevationMap& m, const std::vector<int>& ignore_tags) const {
     std::vector<std::uint8_t> blocked = felt_;
     // seen pieces are obstacles
     for (const auto& [tag, p] : belief_.pieces()) {
       // a placed structure is terrain now: the map has its heights (level checks block it)
-      if (p.carried || p.used || tag == ignore_tag) continue;
+      if (p.carried || p.used ||
+          std::find(ignore_tags.begin(), ignore_tags.end(), tag) != ignore_tags.end())
+        continue;
       const map::Index c = m.UncheckedIndexAt(p.pose.translation());
       const int r = static_cast<int>(std::ceil(0.06 / m.resolution()));
       for (int dy = -r; dy <= r; ++dy) {
@@ -573,6 +579,10 @@ class Executor {
     Pose2 pose;  ///< the structure's frame: x from the robot's region to the goal's
     std::vector<int> tags;
     double score = 0;
+    /** No structure: the configuration (or one the library reconfigures to) climbs this ledge
+     * of size_m unaided (design is then nullptr). */
+    bool unaided = false;
+    double size_m = 0;
   };
 
   /** Chooses feature and structure (paper §III-C: by the augmentation modules seen, the
@@ -738,7 +748,21 @@ class Executor {
           t.kind == "gap" ? Env("gap", "width_m", size) : Env("ledge", "height_m", size);
       const library::Resolution r = setup_.library.Resolve(
           configuration_, Requirement(t.kind == "gap" ? "cross" : "climb"), here);
-      if (r.kind != library::Resolution::Kind::kNone) continue;
+      if (r.kind != library::Resolution::Kind::kNone) {
+        // a ledge the library climbs (climbUpLedge): climbed unaided, preferred to any structure
+        if (t.kind == "ledge") {
+          const double score = (pose.translation() - goal).norm() - 1.0 - 0.1 * f.score +
+                               (r.kind == library::Resolution::Kind::kReconfigure ? 0.5 : 0.0);
+          if (!best || score < best->score)
+            best = Plan{nullptr, static_cast<int>(fi), pose, {}, score, true, size};
+        } else {
+          reasons.push_back(fmt::format(
+              "the library crosses the {:.3f} m gap of {} unaided, which the executor does not "
+              "do yet",
+              size, f.template_name));
+        }
+        continue;
+      }
       // structures for a feature of this size from the pieces seen: the library's, and one
       // generated for the measured size (DesignRamp / DesignBridge)
       library::Materials have;
@@ -761,14 +785,14 @@ class Executor {
       for (const Design* dp : candidates) {
         const Design& d = *dp;
         // a bridge must rest on both sides: its length beyond the measured gap, shared by the
-        // two edges, at least the library's minimum support (a bridge as long as the gap falls)
+        // two edges, at least the library's minimum support (a bridge as long as the gap falls).
+        // CandidatesFor and DesignBridge already keep to it; this checks what they offered.
         if (d.kind == "bridge" && t.kind == "gap" &&
-            (d.length_m - size) / 2 < library::DesignOptions{}.min_support_m - 1e-9) {
-          reasons.push_back(
-              fmt::format("{} ({:.3f} m long) would rest {:.3f} m on each side of "
-                          "the {:.3f} m gap, less than {:.3f} m",
-                          d.name, d.length_m, (d.length_m - size) / 2, size,
-                          library::DesignOptions{}.min_support_m));
+            (d.length_m - size) / 2 < library::kMinBridgeSupport_m - 1e-9) {
+          reasons.push_back(fmt::format(
+              "{} ({:.3f} m long) would rest {:.3f} m on each side of "
+              "the {:.3f} m gap, less than {:.3f} m",
+              d.name, d.length_m, (d.length_m - size) / 2, size, library::kMinBridgeSupport_m));
           continue;
         }
         // the configuration must be able to use it
@@ -787,6 +811,13 @@ class Executor {
                                         d.Count(PieceKind::kWedge), d.Count(PieceKind::kBlock),
                                         Available(PieceKind::kWedge),
                                         Available(PieceKind::kBlock)));
+          continue;
+        }
+        // an assembly site where every piece and stance of the plan is on ground the robot can
+        // stand on, and a stance from which to place the structure on the feature
+        std::string no_site;
+        if (!SiteFor(d, tags, pose, &no_site)) {
+          reasons.push_back(no_site);
           continue;
         }
         // build point: where the structure goes; its distance to the goal, plus the carrying
@@ -1043,11 +1074,13 @@ class Executor {
 
   /** Places the carried piece (or structure) so that the piece @p ref_tag lands on @p target,
    * standing at @p stance. @returns landed false when it did not land within tolerance (after
-   * which the caller re-picks). */
-  PlaceCheck PlaceAt(int ref_tag, const Pose2& target, const Pose2& stance,
-                     const std::string& action, const std::vector<int>& carried_tags,
-                     double tol_m = kPlaceTol_m, double tol_rad = kPlaceTolRad,
-                     Learn learn = Learn::kAlways) {
+   * which the caller re-picks). With a @p blocked_step (a ramp against its ledge), a placement the
+   * target's solid refused (the structure would go into the ledge: the robot's estimate has
+   * drifted toward it) is retried with the target moved by that step each time. */
+  PlaceCheck PlaceAt(int ref_tag, Pose2 target, Pose2 stance, const std::string& action,
+                     const std::vector<int>& carried_tags, double tol_m = kPlaceTol_m,
+                     double tol_rad = kPlaceTolRad, Learn learn = Learn::kAlways,
+                     std::optional<Pose2> blocked_step = std::nullopt) {
     for (int attempt = 0;; ++attempt) {
       // the arm reaches 0.035-0.445 m ahead: a stance up to 6 cm off still places the piece
       Reach reach = DriveTo(stance.translation(), 0.02, stance.yaw(), action);
@@ -1079,6 +1112,14 @@ class Executor {
       if (!Recover("retry_place", st.message) || attempt >= options_.max_retries) {
         End(Outcome::kFailed, fmt::format("placing failed: {}", st.message),
             CategoryOfFailure(st.failure));
+      }
+      if (blocked_step && st.failure == FailureReason::kPlacementBlocked) {
+        // the stance moves with the target: the arm's reach from it stays the same
+        const Pose2 moved = target * *blocked_step;
+        stance = moved * target.Inverse() * stance;
+        target = moved;
+        Emit("note",
+             fmt::format("the target was in the way: placing at {} instead", target.ToString()));
       }
       Observe();
     }
@@ -1160,42 +1201,48 @@ class Executor {
     return site;
   }
 
-  /** Where to assemble: 0.4 m behind the feature if there is room; else the nearest spot behind
-   * it (along and across its axis) where every piece and every stance lies on ground the robot
-   * knows (fewest unknown cells, nothing blocked). */
-  Pose2 ChooseSite(const Design& d, const Pose2& feature, double x_min) const {
+  /** Where to assemble @p d for the feature at @p feature (ChooseAssemblySite on the current
+   * map and grid). @returns nullopt with @p why when no candidate site fits. */
+  std::optional<Pose2> ChooseSite(const Design& d, const Pose2& feature, std::string* why) const {
     const map::ElevationMap m = WorkingMap();
-    const NavGrid g = Grid(m);
-    std::optional<Pose2> best;
-    double best_cost = std::numeric_limits<double>::infinity();
-    for (const double back : {0.40, 0.48, 0.56, 0.32, 0.64}) {
-      for (const double side : {0.0, 0.1, -0.1, 0.2, -0.2, 0.3, -0.3}) {
-        const Pose2 site = feature * Pose2(-back - d.length_m / 2, side, 0);
-        int unknown = 0;
-        bool blocked = false;
-        std::vector<Position2> points;
-        for (const Design::Piece& p : d.pieces) {
-          points.push_back(site * p.pose.translation());
-          points.push_back(site * Position2(p.pose.x() - kStance_m, 0));
-        }
-        points.push_back(site * Position2(x_min - kStance_m, 0));
-        for (const Position2& q : points) {
-          const auto i = m.IndexAt(q);
-          if (!i || g.At(i->x(), i->y()) == NavCell::kBlocked) {
-            blocked = true;
-            break;
-          }
-          unknown += g.At(i->x(), i->y()) == NavCell::kUnknown ? 1 : 0;
-        }
-        if (blocked) continue;
-        const double cost = unknown + 2.0 * std::abs(side) + std::abs(back - 0.40);
-        if (cost < best_cost) {
-          best_cost = cost;
-          best = site;
+    std::vector<Position2> slots;
+    for (const Design::Piece& p : d.pieces) slots.push_back(p.pose.translation());
+    return ChooseAssemblySite(m, Grid(m), slots, d.length_m, feature, kStance_m, d.name, why);
+  }
+
+  /** Whether design @p d from pieces @p tags can be built for the feature at @p feature: its
+   * pieces already stand assembled, or ChooseSite finds an assembly site; and the stance from
+   * which the structure is placed on the feature is not blocked. Else false with @p why. */
+  bool SiteFor(const Design& d, const std::vector<int>& tags, const Pose2& feature,
+               std::string* why) const {
+    double x_min = 1e9;
+    for (const Design::Piece& p : d.pieces) x_min = std::min(x_min, p.pose.x());
+    if (d.pieces.size() > 1 && !AssembledSite(d, tags) && !ChooseSite(d, feature, why))
+      return false;
+    // by then the pieces of @p tags have been lifted: their cells are the ground they lay on
+    map::ElevationMap m = WorkingMap();
+    const float z = static_cast<float>(robot_.EstimatedPose().z_m);
+    for (int tag : tags) {
+      const auto it = belief_.pieces().find(tag);
+      if (it == belief_.pieces().end()) continue;
+      const map::Index c = m.UncheckedIndexAt(it->second.pose.translation());
+      const int r = static_cast<int>(std::ceil(0.07 / m.resolution()));
+      for (int dy = -r; dy <= r; ++dy) {
+        for (int dx = -r; dx <= r; ++dx) {
+          const map::Index i(c.x() + dx, c.y() + dy);
+          if (m.IsInside(i) && dx * dx + dy * dy <= r * r && std::isfinite(m.at(i))) m.at(i) = z;
         }
       }
     }
-    return best.value_or(feature * Pose2(-0.40 - d.length_m / 2, 0, 0));
+    const NavGrid g = Grid(m, tags);
+    const Pose2 stance = feature * Pose2(x_min - kStance_m, 0, 0);
+    const auto i = m.IndexAt(stance.translation());
+    if (!i || g.At(i->x(), i->y()) == NavCell::kBlocked) {
+      *why = fmt::format("{}: the stance {} from which it would be placed on the feature is {}",
+                         d.name, stance.ToString(), i ? "blocked" : "off the map");
+      return false;
+    }
+    return true;
   }
 
   /** The slot already placed that slot @p k of @p d joins (the nearest one, beside or under it),
@@ -1365,8 +1412,45 @@ class Executor {
     std::optional<Plan> plan = Choose(snap, goal, why);
     if (!plan) return false;
     result_.characterizations[snap].chosen_feature = plan->feature;
-    Build(*plan, snap, goal);
+    if (plan->unaided) {
+      ClimbUnaided(*plan, snap);
+    } else {
+      Build(*plan, snap, goal);
+    }
     return true;
+  }
+
+  /** Climbs the ledge of @p plan without building (paper §III-C: a behaviour of the library
+   * satisfies the action in this environment, possibly after reconfiguring): drives to 0.25 m
+   * before its edge, square to it, and runs the behaviour (ClimbLedge) 0.35 m forward. */
+  void ClimbUnaided(const Plan& plan, int snap) {
+    const std::string& feature =
+        result_.characterizations[snap].result.features[plan.feature].template_name;
+    const library::Environment env = Env("ledge", "height_m", plan.size_m);
+    Emit("note", fmt::format("{} of {:.3f} m at {}: the library climbs it unaided ({}); nothing is "
+                             "built",
+                             feature, plan.size_m, plan.pose.ToString(), env.ToString()));
+    const Pose2 start = plan.pose * Pose2(-0.25, 0, 0);
+    for (int attempt = 0;; ++attempt) {
+      // drive there as a configuration that drives, then become the one that climbs
+      Ensure("drive", "flat", "climb");
+      if (DriveTo(start.translation(), 0.02, start.yaw(), "climb") != Reach::kArrived) {
+        if (!Recover("replan", "could not reach the ledge's foot") ||
+            attempt >= options_.max_retries)
+          End(Outcome::kFailed, "could not reach the ledge's foot", "navigation");
+        continue;
+      }
+      const library::Behaviour& b = Ensure(Requirement("climb"), env, "climb");
+      const BehaviourStatus st =
+          Execute(ClimbLedge{robot_.EstimatedPose().pose, 0.35}, b.name, "climb");
+      if (st.succeeded()) break;
+      if (!Recover("retry_climb", st.message) || attempt >= options_.max_retries)
+        End(Outcome::kFailed, fmt::format("climbing the ledge failed: {}", st.message),
+            CategoryOfFailure(st.failure));
+      Observe();
+    }
+    Emit("note", fmt::format("climbed the {:.3f} m ledge unaided", plan.size_m));
+    Observe();
   }
 
   void Build(Plan& plan, int snap, const Position2& goal) {
@@ -1409,7 +1493,11 @@ class Executor {
     for (const Design::Piece& p : d.pieces) x_min = std::min(x_min, p.pose.x());
     // the assembly site: 0.4 m behind the feature (the authors' mission code drove to a point
     // 0.4 m behind it), on the robot's side
-    const Pose2 site = assembled ? *assembled : ChooseSite(d, plan.pose, x_min);
+    // (Choose checked that there is one; the map may have grown since)
+    std::string no_site;
+    const std::optional<Pose2> chosen = assembled ? assembled : ChooseSite(d, plan.pose, &no_site);
+    if (!chosen) End(Outcome::kCannotComplete, no_site, "");
+    const Pose2 site = *chosen;
     const bool single = d.pieces.size() == 1;
     std::map<int, Pose2> as_built;    // tag -> pose in the structure's frame
     std::map<int, Pose2> seen_built;  // the same, of the pieces truly seen (not estimated)
@@ -1540,7 +1628,15 @@ class Executor {
           single || d.kind != "ramp" ? 0.0 : std::max(0.0, far_built - far_design);
       const Pose2 target = plan.pose * Pose2(-longer, 0, 0) * axis.Inverse() * ref_in_structure;
       const Pose2 stance = plan.pose * Pose2(x_min - kStance_m, 0, 0);
-      const PlaceCheck c = PlaceAt(ref_tag, target, stance, "placeStructure", plan.tags);
+      // a ramp that would go into its ledge (the estimate drifted toward it) backs off 1 cm at a
+      // time: the wheels bridge a gap of up to 3 cm between its top and the ledge
+      const std::optional<Pose2> back_off =
+          d.kind == "ramp"
+              ? std::optional<Pose2>(target.Inverse() * plan.pose * Pose2(-kRampBackOff_m, 0, 0) *
+                                     plan.pose.Inverse() * target)
+              : std::nullopt;
+      const PlaceCheck c = PlaceAt(ref_tag, target, stance, "placeStructure", plan.tags,
+                                   kPlaceTol_m, kPlaceTolRad, Learn::kAlways, back_off);
       // where the structure lies now: fitted to the pieces seen after the release (two or more,
       // or a wedge, whose heading is whole), else by its reference piece, else as sent; pieces
       // not seen follow it
@@ -1727,15 +1823,16 @@ class Executor {
   }
 
   /** open_drawer: stand before the drawers' front, resolve the action (the Arm's openDrawer),
-   * pull the drawer open. The simulator, like the arm, opens the lowest closed drawer whose front
-   * is in its 2-18 cm band: drawer 1 from the floor, drawer 2 from drawer 1's contents. */
+   * pull open the drawer the binding names (`open_drawer: N`, its rank from the lowest front):
+   * the arm grips fronts in its 2-18 cm band, so drawer 1 from the floor, drawer 2 from drawer
+   * 1's contents; a drawer out of reach fails, naming it. */
   void OpenDrawerSkill(const std::string& action, const library::ActionRequirement& req,
                        const BoundObject& drawer) {
     ApproachDrawerFront(action);
     const library::Behaviour& b = Ensure(req, req.environment, action);
     const double pull = robot_.EstimatedPose().z_m < 0.05 ? 0.25 : 0.08;
     for (int attempt = 0;; ++attempt) {
-      const BehaviourStatus st = Execute(planner::OpenDrawer{pull}, b.name, action);
+      const BehaviourStatus st = Execute(planner::OpenDrawer{pull, drawer.drawer}, b.name, action);
       if (st.succeeded()) break;
       if (!Recover("retry_open_drawer", st.message) || attempt >= options_.max_retries)
         End(Outcome::kFailed,
@@ -1810,13 +1907,18 @@ class Executor {
       // can a configuration climb it unaided?
       const library::ActionRequirement here =
           library::DesignLibrary::InEnvironment(req, Env("ledge", "height_m", rise));
-      if (setup_.library.Resolve(configuration_, here).kind != library::Resolution::Kind::kNone)
-        End(Outcome::kCannotComplete,
-            fmt::format("{}: climbing a {:.2f} m ledge unaided (ClimbLedge) is not implemented",
-                        action, rise));
-      Emit("note", fmt::format("no configuration climbs drawer {} ({}): augment", drawer.drawer,
-                               here.environment.ToString()));
-      if (Available(PieceKind::kWedge) + Available(PieceKind::kBlock) == 0) FindMaterial();
+      const bool unaided =
+          setup_.library.Resolve(configuration_, here).kind != library::Resolution::Kind::kNone;
+      if (unaided) {
+        // the library climbs it: Choose finds the ledge and ChooseAndBuild climbs it unaided
+        Emit("note", fmt::format("a configuration climbs drawer {} unaided ({})", drawer.drawer,
+                                 here.environment.ToString()));
+      } else {
+        Emit("note", fmt::format("no configuration climbs drawer {} ({}): augment", drawer.drawer,
+                                 here.environment.ToString()));
+      }
+      if (!unaided && Available(PieceKind::kWedge) + Available(PieceKind::kBlock) == 0)
+        FindMaterial();
       std::string why;
       if (ChooseAndBuild(snap, goal, &why)) return;
       Emit("note", "no augmentation possible yet: " + why);
