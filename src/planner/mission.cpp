@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdlib>
 #include <deque>
 #include <limits>
 #include <set>
@@ -332,20 +331,18 @@ class Executor {
   }
 
   // --- perception ------------------------------------------------------------------------------
-  /** The belief's settings: the registration check is recovery (on with it, off without). */
+  /** The belief's settings: the registration check is recovery (never on without it; on with
+   * it only when MissionOptions::belief asks: with recovery alone it rejected frames of a world
+   * that changed as a structure was built, and taller-ledge then failed). */
   static BeliefOptions BeliefFor(const MissionOptions& o) {
     BeliefOptions b = o.belief;
-    b.check_registration = b.check_registration || o.recovery;
+    b.check_registration = b.check_registration && o.recovery;
     return b;
   }
 
   void Observe() {
     const int rejected = belief_.rejected_frames();
     belief_.Observe(sensors_, robot_.EstimatedPose());
-    if (std::getenv("RAMPART_DEBUG_REG"))
-      fmt::print(stderr, "[{:.1f}] reg overlap {} disagree {} share {:.3f}\n", robot_.Now(),
-                 belief_.last_agreement().overlap, belief_.last_agreement().disagree,
-                 belief_.last_agreement().Share());
     if (belief_.rejected_frames() > rejected) {
       ++result_.recoveries["reject_frame"];
       const FrameAgreement& a = belief_.last_agreement();
