@@ -648,26 +648,33 @@ void Simulator::DoPlace(const Pose2& target_est) {
     q.carried = false;
   }
   world_.Rebuild();
-  // magnets pull a piece set down next to another flush against it (and square to it); the
-  // structure's heights are still relative to the robot's ground
-  SnapToNeighbour(a, z_ - 0.01);
   // resting height: the highest support under any of the structure's bottom faces
-  double lift = -1e9;
-  for (std::size_t i = 0; i < world_.state().pieces.size(); ++i) {
-    const PiecePose& q = world_.state().pieces[i];
-    if (q.assembly != a) continue;
-    const double rel_z = q.z_bottom_m - 0.01;  // bottom relative to the robot's ground when carried
-    Solid probe;
-    probe.center = q.center;
-    probe.yaw_rad = q.yaw_rad;
-    probe.size_m = scenario_.world.pieces[i].size_m;
-    for (const auto& c : probe.FootprintCorners()) {
-      const Position2 pt = q.center + 0.95 * (c - q.center);
-      lift = std::max(lift, world_.SupportBelow(pt, z_ + rel_z + 0.2, a) - rel_z);
+  auto resting = [&](bool centres_only) {
+    double lift = -1e9;
+    for (std::size_t i = 0; i < world_.state().pieces.size(); ++i) {
+      const PiecePose& q = world_.state().pieces[i];
+      if (q.assembly != a) continue;
+      const double rel_z = q.z_bottom_m - 0.01;  // bottom relative to the robot's ground, carried
+      Solid probe;
+      probe.center = q.center;
+      probe.yaw_rad = q.yaw_rad;
+      probe.size_m = scenario_.world.pieces[i].size_m;
+      for (const auto& c : probe.FootprintCorners()) {
+        if (centres_only) break;
+        const Position2 pt = q.center + 0.95 * (c - q.center);
+        lift = std::max(lift, world_.SupportBelow(pt, z_ + rel_z + 0.2, a) - rel_z);
+      }
+      lift = std::max(lift, world_.SupportBelow(q.center, z_ + rel_z + 0.2, a) - rel_z);
     }
-    lift = std::max(lift, world_.SupportBelow(q.center, z_ + rel_z + 0.2, a) - rel_z);
-  }
-  base = lift;
+    return lift;
+  };
+  // magnets pull a piece set down next to another flush against it (and square to it), at the
+  // height it comes to rest: a piece set on a block is pulled against its neighbour of that layer
+  // (the structure's heights are still relative to the robot's ground while carried). Before the
+  // pull, what is under the pieces' centres says which layer that is (a corner set a few mm over
+  // its neighbour does not lift it onto it)
+  SnapToNeighbour(a, resting(true) - 0.01);
+  base = resting(false);
   for (PiecePose& q : world_.mutable_state().pieces) {
     if (q.assembly == a) q.z_bottom_m = base + (q.z_bottom_m - 0.01);
   }

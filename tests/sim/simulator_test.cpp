@@ -287,6 +287,31 @@ TEST(Simulator, ADrawerOutOfReachFailsNamingItAndOpensNoOther) {
   EXPECT_NEAR(dut.world().state().drawer_open_m[0][0], 0.25, 1e-9);
 }
 
+// A block set on a stacked layer 1.6 cm short of its neighbour on that layer is pulled flush
+// against that neighbour and joins it: the magnets act at the height it comes to rest, so a block
+// on the ground layer nearby (g, 9 cm off) does not pull it, as it did when it was compared at
+// the robot's ground (then it was drawn to g, 2.5 cm off b1 and 10.5 cm from b3, joined to
+// nothing: the taller ramp's upper wedges stayed behind when it was lifted).
+TEST(Simulator, APieceSetOnABlockIsPulledAgainstItsNeighbourOnThatLayerAndJoinsIt) {
+  Simulator dut(
+      Parse(ScenarioText("    - {type: block, name: g, center: [0.195, 0.10], tag: 4}\n"
+                         "    - {type: block, name: b1, center: [0.30, 0.10], tag: 1}\n"
+                         "    - {type: block, name: b2, center: [0.38, 0.10], tag: 2}\n"
+                         "    - {type: block, name: b3, center: [0.38, 0.10], tag: 3}\n"
+                         "    - {type: block, name: p, center: [0.25, -0.12], tag: 9}\n",
+                         "{pose: [0, 0, 0]}")));
+  const auto& pieces = dut.world().state().pieces;
+  ASSERT_NEAR(pieces[3].z_bottom_m, 0.08, 1e-9) << "b3 stands on b2";
+  ASSERT_TRUE(dut.RunToCompletion(planner::PickUp{9}).succeeded());
+  // on b1, 1.6 cm further from b3 than flush (its centre 9.6 cm from b3's, 8.9 cm from g's)
+  const BehaviourStatus st = dut.RunToCompletion(planner::Place{Pose2(0.30 - 0.016, 0.10, 0.0)});
+  ASSERT_TRUE(st.succeeded()) << st.message;
+  EXPECT_NEAR(pieces[4].z_bottom_m, 0.08, 1e-6) << "it rests on b1";
+  EXPECT_NEAR((pieces[4].center - pieces[3].center).norm(), 0.08, 0.002) << "flush against b3";
+  EXPECT_EQ(pieces[4].assembly, pieces[3].assembly) << "joined to b3";
+  EXPECT_NE(pieces[4].assembly, pieces[0].assembly) << "not to g";
+}
+
 TEST(Simulator, ReconfigurationTakesTime) {
   Simulator dut(Parse(ScenarioText("", "{pose: [0, 0, 0], configuration: Car}")));
   const BehaviourStatus status = dut.RunToCompletion(planner::Reconfigure{"Proboscis"});
