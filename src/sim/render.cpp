@@ -119,6 +119,7 @@ void Render(const World& world, const planner::CameraIntrinsics& K,
     UniformSurface surface;
     Rgb8 c;  // the colour and shade of each of its rays, when uniform
     double shade = 1.0;
+    double acc[3] = {0, 0, 0};  // their sum over a pixel's rays
   };
   const RayCaster caster(world, origin);
   // the cell of pixels [u0, u1) x [v0, v1)
@@ -181,19 +182,18 @@ void Render(const World& world, const planner::CameraIntrinsics& K,
             cell.c = Rgb8{250, 250, 250};
           }
           cell.shade = 0.55 + 0.45 * std::max(0.0, hit->normal.dot(light));
+          // what the loop below adds for each of a pixel's n x n rays, in the same order
+          for (int k = 0; k < n * n; ++k) {
+            cell.acc[0] += cell.c.r * cell.shade;
+            cell.acc[1] += cell.c.g * cell.shade;
+            cell.acc[2] += cell.c.b * cell.shade;
+          }
           uniform = kUniform;
         } else {
           uniform = kNotUniform;
         }
       }
-      if (uniform == kUniform) {
-        // what the loop below adds for each of the n x n rays, in the same order
-        for (int k = 0; k < n * n; ++k) {
-          acc[0] += cell.c.r * cell.shade;
-          acc[1] += cell.c.g * cell.shade;
-          acc[2] += cell.c.b * cell.shade;
-        }
-      }
+      if (uniform == kUniform) std::copy(cell.acc, cell.acc + 3, acc);
       for (int sj = 0; sj < n && uniform != kUniform; ++sj) {
         for (int si = 0; si < n; ++si) {
           const double du = n == 1 ? 0.0 : (si + 0.5) / n - 0.5;
