@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -106,11 +107,11 @@ void Render(const World& world, const planner::CameraIntrinsics& K,
   const std::vector<float>& table = NormalTable();
   // Acceleration (bit-identical to casting every solid, tests/sim/fast_render_test.cpp): the
   // per-origin work of every ray is done once (RayCaster), and the image is cut into cells (tiles
-  // of kTile x kTile pixels; in colour-only frames a tile not proven uniform is cut again into
-  // kSub x kSub cells), each with the solids that the cone of its rays may meet (a pixel's rays lie
-  // within half a pixel of its centre) and, when every ray of the cell provably hits one plain
-  // surface (UniformInCone), the colour of that surface from one ray. Pixels are still visited in
-  // row order, so the noise draws come in the same order.
+  // of kTile x kTile pixels; a tile not proven uniform is cut again into kSub x kSub cells), each
+  // with the solids that the cone of its rays may meet (a pixel's rays lie within half a pixel of
+  // its centre) and, when every ray of the cell provably hits one plain surface (UniformInCone),
+  // the colour of that surface from one ray and each depth from the surface's plane alone. Pixels
+  // are still visited in row order, so the noise draws come in the same order.
   constexpr int kTile = 16, kSub = 4, kSubs = kTile / kSub;
   enum : std::uint8_t { kNotUniform, kUniformUnknown, kUniform };
   struct Cell {
@@ -128,11 +129,9 @@ void Render(const World& world, const planner::CameraIntrinsics& K,
     const std::array<Eigen::Vector3d, 4> edges = {R * K.Ray(a, c), R * K.Ray(b, c), R * K.Ray(b, d),
                                                   R * K.Ray(a, d)};
     caster.SolidsInCone(edges, &cell->solids);
-    if (!depth) {  // colour only
-      if (const auto surface = caster.UniformInCone(edges, cell->solids, 1e-4, t_max)) {
-        cell->uniform = kUniformUnknown;
-        cell->surface = *surface;
-      }
+    if (const auto surface = caster.UniformInCone(edges, cell->solids, 1e-4, t_max)) {
+      cell->uniform = kUniformUnknown;
+      cell->surface = *surface;
     }
   };
   const int tiles_u = (W + kTile - 1) / kTile, tiles_v = (H + kTile - 1) / kTile;
@@ -145,7 +144,7 @@ void Render(const World& world, const planner::CameraIntrinsics& K,
       const int u0 = tu * kTile, u1 = std::min(W, u0 + kTile);
       const int v0 = tv * kTile, v1 = std::min(H, v0 + kTile);
       make_cell(u0, u1, v0, v1, &tiles[t]);
-      if (depth || tiles[t].uniform != kNotUniform) continue;
+      if (tiles[t].uniform != kNotUniform) continue;
       first_sub[t] = static_cast<int>(subs.size());
       subs.resize(subs.size() + kSubs * kSubs);
       for (int sv = 0; sv < kSubs; ++sv) {
@@ -176,7 +175,9 @@ void Render(const World& world, const planner::CameraIntrinsics& K,
         const Eigen::Vector3d dir = R * (ray_cam / ray_cam.norm());
         const std::optional<RayHit> hit = caster.Cast(candidates, dir, 1e-4, t_max);
         if (hit && hit->solid == cell.surface.solid && hit->tag_id == cell.surface.tag &&
-            hit->label == cell.surface.label) {
+            hit->label == cell.surface.label &&
+            std::bit_cast<std::uint64_t>(caster.SurfaceT(cell.surface, dir)) ==
+                std::bit_cast<std::uint64_t>(hit->t)) {
           cell.c = hit->albedo;
           if (is_in(effects.glare_tags, hit->tag_id) || is_in(effects.glare_labels, hit->label)) {
             cell.c = Rgb8{250, 250, 250};
@@ -193,7 +194,19 @@ void Render(const World& world, const planner::CameraIntrinsics& K,
           uniform = kNotUniform;
         }
       }
-      if (uniform == kUniform) std::copy(cell.acc, cell.acc + 3, acc);
+      if (uniform == kUniform) {
+        std::copy(cell.acc, cell.acc + 3, acc);
+        if (depth) {  // the depth of the pixel's first ray, as the loop below computes it
+          const double du = n == 1 ? 0.0 : 0.5 / n - 0.5;
+          const Eigen::Vector3d ray_cam = K.Ray(u + du, v + du);
+          const double norm = ray_cam.norm();
+          const Eigen::Vector3d dir = R * (ray_cam / norm);
+          const double z = caster.SurfaceT(cell.surface, dir) / norm;
+          if (z >= noise.min_m && z <= noise.max_m) {
+            depth->at(u, v) = static_cast<float>(z + rng.Normal(0.0, noise.Sigma(z)));
+          }
+        }
+      }
       for (int sj = 0; sj < n && uniform != kUniform; ++sj) {
         for (int si = 0; si < n; ++si) {
           const double du = n == 1 ? 0.0 : (si + 0.5) / n - 0.5;

@@ -511,6 +511,7 @@ std::optional<UniformSurface> RayCaster::UniformInCone(const std::array<Eigen::V
   }
   UniformSurface out;
   out.solid = solid;
+  out.plane = plane;
   // the hit normal as MakeHit computes it
   Eigen::Vector3d normal(0, 0, 1);
   if (solid >= 0) {
@@ -580,6 +581,16 @@ std::optional<UniformSurface> RayCaster::UniformInCone(const std::array<Eigen::V
     break;
   }
   return out;
+}
+
+double RayCaster::SurfaceT(const UniformSurface& surface, const Eigen::Vector3d& dir) const {
+  if (surface.solid < 0) return -origin_.z() / dir.z();  // the floor, as Cast
+  // IntersectConvexFrom's t for the entering plane
+  const Planes& P = world_->planes_[surface.solid];
+  const Eigen::Vector3d d_local(P.cos_yaw * dir.x() + P.sin_yaw * dir.y(),
+                                -P.sin_yaw * dir.x() + P.cos_yaw * dir.y(), dir.z());
+  const double vn = P.n[surface.plane].dot(d_local);
+  return offset_[surface.solid][surface.plane] / vn;
 }
 
 void RayCaster::SolidsInCone(const std::array<Eigen::Vector3d, 4>& edges,

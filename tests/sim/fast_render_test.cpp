@@ -230,6 +230,7 @@ TEST(FastRender, AConeProvenUniformHasEveryRayOnOnePlainSurface) {
             ASSERT_EQ(hit->tag_id, surface->tag) << path.filename();
             ASSERT_EQ(hit->solid, surface->solid) << path.filename();
             ASSERT_EQ(hit->label, surface->label) << path.filename();
+            ASSERT_TRUE(SameBits(dut.SurfaceT(*surface, dir), hit->t)) << path.filename();
             if (!first) first = hit;
             ASSERT_EQ(hit->solid, first->solid) << path.filename() << " origin "
                                                 << origin.transpose() << " dir " << dir.transpose();

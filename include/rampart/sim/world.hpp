@@ -255,7 +255,8 @@ class World {
  * floor), one cell of a tag image or none, and the label painted there (-1: none). */
 struct UniformSurface {
   int solid = -1;
-  int tag = -1;  ///< the tag whose image is there, -1 if none
+  int plane = -1;  ///< the face: index into the solid's half-spaces (-1: the floor)
+  int tag = -1;    ///< the tag whose image is there, -1 if none
   int label = -1;
 };
 
@@ -289,6 +290,10 @@ class RayCaster {
   std::optional<UniformSurface> UniformInCone(const std::array<Eigen::Vector3d, 4>& edges,
                                               std::span<const int> candidates, double t_min,
                                               double t_max) const;
+
+  /** The t at which World::Cast(origin(), @p dir, …) meets @p surface, computed as Cast
+   * computes it (the same bits), for a ray of a cone UniformInCone returned @p surface for. */
+  double SurfaceT(const UniformSurface& surface, const Eigen::Vector3d& dir) const;
 
   /** World::Cast(origin(), dir, …) over the solids @p candidates only (ascending indices). */
   std::optional<RayHit> Cast(std::span<const int> candidates, const Eigen::Vector3d& dir,
