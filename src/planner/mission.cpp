@@ -11,6 +11,7 @@
 #include "rampart/common/error.hpp"
 #include "rampart/common/file.hpp"
 #include "rampart/common/log.hpp"
+#include "rampart/perception/color_blobs.hpp"
 #include "rampart/synth/synthesis.hpp"
 
 namespace rampart::planner {
@@ -167,6 +168,14 @@ constexpr double kPlaceTolRad = 0.21;  // 12 degrees
 constexpr double kJoinTol_m = 0.020;  // a piece of a structure must abut its neighbour this closely
 constexpr double kJoinTolRad = 0.14;  // 8 degrees
 constexpr double kLooseTol_m = 0.05;  // against a neighbour that could not be seen
+// pieces already standing as a design's (paper §V-A: the ramp fetched assembled) agree with it
+// this closely: the pieces are seen in frames minutes apart, between which the pose estimate
+// drifts by 2-4 cm (Experiment I: 3.0-4.2 cm between the ramp's two wedges in 5 of 20 seeds),
+// while a piece truly a slot away is 8 cm off
+constexpr double kAssembledTol_m = 0.05;
+constexpr double kAssembledTolRad = 0.26;  // 15 degrees
+constexpr double kRampSetBack_m = 0.015;   // a ramp's top this far short of the ledge's edge
+constexpr double kLandmarkView_m = 0.9;    // a landmark is looked at from this far (depth >= 0.6 m)
 
 /** Ends the mission from deep inside the executor. */
 struct MissionEnd {
@@ -1075,7 +1084,7 @@ class Executor {
   }
 
   /** The site frame in which the seen pieces @p tags already stand as the design's pieces (within
-   * 3 cm and 15 degrees, a block's yaw modulo 90), or nullopt. */
+   * kAssembledTol_m and kAssembledTolRad, a block's yaw modulo 90), or nullopt. */
   std::optional<Pose2> AssembledSite(const Design& d, const std::vector<int>& tags) const {
     if (d.pieces.size() < 2) return std::nullopt;
     const auto ref = belief_.pieces().find(tags[0]);
@@ -1088,8 +1097,8 @@ class Executor {
       const double dyaw = d.pieces[k].kind == PieceKind::kBlock
                               ? std::remainder(it->second.pose.yaw() - want.yaw(), kPi / 2)
                               : AngleDifference(it->second.pose.yaw(), want.yaw());
-      if ((it->second.pose.translation() - want.translation()).norm() > 0.03 ||
-          std::abs(dyaw) > 0.26)
+      if ((it->second.pose.translation() - want.translation()).norm() > kAssembledTol_m ||
+          std::abs(dyaw) > kAssembledTolRad)
         return std::nullopt;
     }
     return site;
@@ -1234,6 +1243,56 @@ class Executor {
     const Pose2 target = move ? *move * now : now;
     const Pose2 stance = frame * Pose2(d.pieces[slot(ref)].pose.x() - kStance_m, 0, 0);
     PlaceAt(ref, target, stance, "placeStructure", carried, kJoinTol_m, kJoinTolRad, Learn::kIfOff);
+  }
+
+  /** The landmark (the drawers' label) seen now, in fresh front frames (not the belief's mean of
+   * all its sightings): the median of its blobs within 0.3 m of @p near over three frames, or
+   * nullopt when seen in fewer than two (a frame's pose error or a reflection moves one). */
+  std::optional<Position2> SightLandmark(const Eigen::Vector3d& near) {
+    std::vector<double> xs, ys;
+    const perception::ColorClass pink = perception::PinkClass();
+    for (int k = 0; k < 3; ++k) {
+      const RgbdFrame f = sensors_.CaptureFront();
+      for (const perception::Blob& b :
+           perception::DetectBlobs(f, {pink}, options_.belief.min_blob_px)) {
+        if (!b.position_world || (b.position_world->head<2>() - near.head<2>()).norm() > 0.3)
+          continue;
+        xs.push_back(b.position_world->x());
+        ys.push_back(b.position_world->y());
+        break;
+      }
+    }
+    if (xs.size() < 2) return std::nullopt;
+    return Position2(Median(xs), Median(ys));
+  }
+
+  /** Recovery (re-plan after drift, Experiment I): before placing the carried ramp, looks at the
+   * landmark that located the ledge from kLandmarkView_m before it, facing @p yaw (the feature's
+   * axis); @returns how far it now appears from where the map put it (the drift of the estimate
+   * since: the feature moves by as much), when that is 1-15 cm (less is noise; more is no drift
+   * but another sighting). Off without recovery; logged and counted as `relocalize`. */
+  std::optional<Position2> LandmarkShift(double yaw) {
+    if (!options_.recovery || !ledge_landmark_) return std::nullopt;
+    // the camera's depth starts at 0.6 m: the placing stance is nearer than that to the label
+    const Position2 view =
+        ledge_landmark_->head<2>() - kLandmarkView_m * Position2(std::cos(yaw), std::sin(yaw));
+    if (DriveTo(view, 0.05, yaw, "placeStructure") != Reach::kArrived) return std::nullopt;
+    const auto now = SightLandmark(*ledge_landmark_);
+    if (!now) return std::nullopt;
+    const Position2 shift = *now - ledge_landmark_->head<2>();
+    if (shift.norm() < 0.01 || shift.norm() > 0.15) return std::nullopt;
+    if (!Recover("relocalize",
+                 fmt::format("the drawers' label appears {:.3f} m from where the map put it "
+                             "({:+.3f}, {:+.3f}): the ledge moves with it",
+                             shift.norm(), shift.x(), shift.y())))
+      return std::nullopt;
+    return shift;
+  }
+
+  static double Median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    const std::size_t n = v.size();
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
   }
 
   /** Chooses a structure for characterization @p snap (Choose) and, if there is one, marks its
@@ -1413,10 +1472,20 @@ class Executor {
         far_design = std::max(far_design, d.pieces[k].pose.x());
         far_built = std::max(far_built, (axis.Inverse() * as_built[plan.tags[k]]).x());
       }
+      // and a ramp's top is set back from the ledge's edge as measured: the edge is known to a
+      // map cell and the pose estimate drifts by 2-3 cm, and a ramp pushed into the ledge rests a
+      // corner on it and tips over; a gap narrower than the wheels' span is driven over
       const double longer =
-          single || d.kind != "ramp" ? 0.0 : std::max(0.0, far_built - far_design);
-      const Pose2 target = plan.pose * Pose2(-longer, 0, 0) * axis.Inverse() * ref_in_structure;
-      const Pose2 stance = plan.pose * Pose2(x_min - kStance_m, 0, 0);
+          single || d.kind != "ramp" ? 0.0 : std::max(0.0, far_built - far_design) + kRampSetBack_m;
+      // recovery: the estimate may have drifted since the map located the feature (no tag is in
+      // view while the structure is carried): the feature moves with the landmark's shift
+      Pose2 feature = plan.pose;
+      if (d.kind == "ramp" && ledge_landmark_) {
+        if (const auto shift = LandmarkShift(plan.pose.yaw()))
+          feature = Pose2(plan.pose.translation() + *shift, plan.pose.yaw());
+      }
+      const Pose2 target = feature * Pose2(-longer, 0, 0) * axis.Inverse() * ref_in_structure;
+      const Pose2 stance = feature * Pose2(x_min - kStance_m, 0, 0);
       const PlaceCheck c = PlaceAt(ref_tag, target, stance, "placeStructure", plan.tags);
       // where the structure lies now: fitted to the pieces seen after the release (two or more,
       // or a wedge, whose heading is whole), else by its reference piece, else as sent; pieces
@@ -1434,7 +1503,7 @@ class Executor {
                                             : std::nullopt;
       frame = lies     ? *lies * axis.Inverse()
               : c.seen ? belief_.pieces().at(ref_tag).pose * ref_in_structure.Inverse()
-                       : plan.pose * axis.Inverse();
+                       : feature * axis.Inverse();
       for (int tag : plan.tags) {
         SeenPiece& p = belief_.mutable_pieces()[tag];
         if (robot_.Now() - p.seen_s > 0.5) p.pose = frame * as_built[tag];
@@ -1668,6 +1737,7 @@ class Executor {
                                    robot_.Now(), drawer.drawer),
                        goal);
       const CharacterizationSnapshot& s = result_.characterizations[snap];
+      ledge_landmark_ = DrawerLabel(action).position;
       // what the drawer holds: the top of its inside above the robot's ground
       double rise = 0;
       if (s.goal_region >= 0 && s.robot_region >= 0)
@@ -1899,8 +1969,11 @@ class Executor {
   bool inspected_ = false;
   int explored_for_material_ = 0;           ///< Visit's explorations for unseen pieces
   std::optional<Position2> drawer_normal_;  ///< unit, from the robot into the drawers' front
-  double look_sense_ = 1.0;                 ///< direction of the next look-around (alternates)
-  Pose2 place_bias_;  ///< the arm's placement error in the target's frame, as observed
+  /** The drawers' label where the map that located a ledge put it (world, estimate): a landmark
+   * fixed in the world by which a drift of the estimate since then shows (Experiment I). */
+  std::optional<Eigen::Vector3d> ledge_landmark_;
+  double look_sense_ = 1.0;  ///< direction of the next look-around (alternates)
+  Pose2 place_bias_;         ///< the arm's placement error in the target's frame, as observed
   Pose2 last_command_;
   int bias_samples_ = 0;
 };

@@ -823,15 +823,22 @@ void Simulator::SettleAssembly(int a) {
     overlong_bridge_[a] = gap && (smax - smin) > paper::kMaxBridgeLength_m + 1e-9;
   }
   if (stable) return;
-  // it falls: every piece drops onto what is under it
-  for (PiecePose& q : world_.mutable_state().pieces) {
-    if (q.assembly == a) q.z_bottom_m = -10.0;
+  // it falls: every piece drops onto what is under it, the lowest first, so that a piece stacked
+  // on another of the structure lands on it again (not through it onto the ground below)
+  std::vector<std::pair<double, std::size_t>> order;
+  for (std::size_t i = 0; i < world_.state().pieces.size(); ++i) {
+    PiecePose& q = world_.mutable_state().pieces[i];
+    if (q.assembly != a) continue;
+    order.emplace_back(q.z_bottom_m, i);
+    q.z_bottom_m = -10.0;
   }
+  std::sort(order.begin(), order.end());
   world_.Rebuild();
-  for (PiecePose& q : world_.mutable_state().pieces) {
-    if (q.assembly == a) q.z_bottom_m = world_.SurfaceHeight(q.center, a);
+  for (const auto& [z, i] : order) {
+    PiecePose& q = world_.mutable_state().pieces[i];
+    q.z_bottom_m = world_.SurfaceHeight(q.center);  // the others still lie far below
+    world_.Rebuild();
   }
-  world_.Rebuild();
   events_.push_back(
       {time_s_, fmt::format("a structure of assembly {} was not supported and fell", a)});
 }

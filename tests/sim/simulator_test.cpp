@@ -172,6 +172,34 @@ TEST(Simulator, PlacesAJoinedStructureByItsLowestTaggedPiece) {
   }
 }
 
+// A ramp (a wedge, and a wedge on a block, joined) set down 2 cm into a 16 cm ledge rests a corner
+// on it and tips over: it falls as what it is, the upper wedge onto its block again, not through
+// the block to the floor (Experiment I: the robot then met an 8 cm step where the ramp should be).
+TEST(Simulator, AStackedStructureThatTipsOverLandsWithItsUpperPieceOnTheLowerOne) {
+  Simulator dut(Parse(
+      ScenarioText("    - {type: wedge, name: low, center: [0.45, 0], yaw_deg: 0, tag: 11}\n"
+                   "    - {type: block, name: block, center: [0.53, 0], tag: 12}\n"
+                   "    - {type: wedge, name: high, center: [0.53, 0], yaw_deg: 0, tag: 13}\n"
+                   "    - {type: box, name: ledge, center: [0.80, 0], size: [0.4, 0.6, 0.16]}\n",
+                   "{pose: [0.2, 0, 0], modules: 3}")));
+  const auto& pieces = dut.world().state().pieces;
+  ASSERT_EQ(pieces[0].assembly, pieces[2].assembly);
+  ASSERT_NEAR(pieces[2].z_bottom_m, 0.08, 1e-9);
+  ASSERT_TRUE(dut.RunToCompletion(planner::PickUp{11}).succeeded());
+  // the low wedge 30 cm ahead: the block's far face 2 cm past the ledge's face at x = 0.60
+  const Pose2 target = dut.EstimatedPose().pose * Pose2(0.30, 0.0, 0.0);
+  const BehaviourStatus status = dut.RunToCompletion(planner::Place{target});
+  ASSERT_TRUE(status.succeeded()) << status.message;
+  ASSERT_FALSE(dut.events().empty());  // it did not stand
+  EXPECT_NE(dut.events().back().what.find("fell"), std::string::npos) << dut.events().back().what;
+  EXPECT_NEAR(pieces[0].z_bottom_m, 0.0, 1e-9);
+  EXPECT_NEAR(pieces[1].z_bottom_m, 0.0, 1e-9);
+  EXPECT_NEAR(pieces[2].z_bottom_m, 0.08, 1e-9) << "the upper wedge fell through its block";
+  EXPECT_LT((pieces[2].center - pieces[1].center).norm(), 1e-9);
+  EXPECT_EQ(pieces[0].assembly, pieces[1].assembly);
+  EXPECT_EQ(pieces[1].assembly, pieces[2].assembly);
+}
+
 TEST(Simulator, KnowsWhetherTheRobotIsTrulyInsideTheGoalZone) {
   const std::string world =
       "    - {type: table, name: t, center: [0.5, 0], size: [1.0, 0.8, 0.74]}\n"
