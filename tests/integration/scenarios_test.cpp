@@ -161,6 +161,14 @@ TEST(Experiment1, OpensTheDrawerFindsTheLedgeCarriesTheRampClimbsAndOpensTheSeco
                                                "open_second_drawer", "inspect"}));
   // the robot truly ends up on the drawer's contents, 16 cm up
   EXPECT_NEAR(double(dut.log["timeline"].back()["pose"][2]), 0.16, 0.01);
+  // the bindings name the drawers (`open_drawer: 1`, `open_drawer: 2`) and the robot opened those:
+  // the world check reads how far each is truly open (0.25 m from the floor, 0.08 m from above)
+  std::vector<std::string> details;
+  for (const auto& c : dut.log["verdict"]["world_check"]["checks"])
+    if (c["what"] == "drawer_open") details.push_back(c["detail"]);
+  ASSERT_EQ(details.size(), 2u);
+  EXPECT_NE(details[0].find("drawer 1 is truly open 0.250 m"), std::string::npos) << details[0];
+  EXPECT_NE(details[1].find("drawer 2 is truly open 0.080 m"), std::string::npos) << details[1];
   EXPECT_TRUE(SchemaValid(dut.dir / "mission.json"));
 }
 
@@ -226,29 +234,59 @@ TEST(WideGapBridge, ChoosesBuildsAndCrossesTheFourPieceBridgeForA24cmGap) {
   ExpectEndsInsideTheGoalZone(dut.log);
 }
 
-// Disabled: the decision is right (the ledge measured 0.24 m, ramp-240 from the six pieces) and
-// the ramp is assembled and placed, but the stacked pieces do not end up joined as designed (the
-// upper wedges are left apart, docs/planner.md "Not done"), so the climb meets a 16 cm step. Run
-// with --gtest_also_run_disabled_tests.
-TEST(TallerLedge, DISABLED_BuildsTheTallerRampFromSixPiecesAndClimbsToTheGoal) {
+// The pink zone on a 24 cm platform: the ledge measured 0.24 m, ramp-240 (three wedges on stacks
+// of 0, 1 and 2 blocks) built from the six pieces lying apart on the floor, each stacked piece set
+// on the piece below as re-perceived, carried whole to the ledge, placed and climbed.
+TEST(TallerLedge, BuildsTheTallerRampFromSixPiecesAndClimbsToTheGoal) {
   const ScenarioRun dut = RunScenario("data/scenarios/taller-ledge.yaml");
   ASSERT_EQ(dut.cli.exit_code, 0) << dut.cli.out << dut.cli.err;
   ASSERT_EQ(dut.log["structures"].size(), 1u);
   EXPECT_EQ(dut.log["structures"][0]["library_entry"], "ramp-240");
   EXPECT_EQ(dut.log["structures"][0]["pieces"].size(), 6u);
+  std::vector<std::string> phases;
+  for (const auto& e : Events(dut.log, "structure")) phases.push_back(e["phase"]);
+  EXPECT_EQ(phases,
+            (std::vector<std::string>{"assembly_started", "assembled", "placed", "climbed"}));
   ExpectEndsInsideTheGoalZone(dut.log);
 }
 
-// Disabled: the first half works (no feature links the floor to platform B, so the ramp is
-// carried to platform A's edge and climbed; there the 16 cm gap is found and bridge-160 decided
-// from the pieces on A), but the assembly site chosen on the cramped platform puts a placing
-// stance off its edge ("could not reach the placing stance … blocked"); docs/planner.md.
-TEST(RampAndBridge, DISABLED_ClimbsOntoTheFirstPlatformThenBridgesToTheGoal) {
+// Two structures: no feature links the floor to platform B, so the assembled ramp is carried to
+// platform A's edge and climbed; there the 16 cm gap is found and bridge-160 built from the pieces
+// on A at a site where every piece and stance of its plan lies on A (ChooseSite), crossed to B.
+TEST(RampAndBridge, ClimbsOntoTheFirstPlatformThenBridgesToTheGoal) {
   const ScenarioRun dut = RunScenario("data/scenarios/ramp-and-bridge.yaml");
   ASSERT_EQ(dut.cli.exit_code, 0) << dut.cli.out << dut.cli.err;
   ASSERT_EQ(dut.log["structures"].size(), 2u);
   EXPECT_EQ(dut.log["structures"][0]["kind"], "ramp");
   EXPECT_EQ(dut.log["structures"][1]["kind"], "bridge");
+  EXPECT_EQ(dut.log["structures"][0]["library_entry"], "ramp-160");
+  EXPECT_EQ(dut.log["structures"][1]["library_entry"], "bridge-160");
+  std::vector<std::string> pieces = dut.log["structures"][1]["pieces"];
+  std::sort(pieces.begin(), pieces.end());
+  EXPECT_EQ(pieces, (std::vector<std::string>{"block_a", "wedge_a", "wedge_b"}));
+  std::vector<std::string> phases;
+  for (const auto& e : Events(dut.log, "structure")) phases.push_back(e["phase"]);
+  EXPECT_EQ(phases, (std::vector<std::string>{"assembled", "placed", "climbed", "assembly_started",
+                                              "assembled", "placed", "crossed"}));
+  ExpectEndsInsideTheGoalZone(dut.log);
+}
+
+// A 6 cm platform: the design library's Proboscis climbs ledges up to 7 cm (climbUpLedge), so the
+// robot reconfigures, climbs it unaided (the simulator's ClimbLedge) and builds nothing, although
+// a wedge lies nearby.
+TEST(SmallLedge, ClimbsALedgeTheLibraryClimbsUnaidedAndBuildsNothing) {
+  const ScenarioRun dut = RunScenario("data/scenarios/small-ledge.yaml");
+  ASSERT_EQ(dut.cli.exit_code, 0) << dut.cli.out << dut.cli.err;
+  EXPECT_EQ(dut.log["verdict"]["outcome"], "completed");
+  EXPECT_TRUE(Events(dut.log, "structure_decision").empty());
+  EXPECT_TRUE(dut.log["structures"].empty());
+  EXPECT_EQ(Reconfigurations(dut.log),
+            (std::vector<std::string>{"Car->Proboscis", "Proboscis->Car"}));
+  bool climbed = false;
+  for (const auto& e : Events(dut.log, "note"))
+    climbed |= std::string(e["summary"]).find("climbed the 0.06") != std::string::npos;
+  EXPECT_TRUE(climbed);
+  EXPECT_TRUE(SchemaValid(dut.dir / "mission.json"));
   ExpectEndsInsideTheGoalZone(dut.log);
 }
 
