@@ -175,7 +175,6 @@ constexpr double kLooseTol_m = 0.05;     // against a neighbour that could not b
 // while a piece truly a slot away is 8 cm off
 constexpr double kAssembledTol_m = 0.05;
 constexpr double kAssembledTolRad = 0.26;  // 15 degrees
-constexpr double kRampSetBack_m = 0.015;   // a ramp's top this far short of the ledge's edge
 constexpr double kLandmarkView_m = 0.9;    // a landmark is looked at from this far (depth >= 0.6 m)
 
 /** Ends the mission from deep inside the executor. */
@@ -1366,16 +1365,19 @@ class Executor {
   }
 
   /** Recovery (re-plan after drift, Experiment I): before placing the carried ramp, looks at the
-   * landmark that located the ledge from kLandmarkView_m before it, facing @p yaw (the feature's
-   * axis); @returns how far it now appears from where the map put it (the drift of the estimate
-   * since: the feature moves by as much), when that is 1-15 cm (less is noise; more is no drift
-   * but another sighting). Off without recovery; logged and counted as `relocalize`. */
+   * landmark that located the ledge from kLandmarkView_m before it, square to the drawers' front
+   * (else facing @p yaw, the feature's axis); @returns how far it now appears from where the map
+   * put it (the drift of the estimate since: the feature moves by as much), when that is 1-15 cm
+   * (less is noise; more is no drift but another sighting). Off without recovery; logged and
+   * counted as `relocalize`. */
   std::optional<Position2> LandmarkShift(double yaw) {
     if (!options_.recovery || !ledge_landmark_) return std::nullopt;
-    // the camera's depth starts at 0.6 m: the placing stance is nearer than that to the label
-    const Position2 view =
-        ledge_landmark_->head<2>() - kLandmarkView_m * Position2(std::cos(yaw), std::sin(yaw));
-    if (DriveTo(view, 0.05, yaw, "placeStructure") != Reach::kArrived) return std::nullopt;
+    // the camera's depth starts at 0.6 m: the placing stance is nearer than that to the label;
+    // the label is looked at square to the drawers' front (a ramp may climb a drawer's side)
+    const Position2 n = drawer_normal_.value_or(Position2(std::cos(yaw), std::sin(yaw)));
+    const Position2 view = ledge_landmark_->head<2>() - kLandmarkView_m * n;
+    if (DriveTo(view, 0.05, std::atan2(n.y(), n.x()), "placeStructure") != Reach::kArrived)
+      return std::nullopt;
     const auto now = SightLandmark(*ledge_landmark_);
     if (!now) return std::nullopt;
     const Position2 shift = *now - ledge_landmark_->head<2>();
@@ -1613,11 +1615,8 @@ class Executor {
         far_design = std::max(far_design, d.pieces[k].pose.x());
         far_built = std::max(far_built, (axis.Inverse() * as_built[plan.tags[k]]).x());
       }
-      // and a ramp's top is set back from the ledge's edge as measured: the edge is known to a
-      // map cell and the pose estimate drifts by 2-3 cm, and a ramp pushed into the ledge rests a
-      // corner on it and tips over; a gap narrower than the wheels' span is driven over
       const double longer =
-          single || d.kind != "ramp" ? 0.0 : std::max(0.0, far_built - far_design) + kRampSetBack_m;
+          single || d.kind != "ramp" ? 0.0 : std::max(0.0, far_built - far_design);
       // recovery: the estimate may have drifted since the map located the feature (no tag is in
       // view while the structure is carried): the feature moves with the landmark's shift
       Pose2 feature = plan.pose;
