@@ -45,5 +45,11 @@ BENCHMARK_CAPTURE(Batch, experiment2_no_recovery, "experiment2.yaml", false)
 BENCHMARK_CAPTURE(Batch, experiment2_recovery, "experiment2.yaml", true)
     ->Iterations(1)
     ->Unit(benchmark::kSecond);
+BENCHMARK_CAPTURE(Batch, experiment1_no_recovery, "experiment1.yaml", false)
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond);
+BENCHMARK_CAPTURE(Batch, experiment1_recovery, "experiment1.yaml", true)
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond);
 
 BENCHMARK_MAIN();
