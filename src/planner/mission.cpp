@@ -12,6 +12,7 @@
 #include "rampart/common/file.hpp"
 #include "rampart/common/log.hpp"
 #include "rampart/perception/color_blobs.hpp"
+#include "rampart/planner/relocalize.hpp"
 #include "rampart/synth/synthesis.hpp"
 
 namespace rampart::planner {
@@ -1126,22 +1127,13 @@ class Executor {
   /** The site frame in which the seen pieces @p tags already stand as the design's pieces (within
    * kAssembledTol_m and kAssembledTolRad, a block's yaw modulo 90), or nullopt. */
   std::optional<Pose2> AssembledSite(const Design& d, const std::vector<int>& tags) const {
-    if (d.pieces.size() < 2) return std::nullopt;
-    const auto ref = belief_.pieces().find(tags[0]);
-    if (ref == belief_.pieces().end()) return std::nullopt;
-    const Pose2 site = ref->second.pose * d.pieces[0].pose.Inverse();
-    for (std::size_t k = 1; k < d.pieces.size(); ++k) {
+    std::vector<SlotAndSighting> slots;
+    for (std::size_t k = 0; k < d.pieces.size(); ++k) {
       const auto it = belief_.pieces().find(tags[k]);
       if (it == belief_.pieces().end()) return std::nullopt;
-      const Pose2 want = site * d.pieces[k].pose;
-      const double dyaw = d.pieces[k].kind == PieceKind::kBlock
-                              ? std::remainder(it->second.pose.yaw() - want.yaw(), kPi / 2)
-                              : AngleDifference(it->second.pose.yaw(), want.yaw());
-      if ((it->second.pose.translation() - want.translation()).norm() > kAssembledTol_m ||
-          std::abs(dyaw) > kAssembledTolRad)
-        return std::nullopt;
+      slots.push_back({d.pieces[k].pose, it->second.pose, d.pieces[k].kind == PieceKind::kBlock});
     }
-    return site;
+    return StandsAsDesigned(slots, kAssembledTol_m, kAssembledTolRad);
   }
 
   /** Where to assemble: 0.4 m behind the feature if there is room; else the nearest spot behind
@@ -1343,11 +1335,10 @@ class Executor {
     PlaceAt(ref, target, stance, "placeStructure", carried, kJoinTol_m, kJoinTolRad, Learn::kIfOff);
   }
 
-  /** The landmark (the drawers' label) seen now, in fresh front frames (not the belief's mean of
-   * all its sightings): the median of its blobs within 0.3 m of @p near over three frames, or
-   * nullopt when seen in fewer than two (a frame's pose error or a reflection moves one). */
-  std::optional<Position2> SightLandmark(const Eigen::Vector3d& near) {
-    std::vector<double> xs, ys;
+  /** The landmark (the drawers' label) seen now, in three fresh front frames (not the belief's
+   * mean of all its sightings): its blob within 0.3 m of @p near in each frame that shows it. */
+  std::vector<Position2> SightLandmark(const Eigen::Vector3d& near) {
+    std::vector<Position2> seen;
     const perception::ColorClass pink = perception::PinkClass();
     for (int k = 0; k < 3; ++k) {
       const RgbdFrame f = sensors_.CaptureFront();
@@ -1355,13 +1346,11 @@ class Executor {
            perception::DetectBlobs(f, {pink}, options_.belief.min_blob_px)) {
         if (!b.position_world || (b.position_world->head<2>() - near.head<2>()).norm() > 0.3)
           continue;
-        xs.push_back(b.position_world->x());
-        ys.push_back(b.position_world->y());
+        seen.push_back(b.position_world->head<2>());
         break;
       }
     }
-    if (xs.size() < 2) return std::nullopt;
-    return Position2(Median(xs), Median(ys));
+    return seen;
   }
 
   /** Recovery (re-plan after drift, Experiment I): before placing the carried ramp, looks at the
@@ -1378,22 +1367,16 @@ class Executor {
     const Position2 view = ledge_landmark_->head<2>() - kLandmarkView_m * n;
     if (DriveTo(view, 0.05, std::atan2(n.y(), n.x()), "placeStructure") != Reach::kArrived)
       return std::nullopt;
-    const auto now = SightLandmark(*ledge_landmark_);
-    if (!now) return std::nullopt;
-    const Position2 shift = *now - ledge_landmark_->head<2>();
-    if (shift.norm() < 0.01 || shift.norm() > 0.15) return std::nullopt;
+    const std::optional<Position2> drift =
+        LandmarkDrift(ledge_landmark_->head<2>(), SightLandmark(*ledge_landmark_), 2, 0.01, 0.15);
+    if (!drift) return std::nullopt;
+    const Position2 shift = *drift;
     if (!Recover("relocalize",
                  fmt::format("the drawers' label appears {:.3f} m from where the map put it "
                              "({:+.3f}, {:+.3f}): the ledge moves with it",
                              shift.norm(), shift.x(), shift.y())))
       return std::nullopt;
     return shift;
-  }
-
-  static double Median(std::vector<double> v) {
-    std::sort(v.begin(), v.end());
-    const std::size_t n = v.size();
-    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
   }
 
   /** Chooses a structure for characterization @p snap (Choose) and, if there is one, marks its
