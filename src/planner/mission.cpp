@@ -12,6 +12,8 @@
 #include "rampart/common/error.hpp"
 #include "rampart/common/file.hpp"
 #include "rampart/common/log.hpp"
+#include "rampart/perception/color_blobs.hpp"
+#include "rampart/planner/relocalize.hpp"
 #include "rampart/synth/synthesis.hpp"
 
 namespace rampart::planner {
@@ -172,6 +174,13 @@ constexpr double kLooseTol_m = 0.05;     // against a neighbour that could not b
 constexpr double kRunUp_m = 0.20;        // a crossing or climb starts this far before the near end
 // where else it may start when that start is out of reach (recovery: alternative_stance)
 constexpr std::array<double, 3> kAlternativeRunUps_m = {0.26, 0.32, 0.14};
+// pieces already standing as a design's (paper §V-A: the ramp fetched assembled) agree with it
+// this closely: the pieces are seen in frames minutes apart, between which the pose estimate
+// drifts by 2-4 cm (Experiment I: 3.0-4.2 cm between the ramp's two wedges in 5 of 20 seeds),
+// while a piece truly a slot away is 8 cm off
+constexpr double kAssembledTol_m = 0.05;
+constexpr double kAssembledTolRad = 0.26;  // 15 degrees
+constexpr double kLandmarkView_m = 0.9;    // a landmark is looked at from this far (depth >= 0.6 m)
 
 /** Ends the mission from deep inside the executor. */
 struct MissionEnd {
@@ -1178,24 +1187,15 @@ class Executor {
   }
 
   /** The site frame in which the seen pieces @p tags already stand as the design's pieces (within
-   * 3 cm and 15 degrees, a block's yaw modulo 90), or nullopt. */
+   * kAssembledTol_m and kAssembledTolRad, a block's yaw modulo 90), or nullopt. */
   std::optional<Pose2> AssembledSite(const Design& d, const std::vector<int>& tags) const {
-    if (d.pieces.size() < 2) return std::nullopt;
-    const auto ref = belief_.pieces().find(tags[0]);
-    if (ref == belief_.pieces().end()) return std::nullopt;
-    const Pose2 site = ref->second.pose * d.pieces[0].pose.Inverse();
-    for (std::size_t k = 1; k < d.pieces.size(); ++k) {
+    std::vector<SlotAndSighting> slots;
+    for (std::size_t k = 0; k < d.pieces.size(); ++k) {
       const auto it = belief_.pieces().find(tags[k]);
       if (it == belief_.pieces().end()) return std::nullopt;
-      const Pose2 want = site * d.pieces[k].pose;
-      const double dyaw = d.pieces[k].kind == PieceKind::kBlock
-                              ? std::remainder(it->second.pose.yaw() - want.yaw(), kPi / 2)
-                              : AngleDifference(it->second.pose.yaw(), want.yaw());
-      if ((it->second.pose.translation() - want.translation()).norm() > 0.03 ||
-          std::abs(dyaw) > 0.26)
-        return std::nullopt;
+      slots.push_back({d.pieces[k].pose, it->second.pose, d.pieces[k].kind == PieceKind::kBlock});
     }
-    return site;
+    return StandsAsDesigned(slots, kAssembledTol_m, kAssembledTolRad);
   }
 
   /** Where to assemble @p d for the feature at @p feature (ChooseAssemblySite on the current
@@ -1401,6 +1401,50 @@ class Executor {
     if (!st.succeeded() && st.failure != FailureReason::kDropAhead &&
         st.failure != FailureReason::kBlockedByLedge)
       Observe();
+  }
+
+  /** The landmark (the drawers' label) seen now, in three fresh front frames (not the belief's
+   * mean of all its sightings): its blob within 0.3 m of @p near in each frame that shows it. */
+  std::vector<Position2> SightLandmark(const Eigen::Vector3d& near) {
+    std::vector<Position2> seen;
+    const perception::ColorClass pink = perception::PinkClass();
+    for (int k = 0; k < 3; ++k) {
+      const RgbdFrame f = sensors_.CaptureFront();
+      for (const perception::Blob& b :
+           perception::DetectBlobs(f, {pink}, options_.belief.min_blob_px)) {
+        if (!b.position_world || (b.position_world->head<2>() - near.head<2>()).norm() > 0.3)
+          continue;
+        seen.push_back(b.position_world->head<2>());
+        break;
+      }
+    }
+    return seen;
+  }
+
+  /** Recovery (re-plan after drift, Experiment I): before placing the carried ramp, looks at the
+   * landmark that located the ledge from kLandmarkView_m before it, square to the drawers' front
+   * (else facing @p yaw, the feature's axis); @returns how far it now appears from where the map
+   * put it (the drift of the estimate since: the feature moves by as much), when that is 1-15 cm
+   * (less is noise; more is no drift but another sighting). Off without recovery; logged and
+   * counted as `relocalize`. */
+  std::optional<Position2> LandmarkShift(double yaw) {
+    if (!options_.recovery || !ledge_landmark_) return std::nullopt;
+    // the camera's depth starts at 0.6 m: the placing stance is nearer than that to the label;
+    // the label is looked at square to the drawers' front (a ramp may climb a drawer's side)
+    const Position2 n = drawer_normal_.value_or(Position2(std::cos(yaw), std::sin(yaw)));
+    const Position2 view = ledge_landmark_->head<2>() - kLandmarkView_m * n;
+    if (DriveTo(view, 0.05, std::atan2(n.y(), n.x()), "placeStructure") != Reach::kArrived)
+      return std::nullopt;
+    const std::optional<Position2> drift =
+        LandmarkDrift(ledge_landmark_->head<2>(), SightLandmark(*ledge_landmark_), 2, 0.01, 0.15);
+    if (!drift) return std::nullopt;
+    const Position2 shift = *drift;
+    if (!Recover("relocalize",
+                 fmt::format("the drawers' label appears {:.3f} m from where the map put it "
+                             "({:+.3f}, {:+.3f}): the ledge moves with it",
+                             shift.norm(), shift.x(), shift.y())))
+      return std::nullopt;
+    return shift;
   }
 
   /** Chooses a structure for characterization @p snap (Choose) and, if there is one, marks its
@@ -1623,14 +1667,21 @@ class Executor {
       }
       const double longer =
           single || d.kind != "ramp" ? 0.0 : std::max(0.0, far_built - far_design);
-      const Pose2 target = plan.pose * Pose2(-longer, 0, 0) * axis.Inverse() * ref_in_structure;
-      const Pose2 stance = plan.pose * Pose2(x_min - kStance_m, 0, 0);
+      // recovery: the estimate may have drifted since the map located the feature (no tag is in
+      // view while the structure is carried): the feature moves with the landmark's shift
+      Pose2 feature = plan.pose;
+      if (d.kind == "ramp" && ledge_landmark_) {
+        if (const auto shift = LandmarkShift(plan.pose.yaw()))
+          feature = Pose2(plan.pose.translation() + *shift, plan.pose.yaw());
+      }
+      const Pose2 target = feature * Pose2(-longer, 0, 0) * axis.Inverse() * ref_in_structure;
+      const Pose2 stance = feature * Pose2(x_min - kStance_m, 0, 0);
       // a ramp that would go into its ledge (the estimate drifted toward it) backs off 1 cm at a
       // time: the wheels bridge a gap of up to 3 cm between its top and the ledge
       const std::optional<Pose2> back_off =
           d.kind == "ramp"
-              ? std::optional<Pose2>(target.Inverse() * plan.pose * Pose2(-kRampBackOff_m, 0, 0) *
-                                     plan.pose.Inverse() * target)
+              ? std::optional<Pose2>(target.Inverse() * feature * Pose2(-kRampBackOff_m, 0, 0) *
+                                     feature.Inverse() * target)
               : std::nullopt;
       const PlaceCheck c = PlaceAt(ref_tag, target, stance, "placeStructure", plan.tags,
                                    kPlaceTol_m, kPlaceTolRad, Learn::kAlways, back_off);
@@ -1640,7 +1691,7 @@ class Executor {
       const std::optional<Pose2> lies = single ? std::nullopt : FitFresh(d, plan.tags);
       frame = lies     ? *lies * axis.Inverse()
               : c.seen ? belief_.pieces().at(ref_tag).pose * ref_in_structure.Inverse()
-                       : plan.pose * axis.Inverse();
+                       : feature * axis.Inverse();
       for (int tag : plan.tags) {
         SeenPiece& p = belief_.mutable_pieces()[tag];
         if (robot_.Now() - p.seen_s > 0.5) p.pose = frame * as_built[tag];
@@ -1888,6 +1939,7 @@ class Executor {
                                    robot_.Now(), drawer.drawer),
                        goal);
       const CharacterizationSnapshot& s = result_.characterizations[snap];
+      ledge_landmark_ = DrawerLabel(action).position;
       // what the drawer holds: the top of its inside above the robot's ground
       double rise = 0;
       if (s.goal_region >= 0 && s.robot_region >= 0)
@@ -2146,8 +2198,11 @@ class Executor {
   int explored_for_material_ = 0;           ///< Visit's explorations for unseen pieces
   int reperceived_ = 0;                     ///< Visit's re-perceptions of a featureless way
   std::optional<Position2> drawer_normal_;  ///< unit, from the robot into the drawers' front
-  double look_sense_ = 1.0;                 ///< direction of the next look-around (alternates)
-  Pose2 place_bias_;  ///< the arm's placement error in the target's frame, as observed
+  /** The drawers' label where the map that located a ledge put it (world, estimate): a landmark
+   * fixed in the world by which a drift of the estimate since then shows (Experiment I). */
+  std::optional<Eigen::Vector3d> ledge_landmark_;
+  double look_sense_ = 1.0;  ///< direction of the next look-around (alternates)
+  Pose2 place_bias_;         ///< the arm's placement error in the target's frame, as observed
   Pose2 last_command_;
   int bias_samples_ = 0;
 };

@@ -172,6 +172,34 @@ TEST(Simulator, PlacesAJoinedStructureByItsLowestTaggedPiece) {
   }
 }
 
+// A ramp (a wedge, and a wedge on a block, joined) set down 2 cm into a 16 cm ledge rests a corner
+// on it and tips over: it falls as what it is, the upper wedge onto its block again, not through
+// the block to the floor (Experiment I: the robot then met an 8 cm step where the ramp should be).
+TEST(Simulator, AStackedStructureThatTipsOverLandsWithItsUpperPieceOnTheLowerOne) {
+  Simulator dut(Parse(
+      ScenarioText("    - {type: wedge, name: low, center: [0.45, 0], yaw_deg: 0, tag: 11}\n"
+                   "    - {type: block, name: block, center: [0.53, 0], tag: 12}\n"
+                   "    - {type: wedge, name: high, center: [0.53, 0], yaw_deg: 0, tag: 13}\n"
+                   "    - {type: box, name: ledge, center: [0.80, 0], size: [0.4, 0.6, 0.16]}\n",
+                   "{pose: [0.2, 0, 0], modules: 3}")));
+  const auto& pieces = dut.world().state().pieces;
+  ASSERT_EQ(pieces[0].assembly, pieces[2].assembly);
+  ASSERT_NEAR(pieces[2].z_bottom_m, 0.08, 1e-9);
+  ASSERT_TRUE(dut.RunToCompletion(planner::PickUp{11}).succeeded());
+  // the low wedge 30 cm ahead: the block's far face 2 cm past the ledge's face at x = 0.60
+  const Pose2 target = dut.EstimatedPose().pose * Pose2(0.30, 0.0, 0.0);
+  const BehaviourStatus status = dut.RunToCompletion(planner::Place{target});
+  ASSERT_TRUE(status.succeeded()) << status.message;
+  ASSERT_FALSE(dut.events().empty());  // it did not stand
+  EXPECT_NE(dut.events().back().what.find("fell"), std::string::npos) << dut.events().back().what;
+  EXPECT_NEAR(pieces[0].z_bottom_m, 0.0, 1e-9);
+  EXPECT_NEAR(pieces[1].z_bottom_m, 0.0, 1e-9);
+  EXPECT_NEAR(pieces[2].z_bottom_m, 0.08, 1e-9) << "the upper wedge fell through its block";
+  EXPECT_LT((pieces[2].center - pieces[1].center).norm(), 1e-9);
+  EXPECT_EQ(pieces[0].assembly, pieces[1].assembly);
+  EXPECT_EQ(pieces[1].assembly, pieces[2].assembly);
+}
+
 TEST(Simulator, KnowsWhetherTheRobotIsTrulyInsideTheGoalZone) {
   const std::string world =
       "    - {type: table, name: t, center: [0.5, 0], size: [1.0, 0.8, 0.74]}\n"
@@ -285,6 +313,31 @@ TEST(Simulator, ADrawerOutOfReachFailsNamingItAndOpensNoOther) {
   // drawer 1 is the one in reach
   ASSERT_TRUE(dut.RunToCompletion(planner::OpenDrawer{0.25, 1}).succeeded());
   EXPECT_NEAR(dut.world().state().drawer_open_m[0][0], 0.25, 1e-9);
+}
+
+// A block set on a stacked layer 1.6 cm short of its neighbour on that layer is pulled flush
+// against that neighbour and joins it: the magnets act at the height it comes to rest, so a block
+// on the ground layer nearby (g, 9 cm off) does not pull it, as it did when it was compared at
+// the robot's ground (then it was drawn to g, 2.5 cm off b1 and 10.5 cm from b3, joined to
+// nothing: the taller ramp's upper wedges stayed behind when it was lifted).
+TEST(Simulator, APieceSetOnABlockIsPulledAgainstItsNeighbourOnThatLayerAndJoinsIt) {
+  Simulator dut(
+      Parse(ScenarioText("    - {type: block, name: g, center: [0.195, 0.10], tag: 4}\n"
+                         "    - {type: block, name: b1, center: [0.30, 0.10], tag: 1}\n"
+                         "    - {type: block, name: b2, center: [0.38, 0.10], tag: 2}\n"
+                         "    - {type: block, name: b3, center: [0.38, 0.10], tag: 3}\n"
+                         "    - {type: block, name: p, center: [0.25, -0.12], tag: 9}\n",
+                         "{pose: [0, 0, 0]}")));
+  const auto& pieces = dut.world().state().pieces;
+  ASSERT_NEAR(pieces[3].z_bottom_m, 0.08, 1e-9) << "b3 stands on b2";
+  ASSERT_TRUE(dut.RunToCompletion(planner::PickUp{9}).succeeded());
+  // on b1, 1.6 cm further from b3 than flush (its centre 9.6 cm from b3's, 8.9 cm from g's)
+  const BehaviourStatus st = dut.RunToCompletion(planner::Place{Pose2(0.30 - 0.016, 0.10, 0.0)});
+  ASSERT_TRUE(st.succeeded()) << st.message;
+  EXPECT_NEAR(pieces[4].z_bottom_m, 0.08, 1e-6) << "it rests on b1";
+  EXPECT_NEAR((pieces[4].center - pieces[3].center).norm(), 0.08, 0.002) << "flush against b3";
+  EXPECT_EQ(pieces[4].assembly, pieces[3].assembly) << "joined to b3";
+  EXPECT_NE(pieces[4].assembly, pieces[0].assembly) << "not to g";
 }
 
 TEST(Simulator, ReconfigurationTakesTime) {
