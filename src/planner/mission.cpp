@@ -3,6 +3,7 @@
 #include <fmt/ranges.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <deque>
 #include <limits>
@@ -170,6 +171,9 @@ constexpr double kJoinTol_m = 0.020;  // a piece of a structure must abut its ne
 constexpr double kJoinTolRad = 0.14;  // 8 degrees
 constexpr double kRampBackOff_m = 0.01;  // a ramp refused by its ledge is set this much back
 constexpr double kLooseTol_m = 0.05;     // against a neighbour that could not be seen
+constexpr double kRunUp_m = 0.20;        // a crossing or climb starts this far before the near end
+// where else it may start when that start is out of reach (recovery: alternative_stance)
+constexpr std::array<double, 3> kAlternativeRunUps_m = {0.26, 0.32, 0.14};
 // pieces already standing as a design's (paper §V-A: the ramp fetched assembled) agree with it
 // this closely: the pieces are seen in frames minutes apart, between which the pose estimate
 // drifts by 2-4 cm (Experiment I: 3.0-4.2 cm between the ramp's two wedges in 5 of 20 seeds),
@@ -212,7 +216,7 @@ class Executor {
         setup_(setup),
         options_(options),
         result_(result),
-        belief_(robot.EstimatedPose().pose, setup.known_tags, options.belief) {
+        belief_(robot.EstimatedPose().pose, setup.known_tags, BeliefFor(options)) {
     felt_.assign(belief_.map().num_cells(), 0);
     configuration_ = robot.State().configuration;
     modules_ = robot.State().module_count;
@@ -336,7 +340,28 @@ class Executor {
   }
 
   // --- perception ------------------------------------------------------------------------------
-  void Observe() { belief_.Observe(sensors_, robot_.EstimatedPose()); }
+  /** The belief's settings: the registration check is recovery (never on without it; on with
+   * it only when MissionOptions::belief asks: with recovery alone it rejected frames of a world
+   * that changed as a structure was built, and taller-ledge then failed). */
+  static BeliefOptions BeliefFor(const MissionOptions& o) {
+    BeliefOptions b = o.belief;
+    b.check_registration = b.check_registration && o.recovery;
+    return b;
+  }
+
+  void Observe() {
+    const int rejected = belief_.rejected_frames();
+    belief_.Observe(sensors_, robot_.EstimatedPose());
+    if (belief_.rejected_frames() > rejected) {
+      ++result_.recoveries["reject_frame"];
+      const FrameAgreement& a = belief_.last_agreement();
+      Emit("recovery",
+           fmt::format("recovery (reject_frame): a frame disagrees with the map in {} of {} "
+                       "cells ({:.0f} %): not fused",
+                       a.disagree, a.overlap, 100 * a.Share()),
+           "reject_frame");
+    }
+  }
 
   /** Turns a full circle in @p steps, observing at each. Successive look-arounds turn in
    * alternate directions: a turn's scale error (a per-run odometry error) then cancels instead of
@@ -363,8 +388,9 @@ class Executor {
   }
 
   map::ElevationMap WorkingMap() const {
-    return Inpaint(belief_.map(), options_.navigation.inpaint_radius_m,
-                   options_.navigation.inpaint_flatness_m);
+    map::ElevationMap m = belief_.map();
+    ForgetFeltDrops(m, felt_);
+    return Inpaint(m, options_.navigation.inpaint_radius_m, options_.navigation.inpaint_flatness_m);
   }
 
   NavGrid Grid(const map::ElevationMap& m, int ignore_tag = -1) const {
@@ -466,6 +492,14 @@ class Executor {
     if (snap.robot_region == terrain::kNoRegion) {
       // the floor right around the robot is nearer than the camera's minimum range (a raised
       // camera sees it from further still): the nearest region level with the robot's ground
+      // the region the ground under the robot leads to (its trail, level with it), not merely
+      // the nearest: at a gap's edge the far table is nearer than the robot's own table's
+      // region, which starts where the camera's minimum range let it see
+      snap.robot_region =
+          RegionAlongGround(snap.map, snap.regions, robot_.EstimatedPose().pose.translation(),
+                            robot_.EstimatedPose().z_m, 0.9);
+    }
+    if (snap.robot_region == terrain::kNoRegion) {
       snap.robot_region = RegionNear(snap.regions, robot_.EstimatedPose().pose.translation(), 0.9,
                                      robot_.EstimatedPose().z_m);
     }
@@ -478,6 +512,34 @@ class Executor {
          "characterized");
     result_.characterizations.push_back(std::move(snap));
     return static_cast<int>(result_.characterizations.size()) - 1;
+  }
+
+  /** The first region reached from @p p over known cells of @p m level with @p z (within 3 cm),
+   * breadth first, within @p radius; kNoRegion if none. */
+  static std::int32_t RegionAlongGround(const map::ElevationMap& m, const terrain::RegionMap& r,
+                                        const Position2& p, double z, double radius) {
+    const auto start = m.IndexAt(p);
+    if (!start) return terrain::kNoRegion;
+    const int n = static_cast<int>(std::ceil(radius / m.resolution()));
+    std::vector<std::uint8_t> seen(m.num_cells(), 0);
+    std::deque<map::Index> open{*start};
+    seen[m.LinearIndex(start->x(), start->y())] = 1;
+    while (!open.empty()) {
+      const map::Index c = open.front();
+      open.pop_front();
+      const std::int32_t id = r.RegionAt(c.x(), c.y());
+      if (id != terrain::kNoRegion && std::abs(r.regions[id].height_m - z) <= 0.03) return id;
+      for (const auto& [dx, dy] : {std::pair{1, 0}, {-1, 0}, {0, 1}, {0, -1}}) {
+        const map::Index q(c.x() + dx, c.y() + dy);
+        if (!m.IsInside(q) || std::abs(q.x() - start->x()) > n || std::abs(q.y() - start->y()) > n)
+          continue;
+        const std::size_t i = m.LinearIndex(q.x(), q.y());
+        if (seen[i] || !std::isfinite(m.at(q)) || std::abs(m.at(q) - z) > 0.03) continue;
+        seen[i] = 1;
+        open.push_back(q);
+      }
+    }
+    return terrain::kNoRegion;
   }
 
   /** The region nearest @p p within @p radius; with @p level, only regions whose height is
@@ -1283,6 +1345,64 @@ class Executor {
     PlaceAt(ref, target, stance, "placeStructure", carried, kJoinTol_m, kJoinTolRad, Learn::kIfOff);
   }
 
+  /** The frame of structure @p d as it lies, fitted to its pieces seen in the last half second
+   * (two or more, or a wedge, whose heading is whole), or nullopt. */
+  std::optional<Pose2> FitFresh(const Design& d, const std::vector<int>& tags) const {
+    std::map<int, Pose2> fresh;
+    bool wedge_seen = false;
+    for (std::size_t k = 0; k < d.pieces.size(); ++k) {
+      const SeenPiece& p = belief_.pieces().at(tags[k]);
+      if (robot_.Now() - p.seen_s > 0.5 || p.sightings == 0) continue;
+      fresh[tags[k]] = p.pose;
+      wedge_seen = wedge_seen || d.pieces[k].kind == PieceKind::kWedge;
+    }
+    if (fresh.size() < 2 && !wedge_seen) return std::nullopt;
+    return FitDesign(d, tags, fresh);
+  }
+
+  /** Drives to the foot of a placed structure lying at @p lies (its near piece's centre at
+   * @p x_min along its axis), facing along it, from where the robot starts onto it: 20 cm before
+   * its near end. When that start cannot be reached on the robot's map (its cell blocked: the
+   * robot's own footprint, an edge felt there, a piece seen near it), recovery tries starts
+   * further back and nearer along the same axis (`alternative_stance`). @returns the run-up (the
+   * start's distance before the near end) of the start reached, or nullopt. */
+  std::optional<double> ReachFoot(const Pose2& lies, double x_min, const std::string& action) {
+    const Pose2 nominal = lies * Pose2(x_min - 0.04 - kRunUp_m, 0, 0);
+    if (DriveTo(nominal.translation(), 0.02, nominal.yaw(), action) == Reach::kArrived)
+      return kRunUp_m;
+    for (const double run_up : kAlternativeRunUps_m) {
+      const Pose2 start = lies * Pose2(x_min - 0.04 - run_up, 0, 0);
+      if (!Recover("alternative_stance",
+                   fmt::format("the start {} before the structure is out of reach; try {} "
+                               "({:.2f} m before it)",
+                               nominal.ToString(), start.ToString(), run_up)))
+        return std::nullopt;
+      if (DriveTo(start.translation(), 0.02, start.yaw(), action) == Reach::kArrived) return run_up;
+    }
+    return std::nullopt;
+  }
+
+  /** After a crossing or climb stopped on the structure: drives straight back to @p start, the
+   * way it came (the cells of a structure are not level ground on the robot's map, so no path is
+   * planned over them), when the robot stands above the ground @p foot_z of the structure's foot.
+   * Recovery (`back_off`). */
+  void BackOff(const Pose2& start, double foot_z, const std::string& action) {
+    const PoseEstimate est = robot_.EstimatedPose();
+    if (est.z_m - foot_z <= options_.navigation.level_tolerance_m) return;  // DriveTo plans
+    if (!Recover("back_off", fmt::format("stopped on the structure {:.3f} m above its foot; back "
+                                         "down to {}",
+                                         est.z_m - foot_z, start.ToString())))
+      return;
+    Ensure("drive", "flat", action);
+    DriveAlongPath cmd;
+    cmd.waypoints = {start.translation()};
+    cmd.final_yaw_rad = start.yaw();
+    const BehaviourStatus st = Execute(cmd, "drive", action);
+    if (!st.succeeded() && st.failure != FailureReason::kDropAhead &&
+        st.failure != FailureReason::kBlockedByLedge)
+      Observe();
+  }
+
   /** The landmark (the drawers' label) seen now, in three fresh front frames (not the belief's
    * mean of all its sightings): its blob within 0.3 m of @p near in each frame that shows it. */
   std::vector<Position2> SightLandmark(const Eigen::Vector3d& near) {
@@ -1568,17 +1688,7 @@ class Executor {
       // where the structure lies now: fitted to the pieces seen after the release (two or more,
       // or a wedge, whose heading is whole), else by its reference piece, else as sent; pieces
       // not seen follow it
-      std::map<int, Pose2> fresh;
-      bool wedge_seen = false;
-      for (std::size_t k = 0; k < d.pieces.size(); ++k) {
-        const SeenPiece& p = belief_.pieces().at(plan.tags[k]);
-        if (robot_.Now() - p.seen_s > 0.5 || p.sightings == 0) continue;
-        fresh[plan.tags[k]] = p.pose;
-        wedge_seen = wedge_seen || d.pieces[k].kind == PieceKind::kWedge;
-      }
-      const std::optional<Pose2> lies = !single && (fresh.size() >= 2 || wedge_seen)
-                                            ? FitDesign(d, plan.tags, fresh)
-                                            : std::nullopt;
+      const std::optional<Pose2> lies = single ? std::nullopt : FitFresh(d, plan.tags);
       frame = lies     ? *lies * axis.Inverse()
               : c.seen ? belief_.pieces().at(ref_tag).pose * ref_in_structure.Inverse()
                        : feature * axis.Inverse();
@@ -1606,15 +1716,18 @@ class Executor {
                                   : Env("ramp", "incline_deg", d.incline_deg),
                d.use_action);
     // drive on along the structure as it lies, as the robot last saw it
-    const Pose2 start = frame * axis * Pose2(x_min - 0.04 - 0.20, 0, 0);
+    Pose2 lies = frame * axis;
+    const double foot_z = robot_.EstimatedPose().z_m;  // the ground its near end stands on
     for (int attempt = 0;; ++attempt) {
-      if (DriveTo(start.translation(), 0.02, start.yaw(), d.use_action) != Reach::kArrived) {
+      const std::optional<double> run_up = ReachFoot(lies, x_min, d.use_action);
+      if (!run_up) {
         if (!Recover("replan", "could not reach the structure's foot") ||
             attempt >= options_.max_retries)
           End(Outcome::kFailed, "could not reach the structure's foot", "navigation");
         continue;
       }
-      const double dist = 0.20 + d.length_m + (d.kind == "bridge" ? 0.20 : 0.12);
+      const Pose2 start = lies * Pose2(x_min - 0.04 - *run_up, 0, 0);
+      const double dist = *run_up + d.length_m + (d.kind == "bridge" ? 0.20 : 0.12);
       BehaviourStatus st;
       if (d.kind == "bridge") {
         st = Execute(CrossBridge{start, dist}, b.name, d.use_action);
@@ -1626,7 +1739,17 @@ class Executor {
         End(Outcome::kFailed, fmt::format("{} failed: {}", d.use_action, st.message),
             st.failure == FailureReason::kTooSteep ? "navigation" : CategoryOfFailure(st.failure));
       }
+      // stopped on the structure (or before it): back down the way it came, look at the
+      // structure again and go on along where it now lies
+      BackOff(start, foot_z, d.use_action);
       Observe();
+      Observe();
+      if (const std::optional<Pose2> seen = single ? std::nullopt : FitFresh(d, plan.tags)) {
+        lies = *seen;
+      } else if (single) {
+        const SeenPiece& p = belief_.pieces().at(ref_tag);
+        if (robot_.Now() - p.seen_s <= 0.5) lies = p.pose * d.pieces[0].pose.Inverse();
+      }
     }
     result_.structures[si].used = true;
     Emit("structure", fmt::format("{} {}", d.kind == "bridge" ? "crossed" : "climbed", d.name),
@@ -2008,6 +2131,20 @@ class Executor {
     return r;
   }
 
+  /** Recovery when no feature links the robot's region to the goal's (paper §III-C: the map is
+   * re-perceived and re-characterized): the camera sees nothing nearer than 0.6 m, so the edge
+   * the robot stopped at is seen from 0.75 m back, facing the goal, frame after frame (fresh
+   * measurements take over cells a wrong frame corrupted: the fusion's multi-height rule). */
+  void Reperceive(const Position2& goal) {
+    const Position2 here = robot_.EstimatedPose().pose.translation();
+    const Position2 to_goal = (goal - here).normalized();
+    const Position2 view = here - 0.75 * to_goal;
+    const double yaw = std::atan2(to_goal.y(), to_goal.x());
+    if (DriveTo(view, 0.06, yaw, "look again") != Reach::kArrived)
+      DriveTo(here - 0.45 * to_goal, 0.06, yaw, "look again");
+    for (int k = 0; k < 6; ++k) Observe();
+  }
+
   void Visit(const TaskGoal& g) {
     if (!belief_.Label(g.color)) End(Outcome::kFailed, "the goal is not known", "perception");
     int stops = 0;
@@ -2023,6 +2160,13 @@ class Executor {
       std::string why;
       if (ChooseAndBuild(snap, goal, &why)) continue;
       Emit("note", "no augmentation possible yet: " + why);
+      if (why.find("no feature links") != std::string::npos && reperceived_ < 2 &&
+          Recover("reperceive",
+                  "no feature where the way is blocked: look at it again from further back")) {
+        ++reperceived_;
+        Reperceive(goal);
+        continue;
+      }
       if (belief_.pieces().size() < belief_.known_tags().size() && explored_for_material_ < 2) {
         // some of the robot's own pieces are unseen: look for them, then decide again
         ++explored_for_material_;
@@ -2052,6 +2196,7 @@ class Executor {
   std::map<int, double> opened_;  ///< drawer (from the floor) -> how far it was pulled, m
   bool inspected_ = false;
   int explored_for_material_ = 0;           ///< Visit's explorations for unseen pieces
+  int reperceived_ = 0;                     ///< Visit's re-perceptions of a featureless way
   std::optional<Position2> drawer_normal_;  ///< unit, from the robot into the drawers' front
   /** The drawers' label where the map that located a ledge put it (world, estimate): a landmark
    * fixed in the world by which a drift of the estimate since then shows (Experiment I). */
