@@ -60,37 +60,9 @@ Planes PlanesOf(const Solid& s) {
   return P;
 }
 
-// Ray/convex-polyhedron intersection (Haines, Graphics Gems II): entering t and the entering plane.
-bool IntersectConvex(const Planes& P, const Eigen::Vector3d& o, const Eigen::Vector3d& d,
-                     double* t_hit, int* plane_hit) {
-  double t_near = -kInf, t_far = kInf;
-  int near_plane = -1;
-  for (int i = 0; i < P.count; ++i) {
-    const double vn = P.n[i].dot(d);
-    const double vd = P.d[i] - P.n[i].dot(o);
-    if (std::abs(vn) < 1e-15) {
-      if (vd < 0) return false;  // parallel and outside
-      continue;
-    }
-    const double t = vd / vn;
-    if (vn < 0) {  // entering
-      if (t > t_near) {
-        t_near = t;
-        near_plane = i;
-      }
-    } else if (t < t_far) {
-      t_far = t;
-    }
-    if (t_near > t_far) return false;
-  }
-  if (near_plane < 0) return false;
-  *t_hit = t_near;
-  *plane_hit = near_plane;
-  return true;
-}
-
-// IntersectConvex with each plane's offset d_i - n_i . o precomputed for the ray's origin (the
-// same arithmetic, in the same order, so the same bits).
+// Ray/convex-polyhedron intersection (Haines, Graphics Gems II): entering t and the entering plane,
+// with each plane's offset d_i - n_i . o precomputed for the ray's origin (a caster computes them
+// once per origin; the arithmetic is the same either way, so the same bits).
 bool IntersectConvexFrom(const Planes& P, const std::array<double, 6>& offset,
                          const Eigen::Vector3d& d, double* t_hit, int* plane_hit) {
   double t_near = -kInf, t_far = kInf;
@@ -117,6 +89,13 @@ bool IntersectConvexFrom(const Planes& P, const std::array<double, 6>& offset,
   *t_hit = t_near;
   *plane_hit = near_plane;
   return true;
+}
+
+bool IntersectConvex(const Planes& P, const Eigen::Vector3d& o, const Eigen::Vector3d& d,
+                     double* t_hit, int* plane_hit) {
+  std::array<double, 6> offset{};
+  for (int i = 0; i < P.count; ++i) offset[i] = P.d[i] - P.n[i].dot(o);
+  return IntersectConvexFrom(P, offset, d, t_hit, plane_hit);
 }
 
 // margin of the conservative cone tests: far beyond the rounding of the rays' directions (1e-16)
