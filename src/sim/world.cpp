@@ -291,14 +291,11 @@ RayHit World::MakeHit(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir,
   return hit;
 }
 
-Rgb8 World::Albedo(int solid, const Eigen::Vector3d& p_world, const Eigen::Vector3d& n_local,
-                   int* tag) const {
-  const Solid& s = solids_[solid];
-  if (s.tag_id < 0) return s.color;
-  const Planes& P = planes_[solid];
-  const double dx = p_world.x() - s.center.x(), dy = p_world.y() - s.center.y();
-  const Eigen::Vector3d l(P.cos_yaw * dx + P.sin_yaw * dy, -P.sin_yaw * dx + P.cos_yaw * dy,
-                          p_world.z() - s.z_bottom_m);
+namespace {
+
+// The colour of a tagged solid at local point l on the face of local normal n_local: the tag's cell
+// (black or white, *tag set) or the solid's colour. Shared by Albedo and the reference renderer's.
+Rgb8 TagAlbedo(const Solid& s, const Eigen::Vector3d& l, const Eigen::Vector3d& n_local, int* tag) {
   double along, lateral = l.y();
   if (s.shape == Shape::kBox) {
     if (n_local.z() < 0.99) return s.color;  // tag on the top face only
@@ -314,7 +311,20 @@ Rgb8 World::Albedo(int solid, const Eigen::Vector3d& p_world, const Eigen::Vecto
   const int row = static_cast<int>(std::floor((kTagImageSide_m / 2 - lateral) / cell));
   if (col < 0 || col > 9 || row < 0 || row > 9) return s.color;
   *tag = s.tag_id;
-  return TagCellIsWhite(s.tag_id, col, row) ? Rgb8{235, 235, 235} : Rgb8{20, 20, 20};
+  return World::TagCellIsWhite(s.tag_id, col, row) ? Rgb8{235, 235, 235} : Rgb8{20, 20, 20};
+}
+
+}  // namespace
+
+Rgb8 World::Albedo(int solid, const Eigen::Vector3d& p_world, const Eigen::Vector3d& n_local,
+                   int* tag) const {
+  const Solid& s = solids_[solid];
+  if (s.tag_id < 0) return s.color;
+  const Planes& P = planes_[solid];
+  const double dx = p_world.x() - s.center.x(), dy = p_world.y() - s.center.y();
+  const Eigen::Vector3d l(P.cos_yaw * dx + P.sin_yaw * dy, -P.sin_yaw * dx + P.cos_yaw * dy,
+                          p_world.z() - s.z_bottom_m);
+  return TagAlbedo(s, l, n_local, tag);
 }
 
 int World::LabelAt(const Eigen::Vector3d& p, const Eigen::Vector3d& n) const {
@@ -716,22 +726,7 @@ Rgb8 ReferenceAlbedo(const Solid& s, const Eigen::Vector3d& p_world, const Eigen
                      int* tag) {
   if (s.tag_id < 0) return s.color;
   const Eigen::Vector3d l = ToLocal(s, p_world);
-  double along, lateral = l.y();
-  if (s.shape == Shape::kBox) {
-    if (n_local.z() < 0.99) return s.color;  // tag on the top face only
-    along = l.x();
-  } else {
-    if (n_local.z() < 0.5 || n_local.x() > -0.1) return s.color;  // the incline
-    const Eigen::Vector3d e = Eigen::Vector3d(s.size_m.x(), 0, s.size_m.z()).normalized();
-    along = (l - Eigen::Vector3d(0, 0, s.size_m.z() / 2)).dot(e);
-  }
-  // tag image: columns along the face's +x (up the incline), rows along -y; 7 mm cells
-  const double cell = kTagImageSide_m / 10.0;
-  const int col = static_cast<int>(std::floor((along + kTagImageSide_m / 2) / cell));
-  const int row = static_cast<int>(std::floor((kTagImageSide_m / 2 - lateral) / cell));
-  if (col < 0 || col > 9 || row < 0 || row > 9) return s.color;
-  *tag = s.tag_id;
-  return World::TagCellIsWhite(s.tag_id, col, row) ? Rgb8{235, 235, 235} : Rgb8{20, 20, 20};
+  return TagAlbedo(s, l, n_local, tag);
 }
 
 int ReferenceLabelAt(const std::vector<Label>& labels, const Eigen::Vector3d& p,
