@@ -106,7 +106,8 @@ map::RgbImage Strip(const std::vector<map::RgbImage>& panels) {
 
 RunOutput RunScenario(const std::filesystem::path& scenario_path, std::optional<std::uint64_t> seed,
                       const RunSettings& settings) {
-  const sim::Scenario scenario = sim::LoadScenario(scenario_path);
+  sim::Scenario scenario = sim::LoadScenario(scenario_path);
+  sim::ScaleFaultRates(scenario, settings.fault_scale, "--fault-scale");
   // the task in the task language, compiled against the design library (actions no behaviour
   // can satisfy are forbidden), its propositions bound by the scenario's `bindings:`
   planner::MissionSetup setup = planner::LoadMissionSetup(
@@ -585,10 +586,15 @@ void AddRunCommands(CLI::App& app, Action* action) {
   run->add_option("--out", out_dir, "write DIR/mission.json, a viewer and PNG pictures");
   run->add_flag("--no-recovery", no_recovery, "do not retry failed behaviours");
   run->add_flag("--quiet", quiet, "print only the verdict");
+  static double fault_scale = 1.0;
+  run->add_option("--fault-scale", fault_scale,
+                  "multiply every fault probability by S >= 0 (0 = no injected faults; noise "
+                  "unchanged)");
   run->callback([action] {
     *action = [] {
       RunSettings settings;
       settings.recovery = !no_recovery;
+      settings.fault_scale = fault_scale;
       settings.print = !quiet;
       settings.pictures = !out_dir.empty();
       RunOutput out = RunScenario(scenario, seed, settings);
@@ -626,6 +632,10 @@ void AddRunCommands(CLI::App& app, Action* action) {
   batch->add_option("--seed", first_seed, "first seed (runs use seed, seed+1, …)");
   batch->add_option("--jobs", jobs, "parallel runs")->check(CLI::Range(1, 64));
   batch->add_flag("--no-recovery", batch_no_recovery, "do not retry failed behaviours");
+  static double batch_fault_scale = 1.0;
+  batch->add_option("--fault-scale", batch_fault_scale,
+                    "multiply every fault probability by S >= 0 (0 = no injected faults; noise "
+                    "unchanged)");
   batch->callback([action] {
     *action = [] {
       RunSettings settings;
@@ -633,7 +643,10 @@ void AddRunCommands(CLI::App& app, Action* action) {
       settings.print = false;
       settings.pictures = false;
       settings.threads = 1;
-      (void)sim::LoadScenario(batch_scenario);  // bad input fails here, before any thread starts
+      settings.fault_scale = batch_fault_scale;
+      // bad input fails here, before any thread starts
+      sim::Scenario checked = sim::LoadScenario(batch_scenario);
+      sim::ScaleFaultRates(checked, settings.fault_scale, "--fault-scale");
       const BatchTable t = RunBatch(batch_scenario, runs, first_seed, jobs, settings);
       std::printf("%s", FormatBatchTable(t).c_str());
       return 0;
@@ -646,6 +659,7 @@ BatchTable RunBatch(const std::filesystem::path& scenario, int runs, std::uint64
   BatchTable t;
   t.scenario = scenario.filename().string();
   t.runs = runs;
+  t.fault_scale = settings.fault_scale;
   std::mutex mu;
   std::atomic<int> next{0};
   std::vector<std::string> cat(static_cast<std::size_t>(runs));
@@ -679,7 +693,9 @@ BatchTable RunBatch(const std::filesystem::path& scenario, int runs, std::uint64
 }
 
 std::string FormatBatchTable(const BatchTable& t) {
-  std::string s = fmt::format("{}: {} runs\n", t.scenario, t.runs);
+  std::string s = t.fault_scale == 1.0 ? fmt::format("{}: {} runs\n", t.scenario, t.runs)
+                                       : fmt::format("{}: {} runs, fault rates x{}\n", t.scenario,
+                                                     t.runs, t.fault_scale);
   s += fmt::format("{:<12} {:>6} {:>7}\n", "outcome", "runs", "share");
   for (const char* k :
        {"success", "perception", "navigation", "hardware", "setup", "cannot", "error"}) {

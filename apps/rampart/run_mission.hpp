@@ -21,6 +21,9 @@ struct RunSettings {
   bool print = true;     ///< print the mission as it happens
   bool pictures = true;  ///< render key moments
   int threads = 2;       ///< characterization threads
+  /** Every fault probability of the scenario times this (sim::ScaleFaultRates): 0 = no injected
+   * faults, 1 = the scenario's rates (`--fault-scale`). */
+  double fault_scale = 1.0;
 };
 
 /** One run: the planner's result, the mission log, the pictures, the Table I category. */
@@ -46,6 +49,7 @@ void WriteRunOutputs(const std::filesystem::path& dir, RunOutput& out,
 struct BatchTable {
   std::string scenario;
   int runs = 0;
+  double fault_scale = 1.0;           ///< RunSettings::fault_scale of the runs
   std::map<std::string, int> counts;  ///< by category
   struct Failure {
     std::uint64_t seed;

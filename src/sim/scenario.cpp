@@ -546,6 +546,16 @@ const char* FaultCategoryName(FaultCategory category) {
   return "unknown";
 }
 
+void ScaleFaultRates(Scenario& scenario, double scale, const std::string& what) {
+  if (!(std::isfinite(scale) && scale >= 0.0)) {
+    throw InputError(
+        fmt::format("{}: expected a finite number >= 0 (0 = no injected faults, 1 = the "
+                    "scenario's rates), got {}",
+                    what, scale));
+  }
+  for (FaultSpec& f : scenario.faults) f.probability = std::min(1.0, f.probability * scale);
+}
+
 Scenario LoadScenario(const std::filesystem::path& path) {
   const YamlFile file = YamlFile::Load(path);
   return Parser(file, path.parent_path()).Run();

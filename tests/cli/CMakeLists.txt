@@ -4,3 +4,8 @@ rampart_add_test(cli_map_tests
   LABELS cli)
 # the tests run the tool: build it first
 add_dependencies(cli_map_tests rampart_cli)
+rampart_add_test(cli_run_tests
+  SOURCES run_cli_test.cpp
+  DEPS nlohmann_json::nlohmann_json
+  LABELS cli)
+add_dependencies(cli_run_tests rampart_cli)

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "sim_test_support.hpp"
 
 namespace rampart::sim {
@@ -126,6 +128,36 @@ TEST(Scenario, RejectsAProbabilityOutsideTheUnitInterval) {
                        "faults:\n  - {kind: navigation.drift, probability: 1.5}\n"));
   });
   EXPECT_EQ(e, "s.yaml:9:43: probability must be in [0, 1], got 1.5");
+}
+
+TEST(Scenario, ScalingTheFaultRatesMultipliesEveryProbabilityAndClampsItToOne) {
+  const std::string faults =
+      "faults:\n  - {kind: hardware.lost_command, probability: 0.25, magnitude: 2}\n"
+      "  - {kind: perception.missed_detection, probability: 0.01}\n";
+  Scenario dut = Parse(ScenarioText(kTable, "{pose: [-2, 0, 0]}", faults));
+  ScaleFaultRates(dut, 3.0);
+  ASSERT_EQ(dut.faults.size(), 2u);
+  EXPECT_DOUBLE_EQ(dut.faults[0].probability, 0.75);
+  EXPECT_DOUBLE_EQ(dut.faults[0].magnitude, 2.0) << "the effect's size is not scaled";
+  EXPECT_DOUBLE_EQ(dut.faults[1].probability, 0.03);
+  ScaleFaultRates(dut, 2.0);
+  EXPECT_DOUBLE_EQ(dut.faults[0].probability, 1.0) << "1.5 clamped to a certainty";
+  EXPECT_DOUBLE_EQ(dut.faults[1].probability, 0.06);
+  ScaleFaultRates(dut, 0.0);
+  EXPECT_DOUBLE_EQ(dut.faults[0].probability, 0.0);
+  EXPECT_DOUBLE_EQ(dut.faults[1].probability, 0.0);
+  EXPECT_EQ(dut.faults.size(), 2u) << "the faults stay declared, so every draw is still made";
+}
+
+TEST(Scenario, ScalingTheFaultRatesByANegativeOrNonFiniteNumberIsAnInputErrorNamingTheFlag) {
+  Scenario dut = Parse(ScenarioText(kTable, "{pose: [-2, 0, 0]}",
+                                    "faults:\n  - {kind: navigation.drift, probability: 0.5}\n"));
+  EXPECT_EQ(ErrorOf([&] { ScaleFaultRates(dut, -0.5, "--fault-scale"); }),
+            "--fault-scale: expected a finite number >= 0 (0 = no injected faults, 1 = the "
+            "scenario's rates), got -0.5");
+  EXPECT_NE(ErrorOf([&] { ScaleFaultRates(dut, std::nan(""), "--fault-scale"); }).find("got nan"),
+            std::string::npos);
+  EXPECT_DOUBLE_EQ(dut.faults[0].probability, 0.5) << "a rejected scale changes nothing";
 }
 
 TEST(Scenario, RejectsAnUnknownTopLevelKey) {

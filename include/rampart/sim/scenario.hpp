@@ -144,4 +144,12 @@ Scenario LoadScenario(const std::filesystem::path& path);
 Scenario ParseScenario(const std::string& text, const std::string& source,
                        const std::filesystem::path& base_dir);
 
+/** Multiplies the probability of every fault of @p scenario by @p scale, clamped to 1:
+ * p' = min(1, scale p). 0 injects no fault (the sensor and odometry noise are not faults and stay
+ * as they are; every fault draw is still made, so the other random streams are unchanged), 1 leaves
+ * the scenario's rates. Magnitudes are not changed. For calibration (`rampart run/batch
+ * --fault-scale S`, docs/simulation.md).
+ * @throws InputError when @p scale is negative or not finite, naming @p what (e.g. the flag). */
+void ScaleFaultRates(Scenario& scenario, double scale, const std::string& what = "fault scale");
+
 }  // namespace rampart::sim
