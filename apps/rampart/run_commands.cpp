@@ -403,17 +403,14 @@ RunOutput RunScenario(const std::filesystem::path& scenario_path, std::optional<
   } else if (r.outcome == planner::Outcome::kCannotComplete) {
     out.category = "cannot";
   } else {
-    // diagnose the run as the paper's authors did theirs: what the robot saw failing, confirmed
-    // by a fault of that category the simulator injected; else the last fault injected before
-    // the end (the proximate cause); else what the robot saw
+    // diagnose the run as the paper's authors did theirs (sim::DiagnoseFailure): what the robot
+    // saw failing, confirmed by a fault of that category the simulator injected; else a wrong
+    // set-up; else the last fault injected before the end (the proximate cause)
     const std::string seen = r.failure_category.empty() ? "hardware" : r.failure_category;
     if (world_check && world_check->contradicted()) {
       out.category = "perception";  // the robot believed a goal reached that is not
-    } else if (std::find(out.faults.begin(), out.faults.end(), seen) != out.faults.end() ||
-               out.faults.empty()) {
-      out.category = seen;
     } else {
-      out.category = out.faults.back();
+      out.category = sim::DiagnoseFailure(seen, out.faults);
     }
   }
   // maps and characterizations

@@ -27,6 +27,8 @@ constexpr FaultName kFaultNames[] = {
      FaultCategory::kHardware},
     {FaultKind::kLostCommand, "hardware.lost_command", FaultCategory::kHardware},
     {FaultKind::kMisplacedObject, "setup.misplaced_object", FaultCategory::kSetup},
+    {FaultKind::kCameraMiscalibration, "perception.camera_miscalibration",
+     FaultCategory::kPerception},
 };
 
 const std::map<std::string, Rgb8>& NamedColors() {
@@ -544,6 +546,16 @@ const char* FaultCategoryName(FaultCategory category) {
       return "setup";
   }
   return "unknown";
+}
+
+std::string DiagnoseFailure(const std::string& seen, const std::vector<std::string>& injected) {
+  const auto has = [&](const std::string& c) {
+    return std::find(injected.begin(), injected.end(), c) != injected.end();
+  };
+  if (injected.empty() || has(seen)) return seen;
+  if (has(FaultCategoryName(FaultCategory::kSetup)))
+    return FaultCategoryName(FaultCategory::kSetup);
+  return injected.back();
 }
 
 void ScaleFaultRates(Scenario& scenario, double scale, const std::string& what) {

@@ -100,6 +100,21 @@ Simulator::Simulator(const Scenario& scenario, std::optional<std::uint64_t> seed
              fmt::format("arm encoders off: placements err by {:.3f} m and {:.1f} deg",
                          encoder_bias_m_, RadToDeg(encoder_bias_rad_)));
   }
+  if (Fault(FaultKind::kCameraMiscalibration, &magnitude)) {
+    // the front camera's extrinsics (paper §IV: the Astra on the sensor module) are off for the
+    // run: the robot believes it d further forward along its optical axis and turned by a yaw
+    // it is not, so every feature it maps is off by about d and a bearing (§VI: "the accuracy in
+    // finding location and orientation of features was not high enough for the margin of error
+    // of the robot when placing structures")
+    const double d = (rng_setup.Bernoulli(0.5) ? 1 : -1) * 0.025 * magnitude;
+    const double yaw = (rng_setup.Bernoulli(0.5) ? 1 : -1) * DegToRad(1.5) * magnitude;
+    // camera frame: x right, y down, z forward; a yaw turns about y
+    front_mount_error_ =
+        Eigen::Translation3d(0.0, 0.0, d) * Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitY());
+    LogFault(FaultKind::kCameraMiscalibration,
+             fmt::format("front camera mounting off: {:.3f} m along its axis, {:.1f} deg of yaw", d,
+                         RadToDeg(yaw)));
+  }
   // pieces that touch are joined by their magnets; what is not supported falls
   for (int a = 0; a < next_assembly_; ++a) JoinAbutting(a);
   for (int a = 0; a < next_assembly_; ++a) {
@@ -1086,8 +1101,8 @@ planner::RgbdFrame Simulator::CaptureFront() {
   const RenderEffects fx = FrameEffects(true, spec.width, spec.height);
   Render(world_, f.intrinsics, RobotInWorld(pose_, z_) * mount, spec.noise, spec.color_noise,
          rng_sensor_, fx, &f.color, &f.depth);
-  f.world_from_camera =
-      PerturbedEstimate(RobotInWorld(est_pose_, z_ + est_z_bias_) * mount, "front");
+  f.world_from_camera = PerturbedEstimate(
+      RobotInWorld(est_pose_, z_ + est_z_bias_) * mount * front_mount_error_, "front");
   return f;
 }
 

@@ -160,6 +160,18 @@ TEST(Scenario, ScalingTheFaultRatesByANegativeOrNonFiniteNumberIsAnInputErrorNam
   EXPECT_DOUBLE_EQ(dut.faults[0].probability, 0.5) << "a rejected scale changes nothing";
 }
 
+TEST(Diagnosis, AFailureConfirmedByAFaultOfItsCategoryIsChargedToIt) {
+  EXPECT_EQ(DiagnoseFailure("hardware", {"setup", "perception", "hardware", "perception"}),
+            "hardware");
+  EXPECT_EQ(DiagnoseFailure("navigation", {}), "navigation") << "no fault: what the robot saw";
+}
+
+TEST(Diagnosis, AnUnconfirmedFailureIsChargedToAWrongSetUpBeforeTheLastFault) {
+  EXPECT_EQ(DiagnoseFailure("navigation", {"setup", "perception", "hardware"}), "setup");
+  EXPECT_EQ(DiagnoseFailure("navigation", {"hardware", "perception"}), "perception")
+      << "no set-up fault: the proximate cause";
+}
+
 TEST(Scenario, RejectsAnUnknownTopLevelKey) {
   const std::string e =
       ErrorOf([] { Parse(ScenarioText(kTable, "{pose: [-2, 0, 0]}", "gravity: 9.8\n")); });

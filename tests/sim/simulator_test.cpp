@@ -234,6 +234,32 @@ TEST(Simulator, KnowsWhetherTheRobotIsTrulyInsideTheGoalZone) {
   }
 }
 
+TEST(Simulator, CameraMiscalibrationPutsTheFrontCameraOffWhereTheRobotBelievesItForTheRun) {
+  const auto scenario = [](const char* probability) {
+    return Parse(ScenarioText(
+        "    - {type: block, name: b, center: [0.45, 0], tag: 7}\n", "{pose: [0.2, 0, 0]}",
+        std::string("faults:\n  - {kind: perception.camera_miscalibration, probability: ") +
+            probability + ", magnitude: 2}\n"));
+  };
+  Simulator nominal(scenario("0")), dut(scenario("1"));
+  EXPECT_TRUE(nominal.faults().empty());
+  ASSERT_EQ(dut.faults().size(), 1u);
+  EXPECT_EQ(dut.faults()[0].kind, FaultKind::kCameraMiscalibration);
+  EXPECT_EQ(CategoryOf(dut.faults()[0].kind), FaultCategory::kPerception);
+  EXPECT_DOUBLE_EQ(dut.faults()[0].time_s, 0.0) << "drawn once, before the run";
+  for (int frame = 0; frame < 2; ++frame) {  // the same error in every frame
+    const Eigen::Isometry3d a = nominal.CaptureFront().world_from_camera;
+    const Eigen::Isometry3d b = dut.CaptureFront().world_from_camera;
+    const Eigen::Vector3d axis = a.linear().col(2);  // the optical axis (z forward)
+    EXPECT_NEAR(std::abs((b.translation() - a.translation()).dot(axis)), 0.05, 1e-9)
+        << "2.5 cm times the magnitude along the optical axis";
+    EXPECT_NEAR((b.translation() - a.translation()).norm(), 0.05, 1e-9);
+    const double angle = Eigen::AngleAxisd(a.linear().transpose() * b.linear()).angle();
+    EXPECT_NEAR(angle * 180.0 / kPi, 3.0, 1e-6) << "1.5 degrees of yaw times the magnitude";
+    EXPECT_NEAR(b.linear().col(1).dot(a.linear().col(1)), 1.0, 1e-12) << "about the camera's y";
+  }
+}
+
 TEST(Simulator, EncoderMiscalibrationSpoilsPlacements) {
   Scenario s = Parse(ScenarioText(
       "    - {type: block, name: b, center: [0.45, 0], tag: 7}\n", "{pose: [0.2, 0, 0]}",

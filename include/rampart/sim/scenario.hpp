@@ -59,12 +59,24 @@ enum class FaultKind {
   kEncoderMiscalibration,  ///< hardware: the arm's encoders are off for the run; placements err
   kLostCommand,            ///< hardware: a wireless command is lost and the behaviour aborts
   kMisplacedObject,        ///< setup: a piece starts away from where the scenario says
+  kCameraMiscalibration,   ///< perception: the front camera's mounting is off for the run
 };
 
 /** "perception.missed_detection" and so on. */
 const char* FaultKindName(FaultKind kind);
 FaultCategory CategoryOf(FaultKind kind);
 const char* FaultCategoryName(FaultCategory category);
+
+/**
+ * The paper's Table I category of a failed run, diagnosed as its authors diagnosed theirs (§V,
+ * Table I; docs/planner.md). @p seen is what the robot saw failing ("hardware", "navigation",
+ * "perception"); @p injected the categories of the faults the simulator injected, in order.
+ * - @p seen, when a fault of that category was injected or none was injected at all;
+ * - else "setup" when the set-up was wrong (a piece misplaced before the start): the run was not
+ *   the trial the scenario specifies, the first thing an experimenter would name;
+ * - else the category of the last fault injected before the end (the proximate cause).
+ */
+std::string DiagnoseFailure(const std::string& seen, const std::vector<std::string>& injected);
 
 struct FaultSpec {
   FaultKind kind = FaultKind::kMissedDetection;

@@ -192,6 +192,9 @@ class Simulator final : public planner::RobotInterface, public planner::SensorIn
   // hardware faults for the run
   bool encoder_fault_ = false;
   double encoder_bias_m_ = 0.0, encoder_bias_rad_ = 0.0;
+  /** perception.camera_miscalibration: where the front camera truly is in the frame the robot
+   * believes it at (identity without the fault). */
+  Eigen::Isometry3d front_mount_error_ = Eigen::Isometry3d::Identity();
   // the running behaviour
   planner::BehaviourStatus status_;
   std::deque<Primitive> queue_;
