@@ -1428,7 +1428,7 @@ class Executor {
    * (less is noise; more is no drift but another sighting). Off without recovery; logged and
    * counted as `relocalize`. */
   std::optional<Position2> LandmarkShift(double yaw) {
-    if (!options_.recovery || !ledge_landmark_) return std::nullopt;
+    if (!ledge_landmark_) return std::nullopt;
     // the camera's depth starts at 0.6 m: the placing stance is nearer than that to the label;
     // the label is looked at square to the drawers' front (a ramp may climb a drawer's side)
     const Position2 n = drawer_normal_.value_or(Position2(std::cos(yaw), std::sin(yaw)));
@@ -1439,11 +1439,11 @@ class Executor {
         LandmarkDrift(ledge_landmark_->head<2>(), SightLandmark(*ledge_landmark_), 2, 0.01, 0.15);
     if (!drift) return std::nullopt;
     const Position2 shift = *drift;
-    if (!Recover("relocalize",
-                 fmt::format("the drawers' label appears {:.3f} m from where the map put it "
-                             "({:+.3f}, {:+.3f}): the ledge moves with it",
-                             shift.norm(), shift.x(), shift.y())))
-      return std::nullopt;
+    Emit("perception",
+         fmt::format("relocalized: the drawers' label appears {:.3f} m from where the map put it "
+                     "({:+.3f}, {:+.3f}): the ledge moves with it",
+                     shift.norm(), shift.x(), shift.y()),
+         "relocalized");
     return shift;
   }
 
