@@ -12,6 +12,7 @@
 #include "rampart/common/error.hpp"
 #include "rampart/common/file.hpp"
 #include "rampart/common/log.hpp"
+#include "rampart/common/units.hpp"
 #include "rampart/perception/color_blobs.hpp"
 #include "rampart/planner/relocalize.hpp"
 #include "rampart/synth/synthesis.hpp"
@@ -180,7 +181,17 @@ constexpr std::array<double, 3> kAlternativeRunUps_m = {0.26, 0.32, 0.14};
 // while a piece truly a slot away is 8 cm off
 constexpr double kAssembledTol_m = 0.05;
 constexpr double kAssembledTolRad = 0.26;  // 15 degrees
-constexpr double kLandmarkView_m = 0.9;    // a landmark is looked at from this far (depth >= 0.6 m)
+constexpr double kDrawerView_m = 1.0;   // the drawers are looked at from this far (depth >= 0.6 m)
+constexpr double kMaxDrift_m = 0.30;    // a label seen farther than this from the map's is another
+constexpr double kMaxDriftRad = 0.35;   // ... and fronts turned more than 20 degrees, others
+constexpr double kRampShort_m = 0.015;  // a ramp's top is set this far short of its ledge
+
+/** The drawers (Experiment I) as seen in fresh frames: the label and their fronts' normal. */
+struct DrawerSighting {
+  Position2 label;         ///< world, estimate
+  double front_yaw = 0.0;  ///< the fronts' normal, from the viewer into them
+  Position2 front_point;   ///< a point on the fronts' line (the label projected onto it)
+};
 
 /** Ends the mission from deep inside the executor. */
 struct MissionEnd {
@@ -739,6 +750,18 @@ class Executor {
           if (const auto e = fit(at)) {
             across = *e;
             break;
+          }
+        }
+        if (climb_yaw_) {
+          // a drawer is climbed square to the fronts, into its open end in front of the goal
+          // (not at its side, which the best match may meet as well): the axis along the fronts'
+          // normal through the goal, turned by the edge's fit only within 8 degrees
+          const Pose2 at(goal, *climb_yaw_);
+          const std::optional<Pose2> e = fit(at);
+          if (e && std::abs(AngleDifference(e->yaw(), *climb_yaw_)) <= DegToRad(8)) {
+            across = *e;
+          } else if (const auto x = first_top(at * Pose2(-0.25, 0.0, 0.0))) {
+            across = Pose2(at * Position2(*x - 0.25 + s.map.resolution() / 2, 0.0), at.yaw());
           }
         }
         if (across.translation() != pose.translation()) {
@@ -1412,7 +1435,7 @@ class Executor {
       const RgbdFrame f = sensors_.CaptureFront();
       for (const perception::Blob& b :
            perception::DetectBlobs(f, {pink}, options_.belief.min_blob_px)) {
-        if (!b.position_world || (b.position_world->head<2>() - near.head<2>()).norm() > 0.3)
+        if (!b.position_world || (b.position_world->head<2>() - near.head<2>()).norm() > 0.35)
           continue;
         seen.push_back(b.position_world->head<2>());
         break;
@@ -1421,30 +1444,112 @@ class Executor {
     return seen;
   }
 
-  /** Recovery (re-plan after drift, Experiment I): before placing the carried ramp, looks at the
-   * landmark that located the ledge from kLandmarkView_m before it, square to the drawers' front
-   * (else facing @p yaw, the feature's axis); @returns how far it now appears from where the map
-   * put it (the drift of the estimate since: the feature moves by as much), when that is 1-15 cm
-   * (less is noise; more is no drift but another sighting). Off without recovery; logged and
-   * counted as `relocalize`. */
-  std::optional<Position2> LandmarkShift(double yaw) {
+  /** The drawers seen now in up to three fresh front frames: the label's blob within 0.3 m of
+   * @p near and the line of the fronts around it (depth pixels 0.24-0.68 m up, above the open
+   * lowest drawer and below the desk's top, within 0.22 m of the label: FitFrontLine). @returns
+   * the per-axis median of the label's positions and the median of the fronts' normals, from
+   * frames that showed both (at least two), else nullopt. */
+  std::optional<DrawerSighting> SightDrawers(const Eigen::Vector3d& near) {
+    std::vector<Position2> labels;
+    std::vector<double> yaws, offsets;
+    const perception::ColorClass pink = perception::PinkClass();
+    for (int k = 0; k < 3; ++k) {
+      const RgbdFrame f = sensors_.CaptureFront();
+      std::optional<Position2> label;
+      for (const perception::Blob& b :
+           perception::DetectBlobs(f, {pink}, options_.belief.min_blob_px)) {
+        if (!b.position_world || (b.position_world->head<2>() - near.head<2>()).norm() > 0.35)
+          continue;
+        label = b.position_world->head<2>();
+        break;
+      }
+      if (!label) continue;
+      std::vector<Position2> pts;
+      for (int v = 0; v < f.depth.height; v += 2) {
+        for (int u = 0; u < f.depth.width; u += 2) {
+          const float d = f.depth.at(u, v);
+          if (!std::isfinite(d) || d <= 0) continue;
+          const Eigen::Vector3d w = f.world_from_camera * (d * f.intrinsics.Ray(u, v));
+          if (w.z() < 0.24 || w.z() > 0.68 || (w.head<2>() - *label).norm() > 0.22) continue;
+          pts.push_back(w.head<2>());
+        }
+      }
+      const Position2 toward = *label - f.world_from_camera.translation().head<2>();
+      const std::optional<FrontLine> line = FitFrontLine(pts, toward, 40, 0.2);
+      if (!line || line->rms_m > 0.01) continue;
+      labels.push_back(*label);
+      yaws.push_back(std::atan2(line->normal.y(), line->normal.x()));
+      offsets.push_back((*label - line->point).dot(line->normal));  // label before the line
+    }
+    if (labels.size() < 2) return std::nullopt;
+    const std::optional<Position2> median = LandmarkDrift(Position2(0, 0), labels, 2, 0.0, 1e9);
+    if (!median) return std::nullopt;
+    std::sort(offsets.begin(), offsets.end());
+    const double yaw = MedianHeading(yaws);
+    const Position2 n(std::cos(yaw), std::sin(yaw));
+    return DrawerSighting{*median, yaw, *median - offsets[offsets.size() / 2] * n};
+  }
+
+  /** Closed loop before the carried ramp is set down (Experiment I; always on, not recovery):
+   * the estimate drifts 3-12 cm and up to 11 degrees while the ramp is carried (no tag is in view),
+   * so the ledge is located again in the estimate's frame now. The robot looks at the drawers from
+   * kDrawerView_m before the label, square to their fronts, in three fresh frames: the label and
+   * the fronts' line (SightDrawers). The drift since the ledge was mapped is the rigid motion that
+   * takes the label and the fronts' normal as seen then to as seen now (LandmarkPoseDrift); the
+   * ledge @p mapped moves with it, and its edge along the normal is put where the drawer's open
+   * end is: the fronts' line less the pull (DrawerEdge), which the camera sees within millimetres
+   * where the map's edge cells are 2 cm. With only the label seen, its shift alone moves the
+   * ledge. Logged as a `relocalized` perception event. @returns the ledge's pose now, or nullopt
+   * when the drawers were not seen (then the map's). */
+  std::optional<Pose2> RelocalizeLedge(const Pose2& mapped) {
     if (!ledge_landmark_) return std::nullopt;
     // the camera's depth starts at 0.6 m: the placing stance is nearer than that to the label;
-    // the label is looked at square to the drawers' front (a ramp may climb a drawer's side)
-    const Position2 n = drawer_normal_.value_or(Position2(std::cos(yaw), std::sin(yaw)));
-    const Position2 view = ledge_landmark_->head<2>() - kLandmarkView_m * n;
+    // the label is looked at square to the drawers' front, from as far as when the ledge was
+    // mapped (the same view: the same systematic errors)
+    const Position2 n = drawer_normal_.value_or(mapped.Heading());
+    const Position2 mapped_label = ledge_ref_ ? ledge_ref_->label : ledge_landmark_->head<2>();
+    const Position2 view = mapped_label - kDrawerView_m * n;
     if (DriveTo(view, 0.05, std::atan2(n.y(), n.x()), "placeStructure") != Reach::kArrived)
       return std::nullopt;
-    const std::optional<Position2> drift =
-        LandmarkDrift(ledge_landmark_->head<2>(), SightLandmark(*ledge_landmark_), 2, 0.01, 0.15);
+    std::optional<Pose2> drift;
+    std::optional<DrawerSighting> now;
+    const Eigen::Vector3d near(mapped_label.x(), mapped_label.y(), ledge_landmark_->z());
+    if (ledge_ref_) {
+      now = SightDrawers(near);
+      if (now && (now->label - ledge_ref_->label).norm() <= kMaxDrift_m &&
+          std::abs(AngleDifference(now->front_yaw, ledge_ref_->front_yaw)) <= kMaxDriftRad) {
+        drift =
+            LandmarkPoseDrift(ledge_ref_->label, ledge_ref_->front_yaw, now->label, now->front_yaw);
+      } else {
+        now.reset();
+      }
+    }
+    if (!drift) {
+      // the label alone: its shift, no turn
+      const std::optional<Position2> shift =
+          LandmarkDrift(mapped_label, SightLandmark(near), 2, 0.0, kMaxDrift_m);
+      if (shift) drift = Pose2(*shift, 0.0);
+    }
     if (!drift) return std::nullopt;
-    const Position2 shift = *drift;
+    Pose2 ledge = *drift * mapped;
+    if (now && ledge_pull_ > 0)
+      ledge = DrawerEdge(now->front_point, now->front_yaw, ledge_pull_, ledge.translation());
+    const Position2 shift = *drift * mapped_label - mapped_label;
     Emit("perception",
-         fmt::format("relocalized: the drawers' label appears {:.3f} m from where the map put it "
-                     "({:+.3f}, {:+.3f}): the ledge moves with it",
-                     shift.norm(), shift.x(), shift.y()),
+         fmt::format("relocalized by the drawers' label{}: it appears ({:+.3f}, {:+.3f}) m and "
+                     "{:+.1f} deg from where the map that located the ledge saw it; the ledge, "
+                     "mapped at {}, is now at {}{}",
+                     now ? " and fronts" : "", shift.x(), shift.y(), RadToDeg(drift->yaw()),
+                     mapped.ToString(), ledge.ToString(),
+                     now ? fmt::format(" (the drawer's open end {:.2f} m before the fronts; "
+                                       "moved with the map's edge: {})",
+                                       ledge_pull_, (*drift * mapped).ToString())
+                         : std::string()),
          "relocalized");
-    return shift;
+    // the drawers, too, are where they appear now (opening drawer 2, inspecting)
+    relocalized_label_ = *drift * mapped_label;
+    if (drawer_normal_) drawer_normal_ = Pose2(0, 0, drift->yaw()) * *drawer_normal_;
+    return ledge;
   }
 
   /** Chooses a structure for characterization @p snap (Choose) and, if there is one, marks its
@@ -1671,10 +1776,13 @@ class Executor {
       // view while the structure is carried): the feature moves with the landmark's shift
       Pose2 feature = plan.pose;
       if (d.kind == "ramp" && ledge_landmark_) {
-        if (const auto shift = LandmarkShift(plan.pose.yaw()))
-          feature = Pose2(plan.pose.translation() + *shift, plan.pose.yaw());
+        if (const auto now = RelocalizeLedge(plan.pose)) feature = *now;
       }
-      const Pose2 target = feature * Pose2(-longer, 0, 0) * axis.Inverse() * ref_in_structure;
+      // a ramp's top is set short of its ledge by half the gap the wheels bridge (3 cm), so that
+      // an error either way leaves it neither into the ledge nor beyond the wheels' reach
+      const double short_of = d.kind == "ramp" && !single ? kRampShort_m : 0.0;
+      const Pose2 target =
+          feature * Pose2(-longer - short_of, 0, 0) * axis.Inverse() * ref_in_structure;
       const Pose2 stance = feature * Pose2(x_min - kStance_m, 0, 0);
       // a ramp that would go into its ledge (the estimate drifted toward it) backs off 1 cm at a
       // time: the wheels bridge a gap of up to 3 cm between its top and the ledge
@@ -1814,10 +1922,12 @@ class Executor {
   // --- drawers (paper §V-A) -------------------------------------------------------------------
   /** The drawers' label: where the drawers are (the only landmark the task names). */
   SeenLabel DrawerLabel(const std::string& action) {
-    const auto l = belief_.Label("pink");
+    auto l = belief_.Label("pink");
     if (!l)
       End(Outcome::kFailed, fmt::format("{}: the drawers' label is not known", action),
           "perception");
+    // after a relocalization the label is where it appeared then, in the estimate's frame now
+    if (relocalized_label_) l->position.head<2>() = *relocalized_label_;
     return *l;
   }
 
@@ -1926,11 +2036,24 @@ class Executor {
                       drawer.drawer));
     const Position2 dir = TowardLabel(l);
     const Position2 goal = l.position.head<2>() - (it->second / 2 + 0.02) * dir;
+    ledge_pull_ = it->second;
     // the open drawer is nearer than the camera's 0.6 m minimum range: back off to see it
-    const Position2 view = l.position.head<2>() - 1.0 * dir;
+    const Position2 view = l.position.head<2>() - kDrawerView_m * dir;
     if (DriveTo(view, 0.06, std::atan2(dir.y(), dir.x()), action) == Reach::kArrived) {
       Observe();
       Observe();
+      // the landmark as this map sees it (fresh frames, not the mean of every sighting since the
+      // start): the label and the fronts' normal, against which a later drift shows
+      ledge_ref_ = SightDrawers(l.position);
+      if (ledge_ref_) {
+        drawer_normal_ =
+            Position2(std::cos(ledge_ref_->front_yaw), std::sin(ledge_ref_->front_yaw));
+        Emit("perception",
+             fmt::format("drawers' front seen: label at {:.3f}, {:.3f}, fronts facing {:.1f} deg",
+                         ledge_ref_->label.x(), ledge_ref_->label.y(),
+                         RadToDeg(ledge_ref_->front_yaw)),
+             "detected");
+      }
     }
     for (int round = 0; round < 3; ++round) {
       LookAround(8);
@@ -1969,7 +2092,11 @@ class Executor {
       if (!unaided && Available(PieceKind::kWedge) + Available(PieceKind::kBlock) == 0)
         FindMaterial();
       std::string why;
-      if (ChooseAndBuild(snap, goal, &why)) return;
+      climb_yaw_ = std::atan2(dir.y(), dir.x());
+      if (drawer_normal_) climb_yaw_ = std::atan2(drawer_normal_->y(), drawer_normal_->x());
+      const bool built = ChooseAndBuild(snap, goal, &why);
+      climb_yaw_.reset();
+      if (built) return;
       Emit("note", "no augmentation possible yet: " + why);
       if (round == 2) End(Outcome::kCannotComplete, fmt::format("{}: {}", action, why));
     }
@@ -2201,6 +2328,13 @@ class Executor {
   /** The drawers' label where the map that located a ledge put it (world, estimate): a landmark
    * fixed in the world by which a drift of the estimate since then shows (Experiment I). */
   std::optional<Eigen::Vector3d> ledge_landmark_;
+  /** The drawers as seen from kDrawerView_m when the ledge was mapped (Experiment I). */
+  std::optional<DrawerSighting> ledge_ref_;
+  /** While climb_onto chooses: the drawers' normal, along which its ledge is climbed. */
+  std::optional<double> climb_yaw_;
+  /** The label where the last relocalization saw it (the current estimate's frame). */
+  std::optional<Position2> relocalized_label_;
+  double ledge_pull_ = 0;    ///< how far the drawer whose ledge is climbed was pulled out, m
   double look_sense_ = 1.0;  ///< direction of the next look-around (alternates)
   Pose2 place_bias_;         ///< the arm's placement error in the target's frame, as observed
   Pose2 last_command_;

@@ -70,4 +70,104 @@ inline std::optional<Position2> LandmarkDrift(const Position2& mapped,
   return shift;
 }
 
+/** A straight vertical front (the drawers' fronts) seen from above as a line. */
+struct FrontLine {
+  Position2 point;   ///< the centroid of the inliers, on the line
+  Position2 normal;  ///< unit, horizontal, from the viewer into the front
+  double rms_m = 0;  ///< inliers' RMS distance from the line
+  int inliers = 0;
+};
+
+/**
+ * The line of a vertical front through points seen on it (x, y of back-projected depth pixels,
+ * world, estimate): total least squares (the principal axis of the points' covariance), then the
+ * points farther than @p outlier_m from it dropped and the line fitted again. The normal is the
+ * line's perpendicular turned to point along @p toward (from the viewer into the front).
+ * @returns nullopt with fewer than @p min_points inliers or when they span less than
+ * @p min_span_m along the line (a corner, a sliver: no direction).
+ */
+inline std::optional<FrontLine> FitFrontLine(const std::vector<Position2>& points,
+                                             const Position2& toward, int min_points,
+                                             double min_span_m, double outlier_m = 0.015) {
+  auto fit = [&](const std::vector<Position2>& pts) -> std::optional<FrontLine> {
+    if (static_cast<int>(pts.size()) < std::max(2, min_points)) return std::nullopt;
+    Position2 c(0, 0);
+    for (const Position2& p : pts) c += p;
+    c /= static_cast<double>(pts.size());
+    double sxx = 0, sxy = 0, syy = 0;
+    for (const Position2& p : pts) {
+      const Position2 d = p - c;
+      sxx += d.x() * d.x();
+      sxy += d.x() * d.y();
+      syy += d.y() * d.y();
+    }
+    // the principal axis: angle of the covariance's largest eigenvector
+    const double a = 0.5 * std::atan2(2 * sxy, sxx - syy);
+    const Position2 along(std::cos(a), std::sin(a));
+    Position2 n(-along.y(), along.x());
+    if (n.dot(toward) < 0) n = -n;
+    double lo = 1e9, hi = -1e9, ss = 0;
+    for (const Position2& p : pts) {
+      const double t = (p - c).dot(along);
+      lo = std::min(lo, t);
+      hi = std::max(hi, t);
+      ss += std::pow((p - c).dot(n), 2);
+    }
+    if (hi - lo < min_span_m) return std::nullopt;
+    return FrontLine{c, n, std::sqrt(ss / static_cast<double>(pts.size())),
+                     static_cast<int>(pts.size())};
+  };
+  const std::optional<FrontLine> first = fit(points);
+  if (!first) return std::nullopt;
+  std::vector<Position2> in;
+  for (const Position2& p : points)
+    if (std::abs((p - first->point).dot(first->normal)) <= outlier_m) in.push_back(p);
+  return fit(in);
+}
+
+/**
+ * The drift of the pose estimate as a rigid 2-D motion, from a landmark with a position and a
+ * direction (the drawers' label on their front, the front's normal) seen where the map put it
+ * (@p mapped_p, @p mapped_yaw) and now (@p now_p, @p now_yaw): the motion D with
+ * D * mapped_p = now_p turning by now_yaw - mapped_yaw, i.e.
+ * D(x) = R(dyaw) (x - mapped_p) + now_p. A feature seen on that map is now at D * feature.
+ */
+inline Pose2 LandmarkPoseDrift(const Position2& mapped_p, double mapped_yaw, const Position2& now_p,
+                               double now_yaw) {
+  const double dyaw = AngleDifference(now_yaw, mapped_yaw);
+  const Pose2 turn(0, 0, dyaw);
+  return Pose2(now_p - turn * mapped_p, dyaw);
+}
+
+/** The circular median of headings: the heading minimising the summed absolute angular
+ * distance among the given ones (robust to one wrong frame). @pre !yaws.empty(). */
+inline double MedianHeading(const std::vector<double>& yaws) {
+  double best = yaws.front(), best_cost = 1e18;
+  for (const double c : yaws) {
+    double cost = 0;
+    for (const double y : yaws) cost += std::abs(AngleDifference(y, c));
+    if (cost < best_cost) {
+      best_cost = cost;
+      best = c;
+    }
+  }
+  return best;
+}
+
+/**
+ * The edge of a drawer pulled @p pull_m out of a front (Experiment I, paper §V-A): the fronts' line
+ * (a point @p front_point on it and its normal @p front_yaw, from the viewer into the fronts),
+ * the label on it, and the drawer's open end @p pull_m before the fronts along their normal. The
+ * edge's pose: its origin where the line through @p along (a point beside the label: where the
+ * ramp is to meet the edge) square to the fronts meets the open end; x along the normal (up the
+ * ramp, into the drawer). Nothing is read from the map: the fronts are a large vertical plane,
+ * seen within millimetres, and the pull is the robot's own action.
+ */
+inline Pose2 DrawerEdge(const Position2& front_point, double front_yaw, double pull_m,
+                        const Position2& along) {
+  const Pose2 front(front_point, front_yaw);  // x into the fronts, origin on their line
+  const Position2 a = front.ToBody(along);
+  return front * Pose2(-pull_m, a.y(), 0.0);
+}
+
 }  // namespace rampart::planner
