@@ -1726,8 +1726,12 @@ class Executor {
       seen_built.clear();
       for (std::size_t k = 0; k < d.pieces.size(); ++k) {
         const auto it = belief_.pieces().find(plan.tags[k]);
-        Pose2 p = single || it == belief_.pieces().end() ? d.pieces[k].pose
-                                                         : frame.Inverse() * it->second.pose;
+        // a structure found assembled stands as designed (StandsAsDesigned): its pieces abut
+        // as the design's, and their sightings, minutes apart, differ only by the drift between
+        // (2-4 cm: a ramp taken for that much longer was set that much short of its ledge)
+        Pose2 p = single || assembled || it == belief_.pieces().end()
+                      ? d.pieces[k].pose
+                      : frame.Inverse() * it->second.pose;
         if (d.pieces[k].kind == PieceKind::kBlock) {
           // a block's tag gives its yaw only modulo a quarter turn
           p = Pose2(p.translation(), d.pieces[k].pose.yaw() +
