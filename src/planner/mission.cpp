@@ -1545,7 +1545,7 @@ class Executor {
                                        "moved with the map's edge: {})",
                                        ledge_pull_, (*drift * mapped).ToString())
                          : std::string()),
-         "relocalized");
+         "detected");
     // the drawers, too, are where they appear now (opening drawer 2, inspecting)
     relocalized_label_ = *drift * mapped_label;
     if (drawer_normal_) drawer_normal_ = Pose2(0, 0, drift->yaw()) * *drawer_normal_;

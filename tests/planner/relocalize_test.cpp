@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
+
+#include "rampart/common/units.hpp"
+
 namespace rampart::planner {
 namespace {
 
@@ -74,6 +78,97 @@ TEST(LandmarkDrift, NoDriftWhenTooFewSightingsNoiseOrAnotherObject) {
   EXPECT_FALSE(LandmarkDrift(mapped, {}, 2, 0.01, 0.15).has_value());
   EXPECT_FALSE(LandmarkDrift(mapped, {{2.005, 0.0}, {2.004, 0.002}}, 2, 0.01, 0.15).has_value());
   EXPECT_FALSE(LandmarkDrift(mapped, {{2.2, 0.1}, {2.2, 0.1}}, 2, 0.01, 0.15).has_value());
+}
+
+// Experiment I's drawers: fronts on the line x = 1.73, facing the robot (their normal, from the
+// robot into them, +x), the label on them at y = 0
+std::vector<Position2> FrontPoints(const Pose2& front, double noise_m, std::uint32_t seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> n(0.0, noise_m);
+  std::vector<Position2> pts;
+  for (double y = -0.20; y <= 0.20 + 1e-9; y += 0.01)
+    for (int k = 0; k < 3; ++k) pts.push_back(front * Position2(n(rng), y));
+  return pts;
+}
+
+TEST(FitFrontLine, FindsTheFrontsNormalWithinATenthOfADegreeFromNoisyDepth) {
+  const Pose2 front(1.73, 0.02, DegToRad(5.0));
+  std::vector<Position2> pts = FrontPoints(front, 0.003, 7);
+  // a stray pixel 8 cm before the fronts (the open drawer's rim) is dropped as an outlier
+  pts.push_back(front * Position2(-0.08, 0.05));
+  pts.push_back(front * Position2(-0.08, 0.06));
+  const auto dut = FitFrontLine(pts, Position2(1, 0), 40, 0.2);
+  ASSERT_TRUE(dut.has_value());
+  EXPECT_NEAR(RadToDeg(std::atan2(dut->normal.y(), dut->normal.x())), 5.0, 0.1);
+  EXPECT_EQ(dut->inliers, static_cast<int>(pts.size()) - 2);
+  EXPECT_LT(dut->rms_m, 0.004);
+  EXPECT_NEAR(front.ToBody(dut->point).x(), 0.0, 0.002);  // on the fronts' line
+}
+
+TEST(FitFrontLine, TheNormalPointsFromTheViewerIntoTheFronts) {
+  const Pose2 front(1.73, 0.0, 0.0);
+  const auto dut = FitFrontLine(FrontPoints(front, 0.001, 3), Position2(-1, 0.1), 40, 0.2);
+  ASSERT_TRUE(dut.has_value());
+  EXPECT_NEAR(dut->normal.x(), -1.0, 1e-3);  // a viewer beyond the fronts looks along -x
+}
+
+TEST(FitFrontLine, RefusesTooFewPointsOrTooShortASpan) {
+  const Pose2 front(1.73, 0.0, 0.0);
+  std::vector<Position2> pts = FrontPoints(front, 0.001, 5);
+  pts.resize(30);  // 30 points, from y = -0.20 to -0.11
+  EXPECT_FALSE(FitFrontLine(pts, Position2(1, 0), 40, 0.2).has_value());
+  EXPECT_FALSE(FitFrontLine(pts, Position2(1, 0), 20, 0.2).has_value());  // spans 9 cm only
+  EXPECT_TRUE(FitFrontLine(pts, Position2(1, 0), 20, 0.05).has_value());
+  EXPECT_FALSE(FitFrontLine({}, Position2(1, 0), 2, 0.0).has_value());
+}
+
+TEST(LandmarkPoseDrift, MovesALedgeBeforeTheLabelWithTheTurnOfTheEstimate) {
+  // the estimate drifted 6 cm back and turned 4 degrees while the ramp was carried (Experiment I
+  // seed 11: the label appeared (-0.051, +0.048) m and +3.4 deg away); the ledge, 0.25 m before
+  // the label, moves with the rigid motion, not with the label's shift alone
+  const Pose2 truth_drift(-0.06, 0.01, DegToRad(4.0));
+  const Position2 label(1.73, 0.0);
+  const Pose2 ledge(1.48, 0.0, 0.0);
+  const Position2 label_now = truth_drift * label;
+  const double yaw_now = truth_drift.yaw();
+  const Pose2 dut = LandmarkPoseDrift(label, 0.0, label_now, yaw_now);
+  const Pose2 moved = dut * ledge;
+  const Pose2 want = truth_drift * ledge;
+  EXPECT_NEAR(moved.x(), want.x(), 1e-9);
+  EXPECT_NEAR(moved.y(), want.y(), 1e-9);
+  EXPECT_NEAR(moved.yaw(), want.yaw(), 1e-9);
+  // the label's shift alone would leave the ledge 1.7 cm off sideways and 4 degrees turned
+  const Position2 by_shift = ledge.translation() + (label_now - label);
+  EXPECT_GT((by_shift - want.translation()).norm(), 0.015);
+}
+
+TEST(LandmarkPoseDrift, NoDriftIsTheIdentity) {
+  const Pose2 dut = LandmarkPoseDrift({1.73, 0.05}, 0.3, {1.73, 0.05}, 0.3);
+  EXPECT_NEAR(dut.x(), 0.0, 1e-12);
+  EXPECT_NEAR(dut.y(), 0.0, 1e-12);
+  EXPECT_NEAR(dut.yaw(), 0.0, 1e-12);
+}
+
+TEST(DrawerEdge, IsThePullBeforeTheFrontsSquareToThemOnTheLineThroughThePointGiven) {
+  // the lowest drawer pulled 0.25 m out of fronts at x = 1.73: its open end at x = 1.48
+  const Pose2 dut = DrawerEdge({1.73, 0.1}, 0.0, 0.25, {1.41, 0.03});
+  EXPECT_NEAR(dut.x(), 1.48, 1e-9);
+  EXPECT_NEAR(dut.y(), 0.03, 1e-9);
+  EXPECT_NEAR(dut.yaw(), 0.0, 1e-9);
+  // fronts turned 10 degrees (the estimate's heading): the edge turns with them
+  const double yaw = DegToRad(10.0);
+  const Pose2 front({1.73, 0.0}, yaw);
+  const Pose2 turned = DrawerEdge(front.translation(), yaw, 0.25, front * Position2(-0.3, 0.04));
+  const Position2 in_front = front.ToBody(turned.translation());
+  EXPECT_NEAR(in_front.x(), -0.25, 1e-9);
+  EXPECT_NEAR(in_front.y(), 0.04, 1e-9);
+  EXPECT_NEAR(turned.yaw(), yaw, 1e-9);
+}
+
+TEST(MedianHeading, IgnoresOneWrongFrameAndWrapsAroundPi) {
+  EXPECT_NEAR(MedianHeading({0.10, 0.11, 0.45}), 0.11, 1e-12);
+  const double dut = MedianHeading({DegToRad(179.0), DegToRad(-179.0), DegToRad(178.5)});
+  EXPECT_NEAR(std::abs(AngleDifference(dut, DegToRad(179.0))), 0.0, 1e-9);
 }
 
 }  // namespace
