@@ -185,6 +185,7 @@ constexpr double kDrawerView_m = 1.0;   // the drawers are looked at from this f
 constexpr double kMaxDrift_m = 0.30;    // a label seen farther than this from the map's is another
 constexpr double kMaxDriftRad = 0.35;   // ... and fronts turned more than 20 degrees, others
 constexpr double kRampShort_m = 0.015;  // a ramp's top is set this far short of its ledge
+constexpr double kSecondLook_m[2] = {0.8, 1.25};  // the drawer looked at again from these
 
 /** The drawers (Experiment I) as seen in fresh frames: the label and their fronts' normal. */
 struct DrawerSighting {
@@ -2059,7 +2060,8 @@ class Executor {
              "detected");
       }
     }
-    for (int round = 0; round < 3; ++round) {
+    constexpr int kRounds = 4;
+    for (int round = 0; round < kRounds; ++round) {
       LookAround(8);
       const int snap =
           Characterize(fmt::format("t = {:.0f} s: drawer {} is open; can the robot climb onto it?",
@@ -2072,6 +2074,14 @@ class Executor {
       if (s.goal_region >= 0 && s.robot_region >= 0)
         rise =
             s.regions.regions[s.goal_region].height_m - s.regions.regions[s.robot_region].height_m;
+      if (s.goal_region < 0 && round < 2) {
+        // the contents fall in no region of the map (a row of cells the camera missed at a
+        // grazing angle splits them, and the footprint's erosion leaves too little): a second
+        // look from another distance before concluding (always on: how a map is read, not
+        // recovery from a fault)
+        SecondLook(l, dir, round);
+        continue;
+      }
       if (s.goal_region < 0 || s.goal_region == s.robot_region || rise < 0.08) {
         End(Outcome::kCannotComplete,
             fmt::format("no ledge feature: drawer {} holds nothing to climb onto (its inside is "
@@ -2102,8 +2112,28 @@ class Executor {
       climb_yaw_.reset();
       if (built) return;
       Emit("note", "no augmentation possible yet: " + why);
-      if (round == 2) End(Outcome::kCannotComplete, fmt::format("{}: {}", action, why));
+      if (round == kRounds - 1) End(Outcome::kCannotComplete, fmt::format("{}: {}", action, why));
+      // some of the robot's own pieces are unseen (the ramp's other wedge): look for them all
+      // before deciding again
+      if (belief_.pieces().size() < belief_.known_tags().size()) FindMaterial(/*all=*/true);
     }
+  }
+
+  /** A second look at an open drawer whose contents fell in no region of the map: from
+   * kSecondLook_m[round] before the label (nearer, then farther than the first view: the cells
+   * a grazing ray missed are seen at another angle), square to the fronts, five fresh frames
+   * fused. */
+  void SecondLook(const SeenLabel& l, const Position2& dir, int round) {
+    const Position2 n = drawer_normal_.value_or(dir);
+    const double back = kSecondLook_m[std::min(round, 1)];
+    Emit("perception",
+         fmt::format("the open drawer's contents fall in no region of the map: a second look "
+                     "from {:.2f} m before the label",
+                     back),
+         "detected");
+    const Position2 view = l.position.head<2>() - back * n;
+    DriveTo(view, 0.05, std::atan2(n.y(), n.x()), "look again");
+    for (int k = 0; k < 5; ++k) Observe();
   }
 
   /** Explores (half-metre moves, looking around after each) until some of the robot's own
