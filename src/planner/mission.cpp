@@ -13,6 +13,7 @@
 #include "rampart/common/file.hpp"
 #include "rampart/common/log.hpp"
 #include "rampart/perception/color_blobs.hpp"
+#include "rampart/perception/elevation_fusion.hpp"
 #include "rampart/planner/relocalize.hpp"
 #include "rampart/synth/synthesis.hpp"
 
@@ -171,7 +172,10 @@ constexpr double kJoinTol_m = 0.020;  // a piece of a structure must abut its ne
 constexpr double kJoinTolRad = 0.14;  // 8 degrees
 constexpr double kRampBackOff_m = 0.01;  // a ramp refused by its ledge is set this much back
 constexpr double kLooseTol_m = 0.05;     // against a neighbour that could not be seen
-constexpr double kRunUp_m = 0.20;        // a crossing or climb starts this far before the near end
+constexpr double kGapView_m = 0.80;      // a gap is looked at again from this far before its middle
+constexpr int kGapViewFrames = 6;        // fresh frames fused for that look
+constexpr double kGapRemeasureTol_m = 0.02;  // the fresh look decides when wider by more
+constexpr double kRunUp_m = 0.20;  // a crossing or climb starts this far before the near end
 // where else it may start when that start is out of reach (recovery: alternative_stance)
 constexpr std::array<double, 3> kAlternativeRunUps_m = {0.26, 0.32, 0.14};
 // pieces already standing as a design's (paper §V-A: the ramp fetched assembled) agree with it
@@ -680,6 +684,15 @@ class Executor {
                "detected");
           size = m->first;
           pose = Pose2(pose * Position2(m->second, 0.0), pose.yaw());
+          if (min_gap_m_ && *min_gap_m_ > size) {
+            // a fresh look never narrows the gap measured before: a bridge chosen too short
+            // falls in, one chosen longer still rests on both sides
+            Emit("perception",
+                 fmt::format("{} taken {:.3f} m wide, as measured before", f.template_name,
+                             *min_gap_m_),
+                 "detected");
+            size = *min_gap_m_;
+          }
         } else {
           // the template's nominal size is only the middle of a range: a bridge chosen by it may
           // be as long as the gap and fall in
@@ -836,7 +849,8 @@ class Executor {
                              (ur.kind == library::Resolution::Kind::kReconfigure ? 0.5 : 0) +
                              0.01 * static_cast<double>(d.pieces.size()) - 0.1 * f.score +
                              (d.generated ? 0.001 : 0.0);
-        if (!best || score < best->score) best = Plan{&d, static_cast<int>(fi), pose, tags, score};
+        if (!best || score < best->score)
+          best = Plan{&d, static_cast<int>(fi), pose, tags, score, false, size};
       }
     }
     if (!best) {
@@ -1452,6 +1466,33 @@ class Executor {
   bool ChooseAndBuild(int snap, const Position2& goal, std::string* why) {
     std::optional<Plan> plan = Choose(snap, goal, why);
     if (!plan) return false;
+    if (plan->design && plan->design->kind == "bridge" && remeasured_ < 2) {
+      // recovery: the gap's width decides the bridge, and the map it was measured on mixes
+      // frames from poses minutes apart (and the robot's own footprint at the edge): measure it
+      // again in fresh frames from one viewpoint before building
+      if (const std::optional<int> fresh = RemeasureGap(*plan, snap, goal)) {
+        std::string fresh_why;
+        min_gap_m_ = plan->size_m;
+        std::optional<Plan> again = Choose(*fresh, goal, &fresh_why);
+        min_gap_m_.reset();
+        // the fresh look samples the near edge more sparsely (its table is seen at a grazing
+        // angle from 0.7 m): it decides only when it shows the gap wider by more than that
+        if (again && again->design && again->size_m > plan->size_m + kGapRemeasureTol_m) {
+          Emit("note",
+               fmt::format("re-measured {:.3f} m wide (was {:.3f} m): {} across the gap "
+                           "at {} (was {} at {})",
+                           again->size_m, plan->size_m, again->design->name, again->pose.ToString(),
+                           plan->design->name, plan->pose.ToString()));
+          plan = again;
+          snap = *fresh;
+        } else {
+          Emit("note", fmt::format("the fresh look {}: keeping {} for the {:.3f} m gap",
+                                   again ? fmt::format("measured {:.3f} m", again->size_m)
+                                         : "gave no plan (" + fresh_why + ")",
+                                   plan->design->name, plan->size_m));
+        }
+      }
+    }
     result_.characterizations[snap].chosen_feature = plan->feature;
     if (plan->unaided) {
       ClimbUnaided(*plan, snap);
@@ -1459,6 +1500,53 @@ class Executor {
       Build(*plan, snap, goal);
     }
     return true;
+  }
+
+  /** Recovery (`remeasure_gap`, re-perceive before building): drives to kGapView_m before the
+   * gap of @p plan, facing across it, and fuses kGapViewFrames fresh front frames into a map of
+   * their own (the belief's geometry, nothing else in it): from one viewpoint both edges are seen
+   * in the same frames, so an error of the pose estimate moves both alike and the width stays.
+   * @returns the index of a new characterization snapshot: that of @p snap with the fresh map
+   * (its regions and features kept), or nullopt (recovery off, or the viewpoint not reached). */
+  std::optional<int> RemeasureGap(const Plan& plan, int snap, const Position2& goal) {
+    const Pose2 view = plan.pose * Pose2(-kGapView_m, 0, 0);
+    if (!Recover("remeasure_gap",
+                 fmt::format("measure the {:.3f} m gap at {} again in fresh frames from {:.2f} m "
+                             "before it",
+                             plan.size_m, plan.pose.ToString(), kGapView_m)))
+      return std::nullopt;
+    ++remeasured_;
+    // facing the goal across the gap, else along the feature's axis (which a map that misled
+    // the measurement may have turned off the gap's normal), else as the robot faces now
+    const Position2 c = plan.pose.translation();
+    const std::vector<double> yaws{std::atan2(goal.y() - c.y(), goal.x() - c.x()), view.yaw(),
+                                   robot_.EstimatedPose().pose.yaw()};
+    bool arrived = false;
+    for (const double yaw : yaws) {
+      const Position2 at = c - kGapView_m * Position2(std::cos(yaw), std::sin(yaw));
+      if (!IsStandable(at)) continue;
+      if (DriveTo(at, 0.05, yaw, "look at the gap") == Reach::kArrived) {
+        arrived = true;
+        break;
+      }
+    }
+    if (!arrived) {
+      Emit("note", "no free viewpoint before the gap: its width stays as measured");
+      return std::nullopt;
+    }
+    const map::ElevationMap& b = belief_.map();
+    map::ElevationMap fresh(b.size_x(), b.size_y(), b.resolution(), b.origin());
+    perception::ElevationFusion fusion(&fresh);
+    for (int k = 0; k < kGapViewFrames; ++k) fusion.Fuse(sensors_.CaptureFront());
+    Observe();
+    CharacterizationSnapshot copy = result_.characterizations[snap];
+    copy.t_s = robot_.Now();
+    copy.caption = fmt::format("t = {:.0f} s: the gap seen again in {} fresh frames", robot_.Now(),
+                               kGapViewFrames);
+    copy.map = std::move(fresh);
+    copy.chosen_feature = -1;
+    result_.characterizations.push_back(std::move(copy));
+    return static_cast<int>(result_.characterizations.size()) - 1;
   }
 
   /** Climbs the ledge of @p plan without building (paper §III-C: a behaviour of the library
@@ -2046,6 +2134,15 @@ class Executor {
     return i && g.At(i->x(), i->y()) == NavCell::kFree;
   }
 
+  /** The cell at @p p is on the map and not blocked (free, or unknown: the robot's own table is
+   * often known only along the strip it drove). */
+  bool IsStandable(const Position2& p) const {
+    const map::ElevationMap m = WorkingMap();
+    const NavGrid g = Grid(m);
+    const auto i = m.IndexAt(p);
+    return i && g.At(i->x(), i->y()) != NavCell::kBlocked;
+  }
+
   static double ZoneMargin(const SeenLabel& l) {
     if (!l.extent) return kInZoneMargin_m;
     return std::min(kInZoneMargin_m, 0.25 * l.extent->Size().minCoeff());
@@ -2197,6 +2294,8 @@ class Executor {
   bool inspected_ = false;
   int explored_for_material_ = 0;           ///< Visit's explorations for unseen pieces
   int reperceived_ = 0;                     ///< Visit's re-perceptions of a featureless way
+  int remeasured_ = 0;                      ///< gaps measured again before building
+  std::optional<double> min_gap_m_;         ///< while re-choosing: the gap's width measured before
   std::optional<Position2> drawer_normal_;  ///< unit, from the robot into the drawers' front
   /** The drawers' label where the map that located a ledge put it (world, estimate): a landmark
    * fixed in the world by which a drift of the estimate since then shows (Experiment I). */

@@ -220,17 +220,58 @@ TEST(WideGapBridge, ChoosesBuildsAndCrossesTheFourPieceBridgeForA24cmGap) {
   std::vector<std::string> pieces = s["pieces"];
   std::sort(pieces.begin(), pieces.end());
   EXPECT_EQ(pieces, (std::vector<std::string>{"block_a", "block_b", "wedge_a", "wedge_b"}));
-  // the gap was measured at its true width (24 cm) within 2 cm
-  bool measured = false;
+  // the gap was measured at its true width (24 cm) within 2 cm on the map that chose the bridge,
+  // and within 3 cm when it was seen again in fresh frames before building (recovery
+  // `remeasure_gap`: from 0.8 m its near edge is sampled about 3 cm apart), which then kept the
+  // plan
+  int measured = 0;
   for (const auto& e : Events(dut.log, "perception")) {
     const std::string text = e["summary"];
     std::smatch m;
     if (std::regex_search(text, m, std::regex("measured ([0-9.]+) m wide"))) {
-      EXPECT_NEAR(std::stod(m[1]), 0.24, 0.02) << text;
-      measured = true;
+      EXPECT_NEAR(std::stod(m[1]), 0.24, measured == 0 ? 0.02 : 0.03) << text;
+      ++measured;
     }
   }
-  EXPECT_TRUE(measured);
+  EXPECT_GE(measured, 1);
+  bool remeasured = false;
+  for (const auto& e : Events(dut.log, "recovery"))
+    remeasured =
+        remeasured || std::string(e["summary"]).find("(remeasure_gap)") != std::string::npos;
+  EXPECT_TRUE(remeasured);
+  ExpectEndsInsideTheGoalZone(dut.log);
+}
+
+// Recovery `remeasure_gap` (Experiment II at its session-4 rates, seed 25): the map the robot built
+// while stopping at the edge and backing off measures the 16 cm gap 12 cm wide, for which the
+// two-wedge bridge-80 would do and would fall in; seen again in fresh frames from 0.8 m the gap
+// is 16 cm, so bridge-160 is built from all three pieces, crossed, and the goal reached.
+TEST(Experiment2Recovery,
+     AGapMeasuredTooNarrowIsMeasuredAgainBeforeBuildingAndTheLongerBridgeBuilt) {
+  const ScenarioRun dut =
+      RunScenario("tests/integration/data/experiment2-frozen-rates.yaml", {"--seed", "25"});
+  ASSERT_EQ(dut.cli.exit_code, 0) << dut.cli.out << dut.cli.err;
+  std::vector<double> widths;
+  for (const auto& e : Events(dut.log, "perception")) {
+    const std::string text = e["summary"];
+    std::smatch m;
+    if (std::regex_search(text, m, std::regex("measured ([0-9.]+) m wide")))
+      widths.push_back(std::stod(m[1]));
+  }
+  ASSERT_GE(widths.size(), 2u);
+  EXPECT_LT(widths.front(), 0.13) << "the first map narrowed the gap";
+  EXPECT_NEAR(widths.back(), 0.16, 0.02) << "the fresh look measures it as it is";
+  bool switched = false;
+  for (const auto& e : Events(dut.log, "note"))
+    switched =
+        switched || std::string(e["summary"]).find("re-measured 0.160 m wide (was 0.120 m)") !=
+                        std::string::npos;
+  EXPECT_TRUE(switched);
+  const auto decisions = Events(dut.log, "structure_decision");
+  ASSERT_EQ(decisions.size(), 1u);
+  ASSERT_EQ(dut.log["structures"].size(), 1u);
+  EXPECT_EQ(dut.log["structures"][0]["library_entry"], "bridge-160");
+  EXPECT_EQ(dut.log["verdict"]["outcome"], "completed");
   ExpectEndsInsideTheGoalZone(dut.log);
 }
 
