@@ -300,6 +300,21 @@ std::optional<SeenLabel> Belief::Label(const std::string& color) const {
   return *best;
 }
 
+std::vector<SeenLabel> Belief::TakeLabels(const std::string& color) {
+  std::vector<SeenLabel> taken;
+  std::vector<SeenLabel> kept;
+  for (SeenLabel& l : labels_) (l.color == color ? taken : kept).push_back(std::move(l));
+  labels_ = std::move(kept);
+  return taken;
+}
+
+void Belief::RestoreLabels(std::vector<SeenLabel> taken) {
+  if (taken.empty()) return;
+  const std::string color = taken.front().color;
+  std::erase_if(labels_, [&](const SeenLabel& l) { return l.color == color; });
+  for (SeenLabel& l : taken) labels_.push_back(std::move(l));
+}
+
 std::size_t Belief::KnownCells() const {
   std::size_t n = 0;
   for (const float h : map_.heights()) n += std::isfinite(h) ? 1 : 0;

@@ -693,6 +693,15 @@ class Executor {
                            f.template_name, m->first, AngleDifference(pose.yaw(), yaw0) * 180 / kPi,
                            size),
                "detected");
+          if (m->first < s.map.resolution()) {
+            // the two sides meet on the map along the axis: whatever matched the template, no
+            // gap lies there to bridge (a structure generator would refuse a width of 0)
+            reasons.push_back(
+                fmt::format("the gap of {} at {} measures {:.2f} m on the map: no "
+                            "gap to bridge there",
+                            f.template_name, pose.ToString(), m->first));
+            continue;
+          }
           size = m->first;
           pose = Pose2(pose * Position2(m->second, 0.0), pose.yaw());
           if (min_gap_m_ && *min_gap_m_ > size) {
@@ -1918,6 +1927,7 @@ class Executor {
     // drive on along the structure as it lies, as the robot last saw it
     Pose2 lies = frame * axis;
     const double foot_z = robot_.EstimatedPose().z_m;  // the ground its near end stands on
+    if (d.kind == "bridge" && goal_color_) ResightZone(*goal_color_, lies, d);
     for (int attempt = 0;; ++attempt) {
       const std::optional<double> run_up = ReachFoot(lies, x_min, d.use_action);
       if (!run_up) {
@@ -1955,6 +1965,69 @@ class Executor {
     Emit("structure", fmt::format("{} {}", d.kind == "bridge" ? "crossed" : "climbed", d.name),
          d.name, d.kind == "bridge" ? "crossed" : "climbed");
     Observe();
+  }
+
+  /** Recovery (`resight_zone`): before crossing the bridge @p d lying at @p lies to the goal's
+   * side, the @p color zone is seen again in fresh frames, its earlier sightings set aside. The
+   * zone was located minutes before, and since then the robot's estimate may have drifted (a
+   * wheel slip, a turn's scale error: 10 deg put the robot 17 cm beside the zone it believed it
+   * was in); across the bridge the zone is nearer than the camera's 0.6 m minimum range and no
+   * tag corrects the estimate, so this is the last look. Seen from this side of the gap, 0.85-1.4
+   * m from the zone's centre, from beside the bridge (whose 8 cm top, above the camera, would hide
+   * the zone): from the first such viewpoint the robot reaches. When the fresh frames give no
+   * complete sighting within 0.3 m of the old centre, the old sightings are put back. */
+  void ResightZone(const std::string& color, const Pose2& lies, const Design& d) {
+    const std::optional<SeenLabel> before = belief_.Label(color);
+    if (!before || !before->extent) return;
+    const Position2 zone = before->Center();
+    double x0 = 1e9, x1 = -1e9;
+    for (const Design::Piece& p : d.pieces) {
+      x0 = std::min(x0, p.pose.x() - 0.04);
+      x1 = std::max(x1, p.pose.x() + 0.04);
+    }
+    std::optional<Position2> view;
+    for (const double back : {0.30, 0.45}) {
+      for (const double side : {0.30, -0.30, 0.20, -0.20, 0.40, -0.40}) {
+        const Position2 v = lies * Position2(x0 - back, side);
+        const double dist = (zone - v).norm();
+        if (dist < 0.85 || dist > 1.4 || !IsStandable(v)) continue;
+        // the line of sight passes the bridge's cells with room to spare
+        bool clear = true;
+        for (double t = 0; t <= 1.0 && clear; t += 0.02) {
+          const Position2 q = lies.Inverse() * (v + t * (zone - v));
+          clear = !(q.x() > x0 - 0.02 && q.x() < x1 + 0.02 && std::abs(q.y()) < 0.10);
+        }
+        if (clear) {
+          view = v;
+          break;
+        }
+      }
+      if (view) break;
+    }
+    if (!view) return;
+    if (!Recover("resight_zone",
+                 fmt::format("see the {} zone again from {:.2f}, {:.2f} before crossing (its "
+                             "centre {:.2f}, {:.2f} is the mean of {} sightings)",
+                             color, view->x(), view->y(), zone.x(), zone.y(), before->sightings)))
+      return;
+    const Position2 to = zone - *view;
+    if (DriveTo(*view, 0.05, std::atan2(to.y(), to.x()), "look at the goal") != Reach::kArrived)
+      return;
+    std::vector<SeenLabel> old = belief_.TakeLabels(color);
+    for (int k = 0; k < 4; ++k) Observe();
+    const std::optional<SeenLabel> now = belief_.Label(color);
+    if (!now || !now->extent || (now->Center() - zone).norm() > 0.3) {
+      belief_.RestoreLabels(std::move(old));
+      Emit("note",
+           fmt::format("the {} zone was not seen whole again: its earlier estimate stays", color));
+      return;
+    }
+    Emit("perception",
+         fmt::format("{} zone seen again: centre {:.2f}, {:.2f} (was {:.2f}, {:.2f}), extent "
+                     "{:.2f} x {:.2f} m",
+                     color, now->Center().x(), now->Center().y(), zone.x(), zone.y(),
+                     now->extent->Size().x(), now->extent->Size().y()),
+         "detected");
   }
 
   // --- goals -----------------------------------------------------------------------------------
@@ -2309,7 +2382,9 @@ class Executor {
              "detected");
         continue;
       }
-      const double tol = l->extent ? std::max(0.02, ZoneMargin(*l)) : 0.05;
+      // to the centre itself, not within the margin of it: the zone's estimate and the robot's
+      // own err by centimetres, and each one spent stopping short is lost to them
+      const double tol = l->extent ? 0.015 : 0.05;
       r = DriveTo(centre, tol, std::nullopt, g.action);
       if (r == Reach::kNoPath) {
         const map::ElevationMap m = WorkingMap();
@@ -2386,9 +2461,14 @@ class Executor {
       const int snap = Characterize(
           fmt::format("t = {:.0f} s: the way to the goal is blocked", robot_.Now()), goal);
       std::string why;
-      if (ChooseAndBuild(snap, goal, &why)) continue;
+      goal_color_ = g.color;
+      const bool built = ChooseAndBuild(snap, goal, &why);
+      goal_color_.reset();
+      if (built) continue;
       Emit("note", "no augmentation possible yet: " + why);
-      if (why.find("no feature links") != std::string::npos && reperceived_ < 2 &&
+      if ((why.find("no feature links") != std::string::npos ||
+           why.find("no gap to bridge there") != std::string::npos) &&
+          reperceived_ < 2 &&
           Recover("reperceive",
                   "no feature where the way is blocked: look at it again from further back")) {
         ++reperceived_;
@@ -2425,6 +2505,7 @@ class Executor {
   bool inspected_ = false;
   int explored_for_material_ = 0;           ///< Visit's explorations for unseen pieces
   int reperceived_ = 0;                     ///< Visit's re-perceptions of a featureless way
+  std::optional<std::string> goal_color_;   ///< the zone Visit goes to while it builds
   int remeasured_ = 0;                      ///< gaps measured again before building
   std::optional<double> min_gap_m_;         ///< while re-choosing: the gap's width measured before
   std::optional<Position2> drawer_normal_;  ///< unit, from the robot into the drawers' front

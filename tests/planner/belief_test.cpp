@@ -123,6 +123,35 @@ TEST(Belief, ASightingCutByTheMinimumRangeDoesNotShrinkTheExtent) {
   EXPECT_DOUBLE_EQ(after.max.x(), before.max.x());
 }
 
+// Recovery resight_zone: after the estimate drifted 10 cm, the zone seen again is where the
+// drifted frame puts it only when the earlier sightings are set aside (averaged with them it stays
+// half-way); when the fresh look fails they are put back.
+TEST(Belief, TakenLabelsLetAFreshSightingStandAloneAndRestoringThemUndoesIt) {
+  PlaneSensors before(-0.55, 0.75, 0.125), drifted(-0.55, 0.85, 0.125);
+  PoseEstimate est;
+  est.pose = Pose2(-0.55, 0, 0);
+  est.z_m = 0.74;
+  Belief dut(est.pose, {});
+  dut.Observe(before, est);
+  dut.Observe(before, est);
+  ASSERT_NEAR(dut.Label("pink")->Center().x(), 0.75, 0.03);
+  Belief averaged(est.pose, {});
+  averaged.Observe(before, est);
+  averaged.Observe(before, est);
+  averaged.Observe(drifted, est);
+  averaged.Observe(drifted, est);
+  EXPECT_NEAR(averaged.Label("pink")->Center().x(), 0.80, 0.03) << "half-way when averaged";
+  std::vector<SeenLabel> taken = dut.TakeLabels("pink");
+  ASSERT_EQ(taken.size(), 1u);
+  EXPECT_FALSE(dut.Label("pink")) << "nothing left of the old sightings";
+  dut.Observe(drifted, est);
+  dut.Observe(drifted, est);
+  EXPECT_NEAR(dut.Label("pink")->Center().x(), 0.85, 0.03) << "the fresh sightings alone";
+  dut.RestoreLabels(std::move(taken));
+  EXPECT_NEAR(dut.Label("pink")->Center().x(), 0.75, 0.03) << "the old estimate back";
+  EXPECT_EQ(dut.TakeLabels("pink").size(), 1u) << "restored in place of the fresh one";
+}
+
 }  // namespace
 }  // namespace rampart::planner
 

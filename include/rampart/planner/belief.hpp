@@ -158,6 +158,12 @@ class Belief {
   /** Adds, for each seen wedge resting a block's height above @p ground_z with no seen block
    * under it, one of the robot's blocks no frame has shown (SeenPiece::inferred). */
   void InferHiddenBlocks(double ground_z);
+  /** Removes every label of @p color and @returns them: a re-sighting then starts afresh (the
+   * pose estimate may have drifted since they were seen, and an average with those sightings
+   * would keep part of the drift). RestoreLabels puts them back when the fresh look fails. */
+  std::vector<SeenLabel> TakeLabels(const std::string& color);
+  /** Puts @p taken (from TakeLabels) back in place of the labels of their colour seen since. */
+  void RestoreLabels(std::vector<SeenLabel> taken);
   /** Map cells known now (for "the map changed"). */
   std::size_t KnownCells() const;
 
