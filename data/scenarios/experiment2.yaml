@@ -21,16 +21,18 @@ robot:
 materials: [wedge_a, wedge_b, block_a]
 sensors:
   front: {width: 320, height: 240}
-# Default noise and fault rates (docs/RESULTS.md): per frame for perception, per behaviour for drift
-# and lost commands, per run for encoder mis-calibration and set-up errors.
+# Default noise and fault rates, calibrated in session 4 by recovery-off batches against the paper's
+# Table I (docs/RESULTS.md, "Session 4 — calibration"): per frame for perception, per behaviour for
+# drift and lost commands, per run for encoder and camera mis-calibration and set-up errors.
 faults:
   - {kind: perception.missed_detection, probability: 0.01}
   - {kind: perception.false_detection, probability: 0.004}
   - {kind: perception.feature_pose_error, probability: 0.003}
   - {kind: navigation.drift, probability: 0.003}
-  - {kind: hardware.lost_command, probability: 0.006}
+  - {kind: hardware.lost_command, probability: 0.009}
   - {kind: hardware.encoder_miscalibration, probability: 0.15}
-  - {kind: setup.misplaced_object, probability: 0.12, magnitude: 2.0}
+  - {kind: setup.misplaced_object, probability: 0.4, magnitude: 2.0}
+  - {kind: perception.camera_miscalibration, probability: 0.45, magnitude: 2.0}
 # The task's propositions (data/tasks/experiment2.task) bound to what the robot perceives and does
 # (rampart/planner/bindings.hpp).
 bindings:
