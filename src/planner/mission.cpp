@@ -186,8 +186,8 @@ constexpr std::array<double, 3> kAlternativeRunUps_m = {0.26, 0.32, 0.14};
 constexpr double kAssembledTol_m = 0.05;
 constexpr double kAssembledTolRad = 0.26;  // 15 degrees
 constexpr double kDrawerView_m = 1.0;   // the drawers are looked at from this far (depth >= 0.6 m)
-constexpr double kMaxDrift_m = 0.30;    // a label seen farther than this from the map's is another
-constexpr double kMaxDriftRad = 0.35;   // ... and fronts turned more than 20 degrees, others
+constexpr double kMaxDrift_m = 0.45;    // a label seen farther than this from the map's is another
+constexpr double kMaxDriftRad = 0.40;   // ... and fronts turned more than 23 degrees, others
 constexpr double kRampShort_m = 0.015;  // a ramp's top is set this far short of its ledge
 constexpr double kSecondLook_m[2] = {0.8, 1.25};  // the drawer looked at again from these
 
@@ -1450,6 +1450,23 @@ class Executor {
       Observe();
   }
 
+  /** After a climb stopped on a ramp: reverses straight down it to @p start, facing up the ramp
+   * as it was (turned round on a ramp's top, the robot reads the way down as a drop and stops),
+   * when it stands above the ground @p foot_z of the ramp's foot. Recovery (`back_off`). */
+  void BackDownRamp(const Pose2& start, double foot_z, const std::string& action) {
+    const PoseEstimate est = robot_.EstimatedPose();
+    if (est.z_m - foot_z <= options_.navigation.level_tolerance_m) return;  // DriveTo plans
+    const double back = (est.pose.translation() - start.translation()).norm();
+    if (!Recover("back_off", fmt::format("stopped on the ramp {:.3f} m above its foot; reverse "
+                                         "{:.2f} m down it to {}",
+                                         est.z_m - foot_z, back, start.ToString())))
+      return;
+    const library::Behaviour& b =
+        Ensure(Requirement(action), Env("ramp", "incline_deg", 45.0), action);
+    const BehaviourStatus st = Execute(ClimbRamp{est.pose, -back}, b.name, action);
+    if (!st.succeeded()) Observe();
+  }
+
   /** The landmark (the drawers' label) seen now, in three fresh front frames (not the belief's
    * mean of all its sightings): its blob within 0.3 m of @p near in each frame that shows it. */
   std::vector<Position2> SightLandmark(const Eigen::Vector3d& near) {
@@ -1459,7 +1476,8 @@ class Executor {
       const RgbdFrame f = sensors_.CaptureFront();
       for (const perception::Blob& b :
            perception::DetectBlobs(f, {pink}, options_.belief.min_blob_px)) {
-        if (!b.position_world || (b.position_world->head<2>() - near.head<2>()).norm() > 0.35)
+        if (!b.position_world ||
+            (b.position_world->head<2>() - near.head<2>()).norm() > kMaxDrift_m)
           continue;
         seen.push_back(b.position_world->head<2>());
         break;
@@ -1482,7 +1500,8 @@ class Executor {
       std::optional<Position2> label;
       for (const perception::Blob& b :
            perception::DetectBlobs(f, {pink}, options_.belief.min_blob_px)) {
-        if (!b.position_world || (b.position_world->head<2>() - near.head<2>()).norm() > 0.35)
+        if (!b.position_world ||
+            (b.position_world->head<2>() - near.head<2>()).norm() > kMaxDrift_m)
           continue;
         label = b.position_world->head<2>();
         break;
@@ -1574,6 +1593,59 @@ class Executor {
     relocalized_label_ = *drift * mapped_label;
     if (drawer_normal_) drawer_normal_ = Pose2(0, 0, drift->yaw()) * *drawer_normal_;
     return ledge;
+  }
+
+  /** Recovery (`replace_ramp`, Experiment I): a climb stopped by the ramp (a drop ahead: its top
+   * short of the ledge; a step: into the drawer's front or off its line) or a foot that cannot be
+   * reached: the robot, backed off, lifts the ramp again by its near piece @p near_tag, locates
+   * the ledge again (RelocalizeLedge) and sets the ramp down against it — 2 cm further toward
+   * the ledge after a drop, 1.5 cm further back after a step (ramp_short_m_, kept within -1..4
+   * cm) — then climbs along where it now lies. At most twice a mission; off without recovery.
+   * @returns where the ramp lies now (fitted to its pieces seen), or nullopt when not re-placed. */
+  std::optional<Pose2> ReplaceRamp(const Design& d, const Plan& plan, int near_tag, int ref_tag,
+                                   const Pose2& axis, const Pose2& ref_in_structure, double x_min,
+                                   FailureReason why) {
+    if (d.kind != "ramp" || d.pieces.size() < 2 || !ledge_landmark_ || replaced_ramp_ >= 2)
+      return std::nullopt;
+    const double step = why == FailureReason::kDropAhead        ? -0.02
+                        : why == FailureReason::kBlockedByLedge ? 0.015
+                                                                : 0.0;
+    const double short_of = std::clamp(ramp_short_m_ + step, -0.01, 0.04);
+    if (!Recover("replace_ramp",
+                 fmt::format("the climb {}: lift the {} again and set it against the ledge {:.3f} "
+                             "m short of its edge",
+                             why == FailureReason::kDropAhead        ? "met a drop at the top"
+                             : why == FailureReason::kBlockedByLedge ? "was stopped by a step"
+                                                                     : "could not start",
+                             d.name, short_of)))
+      return std::nullopt;
+    ++replaced_ramp_;
+    ramp_short_m_ = short_of;
+    Observe();
+    PickUp(near_tag, "pickUpStructure");
+    for (int tag : plan.tags) {
+      belief_.mutable_pieces()[tag].carried = true;
+      ClearUnder(tag);
+    }
+    const Pose2 feature = RelocalizeLedge(plan.pose).value_or(plan.pose);
+    const Pose2 target =
+        feature * Pose2(-ramp_longer_ - short_of, 0, 0) * axis.Inverse() * ref_in_structure;
+    const Pose2 stance = feature * Pose2(x_min - kStance_m, 0, 0);
+    const Pose2 back =
+        target.Inverse() * feature * Pose2(-kRampBackOff_m, 0, 0) * feature.Inverse() * target;
+    const PlaceCheck c = PlaceAt(ref_tag, target, stance, "placeStructure", plan.tags, kPlaceTol_m,
+                                 kPlaceTolRad, Learn::kAlways, back);
+    const std::optional<Pose2> lies = FitFresh(d, plan.tags);
+    const Pose2 frame = lies     ? *lies * axis.Inverse()
+                        : c.seen ? belief_.pieces().at(ref_tag).pose * ref_in_structure.Inverse()
+                                 : feature * axis.Inverse();
+    for (std::size_t k = 0; k < d.pieces.size(); ++k) {
+      SeenPiece& p = belief_.mutable_pieces()[plan.tags[k]];
+      if (robot_.Now() - p.seen_s > 0.5) p.pose = frame * d.pieces[k].pose;
+    }
+    Emit("structure", fmt::format("{} placed again at {}", d.name, feature.ToString()), d.name,
+         "placed");
+    return frame * axis;
   }
 
   /** Chooses a structure for characterization @p snap (Choose) and, if there is one, marks its
@@ -1882,7 +1954,8 @@ class Executor {
       }
       // a ramp's top is set short of its ledge by half the gap the wheels bridge (3 cm), so that
       // an error either way leaves it neither into the ledge nor beyond the wheels' reach
-      const double short_of = d.kind == "ramp" && !single ? kRampShort_m : 0.0;
+      const double short_of = d.kind == "ramp" && !single ? ramp_short_m_ : 0.0;
+      ramp_longer_ = longer;
       const Pose2 target =
           feature * Pose2(-longer - short_of, 0, 0) * axis.Inverse() * ref_in_structure;
       const Pose2 stance = feature * Pose2(x_min - kStance_m, 0, 0);
@@ -1935,6 +2008,9 @@ class Executor {
         if (!Recover("replan", "could not reach the structure's foot") ||
             attempt >= options_.max_retries)
           End(Outcome::kFailed, "could not reach the structure's foot", "navigation");
+        if (const auto again = ReplaceRamp(d, plan, near_tag, ref_tag, axis, as_built.at(ref_tag),
+                                           x_min, FailureReason::kNone))
+          lies = *again;
         continue;
       }
       const Pose2 start = lies * Pose2(x_min - 0.04 - *run_up, 0, 0);
@@ -1952,7 +2028,18 @@ class Executor {
       }
       // stopped on the structure (or before it): back down the way it came, look at the
       // structure again and go on along where it now lies
-      BackOff(start, foot_z, d.use_action);
+      if (d.kind == "ramp") {
+        BackDownRamp(start, foot_z, d.use_action);
+      } else {
+        BackOff(start, foot_z, d.use_action);
+      }
+      if (st.failure == FailureReason::kDropAhead || st.failure == FailureReason::kBlockedByLedge) {
+        if (const auto again = ReplaceRamp(d, plan, near_tag, ref_tag, axis, as_built.at(ref_tag),
+                                           x_min, st.failure)) {
+          lies = *again;
+          continue;
+        }
+      }
       Observe();
       Observe();
       if (const std::optional<Pose2> seen = single ? std::nullopt : FitFresh(d, plan.tags)) {
@@ -2548,9 +2635,12 @@ class Executor {
   std::optional<double> climb_yaw_;
   /** The label where the last relocalization saw it (the current estimate's frame). */
   std::optional<Position2> relocalized_label_;
-  double ledge_pull_ = 0;    ///< how far the drawer whose ledge is climbed was pulled out, m
-  double look_sense_ = 1.0;  ///< direction of the next look-around (alternates)
-  Pose2 place_bias_;         ///< the arm's placement error in the target's frame, as observed
+  double ledge_pull_ = 0;  ///< how far the drawer whose ledge is climbed was pulled out, m
+  double ramp_short_m_ = kRampShort_m;  ///< how far short of its ledge a ramp's top is set
+  double ramp_longer_ = 0;              ///< the carried ramp as built beyond its design, m
+  int replaced_ramp_ = 0;               ///< replace_ramp recoveries so far
+  double look_sense_ = 1.0;             ///< direction of the next look-around (alternates)
+  Pose2 place_bias_;  ///< the arm's placement error in the target's frame, as observed
   Pose2 last_command_;
   int bias_samples_ = 0;
 };
