@@ -493,11 +493,19 @@ class Executor {
   }
 
   // --- characterization ------------------------------------------------------------------------
-  int Characterize(const std::string& caption, const Position2& goal) {
+  int Characterize(const std::string& caption, const Position2& goal,
+                   const map::ElevationMap* fresh = nullptr) {
     CharacterizationSnapshot snap;
     snap.t_s = robot_.Now();
     snap.caption = caption;
-    snap.map = WorkingMap();
+    if (fresh) {
+      snap.map = *fresh;
+      ForgetFeltDrops(snap.map, felt_);
+      snap.map = Inpaint(snap.map, options_.navigation.inpaint_radius_m,
+                         options_.navigation.inpaint_flatness_m);
+    } else {
+      snap.map = WorkingMap();
+    }
     terrain::RobotCapability cap;
     snap.regions = terrain::SegmentRegions(snap.map, cap);
     if (!snap.regions.regions.empty()) {
@@ -520,6 +528,9 @@ class Executor {
                                      robot_.EstimatedPose().z_m);
     }
     snap.goal_region = RegionNear(snap.regions, goal, 0.15);
+    // a map of a few fresh frames holds the far side only where their rays met it densely
+    if (fresh && snap.goal_region == terrain::kNoRegion)
+      snap.goal_region = RegionNear(snap.regions, goal, 0.45);
     Emit("perception",
          fmt::format("characterized the map: {} regions, {} features ({} groups); robot in "
                      "region {}, goal in region {}",
@@ -2478,6 +2489,44 @@ class Executor {
     for (int k = 0; k < 6; ++k) Observe();
   }
 
+  /** Recovery `fresh_map` (re-perceive, paper §III-C): when the belief's map still shows no
+   * feature between the robot's region and the goal's after `reperceive` (frames fused with a
+   * wrong camera pose smear a table's edge over cells that are no table: the templates then
+   * match nothing), the way is characterized on a map of fresh frames alone: 0.75 m back from
+   * where the robot is, facing the goal, kGapViewFrames front frames fused into a map of the
+   * belief's geometry, with the robot's own footprint (it stands there) and nothing else.
+   * @returns the snapshot's index, or -1 when the viewpoint is not reached. */
+  int FreshCharacterization(const Position2& goal) {
+    const Position2 here = robot_.EstimatedPose().pose.translation();
+    const Position2 to_goal = (goal - here).normalized();
+    const double yaw = std::atan2(to_goal.y(), to_goal.x());
+    if (DriveTo(here - 0.75 * to_goal, 0.06, yaw, "look again") != Reach::kArrived &&
+        DriveTo(here - 0.45 * to_goal, 0.06, yaw, "look again") != Reach::kArrived)
+      return -1;
+    const map::ElevationMap& b = belief_.map();
+    map::ElevationMap fresh(b.size_x(), b.size_y(), b.resolution(), b.origin());
+    {
+      perception::ElevationFusion fusion(&fresh);
+      for (int k = 0; k < kGapViewFrames; ++k) fusion.Fuse(sensors_.CaptureFront());
+    }
+    // the robot stands on its own ground (the camera sees nothing nearer than 0.6 m)
+    const PoseEstimate est = robot_.EstimatedPose();
+    const double r = options_.belief.footprint_radius_m;
+    const map::Index c = fresh.UncheckedIndexAt(est.pose.translation());
+    const int n = static_cast<int>(std::ceil(r / fresh.resolution()));
+    for (int dy = -n; dy <= n; ++dy) {
+      for (int dx = -n; dx <= n; ++dx) {
+        const map::Index i(c.x() + dx, c.y() + dy);
+        if (fresh.IsInside(i) && (fresh.CellCenter(i) - est.pose.translation()).norm() <= r)
+          fresh.at(i) = static_cast<float>(est.z_m);
+      }
+    }
+    Observe();
+    return Characterize(fmt::format("t = {:.0f} s: the way seen again in {} fresh frames alone",
+                                    robot_.Now(), kGapViewFrames),
+                        goal, &fresh);
+  }
+
   void Visit(const TaskGoal& g) {
     if (!belief_.Label(g.color)) End(Outcome::kFailed, "the goal is not known", "perception");
     int stops = 0;
@@ -2503,6 +2552,20 @@ class Executor {
                   "no feature where the way is blocked: look at it again from further back")) {
         ++reperceived_;
         Reperceive(goal);
+        continue;
+      }
+      if (why.find("no feature links") != std::string::npos && fresh_maps_ < 2 &&
+          Recover("fresh_map",
+                  "still no feature on the map (frames of wrong poses may have blurred the "
+                  "edges): characterize a map of fresh frames alone")) {
+        ++fresh_maps_;
+        const int fs = FreshCharacterization(goal);
+        std::string fresh_why;
+        goal_color_ = g.color;
+        const bool fresh_built = fs >= 0 && ChooseAndBuild(fs, goal, &fresh_why);
+        goal_color_.reset();
+        if (fresh_built) continue;
+        if (fs >= 0) Emit("note", "nothing to build on the fresh map either: " + fresh_why);
         continue;
       }
       if (belief_.pieces().size() < belief_.known_tags().size() && explored_for_material_ < 2) {
@@ -2536,6 +2599,7 @@ class Executor {
   int explored_for_material_ = 0;           ///< Visit's explorations for unseen pieces
   int reperceived_ = 0;                     ///< Visit's re-perceptions of a featureless way
   std::optional<std::string> goal_color_;   ///< the zone Visit goes to while it builds
+  int fresh_maps_ = 0;                      ///< Visit's characterizations of fresh frames alone
   int remeasured_ = 0;                      ///< gaps measured again before building
   std::optional<double> min_gap_m_;         ///< while re-choosing: the gap's width measured before
   std::optional<Position2> drawer_normal_;  ///< unit, from the robot into the drawers' front
