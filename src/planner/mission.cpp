@@ -171,10 +171,11 @@ constexpr double kPlaceTol_m = 0.03;   // a placed piece farther than this from 
 constexpr double kPlaceTolRad = 0.21;  // 12 degrees
 constexpr double kJoinTol_m = 0.020;  // a piece of a structure must abut its neighbour this closely
 constexpr double kJoinTolRad = 0.14;  // 8 degrees
-constexpr double kRampBackOff_m = 0.01;  // a ramp refused by its ledge is set this much back
-constexpr double kLooseTol_m = 0.05;     // against a neighbour that could not be seen
-constexpr double kGapView_m = 0.80;      // a gap is looked at again from this far before its middle
-constexpr int kGapViewFrames = 6;        // fresh frames fused for that look
+constexpr double kRampBackOff_m = 0.01;   // a ramp refused by its ledge is set this much back
+constexpr double kLooseTol_m = 0.05;      // against a neighbour that could not be seen
+constexpr double kMagnetSpare_m = 0.003;  // a piece is sent this far off flush (magnets close it)
+constexpr double kGapView_m = 0.80;  // a gap is looked at again from this far before its middle
+constexpr int kGapViewFrames = 6;    // fresh frames fused for that look
 constexpr double kGapRemeasureTol_m = 0.02;  // the fresh look decides when wider by more
 constexpr double kRunUp_m = 0.20;  // a crossing or climb starts this far before the near end
 // where else it may start when that start is out of reach (recovery: alternative_stance)
@@ -1324,11 +1325,12 @@ class Executor {
    * the gripper's frame (mis-calibrated encoders) moves both pieces alike (unless
    * @p as_designed: then its yaw is the design's). */
   Pose2 AgainstNeighbour(const Design& d, const Pose2& site, std::size_t j, int tag_j,
-                         std::size_t k, bool as_designed = false) const {
+                         std::size_t k, bool as_designed = false,
+                         double spare_m = kMagnetSpare_m) const {
     const SeenPiece& n = belief_.pieces().at(tag_j);
     return AbuttingTarget(n.pose, n.kind == PieceKind::kBlock, site.yaw() + d.pieces[j].pose.yaw(),
                           d.pieces[j].pose.Inverse() * d.pieces[k].pose,
-                          d.pieces[k].kind == PieceKind::kBlock, as_designed);
+                          d.pieces[k].kind == PieceKind::kBlock, as_designed, spare_m);
   }
 
   /** The frame of structure @p d as it lies, fitted to the pieces in @p poses (tag -> pose, any
@@ -1781,11 +1783,17 @@ class Executor {
           const std::optional<std::size_t> nb = PlacedNeighbour(d, k, placed);
           Pose2 target = site * Pose2(piece.pose.x() + 0.003 * piece.pose.x() / 0.08,
                                       piece.pose.y(), piece.pose.yaw());
-          if (nb) target = AgainstNeighbour(d, site, *nb, plan.tags[*nb], k);
           // a neighbour whose tag faces away was never seen: the joint cannot be checked, and a
           // piece that landed near it was likely pulled against it by the magnets (picking it up
           // again would lift both): it is only checked loosely against the target
           const bool checkable = nb && seen_placed.count(plan.tags[*nb]) > 0;
+          // against an unseen neighbour (taken to be where it was sent, off by the arm's error)
+          // the piece is sent flush, not with the magnets' 3 mm to spare: the middle of their
+          // +-2 cm pull (a block sent 2.2 cm off an unseen far wedge did not join it, and the
+          // bridge was lifted without that wedge)
+          if (nb)
+            target = AgainstNeighbour(d, site, *nb, plan.tags[*nb], k, false,
+                                      checkable ? kMagnetSpare_m : 0.0);
           const double tol_m = !nb ? kPlaceTol_m : checkable ? kJoinTol_m : kLooseTol_m;
           const double tol_rad = !nb ? kPlaceTolRad : checkable ? kJoinTolRad : kPlaceTolRad;
           const PlaceCheck c = PlaceAt(tag, target, stance, "place" + kind, {tag}, tol_m, tol_rad,
