@@ -171,10 +171,11 @@ constexpr double kPlaceTol_m = 0.03;   // a placed piece farther than this from 
 constexpr double kPlaceTolRad = 0.21;  // 12 degrees
 constexpr double kJoinTol_m = 0.020;  // a piece of a structure must abut its neighbour this closely
 constexpr double kJoinTolRad = 0.14;  // 8 degrees
-constexpr double kRampBackOff_m = 0.01;  // a ramp refused by its ledge is set this much back
-constexpr double kLooseTol_m = 0.05;     // against a neighbour that could not be seen
-constexpr double kGapView_m = 0.80;      // a gap is looked at again from this far before its middle
-constexpr int kGapViewFrames = 6;        // fresh frames fused for that look
+constexpr double kRampBackOff_m = 0.01;   // a ramp refused by its ledge is set this much back
+constexpr double kLooseTol_m = 0.05;      // against a neighbour that could not be seen
+constexpr double kMagnetSpare_m = 0.003;  // a piece is sent this far off flush (magnets close it)
+constexpr double kGapView_m = 0.80;  // a gap is looked at again from this far before its middle
+constexpr int kGapViewFrames = 6;    // fresh frames fused for that look
 constexpr double kGapRemeasureTol_m = 0.02;  // the fresh look decides when wider by more
 constexpr double kRunUp_m = 0.20;  // a crossing or climb starts this far before the near end
 // where else it may start when that start is out of reach (recovery: alternative_stance)
@@ -493,11 +494,19 @@ class Executor {
   }
 
   // --- characterization ------------------------------------------------------------------------
-  int Characterize(const std::string& caption, const Position2& goal) {
+  int Characterize(const std::string& caption, const Position2& goal,
+                   const map::ElevationMap* fresh = nullptr) {
     CharacterizationSnapshot snap;
     snap.t_s = robot_.Now();
     snap.caption = caption;
-    snap.map = WorkingMap();
+    if (fresh) {
+      snap.map = *fresh;
+      ForgetFeltDrops(snap.map, felt_);
+      snap.map = Inpaint(snap.map, options_.navigation.inpaint_radius_m,
+                         options_.navigation.inpaint_flatness_m);
+    } else {
+      snap.map = WorkingMap();
+    }
     terrain::RobotCapability cap;
     snap.regions = terrain::SegmentRegions(snap.map, cap);
     if (!snap.regions.regions.empty()) {
@@ -520,6 +529,9 @@ class Executor {
                                      robot_.EstimatedPose().z_m);
     }
     snap.goal_region = RegionNear(snap.regions, goal, 0.15);
+    // a map of a few fresh frames holds the far side only where their rays met it densely
+    if (fresh && snap.goal_region == terrain::kNoRegion)
+      snap.goal_region = RegionNear(snap.regions, goal, 0.45);
     Emit("perception",
          fmt::format("characterized the map: {} regions, {} features ({} groups); robot in "
                      "region {}, goal in region {}",
@@ -1313,11 +1325,12 @@ class Executor {
    * the gripper's frame (mis-calibrated encoders) moves both pieces alike (unless
    * @p as_designed: then its yaw is the design's). */
   Pose2 AgainstNeighbour(const Design& d, const Pose2& site, std::size_t j, int tag_j,
-                         std::size_t k, bool as_designed = false) const {
+                         std::size_t k, bool as_designed = false,
+                         double spare_m = kMagnetSpare_m) const {
     const SeenPiece& n = belief_.pieces().at(tag_j);
     return AbuttingTarget(n.pose, n.kind == PieceKind::kBlock, site.yaw() + d.pieces[j].pose.yaw(),
                           d.pieces[j].pose.Inverse() * d.pieces[k].pose,
-                          d.pieces[k].kind == PieceKind::kBlock, as_designed);
+                          d.pieces[k].kind == PieceKind::kBlock, as_designed, spare_m);
   }
 
   /** The frame of structure @p d as it lies, fitted to the pieces in @p poses (tag -> pose, any
@@ -1842,11 +1855,17 @@ class Executor {
           const std::optional<std::size_t> nb = PlacedNeighbour(d, k, placed);
           Pose2 target = site * Pose2(piece.pose.x() + 0.003 * piece.pose.x() / 0.08,
                                       piece.pose.y(), piece.pose.yaw());
-          if (nb) target = AgainstNeighbour(d, site, *nb, plan.tags[*nb], k);
           // a neighbour whose tag faces away was never seen: the joint cannot be checked, and a
           // piece that landed near it was likely pulled against it by the magnets (picking it up
           // again would lift both): it is only checked loosely against the target
           const bool checkable = nb && seen_placed.count(plan.tags[*nb]) > 0;
+          // against an unseen neighbour (taken to be where it was sent, off by the arm's error)
+          // the piece is sent flush, not with the magnets' 3 mm to spare: the middle of their
+          // +-2 cm pull (a block sent 2.2 cm off an unseen far wedge did not join it, and the
+          // bridge was lifted without that wedge)
+          if (nb)
+            target = AgainstNeighbour(d, site, *nb, plan.tags[*nb], k, false,
+                                      checkable ? kMagnetSpare_m : 0.0);
           const double tol_m = !nb ? kPlaceTol_m : checkable ? kJoinTol_m : kLooseTol_m;
           const double tol_rad = !nb ? kPlaceTolRad : checkable ? kJoinTolRad : kPlaceTolRad;
           const PlaceCheck c = PlaceAt(tag, target, stance, "place" + kind, {tag}, tol_m, tol_rad,
@@ -2565,6 +2584,44 @@ class Executor {
     for (int k = 0; k < 6; ++k) Observe();
   }
 
+  /** Recovery `fresh_map` (re-perceive, paper §III-C): when the belief's map still shows no
+   * feature between the robot's region and the goal's after `reperceive` (frames fused with a
+   * wrong camera pose smear a table's edge over cells that are no table: the templates then
+   * match nothing), the way is characterized on a map of fresh frames alone: 0.75 m back from
+   * where the robot is, facing the goal, kGapViewFrames front frames fused into a map of the
+   * belief's geometry, with the robot's own footprint (it stands there) and nothing else.
+   * @returns the snapshot's index, or -1 when the viewpoint is not reached. */
+  int FreshCharacterization(const Position2& goal) {
+    const Position2 here = robot_.EstimatedPose().pose.translation();
+    const Position2 to_goal = (goal - here).normalized();
+    const double yaw = std::atan2(to_goal.y(), to_goal.x());
+    if (DriveTo(here - 0.75 * to_goal, 0.06, yaw, "look again") != Reach::kArrived &&
+        DriveTo(here - 0.45 * to_goal, 0.06, yaw, "look again") != Reach::kArrived)
+      return -1;
+    const map::ElevationMap& b = belief_.map();
+    map::ElevationMap fresh(b.size_x(), b.size_y(), b.resolution(), b.origin());
+    {
+      perception::ElevationFusion fusion(&fresh);
+      for (int k = 0; k < kGapViewFrames; ++k) fusion.Fuse(sensors_.CaptureFront());
+    }
+    // the robot stands on its own ground (the camera sees nothing nearer than 0.6 m)
+    const PoseEstimate est = robot_.EstimatedPose();
+    const double r = options_.belief.footprint_radius_m;
+    const map::Index c = fresh.UncheckedIndexAt(est.pose.translation());
+    const int n = static_cast<int>(std::ceil(r / fresh.resolution()));
+    for (int dy = -n; dy <= n; ++dy) {
+      for (int dx = -n; dx <= n; ++dx) {
+        const map::Index i(c.x() + dx, c.y() + dy);
+        if (fresh.IsInside(i) && (fresh.CellCenter(i) - est.pose.translation()).norm() <= r)
+          fresh.at(i) = static_cast<float>(est.z_m);
+      }
+    }
+    Observe();
+    return Characterize(fmt::format("t = {:.0f} s: the way seen again in {} fresh frames alone",
+                                    robot_.Now(), kGapViewFrames),
+                        goal, &fresh);
+  }
+
   void Visit(const TaskGoal& g) {
     if (!belief_.Label(g.color)) End(Outcome::kFailed, "the goal is not known", "perception");
     int stops = 0;
@@ -2590,6 +2647,20 @@ class Executor {
                   "no feature where the way is blocked: look at it again from further back")) {
         ++reperceived_;
         Reperceive(goal);
+        continue;
+      }
+      if (why.find("no feature links") != std::string::npos && fresh_maps_ < 2 &&
+          Recover("fresh_map",
+                  "still no feature on the map (frames of wrong poses may have blurred the "
+                  "edges): characterize a map of fresh frames alone")) {
+        ++fresh_maps_;
+        const int fs = FreshCharacterization(goal);
+        std::string fresh_why;
+        goal_color_ = g.color;
+        const bool fresh_built = fs >= 0 && ChooseAndBuild(fs, goal, &fresh_why);
+        goal_color_.reset();
+        if (fresh_built) continue;
+        if (fs >= 0) Emit("note", "nothing to build on the fresh map either: " + fresh_why);
         continue;
       }
       if (belief_.pieces().size() < belief_.known_tags().size() && explored_for_material_ < 2) {
@@ -2623,6 +2694,7 @@ class Executor {
   int explored_for_material_ = 0;           ///< Visit's explorations for unseen pieces
   int reperceived_ = 0;                     ///< Visit's re-perceptions of a featureless way
   std::optional<std::string> goal_color_;   ///< the zone Visit goes to while it builds
+  int fresh_maps_ = 0;                      ///< Visit's characterizations of fresh frames alone
   int remeasured_ = 0;                      ///< gaps measured again before building
   std::optional<double> min_gap_m_;         ///< while re-choosing: the gap's width measured before
   std::optional<Position2> drawer_normal_;  ///< unit, from the robot into the drawers' front
