@@ -171,10 +171,11 @@ constexpr double kPlaceTol_m = 0.03;   // a placed piece farther than this from 
 constexpr double kPlaceTolRad = 0.21;  // 12 degrees
 constexpr double kJoinTol_m = 0.020;  // a piece of a structure must abut its neighbour this closely
 constexpr double kJoinTolRad = 0.14;  // 8 degrees
-constexpr double kRampBackOff_m = 0.01;  // a ramp refused by its ledge is set this much back
-constexpr double kLooseTol_m = 0.05;     // against a neighbour that could not be seen
-constexpr double kGapView_m = 0.80;      // a gap is looked at again from this far before its middle
-constexpr int kGapViewFrames = 6;        // fresh frames fused for that look
+constexpr double kRampBackOff_m = 0.01;   // a ramp refused by its ledge is set this much back
+constexpr double kLooseTol_m = 0.05;      // against a neighbour that could not be seen
+constexpr double kMagnetSpare_m = 0.003;  // a piece is sent this far off flush (magnets close it)
+constexpr double kGapView_m = 0.80;  // a gap is looked at again from this far before its middle
+constexpr int kGapViewFrames = 6;    // fresh frames fused for that look
 constexpr double kGapRemeasureTol_m = 0.02;  // the fresh look decides when wider by more
 constexpr double kRunUp_m = 0.20;  // a crossing or climb starts this far before the near end
 // where else it may start when that start is out of reach (recovery: alternative_stance)
@@ -186,8 +187,8 @@ constexpr std::array<double, 3> kAlternativeRunUps_m = {0.26, 0.32, 0.14};
 constexpr double kAssembledTol_m = 0.05;
 constexpr double kAssembledTolRad = 0.26;  // 15 degrees
 constexpr double kDrawerView_m = 1.0;   // the drawers are looked at from this far (depth >= 0.6 m)
-constexpr double kMaxDrift_m = 0.30;    // a label seen farther than this from the map's is another
-constexpr double kMaxDriftRad = 0.35;   // ... and fronts turned more than 20 degrees, others
+constexpr double kMaxDrift_m = 0.45;    // a label seen farther than this from the map's is another
+constexpr double kMaxDriftRad = 0.40;   // ... and fronts turned more than 23 degrees, others
 constexpr double kRampShort_m = 0.015;  // a ramp's top is set this far short of its ledge
 constexpr double kSecondLook_m[2] = {0.8, 1.25};  // the drawer looked at again from these
 
@@ -493,11 +494,19 @@ class Executor {
   }
 
   // --- characterization ------------------------------------------------------------------------
-  int Characterize(const std::string& caption, const Position2& goal) {
+  int Characterize(const std::string& caption, const Position2& goal,
+                   const map::ElevationMap* fresh = nullptr) {
     CharacterizationSnapshot snap;
     snap.t_s = robot_.Now();
     snap.caption = caption;
-    snap.map = WorkingMap();
+    if (fresh) {
+      snap.map = *fresh;
+      ForgetFeltDrops(snap.map, felt_);
+      snap.map = Inpaint(snap.map, options_.navigation.inpaint_radius_m,
+                         options_.navigation.inpaint_flatness_m);
+    } else {
+      snap.map = WorkingMap();
+    }
     terrain::RobotCapability cap;
     snap.regions = terrain::SegmentRegions(snap.map, cap);
     if (!snap.regions.regions.empty()) {
@@ -520,6 +529,9 @@ class Executor {
                                      robot_.EstimatedPose().z_m);
     }
     snap.goal_region = RegionNear(snap.regions, goal, 0.15);
+    // a map of a few fresh frames holds the far side only where their rays met it densely
+    if (fresh && snap.goal_region == terrain::kNoRegion)
+      snap.goal_region = RegionNear(snap.regions, goal, 0.45);
     Emit("perception",
          fmt::format("characterized the map: {} regions, {} features ({} groups); robot in "
                      "region {}, goal in region {}",
@@ -1313,11 +1325,12 @@ class Executor {
    * the gripper's frame (mis-calibrated encoders) moves both pieces alike (unless
    * @p as_designed: then its yaw is the design's). */
   Pose2 AgainstNeighbour(const Design& d, const Pose2& site, std::size_t j, int tag_j,
-                         std::size_t k, bool as_designed = false) const {
+                         std::size_t k, bool as_designed = false,
+                         double spare_m = kMagnetSpare_m) const {
     const SeenPiece& n = belief_.pieces().at(tag_j);
     return AbuttingTarget(n.pose, n.kind == PieceKind::kBlock, site.yaw() + d.pieces[j].pose.yaw(),
                           d.pieces[j].pose.Inverse() * d.pieces[k].pose,
-                          d.pieces[k].kind == PieceKind::kBlock, as_designed);
+                          d.pieces[k].kind == PieceKind::kBlock, as_designed, spare_m);
   }
 
   /** The frame of structure @p d as it lies, fitted to the pieces in @p poses (tag -> pose, any
@@ -1450,6 +1463,23 @@ class Executor {
       Observe();
   }
 
+  /** After a climb stopped on a ramp: reverses straight down it to @p start, facing up the ramp
+   * as it was (turned round on a ramp's top, the robot reads the way down as a drop and stops),
+   * when it stands above the ground @p foot_z of the ramp's foot. Recovery (`back_off`). */
+  void BackDownRamp(const Pose2& start, double foot_z, const std::string& action) {
+    const PoseEstimate est = robot_.EstimatedPose();
+    if (est.z_m - foot_z <= options_.navigation.level_tolerance_m) return;  // DriveTo plans
+    const double back = (est.pose.translation() - start.translation()).norm();
+    if (!Recover("back_off", fmt::format("stopped on the ramp {:.3f} m above its foot; reverse "
+                                         "{:.2f} m down it to {}",
+                                         est.z_m - foot_z, back, start.ToString())))
+      return;
+    const library::Behaviour& b =
+        Ensure(Requirement(action), Env("ramp", "incline_deg", 45.0), action);
+    const BehaviourStatus st = Execute(ClimbRamp{est.pose, -back}, b.name, action);
+    if (!st.succeeded()) Observe();
+  }
+
   /** The landmark (the drawers' label) seen now, in three fresh front frames (not the belief's
    * mean of all its sightings): its blob within 0.3 m of @p near in each frame that shows it. */
   std::vector<Position2> SightLandmark(const Eigen::Vector3d& near) {
@@ -1459,7 +1489,8 @@ class Executor {
       const RgbdFrame f = sensors_.CaptureFront();
       for (const perception::Blob& b :
            perception::DetectBlobs(f, {pink}, options_.belief.min_blob_px)) {
-        if (!b.position_world || (b.position_world->head<2>() - near.head<2>()).norm() > 0.35)
+        if (!b.position_world ||
+            (b.position_world->head<2>() - near.head<2>()).norm() > kMaxDrift_m)
           continue;
         seen.push_back(b.position_world->head<2>());
         break;
@@ -1482,7 +1513,8 @@ class Executor {
       std::optional<Position2> label;
       for (const perception::Blob& b :
            perception::DetectBlobs(f, {pink}, options_.belief.min_blob_px)) {
-        if (!b.position_world || (b.position_world->head<2>() - near.head<2>()).norm() > 0.35)
+        if (!b.position_world ||
+            (b.position_world->head<2>() - near.head<2>()).norm() > kMaxDrift_m)
           continue;
         label = b.position_world->head<2>();
         break;
@@ -1574,6 +1606,59 @@ class Executor {
     relocalized_label_ = *drift * mapped_label;
     if (drawer_normal_) drawer_normal_ = Pose2(0, 0, drift->yaw()) * *drawer_normal_;
     return ledge;
+  }
+
+  /** Recovery (`replace_ramp`, Experiment I): a climb stopped by the ramp (a drop ahead: its top
+   * short of the ledge; a step: into the drawer's front or off its line) or a foot that cannot be
+   * reached: the robot, backed off, lifts the ramp again by its near piece @p near_tag, locates
+   * the ledge again (RelocalizeLedge) and sets the ramp down against it — 2 cm further toward
+   * the ledge after a drop, 1.5 cm further back after a step (ramp_short_m_, kept within -1..4
+   * cm) — then climbs along where it now lies. At most twice a mission; off without recovery.
+   * @returns where the ramp lies now (fitted to its pieces seen), or nullopt when not re-placed. */
+  std::optional<Pose2> ReplaceRamp(const Design& d, const Plan& plan, int near_tag, int ref_tag,
+                                   const Pose2& axis, const Pose2& ref_in_structure, double x_min,
+                                   FailureReason why) {
+    if (d.kind != "ramp" || d.pieces.size() < 2 || !ledge_landmark_ || replaced_ramp_ >= 2)
+      return std::nullopt;
+    const double step = why == FailureReason::kDropAhead        ? -0.02
+                        : why == FailureReason::kBlockedByLedge ? 0.015
+                                                                : 0.0;
+    const double short_of = std::clamp(ramp_short_m_ + step, -0.01, 0.04);
+    if (!Recover("replace_ramp",
+                 fmt::format("the climb {}: lift the {} again and set it against the ledge {:.3f} "
+                             "m short of its edge",
+                             why == FailureReason::kDropAhead        ? "met a drop at the top"
+                             : why == FailureReason::kBlockedByLedge ? "was stopped by a step"
+                                                                     : "could not start",
+                             d.name, short_of)))
+      return std::nullopt;
+    ++replaced_ramp_;
+    ramp_short_m_ = short_of;
+    Observe();
+    PickUp(near_tag, "pickUpStructure");
+    for (int tag : plan.tags) {
+      belief_.mutable_pieces()[tag].carried = true;
+      ClearUnder(tag);
+    }
+    const Pose2 feature = RelocalizeLedge(plan.pose).value_or(plan.pose);
+    const Pose2 target =
+        feature * Pose2(-ramp_longer_ - short_of, 0, 0) * axis.Inverse() * ref_in_structure;
+    const Pose2 stance = feature * Pose2(x_min - kStance_m, 0, 0);
+    const Pose2 back =
+        target.Inverse() * feature * Pose2(-kRampBackOff_m, 0, 0) * feature.Inverse() * target;
+    const PlaceCheck c = PlaceAt(ref_tag, target, stance, "placeStructure", plan.tags, kPlaceTol_m,
+                                 kPlaceTolRad, Learn::kAlways, back);
+    const std::optional<Pose2> lies = FitFresh(d, plan.tags);
+    const Pose2 frame = lies     ? *lies * axis.Inverse()
+                        : c.seen ? belief_.pieces().at(ref_tag).pose * ref_in_structure.Inverse()
+                                 : feature * axis.Inverse();
+    for (std::size_t k = 0; k < d.pieces.size(); ++k) {
+      SeenPiece& p = belief_.mutable_pieces()[plan.tags[k]];
+      if (robot_.Now() - p.seen_s > 0.5) p.pose = frame * d.pieces[k].pose;
+    }
+    Emit("structure", fmt::format("{} placed again at {}", d.name, feature.ToString()), d.name,
+         "placed");
+    return frame * axis;
   }
 
   /** Chooses a structure for characterization @p snap (Choose) and, if there is one, marks its
@@ -1770,11 +1855,17 @@ class Executor {
           const std::optional<std::size_t> nb = PlacedNeighbour(d, k, placed);
           Pose2 target = site * Pose2(piece.pose.x() + 0.003 * piece.pose.x() / 0.08,
                                       piece.pose.y(), piece.pose.yaw());
-          if (nb) target = AgainstNeighbour(d, site, *nb, plan.tags[*nb], k);
           // a neighbour whose tag faces away was never seen: the joint cannot be checked, and a
           // piece that landed near it was likely pulled against it by the magnets (picking it up
           // again would lift both): it is only checked loosely against the target
           const bool checkable = nb && seen_placed.count(plan.tags[*nb]) > 0;
+          // against an unseen neighbour (taken to be where it was sent, off by the arm's error)
+          // the piece is sent flush, not with the magnets' 3 mm to spare: the middle of their
+          // +-2 cm pull (a block sent 2.2 cm off an unseen far wedge did not join it, and the
+          // bridge was lifted without that wedge)
+          if (nb)
+            target = AgainstNeighbour(d, site, *nb, plan.tags[*nb], k, false,
+                                      checkable ? kMagnetSpare_m : 0.0);
           const double tol_m = !nb ? kPlaceTol_m : checkable ? kJoinTol_m : kLooseTol_m;
           const double tol_rad = !nb ? kPlaceTolRad : checkable ? kJoinTolRad : kPlaceTolRad;
           const PlaceCheck c = PlaceAt(tag, target, stance, "place" + kind, {tag}, tol_m, tol_rad,
@@ -1882,7 +1973,8 @@ class Executor {
       }
       // a ramp's top is set short of its ledge by half the gap the wheels bridge (3 cm), so that
       // an error either way leaves it neither into the ledge nor beyond the wheels' reach
-      const double short_of = d.kind == "ramp" && !single ? kRampShort_m : 0.0;
+      const double short_of = d.kind == "ramp" && !single ? ramp_short_m_ : 0.0;
+      ramp_longer_ = longer;
       const Pose2 target =
           feature * Pose2(-longer - short_of, 0, 0) * axis.Inverse() * ref_in_structure;
       const Pose2 stance = feature * Pose2(x_min - kStance_m, 0, 0);
@@ -1935,6 +2027,9 @@ class Executor {
         if (!Recover("replan", "could not reach the structure's foot") ||
             attempt >= options_.max_retries)
           End(Outcome::kFailed, "could not reach the structure's foot", "navigation");
+        if (const auto again = ReplaceRamp(d, plan, near_tag, ref_tag, axis, as_built.at(ref_tag),
+                                           x_min, FailureReason::kNone))
+          lies = *again;
         continue;
       }
       const Pose2 start = lies * Pose2(x_min - 0.04 - *run_up, 0, 0);
@@ -1952,7 +2047,18 @@ class Executor {
       }
       // stopped on the structure (or before it): back down the way it came, look at the
       // structure again and go on along where it now lies
-      BackOff(start, foot_z, d.use_action);
+      if (d.kind == "ramp") {
+        BackDownRamp(start, foot_z, d.use_action);
+      } else {
+        BackOff(start, foot_z, d.use_action);
+      }
+      if (st.failure == FailureReason::kDropAhead || st.failure == FailureReason::kBlockedByLedge) {
+        if (const auto again = ReplaceRamp(d, plan, near_tag, ref_tag, axis, as_built.at(ref_tag),
+                                           x_min, st.failure)) {
+          lies = *again;
+          continue;
+        }
+      }
       Observe();
       Observe();
       if (const std::optional<Pose2> seen = single ? std::nullopt : FitFresh(d, plan.tags)) {
@@ -2478,6 +2584,44 @@ class Executor {
     for (int k = 0; k < 6; ++k) Observe();
   }
 
+  /** Recovery `fresh_map` (re-perceive, paper §III-C): when the belief's map still shows no
+   * feature between the robot's region and the goal's after `reperceive` (frames fused with a
+   * wrong camera pose smear a table's edge over cells that are no table: the templates then
+   * match nothing), the way is characterized on a map of fresh frames alone: 0.75 m back from
+   * where the robot is, facing the goal, kGapViewFrames front frames fused into a map of the
+   * belief's geometry, with the robot's own footprint (it stands there) and nothing else.
+   * @returns the snapshot's index, or -1 when the viewpoint is not reached. */
+  int FreshCharacterization(const Position2& goal) {
+    const Position2 here = robot_.EstimatedPose().pose.translation();
+    const Position2 to_goal = (goal - here).normalized();
+    const double yaw = std::atan2(to_goal.y(), to_goal.x());
+    if (DriveTo(here - 0.75 * to_goal, 0.06, yaw, "look again") != Reach::kArrived &&
+        DriveTo(here - 0.45 * to_goal, 0.06, yaw, "look again") != Reach::kArrived)
+      return -1;
+    const map::ElevationMap& b = belief_.map();
+    map::ElevationMap fresh(b.size_x(), b.size_y(), b.resolution(), b.origin());
+    {
+      perception::ElevationFusion fusion(&fresh);
+      for (int k = 0; k < kGapViewFrames; ++k) fusion.Fuse(sensors_.CaptureFront());
+    }
+    // the robot stands on its own ground (the camera sees nothing nearer than 0.6 m)
+    const PoseEstimate est = robot_.EstimatedPose();
+    const double r = options_.belief.footprint_radius_m;
+    const map::Index c = fresh.UncheckedIndexAt(est.pose.translation());
+    const int n = static_cast<int>(std::ceil(r / fresh.resolution()));
+    for (int dy = -n; dy <= n; ++dy) {
+      for (int dx = -n; dx <= n; ++dx) {
+        const map::Index i(c.x() + dx, c.y() + dy);
+        if (fresh.IsInside(i) && (fresh.CellCenter(i) - est.pose.translation()).norm() <= r)
+          fresh.at(i) = static_cast<float>(est.z_m);
+      }
+    }
+    Observe();
+    return Characterize(fmt::format("t = {:.0f} s: the way seen again in {} fresh frames alone",
+                                    robot_.Now(), kGapViewFrames),
+                        goal, &fresh);
+  }
+
   void Visit(const TaskGoal& g) {
     if (!belief_.Label(g.color)) End(Outcome::kFailed, "the goal is not known", "perception");
     int stops = 0;
@@ -2503,6 +2647,20 @@ class Executor {
                   "no feature where the way is blocked: look at it again from further back")) {
         ++reperceived_;
         Reperceive(goal);
+        continue;
+      }
+      if (why.find("no feature links") != std::string::npos && fresh_maps_ < 2 &&
+          Recover("fresh_map",
+                  "still no feature on the map (frames of wrong poses may have blurred the "
+                  "edges): characterize a map of fresh frames alone")) {
+        ++fresh_maps_;
+        const int fs = FreshCharacterization(goal);
+        std::string fresh_why;
+        goal_color_ = g.color;
+        const bool fresh_built = fs >= 0 && ChooseAndBuild(fs, goal, &fresh_why);
+        goal_color_.reset();
+        if (fresh_built) continue;
+        if (fs >= 0) Emit("note", "nothing to build on the fresh map either: " + fresh_why);
         continue;
       }
       if (belief_.pieces().size() < belief_.known_tags().size() && explored_for_material_ < 2) {
@@ -2536,6 +2694,7 @@ class Executor {
   int explored_for_material_ = 0;           ///< Visit's explorations for unseen pieces
   int reperceived_ = 0;                     ///< Visit's re-perceptions of a featureless way
   std::optional<std::string> goal_color_;   ///< the zone Visit goes to while it builds
+  int fresh_maps_ = 0;                      ///< Visit's characterizations of fresh frames alone
   int remeasured_ = 0;                      ///< gaps measured again before building
   std::optional<double> min_gap_m_;         ///< while re-choosing: the gap's width measured before
   std::optional<Position2> drawer_normal_;  ///< unit, from the robot into the drawers' front
@@ -2548,9 +2707,12 @@ class Executor {
   std::optional<double> climb_yaw_;
   /** The label where the last relocalization saw it (the current estimate's frame). */
   std::optional<Position2> relocalized_label_;
-  double ledge_pull_ = 0;    ///< how far the drawer whose ledge is climbed was pulled out, m
-  double look_sense_ = 1.0;  ///< direction of the next look-around (alternates)
-  Pose2 place_bias_;         ///< the arm's placement error in the target's frame, as observed
+  double ledge_pull_ = 0;  ///< how far the drawer whose ledge is climbed was pulled out, m
+  double ramp_short_m_ = kRampShort_m;  ///< how far short of its ledge a ramp's top is set
+  double ramp_longer_ = 0;              ///< the carried ramp as built beyond its design, m
+  int replaced_ramp_ = 0;               ///< replace_ramp recoveries so far
+  double look_sense_ = 1.0;             ///< direction of the next look-around (alternates)
+  Pose2 place_bias_;  ///< the arm's placement error in the target's frame, as observed
   Pose2 last_command_;
   int bias_samples_ = 0;
 };
