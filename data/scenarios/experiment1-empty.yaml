@@ -35,19 +35,21 @@ sensors:
   # the front camera raised on a stem so that the top of the drawer's contents is seen (from the
   # default 5 cm a ledge's top is never in view), level
   front: {width: 320, height: 240, mount_height: 0.30}
-# Fault rates calibrated for Experiment I by the recovery-off table (docs/RESULTS.md, "Experiment I":
-# 40 seeds without recovery, 20 % succeed against the paper's 25 %): per frame for perception, per
-# behaviour for drift and lost commands, per run for encoder mis-calibration and set-up errors.
-# Without any fault only 30 % of runs succeed without recovery (the estimate drifts while the ramp
-# is carried and no tag is in view), so the rates are about a fifth of Experiment II's.
+# Fault rates calibrated in session 4 by recovery-off batches against the paper's Table I
+# (docs/RESULTS.md, "Session 4 — calibration"): per frame for perception, per behaviour for drift and
+# lost commands, per run for encoder and camera mis-calibration and set-up errors. The same
+# per-frame perception rates and camera mis-calibration as Experiment II; lost commands, encoder
+# errors and wheel slip higher (the paper's Experiment I had more hardware and navigation failures);
+# set-up errors rarer (one pre-assembled ramp to set down, not three loose pieces).
 faults:
-  - {kind: perception.missed_detection, probability: 0.002}
-  - {kind: perception.false_detection, probability: 0.001}
-  - {kind: perception.feature_pose_error, probability: 0.0006}
-  - {kind: navigation.drift, probability: 0.0006}
-  - {kind: hardware.lost_command, probability: 0.0015}
-  - {kind: hardware.encoder_miscalibration, probability: 0.04}
-  - {kind: setup.misplaced_object, probability: 0.02, magnitude: 2.0}
+  - {kind: perception.missed_detection, probability: 0.01}
+  - {kind: perception.false_detection, probability: 0.004}
+  - {kind: perception.feature_pose_error, probability: 0.003}
+  - {kind: navigation.drift, probability: 0.006}
+  - {kind: hardware.lost_command, probability: 0.012}
+  - {kind: hardware.encoder_miscalibration, probability: 0.2}
+  - {kind: setup.misplaced_object, probability: 0.05, magnitude: 2.0}
+  - {kind: perception.camera_miscalibration, probability: 0.45, magnitude: 2.0}
 # The task's propositions (data/tasks/experiment1.task) bound to what the robot perceives and does
 # (rampart/planner/bindings.hpp).
 bindings:
