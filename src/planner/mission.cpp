@@ -190,7 +190,7 @@ constexpr double kDrawerView_m = 1.0;   // the drawers are looked at from this f
 constexpr double kMaxDrift_m = 0.45;    // a label seen farther than this from the map's is another
 constexpr double kMaxDriftRad = 0.40;   // ... and fronts turned more than 23 degrees, others
 constexpr double kRampShort_m = 0.015;  // a ramp's top is set this far short of its ledge
-constexpr double kSecondLook_m[2] = {0.8, 1.25};  // the drawer looked at again from these
+constexpr double kSecondLook_m[2] = {1.25, 1.45};  // the drawer looked at again from these
 
 /** The drawers (Experiment I) as seen in fresh frames: the label and their fronts' normal. */
 struct DrawerSighting {
@@ -2307,7 +2307,7 @@ class Executor {
           fmt::format("{}: drawer {} was never opened, so there is nothing to climb onto", action,
                       drawer.drawer));
     const Position2 dir = TowardLabel(l);
-    const Position2 goal = l.position.head<2>() - (it->second / 2 + 0.02) * dir;
+    Position2 goal = l.position.head<2>() - (it->second / 2 + 0.02) * dir;
     ledge_pull_ = it->second;
     // the open drawer is nearer than the camera's 0.6 m minimum range: back off to see it
     const Position2 view = l.position.head<2>() - kDrawerView_m * dir;
@@ -2327,13 +2327,18 @@ class Executor {
              "detected");
       }
     }
-    constexpr int kRounds = 4;
+    constexpr int kRounds = 5;
+    int fresh = -1;  // a characterization of a second look's fresh frames
     for (int round = 0; round < kRounds; ++round) {
-      LookAround(8);
-      const int snap =
-          Characterize(fmt::format("t = {:.0f} s: drawer {} is open; can the robot climb onto it?",
-                                   robot_.Now(), drawer.drawer),
-                       goal);
+      int snap = fresh;
+      fresh = -1;
+      if (snap < 0) {
+        LookAround(8);
+        snap = Characterize(
+            fmt::format("t = {:.0f} s: drawer {} is open; can the robot climb onto it?",
+                        robot_.Now(), drawer.drawer),
+            goal);
+      }
       const CharacterizationSnapshot& s = result_.characterizations[snap];
       ledge_landmark_ = DrawerLabel(action).position;
       // what the drawer holds: the top of its inside above the robot's ground
@@ -2341,12 +2346,12 @@ class Executor {
       if (s.goal_region >= 0 && s.robot_region >= 0)
         rise =
             s.regions.regions[s.goal_region].height_m - s.regions.regions[s.robot_region].height_m;
-      if (s.goal_region < 0 && round < 2) {
+      if (s.goal_region < 0 && second_looks_ < 2 && round < kRounds - 1) {
         // the contents fall in no region of the map (a row of cells the camera missed at a
         // grazing angle splits them, and the footprint's erosion leaves too little): a second
         // look from another distance before concluding (always on: how a map is read, not
         // recovery from a fault)
-        SecondLook(l, dir, round);
+        fresh = SecondLook(l, dir, second_looks_++, &goal);
         continue;
       }
       if (s.goal_region < 0 || s.goal_region == s.robot_region || rise < 0.08) {
@@ -2382,15 +2387,23 @@ class Executor {
       if (round == kRounds - 1) End(Outcome::kCannotComplete, fmt::format("{}: {}", action, why));
       // some of the robot's own pieces are unseen (the ramp's other wedge): look for them all
       // before deciding again
-      if (belief_.pieces().size() < belief_.known_tags().size()) FindMaterial(/*all=*/true);
+      if (belief_.pieces().size() < belief_.known_tags().size()) {
+        CircleKnownPieces();
+        FindMaterial(/*all=*/true);
+      }
     }
   }
 
   /** A second look at an open drawer whose contents fell in no region of the map: from
-   * kSecondLook_m[round] before the label (nearer, then farther than the first view: the cells
-   * a grazing ray missed are seen at another angle), square to the fronts, five fresh frames
-   * fused. */
-  void SecondLook(const SeenLabel& l, const Position2& dir, int round) {
+   * kSecondLook_m[round] before the label (farther than the first view: the cells a grazing ray
+   * missed are seen at another angle, and the open drawer's near end is well beyond the camera's
+   * 0.6 m minimum range), square to the fronts. Its six front frames
+   * are characterized alone first (a map of fresh frames and the robot's footprint: frames fused
+   * minutes apart with the estimate's drift between smear the drawer until the map's rule for
+   * cells seen at two heights leaves it unknown); when the contents are a region there, that
+   * characterization is used, else the frames are fused into the belief as well.
+   * @returns the fresh characterization's index when the goal is in a region of it, else -1. */
+  int SecondLook(const SeenLabel& l, const Position2& dir, int round, Position2* goal) {
     const Position2 n = drawer_normal_.value_or(dir);
     const double back = kSecondLook_m[std::min(round, 1)];
     Emit("perception",
@@ -2398,9 +2411,85 @@ class Executor {
                      "from {:.2f} m before the label",
                      back),
          "detected");
-    const Position2 view = l.position.head<2>() - back * n;
-    DriveTo(view, 0.05, std::atan2(n.y(), n.x()), "look again");
+    const Position2 label = relocalized_label_.value_or(l.position.head<2>());
+    const Position2 view = label - back * n;
+    if (DriveTo(view, 0.05, std::atan2(n.y(), n.x()), "look again") != Reach::kArrived) {
+      for (int k = 0; k < 5; ++k) Observe();
+      return -1;
+    }
+    // the drawers as they appear now (the estimate may have drifted since they were mapped): the
+    // goal on the fresh map is in front of the fronts seen now, and they are the reference the
+    // ledge found on that map is relocalized against later
+    const std::optional<DrawerSighting> now =
+        SightDrawers(Eigen::Vector3d(label.x(), label.y(), l.position.z()));
+    if (!now) {
+      for (int k = 0; k < 5; ++k) Observe();
+      return -1;
+    }
+    const Position2 fresh_goal =
+        DrawerEdge(now->front_point, now->front_yaw, ledge_pull_ / 2 + 0.02, now->label)
+            .translation();
+    const map::ElevationMap& b = belief_.map();
+    map::ElevationMap fresh(b.size_x(), b.size_y(), b.resolution(), b.origin());
+    {
+      perception::ElevationFusion fusion(&fresh);
+      for (int k = 0; k < 6; ++k) fusion.Fuse(sensors_.CaptureFront());
+    }
+    // the robot stands on its own ground (the camera sees nothing nearer than 0.6 m)
+    const PoseEstimate est = robot_.EstimatedPose();
+    const double r = options_.belief.footprint_radius_m;
+    const map::Index c = fresh.UncheckedIndexAt(est.pose.translation());
+    const int m = static_cast<int>(std::ceil(r / fresh.resolution()));
+    for (int dy = -m; dy <= m; ++dy) {
+      for (int dx = -m; dx <= m; ++dx) {
+        const map::Index i(c.x() + dx, c.y() + dy);
+        if (fresh.IsInside(i) && (fresh.CellCenter(i) - est.pose.translation()).norm() <= r)
+          fresh.at(i) = static_cast<float>(est.z_m);
+      }
+    }
+    const int snap = Characterize(
+        fmt::format("t = {:.0f} s: the open drawer seen again in 6 fresh frames alone from "
+                    "{:.2f} m",
+                    robot_.Now(), back),
+        fresh_goal, &fresh);
     for (int k = 0; k < 5; ++k) Observe();
+    const CharacterizationSnapshot& fs = result_.characterizations[snap];
+    if (fs.goal_region < 0 || fs.goal_region == fs.robot_region) return -1;
+    *goal = fresh_goal;
+    ledge_ref_ = now;
+    drawer_normal_ = Position2(std::cos(now->front_yaw), std::sin(now->front_yaw));
+    relocalized_label_.reset();
+    return snap;
+  }
+
+  /** Looks for the robot's unseen pieces beside the ones it has seen (the ramp's pieces are stored
+   * together; one set up a little apart, a wedge whose tag faces away from every viewpoint so far,
+   * is seen from another side): the seen pieces' centre viewed from 0.55 m on four sides, a
+   * quarter turn apart starting from the robot's, until every known tag has been seen. */
+  void CircleKnownPieces() {
+    Position2 c(0, 0);
+    int n = 0;
+    for (const auto& [tag, p] : belief_.pieces()) {
+      if (p.carried || p.used) continue;
+      c += p.pose.translation();
+      ++n;
+    }
+    if (n == 0) return;
+    c /= n;
+    const Position2 d = robot_.EstimatedPose().pose.translation() - c;
+    const double a0 = std::atan2(d.y(), d.x());
+    for (int k = 1; k <= 4; ++k) {
+      if (belief_.pieces().size() >= belief_.known_tags().size()) return;
+      const double a = a0 + k * kPi / 2;
+      const Position2 view = c + 0.55 * Position2(std::cos(a), std::sin(a));
+      Emit("note",
+           fmt::format("looking for the unseen pieces beside the seen ones from {:.2f}, {:.2f}",
+                       view.x(), view.y()),
+           "explore");
+      if (DriveTo(view, 0.08, a + kPi, "explore") != Reach::kArrived) continue;
+      Observe();
+      Observe();
+    }
   }
 
   /** Explores (half-metre moves, looking around after each) until some of the robot's own
@@ -2711,6 +2800,7 @@ class Executor {
   double ramp_short_m_ = kRampShort_m;  ///< how far short of its ledge a ramp's top is set
   double ramp_longer_ = 0;              ///< the carried ramp as built beyond its design, m
   int replaced_ramp_ = 0;               ///< replace_ramp recoveries so far
+  int second_looks_ = 0;                ///< second looks at an open drawer so far
   double look_sense_ = 1.0;             ///< direction of the next look-around (alternates)
   Pose2 place_bias_;  ///< the arm's placement error in the target's frame, as observed
   Pose2 last_command_;
