@@ -176,8 +176,10 @@ constexpr double kLooseTol_m = 0.05;      // against a neighbour that could not 
 constexpr double kMagnetSpare_m = 0.003;  // a piece is sent this far off flush (magnets close it)
 constexpr double kGapView_m = 0.80;  // a gap is looked at again from this far before its middle
 constexpr int kGapViewFrames = 6;    // fresh frames fused for that look
-constexpr double kGapRemeasureTol_m = 0.02;  // the fresh look decides when wider by more
-constexpr double kRunUp_m = 0.20;  // a crossing or climb starts this far before the near end
+constexpr double kGapRemeasureTol_m = 0.02;
+constexpr double kGapDoubt_m = 0.06;  // looks that disagree: the gap may be this much wider  // the
+                                      // fresh look decides when wider by more
+constexpr double kRunUp_m = 0.20;     // a crossing or climb starts this far before the near end
 // where else it may start when that start is out of reach (recovery: alternative_stance)
 constexpr std::array<double, 3> kAlternativeRunUps_m = {0.26, 0.32, 0.14};
 // pieces already standing as a design's (paper §V-A: the ramp fetched assembled) agree with it
@@ -717,6 +719,7 @@ class Executor {
           }
           size = m->first;
           pose = Pose2(pose * Position2(m->second, 0.0), pose.yaw());
+          fresh_wider_m_ = std::max(fresh_wider_m_, m->first);
           if (min_gap_m_ && *min_gap_m_ > size) {
             // a fresh look never narrows the gap measured before: a bridge chosen too short
             // falls in, one chosen longer still rests on both sides
@@ -1601,6 +1604,7 @@ class Executor {
       if (const std::optional<int> fresh = RemeasureGap(*plan, snap, goal)) {
         std::string fresh_why;
         min_gap_m_ = plan->size_m;
+        fresh_wider_m_ = 0.0;
         std::optional<Plan> again = Choose(*fresh, goal, &fresh_why);
         min_gap_m_.reset();
         // the fresh look samples the near edge more sparsely (its table is seen at a grazing
@@ -1613,6 +1617,23 @@ class Executor {
                            plan->design->name, plan->pose.ToString()));
           plan = again;
           snap = *fresh;
+        } else if (!again && fresh_wider_m_ > plan->size_m + kGapRemeasureTol_m) {
+          // the two looks disagree and the fresh one fits no bridge (its own table's edge
+          // unseen, say): the gap may be wider than the first look says, so the longest bridge
+          // the pieces allow that rests on both sides of a gap kGapDoubt_m wider
+          min_gap_m_ = plan->size_m + kGapDoubt_m;
+          std::string doubt_why;
+          std::optional<Plan> longer = Choose(snap, goal, &doubt_why);
+          min_gap_m_.reset();
+          Emit("note", fmt::format("the fresh look measured {:.3f} m against {:.3f} m and fits "
+                                   "no bridge: {}",
+                                   fresh_wider_m_, plan->size_m,
+                                   longer && longer->design
+                                       ? fmt::format("{} for a gap up to {:.3f} m instead of {}",
+                                                     longer->design->name,
+                                                     plan->size_m + kGapDoubt_m, plan->design->name)
+                                       : "keeping " + plan->design->name));
+          if (longer && longer->design) plan = longer;
         } else {
           Emit("note", fmt::format("the fresh look {}: keeping {} for the {:.3f} m gap",
                                    again ? fmt::format("measured {:.3f} m", again->size_m)
@@ -2562,7 +2583,9 @@ class Executor {
         Reperceive(goal);
         continue;
       }
-      if (why.find("no feature links") != std::string::npos && fresh_maps_ < 2 &&
+      if ((why.find("no feature links") != std::string::npos ||
+           why.find("no gap to bridge there") != std::string::npos) &&
+          fresh_maps_ < 2 &&
           Recover("fresh_map",
                   "still no feature on the map (frames of wrong poses may have blurred the "
                   "edges): characterize a map of fresh frames alone")) {
@@ -2604,11 +2627,12 @@ class Executor {
   bool viewed_ = false;           ///< the zone was re-estimated from its viewpoint
   std::map<int, double> opened_;  ///< drawer (from the floor) -> how far it was pulled, m
   bool inspected_ = false;
-  int explored_for_material_ = 0;           ///< Visit's explorations for unseen pieces
-  int reperceived_ = 0;                     ///< Visit's re-perceptions of a featureless way
-  std::optional<std::string> goal_color_;   ///< the zone Visit goes to while it builds
-  int fresh_maps_ = 0;                      ///< Visit's characterizations of fresh frames alone
-  int remeasured_ = 0;                      ///< gaps measured again before building
+  int explored_for_material_ = 0;          ///< Visit's explorations for unseen pieces
+  int reperceived_ = 0;                    ///< Visit's re-perceptions of a featureless way
+  std::optional<std::string> goal_color_;  ///< the zone Visit goes to while it builds
+  int fresh_maps_ = 0;                     ///< Visit's characterizations of fresh frames alone
+  int remeasured_ = 0;                     ///< gaps measured again before building
+  double fresh_wider_m_ = 0.0;  ///< while re-choosing: the widest gap measured on the fresh map
   std::optional<double> min_gap_m_;         ///< while re-choosing: the gap's width measured before
   std::optional<Position2> drawer_normal_;  ///< unit, from the robot into the drawers' front
   /** The drawers' label where the map that located a ledge put it (world, estimate): a landmark
