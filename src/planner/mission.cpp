@@ -189,10 +189,10 @@ constexpr std::array<double, 3> kAlternativeRunUps_m = {0.26, 0.32, 0.14};
 constexpr double kAssembledTol_m = 0.05;
 constexpr double kAssembledTolRad = 0.26;  // 15 degrees
 constexpr double kDrawerView_m = 1.0;   // the drawers are looked at from this far (depth >= 0.6 m)
-constexpr double kMaxDrift_m = 0.30;    // a label seen farther than this from the map's is another
-constexpr double kMaxDriftRad = 0.35;   // ... and fronts turned more than 20 degrees, others
+constexpr double kMaxDrift_m = 0.45;    // a label seen farther than this from the map's is another
+constexpr double kMaxDriftRad = 0.40;   // ... and fronts turned more than 23 degrees, others
 constexpr double kRampShort_m = 0.015;  // a ramp's top is set this far short of its ledge
-constexpr double kSecondLook_m[2] = {0.8, 1.25};  // the drawer looked at again from these
+constexpr double kSecondLook_m[2] = {1.25, 1.45};  // the drawer looked at again from these
 
 /** The drawers (Experiment I) as seen in fresh frames: the label and their fronts' normal. */
 struct DrawerSighting {
@@ -1466,6 +1466,23 @@ class Executor {
       Observe();
   }
 
+  /** After a climb stopped on a ramp: reverses straight down it to @p start, facing up the ramp
+   * as it was (turned round on a ramp's top, the robot reads the way down as a drop and stops),
+   * when it stands above the ground @p foot_z of the ramp's foot. Recovery (`back_off`). */
+  void BackDownRamp(const Pose2& start, double foot_z, const std::string& action) {
+    const PoseEstimate est = robot_.EstimatedPose();
+    if (est.z_m - foot_z <= options_.navigation.level_tolerance_m) return;  // DriveTo plans
+    const double back = (est.pose.translation() - start.translation()).norm();
+    if (!Recover("back_off", fmt::format("stopped on the ramp {:.3f} m above its foot; reverse "
+                                         "{:.2f} m down it to {}",
+                                         est.z_m - foot_z, back, start.ToString())))
+      return;
+    const library::Behaviour& b =
+        Ensure(Requirement(action), Env("ramp", "incline_deg", 45.0), action);
+    const BehaviourStatus st = Execute(ClimbRamp{est.pose, -back}, b.name, action);
+    if (!st.succeeded()) Observe();
+  }
+
   /** The landmark (the drawers' label) seen now, in three fresh front frames (not the belief's
    * mean of all its sightings): its blob within 0.3 m of @p near in each frame that shows it. */
   std::vector<Position2> SightLandmark(const Eigen::Vector3d& near) {
@@ -1475,7 +1492,8 @@ class Executor {
       const RgbdFrame f = sensors_.CaptureFront();
       for (const perception::Blob& b :
            perception::DetectBlobs(f, {pink}, options_.belief.min_blob_px)) {
-        if (!b.position_world || (b.position_world->head<2>() - near.head<2>()).norm() > 0.35)
+        if (!b.position_world ||
+            (b.position_world->head<2>() - near.head<2>()).norm() > kMaxDrift_m)
           continue;
         seen.push_back(b.position_world->head<2>());
         break;
@@ -1498,7 +1516,8 @@ class Executor {
       std::optional<Position2> label;
       for (const perception::Blob& b :
            perception::DetectBlobs(f, {pink}, options_.belief.min_blob_px)) {
-        if (!b.position_world || (b.position_world->head<2>() - near.head<2>()).norm() > 0.35)
+        if (!b.position_world ||
+            (b.position_world->head<2>() - near.head<2>()).norm() > kMaxDrift_m)
           continue;
         label = b.position_world->head<2>();
         break;
@@ -1590,6 +1609,59 @@ class Executor {
     relocalized_label_ = *drift * mapped_label;
     if (drawer_normal_) drawer_normal_ = Pose2(0, 0, drift->yaw()) * *drawer_normal_;
     return ledge;
+  }
+
+  /** Recovery (`replace_ramp`, Experiment I): a climb stopped by the ramp (a drop ahead: its top
+   * short of the ledge; a step: into the drawer's front or off its line) or a foot that cannot be
+   * reached: the robot, backed off, lifts the ramp again by its near piece @p near_tag, locates
+   * the ledge again (RelocalizeLedge) and sets the ramp down against it — 2 cm further toward
+   * the ledge after a drop, 1.5 cm further back after a step (ramp_short_m_, kept within -1..4
+   * cm) — then climbs along where it now lies. At most twice a mission; off without recovery.
+   * @returns where the ramp lies now (fitted to its pieces seen), or nullopt when not re-placed. */
+  std::optional<Pose2> ReplaceRamp(const Design& d, const Plan& plan, int near_tag, int ref_tag,
+                                   const Pose2& axis, const Pose2& ref_in_structure, double x_min,
+                                   FailureReason why) {
+    if (d.kind != "ramp" || d.pieces.size() < 2 || !ledge_landmark_ || replaced_ramp_ >= 2)
+      return std::nullopt;
+    const double step = why == FailureReason::kDropAhead        ? -0.02
+                        : why == FailureReason::kBlockedByLedge ? 0.015
+                                                                : 0.0;
+    const double short_of = std::clamp(ramp_short_m_ + step, -0.01, 0.04);
+    if (!Recover("replace_ramp",
+                 fmt::format("the climb {}: lift the {} again and set it against the ledge {:.3f} "
+                             "m short of its edge",
+                             why == FailureReason::kDropAhead        ? "met a drop at the top"
+                             : why == FailureReason::kBlockedByLedge ? "was stopped by a step"
+                                                                     : "could not start",
+                             d.name, short_of)))
+      return std::nullopt;
+    ++replaced_ramp_;
+    ramp_short_m_ = short_of;
+    Observe();
+    PickUp(near_tag, "pickUpStructure");
+    for (int tag : plan.tags) {
+      belief_.mutable_pieces()[tag].carried = true;
+      ClearUnder(tag);
+    }
+    const Pose2 feature = RelocalizeLedge(plan.pose).value_or(plan.pose);
+    const Pose2 target =
+        feature * Pose2(-ramp_longer_ - short_of, 0, 0) * axis.Inverse() * ref_in_structure;
+    const Pose2 stance = feature * Pose2(x_min - kStance_m, 0, 0);
+    const Pose2 back =
+        target.Inverse() * feature * Pose2(-kRampBackOff_m, 0, 0) * feature.Inverse() * target;
+    const PlaceCheck c = PlaceAt(ref_tag, target, stance, "placeStructure", plan.tags, kPlaceTol_m,
+                                 kPlaceTolRad, Learn::kAlways, back);
+    const std::optional<Pose2> lies = FitFresh(d, plan.tags);
+    const Pose2 frame = lies     ? *lies * axis.Inverse()
+                        : c.seen ? belief_.pieces().at(ref_tag).pose * ref_in_structure.Inverse()
+                                 : feature * axis.Inverse();
+    for (std::size_t k = 0; k < d.pieces.size(); ++k) {
+      SeenPiece& p = belief_.mutable_pieces()[plan.tags[k]];
+      if (robot_.Now() - p.seen_s > 0.5) p.pose = frame * d.pieces[k].pose;
+    }
+    Emit("structure", fmt::format("{} placed again at {}", d.name, feature.ToString()), d.name,
+         "placed");
+    return frame * axis;
   }
 
   /** Chooses a structure for characterization @p snap (Choose) and, if there is one, marks its
@@ -1922,7 +1994,8 @@ class Executor {
       }
       // a ramp's top is set short of its ledge by half the gap the wheels bridge (3 cm), so that
       // an error either way leaves it neither into the ledge nor beyond the wheels' reach
-      const double short_of = d.kind == "ramp" && !single ? kRampShort_m : 0.0;
+      const double short_of = d.kind == "ramp" && !single ? ramp_short_m_ : 0.0;
+      ramp_longer_ = longer;
       const Pose2 target =
           feature * Pose2(-longer - short_of, 0, 0) * axis.Inverse() * ref_in_structure;
       const Pose2 stance = feature * Pose2(x_min - kStance_m, 0, 0);
@@ -1975,6 +2048,9 @@ class Executor {
         if (!Recover("replan", "could not reach the structure's foot") ||
             attempt >= options_.max_retries)
           End(Outcome::kFailed, "could not reach the structure's foot", "navigation");
+        if (const auto again = ReplaceRamp(d, plan, near_tag, ref_tag, axis, as_built.at(ref_tag),
+                                           x_min, FailureReason::kNone))
+          lies = *again;
         continue;
       }
       const Pose2 start = lies * Pose2(x_min - 0.04 - *run_up, 0, 0);
@@ -1992,7 +2068,18 @@ class Executor {
       }
       // stopped on the structure (or before it): back down the way it came, look at the
       // structure again and go on along where it now lies
-      BackOff(start, foot_z, d.use_action);
+      if (d.kind == "ramp") {
+        BackDownRamp(start, foot_z, d.use_action);
+      } else {
+        BackOff(start, foot_z, d.use_action);
+      }
+      if (st.failure == FailureReason::kDropAhead || st.failure == FailureReason::kBlockedByLedge) {
+        if (const auto again = ReplaceRamp(d, plan, near_tag, ref_tag, axis, as_built.at(ref_tag),
+                                           x_min, st.failure)) {
+          lies = *again;
+          continue;
+        }
+      }
       Observe();
       Observe();
       if (const std::optional<Pose2> seen = single ? std::nullopt : FitFresh(d, plan.tags)) {
@@ -2241,7 +2328,7 @@ class Executor {
           fmt::format("{}: drawer {} was never opened, so there is nothing to climb onto", action,
                       drawer.drawer));
     const Position2 dir = TowardLabel(l);
-    const Position2 goal = l.position.head<2>() - (it->second / 2 + 0.02) * dir;
+    Position2 goal = l.position.head<2>() - (it->second / 2 + 0.02) * dir;
     ledge_pull_ = it->second;
     // the open drawer is nearer than the camera's 0.6 m minimum range: back off to see it
     const Position2 view = l.position.head<2>() - kDrawerView_m * dir;
@@ -2261,13 +2348,18 @@ class Executor {
              "detected");
       }
     }
-    constexpr int kRounds = 4;
+    constexpr int kRounds = 5;
+    int fresh = -1;  // a characterization of a second look's fresh frames
     for (int round = 0; round < kRounds; ++round) {
-      LookAround(8);
-      const int snap =
-          Characterize(fmt::format("t = {:.0f} s: drawer {} is open; can the robot climb onto it?",
-                                   robot_.Now(), drawer.drawer),
-                       goal);
+      int snap = fresh;
+      fresh = -1;
+      if (snap < 0) {
+        LookAround(8);
+        snap = Characterize(
+            fmt::format("t = {:.0f} s: drawer {} is open; can the robot climb onto it?",
+                        robot_.Now(), drawer.drawer),
+            goal);
+      }
       const CharacterizationSnapshot& s = result_.characterizations[snap];
       ledge_landmark_ = DrawerLabel(action).position;
       // what the drawer holds: the top of its inside above the robot's ground
@@ -2275,12 +2367,12 @@ class Executor {
       if (s.goal_region >= 0 && s.robot_region >= 0)
         rise =
             s.regions.regions[s.goal_region].height_m - s.regions.regions[s.robot_region].height_m;
-      if (s.goal_region < 0 && round < 2) {
+      if (s.goal_region < 0 && second_looks_ < 2 && round < kRounds - 1) {
         // the contents fall in no region of the map (a row of cells the camera missed at a
         // grazing angle splits them, and the footprint's erosion leaves too little): a second
         // look from another distance before concluding (always on: how a map is read, not
         // recovery from a fault)
-        SecondLook(l, dir, round);
+        fresh = SecondLook(l, dir, second_looks_++, &goal);
         continue;
       }
       if (s.goal_region < 0 || s.goal_region == s.robot_region || rise < 0.08) {
@@ -2316,15 +2408,23 @@ class Executor {
       if (round == kRounds - 1) End(Outcome::kCannotComplete, fmt::format("{}: {}", action, why));
       // some of the robot's own pieces are unseen (the ramp's other wedge): look for them all
       // before deciding again
-      if (belief_.pieces().size() < belief_.known_tags().size()) FindMaterial(/*all=*/true);
+      if (belief_.pieces().size() < belief_.known_tags().size()) {
+        CircleKnownPieces();
+        FindMaterial(/*all=*/true);
+      }
     }
   }
 
   /** A second look at an open drawer whose contents fell in no region of the map: from
-   * kSecondLook_m[round] before the label (nearer, then farther than the first view: the cells
-   * a grazing ray missed are seen at another angle), square to the fronts, five fresh frames
-   * fused. */
-  void SecondLook(const SeenLabel& l, const Position2& dir, int round) {
+   * kSecondLook_m[round] before the label (farther than the first view: the cells a grazing ray
+   * missed are seen at another angle, and the open drawer's near end is well beyond the camera's
+   * 0.6 m minimum range), square to the fronts. Its six front frames
+   * are characterized alone first (a map of fresh frames and the robot's footprint: frames fused
+   * minutes apart with the estimate's drift between smear the drawer until the map's rule for
+   * cells seen at two heights leaves it unknown); when the contents are a region there, that
+   * characterization is used, else the frames are fused into the belief as well.
+   * @returns the fresh characterization's index when the goal is in a region of it, else -1. */
+  int SecondLook(const SeenLabel& l, const Position2& dir, int round, Position2* goal) {
     const Position2 n = drawer_normal_.value_or(dir);
     const double back = kSecondLook_m[std::min(round, 1)];
     Emit("perception",
@@ -2332,9 +2432,85 @@ class Executor {
                      "from {:.2f} m before the label",
                      back),
          "detected");
-    const Position2 view = l.position.head<2>() - back * n;
-    DriveTo(view, 0.05, std::atan2(n.y(), n.x()), "look again");
+    const Position2 label = relocalized_label_.value_or(l.position.head<2>());
+    const Position2 view = label - back * n;
+    if (DriveTo(view, 0.05, std::atan2(n.y(), n.x()), "look again") != Reach::kArrived) {
+      for (int k = 0; k < 5; ++k) Observe();
+      return -1;
+    }
+    // the drawers as they appear now (the estimate may have drifted since they were mapped): the
+    // goal on the fresh map is in front of the fronts seen now, and they are the reference the
+    // ledge found on that map is relocalized against later
+    const std::optional<DrawerSighting> now =
+        SightDrawers(Eigen::Vector3d(label.x(), label.y(), l.position.z()));
+    if (!now) {
+      for (int k = 0; k < 5; ++k) Observe();
+      return -1;
+    }
+    const Position2 fresh_goal =
+        DrawerEdge(now->front_point, now->front_yaw, ledge_pull_ / 2 + 0.02, now->label)
+            .translation();
+    const map::ElevationMap& b = belief_.map();
+    map::ElevationMap fresh(b.size_x(), b.size_y(), b.resolution(), b.origin());
+    {
+      perception::ElevationFusion fusion(&fresh);
+      for (int k = 0; k < 6; ++k) fusion.Fuse(sensors_.CaptureFront());
+    }
+    // the robot stands on its own ground (the camera sees nothing nearer than 0.6 m)
+    const PoseEstimate est = robot_.EstimatedPose();
+    const double r = options_.belief.footprint_radius_m;
+    const map::Index c = fresh.UncheckedIndexAt(est.pose.translation());
+    const int m = static_cast<int>(std::ceil(r / fresh.resolution()));
+    for (int dy = -m; dy <= m; ++dy) {
+      for (int dx = -m; dx <= m; ++dx) {
+        const map::Index i(c.x() + dx, c.y() + dy);
+        if (fresh.IsInside(i) && (fresh.CellCenter(i) - est.pose.translation()).norm() <= r)
+          fresh.at(i) = static_cast<float>(est.z_m);
+      }
+    }
+    const int snap = Characterize(
+        fmt::format("t = {:.0f} s: the open drawer seen again in 6 fresh frames alone from "
+                    "{:.2f} m",
+                    robot_.Now(), back),
+        fresh_goal, &fresh);
     for (int k = 0; k < 5; ++k) Observe();
+    const CharacterizationSnapshot& fs = result_.characterizations[snap];
+    if (fs.goal_region < 0 || fs.goal_region == fs.robot_region) return -1;
+    *goal = fresh_goal;
+    ledge_ref_ = now;
+    drawer_normal_ = Position2(std::cos(now->front_yaw), std::sin(now->front_yaw));
+    relocalized_label_.reset();
+    return snap;
+  }
+
+  /** Looks for the robot's unseen pieces beside the ones it has seen (the ramp's pieces are stored
+   * together; one set up a little apart, a wedge whose tag faces away from every viewpoint so far,
+   * is seen from another side): the seen pieces' centre viewed from 0.55 m on four sides, a
+   * quarter turn apart starting from the robot's, until every known tag has been seen. */
+  void CircleKnownPieces() {
+    Position2 c(0, 0);
+    int n = 0;
+    for (const auto& [tag, p] : belief_.pieces()) {
+      if (p.carried || p.used) continue;
+      c += p.pose.translation();
+      ++n;
+    }
+    if (n == 0) return;
+    c /= n;
+    const Position2 d = robot_.EstimatedPose().pose.translation() - c;
+    const double a0 = std::atan2(d.y(), d.x());
+    for (int k = 1; k <= 4; ++k) {
+      if (belief_.pieces().size() >= belief_.known_tags().size()) return;
+      const double a = a0 + k * kPi / 2;
+      const Position2 view = c + 0.55 * Position2(std::cos(a), std::sin(a));
+      Emit("note",
+           fmt::format("looking for the unseen pieces beside the seen ones from {:.2f}, {:.2f}",
+                       view.x(), view.y()),
+           "explore");
+      if (DriveTo(view, 0.08, a + kPi, "explore") != Reach::kArrived) continue;
+      Observe();
+      Observe();
+    }
   }
 
   /** Explores (half-metre moves, looking around after each) until some of the robot's own
@@ -2644,9 +2820,13 @@ class Executor {
   std::optional<double> climb_yaw_;
   /** The label where the last relocalization saw it (the current estimate's frame). */
   std::optional<Position2> relocalized_label_;
-  double ledge_pull_ = 0;    ///< how far the drawer whose ledge is climbed was pulled out, m
-  double look_sense_ = 1.0;  ///< direction of the next look-around (alternates)
-  Pose2 place_bias_;         ///< the arm's placement error in the target's frame, as observed
+  double ledge_pull_ = 0;  ///< how far the drawer whose ledge is climbed was pulled out, m
+  double ramp_short_m_ = kRampShort_m;  ///< how far short of its ledge a ramp's top is set
+  double ramp_longer_ = 0;              ///< the carried ramp as built beyond its design, m
+  int replaced_ramp_ = 0;               ///< replace_ramp recoveries so far
+  int second_looks_ = 0;                ///< second looks at an open drawer so far
+  double look_sense_ = 1.0;             ///< direction of the next look-around (alternates)
+  Pose2 place_bias_;  ///< the arm's placement error in the target's frame, as observed
   Pose2 last_command_;
   int bias_samples_ = 0;
 };
