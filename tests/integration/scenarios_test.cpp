@@ -172,6 +172,30 @@ TEST(Experiment1, OpensTheDrawerFindsTheLedgeCarriesTheRampClimbsAndOpensTheSeco
   EXPECT_TRUE(SchemaValid(dut.dir / "mission.json"));
 }
 
+TEST(Experiment1Recovery, ARampShortOfADrawerThatCameOutLessIsReplacedNearerAndClimbed) {
+  // the shallow desk's drawer comes out 0.234 m where the robot pulled 0.25 m: the ramp, set by
+  // the pull, is short of it; the first climb meets the drop at the ramp's top, the robot reverses
+  // down, lifts the ramp, relocalizes the ledge and sets it 2 cm nearer, and climbs (no faults)
+  const ScenarioRun dut =
+      RunScenario("tests/integration/data/experiment1-stuck-drawer.yaml", {"--seed", "2"});
+  ASSERT_EQ(dut.cli.exit_code, 0) << dut.cli.out << dut.cli.err;
+  std::vector<std::string> recoveries;
+  for (const auto& e : Events(dut.log, "recovery")) recoveries.push_back(e["action"]);
+  EXPECT_EQ(recoveries, (std::vector<std::string>{"retry_climbRamp", "back_off", "replace_ramp"}));
+  std::vector<std::string> phases;
+  for (const auto& e : Events(dut.log, "structure")) phases.push_back(e["phase"]);
+  EXPECT_EQ(phases, (std::vector<std::string>{"assembled", "placed", "placed", "climbed"}));
+  int relocalized = 0;
+  for (const auto& e : Events(dut.log, "perception"))
+    relocalized +=
+        std::string(e["summary"]).rfind("relocalized by the drawers' label and fronts", 0) == 0;
+  EXPECT_EQ(relocalized, 2) << "before each placement";
+  // the robot truly ends up on the drawer's contents, 16 cm up, and opened drawer 2 from there
+  EXPECT_NEAR(double(dut.log["timeline"].back()["pose"][2]), 0.16, 0.01);
+  EXPECT_EQ(dut.log["verdict"]["outcome"], "completed");
+  EXPECT_TRUE(SchemaValid(dut.dir / "mission.json"));
+}
+
 TEST(Experiment1Empty, AnEmptyDrawerMakesNoLedgeSoTheTaskCannotBeCompleted) {
   const ScenarioRun dut = RunScenario("data/scenarios/experiment1-empty.yaml");
   ASSERT_EQ(dut.cli.exit_code, 3) << dut.cli.out << dut.cli.err;
