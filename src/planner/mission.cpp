@@ -173,6 +173,7 @@ constexpr double kJoinTol_m = 0.020;  // a piece of a structure must abut its ne
 constexpr double kJoinTolRad = 0.14;  // 8 degrees
 constexpr double kRampBackOff_m = 0.01;   // a ramp refused by its ledge is set this much back
 constexpr double kLooseTol_m = 0.05;      // against a neighbour that could not be seen
+constexpr double kFeltFront_m = 0.05;     // a drive stopped at a drop: the edge this far ahead
 constexpr double kMagnetSpare_m = 0.003;  // a piece is sent this far off flush (magnets close it)
 constexpr double kGapView_m = 0.80;  // a gap is looked at again from this far before its middle
 constexpr int kGapViewFrames = 6;    // fresh frames fused for that look
@@ -446,6 +447,7 @@ class Executor {
         if (i) felt_[m.LinearIndex(i->x(), i->y())] = step_up ? 2 : 1;
       }
     }
+    if (!step_up) felt_drops_.push_back(p);
     Emit("perception", "felt an edge ahead: marked it not driveable", "detected");
   }
 
@@ -1992,6 +1994,7 @@ class Executor {
       if (d.kind == "ramp" && ledge_landmark_) {
         if (const auto now = RelocalizeLedge(plan.pose)) feature = *now;
       }
+      if (d.kind == "bridge") feature = AlongFeltEdge(plan);
       // a ramp's top is set short of its ledge by half the gap the wheels bridge (3 cm), so that
       // an error either way leaves it neither into the ledge nor beyond the wheels' reach
       const double short_of = d.kind == "ramp" && !single ? ramp_short_m_ : 0.0;
@@ -2093,6 +2096,32 @@ class Executor {
     Emit("structure", fmt::format("{} {}", d.kind == "bridge" ? "crossed" : "climbed", d.name),
          d.name, d.kind == "bridge" ? "crossed" : "climbed");
     Observe();
+  }
+
+  /** Recovery (`felt_edge`): the bridge of @p plan goes where the near edge the robot felt with
+   * its wheels (a drive stopped at the drop, its front kFeltFront_m ahead of the pose) says,
+   * not only where the front camera's map put it: the pose estimate comes from odometry and the
+   * downward camera's tags, the map from the front camera, whose mounting may be off by
+   * centimetres along its axis (a per-run mis-calibration) and shifts the whole gap by as much
+   * while its width stays. The feature moves along its axis so that its near edge (half the
+   * measured width before its middle) is where the robot felt it, when a felt drop lies within
+   * 8 cm of it, beside it by less than 0.35 m, and the robot faced along the axis (30 deg);
+   * less than 1.5 cm is noise. @returns the feature's pose to place on. */
+  Pose2 AlongFeltEdge(const Plan& plan) {
+    const double near_edge = -plan.size_m / 2;
+    std::optional<double> best;
+    for (const Pose2& f : felt_drops_) {
+      if (std::abs(AngleDifference(f.yaw(), plan.pose.yaw())) > kPi / 6) continue;
+      const Position2 q = plan.pose.Inverse() * (f * Position2(kFeltFront_m, 0.0));
+      if (std::abs(q.y()) > 0.35 || std::abs(q.x() - near_edge) > 0.08) continue;
+      if (!best || std::abs(q.x() - near_edge) < std::abs(*best)) best = q.x() - near_edge;
+    }
+    if (!best || std::abs(*best) < 0.015) return plan.pose;
+    if (!Recover("felt_edge", fmt::format("the near edge was felt {:+.3f} m along the gap's axis "
+                                          "from where the map puts it: the bridge moves with it",
+                                          *best)))
+      return plan.pose;
+    return plan.pose * Pose2(*best, 0.0, 0.0);
   }
 
   /** Recovery (`resight_zone`): before crossing the bridge @p d lying at @p lies to the goal's
@@ -2806,6 +2835,7 @@ class Executor {
   int explored_for_material_ = 0;          ///< Visit's explorations for unseen pieces
   int reperceived_ = 0;                    ///< Visit's re-perceptions of a featureless way
   std::optional<std::string> goal_color_;  ///< the zone Visit goes to while it builds
+  std::vector<Pose2> felt_drops_;          ///< the estimate where each drive stopped at a drop
   int fresh_maps_ = 0;                     ///< Visit's characterizations of fresh frames alone
   int remeasured_ = 0;                     ///< gaps measured again before building
   double fresh_wider_m_ = 0.0;  ///< while re-choosing: the widest gap measured on the fresh map
