@@ -1614,19 +1614,21 @@ class Executor {
   /** Recovery (`replace_ramp`, Experiment I): a climb stopped by the ramp (a drop ahead: its top
    * short of the ledge; a step: into the drawer's front or off its line) or a foot that cannot be
    * reached: the robot, backed off, lifts the ramp again by its near piece @p near_tag, locates
-   * the ledge again (RelocalizeLedge) and sets the ramp down against it — 2 cm further toward
-   * the ledge after a drop, 1.5 cm further back after a step (ramp_short_m_, kept within -1..4
-   * cm) — then climbs along where it now lies. At most twice a mission; off without recovery.
+   * the ledge again (RelocalizeLedge) and sets the ramp down against it — 3 cm further toward
+   * the ledge after a drop, 2 cm further back after a step (ramp_short_m_, kept within -6..5
+   * cm) — then climbs along where it now lies. At most three times a mission; off without recovery.
    * @returns where the ramp lies now (fitted to its pieces seen), or nullopt when not re-placed. */
   std::optional<Pose2> ReplaceRamp(const Design& d, const Plan& plan, int near_tag, int ref_tag,
                                    const Pose2& axis, const Pose2& ref_in_structure, double x_min,
                                    FailureReason why) {
-    if (d.kind != "ramp" || d.pieces.size() < 2 || !ledge_landmark_ || replaced_ramp_ >= 2)
+    if (d.kind != "ramp" || d.pieces.size() < 2 || !ledge_landmark_ || replaced_ramp_ >= 3)
       return std::nullopt;
-    const double step = why == FailureReason::kDropAhead        ? -0.02
-                        : why == FailureReason::kBlockedByLedge ? 0.015
+    // a drop means a gap wider than the 3 cm the wheels bridge: at least that much nearer (a
+    // camera mounted off along its axis biases the ledge seen by as much as 5 cm)
+    const double step = why == FailureReason::kDropAhead        ? -0.03
+                        : why == FailureReason::kBlockedByLedge ? 0.02
                                                                 : 0.0;
-    const double short_of = std::clamp(ramp_short_m_ + step, -0.01, 0.04);
+    const double short_of = std::clamp(ramp_short_m_ + step, -0.06, 0.05);
     if (!Recover("replace_ramp",
                  fmt::format("the climb {}: lift the {} again and set it against the ledge {:.3f} "
                              "m short of its edge",
