@@ -1759,10 +1759,7 @@ class Executor {
       Emit("note", "no free viewpoint before the gap: its width stays as measured");
       return std::nullopt;
     }
-    const map::ElevationMap& b = belief_.map();
-    map::ElevationMap fresh(b.size_x(), b.size_y(), b.resolution(), b.origin());
-    perception::ElevationFusion fusion(&fresh);
-    for (int k = 0; k < kGapViewFrames; ++k) fusion.Fuse(sensors_.CaptureFront());
+    map::ElevationMap fresh = FreshFrontMap(kGapViewFrames, /*own_ground=*/false);
     Observe();
     CharacterizationSnapshot copy = result_.characterizations[snap];
     copy.t_s = robot_.Now();
@@ -1772,6 +1769,31 @@ class Executor {
     copy.chosen_feature = -1;
     result_.characterizations.push_back(std::move(copy));
     return static_cast<int>(result_.characterizations.size()) - 1;
+  }
+
+  /** A map of the belief's geometry holding @p frames fresh front frames and nothing older (frames
+   * fused minutes apart, with the drift between, smear edges). With @p own_ground the robot's
+   * footprint is set to its own ground: the camera sees nothing nearer than 0.6 m. */
+  map::ElevationMap FreshFrontMap(int frames, bool own_ground) {
+    const map::ElevationMap& b = belief_.map();
+    map::ElevationMap fresh(b.size_x(), b.size_y(), b.resolution(), b.origin());
+    {
+      perception::ElevationFusion fusion(&fresh);
+      for (int k = 0; k < frames; ++k) fusion.Fuse(sensors_.CaptureFront());
+    }
+    if (!own_ground) return fresh;
+    const PoseEstimate est = robot_.EstimatedPose();
+    const double r = options_.belief.footprint_radius_m;
+    const map::Index c = fresh.UncheckedIndexAt(est.pose.translation());
+    const int n = static_cast<int>(std::ceil(r / fresh.resolution()));
+    for (int dy = -n; dy <= n; ++dy) {
+      for (int dx = -n; dx <= n; ++dx) {
+        const map::Index i(c.x() + dx, c.y() + dy);
+        if (fresh.IsInside(i) && (fresh.CellCenter(i) - est.pose.translation()).norm() <= r)
+          fresh.at(i) = static_cast<float>(est.z_m);
+      }
+    }
+    return fresh;
   }
 
   /** Climbs the ledge of @p plan without building (paper §III-C: a behaviour of the library
@@ -2481,24 +2503,7 @@ class Executor {
     const Position2 fresh_goal =
         DrawerEdge(now->front_point, now->front_yaw, ledge_pull_ / 2 + 0.02, now->label)
             .translation();
-    const map::ElevationMap& b = belief_.map();
-    map::ElevationMap fresh(b.size_x(), b.size_y(), b.resolution(), b.origin());
-    {
-      perception::ElevationFusion fusion(&fresh);
-      for (int k = 0; k < 6; ++k) fusion.Fuse(sensors_.CaptureFront());
-    }
-    // the robot stands on its own ground (the camera sees nothing nearer than 0.6 m)
-    const PoseEstimate est = robot_.EstimatedPose();
-    const double r = options_.belief.footprint_radius_m;
-    const map::Index c = fresh.UncheckedIndexAt(est.pose.translation());
-    const int m = static_cast<int>(std::ceil(r / fresh.resolution()));
-    for (int dy = -m; dy <= m; ++dy) {
-      for (int dx = -m; dx <= m; ++dx) {
-        const map::Index i(c.x() + dx, c.y() + dy);
-        if (fresh.IsInside(i) && (fresh.CellCenter(i) - est.pose.translation()).norm() <= r)
-          fresh.at(i) = static_cast<float>(est.z_m);
-      }
-    }
+    map::ElevationMap fresh = FreshFrontMap(6, /*own_ground=*/true);
     const int snap = Characterize(
         fmt::format("t = {:.0f} s: the open drawer seen again in 6 fresh frames alone from "
                     "{:.2f} m",
@@ -2739,24 +2744,7 @@ class Executor {
     if (DriveTo(here - 0.75 * to_goal, 0.06, yaw, "look again") != Reach::kArrived &&
         DriveTo(here - 0.45 * to_goal, 0.06, yaw, "look again") != Reach::kArrived)
       return -1;
-    const map::ElevationMap& b = belief_.map();
-    map::ElevationMap fresh(b.size_x(), b.size_y(), b.resolution(), b.origin());
-    {
-      perception::ElevationFusion fusion(&fresh);
-      for (int k = 0; k < kGapViewFrames; ++k) fusion.Fuse(sensors_.CaptureFront());
-    }
-    // the robot stands on its own ground (the camera sees nothing nearer than 0.6 m)
-    const PoseEstimate est = robot_.EstimatedPose();
-    const double r = options_.belief.footprint_radius_m;
-    const map::Index c = fresh.UncheckedIndexAt(est.pose.translation());
-    const int n = static_cast<int>(std::ceil(r / fresh.resolution()));
-    for (int dy = -n; dy <= n; ++dy) {
-      for (int dx = -n; dx <= n; ++dx) {
-        const map::Index i(c.x() + dx, c.y() + dy);
-        if (fresh.IsInside(i) && (fresh.CellCenter(i) - est.pose.translation()).norm() <= r)
-          fresh.at(i) = static_cast<float>(est.z_m);
-      }
-    }
+    map::ElevationMap fresh = FreshFrontMap(kGapViewFrames, /*own_ground=*/true);
     Observe();
     return Characterize(fmt::format("t = {:.0f} s: the way seen again in {} fresh frames alone",
                                     robot_.Now(), kGapViewFrames),
