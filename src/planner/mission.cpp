@@ -15,6 +15,7 @@
 #include "rampart/common/units.hpp"
 #include "rampart/perception/color_blobs.hpp"
 #include "rampart/perception/elevation_fusion.hpp"
+#include "rampart/planner/gap_perception.hpp"
 #include "rampart/planner/relocalize.hpp"
 #include "rampart/synth/synthesis.hpp"
 
@@ -178,6 +179,10 @@ constexpr double kMagnetSpare_m = 0.003;  // a piece is sent this far off flush 
 constexpr double kGapView_m = 0.80;  // a gap is looked at again from this far before its middle
 constexpr int kGapViewFrames = 6;    // fresh frames fused for that look
 constexpr double kGapRemeasureTol_m = 0.02;
+// a front camera mounted off along its axis (up to 5 cm as the simulator's per-run fault
+// models it) reads a gap's far edge off by as much: recalibrate_camera re-measures a gap wider
+// than the pieces serve only when they serve one this much narrower
+constexpr double kCameraDoubt_m = 0.08;
 constexpr double kGapDoubt_m = 0.06;  // looks that disagree: the gap may be this much wider  // the
                                       // fresh look decides when wider by more
 constexpr double kRunUp_m = 0.20;     // a crossing or climb starts this far before the near end
@@ -631,6 +636,7 @@ class Executor {
    * than the robot: the next round goes on from there. */
   std::optional<Plan> Choose(int snap_index, const Position2& goal, std::string* why) {
     const CharacterizationSnapshot& s = result_.characterizations[snap_index];
+    unbridged_.clear();
     std::optional<Plan> best = ChooseFor(snap_index, goal, s.goal_region, why);
     if (best || s.robot_region == terrain::kNoRegion) return best;
     const double here = (robot_.EstimatedPose().pose.translation() - goal).norm();
@@ -851,6 +857,9 @@ class Executor {
             "blocks: {}",
             t.kind == "gap" ? "bridge" : "ramp", size, have.wedges, have.blocks, e.what()));
       }
+      // a measured gap no structure of the pieces serves: recalibrate_camera may measure it again
+      if (t.kind == "gap" && candidates.empty())
+        unbridged_.push_back(UnbridgedGap{static_cast<int>(fi), pose, size, target});
       for (const Design* dp : candidates) {
         const Design& d = *dp;
         // a bridge must rest on both sides: its length beyond the measured gap, shared by the
@@ -1779,7 +1788,13 @@ class Executor {
     map::ElevationMap fresh(b.size_x(), b.size_y(), b.resolution(), b.origin());
     {
       perception::ElevationFusion fusion(&fresh);
-      for (int k = 0; k < frames; ++k) fusion.Fuse(sensors_.CaptureFront());
+      for (int k = 0; k < frames; ++k) {
+        RgbdFrame f = sensors_.CaptureFront();
+        // the camera's bias along its axis, once recalibrate_camera learnt it
+        if (camera_bias_m_)
+          f.world_from_camera = CorrectAlongOpticalAxis(f.world_from_camera, *camera_bias_m_);
+        fusion.Fuse(f);
+      }
     }
     if (!own_ground) return fresh;
     const PoseEstimate est = robot_.EstimatedPose();
@@ -2751,6 +2766,135 @@ class Executor {
                         goal, &fresh);
   }
 
+  /** Where the near edge of the gap along @p axis was felt (metres along it), from the drives
+   * that stopped at a drop (the edge kFeltFront_m ahead of the pose): the felt drop nearest
+   * @p near_edge_m, within 8 cm of it, less than 0.35 m beside the axis, the robot facing along
+   * it within 30 degrees. */
+  std::optional<double> FeltNearEdge(const Pose2& axis, double near_edge_m) const {
+    std::optional<double> best;
+    for (const Pose2& f : felt_drops_) {
+      if (std::abs(AngleDifference(f.yaw(), axis.yaw())) > kPi / 6) continue;
+      const Position2 q = axis.Inverse() * (f * Position2(kFeltFront_m, 0.0));
+      if (std::abs(q.y()) > 0.35 || std::abs(q.x() - near_edge_m) > 0.08) continue;
+      if (!best || std::abs(q.x() - near_edge_m) < std::abs(*best - near_edge_m)) best = q.x();
+    }
+    return best;
+  }
+
+  /** Where the robot's own table ends along the line @p lateral_m beside @p axis on @p m (metres
+   * along the axis): the last known cell level with the robot's ground, scanning back from the
+   * axis origin (the gap's middle). Unlike GapEdges, cells marked as felt count: on a fresh
+   * map of the camera alone they are where the camera put its table. */
+  std::optional<double> CameraNearEdge(const map::ElevationMap& m, const Pose2& axis,
+                                       double lateral_m) const {
+    const double z0 = robot_.EstimatedPose().z_m;
+    for (double x = 0; x > -0.6; x -= m.resolution() / 2) {
+      const auto i = m.IndexAt(axis * Position2(x, lateral_m));
+      if (!i) return std::nullopt;
+      const float h = m.at(*i);
+      if (std::isfinite(h) && std::abs(h - z0) < 0.03) return x;
+    }
+    return std::nullopt;
+  }
+
+  /** Recovery (`recalibrate_camera`): no structure of the pieces serves a gap measured wider
+   * than they allow, when the wheels felt its near edge. The front camera's mounting may be off
+   * along its axis (§VI: features located not accurately enough): its map moves the far edge
+   * while the working map keeps the near edge where the wheels felt it. The robot looks at the
+   * gap from kGapView_m before its middle, along its axis, in kGapViewFrames fresh frames; the
+   * camera's own near edge on them (median over 13 lines across it) less the felt edge is the
+   * camera's bias along its axis (EstimateCameraAxisBias). Between 1.5 and 10 cm, the frames
+   * are fused again with the camera's pose corrected by it (CorrectAlongOpticalAxis; every fresh
+   * map from then on is corrected alike) and the structure chosen on that map, the feature and
+   * regions kept. Only when the pieces would serve a gap kCameraDoubt_m narrower; at most twice
+   * a mission. A gap truly too wide stays so: the camera then agrees with the felt edge.
+   * @returns true when a structure was chosen and built on the corrected map. */
+  bool RecalibrateCamera(int snap, const Position2& goal, const std::string& color) {
+    if (!options_.recovery || recalibrated_ >= 2 || unbridged_.empty()) return false;
+    library::Materials have;
+    have.blocks = Available(PieceKind::kBlock);
+    have.wedges = Available(PieceKind::kWedge);
+    have.geometry = setup_.library.pieces();
+    std::optional<UnbridgedGap> gap;
+    std::optional<double> felt;
+    for (const UnbridgedGap& u : unbridged_) {
+      const double narrower = u.width_m - kCameraDoubt_m;
+      if (narrower <= 0 || setup_.structures.CandidatesFor("gap", narrower, have).empty())
+        continue;  // the pieces fall short whatever the camera's error: not a camera matter
+      felt = FeltNearEdge(u.pose, -u.width_m / 2);
+      if (felt) {
+        gap = u;
+        break;
+      }
+    }
+    if (!gap) return false;
+    if (!Recover("recalibrate_camera",
+                 fmt::format("the gap at {} measures {:.3f} m, wider than the pieces serve, within "
+                             "{:.2f} m of a width they do: compare the camera's near edge with "
+                             "the one the wheels felt",
+                             gap->pose.ToString(), gap->width_m, kCameraDoubt_m)))
+      return false;
+    ++recalibrated_;
+    const Position2 c = gap->pose.translation();
+    const Position2 at =
+        c - kGapView_m * Position2(std::cos(gap->pose.yaw()), std::sin(gap->pose.yaw()));
+    if (!IsStandable(at) ||
+        DriveTo(at, 0.05, gap->pose.yaw(), "look at the gap") != Reach::kArrived) {
+      Emit("note", "no free viewpoint before the gap: the camera is not recalibrated");
+      return false;
+    }
+    std::vector<RgbdFrame> frames;
+    for (int k = 0; k < kGapViewFrames; ++k) frames.push_back(sensors_.CaptureFront());
+    Observe();
+    const map::ElevationMap& b = belief_.map();
+    auto fuse = [&](double bias_m) {
+      map::ElevationMap m(b.size_x(), b.size_y(), b.resolution(), b.origin());
+      perception::ElevationFusion fusion(&m);
+      for (RgbdFrame f : frames) {
+        f.world_from_camera = CorrectAlongOpticalAxis(f.world_from_camera, bias_m);
+        fusion.Fuse(f);
+      }
+      return m;
+    };
+    const double prior = camera_bias_m_.value_or(0.0);
+    const map::ElevationMap seen = fuse(prior);
+    std::vector<double> edges;
+    for (double lat = -0.12; lat <= 0.12 + 1e-9; lat += 0.02) {
+      if (const auto e = CameraNearEdge(seen, gap->pose, lat)) edges.push_back(*e);
+    }
+    const std::optional<CameraAxisBias> est = EstimateCameraAxisBias(edges, *felt);
+    if (!est || std::abs(est->bias_m) < 0.015 || std::abs(est->bias_m) > 0.10) {
+      Emit("note", est ? fmt::format("the camera puts the near edge {:+.3f} m from where it was "
+                                     "felt ({} lines): no bias to correct, the gap is as measured",
+                                     est->bias_m, est->lines)
+                       : fmt::format("the camera's near edge was seen on {} lines, too few or "
+                                     "too ragged to compare with the felt one",
+                                     edges.size()));
+      return false;
+    }
+    camera_bias_m_ = prior + est->bias_m;
+    Emit("perception",
+         fmt::format("front camera recalibrated by the felt edge: it maps {:+.3f} m along its axis "
+                     "(near edge {:+.3f} m from the felt one on {} lines, spread {:.3f} m)",
+                     *camera_bias_m_, est->bias_m, est->lines, est->spread_m),
+         "detected");
+    CharacterizationSnapshot copy = result_.characterizations[snap];
+    copy.t_s = robot_.Now();
+    copy.caption = fmt::format(
+        "t = {:.0f} s: the gap seen again, the front camera corrected by {:+.3f} m along its axis",
+        robot_.Now(), -*camera_bias_m_);
+    copy.map = fuse(*camera_bias_m_);
+    copy.chosen_feature = -1;
+    result_.characterizations.push_back(std::move(copy));
+    const int fresh = static_cast<int>(result_.characterizations.size()) - 1;
+    std::string why;
+    goal_color_ = color;
+    const bool built = ChooseAndBuild(fresh, goal, &why);
+    goal_color_.reset();
+    if (!built) Emit("note", "nothing to build on the corrected map either: " + why);
+    return built;
+  }
+
   void Visit(const TaskGoal& g) {
     if (!belief_.Label(g.color)) End(Outcome::kFailed, "the goal is not known", "perception");
     int stops = 0;
@@ -2769,6 +2913,7 @@ class Executor {
       goal_color_.reset();
       if (built) continue;
       Emit("note", "no augmentation possible yet: " + why);
+      if (RecalibrateCamera(snap, goal, g.color)) continue;
       if ((why.find("no feature links") != std::string::npos ||
            why.find("no gap to bridge there") != std::string::npos) &&
           reperceived_ < 2 &&
@@ -2792,6 +2937,16 @@ class Executor {
         goal_color_.reset();
         if (fresh_built) continue;
         if (fs >= 0) Emit("note", "nothing to build on the fresh map either: " + fresh_why);
+        continue;
+      }
+      if (belief_.pieces().size() < belief_.known_tags().size() && !circled_for_material_ &&
+          Recover("search_material",
+                  fmt::format("{} of the robot's {} pieces unseen: look at the seen ones from all "
+                              "sides (an unseen piece may lie beside one, its tag hidden)",
+                              belief_.known_tags().size() - belief_.pieces().size(),
+                              belief_.known_tags().size()))) {
+        circled_for_material_ = true;
+        CircleKnownPieces();
         continue;
       }
       if (belief_.pieces().size() < belief_.known_tags().size() && explored_for_material_ < 2) {
@@ -2828,6 +2983,17 @@ class Executor {
   std::vector<Pose2> felt_drops_;          ///< the estimate where each drive stopped at a drop
   int fresh_maps_ = 0;                     ///< Visit's characterizations of fresh frames alone
   int remeasured_ = 0;                     ///< gaps measured again before building
+  /** A gap feature measured wider than any structure of the pieces serves (the last Choose). */
+  struct UnbridgedGap {
+    int feature = -1;
+    Pose2 pose;  ///< its axis, origin at the measured gap's middle
+    double width_m = 0;
+    std::int32_t target = terrain::kNoRegion;
+  };
+  std::vector<UnbridgedGap> unbridged_;  ///< filled by Choose
+  int recalibrated_ = 0;                 ///< recalibrate_camera recoveries so far
+  bool circled_for_material_ = false;    ///< search_material circled the seen pieces
+  std::optional<double> camera_bias_m_;  ///< the front camera's bias along its axis, as learnt
   double fresh_wider_m_ = 0.0;  ///< while re-choosing: the widest gap measured on the fresh map
   std::optional<double> min_gap_m_;         ///< while re-choosing: the gap's width measured before
   std::optional<Position2> drawer_normal_;  ///< unit, from the robot into the drawers' front

@@ -1,0 +1,73 @@
+#include "rampart/planner/gap_perception.hpp"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+namespace rampart::planner {
+namespace {
+
+TEST(EstimateCameraAxisBias, MeasuresACameraMappingTheNearEdgeFiveCentimetresFurther) {
+  // Experiment II seed 21: the wheels felt the edge 0.080 m before the gap's middle; the camera,
+  // mounted 5 cm off along its axis, puts it 3-5 cm further on 13 lines (its sampling is ~3 cm)
+  std::vector<double> edges;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> sample(-0.01, 0.01);
+  for (int k = 0; k < 13; ++k) edges.push_back(-0.080 + 0.040 + sample(rng));
+  const auto dut = EstimateCameraAxisBias(edges, -0.080);
+  ASSERT_TRUE(dut.has_value());
+  EXPECT_NEAR(dut->bias_m, 0.040, 0.01);
+  EXPECT_EQ(dut->lines, 13);
+  EXPECT_LT(dut->spread_m, 0.01);
+}
+
+TEST(EstimateCameraAxisBias, GivesTheSignOfACameraMappingNearer) {
+  const std::vector<double> edges{-0.13, -0.12, -0.13, -0.14, -0.13, -0.12};
+  const auto dut = EstimateCameraAxisBias(edges, -0.08);
+  ASSERT_TRUE(dut.has_value());
+  EXPECT_NEAR(dut->bias_m, -0.05, 1e-9);
+}
+
+TEST(EstimateCameraAxisBias, IsRobustToAFewLinesThatMissedTheEdge) {
+  // two lines ran through a hole of the map and found the table 20 cm further back
+  const std::vector<double> edges{-0.04, -0.04, -0.28, -0.05, -0.04, -0.30, -0.04, -0.05};
+  const auto dut = EstimateCameraAxisBias(edges, -0.08);
+  ASSERT_TRUE(dut.has_value());
+  EXPECT_NEAR(dut->bias_m, 0.04, 0.006);
+}
+
+TEST(EstimateCameraAxisBias, RefusesTooFewLinesOrARaggedEdge) {
+  EXPECT_FALSE(EstimateCameraAxisBias({-0.04, -0.04, -0.05}, -0.08).has_value());
+  EXPECT_FALSE(EstimateCameraAxisBias({}, -0.08).has_value());
+  // values scattered over 20 cm: no single shift explains them
+  const std::vector<double> ragged{-0.30, -0.02, -0.20, -0.10, -0.26, 0.0, -0.16};
+  EXPECT_FALSE(EstimateCameraAxisBias(ragged, -0.08).has_value());
+}
+
+TEST(EstimateCameraAxisBias, FindsNoBiasWhereTheCameraAgreesWithTheFeltEdge) {
+  const std::vector<double> edges{-0.085, -0.08, -0.075, -0.08, -0.09, -0.08};
+  const auto dut = EstimateCameraAxisBias(edges, -0.08);
+  ASSERT_TRUE(dut.has_value());
+  EXPECT_LT(std::abs(dut->bias_m), 0.015);
+}
+
+TEST(CorrectAlongOpticalAxis, UndoesACameraBelievedFurtherAlongItsAxis) {
+  // the true camera looks along world +x (optical z = world x) from (1, 2, 0.8)
+  Eigen::Isometry3d truth = Eigen::Isometry3d::Identity();
+  truth.linear() << 0, 0, 1, -1, 0, 0, 0, -1, 0;  // camera x right = -y, y down = -z, z = +x
+  truth.translation() = Eigen::Vector3d(1.0, 2.0, 0.8);
+  // the robot believes it 5 cm further along its axis (the simulator's mounting fault)
+  const Eigen::Isometry3d believed = truth * Eigen::Translation3d(0.0, 0.0, 0.05);
+  const Eigen::Vector3d p_camera(0.1, 0.05, 0.9);
+  EXPECT_NEAR((believed * p_camera - truth * p_camera).x(), 0.05, 1e-12);
+  const Eigen::Isometry3d dut = CorrectAlongOpticalAxis(believed, 0.05);
+  EXPECT_LT((dut * p_camera - truth * p_camera).norm(), 1e-12);
+}
+
+TEST(Median, TakesTheMiddleOrTheMeanOfTheTwoMiddleValues) {
+  EXPECT_DOUBLE_EQ(Median({3.0, 1.0, 2.0}), 2.0);
+  EXPECT_DOUBLE_EQ(Median({4.0, 1.0, 3.0, 2.0}), 2.5);
+}
+
+}  // namespace
+}  // namespace rampart::planner
