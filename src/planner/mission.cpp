@@ -1964,10 +1964,6 @@ class Executor {
       }
       Emit("structure", fmt::format("{} assembled", d.name), d.name, "assembled");
     }
-    // recovery: the gap was located minutes ago and the estimate has drifted while the pieces
-    // were fetched and assembled: locate it again in the estimate's frame of now
-    const std::optional<Pose2> gap_now =
-        d.kind == "bridge" ? RelocateGap(plan, snap) : std::nullopt;
     // carry the whole structure to the feature: pick it up by the piece nearest the robot
     int near_tag = plan.tags[0];
     for (std::size_t k = 0; k < d.pieces.size(); ++k) {
@@ -2038,7 +2034,7 @@ class Executor {
       if (d.kind == "ramp" && ledge_landmark_) {
         if (const auto now = RelocalizeLedge(plan.pose)) feature = *now;
       }
-      if (d.kind == "bridge") feature = gap_now ? *gap_now : AlongFeltEdge(plan);
+      if (d.kind == "bridge") feature = AlongFeltEdge(plan);
       // a ramp's top is set short of its ledge by half the gap the wheels bridge (3 cm), so that
       // an error either way leaves it neither into the ledge nor beyond the wheels' reach
       const double short_of = d.kind == "ramp" && !single ? ramp_short_m_ : 0.0;
@@ -2162,117 +2158,6 @@ class Executor {
                                           *best)))
       return plan.pose;
     return plan.pose * Pose2(*best, 0.0, 0.0);
-  }
-
-  /** Recovery (`relocate_gap`, session 5): after the bridge of @p plan is assembled and before
-   * it is carried, the gap is located again in the pose estimate's frame of now. It was located
-   * on the map of characterization @p snap minutes before, and the estimate drifts while the
-   * pieces are fetched and set down (turns of 90 deg and more, each with its scale error: the
-   * robot's heading 8-16 deg off by then, its position 9-14 cm) while the map's gap stays where
-   * the frames of then put it; a bridge set there in the frame of now lies beside the gap, off
-   * its axis, or short of the far table (seeds 6, 68, 97, 104 at the session-4 rates). The robot
-   * looks at the gap from kGapView_m before its middle — along its axis, else from up to 40 deg
-   * beside it, so that the assembled pieces do not hide it — in kGapViewFrames fresh
-   * front frames fused into a map of their own (FreshFrontMap), squares the axis to the edges
-   * seen there (SquareToEdges) and takes the gap's middle along it (MeasureGap); when that moves
-   * the gap by 2.5 cm or 2.5 deg or more (less is the fresh look's sampling; more than 0.3 m or
-   * 30 deg is another edge, RelocatedGap), the gap is where the fresh look shows it. The camera's
-   * own bias along its axis is the same in both looks: the felt edge's correction (`felt_edge`,
-   * measured against the map of then, in the frame of then) moves the relocated gap alike. Then
-   * the crossing line is kept on both tables: when the lines within 10 cm beside it do not all
-   * show both edges, it moves sideways by the least of 4-16 cm that makes them
-   * (LateralShiftToSpan). At most twice a mission; off without recovery. @returns the gap's pose
-   * to place on, or nullopt when it was not looked at again (then AlongFeltEdge decides). */
-  std::optional<Pose2> RelocateGap(const Plan& plan, int snap) {
-    if (!options_.recovery || relocated_gap_ >= 2) return std::nullopt;
-    // the assembled bridge stands between the gap and the robot's side (its assembly site is
-    // 0.4 m before the gap) and its 8 cm top, above the camera, hides the near edge: the first
-    // standable viewpoint kGapView_m from the gap's middle whose line of sight to it passes the
-    // pieces with room to spare
-    const Position2 mid = plan.pose.translation();
-    std::optional<Pose2> view;
-    for (const double side_deg : {0.0, 20.0, -20.0, 30.0, -30.0, 40.0, -40.0}) {
-      const double yaw = plan.pose.yaw() + DegToRad(side_deg);
-      const Position2 v = mid - kGapView_m * Position2(std::cos(yaw), std::sin(yaw));
-      if (!IsStandable(v)) continue;
-      bool clear = true;
-      for (int tag : plan.tags) {
-        const auto it = belief_.pieces().find(tag);
-        if (it == belief_.pieces().end()) continue;
-        const Position2 q = it->second.pose.translation();
-        const double t = std::clamp((q - v).dot(mid - v) / (mid - v).squaredNorm(), 0.0, 1.0);
-        clear = clear && (v + t * (mid - v) - q).norm() > 0.10;
-      }
-      if (clear) {
-        view = Pose2(v, yaw);
-        break;
-      }
-    }
-    if (!view) return std::nullopt;
-    if (!Recover("relocate_gap",
-                 fmt::format("locate the gap at {} again from {}: the estimate drifted while "
-                             "the {} was assembled",
-                             plan.pose.ToString(), view->ToString(), plan.design->name)))
-      return std::nullopt;
-    ++relocated_gap_;
-    if (DriveTo(view->translation(), 0.05, view->yaw(), "look at the gap") != Reach::kArrived) {
-      Emit("note", "the viewpoint before the gap was not reached: the gap stays as mapped");
-      return std::nullopt;
-    }
-    // the correction of the camera's bias, in the frame the gap was mapped in
-    const Pose2 felt = AlongFeltEdge(plan);
-    const double felt_shift = (plan.pose.Inverse() * felt).x();
-    // the regions of then (the far side's height), the map of fresh frames alone
-    CharacterizationSnapshot s;
-    std::int32_t target = terrain::kNoRegion;
-    {
-      const CharacterizationSnapshot& then = result_.characterizations[snap];
-      s.regions = then.regions;
-      s.robot_region = then.robot_region;
-      s.goal_region = then.goal_region;
-      const characterize::Feature& f = then.result.features[plan.feature];
-      target = f.first_region == then.robot_region ? f.second_region : f.first_region;
-    }
-    s.map = FreshFrontMap(kGapViewFrames, /*own_ground=*/false);
-    Observe();
-    const Pose2 axis = SquareToEdges(s, plan.pose, target);
-    const auto m = MeasureGap(s, axis, target);
-    if (!m) {
-      Emit("note", "the fresh look did not show both edges of the gap: it stays as mapped");
-      return felt;
-    }
-    const Pose2 seen(axis * Position2(m->second, 0.0), axis.yaw());
-    const std::optional<Pose2> moved =
-        RelocatedGap(plan.pose, seen, 0.025, DegToRad(2.5), 0.30, DegToRad(30.0));
-    Pose2 gap = moved.value_or(plan.pose);
-    // the crossing line on both tables, its 8 cm width and a margin
-    std::vector<double> lateral;
-    std::vector<bool> spanned;
-    for (double lat = -0.30; lat <= 0.30 + 1e-9; lat += 0.02) {
-      const auto [x0, x1] = GapEdges(s, gap, lat, target);
-      lateral.push_back(lat);
-      spanned.push_back(x0.has_value() && x1.has_value());
-    }
-    const double side =
-        LateralShiftToSpan(lateral, spanned, 0.10,
-                           {0.0, 0.04, -0.04, 0.08, -0.08, 0.12, -0.12, 0.16, -0.16})
-            .value_or(0.0);
-    gap = gap * Pose2(0.0, side, 0.0);
-    // along the axis the edge felt before corrects the map of then, in the frame of then: it
-    // moves a gap that stays as mapped; a gap seen moved is where the fresh look shows it (its
-    // near edge, seen nearer than the map's of then, is off by the camera's bias alone: the
-    // felt correction, bias and the old look's error together, put the bridge 5 cm too far
-    // and its near wedge fell in, seed 68)
-    const double along = moved ? 0.0 : felt_shift;
-    Emit("perception",
-         fmt::format("the gap seen again in {} fresh frames: its middle at {} ({:.3f} m wide) "
-                     "where the map of t = {:.0f} s put it at {}; placing on {} ({}{:+.2f} m "
-                     "beside, {:+.3f} m along by the edge felt before)",
-                     kGapViewFrames, seen.ToString(), m->first, result_.characterizations[snap].t_s,
-                     plan.pose.ToString(), (gap * Pose2(along, 0.0, 0.0)).ToString(),
-                     moved ? "moved with it, " : "as mapped, ", side, along),
-         "detected");
-    return gap * Pose2(along, 0.0, 0.0);
   }
 
   /** Recovery (`resight_zone`): before crossing the bridge @p d lying at @p lies to the goal's
@@ -3095,7 +2980,6 @@ class Executor {
   std::vector<Pose2> felt_drops_;          ///< the estimate where each drive stopped at a drop
   int fresh_maps_ = 0;                     ///< Visit's characterizations of fresh frames alone
   int remeasured_ = 0;                     ///< gaps measured again before building
-  int relocated_gap_ = 0;                  ///< gaps located again before placing (relocate_gap)
   /** A gap feature measured wider than any structure of the pieces serves (the last Choose). */
   struct UnbridgedGap {
     int feature = -1;

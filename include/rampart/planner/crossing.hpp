@@ -6,7 +6,6 @@
  */
 #pragma once
 
-#include <algorithm>
 #include <cmath>
 #include <optional>
 #include <vector>
@@ -44,48 +43,6 @@ inline std::optional<double> FeltEdgeShift(const Pose2& gap, double width_m,
   }
   if (!best || std::abs(*best) < noise_m) return std::nullopt;
   return best;
-}
-
-/**
- * The smallest sideways shift of a crossing line, among @p candidates_m (tried nearest zero
- * first), such that every line of @p lateral_m (offsets beside the gap's axis, metres) within
- * @p half_width_m of the shifted axis has both of the gap's edges on the map (@p spanned, one per
- * line): a bridge set there rests on both tables with its width and a margin, not over a table's
- * side. @returns nullopt when no candidate has every line within its half-width spanned (or no
- * line at all). @pre lateral_m.size() == spanned.size().
- */
-inline std::optional<double> LateralShiftToSpan(const std::vector<double>& lateral_m,
-                                                const std::vector<bool>& spanned,
-                                                double half_width_m,
-                                                std::vector<double> candidates_m) {
-  std::stable_sort(candidates_m.begin(), candidates_m.end(),
-                   [](double a, double b) { return std::abs(a) < std::abs(b); });
-  for (const double c : candidates_m) {
-    int lines = 0;
-    bool all = true;
-    for (std::size_t k = 0; k < lateral_m.size() && all; ++k) {
-      if (std::abs(lateral_m[k] - c) > half_width_m + 1e-9) continue;
-      ++lines;
-      all = spanned[k];
-    }
-    if (all && lines > 0) return c;
-  }
-  return std::nullopt;
-}
-
-/**
- * Whether the gap seen again in fresh frames at @p fresh (the current estimate's frame) moves
- * the gap mapped earlier at @p mapped: by more than @p min_m or @p min_rad (less is the fresh
- * look's own sampling noise), and by no more than @p max_m and @p max_rad (more is not the
- * estimate's drift but another edge). @returns @p fresh when it does, else nullopt.
- */
-inline std::optional<Pose2> RelocatedGap(const Pose2& mapped, const Pose2& fresh, double min_m,
-                                         double min_rad, double max_m, double max_rad) {
-  const double d = (fresh.translation() - mapped.translation()).norm();
-  const double a = std::abs(AngleDifference(fresh.yaw(), mapped.yaw()));
-  if (d > max_m || a > max_rad) return std::nullopt;
-  if (d < min_m && a < min_rad) return std::nullopt;
-  return fresh;
 }
 
 }  // namespace rampart::planner
