@@ -1262,6 +1262,33 @@ class Executor {
     return StandsAsDesigned(slots, kAssembledTol_m, kAssembledTolRad);
   }
 
+  /** The largest part of design @p d whose seen pieces @p tags already stand as the design's
+   * among themselves, each with the piece it rests on (LargestStandingSubset, within
+   * kAssembledTol_m and kAssembledTolRad), when the whole does not (AssembledSite), or nullopt.
+   * Recovery (`partial_assembly`): a set-up fault moved one piece of a ramp fetched assembled —
+   * its low wedge 10-20 cm away — while the block and the wedge on it stayed; assembling from
+   * scratch picked up the block with the wedge still on it and then lifted all three to place
+   * that wedge, 8-9 cm off its target every time. */
+  std::optional<StandingSubset> PartlyAssembled(const Design& d,
+                                                const std::vector<int>& tags) const {
+    if (!options_.recovery || d.pieces.size() < 3) return std::nullopt;
+    std::vector<SlotAndSighting> slots;
+    std::vector<int> rests_on;
+    for (std::size_t k = 0; k < d.pieces.size(); ++k) {
+      const auto it = belief_.pieces().find(tags[k]);
+      if (it == belief_.pieces().end()) return std::nullopt;
+      slots.push_back({d.pieces[k].pose, it->second.pose, d.pieces[k].kind == PieceKind::kBlock});
+      int below = -1;
+      for (std::size_t j = 0; j < d.pieces.size(); ++j) {
+        if (d.pieces[j].level == d.pieces[k].level - 1 &&
+            (d.pieces[j].pose.translation() - d.pieces[k].pose.translation()).norm() < 0.02)
+          below = static_cast<int>(j);
+      }
+      rests_on.push_back(below);
+    }
+    return LargestStandingSubset(slots, rests_on, kAssembledTol_m, kAssembledTolRad);
+  }
+
   /** Where to assemble @p d for the feature at @p feature (ChooseAssemblySite on the current
    * map and grid). @returns nullopt with @p why when no candidate site fits. */
   std::optional<Pose2> ChooseSite(const Design& d, const Pose2& feature, std::string* why) const {
@@ -1278,7 +1305,8 @@ class Executor {
                std::string* why) const {
     double x_min = 1e9;
     for (const Design::Piece& p : d.pieces) x_min = std::min(x_min, p.pose.x());
-    if (d.pieces.size() > 1 && !AssembledSite(d, tags) && !ChooseSite(d, feature, why))
+    if (d.pieces.size() > 1 && !AssembledSite(d, tags) && !PartlyAssembled(d, tags) &&
+        !ChooseSite(d, feature, why))
       return false;
     // by then the pieces of @p tags have been lifted: their cells are the ground they lay on
     map::ElevationMap m = WorkingMap();
@@ -1862,6 +1890,23 @@ class Executor {
     // the pieces may already stand assembled as the design (paper §V-A: the ramp was fetched
     // assembled): then only carry and place it
     const std::optional<Pose2> assembled = AssembledSite(d, plan.tags);
+    // recovery: part of it may stand assembled (a piece of it moved): only the rest is placed
+    std::optional<StandingSubset> partial =
+        assembled ? std::nullopt : PartlyAssembled(d, plan.tags);
+    if (partial) {
+      std::vector<int> standing, stray;
+      for (std::size_t k = 0; k < d.pieces.size(); ++k) {
+        const bool in =
+            std::find(partial->slots.begin(), partial->slots.end(), k) != partial->slots.end();
+        (in ? standing : stray).push_back(plan.tags[k]);
+      }
+      if (!Recover("partial_assembly",
+                   fmt::format("pieces {} of the {} already stand as designed at {}; only {} to "
+                               "set against them",
+                               fmt::join(standing, ", "), d.name, partial->site.ToString(),
+                               fmt::join(stray, ", "))))
+        partial.reset();
+    }
     if (!assembled)
       Emit("structure", fmt::format("assembly of {} started", d.name), d.name, "assembly_started");
 
@@ -1871,7 +1916,9 @@ class Executor {
     // 0.4 m behind it), on the robot's side
     // (Choose checked that there is one; the map may have grown since)
     std::string no_site;
-    const std::optional<Pose2> chosen = assembled ? assembled : ChooseSite(d, plan.pose, &no_site);
+    const std::optional<Pose2> chosen = assembled ? assembled
+                                        : partial ? std::optional<Pose2>(partial->site)
+                                                  : ChooseSite(d, plan.pose, &no_site);
     if (!chosen) End(Outcome::kCannotComplete, no_site, "");
     const Pose2 site = *chosen;
     const bool single = d.pieces.size() == 1;
@@ -1879,6 +1926,14 @@ class Executor {
     std::map<int, Pose2> seen_built;  // the same, of the pieces truly seen (not estimated)
     std::vector<std::size_t> placed;  // slots placed so far
     std::set<int> seen_placed;        // tags re-perceived after their placement
+    if (partial) {
+      for (const std::size_t k : partial->slots) {
+        placed.push_back(k);
+        const auto it = belief_.pieces().find(plan.tags[k]);
+        if (it != belief_.pieces().end() && it->second.sightings > 0 && !it->second.inferred)
+          seen_placed.insert(plan.tags[k]);
+      }
+    }
     if (assembled) {
       Emit("structure", fmt::format("{} found already assembled at {}", d.name, site.ToString()),
            d.name, "assembled");
@@ -1891,6 +1946,7 @@ class Executor {
         return d.pieces[a].pose.x() > d.pieces[b].pose.x();
       });
       for (std::size_t k : order) {
+        if (std::find(placed.begin(), placed.end(), k) != placed.end()) continue;  // standing
         const int tag = plan.tags[k];
         const Design::Piece& piece = d.pieces[k];
         const std::string kind = ActionNoun(piece.kind);

@@ -53,6 +53,53 @@ TEST(StandsAsDesigned, ABlockTurnedAQuarterTurnStillStandsInItsSlot) {
   EXPECT_FALSE(StandsAsDesigned(slots, 0.05, 0.26).has_value());
 }
 
+// ramp-160's slots: block 0, low wedge 1, high wedge 2 resting on the block
+const std::vector<int> kRamp160RestsOn = {-1, -1, 0};
+
+TEST(LargestStandingSubset, FindsTheBlockAndItsWedgeWhenTheLowWedgeWasMoved) {
+  const Pose2 site(1.017, -0.802, 0.001);
+  // Experiment I seed 16: the low wedge set up 9.9 cm and 31.5 degrees away
+  std::vector<SlotAndSighting> slots = Ramp160(site, {0.0, 0.0});
+  slots[1].seen = Pose2(0.854, -0.888, 0.550);
+  ASSERT_FALSE(StandsAsDesigned(slots, 0.05, 0.26).has_value());
+  const auto dut = LargestStandingSubset(slots, kRamp160RestsOn, 0.05, 0.26);
+  ASSERT_TRUE(dut.has_value());
+  EXPECT_EQ(dut->slots, (std::vector<std::size_t>{0, 2}));
+  EXPECT_NEAR(dut->site.x(), site.x(), 1e-9);
+  EXPECT_NEAR(dut->site.y(), site.y(), 1e-9);
+  EXPECT_NEAR(dut->site.yaw(), site.yaw(), 1e-9);
+}
+
+TEST(LargestStandingSubset, TakesAllThreeWhenTheRampStandsAssembled) {
+  const Pose2 site(0.5, 0.2, -0.3);
+  const auto dut = LargestStandingSubset(Ramp160(site, {0.01, 0.0}), kRamp160RestsOn, 0.05, 0.26);
+  ASSERT_TRUE(dut.has_value());
+  EXPECT_EQ(dut->slots.size(), 3u);
+}
+
+TEST(LargestStandingSubset, NeverKeepsAPieceStandingWithoutWhatItRestsOn) {
+  const Pose2 site(1.0, 0.0, 0.0);
+  // the block moved away: the two wedges still abut as designed, but the high one would stand
+  // on nothing; no other pair stands together
+  std::vector<SlotAndSighting> slots = Ramp160(site, {0.0, 0.0});
+  slots[0].seen = Pose2(1.4, 0.5, 0.2);
+  EXPECT_FALSE(LargestStandingSubset(slots, kRamp160RestsOn, 0.05, 0.26).has_value());
+  // without the rule the two wedges would count
+  const auto loose = LargestStandingSubset(slots, {-1, -1, -1}, 0.05, 0.26);
+  ASSERT_TRUE(loose.has_value());
+  EXPECT_EQ(loose->slots, (std::vector<std::size_t>{1, 2}));
+}
+
+TEST(LargestStandingSubset, FindsNothingAmongPiecesLyingApart) {
+  std::vector<SlotAndSighting> slots = Ramp160(Pose2(1.0, 0.0, 0.0), {0.0, 0.0});
+  slots[0].seen = Pose2(1.4, 0.5, 0.2);
+  slots[1].seen = Pose2(0.3, -0.5, 1.0);
+  slots[2].seen = Pose2(0.9, 0.6, -1.0);
+  EXPECT_FALSE(LargestStandingSubset(slots, kRamp160RestsOn, 0.05, 0.26).has_value());
+  // one rests_on per slot, or nothing
+  EXPECT_FALSE(LargestStandingSubset(Ramp160(Pose2(), {0.0, 0.0}), {-1}, 0.05, 0.26).has_value());
+}
+
 TEST(LandmarkDrift, IsTheMedianShiftOfTheFreshSightingsFromTheMappedPosition) {
   const Position2 mapped(1.73, -0.055);
   // Experiment I seed 2: the label seen at (1.663, 0.028) three times

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <optional>
 #include <vector>
 
@@ -41,6 +42,52 @@ inline std::optional<Pose2> StandsAsDesigned(const std::vector<SlotAndSighting>&
       return std::nullopt;
   }
   return site;
+}
+
+/** Which slots of a design already stand as designed among themselves, and in what frame. */
+struct StandingSubset {
+  Pose2 site;                      ///< the design's frame they stand in (world, estimate)
+  std::vector<std::size_t> slots;  ///< their slot indices, ascending (two or more)
+};
+
+/**
+ * The largest set of two or more slots whose pieces stand as the design's among themselves
+ * (within @p tol_m and @p tol_rad, a block's heading modulo 90 degrees), where @p rests_on[k] is
+ * the slot slot k stands on (-1: the ground) and a set counts only with the support of each of
+ * its pieces in it (a piece cannot be set under one already standing). Each slot in turn is the
+ * reference (site = seen_r * slot_r^-1, as StandsAsDesigned) and the set is every slot within
+ * tolerance of site * slot_k; the largest wins, ties to the lower reference. Used when a
+ * structure fetched assembled has had a piece moved (a set-up fault took the ramp's low wedge
+ * 10-20 cm away while the block and the wedge on it stayed): only the stray pieces are placed.
+ * @returns nullopt when no two slots stand together, or @p rests_on is not one per slot.
+ */
+inline std::optional<StandingSubset> LargestStandingSubset(
+    const std::vector<SlotAndSighting>& slots, const std::vector<int>& rests_on, double tol_m,
+    double tol_rad) {
+  if (rests_on.size() != slots.size()) return std::nullopt;
+  std::optional<StandingSubset> best;
+  for (std::size_t r = 0; r < slots.size(); ++r) {
+    const Pose2 site = slots[r].seen * slots[r].slot.Inverse();
+    std::vector<std::size_t> in;
+    for (std::size_t k = 0; k < slots.size(); ++k) {
+      const Pose2 want = site * slots[k].slot;
+      const double dyaw = slots[k].block ? std::remainder(slots[k].seen.yaw() - want.yaw(), kPi / 2)
+                                         : AngleDifference(slots[k].seen.yaw(), want.yaw());
+      if ((slots[k].seen.translation() - want.translation()).norm() <= tol_m &&
+          std::abs(dyaw) <= tol_rad)
+        in.push_back(k);
+    }
+    bool supported = true;
+    for (const std::size_t k : in) {
+      const int below = rests_on[k];
+      if (below >= 0 &&
+          std::find(in.begin(), in.end(), static_cast<std::size_t>(below)) == in.end())
+        supported = false;
+    }
+    if (in.size() >= 2 && supported && (!best || in.size() > best->slots.size()))
+      best = StandingSubset{site, in};
+  }
+  return best;
 }
 
 /**
