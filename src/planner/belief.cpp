@@ -250,6 +250,32 @@ void Belief::InferHiddenBlocks(double ground_z) {
   }
 }
 
+int Belief::FollowHiddenBlocks(double ground_z, double max_m) {
+  int moved = 0;
+  for (auto& [btag, b] : pieces_) {
+    if (!b.inferred || b.carried || b.used) continue;
+    const SeenPiece* under = nullptr;
+    double best = max_m;
+    for (const auto& [wtag, w] : pieces_) {
+      if (w.kind != PieceKind::kWedge || w.carried || w.sightings == 0) continue;
+      if (w.z_top_m - ground_z < 0.10 || w.z_top_m - ground_z > 0.14) continue;
+      const double d = (w.pose.translation() - b.pose.translation()).norm();
+      if (d <= best) {
+        best = d;
+        under = &w;
+      }
+    }
+    if (!under) continue;
+    if ((under->pose.translation() - b.pose.translation()).norm() > 1e-9 ||
+        std::abs(AngleDifference(under->pose.yaw(), b.pose.yaw())) > 1e-9)
+      ++moved;
+    b.pose = under->pose;
+    b.z_top_m = under->z_top_m - 0.04;
+    b.seen_s = under->seen_s;
+  }
+  return moved;
+}
+
 FrameAgreement CompareFrameWithMap(const map::ElevationMap& map, const RgbdFrame& frame, int stride,
                                    double tolerance_m) {
   FrameAgreement a;

@@ -188,6 +188,10 @@ constexpr std::array<double, 3> kAlternativeRunUps_m = {0.26, 0.32, 0.14};
 // drifts by 2-4 cm (Experiment I: 3.0-4.2 cm between the ramp's two wedges in 5 of 20 seeds),
 // while a piece truly a slot away is 8 cm off
 constexpr double kAssembledTol_m = 0.05;
+/** Recovery `relook_pieces`: the pieces of a structure that does not stand as designed on the
+ * map are looked at again from this far before their centre (m; the downward camera's footprint
+ * is 1 m x 0.75 m in front of the module). */
+constexpr double kRelook_m = 0.45;
 constexpr double kAssembledTolRad = 0.26;  // 15 degrees
 constexpr double kDrawerView_m = 1.0;   // the drawers are looked at from this far (depth >= 0.6 m)
 constexpr double kMaxDrift_m = 0.45;    // a label seen farther than this from the map's is another
@@ -1262,6 +1266,62 @@ class Executor {
     return StandsAsDesigned(slots, kAssembledTol_m, kAssembledTolRad);
   }
 
+  /** Recovery (`relook_pieces`, Experiment I): a structure with a block inferred under a wedge
+   * (SeenPiece::inferred: fetched assembled) whose pieces do not stand as designed on the map
+   * (AssembledSite) may only have been seen minutes apart, with the estimate's drift between
+   * (7 cm at seed 43), and the inferred block keeps the pose of the sighting it was inferred from.
+   * The robot looks at the pieces again, all in the same downward frames, from kRelook_m before
+   * their centre (toward it from where it is, else turned by up to 70 degrees), and moves each
+   * inferred block under its wedge as seen now (Belief::FollowHiddenBlocks). Once a mission. */
+  void RelookPieces(const Design& d, const std::vector<int>& tags) {
+    if (!options_.recovery || relooked_ || d.pieces.size() < 2) return;
+    bool inferred = false;
+    Position2 c(0, 0);
+    for (int tag : tags) {
+      const auto it = belief_.pieces().find(tag);
+      if (it == belief_.pieces().end() || it->second.carried || it->second.used) return;
+      inferred |= it->second.inferred;
+      c += it->second.pose.translation();
+    }
+    c /= static_cast<double>(tags.size());
+    if (!inferred || AssembledSite(d, tags)) return;
+    if (!Recover("relook_pieces",
+                 fmt::format("the {}'s pieces do not stand as designed on the map (a block "
+                             "inferred under a wedge; sightings minutes apart): look at them "
+                             "again from {:.2f} m before {:.2f}, {:.2f}",
+                             d.name, kRelook_m, c.x(), c.y())))
+      return;
+    relooked_ = true;
+    Position2 dir = c - robot_.EstimatedPose().pose.translation();
+    dir = dir.norm() > 1e-6 ? Position2(dir / dir.norm()) : Position2(1, 0);
+    const double a0 = std::atan2(dir.y(), dir.x());
+    bool arrived = false;
+    for (const double turn : {0.0, 0.6, -0.6, 1.2, -1.2}) {
+      const double a = a0 + turn;
+      const Position2 view = c - kRelook_m * Position2(std::cos(a), std::sin(a));
+      if (!IsStandable(view)) continue;
+      if (DriveTo(view, 0.05, a, "look at the pieces") == Reach::kArrived) {
+        arrived = true;
+        break;
+      }
+    }
+    for (int k = 0; k < 3 && arrived; ++k) Observe();
+    const int moved = belief_.FollowHiddenBlocks(robot_.EstimatedPose().z_m);
+    std::vector<std::string> poses;
+    for (int tag : tags) {
+      const SeenPiece& p = belief_.pieces().at(tag);
+      poses.push_back(fmt::format("{} {}{} z {:.3f}", tag, p.pose.ToString(),
+                                  p.inferred ? " (inferred)" : "", p.z_top_m));
+    }
+    Emit("perception",
+         fmt::format("looked at the {}'s pieces again{}: {}; {} inferred block(s) moved under "
+                     "their wedge; {}",
+                     d.name, arrived ? "" : " (no viewpoint reached: the last sightings)",
+                     fmt::join(poses, ", "), moved,
+                     AssembledSite(d, tags) ? "they stand as designed" : "still not as designed"),
+         "detected");
+  }
+
   /** The largest part of design @p d whose seen pieces @p tags already stand as the design's
    * among themselves, each with the piece it rests on (LargestStandingSubset, within
    * kAssembledTol_m and kAssembledTolRad), when the whole does not (AssembledSite), or nullopt.
@@ -1889,6 +1949,7 @@ class Executor {
     const std::size_t si = result_.structures.size() - 1;
     // the pieces may already stand assembled as the design (paper §V-A: the ramp was fetched
     // assembled): then only carry and place it
+    RelookPieces(d, plan.tags);  // recovery: a ramp fetched assembled but seen minutes apart
     const std::optional<Pose2> assembled = AssembledSite(d, plan.tags);
     // recovery: part of it may stand assembled (a piece of it moved): only the rest is placed
     std::optional<StandingSubset> partial =
@@ -2900,6 +2961,7 @@ class Executor {
   double ramp_short_m_ = kRampShort_m;  ///< how far short of its ledge a ramp's top is set
   double ramp_longer_ = 0;              ///< the carried ramp as built beyond its design, m
   int replaced_ramp_ = 0;               ///< replace_ramp recoveries so far
+  bool relooked_ = false;               ///< relook_pieces done (once a mission)
   int second_looks_ = 0;                ///< second looks at an open drawer so far
   double look_sense_ = 1.0;             ///< direction of the next look-around (alternates)
   Pose2 place_bias_;  ///< the arm's placement error in the target's frame, as observed

@@ -186,6 +186,54 @@ TEST(Belief, InfersAnUnseenBlockUnderAWedgeRestingABlocksHeightUp) {
   EXPECT_EQ(dut.pieces().size(), 3u);
 }
 
+// Experiment I seed 50: the wedge seen again 14 cm from where the block was inferred under it
+TEST(Belief, AnInferredBlockFollowsItsWedgeSeenAgainButASeenBlockStays) {
+  Belief dut(Pose2(0, 0, 0), {{11, PieceKind::kWedge},
+                              {12, PieceKind::kBlock},
+                              {13, PieceKind::kWedge},
+                              {14, PieceKind::kBlock}});
+  SeenPiece high;
+  high.tag_id = 13;
+  high.kind = PieceKind::kWedge;
+  high.pose = Pose2(0.845, -0.877, -0.108);
+  high.z_top_m = 0.12;
+  high.sightings = 1;
+  high.seen_s = 10.0;
+  dut.mutable_pieces()[13] = high;
+  dut.InferHiddenBlocks(0.0);
+  ASSERT_TRUE(dut.pieces().at(12).inferred);
+  // the wedge seen again later, the estimate having drifted in between
+  SeenPiece& again = dut.mutable_pieces()[13];
+  again.pose = Pose2(0.979, -0.930, 0.027);
+  again.seen_s = 200.0;
+  // a wedge on the floor and a seen block are not moved
+  SeenPiece low = high;
+  low.tag_id = 11;
+  low.pose = Pose2(0.898, -0.932, 0.029);
+  low.z_top_m = 0.04;
+  dut.mutable_pieces()[11] = low;
+  SeenPiece seen_block = high;
+  seen_block.tag_id = 14;
+  seen_block.kind = PieceKind::kBlock;
+  seen_block.pose = Pose2(0.9, -0.7, 0.0);
+  seen_block.z_top_m = 0.08;
+  dut.mutable_pieces()[14] = seen_block;
+  EXPECT_EQ(dut.FollowHiddenBlocks(0.0), 1);
+  const SeenPiece& block = dut.pieces().at(12);
+  EXPECT_NEAR(block.pose.x(), 0.979, 1e-9);
+  EXPECT_NEAR(block.pose.y(), -0.930, 1e-9);
+  EXPECT_NEAR(block.pose.yaw(), 0.027, 1e-9);
+  EXPECT_NEAR(block.z_top_m, 0.08, 1e-9);
+  EXPECT_DOUBLE_EQ(block.seen_s, 200.0);
+  EXPECT_NEAR(dut.pieces().at(14).pose.x(), 0.9, 1e-9);
+  EXPECT_NEAR(dut.pieces().at(11).pose.x(), 0.898, 1e-9);
+  // already under it: nothing moves; a wedge farther than max_m is not its wedge
+  EXPECT_EQ(dut.FollowHiddenBlocks(0.0), 0);
+  dut.mutable_pieces()[13].pose = Pose2(1.5, -0.93, 0.0);
+  EXPECT_EQ(dut.FollowHiddenBlocks(0.0, 0.25), 0);
+  EXPECT_NEAR(dut.pieces().at(12).pose.x(), 0.979, 1e-9);
+}
+
 TEST(Belief, InfersNoBlockWhenTheRobotOwnsNoUnseenOne) {
   Belief dut(Pose2(0, 0, 0), {{13, PieceKind::kWedge}});
   SeenPiece high;

@@ -158,6 +158,13 @@ class Belief {
   /** Adds, for each seen wedge resting a block's height above @p ground_z with no seen block
    * under it, one of the robot's blocks no frame has shown (SeenPiece::inferred). */
   void InferHiddenBlocks(double ground_z);
+  /** Moves each inferred block (SeenPiece::inferred) under the wedge it was inferred under as
+   * that wedge is seen now: the seen wedge resting a block's height above @p ground_z nearest
+   * the block, within @p max_m of it. An inferred block otherwise keeps the pose of the sighting
+   * it was inferred from, while the wedge's is updated by later frames (minutes apart, with the
+   * estimate's drift between: the block and its wedge then seemed 5-14 cm apart). @returns the
+   * number of blocks moved. */
+  int FollowHiddenBlocks(double ground_z, double max_m = 0.25);
   /** Removes every label of @p color and @returns them: a re-sighting then starts afresh (the
    * pose estimate may have drifted since they were seen, and an average with those sightings
    * would keep part of the drift). RestoreLabels puts them back when the fresh look fails. */
