@@ -84,10 +84,19 @@ TEST(LargestStandingSubset, NeverKeepsAPieceStandingWithoutWhatItRestsOn) {
   std::vector<SlotAndSighting> slots = Ramp160(site, {0.0, 0.0});
   slots[0].seen = Pose2(1.4, 0.5, 0.2);
   EXPECT_FALSE(LargestStandingSubset(slots, kRamp160RestsOn, 0.05, 0.26).has_value());
-  // without the rule the two wedges would count
-  const auto loose = LargestStandingSubset(slots, {-1, -1, -1}, 0.05, 0.26);
-  ASSERT_TRUE(loose.has_value());
-  EXPECT_EQ(loose->slots, (std::vector<std::size_t>{1, 2}));
+}
+
+TEST(LargestStandingSubset, PiecesLyingApartOnTheGroundAsTheDesignsByChanceAreNoAssembly) {
+  // taller-ledge: of six loose pieces, two lay within 5 cm of the design's relative pose; with
+  // nothing stacked that is chance, not an assembly
+  std::vector<SlotAndSighting> slots = Ramp160(Pose2(1.0, 0.0, 0.0), {0.0, 0.0});
+  slots[2].seen = Pose2(0.3, -0.5, 1.0);
+  EXPECT_FALSE(LargestStandingSubset(slots, {-1, -1, -1}, 0.05, 0.26).has_value());
+  // the same pair with the high wedge on the block: stacked, so standing
+  const auto dut =
+      LargestStandingSubset(Ramp160(Pose2(1.0, 0.0, 0.0), {0.3, 0.2}), kRamp160RestsOn, 0.05, 0.26);
+  ASSERT_TRUE(dut.has_value());
+  EXPECT_EQ(dut->slots, (std::vector<std::size_t>{0, 2}));
 }
 
 TEST(LargestStandingSubset, FindsNothingAmongPiecesLyingApart) {

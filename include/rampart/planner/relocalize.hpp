@@ -54,7 +54,9 @@ struct StandingSubset {
  * The largest set of two or more slots whose pieces stand as the design's among themselves
  * (within @p tol_m and @p tol_rad, a block's heading modulo 90 degrees), where @p rests_on[k] is
  * the slot slot k stands on (-1: the ground) and a set counts only with the support of each of
- * its pieces in it (a piece cannot be set under one already standing). Each slot in turn is the
+ * its pieces in it (a piece cannot be set under one already standing), and only a set holding a
+ * piece stacked on another of the set (pieces lying apart on the ground may lie as the design's
+ * within tolerance by chance: taller-ledge's six loose pieces did). Each slot in turn is the
  * reference (site = seen_r * slot_r^-1, as StandsAsDesigned) and the set is every slot within
  * tolerance of site * slot_k; the largest wins, ties to the lower reference. Used when a
  * structure fetched assembled has had a piece moved (a set-up fault took the ramp's low wedge
@@ -77,14 +79,16 @@ inline std::optional<StandingSubset> LargestStandingSubset(
           std::abs(dyaw) <= tol_rad)
         in.push_back(k);
     }
-    bool supported = true;
+    bool supported = true, stacked = false;
     for (const std::size_t k : in) {
       const int below = rests_on[k];
-      if (below >= 0 &&
-          std::find(in.begin(), in.end(), static_cast<std::size_t>(below)) == in.end())
+      if (below < 0) continue;
+      if (std::find(in.begin(), in.end(), static_cast<std::size_t>(below)) == in.end())
         supported = false;
+      else
+        stacked = true;
     }
-    if (in.size() >= 2 && supported && (!best || in.size() > best->slots.size()))
+    if (in.size() >= 2 && supported && stacked && (!best || in.size() > best->slots.size()))
       best = StandingSubset{site, in};
   }
   return best;
