@@ -194,6 +194,10 @@ constexpr std::array<double, 3> kAlternativeRunUps_m = {0.26, 0.32, 0.14};
 // drifts by 2-4 cm (Experiment I: 3.0-4.2 cm between the ramp's two wedges in 5 of 20 seeds),
 // while a piece truly a slot away is 8 cm off
 constexpr double kAssembledTol_m = 0.05;
+/** Recovery `relook_pieces`: the pieces of a structure that does not stand as designed on the
+ * map are looked at again from this far before their centre (m; the downward camera's footprint
+ * is 1 m x 0.75 m in front of the module). */
+constexpr double kRelook_m = 0.45;
 constexpr double kAssembledTolRad = 0.26;  // 15 degrees
 constexpr double kDrawerView_m = 1.0;   // the drawers are looked at from this far (depth >= 0.6 m)
 constexpr double kMaxDrift_m = 0.45;    // a label seen farther than this from the map's is another
@@ -1272,6 +1276,89 @@ class Executor {
     return StandsAsDesigned(slots, kAssembledTol_m, kAssembledTolRad);
   }
 
+  /** Recovery (`relook_pieces`, Experiment I): a structure with a block inferred under a wedge
+   * (SeenPiece::inferred: fetched assembled) whose pieces do not stand as designed on the map
+   * (AssembledSite) may only have been seen minutes apart, with the estimate's drift between
+   * (7 cm at seed 43), and the inferred block keeps the pose of the sighting it was inferred from.
+   * The robot looks at the pieces again, all in the same downward frames, from kRelook_m before
+   * their centre (toward it from where it is, else turned by up to 70 degrees), and moves each
+   * inferred block under its wedge as seen now (Belief::FollowHiddenBlocks). Once a mission. */
+  void RelookPieces(const Design& d, const std::vector<int>& tags) {
+    if (!options_.recovery || relooked_ || d.pieces.size() < 2) return;
+    bool inferred = false;
+    Position2 c(0, 0);
+    for (int tag : tags) {
+      const auto it = belief_.pieces().find(tag);
+      if (it == belief_.pieces().end() || it->second.carried || it->second.used) return;
+      inferred |= it->second.inferred;
+      c += it->second.pose.translation();
+    }
+    c /= static_cast<double>(tags.size());
+    if (!inferred || AssembledSite(d, tags)) return;
+    if (!Recover("relook_pieces",
+                 fmt::format("the {}'s pieces do not stand as designed on the map (a block "
+                             "inferred under a wedge; sightings minutes apart): look at them "
+                             "again from {:.2f} m before {:.2f}, {:.2f}",
+                             d.name, kRelook_m, c.x(), c.y())))
+      return;
+    relooked_ = true;
+    Position2 dir = c - robot_.EstimatedPose().pose.translation();
+    dir = dir.norm() > 1e-6 ? Position2(dir / dir.norm()) : Position2(1, 0);
+    const double a0 = std::atan2(dir.y(), dir.x());
+    bool arrived = false;
+    for (const double turn : {0.0, 0.6, -0.6, 1.2, -1.2}) {
+      const double a = a0 + turn;
+      const Position2 view = c - kRelook_m * Position2(std::cos(a), std::sin(a));
+      if (!IsStandable(view)) continue;
+      if (DriveTo(view, 0.05, a, "look at the pieces") == Reach::kArrived) {
+        arrived = true;
+        break;
+      }
+    }
+    for (int k = 0; k < 3 && arrived; ++k) Observe();
+    const int moved = belief_.FollowHiddenBlocks(robot_.EstimatedPose().z_m);
+    std::vector<std::string> poses;
+    for (int tag : tags) {
+      const SeenPiece& p = belief_.pieces().at(tag);
+      poses.push_back(fmt::format("{} {}{} z {:.3f}", tag, p.pose.ToString(),
+                                  p.inferred ? " (inferred)" : "", p.z_top_m));
+    }
+    Emit("perception",
+         fmt::format("looked at the {}'s pieces again{}: {}; {} inferred block(s) moved under "
+                     "their wedge; {}",
+                     d.name, arrived ? "" : " (no viewpoint reached: the last sightings)",
+                     fmt::join(poses, ", "), moved,
+                     AssembledSite(d, tags) ? "they stand as designed" : "still not as designed"),
+         "detected");
+  }
+
+  /** The largest part of design @p d whose seen pieces @p tags already stand as the design's
+   * among themselves, each with the piece it rests on (LargestStandingSubset, within
+   * kAssembledTol_m and kAssembledTolRad), when the whole does not (AssembledSite), or nullopt.
+   * Recovery (`partial_assembly`): a set-up fault moved one piece of a ramp fetched assembled —
+   * its low wedge 10-20 cm away — while the block and the wedge on it stayed; assembling from
+   * scratch picked up the block with the wedge still on it and then lifted all three to place
+   * that wedge, 8-9 cm off its target every time. */
+  std::optional<StandingSubset> PartlyAssembled(const Design& d,
+                                                const std::vector<int>& tags) const {
+    if (!options_.recovery || d.pieces.size() < 3) return std::nullopt;
+    std::vector<SlotAndSighting> slots;
+    std::vector<int> rests_on;
+    for (std::size_t k = 0; k < d.pieces.size(); ++k) {
+      const auto it = belief_.pieces().find(tags[k]);
+      if (it == belief_.pieces().end()) return std::nullopt;
+      slots.push_back({d.pieces[k].pose, it->second.pose, d.pieces[k].kind == PieceKind::kBlock});
+      int below = -1;
+      for (std::size_t j = 0; j < d.pieces.size(); ++j) {
+        if (d.pieces[j].level == d.pieces[k].level - 1 &&
+            (d.pieces[j].pose.translation() - d.pieces[k].pose.translation()).norm() < 0.02)
+          below = static_cast<int>(j);
+      }
+      rests_on.push_back(below);
+    }
+    return LargestStandingSubset(slots, rests_on, kAssembledTol_m, kAssembledTolRad);
+  }
+
   /** Where to assemble @p d for the feature at @p feature (ChooseAssemblySite on the current
    * map and grid). @returns nullopt with @p why when no candidate site fits. */
   std::optional<Pose2> ChooseSite(const Design& d, const Pose2& feature, std::string* why) const {
@@ -1288,7 +1375,8 @@ class Executor {
                std::string* why) const {
     double x_min = 1e9;
     for (const Design::Piece& p : d.pieces) x_min = std::min(x_min, p.pose.x());
-    if (d.pieces.size() > 1 && !AssembledSite(d, tags) && !ChooseSite(d, feature, why))
+    if (d.pieces.size() > 1 && !AssembledSite(d, tags) && !PartlyAssembled(d, tags) &&
+        !ChooseSite(d, feature, why))
       return false;
     // by then the pieces of @p tags have been lifted: their cells are the ground they lay on
     map::ElevationMap m = WorkingMap();
@@ -1877,7 +1965,25 @@ class Executor {
     const std::size_t si = result_.structures.size() - 1;
     // the pieces may already stand assembled as the design (paper §V-A: the ramp was fetched
     // assembled): then only carry and place it
+    RelookPieces(d, plan.tags);  // recovery: a ramp fetched assembled but seen minutes apart
     const std::optional<Pose2> assembled = AssembledSite(d, plan.tags);
+    // recovery: part of it may stand assembled (a piece of it moved): only the rest is placed
+    std::optional<StandingSubset> partial =
+        assembled ? std::nullopt : PartlyAssembled(d, plan.tags);
+    if (partial) {
+      std::vector<int> standing, stray;
+      for (std::size_t k = 0; k < d.pieces.size(); ++k) {
+        const bool in =
+            std::find(partial->slots.begin(), partial->slots.end(), k) != partial->slots.end();
+        (in ? standing : stray).push_back(plan.tags[k]);
+      }
+      if (!Recover("partial_assembly",
+                   fmt::format("pieces {} of the {} already stand as designed at {}; only {} to "
+                               "set against them",
+                               fmt::join(standing, ", "), d.name, partial->site.ToString(),
+                               fmt::join(stray, ", "))))
+        partial.reset();
+    }
     if (!assembled)
       Emit("structure", fmt::format("assembly of {} started", d.name), d.name, "assembly_started");
 
@@ -1887,7 +1993,9 @@ class Executor {
     // 0.4 m behind it), on the robot's side
     // (Choose checked that there is one; the map may have grown since)
     std::string no_site;
-    const std::optional<Pose2> chosen = assembled ? assembled : ChooseSite(d, plan.pose, &no_site);
+    const std::optional<Pose2> chosen = assembled ? assembled
+                                        : partial ? std::optional<Pose2>(partial->site)
+                                                  : ChooseSite(d, plan.pose, &no_site);
     if (!chosen) End(Outcome::kCannotComplete, no_site, "");
     const Pose2 site = *chosen;
     const bool single = d.pieces.size() == 1;
@@ -1895,6 +2003,14 @@ class Executor {
     std::map<int, Pose2> seen_built;  // the same, of the pieces truly seen (not estimated)
     std::vector<std::size_t> placed;  // slots placed so far
     std::set<int> seen_placed;        // tags re-perceived after their placement
+    if (partial) {
+      for (const std::size_t k : partial->slots) {
+        placed.push_back(k);
+        const auto it = belief_.pieces().find(plan.tags[k]);
+        if (it != belief_.pieces().end() && it->second.sightings > 0 && !it->second.inferred)
+          seen_placed.insert(plan.tags[k]);
+      }
+    }
     if (assembled) {
       Emit("structure", fmt::format("{} found already assembled at {}", d.name, site.ToString()),
            d.name, "assembled");
@@ -1907,6 +2023,7 @@ class Executor {
         return d.pieces[a].pose.x() > d.pieces[b].pose.x();
       });
       for (std::size_t k : order) {
+        if (std::find(placed.begin(), placed.end(), k) != placed.end()) continue;  // standing
         const int tag = plan.tags[k];
         const Design::Piece& piece = d.pieces[k];
         const std::string kind = ActionNoun(piece.kind);
@@ -3007,6 +3124,7 @@ class Executor {
   double ramp_short_m_ = kRampShort_m;  ///< how far short of its ledge a ramp's top is set
   double ramp_longer_ = 0;              ///< the carried ramp as built beyond its design, m
   int replaced_ramp_ = 0;               ///< replace_ramp recoveries so far
+  bool relooked_ = false;               ///< relook_pieces done (once a mission)
   int second_looks_ = 0;                ///< second looks at an open drawer so far
   double look_sense_ = 1.0;             ///< direction of the next look-around (alternates)
   Pose2 place_bias_;  ///< the arm's placement error in the target's frame, as observed
