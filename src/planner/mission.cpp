@@ -175,6 +175,9 @@ constexpr double kRampBackOff_m = 0.01;   // a ramp refused by its ledge is set 
 constexpr double kLooseTol_m = 0.05;      // against a neighbour that could not be seen
 constexpr double kFeltFront_m = 0.05;     // a drive stopped at a drop: the edge this far ahead
 constexpr double kMagnetSpare_m = 0.003;  // a piece is sent this far off flush (magnets close it)
+constexpr double kLedgeView_m = 0.90;  // a platform's ledge is looked at again from this far
+constexpr int kLedgeViewFrames = 6;    // fresh frames fused for that look
+constexpr double kLedgeRelookMax_m = 0.12;  // a fresh edge farther than this from the map's is not taken
 constexpr double kGapView_m = 0.80;  // a gap is looked at again from this far before its middle
 constexpr int kGapViewFrames = 6;    // fresh frames fused for that look
 constexpr double kGapRemeasureTol_m = 0.02;
@@ -1613,6 +1616,47 @@ class Executor {
     return ledge;
   }
 
+  /** A ledge with no landmark (a platform's side, not Experiment I's drawers), located again
+   * before the carried ramp is set against it: no tag is in view while the ramp is carried, and
+   * the estimate drifts 3-5 cm in the minutes since the map located the ledge (the ramp's top
+   * was set 8 cm short of a platform, and the climb met the drop). The robot looks at the edge
+   * from kLedgeView_m before it along the feature's axis, in kLedgeViewFrames fresh front frames
+   * fused into a map of their own (FreshFrontMap), and fits the edge there (FitLedgeEdge) at the
+   * top's height (the robot's ground plus the ledge's measured height @p height_m): the edge as
+   * it lies in the estimate's frame now. Logged as a `perception` event. @returns the ledge's
+   * pose now, or nullopt (viewpoint not reached, the edge not fitted, or fitted more than
+   * kLedgeRelookMax_m / 12 deg from @p mapped: then the map's). */
+  std::optional<Pose2> RelookLedge(const Pose2& mapped, double height_m) {
+    if (ledge_landmark_) return std::nullopt;
+    const Pose2 view = mapped * Pose2(-kLedgeView_m, 0, 0);
+    if (DriveTo(view.translation(), 0.05, view.yaw(), "placeStructure") != Reach::kArrived)
+      return std::nullopt;
+    const map::ElevationMap fresh = FreshFrontMap(kLedgeViewFrames, /*own_ground=*/false);
+    const double top = robot_.EstimatedPose().z_m + height_m;
+    const std::optional<Pose2> edge = FitLedgeEdge(fresh, mapped, top);
+    if (!edge) {
+      Emit("note", fmt::format("the ledge at {} was not fitted in {} fresh frames: placing by the "
+                               "map",
+                               mapped.ToString(), kLedgeViewFrames));
+      return std::nullopt;
+    }
+    const Pose2 moved = mapped.Inverse() * *edge;
+    if (moved.translation().norm() > kLedgeRelookMax_m ||
+        std::abs(moved.yaw()) > DegToRad(12.0)) {
+      Emit("note", fmt::format("the ledge fitted at {} in fresh frames is too far from the map's "
+                               "{}: placing by the map",
+                               edge->ToString(), mapped.ToString()));
+      return std::nullopt;
+    }
+    Emit("perception",
+         fmt::format("ledge seen again in {} fresh frames from {:.2f} m: its edge at {} "
+                     "({:+.3f} m along, {:+.3f} m across, {:+.1f} deg from the map's {})",
+                     kLedgeViewFrames, kLedgeView_m, edge->ToString(), moved.x(), moved.y(),
+                     RadToDeg(moved.yaw()), mapped.ToString()),
+         "detected");
+    return edge;
+  }
+
   /** Recovery (`replace_ramp`, Experiment I): a climb stopped by the ramp (a drop ahead: its top
    * short of the ledge; a step: into the drawer's front or off its line) or a foot that cannot be
    * reached: the robot, backed off, lifts the ramp again by its near piece @p near_tag, locates
@@ -2017,6 +2061,9 @@ class Executor {
       Pose2 feature = plan.pose;
       if (d.kind == "ramp" && ledge_landmark_) {
         if (const auto now = RelocalizeLedge(plan.pose)) feature = *now;
+      } else if (d.kind == "ramp") {
+        // no landmark (a platform): the edge itself is seen again
+        if (const auto now = RelookLedge(plan.pose, plan.size_m)) feature = *now;
       }
       if (d.kind == "bridge") feature = AlongFeltEdge(plan);
       // a ramp's top is set short of its ledge by half the gap the wheels bridge (3 cm), so that

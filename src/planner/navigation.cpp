@@ -296,6 +296,40 @@ Pose2 AbuttingTarget(const Pose2& neighbour_seen, bool neighbour_square,
   return target;
 }
 
+std::optional<Pose2> FitLedgeEdge(const map::ElevationMap& map, const Pose2& at, double top_z,
+                                  double back_m, int min_rays) {
+  const double step = map.resolution() / 4;
+  // where a ray from @p ray's origin along its x first meets a known cell near the top
+  auto first_top = [&](const Pose2& ray) -> std::optional<double> {
+    for (double x = 0; x < 2 * back_m; x += step) {
+      const auto i = map.IndexAt(ray * Position2(x, 0.0));
+      if (!i) return std::nullopt;
+      const float z = map.at(*i);
+      if (std::isfinite(z) && z > top_z - 0.03) return x;
+    }
+    return std::nullopt;
+  };
+  double so = 0, sx = 0, soo = 0, sox = 0;
+  int n = 0;
+  for (int k = -6; k <= 6; ++k) {
+    const double o = 0.02 * k;
+    const auto x = first_top(at * Pose2(-back_m, o, 0.0));
+    if (!x) continue;
+    so += o;
+    sx += *x - back_m;
+    soo += o * o;
+    sox += o * (*x - back_m);
+    ++n;
+  }
+  if (n < std::max(min_rays, 3)) return std::nullopt;
+  const double b = (n * sox - so * sx) / (n * soo - so * so);  // x = a + b o
+  const double a0 = (sx - b * so) / n;
+  const Pose2 turned(at * Position2(a0, 0.0), at.yaw() + std::atan2(-b, 1.0));
+  const auto x = first_top(turned * Pose2(-back_m, 0.0, 0.0));
+  if (!x) return std::nullopt;
+  return Pose2(turned * Position2(*x - back_m + map.resolution() / 2, 0.0), turned.yaw());
+}
+
 std::optional<Pose2> ChooseAssemblySite(const map::ElevationMap& map, const NavGrid& grid,
                                         const std::vector<Position2>& slots, double length_m,
                                         const Pose2& feature, double stance_m,

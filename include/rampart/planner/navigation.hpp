@@ -107,6 +107,20 @@ Pose2 AbuttingTarget(const Pose2& neighbour_seen, bool neighbour_square,
                      bool as_designed = false, double spare_m = 0.003);
 
 /**
+ * The edge of a ledge whose top lies at @p top_z on @p map, near the feature pose @p at (x along
+ * the climb, toward the top): parallel rays at lateral offsets -12..+12 cm (2 cm apart) start
+ * @p back_m before @p at and march along its x (a quarter cell at a time, up to 2 @p back_m) to
+ * the first known cell within 3 cm of the top; a least-squares line through those crossings
+ * (at least @p min_rays of the 13 rays must meet the top: not at a corner) gives the edge's
+ * direction, and the ray along the turned axis through the line's middle its position (the first
+ * high cell's near side, half a cell in from its centre, as ChooseFor places a ledge's origin).
+ * @returns the pose on the edge, x square to it toward the top; nullopt when too few rays meet
+ * the top or the central ray does not.
+ */
+std::optional<Pose2> FitLedgeEdge(const map::ElevationMap& map, const Pose2& at, double top_z,
+                                  double back_m = 0.25, int min_rays = 9);
+
+/**
  * Where to assemble a structure whose pieces lie at @p slots (centres in the structure's frame,
  * x from the robot's side toward the feature) before carrying it to the feature at @p feature:
  * the structure's middle 0.24-0.64 m behind the feature and up to 0.3 m to its side, the site
