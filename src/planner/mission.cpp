@@ -15,6 +15,7 @@
 #include "rampart/common/units.hpp"
 #include "rampart/perception/color_blobs.hpp"
 #include "rampart/perception/elevation_fusion.hpp"
+#include "rampart/planner/gap_perception.hpp"
 #include "rampart/planner/relocalize.hpp"
 #include "rampart/synth/synthesis.hpp"
 
@@ -181,6 +182,10 @@ constexpr double kLedgeRelookMax_m = 0.12;  // a fresh edge farther than this fr
 constexpr double kGapView_m = 0.80;  // a gap is looked at again from this far before its middle
 constexpr int kGapViewFrames = 6;    // fresh frames fused for that look
 constexpr double kGapRemeasureTol_m = 0.02;
+// a front camera mounted off along its axis (up to 5 cm as the simulator's per-run fault
+// models it) reads a gap's far edge off by as much: recalibrate_camera re-measures a gap wider
+// than the pieces serve only when they serve one this much narrower
+constexpr double kCameraDoubt_m = 0.08;
 constexpr double kGapDoubt_m = 0.06;  // looks that disagree: the gap may be this much wider  // the
                                       // fresh look decides when wider by more
 constexpr double kRunUp_m = 0.20;     // a crossing or climb starts this far before the near end
@@ -191,6 +196,10 @@ constexpr std::array<double, 3> kAlternativeRunUps_m = {0.26, 0.32, 0.14};
 // drifts by 2-4 cm (Experiment I: 3.0-4.2 cm between the ramp's two wedges in 5 of 20 seeds),
 // while a piece truly a slot away is 8 cm off
 constexpr double kAssembledTol_m = 0.05;
+/** Recovery `relook_pieces`: the pieces of a structure that does not stand as designed on the
+ * map are looked at again from this far before their centre (m; the downward camera's footprint
+ * is 1 m x 0.75 m in front of the module). */
+constexpr double kRelook_m = 0.45;
 constexpr double kAssembledTolRad = 0.26;  // 15 degrees
 constexpr double kDrawerView_m = 1.0;   // the drawers are looked at from this far (depth >= 0.6 m)
 constexpr double kMaxDrift_m = 0.45;    // a label seen farther than this from the map's is another
@@ -634,6 +643,7 @@ class Executor {
    * than the robot: the next round goes on from there. */
   std::optional<Plan> Choose(int snap_index, const Position2& goal, std::string* why) {
     const CharacterizationSnapshot& s = result_.characterizations[snap_index];
+    unbridged_.clear();
     std::optional<Plan> best = ChooseFor(snap_index, goal, s.goal_region, why);
     if (best || s.robot_region == terrain::kNoRegion) return best;
     const double here = (robot_.EstimatedPose().pose.translation() - goal).norm();
@@ -854,6 +864,9 @@ class Executor {
             "blocks: {}",
             t.kind == "gap" ? "bridge" : "ramp", size, have.wedges, have.blocks, e.what()));
       }
+      // a measured gap no structure of the pieces serves: recalibrate_camera may measure it again
+      if (t.kind == "gap" && candidates.empty())
+        unbridged_.push_back(UnbridgedGap{static_cast<int>(fi), pose, size, target});
       for (const Design* dp : candidates) {
         const Design& d = *dp;
         // a bridge must rest on both sides: its length beyond the measured gap, shared by the
@@ -1265,6 +1278,89 @@ class Executor {
     return StandsAsDesigned(slots, kAssembledTol_m, kAssembledTolRad);
   }
 
+  /** Recovery (`relook_pieces`, Experiment I): a structure with a block inferred under a wedge
+   * (SeenPiece::inferred: fetched assembled) whose pieces do not stand as designed on the map
+   * (AssembledSite) may only have been seen minutes apart, with the estimate's drift between
+   * (7 cm at seed 43), and the inferred block keeps the pose of the sighting it was inferred from.
+   * The robot looks at the pieces again, all in the same downward frames, from kRelook_m before
+   * their centre (toward it from where it is, else turned by up to 70 degrees), and moves each
+   * inferred block under its wedge as seen now (Belief::FollowHiddenBlocks). Once a mission. */
+  void RelookPieces(const Design& d, const std::vector<int>& tags) {
+    if (!options_.recovery || relooked_ || d.pieces.size() < 2) return;
+    bool inferred = false;
+    Position2 c(0, 0);
+    for (int tag : tags) {
+      const auto it = belief_.pieces().find(tag);
+      if (it == belief_.pieces().end() || it->second.carried || it->second.used) return;
+      inferred |= it->second.inferred;
+      c += it->second.pose.translation();
+    }
+    c /= static_cast<double>(tags.size());
+    if (!inferred || AssembledSite(d, tags)) return;
+    if (!Recover("relook_pieces",
+                 fmt::format("the {}'s pieces do not stand as designed on the map (a block "
+                             "inferred under a wedge; sightings minutes apart): look at them "
+                             "again from {:.2f} m before {:.2f}, {:.2f}",
+                             d.name, kRelook_m, c.x(), c.y())))
+      return;
+    relooked_ = true;
+    Position2 dir = c - robot_.EstimatedPose().pose.translation();
+    dir = dir.norm() > 1e-6 ? Position2(dir / dir.norm()) : Position2(1, 0);
+    const double a0 = std::atan2(dir.y(), dir.x());
+    bool arrived = false;
+    for (const double turn : {0.0, 0.6, -0.6, 1.2, -1.2}) {
+      const double a = a0 + turn;
+      const Position2 view = c - kRelook_m * Position2(std::cos(a), std::sin(a));
+      if (!IsStandable(view)) continue;
+      if (DriveTo(view, 0.05, a, "look at the pieces") == Reach::kArrived) {
+        arrived = true;
+        break;
+      }
+    }
+    for (int k = 0; k < 3 && arrived; ++k) Observe();
+    const int moved = belief_.FollowHiddenBlocks(robot_.EstimatedPose().z_m);
+    std::vector<std::string> poses;
+    for (int tag : tags) {
+      const SeenPiece& p = belief_.pieces().at(tag);
+      poses.push_back(fmt::format("{} {}{} z {:.3f}", tag, p.pose.ToString(),
+                                  p.inferred ? " (inferred)" : "", p.z_top_m));
+    }
+    Emit("perception",
+         fmt::format("looked at the {}'s pieces again{}: {}; {} inferred block(s) moved under "
+                     "their wedge; {}",
+                     d.name, arrived ? "" : " (no viewpoint reached: the last sightings)",
+                     fmt::join(poses, ", "), moved,
+                     AssembledSite(d, tags) ? "they stand as designed" : "still not as designed"),
+         "detected");
+  }
+
+  /** The largest part of design @p d whose seen pieces @p tags already stand as the design's
+   * among themselves, each with the piece it rests on (LargestStandingSubset, within
+   * kAssembledTol_m and kAssembledTolRad), when the whole does not (AssembledSite), or nullopt.
+   * Recovery (`partial_assembly`): a set-up fault moved one piece of a ramp fetched assembled —
+   * its low wedge 10-20 cm away — while the block and the wedge on it stayed; assembling from
+   * scratch picked up the block with the wedge still on it and then lifted all three to place
+   * that wedge, 8-9 cm off its target every time. */
+  std::optional<StandingSubset> PartlyAssembled(const Design& d,
+                                                const std::vector<int>& tags) const {
+    if (!options_.recovery || d.pieces.size() < 3) return std::nullopt;
+    std::vector<SlotAndSighting> slots;
+    std::vector<int> rests_on;
+    for (std::size_t k = 0; k < d.pieces.size(); ++k) {
+      const auto it = belief_.pieces().find(tags[k]);
+      if (it == belief_.pieces().end()) return std::nullopt;
+      slots.push_back({d.pieces[k].pose, it->second.pose, d.pieces[k].kind == PieceKind::kBlock});
+      int below = -1;
+      for (std::size_t j = 0; j < d.pieces.size(); ++j) {
+        if (d.pieces[j].level == d.pieces[k].level - 1 &&
+            (d.pieces[j].pose.translation() - d.pieces[k].pose.translation()).norm() < 0.02)
+          below = static_cast<int>(j);
+      }
+      rests_on.push_back(below);
+    }
+    return LargestStandingSubset(slots, rests_on, kAssembledTol_m, kAssembledTolRad);
+  }
+
   /** Where to assemble @p d for the feature at @p feature (ChooseAssemblySite on the current
    * map and grid). @returns nullopt with @p why when no candidate site fits. */
   std::optional<Pose2> ChooseSite(const Design& d, const Pose2& feature, std::string* why) const {
@@ -1281,7 +1377,8 @@ class Executor {
                std::string* why) const {
     double x_min = 1e9;
     for (const Design::Piece& p : d.pieces) x_min = std::min(x_min, p.pose.x());
-    if (d.pieces.size() > 1 && !AssembledSite(d, tags) && !ChooseSite(d, feature, why))
+    if (d.pieces.size() > 1 && !AssembledSite(d, tags) && !PartlyAssembled(d, tags) &&
+        !ChooseSite(d, feature, why))
       return false;
     // by then the pieces of @p tags have been lifted: their cells are the ground they lay on
     map::ElevationMap m = WorkingMap();
@@ -1823,7 +1920,13 @@ class Executor {
     map::ElevationMap fresh(b.size_x(), b.size_y(), b.resolution(), b.origin());
     {
       perception::ElevationFusion fusion(&fresh);
-      for (int k = 0; k < frames; ++k) fusion.Fuse(sensors_.CaptureFront());
+      for (int k = 0; k < frames; ++k) {
+        RgbdFrame f = sensors_.CaptureFront();
+        // the camera's bias along its axis, once recalibrate_camera learnt it
+        if (camera_bias_m_)
+          f.world_from_camera = CorrectAlongOpticalAxis(f.world_from_camera, *camera_bias_m_);
+        fusion.Fuse(f);
+      }
     }
     if (!own_ground) return fresh;
     const PoseEstimate est = robot_.EstimatedPose();
@@ -1905,7 +2008,25 @@ class Executor {
     const std::size_t si = result_.structures.size() - 1;
     // the pieces may already stand assembled as the design (paper §V-A: the ramp was fetched
     // assembled): then only carry and place it
+    RelookPieces(d, plan.tags);  // recovery: a ramp fetched assembled but seen minutes apart
     const std::optional<Pose2> assembled = AssembledSite(d, plan.tags);
+    // recovery: part of it may stand assembled (a piece of it moved): only the rest is placed
+    std::optional<StandingSubset> partial =
+        assembled ? std::nullopt : PartlyAssembled(d, plan.tags);
+    if (partial) {
+      std::vector<int> standing, stray;
+      for (std::size_t k = 0; k < d.pieces.size(); ++k) {
+        const bool in =
+            std::find(partial->slots.begin(), partial->slots.end(), k) != partial->slots.end();
+        (in ? standing : stray).push_back(plan.tags[k]);
+      }
+      if (!Recover("partial_assembly",
+                   fmt::format("pieces {} of the {} already stand as designed at {}; only {} to "
+                               "set against them",
+                               fmt::join(standing, ", "), d.name, partial->site.ToString(),
+                               fmt::join(stray, ", "))))
+        partial.reset();
+    }
     if (!assembled)
       Emit("structure", fmt::format("assembly of {} started", d.name), d.name, "assembly_started");
 
@@ -1915,7 +2036,9 @@ class Executor {
     // 0.4 m behind it), on the robot's side
     // (Choose checked that there is one; the map may have grown since)
     std::string no_site;
-    const std::optional<Pose2> chosen = assembled ? assembled : ChooseSite(d, plan.pose, &no_site);
+    const std::optional<Pose2> chosen = assembled ? assembled
+                                        : partial ? std::optional<Pose2>(partial->site)
+                                                  : ChooseSite(d, plan.pose, &no_site);
     if (!chosen) End(Outcome::kCannotComplete, no_site, "");
     const Pose2 site = *chosen;
     const bool single = d.pieces.size() == 1;
@@ -1923,6 +2046,14 @@ class Executor {
     std::map<int, Pose2> seen_built;  // the same, of the pieces truly seen (not estimated)
     std::vector<std::size_t> placed;  // slots placed so far
     std::set<int> seen_placed;        // tags re-perceived after their placement
+    if (partial) {
+      for (const std::size_t k : partial->slots) {
+        placed.push_back(k);
+        const auto it = belief_.pieces().find(plan.tags[k]);
+        if (it != belief_.pieces().end() && it->second.sightings > 0 && !it->second.inferred)
+          seen_placed.insert(plan.tags[k]);
+      }
+    }
     if (assembled) {
       Emit("structure", fmt::format("{} found already assembled at {}", d.name, site.ToString()),
            d.name, "assembled");
@@ -1935,6 +2066,7 @@ class Executor {
         return d.pieces[a].pose.x() > d.pieces[b].pose.x();
       });
       for (std::size_t k : order) {
+        if (std::find(placed.begin(), placed.end(), k) != placed.end()) continue;  // standing
         const int tag = plan.tags[k];
         const Design::Piece& piece = d.pieces[k];
         const std::string kind = ActionNoun(piece.kind);
@@ -2798,6 +2930,135 @@ class Executor {
                         goal, &fresh);
   }
 
+  /** Where the near edge of the gap along @p axis was felt (metres along it), from the drives
+   * that stopped at a drop (the edge kFeltFront_m ahead of the pose): the felt drop nearest
+   * @p near_edge_m, within 8 cm of it, less than 0.35 m beside the axis, the robot facing along
+   * it within 30 degrees. */
+  std::optional<double> FeltNearEdge(const Pose2& axis, double near_edge_m) const {
+    std::optional<double> best;
+    for (const Pose2& f : felt_drops_) {
+      if (std::abs(AngleDifference(f.yaw(), axis.yaw())) > kPi / 6) continue;
+      const Position2 q = axis.Inverse() * (f * Position2(kFeltFront_m, 0.0));
+      if (std::abs(q.y()) > 0.35 || std::abs(q.x() - near_edge_m) > 0.08) continue;
+      if (!best || std::abs(q.x() - near_edge_m) < std::abs(*best - near_edge_m)) best = q.x();
+    }
+    return best;
+  }
+
+  /** Where the robot's own table ends along the line @p lateral_m beside @p axis on @p m (metres
+   * along the axis): the last known cell level with the robot's ground, scanning back from the
+   * axis origin (the gap's middle). Unlike GapEdges, cells marked as felt count: on a fresh
+   * map of the camera alone they are where the camera put its table. */
+  std::optional<double> CameraNearEdge(const map::ElevationMap& m, const Pose2& axis,
+                                       double lateral_m) const {
+    const double z0 = robot_.EstimatedPose().z_m;
+    for (double x = 0; x > -0.6; x -= m.resolution() / 2) {
+      const auto i = m.IndexAt(axis * Position2(x, lateral_m));
+      if (!i) return std::nullopt;
+      const float h = m.at(*i);
+      if (std::isfinite(h) && std::abs(h - z0) < 0.03) return x;
+    }
+    return std::nullopt;
+  }
+
+  /** Recovery (`recalibrate_camera`): no structure of the pieces serves a gap measured wider
+   * than they allow, when the wheels felt its near edge. The front camera's mounting may be off
+   * along its axis (§VI: features located not accurately enough): its map moves the far edge
+   * while the working map keeps the near edge where the wheels felt it. The robot looks at the
+   * gap from kGapView_m before its middle, along its axis, in kGapViewFrames fresh frames; the
+   * camera's own near edge on them (median over 13 lines across it) less the felt edge is the
+   * camera's bias along its axis (EstimateCameraAxisBias). Between 1.5 and 10 cm, the frames
+   * are fused again with the camera's pose corrected by it (CorrectAlongOpticalAxis; every fresh
+   * map from then on is corrected alike) and the structure chosen on that map, the feature and
+   * regions kept. Only when the pieces would serve a gap kCameraDoubt_m narrower; at most twice
+   * a mission. A gap truly too wide stays so: the camera then agrees with the felt edge.
+   * @returns true when a structure was chosen and built on the corrected map. */
+  bool RecalibrateCamera(int snap, const Position2& goal, const std::string& color) {
+    if (!options_.recovery || recalibrated_ >= 2 || unbridged_.empty()) return false;
+    library::Materials have;
+    have.blocks = Available(PieceKind::kBlock);
+    have.wedges = Available(PieceKind::kWedge);
+    have.geometry = setup_.library.pieces();
+    std::optional<UnbridgedGap> gap;
+    std::optional<double> felt;
+    for (const UnbridgedGap& u : unbridged_) {
+      const double narrower = u.width_m - kCameraDoubt_m;
+      if (narrower <= 0 || setup_.structures.CandidatesFor("gap", narrower, have).empty())
+        continue;  // the pieces fall short whatever the camera's error: not a camera matter
+      felt = FeltNearEdge(u.pose, -u.width_m / 2);
+      if (felt) {
+        gap = u;
+        break;
+      }
+    }
+    if (!gap) return false;
+    if (!Recover("recalibrate_camera",
+                 fmt::format("the gap at {} measures {:.3f} m, wider than the pieces serve, within "
+                             "{:.2f} m of a width they do: compare the camera's near edge with "
+                             "the one the wheels felt",
+                             gap->pose.ToString(), gap->width_m, kCameraDoubt_m)))
+      return false;
+    ++recalibrated_;
+    const Position2 c = gap->pose.translation();
+    const Position2 at =
+        c - kGapView_m * Position2(std::cos(gap->pose.yaw()), std::sin(gap->pose.yaw()));
+    if (!IsStandable(at) ||
+        DriveTo(at, 0.05, gap->pose.yaw(), "look at the gap") != Reach::kArrived) {
+      Emit("note", "no free viewpoint before the gap: the camera is not recalibrated");
+      return false;
+    }
+    std::vector<RgbdFrame> frames;
+    for (int k = 0; k < kGapViewFrames; ++k) frames.push_back(sensors_.CaptureFront());
+    Observe();
+    const map::ElevationMap& b = belief_.map();
+    auto fuse = [&](double bias_m) {
+      map::ElevationMap m(b.size_x(), b.size_y(), b.resolution(), b.origin());
+      perception::ElevationFusion fusion(&m);
+      for (RgbdFrame f : frames) {
+        f.world_from_camera = CorrectAlongOpticalAxis(f.world_from_camera, bias_m);
+        fusion.Fuse(f);
+      }
+      return m;
+    };
+    const double prior = camera_bias_m_.value_or(0.0);
+    const map::ElevationMap seen = fuse(prior);
+    std::vector<double> edges;
+    for (double lat = -0.12; lat <= 0.12 + 1e-9; lat += 0.02) {
+      if (const auto e = CameraNearEdge(seen, gap->pose, lat)) edges.push_back(*e);
+    }
+    const std::optional<CameraAxisBias> est = EstimateCameraAxisBias(edges, *felt);
+    if (!est || std::abs(est->bias_m) < 0.015 || std::abs(est->bias_m) > 0.10) {
+      Emit("note", est ? fmt::format("the camera puts the near edge {:+.3f} m from where it was "
+                                     "felt ({} lines): no bias to correct, the gap is as measured",
+                                     est->bias_m, est->lines)
+                       : fmt::format("the camera's near edge was seen on {} lines, too few or "
+                                     "too ragged to compare with the felt one",
+                                     edges.size()));
+      return false;
+    }
+    camera_bias_m_ = prior + est->bias_m;
+    Emit("perception",
+         fmt::format("front camera recalibrated by the felt edge: it maps {:+.3f} m along its axis "
+                     "(near edge {:+.3f} m from the felt one on {} lines, spread {:.3f} m)",
+                     *camera_bias_m_, est->bias_m, est->lines, est->spread_m),
+         "detected");
+    CharacterizationSnapshot copy = result_.characterizations[snap];
+    copy.t_s = robot_.Now();
+    copy.caption = fmt::format(
+        "t = {:.0f} s: the gap seen again, the front camera corrected by {:+.3f} m along its axis",
+        robot_.Now(), -*camera_bias_m_);
+    copy.map = fuse(*camera_bias_m_);
+    copy.chosen_feature = -1;
+    result_.characterizations.push_back(std::move(copy));
+    const int fresh = static_cast<int>(result_.characterizations.size()) - 1;
+    std::string why;
+    goal_color_ = color;
+    const bool built = ChooseAndBuild(fresh, goal, &why);
+    goal_color_.reset();
+    if (!built) Emit("note", "nothing to build on the corrected map either: " + why);
+    return built;
+  }
+
   void Visit(const TaskGoal& g) {
     if (!belief_.Label(g.color)) End(Outcome::kFailed, "the goal is not known", "perception");
     int stops = 0;
@@ -2816,6 +3077,7 @@ class Executor {
       goal_color_.reset();
       if (built) continue;
       Emit("note", "no augmentation possible yet: " + why);
+      if (RecalibrateCamera(snap, goal, g.color)) continue;
       if ((why.find("no feature links") != std::string::npos ||
            why.find("no gap to bridge there") != std::string::npos) &&
           reperceived_ < 2 &&
@@ -2839,6 +3101,16 @@ class Executor {
         goal_color_.reset();
         if (fresh_built) continue;
         if (fs >= 0) Emit("note", "nothing to build on the fresh map either: " + fresh_why);
+        continue;
+      }
+      if (belief_.pieces().size() < belief_.known_tags().size() && !circled_for_material_ &&
+          Recover("search_material",
+                  fmt::format("{} of the robot's {} pieces unseen: look at the seen ones from all "
+                              "sides (an unseen piece may lie beside one, its tag hidden)",
+                              belief_.known_tags().size() - belief_.pieces().size(),
+                              belief_.known_tags().size()))) {
+        circled_for_material_ = true;
+        CircleKnownPieces();
         continue;
       }
       if (belief_.pieces().size() < belief_.known_tags().size() && explored_for_material_ < 2) {
@@ -2875,6 +3147,17 @@ class Executor {
   std::vector<Pose2> felt_drops_;          ///< the estimate where each drive stopped at a drop
   int fresh_maps_ = 0;                     ///< Visit's characterizations of fresh frames alone
   int remeasured_ = 0;                     ///< gaps measured again before building
+  /** A gap feature measured wider than any structure of the pieces serves (the last Choose). */
+  struct UnbridgedGap {
+    int feature = -1;
+    Pose2 pose;  ///< its axis, origin at the measured gap's middle
+    double width_m = 0;
+    std::int32_t target = terrain::kNoRegion;
+  };
+  std::vector<UnbridgedGap> unbridged_;  ///< filled by Choose
+  int recalibrated_ = 0;                 ///< recalibrate_camera recoveries so far
+  bool circled_for_material_ = false;    ///< search_material circled the seen pieces
+  std::optional<double> camera_bias_m_;  ///< the front camera's bias along its axis, as learnt
   double fresh_wider_m_ = 0.0;  ///< while re-choosing: the widest gap measured on the fresh map
   std::optional<double> min_gap_m_;         ///< while re-choosing: the gap's width measured before
   std::optional<Position2> drawer_normal_;  ///< unit, from the robot into the drawers' front
@@ -2891,6 +3174,7 @@ class Executor {
   double ramp_short_m_ = kRampShort_m;  ///< how far short of its ledge a ramp's top is set
   double ramp_longer_ = 0;              ///< the carried ramp as built beyond its design, m
   int replaced_ramp_ = 0;               ///< replace_ramp recoveries so far
+  bool relooked_ = false;               ///< relook_pieces done (once a mission)
   int second_looks_ = 0;                ///< second looks at an open drawer so far
   double look_sense_ = 1.0;             ///< direction of the next look-around (alternates)
   Pose2 place_bias_;  ///< the arm's placement error in the target's frame, as observed
