@@ -8,6 +8,7 @@
 #include <deque>
 #include <limits>
 #include <set>
+#include <string_view>
 
 #include "rampart/common/error.hpp"
 #include "rampart/common/file.hpp"
@@ -1074,8 +1075,13 @@ class Executor {
           stance = Pose2(s, std::atan2(d.y(), d.x()));
         }
       }
-      if (!stance)
+      if (!stance) {
+        // recovery: hemmed in by inflated obstacles (a table's edge, a piece): step out onto the
+        // nearest free ground, look again, and search for a stance from there
+        if (attempt < 2 && StepOntoFreeGround(g, here, fmt::format("piece {}", tag), action))
+          continue;
         End(Outcome::kFailed, fmt::format("no room to reach piece {}", tag), "navigation");
+      }
       if (DriveTo(stance->translation(), 0.02, stance->yaw(), action, tag) != Reach::kArrived) {
         if (!Recover("replan", fmt::format("could not reach piece {}", tag)) ||
             attempt >= options_.max_retries)
@@ -1160,6 +1166,7 @@ class Executor {
                      const std::vector<int>& carried_tags, double tol_m = kPlaceTol_m,
                      double tol_rad = kPlaceTolRad, Learn learn = Learn::kAlways,
                      std::optional<Pose2> blocked_step = std::nullopt) {
+    int turned_stances = 0;  // turned_stance recoveries of this placement
     for (int attempt = 0;; ++attempt) {
       // the arm reaches 0.035-0.445 m ahead: a stance up to 6 cm off still places the piece
       Reach reach = DriveTo(stance.translation(), 0.02, stance.yaw(), action);
@@ -1175,6 +1182,19 @@ class Executor {
                                                                       : "free";
         const std::string why = fmt::format(
             "could not reach the placing stance {} (its cell is {})", stance.ToString(), cls);
+        // recovery: the arm places wherever the target lies ahead of it, so a stance as far from
+        // the target on another bearing, facing it, serves as well
+        if (turned_stances < 2 && std::string_view(cls) != "free") {
+          if (const std::optional<Pose2> alt = TurnedPlaceStance(target, stance, g)) {
+            if (Recover("turned_stance", why + fmt::format(": place from {} instead, as far "
+                                                           "from the target, facing it",
+                                                           alt->ToString()))) {
+              ++turned_stances;
+              stance = *alt;
+              continue;
+            }
+          }
+        }
         if (!Recover("replan", why) || attempt >= options_.max_retries)
           End(Outcome::kFailed, why, "navigation");
         continue;
@@ -1308,6 +1328,10 @@ class Executor {
     const Pose2 stance = feature * Pose2(x_min - kStance_m, 0, 0);
     const auto i = m.IndexAt(stance.translation());
     if (!i || g.At(i->x(), i->y()) == NavCell::kBlocked) {
+      // with recovery the structure may be placed from a turned stance (turned_stance), when
+      // one is free and reached
+      const Pose2 target = feature * Pose2(x_min, 0, 0);
+      if (options_.recovery && TurnedPlaceStance(target, stance, g)) return true;
       *why = fmt::format("{}: the stance {} from which it would be placed on the feature is {}",
                          d.name, stance.ToString(), i ? "blocked" : "off the map");
       return false;
@@ -1711,8 +1735,8 @@ class Executor {
           std::optional<Plan> longer = Choose(snap, goal, &doubt_why);
           min_gap_m_.reset();
           Emit("note", fmt::format("the fresh look measured {:.3f} m against {:.3f} m and fits "
-                                   "no bridge: {}",
-                                   fresh_wider_m_, plan->size_m,
+                                   "no bridge ({}): {}",
+                                   fresh_wider_m_, plan->size_m, fresh_why,
                                    longer && longer->design
                                        ? fmt::format("{} for a gap up to {:.3f} m instead of {}",
                                                      longer->design->name,
@@ -1753,16 +1777,33 @@ class Executor {
     // facing the goal across the gap, else along the feature's axis (which a map that misled
     // the measurement may have turned off the gap's normal), else as the robot faces now
     const Position2 c = plan.pose.translation();
-    const std::vector<double> yaws{std::atan2(goal.y() - c.y(), goal.x() - c.x()), view.yaw(),
-                                   robot_.EstimatedPose().pose.yaw()};
+    const double to_goal = std::atan2(goal.y() - c.y(), goal.x() - c.x());
+    // then (near a table's corner none of those may stand on the table) turned from the goal's
+    // direction by up to 45 degrees: the gap is still in view across the camera's 60 degrees
+    const std::vector<double> yaws{to_goal,
+                                   view.yaw(),
+                                   robot_.EstimatedPose().pose.yaw(),
+                                   to_goal + DegToRad(15),
+                                   to_goal - DegToRad(15),
+                                   to_goal + DegToRad(30),
+                                   to_goal - DegToRad(30),
+                                   to_goal + DegToRad(45),
+                                   to_goal - DegToRad(45)};
     bool arrived = false;
-    for (const double yaw : yaws) {
-      const Position2 at = c - kGapView_m * Position2(std::cos(yaw), std::sin(yaw));
-      if (!IsStandable(at)) continue;
-      if (DriveTo(at, 0.05, yaw, "look at the gap") == Reach::kArrived) {
-        arrived = true;
-        break;
+    for (int round = 0; round < 2 && !arrived; ++round) {
+      for (const double yaw : yaws) {
+        const Position2 at = c - kGapView_m * Position2(std::cos(yaw), std::sin(yaw));
+        if (!IsStandable(at)) continue;
+        if (DriveTo(at, 0.05, yaw, "look at the gap") == Reach::kArrived) {
+          arrived = true;
+          break;
+        }
       }
+      // the robot hemmed in where it stands (at a table's edge): step out, then try again
+      if (!arrived && round == 0 &&
+          !StepOntoFreeGround(Grid(WorkingMap()), robot_.EstimatedPose().pose.translation(),
+                              "a viewpoint before the gap", "look at the gap"))
+        break;
     }
     if (!arrived) {
       Emit("note", "no free viewpoint before the gap: its width stays as measured");
@@ -2764,6 +2805,51 @@ class Executor {
     return Characterize(fmt::format("t = {:.0f} s: the way seen again in {} fresh frames alone",
                                     robot_.Now(), kGapViewFrames),
                         goal, &fresh);
+  }
+
+  /** For recovery `turned_stance`: a stance as far from @p target as @p stance, turned about the
+   * target by 15-60 degrees (nearest first), facing it, on a free cell of @p g that a path from
+   * the robot reaches; nullopt if none. The arm's reach (ahead of the robot, within 20 cm
+   * sideways) does not depend on the target's heading. */
+  std::optional<Pose2> TurnedPlaceStance(const Pose2& target, const Pose2& stance,
+                                         const NavGrid& g) const {
+    const Position2 t = target.translation();
+    const Position2 back = stance.translation() - t;
+    const Position2 here = robot_.EstimatedPose().pose.translation();
+    for (const double deg : {15.0, -15.0, 30.0, -30.0, 45.0, -45.0, 60.0, -60.0}) {
+      const double a = DegToRad(deg);
+      const Position2 s = t + Eigen::Rotation2Dd(a) * back;
+      const int x = static_cast<int>(std::floor((s.x() - g.origin.x()) / g.resolution_m));
+      const int y = static_cast<int>(std::floor((s.y() - g.origin.y()) / g.resolution_m));
+      if (x < 0 || y < 0 || x >= g.size_x || y >= g.size_y || g.At(x, y) != NavCell::kFree)
+        continue;
+      double cost = 0;
+      if (!PlanPath(g, here, s, 0.02, options_.navigation.unknown_cost, &cost)) continue;
+      const Position2 d = t - s;
+      return Pose2(s, std::atan2(d.y(), d.x()));
+    }
+    return std::nullopt;
+  }
+
+  /** Recovery (`free_ground`): no stance to reach @p what is planned from @p here on @p g (the
+   * robot's cell hemmed in by the obstacles' inflation: it stands at a table's edge or beside a
+   * piece, and the planner clears only 6 cm round its start): drives straight to the nearest
+   * free cell 8-35 cm away (NearestFreeCell; the robot stops by itself at a drop), looks around
+   * and @returns true to search again; false with recovery off or no free cell near. */
+  bool StepOntoFreeGround(const NavGrid& g, const Position2& here, const std::string& what,
+                          const std::string& action) {
+    const std::optional<Position2> to = NearestFreeCell(g, here, 0.08, 0.35);
+    if (!to || !Recover("free_ground", fmt::format("no way from {:.2f}, {:.2f} to reach {}: step "
+                                                   "onto the free ground at {:.2f}, {:.2f}",
+                                                   here.x(), here.y(), what, to->x(), to->y())))
+      return false;
+    Ensure("drive", "flat", action);
+    DriveAlongPath cmd;
+    cmd.waypoints = {*to};
+    const BehaviourStatus st = Execute(cmd, "drive", action);
+    if (!st.succeeded() && st.failure == FailureReason::kDropAhead) FeelEdge(false);
+    LookAround(8);
+    return true;
   }
 
   /** Where the near edge of the gap along @p axis was felt (metres along it), from the drives

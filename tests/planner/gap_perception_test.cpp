@@ -69,5 +69,33 @@ TEST(Median, TakesTheMiddleOrTheMeanOfTheTwoMiddleValues) {
   EXPECT_DOUBLE_EQ(Median({4.0, 1.0, 3.0, 2.0}), 2.5);
 }
 
+NavGrid Grid10x10Blocked() {
+  NavGrid g;
+  g.size_x = 10;
+  g.size_y = 10;
+  g.resolution_m = 0.1;
+  g.origin = Position2(0, 0);
+  g.cells.assign(100, NavCell::kBlocked);
+  return g;
+}
+
+TEST(NearestFreeCell, FindsTheNearestFreeCellOutsideTheInnerRadius) {
+  NavGrid dut = Grid10x10Blocked();
+  dut.cells[5 * 10 + 5] = NavCell::kFree;  // under the robot: nearer than min, not taken
+  dut.cells[5 * 10 + 8] = NavCell::kFree;  // 0.3 m to +x
+  dut.cells[3 * 10 + 5] = NavCell::kFree;  // 0.2 m to -y
+  const auto to = NearestFreeCell(dut, Position2(0.55, 0.55), 0.08, 0.35);
+  ASSERT_TRUE(to.has_value());
+  EXPECT_NEAR(to->x(), 0.55, 1e-9);
+  EXPECT_NEAR(to->y(), 0.35, 1e-9);
+}
+
+TEST(NearestFreeCell, IgnoresUnknownCellsAndGivesNothingBeyondTheOuterRadius) {
+  NavGrid dut = Grid10x10Blocked();
+  dut.cells[5 * 10 + 6] = NavCell::kUnknown;  // 0.1 m away but unknown: maybe off the table
+  dut.cells[5 * 10 + 9] = NavCell::kFree;     // 0.4 m away: beyond 0.35 m
+  EXPECT_FALSE(NearestFreeCell(dut, Position2(0.55, 0.55), 0.08, 0.35).has_value());
+}
+
 }  // namespace
 }  // namespace rampart::planner
