@@ -202,6 +202,11 @@ constexpr double kDrawerView_m = 1.0;   // the drawers are looked at from this f
 constexpr double kMaxDrift_m = 0.45;    // a label seen farther than this from the map's is another
 constexpr double kMaxDriftRad = 0.40;   // ... and fronts turned more than 23 degrees, others
 constexpr double kRampShort_m = 0.015;  // a ramp's top is set this far short of its ledge
+/** A climb stopped by a step: the face the wheels met is this far ahead of the pose (the sensor
+ * module's front half-length 3.5 cm, the 1.5 cm the wheels span ahead of it, the 0.5 cm probe and
+ * about a tick of travel; Experiment I seed 21: stopped at x 1.415 facing the drawer at 1.48). */
+constexpr double kStepFront_m = 0.06;
+constexpr double kMaxRampShort_m = 0.15;           // felt_ledge: a ramp's top never further back
 constexpr double kSecondLook_m[2] = {1.25, 1.45};  // the drawer looked at again from these
 
 /** The drawers (Experiment I) as seen in fresh frames: the label and their fronts' normal. */
@@ -1715,11 +1720,18 @@ class Executor {
    * reached: the robot, backed off, lifts the ramp again by its near piece @p near_tag, locates
    * the ledge again (RelocalizeLedge) and sets the ramp down against it — 3 cm further toward
    * the ledge after a drop, 2 cm further back after a step (ramp_short_m_, kept within -6..5
-   * cm) — then climbs along where it now lies. At most three times a mission; off without recovery.
+   * cm) — then climbs along where it now lies. After a step, where the wheels felt it
+   * (@p felt_step: kStepFront_m ahead of the pose where the climb stopped, estimate) says how far
+   * the ledge the ramp was set against (ramp_ledge_) lies beyond the real one (`felt_ledge`: a
+   * front camera mounted 5 cm off along its axis shows the drawers' fronts, and so the ledge,
+   * 5 cm off; 2 cm steps, kept within 5 cm, left the ramp in the drawer three times): the ramp's
+   * top is then set kRampShort_m short of the felt step (kept within 15 cm), when that is further
+   * back than the 2 cm step. At most three times a mission; off without recovery.
    * @returns where the ramp lies now (fitted to its pieces seen), or nullopt when not re-placed. */
   std::optional<Pose2> ReplaceRamp(const Design& d, const Plan& plan, int near_tag, int ref_tag,
                                    const Pose2& axis, const Pose2& ref_in_structure, double x_min,
-                                   FailureReason why) {
+                                   FailureReason why,
+                                   std::optional<Position2> felt_step = std::nullopt) {
     if (d.kind != "ramp" || d.pieces.size() < 2 || !ledge_landmark_ || replaced_ramp_ >= 3)
       return std::nullopt;
     // a drop means a gap wider than the 3 cm the wheels bridge: at least that much nearer (a
@@ -1727,7 +1739,18 @@ class Executor {
     const double step = why == FailureReason::kDropAhead        ? -0.03
                         : why == FailureReason::kBlockedByLedge ? 0.02
                                                                 : 0.0;
-    const double short_of = std::clamp(ramp_short_m_ + step, -0.06, 0.05);
+    double short_of = std::clamp(ramp_short_m_ + step, -0.06, 0.05);
+    if (why == FailureReason::kBlockedByLedge && felt_step && ramp_ledge_) {
+      // the step felt, in the ledge's frame: x < 0 before the edge the ramp was set against
+      const Position2 q = ramp_ledge_->Inverse() * *felt_step;
+      const double measured = kRampShort_m - q.x();
+      if (q.x() < 0 && q.x() > -0.15 && std::abs(q.y()) < 0.2 && measured > short_of &&
+          Recover("felt_ledge",
+                  fmt::format("the climb met a step {:.3f} m before the ledge's edge as located "
+                              "(at {:.3f}, {:.3f}): the ramp's top goes {:.3f} m short of it",
+                              -q.x(), felt_step->x(), felt_step->y(), measured)))
+        short_of = std::min(measured, kMaxRampShort_m);
+    }
     if (!Recover("replace_ramp",
                  fmt::format("the climb {}: lift the {} again and set it against the ledge {:.3f} "
                              "m short of its edge",
@@ -1745,6 +1768,7 @@ class Executor {
       ClearUnder(tag);
     }
     const Pose2 feature = RelocalizeLedge(plan.pose).value_or(plan.pose);
+    ramp_ledge_ = feature;
     const Pose2 target =
         feature * Pose2(-ramp_longer_ - short_of, 0, 0) * axis.Inverse() * ref_in_structure;
     const Pose2 stance = feature * Pose2(x_min - kStance_m, 0, 0);
@@ -2154,6 +2178,7 @@ class Executor {
       // a ramp's top is set short of its ledge by half the gap the wheels bridge (3 cm), so that
       // an error either way leaves it neither into the ledge nor beyond the wheels' reach
       const double short_of = d.kind == "ramp" && !single ? ramp_short_m_ : 0.0;
+      if (d.kind == "ramp") ramp_ledge_ = feature;
       ramp_longer_ = longer;
       const Pose2 target =
           feature * Pose2(-longer - short_of, 0, 0) * axis.Inverse() * ref_in_structure;
@@ -2227,14 +2252,16 @@ class Executor {
       }
       // stopped on the structure (or before it): back down the way it came, look at the
       // structure again and go on along where it now lies
+      const Pose2 stopped = robot_.EstimatedPose().pose;
       if (d.kind == "ramp") {
         BackDownRamp(start, foot_z, d.use_action);
       } else {
         BackOff(start, foot_z, d.use_action);
       }
       if (st.failure == FailureReason::kDropAhead || st.failure == FailureReason::kBlockedByLedge) {
-        if (const auto again = ReplaceRamp(d, plan, near_tag, ref_tag, axis, as_built.at(ref_tag),
-                                           x_min, st.failure)) {
+        if (const auto again =
+                ReplaceRamp(d, plan, near_tag, ref_tag, axis, as_built.at(ref_tag), x_min,
+                            st.failure, stopped * Position2(kStepFront_m, 0.0))) {
           lies = *again;
           continue;
         }
@@ -3125,6 +3152,7 @@ class Executor {
   std::optional<Position2> relocalized_label_;
   double ledge_pull_ = 0;  ///< how far the drawer whose ledge is climbed was pulled out, m
   double ramp_short_m_ = kRampShort_m;  ///< how far short of its ledge a ramp's top is set
+  std::optional<Pose2> ramp_ledge_;     ///< the ledge the carried ramp was last set against
   double ramp_longer_ = 0;              ///< the carried ramp as built beyond its design, m
   int replaced_ramp_ = 0;               ///< replace_ramp recoveries so far
   bool relooked_ = false;               ///< relook_pieces done (once a mission)
