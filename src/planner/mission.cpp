@@ -207,6 +207,7 @@ constexpr double kRampShort_m = 0.015;  // a ramp's top is set this far short of
  * about a tick of travel; Experiment I seed 21: stopped at x 1.415 facing the drawer at 1.48). */
 constexpr double kStepFront_m = 0.06;
 constexpr double kMaxRampShort_m = 0.15;           // felt_ledge: a ramp's top never further back
+constexpr double kBlockSide_m = 0.08;              // a block's side (paper: 80 mm cubes)
 constexpr double kSecondLook_m[2] = {1.25, 1.45};  // the drawer looked at again from these
 
 /** The drawers (Experiment I) as seen in fresh frames: the label and their fronts' normal. */
@@ -1731,7 +1732,8 @@ class Executor {
   std::optional<Pose2> ReplaceRamp(const Design& d, const Plan& plan, int near_tag, int ref_tag,
                                    const Pose2& axis, const Pose2& ref_in_structure, double x_min,
                                    FailureReason why,
-                                   std::optional<Position2> felt_step = std::nullopt) {
+                                   std::optional<Position2> felt_step = std::nullopt,
+                                   double stopped_above_foot_m = 0.0) {
     if (d.kind != "ramp" || d.pieces.size() < 2 || !ledge_landmark_ || replaced_ramp_ >= 3)
       return std::nullopt;
     // a drop means a gap wider than the 3 cm the wheels bridge: at least that much nearer (a
@@ -1739,17 +1741,22 @@ class Executor {
     const double step = why == FailureReason::kDropAhead        ? -0.03
                         : why == FailureReason::kBlockedByLedge ? 0.02
                                                                 : 0.0;
-    double short_of = std::clamp(ramp_short_m_ + step, -0.06, 0.05);
+    // once the felt step placed it, the ramp's top may stay further back than 5 cm
+    double short_of = std::clamp(ramp_short_m_ + step, -0.06, felt_ledge_ ? kMaxRampShort_m : 0.05);
     if (why == FailureReason::kBlockedByLedge && felt_step && ramp_ledge_) {
-      // the step felt, in the ledge's frame: x < 0 before the edge the ramp was set against
-      const Position2 q = ramp_ledge_->Inverse() * *felt_step;
-      const double measured = kRampShort_m - q.x();
-      if (q.x() < 0 && q.x() > -0.15 && std::abs(q.y()) < 0.2 && measured > short_of &&
+      const std::optional<double> measured = RampShortOfFeltStep(
+          *ramp_ledge_, *felt_step, stopped_above_foot_m, kRampShort_m, kBlockSide_m);
+      const double before = -(ramp_ledge_->Inverse() * *felt_step).x();
+      if (measured && *measured > short_of &&
           Recover("felt_ledge",
                   fmt::format("the climb met a step {:.3f} m before the ledge's edge as located "
-                              "(at {:.3f}, {:.3f}): the ramp's top goes {:.3f} m short of it",
-                              -q.x(), felt_step->x(), felt_step->y(), measured)))
-        short_of = std::min(measured, kMaxRampShort_m);
+                              "(at {:.3f}, {:.3f}; stopped {:.3f} m up): the ramp's top goes "
+                              "{:.3f} m short of that edge",
+                              before, felt_step->x(), felt_step->y(), stopped_above_foot_m,
+                              *measured))) {
+        short_of = std::min(*measured, kMaxRampShort_m);
+        felt_ledge_ = true;
+      }
     }
     if (!Recover("replace_ramp",
                  fmt::format("the climb {}: lift the {} again and set it against the ledge {:.3f} "
@@ -2253,15 +2260,16 @@ class Executor {
       // stopped on the structure (or before it): back down the way it came, look at the
       // structure again and go on along where it now lies
       const Pose2 stopped = robot_.EstimatedPose().pose;
+      const double stopped_z = robot_.EstimatedPose().z_m;
       if (d.kind == "ramp") {
         BackDownRamp(start, foot_z, d.use_action);
       } else {
         BackOff(start, foot_z, d.use_action);
       }
       if (st.failure == FailureReason::kDropAhead || st.failure == FailureReason::kBlockedByLedge) {
-        if (const auto again =
-                ReplaceRamp(d, plan, near_tag, ref_tag, axis, as_built.at(ref_tag), x_min,
-                            st.failure, stopped * Position2(kStepFront_m, 0.0))) {
+        if (const auto again = ReplaceRamp(
+                d, plan, near_tag, ref_tag, axis, as_built.at(ref_tag), x_min, st.failure,
+                stopped * Position2(kStepFront_m, 0.0), stopped_z - foot_z)) {
           lies = *again;
           continue;
         }
@@ -3153,6 +3161,7 @@ class Executor {
   double ledge_pull_ = 0;  ///< how far the drawer whose ledge is climbed was pulled out, m
   double ramp_short_m_ = kRampShort_m;  ///< how far short of its ledge a ramp's top is set
   std::optional<Pose2> ramp_ledge_;     ///< the ledge the carried ramp was last set against
+  bool felt_ledge_ = false;             ///< the ramp was set back by a felt step (felt_ledge)
   double ramp_longer_ = 0;              ///< the carried ramp as built beyond its design, m
   int replaced_ramp_ = 0;               ///< replace_ramp recoveries so far
   bool relooked_ = false;               ///< relook_pieces done (once a mission)

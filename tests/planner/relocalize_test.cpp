@@ -109,6 +109,35 @@ TEST(LargestStandingSubset, FindsNothingAmongPiecesLyingApart) {
   EXPECT_FALSE(LargestStandingSubset(Ramp160(Pose2(), {0.0, 0.0}), {-1}, 0.05, 0.26).has_value());
 }
 
+TEST(RampShortOfFeltStep, AFaceMetOnTheSlopeIsTheLedgesOwnEdge) {
+  // Experiment I seed 21: the ramp set against the edge located at x 1.570 (camera 5 cm off);
+  // the climb stopped 12.4 cm up with the step felt at x 1.508
+  const Pose2 ledge(1.570, 0.029, 0.0);
+  const auto dut = RampShortOfFeltStep(ledge, Position2(1.508, 0.03), 0.124, 0.015, 0.08);
+  ASSERT_TRUE(dut.has_value());
+  EXPECT_NEAR(*dut, 0.015 + 0.062, 1e-9);
+  // the same along a turned ledge: measured along its axis
+  const Pose2 turned(1.0, 1.0, kPi / 2);
+  const auto along = RampShortOfFeltStep(turned, Position2(1.01, 0.95), 0.124, 0.015, 0.08);
+  ASSERT_TRUE(along.has_value());
+  EXPECT_NEAR(*along, 0.015 + 0.05, 1e-9);
+}
+
+TEST(RampShortOfFeltStep, StoppedAtTheLowWedgesTopTheEdgeIsUnderTheLiftedBlock) {
+  // seed 124: stopped 7.9 cm up, a 16 cm face 10.7 cm before the edge as located
+  const Pose2 ledge(1.552, 0.05, 0.0);
+  const auto dut = RampShortOfFeltStep(ledge, Position2(1.445, 0.052), 0.079, 0.015, 0.08);
+  ASSERT_TRUE(dut.has_value());
+  EXPECT_NEAR(*dut, 0.015 + 0.107 - 0.038, 1e-9);
+}
+
+TEST(RampShortOfFeltStep, GivesNothingForAStepAtOrBeyondTheEdgeFarBeforeItOrBesideIt) {
+  const Pose2 ledge(1.5, 0.0, 0.0);
+  EXPECT_FALSE(RampShortOfFeltStep(ledge, Position2(1.52, 0.0), 0.12, 0.015, 0.08).has_value());
+  EXPECT_FALSE(RampShortOfFeltStep(ledge, Position2(1.30, 0.0), 0.12, 0.015, 0.08).has_value());
+  EXPECT_FALSE(RampShortOfFeltStep(ledge, Position2(1.45, 0.25), 0.12, 0.015, 0.08).has_value());
+}
+
 TEST(LandmarkDrift, IsTheMedianShiftOfTheFreshSightingsFromTheMappedPosition) {
   const Position2 mapped(1.73, -0.055);
   // Experiment I seed 2: the label seen at (1.663, 0.028) three times

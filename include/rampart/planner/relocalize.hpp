@@ -221,4 +221,27 @@ inline Pose2 DrawerEdge(const Position2& front_point, double front_yaw, double p
   return front * Pose2(-pull_m, a.y(), 0.0);
 }
 
+/**
+ * How far short of the edge a ramp's top goes after a climb up it was stopped by a step
+ * (Experiment I, recovery `felt_ledge`): @p ledge is the edge the ramp was set against (x up the
+ * ramp, into the drawer), @p felt_step the face the wheels met (kStepFront_m ahead of the pose
+ * where the climb stopped), both in the estimate's frame of those few seconds, and the robot
+ * stopped @p stopped_above_foot_m above the ramp's foot. Met on the slope, the face is the
+ * ledge's own: the edge is there, and the top goes @p short_m short of it:
+ * short = short_m - x_felt. Stopped at the low wedge's top (within 1.5 cm of @p block_m up),
+ * the face is the block's, lifted onto the ledge with the wedge on it because its far corners
+ * lay over it: the edge is under that block, between its near face and 0.95 of its side beyond,
+ * and its middle (0.475 of the side) is taken. @returns nullopt when the step is not before the
+ * edge (x_felt >= 0: the map did not put the edge too far), more than 15 cm before it, or more
+ * than 20 cm beside the ramp's axis (not this ledge).
+ */
+inline std::optional<double> RampShortOfFeltStep(const Pose2& ledge, const Position2& felt_step,
+                                                 double stopped_above_foot_m, double short_m,
+                                                 double block_m) {
+  const Position2 q = ledge.Inverse() * felt_step;
+  if (q.x() >= 0 || q.x() < -0.15 || std::abs(q.y()) > 0.2) return std::nullopt;
+  const double lifted = stopped_above_foot_m < block_m + 0.015 ? 0.475 * block_m : 0.0;
+  return short_m - q.x() - lifted;
+}
+
 }  // namespace rampart::planner
