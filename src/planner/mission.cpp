@@ -1712,7 +1712,11 @@ class Executor {
          "detected");
     // the drawers, too, are where they appear now (opening drawer 2, inspecting)
     relocalized_label_ = *drift * mapped_label;
-    if (drawer_normal_) drawer_normal_ = Pose2(0, 0, drift->yaw()) * *drawer_normal_;
+    // the drift is since the reference sighting, not since the last relocalization: it turns the
+    // normal as it was then (recovery re-places a ramp up to three times; turned by each drift in
+    // turn, the normal was 36 degrees off the fronts by the fourth, and drawer 2 out of reach)
+    if (drawer_normal_)
+      drawer_normal_ = Pose2(0, 0, drift->yaw()) * normal_at_ref_.value_or(*drawer_normal_);
     return ledge;
   }
 
@@ -2561,6 +2565,7 @@ class Executor {
       if (ledge_ref_) {
         drawer_normal_ =
             Position2(std::cos(ledge_ref_->front_yaw), std::sin(ledge_ref_->front_yaw));
+        normal_at_ref_ = drawer_normal_;
         Emit("perception",
              fmt::format("drawers' front seen: label at {:.3f}, {:.3f}, fronts facing {:.1f} deg",
                          ledge_ref_->label.x(), ledge_ref_->label.y(),
@@ -2568,7 +2573,8 @@ class Executor {
              "detected");
       }
     }
-    constexpr int kRounds = 5;
+    // recovery (relook_drawer) may add two rounds of fresh looks before concluding
+    const int kRounds = options_.recovery ? 7 : 5;
     int fresh = -1;  // a characterization of a second look's fresh frames
     for (int round = 0; round < kRounds; ++round) {
       int snap = fresh;
@@ -2595,7 +2601,21 @@ class Executor {
         fresh = SecondLook(l, dir, second_looks_++, &goal);
         continue;
       }
-      if (s.goal_region < 0 || s.goal_region == s.robot_region || rise < 0.08) {
+      const bool no_ledge = s.goal_region < 0 || s.goal_region == s.robot_region || rise < 0.08;
+      if (no_ledge && relooked_drawer_ < 2 && round < kRounds - 1 &&
+          Recover("relook_drawer",
+                  fmt::format("drawer {}'s inside {} on this map ({:.2f} m above the floor): look "
+                              "at it again in fresh frames from {:.2f} m before the label before "
+                              "concluding",
+                              drawer.drawer,
+                              s.goal_region < 0 ? "is in no region" : "makes no ledge", rise,
+                              kSecondLook_m[relooked_drawer_ % 2]))) {
+        // recovery: frames fused minutes apart (the estimate drifting between, looking for
+        // material) smear the drawer into the floor's region; one fresh look may not show it
+        fresh = SecondLook(l, dir, relooked_drawer_++ % 2, &goal);
+        continue;
+      }
+      if (no_ledge) {
         End(Outcome::kCannotComplete,
             fmt::format("no ledge feature: drawer {} holds nothing to climb onto (its inside is "
                         "{:.2f} m above the floor; {})",
@@ -2682,6 +2702,7 @@ class Executor {
     *goal = fresh_goal;
     ledge_ref_ = now;
     drawer_normal_ = Position2(std::cos(now->front_yaw), std::sin(now->front_yaw));
+    normal_at_ref_ = drawer_normal_;
     relocalized_label_.reset();
     return snap;
   }
@@ -3149,6 +3170,7 @@ class Executor {
   double fresh_wider_m_ = 0.0;  ///< while re-choosing: the widest gap measured on the fresh map
   std::optional<double> min_gap_m_;         ///< while re-choosing: the gap's width measured before
   std::optional<Position2> drawer_normal_;  ///< unit, from the robot into the drawers' front
+  std::optional<Position2> normal_at_ref_;  ///< drawer_normal_ as at the sighting ledge_ref_
   /** The drawers' label where the map that located a ledge put it (world, estimate): a landmark
    * fixed in the world by which a drift of the estimate since then shows (Experiment I). */
   std::optional<Eigen::Vector3d> ledge_landmark_;
@@ -3166,6 +3188,7 @@ class Executor {
   int replaced_ramp_ = 0;               ///< replace_ramp recoveries so far
   bool relooked_ = false;               ///< relook_pieces done (once a mission)
   int second_looks_ = 0;                ///< second looks at an open drawer so far
+  int relooked_drawer_ = 0;             ///< relook_drawer recoveries so far
   double look_sense_ = 1.0;             ///< direction of the next look-around (alternates)
   Pose2 place_bias_;  ///< the arm's placement error in the target's frame, as observed
   Pose2 last_command_;
