@@ -176,9 +176,11 @@ constexpr double kRampBackOff_m = 0.01;   // a ramp refused by its ledge is set 
 constexpr double kLooseTol_m = 0.05;      // against a neighbour that could not be seen
 constexpr double kFeltFront_m = 0.05;     // a drive stopped at a drop: the edge this far ahead
 constexpr double kMagnetSpare_m = 0.003;  // a piece is sent this far off flush (magnets close it)
-constexpr double kLedgeView_m = 0.90;  // a platform's ledge is looked at again from this far
-constexpr int kLedgeViewFrames = 6;    // fresh frames fused for that look
-constexpr double kLedgeRelookMax_m = 0.12;  // a fresh edge farther than this from the map's is not taken
+constexpr double kLedgeRoom_m = 0.25;     // a platform's top must continue this far beside the ramp
+constexpr double kLedgeView_m = 0.90;     // a platform's ledge is looked at again from this far
+constexpr int kLedgeViewFrames = 6;       // fresh frames fused for that look
+constexpr double kLedgeRelookMax_m =
+    0.12;                            // a fresh edge farther than this from the map's is not taken
 constexpr double kGapView_m = 0.80;  // a gap is looked at again from this far before its middle
 constexpr int kGapViewFrames = 6;    // fresh frames fused for that look
 constexpr double kGapRemeasureTol_m = 0.02;
@@ -798,13 +800,24 @@ class Executor {
         // slide along the edge to in front of the goal, where the edge continues there, then fit
         Pose2 across = pose;
         const double lateral = std::clamp((pose.Inverse() * goal).y(), -0.6, 0.6);
+        // a platform's ledge (no landmark: not a drawer) is climbed where its top continues
+        // kLedgeRoom_m to each side (RoomOnTop): slid to its corner nearest the goal, the robot
+        // climbed into that corner, with the drop 3-10 cm ahead and beside it, and found no way
+        // round to the pieces lying there
+        std::optional<Pose2> cornered;
         for (double fr : {1.0, 0.75, 0.5, 0.25, 0.0}) {
           const Pose2 at = pose * Pose2(0.0, fr * lateral, 0.0);
           if (const auto e = fit(at)) {
+            if (!ledge_landmark_ && !RoomOnTop(s.map, *e, top)) {
+              if (!cornered) cornered = e;
+              continue;
+            }
             across = *e;
+            cornered.reset();
             break;
           }
         }
+        if (cornered) across = *cornered;
         if (climb_yaw_) {
           // a drawer is climbed square to the fronts, into its open end in front of the goal
           // (not at its side, which the best match may meet as well): the axis along the fronts'
@@ -935,6 +948,46 @@ class Executor {
       }
     }
     return best;
+  }
+
+  /** Whether the top of a ledge whose edge lies at @p edge (x toward the top, at @p top_z on
+   * @p m) continues kLedgeRoom_m to each side of it as one straight edge: rays every 5 cm up to
+   * kLedgeRoom_m beside the edge's origin, from 0.25 m before it, meet a known cell within 3 cm
+   * of the top within 4 cm of where the central ray does (FitLedgeEdge's test). A corner fails
+   * (the rays past it meet nothing, or the other face far off), and so does a second platform
+   * of the same height beyond a gap whose edge is in line (the rays across the gap meet
+   * nothing). The first 0.4 m of the top beyond the edge must show nothing standing on it. */
+  static bool RoomOnTop(const map::ElevationMap& m, const Pose2& edge, double top_z) {
+    auto first_top = [&](double side) -> std::optional<double> {
+      const Pose2 ray = edge * Pose2(-0.25, side, 0.0);
+      for (double x = 0; x < 0.50; x += m.resolution() / 4) {
+        const auto i = m.IndexAt(ray * Position2(x, 0.0));
+        if (!i) return std::nullopt;
+        const float z = m.at(*i);
+        if (std::isfinite(z) && z > top_z - 0.03) return x;
+      }
+      return std::nullopt;
+    };
+    const std::optional<double> mid = first_top(0.0);
+    if (!mid) return false;
+    for (double o = 0.05; o <= kLedgeRoom_m + 1e-9; o += 0.05) {
+      for (const double side : {-o, o}) {
+        const std::optional<double> x = first_top(side);
+        if (!x || std::abs(*x - *mid) > 0.04) return false;
+      }
+    }
+    // and the way the climb lands on is clear: no known cell of the top's first 0.4 m, 10 cm to
+    // either side of the axis, stands 4 cm above it (a piece lying there: the bridge's wedge
+    // on platform A stopped the climb as a 0.08 m ledge)
+    for (double x = 0.0; x <= 0.40 + 1e-9; x += m.resolution()) {
+      for (double y = -0.10; y <= 0.10 + 1e-9; y += m.resolution()) {
+        const auto i = m.IndexAt(edge * Position2(*mid - 0.25 + x, y));
+        if (!i) continue;
+        const float z = m.at(*i);
+        if (std::isfinite(z) && z > top_z + 0.04) return false;
+      }
+    }
+    return true;
   }
 
   /** Where the gap's two edges cross the line @p lateral_m to the side of @p axis (along its x):
@@ -1738,8 +1791,7 @@ class Executor {
       return std::nullopt;
     }
     const Pose2 moved = mapped.Inverse() * *edge;
-    if (moved.translation().norm() > kLedgeRelookMax_m ||
-        std::abs(moved.yaw()) > DegToRad(12.0)) {
+    if (moved.translation().norm() > kLedgeRelookMax_m || std::abs(moved.yaw()) > DegToRad(12.0)) {
       Emit("note", fmt::format("the ledge fitted at {} in fresh frames is too far from the map's "
                                "{}: placing by the map",
                                edge->ToString(), mapped.ToString()));
