@@ -196,6 +196,38 @@ TEST(Experiment1Recovery, ARampShortOfADrawerThatCameOutLessIsReplacedNearerAndC
   EXPECT_TRUE(SchemaValid(dut.dir / "mission.json"));
 }
 
+// At the shipped fault rates, seed 16: a set-up fault moved the ramp's low wedge 10 cm and 31 deg
+// away from the block and the wedge on it. Only that wedge is set against them (partial_assembly);
+// before, the block was lifted with its wedge on it and the upper wedge never landed on target.
+TEST(Experiment1Recovery, ARampWhoseLowWedgeWasMovedIsCompletedFromThePartStillStanding) {
+  const ScenarioRun dut = RunScenario("data/scenarios/experiment1.yaml", {"--seed", "16"});
+  ASSERT_EQ(dut.cli.exit_code, 0) << dut.cli.out << dut.cli.err;
+  int partial = 0;
+  for (const auto& e : Events(dut.log, "recovery"))
+    partial += e["action"] == "partial_assembly" ? 1 : 0;
+  EXPECT_EQ(partial, 1);
+  // one piece picked up to assemble (the low wedge), then the whole ramp
+  std::vector<std::string> picked;
+  for (const auto& e : Events(dut.log, "piece"))
+    if (e["phase"] == "picked_up") picked.push_back(e["piece"]);
+  ASSERT_FALSE(picked.empty());
+  EXPECT_EQ(picked.front(), "ramp_low");
+  EXPECT_NEAR(double(dut.log["timeline"].back()["pose"][2]), 0.16, 0.01);
+  EXPECT_EQ(dut.log["verdict"]["outcome"], "completed");
+}
+
+// Seed 21: the front camera mounted 5 cm off along its axis puts the ledge 5 cm beyond the real
+// edge and the ramp into the drawer; the step the wheels met sets the ramp back (felt_ledge).
+TEST(Experiment1Recovery, AClimbStoppedByTheDrawersFaceSetsTheRampShortOfWhereTheStepWasFelt) {
+  const ScenarioRun dut = RunScenario("data/scenarios/experiment1.yaml", {"--seed", "21"});
+  ASSERT_EQ(dut.cli.exit_code, 0) << dut.cli.out << dut.cli.err;
+  int felt = 0;
+  for (const auto& e : Events(dut.log, "recovery")) felt += e["action"] == "felt_ledge" ? 1 : 0;
+  EXPECT_EQ(felt, 1);
+  EXPECT_NEAR(double(dut.log["timeline"].back()["pose"][2]), 0.16, 0.01);
+  EXPECT_EQ(dut.log["verdict"]["outcome"], "completed");
+}
+
 TEST(Experiment1Empty, AnEmptyDrawerMakesNoLedgeSoTheTaskCannotBeCompleted) {
   const ScenarioRun dut = RunScenario("data/scenarios/experiment1-empty.yaml");
   ASSERT_EQ(dut.cli.exit_code, 3) << dut.cli.out << dut.cli.err;
