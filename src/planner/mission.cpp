@@ -8,6 +8,7 @@
 #include <deque>
 #include <limits>
 #include <set>
+#include <string_view>
 
 #include "rampart/common/error.hpp"
 #include "rampart/common/file.hpp"
@@ -207,6 +208,12 @@ constexpr double kDrawerView_m = 1.0;   // the drawers are looked at from this f
 constexpr double kMaxDrift_m = 0.45;    // a label seen farther than this from the map's is another
 constexpr double kMaxDriftRad = 0.40;   // ... and fronts turned more than 23 degrees, others
 constexpr double kRampShort_m = 0.015;  // a ramp's top is set this far short of its ledge
+/** A climb stopped by a step: the face the wheels met is this far ahead of the pose (the sensor
+ * module's front half-length 3.5 cm, the 1.5 cm the wheels span ahead of it, the 0.5 cm probe and
+ * about a tick of travel; Experiment I seed 21: stopped at x 1.415 facing the drawer at 1.48). */
+constexpr double kStepFront_m = 0.06;
+constexpr double kMaxRampShort_m = 0.15;           // felt_ledge: a ramp's top never further back
+constexpr double kBlockSide_m = 0.08;              // a block's side (paper: 80 mm cubes)
 constexpr double kSecondLook_m[2] = {1.25, 1.45};  // the drawer looked at again from these
 
 /** The drawers (Experiment I) as seen in fresh frames: the label and their fronts' normal. */
@@ -1134,8 +1141,13 @@ class Executor {
           stance = Pose2(s, std::atan2(d.y(), d.x()));
         }
       }
-      if (!stance)
+      if (!stance) {
+        // recovery: hemmed in by inflated obstacles (a table's edge, a piece): step out onto the
+        // nearest free ground, look again, and search for a stance from there
+        if (attempt < 2 && StepOntoFreeGround(g, here, fmt::format("piece {}", tag), action))
+          continue;
         End(Outcome::kFailed, fmt::format("no room to reach piece {}", tag), "navigation");
+      }
       if (DriveTo(stance->translation(), 0.02, stance->yaw(), action, tag) != Reach::kArrived) {
         if (!Recover("replan", fmt::format("could not reach piece {}", tag)) ||
             attempt >= options_.max_retries)
@@ -1220,6 +1232,7 @@ class Executor {
                      const std::vector<int>& carried_tags, double tol_m = kPlaceTol_m,
                      double tol_rad = kPlaceTolRad, Learn learn = Learn::kAlways,
                      std::optional<Pose2> blocked_step = std::nullopt) {
+    int turned_stances = 0;  // turned_stance recoveries of this placement
     for (int attempt = 0;; ++attempt) {
       // the arm reaches 0.035-0.445 m ahead: a stance up to 6 cm off still places the piece
       Reach reach = DriveTo(stance.translation(), 0.02, stance.yaw(), action);
@@ -1235,6 +1248,19 @@ class Executor {
                                                                       : "free";
         const std::string why = fmt::format(
             "could not reach the placing stance {} (its cell is {})", stance.ToString(), cls);
+        // recovery: the arm places wherever the target lies ahead of it, so a stance as far from
+        // the target on another bearing, facing it, serves as well
+        if (turned_stances < 2 && std::string_view(cls) != "free") {
+          if (const std::optional<Pose2> alt = TurnedPlaceStance(target, stance, g)) {
+            if (Recover("turned_stance", why + fmt::format(": place from {} instead, as far "
+                                                           "from the target, facing it",
+                                                           alt->ToString()))) {
+              ++turned_stances;
+              stance = *alt;
+              continue;
+            }
+          }
+        }
         if (!Recover("replan", why) || attempt >= options_.max_retries)
           End(Outcome::kFailed, why, "navigation");
         continue;
@@ -1452,6 +1478,10 @@ class Executor {
     const Pose2 stance = feature * Pose2(x_min - kStance_m, 0, 0);
     const auto i = m.IndexAt(stance.translation());
     if (!i || g.At(i->x(), i->y()) == NavCell::kBlocked) {
+      // with recovery the structure may be placed from a turned stance (turned_stance), when
+      // one is free and reached
+      const Pose2 target = feature * Pose2(x_min, 0, 0);
+      if (options_.recovery && TurnedPlaceStance(target, stance, g)) return true;
       *why = fmt::format("{}: the stance {} from which it would be placed on the feature is {}",
                          d.name, stance.ToString(), i ? "blocked" : "off the map");
       return false;
@@ -1762,7 +1792,11 @@ class Executor {
          "detected");
     // the drawers, too, are where they appear now (opening drawer 2, inspecting)
     relocalized_label_ = *drift * mapped_label;
-    if (drawer_normal_) drawer_normal_ = Pose2(0, 0, drift->yaw()) * *drawer_normal_;
+    // the drift is since the reference sighting, not since the last relocalization: it turns the
+    // normal as it was then (recovery re-places a ramp up to three times; turned by each drift in
+    // turn, the normal was 36 degrees off the fronts by the fourth, and drawer 2 out of reach)
+    if (drawer_normal_)
+      drawer_normal_ = Pose2(0, 0, drift->yaw()) * normal_at_ref_.value_or(*drawer_normal_);
     return ledge;
   }
 
@@ -1811,11 +1845,19 @@ class Executor {
    * reached: the robot, backed off, lifts the ramp again by its near piece @p near_tag, locates
    * the ledge again (RelocalizeLedge) and sets the ramp down against it — 3 cm further toward
    * the ledge after a drop, 2 cm further back after a step (ramp_short_m_, kept within -6..5
-   * cm) — then climbs along where it now lies. At most three times a mission; off without recovery.
+   * cm) — then climbs along where it now lies. After a step, where the wheels felt it
+   * (@p felt_step: kStepFront_m ahead of the pose where the climb stopped, estimate) says how far
+   * the ledge the ramp was set against (ramp_ledge_) lies beyond the real one (`felt_ledge`: a
+   * front camera mounted 5 cm off along its axis shows the drawers' fronts, and so the ledge,
+   * 5 cm off; 2 cm steps, kept within 5 cm, left the ramp in the drawer three times): the ramp's
+   * top is then set kRampShort_m short of the felt step (kept within 15 cm), when that is further
+   * back than the 2 cm step. At most three times a mission; off without recovery.
    * @returns where the ramp lies now (fitted to its pieces seen), or nullopt when not re-placed. */
   std::optional<Pose2> ReplaceRamp(const Design& d, const Plan& plan, int near_tag, int ref_tag,
                                    const Pose2& axis, const Pose2& ref_in_structure, double x_min,
-                                   FailureReason why) {
+                                   FailureReason why,
+                                   std::optional<Position2> felt_step = std::nullopt,
+                                   double stopped_above_foot_m = 0.0) {
     if (d.kind != "ramp" || d.pieces.size() < 2 || !ledge_landmark_ || replaced_ramp_ >= 3)
       return std::nullopt;
     // a drop means a gap wider than the 3 cm the wheels bridge: at least that much nearer (a
@@ -1823,7 +1865,23 @@ class Executor {
     const double step = why == FailureReason::kDropAhead        ? -0.03
                         : why == FailureReason::kBlockedByLedge ? 0.02
                                                                 : 0.0;
-    const double short_of = std::clamp(ramp_short_m_ + step, -0.06, 0.05);
+    // once the felt step placed it, the ramp's top may stay further back than 5 cm
+    double short_of = std::clamp(ramp_short_m_ + step, -0.06, felt_ledge_ ? kMaxRampShort_m : 0.05);
+    if (why == FailureReason::kBlockedByLedge && felt_step && ramp_ledge_) {
+      const std::optional<double> measured = RampShortOfFeltStep(
+          *ramp_ledge_, *felt_step, stopped_above_foot_m, kRampShort_m, kBlockSide_m);
+      const double before = -(ramp_ledge_->Inverse() * *felt_step).x();
+      if (measured && *measured > short_of &&
+          Recover("felt_ledge",
+                  fmt::format("the climb met a step {:.3f} m before the ledge's edge as located "
+                              "(at {:.3f}, {:.3f}; stopped {:.3f} m up): the ramp's top goes "
+                              "{:.3f} m short of that edge",
+                              before, felt_step->x(), felt_step->y(), stopped_above_foot_m,
+                              *measured))) {
+        short_of = std::min(*measured, kMaxRampShort_m);
+        felt_ledge_ = true;
+      }
+    }
     if (!Recover("replace_ramp",
                  fmt::format("the climb {}: lift the {} again and set it against the ledge {:.3f} "
                              "m short of its edge",
@@ -1841,6 +1899,7 @@ class Executor {
       ClearUnder(tag);
     }
     const Pose2 feature = RelocalizeLedge(plan.pose).value_or(plan.pose);
+    ramp_ledge_ = feature;
     const Pose2 target =
         feature * Pose2(-ramp_longer_ - short_of, 0, 0) * axis.Inverse() * ref_in_structure;
     const Pose2 stance = feature * Pose2(x_min - kStance_m, 0, 0);
@@ -1895,8 +1954,8 @@ class Executor {
           std::optional<Plan> longer = Choose(snap, goal, &doubt_why);
           min_gap_m_.reset();
           Emit("note", fmt::format("the fresh look measured {:.3f} m against {:.3f} m and fits "
-                                   "no bridge: {}",
-                                   fresh_wider_m_, plan->size_m,
+                                   "no bridge ({}): {}",
+                                   fresh_wider_m_, plan->size_m, fresh_why,
                                    longer && longer->design
                                        ? fmt::format("{} for a gap up to {:.3f} m instead of {}",
                                                      longer->design->name,
@@ -1937,16 +1996,33 @@ class Executor {
     // facing the goal across the gap, else along the feature's axis (which a map that misled
     // the measurement may have turned off the gap's normal), else as the robot faces now
     const Position2 c = plan.pose.translation();
-    const std::vector<double> yaws{std::atan2(goal.y() - c.y(), goal.x() - c.x()), view.yaw(),
-                                   robot_.EstimatedPose().pose.yaw()};
+    const double to_goal = std::atan2(goal.y() - c.y(), goal.x() - c.x());
+    // then (near a table's corner none of those may stand on the table) turned from the goal's
+    // direction by up to 45 degrees: the gap is still in view across the camera's 60 degrees
+    const std::vector<double> yaws{to_goal,
+                                   view.yaw(),
+                                   robot_.EstimatedPose().pose.yaw(),
+                                   to_goal + DegToRad(15),
+                                   to_goal - DegToRad(15),
+                                   to_goal + DegToRad(30),
+                                   to_goal - DegToRad(30),
+                                   to_goal + DegToRad(45),
+                                   to_goal - DegToRad(45)};
     bool arrived = false;
-    for (const double yaw : yaws) {
-      const Position2 at = c - kGapView_m * Position2(std::cos(yaw), std::sin(yaw));
-      if (!IsStandable(at)) continue;
-      if (DriveTo(at, 0.05, yaw, "look at the gap") == Reach::kArrived) {
-        arrived = true;
-        break;
+    for (int round = 0; round < 2 && !arrived; ++round) {
+      for (const double yaw : yaws) {
+        const Position2 at = c - kGapView_m * Position2(std::cos(yaw), std::sin(yaw));
+        if (!IsStandable(at)) continue;
+        if (DriveTo(at, 0.05, yaw, "look at the gap") == Reach::kArrived) {
+          arrived = true;
+          break;
+        }
       }
+      // the robot hemmed in where it stands (at a table's edge): step out, then try again
+      if (!arrived && round == 0 &&
+          !StepOntoFreeGround(Grid(WorkingMap()), robot_.EstimatedPose().pose.translation(),
+                              "a viewpoint before the gap", "look at the gap"))
+        break;
     }
     if (!arrived) {
       Emit("note", "no free viewpoint before the gap: its width stays as measured");
@@ -2253,6 +2329,7 @@ class Executor {
       // a ramp's top is set short of its ledge by half the gap the wheels bridge (3 cm), so that
       // an error either way leaves it neither into the ledge nor beyond the wheels' reach
       const double short_of = d.kind == "ramp" && !single ? ramp_short_m_ : 0.0;
+      if (d.kind == "ramp") ramp_ledge_ = feature;
       ramp_longer_ = longer;
       const Pose2 target =
           feature * Pose2(-longer - short_of, 0, 0) * axis.Inverse() * ref_in_structure;
@@ -2326,14 +2403,17 @@ class Executor {
       }
       // stopped on the structure (or before it): back down the way it came, look at the
       // structure again and go on along where it now lies
+      const Pose2 stopped = robot_.EstimatedPose().pose;
+      const double stopped_z = robot_.EstimatedPose().z_m;
       if (d.kind == "ramp") {
         BackDownRamp(start, foot_z, d.use_action);
       } else {
         BackOff(start, foot_z, d.use_action);
       }
       if (st.failure == FailureReason::kDropAhead || st.failure == FailureReason::kBlockedByLedge) {
-        if (const auto again = ReplaceRamp(d, plan, near_tag, ref_tag, axis, as_built.at(ref_tag),
-                                           x_min, st.failure)) {
+        if (const auto again = ReplaceRamp(
+                d, plan, near_tag, ref_tag, axis, as_built.at(ref_tag), x_min, st.failure,
+                stopped * Position2(kStepFront_m, 0.0), stopped_z - foot_z)) {
           lies = *again;
           continue;
         }
@@ -2625,6 +2705,7 @@ class Executor {
       if (ledge_ref_) {
         drawer_normal_ =
             Position2(std::cos(ledge_ref_->front_yaw), std::sin(ledge_ref_->front_yaw));
+        normal_at_ref_ = drawer_normal_;
         Emit("perception",
              fmt::format("drawers' front seen: label at {:.3f}, {:.3f}, fronts facing {:.1f} deg",
                          ledge_ref_->label.x(), ledge_ref_->label.y(),
@@ -2632,7 +2713,8 @@ class Executor {
              "detected");
       }
     }
-    constexpr int kRounds = 5;
+    // recovery (relook_drawer) may add two rounds of fresh looks before concluding
+    const int kRounds = options_.recovery ? 7 : 5;
     int fresh = -1;  // a characterization of a second look's fresh frames
     for (int round = 0; round < kRounds; ++round) {
       int snap = fresh;
@@ -2659,7 +2741,21 @@ class Executor {
         fresh = SecondLook(l, dir, second_looks_++, &goal);
         continue;
       }
-      if (s.goal_region < 0 || s.goal_region == s.robot_region || rise < 0.08) {
+      const bool no_ledge = s.goal_region < 0 || s.goal_region == s.robot_region || rise < 0.08;
+      if (no_ledge && relooked_drawer_ < 2 && round < kRounds - 1 &&
+          Recover("relook_drawer",
+                  fmt::format("drawer {}'s inside {} on this map ({:.2f} m above the floor): look "
+                              "at it again in fresh frames from {:.2f} m before the label before "
+                              "concluding",
+                              drawer.drawer,
+                              s.goal_region < 0 ? "is in no region" : "makes no ledge", rise,
+                              kSecondLook_m[relooked_drawer_ % 2]))) {
+        // recovery: frames fused minutes apart (the estimate drifting between, looking for
+        // material) smear the drawer into the floor's region; one fresh look may not show it
+        fresh = SecondLook(l, dir, relooked_drawer_++ % 2, &goal);
+        continue;
+      }
+      if (no_ledge) {
         End(Outcome::kCannotComplete,
             fmt::format("no ledge feature: drawer {} holds nothing to climb onto (its inside is "
                         "{:.2f} m above the floor; {})",
@@ -2746,6 +2842,7 @@ class Executor {
     *goal = fresh_goal;
     ledge_ref_ = now;
     drawer_normal_ = Position2(std::cos(now->front_yaw), std::sin(now->front_yaw));
+    normal_at_ref_ = drawer_normal_;
     relocalized_label_.reset();
     return snap;
   }
@@ -2982,6 +3079,51 @@ class Executor {
                         goal, &fresh);
   }
 
+  /** For recovery `turned_stance`: a stance as far from @p target as @p stance, turned about the
+   * target by 15-60 degrees (nearest first), facing it, on a free cell of @p g that a path from
+   * the robot reaches; nullopt if none. The arm's reach (ahead of the robot, within 20 cm
+   * sideways) does not depend on the target's heading. */
+  std::optional<Pose2> TurnedPlaceStance(const Pose2& target, const Pose2& stance,
+                                         const NavGrid& g) const {
+    const Position2 t = target.translation();
+    const Position2 back = stance.translation() - t;
+    const Position2 here = robot_.EstimatedPose().pose.translation();
+    for (const double deg : {15.0, -15.0, 30.0, -30.0, 45.0, -45.0, 60.0, -60.0}) {
+      const double a = DegToRad(deg);
+      const Position2 s = t + Eigen::Rotation2Dd(a) * back;
+      const int x = static_cast<int>(std::floor((s.x() - g.origin.x()) / g.resolution_m));
+      const int y = static_cast<int>(std::floor((s.y() - g.origin.y()) / g.resolution_m));
+      if (x < 0 || y < 0 || x >= g.size_x || y >= g.size_y || g.At(x, y) != NavCell::kFree)
+        continue;
+      double cost = 0;
+      if (!PlanPath(g, here, s, 0.02, options_.navigation.unknown_cost, &cost)) continue;
+      const Position2 d = t - s;
+      return Pose2(s, std::atan2(d.y(), d.x()));
+    }
+    return std::nullopt;
+  }
+
+  /** Recovery (`free_ground`): no stance to reach @p what is planned from @p here on @p g (the
+   * robot's cell hemmed in by the obstacles' inflation: it stands at a table's edge or beside a
+   * piece, and the planner clears only 6 cm round its start): drives straight to the nearest
+   * free cell 8-35 cm away (NearestFreeCell; the robot stops by itself at a drop), looks around
+   * and @returns true to search again; false with recovery off or no free cell near. */
+  bool StepOntoFreeGround(const NavGrid& g, const Position2& here, const std::string& what,
+                          const std::string& action) {
+    const std::optional<Position2> to = NearestFreeCell(g, here, 0.08, 0.35);
+    if (!to || !Recover("free_ground", fmt::format("no way from {:.2f}, {:.2f} to reach {}: step "
+                                                   "onto the free ground at {:.2f}, {:.2f}",
+                                                   here.x(), here.y(), what, to->x(), to->y())))
+      return false;
+    Ensure("drive", "flat", action);
+    DriveAlongPath cmd;
+    cmd.waypoints = {*to};
+    const BehaviourStatus st = Execute(cmd, "drive", action);
+    if (!st.succeeded() && st.failure == FailureReason::kDropAhead) FeelEdge(false);
+    LookAround(8);
+    return true;
+  }
+
   /** Where the near edge of the gap along @p axis was felt (metres along it), from the drives
    * that stopped at a drop (the edge kFeltFront_m ahead of the pose): the felt drop nearest
    * @p near_edge_m, within 8 cm of it, less than 0.35 m beside the axis, the robot facing along
@@ -3213,6 +3355,7 @@ class Executor {
   double fresh_wider_m_ = 0.0;  ///< while re-choosing: the widest gap measured on the fresh map
   std::optional<double> min_gap_m_;         ///< while re-choosing: the gap's width measured before
   std::optional<Position2> drawer_normal_;  ///< unit, from the robot into the drawers' front
+  std::optional<Position2> normal_at_ref_;  ///< drawer_normal_ as at the sighting ledge_ref_
   /** The drawers' label where the map that located a ledge put it (world, estimate): a landmark
    * fixed in the world by which a drift of the estimate since then shows (Experiment I). */
   std::optional<Eigen::Vector3d> ledge_landmark_;
@@ -3224,10 +3367,13 @@ class Executor {
   std::optional<Position2> relocalized_label_;
   double ledge_pull_ = 0;  ///< how far the drawer whose ledge is climbed was pulled out, m
   double ramp_short_m_ = kRampShort_m;  ///< how far short of its ledge a ramp's top is set
+  std::optional<Pose2> ramp_ledge_;     ///< the ledge the carried ramp was last set against
+  bool felt_ledge_ = false;             ///< the ramp was set back by a felt step (felt_ledge)
   double ramp_longer_ = 0;              ///< the carried ramp as built beyond its design, m
   int replaced_ramp_ = 0;               ///< replace_ramp recoveries so far
   bool relooked_ = false;               ///< relook_pieces done (once a mission)
   int second_looks_ = 0;                ///< second looks at an open drawer so far
+  int relooked_drawer_ = 0;             ///< relook_drawer recoveries so far
   double look_sense_ = 1.0;             ///< direction of the next look-around (alternates)
   Pose2 place_bias_;  ///< the arm's placement error in the target's frame, as observed
   Pose2 last_command_;
