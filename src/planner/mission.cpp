@@ -3113,9 +3113,13 @@ class Executor {
       if (const auto e = CameraNearEdge(seen, gap->pose, lat)) edges.push_back(*e);
     }
     const std::optional<CameraAxisBias> est = EstimateCameraAxisBias(edges, *felt);
-    if (!est || std::abs(est->bias_m) < 0.015 || std::abs(est->bias_m) > 0.10) {
+    // only a camera that maps surfaces too far explains a gap read too wide (one that maps them
+    // too near makes the far edge nearer still): a shift the other way is the pose estimate's
+    // (a tag's frame off by degrees moves every frame alike), not the camera's
+    if (!est || est->bias_m < 0.015 || est->bias_m > 0.10) {
       Emit("note", est ? fmt::format("the camera puts the near edge {:+.3f} m from where it was "
-                                     "felt ({} lines): no bias to correct, the gap is as measured",
+                                     "felt ({} lines): no bias that explains the width, the gap "
+                                     "is as measured",
                                      est->bias_m, est->lines)
                        : fmt::format("the camera's near edge was seen on {} lines, too few or "
                                      "too ragged to compare with the felt one",
