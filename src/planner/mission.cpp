@@ -886,8 +886,7 @@ class Executor {
             t.kind == "gap" ? "bridge" : "ramp", size, have.wedges, have.blocks, e.what()));
       }
       // a measured gap no structure of the pieces serves: recalibrate_camera may measure it again
-      if (t.kind == "gap" && candidates.empty())
-        unbridged_.push_back(UnbridgedGap{static_cast<int>(fi), pose, size, target});
+      if (t.kind == "gap" && candidates.empty()) unbridged_.push_back(UnbridgedGap{pose, size});
       for (const Design* dp : candidates) {
         const Design& d = *dp;
         // a bridge must rest on both sides: its length beyond the measured gap, shared by the
@@ -2740,13 +2739,13 @@ class Executor {
       }
       const bool no_ledge = s.goal_region < 0 || s.goal_region == s.robot_region || rise < 0.08;
       if (no_ledge && relooked_drawer_ < 2 && round < kRounds - 1 &&
-          Recover("relook_drawer",
-                  fmt::format("drawer {}'s inside {} on this map ({:.2f} m above the floor): look "
-                              "at it again in fresh frames from {:.2f} m before the label before "
-                              "concluding",
-                              drawer.drawer,
-                              s.goal_region < 0 ? "is in no region" : "makes no ledge", rise,
-                              kSecondLook_m[relooked_drawer_ % 2]))) {
+          Recover(
+              "relook_drawer",
+              fmt::format("drawer {}'s inside {} on this map ({:.2f} m above the floor): look "
+                          "at it again in fresh frames from {:.2f} m before the label before "
+                          "concluding",
+                          drawer.drawer, s.goal_region < 0 ? "is in no region" : "makes no ledge",
+                          rise, kSecondLook_m[relooked_drawer_ % 2]))) {
         // recovery: frames fused minutes apart (the estimate drifting between, looking for
         // material) smear the drawer into the floor's region; one fresh look may not show it
         fresh = SecondLook(l, dir, relooked_drawer_++ % 2, &goal);
@@ -3344,10 +3343,8 @@ class Executor {
   int remeasured_ = 0;                     ///< gaps measured again before building
   /** A gap feature measured wider than any structure of the pieces serves (the last Choose). */
   struct UnbridgedGap {
-    int feature = -1;
     Pose2 pose;  ///< its axis, origin at the measured gap's middle
     double width_m = 0;
-    std::int32_t target = terrain::kNoRegion;
   };
   std::vector<UnbridgedGap> unbridged_;  ///< filled by Choose
   int recalibrated_ = 0;                 ///< recalibrate_camera recoveries so far
