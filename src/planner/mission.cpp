@@ -772,8 +772,9 @@ class Executor {
              "detected");
         size = h;
         const double top = s.regions.regions[target].height_m;
-        // the best match may meet the edge obliquely: fit a line to the edge where parallel rays
-        // across it first meet the top, and turn the axis square to that line
+        // the best match may meet the edge obliquely: FitLedgeEdge fits a line to the edge where
+        // parallel rays across it first meet the top and turns the axis square to it; first_top
+        // is its central ray alone, for a drawer's axis the fit may not turn
         auto first_top = [&](const Pose2& ray) -> std::optional<double> {
           for (double x = 0; x < 0.50; x += s.map.resolution() / 4) {
             const auto i = s.map.IndexAt(ray * Position2(x, 0.0));
@@ -782,28 +783,6 @@ class Executor {
             if (std::isfinite(z) && z > top - 0.03) return x;
           }
           return std::nullopt;
-        };
-        // the line fit at a pose: the edge square to the fitted line, origin on it
-        auto fit = [&](const Pose2& at) -> std::optional<Pose2> {
-          double so = 0, sx = 0, soo = 0, sox = 0;
-          int n = 0;
-          for (double o = -0.12; o <= 0.12 + 1e-9; o += 0.02) {
-            const auto x = first_top(at * Pose2(-0.25, o, 0.0));
-            if (!x) continue;
-            so += o;
-            sx += *x - 0.25;
-            soo += o * o;
-            sox += o * (*x - 0.25);
-            ++n;
-          }
-          if (n < 9) return std::nullopt;  // most rays meet the edge: not at a corner
-          const double b = (n * sox - so * sx) / (n * soo - so * so);  // x = a + b o
-          const double a0 = (sx - b * so) / n;
-          const Pose2 turned(at * Position2(a0, 0.0), at.yaw() + std::atan2(-b, 1.0));
-          const auto x = first_top(turned * Pose2(-0.25, 0.0, 0.0));
-          if (!x) return std::nullopt;
-          // the first high cell's near side, not its centre: half a cell further in
-          return Pose2(turned * Position2(*x - 0.25 + s.map.resolution() / 2, 0.0), turned.yaw());
         };
         // slide along the edge to in front of the goal, where the edge continues there, then fit
         Pose2 across = pose;
@@ -815,7 +794,7 @@ class Executor {
         std::optional<Pose2> cornered;
         for (double fr : {1.0, 0.75, 0.5, 0.25, 0.0}) {
           const Pose2 at = pose * Pose2(0.0, fr * lateral, 0.0);
-          if (const auto e = fit(at)) {
+          if (const auto e = FitLedgeEdge(s.map, at, top)) {
             if (!ledge_landmark_ && !RoomOnTop(s.map, *e, top)) {
               if (!cornered) cornered = e;
               continue;
@@ -831,7 +810,7 @@ class Executor {
           // (not at its side, which the best match may meet as well): the axis along the fronts'
           // normal through the goal, turned by the edge's fit only within 8 degrees
           const Pose2 at(goal, *climb_yaw_);
-          const std::optional<Pose2> e = fit(at);
+          const std::optional<Pose2> e = FitLedgeEdge(s.map, at, top);
           if (e && std::abs(AngleDifference(e->yaw(), *climb_yaw_)) <= DegToRad(8)) {
             across = *e;
           } else if (const auto x = first_top(at * Pose2(-0.25, 0.0, 0.0))) {
