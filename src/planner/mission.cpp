@@ -168,6 +168,8 @@ constexpr double kStance_m = 0.30;  // the arm works on targets this far ahead (
 // on every side (at most a quarter of the extent's smaller side, so a small zone has an inside)
 constexpr double kInZoneMargin_m = 0.03;
 constexpr double kZoneViewpoint_m = 0.8;
+// resight_zone tries at most this many viewpoints before crossing
+constexpr std::size_t kZoneResightViews = 3;
 // the arm opens a drawer whose front is 2.5-17 cm ahead of the robot's pose (sensor module front)
 constexpr double kDrawerReach_m = 0.11;  // re-estimate a far zone from this far (min range 0.6 m)
 constexpr double kPlaceTol_m = 0.03;   // a placed piece farther than this from its target is redone
@@ -2452,7 +2454,9 @@ class Executor {
       x0 = std::min(x0, p.pose.x() - 0.04);
       x1 = std::max(x1, p.pose.x() + 0.04);
     }
-    std::optional<Position2> view;
+    // every viewpoint that sees the zone past the bridge, in order of preference: the first
+    // may be out of reach (a table's side edge felt on the way, seed 173) or show the zone cut
+    std::vector<Position2> views;
     for (const double back : {0.30, 0.45}) {
       for (const double side : {0.30, -0.30, 0.20, -0.20, 0.40, -0.40}) {
         const Position2 v = lies * Position2(x0 - back, side);
@@ -2464,37 +2468,52 @@ class Executor {
           const Position2 q = lies.Inverse() * (v + t * (zone - v));
           clear = !(q.x() > x0 - 0.02 && q.x() < x1 + 0.02 && std::abs(q.y()) < 0.10);
         }
-        if (clear) {
-          view = v;
-          break;
-        }
+        if (clear) views.push_back(v);
       }
-      if (view) break;
     }
-    if (!view) return;
-    if (!Recover("resight_zone",
-                 fmt::format("see the {} zone again from {:.2f}, {:.2f} before crossing (its "
-                             "centre {:.2f}, {:.2f} is the mean of {} sightings)",
-                             color, view->x(), view->y(), zone.x(), zone.y(), before->sightings)))
-      return;
-    const Position2 to = zone - *view;
-    if (DriveTo(*view, 0.05, std::atan2(to.y(), to.x()), "look at the goal") != Reach::kArrived)
-      return;
-    std::vector<SeenLabel> old = belief_.TakeLabels(color);
-    for (int k = 0; k < 4; ++k) Observe();
-    const std::optional<SeenLabel> now = belief_.Label(color);
-    if (!now || !now->extent || (now->Center() - zone).norm() > 0.3) {
-      belief_.RestoreLabels(std::move(old));
-      Emit("note",
-           fmt::format("the {} zone was not seen whole again: its earlier estimate stays", color));
+    if (views.empty()) return;
+    // bounded: at most kZoneResightViews viewpoints, each a `resight_zone` recovery
+    std::size_t tried = 0;
+    for (const Position2& view : views) {
+      // an edge felt on the way to an earlier viewpoint may have closed this one
+      if (tried >= kZoneResightViews || (tried > 0 && !IsStandable(view))) continue;
+      ++tried;
+      if (!Recover("resight_zone",
+                   fmt::format("see the {} zone again from {:.2f}, {:.2f} before crossing (its "
+                               "centre {:.2f}, {:.2f} is the mean of {} sightings)",
+                               color, view.x(), view.y(), zone.x(), zone.y(), before->sightings)))
+        return;
+      const Position2 to = zone - view;
+      if (DriveTo(view, 0.05, std::atan2(to.y(), to.x()), "look at the goal") != Reach::kArrived) {
+        Emit("note",
+             fmt::format("the viewpoint {:.2f}, {:.2f} was not reached", view.x(), view.y()));
+        continue;
+      }
+      std::vector<SeenLabel> old = belief_.TakeLabels(color);
+      for (int f = 0; f < 4; ++f) Observe();
+      const std::optional<SeenLabel> now = belief_.Label(color);
+      if (!now || !now->extent || !ZoneSeenAgain(*before->extent, *now->extent)) {
+        belief_.RestoreLabels(std::move(old));
+        Emit("note",
+             now && now->extent
+                 ? fmt::format("the {} zone seen again at {:.2f}, {:.2f} ({:.2f} x {:.2f} m) is "
+                               "not the one located at {:.2f}, {:.2f} ({:.2f} x {:.2f} m): its "
+                               "earlier estimate stays",
+                               color, now->Center().x(), now->Center().y(), now->extent->Size().x(),
+                               now->extent->Size().y(), zone.x(), zone.y(),
+                               before->extent->Size().x(), before->extent->Size().y())
+                 : fmt::format("the {} zone was not seen whole again: its earlier estimate stays",
+                               color));
+        continue;
+      }
+      Emit("perception",
+           fmt::format("{} zone seen again: centre {:.2f}, {:.2f} (was {:.2f}, {:.2f}), extent "
+                       "{:.2f} x {:.2f} m",
+                       color, now->Center().x(), now->Center().y(), zone.x(), zone.y(),
+                       now->extent->Size().x(), now->extent->Size().y()),
+           "detected");
       return;
     }
-    Emit("perception",
-         fmt::format("{} zone seen again: centre {:.2f}, {:.2f} (was {:.2f}, {:.2f}), extent "
-                     "{:.2f} x {:.2f} m",
-                     color, now->Center().x(), now->Center().y(), zone.x(), zone.y(),
-                     now->extent->Size().x(), now->extent->Size().y()),
-         "detected");
   }
 
   // --- goals -----------------------------------------------------------------------------------

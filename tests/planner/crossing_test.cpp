@@ -43,5 +43,31 @@ TEST(FeltEdgeShift, TheDropNearestTheMappedEdgeDecidesAndUnderNoiseNothingMoves)
   EXPECT_NEAR(*dut, -0.03, 1e-3);
 }
 
+Extent2 ZoneAt(double cx, double cy, double sx, double sy) {
+  Extent2 e;
+  e.min = Position2(cx - sx / 2, cy - sy / 2);
+  e.max = Position2(cx + sx / 2, cy + sy / 2);
+  return e;
+}
+
+TEST(ZoneSeenAgain, TakesTheZoneSeenAThirdOfAMetreAwayAfterAHeadingDrift) {
+  // seed 104: located at (0.70, -0.03), 0.30 x 0.26 m; seen again after an 11 degree drift of
+  // the estimate's heading at (0.71, 0.30), 0.32 x 0.26 m
+  const Extent2 before = ZoneAt(0.70, -0.03, 0.30, 0.26);
+  EXPECT_TRUE(ZoneSeenAgain(before, ZoneAt(0.71, 0.30, 0.32, 0.26)));
+}
+
+TEST(ZoneSeenAgain, RefusesABlobOfAnotherSizeOrTooFarFromTheZone) {
+  const Extent2 before = ZoneAt(0.70, -0.03, 0.30, 0.26);
+  // a pink reflection: a few centimetres across where the zone is
+  EXPECT_FALSE(ZoneSeenAgain(before, ZoneAt(0.70, -0.03, 0.04, 0.03)));
+  // the zone cut in half by the image border
+  EXPECT_FALSE(ZoneSeenAgain(before, ZoneAt(0.70, 0.04, 0.30, 0.12)));
+  // the right size, but 0.6 m away: not the drift of one mission
+  EXPECT_FALSE(ZoneSeenAgain(before, ZoneAt(0.70, 0.57, 0.30, 0.26)));
+  // the bounds themselves
+  EXPECT_TRUE(ZoneSeenAgain(before, ZoneAt(0.70, 0.469, 0.379, 0.181)));
+}
+
 }  // namespace
 }  // namespace rampart::planner

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "rampart/common/geometry.hpp"
+#include "rampart/planner/belief.hpp"
 
 namespace rampart::planner {
 
@@ -43,6 +44,28 @@ inline std::optional<double> FeltEdgeShift(const Pose2& gap, double width_m,
   }
   if (!best || std::abs(*best) < noise_m) return std::nullopt;
   return best;
+}
+
+/** How far a goal zone seen again before crossing may lie from where it was located minutes
+ * before: the estimate's heading drifts by up to 11 degrees meanwhile (Experiment II seed 104:
+ * the zone 1 m away seen 0.33 m from the old centre, in the estimate's frame; 0.3 m, the bound
+ * until session 6, kept the old centre and the robot stopped 10 cm outside the true zone). */
+constexpr double kZoneResightShift_m = 0.5;
+/** How much each side of the zone's extent seen again may differ from the old extent's: a
+ * false blob (a pink reflection, a part of the zone cut off) does not measure the same. */
+constexpr double kZoneResightSize_m = 0.08;
+
+/**
+ * Whether a zone's extent @p now, seen again in fresh frames, is the zone of extent @p before
+ * located earlier: its centre within @p max_shift_m of the old one (the estimate's drift since)
+ * and both sides within @p size_tol_m of the old extent's (the same zone, seen whole).
+ */
+inline bool ZoneSeenAgain(const Extent2& before, const Extent2& now,
+                          double max_shift_m = kZoneResightShift_m,
+                          double size_tol_m = kZoneResightSize_m) {
+  if ((now.Center() - before.Center()).norm() > max_shift_m) return false;
+  const Position2 d = now.Size() - before.Size();
+  return std::abs(d.x()) <= size_tol_m && std::abs(d.y()) <= size_tol_m;
 }
 
 }  // namespace rampart::planner
