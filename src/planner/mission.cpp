@@ -1632,6 +1632,26 @@ class Executor {
       Observe();
   }
 
+  /** After a crossing stopped on a bridge: reverses straight back along the robot's heading by
+   * how far it came from @p start, when it stands above the ground @p foot_z of the bridge's
+   * foot (recovery `back_off`). A drive to @p start would first turn in place on the bridge's
+   * 8 cm top, and the wheels met its edge there (seed 9: a wheel slip of 4 deg during the
+   * crossing stopped it at the bridge's side; turned round on the block it read a 5.5 cm drop
+   * at the wedge and never got off). */
+  void BackOffBridge(const Pose2& start, double foot_z, const library::Behaviour& b,
+                     const std::string& action) {
+    const PoseEstimate est = robot_.EstimatedPose();
+    if (est.z_m - foot_z <= options_.navigation.level_tolerance_m) return;  // DriveTo plans
+    const Position2 heading(std::cos(est.pose.yaw()), std::sin(est.pose.yaw()));
+    const double back = std::max(0.0, (est.pose.translation() - start.translation()).dot(heading));
+    if (!Recover("back_off", fmt::format("stopped on the bridge {:.3f} m above its foot; reverse "
+                                         "{:.2f} m along it toward {}",
+                                         est.z_m - foot_z, back, start.ToString())))
+      return;
+    const BehaviourStatus st = Execute(CrossBridge{est.pose, -back}, b.name, action);
+    if (!st.succeeded()) Observe();
+  }
+
   /** After a climb stopped on a ramp: reverses straight down it to @p start, facing up the ramp
    * as it was (turned round on a ramp's top, the robot reads the way down as a drop and stops),
    * when it stands above the ground @p foot_z of the ramp's foot. Recovery (`back_off`). */
@@ -1899,6 +1919,63 @@ class Executor {
     Emit("structure", fmt::format("{} placed again at {}", d.name, feature.ToString()), d.name,
          "placed");
     return frame * axis;
+  }
+
+  /** Recovery (`replace_bridge`, Experiment II): a crossing stopped at a drop on the near table
+   * (@p stopped, level with the bridge's foot @p foot_z), the bridge @p lies as seen now (FitFresh)
+   * with its near end beyond the edge the wheels felt there (kFeltFront_m ahead of the pose): it
+   * was set down on the far side, not across the gap (a drift of the estimate while it was
+   * carried, or `felt_edge` trusting a drop felt elsewhere: seed 191, its near end 10 cm beyond
+   * the edge). Its pieces seen at the near table's height or above (a bridge that fell in is
+   * out of reach), it is lifted by its near piece @p near_tag and set down moved along its own
+   * axis so that its near end rests before the felt edge by half what it is longer than the gap
+   * on the map (BridgeShiftToFeltEdge). Twice a mission; off without recovery. @returns where it
+   * lies now (fitted to its pieces seen), or nullopt when not re-placed. */
+  std::optional<Pose2> ReplaceBridge(const Design& d, const Plan& plan, int near_tag, int ref_tag,
+                                     const Pose2& lies, const Pose2& stopped, double foot_z) {
+    if (replaced_bridge_ >= 2) return std::nullopt;
+    double x0 = 1e9, x1 = -1e9;
+    for (const Design::Piece& p : d.pieces) {
+      x0 = std::min(x0, p.pose.x() - 0.04);
+      x1 = std::max(x1, p.pose.x() + 0.04);
+    }
+    // the pieces seen now (FitFresh fitted the frame to them) stand on a table, not in the gap
+    for (int tag : plan.tags) {
+      const SeenPiece& p = belief_.pieces().at(tag);
+      if (robot_.Now() - p.seen_s <= 0.5 && p.z_top_m < foot_z - 0.02) return std::nullopt;
+    }
+    const Position2 felt = stopped * Position2(kFeltFront_m, 0.0);
+    const std::optional<double> shift =
+        BridgeShiftToFeltEdge(lies, x0, x1, plan.size_m, felt, stopped.yaw());
+    if (!shift) return std::nullopt;
+    if (!Recover(
+            "replace_bridge",
+            fmt::format("the crossing met the gap's edge at {:.3f}, {:.3f}, {:.3f} m before "
+                        "the {}'s near end as seen now: lift it and set it {:.3f} m back "
+                        "along its axis",
+                        felt.x(), felt.y(), -((lies.Inverse() * felt).x() - x0), d.name, -*shift)))
+      return std::nullopt;
+    ++replaced_bridge_;
+    const Pose2 moved = lies * Pose2(*shift, 0.0, 0.0);
+    const Pose2 ref_now = belief_.pieces().at(ref_tag).pose;
+    PickUp(near_tag, "pickUpStructure");
+    for (int tag : plan.tags) {
+      belief_.mutable_pieces()[tag].carried = true;
+      ClearUnder(tag);
+    }
+    const Pose2 target = moved * lies.Inverse() * ref_now;
+    const Pose2 stance = moved * Pose2(x0 + 0.04 - kStance_m, 0, 0);
+    PlaceAt(ref_tag, target, stance, "placeStructure", plan.tags, kPlaceTol_m, kPlaceTolRad,
+            Learn::kNever);
+    const Pose2 now = FitFresh(d, plan.tags).value_or(moved);
+    const Pose2 frame = now * lies.Inverse();
+    for (int tag : plan.tags) {
+      SeenPiece& p = belief_.mutable_pieces()[tag];
+      if (robot_.Now() - p.seen_s > 0.5) p.pose = frame * p.pose;
+    }
+    Emit("structure", fmt::format("{} placed again at {}", d.name, now.ToString()), d.name,
+         "placed");
+    return now;
   }
 
   /** Chooses a structure for characterization @p snap (Choose) and, if there is one, marks its
@@ -2388,6 +2465,8 @@ class Executor {
       const double stopped_z = robot_.EstimatedPose().z_m;
       if (d.kind == "ramp") {
         BackDownRamp(start, foot_z, d.use_action);
+      } else if (d.kind == "bridge") {
+        BackOffBridge(start, foot_z, b, d.use_action);
       } else {
         BackOff(start, foot_z, d.use_action);
       }
@@ -2401,11 +2480,19 @@ class Executor {
       }
       Observe();
       Observe();
-      if (const std::optional<Pose2> seen = single ? std::nullopt : FitFresh(d, plan.tags)) {
+      const std::optional<Pose2> seen = single ? std::nullopt : FitFresh(d, plan.tags);
+      if (seen) {
         lies = *seen;
       } else if (single) {
         const SeenPiece& p = belief_.pieces().at(ref_tag);
         if (robot_.Now() - p.seen_s <= 0.5) lies = p.pose * d.pieces[0].pose.Inverse();
+      }
+      // stopped at the gap's edge before the bridge, seen now lying beyond it: lift it and set it
+      // across the edge the wheels felt
+      if (seen && d.kind == "bridge" && st.failure == FailureReason::kDropAhead &&
+          stopped_z - foot_z <= options_.navigation.level_tolerance_m) {
+        if (const auto again = ReplaceBridge(d, plan, near_tag, ref_tag, lies, stopped, foot_z))
+          lies = *again;
       }
     }
     result_.structures[si].used = true;
@@ -3367,6 +3454,7 @@ class Executor {
   bool felt_ledge_ = false;             ///< the ramp was set back by a felt step (felt_ledge)
   double ramp_longer_ = 0;              ///< the carried ramp as built beyond its design, m
   int replaced_ramp_ = 0;               ///< replace_ramp recoveries so far
+  int replaced_bridge_ = 0;             ///< replace_bridge recoveries so far
   bool relooked_ = false;               ///< relook_pieces done (once a mission)
   int second_looks_ = 0;                ///< second looks at an open drawer so far
   int relooked_drawer_ = 0;             ///< relook_drawer recoveries so far

@@ -43,6 +43,44 @@ TEST(FeltEdgeShift, TheDropNearestTheMappedEdgeDecidesAndUnderNoiseNothingMoves)
   EXPECT_NEAR(*dut, -0.03, 1e-3);
 }
 
+// Experiment II seed 191: the bridge-160 (its pieces at -0.08, 0, 0.08 of its frame, 0.24 m long)
+// set down with its near end 10 cm beyond the 16 cm gap's near edge, on the far table
+const Pose2 kBridgeBeyond(0.221, 0.017, 0.0);
+constexpr double kNearEnd_m = -0.12, kFarEnd_m = 0.12;
+
+TEST(BridgeShiftToFeltEdge, BringsABridgeLyingBeyondTheGapBackAcrossIt) {
+  // the crossing stopped 5 cm before the edge at x = 0, facing along the bridge
+  const std::optional<double> dut =
+      BridgeShiftToFeltEdge(kBridgeBeyond, kNearEnd_m, kFarEnd_m, 0.16, Position2(0.0, 0.01), 0.02);
+  ASSERT_TRUE(dut.has_value());
+  // its near end goes from 0.101 to 4 cm before the edge: half of 24 - 16 cm rests on each side
+  EXPECT_NEAR(*dut, -0.141, 1e-3);
+  EXPECT_NEAR(kBridgeBeyond.x() + *dut + kNearEnd_m, -0.04, 1e-3);
+}
+
+TEST(BridgeShiftToFeltEdge, LeavesABridgeThatStartsAtTheEdgeOrADropElsewhere) {
+  // the near end 0.5 cm beyond the felt edge: the wheels reach it, the drop was something else
+  const Pose2 across(0.075, 0.0, 0.0);
+  EXPECT_FALSE(
+      BridgeShiftToFeltEdge(across, kNearEnd_m, kFarEnd_m, 0.16, Position2(-0.05, 0.0), 0.0)
+          .has_value());
+  // a drop felt 0.3 m beside the bridge (the table's side edge)
+  EXPECT_FALSE(
+      BridgeShiftToFeltEdge(kBridgeBeyond, kNearEnd_m, kFarEnd_m, 0.16, Position2(0.0, 0.32), 0.0)
+          .has_value());
+  // felt while facing across the bridge's axis
+  EXPECT_FALSE(
+      BridgeShiftToFeltEdge(kBridgeBeyond, kNearEnd_m, kFarEnd_m, 0.16, Position2(0.0, 0.01), 1.2)
+          .has_value());
+}
+
+TEST(BridgeShiftToFeltEdge, RestsAtLeastTwoCentimetresWhenTheMapSaysTheGapIsAsLongAsTheBridge) {
+  const std::optional<double> dut =
+      BridgeShiftToFeltEdge(kBridgeBeyond, kNearEnd_m, kFarEnd_m, 0.24, Position2(0.0, 0.0), 0.0);
+  ASSERT_TRUE(dut.has_value());
+  EXPECT_NEAR(kBridgeBeyond.x() + *dut + kNearEnd_m, -0.02, 1e-3);
+}
+
 Extent2 ZoneAt(double cx, double cy, double sx, double sy) {
   Extent2 e;
   e.min = Position2(cx - sx / 2, cy - sy / 2);

@@ -46,6 +46,36 @@ inline std::optional<double> FeltEdgeShift(const Pose2& gap, double width_m,
   return best;
 }
 
+/** How far a placed bridge's near end may lie beyond the edge the wheels felt before the
+ * crossing is taken to have met the gap rather than the bridge (the wheels bridge ~1 cm). */
+constexpr double kBridgeBeyondEdge_m = 0.01;
+/** What a re-placed bridge rests on the near table at least (its near end this far before the
+ * felt edge): the 24 cm bridge-160 over the 16 cm gap rests 4 cm on each side. */
+constexpr double kBridgeMinRest_m = 0.02;
+
+/**
+ * A crossing that stopped at a drop before the bridge (recovery `replace_bridge`): the bridge
+ * @p lies as seen now (its frame, +x along it toward the far side), its near end @p near_end_m
+ * and far end @p far_end_m along +x, over a gap @p gap_m wide on the robot's map; the wheels felt
+ * the edge at @p felt_edge (world, estimate) while facing @p facing_yaw. When the felt edge lies
+ * more than @p beyond_m before the near end (the bridge lies on the far side, not across the
+ * gap), less than 0.2 m beside the axis, and the robot faced along it (within 30 degrees):
+ * @returns the shift along +x (negative: toward the robot) that puts the near end before the
+ * felt edge by half what the bridge is longer than the gap (at least @p min_rest_m), else
+ * nullopt.
+ */
+inline std::optional<double> BridgeShiftToFeltEdge(const Pose2& lies, double near_end_m,
+                                                   double far_end_m, double gap_m,
+                                                   const Position2& felt_edge, double facing_yaw,
+                                                   double beyond_m = kBridgeBeyondEdge_m,
+                                                   double min_rest_m = kBridgeMinRest_m) {
+  if (std::abs(AngleDifference(facing_yaw, lies.yaw())) > kPi / 6) return std::nullopt;
+  const Position2 q = lies.Inverse() * felt_edge;
+  if (std::abs(q.y()) > 0.2 || q.x() > near_end_m - beyond_m) return std::nullopt;
+  const double rest = std::max(min_rest_m, 0.5 * ((far_end_m - near_end_m) - gap_m));
+  return (q.x() - rest) - near_end_m;
+}
+
 /** How far a goal zone seen again before crossing may lie from where it was located minutes
  * before: the estimate's heading drifts by up to 11 degrees meanwhile (Experiment II seed 104:
  * the zone 1 m away seen 0.33 m from the old centre, in the estimate's frame; 0.3 m, the bound
