@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <set>
+#include <vector>
 
 #include "rampart/common/log.hpp"
 
@@ -216,17 +219,31 @@ void Belief::Observe(SensorInterface& sensors, const PoseEstimate& estimate) {
   InferHiddenBlocks(estimate.z_m);
 }
 
+namespace {
+
+// a wedge's tag sits mid-incline, 4 cm above its base: a tag a block's height (8 cm) higher
+// says the wedge rests on a block, whose top face (and tag) the wedge covers
+bool RestsOnABlock(const SeenPiece& w, double ground_z) {
+  return w.kind == PieceKind::kWedge && !w.carried && w.sightings > 0 &&
+         w.z_top_m - ground_z >= 0.10 && w.z_top_m - ground_z <= 0.14;
+}
+
+// a block (other than @p except) lies under the wedge @p w: within 5 cm of it; inferred blocks
+// count only with @p inferred_too
+bool BlockUnder(const std::map<int, SeenPiece>& pieces, const SeenPiece& w, bool inferred_too,
+                int except = -1) {
+  for (const auto& [tag, p] : pieces) {
+    if (tag == except || p.kind != PieceKind::kBlock || (p.inferred && !inferred_too)) continue;
+    if ((p.pose.translation() - w.pose.translation()).norm() < 0.05) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
 void Belief::InferHiddenBlocks(double ground_z) {
-  // a wedge's tag sits mid-incline, 4 cm above its base: a tag a block's height (8 cm) higher
-  // says the wedge rests on a block, whose top face (and tag) the wedge covers
   for (const auto& [wtag, w] : pieces_) {
-    if (w.kind != PieceKind::kWedge || w.carried || w.sightings == 0) continue;
-    if (w.z_top_m - ground_z < 0.10 || w.z_top_m - ground_z > 0.14) continue;
-    bool covered = false;
-    for (const auto& [tag, p] : pieces_)
-      covered |= p.kind == PieceKind::kBlock &&
-                 (p.pose.translation() - w.pose.translation()).norm() < 0.05;
-    if (covered) continue;
+    if (!RestsOnABlock(w, ground_z) || BlockUnder(pieces_, w, /*inferred_too=*/true)) continue;
     // which of the unseen blocks: the one whose tag is nearest the wedge's (an owner tags the
     // pieces of one structure in sequence); a guess the later sighting of that tag corrects
     int pick = -1;
@@ -251,27 +268,42 @@ void Belief::InferHiddenBlocks(double ground_z) {
 }
 
 int Belief::FollowHiddenBlocks(double ground_z, double max_m) {
-  int moved = 0;
-  for (auto& [btag, b] : pieces_) {
+  // the wedges an inferred block may be under (InferHiddenBlocks' test): resting a block's
+  // height up, and not on a block seen there (that one is under it)
+  std::vector<int> wedges;
+  for (const auto& [wtag, w] : pieces_)
+    if (RestsOnABlock(w, ground_z) && !BlockUnder(pieces_, w, /*inferred_too=*/false))
+      wedges.push_back(wtag);
+  // each inferred block to its nearest such wedge within max_m, nearest pairs first, one block
+  // under one wedge
+  struct Pair {
+    double d;
+    int block, wedge;
+  };
+  std::vector<Pair> pairs;
+  for (const auto& [btag, b] : pieces_) {
     if (!b.inferred || b.carried || b.used) continue;
-    const SeenPiece* under = nullptr;
-    double best = max_m;
-    for (const auto& [wtag, w] : pieces_) {
-      if (w.kind != PieceKind::kWedge || w.carried || w.sightings == 0) continue;
-      if (w.z_top_m - ground_z < 0.10 || w.z_top_m - ground_z > 0.14) continue;
-      const double d = (w.pose.translation() - b.pose.translation()).norm();
-      if (d <= best) {
-        best = d;
-        under = &w;
-      }
+    for (const int wtag : wedges) {
+      const double d = (pieces_.at(wtag).pose.translation() - b.pose.translation()).norm();
+      if (d <= max_m) pairs.push_back({d, btag, wtag});
     }
-    if (!under) continue;
-    if ((under->pose.translation() - b.pose.translation()).norm() > 1e-9 ||
-        std::abs(AngleDifference(under->pose.yaw(), b.pose.yaw())) > 1e-9)
+  }
+  std::stable_sort(pairs.begin(), pairs.end(),
+                   [](const Pair& a, const Pair& b) { return a.d < b.d; });
+  std::set<int> blocks_done, wedges_done;
+  int moved = 0;
+  for (const Pair& pr : pairs) {
+    if (blocks_done.count(pr.block) || wedges_done.count(pr.wedge)) continue;
+    blocks_done.insert(pr.block);
+    wedges_done.insert(pr.wedge);
+    SeenPiece& b = pieces_.at(pr.block);
+    const SeenPiece& under = pieces_.at(pr.wedge);
+    if ((under.pose.translation() - b.pose.translation()).norm() > 1e-9 ||
+        std::abs(AngleDifference(under.pose.yaw(), b.pose.yaw())) > 1e-9)
       ++moved;
-    b.pose = under->pose;
-    b.z_top_m = under->z_top_m - 0.04;
-    b.seen_s = under->seen_s;
+    b.pose = under.pose;
+    b.z_top_m = under.z_top_m - 0.04;
+    b.seen_s = under.seen_s;
   }
   return moved;
 }

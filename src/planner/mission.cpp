@@ -216,6 +216,11 @@ constexpr double kStepFront_m = 0.06;
 constexpr double kMaxRampShort_m = 0.15;           // felt_ledge: a ramp's top never further back
 constexpr double kBlockSide_m = 0.08;              // a block's side (paper: 80 mm cubes)
 constexpr double kSecondLook_m[2] = {1.25, 1.45};  // the drawer looked at again from these
+/** Recovery `relook_drawer`: the smallest region its fresh map keeps (m^2). An open drawer's top
+ * is 0.25 m x 0.45 m: the slope's baseline and the footprint's erosion (terrain::SegmentRegions)
+ * take 5 of its 12-13 cells from each end, leaving 2-3 x 12-16 cells, 0.0096-0.019 m^2, on both
+ * sides of the terrain's default 0.01 m^2 by the grid's phase alone (seeds 48, 125: 24 cells). */
+constexpr double kDrawerRegionArea_m2 = 0.005;
 
 /** The drawers (Experiment I) as seen in fresh frames: the label and their fronts' normal. */
 struct DrawerSighting {
@@ -296,10 +301,17 @@ class Executor {
           "navigation");
     }
   }
-  bool Recover(const std::string& kind, const std::string& why) {
+  /** Whether a recovery of @p kind would be accepted now (recovery on, under its cap), without
+   * taking it: a recovery that only acts through another (felt_ledge through replace_ramp) is
+   * logged only when that one will act. */
+  bool CanRecover(const std::string& kind) const {
     if (!options_.recovery) return false;
+    const auto it = result_.recoveries.find(kind);
+    return it == result_.recoveries.end() || it->second < options_.max_retries * 4;
+  }
+  bool Recover(const std::string& kind, const std::string& why) {
+    if (!CanRecover(kind)) return false;
     int& n = result_.recoveries[kind];
-    if (n >= options_.max_retries * 4) return false;
     ++n;
     Emit("recovery", fmt::format("recovery ({}): {}", kind, why), kind);
     if (kind == "replan") LookAround(6);  // re-perceive before planning again
@@ -520,8 +532,12 @@ class Executor {
   }
 
   // --- characterization ------------------------------------------------------------------------
+  /** Characterizes the working map (or @p fresh, a map of fresh frames) for @p goal; regions
+   * smaller than @p min_region_area_m2 (the terrain default: 0.01 m^2) are dropped. @returns the
+   * snapshot's index. */
   int Characterize(const std::string& caption, const Position2& goal,
-                   const map::ElevationMap* fresh = nullptr) {
+                   const map::ElevationMap* fresh = nullptr,
+                   std::optional<double> min_region_area_m2 = std::nullopt) {
     CharacterizationSnapshot snap;
     snap.t_s = robot_.Now();
     snap.caption = caption;
@@ -534,6 +550,7 @@ class Executor {
       snap.map = WorkingMap();
     }
     terrain::RobotCapability cap;
+    if (min_region_area_m2) cap.min_region_area_m2 = *min_region_area_m2;
     snap.regions = terrain::SegmentRegions(snap.map, cap);
     if (!snap.regions.regions.empty()) {
       snap.result =
@@ -775,15 +792,7 @@ class Executor {
         // the best match may meet the edge obliquely: FitLedgeEdge fits a line to the edge where
         // parallel rays across it first meet the top and turns the axis square to it; first_top
         // is its central ray alone, for a drawer's axis the fit may not turn
-        auto first_top = [&](const Pose2& ray) -> std::optional<double> {
-          for (double x = 0; x < 0.50; x += s.map.resolution() / 4) {
-            const auto i = s.map.IndexAt(ray * Position2(x, 0.0));
-            if (!i) return std::nullopt;
-            const float z = s.map.at(*i);
-            if (std::isfinite(z) && z > top - 0.03) return x;
-          }
-          return std::nullopt;
-        };
+        auto first_top = [&](const Pose2& ray) { return FirstTopAlong(s.map, ray, top, 0.50); };
         // slide along the edge to in front of the goal, where the edge continues there, then fit
         Pose2 across = pose;
         const double lateral = std::clamp((pose.Inverse() * goal).y(), -0.6, 0.6);
@@ -944,15 +953,8 @@ class Executor {
    * of the same height beyond a gap whose edge is in line (the rays across the gap meet
    * nothing). The first 0.4 m of the top beyond the edge must show nothing standing on it. */
   static bool RoomOnTop(const map::ElevationMap& m, const Pose2& edge, double top_z) {
-    auto first_top = [&](double side) -> std::optional<double> {
-      const Pose2 ray = edge * Pose2(-0.25, side, 0.0);
-      for (double x = 0; x < 0.50; x += m.resolution() / 4) {
-        const auto i = m.IndexAt(ray * Position2(x, 0.0));
-        if (!i) return std::nullopt;
-        const float z = m.at(*i);
-        if (std::isfinite(z) && z > top_z - 0.03) return x;
-      }
-      return std::nullopt;
+    auto first_top = [&](double side) {
+      return FirstTopAlong(m, edge * Pose2(-0.25, side, 0.0), top_z, 0.50);
     };
     const std::optional<double> mid = first_top(0.0);
     if (!mid) return false;
@@ -1850,7 +1852,8 @@ class Executor {
       const std::optional<double> measured = RampShortOfFeltStep(
           *ramp_ledge_, *felt_step, stopped_above_foot_m, kRampShort_m, kBlockSide_m);
       const double before = -(ramp_ledge_->Inverse() * *felt_step).x();
-      if (measured && *measured > short_of &&
+      // felt_ledge acts only through replace_ramp: logged only when that is accepted (review)
+      if (measured && *measured > short_of && CanRecover("replace_ramp") &&
           Recover("felt_ledge",
                   fmt::format("the climb met a step {:.3f} m before the ledge's edge as located "
                               "(at {:.3f}, {:.3f}; stopped {:.3f} m up): the ramp's top goes "
@@ -2717,6 +2720,28 @@ class Executor {
         continue;
       }
       const bool no_ledge = s.goal_region < 0 || s.goal_region == s.robot_region || rise < 0.08;
+      if (no_ledge && earlier_ledge_ && used_earlier_ledge_ < 2 && round < kRounds - 1 &&
+          belief_.pieces().size() > earlier_ledge_->pieces &&
+          Recover(
+              "earlier_ledge",
+              fmt::format("drawer {}'s inside {} on this map, but the map of t = {:.0f} s "
+                          "showed its ledge ({:.2f} m up) when pieces were missing; {} of "
+                          "them are seen now: choose on that map",
+                          drawer.drawer, s.goal_region < 0 ? "is in no region" : "makes no ledge",
+                          result_.characterizations[earlier_ledge_->snap].t_s, earlier_ledge_->rise,
+                          belief_.pieces().size()))) {
+        // recovery: a map that showed the ledge was set aside only for want of material, which
+        // has been found since; a later map that misses the drawer (frames fused minutes apart
+        // smear it, or its top is a region by one cell only) does not close it
+        ++used_earlier_ledge_;
+        fresh = earlier_ledge_->snap;
+        goal = earlier_ledge_->goal;
+        ledge_ref_ = earlier_ledge_->ref;
+        drawer_normal_ = earlier_ledge_->normal;
+        normal_at_ref_ = earlier_ledge_->normal_at_ref;
+        relocalized_label_ = earlier_ledge_->relocalized_label;
+        continue;
+      }
       if (no_ledge && relooked_drawer_ < 2 && round < kRounds - 1 &&
           Recover(
               "relook_drawer",
@@ -2727,7 +2752,7 @@ class Executor {
                           rise, kSecondLook_m[relooked_drawer_ % 2]))) {
         // recovery: frames fused minutes apart (the estimate drifting between, looking for
         // material) smear the drawer into the floor's region; one fresh look may not show it
-        fresh = SecondLook(l, dir, relooked_drawer_++ % 2, &goal);
+        fresh = SecondLook(l, dir, relooked_drawer_++ % 2, &goal, kDrawerRegionArea_m2);
         continue;
       }
       if (no_ledge) {
@@ -2760,6 +2785,11 @@ class Executor {
       climb_yaw_.reset();
       if (built) return;
       Emit("note", "no augmentation possible yet: " + why);
+      // this map shows the ledge: kept for recovery (earlier_ledge) should a later one miss it
+      // after the missing pieces are found
+      earlier_ledge_ =
+          EarlierLedge{snap,       goal,           rise,           belief_.pieces().size(),
+                       ledge_ref_, drawer_normal_, normal_at_ref_, relocalized_label_};
       if (round == kRounds - 1) End(Outcome::kCannotComplete, fmt::format("{}: {}", action, why));
       // some of the robot's own pieces are unseen (the ramp's other wedge): look for them all
       // before deciding again
@@ -2777,9 +2807,12 @@ class Executor {
    * are characterized alone first (a map of fresh frames and the robot's footprint: frames fused
    * minutes apart with the estimate's drift between smear the drawer until the map's rule for
    * cells seen at two heights leaves it unknown); when the contents are a region there, that
-   * characterization is used, else the frames are fused into the belief as well.
+   * characterization is used, else the frames are fused into the belief as well. Recovery
+   * (`relook_drawer`) passes @p min_region_area_m2 (kDrawerRegionArea_m2): the drawer's top is
+   * barely a region by the terrain's default.
    * @returns the fresh characterization's index when the goal is in a region of it, else -1. */
-  int SecondLook(const SeenLabel& l, const Position2& dir, int round, Position2* goal) {
+  int SecondLook(const SeenLabel& l, const Position2& dir, int round, Position2* goal,
+                 std::optional<double> min_region_area_m2 = std::nullopt) {
     const Position2 n = drawer_normal_.value_or(dir);
     const double back = kSecondLook_m[std::min(round, 1)];
     Emit("perception",
@@ -2810,7 +2843,7 @@ class Executor {
         fmt::format("t = {:.0f} s: the open drawer seen again in 6 fresh frames alone from "
                     "{:.2f} m",
                     robot_.Now(), back),
-        fresh_goal, &fresh);
+        fresh_goal, &fresh, min_region_area_m2);
     for (int k = 0; k < 5; ++k) Observe();
     const CharacterizationSnapshot& fs = result_.characterizations[snap];
     if (fs.goal_region < 0 || fs.goal_region == fs.robot_region) return -1;
@@ -3351,8 +3384,20 @@ class Executor {
   bool relooked_ = false;               ///< relook_pieces done (once a mission)
   int second_looks_ = 0;                ///< second looks at an open drawer so far
   int relooked_drawer_ = 0;             ///< relook_drawer recoveries so far
-  double look_sense_ = 1.0;             ///< direction of the next look-around (alternates)
-  Pose2 place_bias_;  ///< the arm's placement error in the target's frame, as observed
+  /** A characterization that showed the drawer's ledge when no structure could be built on it
+   * (pieces missing), with the drawers' reference as it stood then (recovery `earlier_ledge`). */
+  struct EarlierLedge {
+    int snap = -1;
+    Position2 goal;
+    double rise = 0;         ///< the ledge's height on it, m
+    std::size_t pieces = 0;  ///< pieces the belief held then
+    std::optional<DrawerSighting> ref;
+    std::optional<Position2> normal, normal_at_ref, relocalized_label;
+  };
+  std::optional<EarlierLedge> earlier_ledge_;
+  int used_earlier_ledge_ = 0;  ///< earlier_ledge recoveries so far (at most two a mission)
+  double look_sense_ = 1.0;     ///< direction of the next look-around (alternates)
+  Pose2 place_bias_;            ///< the arm's placement error in the target's frame, as observed
   Pose2 last_command_;
   int bias_samples_ = 0;
 };

@@ -296,19 +296,22 @@ Pose2 AbuttingTarget(const Pose2& neighbour_seen, bool neighbour_square,
   return target;
 }
 
+std::optional<double> FirstTopAlong(const map::ElevationMap& map, const Pose2& ray, double top_z,
+                                    double max_m) {
+  const double step = map.resolution() / 4;
+  for (double x = 0; x < max_m; x += step) {
+    const auto i = map.IndexAt(ray * Position2(x, 0.0));
+    if (!i) return std::nullopt;
+    const float z = map.at(*i);
+    if (std::isfinite(z) && z > top_z - 0.03) return x;
+  }
+  return std::nullopt;
+}
+
 std::optional<Pose2> FitLedgeEdge(const map::ElevationMap& map, const Pose2& at, double top_z,
                                   double back_m, int min_rays) {
-  const double step = map.resolution() / 4;
   // where a ray from @p ray's origin along its x first meets a known cell near the top
-  auto first_top = [&](const Pose2& ray) -> std::optional<double> {
-    for (double x = 0; x < 2 * back_m; x += step) {
-      const auto i = map.IndexAt(ray * Position2(x, 0.0));
-      if (!i) return std::nullopt;
-      const float z = map.at(*i);
-      if (std::isfinite(z) && z > top_z - 0.03) return x;
-    }
-    return std::nullopt;
-  };
+  auto first_top = [&](const Pose2& ray) { return FirstTopAlong(map, ray, top_z, 2 * back_m); };
   double so = 0, sx = 0, soo = 0, sox = 0;
   int n = 0;
   for (int k = -6; k <= 6; ++k) {

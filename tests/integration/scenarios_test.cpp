@@ -222,7 +222,14 @@ TEST(Experiment1Recovery, AClimbStoppedByTheDrawersFaceSetsTheRampShortOfWhereTh
   const ScenarioRun dut = RunScenario("data/scenarios/experiment1.yaml", {"--seed", "21"});
   ASSERT_EQ(dut.cli.exit_code, 0) << dut.cli.out << dut.cli.err;
   int felt = 0;
-  for (const auto& e : Events(dut.log, "recovery")) felt += e["action"] == "felt_ledge" ? 1 : 0;
+  const auto recoveries = Events(dut.log, "recovery");
+  for (std::size_t k = 0; k < recoveries.size(); ++k) {
+    if (recoveries[k]["action"] != "felt_ledge") continue;
+    ++felt;
+    // felt_ledge acts through replace_ramp: logged only when that one is accepted (review)
+    ASSERT_LT(k + 1, recoveries.size());
+    EXPECT_EQ(recoveries[k + 1]["action"], "replace_ramp");
+  }
   EXPECT_EQ(felt, 1);
   EXPECT_NEAR(double(dut.log["timeline"].back()["pose"][2]), 0.16, 0.01);
   EXPECT_EQ(dut.log["verdict"]["outcome"], "completed");

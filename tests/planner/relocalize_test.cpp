@@ -131,6 +131,23 @@ TEST(RampShortOfFeltStep, StoppedAtTheLowWedgesTopTheEdgeIsUnderTheLiftedBlock) 
   EXPECT_NEAR(*dut, 0.015 + 0.107 - 0.038, 1e-9);
 }
 
+TEST(RampShortOfFeltStep, AStopLowOnTheSlopeOrAtTheFootIsNotTakenForTheLowWedgesTop) {
+  // review (session 5): any stop under a block's height + 1.5 cm was taken as "at the low
+  // wedge's top", and the ramp set 3.8 cm too near; only 1.5 cm either side of 8 cm is
+  const Pose2 ledge(1.552, 0.05, 0.0);
+  const Position2 felt(1.445, 0.052);  // 10.7 cm before the edge as located
+  for (const double up : {0.0, 0.002, 0.03, 0.064, 0.096, 0.124}) {
+    const auto dut = RampShortOfFeltStep(ledge, felt, up, 0.015, 0.08);
+    ASSERT_TRUE(dut.has_value()) << up;
+    EXPECT_NEAR(*dut, 0.015 + 0.107, 1e-9) << "stopped " << up << " m up";
+  }
+  for (const double up : {0.066, 0.08, 0.094}) {
+    const auto dut = RampShortOfFeltStep(ledge, felt, up, 0.015, 0.08);
+    ASSERT_TRUE(dut.has_value()) << up;
+    EXPECT_NEAR(*dut, 0.015 + 0.107 - 0.038, 1e-9) << "stopped " << up << " m up";
+  }
+}
+
 TEST(RampShortOfFeltStep, GivesNothingForAStepAtOrBeyondTheEdgeFarBeforeItOrBesideIt) {
   const Pose2 ledge(1.5, 0.0, 0.0);
   EXPECT_FALSE(RampShortOfFeltStep(ledge, Position2(1.52, 0.0), 0.12, 0.015, 0.08).has_value());

@@ -107,6 +107,15 @@ Pose2 AbuttingTarget(const Pose2& neighbour_seen, bool neighbour_square,
                      bool as_designed = false, double spare_m = 0.003);
 
 /**
+ * How far along @p ray's x (from its origin) the first known cell of @p map within 3 cm of
+ * @p top_z (a ledge's top) lies, marching a quarter cell at a time while under @p max_m. The one
+ * ray march of FitLedgeEdge, the planner's ledge axis and its room-on-top test.
+ * @returns nullopt when the ray leaves the map first or meets no such cell.
+ */
+std::optional<double> FirstTopAlong(const map::ElevationMap& map, const Pose2& ray, double top_z,
+                                    double max_m);
+
+/**
  * The edge of a ledge whose top lies at @p top_z on @p map, near the feature pose @p at (x along
  * the climb, toward the top): parallel rays at lateral offsets -12..+12 cm (2 cm apart) start
  * @p back_m before @p at and march along its x (a quarter cell at a time, up to 2 @p back_m) to

@@ -228,7 +228,8 @@ inline Pose2 DrawerEdge(const Position2& front_point, double front_yaw, double p
  * where the climb stopped), both in the estimate's frame of those few seconds, and the robot
  * stopped @p stopped_above_foot_m above the ramp's foot. Met on the slope, the face is the
  * ledge's own: the edge is there, and the top goes @p short_m short of it:
- * short = short_m - x_felt. Stopped at the low wedge's top (within 1.5 cm of @p block_m up),
+ * short = short_m - x_felt. Stopped at the low wedge's top (within 1.5 cm of @p block_m up,
+ * either way: a stop lower on the slope, or at the foot, meets the ledge's own face),
  * the face is the block's, lifted onto the ledge with the wedge on it because its far corners
  * lay over it: the edge is under that block, between its near face and 0.95 of its side beyond,
  * and its middle (0.475 of the side) is taken. @returns nullopt when the step is not before the
@@ -240,7 +241,8 @@ inline std::optional<double> RampShortOfFeltStep(const Pose2& ledge, const Posit
                                                  double block_m) {
   const Position2 q = ledge.Inverse() * felt_step;
   if (q.x() >= 0 || q.x() < -0.15 || std::abs(q.y()) > 0.2) return std::nullopt;
-  const double lifted = stopped_above_foot_m < block_m + 0.015 ? 0.475 * block_m : 0.0;
+  // the low wedge's top is a block's height up: a stop lower than that is on the slope
+  const double lifted = std::abs(stopped_above_foot_m - block_m) < 0.015 ? 0.475 * block_m : 0.0;
   return short_m - q.x() - lifted;
 }
 
