@@ -170,6 +170,8 @@ constexpr double kInZoneMargin_m = 0.03;
 constexpr double kZoneViewpoint_m = 0.8;
 // the arm opens a drawer whose front is 2.5-17 cm ahead of the robot's pose (sensor module front)
 constexpr double kDrawerReach_m = 0.11;  // re-estimate a far zone from this far (min range 0.6 m)
+// recovery feel_front: the robot edges at most this far ahead to meet a drawer front not in reach
+constexpr double kFeelFront_m = 0.20;
 constexpr double kPlaceTol_m = 0.03;   // a placed piece farther than this from its target is redone
 constexpr double kPlaceTolRad = 0.21;  // 12 degrees
 constexpr double kJoinTol_m = 0.020;  // a piece of a structure must abut its neighbour this closely
@@ -1405,11 +1407,19 @@ class Executor {
                                                 const std::vector<int>& tags) const {
     if (!options_.recovery || d.pieces.size() < 3) return std::nullopt;
     std::vector<SlotAndSighting> slots;
-    std::vector<int> rests_on;
     for (std::size_t k = 0; k < d.pieces.size(); ++k) {
       const auto it = belief_.pieces().find(tags[k]);
       if (it == belief_.pieces().end()) return std::nullopt;
       slots.push_back({d.pieces[k].pose, it->second.pose, d.pieces[k].kind == PieceKind::kBlock});
+    }
+    return LargestStandingSubset(slots, RestsOn(d), kAssembledTol_m, kAssembledTolRad);
+  }
+
+  /** For each slot of @p d, the slot it stands on (one level down, centred within 2 cm), or -1
+   * for the ground. */
+  static std::vector<int> RestsOn(const Design& d) {
+    std::vector<int> rests_on;
+    for (std::size_t k = 0; k < d.pieces.size(); ++k) {
       int below = -1;
       for (std::size_t j = 0; j < d.pieces.size(); ++j) {
         if (d.pieces[j].level == d.pieces[k].level - 1 &&
@@ -1418,7 +1428,7 @@ class Executor {
       }
       rests_on.push_back(below);
     }
-    return LargestStandingSubset(slots, rests_on, kAssembledTol_m, kAssembledTolRad);
+    return rests_on;
   }
 
   /** Where to assemble @p d for the feature at @p feature (ChooseAssemblySite on the current
@@ -1645,7 +1655,22 @@ class Executor {
       return;
     const library::Behaviour& b =
         Ensure(Requirement(action), Env("ramp", "incline_deg", 45.0), action);
-    const BehaviourStatus st = Execute(ClimbRamp{est.pose, -back}, b.name, action);
+    BehaviourStatus st = Execute(ClimbRamp{est.pose, -back}, b.name, action);
+    // recovery: a command lost on the way down left the robot on the ramp (seeds 131, 135: the
+    // ramp was then to be lifted from on top of it, "no room to reach piece 11"); reverse the
+    // rest of the way from where it now is, at most max_retries times
+    for (int attempt = 0; !st.succeeded() && st.failure == FailureReason::kLostCommand &&
+                          attempt < options_.max_retries;
+         ++attempt) {
+      const PoseEstimate now = robot_.EstimatedPose();
+      if (now.z_m - foot_z <= options_.navigation.level_tolerance_m) break;
+      const double rest = (now.pose.translation() - start.translation()).norm();
+      if (!Recover("retry_back_off", fmt::format("{} on the way down, {:.3f} m above the foot: "
+                                                 "reverse the remaining {:.2f} m",
+                                                 st.message, now.z_m - foot_z, rest)))
+        break;
+      st = Execute(ClimbRamp{now.pose, -rest}, b.name, action);
+    }
     if (!st.succeeded()) Observe();
   }
 
@@ -1715,6 +1740,32 @@ class Executor {
     return DrawerSighting{*median, yaw, *median - offsets[offsets.size() / 2] * n};
   }
 
+  /** Recovery (`face_label`, Experiment I): the drawers' fronts were not seen around the label
+   * from the relocalization's viewpoint, reached by an estimate that drifted (seed 118: 26 cm
+   * and 14 degrees after a lost command; the label alone then moved the ledge, not turned it,
+   * and the ramp went beside the drawer four times). When the label itself is seen (two of
+   * three fresh frames), the robot turns to face it where it appears and sights the drawers
+   * again (SightDrawers): the fronts' line then gives the heading as well. Once per
+   * relocalization. @returns the sighting, or nullopt. */
+  std::optional<DrawerSighting> SightDrawersFacingLabel(const Eigen::Vector3d& near) {
+    if (!options_.recovery) return std::nullopt;
+    const std::optional<Position2> label =
+        LandmarkDrift(Position2(0, 0), SightLandmark(near), 2, 0.0, 1e9);
+    if (!label) return std::nullopt;
+    const Position2 d = *label - robot_.EstimatedPose().pose.translation();
+    const double yaw = std::atan2(d.y(), d.x());
+    if (!Recover("face_label",
+                 fmt::format("the drawers' fronts not seen around the label at {:.3f}, {:.3f}: "
+                             "turn {:+.1f} deg to face it and look again",
+                             label->x(), label->y(),
+                             RadToDeg(AngleDifference(yaw, robot_.EstimatedPose().pose.yaw())))))
+      return std::nullopt;
+    Ensure("drive", "flat", "placeStructure");
+    const BehaviourStatus st = Execute(TurnInPlace{yaw}, "turn", "placeStructure");
+    if (!st.succeeded()) return std::nullopt;
+    return SightDrawers(Eigen::Vector3d(label->x(), label->y(), near.z()));
+  }
+
   /** Closed loop before the carried ramp is set down (Experiment I; always on, not recovery):
    * the estimate drifts 3-12 cm and up to 11 degrees while the ramp is carried (no tag is in view),
    * so the ledge is located again in the estimate's frame now. The robot looks at the drawers from
@@ -1741,6 +1792,7 @@ class Executor {
     const Eigen::Vector3d near(mapped_label.x(), mapped_label.y(), ledge_landmark_->z());
     if (ledge_ref_) {
       now = SightDrawers(near);
+      if (!now) now = SightDrawersFacingLabel(near);  // recovery: face_label
       if (now && (now->label - ledge_ref_->label).norm() <= kMaxDrift_m &&
           std::abs(AngleDifference(now->front_yaw, ledge_ref_->front_yaw)) <= kMaxDriftRad) {
         drift =
@@ -2270,7 +2322,19 @@ class Executor {
       axis = single ? Pose2() : FitDesign(d, plan.tags, seen_built).value_or(Pose2());
       PickUp(near_tag, "pickUpStructure");
       if (!single) {
-        const std::vector<int> left = LeftBehind(plan.tags, near_tag, frame, as_built);
+        std::vector<int> left = LeftBehind(plan.tags, near_tag, frame, as_built);
+        if (!left.empty() && options_.recovery) {
+          // a piece stacked on another stayed with its support, whose tag it may cover
+          std::vector<std::size_t> slots;
+          std::size_t lifted = 0;
+          for (std::size_t k = 0; k < plan.tags.size(); ++k) {
+            if (std::count(left.begin(), left.end(), plan.tags[k])) slots.push_back(k);
+            if (plan.tags[k] == near_tag) lifted = k;
+          }
+          left.clear();
+          for (const std::size_t k : StayedBehind(RestsOn(d), slots, lifted))
+            left.push_back(plan.tags[k]);
+        }
         if (!left.empty()) {
           // the magnets did not hold a joint: set what came along against what stayed
           if (!Recover("rejoin",
@@ -2397,6 +2461,10 @@ class Executor {
                 d, plan, near_tag, ref_tag, axis, as_built.at(ref_tag), x_min, st.failure,
                 stopped * Position2(kStepFront_m, 0.0), stopped_z - foot_z)) {
           lies = *again;
+          // a ramp set down again is climbed afresh: a command lost on its climb is retried
+          // as on the first placement's (seed 68 ended on one after two re-placements), the
+          // whole bounded by replace_ramp's three and the recovery cap
+          attempt = 0;
           continue;
         }
       }
@@ -2624,6 +2692,7 @@ class Executor {
     ApproachDrawerFront(action);
     const library::Behaviour& b = Ensure(req, req.environment, action);
     const double pull = robot_.EstimatedPose().z_m < 0.05 ? 0.25 : 0.08;
+    bool felt_front = false;
     for (int attempt = 0;; ++attempt) {
       const BehaviourStatus st = Execute(planner::OpenDrawer{pull, drawer.drawer}, b.name, action);
       if (st.succeeded()) break;
@@ -2632,6 +2701,11 @@ class Executor {
             fmt::format("drawer {} could not be opened: {}", drawer.drawer, st.message),
             st.failure == FailureReason::kNothingInReach ? "navigation"
                                                          : CategoryOfFailure(st.failure));
+      if (st.failure == FailureReason::kNothingInReach && !felt_front &&
+          robot_.EstimatedPose().z_m < 0.05 && FeelDrawerFront(action)) {
+        felt_front = true;
+        continue;
+      }
       ApproachDrawerFront(action);
     }
     opened_[drawer.drawer] = pull;
@@ -2639,6 +2713,35 @@ class Executor {
     Emit("perception", fmt::format("drawer {} pulled open {:.2f} m", drawer.drawer, pull),
          "detected");
     Observe();
+  }
+
+  /** Recovery (`feel_front`, Experiment I): the arm found no drawer front in reach (2.5-17 cm
+   * ahead) where the map put it kDrawerReach_m ahead: the front camera mounted off along its
+   * axis shows the label and fronts up to 5 cm off, and a wheel slip before the label was first
+   * seen adds as much (seed 191: the front 22 cm ahead, four tries from the same stance). The
+   * robot edges straight ahead along the drawers' normal, up to kFeelFront_m, until the wheels
+   * meet the front (the simulator, like the hardware, stops at a step): the front is then
+   * kStepFront_m ahead, within the arm's reach. Once per drawer opened from the floor.
+   * @returns whether it moved (and so the drawer is to be tried again from here). */
+  bool FeelDrawerFront(const std::string& action) {
+    const Position2 dir = drawer_normal_.value_or(TowardLabel(DrawerLabel(action)));
+    const Pose2 here = robot_.EstimatedPose().pose;
+    if (!Recover("feel_front",
+                 fmt::format("no drawer front in reach from {}: edge up to {:.2f} m straight "
+                             "ahead until the wheels meet it",
+                             here.ToString(), kFeelFront_m)))
+      return false;
+    Ensure("drive", "flat", action);
+    DriveAlongPath cmd;
+    cmd.waypoints = {here.translation() + kFeelFront_m * dir};
+    cmd.final_yaw_rad = std::atan2(dir.y(), dir.x());
+    const BehaviourStatus st = Execute(cmd, "drive", action);
+    if (!st.succeeded() && st.failure != FailureReason::kBlockedByLedge) return false;
+    Emit("perception",
+         fmt::format("the wheels {} {:.3f} m on", st.succeeded() ? "met no front" : "met the front",
+                     (robot_.EstimatedPose().pose.translation() - here.translation()).norm()),
+         "detected");
+    return true;
   }
 
   /** The drawer came out over the floor in front of it, where the robot stood (its footprint was

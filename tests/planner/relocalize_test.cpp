@@ -275,3 +275,28 @@ TEST(MedianHeading, IgnoresOneWrongFrameAndWrapsAroundPi) {
 
 }  // namespace
 }  // namespace rampart::planner
+
+namespace rampart::planner {
+namespace {
+
+// ramp-160: slot 0 the low wedge, slot 1 the block, slot 2 the upper wedge on the block
+TEST(StayedBehind, APieceLeftOnItsSupportTakesTheSupportWithIt) {
+  const std::vector<int> rests_on = {-1, -1, 1};
+  // seed 45: lifted by the low wedge, only the upper wedge's tag seen where it was
+  EXPECT_EQ(StayedBehind(rests_on, {2}, 0), (std::vector<std::size_t>{1, 2}));
+  // a piece on the ground brings nothing; the lifted piece is never listed
+  EXPECT_EQ(StayedBehind(rests_on, {1}, 0), (std::vector<std::size_t>{1}));
+  EXPECT_EQ(StayedBehind(rests_on, {2}, 1), (std::vector<std::size_t>{2}));
+  EXPECT_TRUE(StayedBehind(rests_on, {}, 0).empty());
+}
+
+TEST(StayedBehind, FollowsAStackDownAndListsEachSlotOnce) {
+  // taller-ledge's ramp-240: a wedge on two blocks (3 on 2 on 1), another block beside
+  const std::vector<int> rests_on = {-1, -1, 1, 2};
+  EXPECT_EQ(StayedBehind(rests_on, {3, 2, 3}, 0), (std::vector<std::size_t>{1, 2, 3}));
+  EXPECT_EQ(StayedBehind(rests_on, {3, 7}, 0), (std::vector<std::size_t>{1, 2, 3}))
+      << "a slot out of range is ignored";
+}
+
+}  // namespace
+}  // namespace rampart::planner

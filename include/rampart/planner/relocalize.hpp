@@ -95,6 +95,32 @@ inline std::optional<StandingSubset> LargestStandingSubset(
 }
 
 /**
+ * The slots of a structure that stayed behind when it was lifted by slot @p lifted: the slots
+ * @p left seen still lying where they were, and every slot one of them rests on (@p rests_on[k]:
+ * the slot slot k stands on, -1 the ground), recursively. A piece stacked on another stays only
+ * with its support, whose tag it may cover (Experiment I seed 45: the ramp lifted by its low
+ * wedge left the block and the upper wedge on it; only the wedge's tag was in view, and setting
+ * the low wedge "with the block" against it met the block: "the target is occupied", four
+ * times). The lifted slot is never listed. @returns ascending slot indices, each once.
+ */
+inline std::vector<std::size_t> StayedBehind(const std::vector<int>& rests_on,
+                                             const std::vector<std::size_t>& left,
+                                             std::size_t lifted) {
+  std::vector<std::size_t> out;
+  std::vector<std::size_t> open = left;
+  while (!open.empty()) {
+    const std::size_t k = open.back();
+    open.pop_back();
+    if (k >= rests_on.size() || k == lifted || std::find(out.begin(), out.end(), k) != out.end())
+      continue;
+    out.push_back(k);
+    if (rests_on[k] >= 0) open.push_back(static_cast<std::size_t>(rests_on[k]));
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+/**
  * The drift of the pose estimate shown by a landmark fixed in the world: where it appears now
  * (one position per fresh frame, world, estimate) against where the map that located a feature
  * put it. The shift is the per-axis median of the sightings minus @p mapped (one frame with a
