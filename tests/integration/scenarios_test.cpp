@@ -235,6 +235,61 @@ TEST(Experiment1Recovery, AClimbStoppedByTheDrawersFaceSetsTheRampShortOfWhereTh
   EXPECT_EQ(dut.log["verdict"]["outcome"], "completed");
 }
 
+int RecoveriesOf(const nlohmann::json& log, const std::string& kind) {
+  int n = 0;
+  for (const auto& e : Events(log, "recovery")) n += e["action"] == kind ? 1 : 0;
+  return n;
+}
+
+// Session 6, at the shipped fault rates. Seed 48: the open drawer's top, 12 cells deep on the
+// 2 cm grid, is 24 cells after the slope's baseline and the footprint's erosion, under the
+// terrain's 25-cell minimum on every map; relook_drawer's fresh map keeps regions from 0.005 m^2
+// and finds the ledge (before: "no ledge feature", cannot).
+TEST(Experiment1Recovery, ADrawerTopOneCellShortOfARegionIsFoundByTheFreshLook) {
+  const ScenarioRun dut = RunScenario("data/scenarios/experiment1.yaml", {"--seed", "48"});
+  ASSERT_EQ(dut.cli.exit_code, 0) << dut.cli.out << dut.cli.err;
+  EXPECT_GE(RecoveriesOf(dut.log, "relook_drawer"), 1);
+  EXPECT_NEAR(double(dut.log["timeline"].back()["pose"][2]), 0.16, 0.01);
+  EXPECT_EQ(dut.log["verdict"]["outcome"], "completed");
+}
+
+// Seed 99: the fresh look found the ledge while the pieces were unseen (missed detections); the
+// maps after the search for them missed the drawer. earlier_ledge chooses on the map that showed
+// it once the pieces are seen (before: "no ledge feature", cannot).
+TEST(Experiment1Recovery, AMapThatShowedTheLedgeBeforeThePiecesWereFoundIsChosenOnAgain) {
+  const ScenarioRun dut = RunScenario("data/scenarios/experiment1.yaml", {"--seed", "99"});
+  ASSERT_EQ(dut.cli.exit_code, 0) << dut.cli.out << dut.cli.err;
+  EXPECT_GE(RecoveriesOf(dut.log, "earlier_ledge"), 1);
+  EXPECT_LE(RecoveriesOf(dut.log, "earlier_ledge"), 2) << "bounded: twice a mission";
+  EXPECT_NEAR(double(dut.log["timeline"].back()["pose"][2]), 0.16, 0.01);
+  EXPECT_EQ(dut.log["verdict"]["outcome"], "completed");
+}
+
+// Seed 131: a command lost while reversing down the ramp left the robot on it; it reverses the
+// rest of the way (retry_back_off) before lifting the ramp (before: "no room to reach piece 11").
+TEST(Experiment1Recovery, ACommandLostOnTheWayDownTheRampIsFollowedByTheRestOfTheWay) {
+  const ScenarioRun dut = RunScenario("data/scenarios/experiment1.yaml", {"--seed", "131"});
+  ASSERT_EQ(dut.cli.exit_code, 0) << dut.cli.out << dut.cli.err;
+  EXPECT_GE(RecoveriesOf(dut.log, "retry_back_off"), 1);
+  EXPECT_NEAR(double(dut.log["timeline"].back()["pose"][2]), 0.16, 0.01);
+  EXPECT_EQ(dut.log["verdict"]["outcome"], "completed");
+}
+
+// Seed 191: the camera mounted 5 cm off and a wheel slip put the drawer's front 22 cm ahead,
+// beyond the arm's 17 cm; the robot edges ahead until its wheels meet it (feel_front) and opens
+// it (before: "no desk's front straight ahead in reach", four times from the same stance).
+TEST(Experiment1Recovery, ADrawerFrontOutOfReachIsMetByTheWheelsAndOpened) {
+  const ScenarioRun dut = RunScenario("data/scenarios/experiment1.yaml", {"--seed", "191"});
+  ASSERT_EQ(dut.cli.exit_code, 0) << dut.cli.out << dut.cli.err;
+  EXPECT_EQ(RecoveriesOf(dut.log, "feel_front"), 1);
+  std::vector<std::string> details;
+  for (const auto& c : dut.log["verdict"]["world_check"]["checks"])
+    if (c["what"] == "drawer_open") details.push_back(c["detail"]);
+  ASSERT_FALSE(details.empty());
+  EXPECT_NE(details[0].find("drawer 1 is truly open"), std::string::npos) << details[0];
+  EXPECT_EQ(dut.log["verdict"]["outcome"], "completed");
+}
+
 TEST(Experiment1Empty, AnEmptyDrawerMakesNoLedgeSoTheTaskCannotBeCompleted) {
   const ScenarioRun dut = RunScenario("data/scenarios/experiment1-empty.yaml");
   ASSERT_EQ(dut.cli.exit_code, 3) << dut.cli.out << dut.cli.err;
