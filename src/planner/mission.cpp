@@ -172,6 +172,8 @@ constexpr double kZoneViewpoint_m = 0.8;
 constexpr std::size_t kZoneResightViews = 3;
 // the arm opens a drawer whose front is 2.5-17 cm ahead of the robot's pose (sensor module front)
 constexpr double kDrawerReach_m = 0.11;  // re-estimate a far zone from this far (min range 0.6 m)
+// recovery feel_front: the robot edges at most this far ahead to meet a drawer front not in reach
+constexpr double kFeelFront_m = 0.20;
 constexpr double kPlaceTol_m = 0.03;   // a placed piece farther than this from its target is redone
 constexpr double kPlaceTolRad = 0.21;  // 12 degrees
 constexpr double kJoinTol_m = 0.020;  // a piece of a structure must abut its neighbour this closely
@@ -218,6 +220,11 @@ constexpr double kStepFront_m = 0.06;
 constexpr double kMaxRampShort_m = 0.15;           // felt_ledge: a ramp's top never further back
 constexpr double kBlockSide_m = 0.08;              // a block's side (paper: 80 mm cubes)
 constexpr double kSecondLook_m[2] = {1.25, 1.45};  // the drawer looked at again from these
+/** Recovery `relook_drawer`: the smallest region its fresh map keeps (m^2). An open drawer's top
+ * is 0.25 m x 0.45 m: the slope's baseline and the footprint's erosion (terrain::SegmentRegions)
+ * take 5 of its 12-13 cells from each end, leaving 2-3 x 12-16 cells, 0.0096-0.019 m^2, on both
+ * sides of the terrain's default 0.01 m^2 by the grid's phase alone (seeds 48, 125: 24 cells). */
+constexpr double kDrawerRegionArea_m2 = 0.005;
 
 /** The drawers (Experiment I) as seen in fresh frames: the label and their fronts' normal. */
 struct DrawerSighting {
@@ -298,10 +305,17 @@ class Executor {
           "navigation");
     }
   }
-  bool Recover(const std::string& kind, const std::string& why) {
+  /** Whether a recovery of @p kind would be accepted now (recovery on, under its cap), without
+   * taking it: a recovery that only acts through another (felt_ledge through replace_ramp) is
+   * logged only when that one will act. */
+  bool CanRecover(const std::string& kind) const {
     if (!options_.recovery) return false;
+    const auto it = result_.recoveries.find(kind);
+    return it == result_.recoveries.end() || it->second < options_.max_retries * 4;
+  }
+  bool Recover(const std::string& kind, const std::string& why) {
+    if (!CanRecover(kind)) return false;
     int& n = result_.recoveries[kind];
-    if (n >= options_.max_retries * 4) return false;
     ++n;
     Emit("recovery", fmt::format("recovery ({}): {}", kind, why), kind);
     if (kind == "replan") LookAround(6);  // re-perceive before planning again
@@ -522,8 +536,12 @@ class Executor {
   }
 
   // --- characterization ------------------------------------------------------------------------
+  /** Characterizes the working map (or @p fresh, a map of fresh frames) for @p goal; regions
+   * smaller than @p min_region_area_m2 (the terrain default: 0.01 m^2) are dropped. @returns the
+   * snapshot's index. */
   int Characterize(const std::string& caption, const Position2& goal,
-                   const map::ElevationMap* fresh = nullptr) {
+                   const map::ElevationMap* fresh = nullptr,
+                   std::optional<double> min_region_area_m2 = std::nullopt) {
     CharacterizationSnapshot snap;
     snap.t_s = robot_.Now();
     snap.caption = caption;
@@ -536,6 +554,7 @@ class Executor {
       snap.map = WorkingMap();
     }
     terrain::RobotCapability cap;
+    if (min_region_area_m2) cap.min_region_area_m2 = *min_region_area_m2;
     snap.regions = terrain::SegmentRegions(snap.map, cap);
     if (!snap.regions.regions.empty()) {
       snap.result =
@@ -777,15 +796,7 @@ class Executor {
         // the best match may meet the edge obliquely: FitLedgeEdge fits a line to the edge where
         // parallel rays across it first meet the top and turns the axis square to it; first_top
         // is its central ray alone, for a drawer's axis the fit may not turn
-        auto first_top = [&](const Pose2& ray) -> std::optional<double> {
-          for (double x = 0; x < 0.50; x += s.map.resolution() / 4) {
-            const auto i = s.map.IndexAt(ray * Position2(x, 0.0));
-            if (!i) return std::nullopt;
-            const float z = s.map.at(*i);
-            if (std::isfinite(z) && z > top - 0.03) return x;
-          }
-          return std::nullopt;
-        };
+        auto first_top = [&](const Pose2& ray) { return FirstTopAlong(s.map, ray, top, 0.50); };
         // slide along the edge to in front of the goal, where the edge continues there, then fit
         Pose2 across = pose;
         const double lateral = std::clamp((pose.Inverse() * goal).y(), -0.6, 0.6);
@@ -946,15 +957,8 @@ class Executor {
    * of the same height beyond a gap whose edge is in line (the rays across the gap meet
    * nothing). The first 0.4 m of the top beyond the edge must show nothing standing on it. */
   static bool RoomOnTop(const map::ElevationMap& m, const Pose2& edge, double top_z) {
-    auto first_top = [&](double side) -> std::optional<double> {
-      const Pose2 ray = edge * Pose2(-0.25, side, 0.0);
-      for (double x = 0; x < 0.50; x += m.resolution() / 4) {
-        const auto i = m.IndexAt(ray * Position2(x, 0.0));
-        if (!i) return std::nullopt;
-        const float z = m.at(*i);
-        if (std::isfinite(z) && z > top_z - 0.03) return x;
-      }
-      return std::nullopt;
+    auto first_top = [&](double side) {
+      return FirstTopAlong(m, edge * Pose2(-0.25, side, 0.0), top_z, 0.50);
     };
     const std::optional<double> mid = first_top(0.0);
     if (!mid) return false;
@@ -1405,11 +1409,19 @@ class Executor {
                                                 const std::vector<int>& tags) const {
     if (!options_.recovery || d.pieces.size() < 3) return std::nullopt;
     std::vector<SlotAndSighting> slots;
-    std::vector<int> rests_on;
     for (std::size_t k = 0; k < d.pieces.size(); ++k) {
       const auto it = belief_.pieces().find(tags[k]);
       if (it == belief_.pieces().end()) return std::nullopt;
       slots.push_back({d.pieces[k].pose, it->second.pose, d.pieces[k].kind == PieceKind::kBlock});
+    }
+    return LargestStandingSubset(slots, RestsOn(d), kAssembledTol_m, kAssembledTolRad);
+  }
+
+  /** For each slot of @p d, the slot it stands on (one level down, centred within 2 cm), or -1
+   * for the ground. */
+  static std::vector<int> RestsOn(const Design& d) {
+    std::vector<int> rests_on;
+    for (std::size_t k = 0; k < d.pieces.size(); ++k) {
       int below = -1;
       for (std::size_t j = 0; j < d.pieces.size(); ++j) {
         if (d.pieces[j].level == d.pieces[k].level - 1 &&
@@ -1418,7 +1430,7 @@ class Executor {
       }
       rests_on.push_back(below);
     }
-    return LargestStandingSubset(slots, rests_on, kAssembledTol_m, kAssembledTolRad);
+    return rests_on;
   }
 
   /** Where to assemble @p d for the feature at @p feature (ChooseAssemblySite on the current
@@ -1665,7 +1677,22 @@ class Executor {
       return;
     const library::Behaviour& b =
         Ensure(Requirement(action), Env("ramp", "incline_deg", 45.0), action);
-    const BehaviourStatus st = Execute(ClimbRamp{est.pose, -back}, b.name, action);
+    BehaviourStatus st = Execute(ClimbRamp{est.pose, -back}, b.name, action);
+    // recovery: a command lost on the way down left the robot on the ramp (seeds 131, 135: the
+    // ramp was then to be lifted from on top of it, "no room to reach piece 11"); reverse the
+    // rest of the way from where it now is, at most max_retries times
+    for (int attempt = 0; !st.succeeded() && st.failure == FailureReason::kLostCommand &&
+                          attempt < options_.max_retries;
+         ++attempt) {
+      const PoseEstimate now = robot_.EstimatedPose();
+      if (now.z_m - foot_z <= options_.navigation.level_tolerance_m) break;
+      const double rest = (now.pose.translation() - start.translation()).norm();
+      if (!Recover("retry_back_off", fmt::format("{} on the way down, {:.3f} m above the foot: "
+                                                 "reverse the remaining {:.2f} m",
+                                                 st.message, now.z_m - foot_z, rest)))
+        break;
+      st = Execute(ClimbRamp{now.pose, -rest}, b.name, action);
+    }
     if (!st.succeeded()) Observe();
   }
 
@@ -1735,6 +1762,32 @@ class Executor {
     return DrawerSighting{*median, yaw, *median - offsets[offsets.size() / 2] * n};
   }
 
+  /** Recovery (`face_label`, Experiment I): the drawers' fronts were not seen around the label
+   * from the relocalization's viewpoint, reached by an estimate that drifted (seed 118: 26 cm
+   * and 14 degrees after a lost command; the label alone then moved the ledge, not turned it,
+   * and the ramp went beside the drawer four times). When the label itself is seen (two of
+   * three fresh frames), the robot turns to face it where it appears and sights the drawers
+   * again (SightDrawers): the fronts' line then gives the heading as well. Once per
+   * relocalization. @returns the sighting, or nullopt. */
+  std::optional<DrawerSighting> SightDrawersFacingLabel(const Eigen::Vector3d& near) {
+    if (!options_.recovery) return std::nullopt;
+    const std::optional<Position2> label =
+        LandmarkDrift(Position2(0, 0), SightLandmark(near), 2, 0.0, 1e9);
+    if (!label) return std::nullopt;
+    const Position2 d = *label - robot_.EstimatedPose().pose.translation();
+    const double yaw = std::atan2(d.y(), d.x());
+    if (!Recover("face_label",
+                 fmt::format("the drawers' fronts not seen around the label at {:.3f}, {:.3f}: "
+                             "turn {:+.1f} deg to face it and look again",
+                             label->x(), label->y(),
+                             RadToDeg(AngleDifference(yaw, robot_.EstimatedPose().pose.yaw())))))
+      return std::nullopt;
+    Ensure("drive", "flat", "placeStructure");
+    const BehaviourStatus st = Execute(TurnInPlace{yaw}, "turn", "placeStructure");
+    if (!st.succeeded()) return std::nullopt;
+    return SightDrawers(Eigen::Vector3d(label->x(), label->y(), near.z()));
+  }
+
   /** Closed loop before the carried ramp is set down (Experiment I; always on, not recovery):
    * the estimate drifts 3-12 cm and up to 11 degrees while the ramp is carried (no tag is in view),
    * so the ledge is located again in the estimate's frame now. The robot looks at the drawers from
@@ -1761,6 +1814,7 @@ class Executor {
     const Eigen::Vector3d near(mapped_label.x(), mapped_label.y(), ledge_landmark_->z());
     if (ledge_ref_) {
       now = SightDrawers(near);
+      if (!now) now = SightDrawersFacingLabel(near);  // recovery: face_label
       if (now && (now->label - ledge_ref_->label).norm() <= kMaxDrift_m &&
           std::abs(AngleDifference(now->front_yaw, ledge_ref_->front_yaw)) <= kMaxDriftRad) {
         drift =
@@ -1872,7 +1926,8 @@ class Executor {
       const std::optional<double> measured = RampShortOfFeltStep(
           *ramp_ledge_, *felt_step, stopped_above_foot_m, kRampShort_m, kBlockSide_m);
       const double before = -(ramp_ledge_->Inverse() * *felt_step).x();
-      if (measured && *measured > short_of &&
+      // felt_ledge acts only through replace_ramp: logged only when that is accepted (review)
+      if (measured && *measured > short_of && CanRecover("replace_ramp") &&
           Recover("felt_ledge",
                   fmt::format("the climb met a step {:.3f} m before the ledge's edge as located "
                               "(at {:.3f}, {:.3f}; stopped {:.3f} m up): the ramp's top goes "
@@ -2346,7 +2401,19 @@ class Executor {
       axis = single ? Pose2() : FitDesign(d, plan.tags, seen_built).value_or(Pose2());
       PickUp(near_tag, "pickUpStructure");
       if (!single) {
-        const std::vector<int> left = LeftBehind(plan.tags, near_tag, frame, as_built);
+        std::vector<int> left = LeftBehind(plan.tags, near_tag, frame, as_built);
+        if (!left.empty() && options_.recovery) {
+          // a piece stacked on another stayed with its support, whose tag it may cover
+          std::vector<std::size_t> slots;
+          std::size_t lifted = 0;
+          for (std::size_t k = 0; k < plan.tags.size(); ++k) {
+            if (std::count(left.begin(), left.end(), plan.tags[k])) slots.push_back(k);
+            if (plan.tags[k] == near_tag) lifted = k;
+          }
+          left.clear();
+          for (const std::size_t k : StayedBehind(RestsOn(d), slots, lifted))
+            left.push_back(plan.tags[k]);
+        }
         if (!left.empty()) {
           // the magnets did not hold a joint: set what came along against what stayed
           if (!Recover("rejoin",
@@ -2475,6 +2542,10 @@ class Executor {
                 d, plan, near_tag, ref_tag, axis, as_built.at(ref_tag), x_min, st.failure,
                 stopped * Position2(kStepFront_m, 0.0), stopped_z - foot_z)) {
           lies = *again;
+          // a ramp set down again is climbed afresh: a command lost on its climb is retried
+          // as on the first placement's (seed 68 ended on one after two re-placements), the
+          // whole bounded by replace_ramp's three and the recovery cap
+          attempt = 0;
           continue;
         }
       }
@@ -2727,6 +2798,7 @@ class Executor {
     ApproachDrawerFront(action);
     const library::Behaviour& b = Ensure(req, req.environment, action);
     const double pull = robot_.EstimatedPose().z_m < 0.05 ? 0.25 : 0.08;
+    bool felt_front = false;
     for (int attempt = 0;; ++attempt) {
       const BehaviourStatus st = Execute(planner::OpenDrawer{pull, drawer.drawer}, b.name, action);
       if (st.succeeded()) break;
@@ -2735,6 +2807,11 @@ class Executor {
             fmt::format("drawer {} could not be opened: {}", drawer.drawer, st.message),
             st.failure == FailureReason::kNothingInReach ? "navigation"
                                                          : CategoryOfFailure(st.failure));
+      if (st.failure == FailureReason::kNothingInReach && !felt_front &&
+          robot_.EstimatedPose().z_m < 0.05 && FeelDrawerFront(action)) {
+        felt_front = true;
+        continue;
+      }
       ApproachDrawerFront(action);
     }
     opened_[drawer.drawer] = pull;
@@ -2742,6 +2819,35 @@ class Executor {
     Emit("perception", fmt::format("drawer {} pulled open {:.2f} m", drawer.drawer, pull),
          "detected");
     Observe();
+  }
+
+  /** Recovery (`feel_front`, Experiment I): the arm found no drawer front in reach (2.5-17 cm
+   * ahead) where the map put it kDrawerReach_m ahead: the front camera mounted off along its
+   * axis shows the label and fronts up to 5 cm off, and a wheel slip before the label was first
+   * seen adds as much (seed 191: the front 22 cm ahead, four tries from the same stance). The
+   * robot edges straight ahead along the drawers' normal, up to kFeelFront_m, until the wheels
+   * meet the front (the simulator, like the hardware, stops at a step): the front is then
+   * kStepFront_m ahead, within the arm's reach. Once per drawer opened from the floor.
+   * @returns whether it moved (and so the drawer is to be tried again from here). */
+  bool FeelDrawerFront(const std::string& action) {
+    const Position2 dir = drawer_normal_.value_or(TowardLabel(DrawerLabel(action)));
+    const Pose2 here = robot_.EstimatedPose().pose;
+    if (!Recover("feel_front",
+                 fmt::format("no drawer front in reach from {}: edge up to {:.2f} m straight "
+                             "ahead until the wheels meet it",
+                             here.ToString(), kFeelFront_m)))
+      return false;
+    Ensure("drive", "flat", action);
+    DriveAlongPath cmd;
+    cmd.waypoints = {here.translation() + kFeelFront_m * dir};
+    cmd.final_yaw_rad = std::atan2(dir.y(), dir.x());
+    const BehaviourStatus st = Execute(cmd, "drive", action);
+    if (!st.succeeded() && st.failure != FailureReason::kBlockedByLedge) return false;
+    Emit("perception",
+         fmt::format("the wheels {} {:.3f} m on", st.succeeded() ? "met no front" : "met the front",
+                     (robot_.EstimatedPose().pose.translation() - here.translation()).norm()),
+         "detected");
+    return true;
   }
 
   /** The drawer came out over the floor in front of it, where the robot stood (its footprint was
@@ -2823,6 +2929,28 @@ class Executor {
         continue;
       }
       const bool no_ledge = s.goal_region < 0 || s.goal_region == s.robot_region || rise < 0.08;
+      if (no_ledge && earlier_ledge_ && used_earlier_ledge_ < 2 && round < kRounds - 1 &&
+          belief_.pieces().size() > earlier_ledge_->pieces &&
+          Recover(
+              "earlier_ledge",
+              fmt::format("drawer {}'s inside {} on this map, but the map of t = {:.0f} s "
+                          "showed its ledge ({:.2f} m up) when pieces were missing; {} of "
+                          "them are seen now: choose on that map",
+                          drawer.drawer, s.goal_region < 0 ? "is in no region" : "makes no ledge",
+                          result_.characterizations[earlier_ledge_->snap].t_s, earlier_ledge_->rise,
+                          belief_.pieces().size()))) {
+        // recovery: a map that showed the ledge was set aside only for want of material, which
+        // has been found since; a later map that misses the drawer (frames fused minutes apart
+        // smear it, or its top is a region by one cell only) does not close it
+        ++used_earlier_ledge_;
+        fresh = earlier_ledge_->snap;
+        goal = earlier_ledge_->goal;
+        ledge_ref_ = earlier_ledge_->ref;
+        drawer_normal_ = earlier_ledge_->normal;
+        normal_at_ref_ = earlier_ledge_->normal_at_ref;
+        relocalized_label_ = earlier_ledge_->relocalized_label;
+        continue;
+      }
       if (no_ledge && relooked_drawer_ < 2 && round < kRounds - 1 &&
           Recover(
               "relook_drawer",
@@ -2833,7 +2961,7 @@ class Executor {
                           rise, kSecondLook_m[relooked_drawer_ % 2]))) {
         // recovery: frames fused minutes apart (the estimate drifting between, looking for
         // material) smear the drawer into the floor's region; one fresh look may not show it
-        fresh = SecondLook(l, dir, relooked_drawer_++ % 2, &goal);
+        fresh = SecondLook(l, dir, relooked_drawer_++ % 2, &goal, kDrawerRegionArea_m2);
         continue;
       }
       if (no_ledge) {
@@ -2866,6 +2994,11 @@ class Executor {
       climb_yaw_.reset();
       if (built) return;
       Emit("note", "no augmentation possible yet: " + why);
+      // this map shows the ledge: kept for recovery (earlier_ledge) should a later one miss it
+      // after the missing pieces are found
+      earlier_ledge_ =
+          EarlierLedge{snap,       goal,           rise,           belief_.pieces().size(),
+                       ledge_ref_, drawer_normal_, normal_at_ref_, relocalized_label_};
       if (round == kRounds - 1) End(Outcome::kCannotComplete, fmt::format("{}: {}", action, why));
       // some of the robot's own pieces are unseen (the ramp's other wedge): look for them all
       // before deciding again
@@ -2883,9 +3016,12 @@ class Executor {
    * are characterized alone first (a map of fresh frames and the robot's footprint: frames fused
    * minutes apart with the estimate's drift between smear the drawer until the map's rule for
    * cells seen at two heights leaves it unknown); when the contents are a region there, that
-   * characterization is used, else the frames are fused into the belief as well.
+   * characterization is used, else the frames are fused into the belief as well. Recovery
+   * (`relook_drawer`) passes @p min_region_area_m2 (kDrawerRegionArea_m2): the drawer's top is
+   * barely a region by the terrain's default.
    * @returns the fresh characterization's index when the goal is in a region of it, else -1. */
-  int SecondLook(const SeenLabel& l, const Position2& dir, int round, Position2* goal) {
+  int SecondLook(const SeenLabel& l, const Position2& dir, int round, Position2* goal,
+                 std::optional<double> min_region_area_m2 = std::nullopt) {
     const Position2 n = drawer_normal_.value_or(dir);
     const double back = kSecondLook_m[std::min(round, 1)];
     Emit("perception",
@@ -2916,7 +3052,7 @@ class Executor {
         fmt::format("t = {:.0f} s: the open drawer seen again in 6 fresh frames alone from "
                     "{:.2f} m",
                     robot_.Now(), back),
-        fresh_goal, &fresh);
+        fresh_goal, &fresh, min_region_area_m2);
     for (int k = 0; k < 5; ++k) Observe();
     const CharacterizationSnapshot& fs = result_.characterizations[snap];
     if (fs.goal_region < 0 || fs.goal_region == fs.robot_region) return -1;
@@ -3458,8 +3594,20 @@ class Executor {
   bool relooked_ = false;               ///< relook_pieces done (once a mission)
   int second_looks_ = 0;                ///< second looks at an open drawer so far
   int relooked_drawer_ = 0;             ///< relook_drawer recoveries so far
-  double look_sense_ = 1.0;             ///< direction of the next look-around (alternates)
-  Pose2 place_bias_;  ///< the arm's placement error in the target's frame, as observed
+  /** A characterization that showed the drawer's ledge when no structure could be built on it
+   * (pieces missing), with the drawers' reference as it stood then (recovery `earlier_ledge`). */
+  struct EarlierLedge {
+    int snap = -1;
+    Position2 goal;
+    double rise = 0;         ///< the ledge's height on it, m
+    std::size_t pieces = 0;  ///< pieces the belief held then
+    std::optional<DrawerSighting> ref;
+    std::optional<Position2> normal, normal_at_ref, relocalized_label;
+  };
+  std::optional<EarlierLedge> earlier_ledge_;
+  int used_earlier_ledge_ = 0;  ///< earlier_ledge recoveries so far (at most two a mission)
+  double look_sense_ = 1.0;     ///< direction of the next look-around (alternates)
+  Pose2 place_bias_;            ///< the arm's placement error in the target's frame, as observed
   Pose2 last_command_;
   int bias_samples_ = 0;
 };

@@ -131,6 +131,23 @@ TEST(RampShortOfFeltStep, StoppedAtTheLowWedgesTopTheEdgeIsUnderTheLiftedBlock) 
   EXPECT_NEAR(*dut, 0.015 + 0.107 - 0.038, 1e-9);
 }
 
+TEST(RampShortOfFeltStep, AStopLowOnTheSlopeOrAtTheFootIsNotTakenForTheLowWedgesTop) {
+  // review (session 5): any stop under a block's height + 1.5 cm was taken as "at the low
+  // wedge's top", and the ramp set 3.8 cm too near; only 1.5 cm either side of 8 cm is
+  const Pose2 ledge(1.552, 0.05, 0.0);
+  const Position2 felt(1.445, 0.052);  // 10.7 cm before the edge as located
+  for (const double up : {0.0, 0.002, 0.03, 0.064, 0.096, 0.124}) {
+    const auto dut = RampShortOfFeltStep(ledge, felt, up, 0.015, 0.08);
+    ASSERT_TRUE(dut.has_value()) << up;
+    EXPECT_NEAR(*dut, 0.015 + 0.107, 1e-9) << "stopped " << up << " m up";
+  }
+  for (const double up : {0.066, 0.08, 0.094}) {
+    const auto dut = RampShortOfFeltStep(ledge, felt, up, 0.015, 0.08);
+    ASSERT_TRUE(dut.has_value()) << up;
+    EXPECT_NEAR(*dut, 0.015 + 0.107 - 0.038, 1e-9) << "stopped " << up << " m up";
+  }
+}
+
 TEST(RampShortOfFeltStep, GivesNothingForAStepAtOrBeyondTheEdgeFarBeforeItOrBesideIt) {
   const Pose2 ledge(1.5, 0.0, 0.0);
   EXPECT_FALSE(RampShortOfFeltStep(ledge, Position2(1.52, 0.0), 0.12, 0.015, 0.08).has_value());
@@ -254,6 +271,31 @@ TEST(MedianHeading, IgnoresOneWrongFrameAndWrapsAroundPi) {
   EXPECT_NEAR(MedianHeading({0.10, 0.11, 0.45}), 0.11, 1e-12);
   const double dut = MedianHeading({DegToRad(179.0), DegToRad(-179.0), DegToRad(178.5)});
   EXPECT_NEAR(std::abs(AngleDifference(dut, DegToRad(179.0))), 0.0, 1e-9);
+}
+
+}  // namespace
+}  // namespace rampart::planner
+
+namespace rampart::planner {
+namespace {
+
+// ramp-160: slot 0 the low wedge, slot 1 the block, slot 2 the upper wedge on the block
+TEST(StayedBehind, APieceLeftOnItsSupportTakesTheSupportWithIt) {
+  const std::vector<int> rests_on = {-1, -1, 1};
+  // seed 45: lifted by the low wedge, only the upper wedge's tag seen where it was
+  EXPECT_EQ(StayedBehind(rests_on, {2}, 0), (std::vector<std::size_t>{1, 2}));
+  // a piece on the ground brings nothing; the lifted piece is never listed
+  EXPECT_EQ(StayedBehind(rests_on, {1}, 0), (std::vector<std::size_t>{1}));
+  EXPECT_EQ(StayedBehind(rests_on, {2}, 1), (std::vector<std::size_t>{2}));
+  EXPECT_TRUE(StayedBehind(rests_on, {}, 0).empty());
+}
+
+TEST(StayedBehind, FollowsAStackDownAndListsEachSlotOnce) {
+  // taller-ledge's ramp-240: a wedge on two blocks (3 on 2 on 1), another block beside
+  const std::vector<int> rests_on = {-1, -1, 1, 2};
+  EXPECT_EQ(StayedBehind(rests_on, {3, 2, 3}, 0), (std::vector<std::size_t>{1, 2, 3}));
+  EXPECT_EQ(StayedBehind(rests_on, {3, 7}, 0), (std::vector<std::size_t>{1, 2, 3}))
+      << "a slot out of range is ignored";
 }
 
 }  // namespace

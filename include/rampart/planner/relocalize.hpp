@@ -95,6 +95,32 @@ inline std::optional<StandingSubset> LargestStandingSubset(
 }
 
 /**
+ * The slots of a structure that stayed behind when it was lifted by slot @p lifted: the slots
+ * @p left seen still lying where they were, and every slot one of them rests on (@p rests_on[k]:
+ * the slot slot k stands on, -1 the ground), recursively. A piece stacked on another stays only
+ * with its support, whose tag it may cover (Experiment I seed 45: the ramp lifted by its low
+ * wedge left the block and the upper wedge on it; only the wedge's tag was in view, and setting
+ * the low wedge "with the block" against it met the block: "the target is occupied", four
+ * times). The lifted slot is never listed. @returns ascending slot indices, each once.
+ */
+inline std::vector<std::size_t> StayedBehind(const std::vector<int>& rests_on,
+                                             const std::vector<std::size_t>& left,
+                                             std::size_t lifted) {
+  std::vector<std::size_t> out;
+  std::vector<std::size_t> open = left;
+  while (!open.empty()) {
+    const std::size_t k = open.back();
+    open.pop_back();
+    if (k >= rests_on.size() || k == lifted || std::find(out.begin(), out.end(), k) != out.end())
+      continue;
+    out.push_back(k);
+    if (rests_on[k] >= 0) open.push_back(static_cast<std::size_t>(rests_on[k]));
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+/**
  * The drift of the pose estimate shown by a landmark fixed in the world: where it appears now
  * (one position per fresh frame, world, estimate) against where the map that located a feature
  * put it. The shift is the per-axis median of the sightings minus @p mapped (one frame with a
@@ -228,7 +254,8 @@ inline Pose2 DrawerEdge(const Position2& front_point, double front_yaw, double p
  * where the climb stopped), both in the estimate's frame of those few seconds, and the robot
  * stopped @p stopped_above_foot_m above the ramp's foot. Met on the slope, the face is the
  * ledge's own: the edge is there, and the top goes @p short_m short of it:
- * short = short_m - x_felt. Stopped at the low wedge's top (within 1.5 cm of @p block_m up),
+ * short = short_m - x_felt. Stopped at the low wedge's top (within 1.5 cm of @p block_m up,
+ * either way: a stop lower on the slope, or at the foot, meets the ledge's own face),
  * the face is the block's, lifted onto the ledge with the wedge on it because its far corners
  * lay over it: the edge is under that block, between its near face and 0.95 of its side beyond,
  * and its middle (0.475 of the side) is taken. @returns nullopt when the step is not before the
@@ -240,7 +267,8 @@ inline std::optional<double> RampShortOfFeltStep(const Pose2& ledge, const Posit
                                                  double block_m) {
   const Position2 q = ledge.Inverse() * felt_step;
   if (q.x() >= 0 || q.x() < -0.15 || std::abs(q.y()) > 0.2) return std::nullopt;
-  const double lifted = stopped_above_foot_m < block_m + 0.015 ? 0.475 * block_m : 0.0;
+  // the low wedge's top is a block's height up: a stop lower than that is on the slope
+  const double lifted = std::abs(stopped_above_foot_m - block_m) < 0.015 ? 0.475 * block_m : 0.0;
   return short_m - q.x() - lifted;
 }
 
