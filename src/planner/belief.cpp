@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "rampart/common/log.hpp"
+#include "rampart/planner/gap_perception.hpp"
 
 namespace rampart::planner {
 
@@ -132,7 +133,9 @@ bool InsideZone(const SeenLabel& zone, const Position2& p, double margin_m) {
 
 void Belief::Observe(SensorInterface& sensors, const PoseEstimate& estimate) {
   ++frames_;
-  const RgbdFrame front = sensors.CaptureFront();
+  RgbdFrame front = sensors.CaptureFront();
+  if (front_axis_bias_m_)
+    front.world_from_camera = CorrectAlongOpticalAxis(front.world_from_camera, *front_axis_bias_m_);
   last_agreement_ =
       CompareFrameWithMap(map_, front, options_.fusion_stride, options_.registration_tolerance_m);
   const bool disagrees = last_agreement_.overlap >= options_.registration_min_overlap &&
@@ -339,6 +342,20 @@ void Belief::RestoreLabels(std::vector<SeenLabel> taken) {
   const std::string color = taken.front().color;
   std::erase_if(labels_, [&](const SeenLabel& l) { return l.color == color; });
   for (SeenLabel& l : taken) labels_.push_back(std::move(l));
+}
+
+void Belief::MoveLabels(const Pose2& t) {
+  for (SeenLabel& l : labels_) {
+    const Position2 centre = l.Center();
+    const Position2 moved = t * centre;
+    const Position2 p = t * Position2(l.position.x(), l.position.y());
+    l.position.x() = p.x();
+    l.position.y() = p.y();
+    if (l.extent) {
+      l.extent->min += moved - centre;
+      l.extent->max += moved - centre;
+    }
+  }
 }
 
 std::size_t Belief::KnownCells() const {

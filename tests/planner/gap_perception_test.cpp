@@ -4,6 +4,8 @@
 
 #include <random>
 
+#include "rampart/planner/types.hpp"
+
 namespace rampart::planner {
 namespace {
 
@@ -51,17 +53,35 @@ TEST(EstimateCameraAxisBias, FindsNoBiasWhereTheCameraAgreesWithTheFeltEdge) {
   EXPECT_LT(std::abs(dut->bias_m), 0.015);
 }
 
-TEST(CorrectAlongOpticalAxis, UndoesACameraBelievedFurtherAlongItsAxis) {
+TEST(CorrectAlongOpticalAxis, MapsADepthPixelWhereTheTrueCameraSawIt) {
   // the true camera looks along world +x (optical z = world x) from (1, 2, 0.8)
   Eigen::Isometry3d truth = Eigen::Isometry3d::Identity();
   truth.linear() << 0, 0, 1, -1, 0, 0, 0, -1, 0;  // camera x right = -y, y down = -z, z = +x
   truth.translation() = Eigen::Vector3d(1.0, 2.0, 0.8);
-  // the robot believes it 5 cm further along its axis (the simulator's mounting fault)
+  // the robot believes it 5 cm further along its axis (the simulator's mounting fault: the
+  // estimated pose times a translation along the camera's z)
   const Eigen::Isometry3d believed = truth * Eigen::Translation3d(0.0, 0.0, 0.05);
-  const Eigen::Vector3d p_camera(0.1, 0.05, 0.9);
-  EXPECT_NEAR((believed * p_camera - truth * p_camera).x(), 0.05, 1e-12);
+  // a surface point seen at pixel (200, 90) of a 320x240 camera, 1.20 m deep
+  const CameraIntrinsics k{320, 240, 277.1, 277.1, 159.5, 119.5};
+  const Eigen::Vector3d p_camera = 1.20 * k.Ray(200, 90);
+  const Eigen::Vector3d p_world = truth * p_camera;
+  // uncorrected, the point is mapped 5 cm further along the optical axis (world +x)
+  const Eigen::Vector3d off = believed * p_camera - p_world;
+  EXPECT_NEAR(off.x(), 0.05, 1e-9);
+  EXPECT_NEAR(off.y(), 0.0, 1e-9);
+  EXPECT_NEAR(off.z(), 0.0, 1e-9);
+  // corrected by the learnt bias, it is mapped where it is (to a micrometre)
   const Eigen::Isometry3d dut = CorrectAlongOpticalAxis(believed, 0.05);
-  EXPECT_LT((dut * p_camera - truth * p_camera).norm(), 1e-12);
+  EXPECT_LT((dut * p_camera - p_world).norm(), 1e-6);
+  // a bias learnt 2 cm short leaves exactly the 2 cm along the axis, whatever the depth
+  for (const double depth : {0.7, 1.2, 3.0}) {
+    const Eigen::Vector3d q = depth * k.Ray(40, 200);
+    const Eigen::Vector3d rest = CorrectAlongOpticalAxis(believed, 0.03) * q - truth * q;
+    EXPECT_NEAR(rest.x(), 0.02, 1e-9) << "depth " << depth;
+    EXPECT_NEAR(rest.norm(), 0.02, 1e-9) << "depth " << depth;
+  }
+  // the orientation is left as it is
+  EXPECT_TRUE(dut.linear().isApprox(believed.linear(), 1e-12));
 }
 
 TEST(Median, TakesTheMiddleOrTheMeanOfTheTwoMiddleValues) {

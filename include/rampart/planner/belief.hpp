@@ -140,6 +140,13 @@ class Belief {
 
   /** Captures and fuses a front and a down frame at the robot's current estimate. */
   void Observe(SensorInterface& sensors, const PoseEstimate& estimate);
+  /** From now on every front frame Observe uses (the map, its registration check, the labels)
+   * has its camera pose corrected for a camera that maps surfaces @p bias_m further along its
+   * optical axis than they are (CorrectAlongOpticalAxis): the bias recalibrate_camera learnt
+   * (paper §VI, features located not accurately enough). nullopt: frames as reported. Cells
+   * fused before stay as they were (the near edge there is where the wheels felt it). */
+  void SetFrontCameraAxisBias(std::optional<double> bias_m) { front_axis_bias_m_ = bias_m; }
+  std::optional<double> front_camera_axis_bias() const { return front_axis_bias_m_; }
   /** Marks the cells under the robot as known ground at its height (it is standing there). */
   void MarkFootprint(const PoseEstimate& estimate);
 
@@ -171,6 +178,10 @@ class Belief {
   std::vector<SeenLabel> TakeLabels(const std::string& color);
   /** Puts @p taken (from TakeLabels) back in place of the labels of their colour seen since. */
   void RestoreLabels(std::vector<SeenLabel> taken);
+  /** Moves every label by @p t (world, estimate: a point p goes to t * p; an extent keeps its
+   * size and moves with its centre): the labels as they would be seen now after the estimate
+   * drifted by t^-1 since they were seen (relook_gap measures that drift on the gap's edges). */
+  void MoveLabels(const Pose2& t);
   /** Map cells known now (for "the map changed"). */
   std::size_t KnownCells() const;
 
@@ -186,6 +197,7 @@ class Belief {
   int rejected_frames_ = 0;
   int rejected_in_a_row_ = 0;
   FrameAgreement last_agreement_;
+  std::optional<double> front_axis_bias_m_;  ///< SetFrontCameraAxisBias
 };
 
 }  // namespace rampart::planner
