@@ -190,6 +190,12 @@ constexpr double kGapRemeasureTol_m = 0.02;
 // models it) reads a gap's far edge off by as much: recalibrate_camera re-measures a gap wider
 // than the pieces serve only when they serve one this much narrower
 constexpr double kCameraDoubt_m = 0.08;
+// relook_gap: a released bridge is off the gap seen again when turned this much from its normal
+// (a 3 deg mounting yaw of the front camera turns the gap it sees by as much) or its middle is
+// this far from the gap's along it (the camera's 5 cm mounting error along its axis moves the
+// gap it sees by as much, the pieces' tags, on the other camera, not)
+constexpr double kRelookGapTurn = 7.5 * kPi / 180.0;
+constexpr double kRelookGapAlong_m = 0.065;
 constexpr double kGapDoubt_m = 0.06;  // looks that disagree: the gap may be this much wider  // the
                                       // fresh look decides when wider by more
 constexpr double kRunUp_m = 0.20;     // a crossing or climb starts this far before the near end
@@ -2237,8 +2243,9 @@ class Executor {
       if (d.pieces[k].pose.x() <= x_min + 1e-9 && d.pieces[k].level == 0) near_tag = plan.tags[k];
     }
     const int ref_tag = *std::min_element(plan.tags.begin(), plan.tags.end());
-    Pose2 frame = site;  // where the structure's frame is now, as the robot believes
-    Pose2 axis;          // the structure's axis as built, in that frame
+    Pose2 frame = site;             // where the structure's frame is now, as the robot believes
+    Pose2 axis;                     // the structure's axis as built, in that frame
+    std::optional<Pose2> seen_gap;  // relook_gap: the gap as seen again after a bridge set off it
     for (int attempt = 0;; ++attempt) {
       // re-perceive the as-built structure (its shape in its own frame)
       Observe();
@@ -2304,7 +2311,7 @@ class Executor {
         // no landmark (a platform): the edge itself is seen again
         if (const auto now = RelookLedge(plan.pose, plan.size_m)) feature = *now;
       }
-      if (d.kind == "bridge") feature = AlongFeltEdge(plan);
+      if (d.kind == "bridge") feature = seen_gap ? *seen_gap : AlongFeltEdge(plan);
       // a ramp's top is set short of its ledge by half the gap the wheels bridge (3 cm), so that
       // an error either way leaves it neither into the ledge nor beyond the wheels' reach
       const double short_of = d.kind == "ramp" && !single ? ramp_short_m_ : 0.0;
@@ -2332,6 +2339,14 @@ class Executor {
       for (int tag : plan.tags) {
         SeenPiece& p = belief_.mutable_pieces()[tag];
         if (robot_.Now() - p.seen_s > 0.5) p.pose = frame * as_built[tag];
+      }
+      // recovery: a bridge that landed where it was sent may still lie off the gap, when the
+      // estimate drifted since the gap was mapped: it is checked against the gap seen again
+      if (c.landed && d.kind == "bridge" && !single) {
+        if (const std::optional<Pose2> gap = RelookGap(d, frame * axis, feature)) {
+          seen_gap = *gap;
+          continue;
+        }
       }
       if (c.landed) break;
       if (!Recover("retry_place",
@@ -2432,6 +2447,83 @@ class Executor {
                                           *best)))
       return plan.pose;
     return plan.pose * Pose2(*best, 0.0, 0.0);
+  }
+
+  /** Recovery (`relook_gap`): the bridge @p d was released and landed where
+   * it was sent, at @p lies (its axis, estimate's frame) on the gap @p feature as the map
+   * located it minutes before. Since then the estimate may have drifted (turns' scale errors, a
+   * wheel slip of 5-16 deg unseen by odometry, no tag of the world in view): the bridge then
+   * lies where the map's gap is, not where the gap is (seeds 6, 55, 97, 150 of session 5). The
+   * robot backs to kGapView_m before the gap along its axis and sees both, now, in the same
+   * estimate: the gap's two edges fitted as lines in kGapViewFrames fresh front frames
+   * (FitGapEdges on lines 7-19 cm beside the bridge, which hides the gap between), the bridge
+   * as its pieces' tags were seen from the stance right after the release. The bridge is off when
+   * its axis is turned more than kRelookGapTurn from the gap's normal, or its middle lies more than
+   * kRelookGapAlong_m from the gap's middle along it (more than the front camera's 5 cm mounting
+   * error could show). Only with a confident fit (each edge on 8 lines or more, 1 cm RMS, parallel
+   * within 3 deg); at most twice a mission. @returns the gap's middle as seen now (the pose to
+   * place the bridge on again) when the bridge is off it, else nullopt (it stays). */
+  std::optional<Pose2> RelookGap(const Design& d, const Pose2& lies, const Pose2& feature) {
+    if (!options_.recovery || relooked_gap_ >= 2) return std::nullopt;
+    const Pose2 view = feature * Pose2(-kGapView_m, 0, 0);
+    if (!IsStandable(view.translation())) return std::nullopt;
+    if (!Recover("relook_gap",
+                 fmt::format("the {} is down at {}: check it against the gap's edges seen again "
+                             "from {:.2f} m before the gap",
+                             d.name, lies.ToString(), kGapView_m)))
+      return std::nullopt;
+    ++relooked_gap_;
+    if (DriveTo(view.translation(), 0.05, view.yaw(), "look at the bridge") != Reach::kArrived) {
+      Emit("note", "no way back to the viewpoint before the gap: the bridge stays as it is");
+      return std::nullopt;
+    }
+    const map::ElevationMap fresh = FreshFrontMap(kGapViewFrames, /*own_ground=*/false);
+    // the bridge as its tags were seen from the stance right after the release (from the
+    // viewpoint they are at the downward camera's far border, their headings off by 10 deg and
+    // more: seed 1)
+    const Pose2 bridge = lies;
+    const double z0 = robot_.EstimatedPose().z_m;
+    std::vector<double> beside;
+    for (double o = 0.07; o <= 0.19 + 1e-9; o += 0.02) {
+      beside.push_back(o);
+      beside.push_back(-o);
+    }
+    const std::optional<GapEdgeFit> fit =
+        FitGapEdges(fresh, feature, z0, z0, beside, 8, 0.01, DegToRad(3.0));
+    if (!fit) {
+      Emit("note",
+           "the gap's edges were not fitted confidently in the fresh frames: the bridge "
+           "stays as it is");
+      return std::nullopt;
+    }
+    const Pose2 gap = fit->Middle(feature);
+    double x0 = 1e9, x1 = -1e9;
+    for (const Design::Piece& p : d.pieces) {
+      x0 = std::min(x0, p.pose.x());
+      x1 = std::max(x1, p.pose.x());
+    }
+    const Pose2 mid = bridge * Pose2(0.5 * (x0 + x1), 0, 0);
+    const Pose2 rel = gap.Inverse() * mid;
+    const double turn = AngleDifference(bridge.yaw(), gap.yaw());
+    const bool off = std::abs(turn) > kRelookGapTurn || std::abs(rel.x()) > kRelookGapAlong_m;
+    Emit("perception",
+         fmt::format("gap seen again: {:.3f} m wide, middle {} ({} and {} lines, {:.3f} m RMS); "
+                     "the {} lies {:+.1f} deg and {:+.3f} m along from it: {}",
+                     fit->far_m - fit->near_m, gap.ToString(), fit->near_lines, fit->far_lines,
+                     fit->rms_m, d.name, RadToDeg(turn), rel.x(),
+                     off ? "off the gap, place it again" : "on the gap"),
+         "detected");
+    if (!off) return std::nullopt;
+    // the goal zone was located in the map's frame, as the gap was: it has drifted alike (the
+    // turn about the gap's middle and the shift along its axis; along the edges nothing shows)
+    const Pose2 drift = gap * feature.Inverse();
+    belief_.MoveLabels(drift);
+    Emit("perception",
+         fmt::format("the estimate drifted {:+.1f} deg and {:.3f} m at the gap since it was "
+                     "mapped: the labels seen before move with the gap",
+                     RadToDeg(drift.yaw()), (gap.translation() - feature.translation()).norm()),
+         "detected");
+    return gap;
   }
 
   /** Recovery (`resight_zone`): before crossing the bridge @p d lying at @p lies to the goal's
@@ -3101,17 +3193,15 @@ class Executor {
 
   /** Where the near edge of the gap along @p axis was felt (metres along it), from the drives
    * that stopped at a drop (the edge kFeltFront_m ahead of the pose): the felt drop nearest
-   * @p near_edge_m, within 8 cm of it, less than 0.35 m beside the axis, the robot facing along
-   * it within 30 degrees. */
+   * @p near_edge_m by FeltEdgeShift's rule (within kFeltEdgeWindow_m of it, less than 0.35 m
+   * beside the axis, the robot facing along it within 30 degrees), without its noise floor (a
+   * felt edge where the map has it is a measurement too). Until session 6 this was a copy of
+   * that rule with the old 8 cm window. */
   std::optional<double> FeltNearEdge(const Pose2& axis, double near_edge_m) const {
-    std::optional<double> best;
-    for (const Pose2& f : felt_drops_) {
-      if (std::abs(AngleDifference(f.yaw(), axis.yaw())) > kPi / 6) continue;
-      const Position2 q = axis.Inverse() * (f * Position2(kFeltFront_m, 0.0));
-      if (std::abs(q.y()) > 0.35 || std::abs(q.x() - near_edge_m) > 0.08) continue;
-      if (!best || std::abs(q.x() - near_edge_m) < std::abs(*best - near_edge_m)) best = q.x();
-    }
-    return best;
+    const std::optional<double> shift =
+        FeltEdgeShift(axis, -2 * near_edge_m, felt_drops_, kFeltFront_m, kFeltEdgeWindow_m, 0.0);
+    if (!shift) return std::nullopt;
+    return near_edge_m + *shift;
   }
 
   /** Where the robot's own table ends along the line @p lateral_m beside @p axis on @p m (metres
@@ -3128,6 +3218,21 @@ class Executor {
       if (std::isfinite(h) && std::abs(h - z0) < 0.03) return x;
     }
     return std::nullopt;
+  }
+
+  /** The working map with every cell @p corrected (fresh frames fused with the camera's learnt
+   * bias corrected) knows put in its place: the robot's own table, which the fresh frames from
+   * kGapView_m barely reach (the camera sees nothing nearer than 0.6 m, and the cells at the near
+   * edge are marked as felt), stays as the working map has it, its edge where the wheels felt
+   * it; the gap and the far side are as the corrected camera sees them now. */
+  map::ElevationMap CorrectedWorkingMap(const map::ElevationMap& corrected) const {
+    map::ElevationMap m = belief_.map();
+    const std::span<const float> c = corrected.heights();
+    const std::span<float> h = m.heights();
+    for (std::size_t i = 0; i < h.size() && i < c.size(); ++i) {
+      if (std::isfinite(c[i])) h[i] = c[i];
+    }
+    return m;
   }
 
   /** Recovery (`recalibrate_camera`): no structure of the pieces serves a gap measured wider
@@ -3196,10 +3301,15 @@ class Executor {
       if (const auto e = CameraNearEdge(seen, gap->pose, lat)) edges.push_back(*e);
     }
     const std::optional<CameraAxisBias> est = EstimateCameraAxisBias(edges, *felt);
+    // a second look with the bias learnt before: the corrected camera agrees with the felt edge,
+    // so the bias stands and the gap is chosen on the corrected map again (seed 142: the first
+    // corrected map held too little of the near table to measure the gap; the working map, fused
+    // before the bias was learnt, still read 0.22 m)
+    const bool confirmed = prior >= 0.015 && est && std::abs(est->bias_m) < 0.015;
     // only a camera that maps surfaces too far explains a gap read too wide (one that maps them
     // too near makes the far edge nearer still): a shift the other way is the pose estimate's
     // (a tag's frame off by degrees moves every frame alike), not the camera's
-    if (!est || est->bias_m < 0.015 || est->bias_m > 0.10) {
+    if (!confirmed && (!est || est->bias_m < 0.015 || est->bias_m > 0.10)) {
       Emit("note", est ? fmt::format("the camera puts the near edge {:+.3f} m from where it was "
                                      "felt ({} lines): no bias that explains the width, the gap "
                                      "is as measured",
@@ -3210,17 +3320,20 @@ class Executor {
       return false;
     }
     camera_bias_m_ = prior + est->bias_m;
+    // the working map too, from now on (review, session 5: only the fresh maps were corrected)
+    belief_.SetFrontCameraAxisBias(camera_bias_m_);
     Emit("perception",
-         fmt::format("front camera recalibrated by the felt edge: it maps {:+.3f} m along its axis "
+         fmt::format("front camera {} by the felt edge: it maps {:+.3f} m along its axis "
                      "(near edge {:+.3f} m from the felt one on {} lines, spread {:.3f} m)",
-                     *camera_bias_m_, est->bias_m, est->lines, est->spread_m),
+                     confirmed ? "calibration confirmed" : "recalibrated", *camera_bias_m_,
+                     est->bias_m, est->lines, est->spread_m),
          "detected");
     CharacterizationSnapshot copy = result_.characterizations[snap];
     copy.t_s = robot_.Now();
     copy.caption = fmt::format(
         "t = {:.0f} s: the gap seen again, the front camera corrected by {:+.3f} m along its axis",
         robot_.Now(), -*camera_bias_m_);
-    copy.map = fuse(*camera_bias_m_);
+    copy.map = CorrectedWorkingMap(fuse(*camera_bias_m_));
     copy.chosen_feature = -1;
     result_.characterizations.push_back(std::move(copy));
     const int fresh = static_cast<int>(result_.characterizations.size()) - 1;
@@ -3327,6 +3440,7 @@ class Executor {
   };
   std::vector<UnbridgedGap> unbridged_;  ///< filled by Choose
   int recalibrated_ = 0;                 ///< recalibrate_camera recoveries so far
+  int relooked_gap_ = 0;                 ///< relook_gap recoveries so far
   bool circled_for_material_ = false;    ///< search_material circled the seen pieces
   std::optional<double> camera_bias_m_;  ///< the front camera's bias along its axis, as learnt
   double fresh_wider_m_ = 0.0;  ///< while re-choosing: the widest gap measured on the fresh map

@@ -71,6 +71,135 @@ inline Eigen::Isometry3d CorrectAlongOpticalAxis(const Eigen::Isometry3d& world_
   return world_from_camera * Eigen::Translation3d(0.0, 0.0, -bias_m);
 }
 
+/** A gap's two edges fitted as straight lines on a map, in the frame of an axis across it. */
+struct GapEdgeFit {
+  double turn_rad = 0.0;  ///< the axis turned by this is square to the edges (their mean normal)
+  double near_m = 0.0;    ///< where the near edge crosses the axis (metres along its x)
+  double far_m = 0.0;     ///< where the far edge crosses it
+  int near_lines = 0;     ///< lines across the gap on which each edge was found (and kept)
+  int far_lines = 0;
+  double rms_m = 0.0;  ///< the larger RMS residual of the two line fits
+  /** The gap's middle on the turned axis: the pose a bridge across it is placed on. */
+  Pose2 Middle(const Pose2& axis) const {
+    return Pose2(axis * Position2(0.5 * (near_m + far_m), 0.0), axis.yaw() + turn_rad);
+  }
+};
+
+/**
+ * The gap across @p axis (x from the robot's side toward the far side, origin near the gap's
+ * middle) on @p map, its two edges fitted as lines: on each line parallel to the axis at the
+ * offsets @p laterals beside it (metres; empty: -12..+12 cm, 2 cm apart), sampled every quarter
+ * cell within @p reach_m of the origin, the run of cells level with neither side (dropped, unknown
+ * or higher: at least 6 cm long) nearest the origin that is bounded by a known cell within 3 cm of
+ * @p near_z before it and of @p far_z after it gives the two edge crossings. Each edge is a
+ * least-squares line x = a + b * lateral, refitted once without crossings more than 1.5 cm off it
+ * (a hole of a sparse map at the edge moves a crossing by a cell). The fit counts only when each
+ * edge was found on at least @p min_lines lines, both fit within @p max_rms_m and their directions
+ * agree within @p max_disagree_rad (two straight parallel table edges: not a ragged or half-seen
+ * gap). @returns nullopt otherwise.
+ */
+inline std::optional<GapEdgeFit> FitGapEdges(const map::ElevationMap& map, const Pose2& axis,
+                                             double near_z, double far_z,
+                                             std::vector<double> laterals = {}, int min_lines = 9,
+                                             double max_rms_m = 0.01,
+                                             double max_disagree_rad = 0.05,
+                                             double reach_m = 0.30) {
+  if (laterals.empty()) {
+    for (int k = -6; k <= 6; ++k) laterals.push_back(0.02 * k);
+  }
+  const double step = map.resolution() / 4;
+  const int n = static_cast<int>(std::floor(reach_m / step));
+  auto level = [&](const Position2& p, double z) {
+    const auto i = map.IndexAt(p);
+    if (!i) return false;
+    const float h = map.at(*i);
+    return std::isfinite(h) && std::abs(h - z) < 0.03;
+  };
+  std::vector<double> lat_n, x_n, lat_f, x_f;
+  for (const double o : laterals) {
+    // bit 1: level with the near side, bit 2: with the far side (both when they are level)
+    std::vector<int> c(2 * n + 1);
+    for (int j = -n; j <= n; ++j) {
+      const Position2 p = axis * Position2(j * step, o);
+      c[j + n] = (level(p, near_z) ? 1 : 0) | (level(p, far_z) ? 2 : 0);
+    }
+    std::optional<std::pair<double, double>> best;
+    for (int j = 0; j < 2 * n + 1;) {
+      if (c[j] != 0) {
+        ++j;
+        continue;
+      }
+      int e = j;
+      while (e < 2 * n + 1 && c[e] == 0) ++e;
+      // the run [j, e) of neither side: bounded by the near side before it, the far after it
+      if (j > 0 && e < 2 * n + 1 && (c[j - 1] & 1) && (c[e] & 2) && (e - j) * step >= 0.06) {
+        const double x0 = (j - 1 - n) * step, x1 = (e - n) * step;
+        if (!best || std::abs(0.5 * (x0 + x1)) < std::abs(0.5 * (best->first + best->second)))
+          best = std::make_pair(x0, x1);
+      }
+      j = e;
+    }
+    if (!best) continue;
+    lat_n.push_back(o);
+    x_n.push_back(best->first);
+    lat_f.push_back(o);
+    x_f.push_back(best->second);
+  }
+  // x = a + b * lateral, least squares; refitted once without points more than 1.5 cm off
+  struct Line {
+    double a = 0, b = 0, rms = 0;
+    int used = 0;
+  };
+  auto fit = [](const std::vector<double>& l, const std::vector<double>& x) -> std::optional<Line> {
+    std::vector<bool> keep(l.size(), true);
+    Line line;
+    for (int pass = 0; pass < 2; ++pass) {
+      double so = 0, sx = 0, soo = 0, sox = 0;
+      int m = 0;
+      for (std::size_t i = 0; i < l.size(); ++i) {
+        if (!keep[i]) continue;
+        so += l[i];
+        sx += x[i];
+        soo += l[i] * l[i];
+        sox += l[i] * x[i];
+        ++m;
+      }
+      const double den = m * soo - so * so;
+      if (m < 3 || std::abs(den) < 1e-12) return std::nullopt;
+      line.b = (m * sox - so * sx) / den;
+      line.a = (sx - line.b * so) / m;
+      double ss = 0;
+      line.used = 0;
+      for (std::size_t i = 0; i < l.size(); ++i) {
+        const double r = x[i] - (line.a + line.b * l[i]);
+        if (pass == 0) keep[i] = std::abs(r) <= 0.015;
+        if (pass == 1 && keep[i]) {
+          ss += r * r;
+          ++line.used;
+        }
+      }
+      if (pass == 1) line.rms = line.used > 0 ? std::sqrt(ss / line.used) : 0.0;
+    }
+    return line;
+  };
+  const std::optional<Line> ln = fit(lat_n, x_n), lf = fit(lat_f, x_f);
+  if (!ln || !lf || ln->used < min_lines || lf->used < min_lines) return std::nullopt;
+  if (ln->rms > max_rms_m || lf->rms > max_rms_m) return std::nullopt;
+  // an edge crossing (x(l), l) runs along (dx/dl, 1): its normal is turned by -atan(dx/dl)
+  const double tn = -std::atan(ln->b), tf = -std::atan(lf->b);
+  if (std::abs(tn - tf) > max_disagree_rad) return std::nullopt;
+  GapEdgeFit g;
+  g.turn_rad = 0.5 * (tn + tf);
+  // where each line crosses the turned axis through the origin: near enough its value at 0
+  // for the small turns this is used with (the offset is second order in the turn)
+  g.near_m = ln->a;
+  g.far_m = lf->a;
+  g.near_lines = ln->used;
+  g.far_lines = lf->used;
+  g.rms_m = std::max(ln->rms, lf->rms);
+  return g;
+}
+
 /**
  * The centre of the free cell of @p g nearest @p from that lies at least @p min_m and at most
  * @p max_m from it (metres, world frame), for a robot whose own cell the inflated obstacles around

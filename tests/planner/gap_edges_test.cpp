@@ -1,0 +1,243 @@
+// FitGapEdges (relook_gap's heading reference, Experiment II), the front camera's axis bias in
+// Belief::Observe and Belief::MoveLabels (session 6, engineer foot).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "rampart/common/units.hpp"
+#include "rampart/planner/belief.hpp"
+#include "rampart/planner/gap_perception.hpp"
+
+namespace rampart::planner {
+namespace {
+
+constexpr double kTable = 0.74;
+
+/** Two tables at kTable with a gap between, its middle at the origin, its normal (x across it)
+ * turned by @p yaw_deg; 2 cm cells; the gap's floor unknown (the camera does not see into it).
+ * Every @p hole_every-th cell of the tables is left unknown (a sparse fresh map; 0: none). */
+map::ElevationMap TwoTables(double gap_m, double yaw_deg, int hole_every = 0) {
+  map::ElevationMap m = map::ElevationMap::Covering({-0.8, -0.6}, {0.8, 0.6}, 0.02);
+  const Pose2 gap(0, 0, DegToRad(yaw_deg));
+  int k = 0;
+  for (int iy = 0; iy < m.size_y(); ++iy) {
+    for (int ix = 0; ix < m.size_x(); ++ix) {
+      const Position2 q = gap.Inverse() * m.CellCenter(map::Index(ix, iy));
+      ++k;
+      if (hole_every > 0 && k % hole_every == 0) continue;
+      if (std::abs(q.x()) > gap_m / 2 && std::abs(q.y()) < 0.4) m.at(ix, iy) = kTable;
+    }
+  }
+  return m;
+}
+
+TEST(FitGapEdges, FindsTheTurnThatSquaresTheAxisToAGapSeenTurnedTenDegrees) {
+  const map::ElevationMap m = TwoTables(0.16, 10.0);
+  const auto dut = FitGapEdges(m, Pose2(0, 0, 0), kTable, kTable);
+  ASSERT_TRUE(dut.has_value());
+  EXPECT_NEAR(RadToDeg(dut->turn_rad), 10.0, 1.5);
+  // along the unturned axis the gap measures 0.16 / cos(10 deg); the cells' 2 cm sampling adds
+  // up to a cell to the width
+  EXPECT_NEAR(dut->far_m - dut->near_m, 0.16 / std::cos(DegToRad(10.0)), 0.03);
+  EXPECT_NEAR(0.5 * (dut->near_m + dut->far_m), 0.0, 0.015);
+  EXPECT_EQ(dut->near_lines, 13);
+  EXPECT_EQ(dut->far_lines, 13);
+  const Pose2 mid = dut->Middle(Pose2(0, 0, 0));
+  EXPECT_NEAR(RadToDeg(mid.yaw()), 10.0, 1.5);
+  EXPECT_LT(mid.translation().norm(), 0.015);
+}
+
+TEST(FitGapEdges, FindsNoTurnOnASquareGapAndItsMiddleOffTheAxisOrigin) {
+  const map::ElevationMap m = TwoTables(0.16, 0.0);
+  // the axis origin 5 cm short of the gap's middle: the middle is found 5 cm along it
+  const auto dut = FitGapEdges(m, Pose2(-0.05, 0.1, 0), kTable, kTable);
+  ASSERT_TRUE(dut.has_value());
+  EXPECT_NEAR(RadToDeg(dut->turn_rad), 0.0, 0.5);
+  EXPECT_NEAR(0.5 * (dut->near_m + dut->far_m), 0.05, 0.015);
+  EXPECT_LT(dut->rms_m, 0.01);
+}
+
+TEST(FitGapEdges, ToleratesTheHolesOfASparseFreshMap) {
+  const map::ElevationMap m = TwoTables(0.16, -6.0, /*hole_every=*/3);
+  const auto dut = FitGapEdges(m, Pose2(0, 0, 0), kTable, kTable);
+  ASSERT_TRUE(dut.has_value());
+  EXPECT_NEAR(RadToDeg(dut->turn_rad), -6.0, 2.0);
+}
+
+TEST(FitGapEdges, UsesOnlyTheLinesItIsGivenBesideABridgeThatHidesTheMiddle) {
+  map::ElevationMap m = TwoTables(0.16, 0.0);
+  // a bridge 8 cm wide and 8 cm high across the middle, from -0.12 to 0.12
+  for (double x = -0.12; x <= 0.12; x += 0.01) {
+    for (double y = -0.04; y <= 0.04; y += 0.01) m.at(*m.IndexAt({x, y})) = kTable + 0.08;
+  }
+  const std::vector<double> beside{-0.19, -0.15, -0.11, -0.07, 0.07, 0.11, 0.15, 0.19};
+  const auto dut = FitGapEdges(m, Pose2(0, 0, 0), kTable, kTable, beside, 8);
+  ASSERT_TRUE(dut.has_value());
+  EXPECT_EQ(dut->near_lines, 8);
+  EXPECT_NEAR(dut->far_m - dut->near_m, 0.16, 0.03);
+  EXPECT_NEAR(RadToDeg(dut->turn_rad), 0.0, 0.5);
+}
+
+TEST(FitGapEdges, RefusesAGapWhoseFarSideWasNotSeen) {
+  map::ElevationMap m = TwoTables(0.16, 0.0);
+  for (int iy = 0; iy < m.size_y(); ++iy) {
+    for (int ix = 0; ix < m.size_x(); ++ix) {
+      if (m.CellCenter(map::Index(ix, iy)).x() > 0) m.at(ix, iy) = map::kUnknown;
+    }
+  }
+  EXPECT_FALSE(FitGapEdges(m, Pose2(0, 0, 0), kTable, kTable).has_value());
+}
+
+TEST(FitGapEdges, RefusesRaggedEdgesThatNoStraightLineFits) {
+  map::ElevationMap m = TwoTables(0.16, 0.0);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> bite(0.0, 0.10);
+  // each row of the near table ends anywhere within 10 cm of the edge
+  for (int iy = 0; iy < m.size_y(); ++iy) {
+    const double end = -0.08 - bite(rng);
+    for (int ix = 0; ix < m.size_x(); ++ix) {
+      const double x = m.CellCenter(map::Index(ix, iy)).x();
+      if (x < 0 && x > end) m.at(ix, iy) = map::kUnknown;
+    }
+  }
+  EXPECT_FALSE(FitGapEdges(m, Pose2(0, 0, 0), kTable, kTable).has_value());
+}
+
+TEST(FitGapEdges, RefusesEdgesThatAreNotParallel) {
+  // the near table's edge turned 8 degrees, the far one square
+  map::ElevationMap m = map::ElevationMap::Covering({-0.8, -0.6}, {0.8, 0.6}, 0.02);
+  const Pose2 near(-0.08, 0, DegToRad(8.0));
+  for (int iy = 0; iy < m.size_y(); ++iy) {
+    for (int ix = 0; ix < m.size_x(); ++ix) {
+      const Position2 p = m.CellCenter(map::Index(ix, iy));
+      if (std::abs(p.y()) > 0.4) continue;
+      if ((near.Inverse() * p).x() < 0 || p.x() > 0.08) m.at(ix, iy) = kTable;
+    }
+  }
+  EXPECT_FALSE(FitGapEdges(m, Pose2(0, 0, 0), kTable, kTable).has_value());
+}
+
+// A camera 5 cm above a table looking along +x at a 25 cm pink square 1.30 m ahead, rendered
+// exactly (a ray against the plane). The frame reports the camera @p reported_bias_m further
+// along its optical axis than it is (perception.camera_miscalibration's translation).
+class BiasedPlaneSensors : public SensorInterface {
+ public:
+  explicit BiasedPlaneSensors(double reported_bias_m) : bias_m_(reported_bias_m) {}
+  RgbdFrame CaptureFront() override {
+    RgbdFrame f;
+    f.intrinsics = {320, 240, 277.1, 277.1, 159.5, 119.5};
+    Eigen::Matrix3d r;
+    r << 0, 0, 1, -1, 0, 0, 0, -1, 0;  // camera z forward = world +x, x right = -y, y down = -z
+    Eigen::Isometry3d truth = Eigen::Isometry3d::Identity();
+    truth.linear() = r;
+    truth.translation() = Eigen::Vector3d(-0.55, 0, 0.79);
+    f.world_from_camera = truth * Eigen::Translation3d(0.0, 0.0, bias_m_);
+    f.color = {320, 240, std::vector<std::uint8_t>(320 * 240 * 3, 160)};
+    f.depth = {320, 240, std::vector<float>(320 * 240, std::nanf(""))};
+    for (int v = 0; v < 240; ++v) {
+      for (int u = 0; u < 320; ++u) {
+        const Eigen::Vector3d d = r * f.intrinsics.Ray(u, v);
+        if (d.z() >= -1e-9) continue;
+        const double t = (0.74 - 0.79) / d.z();
+        const Eigen::Vector3d p = truth.translation() + t * d;
+        if (t >= 0.6 && t <= 5.0) f.depth.at(u, v) = static_cast<float>(t);
+        if (std::abs(p.x() - 0.75) <= 0.125 && std::abs(p.y()) <= 0.125) {
+          std::uint8_t* c = f.color.at(u, v);
+          c[0] = 230;
+          c[1] = 80;
+          c[2] = 170;
+        }
+      }
+    }
+    return f;
+  }
+  DownFrame CaptureDown() override {
+    DownFrame f;
+    f.intrinsics = {64, 48, 30, 30, 31.5, 23.5};
+    f.color = {64, 48, std::vector<std::uint8_t>(64 * 48 * 3, 120)};
+    return f;
+  }
+
+ private:
+  double bias_m_;
+};
+
+PoseEstimate AtTheTable() {
+  PoseEstimate est;
+  est.pose = Pose2(-0.55, 0, 0);
+  est.z_m = 0.74;
+  return est;
+}
+
+/** The pink zone's centre (x) as a belief perceives it in three frames from @p sensors, with
+ * the camera's axis bias @p learnt_m set (or none). */
+double ZoneCentreX(SensorInterface& sensors, std::optional<double> learnt_m) {
+  Belief b(AtTheTable().pose, {});
+  b.SetFrontCameraAxisBias(learnt_m);
+  for (int k = 0; k < 3; ++k) b.Observe(sensors, AtTheTable());
+  const auto zone = b.Label("pink");
+  EXPECT_TRUE(zone.has_value() && zone->extent.has_value());
+  return zone ? zone->Center().x() : std::nan("");
+}
+
+TEST(BeliefFrontCameraAxisBias, ACameraBiasedFiveCentimetresPutsTheZoneFiveCentimetresFurther) {
+  BiasedPlaneSensors exact(0.0), biased(0.05);
+  const double truth = ZoneCentreX(exact, std::nullopt);
+  EXPECT_NEAR(truth, 0.75, 0.04) << "the extent's centre of a zone seen at a grazing angle";
+  EXPECT_NEAR(ZoneCentreX(biased, std::nullopt) - truth, 0.05, 0.005);
+}
+
+TEST(BeliefFrontCameraAxisBias, TheLearntBiasPutsTheZoneWhereTheExactCameraSeesIt) {
+  BiasedPlaneSensors exact(0.0), biased(0.05);
+  const double truth = ZoneCentreX(exact, std::nullopt);
+  EXPECT_NEAR(ZoneCentreX(biased, 0.05), truth, 0.002);
+  // learnt 2 cm short, 2 cm of the bias stay
+  EXPECT_NEAR(ZoneCentreX(biased, 0.03) - truth, 0.02, 0.005);
+}
+
+TEST(BeliefFrontCameraAxisBias, TheLearntBiasCorrectsTheMapsFusedFrames) {
+  BiasedPlaneSensors biased(0.05);
+  Belief dut(AtTheTable().pose, {});
+  dut.SetFrontCameraAxisBias(0.05);
+  ASSERT_TRUE(dut.front_camera_axis_bias().has_value());
+  for (int k = 0; k < 3; ++k) dut.Observe(biased, AtTheTable());
+  // the table's cells are mapped at its height, from the camera's 0.6 m minimum range on
+  const auto i = dut.map().IndexAt({0.2, 0.0});
+  ASSERT_TRUE(i.has_value());
+  EXPECT_NEAR(dut.map().at(*i), 0.74, 0.01);
+  // the nearest mapped cell ahead is where the exact camera's nearest is, not 5 cm further
+  Belief exact_map(AtTheTable().pose, {});
+  BiasedPlaneSensors exact(0.0);
+  for (int k = 0; k < 3; ++k) exact_map.Observe(exact, AtTheTable());
+  auto nearest = [](const Belief& b) {
+    for (double x = -0.3; x < 0.5; x += 0.005) {
+      const auto j = b.map().IndexAt({x, 0.0});
+      if (j && std::isfinite(b.map().at(*j))) return x;
+    }
+    return 1.0;
+  };
+  EXPECT_NEAR(nearest(dut), nearest(exact_map), 0.021);
+}
+
+TEST(BeliefMoveLabels, TurnsAndShiftsTheZoneAsTheDriftSaysKeepingItsSize) {
+  BiasedPlaneSensors sensors(0.0);
+  Belief dut(AtTheTable().pose, {});
+  for (int k = 0; k < 3; ++k) dut.Observe(sensors, AtTheTable());
+  const auto before = dut.Label("pink");
+  ASSERT_TRUE(before.has_value() && before->extent.has_value());
+  // the estimate turned 10 degrees about the gap's middle (0, 0) and moved 3 cm since
+  const Pose2 drift(0.03, 0.0, DegToRad(10.0));
+  dut.MoveLabels(drift);
+  const auto after = dut.Label("pink");
+  ASSERT_TRUE(after.has_value() && after->extent.has_value());
+  const Position2 expected = drift * before->Center();
+  EXPECT_NEAR(after->Center().x(), expected.x(), 1e-9);
+  EXPECT_NEAR(after->Center().y(), expected.y(), 1e-9);
+  EXPECT_NEAR(after->extent->Size().x(), before->extent->Size().x(), 1e-9);
+  EXPECT_NEAR(after->extent->Size().y(), before->extent->Size().y(), 1e-9);
+  EXPECT_GT(after->Center().y(), 0.1) << "0.75 m from the turn's centre, 10 deg is 13 cm";
+}
+
+}  // namespace
+}  // namespace rampart::planner
