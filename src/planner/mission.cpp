@@ -191,10 +191,11 @@ constexpr double kGapRemeasureTol_m = 0.02;
 // than the pieces serve only when they serve one this much narrower
 constexpr double kCameraDoubt_m = 0.08;
 // relook_gap: a released bridge is off the gap seen again when turned this much from its normal
-// (a 3 deg mounting yaw of the front camera turns the gap it sees by as much) or its middle is
+// (the arm sets a bridge 5-6 deg off its target, and a 3 deg mounting yaw of the front camera
+// turns the gap it sees by as much: seed 22 measured 8 deg and crossed) or its middle is
 // this far from the gap's along it (the camera's 5 cm mounting error along its axis moves the
 // gap it sees by as much, the pieces' tags, on the other camera, not)
-constexpr double kRelookGapTurn = 7.5 * kPi / 180.0;
+constexpr double kRelookGapTurn = 10.0 * kPi / 180.0;
 constexpr double kRelookGapAlong_m = 0.065;
 constexpr double kGapDoubt_m = 0.06;  // looks that disagree: the gap may be this much wider  // the
                                       // fresh look decides when wider by more
@@ -2246,6 +2247,7 @@ class Executor {
     Pose2 frame = site;             // where the structure's frame is now, as the robot believes
     Pose2 axis;                     // the structure's axis as built, in that frame
     std::optional<Pose2> seen_gap;  // relook_gap: the gap as seen again after a bridge set off it
+    double camera_shift_m = 0.0;    // relook_gap: where the felt edge puts the camera's gap
     for (int attempt = 0;; ++attempt) {
       // re-perceive the as-built structure (its shape in its own frame)
       Observe();
@@ -2311,7 +2313,14 @@ class Executor {
         // no landmark (a platform): the edge itself is seen again
         if (const auto now = RelookLedge(plan.pose, plan.size_m)) feature = *now;
       }
-      if (d.kind == "bridge") feature = seen_gap ? *seen_gap : AlongFeltEdge(plan);
+      if (d.kind == "bridge" && !seen_gap) {
+        feature = AlongFeltEdge(plan);
+        // the felt edge against the camera's map: the front camera's error along the gap's axis
+        // (a fresh look shows it alike), unless the learnt bias corrects the fresh frames
+        camera_shift_m = camera_bias_m_ ? 0.0 : (plan.pose.Inverse() * feature).x();
+      } else if (d.kind == "bridge") {
+        feature = *seen_gap;
+      }
       // a ramp's top is set short of its ledge by half the gap the wheels bridge (3 cm), so that
       // an error either way leaves it neither into the ledge nor beyond the wheels' reach
       const double short_of = d.kind == "ramp" && !single ? ramp_short_m_ : 0.0;
@@ -2343,7 +2352,7 @@ class Executor {
       // recovery: a bridge that landed where it was sent may still lie off the gap, when the
       // estimate drifted since the gap was mapped: it is checked against the gap seen again
       if (c.landed && d.kind == "bridge" && !single) {
-        if (const std::optional<Pose2> gap = RelookGap(d, frame * axis, feature)) {
+        if (const std::optional<Pose2> gap = RelookGap(d, frame * axis, feature, camera_shift_m)) {
           seen_gap = *gap;
           continue;
         }
@@ -2457,13 +2466,17 @@ class Executor {
    * robot backs to kGapView_m before the gap along its axis and sees both, now, in the same
    * estimate: the gap's two edges fitted as lines in kGapViewFrames fresh front frames
    * (FitGapEdges on lines 7-19 cm beside the bridge, which hides the gap between), the bridge
-   * as its pieces' tags were seen from the stance right after the release. The bridge is off when
+   * as its pieces' tags were seen from the stance right after the release. The fresh look's gap
+   * is moved by @p camera_shift_m along its axis: where felt_edge found the wheels' edge against
+   * the camera's map (a front camera mounted 5 cm off shows the fresh gap as far off; seeds 22,
+   * 25, 26 at the first try of this). The bridge is off when
    * its axis is turned more than kRelookGapTurn from the gap's normal, or its middle lies more than
    * kRelookGapAlong_m from the gap's middle along it (more than the front camera's 5 cm mounting
    * error could show). Only with a confident fit (each edge on 8 lines or more, 1 cm RMS, parallel
    * within 3 deg); at most twice a mission. @returns the gap's middle as seen now (the pose to
    * place the bridge on again) when the bridge is off it, else nullopt (it stays). */
-  std::optional<Pose2> RelookGap(const Design& d, const Pose2& lies, const Pose2& feature) {
+  std::optional<Pose2> RelookGap(const Design& d, const Pose2& lies, const Pose2& feature,
+                                 double camera_shift_m) {
     if (!options_.recovery || relooked_gap_ >= 2) return std::nullopt;
     const Pose2 view = feature * Pose2(-kGapView_m, 0, 0);
     if (!IsStandable(view.translation())) return std::nullopt;
@@ -2496,7 +2509,7 @@ class Executor {
            "stays as it is");
       return std::nullopt;
     }
-    const Pose2 gap = fit->Middle(feature);
+    const Pose2 gap = fit->Middle(feature) * Pose2(camera_shift_m, 0, 0);
     double x0 = 1e9, x1 = -1e9;
     for (const Design::Piece& p : d.pieces) {
       x0 = std::min(x0, p.pose.x());

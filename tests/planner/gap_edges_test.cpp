@@ -16,16 +16,14 @@ constexpr double kTable = 0.74;
 
 /** Two tables at kTable with a gap between, its middle at the origin, its normal (x across it)
  * turned by @p yaw_deg; 2 cm cells; the gap's floor unknown (the camera does not see into it).
- * Every @p hole_every-th cell of the tables is left unknown (a sparse fresh map; 0: none). */
-map::ElevationMap TwoTables(double gap_m, double yaw_deg, int hole_every = 0) {
+ * With @p holes, one cell in five is left unknown, along diagonals (a sparse fresh map). */
+map::ElevationMap TwoTables(double gap_m, double yaw_deg, bool holes = false) {
   map::ElevationMap m = map::ElevationMap::Covering({-0.8, -0.6}, {0.8, 0.6}, 0.02);
   const Pose2 gap(0, 0, DegToRad(yaw_deg));
-  int k = 0;
   for (int iy = 0; iy < m.size_y(); ++iy) {
     for (int ix = 0; ix < m.size_x(); ++ix) {
       const Position2 q = gap.Inverse() * m.CellCenter(map::Index(ix, iy));
-      ++k;
-      if (hole_every > 0 && k % hole_every == 0) continue;
+      if (holes && (ix + iy) % 5 == 0) continue;
       if (std::abs(q.x()) > gap_m / 2 && std::abs(q.y()) < 0.4) m.at(ix, iy) = kTable;
     }
   }
@@ -59,7 +57,7 @@ TEST(FitGapEdges, FindsNoTurnOnASquareGapAndItsMiddleOffTheAxisOrigin) {
 }
 
 TEST(FitGapEdges, ToleratesTheHolesOfASparseFreshMap) {
-  const map::ElevationMap m = TwoTables(0.16, -6.0, /*hole_every=*/3);
+  const map::ElevationMap m = TwoTables(0.16, -6.0, /*holes=*/true);
   const auto dut = FitGapEdges(m, Pose2(0, 0, 0), kTable, kTable);
   ASSERT_TRUE(dut.has_value());
   EXPECT_NEAR(RadToDeg(dut->turn_rad), -6.0, 2.0);

@@ -92,7 +92,7 @@ struct GapEdgeFit {
  * cell within @p reach_m of the origin, the run of cells level with neither side (dropped, unknown
  * or higher: at least 6 cm long) nearest the origin that is bounded by a known cell within 3 cm of
  * @p near_z before it and of @p far_z after it gives the two edge crossings. Each edge is a
- * least-squares line x = a + b * lateral, refitted once without crossings more than 1.5 cm off it
+ * least-squares line x = a + b * lateral, refitted once without crossings more than 2 cm off it
  * (a hole of a sparse map at the edge moves a crossing by a cell). The fit counts only when each
  * edge was found on at least @p min_lines lines, both fit within @p max_rms_m and their directions
  * agree within @p max_disagree_rad (two straight parallel table edges: not a ragged or half-seen
@@ -145,7 +145,7 @@ inline std::optional<GapEdgeFit> FitGapEdges(const map::ElevationMap& map, const
     lat_f.push_back(o);
     x_f.push_back(best->second);
   }
-  // x = a + b * lateral, least squares; refitted once without points more than 1.5 cm off
+  // x = a + b * lateral, least squares; refitted once without points more than 2 cm off
   struct Line {
     double a = 0, b = 0, rms = 0;
     int used = 0;
@@ -172,7 +172,7 @@ inline std::optional<GapEdgeFit> FitGapEdges(const map::ElevationMap& map, const
       line.used = 0;
       for (std::size_t i = 0; i < l.size(); ++i) {
         const double r = x[i] - (line.a + line.b * l[i]);
-        if (pass == 0) keep[i] = std::abs(r) <= 0.015;
+        if (pass == 0) keep[i] = std::abs(r) <= 0.02;
         if (pass == 1 && keep[i]) {
           ss += r * r;
           ++line.used;
