@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <deque>
+#include <functional>
 #include <limits>
 #include <set>
 #include <string_view>
@@ -174,8 +175,11 @@ constexpr double kPlaceTol_m = 0.03;   // a placed piece farther than this from 
 constexpr double kPlaceTolRad = 0.21;  // 12 degrees
 constexpr double kJoinTol_m = 0.020;  // a piece of a structure must abut its neighbour this closely
 constexpr double kJoinTolRad = 0.14;  // 8 degrees
-constexpr double kRampBackOff_m = 0.01;   // a ramp refused by its ledge is set this much back
-constexpr double kLooseTol_m = 0.05;      // against a neighbour that could not be seen
+constexpr double kRampBackOff_m = 0.01;  // a ramp refused by its ledge is set this much back
+constexpr double kLooseTol_m = 0.05;     // against a neighbour that could not be seen
+// accept_joint: a piece seen this close to flush against its seen neighbour was joined by the
+// magnets (their pull reaches 2 cm; each of the two sightings errs by up to 2 cm)
+constexpr double kJointSeenTol_m = 0.04;
 constexpr double kFeltFront_m = 0.05;     // a drive stopped at a drop: the edge this far ahead
 constexpr double kMagnetSpare_m = 0.003;  // a piece is sent this far off flush (magnets close it)
 constexpr double kLedgeRoom_m = 0.25;     // a platform's top must continue this far beside the ramp
@@ -1210,7 +1214,8 @@ class Executor {
   PlaceCheck PlaceAt(int ref_tag, Pose2 target, Pose2 stance, const std::string& action,
                      const std::vector<int>& carried_tags, double tol_m = kPlaceTol_m,
                      double tol_rad = kPlaceTolRad, Learn learn = Learn::kAlways,
-                     std::optional<Pose2> blocked_step = std::nullopt) {
+                     std::optional<Pose2> blocked_step = std::nullopt,
+                     const std::function<std::optional<std::string>()>& joint = {}) {
     int turned_stances = 0;  // turned_stance recoveries of this placement
     for (int attempt = 0;; ++attempt) {
       // the arm reaches 0.035-0.445 m ahead: a stance up to 6 cm off still places the piece
@@ -1292,8 +1297,13 @@ class Executor {
     double yerr = std::abs(AngleDifference(it->second.pose.yaw(), target.yaw()));
     if (it->second.kind == PieceKind::kBlock)
       yerr = std::abs(std::remainder(it->second.pose.yaw() - target.yaw(), kPi / 2));
-    const bool landed = err <= tol_m && yerr <= tol_rad;
-    if (options_.recovery && (learn == Learn::kAlways || (learn == Learn::kIfOff && !landed))) {
+    bool landed = err <= tol_m && yerr <= tol_rad;
+    // recovery (accept_joint): off its target but flush against its neighbour as seen now; where
+    // it stands the magnets put it, not the arm, so nothing is learnt from it
+    const std::optional<std::string> joined =
+        !landed && options_.recovery && joint ? joint() : std::nullopt;
+    if (options_.recovery && !joined &&
+        (learn == Learn::kAlways || (learn == Learn::kIfOff && !landed))) {
       // learn the arm's bias from where the piece landed relative to where it was sent
       Pose2 observed = it->second.pose;
       if (it->second.kind == PieceKind::kBlock) {
@@ -1321,7 +1331,34 @@ class Executor {
                -1,
                -1,
                {ref_tag}});
+    if (joined) landed = Recover("accept_joint", *joined);
     return {landed, true};
+  }
+
+  /** For recovery `accept_joint`: piece @p tag of slot @p k of @p d, placed against its neighbour
+   * (slot @p j, piece @p tag_j) and seen off its target, abuts that neighbour as last seen (at
+   * or after @p since_s: after the neighbour's own placement when this piece was never picked up
+   * again, else after this piece's last pick-up, which may have dragged the neighbour along) flush
+   * within kJointSeenTol_m and kPlaceTolRad (AbutsFlush): the magnets pulled it there, and the
+   * two sightings' errors, or a target set against a sighting since drifted, put it off. Picking it
+   * up again would lift the neighbour with it (joined), and the pair is set down by its lowest tag:
+   * a piece further on each time (Exp. II seeds 50, 70, 80, 118: the block 1-3 cm or 9-10 degrees
+   * off, then 7-9 cm off four times). A joint that did not hold is caught when the structure is
+   * lifted (`rejoin`). @returns the recovery's reason, or nullopt (the neighbour's sighting too
+   * old, or the piece not flush against it). */
+  std::optional<std::string> JoinedNeighbour(const Design& d, const Pose2& site, std::size_t j,
+                                             int tag_j, std::size_t k, int tag,
+                                             double since_s) const {
+    const SeenPiece& n = belief_.pieces().at(tag_j);
+    const SeenPiece& p = belief_.pieces().at(tag);
+    if (n.sightings == 0 || n.inferred || n.seen_s < since_s) return std::nullopt;
+    const Pose2 flush = AgainstNeighbour(d, site, j, tag_j, k, false, 0.0);
+    if (!AbutsFlush(p.pose, flush, p.kind == PieceKind::kBlock, kJointSeenTol_m, kPlaceTolRad))
+      return std::nullopt;
+    return fmt::format(
+        "piece {} landed off its target but {:.3f} m from flush against piece {} as seen now: "
+        "the magnets joined them; it stays",
+        tag, (p.pose.translation() - flush.translation()).norm(), tag_j);
   }
 
   /** The site frame in which the seen pieces @p tags already stand as the design's pieces (within
@@ -2180,6 +2217,7 @@ class Executor {
         const Pose2 stance = site * Pose2(piece.pose.x() - kStance_m, 0, 0);
         for (int attempt = 0;; ++attempt) {
           PickUp(tag, "pickUp" + kind);
+          const double picked_s = robot_.Now();
           // each piece goes against the neighbour actually placed, as the robot re-perceived it,
           // not against its planned slot: magnets join only faces that abut (§III-B)
           const std::optional<std::size_t> nb = PlacedNeighbour(d, k, placed);
@@ -2198,8 +2236,20 @@ class Executor {
                                       checkable ? kMagnetSpare_m : 0.0);
           const double tol_m = !nb ? kPlaceTol_m : checkable ? kJoinTol_m : kLooseTol_m;
           const double tol_rad = !nb ? kPlaceTolRad : checkable ? kJoinTolRad : kPlaceTolRad;
+          const auto joint = [&]() -> std::optional<std::string> {
+            if (!checkable || d.kind != "bridge") return std::nullopt;
+            return JoinedNeighbour(d, site, *nb, plan.tags[*nb], k, tag,
+                                   attempt == 0 ? 0.0 : picked_s);
+          };
+          // a piece picked up again from against its neighbour may carry it along (joined by the
+          // magnets), and the pair is set down by its lowest tag: where this piece then lands
+          // says nothing of the arm's error (with recovery; Exp. II seed 145: two such samples
+          // turned the learnt bias from -5 to +1 cm, and the last wedge fell 3 cm short 5 times)
+          const Learn learn = options_.recovery && nb && attempt > 0 ? Learn::kNever
+                              : checkable                            ? Learn::kIfOff
+                                                                     : Learn::kAlways;
           const PlaceCheck c = PlaceAt(tag, target, stance, "place" + kind, {tag}, tol_m, tol_rad,
-                                       checkable ? Learn::kIfOff : Learn::kAlways);
+                                       learn, std::nullopt, joint);
           if (c.landed) {
             placed.push_back(k);
             if (c.seen) seen_placed.insert(tag);

@@ -296,6 +296,13 @@ Pose2 AbuttingTarget(const Pose2& neighbour_seen, bool neighbour_square,
   return target;
 }
 
+bool AbutsFlush(const Pose2& seen, const Pose2& flush, bool piece_square, double tol_m,
+                double tol_rad) {
+  const double dyaw = piece_square ? std::remainder(seen.yaw() - flush.yaw(), kPi / 2)
+                                   : AngleDifference(seen.yaw(), flush.yaw());
+  return (seen.translation() - flush.translation()).norm() <= tol_m && std::abs(dyaw) <= tol_rad;
+}
+
 std::optional<Pose2> FitLedgeEdge(const map::ElevationMap& map, const Pose2& at, double top_z,
                                   double back_m, int min_rays) {
   const double step = map.resolution() / 4;

@@ -1,5 +1,5 @@
 rampart_add_test(planner_tests
   SOURCES bindings_test.cpp navigation_test.cpp belief_test.cpp relocalize_test.cpp
-    crossing_test.cpp gap_perception_test.cpp ledge_edge_test.cpp
+    crossing_test.cpp gap_perception_test.cpp ledge_edge_test.cpp assembly_test.cpp
   DEPS rampart::planner
   LABELS planner)

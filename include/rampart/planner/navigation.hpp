@@ -107,6 +107,17 @@ Pose2 AbuttingTarget(const Pose2& neighbour_seen, bool neighbour_square,
                      bool as_designed = false, double spare_m = 0.003);
 
 /**
+ * Whether a piece seen at @p seen stands where @p flush says it abuts its neighbour (@p flush:
+ * AbuttingTarget against the neighbour as re-perceived after the placement, with no spare), within
+ * @p tol_m and @p tol_rad; a square piece's (@p piece_square) heading counts modulo a quarter
+ * turn. Magnets pull a piece set down within 2 cm of flush against its neighbour and square it to
+ * it (§III-B): what is left between @p seen and @p flush is the two sightings' error, whatever
+ * target the piece was sent to.
+ */
+bool AbutsFlush(const Pose2& seen, const Pose2& flush, bool piece_square, double tol_m,
+                double tol_rad);
+
+/**
  * The edge of a ledge whose top lies at @p top_z on @p map, near the feature pose @p at (x along
  * the climb, toward the top): parallel rays at lateral offsets -12..+12 cm (2 cm apart) start
  * @p back_m before @p at and march along its x (a quarter cell at a time, up to 2 @p back_m) to
