@@ -1361,6 +1361,58 @@ class Executor {
         tag, (p.pose.translation() - flush.translation()).norm(), tag_j);
   }
 
+  /** Recovery (`carry_joined`): piece @p tag of slot @p k, picked up again from against its
+   * placed neighbour (slot @p j, piece @p tag_j, the lower tag) and sent to @p target, is seen
+   * where the neighbour's slot puts it with the neighbour at @p target (within kJointSeenTol_m):
+   * the magnets had joined them, the pair came along, and it was set down by its lowest tag, the
+   * neighbour's (planner::Place), a piece further on (Exp. II seeds 145, 151: the block set 5 cm
+   * off a far wedge whose tag faced away, then 9-10 cm off three times, the wedge moved along
+   * each time). @returns whether the pair is to be placed as one from now on (PlaceJoinedPair);
+   * false with recovery off, for a neighbour of a higher tag, or where the piece is not. */
+  bool DraggedNeighbour(const Design& d, const Pose2& target, std::size_t j, int tag_j,
+                        std::size_t k, int tag) {
+    if (tag_j > tag) return false;
+    const SeenPiece& p = belief_.pieces().at(tag);
+    const Pose2 rel = d.pieces[j].pose.Inverse() * d.pieces[k].pose;
+    const Position2 expect = (target * rel).translation();
+    const double off = (p.pose.translation() - expect).norm();
+    if (off > kJointSeenTol_m) return false;
+    return Recover("carry_joined",
+                   fmt::format("piece {} came down {:.3f} m from where piece {} set at its target "
+                               "would hold it: the two are joined and were set down by piece {}; "
+                               "place the pair by piece {} at its own slot",
+                               tag, off, tag_j, tag_j, tag_j));
+  }
+
+  /** For recovery `carry_joined`: places the carried pair of slots @p k and @p j (joined, @p j's
+   * the lower tag, by which the pair goes down) with piece @p j at its slot of the site @p site,
+   * from @p stance, and checks it within kLooseTol_m and piece @p k flush against it within
+   * kJointSeenTol_m (AbutsFlush; an unseen piece @p k is taken to be where the joint holds it).
+   * Nothing is learnt of the arm's bias (the pair was grasped by the other piece). */
+  PlaceCheck PlaceJoinedPair(const Design& d, const Pose2& site, std::size_t j, std::size_t k,
+                             const std::vector<int>& tags, const Pose2& stance,
+                             const std::string& kind) {
+    const int tag_j = tags[j], tag = tags[k];
+    belief_.mutable_pieces()[tag_j].carried = true;
+    const Design::Piece& pj = d.pieces[j];
+    const Pose2 target_j =
+        site * Pose2(pj.pose.x() + 0.003 * pj.pose.x() / 0.08, pj.pose.y(), pj.pose.yaw());
+    const PlaceCheck cj = PlaceAt(tag_j, target_j, stance, "place" + kind, {tag, tag_j},
+                                  kLooseTol_m, kPlaceTolRad, Learn::kNever);
+    if (!cj.landed) return {false, cj.seen};
+    const SeenPiece& p = belief_.pieces().at(tag);
+    const Pose2 flush = AgainstNeighbour(d, site, j, tag_j, k, false, 0.0);
+    if (robot_.Now() - p.seen_s > 0.5) {
+      SeenPiece& s = belief_.mutable_pieces()[tag];
+      s.pose = flush;
+      s.sightings = 0;
+      return {true, false};
+    }
+    const bool ok =
+        AbutsFlush(p.pose, flush, p.kind == PieceKind::kBlock, kJointSeenTol_m, kPlaceTolRad);
+    return {ok, true};
+  }
+
   /** The site frame in which the seen pieces @p tags already stand as the design's pieces (within
    * kAssembledTol_m and kAssembledTolRad, a block's yaw modulo 90), or nullopt. */
   std::optional<Pose2> AssembledSite(const Design& d, const std::vector<int>& tags) const {
@@ -2215,12 +2267,28 @@ class Executor {
         const Design::Piece& piece = d.pieces[k];
         const std::string kind = ActionNoun(piece.kind);
         const Pose2 stance = site * Pose2(piece.pose.x() - kStance_m, 0, 0);
+        bool joined_pair = false;  // recovery carry_joined: the piece carries its neighbour along
         for (int attempt = 0;; ++attempt) {
           PickUp(tag, "pickUp" + kind);
           const double picked_s = robot_.Now();
           // each piece goes against the neighbour actually placed, as the robot re-perceived it,
           // not against its planned slot: magnets join only faces that abut (§III-B)
           const std::optional<std::size_t> nb = PlacedNeighbour(d, k, placed);
+          if (joined_pair && nb) {
+            const PlaceCheck c = PlaceJoinedPair(d, site, *nb, k, plan.tags, stance, kind);
+            if (c.landed) {
+              placed.push_back(k);
+              if (c.seen) seen_placed.insert(tag);
+              break;
+            }
+            if (!Recover("retry_place",
+                         fmt::format("piece {} landed off its target; pick it up again", tag)) ||
+                attempt >= options_.max_retries) {
+              End(Outcome::kFailed,
+                  fmt::format("piece {} could not be placed within tolerance", tag), "hardware");
+            }
+            continue;
+          }
           Pose2 target = site * Pose2(piece.pose.x() + 0.003 * piece.pose.x() / 0.08,
                                       piece.pose.y(), piece.pose.yaw());
           // a neighbour whose tag faces away was never seen: the joint cannot be checked, and a
@@ -2261,6 +2329,8 @@ class Executor {
             }
             break;
           }
+          if (c.seen && nb && attempt > 0)
+            joined_pair = DraggedNeighbour(d, target, *nb, plan.tags[*nb], k, tag);
           if (!Recover("retry_place",
                        fmt::format("piece {} landed off its target; pick it up again", tag)) ||
               attempt >= options_.max_retries) {
