@@ -3186,10 +3186,8 @@ class Executor {
     for (const double deg : {15.0, -15.0, 30.0, -30.0, 45.0, -45.0, 60.0, -60.0}) {
       const double a = DegToRad(deg);
       const Position2 s = t + Eigen::Rotation2Dd(a) * back;
-      const int x = static_cast<int>(std::floor((s.x() - g.origin.x()) / g.resolution_m));
-      const int y = static_cast<int>(std::floor((s.y() - g.origin.y()) / g.resolution_m));
-      if (x < 0 || y < 0 || x >= g.size_x || y >= g.size_y || g.At(x, y) != NavCell::kFree)
-        continue;
+      const map::Index c = g.CellOf(s);
+      if (!g.Inside(c.x(), c.y()) || g.At(c.x(), c.y()) != NavCell::kFree) continue;
       double cost = 0;
       if (!PlanPath(g, here, s, 0.02, options_.navigation.unknown_cost, &cost)) continue;
       const Position2 d = t - s;

@@ -115,15 +115,9 @@ std::optional<std::vector<Position2>> PlanPath(const NavGrid& g0, const Position
                                                const Position2& goal, double goal_tolerance_m,
                                                double unknown_cost, double* cost_out) {
   NavGrid g = g0;
-  auto index = [&](const Position2& p) {
-    return map::Index(static_cast<int>(std::floor((p.x() - g.origin.x()) / g.resolution_m)),
-                      static_cast<int>(std::floor((p.y() - g.origin.y()) / g.resolution_m)));
-  };
-  auto inside = [&](int x, int y) { return x >= 0 && y >= 0 && x < g.size_x && y < g.size_y; };
-  auto center = [&](int x, int y) {
-    return Position2(g.origin.x() + (x + 0.5) * g.resolution_m,
-                     g.origin.y() + (y + 0.5) * g.resolution_m);
-  };
+  auto index = [&](const Position2& p) { return g.CellOf(p); };
+  auto inside = [&](int x, int y) { return g.Inside(x, y); };
+  auto center = [&](int x, int y) { return g.CenterOf(x, y); };
   const map::Index s = index(start);
   if (!inside(s.x(), s.y())) return std::nullopt;
   // the robot stands at the start: the cells under it are free
@@ -197,6 +191,26 @@ std::optional<std::vector<Position2>> PlanPath(const NavGrid& g0, const Position
   }
   way.push_back(center(cells.back() % g.size_x, cells.back() / g.size_x));
   return way;
+}
+
+std::optional<Position2> NearestFreeCell(const NavGrid& g, const Position2& from, double min_m,
+                                         double max_m) {
+  std::optional<Position2> best;
+  double best_d = std::numeric_limits<double>::infinity();
+  const map::Index c = g.CellOf(from);
+  const int n = static_cast<int>(std::ceil(max_m / g.resolution_m));
+  for (int dy = -n; dy <= n; ++dy) {
+    for (int dx = -n; dx <= n; ++dx) {
+      const int x = c.x() + dx, y = c.y() + dy;
+      if (!g.Inside(x, y) || g.At(x, y) != NavCell::kFree) continue;
+      const Position2 p = g.CenterOf(x, y);
+      const double d = (p - from).norm();
+      if (d < min_m || d > max_m || d >= best_d) continue;
+      best_d = d;
+      best = p;
+    }
+  }
+  return best;
 }
 
 std::optional<double> FitEdgeSlope(std::vector<double> l, std::vector<double> x) {

@@ -71,33 +71,4 @@ inline Eigen::Isometry3d CorrectAlongOpticalAxis(const Eigen::Isometry3d& world_
   return world_from_camera * Eigen::Translation3d(0.0, 0.0, -bias_m);
 }
 
-/**
- * The centre of the free cell of @p g nearest @p from that lies at least @p min_m and at most
- * @p max_m from it (metres, world frame), for a robot whose own cell the inflated obstacles around
- * it leave no way out of (at a table's edge, beside a piece): the planner clears only 6 cm round
- * its start. @returns nullopt when no free cell lies in that ring.
- */
-inline std::optional<Position2> NearestFreeCell(const NavGrid& g, const Position2& from,
-                                                double min_m, double max_m) {
-  std::optional<Position2> best;
-  double best_d = std::numeric_limits<double>::infinity();
-  const int cx = static_cast<int>(std::floor((from.x() - g.origin.x()) / g.resolution_m));
-  const int cy = static_cast<int>(std::floor((from.y() - g.origin.y()) / g.resolution_m));
-  const int n = static_cast<int>(std::ceil(max_m / g.resolution_m));
-  for (int dy = -n; dy <= n; ++dy) {
-    for (int dx = -n; dx <= n; ++dx) {
-      const int x = cx + dx, y = cy + dy;
-      if (x < 0 || y < 0 || x >= g.size_x || y >= g.size_y || g.At(x, y) != NavCell::kFree)
-        continue;
-      const Position2 c(g.origin.x() + (x + 0.5) * g.resolution_m,
-                        g.origin.y() + (y + 0.5) * g.resolution_m);
-      const double d = (c - from).norm();
-      if (d < min_m || d > max_m || d >= best_d) continue;
-      best_d = d;
-      best = c;
-    }
-  }
-  return best;
-}
-
 }  // namespace rampart::planner

@@ -7,6 +7,7 @@
  */
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -38,6 +39,18 @@ struct NavGrid {
   Position2 origin{0, 0};
   std::vector<NavCell> cells;
   NavCell At(int ix, int iy) const { return cells[static_cast<std::size_t>(iy) * size_x + ix]; }
+  /** The cell holding world point @p p: floor((p - origin) / resolution) per axis (the one
+   * conversion of world to cell the planner uses); it may lie outside the grid (Inside). */
+  map::Index CellOf(const Position2& p) const {
+    return map::Index(static_cast<int>(std::floor((p.x() - origin.x()) / resolution_m)),
+                      static_cast<int>(std::floor((p.y() - origin.y()) / resolution_m)));
+  }
+  /** The world point at the centre of cell (@p ix, @p iy). */
+  Position2 CenterOf(int ix, int iy) const {
+    return Position2(origin.x() + (ix + 0.5) * resolution_m,
+                     origin.y() + (iy + 0.5) * resolution_m);
+  }
+  bool Inside(int ix, int iy) const { return ix >= 0 && iy >= 0 && ix < size_x && iy < size_y; }
 };
 
 /** Fills small holes of @p map (grid_map's inpainting, restricted to level neighbourhoods). */
@@ -63,6 +76,15 @@ NavGrid BuildNavGrid(const map::ElevationMap& map, double ground_z,
 std::optional<std::vector<Position2>> PlanPath(const NavGrid& grid, const Position2& start,
                                                const Position2& goal, double goal_tolerance_m,
                                                double unknown_cost, double* cost = nullptr);
+
+/**
+ * The centre of the free cell of @p g nearest @p from that lies at least @p min_m and at most
+ * @p max_m from it (metres, world frame), for a robot whose own cell the inflated obstacles around
+ * it leave no way out of (at a table's edge, beside a piece): the planner clears only 6 cm round
+ * its start (PlanPath). @returns nullopt when no free cell lies in that ring.
+ */
+std::optional<Position2> NearestFreeCell(const NavGrid& g, const Position2& from, double min_m,
+                                         double max_m);
 
 // --- geometry of what the robot builds (the executor's placing and recovery) ------------------
 
