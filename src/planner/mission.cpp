@@ -2443,8 +2443,19 @@ class Executor {
           if (nb)
             target = AgainstNeighbour(d, site, *nb, plan.tags[*nb], k, false,
                                       checkable ? kMagnetSpare_m : 0.0);
-          const double tol_m = !nb ? kPlaceTol_m : checkable ? kJoinTol_m : kLooseTol_m;
-          const double tol_rad = !nb ? kPlaceTolRad : checkable ? kJoinTolRad : kPlaceTolRad;
+          // recovery: an unseen neighbour covered by a piece seen standing on it (a block under
+          // the upper wedge) is where that piece puts it: the joint is held to its tolerance
+          // (seed 151: the low wedge 3.2 cm short of the block, taken loosely, did not join)
+          bool covered = false;
+          if (options_.recovery && nb && !checkable) {
+            std::vector<bool> seen;
+            for (const int t : plan.tags) seen.push_back(seen_placed.count(t) > 0);
+            covered = CoveredBySeen(RestsOn(d), *nb, placed, seen);
+          }
+          const double tol_m = !nb ? kPlaceTol_m : checkable || covered ? kJoinTol_m : kLooseTol_m;
+          const double tol_rad = !nb                    ? kPlaceTolRad
+                                 : checkable || covered ? kJoinTolRad
+                                                        : kPlaceTolRad;
           const auto joint = [&]() -> std::optional<std::string> {
             if (!checkable || d.kind != "bridge") return std::nullopt;
             return JoinedNeighbour(d, site, *nb, plan.tags[*nb], k, tag,

@@ -298,5 +298,19 @@ TEST(StayedBehind, FollowsAStackDownAndListsEachSlotOnce) {
       << "a slot out of range is ignored";
 }
 
+TEST(CoveredBySeen, ABlockUnderASeenStandingWedgeIsCovered) {
+  // ramp-160: low wedge 0, block 1, upper wedge 2 on the block
+  const std::vector<int> rests_on = {-1, -1, 1};
+  // seed 151: block and upper wedge standing (partial assembly), only the wedge seen
+  EXPECT_TRUE(CoveredBySeen(rests_on, 1, {1, 2}, {false, false, true}));
+  EXPECT_FALSE(CoveredBySeen(rests_on, 1, {1, 2}, {false, false, false}))
+      << "the wedge on it not seen";
+  EXPECT_FALSE(CoveredBySeen(rests_on, 1, {1}, {false, false, true}))
+      << "the wedge seen is not standing on it (not placed)";
+  EXPECT_FALSE(CoveredBySeen(rests_on, 0, {0, 1, 2}, {false, true, true}))
+      << "nothing rests on the low wedge";
+  EXPECT_FALSE(CoveredBySeen(rests_on, 1, {7}, {true, true, true})) << "a slot out of range";
+}
+
 }  // namespace
 }  // namespace rampart::planner

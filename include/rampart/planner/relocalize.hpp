@@ -121,6 +121,25 @@ inline std::vector<std::size_t> StayedBehind(const std::vector<int>& rests_on,
 }
 
 /**
+ * Whether slot @p k of a structure, whose piece no frame has shown, is covered by a piece seen
+ * standing on it: a slot j of @p standing (placed, or found standing as designed) with
+ * @p rests_on[j] == k and @p seen[j] (re-perceived). Such a support (a block whose top, and
+ * tag, the upper wedge covers) is where the seen piece on it puts it, so a piece set against it
+ * can be checked against it as against a seen neighbour (Experiment I seed 151: the low wedge
+ * landed 3.2 cm short of the block, accepted loosely as against an unseen neighbour; the joint
+ * did not hold, and `rejoin` set it there again four times).
+ */
+inline bool CoveredBySeen(const std::vector<int>& rests_on, std::size_t k,
+                          const std::vector<std::size_t>& standing, const std::vector<bool>& seen) {
+  for (const std::size_t j : standing) {
+    if (j < rests_on.size() && j < seen.size() && rests_on[j] >= 0 &&
+        static_cast<std::size_t>(rests_on[j]) == k && seen[j])
+      return true;
+  }
+  return false;
+}
+
+/**
  * The drift of the pose estimate shown by a landmark fixed in the world: where it appears now
  * (one position per fresh frame, world, estimate) against where the map that located a feature
  * put it. The shift is the per-axis median of the sightings minus @p mapped (one frame with a
