@@ -1513,6 +1513,14 @@ class Executor {
     return LargestStandingSubset(slots, RestsOn(d), kAssembledTol_m, kAssembledTolRad);
   }
 
+  /** The tag of the piece of @p tags standing on slot @p k of @p d, or -1. */
+  static int CoveringTag(const Design& d, std::size_t k, const std::vector<int>& tags) {
+    const std::vector<int> rests_on = RestsOn(d);
+    for (std::size_t j = 0; j < rests_on.size() && j < tags.size(); ++j)
+      if (rests_on[j] == static_cast<int>(k)) return tags[j];
+    return -1;
+  }
+
   /** For each slot of @p d, the slot it stands on (one level down, centred within 2 cm), or -1
    * for the ground. */
   static std::vector<int> RestsOn(const Design& d) {
@@ -2468,8 +2476,22 @@ class Executor {
           const Learn learn = options_.recovery && nb && attempt > 0 ? Learn::kNever
                               : checkable                            ? Learn::kIfOff
                                                                      : Learn::kAlways;
-          const PlaceCheck c = PlaceAt(tag, target, stance, "place" + kind, {tag}, tol_m, tol_rad,
-                                       learn, std::nullopt, joint);
+          PlaceCheck c = PlaceAt(tag, target, stance, "place" + kind, {tag}, tol_m, tol_rad, learn,
+                                 std::nullopt, joint);
+          if (covered && !c.landed && c.seen) {
+            // recovery covered_joint: off the joint's tolerance but within the loose one, which
+            // would have taken it; past the recovery cap it is taken so, as without recovery
+            const Pose2 at = belief_.pieces().at(tag).pose;
+            const double e = (at.translation() - target.translation()).norm();
+            if (e <= kLooseTol_m &&
+                std::abs(AngleDifference(at.yaw(), target.yaw())) <= kPlaceTolRad &&
+                !Recover("covered_joint",
+                         fmt::format("piece {} landed {:.3f} m off its place against piece {}, "
+                                     "whose tag piece {} standing on it covers: the joint did "
+                                     "not close",
+                                     tag, e, plan.tags[*nb], CoveringTag(d, *nb, plan.tags))))
+              c.landed = true;
+          }
           if (c.landed) {
             placed.push_back(k);
             if (c.seen) seen_placed.insert(tag);
