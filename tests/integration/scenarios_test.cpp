@@ -290,6 +290,18 @@ TEST(Experiment1Recovery, ADrawerFrontOutOfReachIsMetByTheWheelsAndOpened) {
   EXPECT_EQ(dut.log["verdict"]["outcome"], "completed");
 }
 
+// Session 7, seed 151: the block and the upper wedge stand (partial_assembly), the block's tag
+// covered by the wedge; the low wedge lands 3.2 cm short of the block (encoders 3 cm off). Held to
+// the joint's tolerance (covered_joint), it is picked up again and set flush, and the ramp holds.
+TEST(Experiment1Recovery, ALowWedgeShortOfACoveredBlockIsSetAgainUntilTheJointCloses) {
+  const ScenarioRun dut = RunScenario("data/scenarios/experiment1.yaml", {"--seed", "151"});
+  ASSERT_EQ(dut.cli.exit_code, 0) << dut.cli.out << dut.cli.err;
+  EXPECT_EQ(RecoveriesOf(dut.log, "covered_joint"), 1);
+  EXPECT_EQ(RecoveriesOf(dut.log, "rejoin"), 0) << "the ramp held together when lifted";
+  EXPECT_NEAR(double(dut.log["timeline"].back()["pose"][2]), 0.16, 0.01);
+  EXPECT_EQ(dut.log["verdict"]["outcome"], "completed");
+}
+
 TEST(Experiment1Empty, AnEmptyDrawerMakesNoLedgeSoTheTaskCannotBeCompleted) {
   const ScenarioRun dut = RunScenario("data/scenarios/experiment1-empty.yaml");
   ASSERT_EQ(dut.cli.exit_code, 3) << dut.cli.out << dut.cli.err;
