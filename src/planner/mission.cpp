@@ -1350,8 +1350,8 @@ class Executor {
 
   /** For recovery `accept_joint`: piece @p tag of slot @p k of @p d, placed against its neighbour
    * (slot @p j, piece @p tag_j) and seen off its target, abuts that neighbour as last seen (at
-   * or after @p since_s: after the neighbour's own placement when this piece was never picked up
-   * again, else after this piece's last pick-up, which may have dragged the neighbour along) flush
+   * or after @p since_s: the caller passes 0, any sighting, when this piece was never picked up
+   * again, else the time of its last pick-up, which may have dragged the neighbour along) flush
    * within kJointSeenTol_m and kPlaceTolRad (AbutsFlush): the magnets pulled it there, and the
    * two sightings' errors, or a target set against a sighting since drifted, put it off. Picking it
    * up again would lift the neighbour with it (joined), and the pair is set down by its lowest tag:
@@ -2688,8 +2688,9 @@ class Executor {
           lies = *again;
           // a ramp set down again is climbed afresh: a command lost on its climb is retried
           // as on the first placement's (seed 68 ended on one after two re-placements), the
-          // whole bounded by replace_ramp's three and the recovery cap
-          attempt = 0;
+          // whole bounded by replace_ramp's three and the recovery cap (the loop's ++ makes
+          // this attempt 0)
+          attempt = -1;
           continue;
         }
       }
@@ -2826,8 +2827,10 @@ class Executor {
    * was in); across the bridge the zone is nearer than the camera's 0.6 m minimum range and no
    * tag corrects the estimate, so this is the last look. Seen from this side of the gap, 0.85-1.4
    * m from the zone's centre, from beside the bridge (whose 8 cm top, above the camera, would hide
-   * the zone): from the first such viewpoint the robot reaches. When the fresh frames give no
-   * complete sighting within 0.3 m of the old centre, the old sightings are put back. */
+   * the zone): up to three such viewpoints are tried, in turn, until one is reached and its
+   * frames show the zone whole. A sighting counts within 0.5 m of the old centre when its extent
+   * measures as the old one did (ZoneSeenAgain, crossing.hpp); otherwise the old sightings are
+   * put back. */
   void ResightZone(const std::string& color, const Pose2& lies, const Design& d) {
     const std::optional<SeenLabel> before = belief_.Label(color);
     if (!before || !before->extent) return;

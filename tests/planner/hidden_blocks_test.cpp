@@ -73,6 +73,7 @@ TEST(InferHiddenBlocks, InfersNoBlockUnderAWedgeAtTheFloorsHeightOrOnASeenBlock)
   dut.mutable_pieces().erase(14);
   dut.InferHiddenBlocks(0.16);
   EXPECT_EQ(dut.pieces().count(12), 0u);
+  EXPECT_EQ(dut.pieces().count(14), 0u) << "the nearest tag's block would be the one inferred";
   // from the floor, with block 14 unseen again: the unseen block whose tag is nearest the
   // wedge's is inferred under it
   dut.InferHiddenBlocks(0.0);
