@@ -205,6 +205,10 @@ constexpr double kCameraDoubt_m = 0.08;
 // gap it sees by as much, the pieces' tags, on the other camera, not)
 constexpr double kRelookGapTurn = 10.0 * kPi / 180.0;
 constexpr double kRelookGapAlong_m = 0.065;
+// relook_gap: a released bridge is off the gap seen again when either end rests less than this
+// on its table (BridgeEndRest; seed 150: 4.1 cm toward the near side left the far wedge over
+// the gap, and every crossing stopped at the block's 8 cm end)
+constexpr double kBridgeEndRest_m = 0.01;
 constexpr double kGapDoubt_m = 0.06;  // looks that disagree: the gap may be this much wider  // the
                                       // fresh look decides when wider by more
 constexpr double kRunUp_m = 0.20;     // a crossing or climb starts this far before the near end
@@ -1500,7 +1504,10 @@ class Executor {
    * Recovery (`partial_assembly`): a set-up fault moved one piece of a ramp fetched assembled —
    * its low wedge 10-20 cm away — while the block and the wedge on it stayed; assembling from
    * scratch picked up the block with the wedge still on it and then lifted all three to place
-   * that wedge, 8-9 cm off its target every time. */
+   * that wedge, 8-9 cm off its target every time. Pieces on the ground alone count when seen
+   * joined by their magnets (within kJoinTol_m of flush): a set-up fault left a bridge's block
+   * against its first wedge, and lifting the block to place it lifted the wedge too (Exp. II
+   * seed 40). */
   std::optional<StandingSubset> PartlyAssembled(const Design& d,
                                                 const std::vector<int>& tags) const {
     if (!options_.recovery || d.pieces.size() < 3) return std::nullopt;
@@ -1510,7 +1517,8 @@ class Executor {
       if (it == belief_.pieces().end()) return std::nullopt;
       slots.push_back({d.pieces[k].pose, it->second.pose, d.pieces[k].kind == PieceKind::kBlock});
     }
-    return LargestStandingSubset(slots, RestsOn(d), kAssembledTol_m, kAssembledTolRad);
+    // pieces on the ground seen this close to flush were joined by their magnets (SeenJoined)
+    return LargestStandingSubset(slots, RestsOn(d), kAssembledTol_m, kAssembledTolRad, kJoinTol_m);
   }
 
   /** For each slot of @p d, the slot it stands on (one level down, centred within 2 cm), or -1
@@ -2752,7 +2760,9 @@ class Executor {
    * 25, 26 at the first try of this). The bridge is off when
    * its axis is turned more than kRelookGapTurn from the gap's normal, or its middle lies more than
    * kRelookGapAlong_m from the gap's middle along it (more than the front camera's 5 cm mounting
-   * error could show). Only with a confident fit (each edge on 8 lines or more, 1 cm RMS, parallel
+   * error could show), or when either of its ends rests less than kBridgeEndRest_m on its table
+   * (BridgeEndRest: the bridge's length against the gap's width seen now; seed 150). Only with a
+   * confident fit (each edge on 8 lines or more, 1 cm RMS, parallel
    * within 3 deg); at most twice a mission. @returns the gap's middle as seen now (the pose to
    * place the bridge on again) when the bridge is off it, else nullopt (it stays). */
   std::optional<Pose2> RelookGap(const Design& d, const Pose2& lies, const Pose2& feature,
@@ -2798,12 +2808,15 @@ class Executor {
     const Pose2 mid = bridge * Pose2(0.5 * (x0 + x1), 0, 0);
     const Pose2 rel = gap.Inverse() * mid;
     const double turn = AngleDifference(bridge.yaw(), gap.yaw());
-    const bool off = std::abs(turn) > kRelookGapTurn || std::abs(rel.x()) > kRelookGapAlong_m;
+    const double rest = BridgeEndRest(x1 - x0 + 0.08, fit->far_m - fit->near_m, rel.x());
+    const bool off = std::abs(turn) > kRelookGapTurn || std::abs(rel.x()) > kRelookGapAlong_m ||
+                     rest < kBridgeEndRest_m;
     Emit("perception",
          fmt::format("gap seen again: {:.3f} m wide, middle {} ({} and {} lines, {:.3f} m RMS); "
-                     "the {} lies {:+.1f} deg and {:+.3f} m along from it: {}",
+                     "the {} lies {:+.1f} deg and {:+.3f} m along from it, its ends resting "
+                     "{:.3f} m or more on the tables: {}",
                      fit->far_m - fit->near_m, gap.ToString(), fit->near_lines, fit->far_lines,
-                     fit->rms_m, d.name, RadToDeg(turn), rel.x(),
+                     fit->rms_m, d.name, RadToDeg(turn), rel.x(), rest,
                      off ? "off the gap, place it again" : "on the gap"),
          "detected");
     if (!off) return std::nullopt;

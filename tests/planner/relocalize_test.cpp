@@ -99,6 +99,52 @@ TEST(LargestStandingSubset, PiecesLyingApartOnTheGroundAsTheDesignsByChanceAreNo
   EXPECT_EQ(dut->slots, (std::vector<std::size_t>{0, 2}));
 }
 
+// bridge-160 (data/structures/bridge-160.yaml): a wedge at x 0.04, a block at 0.12, a wedge
+// turned round at 0.20, all on the ground
+const std::vector<int> kBridge160RestsOn = {-1, -1, -1};
+std::vector<SlotAndSighting> Bridge160(const Pose2& site) {
+  const Pose2 up(0.04, 0, 0), block(0.12, 0, 0), down(0.20, 0, kPi);
+  return {{up, site * up, false}, {block, site * block, true}, {down, site * down, false}};
+}
+
+TEST(LargestStandingSubset, TakesPiecesOnTheGroundSeenJoinedByTheirMagnetsAsStanding) {
+  // Experiment II seed 40: a set-up fault left the block against the first wedge's back face,
+  // 4.5 cm aside and 8 degrees turned; the second wedge lies elsewhere
+  std::vector<SlotAndSighting> slots = Bridge160(Pose2(-0.34, 0.28, 0.0));
+  slots[0].seen = Pose2(-0.30, 0.28, 0.0);
+  slots[1].seen = Pose2(-0.223, 0.235, -0.138);
+  slots[2].seen = Pose2(-0.30, -0.28, kPi);
+  // nothing stacked: no standing part without the magnets' evidence
+  EXPECT_FALSE(LargestStandingSubset(slots, kBridge160RestsOn, 0.05, 0.26).has_value());
+  const auto dut = LargestStandingSubset(slots, kBridge160RestsOn, 0.05, 0.26, 0.02);
+  ASSERT_TRUE(dut.has_value());
+  EXPECT_EQ(dut->slots, (std::vector<std::size_t>{0, 1}));
+}
+
+TEST(LargestStandingSubset, PiecesOnTheGroundNotFlushAreNotJoined) {
+  // the block 4 cm short of flush against the wedge (within the 5 cm of a chance lie, beyond
+  // the magnets' pull): not joined, so no standing part
+  std::vector<SlotAndSighting> slots = Bridge160(Pose2(1.0, 0.0, 0.0));
+  slots[1].seen = slots[1].seen * Pose2(0.04, 0.0, 0.0);
+  slots[2].seen = Pose2(0.3, -0.5, 1.0);
+  EXPECT_FALSE(LargestStandingSubset(slots, kBridge160RestsOn, 0.05, 0.26, 0.02).has_value());
+  // flush, it is
+  slots[1].seen = slots[1].seen * Pose2(-0.035, 0.0, 0.0);
+  const auto dut = LargestStandingSubset(slots, kBridge160RestsOn, 0.05, 0.26, 0.02);
+  ASSERT_TRUE(dut.has_value());
+  EXPECT_EQ(dut->slots, (std::vector<std::size_t>{0, 1}));
+}
+
+TEST(SeenJoined, NeedsAbuttingSlotsAndSeenCentresAsFarApart) {
+  const std::vector<SlotAndSighting> s = Bridge160(Pose2(0.0, 0.0, 0.5));
+  EXPECT_TRUE(SeenJoined(s[0], s[1], 0.02));
+  // the two wedges' slots are 16 cm apart: never joined to each other directly
+  EXPECT_FALSE(SeenJoined(s[0], s[2], 0.02));
+  SlotAndSighting apart = s[1];
+  apart.seen = apart.seen * Pose2(0.025, 0.0, 0.0);
+  EXPECT_FALSE(SeenJoined(s[0], apart, 0.02));
+}
+
 TEST(LargestStandingSubset, FindsNothingAmongPiecesLyingApart) {
   std::vector<SlotAndSighting> slots = Ramp160(Pose2(1.0, 0.0, 0.0), {0.0, 0.0});
   slots[0].seen = Pose2(1.4, 0.5, 0.2);

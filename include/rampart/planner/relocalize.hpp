@@ -61,11 +61,25 @@ struct StandingSubset {
  * tolerance of site * slot_k; the largest wins, ties to the lower reference. Used when a
  * structure fetched assembled has had a piece moved (a set-up fault took the ramp's low wedge
  * 10-20 cm away while the block and the wedge on it stayed): only the stray pieces are placed.
+ *
+ * With @p joined_tol_m >= 0, a set with nothing stacked counts too when every piece of it lies
+ * against another of the set as their slots abut (slot centres at most 9 cm apart, the same
+ * level) with the seen centres as far apart as the slots within @p joined_tol_m (SeenJoined):
+ * pieces lying that close to flush were joined by their magnets (they pull within 1.2 cm and 10
+ * degrees), and picking one up lifts the others with it, which no chance lie does (Experiment
+ * II seed 40: a set-up fault left the block against the first wedge's back face, 4.5 cm aside
+ * and 8 degrees turned; assembling from scratch lifted both to place the block).
  * @returns nullopt when no two slots stand together, or @p rests_on is not one per slot.
  */
+inline bool SeenJoined(const SlotAndSighting& a, const SlotAndSighting& b, double joined_tol_m) {
+  const double slot_d = (a.slot.translation() - b.slot.translation()).norm();
+  const double seen_d = (a.seen.translation() - b.seen.translation()).norm();
+  return slot_d <= 0.09 && std::abs(seen_d - slot_d) <= joined_tol_m;
+}
+
 inline std::optional<StandingSubset> LargestStandingSubset(
     const std::vector<SlotAndSighting>& slots, const std::vector<int>& rests_on, double tol_m,
-    double tol_rad) {
+    double tol_rad, double joined_tol_m = -1.0) {
   if (rests_on.size() != slots.size()) return std::nullopt;
   std::optional<StandingSubset> best;
   for (std::size_t r = 0; r < slots.size(); ++r) {
@@ -88,7 +102,18 @@ inline std::optional<StandingSubset> LargestStandingSubset(
       else
         stacked = true;
     }
-    if (in.size() >= 2 && supported && stacked && (!best || in.size() > best->slots.size()))
+    // on the ground alone: every piece joined by its magnets to another of the set
+    bool joined = joined_tol_m >= 0 && !stacked;
+    for (std::size_t a = 0; joined && a < in.size(); ++a) {
+      bool any = false;
+      for (std::size_t b = 0; b < in.size() && !any; ++b) {
+        any = a != b && rests_on[in[a]] == rests_on[in[b]] &&
+              SeenJoined(slots[in[a]], slots[in[b]], joined_tol_m);
+      }
+      joined = any;
+    }
+    if (in.size() >= 2 && supported && (stacked || joined) &&
+        (!best || in.size() > best->slots.size()))
       best = StandingSubset{site, in};
   }
   return best;
