@@ -205,10 +205,6 @@ constexpr double kCameraDoubt_m = 0.08;
 // gap it sees by as much, the pieces' tags, on the other camera, not)
 constexpr double kRelookGapTurn = 10.0 * kPi / 180.0;
 constexpr double kRelookGapAlong_m = 0.065;
-// relook_gap: a released bridge is off the gap seen again when either end rests less than this
-// on its table (BridgeEndRest; seed 150: 4.1 cm toward the near side left the far wedge over
-// the gap, and every crossing stopped at the block's 8 cm end)
-constexpr double kBridgeEndRest_m = 0.01;
 constexpr double kGapDoubt_m = 0.06;  // looks that disagree: the gap may be this much wider  // the
                                       // fresh look decides when wider by more
 constexpr double kRunUp_m = 0.20;     // a crossing or climb starts this far before the near end
@@ -2760,9 +2756,7 @@ class Executor {
    * 25, 26 at the first try of this). The bridge is off when
    * its axis is turned more than kRelookGapTurn from the gap's normal, or its middle lies more than
    * kRelookGapAlong_m from the gap's middle along it (more than the front camera's 5 cm mounting
-   * error could show), or when either of its ends rests less than kBridgeEndRest_m on its table
-   * (BridgeEndRest: the bridge's length against the gap's width seen now; seed 150). Only with a
-   * confident fit (each edge on 8 lines or more, 1 cm RMS, parallel
+   * error could show). Only with a confident fit (each edge on 8 lines or more, 1 cm RMS, parallel
    * within 3 deg); at most twice a mission. @returns the gap's middle as seen now (the pose to
    * place the bridge on again) when the bridge is off it, else nullopt (it stays). */
   std::optional<Pose2> RelookGap(const Design& d, const Pose2& lies, const Pose2& feature,
@@ -2808,15 +2802,12 @@ class Executor {
     const Pose2 mid = bridge * Pose2(0.5 * (x0 + x1), 0, 0);
     const Pose2 rel = gap.Inverse() * mid;
     const double turn = AngleDifference(bridge.yaw(), gap.yaw());
-    const double rest = BridgeEndRest(x1 - x0 + 0.08, fit->far_m - fit->near_m, rel.x());
-    const bool off = std::abs(turn) > kRelookGapTurn || std::abs(rel.x()) > kRelookGapAlong_m ||
-                     rest < kBridgeEndRest_m;
+    const bool off = std::abs(turn) > kRelookGapTurn || std::abs(rel.x()) > kRelookGapAlong_m;
     Emit("perception",
          fmt::format("gap seen again: {:.3f} m wide, middle {} ({} and {} lines, {:.3f} m RMS); "
-                     "the {} lies {:+.1f} deg and {:+.3f} m along from it, its ends resting "
-                     "{:.3f} m or more on the tables: {}",
+                     "the {} lies {:+.1f} deg and {:+.3f} m along from it: {}",
                      fit->far_m - fit->near_m, gap.ToString(), fit->near_lines, fit->far_lines,
-                     fit->rms_m, d.name, RadToDeg(turn), rel.x(), rest,
+                     fit->rms_m, d.name, RadToDeg(turn), rel.x(),
                      off ? "off the gap, place it again" : "on the gap"),
          "detected");
     if (!off) return std::nullopt;

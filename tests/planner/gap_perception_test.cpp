@@ -117,15 +117,5 @@ TEST(NearestFreeCell, IgnoresUnknownCellsAndGivesNothingBeyondTheOuterRadius) {
   EXPECT_FALSE(NearestFreeCell(dut, Position2(0.55, 0.55), 0.08, 0.35).has_value());
 }
 
-TEST(BridgeEndRest, IsHalfWhatTheBridgeIsLongerThanTheGapLessItsShift) {
-  // bridge-160 (0.24 m end to end) centred on a 0.165 m gap: 3.75 cm on each table
-  EXPECT_NEAR(BridgeEndRest(0.24, 0.165, 0.0), 0.0375, 1e-12);
-  // Experiment II seed 150: seen 4.1 cm toward the near side, its far wedge over the gap
-  EXPECT_LT(BridgeEndRest(0.24, 0.165, -0.041), 0.0);
-  // a shift either way counts alike
-  EXPECT_NEAR(BridgeEndRest(0.24, 0.165, 0.02), BridgeEndRest(0.24, 0.165, -0.02), 1e-12);
-  EXPECT_NEAR(BridgeEndRest(0.24, 0.165, 0.02), 0.0175, 1e-12);
-}
-
 }  // namespace
 }  // namespace rampart::planner

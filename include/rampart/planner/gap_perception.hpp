@@ -86,17 +86,6 @@ struct GapEdgeFit {
 };
 
 /**
- * How far the shorter-resting end of a bridge @p length_m long (end to end along its axis) rests
- * on its table, when its middle lies @p shift_m along the axis from the middle of a gap
- * @p width_m wide: half of what the bridge is longer than the gap, less the shift (metres;
- * negative: that end lies over the gap, held only by the magnets of a structure resting on the
- * other table). A bridge-160 (0.24 m) on a 0.165 m gap rests 3.75 cm on each table when centred.
- */
-inline double BridgeEndRest(double length_m, double width_m, double shift_m) {
-  return 0.5 * (length_m - width_m) - std::abs(shift_m);
-}
-
-/**
  * The gap across @p axis (x from the robot's side toward the far side, origin near the gap's
  * middle) on @p map, its two edges fitted as lines: on each line parallel to the axis at the
  * offsets @p laterals beside it (metres; empty: -12..+12 cm, 2 cm apart), sampled every quarter
