@@ -364,6 +364,27 @@ TEST(WideGapBridge, ChoosesBuildsAndCrossesTheFourPieceBridgeForA24cmGap) {
 // while stopping at the edge and backing off measures the 16 cm gap 12 cm wide, for which the
 // two-wedge bridge-80 would do and would fall in; seen again in fresh frames from 0.8 m the gap
 // is 16 cm, so bridge-160 is built from all three pieces, crossed, and the goal reached.
+// At the shipped fault rates, seed 40: a set-up fault left the block against the first wedge's
+// back face, 4.5 cm aside and 8 deg turned, where the magnets joined them. The pair is taken as
+// standing (partial_assembly of pieces on the ground seen joined) and only the second wedge is
+// set against it; before, lifting the block lifted the wedge too, the pair went down by the
+// wedge's tag, and the block never landed within tolerance.
+TEST(Experiment2Recovery, ABlockJoinedToAWedgeAtSetUpIsTakenAsStandingAndTheBridgeCompleted) {
+  const ScenarioRun dut = RunScenario("data/scenarios/experiment2.yaml", {"--seed", "40"});
+  ASSERT_EQ(dut.cli.exit_code, 0) << dut.cli.out << dut.cli.err;
+  int partial = 0;
+  for (const auto& e : Events(dut.log, "recovery"))
+    partial += e["action"] == "partial_assembly" ? 1 : 0;
+  EXPECT_EQ(partial, 1);
+  // one piece picked up to assemble (the second wedge), then the whole bridge
+  std::vector<std::string> picked;
+  for (const auto& e : Events(dut.log, "piece"))
+    if (e["phase"] == "picked_up") picked.push_back(e["piece"]);
+  ASSERT_FALSE(picked.empty());
+  EXPECT_EQ(picked.front(), "wedge_b");
+  EXPECT_EQ(dut.log["verdict"]["outcome"], "completed");
+}
+
 TEST(Experiment2Recovery,
      AGapMeasuredTooNarrowIsMeasuredAgainBeforeBuildingAndTheLongerBridgeBuilt) {
   const ScenarioRun dut =
