@@ -1500,10 +1500,10 @@ class Executor {
    * Recovery (`partial_assembly`): a set-up fault moved one piece of a ramp fetched assembled —
    * its low wedge 10-20 cm away — while the block and the wedge on it stayed; assembling from
    * scratch picked up the block with the wedge still on it and then lifted all three to place
-   * that wedge, 8-9 cm off its target every time. Pieces on the ground alone count when seen
-   * joined by their magnets (within kJoinTol_m of flush): a set-up fault left a bridge's block
-   * against its first wedge, and lifting the block to place it lifted the wedge too (Exp. II
-   * seed 40). */
+   * that wedge, 8-9 cm off its target every time. In a design with nothing stacked (a bridge),
+   * pieces count when seen joined by their magnets (within kJoinTol_m of flush): a set-up fault
+   * left a bridge's block against its first wedge, and lifting the block to place it lifted the
+   * wedge too (Exp. II seed 40). */
   std::optional<StandingSubset> PartlyAssembled(const Design& d,
                                                 const std::vector<int>& tags) const {
     if (!options_.recovery || d.pieces.size() < 3) return std::nullopt;
@@ -1513,8 +1513,12 @@ class Executor {
       if (it == belief_.pieces().end()) return std::nullopt;
       slots.push_back({d.pieces[k].pose, it->second.pose, d.pieces[k].kind == PieceKind::kBlock});
     }
-    // pieces on the ground seen this close to flush were joined by their magnets (SeenJoined)
-    return LargestStandingSubset(slots, RestsOn(d), kAssembledTol_m, kAssembledTolRad, kJoinTol_m);
+    // in a design with nothing stacked (a bridge), pieces seen this close to flush were joined
+    // by their magnets (SeenJoined): the only evidence that they stand together
+    const std::vector<int> rests_on = RestsOn(d);
+    const bool flat = std::all_of(rests_on.begin(), rests_on.end(), [](int r) { return r < 0; });
+    return LargestStandingSubset(slots, rests_on, kAssembledTol_m, kAssembledTolRad,
+                                 flat ? kJoinTol_m : -1.0);
   }
 
   /** For each slot of @p d, the slot it stands on (one level down, centred within 2 cm), or -1
