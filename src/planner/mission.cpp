@@ -2468,10 +2468,14 @@ class Executor {
             for (const int t : plan.tags) seen.push_back(seen_placed.count(t) > 0);
             covered = CoveredBySeen(RestsOn(d), *nb, placed, seen);
           }
-          const double tol_m = !nb ? kPlaceTol_m : checkable || covered ? kJoinTol_m : kLooseTol_m;
-          const double tol_rad = !nb                    ? kPlaceTolRad
-                                 : checkable || covered ? kJoinTolRad
-                                                        : kPlaceTolRad;
+          // held to the placement's own tolerance (3 cm: seed 36 landed 2.6 cm off and held),
+          // at the first placement only: a piece picked up again is taken loosely as before
+          covered = covered && attempt == 0;
+          const double tol_m = !nb         ? kPlaceTol_m
+                               : checkable ? kJoinTol_m
+                               : covered   ? kPlaceTol_m
+                                           : kLooseTol_m;
+          const double tol_rad = !nb ? kPlaceTolRad : checkable ? kJoinTolRad : kPlaceTolRad;
           const auto joint = [&]() -> std::optional<std::string> {
             if (!checkable || d.kind != "bridge") return std::nullopt;
             return JoinedNeighbour(d, site, *nb, plan.tags[*nb], k, tag,
