@@ -198,6 +198,10 @@ constexpr double kGapRemeasureTol_m = 0.02;
 // models it) reads a gap's far edge off by as much: recalibrate_camera re-measures a gap wider
 // than the pieces serve only when they serve one this much narrower
 constexpr double kCameraDoubt_m = 0.08;
+// recalibrate_camera before building: a bridge that would rest less than this beyond the
+// library's minimum support on each side of the gap as measured is at its limit, where a camera
+// mounted long (a gap read up to 5 cm wide) sets it half that too far
+constexpr double kTightSupport_m = 0.01;
 // relook_gap: a released bridge is off the gap seen again when turned this much from its normal
 // (the arm sets a bridge 5-6 deg off its target, and a 3 deg mounting yaw of the front camera
 // turns the gap it sees by as much: seed 22 measured 8 deg and crossed) or its middle is
@@ -2134,6 +2138,7 @@ class Executor {
   bool ChooseAndBuild(int snap, const Position2& goal, std::string* why) {
     std::optional<Plan> plan = Choose(snap, goal, why);
     if (!plan) return false;
+    gap_look_.reset();
     if (plan->design && plan->design->kind == "bridge" && remeasured_ < 2) {
       // recovery: the gap's width decides the bridge, and the map it was measured on mixes
       // frames from poses minutes apart (and the robot's own footprint at the edge): measure it
@@ -2179,6 +2184,8 @@ class Executor {
         }
       }
     }
+    // recovery: a bridge at its limit on a gap the camera may read too wide
+    snap = RecalibrateBeforeBuilding(snap, &*plan);
     result_.characterizations[snap].chosen_feature = plan->feature;
     if (plan->unaided) {
       ClimbUnaided(*plan, snap);
@@ -2238,6 +2245,7 @@ class Executor {
       return std::nullopt;
     }
     map::ElevationMap fresh = FreshFrontMap(kGapViewFrames, /*own_ground=*/false);
+    gap_look_ = fresh;
     Observe();
     CharacterizationSnapshot copy = result_.characterizations[snap];
     copy.t_s = robot_.Now();
@@ -3646,13 +3654,94 @@ class Executor {
                              gap->pose.ToString(), gap->width_m, kCameraDoubt_m)))
       return false;
     ++recalibrated_;
-    const Position2 c = gap->pose.translation();
+    const std::optional<int> fresh = LearnCameraBias(snap, gap->pose, *felt);
+    if (!fresh) return false;
+    std::string why;
+    goal_color_ = color;
+    const bool built = ChooseAndBuild(*fresh, goal, &why);
+    goal_color_.reset();
+    if (!built) Emit("note", "nothing to build on the corrected map either: " + why);
+    return built;
+  }
+
+  /** Recovery (`recalibrate_camera`, before building): the bridge of @p plan would rest less than
+   * kTightSupport_m beyond the library's minimum support on each side of its gap as measured,
+   * the camera's bias along its axis is not learnt yet and the wheels felt the near edge: a
+   * camera mounted long reads the gap up to 5 cm wide, and the bridge, centred on that gap from
+   * the felt near edge, goes half that too far (Exp. II seeds 100, 145: 0.20 m read for 0.16 m,
+   * the near wedge 5 mm onto the table, fallen at its release). The camera is checked against
+   * the felt edge as for a gap read too wide (LearnCameraBias); with a bias b learnt the gap is
+   * taken b narrower and the bridge moves b / 2 nearer (its near edge stays where it was felt).
+   * Shares recalibrate_camera's bound (twice a mission). @returns the snapshot to build on. */
+  int RecalibrateBeforeBuilding(int snap, Plan* plan) {
+    if (!options_.recovery || recalibrated_ >= 2 || camera_bias_m_ || !plan->design ||
+        plan->design->kind != "bridge")
+      return snap;
+    if (!BridgeAtItsLimit(plan->design->length_m, plan->size_m, library::kMinBridgeSupport_m,
+                          kTightSupport_m))
+      return snap;
+    const double support = (plan->design->length_m - plan->size_m) / 2;
+    const std::optional<double> felt = FeltNearEdge(plan->pose, -plan->size_m / 2);
+    if (!felt || !gap_look_) return snap;
+    if (!Recover("recalibrate_camera",
+                 fmt::format("the {} would rest {:.3f} m on each side of the gap at {} measured "
+                             "{:.3f} m, less than {:.3f} m: compare the camera's near edge with "
+                             "the one the wheels felt before building",
+                             plan->design->name, support, plan->pose.ToString(), plan->size_m,
+                             library::kMinBridgeSupport_m + kTightSupport_m)))
+      return snap;
+    ++recalibrated_;
+    // the camera's own near edge on remeasure_gap's fresh frames against the felt one (no drive,
+    // no frames of its own: a second look moved the robot and re-rolled the rest of the mission)
+    std::vector<double> edges;
+    for (double lat = -0.12; lat <= 0.12 + 1e-9; lat += 0.02) {
+      if (const auto e = CameraNearEdge(*gap_look_, plan->pose, lat)) edges.push_back(*e);
+    }
+    const std::optional<CameraAxisBias> est = EstimateCameraAxisBias(edges, *felt);
+    if (!est || est->bias_m < 0.015 || est->bias_m > 0.10) {
+      Emit("note", est ? fmt::format("the camera puts the near edge {:+.3f} m from where it was "
+                                     "felt ({} lines): the gap is as measured",
+                                     est->bias_m, est->lines)
+                       : fmt::format("the camera's near edge was seen on {} lines, too few or "
+                                     "too ragged to compare with the felt one",
+                                     edges.size()));
+      return snap;
+    }
+    // the near edge is where the wheels felt it, the far edge where the camera put it: the camera
+    // mapping surfaces b too far read the gap b wider. The bridge, centred from the felt edge on
+    // the gap as measured, goes b / 2 nearer and the gap is taken b narrower (not chosen again on
+    // a corrected map: seed 91 read it 0.20 m there, wider than the 0.19 m first measured)
+    const double b = std::clamp(est->bias_m, 0.0, plan->size_m / 2);
+    Emit("note", fmt::format("the far edge was mapped {:+.3f} m too far (near edge {:+.3f} m from "
+                             "the felt one on {} lines): the gap taken {:.3f} m wide (was {:.3f} "
+                             "m), the {} {:.3f} m nearer",
+                             b, est->bias_m, est->lines, plan->size_m - b, plan->size_m,
+                             plan->design->name, b / 2));
+    plan->pose = plan->pose * Pose2(-b / 2, 0.0, 0.0);
+    plan->size_m -= b;
+    // learnt as recalibrate_camera learns it: the later fresh maps (relook_gap's) and the working
+    // map's later frames are corrected, and relook_gap takes its fresh gap as it sees it
+    camera_bias_m_ = est->bias_m;
+    belief_.SetFrontCameraAxisBias(camera_bias_m_);
+    return snap;
+  }
+
+  /** For recovery `recalibrate_camera`: looks at the gap along @p gap_pose (its middle, x across
+   * it) from kGapView_m before its middle in kGapViewFrames fresh frames and compares the
+   * camera's own near edge on them (median over 13 lines across it) with the one the wheels
+   * felt at @p felt (metres along the axis): the difference is the camera's bias along its axis
+   * (EstimateCameraAxisBias). Between 1.5 and 10 cm (the sign of a camera that maps surfaces too
+   * far, which reads a gap too wide) it is learnt (camera_bias_m_, the working map's later frames
+   * corrected too) and @returns a new snapshot of @p snap on the working map overlaid with the
+   * frames fused again corrected (CorrectedWorkingMap); nullopt when no bias is learnt. */
+  std::optional<int> LearnCameraBias(int snap, const Pose2& gap_pose, double felt) {
+    const Position2 c = gap_pose.translation();
     const Position2 at =
-        c - kGapView_m * Position2(std::cos(gap->pose.yaw()), std::sin(gap->pose.yaw()));
+        c - kGapView_m * Position2(std::cos(gap_pose.yaw()), std::sin(gap_pose.yaw()));
     if (!IsStandable(at) ||
-        DriveTo(at, 0.05, gap->pose.yaw(), "look at the gap") != Reach::kArrived) {
+        DriveTo(at, 0.05, gap_pose.yaw(), "look at the gap") != Reach::kArrived) {
       Emit("note", "no free viewpoint before the gap: the camera is not recalibrated");
-      return false;
+      return std::nullopt;
     }
     std::vector<RgbdFrame> frames;
     for (int k = 0; k < kGapViewFrames; ++k) frames.push_back(sensors_.CaptureFront());
@@ -3671,9 +3760,9 @@ class Executor {
     const map::ElevationMap seen = fuse(prior);
     std::vector<double> edges;
     for (double lat = -0.12; lat <= 0.12 + 1e-9; lat += 0.02) {
-      if (const auto e = CameraNearEdge(seen, gap->pose, lat)) edges.push_back(*e);
+      if (const auto e = CameraNearEdge(seen, gap_pose, lat)) edges.push_back(*e);
     }
-    const std::optional<CameraAxisBias> est = EstimateCameraAxisBias(edges, *felt);
+    const std::optional<CameraAxisBias> est = EstimateCameraAxisBias(edges, felt);
     // a second look with the bias learnt before: the corrected camera agrees with the felt edge,
     // so the bias stands and the gap is chosen on the corrected map again (seed 142: the first
     // corrected map held too little of the near table to measure the gap; the working map, fused
@@ -3690,7 +3779,7 @@ class Executor {
                        : fmt::format("the camera's near edge was seen on {} lines, too few or "
                                      "too ragged to compare with the felt one",
                                      edges.size()));
-      return false;
+      return std::nullopt;
     }
     camera_bias_m_ = prior + est->bias_m;
     // the working map too, from now on (review, session 5: only the fresh maps were corrected)
@@ -3709,13 +3798,7 @@ class Executor {
     copy.map = CorrectedWorkingMap(fuse(*camera_bias_m_));
     copy.chosen_feature = -1;
     result_.characterizations.push_back(std::move(copy));
-    const int fresh = static_cast<int>(result_.characterizations.size()) - 1;
-    std::string why;
-    goal_color_ = color;
-    const bool built = ChooseAndBuild(fresh, goal, &why);
-    goal_color_.reset();
-    if (!built) Emit("note", "nothing to build on the corrected map either: " + why);
-    return built;
+    return static_cast<int>(result_.characterizations.size()) - 1;
   }
 
   void Visit(const TaskGoal& g) {
@@ -3811,10 +3894,11 @@ class Executor {
     Pose2 pose;  ///< its axis, origin at the measured gap's middle
     double width_m = 0;
   };
-  std::vector<UnbridgedGap> unbridged_;  ///< filled by Choose
-  int recalibrated_ = 0;                 ///< recalibrate_camera recoveries so far
-  int relooked_gap_ = 0;                 ///< relook_gap recoveries so far
-  bool circled_for_material_ = false;    ///< search_material circled the seen pieces
+  std::vector<UnbridgedGap> unbridged_;        ///< filled by Choose
+  int recalibrated_ = 0;                       ///< recalibrate_camera recoveries so far
+  int relooked_gap_ = 0;                       ///< relook_gap recoveries so far
+  bool circled_for_material_ = false;          ///< search_material circled the seen pieces
+  std::optional<map::ElevationMap> gap_look_;  ///< remeasure_gap's fresh map, this choice
   std::optional<double> camera_bias_m_;  ///< the front camera's bias along its axis, as learnt
   double fresh_wider_m_ = 0.0;  ///< while re-choosing: the widest gap measured on the fresh map
   std::optional<double> min_gap_m_;         ///< while re-choosing: the gap's width measured before

@@ -9,6 +9,20 @@
 namespace rampart::planner {
 namespace {
 
+TEST(BridgeAtItsLimit, ABridge160OnAGapReadTwentyCentimetresIsAtItsLimit) {
+  // bridge-160: two wedges and a block, 0.24 m; the library's minimum support 2 cm, 1 cm tight
+  EXPECT_TRUE(BridgeAtItsLimit(0.24, 0.20, 0.02, 0.01));   // 2 cm a side: a +5 cm camera's read
+  EXPECT_TRUE(BridgeAtItsLimit(0.24, 0.19, 0.02, 0.01));   // 2.5 cm a side
+  EXPECT_FALSE(BridgeAtItsLimit(0.24, 0.18, 0.02, 0.01));  // 3 cm a side: not below the limit
+  EXPECT_FALSE(BridgeAtItsLimit(0.24, 0.16, 0.02, 0.01));  // the true 16 cm gap, 4 cm a side
+  // bridge-80: two wedges, 0.16 m
+  EXPECT_TRUE(BridgeAtItsLimit(0.16, 0.12, 0.02, 0.01));
+  EXPECT_FALSE(BridgeAtItsLimit(0.16, 0.08, 0.02, 0.01));
+  // no tightness asked: only a bridge below the minimum support itself
+  EXPECT_FALSE(BridgeAtItsLimit(0.24, 0.20, 0.02, 0.0));
+  EXPECT_TRUE(BridgeAtItsLimit(0.24, 0.21, 0.02, 0.0));
+}
+
 TEST(EstimateCameraAxisBias, MeasuresACameraMappingTheNearEdgeFiveCentimetresFurther) {
   // Experiment II seed 21: the wheels felt the edge 0.080 m before the gap's middle; the camera,
   // mounted 5 cm off along its axis, puts it 3-5 cm further on 13 lines (its sampling is ~3 cm)

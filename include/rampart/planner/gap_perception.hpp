@@ -62,6 +62,16 @@ inline std::optional<CameraAxisBias> EstimateCameraAxisBias(
 }
 
 /**
+ * Whether a bridge @p length_m long, centred on a gap measured @p gap_m wide, rests less than
+ * @p min_support_m + @p tight_m on each side of it: a bridge at its limit, where a camera mounted
+ * long (the far edge read up to 5 cm too far) shifts its centre half that beyond the true gap's
+ * and its near end into the gap (recalibrate_camera before building, Exp. II seeds 100, 145).
+ */
+inline bool BridgeAtItsLimit(double length_m, double gap_m, double min_support_m, double tight_m) {
+  return (length_m - gap_m) / 2 < min_support_m + tight_m - 1e-9;
+}
+
+/**
  * @p world_from_camera (a frame's estimated camera pose; OpenCV axes, z forward) corrected for a
  * camera believed @p bias_m further along its optical axis than it is: moved back by bias_m along
  * its own z. A point at depth z then maps to where a camera truly at the corrected pose sees it.
