@@ -1525,6 +1525,14 @@ class Executor {
                                  flat ? kJoinTol_m : -1.0);
   }
 
+  /** The tag of the piece of @p tags standing on slot @p k of @p d, or -1. */
+  static int CoveringTag(const Design& d, std::size_t k, const std::vector<int>& tags) {
+    const std::vector<int> rests_on = RestsOn(d);
+    for (std::size_t j = 0; j < rests_on.size() && j < tags.size(); ++j)
+      if (rests_on[j] == static_cast<int>(k)) return tags[j];
+    return -1;
+  }
+
   /** For each slot of @p d, the slot it stands on (one level down, centred within 2 cm), or -1
    * for the ground. */
   static std::vector<int> RestsOn(const Design& d) {
@@ -2459,8 +2467,19 @@ class Executor {
           if (nb)
             target = AgainstNeighbour(d, site, *nb, plan.tags[*nb], k, false,
                                       checkable ? kMagnetSpare_m : 0.0);
-          const double tol_m = !nb ? kPlaceTol_m : checkable ? kJoinTol_m : kLooseTol_m;
-          const double tol_rad = !nb ? kPlaceTolRad : checkable ? kJoinTolRad : kPlaceTolRad;
+          // recovery: an unseen neighbour covered by a piece seen standing on it (a block under
+          // the upper wedge) is where that piece puts it: the joint is held to its tolerance
+          // (seed 151: the low wedge 3.2 cm short of the block, taken loosely, did not join)
+          bool covered = false;
+          if (options_.recovery && nb && !checkable) {
+            std::vector<bool> seen;
+            for (const int t : plan.tags) seen.push_back(seen_placed.count(t) > 0);
+            covered = CoveredBySeen(RestsOn(d), *nb, placed, seen);
+          }
+          const double tol_m = !nb ? kPlaceTol_m : checkable || covered ? kJoinTol_m : kLooseTol_m;
+          const double tol_rad = !nb                    ? kPlaceTolRad
+                                 : checkable || covered ? kJoinTolRad
+                                                        : kPlaceTolRad;
           const auto joint = [&]() -> std::optional<std::string> {
             if (!checkable || d.kind != "bridge") return std::nullopt;
             return JoinedNeighbour(d, site, *nb, plan.tags[*nb], k, tag,
@@ -2473,8 +2492,22 @@ class Executor {
           const Learn learn = options_.recovery && nb && attempt > 0 ? Learn::kNever
                               : checkable                            ? Learn::kIfOff
                                                                      : Learn::kAlways;
-          const PlaceCheck c = PlaceAt(tag, target, stance, "place" + kind, {tag}, tol_m, tol_rad,
-                                       learn, std::nullopt, joint);
+          PlaceCheck c = PlaceAt(tag, target, stance, "place" + kind, {tag}, tol_m, tol_rad, learn,
+                                 std::nullopt, joint);
+          if (covered && !c.landed && c.seen) {
+            // recovery covered_joint: off the joint's tolerance but within the loose one, which
+            // would have taken it; past the recovery cap it is taken so, as without recovery
+            const Pose2 at = belief_.pieces().at(tag).pose;
+            const double e = (at.translation() - target.translation()).norm();
+            if (e <= kLooseTol_m &&
+                std::abs(AngleDifference(at.yaw(), target.yaw())) <= kPlaceTolRad &&
+                !Recover("covered_joint",
+                         fmt::format("piece {} landed {:.3f} m off its place against piece {}, "
+                                     "whose tag piece {} standing on it covers: the joint did "
+                                     "not close",
+                                     tag, e, plan.tags[*nb], CoveringTag(d, *nb, plan.tags))))
+              c.landed = true;
+          }
           if (c.landed) {
             placed.push_back(k);
             if (c.seen) seen_placed.insert(tag);
