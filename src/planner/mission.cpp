@@ -205,6 +205,7 @@ constexpr double kCameraDoubt_m = 0.08;
 // gap it sees by as much, the pieces' tags, on the other camera, not)
 constexpr double kRelookGapTurn = 10.0 * kPi / 180.0;
 constexpr double kRelookGapAlong_m = 0.065;
+constexpr double kGapSideSearch_m = 0.50;  // gap_side_room: how far beside the axis it looks
 constexpr double kGapDoubt_m = 0.06;  // looks that disagree: the gap may be this much wider  // the
                                       // fresh look decides when wider by more
 constexpr double kRunUp_m = 0.20;     // a crossing or climb starts this far before the near end
@@ -777,6 +778,12 @@ class Executor {
           size = m->first;
           pose = Pose2(pose * Position2(m->second, 0.0), pose.yaw());
           fresh_wider_m_ = std::max(fresh_wider_m_, m->first);
+          // recovery: a bridge set near where the tables' side edges end is set off them by the
+          // estimate's drift, and the crossing leaves its side
+          if (const auto slid = AwayFromSideEdges(s, pose, target, f.template_name)) {
+            pose = slid->first;
+            size = std::max(size, slid->second);
+          }
           if (min_gap_m_ && *min_gap_m_ > size) {
             // a fresh look never narrows the gap measured before: a bridge chosen too short
             // falls in, one chosen longer still rests on both sides
@@ -1048,6 +1055,58 @@ class Executor {
       axis = Pose2(axis.translation(), axis.yaw() + turn);
     }
     return axis;
+  }
+
+  /** How far the gap across @p axis continues toward the side @p sign (+1: +y, -1: -y) of it:
+   * the largest lateral offset, in 2 cm steps up to kGapSideSearch_m, up to which the far edge is
+   * found within 4 cm (and 5 % of the offset, for a turn of 3 deg) of where it crosses the axis
+   * and the robot's side is found before it (one line missing is a hole, two are the end). */
+  double GapExtent(const CharacterizationSnapshot& s, const Pose2& axis, std::int32_t target,
+                   double sign) const {
+    const std::optional<double> f0 = GapEdges(s, axis, 0.0, target).second;
+    if (!f0) return 0.0;
+    double extent = 0.0;
+    int missed = 0;
+    for (double lat = 0.02; lat <= kGapSideSearch_m + 1e-9; lat += 0.02) {
+      const std::optional<double> f = GapEdges(s, axis, sign * lat, target).second;
+      if (f && std::abs(*f - *f0) < 0.04 + 0.05 * lat) {
+        extent = lat;
+        missed = 0;
+      } else if (++missed >= 2) {
+        break;
+      }
+    }
+    return extent;
+  }
+
+  /** Recovery (`gap_side_room`): the gap feature at @p pose (its middle, squared to the edges) is
+   * slid along the edges to keep kGapSideRoom_m between the bridge's axis and where the gap ends
+   * to either side (SideRoomShift, crossing.hpp), when the gap is measured there as well (within
+   * 3 cm of its width). @returns the slid pose and the width measured there, or nullopt. */
+  std::optional<std::pair<Pose2, double>> AwayFromSideEdges(const CharacterizationSnapshot& s,
+                                                            const Pose2& pose, std::int32_t target,
+                                                            const std::string& name) {
+    if (!CanRecover("gap_side_room")) return std::nullopt;
+    const auto m0 = MeasureGap(s, pose, target);
+    if (!m0) return std::nullopt;
+    const double neg = GapExtent(s, pose, target, -1.0), pos = GapExtent(s, pose, target, 1.0);
+    const double shift = SideRoomShift(neg, pos);
+    if (shift == 0.0) return std::nullopt;
+    const Pose2 slid = pose * Pose2(0.0, shift, 0.0);
+    // the far edge where the bridge goes; the near one there, else where it crosses the axis (the
+    // axis is square to the edges; a fresh map from 0.8 m knows the robot's table only near it)
+    const auto [n, f] = GapEdges(s, slid, 0.0, target);
+    const std::optional<double> n0 = GapEdges(s, pose, 0.0, target).first;
+    if (!f || (!n && !n0)) return std::nullopt;
+    const double near = n ? *n : *n0, width = *f - near;
+    if (std::abs(width - m0->first) > 0.05) return std::nullopt;
+    if (!Recover(
+            "gap_side_room",
+            fmt::format("the {} at {} lies {:.2f} m and {:.2f} m from where the gap ends to "
+                        "either side: slide it {:+.2f} m along the edges ({:.3f} m wide there)",
+                        name, pose.ToString(), neg, pos, shift, width)))
+      return std::nullopt;
+    return std::make_pair(Pose2(slid * Position2(0.5 * (near + *f), 0.0), slid.yaw()), width);
   }
 
   /** Width of the gap along @p axis and the offset of its middle from the axis origin. */

@@ -88,6 +88,23 @@ Extent2 ZoneAt(double cx, double cy, double sx, double sy) {
   return e;
 }
 
+TEST(SideRoomShift, SlidesAFeatureNineCentimetresFromTheTablesSideTowardTheirMiddle) {
+  // seed 6: the gap measured from the axis 0.09 m toward -y (the tables' side edge) and 0.50 m
+  // (the search's end) toward +y: the axis moves 0.11 m to have 0.20 m on its short side
+  EXPECT_NEAR(SideRoomShift(0.09, 0.50), 0.11, 1e-12);
+  // mirrored: toward -y
+  EXPECT_NEAR(SideRoomShift(0.50, 0.09), -0.11, 1e-12);
+  // a gap 0.30 m long in all: the axis goes to its middle, not beyond it
+  EXPECT_NEAR(SideRoomShift(0.04, 0.26), 0.11, 1e-12);
+}
+
+TEST(SideRoomShift, LeavesAFeatureWithRoomBothSidesOrNoneOrANoiseOfACentimetre) {
+  EXPECT_EQ(SideRoomShift(0.30, 0.40), 0.0);  // room both sides
+  EXPECT_EQ(SideRoomShift(0.10, 0.12), 0.0);  // a short gap seen, or a fresh map's narrow view
+  EXPECT_EQ(SideRoomShift(0.19, 0.50), 0.0);  // 1 cm short of the room: noise
+  EXPECT_EQ(SideRoomShift(0.10, 0.20), 0.0);  // the other side has no more than the room
+}
+
 TEST(ZoneSeenAgain, TakesTheZoneSeenAThirdOfAMetreAwayAfterAHeadingDrift) {
   // seed 104: located at (0.70, -0.03), 0.30 x 0.26 m; seen again after an 11 degree drift of
   // the estimate's heading at (0.71, 0.30), 0.32 x 0.26 m

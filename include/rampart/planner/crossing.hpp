@@ -6,6 +6,7 @@
  */
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 #include <vector>
@@ -74,6 +75,32 @@ inline std::optional<double> BridgeShiftToFeltEdge(const Pose2& lies, double nea
   if (std::abs(q.y()) > 0.2 || q.x() > near_end_m - beyond_m) return std::nullopt;
   const double rest = std::max(min_rest_m, 0.5 * ((far_end_m - near_end_m) - gap_m));
   return (q.x() - rest) - near_end_m;
+}
+
+/** How far a bridge's axis is kept from where the gap's edges end to either side (the tables'
+ * side edges): the estimate drifts 4-9 cm and up to 9 deg between mapping the gap and setting
+ * the bridge down, and the robot (8.5 cm wide) crosses along where the bridge lies (Experiment II
+ * seed 6: a feature 9 cm from the side edges, the bridge set truly at the edge, the crossing off
+ * its side). */
+constexpr double kGapSideRoom_m = 0.20;
+
+/**
+ * The shift along +y of a gap's axis (lateral, metres) that leaves the axis at least @p room_m
+ * from where the gap ends to each side: the gap's two edges were measured from the axis to
+ * @p extent_neg_m toward -y and @p extent_pos_m toward +y (both >= 0). Only when one side has less
+ * than @p room_m and the other more: the axis moves toward the other side until it has
+ * @p room_m, at most to the middle of the two extents. Shifts under @p noise_m are nil.
+ * @returns the shift (0 when both sides have room or neither has more than room_m).
+ */
+inline double SideRoomShift(double extent_neg_m, double extent_pos_m,
+                            double room_m = kGapSideRoom_m, double noise_m = 0.02) {
+  double s = 0.0;
+  if (extent_neg_m < room_m && extent_pos_m > room_m) {
+    s = std::min(room_m - extent_neg_m, 0.5 * (extent_pos_m - extent_neg_m));
+  } else if (extent_pos_m < room_m && extent_neg_m > room_m) {
+    s = -std::min(room_m - extent_pos_m, 0.5 * (extent_neg_m - extent_pos_m));
+  }
+  return std::abs(s) < noise_m ? 0.0 : s;
 }
 
 /** How far a goal zone seen again before crossing may lie from where it was located minutes
