@@ -1060,7 +1060,10 @@ class Executor {
   /** How far the gap across @p axis continues toward the side @p sign (+1: +y, -1: -y) of it:
    * the largest lateral offset, in 2 cm steps up to kGapSideSearch_m, up to which the far edge is
    * found within 4 cm (and 5 % of the offset, for a turn of 3 deg) of where it crosses the axis
-   * and the robot's side is found before it (one line missing is a hole, two are the end). */
+   * (one line missing is a hole, two are the end). It ends there only when the far side does:
+   * beyond it, 2-8 cm further out and up to 10 cm past the far edge, no cell of the map is level
+   * with the far side (there the table's side, or nothing seen past it); else (the edge is only
+   * ragged or turned there on the map, seed 27's first map) kGapSideSearch_m. */
   double GapExtent(const CharacterizationSnapshot& s, const Pose2& axis, std::int32_t target,
                    double sign) const {
     const std::optional<double> f0 = GapEdges(s, axis, 0.0, target).second;
@@ -1076,7 +1079,20 @@ class Executor {
         break;
       }
     }
-    return extent;
+    if (extent >= kGapSideSearch_m - 1e-9) return kGapSideSearch_m;
+    const map::ElevationMap& m = s.map;
+    const double zg = target >= 0 ? s.regions.regions[target].height_m : robot_.EstimatedPose().z_m;
+    int level = 0;
+    for (double o = extent + 0.02; o <= extent + 0.08 + 1e-9; o += m.resolution() / 2) {
+      for (double x = *f0; x <= *f0 + 0.10 + 1e-9; x += m.resolution() / 2) {
+        const auto i = m.IndexAt(axis * Position2(x, sign * o));
+        if (!i) continue;
+        const float h = m.at(*i);
+        if (!std::isfinite(h)) continue;
+        level += std::abs(h - zg) < 0.03 ? 1 : 0;
+      }
+    }
+    return level == 0 ? extent : kGapSideSearch_m;
   }
 
   /** Recovery (`gap_side_room`): the gap feature at @p pose (its middle, squared to the edges) is

@@ -393,6 +393,31 @@ TEST(Experiment2Recovery,
   ExpectEndsInsideTheGoalZone(dut.log);
 }
 
+// Recovery `gap_side_room` (Experiment II at its shipped rates, seed 6): the gap feature chosen
+// lies 0.10 m from where the tables' side edges end; with the estimate's drift of 4 cm / 6.5 deg
+// the bridge was set truly at the side edge and the crossing left its side ("could not reach the
+// structure's foot"). Slid 0.10 m along the edges, the bridge lies well on both tables and is
+// crossed.
+TEST(Experiment2Recovery, AGapFeatureNearTheTablesSideEdgeIsSlidAlongTheEdgesBeforeBuilding) {
+  const ScenarioRun dut = RunScenario("data/scenarios/experiment2.yaml", {"--seed", "6"});
+  ASSERT_EQ(dut.cli.exit_code, 0) << dut.cli.out << dut.cli.err;
+  bool slid = false;
+  for (const auto& e : Events(dut.log, "recovery"))
+    slid = slid || std::string(e["summary"]).find("(gap_side_room)") != std::string::npos;
+  EXPECT_TRUE(slid);
+  // the tables end at y = -0.40 and +0.40: every piece of the bridge truly lies 5 cm inside
+  // (without the slide, at -0.40, half off the side)
+  const auto& last = dut.log["timeline"].back();
+  int pieces = 0;
+  for (const auto& p : last["pieces"]) {
+    EXPECT_LT(std::abs(double(p["pose"][1])), 0.35) << p["id"];
+    ++pieces;
+  }
+  EXPECT_EQ(pieces, 3);
+  EXPECT_EQ(dut.log["verdict"]["outcome"], "completed");
+  ExpectEndsInsideTheGoalZone(dut.log);
+}
+
 // The pink zone on a 24 cm platform: the ledge measured 0.24 m, ramp-240 (three wedges on stacks
 // of 0, 1 and 2 blocks) built from the six pieces lying apart on the floor, each stacked piece set
 // on the piece below as re-perceived, carried whole to the ledge, placed and climbed.
