@@ -1425,8 +1425,8 @@ class Executor {
 
   /** For recovery `accept_joint`: piece @p tag of slot @p k of @p d, placed against its neighbour
    * (slot @p j, piece @p tag_j) and seen off its target, abuts that neighbour as last seen (at
-   * or after @p since_s: after the neighbour's own placement when this piece was never picked up
-   * again, else after this piece's last pick-up, which may have dragged the neighbour along) flush
+   * or after @p since_s: the caller passes 0, any sighting, when this piece was never picked up
+   * again, else the time of its last pick-up, which may have dragged the neighbour along) flush
    * within kJointSeenTol_m and kPlaceTolRad (AbutsFlush): the magnets pulled it there, and the
    * two sightings' errors, or a target set against a sighting since drifted, put it off. Picking it
    * up again would lift the neighbour with it (joined), and the pair is set down by its lowest tag:
@@ -1575,7 +1575,10 @@ class Executor {
    * Recovery (`partial_assembly`): a set-up fault moved one piece of a ramp fetched assembled —
    * its low wedge 10-20 cm away — while the block and the wedge on it stayed; assembling from
    * scratch picked up the block with the wedge still on it and then lifted all three to place
-   * that wedge, 8-9 cm off its target every time. */
+   * that wedge, 8-9 cm off its target every time. In a design with nothing stacked (a bridge),
+   * pieces count when seen joined by their magnets (within kJoinTol_m of flush): a set-up fault
+   * left a bridge's block against its first wedge, and lifting the block to place it lifted the
+   * wedge too (Exp. II seed 40). */
   std::optional<StandingSubset> PartlyAssembled(const Design& d,
                                                 const std::vector<int>& tags) const {
     if (!options_.recovery || d.pieces.size() < 3) return std::nullopt;
@@ -1585,7 +1588,12 @@ class Executor {
       if (it == belief_.pieces().end()) return std::nullopt;
       slots.push_back({d.pieces[k].pose, it->second.pose, d.pieces[k].kind == PieceKind::kBlock});
     }
-    return LargestStandingSubset(slots, RestsOn(d), kAssembledTol_m, kAssembledTolRad);
+    // in a design with nothing stacked (a bridge), pieces seen this close to flush were joined
+    // by their magnets (SeenJoined): the only evidence that they stand together
+    const std::vector<int> rests_on = RestsOn(d);
+    const bool flat = std::all_of(rests_on.begin(), rests_on.end(), [](int r) { return r < 0; });
+    return LargestStandingSubset(slots, rests_on, kAssembledTol_m, kAssembledTolRad,
+                                 flat ? kJoinTol_m : -1.0);
   }
 
   /** For each slot of @p d, the slot it stands on (one level down, centred within 2 cm), or -1
@@ -2763,8 +2771,9 @@ class Executor {
           lies = *again;
           // a ramp set down again is climbed afresh: a command lost on its climb is retried
           // as on the first placement's (seed 68 ended on one after two re-placements), the
-          // whole bounded by replace_ramp's three and the recovery cap
-          attempt = 0;
+          // whole bounded by replace_ramp's three and the recovery cap (the loop's ++ makes
+          // this attempt 0)
+          attempt = -1;
           continue;
         }
       }
@@ -2901,8 +2910,10 @@ class Executor {
    * was in); across the bridge the zone is nearer than the camera's 0.6 m minimum range and no
    * tag corrects the estimate, so this is the last look. Seen from this side of the gap, 0.85-1.4
    * m from the zone's centre, from beside the bridge (whose 8 cm top, above the camera, would hide
-   * the zone): from the first such viewpoint the robot reaches. When the fresh frames give no
-   * complete sighting within 0.3 m of the old centre, the old sightings are put back. */
+   * the zone): up to three such viewpoints are tried, in turn, until one is reached and its
+   * frames show the zone whole. A sighting counts within 0.5 m of the old centre when its extent
+   * measures as the old one did (ZoneSeenAgain, crossing.hpp); otherwise the old sightings are
+   * put back. */
   void ResightZone(const std::string& color, const Pose2& lies, const Design& d) {
     const std::optional<SeenLabel> before = belief_.Label(color);
     if (!before || !before->extent) return;
