@@ -1102,7 +1102,7 @@ class Executor {
   /** Recovery (`gap_side_room`): the gap feature at @p pose (its middle, squared to the edges) is
    * slid along the edges to keep kGapSideRoom_m between the bridge's axis and where the gap ends
    * to either side (SideRoomShift, crossing.hpp), when the gap is measured there as well (within
-   * 3 cm of its width). @returns the slid pose and the width measured there, or nullopt. */
+   * 5 cm of its width). @returns the slid pose and the width measured there, or nullopt. */
   std::optional<std::pair<Pose2, double>> AwayFromSideEdges(const CharacterizationSnapshot& s,
                                                             const Pose2& pose, std::int32_t target,
                                                             const std::string& name) {

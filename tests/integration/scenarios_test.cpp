@@ -372,10 +372,6 @@ TEST(WideGapBridge, ChoosesBuildsAndCrossesTheFourPieceBridgeForA24cmGap) {
   ExpectEndsInsideTheGoalZone(dut.log);
 }
 
-// Recovery `remeasure_gap` (Experiment II at its session-4 rates, seed 25): the map the robot built
-// while stopping at the edge and backing off measures the 16 cm gap 12 cm wide, for which the
-// two-wedge bridge-80 would do and would fall in; seen again in fresh frames from 0.8 m the gap
-// is 16 cm, so bridge-160 is built from all three pieces, crossed, and the goal reached.
 // At the shipped fault rates, seed 40: a set-up fault left the block against the first wedge's
 // back face, 4.5 cm aside and 8 deg turned, where the magnets joined them. The pair is taken as
 // standing (partial_assembly of pieces on the ground seen joined) and only the second wedge is
@@ -397,6 +393,10 @@ TEST(Experiment2Recovery, ABlockJoinedToAWedgeAtSetUpIsTakenAsStandingAndTheBrid
   EXPECT_EQ(dut.log["verdict"]["outcome"], "completed");
 }
 
+// Recovery `remeasure_gap` (Experiment II at its session-4 rates, seed 25): the map the robot built
+// while stopping at the edge and backing off measures the 16 cm gap 12 cm wide, for which the
+// two-wedge bridge-80 would do and would fall in; seen again in fresh frames from 0.8 m the gap
+// is 16 cm, so bridge-160 is built from all three pieces, crossed, and the goal reached.
 TEST(Experiment2Recovery,
      AGapMeasuredTooNarrowIsMeasuredAgainBeforeBuildingAndTheLongerBridgeBuilt) {
   const ScenarioRun dut =

@@ -50,6 +50,14 @@ struct StandingSubset {
   std::vector<std::size_t> slots;  ///< their slot indices, ascending (two or more)
 };
 
+/** Whether slots @p a and @p b abut (centres at most 9 cm apart) and their seen centres lie as far
+ * apart as the slots within @p joined_tol_m: pieces the magnets joined (LargestStandingSubset). */
+inline bool SeenJoined(const SlotAndSighting& a, const SlotAndSighting& b, double joined_tol_m) {
+  const double slot_d = (a.slot.translation() - b.slot.translation()).norm();
+  const double seen_d = (a.seen.translation() - b.seen.translation()).norm();
+  return slot_d <= 0.09 && std::abs(seen_d - slot_d) <= joined_tol_m;
+}
+
 /**
  * The largest set of two or more slots whose pieces stand as the design's among themselves
  * (within @p tol_m and @p tol_rad, a block's heading modulo 90 degrees), where @p rests_on[k] is
@@ -71,12 +79,6 @@ struct StandingSubset {
  * and 8 degrees turned; assembling from scratch lifted both to place the block).
  * @returns nullopt when no two slots stand together, or @p rests_on is not one per slot.
  */
-inline bool SeenJoined(const SlotAndSighting& a, const SlotAndSighting& b, double joined_tol_m) {
-  const double slot_d = (a.slot.translation() - b.slot.translation()).norm();
-  const double seen_d = (a.seen.translation() - b.seen.translation()).norm();
-  return slot_d <= 0.09 && std::abs(seen_d - slot_d) <= joined_tol_m;
-}
-
 inline std::optional<StandingSubset> LargestStandingSubset(
     const std::vector<SlotAndSighting>& slots, const std::vector<int>& rests_on, double tol_m,
     double tol_rad, double joined_tol_m = -1.0) {
