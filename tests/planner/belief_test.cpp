@@ -6,6 +6,8 @@
 
 #include <cmath>
 
+#include "planner/plane_sensors.hpp"
+
 namespace rampart::planner {
 namespace {
 
@@ -39,51 +41,7 @@ TEST(InsideZone, AMarginOfMoreThanHalfTheExtentLeavesNothingInside) {
   EXPECT_FALSE(InsideZone(dut, {0.75, 0.0}, 0.06));
 }
 
-// A camera 5 cm above a table (the front camera of the robot) looking along +x at a 25 cm pink
-// square centred 1.30 m ahead, rendered exactly (ray against the plane, no noise).
-class PlaneSensors : public SensorInterface {
- public:
-  PlaneSensors(double camera_x, double zone_x, double zone_half)
-      : camera_x_(camera_x), zone_x_(zone_x), zone_half_(zone_half) {}
-  RgbdFrame CaptureFront() override {
-    RgbdFrame f;
-    f.intrinsics = {320, 240, 277.1, 277.1, 159.5, 119.5};
-    // camera: z forward = world +x, x right = world -y, y down = world -z
-    Eigen::Matrix3d r;
-    r << 0, 0, 1, -1, 0, 0, 0, -1, 0;
-    f.world_from_camera.linear() = r;
-    f.world_from_camera.translation() = Eigen::Vector3d(camera_x_, 0, 0.79);
-    f.color = {320, 240, std::vector<std::uint8_t>(320 * 240 * 3, 160)};
-    f.depth = {320, 240, std::vector<float>(320 * 240, std::nanf(""))};
-    for (int v = 0; v < 240; ++v) {
-      for (int u = 0; u < 320; ++u) {
-        const Eigen::Vector3d d = r * f.intrinsics.Ray(u, v);
-        if (d.z() >= -1e-9) continue;
-        const double t = (0.74 - 0.79) / d.z();
-        const Eigen::Vector3d p = f.world_from_camera.translation() + t * d;
-        const double depth = t;  // the ray has camera z = 1
-        // colour everywhere, depth only within the sensor's 0.6-5 m range
-        if (depth >= 0.6 && depth <= 5.0) f.depth.at(u, v) = static_cast<float>(depth);
-        if (std::abs(p.x() - zone_x_) <= zone_half_ && std::abs(p.y()) <= zone_half_) {
-          std::uint8_t* c = f.color.at(u, v);
-          c[0] = 230;
-          c[1] = 80;
-          c[2] = 170;
-        }
-      }
-    }
-    return f;
-  }
-  DownFrame CaptureDown() override {
-    DownFrame f;
-    f.intrinsics = {64, 48, 30, 30, 31.5, 23.5};
-    f.color = {64, 48, std::vector<std::uint8_t>(64 * 48 * 3, 120)};
-    return f;
-  }
-
- private:
-  double camera_x_, zone_x_, zone_half_;
-};
+using fakes::PlaneSensors;
 
 TEST(Belief, PerceivesAFarZonesExtentAroundItsTrueCentreWhileItsBlobPositionIsNearBiased) {
   PlaneSensors sensors(-0.55, 0.75, 0.125);

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <random>
 
+#include "planner/plane_sensors.hpp"
 #include "rampart/common/units.hpp"
 #include "rampart/planner/belief.hpp"
 #include "rampart/planner/gap_perception.hpp"
@@ -117,48 +118,12 @@ TEST(FitGapEdges, RefusesEdgesThatAreNotParallel) {
 }
 
 // A camera 5 cm above a table looking along +x at a 25 cm pink square 1.30 m ahead, rendered
-// exactly (a ray against the plane). The frame reports the camera @p reported_bias_m further
-// along its optical axis than it is (perception.camera_miscalibration's translation).
-class BiasedPlaneSensors : public SensorInterface {
+// exactly. The frame reports the camera @p reported_bias_m further along its optical axis than it
+// is (perception.camera_miscalibration's translation).
+class BiasedPlaneSensors : public fakes::PlaneSensors {
  public:
-  explicit BiasedPlaneSensors(double reported_bias_m) : bias_m_(reported_bias_m) {}
-  RgbdFrame CaptureFront() override {
-    RgbdFrame f;
-    f.intrinsics = {320, 240, 277.1, 277.1, 159.5, 119.5};
-    Eigen::Matrix3d r;
-    r << 0, 0, 1, -1, 0, 0, 0, -1, 0;  // camera z forward = world +x, x right = -y, y down = -z
-    Eigen::Isometry3d truth = Eigen::Isometry3d::Identity();
-    truth.linear() = r;
-    truth.translation() = Eigen::Vector3d(-0.55, 0, 0.79);
-    f.world_from_camera = truth * Eigen::Translation3d(0.0, 0.0, bias_m_);
-    f.color = {320, 240, std::vector<std::uint8_t>(320 * 240 * 3, 160)};
-    f.depth = {320, 240, std::vector<float>(320 * 240, std::nanf(""))};
-    for (int v = 0; v < 240; ++v) {
-      for (int u = 0; u < 320; ++u) {
-        const Eigen::Vector3d d = r * f.intrinsics.Ray(u, v);
-        if (d.z() >= -1e-9) continue;
-        const double t = (0.74 - 0.79) / d.z();
-        const Eigen::Vector3d p = truth.translation() + t * d;
-        if (t >= 0.6 && t <= 5.0) f.depth.at(u, v) = static_cast<float>(t);
-        if (std::abs(p.x() - 0.75) <= 0.125 && std::abs(p.y()) <= 0.125) {
-          std::uint8_t* c = f.color.at(u, v);
-          c[0] = 230;
-          c[1] = 80;
-          c[2] = 170;
-        }
-      }
-    }
-    return f;
-  }
-  DownFrame CaptureDown() override {
-    DownFrame f;
-    f.intrinsics = {64, 48, 30, 30, 31.5, 23.5};
-    f.color = {64, 48, std::vector<std::uint8_t>(64 * 48 * 3, 120)};
-    return f;
-  }
-
- private:
-  double bias_m_;
+  explicit BiasedPlaneSensors(double reported_bias_m)
+      : PlaneSensors(-0.55, 0.75, 0.125, reported_bias_m) {}
 };
 
 PoseEstimate AtTheTable() {
