@@ -71,6 +71,14 @@ void ExpectEndsInsideTheGoalZone(const nlohmann::json& log) {
   EXPECT_NEAR(double(p[2]), double((*zone)["pose"][2]), 0.02) << "on the zone's surface";
 }
 
+// Experiment I's end: the robot truly stands on the open drawer's top, 16 cm up, and the run
+// completed.
+void ExpectCompletedOnTheOpenDrawer(const nlohmann::json& log) {
+  ASSERT_FALSE(log["timeline"].empty());
+  EXPECT_NEAR(double(log["timeline"].back()["pose"][2]), 0.16, 0.01) << "on the open drawer";
+  EXPECT_EQ(log["verdict"]["outcome"], "completed");
+}
+
 TEST(Experiment2, BuildsTheBridgeFromTheThreePiecesCrossesAndReachesTheGoal) {
   const ScenarioRun dut = RunScenario("data/scenarios/experiment2.yaml");
   ASSERT_EQ(dut.cli.exit_code, 0) << dut.cli.out << dut.cli.err;
@@ -191,8 +199,7 @@ TEST(Experiment1Recovery, ARampShortOfADrawerThatCameOutLessIsReplacedNearerAndC
         std::string(e["summary"]).rfind("relocalized by the drawers' label and fronts", 0) == 0;
   EXPECT_EQ(relocalized, 2) << "before each placement";
   // the robot truly ends up on the drawer's contents, 16 cm up, and opened drawer 2 from there
-  EXPECT_NEAR(double(dut.log["timeline"].back()["pose"][2]), 0.16, 0.01);
-  EXPECT_EQ(dut.log["verdict"]["outcome"], "completed");
+  ExpectCompletedOnTheOpenDrawer(dut.log);
   EXPECT_TRUE(SchemaValid(dut.dir / "mission.json"));
 }
 
@@ -212,8 +219,7 @@ TEST(Experiment1Recovery, ARampWhoseLowWedgeWasMovedIsCompletedFromThePartStillS
     if (e["phase"] == "picked_up") picked.push_back(e["piece"]);
   ASSERT_FALSE(picked.empty());
   EXPECT_EQ(picked.front(), "ramp_low");
-  EXPECT_NEAR(double(dut.log["timeline"].back()["pose"][2]), 0.16, 0.01);
-  EXPECT_EQ(dut.log["verdict"]["outcome"], "completed");
+  ExpectCompletedOnTheOpenDrawer(dut.log);
 }
 
 // Seed 21: the front camera mounted 5 cm off along its axis puts the ledge 5 cm beyond the real
@@ -231,8 +237,7 @@ TEST(Experiment1Recovery, AClimbStoppedByTheDrawersFaceSetsTheRampShortOfWhereTh
     EXPECT_EQ(recoveries[k + 1]["action"], "replace_ramp");
   }
   EXPECT_EQ(felt, 1);
-  EXPECT_NEAR(double(dut.log["timeline"].back()["pose"][2]), 0.16, 0.01);
-  EXPECT_EQ(dut.log["verdict"]["outcome"], "completed");
+  ExpectCompletedOnTheOpenDrawer(dut.log);
 }
 
 int RecoveriesOf(const nlohmann::json& log, const std::string& kind) {
@@ -249,8 +254,7 @@ TEST(Experiment1Recovery, ADrawerTopOneCellShortOfARegionIsFoundByTheFreshLook) 
   const ScenarioRun dut = RunScenario("data/scenarios/experiment1.yaml", {"--seed", "48"});
   ASSERT_EQ(dut.cli.exit_code, 0) << dut.cli.out << dut.cli.err;
   EXPECT_GE(RecoveriesOf(dut.log, "relook_drawer"), 1);
-  EXPECT_NEAR(double(dut.log["timeline"].back()["pose"][2]), 0.16, 0.01);
-  EXPECT_EQ(dut.log["verdict"]["outcome"], "completed");
+  ExpectCompletedOnTheOpenDrawer(dut.log);
 }
 
 // Seed 99: the fresh look found the ledge while the pieces were unseen (missed detections); the
@@ -261,8 +265,7 @@ TEST(Experiment1Recovery, AMapThatShowedTheLedgeBeforeThePiecesWereFoundIsChosen
   ASSERT_EQ(dut.cli.exit_code, 0) << dut.cli.out << dut.cli.err;
   EXPECT_GE(RecoveriesOf(dut.log, "earlier_ledge"), 1);
   EXPECT_LE(RecoveriesOf(dut.log, "earlier_ledge"), 2) << "bounded: twice a mission";
-  EXPECT_NEAR(double(dut.log["timeline"].back()["pose"][2]), 0.16, 0.01);
-  EXPECT_EQ(dut.log["verdict"]["outcome"], "completed");
+  ExpectCompletedOnTheOpenDrawer(dut.log);
 }
 
 // Seed 131: a command lost while reversing down the ramp left the robot on it; it reverses the
@@ -271,8 +274,7 @@ TEST(Experiment1Recovery, ACommandLostOnTheWayDownTheRampIsFollowedByTheRestOfTh
   const ScenarioRun dut = RunScenario("data/scenarios/experiment1.yaml", {"--seed", "131"});
   ASSERT_EQ(dut.cli.exit_code, 0) << dut.cli.out << dut.cli.err;
   EXPECT_GE(RecoveriesOf(dut.log, "retry_back_off"), 1);
-  EXPECT_NEAR(double(dut.log["timeline"].back()["pose"][2]), 0.16, 0.01);
-  EXPECT_EQ(dut.log["verdict"]["outcome"], "completed");
+  ExpectCompletedOnTheOpenDrawer(dut.log);
 }
 
 // Seed 191: the camera mounted 5 cm off and a wheel slip put the drawer's front 22 cm ahead,
@@ -298,8 +300,7 @@ TEST(Experiment1Recovery, ALowWedgeShortOfACoveredBlockIsSetAgainUntilTheJointCl
   ASSERT_EQ(dut.cli.exit_code, 0) << dut.cli.out << dut.cli.err;
   EXPECT_EQ(RecoveriesOf(dut.log, "covered_joint"), 1);
   EXPECT_EQ(RecoveriesOf(dut.log, "rejoin"), 0) << "the ramp held together when lifted";
-  EXPECT_NEAR(double(dut.log["timeline"].back()["pose"][2]), 0.16, 0.01);
-  EXPECT_EQ(dut.log["verdict"]["outcome"], "completed");
+  ExpectCompletedOnTheOpenDrawer(dut.log);
 }
 
 TEST(Experiment1Empty, AnEmptyDrawerMakesNoLedgeSoTheTaskCannotBeCompleted) {
