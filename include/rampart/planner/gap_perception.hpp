@@ -18,6 +18,7 @@
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "rampart/planner/navigation.hpp"
@@ -112,8 +113,12 @@ inline std::optional<GapEdgeFit> FitGapEdges(const map::ElevationMap& map, const
                                              double near_z, double far_z,
                                              std::vector<double> laterals = {}, int min_lines = 9,
                                              double max_rms_m = 0.01,
-                                             double max_disagree_rad = 0.05,
-                                             double reach_m = 0.30) {
+                                             double max_disagree_rad = 0.05, double reach_m = 0.30,
+                                             std::string* why = nullptr) {
+  auto refuse = [&](std::string reason) -> std::optional<GapEdgeFit> {
+    if (why) *why = std::move(reason);
+    return std::nullopt;
+  };
   if (laterals.empty()) {
     for (int k = -6; k <= 6; ++k) laterals.push_back(0.02 * k);
   }
@@ -193,11 +198,19 @@ inline std::optional<GapEdgeFit> FitGapEdges(const map::ElevationMap& map, const
     return line;
   };
   const std::optional<Line> ln = fit(lat_n, x_n), lf = fit(lat_f, x_f);
-  if (!ln || !lf || ln->used < min_lines || lf->used < min_lines) return std::nullopt;
-  if (ln->rms > max_rms_m || lf->rms > max_rms_m) return std::nullopt;
+  if (!ln || !lf || ln->used < min_lines || lf->used < min_lines)
+    return refuse("the gap found on " + std::to_string(lat_n.size()) + " of " +
+                  std::to_string(laterals.size()) + " lines, " + std::to_string(ln ? ln->used : 0) +
+                  " and " + std::to_string(lf ? lf->used : 0) +
+                  " kept on the near and far edges' lines");
+  if (ln->rms > max_rms_m || lf->rms > max_rms_m)
+    return refuse("the edges' lines fit to " + std::to_string(ln->rms) + " and " +
+                  std::to_string(lf->rms) + " m RMS");
   // an edge crossing (x(l), l) runs along (dx/dl, 1): its normal is turned by -atan(dx/dl)
   const double tn = -std::atan(ln->b), tf = -std::atan(lf->b);
-  if (std::abs(tn - tf) > max_disagree_rad) return std::nullopt;
+  if (std::abs(tn - tf) > max_disagree_rad)
+    return refuse("the edges turned " + std::to_string(tn * 180 / 3.141592653589793) + " and " +
+                  std::to_string(tf * 180 / 3.141592653589793) + " deg");
   GapEdgeFit g;
   g.turn_rad = 0.5 * (tn + tf);
   // where each line crosses the turned axis through the origin: near enough its value at 0
