@@ -3004,14 +3004,22 @@ class Executor {
                                why, d.name));
       return std::nullopt;
     }
-    const Pose2 gap = fit->Middle(feature) * Pose2(camera_shift_m, 0, 0);
+    // along the edges nothing shows but where the gap ends to the sides (the tables' side
+    // edges): the bridge keeps kGapSideRoom_m from them as gap_side_room keeps it on the map
+    const Pose2 square(feature.translation(), feature.yaw() + fit->turn_rad);
+    const double neg = FreshGapExtent(fresh, square, fit->near_m, fit->far_m, z0, -1.0);
+    const double pos = FreshGapExtent(fresh, square, fit->near_m, fit->far_m, z0, 1.0);
+    const double side = SideRoomShift(neg, pos);
+    const Pose2 gap = fit->Middle(feature) * Pose2(camera_shift_m, side, 0);
     const Pose2 rel = feature.Inverse() * gap;
-    const bool moved = std::abs(rel.yaw()) > kSightGapTurn || std::abs(rel.x()) > kSightGapAlong_m;
+    const bool moved =
+        std::abs(rel.yaw()) > kSightGapTurn || std::abs(rel.x()) > kSightGapAlong_m || side != 0.0;
     Emit("perception",
-         fmt::format("gap seen again: {:.3f} m wide, middle {} ({} and {} lines, {:.3f} m RMS), "
-                     "{:+.1f} deg and {:+.3f} m along from where the {} was sent: {}",
+         fmt::format("gap seen again: {:.3f} m wide, middle {} ({} and {} lines, {:.3f} m RMS; "
+                     "it ends {:.2f} m and {:.2f} m to either side, slid {:+.2f} m), {:+.1f} deg "
+                     "and {:+.3f} m along from where the {} was sent: {}",
                      fit->far_m - fit->near_m, gap.ToString(), fit->near_lines, fit->far_lines,
-                     fit->rms_m, RadToDeg(rel.yaw()), rel.x(), d.name,
+                     fit->rms_m, neg, pos, side, RadToDeg(rel.yaw()), rel.x(), d.name,
                      moved ? "set it on the gap as seen" : "it goes there"),
          "detected");
     if (!moved) return std::nullopt;
