@@ -212,8 +212,14 @@ constexpr double kRelookGapAlong_m = 0.065;
 // sight_gap: the gap seen again before the release, holding the bridge, moves the target only
 // when it is turned or shifted along its axis this much from the mapped one (less is the fit's
 // noise)
-constexpr double kSightGapTurn = 4.0 * kPi / 180.0;
-constexpr double kSightGapAlong_m = 0.02;
+constexpr double kSightGapTurn = 5.0 * kPi / 180.0;
+constexpr double kSightGapAlong_m = 0.065;
+// sight_gap: a fit this much wider or narrower than the gap mapped, or its middle this far from
+// the target, is another edge (a table's far end), not the gap
+constexpr double kSightGapWidth_m = 0.06;
+constexpr double kSightGapFar_m = 0.20;
+// sight_gap: a gap seen this much narrower than the working map measured it
+constexpr double kSightGapNarrower_m = 0.03;
 constexpr double kSightGapRms_m = 0.015;
 constexpr double kSightGapDisagree = 5.0 * kPi / 180.0;
 constexpr double kGapSideSearch_m = 0.50;  // gap_side_room: how far beside the axis it looks
@@ -2724,7 +2730,11 @@ class Executor {
         // turns): the gap is seen again, holding the bridge, and the bridge goes where it is now
         if (!single && !sighted) {
           sighted = true;
-          if (const std::optional<Pose2> now = SightGap(d, feature, camera_shift_m)) {
+          if (const std::optional<Pose2> now =
+                  SightGap(d, feature, plan.size_m, camera_shift_m,
+                           FeltEdgeShift(plan.pose, plan.size_m, felt_drops_, kFeltFront_m,
+                                         kFeltEdgeWindow_m, 0.0)
+                               .has_value())) {
             seen_gap = *now;
             feature = *now;
           }
@@ -2978,7 +2988,8 @@ class Executor {
    * seen (its middle on the mapped one's line; along the edges nothing shows), moved by
    * @p camera_shift_m as relook_gap moves it. Not confident: the target stays. At most twice a
    * mission. @returns the gap to place on, or nullopt (the target stays). */
-  std::optional<Pose2> SightGap(const Design& d, const Pose2& feature, double camera_shift_m) {
+  std::optional<Pose2> SightGap(const Design& d, const Pose2& feature, double width_m,
+                                double camera_shift_m, bool felt) {
     if (!options_.recovery || sighted_gap_ >= 2) return std::nullopt;
     const Pose2 view = feature * Pose2(-kGapView_m, 0, 0);
     if (!IsStandable(view.translation())) return std::nullopt;
@@ -3004,23 +3015,42 @@ class Executor {
                                why, d.name));
       return std::nullopt;
     }
+    const double width = fit->far_m - fit->near_m;
+    const double along = (feature.Inverse() * fit->Middle(feature)).x() + camera_shift_m;
+    if (std::abs(width - width_m) > kSightGapWidth_m || std::abs(along) > kSightGapFar_m) {
+      Emit("note", fmt::format("the gap's edges fitted {:.3f} m apart, {:+.3f} m along from where "
+                               "the {} was sent, not the {:.3f} m gap mapped: it goes there",
+                               width, along, d.name, width_m));
+      return std::nullopt;
+    }
     // along the edges nothing shows but where the gap ends to the sides (the tables' side
     // edges): the bridge keeps kGapSideRoom_m from them as gap_side_room keeps it on the map
     const Pose2 square(feature.translation(), feature.yaw() + fit->turn_rad);
     const double neg = FreshGapExtent(fresh, square, fit->near_m, fit->far_m, z0, -1.0);
     const double pos = FreshGapExtent(fresh, square, fit->near_m, fit->far_m, z0, 1.0);
     const double side = SideRoomShift(neg, pos);
-    const Pose2 gap = fit->Middle(feature) * Pose2(camera_shift_m, side, 0);
-    const Pose2 rel = feature.Inverse() * gap;
-    const bool moved =
-        std::abs(rel.yaw()) > kSightGapTurn || std::abs(rel.x()) > kSightGapAlong_m || side != 0.0;
+    // the turn and the shift along the axis count beyond what the front camera's mounting (3 deg
+    // of yaw, 5 cm along its axis) shows alone
+    const double turn = std::abs(fit->turn_rad) > kSightGapTurn ? fit->turn_rad : 0.0;
+    // a bridge centred from the felt near edge on the working map's width (the felt near edge,
+    // the camera's far one: a camera mounted long reads it wide) goes half the excess too far;
+    // the fresh frames show both edges by the one camera, its width unbiased by the mounting
+    const double narrower = felt ? width_m - width : 0.0;
+    const double shift = std::abs(along) > kSightGapAlong_m ? along
+                         : narrower > kSightGapNarrower_m   ? -0.5 * narrower
+                                                            : 0.0;
+    const Pose2 gap = feature * Pose2(shift, 0, turn) * Pose2(0, side, 0);
+    const bool moved = turn != 0.0 || shift != 0.0 || side != 0.0;
     Emit("perception",
-         fmt::format("gap seen again: {:.3f} m wide, middle {} ({} and {} lines, {:.3f} m RMS; "
-                     "it ends {:.2f} m and {:.2f} m to either side, slid {:+.2f} m), {:+.1f} deg "
-                     "and {:+.3f} m along from where the {} was sent: {}",
-                     fit->far_m - fit->near_m, gap.ToString(), fit->near_lines, fit->far_lines,
-                     fit->rms_m, neg, pos, side, RadToDeg(rel.yaw()), rel.x(), d.name,
-                     moved ? "set it on the gap as seen" : "it goes there"),
+         fmt::format("gap seen again: {:.3f} m wide ({} and {} lines, {:.3f} m RMS), turned "
+                     "{:+.1f} deg and {:+.3f} m along from where the {} was sent, ending {:.2f} m "
+                     "and {:.2f} m to either side: {}",
+                     width, fit->near_lines, fit->far_lines, fit->rms_m, RadToDeg(fit->turn_rad),
+                     along, d.name, neg, pos,
+                     moved ? fmt::format("set it at {} (turned {:+.1f} deg, {:+.3f} m along, "
+                                         "slid {:+.2f} m)",
+                                         gap.ToString(), RadToDeg(turn), shift, side)
+                           : std::string("it goes there")),
          "detected");
     if (!moved) return std::nullopt;
     const Pose2 drift = gap * feature.Inverse();
