@@ -219,7 +219,7 @@ constexpr double kSightGapAlong_m = 0.065;
 constexpr double kSightGapWidth_m = 0.06;
 constexpr double kSightGapFar_m = 0.20;
 // sight_gap: a gap seen this much narrower than the working map measured it
-constexpr double kSightGapNarrower_m = 0.03;
+constexpr double kSightGapNarrower_m = 0.04;
 constexpr double kSightGapRms_m = 0.015;
 constexpr double kSightGapDisagree = 5.0 * kPi / 180.0;
 constexpr double kGapSideSearch_m = 0.50;  // gap_side_room: how far beside the axis it looks
