@@ -2276,7 +2276,7 @@ class Executor {
       }
     }
     // recovery: a bridge at its limit on a gap the camera may read too wide
-    snap = RecalibrateBeforeBuilding(snap, &*plan);
+    snap = RecalibrateBeforeBuilding(snap, goal, &*plan);
     result_.characterizations[snap].chosen_feature = plan->feature;
     if (plan->unaided) {
       ClimbUnaided(*plan, snap);
@@ -3795,8 +3795,13 @@ class Executor {
    * the near wedge 5 mm onto the table, fallen at its release). The camera is checked against
    * the felt edge as for a gap read too wide (LearnCameraBias); with a bias b learnt the gap is
    * taken b narrower and the bridge moves b / 2 nearer (its near edge stays where it was felt).
-   * Shares recalibrate_camera's bound (twice a mission). @returns the snapshot to build on. */
-  int RecalibrateBeforeBuilding(int snap, Plan* plan) {
+   * A camera mounted short (b negative) reads the gap |b| narrow: the gap is taken |b| wider and
+   * the bridge moves |b| / 2 further; when the chosen bridge does not span that gap, the structure
+   * is chosen again for it on the same map (Exp. II seed 170: bridge-80 on a gap read 0.12 m,
+   * 0.154 m seen after its release, fallen in), and with none of the pieces that spans it the
+   * plan stays as chosen. Shares recalibrate_camera's bound (twice a mission). @returns the
+   * snapshot to build on. */
+  int RecalibrateBeforeBuilding(int snap, const Position2& goal, Plan* plan) {
     if (!options_.recovery || recalibrated_ >= 2 || camera_bias_m_ || !plan->design ||
         plan->design->kind != "bridge")
       return snap;
@@ -3821,6 +3826,8 @@ class Executor {
       if (const auto e = CameraNearEdge(*gap_look_, plan->pose, lat)) edges.push_back(*e);
     }
     const std::optional<CameraAxisBias> est = EstimateCameraAxisBias(edges, *felt);
+    if (est && est->bias_m <= -0.015 && est->bias_m >= -0.10)
+      return ShortCameraBeforeBuilding(snap, goal, *est, plan);
     if (!est || est->bias_m < 0.015 || est->bias_m > 0.10) {
       Emit("note", est ? fmt::format("the camera puts the near edge {:+.3f} m from where it was "
                                      "felt ({} lines): the gap is as measured",
@@ -3835,16 +3842,57 @@ class Executor {
     // the gap as measured, goes b / 2 nearer and the gap is taken b narrower (not chosen again on
     // a corrected map: seed 91 read it 0.20 m there, wider than the 0.19 m first measured)
     const double b = std::clamp(est->bias_m, 0.0, plan->size_m / 2);
+    const CorrectedGap g = CorrectGapForCameraBias(plan->size_m, b);
     Emit("note", fmt::format("the far edge was mapped {:+.3f} m too far (near edge {:+.3f} m from "
                              "the felt one on {} lines): the gap taken {:.3f} m wide (was {:.3f} "
                              "m), the {} {:.3f} m nearer",
-                             b, est->bias_m, est->lines, plan->size_m - b, plan->size_m,
-                             plan->design->name, b / 2));
-    plan->pose = plan->pose * Pose2(-b / 2, 0.0, 0.0);
-    plan->size_m -= b;
+                             b, est->bias_m, est->lines, g.width_m, plan->size_m,
+                             plan->design->name, -g.shift_m));
+    plan->pose = plan->pose * Pose2(g.shift_m, 0.0, 0.0);
+    plan->size_m = g.width_m;
     // learnt as recalibrate_camera learns it: the later fresh maps (relook_gap's) and the working
     // map's later frames are corrected, and relook_gap takes its fresh gap as it sees it
     camera_bias_m_ = est->bias_m;
+    belief_.SetFrontCameraAxisBias(camera_bias_m_);
+    return snap;
+  }
+
+  /** RecalibrateBeforeBuilding for a camera mounted short (@p est: a bias of -1.5 to -10 cm): the
+   * far edge was mapped |b| too near, so the gap is |b| wider than measured and its middle |b| / 2
+   * further (CorrectGapForCameraBias). A bridge of @p plan that does not span that gap
+   * (BridgeSpans) is replaced by the structure chosen again for it on snapshot @p snap
+   * (min_gap_m_, as for a fresh look that reads the gap wider); with none, the plan stays as
+   * chosen and nothing is learnt. Otherwise the plan moves onto the corrected gap and the bias is
+   * learnt as recalibrate_camera learns it. @returns @p snap. */
+  int ShortCameraBeforeBuilding(int snap, const Position2& goal, const CameraAxisBias& est,
+                                Plan* plan) {
+    const CorrectedGap g = CorrectGapForCameraBias(plan->size_m, est.bias_m);
+    std::string was;
+    if (!BridgeSpans(plan->design->length_m, g.width_m, library::kMinBridgeSupport_m)) {
+      min_gap_m_ = g.width_m;
+      std::string why;
+      const std::optional<Plan> longer = Choose(snap, goal, &why);
+      min_gap_m_.reset();
+      if (!longer || !longer->design || longer->design->kind != "bridge" ||
+          !BridgeSpans(longer->design->length_m, g.width_m, library::kMinBridgeSupport_m)) {
+        Emit("note", fmt::format("the far edge was mapped {:.3f} m too near (near edge {:+.3f} m "
+                                 "from the felt one on {} lines): the gap is {:.3f} m wide, and no "
+                                 "bridge of the pieces spans it ({}): keeping the {}",
+                                 -est.bias_m, est.bias_m, est.lines, g.width_m,
+                                 longer ? "none longer" : why, plan->design->name));
+        return snap;
+      }
+      was = fmt::format(", the {} instead of the {}", longer->design->name, plan->design->name);
+      *plan = *longer;  // chosen on the same map for the same gap: its middle is the first's
+    }
+    Emit("note", fmt::format("the far edge was mapped {:.3f} m too near (near edge {:+.3f} m from "
+                             "the felt one on {} lines): the gap taken {:.3f} m wide (was {:.3f} "
+                             "m){}, {:.3f} m further",
+                             -est.bias_m, est.bias_m, est.lines, g.width_m,
+                             g.width_m + est.bias_m, was, g.shift_m));
+    plan->pose = plan->pose * Pose2(g.shift_m, 0.0, 0.0);
+    plan->size_m = g.width_m;
+    camera_bias_m_ = est.bias_m;
     belief_.SetFrontCameraAxisBias(camera_bias_m_);
     return snap;
   }

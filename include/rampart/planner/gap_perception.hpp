@@ -72,6 +72,32 @@ inline bool BridgeAtItsLimit(double length_m, double gap_m, double min_support_m
 }
 
 /**
+ * The gap a camera with bias @p bias_m along its axis (CameraAxisBias: positive, it maps surfaces
+ * further) measured @p gap_m wide on the working map, whose near edge is where the wheels felt
+ * it and whose far edge is where the camera put it: the far edge lies bias_m nearer than mapped,
+ * so the gap is bias_m narrower (a camera mounted long) or |bias_m| wider (mounted short), and
+ * its middle moves by half that along the axis, the near edge staying where it was felt.
+ */
+struct CorrectedGap {
+  double width_m = 0.0;  ///< the gap's width as the corrected camera reads it
+  double shift_m = 0.0;  ///< its middle's shift along the axis (towards the far side: positive)
+};
+inline CorrectedGap CorrectGapForCameraBias(double gap_m, double bias_m) {
+  return CorrectedGap{gap_m - bias_m, -bias_m / 2};
+}
+
+/**
+ * Whether a bridge @p length_m long, centred on a gap @p gap_m wide, rests at least
+ * @p min_support_m on each side of it (the structure library's rule: a bridge as long as the
+ * gap falls in). A camera mounted short reads the gap narrow, and a bridge chosen by that reading
+ * may not span the gap the corrected camera reads (recalibrate_camera before building, Exp. II
+ * seed 170: bridge-80, 0.16 m, on a gap read 0.12 m, 0.155 m corrected).
+ */
+inline bool BridgeSpans(double length_m, double gap_m, double min_support_m) {
+  return (length_m - gap_m) / 2 >= min_support_m - 1e-9;
+}
+
+/**
  * @p world_from_camera (a frame's estimated camera pose; OpenCV axes, z forward) corrected for a
  * camera believed @p bias_m further along its optical axis than it is: moved back by bias_m along
  * its own z. A point at depth z then maps to where a camera truly at the corrected pose sees it.
