@@ -3888,12 +3888,10 @@ class Executor {
     Emit("note", fmt::format("the far edge was mapped {:.3f} m too near (near edge {:+.3f} m from "
                              "the felt one on {} lines): the gap taken {:.3f} m wide (was {:.3f} "
                              "m){}, {:.3f} m further",
-                             -est.bias_m, est.bias_m, est.lines, g.width_m,
-                             g.width_m + est.bias_m, was, g.shift_m));
+                             -est.bias_m, est.bias_m, est.lines, g.width_m, g.width_m + est.bias_m,
+                             was, g.shift_m));
     plan->pose = plan->pose * Pose2(g.shift_m, 0.0, 0.0);
     plan->size_m = g.width_m;
-    camera_bias_m_ = est.bias_m;
-    belief_.SetFrontCameraAxisBias(camera_bias_m_);
     return snap;
   }
 

@@ -23,6 +23,38 @@ TEST(BridgeAtItsLimit, ABridge160OnAGapReadTwentyCentimetresIsAtItsLimit) {
   EXPECT_TRUE(BridgeAtItsLimit(0.24, 0.21, 0.02, 0.0));
 }
 
+TEST(CorrectGapForCameraBias, AShortCameraWidensTheGapAndMovesItsMiddleFurther) {
+  // Exp. II seed 170: the camera, mounted 5 cm short, put the near edge 3.5 cm before the felt
+  // one; the gap read 0.12 m (felt near edge, camera's far edge) is 0.155 m, its middle 1.75 cm
+  // further, the near edge where it was felt
+  const CorrectedGap g = CorrectGapForCameraBias(0.12, -0.035);
+  EXPECT_NEAR(g.width_m, 0.155, 1e-12);
+  EXPECT_NEAR(g.shift_m, 0.0175, 1e-12);
+  EXPECT_NEAR(g.shift_m - g.width_m / 2, 0.0 - 0.12 / 2, 1e-12);  // the near edge stays
+  // a camera mounted long, as the session-7 rule takes it: b narrower, b / 2 nearer
+  const CorrectedGap l = CorrectGapForCameraBias(0.20, 0.04);
+  EXPECT_NEAR(l.width_m, 0.16, 1e-12);
+  EXPECT_NEAR(l.shift_m, -0.02, 1e-12);
+  EXPECT_NEAR(l.shift_m - l.width_m / 2, -0.10, 1e-12);
+  // no bias: as measured
+  EXPECT_EQ(CorrectGapForCameraBias(0.16, 0.0).width_m, 0.16);
+  EXPECT_EQ(CorrectGapForCameraBias(0.16, 0.0).shift_m, 0.0);
+}
+
+TEST(BridgeSpans, Bridge80DoesNotSpanTheGapAShortCameraReadNarrow) {
+  // bridge-80 (0.16 m) on the 0.12 m read: 2 cm a side, the library's minimum
+  EXPECT_TRUE(BridgeSpans(0.16, 0.12, 0.02));
+  // on the 0.155 m the corrected camera reads: 2.5 mm a side
+  EXPECT_FALSE(BridgeSpans(0.16, 0.155, 0.02));
+  // bridge-160 (0.24 m) spans it, 4.25 cm a side, and a gap up to 0.20 m
+  EXPECT_TRUE(BridgeSpans(0.24, 0.155, 0.02));
+  EXPECT_TRUE(BridgeSpans(0.24, 0.20, 0.02));
+  EXPECT_FALSE(BridgeSpans(0.24, 0.205, 0.02));
+  // consistent with BridgeAtItsLimit without tightness
+  for (double gap = 0.10; gap < 0.25; gap += 0.005)
+    EXPECT_EQ(BridgeSpans(0.24, gap, 0.02), !BridgeAtItsLimit(0.24, gap, 0.02, 0.0)) << gap;
+}
+
 TEST(EstimateCameraAxisBias, MeasuresACameraMappingTheNearEdgeFiveCentimetresFurther) {
   // Experiment II seed 21: the wheels felt the edge 0.080 m before the gap's middle; the camera,
   // mounted 5 cm off along its axis, puts it 3-5 cm further on 13 lines (its sampling is ~3 cm)
