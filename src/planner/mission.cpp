@@ -169,6 +169,10 @@ constexpr double kStance_m = 0.30;  // the arm works on targets this far ahead (
 // on every side (at most a quarter of the extent's smaller side, so a small zone has an inside)
 constexpr double kInZoneMargin_m = 0.03;
 constexpr double kZoneViewpoint_m = 0.8;
+/** straight_to_zone: a zone nearer than this is not seen again from where the robot stands (the
+ * front camera's minimum range), and it must lie this near the robot's level (on its table). */
+constexpr double kZoneBlind_m = 0.6;
+constexpr double kZoneLevel_m = 0.03;
 // resight_zone tries at most this many viewpoints before crossing
 constexpr std::size_t kZoneResightViews = 3;
 // the arm opens a drawer whose front is 2.5-17 cm ahead of the robot's pose (sensor module front)
@@ -3599,6 +3603,27 @@ class Executor {
             Emit("note", fmt::format("driving to {:.2f}, {:.2f} inside the zone instead", best->x(),
                                      best->y()));
             r = DriveTo(*best, 0.02, std::nullopt, g.action);
+          } else if (options_.recovery && straight_to_zone_ < 1 &&
+                     ZoneWithinBlindReach(*l, here, robot_.EstimatedPose().z_m, kZoneBlind_m,
+                                          kZoneLevel_m) &&
+                     cls(here) == std::string("free") &&
+                     Recover("straight_to_zone",
+                             fmt::format("no cell of the {} zone is reachable on the map, its "
+                                         "centre {:.2f} m away on the robot's level: its cells "
+                                         "were seen from afar and no frame from here sees them "
+                                         "again; drive straight into it",
+                                         g.color, (centre - here).norm()))) {
+            // recovery: every cell of the zone blocked (a frame fused from afar with its pose off
+            // by degrees leaves a table's cells centimetres low, in stripes) while the zone lies
+            // nearer than the camera's minimum range: the wheels stop at a drop, as anywhere
+            ++straight_to_zone_;
+            Ensure("drive", "flat", g.action);
+            DriveAlongPath cmd;
+            cmd.waypoints = {centre};
+            const BehaviourStatus st = Execute(cmd, "drive", g.action);
+            if (!st.succeeded() && st.failure == FailureReason::kDropAhead) FeelEdge(false);
+            Observe();
+            continue;
           }
         }
       }
@@ -4089,6 +4114,7 @@ class Executor {
   double ramp_longer_ = 0;              ///< the carried ramp as built beyond its design, m
   int replaced_ramp_ = 0;               ///< replace_ramp recoveries so far
   int replaced_bridge_ = 0;             ///< replace_bridge recoveries so far
+  int straight_to_zone_ = 0;            ///< straight_to_zone recoveries so far
   bool relooked_ = false;               ///< relook_pieces done (once a mission)
   int second_looks_ = 0;                ///< second looks at an open drawer so far
   int relooked_drawer_ = 0;             ///< relook_drawer recoveries so far

@@ -113,6 +113,21 @@ constexpr double kZoneResightShift_m = 0.5;
 constexpr double kZoneResightSize_m = 0.08;
 
 /**
+ * Whether the robot at @p here, on ground @p ground_z_m high, may drive straight into @p zone
+ * when the map blocks every cell of it (recovery straight_to_zone): the zone's centre lies within
+ * @p blind_m of the robot (the front camera's minimum range: no frame from here sees the cells
+ * between again, so cells seen minutes before from afar stay as they were) and on the robot's
+ * level within @p level_m (the zone is on the surface the robot stands on). A zone without a
+ * complete sighting (no extent) does not count.
+ */
+inline bool ZoneWithinBlindReach(const SeenLabel& zone, const Position2& here, double ground_z_m,
+                                 double blind_m, double level_m) {
+  if (!zone.extent) return false;
+  return (zone.Center() - here).norm() <= blind_m &&
+         std::abs(zone.position.z() - ground_z_m) <= level_m;
+}
+
+/**
  * Whether a zone's extent @p now, seen again in fresh frames, is the zone of extent @p before
  * located earlier: its centre within @p max_shift_m of the old one (the estimate's drift since)
  * and both sides within @p size_tol_m of the old extent's (the same zone, seen whole).
