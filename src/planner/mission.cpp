@@ -2844,6 +2844,7 @@ class Executor {
       }
     }
     result_.structures[si].used = true;
+    if (d.kind == "bridge") crossed_bridge_ = true;
     Emit("structure", fmt::format("{} {}", d.kind == "bridge" ? "crossed" : "climbed", d.name),
          d.name, d.kind == "bridge" ? "crossed" : "climbed");
     Observe();
@@ -3603,7 +3604,7 @@ class Executor {
             Emit("note", fmt::format("driving to {:.2f}, {:.2f} inside the zone instead", best->x(),
                                      best->y()));
             r = DriveTo(*best, 0.02, std::nullopt, g.action);
-          } else if (options_.recovery && straight_to_zone_ < 1 &&
+          } else if (options_.recovery && crossed_bridge_ && straight_to_zone_ < 1 &&
                      ZoneWithinBlindReach(*l, here, robot_.EstimatedPose().z_m, kZoneBlind_m,
                                           kZoneLevel_m) &&
                      cls(here) == std::string("free") &&
@@ -3613,9 +3614,10 @@ class Executor {
                                          "were seen from afar and no frame from here sees them "
                                          "again; drive straight into it",
                                          g.color, (centre - here).norm()))) {
-            // recovery: every cell of the zone blocked (a frame fused from afar with its pose off
-            // by degrees leaves a table's cells centimetres low, in stripes) while the zone lies
-            // nearer than the camera's minimum range: the wheels stop at a drop, as anywhere
+            // recovery: across a bridge, every cell of the zone blocked (a frame fused from the
+            // other table with its pose off by degrees leaves the far table's cells centimetres
+            // low, in stripes) while the zone lies nearer than the camera's minimum range: the
+            // wheels stop at a drop, as anywhere
             ++straight_to_zone_;
             Ensure("drive", "flat", g.action);
             DriveAlongPath cmd;
@@ -4115,6 +4117,7 @@ class Executor {
   int replaced_ramp_ = 0;               ///< replace_ramp recoveries so far
   int replaced_bridge_ = 0;             ///< replace_bridge recoveries so far
   int straight_to_zone_ = 0;            ///< straight_to_zone recoveries so far
+  bool crossed_bridge_ = false;         ///< a bridge was crossed (straight_to_zone's trigger)
   bool relooked_ = false;               ///< relook_pieces done (once a mission)
   int second_looks_ = 0;                ///< second looks at an open drawer so far
   int relooked_drawer_ = 0;             ///< relook_drawer recoveries so far
