@@ -452,6 +452,31 @@ TEST(Experiment2Recovery, AGapFeatureNearTheTablesSideEdgeIsSlidAlongTheEdgesBef
   ExpectEndsInsideTheGoalZone(dut.log);
 }
 
+// Recovery `recalibrate_camera` before building, a camera mounted short, and `straight_to_zone`
+// (Experiment II at its shipped rates, seed 170): the front camera, mounted 5 cm short, read the
+// 16 cm gap 0.12 m (0.14 m from 0.8 m), and bridge-80 was chosen at its limit; its near edge on
+// the fresh frames lies 3.5 cm before the felt one, so the gap is 0.155 m, which bridge-80 does
+// not span, and bridge-160 is built. Across it, a frame fused at 29 s with its pose 2.4 deg off
+// left the far table's cells in stripes 4 cm low over the whole zone, which the camera (0.6 m
+// minimum range) does not see again from the far table: the robot drives straight into the zone.
+TEST(Experiment2Recovery, AGapAShortCameraReadNarrowGetsTheLongerBridgeAndTheZoneIsDrivenInto) {
+  const ScenarioRun dut = RunScenario("data/scenarios/experiment2.yaml", {"--seed", "170"});
+  ASSERT_EQ(dut.cli.exit_code, 0) << dut.cli.out << dut.cli.err;
+  bool widened = false;
+  for (const auto& e : Events(dut.log, "note"))
+    widened = widened || std::string(e["summary"]).find("too near") != std::string::npos;
+  EXPECT_TRUE(widened);
+  bool straight = false;
+  for (const auto& e : Events(dut.log, "recovery"))
+    straight =
+        straight || std::string(e["summary"]).find("(straight_to_zone)") != std::string::npos;
+  EXPECT_TRUE(straight);
+  ASSERT_EQ(dut.log["structures"].size(), 1u);
+  EXPECT_EQ(dut.log["structures"][0]["library_entry"], "bridge-160");
+  EXPECT_EQ(dut.log["verdict"]["outcome"], "completed");
+  ExpectEndsInsideTheGoalZone(dut.log);
+}
+
 // The pink zone on a 24 cm platform: the ledge measured 0.24 m, ramp-240 (three wedges on stacks
 // of 0, 1 and 2 blocks) built from the six pieces lying apart on the floor, each stacked piece set
 // on the piece below as re-perceived, carried whole to the ledge, placed and climbed.

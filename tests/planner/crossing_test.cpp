@@ -124,5 +124,22 @@ TEST(ZoneSeenAgain, RefusesABlobOfAnotherSizeOrTooFarFromTheZone) {
   EXPECT_TRUE(ZoneSeenAgain(before, ZoneAt(0.70, 0.469, 0.379, 0.181)));
 }
 
+TEST(ZoneWithinBlindReach, TakesAZoneNearerThanTheCamerasRangeOnTheRobotsTable) {
+  // seed 170 across the bridge: the robot at (0.42, -0.06) on the far table (ground 0.738 m), the
+  // zone seen at (0.68, 0.07), 0.31 x 0.25 m, on the table top (0.74 m): 0.29 m away
+  SeenLabel zone;
+  zone.position = Eigen::Vector3d(0.68, 0.07, 0.74);
+  zone.extent = ZoneAt(0.68, 0.07, 0.31, 0.25);
+  EXPECT_TRUE(ZoneWithinBlindReach(zone, Position2(0.42, -0.06), 0.738, 0.6, 0.03));
+  // from the near table, across the gap: 1.1 m away, the camera sees it again from there
+  EXPECT_FALSE(ZoneWithinBlindReach(zone, Position2(-0.42, -0.06), 0.738, 0.6, 0.03));
+  // as near, but on another level (the floor below, a platform above): not driven into
+  EXPECT_FALSE(ZoneWithinBlindReach(zone, Position2(0.42, -0.06), 0.0, 0.6, 0.03));
+  EXPECT_FALSE(ZoneWithinBlindReach(zone, Position2(0.42, -0.06), 0.78, 0.6, 0.03));
+  // no complete sighting: no extent to drive into
+  zone.extent.reset();
+  EXPECT_FALSE(ZoneWithinBlindReach(zone, Position2(0.42, -0.06), 0.738, 0.6, 0.03));
+}
+
 }  // namespace
 }  // namespace rampart::planner
