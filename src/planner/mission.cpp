@@ -3889,8 +3889,8 @@ class Executor {
    * further (CorrectGapForCameraBias). A bridge of @p plan that does not span that gap
    * (BridgeSpans) is replaced by the structure chosen again for it on snapshot @p snap
    * (min_gap_m_, as for a fresh look that reads the gap wider); with none, the plan stays as
-   * chosen and nothing is learnt. Otherwise the plan moves onto the corrected gap and the bias is
-   * learnt as recalibrate_camera learns it. @returns @p snap. */
+   * chosen. Otherwise the plan moves onto the corrected gap. The bias is not learnt (felt_edge and
+   * relook_gap's shift handle a camera mounted short already; seeds 26, 37). @returns @p snap. */
   int ShortCameraBeforeBuilding(int snap, const Position2& goal, const CameraAxisBias& est,
                                 Plan* plan) {
     const CorrectedGap g = CorrectGapForCameraBias(plan->size_m, est.bias_m);
