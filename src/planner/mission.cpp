@@ -342,6 +342,8 @@ class Executor {
   BehaviourStatus Execute(const BehaviourCommand& cmd, const std::string& behaviour,
                           const std::string& action) {
     CheckTime();
+    // the robot leaves where it felt the last drop (felt_edge_corrected)
+    if (!std::holds_alternative<TurnInPlace>(cmd)) felt_standing_.reset();
     Emit("behaviour", fmt::format("{} ({}) in {}", behaviour, CommandName(cmd), configuration_),
          behaviour, "started", action);
     robot_.Start(cmd);
@@ -455,10 +457,37 @@ class Executor {
       }
     }
     Observe();
+    CorrectFeltDrop();
     Emit("perception",
          fmt::format("looked around: {} map cells known, {} pieces seen", belief_.KnownCells(),
                      belief_.pieces().size()),
          "map_fused");
+  }
+
+  /** Recovery (`felt_edge_corrected`): a look-around where the robot stopped at a drop, turning in
+   * place only, corrected the estimate's position by 2-15 cm (a tag came into view): the drop
+   * was felt where the robot truly stood, so the felt edge moves with the estimate
+   * (CorrectedFeltDrop, crossing.hpp). Seed 150 of Experiment II: a wheel slip unseen by
+   * odometry 4 s before the stop left the estimate 6 cm off; the felt near edge, 5 cm short,
+   * outweighed the camera's (1 cm off) and the bridge was set 5 cm short: its far half fell into
+   * the gap at the release. Once per felt drop (the next look-around there finds the estimate
+   * as corrected). */
+  void CorrectFeltDrop() {
+    if (!felt_standing_) return;
+    const std::size_t i = *felt_standing_;
+    felt_standing_.reset();
+    const Pose2 was = felt_drops_[i];
+    const Position2 now = robot_.EstimatedPose().pose.translation();
+    const std::optional<Pose2> moved = CorrectedFeltDrop(was, now);
+    if (!moved ||
+        !Recover("felt_edge_corrected",
+                 fmt::format("the estimate moved {:.3f} m while the robot looked around where it "
+                             "felt a drop at {:.2f}, {:.2f} (a tag corrected it): the felt edge "
+                             "moves with it to {:.2f}, {:.2f}",
+                             (now - was.translation()).norm(), was.x(), was.y(), moved->x(),
+                             moved->y())))
+      return;
+    felt_drops_[i] = *moved;
   }
 
   map::ElevationMap WorkingMap() const {
@@ -501,7 +530,10 @@ class Executor {
         if (i) felt_[m.LinearIndex(i->x(), i->y())] = step_up ? 2 : 1;
       }
     }
-    if (!step_up) felt_drops_.push_back(p);
+    if (!step_up) {
+      felt_drops_.push_back(p);
+      felt_standing_ = felt_drops_.size() - 1;
+    }
     Emit("perception", "felt an edge ahead: marked it not driveable", "detected");
   }
 
@@ -4010,8 +4042,10 @@ class Executor {
   int reperceived_ = 0;                    ///< Visit's re-perceptions of a featureless way
   std::optional<std::string> goal_color_;  ///< the zone Visit goes to while it builds
   std::vector<Pose2> felt_drops_;          ///< the estimate where each drive stopped at a drop
-  int fresh_maps_ = 0;                     ///< Visit's characterizations of fresh frames alone
-  int remeasured_ = 0;                     ///< gaps measured again before building
+  /// the last felt drop while the robot still stands there (only turned since): felt_drops_'s index
+  std::optional<std::size_t> felt_standing_;
+  int fresh_maps_ = 0;  ///< Visit's characterizations of fresh frames alone
+  int remeasured_ = 0;  ///< gaps measured again before building
   /** A gap feature measured wider than any structure of the pieces serves (the last Choose). */
   struct UnbridgedGap {
     Pose2 pose;  ///< its axis, origin at the measured gap's middle

@@ -47,6 +47,30 @@ inline std::optional<double> FeltEdgeShift(const Pose2& gap, double width_m,
   return best;
 }
 
+/** The least correction of the estimate's position, while the robot stood where it felt a drop,
+ * that moves the felt drop with it (recovery `felt_edge_corrected`): an in-place turn moves the
+ * estimate by under a centimetre of odometry noise; more is a tag's correction. */
+constexpr double kFeltCorrectionMin_m = 0.02;
+/** The most: a larger correction is taken for a wrong tag sighting, not the estimate's. */
+constexpr double kFeltCorrectionMax_m = 0.15;
+
+/**
+ * Where a drop felt with the robot's estimate at @p felt (the pose where the drive stopped) lies
+ * once that estimate was corrected, while the robot only turned in place, to the position @p now
+ * (recovery `felt_edge_corrected`). The wheels felt the edge where the robot truly stood; an
+ * estimate off by d then put the felt edge d off, and a tag seen while the robot looks around
+ * there corrects the estimate by (most of) d. The felt pose moves by the position's correction,
+ * its heading kept (a correction of the heading cannot be told from the commanded turn).
+ * @returns the moved pose, or nullopt when the correction is under @p min_m or over @p max_m.
+ */
+inline std::optional<Pose2> CorrectedFeltDrop(const Pose2& felt, const Position2& now,
+                                              double min_m = kFeltCorrectionMin_m,
+                                              double max_m = kFeltCorrectionMax_m) {
+  const Position2 d = now - felt.translation();
+  if (d.norm() < min_m || d.norm() > max_m) return std::nullopt;
+  return Pose2(felt.translation() + d, felt.yaw());
+}
+
 /** How far a placed bridge's near end may lie beyond the edge the wheels felt before the
  * crossing is taken to have met the gap rather than the bridge (the wheels bridge ~1 cm). */
 constexpr double kBridgeBeyondEdge_m = 0.01;
