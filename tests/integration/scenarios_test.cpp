@@ -452,6 +452,31 @@ TEST(Experiment2Recovery, AGapFeatureNearTheTablesSideEdgeIsSlidAlongTheEdgesBef
   ExpectEndsInsideTheGoalZone(dut.log);
 }
 
+// Recovery `felt_edge_corrected` (Experiment II at its shipped rates, seed 150): a wheel slip
+// unseen by odometry (9.5 cm, -9.8 deg) 4 s before the drive stopped at the gap's near edge left
+// the estimate 6 cm off; the edge felt there, 5 cm short, outweighed the camera's near edge and
+// the bridge was set 5 cm short of the gap's middle: at the release its far wedge and block fell
+// into the gap. The look-around there corrects the estimate by 5 cm (a tag), the felt edge moves
+// with it, and the bridge goes across the gap and is crossed.
+TEST(Experiment2Recovery, AnEdgeFeltWithADriftedEstimateMovesWithTheEstimatesCorrection) {
+  const ScenarioRun dut = RunScenario("data/scenarios/experiment2.yaml", {"--seed", "150"});
+  ASSERT_EQ(dut.cli.exit_code, 0) << dut.cli.out << dut.cli.err;
+  int corrected = 0;
+  for (const auto& e : Events(dut.log, "recovery"))
+    corrected += e["action"] == "felt_edge_corrected" ? 1 : 0;
+  EXPECT_EQ(corrected, 1);
+  // every piece of the bridge truly rests at the tables' height (none fell into the gap)
+  const auto& last = dut.log["timeline"].back();
+  int pieces = 0;
+  for (const auto& p : last["pieces"]) {
+    EXPECT_GT(double(p["pose"][2]), 0.70) << p["id"];
+    ++pieces;
+  }
+  EXPECT_EQ(pieces, 3);
+  EXPECT_EQ(dut.log["verdict"]["outcome"], "completed");
+  ExpectEndsInsideTheGoalZone(dut.log);
+}
+
 // The pink zone on a 24 cm platform: the ledge measured 0.24 m, ramp-240 (three wedges on stacks
 // of 0, 1 and 2 blocks) built from the six pieces lying apart on the floor, each stacked piece set
 // on the piece below as re-perceived, carried whole to the ledge, placed and climbed.

@@ -13,6 +13,31 @@ const Pose2 kMappedGap(0.02, -0.01, 0.003);
 constexpr double kMappedWidth_m = 0.18;
 constexpr double kFront_m = 0.05;
 
+TEST(CorrectedFeltDrop, MovesTheDropByTheEstimatesCorrectionWhereTheRobotStood) {
+  // seed 150: the drive stopped at the drop believed at (-0.10, -0.17), 6 cm short of where the
+  // robot stood; looking around there a tag moved the estimate to (-0.05, -0.19)
+  const Pose2 felt(-0.10, -0.17, -0.39);
+  const std::optional<Pose2> dut = CorrectedFeltDrop(felt, Position2(-0.05, -0.19));
+  ASSERT_TRUE(dut.has_value());
+  EXPECT_NEAR(dut->x(), -0.05, 1e-9);
+  EXPECT_NEAR(dut->y(), -0.19, 1e-9);
+  EXPECT_NEAR(dut->yaw(), -0.39, 1e-9) << "the heading is kept";
+  // the edge it says moves as much: 5.4 cm nearer the gap along the robot's heading
+  const std::vector<Pose2> before = {felt}, after = {*dut};
+  const Pose2 gap(0.05, -0.11, -0.04);
+  const std::optional<double> was = FeltEdgeShift(gap, 0.20, before, kFront_m, 0.2, 0.0);
+  const std::optional<double> now = FeltEdgeShift(gap, 0.20, after, kFront_m, 0.2, 0.0);
+  ASSERT_TRUE(was && now);
+  EXPECT_GT(*now - *was, 0.04);
+}
+
+TEST(CorrectedFeltDrop, KeepsTheDropForOdometryNoiseOrAnImplausibleJump) {
+  const Pose2 felt(-0.04, 0.0, 0.0);
+  EXPECT_FALSE(CorrectedFeltDrop(felt, Position2(-0.03, 0.01)).has_value()) << "1.4 cm: noise";
+  EXPECT_FALSE(CorrectedFeltDrop(felt, Position2(0.14, 0.05)).has_value()) << "19 cm: a bad tag";
+  EXPECT_TRUE(CorrectedFeltDrop(felt, Position2(-0.04, 0.025)).has_value()) << "2.5 cm";
+}
+
 TEST(FeltEdgeShift, MovesTheGapToTheEdgeTheWheelsFeltEightCentimetresOff) {
   // seed 26: the drive stopped at the drop with the robot at x = -0.039, the edge 5 cm ahead
   const std::vector<Pose2> felt = {Pose2(-0.039, -0.028, -0.047)};
