@@ -465,8 +465,8 @@ class Executor {
   }
 
   /** Recovery (`felt_edge_corrected`): a look-around where the robot stopped at a drop, turning in
-   * place only, corrected the estimate's position by 2-15 cm (a tag came into view): the drop
-   * was felt where the robot truly stood, so the felt edge moves with the estimate
+   * place only, corrected the estimate's position by 2-15 cm along its heading (a tag came into
+   * view): the drop was felt where the robot truly stood, so the felt edge moves with the estimate
    * (CorrectedFeltDrop, crossing.hpp). Seed 150 of Experiment II: a wheel slip unseen by
    * odometry 4 s before the stop left the estimate 6 cm off; the felt near edge, 5 cm short,
    * outweighed the camera's (1 cm off) and the bridge was set 5 cm short: its far half fell into

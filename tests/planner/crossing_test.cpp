@@ -31,11 +31,15 @@ TEST(CorrectedFeltDrop, MovesTheDropByTheEstimatesCorrectionWhereTheRobotStood) 
   EXPECT_GT(*now - *was, 0.04);
 }
 
-TEST(CorrectedFeltDrop, KeepsTheDropForOdometryNoiseOrAnImplausibleJump) {
+TEST(CorrectedFeltDrop, KeepsTheDropForNoiseACorrectionAlongTheEdgeOrAnImplausibleJump) {
   const Pose2 felt(-0.04, 0.0, 0.0);
-  EXPECT_FALSE(CorrectedFeltDrop(felt, Position2(-0.03, 0.01)).has_value()) << "1.4 cm: noise";
+  EXPECT_FALSE(CorrectedFeltDrop(felt, Position2(-0.025, 0.01)).has_value()) << "1.5 cm: noise";
+  // seed 43: 2 cm across the robot's heading moves the felt edge along itself only
+  EXPECT_FALSE(CorrectedFeltDrop(felt, Position2(-0.04, 0.025)).has_value()) << "across";
   EXPECT_FALSE(CorrectedFeltDrop(felt, Position2(0.14, 0.05)).has_value()) << "19 cm: a bad tag";
-  EXPECT_TRUE(CorrectedFeltDrop(felt, Position2(-0.04, 0.025)).has_value()) << "2.5 cm";
+  EXPECT_TRUE(CorrectedFeltDrop(felt, Position2(-0.065, 0.01)).has_value()) << "2.5 cm back";
+  EXPECT_TRUE(CorrectedFeltDrop(Pose2(-0.04, 0.0, kPi / 2), Position2(-0.03, 0.025)).has_value())
+      << "2.5 cm along a robot facing +y";
 }
 
 TEST(FeltEdgeShift, MovesTheGapToTheEdgeTheWheelsFeltEightCentimetresOff) {

@@ -47,9 +47,11 @@ inline std::optional<double> FeltEdgeShift(const Pose2& gap, double width_m,
   return best;
 }
 
-/** The least correction of the estimate's position, while the robot stood where it felt a drop,
- * that moves the felt drop with it (recovery `felt_edge_corrected`): an in-place turn moves the
- * estimate by under a centimetre of odometry noise; more is a tag's correction. */
+/** The least correction of the estimate's position along the robot's heading, while the robot
+ * stood where it felt a drop, that moves the felt drop with it (recovery `felt_edge_corrected`):
+ * an in-place turn moves the estimate by under a centimetre of odometry noise; more is a tag's
+ * correction. Across the heading a correction moves the felt edge along itself, which no use of
+ * it reads: it is left as it is. */
 constexpr double kFeltCorrectionMin_m = 0.02;
 /** The most: a larger correction is taken for a wrong tag sighting, not the estimate's. */
 constexpr double kFeltCorrectionMax_m = 0.15;
@@ -61,13 +63,15 @@ constexpr double kFeltCorrectionMax_m = 0.15;
  * estimate off by d then put the felt edge d off, and a tag seen while the robot looks around
  * there corrects the estimate by (most of) d. The felt pose moves by the position's correction,
  * its heading kept (a correction of the heading cannot be told from the commanded turn).
- * @returns the moved pose, or nullopt when the correction is under @p min_m or over @p max_m.
+ * @returns the moved pose, or nullopt when the correction along the felt heading is under
+ * @p min_m or the whole correction over @p max_m.
  */
 inline std::optional<Pose2> CorrectedFeltDrop(const Pose2& felt, const Position2& now,
                                               double min_m = kFeltCorrectionMin_m,
                                               double max_m = kFeltCorrectionMax_m) {
   const Position2 d = now - felt.translation();
-  if (d.norm() < min_m || d.norm() > max_m) return std::nullopt;
+  const double along = d.x() * std::cos(felt.yaw()) + d.y() * std::sin(felt.yaw());
+  if (std::abs(along) < min_m || d.norm() > max_m) return std::nullopt;
   return Pose2(felt.translation() + d, felt.yaw());
 }
 
