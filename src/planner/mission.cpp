@@ -169,6 +169,10 @@ constexpr double kStance_m = 0.30;  // the arm works on targets this far ahead (
 // on every side (at most a quarter of the extent's smaller side, so a small zone has an inside)
 constexpr double kInZoneMargin_m = 0.03;
 constexpr double kZoneViewpoint_m = 0.8;
+/** straight_to_zone: a zone nearer than this is not seen again from where the robot stands (the
+ * front camera's minimum range), and it must lie this near the robot's level (on its table). */
+constexpr double kZoneBlind_m = 0.6;
+constexpr double kZoneLevel_m = 0.03;
 // resight_zone tries at most this many viewpoints before crossing
 constexpr std::size_t kZoneResightViews = 3;
 // the arm opens a drawer whose front is 2.5-17 cm ahead of the robot's pose (sensor module front)
@@ -2308,7 +2312,7 @@ class Executor {
       }
     }
     // recovery: a bridge at its limit on a gap the camera may read too wide
-    snap = RecalibrateBeforeBuilding(snap, &*plan);
+    snap = RecalibrateBeforeBuilding(snap, goal, &*plan);
     result_.characterizations[snap].chosen_feature = plan->feature;
     if (plan->unaided) {
       ClimbUnaided(*plan, snap);
@@ -2872,6 +2876,7 @@ class Executor {
       }
     }
     result_.structures[si].used = true;
+    if (d.kind == "bridge") crossed_bridge_ = true;
     Emit("structure", fmt::format("{} {}", d.kind == "bridge" ? "crossed" : "climbed", d.name),
          d.name, d.kind == "bridge" ? "crossed" : "climbed");
     Observe();
@@ -3631,6 +3636,28 @@ class Executor {
             Emit("note", fmt::format("driving to {:.2f}, {:.2f} inside the zone instead", best->x(),
                                      best->y()));
             r = DriveTo(*best, 0.02, std::nullopt, g.action);
+          } else if (options_.recovery && crossed_bridge_ && straight_to_zone_ < 1 &&
+                     ZoneWithinBlindReach(*l, here, robot_.EstimatedPose().z_m, kZoneBlind_m,
+                                          kZoneLevel_m) &&
+                     cls(here) == std::string("free") &&
+                     Recover("straight_to_zone",
+                             fmt::format("no cell of the {} zone is reachable on the map, its "
+                                         "centre {:.2f} m away on the robot's level: its cells "
+                                         "were seen from afar and no frame from here sees them "
+                                         "again; drive straight into it",
+                                         g.color, (centre - here).norm()))) {
+            // recovery: across a bridge, every cell of the zone blocked (a frame fused from the
+            // other table with its pose off by degrees leaves the far table's cells centimetres
+            // low, in stripes) while the zone lies nearer than the camera's minimum range: the
+            // wheels stop at a drop, as anywhere
+            ++straight_to_zone_;
+            Ensure("drive", "flat", g.action);
+            DriveAlongPath cmd;
+            cmd.waypoints = {centre};
+            const BehaviourStatus st = Execute(cmd, "drive", g.action);
+            if (!st.succeeded() && st.failure == FailureReason::kDropAhead) FeelEdge(false);
+            Observe();
+            continue;
           }
         }
       }
@@ -3827,8 +3854,13 @@ class Executor {
    * the near wedge 5 mm onto the table, fallen at its release). The camera is checked against
    * the felt edge as for a gap read too wide (LearnCameraBias); with a bias b learnt the gap is
    * taken b narrower and the bridge moves b / 2 nearer (its near edge stays where it was felt).
-   * Shares recalibrate_camera's bound (twice a mission). @returns the snapshot to build on. */
-  int RecalibrateBeforeBuilding(int snap, Plan* plan) {
+   * A camera mounted short (b negative) reads the gap |b| narrow: the gap is taken |b| wider and
+   * the bridge moves |b| / 2 further; when the chosen bridge does not span that gap, the structure
+   * is chosen again for it on the same map (Exp. II seed 170: bridge-80 on a gap read 0.12 m,
+   * 0.154 m seen after its release, fallen in), and with none of the pieces that spans it the
+   * plan stays as chosen. Shares recalibrate_camera's bound (twice a mission). @returns the
+   * snapshot to build on. */
+  int RecalibrateBeforeBuilding(int snap, const Position2& goal, Plan* plan) {
     if (!options_.recovery || recalibrated_ >= 2 || camera_bias_m_ || !plan->design ||
         plan->design->kind != "bridge")
       return snap;
@@ -3853,6 +3885,8 @@ class Executor {
       if (const auto e = CameraNearEdge(*gap_look_, plan->pose, lat)) edges.push_back(*e);
     }
     const std::optional<CameraAxisBias> est = EstimateCameraAxisBias(edges, *felt);
+    if (est && est->bias_m <= -0.015 && est->bias_m >= -0.10)
+      return ShortCameraBeforeBuilding(snap, goal, *est, plan);
     if (!est || est->bias_m < 0.015 || est->bias_m > 0.10) {
       Emit("note", est ? fmt::format("the camera puts the near edge {:+.3f} m from where it was "
                                      "felt ({} lines): the gap is as measured",
@@ -3867,17 +3901,56 @@ class Executor {
     // the gap as measured, goes b / 2 nearer and the gap is taken b narrower (not chosen again on
     // a corrected map: seed 91 read it 0.20 m there, wider than the 0.19 m first measured)
     const double b = std::clamp(est->bias_m, 0.0, plan->size_m / 2);
+    const CorrectedGap g = CorrectGapForCameraBias(plan->size_m, b);
     Emit("note", fmt::format("the far edge was mapped {:+.3f} m too far (near edge {:+.3f} m from "
                              "the felt one on {} lines): the gap taken {:.3f} m wide (was {:.3f} "
                              "m), the {} {:.3f} m nearer",
-                             b, est->bias_m, est->lines, plan->size_m - b, plan->size_m,
-                             plan->design->name, b / 2));
-    plan->pose = plan->pose * Pose2(-b / 2, 0.0, 0.0);
-    plan->size_m -= b;
+                             b, est->bias_m, est->lines, g.width_m, plan->size_m,
+                             plan->design->name, -g.shift_m));
+    plan->pose = plan->pose * Pose2(g.shift_m, 0.0, 0.0);
+    plan->size_m = g.width_m;
     // learnt as recalibrate_camera learns it: the later fresh maps (relook_gap's) and the working
     // map's later frames are corrected, and relook_gap takes its fresh gap as it sees it
     camera_bias_m_ = est->bias_m;
     belief_.SetFrontCameraAxisBias(camera_bias_m_);
+    return snap;
+  }
+
+  /** RecalibrateBeforeBuilding for a camera mounted short (@p est: a bias of -1.5 to -10 cm): the
+   * far edge was mapped |b| too near, so the gap is |b| wider than measured and its middle |b| / 2
+   * further (CorrectGapForCameraBias). A bridge of @p plan that does not span that gap
+   * (BridgeSpans) is replaced by the structure chosen again for it on snapshot @p snap
+   * (min_gap_m_, as for a fresh look that reads the gap wider); with none, the plan stays as
+   * chosen and nothing is learnt. Otherwise the plan moves onto the corrected gap and the bias is
+   * learnt as recalibrate_camera learns it. @returns @p snap. */
+  int ShortCameraBeforeBuilding(int snap, const Position2& goal, const CameraAxisBias& est,
+                                Plan* plan) {
+    const CorrectedGap g = CorrectGapForCameraBias(plan->size_m, est.bias_m);
+    std::string was;
+    if (!BridgeSpans(plan->design->length_m, g.width_m, library::kMinBridgeSupport_m)) {
+      min_gap_m_ = g.width_m;
+      std::string why;
+      const std::optional<Plan> longer = Choose(snap, goal, &why);
+      min_gap_m_.reset();
+      if (!longer || !longer->design || longer->design->kind != "bridge" ||
+          !BridgeSpans(longer->design->length_m, g.width_m, library::kMinBridgeSupport_m)) {
+        Emit("note", fmt::format("the far edge was mapped {:.3f} m too near (near edge {:+.3f} m "
+                                 "from the felt one on {} lines): the gap is {:.3f} m wide, and no "
+                                 "bridge of the pieces spans it ({}): keeping the {}",
+                                 -est.bias_m, est.bias_m, est.lines, g.width_m,
+                                 longer ? "none longer" : why, plan->design->name));
+        return snap;
+      }
+      was = fmt::format(", the {} instead of the {}", longer->design->name, plan->design->name);
+      *plan = *longer;  // chosen on the same map for the same gap: its middle is the first's
+    }
+    Emit("note", fmt::format("the far edge was mapped {:.3f} m too near (near edge {:+.3f} m from "
+                             "the felt one on {} lines): the gap taken {:.3f} m wide (was {:.3f} "
+                             "m){}, {:.3f} m further",
+                             -est.bias_m, est.bias_m, est.lines, g.width_m, g.width_m + est.bias_m,
+                             was, g.shift_m));
+    plan->pose = plan->pose * Pose2(g.shift_m, 0.0, 0.0);
+    plan->size_m = g.width_m;
     return snap;
   }
 
@@ -4077,6 +4150,8 @@ class Executor {
   double ramp_longer_ = 0;              ///< the carried ramp as built beyond its design, m
   int replaced_ramp_ = 0;               ///< replace_ramp recoveries so far
   int replaced_bridge_ = 0;             ///< replace_bridge recoveries so far
+  int straight_to_zone_ = 0;            ///< straight_to_zone recoveries so far
+  bool crossed_bridge_ = false;         ///< a bridge was crossed (straight_to_zone's trigger)
   bool relooked_ = false;               ///< relook_pieces done (once a mission)
   int second_looks_ = 0;                ///< second looks at an open drawer so far
   int relooked_drawer_ = 0;             ///< relook_drawer recoveries so far
