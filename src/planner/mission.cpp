@@ -225,9 +225,12 @@ constexpr double kAssembledTol_m = 0.05;
  * is 1 m x 0.75 m in front of the module). */
 constexpr double kRelook_m = 0.45;
 constexpr double kAssembledTolRad = 0.26;  // 15 degrees
-constexpr double kDrawerView_m = 1.0;   // the drawers are looked at from this far (depth >= 0.6 m)
-constexpr double kMaxDrift_m = 0.45;    // a label seen farther than this from the map's is another
-constexpr double kMaxDriftRad = 0.40;   // ... and fronts turned more than 23 degrees, others
+constexpr double kDrawerView_m = 1.0;  // the drawers are looked at from this far (depth >= 0.6 m)
+constexpr double kMaxDrift_m = 0.45;   // a label seen farther than this from the map's is another
+constexpr double kMaxDriftRad = 0.40;  // ... and fronts turned more than 23 degrees, others
+/** Recovery `turned_fronts`: the fronts, fitted around the label within kMaxDrift_m, are the
+ * drawers' up to this turn from their reference sighting (45 degrees). */
+constexpr double kMaxTurnedFrontsRad = 0.785;
 constexpr double kRampShort_m = 0.015;  // a ramp's top is set this far short of its ledge
 /** A climb stopped by a step: the face the wheels met is this far ahead of the pose (the sensor
  * module's front half-length 3.5 cm, the 1.5 cm the wheels span ahead of it, the 0.5 cm probe and
@@ -2006,8 +2009,18 @@ class Executor {
     if (ledge_ref_) {
       now = SightDrawers(near);
       if (!now) now = SightDrawersFacingLabel(near);  // recovery: face_label
+      const double turned =
+          now ? std::abs(AngleDifference(now->front_yaw, ledge_ref_->front_yaw)) : 0.0;
       if (now && (now->label - ledge_ref_->label).norm() <= kMaxDrift_m &&
-          std::abs(AngleDifference(now->front_yaw, ledge_ref_->front_yaw)) <= kMaxDriftRad) {
+          (turned <= kMaxDriftRad ||
+           (turned <= kMaxTurnedFrontsRad &&
+            Recover("turned_fronts",
+                    fmt::format("the drawers' fronts, seen around the label, face {:+.1f} deg "
+                                "from their reference sighting (more than the {:.0f} deg of a "
+                                "drift alone): the estimate's heading drifted before and since; "
+                                "relocalize by them",
+                                RadToDeg(AngleDifference(now->front_yaw, ledge_ref_->front_yaw)),
+                                RadToDeg(kMaxDriftRad)))))) {
         drift =
             LandmarkPoseDrift(ledge_ref_->label, ledge_ref_->front_yaw, now->label, now->front_yaw);
       } else {
