@@ -390,6 +390,42 @@ void Belief::MoveLabels(const Pose2& t) {
   }
 }
 
+std::vector<std::ptrdiff_t> MovedCellSources(const map::ElevationMap& map, const Pose2& t) {
+  const Pose2 inv = t.Inverse();
+  std::vector<std::ptrdiff_t> src(map.num_cells(), -1);
+  for (int iy = 0; iy < map.size_y(); ++iy) {
+    for (int ix = 0; ix < map.size_x(); ++ix) {
+      const std::optional<map::Index> i = map.IndexAt(inv * map.CellCenter(map::Index(ix, iy)));
+      if (i)
+        src[map.LinearIndex(ix, iy)] = static_cast<std::ptrdiff_t>(map.LinearIndex(i->x(), i->y()));
+    }
+  }
+  return src;
+}
+
+void Belief::MoveAll(const Pose2& t) {
+  const std::vector<std::ptrdiff_t> src = MovedCellSources(map_, t);
+  const map::ElevationMap old = map_;
+  for (int iy = 0; iy < map_.size_y(); ++iy) {
+    for (int ix = 0; ix < map_.size_x(); ++ix) {
+      const std::ptrdiff_t s = src[map_.LinearIndex(ix, iy)];
+      map_.at(ix, iy) =
+          s < 0 ? map::kUnknown
+                : old.at(static_cast<int>(s % old.size_x()), static_cast<int>(s / old.size_x()));
+    }
+  }
+  for (const std::string& name : old.LayerNames()) {
+    const std::span<const float> from = old.Layer(name);
+    const std::span<float> to = map_.Layer(name);
+    const float none = name == map::kCountLayer ? 0.0f : map::kUnknown;
+    for (std::size_t k = 0; k < to.size(); ++k)
+      to[k] = src[k] < 0 ? none : from[static_cast<std::size_t>(src[k])];
+  }
+  MoveLabels(t);
+  for (auto& [tag, p] : pieces_)
+    if (!p.carried) p.pose = t * p.pose;
+}
+
 std::size_t Belief::KnownCells() const {
   std::size_t n = 0;
   for (const float h : map_.heights()) n += std::isfinite(h) ? 1 : 0;

@@ -231,6 +231,12 @@ constexpr double kMaxDriftRad = 0.40;  // ... and fronts turned more than 23 deg
 /** Recovery `turned_fronts`: the fronts, fitted around the label within kMaxDrift_m, are the
  * drawers' up to this turn from their reference sighting (45 degrees). */
 constexpr double kMaxTurnedFrontsRad = 0.785;
+/** Recovery `far_label`: the drawers' label is looked for up to this far from the map's (m),
+ * turning in place by these (rad, about the heading), and its fronts accepted up to this turn
+ * from their reference sighting (50 degrees). */
+constexpr double kFarLabel_m = 1.0;
+constexpr double kFarLabelYaws[] = {0.0, 0.45, -0.45, 0.9, -0.9};
+constexpr double kFarLabelTurnRad = 0.87;
 constexpr double kRampShort_m = 0.015;  // a ramp's top is set this far short of its ledge
 /** A climb stopped by a step: the face the wheels met is this far ahead of the pose (the sensor
  * module's front half-length 3.5 cm, the 1.5 cm the wheels span ahead of it, the 0.5 cm probe and
@@ -1982,6 +1988,66 @@ class Executor {
     return SightDrawers(Eigen::Vector3d(label->x(), label->y(), near.z()));
   }
 
+  /** Recovery (`far_label`, Experiment I): neither the drawers nor their label were seen within
+   * kMaxDrift_m of the map's label @p near from the relocalization's viewpoint: the estimate
+   * drifted further than that (seeds 74, 125: a wheel slip of 20 deg unseen by odometry, or a
+   * lost command, left it 54-56 cm and 18-38 deg off while the ramp was carried; the label was
+   * then at the edge of the camera's view or out of it, and the ramp was set by the map, in the
+   * middle of the floor). The robot turns in place to kFarLabelYaws about its heading, looking
+   * in three fresh frames each time for a pink label at the label's height (within 0.1 m)
+   * within kFarLabel_m of the map's; seen in two of them (FarLabelSeen), it faces it and sights
+   * the drawers around it (SightDrawers): the label and the fronts, turned at most
+   * kFarLabelTurnRad from their reference sighting, give the drift. Twice a mission.
+   * @returns the sighting, or nullopt. */
+  std::optional<DrawerSighting> SightFarDrawers(const Eigen::Vector3d& near) {
+    if (!options_.recovery || far_labels_ >= 2 || !ledge_ref_) return std::nullopt;
+    if (!Recover("far_label",
+                 fmt::format("neither the drawers nor their label seen within {:.2f} m of the "
+                             "map's label at {:.3f}, {:.3f}: look for it up to {:.2f} m off, "
+                             "turning in place",
+                             kMaxDrift_m, near.x(), near.y(), kFarLabel_m)))
+      return std::nullopt;
+    ++far_labels_;
+    const double yaw0 = robot_.EstimatedPose().pose.yaw();
+    const perception::ColorClass pink = perception::PinkClass();
+    std::optional<Position2> label;
+    for (const double dyaw : kFarLabelYaws) {
+      if (dyaw != 0.0) {
+        Ensure("drive", "flat", "placeStructure");
+        if (!Execute(TurnInPlace{yaw0 + dyaw}, "turn", "placeStructure").succeeded()) continue;
+      }
+      std::vector<std::vector<Eigen::Vector3d>> frames;
+      for (int k = 0; k < 3; ++k) {
+        const RgbdFrame f = sensors_.CaptureFront();
+        std::vector<Eigen::Vector3d> blobs;
+        for (const perception::Blob& b :
+             perception::DetectBlobs(f, {pink}, options_.belief.min_blob_px))
+          if (b.position_world) blobs.push_back(*b.position_world);
+        frames.push_back(std::move(blobs));
+      }
+      label = FarLabelSeen(frames, near, kFarLabel_m, 0.10, 2);
+      if (label) break;
+    }
+    if (!label) {
+      Emit("note", "the drawers' label was not seen turning in place: placing by the map");
+      return std::nullopt;
+    }
+    const Position2 d = *label - robot_.EstimatedPose().pose.translation();
+    Ensure("drive", "flat", "placeStructure");
+    if (!Execute(TurnInPlace{std::atan2(d.y(), d.x())}, "turn", "placeStructure").succeeded())
+      return std::nullopt;
+    const std::optional<DrawerSighting> now =
+        SightDrawers(Eigen::Vector3d(label->x(), label->y(), near.z()));
+    if (!now || (now->label - ledge_ref_->label).norm() > kFarLabel_m ||
+        std::abs(AngleDifference(now->front_yaw, ledge_ref_->front_yaw)) > kFarLabelTurnRad) {
+      Emit("note", fmt::format("the label seen at {:.3f}, {:.3f}, but not the drawers' fronts "
+                               "around it (or turned too far): placing by the map",
+                               label->x(), label->y()));
+      return std::nullopt;
+    }
+    return now;
+  }
+
   /** Closed loop before the carried ramp is set down (Experiment I; always on, not recovery):
    * the estimate drifts 3-12 cm and up to 11 degrees while the ramp is carried (no tag is in view),
    * so the ledge is located again in the estimate's frame now. The robot looks at the drawers from
@@ -2000,18 +2066,21 @@ class Executor {
     // mapped (the same view: the same systematic errors)
     const Position2 n = drawer_normal_.value_or(mapped.Heading());
     const Position2 mapped_label = ledge_ref_ ? ledge_ref_->label : ledge_landmark_->head<2>();
-    const Position2 view = mapped_label - kDrawerView_m * n;
+    // after far_label moved the map, the drawers are looked for where it saw them
+    const Position2 expect = far_drift_ ? *far_drift_ * mapped_label : mapped_label;
+    const Position2 view = expect - kDrawerView_m * n;
     if (DriveTo(view, 0.05, std::atan2(n.y(), n.x()), "placeStructure") != Reach::kArrived)
       return std::nullopt;
     std::optional<Pose2> drift;
     std::optional<DrawerSighting> now;
-    const Eigen::Vector3d near(mapped_label.x(), mapped_label.y(), ledge_landmark_->z());
+    const Eigen::Vector3d near(expect.x(), expect.y(), ledge_landmark_->z());
+    const double expect_yaw =
+        ledge_ref_ ? ledge_ref_->front_yaw + far_drift_.value_or(Pose2()).yaw() : 0.0;
     if (ledge_ref_) {
       now = SightDrawers(near);
       if (!now) now = SightDrawersFacingLabel(near);  // recovery: face_label
-      const double turned =
-          now ? std::abs(AngleDifference(now->front_yaw, ledge_ref_->front_yaw)) : 0.0;
-      if (now && (now->label - ledge_ref_->label).norm() <= kMaxDrift_m &&
+      const double turned = now ? std::abs(AngleDifference(now->front_yaw, expect_yaw)) : 0.0;
+      if (now && (now->label - expect).norm() <= kMaxDrift_m &&
           (turned <= kMaxDriftRad ||
            (turned <= kMaxTurnedFrontsRad &&
             Recover("turned_fronts",
@@ -2019,7 +2088,7 @@ class Executor {
                                 "from their reference sighting (more than the {:.0f} deg of a "
                                 "drift alone): the estimate's heading drifted before and since; "
                                 "relocalize by them",
-                                RadToDeg(AngleDifference(now->front_yaw, ledge_ref_->front_yaw)),
+                                RadToDeg(AngleDifference(now->front_yaw, expect_yaw)),
                                 RadToDeg(kMaxDriftRad)))))) {
         drift =
             LandmarkPoseDrift(ledge_ref_->label, ledge_ref_->front_yaw, now->label, now->front_yaw);
@@ -2030,8 +2099,26 @@ class Executor {
     if (!drift) {
       // the label alone: its shift, no turn
       const std::optional<Position2> shift =
-          LandmarkDrift(mapped_label, SightLandmark(near), 2, 0.0, kMaxDrift_m);
-      if (shift) drift = Pose2(*shift, 0.0);
+          LandmarkDrift(expect, SightLandmark(near), 2, 0.0, kMaxDrift_m);
+      if (shift) drift = Pose2(*shift, 0.0) * far_drift_.value_or(Pose2());
+    }
+    if (!drift && ledge_ref_) {
+      // recovery (far_label): nothing within kMaxDrift_m of the map's label
+      if (const std::optional<DrawerSighting> far = SightFarDrawers(near)) {
+        now = far;
+        drift =
+            LandmarkPoseDrift(ledge_ref_->label, ledge_ref_->front_yaw, now->label, now->front_yaw);
+        // what the map holds moves with the drift: the drawers, the floor and the edges felt
+        // as the robot would see them now (its stance and the ramp's foot are planned there)
+        const Pose2 move = *drift * far_drift_.value_or(Pose2()).Inverse();
+        const std::vector<std::ptrdiff_t> src = MovedCellSources(belief_.map(), move);
+        belief_.MoveAll(move);
+        std::vector<std::uint8_t> felt(felt_.size(), 0);
+        for (std::size_t k = 0; k < felt.size() && k < src.size(); ++k)
+          if (src[k] >= 0) felt[k] = felt_[static_cast<std::size_t>(src[k])];
+        felt_ = std::move(felt);
+        far_drift_ = *drift;
+      }
     }
     if (!drift) return std::nullopt;
     Pose2 ledge = *drift * mapped;
@@ -4030,9 +4117,13 @@ class Executor {
     Pose2 pose;  ///< its axis, origin at the measured gap's middle
     double width_m = 0;
   };
-  std::vector<UnbridgedGap> unbridged_;        ///< filled by Choose
-  int recalibrated_ = 0;                       ///< recalibrate_camera recoveries so far
-  int relooked_gap_ = 0;                       ///< relook_gap recoveries so far
+  std::vector<UnbridgedGap> unbridged_;  ///< filled by Choose
+  int recalibrated_ = 0;                 ///< recalibrate_camera recoveries so far
+  int relooked_gap_ = 0;                 ///< relook_gap recoveries so far
+  int far_labels_ = 0;                   ///< far_label recoveries so far
+  /** The drift far_label measured (since the reference sighting ledge_ref_), by which it moved
+   * the map; later relocalizations look for the drawers where it put them. */
+  std::optional<Pose2> far_drift_;
   bool circled_for_material_ = false;          ///< search_material circled the seen pieces
   std::optional<map::ElevationMap> gap_look_;  ///< remeasure_gap's fresh map, this choice
   std::optional<double> camera_bias_m_;  ///< the front camera's bias along its axis, as learnt

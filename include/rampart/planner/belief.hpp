@@ -10,6 +10,7 @@
  */
 #pragma once
 
+#include <cstddef>
 #include <map>
 #include <optional>
 #include <string>
@@ -130,6 +131,11 @@ struct FrameAgreement {
 FrameAgreement CompareFrameWithMap(const map::ElevationMap& map, const RgbdFrame& frame, int stride,
                                    double tolerance_m);
 
+/** For each cell of @p map (by linear index), the linear index of the cell whose contents are
+ * there once everything the map holds moves by @p t (world, estimate: a point p goes to t * p):
+ * the cell holding t^-1 of its centre, or -1 when that falls off the map. */
+std::vector<std::ptrdiff_t> MovedCellSources(const map::ElevationMap& map, const Pose2& t);
+
 /**
  * The belief: updated from frames (Observe), queried by the executor. Not thread-safe.
  */
@@ -182,6 +188,11 @@ class Belief {
    * size and moves with its centre): the labels as they would be seen now after the estimate
    * drifted by t^-1 since they were seen (relook_gap measures that drift on the gap's edges). */
   void MoveLabels(const Pose2& t);
+  /** Moves the map (every layer, MovedCellSources; cells from off the map become unknown), the
+   * labels (MoveLabels) and the pieces not carried by @p t: what was fused before the estimate
+   * drifted by t^-1, as it would be seen now (recovery `far_label`: a drift of 50 cm and 30 deg
+   * left the drawers of the map where the relocalized ledge's stance is). */
+  void MoveAll(const Pose2& t);
   /** Map cells known now (for "the map changed"). */
   std::size_t KnownCells() const;
 

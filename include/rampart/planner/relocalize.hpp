@@ -193,6 +193,39 @@ inline std::optional<Position2> LandmarkDrift(const Position2& mapped,
   return shift;
 }
 
+/**
+ * The landmark (the drawers' pink label) looked for far from where the map put it (recovery
+ * `far_label`: the estimate drifted more than a near window allows). @p frames holds, per fresh
+ * frame, the positions of every blob of the landmark's colour (world, estimate); in each frame
+ * the blob nearest @p near (horizontally) within @p max_m of it and within @p max_dz_m of its
+ * height is its sighting (a reflection on the floor or a wall is at another height). @returns
+ * the per-axis median of the sightings when at least @p min_frames frames gave one and as many
+ * lie within 0.10 m of that median (one reflection is not the label), else nullopt.
+ */
+inline std::optional<Position2> FarLabelSeen(
+    const std::vector<std::vector<Eigen::Vector3d>>& frames, const Eigen::Vector3d& near,
+    double max_m, double max_dz_m, int min_frames) {
+  std::vector<Position2> seen;
+  for (const std::vector<Eigen::Vector3d>& blobs : frames) {
+    const Eigen::Vector3d* best = nullptr;
+    double best_d = max_m;
+    for (const Eigen::Vector3d& b : blobs) {
+      const double d = (b.head<2>() - near.head<2>()).norm();
+      if (std::abs(b.z() - near.z()) > max_dz_m || d > best_d) continue;
+      best = &b;
+      best_d = d;
+    }
+    if (best) seen.push_back(best->head<2>());
+  }
+  const std::optional<Position2> median =
+      LandmarkDrift(Position2(0, 0), seen, std::max(1, min_frames), 0.0, 1e9);
+  if (!median) return std::nullopt;
+  int agree = 0;
+  for (const Position2& p : seen) agree += (p - *median).norm() <= 0.10 ? 1 : 0;
+  if (agree < min_frames) return std::nullopt;
+  return median;
+}
+
 /** A straight vertical front (the drawers' fronts) seen from above as a line. */
 struct FrontLine {
   Position2 point;   ///< the centroid of the inliers, on the line
