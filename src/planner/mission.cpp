@@ -2079,17 +2079,19 @@ class Executor {
     if (ledge_ref_) {
       now = SightDrawers(near);
       if (!now) now = SightDrawersFacingLabel(near);  // recovery: face_label
-      const double turned = now ? std::abs(AngleDifference(now->front_yaw, expect_yaw)) : 0.0;
-      if (now && (now->label - expect).norm() <= kMaxDrift_m &&
-          (turned <= kMaxDriftRad ||
-           (turned <= kMaxTurnedFrontsRad &&
-            Recover("turned_fronts",
-                    fmt::format("the drawers' fronts, seen around the label, face {:+.1f} deg "
-                                "from their reference sighting (more than the {:.0f} deg of a "
-                                "drift alone): the estimate's heading drifted before and since; "
-                                "relocalize by them",
-                                RadToDeg(AngleDifference(now->front_yaw, expect_yaw)),
-                                RadToDeg(kMaxDriftRad)))))) {
+      const DrawerMatch match =
+          now ? MatchDrawerSighting(expect, expect_yaw, now->label, now->front_yaw, kMaxDrift_m,
+                                    kMaxDriftRad, kMaxTurnedFrontsRad)
+              : DrawerMatch::kOther;
+      if (match == DrawerMatch::kDrift ||
+          (match == DrawerMatch::kTurned &&
+           Recover("turned_fronts",
+                   fmt::format("the drawers' fronts, seen around the label, face {:+.1f} deg "
+                               "from their reference sighting (more than the {:.0f} deg of a "
+                               "drift alone): the estimate's heading drifted before and since; "
+                               "relocalize by them",
+                               RadToDeg(AngleDifference(now->front_yaw, expect_yaw)),
+                               RadToDeg(kMaxDriftRad))))) {
         drift =
             LandmarkPoseDrift(ledge_ref_->label, ledge_ref_->front_yaw, now->label, now->front_yaw);
       } else {

@@ -307,5 +307,40 @@ TEST(Belief, WithoutTheRegistrationCheckEveryFrameIsFused) {
   EXPECT_GT(dut.last_agreement().Share(), 0.3) << "the disagreement is measured all the same";
 }
 
+TEST(MovedCellSources, TakesEachCellFromWhereTheMoveBringsItFrom) {
+  map::ElevationMap m(10, 8, 0.02, {0.0, 0.0});
+  const std::vector<std::ptrdiff_t> dut = MovedCellSources(m, Pose2(0.02, 0.0, 0.0));
+  ASSERT_EQ(dut.size(), m.num_cells());
+  EXPECT_EQ(dut[m.LinearIndex(5, 3)], static_cast<std::ptrdiff_t>(m.LinearIndex(4, 3)));
+  EXPECT_EQ(dut[m.LinearIndex(0, 3)], -1) << "its contents come from off the map";
+  // a quarter turn about the map's centre (0.10, 0.08)
+  const Pose2 turn = Pose2(0.10, 0.08, 0.0) * Pose2(0, 0, M_PI / 2) * Pose2(-0.10, -0.08, 0.0);
+  const std::vector<std::ptrdiff_t> turned = MovedCellSources(m, turn);
+  // cell (6, 4), centre (0.13, 0.09), comes from (0.11, 0.05): cell (5, 2)
+  EXPECT_EQ(turned[m.LinearIndex(6, 4)], static_cast<std::ptrdiff_t>(m.LinearIndex(5, 2)));
+}
+
+// far_label: what the map holds, the labels and the pieces on the ground move with the drift;
+// a carried piece is where the robot holds it
+TEST(Belief, MoveAllMovesTheMapItsLayersTheLabelsAndThePiecesNotCarried) {
+  Belief dut(Pose2(0, 0, 0), {{11, PieceKind::kWedge}, {12, PieceKind::kBlock}});
+  map::ElevationMap& m = dut.mutable_map();
+  const map::Index at = *m.IndexAt({1.0, 0.5});
+  m.at(at) = 0.16f;
+  if (!m.HasLayer(map::kCountLayer)) m.AddLayer(map::kCountLayer, 0.0f);
+  m.Layer(map::kCountLayer)[m.LinearIndex(at.x(), at.y())] = 3.0f;
+  dut.mutable_pieces()[11] = SeenPiece{11, PieceKind::kWedge, Pose2(0.5, 0.0, 0.0)};
+  dut.mutable_pieces()[12] = SeenPiece{12, PieceKind::kBlock, Pose2(0.2, 0.0, 0.0)};
+  dut.mutable_pieces()[12].carried = true;
+  dut.MoveAll(Pose2(0.20, -0.10, 0.0));
+  const map::Index to = *dut.map().IndexAt({1.2, 0.4});
+  EXPECT_FLOAT_EQ(dut.map().at(to), 0.16f);
+  EXPECT_FLOAT_EQ(dut.map().Layer(map::kCountLayer)[dut.map().LinearIndex(to.x(), to.y())], 3.0f);
+  EXPECT_TRUE(std::isnan(dut.map().at(at))) << "nothing was mapped where it comes from";
+  EXPECT_NEAR(dut.pieces().at(11).pose.x(), 0.70, 1e-9);
+  EXPECT_NEAR(dut.pieces().at(11).pose.y(), -0.10, 1e-9);
+  EXPECT_NEAR(dut.pieces().at(12).pose.x(), 0.20, 1e-9) << "carried";
+}
+
 }  // namespace
 }  // namespace rampart::planner

@@ -358,5 +358,51 @@ TEST(CoveredBySeen, ABlockUnderASeenStandingWedgeIsCovered) {
   EXPECT_FALSE(CoveredBySeen(rests_on, 1, {7}, {true, true, true})) << "a slot out of range";
 }
 
+// Experiment I seed 74: the estimate 54 cm and 38 deg off; the label appears 0.76 m from the
+// map's, at its height, in each frame, beside a reflection on the floor nearer the map's
+TEST(FarLabelSeen, FindsTheLabelFarFromTheMapsAtItsHeightAndNotAReflectionNearer) {
+  const Eigen::Vector3d near(1.731, -0.011, 0.43);
+  const std::vector<std::vector<Eigen::Vector3d>> frames = {
+      {{1.80, -0.10, 0.0}, {2.045, -0.696, 0.431}},
+      {{2.047, -0.694, 0.429}},
+      {{2.044, -0.697, 0.432}, {1.75, 0.05, 0.02}}};
+  const std::optional<Position2> dut = FarLabelSeen(frames, near, 1.0, 0.10, 2);
+  ASSERT_TRUE(dut.has_value());
+  EXPECT_NEAR(dut->x(), 2.045, 1e-9);
+  EXPECT_NEAR(dut->y(), -0.696, 1e-9);
+}
+
+TEST(FarLabelSeen, NothingFromOneFrameFramesThatDisagreeOrBlobsBeyondTheWindow) {
+  const Eigen::Vector3d near(1.731, -0.011, 0.43);
+  EXPECT_FALSE(FarLabelSeen({{{2.0, -0.6, 0.43}}, {}, {}}, near, 1.0, 0.10, 2))
+      << "seen in one frame of three";
+  EXPECT_FALSE(FarLabelSeen({{{2.0, -0.6, 0.43}}, {{1.7, 0.2, 0.43}}}, near, 1.0, 0.10, 2))
+      << "two sightings 0.85 m apart: not one label";
+  EXPECT_FALSE(FarLabelSeen({{{2.9, -0.4, 0.43}}, {{2.9, -0.4, 0.43}}}, near, 1.0, 0.10, 2))
+      << "1.2 m from the map's label";
+  EXPECT_FALSE(FarLabelSeen({{{2.0, -0.6, 0.25}}, {{2.0, -0.6, 0.25}}}, near, 1.0, 0.10, 2))
+      << "18 cm below the label's height";
+}
+
+// Experiment I seed 118: fronts facing -11.1 deg at the reference sighting, +13.9 deg now
+TEST(MatchDrawerSighting, FrontsTurnedMoreThanADriftButNearTheLabelAreTheDrawersTurned) {
+  const Position2 ref(1.706, -0.273), now(1.455, 0.063);
+  const double ref_yaw = DegToRad(-11.1);
+  EXPECT_EQ(MatchDrawerSighting(ref, ref_yaw, now, DegToRad(13.9), 0.45, 0.40, 0.785),
+            DrawerMatch::kTurned);
+  EXPECT_EQ(MatchDrawerSighting(ref, ref_yaw, now, DegToRad(5.0), 0.45, 0.40, 0.785),
+            DrawerMatch::kDrift);
+  EXPECT_EQ(MatchDrawerSighting(ref, ref_yaw, now, DegToRad(40.0), 0.45, 0.40, 0.785),
+            DrawerMatch::kOther)
+      << "51 deg: not the fronts";
+  EXPECT_EQ(
+      MatchDrawerSighting(ref, ref_yaw, Position2(1.2, 0.2), DegToRad(-11.1), 0.45, 0.40, 0.785),
+      DrawerMatch::kOther)
+      << "the label 0.69 m off";
+  EXPECT_EQ(MatchDrawerSighting(ref, DegToRad(179.0), now, DegToRad(-170.0), 0.45, 0.40, 0.785),
+            DrawerMatch::kDrift)
+      << "11 deg across the wrap";
+}
+
 }  // namespace
 }  // namespace rampart::planner

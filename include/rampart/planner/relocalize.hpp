@@ -193,6 +193,31 @@ inline std::optional<Position2> LandmarkDrift(const Position2& mapped,
   return shift;
 }
 
+/** How a fresh sighting of the drawers compares with the one expected (DrawerMatch). */
+enum class DrawerMatch {
+  kDrift,   ///< the label within max_m, the fronts turned at most max_rad: a drift of the estimate
+  kTurned,  ///< the label within max_m, the fronts turned more, at most turned_rad (recovery)
+  kOther,   ///< another object, or fronts turned further: not the drawers as seen before
+};
+
+/**
+ * The drawers seen now (label at @p now_label, fronts' normal @p now_yaw, world, estimate)
+ * against where they are expected (@p expect_label, @p expect_yaw: the reference sighting, or
+ * as far_label saw them): a drift of the estimate when the label lies within @p max_m and the
+ * fronts turned at most @p max_rad (23 deg); turned further, up to @p turned_rad, they are
+ * still the drawers when the label is near (recovery `turned_fronts`: Experiment I seed 118, the
+ * estimate 11 deg off one way at the reference sighting and 14 deg the other way at the
+ * relocalization: 25 deg between, and the label alone moved the ledge, not turned it).
+ */
+inline DrawerMatch MatchDrawerSighting(const Position2& expect_label, double expect_yaw,
+                                       const Position2& now_label, double now_yaw, double max_m,
+                                       double max_rad, double turned_rad) {
+  if ((now_label - expect_label).norm() > max_m) return DrawerMatch::kOther;
+  const double turned = std::abs(AngleDifference(now_yaw, expect_yaw));
+  if (turned <= max_rad) return DrawerMatch::kDrift;
+  return turned <= turned_rad ? DrawerMatch::kTurned : DrawerMatch::kOther;
+}
+
 /**
  * The landmark (the drawers' pink label) looked for far from where the map put it (recovery
  * `far_label`: the estimate drifted more than a near window allows). @p frames holds, per fresh
