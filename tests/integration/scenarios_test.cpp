@@ -303,6 +303,29 @@ TEST(Experiment1Recovery, ALowWedgeShortOfACoveredBlockIsSetAgainUntilTheJointCl
   ExpectCompletedOnTheOpenDrawer(dut.log);
 }
 
+// Session 8, seed 118: the estimate 11 deg off one way when the drawers were first sighted and
+// 14 deg the other way at the relocalization; the fronts, 25 deg turned, relocalize the ledge with
+// the heading (turned_fronts; before: the label alone moved it, and the ramp went beside the
+// drawer four times).
+TEST(Experiment1Recovery, FrontsTurnedByTwoDriftsStillRelocalizeTheLedge) {
+  const ScenarioRun dut = RunScenario("data/scenarios/experiment1.yaml", {"--seed", "118"});
+  ASSERT_EQ(dut.cli.exit_code, 0) << dut.cli.out << dut.cli.err;
+  EXPECT_EQ(RecoveriesOf(dut.log, "turned_fronts"), 1);
+  ExpectCompletedOnTheOpenDrawer(dut.log);
+}
+
+// Session 8, seed 74: a wheel slip of 20 deg unseen by odometry while the ramp was fetched left
+// the estimate 54 cm and 38 deg off; no label within 0.45 m of the map's, the robot turns in
+// place until it sees it 0.76 m off, relocalizes by it and the fronts, and moves its map along
+// (far_label; before: the ramp was set by the map, on the floor).
+TEST(Experiment1Recovery, ALabelFarFromTheMapsIsLookedForAndTheMapMovesWithTheDrift) {
+  const ScenarioRun dut = RunScenario("data/scenarios/experiment1.yaml", {"--seed", "74"});
+  ASSERT_EQ(dut.cli.exit_code, 0) << dut.cli.out << dut.cli.err;
+  EXPECT_EQ(RecoveriesOf(dut.log, "far_label"), 1);
+  EXPECT_EQ(RecoveriesOf(dut.log, "replace_ramp"), 0) << "climbed at the first placement";
+  ExpectCompletedOnTheOpenDrawer(dut.log);
+}
+
 TEST(Experiment1Empty, AnEmptyDrawerMakesNoLedgeSoTheTaskCannotBeCompleted) {
   const ScenarioRun dut = RunScenario("data/scenarios/experiment1-empty.yaml");
   ASSERT_EQ(dut.cli.exit_code, 3) << dut.cli.out << dut.cli.err;
