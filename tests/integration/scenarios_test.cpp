@@ -303,6 +303,29 @@ TEST(Experiment1Recovery, ALowWedgeShortOfACoveredBlockIsSetAgainUntilTheJointCl
   ExpectCompletedOnTheOpenDrawer(dut.log);
 }
 
+// Session 8, seed 118: the estimate 11 deg off one way when the drawers were first sighted and
+// 14 deg the other way at the relocalization; the fronts, 25 deg turned, relocalize the ledge with
+// the heading (turned_fronts; before: the label alone moved it, and the ramp went beside the
+// drawer four times).
+TEST(Experiment1Recovery, FrontsTurnedByTwoDriftsStillRelocalizeTheLedge) {
+  const ScenarioRun dut = RunScenario("data/scenarios/experiment1.yaml", {"--seed", "118"});
+  ASSERT_EQ(dut.cli.exit_code, 0) << dut.cli.out << dut.cli.err;
+  EXPECT_EQ(RecoveriesOf(dut.log, "turned_fronts"), 1);
+  ExpectCompletedOnTheOpenDrawer(dut.log);
+}
+
+// Session 8, seed 74: a wheel slip of 20 deg unseen by odometry while the ramp was fetched left
+// the estimate 54 cm and 38 deg off; no label within 0.45 m of the map's, the robot turns in
+// place until it sees it 0.76 m off, relocalizes by it and the fronts, and moves its map along
+// (far_label; before: the ramp was set by the map, on the floor).
+TEST(Experiment1Recovery, ALabelFarFromTheMapsIsLookedForAndTheMapMovesWithTheDrift) {
+  const ScenarioRun dut = RunScenario("data/scenarios/experiment1.yaml", {"--seed", "74"});
+  ASSERT_EQ(dut.cli.exit_code, 0) << dut.cli.out << dut.cli.err;
+  EXPECT_EQ(RecoveriesOf(dut.log, "far_label"), 1);
+  EXPECT_EQ(RecoveriesOf(dut.log, "replace_ramp"), 0) << "climbed at the first placement";
+  ExpectCompletedOnTheOpenDrawer(dut.log);
+}
+
 TEST(Experiment1Empty, AnEmptyDrawerMakesNoLedgeSoTheTaskCannotBeCompleted) {
   const ScenarioRun dut = RunScenario("data/scenarios/experiment1-empty.yaml");
   ASSERT_EQ(dut.cli.exit_code, 3) << dut.cli.out << dut.cli.err;
@@ -473,6 +496,31 @@ TEST(Experiment2Recovery, AGapAShortCameraReadNarrowGetsTheLongerBridgeAndTheZon
   EXPECT_TRUE(straight);
   ASSERT_EQ(dut.log["structures"].size(), 1u);
   EXPECT_EQ(dut.log["structures"][0]["library_entry"], "bridge-160");
+  EXPECT_EQ(dut.log["verdict"]["outcome"], "completed");
+  ExpectEndsInsideTheGoalZone(dut.log);
+}
+
+// Recovery `felt_edge_corrected` (Experiment II at its shipped rates, seed 150): a wheel slip
+// unseen by odometry (9.5 cm, -9.8 deg) 4 s before the drive stopped at the gap's near edge left
+// the estimate 6 cm off; the edge felt there, 5 cm short, outweighed the camera's near edge and
+// the bridge was set 5 cm short of the gap's middle: at the release its far wedge and block fell
+// into the gap. The look-around there corrects the estimate by 5 cm (a tag), the felt edge moves
+// with it, and the bridge goes across the gap and is crossed.
+TEST(Experiment2Recovery, AnEdgeFeltWithADriftedEstimateMovesWithTheEstimatesCorrection) {
+  const ScenarioRun dut = RunScenario("data/scenarios/experiment2.yaml", {"--seed", "150"});
+  ASSERT_EQ(dut.cli.exit_code, 0) << dut.cli.out << dut.cli.err;
+  int corrected = 0;
+  for (const auto& e : Events(dut.log, "recovery"))
+    corrected += e["action"] == "felt_edge_corrected" ? 1 : 0;
+  EXPECT_EQ(corrected, 1);
+  // every piece of the bridge truly rests at the tables' height (none fell into the gap)
+  const auto& last = dut.log["timeline"].back();
+  int pieces = 0;
+  for (const auto& p : last["pieces"]) {
+    EXPECT_GT(double(p["pose"][2]), 0.70) << p["id"];
+    ++pieces;
+  }
+  EXPECT_EQ(pieces, 3);
   EXPECT_EQ(dut.log["verdict"]["outcome"], "completed");
   ExpectEndsInsideTheGoalZone(dut.log);
 }

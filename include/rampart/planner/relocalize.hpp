@@ -193,6 +193,64 @@ inline std::optional<Position2> LandmarkDrift(const Position2& mapped,
   return shift;
 }
 
+/** How a fresh sighting of the drawers compares with the one expected (DrawerMatch). */
+enum class DrawerMatch {
+  kDrift,   ///< the label within max_m, the fronts turned at most max_rad: a drift of the estimate
+  kTurned,  ///< the label within max_m, the fronts turned more, at most turned_rad (recovery)
+  kOther,   ///< another object, or fronts turned further: not the drawers as seen before
+};
+
+/**
+ * The drawers seen now (label at @p now_label, fronts' normal @p now_yaw, world, estimate)
+ * against where they are expected (@p expect_label, @p expect_yaw: the reference sighting, or
+ * as far_label saw them): a drift of the estimate when the label lies within @p max_m and the
+ * fronts turned at most @p max_rad (23 deg); turned further, up to @p turned_rad, they are
+ * still the drawers when the label is near (recovery `turned_fronts`: Experiment I seed 118, the
+ * estimate 11 deg off one way at the reference sighting and 14 deg the other way at the
+ * relocalization: 25 deg between, and the label alone moved the ledge, not turned it).
+ */
+inline DrawerMatch MatchDrawerSighting(const Position2& expect_label, double expect_yaw,
+                                       const Position2& now_label, double now_yaw, double max_m,
+                                       double max_rad, double turned_rad) {
+  if ((now_label - expect_label).norm() > max_m) return DrawerMatch::kOther;
+  const double turned = std::abs(AngleDifference(now_yaw, expect_yaw));
+  if (turned <= max_rad) return DrawerMatch::kDrift;
+  return turned <= turned_rad ? DrawerMatch::kTurned : DrawerMatch::kOther;
+}
+
+/**
+ * The landmark (the drawers' pink label) looked for far from where the map put it (recovery
+ * `far_label`: the estimate drifted more than a near window allows). @p frames holds, per fresh
+ * frame, the positions of every blob of the landmark's colour (world, estimate); in each frame
+ * the blob nearest @p near (horizontally) within @p max_m of it and within @p max_dz_m of its
+ * height is its sighting (a reflection on the floor or a wall is at another height). @returns
+ * the per-axis median of the sightings when at least @p min_frames frames gave one and as many
+ * lie within 0.10 m of that median (one reflection is not the label), else nullopt.
+ */
+inline std::optional<Position2> FarLabelSeen(
+    const std::vector<std::vector<Eigen::Vector3d>>& frames, const Eigen::Vector3d& near,
+    double max_m, double max_dz_m, int min_frames) {
+  std::vector<Position2> seen;
+  for (const std::vector<Eigen::Vector3d>& blobs : frames) {
+    const Eigen::Vector3d* best = nullptr;
+    double best_d = max_m;
+    for (const Eigen::Vector3d& b : blobs) {
+      const double d = (b.head<2>() - near.head<2>()).norm();
+      if (std::abs(b.z() - near.z()) > max_dz_m || d > best_d) continue;
+      best = &b;
+      best_d = d;
+    }
+    if (best) seen.push_back(best->head<2>());
+  }
+  const std::optional<Position2> median =
+      LandmarkDrift(Position2(0, 0), seen, std::max(1, min_frames), 0.0, 1e9);
+  if (!median) return std::nullopt;
+  int agree = 0;
+  for (const Position2& p : seen) agree += (p - *median).norm() <= 0.10 ? 1 : 0;
+  if (agree < min_frames) return std::nullopt;
+  return median;
+}
+
 /** A straight vertical front (the drawers' fronts) seen from above as a line. */
 struct FrontLine {
   Position2 point;   ///< the centroid of the inliers, on the line
