@@ -3049,12 +3049,13 @@ class Executor {
       beside.push_back(o);
       beside.push_back(-o);
     }
+    std::string why;
     const std::optional<GapEdgeFit> fit =
-        FitGapEdges(fresh, feature, z0, z0, beside, 8, 0.01, DegToRad(3.0));
+        FitGapEdges(fresh, feature, z0, z0, beside, 8, 0.01, DegToRad(3.0), 0.30, &why);
     if (!fit) {
-      Emit("note",
-           "the gap's edges were not fitted confidently in the fresh frames: the bridge "
-           "stays as it is");
+      Emit("note", fmt::format("the gap's edges were not fitted confidently in the fresh frames "
+                               "({}): the bridge stays as it is",
+                               why));
       return std::nullopt;
     }
     const Pose2 gap = fit->Middle(feature) * Pose2(camera_shift_m, 0, 0);

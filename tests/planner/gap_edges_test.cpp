@@ -1,9 +1,11 @@
 // FitGapEdges (relook_gap's heading reference, Experiment II), the front camera's axis bias in
-// Belief::Observe and Belief::MoveLabels (session 6, engineer foot).
+// Belief::Observe and Belief::MoveLabels (session 6, engineer foot), FitGapEdges' refusal reasons
+// (session 8).
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
+#include <string>
 
 #include "planner/plane_sensors.hpp"
 #include "rampart/common/units.hpp"
@@ -86,6 +88,11 @@ TEST(FitGapEdges, RefusesAGapWhoseFarSideWasNotSeen) {
     }
   }
   EXPECT_FALSE(FitGapEdges(m, Pose2(0, 0, 0), kTable, kTable).has_value());
+  // and says which of its tests refused it (relook_gap's and sight_gap's notes)
+  std::string why;
+  EXPECT_FALSE(
+      FitGapEdges(m, Pose2(0, 0, 0), kTable, kTable, {}, 9, 0.01, 0.05, 0.30, &why).has_value());
+  EXPECT_EQ(why, "the gap found on 0 of 13 lines, 0 and 0 kept on the near and far edges' lines");
 }
 
 TEST(FitGapEdges, RefusesRaggedEdgesThatNoStraightLineFits) {
@@ -115,6 +122,10 @@ TEST(FitGapEdges, RefusesEdgesThatAreNotParallel) {
     }
   }
   EXPECT_FALSE(FitGapEdges(m, Pose2(0, 0, 0), kTable, kTable).has_value());
+  std::string why;
+  EXPECT_FALSE(
+      FitGapEdges(m, Pose2(0, 0, 0), kTable, kTable, {}, 9, 0.01, 0.05, 0.30, &why).has_value());
+  EXPECT_NE(why.find("the edges turned"), std::string::npos) << why;
 }
 
 // A camera 5 cm above a table looking along +x at a 25 cm pink square 1.30 m ahead, rendered
