@@ -213,6 +213,19 @@ constexpr double kTightSupport_m = 0.01;
 // gap it sees by as much, the pieces' tags, on the other camera, not)
 constexpr double kRelookGapTurn = 10.0 * kPi / 180.0;
 constexpr double kRelookGapAlong_m = 0.065;
+// sight_gap: the gap seen again before the release, holding the bridge, moves the target only
+// when it is turned or shifted along its axis this much from the mapped one (less is the fit's
+// noise)
+constexpr double kSightGapTurn = 5.0 * kPi / 180.0;
+constexpr double kSightGapAlong_m = 0.065;
+// sight_gap: a fit this much wider or narrower than the gap mapped, or its middle this far from
+// the target, is another edge (a table's far end), not the gap
+constexpr double kSightGapWidth_m = 0.06;
+constexpr double kSightGapFar_m = 0.20;
+// sight_gap: a gap seen this much narrower than the working map measured it
+constexpr double kSightGapNarrower_m = 0.04;
+constexpr double kSightGapRms_m = 0.015;
+constexpr double kSightGapDisagree = 5.0 * kPi / 180.0;
 constexpr double kGapSideSearch_m = 0.50;  // gap_side_room: how far beside the axis it looks
 constexpr double kGapDoubt_m = 0.06;  // looks that disagree: the gap may be this much wider  // the
                                       // fresh look decides when wider by more
@@ -2768,6 +2781,7 @@ class Executor {
     Pose2 axis;                     // the structure's axis as built, in that frame
     std::optional<Pose2> seen_gap;  // relook_gap: the gap as seen again after a bridge set off it
     double camera_shift_m = 0.0;    // relook_gap: where the felt edge puts the camera's gap
+    bool sighted = false;           // sight_gap: once per placement
     for (int attempt = 0;; ++attempt) {
       // re-perceive the as-built structure (its shape in its own frame)
       Observe();
@@ -2850,6 +2864,19 @@ class Executor {
         // the felt edge against the camera's map: the front camera's error along the gap's axis
         // (a fresh look shows it alike), unless the learnt bias corrects the fresh frames
         camera_shift_m = camera_bias_m_ ? 0.0 : (plan.pose.Inverse() * feature).x();
+        // recovery: the estimate drifted since the gap was mapped (the lift's and the carry's
+        // turns): the gap is seen again, holding the bridge, and the bridge goes where it is now
+        if (!single && !sighted) {
+          sighted = true;
+          if (const std::optional<Pose2> now =
+                  SightGap(d, feature, plan.size_m, camera_shift_m,
+                           FeltEdgeShift(plan.pose, plan.size_m, felt_drops_, kFeltFront_m,
+                                         kFeltEdgeWindow_m, 0.0)
+                               .has_value())) {
+            seen_gap = *now;
+            feature = *now;
+          }
+        }
       } else if (d.kind == "bridge") {
         feature = *seen_gap;
       }
@@ -3085,6 +3112,88 @@ class Executor {
                      "mapped: the labels seen before move with the gap",
                      RadToDeg(drift.yaw()), (gap.translation() - feature.translation()).norm()),
          "detected");
+    return gap;
+  }
+
+  /** Recovery (`sight_gap`): the bridge @p d, carried, is about to be set on the gap
+   * @p feature as the map located it minutes before (and the felt edge moved it). Meanwhile the
+   * estimate drifts (the lift's and the carry's turns, their scale errors; a wheel slip unseen by
+   * odometry; no tag of the world in view while carrying): the bridge then goes where the map's
+   * gap is, turned off the gap or short of it, and may fall into it at its release (Exp. II seeds
+   * 124, 192: 9-12 deg). Before the release the robot looks at the gap from kGapView_m before
+   * it, holding the bridge (which hides part of the view: the lines beside it are fitted), fits
+   * its edges (FitGapEdges), and, when the gap seen now is turned more than kSightGapTurn or
+   * shifted along its axis more than kSightGapAlong_m from the mapped one, places on the gap as
+   * seen (its middle on the mapped one's line; along the edges nothing shows), moved by
+   * @p camera_shift_m as relook_gap moves it. Not confident: the target stays. At most twice a
+   * mission. @returns the gap to place on, or nullopt (the target stays). */
+  std::optional<Pose2> SightGap(const Design& d, const Pose2& feature, double width_m,
+                                double camera_shift_m, bool felt) {
+    if (!options_.recovery || sighted_gap_ >= 2) return std::nullopt;
+    const Pose2 view = feature * Pose2(-kGapView_m, 0, 0);
+    if (!IsStandable(view.translation())) return std::nullopt;
+    if (!Recover("sight_gap", fmt::format("before setting the {} down, see the gap at {} again "
+                                          "from {:.2f} m before it",
+                                          d.name, feature.ToString(), kGapView_m)))
+      return std::nullopt;
+    ++sighted_gap_;
+    if (DriveTo(view.translation(), 0.05, view.yaw(), "look at the gap") != Reach::kArrived) {
+      Emit("note", "no way to the viewpoint before the gap: the bridge goes where it was sent");
+      return std::nullopt;
+    }
+    const map::ElevationMap fresh = FreshFrontMap(kGapViewFrames, /*own_ground=*/false);
+    const double z0 = robot_.EstimatedPose().z_m;
+    std::vector<double> beside;
+    for (double o = -0.25; o <= 0.25 + 1e-9; o += 0.02) beside.push_back(o);
+    std::string why;
+    const std::optional<GapEdgeFit> fit = FitGapEdges(
+        fresh, feature, z0, z0, beside, 8, kSightGapRms_m, kSightGapDisagree, 0.30, &why);
+    if (!fit) {
+      Emit("note", fmt::format("the gap's edges were not fitted confidently ({}): the {} goes "
+                               "where it was sent",
+                               why, d.name));
+      return std::nullopt;
+    }
+    const double width = fit->far_m - fit->near_m;
+    const double along = (feature.Inverse() * fit->Middle(feature)).x() + camera_shift_m;
+    if (std::abs(width - width_m) > kSightGapWidth_m || std::abs(along) > kSightGapFar_m) {
+      Emit("note", fmt::format("the gap's edges fitted {:.3f} m apart, {:+.3f} m along from where "
+                               "the {} was sent, not the {:.3f} m gap mapped: it goes there",
+                               width, along, d.name, width_m));
+      return std::nullopt;
+    }
+    // along the edges nothing shows but where the gap ends to the sides (the tables' side
+    // edges): the bridge keeps kGapSideRoom_m from them as gap_side_room keeps it on the map
+    const Pose2 square(feature.translation(), feature.yaw() + fit->turn_rad);
+    const double neg = FreshGapExtent(fresh, square, fit->near_m, fit->far_m, z0, -1.0);
+    const double pos = FreshGapExtent(fresh, square, fit->near_m, fit->far_m, z0, 1.0);
+    const double side = SideRoomShift(neg, pos);
+    // the turn and the shift along the axis count beyond what the front camera's mounting (3 deg
+    // of yaw, 5 cm along its axis) shows alone
+    const double turn = std::abs(fit->turn_rad) > kSightGapTurn ? fit->turn_rad : 0.0;
+    // a bridge centred from the felt near edge on the working map's width (the felt near edge,
+    // the camera's far one: a camera mounted long reads it wide) goes half the excess too far;
+    // the fresh frames show both edges by the one camera, its width unbiased by the mounting
+    const double narrower = felt ? width_m - width : 0.0;
+    const double shift = std::abs(along) > kSightGapAlong_m ? along
+                         : narrower > kSightGapNarrower_m   ? -0.5 * narrower
+                                                            : 0.0;
+    const Pose2 gap = feature * Pose2(shift, 0, turn) * Pose2(0, side, 0);
+    const bool moved = turn != 0.0 || shift != 0.0 || side != 0.0;
+    Emit("perception",
+         fmt::format("gap seen again: {:.3f} m wide ({} and {} lines, {:.3f} m RMS), turned "
+                     "{:+.1f} deg and {:+.3f} m along from where the {} was sent, ending {:.2f} m "
+                     "and {:.2f} m to either side: {}",
+                     width, fit->near_lines, fit->far_lines, fit->rms_m, RadToDeg(fit->turn_rad),
+                     along, d.name, neg, pos,
+                     moved ? fmt::format("set it at {} (turned {:+.1f} deg, {:+.3f} m along, "
+                                         "slid {:+.2f} m)",
+                                         gap.ToString(), RadToDeg(turn), shift, side)
+                           : std::string("it goes there")),
+         "detected");
+    if (!moved) return std::nullopt;
+    const Pose2 drift = gap * feature.Inverse();
+    belief_.MoveLabels(drift);
     return gap;
   }
 
@@ -4230,6 +4339,7 @@ class Executor {
   std::vector<UnbridgedGap> unbridged_;  ///< filled by Choose
   int recalibrated_ = 0;                 ///< recalibrate_camera recoveries so far
   int relooked_gap_ = 0;                 ///< relook_gap recoveries so far
+  int sighted_gap_ = 0;                  ///< sight_gap recoveries so far
   int far_labels_ = 0;                   ///< far_label recoveries so far
   /** The drift far_label measured (since the reference sighting ledge_ref_), by which it moved
    * the map; later relocalizations look for the drawers where it put them. */

@@ -475,6 +475,71 @@ TEST(Experiment2Recovery, AGapFeatureNearTheTablesSideEdgeIsSlidAlongTheEdgesBef
   ExpectEndsInsideTheGoalZone(dut.log);
 }
 
+// Recovery `sight_gap` (session 8), the summary of its perception event ("set it at (…) (turned
+// …, … along, slid …)") read back as the three parts it moved the target by.
+struct SightMoves {
+  double turn_deg = 0, along_m = 0, slid_m = 0;
+  int seen = 0;
+};
+SightMoves SightGapMoves(const nlohmann::json& log) {
+  SightMoves out;
+  const std::regex re(R"(\(turned ([-+0-9.]+) deg, ([-+0-9.]+) m along, slid ([-+0-9.]+) m\))");
+  for (const auto& e : Events(log, "perception")) {
+    const std::string text = e["summary"];
+    std::smatch m;
+    if (!std::regex_search(text, m, re)) continue;
+    ++out.seen;
+    out.turn_deg = std::stod(m[1]);
+    out.along_m = std::stod(m[2]);
+    out.slid_m = std::stod(m[3]);
+  }
+  return out;
+}
+
+// Seed 124: a 12 deg heading drift in the pick-up turn before the lift; the bridge, set where the
+// map's gap was, fell into the gap 19 deg turned at y = -0.35. Seen again before the release the
+// gap is turned 8 deg and ends 0.10 m to one side: the bridge is turned and slid 0.10 m away
+// from the tables' side edge, and holds.
+TEST(Experiment2Recovery, ABridgeIsTurnedAndSlidOntoTheGapSeenAgainBeforeItsRelease) {
+  const ScenarioRun dut = RunScenario("data/scenarios/experiment2.yaml", {"--seed", "124"});
+  ASSERT_EQ(dut.cli.exit_code, 0) << dut.cli.out << dut.cli.err;
+  const SightMoves moved = SightGapMoves(dut.log);
+  ASSERT_EQ(moved.seen, 1);
+  EXPECT_GT(moved.turn_deg, 5.0);
+  EXPECT_GT(moved.slid_m, 0.05);
+  // every piece of the bridge truly on the tables' top, 4 cm inside their side edges
+  for (const auto& p : dut.log["timeline"].back()["pieces"]) {
+    EXPECT_NEAR(double(p["pose"][2]), 0.74, 0.02) << p["id"];
+    EXPECT_LT(std::abs(double(p["pose"][1])), 0.36) << p["id"];
+  }
+  EXPECT_EQ(dut.log["verdict"]["outcome"], "completed");
+}
+
+// Seed 97: a 13.7 cm wheel slip on the drive toward the placing stance; the bridge was released
+// 15.7 cm short, on the near table. Seen again before the release the gap's middle is 12 cm
+// further along: the bridge goes there and is crossed.
+TEST(Experiment2Recovery, ABridgeGoesAlongToTheGapSeenAgainAfterAWheelSlip) {
+  const ScenarioRun dut = RunScenario("data/scenarios/experiment2.yaml", {"--seed", "97"});
+  ASSERT_EQ(dut.cli.exit_code, 0) << dut.cli.out << dut.cli.err;
+  const SightMoves moved = SightGapMoves(dut.log);
+  ASSERT_EQ(moved.seen, 1);
+  EXPECT_GT(moved.along_m, 0.08);
+  EXPECT_EQ(dut.log["verdict"]["outcome"], "completed");
+}
+
+// Seed 192: the working map read the 16 cm gap 0.20 m (its far edge the camera's, the near one
+// felt), and the bridge-160 centred from the felt edge went 2 cm too far, 4 cm with the arm's
+// error, and fell in. The fresh frames before the release read it 0.14 m: the bridge goes 3 cm
+// nearer and holds.
+TEST(Experiment2Recovery, ABridgeGoesNearerByHalfWhatTheMapReadTheGapTooWide) {
+  const ScenarioRun dut = RunScenario("data/scenarios/experiment2.yaml", {"--seed", "192"});
+  ASSERT_EQ(dut.cli.exit_code, 0) << dut.cli.out << dut.cli.err;
+  const SightMoves moved = SightGapMoves(dut.log);
+  ASSERT_EQ(moved.seen, 1);
+  EXPECT_LT(moved.along_m, -0.02);
+  EXPECT_EQ(dut.log["verdict"]["outcome"], "completed");
+}
+
 // Recovery `recalibrate_camera` before building, a camera mounted short, and `straight_to_zone`
 // (Experiment II at its shipped rates, seed 170): the front camera, mounted 5 cm short, read the
 // 16 cm gap 0.12 m (0.14 m from 0.8 m), and bridge-80 was chosen at its limit; its near edge on

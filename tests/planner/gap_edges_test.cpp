@@ -1,6 +1,6 @@
 // FitGapEdges (relook_gap's heading reference, Experiment II), the front camera's axis bias in
-// Belief::Observe and Belief::MoveLabels (session 6, engineer foot), FitGapEdges' refusal reasons
-// (session 8).
+// Belief::Observe and Belief::MoveLabels (session 6, engineer foot); FreshGapExtent (sight_gap,
+// session 8).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,6 +10,7 @@
 #include "planner/plane_sensors.hpp"
 #include "rampart/common/units.hpp"
 #include "rampart/planner/belief.hpp"
+#include "rampart/planner/crossing.hpp"
 #include "rampart/planner/gap_perception.hpp"
 
 namespace rampart::planner {
@@ -126,6 +127,41 @@ TEST(FitGapEdges, RefusesEdgesThatAreNotParallel) {
   EXPECT_FALSE(
       FitGapEdges(m, Pose2(0, 0, 0), kTable, kTable, {}, 9, 0.01, 0.05, 0.30, &why).has_value());
   EXPECT_NE(why.find("the edges turned"), std::string::npos) << why;
+}
+
+// FreshGapExtent (sight_gap, session 8): where the gap ends beside the axis on a fresh map.
+TEST(FreshGapExtent, FindsTheTablesSideEdgesFifteenCentimetresBesideAnAxisAtYMinusQuarter) {
+  // the tables end at y = -0.40 and +0.40; the axis 0.25 m from the first
+  const map::ElevationMap m = TwoTables(0.16, 0.0);
+  const Pose2 axis(0, -0.25, 0);
+  const double neg = FreshGapExtent(m, axis, -0.08, 0.08, kTable, -1.0);
+  const double pos = FreshGapExtent(m, axis, -0.08, 0.08, kTable, 1.0);
+  EXPECT_NEAR(neg, 0.15, 0.021);
+  EXPECT_DOUBLE_EQ(pos, 0.45) << "the tables go on past the 0.45 m looked at";
+  // sight_gap then slides the bridge 5 cm toward +y, as gap_side_room would (0.20 m of room)
+  EXPECT_NEAR(SideRoomShift(neg, pos), 0.05, 0.021);
+}
+
+TEST(FreshGapExtent, FindsItOnASparseFreshMapAndOnAGapTurnedSixDegrees) {
+  const map::ElevationMap m = TwoTables(0.16, -6.0, /*holes=*/true);
+  const Pose2 axis = Pose2(0, 0, DegToRad(-6.0)) * Pose2(0, -0.25, 0);
+  EXPECT_NEAR(FreshGapExtent(m, axis, -0.08, 0.08, kTable, -1.0), 0.15, 0.021);
+}
+
+TEST(FreshGapExtent, ASectorHiddenBehindACarriedPieceIsNoEnd) {
+  // the camera 0.8 m before the gap, a carried piece hiding everything more than 12 deg to its
+  // right: the lines beside the axis are seen in part (their far ends) before they vanish
+  map::ElevationMap m = TwoTables(0.16, 0.0);
+  const Position2 camera(-0.8, 0.0);
+  for (int iy = 0; iy < m.size_y(); ++iy) {
+    for (int ix = 0; ix < m.size_x(); ++ix) {
+      const Position2 d = m.CellCenter(map::Index(ix, iy)) - camera;
+      if (std::atan2(d.y(), d.x()) < -DegToRad(12.0)) m.at(ix, iy) = map::kUnknown;
+    }
+  }
+  EXPECT_DOUBLE_EQ(FreshGapExtent(m, Pose2(0, 0, 0), -0.08, 0.08, kTable, -1.0), 0.45);
+  // the other side, not hidden, ends where the tables do
+  EXPECT_NEAR(FreshGapExtent(m, Pose2(0, 0, 0), -0.08, 0.08, kTable, 1.0), 0.38, 0.021);
 }
 
 // A camera 5 cm above a table looking along +x at a 25 cm pink square 1.30 m ahead, rendered

@@ -249,4 +249,52 @@ inline std::optional<GapEdgeFit> FitGapEdges(const map::ElevationMap& map, const
   return g;
 }
 
+/**
+ * How far the gap fitted on a fresh @p map continues beside @p axis (square to its edges, the
+ * near edge at @p near_m and the far one at @p far_m along it) toward the side @p sign (+1: +y,
+ * -1: -y), in 2 cm steps up to @p max_m: a line parallel to the axis shows the gap when it has a
+ * cell level with @p z within 6 cm before the near edge and within 10 cm past the far one (a
+ * map seen from 0.8 m samples the far table in sparse rows). The gap ends where two lines in a
+ * row show nothing at all, on either table (past the tables' side edges the camera sees the
+ * floor far beyond, or nothing), one line seen in part before them (the side edge cuts it):
+ * @returns the last line that showed it. Lines seen only in part otherwise (a table's edge
+ * ragged there, or hidden behind a carried piece: a sector from the camera, not a line beside
+ * the axis) are no end: @returns @p max_m.
+ */
+inline double FreshGapExtent(const map::ElevationMap& map, const Pose2& axis, double near_m,
+                             double far_m, double z, double sign, double max_m = 0.45,
+                             double reach_m = 0.30) {
+  const double step = map.resolution() / 2;
+  // 1: the gap shows on the line, 0: the line is seen in part, -1: nothing seen on it
+  auto line = [&](double o) {
+    bool any = false, near = false, far = false;
+    for (double x = -reach_m; x <= reach_m + 1e-9; x += step) {
+      const auto i = map.IndexAt(axis * Position2(x, o));
+      if (!i) continue;
+      const float h = map.at(*i);
+      if (!std::isfinite(h)) continue;
+      any = true;
+      if (std::abs(h - z) >= 0.03) continue;
+      near = near || (x >= near_m - 0.06 && x <= near_m + 0.01);
+      far = far || (x >= far_m - 0.01 && x <= far_m + 0.10);
+    }
+    return near && far ? 1 : any ? 0 : -1;
+  };
+  double extent = 0.0;
+  int blank = 0, partial = 0;
+  for (double o = 0.02; o <= max_m + 1e-9; o += 0.02) {
+    const int c = line(sign * o);
+    if (c == 1) {
+      extent = o;
+      blank = partial = 0;
+    } else if (c == 0) {
+      // the line along the side edge itself is cut: one such line before the blank ones
+      if (++partial >= 2 || blank > 0) return max_m;
+    } else if (++blank >= 2) {
+      return extent;
+    }
+  }
+  return max_m;
+}
+
 }  // namespace rampart::planner
