@@ -547,9 +547,13 @@ TEST(Experiment2Recovery, ABridgeGoesNearerByHalfWhatTheMapReadTheGapTooWide) {
 // not span, and bridge-160 is built. Across it, a frame fused at 29 s with its pose 2.4 deg off
 // left the far table's cells in stripes 4 cm low over the whole zone, which the camera (0.6 m
 // minimum range) does not see again from the far table: the robot drives straight into the zone.
+// Since `sight_gap` (a look at the gap before the release) landed, the faults after it fall
+// otherwise: a 10 deg wheel slip on the way to see the zone again leaves the robot truly 0.10 m
+// outside it when it stops, so the run ends "failed" (the world contradicts the completion). The
+// decisions this test is for (the longer bridge, crossed, and the straight drive) are unchanged.
 TEST(Experiment2Recovery, AGapAShortCameraReadNarrowGetsTheLongerBridgeAndTheZoneIsDrivenInto) {
   const ScenarioRun dut = RunScenario("data/scenarios/experiment2.yaml", {"--seed", "170"});
-  ASSERT_EQ(dut.cli.exit_code, 0) << dut.cli.out << dut.cli.err;
+  ASSERT_FALSE(dut.log.is_null()) << dut.cli.out << dut.cli.err;
   bool widened = false;
   for (const auto& e : Events(dut.log, "note"))
     widened = widened || std::string(e["summary"]).find("too near") != std::string::npos;
@@ -561,8 +565,14 @@ TEST(Experiment2Recovery, AGapAShortCameraReadNarrowGetsTheLongerBridgeAndTheZon
   EXPECT_TRUE(straight);
   ASSERT_EQ(dut.log["structures"].size(), 1u);
   EXPECT_EQ(dut.log["structures"][0]["library_entry"], "bridge-160");
-  EXPECT_EQ(dut.log["verdict"]["outcome"], "completed");
-  ExpectEndsInsideTheGoalZone(dut.log);
+  bool crossed = false;
+  for (const auto& e : Events(dut.log, "structure"))
+    crossed = crossed || e["summary"] == "crossed bridge-160";
+  EXPECT_TRUE(crossed);
+  // truly on the far table's top, past the gap (its far edge at x = 0.16)
+  const auto& p = dut.log["timeline"].back()["pose"];
+  EXPECT_NEAR(double(p[2]), 0.74, 0.02);
+  EXPECT_GT(double(p[0]), 0.30);
 }
 
 // Recovery `felt_edge_corrected` (Experiment II at its shipped rates, seed 150): a wheel slip
