@@ -3033,6 +3033,26 @@ class Executor {
     return plan.pose * Pose2(*best, 0.0, 0.0);
   }
 
+  /** The look at a gap from kGapView_m before it along @p feature's axis that relook_gap and
+   * sight_gap share: recovery @p name, at most twice a mission (@p count), logged with @p reason;
+   * the robot drives to the viewpoint (@p drive_label) and takes kGapViewFrames fresh front frames.
+   * @returns their map, or nullopt when recovery is off, the bound is reached, the viewpoint is not
+   * standable, or it is not reached (then @p unreached is noted). */
+  std::optional<map::ElevationMap> LookAtGap(const Pose2& feature, const char* name, int& count,
+                                             const std::string& reason, const char* drive_label,
+                                             const char* unreached) {
+    if (!options_.recovery || count >= 2) return std::nullopt;
+    const Pose2 view = feature * Pose2(-kGapView_m, 0, 0);
+    if (!IsStandable(view.translation())) return std::nullopt;
+    if (!Recover(name, reason)) return std::nullopt;
+    ++count;
+    if (DriveTo(view.translation(), 0.05, view.yaw(), drive_label) != Reach::kArrived) {
+      Emit("note", unreached);
+      return std::nullopt;
+    }
+    return FreshFrontMap(kGapViewFrames, /*own_ground=*/false);
+  }
+
   /** Recovery (`relook_gap`): the bridge @p d was released and landed where
    * it was sent, at @p lies (its axis, estimate's frame) on the gap @p feature as the map
    * located it minutes before. Since then the estimate may have drifted (turns' scale errors, a
@@ -3052,20 +3072,15 @@ class Executor {
    * place the bridge on again) when the bridge is off it, else nullopt (it stays). */
   std::optional<Pose2> RelookGap(const Design& d, const Pose2& lies, const Pose2& feature,
                                  double camera_shift_m) {
-    if (!options_.recovery || relooked_gap_ >= 2) return std::nullopt;
-    const Pose2 view = feature * Pose2(-kGapView_m, 0, 0);
-    if (!IsStandable(view.translation())) return std::nullopt;
-    if (!Recover("relook_gap",
-                 fmt::format("the {} is down at {}: check it against the gap's edges seen again "
-                             "from {:.2f} m before the gap",
-                             d.name, lies.ToString(), kGapView_m)))
-      return std::nullopt;
-    ++relooked_gap_;
-    if (DriveTo(view.translation(), 0.05, view.yaw(), "look at the bridge") != Reach::kArrived) {
-      Emit("note", "no way back to the viewpoint before the gap: the bridge stays as it is");
-      return std::nullopt;
-    }
-    const map::ElevationMap fresh = FreshFrontMap(kGapViewFrames, /*own_ground=*/false);
+    const std::optional<map::ElevationMap> seen = LookAtGap(
+        feature, "relook_gap", relooked_gap_,
+        fmt::format("the {} is down at {}: check it against the gap's edges seen again from "
+                    "{:.2f} m before the gap",
+                    d.name, lies.ToString(), kGapView_m),
+        "look at the bridge",
+        "no way back to the viewpoint before the gap: the bridge stays as it is");
+    if (!seen) return std::nullopt;
+    const map::ElevationMap& fresh = *seen;
     // the bridge as its tags were seen from the stance right after the release (from the
     // viewpoint they are at the downward camera's far border, their headings off by 10 deg and
     // more: seed 1)
@@ -3129,19 +3144,14 @@ class Executor {
    * mission. @returns the gap to place on, or nullopt (the target stays). */
   std::optional<Pose2> SightGap(const Design& d, const Pose2& feature, double width_m,
                                 double camera_shift_m, bool felt) {
-    if (!options_.recovery || sighted_gap_ >= 2) return std::nullopt;
-    const Pose2 view = feature * Pose2(-kGapView_m, 0, 0);
-    if (!IsStandable(view.translation())) return std::nullopt;
-    if (!Recover("sight_gap", fmt::format("before setting the {} down, see the gap at {} again "
-                                          "from {:.2f} m before it",
-                                          d.name, feature.ToString(), kGapView_m)))
-      return std::nullopt;
-    ++sighted_gap_;
-    if (DriveTo(view.translation(), 0.05, view.yaw(), "look at the gap") != Reach::kArrived) {
-      Emit("note", "no way to the viewpoint before the gap: the bridge goes where it was sent");
-      return std::nullopt;
-    }
-    const map::ElevationMap fresh = FreshFrontMap(kGapViewFrames, /*own_ground=*/false);
+    const std::optional<map::ElevationMap> seen = LookAtGap(
+        feature, "sight_gap", sighted_gap_,
+        fmt::format("before setting the {} down, see the gap at {} again from {:.2f} m before it",
+                    d.name, feature.ToString(), kGapView_m),
+        "look at the gap",
+        "no way to the viewpoint before the gap: the bridge goes where it was sent");
+    if (!seen) return std::nullopt;
+    const map::ElevationMap& fresh = *seen;
     const double z0 = robot_.EstimatedPose().z_m;
     std::vector<double> beside;
     for (double o = -0.25; o <= 0.25 + 1e-9; o += 0.02) beside.push_back(o);
