@@ -3139,9 +3139,12 @@ class Executor {
    * it, holding the bridge (which hides part of the view: the lines beside it are fitted), fits
    * its edges (FitGapEdges), and, when the gap seen now is turned more than kSightGapTurn or
    * shifted along its axis more than kSightGapAlong_m from the mapped one, places on the gap as
-   * seen (its middle on the mapped one's line; along the edges nothing shows), moved by
-   * @p camera_shift_m as relook_gap moves it. Not confident: the target stays. At most twice a
-   * mission. @returns the gap to place on, or nullopt (the target stays). */
+   * seen, moved by @p camera_shift_m as relook_gap moves it; else, for a bridge centred from the
+   * felt edge (@p felt) on a gap the map read more than kSightGapNarrower_m wider than the fresh
+   * frames, half that excess nearer. Either way it is slid along the edges to keep kGapSideRoom_m
+   * from where the gap ends on the fresh frames (SideRoomShift), and the labels move with the
+   * whole move. Not confident: the target stays. At most twice a mission. @returns the gap to
+   * place on, or nullopt (the target stays). */
   std::optional<Pose2> SightGap(const Design& d, const Pose2& feature, double width_m,
                                 double camera_shift_m, bool felt) {
     const std::optional<map::ElevationMap> seen = LookAtGap(
@@ -3202,6 +3205,8 @@ class Executor {
                            : std::string("it goes there")),
          "detected");
     if (!moved) return std::nullopt;
+    // the labels move by the whole move, the slide and the width's shift included (relook_gap
+    // moves them by the turn and the along shift only): measured as it is, left (RESULTS.md)
     const Pose2 drift = gap * feature.Inverse();
     belief_.MoveLabels(drift);
     return gap;

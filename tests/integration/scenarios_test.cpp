@@ -551,12 +551,17 @@ TEST(Experiment2Recovery, ABridgeGoesNearerByHalfWhatTheMapReadTheGapTooWide) {
 // otherwise: a 10 deg wheel slip on the way to see the zone again leaves the robot truly 0.10 m
 // outside it when it stops, so the run ends "failed" (the world contradicts the completion). The
 // decisions this test is for (the longer bridge, crossed, and the straight drive) are unchanged.
-TEST(Experiment2Recovery, AGapAShortCameraReadNarrowGetsTheLongerBridgeAndTheZoneIsDrivenInto) {
+TEST(Experiment2Recovery,
+     AGapAShortCameraReadNarrowGetsTheLongerBridgeAndTheZoneIsDrivenAtStraight) {
   const ScenarioRun dut = RunScenario("data/scenarios/experiment2.yaml", {"--seed", "170"});
   ASSERT_FALSE(dut.log.is_null()) << dut.cli.out << dut.cli.err;
   bool widened = false;
-  for (const auto& e : Events(dut.log, "note"))
-    widened = widened || std::string(e["summary"]).find("too near") != std::string::npos;
+  for (const auto& e : Events(dut.log, "note")) {
+    const std::string text = e["summary"];
+    if (text.find("too near") != std::string::npos &&
+        text.find("the bridge-160 instead of the bridge-80") != std::string::npos)
+      widened = true;
+  }
   EXPECT_TRUE(widened);
   bool straight = false;
   for (const auto& e : Events(dut.log, "recovery"))
