@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "rampart/common/units.hpp"
 #include "rampart/planner/navigation.hpp"
 
 namespace rampart::planner {
@@ -95,7 +96,7 @@ inline CorrectedGap CorrectGapForCameraBias(double gap_m, double bias_m) {
  * seed 170: bridge-80, 0.16 m, on a gap read 0.12 m, 0.155 m corrected).
  */
 inline bool BridgeSpans(double length_m, double gap_m, double min_support_m) {
-  return (length_m - gap_m) / 2 >= min_support_m - 1e-9;
+  return !BridgeAtItsLimit(length_m, gap_m, min_support_m, /*tight_m=*/0.0);
 }
 
 /**
@@ -235,8 +236,8 @@ inline std::optional<GapEdgeFit> FitGapEdges(const map::ElevationMap& map, const
   // an edge crossing (x(l), l) runs along (dx/dl, 1): its normal is turned by -atan(dx/dl)
   const double tn = -std::atan(ln->b), tf = -std::atan(lf->b);
   if (std::abs(tn - tf) > max_disagree_rad)
-    return refuse("the edges turned " + std::to_string(tn * 180 / 3.141592653589793) + " and " +
-                  std::to_string(tf * 180 / 3.141592653589793) + " deg");
+    return refuse("the edges turned " + std::to_string(RadToDeg(tn)) + " and " +
+                  std::to_string(RadToDeg(tf)) + " deg");
   GapEdgeFit g;
   g.turn_rad = 0.5 * (tn + tf);
   // where each line crosses the turned axis through the origin: near enough its value at 0
