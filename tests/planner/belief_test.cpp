@@ -322,7 +322,7 @@ TEST(MovedCellSources, TakesEachCellFromWhereTheMoveBringsItFrom) {
 
 // far_label: what the map holds, the labels and the pieces on the ground move with the drift;
 // a carried piece is where the robot holds it
-TEST(Belief, MoveAllMovesTheMapItsLayersTheLabelsAndThePiecesNotCarried) {
+TEST(Belief, MoveAllMovesTheMapItsLayersAndThePiecesNotCarried) {
   Belief dut(Pose2(0, 0, 0), {{11, PieceKind::kWedge}, {12, PieceKind::kBlock}});
   map::ElevationMap& m = dut.mutable_map();
   const map::Index at = *m.IndexAt({1.0, 0.5});
