@@ -227,6 +227,11 @@ constexpr double kSightGapNarrower_m = 0.04;
 constexpr double kSightGapRms_m = 0.015;
 constexpr double kSightGapDisagree = 5.0 * kPi / 180.0;
 constexpr double kGapSideSearch_m = 0.50;  // gap_side_room: how far beside the axis it looks
+// look_behind: at most this many looks (a mission) at a lifted structure's piece whose joint is
+// in doubt, from its tag's side; a piece seen this near where it lay (and nearer than where the
+// lift carried it) stayed behind
+constexpr int kLookBehinds = 2;
+constexpr double kLookBehind_m = 0.06;
 constexpr double kGapDoubt_m = 0.06;  // looks that disagree: the gap may be this much wider  // the
                                       // fresh look decides when wider by more
 constexpr double kRunUp_m = 0.20;     // a crossing or climb starts this far before the near end
@@ -1778,11 +1783,14 @@ class Executor {
 
   /** After lifting a structure by @p near_tag: turns a little and looks, and @returns the pieces
    * of @p tags still lying where they were (the joint to them did not hold); the pieces that came
-   * along turned with the robot. A piece whose tag cannot be seen from here is not listed. */
+   * along turned with the robot. A piece whose tag cannot be seen from here is not listed, unless
+   * it is in @p doubted (its joint could not be confirmed when it was made) and recovery
+   * `look_behind` looks at it from its tag's side. */
   std::vector<int> LeftBehind(const std::vector<int>& tags, int near_tag, const Pose2& frame,
-                              const std::map<int, Pose2>& as_built) {
+                              const std::map<int, Pose2>& as_built, const std::set<int>& doubted) {
     Ensure("drive", "flat", "check the lift");
-    const double yaw = robot_.EstimatedPose().pose.yaw();
+    const Pose2 lifted_at = robot_.EstimatedPose().pose;
+    const double yaw = lifted_at.yaw();
     const BehaviourStatus st = Execute(TurnInPlace{yaw + 0.35}, "turn", "check the lift");
     if (!st.succeeded()) return {};
     std::vector<int> left;
@@ -1795,6 +1803,37 @@ class Executor {
         if ((p.pose.translation() - (frame * as_built.at(tag)).translation()).norm() < 0.03)
           left.push_back(tag);
       }
+    }
+    if (!left.empty() || !options_.recovery) return left;
+    // recovery (look_behind): a wedge whose joint is in doubt (a piece set against it, unseen,
+    // landed farther from flush than the magnets pull: Exp. II seed 188's block, 3.1 cm and 6 deg
+    // off, did not join the far wedge, and the bridge went onto the gap without it) and whose tag,
+    // on its incline, faces away from the lift was not seen: it is looked at from that side
+    for (int tag : tags) {
+      if (tag == near_tag || !doubted.count(tag) || looked_behind_ >= kLookBehinds) continue;
+      const SeenPiece& p = belief_.pieces().at(tag);
+      if (p.kind != PieceKind::kWedge || robot_.Now() - p.seen_s <= 0.5) continue;
+      const Pose2 before = frame * as_built.at(tag);
+      const Pose2 view = InclineViewpoint(before, kStance_m);
+      if (!IsStandable(view.translation())) continue;
+      if (!Recover("look_behind",
+                   fmt::format("piece {}'s tag was not in view after the lift: look at it from "
+                               "{} to tell whether it came along",
+                               tag, view.ToString())))
+        break;
+      ++looked_behind_;
+      if (DriveTo(view.translation(), 0.05, view.yaw(), "check the lift") != Reach::kArrived)
+        continue;
+      for (int look = 0; look < 2; ++look) Observe();
+      const SeenPiece& q = belief_.pieces().at(tag);
+      const bool fresh = robot_.Now() - q.seen_s <= 0.5;
+      const bool stayed = fresh && StayedWhereItLay(q.pose, before, lifted_at,
+                                                    robot_.EstimatedPose().pose, kLookBehind_m);
+      Emit("note", fmt::format("piece {} {}", tag,
+                               !fresh   ? "not seen from there either: taken to have come along"
+                               : stayed ? "still lies where it was: it stayed behind"
+                                        : "not where it was: it came along"));
+      if (stayed) left.push_back(tag);
     }
     return left;
   }
@@ -2633,6 +2672,7 @@ class Executor {
     std::map<int, Pose2> seen_built;  // the same, of the pieces truly seen (not estimated)
     std::vector<std::size_t> placed;  // slots placed so far
     std::set<int> seen_placed;        // tags re-perceived after their placement
+    std::set<int> doubted;            // look_behind: tags whose joint could not be confirmed
     if (partial) {
       for (const std::size_t k : partial->slots) {
         placed.push_back(k);
@@ -2741,6 +2781,13 @@ class Executor {
           if (c.landed) {
             placed.push_back(k);
             if (c.seen) seen_placed.insert(tag);
+            // recovery (look_behind): against an unseen neighbour the piece was sent flush; seen
+            // farther from flush than a joint is held to (the magnets' pull), the joint to that
+            // neighbour is in doubt: it is looked at after the lift if its tag is not in view
+            if (options_.recovery && nb && !checkable && c.seen &&
+                !AbutsFlush(belief_.pieces().at(tag).pose, target, piece.kind == PieceKind::kBlock,
+                            kJoinTol_m, kJoinTolRad))
+              doubted.insert(plan.tags[*nb]);
             if (nb && !checkable && c.seen) {
               // the unseen neighbour is where this piece, now seen, says it abuts
               SeenPiece& n = belief_.mutable_pieces()[plan.tags[*nb]];
@@ -2810,7 +2857,7 @@ class Executor {
       axis = single ? Pose2() : FitDesign(d, plan.tags, seen_built).value_or(Pose2());
       PickUp(near_tag, "pickUpStructure");
       if (!single) {
-        std::vector<int> left = LeftBehind(plan.tags, near_tag, frame, as_built);
+        std::vector<int> left = LeftBehind(plan.tags, near_tag, frame, as_built, doubted);
         if (!left.empty() && options_.recovery) {
           // a piece stacked on another stayed with its support, whose tag it may cover
           std::vector<std::size_t> slots;
@@ -2833,6 +2880,8 @@ class Executor {
             End(Outcome::kFailed, fmt::format("the {} does not hold together", d.name), "hardware");
           }
           Rejoin(d, plan.tags, left, frame, as_built);
+          // the rest went against them as seen now: those joints are no longer in doubt
+          for (const int t : left) doubted.erase(t);
           continue;
         }
       }
@@ -4361,6 +4410,7 @@ class Executor {
   std::optional<Pose2> far_drift_;
   bool circled_for_material_ = false;          ///< search_material circled the seen pieces
   std::optional<map::ElevationMap> gap_look_;  ///< remeasure_gap's fresh map, this choice
+  int looked_behind_ = 0;                      ///< look_behind recoveries so far
   std::optional<double> camera_bias_m_;  ///< the front camera's bias along its axis, as learnt
   double fresh_wider_m_ = 0.0;  ///< while re-choosing: the widest gap measured on the fresh map
   std::optional<double> min_gap_m_;         ///< while re-choosing: the gap's width measured before

@@ -122,6 +122,29 @@ inline std::optional<StandingSubset> LargestStandingSubset(
 }
 
 /**
+ * Whether a piece of a lifted structure, seen now at @p seen, stayed behind: it lay at @p before
+ * when the robot, then at @p robot_then, lifted the structure, and had it come along it would now
+ * be where the robot's motion since (to @p robot_now, all in the estimate's frame) carried it.
+ * It stayed when seen within @p tol_m of where it lay and nearer there than where it would have
+ * been carried. A wedge whose tag faces away from the lifting stance is seen only from beyond it
+ * (recovery `look_behind`), metres of driving later, so "still where it was" alone would not
+ * tell the two apart once the robot has turned back toward it.
+ */
+inline bool StayedWhereItLay(const Pose2& seen, const Pose2& before, const Pose2& robot_then,
+                             const Pose2& robot_now, double tol_m) {
+  const Position2 carried = (robot_now * robot_then.Inverse() * before).translation();
+  const double d_lay = (seen.translation() - before.translation()).norm();
+  const double d_carried = (seen.translation() - carried).norm();
+  return d_lay <= tol_m && d_lay < d_carried;
+}
+
+/** Where to look at a wedge's tag from, on its incline's side: @p dist_m before it along its
+ * -x (a wedge rises along +x; its tag is on the incline, which faces -x and up), facing it. */
+inline Pose2 InclineViewpoint(const Pose2& wedge, double dist_m) {
+  return Pose2((wedge * Pose2(-dist_m, 0.0, 0.0)).translation(), wedge.yaw());
+}
+
+/**
  * The slots of a structure that stayed behind when it was lifted by slot @p lifted: the slots
  * @p left seen still lying where they were, and every slot one of them rests on (@p rests_on[k]:
  * the slot slot k stands on, -1 the ground), recursively. A piece stacked on another stays only
