@@ -39,5 +39,23 @@ TEST(AbutsFlush, RejectsAPieceThatLandedAPieceFurtherOn) {
   EXPECT_FALSE(AbutsFlush(Pose2(-0.52, 0.0, 3.059), flush, true, 0.04, 0.21));
 }
 
+// look_behind's doubt (Exp. II seed 188): the far wedge unseen after its placement, believed where
+// the arm put it, (-0.455, -0.051, -3.069); the block, sent flush against it, seen 3.1 cm and
+// 6.4 deg from flush: within the 5 cm a placement against an unseen neighbour is taken to, not
+// within the 2 cm and 8 deg a joint is held to. The magnets did not join them.
+TEST(AbutsFlush, ABlockSeenBeyondTheJointsToleranceOfAnUnseenWedgeLeavesTheJointInDoubt) {
+  const Pose2 wedge(-0.455, -0.051, -3.069);
+  const Pose2 flush = AbuttingTarget(wedge, false, wedge.yaw(), kBlockInWedge, true, false, 0.0);
+  const Pose2 seen(-0.565, -0.060, -2.958);
+  EXPECT_NEAR((seen.translation() - flush.translation()).norm(), 0.031, 1e-3);
+  EXPECT_TRUE(AbutsFlush(seen, flush, true, 0.05, 0.21)) << "taken loosely";
+  EXPECT_FALSE(AbutsFlush(seen, flush, true, 0.020, 0.14)) << "in doubt";
+  // seed 42 (completes): the block 0.3 cm from flush against its unseen wedge, not in doubt
+  const Pose2 wedge42(-0.407, 0.046, -3.132);
+  const Pose2 flush42 =
+      AbuttingTarget(wedge42, false, wedge42.yaw(), kBlockInWedge, true, false, 0.0);
+  EXPECT_TRUE(AbutsFlush(Pose2(-0.487, 0.048, -3.090), flush42, true, 0.020, 0.14));
+}
+
 }  // namespace
 }  // namespace rampart::planner

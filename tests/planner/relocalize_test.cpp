@@ -404,5 +404,41 @@ TEST(MatchDrawerSighting, FrontsTurnedMoreThanADriftButNearTheLabelAreTheDrawers
       << "11 deg across the wrap";
 }
 
+// look_behind (Exp. II seed 188): the far wedge, believed at (-0.455, -0.051, -3.069) when the
+// bridge was lifted from (-0.90, -0.03, 0.0); the robot then turned and drove to a viewpoint
+// beyond the wedge, on its incline's side
+const Pose2 kFarWedge(-0.455, -0.051, -3.069);
+const Pose2 kLiftedAt(-0.90, -0.03, 0.0);
+
+TEST(InclineViewpoint, StandsBeforeTheWedgesInclineFacingIt) {
+  const Pose2 dut = InclineViewpoint(Pose2(0.1, 0.2, 0.0), 0.30);
+  EXPECT_NEAR(dut.x(), -0.2, 1e-9);
+  EXPECT_NEAR(dut.y(), 0.2, 1e-9);
+  EXPECT_NEAR(dut.yaw(), 0.0, 1e-9);
+  // the far wedge of a bridge faces the robot's side: its incline, and the viewpoint, toward
+  // the gap, the robot facing back toward the wedge
+  const Pose2 far = InclineViewpoint(kFarWedge, 0.30);
+  EXPECT_NEAR(far.x(), -0.455 + 0.30 * std::cos(0.0726), 1e-3);
+  EXPECT_NEAR(far.y(), -0.051 + 0.30 * std::sin(0.0726), 1e-3);
+  EXPECT_NEAR(far.yaw(), kFarWedge.yaw(), 1e-9);
+  EXPECT_NEAR((far.translation() - kFarWedge.translation()).norm(), 0.30, 1e-9);
+}
+
+TEST(StayedWhereItLay, AWedgeSeenWhereItLayAfterTheRobotDroveOnStayedBehind) {
+  const Pose2 now = InclineViewpoint(kFarWedge, 0.30);
+  // the lift would have carried it with the robot, 0.15 m from where it lay
+  const Pose2 carried = now * kLiftedAt.Inverse() * kFarWedge;
+  ASSERT_GT((carried.translation() - kFarWedge.translation()).norm(), 0.12);
+  EXPECT_TRUE(StayedWhereItLay(Pose2(-0.44, -0.06, -3.0), kFarWedge, kLiftedAt, now, 0.06));
+  EXPECT_FALSE(StayedWhereItLay(carried, kFarWedge, kLiftedAt, now, 0.06)) << "it came along";
+  EXPECT_FALSE(StayedWhereItLay(Pose2(-0.385, -0.051, -3.069), kFarWedge, kLiftedAt, now, 0.06))
+      << "7 cm from where it lay: not that piece's place";
+}
+
+TEST(StayedWhereItLay, CannotTellFromTheLiftingStanceItself) {
+  // back where it lifted, a carried piece would be where it lay: the two are not told apart
+  EXPECT_FALSE(StayedWhereItLay(kFarWedge, kFarWedge, kLiftedAt, kLiftedAt, 0.06));
+}
+
 }  // namespace
 }  // namespace rampart::planner
