@@ -605,6 +605,39 @@ TEST(Experiment2Recovery, AnEdgeFeltWithADriftedEstimateMovesWithTheEstimatesCor
   ExpectEndsInsideTheGoalZone(dut.log);
 }
 
+// Recovery `look_behind` (Experiment II at its shipped rates, seed 188): the far wedge's tag was
+// not seen after its placement; the block, sent flush against it, landed 3.1 cm and 6 deg from
+// flush (taken loosely, within 5 cm; truly 14 deg off the wedge): the magnets did not join them.
+// The lift's turn does not show the far wedge's tag, so before, the bridge went onto the gap
+// without it and fell in. The joint in doubt, the robot looks at the wedge from its incline's
+// side after the lift, sees it still where it lay, sets the rest against it (`rejoin`), and the
+// bridge goes across the gap whole and is crossed.
+TEST(Experiment2Recovery, AFarWedgeLeftBehindUnseenIsLookedAtFromItsInclineAndRejoined) {
+  const ScenarioRun dut = RunScenario("data/scenarios/experiment2.yaml", {"--seed", "188"});
+  ASSERT_EQ(dut.cli.exit_code, 0) << dut.cli.out << dut.cli.err;
+  int looked = 0, rejoined = 0;
+  for (const auto& e : Events(dut.log, "recovery")) {
+    looked += e["action"] == "look_behind" ? 1 : 0;
+    rejoined += e["action"] == "rejoin" ? 1 : 0;
+  }
+  EXPECT_EQ(looked, 1);
+  EXPECT_EQ(rejoined, 1);
+  bool stayed = false;
+  for (const auto& e : Events(dut.log, "note"))
+    stayed = stayed || std::string(e["summary"]).find("it stayed behind") != std::string::npos;
+  EXPECT_TRUE(stayed) << "the look saw the far wedge where it lay";
+  // every piece of the bridge truly rests at the tables' height (none fell into the gap)
+  const auto& last = dut.log["timeline"].back();
+  int pieces = 0;
+  for (const auto& p : last["pieces"]) {
+    EXPECT_GT(double(p["pose"][2]), 0.70) << p["id"];
+    ++pieces;
+  }
+  EXPECT_EQ(pieces, 3);
+  EXPECT_EQ(dut.log["verdict"]["outcome"], "completed");
+  ExpectEndsInsideTheGoalZone(dut.log);
+}
+
 // The pink zone on a 24 cm platform: the ledge measured 0.24 m, ramp-240 (three wedges on stacks
 // of 0, 1 and 2 blocks) built from the six pieces lying apart on the floor, each stacked piece set
 // on the piece below as re-perceived, carried whole to the ledge, placed and climbed.
