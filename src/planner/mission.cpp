@@ -1785,9 +1785,9 @@ class Executor {
    * of @p tags still lying where they were (the joint to them did not hold); the pieces that came
    * along turned with the robot. A piece whose tag cannot be seen from here is not listed, unless
    * it is in @p doubted (its joint could not be confirmed when it was made) and recovery
-   * `look_behind` looks at it from its tag's side. */
+   * `look_behind` looks at it from its tag's side; a piece looked at leaves @p doubted. */
   std::vector<int> LeftBehind(const std::vector<int>& tags, int near_tag, const Pose2& frame,
-                              const std::map<int, Pose2>& as_built, const std::set<int>& doubted) {
+                              const std::map<int, Pose2>& as_built, std::set<int>& doubted) {
     Ensure("drive", "flat", "check the lift");
     const Pose2 lifted_at = robot_.EstimatedPose().pose;
     const double yaw = lifted_at.yaw();
@@ -1822,6 +1822,7 @@ class Executor {
                                tag, view.ToString())))
         break;
       ++looked_behind_;
+      doubted.erase(tag);  // looked at once: seen or not, it is not looked at again
       if (DriveTo(view.translation(), 0.05, view.yaw(), "check the lift") != Reach::kArrived)
         continue;
       for (int look = 0; look < 2; ++look) Observe();
@@ -2880,8 +2881,6 @@ class Executor {
             End(Outcome::kFailed, fmt::format("the {} does not hold together", d.name), "hardware");
           }
           Rejoin(d, plan.tags, left, frame, as_built);
-          // the rest went against them as seen now: those joints are no longer in doubt
-          for (const int t : left) doubted.erase(t);
           continue;
         }
       }
