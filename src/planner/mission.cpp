@@ -2782,10 +2782,11 @@ class Executor {
           if (c.landed) {
             placed.push_back(k);
             if (c.seen) seen_placed.insert(tag);
-            // recovery (look_behind): against an unseen neighbour the piece was sent flush; seen
-            // farther from flush than a joint is held to (the magnets' pull), the joint to that
-            // neighbour is in doubt: it is looked at after the lift if its tag is not in view
-            if (options_.recovery && nb && !checkable && c.seen &&
+            // recovery (look_behind, bridges): against an unseen neighbour the piece was sent
+            // flush; seen farther from flush than a joint is held to (the magnets' pull), the
+            // joint to that neighbour is in doubt: it is looked at after the lift if its tag is
+            // not in view
+            if (options_.recovery && d.kind == "bridge" && nb && !checkable && c.seen &&
                 !AbutsFlush(belief_.pieces().at(tag).pose, target, piece.kind == PieceKind::kBlock,
                             kJoinTol_m, kJoinTolRad))
               doubted.insert(plan.tags[*nb]);
