@@ -231,6 +231,7 @@ constexpr double kGapSideSearch_m = 0.50;  // gap_side_room: how far beside the 
 // in doubt, from its tag's side; a piece seen this near where it lay (and nearer than where the
 // lift carried it) stayed behind
 constexpr int kLookBehinds = 2;
+constexpr double kMagnetPullRad = 10.0 * kPi / 180.0;  // magnets square a piece this far turned
 constexpr double kLookBehind_m = 0.06;
 constexpr double kGapDoubt_m = 0.06;  // looks that disagree: the gap may be this much wider  // the
                                       // fresh look decides when wider by more
@@ -2782,13 +2783,14 @@ class Executor {
           if (c.landed) {
             placed.push_back(k);
             if (c.seen) seen_placed.insert(tag);
-            // recovery (look_behind, bridges): against an unseen neighbour the piece was sent
-            // flush; seen farther from flush than a joint is held to (the magnets' pull), the
-            // joint to that neighbour is in doubt: it is looked at after the lift if its tag is
-            // not in view
+            // recovery (look_behind, bridges): seen outside the magnets' pull from where the
+            // unseen neighbour is believed (where the arm sent it), the joint to that neighbour
+            // is in doubt: it is looked at after the lift if its tag is not in view
             if (options_.recovery && d.kind == "bridge" && nb && !checkable && c.seen &&
-                !AbutsFlush(belief_.pieces().at(tag).pose, target, piece.kind == PieceKind::kBlock,
-                            kJoinTol_m, kJoinTolRad))
+                !WithinMagnetsPull(
+                    belief_.pieces().at(tag).pose, belief_.pieces().at(plan.tags[*nb]).pose,
+                    (d.pieces[*nb].pose.Inverse() * d.pieces[k].pose).translation().norm(),
+                    kJoinTol_m, kMagnetPullRad))
               doubted.insert(plan.tags[*nb]);
             if (nb && !checkable && c.seen) {
               // the unseen neighbour is where this piece, now seen, says it abuts

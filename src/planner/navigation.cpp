@@ -329,6 +329,13 @@ bool AbutsFlush(const Pose2& seen, const Pose2& flush, bool piece_square, double
   return (seen.translation() - flush.translation()).norm() <= tol_m && std::abs(dyaw) <= tol_rad;
 }
 
+bool WithinMagnetsPull(const Pose2& seen, const Pose2& neighbour, double flush_m, double reach_m,
+                       double max_rad) {
+  const double d = (seen.translation() - neighbour.translation()).norm();
+  return std::abs(d - flush_m) <= reach_m &&
+         std::abs(std::remainder(seen.yaw() - neighbour.yaw(), kPi / 2)) <= max_rad;
+}
+
 std::optional<Pose2> FitLedgeEdge(const map::ElevationMap& map, const Pose2& at, double top_z,
                                   double back_m, int min_rays) {
   // where a ray from @p ray's origin along its x first meets a known cell near the top

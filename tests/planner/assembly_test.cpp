@@ -40,21 +40,34 @@ TEST(AbutsFlush, RejectsAPieceThatLandedAPieceFurtherOn) {
 }
 
 // look_behind's doubt (Exp. II seed 188): the far wedge unseen after its placement, believed where
-// the arm put it, (-0.455, -0.051, -3.069); the block, sent flush against it, seen 3.1 cm and
-// 6.4 deg from flush: within the 5 cm a placement against an unseen neighbour is taken to, not
-// within the 2 cm and 8 deg a joint is held to. The magnets did not join them.
-TEST(AbutsFlush, ABlockSeenBeyondTheJointsToleranceOfAnUnseenWedgeLeavesTheJointInDoubt) {
+// the arm sent it, (-0.455, -0.051, -3.069); the block, sent flush against it, seen 11.0 cm from
+// that belief (flush is 8 cm): outside the 2 cm the magnets pull, so they cannot have joined the
+// two as the robot believes them (truly the block was 14 deg off the wedge and did not join).
+TEST(WithinMagnetsPull, ABlockSeenBeyondThePullOfAnUnseenWedgeLeavesTheJointInDoubt) {
   const Pose2 wedge(-0.455, -0.051, -3.069);
-  const Pose2 flush = AbuttingTarget(wedge, false, wedge.yaw(), kBlockInWedge, true, false, 0.0);
-  const Pose2 seen(-0.565, -0.060, -2.958);
-  EXPECT_NEAR((seen.translation() - flush.translation()).norm(), 0.031, 1e-3);
-  EXPECT_TRUE(AbutsFlush(seen, flush, true, 0.05, 0.21)) << "taken loosely";
-  EXPECT_FALSE(AbutsFlush(seen, flush, true, 0.020, 0.14)) << "in doubt";
-  // seed 42 (completes): the block 0.3 cm from flush against its unseen wedge, not in doubt
-  const Pose2 wedge42(-0.407, 0.046, -3.132);
-  const Pose2 flush42 =
-      AbuttingTarget(wedge42, false, wedge42.yaw(), kBlockInWedge, true, false, 0.0);
-  EXPECT_TRUE(AbutsFlush(Pose2(-0.487, 0.048, -3.090), flush42, true, 0.020, 0.14));
+  EXPECT_FALSE(WithinMagnetsPull(Pose2(-0.565, -0.060, -2.958), wedge, 0.08, 0.02, DegToRad(10)));
+  // seed 85 (completes): the block 3.9 cm off its target but 8.8 cm from its wedge, 1.9 deg
+  // turned: within the pull
+  EXPECT_TRUE(WithinMagnetsPull(Pose2(-0.555, -0.067, -3.019), Pose2(-0.480, -0.021, -3.052), 0.08,
+                                0.02, DegToRad(10)));
+}
+
+TEST(WithinMagnetsPull, CountsTheHeadingModuloAQuarterTurnAndTheDistanceEitherWay) {
+  const Pose2 wedge(-0.406, -0.003, 3.085);
+  // seed 123: the block seen 11.6 deg turned from its wedge (and 6.0 cm from it)
+  EXPECT_FALSE(WithinMagnetsPull(Pose2(-0.464, 0.011, 2.882), wedge, 0.08, 0.02, DegToRad(10)));
+  EXPECT_FALSE(WithinMagnetsPull(Pose2(-0.486, -0.003, 3.085 - DegToRad(11)), wedge, 0.08, 0.02,
+                                 DegToRad(10)))
+      << "flush, but turned 11 deg";
+  EXPECT_TRUE(WithinMagnetsPull(Pose2(-0.486, -0.003, 3.085 - DegToRad(9)), wedge, 0.08, 0.02,
+                                DegToRad(10)));
+  EXPECT_TRUE(
+      WithinMagnetsPull(Pose2(-0.486, -0.003, 3.085 - kPi / 2), wedge, 0.08, 0.02, DegToRad(10)))
+      << "a quarter turn is square";
+  EXPECT_FALSE(WithinMagnetsPull(Pose2(-0.450, -0.003, 3.085), wedge, 0.08, 0.02, DegToRad(10)))
+      << "4.4 cm: into the wedge";
+  EXPECT_TRUE(WithinMagnetsPull(Pose2(-0.505, -0.003, 3.085), wedge, 0.08, 0.02, DegToRad(10)));
+  EXPECT_FALSE(WithinMagnetsPull(Pose2(-0.510, -0.003, 3.085), wedge, 0.08, 0.02, DegToRad(10)));
 }
 
 }  // namespace

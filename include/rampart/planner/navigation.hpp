@@ -149,6 +149,17 @@ bool AbutsFlush(const Pose2& seen, const Pose2& flush, bool piece_square, double
                 double tol_rad);
 
 /**
+ * Whether the magnets could have joined a piece seen at @p seen to a neighbour believed at
+ * @p neighbour, side by side @p flush_m apart (their slots' distance): they pull a piece set down
+ * with its centre within @p reach_m of that distance from the neighbour's and its heading within
+ * @p max_rad of the neighbour's, modulo a quarter turn (§III-B; 2 cm and 10°), flush and square
+ * to it. Recovery `look_behind`: a piece set against a neighbour no frame showed after its
+ * placement (believed where the arm sent it), seen outside that pull, leaves the joint in doubt.
+ */
+bool WithinMagnetsPull(const Pose2& seen, const Pose2& neighbour, double flush_m, double reach_m,
+                       double max_rad);
+
+/**
  * The edge of a ledge whose top lies at @p top_z on @p map, near the feature pose @p at (x along
  * the climb, toward the top): parallel rays at lateral offsets -12..+12 cm (2 cm apart) start
  * @p back_m before @p at and march along its x (a quarter cell at a time, up to 2 @p back_m) to
