@@ -39,35 +39,6 @@ const std::map<std::string, Rgb8>& NamedColors() {
   return colors;
 }
 
-// 2D separating-axis test of two oriented rectangles shrunk by `tol` on each side.
-bool FootprintsOverlap(const Solid& a, const Solid& b, double tol) {
-  const auto ca = a.FootprintCorners(), cb = b.FootprintCorners();
-  auto separated_along = [&](const Position2& axis) {
-    double amin = 1e300, amax = -1e300, bmin = 1e300, bmax = -1e300;
-    for (const auto& p : ca) {
-      amin = std::min(amin, p.dot(axis));
-      amax = std::max(amax, p.dot(axis));
-    }
-    for (const auto& p : cb) {
-      bmin = std::min(bmin, p.dot(axis));
-      bmax = std::max(bmax, p.dot(axis));
-    }
-    return amax - tol <= bmin + tol || bmax - tol <= amin + tol;
-  };
-  for (const Solid* s : {&a, &b}) {
-    const Position2 ux(std::cos(s->yaw_rad), std::sin(s->yaw_rad));
-    const Position2 uy(-ux.y(), ux.x());
-    if (separated_along(ux) || separated_along(uy)) return false;
-  }
-  return true;
-}
-
-bool SolidsOverlap(const Solid& a, const Solid& b) {
-  constexpr double kTol = 1e-3;
-  if (a.z_top_m() - kTol <= b.z_bottom_m || b.z_top_m() - kTol <= a.z_bottom_m) return false;
-  return FootprintsOverlap(a, b, kTol);
-}
-
 class Parser {
  public:
   Parser(const YamlFile& file, std::filesystem::path base) : f_(file), base_(std::move(base)) {}
@@ -431,9 +402,9 @@ class Parser {
     f_.RejectUnknownKeys(node, {"front", "down", "odometry"});
     SensorSpec s;
     if (const YAML::Node n = node["front"]) {
-      f_.RejectUnknownKeys(n, {"width", "height", "hfov_deg", "pitch_deg", "mount_height",
-                               "noise_a", "noise_b", "noise_c", "min_range", "max_range",
-                               "color_noise"});
+      f_.RejectUnknownKeys(
+          n, {"width", "height", "hfov_deg", "pitch_deg", "mount_height", "noise_a", "noise_b",
+              "noise_c", "min_range", "max_range", "color_noise"});
       auto& c = s.front;
       if (n["width"]) c.width = static_cast<int>(Positive(n["width"], "width"));
       if (n["height"]) c.height = static_cast<int>(Positive(n["height"], "height"));

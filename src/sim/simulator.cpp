@@ -20,6 +20,7 @@ constexpr double kEasySlope_rad = 12.0 * kPi / 180.0;
 constexpr double kRampAlign_rad = 15.0 * kPi / 180.0;
 constexpr double kMaxDescent_m = 0.12;
 constexpr double kSensorFront_m = paper::kSensorBodyLength_m / 2.0;
+constexpr double kSetUpClearance_m = 0.003;  // a misplaced piece set down next to another
 
 // FNV-1a over raw bytes
 struct Hasher {
@@ -83,14 +84,29 @@ Simulator::Simulator(const Scenario& scenario, std::optional<std::uint64_t> seed
     const int i = static_cast<int>(
         rng_setup.UniformInt(0, static_cast<std::int64_t>(world_.state().pieces.size()) - 1));
     PiecePose& p = world_.mutable_state().pieces[i];
-    const Position2 d(rng_setup.Normal(0, 0.05 * magnitude), rng_setup.Normal(0, 0.05 * magnitude));
-    const double dyaw = rng_setup.Normal(0, DegToRad(15.0) * magnitude);
+    const Position2 drawn(rng_setup.Normal(0, 0.05 * magnitude),
+                          rng_setup.Normal(0, 0.05 * magnitude));
+    const double drawn_yaw = rng_setup.Normal(0, DegToRad(15.0) * magnitude);
+    // a person sets a piece down where it does not go into another: where the drawn pose would, the
+    // piece stops short along the drawn move, a few mm from the piece in its way (no draw: every
+    // other seed runs as before)
+    const SetDown down = SetDownAlongMove(world_, i, drawn, drawn_yaw, kSetUpClearance_m);
+    const Position2 d = down.fraction < 1.0 ? Position2(down.fraction * drawn) : drawn;
+    const double dyaw = down.fraction < 1.0 ? down.fraction * drawn_yaw : drawn_yaw;
     p.center += d;
     p.yaw_rad = WrapAngle(p.yaw_rad + dyaw);
     world_.Rebuild();
+    std::string pulled_back;
+    if (down.fraction < 1.0) {
+      pulled_back = fmt::format(
+          " (pulled back to {:.2f} of the drawn {:.3f} m and {:.1f} deg, which put it into piece "
+          "'{}')",
+          down.fraction, drawn.norm(), RadToDeg(drawn_yaw),
+          scenario_.world.pieces[down.overlapped].name);
+    }
     LogFault(FaultKind::kMisplacedObject,
-             fmt::format("piece '{}' set up {:.3f} m and {:.1f} deg away from its scenario pose",
-                         scenario_.world.pieces[i].name, d.norm(), RadToDeg(dyaw)));
+             fmt::format("piece '{}' set up {:.3f} m and {:.1f} deg away from its scenario pose{}",
+                         scenario_.world.pieces[i].name, d.norm(), RadToDeg(dyaw), pulled_back));
   }
   if (Fault(FaultKind::kEncoderMiscalibration, &magnitude)) {
     encoder_fault_ = true;

@@ -173,6 +173,83 @@ std::array<Position2, 4> Solid::FootprintCorners() const {
           pose * Position2(-hx, hy)};
 }
 
+bool FootprintsOverlap(const Solid& a, const Solid& b, double shrink_m) {
+  const auto ca = a.FootprintCorners(), cb = b.FootprintCorners();
+  auto separated_along = [&](const Position2& axis) {
+    double amin = 1e300, amax = -1e300, bmin = 1e300, bmax = -1e300;
+    for (const auto& p : ca) {
+      amin = std::min(amin, p.dot(axis));
+      amax = std::max(amax, p.dot(axis));
+    }
+    for (const auto& p : cb) {
+      bmin = std::min(bmin, p.dot(axis));
+      bmax = std::max(bmax, p.dot(axis));
+    }
+    return amax - shrink_m <= bmin + shrink_m || bmax - shrink_m <= amin + shrink_m;
+  };
+  for (const Solid* s : {&a, &b}) {
+    const Position2 ux(std::cos(s->yaw_rad), std::sin(s->yaw_rad));
+    const Position2 uy(-ux.y(), ux.x());
+    if (separated_along(ux) || separated_along(uy)) return false;
+  }
+  return true;
+}
+
+bool SolidsOverlap(const Solid& a, const Solid& b) {
+  constexpr double kTol = 1e-3;
+  if (a.z_top_m() - kTol <= b.z_bottom_m || b.z_top_m() - kTol <= a.z_bottom_m) return false;
+  return FootprintsOverlap(a, b, kTol);
+}
+
+SetDown SetDownAlongMove(const World& world, int piece, const Position2& move, double turn_rad,
+                         double clearance_m) {
+  const auto& solids = world.solids();
+  const auto self = std::find_if(solids.begin(), solids.end(),
+                                 [piece](const Solid& s) { return s.piece == piece; });
+  RAMPART_DEMAND(self != solids.end(), "no piece {}", piece);
+  constexpr double kTol = 1e-3;  // as SolidsOverlap
+  std::vector<const Solid*> apart, touching;
+  for (const Solid& s : solids) {
+    if (s.piece < 0 || s.piece == piece) continue;
+    if (self->z_top_m() - kTol <= s.z_bottom_m || s.z_top_m() - kTol <= self->z_bottom_m) continue;
+    (FootprintsOverlap(*self, s, -clearance_m / 2) ? touching : apart).push_back(&s);
+  }
+  SetDown out;
+  auto clear = [&](double t) {
+    Solid moved = *self;
+    moved.center += t * move;
+    moved.yaw_rad += t * turn_rad;
+    for (const Solid* s : apart) {
+      if (FootprintsOverlap(moved, *s, -clearance_m / 2)) {
+        if (t == 1.0) out.overlapped = s->piece;
+        return false;
+      }
+    }
+    for (const Solid* s : touching) {
+      if (SolidsOverlap(moved, *s)) {
+        if (t == 1.0) out.overlapped = s->piece;
+        return false;
+      }
+    }
+    return true;
+  };
+  if (clear(1.0)) return out;
+  double lo = 0.0, hi = 1.0;
+  for (int k = 99; k > 0; --k) {
+    if (clear(k / 100.0)) {
+      lo = k / 100.0;
+      hi = (k + 1) / 100.0;
+      break;
+    }
+  }
+  while (hi - lo > 1e-6) {
+    const double mid = 0.5 * (lo + hi);
+    (clear(mid) ? lo : hi) = mid;
+  }
+  out.fraction = lo;
+  return out;
+}
+
 World::World(WorldModel model) : model_(std::move(model)) {
   RAMPART_DEMAND(model_.initial_pieces.size() == model_.pieces.size(), "{} pieces, {} poses",
                  model_.pieces.size(), model_.initial_pieces.size());

@@ -79,6 +79,36 @@ struct Solid {
   std::array<Position2, 4> FootprintCorners() const;
 };
 
+/** Whether the footprints (Solid::FootprintCorners) of @p a and @p b overlap once each is shrunk by
+ * @p shrink_m on every side (grown where it is negative: -c/2 asks for a gap of at least c). The
+ * separating-axis test of two oriented rectangles; heights are not compared. */
+bool FootprintsOverlap(const Solid& a, const Solid& b, double shrink_m);
+
+/** Whether @p a and @p b overlap by more than 1 mm, in height and in footprint: what a scenario may
+ * not declare (its objects may touch). */
+bool SolidsOverlap(const Solid& a, const Solid& b);
+
+class World;
+
+/** How much of a set-up move a piece can make (SetDownAlongMove). */
+struct SetDown {
+  double fraction = 1.0;  ///< of the move and of the turn, in [0, 1]; 1: the whole move is clear
+  int overlapped = -1;    ///< a piece the whole move would overlap, -1 if none
+};
+
+/**
+ * Where along a move a piece can be set down without overlapping another piece, as a person
+ * setting pieces up on a table would: piece @p piece of @p world, moved from where it stands by
+ * t * @p move and turned by t * @p turn_rad, for the largest t in [0, 1] at which its footprint
+ * keeps at least @p clearance_m from every other piece it is that far from where it stands and
+ * does not overlap (SolidsOverlap) the pieces it already stands closer to (a scenario's pieces may
+ * touch: an assembled ramp). Pieces whose heights do not meet (one stacked on another, one on the
+ * floor below a table) are never in the way. The fraction is the largest clear one of a grid of
+ * 1/100 steps, then bisected to 1e-6, and always clear (t = 0, where it stands, is).
+ */
+SetDown SetDownAlongMove(const World& world, int piece, const Position2& move, double turn_rad,
+                         double clearance_m);
+
 /** Side length of the black square of a tag textured on an 80 mm face: the 10-cell tag36h11 image
  * (with its white border) spans 70 mm, so 8 cells = 56 mm (AprilTag's "tag size"). */
 inline constexpr double kTagImageSide_m = 0.070;
