@@ -2,11 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <set>
 
 #include "experiment_two.hpp"
+#include "rampart/common/units.hpp"
 #include "rampart/perception/elevation_fusion.hpp"
 #include "sim_test_support.hpp"
 
@@ -492,6 +494,131 @@ TEST(Simulator, LogsEachFaultWithItsTimeAndKind) {
   EXPECT_TRUE(kinds.count(FaultKind::kFeaturePoseError));
   EXPECT_TRUE(kinds.count(FaultKind::kMissedDetection));
   EXPECT_TRUE(kinds.count(FaultKind::kFalseDetection));
+}
+
+// SetDownAlongMove, the set-up fault's rule: a block moved straight at another stops 3 mm short of
+// it; one moved away from a block it touches goes all the way, one moved into it stops where it
+// stands (to the 1 mm a scenario's pieces may overlap); a piece stacked on it is not in the way
+TEST(Simulator, APieceIsSetDownAlongItsMoveClearOfTheOtherPieces) {
+  const Scenario s =
+      Parse(ScenarioText("    - {type: block, name: a, center: [0.0, 0.5], tag: 1}\n"
+                         "    - {type: block, name: b, center: [0.2, 0.5], tag: 2}\n"
+                         "    - {type: block, name: c, center: [0.0, -0.5], tag: 3}\n"
+                         "    - {type: block, name: d, center: [0.08, -0.5], tag: 4}\n"
+                         "    - {type: wedge, name: e, center: [0.08, -0.5, 0.08], tag: 5}\n",
+                         "{pose: [-0.6, 0, 0]}"));
+  const World world(s.world);
+  // 12 cm between a and b: a moved 20 cm at b goes 11.7 cm
+  SetDown down = SetDownAlongMove(world, 0, Position2(0.2, 0.0), 0.0, 0.003);
+  EXPECT_NEAR(down.fraction, (0.12 - 0.003) / 0.2, 1e-5);
+  EXPECT_EQ(down.overlapped, 1);
+  // moved 5 cm at b and turned: clear, the whole move
+  down = SetDownAlongMove(world, 0, Position2(0.05, 0.0), 0.5, 0.003);
+  EXPECT_EQ(down.fraction, 1.0);
+  EXPECT_EQ(down.overlapped, -1);
+  // turned in place by 45 degrees next to b, 1.5 cm away: its corners would reach 1.7 cm further
+  const World near = [&] {
+    World w(s.world);
+    w.mutable_state().pieces[1].center = Position2(0.095, 0.5);
+    w.Rebuild();
+    return w;
+  }();
+  down = SetDownAlongMove(near, 0, Position2(0.0, 0.0), DegToRad(90.0), 0.003);
+  EXPECT_EQ(down.fraction, 1.0);  // a quarter turn: a square ends as it started (where it stands
+                                  // counts, not the way there)
+  down = SetDownAlongMove(near, 0, Position2(0.0, 0.0), DegToRad(45.0), 0.003);
+  EXPECT_EQ(down.overlapped, 1);
+  ASSERT_LT(down.fraction, 1.0);
+  // where it stops, its corner is 3 mm from b's face at x = 0.055: 0.04 * sqrt(2) cos(45° - t 45°)
+  EXPECT_NEAR(std::sqrt(2.0) * 0.04 * std::cos(DegToRad(45.0) * (1.0 - down.fraction)), 0.052,
+              1e-5);
+  // c touches d: moved away, the whole move; moved into d, 2 mm at most (the scenario's tolerance)
+  down = SetDownAlongMove(world, 2, Position2(-0.05, 0.01), 0.1, 0.003);
+  EXPECT_EQ(down.fraction, 1.0);
+  down = SetDownAlongMove(world, 2, Position2(0.05, 0.0), 0.0, 0.003);
+  EXPECT_EQ(down.overlapped, 3);
+  EXPECT_NEAR(down.fraction * 0.05, 0.002, 1e-6);
+  // d moved from under the wedge e stacked on it and away from c: e is not in its way
+  down = SetDownAlongMove(world, 3, Position2(0.06, 0.0), 0.0, 0.003);
+  EXPECT_EQ(down.fraction, 1.0);
+}
+
+// The set-up fault, at probability 1 in a world built to provoke it (two blocks and a wedge side by
+// side, 1 cm apart): over 40 seeds no piece is set into another, and about half were pulled back
+TEST(Simulator, AMisplacedPieceNeverOverlapsAnother) {
+  const Scenario s =
+      Parse(ScenarioText("    - {type: block, name: a, center: [0.0, 0.0], tag: 1}\n"
+                         "    - {type: block, name: b, center: [0.09, 0.0], tag: 2}\n"
+                         "    - {type: wedge, name: c, center: [0.0, 0.09], yaw_deg: 90, tag: 3}\n",
+                         "{pose: [-0.6, 0, 0]}",
+                         "faults:\n"
+                         "  - {kind: setup.misplaced_object, probability: 1, magnitude: 2.0}\n"));
+  int pulled_back = 0;
+  for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+    const Simulator dut(s, seed);
+    ASSERT_EQ(dut.faults().size(), 1u);
+    const bool pulled = dut.faults()[0].detail.find("pulled back to") != std::string::npos;
+    pulled_back += pulled;
+    const auto& solids = dut.world().solids();
+    for (const Solid& a : solids) {
+      for (const Solid& b : solids) {
+        if (a.piece < 0 || b.piece <= a.piece) continue;
+        // 1 cm apart as set up, so 3 mm at least (to rounding) once one is moved
+        EXPECT_FALSE(FootprintsOverlap(a, b, -0.0029 / 2))
+            << "seed " << seed << ": pieces " << a.piece << " and " << b.piece << "; "
+            << dut.faults()[0].detail;
+      }
+    }
+    if (pulled) {
+      EXPECT_NE(dut.faults()[0].detail.find("which put it into piece '"), std::string::npos)
+          << dut.faults()[0].detail;
+    }
+  }
+  EXPECT_GE(pulled_back, 10);  // the world provokes it: about half the draws meet a neighbour
+}
+
+// Where the drawn pose meets no other piece the fault is as before the pull-back existed: the poses
+// below are the old code's (main at feb2278, printed to 17 digits) for Experiment II seed 2, whose
+// wedge_a is set 14.5 cm away, near the block but clear of it, and seed 4 (the block turned 35°)
+TEST(Simulator, AMisplacedPieceClearOfTheOthersStandsWhereItWasDrawn) {
+  const Scenario s =
+      LoadScenario(rampart::testing::SourceDir() / "data/scenarios/experiment2.yaml");
+  {
+    const Simulator dut(s, 2);
+    ASSERT_EQ(dut.faults().size(), 1u);
+    EXPECT_EQ(dut.faults()[0].detail,
+              "piece 'wedge_a' set up 0.145 m and 20.1 deg away from its scenario pose");
+    const PiecePose& p = dut.world().state().pieces[0];
+    EXPECT_EQ(p.center.x(), -0.2037476325409725);
+    EXPECT_EQ(p.center.y(), 0.17156060439326548);
+    EXPECT_EQ(p.yaw_rad, 0.3509492351427741);
+  }
+  {
+    const Simulator dut(s, 4);
+    ASSERT_EQ(dut.faults().size(), 1u);
+    EXPECT_EQ(dut.faults()[0].detail,
+              "piece 'block_a' set up 0.065 m and 34.9 deg away from its scenario pose");
+    const PiecePose& p = dut.world().state().pieces[2];
+    EXPECT_EQ(p.center.x(), -0.082243692008169139);
+    EXPECT_EQ(p.center.y(), 0.33256573624925034);
+    EXPECT_EQ(p.yaw_rad, 0.60971826616034308);
+  }
+  // seed 72, the defect: wedge_a was drawn 13.1 cm, 19.7° away, 3 cm into the block; it now stands
+  // short of it along the drawn move
+  const Simulator dut(s, 72);
+  ASSERT_GE(dut.faults().size(), 1u);
+  ASSERT_EQ(dut.faults()[0].kind, FaultKind::kMisplacedObject);  // drawn first
+  EXPECT_NE(dut.faults()[0].detail.find("(pulled back to 0.68 of the drawn 0.131 m and 19.7 deg, "
+                                        "which put it into piece 'block_a')"),
+            std::string::npos)
+      << dut.faults()[0].detail;
+  const auto& solids = dut.world().solids();
+  const auto wedge =
+      std::find_if(solids.begin(), solids.end(), [](const Solid& x) { return x.piece == 0; });
+  const auto block =
+      std::find_if(solids.begin(), solids.end(), [](const Solid& x) { return x.piece == 2; });
+  EXPECT_FALSE(FootprintsOverlap(*wedge, *block, -0.0029 / 2));
+  EXPECT_TRUE(FootprintsOverlap(*wedge, *block, -0.0031 / 2));  // and no further than 3 mm
 }
 
 TEST(Simulator, ExperimentTwoBuildsTheBridgeAndCrossesTheGapWithIdealOdometry) {
