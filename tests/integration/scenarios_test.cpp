@@ -397,10 +397,12 @@ TEST(WideGapBridge, ChoosesBuildsAndCrossesTheFourPieceBridgeForA24cmGap) {
 }
 
 // At the shipped fault rates, seed 40: a set-up fault left the block against the first wedge's
-// back face, 4.5 cm aside and 8 deg turned, where the magnets joined them. The pair is taken as
-// standing (partial_assembly of pieces on the ground seen joined) and only the second wedge is
+// back face, 4.5 cm aside and 8 deg turned (until session 9, 2 mm into it, where the magnets joined
+// them; since, the simulator sets it down 3 mm short of the wedge, not joined). The pair is taken
+// as standing (partial_assembly of pieces on the ground seen joined) and only the second wedge is
 // set against it; before, lifting the block lifted the wedge too, the pair went down by the
-// wedge's tag, and the block never landed within tolerance.
+// wedge's tag, and the block never landed within tolerance. Now the block stays behind when the
+// bridge is lifted and `rejoin` sets the rest against it again.
 TEST(Experiment2Recovery, ABlockJoinedToAWedgeAtSetUpIsTakenAsStandingAndTheBridgeCompleted) {
   const ScenarioRun dut = RunScenario("data/scenarios/experiment2.yaml", {"--seed", "40"});
   ASSERT_EQ(dut.cli.exit_code, 0) << dut.cli.out << dut.cli.err;

@@ -108,8 +108,8 @@ std::vector<SlotAndSighting> Bridge160(const Pose2& site) {
 }
 
 TEST(LargestStandingSubset, TakesPiecesOnTheGroundSeenJoinedByTheirMagnetsAsStanding) {
-  // Experiment II seed 40: a set-up fault left the block against the first wedge's back face,
-  // 4.5 cm aside and 8 degrees turned; the second wedge lies elsewhere
+  // Experiment II seed 40 until session 9: a set-up fault left the block against the first
+  // wedge's back face, 4.5 cm aside and 8 degrees turned; the second wedge lies elsewhere
   std::vector<SlotAndSighting> slots = Bridge160(Pose2(-0.34, 0.28, 0.0));
   slots[0].seen = Pose2(-0.30, 0.28, 0.0);
   slots[1].seen = Pose2(-0.223, 0.235, -0.138);
