@@ -419,6 +419,25 @@ TEST(Experiment2Recovery, ABlockJoinedToAWedgeAtSetUpIsTakenAsStandingAndTheBrid
   EXPECT_EQ(dut.log["verdict"]["outcome"], "completed");
 }
 
+// At the shipped fault rates, seed 72: the set-up fault drew wedge_a 13.1 cm and 19.7 deg away, 3
+// cm into the block, a quarter of its tag inside it (no viewpoint saw the tag whole, and the run
+// ended `cannot`). The simulator now sets it down along the drawn move 3 mm short of the block
+// (0.68 of the move, docs/simulation.md); the wedge is seen, and the bridge-160 built and crossed.
+TEST(Experiment2Recovery, AWedgeDrawnIntoTheBlockAtSetUpStandsBesideItAndTheBridgeIsBuilt) {
+  const ScenarioRun dut = RunScenario("data/scenarios/experiment2.yaml", {"--seed", "72"});
+  ASSERT_EQ(dut.cli.exit_code, 0) << dut.cli.out << dut.cli.err;
+  const auto faults = Events(dut.log, "fault");
+  ASSERT_FALSE(faults.empty());
+  EXPECT_EQ(faults[0]["fault"], "setup.misplaced_object");
+  EXPECT_NE(std::string(faults[0]["summary"]).find("(pulled back to 0.68 of the drawn 0.131 m"),
+            std::string::npos)
+      << faults[0]["summary"];
+  ASSERT_EQ(dut.log["structures"].size(), 1u);
+  EXPECT_EQ(dut.log["structures"][0]["library_entry"], "bridge-160");
+  EXPECT_EQ(dut.log["verdict"]["outcome"], "completed");
+  ExpectEndsInsideTheGoalZone(dut.log);
+}
+
 // Recovery `remeasure_gap` (Experiment II at its session-4 rates, seed 25): the map the robot built
 // while stopping at the edge and backing off measures the 16 cm gap 12 cm wide, for which the
 // two-wedge bridge-80 would do and would fall in; seen again in fresh frames from 0.8 m the gap
