@@ -127,6 +127,45 @@ std::optional<std::pair<Extent2, double>> BlobExtent(const RgbdFrame& f, const p
 
 }  // namespace
 
+std::optional<Extent2> ZoneInDownFrame(const DownFrame& f, const perception::ColorClass& cls,
+                                       double plane_z_m, int min_px) {
+  const int W = f.color.width, H = f.color.height;
+  if (W <= 0 || H <= 0) return std::nullopt;
+  const std::vector<perception::Blob> blobs = perception::DetectBlobs(f.color, {cls}, min_px);
+  const perception::Blob* b = nullptr;
+  for (const perception::Blob& c : blobs) {
+    if (!b || c.area_px > b->area_px) b = &c;
+  }
+  // seen whole: a blob cut by the border is a part of the zone
+  if (!b || b->u_min <= 0 || b->v_min <= 0 || b->u_max >= W - 1 || b->v_max >= H - 1)
+    return std::nullopt;
+  const Eigen::Vector3d origin = f.world_from_camera.translation();
+  std::vector<double> xs, ys;
+  for (int v = b->v_min; v <= b->v_max; ++v) {
+    for (int u = b->u_min; u <= b->u_max; ++u) {
+      if (!InClass(f.color.at(u, v), cls)) continue;
+      for (const double du : {-0.5, 0.5}) {
+        for (const double dv : {-0.5, 0.5}) {
+          const Eigen::Vector3d d = f.world_from_camera.linear() * f.intrinsics.Ray(u + du, v + dv);
+          if (d.z() > -1e-9) continue;  // a ray that never meets the plane below
+          const double t = (plane_z_m - origin.z()) / d.z();
+          if (t <= 0) continue;
+          xs.push_back(origin.x() + t * d.x());
+          ys.push_back(origin.y() + t * d.y());
+        }
+      }
+    }
+  }
+  if (xs.size() < 4 * static_cast<std::size_t>(min_px)) return std::nullopt;
+  auto quantile = [](std::vector<double> a, double q) {
+    const std::size_t i = static_cast<std::size_t>(q * static_cast<double>(a.size() - 1));
+    std::nth_element(a.begin(), a.begin() + static_cast<std::ptrdiff_t>(i), a.end());
+    return a[i];
+  };
+  return Extent2{Position2(quantile(xs, 0.01), quantile(ys, 0.01)),
+                 Position2(quantile(xs, 0.99), quantile(ys, 0.99))};
+}
+
 bool InsideZone(const SeenLabel& zone, const Position2& p, double margin_m) {
   if (!zone.extent) return false;
   const Extent2& e = *zone.extent;
@@ -188,7 +227,8 @@ void Belief::Observe(SensorInterface& sensors, const PoseEstimate& estimate) {
     }
   }
   // tagged pieces on the downward camera
-  const DownFrame down = sensors.CaptureDown();
+  last_down_ = sensors.CaptureDown();
+  const DownFrame& down = *last_down_;
   for (const perception::TagDetection& d : tags_.Detect(down)) {
     const auto kind = known_tags_.find(d.id);
     if (kind == known_tags_.end()) continue;  // not one of the robot's augmentation modules

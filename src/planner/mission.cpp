@@ -173,6 +173,11 @@ constexpr double kZoneViewpoint_m = 0.8;
  * front camera's minimum range), and it must lie this near the robot's level (on its table). */
 constexpr double kZoneBlind_m = 0.6;
 constexpr double kZoneLevel_m = 0.03;
+// confirm_zone: at most this many zones taken from the downward camera a mission
+constexpr int kConfirmZoneViews = 2;
+// confirm_zone: the weight of a downward sighting in the zone's extent (SeenLabel::extent_weight):
+// 1/sigma^2 with sigma 2 mm, the camera looking straight down from 0.45 m at 1.6 mm a pixel
+constexpr double kDownZoneWeight = 1.0 / (0.002 * 0.002);
 // resight_zone tries at most this many viewpoints before crossing
 constexpr std::size_t kZoneResightViews = 3;
 // the arm opens a drawer whose front is 2.5-17 cm ahead of the robot's pose (sensor module front)
@@ -3799,6 +3804,43 @@ class Executor {
     return std::min(kInZoneMargin_m, 0.25 * l.extent->Size().minCoeff());
   }
 
+  /** Recovery `confirm_zone`: the last frame of the downward camera (every Observe captures one)
+   * shows the zone @p l whole on the robot's own level, and that sighting is the same zone
+   * (ZoneSeenAgain) with its centre more than kConfirmZoneShift_m from the believed one
+   * (ZoneSightingCorrects): the zone is taken as the downward camera measured it, in the
+   * estimate the robot has now, and the approach goes on to its centre. The zone was located
+   * from the other table minutes before (resight_zone's look is the last the front camera can
+   * take: across the gap the zone is nearer than its 0.6 m minimum range), and the turns and the
+   * crossing since drift the estimate by degrees with no tag of the world in view. Once per
+   * sighting, at most kConfirmZoneViews a mission. @returns whether the zone was re-taken. */
+  bool ConfirmZone(const TaskGoal& g, const SeenLabel& l) {
+    if (!options_.recovery || !g.zone || !l.extent || !belief_.last_down() ||
+        confirm_zone_ >= kConfirmZoneViews)
+      return false;
+    const double ground_z = robot_.EstimatedPose().z_m;
+    if (std::abs(l.position.z() - ground_z) > kZoneLevel_m) return false;  // not on its level
+    const auto seen = ZoneInDownFrame(*belief_.last_down(), perception::PinkClass(), ground_z);
+    if (!seen || !ZoneSightingCorrects(*l.extent, *seen)) return false;
+    if (!Recover("confirm_zone",
+                 fmt::format("the downward camera sees the {} zone whole at {:.2f}, {:.2f} "
+                             "({:.2f} x {:.2f} m), {:.3f} m from where it was believed "
+                             "({:.2f}, {:.2f}): the robot is not in it; take it as seen from "
+                             "here and drive in",
+                             g.color, seen->Center().x(), seen->Center().y(), seen->Size().x(),
+                             seen->Size().y(), (seen->Center() - l.Center()).norm(), l.Center().x(),
+                             l.Center().y())))
+      return false;
+    ++confirm_zone_;
+    SeenLabel z = l;
+    z.position.x() = seen->Center().x();
+    z.position.y() = seen->Center().y();
+    z.extent = *seen;
+    z.extent_weight += kDownZoneWeight;
+    belief_.TakeLabels(g.color);
+    belief_.RestoreLabels({z});
+    return true;
+  }
+
   /** Drives into the zone: to its centre as estimated from its perceived extent, first stopping
    * kZoneViewpoint_m before it (facing it) to see it from nearer when it is far, re-estimating
    * the centre on every round. */
@@ -3809,6 +3851,8 @@ class Executor {
       if (!l) End(Outcome::kFailed, "the goal is not known", "perception");
       const Position2 here = robot_.EstimatedPose().pose.translation();
       const Position2 centre = l->Center();
+      // a zone the downward camera sees whole lies before the robot, not under it
+      if (ConfirmZone(g, *l)) continue;
       if (InsideZone(*l, here, ZoneMargin(*l))) return Reach::kArrived;
       const Position2 to = centre - here;
       const Position2 view = centre - kZoneViewpoint_m * to.normalized();
@@ -4383,6 +4427,7 @@ class Executor {
   int replaced_ramp_ = 0;               ///< replace_ramp recoveries so far
   int replaced_bridge_ = 0;             ///< replace_bridge recoveries so far
   int straight_to_zone_ = 0;            ///< straight_to_zone recoveries so far
+  int confirm_zone_ = 0;                ///< confirm_zone recoveries so far
   bool crossed_bridge_ = false;         ///< a bridge was crossed (straight_to_zone's trigger)
   bool relooked_ = false;               ///< relook_pieces done (once a mission)
   int second_looks_ = 0;                ///< second looks at an open drawer so far

@@ -137,6 +137,18 @@ FrameAgreement CompareFrameWithMap(const map::ElevationMap& map, const RgbdFrame
 std::vector<std::ptrdiff_t> MovedCellSources(const map::ElevationMap& map, const Pose2& t);
 
 /**
+ * The extent, on the plane z = @p plane_z_m (world, estimate), of the largest blob of @p cls in
+ * the downward frame @p f, when that blob is seen whole (not touching the image border) and has
+ * at least @p min_px pixels: each pixel's four corners cast through the frame's estimated camera
+ * pose onto the plane, the extreme 1 % on each side dropped (a mis-classified pixel at the rim).
+ * The downward camera looks straight down from its 40 cm stem at the 1 m x 0.75 m before the
+ * robot, so a zone painted on the surface the robot stands on is measured there to millimetres,
+ * in the estimate the robot has now (recovery `confirm_zone`). nullopt otherwise.
+ */
+std::optional<Extent2> ZoneInDownFrame(const DownFrame& f, const perception::ColorClass& cls,
+                                       double plane_z_m, int min_px = 200);
+
+/**
  * The belief: updated from frames (Observe), queried by the executor. Not thread-safe.
  */
 class Belief {
@@ -193,6 +205,8 @@ class Belief {
    * drifted by t^-1, as it would be seen now (recovery `far_label`: a drift of 50 cm and 30 deg
    * left the drawers of the map where the relocalized ledge's stance is). */
   void MoveAll(const Pose2& t);
+  /** The downward frame the last Observe captured (nullopt before the first). */
+  const std::optional<DownFrame>& last_down() const { return last_down_; }
   /** Map cells known now (for "the map changed"). */
   std::size_t KnownCells() const;
 
@@ -209,6 +223,7 @@ class Belief {
   int rejected_in_a_row_ = 0;
   FrameAgreement last_agreement_;
   std::optional<double> front_axis_bias_m_;  ///< SetFrontCameraAxisBias
+  std::optional<DownFrame> last_down_;       ///< last_down
 };
 
 }  // namespace rampart::planner

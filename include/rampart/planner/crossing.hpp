@@ -155,6 +155,10 @@ inline bool ZoneWithinBlindReach(const SeenLabel& zone, const Position2& here, d
          std::abs(zone.position.z() - ground_z_m) <= level_m;
 }
 
+/** confirm_zone: a downward sighting of the zone whose centre lies nearer than this to the
+ * believed centre changes nothing worth a drive (the goal test's margin is 3 cm). */
+constexpr double kConfirmZoneShift_m = 0.03;
+
 /**
  * Whether a zone's extent @p now, seen again in fresh frames, is the zone of extent @p before
  * located earlier: its centre within @p max_shift_m of the old one (the estimate's drift since)
@@ -166,6 +170,16 @@ inline bool ZoneSeenAgain(const Extent2& before, const Extent2& now,
   if ((now.Center() - before.Center()).norm() > max_shift_m) return false;
   const Position2 d = now.Size() - before.Size();
   return std::abs(d.x()) <= size_tol_m && std::abs(d.y()) <= size_tol_m;
+}
+
+/**
+ * confirm_zone: whether the downward camera's sighting @p seen of a zone believed at @p before
+ * corrects it: the same zone (ZoneSeenAgain: within kZoneResightShift_m, each side within
+ * kZoneResightSize_m) and its centre more than @p min_shift_m from the believed centre.
+ */
+inline bool ZoneSightingCorrects(const Extent2& before, const Extent2& seen,
+                                 double min_shift_m = kConfirmZoneShift_m) {
+  return ZoneSeenAgain(before, seen) && (seen.Center() - before.Center()).norm() > min_shift_m;
 }
 
 }  // namespace rampart::planner
