@@ -342,5 +342,85 @@ TEST(Belief, MoveAllMovesTheMapItsLayersAndThePiecesNotCarried) {
   EXPECT_NEAR(dut.pieces().at(12).pose.x(), 0.20, 1e-9) << "carried";
 }
 
+// The downward camera as the simulator mounts it (sim/render.cpp): 0.44 m above the robot's
+// ground at the robot's pose, looking straight down at the 1 m x 0.75 m from 4 cm before it, the
+// image's rows running backwards; 640 x 480 pixels. A pink square of half side @p half centred at
+// @p zone on the table at 0.74 m, rendered exactly (each pixel's ray against the table). The frame
+// reports the camera at @p reported, the truth at @p truth.
+DownFrame DownOnTable(const Pose2& truth, const Pose2& reported, const Position2& zone,
+                      double half) {
+  constexpr double kH = 0.44, kTable = 0.74;
+  DownFrame f;
+  f.intrinsics = {640, 480, 640 * kH / 1.0, 480 * kH / 0.75, 319.5, 0.0};
+  f.intrinsics.cy = -0.5 + f.intrinsics.fy * (0.04 + 0.75) / kH;
+  Eigen::Matrix3d mount;
+  mount.col(0) = Eigen::Vector3d(0, -1, 0);
+  mount.col(1) = Eigen::Vector3d(-1, 0, 0);
+  mount.col(2) = Eigen::Vector3d(0, 0, -1);
+  auto camera = [&](const Pose2& p) {
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    T.linear() = Eigen::AngleAxisd(p.yaw(), Eigen::Vector3d::UnitZ()).toRotationMatrix() * mount;
+    T.translation() = Eigen::Vector3d(p.x(), p.y(), kTable + kH);
+    return T;
+  };
+  const Eigen::Isometry3d world_from_camera = camera(truth);
+  f.world_from_camera = camera(reported);
+  f.color = {640, 480, std::vector<std::uint8_t>(640 * 480 * 3, 150)};
+  for (int v = 0; v < 480; ++v) {
+    for (int u = 0; u < 640; ++u) {
+      const Eigen::Vector3d d = world_from_camera.linear() * f.intrinsics.Ray(u, v);
+      const Eigen::Vector3d q = world_from_camera.translation() + (-kH / d.z()) * d;
+      if (std::abs(q.x() - zone.x()) > half || std::abs(q.y() - zone.y()) > half) continue;
+      std::uint8_t* c = f.color.at(u, v);
+      c[0] = 230;
+      c[1] = 80;
+      c[2] = 170;
+    }
+  }
+  return f;
+}
+
+TEST(ZoneInDownFrame, MeasuresAZoneSeenWholeOnTheRobotsGroundToMillimetres) {
+  // seed 170 across the bridge: the robot at (0.44, -0.10), turned -2 deg, the 25 cm zone at
+  // (0.75, 0.00), 0.31 m ahead and 0.10 m to its left
+  const Pose2 robot(0.436, -0.104, -0.037);
+  const std::optional<Extent2> dut = ZoneInDownFrame(
+      DownOnTable(robot, robot, Position2(0.75, 0.0), 0.125), perception::PinkClass(), 0.74);
+  ASSERT_TRUE(dut.has_value());
+  EXPECT_NEAR(dut->Center().x(), 0.75, 0.005);
+  EXPECT_NEAR(dut->Center().y(), 0.0, 0.005);
+  // the extent is axis-aligned: a square turned 2 deg in the image measures 0.25 x (1 + 0.03)
+  EXPECT_NEAR(dut->Size().x(), 0.25, 0.012);
+  EXPECT_NEAR(dut->Size().y(), 0.25, 0.012);
+}
+
+TEST(ZoneInDownFrame, PutsTheZoneWhereTheEstimateSeesItNotWhereItIs) {
+  // the estimate 9 cm beside the truth and turned 6 deg (seed 170 after its crossing): the zone
+  // is measured in the estimate's frame, where the robot will drive
+  const Pose2 truth(0.436, -0.104, -0.037), reported(0.412, -0.024, 0.075);
+  const std::optional<Extent2> dut = ZoneInDownFrame(
+      DownOnTable(truth, reported, Position2(0.75, 0.0), 0.125), perception::PinkClass(), 0.74);
+  ASSERT_TRUE(dut.has_value());
+  // the zone's centre relative to the truth, carried to the reported pose
+  const Position2 expected = reported * (truth.Inverse() * Position2(0.75, 0.0));
+  EXPECT_NEAR(dut->Center().x(), expected.x(), 0.005);
+  EXPECT_NEAR(dut->Center().y(), expected.y(), 0.005);
+}
+
+TEST(ZoneInDownFrame, SeesNothingOfAZoneCutByTheImageBorderOrOutOfView) {
+  // the robot stands in the zone: its near half lies under and behind the camera's view
+  const Pose2 inside(0.75, 0.0, 0.0);
+  EXPECT_FALSE(ZoneInDownFrame(DownOnTable(inside, inside, Position2(0.75, 0.0), 0.125),
+                               perception::PinkClass(), 0.74)
+                   .has_value());
+  // 1.2 m ahead: beyond the 0.79 m the camera sees
+  const Pose2 far(-0.45, 0.0, 0.0);
+  EXPECT_FALSE(ZoneInDownFrame(DownOnTable(far, far, Position2(0.75, 0.0), 0.125),
+                               perception::PinkClass(), 0.74)
+                   .has_value());
+  // an empty frame
+  EXPECT_FALSE(ZoneInDownFrame(DownFrame{}, perception::PinkClass(), 0.74).has_value());
+}
+
 }  // namespace
 }  // namespace rampart::planner

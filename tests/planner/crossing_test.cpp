@@ -170,5 +170,18 @@ TEST(ZoneWithinBlindReach, TakesAZoneNearerThanTheCamerasRangeOnTheRobotsTable) 
   EXPECT_FALSE(ZoneWithinBlindReach(zone, Position2(0.42, -0.06), 0.738, 0.6, 0.03));
 }
 
+TEST(ZoneSightingCorrects, TakesTheSameZoneSeenFromAboveOnlyWhenItMovesBeyondTheMargin) {
+  // seed 170: believed at (0.62, -0.12), 0.27 x 0.27 m (resight_zone's look after a 10 deg
+  // slip); the downward camera across the bridge sees it at (0.71, 0.11), 0.25 x 0.25 m
+  const Extent2 before = ZoneAt(0.62, -0.12, 0.27, 0.27);
+  EXPECT_TRUE(ZoneSightingCorrects(before, ZoneAt(0.71, 0.11, 0.25, 0.25)));
+  // within the goal test's 3 cm margin: nothing to drive for
+  EXPECT_FALSE(ZoneSightingCorrects(before, ZoneAt(0.64, -0.11, 0.26, 0.26)));
+  EXPECT_TRUE(ZoneSightingCorrects(before, ZoneAt(0.65, -0.11, 0.26, 0.26)));
+  // not the same zone: a part of it (10 cm wide), or 0.6 m away
+  EXPECT_FALSE(ZoneSightingCorrects(before, ZoneAt(0.71, 0.11, 0.10, 0.25)));
+  EXPECT_FALSE(ZoneSightingCorrects(before, ZoneAt(1.20, 0.25, 0.25, 0.25)));
+}
+
 }  // namespace
 }  // namespace rampart::planner
