@@ -548,11 +548,13 @@ TEST(Experiment2Recovery, ABridgeGoesNearerByHalfWhatTheMapReadTheGapTooWide) {
 // left the far table's cells in stripes 4 cm low over the whole zone, which the camera (0.6 m
 // minimum range) does not see again from the far table: the robot drives straight into the zone.
 // Since `sight_gap` (a look at the gap before the release) landed, the faults after it fall
-// otherwise: a 10 deg wheel slip on the way to see the zone again leaves the robot truly 0.10 m
-// outside it when it stops, so the run ends "failed" (the world contradicts the completion). The
-// decisions this test is for (the longer bridge, crossed, and the straight drive) are unchanged.
+// otherwise: a 10 deg wheel slip on the way to see the zone again, then the turns and the
+// crossing, leave the zone believed 0.25 m from where the estimate would see it (the robot
+// stopped truly 0.10 m outside it, session 8). Recovery `confirm_zone`: across the bridge the
+// downward camera sees the zone whole 0.3 m ahead, the zone is taken from it, and the straight
+// drive ends inside it.
 TEST(Experiment2Recovery,
-     AGapAShortCameraReadNarrowGetsTheLongerBridgeAndTheZoneIsDrivenAtStraight) {
+     AGapAShortCameraReadNarrowGetsTheLongerBridgeAndTheZoneSeenFromAboveIsDrivenInto) {
   const ScenarioRun dut = RunScenario("data/scenarios/experiment2.yaml", {"--seed", "170"});
   ASSERT_FALSE(dut.log.is_null()) << dut.cli.out << dut.cli.err;
   bool widened = false;
@@ -574,10 +576,12 @@ TEST(Experiment2Recovery,
   for (const auto& e : Events(dut.log, "structure"))
     crossed = crossed || e["summary"] == "crossed bridge-160";
   EXPECT_TRUE(crossed);
-  // truly on the far table's top, past the gap (its far edge at x = 0.16)
-  const auto& p = dut.log["timeline"].back()["pose"];
-  EXPECT_NEAR(double(p[2]), 0.74, 0.02);
-  EXPECT_GT(double(p[0]), 0.30);
+  int confirmed = 0;
+  for (const auto& e : Events(dut.log, "recovery"))
+    confirmed += e["action"] == "confirm_zone" ? 1 : 0;
+  EXPECT_EQ(confirmed, 1);
+  EXPECT_EQ(dut.log["verdict"]["outcome"], "completed");
+  ExpectEndsInsideTheGoalZone(dut.log);
 }
 
 // Recovery `felt_edge_corrected` (Experiment II at its shipped rates, seed 150): a wheel slip
