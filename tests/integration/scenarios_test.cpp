@@ -397,10 +397,12 @@ TEST(WideGapBridge, ChoosesBuildsAndCrossesTheFourPieceBridgeForA24cmGap) {
 }
 
 // At the shipped fault rates, seed 40: a set-up fault left the block against the first wedge's
-// back face, 4.5 cm aside and 8 deg turned, where the magnets joined them. The pair is taken as
-// standing (partial_assembly of pieces on the ground seen joined) and only the second wedge is
+// back face, 4.5 cm aside and 8 deg turned (until session 9, 2 mm into it, where the magnets joined
+// them; since, the simulator sets it down 3 mm short of the wedge, not joined). The pair is taken
+// as standing (partial_assembly of pieces on the ground seen joined) and only the second wedge is
 // set against it; before, lifting the block lifted the wedge too, the pair went down by the
-// wedge's tag, and the block never landed within tolerance.
+// wedge's tag, and the block never landed within tolerance. Now the block stays behind when the
+// bridge is lifted and `rejoin` sets the rest against it again.
 TEST(Experiment2Recovery, ABlockJoinedToAWedgeAtSetUpIsTakenAsStandingAndTheBridgeCompleted) {
   const ScenarioRun dut = RunScenario("data/scenarios/experiment2.yaml", {"--seed", "40"});
   ASSERT_EQ(dut.cli.exit_code, 0) << dut.cli.out << dut.cli.err;
@@ -415,6 +417,25 @@ TEST(Experiment2Recovery, ABlockJoinedToAWedgeAtSetUpIsTakenAsStandingAndTheBrid
   ASSERT_FALSE(picked.empty());
   EXPECT_EQ(picked.front(), "wedge_b");
   EXPECT_EQ(dut.log["verdict"]["outcome"], "completed");
+}
+
+// At the shipped fault rates, seed 72: the set-up fault drew wedge_a 13.1 cm and 19.7 deg away, 3
+// cm into the block, a quarter of its tag inside it (no viewpoint saw the tag whole, and the run
+// ended `cannot`). The simulator now sets it down along the drawn move 3 mm short of the block
+// (0.68 of the move, docs/simulation.md); the wedge is seen, and the bridge-160 built and crossed.
+TEST(Experiment2Recovery, AWedgeDrawnIntoTheBlockAtSetUpStandsBesideItAndTheBridgeIsBuilt) {
+  const ScenarioRun dut = RunScenario("data/scenarios/experiment2.yaml", {"--seed", "72"});
+  ASSERT_EQ(dut.cli.exit_code, 0) << dut.cli.out << dut.cli.err;
+  const auto faults = Events(dut.log, "fault");
+  ASSERT_FALSE(faults.empty());
+  EXPECT_EQ(faults[0]["fault"], "setup.misplaced_object");
+  EXPECT_NE(std::string(faults[0]["summary"]).find("(pulled back to 0.68 of the drawn 0.131 m"),
+            std::string::npos)
+      << faults[0]["summary"];
+  ASSERT_EQ(dut.log["structures"].size(), 1u);
+  EXPECT_EQ(dut.log["structures"][0]["library_entry"], "bridge-160");
+  EXPECT_EQ(dut.log["verdict"]["outcome"], "completed");
+  ExpectEndsInsideTheGoalZone(dut.log);
 }
 
 // Recovery `remeasure_gap` (Experiment II at its session-4 rates, seed 25): the map the robot built
@@ -548,11 +569,13 @@ TEST(Experiment2Recovery, ABridgeGoesNearerByHalfWhatTheMapReadTheGapTooWide) {
 // left the far table's cells in stripes 4 cm low over the whole zone, which the camera (0.6 m
 // minimum range) does not see again from the far table: the robot drives straight into the zone.
 // Since `sight_gap` (a look at the gap before the release) landed, the faults after it fall
-// otherwise: a 10 deg wheel slip on the way to see the zone again leaves the robot truly 0.10 m
-// outside it when it stops, so the run ends "failed" (the world contradicts the completion). The
-// decisions this test is for (the longer bridge, crossed, and the straight drive) are unchanged.
+// otherwise: a 10 deg wheel slip on the way to see the zone again, then the turns and the
+// crossing, leave the zone believed 0.25 m from where the estimate would see it (the robot
+// stopped truly 0.10 m outside it, session 8). Recovery `confirm_zone`: across the bridge the
+// downward camera sees the zone whole 0.3 m ahead, the zone is taken from it, and the straight
+// drive ends inside it.
 TEST(Experiment2Recovery,
-     AGapAShortCameraReadNarrowGetsTheLongerBridgeAndTheZoneIsDrivenAtStraight) {
+     AGapAShortCameraReadNarrowGetsTheLongerBridgeAndTheZoneSeenFromAboveIsDrivenInto) {
   const ScenarioRun dut = RunScenario("data/scenarios/experiment2.yaml", {"--seed", "170"});
   ASSERT_FALSE(dut.log.is_null()) << dut.cli.out << dut.cli.err;
   bool widened = false;
@@ -574,10 +597,12 @@ TEST(Experiment2Recovery,
   for (const auto& e : Events(dut.log, "structure"))
     crossed = crossed || e["summary"] == "crossed bridge-160";
   EXPECT_TRUE(crossed);
-  // truly on the far table's top, past the gap (its far edge at x = 0.16)
-  const auto& p = dut.log["timeline"].back()["pose"];
-  EXPECT_NEAR(double(p[2]), 0.74, 0.02);
-  EXPECT_GT(double(p[0]), 0.30);
+  int confirmed = 0;
+  for (const auto& e : Events(dut.log, "recovery"))
+    confirmed += e["action"] == "confirm_zone" ? 1 : 0;
+  EXPECT_EQ(confirmed, 1);
+  EXPECT_EQ(dut.log["verdict"]["outcome"], "completed");
+  ExpectEndsInsideTheGoalZone(dut.log);
 }
 
 // Recovery `felt_edge_corrected` (Experiment II at its shipped rates, seed 150): a wheel slip
