@@ -738,6 +738,9 @@ class Executor {
      * of size_m unaided (design is then nullptr). */
     bool unaided = false;
     double size_m = 0;
+    /** recalibrate_camera before building took the gap this much narrower than measured (a
+     * camera bias read against the felt edge): sight_gap checks it against the fresh frames */
+    double narrowed_m = 0;
   };
 
   /** Chooses feature and structure (paper §III-C: by the augmentation modules seen, the
@@ -2869,7 +2872,7 @@ class Executor {
         if (!single && !sighted) {
           sighted = true;
           if (const std::optional<Pose2> now =
-                  SightGap(d, feature, plan.size_m, camera_shift_m,
+                  SightGap(d, feature, plan.size_m, plan.narrowed_m, camera_shift_m,
                            FeltEdgeShift(plan.pose, plan.size_m, felt_drops_, kFeltFront_m,
                                          kFeltEdgeWindow_m, 0.0)
                                .has_value())) {
@@ -3146,7 +3149,7 @@ class Executor {
    * whole move. Not confident: the target stays. At most twice a mission. @returns the gap to
    * place on, or nullopt (the target stays). */
   std::optional<Pose2> SightGap(const Design& d, const Pose2& feature, double width_m,
-                                double camera_shift_m, bool felt) {
+                                double narrowed_m, double camera_shift_m, bool felt) {
     const std::optional<map::ElevationMap> seen = LookAtGap(
         feature, "sight_gap", sighted_gap_,
         fmt::format("before setting the {} down, see the gap at {} again from {:.2f} m before it",
@@ -3187,9 +3190,15 @@ class Executor {
     // a bridge centred from the felt near edge on the working map's width (the felt near edge,
     // the camera's far one: a camera mounted long reads it wide) goes half the excess too far;
     // the fresh frames show both edges by the one camera, its width unbiased by the mounting
-    const double narrower = felt ? width_m - width : 0.0;
+    // A camera bias read before building against the felt edge (@p narrowed_m: the gap taken that
+    // much narrower, the bridge half that nearer) is checked too: the felt edge was felt minutes
+    // before, in another estimate, and the wheels stop with the edge nearer than kFeltFront_m, so
+    // the bias may be under-read (Exp. II seed 149: +1.6 cm read, 5 cm mounted). The trigger is
+    // the width as measured, the shift what the bridge's centring still lacks (SightGapNarrower)
+    const double narrower = felt ? SightGapNarrower(width_m, narrowed_m, width, kSightGapNarrower_m)
+                                 : 0.0;
     const double shift = std::abs(along) > kSightGapAlong_m ? along
-                         : narrower > kSightGapNarrower_m   ? -0.5 * narrower
+                         : narrower > 0.0                   ? -0.5 * narrower
                                                             : 0.0;
     const Pose2 gap = feature * Pose2(shift, 0, turn) * Pose2(0, side, 0);
     const bool moved = turn != 0.0 || shift != 0.0 || side != 0.0;
@@ -4135,6 +4144,7 @@ class Executor {
                              b, est->bias_m, est->lines, g.width_m, plan->size_m,
                              plan->design->name, -g.shift_m));
     plan->pose = plan->pose * Pose2(g.shift_m, 0.0, 0.0);
+    plan->narrowed_m = plan->size_m - g.width_m;
     plan->size_m = g.width_m;
     // learnt as recalibrate_camera learns it: the later fresh maps (relook_gap's) and the working
     // map's later frames are corrected, and relook_gap takes its fresh gap as it sees it

@@ -89,6 +89,25 @@ inline CorrectedGap CorrectGapForCameraBias(double gap_m, double bias_m) {
 }
 
 /**
+ * sight_gap: how much nearer a bridge centred from the felt near edge on a gap @p width_m wide
+ * goes, twice over, when fresh frames show the gap @p seen_m wide (both edges by the one camera:
+ * its width unbiased by the camera's mounting). The working map's width is the felt near edge's
+ * to the camera's far edge, so a camera mounted long reads it wide; recalibrate_camera before
+ * building may already have taken it @p narrowed_m narrower by a bias read against the felt edge
+ * (CorrectGapForCameraBias). The trigger is the width as measured, @p width_m + @p narrowed_m,
+ * more than @p threshold_m wider than seen (less is the fresh fit's noise); the result is what
+ * the centring still lacks, @p width_m - @p seen_m, never negative: with @p narrowed_m = 0 the
+ * rule of session 8. A bias under-read against a felt edge off by 2-3 cm (Exp. II seed 149: 1.6
+ * cm read, 5 cm mounted; 0.200 m measured, 0.184 m taken, 0.156 m seen) leaves the bridge 1.4
+ * cm too far, which the second look mends. @returns 0 when the bridge stays.
+ */
+inline double SightGapNarrower(double width_m, double narrowed_m, double seen_m,
+                               double threshold_m) {
+  if (width_m + narrowed_m - seen_m <= threshold_m) return 0.0;
+  return std::max(0.0, width_m - seen_m);
+}
+
+/**
  * Whether a bridge @p length_m long, centred on a gap @p gap_m wide, rests at least
  * @p min_support_m on each side of it (the structure library's rule: a bridge as long as the
  * gap falls in). A camera mounted short reads the gap narrow, and a bridge chosen by that reading
