@@ -3200,6 +3200,12 @@ class Executor {
     const double shift = std::abs(along) > kSightGapAlong_m ? along
                          : narrower > 0.0                   ? -0.5 * narrower
                                                             : 0.0;
+    if (narrowed_m > 0 && narrower > 0 && std::abs(along) <= kSightGapAlong_m &&
+        width_m - width <= kSightGapNarrower_m)
+      Emit("note", fmt::format("the gap measured {:.3f} m on the map, taken {:.3f} m for the "
+                               "camera's bias read against the felt edge, is seen {:.3f} m: the "
+                               "bias was under-read, the {} goes {:.3f} m nearer",
+                               width_m + narrowed_m, width_m, width, d.name, 0.5 * narrower));
     const Pose2 gap = feature * Pose2(shift, 0, turn) * Pose2(0, side, 0);
     const bool moved = turn != 0.0 || shift != 0.0 || side != 0.0;
     Emit("perception",
