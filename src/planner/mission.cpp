@@ -3195,8 +3195,8 @@ class Executor {
     // before, in another estimate, and the wheels stop with the edge nearer than kFeltFront_m, so
     // the bias may be under-read (Exp. II seed 149: +1.6 cm read, 5 cm mounted). The trigger is
     // the width as measured, the shift what the bridge's centring still lacks (SightGapNarrower)
-    const double narrower = felt ? SightGapNarrower(width_m, narrowed_m, width, kSightGapNarrower_m)
-                                 : 0.0;
+    const double narrower =
+        felt ? SightGapNarrower(width_m, narrowed_m, width, kSightGapNarrower_m) : 0.0;
     const double shift = std::abs(along) > kSightGapAlong_m ? along
                          : narrower > 0.0                   ? -0.5 * narrower
                                                             : 0.0;

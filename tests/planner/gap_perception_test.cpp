@@ -55,6 +55,26 @@ TEST(BridgeSpans, Bridge80DoesNotSpanTheGapAShortCameraReadNarrow) {
     EXPECT_EQ(BridgeSpans(0.24, gap, 0.02), !BridgeAtItsLimit(0.24, gap, 0.02, 0.0)) << gap;
 }
 
+TEST(SightGapNarrower, AnUnderReadCameraBiasIsMendedByTheFreshWidth) {
+  // Exp. II seed 149: measured 0.200 m (felt near edge, the +5 cm camera's far edge), a bias of
+  // +1.6 cm read against the felt edge, taken 0.184 m; sight_gap's fresh frames see 0.156 m. The
+  // width as measured is 4.4 cm wider than seen (over 4 cm): the centring lacks 2.8 cm, the
+  // bridge goes 1.4 cm nearer, as if centred from the felt edge on the width seen
+  const double n = SightGapNarrower(0.184, 0.016, 0.156, 0.04);
+  EXPECT_NEAR(n, 0.028, 1e-12);
+  EXPECT_NEAR(0.184 / 2 - 0.5 * n, 0.156 / 2, 1e-12);
+  // the session-8 rule without a bias read (narrowed 0): the map's width decides alone
+  EXPECT_NEAR(SightGapNarrower(0.205, 0.0, 0.150, 0.04), 0.055, 1e-12);
+  EXPECT_EQ(SightGapNarrower(0.184, 0.0, 0.156, 0.04), 0.0);  // 2.8 cm: the fit's noise
+  // a bias read right (+4 cm of a 0.20 m read): 0.16 m taken, 0.155 m seen, 4.5 cm as measured:
+  // the centring lacks 5 mm only
+  EXPECT_NEAR(SightGapNarrower(0.16, 0.04, 0.155, 0.04), 0.005, 1e-12);
+  // the bias over-read (the taken width narrower than seen): the bridge does not go further
+  EXPECT_EQ(SightGapNarrower(0.15, 0.06, 0.158, 0.04), 0.0);
+  // a gap as measured within 4 cm of the seen one: not triggered, whatever was taken
+  EXPECT_EQ(SightGapNarrower(0.17, 0.02, 0.155, 0.04), 0.0);
+}
+
 TEST(EstimateCameraAxisBias, MeasuresACameraMappingTheNearEdgeFiveCentimetresFurther) {
   // Experiment II seed 21: the wheels felt the edge 0.080 m before the gap's middle; the camera,
   // mounted 5 cm off along its axis, puts it 3-5 cm further on 13 lines (its sampling is ~3 cm)
