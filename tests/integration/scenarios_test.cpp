@@ -605,6 +605,34 @@ TEST(Experiment2Recovery, AnEdgeFeltWithADriftedEstimateMovesWithTheEstimatesCor
   ExpectEndsInsideTheGoalZone(dut.log);
 }
 
+// Recovery `sight_gap` against an under-read camera bias (Experiment II at its shipped rates, seed
+// 149): the front camera mounted 5 cm long, the arm's encoders 3 cm off. recalibrate_camera
+// before building read the bias +1.6 cm against an edge felt a minute before (the wheels stop with
+// the edge 3.5 cm ahead, not kFeltFront_m, and the estimate drifted 1.6 cm back since), so the
+// 0.200 m measured was taken 0.184 m and bridge-160 went 2 cm too far; with the arm's error its
+// near wedge landed past the edge and fell at the release. sight_gap's fresh frames see the gap
+// 0.156 m wide: 4.4 cm narrower than measured, so the bridge goes 1.4 cm nearer, rests on both
+// tables and is crossed.
+TEST(Experiment2Recovery, ACameraBiasUnderReadAgainstTheFeltEdgeIsMendedByTheFreshWidth) {
+  const ScenarioRun dut = RunScenario("data/scenarios/experiment2.yaml", {"--seed", "149"});
+  ASSERT_EQ(dut.cli.exit_code, 0) << dut.cli.out << dut.cli.err;
+  bool under_read = false;
+  for (const auto& e : Events(dut.log, "note"))
+    under_read = under_read ||
+                 std::string(e["summary"]).find("the bias was under-read") != std::string::npos;
+  EXPECT_TRUE(under_read);
+  // every piece of the bridge truly rests at the tables' height (none fell into the gap)
+  const auto& last = dut.log["timeline"].back();
+  int pieces = 0;
+  for (const auto& p : last["pieces"]) {
+    EXPECT_GT(double(p["pose"][2]), 0.70) << p["id"];
+    ++pieces;
+  }
+  EXPECT_EQ(pieces, 3);
+  EXPECT_EQ(dut.log["verdict"]["outcome"], "completed");
+  ExpectEndsInsideTheGoalZone(dut.log);
+}
+
 // The pink zone on a 24 cm platform: the ledge measured 0.24 m, ramp-240 (three wedges on stacks
 // of 0, 1 and 2 blocks) built from the six pieces lying apart on the floor, each stacked piece set
 // on the piece below as re-perceived, carried whole to the ledge, placed and climbed.
