@@ -332,7 +332,9 @@ bool AbutsFlush(const Pose2& seen, const Pose2& flush, bool piece_square, double
 bool WithinMagnetsPull(const Pose2& seen, const Pose2& neighbour, double flush_m, double reach_m,
                        double max_rad) {
   const double d = (seen.translation() - neighbour.translation()).norm();
-  return std::abs(d - flush_m) <= reach_m &&
+  // nearer than flush: toward the neighbour, whose belief (the arm's target) is then off by the
+  // arm's error; it cannot lie over it
+  return d - flush_m <= reach_m &&
          std::abs(std::remainder(seen.yaw() - neighbour.yaw(), kPi / 2)) <= max_rad;
 }
 

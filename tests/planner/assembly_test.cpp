@@ -52,9 +52,9 @@ TEST(WithinMagnetsPull, ABlockSeenBeyondThePullOfAnUnseenWedgeLeavesTheJointInDo
                                 0.02, DegToRad(10)));
 }
 
-TEST(WithinMagnetsPull, CountsTheHeadingModuloAQuarterTurnAndTheDistanceEitherWay) {
+TEST(WithinMagnetsPull, CountsTheHeadingModuloAQuarterTurnAndOnlyTheDistanceBeyondFlush) {
   const Pose2 wedge(-0.406, -0.003, 3.085);
-  // seed 123: the block seen 11.6 deg turned from its wedge (and 6.0 cm from it)
+  // seed 123: the block seen 11.6 deg turned from its wedge
   EXPECT_FALSE(WithinMagnetsPull(Pose2(-0.464, 0.011, 2.882), wedge, 0.08, 0.02, DegToRad(10)));
   EXPECT_FALSE(WithinMagnetsPull(Pose2(-0.486, -0.003, 3.085 - DegToRad(11)), wedge, 0.08, 0.02,
                                  DegToRad(10)))
@@ -64,8 +64,10 @@ TEST(WithinMagnetsPull, CountsTheHeadingModuloAQuarterTurnAndTheDistanceEitherWa
   EXPECT_TRUE(
       WithinMagnetsPull(Pose2(-0.486, -0.003, 3.085 - kPi / 2), wedge, 0.08, 0.02, DegToRad(10)))
       << "a quarter turn is square";
-  EXPECT_FALSE(WithinMagnetsPull(Pose2(-0.450, -0.003, 3.085), wedge, 0.08, 0.02, DegToRad(10)))
-      << "4.4 cm: into the wedge";
+  // seed 149 (completes with the camera's fix): the block 5.2 cm from its wedge's belief, nearer
+  // than flush: toward the wedge, whose belief is off (the two cannot overlap)
+  EXPECT_TRUE(WithinMagnetsPull(Pose2(-0.503, -0.086, -3.140), Pose2(-0.453, -0.070, 3.071), 0.08,
+                                0.02, DegToRad(10)));
   EXPECT_TRUE(WithinMagnetsPull(Pose2(-0.505, -0.003, 3.085), wedge, 0.08, 0.02, DegToRad(10)));
   EXPECT_FALSE(WithinMagnetsPull(Pose2(-0.510, -0.003, 3.085), wedge, 0.08, 0.02, DegToRad(10)));
 }

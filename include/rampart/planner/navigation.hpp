@@ -151,10 +151,12 @@ bool AbutsFlush(const Pose2& seen, const Pose2& flush, bool piece_square, double
 /**
  * Whether the magnets could have joined a piece seen at @p seen to a neighbour believed at
  * @p neighbour, side by side @p flush_m apart (their slots' distance): they pull a piece set down
- * with its centre within @p reach_m of that distance from the neighbour's and its heading within
+ * with its centre at most @p reach_m farther than that from the neighbour's and its heading within
  * @p max_rad of the neighbour's, modulo a quarter turn (§III-B; 2 cm and 10°), flush and square
- * to it. Recovery `look_behind`: a piece set against a neighbour no frame showed after its
- * placement (believed where the arm sent it), seen outside that pull, leaves the joint in doubt.
+ * to it. A piece seen nearer than flush went toward its neighbour (it cannot lie over it: the
+ * neighbour's belief is off by the arm's error) and counts as within the pull. Recovery
+ * `look_behind`: a piece set against a neighbour no frame showed after its placement (believed
+ * where the arm sent it), seen outside that pull, leaves the joint in doubt.
  */
 bool WithinMagnetsPull(const Pose2& seen, const Pose2& neighbour, double flush_m, double reach_m,
                        double max_rad);
