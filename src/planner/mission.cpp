@@ -176,7 +176,8 @@ constexpr double kZoneLevel_m = 0.03;
 // confirm_zone: at most this many zones taken from the downward camera a mission
 constexpr int kConfirmZoneViews = 2;
 // confirm_zone: the weight of a downward sighting in the zone's extent (SeenLabel::extent_weight):
-// 1/sigma^2 with sigma 2 mm, the camera looking straight down from 0.45 m at 1.6 mm a pixel
+// 1/sigma^2 with sigma 2 mm, the camera looking straight down from 0.47 m (its 40 cm stem on the
+// 7 cm sensor body) at 1.6 mm a pixel
 constexpr double kDownZoneWeight = 1.0 / (0.002 * 0.002);
 // resight_zone tries at most this many viewpoints before crossing
 constexpr std::size_t kZoneResightViews = 3;
@@ -3199,11 +3200,12 @@ class Executor {
    * its edges (FitGapEdges), and, when the gap seen now is turned more than kSightGapTurn or
    * shifted along its axis more than kSightGapAlong_m from the mapped one, places on the gap as
    * seen, moved by @p camera_shift_m as relook_gap moves it; else, for a bridge centred from the
-   * felt edge (@p felt) on a gap the map read more than kSightGapNarrower_m wider than the fresh
-   * frames, half that excess nearer. Either way it is slid along the edges to keep kGapSideRoom_m
-   * from where the gap ends on the fresh frames (SideRoomShift), and the labels move with the
-   * whole move. Not confident: the target stays. At most twice a mission. @returns the gap to
-   * place on, or nullopt (the target stays). */
+   * felt edge (@p felt) on a gap whose width as measured (@p width_m, plus the @p narrowed_m
+   * recalibrate_camera took off it before building) is more than kSightGapNarrower_m wider than
+   * the fresh frames, nearer by half of what the centring still lacks (SightGapNarrower). Either
+   * way it is slid along the edges to keep kGapSideRoom_m from where the gap ends on the fresh
+   * frames (SideRoomShift), and the labels move with the whole move. Not confident: the target
+   * stays. At most twice a mission. @returns the gap to place on, or nullopt (the target stays). */
   std::optional<Pose2> SightGap(const Design& d, const Pose2& feature, double width_m,
                                 double narrowed_m, double camera_shift_m, bool felt) {
     const std::optional<map::ElevationMap> seen = LookAtGap(

@@ -99,7 +99,7 @@ Simulator::Simulator(const Scenario& scenario, std::optional<std::uint64_t> seed
     std::string pulled_back;
     if (down.fraction < 1.0) {
       pulled_back = fmt::format(
-          " (pulled back to {:.2f} of the drawn {:.3f} m and {:.1f} deg, which put it into piece "
+          " (pulled back to {:.2f} of the drawn {:.3f} m and {:.1f} deg, which met piece "
           "'{}')",
           down.fraction, drawn.norm(), RadToDeg(drawn_yaw),
           scenario_.world.pieces[down.overlapped].name);

@@ -403,13 +403,16 @@ TEST(WideGapBridge, ChoosesBuildsAndCrossesTheFourPieceBridgeForA24cmGap) {
 // set against it; before, lifting the block lifted the wedge too, the pair went down by the
 // wedge's tag, and the block never landed within tolerance. Now the block stays behind when the
 // bridge is lifted and `rejoin` sets the rest against it again.
-TEST(Experiment2Recovery, ABlockJoinedToAWedgeAtSetUpIsTakenAsStandingAndTheBridgeCompleted) {
+TEST(Experiment2Recovery, ABlockSetAgainstAWedgeAtSetUpIsTakenAsStandingRejoinedAndCompleted) {
   const ScenarioRun dut = RunScenario("data/scenarios/experiment2.yaml", {"--seed", "40"});
   ASSERT_EQ(dut.cli.exit_code, 0) << dut.cli.out << dut.cli.err;
-  int partial = 0;
-  for (const auto& e : Events(dut.log, "recovery"))
+  int partial = 0, rejoin = 0;
+  for (const auto& e : Events(dut.log, "recovery")) {
     partial += e["action"] == "partial_assembly" ? 1 : 0;
+    rejoin += e["action"] == "rejoin" ? 1 : 0;
+  }
   EXPECT_EQ(partial, 1);
+  EXPECT_GE(rejoin, 1);  // the block, not joined, stayed behind at the lift
   // one piece picked up to assemble (the second wedge), then the whole bridge
   std::vector<std::string> picked;
   for (const auto& e : Events(dut.log, "piece"))

@@ -342,14 +342,14 @@ TEST(Belief, MoveAllMovesTheMapItsLayersAndThePiecesNotCarried) {
   EXPECT_NEAR(dut.pieces().at(12).pose.x(), 0.20, 1e-9) << "carried";
 }
 
-// The downward camera as the simulator mounts it (sim/render.cpp): 0.44 m above the robot's
+// The downward camera as the simulator mounts it (sim/render.cpp): 0.47 m above the robot's
 // ground at the robot's pose, looking straight down at the 1 m x 0.75 m from 4 cm before it, the
 // image's rows running backwards; 640 x 480 pixels. A pink square of half side @p half centred at
 // @p zone on the table at 0.74 m, rendered exactly (each pixel's ray against the table). The frame
 // reports the camera at @p reported, the truth at @p truth.
 DownFrame DownOnTable(const Pose2& truth, const Pose2& reported, const Position2& zone,
                       double half) {
-  constexpr double kH = 0.44, kTable = 0.74;
+  constexpr double kH = 0.47, kTable = 0.74;
   DownFrame f;
   f.intrinsics = {640, 480, 640 * kH / 1.0, 480 * kH / 0.75, 319.5, 0.0};
   f.intrinsics.cy = -0.5 + f.intrinsics.fy * (0.04 + 0.75) / kH;

@@ -59,10 +59,8 @@ TEST(SightGapNarrower, AnUnderReadCameraBiasIsMendedByTheFreshWidth) {
   // Exp. II seed 149: measured 0.200 m (felt near edge, the +5 cm camera's far edge), a bias of
   // +1.6 cm read against the felt edge, taken 0.184 m; sight_gap's fresh frames see 0.156 m. The
   // width as measured is 4.4 cm wider than seen (over 4 cm): the centring lacks 2.8 cm, the
-  // bridge goes 1.4 cm nearer, as if centred from the felt edge on the width seen
-  const double n = SightGapNarrower(0.184, 0.016, 0.156, 0.04);
-  EXPECT_NEAR(n, 0.028, 1e-12);
-  EXPECT_NEAR(0.184 / 2 - 0.5 * n, 0.156 / 2, 1e-12);
+  // bridge goes 1.4 cm nearer (half of 2.8 cm), as if centred from the felt edge on the width seen
+  EXPECT_NEAR(SightGapNarrower(0.184, 0.016, 0.156, 0.04), 0.028, 1e-12);
   // the session-8 rule without a bias read (narrowed 0): the map's width decides alone
   EXPECT_NEAR(SightGapNarrower(0.205, 0.0, 0.150, 0.04), 0.055, 1e-12);
   EXPECT_EQ(SightGapNarrower(0.184, 0.0, 0.156, 0.04), 0.0);  // 2.8 cm: the fit's noise

@@ -570,7 +570,7 @@ TEST(Simulator, AMisplacedPieceNeverOverlapsAnother) {
       }
     }
     if (pulled) {
-      EXPECT_NE(dut.faults()[0].detail.find("which put it into piece '"), std::string::npos)
+      EXPECT_NE(dut.faults()[0].detail.find("which met piece '"), std::string::npos)
           << dut.faults()[0].detail;
     }
   }
@@ -609,7 +609,7 @@ TEST(Simulator, AMisplacedPieceClearOfTheOthersStandsWhereItWasDrawn) {
   ASSERT_GE(dut.faults().size(), 1u);
   ASSERT_EQ(dut.faults()[0].kind, FaultKind::kMisplacedObject);  // drawn first
   EXPECT_NE(dut.faults()[0].detail.find("(pulled back to 0.68 of the drawn 0.131 m and 19.7 deg, "
-                                        "which put it into piece 'block_a')"),
+                                        "which met piece 'block_a')"),
             std::string::npos)
       << dut.faults()[0].detail;
   const auto& solids = dut.world().solids();

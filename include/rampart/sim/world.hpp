@@ -84,8 +84,9 @@ struct Solid {
  * separating-axis test of two oriented rectangles; heights are not compared. */
 bool FootprintsOverlap(const Solid& a, const Solid& b, double shrink_m);
 
-/** Whether @p a and @p b overlap by more than 1 mm, in height and in footprint: what a scenario may
- * not declare (its objects may touch). */
+/** Whether @p a and @p b overlap by more than 1 mm in height and, each footprint shrunk by 1 mm on
+ * every side, more than 2 mm in footprint: what a scenario may not declare (its objects may touch).
+ */
 bool SolidsOverlap(const Solid& a, const Solid& b);
 
 class World;
