@@ -3918,17 +3918,13 @@ class Executor {
    * the centre on every round. */
   Reach ApproachZone(const TaskGoal& g) {
     Reach r = Reach::kNoPath;
-    int legs = 4;
-    for (int leg = 0; leg < legs; ++leg) {
+    for (int leg = 0; leg < 4; ++leg) {
       const auto l = belief_.Label(g.color);
       if (!l) End(Outcome::kFailed, "the goal is not known", "perception");
       const Position2 here = robot_.EstimatedPose().pose.translation();
       const Position2 centre = l->Center();
       // a zone the downward camera sees whole lies before the robot, not under it
-      if (ConfirmZone(g, *l)) {
-        ++legs;  // the zone re-taken is driven to on a leg of its own (ConfirmZone: twice at most)
-        continue;
-      }
+      if (ConfirmZone(g, *l)) continue;
       if (InsideZone(*l, here, ZoneMargin(*l))) return Reach::kArrived;
       const Position2 to = centre - here;
       const Position2 view = centre - kZoneViewpoint_m * to.normalized();
