@@ -1794,11 +1794,10 @@ class Executor {
   /** After lifting a structure by @p near_tag: turns a little and looks, and @returns the pieces
    * of @p tags still lying where they were (the joint to them did not hold); the pieces that came
    * along turned with the robot. A piece whose tag cannot be seen from here is not listed, unless
-   * it is in @p doubted (its joint could not be confirmed when it was made; mapped to where it
-   * was believed then, where the arm sent it) and recovery `look_behind` looks at it from its
-   * tag's side; a piece looked at leaves @p doubted. */
+   * it is in @p doubted (its joint could not be confirmed when it was made) and recovery
+   * `look_behind` looks at it from its tag's side; a piece looked at leaves @p doubted. */
   std::vector<int> LeftBehind(const std::vector<int>& tags, int near_tag, const Pose2& frame,
-                              const std::map<int, Pose2>& as_built, std::map<int, Pose2>& doubted) {
+                              const std::map<int, Pose2>& as_built, std::set<int>& doubted) {
     Ensure("drive", "flat", "check the lift");
     const Pose2 lifted_at = robot_.EstimatedPose().pose;
     const double yaw = lifted_at.yaw();
@@ -1824,9 +1823,7 @@ class Executor {
       if (tag == near_tag || !doubted.count(tag) || looked_behind_ >= kLookBehinds) continue;
       const SeenPiece& p = belief_.pieces().at(tag);
       if (p.kind != PieceKind::kWedge || robot_.Now() - p.seen_s <= 0.5) continue;
-      // where it lay: where the arm sent it, not where the piece set against it, seen outside
-      // the magnets' pull, would put it (the belief since; off by the very offset in doubt)
-      const Pose2 before = doubted.at(tag);
+      const Pose2 before = frame * as_built.at(tag);
       const Pose2 view = InclineViewpoint(before, kStance_m);
       if (!IsStandable(view.translation())) continue;
       if (!Recover("look_behind",
@@ -2686,8 +2683,7 @@ class Executor {
     std::map<int, Pose2> seen_built;  // the same, of the pieces truly seen (not estimated)
     std::vector<std::size_t> placed;  // slots placed so far
     std::set<int> seen_placed;        // tags re-perceived after their placement
-    std::map<int, Pose2> doubted;     // look_behind: tags whose joint could not be confirmed,
-                                      // and where each was believed then
+    std::set<int> doubted;            // look_behind: tags whose joint could not be confirmed
     if (partial) {
       for (const std::size_t k : partial->slots) {
         placed.push_back(k);
@@ -2804,7 +2800,7 @@ class Executor {
                     belief_.pieces().at(tag).pose, belief_.pieces().at(plan.tags[*nb]).pose,
                     (d.pieces[*nb].pose.Inverse() * d.pieces[k].pose).translation().norm(),
                     kJoinTol_m, kMagnetPullRad))
-              doubted.emplace(plan.tags[*nb], belief_.pieces().at(plan.tags[*nb]).pose);
+              doubted.insert(plan.tags[*nb]);
             if (nb && !checkable && c.seen) {
               // the unseen neighbour is where this piece, now seen, says it abuts
               SeenPiece& n = belief_.mutable_pieces()[plan.tags[*nb]];
