@@ -583,26 +583,21 @@ TEST(Simulator, AMisplacedPieceNeverOverlapsAnother) {
 TEST(Simulator, AMisplacedPieceClearOfTheOthersStandsWhereItWasDrawn) {
   const Scenario s =
       LoadScenario(rampart::testing::SourceDir() / "data/scenarios/experiment2.yaml");
-  {
-    const Simulator dut(s, 2);
+  auto expect_as_drawn = [&s](std::uint64_t seed, int piece, const std::string& detail, double x,
+                              double y, double yaw) {
+    SCOPED_TRACE(seed);
+    const Simulator dut(s, seed);
     ASSERT_EQ(dut.faults().size(), 1u);
-    EXPECT_EQ(dut.faults()[0].detail,
-              "piece 'wedge_a' set up 0.145 m and 20.1 deg away from its scenario pose");
-    const PiecePose& p = dut.world().state().pieces[0];
-    EXPECT_EQ(p.center.x(), -0.2037476325409725);
-    EXPECT_EQ(p.center.y(), 0.17156060439326548);
-    EXPECT_EQ(p.yaw_rad, 0.3509492351427741);
-  }
-  {
-    const Simulator dut(s, 4);
-    ASSERT_EQ(dut.faults().size(), 1u);
-    EXPECT_EQ(dut.faults()[0].detail,
-              "piece 'block_a' set up 0.065 m and 34.9 deg away from its scenario pose");
-    const PiecePose& p = dut.world().state().pieces[2];
-    EXPECT_EQ(p.center.x(), -0.082243692008169139);
-    EXPECT_EQ(p.center.y(), 0.33256573624925034);
-    EXPECT_EQ(p.yaw_rad, 0.60971826616034308);
-  }
+    EXPECT_EQ(dut.faults()[0].detail, detail);
+    const PiecePose& p = dut.world().state().pieces[piece];
+    EXPECT_EQ(p.center.x(), x);
+    EXPECT_EQ(p.center.y(), y);
+    EXPECT_EQ(p.yaw_rad, yaw);
+  };
+  expect_as_drawn(2, 0, "piece 'wedge_a' set up 0.145 m and 20.1 deg away from its scenario pose",
+                  -0.2037476325409725, 0.17156060439326548, 0.3509492351427741);
+  expect_as_drawn(4, 2, "piece 'block_a' set up 0.065 m and 34.9 deg away from its scenario pose",
+                  -0.082243692008169139, 0.33256573624925034, 0.60971826616034308);
   // seed 72, the defect: wedge_a was drawn 13.1 cm, 19.7° away, 3 cm into the block; it now stands
   // short of it along the drawn move
   const Simulator dut(s, 72);
