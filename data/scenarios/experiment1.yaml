@@ -36,8 +36,8 @@ sensors:
   # the front camera raised on a stem so that the top of the drawer's contents is seen (from the
   # default 5 cm a ledge's top is never in view), level
   front: {width: 320, height: 240, mount_height: 0.30}
-# Fault rates calibrated in session 4 by recovery-off batches against the paper's Table I
-# (docs/RESULTS.md, "Session 4 — calibration"): per frame for perception, per behaviour for drift and
+# Fault rates calibrated by recovery-off batches against the paper's Table I
+# (docs/RESULTS.md, "Calibration"): per frame for perception, per behaviour for drift and
 # lost commands, per run for encoder and camera mis-calibration and set-up errors. The same
 # per-frame perception rates and camera mis-calibration as Experiment II; lost commands (twice), encoder
 # errors and wheel slip higher (the paper's Experiment I had more hardware and navigation failures);

@@ -21,8 +21,8 @@ robot:
 materials: [wedge_a, wedge_b, block_a]
 sensors:
   front: {width: 320, height: 240}
-# Default noise and fault rates, calibrated in session 4 by recovery-off batches against the paper's
-# Table I (docs/RESULTS.md, "Session 4 — calibration"): per frame for perception, per behaviour for
+# Default noise and fault rates, calibrated by recovery-off batches against the paper's
+# Table I (docs/RESULTS.md, "Calibration"): per frame for perception, per behaviour for
 # drift and lost commands, per run for encoder and camera mis-calibration and set-up errors.
 faults:
   - {kind: perception.missed_detection, probability: 0.01}
