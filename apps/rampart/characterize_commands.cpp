@@ -37,6 +37,7 @@ struct CharArgs {
   int stride = 1;
   int threads = 2;
   bool reference = false;
+  std::string refine = "groups";
 };
 
 void AddMapFlags(CLI::App* cmd, CharArgs* a) {
@@ -120,6 +121,9 @@ int Characterize(const CharArgs& a) {
   o.orientations = a.orientations;
   o.position_stride = a.stride;
   o.threads = a.threads;
+  o.refine = a.refine == "off"   ? characterize::RefineMode::kOff
+             : a.refine == "all" ? characterize::RefineMode::kAll
+                                 : characterize::RefineMode::kGroups;
   o.Validate();
   const map::ElevationMap m = Load(a);
   const terrain::RegionMap r = terrain::SegmentRegions(m, Capability(a));
@@ -129,11 +133,25 @@ int Characterize(const CharArgs& a) {
   std::printf("%zu regions, %zu features in %zu groups (%zu templates, %d orientations, %.3f s)\n",
               r.regions.size(), c.features.size(), c.groups.size(), templates.size(),
               o.orientations, c.stats.seconds);
+  if (o.refine != characterize::RefineMode::kOff) {
+    std::printf("refinement: %llu features refined in %.3f s\n",
+                static_cast<unsigned long long>(c.stats.refined), c.stats.refine_seconds);
+  }
   for (const characterize::FeatureGroup& g : c.groups) {
     const characterize::Feature& best = c.features[g.members.front()];
     std::printf("  %-12s regions %d -> %d: %zu features, best %.3f at (%.3f, %.3f) yaw %.0f deg\n",
                 g.template_name.c_str(), g.first_region, g.second_region, g.members.size(),
                 g.best_score, best.pose.x(), best.pose.y(), best.pose.yaw() * 180.0 / kPi);
+    if (g.refined_member) {
+      const characterize::RefinedPose& p = c.features[*g.refined_member].refined;
+      std::printf(
+          "  %-12s   refined (feature %zu): (%.4f, %.4f) yaw %.2f deg, %d edge points, "
+          "rms %.1f mm\n",
+          "", *g.refined_member, p.pose.x(), p.pose.y(), p.pose.yaw() * 180.0 / kPi, p.edge_points,
+          p.edge_rms_m * 1000);
+    } else if (o.refine != characterize::RefineMode::kOff) {
+      std::printf("  %-12s   not refined: %s\n", "", characterize::ToString(best.refined.status));
+    }
   }
   if (a.json) {
     nlohmann::json j = characterize::CharacterizationToJson(c, r, templates);
@@ -182,6 +200,10 @@ void AddCharacterizeCommands(CLI::App& app, Action* action) {
   ch->add_option("--threads", args->threads, "Worker threads (default 2)");
   ch->add_flag("--reference", args->reference,
                "Use the plain reference loop instead of the fast search (same result, slower)");
+  ch->add_option("--refine", args->refine,
+                 "Sub-cell pose refinement: off, groups (a representative per group), all "
+                 "(every feature) (default groups)")
+      ->check(CLI::IsMember({"off", "groups", "all"}));
   ch->add_option("--json", args->json, "Write features, groups, regions and statistics as JSON");
   ch->add_option("--png", args->png, "Write a picture: regions, features red, first ends pink");
   ch->callback([=] { *action = [=] { return Characterize(*args); }; });

@@ -1,6 +1,6 @@
 # Environment characterization: feature templates and the exhaustive pose search (paper §III-A).
 rampart_add_library(characterize
-  SOURCES template.cpp search.cpp report.cpp
+  SOURCES template.cpp search.cpp refine.cpp report.cpp
   PUBLIC_DEPS rampart::terrain
   PRIVATE_DEPS Threads::Threads)
 target_compile_definitions(rampart_characterize PRIVATE

@@ -21,14 +21,26 @@ nlohmann::json CharacterizationToJson(const Characterization& c, const terrain::
          {"ends_m",
           {{f.first_end_m.x(), f.first_end_m.y()}, {f.second_end_m.x(), f.second_end_m.y()}}},
          {"orientation", f.orientation},
-         {"log_likelihood", f.log_likelihood}});
+         {"log_likelihood", f.log_likelihood},
+         {"refined",
+          {{"status", ToString(f.refined.status)},
+           {"ok", f.refined.ok()},
+           {"x", f.refined.pose.x()},
+           {"y", f.refined.pose.y()},
+           {"yaw", f.refined.pose.yaw()},
+           {"template_yaw", f.refined.template_yaw_rad},
+           {"log_likelihood", f.refined.log_likelihood},
+           {"edge_points", f.refined.edge_points},
+           {"edge_rms_m", f.refined.edge_rms_m}}}});
   }
   nlohmann::json groups = nlohmann::json::array();
   for (const FeatureGroup& g : c.groups) {
     groups.push_back({{"template", g.template_name},
                       {"regions", {g.first_region, g.second_region}},
                       {"best_score", g.best_score},
-                      {"features", g.members}});
+                      {"features", g.members},
+                      {"refined_feature", g.refined_member ? nlohmann::json(*g.refined_member)
+                                                           : nlohmann::json(nullptr)}});
   }
   nlohmann::json tmpls = nlohmann::json::array();
   for (const Template& t : templates) {
@@ -53,7 +65,9 @@ nlohmann::json CharacterizationToJson(const Characterization& c, const terrain::
             {"templates", s.templates},
             {"orientations", s.orientations},
             {"threads", s.threads},
-            {"seconds", s.seconds}}}};
+            {"seconds", s.seconds},
+            {"refined", s.refined},
+            {"refine_seconds", s.refine_seconds}}}};
 }
 
 }  // namespace rampart::characterize

@@ -13,6 +13,7 @@
 #include <thread>
 #include <tuple>
 
+#include "rampart/characterize/refine.hpp"
 #include "rampart/common/error.hpp"
 #include "rampart/common/log.hpp"
 #include "rampart/map/grid_sampler.hpp"
@@ -84,6 +85,9 @@ Feature MakeFeature(const map::ElevationMap& m, const Template& t, int ti, const
   f.second_region = r2;
   f.first_end_m = m.CellCenter(anchor + p.end1);
   f.second_end_m = m.CellCenter(anchor + p.end2);
+  f.refined.pose = f.pose;
+  f.refined.template_yaw_rad = f.template_yaw_rad;
+  f.refined.log_likelihood = f.log_likelihood;
   return f;
 }
 
@@ -517,6 +521,7 @@ Characterization CharacterizeReference(const map::ElevationMap& m,
   }
   progress.Finish();
   Finish(out);
+  RefineFeatures(m, regions, templates, opt, out);
   out.stats.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   return out;
 }
@@ -559,6 +564,7 @@ Characterization Characterize(const map::ElevationMap& m, const terrain::RegionM
                         std::make_move_iterator(w.features.end()));
   }
   Finish(out);
+  RefineFeatures(m, regions, templates, opt, out);
   out.stats.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   return out;
 }

@@ -1,5 +1,5 @@
 rampart_add_test(characterize_tests
-  SOURCES search_test.cpp template_test.cpp scenes.cpp
+  SOURCES search_test.cpp template_test.cpp refine_test.cpp scenes.cpp
   DEPS rampart::characterize
   LABELS characterize)
 

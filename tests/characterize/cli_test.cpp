@@ -2,6 +2,7 @@
 // exit codes, messages, and no partial files on failure.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <nlohmann/json.hpp>
 
 #include "characterize/scenes.hpp"
@@ -44,6 +45,47 @@ TEST(CharacterizeCli, FindsTheDrawerLedgeAndWritesJsonAndPng) {
   EXPECT_EQ(j.at("groups").size(), 1u);
   const map::RgbImage png = map::ReadPngRgb(dir / "out.png");
   EXPECT_GT(png.width, 200);
+  // the group's refined representative sits on the drawer's front edge (y = 0.9, a cell
+  // boundary), facing +y from the floor to the drawer top
+  EXPECT_NE(r.out.find("refined (feature "), std::string::npos) << r.out;
+  const nlohmann::json& g = j.at("groups")[0];
+  ASSERT_TRUE(g.at("refined_feature").is_number()) << g.dump();
+  const nlohmann::json& rf = j.at("features")[g.at("refined_feature").get<std::size_t>()];
+  const nlohmann::json& refined = rf.at("refined");
+  EXPECT_EQ(refined.at("status"), "ok");
+  EXPECT_TRUE(refined.at("ok").get<bool>());
+  EXPECT_NEAR(refined.at("y").get<double>(), testing::kDrawerFrontY, 0.003);
+  EXPECT_NEAR(refined.at("yaw").get<double>(), kPi / 2, 1.0 * kPi / 180);
+  EXPECT_GT(refined.at("x").get<double>(), testing::kDrawerX0);
+  EXPECT_LT(refined.at("x").get<double>(), testing::kDrawerX1);
+  EXPECT_GT(refined.at("edge_points").get<int>(), 0);
+  EXPECT_TRUE(refined.at("edge_rms_m").is_number());
+  EXPECT_GT(j.at("stats").at("refined").get<int>(), 0);
+  // the discrete fields are still there, the refined pose within a search step (1 cm) of them
+  EXPECT_LE(std::hypot(refined.at("x").get<double>() - rf.at("x").get<double>(),
+                       refined.at("y").get<double>() - rf.at("y").get<double>()),
+            0.01 + 1e-9);
+}
+
+TEST(CharacterizeCli, RefineOffReportsTheDiscretePosesOnly) {
+  const fs::path dir = testing::TempDir();
+  const fs::path map = WriteScene(dir, testing::DrawerScene(true));
+  const auto r = RunCli(
+      {"characterize", map.string(), "--refine", "off", "--json", (dir / "out.json").string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out.find("refined"), std::string::npos) << r.out;
+  const nlohmann::json j = nlohmann::json::parse(ReadFileToString(dir / "out.json"));
+  ASSERT_FALSE(j.at("features").empty());
+  for (const nlohmann::json& f : j.at("features")) {
+    EXPECT_EQ(f.at("refined").at("status"), "not-run");
+    EXPECT_EQ(f.at("refined").at("x"), f.at("x"));
+    EXPECT_EQ(f.at("refined").at("yaw"), f.at("yaw"));
+  }
+  EXPECT_TRUE(j.at("groups")[0].at("refined_feature").is_null());
+  EXPECT_EQ(j.at("stats").at("refined"), 0);
+  const auto bad = RunCli({"characterize", map.string(), "--refine", "some"});
+  EXPECT_EQ(bad.exit_code, 2) << bad.err;
+  EXPECT_NE(bad.err.find("--refine"), std::string::npos) << bad.err;
 }
 
 TEST(CharacterizeCli, ReferenceGivesTheSameJsonFeatures) {

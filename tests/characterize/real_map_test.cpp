@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "rampart/characterize/refine.hpp"
 #include "rampart/characterize/search.hpp"
 #include "rampart/map/convert.hpp"
 #include "support/test_support.hpp"
@@ -85,6 +86,51 @@ TEST_F(RealOffice, FastSearchReturnsExactlyTheReferenceFeatures) {
     EXPECT_EQ(fast.features[i].orientation, ref.features[i].orientation);
     EXPECT_EQ(fast.features[i].log_likelihood, ref.features[i].log_likelihood);
   }
+}
+
+// Refinement on the real map: the desk edges of a 2 cm OctoMap are ragged, but most groups get a
+// refined representative, its pose stays within the bounds, still links the floor to the same
+// desk top, and its edge has floor just before it and the desk top just after it.
+TEST_F(RealOffice, RefinedRepresentativesSitOnDeskEdgesWithinTheBounds) {
+  SearchOptions o;
+  o.refine = RefineMode::kAll;
+  const Characterization all = Characterize(*map_, *regions_, *templates_, o);
+  const Characterization ref = CharacterizeReference(*map_, *regions_, *templates_, o);
+  const Template& t = templates_->front();
+  const double floor = regions_->regions[all.features.front().first_region].height_m;
+  int refined_groups = 0;
+  ASSERT_EQ(all.groups.size(), ref.groups.size());
+  for (std::size_t gi = 0; gi < all.groups.size(); ++gi) {
+    const FeatureGroup& g = all.groups[gi];
+    EXPECT_EQ(g.refined_member, ref.groups[gi].refined_member);
+    if (!g.refined_member) continue;
+    ++refined_groups;
+    const Feature& f = all.features[*g.refined_member];
+    ASSERT_TRUE(f.refined.ok());
+    EXPECT_TRUE(IsApprox(f.refined.pose, ref.features[*g.refined_member].refined.pose, 0, 0));
+    EXPECT_LE((f.refined.pose.translation() - f.pose.translation()).norm(),
+              map_->resolution() + 1e-9);
+    EXPECT_LE(std::abs(AngleDifference(f.refined.template_yaw_rad, f.template_yaw_rad)),
+              2 * kPi / 36 + 1e-9);
+    EXPECT_GT(f.refined.log_likelihood, t.size() * std::log(0.95));
+    // the template's floor | don't care | top boundary is at its centre: floor one template cell
+    // before it, desk top one template cell after it
+    const Pose2 body(f.refined.pose.translation(), f.refined.template_yaw_rad);
+    EXPECT_LT(std::abs(map_->HeightNearest(body * Position2(-t.cell_m, 0)) - floor), 0.1)
+        << f.refined.pose.ToString();
+    EXPECT_GT(map_->HeightNearest(body * Position2(t.cell_m, 0)) - floor, 0.6)
+        << f.refined.pose.ToString();
+  }
+  EXPECT_GE(refined_groups, 4) << "of " << all.groups.size();
+  // every refined feature, not only the representatives, keeps its regions and the threshold
+  std::size_t refined = 0;
+  for (const Feature& f : all.features) {
+    if (!f.refined.ok()) continue;
+    ++refined;
+    EXPECT_GT(f.refined.log_likelihood, t.size() * std::log(0.95));
+  }
+  EXPECT_EQ(refined, all.stats.refined);
+  EXPECT_GT(refined, all.features.size() / 10);
 }
 
 }  // namespace

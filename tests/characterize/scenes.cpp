@@ -51,6 +51,34 @@ map::ElevationMap FlatFloorScene() {
   return m;
 }
 
+map::ElevationMap StraightLedgeScene(const Position2& point, double normal_yaw, float height_m,
+                                     double size_m, double res) {
+  const int n = static_cast<int>(std::lround(size_m / res));
+  map::ElevationMap m(n, n, res);
+  const Position2 nrm(std::cos(normal_yaw), std::sin(normal_yaw));
+  for (int iy = 0; iy < n; ++iy) {
+    for (int ix = 0; ix < n; ++ix) {
+      m.at(ix, iy) = (m.CellCenter({ix, iy}) - point).dot(nrm) >= 0 ? height_m : 0.0f;
+    }
+  }
+  return m;
+}
+
+map::ElevationMap StraightGapScene(const Position2& point, double normal_yaw, double width_m,
+                                   float height_m, bool unknown_floor, double size_m, double res) {
+  const int n = static_cast<int>(std::lround(size_m / res));
+  map::ElevationMap m(n, n, res);
+  const Position2 nrm(std::cos(normal_yaw), std::sin(normal_yaw));
+  const float floor = unknown_floor ? map::kUnknown : 0.0f;
+  for (int iy = 0; iy < n; ++iy) {
+    for (int ix = 0; ix < n; ++ix) {
+      const double d = (m.CellCenter({ix, iy}) - point).dot(nrm);
+      m.at(ix, iy) = std::abs(d) < 0.5 * width_m ? floor : height_m;
+    }
+  }
+  return m;
+}
+
 map::ElevationMap OfficeScene(double size_m, double res) {
   const int n = static_cast<int>(std::lround(size_m / res));
   map::ElevationMap m(n, n, res);

@@ -33,6 +33,19 @@ map::ElevationMap TwoTablesScene();
 /** A 2 m × 1.5 m flat floor at 1 cm. */
 map::ElevationMap FlatFloorScene();
 
+/** A straight ledge at any sub-cell offset and yaw: a square map of @p size_m at @p resolution_m,
+ * floor at 0, and every cell whose centre p has (p - @p point)·n >= 0, n = (cos @p normal_yaw,
+ * sin @p normal_yaw), at @p height_m (a cell takes the height under its centre). */
+map::ElevationMap StraightLedgeScene(const Position2& point, double normal_yaw, float height_m,
+                                     double size_m = 1.2, double resolution_m = 0.01);
+
+/** Two surfaces at @p height_m either side of a straight gap @p width_m wide whose centre line
+ * passes through @p point with normal (cos @p normal_yaw, sin @p normal_yaw); the gap's floor at 0,
+ * or unknown (unseen) if @p unknown_floor. Square, @p size_m at @p resolution_m. */
+map::ElevationMap StraightGapScene(const Position2& point, double normal_yaw, double width_m,
+                                   float height_m, bool unknown_floor, double size_m = 1.2,
+                                   double resolution_m = 0.01);
+
 /** A 10 m × 10 m office at 1 cm (10^6 cells): floor, desks, boxes of 1–3 blocks, drawers, two
  * tables 16 cm apart. */
 map::ElevationMap OfficeScene(double size_m = 10.0, double resolution_m = 0.01);

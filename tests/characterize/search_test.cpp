@@ -51,10 +51,14 @@ void ExpectSameFeatures(const Characterization& a, const Characterization& b) {
     ASSERT_EQ(fa.log_likelihood, fb.log_likelihood) << i;  // bit for bit
     ASSERT_EQ(fa.first_region, fb.first_region) << i;
     ASSERT_EQ(fa.second_region, fb.second_region) << i;
+    ASSERT_EQ(fa.refined.status, fb.refined.status) << i;  // the refinement depends on nothing else
+    ASSERT_TRUE(IsApprox(fa.refined.pose, fb.refined.pose, 0, 0)) << i;
   }
   ASSERT_EQ(a.groups.size(), b.groups.size());
   for (std::size_t g = 0; g < a.groups.size(); ++g)
     EXPECT_EQ(a.groups[g].members, b.groups[g].members);
+  for (std::size_t g = 0; g < a.groups.size(); ++g)
+    EXPECT_EQ(a.groups[g].refined_member, b.groups[g].refined_member);
 }
 
 // Each scene clean and with 5 mm noise and 5 % unknown cells.

@@ -11,7 +11,18 @@
  * {"poses_total": …, "poses_evaluated": …, "cells_evaluated": …, "seconds": …, …}}
  * @endcode
  * `yaw` points from the feature's first end to its second; `regions` lists them in the same order;
- * `groups[].features` are indices into `features`, best first.
+ * `groups[].features` are indices into `features`, best first. Each feature also has the sub-cell
+ * pose of refine.hpp:
+ * @code
+ *   "refined": {"status": "ok", "ok": true, "x": 1.2034, "y": 0.4512, "yaw": 1.5533,
+ *               "template_yaw": 1.5533, "log_likelihood": -0.41, "edge_points": 30,
+ *               "edge_rms_m": 0.002}
+ * @endcode
+ * where, unless `ok`, x, y, yaw, template_yaw and log_likelihood repeat the discrete pose and
+ * `status` says why (RefineStatus: not-run, no-edge, out-of-bounds, rejected, regions-changed);
+ * `groups[].refined_feature` is the index of the group's refined representative
+ * (FeatureGroup::refined_member), null if none; `stats` adds `refined` (features refined) and
+ * `refine_seconds` (included in `seconds`).
  */
 #pragma once
 

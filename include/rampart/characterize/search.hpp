@@ -27,6 +27,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -38,6 +39,13 @@
 
 namespace rampart::characterize {
 
+/** Which features the search refines to a sub-cell pose (refine.hpp, RefineFeatures). */
+enum class RefineMode {
+  kOff,     ///< none: every Feature::refined has status kNotRun
+  kGroups,  ///< for each group, members until one is refined (FeatureGroup::refined_member)
+  kAll,     ///< every feature, and each group's refined_member as for kGroups
+};
+
 struct SearchOptions {
   /** Minimum average per-cell likelihood: accept when P > alpha^M (paper: 0.95). In (0, 1). */
   double alpha = 0.95;
@@ -47,9 +55,41 @@ struct SearchOptions {
   int position_stride = 1;
   /** Worker threads of the fast search (the reference is single-threaded). >= 1. */
   int threads = 2;
+  /** After the search, refine poses to sub-cell accuracy (refine.hpp, RefineFeatures). Changes
+   * no field of the discrete search, only Feature::refined and FeatureGroup::refined_member. */
+  RefineMode refine = RefineMode::kGroups;
 
   /** @throws InputError naming the option for a value out of range. */
   void Validate() const;
+};
+
+/** Outcome of the sub-cell refinement of one feature (refine.hpp). */
+enum class RefineStatus {
+  kNotRun,          ///< refinement was switched off (SearchOptions::refine)
+  kOk,              ///< RefinedPose holds the refined pose
+  kNoEdge,          ///< too few of the template's step edges were found in the map
+  kOutOfBounds,     ///< the fitted pose lies farther than the bounds from the discrete one
+  kRejected,        ///< the fitted pose no longer passes P > α^M
+  kRegionsChanged,  ///< the fitted pose's ends no longer lie in the feature's two regions
+};
+
+/** "ok", "not-run", "no-edge", "out-of-bounds", "rejected", "regions-changed". */
+const char* ToString(RefineStatus status);
+
+/** A feature's continuous pose (refine.hpp). When !ok(), pose and template_yaw_rad are the
+ * discrete ones and log_likelihood is the discrete log P. */
+struct RefinedPose {
+  RefineStatus status = RefineStatus::kNotRun;
+  /** Same convention as Feature::pose: the template centre, yaw from the first end to the second.
+   */
+  Pose2 pose;
+  double template_yaw_rad = 0;  ///< the template body x axis, radians in [-π, π)
+  /** log P at the refined pose, each template cell reading the map cell under its centre. */
+  double log_likelihood = 0;
+  int edge_points = 0;    ///< step-edge points the fit kept (all edges of the template)
+  double edge_rms_m = 0;  ///< RMS distance of those points to the fitted edge line(s), metres
+
+  bool ok() const { return status == RefineStatus::kOk; }
 };
 
 /** One accepted, valid feature pose. */
@@ -69,6 +109,8 @@ struct Feature {
   std::int32_t second_region = terrain::kNoRegion;
   Position2 first_end_m{0, 0};   ///< centre of the map cell under the first end
   Position2 second_end_m{0, 0};  ///< centre of the map cell under the second end
+  /** The sub-cell pose (RefineFeature); status kNotRun when SearchOptions::refine is off. */
+  RefinedPose refined;
 };
 
 /** Equivalent features: same template, same (ordered) region pair; any one serves. */
@@ -79,6 +121,10 @@ struct FeatureGroup {
   std::int32_t second_region = terrain::kNoRegion;
   std::vector<std::size_t> members;  ///< indices into Characterization::features, best score first
   double best_score = 0;
+  /** The group's refined representative: the member whose refined pose (Feature::refined) the
+   * refinement chose for the group (RefineFeatures), none if refinement is off or no member could
+   * be refined. Not necessarily members.front(): that one may lie farther than the bounds. */
+  std::optional<std::size_t> refined_member;
 };
 
 struct SearchStats {
@@ -91,7 +137,9 @@ struct SearchStats {
   int templates = 0;
   int orientations = 0;
   int threads = 1;
-  double seconds = 0;
+  double seconds = 0;         ///< the whole call, refinement included
+  std::uint64_t refined = 0;  ///< features whose refinement succeeded (RefineStatus::kOk)
+  double refine_seconds = 0;  ///< of which spent refining
 };
 
 struct Characterization {
@@ -108,6 +156,8 @@ struct Characterization {
  * with a cheap upper bound on each log-likelihood, stopping as soon as the running bound falls
  * below log α^M; survivors scored exactly in storage order with Likelihood::Log; work items spread
  * over options.threads threads. Returns the same features as CharacterizeReference, bit for bit.
+ * Then, unless options.refine is kOff, features are refined (RefineFeatures); refinement depends
+ * only on the features, so both functions also return the same refined poses.
  *
  * A map with no traversable region logs a warning and returns no feature.
  * @pre @p regions was segmented from @p map (same size).
