@@ -1,6 +1,7 @@
 // Environment characterization (paper §III-A) on a 10 m × 10 m office at 1 cm (10^6 cells), every
 // shipped template, 36 orientations: the fast search against the paper's loop (the reference), in
-// the same run, and how the fast search grows with map cells, templates and orientations.
+// the same run, how the fast search grows with map cells, templates and orientations, and what the
+// sub-cell refinement of the features costs against the search.
 //
 //   build/bin/bench_characterize --benchmark_filter=. --benchmark_repetitions=5
 //       --benchmark_report_aggregates_only=true
@@ -11,6 +12,7 @@
 #include <memory>
 
 #include "characterize/scenes.hpp"
+#include "rampart/characterize/refine.hpp"
 #include "rampart/characterize/search.hpp"
 #include "rampart/common/log.hpp"
 #include "rampart/terrain/regions.hpp"
@@ -89,7 +91,11 @@ void BM_Reference(benchmark::State& state) {
   if (!same) state.SkipWithError("the fast search and the reference differ");
   Report(state, c);
 }
-BENCHMARK(BM_Reference)->Iterations(1)->Repetitions(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Reference)
+    ->Iterations(1)
+    ->Repetitions(1)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 // Scaling with map cells: square offices of 2.5, 5 and 10 m (the layout scaled), 2 threads.
 void BM_FastMapSize(benchmark::State& state) {
@@ -127,6 +133,43 @@ BENCHMARK(BM_FastOrientations)
     ->Arg(72)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
+
+// The same search without the sub-cell refinement (SearchOptions::refine = kOff), 2 threads: with
+// BM_Refine, what the refinement adds to the search.
+void BM_FastNoRefine(benchmark::State& state) {
+  const Office& o = OfficeOf(10.0);
+  characterize::SearchOptions opt;
+  opt.refine = characterize::RefineMode::kOff;
+  characterize::Characterization c;
+  for (auto _ : state) {
+    c = characterize::Characterize(o.map, o.regions, Templates(), opt);
+    benchmark::DoNotOptimize(c.features.data());
+  }
+  Report(state, c);
+}
+BENCHMARK(BM_FastNoRefine)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The refinement alone (RefineFeatures) of the office's features, 2 threads: arg 1 = kGroups (a
+// representative per group, the default), arg 2 = kAll (every feature).
+void BM_Refine(benchmark::State& state) {
+  const Office& o = OfficeOf(10.0);
+  characterize::SearchOptions opt;
+  opt.refine = characterize::RefineMode::kOff;
+  characterize::Characterization c = characterize::Characterize(o.map, o.regions, Templates(), opt);
+  opt.refine =
+      state.range(0) == 1 ? characterize::RefineMode::kGroups : characterize::RefineMode::kAll;
+  for (auto _ : state) {
+    characterize::RefineFeatures(o.map, o.regions, Templates(), opt, c);
+    benchmark::DoNotOptimize(c.features.data());
+  }
+  std::size_t groups_refined = 0;
+  for (const characterize::FeatureGroup& g : c.groups) groups_refined += g.refined_member ? 1 : 0;
+  state.counters["features"] = static_cast<double>(c.features.size());
+  state.counters["groups"] = static_cast<double>(c.groups.size());
+  state.counters["groups_refined"] = static_cast<double>(groups_refined);
+  state.counters["features_refined"] = static_cast<double>(c.stats.refined);
+}
+BENCHMARK(BM_Refine)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // The preprocessing: traversable regions of the 10 m office.
 void BM_SegmentRegions(benchmark::State& state) {
