@@ -160,7 +160,7 @@ Fit FitOnce(const map::ElevationMap& m, const Template& t, const std::vector<Bou
   std::vector<std::vector<Position2>> pts(bounds.size());
   for (std::size_t bi = 0; bi < bounds.size(); ++bi) {
     const Boundary& b = bounds[bi];
-    int tried = 0;
+    int tried = 0, found = 0;  // lines inside the template
     // the rows of the boundary, and one row beyond each side of the template continuing its
     // outer rows (for the baseline; not counted in the lines required)
     std::vector<int> rows = b.rows;
@@ -173,12 +173,14 @@ Fit FitOnce(const map::ElevationMap& m, const Template& t, const std::vector<Bou
       const double vc = t.CellCenter({b.a, jc}).y() + (j - jc) * t.cell_m;
       for (int q = 0; q < lines; ++q) {
         const double v = vc + ((q + 0.5) / lines - 0.5) * t.cell_m;
-        if (j == jc) ++tried;
+        const bool inside = j == jc;
+        tried += inside;
         const auto u = ScanLine(m, f, la, lb, href, b.x_b, v, b.half_range, 0.5 * res);
         if (u) pts[bi].push_back(f(*u, v));
+        found += u && inside;
       }
     }
-    if (static_cast<int>(pts[bi].size()) < std::max(3, tried / 2)) return fit;
+    if (found < std::max(3, tried / 2)) return fit;
   }
   // a common direction for all edges, twice: all points, then the inliers
   Position2 n = f.ex;
