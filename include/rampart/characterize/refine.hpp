@@ -24,15 +24,14 @@
  *     (kNoEdge).
  *  2. Scan lines: for each such row, lines along body x every map cell across the row, sampled
  *     every half map cell over x_b ± (i' - i + 1) / 2 template cells; where the boundary reaches
- the template's
- *     first or last row, also over one template cell beyond it, continuing that row (the edge's
- *     quantisation on the map grid averages out over a longer baseline: over the 15 cm of the
- *     shipped ledges alone, the 95th percentile of the yaw error is about 2°, over 25 cm about
- *     1°). Lines that find no step drop out; at least half of the lines inside the template must
- *     find it. A sample is unknown where the map cell
- *     under it is unknown (as the search reads unknown); else it is the bilinear interpolation of
- *     the known cells around it (ElevationMap::HeightBilinear). Heights are relative to the median
- *     of the known samples over the reference cell.
+ *     the template's first or last row, also one template cell beyond it, continuing that row
+ *     (the edge's quantisation on the map grid averages out over a longer baseline: over the
+ *     15 cm of the shipped ledges alone the 95th percentile of the yaw error is about 2°, over
+ *     25 cm about 1°). Lines that find no step drop out; at least half of the lines inside the
+ *     template must find it. A sample is unknown where the map cell under it is unknown (as the
+ *     search reads unknown); else it is the bilinear interpolation of the known cells around it
+ *     (ElevationMap::HeightBilinear). Heights are relative to the median of the known samples
+ *     over the reference cell.
  *  3. Edge point of a line: D(u) = log l_A(h) - log l_B(h) (unknown: log of the unknown
  *     likelihoods) changes sign from + to - at the step; the sign change nearest x_b is taken.
  *     When both sides are known, the point is where h crosses the mid-level between the median
@@ -56,10 +55,10 @@
  * feature keeps its discrete pose and its status says why. The bounds keep the refinement local
  * (it never jumps to another edge), so a feature accepted half a template cell or two
  * orientations from the edge is not refined (kOutOfBounds); but the search accepts an edge at
- * every anchor and orientation the template tolerates, so a group always has members close to
+ * every anchor and orientation the template tolerates, so a group usually has members close to
  * the edge: RefineFeatures gives each group a refined representative by refining its best member
  * and, when that one's fit lies beyond the bounds, the member nearest the fitted pose next.
-
+ *
  * Error model: on a map whose cells take the height under their centre (the synthetic scenes) an
  * edge is known to half a map cell per line; the fit averages over all lines of all rows. Height
  * noise of σ moves a line's 50 % point by about σ / step × one map cell. Measured accuracy:

@@ -65,7 +65,7 @@ struct SearchOptions {
 
 /** Outcome of the sub-cell refinement of one feature (refine.hpp). */
 enum class RefineStatus {
-  kNotRun,          ///< refinement was switched off (SearchOptions::refine)
+  kNotRun,          ///< not tried: refinement off, or (kGroups) a member not needed
   kOk,              ///< RefinedPose holds the refined pose
   kNoEdge,          ///< too few of the template's step edges were found in the map
   kOutOfBounds,     ///< the fitted pose lies farther than the bounds from the discrete one
@@ -80,8 +80,7 @@ const char* ToString(RefineStatus status);
  * discrete ones and log_likelihood is the discrete log P. */
 struct RefinedPose {
   RefineStatus status = RefineStatus::kNotRun;
-  /** Same convention as Feature::pose: the template centre, yaw from the first end to the second.
-   */
+  /** As Feature::pose: the template centre, yaw from the first end to the second. */
   Pose2 pose;
   double template_yaw_rad = 0;  ///< the template body x axis, radians in [-π, π)
   /** log P at the refined pose, each template cell reading the map cell under its centre. */
@@ -109,7 +108,8 @@ struct Feature {
   std::int32_t second_region = terrain::kNoRegion;
   Position2 first_end_m{0, 0};   ///< centre of the map cell under the first end
   Position2 second_end_m{0, 0};  ///< centre of the map cell under the second end
-  /** The sub-cell pose (RefineFeature); status kNotRun when SearchOptions::refine is off. */
+  /** The sub-cell pose (RefineFeature); status kNotRun when SearchOptions::refine is kOff, or is
+   * kGroups and this member was not needed for its group's representative. */
   RefinedPose refined;
 };
 
