@@ -6,8 +6,8 @@
 #include <set>
 #include <vector>
 
+#include "planner/gap_perception_internal.hpp"
 #include "rampart/common/log.hpp"
-#include "rampart/planner/gap_perception.hpp"
 
 namespace rampart::planner {
 

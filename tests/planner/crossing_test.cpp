@@ -1,8 +1,8 @@
-#include "rampart/planner/crossing.hpp"
-
 #include <gtest/gtest.h>
 
 #include <vector>
+
+#include "planner/crossing_internal.hpp"
 
 namespace rampart::planner {
 namespace {

@@ -7,11 +7,11 @@
 #include <random>
 #include <string>
 
+#include "planner/crossing_internal.hpp"
+#include "planner/gap_perception_internal.hpp"
 #include "planner/plane_sensors.hpp"
 #include "rampart/common/units.hpp"
 #include "rampart/planner/belief.hpp"
-#include "rampart/planner/crossing.hpp"
-#include "rampart/planner/gap_perception.hpp"
 
 namespace rampart::planner {
 namespace {

@@ -1,9 +1,8 @@
-#include "rampart/planner/gap_perception.hpp"
-
 #include <gtest/gtest.h>
 
 #include <random>
 
+#include "planner/gap_perception_internal.hpp"
 #include "rampart/planner/types.hpp"
 
 namespace rampart::planner {

@@ -1,9 +1,8 @@
-#include "rampart/planner/relocalize.hpp"
-
 #include <gtest/gtest.h>
 
 #include <random>
 
+#include "planner/relocalize_internal.hpp"
 #include "rampart/common/units.hpp"
 
 namespace rampart::planner {

@@ -1,0 +1,463 @@
+/** @file
+ * The mission executor's assembly executor: the structure built, carried, placed and used.
+ */
+#include "planner/executor_internal.hpp"
+
+namespace rampart::planner::internal {
+
+void Executor::Build(Plan& plan, int snap, const Position2& goal) {
+  const Design& d = *plan.design;
+  BuiltStructure built;
+  built.design = d.name;
+  built.kind = d.kind;
+  built.feature = result_.characterizations[snap].result.features[plan.feature].template_name;
+  built.characterization = snap;
+  built.feature_index = plan.feature;
+  built.tags = plan.tags;
+  built.pose = plan.pose;
+  built.t_decided_s = robot_.Now();
+  std::vector<std::string> names;
+  for (std::size_t k = 0; k < d.pieces.size(); ++k)
+    names.push_back(fmt::format("{} {}", PieceKindName(d.pieces[k].kind), plan.tags[k]));
+  MissionEvent decision{
+      robot_.Now(),
+      "structure_decision",
+      fmt::format("build {} from {} across {} at {} (score {:.2f}; goal {:.2f} m from it)", d.name,
+                  fmt::join(names, ", "), built.feature, plan.pose.ToString(), plan.score,
+                  (plan.pose.translation() - goal).norm()),
+      d.name,
+      "decided",
+      built.feature,
+      -1,
+      snap,
+      plan.feature,
+      plan.tags};
+  EmitEvent(decision);
+  result_.structures.push_back(built);
+  const std::size_t si = result_.structures.size() - 1;
+  // the pieces may already stand assembled as the design (paper §V-A: the ramp was fetched
+  // assembled): then only carry and place it
+  RelookPieces(d, plan.tags);  // recovery: a ramp fetched assembled but seen minutes apart
+  const std::optional<Pose2> assembled = AssembledSite(d, plan.tags);
+  // recovery: part of it may stand assembled (a piece of it moved): only the rest is placed
+  std::optional<StandingSubset> partial = assembled ? std::nullopt : PartlyAssembled(d, plan.tags);
+  if (partial) {
+    std::vector<int> standing, stray;
+    for (std::size_t k = 0; k < d.pieces.size(); ++k) {
+      const bool in =
+          std::find(partial->slots.begin(), partial->slots.end(), k) != partial->slots.end();
+      (in ? standing : stray).push_back(plan.tags[k]);
+    }
+    if (!Recover("partial_assembly",
+                 fmt::format("pieces {} of the {} already stand as designed at {}; only {} to "
+                             "set against them",
+                             fmt::join(standing, ", "), d.name, partial->site.ToString(),
+                             fmt::join(stray, ", "))))
+      partial.reset();
+  }
+  if (!assembled)
+    Emit("structure", fmt::format("assembly of {} started", d.name), d.name, "assembly_started");
+
+  double x_min = 1e9;
+  for (const Design::Piece& p : d.pieces) x_min = std::min(x_min, p.pose.x());
+  // the assembly site: 0.4 m behind the feature (the authors' mission code drove to a point
+  // 0.4 m behind it), on the robot's side
+  // (Choose checked that there is one; the map may have grown since)
+  std::string no_site;
+  const std::optional<Pose2> chosen = assembled ? assembled
+                                      : partial ? std::optional<Pose2>(partial->site)
+                                                : ChooseSite(d, plan.pose, &no_site);
+  if (!chosen) End(Outcome::kCannotComplete, no_site, "");
+  const Pose2 site = *chosen;
+  const bool single = d.pieces.size() == 1;
+  std::map<int, Pose2> as_built;    // tag -> pose in the structure's frame
+  std::map<int, Pose2> seen_built;  // the same, of the pieces truly seen (not estimated)
+  std::vector<std::size_t> placed;  // slots placed so far
+  std::set<int> seen_placed;        // tags re-perceived after their placement
+  std::set<int> doubted;            // look_behind: tags whose joint could not be confirmed
+  if (partial) {
+    for (const std::size_t k : partial->slots) {
+      placed.push_back(k);
+      const auto it = belief_.pieces().find(plan.tags[k]);
+      if (it != belief_.pieces().end() && it->second.sightings > 0 && !it->second.inferred)
+        seen_placed.insert(plan.tags[k]);
+    }
+  }
+  if (assembled) {
+    Emit("structure", fmt::format("{} found already assembled at {}", d.name, site.ToString()),
+         d.name, "assembled");
+  } else if (!single) {
+    // pieces go down farthest first, so the robot never reaches over what it placed
+    std::vector<std::size_t> order(d.pieces.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      if (d.pieces[a].level != d.pieces[b].level) return d.pieces[a].level < d.pieces[b].level;
+      return d.pieces[a].pose.x() > d.pieces[b].pose.x();
+    });
+    for (std::size_t k : order) {
+      if (std::find(placed.begin(), placed.end(), k) != placed.end()) continue;  // standing
+      const int tag = plan.tags[k];
+      const Design::Piece& piece = d.pieces[k];
+      const std::string kind = ActionNoun(piece.kind);
+      const Pose2 stance = site * Pose2(piece.pose.x() - kStance_m, 0, 0);
+      bool joined_pair = false;  // recovery carry_joined: the piece carries its neighbour along
+      for (int attempt = 0;; ++attempt) {
+        PickUp(tag, "pickUp" + kind);
+        const double picked_s = robot_.Now();
+        // each piece goes against the neighbour actually placed, as the robot re-perceived it,
+        // not against its planned slot: magnets join only faces that abut (§III-B)
+        const std::optional<std::size_t> nb = PlacedNeighbour(d, k, placed);
+        if (joined_pair && nb) {
+          const PlaceCheck c = PlaceJoinedPair(d, site, *nb, k, plan.tags, stance, kind);
+          if (c.landed) {
+            placed.push_back(k);
+            if (c.seen) seen_placed.insert(tag);
+            break;
+          }
+          if (!Recover("retry_place",
+                       fmt::format("piece {} landed off its target; pick it up again", tag)) ||
+              attempt >= options_.max_retries) {
+            End(Outcome::kFailed, fmt::format("piece {} could not be placed within tolerance", tag),
+                "hardware");
+          }
+          continue;
+        }
+        Pose2 target = site * Pose2(piece.pose.x() + 0.003 * piece.pose.x() / 0.08, piece.pose.y(),
+                                    piece.pose.yaw());
+        // a neighbour whose tag faces away was never seen: the joint cannot be checked, and a
+        // piece that landed near it was likely pulled against it by the magnets (picking it up
+        // again would lift both): it is only checked loosely against the target
+        const bool checkable = nb && seen_placed.count(plan.tags[*nb]) > 0;
+        // against an unseen neighbour (taken to be where it was sent, off by the arm's error)
+        // the piece is sent flush, not with the magnets' 3 mm to spare: the middle of their
+        // +-2 cm pull (a block sent 2.2 cm off an unseen far wedge did not join it, and the
+        // bridge was lifted without that wedge)
+        if (nb)
+          target = AgainstNeighbour(d, site, *nb, plan.tags[*nb], k, false,
+                                    checkable ? kMagnetSpare_m : 0.0);
+        // recovery: an unseen neighbour covered by a piece seen standing on it (a block under
+        // the upper wedge) is where that piece puts it: the joint is held to its tolerance
+        // (seed 151: the low wedge 3.2 cm short of the block, taken loosely, did not join)
+        bool covered = false;
+        if (options_.recovery && nb && !checkable) {
+          std::vector<bool> seen;
+          for (const int t : plan.tags) seen.push_back(seen_placed.count(t) > 0);
+          covered = CoveredBySeen(RestsOn(d), *nb, placed, seen);
+        }
+        // held to the placement's own tolerance (3 cm: seed 36 landed 2.6 cm off and held),
+        // at the first placement only: a piece picked up again is taken loosely as before
+        covered = covered && attempt == 0;
+        const double tol_m = !nb         ? kPlaceTol_m
+                             : checkable ? kJoinTol_m
+                             : covered   ? kPlaceTol_m
+                                         : kLooseTol_m;
+        const double tol_rad = !nb ? kPlaceTolRad : checkable ? kJoinTolRad : kPlaceTolRad;
+        const auto joint = [&]() -> std::optional<std::string> {
+          if (!checkable || d.kind != "bridge") return std::nullopt;
+          return JoinedNeighbour(d, site, *nb, plan.tags[*nb], k, tag,
+                                 attempt == 0 ? 0.0 : picked_s);
+        };
+        // a piece picked up again from against its neighbour may carry it along (joined by the
+        // magnets), and the pair is set down by its lowest tag: where this piece then lands
+        // says nothing of the arm's error (with recovery; Exp. II seed 145: two such samples
+        // turned the learnt bias from -5 to +1 cm, and the last wedge fell 3 cm short 5 times)
+        const Learn learn = options_.recovery && nb && attempt > 0 ? Learn::kNever
+                            : checkable                            ? Learn::kIfOff
+                                                                   : Learn::kAlways;
+        PlaceCheck c = PlaceAt(tag, target, stance, "place" + kind, {tag}, tol_m, tol_rad, learn,
+                               std::nullopt, joint);
+        if (covered && !c.landed && c.seen) {
+          // recovery covered_joint: off the joint's tolerance but within the loose one, which
+          // would have taken it; past the recovery cap it is taken so, as without recovery
+          const Pose2 at = belief_.pieces().at(tag).pose;
+          const double e = (at.translation() - target.translation()).norm();
+          if (e <= kLooseTol_m &&
+              std::abs(AngleDifference(at.yaw(), target.yaw())) <= kPlaceTolRad &&
+              !Recover("covered_joint",
+                       fmt::format("piece {} landed {:.3f} m off its place against piece {}, "
+                                   "whose tag piece {} standing on it covers: the joint did "
+                                   "not close",
+                                   tag, e, plan.tags[*nb], CoveringTag(d, *nb, plan.tags))))
+            c.landed = true;
+        }
+        if (c.landed) {
+          placed.push_back(k);
+          if (c.seen) seen_placed.insert(tag);
+          // recovery (look_behind, bridges): seen outside the magnets' pull from where the
+          // unseen neighbour is believed (where the arm sent it), the joint to that neighbour
+          // is in doubt: it is looked at after the lift if its tag is not in view
+          if (options_.recovery && d.kind == "bridge" && nb && !checkable && c.seen &&
+              !WithinMagnetsPull(
+                  belief_.pieces().at(tag).pose, belief_.pieces().at(plan.tags[*nb]).pose,
+                  (d.pieces[*nb].pose.Inverse() * d.pieces[k].pose).translation().norm(),
+                  kJoinTol_m, kMagnetPullRad))
+            doubted.insert(plan.tags[*nb]);
+          if (nb && !checkable && c.seen) {
+            // the unseen neighbour is where this piece, now seen, says it abuts
+            SeenPiece& n = belief_.mutable_pieces()[plan.tags[*nb]];
+            n.pose = AgainstNeighbour(d, site, k, tag, *nb, true);
+            n.sightings = 0;
+          }
+          break;
+        }
+        if (c.seen && nb && attempt > 0)
+          joined_pair = DraggedNeighbour(d, target, *nb, plan.tags[*nb], k, tag);
+        if (!Recover("retry_place",
+                     fmt::format("piece {} landed off its target; pick it up again", tag)) ||
+            attempt >= options_.max_retries) {
+          End(Outcome::kFailed, fmt::format("piece {} could not be placed within tolerance", tag),
+              "hardware");
+        }
+      }
+      EmitEvent({robot_.Now(),
+                 "piece",
+                 fmt::format("attached piece {} to the {}", tag, d.name),
+                 std::to_string(tag),
+                 "attached",
+                 "",
+                 -1,
+                 -1,
+                 -1,
+                 {tag}});
+    }
+    Emit("structure", fmt::format("{} assembled", d.name), d.name, "assembled");
+  }
+  // carry the whole structure to the feature: pick it up by the piece nearest the robot
+  int near_tag = plan.tags[0];
+  for (std::size_t k = 0; k < d.pieces.size(); ++k) {
+    if (d.pieces[k].pose.x() <= x_min + 1e-9 && d.pieces[k].level == 0) near_tag = plan.tags[k];
+  }
+  const int ref_tag = *std::min_element(plan.tags.begin(), plan.tags.end());
+  Pose2 frame = site;             // where the structure's frame is now, as the robot believes
+  Pose2 axis;                     // the structure's axis as built, in that frame
+  std::optional<Pose2> seen_gap;  // relook_gap: the gap as seen again after a bridge set off it
+  double camera_shift_m = 0.0;    // relook_gap: where the felt edge puts the camera's gap
+  bool sighted = false;           // sight_gap: once per placement
+  for (int attempt = 0;; ++attempt) {
+    // re-perceive the as-built structure (its shape in its own frame)
+    Observe();
+    seen_built.clear();
+    for (std::size_t k = 0; k < d.pieces.size(); ++k) {
+      const auto it = belief_.pieces().find(plan.tags[k]);
+      // a structure found assembled stands as designed (StandsAsDesigned): its pieces abut
+      // as the design's, and their sightings, minutes apart, differ only by the drift between
+      // (2-4 cm: a ramp taken for that much longer was set that much short of its ledge)
+      Pose2 p = single || assembled || it == belief_.pieces().end()
+                    ? d.pieces[k].pose
+                    : frame.Inverse() * it->second.pose;
+      if (d.pieces[k].kind == PieceKind::kBlock) {
+        // a block's tag gives its yaw only modulo a quarter turn
+        p = Pose2(p.translation(), d.pieces[k].pose.yaw() +
+                                       std::remainder(p.yaw() - d.pieces[k].pose.yaw(), kPi / 2));
+      }
+      as_built[plan.tags[k]] = p;
+      if (it != belief_.pieces().end() && it->second.sightings > 0) seen_built[plan.tags[k]] = p;
+    }
+    // the reference piece's pose in the structure frame, as built
+    Pose2 ref_in_structure = as_built[ref_tag];
+    if (single) ref_in_structure = d.pieces[0].pose;
+    // the structure's own frame as built (fitted to the pieces seen): that frame, not the
+    // site's, goes onto the feature
+    axis = single ? Pose2() : FitDesign(d, plan.tags, seen_built).value_or(Pose2());
+    PickUp(near_tag, "pickUpStructure");
+    if (!single) {
+      std::vector<int> left = LeftBehind(plan.tags, near_tag, frame, as_built, doubted);
+      if (!left.empty() && options_.recovery) {
+        // a piece stacked on another stayed with its support, whose tag it may cover
+        std::vector<std::size_t> slots;
+        std::size_t lifted = 0;
+        for (std::size_t k = 0; k < plan.tags.size(); ++k) {
+          if (std::count(left.begin(), left.end(), plan.tags[k])) slots.push_back(k);
+          if (plan.tags[k] == near_tag) lifted = k;
+        }
+        left.clear();
+        for (const std::size_t k : StayedBehind(RestsOn(d), slots, lifted))
+          left.push_back(plan.tags[k]);
+      }
+      if (!left.empty()) {
+        // the magnets did not hold a joint: set what came along against what stayed
+        if (!Recover("rejoin",
+                     fmt::format("pieces {} stayed behind when the {} was lifted; set the "
+                                 "rest against them again",
+                                 fmt::join(left, ", "), d.name)) ||
+            attempt >= options_.max_retries) {
+          End(Outcome::kFailed, fmt::format("the {} does not hold together", d.name), "hardware");
+        }
+        Rejoin(d, plan.tags, left, frame, as_built);
+        continue;
+      }
+    }
+    for (int tag : plan.tags) {
+      belief_.mutable_pieces()[tag].carried = true;
+      ClearUnder(tag);
+    }
+    // as built the structure may be longer than designed (pieces join within 2 cm): keep its
+    // far end where the design's is (a ramp's top at the ledge, not into it; a bridge stays
+    // centred), measured along its fitted frame
+    double far_design = -1e9, far_built = -1e9;
+    for (std::size_t k = 0; k < d.pieces.size(); ++k) {
+      far_design = std::max(far_design, d.pieces[k].pose.x());
+      far_built = std::max(far_built, (axis.Inverse() * as_built[plan.tags[k]]).x());
+    }
+    const double longer = single || d.kind != "ramp" ? 0.0 : std::max(0.0, far_built - far_design);
+    // recovery: the estimate may have drifted since the map located the feature (no tag is in
+    // view while the structure is carried): the feature moves with the landmark's shift
+    Pose2 feature = plan.pose;
+    if (d.kind == "ramp" && ledge_landmark_) {
+      if (const auto now = RelocalizeLedge(plan.pose)) feature = *now;
+    } else if (d.kind == "ramp") {
+      // no landmark (a platform): the edge itself is seen again
+      if (const auto now = RelookLedge(plan.pose, plan.size_m)) feature = *now;
+    }
+    if (d.kind == "bridge" && !seen_gap) {
+      feature = AlongFeltEdge(plan);
+      // the felt edge against the camera's map: the front camera's error along the gap's axis
+      // (a fresh look shows it alike), unless the learnt bias corrects the fresh frames
+      camera_shift_m = camera_bias_m_ ? 0.0 : (plan.pose.Inverse() * feature).x();
+      // recovery: the estimate drifted since the gap was mapped (the lift's and the carry's
+      // turns): the gap is seen again, holding the bridge, and the bridge goes where it is now
+      if (!single && !sighted) {
+        sighted = true;
+        if (const std::optional<Pose2> now =
+                SightGap(d, feature, plan.size_m, plan.narrowed_m, camera_shift_m,
+                         FeltEdgeShift(plan.pose, plan.size_m, felt_drops_, kFeltFront_m,
+                                       kFeltEdgeWindow_m, 0.0)
+                             .has_value())) {
+          seen_gap = *now;
+          feature = *now;
+        }
+      }
+    } else if (d.kind == "bridge") {
+      feature = *seen_gap;
+    }
+    // a ramp's top is set short of its ledge by half the gap the wheels bridge (3 cm), so that
+    // an error either way leaves it neither into the ledge nor beyond the wheels' reach
+    const double short_of = d.kind == "ramp" && !single ? ramp_short_m_ : 0.0;
+    if (d.kind == "ramp") ramp_ledge_ = feature;
+    ramp_longer_ = longer;
+    const Pose2 target =
+        feature * Pose2(-longer - short_of, 0, 0) * axis.Inverse() * ref_in_structure;
+    const Pose2 stance = feature * Pose2(x_min - kStance_m, 0, 0);
+    // a ramp that would go into its ledge (the estimate drifted toward it) backs off 1 cm at a
+    // time: the wheels bridge a gap of up to 3 cm between its top and the ledge
+    const std::optional<Pose2> back_off =
+        d.kind == "ramp"
+            ? std::optional<Pose2>(target.Inverse() * feature * Pose2(-kRampBackOff_m, 0, 0) *
+                                   feature.Inverse() * target)
+            : std::nullopt;
+    const PlaceCheck c = PlaceAt(ref_tag, target, stance, "placeStructure", plan.tags, kPlaceTol_m,
+                                 kPlaceTolRad, Learn::kAlways, back_off);
+    // where the structure lies now: fitted to the pieces seen after the release (two or more,
+    // or a wedge, whose heading is whole), else by its reference piece, else as sent; pieces
+    // not seen follow it
+    const std::optional<Pose2> lies = single ? std::nullopt : FitFresh(d, plan.tags);
+    frame = lies     ? *lies * axis.Inverse()
+            : c.seen ? belief_.pieces().at(ref_tag).pose * ref_in_structure.Inverse()
+                     : feature * axis.Inverse();
+    for (int tag : plan.tags) {
+      SeenPiece& p = belief_.mutable_pieces()[tag];
+      if (robot_.Now() - p.seen_s > 0.5) p.pose = frame * as_built[tag];
+    }
+    // recovery: a bridge that landed where it was sent may still lie off the gap, when the
+    // estimate drifted since the gap was mapped: it is checked against the gap seen again
+    if (c.landed && d.kind == "bridge" && !single) {
+      if (const std::optional<Pose2> gap = RelookGap(d, frame * axis, feature, camera_shift_m)) {
+        seen_gap = *gap;
+        continue;
+      }
+    }
+    if (c.landed) break;
+    if (!Recover("retry_place",
+                 fmt::format("{} landed off the feature; pick it up again", d.name)) ||
+        attempt >= options_.max_retries) {
+      End(Outcome::kFailed, fmt::format("{} could not be placed on the feature", d.name),
+          "hardware");
+    }
+  }
+  for (int tag : plan.tags) belief_.mutable_pieces()[tag].used = true;
+  result_.structures[si].t_placed_s = robot_.Now();
+  result_.structures[si].z_m = robot_.EstimatedPose().z_m;
+  Emit("structure", fmt::format("{} placed at {}", d.name, plan.pose.ToString()), d.name, "placed");
+  // the two regions the feature links are now connected: use the structure
+  const library::Behaviour& b =
+      Ensure(Requirement(d.use_action),
+             d.kind == "bridge" ? Env("bridge", "length_m", d.length_m)
+                                : Env("ramp", "incline_deg", d.incline_deg),
+             d.use_action);
+  // drive on along the structure as it lies, as the robot last saw it
+  Pose2 lies = frame * axis;
+  const double foot_z = robot_.EstimatedPose().z_m;  // the ground its near end stands on
+  if (d.kind == "bridge" && goal_color_) ResightZone(*goal_color_, lies, d);
+  for (int attempt = 0;; ++attempt) {
+    const std::optional<double> run_up = ReachFoot(lies, x_min, d.use_action);
+    if (!run_up) {
+      if (!Recover("replan", "could not reach the structure's foot") ||
+          attempt >= options_.max_retries)
+        End(Outcome::kFailed, "could not reach the structure's foot", "navigation");
+      if (const auto again = ReplaceRamp(d, plan, near_tag, ref_tag, axis, as_built.at(ref_tag),
+                                         x_min, FailureReason::kNone))
+        lies = *again;
+      continue;
+    }
+    const Pose2 start = lies * Pose2(x_min - 0.04 - *run_up, 0, 0);
+    const double dist = *run_up + d.length_m + (d.kind == "bridge" ? 0.20 : 0.12);
+    BehaviourStatus st;
+    if (d.kind == "bridge") {
+      st = Execute(CrossBridge{start, dist}, b.name, d.use_action);
+    } else {
+      st = Execute(ClimbRamp{start, dist}, b.name, d.use_action);
+    }
+    if (st.succeeded()) break;
+    if (!Recover("retry_" + d.use_action, st.message) || attempt >= options_.max_retries) {
+      End(Outcome::kFailed, fmt::format("{} failed: {}", d.use_action, st.message),
+          st.failure == FailureReason::kTooSteep ? "navigation" : CategoryOfFailure(st.failure));
+    }
+    // stopped on the structure (or before it): back down the way it came, look at the
+    // structure again and go on along where it now lies
+    const Pose2 stopped = robot_.EstimatedPose().pose;
+    const double stopped_z = robot_.EstimatedPose().z_m;
+    if (d.kind == "ramp") {
+      BackDownRamp(start, foot_z, d.use_action);
+    } else if (d.kind == "bridge") {
+      BackOffBridge(start, foot_z, b, d.use_action);
+    } else {
+      BackOff(start, foot_z, d.use_action);
+    }
+    if (st.failure == FailureReason::kDropAhead || st.failure == FailureReason::kBlockedByLedge) {
+      if (const auto again =
+              ReplaceRamp(d, plan, near_tag, ref_tag, axis, as_built.at(ref_tag), x_min, st.failure,
+                          stopped * Position2(kStepFront_m, 0.0), stopped_z - foot_z)) {
+        lies = *again;
+        // a ramp set down again is climbed afresh: a command lost on its climb is retried
+        // as on the first placement's (seed 68 ended on one after two re-placements), the
+        // whole bounded by replace_ramp's three and the recovery cap (the loop's ++ makes
+        // this attempt 0)
+        attempt = -1;
+        continue;
+      }
+    }
+    Observe();
+    Observe();
+    const std::optional<Pose2> seen = single ? std::nullopt : FitFresh(d, plan.tags);
+    if (seen) {
+      lies = *seen;
+    } else if (single) {
+      const SeenPiece& p = belief_.pieces().at(ref_tag);
+      if (robot_.Now() - p.seen_s <= 0.5) lies = p.pose * d.pieces[0].pose.Inverse();
+    }
+    // stopped at the gap's edge before the bridge, seen now lying beyond it: lift it and set it
+    // across the edge the wheels felt
+    if (seen && d.kind == "bridge" && st.failure == FailureReason::kDropAhead &&
+        stopped_z - foot_z <= options_.navigation.level_tolerance_m) {
+      if (const auto again = ReplaceBridge(d, plan, near_tag, ref_tag, lies, stopped, foot_z))
+        lies = *again;
+    }
+  }
+  result_.structures[si].used = true;
+  if (d.kind == "bridge") crossed_bridge_ = true;
+  Emit("structure", fmt::format("{} {}", d.kind == "bridge" ? "crossed" : "climbed", d.name),
+       d.name, d.kind == "bridge" ? "crossed" : "climbed");
+  Observe();
+}
+
+}  // namespace rampart::planner::internal

@@ -1,0 +1,131 @@
+/** @file
+ * The executor's parameters (internal to the planner): stances, tolerances, view distances and
+ * recovery bounds, each with the error model it stands for.
+ */
+#pragma once
+
+#include <array>
+#include <cstddef>
+
+#include "rampart/common/geometry.hpp"
+#include "rampart/common/units.hpp"
+
+namespace rampart::planner::internal {
+
+constexpr double kStance_m = 0.30;  // the arm works on targets this far ahead (reach 0.035-0.445)
+// "visit ZONE" is done when the robot's centre is inside the zone's perceived extent shrunk by this
+// on every side (at most a quarter of the extent's smaller side, so a small zone has an inside)
+constexpr double kInZoneMargin_m = 0.03;
+constexpr double kZoneViewpoint_m = 0.8;
+/** straight_to_zone: a zone nearer than this is not seen again from where the robot stands (the
+ * front camera's minimum range), and it must lie this near the robot's level (on its table). */
+constexpr double kZoneBlind_m = 0.6;
+constexpr double kZoneLevel_m = 0.03;
+// confirm_zone: at most this many zones taken from the downward camera a mission
+constexpr int kConfirmZoneViews = 2;
+// confirm_zone: the weight of a downward sighting in the zone's extent (SeenLabel::extent_weight):
+// 1/sigma^2 with sigma 2 mm, the camera looking straight down from 0.47 m (its 40 cm stem on the
+// 7 cm sensor body) at 1.6 mm a pixel
+constexpr double kDownZoneWeight = 1.0 / (0.002 * 0.002);
+// resight_zone tries at most this many viewpoints before crossing
+constexpr std::size_t kZoneResightViews = 3;
+// the arm opens a drawer whose front is 2.5-17 cm ahead of the robot's pose (sensor module front)
+constexpr double kDrawerReach_m = 0.11;  // re-estimate a far zone from this far (min range 0.6 m)
+// recovery feel_front: the robot edges at most this far ahead to meet a drawer front not in reach
+constexpr double kFeelFront_m = 0.20;
+constexpr double kPlaceTol_m = 0.03;   // a placed piece farther than this from its target is redone
+constexpr double kPlaceTolRad = 0.21;  // 12 degrees
+constexpr double kJoinTol_m = 0.020;  // a piece of a structure must abut its neighbour this closely
+constexpr double kJoinTolRad = 0.14;  // 8 degrees
+constexpr double kRampBackOff_m = 0.01;  // a ramp refused by its ledge is set this much back
+constexpr double kLooseTol_m = 0.05;     // against a neighbour that could not be seen
+// accept_joint: a piece seen this close to flush against its seen neighbour was joined by the
+// magnets (their pull reaches 2 cm; each of the two sightings errs by up to 2 cm)
+constexpr double kJointSeenTol_m = 0.04;
+constexpr double kFeltFront_m = 0.05;     // a drive stopped at a drop: the edge this far ahead
+constexpr double kMagnetSpare_m = 0.003;  // a piece is sent this far off flush (magnets close it)
+constexpr double kLedgeRoom_m = 0.25;     // a platform's top must continue this far beside the ramp
+constexpr double kLedgeView_m = 0.90;     // a platform's ledge is looked at again from this far
+constexpr int kLedgeViewFrames = 6;       // fresh frames fused for that look
+constexpr double kLedgeRelookMax_m =
+    0.12;                            // a fresh edge farther than this from the map's is not taken
+constexpr double kGapView_m = 0.80;  // a gap is looked at again from this far before its middle
+constexpr int kGapViewFrames = 6;    // fresh frames fused for that look
+constexpr double kGapRemeasureTol_m = 0.02;
+// a front camera mounted off along its axis (up to 5 cm as the simulator's per-run fault
+// models it) reads a gap's far edge off by as much: recalibrate_camera re-measures a gap wider
+// than the pieces serve only when they serve one this much narrower
+constexpr double kCameraDoubt_m = 0.08;
+// recalibrate_camera before building: a bridge that would rest less than this beyond the
+// library's minimum support on each side of the gap as measured is at its limit, where a camera
+// mounted long (a gap read up to 5 cm wide) sets it half that too far
+constexpr double kTightSupport_m = 0.01;
+// relook_gap: a released bridge is off the gap seen again when turned this much from its normal
+// (the arm sets a bridge 5-6 deg off its target, and a 3 deg mounting yaw of the front camera
+// turns the gap it sees by as much: seed 22 measured 8 deg and crossed) or its middle is
+// this far from the gap's along it (the camera's 5 cm mounting error along its axis moves the
+// gap it sees by as much, the pieces' tags, on the other camera, not)
+constexpr double kRelookGapTurn = 10.0 * kPi / 180.0;
+constexpr double kRelookGapAlong_m = 0.065;
+// sight_gap: the gap seen again before the release, holding the bridge, moves the target only
+// when it is turned or shifted along its axis this much from the mapped one (less is the fit's
+// noise)
+constexpr double kSightGapTurn = 5.0 * kPi / 180.0;
+constexpr double kSightGapAlong_m = 0.065;
+// sight_gap: a fit this much wider or narrower than the gap mapped, or its middle this far from
+// the target, is another edge (a table's far end), not the gap
+constexpr double kSightGapWidth_m = 0.06;
+constexpr double kSightGapFar_m = 0.20;
+// sight_gap: a gap seen this much narrower than the working map measured it
+constexpr double kSightGapNarrower_m = 0.04;
+constexpr double kSightGapRms_m = 0.015;
+constexpr double kSightGapDisagree = 5.0 * kPi / 180.0;
+constexpr double kGapSideSearch_m = 0.50;  // gap_side_room: how far beside the axis it looks
+// look_behind: at most this many looks (a mission) at a lifted structure's piece whose joint is
+// in doubt, from its tag's side; a piece seen this near where it lay (and nearer than where the
+// lift carried it) stayed behind
+constexpr int kLookBehinds = 2;
+constexpr double kMagnetPullRad = 10.0 * kPi / 180.0;  // magnets square a piece this far turned
+constexpr double kLookBehind_m = 0.06;
+constexpr double kGapDoubt_m = 0.06;  // looks that disagree: the gap may be this much wider  // the
+                                      // fresh look decides when wider by more
+constexpr double kRunUp_m = 0.20;     // a crossing or climb starts this far before the near end
+// where else it may start when that start is out of reach (recovery: alternative_stance)
+constexpr std::array<double, 3> kAlternativeRunUps_m = {0.26, 0.32, 0.14};
+// pieces already standing as a design's (paper §V-A: the ramp fetched assembled) agree with it
+// this closely: the pieces are seen in frames minutes apart, between which the pose estimate
+// drifts by 2-4 cm (Experiment I: 3.0-4.2 cm between the ramp's two wedges in 5 of 20 seeds),
+// while a piece truly a slot away is 8 cm off
+constexpr double kAssembledTol_m = 0.05;
+/** Recovery `relook_pieces`: the pieces of a structure that does not stand as designed on the
+ * map are looked at again from this far before their centre (m; the downward camera's footprint
+ * is 1 m x 0.75 m in front of the module). */
+constexpr double kRelook_m = 0.45;
+constexpr double kAssembledTolRad = 0.26;  // 15 degrees
+constexpr double kDrawerView_m = 1.0;  // the drawers are looked at from this far (depth >= 0.6 m)
+constexpr double kMaxDrift_m = 0.45;   // a label seen farther than this from the map's is another
+constexpr double kMaxDriftRad = 0.40;  // ... and fronts turned more than 23 degrees, others
+/** Recovery `turned_fronts`: the fronts, fitted around the label within kMaxDrift_m, are the
+ * drawers' up to this turn from their reference sighting (45 degrees). */
+constexpr double kMaxTurnedFrontsRad = 0.785;
+/** Recovery `far_label`: the drawers' label is looked for up to this far from the map's (m),
+ * turning in place by these (rad, about the heading), and its fronts accepted up to this turn
+ * from their reference sighting (50 degrees). */
+constexpr double kFarLabel_m = 1.0;
+constexpr double kFarLabelYaws[] = {0.0, 0.45, -0.45, 0.9, -0.9};
+constexpr double kFarLabelTurnRad = 0.87;
+constexpr double kRampShort_m = 0.015;  // a ramp's top is set this far short of its ledge
+/** A climb stopped by a step: the face the wheels met is this far ahead of the pose (the sensor
+ * module's front half-length 3.5 cm, the 1.5 cm the wheels span ahead of it, the 0.5 cm probe and
+ * about a tick of travel; Experiment I seed 21: stopped at x 1.415 facing the drawer at 1.48). */
+constexpr double kStepFront_m = 0.06;
+constexpr double kMaxRampShort_m = 0.15;           // felt_ledge: a ramp's top never further back
+constexpr double kBlockSide_m = 0.08;              // a block's side (paper: 80 mm cubes)
+constexpr double kSecondLook_m[2] = {1.25, 1.45};  // the drawer looked at again from these
+/** Recovery `relook_drawer`: the smallest region its fresh map keeps (m^2). An open drawer's top
+ * is 0.25 m x 0.45 m: the slope's baseline and the footprint's erosion (terrain::SegmentRegions)
+ * take 5 of its 12-13 cells from each end, leaving 2-3 x 12-16 cells, 0.0096-0.019 m^2, on both
+ * sides of the terrain's default 0.01 m^2 by the grid's phase alone (seeds 48, 125: 24 cells). */
+constexpr double kDrawerRegionArea_m2 = 0.005;
+
+}  // namespace rampart::planner::internal

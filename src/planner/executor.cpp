@@ -1,0 +1,253 @@
+#include <fmt/ranges.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <deque>
+#include <functional>
+#include <limits>
+#include <set>
+#include <string_view>
+
+#include "planner/executor_internal.hpp"
+#include "rampart/common/error.hpp"
+#include "rampart/common/file.hpp"
+#include "rampart/common/log.hpp"
+#include "rampart/common/units.hpp"
+#include "rampart/perception/color_blobs.hpp"
+#include "rampart/perception/elevation_fusion.hpp"
+#include "rampart/planner/mission.hpp"
+#include "rampart/synth/synthesis.hpp"
+
+namespace rampart::planner {
+
+const char* OutcomeName(Outcome o) {
+  switch (o) {
+    case Outcome::kCompleted:
+      return "completed";
+    case Outcome::kCannotComplete:
+      return "cannot be completed";
+    case Outcome::kFailed:
+      return "failed";
+  }
+  return "?";
+}
+
+TaskController SynthesizeTask(const task::CompiledTask& task) {
+  TaskController c;
+  c.spec = task.spec;
+  synth::SynthesisOptions opt;
+  opt.semantics = synth::InitSemantics::kRobotics;  // LTLMoP's --sysInitRoboticsSemantics
+  synth::SynthesisResult r = synth::Synthesize(c.spec, opt);
+  c.realizable = r.realizable;
+  if (r.realizable) {
+    c.strategy = std::move(r.strategy);
+  } else {
+    c.explanation = synth::Explain(c.spec, opt, 10.0).text;
+  }
+  return c;
+}
+
+MissionSetup LoadMissionSetup(const std::filesystem::path& task_file, const YAML::Node& bindings,
+                              const std::string& scenario_source, library::DesignLibrary library) {
+  MissionSetup setup;
+  task::CompileOptions o;
+  const std::string text = ReadFileToString(task_file);
+  o.impossible_actions = library.ImpossibleActions(task::DeclaredActions(text, task_file.string()));
+  setup.task = task::CompileTask(text, task_file.string(), o);
+  setup.bindings = ParseBindings(bindings, scenario_source, setup.task);
+  setup.templates = characterize::LoadShippedTemplates();
+  setup.structures = library::StructureLibrary::LoadShipped(library.pieces());
+  setup.library = std::move(library);
+  return setup;
+}
+
+namespace internal {
+
+void Executor::Emit(std::string kind, std::string summary, std::string name, std::string status,
+                    std::string detail, int state) {
+  MissionEvent e{robot_.Now(),
+                 std::move(kind),
+                 std::move(summary),
+                 std::move(name),
+                 std::move(status),
+                 std::move(detail),
+                 state,
+                 -1,
+                 -1,
+                 {}};
+  EmitEvent(std::move(e));
+}
+
+void Executor::EmitEvent(MissionEvent e) {
+  if (options_.on_event) options_.on_event(e);
+  result_.events.push_back(std::move(e));
+}
+
+void Executor::CheckTime() {
+  if (robot_.Now() >= options_.time_limit_s) {
+    End(Outcome::kFailed, fmt::format("time limit of {:.0f} s reached", options_.time_limit_s),
+        "navigation");
+  }
+}
+
+/** The value of the task's sensor proposition @p name by its binding (what the robot's belief
+ * says; never the world). */
+bool Executor::Sensed(const std::string& name) {
+  const SensorBinding& b = setup_.bindings.sensors.at(name);
+  switch (b.kind) {
+    case SensorBinding::Kind::kSeen:
+      return belief_.Label(b.object.color).has_value();
+    case SensorBinding::Kind::kInside: {
+      const auto l = belief_.Label(b.object.color);
+      return l && InsideZone(*l, robot_.EstimatedPose().pose.translation(), ZoneMargin(*l));
+    }
+    case SensorBinding::Kind::kDone:
+      return done_.count(b.action) > 0;
+  }
+  return false;
+}
+
+TaskGoal Executor::GoalOf(const std::string& action, const ActionBinding& b) {
+  TaskGoal g;
+  g.action = action;
+  g.color = b.object.color.empty() ? "pink" : b.object.color;
+  g.zone = b.object.kind == BoundObject::Kind::kZone;
+  return g;
+}
+
+/** Carries out the task action @p action by its binding: resolved against the design library
+ * first (its `actions:` requirement in the environment it is expected in), then the skill. */
+void Executor::Carry(const std::string& action) {
+  const ActionBinding& b = setup_.bindings.actions.at(action);
+  const library::ActionRequirement req = setup_.library.Requirement(action);
+  const TaskGoal g = GoalOf(action, b);
+  switch (b.kind) {
+    case ActionBinding::Kind::kExplore:
+      Ensure(req, req.environment, action);
+      Find(g);
+      break;
+    case ActionBinding::Kind::kGoTo:
+      Ensure(req, req.environment, action);
+      Visit(g);
+      break;
+    case ActionBinding::Kind::kOpenDrawer:
+      OpenDrawerSkill(action, req, b.object);
+      break;
+    case ActionBinding::Kind::kClimbOnto:
+      ClimbOnto(action, req, b.object);
+      break;
+    case ActionBinding::Kind::kInspect:
+      Inspect(action, req, b.object);
+      break;
+  }
+  done_.insert(action);
+}
+
+void Executor::Run() {
+  const task::CompiledTask& task = setup_.task;
+  result_.controller = SynthesizeTask(task);
+  const TaskController& c = result_.controller;
+  if (!c.realizable) {
+    End(Outcome::kCannotComplete,
+        "the task cannot be synthesized (unrealizable): " + c.explanation);
+  }
+  Emit("controller",
+       fmt::format("synthesized the task controller: {} states", c.strategy->states.size()));
+  if (!task.forbidden_actions.empty()) {
+    Emit("note", fmt::format("the design library forbids {} (always not: no behaviour has their "
+                             "properties)",
+                             fmt::join(task.forbidden_actions, ", ")));
+  }
+  synth::StrategyStepper stepper(c.spec, *c.strategy);
+  const std::vector<std::string> sensors = task.Names(task::PropositionKind::kSensor);
+  const std::vector<std::string> actions = task.Names(task::PropositionKind::kAction);
+  auto inputs = [&] {
+    synth::Assignment a;
+    for (const std::string& s : sensors) a[s] = Sensed(s) ? 1 : 0;
+    return a;
+  };
+  // the task is done when the controller's state meets every system goal (SYS_LIVENESS)
+  const auto& goals = c.spec.section(synth::Section::kSysLiveness);
+  auto done = [&](const synth::Assignment& in, const synth::Assignment& out) {
+    synth::Assignment all = in;
+    all.insert(out.begin(), out.end());
+    if (goals.empty()) {
+      return std::none_of(actions.begin(), actions.end(),
+                          [&](const std::string& a) { return out.count(a) && out.at(a); });
+    }
+    return std::all_of(goals.begin(), goals.end(),
+                       [&](const synth::Property& p) { return Evaluate(p.formula, c.spec, all); });
+  };
+  // the robot stands on its start: that much of its map is known
+  belief_.MarkFootprint(robot_.EstimatedPose());
+  synth::Assignment in = inputs();
+  std::optional<synth::Assignment> out = stepper.Start(in);
+  if (!out) End(Outcome::kFailed, "the controller has no initial state for the sensed start");
+  for (int step = 0; step < 100; ++step) {
+    result_.controller_states.emplace_back(robot_.Now(), stepper.current());
+    if (done(in, *out)) {
+      Emit("controller", fmt::format("controller state {}: task done", stepper.current()), "", "",
+           "", stepper.current());
+      return;
+    }
+    Emit("controller", fmt::format("controller state {}", stepper.current()), "", "", "",
+         stepper.current());
+    for (const std::string& a : actions) {
+      if (!out->count(a) || !out->at(a)) continue;
+      const ActionBinding& b = setup_.bindings.actions.at(a);
+      Emit("action", fmt::format("action {} ({} {})", a, ActionBindingName(b.kind), b.object.text),
+           a, "started");
+      Carry(a);
+      Emit("action", fmt::format("action {} done", a), a, "completed");
+    }
+    in = inputs();
+    auto next = stepper.Step(in);
+    if (!next) {
+      // the environment did something the controller did not assume: sense again after looking
+      LookAround(8);
+      in = inputs();
+      next = stepper.Step(in);
+      if (!next)
+        End(Outcome::kFailed, "the sensed propositions violate the task's assumptions",
+            "perception");
+    }
+    out = next;
+  }
+  End(Outcome::kFailed, "the controller made no progress in 100 steps");
+}
+
+}  // namespace internal
+
+MissionResult RunMission(RobotInterface& robot, SensorInterface& sensors, const MissionSetup& setup,
+                         const MissionOptions& options) {
+  MissionResult result;
+  internal::Executor ex(robot, sensors, setup, options, result);
+  try {
+    ex.Run();
+    result.outcome = Outcome::kCompleted;
+    result.reason = "the task is done";
+    result.failure_category = "success";
+  } catch (const internal::MissionEnd& e) {
+    result.outcome = e.outcome;
+    result.reason = e.reason;
+    result.failure_category = e.outcome == Outcome::kFailed ? e.category : "";
+  }
+  result.t_s = robot.Now();
+  result.final_map = ex.belief().map();
+  MissionEvent v{robot.Now(),
+                 "verdict",
+                 fmt::format("verdict: {} — {}", OutcomeName(result.outcome), result.reason),
+                 OutcomeName(result.outcome),
+                 "",
+                 result.failure_category,
+                 -1,
+                 -1,
+                 -1,
+                 {}};
+  if (options.on_event) options.on_event(v);
+  result.events.push_back(v);
+  return result;
+}
+
+}  // namespace rampart::planner

@@ -1,0 +1,498 @@
+/** @file
+ * The mission executor (internal to the planner): the class whose members carry out the task
+ * controller's actions, declared here by part; each part's members are defined in the file its
+ * section names (src/planner/). The structures it builds (Design), the goals it carries out
+ * (TaskGoal) and the drawers' sightings (DrawerSighting) are plain values.
+ */
+#pragma once
+
+#include <fmt/ranges.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <deque>
+#include <functional>
+#include <limits>
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "planner/constants_internal.hpp"
+#include "planner/crossing_internal.hpp"
+#include "planner/gap_perception_internal.hpp"
+#include "planner/recovery_internal.hpp"
+#include "planner/relocalize_internal.hpp"
+#include "rampart/common/error.hpp"
+#include "rampart/common/file.hpp"
+#include "rampart/common/log.hpp"
+#include "rampart/common/units.hpp"
+#include "rampart/perception/color_blobs.hpp"
+#include "rampart/perception/elevation_fusion.hpp"
+#include "rampart/planner/mission.hpp"
+#include "rampart/synth/synthesis.hpp"
+
+namespace rampart::planner::internal {
+
+/** A structure as the executor builds it: pieces in the feature's frame (x from the robot's
+ * region to the goal's, origin at the feature's pose), from a library::Structure. */
+struct Design {
+  std::string name;     ///< the structure library's name (bridge-160, ramp-160, ...)
+  std::string kind;     ///< "bridge" or "ramp"
+  double length_m = 0;  ///< along x
+  double incline_deg = 45;
+  std::string use_action;  ///< crossBridge / climbRamp (the structure's traverse action)
+  bool generated = false;  ///< by DesignRamp/DesignBridge for the measured size
+  struct Piece {
+    PieceKind kind = PieceKind::kBlock;
+    Pose2 pose;     ///< centre of the bottom face; a wedge rises along its +x
+    int level = 0;  ///< 0 on the ground, 1 on a block, ...
+  };
+  std::vector<Piece> pieces;  ///< in the library's assembly order
+  int Count(PieceKind k) const {
+    int n = 0;
+    for (const Piece& p : pieces) n += p.kind == k ? 1 : 0;
+    return n;
+  }
+};
+
+inline Design FromLibrary(const library::Structure& st, bool generated) {
+  Design d;
+  d.name = st.name;
+  d.kind = st.kind == library::StructureKind::kBridge ? "bridge" : "ramp";
+  d.length_m = st.length_m;
+  d.incline_deg = st.incline_rad * 180.0 / kPi;
+  d.use_action = st.placement.traverse_action;
+  d.generated = generated;
+  const double rise = st.geometry.block_side_m;
+  for (const library::Piece& p : st.pieces) {
+    Design::Piece q;
+    q.kind = p.kind == library::PieceKind::kWedge ? PieceKind::kWedge : PieceKind::kBlock;
+    q.pose = st.placement.structure_in_feature * Pose2(p.x_m, p.y_m, p.yaw_rad);
+    q.level = static_cast<int>(std::lround(p.z_m / rise));
+    d.pieces.push_back(q);
+  }
+  return d;
+}
+
+/** "Block", "Wedge": the construction actions are pickUpBlock, placeWedge, ... (library). */
+inline std::string ActionNoun(PieceKind k) { return k == PieceKind::kWedge ? "Wedge" : "Block"; }
+
+inline library::ActionRequirement Requirement(const std::string& property) {
+  library::ActionRequirement r;
+  r.action = property;
+  r.properties = {property};
+  return r;
+}
+
+inline library::Environment Env(const std::string& type, const std::string& parameter = {},
+                                double value = 0) {
+  library::Environment e;
+  e.type = library::Value::Word(type);
+  if (!parameter.empty()) e.parameters[parameter] = library::Value::Number(value);
+  return e;
+}
+
+/** A Boolean formula's value on @p a (current values; tasks have Boolean variables only). */
+inline bool Evaluate(const synth::Formula& f, const synth::Specification& spec,
+                     const synth::Assignment& a) {
+  using K = synth::Formula::Kind;
+  switch (f.kind()) {
+    case K::kTrue:
+      return true;
+    case K::kFalse:
+      return false;
+    case K::kVar: {
+      const auto it = a.find(spec.variable(f.var()).name);
+      return it != a.end() && it->second != 0;
+    }
+    case K::kNot:
+      return !Evaluate(f.lhs(), spec, a);
+    case K::kAnd:
+      return Evaluate(f.lhs(), spec, a) && Evaluate(f.rhs(), spec, a);
+    case K::kOr:
+      return Evaluate(f.lhs(), spec, a) || Evaluate(f.rhs(), spec, a);
+    case K::kXor:
+      return Evaluate(f.lhs(), spec, a) != Evaluate(f.rhs(), spec, a);
+    case K::kImplies:
+      return !Evaluate(f.lhs(), spec, a) || Evaluate(f.rhs(), spec, a);
+    case K::kIff:
+      return Evaluate(f.lhs(), spec, a) == Evaluate(f.rhs(), spec, a);
+    case K::kCompare:
+      return false;
+  }
+  return false;
+}
+
+/** What a bound action is about: a coloured zone or label, the task's action proposition. */
+struct TaskGoal {
+  std::string color = "pink";
+  bool zone = true;    ///< on a horizontal surface (else a label on a vertical face)
+  std::string action;  ///< the task's action proposition
+};
+
+/** The drawers (Experiment I) as seen in fresh frames: the label and their fronts' normal. */
+struct DrawerSighting {
+  Position2 label;         ///< world, estimate
+  double front_yaw = 0.0;  ///< the fronts' normal, from the viewer into them
+  Position2 front_point;   ///< a point on the fronts' line (the label projected onto it)
+};
+
+/** Ends the mission from deep inside the executor. */
+struct MissionEnd {
+  Outcome outcome;
+  std::string reason;
+  std::string category;
+};
+
+inline const char* CategoryOfFailure(FailureReason r) {
+  switch (r) {
+    case FailureReason::kLostCommand:
+    case FailureReason::kPlacementBlocked:
+    case FailureReason::kStructureCollapsed:
+    case FailureReason::kFell:
+      return "hardware";
+    case FailureReason::kNothingInReach:
+    case FailureReason::kTooSteep:
+      return "navigation";
+    case FailureReason::kBlockedByLedge:
+    case FailureReason::kDropAhead:
+      return "navigation";
+    default:
+      return "hardware";
+  }
+}
+
+class Executor {
+ public:
+  Executor(RobotInterface& robot, SensorInterface& sensors, const MissionSetup& setup,
+           const MissionOptions& options, MissionResult& result)
+      : robot_(robot),
+        sensors_(sensors),
+        setup_(setup),
+        options_(options),
+        result_(result),
+        belief_(robot.EstimatedPose().pose, setup.known_tags, BeliefFor(options)),
+        budget_(options, result.recoveries) {
+    felt_.assign(belief_.map().num_cells(), 0);
+    configuration_ = robot.State().configuration;
+    modules_ = robot.State().module_count;
+  }
+
+  void Run();
+  const Belief& belief() const { return belief_; }
+
+ private:
+  enum class Reach { kArrived, kNoPath, kStopped };
+  // --- augmentation ----------------------------------------------------------------------------
+  struct Plan {
+    const Design* design = nullptr;  ///< into designs_
+    int feature = -1;
+    Pose2 pose;  ///< the structure's frame: x from the robot's region to the goal's
+    std::vector<int> tags;
+    double score = 0;
+    /** No structure: the configuration (or one the library reconfigures to) climbs this ledge
+     * of size_m unaided (design is then nullptr). */
+    bool unaided = false;
+    double size_m = 0;
+    /** recalibrate_camera before building took the gap this much narrower than measured (a
+     * camera bias read against the felt edge): sight_gap checks it against the fresh frames */
+    double narrowed_m = 0;
+  };
+  /** When a re-perceived placement teaches the arm's bias: always; only when it landed off
+   * target (a piece that abuts a seen neighbour was pulled flush by the magnets, which hides the
+   * arm's error); never. */
+  enum class Learn { kAlways, kIfOff, kNever };
+  /** What a placement's re-perception found. */
+  struct PlaceCheck {
+    bool landed = false;  ///< within tolerance of the target (or not seen: cannot be checked)
+    bool seen = false;    ///< the piece was re-perceived after its release
+  };
+  /** A gap feature measured wider than any structure of the pieces serves (the last Choose). */
+  struct UnbridgedGap {
+    Pose2 pose;  ///< its axis, origin at the measured gap's middle
+    double width_m = 0;
+  };
+  /** A characterization that showed the drawer's ledge when no structure could be built on it
+   * (pieces missing), with the drawers' reference as it stood then (recovery `earlier_ledge`). */
+  struct EarlierLedge {
+    int snap = -1;
+    Position2 goal;
+    double rise = 0;         ///< the ledge's height on it, m
+    std::size_t pieces = 0;  ///< pieces the belief held then
+    std::optional<DrawerSighting> ref;
+    std::optional<Position2> normal, normal_at_ref, relocalized_label;
+  };
+
+  [[noreturn]] void End(Outcome o, std::string reason, std::string category = {}) {
+    throw MissionEnd{o, std::move(reason), std::move(category)};
+  }
+
+  // --- controller executor: the task controller stepped from the sensed propositions
+  // (executor.cpp)
+  void Emit(std::string kind, std::string summary, std::string name = {}, std::string status = {},
+            std::string detail = {}, int state = -1);
+  void EmitEvent(MissionEvent e);
+  void CheckTime();
+  bool Sensed(const std::string& name);
+  static TaskGoal GoalOf(const std::string& action, const ActionBinding& b);
+  void Carry(const std::string& action);
+
+  // --- recovery budget (recovery.cpp)
+  bool CanRecover(const std::string& kind) const;
+  bool Recover(const std::string& kind, const std::string& why);
+
+  // --- action resolution and motion: behaviours resolved against the design library (resolve.cpp)
+  BehaviourStatus Execute(const BehaviourCommand& cmd, const std::string& behaviour,
+                          const std::string& action);
+  const library::Behaviour& Ensure(const library::ActionRequirement& req,
+                                   const library::Environment& env, const std::string& action);
+  const library::Behaviour& Ensure(const std::string& property, const std::string& env_type,
+                                   const std::string& action);
+  NavGrid Grid(const map::ElevationMap& m, int ignore_tag = -1) const;
+  NavGrid Grid(const map::ElevationMap& m, const std::vector<int>& ignore_tags) const;
+  Reach DriveTo(const Position2& goal, double tol, std::optional<double> yaw,
+                const std::string& action, int ignore_tag = -1);
+  bool IsFree(const Position2& p) const;
+  bool IsStandable(const Position2& p) const;
+  bool StepOntoFreeGround(const NavGrid& g, const Position2& here, const std::string& what,
+                          const std::string& action);
+
+  // --- belief updates: observe, look around, characterize, working map (perceive.cpp)
+  static BeliefOptions BeliefFor(const MissionOptions& o);
+  void Observe();
+  void LookAround(int steps);
+  void CorrectFeltDrop();
+  map::ElevationMap WorkingMap() const;
+  void FeelEdge(bool step_up);
+  int Characterize(const std::string& caption, const Position2& goal,
+                   const map::ElevationMap* fresh = nullptr,
+                   std::optional<double> min_region_area_m2 = std::nullopt);
+  static std::int32_t RegionAlongGround(const map::ElevationMap& m, const terrain::RegionMap& r,
+                                        const Position2& p, double z, double radius);
+  static std::int32_t RegionNear(const terrain::RegionMap& r, const Position2& p, double radius,
+                                 std::optional<double> level = std::nullopt);
+  map::ElevationMap FreshFrontMap(int frames, bool own_ground);
+  void Reperceive(const Position2& goal);
+  int FreshCharacterization(const Position2& goal);
+  std::optional<double> FeltNearEdge(const Pose2& axis, double near_edge_m) const;
+  std::optional<double> CameraNearEdge(const map::ElevationMap& m, const Pose2& axis,
+                                       double lateral_m) const;
+  map::ElevationMap CorrectedWorkingMap(const map::ElevationMap& corrected) const;
+
+  // --- augmentation planner: structure and feature (augmentation.cpp)
+  static double FeatureSize(const std::string& name);
+  std::optional<Plan> Choose(int snap_index, const Position2& goal, std::string* why);
+  std::optional<Plan> ChooseFor(int snap_index, const Position2& goal, std::int32_t target,
+                                std::string* why);
+  static bool RoomOnTop(const map::ElevationMap& m, const Pose2& edge, double top_z);
+  std::optional<Pose2> ChooseSite(const Design& d, const Pose2& feature, std::string* why) const;
+  bool SiteFor(const Design& d, const std::vector<int>& tags, const Pose2& feature,
+               std::string* why) const;
+  static std::optional<Pose2> FitDesign(const Design& d, const std::vector<int>& tags,
+                                        const std::map<int, Pose2>& poses);
+  bool ChooseAndBuild(int snap, const Position2& goal, std::string* why);
+
+  // --- gap measuring: edges, side room, remeasure (gap_edges.cpp)
+  std::pair<std::optional<double>, std::optional<double>> GapEdges(
+      const CharacterizationSnapshot& s, const Pose2& axis, double lateral_m,
+      std::int32_t target) const;
+  Pose2 SquareToEdges(const CharacterizationSnapshot& s, Pose2 axis, std::int32_t target) const;
+  double GapExtent(const CharacterizationSnapshot& s, const Pose2& axis, std::int32_t target,
+                   double sign) const;
+  std::optional<std::pair<Pose2, double>> AwayFromSideEdges(const CharacterizationSnapshot& s,
+                                                            const Pose2& pose, std::int32_t target,
+                                                            const std::string& name);
+  std::optional<std::pair<double, double>> MeasureGap(const CharacterizationSnapshot& s,
+                                                      const Pose2& axis, std::int32_t target) const;
+  std::optional<int> RemeasureGap(const Plan& plan, int snap, const Position2& goal);
+  Pose2 AlongFeltEdge(const Plan& plan);
+  std::optional<map::ElevationMap> LookAtGap(const Pose2& feature, const char* name, int& count,
+                                             const std::string& reason, const char* drive_label,
+                                             const char* unreached);
+
+  // --- gap measuring: the gap seen again around a released or held bridge (gap_sight.cpp)
+  std::optional<Pose2> RelookGap(const Design& d, const Pose2& lies, const Pose2& feature,
+                                 double camera_shift_m);
+  std::optional<Pose2> SightGap(const Design& d, const Pose2& feature, double width_m,
+                                double narrowed_m, double camera_shift_m, bool felt);
+
+  // --- gap measuring: front camera recalibration (gap_camera.cpp)
+  bool RecalibrateCamera(int snap, const Position2& goal, const std::string& color);
+  int RecalibrateBeforeBuilding(int snap, const Position2& goal, Plan* plan);
+  int ShortCameraBeforeBuilding(int snap, const Position2& goal, const CameraAxisBias& est,
+                                Plan* plan);
+  std::optional<int> LearnCameraBias(int snap, const Pose2& gap_pose, double felt);
+
+  // --- assembly executor: pick up and place pieces (assembly_pieces.cpp)
+  bool OnRobotsGround(const SeenPiece& p) const;
+  int Available(PieceKind k) const;
+  bool AssignPieces(const Design& d, std::vector<int>* tags) const;
+  void PickUp(int tag, const std::string& action);
+  void ClearUnder(int tag);
+  static BehaviourCommand PickUpCmd(int tag);
+  PlaceCheck PlaceAt(int ref_tag, Pose2 target, Pose2 stance, const std::string& action,
+                     const std::vector<int>& carried_tags, double tol_m = kPlaceTol_m,
+                     double tol_rad = kPlaceTolRad, Learn learn = Learn::kAlways,
+                     std::optional<Pose2> blocked_step = std::nullopt,
+                     const std::function<std::optional<std::string>()>& joint = {});
+  std::optional<std::string> JoinedNeighbour(const Design& d, const Pose2& site, std::size_t j,
+                                             int tag_j, std::size_t k, int tag,
+                                             double since_s) const;
+  bool DraggedNeighbour(const Design& d, const Pose2& target, std::size_t j, int tag_j,
+                        std::size_t k, int tag);
+  PlaceCheck PlaceJoinedPair(const Design& d, const Pose2& site, std::size_t j, std::size_t k,
+                             const std::vector<int>& tags, const Pose2& stance,
+                             const std::string& kind);
+  std::optional<Pose2> TurnedPlaceStance(const Pose2& target, const Pose2& stance,
+                                         const NavGrid& g) const;
+
+  // --- assembly executor: joints, lifts, rejoin, replacement (assembly_joints.cpp)
+  std::optional<Pose2> AssembledSite(const Design& d, const std::vector<int>& tags) const;
+  void RelookPieces(const Design& d, const std::vector<int>& tags);
+  std::optional<StandingSubset> PartlyAssembled(const Design& d,
+                                                const std::vector<int>& tags) const;
+  static int CoveringTag(const Design& d, std::size_t k, const std::vector<int>& tags);
+  static std::vector<int> RestsOn(const Design& d);
+  static std::optional<std::size_t> PlacedNeighbour(const Design& d, std::size_t k,
+                                                    const std::vector<std::size_t>& placed);
+  Pose2 AgainstNeighbour(const Design& d, const Pose2& site, std::size_t j, int tag_j,
+                         std::size_t k, bool as_designed = false,
+                         double spare_m = kMagnetSpare_m) const;
+  std::vector<int> LeftBehind(const std::vector<int>& tags, int near_tag, const Pose2& frame,
+                              const std::map<int, Pose2>& as_built, std::set<int>& doubted);
+  void Rejoin(const Design& d, const std::vector<int>& tags, const std::vector<int>& left,
+              const Pose2& frame, const std::map<int, Pose2>& as_built);
+  std::optional<Pose2> FitFresh(const Design& d, const std::vector<int>& tags) const;
+  std::optional<Pose2> ReplaceRamp(const Design& d, const Plan& plan, int near_tag, int ref_tag,
+                                   const Pose2& axis, const Pose2& ref_in_structure, double x_min,
+                                   FailureReason why,
+                                   std::optional<Position2> felt_step = std::nullopt,
+                                   double stopped_above_foot_m = 0.0);
+  std::optional<Pose2> ReplaceBridge(const Design& d, const Plan& plan, int near_tag, int ref_tag,
+                                     const Pose2& lies, const Pose2& stopped, double foot_z);
+
+  // --- assembly executor: the structure built, carried, placed and used (assembly.cpp)
+  void Build(Plan& plan, int snap, const Position2& goal);
+
+  // --- crossing: climb, cross, back off (crossing.cpp)
+  std::optional<double> ReachFoot(const Pose2& lies, double x_min, const std::string& action);
+  void BackOff(const Pose2& start, double foot_z, const std::string& action);
+  void BackOffBridge(const Pose2& start, double foot_z, const library::Behaviour& b,
+                     const std::string& action);
+  void BackDownRamp(const Pose2& start, double foot_z, const std::string& action);
+  void ClimbUnaided(const Plan& plan, int snap);
+
+  // --- drawer relocalization (drawers.cpp)
+  std::vector<Position2> SightLandmark(const Eigen::Vector3d& near);
+  std::optional<DrawerSighting> SightDrawers(const Eigen::Vector3d& near);
+  std::optional<DrawerSighting> SightDrawersFacingLabel(const Eigen::Vector3d& near);
+  std::optional<DrawerSighting> SightFarDrawers(const Eigen::Vector3d& near);
+  std::optional<Pose2> RelocalizeLedge(const Pose2& mapped);
+  std::optional<Pose2> RelookLedge(const Pose2& mapped, double height_m);
+
+  // --- skill explore/find (skills/explore.cpp)
+  void CircleKnownPieces();
+  void FindMaterial(bool all = false);
+  void Find(const TaskGoal& g);
+
+  // --- skill go_to/visit: zone approach (skills/go_to.cpp)
+  void ResightZone(const std::string& color, const Pose2& lies, const Design& d);
+  static double ZoneMargin(const SeenLabel& l);
+  bool ConfirmZone(const TaskGoal& g, const SeenLabel& l);
+  Reach ApproachZone(const TaskGoal& g);
+  void Visit(const TaskGoal& g);
+
+  // --- skill open_drawer (skills/open_drawer.cpp)
+  SeenLabel DrawerLabel(const std::string& action);
+  Position2 TowardLabel(const SeenLabel& l) const;
+  void ApproachDrawerFront(const std::string& action);
+  void OpenDrawerSkill(const std::string& action, const library::ActionRequirement& req,
+                       const BoundObject& drawer);
+  bool FeelDrawerFront(const std::string& action);
+  void ForgetSwept(const SeenLabel& l, double pull);
+
+  // --- skill climb_onto (skills/climb_onto.cpp)
+  void ClimbOnto(const std::string& action, const library::ActionRequirement& req,
+                 const BoundObject& drawer);
+  int SecondLook(const SeenLabel& l, const Position2& dir, int round, Position2* goal,
+                 std::optional<double> min_region_area_m2 = std::nullopt);
+
+  // --- skill inspect (skills/inspect.cpp)
+  void Inspect(const std::string& action, const library::ActionRequirement& req,
+               const BoundObject& drawer);
+
+  // --- state
+  RobotInterface& robot_;
+  SensorInterface& sensors_;
+  const MissionSetup& setup_;
+  const MissionOptions& options_;
+  MissionResult& result_;
+  Belief belief_;
+  RecoveryBudget budget_;  ///< the recoveries taken (result_.recoveries), each kind capped
+  std::vector<std::uint8_t> felt_;
+  std::string configuration_;
+  int modules_ = 3;
+  std::set<std::string> done_;
+  std::deque<Design> designs_;    ///< the structures considered (Plan::design points here)
+  bool viewed_ = false;           ///< the zone was re-estimated from its viewpoint
+  std::map<int, double> opened_;  ///< drawer (from the floor) -> how far it was pulled, m
+  bool inspected_ = false;
+  int explored_for_material_ = 0;          ///< Visit's explorations for unseen pieces
+  int reperceived_ = 0;                    ///< Visit's re-perceptions of a featureless way
+  std::optional<std::string> goal_color_;  ///< the zone Visit goes to while it builds
+  std::vector<Pose2> felt_drops_;          ///< the estimate where each drive stopped at a drop
+  /// the last felt drop while the robot still stands there (only turned since): felt_drops_'s index
+  std::optional<std::size_t> felt_standing_;
+  int fresh_maps_ = 0;                   ///< Visit's characterizations of fresh frames alone
+  int remeasured_ = 0;                   ///< gaps measured again before building
+  std::vector<UnbridgedGap> unbridged_;  ///< filled by Choose
+  int recalibrated_ = 0;                 ///< recalibrate_camera recoveries so far
+  int relooked_gap_ = 0;                 ///< relook_gap recoveries so far
+  int sighted_gap_ = 0;                  ///< sight_gap recoveries so far
+  int far_labels_ = 0;                   ///< far_label recoveries so far
+  /** The drift far_label measured (since the reference sighting ledge_ref_), by which it moved
+   * the map; later relocalizations look for the drawers where it put them. */
+  std::optional<Pose2> far_drift_;
+  bool circled_for_material_ = false;          ///< search_material circled the seen pieces
+  std::optional<map::ElevationMap> gap_look_;  ///< remeasure_gap's fresh map, this choice
+  int looked_behind_ = 0;                      ///< look_behind recoveries so far
+  std::optional<double> camera_bias_m_;  ///< the front camera's bias along its axis, as learnt
+  double fresh_wider_m_ = 0.0;  ///< while re-choosing: the widest gap measured on the fresh map
+  std::optional<double> min_gap_m_;         ///< while re-choosing: the gap's width measured before
+  std::optional<Position2> drawer_normal_;  ///< unit, from the robot into the drawers' front
+  std::optional<Position2> normal_at_ref_;  ///< drawer_normal_ as at the sighting ledge_ref_
+  /** The drawers' label where the map that located a ledge put it (world, estimate): a landmark
+   * fixed in the world by which a drift of the estimate since then shows (Experiment I). */
+  std::optional<Eigen::Vector3d> ledge_landmark_;
+  /** The drawers as seen from kDrawerView_m when the ledge was mapped (Experiment I). */
+  std::optional<DrawerSighting> ledge_ref_;
+  /** While climb_onto chooses: the drawers' normal, along which its ledge is climbed. */
+  std::optional<double> climb_yaw_;
+  /** The label where the last relocalization saw it (the current estimate's frame). */
+  std::optional<Position2> relocalized_label_;
+  double ledge_pull_ = 0;  ///< how far the drawer whose ledge is climbed was pulled out, m
+  double ramp_short_m_ = kRampShort_m;  ///< how far short of its ledge a ramp's top is set
+  std::optional<Pose2> ramp_ledge_;     ///< the ledge the carried ramp was last set against
+  bool felt_ledge_ = false;             ///< the ramp was set back by a felt step (felt_ledge)
+  double ramp_longer_ = 0;              ///< the carried ramp as built beyond its design, m
+  int replaced_ramp_ = 0;               ///< replace_ramp recoveries so far
+  int replaced_bridge_ = 0;             ///< replace_bridge recoveries so far
+  int straight_to_zone_ = 0;            ///< straight_to_zone recoveries so far
+  int confirm_zone_ = 0;                ///< confirm_zone recoveries so far
+  bool crossed_bridge_ = false;         ///< a bridge was crossed (straight_to_zone's trigger)
+  bool relooked_ = false;               ///< relook_pieces done (once a mission)
+  int second_looks_ = 0;                ///< second looks at an open drawer so far
+  int relooked_drawer_ = 0;             ///< relook_drawer recoveries so far
+  std::optional<EarlierLedge> earlier_ledge_;
+  int used_earlier_ledge_ = 0;  ///< earlier_ledge recoveries so far (at most two a mission)
+  double look_sense_ = 1.0;     ///< direction of the next look-around (alternates)
+  Pose2 place_bias_;            ///< the arm's placement error in the target's frame, as observed
+  Pose2 last_command_;
+  int bias_samples_ = 0;
+};
+
+}  // namespace rampart::planner::internal

@@ -1,0 +1,21 @@
+/** @file
+ * The mission executor's recovery budget: whether a recovery is allowed, and taking one.
+ */
+#include "planner/executor_internal.hpp"
+
+namespace rampart::planner::internal {
+
+/** Whether a recovery of @p kind would be accepted now (recovery on, under its cap), without
+ * taking it: a recovery that only acts through another (felt_ledge through replace_ramp) is
+ * logged only when that one will act. */
+bool Executor::CanRecover(const std::string& kind) const { return budget_.Allows(kind); }
+
+bool Executor::Recover(const std::string& kind, const std::string& why) {
+  if (!CanRecover(kind)) return false;
+  budget_.Take(kind);
+  Emit("recovery", fmt::format("recovery ({}): {}", kind, why), kind);
+  if (kind == "replan") LookAround(6);  // re-perceive before planning again
+  return true;
+}
+
+}  // namespace rampart::planner::internal

@@ -1,0 +1,202 @@
+/** @file
+ * The mission executor's skill climb_onto.
+ */
+#include "planner/executor_internal.hpp"
+
+namespace rampart::planner::internal {
+
+/** climb_onto drawer N: the top of its contents, before the drawers' front by half the pull,
+ * is the goal. An action no configuration can do there (library: climb in a ledge of the
+ * measured height) is augmented with a ramp: characterize, choose, build, climb (paper §V-A).
+ */
+void Executor::ClimbOnto(const std::string& action, const library::ActionRequirement& req,
+                         const BoundObject& drawer) {
+  const SeenLabel l = DrawerLabel(action);
+  const auto it = opened_.find(drawer.drawer);
+  if (it == opened_.end())
+    End(Outcome::kCannotComplete,
+        fmt::format("{}: drawer {} was never opened, so there is nothing to climb onto", action,
+                    drawer.drawer));
+  const Position2 dir = TowardLabel(l);
+  Position2 goal = l.position.head<2>() - (it->second / 2 + 0.02) * dir;
+  ledge_pull_ = it->second;
+  // the open drawer is nearer than the camera's 0.6 m minimum range: back off to see it
+  const Position2 view = l.position.head<2>() - kDrawerView_m * dir;
+  if (DriveTo(view, 0.06, std::atan2(dir.y(), dir.x()), action) == Reach::kArrived) {
+    Observe();
+    Observe();
+    // the landmark as this map sees it (fresh frames, not the mean of every sighting since the
+    // start): the label and the fronts' normal, against which a later drift shows
+    ledge_ref_ = SightDrawers(l.position);
+    if (ledge_ref_) {
+      drawer_normal_ = Position2(std::cos(ledge_ref_->front_yaw), std::sin(ledge_ref_->front_yaw));
+      normal_at_ref_ = drawer_normal_;
+      Emit("perception",
+           fmt::format("drawers' front seen: label at {:.3f}, {:.3f}, fronts facing {:.1f} deg",
+                       ledge_ref_->label.x(), ledge_ref_->label.y(),
+                       RadToDeg(ledge_ref_->front_yaw)),
+           "detected");
+    }
+  }
+  // recovery (relook_drawer) may add two rounds of fresh looks before concluding
+  const int kRounds = options_.recovery ? 7 : 5;
+  int fresh = -1;  // a characterization of a second look's fresh frames
+  for (int round = 0; round < kRounds; ++round) {
+    int snap = fresh;
+    fresh = -1;
+    if (snap < 0) {
+      LookAround(8);
+      snap =
+          Characterize(fmt::format("t = {:.0f} s: drawer {} is open; can the robot climb onto it?",
+                                   robot_.Now(), drawer.drawer),
+                       goal);
+    }
+    const CharacterizationSnapshot& s = result_.characterizations[snap];
+    ledge_landmark_ = DrawerLabel(action).position;
+    // what the drawer holds: the top of its inside above the robot's ground
+    double rise = 0;
+    if (s.goal_region >= 0 && s.robot_region >= 0)
+      rise = s.regions.regions[s.goal_region].height_m - s.regions.regions[s.robot_region].height_m;
+    if (s.goal_region < 0 && second_looks_ < 2 && round < kRounds - 1) {
+      // the contents fall in no region of the map (a row of cells the camera missed at a
+      // grazing angle splits them, and the footprint's erosion leaves too little): a second
+      // look from another distance before concluding (always on: how a map is read, not
+      // recovery from a fault)
+      fresh = SecondLook(l, dir, second_looks_++, &goal);
+      continue;
+    }
+    const bool no_ledge = s.goal_region < 0 || s.goal_region == s.robot_region || rise < 0.08;
+    if (no_ledge && earlier_ledge_ && used_earlier_ledge_ < 2 && round < kRounds - 1 &&
+        belief_.pieces().size() > earlier_ledge_->pieces &&
+        Recover("earlier_ledge",
+                fmt::format("drawer {}'s inside {} on this map, but the map of t = {:.0f} s "
+                            "showed its ledge ({:.2f} m up) when pieces were missing; {} of "
+                            "them are seen now: choose on that map",
+                            drawer.drawer, s.goal_region < 0 ? "is in no region" : "makes no ledge",
+                            result_.characterizations[earlier_ledge_->snap].t_s,
+                            earlier_ledge_->rise, belief_.pieces().size()))) {
+      // recovery: a map that showed the ledge was set aside only for want of material, which
+      // has been found since; a later map that misses the drawer (frames fused minutes apart
+      // smear it, or its top is a region by one cell only) does not close it
+      ++used_earlier_ledge_;
+      fresh = earlier_ledge_->snap;
+      goal = earlier_ledge_->goal;
+      ledge_ref_ = earlier_ledge_->ref;
+      drawer_normal_ = earlier_ledge_->normal;
+      normal_at_ref_ = earlier_ledge_->normal_at_ref;
+      relocalized_label_ = earlier_ledge_->relocalized_label;
+      continue;
+    }
+    if (no_ledge && relooked_drawer_ < 2 && round < kRounds - 1 &&
+        Recover("relook_drawer",
+                fmt::format("drawer {}'s inside {} on this map ({:.2f} m above the floor): look "
+                            "at it again in fresh frames from {:.2f} m before the label before "
+                            "concluding",
+                            drawer.drawer, s.goal_region < 0 ? "is in no region" : "makes no ledge",
+                            rise, kSecondLook_m[relooked_drawer_ % 2]))) {
+      // recovery: frames fused minutes apart (the estimate drifting between, looking for
+      // material) smear the drawer into the floor's region; one fresh look may not show it
+      fresh = SecondLook(l, dir, relooked_drawer_++ % 2, &goal, kDrawerRegionArea_m2);
+      continue;
+    }
+    if (no_ledge) {
+      End(Outcome::kCannotComplete,
+          fmt::format("no ledge feature: drawer {} holds nothing to climb onto (its inside is "
+                      "{:.2f} m above the floor; {})",
+                      drawer.drawer, rise,
+                      s.goal_region < 0 ? "no region there on the map"
+                                        : "no ledge between the floor and it"));
+    }
+    // can a configuration climb it unaided?
+    const library::ActionRequirement here =
+        library::DesignLibrary::InEnvironment(req, Env("ledge", "height_m", rise));
+    const bool unaided =
+        setup_.library.Resolve(configuration_, here).kind != library::Resolution::Kind::kNone;
+    if (unaided) {
+      // the library climbs it: Choose finds the ledge and ChooseAndBuild climbs it unaided
+      Emit("note", fmt::format("a configuration climbs drawer {} unaided ({})", drawer.drawer,
+                               here.environment.ToString()));
+    } else {
+      Emit("note", fmt::format("no configuration climbs drawer {} ({}): augment", drawer.drawer,
+                               here.environment.ToString()));
+    }
+    if (!unaided && Available(PieceKind::kWedge) + Available(PieceKind::kBlock) == 0)
+      FindMaterial();
+    std::string why;
+    climb_yaw_ = std::atan2(dir.y(), dir.x());
+    if (drawer_normal_) climb_yaw_ = std::atan2(drawer_normal_->y(), drawer_normal_->x());
+    const bool built = ChooseAndBuild(snap, goal, &why);
+    climb_yaw_.reset();
+    if (built) return;
+    Emit("note", "no augmentation possible yet: " + why);
+    // this map shows the ledge: kept for recovery (earlier_ledge) should a later one miss it
+    // after the missing pieces are found
+    earlier_ledge_ =
+        EarlierLedge{snap,       goal,           rise,           belief_.pieces().size(),
+                     ledge_ref_, drawer_normal_, normal_at_ref_, relocalized_label_};
+    if (round == kRounds - 1) End(Outcome::kCannotComplete, fmt::format("{}: {}", action, why));
+    // some of the robot's own pieces are unseen (the ramp's other wedge): look for them all
+    // before deciding again
+    if (belief_.pieces().size() < belief_.known_tags().size()) {
+      CircleKnownPieces();
+      FindMaterial(/*all=*/true);
+    }
+  }
+}
+
+/** A second look at an open drawer whose contents fell in no region of the map: from
+ * kSecondLook_m[round] before the label (farther than the first view: the cells a grazing ray
+ * missed are seen at another angle, and the open drawer's near end is well beyond the camera's
+ * 0.6 m minimum range), square to the fronts. Its six front frames
+ * are characterized alone first (a map of fresh frames and the robot's footprint: frames fused
+ * minutes apart with the estimate's drift between smear the drawer until the map's rule for
+ * cells seen at two heights leaves it unknown); when the contents are a region there, that
+ * characterization is used, else the frames are fused into the belief as well. Recovery
+ * (`relook_drawer`) passes @p min_region_area_m2 (kDrawerRegionArea_m2): the drawer's top is
+ * barely a region by the terrain's default.
+ * @returns the fresh characterization's index when the goal is in a region of it, else -1. */
+int Executor::SecondLook(const SeenLabel& l, const Position2& dir, int round, Position2* goal,
+                         std::optional<double> min_region_area_m2) {
+  const Position2 n = drawer_normal_.value_or(dir);
+  const double back = kSecondLook_m[std::min(round, 1)];
+  Emit("perception",
+       fmt::format("the open drawer's contents fall in no region of the map: a second look "
+                   "from {:.2f} m before the label",
+                   back),
+       "detected");
+  const Position2 label = relocalized_label_.value_or(l.position.head<2>());
+  const Position2 view = label - back * n;
+  if (DriveTo(view, 0.05, std::atan2(n.y(), n.x()), "look again") != Reach::kArrived) {
+    for (int k = 0; k < 5; ++k) Observe();
+    return -1;
+  }
+  // the drawers as they appear now (the estimate may have drifted since they were mapped): the
+  // goal on the fresh map is in front of the fronts seen now, and they are the reference the
+  // ledge found on that map is relocalized against later
+  const std::optional<DrawerSighting> now =
+      SightDrawers(Eigen::Vector3d(label.x(), label.y(), l.position.z()));
+  if (!now) {
+    for (int k = 0; k < 5; ++k) Observe();
+    return -1;
+  }
+  const Position2 fresh_goal =
+      DrawerEdge(now->front_point, now->front_yaw, ledge_pull_ / 2 + 0.02, now->label)
+          .translation();
+  map::ElevationMap fresh = FreshFrontMap(6, /*own_ground=*/true);
+  const int snap = Characterize(
+      fmt::format("t = {:.0f} s: the open drawer seen again in 6 fresh frames alone from "
+                  "{:.2f} m",
+                  robot_.Now(), back),
+      fresh_goal, &fresh, min_region_area_m2);
+  for (int k = 0; k < 5; ++k) Observe();
+  const CharacterizationSnapshot& fs = result_.characterizations[snap];
+  if (fs.goal_region < 0 || fs.goal_region == fs.robot_region) return -1;
+  *goal = fresh_goal;
+  ledge_ref_ = now;
+  drawer_normal_ = Position2(std::cos(now->front_yaw), std::sin(now->front_yaw));
+  normal_at_ref_ = drawer_normal_;
+  relocalized_label_.reset();
+  return snap;
+}
+
+}  // namespace rampart::planner::internal

@@ -1,0 +1,304 @@
+/** @file
+ * The mission executor's skill go_to/visit: zone approach.
+ */
+#include "planner/executor_internal.hpp"
+
+namespace rampart::planner::internal {
+
+/** Recovery (`resight_zone`): before crossing the bridge @p d lying at @p lies to the goal's
+ * side, the @p color zone is seen again in fresh frames, its earlier sightings set aside. The
+ * zone was located minutes before, and since then the robot's estimate may have drifted (a
+ * wheel slip, a turn's scale error: 10 deg put the robot 17 cm beside the zone it believed it
+ * was in); across the bridge the zone is nearer than the camera's 0.6 m minimum range and no
+ * tag corrects the estimate, so this is the last look. Seen from this side of the gap, 0.85-1.4
+ * m from the zone's centre, from beside the bridge (whose 8 cm top, above the camera, would hide
+ * the zone): up to three such viewpoints are tried, in turn, until one is reached and its
+ * frames show the zone whole. A sighting counts within 0.5 m of the old centre when its extent
+ * measures as the old one did (ZoneSeenAgain, crossing_internal.hpp); otherwise the old sightings
+ * are put back. */
+void Executor::ResightZone(const std::string& color, const Pose2& lies, const Design& d) {
+  const std::optional<SeenLabel> before = belief_.Label(color);
+  if (!before || !before->extent) return;
+  const Position2 zone = before->Center();
+  double x0 = 1e9, x1 = -1e9;
+  for (const Design::Piece& p : d.pieces) {
+    x0 = std::min(x0, p.pose.x() - 0.04);
+    x1 = std::max(x1, p.pose.x() + 0.04);
+  }
+  // every viewpoint that sees the zone past the bridge, in order of preference: the first
+  // may be out of reach (a table's side edge felt on the way, seed 173) or show the zone cut
+  std::vector<Position2> views;
+  for (const double back : {0.30, 0.45}) {
+    for (const double side : {0.30, -0.30, 0.20, -0.20, 0.40, -0.40}) {
+      const Position2 v = lies * Position2(x0 - back, side);
+      const double dist = (zone - v).norm();
+      if (dist < 0.85 || dist > 1.4 || !IsStandable(v)) continue;
+      // the line of sight passes the bridge's cells with room to spare
+      bool clear = true;
+      for (double t = 0; t <= 1.0 && clear; t += 0.02) {
+        const Position2 q = lies.Inverse() * (v + t * (zone - v));
+        clear = !(q.x() > x0 - 0.02 && q.x() < x1 + 0.02 && std::abs(q.y()) < 0.10);
+      }
+      if (clear) views.push_back(v);
+    }
+  }
+  if (views.empty()) return;
+  // bounded: at most kZoneResightViews viewpoints, each a `resight_zone` recovery
+  std::size_t tried = 0;
+  for (const Position2& view : views) {
+    // an edge felt on the way to an earlier viewpoint may have closed this one
+    if (tried >= kZoneResightViews || (tried > 0 && !IsStandable(view))) continue;
+    ++tried;
+    if (!Recover("resight_zone",
+                 fmt::format("see the {} zone again from {:.2f}, {:.2f} before crossing (its "
+                             "centre {:.2f}, {:.2f} is the mean of {} sightings)",
+                             color, view.x(), view.y(), zone.x(), zone.y(), before->sightings)))
+      return;
+    const Position2 to = zone - view;
+    if (DriveTo(view, 0.05, std::atan2(to.y(), to.x()), "look at the goal") != Reach::kArrived) {
+      Emit("note", fmt::format("the viewpoint {:.2f}, {:.2f} was not reached", view.x(), view.y()));
+      continue;
+    }
+    std::vector<SeenLabel> old = belief_.TakeLabels(color);
+    for (int f = 0; f < 4; ++f) Observe();
+    const std::optional<SeenLabel> now = belief_.Label(color);
+    if (!now || !now->extent || !ZoneSeenAgain(*before->extent, *now->extent)) {
+      belief_.RestoreLabels(std::move(old));
+      Emit("note",
+           now && now->extent
+               ? fmt::format("the {} zone seen again at {:.2f}, {:.2f} ({:.2f} x {:.2f} m) is "
+                             "not the one located at {:.2f}, {:.2f} ({:.2f} x {:.2f} m): its "
+                             "earlier estimate stays",
+                             color, now->Center().x(), now->Center().y(), now->extent->Size().x(),
+                             now->extent->Size().y(), zone.x(), zone.y(),
+                             before->extent->Size().x(), before->extent->Size().y())
+               : fmt::format("the {} zone was not seen whole again: its earlier estimate stays",
+                             color));
+      continue;
+    }
+    Emit("perception",
+         fmt::format("{} zone seen again: centre {:.2f}, {:.2f} (was {:.2f}, {:.2f}), extent "
+                     "{:.2f} x {:.2f} m",
+                     color, now->Center().x(), now->Center().y(), zone.x(), zone.y(),
+                     now->extent->Size().x(), now->extent->Size().y()),
+         "detected");
+    return;
+  }
+}
+
+double Executor::ZoneMargin(const SeenLabel& l) {
+  if (!l.extent) return kInZoneMargin_m;
+  return std::min(kInZoneMargin_m, 0.25 * l.extent->Size().minCoeff());
+}
+
+/** Recovery `confirm_zone`: the last frame of the downward camera (every Observe captures one)
+ * shows the zone @p l whole on the robot's own level, and that sighting is the same zone
+ * (ZoneSeenAgain) with its centre more than kConfirmZoneShift_m from the believed one
+ * (ZoneSightingCorrects): the zone is taken as the downward camera measured it, in the
+ * estimate the robot has now, and the approach goes on to its centre. The zone was located
+ * from the other table minutes before (resight_zone's look is the last the front camera can
+ * take: across the gap the zone is nearer than its 0.6 m minimum range), and the turns and the
+ * crossing since drift the estimate by degrees with no tag of the world in view. Once per
+ * sighting, at most kConfirmZoneViews a mission. @returns whether the zone was re-taken. */
+bool Executor::ConfirmZone(const TaskGoal& g, const SeenLabel& l) {
+  if (!options_.recovery || !g.zone || !l.extent || !belief_.last_down() ||
+      confirm_zone_ >= kConfirmZoneViews)
+    return false;
+  const double ground_z = robot_.EstimatedPose().z_m;
+  if (std::abs(l.position.z() - ground_z) > kZoneLevel_m) return false;  // not on its level
+  const auto seen = ZoneInDownFrame(*belief_.last_down(), perception::PinkClass(), ground_z);
+  if (!seen || !ZoneSightingCorrects(*l.extent, *seen)) return false;
+  if (!Recover("confirm_zone",
+               fmt::format("the downward camera sees the {} zone whole at {:.2f}, {:.2f} "
+                           "({:.2f} x {:.2f} m), {:.3f} m from where it was believed "
+                           "({:.2f}, {:.2f}): the robot is not in it; take it as seen from "
+                           "here and drive in",
+                           g.color, seen->Center().x(), seen->Center().y(), seen->Size().x(),
+                           seen->Size().y(), (seen->Center() - l.Center()).norm(), l.Center().x(),
+                           l.Center().y())))
+    return false;
+  ++confirm_zone_;
+  SeenLabel z = l;
+  z.position.x() = seen->Center().x();
+  z.position.y() = seen->Center().y();
+  z.extent = *seen;
+  z.extent_weight += kDownZoneWeight;
+  belief_.TakeLabels(g.color);
+  belief_.RestoreLabels({z});
+  return true;
+}
+
+/** Drives into the zone: to its centre as estimated from its perceived extent, first stopping
+ * kZoneViewpoint_m before it (facing it) to see it from nearer when it is far, re-estimating
+ * the centre on every round. */
+Executor::Reach Executor::ApproachZone(const TaskGoal& g) {
+  Reach r = Reach::kNoPath;
+  for (int leg = 0; leg < 4; ++leg) {
+    const auto l = belief_.Label(g.color);
+    if (!l) End(Outcome::kFailed, "the goal is not known", "perception");
+    const Position2 here = robot_.EstimatedPose().pose.translation();
+    const Position2 centre = l->Center();
+    // a zone the downward camera sees whole lies before the robot, not under it
+    if (ConfirmZone(g, *l)) continue;
+    if (InsideZone(*l, here, ZoneMargin(*l))) return Reach::kArrived;
+    const Position2 to = centre - here;
+    const Position2 view = centre - kZoneViewpoint_m * to.normalized();
+    if (to.norm() > kZoneViewpoint_m + 0.2 && !viewed_ && IsFree(view)) {
+      viewed_ = true;  // once per visit: later legs re-estimate on the way
+      r = DriveTo(view, 0.08, std::atan2(to.y(), to.x()), g.action);
+      if (r != Reach::kArrived) return r;
+      Observe();
+      Observe();
+      const auto seen = belief_.Label(g.color);
+      Emit(
+          "perception",
+          fmt::format("{} zone re-estimated from {:.2f} m: centre {:.2f}, {:.2f}{}", g.color,
+                      kZoneViewpoint_m, seen->Center().x(), seen->Center().y(),
+                      seen->extent ? fmt::format(", extent {:.2f} x {:.2f} m",
+                                                 seen->extent->Size().x(), seen->extent->Size().y())
+                                   : std::string()),
+          "detected");
+      continue;
+    }
+    // to the centre itself, not within the margin of it: the zone's estimate and the robot's
+    // own err by centimetres, and each one spent stopping short is lost to them
+    const double tol = l->extent ? 0.015 : 0.05;
+    r = DriveTo(centre, tol, std::nullopt, g.action);
+    if (r == Reach::kNoPath) {
+      const map::ElevationMap m = WorkingMap();
+      const NavGrid grid = Grid(m);
+      auto cls = [&](const Position2& p) {
+        const auto i = m.IndexAt(p);
+        if (!i) return "outside the map";
+        const NavCell c = grid.At(i->x(), i->y());
+        return c == NavCell::kFree ? "free" : c == NavCell::kUnknown ? "unknown" : "blocked";
+      };
+      Emit("note", fmt::format("no path from {:.2f}, {:.2f} ({}) to the zone's centre {:.2f}, "
+                               "{:.2f} ({})",
+                               here.x(), here.y(), cls(here), centre.x(), centre.y(), cls(centre)));
+      // the centre's cell may be blocked on the map (a noisy height seen from afar): any
+      // reachable point inside the zone (its extent less the margin) does, nearest the centre
+      if (l->extent) {
+        const double mg = ZoneMargin(*l) + 0.01;
+        std::optional<Position2> best;
+        for (double x = l->extent->min.x() + mg; x <= l->extent->max.x() - mg; x += 0.02) {
+          for (double y = l->extent->min.y() + mg; y <= l->extent->max.y() - mg; y += 0.02) {
+            const Position2 q(x, y);
+            const auto i = m.IndexAt(q);
+            if (!i || grid.At(i->x(), i->y()) == NavCell::kBlocked) continue;
+            if (!best || (q - centre).norm() < (*best - centre).norm()) best = q;
+          }
+        }
+        if (best) {
+          Emit("note", fmt::format("driving to {:.2f}, {:.2f} inside the zone instead", best->x(),
+                                   best->y()));
+          r = DriveTo(*best, 0.02, std::nullopt, g.action);
+        } else if (options_.recovery && crossed_bridge_ && straight_to_zone_ < 1 &&
+                   ZoneWithinBlindReach(*l, here, robot_.EstimatedPose().z_m, kZoneBlind_m,
+                                        kZoneLevel_m) &&
+                   cls(here) == std::string("free") &&
+                   Recover("straight_to_zone",
+                           fmt::format("no cell of the {} zone is reachable on the map, its "
+                                       "centre {:.2f} m away on the robot's level: its cells "
+                                       "were seen from afar and no frame from here sees them "
+                                       "again; drive straight into it",
+                                       g.color, (centre - here).norm()))) {
+          // recovery: across a bridge, every cell of the zone blocked (a frame fused from the
+          // other table with its pose off by degrees leaves the far table's cells centimetres
+          // low, in stripes) while the zone lies nearer than the camera's minimum range: the
+          // wheels stop at a drop, as anywhere
+          ++straight_to_zone_;
+          Ensure("drive", "flat", g.action);
+          DriveAlongPath cmd;
+          cmd.waypoints = {centre};
+          const BehaviourStatus st = Execute(cmd, "drive", g.action);
+          if (!st.succeeded() && st.failure == FailureReason::kDropAhead) FeelEdge(false);
+          Observe();
+          continue;
+        }
+      }
+    }
+    if (r != Reach::kArrived) return r;
+  }
+  const auto l = belief_.Label(g.color);
+  if (l && InsideZone(*l, robot_.EstimatedPose().pose.translation(), ZoneMargin(*l)))
+    return Reach::kArrived;
+  if (r == Reach::kArrived) {
+    End(Outcome::kFailed,
+        fmt::format("the robot reached the {} zone's estimated centre but is not inside its "
+                    "perceived extent{}",
+                    g.color, l && l->extent ? "" : " (no complete sighting of the zone)"),
+        "perception");
+  }
+  return r;
+}
+
+void Executor::Visit(const TaskGoal& g) {
+  if (!belief_.Label(g.color)) End(Outcome::kFailed, "the goal is not known", "perception");
+  int stops = 0;
+  for (int round = 0; round < 8; ++round) {
+    const Reach r = ApproachZone(g);
+    if (r == Reach::kArrived) return;
+    if (r == Reach::kStopped) ++stops;
+    const Position2 goal = belief_.Label(g.color)->Center();
+    // the way is not driveable: is there a feature a structure could augment?
+    LookAround(8);
+    const int snap = Characterize(
+        fmt::format("t = {:.0f} s: the way to the goal is blocked", robot_.Now()), goal);
+    std::string why;
+    goal_color_ = g.color;
+    const bool built = ChooseAndBuild(snap, goal, &why);
+    goal_color_.reset();
+    if (built) continue;
+    Emit("note", "no augmentation possible yet: " + why);
+    if (RecalibrateCamera(snap, goal, g.color)) continue;
+    if ((why.find("no feature links") != std::string::npos ||
+         why.find("no gap to bridge there") != std::string::npos) &&
+        reperceived_ < 2 &&
+        Recover("reperceive",
+                "no feature where the way is blocked: look at it again from further back")) {
+      ++reperceived_;
+      Reperceive(goal);
+      continue;
+    }
+    if ((why.find("no feature links") != std::string::npos ||
+         why.find("no gap to bridge there") != std::string::npos) &&
+        fresh_maps_ < 2 &&
+        Recover("fresh_map",
+                "still no feature on the map (frames of wrong poses may have blurred the "
+                "edges): characterize a map of fresh frames alone")) {
+      ++fresh_maps_;
+      const int fs = FreshCharacterization(goal);
+      std::string fresh_why;
+      goal_color_ = g.color;
+      const bool fresh_built = fs >= 0 && ChooseAndBuild(fs, goal, &fresh_why);
+      goal_color_.reset();
+      if (fresh_built) continue;
+      if (fs >= 0) Emit("note", "nothing to build on the fresh map either: " + fresh_why);
+      continue;
+    }
+    if (belief_.pieces().size() < belief_.known_tags().size() && !circled_for_material_ &&
+        Recover("search_material",
+                fmt::format("{} of the robot's {} pieces unseen: look at the seen ones from all "
+                            "sides (an unseen piece may lie beside one, its tag hidden)",
+                            belief_.known_tags().size() - belief_.pieces().size(),
+                            belief_.known_tags().size()))) {
+      circled_for_material_ = true;
+      CircleKnownPieces();
+      continue;
+    }
+    if (belief_.pieces().size() < belief_.known_tags().size() && explored_for_material_ < 2) {
+      // some of the robot's own pieces are unseen: look for them, then decide again
+      ++explored_for_material_;
+      FindMaterial(/*all=*/true);
+      continue;
+    }
+    if (r == Reach::kNoPath || stops >= 3 || round >= 7) {
+      End(Outcome::kCannotComplete, fmt::format("the goal cannot be reached: {}", why));
+    }
+  }
+  End(Outcome::kCannotComplete,
+      "the goal cannot be reached: no driveable way and no structure helps");
+}
+
+}  // namespace rampart::planner::internal

@@ -1,0 +1,144 @@
+/** @file
+ * The mission executor's skill open_drawer.
+ */
+#include "planner/executor_internal.hpp"
+
+namespace rampart::planner::internal {
+
+/** The drawers' label: where the drawers are (the only landmark the task names). */
+SeenLabel Executor::DrawerLabel(const std::string& action) {
+  auto l = belief_.Label("pink");
+  if (!l)
+    End(Outcome::kFailed, fmt::format("{}: the drawers' label is not known", action), "perception");
+  // after a relocalization the label is where it appeared then, in the estimate's frame now
+  if (relocalized_label_) l->position.head<2>() = *relocalized_label_;
+  return *l;
+}
+
+/** Unit vector from the robot to the label, horizontal (the robot faces the drawers' front). */
+Position2 Executor::TowardLabel(const SeenLabel& l) const {
+  const Position2 d = l.position.head<2>() - robot_.EstimatedPose().pose.translation();
+  return d.norm() > 1e-6 ? Position2(d.normalized()) : Position2(1, 0);
+}
+
+/** Drives (on the floor: by the path planner to 0.45 m, then straight in) or only turns and
+ * edges forward (on a drawer's contents) so that the drawer front under the label is
+ * kDrawerReach_m ahead of the robot, facing it. */
+void Executor::ApproachDrawerFront(const std::string& action) {
+  const SeenLabel l = DrawerLabel(action);
+  const Position2 face = l.position.head<2>();
+  Position2 dir = TowardLabel(l);
+  const bool on_floor = robot_.EstimatedPose().z_m < 0.05;
+  if (on_floor && (face - robot_.EstimatedPose().pose.translation()).norm() > 0.5) {
+    const Position2 near = face - 0.45 * dir;
+    if (DriveTo(near, 0.04, std::atan2(dir.y(), dir.x()), action) != Reach::kArrived) {
+      End(Outcome::kFailed, fmt::format("{}: could not reach the drawers' front", action),
+          "navigation");
+    }
+    dir = TowardLabel(l);
+  }
+  // the drawers' normal, as first faced from the floor: near the front (on a drawer's contents)
+  // the direction to the label is no longer square to it
+  if (on_floor && !drawer_normal_) drawer_normal_ = dir;
+  if (drawer_normal_) dir = *drawer_normal_;
+  const double yaw = std::atan2(dir.y(), dir.x());
+  Ensure("drive", "flat", action);
+  if (std::abs(AngleDifference(yaw, robot_.EstimatedPose().pose.yaw())) > 0.03) {
+    const BehaviourStatus st = Execute(TurnInPlace{yaw}, "turn", action);
+    if (!st.succeeded() && !Recover("retry_turn", st.message))
+      End(Outcome::kFailed, "turn failed: " + st.message, CategoryOfFailure(st.failure));
+  }
+  // the last centimetres straight in: the front is an obstacle on the robot's map
+  const Position2 stance = face - kDrawerReach_m * dir;
+  const Position2 here = robot_.EstimatedPose().pose.translation();
+  if ((stance - here).norm() > 0.02) {
+    DriveAlongPath cmd;
+    cmd.waypoints = {stance};
+    cmd.final_yaw_rad = yaw;
+    const BehaviourStatus st = Execute(cmd, "drive", action);
+    if (!st.succeeded() && st.failure != FailureReason::kBlockedByLedge &&
+        !Recover("replan", "drive to the drawer front failed: " + st.message)) {
+      End(Outcome::kFailed, "drive to the drawer front failed: " + st.message,
+          CategoryOfFailure(st.failure));
+    }
+  }
+}
+
+/** open_drawer: stand before the drawers' front, resolve the action (the Arm's openDrawer),
+ * pull open the drawer the binding names (`open_drawer: N`, its rank from the lowest front):
+ * the arm grips fronts in its 2-18 cm band, so drawer 1 from the floor, drawer 2 from drawer
+ * 1's contents; a drawer out of reach fails, naming it. */
+void Executor::OpenDrawerSkill(const std::string& action, const library::ActionRequirement& req,
+                               const BoundObject& drawer) {
+  ApproachDrawerFront(action);
+  const library::Behaviour& b = Ensure(req, req.environment, action);
+  const double pull = robot_.EstimatedPose().z_m < 0.05 ? 0.25 : 0.08;
+  bool felt_front = false;
+  for (int attempt = 0;; ++attempt) {
+    const BehaviourStatus st = Execute(planner::OpenDrawer{pull, drawer.drawer}, b.name, action);
+    if (st.succeeded()) break;
+    if (!Recover("retry_open_drawer", st.message) || attempt >= options_.max_retries)
+      End(Outcome::kFailed,
+          fmt::format("drawer {} could not be opened: {}", drawer.drawer, st.message),
+          st.failure == FailureReason::kNothingInReach ? "navigation"
+                                                       : CategoryOfFailure(st.failure));
+    if (st.failure == FailureReason::kNothingInReach && !felt_front &&
+        robot_.EstimatedPose().z_m < 0.05 && FeelDrawerFront(action)) {
+      felt_front = true;
+      continue;
+    }
+    ApproachDrawerFront(action);
+  }
+  opened_[drawer.drawer] = pull;
+  ForgetSwept(DrawerLabel(action), pull);
+  Emit("perception", fmt::format("drawer {} pulled open {:.2f} m", drawer.drawer, pull),
+       "detected");
+  Observe();
+}
+
+/** Recovery (`feel_front`, Experiment I): the arm found no drawer front in reach (2.5-17 cm
+ * ahead) where the map put it kDrawerReach_m ahead: the front camera mounted off along its
+ * axis shows the label and fronts up to 5 cm off, and a wheel slip before the label was first
+ * seen adds as much (seed 191: the front 22 cm ahead, four tries from the same stance). The
+ * robot edges straight ahead along the drawers' normal, up to kFeelFront_m, until the wheels
+ * meet the front (the simulator, like the hardware, stops at a step): the front is then
+ * kStepFront_m ahead, within the arm's reach. Once per drawer opened from the floor.
+ * @returns whether it moved (and so the drawer is to be tried again from here). */
+bool Executor::FeelDrawerFront(const std::string& action) {
+  const Position2 dir = drawer_normal_.value_or(TowardLabel(DrawerLabel(action)));
+  const Pose2 here = robot_.EstimatedPose().pose;
+  if (!Recover("feel_front",
+               fmt::format("no drawer front in reach from {}: edge up to {:.2f} m straight "
+                           "ahead until the wheels meet it",
+                           here.ToString(), kFeelFront_m)))
+    return false;
+  Ensure("drive", "flat", action);
+  DriveAlongPath cmd;
+  cmd.waypoints = {here.translation() + kFeelFront_m * dir};
+  cmd.final_yaw_rad = std::atan2(dir.y(), dir.x());
+  const BehaviourStatus st = Execute(cmd, "drive", action);
+  if (!st.succeeded() && st.failure != FailureReason::kBlockedByLedge) return false;
+  Emit("perception",
+       fmt::format("the wheels {} {:.3f} m on", st.succeeded() ? "met no front" : "met the front",
+                   (robot_.EstimatedPose().pose.translation() - here.translation()).norm()),
+       "detected");
+  return true;
+}
+
+/** The drawer came out over the floor in front of it, where the robot stood (its footprint was
+ * marked known ground): forget what the map held there so the drawer is perceived afresh. */
+void Executor::ForgetSwept(const SeenLabel& l, double pull) {
+  map::ElevationMap& m = belief_.mutable_map();
+  const Position2 dir = TowardLabel(l);
+  const Pose2 frame(l.position.head<2>(), std::atan2(dir.y(), dir.x()));
+  for (double ax = -(pull + 0.08); ax <= 0.02; ax += m.resolution() / 2) {
+    for (double ay = -0.30; ay <= 0.30; ay += m.resolution() / 2) {
+      const auto i = m.IndexAt(frame * Position2(ax, ay));
+      if (!i) continue;
+      m.at(*i) = std::numeric_limits<float>::quiet_NaN();
+      felt_[m.LinearIndex(i->x(), i->y())] = 0;
+    }
+  }
+}
+
+}  // namespace rampart::planner::internal
