@@ -137,14 +137,15 @@ void Executor::Build(Plan& plan, int snap, const Position2& goal) {
                                     checkable ? kMagnetSpare_m : 0.0);
         // recovery: an unseen neighbour covered by a piece seen standing on it (a block under
         // the upper wedge) is where that piece puts it: the joint is held to its tolerance
-        // (seed 151: the low wedge 3.2 cm short of the block, taken loosely, did not join)
+        // (a low wedge 3.2 cm short of the block, taken loosely, is beyond the magnets' pull)
         bool covered = false;
         if (options_.recovery && nb && !checkable) {
           std::vector<bool> seen;
           for (const int t : plan.tags) seen.push_back(seen_placed.count(t) > 0);
           covered = CoveredBySeen(RestsOn(d), *nb, placed, seen);
         }
-        // held to the placement's own tolerance (3 cm: seed 36 landed 2.6 cm off and held),
+        // held to the placement's own tolerance (kPlaceTol_m, 3 cm, within which any placed
+        // piece is kept),
         // at the first placement only: a piece picked up again is taken loosely as before
         covered = covered && attempt == 0;
         const double tol_m = !nb         ? kPlaceTol_m
@@ -159,8 +160,8 @@ void Executor::Build(Plan& plan, int snap, const Position2& goal) {
         };
         // a piece picked up again from against its neighbour may carry it along (joined by the
         // magnets), and the pair is set down by its lowest tag: where this piece then lands
-        // says nothing of the arm's error (with recovery; Exp. II seed 145: two such samples
-        // turned the learnt bias from -5 to +1 cm, and the last wedge fell 3 cm short 5 times)
+        // says nothing of the arm's error (with recovery; two such samples can turn the learnt
+        // bias by 6 cm, and the pieces placed after by it fall short)
         const Learn learn = options_.recovery && nb && attempt > 0 ? Learn::kNever
                             : checkable                            ? Learn::kIfOff
                                                                    : Learn::kAlways;
@@ -429,7 +430,7 @@ void Executor::Build(Plan& plan, int snap, const Position2& goal) {
                           stopped * Position2(kStepFront_m, 0.0), stopped_z - foot_z)) {
         lies = *again;
         // a ramp set down again is climbed afresh: a command lost on its climb is retried
-        // as on the first placement's (seed 68 ended on one after two re-placements), the
+        // as on the first placement's (a lost command is as likely on any climb), the
         // whole bounded by replace_ramp's three and the recovery cap (the loop's ++ makes
         // this attempt 0)
         attempt = -1;

@@ -20,7 +20,7 @@ std::optional<Pose2> Executor::AssembledSite(const Design& d, const std::vector<
 /** Recovery (`relook_pieces`, Experiment I): a structure with a block inferred under a wedge
  * (SeenPiece::inferred: fetched assembled) whose pieces do not stand as designed on the map
  * (AssembledSite) may only have been seen minutes apart, with the estimate's drift between
- * (7 cm at seed 43), and the inferred block keeps the pose of the sighting it was inferred from.
+ * (up to 7 cm), and the inferred block keeps the pose of the sighting it was inferred from.
  * The robot looks at the pieces again, all in the same downward frames, from kRelook_m before
  * their centre (toward it from where it is, else turned by up to 70 degrees), and moves each
  * inferred block under its wedge as seen now (Belief::FollowHiddenBlocks). Once a mission. */
@@ -82,7 +82,7 @@ void Executor::RelookPieces(const Design& d, const std::vector<int>& tags) {
  * that wedge, 8-9 cm off its target every time. In a design with nothing stacked (a bridge),
  * pieces count when seen joined by their magnets (within kJoinTol_m of flush): a set-up fault
  * left a bridge's block against its first wedge, and lifting the block to place it lifted the
- * wedge too (Exp. II seed 40). */
+ * wedge too. */
 std::optional<StandingSubset> Executor::PartlyAssembled(const Design& d,
                                                         const std::vector<int>& tags) const {
   if (!options_.recovery || d.pieces.size() < 3) return std::nullopt;
@@ -181,8 +181,8 @@ std::vector<int> Executor::LeftBehind(const std::vector<int>& tags, int near_tag
   }
   if (!left.empty() || !options_.recovery) return left;
   // recovery (look_behind): a wedge whose joint is in doubt (a piece set against it, unseen,
-  // landed farther from flush than the magnets pull: Exp. II seed 188's block, 3.1 cm and 6 deg
-  // off, did not join the far wedge, and the bridge went onto the gap without it) and whose tag,
+  // landed farther from flush than the magnets pull: a block 3.1 cm and 6 deg off does not
+  // join the far wedge, and the bridge goes onto the gap without it) and whose tag,
   // on its incline, faces away from the lift was not seen: it is looked at from that side
   for (int tag : tags) {
     if (tag == near_tag || !doubted.count(tag) || looked_behind_ >= kLookBehinds) continue;
@@ -350,7 +350,7 @@ std::optional<Pose2> Executor::ReplaceRamp(const Design& d, const Plan& plan, in
  * (@p stopped, level with the bridge's foot @p foot_z), the bridge @p lies as seen now (FitFresh)
  * with its near end beyond the edge the wheels felt there (kFeltFront_m ahead of the pose): it
  * was set down on the far side, not across the gap (a drift of the estimate while it was
- * carried, or `felt_edge` trusting a drop felt elsewhere: seed 191, its near end 10 cm beyond
+ * carried, or `felt_edge` trusting a drop felt elsewhere, can put its near end 10 cm beyond
  * the edge). Its pieces seen at the near table's height or above (a bridge that fell in is
  * out of reach), it is lifted by its near piece @p near_tag and set down moved along its own
  * axis so that its near end rests before the felt edge by half what it is longer than the gap

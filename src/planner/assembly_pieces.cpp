@@ -291,8 +291,8 @@ Executor::PlaceCheck Executor::PlaceAt(int ref_tag, Pose2 target, Pose2 stance,
  * within kJointSeenTol_m and kPlaceTolRad (AbutsFlush): the magnets pulled it there, and the
  * two sightings' errors, or a target set against a sighting since drifted, put it off. Picking it
  * up again would lift the neighbour with it (joined), and the pair is set down by its lowest tag:
- * a piece further on each time (Exp. II seeds 50, 70, 80, 118: the block 1-3 cm or 9-10 degrees
- * off, then 7-9 cm off four times). A joint that did not hold is caught when the structure is
+ * a piece further on each time (a block 1-3 cm or 9-10 degrees off becomes 7-9 cm off on every
+ * retry). A joint that did not hold is caught when the structure is
  * lifted (`rejoin`). @returns the recovery's reason, or nullopt (the neighbour's sighting too
  * old, or the piece not flush against it). */
 std::optional<std::string> Executor::JoinedNeighbour(const Design& d, const Pose2& site,
@@ -314,10 +314,10 @@ std::optional<std::string> Executor::JoinedNeighbour(const Design& d, const Pose
  * placed neighbour (slot @p j, piece @p tag_j, the lower tag) and sent to @p target, is seen
  * where the neighbour's slot puts it with the neighbour at @p target (within kJointSeenTol_m):
  * the magnets had joined them, the pair came along, and it was set down by its lowest tag, the
- * neighbour's (planner::Place), a piece further on (Exp. II seeds 145, 151: the block set 5 cm
- * off a far wedge whose tag faced away, then 9-10 cm off three times, the wedge moved along
- * each time). @returns whether the pair is to be placed as one from now on (PlaceJoinedPair);
- * false with recovery off, for a neighbour of a higher tag, or where the piece is not. */
+ * neighbour's (planner::Place), a piece further on (a block set 5 cm off a far wedge whose tag
+ * faces away ends 9-10 cm off on every retry, the wedge moved along each time). @returns whether
+ * the pair is to be placed as one from now on (PlaceJoinedPair); false with recovery off, for a
+ * neighbour of a higher tag, or where the piece is not. */
 bool Executor::DraggedNeighbour(const Design& d, const Pose2& target, std::size_t j, int tag_j,
                                 std::size_t k, int tag) {
   if (tag_j > tag) return false;

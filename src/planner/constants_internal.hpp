@@ -62,7 +62,8 @@ constexpr double kCameraDoubt_m = 0.08;
 constexpr double kTightSupport_m = 0.01;
 // relook_gap: a released bridge is off the gap seen again when turned this much from its normal
 // (the arm sets a bridge 5-6 deg off its target, and a 3 deg mounting yaw of the front camera
-// turns the gap it sees by as much: seed 22 measured 8 deg and crossed) or its middle is
+// turns the gap it sees by as much: up to 8-9 deg together, a bridge still crossed) or its
+// middle is
 // this far from the gap's along it (the camera's 5 cm mounting error along its axis moves the
 // gap it sees by as much, the pieces' tags, on the other camera, not)
 constexpr double kRelookGapTurn = 10.0 * kPi / 180.0;
@@ -117,7 +118,7 @@ constexpr double kFarLabelTurnRad = 0.87;
 constexpr double kRampShort_m = 0.015;  // a ramp's top is set this far short of its ledge
 /** A climb stopped by a step: the face the wheels met is this far ahead of the pose (the sensor
  * module's front half-length 3.5 cm, the 1.5 cm the wheels span ahead of it, the 0.5 cm probe and
- * about a tick of travel; Experiment I seed 21: stopped at x 1.415 facing the drawer at 1.48). */
+ * about a tick of travel, 0.5 cm: 6 cm in all). */
 constexpr double kStepFront_m = 0.06;
 constexpr double kMaxRampShort_m = 0.15;           // felt_ledge: a ramp's top never further back
 constexpr double kBlockSide_m = 0.08;              // a block's side (paper: 80 mm cubes)
@@ -125,7 +126,8 @@ constexpr double kSecondLook_m[2] = {1.25, 1.45};  // the drawer looked at again
 /** Recovery `relook_drawer`: the smallest region its fresh map keeps (m^2). An open drawer's top
  * is 0.25 m x 0.45 m: the slope's baseline and the footprint's erosion (terrain::SegmentRegions)
  * take 5 of its 12-13 cells from each end, leaving 2-3 x 12-16 cells, 0.0096-0.019 m^2, on both
- * sides of the terrain's default 0.01 m^2 by the grid's phase alone (seeds 48, 125: 24 cells). */
+ * sides of the terrain's default 0.01 m^2 by the grid's phase alone (at the worst phase 2 x 12
+ * cells, 0.0096 m^2). */
 constexpr double kDrawerRegionArea_m2 = 0.005;
 
 }  // namespace rampart::planner::internal

@@ -52,9 +52,9 @@ void Executor::BackOff(const Pose2& start, double foot_z, const std::string& act
 /** After a crossing stopped on a bridge: reverses straight back along the robot's heading by
  * how far it came from @p start, when it stands above the ground @p foot_z of the bridge's
  * foot (recovery `back_off`). A drive to @p start would first turn in place on the bridge's
- * 8 cm top, and the wheels met its edge there (seed 9: a wheel slip of 4 deg during the
- * crossing stopped it at the bridge's side; turned round on the block it read a 5.5 cm drop
- * at the wedge and never got off). */
+ * 8 cm top, and the wheels meet its edge there (a wheel slip of a few degrees during the
+ * crossing stops it at the bridge's side; turned round on the block it reads the drop at the
+ * wedge and never gets off). */
 void Executor::BackOffBridge(const Pose2& start, double foot_z, const library::Behaviour& b,
                              const std::string& action) {
   const PoseEstimate est = robot_.EstimatedPose();
@@ -83,9 +83,9 @@ void Executor::BackDownRamp(const Pose2& start, double foot_z, const std::string
   const library::Behaviour& b =
       Ensure(Requirement(action), Env("ramp", "incline_deg", 45.0), action);
   BehaviourStatus st = Execute(ClimbRamp{est.pose, -back}, b.name, action);
-  // recovery: a command lost on the way down left the robot on the ramp (seeds 131, 135: the
-  // ramp was then to be lifted from on top of it, "no room to reach piece 11"); reverse the
-  // rest of the way from where it now is, at most max_retries times
+  // recovery: a command lost on the way down leaves the robot on the ramp (the ramp would then
+  // be lifted from on top of it: no room to reach its piece); reverse the rest of the way from
+  // where it now is, at most max_retries times
   for (int attempt = 0; !st.succeeded() && st.failure == FailureReason::kLostCommand &&
                         attempt < options_.max_retries;
        ++attempt) {

@@ -18,8 +18,8 @@ namespace rampart::planner {
 
 /** Where the wheels may feel a gap's near edge relative to where the camera's map puts it: a
  * front camera mounted up to 5 cm off along its axis shifts both edges by as much, and the map
- * measured the gap up to 2 cm wider on top of that (the near edge 7-8 cm off: seeds 26, 37, 84,
- * 90 of Experiment II at the session-4 rates). */
+ * measures the gap up to 2 cm wider on top of that (the near edge up to 7-8 cm off; the window
+ * keeps 2 cm beyond). */
 constexpr double kFeltEdgeWindow_m = 0.10;
 
 /**
@@ -107,9 +107,9 @@ inline std::optional<double> BridgeShiftToFeltEdge(const Pose2& lies, double nea
 
 /** How far a bridge's axis is kept from where the gap's edges end to either side (the tables'
  * side edges): the estimate drifts 4-9 cm and up to 9 deg between mapping the gap and setting
- * the bridge down, and the robot (8.5 cm wide) crosses along where the bridge lies (Experiment II
- * seed 6: a feature 9 cm from the side edges, the bridge set truly at the edge, the crossing off
- * its side). */
+ * the bridge down, and the robot (8.5 cm wide) crosses along where the bridge lies (a feature
+ * chosen 9 cm from the side edges may have the bridge set truly at the edge and the crossing
+ * off its side). */
 constexpr double kGapSideRoom_m = 0.20;
 
 /**
@@ -132,9 +132,10 @@ inline double SideRoomShift(double extent_neg_m, double extent_pos_m,
 }
 
 /** How far a goal zone seen again before crossing may lie from where it was located minutes
- * before: the estimate's heading drifts by up to 11 degrees meanwhile (Experiment II seed 104:
- * the zone 1 m away seen 0.33 m from the old centre, in the estimate's frame; 0.3 m, the bound
- * until session 6, kept the old centre and the robot stopped 10 cm outside the true zone). */
+ * before: the estimate's heading drifts by up to 11 degrees meanwhile, which moves a zone 1 m
+ * away by up to 0.2 m, and its position drifts by more (a zone seen again 0.33 m from the old
+ * centre is the same zone; a tighter bound keeps the old centre and the robot stops outside the
+ * true zone). */
 constexpr double kZoneResightShift_m = 0.5;
 /** How much each side of the zone's extent seen again may differ from the old extent's: a
  * false blob (a pink reflection, a part of the zone cut off) does not measure the same. */

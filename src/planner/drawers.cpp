@@ -70,9 +70,9 @@ std::optional<DrawerSighting> Executor::SightDrawers(const Eigen::Vector3d& near
 }
 
 /** Recovery (`face_label`, Experiment I): the drawers' fronts were not seen around the label
- * from the relocalization's viewpoint, reached by an estimate that drifted (seed 118: 26 cm
- * and 14 degrees after a lost command; the label alone then moved the ledge, not turned it,
- * and the ramp went beside the drawer four times). When the label itself is seen (two of
+ * from the relocalization's viewpoint, reached by an estimate that drifted (a lost command can
+ * leave it 26 cm and 14 degrees off; the label alone then moves the ledge, not turns it, and
+ * the ramp goes beside the drawer on every try). When the label itself is seen (two of
  * three fresh frames), the robot turns to face it where it appears and sights the drawers
  * again (SightDrawers): the fronts' line then gives the heading as well. Once per
  * relocalization. @returns the sighting, or nullopt. */
@@ -97,8 +97,8 @@ std::optional<DrawerSighting> Executor::SightDrawersFacingLabel(const Eigen::Vec
 
 /** Recovery (`far_label`, Experiment I): neither the drawers nor their label were seen within
  * kMaxDrift_m of the map's label @p near from the relocalization's viewpoint: the estimate
- * drifted further than that (seeds 74, 125: a wheel slip of 20 deg unseen by odometry, or a
- * lost command, left it 54-56 cm and 18-38 deg off while the ramp was carried; the label was
+ * drifted further than that (a wheel slip of 20 deg unseen by odometry, or a lost command,
+ * can leave it 54-56 cm and 18-38 deg off while the ramp was carried; the label was
  * then at the edge of the camera's view or out of it, and the ramp was set by the map, in the
  * middle of the floor). The robot turns in place to kFarLabelYaws about its heading, looking
  * in three fresh frames each time for a pink label at the label's height (within 0.1 m)

@@ -186,8 +186,11 @@ class Executor {
   const Belief& belief() const { return belief_; }
 
  private:
+  // --- values passed between the parts
+  /** How a drive (DriveTo) ended: at its goal; no path to it (or none reached it in its tries);
+   * stopped on the way by a drop, a ledge or a slope too steep (the edge felt). */
   enum class Reach { kArrived, kNoPath, kStopped };
-  // --- augmentation ----------------------------------------------------------------------------
+  /** A structure and feature chosen by the augmentation planner (Choose). */
   struct Plan {
     const Design* design = nullptr;  ///< into designs_
     int feature = -1;
@@ -202,20 +205,24 @@ class Executor {
      * camera bias read against the felt edge): sight_gap checks it against the fresh frames */
     double narrowed_m = 0;
   };
+
   /** When a re-perceived placement teaches the arm's bias: always; only when it landed off
    * target (a piece that abuts a seen neighbour was pulled flush by the magnets, which hides the
    * arm's error); never. */
   enum class Learn { kAlways, kIfOff, kNever };
+
   /** What a placement's re-perception found. */
   struct PlaceCheck {
     bool landed = false;  ///< within tolerance of the target (or not seen: cannot be checked)
     bool seen = false;    ///< the piece was re-perceived after its release
   };
+
   /** A gap feature measured wider than any structure of the pieces serves (the last Choose). */
   struct UnbridgedGap {
     Pose2 pose;  ///< its axis, origin at the measured gap's middle
     double width_m = 0;
   };
+
   /** A characterization that showed the drawer's ledge when no structure could be built on it
    * (pieces missing), with the drawers' reference as it stood then (recovery `earlier_ledge`). */
   struct EarlierLedge {
@@ -227,6 +234,7 @@ class Executor {
     std::optional<Position2> normal, normal_at_ref, relocalized_label;
   };
 
+  /** Ends the mission with @p o (MissionEnd, caught by RunMission). */
   [[noreturn]] void End(Outcome o, std::string reason, std::string category = {}) {
     throw MissionEnd{o, std::move(reason), std::move(category)};
   }

@@ -57,14 +57,14 @@ bool Executor::RecalibrateCamera(int snap, const Position2& goal, const std::str
  * kTightSupport_m beyond the library's minimum support on each side of its gap as measured,
  * the camera's bias along its axis is not learnt yet and the wheels felt the near edge: a
  * camera mounted long reads the gap up to 5 cm wide, and the bridge, centred on that gap from
- * the felt near edge, goes half that too far (Exp. II seeds 100, 145: 0.20 m read for 0.16 m,
- * the near wedge 5 mm onto the table, fallen at its release). The camera is checked against
+ * the felt near edge, goes half that too far (a 0.16 m gap read 0.20 m leaves the near wedge
+ * 5 mm onto the table, and the bridge falls at its release). The camera is checked against
  * the felt edge as for a gap read too wide (LearnCameraBias); with a bias b learnt the gap is
  * taken b narrower and the bridge moves b / 2 nearer (its near edge stays where it was felt).
  * A camera mounted short (b negative) reads the gap |b| narrow: the gap is taken |b| wider and
  * the bridge moves |b| / 2 further; when the chosen bridge does not span that gap, the structure
- * is chosen again for it on the same map (Exp. II seed 170: bridge-80 on a gap read 0.12 m,
- * 0.154 m seen after its release, fallen in), and with none of the pieces that spans it the
+ * is chosen again for it on the same map (a bridge-80 chosen for a gap read 0.12 m that is
+ * 0.154 m wide falls in), and with none of the pieces that spans it the
  * plan stays as chosen. Shares recalibrate_camera's bound (twice a mission). @returns the
  * snapshot to build on. */
 int Executor::RecalibrateBeforeBuilding(int snap, const Position2& goal, Plan* plan) {
@@ -106,7 +106,7 @@ int Executor::RecalibrateBeforeBuilding(int snap, const Position2& goal, Plan* p
   // the near edge is where the wheels felt it, the far edge where the camera put it: the camera
   // mapping surfaces b too far read the gap b wider. The bridge, centred from the felt edge on
   // the gap as measured, goes b / 2 nearer and the gap is taken b narrower (not chosen again on
-  // a corrected map: seed 91 read it 0.20 m there, wider than the 0.19 m first measured)
+  // a corrected map: one fused from few frames can read the gap wider than first measured)
   const double b = std::clamp(est->bias_m, 0.0, plan->size_m / 2);
   const CorrectedGap g = CorrectGapForCameraBias(plan->size_m, b);
   Emit("note", fmt::format("the far edge was mapped {:+.3f} m too far (near edge {:+.3f} m from "
@@ -130,7 +130,7 @@ int Executor::RecalibrateBeforeBuilding(int snap, const Position2& goal, Plan* p
  * (BridgeSpans) is replaced by the structure chosen again for it on snapshot @p snap
  * (min_gap_m_, as for a fresh look that reads the gap wider); with none, the plan stays as
  * chosen. Otherwise the plan moves onto the corrected gap. The bias is not learnt (felt_edge and
- * relook_gap's shift handle a camera mounted short already; seeds 26, 37). @returns @p snap. */
+ * relook_gap's shift handle a camera mounted short already). @returns @p snap. */
 int Executor::ShortCameraBeforeBuilding(int snap, const Position2& goal, const CameraAxisBias& est,
                                         Plan* plan) {
   const CorrectedGap g = CorrectGapForCameraBias(plan->size_m, est.bias_m);
@@ -199,9 +199,9 @@ std::optional<int> Executor::LearnCameraBias(int snap, const Pose2& gap_pose, do
   }
   const std::optional<CameraAxisBias> est = EstimateCameraAxisBias(edges, felt);
   // a second look with the bias learnt before: the corrected camera agrees with the felt edge,
-  // so the bias stands and the gap is chosen on the corrected map again (seed 142: the first
-  // corrected map held too little of the near table to measure the gap; the working map, fused
-  // before the bias was learnt, still read 0.22 m)
+  // so the bias stands and the gap is chosen on the corrected map again (a first corrected
+  // map may hold too little of the near table to measure the gap, and the working map, fused
+  // before the bias was learnt, still reads it wide)
   const bool confirmed = prior >= 0.015 && est && std::abs(est->bias_m) < 0.015;
   // only a camera that maps surfaces too far explains a gap read too wide (one that maps them
   // too near makes the far edge nearer still): a shift the other way is the pose estimate's
@@ -217,7 +217,7 @@ std::optional<int> Executor::LearnCameraBias(int snap, const Pose2& gap_pose, do
     return std::nullopt;
   }
   camera_bias_m_ = prior + est->bias_m;
-  // the working map too, from now on (review, session 5: only the fresh maps were corrected)
+  // the working map too, from now on (else only the fresh maps are corrected)
   belief_.SetFrontCameraAxisBias(camera_bias_m_);
   Emit("perception",
        fmt::format("front camera {} by the felt edge: it maps {:+.3f} m along its axis "

@@ -69,7 +69,8 @@ Pose2 Executor::SquareToEdges(const CharacterizationSnapshot& s, Pose2 axis,
  * (one line missing is a hole, two are the end). It ends there only when the far side does:
  * beyond it, 2-8 cm further out and up to 10 cm past the far edge, no cell of the map is level
  * with the far side (there the table's side, or nothing seen past it); else (the edge is only
- * ragged or turned there on the map, seed 27's first map) kGapSideSearch_m. */
+ * ragged or turned there on the map, as a first map fused from afar may show it) kGapSideSearch_m.
+ */
 double Executor::GapExtent(const CharacterizationSnapshot& s, const Pose2& axis,
                            std::int32_t target, double sign) const {
   const std::optional<double> f0 = GapEdges(s, axis, 0.0, target).second;
@@ -208,8 +209,9 @@ std::optional<int> Executor::RemeasureGap(const Plan& plan, int snap, const Posi
  * centimetres along its axis (a per-run mis-calibration) and shifts the whole gap by as much
  * while its width stays. The feature moves along its axis so that its near edge (half the
  * measured width before its middle) is where the robot felt it, when a felt drop lies within
- * kFeltEdgeWindow_m (10 cm; 8 cm until session 5, which missed a near edge 8.1 cm off and set
- * the bridge-160 6 cm short: its far half fell into the gap) of it, beside it by less than
+ * kFeltEdgeWindow_m (10 cm: the camera's mounting error and the map's widening put the near edge
+ * up to 8 cm off, and a felt edge missed leaves the bridge that much short, its far half over
+ * the gap) of it, beside it by less than
  * 0.35 m, and the robot faced along the axis (30 deg); less than 1.5 cm is noise
  * (FeltEdgeShift). @returns the feature's pose to place on. */
 Pose2 Executor::AlongFeltEdge(const Plan& plan) {

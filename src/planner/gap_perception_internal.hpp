@@ -67,7 +67,7 @@ inline std::optional<CameraAxisBias> EstimateCameraAxisBias(
  * Whether a bridge @p length_m long, centred on a gap measured @p gap_m wide, rests less than
  * @p min_support_m + @p tight_m on each side of it: a bridge at its limit, where a camera mounted
  * long (the far edge read up to 5 cm too far) shifts its centre half that beyond the true gap's
- * and its near end into the gap (recalibrate_camera before building, Exp. II seeds 100, 145).
+ * and its near end into the gap (recalibrate_camera before building, Experiment II).
  */
 inline bool BridgeAtItsLimit(double length_m, double gap_m, double min_support_m, double tight_m) {
   return (length_m - gap_m) / 2 < min_support_m + tight_m - 1e-9;
@@ -96,10 +96,11 @@ inline CorrectedGap CorrectGapForCameraBias(double gap_m, double bias_m) {
  * building may already have taken it @p narrowed_m narrower by a bias read against the felt edge
  * (CorrectGapForCameraBias). The trigger is the width as measured, @p width_m + @p narrowed_m,
  * more than @p threshold_m wider than seen (less is the fresh fit's noise); the result is what
- * the centring still lacks, @p width_m - @p seen_m, never negative: with @p narrowed_m = 0 the
- * rule of session 8. A bias under-read against a felt edge off by 2-3 cm (Exp. II seed 149: 1.6
- * cm read, 5 cm mounted; 0.200 m measured, 0.184 m taken, 0.156 m seen) leaves the bridge 1.4
- * cm too far, which the second look mends. @returns 0 when the bridge stays.
+ * the centring still lacks, @p width_m - @p seen_m, never negative (with @p narrowed_m = 0 the
+ * measured width against the seen one alone). A bias under-read against a felt edge off by 2-3
+ * cm (1.6 cm read for a camera mounted 5 cm long: a gap 0.200 m measured, 0.184 m taken, 0.156 m
+ * seen) leaves the bridge 1.4 cm too far, which the second look mends. @returns 0 when the bridge
+ * stays.
  */
 inline double SightGapNarrower(double width_m, double narrowed_m, double seen_m,
                                double threshold_m) {
@@ -111,8 +112,8 @@ inline double SightGapNarrower(double width_m, double narrowed_m, double seen_m,
  * Whether a bridge @p length_m long, centred on a gap @p gap_m wide, rests at least
  * @p min_support_m on each side of it (the structure library's rule: a bridge as long as the
  * gap falls in). A camera mounted short reads the gap narrow, and a bridge chosen by that reading
- * may not span the gap the corrected camera reads (recalibrate_camera before building, Exp. II
- * seed 170: bridge-80, 0.16 m, on a gap read 0.12 m, 0.155 m corrected).
+ * may not span the gap the corrected camera reads (recalibrate_camera before building: a 0.16 m
+ * bridge chosen for a gap read 0.12 m that the corrected camera reads 0.155 m).
  */
 inline bool BridgeSpans(double length_m, double gap_m, double min_support_m) {
   return !BridgeAtItsLimit(length_m, gap_m, min_support_m, /*tight_m=*/0.0);

@@ -9,14 +9,14 @@ namespace rampart::planner::internal {
  * it was sent, at @p lies (its axis, estimate's frame) on the gap @p feature as the map
  * located it minutes before. Since then the estimate may have drifted (turns' scale errors, a
  * wheel slip of 5-16 deg unseen by odometry, no tag of the world in view): the bridge then
- * lies where the map's gap is, not where the gap is (seeds 6, 55, 97, 150 of session 5). The
+ * lies where the map's gap is, not where the gap is. The
  * robot backs to kGapView_m before the gap along its axis and sees both, now, in the same
  * estimate: the gap's two edges fitted as lines in kGapViewFrames fresh front frames
  * (FitGapEdges on lines 7-19 cm beside the bridge, which hides the gap between), the bridge
  * as its pieces' tags were seen from the stance right after the release. The fresh look's gap
  * is moved by @p camera_shift_m along its axis: where felt_edge found the wheels' edge against
- * the camera's map (a front camera mounted 5 cm off shows the fresh gap as far off; seeds 22,
- * 25, 26 at the first try of this). The bridge is off when
+ * the camera's map (a front camera mounted 5 cm off shows the fresh gap as far off, and
+ * unshifted the look would move a bridge that lies right). The bridge is off when
  * its axis is turned more than kRelookGapTurn from the gap's normal, or its middle lies more than
  * kRelookGapAlong_m from the gap's middle along it (more than the front camera's 5 cm mounting
  * error could show). Only with a confident fit (each edge on 8 lines or more, 1 cm RMS, parallel
@@ -35,7 +35,7 @@ std::optional<Pose2> Executor::RelookGap(const Design& d, const Pose2& lies, con
   const map::ElevationMap& fresh = *seen;
   // the bridge as its tags were seen from the stance right after the release (from the
   // viewpoint they are at the downward camera's far border, their headings off by 10 deg and
-  // more: seed 1)
+  // more)
   const Pose2 bridge = lies;
   const double z0 = robot_.EstimatedPose().z_m;
   std::vector<double> beside;
@@ -143,7 +143,7 @@ std::optional<Pose2> Executor::SightGap(const Design& d, const Pose2& feature, d
   // A camera bias read before building against the felt edge (@p narrowed_m: the gap taken that
   // much narrower, the bridge half that nearer) is checked too: the felt edge was felt minutes
   // before, in another estimate, and the wheels stop with the edge nearer than kFeltFront_m, so
-  // the bias may be under-read (Exp. II seed 149: +1.6 cm read, 5 cm mounted). The trigger is
+  // the bias may be under-read (+1.6 cm read for a camera mounted 5 cm long). The trigger is
   // the width as measured, the shift what the bridge's centring still lacks (SightGapNarrower)
   const double narrower =
       felt ? SightGapNarrower(width_m, narrowed_m, width, kSightGapNarrower_m) : 0.0;

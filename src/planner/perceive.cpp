@@ -56,10 +56,10 @@ void Executor::LookAround(int steps) {
 /** Recovery (`felt_edge_corrected`): a look-around where the robot stopped at a drop, turning in
  * place only, corrected the estimate's position by 2-15 cm along its heading (a tag came into
  * view): the drop was felt where the robot truly stood, so the felt edge moves with the estimate
- * (CorrectedFeltDrop, crossing_internal.hpp). Seed 150 of Experiment II: a wheel slip unseen by
- * odometry 4 s before the stop left the estimate 6 cm off; the felt near edge, 5 cm short,
- * outweighed the camera's (1 cm off) and the bridge was set 5 cm short: its far half fell into
- * the gap at the release. Once per felt drop (the next look-around there finds the estimate
+ * (CorrectedFeltDrop, crossing_internal.hpp). A wheel slip unseen by odometry seconds before the
+ * stop leaves the estimate several cm off; the felt near edge, uncorrected, is then as far short
+ * and outweighs the camera's, and the bridge set by it goes as far short: its far half falls
+ * into the gap at the release. Once per felt drop (the next look-around there finds the estimate
  * as corrected). */
 void Executor::CorrectFeltDrop() {
   if (!felt_standing_) return;
@@ -277,8 +277,7 @@ int Executor::FreshCharacterization(const Position2& goal) {
  * that stopped at a drop (the edge kFeltFront_m ahead of the pose): the felt drop nearest
  * @p near_edge_m by FeltEdgeShift's rule (within kFeltEdgeWindow_m of it, less than 0.35 m
  * beside the axis, the robot facing along it within 30 degrees), without its noise floor (a
- * felt edge where the map has it is a measurement too). Until session 6 this was a copy of
- * that rule with the old 8 cm window. */
+ * felt edge where the map has it is a measurement too). */
 std::optional<double> Executor::FeltNearEdge(const Pose2& axis, double near_edge_m) const {
   const std::optional<double> shift =
       FeltEdgeShift(axis, -2 * near_edge_m, felt_drops_, kFeltFront_m, kFeltEdgeWindow_m, 0.0);

@@ -74,9 +74,9 @@ inline bool SeenJoined(const SlotAndSighting& a, const SlotAndSighting& b, doubl
  * against another of the set as their slots abut (slot centres at most 9 cm apart, the same
  * level) with the seen centres as far apart as the slots within @p joined_tol_m (SeenJoined):
  * pieces lying that close to flush were joined by their magnets (they pull within 1.2 cm and 10
- * degrees), and picking one up lifts the others with it, which no chance lie does (Experiment
- * II seed 40: a set-up fault left the block against the first wedge's back face, 4.5 cm aside
- * and 8 degrees turned; assembling from scratch lifted both to place the block).
+ * degrees), and picking one up lifts the others with it, which no chance lie does (a set-up
+ * fault may leave a bridge's block against the first wedge's back face, 4.5 cm aside and 8
+ * degrees turned; assembling from scratch then lifts both to place the block).
  * @returns nullopt when no two slots stand together, or @p rests_on is not one per slot.
  */
 inline std::optional<StandingSubset> LargestStandingSubset(
@@ -148,8 +148,8 @@ inline Pose2 InclineViewpoint(const Pose2& wedge, double dist_m) {
  * The slots of a structure that stayed behind when it was lifted by slot @p lifted: the slots
  * @p left seen still lying where they were, and every slot one of them rests on (@p rests_on[k]:
  * the slot slot k stands on, -1 the ground), recursively. A piece stacked on another stays only
- * with its support, whose tag it may cover (Experiment I seed 45: the ramp lifted by its low
- * wedge left the block and the upper wedge on it; only the wedge's tag was in view, and setting
+ * with its support, whose tag it may cover (a ramp lifted by its low wedge may leave the block
+ * and the upper wedge on it; only the wedge's tag was in view, and setting
  * the low wedge "with the block" against it met the block: "the target is occupied", four
  * times). The lifted slot is never listed. @returns ascending slot indices, each once.
  */
@@ -175,9 +175,9 @@ inline std::vector<std::size_t> StayedBehind(const std::vector<int>& rests_on,
  * standing on it: a slot j of @p standing (placed, or found standing as designed) with
  * @p rests_on[j] == k and @p seen[j] (re-perceived). Such a support (a block whose top, and
  * tag, the upper wedge covers) is where the seen piece on it puts it, so a piece set against it
- * can be checked against it as against a seen neighbour (Experiment I seed 151: the low wedge
- * landed 3.2 cm short of the block, accepted loosely as against an unseen neighbour; the joint
- * did not hold, and `rejoin` set it there again four times).
+ * can be checked against it as against a seen neighbour (a low wedge landed 3.2 cm short of the
+ * block, accepted loosely as against an unseen neighbour, is beyond the magnets' pull: the joint
+ * does not hold, and `rejoin` sets it there again on every try).
  */
 inline bool CoveredBySeen(const std::vector<int>& rests_on, std::size_t k,
                           const std::vector<std::size_t>& standing, const std::vector<bool>& seen) {
@@ -228,9 +228,9 @@ enum class DrawerMatch {
  * against where they are expected (@p expect_label, @p expect_yaw: the reference sighting, or
  * as far_label saw them): a drift of the estimate when the label lies within @p max_m and the
  * fronts turned at most @p max_rad (23 deg); turned further, up to @p turned_rad, they are
- * still the drawers when the label is near (recovery `turned_fronts`: Experiment I seed 118, the
- * estimate 11 deg off one way at the reference sighting and 14 deg the other way at the
- * relocalization: 25 deg between, and the label alone moved the ledge, not turned it).
+ * still the drawers when the label is near (recovery `turned_fronts`: the estimate up to 11 deg
+ * off one way at the reference sighting and 14 deg the other way at the relocalization, 25 deg
+ * between, and the label alone moved the ledge, not turned it).
  */
 inline DrawerMatch MatchDrawerSighting(const Position2& expect_label, double expect_yaw,
                                        const Position2& now_label, double now_yaw, double max_m,

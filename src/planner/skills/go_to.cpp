@@ -26,7 +26,7 @@ void Executor::ResightZone(const std::string& color, const Pose2& lies, const De
     x1 = std::max(x1, p.pose.x() + 0.04);
   }
   // every viewpoint that sees the zone past the bridge, in order of preference: the first
-  // may be out of reach (a table's side edge felt on the way, seed 173) or show the zone cut
+  // may be out of reach (a table's side edge felt on the way) or show the zone cut
   std::vector<Position2> views;
   for (const double back : {0.30, 0.45}) {
     for (const double side : {0.30, -0.30, 0.20, -0.20, 0.40, -0.40}) {

@@ -99,7 +99,8 @@ void Executor::OpenDrawerSkill(const std::string& action, const library::ActionR
 /** Recovery (`feel_front`, Experiment I): the arm found no drawer front in reach (2.5-17 cm
  * ahead) where the map put it kDrawerReach_m ahead: the front camera mounted off along its
  * axis shows the label and fronts up to 5 cm off, and a wheel slip before the label was first
- * seen adds as much (seed 191: the front 22 cm ahead, four tries from the same stance). The
+ * seen adds as much (the front then up to 22 cm ahead, which no retry from the same stance
+ * reaches). The
  * robot edges straight ahead along the drawers' normal, up to kFeelFront_m, until the wheels
  * meet the front (the simulator, like the hardware, stops at a step): the front is then
  * kStepFront_m ahead, within the arm's reach. Once per drawer opened from the floor.
