@@ -4,6 +4,7 @@
 
 #include <random>
 
+#include "rampart/library/structure.hpp"
 #include "rampart/planner/types.hpp"
 
 namespace rampart::planner {
@@ -43,16 +44,42 @@ TEST(CorrectGapForCameraBias, AShortCameraWidensTheGapAndMovesItsMiddleFurther) 
 
 TEST(BridgeSpans, Bridge80DoesNotSpanTheGapAShortCameraReadNarrow) {
   // bridge-80 (0.16 m) on the 0.12 m read: 2 cm a side, the library's minimum
-  EXPECT_TRUE(BridgeSpans(0.16, 0.12, 0.02));
+  EXPECT_TRUE(BridgeSpans(0.16, 0.12, library::kMinBridgeSupport_m));
   // on the 0.155 m the corrected camera reads: 2.5 mm a side
-  EXPECT_FALSE(BridgeSpans(0.16, 0.155, 0.02));
+  EXPECT_FALSE(BridgeSpans(0.16, 0.155, library::kMinBridgeSupport_m));
   // bridge-160 (0.24 m) spans it, 4.25 cm a side, and a gap up to 0.20 m
-  EXPECT_TRUE(BridgeSpans(0.24, 0.155, 0.02));
-  EXPECT_TRUE(BridgeSpans(0.24, 0.20, 0.02));
-  EXPECT_FALSE(BridgeSpans(0.24, 0.205, 0.02));
-  // consistent with BridgeAtItsLimit without tightness
-  for (double gap = 0.10; gap < 0.25; gap += 0.005)
-    EXPECT_EQ(BridgeSpans(0.24, gap, 0.02), !BridgeAtItsLimit(0.24, gap, 0.02, 0.0)) << gap;
+  EXPECT_TRUE(BridgeSpans(0.24, 0.155, library::kMinBridgeSupport_m));
+  EXPECT_TRUE(BridgeSpans(0.24, 0.20, library::kMinBridgeSupport_m));
+  EXPECT_FALSE(BridgeSpans(0.24, 0.205, library::kMinBridgeSupport_m));
+}
+
+// The rule in whole millimetres, where it can be decided without rounding: a bridge L mm long
+// centred on a gap G mm wide rests (L - G) / 2 on each side, so it spans the gap exactly when
+// G <= L - 2 * 20 mm (the library's minimum support, kMinBridgeSupport_m = 0.02 m)
+TEST(BridgeSpans, SpansExactlyTheGapsThatLeaveTheMinimumSupportOnBothSides) {
+  ASSERT_DOUBLE_EQ(library::kMinBridgeSupport_m, 0.02);
+  for (const int length_mm : {160, 240, 320, 400, 480}) {
+    for (int gap_mm = 20; gap_mm <= length_mm + 20; ++gap_mm) {
+      const bool spans = gap_mm <= length_mm - 40;
+      EXPECT_EQ(BridgeSpans(length_mm / 1000.0, gap_mm / 1000.0, library::kMinBridgeSupport_m),
+                spans)
+          << length_mm << " mm on a " << gap_mm << " mm gap";
+    }
+  }
+  // either side of the boundary, a tenth of a millimetre: the exact limit spans (2 cm a side is
+  // enough), a gap a tenth of a millimetre wider does not
+  EXPECT_TRUE(BridgeSpans(0.24, 0.2000, library::kMinBridgeSupport_m));
+  EXPECT_TRUE(BridgeSpans(0.24, 0.1999, library::kMinBridgeSupport_m));
+  EXPECT_FALSE(BridgeSpans(0.24, 0.2001, library::kMinBridgeSupport_m));
+  // a gap as wide as the bridge, or wider, is never spanned; no support asked, the bridge spans
+  // gaps up to its own length
+  EXPECT_FALSE(BridgeSpans(0.24, 0.24, library::kMinBridgeSupport_m));
+  EXPECT_FALSE(BridgeSpans(0.24, 0.30, library::kMinBridgeSupport_m));
+  EXPECT_TRUE(BridgeSpans(0.24, 0.24, 0.0));
+  EXPECT_FALSE(BridgeSpans(0.24, 0.2401, 0.0));
+  // a larger support asked shrinks the gaps spanned by twice as much: 4 cm a side, 0.16 m
+  EXPECT_TRUE(BridgeSpans(0.24, 0.16, 0.04));
+  EXPECT_FALSE(BridgeSpans(0.24, 0.161, 0.04));
 }
 
 TEST(SightGapNarrower, AnUnderReadCameraBiasIsMendedByTheFreshWidth) {
