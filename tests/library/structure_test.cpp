@@ -91,7 +91,18 @@ TEST(StructureLibrary, OffersABridgeOnlyForGapsItRestsOnWithSupportOnBothSides) 
     SCOPED_TRACE(s.name);
     EXPECT_GE(s.support_m, kMinBridgeSupport_m - 1e-12);
     EXPECT_LE(s.span_m, s.length_m - 2 * kMinBridgeSupport_m + 1e-12);
-    EXPECT_NEAR(s.length_m, s.span_m + 2 * s.support_m, 1e-12);
+    // placed as the library places it (centred over the gap's middle, the feature frame's
+    // origin), the pieces' own faces reach at least the minimum support beyond both edges of the
+    // widest gap it is offered for, -span / 2 and +span / 2
+    double near_end = 1e9, far_end = -1e9;
+    for (const Piece& p : s.pieces) {
+      const double x = s.placement.structure_in_feature.x() + p.x_m;
+      near_end = std::min(near_end, x - s.geometry.block_side_m / 2);
+      far_end = std::max(far_end, x + s.geometry.block_side_m / 2);
+    }
+    EXPECT_LE(near_end, -s.span_m / 2 - kMinBridgeSupport_m + 1e-9);
+    EXPECT_GE(far_end, s.span_m / 2 + kMinBridgeSupport_m - 1e-9);
+    EXPECT_NEAR(far_end + near_end, 0.0, 1e-9) << "centred over the gap";
   }
   for (int mm = 10; mm <= 460; mm += 5) {
     const double gap = mm / 1000.0;
@@ -111,8 +122,32 @@ TEST(StructureLibrary, OffersABridgeOnlyForGapsItRestsOnWithSupportOnBothSides) 
   const auto fits = dut.CandidatesFor("gap", 0.12, two_wedges);
   ASSERT_EQ(fits.size(), 1u);
   EXPECT_EQ(fits[0]->name, "bridge-80");
-  // the generator rests the same support on both sides
-  EXPECT_NEAR(DesignOptions{}.min_support_m, kMinBridgeSupport_m, 0);
+  // the generator's bridge for a gap is offered by the library for that gap, with the default
+  // options (the same minimum support) and for every gap up to the widest one it generates
+  for (int mm = 20; mm <= 400; mm += 10) {
+    const double gap = mm / 1000.0;
+    SCOPED_TRACE(gap);
+    StructureLibrary generated;
+    generated.Add(DesignBridge(gap, {}));
+    EXPECT_EQ(generated.CandidatesFor("gap", gap, Materials{}).size(), 1u);
+  }
+}
+
+// The generator's minimum support is an option: asked for more, it rests a bridge further on both
+// sides (a longer bridge for the same gap), and the library then holds it to that option too
+TEST(DesignBridge, RestsTheSupportItIsAskedForOnBothSides) {
+  DesignOptions wide;
+  wide.min_support_m = 0.06;
+  const Structure standard = DesignBridge(0.16, {});
+  const Structure longer = DesignBridge(0.16, {}, wide);
+  EXPECT_GE(standard.support_m, kMinBridgeSupport_m - 1e-9);
+  EXPECT_GE(longer.support_m, 0.06 - 1e-9);
+  EXPECT_GT(longer.length_m, standard.length_m + 0.04);
+  StructureLibrary dut;
+  dut.Add(standard);
+  // bridge-160's 0.24 m leaves 4 cm a side on a 16 cm gap: enough for 2 cm, not for 6 cm
+  EXPECT_EQ(dut.CandidatesFor("gap", 0.16, Materials{}).size(), 1u);
+  EXPECT_TRUE(dut.CandidatesFor("gap", 0.16, Materials{}, wide).empty());
 }
 
 TEST(StructureLibrary, ABridgeWhoseSpanClaimsItsWholeLengthIsNotOfferedForAGapThatLong) {
