@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <regex>
 #include <set>
 
 #include "experiment_two.hpp"
@@ -577,43 +578,74 @@ TEST(Simulator, AMisplacedPieceNeverOverlapsAnother) {
   EXPECT_GE(pulled_back, 10);  // the world provokes it: about half the draws meet a neighbour
 }
 
-// Where the drawn pose meets no other piece the fault is as before the pull-back existed: the poses
-// below are the old code's (main at feb2278, printed to 17 digits) for Experiment II seed 2, whose
-// wedge_a is set 14.5 cm away, near the block but clear of it, and seed 4 (the block turned 35°)
-TEST(Simulator, AMisplacedPieceClearOfTheOthersStandsWhereItWasDrawn) {
-  const Scenario s =
-      LoadScenario(rampart::testing::SourceDir() / "data/scenarios/experiment2.yaml");
-  auto expect_as_drawn = [&s](std::uint64_t seed, int piece, const std::string& detail, double x,
-                              double y, double yaw) {
+// The set-up fault in Experiment II's world (three pieces apart on a table), at probability 1 and
+// twice its default size so that some draws meet a neighbour: every seed moves one piece, which
+// stands where its fault event says (the distance and turn it reports, to their printed digits);
+// clear of the others, it stands where it was drawn; where the drawn move met a piece, it moved the
+// stated fraction of the drawn move and turn and stands beside that piece, not in it, within 3 mm
+TEST(Simulator, AMisplacedPieceStandsWhereItsFaultSaysClearOfOrBesideTheOthers) {
+  Scenario s = LoadScenario(rampart::testing::SourceDir() / "data/scenarios/experiment2.yaml");
+  s.faults = {FaultSpec{FaultKind::kMisplacedObject, 1.0, 2.0}};
+  const std::regex moved(R"(piece '(\w+)' set up ([0-9.]+) m and ([-0-9.]+) deg away)");
+  const std::regex pulled(
+      R"(\(pulled back to ([0-9.]+) of the drawn ([0-9.]+) m and ([-0-9.]+) deg, which met piece '(\w+)'\))");
+  auto index_of = [&s](const std::string& name) {
+    for (std::size_t i = 0; i < s.world.pieces.size(); ++i)
+      if (s.world.pieces[i].name == name) return static_cast<int>(i);
+    return -1;
+  };
+  int clear = 0, beside = 0;
+  for (std::uint64_t seed = 1; seed <= 40; ++seed) {
     SCOPED_TRACE(seed);
     const Simulator dut(s, seed);
     ASSERT_EQ(dut.faults().size(), 1u);
-    EXPECT_EQ(dut.faults()[0].detail, detail);
-    const PiecePose& p = dut.world().state().pieces[piece];
-    EXPECT_EQ(p.center.x(), x);
-    EXPECT_EQ(p.center.y(), y);
-    EXPECT_EQ(p.yaw_rad, yaw);
-  };
-  expect_as_drawn(2, 0, "piece 'wedge_a' set up 0.145 m and 20.1 deg away from its scenario pose",
-                  -0.2037476325409725, 0.17156060439326548, 0.3509492351427741);
-  expect_as_drawn(4, 2, "piece 'block_a' set up 0.065 m and 34.9 deg away from its scenario pose",
-                  -0.082243692008169139, 0.33256573624925034, 0.60971826616034308);
-  // seed 72, the defect: wedge_a was drawn 13.1 cm, 19.7° away, 3 cm into the block; it now stands
-  // short of it along the drawn move
-  const Simulator dut(s, 72);
-  ASSERT_GE(dut.faults().size(), 1u);
-  ASSERT_EQ(dut.faults()[0].kind, FaultKind::kMisplacedObject);  // drawn first
-  EXPECT_NE(dut.faults()[0].detail.find("(pulled back to 0.68 of the drawn 0.131 m and 19.7 deg, "
-                                        "which met piece 'block_a')"),
-            std::string::npos)
-      << dut.faults()[0].detail;
-  const auto& solids = dut.world().solids();
-  const auto wedge =
-      std::find_if(solids.begin(), solids.end(), [](const Solid& x) { return x.piece == 0; });
-  const auto block =
-      std::find_if(solids.begin(), solids.end(), [](const Solid& x) { return x.piece == 2; });
-  EXPECT_FALSE(FootprintsOverlap(*wedge, *block, -0.0029 / 2));
-  EXPECT_TRUE(FootprintsOverlap(*wedge, *block, -0.0031 / 2));  // and no further than 3 mm
+    const std::string& detail = dut.faults()[0].detail;
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(detail, m, moved)) << detail;
+    const int piece = index_of(m[1]);
+    ASSERT_GE(piece, 0) << detail;
+    const double dist = std::stod(m[2]), deg = std::stod(m[3]);
+    const PiecePose& now = dut.world().state().pieces[piece];
+    const PiecePose& was = s.world.initial_pieces[piece];
+    EXPECT_NEAR((now.center - was.center).norm(), dist, 0.0006) << detail;
+    EXPECT_NEAR(RadToDeg(AngleDifference(now.yaw_rad, was.yaw_rad)), deg, 0.06) << detail;
+    // the other pieces stay where the scenario put them
+    for (std::size_t j = 0; j < s.world.pieces.size(); ++j) {
+      if (static_cast<int>(j) == piece) continue;
+      EXPECT_LT((dut.world().state().pieces[j].center - s.world.initial_pieces[j].center).norm(),
+                1e-12)
+          << s.world.pieces[j].name;
+    }
+    const auto& solids = dut.world().solids();
+    const auto solid_of = [&solids](int k) {
+      return std::find_if(solids.begin(), solids.end(),
+                          [k](const Solid& x) { return x.piece == k; });
+    };
+    for (std::size_t j = 0; j < s.world.pieces.size(); ++j) {
+      if (static_cast<int>(j) == piece) continue;
+      EXPECT_FALSE(FootprintsOverlap(*solid_of(piece), *solid_of(static_cast<int>(j)), -0.0029 / 2))
+          << detail << ": into " << s.world.pieces[j].name;
+    }
+    std::smatch p;
+    if (!std::regex_search(detail, p, pulled)) {
+      ++clear;
+      continue;
+    }
+    ++beside;
+    const double fraction = std::stod(p[1]);
+    EXPECT_GT(fraction, 0.0);
+    EXPECT_LT(fraction, 1.0);
+    // along the drawn move: that fraction of its length and of its turn (to the printed digits)
+    EXPECT_NEAR(dist, fraction * std::stod(p[2]), 0.005 * std::stod(p[2]) + 0.0006) << detail;
+    EXPECT_NEAR(deg, fraction * std::stod(p[3]), 0.005 * std::abs(std::stod(p[3])) + 0.06)
+        << detail;
+    // and no further than 3 mm from the piece it met
+    const int met = index_of(p[4]);
+    ASSERT_GE(met, 0) << detail;
+    EXPECT_TRUE(FootprintsOverlap(*solid_of(piece), *solid_of(met), -0.0031 / 2)) << detail;
+  }
+  EXPECT_GE(clear, 5);   // most draws are clear of the others
+  EXPECT_GE(beside, 1);  // and a few meet a neighbour
 }
 
 TEST(Simulator, ExperimentTwoBuildsTheBridgeAndCrossesTheGapWithIdealOdometry) {
