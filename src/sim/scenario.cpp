@@ -46,8 +46,9 @@ class Parser {
   Scenario Run() {
     const YAML::Node& root = f_.root();
     f_.RequireMap(root, "a scenario");
-    f_.RejectUnknownKeys(root, {"name", "seed", "task", "library", "structures", "time_limit_s",
-                                "world", "robot", "materials", "sensors", "faults", "bindings"});
+    f_.RejectUnknownKeys(
+        root, {"name", "seed", "task", "library", "structures", "time_limit_s", "world", "robot",
+               "materials", "sensors", "faults", "script", "bindings"});
     Scenario s;
     s.file = f_.source();
     s.name = f_.Optional<std::string>(root, "name").value_or("scenario");
@@ -79,6 +80,7 @@ class Parser {
     }
     if (root["sensors"]) s.sensors = ParseSensors(root["sensors"]);
     if (root["faults"]) s.faults = ParseFaults(root["faults"]);
+    if (root["script"]) s.script = ParseScript(root["script"], s.world);
     if (root["bindings"]) s.bindings = root["bindings"];  // the planner validates it
     return s;
   }
@@ -481,6 +483,98 @@ class Parser {
                        spec.probability);
       if (n["magnitude"]) spec.magnitude = NonNegative(n["magnitude"], "magnitude");
       out.push_back(spec);
+    }
+    return out;
+  }
+
+  int PieceNamed(const YAML::Node& n, const std::string& key, const WorldModel& world) {
+    const std::string name = f_.Required<std::string>(n, key);
+    for (std::size_t i = 0; i < world.pieces.size(); ++i)
+      if (world.pieces[i].name == name) return static_cast<int>(i);
+    std::string list;
+    for (const PieceSpec& p : world.pieces) list += (list.empty() ? "" : ", ") + p.name;
+    RAMPART_THROW(f_.Where(n[key]), "'{}' is not a block or wedge of the world (its pieces: {})",
+                  name, list.empty() ? "none" : list);
+  }
+
+  int Count(const YAML::Node& n, const std::string& key) {
+    if (!n[key]) return 1;
+    const int v = f_.Required<int>(n, key);
+    RAMPART_THROW_IF(v < 1, f_.Where(n[key]), "{} counts from 1, got {}", key, v);
+    return v;
+  }
+
+  std::vector<ScriptedFault> ParseScript(const YAML::Node& node, const WorldModel& world) {
+    f_.RequireSequence(node, "'script'");
+    std::vector<ScriptedFault> out;
+    for (const auto& n : node) {
+      f_.RequireMap(n, "a scripted fault");
+      ScriptedFault sf;
+      sf.where = f_.Where(n);
+      const std::string kind = f_.Required<std::string>(n, "kind");
+      auto move = [&] {
+        const auto m = f_.Sequence<double>(n, "move", 3);
+        for (std::size_t i = 0; i < 3; ++i)
+          RAMPART_THROW_IF(!std::isfinite(m[i]), f_.Where(n["move"][i]),
+                           "move components must be finite numbers");
+        sf.move_m = Position2(m[0], m[1]);
+        sf.turn_rad = DegToRad(m[2]);
+      };
+      if (kind == "displace_piece") {
+        f_.RejectUnknownKeys(n, {"kind", "piece", "when", "n", "move"});
+        sf.kind = ScriptedFault::Kind::kDisplacePiece;
+        sf.piece = PieceNamed(n, "piece", world);
+        const std::string when = f_.Optional<std::string>(n, "when").value_or("setup");
+        if (when == "setup") {
+          sf.when = ScriptedFault::When::kSetup;
+          RAMPART_THROW_IF(n["n"], f_.Where(n["n"]),
+                           "'n' counts placements and lifts, not the set-up");
+        } else if (when == "placement") {
+          sf.when = ScriptedFault::When::kPlacement;
+        } else if (when == "lift") {
+          sf.when = ScriptedFault::When::kLift;
+        } else {
+          RAMPART_THROW(f_.Where(n["when"]),
+                        "unknown 'when' '{}' (expected one of: setup, placement, lift)", when);
+        }
+        sf.n = Count(n, "n");
+        move();
+      } else if (kind == "camera_mount") {
+        f_.RejectUnknownKeys(n, {"kind", "along", "yaw_deg"});
+        sf.kind = ScriptedFault::Kind::kCameraMount;
+        sf.along_m = f_.Optional<double>(n, "along").value_or(0.0);
+        sf.yaw_rad = DegToRad(f_.Optional<double>(n, "yaw_deg").value_or(0.0));
+        RAMPART_THROW_IF(std::abs(sf.along_m) > 0.2 || !std::isfinite(sf.along_m),
+                         f_.Where(n["along"] ? n["along"] : n),
+                         "along must be within [-0.2, 0.2] m, got {}", sf.along_m);
+        RAMPART_THROW_IF(std::abs(sf.yaw_rad) > DegToRad(30) || !std::isfinite(sf.yaw_rad),
+                         f_.Where(n["yaw_deg"] ? n["yaw_deg"] : n),
+                         "yaw_deg must be within [-30, 30], got {}", RadToDeg(sf.yaw_rad));
+      } else if (kind == "wheel_slip") {
+        f_.RejectUnknownKeys(n, {"kind", "drive", "carrying", "after_s", "move"});
+        sf.kind = ScriptedFault::Kind::kWheelSlip;
+        sf.n = Count(n, "drive");
+        if (n["carrying"]) {
+          f_.RequireSequence(n["carrying"], "'carrying'");
+          for (std::size_t i = 0; i < n["carrying"].size(); ++i) {
+            const std::string name = f_.As<std::string>(n["carrying"][i], "carrying");
+            int found = -1;
+            for (std::size_t k = 0; k < world.pieces.size(); ++k)
+              if (world.pieces[k].name == name) found = static_cast<int>(k);
+            RAMPART_THROW_IF(found < 0, f_.Where(n["carrying"][i]),
+                             "'{}' is not a block or wedge of the world", name);
+            sf.carrying.push_back(found);
+          }
+        }
+        if (n["after_s"]) sf.after_s = NonNegative(n["after_s"], "after_s");
+        move();
+      } else {
+        RAMPART_THROW(f_.Where(n["kind"]),
+                      "unknown scripted fault kind '{}' (expected one of: displace_piece, "
+                      "camera_mount, wheel_slip)",
+                      kind);
+      }
+      out.push_back(sf);
     }
     return out;
   }

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "rampart/common/units.hpp"
 #include "sim_test_support.hpp"
 
 namespace rampart::sim {
@@ -194,6 +195,72 @@ TEST(Scenario, RejectsDrawerContentsTallerThanTheDrawer) {
   EXPECT_EQ(e.rfind("s.yaml:6:", 0), 0u) << e;
   EXPECT_NE(e.find("drawer contents (0.2 m) are taller than the drawer (0.1 m)"), std::string::npos)
       << e;
+}
+
+const std::string kTwoBlocks =
+    "    - {type: block, name: a, center: [0.45, 0], tag: 7}\n"
+    "    - {type: block, name: b, center: [0.45, 0.3], tag: 8}\n";
+
+TEST(Scenario, ParsesAScriptOfStatedFaults) {
+  const Scenario dut = Parse(ScenarioText(
+      kTwoBlocks, "{pose: [0.2, 0, 0]}",
+      "script:\n"
+      "  - {kind: displace_piece, piece: b, move: [0.05, -0.02, 20]}\n"
+      "  - {kind: displace_piece, piece: a, when: placement, n: 2, move: [0.03, 0, -5]}\n"
+      "  - {kind: displace_piece, piece: a, when: lift, move: [0, 0.01, 0]}\n"
+      "  - {kind: camera_mount, along: -0.05, yaw_deg: 1.5}\n"
+      "  - {kind: wheel_slip, drive: 3, carrying: [a], after_s: 2, move: [0.1, 0.02, 8]}\n"));
+  ASSERT_EQ(dut.script.size(), 5u);
+  using K = ScriptedFault::Kind;
+  using W = ScriptedFault::When;
+  EXPECT_EQ(dut.script[0].kind, K::kDisplacePiece);
+  EXPECT_EQ(dut.script[0].when, W::kSetup);
+  EXPECT_EQ(dut.script[0].piece, 1);
+  EXPECT_DOUBLE_EQ(dut.script[0].move_m.x(), 0.05);
+  EXPECT_DOUBLE_EQ(dut.script[0].move_m.y(), -0.02);
+  EXPECT_NEAR(dut.script[0].turn_rad, DegToRad(20.0), 1e-12);
+  EXPECT_EQ(dut.script[0].where.ToString(), "s.yaml:10:5");
+  EXPECT_EQ(dut.script[1].when, W::kPlacement);
+  EXPECT_EQ(dut.script[1].n, 2);
+  EXPECT_EQ(dut.script[2].when, W::kLift);
+  EXPECT_EQ(dut.script[2].n, 1);  // the first, when not given
+  EXPECT_EQ(dut.script[3].kind, K::kCameraMount);
+  EXPECT_DOUBLE_EQ(dut.script[3].along_m, -0.05);
+  EXPECT_NEAR(dut.script[3].yaw_rad, DegToRad(1.5), 1e-12);
+  EXPECT_EQ(dut.script[4].kind, K::kWheelSlip);
+  EXPECT_EQ(dut.script[4].n, 3);
+  EXPECT_EQ(dut.script[4].carrying, std::vector<int>{0});
+  EXPECT_DOUBLE_EQ(dut.script[4].after_s, 2.0);
+  EXPECT_DOUBLE_EQ(dut.script[4].move_m.x(), 0.1);
+  // scaling the fault rates leaves a script alone
+  Scenario scaled = dut;
+  ScaleFaultRates(scaled, 0.0);
+  EXPECT_EQ(scaled.script.size(), 5u);
+}
+
+TEST(Scenario, RejectsABadScriptEntryWithItsLine) {
+  auto error = [](const std::string& entry) {
+    return ErrorOf([&] {
+      Parse(ScenarioText(kTwoBlocks, "{pose: [0.2, 0, 0]}", "script:\n  - " + entry + "\n"));
+    });
+  };
+  EXPECT_EQ(error("{kind: displace_piece, piece: c, move: [0, 0, 0]}"),
+            "s.yaml:10:35: 'c' is not a block or wedge of the world (its pieces: a, b)");
+  EXPECT_EQ(error("{kind: displace_piece, piece: a, when: later, move: [0, 0, 0]}"),
+            "s.yaml:10:44: unknown 'when' 'later' (expected one of: setup, placement, lift)");
+  EXPECT_EQ(error("{kind: displace_piece, piece: a, when: lift, n: 0, move: [0, 0, 0]}"),
+            "s.yaml:10:53: n counts from 1, got 0");
+  EXPECT_EQ(error("{kind: displace_piece, piece: a, move: [0, 0]}"),
+            "s.yaml:10:44: field 'move' must have 3 elements, got 2");
+  EXPECT_EQ(error("{kind: wheel_slip, drive: 1, carrying: [z], move: [0.1, 0, 0]}"),
+            "s.yaml:10:45: 'z' is not a block or wedge of the world");
+  EXPECT_EQ(error("{kind: camera_mount, along: 0.5}"),
+            "s.yaml:10:33: along must be within [-0.2, 0.2] m, got 0.5");
+  EXPECT_EQ(error("{kind: teleport}"),
+            "s.yaml:10:12: unknown scripted fault kind 'teleport' (expected one of: "
+            "displace_piece, camera_mount, wheel_slip)");
+  EXPECT_NE(error("{kind: wheel_slip, drive: 1, move: [0.1, 0, 0], speed: 3}").find("speed"),
+            std::string::npos);
 }
 
 }  // namespace

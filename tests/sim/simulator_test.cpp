@@ -701,5 +701,180 @@ TEST(Simulator, ExperimentOneRampAgainstTheOpenDrawerReachesTheSecondDrawer) {
   EXPECT_NEAR(dut.world().state().drawer_open_m[0][1], 0.08, 1e-9);
 }
 
+// --- scripted faults (Scenario::script) -----------------------------------------------------
+
+const std::string kScriptBlocks =
+    "    - {type: block, name: a, center: [0.45, 0], tag: 7}\n"
+    "    - {type: block, name: b, center: [0.45, 0.3], tag: 8}\n";
+
+Scenario Scripted(const std::string& script, const std::string& faults = "") {
+  Scenario s = Parse(ScenarioText(kScriptBlocks, "{pose: [0.2, 0, 0], modules: 3}",
+                                  (script.empty() ? "" : "script:\n" + script) + faults));
+  s.sensors.odometry = OdometrySpec{0, 0, 0, 0, 0.7};  // the truth and the estimate agree
+  return s;
+}
+
+int ScriptedFaults(const Simulator& dut, FaultKind kind) {
+  int n = 0;
+  for (const FaultEvent& f : dut.faults())
+    n += f.kind == kind && f.detail.rfind("scripted: ", 0) == 0 ? 1 : 0;
+  return n;
+}
+
+TEST(ScriptedFault, APieceDisplacedAtSetUpStandsExactlyWhereTheScriptSays) {
+  const Simulator dut(Scripted("  - {kind: displace_piece, piece: b, move: [0.05, -0.02, 20]}\n"));
+  const PiecePose& b = dut.world().state().pieces[1];
+  EXPECT_NEAR(b.center.x(), 0.50, 1e-12);
+  EXPECT_NEAR(b.center.y(), 0.28, 1e-12);
+  EXPECT_NEAR(b.yaw_rad, DegToRad(20.0), 1e-12);
+  EXPECT_NEAR(dut.world().state().pieces[0].center.x(), 0.45, 1e-12);  // a stays
+  ASSERT_EQ(dut.faults().size(), 1u);
+  EXPECT_EQ(dut.faults()[0].kind, FaultKind::kMisplacedObject);  // category setup, as a draw
+  EXPECT_EQ(dut.faults()[0].detail,
+            "scripted: piece 'b' set up 0.054 m and 20.0 deg away from its scenario pose");
+}
+
+TEST(ScriptedFault, APieceScriptedIntoAnotherAtSetUpIsAnInputErrorAtItsEntry) {
+  const Scenario s = Scripted("  - {kind: displace_piece, piece: b, move: [0, -0.25, 0]}\n");
+  const std::string e = testing::ErrorOf([&] { const Simulator dut(s); });
+  EXPECT_NE(e.find("s.yaml:10:5: scripted set-up: piece 'b'"), std::string::npos) << e;
+  EXPECT_NE(e.find("overlaps 'a'"), std::string::npos) << e;
+}
+
+TEST(ScriptedFault, DrawsNothingFromTheRandomStreams) {
+  // the same seed with and without a script: the random faults fall the same (the drives take as
+  // long, steered by the estimate, which a slip unseen by odometry leaves as it is)
+  const std::string faults =
+      "faults:\n"
+      "  - {kind: navigation.drift, probability: 0.5}\n"
+      "  - {kind: hardware.lost_command, probability: 0.3}\n";
+  Simulator plain(Scripted("", faults), 11);
+  Simulator scripted(Scripted("  - {kind: camera_mount, along: 0.03}\n"
+                              "  - {kind: wheel_slip, drive: 2, move: [0.05, 0, 3]}\n",
+                              faults),
+                     11);
+  for (Simulator* dut : {&plain, &scripted}) {
+    dut->set_localisation(false);
+    for (int k = 0; k < 6; ++k) {
+      dut->RunToCompletion(planner::DriveAlongPath{{{0.2 - 0.1 * (k + 1), 0.0}}, 0.0});
+      dut->CaptureFront();
+    }
+  }
+  std::vector<std::string> a, b;
+  for (const FaultEvent& f : plain.faults()) a.push_back(f.detail);
+  for (const FaultEvent& f : scripted.faults())
+    if (f.detail.rfind("scripted: ", 0) != 0) b.push_back(f.detail);
+  EXPECT_FALSE(a.empty());
+  EXPECT_EQ(a, b);
+  EXPECT_EQ(scripted.faults().size(), a.size() + 2);
+}
+
+TEST(ScriptedFault, TheFrontCameraMountedOffIsBelievedWhereItIsNot) {
+  Simulator plain(Scripted(""));
+  Simulator dut(Scripted("  - {kind: camera_mount, along: 0.05, yaw_deg: 2}\n"));
+  const planner::RgbdFrame a = plain.CaptureFront(), b = dut.CaptureFront();
+  // the same image (the true camera is where it is), believed 5 cm further along its optical
+  // axis and turned 2 deg about its vertical
+  ASSERT_EQ(a.depth.depth_m.size(), b.depth.depth_m.size());
+  EXPECT_TRUE(
+      std::equal(a.depth.depth_m.begin(), a.depth.depth_m.end(), b.depth.depth_m.begin(),
+                 [](float x, float y) { return x == y || (std::isnan(x) && std::isnan(y)); }));
+  const Eigen::Isometry3d off = a.world_from_camera.inverse() * b.world_from_camera;
+  EXPECT_NEAR(off.translation().z(), 0.05, 1e-9);
+  EXPECT_NEAR(off.translation().head<2>().norm(), 0.0, 1e-9);
+  EXPECT_NEAR(Eigen::AngleAxisd(off.linear()).angle(), DegToRad(2.0), 1e-9);
+  EXPECT_EQ(ScriptedFaults(dut, FaultKind::kCameraMiscalibration), 1);
+}
+
+TEST(ScriptedFault, AWheelSlipOnTheNthDriveIsUnseenByOdometry) {
+  Simulator dut(Scripted("  - {kind: wheel_slip, drive: 2, move: [0.1, 0.02, 5]}\n"));
+  dut.set_localisation(false);
+  ASSERT_TRUE(dut.RunToCompletion(planner::DriveAlongPath{{{0.0, 0.0}}, kPi}).succeeded());
+  EXPECT_NEAR((dut.TruePose().translation() - dut.EstimatedPose().pose.translation()).norm(), 0.0,
+              1e-9);
+  EXPECT_EQ(ScriptedFaults(dut, FaultKind::kDrift), 0);
+  // the second drive: the robot still believes it reached its waypoint, truly 0.1 m further and
+  // 2 cm aside (in its heading, -x, when it slipped) and turned 5 deg
+  ASSERT_TRUE(dut.RunToCompletion(planner::DriveAlongPath{{{-0.3, 0.0}}, kPi}).succeeded());
+  EXPECT_NEAR(dut.EstimatedPose().pose.x(), -0.3, 1e-3);
+  const Pose2 off = dut.EstimatedPose().pose.Inverse() * dut.TruePose();
+  EXPECT_NEAR(off.translation().norm(), std::hypot(0.1, 0.02), 0.01);
+  EXPECT_NEAR(std::abs(off.yaw()), DegToRad(5.0), 1e-6);
+  EXPECT_EQ(ScriptedFaults(dut, FaultKind::kDrift), 1);
+  // and only that drive
+  ASSERT_TRUE(dut.RunToCompletion(planner::DriveAlongPath{{{-0.5, 0.0}}, kPi}).succeeded());
+  EXPECT_EQ(ScriptedFaults(dut, FaultKind::kDrift), 1);
+}
+
+TEST(ScriptedFault, AWheelSlipCountsOnlyTheDrivesCarryingTheNamedPieces) {
+  Simulator dut(Scripted(
+      "  - {kind: wheel_slip, drive: 1, carrying: [a], after_s: 100, move: [0.05, 0, 0]}\n"));
+  dut.set_localisation(false);
+  ASSERT_TRUE(dut.RunToCompletion(planner::DriveAlongPath{{{0.1, 0.0}}, 0.0}).succeeded());
+  EXPECT_EQ(ScriptedFaults(dut, FaultKind::kDrift), 0);  // not carrying a
+  ASSERT_TRUE(dut.RunToCompletion(planner::DriveAlongPath{{{0.2, 0.0}}, 0.0}).succeeded());
+  ASSERT_TRUE(dut.RunToCompletion(planner::PickUp{7}).succeeded());
+  // a drive shorter than after_s slips as it ends
+  ASSERT_TRUE(dut.RunToCompletion(planner::DriveAlongPath{{{0.1, 0.0}}, 0.0}).succeeded());
+  EXPECT_EQ(ScriptedFaults(dut, FaultKind::kDrift), 1);
+  EXPECT_NEAR(dut.TruePose().x() - dut.EstimatedPose().pose.x(), 0.05, 1e-6);
+}
+
+TEST(ScriptedFault, TheNthPlacementOfAPieceLandsOffByTheStatedMove) {
+  const std::string entry =
+      "  - {kind: displace_piece, piece: a, when: placement, n: 2, move: [0.03, -0.02, 12]}\n";
+  Simulator plain(Scripted("")), dut(Scripted(entry));
+  for (int k = 0; k < 2; ++k) {
+    for (Simulator* sim : {&plain, &dut}) {
+      ASSERT_TRUE(sim->RunToCompletion(planner::PickUp{7}).succeeded());
+      const Pose2 target = sim->EstimatedPose().pose * Pose2(0.3, -0.05 * k, 0.0);
+      ASSERT_TRUE(sim->RunToCompletion(planner::Place{target}).succeeded());
+    }
+    if (k == 0) {
+      // the first placement is as without the script
+      EXPECT_EQ(ScriptedFaults(dut, FaultKind::kEncoderMiscalibration), 0);
+      EXPECT_NEAR(
+          (dut.world().state().pieces[0].center - plain.world().state().pieces[0].center).norm(),
+          0.0, 1e-12);
+    }
+  }
+  const PiecePose& p = plain.world().state().pieces[0];
+  const PiecePose& q = dut.world().state().pieces[0];
+  EXPECT_NEAR(q.center.x() - p.center.x(), 0.03, 1e-9);
+  EXPECT_NEAR(q.center.y() - p.center.y(), -0.02, 1e-9);
+  EXPECT_NEAR(AngleDifference(q.yaw_rad, p.yaw_rad), DegToRad(12.0), 1e-9);
+  EXPECT_EQ(ScriptedFaults(dut, FaultKind::kEncoderMiscalibration), 1);
+}
+
+TEST(ScriptedFault, APieceMovedBeforeItsLiftIsCarriedWhereItWasPushed) {
+  Simulator plain(Scripted(""));
+  Simulator dut(
+      Scripted("  - {kind: displace_piece, piece: a, when: lift, move: [0.02, 0.01, 0]}\n"));
+  for (Simulator* sim : {&plain, &dut})
+    ASSERT_TRUE(sim->RunToCompletion(planner::PickUp{7}).succeeded());
+  const Position2 d = dut.world().state().pieces[0].center - plain.world().state().pieces[0].center;
+  EXPECT_NEAR(d.x(), 0.02, 1e-9);
+  EXPECT_NEAR(d.y(), 0.01, 1e-9);
+  EXPECT_EQ(ScriptedFaults(dut, FaultKind::kMisplacedObject), 1);
+}
+
+TEST(ScriptedFault, APiecePushedBeforeItsLiftStopsShortOfAnotherInTheWay) {
+  // b 30 cm to a's left; pushed 40 cm toward it, a stops short of b, not in it
+  Simulator dut(Scripted("  - {kind: displace_piece, piece: a, when: lift, move: [0, 0.4, 0]}\n"));
+  dut.RunToCompletion(planner::PickUp{7});  // out of reach now: the lift may fail
+  const auto& solids = dut.world().solids();
+  const auto of = [&solids](int k) {
+    return *std::find_if(solids.begin(), solids.end(),
+                         [k](const Solid& x) { return x.piece == k; });
+  };
+  EXPECT_FALSE(SolidsOverlap(of(0), of(1)));
+  EXPECT_GT(dut.world().state().pieces[0].center.y(), 0.1);
+  EXPECT_LT(dut.world().state().pieces[0].center.y(), 0.23);
+  ASSERT_EQ(ScriptedFaults(dut, FaultKind::kMisplacedObject), 1);
+  EXPECT_NE(dut.faults().back().detail.find("of the stated move: another solid was in the way"),
+            std::string::npos)
+      << dut.faults().back().detail;
+}
+
 }  // namespace
 }  // namespace rampart::sim

@@ -24,11 +24,16 @@
  *   sensors: {front: {width: 320, height: 240}, odometry: {scale_sigma: 0.01}}
  *   faults:
  *     - {kind: perception.missed_detection, probability: 0.02}
+ *   script:                               # stated errors at stated points (ScriptedFault)
+ *     - {kind: displace_piece, piece: w1, when: setup, move: [0.05, 0, 20]}
+ *     - {kind: camera_mount, along: 0.05, yaw_deg: 0}
+ *     - {kind: wheel_slip, drive: 2, move: [0.1, 0, 5]}
  * @endcode
  *
  * Every problem is an InputError naming the file and line: unknown keys or object types, negative
  * or zero sizes, overlapping solids, a robot starting inside a solid, a missing task or library
- * file, an unknown fault kind, a probability outside [0, 1].
+ * file, an unknown fault kind, a probability outside [0, 1], a script entry naming no piece of the
+ * world or a count below 1.
  */
 #pragma once
 
@@ -132,6 +137,38 @@ struct RobotSpec {
   SourceLocation where;
 };
 
+/**
+ * A scripted fault (`script:` in a scenario, docs/simulation.md "Scripted faults"): a stated error
+ * applied at a stated point of the run, whatever the seed and the fault rates, drawing nothing
+ * from the random streams (the random faults and the noise of a seed run as without it).
+ */
+struct ScriptedFault {
+  enum class Kind {
+    kDisplacePiece,  ///< a piece (with what its magnets hold) moved by `move`, at `when`
+    kCameraMount,    ///< the front camera's mounting off by `along_m` and `yaw_rad` for the run
+    kWheelSlip,      ///< the wheels slip by `move` (robot frame), unseen by odometry, on a drive
+  };
+  enum class When {
+    kSetup,      ///< before the start, as a set-up error (not into another solid)
+    kPlacement,  ///< where the arm sets the piece's structure down, its `n`-th placement
+    kLift,       ///< just before its `n`-th lift, as if the approach had pushed it
+  };
+  Kind kind = Kind::kDisplacePiece;
+  When when = When::kSetup;
+  int piece = -1;          ///< kDisplacePiece: index into WorldModel::pieces
+  int n = 1;               ///< the n-th placement or lift of the piece, the n-th drive (from 1)
+  Position2 move_m{0, 0};  ///< kDisplacePiece: world frame; kWheelSlip: along, left of the robot
+  double turn_rad = 0.0;   ///< kDisplacePiece: about the piece's centre; kWheelSlip: heading
+  /** kCameraMount: the robot believes its front camera this far further along its optical axis
+   * than it is (positive: it maps surfaces too far, "mounted long") and turned this much about
+   * the camera's vertical, for the whole run (as perception.camera_miscalibration). */
+  double along_m = 0.0;
+  double yaw_rad = 0.0;
+  std::vector<int> carrying;  ///< kWheelSlip: count only drives carrying all of these pieces
+  double after_s = 0.5;       ///< kWheelSlip: this long into the drive (at its end if shorter)
+  SourceLocation where;       ///< the entry in the scenario
+};
+
 struct Scenario {
   std::filesystem::path file;
   std::string name;
@@ -145,6 +182,7 @@ struct Scenario {
   std::vector<std::string> materials;  ///< names of the pieces the robot starts with
   SensorSpec sensors;
   std::vector<FaultSpec> faults;
+  std::vector<ScriptedFault> script;  ///< `script:`, in the order given
   /** The `bindings:` node (the task's propositions to perception and skills), interpreted by the
    * planner (rampart/planner/bindings.hpp); null when absent. */
   YAML::Node bindings;

@@ -166,6 +166,14 @@ class Simulator final : public planner::RobotInterface, public planner::SensorIn
   bool Fault(FaultKind kind, double* magnitude = nullptr);
   void LogFault(FaultKind kind, std::string detail);
   Eigen::Isometry3d PerturbedEstimate(const Eigen::Isometry3d& T, const char* camera);
+  // scripted faults (Scenario::script)
+  void ApplySetupScript();
+  void ScriptLift(int assembly);
+  Pose2 ScriptPlacement(const Pose2& robot_after);
+  void ScriptDrive();
+  void ApplyScriptedSlip();
+  bool MoveAssemblyClear(int assembly, const Position2& pivot, const Position2& move,
+                         double turn_rad, double* fraction);
   RenderEffects FrameEffects(bool front, int width, int height);
 
   Scenario scenario_;
@@ -200,6 +208,11 @@ class Simulator final : public planner::RobotInterface, public planner::SensorIn
   std::deque<Primitive> queue_;
   std::optional<double> lost_command_at_s_;
   std::optional<double> slip_at_s_;
+  // scripted faults: lifts and placements so far per piece, drives so far per script entry, and
+  // the scripted slip pending in the running drive (its entry)
+  std::vector<int> script_lifts_, script_placements_, script_drives_;
+  std::optional<double> script_slip_at_s_;
+  int script_slip_entry_ = -1;
   double since_localise_s_ = 0.0;
   bool localisation_on_ = true;
   int localisation_frames_ = 0;
