@@ -1,12 +1,18 @@
-# Scenario runs end to end through `rampart run` / `rampart batch` (fixed seeds).
+# Scenario runs end to end through `rampart run` / `rampart batch`.
 rampart_add_test(integration_scenarios
   SOURCES scenarios_test.cpp
   DEPS nlohmann_json::nlohmann_json
   LABELS integration)
 add_dependencies(integration_scenarios rampart_cli)
-# Experiment II's perception-side recovery (session 5): recalibrate_camera end to end.
+# Experiment II: a gap truly too wide for the pieces stays cannot (recalibrate_camera finds no bias).
 rampart_add_test(integration_gap_recovery
   SOURCES gap_recovery_test.cpp
   DEPS nlohmann_json::nlohmann_json
   LABELS integration)
 add_dependencies(integration_gap_recovery rampart_cli)
+# Scripted situations (`script:`, docs/simulation.md): one stated error each, no random fault.
+rampart_add_test(integration_scripted
+  SOURCES scripted_test.cpp
+  DEPS nlohmann_json::nlohmann_json
+  LABELS integration)
+add_dependencies(integration_scripted rampart_cli)

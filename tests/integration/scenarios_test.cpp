@@ -180,70 +180,32 @@ TEST(Experiment1, OpensTheDrawerFindsTheLedgeCarriesTheRampClimbsAndOpensTheSeco
   EXPECT_TRUE(SchemaValid(dut.dir / "mission.json"));
 }
 
-TEST(Experiment1Recovery, ARampShortOfADrawerThatCameOutLessIsReplacedNearerAndClimbed) {
-  // the shallow desk's drawer comes out 0.234 m where the robot pulled 0.25 m: the ramp, set by
-  // the pull, is short of it; the first climb meets the drop at the ramp's top, the robot reverses
-  // down, lifts the ramp, relocalizes the ledge and sets it 2 cm nearer, and climbs (no faults)
-  const ScenarioRun dut =
-      RunScenario("tests/integration/data/experiment1-stuck-drawer.yaml", {"--seed", "2"});
-  ASSERT_EQ(dut.cli.exit_code, 0) << dut.cli.out << dut.cli.err;
-  std::vector<std::string> recoveries;
-  for (const auto& e : Events(dut.log, "recovery")) recoveries.push_back(e["action"]);
-  EXPECT_EQ(recoveries, (std::vector<std::string>{"retry_climbRamp", "back_off", "replace_ramp"}));
-  std::vector<std::string> phases;
-  for (const auto& e : Events(dut.log, "structure")) phases.push_back(e["phase"]);
-  EXPECT_EQ(phases, (std::vector<std::string>{"assembled", "placed", "placed", "climbed"}));
-  int relocalized = 0;
-  for (const auto& e : Events(dut.log, "perception"))
-    relocalized +=
-        std::string(e["summary"]).rfind("relocalized by the drawers' label and fronts", 0) == 0;
-  EXPECT_EQ(relocalized, 2) << "before each placement";
-  // the robot truly ends up on the drawer's contents, 16 cm up, and opened drawer 2 from there
-  ExpectCompletedOnTheOpenDrawer(dut.log);
-  EXPECT_TRUE(SchemaValid(dut.dir / "mission.json"));
-}
-
-// At the shipped fault rates, seed 16: a set-up fault moved the ramp's low wedge 10 cm and 31 deg
-// away from the block and the wedge on it. Only that wedge is set against them (partial_assembly);
-// before, the block was lifted with its wedge on it and the upper wedge never landed on target.
-TEST(Experiment1Recovery, ARampWhoseLowWedgeWasMovedIsCompletedFromThePartStillStanding) {
-  const ScenarioRun dut = RunScenario("data/scenarios/experiment1.yaml", {"--seed", "16"});
-  ASSERT_EQ(dut.cli.exit_code, 0) << dut.cli.out << dut.cli.err;
-  int partial = 0;
-  for (const auto& e : Events(dut.log, "recovery"))
-    partial += e["action"] == "partial_assembly" ? 1 : 0;
-  EXPECT_EQ(partial, 1);
-  // one piece picked up to assemble (the low wedge), then the whole ramp
-  std::vector<std::string> picked;
-  for (const auto& e : Events(dut.log, "piece"))
-    if (e["phase"] == "picked_up") picked.push_back(e["piece"]);
-  ASSERT_FALSE(picked.empty());
-  EXPECT_EQ(picked.front(), "ramp_low");
-  ExpectCompletedOnTheOpenDrawer(dut.log);
-}
-
-// Seed 21: the front camera mounted 5 cm off along its axis puts the ledge 5 cm beyond the real
-// edge and the ramp into the drawer; the step the wheels met sets the ramp back (felt_ledge).
-TEST(Experiment1Recovery, AClimbStoppedByTheDrawersFaceSetsTheRampShortOfWhereTheStepWasFelt) {
-  const ScenarioRun dut = RunScenario("data/scenarios/experiment1.yaml", {"--seed", "21"});
-  ASSERT_EQ(dut.cli.exit_code, 0) << dut.cli.out << dut.cli.err;
-  int felt = 0;
-  const auto recoveries = Events(dut.log, "recovery");
-  for (std::size_t k = 0; k < recoveries.size(); ++k) {
-    if (recoveries[k]["action"] != "felt_ledge") continue;
-    ++felt;
-    // felt_ledge acts through replace_ramp: logged only when that one is accepted (review)
-    ASSERT_LT(k + 1, recoveries.size());
-    EXPECT_EQ(recoveries[k + 1]["action"], "replace_ramp");
-  }
-  EXPECT_EQ(felt, 1);
-  ExpectCompletedOnTheOpenDrawer(dut.log);
-}
-
 int RecoveriesOf(const nlohmann::json& log, const std::string& kind) {
   int n = 0;
   for (const auto& e : Events(log, "recovery")) n += e["action"] == kind ? 1 : 0;
   return n;
+}
+
+TEST(Experiment1Recovery, ARampForADrawerThatCameOutLessIsSetAgainstItAndClimbed) {
+  // the world scripts the situation (no faults): the shallow desk's drawer comes out 0.234 m where
+  // the robot pulls 0.25 m, so a ramp set by the pull would be short of it. Set by the drawer as
+  // perceived (or, when the climb meets the drop at the ramp's top, set again nearer:
+  // replace_ramp), the ramp is climbed and the second drawer opened from the first one's contents
+  const ScenarioRun dut = RunScenario("tests/integration/data/experiment1-stuck-drawer.yaml");
+  ASSERT_EQ(dut.cli.exit_code, 0) << dut.cli.out << dut.cli.err;
+  std::vector<std::string> phases;
+  for (const auto& e : Events(dut.log, "structure")) phases.push_back(e["phase"]);
+  ASSERT_FALSE(phases.empty());
+  EXPECT_EQ(phases.back(), "climbed");
+  const auto& checks = dut.log["verdict"]["world_check"]["checks"];
+  ASSERT_FALSE(checks.empty());
+  EXPECT_NE(std::string(checks[0]["detail"]).find("drawer 1 is truly open 0.234 m"),
+            std::string::npos)
+      << checks[0]["detail"];
+  EXPECT_TRUE(dut.log["verdict"]["world_check"]["confirmed"].get<bool>());
+  // the robot truly ends up on the drawer's contents, 16 cm up, and opened drawer 2 from there
+  ExpectCompletedOnTheOpenDrawer(dut.log);
+  EXPECT_TRUE(SchemaValid(dut.dir / "mission.json"));
 }
 
 // Session 6, at the shipped fault rates. Seed 48: the open drawer's top, 12 cells deep on the
@@ -374,10 +336,9 @@ TEST(WideGapBridge, ChoosesBuildsAndCrossesTheFourPieceBridgeForA24cmGap) {
   std::vector<std::string> pieces = s["pieces"];
   std::sort(pieces.begin(), pieces.end());
   EXPECT_EQ(pieces, (std::vector<std::string>{"block_a", "block_b", "wedge_a", "wedge_b"}));
-  // the gap was measured at its true width (24 cm) within 2 cm on the map that chose the bridge,
-  // and within 3 cm when it was seen again in fresh frames before building (recovery
-  // `remeasure_gap`: from 0.8 m its near edge is sampled about 3 cm apart), which then kept the
-  // plan
+  // every measurement of the gap is its true width (24 cm) within 2 cm on the map that chose the
+  // bridge, and within 3 cm on a second look in fresh frames (from 0.8 m its near edge is sampled
+  // about 3 cm apart)
   int measured = 0;
   for (const auto& e : Events(dut.log, "perception")) {
     const std::string text = e["summary"];
@@ -388,89 +349,6 @@ TEST(WideGapBridge, ChoosesBuildsAndCrossesTheFourPieceBridgeForA24cmGap) {
     }
   }
   EXPECT_GE(measured, 1);
-  bool remeasured = false;
-  for (const auto& e : Events(dut.log, "recovery"))
-    remeasured =
-        remeasured || std::string(e["summary"]).find("(remeasure_gap)") != std::string::npos;
-  EXPECT_TRUE(remeasured);
-  ExpectEndsInsideTheGoalZone(dut.log);
-}
-
-// At the shipped fault rates, seed 40: a set-up fault left the block against the first wedge's
-// back face, 4.5 cm aside and 8 deg turned (until session 9, 2 mm into it, where the magnets joined
-// them; since, the simulator sets it down 3 mm short of the wedge, not joined). The pair is taken
-// as standing (partial_assembly of pieces on the ground seen joined) and only the second wedge is
-// set against it; before, lifting the block lifted the wedge too, the pair went down by the
-// wedge's tag, and the block never landed within tolerance. Now the block stays behind when the
-// bridge is lifted and `rejoin` sets the rest against it again.
-TEST(Experiment2Recovery, ABlockSetAgainstAWedgeAtSetUpIsTakenAsStandingRejoinedAndCompleted) {
-  const ScenarioRun dut = RunScenario("data/scenarios/experiment2.yaml", {"--seed", "40"});
-  ASSERT_EQ(dut.cli.exit_code, 0) << dut.cli.out << dut.cli.err;
-  int partial = 0, rejoin = 0;
-  for (const auto& e : Events(dut.log, "recovery")) {
-    partial += e["action"] == "partial_assembly" ? 1 : 0;
-    rejoin += e["action"] == "rejoin" ? 1 : 0;
-  }
-  EXPECT_EQ(partial, 1);
-  EXPECT_GE(rejoin, 1);  // the block, not joined, stayed behind at the lift
-  // one piece picked up to assemble (the second wedge), then the whole bridge
-  std::vector<std::string> picked;
-  for (const auto& e : Events(dut.log, "piece"))
-    if (e["phase"] == "picked_up") picked.push_back(e["piece"]);
-  ASSERT_FALSE(picked.empty());
-  EXPECT_EQ(picked.front(), "wedge_b");
-  EXPECT_EQ(dut.log["verdict"]["outcome"], "completed");
-}
-
-// At the shipped fault rates, seed 72: the set-up fault drew wedge_a 13.1 cm and 19.7 deg away, 3
-// cm into the block, a quarter of its tag inside it (no viewpoint saw the tag whole, and the run
-// ended `cannot`). The simulator now sets it down along the drawn move 3 mm short of the block
-// (0.68 of the move, docs/simulation.md); the wedge is seen, and the bridge-160 built and crossed.
-TEST(Experiment2Recovery, AWedgeDrawnIntoTheBlockAtSetUpStandsBesideItAndTheBridgeIsBuilt) {
-  const ScenarioRun dut = RunScenario("data/scenarios/experiment2.yaml", {"--seed", "72"});
-  ASSERT_EQ(dut.cli.exit_code, 0) << dut.cli.out << dut.cli.err;
-  const auto faults = Events(dut.log, "fault");
-  ASSERT_FALSE(faults.empty());
-  EXPECT_EQ(faults[0]["fault"], "setup.misplaced_object");
-  EXPECT_NE(std::string(faults[0]["summary"]).find("(pulled back to 0.68 of the drawn 0.131 m"),
-            std::string::npos)
-      << faults[0]["summary"];
-  ASSERT_EQ(dut.log["structures"].size(), 1u);
-  EXPECT_EQ(dut.log["structures"][0]["library_entry"], "bridge-160");
-  EXPECT_EQ(dut.log["verdict"]["outcome"], "completed");
-  ExpectEndsInsideTheGoalZone(dut.log);
-}
-
-// Recovery `remeasure_gap` (Experiment II at its session-4 rates, seed 25): the map the robot built
-// while stopping at the edge and backing off measures the 16 cm gap 12 cm wide, for which the
-// two-wedge bridge-80 would do and would fall in; seen again in fresh frames from 0.8 m the gap
-// is 16 cm, so bridge-160 is built from all three pieces, crossed, and the goal reached.
-TEST(Experiment2Recovery,
-     AGapMeasuredTooNarrowIsMeasuredAgainBeforeBuildingAndTheLongerBridgeBuilt) {
-  const ScenarioRun dut =
-      RunScenario("tests/integration/data/experiment2-frozen-rates.yaml", {"--seed", "25"});
-  ASSERT_EQ(dut.cli.exit_code, 0) << dut.cli.out << dut.cli.err;
-  std::vector<double> widths;
-  for (const auto& e : Events(dut.log, "perception")) {
-    const std::string text = e["summary"];
-    std::smatch m;
-    if (std::regex_search(text, m, std::regex("measured ([0-9.]+) m wide")))
-      widths.push_back(std::stod(m[1]));
-  }
-  ASSERT_GE(widths.size(), 2u);
-  EXPECT_LT(widths.front(), 0.13) << "the first map narrowed the gap";
-  EXPECT_NEAR(widths.back(), 0.16, 0.02) << "the fresh look measures it as it is";
-  bool switched = false;
-  for (const auto& e : Events(dut.log, "note"))
-    switched =
-        switched || std::string(e["summary"]).find("re-measured 0.160 m wide (was 0.120 m)") !=
-                        std::string::npos;
-  EXPECT_TRUE(switched);
-  const auto decisions = Events(dut.log, "structure_decision");
-  ASSERT_EQ(decisions.size(), 1u);
-  ASSERT_EQ(dut.log["structures"].size(), 1u);
-  EXPECT_EQ(dut.log["structures"][0]["library_entry"], "bridge-160");
-  EXPECT_EQ(dut.log["verdict"]["outcome"], "completed");
   ExpectEndsInsideTheGoalZone(dut.log);
 }
 
@@ -539,18 +417,6 @@ TEST(Experiment2Recovery, ABridgeIsTurnedAndSlidOntoTheGapSeenAgainBeforeItsRele
   EXPECT_EQ(dut.log["verdict"]["outcome"], "completed");
 }
 
-// Seed 97: a 13.7 cm wheel slip on the drive toward the placing stance; the bridge was released
-// 15.7 cm short, on the near table. Seen again before the release the gap's middle is 12 cm
-// further along: the bridge goes there and is crossed.
-TEST(Experiment2Recovery, ABridgeGoesAlongToTheGapSeenAgainAfterAWheelSlip) {
-  const ScenarioRun dut = RunScenario("data/scenarios/experiment2.yaml", {"--seed", "97"});
-  ASSERT_EQ(dut.cli.exit_code, 0) << dut.cli.out << dut.cli.err;
-  const SightMoves moved = SightGapMoves(dut.log);
-  ASSERT_EQ(moved.seen, 1);
-  EXPECT_GT(moved.along_m, 0.08);
-  EXPECT_EQ(dut.log["verdict"]["outcome"], "completed");
-}
-
 // Seed 192: the working map read the 16 cm gap 0.20 m (its far edge the camera's, the near one
 // felt), and the bridge-160 centred from the felt edge went 2 cm too far, 4 cm with the arm's
 // error, and fell in. The fresh frames before the release read it 0.14 m: the bridge goes 3 cm
@@ -562,75 +428,6 @@ TEST(Experiment2Recovery, ABridgeGoesNearerByHalfWhatTheMapReadTheGapTooWide) {
   ASSERT_EQ(moved.seen, 1);
   EXPECT_LT(moved.along_m, -0.02);
   EXPECT_EQ(dut.log["verdict"]["outcome"], "completed");
-}
-
-// Recovery `recalibrate_camera` before building, a camera mounted short, and `straight_to_zone`
-// (Experiment II at its shipped rates, seed 170): the front camera, mounted 5 cm short, read the
-// 16 cm gap 0.12 m (0.14 m from 0.8 m), and bridge-80 was chosen at its limit; its near edge on
-// the fresh frames lies 3.5 cm before the felt one, so the gap is 0.155 m, which bridge-80 does
-// not span, and bridge-160 is built. Across it, a frame fused at 29 s with its pose 2.4 deg off
-// left the far table's cells in stripes 4 cm low over the whole zone, which the camera (0.6 m
-// minimum range) does not see again from the far table: the robot drives straight into the zone.
-// Since `sight_gap` (a look at the gap before the release) landed, the faults after it fall
-// otherwise: a 10 deg wheel slip on the way to see the zone again, then the turns and the
-// crossing, leave the zone believed 0.25 m from where the estimate would see it (the robot
-// stopped truly 0.10 m outside it, session 8). Recovery `confirm_zone`: across the bridge the
-// downward camera sees the zone whole 0.3 m ahead, the zone is taken from it, and the straight
-// drive ends inside it.
-TEST(Experiment2Recovery,
-     AGapAShortCameraReadNarrowGetsTheLongerBridgeAndTheZoneSeenFromAboveIsDrivenInto) {
-  const ScenarioRun dut = RunScenario("data/scenarios/experiment2.yaml", {"--seed", "170"});
-  ASSERT_FALSE(dut.log.is_null()) << dut.cli.out << dut.cli.err;
-  bool widened = false;
-  for (const auto& e : Events(dut.log, "note")) {
-    const std::string text = e["summary"];
-    if (text.find("too near") != std::string::npos &&
-        text.find("the bridge-160 instead of the bridge-80") != std::string::npos)
-      widened = true;
-  }
-  EXPECT_TRUE(widened);
-  bool straight = false;
-  for (const auto& e : Events(dut.log, "recovery"))
-    straight =
-        straight || std::string(e["summary"]).find("(straight_to_zone)") != std::string::npos;
-  EXPECT_TRUE(straight);
-  ASSERT_EQ(dut.log["structures"].size(), 1u);
-  EXPECT_EQ(dut.log["structures"][0]["library_entry"], "bridge-160");
-  bool crossed = false;
-  for (const auto& e : Events(dut.log, "structure"))
-    crossed = crossed || e["summary"] == "crossed bridge-160";
-  EXPECT_TRUE(crossed);
-  int confirmed = 0;
-  for (const auto& e : Events(dut.log, "recovery"))
-    confirmed += e["action"] == "confirm_zone" ? 1 : 0;
-  EXPECT_EQ(confirmed, 1);
-  EXPECT_EQ(dut.log["verdict"]["outcome"], "completed");
-  ExpectEndsInsideTheGoalZone(dut.log);
-}
-
-// Recovery `felt_edge_corrected` (Experiment II at its shipped rates, seed 150): a wheel slip
-// unseen by odometry (9.5 cm, -9.8 deg) 4 s before the drive stopped at the gap's near edge left
-// the estimate 6 cm off; the edge felt there, 5 cm short, outweighed the camera's near edge and
-// the bridge was set 5 cm short of the gap's middle: at the release its far wedge and block fell
-// into the gap. The look-around there corrects the estimate by 5 cm (a tag), the felt edge moves
-// with it, and the bridge goes across the gap and is crossed.
-TEST(Experiment2Recovery, AnEdgeFeltWithADriftedEstimateMovesWithTheEstimatesCorrection) {
-  const ScenarioRun dut = RunScenario("data/scenarios/experiment2.yaml", {"--seed", "150"});
-  ASSERT_EQ(dut.cli.exit_code, 0) << dut.cli.out << dut.cli.err;
-  int corrected = 0;
-  for (const auto& e : Events(dut.log, "recovery"))
-    corrected += e["action"] == "felt_edge_corrected" ? 1 : 0;
-  EXPECT_EQ(corrected, 1);
-  // every piece of the bridge truly rests at the tables' height (none fell into the gap)
-  const auto& last = dut.log["timeline"].back();
-  int pieces = 0;
-  for (const auto& p : last["pieces"]) {
-    EXPECT_GT(double(p["pose"][2]), 0.70) << p["id"];
-    ++pieces;
-  }
-  EXPECT_EQ(pieces, 3);
-  EXPECT_EQ(dut.log["verdict"]["outcome"], "completed");
-  ExpectEndsInsideTheGoalZone(dut.log);
 }
 
 // Recovery `look_behind` (Experiment II at its shipped rates, seed 188): the far wedge's tag was

@@ -1,7 +1,7 @@
 # Experiment I with a shallow desk (tests/integration): its lowest drawer comes out only 0.234 m
 # (0.9 of its 0.29 m depth less 3 cm) where the robot pulls 0.25 m, so a ramp set by the pull it commanded
-# is 1.6 cm further short of the drawer than planned: the first climb meets a drop and recovery
-# re-places the ramp (`replace_ramp`). No injected faults. Otherwise data/scenarios/experiment1.yaml:
+# is 1.6 cm further short of the drawer than planned: unless the ramp is set by the drawer as
+# perceived, the climb meets a drop and recovery re-places the ramp (`replace_ramp`). No injected faults. Otherwise data/scenarios/experiment1.yaml:
 # The world of the paper's Experiment I (§V-A): metal office drawers marked with a pink label; the
 # lowest drawer holds contents up to 16 cm, a ledge no configuration can climb; a ramp (two wedges and a
 # block, assembled) stands on the floor nearby. Units: metres, degrees.
