@@ -175,7 +175,12 @@ for seed in seeds:
     check(v['outcome'] == 'failed' and v['category'] == 'perception' and wc['claimed'] == 'completed'
           and not wc['confirmed'] and outside[0]['what'] == 'robot_in_zone',
           f'drift seed {seed}: logged as failed, perception, claimed completed, not confirmed', json.dumps(v))
-    check(not inside(log['timeline'][-1]['pose'], zones[0]), f'drift seed {seed}: the robot truly ends outside the zone')
+    # the zone of the drift scenario's own world (its log), not Experiment II's read above
+    drift_zones = [o for o in log['world']['objects'] if o['kind'] == 'goal_zone']
+    check(len(drift_zones) == 1, f'drift seed {seed}: the log carries the goal_zone object', len(drift_zones))
+    check(bool(drift_zones) and not inside(log['timeline'][-1]['pose'], drift_zones[0]),
+          f'drift seed {seed}: the robot truly ends outside the zone',
+          f"{log['timeline'][-1]['pose']} vs {drift_zones[0] if drift_zones else None}")
     try:
         jsonschema.validate(log, schema)
         check(True, f'drift seed {seed}: the log validates')
