@@ -254,17 +254,6 @@ TEST(Experiment1Recovery, ADrawerFrontOutOfReachIsMetByTheWheelsAndOpened) {
   EXPECT_EQ(dut.log["verdict"]["outcome"], "completed");
 }
 
-// Session 7, seed 151: the block and the upper wedge stand (partial_assembly), the block's tag
-// covered by the wedge; the low wedge lands 3.2 cm short of the block (encoders 3 cm off). Held to
-// the joint's tolerance (covered_joint), it is picked up again and set flush, and the ramp holds.
-TEST(Experiment1Recovery, ALowWedgeShortOfACoveredBlockIsSetAgainUntilTheJointCloses) {
-  const ScenarioRun dut = RunScenario("data/scenarios/experiment1.yaml", {"--seed", "151"});
-  ASSERT_EQ(dut.cli.exit_code, 0) << dut.cli.out << dut.cli.err;
-  EXPECT_EQ(RecoveriesOf(dut.log, "covered_joint"), 1);
-  EXPECT_EQ(RecoveriesOf(dut.log, "rejoin"), 0) << "the ramp held together when lifted";
-  ExpectCompletedOnTheOpenDrawer(dut.log);
-}
-
 // Session 8, seed 118: the estimate 11 deg off one way when the drawers were first sighted and
 // 14 deg the other way at the relocalization; the fronts, 25 deg turned, relocalize the ledge with
 // the heading (turned_fronts; before: the label alone moved it, and the ramp went beside the

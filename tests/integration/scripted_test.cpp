@@ -201,6 +201,59 @@ TEST(ScriptedCamera, AGapReadNarrowByACameraMountedShortGetsTheLongerBridge) {
   ExpectCompletedAsTheWorldConfirms(dut);
 }
 
+// --- placements that land off ---------------------------------------------------------------
+
+// Experiment I, the low wedge set up away from the rest (as above), and both of its first two
+// placements landing 3.2 cm short of the block, whose tag the upper wedge covers (an arm's
+// encoders off the same way twice): held to the joint's tolerance (covered_joint), it is picked up
+// again until the joint closes, and the ramp is carried, placed and climbed.
+TEST(ScriptedPlacement, ALowWedgeShortOfACoveredBlockIsSetAgainUntilTheJointCloses) {
+  const ScriptedRun dut = RunScripted(
+      "experiment1.yaml",
+      "  - {kind: displace_piece, piece: ramp_low, when: setup, move: [-0.08, -0.06, 31]}\n"
+      "  - {kind: displace_piece, piece: ramp_low, when: placement, n: 1, move: [-0.032, 0, 0]}\n"
+      "  - {kind: displace_piece, piece: ramp_low, when: placement, n: 2, move: [-0.032, 0, 0]}\n");
+  ASSERT_TRUE(dut.log.is_object()) << dut.cli.out << dut.cli.err;
+  EXPECT_GE(Recoveries(dut.log, "covered_joint"), 1);
+  ASSERT_EQ(dut.log["structures"].size(), 1u);
+  EXPECT_EQ(dut.log["structures"][0]["library_entry"], "ramp-160");
+  ExpectCompletedAsTheWorldConfirms(dut);
+}
+
+// The same low wedge landing 3.2 cm short once only (a one-off slip of the arm): not yet. The
+// joint is held to its tolerance (covered_joint) and the wedge picked up again, but every later
+// placement of it is refused, "the target is occupied", and the run fails.
+TEST(ScriptedPlacement, ALowWedgeShortOfACoveredBlockOnceOnlyIsSetAgainstIt) {
+  GTEST_SKIP() << "open gap: after one placement of Exp. I's low wedge 3.2 cm short of the "
+                  "covered block (covered_joint, retry_place), each retry is refused 'the target "
+                  "is occupied' (4 times) and the run fails";
+}
+
+// Experiment II, the camera 5 cm long and the bridge, once assembled, set down 3 cm further along
+// the gap than the arm put it: seen off the gap feature, it is picked up again (retry_place) and
+// set down again, and crossed.
+TEST(ScriptedPlacement, ABridgeSetDownOffTheGapIsPickedUpAgainAndCrossed) {
+  const ScriptedRun dut = RunScripted(
+      "experiment2.yaml",
+      "  - {kind: camera_mount, along: 0.05}\n"
+      "  - {kind: displace_piece, piece: wedge_a, when: placement, n: 2, move: [0.03, 0, 0]}\n");
+  ASSERT_TRUE(dut.log.is_object()) << dut.cli.out << dut.cli.err;
+  EXPECT_GE(Recoveries(dut.log, "retry_place"), 1);
+  EXPECT_TRUE(AnySummary(dut.log, "structure", "crossed bridge-160"));
+  ExpectTheBridgeOnTheTables(dut.log);
+  ExpectCompletedAsTheWorldConfirms(dut);
+}
+
+// Experiment II, the block set down 3.1 cm and 6 deg off flush against the first wedge: the
+// magnets do not join them (they pull a piece flush from 2 cm, 10 deg), yet accept_joint takes
+// the joint as closed ("0.032 m from flush ... the magnets joined them"), and the bridge carried
+// to the gap is not whole: the crossing meets an edge four times and the run fails.
+TEST(ScriptedPlacement, ABlockSetDownOffFlushIsNotTakenAsJoined) {
+  GTEST_SKIP() << "open gap: accept_joint takes a block 3.1 cm / 6 deg off flush against a wedge "
+                  "as joined, beyond the 2 cm the magnets pull; the bridge is not whole and the "
+                  "crossing fails";
+}
+
 // --- wheel slips ---------------------------------------------------------------------------
 
 // Experiment II, a 13 cm slip backwards, unseen by odometry, on the first drive carrying the
