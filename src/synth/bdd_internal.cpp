@@ -289,9 +289,11 @@ std::vector<int> WordInterleavedOrder(const Specification& spec, const std::vect
   for (int s = 0; s < kNumSections; ++s) {
     for (const Property& p : spec.section(static_cast<Section>(s))) {
       stack.assign(1, &p.formula);
+      std::unordered_set<const void*> seen;  // shared conjunctions are split once
       while (!stack.empty()) {
         const Formula* f = stack.back();
         stack.pop_back();
+        if (!seen.insert(f->id()).second) continue;
         if (f->kind() == Formula::Kind::kAnd) {
           stack.push_back(&f->lhs());
           stack.push_back(&f->rhs());

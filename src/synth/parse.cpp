@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <unordered_map>
@@ -198,15 +199,27 @@ class PrefixParser {
     return tokens_[pos_++];
   }
 
+  // Refuses, at @p at, a node over subformulas of depths @p a and @p b that would be deeper than
+  // kMaxFormulaDepth.
+  void Deepen(const Token& at, int a, int b = 0) const {
+    if (std::max(a, b) + 1 > kMaxFormulaDepth) throw FormulaTooDeep(Where(at));
+  }
+
+  // Recursion depth is bounded separately from the depth of the result: '$' buffers nest without
+  // adding a level to the formula.
   Formula Parse() {
-    if (++depth_ > 100000) throw InputError(End(), "formula nested too deeply");
+    if (++depth_ > kMaxFormulaDepth)
+      throw FormulaTooDeep(pos_ < tokens_.size() ? Where(tokens_[pos_]) : End());
     const Token& t = Next("an operator, a constant or a variable");
     Formula r = Formula::True();
     if (t.text == "!") {
-      r = Formula::Not(Parse());
+      Formula a = Parse();
+      Deepen(t, a.depth());
+      r = Formula::Not(a);
     } else if (t.text == "&" || t.text == "|" || t.text == "^") {
       Formula a = Parse();
       Formula b = Parse();
+      Deepen(t, a.depth(), b.depth());
       r = t.text == "&"   ? Formula::And(a, b)
           : t.text == "|" ? Formula::Or(a, b)
                           : Formula::Xor(a, b);
@@ -396,57 +409,44 @@ class InfixParser {
     throw InputError(Where(t), fmt::format("expected {}, found '{}'", expected, t.text));
   }
 
+  // Every recursion (parentheses, '!', next, '+') passes through Unary or Sum, which count the
+  // levels: at most kMaxFormulaDepth of them, whatever the depth of the formula built.
   void Guard() {
-    if (++depth_ > 2000) throw InputError(Where(Peek()), "formula nested too deeply");
+    if (++depth_ > kMaxFormulaDepth) throw FormulaTooDeep(Where(Peek()));
+  }
+  // Refuses, at @p at, a node over children of depths @p a and @p b deeper than kMaxFormulaDepth
+  // (left-associative chains such as a & b & c … grow the formula without recursion).
+  void Deepen(const InfixToken& at, int a, int b = 0) const {
+    if (std::max(a, b) + 1 > kMaxFormulaDepth) throw FormulaTooDeep(Where(at));
   }
 
-  Formula Iff() {
-    Formula a = Implies();
-    while (Peek().kind == Tk::kIff) {
+  // One left-associative level: operand (op operand)*.
+  template <typename Operand, typename Make>
+  Formula Chain(Tk op, Operand operand, Make make) {
+    Formula a = (this->*operand)();
+    while (Peek().kind == op) {
+      const InfixToken& at = Peek();
       ++pos_;
-      a = Formula::Iff(a, Implies());
+      Formula b = (this->*operand)();
+      Deepen(at, a.depth(), b.depth());
+      a = make(a, b);
     }
     return a;
   }
-  Formula Implies() {
-    Formula a = Xor();
-    while (Peek().kind == Tk::kImplies) {
-      ++pos_;
-      a = Formula::Implies(a, Xor());
-    }
-    return a;
-  }
-  Formula Xor() {
-    Formula a = Or();
-    while (Peek().kind == Tk::kXor) {
-      ++pos_;
-      a = Formula::Xor(a, Or());
-    }
-    return a;
-  }
-  Formula Or() {
-    Formula a = And();
-    while (Peek().kind == Tk::kOr) {
-      ++pos_;
-      a = Formula::Or(a, And());
-    }
-    return a;
-  }
-  Formula And() {
-    Formula a = Unary();
-    while (Peek().kind == Tk::kAnd) {
-      ++pos_;
-      a = Formula::And(a, Unary());
-    }
-    return a;
-  }
+  Formula Iff() { return Chain(Tk::kIff, &InfixParser::Implies, Formula::Iff); }
+  Formula Implies() { return Chain(Tk::kImplies, &InfixParser::Xor, Formula::Implies); }
+  Formula Xor() { return Chain(Tk::kXor, &InfixParser::Or, Formula::Xor); }
+  Formula Or() { return Chain(Tk::kOr, &InfixParser::And, Formula::Or); }
+  Formula And() { return Chain(Tk::kAnd, &InfixParser::Unary, Formula::And); }
   Formula Unary() {
     Guard();
     const InfixToken& t = Peek();
     Formula r = Formula::True();
     if (t.kind == Tk::kNot) {
       ++pos_;
-      r = Formula::Not(Unary());
+      Formula a = Unary();
+      Deepen(t, a.depth());
+      r = Formula::Not(a);
     } else if (t.kind == Tk::kNextOp && !LooksLikeNumberAtom()) {
       RAMPART_THROW_IF(primed_, Where(t), "nested next operators are not allowed");
       RAMPART_THROW_IF(!SectionAllowsPrimed(section_, Player::kEnvironment), Where(t),
@@ -564,6 +564,7 @@ class InfixParser {
     IntExpr b = Sum();
     CheckRange(a, b, second);
     CheckRange(b, a, first);
+    Deepen(op, a.depth(), b.depth());
     return Formula::Compare(cop, a, b);
   }
 
@@ -578,8 +579,11 @@ class InfixParser {
     Guard();
     IntExpr a = Product();
     if (Peek().kind == Tk::kPlus) {
+      const InfixToken& plus = Peek();
       ++pos_;
-      a = IntExpr::Add(a, Sum());
+      IntExpr b = Sum();
+      Deepen(plus, a.depth(), b.depth());
+      a = IntExpr::Add(a, b);
     } else if (Peek().kind == Tk::kMinus) {
       throw InputError(Where(Peek()),
                        "subtraction is not supported (slugs does not support it either)");

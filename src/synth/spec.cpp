@@ -2,15 +2,23 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cctype>
+#include <unordered_set>
 
 namespace rampart::synth {
 
 // --- nodes
 // -----------------------------------------------------------------------------------------
 
+FormulaTooDeep::FormulaTooDeep() : FormulaTooDeep(SourceLocation{}) {}
+FormulaTooDeep::FormulaTooDeep(SourceLocation where)
+    : InputError(std::move(where),
+                 fmt::format("formula nested too deeply (limit {})", kMaxFormulaDepth)) {}
+
 struct IntExpr::Node {
   Kind kind = Kind::kConst;
+  int depth = 1;
   std::int64_t value = 0;
   int var = -1;
   bool primed = false;
@@ -19,6 +27,7 @@ struct IntExpr::Node {
 
 struct Formula::Node {
   Kind kind = Kind::kTrue;
+  int depth = 1;
   int var = -1;
   bool primed = false;
   std::optional<Formula> a, b;
@@ -39,14 +48,26 @@ IntExpr IntExpr::Var(int var, bool primed) {
   n->primed = primed;
   return IntExpr(std::move(n));
 }
+namespace {
+// The depth of a node over children of depths @p a and @p b; refuses to exceed kMaxFormulaDepth.
+int DepthOver(int a, int b) {
+  const int d = std::max(a, b) + 1;
+  if (d > kMaxFormulaDepth) throw FormulaTooDeep();
+  return d;
+}
+}  // namespace
+
 IntExpr IntExpr::Add(IntExpr a, IntExpr b) {
+  const int depth = DepthOver(a.depth(), b.depth());
   auto n = std::make_shared<Node>();
+  n->depth = depth;
   n->kind = Kind::kAdd;
   n->a = std::move(a);
   n->b = std::move(b);
   return IntExpr(std::move(n));
 }
 IntExpr::Kind IntExpr::kind() const { return node_->kind; }
+int IntExpr::depth() const { return node_->depth; }
 std::int64_t IntExpr::value() const { return node_->value; }
 int IntExpr::var() const { return node_->var; }
 bool IntExpr::primed() const { return node_->primed; }
@@ -70,16 +91,20 @@ Formula Formula::Var(int var, bool primed) {
   return Formula(std::move(n));
 }
 Formula Formula::Not(Formula a) {
+  const int depth = DepthOver(a.depth(), 0);
   auto n = std::make_shared<Node>(Leaf(Kind::kNot));
+  n->depth = depth;
   n->a = std::move(a);
   return Formula(std::move(n));
 }
-#define RAMPART_SYNTH_BINARY(Name, K)               \
-  Formula Formula::Name(Formula a, Formula b) {     \
-    auto n = std::make_shared<Node>(Leaf(Kind::K)); \
-    n->a = std::move(a);                            \
-    n->b = std::move(b);                            \
-    return Formula(std::move(n));                   \
+#define RAMPART_SYNTH_BINARY(Name, K)                  \
+  Formula Formula::Name(Formula a, Formula b) {        \
+    const int depth = DepthOver(a.depth(), b.depth()); \
+    auto n = std::make_shared<Node>(Leaf(Kind::K));    \
+    n->depth = depth;                                  \
+    n->a = std::move(a);                               \
+    n->b = std::move(b);                               \
+    return Formula(std::move(n));                      \
   }
 RAMPART_SYNTH_BINARY(And, kAnd)
 RAMPART_SYNTH_BINARY(Or, kOr)
@@ -88,13 +113,16 @@ RAMPART_SYNTH_BINARY(Implies, kImplies)
 RAMPART_SYNTH_BINARY(Iff, kIff)
 #undef RAMPART_SYNTH_BINARY
 Formula Formula::Compare(CompareOp op, IntExpr a, IntExpr b) {
+  const int depth = DepthOver(a.depth(), b.depth());
   auto n = std::make_shared<Node>(Leaf(Kind::kCompare));
+  n->depth = depth;
   n->op = op;
   n->ia = std::move(a);
   n->ib = std::move(b);
   return Formula(std::move(n));
 }
 Formula::Kind Formula::kind() const { return node_->kind; }
+int Formula::depth() const { return node_->depth; }
 int Formula::var() const { return node_->var; }
 bool Formula::primed() const { return node_->primed; }
 const Formula& Formula::lhs() const { return *node_->a; }
@@ -206,6 +234,12 @@ void CheckName(const std::string& name, const SourceLocation& where) {
 }  // namespace
 
 int Specification::AddBoolean(const std::string& name, Player owner, SourceLocation where) {
+  RAMPART_THROW_IF(static_cast<int>(variables_.size()) >= kMaxVariables, where,
+                   "too many variables: '{}' would be number {} (limit {})", name,
+                   variables_.size() + 1, kMaxVariables);
+  RAMPART_THROW_IF(TotalBits() + 1 > kMaxEncodingBits, where,
+                   "too many variables: '{}' would bring the encoding to {} bits (limit {})", name,
+                   TotalBits() + 1, kMaxEncodingBits);
   CheckName(name, where);
   if (auto prev = Find(name)) {
     const SourceLocation& first = variables_[static_cast<std::size_t>(*prev)].where;
@@ -218,6 +252,7 @@ int Specification::AddBoolean(const std::string& name, Player owner, SourceLocat
   v.owner = owner;
   v.where = std::move(where);
   variables_.push_back(std::move(v));
+  total_bits_ += 1;
   return static_cast<int>(variables_.size()) - 1;
 }
 
@@ -231,9 +266,21 @@ int Specification::AddInteger(const std::string& name, Player owner, std::int64_
   RAMPART_THROW_IF(hi - lo > (std::int64_t{1} << 40), where,
                    "integer variable '{}': range {}...{} is too large", name, lo, hi);
   const int i = AddBoolean(name, owner, where);
-  variables_[static_cast<std::size_t>(i)].kind = Variable::Kind::kInteger;
-  variables_[static_cast<std::size_t>(i)].lo = lo;
-  variables_[static_cast<std::size_t>(i)].hi = hi;
+  Variable& v = variables_[static_cast<std::size_t>(i)];
+  v.kind = Variable::Kind::kInteger;
+  v.lo = lo;
+  v.hi = hi;
+  total_bits_ += v.NumBits() - 1;
+  if (total_bits_ > kMaxEncodingBits) {
+    const int bits = v.NumBits();
+    const int total = total_bits_;
+    total_bits_ -= bits;
+    variables_.pop_back();
+    RAMPART_THROW(where,
+                  "too many variables: integer '{}' ({} bits) would bring the encoding to {} "
+                  "bits (limit {})",
+                  name, bits, total, kMaxEncodingBits);
+  }
   return i;
 }
 
@@ -264,6 +311,9 @@ struct Validator {
   const Specification& spec;
   Section section;
   const Property& prop;
+  // subformulas already checked: formulas read from '$' buffers share nodes, and a DAG of depth d
+  // can stand for a tree of 2^d nodes
+  mutable std::unordered_set<const void*> seen = {};
 
   void Fail(const std::string& msg) const {
     throw InputError(prop.where, fmt::format("[{}] {}: {}", SectionName(section), prop.text, msg));
@@ -289,6 +339,7 @@ struct Validator {
     }
   }
   void Int(const IntExpr& e) const {
+    if (!seen.insert(e.id()).second) return;
     switch (e.kind()) {
       case IntExpr::Kind::kConst:
         if (e.value() < 0) Fail(fmt::format("negative constant {}", e.value()));
@@ -310,6 +361,7 @@ struct Validator {
     }
   }
   void Visit(const Formula& f) const {
+    if (!seen.insert(f.id()).second) return;
     switch (f.kind()) {
       case Formula::Kind::kTrue:
       case Formula::Kind::kFalse:

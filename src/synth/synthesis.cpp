@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <deque>
 #include <unordered_map>
+#include <unordered_set>
 
 #include "rampart/common/log.hpp"
 #include "synth/bdd_internal.hpp"
@@ -42,11 +43,15 @@ struct Game {
   std::vector<bdd> env_live, sys_live;
 };
 
-/** Splits the top-level conjunctions of @p f (each conjunct becomes a partition candidate). */
-void Conjuncts(const Formula& f, std::vector<const Formula*>* out) {
+/** Splits the top-level conjunctions of @p f (each conjunct becomes a partition candidate). A node
+ * shared by several conjunctions (`.slugsin` buffers) is split once: a DAG of depth d can stand for
+ * 2^d conjuncts. */
+void Conjuncts(const Formula& f, std::vector<const Formula*>* out,
+               std::unordered_set<const void*>* seen) {
+  if (!seen->insert(f.id()).second) return;
   if (f.kind() == Formula::Kind::kAnd) {
-    Conjuncts(f.lhs(), out);
-    Conjuncts(f.rhs(), out);
+    Conjuncts(f.lhs(), out, seen);
+    Conjuncts(f.rhs(), out, seen);
   } else {
     out->push_back(&f);
   }
@@ -68,7 +73,8 @@ Encoded EncodeAll(SymbolicGame& g) {
     for (const Property& p : g.spec().section(sec)) {
       if (sec == Section::kEnvTrans || sec == Section::kSysTrans) {
         std::vector<const Formula*> fs;
-        Conjuncts(p.formula, &fs);
+        std::unordered_set<const void*> seen;
+        Conjuncts(p.formula, &fs, &seen);
         std::vector<bdd> parts;
         for (const Formula* f : fs) parts.push_back(g.Encode(*f));
         (sec == Section::kEnvTrans ? e.env_trans_parts : e.sys_trans_parts)

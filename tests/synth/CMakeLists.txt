@@ -1,5 +1,5 @@
 rampart_add_test(synth_tests
-  SOURCES parse_test.cpp synthesis_test.cpp conformance_test.cpp partition_test.cpp
+  SOURCES parse_test.cpp limits_test.cpp synthesis_test.cpp conformance_test.cpp partition_test.cpp
   DEPS rampart::synth nlohmann_json::nlohmann_json
   LABELS synth)
 # the conformance test compares BDDs through the internal encoder

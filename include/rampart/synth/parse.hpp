@@ -22,7 +22,10 @@
  * Both throw rampart::InputError with "source:line:column: problem" on bad input: an undeclared or
  * twice-declared variable, a primed variable where the section forbids it, an integer constant
  * outside the range of the variable it is compared with, an unknown section, unbalanced
- * parentheses, a misused `$`/`?`, a stray token, an empty file.
+ * parentheses, a misused `$`/`?`, a stray token, an empty file; a formula nested deeper than
+ * kMaxFormulaDepth ("formula nested too deeply (limit 1000)", at the token that goes too deep:
+ * every nesting counts, parentheses, prefix and unary operators, `$` buffers and operator chains);
+ * more than kMaxVariables variables or kMaxEncodingBits encoding bits.
  */
 #pragma once
 

@@ -73,6 +73,26 @@ struct Variable {
   std::vector<std::string> BitNames() const;
 };
 
+/**
+ * The deepest formula or integer expression that can be built: the height of its tree, a leaf
+ * counting 1 (so `!!a` has depth 3 and a chain `a & b & … ` of n operands depth n). Every recursive
+ * pass over formulas (validation, printing, BDD encoding, model checking, destruction of the shared
+ * nodes) recurses once per level, so bounding the height bounds their stack use: 1000 levels are
+ * far above anything a person writes or slugs' compiler emits, and far below what an 8 MB stack
+ * holds, also under AddressSanitizer. The factories below throw FormulaTooDeep rather than build a
+ * deeper node; the readers (.slugsin, .structuredslugs, task files) report it at the offending
+ * token.
+ */
+inline constexpr int kMaxFormulaDepth = 1000;
+
+/** A Formula or IntExpr factory was asked for a node deeper than kMaxFormulaDepth. Its message is
+ * "formula nested too deeply (limit 1000)"; readers rethrow it with the location. */
+class FormulaTooDeep : public InputError {
+ public:
+  FormulaTooDeep();
+  explicit FormulaTooDeep(SourceLocation where);
+};
+
 enum class CompareOp { kEq, kNe, kLt, kLe, kGt, kGe };
 const char* CompareOpName(CompareOp op);
 
@@ -86,9 +106,11 @@ class IntExpr {
   static IntExpr Const(std::int64_t value);
   /** @p var indexes Specification::variables() and must be an integer variable. */
   static IntExpr Var(int var, bool primed = false);
+  /** @throws FormulaTooDeep if the sum would be deeper than kMaxFormulaDepth. */
   static IntExpr Add(IntExpr a, IntExpr b);
 
   Kind kind() const;
+  int depth() const;                              ///< height of the expression tree, 1 for a leaf
   const Node* id() const { return node_.get(); }  ///< identity of the shared node, for memoisation
   std::int64_t value() const;                     ///< kConst
   int var() const;                                ///< kVar
@@ -102,7 +124,8 @@ class IntExpr {
 };
 
 /** A propositional formula over current and next values of the variables. Immutable, cheap to copy.
- */
+ * The unary and binary factories throw FormulaTooDeep rather than build a formula deeper than
+ * kMaxFormulaDepth. */
 class Formula {
  public:
   enum class Kind { kTrue, kFalse, kVar, kNot, kAnd, kOr, kXor, kImplies, kIff, kCompare };
@@ -121,6 +144,7 @@ class Formula {
   static Formula Compare(CompareOp op, IntExpr a, IntExpr b);
 
   Kind kind() const;
+  int depth() const;  ///< height of the formula tree (integer expressions included), 1 for a leaf
   /** Identity of the shared node (formulas read from `.slugsin` buffers share subformulas); for
    * memoisation. */
   const Node* id() const { return node_.get(); }
@@ -144,6 +168,15 @@ struct Property {
   std::string text;      ///< the source text of the formula (or a description when built in code)
 };
 
+/** The most variables a Specification declares. GR(1) specifications written by people or compiled
+ * from task files have tens to hundreds; a BDD-based game over more than a few hundred encoding
+ * bits is out of reach anyway. The bound keeps a file that declares millions of names from
+ * exhausting memory and time (declarations are checked for duplicates) before synthesis starts. */
+inline constexpr int kMaxVariables = 10000;
+/** The most encoding bits a Specification's variables take together (a Boolean takes one, an
+ * integer `x: lo...hi` ⌈log2(hi−lo+1)⌉). BuDDy recurses once per BDD variable, two per bit. */
+inline constexpr int kMaxEncodingBits = 10000;
+
 /**
  * A GR(1) specification: variables in declaration order (inputs and outputs may interleave) and the
  * formulas of each section. Regular value type.
@@ -153,10 +186,10 @@ class Specification {
   Specification() = default;
 
   /** Declares a Boolean variable. @returns its index. @throws InputError if the name is taken or
-   * invalid. */
+   * invalid, or if kMaxVariables variables or kMaxEncodingBits bits are already declared. */
   int AddBoolean(const std::string& name, Player owner, SourceLocation where = {});
   /** Declares an integer variable with values lo…hi. @throws InputError if lo > hi, the name is
-   * taken or invalid. */
+   * taken or invalid, or the variables would need more than kMaxEncodingBits bits. */
   int AddInteger(const std::string& name, Player owner, std::int64_t lo, std::int64_t hi,
                  SourceLocation where = {});
   /** Appends a formula to a section. The text defaults to the formula printed in infix form. */
@@ -170,6 +203,8 @@ class Specification {
   std::optional<int> Find(const std::string& name) const;
   /** Number of encoding bits of one player's variables. */
   int NumBits(Player p) const;
+  /** Number of encoding bits of all variables. */
+  int TotalBits() const { return total_bits_; }
 
   /**
    * Checks every formula against the section rules (ENV_INIT only current inputs; ENV_TRANS no next
@@ -183,6 +218,7 @@ class Specification {
  private:
   std::vector<Variable> variables_;
   std::vector<Property> sections_[kNumSections];
+  int total_bits_ = 0;  // the sum of variables_[i].NumBits()
 };
 
 /** The formula in structured-slugs infix syntax (fully parenthesised where needed). */
