@@ -252,7 +252,14 @@ class Compiler {
     for (const Line& l : lines) {
       line_ = &l;
       pos_ = 0;
-      Sentence();
+      nesting_ = 0;
+      try {
+        Sentence();
+      } catch (const synth::FormulaTooDeep& e) {
+        // a formula a sentence builds around the parsed ones (e.g. 'X is set on …') went too deep
+        if (!e.where().source.empty()) throw;
+        throw synth::FormulaTooDeep(LineStart());
+      }
     }
     line_ = nullptr;
     Finish();
@@ -350,6 +357,14 @@ class Compiler {
       RAMPART_THROW(At(t), "proposition '{}' is declared twice (first as a {} at {})", t.text,
                     PropositionKindName(p.kind), p.where.ToString());
     }
+    RAMPART_THROW_IF(static_cast<int>(props_.size()) >= kMaxPropositions, At(t),
+                     "too many propositions: '{}' would be number {} (limit {})", t.text,
+                     props_.size() + 1, kMaxPropositions);
+    if (kind == PropositionKind::kRegion) {
+      RAMPART_THROW_IF(++num_regions_ > kMaxRegions, At(t),
+                       "too many regions: '{}' would be number {} (limit {})", t.text, num_regions_,
+                       kMaxRegions);
+    }
     Proposition p;
     p.name = t.text;
     p.kind = kind;
@@ -395,29 +410,78 @@ class Compiler {
     return Formula::Var(p.variable, primed);
   }
 
+  // Nesting is bounded twice. The recursion of the parser (parentheses and 'not' through Unary,
+  // '->' through Implication) counts levels in nesting_, at most kMaxFormulaDepth; and a node is
+  // built only if it stays within kMaxFormulaDepth (left-associative chains 'a and b and …' grow
+  // the formula without recursion). Both refuse at the token that goes too deep.
+  struct Nesting {
+    Nesting(Compiler* c, const Token& at) : c_(c) {
+      if (++c_->nesting_ > synth::kMaxFormulaDepth) throw synth::FormulaTooDeep(c_->At(at));
+    }
+    ~Nesting() { --c_->nesting_; }
+    Nesting(const Nesting&) = delete;
+    Nesting& operator=(const Nesting&) = delete;
+    Compiler* c_;
+  };
+  void Deepen(const Token& at, const Formula& a) const { Deepen(at, a, a); }
+  void Deepen(const Token& at, const Formula& a, const Formula& b) const {
+    if (std::max(a.depth(), b.depth()) + 1 > synth::kMaxFormulaDepth)
+      throw synth::FormulaTooDeep(At(at));
+  }
+
   // expr := imp ('<->' imp)* ; imp := or ('->' imp)?
   Formula Expr(Context ctx, bool raw) {
     Formula f = Implication(ctx, raw);
-    while (AcceptSymbol("<->")) f = Formula::Iff(f, Implication(ctx, raw));
+    while (true) {
+      const Token op = Peek();
+      if (!AcceptSymbol("<->")) break;
+      Formula g = Implication(ctx, raw);
+      Deepen(op, f, g);
+      f = Formula::Iff(f, g);
+    }
     return f;
   }
   Formula Implication(Context ctx, bool raw) {
     Formula f = Disjunction(ctx, raw);
-    if (AcceptSymbol("->")) return Formula::Implies(f, Implication(ctx, raw));
+    const Token op = Peek();
+    if (AcceptSymbol("->")) {
+      const Nesting nest(this, op);
+      Formula g = Implication(ctx, raw);
+      Deepen(op, f, g);
+      return Formula::Implies(f, g);
+    }
     return f;
   }
   Formula Disjunction(Context ctx, bool raw) {
     Formula f = Conjunction(ctx, raw);
-    while (AcceptWord("or") || AcceptSymbol("|")) f = Formula::Or(f, Conjunction(ctx, raw));
+    while (true) {
+      const Token op = Peek();
+      if (!AcceptWord("or") && !AcceptSymbol("|")) break;
+      Formula g = Conjunction(ctx, raw);
+      Deepen(op, f, g);
+      f = Formula::Or(f, g);
+    }
     return f;
   }
   Formula Conjunction(Context ctx, bool raw) {
     Formula f = Unary(ctx, raw);
-    while (AcceptWord("and") || AcceptSymbol("&")) f = Formula::And(f, Unary(ctx, raw));
+    while (true) {
+      const Token op = Peek();
+      if (!AcceptWord("and") && !AcceptSymbol("&")) break;
+      Formula g = Unary(ctx, raw);
+      Deepen(op, f, g);
+      f = Formula::And(f, g);
+    }
     return f;
   }
   Formula Unary(Context ctx, bool raw) {
-    if (AcceptWord("not") || AcceptSymbol("!")) return Formula::Not(Unary(ctx, raw));
+    const Token op = Peek();
+    const Nesting nest(this, op);
+    if (AcceptWord("not") || AcceptSymbol("!")) {
+      Formula a = Unary(ctx, raw);
+      Deepen(op, a);
+      return Formula::Not(a);
+    }
     return Primary(ctx, raw);
   }
   Formula Group(const std::string& quantifier, Context ctx, Tense tense) {
@@ -438,6 +502,7 @@ class Compiler {
       Token t = g;
       t.text = m;
       const Formula a = Atom(Lookup(t), tense, ctx, g);
+      if (f) Deepen(g, *f, a);
       f = !f ? a : quantifier == "all" ? Formula::And(*f, a) : Formula::Or(*f, a);
     }
     return *f;
@@ -916,6 +981,8 @@ class Compiler {
   std::size_t pos_ = 0;
   std::size_t limit_ = static_cast<std::size_t>(-1);
   bool past_seen_ = false;
+  int nesting_ = 0;  // parser recursion levels, see Nesting
+  int num_regions_ = 0;
 };
 
 }  // namespace

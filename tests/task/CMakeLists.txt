@@ -1,5 +1,5 @@
 rampart_add_test(task_tests
-  SOURCES task_test.cpp
+  SOURCES task_test.cpp limits_test.cpp
   DEPS rampart::task
   LABELS task)
 

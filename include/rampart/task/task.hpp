@@ -36,6 +36,11 @@
  * 'pink_drawer'?"). A contradiction the compiler can see without synthesis (the initial conditions,
  * or the `always` invariants with them, cannot hold together) is an error naming both lines. An
  * unrealizable task is not an error: it is the synthesis verdict.
+ *
+ * Limits: a formula nests at most synth::kMaxFormulaDepth levels (parentheses, `not`, `->` chains,
+ * `and`/`or` chains and groups all count); a task declares at most kMaxPropositions propositions,
+ * of which at most kMaxRegions regions. Beyond them the compiler stops with an InputError at the
+ * offending word ("formula nested too deeply (limit 1000)", "too many propositions …").
  */
 #pragma once
 
@@ -49,6 +54,13 @@
 #include "rampart/synth/spec.hpp"
 
 namespace rampart::task {
+
+/** The most propositions (sensors, actions, memory and regions together) a task declares. The
+ * contradiction check backtracks over them one recursion level each; LTLMoP tasks have tens. */
+inline constexpr int kMaxPropositions = 1000;
+/** The most regions a task declares: "exactly one region at a time" is a formula of R² literals
+ * and depth 2R, which must stay within synth::kMaxFormulaDepth. */
+inline constexpr int kMaxRegions = 256;
 
 /** What a proposition stands for. */
 enum class PropositionKind {
