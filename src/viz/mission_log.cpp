@@ -717,8 +717,44 @@ std::string MissionScript(const nlohmann::json& log) {
   return "window.RAMPART_MISSION = " + Dump(log) + ";\n";
 }
 
+namespace {
+// The line and column (1-based) of byte @p at of @p text.
+SourceLocation LocationOf(const fs::path& path, const std::string& text, std::size_t at) {
+  at = std::min(at, text.size());
+  const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + at, '\n'));
+  const std::size_t nl = at == 0 ? std::string::npos : text.rfind('\n', at - 1);
+  const int column = static_cast<int>(nl == std::string::npos ? at + 1 : at - nl);
+  return SourceLocation{path.string(), line, column};
+}
+
+// Refuses JSON nested deeper than kMaxMissionLogDepth, before nlohmann builds (and later prints,
+// recursively) the document. Brackets inside strings do not count.
+void CheckNesting(const fs::path& path, const std::string& text) {
+  int depth = 0;
+  bool in_string = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (in_string) {
+      if (c == '\\') {
+        ++i;
+      } else if (c == '"') {
+        in_string = false;
+      }
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '[' || c == '{') {
+      RAMPART_THROW_IF(++depth > kMaxMissionLogDepth, LocationOf(path, text, i),
+                       "JSON nested too deeply (limit {})", kMaxMissionLogDepth);
+    } else if (c == ']' || c == '}') {
+      --depth;
+    }
+  }
+}
+}  // namespace
+
 nlohmann::json ReadMissionLog(const fs::path& path) {
   const std::string text = ReadFileToString(path);
+  CheckNesting(path, text);
   json j;
   try {
     j = json::parse(text);

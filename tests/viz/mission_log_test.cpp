@@ -445,6 +445,37 @@ TEST(ReadMissionLog, RejectsTruncatedWrongVersionAndForeignFiles) {
   EXPECT_THAT(message(dir / "missing.json"), HasSubstr("missing.json: no such file"));
 }
 
+TEST(ReadMissionLog, RefusesNestingBeyondTheLimitAndReadsItAtTheLimit) {
+  const fs::path dir = testing::TempDir();
+  const std::string good = MissionLogToJson(FullLog()).dump();
+  // the log's own object is level 1: "x" holds levels 2 … depth
+  auto nested = [&](int depth) {
+    json j = json::parse(good);
+    std::string text = j.dump();
+    text.pop_back();  // the closing brace
+    text += ", \"x\": " + std::string(static_cast<std::size_t>(depth - 1), '[') +
+            std::string(static_cast<std::size_t>(depth - 1), ']') + "}";
+    return text;
+  };
+  WriteFileAtomically(dir / "deep.json", nested(kMaxMissionLogDepth + 1));
+  WriteFileAtomically(dir / "limit.json", nested(kMaxMissionLogDepth));
+  // brackets inside strings are text
+  WriteFileAtomically(dir / "strings.json", good.substr(0, good.size() - 1) + ", \"s\": \"" +
+                                                std::string(5000, '[') + "\\\"\"}");
+  try {
+    ReadMissionLog(dir / "deep.json");
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("deep.json:1:"));
+    EXPECT_THAT(e.what(), HasSubstr("JSON nested too deeply (limit 1000)"));
+  }
+  // at the limit the log is read and written back out (recursively) whole
+  const json at_limit = ReadMissionLog(dir / "limit.json");
+  EXPECT_EQ(MissionScript(at_limit).size(),
+            MissionScript(json::parse(nested(kMaxMissionLogDepth))).size());
+  EXPECT_NO_THROW(ReadMissionLog(dir / "strings.json"));
+}
+
 TEST(WriteViewerDirectory, CopiesTheAssetsAndWritesTheLogInBothForms) {
   const fs::path tmp = testing::TempDir();
   const fs::path assets = tmp / "assets-src";

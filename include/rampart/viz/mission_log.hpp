@@ -33,6 +33,11 @@ inline constexpr const char* kMissionLogFormat = "rampart-mission";
 /** The version of the format this code writes and the viewer reads. */
 inline constexpr int kMissionLogVersion = 1;
 
+/** The deepest nesting of JSON arrays and objects a mission log may have. The logs rampart writes
+ * nest fewer than ten levels; writing a log back out (the viewer directory) recurses once per
+ * level, so ReadMissionLog refuses deeper files before parsing them. */
+inline constexpr int kMaxMissionLogDepth = 1000;
+
 /** A pose in the world frame: metres and radians, R = Rz(yaw) Ry(pitch) Rx(roll). */
 struct Pose3 {
   double x_m = 0, y_m = 0, z_m = 0;
@@ -371,8 +376,8 @@ std::string MissionScript(const nlohmann::json& log);
 
 /**
  * Reads a mission log and checks its format and version (not the whole schema).
- * @throws InputError naming @p path if it is missing, not JSON (e.g. truncated), not a rampart
- * mission log, or of another version.
+ * @throws InputError naming @p path if it is missing, not JSON (e.g. truncated), nested deeper
+ * than kMaxMissionLogDepth, not a rampart mission log, or of another version.
  */
 nlohmann::json ReadMissionLog(const std::filesystem::path& path);
 
