@@ -169,6 +169,11 @@ class Parser {
     const YAML::Node objects = world["objects"];
     if (!objects) RAMPART_THROW(f_.Where(world), "missing field 'objects'");
     f_.RequireSequence(objects, "'objects'");
+    // The overlap check compares every pair of solids; scenarios hold tens of objects. A bound far
+    // above that keeps a generated file with millions of entries from running for hours.
+    constexpr std::size_t kMaxObjects = 10000;
+    RAMPART_THROW_IF(objects.size() > kMaxObjects, f_.Where(objects),
+                     "'objects' lists {} objects (limit {})", objects.size(), kMaxObjects);
     std::set<int> tags;
     std::map<std::string, int> names;
     // pieces are placed after the furniture so that they can rest on it
@@ -213,6 +218,9 @@ class Parser {
         d.object = index;
         if (o["drawers"]) {
           f_.RequireSequence(o["drawers"], "'drawers'");
+          RAMPART_THROW_IF(o["drawers"].size() > kMaxObjects, f_.Where(o["drawers"]),
+                           "'drawers' lists {} drawers (limit {})", o["drawers"].size(),
+                           kMaxObjects);
           double last_top = 0.0;
           for (const auto& dn : o["drawers"]) {
             f_.RejectUnknownKeys(dn, {"bottom", "height", "contents"});

@@ -196,5 +196,12 @@ TEST(Scenario, RejectsDrawerContentsTallerThanTheDrawer) {
       << e;
 }
 
+TEST(ScenarioLimits, RefusesMoreObjectsThanTheLimit) {
+  std::string objects;
+  for (int i = 0; i < 10001; ++i) objects += "    - {type: box}\n";
+  EXPECT_EQ(ErrorOf([&] { Parse(ScenarioText(objects, "{pose: [0, 0, 0]}")); }),
+            "s.yaml:6:5: 'objects' lists 10001 objects (limit 10000)");
+}
+
 }  // namespace
 }  // namespace rampart::sim
