@@ -14,6 +14,8 @@ namespace rampart::map::internal {
 namespace {
 
 constexpr std::uint64_t kMaxPoints = 200'000'000;
+// LZF (PCD's binary_compressed): a back reference of 3 bytes copies at most 264 bytes.
+constexpr std::uint64_t kMaxLzfExpansion = 88;
 
 std::vector<std::string> Words(const std::string& line) {
   std::istringstream ss(line);
@@ -149,6 +151,13 @@ std::string CheckPcdHeader(const std::string& bytes) {
     if (compressed == 0 || compressed > remaining - 8) {
       return fmt::format("truncated: {} bytes of compressed data, the file holds {}", compressed,
                          remaining - 8);
+    }
+    // PCL allocates the uncompressed size before unpacking: an LZF token of at most 3 bytes
+    // unpacks to at most 264, so a claim above 88 times the compressed size is a lie
+    if (static_cast<std::uint64_t>(uncompressed) > kMaxLzfExpansion * compressed) {
+      return fmt::format(
+          "{} bytes of compressed data cannot unpack to {} bytes (LZF expands at most {} times)",
+          compressed, uncompressed, kMaxLzfExpansion);
     }
     return {};
   }

@@ -53,5 +53,24 @@ TEST(YamlFile, RejectsAKeyThatIsNotAPlainWord) {
             "m.yaml:1:3: a field name must be a plain word");
 }
 
+TEST(YamlFile, RefusesDeepNestingWithoutCrashing) {
+  // yaml-cpp's parser recurses per level and stops at a depth of 2000 (YAML::DeepRecursion);
+  // 100 000 levels of flow sequences or mappings must end in an error, not a stack overflow
+  for (const std::string& open : {std::string("["), std::string("{a: ")}) {
+    std::string text = "x: ";
+    for (int i = 0; i < 100000; ++i) text += open;
+    EXPECT_NE(ErrorOf([&] { YamlFile::Parse(text, "deep.yaml"); }).find("deep.yaml:1:"),
+              std::string::npos)
+        << open;
+  }
+  // the guard counts four per flow level (about 500 levels pass); 400 levels are read (and
+  // destroyed) whole
+  std::string ok = "x: ";
+  for (int i = 0; i < 400; ++i) ok += "[";
+  for (int i = 0; i < 400; ++i) ok += "]";
+  const YamlFile dut = YamlFile::Parse(ok, "deep.yaml");
+  EXPECT_TRUE(dut.root()["x"].IsSequence());
+}
+
 }  // namespace
 }  // namespace rampart

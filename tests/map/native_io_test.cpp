@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <fstream>
 
 #include "rampart/common/error.hpp"
@@ -214,6 +215,42 @@ TEST(NativeMapWrite, RefusesHeightsOutsideAnExplicitRange) {
   EXPECT_THROW(WriteNativeMap(dir / "m.yaml", m, o), InputError);
   EXPECT_FALSE(fs::exists(dir / "m.yaml"));
   EXPECT_FALSE(fs::exists(dir / "m.png"));
+}
+
+// A PNG that is only a signature and an IHDR chunk claiming @p width x @p height pixels.
+std::string PngHeader(std::uint32_t width, std::uint32_t height) {
+  auto be32 = [](std::uint32_t v) {
+    return std::string{static_cast<char>(v >> 24), static_cast<char>(v >> 16),
+                       static_cast<char>(v >> 8), static_cast<char>(v)};
+  };
+  // IHDR: width, height, bit depth 16, colour type 0 (grey), compression, filter, interlace
+  auto crc32 = [](const std::string& bytes) {
+    std::uint32_t crc = 0xFFFFFFFFu;
+    for (unsigned char c : bytes) {
+      crc ^= c;
+      for (int k = 0; k < 8; ++k) crc = (crc >> 1) ^ (0xEDB88320u & (0u - (crc & 1u)));
+    }
+    return ~crc;
+  };
+  const std::string ihdr = "IHDR" + be32(width) + be32(height) + std::string("\x10\0\0\0\0", 5);
+  // an empty IDAT ends png_read_info, which is where the reader checks the size
+  return std::string("\x89PNG\r\n\x1a\n", 8) + be32(13) + ihdr + be32(crc32(ihdr)) + be32(0) +
+         "IDAT" + be32(crc32("IDAT"));
+}
+
+TEST(NativeMap, RefusesPngHeadersClaimingHugeImagesBeforeAllocating) {
+  const fs::path dir = testing::TempDir();
+  WriteFileAtomically(dir / "m.yaml",
+                      "image: m.png\nresolution: 0.02\norigin: [0, 0]\nheight_min: 0\n"
+                      "height_max: 1\n");
+  // 10^12 pixels: beyond kMaxPngSide on each side (libpng's user limit)
+  WriteFileAtomically(dir / "m.png", PngHeader(1'000'000, 1'000'000));
+  EXPECT_EQ(ErrorOf(dir / "m.yaml"),
+            (dir / "m.png").string() + ": corrupt or truncated PNG: Invalid IHDR data");
+  // each side allowed, but 30000 x 30000 is more than kMaxPngPixels
+  WriteFileAtomically(dir / "m.png", PngHeader(30'000, 30'000));
+  EXPECT_EQ(ErrorOf(dir / "m.yaml"),
+            (dir / "m.png").string() + ": image of 30000 x 30000 pixels is too large");
 }
 
 }  // namespace

@@ -5,6 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
+#include <cstring>
+
 #include "map/cloud_header_internal.hpp"
 #include "rampart/common/error.hpp"
 #include "rampart/common/file.hpp"
@@ -85,6 +88,29 @@ TEST(CloudHeader, ChecksPlyHeaders) {
       "the vertices have no x, y, z properties");
   EXPECT_EQ(CheckPlyHeader("ply\nformat ascii 1.0\nelement vertex 1\n"),
             "the header has no end_header line");
+}
+
+TEST(CloudHeader, RefusesSizeClaimsBeforePclAllocates) {
+  using internal::CheckPcdHeader;
+  const std::string fields =
+      "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nVIEWPOINT 0 0 0 1 0 0 0\n";
+  // 10^12 points in a header of 150 bytes
+  EXPECT_EQ(CheckPcdHeader(fields + "WIDTH 1000000\nHEIGHT 1000000\nPOINTS 1000000000000\nDATA "
+                                    "binary\n"),
+            "1000000000000 points is more than this reader accepts");
+  // binary_compressed: 10^8 points (1.2 GB unpacked) from 16 bytes of "compressed" data
+  auto compressed = [&](std::uint32_t packed, std::uint32_t unpacked, std::size_t present) {
+    std::string body(8, '\0');
+    std::memcpy(body.data(), &packed, 4);
+    std::memcpy(body.data() + 4, &unpacked, 4);
+    return fields + "WIDTH 100000000\nHEIGHT 1\nPOINTS 100000000\nDATA binary_compressed\n" + body +
+           std::string(present, '\0');
+  };
+  EXPECT_EQ(CheckPcdHeader(compressed(16, 1'200'000'000, 16)),
+            "16 bytes of compressed data cannot unpack to 1200000000 bytes (LZF expands at most 88 "
+            "times)");
+  // a claim LZF could meet passes the header check (the data itself is PCL's to unpack)
+  EXPECT_EQ(CheckPcdHeader(compressed(13'636'364, 1'200'000'000, 13'636'364)), "");
 }
 
 }  // namespace
