@@ -9,3 +9,8 @@ rampart_add_test(cli_run_tests
   DEPS nlohmann_json::nlohmann_json
   LABELS cli)
 add_dependencies(cli_run_tests rampart_cli)
+rampart_add_test(cli_limits_tests
+  SOURCES limits_cli_test.cpp
+  DEPS rampart::common
+  LABELS cli)
+add_dependencies(cli_limits_tests rampart_cli)
