@@ -2,6 +2,7 @@
 #
 #   make demo    the main job: a paper experiment end to end on shipped data (outputs in out/demo/)
 #   make test    every test (unit, real-data, CLI, install), Release build
+#   make test-asan  every test under AddressSanitizer and UBSan (Debug, build-asan/; slow, not in `make test`)
 #   make build   Release build; the tool is build/bin/rampart
 #   make bench   the benchmarks (Release), figures for docs/PERFORMANCE.md
 #   make fuzz    every libFuzzer target for FUZZ_SECONDS seconds each (clang)
@@ -10,7 +11,7 @@
 FUZZ_SECONDS ?= 20
 JOBS ?= 2
 
-.PHONY: all deps build demo test bench fuzz format clean
+.PHONY: all deps build demo test test-asan bench fuzz format clean
 
 all: build
 
@@ -26,6 +27,11 @@ demo: build
 
 test: build
 	@ctest --preset release
+
+test-asan: deps
+	@cmake --preset asan >/dev/null
+	@cmake --build --preset asan -j $(JOBS)
+	@ctest --preset asan
 
 bench: build
 	@scripts/run-benchmarks.sh
