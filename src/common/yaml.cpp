@@ -6,11 +6,21 @@
 
 namespace rampart {
 
+namespace {
+// The largest YAML text parsed: 4 MiB. rampart's YAML inputs (scenarios, libraries, structures,
+// templates, native map headers) are a few kilobytes; yaml-cpp takes about 85 bytes of memory per
+// byte of input, so the bound keeps a hostile file to a few hundred megabytes.
+constexpr std::size_t kMaxYamlBytes = std::size_t{4} << 20;
+}  // namespace
+
 YamlFile YamlFile::Load(const std::filesystem::path& path) {
   return Parse(ReadFileToString(path), path.string());
 }
 
 YamlFile YamlFile::Parse(const std::string& text, const std::string& source) {
+  RAMPART_THROW_IF(text.size() > kMaxYamlBytes, SourceLocation{source},
+                   "a YAML file of {} bytes is larger than this reader accepts ({} bytes)",
+                   text.size(), kMaxYamlBytes);
   try {
     YAML::Node root = YAML::Load(text);
     return YamlFile(std::move(root), source);

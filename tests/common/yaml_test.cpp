@@ -72,5 +72,15 @@ TEST(YamlFile, RefusesDeepNestingWithoutCrashing) {
   EXPECT_TRUE(dut.root()["x"].IsSequence());
 }
 
+TEST(YamlFile, RefusesTextLargerThanTheLimit) {
+  constexpr std::size_t kMaxYamlBytes = std::size_t{4} << 20;  // src/common/yaml.cpp
+  const std::string big = "x: [" + std::string(kMaxYamlBytes, ' ') + "]\n";
+  EXPECT_EQ(ErrorOf([&] { YamlFile::Parse(big, "big.yaml"); }),
+            "big.yaml: a YAML file of 4194310 bytes is larger than this reader accepts (4194304 "
+            "bytes)");
+  const std::string fits = "x: [" + std::string(kMaxYamlBytes - 6, ' ') + "]\n";
+  EXPECT_TRUE(YamlFile::Parse(fits, "fits.yaml").root()["x"].IsSequence());
+}
+
 }  // namespace
 }  // namespace rampart
