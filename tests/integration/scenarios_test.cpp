@@ -208,7 +208,7 @@ TEST(Experiment1Recovery, ARampForADrawerThatCameOutLessIsSetAgainstItAndClimbed
   EXPECT_TRUE(SchemaValid(dut.dir / "mission.json"));
 }
 
-// Session 6, at the shipped fault rates. Seed 48: the open drawer's top, 12 cells deep on the
+// At the shipped fault rates, seed 48: the open drawer's top, 12 cells deep on the
 // 2 cm grid, is 24 cells after the slope's baseline and the footprint's erosion, under the
 // terrain's 25-cell minimum on every map; relook_drawer's fresh map keeps regions from 0.005 m^2
 // and finds the ledge (before: "no ledge feature", cannot).
@@ -254,7 +254,7 @@ TEST(Experiment1Recovery, ADrawerFrontOutOfReachIsMetByTheWheelsAndOpened) {
   EXPECT_EQ(dut.log["verdict"]["outcome"], "completed");
 }
 
-// Session 8, seed 118: the estimate 11 deg off one way when the drawers were first sighted and
+// Seed 118: the estimate 11 deg off one way when the drawers were first sighted and
 // 14 deg the other way at the relocalization; the fronts, 25 deg turned, relocalize the ledge with
 // the heading (turned_fronts; before: the label alone moved it, and the ramp went beside the
 // drawer four times).
@@ -265,7 +265,7 @@ TEST(Experiment1Recovery, FrontsTurnedByTwoDriftsStillRelocalizeTheLedge) {
   ExpectCompletedOnTheOpenDrawer(dut.log);
 }
 
-// Session 8, seed 74: a wheel slip of 20 deg unseen by odometry while the ramp was fetched left
+// Seed 74: a wheel slip of 20 deg unseen by odometry while the ramp was fetched left
 // the estimate 54 cm and 38 deg off; no label within 0.45 m of the map's, the robot turns in
 // place until it sees it 0.76 m off, relocalizes by it and the fronts, and moves its map along
 // (far_label; before: the ramp was set by the map, on the floor).
@@ -366,7 +366,7 @@ TEST(Experiment2Recovery, AGapFeatureNearTheTablesSideEdgeIsSlidAlongTheEdgesBef
   ExpectEndsInsideTheGoalZone(dut.log);
 }
 
-// Recovery `sight_gap` (session 8), the summary of its perception event ("set it at (…) (turned
+// Recovery `sight_gap`, the summary of its perception event ("set it at (…) (turned
 // …, … along, slid …)") read back as the three parts it moved the target by.
 struct SightMoves {
   double turn_deg = 0, along_m = 0, slid_m = 0;

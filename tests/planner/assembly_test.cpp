@@ -6,7 +6,7 @@
 namespace rampart::planner {
 namespace {
 
-// Experiment II seed 70 (session 5): the far wedge seen at (-0.440, -0.051, 3.059) after its
+// An Experiment II situation: the far wedge seen at (-0.440, -0.051, 3.059) after its
 // placement; the block, set against it, seen at (-0.520, -0.066, 3.058), 2.1 cm from flush
 const Pose2 kWedgeSeen(-0.440, -0.051, 3.059);
 const Pose2 kBlockInWedge(0.08, 0.0, 0.0);  // the block's slot in the wedge's slot frame

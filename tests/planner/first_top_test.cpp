@@ -1,5 +1,5 @@
 // FirstTopAlong: the one ray march to a ledge's top that FitLedgeEdge, the planner's ledge axis
-// and its room-on-top test share (review, session 5: three copies of it).
+// and its room-on-top test share (one function, so the three cannot drift apart).
 #include <gtest/gtest.h>
 
 #include <limits>

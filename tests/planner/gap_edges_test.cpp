@@ -1,6 +1,5 @@
 // FitGapEdges (relook_gap's heading reference, Experiment II), the front camera's axis bias in
-// Belief::Observe and Belief::MoveLabels (session 6, engineer foot); FreshGapExtent (sight_gap,
-// session 8).
+// Belief::Observe and Belief::MoveLabels; FreshGapExtent (sight_gap).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -129,7 +128,7 @@ TEST(FitGapEdges, RefusesEdgesThatAreNotParallel) {
   EXPECT_NE(why.find("the edges turned"), std::string::npos) << why;
 }
 
-// FreshGapExtent (sight_gap, session 8): where the gap ends beside the axis on a fresh map.
+// FreshGapExtent (sight_gap): where the gap ends beside the axis on a fresh map.
 TEST(FreshGapExtent, FindsTheTablesSideEdgesFifteenCentimetresBesideAnAxisAtYMinusQuarter) {
   // the tables end at y = -0.40 and +0.40; the axis 0.25 m from the first
   const map::ElevationMap m = TwoTables(0.16, 0.0);

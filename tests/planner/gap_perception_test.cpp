@@ -31,7 +31,7 @@ TEST(CorrectGapForCameraBias, AShortCameraWidensTheGapAndMovesItsMiddleFurther) 
   EXPECT_NEAR(g.width_m, 0.155, 1e-12);
   EXPECT_NEAR(g.shift_m, 0.0175, 1e-12);
   EXPECT_NEAR(g.shift_m - g.width_m / 2, 0.0 - 0.12 / 2, 1e-12);  // the near edge stays
-  // a camera mounted long, as the session-7 rule takes it: b narrower, b / 2 nearer
+  // a camera mounted long, as recalibrate_camera takes it: b narrower, b / 2 nearer
   const CorrectedGap l = CorrectGapForCameraBias(0.20, 0.04);
   EXPECT_NEAR(l.width_m, 0.16, 1e-12);
   EXPECT_NEAR(l.shift_m, -0.02, 1e-12);
@@ -87,7 +87,7 @@ TEST(SightGapNarrower, AnUnderReadCameraBiasIsMendedByTheFreshWidth) {
   // width as measured is 4.4 cm wider than seen (over 4 cm): the centring lacks 2.8 cm, the
   // bridge goes 1.4 cm nearer (half of 2.8 cm), as if centred from the felt edge on the width seen
   EXPECT_NEAR(SightGapNarrower(0.184, 0.016, 0.156, 0.04), 0.028, 1e-12);
-  // the session-8 rule without a bias read (narrowed 0): the map's width decides alone
+  // without a bias read (narrowed 0): the map's width decides alone
   EXPECT_NEAR(SightGapNarrower(0.205, 0.0, 0.150, 0.04), 0.055, 1e-12);
   EXPECT_EQ(SightGapNarrower(0.184, 0.0, 0.156, 0.04), 0.0);  // 2.8 cm: the fit's noise
   // a bias read right (+4 cm of a 0.20 m read): 0.16 m taken, 0.155 m seen, 4.5 cm as measured:

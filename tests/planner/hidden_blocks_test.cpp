@@ -1,7 +1,7 @@
 // Belief's hidden blocks (Experiment I, paper §V-A: the ramp fetched assembled, its block's tag
 // under the upper wedge): InferHiddenBlocks and FollowHiddenBlocks share one test of a wedge
-// resting on a block (review, session 5: FollowHiddenBlocks had its own copy, which moved an
-// inferred block under a wedge a seen block already held, and two inferred blocks under one).
+// resting on a block (one rule, so that neither moves an inferred block under a wedge a seen block
+// already holds, nor infers two blocks under one wedge).
 #include <gtest/gtest.h>
 
 #include "rampart/planner/belief.hpp"

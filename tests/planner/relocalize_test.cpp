@@ -107,7 +107,7 @@ std::vector<SlotAndSighting> Bridge160(const Pose2& site) {
 }
 
 TEST(LargestStandingSubset, TakesPiecesOnTheGroundSeenJoinedByTheirMagnetsAsStanding) {
-  // Experiment II seed 40 until session 9: a set-up fault left the block against the first
+  // a set-up fault leaves the block against the first
   // wedge's back face, 4.5 cm aside and 8 degrees turned; the second wedge lies elsewhere
   std::vector<SlotAndSighting> slots = Bridge160(Pose2(-0.34, 0.28, 0.0));
   slots[0].seen = Pose2(-0.30, 0.28, 0.0);
@@ -177,8 +177,8 @@ TEST(RampShortOfFeltStep, StoppedAtTheLowWedgesTopTheEdgeIsUnderTheLiftedBlock) 
 }
 
 TEST(RampShortOfFeltStep, AStopLowOnTheSlopeOrAtTheFootIsNotTakenForTheLowWedgesTop) {
-  // review (session 5): any stop under a block's height + 1.5 cm was taken as "at the low
-  // wedge's top", and the ramp set 3.8 cm too near; only 1.5 cm either side of 8 cm is
+  // a stop under a block's height + 1.5 cm is not by itself "at the low wedge's top" (the ramp
+  // would be set 3.8 cm too near); only 1.5 cm either side of 8 cm is
   const Pose2 ledge(1.552, 0.05, 0.0);
   const Position2 felt(1.445, 0.052);  // 10.7 cm before the edge as located
   for (const double up : {0.0, 0.002, 0.03, 0.064, 0.096, 0.124}) {
