@@ -1,0 +1,174 @@
+// The simulator's scripted faults (Scenario::script): stated errors at stated points, no random
+// draw.
+#include <algorithm>
+#include <cmath>
+
+#include "rampart/common/log.hpp"
+#include "rampart/common/units.hpp"
+#include "rampart/perception/tag_detector.hpp"
+#include "rampart/perception/tag_localizer.hpp"
+#include "rampart/sim/simulator.hpp"
+#include "simulator_internal.hpp"
+
+namespace rampart::sim {
+
+using namespace internal;
+
+// --- scripted faults (Scenario::script): stated errors at stated points, no random draw ---------
+
+void Simulator::ApplySetupScript() {
+  for (const ScriptedFault& f : scenario_.script) {
+    if (f.kind == ScriptedFault::Kind::kCameraMount) {
+      // as perception.camera_miscalibration: camera frame x right, y down, z forward
+      front_mount_error_ = front_mount_error_ * Eigen::Translation3d(0.0, 0.0, f.along_m) *
+                           Eigen::AngleAxisd(f.yaw_rad, Eigen::Vector3d::UnitY());
+      LogFault(FaultKind::kCameraMiscalibration,
+               fmt::format("scripted: front camera mounting off: {:.3f} m along its axis, {:.1f} "
+                           "deg of yaw",
+                           f.along_m, RadToDeg(f.yaw_rad)));
+      continue;
+    }
+    if (f.kind != ScriptedFault::Kind::kDisplacePiece || f.when != ScriptedFault::When::kSetup)
+      continue;
+    const std::string& name = scenario_.world.pieces[f.piece].name;
+    PiecePose& p = world_.mutable_state().pieces[f.piece];
+    p.center += f.move_m;
+    p.yaw_rad = WrapAngle(p.yaw_rad + f.turn_rad);
+    world_.Rebuild();
+    // a stated set-up is one a person could make: the piece is not set into another solid
+    for (const Solid& a : world_.solids()) {
+      if (a.piece != f.piece) continue;
+      for (const Solid& b : world_.solids()) {
+        if (b.piece == f.piece || !SolidsOverlap(a, b)) continue;
+        const std::string other =
+            b.piece >= 0 ? scenario_.world.pieces[b.piece].name
+            : b.object >= 0 && b.object < static_cast<int>(scenario_.world.object_names.size())
+                ? scenario_.world.object_names[b.object]
+                : std::string("a solid");
+        RAMPART_THROW(f.where,
+                      "scripted set-up: piece '{}' moved by [{}, {}] m and {} deg overlaps '{}'",
+                      name, f.move_m.x(), f.move_m.y(), RadToDeg(f.turn_rad), other);
+      }
+    }
+    LogFault(FaultKind::kMisplacedObject,
+             fmt::format("scripted: piece '{}' set up {:.3f} m and {:.1f} deg away from its "
+                         "scenario pose",
+                         name, f.move_m.norm(), RadToDeg(f.turn_rad)));
+  }
+}
+
+bool Simulator::MoveAssemblyClear(int a, const Position2& pivot, const Position2& move,
+                                  double turn_rad, double* fraction) {
+  auto& pieces = world_.mutable_state().pieces;
+  const std::vector<PiecePose> before = pieces;
+  // pushed along the move in tenths of it, it stops at the last tenth before one that would put
+  // it into another solid (where it stands is clear: t = 0)
+  auto place_at = [&](double t) {
+    pieces = before;
+    const Pose2 m = Pose2(Position2(pivot + t * move), 0.0) * Pose2(0, 0, t * turn_rad) *
+                    Pose2(Position2(-pivot), 0.0);
+    for (PiecePose& q : pieces) {
+      if (q.assembly != a) continue;
+      const Pose2 w = m * Pose2(q.center, q.yaw_rad);
+      q.center = w.translation();
+      q.yaw_rad = w.yaw();
+    }
+    world_.Rebuild();
+  };
+  auto clear = [&] {
+    for (const Solid& s : world_.solids()) {
+      if (s.piece < 0 || pieces[s.piece].assembly != a) continue;
+      for (const Solid& o : world_.solids()) {
+        if (o.piece >= 0 && pieces[o.piece].assembly == a) continue;
+        if (SolidsOverlap(s, o)) return false;
+      }
+    }
+    return true;
+  };
+  int last = 0;
+  for (int step = 1; step <= 10; ++step) {
+    place_at(step / 10.0);
+    if (!clear()) break;
+    last = step;
+  }
+  *fraction = last / 10.0;
+  place_at(*fraction);
+  return last > 0;
+}
+
+void Simulator::ScriptLift(int a) {
+  auto& pieces = world_.mutable_state().pieces;
+  for (std::size_t i = 0; i < pieces.size(); ++i)
+    if (pieces[i].assembly == a) ++script_lifts_[i];
+  for (const ScriptedFault& f : scenario_.script) {
+    if (f.kind != ScriptedFault::Kind::kDisplacePiece || f.when != ScriptedFault::When::kLift ||
+        pieces[f.piece].assembly != a || script_lifts_[f.piece] != f.n)
+      continue;
+    // the structure is pushed before the arm closes on it: moved as far along the stated move as
+    // it goes without entering another solid, then it rests (or falls) where it is
+    double t = 0.0;
+    if (MoveAssemblyClear(a, pieces[f.piece].center, f.move_m, f.turn_rad, &t)) {
+      for (std::size_t i = 0; i < pieces.size(); ++i)
+        if (pieces[i].assembly == a) landmarks_->Forget(scenario_.world.pieces[i].tag_id);
+      ++world_version_;
+      SettleAssembly(a);
+    }
+    LogFault(FaultKind::kMisplacedObject,
+             fmt::format("scripted: piece '{}' moved {:.3f} m and {:.1f} deg just before its lift "
+                         "{}{}",
+                         scenario_.world.pieces[f.piece].name, t * f.move_m.norm(),
+                         RadToDeg(t * f.turn_rad), f.n,
+                         t < 1.0 ? fmt::format(" ({:.1f} of the stated move: another solid was in "
+                                               "the way)",
+                                               t)
+                                 : std::string()));
+  }
+}
+
+Pose2 Simulator::ScriptPlacement(const Pose2& robot_after) {
+  const auto& pieces = world_.state().pieces;
+  for (std::size_t i = 0; i < pieces.size(); ++i)
+    if (pieces[i].carried) ++script_placements_[i];
+  Pose2 out = robot_after;
+  for (const ScriptedFault& f : scenario_.script) {
+    if (f.kind != ScriptedFault::Kind::kDisplacePiece ||
+        f.when != ScriptedFault::When::kPlacement || !pieces[f.piece].carried ||
+        script_placements_[f.piece] != f.n)
+      continue;
+    // the structure lands moved by the stated offset (world frame) and turned about the piece
+    const Position2 at = (out * carried_offsets_[f.piece]).translation();
+    out = Pose2(Position2(at + f.move_m), 0.0) * Pose2(0, 0, f.turn_rad) *
+          Pose2(Position2(-at), 0.0) * out;
+    LogFault(FaultKind::kEncoderMiscalibration,
+             fmt::format("scripted: placement {} of piece '{}' set down {:.3f} m and {:.1f} deg "
+                         "off where the arm put it",
+                         f.n, scenario_.world.pieces[f.piece].name, f.move_m.norm(),
+                         RadToDeg(f.turn_rad)));
+  }
+  return out;
+}
+
+void Simulator::ScriptDrive() {
+  const auto& pieces = world_.state().pieces;
+  for (std::size_t k = 0; k < scenario_.script.size(); ++k) {
+    const ScriptedFault& f = scenario_.script[k];
+    if (f.kind != ScriptedFault::Kind::kWheelSlip) continue;
+    const bool carrying = std::all_of(f.carrying.begin(), f.carrying.end(),
+                                      [&pieces](int i) { return pieces[i].carried; });
+    if (!carrying || ++script_drives_[k] != f.n) continue;
+    script_slip_at_s_ = time_s_ + f.after_s;
+    script_slip_entry_ = static_cast<int>(k);
+  }
+}
+
+void Simulator::ApplyScriptedSlip() {
+  script_slip_at_s_.reset();
+  const ScriptedFault& f = scenario_.script[script_slip_entry_];
+  pose_ = pose_ * Pose2(f.move_m.x(), f.move_m.y(), f.turn_rad);  // unseen by odometry
+  LogFault(FaultKind::kDrift,
+           fmt::format("scripted: wheels slipped on drive {}: {:.3f} m, {:.3f} m, {:.1f} deg "
+                       "unseen by odometry",
+                       f.n, f.move_m.x(), f.move_m.y(), RadToDeg(f.turn_rad)));
+}
+
+}  // namespace rampart::sim
