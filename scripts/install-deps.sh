@@ -24,6 +24,8 @@ packages=(
   chromium
   # mission log schema validation (tests/viz): docs/mission-log.schema.json with python3-jsonschema
   python3-jsonschema
+  # Python bindings (python/, docs/python.md) and their tests and example
+  pybind11-dev python3-numpy python3-pytest python3-matplotlib
 )
 
 missing=()

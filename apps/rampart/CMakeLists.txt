@@ -1,3 +1,12 @@
+# The end-to-end runs of `rampart run` and `rampart batch` (run_mission.hpp, world_check.hpp) as a
+# library, for the CLI and the Python bindings (python/).
+add_library(rampart_run STATIC run_commands.cpp world_check.cpp)
+set_target_properties(rampart_run PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(rampart_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(rampart_run PUBLIC rampart::planner rampart::sim rampart::viz rampart::library
+  CLI11::CLI11 nlohmann_json::nlohmann_json)
+rampart_set_warnings(rampart_run)
+
 add_executable(rampart_cli
   main.cpp
   sim_commands.cpp
@@ -6,9 +15,7 @@ add_executable(rampart_cli
   characterize_commands.cpp
   task_commands.cpp
   library_commands.cpp
-  synth_commands.cpp
-  run_commands.cpp
-  world_check.cpp)
+  synth_commands.cpp)
 set_target_properties(rampart_cli PROPERTIES OUTPUT_NAME rampart)
 target_include_directories(rampart_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rampart_cli PRIVATE rampart::common rampart::map_convert rampart::viz CLI11::CLI11
@@ -16,7 +23,7 @@ target_link_libraries(rampart_cli PRIVATE rampart::common rampart::map_convert r
 target_link_libraries(rampart_cli PRIVATE rampart::synth)
 target_link_libraries(rampart_cli PRIVATE rampart::characterize)
 target_link_libraries(rampart_cli PRIVATE rampart::task rampart::library)
-target_link_libraries(rampart_cli PRIVATE rampart::planner rampart::sim)
+target_link_libraries(rampart_cli PRIVATE rampart_run rampart::planner rampart::sim)
 target_link_libraries(rampart_cli PRIVATE rampart::sim rampart::perception)
 rampart_set_warnings(rampart_cli)
 install(TARGETS rampart_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

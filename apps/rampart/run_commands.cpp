@@ -283,7 +283,10 @@ RunOutput RunScenario(const std::filesystem::path& scenario_path, std::optional<
     }
     log.timeline.push_back(std::move(s));
   };
-  options.on_tick = [&](double t) { sample(t); };
+  options.on_tick = [&](double t) {
+    sample(t);
+    if (settings.interrupt_check) settings.interrupt_check();
+  };
   auto moment = [&](const std::string& caption) {
     if (!settings.pictures) return;
     panels.push_back(Moment(sim, scene, caption));

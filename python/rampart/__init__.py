@@ -1,0 +1,60 @@
+"""rampart from Python: maps, characterization, structures, GR(1) synthesis, missions.
+
+    import rampart
+    m = rampart.load_map("data/real/freiburg1_360.bt", z_max=1.5)
+    c = rampart.characterize(m, templates=["tests/characterize/data/ledge-750.yaml"])
+    for f in c.features[:3]:
+        print(f.template, f.pose, f.score, f.regions)
+
+See docs/python.md for the whole API. numpy is imported on first use of an array, not on import.
+"""
+
+from .errors import Error, InputError, InternalError
+from ._rampart import (
+    CELL_CLASSES,
+    Characterization,
+    Feature,
+    FeatureGroup,
+    Map,
+    RegionMap,
+    Structure,
+    Template,
+    __version__,
+    batch,
+    characterize,
+    load_map,
+    regions,
+    run,
+    shipped_template_dir,
+    structures,
+    supported_map_extensions,
+    synth,
+    task,
+    templates,
+)
+
+__all__ = [
+    "CELL_CLASSES",
+    "Characterization",
+    "Error",
+    "Feature",
+    "FeatureGroup",
+    "InputError",
+    "InternalError",
+    "Map",
+    "RegionMap",
+    "Structure",
+    "Template",
+    "__version__",
+    "batch",
+    "characterize",
+    "load_map",
+    "regions",
+    "run",
+    "shipped_template_dir",
+    "structures",
+    "supported_map_extensions",
+    "synth",
+    "task",
+    "templates",
+]
