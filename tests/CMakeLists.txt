@@ -22,3 +22,4 @@ add_subdirectory(integration)
 add_subdirectory(web)
 add_subdirectory(cli)
 add_subdirectory(install)
+add_subdirectory(python)  # the Python package (python/), when it is built

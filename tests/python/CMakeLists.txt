@@ -1,0 +1,23 @@
+# The Python package's tests (pytest, python3-pytest), one CTest test per file, with the build tree's
+# package on PYTHONPATH; they compare with the CLI, so they need it built too.
+if(NOT RAMPART_PYTHON_BUILT)
+  return()
+endif()
+execute_process(COMMAND "${RAMPART_PYTHON_EXECUTABLE}" -c "import pytest, matplotlib"
+                RESULT_VARIABLE rc OUTPUT_QUIET ERROR_QUIET)
+if(NOT rc EQUAL 0)
+  message(STATUS "rampart: ${RAMPART_PYTHON_EXECUTABLE} lacks pytest or matplotlib "
+                 "(python3-pytest, python3-matplotlib); the Python tests are not registered")
+  return()
+endif()
+
+foreach(name maps analysis synthesis missions example)
+  add_test(NAME python_${name}
+    COMMAND "${RAMPART_PYTHON_EXECUTABLE}" -m pytest -q -p no:cacheprovider
+            "${CMAKE_CURRENT_SOURCE_DIR}/test_${name}.py"
+    WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+  set_tests_properties(python_${name} PROPERTIES
+    LABELS python
+    TIMEOUT 900
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg;RAMPART_SOURCE_DIR=${PROJECT_SOURCE_DIR};RAMPART_CLI=$<TARGET_FILE:rampart_cli>")
+endforeach()
