@@ -41,7 +41,8 @@ pybind11_add_module(rampart_python MODULE NO_EXTRAS
   src/maps.cpp
   src/analysis.cpp
   src/synthesis.cpp
-  src/missions.cpp)
+  src/missions.cpp
+  src/reference.cpp)
 set_target_properties(rampart_python PROPERTIES
   OUTPUT_NAME _rampart
   LIBRARY_OUTPUT_DIRECTORY "${package_dir}")
@@ -72,3 +73,5 @@ endforeach()
 
 set(RAMPART_PYTHON_BUILT ON PARENT_SCOPE)
 set(RAMPART_PYTHON_EXECUTABLE "${Python_EXECUTABLE}" PARENT_SCOPE)
+set(RAMPART_PYTHON_INSTALL_DIR "${RAMPART_PYTHON_INSTALL_DIR}" PARENT_SCOPE)
+

@@ -34,7 +34,31 @@ struct CharacterizationResult {
   RegionMapPtr regions;
   std::vector<characterize::Template> templates;
   double alpha = 0.95;
+  py::object features;  ///< the Python list of Feature, made on first use
+  py::object groups;    ///< the Python list of FeatureGroup, made on first use
 };
+
+/** A Python list of the elements of @p items, each a view kept valid by @p owner. */
+template <class T>
+py::list ListOfViews(const std::vector<T>& items, const py::handle& owner) {
+  py::list l(items.size());
+  for (std::size_t i = 0; i < items.size(); ++i)
+    l[i] = py::cast(&items[i], py::return_value_policy::reference_internal, owner);
+  return l;
+}
+
+/** One column per feature, as a numpy array: (n,) or (n, k) of T. */
+template <class T, class F>
+py::array_t<T> FeatureColumn(const CharacterizationResult& c, py::ssize_t k, F get) {
+  const auto n = static_cast<py::ssize_t>(c.result.features.size());
+  py::array_t<T> a(k == 1 ? std::vector<py::ssize_t>{n} : std::vector<py::ssize_t>{n, k});
+  T* out = a.mutable_data();
+  for (const characterize::Feature& f : c.result.features) {
+    get(f, out);
+    out += k;
+  }
+  return a;
+}
 
 py::tuple PoseTuple(const Pose2& p) { return py::make_tuple(p.x(), p.y(), p.yaw()); }
 py::tuple XY(const Position2& p) { return py::make_tuple(p.x(), p.y()); }
@@ -327,18 +351,66 @@ void AddCharacterize(py::module_& m) {
   py::class_<CharacterizationResult>(m, "Characterization",
                                      "The result of characterize(): features, groups, regions")
       .def_property_readonly(
-          "features", [](const CharacterizationResult& c) { return c.result.features; },
+          "features",
+          [](py::object self) {
+            auto& c = self.cast<CharacterizationResult&>();
+            if (!c.features) c.features = ListOfViews(c.result.features, self);
+            return c.features;
+          },
           "list of Feature, in canonical order (template, anchor iy, anchor ix, orientation)")
       .def_property_readonly(
-          "groups", [](const CharacterizationResult& c) { return c.result.groups; },
+          "groups",
+          [](py::object self) {
+            auto& c = self.cast<CharacterizationResult&>();
+            if (!c.groups) c.groups = ListOfViews(c.result.groups, self);
+            return c.groups;
+          },
           "list of FeatureGroup, best score first")
+      .def_property_readonly(
+          "poses",
+          [](const CharacterizationResult& c) {
+            return FeatureColumn<double>(c, 3, [](const characterize::Feature& f, double* o) {
+              o[0] = f.pose.x();
+              o[1] = f.pose.y();
+              o[2] = f.pose.yaw();
+            });
+          },
+          "float64 (n, 3): every feature's (x, y, yaw), as features[i].pose")
+      .def_property_readonly(
+          "scores",
+          [](const CharacterizationResult& c) {
+            return FeatureColumn<double>(
+                c, 1, [](const characterize::Feature& f, double* o) { *o = f.score; });
+          },
+          "float64 (n,): every feature's score")
+      .def_property_readonly(
+          "feature_regions",
+          [](const CharacterizationResult& c) {
+            return FeatureColumn<std::int32_t>(c, 2,
+                                               [](const characterize::Feature& f, std::int32_t* o) {
+                                                 o[0] = f.first_region;
+                                                 o[1] = f.second_region;
+                                               });
+          },
+          "int32 (n, 2): every feature's (first, second) region")
       .def_readonly("regions", &CharacterizationResult::regions, "the RegionMap searched")
       .def_readonly("templates", &CharacterizationResult::templates, "the Templates searched")
       .def_property_readonly(
           "stats",
           [](const CharacterizationResult& c) {
-            return ToPython(
-                characterize::CharacterizationToJson(c.result, *c.regions, c.templates)["stats"]);
+            const characterize::SearchStats& s = c.result.stats;
+            py::dict d;
+            d["poses_total"] = s.poses_total;
+            d["poses_evaluated"] = s.poses_evaluated;
+            d["cells_evaluated"] = s.cells_evaluated;
+            d["map_cells"] = s.map_cells;
+            d["templates"] = s.templates;
+            d["orientations"] = s.orientations;
+            d["threads"] = s.threads;
+            d["seconds"] = s.seconds;
+            d["refined"] = s.refined;
+            d["refine_seconds"] = s.refine_seconds;
+            return d;
           },
           "poses_total, poses_evaluated, cells_evaluated, seconds, refined, …")
       .def(

@@ -11,4 +11,5 @@ PYBIND11_MODULE(_rampart, m) {
   rampart::python::AddAnalysis(m);
   rampart::python::AddSynthesis(m);
   rampart::python::AddMissions(m);
+  rampart::python::AddReference(m);
 }

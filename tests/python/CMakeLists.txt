@@ -11,7 +11,7 @@ if(NOT rc EQUAL 0)
   return()
 endif()
 
-foreach(name maps analysis synthesis missions example)
+foreach(name maps analysis synthesis missions example installed)
   add_test(NAME python_${name}
     COMMAND "${RAMPART_PYTHON_EXECUTABLE}" -m pytest -q -p no:cacheprovider
             "${CMAKE_CURRENT_SOURCE_DIR}/test_${name}.py"
@@ -19,5 +19,5 @@ foreach(name maps analysis synthesis missions example)
   set_tests_properties(python_${name} PROPERTIES
     LABELS python
     TIMEOUT 900
-    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg;RAMPART_SOURCE_DIR=${PROJECT_SOURCE_DIR};RAMPART_CLI=$<TARGET_FILE:rampart_cli>")
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg;RAMPART_SOURCE_DIR=${PROJECT_SOURCE_DIR};RAMPART_CLI=$<TARGET_FILE:rampart_cli>;RAMPART_BINARY_DIR=${CMAKE_BINARY_DIR};RAMPART_PYTHON_INSTALL_DIR=${RAMPART_PYTHON_INSTALL_DIR}")
 endforeach()

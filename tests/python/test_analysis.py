@@ -50,6 +50,11 @@ def test_characterize_finds_the_desk_ledges_as_the_cli_does(source, office, cli,
         assert 0.95 < f.score <= 1.0  # accepted: P > alpha^M, score = P^(1/M)
         x, y, yaw = f.pose
         assert -np.pi <= yaw < np.pi and office.index_at(x, y) == f.anchor
+    # the arrays hold the same values as the Feature objects
+    np.testing.assert_array_equal(c.poses, np.array([f.pose for f in c.features]))
+    np.testing.assert_array_equal(c.scores, np.array([f.score for f in c.features]))
+    np.testing.assert_array_equal(c.feature_regions, np.array([f.regions for f in c.features]))
+    assert c.features is c.features  # made once
     for g in c.groups:
         assert c.features[g.members[0]].score == pytest.approx(g.best_score)
         assert all(c.features[i].regions == g.regions for i in g.members)
