@@ -9,6 +9,8 @@
 See docs/python.md for the whole API. numpy is imported on first use of an array, not on import.
 """
 
+import sys as _sys
+
 from .errors import Error, InputError, InternalError
 from ._rampart import (
     CELL_CLASSES,
@@ -32,6 +34,10 @@ from ._rampart import (
     task,
     templates,
 )
+
+# `import rampart.task` and `import rampart.structures` as well as attribute access
+_sys.modules[__name__ + ".task"] = task
+_sys.modules[__name__ + ".structures"] = structures
 
 __all__ = [
     "CELL_CLASSES",

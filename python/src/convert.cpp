@@ -1,6 +1,4 @@
 // JSON to Python, errors to Python exceptions, argument checks, Ctrl-C (bindings.hpp).
-#include <Python.h>
-
 #include <cmath>
 #include <cstdint>
 #include <exception>

@@ -1,6 +1,8 @@
 // rampart.run and rampart.batch (docs/python.md, "Missions"): `rampart run` and `rampart batch`
 // through the same library functions (run_mission.hpp), the mission log as a dict.
+#include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <condition_variable>
 #include <cstdint>
 #include <exception>

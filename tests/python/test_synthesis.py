@@ -82,7 +82,10 @@ def test_task_compile_lists_the_propositions_as_the_cli(source, cli, tmp_path):
 
 
 def test_task_synth_gives_the_controller(source, cli):
-    r = rampart.task.synth(source / "data/tasks/experiment1.task")
+    import rampart.task as task_module
+
+    assert task_module.synth is rampart.task.synth
+    r = task_module.synth(source / "data/tasks/experiment1.task")
     assert r["verdict"] == "realizable" and r["semantics"] == "robotics"
     check_strategy_shape(r["strategy"])
     text = cli("task", "synth", "data/tasks/experiment1.task")
