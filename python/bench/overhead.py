@@ -5,12 +5,20 @@ For each operation, the C++ reference (rampart._rampart._reference_timings, pyth
 and this script time the same call on the same inputs, reading its result (every feature's pose and
 score; every strategy state's values; the mission log as a dict / as JSON). Both run in this one
 process (the same library, allocator and caches), in alternating blocks so that a change of machine
-load affects both alike. The table gives the medians and the Python overhead.
+load affects both alike. The table gives the fastest and the median call of each, and the Python
+overhead of both (on a loaded machine the fastest is the better estimate of the work itself).
+
+The allocator is fixed for both (MALLOC_MMAP_THRESHOLD_, MALLOC_TRIM_THRESHOLD_: freed memory stays in
+the heap; the script re-runs itself with them unless --system-malloc): with glibc's defaults a call's
+time depends on what the process freed before it (a synthesis allocates BuDDy's tables afresh, ~90 MB,
+and pays their page faults whenever glibc had returned such blocks to the kernel), which would charge
+the order of the calls to one side or the other.
 
     PYTHONPATH=build/python python3 python/bench/overhead.py [--repeats 20] [--blocks 3]
 """
 
 import argparse
+import os
 import pathlib
 import statistics
 import sys
@@ -64,19 +72,29 @@ def main():
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--repeats", type=int, default=20)
     p.add_argument("--blocks", type=int, default=3)
+    p.add_argument("--system-malloc", action="store_true",
+                   help="keep glibc's default allocator settings (noisier)")
     a = p.parse_args()
+    if not a.system_malloc and "MALLOC_MMAP_THRESHOLD_" not in os.environ:
+        env = dict(os.environ, MALLOC_MMAP_THRESHOLD_=str(2 ** 31 - 1),
+                   MALLOC_TRIM_THRESHOLD_=str(2 ** 62))
+        os.execve(sys.executable, [sys.executable, *sys.argv], env)
     cpp, py = {}, {}
     for _ in range(a.blocks):
         for k, v in rampart._rampart._reference_timings(ROOT, a.repeats).items():
             cpp.setdefault(k, []).extend(v)
         for k, v in python_block(a.repeats).items():
             py.setdefault(k, []).extend(v)
-    print(f"{'operation':<22} {'C++ ms':>10} {'Python ms':>10} {'overhead':>9}  (medians of "
-          f"{a.blocks} x {a.repeats} runs; run: {a.blocks} x {max(1, a.repeats // 10)})")
+    print(f"{'operation':<22} {'C++ ms':>17} {'Python ms':>17} {'overhead':>17}")
+    print(f"{'':<22} {'min':>8} {'median':>8} {'min':>8} {'median':>8} {'min':>8} {'median':>8}"
+          f"   ({a.blocks} blocks of {a.repeats} calls, run: of {max(1, a.repeats // 10)})")
     for k in py:
-        c = statistics.median(cpp[k.split(" ")[0]])
-        q = statistics.median(py[k])
-        print(f"{k:<22} {1000 * c:>10.2f} {1000 * q:>10.2f} {100 * (q - c) / c:>+8.1f}%")
+        c = cpp[k.split(" ")[0]]
+        q = py[k]
+        cmin, cmed, qmin, qmed = min(c), statistics.median(c), min(q), statistics.median(q)
+        print(f"{k:<22} {1000 * cmin:>8.2f} {1000 * cmed:>8.2f} {1000 * qmin:>8.2f} "
+              f"{1000 * qmed:>8.2f} {100 * (qmin - cmin) / cmin:>+7.1f}% "
+              f"{100 * (qmed - cmed) / cmed:>+7.1f}%")
     return 0
 
 
