@@ -28,6 +28,8 @@ find_package(fmt REQUIRED)
 find_package(PNG REQUIRED)
 find_package(Threads REQUIRED)
 find_package(apriltag REQUIRED)  # perception, sim (Debian's libapriltag-dev)
+# synth: Debian's libbdd-dev ships no CMake config; cmake/FindBuDDy.cmake makes BuDDy::BuDDy
+find_package(BuDDy REQUIRED)
 
 if(RAMPART_WITH_PCL)
   # PCL -> VTK -> MPI::MPI_C: find MPI first or the generate step fails (PLATFORM.md).
@@ -76,4 +78,5 @@ configure_package_config_file(cmake/rampartConfig.cmake.in
 write_basic_package_version_file("${CMAKE_BINARY_DIR}/rampartConfigVersion.cmake"
   COMPATIBILITY SameMinorVersion)
 install(FILES "${CMAKE_BINARY_DIR}/rampartConfig.cmake" "${CMAKE_BINARY_DIR}/rampartConfigVersion.cmake"
+              cmake/FindBuDDy.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rampart)

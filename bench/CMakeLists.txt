@@ -27,11 +27,10 @@ rampart_add_benchmark(synth SOURCES synth_bench.cpp DEPS rampart::synth)
 rampart_add_benchmark(planner
   SOURCES planner_bench.cpp ${PROJECT_SOURCE_DIR}/apps/rampart/run_commands.cpp
           ${PROJECT_SOURCE_DIR}/apps/rampart/world_check.cpp
-  DEPS rampart::planner rampart::sim rampart::viz CLI11::CLI11 nlohmann_json::nlohmann_json)
+  DEPS rampart::planner rampart::sim rampart::sim_mission rampart::viz CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_include_directories(bench_planner PRIVATE ${PROJECT_SOURCE_DIR}/apps/rampart)
 target_include_directories(bench_sim PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 
 if(RAMPART_WITH_PCL AND RAMPART_WITH_OCTOMAP)
-  rampart_add_benchmark(map SOURCES map_bench.cpp DEPS rampart::map_convert ${OCTOMAP_LIBRARIES})
-  target_include_directories(bench_map SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
+  rampart_add_benchmark(map SOURCES map_bench.cpp DEPS rampart::map_convert octomap)
 endif()

@@ -16,7 +16,7 @@ target_link_libraries(rampart_cli PRIVATE rampart::common rampart::map_convert r
 target_link_libraries(rampart_cli PRIVATE rampart::synth)
 target_link_libraries(rampart_cli PRIVATE rampart::characterize)
 target_link_libraries(rampart_cli PRIVATE rampart::task rampart::library)
-target_link_libraries(rampart_cli PRIVATE rampart::planner rampart::sim)
+target_link_libraries(rampart_cli PRIVATE rampart::planner rampart::sim rampart::sim_mission)
 target_link_libraries(rampart_cli PRIVATE rampart::sim rampart::perception)
 rampart_set_warnings(rampart_cli)
 install(TARGETS rampart_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -20,6 +20,7 @@
 #include "rampart/library/design_library.hpp"
 #include "rampart/map/png.hpp"
 #include "rampart/planner/mission.hpp"
+#include "rampart/sim/mission_setup.hpp"
 #include "rampart/sim/simulator.hpp"
 #include "rampart/viz/canvas.hpp"
 #include "rampart/viz/feature_render.hpp"
@@ -108,20 +109,7 @@ RunOutput RunScenario(const std::filesystem::path& scenario_path, std::optional<
                       const RunSettings& settings) {
   sim::Scenario scenario = sim::LoadScenario(scenario_path);
   sim::ScaleFaultRates(scenario, settings.fault_scale, "--fault-scale");
-  // the task in the task language, compiled against the design library (actions no behaviour
-  // can satisfy are forbidden), its propositions bound by the scenario's `bindings:`
-  planner::MissionSetup setup = planner::LoadMissionSetup(
-      scenario.task_file, scenario.bindings, scenario.file.string(),
-      scenario.library_file.empty() ? library::DesignLibrary::LoadShipped()
-                                    : library::DesignLibrary::Load(scenario.library_file));
-  // the robot knows which tag is on which of its augmentation modules, not where they are
-  for (const std::string& name : scenario.materials) {
-    for (const sim::PieceSpec& p : scenario.world.pieces) {
-      if (p.name != name || p.tag_id < 0) continue;
-      setup.known_tags[p.tag_id] = p.kind == sim::SolidKind::kWedge ? planner::PieceKind::kWedge
-                                                                    : planner::PieceKind::kBlock;
-    }
-  }
+  planner::MissionSetup setup = sim::MissionSetupFor(scenario);
   sim::Simulator sim(scenario, seed);
   RunOutput out;
   out.seed = seed.value_or(scenario.seed);
@@ -205,9 +193,8 @@ RunOutput RunScenario(const std::filesystem::path& scenario_path, std::optional<
   for (const auto& p : model.pieces) piece_of_tag[p.tag_id] = p.name;
 
   // the mission, sampling the truth for the timeline as it goes
-  planner::MissionOptions options;
+  planner::MissionOptions options = sim::MissionOptionsFor(scenario);
   options.recovery = settings.recovery;
-  options.time_limit_s = scenario.time_limit_s;
   options.search.threads = settings.threads;
   std::vector<std::pair<std::string, double>> moments;  // caption, time
   std::vector<map::RgbImage> panels;

@@ -19,8 +19,7 @@ if(RAMPART_WITH_OCTOMAP)
   rampart_add_library(map_octomap
     SOURCES octomap_adapter.cpp
     PUBLIC_DEPS rampart::map
-    PRIVATE_DEPS ${OCTOMAP_LIBRARIES})
-  target_include_directories(rampart_map_octomap SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
+    PRIVATE_DEPS octomap)  # OctoMap's imported target (it brings octomath and the include path)
   list(APPEND convert_deps rampart::map_octomap)
 endif()
 

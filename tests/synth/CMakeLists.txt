@@ -3,8 +3,7 @@ rampart_add_test(synth_tests
   DEPS rampart::synth nlohmann_json::nlohmann_json
   LABELS synth)
 # the conformance test compares BDDs through the internal encoder
-target_include_directories(synth_tests SYSTEM PRIVATE ${RAMPART_BDD_INCLUDE_DIR})
-target_link_libraries(synth_tests PRIVATE ${RAMPART_BDD_LIBRARY})
+target_link_libraries(synth_tests PRIVATE BuDDy::BuDDy)
 
 # rampart synth: the verdict is the first line, exit 0 for both verdicts, 2 for bad input, no partial output
 set(cli $<TARGET_FILE:rampart_cli>)
