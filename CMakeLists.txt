@@ -9,6 +9,7 @@ option(RAMPART_BUILD_BENCHMARKS "Build the Google Benchmark programs under bench
 option(RAMPART_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
 option(RAMPART_WITH_PCL "Build the PCL point-cloud adapter (rampart::map_pcl)" ON)
 option(RAMPART_WITH_OCTOMAP "Build the OctoMap adapter (rampart::map_octomap)" ON)
+option(RAMPART_BUILD_EXAMPLES "Build the example programs under examples/ (docs/examples.md)" ON)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(GNUInstallDirs)
@@ -51,6 +52,9 @@ endif()
 add_subdirectory(src)
 add_subdirectory(apps/rampart)
 add_subdirectory(web)  # the mission viewer (npm + Vite), docs/viewer.md
+if(RAMPART_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
 
 if(RAMPART_BUILD_TESTS)
   enable_testing()

@@ -2,7 +2,8 @@ cmake_minimum_required(VERSION 3.25)  # the policies of the project (IN_LIST, â€
 # cmake -P script: install rampart to a scratch prefix, check the exported targets name no absolute path,
 # build a consumer linking every exported target against the installed package, and run it: it reads a
 # map and runs a shipped scenario (installed under share/rampart/scenarios), whose verdict must be the
-# one the installed `rampart run` gives for the same seed.
+# one the installed `rampart run` gives for the same seed; then build examples/ against the package and
+# run one.
 file(REMOVE_RECURSE "${WORK_DIR}")
 set(prefix "${WORK_DIR}/prefix")
 set(seed 2018)
@@ -68,3 +69,13 @@ if(NOT consumer_verdict STREQUAL cli_verdict)
   message(FATAL_ERROR "consumer and rampart run differ:\n  ${consumer_verdict}\n  ${cli_verdict}")
 endif()
 message(STATUS "${consumer_output}")
+
+# examples/ builds on its own against the installed package too (docs/examples.md)
+run(${CMAKE_COMMAND} -S "${SOURCE_DIR}/examples" -B "${WORK_DIR}/examples-build" -G "${GENERATOR}"
+    -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release)
+run(${CMAKE_COMMAND} --build "${WORK_DIR}/examples-build")
+run("${WORK_DIR}/examples-build/example_synthesize_and_step" "${prefix}/share/rampart/tasks/experiment2.task"
+    "goal_seen=0,in_goal_zone=0" "goal_seen=0,in_goal_zone=0")
+if(NOT last_output MATCHES "step 1: goal_seen=0 in_goal_zone=0 -> state [0-9]+: explore=1 go_to_goal=0")
+  message(FATAL_ERROR "unexpected output of the standalone example: ${last_output}")
+endif()

@@ -1,0 +1,46 @@
+// Characterize a real scan: an OctoMap or point cloud → elevation map (ceiling cut) → traversable
+// regions → the paper's template search (§III-A). Prints each group of equivalent features: the
+// template, the two regions it links, the step between them and the best (refined) pose.
+//
+//   characterize_scan SCAN [TEMPLATE.yaml ...]     (default: the shipped templates)
+//   characterize_scan data/real/freiburg1_360.bt tests/characterize/data/ledge-750.yaml
+#include <cstdio>
+#include <vector>
+
+#include "rampart/characterize/search.hpp"
+#include "rampart/common/error.hpp"
+#include "rampart/map/convert.hpp"
+
+int main(int argc, char** argv) {
+  namespace rc = rampart::characterize;
+  if (argc < 2) {
+    std::fprintf(stderr, "usage: %s SCAN [TEMPLATE.yaml ...]\n", argv[0]);
+    return 2;
+  }
+  try {
+    rampart::map::LoadOptions load;
+    load.z_max_m = 1.5;  // an office: keep the floor and the desks, drop the ceiling
+    const rampart::map::ElevationMap map = rampart::map::LoadMap(argv[1], load);
+    const rampart::terrain::RegionMap regions = rampart::terrain::SegmentRegions(map);
+    const std::vector<rc::Template> templates =
+        argc > 2 ? rc::LoadTemplates({argv + 2, argv + argc}) : rc::LoadShippedTemplates();
+    const rc::Characterization found = rc::Characterize(map, regions, templates);
+
+    std::printf("map %d x %d cells at %g m, %zu regions; %zu features in %zu groups (%.2f s)\n",
+                map.size_x(), map.size_y(), map.resolution(), regions.regions.size(),
+                found.features.size(), found.groups.size(), found.stats.seconds);
+    for (const rc::FeatureGroup& g : found.groups) {
+      const rc::Feature& f = found.features[g.refined_member.value_or(g.members.front())];
+      const double step =
+          regions.regions[f.second_region].height_m - regions.regions[f.first_region].height_m;
+      std::printf("%s: region %d -> %d (step %.2f m), %zu poses, best at %s%s\n",
+                  g.template_name.c_str(), f.first_region, f.second_region, step, g.members.size(),
+                  (f.refined.ok() ? f.refined.pose : f.pose).ToString().c_str(),
+                  f.refined.ok() ? " (refined)" : "");
+    }
+  } catch (const rampart::InputError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 2;
+  }
+  return 0;
+}
