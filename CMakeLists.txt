@@ -9,6 +9,7 @@ option(RAMPART_BUILD_BENCHMARKS "Build the Google Benchmark programs under bench
 option(RAMPART_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
 option(RAMPART_WITH_PCL "Build the PCL point-cloud adapter (rampart::map_pcl)" ON)
 option(RAMPART_WITH_OCTOMAP "Build the OctoMap adapter (rampart::map_octomap)" ON)
+option(RAMPART_WITH_MPI "rampart batch over MPI ranks when an MPI is found (docs/batch.md)" ON)
 option(RAMPART_BUILD_EXAMPLES "Build the example programs under examples/ (docs/examples.md)" ON)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
@@ -39,6 +40,9 @@ if(RAMPART_WITH_PCL)
 endif()
 if(RAMPART_WITH_OCTOMAP)
   find_package(octomap REQUIRED)
+endif()
+if(RAMPART_WITH_MPI)
+  find_package(MPI COMPONENTS C)  # optional: found -> `rampart batch` splits seeds over ranks
 endif()
 
 configure_file(cmake/config.hpp.in "${CMAKE_BINARY_DIR}/include/rampart/config.hpp" @ONLY)

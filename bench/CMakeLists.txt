@@ -26,6 +26,7 @@ rampart_add_benchmark(synth SOURCES synth_bench.cpp DEPS rampart::synth)
 # The planner's calibration / recovery benchmark (docs/RESULTS.md): whole missions in the simulator.
 rampart_add_benchmark(planner
   SOURCES planner_bench.cpp ${PROJECT_SOURCE_DIR}/apps/rampart/run_commands.cpp
+          ${PROJECT_SOURCE_DIR}/apps/rampart/batch.cpp ${PROJECT_SOURCE_DIR}/apps/rampart/batch_no_mpi.cpp
           ${PROJECT_SOURCE_DIR}/apps/rampart/world_check.cpp
   DEPS rampart::planner rampart::sim rampart::sim_mission rampart::viz CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_include_directories(bench_planner PRIVATE ${PROJECT_SOURCE_DIR}/apps/rampart)

@@ -17,6 +17,8 @@ packages=(
   libbdd-dev
   # adapters: point clouds, OctoMaps, tags
   libpcl-dev liboctomap-dev libapriltag-dev
+  # rampart batch over MPI ranks (docs/batch.md): Open MPI, its headers and mpirun
+  libopenmpi-dev openmpi-bin
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev python3
   # web viewer tests (tests/web): Debian's Chromium, driven headless by npm's playwright-core (it never

@@ -8,6 +8,7 @@ add_executable(rampart_cli
   library_commands.cpp
   synth_commands.cpp
   run_commands.cpp
+  batch.cpp
   world_check.cpp)
 set_target_properties(rampart_cli PROPERTIES OUTPUT_NAME rampart)
 target_include_directories(rampart_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -18,5 +19,13 @@ target_link_libraries(rampart_cli PRIVATE rampart::characterize)
 target_link_libraries(rampart_cli PRIVATE rampart::task rampart::library)
 target_link_libraries(rampart_cli PRIVATE rampart::planner rampart::sim rampart::sim_mission)
 target_link_libraries(rampart_cli PRIVATE rampart::sim rampart::perception)
+# `rampart batch` over MPI ranks when an MPI was found (docs/batch.md); one process otherwise
+if(RAMPART_WITH_MPI AND MPI_C_FOUND)
+  target_sources(rampart_cli PRIVATE batch_mpi.cpp)
+  target_link_libraries(rampart_cli PRIVATE MPI::MPI_C)
+  message(STATUS "rampart batch: MPI ${MPI_C_VERSION} (mpirun -np N rampart batch …)")
+else()
+  target_sources(rampart_cli PRIVATE batch_no_mpi.cpp)
+endif()
 rampart_set_warnings(rampart_cli)
 install(TARGETS rampart_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -14,6 +14,7 @@
 #include <tuple>
 #include <vector>
 
+#include "batch.hpp"
 #include "commands.hpp"
 #include "rampart/common/error.hpp"
 #include "rampart/common/log.hpp"
@@ -620,6 +621,9 @@ void AddRunCommands(CLI::App& app, Action* action) {
   batch->add_option("--fault-scale", batch_fault_scale,
                     "multiply every fault probability by S >= 0 (0 = no injected faults; noise "
                     "unchanged)");
+  static std::string batch_json;
+  batch->add_option("--json", batch_json,
+                    "also write OUT: the table and every run's outcome, as JSON (docs/batch.md)");
   batch->callback([action] {
     *action = [] {
       RunSettings settings;
@@ -631,9 +635,9 @@ void AddRunCommands(CLI::App& app, Action* action) {
       // bad input fails here, before any thread starts
       sim::Scenario checked = sim::LoadScenario(batch_scenario);
       sim::ScaleFaultRates(checked, settings.fault_scale, "--fault-scale");
-      const BatchTable t = RunBatch(batch_scenario, runs, first_seed, jobs, settings);
-      std::printf("%s", FormatBatchTable(t).c_str());
-      return 0;
+      return RunBatchCommand(
+          {batch_scenario, runs, first_seed, jobs, settings,
+           batch_json.empty() ? std::nullopt : std::optional<std::filesystem::path>(batch_json)});
     };
   });
 }

@@ -1,0 +1,53 @@
+#!/usr/bin/env bash
+# `mpirun -np 2 rampart batch …` on this machine (docs/batch.md):
+#   1. the table on rank 0 equals the one `--jobs 2` prints for the same seeds, and --json holds the same
+#      outcomes, with "ranks": 2;
+#   2. a rank killed mid-batch: rank 0 names the seeds missing, prints no table, the job exits non-zero.
+# usage: batch_mpi_test.sh MPIEXEC RAMPART SOURCE_DIR WORK_DIR
+set -u
+mpiexec=$1 rampart=$2 src=$3 work=$4
+rm -rf "$work" && mkdir -p "$work"
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1  # root in containers and CI
+export OMPI_MCA_rmaps_base_oversubscribe=1                       # 2 ranks even on a 1-core machine
+fail() { echo "FAIL: $*"; exit 1; }
+
+# 1. Experiment I without recovery, seeds 1-4: successes and failures of several kinds
+batch=(batch "$src/data/scenarios/experiment1.yaml" --runs 4 --seed 1 --no-recovery)
+"$rampart" "${batch[@]}" --jobs 2 --json "$work/jobs.json" >"$work/jobs.out" 2>"$work/jobs.err" ||
+  fail "rampart batch --jobs 2: $(cat "$work/jobs.err")"
+"$mpiexec" -np 2 "$rampart" "${batch[@]}" --jobs 1 --json "$work/mpi.json" >"$work/mpi.out" 2>"$work/mpi.err" ||
+  fail "mpirun -np 2 rampart batch: $(cat "$work/mpi.err")"
+cmp "$work/jobs.out" "$work/mpi.out" || fail "tables differ: $(cat "$work/jobs.out") --- $(cat "$work/mpi.out")"
+grep -q "^experiment1.yaml: 4 runs" "$work/mpi.out" || fail "no table: $(cat "$work/mpi.out")"
+grep -q "experiment1.yaml on 2 ranks: 4/4 runs" "$work/mpi.err" || fail "no progress of both ranks: $(cat "$work/mpi.err")"
+python3 - "$work/jobs.json" "$work/mpi.json" <<'PY' || fail "--json differs"
+import json, sys
+a, b = (json.load(open(p)) for p in sys.argv[1:3])
+assert a["outcomes"] == b["outcomes"], (a["outcomes"], b["outcomes"])
+assert a["table"] == b["table"] and a["counts"] == b["counts"]
+assert (a["ranks"], b["ranks"]) == (1, 2), (a["ranks"], b["ranks"])
+assert [o["seed"] for o in b["outcomes"]] == [1, 2, 3, 4]
+PY
+
+# 2. rank 1 killed: the no-build world, seeds 5-10 (rank 1 runs 6, 8, 10, a few seconds each)
+"$mpiexec" -np 2 "$rampart" batch "$src/data/scenarios/no-build.yaml" --runs 6 --seed 5 --jobs 1 \
+  >"$work/die.out" 2>"$work/die.err" &
+job=$!
+victim=""
+for _ in $(seq 100); do  # up to 10 s for rank 1 to start: a child of this mpirun, rank 1
+  for pid in $(pgrep -P "$job"); do
+    if tr '\0' '\n' 2>/dev/null <"/proc/$pid/environ" | grep -qx "OMPI_COMM_WORLD_RANK=1"; then
+      victim=$pid
+    fi
+  done 2>/dev/null
+  [ -n "$victim" ] && break
+  sleep 0.1
+done
+[ -n "$victim" ] || { kill "$job"; fail "rank 1 never started"; }
+sleep 1
+kill -9 "$victim"
+wait "$job"; status=$?
+[ "$status" -ne 0 ] || fail "the job exited 0 with a rank killed"
+[ ! -s "$work/die.out" ] || fail "a table was printed with runs missing: $(cat "$work/die.out")"
+grep -q "seeds missing (.*10" "$work/die.err" || fail "rank 0 did not name the missing seeds: $(cat "$work/die.err")"
+echo "PASS"
