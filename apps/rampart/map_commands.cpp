@@ -22,6 +22,7 @@ struct MapArgs {
   std::string input, output;
   std::optional<double> resolution, z_min, z_max;
   bool level_floor = false;
+  bool keep_ceiling = false;
   std::string rule = "lowest-cluster";
   int min_points = 3;
   std::optional<int> pixels_per_cell;
@@ -35,7 +36,10 @@ void AddLoadFlags(CLI::App* cmd, MapArgs* a) {
       "Cell side of the map in metres (point clouds: default 0.02; OctoMaps: the leaf size)");
   cmd->add_option("--z-min", a->z_min, "Drop points/voxels below this height, metres");
   cmd->add_option("--z-max", a->z_max,
-                  "Drop points/voxels above this height (ceiling cut), metres");
+                  "Drop points/voxels above this height (ceiling cut), metres; OctoMaps without "
+                  "it: the ceiling is detected and cut (docs/maps.md)");
+  cmd->add_flag("--keep-ceiling", a->keep_ceiling,
+                "OctoMaps: keep every voxel (no ceiling detection, no cut)");
   cmd->add_flag(
       "--level-floor", a->level_floor,
       "Point clouds: fit the dominant floor plane (RANSAC) and make it z = 0 first; use for "
@@ -55,6 +59,9 @@ map::LoadOptions ToLoadOptions(const MapArgs& a) {
   o.resolution_m = a.resolution;
   o.z_min_m = a.z_min;
   o.z_max_m = a.z_max;
+  RAMPART_THROW_IF(a.keep_ceiling && a.z_max, SourceLocation{"--keep-ceiling"},
+                   "contradicts --z-max (a cut): give one of them");
+  o.cut_ceiling = !a.keep_ceiling && !a.z_max;
   o.level_floor = a.level_floor;
   o.rule =
       a.rule == "highest" ? map::CellHeightRule::kHighest : map::CellHeightRule::kLowestClusterTop;

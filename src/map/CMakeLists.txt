@@ -1,6 +1,6 @@
 # Core: Eigen, libpng and yaml-cpp only.
 rampart_add_library(map
-  SOURCES elevation_map.cpp grid_sampler.cpp io.cpp png.cpp point_cloud.cpp
+  SOURCES elevation_map.cpp grid_sampler.cpp io.cpp png.cpp point_cloud.cpp ceiling.cpp
   PUBLIC_DEPS rampart::common
   PRIVATE_DEPS PNG::PNG)
 

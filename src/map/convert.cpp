@@ -67,7 +67,23 @@ ElevationMap LoadMap(const std::filesystem::path& path, const LoadOptions& o) {
     oo.resolution_m = o.resolution_m;
     oo.z_min_m = o.z_min_m;
     oo.z_max_m = o.z_max_m;
-    return ReadOctoMap(path, oo);
+    oo.cut_ceiling = o.cut_ceiling;
+    OctoMapReport report;
+    ElevationMap map = ReadOctoMap(path, oo, &report);
+    if (report.ceiling) {
+      const Ceiling& c = *report.ceiling;
+      spdlog::info(
+          "{}: ceiling detected at {:.2f} to {:.2f} m ({:.0f} % of the occupied area), floor at "
+          "{:.2f} m: voxels above z = {:.2f} m left out (--z-max Z to choose the cut, "
+          "--keep-ceiling to keep every voxel)",
+          path.string(), c.bottom_m, c.top_m, 100 * c.area_fraction, c.floor_m, c.cut_m);
+    } else if (report.ceiling_searched) {
+      spdlog::info(
+          "{}: no ceiling detected (no dense layer {:.1f} m or more over the floor): "
+          "nothing cut (--z-max Z to cut)",
+          path.string(), kMinCeilingHeight_m);
+    }
+    return map;
 #else
     RAMPART_THROW(where, "this build of rampart has no OctoMap adapter (RAMPART_WITH_OCTOMAP=OFF)");
 #endif

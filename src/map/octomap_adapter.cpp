@@ -89,14 +89,28 @@ std::unique_ptr<octomap::AbstractOccupancyOcTree> ReadTree(const std::filesystem
 }
 
 template <typename Tree>
-ElevationMap Rasterise(const Tree& tree, const std::filesystem::path& path,
-                       const OctoMapOptions& o) {
+ElevationMap Rasterise(const Tree& tree, const std::filesystem::path& path, const OctoMapOptions& o,
+                       OctoMapReport* report) {
   const double leaf = tree.getResolution();
   const double res = o.resolution_m.value_or(leaf);
   RAMPART_THROW_IF(!(std::isfinite(res) && res > 0), SourceLocation{"--resolution"},
                    "must be a positive number of metres, got {}", res);
   const double zlo = o.z_min_m.value_or(-INFINITY);
-  const double zhi = o.z_max_m.value_or(INFINITY);
+  double zhi = o.z_max_m.value_or(INFINITY);
+  if (o.cut_ceiling && !o.z_max_m) {
+    CeilingDetector detector;
+    for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it) {
+      if (!tree.isNodeOccupied(*it) || it.getZ() < zlo) continue;
+      const double size = it.getSize();
+      detector.Add(it.getZ() - size / 2, it.getZ() + size / 2, size * size);
+    }
+    const std::optional<Ceiling> ceiling = detector.Detect();
+    if (ceiling) zhi = ceiling->cut_m;
+    if (report) {
+      report->ceiling_searched = true;
+      report->ceiling = ceiling;
+    }
+  }
   RAMPART_THROW_IF(zhi < zlo, SourceLocation{"--z-max"}, "must not be below --z-min ({} < {})", zhi,
                    zlo);
 
@@ -147,11 +161,13 @@ ElevationMap Rasterise(const Tree& tree, const std::filesystem::path& path,
 
 }  // namespace
 
-ElevationMap ReadOctoMap(const std::filesystem::path& path, const OctoMapOptions& options) {
+ElevationMap ReadOctoMap(const std::filesystem::path& path, const OctoMapOptions& options,
+                         OctoMapReport* report) {
   std::unique_ptr<octomap::AbstractOccupancyOcTree> tree = ReadTree(path);
-  if (auto* t = dynamic_cast<octomap::OcTree*>(tree.get())) return Rasterise(*t, path, options);
+  if (auto* t = dynamic_cast<octomap::OcTree*>(tree.get()))
+    return Rasterise(*t, path, options, report);
   if (auto* t = dynamic_cast<octomap::ColorOcTree*>(tree.get()))
-    return Rasterise(*t, path, options);
+    return Rasterise(*t, path, options, report);
   RAMPART_THROW(SourceLocation{path.string()}, "unsupported OctoMap tree type '{}'",
                 tree->getTreeType());
 }

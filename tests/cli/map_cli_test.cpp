@@ -37,6 +37,34 @@ TEST(MapCli, HelpExplainsEveryCommand) {
 }
 
 #if RAMPART_WITH_OCTOMAP
+TEST(MapCli, ConvertWithNoFlagsCutsTheOfficeCeilingAndSaysWhere) {
+  const fs::path dir = testing::TempDir();
+  const auto cut =
+      RunCli({"map", "convert", Real("freiburg1_360.bt").string(), (dir / "office.yaml").string()});
+  ASSERT_EQ(cut.exit_code, 0) << cut.err;
+  EXPECT_NE(cut.err.find("ceiling detected at 2.80 to 3.00 m"), std::string::npos) << cut.err;
+  EXPECT_NE(cut.err.find("voxels above z = 2.05 m left out"), std::string::npos) << cut.err;
+  EXPECT_LE(map::ReadNativeMap(dir / "office.yaml").Stats().max_m, 2.1f);
+
+  const auto keep = RunCli({"map", "convert", Real("freiburg1_360.bt").string(),
+                            (dir / "whole.yaml").string(), "--keep-ceiling"});
+  ASSERT_EQ(keep.exit_code, 0) << keep.err;
+  EXPECT_EQ(keep.err.find("ceiling"), std::string::npos) << "no detection asked: " << keep.err;
+  EXPECT_GT(map::ReadNativeMap(dir / "whole.yaml").Stats().max_m, 2.9f);
+
+  // an explicit cut: no detection either
+  const auto z = RunCli({"map", "convert", Real("freiburg1_360.bt").string(),
+                         (dir / "z.yaml").string(), "--z-max", "1.5"});
+  ASSERT_EQ(z.exit_code, 0) << z.err;
+  EXPECT_EQ(z.err.find("ceiling"), std::string::npos) << z.err;
+
+  const auto both = RunCli({"map", "convert", Real("freiburg1_360.bt").string(),
+                            (dir / "both.yaml").string(), "--keep-ceiling", "--z-max", "2"});
+  EXPECT_EQ(both.exit_code, 2);
+  EXPECT_NE(both.err.find("--keep-ceiling"), std::string::npos) << both.err;
+  EXPECT_FALSE(fs::exists(dir / "both.yaml"));
+}
+
 TEST(MapCli, ConvertsTheOfficeOctoMapAndRendersIt) {
   const fs::path dir = testing::TempDir();
   const auto conv = RunCli({"map", "convert", Real("freiburg1_360.bt").string(),

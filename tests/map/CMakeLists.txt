@@ -1,5 +1,6 @@
 rampart_add_test(map_tests
   SOURCES elevation_map_test.cpp grid_sampler_test.cpp native_io_test.cpp point_cloud_test.cpp
+    ceiling_test.cpp
   DEPS rampart::map
   LABELS map)
 

@@ -96,6 +96,28 @@ TEST(RealOffice, CeilingCutRemovesTheCeiling) {
   EXPECT_LE(LoadMap(Real("freiburg1_360.bt"), o).Stats().max_m, 1.5 + 0.02);
 }
 
+#if RAMPART_WITH_OCTOMAP
+TEST(RealOffice, TheDetectedCeilingIsCutAndTheFloorAndDesksShow) {
+  const ElevationMap all = LoadMap(Real("freiburg1_360.bt"));
+  LoadOptions o;
+  o.cut_ceiling = true;
+  const ElevationMap dut = LoadMap(Real("freiburg1_360.bt"), o);
+  // the whole scan: a large part of the known cells are the ceiling near 3 m
+  EXPECT_GT(FractionIn(all, 2.5, 3.5), 0.3);
+  // cut a door's height over the floor: nothing of the ceiling left; the walls end at the cut; the
+  // floor and the desks under the ceiling seen
+  // a voxel's centre is at or below the cut, its top half a voxel higher (pruned voxels are
+  // coarser)
+  EXPECT_LE(dut.Stats().max_m, 2.05f + 0.05f);
+  EXPECT_GT(dut.Stats().max_m, 1.9f) << "the cut is a door's height over the floor, not lower";
+  EXPECT_EQ(FractionIn(dut, 2.2, 3.5), 0.0);
+  EXPECT_GT(FractionIn(dut, -0.1, 0.1), 1.5 * FractionIn(all, -0.1, 0.1));
+  EXPECT_GT(FractionIn(dut, 0.68, 0.82), 1.5 * FractionIn(all, 0.68, 0.82));
+  EXPECT_NEAR(ModeIn(dut, -0.2, 0.3), 0.0, 0.05);
+  EXPECT_GT(FractionIn(dut, 0.68, 0.82), 0.08);
+}
+#endif
+
 TEST(RealOffice, CoarserResolutionKeepsTheHighestVoxel) {
   LoadOptions fine, coarse;
   fine.z_max_m = coarse.z_max_m = 2.0;

@@ -23,6 +23,9 @@ struct LoadOptions {
   bool level_floor = false;  ///< clouds: fit and level the dominant floor plane first
   CellHeightRule rule = CellHeightRule::kLowestClusterTop;
   int min_points_per_cell = 3;
+  /** OctoMaps without z_max_m: find the ceiling and cut it (OctoMapOptions::cut_ceiling); what was
+   * found is logged (info, stderr). Point clouds and native maps ignore it. */
+  bool cut_ceiling = false;
 };
 
 /** Extensions LoadMap accepts in this build (depends on the adapters compiled in). */

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <optional>
 
+#include "rampart/map/ceiling.hpp"
 #include "rampart/map/elevation_map.hpp"
 
 namespace rampart::map {
@@ -15,6 +16,15 @@ struct OctoMapOptions {
   std::optional<double> resolution_m;  ///< map cell side; default: the tree's leaf size
   std::optional<double> z_min_m;       ///< voxels whose centre is below are ignored
   std::optional<double> z_max_m;       ///< ceiling cut: voxels whose centre is above are ignored
+  /** Without z_max_m: find the ceiling (rampart/map/ceiling.hpp) in the occupied voxels (above
+   * z_min_m) and ignore the voxels whose centre is above Ceiling::cut_m. */
+  bool cut_ceiling = false;
+};
+
+/** What ReadOctoMap found, for the caller to report. */
+struct OctoMapReport {
+  bool ceiling_searched = false;  ///< cut_ceiling was asked and applied (no z_max_m)
+  std::optional<Ceiling> ceiling;
 };
 
 /**
@@ -25,6 +35,7 @@ struct OctoMapOptions {
  * @throws InputError naming the file if it is missing, truncated, corrupt, or holds no occupied
  * voxel.
  */
-ElevationMap ReadOctoMap(const std::filesystem::path& path, const OctoMapOptions& options = {});
+ElevationMap ReadOctoMap(const std::filesystem::path& path, const OctoMapOptions& options = {},
+                         OctoMapReport* report = nullptr);
 
 }  // namespace rampart::map
