@@ -9,6 +9,9 @@ mpiexec=$1 rampart=$2 src=$3 work=$4
 rm -rf "$work" && mkdir -p "$work"
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1  # root in containers and CI
 export OMPI_MCA_rmaps_base_oversubscribe=1                       # 2 ranks even on a 1-core machine
+# when a rank dies mpirun sends the others SIGTERM, then SIGKILL after this many seconds (default 1):
+# on a loaded machine rank 0 may need longer than 1 s to be scheduled and name the missing seeds
+export OMPI_MCA_odls_base_sigkill_timeout=10
 fail() { echo "FAIL: $*"; exit 1; }
 
 # 1. Experiment I without recovery, seeds 1-4: successes and failures of several kinds
