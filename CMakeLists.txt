@@ -10,6 +10,8 @@ option(RAMPART_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
 option(RAMPART_WITH_PCL "Build the PCL point-cloud adapter (rampart::map_pcl)" ON)
 option(RAMPART_WITH_OCTOMAP "Build the OctoMap adapter (rampart::map_octomap)" ON)
 option(RAMPART_BUILD_PYTHON "Build the Python package rampart when pybind11 and numpy are found" ON)
+option(RAMPART_WITH_MPI "rampart batch over MPI ranks when an MPI is found (docs/batch.md)" ON)
+option(RAMPART_BUILD_EXAMPLES "Build the example programs under examples/ (docs/examples.md)" ON)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(GNUInstallDirs)
@@ -29,6 +31,8 @@ find_package(fmt REQUIRED)
 find_package(PNG REQUIRED)
 find_package(Threads REQUIRED)
 find_package(apriltag REQUIRED)  # perception, sim (Debian's libapriltag-dev)
+# synth: Debian's libbdd-dev ships no CMake config; cmake/FindBuDDy.cmake makes BuDDy::BuDDy
+find_package(BuDDy REQUIRED)
 
 if(RAMPART_WITH_PCL)
   # PCL -> VTK -> MPI::MPI_C: find MPI first or the generate step fails (PLATFORM.md).
@@ -37,6 +41,9 @@ if(RAMPART_WITH_PCL)
 endif()
 if(RAMPART_WITH_OCTOMAP)
   find_package(octomap REQUIRED)
+endif()
+if(RAMPART_WITH_MPI)
+  find_package(MPI COMPONENTS C)  # optional: found -> `rampart batch` splits seeds over ranks
 endif()
 
 configure_file(cmake/config.hpp.in "${CMAKE_BINARY_DIR}/include/rampart/config.hpp" @ONLY)
@@ -53,6 +60,9 @@ if(RAMPART_BUILD_PYTHON)
   add_subdirectory(python)  # docs/python.md
 endif()
 add_subdirectory(web)  # the mission viewer (npm + Vite), docs/viewer.md
+if(RAMPART_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
 
 if(RAMPART_BUILD_TESTS)
   enable_testing()
@@ -80,4 +90,5 @@ configure_package_config_file(cmake/rampartConfig.cmake.in
 write_basic_package_version_file("${CMAKE_BINARY_DIR}/rampartConfigVersion.cmake"
   COMPATIBILITY SameMinorVersion)
 install(FILES "${CMAKE_BINARY_DIR}/rampartConfig.cmake" "${CMAKE_BINARY_DIR}/rampartConfigVersion.cmake"
+              cmake/FindBuDDy.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rampart)

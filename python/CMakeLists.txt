@@ -42,7 +42,8 @@ pybind11_add_module(rampart_python MODULE NO_EXTRAS
   src/analysis.cpp
   src/synthesis.cpp
   src/missions.cpp
-  src/reference.cpp)
+  src/reference.cpp
+  ${PROJECT_SOURCE_DIR}/apps/rampart/batch_no_mpi.cpp)  # rampart_run's batch in one process
 set_target_properties(rampart_python PROPERTIES
   OUTPUT_NAME _rampart
   LIBRARY_OUTPUT_DIRECTORY "${package_dir}")

@@ -23,3 +23,6 @@ add_subdirectory(web)
 add_subdirectory(cli)
 add_subdirectory(install)
 add_subdirectory(python)  # the Python package (python/), when it is built
+if(RAMPART_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()

@@ -1,6 +1,6 @@
 # Core: Eigen, libpng and yaml-cpp only.
 rampart_add_library(map
-  SOURCES elevation_map.cpp grid_sampler.cpp io.cpp png.cpp point_cloud.cpp
+  SOURCES elevation_map.cpp grid_sampler.cpp io.cpp png.cpp point_cloud.cpp ceiling.cpp
   PUBLIC_DEPS rampart::common
   PRIVATE_DEPS PNG::PNG)
 
@@ -19,8 +19,7 @@ if(RAMPART_WITH_OCTOMAP)
   rampart_add_library(map_octomap
     SOURCES octomap_adapter.cpp
     PUBLIC_DEPS rampart::map
-    PRIVATE_DEPS ${OCTOMAP_LIBRARIES})
-  target_include_directories(rampart_map_octomap SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
+    PRIVATE_DEPS octomap)  # OctoMap's imported target (it brings octomath and the include path)
   list(APPEND convert_deps rampart::map_octomap)
 endif()
 
