@@ -85,6 +85,9 @@ std::optional<std::vector<BatchRun>> RunSeedsOverMpi(const BatchRequest& request
   MpiSession mpi;
   *ranks = mpi.size();
   *exit_status = 0;
+  // rank 0: the launcher ends the job with SIGTERM when another rank dies; rank 0 answers it with
+  // the seeds it never received (below)
+  if (mpi.rank() == 0) std::signal(SIGTERM, OnTerminate);
   // rank r: seeds first_seed + i, i ≡ r (mod size), so that every rank gets a share of each part
   // of the seed range
   std::vector<std::uint64_t> mine;
@@ -121,9 +124,7 @@ std::optional<std::vector<BatchRun>> RunSeedsOverMpi(const BatchRequest& request
     return std::nullopt;
   }
 
-  // rank 0: its own runs and the others' as they arrive; the launcher ends the job with SIGTERM
-  // when another rank dies, which rank 0 answers with the seeds it never received
-  std::signal(SIGTERM, OnTerminate);
+  // rank 0: its own runs and the others' as they arrive
   BatchProgress progress = BatchProgress::OnStderr(
       fmt::format("{} on {} ranks", request.scenario.filename().string(), mpi.size()),
       request.runs);

@@ -32,7 +32,8 @@ assert (a["ranks"], b["ranks"]) == (1, 2), (a["ranks"], b["ranks"])
 assert [o["seed"] for o in b["outcomes"]] == [1, 2, 3, 4]
 PY
 
-# 2. rank 1 killed: the no-build world, seeds 5-10 (rank 1 runs 6, 8, 10, a few seconds each)
+# 2. rank 1 killed once rank 0 gathers: the no-build world, seeds 5-10 (rank 1 runs 6, 8, 10, a few
+#    seconds each, so its last seed is still missing when the first run of the job has ended)
 "$mpiexec" -np 2 "$rampart" batch "$src/data/scenarios/no-build.yaml" --runs 6 --seed 5 --jobs 1 \
   >"$work/die.out" 2>"$work/die.err" &
 job=$!
@@ -47,7 +48,10 @@ for _ in $(seq 100); do  # up to 10 s for rank 1 to start: a child of this mpiru
   sleep 0.1
 done
 [ -n "$victim" ] || { kill "$job"; fail "rank 1 never started"; }
-sleep 1
+for _ in $(seq 600); do  # up to 60 s for rank 0 to be gathering: its first progress line
+  grep -q " runs, " "$work/die.err" && break
+  sleep 0.1
+done
 kill -9 "$victim"
 wait "$job"; status=$?
 [ "$status" -ne 0 ] || fail "the job exited 0 with a rank killed"
