@@ -5,12 +5,16 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdlib>
+#include <ctime>
 #include <iterator>
 #include <map>
 #include <set>
 #include <unordered_set>
 
 #include "rampart/common/error.hpp"
+
+// kernel.c of BuDDy 2.4 exports it; bdd.h does not declare it
+extern "C" void bdd_noderesize(int);
 
 namespace rampart::synth::internal {
 
@@ -21,9 +25,70 @@ std::mutex& BuddyMutex() {
   return m;
 }
 
-// BuDDy prints on every garbage collection and resize unless told not to.
-void SilentGbc(int, bddGbcStat*) {}
-void SilentResize(int, int) {}
+// BuDDy garbage-collects when its node table is full, and every collection empties the operation
+// caches. Those caches are what makes the later iterations of a fixpoint cheap (each cox shares
+// most of its subproblems with the previous one), so a collection in the middle of a long fixpoint
+// costs about one iteration computed from scratch. A large table avoids collections but costs its
+// set-up (about 0.1 s per million nodes with the caches) whether the spec needs it or not. Policy:
+//  - start with kInitialNodes (a small spec never leaves it);
+//  - at each collection below kGrowCap, grow the table: ×4, or straight to kGrowCap once the game
+//    has run for kLateSeconds of CPU time (a spec still running then is likely to run much longer,
+//    and an early collection is cheap because the caches hold little yet);
+//  - from kGrowCap on, BuDDy's own rule (grow when less than kMinFreePercent is free after a
+//    collection).
+constexpr int kInitialNodes = 1 << 16;
+constexpr int kGrowCap = 1 << 22;
+constexpr double kLateSeconds = 0.25;
+constexpr int kMinFreePercent = 30;
+
+struct GrowthState {
+  double start_cpu = 0;
+  bool active = false;   // off while dynamic reordering is on (its collections are not makenode's)
+  bool growing = false;  // inside OnGbc's own resizes
+  bool pending = false;  // OnGbc asked bdd_makenode for its one doubling
+  int max_nodes = 0;     // 0: no limit
+};
+GrowthState g_growth;
+
+double ThreadCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+// Called by bdd_gbc before (pre = 1) and after (pre = 0) a collection. bdd_makenode, the
+// collection's caller, then doubles the table if at most "minfreenodes" per cent is free, and
+// rehashes the node it is making. Growing further here is safe only together with that doubling
+// (which recomputes the pending node's hash), hence minfreenodes = 100 whenever this grows;
+// OnResize restores BuDDy's rule at that doubling.
+void OnGbc(int pre, bddGbcStat* st) {
+  if (pre || !g_growth.active) return;
+  bdd_setminfreenodes(kMinFreePercent);
+  // (BuDDy rounds sizes to primes, so a table grown to the cap may be a little under it)
+  if (st->nodes >= kGrowCap - kGrowCap / 64) return;
+  const bool late = ThreadCpuSeconds() - g_growth.start_cpu >= kLateSeconds;
+  // early on, a collection that freed most of the table is cheap and needs no growth
+  if (!late && 2L * st->freenodes > st->nodes) return;
+  long target = late ? kGrowCap : 4L * st->nodes;
+  if (g_growth.max_nodes > 0 && target > g_growth.max_nodes) target = g_growth.max_nodes;
+  g_growth.growing = true;
+  for (;;) {
+    const long n = bdd_getallocnum();
+    if (2 * n >= target - target / 64) break;  // (primes again)
+    bdd_noderesize(1);
+    if (bdd_getallocnum() <= n) break;  // at the node limit
+  }
+  g_growth.growing = false;
+  g_growth.pending = true;
+  bdd_setminfreenodes(100);
+}
+
+void OnResize(int, int) {
+  if (g_growth.pending && !g_growth.growing) {
+    g_growth.pending = false;
+    bdd_setminfreenodes(kMinFreePercent);
+  }
+}
 
 // BuDDy's default error handler prints and calls exit(); errors here mean a bug (or memory
 // exhaustion), which we report as such. Throwing through BuDDy's C frames is not safe, so print and
@@ -35,21 +100,25 @@ void OnBuddyError(int code) {
 
 }  // namespace
 
-BddManager::BddManager(int num_vars, int initial_nodes, int cache_size) : lock_(BuddyMutex()) {
-  bdd_init(initial_nodes, cache_size);
+BddManager::BddManager(int num_vars) : lock_(BuddyMutex()) {
+  // the operation caches are sized with the table (one entry per 2 nodes), from the start
+  bdd_init(kInitialNodes, kInitialNodes / 2);
   bdd_error_hook(OnBuddyError);
-  bdd_gbc_hook(SilentGbc);
-  bdd_resize_hook(SilentResize);
+  bdd_gbc_hook(OnGbc);
+  bdd_resize_hook(OnResize);
   bdd_reorder_verbose(0);
-  bdd_setmaxincrease(1 << 22);
-  bdd_setminfreenodes(30);
-  // the operation cache grows with the node table (one entry per 2 nodes): a small cache makes the
-  // fixpoints several times slower (docs/PERFORMANCE.md)
+  bdd_setmaxincrease(kGrowCap);
+  bdd_setminfreenodes(kMinFreePercent);
+  // a small cache makes the fixpoints several times slower (docs/PERFORMANCE.md)
   bdd_setcacheratio(2);
   bdd_setvarnum(num_vars < 2 ? 2 : num_vars);
+  g_growth = GrowthState{};
+  g_growth.start_cpu = ThreadCpuSeconds();
+  g_growth.active = true;
 }
 
 BddManager::~BddManager() {
+  g_growth.active = false;
   bdd_autoreorder(BDD_REORDER_NONE);
   bdd_done();
 }
@@ -57,6 +126,8 @@ BddManager::~BddManager() {
 void BddManager::EnableReordering() {
   const int n = bdd_varnum();
   for (int v = 0; v + 1 < n; v += 2) bdd_intaddvarblock(v, v + 1, BDD_REORDER_FIXED);
+  g_growth.active = false;
+  bdd_setminfreenodes(kMinFreePercent);
   bdd_autoreorder(BDD_REORDER_SIFT);
 }
 
@@ -333,10 +404,7 @@ int CountBits(const Specification& spec) {
 
 SymbolicGame::SymbolicGame(const Specification& spec, bool reordering, bool static_order,
                            bool interleave_words)
-    // small games do not need BuDDy's large table (initialising 4M nodes costs ~0.1 s); large ones
-    // do, or garbage collections (which flush the operation cache) dominate
-    : mgr_(std::make_unique<BddManager>(2 * CountBits(spec),
-                                        CountBits(spec) <= 16 ? 1 << 18 : 1 << 22)),
+    : mgr_(std::make_unique<BddManager>(2 * CountBits(spec))),
       spec_(spec),
       bits_(EncodingBits(spec)) {
   spec.Validate();

@@ -21,8 +21,9 @@ namespace rampart::synth::internal {
 
 class BddManager {
  public:
-  /** Initialises BuDDy with @p num_vars variables. Blocks while another manager is alive. */
-  explicit BddManager(int num_vars, int initial_nodes = 1 << 22, int cache_size = 1 << 19);
+  /** Initialises BuDDy with @p num_vars variables and a small node table that grows with the
+   * game's demand (bdd_internal.cpp names the policy). Blocks while another manager is alive. */
+  explicit BddManager(int num_vars);
   ~BddManager();
   BddManager(const BddManager&) = delete;
   BddManager& operator=(const BddManager&) = delete;

@@ -32,7 +32,7 @@ bdd RandomFunction(std::mt19937* rng, int n, int vars) {
 
 TEST(ConjunctivePartition, QuantifiedProductsEqualTheMonolithicOnes) {
   constexpr int kVars = 16;
-  BddManager mgr(kVars, 1 << 16, 1 << 12);
+  BddManager mgr(kVars);
   std::mt19937 rng(7);
   bdd q = bddtrue;
   for (int v = 1; v < kVars; v += 2) q &= bdd_ithvar(v);  // the odd ("next") variables
@@ -60,7 +60,7 @@ TEST(ConjunctivePartition, QuantifiedProductsEqualTheMonolithicOnes) {
 }
 
 TEST(ConjunctivePartition, HandlesNoConjunctsAndFalse) {
-  BddManager mgr(4, 1 << 12, 1 << 10);
+  BddManager mgr(4);
   const bdd q = bdd_ithvar(1) & bdd_ithvar(3);
   const bdd t = bdd_ithvar(0) & bdd_ithvar(1);
   const ConjunctivePartition empty({}, q, 100);
