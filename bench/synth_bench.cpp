@@ -2,7 +2,8 @@
 // as slugs was timed) beside slugs' recorded seconds, then totals. Each specification runs in a
 // child process that is killed after RAMPART_SYNTH_BENCH_TIMEOUT seconds (default 60, slugs'
 // limit); BuDDy cannot be interrupted otherwise. RAMPART_SYNTH_BENCH_FILTER (a substring) selects
-// specifications.
+// specifications. The peak resident memory of each child is reported beside its time (it includes
+// the benchmark process's own pages inherited by fork).
 //
 //   build/bin/bench_synth                     # the whole suite
 //   RAMPART_SYNTH_BENCH_FILTER=moving build/bin/bench_synth
@@ -13,6 +14,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -34,6 +36,7 @@ struct Outcome {
   std::string verdict = "timeout";  // realizable | unrealizable | timeout | error
   double seconds = 0;               // CPU seconds (user + system) of the child process
   double wall_seconds = 0;          // wall-clock seconds
+  double peak_mb = 0;               // peak resident memory of the child process (ru_maxrss)
 };
 
 std::vector<Row> ReadSuite() {
@@ -103,6 +106,7 @@ Outcome RunIsolated(const std::string& path, double timeout_s) {
   wait4(pid, &status, 0, &usage);
   close(fds[0]);
   if (WIFSIGNALED(status)) out.verdict = "timeout";  // SIGXCPU at the CPU limit, or SIGKILL
+  out.peak_mb = static_cast<double>(usage.ru_maxrss) / 1024.0;
   out.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   out.seconds = static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
                 1e-6 * static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
@@ -128,6 +132,7 @@ void BM_SlugsSuite(benchmark::State& state, Row row) {
   state.counters["slugs_s"] =
       row.slugs_seconds.rfind(">", 0) == 0 ? -1.0 : std::atof(row.slugs_seconds.c_str());
   state.counters["wall_s"] = out.wall_seconds;
+  state.counters["peak_MB"] = out.peak_mb;
   state.counters["solved"] = out.verdict == "realizable" || out.verdict == "unrealizable";
   // a timeout is not a disagreement: it is reported as such
   const bool agrees =
@@ -139,22 +144,31 @@ void BM_SlugsSuite(benchmark::State& state, Row row) {
 
 void PrintSummary() {
   double slugs_total = 0, ours_on_slugs = 0;
-  int slugs_solved = 0, ours_solved_there = 0, beyond = 0, mismatches = 0;
-  std::printf("\n%-70s %10s %10s  %s\n", "specification", "slugs s", "rampart s",
-              "verdict (rampart: CPU s)");
+  int slugs_solved = 0, ours_solved_there = 0, beyond = 0, mismatches = 0, slower = 0;
+  double worst_excess = -1e9, peak_mb = 0;
+  std::string worst;
+  std::printf("\n%-70s %10s %10s %9s  %s\n", "specification", "slugs s", "rampart s", "peak MB",
+              "verdict (rampart: CPU s, peak resident memory)");
   for (const auto& [row, out] : Results()) {
-    std::printf("%-70s %10s %10.2f  %s%s\n", row.spec.c_str(), row.slugs_seconds.c_str(),
-                out.seconds, out.verdict.c_str(),
+    std::printf("%-70s %10s %10.2f %9.0f  %s%s\n", row.spec.c_str(), row.slugs_seconds.c_str(),
+                out.seconds, out.peak_mb, out.verdict.c_str(),
                 row.verdict != "unknown" && out.verdict != "timeout" && out.verdict != row.verdict
                     ? " MISMATCH"
                     : "");
     const bool solved = out.verdict == "realizable" || out.verdict == "unrealizable";
+    peak_mb = std::max(peak_mb, out.peak_mb);
     if (row.verdict != "unknown" && solved && out.verdict != row.verdict) ++mismatches;
     if (row.slugs_seconds.rfind(">", 0) != 0) {
       ++slugs_solved;
       slugs_total += std::atof(row.slugs_seconds.c_str());
       ours_on_slugs += out.seconds;
       ours_solved_there += solved;
+      const double excess = out.seconds - std::atof(row.slugs_seconds.c_str());
+      if (excess > 0.05) ++slower;
+      if (excess > worst_excess) {
+        worst_excess = excess;
+        worst = row.spec;
+      }
     } else if (solved) {
       ++beyond;
     }
@@ -164,6 +178,13 @@ void PrintSummary() {
       "timeout "
       "counts as %.0f s)\n",
       slugs_solved, slugs_total, ours_on_slugs, ours_solved_there, TimeoutSeconds());
+  if (slugs_solved > 0) {
+    std::printf(
+        "ratio rampart / slugs: %.3f; more than 0.05 s slower than slugs on %d of %d (worst "
+        "%+.2f s: %s)\n",
+        ours_on_slugs / slugs_total, slower, slugs_solved, worst_excess, worst.c_str());
+  }
+  std::printf("largest peak resident memory: %.0f MB\n", peak_mb);
   std::printf("specs slugs did not finish in 60 s that rampart solved: %d\n", beyond);
   std::printf("verdict mismatches: %d\n", mismatches);
 }
