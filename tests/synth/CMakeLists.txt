@@ -40,3 +40,18 @@ add_test(NAME synth_cli_bad_input_exits_2
     test ! -e '${out}b/s.txt'")
 set_tests_properties(synth_cli_realizable_writes_strategies synth_cli_unrealizable_explains
   synth_cli_bad_input_exits_2 PROPERTIES LABELS "synth;cli")
+
+# rampart-synth: the same command as a program of its own, and it loads none of the other modules
+set(synth_cli $<TARGET_FILE:rampart_synth_cli>)
+add_test(NAME synth_cli_standalone_program
+  COMMAND sh -c "set -e; rm -rf '${out}p'; mkdir -p '${out}p'
+    '${synth_cli}' -q '${specs}/synth/counter.structuredslugs' --strategy '${out}p/s.aut' --check > '${out}p/a.txt'
+    test \"$(head -1 '${out}p/a.txt')\" = realizable
+    grep -q 'With successors : ' '${out}p/s.aut'
+    '${synth_cli}' '${specs}/slugs/specs/unrealizable1.slugsin' > '${out}p/u.txt'
+    test \"$(head -1 '${out}p/u.txt')\" = unrealizable
+    rc=0; '${synth_cli}' '${out}p/missing.slugsin' 2> '${out}p/err.txt' || rc=$?
+    test $rc -eq 2
+    grep -q 'missing.slugsin: no such file' '${out}p/err.txt'
+    ! readelf -d '${synth_cli}' | grep -q -E 'libpcl|liboctomap|libapriltag'")
+set_tests_properties(synth_cli_standalone_program PROPERTIES LABELS "synth;cli")

@@ -1,0 +1,63 @@
+// rampart-synth: `rampart synth` as a program of its own, linked against the synthesis module alone
+// (BuDDy, fmt, spdlog, CLI11), so that it starts in milliseconds: the full `rampart` tool loads
+// PCL, VTK, OctoMap and AprilTag at start-up (about 0.1 s of CPU before main), which a tool that
+// synthesizes small specifications over and over (LTLMoP-style) should not pay.
+//
+//   rampart-synth SPEC [options]   ≡   rampart synth SPEC [options]
+//
+// Exit codes as rampart's: 0 for both verdicts, 2 bad input, 3 an internal error (a failed check).
+#include <cstdio>
+#include <cstring>
+#include <exception>
+#include <vector>
+
+#include "commands.hpp"
+#include "rampart/common/error.hpp"
+#include "rampart/common/log.hpp"
+#include "rampart/config.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"rampart-synth: GR(1) synthesis of a slugs specification (`rampart synth`)."};
+  app.set_version_flag("--version", std::string("rampart-synth ") + RAMPART_VERSION);
+  bool verbose = false;
+  bool quiet = false;
+  app.add_flag("-v,--verbose", verbose, "Print debug messages on stderr");
+  app.add_flag("-q,--quiet", quiet, "Print only errors on stderr (no progress lines)");
+  rampart::cli::Action action;
+  rampart::cli::AddSynthCommands(app, &action);
+  // every argument but the global flags belongs to the one subcommand
+  std::vector<char*> args{argv[0]};
+  int k = 1;
+  for (; k < argc; ++k) {
+    const char* a = argv[k];
+    if (std::strcmp(a, "-q") && std::strcmp(a, "--quiet") && std::strcmp(a, "-v") &&
+        std::strcmp(a, "--verbose") && std::strcmp(a, "--version"))
+      break;
+    args.push_back(argv[k]);
+  }
+  static char synth[] = "synth";
+  if (k < argc) args.push_back(synth);
+  for (; k < argc; ++k) args.push_back(argv[k]);
+  if (args.size() == 1) args.push_back(synth);  // no arguments: the subcommand's own usage error
+  try {
+    app.parse(static_cast<int>(args.size()), args.data());
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+  rampart::SetupLogging(quiet     ? rampart::Verbosity::kQuiet
+                        : verbose ? rampart::Verbosity::kVerbose
+                                  : rampart::Verbosity::kNormal);
+  try {
+    return action ? action() : 0;
+  } catch (const rampart::InputError& e) {
+    std::fprintf(stderr, "rampart-synth: error: %s\n", e.what());
+    return 2;
+  } catch (const rampart::InternalError& e) {
+    std::fprintf(stderr, "rampart-synth: %s\n", e.what());
+    return 3;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "rampart-synth: error: %s\n", e.what());
+    return 2;
+  }
+}
