@@ -32,6 +32,7 @@ struct SynthArgs {
   bool monolithic = false;
   bool no_interleave = false;
   bool no_safety_shortcut = false;
+  long max_memory_mb = 0;
 };
 
 std::string JsonEscape(const std::string& s) {
@@ -54,7 +55,20 @@ void CheckOrThrow(const synth::CheckReport& r, const char* what) {
   for (const auto& n : r.notes) spdlog::warn("{} check: {}", what, n);
 }
 
+int RunChecked(const SynthArgs& a);
+
+// A game that does not fit in --max-memory is an expected outcome: exit 1, nothing written.
 int Run(const SynthArgs& a) {
+  try {
+    return RunChecked(a);
+  } catch (const synth::MemoryLimitError& e) {
+    std::fprintf(stderr, "rampart: synthesis stopped: %s (--max-memory); nothing written\n",
+                 e.what());
+    return 1;
+  }
+}
+
+int RunChecked(const SynthArgs& a) {
   // validate output extensions before the (possibly long) synthesis
   for (const std::string& out : {a.strategy_out, a.counter_out}) {
     if (out.empty()) continue;
@@ -77,6 +91,7 @@ int Run(const SynthArgs& a) {
   if (a.monolithic) o.cluster_nodes = std::numeric_limits<int>::max();
   o.safety_shortcut = !a.no_safety_shortcut;
   o.progress = true;
+  o.max_memory_mb = a.max_memory_mb;
   const synth::SynthesisResult r = synth::Synthesize(spec, o);
   std::printf("%s\n", r.realizable ? "realizable" : "unrealizable");
   std::fflush(stdout);
@@ -177,6 +192,10 @@ void AddSynthCommands(CLI::App& app, Action* action) {
                 "paired integers (for measurements)");
   cmd->add_flag("--monolithic", args->monolithic,
                 "Build each transition relation whole instead of partitioned (for measurements)");
+  cmd->add_option("--max-memory", args->max_memory_mb,
+                  "Bound on the BDD node table and its caches, in MiB: a game that does not fit "
+                  "stops with exit status 1 and writes nothing")
+      ->check(CLI::PositiveNumber);
   cmd->add_flag("--no-safety-shortcut", args->no_safety_shortcut,
                 "Solve pure safety games with the general nested fixpoint (for measurements)");
   cmd->callback([args, action] { *action = [args] { return Run(*args); }; });

@@ -12,6 +12,7 @@
 #include <unordered_set>
 
 #include "rampart/common/error.hpp"
+#include "rampart/synth/synthesis.hpp"
 
 // kernel.c of BuDDy 2.4 exports it; bdd.h does not declare it
 extern "C" void bdd_noderesize(int);
@@ -47,6 +48,7 @@ struct GrowthState {
   bool growing = false;  // inside OnGbc's own resizes
   bool pending = false;  // OnGbc asked bdd_makenode for its one doubling
   int max_nodes = 0;     // 0: no limit
+  long max_memory_mb = 0;
 };
 GrowthState g_growth;
 
@@ -64,6 +66,14 @@ double ThreadCpuSeconds() {
 void OnGbc(int pre, bddGbcStat* st) {
   if (pre || !g_growth.active) return;
   bdd_setminfreenodes(kMinFreePercent);
+  if (g_growth.max_nodes > 0 && st->nodes >= g_growth.max_nodes - g_growth.max_nodes / 64 &&
+      10L * st->freenodes < st->nodes) {
+    // at the bound and collecting more and more often: give up. The exception unwinds through
+    // BuDDy's C frames (compiled with unwind tables on this platform); what it leaves behind is
+    // only ever shut down.
+    g_growth.active = false;
+    throw MemoryLimitError(g_growth.max_memory_mb);
+  }
   // (BuDDy rounds sizes to primes, so a table grown to the cap may be a little under it)
   if (st->nodes >= kGrowCap - kGrowCap / 64) return;
   const bool late = ThreadCpuSeconds() - g_growth.start_cpu >= kLateSeconds;
@@ -94,15 +104,20 @@ void OnResize(int, int) {
 // exhaustion), which we report as such. Throwing through BuDDy's C frames is not safe, so print and
 // abort.
 void OnBuddyError(int code) {
+  if ((code == BDD_NODENUM || code == BDD_MEMORY) && g_growth.max_nodes > 0) {
+    g_growth.active = false;
+    throw MemoryLimitError(g_growth.max_memory_mb);
+  }
   std::fprintf(stderr, "rampart: internal error in BuDDy: %s\n", bdd_errstring(code));
   std::abort();
 }
 
 }  // namespace
 
-BddManager::BddManager(int num_vars) : lock_(BuddyMutex()) {
+BddManager::BddManager(int num_vars, long max_memory_mb) : lock_(BuddyMutex()) {
   // the operation caches are sized with the table (one entry per 2 nodes), from the start
   bdd_init(kInitialNodes, kInitialNodes / 2);
+  bdd_clear_error();
   bdd_error_hook(OnBuddyError);
   bdd_gbc_hook(OnGbc);
   bdd_resize_hook(OnResize);
@@ -113,6 +128,14 @@ BddManager::BddManager(int num_vars) : lock_(BuddyMutex()) {
   bdd_setcacheratio(2);
   bdd_setvarnum(num_vars < 2 ? 2 : num_vars);
   g_growth = GrowthState{};
+  if (max_memory_mb > 0) {
+    // a node is 20 bytes, and each of BuDDy's six operation caches holds one 24-byte entry per
+    // two nodes: 92 bytes per node
+    const long nodes = std::max(max_memory_mb * (1L << 20) / 92, 2L * kInitialNodes);
+    g_growth.max_nodes = static_cast<int>(std::min(nodes, 1L << 30));
+    g_growth.max_memory_mb = max_memory_mb;
+    bdd_setmaxnodenum(g_growth.max_nodes);
+  }
   g_growth.start_cpu = ThreadCpuSeconds();
   g_growth.active = true;
 }
@@ -403,8 +426,8 @@ int CountBits(const Specification& spec) {
 }  // namespace
 
 SymbolicGame::SymbolicGame(const Specification& spec, bool reordering, bool static_order,
-                           bool interleave_words)
-    : mgr_(std::make_unique<BddManager>(2 * CountBits(spec))),
+                           bool interleave_words, long max_memory_mb)
+    : mgr_(std::make_unique<BddManager>(2 * CountBits(spec), max_memory_mb)),
       spec_(spec),
       bits_(EncodingBits(spec)) {
   spec.Validate();

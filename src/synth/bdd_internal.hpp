@@ -22,8 +22,11 @@ namespace rampart::synth::internal {
 class BddManager {
  public:
   /** Initialises BuDDy with @p num_vars variables and a small node table that grows with the
-   * game's demand (bdd_internal.cpp names the policy). Blocks while another manager is alive. */
-  explicit BddManager(int num_vars);
+   * game's demand (bdd_internal.cpp names the policy). Blocks while another manager is alive.
+   * @p max_memory_mb > 0 bounds the node table and its caches: when a garbage collection at that
+   * bound frees less than a tenth of the table, the BuDDy operation under way is abandoned by
+   * throwing MemoryLimitError (BuDDy is then fit only for shutdown, which the destructor does). */
+  explicit BddManager(int num_vars, long max_memory_mb = 0);
   ~BddManager();
   BddManager(const BddManager&) = delete;
   BddManager& operator=(const BddManager&) = delete;
@@ -91,9 +94,11 @@ class SymbolicGame {
   std::unique_ptr<BddManager> mgr_;
 
  public:
-  /** @throws InputError if the specification is invalid or two encoding bits share a name. */
+  /** @throws InputError if the specification is invalid or two encoding bits share a name.
+   * @p max_memory_mb: BddManager's bound (0: none). */
   explicit SymbolicGame(const Specification& spec, bool reordering = false,
-                        bool static_order = false, bool interleave_words = false);
+                        bool static_order = false, bool interleave_words = false,
+                        long max_memory_mb = 0);
   ~SymbolicGame();
   SymbolicGame(const SymbolicGame&) = delete;
   SymbolicGame& operator=(const SymbolicGame&) = delete;

@@ -603,7 +603,7 @@ SynthesisResult Synthesize(const Specification& spec, const SynthesisOptions& op
   const auto t0 = Clock::now();
   SynthesisResult result;
   SymbolicGame sg(spec, options.dynamic_reordering, options.static_variable_order,
-                  options.interleave_words);
+                  options.interleave_words, options.max_memory_mb);
   const Encoded enc = EncodeAll(sg);
   const Game game = MakeGame(sg, enc, options.cluster_nodes);
   result.stats.bdd_vars = 2 * sg.num_bits();
@@ -697,7 +697,7 @@ Explanation Explain(const Specification& spec, const SynthesisOptions& options,
   const auto t0 = Clock::now();
   Explanation ex;
   SymbolicGame sg(spec, options.dynamic_reordering, options.static_variable_order,
-                  options.interleave_words);
+                  options.interleave_words, options.max_memory_mb);
   const Encoded enc = EncodeAll(sg);
   std::vector<bool> keep[kNumSections];
   const Section sys_sections[] = {Section::kSysLiveness, Section::kSysTrans, Section::kSysInit};

@@ -55,3 +55,14 @@ add_test(NAME synth_cli_standalone_program
     grep -q 'missing.slugsin: no such file' '${out}p/err.txt'
     ! readelf -d '${synth_cli}' | grep -q -E 'libpcl|liboctomap|libapriltag'")
 set_tests_properties(synth_cli_standalone_program PROPERTIES LABELS "synth;cli")
+
+# --max-memory: a game that does not fit stops with exit 1, the reason on stderr, and nothing written
+add_test(NAME synth_cli_memory_limit_exits_1
+  COMMAND sh -c "rm -rf '${out}m'; mkdir -p '${out}m'
+    '${synth_cli}' -q --max-memory 16 '${specs}/slugs/specs/moving_obstacle_16x16_4glitches.slugsin' --counterstrategy '${out}m/c.json' 2> '${out}m/err.txt'; rc=$?
+    test $rc -eq 1 || exit 1
+    grep -q 'memory limit of 16 MiB' '${out}m/err.txt' || exit 1
+    test ! -e '${out}m/c.json' || exit 1
+    '${synth_cli}' -q --max-memory 200 '${specs}/synth/counter.structuredslugs' --check > '${out}m/a.txt' || exit 1
+    test \"$(head -1 '${out}m/a.txt')\" = realizable")
+set_tests_properties(synth_cli_memory_limit_exits_1 PROPERTIES LABELS "synth;cli")

@@ -166,5 +166,33 @@ TEST(StructuredLimits, RefusesIntegersPastTheEncodingBitLimit) {
             "the encoding to 10004 bits (limit 10000)");
 }
 
+// A game whose BDDs outgrow SynthesisOptions::max_memory_mb stops with MemoryLimitError, and the
+// BDD package is usable again afterwards: the next synthesis in the process gives the right
+// verdict.
+TEST(MemoryLimit, StopsAGameThatDoesNotFitAndLeavesTheEngineUsable) {
+  const Specification big = LoadSpecification(
+      testing::SourceDir() / "tests/data/slugs/specs/moving_obstacle_16x16_4glitches.slugsin");
+  SynthesisOptions o;
+  o.extract_strategy = false;
+  o.max_memory_mb = 16;
+  try {
+    Synthesize(big, o);
+    ADD_FAILURE() << "no MemoryLimitError";
+  } catch (const MemoryLimitError& e) {
+    EXPECT_EQ(e.limit_mb(), 16);
+    EXPECT_THAT(e.what(), HasSubstr("memory limit of 16 MiB"));
+  }
+  const Specification small =
+      LoadSpecification(testing::SourceDir() / "tests/data/slugs/specs/unrealizable1.slugsin");
+  o.extract_counterstrategy = true;
+  const SynthesisResult r = Synthesize(small, o);
+  EXPECT_FALSE(r.realizable);
+  EXPECT_TRUE(r.counterstrategy.has_value());
+  // and without a limit the big game is solved
+  o.max_memory_mb = 0;
+  o.extract_counterstrategy = false;
+  EXPECT_FALSE(Synthesize(big, o).realizable);
+}
+
 }  // namespace
 }  // namespace rampart::synth

@@ -24,6 +24,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -65,6 +66,22 @@ struct SynthesisOptions {
   /** Counter-strategy: at most this many system answers are enumerated per state. */
   int max_answers_per_state = 4096;
   bool progress = false;  ///< progress lines on stderr
+  /** Bound on the BDD node table and its caches, in MiB (0: none). Synthesize and Explain throw
+   * MemoryLimitError when the game does not fit. */
+  long max_memory_mb = 0;
+};
+
+/** The BDDs of a game did not fit in SynthesisOptions::max_memory_mb. */
+class MemoryLimitError : public std::runtime_error {
+ public:
+  explicit MemoryLimitError(long limit_mb)
+      : std::runtime_error("the BDDs need more than the memory limit of " +
+                           std::to_string(limit_mb) + " MiB"),
+        limit_mb_(limit_mb) {}
+  long limit_mb() const { return limit_mb_; }
+
+ private:
+  long limit_mb_;
 };
 
 struct SynthesisStats {
