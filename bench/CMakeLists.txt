@@ -27,7 +27,9 @@ rampart_add_benchmark(synth SOURCES synth_bench.cpp DEPS rampart::synth)
 rampart_add_benchmark(planner
   SOURCES planner_bench.cpp ${PROJECT_SOURCE_DIR}/apps/rampart/run_commands.cpp
           ${PROJECT_SOURCE_DIR}/apps/rampart/world_check.cpp
-  DEPS rampart::planner rampart::sim rampart::viz CLI11::CLI11 nlohmann_json::nlohmann_json)
+          ${PROJECT_SOURCE_DIR}/apps/rampart/verdicts.cpp
+          ${PROJECT_SOURCE_DIR}/apps/rampart/generate_commands.cpp
+  DEPS rampart::planner rampart::sim rampart::sim_generate rampart::viz CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_include_directories(bench_planner PRIVATE ${PROJECT_SOURCE_DIR}/apps/rampart)
 target_include_directories(bench_sim PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 

@@ -29,5 +29,7 @@ void AddLibraryCommands(CLI::App& app, Action* action);
 void AddSimCommands(CLI::App& app, Action* action);
 /** Registers `rampart run SCENARIO` and `rampart batch SCENARIO` (the planner, paper §V). */
 void AddRunCommands(CLI::App& app, Action* action);
+/** Registers `rampart scenario generate FAMILY` (generated worlds, docs/generated-worlds.md). */
+void AddScenarioCommands(CLI::App& app, Action* action);
 
 }  // namespace rampart::cli

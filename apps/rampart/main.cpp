@@ -29,6 +29,7 @@ int main(int argc, char** argv) {
   rampart::cli::AddSimCommands(app, &action);
   rampart::cli::AddSynthCommands(app, &action);
   rampart::cli::AddRunCommands(app, &action);
+  rampart::cli::AddScenarioCommands(app, &action);
 
   try {
     app.parse(argc, argv);

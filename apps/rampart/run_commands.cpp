@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "generate_commands.hpp"
 #include "rampart/common/error.hpp"
 #include "rampart/common/log.hpp"
 #include "rampart/library/design_library.hpp"
@@ -26,6 +27,7 @@
 #include "rampart/viz/map_render.hpp"
 #include "rampart/viz/mission_log.hpp"
 #include "run_mission.hpp"
+#include "verdicts.hpp"
 #include "world_check.hpp"
 
 namespace rampart::cli {
@@ -365,6 +367,7 @@ RunOutput RunScenario(const std::filesystem::path& scenario_path, std::optional<
     sample(e.t_s, /*force=*/true);  // the state after the change (controller, pieces, …)
   };
   out.result = planner::RunMission(sim, sim, setup, options);
+  const planner::Outcome claimed = out.result.outcome;
   sample(sim.Now(), /*force=*/true);
   // the world confirms a "completed" or contradicts it (docs/mission-log.md, verdict.world_check)
   std::optional<viz::LogWorldCheck> world_check;
@@ -413,6 +416,8 @@ RunOutput RunScenario(const std::filesystem::path& scenario_path, std::optional<
       out.category = sim::DiagnoseFailure(seen, out.faults);
     }
   }
+  out.judgement = JudgeVerdict(claimed, world_check, scenario.expect);
+  out.has_expectation = scenario.expect.has_value();
   // maps and characterizations
   log.maps.push_back({"world",
                       viz::LogMap::Source::kWorld,
@@ -531,6 +536,8 @@ RunOutput RunScenario(const std::filesystem::path& scenario_path, std::optional<
   v.t_s = std::max(r.t_s, log.events.empty() ? 0.0 : log.events.back().t_s);
   v.category = out.category == "cannot" ? "" : out.category;
   v.world_check = world_check;
+  v.judgement = out.judgement;
+  if (scenario.expect) v.expectation = {scenario.expect->feasible, scenario.expect->reason};
   log.events.push_back(
       {v.t_s, viz::EventKind::kVerdict, fmt::format("verdict: {}", r.reason),
        nlohmann::json{
@@ -605,6 +612,7 @@ void AddRunCommands(CLI::App& app, Action* action) {
       }
       std::printf("verdict: %s: %s (%.1f s simulated)\n", planner::OutcomeName(out.result.outcome),
                   out.result.reason.c_str(), out.result.t_s);
+      PrintJudgement(out);
       switch (out.result.outcome) {
         case planner::Outcome::kCompleted:
           return 0;
@@ -624,7 +632,8 @@ void AddRunCommands(CLI::App& app, Action* action) {
   static int jobs = 2;
   static bool batch_no_recovery = false;
   static std::string batch_scenario;
-  batch->add_option("SCENARIO", batch_scenario, "scenario YAML")->required();
+  batch->add_option("SCENARIO", batch_scenario, "scenario YAML (or --generate FAMILY)");
+  AddGeneratedBatchOptions(batch);
   batch->add_option("--runs", runs, "number of runs")->check(CLI::Range(1, 100000));
   batch->add_option("--seed", first_seed, "first seed (runs use seed, seed+1, …)");
   batch->add_option("--jobs", jobs, "parallel runs")->check(CLI::Range(1, 64));
@@ -641,6 +650,10 @@ void AddRunCommands(CLI::App& app, Action* action) {
       settings.pictures = false;
       settings.threads = 1;
       settings.fault_scale = batch_fault_scale;
+      if (GeneratedBatchRequested())
+        return RunGeneratedBatch(batch_scenario, runs, first_seed, jobs, settings);
+      if (batch_scenario.empty())
+        throw InputError("batch: give a SCENARIO, or --generate FAMILY for generated worlds");
       // bad input fails here, before any thread starts
       sim::Scenario checked = sim::LoadScenario(batch_scenario);
       sim::ScaleFaultRates(checked, settings.fault_scale, "--fault-scale");
@@ -661,13 +674,18 @@ BatchTable RunBatch(const std::filesystem::path& scenario, int runs, std::uint64
   std::atomic<int> next{0};
   std::vector<std::string> cat(static_cast<std::size_t>(runs));
   std::vector<std::string> reason(static_cast<std::size_t>(runs));
+  std::vector<std::string> judged(static_cast<std::size_t>(runs));
+  std::vector<char> expected(static_cast<std::size_t>(runs), 0);
   auto worker = [&] {
     for (int i = next++; i < runs; i = next++) {
-      std::string c, why;
+      std::string c, why, jv;
+      bool ex = false;
       try {
         RunOutput o = RunScenario(scenario, first_seed + static_cast<std::uint64_t>(i), settings);
         c = o.category;
         why = o.result.reason;
+        jv = o.judgement;
+        ex = o.has_expectation;
       } catch (const std::exception& e) {
         c = "error";
         why = e.what();
@@ -675,6 +693,8 @@ BatchTable RunBatch(const std::filesystem::path& scenario, int runs, std::uint64
       std::lock_guard<std::mutex> lock(mu);
       cat[static_cast<std::size_t>(i)] = c;
       reason[static_cast<std::size_t>(i)] = why;
+      judged[static_cast<std::size_t>(i)] = jv;
+      expected[static_cast<std::size_t>(i)] = ex;
     }
   };
   std::vector<std::thread> pool;
@@ -684,8 +704,10 @@ BatchTable RunBatch(const std::filesystem::path& scenario, int runs, std::uint64
     ++t.counts[cat[static_cast<std::size_t>(i)]];
     if (cat[static_cast<std::size_t>(i)] != "success")
       t.failures.push_back({first_seed + static_cast<std::uint64_t>(i),
-                            cat[static_cast<std::size_t>(i)], reason[static_cast<std::size_t>(i)]});
+                            cat[static_cast<std::size_t>(i)], reason[static_cast<std::size_t>(i)],
+                            "", judged[static_cast<std::size_t>(i)]});
   }
+  CountJudgements(t, judged, expected);
   return t;
 }
 
@@ -701,8 +723,18 @@ std::string FormatBatchTable(const BatchTable& t) {
     if (n == 0 && (std::string(k) == "cannot" || std::string(k) == "error")) continue;
     s += fmt::format("{:<12} {:>6} {:>6.1f}%\n", k, n, 100.0 * n / std::max(1, t.runs));
   }
-  for (const auto& f : t.failures)
-    s += fmt::format("  seed {}: {}: {}\n", f.seed, f.category, f.reason);
+  s += FormatJudgements(t);
+  for (const auto& f : t.failures) {
+    const std::string verdict = f.judgement == "false_cannot" || f.judgement == "false_completed"
+                                    ? fmt::format(" ({})", JudgementLabel(f.judgement))
+                                    : "";
+    if (f.scenario.empty()) {
+      s += fmt::format("  seed {}: {}{}: {}\n", f.seed, f.category, verdict, f.reason);
+    } else {
+      s += fmt::format("  {} (seed {}): {}{}: {}\n", f.scenario, f.seed, f.category, verdict,
+                       f.reason);
+    }
+  }
   return s;
 }
 

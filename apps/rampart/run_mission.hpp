@@ -34,6 +34,10 @@ struct RunOutput {
   /** success, perception, navigation, hardware, setup (a failed run), or cannot (a verdict). */
   std::string category;
   std::vector<std::string> faults;  ///< categories of the faults injected, in order
+  /** The verdict against the world (JudgeVerdict, world_check.hpp): completed, false_completed,
+   * confirmed_cannot, false_cannot, cannot_unchecked, expectation_wrong or failed. */
+  std::string judgement;
+  bool has_expectation = false;  ///< the scenario states its answer (`expect:`)
   std::vector<map::RgbImage> panels;
   std::vector<std::pair<std::string, double>> moments;
 };
@@ -54,8 +58,13 @@ struct BatchTable {
   struct Failure {
     std::uint64_t seed;
     std::string category, reason;
+    std::string scenario;  ///< the scenario file, when the runs' worlds differ (--generate)
+    std::string judgement;
   };
   std::vector<Failure> failures;
+  /** Runs by verdict against the world (RunOutput::judgement), when some scenario states its
+   * answer or some "completed" was contradicted; empty otherwise. */
+  std::map<std::string, int> judgements;
 };
 
 BatchTable RunBatch(const std::filesystem::path& scenario, int runs, std::uint64_t first_seed,

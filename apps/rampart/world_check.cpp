@@ -117,4 +117,20 @@ viz::LogWorldCheck CheckAgainstWorld(const sim::Simulator& sim, const planner::M
   return wc;
 }
 
+std::string JudgeVerdict(planner::Outcome claimed,
+                         const std::optional<viz::LogWorldCheck>& world_check,
+                         const std::optional<sim::Expectation>& expect) {
+  switch (claimed) {
+    case planner::Outcome::kCompleted:
+      if (world_check && world_check->contradicted()) return "false_completed";
+      return expect && !expect->feasible ? "expectation_wrong" : "completed";
+    case planner::Outcome::kCannotComplete:
+      if (!expect) return "cannot_unchecked";
+      return expect->feasible ? "false_cannot" : "confirmed_cannot";
+    case planner::Outcome::kFailed:
+      return "failed";
+  }
+  return "failed";
+}
+
 }  // namespace rampart::cli

@@ -3,7 +3,11 @@
 // in the simulated world too.
 #pragma once
 
+#include <optional>
+#include <string>
+
 #include "rampart/planner/mission.hpp"
+#include "rampart/sim/scenario.hpp"
 #include "rampart/sim/simulator.hpp"
 #include "rampart/viz/mission_log.hpp"
 
@@ -23,5 +27,16 @@ inline constexpr double kDrawerOpenAtLeast_m = 0.05;
  */
 viz::LogWorldCheck CheckAgainstWorld(const sim::Simulator& sim, const planner::MissionSetup& setup,
                                      const planner::MissionResult& result);
+
+/**
+ * The verdict against the world (viz::LogVerdict::judgement): @p claimed is the planner's own
+ * outcome, @p world_check the world's check of a "completed" (nullopt for other outcomes),
+ * @p expect the scenario's stated answer. A "completed" the check contradicts is
+ * `false_completed` whatever the scenario states; a "cannot" is `confirmed_cannot` or
+ * `false_cannot` against `expect:`, `cannot_unchecked` without it.
+ */
+std::string JudgeVerdict(planner::Outcome claimed,
+                         const std::optional<viz::LogWorldCheck>& world_check,
+                         const std::optional<sim::Expectation>& expect);
 
 }  // namespace rampart::cli

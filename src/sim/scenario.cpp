@@ -48,7 +48,7 @@ class Parser {
     f_.RequireMap(root, "a scenario");
     f_.RejectUnknownKeys(
         root, {"name", "seed", "task", "library", "structures", "time_limit_s", "world", "robot",
-               "materials", "sensors", "faults", "script", "bindings"});
+               "materials", "sensors", "faults", "script", "bindings", "expect", "expect_reason"});
     Scenario s;
     s.file = f_.source();
     s.name = f_.Optional<std::string>(root, "name").value_or("scenario");
@@ -82,6 +82,7 @@ class Parser {
     if (root["faults"]) s.faults = ParseFaults(root["faults"]);
     if (root["script"]) s.script = ParseScript(root["script"], s.world);
     if (root["bindings"]) s.bindings = root["bindings"];  // the planner validates it
+    s.expect = ParseExpectation(root);
     return s;
   }
 
@@ -585,6 +586,24 @@ class Parser {
       out.push_back(sf);
     }
     return out;
+  }
+
+  std::optional<Expectation> ParseExpectation(const YAML::Node& root) {
+    const YAML::Node e = root["expect"];
+    if (!e) {
+      RAMPART_THROW_IF(root["expect_reason"], f_.Where(root["expect_reason"]),
+                       "'expect_reason' without 'expect' (complete or cannot)");
+      return std::nullopt;
+    }
+    Expectation x;
+    x.where = f_.Where(e);
+    const std::string v = f_.As<std::string>(e, "expect");
+    RAMPART_THROW_IF(v != "complete" && v != "cannot", f_.Where(e),
+                     "expect must be 'complete' or 'cannot', got '{}'", v);
+    x.feasible = v == "complete";
+    if (root["expect_reason"])
+      x.reason = f_.As<std::string>(root["expect_reason"], "expect_reason");
+    return x;
   }
 
   const YamlFile& f_;

@@ -475,6 +475,13 @@ std::vector<std::string> CheckMissionLog(const MissionLog& log) {
               "verdict.world_check",
               "the world contradicts the verdict, yet the outcome is completed");
   }
+  if (log.verdict && !log.verdict->judgement.empty()) {
+    const std::string& jv = log.verdict->judgement;
+    c.Require(std::any_of(std::begin(kVerdictJudgements), std::end(kVerdictJudgements),
+                          [&](const char* k) { return jv == k; }),
+              "verdict.judgement",
+              fmt::format("\"{}\" is not one of {}", jv, fmt::join(kVerdictJudgements, ", ")));
+  }
   for (std::size_t i = 0; i < log.pictures.size(); ++i) {
     c.Require(!log.pictures[i].path.empty(), fmt::format("pictures[{}]", i), "no path");
   }
@@ -687,6 +694,10 @@ nlohmann::json MissionLogToJson(const MissionLog& log) {
                           {"checks", checks},
                           {"unchecked", wc->unchecked}};
     }
+    if (const auto& x = log.verdict->expectation) {
+      v["expectation"] = {{"expect", x->feasible ? "complete" : "cannot"}, {"reason", x->reason}};
+    }
+    if (!log.verdict->judgement.empty()) v["judgement"] = log.verdict->judgement;
     j["verdict"] = v;
   } else {
     j["verdict"] = nullptr;

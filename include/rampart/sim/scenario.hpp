@@ -28,6 +28,8 @@
  *     - {kind: displace_piece, piece: w1, when: setup, move: [0.05, 0, 20]}
  *     - {kind: camera_mount, along: 0.05, yaw_deg: 0}
  *     - {kind: wheel_slip, drive: 2, move: [0.1, 0, 5]}
+ *   expect: cannot                        # the world's answer (generated worlds state it)
+ *   expect_reason: "no bridge of at most 480 mm rests 2 cm on each side of the 0.600 m gap"
  * @endcode
  *
  * Every problem is an InputError naming the file and line: unknown keys or object types, negative
@@ -169,6 +171,18 @@ struct ScriptedFault {
   SourceLocation where;       ///< the entry in the scenario
 };
 
+/**
+ * The world's own answer to its task (`expect:` and `expect_reason:`), stated by a generated world
+ * (rampart/sim/generate.hpp, docs/generated-worlds.md) from its true geometry and materials:
+ * whether the task can be completed, and why. `rampart run/batch` set the planner's verdict
+ * against it (a "cannot" where the world says complete is a false "cannot").
+ */
+struct Expectation {
+  bool feasible = true;  ///< `expect: complete` (true) or `expect: cannot` (false)
+  std::string reason;    ///< `expect_reason:`, may be empty
+  SourceLocation where;  ///< the `expect:` entry
+};
+
 struct Scenario {
   std::filesystem::path file;
   std::string name;
@@ -186,6 +200,8 @@ struct Scenario {
   /** The `bindings:` node (the task's propositions to perception and skills), interpreted by the
    * planner (rampart/planner/bindings.hpp); null when absent. */
   YAML::Node bindings;
+  /** `expect:` / `expect_reason:`; absent in hand-written scenarios that do not state it. */
+  std::optional<Expectation> expect;
 };
 
 /** Loads and validates a scenario. @throws InputError naming file:line for any problem. */

@@ -297,7 +297,27 @@ struct LogVerdict {
   double t_s = 0;
   std::string category;  ///< success, perception, navigation, hardware, setup, or empty
   std::optional<LogWorldCheck> world_check;  ///< the world's confirmation, when it was checked
+  /** The scenario's stated answer (`expect:`, a generated world's), when it has one. */
+  struct Expectation {
+    bool feasible = true;  ///< complete (true) or cannot (false)
+    std::string reason;
+  };
+  std::optional<Expectation> expectation;
+  /**
+   * The verdict against the world (kVerdictJudgements): `completed` (confirmed by the world's
+   * check), `false_completed` (claimed, contradicted by the world's check), `confirmed_cannot`
+   * (the world's answer is cannot too), `false_cannot` (gave up where the world's answer is
+   * complete), `cannot_unchecked` (no answer stated), `expectation_wrong` (completed and
+   * confirmed where the stated answer was cannot), `failed` (no verdict: the run failed); empty
+   * when not judged.
+   */
+  std::string judgement;
 };
+
+/** Every value LogVerdict::judgement takes. */
+inline constexpr const char* kVerdictJudgements[] = {
+    "completed",         "false_completed", "confirmed_cannot", "false_cannot", "cannot_unchecked",
+    "expectation_wrong", "failed"};
 
 /**
  * A picture written beside the log (hooks for the headless C++ renders: the characterized map at

@@ -1,0 +1,202 @@
+// `rampart scenario generate FAMILY` and `rampart batch --generate FAMILY`: generated worlds with
+// known answers (rampart/sim/generate.hpp, docs/generated-worlds.md), and batches of fresh worlds
+// whose verdicts are set against those answers.
+#include "generate_commands.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cstdio>
+#include <filesystem>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "commands.hpp"
+#include "rampart/common/error.hpp"
+#include "rampart/common/file.hpp"
+#include "rampart/sim/generate.hpp"
+#include "rampart/sim/scenario.hpp"
+#include "run_mission.hpp"
+#include "verdicts.hpp"
+
+namespace rampart::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+/** The range flags every generating command takes. */
+void AddRangeFlags(CLI::App* app, sim::GenerateOptions* o) {
+  app->add_option("--gap-min", o->gap_min_m, "narrowest gap, m (default 0.02)");
+  app->add_option("--gap-max", o->gap_max_m, "widest gap, m (default 0.50)");
+  app->add_option("--ledge-min", o->ledge_min_m, "lowest ledge, m (default 0.02)");
+  app->add_option("--ledge-max", o->ledge_max_m, "highest ledge, m (default 0.30)");
+  app->add_option("--surface-max", o->surface_max_m, "highest surface of a gap, m (default 1)");
+  app->add_option("--room", o->room_m, "side of the square room every object lies in, m (6)");
+  app->add_option("--max-pieces", o->max_pieces_per_kind, "most pieces of each kind (default 6)");
+}
+
+/** Copies the shipped task files the families name into @p dir (atomically), so that the
+ * scenarios written beside them run from there. */
+void WriteTasks(const fs::path& dir, const sim::GenerateOptions& o) {
+  const fs::path shipped = sim::ShippedTaskDir();
+  for (const std::string& t : {o.gap_task, o.drawer_task}) {
+    const fs::path from = shipped / t;
+    std::error_code ec;
+    if (!fs::is_regular_file(from, ec))
+      throw InputError(fmt::format("the shipped task file {} does not exist", from.string()));
+    WriteFileAtomically(dir / t, ReadFileToString(from));
+  }
+}
+
+/** Draws @p count worlds from @p first_seed, all before writing any (no partial output on bad
+ * ranges), and writes them into @p dir. */
+std::vector<sim::GeneratedWorld> GenerateInto(sim::WorldFamily family, std::uint64_t first_seed,
+                                              int count, const fs::path& dir,
+                                              sim::GenerateOptions o) {
+  sim::CheckGenerateOptions(o);
+  fs::create_directories(dir);
+  WriteTasks(dir, o);
+  o.base_dir = dir;
+  std::vector<sim::GeneratedWorld> worlds;
+  for (int i = 0; i < count; ++i)
+    worlds.push_back(sim::GenerateWorld(family, first_seed + static_cast<std::uint64_t>(i), o));
+  for (const auto& w : worlds) WriteFileAtomically(dir / (w.name + ".yaml"), w.yaml);
+  return worlds;
+}
+
+sim::GenerateOptions& Options() {
+  static sim::GenerateOptions o;
+  return o;
+}
+
+std::string& GenerateFamily() {
+  static std::string f;
+  return f;
+}
+std::string& WorldsDir() {
+  static std::string d;
+  return d;
+}
+
+}  // namespace
+
+void AddScenarioCommands(CLI::App& app, Action* action) {
+  auto* scenario = app.add_subcommand("scenario", "Generated worlds with known answers");
+  scenario->require_subcommand(1);
+  auto* gen = scenario->add_subcommand(
+      "generate", "Draw scenarios of a family (gap, ledge, drawer, two-structures, none)");
+  static std::string family;
+  static std::uint64_t seed = 1;
+  static int count = 1;
+  static std::string out;
+  gen->add_option("FAMILY", family, "gap, ledge, drawer, two-structures or none")->required();
+  gen->add_option("--seed", seed, "seed of the first world (worlds use seed, seed+1, …)");
+  gen->add_option("--count", count, "number of worlds")->check(CLI::Range(1, 100000));
+  gen->add_option("--out", out, "directory for the scenarios and the task files")->required();
+  AddRangeFlags(gen, &Options());
+  gen->callback([action] {
+    *action = [] {
+      const sim::WorldFamily f = sim::ParseWorldFamily(family);
+      const auto worlds = GenerateInto(f, seed, count, out, Options());
+      int redraws = 0, feasible = 0;
+      for (const auto& w : worlds) {
+        redraws += w.redraws;
+        feasible += w.answer.feasible;
+        std::printf("%s: expect %s: %s\n", (fs::path(out) / (w.name + ".yaml")).string().c_str(),
+                    w.answer.feasible ? "complete" : "cannot", w.answer.reason.c_str());
+      }
+      std::printf("%d %s worlds: %d complete, %d cannot; %d draws redrawn\n", count,
+                  sim::WorldFamilyName(f), feasible, count - feasible, redraws);
+      return 0;
+    };
+  });
+}
+
+void AddGeneratedBatchOptions(CLI::App* batch) {
+  batch->add_option("--generate", GenerateFamily(),
+                    "run fresh generated worlds of this family instead of SCENARIO");
+  batch->add_option("--worlds", WorldsDir(),
+                    "with --generate: where the worlds are written (default "
+                    "worlds-FAMILY-SEED)");
+  AddRangeFlags(batch, &Options());
+}
+
+bool GeneratedBatchRequested() { return !GenerateFamily().empty(); }
+
+int RunGeneratedBatch(const std::string& scenario, int runs, std::uint64_t first_seed, int jobs,
+                      const RunSettings& settings) {
+  if (!scenario.empty())
+    throw InputError(fmt::format(
+        "batch: give a SCENARIO or --generate FAMILY, not both (got '{}' and --generate {})",
+        scenario, GenerateFamily()));
+  const sim::WorldFamily family = sim::ParseWorldFamily(GenerateFamily());
+  const fs::path dir = WorldsDir().empty()
+                           ? fs::path(fmt::format("worlds-{}-{}", GenerateFamily(), first_seed))
+                           : fs::path(WorldsDir());
+  // a bad --fault-scale fails before any world is drawn
+  {
+    sim::Scenario probe;
+    sim::ScaleFaultRates(probe, settings.fault_scale, "--fault-scale");
+  }
+  const auto worlds = GenerateInto(family, first_seed, runs, dir, Options());
+  std::vector<RunOutput> outs(worlds.size());
+  std::vector<std::string> errors(worlds.size());
+  std::atomic<std::size_t> next{0};
+  auto worker = [&] {
+    for (std::size_t i = next++; i < worlds.size(); i = next++) {
+      try {
+        outs[i] = RunScenario(dir / (worlds[i].name + ".yaml"), std::nullopt, settings);
+      } catch (const std::exception& e) {
+        errors[i] = e.what();
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int j = 0; j < std::max(1, std::min(jobs, runs)); ++j) pool.emplace_back(worker);
+  for (auto& th : pool) th.join();
+
+  BatchTable t;
+  t.scenario = fmt::format("{} worlds generated from seed {} in {}", GenerateFamily(), first_seed,
+                           dir.string());
+  t.runs = runs;
+  t.fault_scale = settings.fault_scale;
+  std::vector<std::string> judged;
+  std::vector<char> expected;
+  int feasible = 0, completed = 0, infeasible = 0, confirmed = 0, redraws = 0;
+  for (std::size_t i = 0; i < worlds.size(); ++i) {
+    const std::string file = (dir / (worlds[i].name + ".yaml")).string();
+    redraws += worlds[i].redraws;
+    const bool ok = worlds[i].answer.feasible;
+    feasible += ok;
+    infeasible += !ok;
+    if (!errors[i].empty()) {
+      ++t.counts["error"];
+      t.failures.push_back({worlds[i].seed, "error", errors[i], file, "failed"});
+      judged.push_back("failed");
+      expected.push_back(1);
+      continue;
+    }
+    const RunOutput& o = outs[i];
+    ++t.counts[o.category];
+    judged.push_back(o.judgement);
+    expected.push_back(o.has_expectation);
+    completed += ok && o.judgement == "completed";
+    confirmed += !ok && o.judgement == "confirmed_cannot";
+    // the right answer is "completed" for a feasible world, a confirmed "cannot" otherwise
+    if (o.judgement != "completed" && o.judgement != "confirmed_cannot")
+      t.failures.push_back({worlds[i].seed, o.category, o.result.reason, file, o.judgement});
+  }
+  CountJudgements(t, judged, expected);
+  std::printf("%s", FormatBatchTable(t).c_str());
+  std::printf(
+      "feasible worlds completed: %d of %d; infeasible worlds ending \"cannot\", confirmed: %d of "
+      "%d; draws redrawn: %d\n",
+      completed, feasible, confirmed, infeasible, redraws);
+  return 0;
+}
+
+}  // namespace rampart::cli
