@@ -233,7 +233,8 @@ MissionLog FullLog() {
       LogEvent{10, EventKind::kVerdict, "done", {{"outcome", "completed"}, {"reason", "at goal"}}},
   };
   log.events[3].fields["map"] = "robot-1";
-  log.verdict = LogVerdict{LogVerdict::Outcome::kCompleted, "at goal", 10, "success", std::nullopt};
+  log.verdict = LogVerdict{
+      LogVerdict::Outcome::kCompleted, "at goal", 10, "success", std::nullopt, std::nullopt, ""};
   log.pictures = {
       {LogPicture::Kind::kCharacterizedMap, "char-1.png", 2.5, "characterized map", "char-1"},
       {LogPicture::Kind::kKeyMoment, "moments.png", std::nullopt, "", ""}};
@@ -331,7 +332,12 @@ TEST(MissionLog, AVerdictTheWorldContradictsIsLoggedAndValidates) {
                 "the robot is at (0.52, 0.03, 0.74), 0.11 m outside the goal zone"}};
   wc.unchecked = {"find pink zone"};
   log.verdict = LogVerdict{LogVerdict::Outcome::kFailed,
-                           "the world contradicts the planner's 'completed'", 10, "perception", wc};
+                           "the world contradicts the planner's 'completed'",
+                           10,
+                           "perception",
+                           wc,
+                           std::nullopt,
+                           "false_completed"};
   const fs::path path = testing::TempDir() / "world-check.json";
   WriteMissionLog(path, log);
   EXPECT_EQ(ValidateAgainstSchema({path}), 0);
@@ -342,6 +348,8 @@ TEST(MissionLog, AVerdictTheWorldContradictsIsLoggedAndValidates) {
   EXPECT_EQ(v.at("world_check").at("confirmed"), false);
   EXPECT_EQ(v.at("world_check").at("checks")[0].at("what"), "robot_in_zone");
   EXPECT_EQ(v.at("world_check").at("unchecked")[0], "find pink zone");
+  EXPECT_EQ(v.at("judgement"), "false_completed");
+  EXPECT_FALSE(v.contains("expectation"));
   // a contradicted "completed" left as completed is the writer's caller's bug
   log.verdict->outcome = LogVerdict::Outcome::kCompleted;
   EXPECT_THAT(CheckMissionLog(log),
@@ -353,6 +361,35 @@ TEST(MissionLog, AVerdictTheWorldContradictsIsLoggedAndValidates) {
   EXPECT_TRUE(CheckMissionLog(log).empty());
   json j = MissionLogToJson(log);
   j["verdict"]["world_check"]["checks"][0].erase("holds");
+  WriteFileAtomically(path, j.dump());
+  EXPECT_EQ(ValidateAgainstSchema({path}), 1);
+}
+
+TEST(MissionLog, AVerdictAgainstTheWorldsStatedAnswerIsLoggedAndValidates) {
+  // a generated world's "complete" against a planner's "cannot": a false "cannot"
+  MissionLog log = FullLog();
+  log.verdict = LogVerdict{LogVerdict::Outcome::kCannotComplete,
+                           "no structure can be built",
+                           10,
+                           "",
+                           std::nullopt,
+                           LogVerdict::Expectation{true, "a bridge of two wedges and 1 block"},
+                           "false_cannot"};
+  const fs::path path = testing::TempDir() / "judged.json";
+  WriteMissionLog(path, log);
+  EXPECT_EQ(ValidateAgainstSchema({path}), 0);
+  const json v = json::parse(ReadFileToString(path)).at("verdict");
+  EXPECT_EQ(v.at("judgement"), "false_cannot");
+  EXPECT_EQ(v.at("expectation").at("expect"), "complete");
+  EXPECT_EQ(v.at("expectation").at("reason"), "a bridge of two wedges and 1 block");
+  // a judgement the format does not know: refused by the writer's check and by the schema
+  log.verdict->judgement = "probably";
+  EXPECT_THAT(
+      CheckMissionLog(log),
+      ::testing::Contains(::testing::HasSubstr("verdict.judgement: \"probably\" is not one of")));
+  log.verdict->judgement = "false_cannot";
+  json j = MissionLogToJson(log);
+  j["verdict"]["judgement"] = "probably";
   WriteFileAtomically(path, j.dump());
   EXPECT_EQ(ValidateAgainstSchema({path}), 1);
 }
