@@ -469,7 +469,7 @@ class Parser {
     std::vector<FaultSpec> out;
     for (const auto& n : node) {
       f_.RequireMap(n, "a fault");
-      f_.RejectUnknownKeys(n, {"kind", "probability", "magnitude"});
+      f_.RejectUnknownKeys(n, {"kind", "probability", "magnitude", "on_its_surface"});
       const std::string kind = f_.Required<std::string>(n, "kind");
       FaultSpec spec;
       bool found = false;
@@ -491,6 +491,11 @@ class Parser {
                        f_.Where(n["probability"]), "probability must be in [0, 1], got {}",
                        spec.probability);
       if (n["magnitude"]) spec.magnitude = NonNegative(n["magnitude"], "magnitude");
+      if (n["on_its_surface"]) {
+        RAMPART_THROW_IF(spec.kind != FaultKind::kMisplacedObject, f_.Where(n["on_its_surface"]),
+                         "on_its_surface applies to setup.misplaced_object only, not {}", kind);
+        spec.on_its_surface = f_.As<bool>(n["on_its_surface"], "on_its_surface");
+      }
       out.push_back(spec);
     }
     return out;

@@ -78,7 +78,11 @@ Simulator::Simulator(const Scenario& scenario, std::optional<std::uint64_t> seed
     // a person sets a piece down where it does not go into another: where the drawn pose would, the
     // piece stops short along the drawn move, a few mm from the piece in its way (no draw: every
     // other seed runs as before)
-    const SetDown down = SetDownAlongMove(world_, i, drawn, drawn_yaw, kSetUpClearance_m);
+    bool on_its_surface = false;
+    for (const FaultSpec& f : scenario_.faults)
+      on_its_surface |= f.kind == FaultKind::kMisplacedObject && f.on_its_surface;
+    const SetDown down =
+        SetDownAlongMove(world_, i, drawn, drawn_yaw, kSetUpClearance_m, on_its_surface);
     const Position2 d = down.fraction < 1.0 ? Position2(down.fraction * drawn) : drawn;
     const double dyaw = down.fraction < 1.0 ? down.fraction * drawn_yaw : drawn_yaw;
     p.center += d;
@@ -87,10 +91,11 @@ Simulator::Simulator(const Scenario& scenario, std::optional<std::uint64_t> seed
     std::string pulled_back;
     if (down.fraction < 1.0) {
       pulled_back = fmt::format(
-          " (pulled back to {:.2f} of the drawn {:.3f} m and {:.1f} deg, which met piece "
-          "'{}')",
-          down.fraction, drawn.norm(), RadToDeg(drawn_yaw),
-          scenario_.world.pieces[down.overlapped].name);
+          " (pulled back to {:.2f} of the drawn {:.3f} m and {:.1f} deg, which {})", down.fraction,
+          drawn.norm(), RadToDeg(drawn_yaw),
+          down.overlapped >= 0
+              ? fmt::format("met piece '{}'", scenario_.world.pieces[down.overlapped].name)
+              : std::string("left its surface or met the furniture"));
     }
     LogFault(FaultKind::kMisplacedObject,
              fmt::format("piece '{}' set up {:.3f} m and {:.1f} deg away from its scenario pose{}",

@@ -202,7 +202,7 @@ bool SolidsOverlap(const Solid& a, const Solid& b) {
 }
 
 SetDown SetDownAlongMove(const World& world, int piece, const Position2& move, double turn_rad,
-                         double clearance_m) {
+                         double clearance_m, bool on_its_surface) {
   const auto& solids = world.solids();
   const auto self = std::find_if(solids.begin(), solids.end(),
                                  [piece](const Solid& s) { return s.piece == piece; });
@@ -229,6 +229,25 @@ SetDown SetDownAlongMove(const World& world, int piece, const Position2& move, d
       if (SolidsOverlap(moved, *s)) {
         if (t == 1.0) out.overlapped = s->piece;
         return false;
+      }
+    }
+    if (on_its_surface) {
+      const double z = self->z_bottom_m;
+      std::vector<Position2> at = {moved.center};
+      // the corners a hair inside (as the scenario reader rests a piece: 0.98 of the way)
+      for (const Position2& c : moved.FootprintCorners())
+        at.push_back(moved.center + 0.98 * (c - moved.center));
+      for (const Position2& p : at) {
+        if (std::abs(world.SupportBelow(p, z + kTol) - z) > kTol) {
+          if (t == 1.0) out.left_surface = true;
+          return false;
+        }
+      }
+      for (const Solid& s : solids) {
+        if (s.piece < 0 && SolidsOverlap(moved, s)) {
+          if (t == 1.0) out.left_surface = true;
+          return false;
+        }
       }
     }
     return true;

@@ -590,7 +590,9 @@ Drawn DrawNone(Draft& d, const GenerateOptions& o) {
 }
 
 std::string FaultLines(bool drawer) {
-  // the shipped rates: data/scenarios/experiment1.yaml (drawer) and experiment2.yaml (the rest)
+  // the shipped rates: data/scenarios/experiment1.yaml (drawer) and experiment2.yaml (the rest);
+  // a misplaced piece stays on its surface (an experimenter's error: the world's answer, worked
+  // out from the pieces on each surface, holds whatever the set-up fault does)
   return drawer ? "faults:\n"
                   "  - {kind: perception.missed_detection, probability: 0.01}\n"
                   "  - {kind: perception.false_detection, probability: 0.004}\n"
@@ -598,7 +600,9 @@ std::string FaultLines(bool drawer) {
                   "  - {kind: navigation.drift, probability: 0.006}\n"
                   "  - {kind: hardware.lost_command, probability: 0.018}\n"
                   "  - {kind: hardware.encoder_miscalibration, probability: 0.2}\n"
-                  "  - {kind: setup.misplaced_object, probability: 0.05, magnitude: 2.0}\n"
+                  "  - {kind: setup.misplaced_object, probability: 0.05, magnitude: 2.0, "
+                  "on_its_surface: "
+                  "true}\n"
                   "  - {kind: perception.camera_miscalibration, probability: 0.45, magnitude: "
                   "2.0}\n"
                 : "faults:\n"
@@ -608,7 +612,9 @@ std::string FaultLines(bool drawer) {
                   "  - {kind: navigation.drift, probability: 0.003}\n"
                   "  - {kind: hardware.lost_command, probability: 0.009}\n"
                   "  - {kind: hardware.encoder_miscalibration, probability: 0.15}\n"
-                  "  - {kind: setup.misplaced_object, probability: 0.4, magnitude: 2.0}\n"
+                  "  - {kind: setup.misplaced_object, probability: 0.4, magnitude: 2.0, "
+                  "on_its_surface: "
+                  "true}\n"
                   "  - {kind: perception.camera_miscalibration, probability: 0.45, magnitude: "
                   "2.0}\n";
 }

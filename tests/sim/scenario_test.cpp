@@ -111,6 +111,27 @@ TEST(Scenario, RejectsANegativeSize) {
   EXPECT_EQ(e, "s.yaml:6:47: size must be positive in every dimension, got -0.2");
 }
 
+TEST(Scenario, ReadsWhetherAMisplacedPieceStaysOnItsSurface) {
+  const Scenario dut = Parse(ScenarioText(
+      kTable, "{pose: [-2, 0, 0]}",
+      "faults:\n  - {kind: setup.misplaced_object, probability: 0.4, on_its_surface: true}\n"));
+  ASSERT_EQ(dut.faults.size(), 1u);
+  EXPECT_TRUE(dut.faults[0].on_its_surface);
+  EXPECT_FALSE(
+      Parse(ScenarioText(kTable, "{pose: [-2, 0, 0]}",
+                         "faults:\n  - {kind: setup.misplaced_object, probability: 0.4}\n"))
+          .faults[0]
+          .on_its_surface);
+  EXPECT_EQ(
+      ErrorOf([] {
+        Parse(ScenarioText(
+            kTable, "{pose: [-2, 0, 0]}",
+            "faults:\n  - {kind: navigation.drift, probability: 0.1, on_its_surface: true}\n"));
+      }),
+      "s.yaml:9:64: on_its_surface applies to setup.misplaced_object only, not "
+      "navigation.drift");
+}
+
 TEST(Scenario, RejectsAnUnknownFaultKindListingTheKnownOnes) {
   const std::string e = ErrorOf([] {
     Parse(ScenarioText(kTable, "{pose: [-2, 0, 0]}",

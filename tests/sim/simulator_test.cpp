@@ -500,6 +500,34 @@ TEST(Simulator, LogsEachFaultWithItsTimeAndKind) {
 // SetDownAlongMove, the set-up fault's rule: a block moved straight at another stops 3 mm short of
 // it; one moved away from a block it touches goes all the way, one moved into it stops where it
 // stands (to the 1 mm a scenario's pieces may overlap); a piece stacked on it is not in the way
+TEST(Simulator, AMisplacedPieceKeptOnItsSurfaceStopsAtTheTablesEdgeAndTheFurniture) {
+  // a table whose +x edge is at x = 0.5 m, a block 10 cm from it, a box on the table at y = 0.3
+  const Scenario s = Parse(
+      ScenarioText("    - {type: table, name: t, center: [0.0, 0.0], size: [1.0, 1.0, 0.7]}\n"
+                   "    - {type: box, name: x, center: [0.0, 0.3, 0.7], size: [0.1, 0.1, 0.1]}\n"
+                   "    - {type: block, name: a, center: [0.36, 0.0], tag: 1}\n",
+                   "{pose: [-0.3, 0, 0]}"));
+  const World world(s.world);
+  // 20 cm toward the edge: the default model lets it go over (it falls); kept on its surface,
+  // it stops with its face 0.98 of its half-side from the edge (the corners tested a hair inside)
+  SetDown down = SetDownAlongMove(world, 0, Position2(0.2, 0.0), 0.0, 0.003);
+  EXPECT_EQ(down.fraction, 1.0);
+  down = SetDownAlongMove(world, 0, Position2(0.2, 0.0), 0.0, 0.003, /*on_its_surface=*/true);
+  EXPECT_TRUE(down.left_surface);
+  EXPECT_EQ(down.overlapped, -1);
+  EXPECT_NEAR(0.36 + down.fraction * 0.2, 0.5 - 0.98 * 0.04, 1e-5);
+  // 40 cm toward the box on the table: stopped at the box (furniture), the default goes into it
+  down = SetDownAlongMove(world, 0, Position2(-0.36, 0.3), 0.0, 0.003);
+  EXPECT_EQ(down.fraction, 1.0);
+  down = SetDownAlongMove(world, 0, Position2(-0.36, 0.3), 0.0, 0.003, true);
+  EXPECT_TRUE(down.left_surface);
+  EXPECT_LT(down.fraction, 1.0);
+  // a move that stays on the table: the whole move either way
+  down = SetDownAlongMove(world, 0, Position2(-0.1, -0.1), 0.3, 0.003, true);
+  EXPECT_EQ(down.fraction, 1.0);
+  EXPECT_FALSE(down.left_surface);
+}
+
 TEST(Simulator, APieceIsSetDownAlongItsMoveClearOfTheOtherPieces) {
   const Scenario s =
       Parse(ScenarioText("    - {type: block, name: a, center: [0.0, 0.5], tag: 1}\n"

@@ -170,7 +170,7 @@ TEST(GeneratedWorlds, AWorldsBytesDoNotDependOnThePlatform) {
             "name: gap-1\nseed: 1\ntask: experiment2.task\ntime_limit_s: 1800\nexpect: "
             "complete\nexpect_reason: \"a bridge of two wedges and 0 blocks (160 mm) rests at "
             "least 20 mm on each side of the 0.111 m gap\"\n");
-  EXPECT_EQ(h, 16019876188827015620ull) << g.yaml;
+  EXPECT_EQ(h, 13031061210821092706ull) << g.yaml;
 }
 
 TEST(GeneratedWorlds, ASixtyCentimetreGapIsCannot) {

@@ -189,6 +189,10 @@ async function checkGoodPage(context, url, log, work, label) {
     const expected = log.verdict.world_check.confirmed ? /world: confirmed/ : /world: contradicts/;
     check(expected.test(shownVerdict), `${label}: the header shows the world's check of the verdict`, shownVerdict);
   }
+  if (log.verdict && log.verdict.expectation) {
+    const shownVerdict = await page.locator('#verdict').innerText();
+    check(/against the world: /.test(shownVerdict), `${label}: the header shows the verdict against the world's stated answer`, shownVerdict);
+  }
   check(entries.some((e) => e.kind === 'controller_state') && entries.some((e) => e.kind === 'action'),
     `${label}: the timeline lists controller states and actions`);
 

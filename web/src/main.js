@@ -78,6 +78,19 @@ class Viewer {
           .concat(wc.unchecked.map((g) => `· ${g}: not checked`)).join('\n');
         verdict.appendChild(mark);
       }
+      // the verdict against the world's stated answer (a generated world's expect:)
+      const x = v.expectation;
+      const falseVerdict = v.judgement === 'false_cannot' || v.judgement === 'false_completed';
+      if (x || falseVerdict) {
+        const mark = document.createElement('span');
+        const label = { completed: 'completed, confirmed', confirmed_cannot: 'cannot, confirmed', false_cannot: 'false "cannot"',
+          false_completed: 'false "completed"', expectation_wrong: 'the stated answer was wrong', cannot_unchecked: 'cannot, unchecked',
+          failed: 'no verdict' }[v.judgement] || v.judgement;
+        mark.className = `judgement ${falseVerdict ? 'false' : 'agrees'}`;
+        mark.textContent = ` · against the world: ${label}`;
+        if (x) mark.title = `the world: ${x.expect}${x.reason ? ` — ${x.reason}` : ''}`;
+        verdict.appendChild(mark);
+      }
     } else {
       verdict.textContent = 'no verdict';
     }

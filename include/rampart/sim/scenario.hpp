@@ -89,6 +89,10 @@ struct FaultSpec {
   FaultKind kind = FaultKind::kMissedDetection;
   double probability = 0.0;  ///< per frame / per behaviour / per run, see docs/simulation.md
   double magnitude = 1.0;    ///< scales the fault's effect (1 = the default size)
+  /** setup.misplaced_object: the piece stays on the surface it stands on and clear of the
+   * furniture (`on_its_surface: true`; SetDownAlongMove), as an experimenter's misplacement;
+   * false (the default): the drawn move may carry it over a table's edge, and it falls. */
+  bool on_its_surface = false;
 };
 
 /** The front RGB-D camera (Orbbec Astra Mini: 60 x 49.5 degree field of view, 0.6 - 5 m, 640 x

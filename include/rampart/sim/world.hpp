@@ -95,6 +95,7 @@ class World;
 struct SetDown {
   double fraction = 1.0;  ///< of the move and of the turn, in [0, 1]; 1: the whole move is clear
   int overlapped = -1;    ///< a piece the whole move would overlap, -1 if none
+  bool left_surface = false;  ///< on_its_surface: the whole move would leave its surface
 };
 
 /**
@@ -106,9 +107,15 @@ struct SetDown {
  * touch: an assembled ramp). Pieces whose heights do not meet (one stacked on another, one on the
  * floor below a table) are never in the way. The fraction is the largest clear one of a grid of
  * 1/100 steps, then bisected to 1e-6, and always clear (t = 0, where it stands, is).
+ *
+ * With @p on_its_surface the piece is also kept on the surface it stands on, as an
+ * experimenter who misplaces a piece still sets it down on its table: every corner of its
+ * footprint (and its centre) over support at its own bottom's height (within 1 mm), and no
+ * overlap (SolidsOverlap) with the furniture. @p overlapped is then -1 when what the whole move
+ * met was the surface's edge or the furniture (SetDown::left_surface says so).
  */
 SetDown SetDownAlongMove(const World& world, int piece, const Position2& move, double turn_rad,
-                         double clearance_m);
+                         double clearance_m, bool on_its_surface = false);
 
 /** Side length of the black square of a tag textured on an 80 mm face: the 10-cell tag36h11 image
  * (with its white border) spans 70 mm, so 8 cells = 56 mm (AprilTag's "tag size"). */
