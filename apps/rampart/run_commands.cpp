@@ -725,14 +725,15 @@ std::string FormatBatchTable(const BatchTable& t) {
   }
   s += FormatJudgements(t);
   for (const auto& f : t.failures) {
+    // a false verdict is named after the reason, so that a line still starts "seed N: category:"
     const std::string verdict = f.judgement == "false_cannot" || f.judgement == "false_completed"
-                                    ? fmt::format(" ({})", JudgementLabel(f.judgement))
+                                    ? fmt::format(" [{}]", JudgementLabel(f.judgement))
                                     : "";
     if (f.scenario.empty()) {
-      s += fmt::format("  seed {}: {}{}: {}\n", f.seed, f.category, verdict, f.reason);
+      s += fmt::format("  seed {}: {}: {}{}\n", f.seed, f.category, f.reason, verdict);
     } else {
-      s += fmt::format("  {} (seed {}): {}{}: {}\n", f.scenario, f.seed, f.category, verdict,
-                       f.reason);
+      s += fmt::format("  {} (seed {}): {}: {}{}\n", f.scenario, f.seed, f.category, f.reason,
+                       verdict);
     }
   }
   return s;
