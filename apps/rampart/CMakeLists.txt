@@ -1,10 +1,11 @@
 # The end-to-end runs of `rampart run` and `rampart batch` (run_mission.hpp, world_check.hpp) as a
 # library, for the CLI and the Python bindings (python/). The MPI half of `batch` is not in it:
 # each consumer adds batch_mpi.cpp (the CLI, when an MPI was found) or batch_no_mpi.cpp.
-add_library(rampart_run STATIC run_commands.cpp world_check.cpp batch.cpp)
+add_library(rampart_run STATIC run_commands.cpp world_check.cpp batch.cpp verdicts.cpp
+  generate_commands.cpp)
 set_target_properties(rampart_run PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(rampart_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(rampart_run PUBLIC rampart::planner rampart::sim rampart::sim_mission rampart::viz
+target_link_libraries(rampart_run PUBLIC rampart::planner rampart::sim rampart::sim_mission rampart::sim_generate rampart::viz
   rampart::library CLI11::CLI11 nlohmann_json::nlohmann_json)
 rampart_set_warnings(rampart_run)
 
@@ -34,6 +35,7 @@ if(RAMPART_WITH_MPI AND MPI_C_FOUND)
 else()
   target_sources(rampart_cli PRIVATE batch_no_mpi.cpp)
 endif()
+target_link_libraries(rampart_cli PRIVATE rampart::sim_generate)
 rampart_set_warnings(rampart_cli)
 install(TARGETS rampart_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
