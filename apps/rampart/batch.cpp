@@ -83,7 +83,7 @@ BatchTable TableOf(const std::filesystem::path& scenario, const std::vector<Batc
   t.fault_scale = fault_scale;
   for (const BatchRun& r : runs) {
     ++t.counts[r.category];
-    if (r.category != "success") t.failures.push_back({r.seed, r.category, r.reason});
+    if (r.category != "success") t.failures.push_back({r.seed, r.category, r.reason, {}, {}});
   }
   return t;
 }

@@ -153,7 +153,7 @@ py::dict Batch(const py::handle& scenario_arg, int runs, std::uint64_t first_see
     const Outcome& r = results[static_cast<std::size_t>(i)];
     const std::uint64_t seed = first_seed + static_cast<std::uint64_t>(i);
     ++table.counts[r.category];
-    if (r.category != "success") table.failures.push_back({seed, r.category, r.reason});
+    if (r.category != "success") table.failures.push_back({seed, r.category, r.reason, {}, {}});
     py::dict d;
     d["seed"] = seed;
     d["category"] = r.category;
