@@ -1,11 +1,7 @@
-// rampart: the command-line tool. main() alone turns exceptions into messages and exit codes:
-// 0 success, 1 an expected negative outcome a command documents, 2 bad input, 3 an internal error.
-#include <cstdio>
-#include <exception>
-
-#include "commands.hpp"
-#include "rampart/common/error.hpp"
-#include "rampart/common/log.hpp"
+// rampart: the command-line tool. main() alone (through ParseAndRun, entry.hpp) turns exceptions
+// into messages and exit codes: 0 success, 1 an expected negative outcome a command documents,
+// 2 bad input, 3 an internal error.
+#include "entry.hpp"
 #include "rampart/config.hpp"
 
 int main(int argc, char** argv) {
@@ -31,25 +27,5 @@ int main(int argc, char** argv) {
   rampart::cli::AddRunCommands(app, &action);
   rampart::cli::AddScenarioCommands(app, &action);
 
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : 2;
-  }
-  rampart::SetupLogging(quiet     ? rampart::Verbosity::kQuiet
-                        : verbose ? rampart::Verbosity::kVerbose
-                                  : rampart::Verbosity::kNormal);
-  try {
-    return action ? action() : 0;
-  } catch (const rampart::InputError& e) {
-    std::fprintf(stderr, "rampart: error: %s\n", e.what());
-    return 2;
-  } catch (const rampart::InternalError& e) {
-    std::fprintf(stderr, "rampart: %s\n", e.what());
-    return 3;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "rampart: error: %s\n", e.what());
-    return 2;
-  }
+  return rampart::cli::ParseAndRun(app, argc, argv, action, quiet, verbose, "rampart");
 }

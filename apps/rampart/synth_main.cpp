@@ -6,14 +6,10 @@
 //   rampart-synth SPEC [options]   ≡   rampart synth SPEC [options]
 //
 // Exit codes as rampart's: 0 for both verdicts, 2 bad input, 3 an internal error (a failed check).
-#include <cstdio>
 #include <cstring>
-#include <exception>
 #include <vector>
 
-#include "commands.hpp"
-#include "rampart/common/error.hpp"
-#include "rampart/common/log.hpp"
+#include "entry.hpp"
 #include "rampart/config.hpp"
 
 int main(int argc, char** argv) {
@@ -39,25 +35,6 @@ int main(int argc, char** argv) {
   if (k < argc) args.push_back(synth);
   for (; k < argc; ++k) args.push_back(argv[k]);
   if (args.size() == 1) args.push_back(synth);  // no arguments: the subcommand's own usage error
-  try {
-    app.parse(static_cast<int>(args.size()), args.data());
-  } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : 2;
-  }
-  rampart::SetupLogging(quiet     ? rampart::Verbosity::kQuiet
-                        : verbose ? rampart::Verbosity::kVerbose
-                                  : rampart::Verbosity::kNormal);
-  try {
-    return action ? action() : 0;
-  } catch (const rampart::InputError& e) {
-    std::fprintf(stderr, "rampart-synth: error: %s\n", e.what());
-    return 2;
-  } catch (const rampart::InternalError& e) {
-    std::fprintf(stderr, "rampart-synth: %s\n", e.what());
-    return 3;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "rampart-synth: error: %s\n", e.what());
-    return 2;
-  }
+  return rampart::cli::ParseAndRun(app, static_cast<int>(args.size()), args.data(), action, quiet,
+                                   verbose, "rampart-synth");
 }
