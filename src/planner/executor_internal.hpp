@@ -252,6 +252,9 @@ class Executor {
   // --- recovery budget (recovery.cpp)
   bool CanRecover(const std::string& kind) const;
   bool Recover(const std::string& kind, const std::string& why);
+  /** A confirmation step of the normal loop (look after or before acting), on whether or not
+   * recovery is: logged as perception "confirm (@p kind): @p why". */
+  void Confirm(const std::string& kind, const std::string& why);
 
   // --- action resolution and motion: behaviours resolved against the design library (resolve.cpp)
   BehaviourStatus Execute(const BehaviourCommand& cmd, const std::string& behaviour,

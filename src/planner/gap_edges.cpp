@@ -140,19 +140,17 @@ std::optional<std::pair<double, double>> Executor::MeasureGap(const Characteriza
   return std::make_pair(*x1 - *x0, 0.5 * (*x0 + *x1));
 }
 
-/** Recovery (`remeasure_gap`, re-perceive before building): drives to kGapView_m before the
+/** Confirmation before building (`remeasure_gap`, always on): drives to kGapView_m before the
  * gap of @p plan, facing across it, and fuses kGapViewFrames fresh front frames into a map of
  * their own (the belief's geometry, nothing else in it): from one viewpoint both edges are seen
  * in the same frames, so an error of the pose estimate moves both alike and the width stays.
  * @returns the index of a new characterization snapshot: that of @p snap with the fresh map
- * (its regions and features kept), or nullopt (recovery off, or the viewpoint not reached). */
+ * (its regions and features kept), or nullopt (the viewpoint not reached). */
 std::optional<int> Executor::RemeasureGap(const Plan& plan, int snap, const Position2& goal) {
   const Pose2 view = plan.pose * Pose2(-kGapView_m, 0, 0);
-  if (!Recover("remeasure_gap",
-               fmt::format("measure the {:.3f} m gap at {} again in fresh frames from {:.2f} m "
-                           "before it",
-                           plan.size_m, plan.pose.ToString(), kGapView_m)))
-    return std::nullopt;
+  Confirm("remeasure_gap", fmt::format("measure the {:.3f} m gap at {} again in fresh frames "
+                                       "from {:.2f} m before it",
+                                       plan.size_m, plan.pose.ToString(), kGapView_m));
   ++remeasured_;
   // facing the goal across the gap, else along the feature's axis (which a map that misled
   // the measurement may have turned off the gap's normal), else as the robot faces now
@@ -226,18 +224,20 @@ Pose2 Executor::AlongFeltEdge(const Plan& plan) {
 }
 
 /** The look at a gap from kGapView_m before it along @p feature's axis that relook_gap and
- * sight_gap share: recovery @p name, at most twice a mission (@p count), logged with @p reason;
- * the robot drives to the viewpoint (@p drive_label) and takes kGapViewFrames fresh front frames.
- * @returns their map, or nullopt when recovery is off, the bound is reached, the viewpoint is not
- * standable, or it is not reached (then @p unreached is noted). */
+ * sight_gap share: a confirmation step of the normal loop (on with recovery off too: the
+ * estimate's drift between the map's look and the release is noise, not a fault), at most
+ * twice a mission each (@p count), logged as perception @p name with @p reason; the robot
+ * drives to the viewpoint (@p drive_label) and takes kGapViewFrames fresh front frames.
+ * @returns their map, or nullopt when the bound is reached, the viewpoint is not standable, or
+ * it is not reached (then @p unreached is noted). */
 std::optional<map::ElevationMap> Executor::LookAtGap(const Pose2& feature, const char* name,
                                                      int& count, const std::string& reason,
                                                      const char* drive_label,
                                                      const char* unreached) {
-  if (!options_.recovery || count >= 2) return std::nullopt;
+  if (count >= 2) return std::nullopt;
   const Pose2 view = feature * Pose2(-kGapView_m, 0, 0);
   if (!IsStandable(view.translation())) return std::nullopt;
-  if (!Recover(name, reason)) return std::nullopt;
+  Confirm(name, reason);
   ++count;
   if (DriveTo(view.translation(), 0.05, view.yaw(), drive_label) != Reach::kArrived) {
     Emit("note", unreached);

@@ -5,9 +5,9 @@
 
 namespace rampart::planner::internal {
 
-/** Recovery (`relook_gap`): the bridge @p d was released and landed where
- * it was sent, at @p lies (its axis, estimate's frame) on the gap @p feature as the map
- * located it minutes before. Since then the estimate may have drifted (turns' scale errors, a
+/** Confirmation after the release (`relook_gap`, always on): the bridge @p d was released and
+ * landed where it was sent, at @p lies (its axis, estimate's frame) on the gap @p feature as the
+ * map located it minutes before. Since then the estimate may have drifted (turns' scale errors, a
  * wheel slip of 5-16 deg unseen by odometry, no tag of the world in view): the bridge then
  * lies where the map's gap is, not where the gap is. The
  * robot backs to kGapView_m before the gap along its axis and sees both, now, in the same
@@ -82,17 +82,18 @@ std::optional<Pose2> Executor::RelookGap(const Design& d, const Pose2& lies, con
   return gap;
 }
 
-/** Recovery (`sight_gap`): the bridge @p d, carried, is about to be set on the gap
+/** Confirmation before the release (`sight_gap`, always on): the bridge @p d, carried, is about to
+ * be set on the gap
  * @p feature as the map located it minutes before (and the felt edge moved it). Meanwhile the
  * estimate drifts (the lift's and the carry's turns, their scale errors; a wheel slip unseen by
  * odometry; no tag of the world in view while carrying): the bridge then goes where the map's
- * gap is, turned off the gap or short of it, and may fall into it at its release (Exp. II seeds
- * 124, 192: 9-12 deg). Before the release the robot looks at the gap from kGapView_m before
- * it, holding the bridge (which hides part of the view: the lines beside it are fitted), fits
- * its edges (FitGapEdges), and, when the gap seen now is turned more than kSightGapTurn or
- * shifted along its axis more than kSightGapAlong_m from the mapped one, places on the gap as
- * seen, moved by @p camera_shift_m as relook_gap moves it; else, for a bridge centred from the
- * felt edge (@p felt) on a gap whose width as measured (@p width_m, plus the @p narrowed_m
+ * gap is, turned off the gap or short of it, and may fall into it at its release (a turn of 9-12
+ * deg drops a bridge-160 off a 16 cm gap's edges). Before the release the robot looks at the gap
+ * from kGapView_m before it, holding the bridge (which hides part of the view: the lines beside it
+ * are fitted), fits its edges (FitGapEdges), and, when the gap seen now is turned more than
+ * kSightGapTurn or shifted along its axis more than kSightGapAlong_m from the mapped one, places on
+ * the gap as seen, moved by @p camera_shift_m as relook_gap moves it; else, for a bridge centred
+ * from the felt edge (@p felt) on a gap whose width as measured (@p width_m, plus the @p narrowed_m
  * recalibrate_camera took off it before building) is more than kSightGapNarrower_m wider than
  * the fresh frames, nearer by half of what the centring still lacks (SightGapNarrower). Either
  * way it is slid along the edges to keep kGapSideRoom_m from where the gap ends on the fresh

@@ -18,4 +18,8 @@ bool Executor::Recover(const std::string& kind, const std::string& why) {
   return true;
 }
 
+void Executor::Confirm(const std::string& kind, const std::string& why) {
+  Emit("perception", fmt::format("confirm ({}): {}", kind, why), "detected");
+}
+
 }  // namespace rampart::planner::internal

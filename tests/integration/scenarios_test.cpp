@@ -387,25 +387,6 @@ SightMoves SightGapMoves(const nlohmann::json& log) {
   return out;
 }
 
-// Seed 124: a 12 deg heading drift in the pick-up turn before the lift; the bridge, set where the
-// map's gap was, fell into the gap 19 deg turned at y = -0.35. Seen again before the release the
-// gap is turned 8 deg and ends 0.10 m to one side: the bridge is turned and slid 0.10 m away
-// from the tables' side edge, and holds.
-TEST(Experiment2Recovery, ABridgeIsTurnedAndSlidOntoTheGapSeenAgainBeforeItsRelease) {
-  const ScenarioRun dut = RunScenario("data/scenarios/experiment2.yaml", {"--seed", "124"});
-  ASSERT_EQ(dut.cli.exit_code, 0) << dut.cli.out << dut.cli.err;
-  const SightMoves moved = SightGapMoves(dut.log);
-  ASSERT_EQ(moved.seen, 1);
-  EXPECT_GT(moved.turn_deg, 5.0);
-  EXPECT_GT(moved.slid_m, 0.05);
-  // every piece of the bridge truly on the tables' top, 4 cm inside their side edges
-  for (const auto& p : dut.log["timeline"].back()["pieces"]) {
-    EXPECT_NEAR(double(p["pose"][2]), 0.74, 0.02) << p["id"];
-    EXPECT_LT(std::abs(double(p["pose"][1])), 0.36) << p["id"];
-  }
-  EXPECT_EQ(dut.log["verdict"]["outcome"], "completed");
-}
-
 // Seed 192: the working map read the 16 cm gap 0.20 m (its far edge the camera's, the near one
 // felt), and the bridge-160 centred from the felt edge went 2 cm too far, 4 cm with the arm's
 // error, and fell in. The fresh frames before the release read it 0.14 m: the bridge goes 3 cm

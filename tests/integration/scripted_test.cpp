@@ -25,7 +25,8 @@ struct ScriptedRun {
 
 /** Runs the shipped scenario @p shipped (under data/scenarios) with `script:` @p entries (YAML
  * list items, one per line) and no random fault. */
-ScriptedRun RunScripted(const std::string& shipped, const std::string& entries) {
+ScriptedRun RunScripted(const std::string& shipped, const std::string& entries,
+                        const std::vector<std::string>& extra = {}) {
   const std::filesystem::path source = testing::SourceDir() / "data/scenarios" / shipped;
   std::ifstream in(source);
   std::stringstream text;
@@ -42,8 +43,10 @@ ScriptedRun RunScripted(const std::string& shipped, const std::string& entries) 
   const std::filesystem::path scenario = dir / ("scripted-" + shipped);
   std::ofstream(scenario) << text.str();
   ScriptedRun r;
-  r.cli = testing::RunCli(
-      {"run", scenario.string(), "--out", (dir / "out").string(), "--quiet", "--fault-scale", "0"});
+  std::vector<std::string> args{"run",     scenario.string(), "--out", (dir / "out").string(),
+                                "--quiet", "--fault-scale",   "0"};
+  args.insert(args.end(), extra.begin(), extra.end());
+  r.cli = testing::RunCli(args);
   std::ifstream log(dir / "out" / "mission.json");
   if (log) r.log = nlohmann::json::parse(log);
   return r;
@@ -59,6 +62,15 @@ std::vector<nlohmann::json> Events(const nlohmann::json& log, const std::string&
 int Recoveries(const nlohmann::json& log, const std::string& action) {
   int n = 0;
   for (const auto& e : Events(log, "recovery")) n += e["action"] == action ? 1 : 0;
+  return n;
+}
+
+// The confirmation steps of the normal loop (sight_gap, relook_gap, remeasure_gap): perception
+// events "confirm (kind): …", logged whether or not recovery is on.
+int Confirmations(const nlohmann::json& log, const std::string& kind) {
+  int n = 0;
+  for (const auto& e : Events(log, "perception"))
+    n += std::string(e["summary"]).rfind("confirm (" + kind + ")", 0) == 0 ? 1 : 0;
   return n;
 }
 
@@ -196,7 +208,7 @@ TEST(ScriptedCamera, AGapReadNarrowByACameraMountedShortGetsTheLongerBridge) {
   ExpectOnlyTheScriptedFault(dut.log, "perception.camera_miscalibration");
   ASSERT_EQ(dut.log["structures"].size(), 1u);
   EXPECT_EQ(dut.log["structures"][0]["library_entry"], "bridge-160");
-  EXPECT_GE(Recoveries(dut.log, "recalibrate_camera") + Recoveries(dut.log, "remeasure_gap"), 1);
+  EXPECT_GE(Recoveries(dut.log, "recalibrate_camera") + Confirmations(dut.log, "remeasure_gap"), 1);
   ExpectTheBridgeOnTheTables(dut.log);
   ExpectCompletedAsTheWorldConfirms(dut);
 }
@@ -265,7 +277,43 @@ TEST(ScriptedSlip, ABridgeGoesAlongToTheGapSeenAgainAfterAWheelSlip) {
                                       "  - {kind: wheel_slip, drive: 1, carrying: [wedge_a, "
                                       "wedge_b, block_a], move: [-0.13, 0, 0]}\n");
   ExpectOnlyTheScriptedFault(dut.log, "navigation.drift");
-  EXPECT_GE(Recoveries(dut.log, "sight_gap"), 1);
+  EXPECT_GE(Confirmations(dut.log, "sight_gap"), 1);
+  ExpectTheBridgeOnTheTables(dut.log);
+  ExpectCompletedAsTheWorldConfirms(dut);
+}
+
+// Experiment II, the wheels slip 12 deg (turning, unseen by odometry) on the first drive
+// carrying the whole bridge: set where the estimate says, it would go down turned off the gap's
+// normal and fall. Seen again before the release, the gap is turned by as much as the slip
+// (less the arm's and the fit's errors): the bridge is turned with it, holds, and is crossed.
+TEST(ScriptedSlip, ABridgeIsTurnedOntoTheGapSeenAgainAfterATurningSlip) {
+  const ScriptedRun dut = RunScripted("experiment2.yaml",
+                                      "  - {kind: wheel_slip, drive: 1, carrying: [wedge_a, "
+                                      "wedge_b, block_a], move: [0, 0, 12]}\n");
+  ExpectOnlyTheScriptedFault(dut.log, "navigation.drift");
+  ASSERT_GE(Confirmations(dut.log, "sight_gap"), 1);
+  const std::regex turned(R"(\(turned ([-+0-9.]+) deg, [-+0-9.]+ m along, slid [-+0-9.]+ m\))");
+  double turn_deg = 0;
+  for (const auto& e : Events(dut.log, "perception")) {
+    std::smatch m;
+    const std::string text = e["summary"];
+    if (std::regex_search(text, m, turned)) turn_deg = std::stod(m[1]);
+  }
+  EXPECT_GT(std::abs(turn_deg), 6.0) << "the target turned with the gap seen again";
+  ExpectTheBridgeOnTheTables(dut.log);
+  ExpectCompletedAsTheWorldConfirms(dut);
+}
+
+// The 13 cm slip backwards with recovery off: seeing the gap again before the release is a step of
+// the normal loop, not a recovery, so the bridge still goes to the gap as seen and is crossed.
+TEST(ScriptedSlip, TheGapIsSeenAgainBeforeTheReleaseWithRecoveryOff) {
+  const ScriptedRun dut = RunScripted("experiment2.yaml",
+                                      "  - {kind: wheel_slip, drive: 1, carrying: [wedge_a, "
+                                      "wedge_b, block_a], move: [-0.13, 0, 0]}\n",
+                                      {"--no-recovery"});
+  ExpectOnlyTheScriptedFault(dut.log, "navigation.drift");
+  EXPECT_TRUE(Events(dut.log, "recovery").empty());
+  EXPECT_GE(Confirmations(dut.log, "sight_gap"), 1);
   ExpectTheBridgeOnTheTables(dut.log);
   ExpectCompletedAsTheWorldConfirms(dut);
 }
