@@ -106,6 +106,43 @@ map::RgbImage Strip(const std::vector<map::RgbImage>& panels) {
   return out;
 }
 
+/** A synthesized controller for the log (docs/mission-log.md, `controllers[]`): an integer
+ * variable x of lo…hi shows as the propositions `x=lo` … `x=hi`, one true in each state. */
+viz::LogController ControllerOf(const synth::Specification& spec, const synth::Strategy& st,
+                                std::string id, std::string label, bool assembly) {
+  viz::LogController lc;
+  lc.id = std::move(id);
+  lc.label = std::move(label);
+  lc.assembly = assembly;
+  const auto& vars = spec.variables();
+  for (const synth::Variable& v : vars) {
+    const bool input = v.owner == synth::Player::kEnvironment;
+    if (v.kind == synth::Variable::Kind::kInteger) {
+      for (std::int64_t x = v.lo; x <= v.hi; ++x)
+        lc.propositions.push_back({fmt::format("{}={}", v.name, x), input});
+    } else {
+      lc.propositions.push_back({v.name, input});
+    }
+  }
+  lc.initial = st.InitialStates();
+  for (std::size_t i = 0; i < st.states.size(); ++i) {
+    viz::LogController::State s;
+    s.id = static_cast<int>(i);
+    s.rank = st.states[i].goal;
+    for (std::size_t v = 0; v < vars.size(); ++v) {
+      const std::int64_t x = st.Value(spec, static_cast<int>(i), static_cast<int>(v));
+      if (vars[v].kind == synth::Variable::Kind::kInteger)
+        s.true_propositions.push_back(fmt::format("{}={}", vars[v].name, x));
+      else if (x != 0)
+        s.true_propositions.push_back(vars[v].name);
+    }
+    s.label = fmt::format("{}", fmt::join(s.true_propositions, ", "));
+    s.successors = st.states[i].successors;
+    lc.states.push_back(std::move(s));
+  }
+  return lc;
+}
+
 }  // namespace
 
 RunOutput RunScenario(const std::filesystem::path& scenario_path, std::optional<std::uint64_t> seed,
@@ -218,6 +255,10 @@ RunOutput RunScenario(const std::filesystem::path& scenario_path, std::optional<
   std::string current_action, current_behaviour;
   std::vector<std::string> controller_stack = {"task"};
   int controller_state = 0;
+  // the assembly plan running (controller id, state), from its "started" event to "complete"
+  std::optional<std::pair<std::string, int>> assembly_state;
+  bool assembly_complete = false;  // shown in its last state until the next event
+  int assembly_plans_started = 0;
   double last_sample = -1;
   // a reconfiguration under way (from, to, start time): the modules move from layout to layout
   std::optional<std::tuple<std::string, std::string, double>> reconfiguring;
@@ -250,6 +291,7 @@ RunOutput RunScenario(const std::filesystem::path& scenario_path, std::optional<
       }
     }
     s.controllers.push_back({"task", controller_state});
+    if (assembly_state) s.controllers.push_back({assembly_state->first, assembly_state->second});
     if (!current_action.empty()) s.action = current_action;
     if (!current_behaviour.empty()) s.behaviour = current_behaviour;
     const auto& st = sim.world().state();
@@ -286,6 +328,10 @@ RunOutput RunScenario(const std::filesystem::path& scenario_path, std::optional<
   std::size_t faults_seen = 0;
   int structures_decided = 0;
   options.on_event = [&](const planner::MissionEvent& e) {
+    if (assembly_complete) {
+      assembly_state.reset();
+      assembly_complete = false;
+    }
     // faults the simulator logged since the last event (ground truth, for the log only)
     for (; faults_seen < sim.faults().size(); ++faults_seen) {
       const sim::FaultEvent& f = sim.faults()[faults_seen];
@@ -313,6 +359,15 @@ RunOutput RunScenario(const std::filesystem::path& scenario_path, std::optional<
       } else {
         log.events.push_back({t, viz::EventKind::kNote, e.summary, nlohmann::json::object()});
       }
+    } else if (e.kind == "assembly_plan") {
+      if (e.status == "started")
+        assembly_state.emplace(fmt::format("assembly-{}", assembly_plans_started++), e.state);
+      if (assembly_state) {
+        assembly_state->second = e.state;
+        log.events.push_back(
+            viz::MakeControllerStateEvent(t, assembly_state->first, e.state, e.summary));
+      }
+      assembly_complete = e.status == "complete";
     } else if (e.kind == "action") {
       current_action = e.status == "started" ? e.name : "";
       log.events.push_back(viz::MakeActionEvent(t, e.name, status(e.status), e.summary));
@@ -479,28 +534,17 @@ RunOutput RunScenario(const std::filesystem::path& scenario_path, std::optional<
   if (!r.controller.strategy) {
     for (auto& s : log.timeline) s.controllers.clear();
   }
-  if (r.controller.strategy) {
-    viz::LogController lc;
-    lc.id = "task";
-    lc.label = "task controller";
-    for (const auto& v : r.controller.spec.variables()) {
-      lc.propositions.push_back({v.name, v.owner == synth::Player::kEnvironment});
-    }
-    const synth::Strategy& st = *r.controller.strategy;
-    lc.initial = st.InitialStates();
-    for (std::size_t i = 0; i < st.states.size(); ++i) {
-      viz::LogController::State s;
-      s.id = static_cast<int>(i);
-      s.rank = st.states[i].goal;
-      for (std::size_t v = 0; v < r.controller.spec.variables().size(); ++v) {
-        if (st.Value(r.controller.spec, static_cast<int>(i), static_cast<int>(v)))
-          s.true_propositions.push_back(r.controller.spec.variables()[v].name);
-      }
-      s.label = fmt::format("{}", fmt::join(s.true_propositions, ", "));
-      s.successors = st.states[i].successors;
-      lc.states.push_back(std::move(s));
-    }
-    log.controllers.push_back(std::move(lc));
+  if (r.controller.strategy)
+    log.controllers.push_back(
+        ControllerOf(r.controller.spec, *r.controller.strategy, "task", "task controller", false));
+  // each structure's assembly plan (paper §III-C), as it ran
+  for (std::size_t i = 0; i < r.assembly_plans.size(); ++i) {
+    const planner::AssemblyPlanLog& a = r.assembly_plans[i];
+    log.controllers.push_back(
+        ControllerOf(a.spec, a.strategy, fmt::format("assembly-{}", i),
+                     fmt::format("assembly plan of {}",
+                                 r.structures[static_cast<std::size_t>(a.structure)].design),
+                     true));
   }
   for (std::size_t i = 0; i < r.structures.size(); ++i) {
     const planner::BuiltStructure& b = r.structures[i];
@@ -514,6 +558,7 @@ RunOutput RunScenario(const std::filesystem::path& scenario_path, std::optional<
     }
     for (int tag : b.tags) ls.pieces.push_back(piece_of_tag[tag]);
     if (b.t_placed_s > 0) ls.placed_pose = viz::Pose3::FromPose2(b.pose, b.z_m);
+    if (b.assembly_plan >= 0) ls.assembly_plan = fmt::format("assembly-{}", b.assembly_plan);
     ls.t_decided_s = b.t_decided_s;
     if (b.t_placed_s > 0) ls.t_placed_s = b.t_placed_s;
     log.structures.push_back(ls);

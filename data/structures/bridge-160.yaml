@@ -5,7 +5,7 @@ kind: bridge
 template: gap-160
 target_m: 0.16
 description: "the paper's bridge: a wedge up, a block, a wedge down"
-pieces:                        # assembly order; x across the gap
+pieces:                        # any order (the library orders the assembly); x across the gap
   - {kind: wedge, at: [0.04, 0, 0]}
   - {kind: block, at: [0.12, 0, 0]}
   - {kind: wedge, at: [0.20, 0, 0], yaw_deg: 180}

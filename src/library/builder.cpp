@@ -12,7 +12,8 @@
 namespace rampart::library {
 
 namespace internal {
-std::string PlacementProblem(const Structure& s, int i);  // structure.cpp
+std::string PlacementProblem(const Structure& s, int i,
+                             const std::vector<int>& before);  // structure.cpp
 }
 
 synth::Strategy SynthesizeAssemblyPlan(const Structure& structure,
@@ -36,7 +37,8 @@ BuildReport BuildWithIdealBuilder(const Structure& structure, const Materials& s
   const std::vector<AssemblyStep> steps = structure.Steps();
 
   // the build site: what is placed, what the builder carries, what is left in stock
-  Structure site = structure;  // pieces [0, placed) stand
+  const std::vector<int> order = structure.AssemblyOrder();
+  Structure site = structure;  // the pieces of report.placed stand
   // the kind carried, if any (an int: GCC 12 warns falsely about an optional enum here)
   int carried = -1;
   int blocks_left = stock.blocks, wedges_left = stock.wedges;
@@ -94,8 +96,13 @@ BuildReport BuildWithIdealBuilder(const Structure& structure, const Materials& s
           carried = static_cast<int>(kind);
         }
       } else {
-        const int expected = static_cast<int>(report.placed.size());
-        if (carried != static_cast<int>(kind)) {
+        if (report.placed.size() >= order.size()) {
+          report.problems.push_back(
+              fmt::format("step {}: {} of piece {} after every piece was placed", step, st.action,
+                          st.piece + 1));
+          carried = -1;
+        } else if (const int expected = order[report.placed.size()];
+                   carried != static_cast<int>(kind)) {
           report.problems.push_back(fmt::format("step {}: {} without carrying a {}", step,
                                                 st.action, PieceKindName(kind)));
         } else if (st.piece != expected) {
@@ -103,7 +110,7 @@ BuildReport BuildWithIdealBuilder(const Structure& structure, const Materials& s
               fmt::format("step {}: places piece {} out of order (piece {} is next)", step,
                           st.piece + 1, expected + 1));
         } else {
-          const std::string why = internal::PlacementProblem(site, st.piece);
+          const std::string why = internal::PlacementProblem(site, st.piece, report.placed);
           if (!why.empty()) report.problems.push_back(fmt::format("step {}: {}", step, why));
           report.placed.push_back(st.piece);
           carried = -1;

@@ -64,12 +64,25 @@ BillOfMaterials Structure::Bill() const {
   return b;
 }
 
+std::vector<int> Structure::AssemblyOrder() const {
+  std::vector<int> order(pieces.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+  const auto level = [&](int i) {
+    return std::lround(pieces[static_cast<std::size_t>(i)].z_m / geometry.block_side_m);
+  };
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+    if (level(a) != level(b)) return level(a) < level(b);
+    return pieces[static_cast<std::size_t>(a)].x_m > pieces[static_cast<std::size_t>(b)].x_m + kEps;
+  });
+  return order;
+}
+
 std::vector<AssemblyStep> Structure::Steps() const {
   std::vector<AssemblyStep> steps;
-  for (std::size_t i = 0; i < pieces.size(); ++i) {
-    const bool block = pieces[i].kind == PieceKind::kBlock;
-    steps.push_back({block ? "pickUpBlock" : "pickUpWedge", static_cast<int>(i)});
-    steps.push_back({block ? "placeBlock" : "placeWedge", static_cast<int>(i)});
+  for (const int i : AssemblyOrder()) {
+    const bool block = pieces[static_cast<std::size_t>(i)].kind == PieceKind::kBlock;
+    steps.push_back({block ? "pickUpBlock" : "pickUpWedge", i});
+    steps.push_back({block ? "placeBlock" : "placeWedge", i});
   }
   return steps;
 }
@@ -148,7 +161,7 @@ std::string Structure::Describe() const {
   if (kind == StructureKind::kBridge)
     s += fmt::format("; spans gaps up to {:.3f} m with {:.3f} m of support on each side", span_m,
                      support_m);
-  s += "\n  pieces (assembly order; bottom-face centre in the structure frame):\n";
+  s += "\n  pieces (bottom-face centre in the structure frame):\n";
   for (std::size_t i = 0; i < pieces.size(); ++i) {
     const Piece& p = pieces[i];
     s += fmt::format("    {:>2}. {} at ({:.3f}, {:.3f}, {:.3f}) m, yaw {:.0f}°\n", i + 1,
@@ -163,7 +176,7 @@ std::string Structure::Describe() const {
   s += fmt::format("  assembly plan: {} construction steps (", Steps().size());
   bool first = true;
   for (const auto& st : Steps()) {
-    s += (first ? "" : ", ") + st.action;
+    s += fmt::format("{}{} {}", first ? "" : ", ", st.action, st.piece + 1);
     first = false;
   }
   s += ")\n";
@@ -220,7 +233,7 @@ std::string PieceName(const Structure& s, int i) {
 namespace internal {
 
 // Why piece @p i cannot be placed after pieces [0, i) of @p s; empty if it can.
-std::string PlacementProblem(const Structure& s, int i) {
+std::string PlacementProblem(const Structure& s, int i, const std::vector<int>& before) {
   const PieceGeometry& g = s.geometry;
   const Piece& p = s.pieces[static_cast<std::size_t>(i)];
   if (!AxisAligned(p.yaw_rad))
@@ -230,8 +243,8 @@ std::string PlacementProblem(const Structure& s, int i) {
   bool supported = std::abs(p.z_m) < kEps;
   if (p.z_m < -kEps)
     return fmt::format("{}: below the ground (z = {} m)", PieceName(s, i), Num(p.z_m));
-  bool joined = i == 0;
-  for (int j = 0; j < i; ++j) {
+  bool joined = before.empty();
+  for (const int j : before) {
     const Piece& q = s.pieces[static_cast<std::size_t>(j)];
     const Box c = BoxOf(q, g);
     const double ox = std::min(b.x1, c.x1) - std::max(b.x0, c.x0);
@@ -259,11 +272,11 @@ std::string PlacementProblem(const Structure& s, int i) {
   if (!supported)
     return fmt::format(
         "{} at z = {:.3f} m rests on nothing (a piece needs the ground or a block "
-        "placed before it beneath it)",
+        "that goes down before it beneath it)",
         PieceName(s, i), p.z_m);
   if (!joined)
     return fmt::format(
-        "{} joins no piece placed before it (magnet faces must touch, or it must "
+        "{} joins no piece that goes down before it (magnet faces must touch, or it must "
         "stand on a block)",
         PieceName(s, i));
   return "";
@@ -381,9 +394,11 @@ void RequireBuildable(const Structure& s, const DesignOptions& o) {
 std::vector<std::string> CheckStructure(const Structure& s, const DesignOptions& o) {
   std::vector<std::string> problems;
   if (s.pieces.empty()) problems.push_back(fmt::format("{} has no pieces", s.name));
-  for (int i = 0; i < static_cast<int>(s.pieces.size()); ++i) {
-    const std::string p = internal::PlacementProblem(s, i);
+  std::vector<int> before;
+  for (const int i : s.AssemblyOrder()) {
+    const std::string p = internal::PlacementProblem(s, i, before);
     if (!p.empty()) problems.push_back(p);
+    before.push_back(i);
   }
   if (s.incline_rad > o.max_incline_rad + 1e-9)
     problems.push_back(
@@ -641,10 +656,12 @@ Structure ParseStructure(const YamlFile& f, const std::vector<characterize::Temp
   s.placement.approach_in_feature =
       s.placement.structure_in_feature * Pose2(-DesignOptions{}.approach_distance_m, 0, 0);
   // a piece that cannot be placed is reported at its own line
-  for (int i = 0; i < static_cast<int>(s.pieces.size()); ++i) {
-    const std::string why = internal::PlacementProblem(s, i);
+  std::vector<int> before;
+  for (const int i : s.AssemblyOrder()) {
+    const std::string why = internal::PlacementProblem(s, i, before);
     RAMPART_THROW_IF(!why.empty(), s.pieces[static_cast<std::size_t>(i)].where,
                      "structure '{}' cannot be built: {}", s.name, why);
+    before.push_back(i);
   }
   const auto problems = CheckStructure(s);
   RAMPART_THROW_IF(!problems.empty(), f.Where(root), "structure '{}' cannot be built: {}", s.name,

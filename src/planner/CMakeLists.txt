@@ -13,6 +13,7 @@ rampart_add_library(planner
     gap_edges.cpp
     gap_sight.cpp
     gap_camera.cpp
+    assembly_plan.cpp
     assembly_pieces.cpp
     assembly_joints.cpp
     assembly.cpp

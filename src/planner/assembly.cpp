@@ -5,6 +5,48 @@
 
 namespace rampart::planner::internal {
 
+namespace {
+
+std::string StepText(const AssemblyPlanRun& run, const std::vector<int>& tags) {
+  const std::optional<library::AssemblyStep> st = run.Current();
+  if (!st) return "complete";
+  return fmt::format("{} piece {}", st->action, tags[static_cast<std::size_t>(st->piece)]);
+}
+
+}  // namespace
+
+AssemblyPlanRun Executor::StartAssemblyPlan(const Design& d, std::size_t si) {
+  AssemblyPlanRun run(d.structure);
+  BuiltStructure& b = result_.structures[si];
+  b.assembly_plan = static_cast<int>(result_.assembly_plans.size());
+  AssemblyPlanLog& log = result_.assembly_plans.emplace_back();
+  log.structure = static_cast<int>(si);
+  log.spec = run.spec();
+  log.strategy = run.strategy();
+  log.states.emplace_back(robot_.Now(), run.state());
+  Emit("assembly_plan",
+       fmt::format("assembly plan of {} ({} states): state {}: {}", d.name,
+                   run.strategy().states.size(), run.state(), StepText(run, b.tags)),
+       d.name, "started", "", run.state());
+  return run;
+}
+
+void Executor::AssemblyStepDone(AssemblyPlanRun& run, const Design& d, std::size_t si,
+                                const std::string& action, std::size_t k, const std::string& how) {
+  const std::optional<library::AssemblyStep> at = run.Current();
+  RAMPART_DEMAND(at && at->action == action && static_cast<std::size_t>(at->piece) == k,
+                 "the assembly plan of {} is not at {} of slot {}", d.name, action, k);
+  run.Done();
+  const BuiltStructure& b = result_.structures[si];
+  AssemblyPlanLog& log = result_.assembly_plans[static_cast<std::size_t>(b.assembly_plan)];
+  log.states.emplace_back(robot_.Now(), run.state());
+  log.complete = !run.Current();
+  Emit("assembly_plan",
+       fmt::format("assembly plan of {}: {} piece {} done ({}); state {}: {}", d.name, action,
+                   b.tags[k], how, run.state(), StepText(run, b.tags)),
+       d.name, log.complete ? "complete" : "step", action, run.state());
+}
+
 void Executor::Build(Plan& plan, int snap, const Position2& goal) {
   const Design& d = *plan.design;
   BuiltStructure built;
@@ -83,26 +125,37 @@ void Executor::Build(Plan& plan, int snap, const Position2& goal) {
         seen_placed.insert(plan.tags[k]);
     }
   }
+  // the structure's assembly plan drives its construction (paper §III-C)
+  std::optional<AssemblyPlanRun> assembly(StartAssemblyPlan(d, si));
   if (assembled) {
     Emit("structure", fmt::format("{} found already assembled at {}", d.name, site.ToString()),
          d.name, "assembled");
+    for (std::optional<library::AssemblyStep> at = assembly->Current(); at;
+         at = assembly->Current())
+      AssemblyStepDone(*assembly, d, si, at->action, static_cast<std::size_t>(at->piece),
+                       "the structure stands assembled");
   } else if (!single) {
-    // pieces go down farthest first, so the robot never reaches over what it placed
-    std::vector<std::size_t> order(d.pieces.size());
-    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-      if (d.pieces[a].level != d.pieces[b].level) return d.pieces[a].level < d.pieces[b].level;
-      return d.pieces[a].pose.x() > d.pieces[b].pose.x();
-    });
-    for (std::size_t k : order) {
-      if (std::find(placed.begin(), placed.end(), k) != placed.end()) continue;  // standing
+    // the structure's assembly plan orders the construction: each pickUp and place it names is
+    // performed, confirmed by perception, and only then reported done (library: the pieces go
+    // down lowest level first and, on a level, farthest first, so the robot never reaches over
+    // what it placed)
+    for (std::optional<library::AssemblyStep> at = assembly->Current(); at;
+         at = assembly->Current()) {
+      const auto k = static_cast<std::size_t>(at->piece);
+      const std::string kind = ActionNoun(d.pieces[k].kind);
+      if (std::find(placed.begin(), placed.end(), k) != placed.end()) {  // standing
+        AssemblyStepDone(*assembly, d, si, "pickUp" + kind, k, "it stands as designed");
+        AssemblyStepDone(*assembly, d, si, "place" + kind, k, "it stands as designed");
+        continue;
+      }
       const int tag = plan.tags[k];
       const Design::Piece& piece = d.pieces[k];
-      const std::string kind = ActionNoun(piece.kind);
       const Pose2 stance = site * Pose2(piece.pose.x() - kStance_m, 0, 0);
       bool joined_pair = false;  // recovery carry_joined: the piece carries its neighbour along
       for (int attempt = 0;; ++attempt) {
         PickUp(tag, "pickUp" + kind);
+        // a piece picked up again (to place it again) is part of the place action
+        if (attempt == 0) AssemblyStepDone(*assembly, d, si, "pickUp" + kind, k, "picked up");
         const double picked_s = robot_.Now();
         // each piece goes against the neighbour actually placed, as the robot re-perceived it,
         // not against its planned slot: magnets join only faces that abut (§III-B)
@@ -210,6 +263,9 @@ void Executor::Build(Plan& plan, int snap, const Position2& goal) {
               "hardware");
         }
       }
+      AssemblyStepDone(*assembly, d, si, "place" + kind, k,
+                       seen_placed.count(tag) ? "seen where the plan put it"
+                                              : "released; its tag is not in view");
       EmitEvent({robot_.Now(),
                  "piece",
                  fmt::format("attached piece {} to the {}", tag, d.name),
@@ -221,6 +277,9 @@ void Executor::Build(Plan& plan, int snap, const Position2& goal) {
                  -1,
                  {tag}});
     }
+    RAMPART_DEMAND(placed.size() == d.pieces.size(),
+                   "the assembly plan of {} ended with {} of {} pieces placed", d.name,
+                   placed.size(), d.pieces.size());
     Emit("structure", fmt::format("{} assembled", d.name), d.name, "assembled");
   }
   // carry the whole structure to the feature: pick it up by the piece nearest the robot
@@ -261,6 +320,10 @@ void Executor::Build(Plan& plan, int snap, const Position2& goal) {
     // site's, goes onto the feature
     axis = single ? Pose2() : FitDesign(d, plan.tags, seen_built).value_or(Pose2());
     PickUp(near_tag, "pickUpStructure");
+    // one piece is its own structure: the plan's pickUp is this one, its place the release at
+    // the feature
+    if (single && attempt == 0 && assembly->Current())
+      AssemblyStepDone(*assembly, d, si, assembly->Current()->action, 0, "picked up");
     if (!single) {
       std::vector<int> left = LeftBehind(plan.tags, near_tag, frame, as_built, doubted);
       if (!left.empty() && options_.recovery) {
@@ -377,6 +440,8 @@ void Executor::Build(Plan& plan, int snap, const Position2& goal) {
   }
   for (int tag : plan.tags) belief_.mutable_pieces()[tag].used = true;
   result_.structures[si].t_placed_s = robot_.Now();
+  if (single && assembly->Current())
+    AssemblyStepDone(*assembly, d, si, assembly->Current()->action, 0, "placed on the feature");
   result_.structures[si].z_m = robot_.EstimatedPose().z_m;
   Emit("structure", fmt::format("{} placed at {}", d.name, plan.pose.ToString()), d.name, "placed");
   // the two regions the feature links are now connected: use the structure

@@ -21,6 +21,7 @@
 #include <string_view>
 #include <vector>
 
+#include "planner/assembly_plan_internal.hpp"
 #include "planner/constants_internal.hpp"
 #include "planner/crossing_internal.hpp"
 #include "planner/gap_perception_internal.hpp"
@@ -51,7 +52,8 @@ struct Design {
     Pose2 pose;     ///< centre of the bottom face; a wedge rises along its +x
     int level = 0;  ///< 0 on the ground, 1 on a block, ...
   };
-  std::vector<Piece> pieces;  ///< in the library's assembly order
+  std::vector<Piece> pieces;     ///< as the library structure's pieces (same indices)
+  library::Structure structure;  ///< the library's (or generated) structure: its assembly plan
   int Count(PieceKind k) const {
     int n = 0;
     for (const Piece& p : pieces) n += p.kind == k ? 1 : 0;
@@ -67,6 +69,7 @@ inline Design FromLibrary(const library::Structure& st, bool generated) {
   d.incline_deg = st.incline_rad * 180.0 / kPi;
   d.use_action = st.placement.traverse_action;
   d.generated = generated;
+  d.structure = st;
   const double rise = st.geometry.block_side_m;
   for (const library::Piece& p : st.pieces) {
     Design::Piece q;
@@ -388,6 +391,13 @@ class Executor {
 
   // --- assembly executor: the structure built, carried, placed and used (assembly.cpp)
   void Build(Plan& plan, int snap, const Position2& goal);
+  /** Starts @p d's assembly plan for structure @p si: logged (result_.assembly_plans, an event
+   * "assembly_plan" started) at its initial state. */
+  AssemblyPlanRun StartAssemblyPlan(const Design& d, std::size_t si);
+  /** The action @p run is at is done (@p how: confirmed, or found standing): the plan moves on,
+   * logged. @pre the action is @p action for piece slot @p k. */
+  void AssemblyStepDone(AssemblyPlanRun& run, const Design& d, std::size_t si,
+                        const std::string& action, std::size_t k, const std::string& how);
 
   // --- crossing: climb, cross, back off (crossing.cpp)
   std::optional<double> ReachFoot(const Pose2& lies, double x_min, const std::string& action);

@@ -16,3 +16,9 @@ rampart_add_test(integration_scripted
   DEPS nlohmann_json::nlohmann_json
   LABELS integration)
 add_dependencies(integration_scripted rampart_cli)
+# The assembly plan's controller drives construction and shows in mission.json.
+rampart_add_test(integration_assembly_plan
+  SOURCES assembly_plan_test.cpp
+  DEPS nlohmann_json::nlohmann_json
+  LABELS integration)
+add_dependencies(integration_assembly_plan rampart_cli)

@@ -261,10 +261,25 @@ TEST(AssemblyPlan, IsARealizableControllerThatPassesTheIndependentCheck) {
   ASSERT_TRUE(r.realizable);
   const auto check = synth::CheckStrategy(dut, *r.strategy, o.semantics);
   EXPECT_TRUE(check.ok()) << check.ToString();
-  EXPECT_EQ(s.Steps().size(), 12u);
-  EXPECT_EQ(s.Steps()[0].action, "pickUpBlock");
-  EXPECT_EQ(s.Steps()[5].action, "placeWedge");
-  EXPECT_EQ(s.Steps()[5].piece, 2);
+  // each piece picked up, then placed, in the assembly order: the ground level first, farthest
+  // first (up the ramp), then the level above it
+  const std::vector<AssemblyStep> steps = s.Steps();
+  ASSERT_EQ(steps.size(), 2 * s.pieces.size());
+  std::vector<int> placed;
+  for (std::size_t i = 0; i < steps.size(); i += 2) {
+    EXPECT_EQ(steps[i].piece, steps[i + 1].piece);
+    const bool block = s.pieces[static_cast<std::size_t>(steps[i].piece)].kind == PieceKind::kBlock;
+    EXPECT_EQ(steps[i].action, block ? "pickUpBlock" : "pickUpWedge");
+    EXPECT_EQ(steps[i + 1].action, block ? "placeBlock" : "placeWedge");
+    placed.push_back(steps[i].piece);
+  }
+  EXPECT_EQ(placed, s.AssemblyOrder());
+  for (std::size_t i = 1; i < placed.size(); ++i) {
+    const Piece& a = s.pieces[static_cast<std::size_t>(placed[i - 1])];
+    const Piece& b = s.pieces[static_cast<std::size_t>(placed[i])];
+    EXPECT_TRUE(a.z_m < b.z_m - 1e-9 || (std::abs(a.z_m - b.z_m) < 1e-9 && a.x_m > b.x_m))
+        << "piece " << placed[i - 1] << " before " << placed[i];
+  }
 }
 
 TEST(IdealBuilder, BuildsEveryGeneratedStructureInPlanOrder) {
@@ -280,8 +295,7 @@ TEST(IdealBuilder, BuildsEveryGeneratedStructureInPlanOrder) {
     const BuildReport dut = BuildWithIdealBuilder(s, exact, ++seed);
     EXPECT_TRUE(dut.ok()) << (dut.problems.empty() ? "" : dut.problems.front());
     ASSERT_EQ(dut.placed.size(), s.pieces.size());
-    for (std::size_t i = 0; i < dut.placed.size(); ++i)
-      EXPECT_EQ(dut.placed[i], static_cast<int>(i));
+    EXPECT_EQ(dut.placed, s.AssemblyOrder());
     EXPECT_EQ(dut.actions.size(), s.Steps().size());
     EXPECT_GE(dut.controller_steps, static_cast<int>(s.Steps().size()));
   }
@@ -289,7 +303,7 @@ TEST(IdealBuilder, BuildsEveryGeneratedStructureInPlanOrder) {
 
 TEST(IdealBuilder, CatchesAPieceThatWouldFloatAndStockThatRunsOut) {
   Structure s = DesignRamp(0.16, {});
-  std::swap(s.pieces[0], s.pieces[2]);  // the top wedge first: it rests on nothing
+  s.pieces[2].z_m = 0.16;  // the top wedge a block's side too high: it rests on nothing
   const BuildReport floating = BuildWithIdealBuilder(s, {});
   EXPECT_FALSE(floating.ok());
   ASSERT_FALSE(floating.problems.empty());
@@ -307,10 +321,13 @@ TEST(IdealBuilder, CatchesAPieceThatWouldFloatAndStockThatRunsOut) {
 TEST(CheckStructure, RejectsOverlapsUnjoinedPiecesAndLongBridges) {
   Structure s = DesignBridge(0.16, {});
   s.pieces[1].x_m = 0.10;  // overlaps the first wedge
-  EXPECT_THAT(CheckStructure(s).front(), HasSubstr("piece 2 (block) overlaps piece 1 (wedge)"));
+  EXPECT_THAT(CheckStructure(s),
+              ::testing::Contains(HasSubstr("piece 1 (wedge) overlaps piece 2 (block)")));
+  // the far wedge goes down first; its magnet face turned away from the block, the block set
+  // against it joins nothing
   Structure t = DesignBridge(0.16, {});
-  t.pieces[2].yaw_rad = 0;  // its magnet face points away from the block
-  EXPECT_THAT(CheckStructure(t).front(), HasSubstr("piece 3 (wedge) joins no piece"));
+  t.pieces[2].yaw_rad = 0;
+  EXPECT_THAT(CheckStructure(t).front(), HasSubstr("piece 2 (block) joins no piece"));
   Structure u = DesignBridge(0.16, {});
   u.length_m = 0.56;
   EXPECT_THAT(CheckStructure(u).front(), HasSubstr("cannot carry three modules"));

@@ -19,6 +19,12 @@
  * (characterize: origin at the grid centre, +x from the first end to the second); for the shipped
  * and generated templates the origin lies on the ledge's edge or in the middle of the gap.
  *
+ * The assembly order (AssemblyOrder()): a piece goes down after the pieces beneath it (lowest level
+ * first) and, on one level, farthest along x first. The builder sets each piece down from the
+ * structure's −x side (it faces +x, the direction driven over the structure), so it never reaches
+ * over a piece it placed. A structure file lists its pieces in any order; each piece must join one
+ * that goes down before it.
+ *
  * Assembly plans as controllers: AssemblyPlan() returns a GR(1) specification with one input `done`
  * (the current construction action has finished), an integer output `step` (0 … steps().size(),
  * the last value meaning complete), one Boolean output per construction action used, and
@@ -32,7 +38,7 @@
  *   template: gap-160            # a template of the characterization (by name)
  *   target_m: 0.16               # ledge height or gap width it is for
  *   description: "the paper's bridge: two wedges and a block"
- *   pieces:                      # in assembly order
+ *   pieces:                      # any order (assembled in AssemblyOrder())
  *     - {kind: wedge, at: [0.04, 0, 0]}               # at: bottom-face centre [x, y, z] m
  *     - {kind: block, at: [0.12, 0, 0]}
  *     - {kind: wedge, at: [0.20, 0, 0], yaw_deg: 180}
@@ -126,7 +132,7 @@ struct Structure {
   std::string description;
   double target_m = 0;             ///< the ledge height or gap width it is designed for
   characterize::Template feature;  ///< F: the template characterization searches for
-  std::vector<Piece> pieces;       ///< in assembly order
+  std::vector<Piece> pieces;       ///< as listed in the file (numbered from 1 in messages)
   PieceGeometry geometry;
   Placement placement;
   std::string source;  ///< the file it was read from, or "generated"
@@ -141,7 +147,10 @@ struct Structure {
   double support_m = 0;
 
   BillOfMaterials Bill() const;
-  /** The explicit assembly plan: for each piece in order, pick it up, place it. */
+  /** Indices into pieces in the order they go down: by level (z in whole block sides), lowest
+   * first; on one level, largest x first; ties in the order listed. */
+  std::vector<int> AssemblyOrder() const;
+  /** The explicit assembly plan: for each piece in AssemblyOrder(), pick it up, place it. */
   std::vector<AssemblyStep> Steps() const;
   /** A: the assembly plan as a GR(1) specification (see the file comment); realizable. */
   synth::Specification AssemblyPlan() const;

@@ -78,7 +78,19 @@ struct BuiltStructure {
   Pose2 pose;             ///< where it was placed (the feature's pose)
   double z_m = 0;
   double t_decided_s = 0, t_placed_s = 0;
-  bool used = false;  ///< crossed or climbed
+  bool used = false;       ///< crossed or climbed
+  int assembly_plan = -1;  ///< index into MissionResult::assembly_plans, once its assembly began
+};
+
+/** A structure's assembly plan as it ran (paper §III-C: A_n, a controller of construction
+ * actions, synthesized from library::Structure::AssemblyPlan()). Its state moves on when the
+ * construction action it names is done and confirmed by perception. */
+struct AssemblyPlanLog {
+  int structure = -1;  ///< index into MissionResult::structures
+  synth::Specification spec;
+  synth::Strategy strategy;
+  std::vector<std::pair<double, int>> states;  ///< (t, state entered)
+  bool complete = false;                       ///< reached `complete`
 };
 
 struct MissionOptions {
@@ -146,6 +158,7 @@ struct MissionResult {
   std::map<std::string, int> recoveries;      ///< by kind: retry_pickup, retry_place, replan, …
   map::ElevationMap final_map;
   std::vector<std::pair<double, int>> controller_states;  ///< (t, state)
+  std::vector<AssemblyPlanLog> assembly_plans;            ///< in the order they ran
 };
 
 /** Runs the mission to its end (completed, cannot be completed, failed) within the time limit. */
