@@ -23,8 +23,7 @@ double Executor::FeatureSize(const std::string& name) {
  * region to it (a task that needs two structures: a ramp onto a platform, then a bridge), a
  * structure onto a region a feature links the robot's to, whose feature lies nearer the goal
  * than the robot: the next round goes on from there. */
-std::optional<Executor::Plan> Executor::Choose(int snap_index, const Position2& goal,
-                                               std::string* why) {
+std::optional<Executor::Plan> Executor::Choose(int snap_index, const Position2& goal, NoPlan* why) {
   const CharacterizationSnapshot& s = result_.characterizations[snap_index];
   unbridged_.clear();
   std::optional<Plan> best = ChooseFor(snap_index, goal, s.goal_region, why);
@@ -44,7 +43,7 @@ std::optional<Executor::Plan> Executor::Choose(int snap_index, const Position2& 
             0.08)
       continue;
     tried.insert(f.second_region);
-    std::string w;
+    NoPlan w;
     std::optional<Plan> p = ChooseFor(snap_index, goal, f.second_region, &w);
     if (p && (!best || p->score < best->score)) {
       best = p;
@@ -57,15 +56,17 @@ std::optional<Executor::Plan> Executor::Choose(int snap_index, const Position2& 
 }
 
 std::optional<Executor::Plan> Executor::ChooseFor(int snap_index, const Position2& goal,
-                                                  std::int32_t target, std::string* why) {
+                                                  std::int32_t target, NoPlan* why) {
   const CharacterizationSnapshot& s = result_.characterizations[snap_index];
   std::optional<Plan> best;
   std::vector<std::string> reasons;
   if (s.robot_region == terrain::kNoRegion || target == terrain::kNoRegion) {
-    *why = "the robot's or the goal's region is not known on the map";
+    *why = {NoPlan::Why::kRegionUnknown, false,
+            "the robot's or the goal's region is not known on the map"};
     return std::nullopt;
   }
   bool any_feature = false;
+  bool sides_meet = false;  // a gap feature measured less than a cell wide
   // one feature per group of equivalent ones (same template, same regions): its best match
   for (const characterize::FeatureGroup& group : s.result.groups) {
     const std::size_t fi = group.members.front();
@@ -113,6 +114,7 @@ std::optional<Executor::Plan> Executor::ChooseFor(int snap_index, const Position
               fmt::format("the gap of {} at {} measures {:.2f} m on the map: no "
                           "gap to bridge there",
                           f.template_name, pose.ToString(), m->first));
+          sides_meet = true;
           continue;
         }
         size = m->first;
@@ -291,15 +293,16 @@ std::optional<Executor::Plan> Executor::ChooseFor(int snap_index, const Position
     if (!any_feature) {
       std::vector<std::string> names;
       for (const characterize::Template& t : setup_.templates) names.push_back(t.name);
-      *why = fmt::format(
-          "no feature links the robot's region {} to the goal's region {}: none of the "
-          "templates ({}) matches what lies between them, so no structure of the library "
-          "applies",
-          s.robot_region, target, fmt::join(names, ", "));
+      *why = {NoPlan::Why::kNoFeature, false,
+              fmt::format("no feature links the robot's region {} to the goal's region {}: none "
+                          "of the templates ({}) matches what lies between them, so no "
+                          "structure of the library applies",
+                          s.robot_region, target, fmt::join(names, ", "))};
     } else {
-      *why = reasons.empty()
-                 ? "no structure of the library fits the features found"
-                 : fmt::format("no structure can be built: {}", fmt::join(reasons, "; "));
+      *why = {NoPlan::Why::kNoStructure, sides_meet,
+              reasons.empty()
+                  ? "no structure of the library fits the features found"
+                  : fmt::format("no structure can be built: {}", fmt::join(reasons, "; "))};
     }
   }
   return best;
@@ -403,7 +406,7 @@ std::optional<Pose2> Executor::FitDesign(const Design& d, const std::vector<int>
 
 /** Chooses a structure for characterization @p snap (Choose) and, if there is one, marks its
  * feature chosen and builds it. @returns false with @p why when nothing can be built. */
-bool Executor::ChooseAndBuild(int snap, const Position2& goal, std::string* why) {
+bool Executor::ChooseAndBuild(int snap, const Position2& goal, NoPlan* why) {
   std::optional<Plan> plan = Choose(snap, goal, why);
   if (!plan) return false;
   gap_look_.reset();
@@ -412,7 +415,7 @@ bool Executor::ChooseAndBuild(int snap, const Position2& goal, std::string* why)
     // frames from poses minutes apart (and the robot's own footprint at the edge): measure it
     // again in fresh frames from one viewpoint before building
     if (const std::optional<int> fresh = RemeasureGap(*plan, snap, goal)) {
-      std::string fresh_why;
+      NoPlan fresh_why;
       min_gap_m_ = plan->size_m;
       fresh_wider_m_ = 0.0;
       std::optional<Plan> again = Choose(*fresh, goal, &fresh_why);
@@ -432,12 +435,12 @@ bool Executor::ChooseAndBuild(int snap, const Position2& goal, std::string* why)
         // unseen, say): the gap may be wider than the first look says, so the longest bridge
         // the pieces allow that rests on both sides of a gap kGapDoubt_m wider
         min_gap_m_ = plan->size_m + kGapDoubt_m;
-        std::string doubt_why;
+        NoPlan doubt_why;
         std::optional<Plan> longer = Choose(snap, goal, &doubt_why);
         min_gap_m_.reset();
         Emit("note", fmt::format("the fresh look measured {:.3f} m against {:.3f} m and fits "
                                  "no bridge ({}): {}",
-                                 fresh_wider_m_, plan->size_m, fresh_why,
+                                 fresh_wider_m_, plan->size_m, fresh_why.text,
                                  longer && longer->design
                                      ? fmt::format("{} for a gap up to {:.3f} m instead of {}",
                                                    longer->design->name, plan->size_m + kGapDoubt_m,
@@ -447,7 +450,7 @@ bool Executor::ChooseAndBuild(int snap, const Position2& goal, std::string* why)
       } else {
         Emit("note", fmt::format("the fresh look {}: keeping {} for the {:.3f} m gap",
                                  again ? fmt::format("measured {:.3f} m", again->size_m)
-                                       : "gave no plan (" + fresh_why + ")",
+                                       : "gave no plan (" + fresh_why.text + ")",
                                  plan->design->name, plan->size_m));
       }
     }

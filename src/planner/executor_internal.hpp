@@ -169,6 +169,24 @@ inline const char* CategoryOfFailure(FailureReason r) {
   }
 }
 
+/** Why the augmentation planner (Choose) found nothing to build: a typed reason for the
+ * decisions that depend on it, and the text for the log and the verdict. */
+struct NoPlan {
+  enum class Why {
+    kRegionUnknown,  ///< the robot's or the goal's region is not on the map
+    kNoFeature,      ///< no feature links the robot's region to the goal's
+    kNoStructure,    ///< features link them, but no structure fits or can be built there
+  };
+  Why why = Why::kNoStructure;
+  /** A gap feature whose two sides meet on the map along its axis (less than a cell apart):
+   * whatever matched the template, nothing lies there to bridge. */
+  bool sides_meet = false;
+  std::string text;
+  /** Nothing on the map looks like what lies between the regions: no feature, or only gaps
+   * whose sides meet (frames of wrong poses may have blurred the edges). */
+  bool NoFeatureSeen() const { return why == Why::kNoFeature || sides_meet; }
+};
+
 class Executor {
  public:
   Executor(RobotInterface& robot, SensorInterface& sensors, const MissionSetup& setup,
@@ -299,16 +317,16 @@ class Executor {
 
   // --- augmentation planner: structure and feature (augmentation.cpp)
   static double FeatureSize(const std::string& name);
-  std::optional<Plan> Choose(int snap_index, const Position2& goal, std::string* why);
+  std::optional<Plan> Choose(int snap_index, const Position2& goal, NoPlan* why);
   std::optional<Plan> ChooseFor(int snap_index, const Position2& goal, std::int32_t target,
-                                std::string* why);
+                                NoPlan* why);
   static bool RoomOnTop(const map::ElevationMap& m, const Pose2& edge, double top_z);
   std::optional<Pose2> ChooseSite(const Design& d, const Pose2& feature, std::string* why) const;
   bool SiteFor(const Design& d, const std::vector<int>& tags, const Pose2& feature,
                std::string* why) const;
   static std::optional<Pose2> FitDesign(const Design& d, const std::vector<int>& tags,
                                         const std::map<int, Pose2>& poses);
-  bool ChooseAndBuild(int snap, const Position2& goal, std::string* why);
+  bool ChooseAndBuild(int snap, const Position2& goal, NoPlan* why);
 
   // --- gap measuring: edges, side room, remeasure (gap_edges.cpp)
   std::pair<std::optional<double>, std::optional<double>> GapEdges(

@@ -45,11 +45,11 @@ bool Executor::RecalibrateCamera(int snap, const Position2& goal, const std::str
   ++recalibrated_;
   const std::optional<int> fresh = LearnCameraBias(snap, gap->pose, *felt);
   if (!fresh) return false;
-  std::string why;
+  NoPlan why;
   goal_color_ = color;
   const bool built = ChooseAndBuild(*fresh, goal, &why);
   goal_color_.reset();
-  if (!built) Emit("note", "nothing to build on the corrected map either: " + why);
+  if (!built) Emit("note", "nothing to build on the corrected map either: " + why.text);
   return built;
 }
 
@@ -137,7 +137,7 @@ int Executor::ShortCameraBeforeBuilding(int snap, const Position2& goal, const C
   std::string was;
   if (!BridgeSpans(plan->design->length_m, g.width_m, library::kMinBridgeSupport_m)) {
     min_gap_m_ = g.width_m;
-    std::string why;
+    NoPlan why;
     const std::optional<Plan> longer = Choose(snap, goal, &why);
     min_gap_m_.reset();
     if (!longer || !longer->design || longer->design->kind != "bridge" ||
@@ -146,7 +146,7 @@ int Executor::ShortCameraBeforeBuilding(int snap, const Position2& goal, const C
                                "from the felt one on {} lines): the gap is {:.3f} m wide, and no "
                                "bridge of the pieces spans it ({}): keeping the {}",
                                -est.bias_m, est.bias_m, est.lines, g.width_m,
-                               longer ? "none longer" : why, plan->design->name));
+                               longer ? "none longer" : why.text, plan->design->name));
       return snap;
     }
     was = fmt::format(", the {} instead of the {}", longer->design->name, plan->design->name);

@@ -122,19 +122,20 @@ void Executor::ClimbOnto(const std::string& action, const library::ActionRequire
     }
     if (!unaided && Available(PieceKind::kWedge) + Available(PieceKind::kBlock) == 0)
       FindMaterial();
-    std::string why;
+    NoPlan why;
     climb_yaw_ = std::atan2(dir.y(), dir.x());
     if (drawer_normal_) climb_yaw_ = std::atan2(drawer_normal_->y(), drawer_normal_->x());
     const bool built = ChooseAndBuild(snap, goal, &why);
     climb_yaw_.reset();
     if (built) return;
-    Emit("note", "no augmentation possible yet: " + why);
+    Emit("note", "no augmentation possible yet: " + why.text);
     // this map shows the ledge: kept for recovery (earlier_ledge) should a later one miss it
     // after the missing pieces are found
     earlier_ledge_ =
         EarlierLedge{snap,       goal,           rise,           belief_.pieces().size(),
                      ledge_ref_, drawer_normal_, normal_at_ref_, relocalized_label_};
-    if (round == kRounds - 1) End(Outcome::kCannotComplete, fmt::format("{}: {}", action, why));
+    if (round == kRounds - 1)
+      End(Outcome::kCannotComplete, fmt::format("{}: {}", action, why.text));
     // some of the robot's own pieces are unseen (the ramp's other wedge): look for them all
     // before deciding again
     if (belief_.pieces().size() < belief_.known_tags().size()) {

@@ -245,36 +245,32 @@ void Executor::Visit(const TaskGoal& g) {
     LookAround(8);
     const int snap = Characterize(
         fmt::format("t = {:.0f} s: the way to the goal is blocked", robot_.Now()), goal);
-    std::string why;
+    NoPlan why;
     goal_color_ = g.color;
     const bool built = ChooseAndBuild(snap, goal, &why);
     goal_color_.reset();
     if (built) continue;
-    Emit("note", "no augmentation possible yet: " + why);
+    Emit("note", "no augmentation possible yet: " + why.text);
     if (RecalibrateCamera(snap, goal, g.color)) continue;
-    if ((why.find("no feature links") != std::string::npos ||
-         why.find("no gap to bridge there") != std::string::npos) &&
-        reperceived_ < 2 &&
+    if (why.NoFeatureSeen() && reperceived_ < 2 &&
         Recover("reperceive",
                 "no feature where the way is blocked: look at it again from further back")) {
       ++reperceived_;
       Reperceive(goal);
       continue;
     }
-    if ((why.find("no feature links") != std::string::npos ||
-         why.find("no gap to bridge there") != std::string::npos) &&
-        fresh_maps_ < 2 &&
+    if (why.NoFeatureSeen() && fresh_maps_ < 2 &&
         Recover("fresh_map",
                 "still no feature on the map (frames of wrong poses may have blurred the "
                 "edges): characterize a map of fresh frames alone")) {
       ++fresh_maps_;
       const int fs = FreshCharacterization(goal);
-      std::string fresh_why;
+      NoPlan fresh_why;
       goal_color_ = g.color;
       const bool fresh_built = fs >= 0 && ChooseAndBuild(fs, goal, &fresh_why);
       goal_color_.reset();
       if (fresh_built) continue;
-      if (fs >= 0) Emit("note", "nothing to build on the fresh map either: " + fresh_why);
+      if (fs >= 0) Emit("note", "nothing to build on the fresh map either: " + fresh_why.text);
       continue;
     }
     if (belief_.pieces().size() < belief_.known_tags().size() && !circled_for_material_ &&
@@ -294,7 +290,7 @@ void Executor::Visit(const TaskGoal& g) {
       continue;
     }
     if (r == Reach::kNoPath || stops >= 3 || round >= 7) {
-      End(Outcome::kCannotComplete, fmt::format("the goal cannot be reached: {}", why));
+      End(Outcome::kCannotComplete, fmt::format("the goal cannot be reached: {}", why.text));
     }
   }
   End(Outcome::kCannotComplete,
