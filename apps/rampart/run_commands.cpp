@@ -257,7 +257,7 @@ RunOutput RunScenario(const std::filesystem::path& scenario_path, std::optional<
   int controller_state = 0;
   // the assembly plan running (controller id, state), from its "started" event to "complete"
   std::optional<std::pair<std::string, int>> assembly_state;
-  bool assembly_complete = false;  // shown in its last state until the next event
+  std::optional<double> assembly_done_s;  // shown in its last state until time moves on
   int assembly_plans_started = 0;
   double last_sample = -1;
   // a reconfiguration under way (from, to, start time): the modules move from layout to layout
@@ -291,6 +291,10 @@ RunOutput RunScenario(const std::filesystem::path& scenario_path, std::optional<
       }
     }
     s.controllers.push_back({"task", controller_state});
+    if (assembly_done_s && t > *assembly_done_s) {
+      assembly_state.reset();
+      assembly_done_s.reset();
+    }
     if (assembly_state) s.controllers.push_back({assembly_state->first, assembly_state->second});
     if (!current_action.empty()) s.action = current_action;
     if (!current_behaviour.empty()) s.behaviour = current_behaviour;
@@ -328,10 +332,6 @@ RunOutput RunScenario(const std::filesystem::path& scenario_path, std::optional<
   std::size_t faults_seen = 0;
   int structures_decided = 0;
   options.on_event = [&](const planner::MissionEvent& e) {
-    if (assembly_complete) {
-      assembly_state.reset();
-      assembly_complete = false;
-    }
     // faults the simulator logged since the last event (ground truth, for the log only)
     for (; faults_seen < sim.faults().size(); ++faults_seen) {
       const sim::FaultEvent& f = sim.faults()[faults_seen];
@@ -367,7 +367,7 @@ RunOutput RunScenario(const std::filesystem::path& scenario_path, std::optional<
         log.events.push_back(
             viz::MakeControllerStateEvent(t, assembly_state->first, e.state, e.summary));
       }
-      assembly_complete = e.status == "complete";
+      if (e.status == "complete") assembly_done_s = e.t_s;
     } else if (e.kind == "action") {
       current_action = e.status == "started" ? e.name : "";
       log.events.push_back(viz::MakeActionEvent(t, e.name, status(e.status), e.summary));
