@@ -256,9 +256,7 @@ void Executor::Build(Plan& plan, int snap, const Position2& goal) {
         }
         if (c.seen && nb && attempt > 0)
           joined_pair = DraggedNeighbour(d, target, *nb, plan.tags[*nb], k, tag);
-        if (!Recover("retry_place",
-                     fmt::format("piece {} landed off its target; pick it up again", tag)) ||
-            attempt >= options_.max_retries) {
+        if (!PlaceAgain(attempt, tag)) {
           End(Outcome::kFailed, fmt::format("piece {} could not be placed within tolerance", tag),
               "hardware");
         }
@@ -457,7 +455,7 @@ void Executor::Build(Plan& plan, int snap, const Position2& goal) {
   for (int attempt = 0;; ++attempt) {
     const std::optional<double> run_up = ReachFoot(lies, x_min, d.use_action);
     if (!run_up) {
-      if (!Recover("replan", "could not reach the structure's foot") ||
+      if (!Correct("replan", "could not reach the structure's foot", attempt < kReplans) ||
           attempt >= options_.max_retries)
         End(Outcome::kFailed, "could not reach the structure's foot", "navigation");
       if (const auto again = ReplaceRamp(d, plan, near_tag, ref_tag, axis, as_built.at(ref_tag),

@@ -91,7 +91,7 @@ void Executor::PickUp(int tag, const std::string& action) {
       End(Outcome::kFailed, fmt::format("no room to reach piece {}", tag), "navigation");
     }
     if (DriveTo(stance->translation(), 0.02, stance->yaw(), action, tag) != Reach::kArrived) {
-      if (!Recover("replan", fmt::format("could not reach piece {}", tag)) ||
+      if (!Correct("replan", fmt::format("could not reach piece {}", tag), attempt < kReplans) ||
           attempt >= options_.max_retries)
         End(Outcome::kFailed, fmt::format("could not reach piece {}", tag), "navigation");
       continue;
@@ -155,6 +155,15 @@ BehaviourCommand Executor::PickUpCmd(int tag) {
   return c;
 }
 
+/** Confirm and correct: whether piece @p tag, re-perceived off its target after its release
+ * (attempt @p attempt, from 0), is picked up and placed again. This is the assembly's normal
+ * path, at most kPlaceCorrections times; with recovery on it is recovery `retry_place`, under
+ * its cap and options_.max_retries. */
+bool Executor::PlaceAgain(int attempt, int tag) {
+  const std::string why = fmt::format("piece {} landed off its target; pick it up again", tag);
+  return Correct("retry_place", why, attempt < kPlaceCorrections) && attempt < options_.max_retries;
+}
+
 /** Places the carried piece (or structure) so that the piece @p ref_tag lands on @p target,
  * standing at @p stance. @returns landed false when it did not land within tolerance (after
  * which the caller re-picks). With a @p blocked_step (a ramp against its ledge), a placement the
@@ -181,20 +190,22 @@ Executor::PlaceCheck Executor::PlaceAt(int ref_tag, Pose2 target, Pose2 stance,
                                                                     : "free";
       const std::string why = fmt::format("could not reach the placing stance {} (its cell is {})",
                                           stance.ToString(), cls);
-      // recovery: the arm places wherever the target lies ahead of it, so a stance as far from
-      // the target on another bearing, facing it, serves as well
+      // the arm places wherever the target lies ahead of it, so a stance as far from the target
+      // on another bearing, facing it, serves as well (turned_stance, twice a placement)
       if (turned_stances < 2 && std::string_view(cls) != "free") {
         if (const std::optional<Pose2> alt = TurnedPlaceStance(target, stance, g)) {
-          if (Recover("turned_stance", why + fmt::format(": place from {} instead, as far "
-                                                         "from the target, facing it",
-                                                         alt->ToString()))) {
+          if (Correct("turned_stance",
+                      why + fmt::format(": place from {} instead, as far "
+                                        "from the target, facing it",
+                                        alt->ToString()),
+                      true)) {
             ++turned_stances;
             stance = *alt;
             continue;
           }
         }
       }
-      if (!Recover("replan", why) || attempt >= options_.max_retries)
+      if (!Correct("replan", why, attempt < kReplans) || attempt >= options_.max_retries)
         End(Outcome::kFailed, why, "navigation");
       continue;
     }

@@ -39,6 +39,16 @@ constexpr double kJoinTol_m = 0.020;  // a piece of a structure must abut its ne
 constexpr double kJoinTolRad = 0.14;  // 8 degrees
 constexpr double kRampBackOff_m = 0.01;  // a ramp refused by its ledge is set this much back
 constexpr double kLooseTol_m = 0.05;     // against a neighbour that could not be seen
+// PlaceAgain: a piece seen off its target is placed again at most this many times without
+// recovery. A piece misses the 2 cm join tolerance by the arm's error (4 mm, 1.5 deg a placement),
+// a sighting's, or the estimate's drift since its neighbour was seen (2-4 cm): two more placements
+// from the same stance bound the cost of such a miss
+constexpr int kPlaceCorrections = 2;
+// Correct("replan") without recovery: a stance or a foot the path planner could not reach is
+// planned again from a fresh look around at most this many times. A path fails on a map that
+// misreads a few cells (a carried piece's shadow, a piece seen 2-4 cm off by the estimate's
+// drift, inflated into the way); one fresh look re-reads them, a second bounds a slow one
+constexpr int kReplans = 2;
 // accept_joint: a piece seen this close to flush against its seen neighbour was joined by the
 // magnets (their pull reaches 2 cm; each of the two sightings errs by up to 2 cm)
 constexpr double kJointSeenTol_m = 0.04;

@@ -116,7 +116,8 @@ void Executor::ClimbUnaided(const Plan& plan, int snap) {
     // drive there as a configuration that drives, then become the one that climbs
     Ensure("drive", "flat", "climb");
     if (DriveTo(start.translation(), 0.02, start.yaw(), "climb") != Reach::kArrived) {
-      if (!Recover("replan", "could not reach the ledge's foot") || attempt >= options_.max_retries)
+      if (!Correct("replan", "could not reach the ledge's foot", attempt < kReplans) ||
+          attempt >= options_.max_retries)
         End(Outcome::kFailed, "could not reach the ledge's foot", "navigation");
       continue;
     }

@@ -276,6 +276,14 @@ class Executor {
   /** A confirmation step of the normal loop (look after or before acting), on whether or not
    * recovery is: logged as perception "confirm (@p kind): @p why". */
   void Confirm(const std::string& kind, const std::string& why);
+  /** A correction of the normal loop (look and plan again, place from another stance, place
+   * again): with recovery on, the recovery @p kind (its budget and cap); with recovery off, taken
+   * while @p within_bound (the caller's count against its kReplans, kPlaceCorrections, ...),
+   * logged as a note "correction (kind): why". */
+  bool Correct(const std::string& kind, const std::string& why, bool within_bound);
+  /** Whether piece @p tag, seen off its target after its release (attempt @p attempt, from 0),
+   * is picked up and placed again (Correct "retry_place", kPlaceCorrections). */
+  bool PlaceAgain(int attempt, int tag);
 
   // --- action resolution and motion: behaviours resolved against the design library (resolve.cpp)
   BehaviourStatus Execute(const BehaviourCommand& cmd, const std::string& behaviour,

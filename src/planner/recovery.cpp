@@ -18,6 +18,14 @@ bool Executor::Recover(const std::string& kind, const std::string& why) {
   return true;
 }
 
+bool Executor::Correct(const std::string& kind, const std::string& why, bool within_bound) {
+  if (options_.recovery) return Recover(kind, why);
+  if (!within_bound) return false;
+  Emit("note", fmt::format("correction ({}): {}", kind, why));
+  if (kind == "replan") LookAround(6);  // re-perceive before planning again
+  return true;
+}
+
 void Executor::Confirm(const std::string& kind, const std::string& why) {
   Emit("perception", fmt::format("confirm ({}): {}", kind, why), "detected");
 }

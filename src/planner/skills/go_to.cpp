@@ -5,10 +5,10 @@
 
 namespace rampart::planner::internal {
 
-/** Recovery (`resight_zone`): before crossing the bridge @p d lying at @p lies to the goal's
- * side, the @p color zone is seen again in fresh frames, its earlier sightings set aside. The
- * zone was located minutes before, and since then the robot's estimate may have drifted (a
- * wheel slip, a turn's scale error: 10 deg put the robot 17 cm beside the zone it believed it
+/** Confirmation (`resight_zone`, the normal loop): before crossing the bridge @p d lying at @p lies
+ * to the goal's side, the @p color zone is seen again in fresh frames, its earlier sightings set
+ * aside. The zone was located minutes before, and since then the robot's estimate may have drifted
+ * (a wheel slip, a turn's scale error: 10 deg put the robot 17 cm beside the zone it believed it
  * was in); across the bridge the zone is nearer than the camera's 0.6 m minimum range and no
  * tag corrects the estimate, so this is the last look. Seen from this side of the gap, 0.85-1.4
  * m from the zone's centre, from beside the bridge (whose 8 cm top, above the camera, would hide
@@ -43,17 +43,16 @@ void Executor::ResightZone(const std::string& color, const Pose2& lies, const De
     }
   }
   if (views.empty()) return;
-  // bounded: at most kZoneResightViews viewpoints, each a `resight_zone` recovery
+  // bounded: at most kZoneResightViews viewpoints
   std::size_t tried = 0;
   for (const Position2& view : views) {
     // an edge felt on the way to an earlier viewpoint may have closed this one
     if (tried >= kZoneResightViews || (tried > 0 && !IsStandable(view))) continue;
     ++tried;
-    if (!Recover("resight_zone",
-                 fmt::format("see the {} zone again from {:.2f}, {:.2f} before crossing (its "
-                             "centre {:.2f}, {:.2f} is the mean of {} sightings)",
-                             color, view.x(), view.y(), zone.x(), zone.y(), before->sightings)))
-      return;
+    Confirm("resight_zone",
+            fmt::format("see the {} zone again from {:.2f}, {:.2f} before crossing (its "
+                        "centre {:.2f}, {:.2f} is the mean of {} sightings)",
+                        color, view.x(), view.y(), zone.x(), zone.y(), before->sightings));
     const Position2 to = zone - view;
     if (DriveTo(view, 0.05, std::atan2(to.y(), to.x()), "look at the goal") != Reach::kArrived) {
       Emit("note", fmt::format("the viewpoint {:.2f}, {:.2f} was not reached", view.x(), view.y()));
@@ -91,9 +90,9 @@ double Executor::ZoneMargin(const SeenLabel& l) {
   return std::min(kInZoneMargin_m, 0.25 * l.extent->Size().minCoeff());
 }
 
-/** Recovery `confirm_zone`: the last frame of the downward camera (every Observe captures one)
- * shows the zone @p l whole on the robot's own level, and that sighting is the same zone
- * (ZoneSeenAgain) with its centre more than kConfirmZoneShift_m from the believed one
+/** Confirmation `confirm_zone` (the normal loop): the last frame of the downward camera (every
+ * Observe captures one) shows the zone @p l whole on the robot's own level, and that sighting is
+ * the same zone (ZoneSeenAgain) with its centre more than kConfirmZoneShift_m from the believed one
  * (ZoneSightingCorrects): the zone is taken as the downward camera measured it, in the
  * estimate the robot has now, and the approach goes on to its centre. The zone was located
  * from the other table minutes before (resight_zone's look is the last the front camera can
@@ -101,22 +100,20 @@ double Executor::ZoneMargin(const SeenLabel& l) {
  * crossing since drift the estimate by degrees with no tag of the world in view. Once per
  * sighting, at most kConfirmZoneViews a mission. @returns whether the zone was re-taken. */
 bool Executor::ConfirmZone(const TaskGoal& g, const SeenLabel& l) {
-  if (!options_.recovery || !g.zone || !l.extent || !belief_.last_down() ||
-      confirm_zone_ >= kConfirmZoneViews)
+  if (!g.zone || !l.extent || !belief_.last_down() || confirm_zone_ >= kConfirmZoneViews)
     return false;
   const double ground_z = robot_.EstimatedPose().z_m;
   if (std::abs(l.position.z() - ground_z) > kZoneLevel_m) return false;  // not on its level
   const auto seen = ZoneInDownFrame(*belief_.last_down(), perception::PinkClass(), ground_z);
   if (!seen || !ZoneSightingCorrects(*l.extent, *seen)) return false;
-  if (!Recover("confirm_zone",
-               fmt::format("the downward camera sees the {} zone whole at {:.2f}, {:.2f} "
-                           "({:.2f} x {:.2f} m), {:.3f} m from where it was believed "
-                           "({:.2f}, {:.2f}): the robot is not in it; take it as seen from "
-                           "here and drive in",
-                           g.color, seen->Center().x(), seen->Center().y(), seen->Size().x(),
-                           seen->Size().y(), (seen->Center() - l.Center()).norm(), l.Center().x(),
-                           l.Center().y())))
-    return false;
+  Confirm("confirm_zone",
+          fmt::format("the downward camera sees the {} zone whole at {:.2f}, {:.2f} "
+                      "({:.2f} x {:.2f} m), {:.3f} m from where it was believed "
+                      "({:.2f}, {:.2f}): the robot is not in it; take it as seen from "
+                      "here and drive in",
+                      g.color, seen->Center().x(), seen->Center().y(), seen->Size().x(),
+                      seen->Size().y(), (seen->Center() - l.Center()).norm(), l.Center().x(),
+                      l.Center().y()));
   ++confirm_zone_;
   SeenLabel z = l;
   z.position.x() = seen->Center().x();
