@@ -22,3 +22,9 @@ rampart_add_test(integration_assembly_plan
   DEPS nlohmann_json::nlohmann_json
   LABELS integration)
 add_dependencies(integration_assembly_plan rampart_cli)
+# The normal loop's corrections with recovery off, on scripted situations.
+rampart_add_test(integration_closed_loop
+  SOURCES closed_loop_test.cpp
+  DEPS nlohmann_json::nlohmann_json
+  LABELS integration)
+add_dependencies(integration_closed_loop rampart_cli)
