@@ -1,4 +1,4 @@
-// `rampart batch`: the seeds on threads (and MPI ranks), progress, the table and --json.
+// `rampart batch`: a run list on threads (and MPI ranks), progress, the table and --json.
 #include "batch.hpp"
 
 #include <fmt/format.h>
@@ -14,6 +14,7 @@
 #include "rampart/common/error.hpp"
 #include "rampart/common/file.hpp"
 #include "rampart/common/log.hpp"
+#include "verdicts.hpp"
 
 namespace rampart::cli {
 
@@ -41,82 +42,214 @@ std::string Duration(double s) {
 
 }  // namespace
 
-std::vector<BatchRun> RunSeeds(const std::filesystem::path& scenario,
-                               const std::vector<std::uint64_t>& seeds, int jobs,
-                               const RunSettings& settings,
-                               const std::function<void(const BatchRun&)>& on_done) {
-  const int n = static_cast<int>(seeds.size());
-  std::vector<BatchRun> runs(seeds.size());
+BatchPlan ScenarioBatch(const std::filesystem::path& scenario, int runs, std::uint64_t first_seed,
+                        int jobs, const RunSettings& settings) {
+  BatchPlan plan;
+  plan.title = plan.label = scenario.filename().string();
+  plan.scenario = scenario.string();
+  plan.settings = settings;
+  plan.jobs = jobs;
+  for (int i = 0; i < runs; ++i)
+    plan.items.push_back({scenario, first_seed + static_cast<std::uint64_t>(i), false, {}});
+  return plan;
+}
+
+std::vector<std::size_t> AllItems(const BatchPlan& plan) {
+  std::vector<std::size_t> all(plan.items.size());
+  for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
+  return all;
+}
+
+std::vector<BatchRun> RunBatchItems(const BatchPlan& plan, const std::vector<std::size_t>& which,
+                                    const std::function<void(const BatchRun&)>& on_done,
+                                    const std::atomic<bool>* cancel) {
+  const std::size_t n = which.size();
+  std::vector<BatchRun> runs(n);
+  std::vector<char> ended(n, 0);
   std::mutex mu;
-  std::atomic<int> next{0};
+  std::atomic<std::size_t> next{0};
+  auto cancelled = [&] { return cancel && cancel->load(); };
   auto worker = [&] {
-    for (int i = next++; i < n; i = next++) {
+    for (std::size_t i = next++; i < n && !cancelled(); i = next++) {
+      const BatchItem& item = plan.items[which[i]];
       BatchRun r;
-      r.seed = seeds[static_cast<std::size_t>(i)];
+      r.item = which[i];
+      r.seed = item.seed;
+      r.scenario = item.scenario.string();
+      r.has_expectation = item.feasible.has_value();
       try {
-        const RunOutput o = RunScenario(scenario, r.seed, settings);
+        const RunOutput o = RunScenario(
+            item.scenario, item.file_seed ? std::nullopt : std::optional<std::uint64_t>(item.seed),
+            plan.settings);
         r.category = o.category;
         r.outcome = OutcomeKey(o.result.outcome);
         r.reason = o.result.reason;
         r.t_s = o.result.t_s;
         r.faults = o.faults;
+        r.judgement = o.judgement;
+        r.has_expectation = o.has_expectation;
+      } catch (const BatchCancelled&) {
+        return;
       } catch (const std::exception& e) {
         r.category = r.outcome = "error";
         r.reason = e.what();
+        r.judgement = "failed";
       }
       std::lock_guard<std::mutex> lock(mu);
-      runs[static_cast<std::size_t>(i)] = r;
-      if (on_done) on_done(runs[static_cast<std::size_t>(i)]);
+      runs[i] = std::move(r);
+      ended[i] = 1;
+      if (on_done) on_done(runs[i]);
     }
   };
   std::vector<std::thread> pool;
-  for (int j = 0; j < std::max(1, std::min(jobs, n)); ++j) pool.emplace_back(worker);
+  const std::size_t threads =
+      std::clamp<std::size_t>(static_cast<std::size_t>(plan.jobs), 1, std::max<std::size_t>(1, n));
+  for (std::size_t j = 0; j < threads; ++j) pool.emplace_back(worker);
   for (auto& th : pool) th.join();
-  return runs;
+  std::vector<BatchRun> done;
+  for (std::size_t i = 0; i < n; ++i)
+    if (ended[i]) done.push_back(std::move(runs[i]));
+  return done;
 }
 
-BatchTable TableOf(const std::filesystem::path& scenario, const std::vector<BatchRun>& runs,
-                   double fault_scale) {
+BatchTable TableOf(const BatchPlan& plan, const std::vector<BatchRun>& runs) {
   BatchTable t;
-  t.scenario = scenario.filename().string();
+  t.scenario = plan.title;
   t.runs = static_cast<int>(runs.size());
-  t.fault_scale = fault_scale;
+  t.fault_scale = plan.settings.fault_scale;
+  std::vector<std::string> judged;
+  std::vector<char> expected;
+  bool stated = false, contradicted = false;
+  for (const BatchRun& r : runs) {
+    judged.push_back(r.judgement);
+    expected.push_back(r.has_expectation);
+    stated = stated || r.has_expectation;
+    contradicted = contradicted || r.judgement == "false_completed";
+  }
+  const bool shown = stated || (plan.judge_contradicted && contradicted);
   for (const BatchRun& r : runs) {
     ++t.counts[r.category];
-    if (r.category != "success") t.failures.push_back({r.seed, r.category, r.reason, {}, {}});
+    // the right end is "completed" (confirmed) for a feasible world, a confirmed "cannot" for an
+    // infeasible one; a scenario without an answer is only ever confirmed completed
+    if (r.judgement != "completed" && r.judgement != "confirmed_cannot")
+      t.failures.push_back({r.seed, r.category, r.reason, plan.generated ? r.scenario : "",
+                            shown ? r.judgement : ""});
   }
+  if (shown) CountJudgements(t, judged, expected);
   return t;
 }
 
-void WriteBatchJson(const std::filesystem::path& path, const std::filesystem::path& scenario,
-                    const BatchTable& table, const std::vector<BatchRun>& runs,
-                    const RunSettings& settings, int ranks) {
+namespace {
+
+/** The closing line of a generated batch: worlds completed and "cannot"s confirmed by answer. */
+struct WorldSummary {
+  int feasible = 0, completed = 0, infeasible = 0, confirmed = 0;
+};
+
+WorldSummary SummaryOf(const BatchPlan& plan, const std::vector<BatchRun>& runs) {
+  WorldSummary w;
+  for (const BatchRun& r : runs) {
+    const std::optional<bool>& f = plan.items[r.item].feasible;
+    if (!f) continue;
+    if (*f) {
+      ++w.feasible;
+      w.completed += r.judgement == "completed";
+    } else {
+      ++w.infeasible;
+      w.confirmed += r.judgement == "confirmed_cannot";
+    }
+  }
+  return w;
+}
+
+}  // namespace
+
+std::string FormatBatchOutput(const BatchPlan& plan, const BatchTable& table,
+                              const std::vector<BatchRun>& runs) {
+  std::string s = FormatBatchTable(table);
+  if (plan.generated) {
+    const WorldSummary w = SummaryOf(plan, runs);
+    s += fmt::format(
+        "feasible worlds completed: {} of {}; infeasible worlds ending \"cannot\", confirmed: {} "
+        "of {}; draws redrawn: {}\n",
+        w.completed, w.feasible, w.confirmed, w.infeasible, plan.generated->redraws);
+  }
+  return s;
+}
+
+void WriteBatchJson(const std::filesystem::path& path, const BatchPlan& plan,
+                    const BatchTable& table, const std::vector<BatchRun>& runs, int ranks) {
+  auto share = [&](int n) { return static_cast<double>(n) / std::max(1, table.runs); };
+  auto count = [](const std::map<std::string, int>& m, const std::string& k) {
+    const auto it = m.find(k);
+    return it == m.end() ? 0 : it->second;
+  };
   nlohmann::ordered_json counts = nlohmann::ordered_json::object();
   for (const char* k :
        {"success", "perception", "navigation", "hardware", "setup", "cannot", "error"}) {
-    const auto it = table.counts.find(k);
-    const int n = it == table.counts.end() ? 0 : it->second;
-    counts[k] = {{"runs", n}, {"share", static_cast<double>(n) / std::max(1, table.runs)}};
+    const int n = count(table.counts, k);
+    counts[k] = {{"runs", n}, {"share", share(n)}};
+  }
+  // the verdicts against the world: when the table shows them
+  const bool judged = !table.judgements.empty();
+  nlohmann::ordered_json judgements = nlohmann::ordered_json::object();
+  for (const char* k : {"completed", "confirmed_cannot", "false_cannot", "false_completed",
+                        "expectation_wrong", "cannot_unchecked", "failed"}) {
+    const int n = count(table.judgements, k);
+    judgements[k] = {{"runs", n}, {"share", share(n)}};
   }
   nlohmann::ordered_json outcomes = nlohmann::ordered_json::array();
   for (const BatchRun& r : runs) {
-    outcomes.push_back({{"seed", r.seed},
-                        {"category", r.category},
-                        {"outcome", r.outcome},
-                        {"reason", r.reason},
-                        {"t_s", r.t_s},
-                        {"faults", r.faults}});
+    nlohmann::ordered_json o = {{"seed", r.seed}};
+    if (plan.generated) {
+      o["scenario"] = r.scenario;
+      const std::optional<bool>& f = plan.items[r.item].feasible;
+      o["expect"] =
+          !f ? nlohmann::ordered_json() : nlohmann::ordered_json(*f ? "complete" : "cannot");
+    }
+    o["category"] = r.category;
+    o["outcome"] = r.outcome;
+    if (judged) o["judgement"] = r.judgement;
+    o["reason"] = r.reason;
+    o["t_s"] = r.t_s;
+    o["faults"] = r.faults;
+    outcomes.push_back(std::move(o));
   }
-  const nlohmann::ordered_json j = {{"scenario", scenario.string()},
-                                    {"runs", table.runs},
-                                    {"first_seed", runs.empty() ? 0 : runs.front().seed},
-                                    {"fault_scale", settings.fault_scale},
-                                    {"recovery", settings.recovery},
-                                    {"ranks", ranks},
-                                    {"counts", counts},
-                                    {"table", FormatBatchTable(table)},
-                                    {"outcomes", outcomes}};
+  nlohmann::ordered_json j = nlohmann::ordered_json::object();
+  if (plan.generated) {
+    j["generate"] = plan.generated->family;
+    j["worlds"] = plan.generated->dir.string();
+  } else {
+    j["scenario"] = plan.scenario;
+  }
+  j["runs"] = table.runs;
+  j["first_seed"] = plan.generated ? plan.generated->first_seed
+                    : runs.empty() ? 0
+                                   : runs.front().seed;
+  j["fault_scale"] = plan.settings.fault_scale;
+  j["recovery"] = plan.settings.recovery;
+  j["ranks"] = ranks;
+  j["counts"] = counts;
+  if (judged) j["judgements"] = judgements;
+  if (plan.generated) {
+    const WorldSummary w = SummaryOf(plan, runs);
+    j["worlds_summary"] = {{"feasible", w.feasible},
+                           {"feasible_completed", w.completed},
+                           {"infeasible", w.infeasible},
+                           {"infeasible_confirmed", w.confirmed},
+                           {"redraws", plan.generated->redraws}};
+  }
+  j["table"] = FormatBatchOutput(plan, table, runs);
+  j["outcomes"] = outcomes;
   WriteFileAtomically(path, j.dump(2) + "\n");
+}
+
+void CheckJsonTarget(const std::optional<std::filesystem::path>& json_out) {
+  if (!json_out) return;
+  const std::filesystem::path dir = json_out->parent_path();
+  RAMPART_THROW_IF(!dir.empty() && !std::filesystem::is_directory(dir),
+                   SourceLocation{json_out->string()}, "--json: the directory {} does not exist",
+                   dir.string());
 }
 
 BatchProgress::BatchProgress(std::string label, int total, std::FILE* out, bool tty, bool enabled)
@@ -197,14 +330,8 @@ bool LaunchedAsMpiJob() {
   return size > 1;
 }
 
-int RunBatchCommand(const BatchRequest& request) {
-  if (request.json_out) {
-    // a --json that cannot be written fails now, not after the whole batch
-    const std::filesystem::path dir = request.json_out->parent_path();
-    RAMPART_THROW_IF(!dir.empty() && !std::filesystem::is_directory(dir),
-                     SourceLocation{request.json_out->string()},
-                     "--json: the directory {} does not exist", dir.string());
-  }
+int RunBatchPlan(const BatchPlan& plan, const std::optional<std::filesystem::path>& json_out) {
+  CheckJsonTarget(json_out);  // a --json that cannot be written fails now, not after the batch
   std::vector<BatchRun> runs;
   int ranks = 1;
   if (LaunchedAsMpiJob()) {
@@ -212,24 +339,27 @@ int RunBatchCommand(const BatchRequest& request) {
                      "started by an MPI launcher with several ranks, but this build of rampart has "
                      "no MPI (RAMPART_WITH_MPI, docs/batch.md): every rank would run every seed");
     int status = 0;
-    std::optional<std::vector<BatchRun>> all = RunSeedsOverMpi(request, &status, &ranks);
-    if (!all) return status;  // not rank 0, or runs missing (reported)
+    std::optional<std::vector<BatchRun>> all = RunPlanOverMpi(plan, &status, &ranks);
+    if (!all) return status;  // not rank 0
     runs = std::move(*all);
   } else {
-    std::vector<std::uint64_t> seeds;
-    for (int i = 0; i < request.runs; ++i)
-      seeds.push_back(request.first_seed + static_cast<std::uint64_t>(i));
     BatchProgress progress =
-        BatchProgress::OnStderr(request.scenario.filename().string(), request.runs);
-    runs = RunSeeds(request.scenario, seeds, request.jobs, request.settings,
-                    [&](const BatchRun& r) { progress.RunDone(r.category == "success"); });
+        BatchProgress::OnStderr(plan.label, static_cast<int>(plan.items.size()));
+    runs = RunBatchItems(plan, AllItems(plan),
+                         [&](const BatchRun& r) { progress.RunDone(r.category == "success"); });
     progress.Finish();
   }
-  const BatchTable table = TableOf(request.scenario, runs, request.settings.fault_scale);
-  if (request.json_out)
-    WriteBatchJson(*request.json_out, request.scenario, table, runs, request.settings, ranks);
-  std::printf("%s", FormatBatchTable(table).c_str());
+  const BatchTable table = TableOf(plan, runs);
+  if (json_out) WriteBatchJson(*json_out, plan, table, runs, ranks);
+  std::printf("%s", FormatBatchOutput(plan, table, runs).c_str());
   return 0;
+}
+
+BatchTable RunBatch(const std::filesystem::path& scenario, int runs, std::uint64_t first_seed,
+                    int jobs, const RunSettings& settings) {
+  BatchPlan plan = ScenarioBatch(scenario, runs, first_seed, jobs, settings);
+  plan.judge_contradicted = true;
+  return TableOf(plan, RunBatchItems(plan, AllItems(plan)));
 }
 
 }  // namespace rampart::cli

@@ -33,20 +33,32 @@ volatile std::sig_atomic_t g_terminated = 0;
 extern "C" void OnTerminate(int) { g_terminated = 1; }
 
 std::string Encode(const BatchRun& r) {
-  return nlohmann::json{{"seed", r.seed},     {"category", r.category}, {"outcome", r.outcome},
-                        {"reason", r.reason}, {"t_s", r.t_s},           {"faults", r.faults}}
+  return nlohmann::json{{"item", r.item},
+                        {"seed", r.seed},
+                        {"scenario", r.scenario},
+                        {"category", r.category},
+                        {"outcome", r.outcome},
+                        {"reason", r.reason},
+                        {"t_s", r.t_s},
+                        {"faults", r.faults},
+                        {"judgement", r.judgement},
+                        {"has_expectation", r.has_expectation}}
       .dump();
 }
 
 BatchRun Decode(const std::string& text) {
   const nlohmann::json j = nlohmann::json::parse(text);
   BatchRun r;
+  r.item = j.at("item").get<std::size_t>();
   r.seed = j.at("seed").get<std::uint64_t>();
+  r.scenario = j.at("scenario").get<std::string>();
   r.category = j.at("category").get<std::string>();
   r.outcome = j.at("outcome").get<std::string>();
   r.reason = j.at("reason").get<std::string>();
   r.t_s = j.at("t_s").get<double>();
   r.faults = j.at("faults").get<std::vector<std::string>>();
+  r.judgement = j.at("judgement").get<std::string>();
+  r.has_expectation = j.at("has_expectation").get<bool>();
   return r;
 }
 
@@ -80,23 +92,24 @@ class MpiSession {
 
 bool BuiltWithMpi() { return true; }
 
-std::optional<std::vector<BatchRun>> RunSeedsOverMpi(const BatchRequest& request, int* exit_status,
-                                                     int* ranks) {
+std::optional<std::vector<BatchRun>> RunPlanOverMpi(const BatchPlan& plan, int* exit_status,
+                                                    int* ranks) {
   MpiSession mpi;
   *ranks = mpi.size();
   *exit_status = 0;
   // rank 0: the launcher ends the job with SIGTERM when another rank dies; rank 0 answers it with
   // the seeds it never received (below)
   if (mpi.rank() == 0) std::signal(SIGTERM, OnTerminate);
-  // rank r: seeds first_seed + i, i ≡ r (mod size), so that every rank gets a share of each part
-  // of the seed range
-  std::vector<std::uint64_t> mine;
-  for (int i = mpi.rank(); i < request.runs; i += mpi.size())
-    mine.push_back(request.first_seed + static_cast<std::uint64_t>(i));
+  // rank r: items i ≡ r (mod size), so that every rank gets a share of each part of the run list
+  const std::size_t total = plan.items.size();
+  std::vector<std::size_t> mine;
+  for (std::size_t i = static_cast<std::size_t>(mpi.rank()); i < total;
+       i += static_cast<std::size_t>(mpi.size()))
+    mine.push_back(i);
 
   Outbox outbox;
   std::thread worker([&] {
-    RunSeeds(request.scenario, mine, request.jobs, request.settings, [&](const BatchRun& r) {
+    RunBatchItems(plan, mine, [&](const BatchRun& r) {
       std::lock_guard<std::mutex> lock(outbox.mu);
       outbox.runs.push_back(r);
     });
@@ -126,29 +139,28 @@ std::optional<std::vector<BatchRun>> RunSeedsOverMpi(const BatchRequest& request
 
   // rank 0: its own runs and the others' as they arrive
   BatchProgress progress = BatchProgress::OnStderr(
-      fmt::format("{} on {} ranks", request.scenario.filename().string(), mpi.size()),
-      request.runs);
-  std::map<std::uint64_t, BatchRun> received;
+      fmt::format("{} on {} ranks", plan.label, mpi.size()), static_cast<int>(total));
+  std::map<std::size_t, BatchRun> received;
   std::set<int> ranks_done;
   bool own_finished = false;
   auto add = [&](BatchRun r) {
     progress.RunDone(r.category == "success");
-    received.emplace(r.seed, std::move(r));
+    received.emplace(r.item, std::move(r));
   };
   while (!own_finished || static_cast<int>(ranks_done.size()) < mpi.size() - 1) {
     if (g_terminated) {
       std::string missing;
       int n = 0;
-      for (int i = 0; i < request.runs; ++i) {
-        const std::uint64_t seed = request.first_seed + static_cast<std::uint64_t>(i);
-        if (received.count(seed)) continue;
+      for (std::size_t i = 0; i < total; ++i) {
+        if (received.count(i)) continue;
         ++n;
-        if (n <= 50) missing += fmt::format("{}{}", missing.empty() ? "" : ", ", seed);
+        if (n <= 50)
+          missing += fmt::format("{}{}", missing.empty() ? "" : ", ", plan.items[i].seed);
       }
       std::fprintf(stderr,
                    "\nrampart: error: the MPI job was ended before every rank sent its runs: %d "
                    "of %d seeds missing (%s%s); no table\n",
-                   n, request.runs, missing.c_str(), n > 50 ? ", …" : "");
+                   n, static_cast<int>(total), missing.c_str(), n > 50 ? ", …" : "");
       std::fflush(stderr);
       std::_Exit(1);  // the job is going down: no MPI_Finalize, the worker threads stop with it
     }
@@ -179,10 +191,10 @@ std::optional<std::vector<BatchRun>> RunSeedsOverMpi(const BatchRequest& request
   std::signal(SIGTERM, SIG_DFL);
 
   std::vector<BatchRun> runs;
-  for (int i = 0; i < request.runs; ++i) {
-    const auto it = received.find(request.first_seed + static_cast<std::uint64_t>(i));
+  for (std::size_t i = 0; i < total; ++i) {
+    const auto it = received.find(i);
     RAMPART_DEMAND(it != received.end(), "every rank reported done, yet seed {} is missing",
-                   request.first_seed + static_cast<std::uint64_t>(i));
+                   plan.items[i].seed);
     runs.push_back(std::move(it->second));
   }
   return runs;

@@ -6,8 +6,8 @@ namespace rampart::cli {
 
 bool BuiltWithMpi() { return false; }
 
-std::optional<std::vector<BatchRun>> RunSeedsOverMpi(const BatchRequest&, int* exit_status,
-                                                     int* ranks) {
+std::optional<std::vector<BatchRun>> RunPlanOverMpi(const BatchPlan&, int* exit_status,
+                                                    int* ranks) {
   *exit_status = 2;
   *ranks = 1;
   RAMPART_THROW(SourceLocation{"rampart batch"}, "this build of rampart has no MPI");

@@ -6,12 +6,9 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cstdio>
 #include <filesystem>
-#include <mutex>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "commands.hpp"
@@ -20,7 +17,6 @@
 #include "rampart/sim/generate.hpp"
 #include "rampart/sim/scenario.hpp"
 #include "run_mission.hpp"
-#include "verdicts.hpp"
 
 namespace rampart::cli {
 
@@ -127,8 +123,8 @@ void AddGeneratedBatchOptions(CLI::App* batch) {
 
 bool GeneratedBatchRequested() { return !GenerateFamily().empty(); }
 
-int RunGeneratedBatch(const std::string& scenario, int runs, std::uint64_t first_seed, int jobs,
-                      const RunSettings& settings) {
+BatchPlan GeneratedBatch(const std::string& scenario, int runs, std::uint64_t first_seed, int jobs,
+                         const RunSettings& settings) {
   if (!scenario.empty())
     throw InputError(fmt::format(
         "batch: give a SCENARIO or --generate FAMILY, not both (got '{}' and --generate {})",
@@ -142,61 +138,21 @@ int RunGeneratedBatch(const std::string& scenario, int runs, std::uint64_t first
     sim::Scenario probe;
     sim::ScaleFaultRates(probe, settings.fault_scale, "--fault-scale");
   }
+  // every MPI rank draws and writes every world (the same bytes, each file written atomically), so
+  // that each finds its worlds with or without a file system shared with rank 0
   const auto worlds = GenerateInto(family, first_seed, runs, dir, Options());
-  std::vector<RunOutput> outs(worlds.size());
-  std::vector<std::string> errors(worlds.size());
-  std::atomic<std::size_t> next{0};
-  auto worker = [&] {
-    for (std::size_t i = next++; i < worlds.size(); i = next++) {
-      try {
-        outs[i] = RunScenario(dir / (worlds[i].name + ".yaml"), std::nullopt, settings);
-      } catch (const std::exception& e) {
-        errors[i] = e.what();
-      }
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int j = 0; j < std::max(1, std::min(jobs, runs)); ++j) pool.emplace_back(worker);
-  for (auto& th : pool) th.join();
-
-  BatchTable t;
-  t.scenario = fmt::format("{} worlds generated from seed {} in {}", GenerateFamily(), first_seed,
+  BatchPlan plan;
+  plan.title = fmt::format("{} worlds generated from seed {} in {}", GenerateFamily(), first_seed,
                            dir.string());
-  t.runs = runs;
-  t.fault_scale = settings.fault_scale;
-  std::vector<std::string> judged;
-  std::vector<char> expected;
-  int feasible = 0, completed = 0, infeasible = 0, confirmed = 0, redraws = 0;
-  for (std::size_t i = 0; i < worlds.size(); ++i) {
-    const std::string file = (dir / (worlds[i].name + ".yaml")).string();
-    redraws += worlds[i].redraws;
-    const bool ok = worlds[i].answer.feasible;
-    feasible += ok;
-    infeasible += !ok;
-    if (!errors[i].empty()) {
-      ++t.counts["error"];
-      t.failures.push_back({worlds[i].seed, "error", errors[i], file, "failed"});
-      judged.push_back("failed");
-      expected.push_back(1);
-      continue;
-    }
-    const RunOutput& o = outs[i];
-    ++t.counts[o.category];
-    judged.push_back(o.judgement);
-    expected.push_back(o.has_expectation);
-    completed += ok && o.judgement == "completed";
-    confirmed += !ok && o.judgement == "confirmed_cannot";
-    // the right answer is "completed" for a feasible world, a confirmed "cannot" otherwise
-    if (o.judgement != "completed" && o.judgement != "confirmed_cannot")
-      t.failures.push_back({worlds[i].seed, o.category, o.result.reason, file, o.judgement});
+  plan.label = fmt::format("{} worlds from seed {}", GenerateFamily(), first_seed);
+  plan.generated = GeneratedSource{GenerateFamily(), dir, first_seed, 0};
+  plan.settings = settings;
+  plan.jobs = jobs;
+  for (const auto& w : worlds) {
+    plan.generated->redraws += w.redraws;
+    plan.items.push_back({dir / (w.name + ".yaml"), w.seed, true, w.answer.feasible});
   }
-  CountJudgements(t, judged, expected);
-  std::printf("%s", FormatBatchTable(t).c_str());
-  std::printf(
-      "feasible worlds completed: %d of %d; infeasible worlds ending \"cannot\", confirmed: %d of "
-      "%d; draws redrawn: %d\n",
-      completed, feasible, confirmed, infeasible, redraws);
-  return 0;
+  return plan;
 }
 
 }  // namespace rampart::cli

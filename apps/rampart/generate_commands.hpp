@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <string>
 
+#include "batch.hpp"
 #include "commands.hpp"
 #include "run_mission.hpp"
 
@@ -17,10 +18,10 @@ void AddScenarioCommands(CLI::App& app, Action* action);
 void AddGeneratedBatchOptions(CLI::App* batch);
 /** Whether `--generate` was given. */
 bool GeneratedBatchRequested();
-/** Draws @p runs worlds from @p first_seed, writes them, runs each at its own seed, prints the
- * table with the verdicts against the worlds and every failure with its scenario file.
+/** `batch --generate`: draws @p runs worlds from @p first_seed, writes them (with the tasks they
+ * name) to --worlds, and returns the run list of them, each at its own seed, for RunBatchPlan.
  * @p scenario must be empty (a SCENARIO and --generate together are bad input). */
-int RunGeneratedBatch(const std::string& scenario, int runs, std::uint64_t first_seed, int jobs,
-                      const RunSettings& settings);
+BatchPlan GeneratedBatch(const std::string& scenario, int runs, std::uint64_t first_seed, int jobs,
+                         const RunSettings& settings);
 
 }  // namespace rampart::cli

@@ -3,14 +3,11 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cstdio>
 #include <filesystem>
 #include <map>
-#include <mutex>
 #include <optional>
 #include <string>
-#include <thread>
 #include <tuple>
 #include <vector>
 
@@ -644,65 +641,19 @@ void AddRunCommands(CLI::App& app, Action* action) {
       settings.pictures = false;
       settings.threads = 1;
       settings.fault_scale = batch_fault_scale;
+      const std::optional<std::filesystem::path> json =
+          batch_json.empty() ? std::nullopt : std::optional<std::filesystem::path>(batch_json);
+      CheckJsonTarget(json);
       if (GeneratedBatchRequested())
-        return RunGeneratedBatch(batch_scenario, runs, first_seed, jobs, settings);
+        return RunBatchPlan(GeneratedBatch(batch_scenario, runs, first_seed, jobs, settings), json);
       if (batch_scenario.empty())
         throw InputError("batch: give a SCENARIO, or --generate FAMILY for generated worlds");
       // bad input fails here, before any thread starts
       sim::Scenario checked = sim::LoadScenario(batch_scenario);
       sim::ScaleFaultRates(checked, settings.fault_scale, "--fault-scale");
-      return RunBatchCommand(
-          {batch_scenario, runs, first_seed, jobs, settings,
-           batch_json.empty() ? std::nullopt : std::optional<std::filesystem::path>(batch_json)});
+      return RunBatchPlan(ScenarioBatch(batch_scenario, runs, first_seed, jobs, settings), json);
     };
   });
-}
-
-BatchTable RunBatch(const std::filesystem::path& scenario, int runs, std::uint64_t first_seed,
-                    int jobs, const RunSettings& settings) {
-  BatchTable t;
-  t.scenario = scenario.filename().string();
-  t.runs = runs;
-  t.fault_scale = settings.fault_scale;
-  std::mutex mu;
-  std::atomic<int> next{0};
-  std::vector<std::string> cat(static_cast<std::size_t>(runs));
-  std::vector<std::string> reason(static_cast<std::size_t>(runs));
-  std::vector<std::string> judged(static_cast<std::size_t>(runs));
-  std::vector<char> expected(static_cast<std::size_t>(runs), 0);
-  auto worker = [&] {
-    for (int i = next++; i < runs; i = next++) {
-      std::string c, why, jv;
-      bool ex = false;
-      try {
-        RunOutput o = RunScenario(scenario, first_seed + static_cast<std::uint64_t>(i), settings);
-        c = o.category;
-        why = o.result.reason;
-        jv = o.judgement;
-        ex = o.has_expectation;
-      } catch (const std::exception& e) {
-        c = "error";
-        why = e.what();
-      }
-      std::lock_guard<std::mutex> lock(mu);
-      cat[static_cast<std::size_t>(i)] = c;
-      reason[static_cast<std::size_t>(i)] = why;
-      judged[static_cast<std::size_t>(i)] = jv;
-      expected[static_cast<std::size_t>(i)] = ex;
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int j = 0; j < std::max(1, std::min(jobs, runs)); ++j) pool.emplace_back(worker);
-  for (auto& th : pool) th.join();
-  for (int i = 0; i < runs; ++i) {
-    ++t.counts[cat[static_cast<std::size_t>(i)]];
-    if (cat[static_cast<std::size_t>(i)] != "success")
-      t.failures.push_back({first_seed + static_cast<std::uint64_t>(i),
-                            cat[static_cast<std::size_t>(i)], reason[static_cast<std::size_t>(i)],
-                            "", judged[static_cast<std::size_t>(i)]});
-  }
-  CountJudgements(t, judged, expected);
-  return t;
 }
 
 std::string FormatBatchTable(const BatchTable& t) {

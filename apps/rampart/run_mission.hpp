@@ -71,6 +71,9 @@ struct BatchTable {
   std::map<std::string, int> judgements;
 };
 
+/** Seeds first_seed … first_seed + runs - 1 of @p scenario on @p jobs threads, without progress:
+ * the table of the batch loop (batch.hpp, RunBatchItems), its verdicts against the world shown
+ * also when a "completed" was contradicted (bench_planner). */
 BatchTable RunBatch(const std::filesystem::path& scenario, int runs, std::uint64_t first_seed,
                     int jobs, const RunSettings& settings);
 std::string FormatBatchTable(const BatchTable& t);

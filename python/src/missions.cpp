@@ -1,5 +1,5 @@
 // rampart.run and rampart.batch (docs/python.md, "Missions"): `rampart run` and `rampart batch`
-// through the same library functions (run_mission.hpp), the mission log as a dict.
+// through the same library functions (run_mission.hpp, batch.hpp), the mission log as a dict.
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -12,6 +12,7 @@
 #include <thread>
 #include <vector>
 
+#include "batch.hpp"
 #include "bindings.hpp"
 #include "rampart/characterize/template.hpp"
 #include "rampart/common/error.hpp"
@@ -23,9 +24,6 @@
 namespace rampart::python {
 
 namespace {
-
-/** Thrown by a batch's interrupt_check once the batch is cancelled: the run in flight stops. */
-struct Cancelled {};
 
 cli::RunSettings Settings(bool recovery, double fault_scale, int threads) {
   RAMPART_THROW_IF(!std::isfinite(fault_scale) || fault_scale < 0, SourceLocation{"fault_scale"},
@@ -61,14 +59,6 @@ py::object Run(const py::handle& scenario_arg, std::optional<std::uint64_t> seed
   return ToPython(log);
 }
 
-/** One run of a batch. */
-struct Outcome {
-  std::string category, outcome, reason;
-  double t_s = 0;
-  std::vector<std::string> faults;
-  bool done = false;
-};
-
 py::dict Batch(const py::handle& scenario_arg, int runs, std::uint64_t first_seed, int jobs,
                bool recovery, double fault_scale) {
   const std::filesystem::path scenario = PathArgument(scenario_arg, "scenario");
@@ -77,58 +67,40 @@ py::dict Batch(const py::handle& scenario_arg, int runs, std::uint64_t first_see
                    "must be in [1, 100000], got {}", runs);
   RAMPART_THROW_IF(jobs < 1 || jobs > 64, SourceLocation{"jobs"}, "must be in [1, 64], got {}",
                    jobs);
-  cli::RunSettings settings = Settings(recovery, fault_scale, 1);
-  std::vector<Outcome> results(static_cast<std::size_t>(runs));
   std::atomic<bool> cancel{false};
-  std::atomic<int> next{0};
-  std::mutex mu;
-  std::condition_variable finished;
-  int workers_left = 0;
+  cli::RunSettings settings = Settings(recovery, fault_scale, 1);
   settings.interrupt_check = [&cancel] {
-    if (cancel) throw Cancelled{};
+    if (cancel) throw cli::BatchCancelled{};
   };
+  const cli::BatchPlan plan = cli::ScenarioBatch(scenario, runs, first_seed, jobs, settings);
+  std::vector<cli::BatchRun> results;
   bool interrupted = false;
   {
     py::gil_scoped_release release;
     // bad input fails here, before any thread starts (as `rampart batch`)
     sim::Scenario checked = sim::LoadScenario(scenario);
     sim::ScaleFaultRates(checked, settings.fault_scale, "fault_scale");
-    auto worker = [&] {
-      for (int i = next++; i < runs && !cancel; i = next++) {
-        Outcome r;
-        try {
-          cli::RunOutput o =
-              cli::RunScenario(scenario, first_seed + static_cast<std::uint64_t>(i), settings);
-          r.category = o.category;
-          r.outcome = planner::OutcomeName(o.result.outcome);
-          r.reason = o.result.reason;
-          r.t_s = o.result.t_s;
-          r.faults = o.faults;
-        } catch (const Cancelled&) {
-          break;
-        } catch (const std::exception& e) {
-          r.category = "error";
-          r.outcome = "error";
-          r.reason = e.what();
-        }
-        r.done = true;
-        std::lock_guard<std::mutex> lock(mu);
-        results[static_cast<std::size_t>(i)] = std::move(r);
+    // the batch's own loop (cli::RunBatchItems) on a thread of its own, while this thread, which
+    // alone may ask Python for signals, polls them every SignalCheck::kPeriod: on Ctrl-C the runs
+    // in flight stop at their next simulated command period and no other run starts
+    std::mutex mu;
+    std::condition_variable finished;
+    bool done = false;
+    std::exception_ptr error;
+    std::thread runner([&] {
+      try {
+        results = cli::RunBatchItems(plan, cli::AllItems(plan), {}, &cancel);
+      } catch (...) {
+        error = std::current_exception();
       }
       std::lock_guard<std::mutex> lock(mu);
-      --workers_left;
+      done = true;
       finished.notify_all();
-    };
-    const int n = std::max(1, std::min(jobs, runs));
-    workers_left = n;
-    std::vector<std::thread> pool;
-    for (int j = 0; j < n; ++j) pool.emplace_back(worker);
-    // wait, asking Python for signals every SignalCheck::kPeriod; on Ctrl-C the runs in flight
-    // stop at their next simulated command period and no other run starts
+    });
     SignalCheck signals;
     for (;;) {
       std::unique_lock<std::mutex> lock(mu);
-      if (finished.wait_for(lock, SignalCheck::kPeriod, [&] { return workers_left == 0; })) break;
+      if (finished.wait_for(lock, SignalCheck::kPeriod, [&] { return done; })) break;
       lock.unlock();
       if (!interrupted) {
         try {
@@ -139,25 +111,20 @@ py::dict Batch(const py::handle& scenario_arg, int runs, std::uint64_t first_see
         }
       }
     }
-    for (auto& th : pool) th.join();
+    runner.join();
+    if (error && !interrupted) std::rethrow_exception(error);
   }
   if (interrupted) throw py::error_already_set();
 
   // the table of `rampart batch`, from the same outcomes
-  cli::BatchTable table;
-  table.scenario = scenario.filename().string();
-  table.runs = runs;
-  table.fault_scale = settings.fault_scale;
+  const cli::BatchTable table = cli::TableOf(plan, results);
   py::list outcomes;
-  for (int i = 0; i < runs; ++i) {
-    const Outcome& r = results[static_cast<std::size_t>(i)];
-    const std::uint64_t seed = first_seed + static_cast<std::uint64_t>(i);
-    ++table.counts[r.category];
-    if (r.category != "success") table.failures.push_back({seed, r.category, r.reason, {}, {}});
+  for (const cli::BatchRun& r : results) {
     py::dict d;
-    d["seed"] = seed;
+    d["seed"] = r.seed;
     d["category"] = r.category;
-    d["outcome"] = r.outcome;
+    // planner::OutcomeName's words ("cannot be completed"), as `rampart run` prints them
+    d["outcome"] = r.outcome == "cannot_complete" ? "cannot be completed" : r.outcome;
     d["reason"] = r.reason;
     d["t_s"] = r.t_s;
     d["faults"] = r.faults;

@@ -16,7 +16,7 @@ rampart_add_test(cli_limits_tests
 add_dependencies(cli_limits_tests rampart_cli)
 rampart_add_test(cli_batch_tests
   SOURCES batch_cli_test.cpp
-  DEPS nlohmann_json::nlohmann_json
+  DEPS rampart::common nlohmann_json::nlohmann_json
   LABELS cli)
 add_dependencies(cli_batch_tests rampart_cli)
 # rampart batch over two MPI ranks (docs/batch.md): the same table as --jobs, a killed rank reported

@@ -2,7 +2,9 @@
 # `mpirun -np 2 rampart batch …` on this machine (docs/batch.md):
 #   1. the table on rank 0 equals the one `--jobs 2` prints for the same seeds, and --json holds the same
 #      outcomes, with "ranks": 2;
-#   2. a rank killed mid-batch: rank 0 names the seeds missing, prints no table, the job exits non-zero.
+#   2. a generated batch (batch --generate): the same table and --json outcomes as --jobs 2, each world
+#      drawn and written by every rank;
+#   3. a rank killed mid-batch: rank 0 names the seeds missing, prints no table, the job exits non-zero.
 # usage: batch_mpi_test.sh MPIEXEC RAMPART SOURCE_DIR WORK_DIR
 set -u
 mpiexec=$1 rampart=$2 src=$3 work=$4
@@ -32,7 +34,33 @@ assert (a["ranks"], b["ranks"]) == (1, 2), (a["ranks"], b["ranks"])
 assert [o["seed"] for o in b["outcomes"]] == [1, 2, 3, 4]
 PY
 
-# 2. rank 1 killed once rank 0 gathers: the no-build world, seeds 5-10 (rank 1 runs 6, 8, 10, a few
+# 2. three generated gap worlds without faults; both batches write the same worlds to the same
+#    directory, so that the tables (which name the worlds' files) compare byte for byte
+gen=(batch --generate gap --runs 3 --seed 3 --fault-scale 0 --no-recovery --worlds "$work/worlds")
+"$rampart" "${gen[@]}" --jobs 2 --json "$work/gen-jobs.json" >"$work/gen-jobs.out" 2>"$work/gen-jobs.err" ||
+  fail "rampart batch --generate --jobs 2: $(cat "$work/gen-jobs.err")"
+"$mpiexec" -np 2 "$rampart" "${gen[@]}" --jobs 1 --json "$work/gen-mpi.json" >"$work/gen-mpi.out" \
+  2>"$work/gen-mpi.err" || fail "mpirun -np 2 rampart batch --generate: $(cat "$work/gen-mpi.err")"
+cmp "$work/gen-jobs.out" "$work/gen-mpi.out" ||
+  fail "generated tables differ: $(cat "$work/gen-jobs.out") --- $(cat "$work/gen-mpi.out")"
+grep -q "^gap worlds generated from seed 3 in $work/worlds: 3 runs" "$work/gen-mpi.out" ||
+  fail "no generated table: $(cat "$work/gen-mpi.out")"
+grep -q "^feasible worlds completed: " "$work/gen-mpi.out" || fail "no worlds line: $(cat "$work/gen-mpi.out")"
+grep -q "gap worlds from seed 3 on 2 ranks: 3/3 runs" "$work/gen-mpi.err" ||
+  fail "no progress of both ranks: $(cat "$work/gen-mpi.err")"
+python3 - "$work/gen-jobs.json" "$work/gen-mpi.json" "$work/worlds" <<'PY' || fail "generated --json differs"
+import json, os, sys
+a, b = (json.load(open(p)) for p in sys.argv[1:3])
+assert a["outcomes"] == b["outcomes"], (a["outcomes"], b["outcomes"])
+assert a["table"] == b["table"] and a["judgements"] == b["judgements"]
+assert (a["ranks"], b["ranks"]) == (1, 2), (a["ranks"], b["ranks"])
+assert [o["seed"] for o in b["outcomes"]] == [3, 4, 5]
+for o in b["outcomes"]:
+    assert o["scenario"] == os.path.join(sys.argv[3], "gap-%d.yaml" % o["seed"]), o
+    assert os.path.isfile(o["scenario"]), o
+PY
+
+# 3. rank 1 killed once rank 0 gathers: the no-build world, seeds 5-10 (rank 1 runs 6, 8, 10, a few
 #    seconds each, so its last seed is still missing when the first run of the job has ended)
 "$mpiexec" -np 2 "$rampart" batch "$src/data/scenarios/no-build.yaml" --runs 6 --seed 5 --jobs 1 \
   >"$work/die.out" 2>"$work/die.err" &
