@@ -84,9 +84,13 @@ install(FILES "${CMAKE_BINARY_DIR}/include/rampart/config.hpp"
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/rampart)
 install(EXPORT rampartTargets NAMESPACE rampart::
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rampart)
+set(RAMPART_INSTALL_DATA_DIR "${CMAKE_INSTALL_DATADIR}/rampart")  # rampart_DATA_DIR of the package
 configure_package_config_file(cmake/rampartConfig.cmake.in
   "${CMAKE_BINARY_DIR}/rampartConfig.cmake"
-  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rampart)
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rampart
+  PATH_VARS RAMPART_INSTALL_DATA_DIR)
+# the real office scan the examples read by default (data/real/README.md: its source and licence)
+install(FILES data/real/freiburg1_360.bt data/real/README.md DESTINATION ${RAMPART_INSTALL_DATA_DIR}/real)
 write_basic_package_version_file("${CMAKE_BINARY_DIR}/rampartConfigVersion.cmake"
   COMPATIBILITY SameMinorVersion)
 install(FILES "${CMAKE_BINARY_DIR}/rampartConfig.cmake" "${CMAKE_BINARY_DIR}/rampartConfigVersion.cmake"

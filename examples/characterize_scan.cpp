@@ -2,9 +2,13 @@
 // regions → the paper's template search (§III-A). Prints each group of equivalent features: the
 // template, the two regions it links, the step between them and the best (refined) pose.
 //
-//   characterize_scan SCAN [TEMPLATE.yaml ...]     (default: the shipped templates)
+//   characterize_scan [SCAN [TEMPLATE.yaml ...]]
 //   characterize_scan data/real/freiburg1_360.bt tests/characterize/data/ledge-750.yaml
+//
+// Defaults, from the data rampart installs (share/rampart) or data/ in the source tree: the real
+// office scan real/freiburg1_360.bt and the shipped templates, templates/.
 #include <cstdio>
+#include <string>
 #include <vector>
 
 #include "rampart/characterize/search.hpp"
@@ -13,17 +17,16 @@
 
 int main(int argc, char** argv) {
   namespace rc = rampart::characterize;
-  if (argc < 2) {
-    std::fprintf(stderr, "usage: %s SCAN [TEMPLATE.yaml ...]\n", argv[0]);
-    return 2;
-  }
+  const std::string data = RAMPART_EXAMPLES_DATA_DIR;
+  const std::string scan = argc > 1 ? argv[1] : data + "/real/freiburg1_360.bt";
   try {
     rampart::map::LoadOptions load;
     load.z_max_m = 1.5;  // an office: keep the floor and the desks, drop the ceiling
-    const rampart::map::ElevationMap map = rampart::map::LoadMap(argv[1], load);
+    const rampart::map::ElevationMap map = rampart::map::LoadMap(scan, load);
     const rampart::terrain::RegionMap regions = rampart::terrain::SegmentRegions(map);
-    const std::vector<rc::Template> templates =
-        argc > 2 ? rc::LoadTemplates({argv + 2, argv + argc}) : rc::LoadShippedTemplates();
+    const std::vector<rc::Template> templates = argc > 2
+                                                    ? rc::LoadTemplates({argv + 2, argv + argc})
+                                                    : rc::LoadTemplates({data + "/templates"});
     const rc::Characterization found = rc::Characterize(map, regions, templates);
 
     std::printf("map %d x %d cells at %g m, %zu regions; %zu features in %zu groups (%.2f s)\n",

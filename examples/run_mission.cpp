@@ -1,7 +1,8 @@
 // Run a scenario and read its log: the mission set up from the scenario's files, run in the
 // simulator, its events (what the robot did, as it happened) and the verdict printed.
 //
-//   run_mission SCENARIO [SEED]
+//   run_mission [SCENARIO [SEED]]     (default: Experiment II, scenarios/experiment2.yaml of the
+//                                      data rampart installs, or of data/ in the source tree)
 //   run_mission data/scenarios/experiment2.yaml 2018
 #include <cstdio>
 #include <string>
@@ -13,13 +14,16 @@
 
 int main(int argc, char** argv) {
   namespace planner = rampart::planner;
-  if (argc < 2) {
-    std::fprintf(stderr, "usage: %s SCENARIO [SEED]\n", argv[0]);
+  if (argc > 3) {
+    std::fprintf(stderr, "usage: %s [SCENARIO [SEED]]\n", argv[0]);
     return 2;
   }
+  const std::string path =
+      argc > 1 ? argv[1] : std::string(RAMPART_EXAMPLES_DATA_DIR) + "/scenarios/experiment2.yaml";
   try {
+    std::printf("scenario: %s\n", path.c_str());
     // the mission in four lines: scenario, set-up, simulated robot, run
-    const rampart::sim::Scenario scenario = rampart::sim::LoadScenario(argv[1]);
+    const rampart::sim::Scenario scenario = rampart::sim::LoadScenario(path);
     const planner::MissionSetup setup = rampart::sim::MissionSetupFor(scenario);
     rampart::sim::Simulator robot(scenario, argc > 2 ? std::stoull(argv[2]) : scenario.seed);
     const planner::MissionResult result =

@@ -2,12 +2,14 @@
 // GR(1) specification → strategy (LTLMoP's robotics semantics, as the mission executor runs it) →
 // the outputs (actions) the strategy answers to a sequence of sensor readings.
 //
-//   synthesize_and_step TASK READING...
+//   synthesize_and_step [TASK] READING...
 //   synthesize_and_step data/tasks/experiment2.task goal_seen=0,in_goal_zone=0
 //   goal_seen=1,in_goal_zone=0
 //
 // A READING gives sensor=value pairs; sensors left out are free. The first reading picks the
-// initial state, each next one a successor.
+// initial state, each next one a successor. Without a TASK (the first argument is a reading, it
+// has a '='): Experiment II's, tasks/experiment2.task of the data rampart installs (or of data/ in
+// the source tree).
 #include <cstdio>
 #include <sstream>
 #include <string>
@@ -40,12 +42,16 @@ std::string Show(const rampart::synth::Assignment& a) {
 
 int main(int argc, char** argv) {
   namespace synth = rampart::synth;
-  if (argc < 3) {
-    std::fprintf(stderr, "usage: %s TASK READING...\n", argv[0]);
+  // the first reading's index in argv: 1 without a TASK
+  const int first = argc > 1 && std::string(argv[1]).find('=') == std::string::npos ? 2 : 1;
+  if (argc <= first) {
+    std::fprintf(stderr, "usage: %s [TASK] READING...\n", argv[0]);
     return 2;
   }
+  const std::string path =
+      first == 2 ? argv[1] : std::string(RAMPART_EXAMPLES_DATA_DIR) + "/tasks/experiment2.task";
   try {
-    const rampart::task::CompiledTask task = rampart::task::LoadTask(argv[1]);
+    const rampart::task::CompiledTask task = rampart::task::LoadTask(path);
     synth::SynthesisOptions options;
     options.semantics = synth::InitSemantics::kRobotics;
     const synth::SynthesisResult result = synth::Synthesize(task.spec, options);
@@ -56,16 +62,16 @@ int main(int argc, char** argv) {
     std::printf("realizable: %zu states\n", result.strategy->states.size());
 
     synth::StrategyStepper stepper(task.spec, *result.strategy);
-    for (int i = 2; i < argc; ++i) {
+    for (int i = first; i < argc; ++i) {
       const synth::Assignment reading = ParseReading(argv[i]);
-      const auto outputs = i == 2 ? stepper.Start(reading) : stepper.Step(reading);
+      const auto outputs = i == first ? stepper.Start(reading) : stepper.Step(reading);
       if (!outputs) {
-        std::printf("step %d: %s violates the environment assumptions\n", i - 2,
+        std::printf("step %d: %s violates the environment assumptions\n", i - first,
                     Show(reading).c_str());
         return 1;
       }
-      std::printf("step %d: %s -> state %d: %s\n", i - 2, Show(reading).c_str(), stepper.current(),
-                  Show(*outputs).c_str());
+      std::printf("step %d: %s -> state %d: %s\n", i - first, Show(reading).c_str(),
+                  stepper.current(), Show(*outputs).c_str());
     }
   } catch (const rampart::InputError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());

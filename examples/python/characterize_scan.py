@@ -1,8 +1,11 @@
 #!/usr/bin/env python3
 """Characterize a real scan and draw it: the office OctoMap of TUM RGB-D fr1/360 (data/real/), its
-ceiling cut at 1.5 m, searched for 0.75 m ledges (the desks) with the test template ledge-750.
+ceiling cut at 1.5 m, searched for 0.75 m ledges (the desks) with the template ledge-750 below.
 
     PYTHONPATH=build/python python3 examples/python/characterize_scan.py --out office.png
+
+The scan is found beside the shipped templates (rampart.shipped_template_dir()): data/real/ of the
+source tree, or share/rampart/real/ of an installed rampart; --map and --template take others.
 
 The picture: the heights (unknown cells white), the traversable regions outlined, every accepted
 feature's centre as a dot, and for each group its best feature as an arrow from its first end (the
@@ -12,6 +15,7 @@ floor) to its second (the desk top). Runs headless (matplotlib's Agg backend).
 import argparse
 import os
 import sys
+import tempfile
 
 import matplotlib
 
@@ -21,22 +25,49 @@ import numpy as np  # noqa: E402
 
 import rampart  # noqa: E402
 
-ROOT = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
+# data/ of the source tree, or PREFIX/share/rampart installed: the parent of the shipped templates
+DATA = os.path.dirname(os.fspath(rampart.shipped_template_dir()))
+
+# the edge of an office desk about 0.75 m above the floor: floor columns, one don't-care column over
+# the edge (real edges are ragged in a 2 cm OctoMap), then desk-top columns; 50 mm cells
+# (tests/characterize/data/ledge-750.yaml)
+LEDGE_750 = """\
+name: ledge-750
+kind: ledge
+structure: ramp-750
+description: "desk edge 0.60-0.90 m above the floor"
+cell_size_m: 0.05
+unknown_likelihood: 0.7
+functions:
+  F: {type: band, low_m: -0.05, high_m: 0.05, width_m: 0.01}
+  T: {type: band, low_m: 0.60, high_m: 0.90, width_m: 0.01}
+  ".": {type: constant, value: 1.0}
+grid:
+  - FFFF.TTTT
+  - FFFF.TTTT
+  - FFFF.TTTT
+reference: [0, 1]
+ends: [[0, 1], [8, 1]]
+"""
 
 
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--map", default=os.path.join(ROOT, "data/real/freiburg1_360.bt"))
+    parser.add_argument("--map", default=os.path.join(DATA, "real", "freiburg1_360.bt"))
     parser.add_argument("--z-max", type=float, default=1.5, help="ceiling cut, metres")
     parser.add_argument("--template", action="append", default=None,
-                        help="template file (default: tests/characterize/data/ledge-750.yaml)")
+                        help="template file (default: ledge-750, a 0.75 m desk edge)")
     parser.add_argument("--out", default="characterized.png", help="the PNG to write")
     args = parser.parse_args(argv)
-    templates = args.template or [os.path.join(ROOT, "tests/characterize/data/ledge-750.yaml")]
-
-    # the five lines of docs/python.md
-    m = rampart.load_map(args.map, z_max=args.z_max)
-    c = rampart.characterize(m, templates=templates)
+    with tempfile.TemporaryDirectory() as tmp:
+        templates = args.template
+        if not templates:
+            templates = [os.path.join(tmp, "ledge-750.yaml")]
+            with open(templates[0], "w") as f:
+                f.write(LEDGE_750)
+        # the five lines of docs/python.md
+        m = rampart.load_map(args.map, z_max=args.z_max)
+        c = rampart.characterize(m, templates=templates)
     for g in c.groups:
         f = c.features[g.members[0]]
         print(f"{g.template}: regions {g.regions[0]} -> {g.regions[1]}, {len(g.members)} features, "

@@ -20,6 +20,10 @@ example_test(examples.CharacterizeScanNamesAMissingFile
 example_test(examples.SynthesizeAndStepFollowsTheSensors
   "-DCOMMAND=${ex}/example_synthesize_and_step^^${src}/data/tasks/experiment2.task^^goal_seen=0,in_goal_zone=0^^goal_seen=0,in_goal_zone=0^^goal_seen=1,in_goal_zone=0^^goal_seen=1,in_goal_zone=1"
   "-DEXPECT=^realizable: [0-9]+ states^^step 1: goal_seen=0 in_goal_zone=0 -> state [0-9]+: explore=1 go_to_goal=0^^step 2: goal_seen=1 in_goal_zone=0 -> state [0-9]+: explore=0 go_to_goal=1^^step 3: goal_seen=1 in_goal_zone=1 -> state [0-9]+: explore=0 go_to_goal=0")
+# without a task (the first argument is a reading): the shipped Experiment II task, as above
+example_test(examples.SynthesizeAndStepDefaultsToTheShippedTask
+  "-DCOMMAND=${ex}/example_synthesize_and_step^^goal_seen=0,in_goal_zone=0^^goal_seen=1,in_goal_zone=0"
+  "-DEXPECT=^realizable: [0-9]+ states^^step 1: goal_seen=1 in_goal_zone=0 -> state [0-9]+: explore=0 go_to_goal=1")
 # the task assumes a seen goal stays seen: losing it violates the environment assumptions
 example_test(examples.SynthesizeAndStepRejectsAReadingTheTaskAssumesAway
   "-DCOMMAND=${ex}/example_synthesize_and_step^^${src}/data/tasks/experiment2.task^^goal_seen=0,in_goal_zone=0^^goal_seen=1,in_goal_zone=0^^goal_seen=0,in_goal_zone=0"

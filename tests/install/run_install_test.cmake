@@ -3,7 +3,7 @@ cmake_minimum_required(VERSION 3.25)  # the policies of the project (IN_LIST, â€
 # build a consumer linking every exported target against the installed package, and run it: it reads a
 # map and runs a shipped scenario (installed under share/rampart/scenarios), whose verdict must be the
 # one the installed `rampart run` gives for the same seed; then build examples/ against the package and
-# run one.
+# run them with their default inputs, which they find in the package's share/rampart.
 file(REMOVE_RECURSE "${WORK_DIR}")
 set(prefix "${WORK_DIR}/prefix")
 set(seed 2018)
@@ -53,7 +53,7 @@ run(${CMAKE_COMMAND} -S "${CONSUMER_SRC}" -B "${WORK_DIR}/consumer-build" -G "${
 run(${CMAKE_COMMAND} --build "${WORK_DIR}/consumer-build")
 
 set(scenario "${prefix}/share/rampart/scenarios/experiment2.yaml")
-run("${WORK_DIR}/consumer-build/consumer" "${SOURCE_DIR}/data/real/freiburg1_360.bt" "${scenario}" ${seed})
+run("${WORK_DIR}/consumer-build/consumer" "${prefix}/share/rampart/real/freiburg1_360.bt" "${scenario}" ${seed})
 set(consumer_output "${last_output}")
 string(FIND "${consumer_output}" "consumer: map 354 x 380" found)
 if(found EQUAL -1)
@@ -74,8 +74,26 @@ message(STATUS "${consumer_output}")
 run(${CMAKE_COMMAND} -S "${SOURCE_DIR}/examples" -B "${WORK_DIR}/examples-build" -G "${GENERATOR}"
     -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release)
 run(${CMAKE_COMMAND} --build "${WORK_DIR}/examples-build")
-run("${WORK_DIR}/examples-build/example_synthesize_and_step" "${prefix}/share/rampart/tasks/experiment2.task"
-    "goal_seen=0,in_goal_zone=0" "goal_seen=0,in_goal_zone=0")
+# without arguments each reads the installed data: Experiment II's task, the office scan and the
+# shipped templates, Experiment II's scenario
+set(examples "${WORK_DIR}/examples-build")
+run("${examples}/example_synthesize_and_step" "goal_seen=0,in_goal_zone=0" "goal_seen=0,in_goal_zone=0")
 if(NOT last_output MATCHES "step 1: goal_seen=0 in_goal_zone=0 -> state [0-9]+: explore=1 go_to_goal=0")
   message(FATAL_ERROR "unexpected output of the standalone example: ${last_output}")
+endif()
+run("${examples}/example_characterize_scan")
+if(NOT last_output MATCHES "^map [0-9]+ x [0-9]+ cells at 0.02 m, [0-9]+ regions")
+  message(FATAL_ERROR "the standalone characterize_scan did not read the installed scan: ${last_output}")
+endif()
+run("${examples}/example_run_mission")
+if(NOT last_output MATCHES "^scenario: ${prefix}/share/rampart/scenarios/experiment2.yaml\n")
+  message(FATAL_ERROR "the standalone run_mission did not read the installed scenario: ${last_output}")
+endif()
+# its last "verdict: â€¦" line (the mission's own events quote the verdict before it)
+string(REGEX MATCHALL "verdict: [^\n]*" example_verdict "${last_output}")
+if(example_verdict)
+  list(GET example_verdict -1 example_verdict)
+endif()
+if(NOT example_verdict STREQUAL cli_verdict)  # the scenario's own seed is ${seed}
+  message(FATAL_ERROR "run_mission and rampart run differ:\n  ${example_verdict}\n  ${cli_verdict}")
 endif()
