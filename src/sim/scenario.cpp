@@ -582,10 +582,47 @@ class Parser {
         }
         if (n["after_s"]) sf.after_s = NonNegative(n["after_s"], "after_s");
         move();
+      } else if (kind == "lost_command") {
+        f_.RejectUnknownKeys(n, {"kind", "command", "reversing", "n", "after_s"});
+        sf.kind = ScriptedFault::Kind::kLostCommand;
+        sf.command = f_.Required<std::string>(n, "command");
+        static const std::vector<std::string> kCommands = {
+            "drive",  "climbRamp", "crossBridge", "climbLedge",  "descendLedge",
+            "pickUp", "place",     "openDrawer",  "reconfigure", "turn"};
+        RAMPART_THROW_IF(
+            std::find(kCommands.begin(), kCommands.end(), sf.command) == kCommands.end(),
+            f_.Where(n["command"]), "unknown command '{}' (expected one of: {})", sf.command,
+            fmt::join(kCommands, ", "));
+        sf.reversing = f_.Optional<bool>(n, "reversing").value_or(false);
+        RAMPART_THROW_IF(sf.reversing && sf.command != "climbRamp" && sf.command != "crossBridge",
+                         f_.Where(n["reversing"]),
+                         "'reversing' counts climbRamp or crossBridge commands only, not '{}'",
+                         sf.command);
+        sf.n = Count(n, "n");
+        if (n["after_s"]) sf.after_s = NonNegative(n["after_s"], "after_s");
+      } else if (kind == "missed_detection") {
+        f_.RejectUnknownKeys(n, {"kind", "piece", "when", "n", "frames"});
+        sf.kind = ScriptedFault::Kind::kMissedDetection;
+        sf.piece = PieceNamed(n, "piece", world);
+        const std::string when = f_.Optional<std::string>(n, "when").value_or("setup");
+        if (when == "setup") {
+          sf.when = ScriptedFault::When::kSetup;
+          RAMPART_THROW_IF(n["n"], f_.Where(n["n"]), "'n' counts placements, not the set-up");
+        } else if (when == "placement") {
+          sf.when = ScriptedFault::When::kPlacement;
+        } else {
+          RAMPART_THROW(f_.Where(n["when"]),
+                        "unknown 'when' '{}' for a missed detection (expected one of: setup, "
+                        "placement)",
+                        when);
+        }
+        sf.n = Count(n, "n");
+        RAMPART_THROW_IF(!n["frames"], f_.Where(n), "a missed detection needs 'frames'");
+        sf.frames = Count(n, "frames");
       } else {
         RAMPART_THROW(f_.Where(n["kind"]),
                       "unknown scripted fault kind '{}' (expected one of: displace_piece, "
-                      "camera_mount, wheel_slip)",
+                      "camera_mount, wheel_slip, lost_command, missed_detection)",
                       kind);
       }
       out.push_back(sf);

@@ -28,6 +28,10 @@ void Simulator::ApplySetupScript() {
                            f.along_m, RadToDeg(f.yaw_rad)));
       continue;
     }
+    if (f.kind == ScriptedFault::Kind::kMissedDetection && f.when == ScriptedFault::When::kSetup) {
+      StartGlare(static_cast<int>(&f - scenario_.script.data()), "from the start");
+      continue;
+    }
     if (f.kind != ScriptedFault::Kind::kDisplacePiece || f.when != ScriptedFault::When::kSetup)
       continue;
     const std::string& name = scenario_.world.pieces[f.piece].name;
@@ -131,6 +135,11 @@ Pose2 Simulator::ScriptPlacement(const Pose2& robot_after) {
     if (pieces[i].carried) ++script_placements_[i];
   Pose2 out = robot_after;
   for (const ScriptedFault& f : scenario_.script) {
+    if (f.kind == ScriptedFault::Kind::kMissedDetection &&
+        f.when == ScriptedFault::When::kPlacement && pieces[f.piece].carried &&
+        script_placements_[f.piece] == f.n)
+      StartGlare(static_cast<int>(&f - scenario_.script.data()),
+                 fmt::format("after placement {}", f.n));
     if (f.kind != ScriptedFault::Kind::kDisplacePiece ||
         f.when != ScriptedFault::When::kPlacement || !pieces[f.piece].carried ||
         script_placements_[f.piece] != f.n)
@@ -169,6 +178,38 @@ void Simulator::ApplyScriptedSlip() {
            fmt::format("scripted: wheels slipped on drive {}: {:.3f} m, {:.3f} m, {:.1f} deg "
                        "unseen by odometry",
                        f.n, f.move_m.x(), f.move_m.y(), RadToDeg(f.turn_rad)));
+}
+
+void Simulator::ScriptCommand(const planner::BehaviourCommand& command) {
+  const std::string name = planner::CommandName(command);
+  double distance = 0.0;
+  if (const auto* c = std::get_if<planner::ClimbRamp>(&command)) distance = c->distance_m;
+  if (const auto* c = std::get_if<planner::CrossBridge>(&command)) distance = c->distance_m;
+  for (std::size_t k = 0; k < scenario_.script.size(); ++k) {
+    const ScriptedFault& f = scenario_.script[k];
+    if (f.kind != ScriptedFault::Kind::kLostCommand || f.command != name ||
+        (f.reversing && !(distance < 0.0)) || ++script_drives_[k] != f.n)
+      continue;
+    script_lost_at_s_ = time_s_ + f.after_s;
+    script_lost_entry_ = static_cast<int>(k);
+  }
+}
+
+void Simulator::StartGlare(int entry, const std::string& when) {
+  const ScriptedFault& f = scenario_.script[entry];
+  script_glare_frames_[entry] = f.frames;
+  const auto& piece = scenario_.world.pieces[f.piece];
+  LogFault(FaultKind::kMissedDetection,
+           fmt::format("scripted: glare over tag {} (piece '{}') in the {} frames {}", piece.tag_id,
+                       piece.name, f.frames, when));
+}
+
+void Simulator::ScriptGlare(RenderEffects* fx) {
+  for (std::size_t k = 0; k < scenario_.script.size(); ++k) {
+    if (script_glare_frames_[k] <= 0) continue;
+    --script_glare_frames_[k];
+    fx->glare_tags.push_back(scenario_.world.pieces[scenario_.script[k].piece].tag_id);
+  }
 }
 
 }  // namespace rampart::sim

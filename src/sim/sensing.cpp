@@ -130,6 +130,7 @@ RenderEffects Simulator::FrameEffects(bool front, int width, int height) {
       }
     }
   }
+  ScriptGlare(&fx);
   if (front && Fault(FaultKind::kFalseDetection)) {
     RenderEffects::Patch p;
     p.w = std::max(4, width / 25);

@@ -129,6 +129,7 @@ Simulator::Simulator(const Scenario& scenario, std::optional<std::uint64_t> seed
   script_lifts_.assign(world_.state().pieces.size(), 0);
   script_placements_.assign(world_.state().pieces.size(), 0);
   script_drives_.assign(scenario_.script.size(), 0);
+  script_glare_frames_.assign(scenario_.script.size(), 0);
   ApplySetupScript();
   // pieces that touch are joined by their magnets; what is not supported falls
   for (int a = 0; a < next_assembly_; ++a) JoinAbutting(a);
@@ -174,6 +175,7 @@ void Simulator::Fail(planner::FailureReason reason, std::string message) {
   status_.finished_s = time_s_;
   queue_.clear();
   lost_command_at_s_.reset();
+  script_lost_at_s_.reset();
   slip_at_s_.reset();
   if (script_slip_at_s_) ApplyScriptedSlip();
   Localise();
@@ -184,6 +186,7 @@ void Simulator::Succeed() {
   status_.failure = planner::FailureReason::kNone;
   status_.finished_s = time_s_;
   lost_command_at_s_.reset();
+  script_lost_at_s_.reset();
   slip_at_s_.reset();
   if (script_slip_at_s_) ApplyScriptedSlip();
   Localise();
@@ -329,6 +332,7 @@ void Simulator::Start(const planner::BehaviourCommand& command) {
     (void)magnitude;
   }
   if (std::holds_alternative<planner::DriveAlongPath>(command) && status_.running()) ScriptDrive();
+  if (status_.running()) ScriptCommand(command);
   if (queue_.empty() && status_.running()) Succeed();
 }
 
@@ -352,6 +356,14 @@ void Simulator::Tick() {
   }
   if (lost_command_at_s_ && time_s_ >= *lost_command_at_s_) {
     LogFault(FaultKind::kLostCommand, "a wireless command was lost; the behaviour aborted");
+    Fail(planner::FailureReason::kLostCommand, "a command to a module was lost");
+    return;
+  }
+  if (script_lost_at_s_ && time_s_ >= *script_lost_at_s_) {
+    const ScriptedFault& f = scenario_.script[script_lost_entry_];
+    LogFault(FaultKind::kLostCommand,
+             fmt::format("scripted: {} command {}{} lost {:.1f} s in; the behaviour aborted",
+                         f.command, f.n, f.reversing ? " (reversing)" : "", f.after_s));
     Fail(planner::FailureReason::kLostCommand, "a command to a module was lost");
     return;
   }

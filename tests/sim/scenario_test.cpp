@@ -230,8 +230,10 @@ TEST(Scenario, ParsesAScriptOfStatedFaults) {
       "  - {kind: displace_piece, piece: a, when: placement, n: 2, move: [0.03, 0, -5]}\n"
       "  - {kind: displace_piece, piece: a, when: lift, move: [0, 0.01, 0]}\n"
       "  - {kind: camera_mount, along: -0.05, yaw_deg: 1.5}\n"
-      "  - {kind: wheel_slip, drive: 3, carrying: [a], after_s: 2, move: [0.1, 0.02, 8]}\n"));
-  ASSERT_EQ(dut.script.size(), 5u);
+      "  - {kind: wheel_slip, drive: 3, carrying: [a], after_s: 2, move: [0.1, 0.02, 8]}\n"
+      "  - {kind: lost_command, command: climbRamp, reversing: true, n: 2, after_s: 1.5}\n"
+      "  - {kind: missed_detection, piece: b, when: placement, frames: 12}\n"));
+  ASSERT_EQ(dut.script.size(), 7u);
   using K = ScriptedFault::Kind;
   using W = ScriptedFault::When;
   EXPECT_EQ(dut.script[0].kind, K::kDisplacePiece);
@@ -253,10 +255,20 @@ TEST(Scenario, ParsesAScriptOfStatedFaults) {
   EXPECT_EQ(dut.script[4].carrying, std::vector<int>{0});
   EXPECT_DOUBLE_EQ(dut.script[4].after_s, 2.0);
   EXPECT_DOUBLE_EQ(dut.script[4].move_m.x(), 0.1);
+  EXPECT_EQ(dut.script[5].kind, K::kLostCommand);
+  EXPECT_EQ(dut.script[5].command, "climbRamp");
+  EXPECT_TRUE(dut.script[5].reversing);
+  EXPECT_EQ(dut.script[5].n, 2);
+  EXPECT_DOUBLE_EQ(dut.script[5].after_s, 1.5);
+  EXPECT_EQ(dut.script[6].kind, K::kMissedDetection);
+  EXPECT_EQ(dut.script[6].when, W::kPlacement);
+  EXPECT_EQ(dut.script[6].piece, 1);
+  EXPECT_EQ(dut.script[6].n, 1);
+  EXPECT_EQ(dut.script[6].frames, 12);
   // scaling the fault rates leaves a script alone
   Scenario scaled = dut;
   ScaleFaultRates(scaled, 0.0);
-  EXPECT_EQ(scaled.script.size(), 5u);
+  EXPECT_EQ(scaled.script.size(), 7u);
 }
 
 TEST(Scenario, RejectsABadScriptEntryWithItsLine) {
@@ -279,7 +291,19 @@ TEST(Scenario, RejectsABadScriptEntryWithItsLine) {
             "s.yaml:10:33: along must be within [-0.2, 0.2] m, got 0.5");
   EXPECT_EQ(error("{kind: teleport}"),
             "s.yaml:10:12: unknown scripted fault kind 'teleport' (expected one of: "
-            "displace_piece, camera_mount, wheel_slip)");
+            "displace_piece, camera_mount, wheel_slip, lost_command, missed_detection)");
+  EXPECT_EQ(error("{kind: lost_command, command: fly}"),
+            "s.yaml:10:35: unknown command 'fly' (expected one of: drive, climbRamp, crossBridge, "
+            "climbLedge, descendLedge, pickUp, place, openDrawer, reconfigure, turn)");
+  EXPECT_EQ(error("{kind: lost_command, command: place, reversing: true}"),
+            "s.yaml:10:53: 'reversing' counts climbRamp or crossBridge commands only, not 'place'");
+  EXPECT_EQ(error("{kind: missed_detection, piece: a}"),
+            "s.yaml:10:5: a missed detection needs 'frames'");
+  EXPECT_EQ(error("{kind: missed_detection, piece: a, when: lift, frames: 3}"),
+            "s.yaml:10:46: unknown 'when' 'lift' for a missed detection (expected one of: setup, "
+            "placement)");
+  EXPECT_EQ(error("{kind: missed_detection, piece: a, frames: 0}"),
+            "s.yaml:10:48: frames counts from 1, got 0");
   EXPECT_NE(error("{kind: wheel_slip, drive: 1, move: [0.1, 0, 0], speed: 3}").find("speed"),
             std::string::npos);
 }

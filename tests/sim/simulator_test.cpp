@@ -848,6 +848,57 @@ TEST(ScriptedFault, AWheelSlipCountsOnlyTheDrivesCarryingTheNamedPieces) {
   EXPECT_NEAR(dut.TruePose().x() - dut.EstimatedPose().pose.x(), 0.05, 1e-6);
 }
 
+TEST(ScriptedFault, TheNthReversingCommandIsLostPartWayAndTheRobotStaysOnTheRamp) {
+  Simulator dut(Parse(ScenarioText(
+      WedgeToPlatform(), "{pose: [0.2, 0, 0], modules: 3}",
+      "script:\n  - {kind: lost_command, command: climbRamp, reversing: true, after_s: 1.0}\n")));
+  dut.set_localisation(false);
+  // forward: not counted
+  ASSERT_TRUE(dut.RunToCompletion(planner::ClimbRamp{Pose2(0.3, 0, 0), 0.4}).succeeded());
+  ASSERT_NEAR(dut.TrueZ(), 0.08, 1e-9);
+  EXPECT_EQ(ScriptedFaults(dut, FaultKind::kLostCommand), 0);
+  // the first reversing climbRamp: lost a second in, the robot still on the wedge's slope
+  const Pose2 top = dut.EstimatedPose().pose;
+  const BehaviourStatus lost = dut.RunToCompletion(planner::ClimbRamp{top, -0.4});
+  EXPECT_EQ(lost.failure, FailureReason::kLostCommand) << lost.message;
+  EXPECT_NEAR(lost.finished_s - lost.started_s, 1.0, 0.1);
+  EXPECT_GT(dut.TrueZ(), 0.005) << "stopped on the way down";
+  EXPECT_EQ(ScriptedFaults(dut, FaultKind::kLostCommand), 1);
+  // the entry is spent: the rest of the way down succeeds
+  const double rest = 0.4 - (top.translation() - dut.EstimatedPose().pose.translation()).norm();
+  ASSERT_GT(rest, 0.0);
+  EXPECT_TRUE(dut.RunToCompletion(planner::ClimbRamp{dut.EstimatedPose().pose, -rest}).succeeded());
+  EXPECT_LT(dut.TrueZ(), 0.005);
+  EXPECT_EQ(ScriptedFaults(dut, FaultKind::kLostCommand), 1);
+}
+
+TEST(ScriptedFault, AMissedDetectionWashesThePiecesTagOutOfTheStatedFramesOnly) {
+  // a glare over the tag of block a in the first two frames: those two differ from the same
+  // frames without the script, and the third is the same again (the glare draws no number)
+  Simulator plain(Scripted("")),
+      dut(Scripted("  - {kind: missed_detection, piece: a, frames: 2}\n"));
+  EXPECT_EQ(ScriptedFaults(dut, FaultKind::kMissedDetection), 1);
+  for (int k = 0; k < 3; ++k) {
+    const planner::DownFrame a = plain.CaptureDown(), b = dut.CaptureDown();
+    if (k < 2)
+      EXPECT_NE(a.color.rgb, b.color.rgb) << "frame " << k << ": the tag under glare";
+    else
+      EXPECT_EQ(a.color.rgb, b.color.rgb) << "the glare is over";
+  }
+  EXPECT_EQ(ScriptedFaults(dut, FaultKind::kMissedDetection), 1);
+}
+
+TEST(ScriptedFault, AMissedDetectionAfterAPlacementStartsWithThatPlacement) {
+  Simulator dut(
+      Scripted("  - {kind: missed_detection, piece: a, when: placement, n: 1, frames: 4}\n"));
+  EXPECT_EQ(ScriptedFaults(dut, FaultKind::kMissedDetection), 0);
+  ASSERT_TRUE(dut.RunToCompletion(planner::PickUp{7}).succeeded());
+  EXPECT_EQ(ScriptedFaults(dut, FaultKind::kMissedDetection), 0) << "not at the lift";
+  const Pose2 target = dut.EstimatedPose().pose * Pose2(0.3, 0.0, 0.0);
+  ASSERT_TRUE(dut.RunToCompletion(planner::Place{target}).succeeded());
+  EXPECT_EQ(ScriptedFaults(dut, FaultKind::kMissedDetection), 1);
+}
+
 TEST(ScriptedFault, TheNthPlacementOfAPieceLandsOffByTheStatedMove) {
   const std::string entry =
       "  - {kind: displace_piece, piece: a, when: placement, n: 2, move: [0.03, -0.02, 12]}\n";

@@ -150,19 +150,22 @@ struct RobotSpec {
  */
 struct ScriptedFault {
   enum class Kind {
-    kDisplacePiece,  ///< a piece (with what its magnets hold) moved by `move`, at `when`
-    kCameraMount,    ///< the front camera's mounting off by `along_m` and `yaw_rad` for the run
-    kWheelSlip,      ///< the wheels slip by `move` (robot frame), unseen by odometry, on a drive
+    kDisplacePiece,    ///< a piece (with what its magnets hold) moved by `move`, at `when`
+    kCameraMount,      ///< the front camera's mounting off by `along_m` and `yaw_rad` for the run
+    kWheelSlip,        ///< the wheels slip by `move` (robot frame), unseen by odometry, on a drive
+    kLostCommand,      ///< the `n`-th behaviour command named `command` is lost `after_s` into it
+    kMissedDetection,  ///< a piece's tag washed out in the `frames` frames after `when`
   };
   enum class When {
     kSetup,      ///< before the start, as a set-up error (not into another solid)
     kPlacement,  ///< where the arm sets the piece's structure down, its `n`-th placement
     kLift,       ///< just before its `n`-th lift, as if the approach had pushed it
-  };
+  };             // kMissedDetection: kSetup (from the start) or kPlacement (after it) only
   Kind kind = Kind::kDisplacePiece;
   When when = When::kSetup;
-  int piece = -1;          ///< kDisplacePiece: index into WorldModel::pieces
-  int n = 1;               ///< the n-th placement or lift of the piece, the n-th drive (from 1)
+  int piece = -1;  ///< kDisplacePiece, kMissedDetection: index into WorldModel::pieces
+  /** the n-th placement or lift of the piece, the n-th drive, the n-th command (from 1) */
+  int n = 1;
   Position2 move_m{0, 0};  ///< kDisplacePiece: world frame; kWheelSlip: along, left of the robot
   double turn_rad = 0.0;   ///< kDisplacePiece: about the piece's centre; kWheelSlip: heading
   /** kCameraMount: the robot believes its front camera this far further along its optical axis
@@ -171,8 +174,15 @@ struct ScriptedFault {
   double along_m = 0.0;
   double yaw_rad = 0.0;
   std::vector<int> carrying;  ///< kWheelSlip: count only drives carrying all of these pieces
-  double after_s = 0.5;       ///< kWheelSlip: this long into the drive (at its end if shorter)
-  SourceLocation where;       ///< the entry in the scenario
+  /** kWheelSlip: this long into the drive (at its end if shorter); kLostCommand: this long into
+   * the behaviour (a behaviour that ends sooner is not affected) */
+  double after_s = 0.5;
+  /** kLostCommand: the command's name (planner::CommandName: drive, climbRamp, crossBridge,
+   * climbLedge, descendLedge, pickUp, place, openDrawer, reconfigure, turn) */
+  std::string command;
+  bool reversing = false;  ///< kLostCommand: count only climbRamp / crossBridge driven backwards
+  int frames = 0;          ///< kMissedDetection: how many frames (front and down) the glare lasts
+  SourceLocation where;    ///< the entry in the scenario
 };
 
 /**

@@ -172,6 +172,9 @@ class Simulator final : public planner::RobotInterface, public planner::SensorIn
   Pose2 ScriptPlacement(const Pose2& robot_after);
   void ScriptDrive();
   void ApplyScriptedSlip();
+  void ScriptCommand(const planner::BehaviourCommand& command);
+  void StartGlare(int entry, const std::string& when);
+  void ScriptGlare(RenderEffects* fx);
   bool MoveAssemblyClear(int assembly, const Position2& pivot, const Position2& move,
                          double turn_rad, double* fraction);
   RenderEffects FrameEffects(bool front, int width, int height);
@@ -208,11 +211,14 @@ class Simulator final : public planner::RobotInterface, public planner::SensorIn
   std::deque<Primitive> queue_;
   std::optional<double> lost_command_at_s_;
   std::optional<double> slip_at_s_;
-  // scripted faults: lifts and placements so far per piece, drives so far per script entry, and
-  // the scripted slip pending in the running drive (its entry)
-  std::vector<int> script_lifts_, script_placements_, script_drives_;
+  // scripted faults: lifts and placements so far per piece, drives (and commands) so far per script
+  // entry, the scripted slip pending in the running drive (its entry), the scripted loss pending
+  // in the running behaviour (its entry), and the frames of glare left per entry
+  std::vector<int> script_lifts_, script_placements_, script_drives_, script_glare_frames_;
   std::optional<double> script_slip_at_s_;
   int script_slip_entry_ = -1;
+  std::optional<double> script_lost_at_s_;
+  int script_lost_entry_ = -1;
   double since_localise_s_ = 0.0;
   bool localisation_on_ = true;
   int localisation_frames_ = 0;
