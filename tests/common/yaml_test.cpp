@@ -47,7 +47,8 @@ TEST(YamlFile, RejectsUnknownKeysListingTheKnownOnes) {
 }
 
 TEST(YamlFile, RejectsAKeyThatIsNotAPlainWord) {
-  // found by fuzzing the library reader: a map used as a key used to escape as a YAML::Exception
+  // a map used as a key (a fuzzer's input to the library reader) is an input error, not a
+  // YAML::Exception
   const YamlFile dut = YamlFile::Parse("? {a: 1}\n: 2\nimage: x\n", "m.yaml");
   EXPECT_EQ(ErrorOf([&] { dut.RejectUnknownKeys(dut.root(), {"image"}); }),
             "m.yaml:1:3: a field name must be a plain word");

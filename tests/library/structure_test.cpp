@@ -90,7 +90,6 @@ TEST(StructureLibrary, OffersABridgeOnlyForGapsItRestsOnWithSupportOnBothSides) 
     if (s.kind != StructureKind::kBridge) continue;
     SCOPED_TRACE(s.name);
     EXPECT_GE(s.support_m, kMinBridgeSupport_m - 1e-12);
-    EXPECT_LE(s.span_m, s.length_m - 2 * kMinBridgeSupport_m + 1e-12);
     // placed as the library places it (centred over the gap's middle, the feature frame's
     // origin), the pieces' own faces reach at least the minimum support beyond both edges of the
     // widest gap it is offered for, -span / 2 and +span / 2

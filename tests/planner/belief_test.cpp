@@ -26,7 +26,7 @@ TEST(InsideZone, IsTrueInsideTheExtentShrunkByTheMargin) {
   EXPECT_TRUE(InsideZone(dut, {0.66, 0.09}, 0.03));
   EXPECT_FALSE(InsideZone(dut, {0.64, 0.0}, 0.03)) << "within the margin of the near edge";
   EXPECT_FALSE(InsideZone(dut, {0.75, 0.10}, 0.03)) << "within the margin of a side";
-  EXPECT_FALSE(InsideZone(dut, {0.61, 0.0}, 0.03)) << "the stop of the old goal test";
+  EXPECT_FALSE(InsideZone(dut, {0.61, 0.0}, 0.03)) << "1.5 cm before the zone's near edge";
   EXPECT_TRUE(InsideZone(dut, {0.64, 0.0}, 0.0));
 }
 

@@ -1,6 +1,6 @@
 // The scenario's `bindings:` of a task's propositions to perception and skills (bindings.hpp),
-// and the task-language cases the old sentence reader's tests covered (data/tasks compiled by
-// rampart::task, synthesized and stepped as the executor does).
+// and the shipped tasks (data/tasks compiled by rampart::task, synthesized and stepped as the
+// executor does).
 #include "rampart/planner/bindings.hpp"
 
 #include <gtest/gtest.h>
@@ -152,8 +152,7 @@ TEST(ParseBindings, AMissingSectionNamesTheTasksPropositions) {
   }
 }
 
-// Moved from the old sentence reader's tests: the shipped task's controller does its goals in
-// the order they are sensed.
+// The shipped task's controller does its goals in the order they are sensed.
 TEST(SynthesizeTask, TheExperiment2ControllerExploresThenGoesToTheGoalThenIsDone) {
   const task::CompiledTask t = task::LoadTask(testing::SourceDir() / "data/tasks/experiment2.task");
   const TaskController dut = SynthesizeTask(t);

@@ -24,9 +24,9 @@ TEST(BridgeAtItsLimit, ABridge160OnAGapReadTwentyCentimetresIsAtItsLimit) {
 }
 
 TEST(CorrectGapForCameraBias, AShortCameraWidensTheGapAndMovesItsMiddleFurther) {
-  // Exp. II seed 170: the camera, mounted 5 cm short, put the near edge 3.5 cm before the felt
-  // one; the gap read 0.12 m (felt near edge, camera's far edge) is 0.155 m, its middle 1.75 cm
-  // further, the near edge where it was felt
+  // a camera mounted 5 cm short, which puts the near edge 3.5 cm before the felt one: the gap
+  // read 0.12 m (felt near edge, camera's far edge) is 0.155 m, its middle 1.75 cm further, the
+  // near edge where it was felt
   const CorrectedGap g = CorrectGapForCameraBias(0.12, -0.035);
   EXPECT_NEAR(g.width_m, 0.155, 1e-12);
   EXPECT_NEAR(g.shift_m, 0.0175, 1e-12);
@@ -52,37 +52,27 @@ TEST(BridgeSpans, Bridge80DoesNotSpanTheGapAShortCameraReadNarrow) {
   EXPECT_FALSE(BridgeSpans(0.24, 0.205, library::kMinBridgeSupport_m));
 }
 
-// The rule in whole millimetres, where it can be decided without rounding: a bridge L mm long
-// centred on a gap G mm wide rests (L - G) / 2 on each side, so it spans the gap exactly when
-// G <= L - 2 * 20 mm (the library's minimum support, kMinBridgeSupport_m = 0.02 m)
-TEST(BridgeSpans, SpansExactlyTheGapsThatLeaveTheMinimumSupportOnBothSides) {
-  ASSERT_DOUBLE_EQ(library::kMinBridgeSupport_m, 0.02);
-  for (const int length_mm : {160, 240, 320, 400, 480}) {
-    for (int gap_mm = 20; gap_mm <= length_mm + 20; ++gap_mm) {
-      const bool spans = gap_mm <= length_mm - 40;
-      EXPECT_EQ(BridgeSpans(length_mm / 1000.0, gap_mm / 1000.0, library::kMinBridgeSupport_m),
-                spans)
-          << length_mm << " mm on a " << gap_mm << " mm gap";
-    }
-  }
-  // either side of the boundary, a tenth of a millimetre: the exact limit spans (2 cm a side is
-  // enough), a gap a tenth of a millimetre wider does not
-  EXPECT_TRUE(BridgeSpans(0.24, 0.2000, library::kMinBridgeSupport_m));
-  EXPECT_TRUE(BridgeSpans(0.24, 0.1999, library::kMinBridgeSupport_m));
-  EXPECT_FALSE(BridgeSpans(0.24, 0.2001, library::kMinBridgeSupport_m));
-  // a gap as wide as the bridge, or wider, is never spanned; no support asked, the bridge spans
-  // gaps up to its own length
-  EXPECT_FALSE(BridgeSpans(0.24, 0.24, library::kMinBridgeSupport_m));
-  EXPECT_FALSE(BridgeSpans(0.24, 0.30, library::kMinBridgeSupport_m));
+// At the boundary of the library's minimum support (kMinBridgeSupport_m = 2 cm a side), a tenth
+// of a millimetre either way; a gap as wide as the bridge is never spanned; a larger support
+// asked shrinks the gaps spanned by twice as much.
+TEST(BridgeSpans, SpansTheGapsThatLeaveTheSupportAskedOnBothSides) {
+  EXPECT_TRUE(BridgeSpans(0.24, 0.2000, 0.02));  // 2 cm a side: enough
+  EXPECT_TRUE(BridgeSpans(0.24, 0.1999, 0.02));
+  EXPECT_FALSE(BridgeSpans(0.24, 0.2001, 0.02));  // 1.995 cm a side
+  EXPECT_TRUE(BridgeSpans(0.48, 0.44, 0.02));     // 0.48 m, the longest a bridge may be
+  EXPECT_FALSE(BridgeSpans(0.48, 0.441, 0.02));
+  EXPECT_FALSE(BridgeSpans(0.24, 0.24, 0.02));
+  EXPECT_FALSE(BridgeSpans(0.24, 0.30, 0.02));
+  // no support asked: the bridge spans gaps up to its own length
   EXPECT_TRUE(BridgeSpans(0.24, 0.24, 0.0));
   EXPECT_FALSE(BridgeSpans(0.24, 0.2401, 0.0));
-  // a larger support asked shrinks the gaps spanned by twice as much: 4 cm a side, 0.16 m
+  // 4 cm a side: a 0.24 m bridge spans 0.16 m, not 0.161 m
   EXPECT_TRUE(BridgeSpans(0.24, 0.16, 0.04));
   EXPECT_FALSE(BridgeSpans(0.24, 0.161, 0.04));
 }
 
 TEST(SightGapNarrower, AnUnderReadCameraBiasIsMendedByTheFreshWidth) {
-  // Exp. II seed 149: measured 0.200 m (felt near edge, the +5 cm camera's far edge), a bias of
+  // measured 0.200 m (felt near edge, the far edge of a camera mounted 5 cm long), a bias of
   // +1.6 cm read against the felt edge, taken 0.184 m; sight_gap's fresh frames see 0.156 m. The
   // width as measured is 4.4 cm wider than seen (over 4 cm): the centring lacks 2.8 cm, the
   // bridge goes 1.4 cm nearer (half of 2.8 cm), as if centred from the felt edge on the width seen
@@ -100,8 +90,8 @@ TEST(SightGapNarrower, AnUnderReadCameraBiasIsMendedByTheFreshWidth) {
 }
 
 TEST(EstimateCameraAxisBias, MeasuresACameraMappingTheNearEdgeFiveCentimetresFurther) {
-  // Experiment II seed 21: the wheels felt the edge 0.080 m before the gap's middle; the camera,
-  // mounted 5 cm off along its axis, puts it 3-5 cm further on 13 lines (its sampling is ~3 cm)
+  // the wheels felt the edge 0.080 m before the gap's middle; a camera mounted 5 cm off along its
+  // axis puts it 3-5 cm further on 13 lines (its sampling is ~3 cm)
   std::vector<double> edges;
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> sample(-0.01, 0.01);

@@ -58,7 +58,8 @@ TEST(SpecLimits, FactoriesRefuseToBuildPastTheLimit) {
 }
 
 TEST(SlugsinLimits, RefusesDeepPrefixOperatorsAtTheToken) {
-  // 300 000 prefix '|' used to overflow the stack; the first refused operand is token 1001
+  // 300 000 prefix '|' would overflow a recursive reader's stack; the first refused operand is
+  // token 1001
   const std::string line = Repeat("| ", 300000) + Repeat("b' ", 300001);
   EXPECT_EQ(SlugsinError("[OUTPUT]\nb\n[SYS_TRANS]\n" + line), "t.slugsin:4:2001: " + kTooDeep);
   EXPECT_EQ(SlugsinError("[OUTPUT]\nb\n[SYS_TRANS]\n" + Repeat("! ", 300000) + "b'"),
