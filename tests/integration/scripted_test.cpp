@@ -5,6 +5,8 @@
 // order of the pieces, the exact list of recoveries or a printed distance is asserted.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <regex>
@@ -95,6 +97,9 @@ void ExpectCompletedAsTheWorldConfirms(const ScriptedRun& r) {
   ASSERT_TRUE(r.log.is_object()) << r.cli.out << r.cli.err;
   EXPECT_EQ(r.cli.exit_code, 0) << r.cli.out << r.cli.err;
   EXPECT_EQ(r.log["verdict"]["outcome"], "completed") << r.log["verdict"].dump();
+  if (r.log["verdict"].contains("judgement")) {
+    EXPECT_EQ(r.log["verdict"]["judgement"], "completed") << r.log["verdict"].dump();
+  }
   const auto& wc = r.log["verdict"]["world_check"];
   ASSERT_TRUE(wc.is_object()) << r.log["verdict"].dump();
   EXPECT_TRUE(wc["confirmed"].get<bool>()) << wc.dump();
@@ -111,6 +116,31 @@ void ExpectTheBridgeOnTheTables(const nlohmann::json& log) {
     ++pieces;
   }
   EXPECT_EQ(pieces, 3);
+}
+
+/** Every piece truly lies at least @p room m inside the side edges (y) of the table it rests on
+ * (the tables of mission.json's world, axis-aligned). */
+void ExpectThePiecesClearOfTheTablesSides(const nlohmann::json& log, double room) {
+  ASSERT_FALSE(log["timeline"].empty());
+  for (const auto& p : log["timeline"].back()["pieces"]) {
+    const double x = p["pose"][0], y = p["pose"][1];
+    bool on = false;
+    for (const auto& o : log["world"]["objects"]) {
+      if (o["kind"] != "table") continue;
+      const double cx = o["pose"][0], cy = o["pose"][1];
+      const double hx = double(o["size_m"][0]) / 2, hy = double(o["size_m"][1]) / 2;
+      if (std::abs(x - cx) > hx + 0.1) continue;  // a bridge's end reaches past the near edge
+      on = true;
+      EXPECT_LE(std::abs(y - cy), hy - room) << p["id"] << " at y " << y;
+    }
+    EXPECT_TRUE(on) << p["id"] << " at x " << x << " is over no table";
+  }
+}
+
+// Experiment I's end: the robot truly stands on the open drawer's contents, 16 cm up.
+void ExpectOnTheOpenDrawer(const nlohmann::json& log) {
+  ASSERT_FALSE(log["timeline"].empty());
+  EXPECT_NEAR(double(log["timeline"].back()["pose"][2]), 0.16, 0.01) << "on the open drawer";
 }
 
 // --- set-up errors -------------------------------------------------------------------------
@@ -199,6 +229,34 @@ TEST(ScriptedCamera, AGapReadWideByACameraMountedLongIsRecalibratedAndBridged) {
   ExpectCompletedAsTheWorldConfirms(dut);
 }
 
+// Experiment II, the camera 5 cm long, and the wheels slipping 3.5 cm back, unseen by odometry,
+// as the robot goes to look at the gap before building: the working map (the felt near edge, the
+// camera's far edge) still reads the gap wider than it is, and the bridge centred from the felt
+// edge would go too far. The fresh frames before the release, both edges by the one camera, show
+// it narrower by more than 4 cm: the bridge goes nearer, by half the excess (sight_gap), rests on
+// both tables and is crossed.
+TEST(ScriptedCamera, ABridgeGoesNearerByHalfWhatTheMapReadTheGapTooWide) {
+  const ScriptedRun dut =
+      RunScripted("experiment2.yaml",
+                  "  - {kind: camera_mount, along: 0.05}\n"
+                  "  - {kind: wheel_slip, drive: 4, after_s: 60, move: [-0.035, 0, 0]}\n");
+  ASSERT_TRUE(dut.log.is_object()) << dut.cli.out << dut.cli.err;
+  EXPECT_EQ(Events(dut.log, "fault").size(), 2u);
+  ASSERT_GE(Confirmations(dut.log, "sight_gap"), 1);
+  // the move the fresh frames set the target by: "(turned T deg, A m along, slid S m)"
+  const std::regex moved(R"(\(turned [-+0-9.]+ deg, ([-+0-9.]+) m along, slid [-+0-9.]+ m\))");
+  double along = 0;
+  for (const auto& e : Events(dut.log, "perception")) {
+    std::smatch m;
+    const std::string text = e["summary"];
+    if (std::regex_search(text, m, moved)) along = std::stod(m[1]);
+  }
+  EXPECT_LT(along, 0.0) << "the bridge went nearer than the working map sent it";
+  ExpectTheBridgeOnTheTables(dut.log);
+  EXPECT_TRUE(AnySummary(dut.log, "structure", "crossed bridge-160"));
+  ExpectCompletedAsTheWorldConfirms(dut);
+}
+
 // Experiment II, the camera 5 cm short: the gap is read narrow (about 0.12 m), for which the
 // two-wedge bridge-80 would do and would fall in. Checked against the felt near edge before
 // building, the gap is wider than bridge-80 spans: bridge-160 is built instead, and crossed.
@@ -210,6 +268,56 @@ TEST(ScriptedCamera, AGapReadNarrowByACameraMountedShortGetsTheLongerBridge) {
   EXPECT_EQ(dut.log["structures"][0]["library_entry"], "bridge-160");
   EXPECT_GE(Recoveries(dut.log, "recalibrate_camera") + Confirmations(dut.log, "remeasure_gap"), 1);
   ExpectTheBridgeOnTheTables(dut.log);
+  ExpectCompletedAsTheWorldConfirms(dut);
+}
+
+// --- missed detections ----------------------------------------------------------------------
+
+// Experiment I, the ramp's tags washed out (glare) in the first 220 frames, and the wheels
+// slipping 12 cm back at the drawers (feel_front; the frames before and after the slip smear the
+// drawer's top): the fresh look finds the ledge while no piece is seen yet, and the maps of the
+// search for the pieces miss the drawer. Once the pieces are seen, the structure is chosen on the
+// map that showed the ledge (earlier_ledge), and the ramp is climbed.
+TEST(ScriptedMissedDetection, AMapThatShowedTheLedgeBeforeThePiecesWereSeenIsChosenOnAgain) {
+  const ScriptedRun dut =
+      RunScripted("experiment1.yaml",
+                  "  - {kind: missed_detection, piece: ramp_low, frames: 220}\n"
+                  "  - {kind: missed_detection, piece: ramp_high, frames: 220}\n"
+                  "  - {kind: wheel_slip, drive: 2, after_s: 60, move: [-0.12, 0, 0]}\n");
+  ASSERT_TRUE(dut.log.is_object()) << dut.cli.out << dut.cli.err;
+  EXPECT_EQ(Events(dut.log, "fault").size(), 3u);
+  EXPECT_GE(Recoveries(dut.log, "earlier_ledge"), 1);
+  ExpectOnTheOpenDrawer(dut.log);
+  ExpectCompletedAsTheWorldConfirms(dut);
+}
+
+// The same with the ramp's tags washed out in the first 260 frames: not yet. The pieces are first
+// seen in the last round of climb_onto, on whose map the drawer is in no region; earlier_ledge
+// does not act, and the mission concludes "no ledge feature" (cannot), where the world holds the
+// ledge and the ramp.
+TEST(ScriptedMissedDetection, PiecesSeenOnlyInTheLastRoundStillGetTheLedgeAMapShowed) {
+  GTEST_SKIP() << "open gap: with Exp. I's ramp unseen for its first 260 frames (and the 12 cm "
+                  "slip at the drawers), the pieces are seen in the last climb_onto round only; "
+                  "earlier_ledge does not act and the verdict is cannot ('no ledge feature')";
+}
+
+// --- lost commands --------------------------------------------------------------------------
+
+// Experiment I, the camera 5 cm long (so the first climb meets the drawer's face and the robot
+// reverses down the ramp to set it again), and the command lost a second into that reverse: the
+// robot is left on the ramp. It reverses the rest of the way (retry_back_off) before lifting the
+// ramp, sets it again and climbs.
+TEST(ScriptedLostCommand, ACommandLostWhileReversingDownTheRampIsFollowedByTheRestOfTheWay) {
+  const ScriptedRun dut =
+      RunScripted("experiment1.yaml",
+                  "  - {kind: camera_mount, along: 0.05}\n"
+                  "  - {kind: lost_command, command: climbRamp, reversing: true, after_s: 1.0}\n");
+  ASSERT_TRUE(dut.log.is_object()) << dut.cli.out << dut.cli.err;
+  const auto faults = Events(dut.log, "fault");
+  ASSERT_EQ(faults.size(), 2u) << dut.log["events"].dump().substr(0, 400);
+  EXPECT_EQ(faults[1]["fault"], "hardware.lost_command");
+  EXPECT_GE(Recoveries(dut.log, "retry_back_off"), 1);
+  ExpectOnTheOpenDrawer(dut.log);
   ExpectCompletedAsTheWorldConfirms(dut);
 }
 
@@ -266,7 +374,113 @@ TEST(ScriptedPlacement, ABlockSetDownOffFlushIsNotTakenAsJoined) {
                   "crossing fails";
 }
 
+// Experiment II, the far wedge's tag unseen in the 20 frames after its placement (glare), and the
+// arm setting the block and then the last wedge 3.1 cm and 6 deg off where it sent them (its
+// encoders off): the block, sent flush against the far wedge as believed, lands beyond the
+// magnets' pull and the joint is in doubt. After the lift the robot looks at the far wedge from
+// its incline's side (look_behind), sees it still where it lay, sets the rest against it
+// (rejoin), and the bridge goes across the gap whole and is crossed.
+TEST(ScriptedPlacement, AFarWedgeLeftBehindUnseenIsLookedAtFromItsInclineAndRejoined) {
+  const ScriptedRun dut = RunScripted(
+      "experiment2.yaml",
+      "  - {kind: missed_detection, piece: wedge_b, when: placement, frames: 20}\n"
+      "  - {kind: displace_piece, piece: block_a, when: placement, move: [-0.031, 0, 6]}\n"
+      "  - {kind: displace_piece, piece: wedge_a, when: placement, move: [-0.031, 0, 6]}\n");
+  ASSERT_TRUE(dut.log.is_object()) << dut.cli.out << dut.cli.err;
+  EXPECT_EQ(Events(dut.log, "fault").size(), 3u);
+  EXPECT_GE(Recoveries(dut.log, "look_behind"), 1);
+  EXPECT_GE(Recoveries(dut.log, "rejoin"), 1);
+  EXPECT_TRUE(AnySummary(dut.log, "note", "it stayed behind"))
+      << "the look saw the far wedge where it lay";
+  EXPECT_TRUE(AnySummary(dut.log, "structure", "crossed bridge-160"));
+  ExpectTheBridgeOnTheTables(dut.log);
+  ExpectCompletedAsTheWorldConfirms(dut);
+}
+
+// The same with the block alone set down off (a one-off slip of the arm): not yet. The block's
+// landing is learnt as the arm's bias, the last wedge then lands 3.1 cm off the block and is
+// taken as joined to it (accept_joint, 3.7 cm from flush); three rejoins do not join them, the
+// look behind finds the far wedge left behind, and the run fails ("the bridge-160 does not hold
+// together").
+TEST(ScriptedPlacement, AFarWedgeLeftBehindUnseenAfterAOneOffSlipOfTheArmIsRejoined) {
+  GTEST_SKIP() << "open gap: Exp. II's block set down 3.1 cm / 6 deg off against the far wedge "
+                  "unseen since its placement: the one-off error is learnt as the arm's bias, "
+                  "accept_joint takes the last wedge 3.7 cm off the block, rejoin x3 and "
+                  "look_behind do not mend it, and the run fails";
+}
+
 // --- wheel slips ---------------------------------------------------------------------------
+
+// Experiment I, the wheels slip 12 cm backwards, unseen by odometry, as the robot ends its
+// approach to the drawers: the front truly lies beyond the arm's 17 cm reach from where the robot
+// believes it. The robot edges ahead until its wheels meet the front (feel_front) and opens the
+// drawer from there.
+TEST(ScriptedSlip, ADrawerFrontOutOfReachAfterASlipIsMetByTheWheelsAndOpened) {
+  const ScriptedRun dut = RunScripted(
+      "experiment1.yaml", "  - {kind: wheel_slip, drive: 2, after_s: 60, move: [-0.12, 0, 0]}\n");
+  ExpectOnlyTheScriptedFault(dut.log, "navigation.drift");
+  EXPECT_GE(Recoveries(dut.log, "feel_front"), 1);
+  ExpectOnTheOpenDrawer(dut.log);
+  ExpectCompletedAsTheWorldConfirms(dut);
+}
+
+// Experiment I, the wheels slip 8 cm backwards, unseen by odometry, as the robot comes to look at
+// the drawer it opened: the frames fused before and after the slip put the drawer's top 8 cm
+// apart, and the working map shows no ledge (the drawer's inside taken for the floor). The fresh
+// look (relook_drawer) finds the ledge, and the ramp is fetched and climbed.
+TEST(ScriptedSlip, ADrawerTopSmearedByASlipIsFoundByTheFreshLook) {
+  const ScriptedRun dut = RunScripted(
+      "experiment1.yaml", "  - {kind: wheel_slip, drive: 3, after_s: 60, move: [-0.08, 0, 0]}\n");
+  ExpectOnlyTheScriptedFault(dut.log, "navigation.drift");
+  EXPECT_GE(Recoveries(dut.log, "relook_drawer"), 1);
+  ExpectOnTheOpenDrawer(dut.log);
+  ExpectCompletedAsTheWorldConfirms(dut);
+}
+
+// Experiment I, the wheels slip 10 cm and turn 35 deg, unseen by odometry, a second into the
+// first drive carrying the ramp: the estimate ends tens of centimetres and degrees off, the label
+// far from where the map has it. The robot turns in place until it sees the label, relocalizes
+// by it and the fronts, and moves its map with the drift (far_label): the ramp goes against the
+// drawer, not on the floor before it, and is climbed.
+TEST(ScriptedSlip, ALabelFarFromTheMapsAfterASlipWhileCarryingIsLookedForAndTheMapMoved) {
+  const ScriptedRun dut =
+      RunScripted("experiment1.yaml",
+                  "  - {kind: wheel_slip, drive: 1, carrying: [ramp_low, ramp_block, ramp_high], "
+                  "after_s: 1.0, move: [0.1, 0, 35]}\n");
+  ExpectOnlyTheScriptedFault(dut.log, "navigation.drift");
+  EXPECT_GE(Recoveries(dut.log, "far_label"), 1);
+  ExpectOnTheOpenDrawer(dut.log);
+  ExpectCompletedAsTheWorldConfirms(dut);
+}
+
+// Experiment I, the wheels turn 26 deg, unseen by odometry, as the first drive carrying the ramp
+// ends: at the relocalization the drawers' fronts are seen turned more than the 23 deg a drift
+// is taken to be, the label still near where the map has it. The fronts are taken as the drawers'
+// (turned_fronts) and relocalize the ledge with the heading; the ramp is climbed.
+TEST(ScriptedSlip, FrontsSeenTurnedByASlipWhileCarryingStillRelocalizeTheLedge) {
+  const ScriptedRun dut =
+      RunScripted("experiment1.yaml",
+                  "  - {kind: wheel_slip, drive: 1, carrying: [ramp_low, ramp_block, ramp_high], "
+                  "after_s: 60, move: [0, 0, -26]}\n");
+  ExpectOnlyTheScriptedFault(dut.log, "navigation.drift");
+  EXPECT_GE(Recoveries(dut.log, "turned_fronts"), 1);
+  ExpectOnTheOpenDrawer(dut.log);
+  ExpectCompletedAsTheWorldConfirms(dut);
+}
+
+// Experiment II, the wheels slip 20 cm to the left, unseen by odometry, on the first drive toward
+// the gap: the gap is mapped from near the tables' side edges, and the feature chosen lies close
+// to where they end. It is slid along the edges before building (gap_side_room): the bridge
+// truly lies clear of the tables' sides, and is crossed.
+TEST(ScriptedSlip, AGapFeatureNearTheTablesSideEdgeIsSlidAlongTheEdgesBeforeBuilding) {
+  const ScriptedRun dut = RunScripted(
+      "experiment2.yaml", "  - {kind: wheel_slip, drive: 1, after_s: 1.0, move: [0, 0.2, 0]}\n");
+  ExpectOnlyTheScriptedFault(dut.log, "navigation.drift");
+  EXPECT_GE(Recoveries(dut.log, "gap_side_room"), 1);
+  ExpectTheBridgeOnTheTables(dut.log);
+  ExpectThePiecesClearOfTheTablesSides(dut.log, 0.05);
+  ExpectCompletedAsTheWorldConfirms(dut);
+}
 
 // Experiment II, a 13 cm slip backwards, unseen by odometry, on the first drive carrying the
 // whole bridge: set where the estimate says, it would be released well short of the gap, on the
