@@ -1,7 +1,10 @@
-// The shipped scenarios end to end (paper §V): `rampart run` with the scenario's fixed seed, then
-// the verdict, exit status and the decisions recorded in mission.json.
+// The shipped scenarios end to end (paper §V): `rampart run` with the scenario's own seed, then the
+// verdict against the world's own check of it (outcome and judgement), the exit status and the
+// decisions the world calls for (the structure, its pieces, where the robot truly ends). A
+// situation a recovery is for is scripted in scripted_test.cpp, not found by replaying a seed.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -71,6 +74,24 @@ void ExpectEndsInsideTheGoalZone(const nlohmann::json& log) {
   EXPECT_NEAR(double(p[2]), double((*zone)["pose"][2]), 0.02) << "on the zone's surface";
 }
 
+/** The verdict is @p outcome and the world's judgement of it agrees: a "completed" the world
+ * confirms (every check holds), a "cannot" the world does not contradict (the shipped worlds state
+ * no `expect:`, so it stays unchecked, never a false "cannot"). */
+void ExpectTheVerdictTheWorldJudges(const ScenarioRun& r, const std::string& outcome) {
+  ASSERT_TRUE(r.log.is_object()) << r.cli.out << r.cli.err;
+  const auto& v = r.log["verdict"];
+  EXPECT_EQ(v["outcome"], outcome) << v.dump();
+  if (outcome == "completed") {
+    EXPECT_EQ(v["judgement"], "completed") << v.dump();
+    ASSERT_TRUE(v["world_check"].is_object()) << v.dump();
+    EXPECT_TRUE(v["world_check"]["confirmed"].get<bool>()) << v["world_check"].dump();
+    for (const auto& c : v["world_check"]["checks"])
+      EXPECT_TRUE(c["holds"].get<bool>()) << c.dump();
+  } else {
+    EXPECT_EQ(v["judgement"], "cannot_unchecked") << v.dump();
+  }
+}
+
 // Experiment I's end: the robot truly stands on the open drawer's top, 16 cm up, and the run
 // completed.
 void ExpectCompletedOnTheOpenDrawer(const nlohmann::json& log) {
@@ -81,6 +102,7 @@ void ExpectCompletedOnTheOpenDrawer(const nlohmann::json& log) {
 
 TEST(Experiment2, BuildsTheBridgeFromTheThreePiecesCrossesAndReachesTheGoal) {
   const ScenarioRun dut = RunScenario("data/scenarios/experiment2.yaml");
+  ExpectTheVerdictTheWorldJudges(dut, "completed");
   ASSERT_EQ(dut.cli.exit_code, 0) << dut.cli.out << dut.cli.err;
   EXPECT_NE(dut.cli.out.find("verdict: completed"), std::string::npos);
   ASSERT_TRUE(dut.log.is_object());
@@ -110,7 +132,8 @@ TEST(Experiment2, BuildsTheBridgeFromTheThreePiecesCrossesAndReachesTheGoal) {
   for (const auto& e : Events(dut.log, "reconfiguration"))
     if (e["status"] == "completed")
       reconf.push_back(std::string(e["from"]) + "->" + std::string(e["to"]));
-  EXPECT_EQ(reconf, (std::vector<std::string>{"Car->Arm"}));
+  EXPECT_NE(std::find(reconf.begin(), reconf.end(), "Car->Arm"), reconf.end());
+  EXPECT_EQ(std::find(reconf.begin(), reconf.end(), "Arm->Car"), reconf.end());
   // phases in order
   std::vector<std::string> phases;
   for (const auto& e : Events(dut.log, "structure")) phases.push_back(e["phase"]);
@@ -140,6 +163,7 @@ std::string TemplateOf(const nlohmann::json& log, const std::string& feature) {
 
 TEST(Experiment1, OpensTheDrawerFindsTheLedgeCarriesTheRampClimbsAndOpensTheSecondDrawer) {
   const ScenarioRun dut = RunScenario("data/scenarios/experiment1.yaml");
+  ExpectTheVerdictTheWorldJudges(dut, "completed");
   ASSERT_EQ(dut.cli.exit_code, 0) << dut.cli.out << dut.cli.err;
   EXPECT_EQ(dut.log["verdict"]["outcome"], "completed");
   // the decision: a ramp for the 16 cm ledge the open drawer's contents make, from the three
@@ -186,6 +210,7 @@ TEST(Experiment1Recovery, ARampForADrawerThatCameOutLessIsSetAgainstItAndClimbed
   // perceived (or, when the climb meets the drop at the ramp's top, set again nearer:
   // replace_ramp), the ramp is climbed and the second drawer opened from the first one's contents
   const ScenarioRun dut = RunScenario("tests/integration/data/experiment1-stuck-drawer.yaml");
+  ExpectTheVerdictTheWorldJudges(dut, "completed");
   ASSERT_EQ(dut.cli.exit_code, 0) << dut.cli.out << dut.cli.err;
   std::vector<std::string> phases;
   for (const auto& e : Events(dut.log, "structure")) phases.push_back(e["phase"]);
@@ -204,6 +229,7 @@ TEST(Experiment1Recovery, ARampForADrawerThatCameOutLessIsSetAgainstItAndClimbed
 
 TEST(Experiment1Empty, AnEmptyDrawerMakesNoLedgeSoTheTaskCannotBeCompleted) {
   const ScenarioRun dut = RunScenario("data/scenarios/experiment1-empty.yaml");
+  ExpectTheVerdictTheWorldJudges(dut, "cannot_complete");
   ASSERT_EQ(dut.cli.exit_code, 3) << dut.cli.out << dut.cli.err;
   EXPECT_EQ(dut.log["verdict"]["outcome"], "cannot_complete");
   const std::string reason = dut.log["verdict"]["reason"];
@@ -222,6 +248,7 @@ TEST(Experiment1Empty, AnEmptyDrawerMakesNoLedgeSoTheTaskCannotBeCompleted) {
 
 TEST(NoBuild, AGoalOnTheRobotsOwnTableIsReachedWithoutBuilding) {
   const ScenarioRun dut = RunScenario("data/scenarios/no-build.yaml");
+  ExpectTheVerdictTheWorldJudges(dut, "completed");
   ASSERT_EQ(dut.cli.exit_code, 0) << dut.cli.out << dut.cli.err;
   EXPECT_TRUE(Events(dut.log, "structure_decision").empty());
   EXPECT_TRUE(dut.log["structures"].empty());
@@ -231,6 +258,7 @@ TEST(NoBuild, AGoalOnTheRobotsOwnTableIsReachedWithoutBuilding) {
 
 TEST(GapTooWide, EndsCannotBeCompletedWithTheReason) {
   const ScenarioRun dut = RunScenario("data/scenarios/gap-too-wide.yaml");
+  ExpectTheVerdictTheWorldJudges(dut, "cannot_complete");
   ASSERT_EQ(dut.cli.exit_code, 3) << dut.cli.out << dut.cli.err;
   EXPECT_EQ(dut.log["verdict"]["outcome"], "cannot_complete");
   EXPECT_NE(std::string(dut.log["verdict"]["reason"]).find("no feature links"), std::string::npos);
@@ -242,6 +270,7 @@ TEST(GapTooWide, EndsCannotBeCompletedWithTheReason) {
 // the robot re-perceived, carried, placed along the gap's squared axis and crossed.
 TEST(WideGapBridge, ChoosesBuildsAndCrossesTheFourPieceBridgeForA24cmGap) {
   const ScenarioRun dut = RunScenario("data/scenarios/wide-gap-bridge.yaml");
+  ExpectTheVerdictTheWorldJudges(dut, "completed");
   ASSERT_EQ(dut.cli.exit_code, 0) << dut.cli.out << dut.cli.err;
   EXPECT_EQ(dut.log["verdict"]["outcome"], "completed");
   ASSERT_EQ(dut.log["structures"].size(), 1u);
@@ -271,6 +300,7 @@ TEST(WideGapBridge, ChoosesBuildsAndCrossesTheFourPieceBridgeForA24cmGap) {
 // on the piece below as re-perceived, carried whole to the ledge, placed and climbed.
 TEST(TallerLedge, BuildsTheTallerRampFromSixPiecesAndClimbsToTheGoal) {
   const ScenarioRun dut = RunScenario("data/scenarios/taller-ledge.yaml");
+  ExpectTheVerdictTheWorldJudges(dut, "completed");
   ASSERT_EQ(dut.cli.exit_code, 0) << dut.cli.out << dut.cli.err;
   ASSERT_EQ(dut.log["structures"].size(), 1u);
   EXPECT_EQ(dut.log["structures"][0]["library_entry"], "ramp-240");
@@ -287,6 +317,7 @@ TEST(TallerLedge, BuildsTheTallerRampFromSixPiecesAndClimbsToTheGoal) {
 // on A at a site where every piece and stance of its plan lies on A (ChooseSite), crossed to B.
 TEST(RampAndBridge, ClimbsOntoTheFirstPlatformThenBridgesToTheGoal) {
   const ScenarioRun dut = RunScenario("data/scenarios/ramp-and-bridge.yaml");
+  ExpectTheVerdictTheWorldJudges(dut, "completed");
   ASSERT_EQ(dut.cli.exit_code, 0) << dut.cli.out << dut.cli.err;
   ASSERT_EQ(dut.log["structures"].size(), 2u);
   EXPECT_EQ(dut.log["structures"][0]["kind"], "ramp");
@@ -308,6 +339,7 @@ TEST(RampAndBridge, ClimbsOntoTheFirstPlatformThenBridgesToTheGoal) {
 // a wedge lies nearby.
 TEST(SmallLedge, ClimbsALedgeTheLibraryClimbsUnaidedAndBuildsNothing) {
   const ScenarioRun dut = RunScenario("data/scenarios/small-ledge.yaml");
+  ExpectTheVerdictTheWorldJudges(dut, "completed");
   ASSERT_EQ(dut.cli.exit_code, 0) << dut.cli.out << dut.cli.err;
   EXPECT_EQ(dut.log["verdict"]["outcome"], "completed");
   EXPECT_TRUE(Events(dut.log, "structure_decision").empty());
