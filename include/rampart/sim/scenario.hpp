@@ -28,6 +28,8 @@
  *     - {kind: displace_piece, piece: w1, when: setup, move: [0.05, 0, 20]}
  *     - {kind: camera_mount, along: 0.05, yaw_deg: 0}
  *     - {kind: wheel_slip, drive: 2, move: [0.1, 0, 5]}
+ *     - {kind: lost_command, command: climbRamp, reversing: true, n: 1, after_s: 1.0}
+ *     - {kind: missed_detection, piece: w1, when: placement, n: 1, frames: 20}
  *   expect: cannot                        # the world's answer (generated worlds state it)
  *   expect_reason: "no bridge of at most 480 mm rests 2 cm on each side of the 0.600 m gap"
  * @endcode
