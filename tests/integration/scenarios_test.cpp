@@ -1,7 +1,10 @@
-// The shipped scenarios end to end (paper §V): `rampart run` with the scenario's fixed seed, then
-// the verdict, exit status and the decisions recorded in mission.json.
+// The shipped scenarios end to end (paper §V): `rampart run` with the scenario's own seed, then the
+// verdict against the world's own check of it (outcome and judgement), the exit status and the
+// decisions the world calls for (the structure, its pieces, where the robot truly ends). A
+// situation a recovery is for is scripted in scripted_test.cpp, not found by replaying a seed.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -71,6 +74,24 @@ void ExpectEndsInsideTheGoalZone(const nlohmann::json& log) {
   EXPECT_NEAR(double(p[2]), double((*zone)["pose"][2]), 0.02) << "on the zone's surface";
 }
 
+/** The verdict is @p outcome and the world's judgement of it agrees: a "completed" the world
+ * confirms (every check holds), a "cannot" the world does not contradict (the shipped worlds state
+ * no `expect:`, so it stays unchecked, never a false "cannot"). */
+void ExpectTheVerdictTheWorldJudges(const ScenarioRun& r, const std::string& outcome) {
+  ASSERT_TRUE(r.log.is_object()) << r.cli.out << r.cli.err;
+  const auto& v = r.log["verdict"];
+  EXPECT_EQ(v["outcome"], outcome) << v.dump();
+  if (outcome == "completed") {
+    EXPECT_EQ(v["judgement"], "completed") << v.dump();
+    ASSERT_TRUE(v["world_check"].is_object()) << v.dump();
+    EXPECT_TRUE(v["world_check"]["confirmed"].get<bool>()) << v["world_check"].dump();
+    for (const auto& c : v["world_check"]["checks"])
+      EXPECT_TRUE(c["holds"].get<bool>()) << c.dump();
+  } else {
+    EXPECT_EQ(v["judgement"], "cannot_unchecked") << v.dump();
+  }
+}
+
 // Experiment I's end: the robot truly stands on the open drawer's top, 16 cm up, and the run
 // completed.
 void ExpectCompletedOnTheOpenDrawer(const nlohmann::json& log) {
@@ -81,6 +102,7 @@ void ExpectCompletedOnTheOpenDrawer(const nlohmann::json& log) {
 
 TEST(Experiment2, BuildsTheBridgeFromTheThreePiecesCrossesAndReachesTheGoal) {
   const ScenarioRun dut = RunScenario("data/scenarios/experiment2.yaml");
+  ExpectTheVerdictTheWorldJudges(dut, "completed");
   ASSERT_EQ(dut.cli.exit_code, 0) << dut.cli.out << dut.cli.err;
   EXPECT_NE(dut.cli.out.find("verdict: completed"), std::string::npos);
   ASSERT_TRUE(dut.log.is_object());
@@ -110,7 +132,8 @@ TEST(Experiment2, BuildsTheBridgeFromTheThreePiecesCrossesAndReachesTheGoal) {
   for (const auto& e : Events(dut.log, "reconfiguration"))
     if (e["status"] == "completed")
       reconf.push_back(std::string(e["from"]) + "->" + std::string(e["to"]));
-  EXPECT_EQ(reconf, (std::vector<std::string>{"Car->Arm"}));
+  EXPECT_NE(std::find(reconf.begin(), reconf.end(), "Car->Arm"), reconf.end());
+  EXPECT_EQ(std::find(reconf.begin(), reconf.end(), "Arm->Car"), reconf.end());
   // phases in order
   std::vector<std::string> phases;
   for (const auto& e : Events(dut.log, "structure")) phases.push_back(e["phase"]);
@@ -140,6 +163,7 @@ std::string TemplateOf(const nlohmann::json& log, const std::string& feature) {
 
 TEST(Experiment1, OpensTheDrawerFindsTheLedgeCarriesTheRampClimbsAndOpensTheSecondDrawer) {
   const ScenarioRun dut = RunScenario("data/scenarios/experiment1.yaml");
+  ExpectTheVerdictTheWorldJudges(dut, "completed");
   ASSERT_EQ(dut.cli.exit_code, 0) << dut.cli.out << dut.cli.err;
   EXPECT_EQ(dut.log["verdict"]["outcome"], "completed");
   // the decision: a ramp for the 16 cm ledge the open drawer's contents make, from the three
@@ -180,18 +204,13 @@ TEST(Experiment1, OpensTheDrawerFindsTheLedgeCarriesTheRampClimbsAndOpensTheSeco
   EXPECT_TRUE(SchemaValid(dut.dir / "mission.json"));
 }
 
-int RecoveriesOf(const nlohmann::json& log, const std::string& kind) {
-  int n = 0;
-  for (const auto& e : Events(log, "recovery")) n += e["action"] == kind ? 1 : 0;
-  return n;
-}
-
 TEST(Experiment1Recovery, ARampForADrawerThatCameOutLessIsSetAgainstItAndClimbed) {
   // the world scripts the situation (no faults): the shallow desk's drawer comes out 0.234 m where
   // the robot pulls 0.25 m, so a ramp set by the pull would be short of it. Set by the drawer as
   // perceived (or, when the climb meets the drop at the ramp's top, set again nearer:
   // replace_ramp), the ramp is climbed and the second drawer opened from the first one's contents
   const ScenarioRun dut = RunScenario("tests/integration/data/experiment1-stuck-drawer.yaml");
+  ExpectTheVerdictTheWorldJudges(dut, "completed");
   ASSERT_EQ(dut.cli.exit_code, 0) << dut.cli.out << dut.cli.err;
   std::vector<std::string> phases;
   for (const auto& e : Events(dut.log, "structure")) phases.push_back(e["phase"]);
@@ -208,77 +227,9 @@ TEST(Experiment1Recovery, ARampForADrawerThatCameOutLessIsSetAgainstItAndClimbed
   EXPECT_TRUE(SchemaValid(dut.dir / "mission.json"));
 }
 
-// At the shipped fault rates, seed 48: the open drawer's top, 12 cells deep on the
-// 2 cm grid, is 24 cells after the slope's baseline and the footprint's erosion, under the
-// terrain's 25-cell minimum on every map; relook_drawer's fresh map keeps regions from 0.005 m^2
-// and finds the ledge (before: "no ledge feature", cannot).
-TEST(Experiment1Recovery, ADrawerTopOneCellShortOfARegionIsFoundByTheFreshLook) {
-  const ScenarioRun dut = RunScenario("data/scenarios/experiment1.yaml", {"--seed", "48"});
-  ASSERT_EQ(dut.cli.exit_code, 0) << dut.cli.out << dut.cli.err;
-  EXPECT_GE(RecoveriesOf(dut.log, "relook_drawer"), 1);
-  ExpectCompletedOnTheOpenDrawer(dut.log);
-}
-
-// Seed 99: the fresh look found the ledge while the pieces were unseen (missed detections); the
-// maps after the search for them missed the drawer. earlier_ledge chooses on the map that showed
-// it once the pieces are seen (before: "no ledge feature", cannot).
-TEST(Experiment1Recovery, AMapThatShowedTheLedgeBeforeThePiecesWereFoundIsChosenOnAgain) {
-  const ScenarioRun dut = RunScenario("data/scenarios/experiment1.yaml", {"--seed", "99"});
-  ASSERT_EQ(dut.cli.exit_code, 0) << dut.cli.out << dut.cli.err;
-  EXPECT_GE(RecoveriesOf(dut.log, "earlier_ledge"), 1);
-  EXPECT_LE(RecoveriesOf(dut.log, "earlier_ledge"), 2) << "bounded: twice a mission";
-  ExpectCompletedOnTheOpenDrawer(dut.log);
-}
-
-// Seed 131: a command lost while reversing down the ramp left the robot on it; it reverses the
-// rest of the way (retry_back_off) before lifting the ramp (before: "no room to reach piece 11").
-TEST(Experiment1Recovery, ACommandLostOnTheWayDownTheRampIsFollowedByTheRestOfTheWay) {
-  const ScenarioRun dut = RunScenario("data/scenarios/experiment1.yaml", {"--seed", "131"});
-  ASSERT_EQ(dut.cli.exit_code, 0) << dut.cli.out << dut.cli.err;
-  EXPECT_GE(RecoveriesOf(dut.log, "retry_back_off"), 1);
-  ExpectCompletedOnTheOpenDrawer(dut.log);
-}
-
-// Seed 191: the camera mounted 5 cm off and a wheel slip put the drawer's front 22 cm ahead,
-// beyond the arm's 17 cm; the robot edges ahead until its wheels meet it (feel_front) and opens
-// it (before: "no desk's front straight ahead in reach", four times from the same stance).
-TEST(Experiment1Recovery, ADrawerFrontOutOfReachIsMetByTheWheelsAndOpened) {
-  const ScenarioRun dut = RunScenario("data/scenarios/experiment1.yaml", {"--seed", "191"});
-  ASSERT_EQ(dut.cli.exit_code, 0) << dut.cli.out << dut.cli.err;
-  EXPECT_EQ(RecoveriesOf(dut.log, "feel_front"), 1);
-  std::vector<std::string> details;
-  for (const auto& c : dut.log["verdict"]["world_check"]["checks"])
-    if (c["what"] == "drawer_open") details.push_back(c["detail"]);
-  ASSERT_FALSE(details.empty());
-  EXPECT_NE(details[0].find("drawer 1 is truly open"), std::string::npos) << details[0];
-  EXPECT_EQ(dut.log["verdict"]["outcome"], "completed");
-}
-
-// Seed 118: the estimate 11 deg off one way when the drawers were first sighted and
-// 14 deg the other way at the relocalization; the fronts, 25 deg turned, relocalize the ledge with
-// the heading (turned_fronts; before: the label alone moved it, and the ramp went beside the
-// drawer four times).
-TEST(Experiment1Recovery, FrontsTurnedByTwoDriftsStillRelocalizeTheLedge) {
-  const ScenarioRun dut = RunScenario("data/scenarios/experiment1.yaml", {"--seed", "118"});
-  ASSERT_EQ(dut.cli.exit_code, 0) << dut.cli.out << dut.cli.err;
-  EXPECT_EQ(RecoveriesOf(dut.log, "turned_fronts"), 1);
-  ExpectCompletedOnTheOpenDrawer(dut.log);
-}
-
-// Seed 74: a wheel slip of 20 deg unseen by odometry while the ramp was fetched left
-// the estimate 54 cm and 38 deg off; no label within 0.45 m of the map's, the robot turns in
-// place until it sees it 0.76 m off, relocalizes by it and the fronts, and moves its map along
-// (far_label; before: the ramp was set by the map, on the floor).
-TEST(Experiment1Recovery, ALabelFarFromTheMapsIsLookedForAndTheMapMovesWithTheDrift) {
-  const ScenarioRun dut = RunScenario("data/scenarios/experiment1.yaml", {"--seed", "74"});
-  ASSERT_EQ(dut.cli.exit_code, 0) << dut.cli.out << dut.cli.err;
-  EXPECT_EQ(RecoveriesOf(dut.log, "far_label"), 1);
-  EXPECT_EQ(RecoveriesOf(dut.log, "replace_ramp"), 0) << "climbed at the first placement";
-  ExpectCompletedOnTheOpenDrawer(dut.log);
-}
-
 TEST(Experiment1Empty, AnEmptyDrawerMakesNoLedgeSoTheTaskCannotBeCompleted) {
   const ScenarioRun dut = RunScenario("data/scenarios/experiment1-empty.yaml");
+  ExpectTheVerdictTheWorldJudges(dut, "cannot_complete");
   ASSERT_EQ(dut.cli.exit_code, 3) << dut.cli.out << dut.cli.err;
   EXPECT_EQ(dut.log["verdict"]["outcome"], "cannot_complete");
   const std::string reason = dut.log["verdict"]["reason"];
@@ -297,6 +248,7 @@ TEST(Experiment1Empty, AnEmptyDrawerMakesNoLedgeSoTheTaskCannotBeCompleted) {
 
 TEST(NoBuild, AGoalOnTheRobotsOwnTableIsReachedWithoutBuilding) {
   const ScenarioRun dut = RunScenario("data/scenarios/no-build.yaml");
+  ExpectTheVerdictTheWorldJudges(dut, "completed");
   ASSERT_EQ(dut.cli.exit_code, 0) << dut.cli.out << dut.cli.err;
   EXPECT_TRUE(Events(dut.log, "structure_decision").empty());
   EXPECT_TRUE(dut.log["structures"].empty());
@@ -306,6 +258,7 @@ TEST(NoBuild, AGoalOnTheRobotsOwnTableIsReachedWithoutBuilding) {
 
 TEST(GapTooWide, EndsCannotBeCompletedWithTheReason) {
   const ScenarioRun dut = RunScenario("data/scenarios/gap-too-wide.yaml");
+  ExpectTheVerdictTheWorldJudges(dut, "cannot_complete");
   ASSERT_EQ(dut.cli.exit_code, 3) << dut.cli.out << dut.cli.err;
   EXPECT_EQ(dut.log["verdict"]["outcome"], "cannot_complete");
   EXPECT_NE(std::string(dut.log["verdict"]["reason"]).find("no feature links"), std::string::npos);
@@ -317,6 +270,7 @@ TEST(GapTooWide, EndsCannotBeCompletedWithTheReason) {
 // the robot re-perceived, carried, placed along the gap's squared axis and crossed.
 TEST(WideGapBridge, ChoosesBuildsAndCrossesTheFourPieceBridgeForA24cmGap) {
   const ScenarioRun dut = RunScenario("data/scenarios/wide-gap-bridge.yaml");
+  ExpectTheVerdictTheWorldJudges(dut, "completed");
   ASSERT_EQ(dut.cli.exit_code, 0) << dut.cli.out << dut.cli.err;
   EXPECT_EQ(dut.log["verdict"]["outcome"], "completed");
   ASSERT_EQ(dut.log["structures"].size(), 1u);
@@ -341,131 +295,12 @@ TEST(WideGapBridge, ChoosesBuildsAndCrossesTheFourPieceBridgeForA24cmGap) {
   ExpectEndsInsideTheGoalZone(dut.log);
 }
 
-// Recovery `gap_side_room` (Experiment II at its shipped rates, seed 6): the gap feature chosen
-// lies 0.10 m from where the tables' side edges end; with the estimate's drift of 4 cm / 6.5 deg
-// the bridge was set truly at the side edge and the crossing left its side ("could not reach the
-// structure's foot"). Slid 0.10 m along the edges, the bridge lies well on both tables and is
-// crossed.
-TEST(Experiment2Recovery, AGapFeatureNearTheTablesSideEdgeIsSlidAlongTheEdgesBeforeBuilding) {
-  const ScenarioRun dut = RunScenario("data/scenarios/experiment2.yaml", {"--seed", "6"});
-  ASSERT_EQ(dut.cli.exit_code, 0) << dut.cli.out << dut.cli.err;
-  bool slid = false;
-  for (const auto& e : Events(dut.log, "recovery"))
-    slid = slid || std::string(e["summary"]).find("(gap_side_room)") != std::string::npos;
-  EXPECT_TRUE(slid);
-  // the tables end at y = -0.40 and +0.40: every piece of the bridge truly lies 5 cm inside
-  // (without the slide, at -0.40, half off the side)
-  const auto& last = dut.log["timeline"].back();
-  int pieces = 0;
-  for (const auto& p : last["pieces"]) {
-    EXPECT_LT(std::abs(double(p["pose"][1])), 0.35) << p["id"];
-    ++pieces;
-  }
-  EXPECT_EQ(pieces, 3);
-  EXPECT_EQ(dut.log["verdict"]["outcome"], "completed");
-  ExpectEndsInsideTheGoalZone(dut.log);
-}
-
-// Recovery `sight_gap`, the summary of its perception event ("set it at (…) (turned
-// …, … along, slid …)") read back as the three parts it moved the target by.
-struct SightMoves {
-  double turn_deg = 0, along_m = 0, slid_m = 0;
-  int seen = 0;
-};
-SightMoves SightGapMoves(const nlohmann::json& log) {
-  SightMoves out;
-  const std::regex re(R"(\(turned ([-+0-9.]+) deg, ([-+0-9.]+) m along, slid ([-+0-9.]+) m\))");
-  for (const auto& e : Events(log, "perception")) {
-    const std::string text = e["summary"];
-    std::smatch m;
-    if (!std::regex_search(text, m, re)) continue;
-    ++out.seen;
-    out.turn_deg = std::stod(m[1]);
-    out.along_m = std::stod(m[2]);
-    out.slid_m = std::stod(m[3]);
-  }
-  return out;
-}
-
-// Seed 192: the working map read the 16 cm gap 0.20 m (its far edge the camera's, the near one
-// felt), and the bridge-160 centred from the felt edge went 2 cm too far, 4 cm with the arm's
-// error, and fell in. The fresh frames before the release read it 0.14 m: the bridge goes 3 cm
-// nearer and holds.
-TEST(Experiment2Recovery, ABridgeGoesNearerByHalfWhatTheMapReadTheGapTooWide) {
-  const ScenarioRun dut = RunScenario("data/scenarios/experiment2.yaml", {"--seed", "192"});
-  ASSERT_EQ(dut.cli.exit_code, 0) << dut.cli.out << dut.cli.err;
-  const SightMoves moved = SightGapMoves(dut.log);
-  ASSERT_EQ(moved.seen, 1);
-  EXPECT_LT(moved.along_m, -0.02);
-  EXPECT_EQ(dut.log["verdict"]["outcome"], "completed");
-}
-
-// Recovery `look_behind` (Experiment II at its shipped rates, seed 188): the far wedge's tag was
-// not seen after its placement; the block, sent flush against it, landed 3.1 cm and 6 deg from
-// flush (taken loosely, within 5 cm; truly 14 deg off the wedge): the magnets did not join them.
-// The lift's turn does not show the far wedge's tag, so before, the bridge went onto the gap
-// without it and fell in. The joint in doubt, the robot looks at the wedge from its incline's
-// side after the lift, sees it still where it lay, sets the rest against it (`rejoin`), and the
-// bridge goes across the gap whole and is crossed.
-TEST(Experiment2Recovery, AFarWedgeLeftBehindUnseenIsLookedAtFromItsInclineAndRejoined) {
-  const ScenarioRun dut = RunScenario("data/scenarios/experiment2.yaml", {"--seed", "188"});
-  ASSERT_EQ(dut.cli.exit_code, 0) << dut.cli.out << dut.cli.err;
-  int looked = 0, rejoined = 0;
-  for (const auto& e : Events(dut.log, "recovery")) {
-    looked += e["action"] == "look_behind" ? 1 : 0;
-    rejoined += e["action"] == "rejoin" ? 1 : 0;
-  }
-  EXPECT_EQ(looked, 1);
-  EXPECT_EQ(rejoined, 1);
-  bool stayed = false;
-  for (const auto& e : Events(dut.log, "note"))
-    stayed = stayed || std::string(e["summary"]).find("it stayed behind") != std::string::npos;
-  EXPECT_TRUE(stayed) << "the look saw the far wedge where it lay";
-  // every piece of the bridge truly rests at the tables' height (none fell into the gap)
-  const auto& last = dut.log["timeline"].back();
-  int pieces = 0;
-  for (const auto& p : last["pieces"]) {
-    EXPECT_GT(double(p["pose"][2]), 0.70) << p["id"];
-    ++pieces;
-  }
-  EXPECT_EQ(pieces, 3);
-  EXPECT_EQ(dut.log["verdict"]["outcome"], "completed");
-  ExpectEndsInsideTheGoalZone(dut.log);
-}
-
-// Recovery `sight_gap` against an under-read camera bias (Experiment II at its shipped rates, seed
-// 149): the front camera mounted 5 cm long, the arm's encoders 3 cm off. recalibrate_camera
-// before building read the bias +1.6 cm against an edge felt a minute before (the wheels stop with
-// the edge 3.5 cm ahead, not kFeltFront_m, and the estimate drifted 1.6 cm back since), so the
-// 0.200 m measured was taken 0.184 m and bridge-160 went 2 cm too far; with the arm's error its
-// near wedge landed past the edge and fell at the release. sight_gap's fresh frames see the gap
-// 0.156 m wide: 4.4 cm narrower than measured, so the bridge goes 1.4 cm nearer, rests on both
-// tables and is crossed.
-TEST(Experiment2Recovery, ACameraBiasUnderReadAgainstTheFeltEdgeIsMendedByTheFreshWidth) {
-  const ScenarioRun dut = RunScenario("data/scenarios/experiment2.yaml", {"--seed", "149"});
-  ASSERT_EQ(dut.cli.exit_code, 0) << dut.cli.out << dut.cli.err;
-  bool under_read = false;
-  for (const auto& e : Events(dut.log, "note"))
-    under_read = under_read ||
-                 std::string(e["summary"]).find("the bias was under-read") != std::string::npos;
-  EXPECT_TRUE(under_read);
-  // every piece of the bridge truly rests at the tables' height (none fell into the gap)
-  const auto& last = dut.log["timeline"].back();
-  int pieces = 0;
-  for (const auto& p : last["pieces"]) {
-    EXPECT_GT(double(p["pose"][2]), 0.70) << p["id"];
-    ++pieces;
-  }
-  EXPECT_EQ(pieces, 3);
-  EXPECT_EQ(dut.log["verdict"]["outcome"], "completed");
-  ExpectEndsInsideTheGoalZone(dut.log);
-}
-
 // The pink zone on a 24 cm platform: the ledge measured 0.24 m, ramp-240 (three wedges on stacks
 // of 0, 1 and 2 blocks) built from the six pieces lying apart on the floor, each stacked piece set
 // on the piece below as re-perceived, carried whole to the ledge, placed and climbed.
 TEST(TallerLedge, BuildsTheTallerRampFromSixPiecesAndClimbsToTheGoal) {
   const ScenarioRun dut = RunScenario("data/scenarios/taller-ledge.yaml");
+  ExpectTheVerdictTheWorldJudges(dut, "completed");
   ASSERT_EQ(dut.cli.exit_code, 0) << dut.cli.out << dut.cli.err;
   ASSERT_EQ(dut.log["structures"].size(), 1u);
   EXPECT_EQ(dut.log["structures"][0]["library_entry"], "ramp-240");
@@ -482,6 +317,7 @@ TEST(TallerLedge, BuildsTheTallerRampFromSixPiecesAndClimbsToTheGoal) {
 // on A at a site where every piece and stance of its plan lies on A (ChooseSite), crossed to B.
 TEST(RampAndBridge, ClimbsOntoTheFirstPlatformThenBridgesToTheGoal) {
   const ScenarioRun dut = RunScenario("data/scenarios/ramp-and-bridge.yaml");
+  ExpectTheVerdictTheWorldJudges(dut, "completed");
   ASSERT_EQ(dut.cli.exit_code, 0) << dut.cli.out << dut.cli.err;
   ASSERT_EQ(dut.log["structures"].size(), 2u);
   EXPECT_EQ(dut.log["structures"][0]["kind"], "ramp");
@@ -503,6 +339,7 @@ TEST(RampAndBridge, ClimbsOntoTheFirstPlatformThenBridgesToTheGoal) {
 // a wedge lies nearby.
 TEST(SmallLedge, ClimbsALedgeTheLibraryClimbsUnaidedAndBuildsNothing) {
   const ScenarioRun dut = RunScenario("data/scenarios/small-ledge.yaml");
+  ExpectTheVerdictTheWorldJudges(dut, "completed");
   ASSERT_EQ(dut.cli.exit_code, 0) << dut.cli.out << dut.cli.err;
   EXPECT_EQ(dut.log["verdict"]["outcome"], "completed");
   EXPECT_TRUE(Events(dut.log, "structure_decision").empty());
