@@ -4,41 +4,20 @@
 // the loop, not a recovery.
 #include <gtest/gtest.h>
 
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <regex>
-#include <sstream>
 #include <string>
-#include <vector>
 
-#include "support/run_cli.hpp"
-#include "support/test_support.hpp"
+#include "scripted_run.hpp"
 
 namespace rampart {
 namespace {
 
-/** `rampart run` of the shipped scenario @p shipped with `script:` @p entries, noise only and
- * recovery off; the mission log, or null. */
+/** The shipped scenario @p shipped with `script:` @p entries, noise only and recovery off: its
+ * mission log, or null. */
 nlohmann::json RunWithoutRecovery(const std::string& shipped, const std::string& entries) {
-  const std::filesystem::path source = testing::SourceDir() / "data/scenarios" / shipped;
-  std::ifstream in(source);
-  std::stringstream text;
-  const std::regex relative(R"(^(task|library|structures):\s*(\S+)(.*)$)");
-  for (std::string line; std::getline(in, line);) {
-    std::smatch m;
-    if (std::regex_match(line, m, relative) && std::filesystem::path(m[2].str()).is_relative())
-      line = m[1].str() + ": " + (source.parent_path() / m[2].str()).string() + m[3].str();
-    text << line << "\n";
-  }
-  text << "script:\n" << entries;
-  const std::filesystem::path dir = testing::TempDir();
-  std::ofstream(dir / shipped) << text.str();
-  const testing::CliResult r =
-      testing::RunCli({"run", (dir / shipped).string(), "--out", (dir / "out").string(), "--quiet",
-                       "--fault-scale", "0", "--no-recovery"});
-  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
-  std::ifstream log(dir / "out" / "mission.json");
-  return log ? nlohmann::json::parse(log) : nlohmann::json();
+  const testing::ScriptedRun r = testing::RunScripted(shipped, entries, {"--no-recovery"});
+  EXPECT_EQ(r.cli.exit_code, 0) << r.cli.out << r.cli.err;
+  return r.log;
 }
 
 int Notes(const nlohmann::json& log, const std::string& prefix) {
