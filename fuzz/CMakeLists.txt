@@ -20,7 +20,8 @@ if(RAMPART_WITH_PCL)
   rampart_add_fuzzer(map_ply DEPS rampart::map_pcl)
 endif()
 if(RAMPART_WITH_OCTOMAP)
-  rampart_add_fuzzer(map_octomap DEPS rampart::map_octomap)
+  rampart_add_fuzzer(map_octomap DEPS rampart::map_octomap)     # .bt
+  rampart_add_fuzzer(map_octomap_ot DEPS rampart::map_octomap)  # .ot
 endif()
 
 # feature templates (characterization)
@@ -28,6 +29,9 @@ rampart_add_fuzzer(characterize_template DEPS rampart::characterize)
 
 # simulator scenarios
 rampart_add_fuzzer(scenario DEPS rampart::sim)
+
+# mission logs (`rampart view --log`)
+rampart_add_fuzzer(mission_log DEPS rampart::viz)
 
 # task language and libraries
 rampart_add_fuzzer(task_parser DEPS rampart::task)

@@ -1,4 +1,4 @@
-// Fuzzes the OctoMap .bt reader.
+// Fuzzes the OctoMap .bt reader (OcTree::readBinary, then the rasterisation).
 #include "fuzz_support.hpp"
 #include "rampart/common/error.hpp"
 #include "rampart/map/octomap_adapter.hpp"

@@ -1,6 +1,8 @@
 #include "rampart/map/elevation_map.hpp"
 
 #include <algorithm>
+#include <climits>
+#include <cmath>
 
 #include "rampart/common/error.hpp"
 
@@ -26,12 +28,13 @@ ElevationMap ElevationMap::Covering(const Position2& min_m, const Position2& max
       !(min_m.allFinite() && max_m.allFinite()) || (max_m.array() < min_m.array()).any(),
       SourceLocation{"extent"}, "invalid rectangle [{}, {}] x [{}, {}]", min_m.x(), max_m.x(),
       min_m.y(), max_m.y());
-  const double nx = std::ceil((max_m.x() - min_m.x()) / resolution_m - 1e-9);
-  const double ny = std::ceil((max_m.y() - min_m.y()) / resolution_m - 1e-9);
-  RAMPART_THROW_IF(nx * ny > double(1u << 31), SourceLocation{"extent"},
+  // at least one cell a side, so that a flat extent (one side 0) counts its other side
+  const double nx = std::max(1.0, std::ceil((max_m.x() - min_m.x()) / resolution_m - 1e-9));
+  const double ny = std::max(1.0, std::ceil((max_m.y() - min_m.y()) / resolution_m - 1e-9));
+  RAMPART_THROW_IF(nx * ny > double(1u << 31) || std::max(nx, ny) > double(INT_MAX),
+                   SourceLocation{"extent"},
                    "{:.0f} x {:.0f} cells at {} m is more than 2^31 cells", nx, ny, resolution_m);
-  return ElevationMap(std::max(1, static_cast<int>(nx)), std::max(1, static_cast<int>(ny)),
-                      resolution_m, min_m);
+  return ElevationMap(static_cast<int>(nx), static_cast<int>(ny), resolution_m, min_m);
 }
 
 std::optional<Index> ElevationMap::IndexAt(const Position2& p) const {

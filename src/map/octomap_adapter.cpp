@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -92,6 +93,8 @@ template <typename Tree>
 ElevationMap Rasterise(const Tree& tree, const std::filesystem::path& path, const OctoMapOptions& o,
                        OctoMapReport* report) {
   const double leaf = tree.getResolution();
+  RAMPART_THROW_IF(!(std::isfinite(leaf) && leaf > 0), SourceLocation{path.string()},
+                   "the tree's resolution (res) must be a positive number of metres, got {}", leaf);
   const double res = o.resolution_m.value_or(leaf);
   RAMPART_THROW_IF(!(std::isfinite(res) && res > 0), SourceLocation{"--resolution"},
                    "must be a positive number of metres, got {}", res);
@@ -128,6 +131,16 @@ ElevationMap Rasterise(const Tree& tree, const std::filesystem::path& path, cons
   }
   RAMPART_THROW_IF(occupied == 0, SourceLocation{path.string()},
                    "no occupied voxel between z = {} and z = {} m", zlo, zhi);
+  RAMPART_THROW_IF(!(lo.allFinite() && hi.allFinite()), SourceLocation{path.string()},
+                   "the occupied voxels do not lie at finite coordinates (resolution {} m)", leaf);
+  // the grid's size before it is allocated (as ElevationMap::Covering counts it)
+  const double nx = std::max(1.0, std::ceil((hi.x() - lo.x()) / res - 1e-9));
+  const double ny = std::max(1.0, std::ceil((hi.y() - lo.y()) / res - 1e-9));
+  RAMPART_THROW_IF(nx * ny > static_cast<double>(kMaxOctoMapCells), SourceLocation{path.string()},
+                   "the occupied voxels span {:.6g} x {:.6g} m, a grid of {:.0f} x {:.0f} cells at "
+                   "{} m: more than the {} cells this reader makes (map::kMaxOctoMapCells); a "
+                   "coarser --resolution or a --z-min/--z-max cut makes it smaller",
+                   hi.x() - lo.x(), hi.y() - lo.y(), nx, ny, res, kMaxOctoMapCells);
   ElevationMap map = ElevationMap::Covering(lo, hi, res);
   auto heights = map.heights();
   for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it) {

@@ -15,3 +15,10 @@ if(RAMPART_WITH_PCL)
     DEPS rampart::map_pcl
     LABELS map)
 endif()
+
+if(RAMPART_WITH_OCTOMAP)
+  rampart_add_test(map_octomap_tests
+    SOURCES octomap_adapter_test.cpp
+    DEPS rampart::map_octomap
+    LABELS map)
+endif()

@@ -1,0 +1,123 @@
+// The OctoMap reader against crafted files: headers and trees that describe a grid of billions of
+// cells, or a resolution that is not a length, are refused before the grid is allocated. The files
+// are written byte by byte here, in the two formats liboctomap reads:
+//  - .bt: a text header, then per inner node two bytes holding 2 bits per child (00 unknown,
+//    01 occupied leaf, 10 free leaf, 11 inner node: its own two bytes follow, depth first);
+//  - .ot: a text header, then per node a float log-odds value and one byte whose bit i says that
+//    child i exists (its data follows, depth first).
+#include "rampart/map/octomap_adapter.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <string>
+
+#include "rampart/common/error.hpp"
+#include "rampart/common/file.hpp"
+
+namespace rampart::map {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string BinaryHeader(const std::string& res, int nodes) {
+  return "# Octomap OcTree binary file\nid OcTree\nsize " + std::to_string(nodes) + "\nres " + res +
+         "\ndata\n";
+}
+
+// a root whose child 0 is an occupied leaf: one pruned node of 32 768 leaves a side
+std::string OneCoarseLeafBt(const std::string& res) {
+  return BinaryHeader(res, 2) + std::string("\x02\x00", 2);
+}
+
+// .ot: the same tree (root and its child 0, occupied)
+std::string OneCoarseLeafOt(const std::string& res) {
+  std::string s = "# Octomap OcTree file\nid OcTree\nsize 2\nres " + res + "\ndata\n";
+  const float occupied = 3.5f;
+  const auto node = [&](char children) {
+    s.append(reinterpret_cast<const char*>(&occupied), sizeof occupied);
+    s.push_back(children);
+  };
+  node('\x01');  // the root: child 0 exists
+  node('\x00');  // child 0: a leaf
+  return s;
+}
+
+std::string ErrorOf(const fs::path& file, const OctoMapOptions& options = {}) {
+  try {
+    ReadOctoMap(file, options);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+TEST(OctoMapLimits, ACoarseLeafOfBillionsOfCellsIsRefusedBeforeTheGridIsMade) {
+  const fs::path dir = testing::TempDir();
+  for (const std::string name : {"coarse.bt", "coarse.ot"}) {
+    const fs::path file = dir / name;
+    WriteFileAtomically(file,
+                        name.ends_with(".bt") ? OneCoarseLeafBt("0.1") : OneCoarseLeafOt("0.1"));
+    const std::string e = ErrorOf(file);
+    EXPECT_NE(e.find(file.string()), std::string::npos) << e;
+    EXPECT_NE(e.find("a grid of 32768 x 32768 cells at 0.1 m"), std::string::npos) << e;
+    EXPECT_NE(e.find("more than the 268435456 cells this reader makes (map::kMaxOctoMapCells)"),
+              std::string::npos)
+        << e;
+  }
+}
+
+TEST(OctoMapLimits, TheSameTreeAtACoarserResolutionIsRead) {
+  const fs::path file = fs::path(testing::TempDir()) / "coarse-ok.bt";
+  WriteFileAtomically(file, OneCoarseLeafBt("0.1"));
+  OctoMapOptions o;
+  o.resolution_m = 10.0;  // 3276.8 m / 10 m: 328 cells a side
+  const ElevationMap m = ReadOctoMap(file, o);
+  EXPECT_EQ(m.size_x(), 328);
+  EXPECT_EQ(m.size_y(), 328);
+  // the leaf covers the tree's lower octant: its top is at z = 0
+  EXPECT_FLOAT_EQ(m.at(0, 0), 0.0f);
+  EXPECT_FLOAT_EQ(m.at(327, 327), 0.0f);
+}
+
+TEST(OctoMapLimits, AHeaderClaimingAHugeResolutionIsRefused) {
+  const fs::path dir = testing::TempDir();
+  // 1e6 m leaves: a tree 6.5e10 m wide, one cell per leaf at the tree's resolution, so 32 768²
+  // cells
+  const fs::path huge = dir / "huge-res.bt";
+  WriteFileAtomically(huge, OneCoarseLeafBt("1e6"));
+  const std::string e = ErrorOf(huge);
+  EXPECT_NE(e.find(huge.string()), std::string::npos) << e;
+  EXPECT_NE(e.find("map::kMaxOctoMapCells"), std::string::npos) << e;
+}
+
+TEST(OctoMapLimits, AResolutionThatIsNotALengthIsRefusedNamingTheFile) {
+  const fs::path dir = testing::TempDir();
+  for (const std::string res : {"0", "-0.1", "nan", "inf", "1e308"}) {
+    for (const std::string ext : {".bt", ".ot"}) {
+      const fs::path file = dir / ("res" + ext);
+      WriteFileAtomically(file, ext == ".bt" ? OneCoarseLeafBt(res) : OneCoarseLeafOt(res));
+      const std::string e = ErrorOf(file);
+      EXPECT_EQ(e.rfind(file.string() + ": ", 0), 0u) << res << ext << ": " << e;
+    }
+  }
+}
+
+TEST(OctoMapLimits, TwoFinestLeavesAtOppositeCornersAreRefused) {
+  // a path of inner nodes down to depth 16 in octant 0 and another in octant 7: the occupied
+  // extent is the whole tree, 65 536 leaves a side
+  const std::string root("\x03\xc0", 2);  // root: children 0 and 7 inner
+  std::string down0, down7;
+  for (int depth = 1; depth < 15; ++depth) down0 += std::string("\x03\x00", 2);  // child 0 inner
+  down0 += std::string("\x02\x00", 2);  // depth 15: child 0 an occupied leaf
+  for (int depth = 1; depth < 15; ++depth) down7 += std::string("\x00\xc0", 2);  // child 7 inner
+  down7 += std::string("\x00\x80", 2);  // depth 15: child 7 an occupied leaf
+  const fs::path file = fs::path(testing::TempDir()) / "corners.bt";
+  WriteFileAtomically(file, BinaryHeader("0.05", 1 + 2 * 16) + root + down0 + down7);
+  const std::string e = ErrorOf(file);
+  EXPECT_NE(e.find(file.string()), std::string::npos) << e;
+  EXPECT_NE(e.find("a grid of 65536 x 65536 cells at 0.05 m"), std::string::npos) << e;
+}
+
+}  // namespace
+}  // namespace rampart::map
