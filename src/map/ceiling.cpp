@@ -9,23 +9,45 @@ namespace rampart::map {
 void CeilingDetector::Add(double z_bottom_m, double z_top_m, double area_m2) {
   if (!(z_top_m > z_bottom_m) || !(area_m2 > 0)) return;
   // the voxel's footprint shared among the slices it spans, in proportion to its height in each
-  const double height = z_top_m - z_bottom_m;
+  const double per_m = area_m2 / (z_top_m - z_bottom_m);
+  const double z_limit = kMaxCeilingSlice * kCeilingBin_m;
+  z_bottom_m = std::max(z_bottom_m, -z_limit);
+  z_top_m = std::min(z_top_m, z_limit);
+  if (!(z_top_m > z_bottom_m)) return;
   const long first = static_cast<long>(std::floor(z_bottom_m / kCeilingBin_m));
   const long last = static_cast<long>(std::floor(z_top_m / kCeilingBin_m));
-  for (long k = first; k <= last; ++k) {
+  const auto add = [&](long k) {
     const double lo = std::max(z_bottom_m, k * kCeilingBin_m);
     const double hi = std::min(z_top_m, (k + 1) * kCeilingBin_m);
-    if (hi > lo) area_[k] += area_m2 * (hi - lo) / height;
+    if (!(hi > lo)) return;
+    area_[k] += per_m * (hi - lo);
+    lowest_ = highest_ < lowest_ ? k : std::min(lowest_, k);
+    highest_ = std::max(highest_, k);
+  };
+  add(first);
+  if (last > first) add(last);
+  if (last > first + 1) {
+    // the slices in between, each filled over its whole height
+    full_[first + 1] += per_m * kCeilingBin_m;
+    full_[last] -= per_m * kCeilingBin_m;
+    lowest_ = highest_ < lowest_ ? first + 1 : std::min(lowest_, first + 1);
+    highest_ = std::max(highest_, last - 1);
   }
 }
 
 std::optional<Ceiling> CeilingDetector::Detect() const {
-  if (area_.empty()) return std::nullopt;
-  const long lo = area_.begin()->first, hi = area_.rbegin()->first;
+  if (highest_ < lowest_) return std::nullopt;
+  const long lo = lowest_, hi = highest_;
   std::vector<double> a(static_cast<std::size_t>(hi - lo + 1), 0.0);
+  for (const auto& [k, v] : area_) a[static_cast<std::size_t>(k - lo)] = v;
+  auto next = full_.begin();
+  double filling = 0;
+  for (long k = lo; k <= hi; ++k) {
+    for (; next != full_.end() && next->first <= k; ++next) filling += next->second;
+    a[static_cast<std::size_t>(k - lo)] += filling;
+  }
   double total = 0, peak = 0;
-  for (const auto& [k, v] : area_) {
-    a[static_cast<std::size_t>(k - lo)] = v;
+  for (const double v : a) {
     total += v;
     peak = std::max(peak, v);
   }

@@ -58,11 +58,161 @@ class SilenceStderr {
   int saved_fd_ = -1;
 };
 
+// The depth of liboctomap's trees: leaves at depth 16, inner nodes at depth 15 or less.
+constexpr int kTreeDepth = 16;
+
+// What liboctomap's header reader (AbstractOcTree::readHeader) takes from a file, read the same
+// way (the same tokens and types), so that the data starts where it starts for liboctomap.
+struct TreeHeader {
+  std::string id;
+  unsigned size = 0;  // the number of nodes the file claims
+  double res = 0.0;
+  std::size_t data = 0;  // offset of the first data byte
+};
+
+bool ReadHeaderAsOctomapDoes(std::istream& s, TreeHeader* h) {
+  const auto skip_line = [&s] {
+    char c;
+    do {
+      c = static_cast<char>(s.get());
+    } while (s.good() && c != '\n');
+  };
+  std::string token;
+  bool read = false;
+  while (s.good() && !read) {
+    s >> token;
+    if (token == "data") {
+      read = true;
+      skip_line();
+    } else if (token.compare(0, 1, "#") == 0) {
+      skip_line();
+    } else if (token == "id") {
+      s >> h->id;
+    } else if (token == "res") {
+      s >> h->res;
+    } else if (token == "size") {
+      s >> h->size;
+    } else {
+      skip_line();
+    }
+  }
+  if (!read) return false;
+  const std::streamoff at = s.good() ? static_cast<std::streamoff>(s.tellg()) : -1;
+  h->data = at < 0 ? std::string::npos : static_cast<std::size_t>(at);
+  return true;
+}
+
+// Walks a tree's data as liboctomap will read it, without building anything: counts the nodes
+// and checks that the data is all there and no deeper than the tree. liboctomap trusts both (it
+// recurses once per level, reads past the end as garbage, and allocates every node it reads), so
+// a file of a few megabytes could otherwise overflow the stack or claim gigabytes.
+class TreeScan {
+ public:
+  enum class Result { kOk, kTruncated, kTooDeep, kTooManyNodes };
+
+  TreeScan(const std::string& text, std::size_t begin)
+      : p_(text.data() + begin), end_(text.data() + text.size()) {}
+
+  // .bt (OccupancyOcTreeBase::readBinaryNode): an inner node is two bytes of 2 bits per child
+  // (00 none, 01 free leaf, 10 occupied leaf, 11 inner node, whose record follows depth first)
+  Result Binary() {
+    nodes_ = 1;  // the root
+    return BinaryNode(0);
+  }
+  // .ot (OcTreeBaseImpl::readNodesRecurs): each node is @p value_bytes bytes of data and one byte
+  // whose bit i says child i follows, depth first
+  Result Full(std::size_t value_bytes) {
+    nodes_ = 1;
+    return FullNode(0, value_bytes);
+  }
+  std::uint64_t nodes() const { return nodes_; }
+
+ private:
+  Result BinaryNode(int depth) {
+    if (end_ - p_ < 2) return Result::kTruncated;
+    const unsigned bits = static_cast<unsigned char>(p_[0]) |
+                          (static_cast<unsigned>(static_cast<unsigned char>(p_[1])) << 8);
+    p_ += 2;
+    for (int i = 0; i < 8; ++i) {
+      if ((bits >> (2 * i)) & 3u) ++nodes_;
+    }
+    if (nodes_ > static_cast<std::uint64_t>(kMaxOctoMapNodes)) return Result::kTooManyNodes;
+    for (int i = 0; i < 8; ++i) {
+      if (((bits >> (2 * i)) & 3u) != 3u) continue;
+      if (depth + 1 >= kTreeDepth) return Result::kTooDeep;
+      if (const Result r = BinaryNode(depth + 1); r != Result::kOk) return r;
+    }
+    return Result::kOk;
+  }
+  Result FullNode(int depth, std::size_t value_bytes) {
+    if (static_cast<std::size_t>(end_ - p_) < value_bytes + 1) return Result::kTruncated;
+    const unsigned children = static_cast<unsigned char>(p_[value_bytes]);
+    p_ += value_bytes + 1;
+    for (int i = 0; i < 8; ++i) {
+      if (!((children >> i) & 1u)) continue;
+      if (depth + 1 > kTreeDepth) return Result::kTooDeep;
+      if (++nodes_ > static_cast<std::uint64_t>(kMaxOctoMapNodes)) return Result::kTooManyNodes;
+      if (const Result r = FullNode(depth + 1, value_bytes); r != Result::kOk) return r;
+    }
+    return Result::kOk;
+  }
+
+  const char* p_;
+  const char* end_;
+  std::uint64_t nodes_ = 0;
+};
+
+// Refuses a file liboctomap cannot read safely or that would make more than kMaxOctoMapNodes
+// nodes, before liboctomap reads it.
+void ScanTree(const std::filesystem::path& path, bool binary) {
+  const SourceLocation where{path.string()};
+  const std::string text = ReadFileToString(path);
+  std::istringstream in(text);
+  std::string first_line;
+  std::getline(in, first_line);
+  const char* magic = binary ? "# Octomap OcTree binary file" : "# Octomap OcTree file";
+  RAMPART_THROW_IF(first_line.rfind(magic, 0) != 0, (SourceLocation{path.string(), 1}),
+                   "not an OctoMap {} file (expected the '{}' header)", binary ? "binary" : ".ot",
+                   magic);
+  TreeHeader h;
+  RAMPART_THROW_IF(!ReadHeaderAsOctomapDoes(in, &h), where,
+                   "corrupt OctoMap header: no 'data' line");
+  if (h.size == 0) return;  // liboctomap reads no data: an empty tree
+  RAMPART_THROW_IF(h.data == std::string::npos, where, "truncated OctoMap file: no tree data");
+  TreeScan scan(text, h.data);
+  TreeScan::Result r;
+  if (binary) {
+    r = scan.Binary();
+  } else {
+    // the node data of the tree types rampart rasterises: a float log-odds, and a colour
+    RAMPART_THROW_IF(h.id != "OcTree" && h.id != "ColorOcTree", where,
+                     "unsupported OctoMap tree type '{}' (rampart reads OcTree and ColorOcTree)",
+                     h.id);
+    r = scan.Full(h.id == "ColorOcTree" ? sizeof(float) + 3 : sizeof(float));
+  }
+  switch (r) {
+    case TreeScan::Result::kOk:
+      break;
+    case TreeScan::Result::kTruncated:
+      RAMPART_THROW(where, "truncated OctoMap data: it ends inside node {}", scan.nodes());
+    case TreeScan::Result::kTooDeep:
+      RAMPART_THROW(where, "corrupt OctoMap data: nodes nested deeper than the tree's {} levels",
+                    kTreeDepth);
+    case TreeScan::Result::kTooManyNodes:
+      RAMPART_THROW(where, "the tree has more than {} nodes (limit {}, map::kMaxOctoMapNodes)",
+                    kMaxOctoMapNodes, kMaxOctoMapNodes);
+  }
+  RAMPART_THROW_IF(binary && scan.nodes() != h.size, where,
+                   "corrupt OctoMap data: the header claims {} nodes, the data holds {}", h.size,
+                   scan.nodes());
+}
+
 std::unique_ptr<octomap::AbstractOccupancyOcTree> ReadTree(const std::filesystem::path& path) {
   const std::string ext = LowerExtension(path);
   RAMPART_THROW_IF(ext != "bt" && ext != "ot", SourceLocation{path.string()},
                    "expected an OctoMap .bt or .ot file, got '.{}'", ext);
   RequireRegularFile(path);
+  ScanTree(path, ext == "bt");
   std::ifstream in(path, std::ios::binary);
   RAMPART_THROW_IF(!in, SourceLocation{path.string()}, "cannot open for reading");
   if (ext == "ot") {

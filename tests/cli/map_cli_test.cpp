@@ -121,7 +121,12 @@ TEST(MapCli, CorruptInputsLeaveNoOutputBehind) {
   WriteFileAtomically(dir / "garbage.bt",
                       "# Octomap OcTree binary file\nid OcTree\nsize 99\nres 0.1\n"
                       "data\n\x01\x02\x03");
-  for (const char* name : {"cut.bt", "cut.pcd", "bad.ply", "garbage.bt"}) {
+  // a valid tree of one occupied leaf 32 768 cells a side: a grid beyond map::kMaxOctoMapCells
+  WriteFileAtomically(dir / "coarse.bt",
+                      std::string("# Octomap OcTree binary file\nid OcTree\nsize 2\nres 0.1\n"
+                                  "data\n\x02\x00",
+                                  61));
+  for (const char* name : {"cut.bt", "cut.pcd", "bad.ply", "garbage.bt", "coarse.bt"}) {
     const auto r = RunCli({"map", "convert", (dir / name).string(), (out / "m.yaml").string()});
     const bool needs_adapter = std::string(name).find(".bt") != std::string::npos
                                    ? !RAMPART_WITH_OCTOMAP

@@ -119,5 +119,68 @@ TEST(OctoMapLimits, TwoFinestLeavesAtOppositeCornersAreRefused) {
   EXPECT_NE(e.find("a grid of 65536 x 65536 cells at 0.05 m"), std::string::npos) << e;
 }
 
+TEST(OctoMapLimits, NodesNestedDeeperThanTheTreeAreRefusedBeforeLiboctomapRecurses) {
+  const fs::path dir = testing::TempDir();
+  // 500 000 levels of "child 0 is an inner node" (1 MB): liboctomap's reader recurses once per
+  // level and overflows the stack; the tree has 16 levels
+  std::string bt = BinaryHeader("0.1", 500001);
+  for (int i = 0; i < 500000; ++i) bt += std::string("\x03\x00", 2);
+  bt += std::string("\x02\x00", 2);
+  WriteFileAtomically(dir / "deep.bt", bt);
+  EXPECT_EQ(ErrorOf(dir / "deep.bt"),
+            (dir / "deep.bt").string() +
+                ": corrupt OctoMap data: nodes nested deeper than the tree's 16 levels");
+  std::string ot = "# Octomap OcTree file\nid OcTree\nsize 500001\nres 0.1\ndata\n";
+  const float value = 3.5f;
+  for (int i = 0; i <= 500000; ++i) {
+    ot.append(reinterpret_cast<const char*>(&value), sizeof value);
+    ot.push_back(i < 500000 ? '\x01' : '\x00');
+  }
+  WriteFileAtomically(dir / "deep.ot", ot);
+  EXPECT_EQ(ErrorOf(dir / "deep.ot"),
+            (dir / "deep.ot").string() +
+                ": corrupt OctoMap data: nodes nested deeper than the tree's 16 levels");
+  // 16 levels exactly (leaves at depth 16) are read: TwoFinestLeavesAtOppositeCorners
+}
+
+TEST(OctoMapLimits, TruncatedDataAndAWrongNodeCountAreRefused) {
+  const fs::path dir = testing::TempDir();
+  WriteFileAtomically(dir / "cut.bt", BinaryHeader("0.1", 2) + "\x02");
+  EXPECT_EQ(ErrorOf(dir / "cut.bt"),
+            (dir / "cut.bt").string() + ": truncated OctoMap data: it ends inside node 1");
+  std::string ot = OneCoarseLeafOt("0.1");
+  ot.pop_back();
+  WriteFileAtomically(dir / "cut.ot", ot);
+  EXPECT_EQ(ErrorOf(dir / "cut.ot"),
+            (dir / "cut.ot").string() + ": truncated OctoMap data: it ends inside node 2");
+  WriteFileAtomically(dir / "count.bt", BinaryHeader("0.1", 9) + std::string("\x02\x00", 2));
+  EXPECT_EQ(ErrorOf(dir / "count.bt"),
+            (dir / "count.bt").string() +
+                ": corrupt OctoMap data: the header claims 9 nodes, the data holds 2");
+}
+
+// .bt records depth first, every inner node with eight inner children down to depth 14 and eight
+// occupied leaves under each node of depth 15, until @p bytes bytes are written
+void FullTree(int depth, std::size_t bytes, std::string* out) {
+  if (out->size() >= bytes) return;
+  if (depth == 15) {
+    out->append("\xaa\xaa");
+    return;
+  }
+  out->append("\xff\xff");
+  for (int i = 0; i < 8; ++i) FullTree(depth + 1, bytes, out);
+}
+
+TEST(OctoMapLimits, AFileOfMoreNodesThanTheLimitIsRefusedBeforeLiboctomapReadsIt) {
+  // every two bytes add eight nodes: 2 * kMaxOctoMapNodes / 8 bytes reach the limit
+  std::string data;
+  FullTree(0, static_cast<std::size_t>(kMaxOctoMapNodes / 4 + 16), &data);
+  const fs::path file = fs::path(testing::TempDir()) / "many.bt";
+  WriteFileAtomically(file, BinaryHeader("0.1", 100) + data);
+  EXPECT_EQ(ErrorOf(file), file.string() +
+                               ": the tree has more than 33554432 nodes (limit 33554432, "
+                               "map::kMaxOctoMapNodes)");
+}
+
 }  // namespace
 }  // namespace rampart::map

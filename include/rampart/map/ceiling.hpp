@@ -35,16 +35,25 @@ struct Ceiling {
   double area_fraction = 0;  ///< of the whole scan's occupied area
 };
 
+/** Slices counted: z within ±kMaxCeilingSlice slices (±104.8576 km) of z = 0; the part of a voxel
+ * beyond is not counted, so that Detect's table of slices stays bounded whatever a file claims. */
+inline constexpr long kMaxCeilingSlice = 1L << 20;
+
 /** Collects occupied volume by height, then finds the ceiling. */
 class CeilingDetector {
  public:
-  /** An occupied voxel from @p z_bottom_m to @p z_top_m with footprint @p area_m2. */
+  /** An occupied voxel from @p z_bottom_m to @p z_top_m with footprint @p area_m2. Takes time
+   * logarithmic in the number of slices, whatever the voxel's height. */
   void Add(double z_bottom_m, double z_top_m, double area_m2);
   /** The ceiling, or nullopt when no slice qualifies (an outdoor scan, a scan of a table top). */
   std::optional<Ceiling> Detect() const;
 
  private:
   std::map<long, double> area_;  ///< slice index (floor(z / kCeilingBin_m)) -> area, m²
+  /** Whole slices a voxel fills: area per slice added from the first key on, removed from the
+   * second (a difference table, summed up in Detect). */
+  std::map<long, double> full_;
+  long lowest_ = 0, highest_ = -1;  ///< the slices with area (none while highest_ < lowest_)
 };
 
 }  // namespace rampart::map

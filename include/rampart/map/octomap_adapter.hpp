@@ -22,6 +22,16 @@ namespace rampart::map {
  */
 inline constexpr std::int64_t kMaxOctoMapCells = std::int64_t{1} << 28;
 
+/**
+ * The most nodes a tree file may hold: 2^25 (33 554 432). liboctomap allocates every node it reads
+ * (45 bytes a node measured for a tree whose inner nodes have eight children, up to about 110 for
+ * one whose inner nodes have one), so before it reads a file the reader walks the file's data,
+ * counting the nodes and checking that they nest no deeper than the tree's 16 levels (liboctomap
+ * recurses once per level) and that the data is all there. A .bt file of n bytes holds at most
+ * 4n + 1 nodes, so only files of more than 8 MiB reach the limit.
+ */
+inline constexpr std::int64_t kMaxOctoMapNodes = std::int64_t{1} << 25;
+
 struct OctoMapOptions {
   std::optional<double> resolution_m;  ///< map cell side; default: the tree's leaf size
   std::optional<double> z_min_m;       ///< voxels whose centre is below are ignored
@@ -42,9 +52,10 @@ struct OctoMapReport {
  * it; cells with no occupied voxel stay unknown. Coarse leaves (pruned inner nodes) cover every
  * cell under them. `.bt` files are read with OcTree::readBinary (ColorOcTree binaries too), `.ot`
  * with AbstractOcTree::read.
- * @throws InputError naming the file if it is missing, truncated, corrupt, holds no occupied
- * voxel, has a resolution ("res") that is not a positive finite number of metres, or would make a
- * map of more than kMaxOctoMapCells cells (its occupied extent at the map resolution).
+ * @throws InputError naming the file if it is missing, truncated, corrupt (nodes nested deeper
+ * than 16 levels, a node count other than the header's), holds more than kMaxOctoMapNodes nodes or
+ * no occupied voxel, has a resolution ("res") that is not a positive finite number of metres, or
+ * would make a map of more than kMaxOctoMapCells cells (its occupied extent at the map resolution).
  */
 ElevationMap ReadOctoMap(const std::filesystem::path& path, const OctoMapOptions& options = {},
                          OctoMapReport* report = nullptr);
