@@ -185,6 +185,10 @@ Template ParseTemplate(const std::string& text, const std::string& source) {
   for (const auto& row : grid) {
     const std::string s = f.As<std::string>(row, "grid");
     RAMPART_THROW_IF(s.empty(), f.Where(row), "a grid row must not be empty");
+    RAMPART_THROW_IF((lines.size() + 1) * s.size() > static_cast<std::size_t>(kMaxTemplateCells),
+                     f.Where(row),
+                     "the grid has more than {} cells (limit {}, characterize::kMaxTemplateCells)",
+                     kMaxTemplateCells, kMaxTemplateCells);
     if (!lines.empty() && s.size() != lines.front().size()) {
       RAMPART_THROW(f.Where(row), "ragged grid: this row has {} cells, the first row has {}",
                     s.size(), lines.front().size());

@@ -115,6 +115,17 @@ bool Covers(const Environment& entry, const Environment& required) {
 
 namespace {
 
+// Refuses the (kMaxLibraryEntries + 1)th entry of the list @p key, at that entry.
+void CheckEntryCount(const YamlFile& f, const YAML::Node& list, const char* key) {
+  if (list.size() <= static_cast<std::size_t>(kMaxLibraryEntries)) return;
+  auto it = list.begin();
+  std::advance(it, kMaxLibraryEntries);
+  const YAML::Node at = list.IsMap() ? it->first : YAML::Node(*it);
+  RAMPART_THROW(f.Where(at),
+                "'{}' lists more than {} entries (limit {}, library::kMaxLibraryEntries)", key,
+                kMaxLibraryEntries, kMaxLibraryEntries);
+}
+
 class Parser {
  public:
   explicit Parser(const YamlFile& f) : f_(f) {}
@@ -268,6 +279,7 @@ DesignLibrary DesignLibrary::ParseUnchecked(const std::string& yaml_text,
   const YAML::Node cs = root["configurations"];
   RAMPART_THROW_IF(!cs, f.Where(root), "missing field 'configurations'");
   f.RequireSequence(cs, "configurations");
+  CheckEntryCount(f, cs, "configurations");
   for (const auto& c : cs) {
     f.RequireMap(c, "a configuration");
     f.RejectUnknownKeys(c, {"name", "modules", "footprint_m", "max_step_m", "max_slope_deg",
@@ -304,6 +316,7 @@ DesignLibrary DesignLibrary::ParseUnchecked(const std::string& yaml_text,
   // behaviours
   if (const YAML::Node bs = root["behaviours"]) {
     f.RequireSequence(bs, "behaviours");
+    CheckEntryCount(f, bs, "behaviours");
     for (const auto& b : bs) {
       f.RequireMap(b, "a behaviour");
       f.RejectUnknownKeys(b, {"name", "configuration", "properties", "environment", "description"});
@@ -361,6 +374,7 @@ DesignLibrary DesignLibrary::ParseUnchecked(const std::string& yaml_text,
   // reconfigurations
   if (const YAML::Node rs = root["reconfigurations"]) {
     f.RequireSequence(rs, "reconfigurations");
+    CheckEntryCount(f, rs, "reconfigurations");
     for (const auto& r : rs) {
       f.RequireMap(r, "a reconfiguration");
       f.RejectUnknownKeys(r, {"from", "to", "cost_s", "both_ways"});
@@ -394,6 +408,7 @@ DesignLibrary DesignLibrary::ParseUnchecked(const std::string& yaml_text,
   // actions
   if (const YAML::Node as = root["actions"]) {
     f.RequireMap(as, "actions");
+    CheckEntryCount(f, as, "actions");
     for (const auto& kv : as) {
       ActionRequirement req;
       req.action = kv.first.Scalar();

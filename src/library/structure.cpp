@@ -616,6 +616,12 @@ Structure ParseStructure(const YamlFile& f, const std::vector<characterize::Temp
   const YAML::Node ps = root["pieces"];
   RAMPART_THROW_IF(!ps, f.Where(root), "missing field 'pieces'");
   f.RequireSequence(ps, "pieces");
+  if (ps.size() > static_cast<std::size_t>(kMaxStructurePieces)) {
+    RAMPART_THROW(
+        f.Where(ps[kMaxStructurePieces]),
+        "structure '{}' lists more than {} pieces (limit {}, library::kMaxStructurePieces)", s.name,
+        kMaxStructurePieces, kMaxStructurePieces);
+  }
   for (const auto& pn : ps) {
     f.RequireMap(pn, "a piece");
     f.RejectUnknownKeys(pn, {"kind", "at", "yaw_deg"});
@@ -673,6 +679,10 @@ StructureLibrary StructureLibrary::Load(const std::vector<std::filesystem::path>
       files.push_back(path);
     }
     for (const auto& file : files) {
+      RAMPART_THROW_IF(lib.structures_.size() >= static_cast<std::size_t>(kMaxStructures),
+                       SourceLocation{path.string()},
+                       "more than {} structure files (limit {}, library::kMaxStructures)",
+                       kMaxStructures, kMaxStructures);
       const YamlFile f = YamlFile::Load(file);
       Structure s;
       try {

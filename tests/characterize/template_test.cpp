@@ -111,6 +111,25 @@ TEST(ParseTemplate, RejectsRaggedGridNamingTheRow) {
   EXPECT_THAT(e, HasSubstr("ragged grid: this row has 4 cells, the first row has 5"));
 }
 
+// kGood with a grid of @p rows rows of @p columns cells (grid rows from line 13)
+std::string GridOf(int rows, int columns) {
+  std::string grid;
+  for (int r = 0; r < rows; ++r)
+    grid += "  - " + std::string(static_cast<std::size_t>(columns), 'F') + "\n";
+  return Replace(kGood, "  - FF.TT\n  - FR.DT\n", grid);
+}
+
+TEST(ParseTemplate, AGridOfMoreCellsThanTheLimitIsRefusedAtTheRowThatPassesIt) {
+  const Template at = ParseTemplate(GridOf(64, 64), "ok.yaml");
+  EXPECT_EQ(at.size(), static_cast<std::size_t>(kMaxTemplateCells));
+  // 64 x 64 fill the limit: row 65 (line 77) is one row too many
+  EXPECT_THAT(ErrorOf(GridOf(65, 64)),
+              HasSubstr("bad.yaml:77:5: the grid has more than 4096 cells (limit 4096, "
+                        "characterize::kMaxTemplateCells)"));
+  // one row a million cells long is refused at that row
+  EXPECT_THAT(ErrorOf(GridOf(2, 1000000)), HasSubstr("bad.yaml:13:5: the grid has more than 4096"));
+}
+
 TEST(ParseTemplate, RejectsUnknownFunctionType) {
   const std::string e = ErrorOf(Replace(kGood, "type: rising", "type: sigmoid"));
   EXPECT_THAT(e, HasSubstr("bad.yaml:9:"));

@@ -1,5 +1,5 @@
 rampart_add_test(library_tests
-  SOURCES design_library_test.cpp structure_test.cpp generated_template_test.cpp
+  SOURCES design_library_test.cpp structure_test.cpp generated_template_test.cpp limits_test.cpp
   DEPS rampart::library
   LABELS library)
 

@@ -49,6 +49,15 @@
 
 namespace rampart::characterize {
 
+/**
+ * The most cells a template file may have (64 x 64, or one row of 4096). The search scores every
+ * cell of a template at every pose it tries, so its time grows with the template's size; the
+ * shipped templates have at most 48 cells. A larger grid is refused at the row that passes the
+ * limit: `FILE:LINE:COL: the grid has more than 4096 cells (limit 4096,
+ * characterize::kMaxTemplateCells)`.
+ */
+inline constexpr int kMaxTemplateCells = 4096;
+
 enum class LikelihoodType { kGaussian, kRising, kFalling, kBand, kConstant };
 
 /** One cell's likelihood function l(h) of the relative height h (metres). */

@@ -52,6 +52,16 @@
 
 namespace rampart::library {
 
+/**
+ * The most entries of each list a design library file may have. The reader checks every new name
+ * against the earlier ones and Resolve() searches configurations × behaviours × reconfigurations,
+ * so the cost grows with the square of these counts; the shipped library has 7 configurations,
+ * 22 behaviours, 7 reconfigurations and 14 action requirements. Beyond a limit the reader stops
+ * at the first entry too many: `FILE:LINE:COL: 'behaviours' lists more than 1000 entries (limit
+ * 1000, library::kMaxLibraryEntries)`.
+ */
+inline constexpr int kMaxLibraryEntries = 1000;
+
 /** A value of an environment parameter (Jing et al.'s matching). Value type. */
 struct Value {
   enum class Kind { kNumber, kWord, kRange, kChoice };
@@ -166,9 +176,9 @@ class DesignLibrary {
   /**
    * Reads a library file. @throws InputError naming file, line and column for malformed YAML, an
    * unknown key, a duplicate name, a behaviour of an unknown configuration, a reconfiguration from
-   * or to nowhere, a reversed or negative range, a non-positive size, or what the physics forbids
-   * (a ramp behaviour in a cluster of fewer than 3 modules, a bridge longer than 480 mm, an incline
-   * over 45°; paper §III-B).
+   * or to nowhere, a reversed or negative range, a non-positive size, a list of more than
+   * kMaxLibraryEntries entries, or what the physics forbids (a ramp behaviour in a cluster of fewer
+   * than 3 modules, a bridge longer than 480 mm, an incline over 45°; paper §III-B).
    */
   static DesignLibrary Load(const std::filesystem::path& path);
   /** As Load, from text; @p source names it in messages. */

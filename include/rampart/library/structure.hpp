@@ -53,6 +53,19 @@
 
 namespace rampart::library {
 
+/**
+ * The most pieces a structure file may list. Each piece is checked against every earlier one (its
+ * placement) and becomes two steps of the assembly plan, a GR(1) specification synthesized before
+ * the structure is built; the shipped structures have at most 6. Beyond the limit
+ * the reader stops at the first piece too many: `FILE:LINE:COL: structure 'x' lists more than 100
+ * pieces (limit 100, library::kMaxStructurePieces)`.
+ */
+inline constexpr int kMaxStructurePieces = 100;
+
+/** The most structure files StructureLibrary::Load reads (every name is checked against the earlier
+ * ones): `DIR: more than 1000 structure files (limit 1000, library::kMaxStructures)`. */
+inline constexpr int kMaxStructures = 1000;
+
 enum class PieceKind { kBlock, kWedge };
 /** "block", "wedge". */
 const char* PieceKindName(PieceKind kind);
@@ -195,8 +208,9 @@ class StructureLibrary {
   /**
    * Reads structure files (every *.yaml of a directory, by name) whose templates are found among
    * @p templates by name. @throws InputError with file and line for malformed files, unknown keys,
-   * a duplicate name, an unknown template or one of another kind, a piece of unknown kind, or a
-   * structure CheckStructure() rejects.
+   * a duplicate name, an unknown template or one of another kind, a piece of unknown kind, more
+   * than kMaxStructurePieces pieces or kMaxStructures files, or a structure CheckStructure()
+   * rejects.
    */
   static StructureLibrary Load(const std::vector<std::filesystem::path>& paths,
                                const std::vector<characterize::Template>& templates,
