@@ -1,11 +1,20 @@
 #!/usr/bin/env bash
-# Runs every libFuzzer target of the fuzz build for the given number of seconds each (default 20).
+# Runs libFuzzer targets of the fuzz build for the given number of seconds each (default 20):
+#   scripts/run-fuzzers.sh [SECONDS [NAME…]]
+# every target (build-fuzz/fuzz/fuzz_*), or only those named (mission_log, map_octomap_ot, …).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-20}
+shift || true
 status=0
-for f in build-fuzz/fuzz/fuzz_*; do
-  [[ -x "$f" ]] || continue
+targets=()
+if (($#)); then
+  for name in "$@"; do targets+=("build-fuzz/fuzz/fuzz_$name"); done
+else
+  targets=(build-fuzz/fuzz/fuzz_*)
+fi
+for f in "${targets[@]}"; do
+  [[ -x "$f" ]] || { echo "!! no fuzz target $f" >&2; status=1; continue; }
   name=${f##*/fuzz_}
   corpus=build-fuzz/corpus/$name
   mkdir -p "$corpus"
