@@ -270,6 +270,7 @@ ElevationMap Rasterise(const Tree& tree, const std::filesystem::path& path, cons
   // extent of the occupied voxels that pass the cut
   Position2 lo(INFINITY, INFINITY), hi(-INFINITY, -INFINITY);
   std::size_t occupied = 0;
+  double fill = 0;  // cells the rasterisation below writes, at most (side + 1)² a voxel
   for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it) {
     if (!tree.isNodeOccupied(*it)) continue;
     const double z = it.getZ();
@@ -278,6 +279,8 @@ ElevationMap Rasterise(const Tree& tree, const std::filesystem::path& path, cons
     lo = lo.cwiseMin(Position2(it.getX() - half, it.getY() - half));
     hi = hi.cwiseMax(Position2(it.getX() + half, it.getY() + half));
     ++occupied;
+    const double side = 2 * half < res ? 1.0 : std::floor(2 * half / res) + 1;
+    fill += side * side;
   }
   RAMPART_THROW_IF(occupied == 0, SourceLocation{path.string()},
                    "no occupied voxel between z = {} and z = {} m", zlo, zhi);
@@ -291,6 +294,11 @@ ElevationMap Rasterise(const Tree& tree, const std::filesystem::path& path, cons
                    "{} m: more than the {} cells this reader makes (map::kMaxOctoMapCells); a "
                    "coarser --resolution or a --z-min/--z-max cut makes it smaller",
                    hi.x() - lo.x(), hi.y() - lo.y(), nx, ny, res, kMaxOctoMapCells);
+  RAMPART_THROW_IF(fill > static_cast<double>(kMaxOctoMapFill), SourceLocation{path.string()},
+                   "the occupied voxels cover {:.0f} cells at {} m counted once a voxel (coarse "
+                   "voxels stacked over the same cells): more than the {} this reader fills "
+                   "(map::kMaxOctoMapFill)",
+                   fill, res, kMaxOctoMapFill);
   ElevationMap map = ElevationMap::Covering(lo, hi, res);
   auto heights = map.heights();
   for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it) {

@@ -777,6 +777,10 @@ nlohmann::json ReadMissionLog(const fs::path& path) {
     const int column = static_cast<int>(nl == std::string::npos || at == 0 ? at + 1 : at - nl);
     RAMPART_THROW((SourceLocation{path.string(), line, column}),
                   "not valid JSON (is the file truncated?): {}", e.what());
+  } catch (const json::exception& e) {
+    // valid syntax the parser still cannot hold, e.g. a number beyond the range of a double
+    // (out_of_range.406); nlohmann does not say where
+    RAMPART_THROW(SourceLocation{path.string()}, "not a readable JSON document: {}", e.what());
   }
   const SourceLocation where{path.string()};
   RAMPART_THROW_IF(!j.is_object(), where, "expected a JSON object, the rampart mission log");

@@ -12,6 +12,7 @@
 #include "rampart/common/file.hpp"
 #include "rampart/library/design_library.hpp"
 #include "rampart/library/structure.hpp"
+#include "support/test_support.hpp"
 
 namespace rampart::library {
 namespace {

@@ -14,6 +14,7 @@
 
 #include "rampart/common/error.hpp"
 #include "rampart/common/file.hpp"
+#include "support/test_support.hpp"
 
 namespace rampart::map {
 namespace {
@@ -61,8 +62,46 @@ TEST(OctoMapLimits, ACoarseLeafOfBillionsOfCellsIsRefusedBeforeTheGridIsMade) {
     const std::string e = ErrorOf(file);
     EXPECT_NE(e.find(file.string()), std::string::npos) << e;
     EXPECT_NE(e.find("a grid of 32768 x 32768 cells at 0.1 m"), std::string::npos) << e;
-    EXPECT_NE(e.find("more than the 268435456 cells this reader makes (map::kMaxOctoMapCells)"),
+    EXPECT_NE(e.find("more than the 16777216 cells this reader makes (map::kMaxOctoMapCells)"),
               std::string::npos)
+        << e;
+  }
+}
+
+// a column of 16 occupied leaves of 4096 leaves a side, stacked in z (children 0 and 4 of every
+// node down to depth 4): a grid of 4096² cells, each written 16 times
+std::string StackedColumn(int depth = 0) {
+  if (depth == 3) return std::string("\x02\x02", 2);  // children 0 and 4: occupied leaves
+  return std::string("\x03\x03", 2) + StackedColumn(depth + 1) + StackedColumn(depth + 1);
+}
+
+TEST(OctoMapLimits, CoarseVoxelsStackedOverTheSameCellsAreRefusedBeforeTheGridIsFilled) {
+  // 2^-7 m leaves, so that every size and position is exact: a tree ±256 m, voxels 32 m a side
+  const fs::path file = fs::path(testing::TempDir()) / "stacked.bt";
+  WriteFileAtomically(file, BinaryHeader("0.0078125", 31) + StackedColumn());
+  EXPECT_EQ(ErrorOf(file), file.string() +
+                               ": the occupied voxels cover 268566544 cells at 0.0078125 m counted "
+                               "once a voxel (coarse voxels stacked over the same cells): more "
+                               "than the 134217728 this reader fills (map::kMaxOctoMapFill)");
+  // the lowest four voxels (centres below z = -128 m) stay within the limit
+  OctoMapOptions o;
+  o.z_max_m = -128.0;
+  const ElevationMap m = ReadOctoMap(file, o);
+  EXPECT_EQ(m.size_x(), 4096);
+  EXPECT_EQ(m.size_y(), 4096);
+  EXPECT_FLOAT_EQ(m.at(0, 0), -128.0f);  // the top of the fourth voxel
+  EXPECT_FLOAT_EQ(m.at(4095, 4095), -128.0f);
+}
+
+TEST(OctoMapLimits, TheFuzzersTimeoutsAreRefusedQuickly) {
+  // tests/data/octomap: inputs on which the rasterisation took more than 10 s under the fuzzer
+  // (filling a grid of 2^28 cells, and writing a grid several times over)
+  for (const char* name : {"fuzz-timeout-stacked.bt", "fuzz-timeout-grid.ot"}) {
+    const fs::path file = testing::SourceDir() / "tests/data/octomap" / name;
+    const std::string e = ErrorOf(file);
+    EXPECT_EQ(e.rfind(file.string() + ": ", 0), 0u) << e;
+    EXPECT_TRUE(e.find("map::kMaxOctoMapCells") != std::string::npos ||
+                e.find("map::kMaxOctoMapFill") != std::string::npos)
         << e;
   }
 }

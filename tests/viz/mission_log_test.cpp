@@ -482,6 +482,25 @@ TEST(ReadMissionLog, RejectsTruncatedWrongVersionAndForeignFiles) {
   EXPECT_THAT(message(dir / "missing.json"), HasSubstr("missing.json: no such file"));
 }
 
+TEST(ReadMissionLog, ANumberBeyondADoubleIsAnInputErrorNamingTheFile) {
+  // tests/data/viz: a fuzzer's input, a mission log holding 1.831110641368e3122 (nlohmann's parser
+  // throws out_of_range.406 for it, not parse_error)
+  const fs::path file = testing::SourceDir() / "tests/data/viz/mission-log-number-overflow.json";
+  try {
+    ReadMissionLog(file);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind(file.string() + ": not a readable JSON document: ", 0),
+              0u)
+        << e.what();
+    EXPECT_THAT(e.what(), HasSubstr("number overflow parsing '1.831110641368e3122'"));
+  }
+  const fs::path dir = testing::TempDir();
+  WriteFileAtomically(dir / "big.json",
+                      R"({"format": "rampart-mission", "version": 1, "t": -1e400})");
+  EXPECT_THROW(ReadMissionLog(dir / "big.json"), InputError);
+}
+
 TEST(ReadMissionLog, RefusesNestingBeyondTheLimitAndReadsItAtTheLimit) {
   const fs::path dir = testing::TempDir();
   const std::string good = MissionLogToJson(FullLog()).dump();

@@ -14,13 +14,21 @@
 namespace rampart::map {
 
 /**
- * The most cells ReadOctoMap makes a map of: 2^28 (268 435 456), 1 GiB of heights, a square of
- * 16 384 cells a side (328 m at 2 cm). An OctoMap tree spans 65 536 leaves a side, so a file of a
- * few bytes whose header claims a coarse resolution, or whose occupied leaves are pruned nodes
- * near the root, would otherwise describe a grid of billions of cells; the reader computes the
- * grid's size from the occupied voxels and refuses a larger one before allocating it.
+ * The most cells ReadOctoMap makes a map of: 2^24 (16 777 216), 64 MiB of heights, a square of
+ * 4096 cells a side (82 m at 2 cm, 410 m at 10 cm). An OctoMap tree spans 65 536 leaves a side, so
+ * a file of a few bytes whose header claims a coarse resolution, or whose occupied leaves are
+ * pruned nodes near the root, would otherwise describe a grid of billions of cells; the reader
+ * computes the grid's size from the occupied voxels and refuses a larger one before allocating it.
  */
-inline constexpr std::int64_t kMaxOctoMapCells = std::int64_t{1} << 28;
+inline constexpr std::int64_t kMaxOctoMapCells = std::int64_t{1} << 24;
+
+/**
+ * The most cell writes the rasterisation makes: 8 · kMaxOctoMapCells. Each occupied voxel writes
+ * the cells under its footprint, so coarse voxels stacked over the same cells (a pruned solid
+ * block) write them once each; a real scan writes each cell a few times, a crafted tree of a few
+ * hundred bytes could write a full grid thousands of times.
+ */
+inline constexpr std::int64_t kMaxOctoMapFill = 8 * kMaxOctoMapCells;
 
 /**
  * The most nodes a tree file may hold: 2^25 (33 554 432). liboctomap allocates every node it reads
@@ -55,7 +63,8 @@ struct OctoMapReport {
  * @throws InputError naming the file if it is missing, truncated, corrupt (nodes nested deeper
  * than 16 levels, a node count other than the header's), holds more than kMaxOctoMapNodes nodes or
  * no occupied voxel, has a resolution ("res") that is not a positive finite number of metres, or
- * would make a map of more than kMaxOctoMapCells cells (its occupied extent at the map resolution).
+ * would make a map of more than kMaxOctoMapCells cells (its occupied extent at the map resolution)
+ * or more than kMaxOctoMapFill cell writes.
  */
 ElevationMap ReadOctoMap(const std::filesystem::path& path, const OctoMapOptions& options = {},
                          OctoMapReport* report = nullptr);
