@@ -1,5 +1,6 @@
 #include <fmt/format.h>
 
+#include <cctype>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
@@ -196,6 +197,12 @@ std::string CheckPlyHeader(const std::string& bytes) {
     std::string line = bytes.substr(pos, end - pos);
     pos = end + 1;
     if (!line.empty() && line.back() == '\r') line.pop_back();
+    // PCL finds a line's keyword after any white space, then splits the line at spaces and tabs
+    // only and asserts that the first piece is the keyword (obj_info): a line that begins with
+    // other white space (a vertical tab) aborts the process
+    if (!line.empty() && std::isspace(static_cast<unsigned char>(line.front()))) {
+      return fmt::format("a header line begins with white space: '{}'", line.substr(0, 60));
+    }
     const auto w = Words(line);
     if (w.empty()) continue;
     if (w[0] == "end_header") {

@@ -95,8 +95,8 @@ TEST(OctoMapLimits, CoarseVoxelsStackedOverTheSameCellsAreRefusedBeforeTheGridIs
 
 TEST(OctoMapLimits, TheFuzzersTimeoutsAreRefusedQuickly) {
   // tests/data/octomap: inputs on which the rasterisation took more than 10 s under the fuzzer
-  // (filling a grid of 2^28 cells, and writing a grid several times over)
-  for (const char* name : {"fuzz-timeout-stacked.bt", "fuzz-timeout-grid.ot"}) {
+  // (allocating a grid of 2^28 cells, rasterising into one of 2^27)
+  for (const char* name : {"fuzz-timeout-fill.bt", "fuzz-timeout-grid.ot"}) {
     const fs::path file = testing::SourceDir() / "tests/data/octomap" / name;
     const std::string e = ErrorOf(file);
     EXPECT_EQ(e.rfind(file.string() + ": ", 0), 0u) << e;

@@ -90,6 +90,28 @@ TEST(CloudHeader, ChecksPlyHeaders) {
             "the header has no end_header line");
 }
 
+TEST(CloudHeader, RefusesAPlyHeaderLineThatBeginsWithWhiteSpace) {
+  // tests/data/map: a fuzzer's input whose header holds "\vobj_info": PCL's PLY parser finds the
+  // keyword obj_info, splits the line at spaces and tabs and asserts that the first piece is
+  // "obj_info" (an abort)
+  const fs::path file = testing::SourceDir() / "tests/data/map/ply-obj-info-vertical-tab.ply";
+  try {
+    ReadPointCloud(file);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              file.string() + ": a header line begins with white space: '\v'");
+  }
+  const std::string body =
+      "format ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
+      "property float z\nend_header\n1 2 3\n";
+  EXPECT_EQ(internal::CheckPlyHeader("ply\n obj_info a\n" + body),
+            "a header line begins with white space: ' obj_info a'");
+  EXPECT_EQ(internal::CheckPlyHeader("ply\n\vobj_info a\n" + body),
+            "a header line begins with white space: '\vobj_info a'");
+  EXPECT_EQ(internal::CheckPlyHeader("ply\nobj_info a\n" + body), "");
+}
+
 TEST(CloudHeader, RefusesSizeClaimsBeforePclAllocates) {
   using internal::CheckPcdHeader;
   const std::string fields =
