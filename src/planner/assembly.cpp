@@ -126,26 +126,25 @@ void Executor::Build(Plan& plan, int snap, const Position2& goal) {
     }
   }
   // the structure's assembly plan drives its construction (paper §III-C)
-  std::optional<AssemblyPlanRun> assembly(StartAssemblyPlan(d, si));
+  AssemblyPlanRun assembly = StartAssemblyPlan(d, si);
   if (assembled) {
     Emit("structure", fmt::format("{} found already assembled at {}", d.name, site.ToString()),
          d.name, "assembled");
-    for (std::optional<library::AssemblyStep> at = assembly->Current(); at;
-         at = assembly->Current())
-      AssemblyStepDone(*assembly, d, si, at->action, static_cast<std::size_t>(at->piece),
+    for (std::optional<library::AssemblyStep> at = assembly.Current(); at; at = assembly.Current())
+      AssemblyStepDone(assembly, d, si, at->action, static_cast<std::size_t>(at->piece),
                        "the structure stands assembled");
   } else if (!single) {
     // the structure's assembly plan orders the construction: each pickUp and place it names is
     // performed, confirmed by perception, and only then reported done (library: the pieces go
     // down lowest level first and, on a level, farthest first, so the robot never reaches over
     // what it placed)
-    for (std::optional<library::AssemblyStep> at = assembly->Current(); at;
-         at = assembly->Current()) {
+    for (std::optional<library::AssemblyStep> at = assembly.Current(); at;
+         at = assembly.Current()) {
       const auto k = static_cast<std::size_t>(at->piece);
       const std::string kind = ActionNoun(d.pieces[k].kind);
       if (std::find(placed.begin(), placed.end(), k) != placed.end()) {  // standing
-        AssemblyStepDone(*assembly, d, si, "pickUp" + kind, k, "it stands as designed");
-        AssemblyStepDone(*assembly, d, si, "place" + kind, k, "it stands as designed");
+        AssemblyStepDone(assembly, d, si, "pickUp" + kind, k, "it stands as designed");
+        AssemblyStepDone(assembly, d, si, "place" + kind, k, "it stands as designed");
         continue;
       }
       const int tag = plan.tags[k];
@@ -155,7 +154,7 @@ void Executor::Build(Plan& plan, int snap, const Position2& goal) {
       for (int attempt = 0;; ++attempt) {
         PickUp(tag, "pickUp" + kind);
         // a piece picked up again (to place it again) is part of the place action
-        if (attempt == 0) AssemblyStepDone(*assembly, d, si, "pickUp" + kind, k, "picked up");
+        if (attempt == 0) AssemblyStepDone(assembly, d, si, "pickUp" + kind, k, "picked up");
         const double picked_s = robot_.Now();
         // each piece goes against the neighbour actually placed, as the robot re-perceived it,
         // not against its planned slot: magnets join only faces that abut (§III-B)
@@ -261,7 +260,7 @@ void Executor::Build(Plan& plan, int snap, const Position2& goal) {
               "hardware");
         }
       }
-      AssemblyStepDone(*assembly, d, si, "place" + kind, k,
+      AssemblyStepDone(assembly, d, si, "place" + kind, k,
                        seen_placed.count(tag) ? "seen where the plan put it"
                                               : "released; its tag is not in view");
       EmitEvent({robot_.Now(),
@@ -320,8 +319,8 @@ void Executor::Build(Plan& plan, int snap, const Position2& goal) {
     PickUp(near_tag, "pickUpStructure");
     // one piece is its own structure: the plan's pickUp is this one, its place the release at
     // the feature
-    if (single && attempt == 0 && assembly->Current())
-      AssemblyStepDone(*assembly, d, si, assembly->Current()->action, 0, "picked up");
+    if (single && attempt == 0 && assembly.Current())
+      AssemblyStepDone(assembly, d, si, assembly.Current()->action, 0, "picked up");
     if (!single) {
       std::vector<int> left = LeftBehind(plan.tags, near_tag, frame, as_built, doubted);
       if (!left.empty() && options_.recovery) {
@@ -438,8 +437,8 @@ void Executor::Build(Plan& plan, int snap, const Position2& goal) {
   }
   for (int tag : plan.tags) belief_.mutable_pieces()[tag].used = true;
   result_.structures[si].t_placed_s = robot_.Now();
-  if (single && assembly->Current())
-    AssemblyStepDone(*assembly, d, si, assembly->Current()->action, 0, "placed on the feature");
+  if (single && assembly.Current())
+    AssemblyStepDone(assembly, d, si, assembly.Current()->action, 0, "placed on the feature");
   result_.structures[si].z_m = robot_.EstimatedPose().z_m;
   Emit("structure", fmt::format("{} placed at {}", d.name, plan.pose.ToString()), d.name, "placed");
   // the two regions the feature links are now connected: use the structure
