@@ -177,8 +177,8 @@ std::string FormatBatchOutput(const BatchPlan& plan, const BatchTable& table,
   return s;
 }
 
-void WriteBatchJson(const std::filesystem::path& path, const BatchPlan& plan,
-                    const BatchTable& table, const std::vector<BatchRun>& runs, int ranks) {
+nlohmann::ordered_json BatchJson(const BatchPlan& plan, const BatchTable& table,
+                                 const std::vector<BatchRun>& runs, int ranks) {
   auto share = [&](int n) { return static_cast<double>(n) / std::max(1, table.runs); };
   auto count = [](const std::map<std::string, int>& m, const std::string& k) {
     const auto it = m.find(k);
@@ -241,7 +241,12 @@ void WriteBatchJson(const std::filesystem::path& path, const BatchPlan& plan,
   }
   j["table"] = FormatBatchOutput(plan, table, runs);
   j["outcomes"] = outcomes;
-  WriteFileAtomically(path, j.dump(2) + "\n");
+  return j;
+}
+
+void WriteBatchJson(const std::filesystem::path& path, const BatchPlan& plan,
+                    const BatchTable& table, const std::vector<BatchRun>& runs, int ranks) {
+  WriteFileAtomically(path, BatchJson(plan, table, runs, ranks).dump(2) + "\n");
 }
 
 void CheckJsonTarget(const std::optional<std::filesystem::path>& json_out) {

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -100,7 +101,11 @@ BatchTable TableOf(const BatchPlan& plan, const std::vector<BatchRun>& runs);
 std::string FormatBatchOutput(const BatchPlan& plan, const BatchTable& table,
                               const std::vector<BatchRun>& runs);
 
-/** --json: the table (counts, shares and its text) and every run's outcome, written atomically. */
+/** The document of --json: the table (counts, shares and its text) and every run's outcome
+ * (docs/batch.md). */
+nlohmann::ordered_json BatchJson(const BatchPlan& plan, const BatchTable& table,
+                                 const std::vector<BatchRun>& runs, int ranks);
+/** --json: BatchJson written atomically. */
 void WriteBatchJson(const std::filesystem::path& path, const BatchPlan& plan,
                     const BatchTable& table, const std::vector<BatchRun>& runs, int ranks);
 

@@ -129,10 +129,17 @@ BatchPlan GeneratedBatch(const std::string& scenario, int runs, std::uint64_t fi
     throw InputError(fmt::format(
         "batch: give a SCENARIO or --generate FAMILY, not both (got '{}' and --generate {})",
         scenario, GenerateFamily()));
-  const sim::WorldFamily family = sim::ParseWorldFamily(GenerateFamily());
-  const fs::path dir = WorldsDir().empty()
-                           ? fs::path(fmt::format("worlds-{}-{}", GenerateFamily(), first_seed))
-                           : fs::path(WorldsDir());
+  return GeneratedBatchPlan(GenerateFamily(), runs, first_seed, jobs, settings, WorldsDir(),
+                            Options());
+}
+
+BatchPlan GeneratedBatchPlan(const std::string& family_name, int runs, std::uint64_t first_seed,
+                             int jobs, const RunSettings& settings, const fs::path& worlds_dir,
+                             const sim::GenerateOptions& options) {
+  const sim::WorldFamily family = sim::ParseWorldFamily(family_name);
+  const fs::path dir = worlds_dir.empty()
+                           ? fs::path(fmt::format("worlds-{}-{}", family_name, first_seed))
+                           : worlds_dir;
   // a bad --fault-scale fails before any world is drawn
   {
     sim::Scenario probe;
@@ -140,12 +147,12 @@ BatchPlan GeneratedBatch(const std::string& scenario, int runs, std::uint64_t fi
   }
   // every MPI rank draws and writes every world (the same bytes, each file written atomically), so
   // that each finds its worlds with or without a file system shared with rank 0
-  const auto worlds = GenerateInto(family, first_seed, runs, dir, Options());
+  const auto worlds = GenerateInto(family, first_seed, runs, dir, options);
   BatchPlan plan;
-  plan.title = fmt::format("{} worlds generated from seed {} in {}", GenerateFamily(), first_seed,
-                           dir.string());
-  plan.label = fmt::format("{} worlds from seed {}", GenerateFamily(), first_seed);
-  plan.generated = GeneratedSource{GenerateFamily(), dir, first_seed, 0};
+  plan.title =
+      fmt::format("{} worlds generated from seed {} in {}", family_name, first_seed, dir.string());
+  plan.label = fmt::format("{} worlds from seed {}", family_name, first_seed);
+  plan.generated = GeneratedSource{family_name, dir, first_seed, 0};
   plan.settings = settings;
   plan.jobs = jobs;
   for (const auto& w : worlds) {

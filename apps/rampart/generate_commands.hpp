@@ -3,10 +3,12 @@
 
 #include <CLI/CLI.hpp>
 #include <cstdint>
+#include <filesystem>
 #include <string>
 
 #include "batch.hpp"
 #include "commands.hpp"
+#include "rampart/sim/generate.hpp"
 #include "run_mission.hpp"
 
 namespace rampart::cli {
@@ -23,5 +25,12 @@ bool GeneratedBatchRequested();
  * @p scenario must be empty (a SCENARIO and --generate together are bad input). */
 BatchPlan GeneratedBatch(const std::string& scenario, int runs, std::uint64_t first_seed, int jobs,
                          const RunSettings& settings);
+/** The run list of @p runs worlds of the family @p family_name drawn from @p first_seed with
+ * @p options, written to @p worlds_dir (empty: worlds-FAMILY-SEED) with the tasks they name:
+ * GeneratedBatch without the command line's flags (the Python `batch(generate=...)`). */
+BatchPlan GeneratedBatchPlan(const std::string& family_name, int runs, std::uint64_t first_seed,
+                             int jobs, const RunSettings& settings,
+                             const std::filesystem::path& worlds_dir,
+                             const sim::GenerateOptions& options);
 
 }  // namespace rampart::cli

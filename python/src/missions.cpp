@@ -14,9 +14,11 @@
 
 #include "batch.hpp"
 #include "bindings.hpp"
+#include "generate_commands.hpp"
 #include "rampart/characterize/template.hpp"
 #include "rampart/common/error.hpp"
 #include "rampart/planner/mission.hpp"
+#include "rampart/sim/generate.hpp"
 #include "rampart/sim/scenario.hpp"
 #include "rampart/viz/mission_log.hpp"
 #include "run_mission.hpp"
@@ -59,27 +61,59 @@ py::object Run(const py::handle& scenario_arg, std::optional<std::uint64_t> seed
   return ToPython(log);
 }
 
+/** The range flags of `batch --generate` (docs/generated-worlds.md), each None for the default. */
+struct GenerateRanges {
+  std::optional<double> gap_min, gap_max, ledge_min, ledge_max, surface_max, room;
+  std::optional<int> max_pieces;
+};
+
+sim::GenerateOptions OptionsOf(const GenerateRanges& r) {
+  sim::GenerateOptions o;
+  if (r.gap_min) o.gap_min_m = *r.gap_min;
+  if (r.gap_max) o.gap_max_m = *r.gap_max;
+  if (r.ledge_min) o.ledge_min_m = *r.ledge_min;
+  if (r.ledge_max) o.ledge_max_m = *r.ledge_max;
+  if (r.surface_max) o.surface_max_m = *r.surface_max;
+  if (r.room) o.room_m = *r.room;
+  if (r.max_pieces) o.max_pieces_per_kind = *r.max_pieces;
+  return o;
+}
+
 py::dict Batch(const py::handle& scenario_arg, int runs, std::uint64_t first_seed, int jobs,
-               bool recovery, double fault_scale) {
-  const std::filesystem::path scenario = PathArgument(scenario_arg, "scenario");
+               bool recovery, double fault_scale, std::optional<std::string> generate,
+               const py::handle& worlds_arg, const GenerateRanges& ranges) {
   // the CLI's ranges (--runs, --jobs)
   RAMPART_THROW_IF(runs < 1 || runs > 100000, SourceLocation{"runs"},
                    "must be in [1, 100000], got {}", runs);
   RAMPART_THROW_IF(jobs < 1 || jobs > 64, SourceLocation{"jobs"}, "must be in [1, 64], got {}",
                    jobs);
+  RAMPART_THROW_IF(scenario_arg.is_none() == !generate.has_value(), SourceLocation{"scenario"},
+                   "give a scenario or generate=FAMILY (exactly one of them)");
+  RAMPART_THROW_IF(!generate && !worlds_arg.is_none(), SourceLocation{"worlds"},
+                   "only with generate=FAMILY");
+  std::filesystem::path scenario, worlds;
+  if (!generate) scenario = PathArgument(scenario_arg, "scenario");
+  if (!worlds_arg.is_none()) worlds = PathArgument(worlds_arg, "worlds");
   std::atomic<bool> cancel{false};
   cli::RunSettings settings = Settings(recovery, fault_scale, 1);
   settings.interrupt_check = [&cancel] {
     if (cancel) throw cli::BatchCancelled{};
   };
-  const cli::BatchPlan plan = cli::ScenarioBatch(scenario, runs, first_seed, jobs, settings);
   std::vector<cli::BatchRun> results;
+  cli::BatchPlan plan;
   bool interrupted = false;
   {
     py::gil_scoped_release release;
-    // bad input fails here, before any thread starts (as `rampart batch`)
-    sim::Scenario checked = sim::LoadScenario(scenario);
-    sim::ScaleFaultRates(checked, settings.fault_scale, "fault_scale");
+    if (generate) {
+      // the worlds drawn and written as by `rampart batch --generate` (bad ranges fail here)
+      plan = cli::GeneratedBatchPlan(*generate, runs, first_seed, jobs, settings, worlds,
+                                     OptionsOf(ranges));
+    } else {
+      plan = cli::ScenarioBatch(scenario, runs, first_seed, jobs, settings);
+      // bad input fails here, before any thread starts (as `rampart batch`)
+      sim::Scenario checked = sim::LoadScenario(scenario);
+      sim::ScaleFaultRates(checked, settings.fault_scale, "fault_scale");
+    }
     // the batch's own loop (cli::RunBatchItems) on a thread of its own, while this thread, which
     // alone may ask Python for signals, polls them every SignalCheck::kPeriod: on Ctrl-C the runs
     // in flight stop at their next simulated command period and no other run starts
@@ -116,38 +150,23 @@ py::dict Batch(const py::handle& scenario_arg, int runs, std::uint64_t first_see
   }
   if (interrupted) throw py::error_already_set();
 
-  // the table of `rampart batch`, from the same outcomes
+  // the document of `rampart batch --json` from the same outcomes (one process: "ranks": 1), with
+  // the counts as {category: runs} (the shares follow from 'runs') and the table's failure lines
   const cli::BatchTable table = cli::TableOf(plan, results);
-  py::list outcomes;
-  for (const cli::BatchRun& r : results) {
-    py::dict d;
-    d["seed"] = r.seed;
-    d["category"] = r.category;
-    // planner::OutcomeName's words ("cannot be completed"), as `rampart run` prints them
-    d["outcome"] = r.outcome == "cannot_complete" ? "cannot be completed" : r.outcome;
-    d["reason"] = r.reason;
-    d["t_s"] = r.t_s;
-    d["faults"] = r.faults;
-    outcomes.append(d);
+  nlohmann::ordered_json j = cli::BatchJson(plan, table, results, 1);
+  for (const char* key : {"counts", "judgements"}) {
+    if (!j.contains(key)) continue;
+    for (auto& [name, value] : j[key].items()) value = value["runs"];
   }
-  py::dict d;
-  d["scenario"] = table.scenario;
-  d["runs"] = runs;
-  d["first_seed"] = first_seed;
-  d["fault_scale"] = table.fault_scale;
-  d["counts"] = table.counts;
-  py::list failures;
+  nlohmann::ordered_json failures = nlohmann::ordered_json::array();
   for (const auto& f : table.failures) {
-    py::dict fd;
-    fd["seed"] = f.seed;
-    fd["category"] = f.category;
-    fd["reason"] = f.reason;
-    failures.append(fd);
+    nlohmann::ordered_json fd = {{"seed", f.seed}, {"category", f.category}, {"reason", f.reason}};
+    if (plan.generated) fd["scenario"] = f.scenario;
+    if (!table.judgements.empty()) fd["judgement"] = f.judgement;
+    failures.push_back(std::move(fd));
   }
-  d["failures"] = failures;
-  d["outcomes"] = outcomes;
-  d["table"] = cli::FormatBatchTable(table);
-  return d;
+  j["failures"] = std::move(failures);
+  return ToPython(j).cast<py::dict>();
 }
 
 }  // namespace
@@ -164,15 +183,34 @@ recovery=False is --no-recovery, fault_scale --fault-scale, threads the characte
 out=DIR also writes DIR/mission.json, the viewer and the pictures, as --out. Ctrl-C stops the
 mission at its next simulated command period (KeyboardInterrupt).
 )doc");
-  m.def("batch", &Batch, py::arg("scenario"), py::kw_only(), py::arg("runs") = 20,
-        py::arg("seed") = 1, py::arg("jobs") = 2, py::arg("recovery") = true,
-        py::arg("fault_scale") = 1.0,
-        R"doc(
-Runs seeds seed … seed+runs-1 of a scenario on `jobs` threads, as `rampart batch`, and returns
-{'table': the text `rampart batch` prints, 'counts': {category: runs}, 'failures': [{'seed',
-'category', 'reason'}], 'outcomes': one {'seed', 'category', 'outcome', 'reason', 't_s', 'faults'}
-per run, ...}. Ctrl-C stops the runs in flight at their next simulated command period, starts no
-other, and raises KeyboardInterrupt.
+  m.def(
+      "batch",
+      [](const py::handle& scenario, std::optional<std::string> generate, const py::handle& worlds,
+         int runs, std::uint64_t seed, int jobs, bool recovery, double fault_scale,
+         std::optional<double> gap_min, std::optional<double> gap_max,
+         std::optional<double> ledge_min, std::optional<double> ledge_max,
+         std::optional<double> surface_max, std::optional<double> room,
+         std::optional<int> max_pieces) {
+        return Batch(scenario, runs, seed, jobs, recovery, fault_scale, std::move(generate), worlds,
+                     {gap_min, gap_max, ledge_min, ledge_max, surface_max, room, max_pieces});
+      },
+      py::arg("scenario") = py::none(), py::kw_only(), py::arg("generate") = py::none(),
+      py::arg("worlds") = py::none(), py::arg("runs") = 20, py::arg("seed") = 1,
+      py::arg("jobs") = 2, py::arg("recovery") = true, py::arg("fault_scale") = 1.0,
+      py::arg("gap_min") = py::none(), py::arg("gap_max") = py::none(),
+      py::arg("ledge_min") = py::none(), py::arg("ledge_max") = py::none(),
+      py::arg("surface_max") = py::none(), py::arg("room") = py::none(),
+      py::arg("max_pieces") = py::none(),
+      R"doc(
+Runs seeds seed … seed+runs-1 of a scenario on `jobs` threads, as `rampart batch`, or with
+generate=FAMILY (gap, ledge, drawer, two-structures, none) `runs` fresh worlds drawn from seed,
+written to `worlds` (default worlds-FAMILY-SEED) and run each at its own seed, as `rampart batch
+--generate FAMILY`; the range keywords are the CLI's range flags (gap_min is --gap-min, ...).
+Returns the document of `rampart batch --json` as a dict ('table': the text the CLI prints,
+'outcomes': one {'seed', 'category', 'outcome', 'reason', 't_s', 'faults'} per run, with
+'scenario', 'expect' and 'judgement' for generated worlds, ...), its 'counts' and 'judgements' as
+{name: runs}, plus 'failures': the table's failure lines. Ctrl-C stops the runs in flight at their
+next simulated command period, starts no other, and raises KeyboardInterrupt.
 )doc");
 }
 

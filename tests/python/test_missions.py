@@ -50,6 +50,59 @@ def test_batch_gives_the_table_of_rampart_batch(source, cli):
                                                   if o["category"] != "success"]
 
 
+
+def test_batch_over_generated_worlds_holds_the_json_of_rampart_batch(source, cli, tmp_path):
+    worlds = tmp_path / "worlds"
+    t = rampart.batch(generate="gap", runs=2, seed=3, jobs=2, fault_scale=0, recovery=False,
+                      worlds=worlds)
+    # the CLI on the same worlds (the same draws, written to the same files) and seeds
+    out = tmp_path / "cli.json"
+    stdout = cli("batch", "--generate", "gap", "--runs", 2, "--seed", 3, "--jobs", 2,
+                 "--fault-scale", 0, "--no-recovery", "--worlds", worlds, "--json", out)
+    j = json.loads(out.read_text())
+    assert t["table"] == stdout == j["table"]
+    assert t["outcomes"] == j["outcomes"]
+    for key in ("generate", "worlds", "runs", "first_seed", "fault_scale", "recovery",
+                "worlds_summary"):
+        assert t[key] == j[key], key
+    assert "scenario" not in t
+    assert t["counts"] == {k: v["runs"] for k, v in j["counts"].items()}
+    assert t["judgements"] == {k: v["runs"] for k, v in j["judgements"].items()}
+    # each run names its world's file, which states the answer the run is judged against
+    assert [o["seed"] for o in t["outcomes"]] == [3, 4]
+    for o in t["outcomes"]:
+        assert o["scenario"] == str(worlds / f"gap-{o['seed']}.yaml")
+        assert f"expect: {o['expect']}" in pathlib.Path(o["scenario"]).read_text()
+        if o["outcome"] == "cannot_complete":
+            assert o["judgement"] in ("confirmed_cannot", "false_cannot")
+        elif o["outcome"] == "completed":
+            assert o["judgement"] in ("completed", "expectation_wrong")
+        else:
+            assert o["judgement"] == "failed"
+    s = t["worlds_summary"]
+    assert s["feasible"] + s["infeasible"] == 2
+    assert s["feasible"] == sum(o["expect"] == "complete" for o in t["outcomes"])
+    # the failure lines are the runs that did not end right, each with its file and judgement
+    right = ("completed", "confirmed_cannot")
+    assert [(f["seed"], f["scenario"], f["judgement"]) for f in t["failures"]] == [
+        (o["seed"], o["scenario"], o["judgement"]) for o in t["outcomes"]
+        if o["judgement"] not in right]
+
+
+def test_generated_batch_bad_arguments_raise(source, tmp_path):
+    with pytest.raises(rampart.InputError, match="exactly one"):
+        rampart.batch(source / NO_BUILD, generate="gap", runs=1)
+    with pytest.raises(rampart.InputError, match="exactly one"):
+        rampart.batch(runs=1)
+    with pytest.raises(rampart.InputError) as e:
+        rampart.batch(source / NO_BUILD, worlds=tmp_path / "w", runs=1)
+    assert e.value.file == "worlds"
+    with pytest.raises(rampart.InputError, match="gap widths"):
+        rampart.batch(generate="gap", runs=1, worlds=tmp_path / "w", gap_min=0.4, gap_max=0.1)
+    assert not (tmp_path / "w" / "gap-1.yaml").exists()
+    with pytest.raises(rampart.InputError, match="unknown world family .bridge."):
+        rampart.batch(generate="bridge", runs=1, worlds=tmp_path / "w")
+
 def test_bad_mission_arguments_raise(source, tmp_path):
     with pytest.raises(rampart.InputError) as e:
         rampart.run(tmp_path / "none.yaml")
