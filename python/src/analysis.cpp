@@ -193,8 +193,9 @@ void AddTemplate(py::module_& m) {
       "Loads templates from files and directories (default: the shipped set, "
       "shipped_template_dir()), as `rampart templates`");
   m.def("shipped_template_dir", &characterize::ShippedTemplateDir,
-        "$RAMPART_TEMPLATE_DIR, else the source tree's data/templates, else the installed "
-        "share/rampart/templates");
+        "$RAMPART_TEMPLATE_DIR, else the share/rampart/templates of the prefix this package is "
+        "installed in (wherever it was moved), else the source tree's data/templates, else the "
+        "configured prefix's");
 }
 
 void AddRegions(py::module_& m) {

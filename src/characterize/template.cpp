@@ -8,6 +8,7 @@
 #include <map>
 #include <set>
 
+#include "rampart/common/data_dir.hpp"
 #include "rampart/common/error.hpp"
 #include "rampart/common/file.hpp"
 #include "rampart/common/yaml.hpp"
@@ -269,10 +270,8 @@ std::vector<Template> LoadTemplates(const std::vector<std::filesystem::path>& pa
 }
 
 std::filesystem::path ShippedTemplateDir() {
-  if (const char* env = std::getenv("RAMPART_TEMPLATE_DIR"); env && *env) return env;
-  const std::filesystem::path source = RAMPART_SOURCE_TEMPLATE_DIR;
-  if (std::filesystem::is_directory(source)) return source;
-  return RAMPART_INSTALLED_TEMPLATE_DIR;
+  return ShippedDataDir("RAMPART_TEMPLATE_DIR", "templates", RAMPART_SOURCE_TEMPLATE_DIR,
+                        RAMPART_INSTALLED_TEMPLATE_DIR);
 }
 
 std::vector<Template> LoadShippedTemplates() { return LoadTemplates({ShippedTemplateDir()}); }

@@ -9,6 +9,7 @@
 #include <limits>
 #include <queue>
 
+#include "rampart/common/data_dir.hpp"
 #include "rampart/common/file.hpp"
 #include "rampart/common/units.hpp"
 #include "rampart/common/yaml.hpp"
@@ -432,11 +433,8 @@ DesignLibrary DesignLibrary::Load(const std::filesystem::path& path) {
 }
 
 std::filesystem::path DesignLibrary::ShippedDir() {
-  if (const char* env = std::getenv("RAMPART_LIBRARY_DIR"); env && *env) return env;
-  const std::filesystem::path src = RAMPART_SOURCE_LIBRARY_DIR;
-  std::error_code ec;
-  if (!src.empty() && std::filesystem::is_directory(src, ec)) return src;
-  return RAMPART_INSTALLED_LIBRARY_DIR;
+  return ShippedDataDir("RAMPART_LIBRARY_DIR", "library", RAMPART_SOURCE_LIBRARY_DIR,
+                        RAMPART_INSTALLED_LIBRARY_DIR);
 }
 
 DesignLibrary DesignLibrary::LoadShipped() { return Load(ShippedDir() / "smores-ep.yaml"); }

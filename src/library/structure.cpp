@@ -10,6 +10,7 @@
 #include <map>
 #include <set>
 
+#include "rampart/common/data_dir.hpp"
 #include "rampart/common/file.hpp"
 #include "rampart/common/text.hpp"
 #include "rampart/common/units.hpp"
@@ -720,11 +721,8 @@ StructureLibrary StructureLibrary::Load(const std::vector<std::filesystem::path>
 }
 
 std::filesystem::path StructureLibrary::ShippedDir() {
-  if (const char* env = std::getenv("RAMPART_STRUCTURE_DIR"); env && *env) return env;
-  const std::filesystem::path src = RAMPART_SOURCE_STRUCTURE_DIR;
-  std::error_code ec;
-  if (!src.empty() && std::filesystem::is_directory(src, ec)) return src;
-  return RAMPART_INSTALLED_STRUCTURE_DIR;
+  return ShippedDataDir("RAMPART_STRUCTURE_DIR", "structures", RAMPART_SOURCE_STRUCTURE_DIR,
+                        RAMPART_INSTALLED_STRUCTURE_DIR);
 }
 
 StructureLibrary StructureLibrary::LoadShipped(const PieceGeometry& geometry) {

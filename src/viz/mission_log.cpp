@@ -13,6 +13,7 @@
 #include <system_error>
 #include <utility>
 
+#include "rampart/common/data_dir.hpp"
 #include "rampart/common/error.hpp"
 #include "rampart/common/file.hpp"
 #include "rampart/config.hpp"
@@ -811,14 +812,14 @@ fs::path FindViewerAssets() {
     const fs::path dir(env);
     if (fs::is_regular_file(dir / "index.html")) return dir;
     tried.push_back(dir);
+  } else if (const std::optional<fs::path> dir = RelocatedDataDir("web")) {
+    // share/rampart/web beside the executable or the library (bin/../share, or the build tree's)
+    if (fs::is_regular_file(*dir / "index.html")) return *dir;
+    tried.push_back(*dir);
   } else {
     std::error_code ec;
     const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-    if (!ec) {
-      const fs::path dir = exe.parent_path().parent_path() / "share" / "rampart" / "web";
-      if (fs::is_regular_file(dir / "index.html")) return dir;
-      tried.push_back(dir);
-    }
+    if (!ec) tried.push_back(exe.parent_path().parent_path() / "share" / "rampart" / "web");
   }
   std::vector<std::string> names;
   for (const auto& p : tried) names.push_back(p.string());

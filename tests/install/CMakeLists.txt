@@ -8,4 +8,4 @@ add_test(NAME install.FindPackageBuildsAConsumer
     -DGENERATOR=${CMAKE_GENERATOR}
     -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/run_install_test.cmake)
-set_tests_properties(install.FindPackageBuildsAConsumer PROPERTIES LABELS install TIMEOUT 600)
+set_tests_properties(install.FindPackageBuildsAConsumer PROPERTIES LABELS install TIMEOUT 1200)

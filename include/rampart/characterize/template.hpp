@@ -128,8 +128,9 @@ Template LoadTemplate(const std::filesystem::path& path);
  * @throws InputError for a bad file, an empty directory, or two templates with the same name.
  */
 std::vector<Template> LoadTemplates(const std::vector<std::filesystem::path>& paths);
-/** The directory of the shipped templates: $RAMPART_TEMPLATE_DIR if set, else the source tree's
- * data/templates if present, else the installed share/rampart/templates. */
+/** The directory of the shipped templates: ShippedDataDir("RAMPART_TEMPLATE_DIR", "templates", the
+ * source tree's data/templates, the configured prefix's share/rampart/templates)
+ * (rampart/common/data_dir.hpp). */
 std::filesystem::path ShippedTemplateDir();
 /** LoadTemplates({ShippedTemplateDir()}). */
 std::vector<Template> LoadShippedTemplates();

@@ -183,8 +183,8 @@ class DesignLibrary {
   static DesignLibrary Load(const std::filesystem::path& path);
   /** As Load, from text; @p source names it in messages. */
   static DesignLibrary Parse(const std::string& yaml_text, const std::string& source);
-  /** $RAMPART_LIBRARY_DIR if set, else the source tree's data/library, else the installed
-   * share/rampart/library. */
+  /** ShippedDataDir("RAMPART_LIBRARY_DIR", "library", the source tree's data/library, the
+   * configured prefix's share/rampart/library) (rampart/common/data_dir.hpp). */
   static std::filesystem::path ShippedDir();
   /** Load(ShippedDir() / "smores-ep.yaml"). */
   static DesignLibrary LoadShipped();

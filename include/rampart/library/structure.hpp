@@ -224,8 +224,8 @@ class StructureLibrary {
   static StructureLibrary Load(const std::vector<std::filesystem::path>& paths,
                                const std::vector<characterize::Template>& templates,
                                const PieceGeometry& geometry = {});
-  /** $RAMPART_STRUCTURE_DIR if set, else the source tree's data/structures, else the installed
-   * share/rampart/structures. */
+  /** ShippedDataDir("RAMPART_STRUCTURE_DIR", "structures", the source tree's data/structures, the
+   * configured prefix's share/rampart/structures) (rampart/common/data_dir.hpp). */
   static std::filesystem::path ShippedDir();
   /** Load({ShippedDir()}, characterize::LoadShippedTemplates()). */
   static StructureLibrary LoadShipped(const PieceGeometry& geometry = {});

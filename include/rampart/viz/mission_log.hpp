@@ -402,9 +402,10 @@ std::string MissionScript(const nlohmann::json& log);
 nlohmann::json ReadMissionLog(const std::filesystem::path& path);
 
 /**
- * Where the built web viewer is: $RAMPART_WEB_DIR if set, else `<dir of the running
- * program>/../share/ rampart/web` (build/share/rampart/web in a build tree,
- * PREFIX/share/rampart/web when installed). A directory counts only if it holds index.html.
+ * Where the built web viewer is: $RAMPART_WEB_DIR if set, else `share/rampart/web` beside the
+ * running program or library (RelocatedDataDir: build/share/rampart/web in a build tree,
+ * PREFIX/share/rampart/web when installed, wherever the prefix was moved). A directory counts only
+ * if it holds index.html.
  * @throws InputError saying where it looked and how to build the viewer when none is found.
  */
 std::filesystem::path FindViewerAssets();

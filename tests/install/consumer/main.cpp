@@ -3,8 +3,11 @@
 #include <cstdio>
 #include <string>
 
+#include "rampart/characterize/template.hpp"
 #include "rampart/common/error.hpp"
 #include "rampart/config.hpp"
+#include "rampart/library/design_library.hpp"
+#include "rampart/library/structure.hpp"
 #include "rampart/map/convert.hpp"
 #include "rampart/planner/mission.hpp"
 #include "rampart/sim/mission_setup.hpp"
@@ -16,6 +19,11 @@ int main(int argc, char** argv) {
     const rampart::map::ElevationMap m = rampart::map::LoadMap(argv[1]);
     std::printf("consumer: map %d x %d at %g m (rampart %s)\n", m.size_x(), m.size_y(),
                 m.resolution(), RAMPART_VERSION);
+    // where the libraries find the shipped data (the package's share/rampart, wherever it is)
+    std::printf("data: templates %s\ndata: library %s\ndata: structures %s\n",
+                rampart::characterize::ShippedTemplateDir().c_str(),
+                rampart::library::DesignLibrary::ShippedDir().c_str(),
+                rampart::library::StructureLibrary::ShippedDir().c_str());
     const rampart::sim::Scenario scenario = rampart::sim::LoadScenario(argv[2]);
     const rampart::planner::MissionSetup setup = rampart::sim::MissionSetupFor(scenario);
     rampart::sim::Simulator robot(scenario, std::stoull(argv[3]));
