@@ -47,6 +47,9 @@ py::dict StrategyToPython(const synth::Strategy& s, const synth::Specification& 
   d["initial"] = s.InitialStates();
   std::vector<py::str> names;
   for (const synth::Variable& v : spec.variables()) names.emplace_back(v.name);
+  // the keys made once, not once per state (a strategy may have thousands of states)
+  const py::str k_id("id"), k_initial("initial"), k_values("values"), k_goal("goal"),
+      k_env_goal("env_goal"), k_rank("rank"), k_stuck("system_stuck"), k_successors("successors");
   py::list states(s.states.size());
   for (std::size_t i = 0; i < s.states.size(); ++i) {
     const synth::StrategyState& st = s.states[i];
@@ -60,16 +63,19 @@ py::dict StrategyToPython(const synth::Strategy& s, const synth::Specification& 
       }
     }
     py::dict sd;
-    sd["id"] = i;
-    sd["initial"] = st.initial;
-    sd["values"] = values;
-    sd["goal"] = st.goal;
+    sd[k_id] = py::int_(i);
+    sd[k_initial] = py::bool_(st.initial);
+    sd[k_values] = values;
+    sd[k_goal] = py::int_(st.goal);
     if (env) {
-      sd["env_goal"] = st.env_goal;
-      sd["rank"] = st.rank;
-      sd["system_stuck"] = st.system_stuck;
+      sd[k_env_goal] = py::int_(st.env_goal);
+      sd[k_rank] = py::int_(st.rank);
+      sd[k_stuck] = py::bool_(st.system_stuck);
     }
-    sd["successors"] = st.successors;
+    py::list successors(st.successors.size());
+    for (std::size_t j = 0; j < st.successors.size(); ++j)
+      successors[j] = py::int_(st.successors[j]);
+    sd[k_successors] = successors;
     states[i] = sd;
   }
   d["states"] = states;
