@@ -55,7 +55,7 @@ void AddMaps(py::module_& m);
 void AddAnalysis(py::module_& m);
 void AddSynthesis(py::module_& m);
 void AddMissions(py::module_& m);
-/** _reference_timings, the C++ side of python/bench/overhead.py. */
+/** _Reference, the C++ side of python/bench/overhead.py. */
 void AddReference(py::module_& m);
 
 }  // namespace rampart::python
