@@ -196,7 +196,23 @@ void Belief::Observe(SensorInterface& sensors, const PoseEstimate& estimate) {
   const std::vector<perception::Blob> blobs =
       perception::DetectBlobs(front, {pink}, options_.min_blob_px);
   for (const perception::Blob& b : blobs) {
-    if (!b.position_world) continue;
+    if (!b.position_world) {
+      // nearer than the minimum range: where its centroid's ray meets the robot's ground
+      const Eigen::Vector3d d = front.world_from_camera.linear() *
+                                front.intrinsics.Ray(b.centroid_px.x(), b.centroid_px.y());
+      const Eigen::Vector3d o = front.world_from_camera.translation();
+      if (d.z() < -1e-6 && o.z() > estimate.z_m) {
+        const double t = (estimate.z_m - o.z()) / d.z();
+        NearSighting n{b.color, Position2(o.x() + t * d.x(), o.y() + t * d.y()), front.stamp_s};
+        auto it = std::find_if(near_.begin(), near_.end(),
+                               [&](const NearSighting& q) { return q.color == b.color; });
+        if (it == near_.end())
+          near_.push_back(n);
+        else
+          *it = n;
+      }
+      continue;
+    }
     const Eigen::Vector3d p = *b.position_world;
     const auto extent = BlobExtent(front, b, pink, options_.max_missing_depth_fraction);
     SeenLabel* label = nullptr;
@@ -470,6 +486,12 @@ std::size_t Belief::KnownCells() const {
   std::size_t n = 0;
   for (const float h : map_.heights()) n += std::isfinite(h) ? 1 : 0;
   return n;
+}
+
+std::optional<NearSighting> Belief::Near(const std::string& color) const {
+  for (const NearSighting& n : near_)
+    if (n.color == color) return n;
+  return std::nullopt;
 }
 
 }  // namespace rampart::planner

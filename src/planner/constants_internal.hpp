@@ -21,6 +21,15 @@ constexpr double kZoneViewpoint_m = 0.8;
  * front camera's minimum range), and it must lie this near the robot's level (on its table). */
 constexpr double kZoneBlind_m = 0.6;
 constexpr double kZoneLevel_m = 0.03;
+/** see_zone_whole: a zone with no complete sighting (part or all of its blob nearer than the
+ * front camera's 0.6 m minimum range, so without depth) is looked at from this far from its
+ * estimated centre: the minimum range, plus a 0.25 m zone's half-diagonal (0.18 m, at any yaw),
+ * the camera's 4.5 cm ahead of the pose, the drive's 5 cm tolerance and 0.1 m for the error of
+ * a centre estimated from the far pixels alone (the near ones have no depth). */
+constexpr double kZoneWholeView_m = 1.0;
+// see_zone_whole: stances tried a mission (each reached one looks in kZoneWholeFrames frames)
+constexpr int kZoneWholeViews = 4;
+constexpr int kZoneWholeFrames = 3;
 // confirm_zone: at most this many zones taken from the downward camera a mission
 constexpr int kConfirmZoneViews = 2;
 // confirm_zone: the weight of a downward sighting in the zone's extent (SeenLabel::extent_weight):

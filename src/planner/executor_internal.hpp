@@ -450,6 +450,7 @@ class Executor {
   void ResightZone(const std::string& color, const Pose2& lies, const Design& d);
   static double ZoneMargin(const SeenLabel& l);
   bool ConfirmZone(const TaskGoal& g, const SeenLabel& l);
+  bool SeeZoneWhole(const std::string& color, const Position2& guess, const std::string& action);
   Reach ApproachZone(const TaskGoal& g);
   void Visit(const TaskGoal& g);
 
@@ -530,6 +531,7 @@ class Executor {
   int replaced_bridge_ = 0;             ///< replace_bridge recoveries so far
   int straight_to_zone_ = 0;            ///< straight_to_zone recoveries so far
   int confirm_zone_ = 0;                ///< confirm_zone recoveries so far
+  int zone_whole_views_ = 0;            ///< see_zone_whole stances tried so far
   bool crossed_bridge_ = false;         ///< a bridge was crossed (straight_to_zone's trigger)
   bool relooked_ = false;               ///< relook_pieces done (once a mission)
   int second_looks_ = 0;                ///< second looks at an open drawer so far

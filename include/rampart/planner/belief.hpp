@@ -74,6 +74,16 @@ struct SeenLabel {
   Position2 Center() const { return extent ? extent->Center() : Position2(position.head<2>()); }
 };
 
+/** A coloured blob a front frame showed with no depth at all: every pixel nearer than the
+ * camera's minimum range (0.6 m), so it is no SeenLabel. Its centroid's ray is cast onto the plane
+ * of the robot's own ground (a zone painted on the surface the robot stands on lies there; for
+ * anything else the point is only a direction to look in). */
+struct NearSighting {
+  std::string color;
+  Position2 position{0, 0};  ///< on the robot's ground plane, world (estimate)
+  double seen_s = 0.0;
+};
+
 /**
  * The goal test of "visit ZONE" (paper §V-B: the robot reaches the pink goal zone): the point @p p
  * (the robot's pose estimate) lies inside the zone's perceived extent shrunk by @p margin_m on
@@ -209,6 +219,8 @@ class Belief {
   const std::optional<DownFrame>& last_down() const { return last_down_; }
   /** Map cells known now (for "the map changed"). */
   std::size_t KnownCells() const;
+  /** The last blob of @p color seen with no depth (NearSighting), if any frame showed one. */
+  std::optional<NearSighting> Near(const std::string& color) const;
 
  private:
   BeliefOptions options_;
@@ -224,6 +236,7 @@ class Belief {
   FrameAgreement last_agreement_;
   std::optional<double> front_axis_bias_m_;  ///< SetFrontCameraAxisBias
   std::optional<DownFrame> last_down_;       ///< last_down
+  std::vector<NearSighting> near_;           ///< Near: the last of each colour
 };
 
 }  // namespace rampart::planner

@@ -56,6 +56,9 @@ void Executor::FindMaterial(bool all) {
 void Executor::Find(const TaskGoal& g) {
   if (belief_.Label(g.color)) return;
   LookAround(16);
+  // a zone seen only nearer than the camera's minimum range (no depth): seen from further back
+  if (const auto n = belief_.Near(g.color); g.zone && !belief_.Label(g.color) && n)
+    SeeZoneWhole(g.color, n->position, "explore");
   for (int k = 0; k < options_.max_explorations && !belief_.Label(g.color); ++k) {
     // explore: drive half a metre where the map is least known, then look around
     const Pose2 p = robot_.EstimatedPose().pose;

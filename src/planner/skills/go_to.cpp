@@ -125,11 +125,77 @@ bool Executor::ConfirmZone(const TaskGoal& g, const SeenLabel& l) {
   return true;
 }
 
+/** Perception step `see_zone_whole` (the normal loop): the @p color zone has no complete sighting
+ * — its blob, or part of it, lies nearer than the front camera's 0.6 m minimum range and has no
+ * depth, so no extent (and no goal test) comes of it however near the robot drives. The robot
+ * backs off to a stance kZoneWholeView_m from the zone's estimated centre (@p guess at first:
+ * the centre of the incomplete sightings, or a depthless blob's ray cast on its ground; then the
+ * label's centre as the stances' frames re-estimate it), facing it, and looks in
+ * kZoneWholeFrames frames. Stances lie around the centre every 30 deg, starting on the robot's
+ * side (the shortest drive; from a stance already tried, the next one round), known free ground
+ * first, else any cell not blocked. @returns true once the zone has an extent; at most
+ * kZoneWholeViews stances a mission. */
+bool Executor::SeeZoneWhole(const std::string& color, const Position2& guess,
+                            const std::string& action) {
+  std::vector<Position2> tried;
+  auto whole = [&] {
+    const auto l = belief_.Label(color);
+    return l && l->extent;
+  };
+  while (!whole() && zone_whole_views_ < kZoneWholeViews) {
+    const auto seen = belief_.Label(color);
+    const Position2 centre = seen ? seen->Center() : guess;
+    const Position2 away = robot_.EstimatedPose().pose.translation() - centre;
+    const double a0 = away.norm() > 1e-6 ? std::atan2(away.y(), away.x())
+                                         : robot_.EstimatedPose().pose.yaw() + kPi;
+    std::optional<Position2> free, standable;
+    for (int k = 0; k < 12 && !free; ++k) {
+      // 0, +30, -30, +60, -60, ... 180 deg from the robot's side
+      const int step = (k + 1) / 2 * (k % 2 == 1 ? 1 : -1);
+      const double a = a0 + DegToRad(30.0 * step);
+      const Position2 v = centre + kZoneWholeView_m * Position2(std::cos(a), std::sin(a));
+      if (std::any_of(tried.begin(), tried.end(),
+                      [&](const Position2& t) { return (t - v).norm() < 0.15; }))
+        continue;
+      if (IsFree(v))
+        free = v;
+      else if (!standable && IsStandable(v))
+        standable = v;
+    }
+    const std::optional<Position2> view = free ? free : standable;
+    if (!view) break;
+    tried.push_back(*view);
+    ++zone_whole_views_;
+    Confirm("see_zone_whole",
+            fmt::format("no complete sighting of the {} zone (within the camera's {:.1f} m "
+                        "minimum range): look at it from {:.2f}, {:.2f}, {:.2f} m from its "
+                        "estimated centre {:.2f}, {:.2f}",
+                        color, kZoneBlind_m, view->x(), view->y(), kZoneWholeView_m, centre.x(),
+                        centre.y()));
+    const Position2 to = centre - *view;
+    if (DriveTo(*view, 0.05, std::atan2(to.y(), to.x()), action) != Reach::kArrived) {
+      Emit("note", fmt::format("the stance {:.2f}, {:.2f} was not reached", view->x(), view->y()));
+      continue;
+    }
+    for (int f = 0; f < kZoneWholeFrames; ++f) Observe();
+  }
+  const auto l = belief_.Label(color);
+  if (!l || !l->extent) return false;
+  Emit("perception",
+       fmt::format("{} zone seen whole: centre {:.2f}, {:.2f}, extent {:.2f} x {:.2f} m", color,
+                   l->Center().x(), l->Center().y(), l->extent->Size().x(), l->extent->Size().y()),
+       "detected");
+  return true;
+}
+
 /** Drives into the zone: to its centre as estimated from its perceived extent, first stopping
  * kZoneViewpoint_m before it (facing it) to see it from nearer when it is far, re-estimating
  * the centre on every round. */
 Executor::Reach Executor::ApproachZone(const TaskGoal& g) {
   Reach r = Reach::kNoPath;
+  // no extent, no goal test: the zone is seen whole from further back first
+  if (const auto l = belief_.Label(g.color); l && !l->extent && zone_whole_views_ < kZoneWholeViews)
+    SeeZoneWhole(g.color, l->Center(), g.action);
   for (int leg = 0; leg < 4; ++leg) {
     const auto l = belief_.Label(g.color);
     if (!l) End(Outcome::kFailed, "the goal is not known", "perception");
