@@ -26,6 +26,7 @@ constexpr double kRollOver_m = 0.03;      // gaps narrower than the wheels' span
 constexpr double kClimbUnaided_m = 0.07;  // Proboscis' climbUpLedge (data/library/smores-ep.yaml)
 constexpr int kClimbModules = 4;          // Proboscis' modules
 constexpr double kArmLow_m = 0.02, kArmHigh_m = 0.18;  // the arm grips fronts in this band
+constexpr double kLabelHalfHeight_m = 0.03;            // the drawers' label is 0.10 x 0.06
 constexpr double kFullDrawer_m = 0.02;  // contents this close to the top are what is stood on
 constexpr int kMaxBridgeBlocks = 4;     // 2 wedges + 4 blocks = 480 mm
 constexpr double kZone_m = 0.25;        // the goal zone's side
@@ -365,6 +366,44 @@ Drawn DrawLedge(Draft& d, const GenerateOptions& o) {
   return out;
 }
 
+}  // namespace
+
+LabelPlacement LabelOnASurface(double z, double half_height,
+                               const std::vector<std::pair<double, double>>& fronts,
+                               double desk_height) {
+  auto overlaps = [&](double c, const std::pair<double, double>& f) {
+    return c + half_height > f.first && c - half_height < f.second;
+  };
+  // its centre on a front: wholly on that front (every front is taller than the label)
+  for (const auto& f : fronts) {
+    if (z >= f.first && z <= f.second)
+      return {Mm(std::clamp(z, f.first + half_height, f.second - half_height)), true};
+  }
+  // else on the desk's face, moved the least clear of the fronts and under the desk's top
+  std::vector<double> tries{z};
+  for (const auto& f : fronts) {
+    tries.push_back(f.first - half_height);
+    tries.push_back(f.second + half_height);
+  }
+  std::optional<double> best;
+  for (const double c : tries) {
+    if (c - half_height < 0.0 || c + half_height > desk_height) continue;
+    if (std::any_of(fronts.begin(), fronts.end(), [&](const auto& f) { return overlaps(c, f); }))
+      continue;
+    if (!best || std::abs(c - z) < std::abs(*best - z)) best = c;
+  }
+  if (best) return {Mm(*best), false};
+  // no room on the face: the front nearest
+  const auto* near = &fronts.front();
+  for (const auto& f : fronts) {
+    const double dn = std::min(std::abs(z - near->first), std::abs(z - near->second));
+    if (std::min(std::abs(z - f.first), std::abs(z - f.second)) < dn) near = &f;
+  }
+  return {Mm(std::clamp(z, near->first + half_height, near->second - half_height)), true};
+}
+
+namespace {
+
 /** drawer: the desk's centre at the origin, its drawers opening along local -x (desk yaw 180). */
 Drawn DrawDrawer(Draft& d, const GenerateOptions& o) {
   Drawn out;
@@ -386,9 +425,13 @@ Drawn DrawDrawer(Draft& d, const GenerateOptions& o) {
       q.second_height_m, Mm(d.U(0.0, q.second_height_m)));
   double top = q.second_bottom_m + q.second_height_m;
   if (top > height - 0.02) return out.ambiguous = true, out;
+  // the drawers' fronts (bottom, top), lowest first: the label is stuck on one or on the desk
+  std::vector<std::pair<double, double>> fronts{
+      {q.lowest_bottom_m, q.lowest_bottom_m + q.lowest_height_m}, {q.second_bottom_m, top}};
   for (int k = 0, more = d.I(0, 2); k < more; ++k) {
     const double b = Mm(top + d.U(0.01, 0.04)), hh = Mm(d.U(0.08, 0.18));
     if (b + hh > height - 0.02) break;
+    fronts.emplace_back(b, b + hh);
     drawers += fmt::format(", {{bottom: {:.3f}, height: {:.3f}, contents: {:.3f}}}", b, hh,
                            Mm(d.U(0.0, hh)));
     top = b + hh;
@@ -400,8 +443,12 @@ Drawn DrawDrawer(Draft& d, const GenerateOptions& o) {
                   "yaw_deg: {:.1f}, drawers: [{}]}}\n",
                   c.x(), c.y(), depth, width, height, d.WYaw(180.0), drawers));
   // the label on the fronts' face, facing the robot's side
-  const double lz = Mm(d.U(std::min(0.35, height - 0.06), height - 0.05));
-  const Position2 lp = d.W({-depth / 2 - 0.02, d.U(-width / 2 + 0.07, width / 2 - 0.07)});
+  const double lz0 = Mm(d.U(std::min(0.35, height - 0.06), height - 0.05));
+  const auto [lz, on_front] = LabelOnASurface(lz0, kLabelHalfHeight_m, fronts, height);
+  // a drawer's front stands 2 cm proud of the desk's face (sim::World): the label lies on the
+  // surface it is stuck on (the renderer paints a label within 4 mm of its plane only)
+  const Position2 lp =
+      d.W({-depth / 2 - (on_front ? 0.02 : 0.0), d.U(-width / 2 + 0.07, width / 2 - 0.07)});
   d.Raw(fmt::format(
       "    - {{type: label, name: drawer_label, color: pink, center: [{:.3f}, {:.3f}, {:.3f}], "
       "size: [0.100, 0.060], facing_deg: {:.1f}}}\n",

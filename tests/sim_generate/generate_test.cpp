@@ -245,6 +245,60 @@ TEST(GeneratedWorlds, DrawerAnswersFollowTheTask) {
   EXPECT_FALSE(AnswerDrawer(high).feasible);
 }
 
+TEST(GeneratedWorlds, ADrawerWorldsLabelLiesWhollyOnTheSurfaceItIsStuckOn) {
+  // the renderer paints a label within 4 mm of its plane only: a label before the desk's face
+  // where no drawer's front is would never be seen
+  const GenerateOptions o = Shipped();
+  for (int seed = 1; seed <= kWorlds; ++seed) {
+    const GeneratedWorld g =
+        GenerateWorld(WorldFamily::kDrawer, static_cast<std::uint64_t>(seed), o);
+    SCOPED_TRACE(g.name);
+    const Scenario s = ParseScenario(g.yaml, g.name + ".yaml", o.base_dir);
+    ASSERT_EQ(s.world.desks.size(), 1u);
+    const Desk& desk = s.world.desks[0];
+    const Label* label = nullptr;
+    for (const Label& l : s.world.labels)
+      if (!l.is_goal_zone) label = &l;
+    ASSERT_NE(label, nullptr);
+    const Position2 q = Pose2(desk.center.x(), desk.center.y(), desk.yaw_rad)
+                            .ToBody(Position2(label->center.x(), label->center.y()));
+    const double z = label->center.z(), h = label->half_v_m;
+    EXPECT_NEAR(h, 0.03, 1e-9);
+    EXPECT_LE(z + h, desk.size_m.z());
+    bool within_a_front = false, overlaps_a_front = false;
+    for (const Drawer& d : desk.drawers) {
+      within_a_front |= z - h >= d.bottom_m - 1e-6 && z + h <= d.bottom_m + d.height_m + 1e-6;
+      overlaps_a_front |= z + h > d.bottom_m + 1e-6 && z - h < d.bottom_m + d.height_m - 1e-6;
+    }
+    if (std::abs(q.x() - (desk.size_m.x() / 2 + 0.02)) < 0.002) {
+      EXPECT_TRUE(within_a_front) << "on a front's plane at z " << z;
+    } else {
+      EXPECT_NEAR(q.x(), desk.size_m.x() / 2, 0.002) << "on neither the fronts nor the face";
+      EXPECT_FALSE(overlaps_a_front) << "on the face, partly behind a front, at z " << z;
+    }
+  }
+}
+
+TEST(GeneratedWorlds, TheLabelIsMovedTheLeastOntoOneSurface) {
+  const std::vector<std::pair<double, double>> fronts{{0.0, 0.16}, {0.20, 0.34}, {0.36, 0.50}};
+  // centre on a front, overhanging its top: moved down onto it
+  LabelPlacement p = LabelOnASurface(0.49, 0.03, fronts, 0.72);
+  EXPECT_TRUE(p.on_front);
+  EXPECT_NEAR(p.z_m, 0.47, 1e-9);
+  // above every front: on the face, where drawn
+  p = LabelOnASurface(0.60, 0.03, fronts, 0.72);
+  EXPECT_FALSE(p.on_front);
+  EXPECT_NEAR(p.z_m, 0.60, 1e-9);
+  // above the fronts but overlapping the top one: moved up clear of it
+  p = LabelOnASurface(0.51, 0.03, fronts, 0.72);
+  EXPECT_FALSE(p.on_front);
+  EXPECT_NEAR(p.z_m, 0.53, 1e-9);
+  // in a 2 cm gap between fronts, the top one reaching the desk's top: onto the nearer front
+  p = LabelOnASurface(0.345, 0.03, fronts, 0.52);
+  EXPECT_TRUE(p.on_front);
+  EXPECT_NEAR(p.z_m, 0.31, 1e-9);
+}
+
 TEST(GeneratedWorlds, UnknownFamiliesAndImpossibleRangesAreInputErrors) {
   EXPECT_EQ(testing::InputErrorOf([] { ParseWorldFamily("bridge"); }),
             "unknown world family 'bridge' (known: gap, ledge, drawer, two-structures, none)");

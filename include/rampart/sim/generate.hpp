@@ -24,6 +24,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace rampart::sim {
@@ -115,5 +116,19 @@ struct DrawerQuestion {
  * of its contents is climbed (AnswerLedge), and the second drawer's front is in the arm's band
  * from the top of those contents. */
 WorldAnswer AnswerDrawer(const DrawerQuestion& q);
+
+/** Where the drawer family's label is stuck: its centre's height and whether on a drawer's front
+ * (else on the desk's face). */
+struct LabelPlacement {
+  double z_m = 0;
+  bool on_front = false;
+};
+/** The label of half-height @p half_height drawn at height @p z on a desk @p desk_height high
+ * whose drawers' fronts span @p fronts (bottom, top; each taller than the label) lies wholly on
+ * one surface: on the front its centre is on, moved onto it; else on the desk's face, moved the
+ * least to clear every front and stay under the top; else (no room there) on the nearest front. */
+LabelPlacement LabelOnASurface(double z, double half_height,
+                               const std::vector<std::pair<double, double>>& fronts,
+                               double desk_height);
 
 }  // namespace rampart::sim
