@@ -178,6 +178,7 @@ void Belief::Observe(SensorInterface& sensors, const PoseEstimate& estimate) {
   RgbdFrame front = sensors.CaptureFront();
   if (front_axis_bias_m_)
     front.world_from_camera = CorrectAlongOpticalAxis(front.world_from_camera, *front_axis_bias_m_);
+  last_front_origin_ = front.world_from_camera.translation();
   last_agreement_ =
       CompareFrameWithMap(map_, front, options_.fusion_stride, options_.registration_tolerance_m);
   const bool disagrees = last_agreement_.overlap >= options_.registration_min_overlap &&

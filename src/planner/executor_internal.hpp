@@ -462,6 +462,7 @@ class Executor {
                        const BoundObject& drawer);
   bool FeelDrawerFront(const std::string& action);
   void ForgetSwept(const SeenLabel& l, double pull);
+  void FillDrawerShadow(const SeenLabel& l, const Position2& dir);
 
   // --- skill climb_onto (skills/climb_onto.cpp)
   void ClimbOnto(const std::string& action, const library::ActionRequirement& req,

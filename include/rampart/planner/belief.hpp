@@ -219,6 +219,8 @@ class Belief {
   const std::optional<DownFrame>& last_down() const { return last_down_; }
   /** Map cells known now (for "the map changed"). */
   std::size_t KnownCells() const;
+  /** Where the front camera was (world, estimate) for the last front frame Observe used. */
+  const std::optional<Eigen::Vector3d>& last_front_origin() const { return last_front_origin_; }
   /** The last blob of @p color seen with no depth (NearSighting), if any frame showed one. */
   std::optional<NearSighting> Near(const std::string& color) const;
 
@@ -234,9 +236,10 @@ class Belief {
   int rejected_frames_ = 0;
   int rejected_in_a_row_ = 0;
   FrameAgreement last_agreement_;
-  std::optional<double> front_axis_bias_m_;  ///< SetFrontCameraAxisBias
-  std::optional<DownFrame> last_down_;       ///< last_down
-  std::vector<NearSighting> near_;           ///< Near: the last of each colour
+  std::optional<double> front_axis_bias_m_;           ///< SetFrontCameraAxisBias
+  std::optional<DownFrame> last_down_;                ///< last_down
+  std::vector<NearSighting> near_;                    ///< Near: the last of each colour
+  std::optional<Eigen::Vector3d> last_front_origin_;  ///< last_front_origin
 };
 
 }  // namespace rampart::planner

@@ -1,6 +1,7 @@
 /** @file
  * The mission executor's skill climb_onto.
  */
+#include "planner/drawer_shadow_internal.hpp"
 #include "planner/executor_internal.hpp"
 
 namespace rampart::planner::internal {
@@ -46,6 +47,7 @@ void Executor::ClimbOnto(const std::string& action, const library::ActionRequire
     fresh = -1;
     if (snap < 0) {
       LookAround(8);
+      FillDrawerShadow(l, dir);
       snap =
           Characterize(fmt::format("t = {:.0f} s: drawer {} is open; can the robot climb onto it?",
                                    robot_.Now(), drawer.drawer),
@@ -142,6 +144,26 @@ void Executor::ClimbOnto(const std::string& action, const library::ActionRequire
       CircleKnownPieces();
       FindMaterial(/*all=*/true);
     }
+  }
+}
+
+/** Perception step (the normal loop): the open drawer's inside hidden behind its front panel
+ * from the camera (FillPanelShadow, drawer_shadow_internal.hpp) is taken at the height of the
+ * contents seen beyond it, so that a shallow drawer's contents make a region. Across 0.30 m
+ * either side of the label (as ForgetSwept), from 0.10 m beyond the pull. */
+void Executor::FillDrawerShadow(const SeenLabel& l, const Position2& dir) {
+  if (!belief_.last_front_origin() || ledge_pull_ <= 0) return;
+  const Position2 n = drawer_normal_.value_or(dir);  // into the desk
+  const Position2 label = relocalized_label_.value_or(l.position.head<2>());
+  const Pose2 fronts(label, std::atan2(-n.y(), -n.x()));
+  const int filled = FillPanelShadow(belief_.mutable_map(), fronts, robot_.EstimatedPose().z_m,
+                                     *belief_.last_front_origin(), ledge_pull_ + 0.10, 0.30);
+  if (filled > 0) {
+    Emit("perception",
+         fmt::format("the open drawer's inside hidden behind its front panel from the camera "
+                     "taken at the height seen beyond it: {} cells",
+                     filled),
+         "map_fused");
   }
 }
 
