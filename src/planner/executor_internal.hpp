@@ -450,6 +450,7 @@ class Executor {
   void ResightZone(const std::string& color, const Pose2& lies, const Design& d);
   static double ZoneMargin(const SeenLabel& l);
   bool ConfirmZone(const TaskGoal& g, const SeenLabel& l);
+  bool SeeZoneWhole(const std::string& color, const Position2& guess, const std::string& action);
   Reach ApproachZone(const TaskGoal& g);
   void Visit(const TaskGoal& g);
 
@@ -461,6 +462,7 @@ class Executor {
                        const BoundObject& drawer);
   bool FeelDrawerFront(const std::string& action);
   void ForgetSwept(const SeenLabel& l, double pull);
+  void FillDrawerShadow(const SeenLabel& l, const Position2& dir);
 
   // --- skill climb_onto (skills/climb_onto.cpp)
   void ClimbOnto(const std::string& action, const library::ActionRequirement& req,
@@ -530,6 +532,7 @@ class Executor {
   int replaced_bridge_ = 0;             ///< replace_bridge recoveries so far
   int straight_to_zone_ = 0;            ///< straight_to_zone recoveries so far
   int confirm_zone_ = 0;                ///< confirm_zone recoveries so far
+  int zone_whole_views_ = 0;            ///< see_zone_whole stances tried so far
   bool crossed_bridge_ = false;         ///< a bridge was crossed (straight_to_zone's trigger)
   bool relooked_ = false;               ///< relook_pieces done (once a mission)
   int second_looks_ = 0;                ///< second looks at an open drawer so far
