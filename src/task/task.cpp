@@ -5,10 +5,10 @@
 
 #include <algorithm>
 #include <cctype>
-#include <functional>
 #include <optional>
 #include <sstream>
 
+#include "initial_check.hpp"
 #include "rampart/common/file.hpp"
 
 namespace rampart::task {
@@ -800,7 +800,10 @@ class Compiler {
         const SourceLocation where = props_[0].where;
         spec_.Add(primed ? Section::kSysTrans : Section::kSysInit, *one,
                   SourceLocation{source_, 0, 0}, "the robot is in exactly one region");
-        if (!primed) invariants_.push_back({*one, where, "the robot is in exactly one region"});
+        if (!primed) {
+          region_invariant_ = invariants_.size();
+          invariants_.push_back({*one, where, "the robot is in exactly one region"});
+        }
       }
     }
     for (const auto& p : props_) {
@@ -822,84 +825,69 @@ class Compiler {
     std::string text;
   };
 
-  // Three-valued evaluation over a partial assignment (-1 unknown) of current values.
-  static int Eval(const Formula& f, const std::vector<int>& v) {
-    switch (f.kind()) {
-      case Formula::Kind::kTrue:
-        return 1;
-      case Formula::Kind::kFalse:
-        return 0;
-      case Formula::Kind::kVar:
-        return v[static_cast<std::size_t>(f.var())];
-      case Formula::Kind::kNot: {
-        const int a = Eval(f.lhs(), v);
-        return a < 0 ? -1 : 1 - a;
-      }
-      case Formula::Kind::kCompare:
-        return -1;
-      default:
-        break;
-    }
-    const int a = Eval(f.lhs(), v), b = Eval(f.rhs(), v);
-    switch (f.kind()) {
-      case Formula::Kind::kAnd:
-        return (a == 0 || b == 0) ? 0 : (a == 1 && b == 1) ? 1 : -1;
-      case Formula::Kind::kOr:
-        return (a == 1 || b == 1) ? 1 : (a == 0 && b == 0) ? 0 : -1;
-      case Formula::Kind::kImplies:
-        return (a == 0 || b == 1) ? 1 : (a == 1 && b == 0) ? 0 : -1;
-      case Formula::Kind::kXor:
-        return (a < 0 || b < 0) ? -1 : (a != b);
-      case Formula::Kind::kIff:
-        return (a < 0 || b < 0) ? -1 : (a == b);
-      default:
-        return -1;
-    }
-  }
-
-  // Satisfiability of a conjunction by backtracking with three-valued pruning.
-  bool Satisfiable(const std::vector<const Invariant*>& fs) const {
-    std::vector<int> v(spec_.variables().size(), -1);
-    std::function<bool(std::size_t)> go = [&](std::size_t i) {
-      bool all = true;
-      for (const Invariant* f : fs) {
-        const int r = Eval(f->f, v);
-        if (r == 0) return false;
-        if (r < 0) all = false;
-      }
-      if (all) return true;
-      if (i == v.size()) return false;  // unknown only through comparisons: assume satisfiable
-      for (int b : {0, 1}) {
-        v[i] = b;
-        if (go(i + 1)) return true;
-      }
-      v[i] = -1;
-      return false;
-    };
-    return go(0);
-  }
-
+  // The invariants (initial conditions, `always` invariants over present values, exactly one
+  // region, forbidden actions) hold together in some initial state, else an error naming the first
+  // one that cannot hold with those before it and, when there is one, an earlier one it cannot hold
+  // with. One satisfiability check of all of them decides the common case; a contradiction is
+  // located by bisecting for the shortest contradictory prefix, then checked pair by pair.
   void CheckContradictions() {
-    std::vector<const Invariant*> so_far;
-    for (const Invariant& inv : invariants_) {
-      so_far.push_back(&inv);
-      if (Satisfiable(so_far)) continue;
-      for (const Invariant* earlier : so_far) {
-        if (earlier == &inv) break;
-        if (!Satisfiable({earlier, &inv})) {
+    detail::InitialStateCheck check(spec_.variables().size(), kMaxContradictionSteps);
+    // what the check evaluates: each invariant's formula, or "exactly one of the regions"
+    std::vector<detail::Constraint> constraints(invariants_.size());
+    for (std::size_t i = 0; i < invariants_.size(); ++i) {
+      if (i == region_invariant_) {
+        for (const auto& p : props_) {
+          if (p.kind == PropositionKind::kRegion) constraints[i].exactly_one.push_back(p.variable);
+        }
+      } else {
+        constraints[i].formula = &invariants_[i].f;
+      }
+    }
+    std::vector<const Invariant*> checking;  // the invariants of the check under way
+    auto satisfiable = [&](std::vector<const Invariant*> invs) {
+      checking = std::move(invs);
+      std::vector<const detail::Constraint*> cs;
+      cs.reserve(checking.size());
+      for (const Invariant* inv : checking)
+        cs.push_back(&constraints[static_cast<std::size_t>(inv - invariants_.data())]);
+      return check.Satisfiable(cs);
+    };
+    auto prefix = [&](std::size_t n) {
+      std::vector<const Invariant*> invs;
+      for (std::size_t i = 0; i < n; ++i) invs.push_back(&invariants_[i]);
+      return invs;
+    };
+    try {
+      if (satisfiable(prefix(invariants_.size()))) return;
+      std::size_t sat = 0, unsat = invariants_.size();  // prefix lengths
+      while (unsat - sat > 1) {
+        const std::size_t mid = sat + (unsat - sat) / 2;
+        (satisfiable(prefix(mid)) ? sat : unsat) = mid;
+      }
+      const Invariant& inv = invariants_[unsat - 1];
+      if (!satisfiable({&inv})) {
+        RAMPART_THROW(inv.where, "contradiction: '{}' can never hold", inv.text);
+      }
+      for (std::size_t i = 0; i + 1 < unsat; ++i) {
+        const Invariant& earlier = invariants_[i];
+        if (!satisfiable({&earlier, &inv})) {
           RAMPART_THROW(inv.where,
                         "contradiction: '{}' cannot hold together with '{}' ({}): no initial state "
                         "satisfies both",
-                        inv.text, earlier->text, earlier->where.ToString());
+                        inv.text, earlier.text, earlier.where.ToString());
         }
-      }
-      if (!Satisfiable({&inv})) {
-        RAMPART_THROW(inv.where, "contradiction: '{}' can never hold", inv.text);
       }
       RAMPART_THROW(inv.where,
                     "contradiction: '{}' cannot hold together with the initial conditions and "
                     "invariants before it",
                     inv.text);
+    } catch (const detail::CheckBudgetExhausted& e) {
+      const Invariant& at = *checking.at(e.constraint);
+      RAMPART_THROW(at.where,
+                    "contradiction check: '{}' and the initial conditions and invariants sharing "
+                    "its propositions take more than {} steps to check (limit {}, "
+                    "task::kMaxContradictionSteps)",
+                    at.text, kMaxContradictionSteps, kMaxContradictionSteps);
     }
   }
 
@@ -916,6 +904,7 @@ class Compiler {
   SourceLocation env_start_line_, sys_start_line_;
   std::optional<bool> env_default_, sys_default_;
   std::vector<Invariant> invariants_;
+  std::size_t region_invariant_ = static_cast<std::size_t>(-1);  // "exactly one region", if any
   std::vector<std::string> forbidden_;
   const Line* line_ = nullptr;
   std::size_t pos_ = 0;

@@ -44,6 +44,7 @@
  */
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <map>
 #include <set>
@@ -56,8 +57,15 @@
 namespace rampart::task {
 
 /** The most propositions (sensors, actions, memory and regions together) a task declares. The
- * contradiction check backtracks over them one recursion level each; LTLMoP tasks have tens. */
+ * contradiction check backtracks over those an invariant mentions, one recursion level each;
+ * LTLMoP tasks have tens. */
 inline constexpr int kMaxPropositions = 1000;
+/** The most steps (formula nodes evaluated or visited) the contradiction check of a task's initial
+ * state takes: 10^8, about 2 s. The check is a satisfiability search, exponential in the worst case
+ * (a formula whose falsity shows only once all of its propositions are set); the shipped tasks take
+ * 8–35 steps, 999 initial values 999, "exactly one region" over 256 regions 66 560. Past the budget
+ * the compiler stops with an InputError naming the invariant whose search ran out. */
+inline constexpr std::int64_t kMaxContradictionSteps = 100'000'000;
 /** The most regions a task declares: "exactly one region at a time" is a formula of R² literals
  * and depth 2R, which must stay within synth::kMaxFormulaDepth. */
 inline constexpr int kMaxRegions = 256;
