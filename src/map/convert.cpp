@@ -54,7 +54,8 @@ ElevationMap LoadMap(const std::filesystem::path& path, const LoadOptions& o) {
       return map;
     } catch (const InputError& e) {
       if (e.where().source == path.string()) throw;
-      throw InputError(where, e.what());
+      // GridPointCloud's "point cloud" is this file; other locations name an option
+      throw InputError(where, e.where().source == "point cloud" ? e.problem() : e.what());
     }
 #else
     RAMPART_THROW(where, "this build of rampart has no PCL adapter (RAMPART_WITH_PCL=OFF)");

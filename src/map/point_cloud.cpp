@@ -55,6 +55,15 @@ ElevationMap GridPointCloud(std::span<const Eigen::Vector3f> points, const Cloud
   const double r = o.resolution_m;
   const Position2 min_corner(std::floor(lo.x() / r) * r, std::floor(lo.y() / r) * r);
   const Position2 max_corner(std::floor(hi.x() / r) * r + r, std::floor(hi.y() / r) * r + r);
+  // the grid's size before it is allocated (as ElevationMap::Covering counts it)
+  const double nx = std::max(1.0, std::ceil((max_corner.x() - min_corner.x()) / r - 1e-9));
+  const double ny = std::max(1.0, std::ceil((max_corner.y() - min_corner.y()) / r - 1e-9));
+  RAMPART_THROW_IF(
+      !(nx * ny <= static_cast<double>(kMaxCloudGridCells)), SourceLocation{"point cloud"},
+      "the points span {:.6g} x {:.6g} m, a grid of {:.0f} x {:.0f} cells at {} m: "
+      "more than the {} cells a point cloud is gridded into (map::kMaxCloudGridCells); "
+      "a coarser --resolution or a --z-min/--z-max crop makes it smaller",
+      hi.x() - lo.x(), hi.y() - lo.y(), nx, ny, r, kMaxCloudGridCells);
   ElevationMap map = ElevationMap::Covering(min_corner, max_corner, r);
 
   // bucket z values by cell: count, prefix-sum, scatter (two passes, no per-cell vectors)

@@ -139,6 +139,32 @@ TEST(MapCli, CorruptInputsLeaveNoOutputBehind) {
   }
 }
 
+#if RAMPART_WITH_PCL
+TEST(MapCli, ACloudTooWideForItsResolutionIsRefusedBeforeTheGridIsMade) {
+  const fs::path dir = testing::TempDir();
+  const fs::path out = dir / "out";
+  fs::create_directories(out);
+  // three points on the floor and one stray point 2 km away: 100 001 x 100 001 cells at 2 cm
+  WriteFileAtomically(dir / "far.pcd",
+                      "VERSION .7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 4\n"
+                      "HEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS 4\nDATA ascii\n0 0 0\n"
+                      "0.01 0 0\n0 0.01 0\n2000 2000 0\n");
+  const auto r = RunCli({"map", "convert", (dir / "far.pcd").string(), (out / "m.yaml").string()});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(r.err, "rampart: error: " + (dir / "far.pcd").string() +
+                       ": the points span 2000 x 2000 m, a grid of 100001 x 100001 cells at 0.02 "
+                       "m: more than the 16777216 cells a point cloud is gridded into "
+                       "(map::kMaxCloudGridCells); a coarser --resolution or a --z-min/--z-max "
+                       "crop makes it smaller\n");
+  EXPECT_TRUE(DirHoldsOnly(out, 0));
+  // at 1 m the same cloud is a grid of 2001 x 2001 cells
+  const auto coarse = RunCli({"map", "convert", (dir / "far.pcd").string(),
+                              (out / "m.yaml").string(), "--resolution", "1"});
+  EXPECT_EQ(coarse.exit_code, 0) << coarse.err;
+  EXPECT_EQ(map::ReadNativeMap(out / "m.yaml").size_x(), 2001);
+}
+#endif
+
 TEST(MapCli, BadFlagsAreExitTwo) {
   const fs::path dir = testing::TempDir();
   EXPECT_EQ(RunCli({"map", "convert", Real("room_scan1.pcd").string(), (dir / "m.yaml").string(),

@@ -1,8 +1,12 @@
 #include "rampart/map/point_cloud.hpp"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cstdint>
+
 #include "rampart/common/error.hpp"
+#include "support/test_support.hpp"
 
 namespace rampart::map {
 namespace {
@@ -84,6 +88,35 @@ TEST(GridPointCloud, RejectsBadOptions) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("no finite point within the z crop"), std::string::npos);
   }
+}
+
+TEST(GridPointCloud, RefusesAGridOfMoreThanTheCellLimitBeforeAllocatingIt) {
+  CloudGridOptions o;
+  o.resolution_m = 0.01;
+  o.min_points_per_cell = 1;
+  // 40.96 m a side at 1 cm: 4096 x 4096 cells, exactly kMaxCloudGridCells (the corner cells
+  // start at 0 and end at 40.96 m)
+  const PointCloud at_limit{{0.005f, 0.005f, 0}, {40.955f, 40.955f, 1}};
+  const ElevationMap dut = GridPointCloud(at_limit, o);
+  EXPECT_EQ(dut.size_x(), 4096);
+  EXPECT_EQ(dut.size_y(), 4096);
+  EXPECT_EQ(static_cast<std::int64_t>(dut.num_cells()), kMaxCloudGridCells);
+  EXPECT_FLOAT_EQ(dut.at(4095, 4095), 1.0f);
+  // one cell more a side, and two stray points a kilometre apart at 1 mm (10^12 cells)
+  const PointCloud over{{0.005f, 0.005f, 0}, {40.965f, 40.955f, 1}};
+  EXPECT_EQ(testing::InputErrorOf([&] { GridPointCloud(over, o); }),
+            "point cloud: the points span 40.96 x 40.95 m, a grid of 4097 x 4096 cells at 0.01 m: "
+            "more than the 16777216 cells a point cloud is gridded into "
+            "(map::kMaxCloudGridCells); a coarser --resolution or a --z-min/--z-max crop makes it "
+            "smaller");
+  o.resolution_m = 0.001;
+  const PointCloud stray{{0, 0, 0}, {1000, 1000, 0}};
+  EXPECT_THAT(testing::InputErrorOf([&] { GridPointCloud(stray, o); }),
+              ::testing::HasSubstr("a grid of 1000001 x 1000001 cells at 0.001 m"));
+  // a crop that leaves out the stray point makes the grid small again
+  o.z_max_m = -1.0;
+  const PointCloud cropped{{0, 0, -2}, {1000, 1000, 0}};
+  EXPECT_EQ(GridPointCloud(cropped, o).num_cells(), 1u);
 }
 
 }  // namespace

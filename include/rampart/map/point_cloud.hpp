@@ -7,6 +7,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <optional>
 #include <span>
 #include <vector>
@@ -16,6 +17,17 @@
 namespace rampart::map {
 
 using PointCloud = std::vector<Eigen::Vector3f>;
+
+/**
+ * The most cells GridPointCloud makes a map of: 2^24 (16 777 216), the same bound as an OctoMap's
+ * grid (map::kMaxOctoMapCells): a square of 4096 cells a side, 82 m at 2 cm, 410 m at 10 cm.
+ * Gridding takes 12 bytes a cell (the height and two bucket offsets), 192 MiB at the limit. A
+ * cloud's extent is the extent of its points, so two stray points kilometres apart, or a fine
+ * `--resolution`, would otherwise ask for a grid of up to the elevation map's 2^31 cells (24 GiB
+ * while gridding); GridPointCloud computes the grid's size from the points and refuses a larger
+ * one before allocating it.
+ */
+inline constexpr std::int64_t kMaxCloudGridCells = std::int64_t{1} << 24;
 
 /** How a cell's height is chosen from the points that fall in it. */
 enum class CellHeightRule {
@@ -49,8 +61,9 @@ struct CloudGridStats {
 /**
  * Grids @p points (world frame, z up, metres) into a map covering their x-y extent.
  * Non-finite points are skipped.
- * @throws InputError if the options are invalid (resolution <= 0, z_max < z_min, min points < 1) or
- * no point survives the crop.
+ * @throws InputError if the options are invalid (resolution <= 0, z_max < z_min, min points < 1),
+ * no point survives the crop, or the points' extent at the resolution makes a grid of more than
+ * kMaxCloudGridCells cells.
  */
 ElevationMap GridPointCloud(std::span<const Eigen::Vector3f> points,
                             const CloudGridOptions& options, CloudGridStats* stats = nullptr);
