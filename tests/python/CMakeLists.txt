@@ -11,6 +11,19 @@ if(NOT rc EQUAL 0)
   return()
 endif()
 
+# Under the sanitizers (the asan preset) the extension module is instrumented but python3 is not:
+# the sanitizer runtimes must be loaded first, so the tests preload them, and leak detection is off
+# (the interpreter keeps its objects to the end by design; the CLI's leaks are checked by the C++
+# CLI tests, which run it without the preload).
+set(sanitizer_env "")
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=[^ ]*address")
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
+                  OUTPUT_VARIABLE asan_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libubsan.so
+                  OUTPUT_VARIABLE ubsan_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
+  set(sanitizer_env ";LD_PRELOAD=${asan_runtime}:${ubsan_runtime};ASAN_OPTIONS=detect_leaks=0")
+endif()
+
 foreach(name maps analysis synthesis missions example installed)
   add_test(NAME python_${name}
     COMMAND "${RAMPART_PYTHON_EXECUTABLE}" -m pytest -q -p no:cacheprovider
@@ -19,5 +32,5 @@ foreach(name maps analysis synthesis missions example installed)
   set_tests_properties(python_${name} PROPERTIES
     LABELS python
     TIMEOUT 900
-    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg;RAMPART_SOURCE_DIR=${PROJECT_SOURCE_DIR};RAMPART_CLI=$<TARGET_FILE:rampart_cli>;RAMPART_BINARY_DIR=${CMAKE_BINARY_DIR};RAMPART_PYTHON_INSTALL_DIR=${RAMPART_PYTHON_INSTALL_DIR}")
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg;RAMPART_SOURCE_DIR=${PROJECT_SOURCE_DIR};RAMPART_CLI=$<TARGET_FILE:rampart_cli>;RAMPART_BINARY_DIR=${CMAKE_BINARY_DIR};RAMPART_PYTHON_INSTALL_DIR=${RAMPART_PYTHON_INSTALL_DIR}${sanitizer_env}")
 endforeach()
