@@ -619,10 +619,33 @@ class Parser {
         sf.n = Count(n, "n");
         RAMPART_THROW_IF(!n["frames"], f_.Where(n), "a missed detection needs 'frames'");
         sf.frames = Count(n, "frames");
+      } else if (kind == "frame_pose") {
+        f_.RejectUnknownKeys(n, {"kind", "piece", "when", "n", "frames", "pitch_deg", "yaw_deg"});
+        sf.kind = ScriptedFault::Kind::kFramePose;
+        const std::string when = f_.Optional<std::string>(n, "when").value_or("setup");
+        if (when == "setup") {
+          sf.when = ScriptedFault::When::kSetup;
+          RAMPART_THROW_IF(n["n"], f_.Where(n["n"]), "'n' counts placements, not the set-up");
+          RAMPART_THROW_IF(n["piece"], f_.Where(n["piece"]),
+                           "'piece' names whose placement starts it, not the set-up");
+        } else if (when == "placement") {
+          sf.when = ScriptedFault::When::kPlacement;
+          sf.piece = PieceNamed(n, "piece", world);
+        } else {
+          RAMPART_THROW(f_.Where(n["when"]),
+                        "unknown 'when' '{}' for a frame pose (expected one of: setup, "
+                        "placement)",
+                        when);
+        }
+        sf.n = Count(n, "n");
+        RAMPART_THROW_IF(!n["frames"], f_.Where(n), "a frame pose needs 'frames'");
+        sf.frames = Count(n, "frames");
+        sf.pitch_rad = DegToRad(f_.Optional<double>(n, "pitch_deg").value_or(0.0));
+        sf.yaw_rad = DegToRad(f_.Optional<double>(n, "yaw_deg").value_or(0.0));
       } else {
         RAMPART_THROW(f_.Where(n["kind"]),
                       "unknown scripted fault kind '{}' (expected one of: displace_piece, "
-                      "camera_mount, wheel_slip, lost_command, missed_detection)",
+                      "camera_mount, wheel_slip, lost_command, missed_detection, frame_pose)",
                       kind);
       }
       out.push_back(sf);

@@ -32,6 +32,10 @@ void Simulator::ApplySetupScript() {
       StartGlare(static_cast<int>(&f - scenario_.script.data()), "from the start");
       continue;
     }
+    if (f.kind == ScriptedFault::Kind::kFramePose && f.when == ScriptedFault::When::kSetup) {
+      StartFramePose(static_cast<int>(&f - scenario_.script.data()), "from the start");
+      continue;
+    }
     if (f.kind != ScriptedFault::Kind::kDisplacePiece || f.when != ScriptedFault::When::kSetup)
       continue;
     const std::string& name = scenario_.world.pieces[f.piece].name;
@@ -140,6 +144,11 @@ Pose2 Simulator::ScriptPlacement(const Pose2& robot_after) {
         script_placements_[f.piece] == f.n)
       StartGlare(static_cast<int>(&f - scenario_.script.data()),
                  fmt::format("after placement {}", f.n));
+    if (f.kind == ScriptedFault::Kind::kFramePose && f.when == ScriptedFault::When::kPlacement &&
+        pieces[f.piece].carried && script_placements_[f.piece] == f.n)
+      StartFramePose(static_cast<int>(&f - scenario_.script.data()),
+                     fmt::format("after placement {} of piece '{}'", f.n,
+                                 scenario_.world.pieces[f.piece].name));
     if (f.kind != ScriptedFault::Kind::kDisplacePiece ||
         f.when != ScriptedFault::When::kPlacement || !pieces[f.piece].carried ||
         script_placements_[f.piece] != f.n)
@@ -210,6 +219,29 @@ void Simulator::ScriptGlare(RenderEffects* fx) {
     --script_glare_frames_[k];
     fx->glare_tags.push_back(scenario_.world.pieces[scenario_.script[k].piece].tag_id);
   }
+}
+
+void Simulator::StartFramePose(int entry, const std::string& when) {
+  const ScriptedFault& f = scenario_.script[entry];
+  script_pose_frames_[entry] = f.frames;
+  LogFault(FaultKind::kFeaturePoseError,
+           fmt::format("scripted: the {} front frames {} report a pose off by {:.1f} deg of "
+                       "pitch and {:.1f} deg of yaw",
+                       f.frames, when, RadToDeg(f.pitch_rad), RadToDeg(f.yaw_rad)));
+}
+
+Eigen::Isometry3d Simulator::ScriptFramePose(const Eigen::Isometry3d& reported) {
+  Eigen::Isometry3d out = reported;
+  for (std::size_t k = 0; k < scenario_.script.size(); ++k) {
+    if (script_pose_frames_[k] <= 0) continue;
+    --script_pose_frames_[k];
+    const ScriptedFault& f = scenario_.script[k];
+    // camera frame: x right, y down, z forward; a turn by +pitch about x tilts z up
+    out.linear() = Eigen::AngleAxisd(f.yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix() *
+                   out.linear() *
+                   Eigen::AngleAxisd(f.pitch_rad, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  }
+  return out;
 }
 
 }  // namespace rampart::sim

@@ -155,8 +155,8 @@ planner::RgbdFrame Simulator::CaptureFront() {
   const RenderEffects fx = FrameEffects(true, spec.width, spec.height);
   Render(world_, f.intrinsics, RobotInWorld(pose_, z_) * mount, spec.noise, spec.color_noise,
          rng_sensor_, fx, &f.color, &f.depth);
-  f.world_from_camera = PerturbedEstimate(
-      RobotInWorld(est_pose_, z_ + est_z_bias_) * mount * front_mount_error_, "front");
+  f.world_from_camera = ScriptFramePose(PerturbedEstimate(
+      RobotInWorld(est_pose_, z_ + est_z_bias_) * mount * front_mount_error_, "front"));
   return f;
 }
 

@@ -130,6 +130,7 @@ Simulator::Simulator(const Scenario& scenario, std::optional<std::uint64_t> seed
   script_placements_.assign(world_.state().pieces.size(), 0);
   script_drives_.assign(scenario_.script.size(), 0);
   script_glare_frames_.assign(scenario_.script.size(), 0);
+  script_pose_frames_.assign(scenario_.script.size(), 0);
   ApplySetupScript();
   // pieces that touch are joined by their magnets; what is not supported falls
   for (int a = 0; a < next_assembly_; ++a) JoinAbutting(a);

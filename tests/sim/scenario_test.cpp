@@ -232,8 +232,17 @@ TEST(Scenario, ParsesAScriptOfStatedFaults) {
       "  - {kind: camera_mount, along: -0.05, yaw_deg: 1.5}\n"
       "  - {kind: wheel_slip, drive: 3, carrying: [a], after_s: 2, move: [0.1, 0.02, 8]}\n"
       "  - {kind: lost_command, command: climbRamp, reversing: true, n: 2, after_s: 1.5}\n"
-      "  - {kind: missed_detection, piece: b, when: placement, frames: 12}\n"));
-  ASSERT_EQ(dut.script.size(), 7u);
+      "  - {kind: missed_detection, piece: b, when: placement, frames: 12}\n"
+      "  - {kind: frame_pose, piece: a, when: placement, n: 2, frames: 40, pitch_deg: 3, "
+      "yaw_deg: -1}\n"));
+  ASSERT_EQ(dut.script.size(), 8u);
+  EXPECT_EQ(dut.script[7].kind, ScriptedFault::Kind::kFramePose);
+  EXPECT_EQ(dut.script[7].when, ScriptedFault::When::kPlacement);
+  EXPECT_EQ(dut.script[7].piece, 0);
+  EXPECT_EQ(dut.script[7].n, 2);
+  EXPECT_EQ(dut.script[7].frames, 40);
+  EXPECT_NEAR(dut.script[7].pitch_rad, DegToRad(3.0), 1e-12);
+  EXPECT_NEAR(dut.script[7].yaw_rad, DegToRad(-1.0), 1e-12);
   using K = ScriptedFault::Kind;
   using W = ScriptedFault::When;
   EXPECT_EQ(dut.script[0].kind, K::kDisplacePiece);
@@ -268,7 +277,7 @@ TEST(Scenario, ParsesAScriptOfStatedFaults) {
   // scaling the fault rates leaves a script alone
   Scenario scaled = dut;
   ScaleFaultRates(scaled, 0.0);
-  EXPECT_EQ(scaled.script.size(), 7u);
+  EXPECT_EQ(scaled.script.size(), 8u);
 }
 
 TEST(Scenario, RejectsABadScriptEntryWithItsLine) {
@@ -291,7 +300,8 @@ TEST(Scenario, RejectsABadScriptEntryWithItsLine) {
             "s.yaml:10:33: along must be within [-0.2, 0.2] m, got 0.5");
   EXPECT_EQ(error("{kind: teleport}"),
             "s.yaml:10:12: unknown scripted fault kind 'teleport' (expected one of: "
-            "displace_piece, camera_mount, wheel_slip, lost_command, missed_detection)");
+            "displace_piece, camera_mount, wheel_slip, lost_command, missed_detection, "
+            "frame_pose)");
   EXPECT_EQ(error("{kind: lost_command, command: fly}"),
             "s.yaml:10:35: unknown command 'fly' (expected one of: drive, climbRamp, crossBridge, "
             "climbLedge, descendLedge, pickUp, place, openDrawer, reconfigure, turn)");
@@ -304,6 +314,12 @@ TEST(Scenario, RejectsABadScriptEntryWithItsLine) {
             "placement)");
   EXPECT_EQ(error("{kind: missed_detection, piece: a, frames: 0}"),
             "s.yaml:10:48: frames counts from 1, got 0");
+  EXPECT_EQ(error("{kind: frame_pose, pitch_deg: 2}"), "s.yaml:10:5: a frame pose needs 'frames'");
+  EXPECT_EQ(error("{kind: frame_pose, piece: a, frames: 4}"),
+            "s.yaml:10:31: 'piece' names whose placement starts it, not the set-up");
+  EXPECT_EQ(error("{kind: frame_pose, when: lift, frames: 4}"),
+            "s.yaml:10:30: unknown 'when' 'lift' for a frame pose (expected one of: setup, "
+            "placement)");
   EXPECT_NE(error("{kind: wheel_slip, drive: 1, move: [0.1, 0, 0], speed: 3}").find("speed"),
             std::string::npos);
 }

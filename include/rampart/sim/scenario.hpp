@@ -157,15 +157,17 @@ struct ScriptedFault {
     kWheelSlip,        ///< the wheels slip by `move` (robot frame), unseen by odometry, on a drive
     kLostCommand,      ///< the `n`-th behaviour command named `command` is lost `after_s` into it
     kMissedDetection,  ///< a piece's tag washed out in the `frames` frames after `when`
+    kFramePose,        ///< the `frames` front frames after `when` report a pose turned off
   };
   enum class When {
     kSetup,      ///< before the start, as a set-up error (not into another solid)
     kPlacement,  ///< where the arm sets the piece's structure down, its `n`-th placement
     kLift,       ///< just before its `n`-th lift, as if the approach had pushed it
-  };             // kMissedDetection: kSetup (from the start) or kPlacement (after it) only
+  };  // kMissedDetection, kFramePose: kSetup (from the start) or kPlacement (after it) only
   Kind kind = Kind::kDisplacePiece;
   When when = When::kSetup;
-  int piece = -1;  ///< kDisplacePiece, kMissedDetection: index into WorldModel::pieces
+  /** kDisplacePiece, kMissedDetection, kFramePose (kPlacement): index into WorldModel::pieces */
+  int piece = -1;
   /** the n-th placement or lift of the piece, the n-th drive, the n-th command (from 1) */
   int n = 1;
   Position2 move_m{0, 0};  ///< kDisplacePiece: world frame; kWheelSlip: along, left of the robot
@@ -174,7 +176,11 @@ struct ScriptedFault {
    * than it is (positive: it maps surfaces too far, "mounted long") and turned this much about
    * the camera's vertical, for the whole run (as perception.camera_miscalibration). */
   double along_m = 0.0;
-  double yaw_rad = 0.0;
+  double yaw_rad = 0.0;  ///< kCameraMount; kFramePose: the reported pose turned about world z
+  /** kFramePose: the reported pose turned about the camera's own horizontal axis (positive: the
+   * optical axis believed tilted up, so that far surfaces are mapped high, as
+   * perception.feature_pose_error does at random) */
+  double pitch_rad = 0.0;
   std::vector<int> carrying;  ///< kWheelSlip: count only drives carrying all of these pieces
   /** kWheelSlip: this long into the drive (at its end if shorter); kLostCommand: this long into
    * the behaviour (a behaviour that ends sooner is not affected) */
@@ -183,8 +189,10 @@ struct ScriptedFault {
    * climbLedge, descendLedge, pickUp, place, openDrawer, reconfigure, turn) */
   std::string command;
   bool reversing = false;  ///< kLostCommand: count only climbRamp / crossBridge driven backwards
-  int frames = 0;          ///< kMissedDetection: how many frames (front and down) the glare lasts
-  SourceLocation where;    ///< the entry in the scenario
+  /** kMissedDetection: how many frames (front and down) the glare lasts; kFramePose: how many
+   * front frames report the turned pose */
+  int frames = 0;
+  SourceLocation where;  ///< the entry in the scenario
 };
 
 /**

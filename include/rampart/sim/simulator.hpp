@@ -175,6 +175,8 @@ class Simulator final : public planner::RobotInterface, public planner::SensorIn
   void ScriptCommand(const planner::BehaviourCommand& command);
   void StartGlare(int entry, const std::string& when);
   void ScriptGlare(RenderEffects* fx);
+  void StartFramePose(int entry, const std::string& when);
+  Eigen::Isometry3d ScriptFramePose(const Eigen::Isometry3d& reported);
   bool MoveAssemblyClear(int assembly, const Position2& pivot, const Position2& move,
                          double turn_rad, double* fraction);
   RenderEffects FrameEffects(bool front, int width, int height);
@@ -215,6 +217,7 @@ class Simulator final : public planner::RobotInterface, public planner::SensorIn
   // entry, the scripted slip pending in the running drive (its entry), the scripted loss pending
   // in the running behaviour (its entry), and the frames of glare left per entry
   std::vector<int> script_lifts_, script_placements_, script_drives_, script_glare_frames_;
+  std::vector<int> script_pose_frames_;  ///< front frames left to a kFramePose entry
   std::optional<double> script_slip_at_s_;
   int script_slip_entry_ = -1;
   std::optional<double> script_lost_at_s_;
