@@ -534,6 +534,24 @@ class Parser {
         sf.move_m = Position2(m[0], m[1]);
         sf.turn_rad = DegToRad(m[2]);
       };
+      // `when` (setup, the default, or placement), `n` and `frames` of an entry that lasts that
+      // many frames from one of them; `what` names it in the errors
+      auto frames_from = [&](const std::string& what) {
+        const std::string when = f_.Optional<std::string>(n, "when").value_or("setup");
+        if (when == "setup") {
+          sf.when = ScriptedFault::When::kSetup;
+          RAMPART_THROW_IF(n["n"], f_.Where(n["n"]), "'n' counts placements, not the set-up");
+        } else if (when == "placement") {
+          sf.when = ScriptedFault::When::kPlacement;
+        } else {
+          RAMPART_THROW(f_.Where(n["when"]),
+                        "unknown 'when' '{}' for a {} (expected one of: setup, placement)", when,
+                        what);
+        }
+        sf.n = Count(n, "n");
+        RAMPART_THROW_IF(!n["frames"], f_.Where(n), "a {} needs 'frames'", what);
+        sf.frames = Count(n, "frames");
+      };
       if (kind == "displace_piece") {
         f_.RejectUnknownKeys(n, {"kind", "piece", "when", "n", "move"});
         sf.kind = ScriptedFault::Kind::kDisplacePiece;
@@ -604,42 +622,17 @@ class Parser {
         f_.RejectUnknownKeys(n, {"kind", "piece", "when", "n", "frames"});
         sf.kind = ScriptedFault::Kind::kMissedDetection;
         sf.piece = PieceNamed(n, "piece", world);
-        const std::string when = f_.Optional<std::string>(n, "when").value_or("setup");
-        if (when == "setup") {
-          sf.when = ScriptedFault::When::kSetup;
-          RAMPART_THROW_IF(n["n"], f_.Where(n["n"]), "'n' counts placements, not the set-up");
-        } else if (when == "placement") {
-          sf.when = ScriptedFault::When::kPlacement;
-        } else {
-          RAMPART_THROW(f_.Where(n["when"]),
-                        "unknown 'when' '{}' for a missed detection (expected one of: setup, "
-                        "placement)",
-                        when);
-        }
-        sf.n = Count(n, "n");
-        RAMPART_THROW_IF(!n["frames"], f_.Where(n), "a missed detection needs 'frames'");
-        sf.frames = Count(n, "frames");
+        frames_from("missed detection");
       } else if (kind == "frame_pose") {
         f_.RejectUnknownKeys(n, {"kind", "piece", "when", "n", "frames", "pitch_deg", "yaw_deg"});
         sf.kind = ScriptedFault::Kind::kFramePose;
-        const std::string when = f_.Optional<std::string>(n, "when").value_or("setup");
-        if (when == "setup") {
-          sf.when = ScriptedFault::When::kSetup;
-          RAMPART_THROW_IF(n["n"], f_.Where(n["n"]), "'n' counts placements, not the set-up");
-          RAMPART_THROW_IF(n["piece"], f_.Where(n["piece"]),
-                           "'piece' names whose placement starts it, not the set-up");
-        } else if (when == "placement") {
-          sf.when = ScriptedFault::When::kPlacement;
+        frames_from("frame pose");
+        if (sf.when == ScriptedFault::When::kPlacement) {
           sf.piece = PieceNamed(n, "piece", world);
         } else {
-          RAMPART_THROW(f_.Where(n["when"]),
-                        "unknown 'when' '{}' for a frame pose (expected one of: setup, "
-                        "placement)",
-                        when);
+          RAMPART_THROW_IF(n["piece"], f_.Where(n["piece"]),
+                           "'piece' names whose placement starts it, not the set-up");
         }
-        sf.n = Count(n, "n");
-        RAMPART_THROW_IF(!n["frames"], f_.Where(n), "a frame pose needs 'frames'");
-        sf.frames = Count(n, "frames");
         sf.pitch_rad = DegToRad(f_.Optional<double>(n, "pitch_deg").value_or(0.0));
         sf.yaw_rad = DegToRad(f_.Optional<double>(n, "yaw_deg").value_or(0.0));
       } else {
