@@ -40,6 +40,7 @@ pybind11_add_module(rampart_python MODULE NO_EXTRAS
   src/convert.cpp
   src/maps.cpp
   src/analysis.cpp
+  src/features.cpp
   src/synthesis.cpp
   src/missions.cpp
   src/reference.cpp

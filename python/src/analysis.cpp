@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "bindings.hpp"
+#include "features.hpp"
 #include "rampart/characterize/report.hpp"
 #include "rampart/characterize/search.hpp"
 #include "rampart/characterize/template.hpp"
@@ -30,38 +31,28 @@ using RegionMapPtr = std::shared_ptr<terrain::RegionMap>;
 
 /** A characterization with what it was computed from (for to_json and pictures). */
 struct CharacterizationResult {
-  characterize::Characterization result;
+  /** Shared with the Features sequence (and through it each Feature read), which hold no
+   * reference to the Python Characterization: no reference cycle through the caches below. */
+  FeaturesPtr result;
   RegionMapPtr regions;
   std::vector<characterize::Template> templates;
   double alpha = 0.95;
-  py::object features;  ///< the Python list of Feature, made on first use
-  py::object groups;    ///< the Python list of FeatureGroup, made on first use
+  py::object features;  ///< the Features sequence, made on first use
+  py::object groups;    ///< the Python list of FeatureGroup (copies), made on first use
 };
-
-/** A Python list of the elements of @p items, each a view kept valid by @p owner. */
-template <class T>
-py::list ListOfViews(const std::vector<T>& items, const py::handle& owner) {
-  py::list l(items.size());
-  for (std::size_t i = 0; i < items.size(); ++i)
-    l[i] = py::cast(&items[i], py::return_value_policy::reference_internal, owner);
-  return l;
-}
 
 /** One column per feature, as a numpy array: (n,) or (n, k) of T. */
 template <class T, class F>
 py::array_t<T> FeatureColumn(const CharacterizationResult& c, py::ssize_t k, F get) {
-  const auto n = static_cast<py::ssize_t>(c.result.features.size());
+  const auto n = static_cast<py::ssize_t>(c.result->features.size());
   py::array_t<T> a(k == 1 ? std::vector<py::ssize_t>{n} : std::vector<py::ssize_t>{n, k});
   T* out = a.mutable_data();
-  for (const characterize::Feature& f : c.result.features) {
+  for (const characterize::Feature& f : c.result->features) {
     get(f, out);
     out += k;
   }
   return a;
 }
-
-py::tuple PoseTuple(const Pose2& p) { return py::make_tuple(p.x(), p.y(), p.yaw()); }
-py::tuple XY(const Position2& p) { return py::make_tuple(p.x(), p.y()); }
 
 /** The robot capability of `rampart regions`: the defaults, the CLI's flags applied. */
 terrain::RobotCapability Capability(std::optional<double> max_step,
@@ -119,18 +110,6 @@ std::vector<characterize::Template> TemplatesArgument(const py::handle& value) {
 library::PieceGeometry Geometry(const py::handle& library) {
   if (library.is_none()) return library::DesignLibrary::LoadShipped().pieces();
   return library::DesignLibrary::Load(PathArgument(library, "library")).pieces();
-}
-
-py::dict RefinedToDict(const characterize::RefinedPose& r) {
-  py::dict d;
-  d["status"] = characterize::ToString(r.status);
-  d["ok"] = r.ok();
-  d["pose"] = PoseTuple(r.pose);
-  d["template_yaw"] = r.template_yaw_rad;
-  d["log_likelihood"] = r.log_likelihood;
-  d["edge_points"] = r.edge_points;
-  d["edge_rms_m"] = r.edge_rms_m;
-  return d;
 }
 
 py::dict BuildReportToDict(const library::BuildReport& r) {
@@ -289,46 +268,7 @@ void AddRegions(py::module_& m) {
 }
 
 void AddCharacterize(py::module_& m) {
-  py::class_<characterize::Feature>(
-      m, "Feature", "One accepted feature pose: a place where a structure would link two regions")
-      .def_readonly("template", &characterize::Feature::template_name)
-      .def_readonly("template_index", &characterize::Feature::template_index)
-      .def_property_readonly(
-          "pose", [](const characterize::Feature& f) { return PoseTuple(f.pose); },
-          "(x, y, yaw): the template centre, metres, and the direction from the first end to the "
-          "second, radians")
-      .def_readonly("score", &characterize::Feature::score,
-                    "P^(1/M), the geometric mean of the cell likelihoods")
-      .def_readonly("log_likelihood", &characterize::Feature::log_likelihood, "log P")
-      .def_property_readonly(
-          "regions",
-          [](const characterize::Feature& f) {
-            return std::make_pair(f.first_region, f.second_region);
-          },
-          "(first, second): the region ids under the two ends")
-      .def_property_readonly(
-          "ends",
-          [](const characterize::Feature& f) {
-            return py::make_tuple(XY(f.first_end_m), XY(f.second_end_m));
-          },
-          "((x, y) of the first end, (x, y) of the second), metres")
-      .def_readonly("orientation", &characterize::Feature::orientation)
-      .def_readonly("template_yaw", &characterize::Feature::template_yaw_rad)
-      .def_property_readonly(
-          "anchor",
-          [](const characterize::Feature& f) { return std::make_pair(f.anchor.x(), f.anchor.y()); },
-          "(ix, iy): the map cell under the template centre")
-      .def_property_readonly(
-          "refined", [](const characterize::Feature& f) { return RefinedToDict(f.refined); },
-          "the sub-cell pose: {'status', 'ok', 'pose', 'template_yaw', 'log_likelihood', "
-          "'edge_points', 'edge_rms_m'}")
-      .def("__repr__", [](const characterize::Feature& f) {
-        return fmt::format(
-            "<rampart.Feature {} at ({:.3f}, {:.3f}) yaw {:.0f} deg, score {:.3f}, "
-            "regions {} -> {}>",
-            f.template_name, f.pose.x(), f.pose.y(), f.pose.yaw() * 180 / kPi, f.score,
-            f.first_region, f.second_region);
-      });
+  AddFeatureTypes(m);
 
   py::class_<characterize::FeatureGroup>(
       m, "FeatureGroup", "Equivalent features: same template, same ordered pair of regions")
@@ -353,17 +293,16 @@ void AddCharacterize(py::module_& m) {
                                      "The result of characterize(): features, groups, regions")
       .def_property_readonly(
           "features",
-          [](py::object self) {
-            auto& c = self.cast<CharacterizationResult&>();
-            if (!c.features) c.features = ListOfViews(c.result.features, self);
+          [](CharacterizationResult& c) {
+            if (!c.features) c.features = MakeFeatures(c.result);
             return c.features;
           },
-          "list of Feature, in canonical order (template, anchor iy, anchor ix, orientation)")
+          "Features: a read-only sequence of Feature in canonical order (template, anchor iy, "
+          "anchor ix, orientation), each made as it is read")
       .def_property_readonly(
           "groups",
-          [](py::object self) {
-            auto& c = self.cast<CharacterizationResult&>();
-            if (!c.groups) c.groups = ListOfViews(c.result.groups, self);
+          [](CharacterizationResult& c) {
+            if (!c.groups) c.groups = py::cast(c.result->groups, py::return_value_policy::copy);
             return c.groups;
           },
           "list of FeatureGroup, best score first")
@@ -399,7 +338,7 @@ void AddCharacterize(py::module_& m) {
       .def_property_readonly(
           "stats",
           [](const CharacterizationResult& c) {
-            const characterize::SearchStats& s = c.result.stats;
+            const characterize::SearchStats& s = c.result->stats;
             py::dict d;
             d["poses_total"] = s.poses_total;
             d["poses_evaluated"] = s.poses_evaluated;
@@ -418,7 +357,7 @@ void AddCharacterize(py::module_& m) {
           "to_json",
           [](const CharacterizationResult& c) {
             nlohmann::json j =
-                characterize::CharacterizationToJson(c.result, *c.regions, c.templates);
+                characterize::CharacterizationToJson(*c.result, *c.regions, c.templates);
             j["capability"] = terrain::CapabilityToJson(c.regions->capability);
             j["alpha"] = c.alpha;
             return ToPython(j);
@@ -431,13 +370,13 @@ void AddCharacterize(py::module_& m) {
                              SourceLocation{"map"}, "is not the map characterized");
             const auto p = PathArgument(path, "path");
             py::gil_scoped_release release;
-            viz::WriteCharacterizationPng(p, mm, *c.regions, c.templates, c.result);
+            viz::WriteCharacterizationPng(p, mm, *c.regions, c.templates, *c.result);
           },
           py::arg("map"), py::arg("path"), "Writes the picture of `rampart characterize --png`")
       .def("__repr__", [](const CharacterizationResult& c) {
         return fmt::format("<rampart.Characterization {} regions, {} features in {} groups>",
-                           c.regions->regions.size(), c.result.features.size(),
-                           c.result.groups.size());
+                           c.regions->regions.size(), c.result->features.size(),
+                           c.result->groups.size());
       });
 
   m.def(
@@ -479,9 +418,9 @@ void AddCharacterize(py::module_& m) {
         if (capability)
           out.regions =
               std::make_shared<terrain::RegionMap>(terrain::SegmentRegions(mm, *capability));
-        out.result = reference
-                         ? characterize::CharacterizeReference(mm, *out.regions, out.templates, o)
-                         : characterize::Characterize(mm, *out.regions, out.templates, o);
+        out.result = std::make_shared<const characterize::Characterization>(
+            reference ? characterize::CharacterizeReference(mm, *out.regions, out.templates, o)
+                      : characterize::Characterize(mm, *out.regions, out.templates, o));
         return out;
       },
       py::arg("map"), py::kw_only(), py::arg("regions") = py::none(),

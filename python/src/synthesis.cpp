@@ -36,8 +36,27 @@ py::list Variables(const synth::Specification& spec) {
   return l;
 }
 
+/** A new reference, or py::error_already_set if the C API failed (it set the Python error). */
+py::object Checked(PyObject* o) {
+  if (o == nullptr) throw py::error_already_set();
+  return py::reinterpret_steal<py::object>(o);
+}
+
+/** d[key] = value, stealing @p value. */
+void SetStolen(PyObject* d, PyObject* key, PyObject* value) {
+  if (value == nullptr) throw py::error_already_set();
+  const int rc = PyDict_SetItem(d, key, value);
+  Py_DECREF(value);
+  if (rc != 0) throw py::error_already_set();
+}
+
 /** A strategy as plain data: variables, initial states, and per state its decoded values (bool for
- * Booleans, int for integers), goal and successors (state ids). */
+ * Booleans, int for integers), goal and successors (state ids).
+ *
+ * Made with the CPython C API, not pybind11's accessors: a strategy may have thousands of states,
+ * and its conversion is the part of synth() that C++ does not do. Every state's dicts have the
+ * same keys in the same order, so each is a copy of a template dict (PyDict_Copy clones the key
+ * table) whose values are then replaced. */
 py::dict StrategyToPython(const synth::Strategy& s, const synth::Specification& spec) {
   py::dict d;
   const bool env = s.kind == synth::Strategy::Kind::kEnvironment;
@@ -45,38 +64,66 @@ py::dict StrategyToPython(const synth::Strategy& s, const synth::Specification& 
   d["truncated"] = s.truncated;
   d["variables"] = Variables(spec);
   d["initial"] = s.InitialStates();
-  std::vector<py::str> names;
-  for (const synth::Variable& v : spec.variables()) names.emplace_back(v.name);
-  // the keys made once, not once per state (a strategy may have thousands of states)
-  const py::str k_id("id"), k_initial("initial"), k_values("values"), k_goal("goal"),
-      k_env_goal("env_goal"), k_rank("rank"), k_stuck("system_stuck"), k_successors("successors");
-  py::list states(s.states.size());
+  const std::vector<synth::Variable>& vars = spec.variables();
+  std::vector<py::object> names;
+  py::object values_template = Checked(PyDict_New());
+  for (const synth::Variable& v : vars) {
+    names.push_back(Checked(
+        PyUnicode_FromStringAndSize(v.name.data(), static_cast<Py_ssize_t>(v.name.size()))));
+    PyUnicode_InternInPlace(&names.back().ptr());
+    if (PyDict_SetItem(values_template.ptr(), names.back().ptr(), Py_None) != 0)
+      throw py::error_already_set();
+  }
+  const py::object k_id = Checked(PyUnicode_InternFromString("id")),
+                   k_initial = Checked(PyUnicode_InternFromString("initial")),
+                   k_values = Checked(PyUnicode_InternFromString("values")),
+                   k_goal = Checked(PyUnicode_InternFromString("goal")),
+                   k_env_goal = Checked(PyUnicode_InternFromString("env_goal")),
+                   k_rank = Checked(PyUnicode_InternFromString("rank")),
+                   k_stuck = Checked(PyUnicode_InternFromString("system_stuck")),
+                   k_successors = Checked(PyUnicode_InternFromString("successors"));
+  py::object state_template = Checked(PyDict_New());
+  for (const py::object* k : {&k_id, &k_initial, &k_values, &k_goal})
+    if (PyDict_SetItem(state_template.ptr(), k->ptr(), Py_None) != 0) throw py::error_already_set();
+  if (env)
+    for (const py::object* k : {&k_env_goal, &k_rank, &k_stuck})
+      if (PyDict_SetItem(state_template.ptr(), k->ptr(), Py_None) != 0)
+        throw py::error_already_set();
+  if (PyDict_SetItem(state_template.ptr(), k_successors.ptr(), Py_None) != 0)
+    throw py::error_already_set();
+
+  py::object states = Checked(PyList_New(static_cast<Py_ssize_t>(s.states.size())));
   for (std::size_t i = 0; i < s.states.size(); ++i) {
     const synth::StrategyState& st = s.states[i];
-    py::dict values;
-    for (std::size_t v = 0; v < names.size(); ++v) {
+    py::object values = Checked(PyDict_Copy(values_template.ptr()));
+    for (std::size_t v = 0; v < vars.size(); ++v) {
       const std::int64_t x = s.Value(spec, static_cast<int>(i), static_cast<int>(v));
-      if (spec.variables()[v].kind == synth::Variable::Kind::kBoolean) {
-        values[names[v]] = py::bool_(x != 0);
-      } else {
-        values[names[v]] = py::int_(x);
-      }
+      SetStolen(values.ptr(), names[v].ptr(),
+                vars[v].kind == synth::Variable::Kind::kBoolean ? PyBool_FromLong(x != 0)
+                                                                : PyLong_FromLongLong(x));
     }
-    py::dict sd;
-    sd[k_id] = py::int_(i);
-    sd[k_initial] = py::bool_(st.initial);
-    sd[k_values] = values;
-    sd[k_goal] = py::int_(st.goal);
+    py::object sd = Checked(PyDict_Copy(state_template.ptr()));
+    SetStolen(sd.ptr(), k_id.ptr(), PyLong_FromSize_t(i));
+    SetStolen(sd.ptr(), k_initial.ptr(), PyBool_FromLong(st.initial));
+    SetStolen(sd.ptr(), k_values.ptr(), values.release().ptr());
+    SetStolen(sd.ptr(), k_goal.ptr(), PyLong_FromLong(st.goal));
     if (env) {
-      sd[k_env_goal] = py::int_(st.env_goal);
-      sd[k_rank] = py::int_(st.rank);
-      sd[k_stuck] = py::bool_(st.system_stuck);
+      SetStolen(sd.ptr(), k_env_goal.ptr(), PyLong_FromLong(st.env_goal));
+      SetStolen(sd.ptr(), k_rank.ptr(), PyLong_FromLong(st.rank));
+      SetStolen(sd.ptr(), k_stuck.ptr(), PyBool_FromLong(st.system_stuck));
     }
-    py::list successors(st.successors.size());
-    for (std::size_t j = 0; j < st.successors.size(); ++j)
-      successors[j] = py::int_(st.successors[j]);
-    sd[k_successors] = successors;
-    states[i] = sd;
+    PyObject* successors = PyList_New(static_cast<Py_ssize_t>(st.successors.size()));
+    if (successors == nullptr) throw py::error_already_set();
+    for (std::size_t j = 0; j < st.successors.size(); ++j) {
+      PyObject* n = PyLong_FromLong(st.successors[j]);
+      if (n == nullptr) {
+        Py_DECREF(successors);
+        throw py::error_already_set();
+      }
+      PyList_SET_ITEM(successors, static_cast<Py_ssize_t>(j), n);
+    }
+    SetStolen(sd.ptr(), k_successors.ptr(), successors);
+    PyList_SET_ITEM(states.ptr(), static_cast<Py_ssize_t>(i), sd.release().ptr());
   }
   d["states"] = states;
   return d;

@@ -1,7 +1,9 @@
 """Regions, characterize, templates and structures from Python, against the CLI and the real office
 scan (TUM RGB-D fr1/360) with the test template for its 0.75 m desks."""
 
+import gc
 import json
+import weakref
 
 import numpy as np
 import pytest
@@ -93,6 +95,42 @@ def test_characterize_with_given_regions_and_template_objects(source, office):
     assert "alpha" in str(e.value)
     with pytest.raises(rampart.InputError, match="refine"):
         rampart.characterize(office, templates=t, refine="some")
+
+
+def test_features_are_a_sequence_read_from_the_result(source, office):
+    c = rampart.characterize(office, templates=[source / LEDGE_750], refine="off")
+    fs = c.features
+    n = len(fs)
+    assert n >= 20 and isinstance(fs, rampart.Features)
+    assert [f.pose for f in fs] == [fs[i].pose for i in range(n)]  # iteration is indexing
+    assert fs[-1].pose == fs[n - 1].pose and fs[-n].pose == fs[0].pose
+    assert [f.pose for f in fs[2:7:2]] == [fs[2].pose, fs[4].pose, fs[6].pose]
+    assert [f.pose for f in fs[::-1]] == [f.pose for f in fs][::-1]
+    assert fs[n:] == [] and len(fs[:]) == n
+    for bad in (n, -n - 1):
+        with pytest.raises(IndexError):
+            fs[bad]
+    with pytest.raises(TypeError, match="integers or slices"):
+        fs["0"]
+    with pytest.raises(TypeError):
+        rampart.Feature()
+    with pytest.raises(AttributeError):
+        fs[0].score = 1.0
+    f = fs[0]
+    assert isinstance(f, rampart.Feature) and f.template == c.templates[f.template_index].name
+    assert f.ends[0] != f.ends[1] and f.refined["status"] == "not-run"
+    assert repr(f).startswith("<rampart.Feature ledge-750 at (")
+    # the same feature read twice is two objects, equal (as `in` and dict keys need); others differ
+    assert fs[0] is not fs[0] and fs[0] == fs[0] and hash(fs[0]) == hash(fs[0])
+    assert fs[0] != fs[1] and fs[1] in fs and {fs[2]: 1}[fs[2]] == 1 and fs[0] != "feature"
+    # a Feature keeps its values when the Characterization is gone, and reading the features leaves
+    # no reference cycle: the Characterization is freed with its last reference
+    pose, score = f.pose, f.score
+    gone = weakref.ref(c)
+    del c, fs
+    gc.collect()
+    assert gone() is None
+    assert f.pose == pose and f.score == score
 
 
 def test_templates_are_the_shipped_set(source, cli):
