@@ -12,6 +12,8 @@ option(RAMPART_WITH_OCTOMAP "Build the OctoMap adapter (rampart::map_octomap)" O
 option(RAMPART_BUILD_PYTHON "Build the Python package rampart when pybind11 and numpy are found" ON)
 option(RAMPART_WITH_MPI "rampart batch over MPI ranks when an MPI is found (docs/batch.md)" ON)
 option(RAMPART_BUILD_EXAMPLES "Build the example programs under examples/ (docs/examples.md)" ON)
+set(RAMPART_TEST_TIMEOUT_SCALE 1 CACHE STRING
+    "Factor on the tests' own TIMEOUT properties (the asan preset raises it; see rampart_test_timeout)")
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(GNUInstallDirs)

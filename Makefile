@@ -2,7 +2,7 @@
 #
 #   make demo    the main job: a paper experiment end to end on shipped data (outputs in out/demo/)
 #   make test    every test (unit, real-data, CLI, install), Release build
-#   make test-asan  every test under AddressSanitizer and UBSan (Debug, build-asan/; slow, not in `make test`)
+#   make test-asan  every test under AddressSanitizer and UBSan (-O1 -g with assertions, build-asan/; slow, not in `make test`)
 #   make build   Release build; the tool is build/bin/rampart
 #   make bench   the benchmarks (Release), figures for docs/PERFORMANCE.md
 #   make fuzz    every libFuzzer target for FUZZ_SECONDS seconds each (clang)

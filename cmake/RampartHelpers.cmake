@@ -46,3 +46,11 @@ function(rampart_add_test name)
     PROPERTIES LABELS "${ARG_LABELS}" ENVIRONMENT "RAMPART_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
     DISCOVERY_TIMEOUT 60)
 endfunction()
+
+# rampart_test_timeout(<out-var> <seconds>)
+# A test's TIMEOUT property: <seconds> on a plain build, times RAMPART_TEST_TIMEOUT_SCALE on a build that
+# runs slower by design (the asan preset sets it: the sanitizers' checks slow every test several-fold).
+function(rampart_test_timeout out seconds)
+  math(EXPR scaled "${seconds} * ${RAMPART_TEST_TIMEOUT_SCALE}")
+  set(${out} ${scaled} PARENT_SCOPE)
+endfunction()

@@ -24,6 +24,7 @@ if(RAMPART_WITH_MPI AND MPI_C_FOUND AND MPIEXEC_EXECUTABLE)
   add_test(NAME cli.BatchOverTwoMpiRanks
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/batch_mpi_test.sh ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:rampart_cli>
             ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test-tmp/batch_mpi)
-  set_tests_properties(cli.BatchOverTwoMpiRanks PROPERTIES LABELS "cli;mpi" TIMEOUT 600
+  rampart_test_timeout(timeout 600)
+  set_tests_properties(cli.BatchOverTwoMpiRanks PROPERTIES LABELS "cli;mpi" TIMEOUT ${timeout}
     PASS_REGULAR_EXPRESSION "(^|\n)PASS" FAIL_REGULAR_EXPRESSION "FAIL:")
 endif()

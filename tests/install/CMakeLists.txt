@@ -7,5 +7,8 @@ add_test(NAME install.FindPackageBuildsAConsumer
     -DWORK_DIR=${PROJECT_BINARY_DIR}/test-tmp/install
     -DGENERATOR=${CMAKE_GENERATOR}
     -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+    "-DCONSUMER_CXX_FLAGS=${CMAKE_CXX_FLAGS}"
+    "-DCONSUMER_LINKER_FLAGS=${CMAKE_EXE_LINKER_FLAGS}"
     -P ${CMAKE_CURRENT_SOURCE_DIR}/run_install_test.cmake)
-set_tests_properties(install.FindPackageBuildsAConsumer PROPERTIES LABELS install TIMEOUT 1200)
+rampart_test_timeout(timeout 1200)
+set_tests_properties(install.FindPackageBuildsAConsumer PROPERTIES LABELS install TIMEOUT ${timeout})

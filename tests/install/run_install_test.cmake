@@ -7,6 +7,9 @@ cmake_minimum_required(VERSION 3.25)  # the policies of the project (IN_LIST, â€
 file(REMOVE_RECURSE "${WORK_DIR}")
 set(prefix "${WORK_DIR}/prefix")
 set(seed 2018)
+# the consumers are built with the package's own compiler flags and link flags: a package built with
+# the sanitizers (the asan preset) needs their runtimes in every program that links it
+set(consumer_flags "-DCMAKE_CXX_FLAGS=${CONSUMER_CXX_FLAGS}" "-DCMAKE_EXE_LINKER_FLAGS=${CONSUMER_LINKER_FLAGS}")
 
 function(run)
   execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
@@ -49,7 +52,7 @@ message(STATUS "exported targets: ${targets}")
 
 string(REPLACE ";" "," target_csv "${targets}")  # one argument through run()'s ARGN
 run(${CMAKE_COMMAND} -S "${CONSUMER_SRC}" -B "${WORK_DIR}/consumer-build" -G "${GENERATOR}"
-    -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release "-DRAMPART_TARGETS=${target_csv}")
+    -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release ${consumer_flags} "-DRAMPART_TARGETS=${target_csv}")
 run(${CMAKE_COMMAND} --build "${WORK_DIR}/consumer-build")
 
 set(scenario "${prefix}/share/rampart/scenarios/experiment2.yaml")
@@ -72,7 +75,7 @@ message(STATUS "${consumer_output}")
 
 # examples/ builds on its own against the installed package too (docs/examples.md)
 run(${CMAKE_COMMAND} -S "${SOURCE_DIR}/examples" -B "${WORK_DIR}/examples-build" -G "${GENERATOR}"
-    -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release)
+    -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release ${consumer_flags})
 run(${CMAKE_COMMAND} --build "${WORK_DIR}/examples-build")
 # without arguments each reads the installed data: Experiment II's task, the office scan and the
 # shipped templates, Experiment II's scenario
@@ -129,7 +132,7 @@ if(NOT moved_cli_verdict MATCHES "^verdict: completed: ")
   message(FATAL_ERROR "the moved rampart's mission did not complete: ${last_output}")
 endif()
 run(${CMAKE_COMMAND} -S "${CONSUMER_SRC}" -B "${WORK_DIR}/consumer-moved" -G "${GENERATOR}"
-    -DCMAKE_PREFIX_PATH=${moved} -DCMAKE_BUILD_TYPE=Release)
+    -DCMAKE_PREFIX_PATH=${moved} -DCMAKE_BUILD_TYPE=Release ${consumer_flags})
 run(${CMAKE_COMMAND} --build "${WORK_DIR}/consumer-moved")
 run("${WORK_DIR}/consumer-moved/consumer" "${moved}/share/rampart/real/freiburg1_360.bt" "${short}" 1)
 foreach(sub templates library structures)

@@ -24,6 +24,7 @@ if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=[^ ]*address")
   set(sanitizer_env ";LD_PRELOAD=${asan_runtime}:${ubsan_runtime};ASAN_OPTIONS=detect_leaks=0")
 endif()
 
+rampart_test_timeout(timeout 900)
 foreach(name maps analysis synthesis missions example installed)
   add_test(NAME python_${name}
     COMMAND "${RAMPART_PYTHON_EXECUTABLE}" -m pytest -q -p no:cacheprovider
@@ -31,6 +32,6 @@ foreach(name maps analysis synthesis missions example installed)
     WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
   set_tests_properties(python_${name} PROPERTIES
     LABELS python
-    TIMEOUT 900
+    TIMEOUT ${timeout}
     ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg;RAMPART_SOURCE_DIR=${PROJECT_SOURCE_DIR};RAMPART_CLI=$<TARGET_FILE:rampart_cli>;RAMPART_BINARY_DIR=${CMAKE_BINARY_DIR};RAMPART_PYTHON_INSTALL_DIR=${RAMPART_PYTHON_INSTALL_DIR}${sanitizer_env}")
 endforeach()
