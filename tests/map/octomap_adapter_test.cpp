@@ -217,7 +217,7 @@ TEST(OctoMapLimits, AFileOfMoreNodesThanTheLimitIsRefusedBeforeLiboctomapReadsIt
   const fs::path file = fs::path(testing::TempDir()) / "many.bt";
   WriteFileAtomically(file, BinaryHeader("0.1", 100) + data);
   EXPECT_EQ(ErrorOf(file), file.string() +
-                               ": the tree has more than 33554432 nodes (limit 33554432, "
+                               ": the tree has more than 8388608 nodes (limit 8388608, "
                                "map::kMaxOctoMapNodes)");
 }
 

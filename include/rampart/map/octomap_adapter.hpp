@@ -31,14 +31,16 @@ inline constexpr std::int64_t kMaxOctoMapCells = std::int64_t{1} << 24;
 inline constexpr std::int64_t kMaxOctoMapFill = 8 * kMaxOctoMapCells;
 
 /**
- * The most nodes a tree file may hold: 2^25 (33 554 432). liboctomap allocates every node it reads
+ * The most nodes a tree file may hold: 2^23 (8 388 608). liboctomap allocates every node it reads
  * (45 bytes a node measured for a tree whose inner nodes have eight children, up to about 110 for
- * one whose inner nodes have one), so before it reads a file the reader walks the file's data,
- * counting the nodes and checking that they nest no deeper than the tree's 16 levels (liboctomap
- * recurses once per level) and that the data is all there. A .bt file of n bytes holds at most
- * 4n + 1 nodes, so only files of more than 8 MiB reach the limit.
+ * one whose inner nodes have one), so the largest accepted tree takes 0.4-0.9 GB, and a tree
+ * liboctomap could not hold in memory is refused instead of read. Before liboctomap reads a file
+ * the reader walks the file's data, counting the nodes and checking that they nest no deeper than
+ * the tree's 16 levels (liboctomap recurses once per level) and that the data is all there. A .bt
+ * file of n bytes holds at most 4n + 1 nodes, so only files of more than 2 MiB reach the limit; a
+ * room scanned at 2 cm (data/real/freiburg1_360.bt) has 1.5 million nodes.
  */
-inline constexpr std::int64_t kMaxOctoMapNodes = std::int64_t{1} << 25;
+inline constexpr std::int64_t kMaxOctoMapNodes = std::int64_t{1} << 23;
 
 struct OctoMapOptions {
   std::optional<double> resolution_m;  ///< map cell side; default: the tree's leaf size
