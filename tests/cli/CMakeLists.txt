@@ -27,4 +27,12 @@ if(RAMPART_WITH_MPI AND MPI_C_FOUND AND MPIEXEC_EXECUTABLE)
   rampart_test_timeout(timeout 600)
   set_tests_properties(cli.BatchOverTwoMpiRanks PROPERTIES LABELS "cli;mpi" TIMEOUT ${timeout}
     PASS_REGULAR_EXPRESSION "(^|\n)PASS" FAIL_REGULAR_EXPRESSION "FAIL:")
+  # Under the sanitizers the ranks run without LeakSanitizer: at MPI_Finalize Open MPI leaves blocks
+  # allocated by its components and then unloads them, so those leaks have no symbol to attribute or
+  # suppress them by (docs/RELIABILITY.md, Sanitizers). AddressSanitizer and UBSan stay on in the
+  # ranks, and the same batches run with --jobs 2 in this test keep leak detection.
+  if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=[^ ]*address")
+    set_property(TEST cli.BatchOverTwoMpiRanks APPEND PROPERTY ENVIRONMENT
+                 "RAMPART_MPI_ASAN_OPTIONS=detect_leaks=0")
+  endif()
 endif()

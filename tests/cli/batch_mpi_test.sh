@@ -15,12 +15,14 @@ export OMPI_MCA_rmaps_base_oversubscribe=1                       # 2 ranks even 
 # on a loaded machine rank 0 may need longer than 1 s to be scheduled and name the missing seeds
 export OMPI_MCA_odls_base_sigkill_timeout=10
 fail() { echo "FAIL: $*"; exit 1; }
+# RAMPART_MPI_ASAN_OPTIONS (set by tests/cli/CMakeLists.txt under the sanitizers): the ranks' ASAN_OPTIONS
+mpirun() { env ${RAMPART_MPI_ASAN_OPTIONS:+ASAN_OPTIONS=$RAMPART_MPI_ASAN_OPTIONS} "$mpiexec" "$@"; }
 
 # 1. Experiment I without recovery, seeds 1-4: successes and failures of several kinds
 batch=(batch "$src/data/scenarios/experiment1.yaml" --runs 4 --seed 1 --no-recovery)
 "$rampart" "${batch[@]}" --jobs 2 --json "$work/jobs.json" >"$work/jobs.out" 2>"$work/jobs.err" ||
   fail "rampart batch --jobs 2: $(cat "$work/jobs.err")"
-"$mpiexec" -np 2 "$rampart" "${batch[@]}" --jobs 1 --json "$work/mpi.json" >"$work/mpi.out" 2>"$work/mpi.err" ||
+mpirun -np 2 "$rampart" "${batch[@]}" --jobs 1 --json "$work/mpi.json" >"$work/mpi.out" 2>"$work/mpi.err" ||
   fail "mpirun -np 2 rampart batch: $(cat "$work/mpi.err")"
 cmp "$work/jobs.out" "$work/mpi.out" || fail "tables differ: $(cat "$work/jobs.out") --- $(cat "$work/mpi.out")"
 grep -q "^experiment1.yaml: 4 runs" "$work/mpi.out" || fail "no table: $(cat "$work/mpi.out")"
@@ -39,7 +41,7 @@ PY
 gen=(batch --generate gap --runs 3 --seed 3 --fault-scale 0 --no-recovery --worlds "$work/worlds")
 "$rampart" "${gen[@]}" --jobs 2 --json "$work/gen-jobs.json" >"$work/gen-jobs.out" 2>"$work/gen-jobs.err" ||
   fail "rampart batch --generate --jobs 2: $(cat "$work/gen-jobs.err")"
-"$mpiexec" -np 2 "$rampart" "${gen[@]}" --jobs 1 --json "$work/gen-mpi.json" >"$work/gen-mpi.out" \
+mpirun -np 2 "$rampart" "${gen[@]}" --jobs 1 --json "$work/gen-mpi.json" >"$work/gen-mpi.out" \
   2>"$work/gen-mpi.err" || fail "mpirun -np 2 rampart batch --generate: $(cat "$work/gen-mpi.err")"
 cmp "$work/gen-jobs.out" "$work/gen-mpi.out" ||
   fail "generated tables differ: $(cat "$work/gen-jobs.out") --- $(cat "$work/gen-mpi.out")"
@@ -62,7 +64,7 @@ PY
 
 # 3. rank 1 killed once rank 0 gathers: the no-build world, seeds 5-10 (rank 1 runs 6, 8, 10, a few
 #    seconds each, so its last seed is still missing when the first run of the job has ended)
-"$mpiexec" -np 2 "$rampart" batch "$src/data/scenarios/no-build.yaml" --runs 6 --seed 5 --jobs 1 \
+mpirun -np 2 "$rampart" batch "$src/data/scenarios/no-build.yaml" --runs 6 --seed 5 --jobs 1 \
   >"$work/die.out" 2>"$work/die.err" &
 job=$!
 victim=""
