@@ -64,8 +64,10 @@ PY
 
 # 3. rank 1 killed once rank 0 gathers: the no-build world, seeds 5-10 (rank 1 runs 6, 8, 10, a few
 #    seconds each, so its last seed is still missing when the first run of the job has ended)
-mpirun -np 2 "$rampart" batch "$src/data/scenarios/no-build.yaml" --runs 6 --seed 5 --jobs 1 \
-  >"$work/die.out" 2>"$work/die.err" &
+#    (exec'd in the background subshell, so that $! is mpiexec itself, whose children are the ranks)
+(exec env ${RAMPART_MPI_ASAN_OPTIONS:+ASAN_OPTIONS=$RAMPART_MPI_ASAN_OPTIONS} "$mpiexec" -np 2 \
+  "$rampart" batch "$src/data/scenarios/no-build.yaml" --runs 6 --seed 5 --jobs 1 \
+  >"$work/die.out" 2>"$work/die.err") &
 job=$!
 victim=""
 for _ in $(seq 100); do  # up to 10 s for rank 1 to start: a child of this mpirun, rank 1
