@@ -16,7 +16,8 @@ export OMPI_MCA_rmaps_base_oversubscribe=1                       # 2 ranks even 
 export OMPI_MCA_odls_base_sigkill_timeout=10
 fail() { echo "FAIL: $*"; exit 1; }
 # RAMPART_MPI_ASAN_OPTIONS (set by tests/cli/CMakeLists.txt under the sanitizers): the ranks' ASAN_OPTIONS
-mpirun() { env ${RAMPART_MPI_ASAN_OPTIONS:+ASAN_OPTIONS=$RAMPART_MPI_ASAN_OPTIONS} "$mpiexec" "$@"; }
+mpi=(env ${RAMPART_MPI_ASAN_OPTIONS:+ASAN_OPTIONS=$RAMPART_MPI_ASAN_OPTIONS} "$mpiexec")
+mpirun() { "${mpi[@]}" "$@"; }
 
 # 1. Experiment I without recovery, seeds 1-4: successes and failures of several kinds
 batch=(batch "$src/data/scenarios/experiment1.yaml" --runs 4 --seed 1 --no-recovery)
@@ -65,7 +66,7 @@ PY
 # 3. rank 1 killed once rank 0 gathers: the no-build world, seeds 5-10 (rank 1 runs 6, 8, 10, a few
 #    seconds each, so its last seed is still missing when the first run of the job has ended)
 #    (exec'd in the background subshell, so that $! is mpiexec itself, whose children are the ranks)
-(exec env ${RAMPART_MPI_ASAN_OPTIONS:+ASAN_OPTIONS=$RAMPART_MPI_ASAN_OPTIONS} "$mpiexec" -np 2 \
+(exec "${mpi[@]}" -np 2 \
   "$rampart" batch "$src/data/scenarios/no-build.yaml" --runs 6 --seed 5 --jobs 1 \
   >"$work/die.out" 2>"$work/die.err") &
 job=$!
