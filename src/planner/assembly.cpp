@@ -47,7 +47,7 @@ void Executor::AssemblyStepDone(AssemblyPlanRun& run, const Design& d, std::size
        d.name, log.complete ? "complete" : "step", action, run.state());
 }
 
-void Executor::Build(Plan& plan, int snap, const Position2& goal) {
+MaybeEnd Executor::Build(Plan& plan, int snap, const Position2& goal) {
   const Design& d = *plan.design;
   BuiltStructure built;
   built.design = d.name;
@@ -79,7 +79,8 @@ void Executor::Build(Plan& plan, int snap, const Position2& goal) {
   const std::size_t si = result_.structures.size() - 1;
   // the pieces may already stand assembled as the design (paper §V-A: the ramp was fetched
   // assembled): then only carry and place it
-  RelookPieces(d, plan.tags);  // recovery: a ramp fetched assembled but seen minutes apart
+  RAMPART_RETURN_IF_ENDED(
+      RelookPieces(d, plan.tags));  // recovery: a ramp fetched assembled but seen minutes apart
   const std::optional<Pose2> assembled = AssembledSite(d, plan.tags);
   // recovery: part of it may stand assembled (a piece of it moved): only the rest is placed
   std::optional<StandingSubset> partial = assembled ? std::nullopt : PartlyAssembled(d, plan.tags);
@@ -109,7 +110,7 @@ void Executor::Build(Plan& plan, int snap, const Position2& goal) {
   const std::optional<Pose2> chosen = assembled ? assembled
                                       : partial ? std::optional<Pose2>(partial->site)
                                                 : ChooseSite(d, plan.pose, &no_site);
-  if (!chosen) End(Outcome::kCannotComplete, no_site, "");
+  if (!chosen) return End(Outcome::kCannotComplete, EndReason::kNoSite, no_site, "");
   const Pose2 site = *chosen;
   const bool single = d.pieces.size() == 1;
   std::map<int, Pose2> as_built;    // tag -> pose in the structure's frame
@@ -152,7 +153,7 @@ void Executor::Build(Plan& plan, int snap, const Position2& goal) {
       const Pose2 stance = site * Pose2(piece.pose.x() - kStance_m, 0, 0);
       bool joined_pair = false;  // recovery carry_joined: the piece carries its neighbour along
       for (int attempt = 0;; ++attempt) {
-        PickUp(tag, "pickUp" + kind);
+        RAMPART_RETURN_IF_ENDED(PickUp(tag, "pickUp" + kind));
         // a piece picked up again (to place it again) is part of the place action
         if (attempt == 0) AssemblyStepDone(assembly, d, si, "pickUp" + kind, k, "picked up");
         const double picked_s = robot_.Now();
@@ -160,7 +161,8 @@ void Executor::Build(Plan& plan, int snap, const Position2& goal) {
         // not against its planned slot: magnets join only faces that abut (§III-B)
         const std::optional<std::size_t> nb = PlacedNeighbour(d, k, placed);
         if (joined_pair && nb) {
-          const PlaceCheck c = PlaceJoinedPair(d, site, *nb, k, plan.tags, stance, kind);
+          RAMPART_ASSIGN_OR_END(const PlaceCheck c,
+                                PlaceJoinedPair(d, site, *nb, k, plan.tags, stance, kind));
           if (c.landed) {
             placed.push_back(k);
             if (c.seen) seen_placed.insert(tag);
@@ -169,8 +171,9 @@ void Executor::Build(Plan& plan, int snap, const Position2& goal) {
           if (!Recover("retry_place",
                        fmt::format("piece {} landed off its target; pick it up again", tag)) ||
               attempt >= options_.max_retries) {
-            End(Outcome::kFailed, fmt::format("piece {} could not be placed within tolerance", tag),
-                "hardware");
+            return End(Outcome::kFailed, EndReason::kPlacementOutOfTolerance,
+                       fmt::format("piece {} could not be placed within tolerance", tag),
+                       "hardware");
           }
           continue;
         }
@@ -217,8 +220,8 @@ void Executor::Build(Plan& plan, int snap, const Position2& goal) {
         const Learn learn = options_.recovery && nb && attempt > 0 ? Learn::kNever
                             : checkable                            ? Learn::kIfOff
                                                                    : Learn::kAlways;
-        PlaceCheck c = PlaceAt(tag, target, stance, "place" + kind, {tag}, tol_m, tol_rad, learn,
-                               std::nullopt, joint);
+        RAMPART_ASSIGN_OR_END(PlaceCheck c, PlaceAt(tag, target, stance, "place" + kind, {tag},
+                                                    tol_m, tol_rad, learn, std::nullopt, joint));
         if (covered && !c.landed && c.seen) {
           // recovery covered_joint: off the joint's tolerance but within the loose one, which
           // would have taken it; past the recovery cap it is taken so, as without recovery
@@ -256,8 +259,8 @@ void Executor::Build(Plan& plan, int snap, const Position2& goal) {
         if (c.seen && nb && attempt > 0)
           joined_pair = DraggedNeighbour(d, target, *nb, plan.tags[*nb], k, tag);
         if (!PlaceAgain(attempt, tag)) {
-          End(Outcome::kFailed, fmt::format("piece {} could not be placed within tolerance", tag),
-              "hardware");
+          return End(Outcome::kFailed, EndReason::kPlacementOutOfTolerance,
+                     fmt::format("piece {} could not be placed within tolerance", tag), "hardware");
         }
       }
       AssemblyStepDone(assembly, d, si, "place" + kind, k,
@@ -316,13 +319,14 @@ void Executor::Build(Plan& plan, int snap, const Position2& goal) {
     // the structure's own frame as built (fitted to the pieces seen): that frame, not the
     // site's, goes onto the feature
     axis = single ? Pose2() : FitDesign(d, plan.tags, seen_built).value_or(Pose2());
-    PickUp(near_tag, "pickUpStructure");
+    RAMPART_RETURN_IF_ENDED(PickUp(near_tag, "pickUpStructure"));
     // one piece is its own structure: the plan's pickUp is this one, its place the release at
     // the feature
     if (single && attempt == 0 && assembly.Current())
       AssemblyStepDone(assembly, d, si, assembly.Current()->action, 0, "picked up");
     if (!single) {
-      std::vector<int> left = LeftBehind(plan.tags, near_tag, frame, as_built, doubted);
+      RAMPART_ASSIGN_OR_END(std::vector<int> left,
+                            LeftBehind(plan.tags, near_tag, frame, as_built, doubted));
       if (!left.empty() && options_.recovery) {
         // a piece stacked on another stayed with its support, whose tag it may cover
         std::vector<std::size_t> slots;
@@ -342,9 +346,10 @@ void Executor::Build(Plan& plan, int snap, const Position2& goal) {
                                  "rest against them again",
                                  fmt::join(left, ", "), d.name)) ||
             attempt >= options_.max_retries) {
-          End(Outcome::kFailed, fmt::format("the {} does not hold together", d.name), "hardware");
+          return End(Outcome::kFailed, EndReason::kStructureFellApart,
+                     fmt::format("the {} does not hold together", d.name), "hardware");
         }
-        Rejoin(d, plan.tags, left, frame, as_built);
+        RAMPART_RETURN_IF_ENDED(Rejoin(d, plan.tags, left, frame, as_built));
         continue;
       }
     }
@@ -365,10 +370,12 @@ void Executor::Build(Plan& plan, int snap, const Position2& goal) {
     // view while the structure is carried): the feature moves with the landmark's shift
     Pose2 feature = plan.pose;
     if (d.kind == "ramp" && ledge_landmark_) {
-      if (const auto now = RelocalizeLedge(plan.pose)) feature = *now;
+      RAMPART_ASSIGN_OR_END(const auto now, RelocalizeLedge(plan.pose));
+      if (now) feature = *now;
     } else if (d.kind == "ramp") {
       // no landmark (a platform): the edge itself is seen again
-      if (const auto now = RelookLedge(plan.pose, plan.size_m)) feature = *now;
+      RAMPART_ASSIGN_OR_END(const auto now, RelookLedge(plan.pose, plan.size_m));
+      if (now) feature = *now;
     }
     if (d.kind == "bridge" && !seen_gap) {
       feature = AlongFeltEdge(plan);
@@ -379,11 +386,12 @@ void Executor::Build(Plan& plan, int snap, const Position2& goal) {
       // turns): the gap is seen again, holding the bridge, and the bridge goes where it is now
       if (!single && !sighted) {
         sighted = true;
-        if (const std::optional<Pose2> now =
-                SightGap(d, feature, plan.size_m, plan.narrowed_m, camera_shift_m,
-                         FeltEdgeShift(plan.pose, plan.size_m, felt_drops_, kFeltFront_m,
-                                       kFeltEdgeWindow_m, 0.0)
-                             .has_value())) {
+        RAMPART_ASSIGN_OR_END(const std::optional<Pose2> now,
+                              SightGap(d, feature, plan.size_m, plan.narrowed_m, camera_shift_m,
+                                       FeltEdgeShift(plan.pose, plan.size_m, felt_drops_,
+                                                     kFeltFront_m, kFeltEdgeWindow_m, 0.0)
+                                           .has_value()));
+        if (now) {
           seen_gap = *now;
           feature = *now;
         }
@@ -406,8 +414,9 @@ void Executor::Build(Plan& plan, int snap, const Position2& goal) {
             ? std::optional<Pose2>(target.Inverse() * feature * Pose2(-kRampBackOff_m, 0, 0) *
                                    feature.Inverse() * target)
             : std::nullopt;
-    const PlaceCheck c = PlaceAt(ref_tag, target, stance, "placeStructure", plan.tags, kPlaceTol_m,
-                                 kPlaceTolRad, Learn::kAlways, back_off);
+    RAMPART_ASSIGN_OR_END(const PlaceCheck c,
+                          PlaceAt(ref_tag, target, stance, "placeStructure", plan.tags, kPlaceTol_m,
+                                  kPlaceTolRad, Learn::kAlways, back_off));
     // where the structure lies now: fitted to the pieces seen after the release (two or more,
     // or a wedge, whose heading is whole), else by its reference piece, else as sent; pieces
     // not seen follow it
@@ -422,7 +431,9 @@ void Executor::Build(Plan& plan, int snap, const Position2& goal) {
     // recovery: a bridge that landed where it was sent may still lie off the gap, when the
     // estimate drifted since the gap was mapped: it is checked against the gap seen again
     if (c.landed && d.kind == "bridge" && !single) {
-      if (const std::optional<Pose2> gap = RelookGap(d, frame * axis, feature, camera_shift_m)) {
+      RAMPART_ASSIGN_OR_END(const std::optional<Pose2> gap,
+                            RelookGap(d, frame * axis, feature, camera_shift_m));
+      if (gap) {
         seen_gap = *gap;
         continue;
       }
@@ -431,8 +442,8 @@ void Executor::Build(Plan& plan, int snap, const Position2& goal) {
     if (!Recover("retry_place",
                  fmt::format("{} landed off the feature; pick it up again", d.name)) ||
         attempt >= options_.max_retries) {
-      End(Outcome::kFailed, fmt::format("{} could not be placed on the feature", d.name),
-          "hardware");
+      return End(Outcome::kFailed, EndReason::kStructureNotPlaced,
+                 fmt::format("{} could not be placed on the feature", d.name), "hardware");
     }
   }
   for (int tag : plan.tags) belief_.mutable_pieces()[tag].used = true;
@@ -442,37 +453,45 @@ void Executor::Build(Plan& plan, int snap, const Position2& goal) {
   result_.structures[si].z_m = robot_.EstimatedPose().z_m;
   Emit("structure", fmt::format("{} placed at {}", d.name, plan.pose.ToString()), d.name, "placed");
   // the two regions the feature links are now connected: use the structure
-  const library::Behaviour& b =
-      Ensure(Requirement(d.use_action),
-             d.kind == "bridge" ? Env("bridge", "length_m", d.length_m)
-                                : Env("ramp", "incline_deg", d.incline_deg),
-             d.use_action);
+  RAMPART_ASSIGN_OR_END(const library::Behaviour& b,
+                        Ensure(Requirement(d.use_action),
+                               d.kind == "bridge" ? Env("bridge", "length_m", d.length_m)
+                                                  : Env("ramp", "incline_deg", d.incline_deg),
+                               d.use_action));
   // drive on along the structure as it lies, as the robot last saw it
   Pose2 lies = frame * axis;
   const double foot_z = robot_.EstimatedPose().z_m;  // the ground its near end stands on
-  if (d.kind == "bridge" && goal_color_) ResightZone(*goal_color_, lies, d);
+  if (d.kind == "bridge" && goal_color_) {
+    RAMPART_RETURN_IF_ENDED(ResightZone(*goal_color_, lies, d));
+  }
   for (int attempt = 0;; ++attempt) {
-    const std::optional<double> run_up = ReachFoot(lies, x_min, d.use_action);
+    RAMPART_ASSIGN_OR_END(const std::optional<double> run_up, ReachFoot(lies, x_min, d.use_action));
     if (!run_up) {
-      if (!Correct("replan", "could not reach the structure's foot", attempt < kReplans) ||
-          attempt >= options_.max_retries)
-        End(Outcome::kFailed, "could not reach the structure's foot", "navigation");
-      if (const auto again = ReplaceRamp(d, plan, near_tag, ref_tag, axis, as_built.at(ref_tag),
-                                         x_min, FailureReason::kNone))
-        lies = *again;
+      RAMPART_ASSIGN_OR_END(
+          const bool replanned,
+          CorrectReplan("could not reach the structure's foot", attempt < kReplans));
+      if (!replanned || attempt >= options_.max_retries)
+        return End(Outcome::kFailed, EndReason::kFootUnreachable,
+                   "could not reach the structure's foot", "navigation");
+      RAMPART_ASSIGN_OR_END(const auto again,
+                            ReplaceRamp(d, plan, near_tag, ref_tag, axis, as_built.at(ref_tag),
+                                        x_min, FailureReason::kNone));
+      if (again) lies = *again;
       continue;
     }
     const Pose2 start = lies * Pose2(x_min - 0.04 - *run_up, 0, 0);
     const double dist = *run_up + d.length_m + (d.kind == "bridge" ? 0.20 : 0.12);
     BehaviourStatus st;
     if (d.kind == "bridge") {
-      st = Execute(CrossBridge{start, dist}, b.name, d.use_action);
+      RAMPART_ASSIGN_OR_END(st, Execute(CrossBridge{start, dist}, b.name, d.use_action));
     } else {
-      st = Execute(ClimbRamp{start, dist}, b.name, d.use_action);
+      RAMPART_ASSIGN_OR_END(st, Execute(ClimbRamp{start, dist}, b.name, d.use_action));
     }
     if (st.succeeded()) break;
     if (!Recover("retry_" + d.use_action, st.message) || attempt >= options_.max_retries) {
-      End(Outcome::kFailed, fmt::format("{} failed: {}", d.use_action, st.message),
+      return End(
+          Outcome::kFailed, EndReason::kTraverseFailed,
+          fmt::format("{} failed: {}", d.use_action, st.message),
           st.failure == FailureReason::kTooSteep ? "navigation" : CategoryOfFailure(st.failure));
     }
     // stopped on the structure (or before it): back down the way it came, look at the
@@ -480,16 +499,18 @@ void Executor::Build(Plan& plan, int snap, const Position2& goal) {
     const Pose2 stopped = robot_.EstimatedPose().pose;
     const double stopped_z = robot_.EstimatedPose().z_m;
     if (d.kind == "ramp") {
-      BackDownRamp(start, foot_z, d.use_action);
+      RAMPART_RETURN_IF_ENDED(BackDownRamp(start, foot_z, d.use_action));
     } else if (d.kind == "bridge") {
-      BackOffBridge(start, foot_z, b, d.use_action);
+      RAMPART_RETURN_IF_ENDED(BackOffBridge(start, foot_z, b, d.use_action));
     } else {
-      BackOff(start, foot_z, d.use_action);
+      RAMPART_RETURN_IF_ENDED(BackOff(start, foot_z, d.use_action));
     }
     if (st.failure == FailureReason::kDropAhead || st.failure == FailureReason::kBlockedByLedge) {
-      if (const auto again =
-              ReplaceRamp(d, plan, near_tag, ref_tag, axis, as_built.at(ref_tag), x_min, st.failure,
-                          stopped * Position2(kStepFront_m, 0.0), stopped_z - foot_z)) {
+      RAMPART_ASSIGN_OR_END(
+          const auto again,
+          ReplaceRamp(d, plan, near_tag, ref_tag, axis, as_built.at(ref_tag), x_min, st.failure,
+                      stopped * Position2(kStepFront_m, 0.0), stopped_z - foot_z));
+      if (again) {
         lies = *again;
         // a ramp set down again is climbed afresh: a command lost on its climb is retried
         // as on the first placement's (a lost command is as likely on any climb), the
@@ -512,8 +533,9 @@ void Executor::Build(Plan& plan, int snap, const Position2& goal) {
     // across the edge the wheels felt
     if (seen && d.kind == "bridge" && st.failure == FailureReason::kDropAhead &&
         stopped_z - foot_z <= options_.navigation.level_tolerance_m) {
-      if (const auto again = ReplaceBridge(d, plan, near_tag, ref_tag, lies, stopped, foot_z))
-        lies = *again;
+      RAMPART_ASSIGN_OR_END(const auto again,
+                            ReplaceBridge(d, plan, near_tag, ref_tag, lies, stopped, foot_z));
+      if (again) lies = *again;
     }
   }
   result_.structures[si].used = true;
@@ -521,6 +543,7 @@ void Executor::Build(Plan& plan, int snap, const Position2& goal) {
   Emit("structure", fmt::format("{} {}", d.kind == "bridge" ? "crossed" : "climbed", d.name),
        d.name, d.kind == "bridge" ? "crossed" : "climbed");
   Observe();
+  return {};
 }
 
 }  // namespace rampart::planner::internal

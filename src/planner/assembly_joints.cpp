@@ -24,24 +24,24 @@ std::optional<Pose2> Executor::AssembledSite(const Design& d, const std::vector<
  * The robot looks at the pieces again, all in the same downward frames, from kRelook_m before
  * their centre (toward it from where it is, else turned by up to 70 degrees), and moves each
  * inferred block under its wedge as seen now (Belief::FollowHiddenBlocks). Once a mission. */
-void Executor::RelookPieces(const Design& d, const std::vector<int>& tags) {
-  if (!options_.recovery || relooked_ || d.pieces.size() < 2) return;
+MaybeEnd Executor::RelookPieces(const Design& d, const std::vector<int>& tags) {
+  if (!options_.recovery || relooked_ || d.pieces.size() < 2) return {};
   bool inferred = false;
   Position2 c(0, 0);
   for (int tag : tags) {
     const auto it = belief_.pieces().find(tag);
-    if (it == belief_.pieces().end() || it->second.carried || it->second.used) return;
+    if (it == belief_.pieces().end() || it->second.carried || it->second.used) return {};
     inferred |= it->second.inferred;
     c += it->second.pose.translation();
   }
   c /= static_cast<double>(tags.size());
-  if (!inferred || AssembledSite(d, tags)) return;
+  if (!inferred || AssembledSite(d, tags)) return {};
   if (!Recover("relook_pieces",
                fmt::format("the {}'s pieces do not stand as designed on the map (a block "
                            "inferred under a wedge; sightings minutes apart): look at them "
                            "again from {:.2f} m before {:.2f}, {:.2f}",
                            d.name, kRelook_m, c.x(), c.y())))
-    return;
+    return {};
   relooked_ = true;
   Position2 dir = c - robot_.EstimatedPose().pose.translation();
   dir = dir.norm() > 1e-6 ? Position2(dir / dir.norm()) : Position2(1, 0);
@@ -51,7 +51,8 @@ void Executor::RelookPieces(const Design& d, const std::vector<int>& tags) {
     const double a = a0 + turn;
     const Position2 view = c - kRelook_m * Position2(std::cos(a), std::sin(a));
     if (!IsStandable(view)) continue;
-    if (DriveTo(view, 0.05, a, "look at the pieces") == Reach::kArrived) {
+    RAMPART_ASSIGN_OR_END(const Reach drove, DriveTo(view, 0.05, a, "look at the pieces"));
+    if (drove == Reach::kArrived) {
       arrived = true;
       break;
     }
@@ -71,6 +72,7 @@ void Executor::RelookPieces(const Design& d, const std::vector<int>& tags) {
                    fmt::join(poses, ", "), moved,
                    AssembledSite(d, tags) ? "they stand as designed" : "still not as designed"),
        "detected");
+  return {};
 }
 
 /** The largest part of design @p d whose seen pieces @p tags already stand as the design's
@@ -160,13 +162,15 @@ Pose2 Executor::AgainstNeighbour(const Design& d, const Pose2& site, std::size_t
  * along turned with the robot. A piece whose tag cannot be seen from here is not listed, unless
  * it is in @p doubted (its joint could not be confirmed when it was made) and recovery
  * `look_behind` looks at it from its tag's side; a piece looked at leaves @p doubted. */
-std::vector<int> Executor::LeftBehind(const std::vector<int>& tags, int near_tag,
-                                      const Pose2& frame, const std::map<int, Pose2>& as_built,
-                                      std::set<int>& doubted) {
-  Ensure("drive", "flat", "check the lift");
+Result<std::vector<int>> Executor::LeftBehind(const std::vector<int>& tags, int near_tag,
+                                              const Pose2& frame,
+                                              const std::map<int, Pose2>& as_built,
+                                              std::set<int>& doubted) {
+  RAMPART_RETURN_IF_ENDED(Ensure("drive", "flat", "check the lift"));
   const Pose2 lifted_at = robot_.EstimatedPose().pose;
   const double yaw = lifted_at.yaw();
-  const BehaviourStatus st = Execute(TurnInPlace{yaw + 0.35}, "turn", "check the lift");
+  RAMPART_ASSIGN_OR_END(const BehaviourStatus st,
+                        Execute(TurnInPlace{yaw + 0.35}, "turn", "check the lift"));
   if (!st.succeeded()) return {};
   std::vector<int> left;
   for (int look = 0; look < 2; ++look) {
@@ -198,8 +202,9 @@ std::vector<int> Executor::LeftBehind(const std::vector<int>& tags, int near_tag
       break;
     ++looked_behind_;
     doubted.erase(tag);  // looked at once: seen or not, it is not looked at again
-    if (DriveTo(view.translation(), 0.05, view.yaw(), "check the lift") != Reach::kArrived)
-      continue;
+    RAMPART_ASSIGN_OR_END(const Reach drove,
+                          DriveTo(view.translation(), 0.05, view.yaw(), "check the lift"));
+    if (drove != Reach::kArrived) continue;
     for (int look = 0; look < 2; ++look) Observe();
     const SeenPiece& q = belief_.pieces().at(tag);
     const bool fresh = robot_.Now() - q.seen_s <= 0.5;
@@ -217,8 +222,9 @@ std::vector<int> Executor::LeftBehind(const std::vector<int>& tags, int near_tag
 /** Sets the carried part of a structure (@p tags but @p left) down against the part that
  * stayed behind: one carried piece beside a piece left behind goes against it as the robot
  * sees it now, the rest of the carried part moves with it rigidly. */
-void Executor::Rejoin(const Design& d, const std::vector<int>& tags, const std::vector<int>& left,
-                      const Pose2& frame, const std::map<int, Pose2>& as_built) {
+MaybeEnd Executor::Rejoin(const Design& d, const std::vector<int>& tags,
+                          const std::vector<int>& left, const Pose2& frame,
+                          const std::map<int, Pose2>& as_built) {
   std::vector<int> carried;
   std::vector<std::size_t> left_slots;
   for (std::size_t k = 0; k < tags.size(); ++k) {
@@ -247,7 +253,9 @@ void Executor::Rejoin(const Design& d, const std::vector<int>& tags, const std::
   const Pose2 now = frame * as_built.at(ref);
   const Pose2 target = move ? *move * now : now;
   const Pose2 stance = frame * Pose2(d.pieces[slot(ref)].pose.x() - kStance_m, 0, 0);
-  PlaceAt(ref, target, stance, "placeStructure", carried, kJoinTol_m, kJoinTolRad, Learn::kIfOff);
+  RAMPART_RETURN_IF_ENDED(PlaceAt(ref, target, stance, "placeStructure", carried, kJoinTol_m,
+                                  kJoinTolRad, Learn::kIfOff));
+  return {};
 }
 
 /** The frame of structure @p d as it lies, fitted to its pieces seen in the last half second
@@ -278,11 +286,12 @@ std::optional<Pose2> Executor::FitFresh(const Design& d, const std::vector<int>&
  * top is then set kRampShort_m short of the felt step (kept within 15 cm), when that is further
  * back than the 2 cm step. At most three times a mission; off without recovery.
  * @returns where the ramp lies now (fitted to its pieces seen), or nullopt when not re-placed. */
-std::optional<Pose2> Executor::ReplaceRamp(const Design& d, const Plan& plan, int near_tag,
-                                           int ref_tag, const Pose2& axis,
-                                           const Pose2& ref_in_structure, double x_min,
-                                           FailureReason why, std::optional<Position2> felt_step,
-                                           double stopped_above_foot_m) {
+Result<std::optional<Pose2>> Executor::ReplaceRamp(const Design& d, const Plan& plan, int near_tag,
+                                                   int ref_tag, const Pose2& axis,
+                                                   const Pose2& ref_in_structure, double x_min,
+                                                   FailureReason why,
+                                                   std::optional<Position2> felt_step,
+                                                   double stopped_above_foot_m) {
   if (d.kind != "ramp" || d.pieces.size() < 2 || !ledge_landmark_ || replaced_ramp_ >= 3)
     return std::nullopt;
   // a drop means a gap wider than the 3 cm the wheels bridge: at least that much nearer (a
@@ -319,20 +328,22 @@ std::optional<Pose2> Executor::ReplaceRamp(const Design& d, const Plan& plan, in
   ++replaced_ramp_;
   ramp_short_m_ = short_of;
   Observe();
-  PickUp(near_tag, "pickUpStructure");
+  RAMPART_RETURN_IF_ENDED(PickUp(near_tag, "pickUpStructure"));
   for (int tag : plan.tags) {
     belief_.mutable_pieces()[tag].carried = true;
     ClearUnder(tag);
   }
-  const Pose2 feature = RelocalizeLedge(plan.pose).value_or(plan.pose);
+  RAMPART_ASSIGN_OR_END(const std::optional<Pose2> relocalized, RelocalizeLedge(plan.pose));
+  const Pose2 feature = relocalized.value_or(plan.pose);
   ramp_ledge_ = feature;
   const Pose2 target =
       feature * Pose2(-ramp_longer_ - short_of, 0, 0) * axis.Inverse() * ref_in_structure;
   const Pose2 stance = feature * Pose2(x_min - kStance_m, 0, 0);
   const Pose2 back =
       target.Inverse() * feature * Pose2(-kRampBackOff_m, 0, 0) * feature.Inverse() * target;
-  const PlaceCheck c = PlaceAt(ref_tag, target, stance, "placeStructure", plan.tags, kPlaceTol_m,
-                               kPlaceTolRad, Learn::kAlways, back);
+  RAMPART_ASSIGN_OR_END(const PlaceCheck c,
+                        PlaceAt(ref_tag, target, stance, "placeStructure", plan.tags, kPlaceTol_m,
+                                kPlaceTolRad, Learn::kAlways, back));
   const std::optional<Pose2> lies = FitFresh(d, plan.tags);
   const Pose2 frame = lies     ? *lies * axis.Inverse()
                       : c.seen ? belief_.pieces().at(ref_tag).pose * ref_in_structure.Inverse()
@@ -356,9 +367,9 @@ std::optional<Pose2> Executor::ReplaceRamp(const Design& d, const Plan& plan, in
  * axis so that its near end rests before the felt edge by half what it is longer than the gap
  * on the map (BridgeShiftToFeltEdge). Twice a mission; off without recovery. @returns where it
  * lies now (fitted to its pieces seen), or nullopt when not re-placed. */
-std::optional<Pose2> Executor::ReplaceBridge(const Design& d, const Plan& plan, int near_tag,
-                                             int ref_tag, const Pose2& lies, const Pose2& stopped,
-                                             double foot_z) {
+Result<std::optional<Pose2>> Executor::ReplaceBridge(const Design& d, const Plan& plan,
+                                                     int near_tag, int ref_tag, const Pose2& lies,
+                                                     const Pose2& stopped, double foot_z) {
   if (replaced_bridge_ >= 2) return std::nullopt;
   double x0 = 1e9, x1 = -1e9;
   for (const Design::Piece& p : d.pieces) {
@@ -384,15 +395,15 @@ std::optional<Pose2> Executor::ReplaceBridge(const Design& d, const Plan& plan, 
   ++replaced_bridge_;
   const Pose2 moved = lies * Pose2(*shift, 0.0, 0.0);
   const Pose2 ref_now = belief_.pieces().at(ref_tag).pose;
-  PickUp(near_tag, "pickUpStructure");
+  RAMPART_RETURN_IF_ENDED(PickUp(near_tag, "pickUpStructure"));
   for (int tag : plan.tags) {
     belief_.mutable_pieces()[tag].carried = true;
     ClearUnder(tag);
   }
   const Pose2 target = moved * lies.Inverse() * ref_now;
   const Pose2 stance = moved * Pose2(x0 + 0.04 - kStance_m, 0, 0);
-  PlaceAt(ref_tag, target, stance, "placeStructure", plan.tags, kPlaceTol_m, kPlaceTolRad,
-          Learn::kNever);
+  RAMPART_RETURN_IF_ENDED(PlaceAt(ref_tag, target, stance, "placeStructure", plan.tags, kPlaceTol_m,
+                                  kPlaceTolRad, Learn::kNever));
   const Pose2 now = FitFresh(d, plan.tags).value_or(moved);
   const Pose2 frame = now * lies.Inverse();
   for (int tag : plan.tags) {

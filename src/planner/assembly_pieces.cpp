@@ -49,7 +49,7 @@ bool Executor::AssignPieces(const Design& d, std::vector<int>* tags) const {
   return true;
 }
 
-void Executor::PickUp(int tag, const std::string& action) {
+MaybeEnd Executor::PickUp(int tag, const std::string& action) {
   for (int attempt = 0;; ++attempt) {
     const SeenPiece p = belief_.pieces().at(tag);
     // stand kStance_m from it, facing it, on the side nearest the robot that has room
@@ -86,19 +86,28 @@ void Executor::PickUp(int tag, const std::string& action) {
     if (!stance) {
       // recovery: hemmed in by inflated obstacles (a table's edge, a piece): step out onto the
       // nearest free ground, look again, and search for a stance from there
-      if (attempt < 2 && StepOntoFreeGround(g, here, fmt::format("piece {}", tag), action))
-        continue;
-      End(Outcome::kFailed, fmt::format("no room to reach piece {}", tag), "navigation");
+      if (attempt < 2) {
+        RAMPART_ASSIGN_OR_END(const bool stepped,
+                              StepOntoFreeGround(g, here, fmt::format("piece {}", tag), action));
+        if (stepped) continue;
+      }
+      return End(Outcome::kFailed, EndReason::kNoStanceAtPiece,
+                 fmt::format("no room to reach piece {}", tag), "navigation");
     }
-    if (DriveTo(stance->translation(), 0.02, stance->yaw(), action, tag) != Reach::kArrived) {
-      if (!Correct("replan", fmt::format("could not reach piece {}", tag), attempt < kReplans) ||
-          attempt >= options_.max_retries)
-        End(Outcome::kFailed, fmt::format("could not reach piece {}", tag), "navigation");
+    RAMPART_ASSIGN_OR_END(const Reach drove,
+                          DriveTo(stance->translation(), 0.02, stance->yaw(), action, tag));
+    if (drove != Reach::kArrived) {
+      RAMPART_ASSIGN_OR_END(
+          const bool replanned,
+          CorrectReplan(fmt::format("could not reach piece {}", tag), attempt < kReplans));
+      if (!replanned || attempt >= options_.max_retries)
+        return End(Outcome::kFailed, EndReason::kPieceUnreachable,
+                   fmt::format("could not reach piece {}", tag), "navigation");
       continue;
     }
     Observe();  // re-perceive the piece before grasping
-    const library::Behaviour& b = Ensure(action, "flat", action);
-    const BehaviourStatus st = Execute(PickUpCmd(tag), b.name, action);
+    RAMPART_ASSIGN_OR_END(const library::Behaviour& b, Ensure(action, "flat", action));
+    RAMPART_ASSIGN_OR_END(const BehaviourStatus st, Execute(PickUpCmd(tag), b.name, action));
     // a behaviour that failed after the grasp still holds the piece: the robot knows what it
     // carries
     if (st.succeeded() || robot_.State().carried_tag >= 0) {
@@ -114,15 +123,17 @@ void Executor::PickUp(int tag, const std::string& action) {
                  -1,
                  -1,
                  {tag}});
-      return;
+      return {};
     }
     if (!Recover("retry_pickup", st.message) || attempt >= options_.max_retries) {
-      End(Outcome::kFailed, fmt::format("pick-up of piece {} failed: {}", tag, st.message),
-          st.failure == FailureReason::kNothingInReach ? "perception"
-                                                       : CategoryOfFailure(st.failure));
+      return End(Outcome::kFailed, EndReason::kPickFailed,
+                 fmt::format("pick-up of piece {} failed: {}", tag, st.message),
+                 st.failure == FailureReason::kNothingInReach ? "perception"
+                                                              : CategoryOfFailure(st.failure));
     }
     Observe();
   }
+  return {};
 }
 
 /** The robot lifted piece @p tag: where it stood is now the ground it stood on. */
@@ -169,17 +180,17 @@ bool Executor::PlaceAgain(int attempt, int tag) {
  * which the caller re-picks). With a @p blocked_step (a ramp against its ledge), a placement the
  * target's solid refused (the structure would go into the ledge: the robot's estimate has
  * drifted toward it) is retried with the target moved by that step each time. */
-Executor::PlaceCheck Executor::PlaceAt(int ref_tag, Pose2 target, Pose2 stance,
-                                       const std::string& action,
-                                       const std::vector<int>& carried_tags, double tol_m,
-                                       double tol_rad, Learn learn,
-                                       std::optional<Pose2> blocked_step,
-                                       const std::function<std::optional<std::string>()>& joint) {
+Result<Executor::PlaceCheck> Executor::PlaceAt(
+    int ref_tag, Pose2 target, Pose2 stance, const std::string& action,
+    const std::vector<int>& carried_tags, double tol_m, double tol_rad, Learn learn,
+    std::optional<Pose2> blocked_step, const std::function<std::optional<std::string>()>& joint) {
   int turned_stances = 0;  // turned_stance recoveries of this placement
   for (int attempt = 0;; ++attempt) {
     // the arm reaches 0.035-0.445 m ahead: a stance up to 6 cm off still places the piece
-    Reach reach = DriveTo(stance.translation(), 0.02, stance.yaw(), action);
-    if (reach == Reach::kNoPath) reach = DriveTo(stance.translation(), 0.06, stance.yaw(), action);
+    RAMPART_ASSIGN_OR_END(Reach reach, DriveTo(stance.translation(), 0.02, stance.yaw(), action));
+    if (reach == Reach::kNoPath) {
+      RAMPART_ASSIGN_OR_END(reach, DriveTo(stance.translation(), 0.06, stance.yaw(), action));
+    }
     if (reach != Reach::kArrived) {
       const map::ElevationMap m = WorkingMap();
       const NavGrid g = Grid(m);
@@ -205,22 +216,23 @@ Executor::PlaceCheck Executor::PlaceAt(int ref_tag, Pose2 target, Pose2 stance,
           }
         }
       }
-      if (!Correct("replan", why, attempt < kReplans) || attempt >= options_.max_retries)
-        End(Outcome::kFailed, why, "navigation");
+      RAMPART_ASSIGN_OR_END(const bool replanned, CorrectReplan(why, attempt < kReplans));
+      if (!replanned || attempt >= options_.max_retries)
+        return End(Outcome::kFailed, EndReason::kPlaceStanceUnreachable, why, "navigation");
       continue;
     }
-    const library::Behaviour& b = Ensure(action, "flat", action);
+    RAMPART_ASSIGN_OR_END(const library::Behaviour& b, Ensure(action, "flat", action));
     planner::Place cmd;
     // what the last placements taught about the arm's bias (recovery: mis-calibrated encoders
     // put every piece off by the same amount)
     cmd.target = target * place_bias_.Inverse();
     last_command_ = cmd.target;
-    const BehaviourStatus st = Execute(cmd, b.name, action);
+    RAMPART_ASSIGN_OR_END(const BehaviourStatus st, Execute(cmd, b.name, action));
     if (st.succeeded()) break;
     if (robot_.State().carried_tag < 0) break;  // released before the failure: it is down
     if (!Recover("retry_place", st.message) || attempt >= options_.max_retries) {
-      End(Outcome::kFailed, fmt::format("placing failed: {}", st.message),
-          CategoryOfFailure(st.failure));
+      return End(Outcome::kFailed, EndReason::kPlaceFailed,
+                 fmt::format("placing failed: {}", st.message), CategoryOfFailure(st.failure));
     }
     if (blocked_step && st.failure == FailureReason::kPlacementBlocked) {
       // the stance moves with the target: the arm's reach from it stays the same
@@ -250,7 +262,7 @@ Executor::PlaceCheck Executor::PlaceAt(int ref_tag, Pose2 target, Pose2 stance,
          fmt::format("placed piece {} not seen afterwards; taken to be at {}", ref_tag,
                      s.pose.ToString()),
          "lost");
-    return {true, false};  // cannot check; go on
+    return PlaceCheck{true, false};  // cannot check; go on
   }
   const auto it = belief_.pieces().find(ref_tag);
   const double err = (it->second.pose.translation() - target.translation()).norm();
@@ -292,7 +304,7 @@ Executor::PlaceCheck Executor::PlaceAt(int ref_tag, Pose2 target, Pose2 stance,
              -1,
              {ref_tag}});
   if (joined) landed = Recover("accept_joint", *joined);
-  return {landed, true};
+  return PlaceCheck{landed, true};
 }
 
 /** For recovery `accept_joint`: piece @p tag of slot @p k of @p d, placed against its neighbour
@@ -349,28 +361,31 @@ bool Executor::DraggedNeighbour(const Design& d, const Pose2& target, std::size_
  * from @p stance, and checks it within kLooseTol_m and piece @p k flush against it within
  * kJointSeenTol_m (AbutsFlush; an unseen piece @p k is taken to be where the joint holds it).
  * Nothing is learnt of the arm's bias (the pair was grasped by the other piece). */
-Executor::PlaceCheck Executor::PlaceJoinedPair(const Design& d, const Pose2& site, std::size_t j,
-                                               std::size_t k, const std::vector<int>& tags,
-                                               const Pose2& stance, const std::string& kind) {
+Result<Executor::PlaceCheck> Executor::PlaceJoinedPair(const Design& d, const Pose2& site,
+                                                       std::size_t j, std::size_t k,
+                                                       const std::vector<int>& tags,
+                                                       const Pose2& stance,
+                                                       const std::string& kind) {
   const int tag_j = tags[j], tag = tags[k];
   belief_.mutable_pieces()[tag_j].carried = true;
   const Design::Piece& pj = d.pieces[j];
   const Pose2 target_j =
       site * Pose2(pj.pose.x() + 0.003 * pj.pose.x() / 0.08, pj.pose.y(), pj.pose.yaw());
-  const PlaceCheck cj = PlaceAt(tag_j, target_j, stance, "place" + kind, {tag, tag_j}, kLooseTol_m,
-                                kPlaceTolRad, Learn::kNever);
-  if (!cj.landed) return {false, cj.seen};
+  RAMPART_ASSIGN_OR_END(const PlaceCheck cj,
+                        PlaceAt(tag_j, target_j, stance, "place" + kind, {tag, tag_j}, kLooseTol_m,
+                                kPlaceTolRad, Learn::kNever));
+  if (!cj.landed) return PlaceCheck{false, cj.seen};
   const SeenPiece& p = belief_.pieces().at(tag);
   const Pose2 flush = AgainstNeighbour(d, site, j, tag_j, k, false, 0.0);
   if (robot_.Now() - p.seen_s > 0.5) {
     SeenPiece& s = belief_.mutable_pieces()[tag];
     s.pose = flush;
     s.sightings = 0;
-    return {true, false};
+    return PlaceCheck{true, false};
   }
   const bool ok =
       AbutsFlush(p.pose, flush, p.kind == PieceKind::kBlock, kJointSeenTol_m, kPlaceTolRad);
-  return {ok, true};
+  return PlaceCheck{ok, true};
 }
 
 /** For recovery `turned_stance`: a stance as far from @p target as @p stance, turned about the

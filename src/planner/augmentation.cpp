@@ -406,7 +406,7 @@ std::optional<Pose2> Executor::FitDesign(const Design& d, const std::vector<int>
 
 /** Chooses a structure for characterization @p snap (Choose) and, if there is one, marks its
  * feature chosen and builds it. @returns false with @p why when nothing can be built. */
-bool Executor::ChooseAndBuild(int snap, const Position2& goal, NoPlan* why) {
+Result<bool> Executor::ChooseAndBuild(int snap, const Position2& goal, NoPlan* why) {
   std::optional<Plan> plan = Choose(snap, goal, why);
   if (!plan) return false;
   gap_look_.reset();
@@ -414,7 +414,8 @@ bool Executor::ChooseAndBuild(int snap, const Position2& goal, NoPlan* why) {
     // recovery: the gap's width decides the bridge, and the map it was measured on mixes
     // frames from poses minutes apart (and the robot's own footprint at the edge): measure it
     // again in fresh frames from one viewpoint before building
-    if (const std::optional<int> fresh = RemeasureGap(*plan, snap, goal)) {
+    RAMPART_ASSIGN_OR_END(const std::optional<int> fresh, RemeasureGap(*plan, snap, goal));
+    if (fresh) {
       NoPlan fresh_why;
       min_gap_m_ = plan->size_m;
       fresh_wider_m_ = 0.0;
@@ -459,9 +460,9 @@ bool Executor::ChooseAndBuild(int snap, const Position2& goal, NoPlan* why) {
   snap = RecalibrateBeforeBuilding(snap, goal, &*plan);
   result_.characterizations[snap].chosen_feature = plan->feature;
   if (plan->unaided) {
-    ClimbUnaided(*plan, snap);
+    RAMPART_RETURN_IF_ENDED(ClimbUnaided(*plan, snap));
   } else {
-    Build(*plan, snap, goal);
+    RAMPART_RETURN_IF_ENDED(Build(*plan, snap, goal));
   }
   return true;
 }

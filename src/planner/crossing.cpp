@@ -11,11 +11,12 @@ namespace rampart::planner::internal {
  * robot's own footprint, an edge felt there, a piece seen near it), recovery tries starts
  * further back and nearer along the same axis (`alternative_stance`). @returns the run-up (the
  * start's distance before the near end) of the start reached, or nullopt. */
-std::optional<double> Executor::ReachFoot(const Pose2& lies, double x_min,
-                                          const std::string& action) {
+Result<std::optional<double>> Executor::ReachFoot(const Pose2& lies, double x_min,
+                                                  const std::string& action) {
   const Pose2 nominal = lies * Pose2(x_min - 0.04 - kRunUp_m, 0, 0);
-  if (DriveTo(nominal.translation(), 0.02, nominal.yaw(), action) == Reach::kArrived)
-    return kRunUp_m;
+  RAMPART_ASSIGN_OR_END(const Reach drove,
+                        DriveTo(nominal.translation(), 0.02, nominal.yaw(), action));
+  if (drove == Reach::kArrived) return kRunUp_m;
   for (const double run_up : kAlternativeRunUps_m) {
     const Pose2 start = lies * Pose2(x_min - 0.04 - run_up, 0, 0);
     if (!Recover("alternative_stance",
@@ -23,7 +24,9 @@ std::optional<double> Executor::ReachFoot(const Pose2& lies, double x_min,
                              "({:.2f} m before it)",
                              nominal.ToString(), start.ToString(), run_up)))
       return std::nullopt;
-    if (DriveTo(start.translation(), 0.02, start.yaw(), action) == Reach::kArrived) return run_up;
+    RAMPART_ASSIGN_OR_END(const Reach drove,
+                          DriveTo(start.translation(), 0.02, start.yaw(), action));
+    if (drove == Reach::kArrived) return run_up;
   }
   return std::nullopt;
 }
@@ -32,21 +35,22 @@ std::optional<double> Executor::ReachFoot(const Pose2& lies, double x_min,
  * way it came (the cells of a structure are not level ground on the robot's map, so no path is
  * planned over them), when the robot stands above the ground @p foot_z of the structure's foot.
  * Recovery (`back_off`). */
-void Executor::BackOff(const Pose2& start, double foot_z, const std::string& action) {
+MaybeEnd Executor::BackOff(const Pose2& start, double foot_z, const std::string& action) {
   const PoseEstimate est = robot_.EstimatedPose();
-  if (est.z_m - foot_z <= options_.navigation.level_tolerance_m) return;  // DriveTo plans
+  if (est.z_m - foot_z <= options_.navigation.level_tolerance_m) return {};  // DriveTo plans
   if (!Recover("back_off", fmt::format("stopped on the structure {:.3f} m above its foot; back "
                                        "down to {}",
                                        est.z_m - foot_z, start.ToString())))
-    return;
-  Ensure("drive", "flat", action);
+    return {};
+  RAMPART_RETURN_IF_ENDED(Ensure("drive", "flat", action));
   DriveAlongPath cmd;
   cmd.waypoints = {start.translation()};
   cmd.final_yaw_rad = start.yaw();
-  const BehaviourStatus st = Execute(cmd, "drive", action);
+  RAMPART_ASSIGN_OR_END(const BehaviourStatus st, Execute(cmd, "drive", action));
   if (!st.succeeded() && st.failure != FailureReason::kDropAhead &&
       st.failure != FailureReason::kBlockedByLedge)
     Observe();
+  return {};
 }
 
 /** After a crossing stopped on a bridge: reverses straight back along the robot's heading by
@@ -55,34 +59,36 @@ void Executor::BackOff(const Pose2& start, double foot_z, const std::string& act
  * 8 cm top, and the wheels meet its edge there (a wheel slip of a few degrees during the
  * crossing stops it at the bridge's side; turned round on the block it reads the drop at the
  * wedge and never gets off). */
-void Executor::BackOffBridge(const Pose2& start, double foot_z, const library::Behaviour& b,
-                             const std::string& action) {
+MaybeEnd Executor::BackOffBridge(const Pose2& start, double foot_z, const library::Behaviour& b,
+                                 const std::string& action) {
   const PoseEstimate est = robot_.EstimatedPose();
-  if (est.z_m - foot_z <= options_.navigation.level_tolerance_m) return;  // DriveTo plans
+  if (est.z_m - foot_z <= options_.navigation.level_tolerance_m) return {};  // DriveTo plans
   const Position2 heading(std::cos(est.pose.yaw()), std::sin(est.pose.yaw()));
   const double back = std::max(0.0, (est.pose.translation() - start.translation()).dot(heading));
   if (!Recover("back_off", fmt::format("stopped on the bridge {:.3f} m above its foot; reverse "
                                        "{:.2f} m along it toward {}",
                                        est.z_m - foot_z, back, start.ToString())))
-    return;
-  const BehaviourStatus st = Execute(CrossBridge{est.pose, -back}, b.name, action);
+    return {};
+  RAMPART_ASSIGN_OR_END(const BehaviourStatus st,
+                        Execute(CrossBridge{est.pose, -back}, b.name, action));
   if (!st.succeeded()) Observe();
+  return {};
 }
 
 /** After a climb stopped on a ramp: reverses straight down it to @p start, facing up the ramp
  * as it was (turned round on a ramp's top, the robot reads the way down as a drop and stops),
  * when it stands above the ground @p foot_z of the ramp's foot. Recovery (`back_off`). */
-void Executor::BackDownRamp(const Pose2& start, double foot_z, const std::string& action) {
+MaybeEnd Executor::BackDownRamp(const Pose2& start, double foot_z, const std::string& action) {
   const PoseEstimate est = robot_.EstimatedPose();
-  if (est.z_m - foot_z <= options_.navigation.level_tolerance_m) return;  // DriveTo plans
+  if (est.z_m - foot_z <= options_.navigation.level_tolerance_m) return {};  // DriveTo plans
   const double back = (est.pose.translation() - start.translation()).norm();
   if (!Recover("back_off", fmt::format("stopped on the ramp {:.3f} m above its foot; reverse "
                                        "{:.2f} m down it to {}",
                                        est.z_m - foot_z, back, start.ToString())))
-    return;
-  const library::Behaviour& b =
-      Ensure(Requirement(action), Env("ramp", "incline_deg", 45.0), action);
-  BehaviourStatus st = Execute(ClimbRamp{est.pose, -back}, b.name, action);
+    return {};
+  RAMPART_ASSIGN_OR_END(const library::Behaviour& b,
+                        Ensure(Requirement(action), Env("ramp", "incline_deg", 45.0), action));
+  RAMPART_ASSIGN_OR_END(BehaviourStatus st, Execute(ClimbRamp{est.pose, -back}, b.name, action));
   // recovery: a command lost on the way down leaves the robot on the ramp (the ramp would then
   // be lifted from on top of it: no room to reach its piece); reverse the rest of the way from
   // where it now is, at most max_retries times
@@ -96,15 +102,16 @@ void Executor::BackDownRamp(const Pose2& start, double foot_z, const std::string
                                                "reverse the remaining {:.2f} m",
                                                st.message, now.z_m - foot_z, rest)))
       break;
-    st = Execute(ClimbRamp{now.pose, -rest}, b.name, action);
+    RAMPART_ASSIGN_OR_END(st, Execute(ClimbRamp{now.pose, -rest}, b.name, action));
   }
   if (!st.succeeded()) Observe();
+  return {};
 }
 
 /** Climbs the ledge of @p plan without building (paper §III-C: a behaviour of the library
  * satisfies the action in this environment, possibly after reconfiguring): drives to 0.25 m
  * before its edge, square to it, and runs the behaviour (ClimbLedge) 0.35 m forward. */
-void Executor::ClimbUnaided(const Plan& plan, int snap) {
+MaybeEnd Executor::ClimbUnaided(const Plan& plan, int snap) {
   const std::string& feature =
       result_.characterizations[snap].result.features[plan.feature].template_name;
   const library::Environment env = Env("ledge", "height_m", plan.size_m);
@@ -114,24 +121,30 @@ void Executor::ClimbUnaided(const Plan& plan, int snap) {
   const Pose2 start = plan.pose * Pose2(-0.25, 0, 0);
   for (int attempt = 0;; ++attempt) {
     // drive there as a configuration that drives, then become the one that climbs
-    Ensure("drive", "flat", "climb");
-    if (DriveTo(start.translation(), 0.02, start.yaw(), "climb") != Reach::kArrived) {
-      if (!Correct("replan", "could not reach the ledge's foot", attempt < kReplans) ||
-          attempt >= options_.max_retries)
-        End(Outcome::kFailed, "could not reach the ledge's foot", "navigation");
+    RAMPART_RETURN_IF_ENDED(Ensure("drive", "flat", "climb"));
+    RAMPART_ASSIGN_OR_END(const Reach drove,
+                          DriveTo(start.translation(), 0.02, start.yaw(), "climb"));
+    if (drove != Reach::kArrived) {
+      RAMPART_ASSIGN_OR_END(const bool replanned,
+                            CorrectReplan("could not reach the ledge's foot", attempt < kReplans));
+      if (!replanned || attempt >= options_.max_retries)
+        return End(Outcome::kFailed, EndReason::kFootUnreachable,
+                   "could not reach the ledge's foot", "navigation");
       continue;
     }
-    const library::Behaviour& b = Ensure(Requirement("climb"), env, "climb");
-    const BehaviourStatus st =
-        Execute(ClimbLedge{robot_.EstimatedPose().pose, 0.35}, b.name, "climb");
+    RAMPART_ASSIGN_OR_END(const library::Behaviour& b, Ensure(Requirement("climb"), env, "climb"));
+    RAMPART_ASSIGN_OR_END(const BehaviourStatus st,
+                          Execute(ClimbLedge{robot_.EstimatedPose().pose, 0.35}, b.name, "climb"));
     if (st.succeeded()) break;
     if (!Recover("retry_climb", st.message) || attempt >= options_.max_retries)
-      End(Outcome::kFailed, fmt::format("climbing the ledge failed: {}", st.message),
-          CategoryOfFailure(st.failure));
+      return End(Outcome::kFailed, EndReason::kClimbFailed,
+                 fmt::format("climbing the ledge failed: {}", st.message),
+                 CategoryOfFailure(st.failure));
     Observe();
   }
   Emit("note", fmt::format("climbed the {:.3f} m ledge unaided", plan.size_m));
   Observe();
+  return {};
 }
 
 }  // namespace rampart::planner::internal

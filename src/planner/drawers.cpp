@@ -76,7 +76,8 @@ std::optional<DrawerSighting> Executor::SightDrawers(const Eigen::Vector3d& near
  * three fresh frames), the robot turns to face it where it appears and sights the drawers
  * again (SightDrawers): the fronts' line then gives the heading as well. Once per
  * relocalization. @returns the sighting, or nullopt. */
-std::optional<DrawerSighting> Executor::SightDrawersFacingLabel(const Eigen::Vector3d& near) {
+Result<std::optional<DrawerSighting>> Executor::SightDrawersFacingLabel(
+    const Eigen::Vector3d& near) {
   if (!options_.recovery) return std::nullopt;
   const std::optional<Position2> label =
       LandmarkDrift(Position2(0, 0), SightLandmark(near), 2, 0.0, 1e9);
@@ -89,8 +90,9 @@ std::optional<DrawerSighting> Executor::SightDrawersFacingLabel(const Eigen::Vec
                            label->x(), label->y(),
                            RadToDeg(AngleDifference(yaw, robot_.EstimatedPose().pose.yaw())))))
     return std::nullopt;
-  Ensure("drive", "flat", "placeStructure");
-  const BehaviourStatus st = Execute(TurnInPlace{yaw}, "turn", "placeStructure");
+  RAMPART_RETURN_IF_ENDED(Ensure("drive", "flat", "placeStructure"));
+  RAMPART_ASSIGN_OR_END(const BehaviourStatus st,
+                        Execute(TurnInPlace{yaw}, "turn", "placeStructure"));
   if (!st.succeeded()) return std::nullopt;
   return SightDrawers(Eigen::Vector3d(label->x(), label->y(), near.z()));
 }
@@ -106,7 +108,7 @@ std::optional<DrawerSighting> Executor::SightDrawersFacingLabel(const Eigen::Vec
  * the drawers around it (SightDrawers): the label and the fronts, turned at most
  * kFarLabelTurnRad from their reference sighting, give the drift. Twice a mission.
  * @returns the sighting, or nullopt. */
-std::optional<DrawerSighting> Executor::SightFarDrawers(const Eigen::Vector3d& near) {
+Result<std::optional<DrawerSighting>> Executor::SightFarDrawers(const Eigen::Vector3d& near) {
   if (!options_.recovery || far_labels_ >= 2 || !ledge_ref_) return std::nullopt;
   if (!Recover("far_label",
                fmt::format("neither the drawers nor their label seen within {:.2f} m of the "
@@ -120,8 +122,10 @@ std::optional<DrawerSighting> Executor::SightFarDrawers(const Eigen::Vector3d& n
   std::optional<Position2> label;
   for (const double dyaw : kFarLabelYaws) {
     if (dyaw != 0.0) {
-      Ensure("drive", "flat", "placeStructure");
-      if (!Execute(TurnInPlace{yaw0 + dyaw}, "turn", "placeStructure").succeeded()) continue;
+      RAMPART_RETURN_IF_ENDED(Ensure("drive", "flat", "placeStructure"));
+      RAMPART_ASSIGN_OR_END(const BehaviourStatus turned,
+                            Execute(TurnInPlace{yaw0 + dyaw}, "turn", "placeStructure"));
+      if (!turned.succeeded()) continue;
     }
     std::vector<std::vector<Eigen::Vector3d>> frames;
     for (int k = 0; k < 3; ++k) {
@@ -140,9 +144,10 @@ std::optional<DrawerSighting> Executor::SightFarDrawers(const Eigen::Vector3d& n
     return std::nullopt;
   }
   const Position2 d = *label - robot_.EstimatedPose().pose.translation();
-  Ensure("drive", "flat", "placeStructure");
-  if (!Execute(TurnInPlace{std::atan2(d.y(), d.x())}, "turn", "placeStructure").succeeded())
-    return std::nullopt;
+  RAMPART_RETURN_IF_ENDED(Ensure("drive", "flat", "placeStructure"));
+  RAMPART_ASSIGN_OR_END(const BehaviourStatus turned,
+                        Execute(TurnInPlace{std::atan2(d.y(), d.x())}, "turn", "placeStructure"));
+  if (!turned.succeeded()) return std::nullopt;
   const std::optional<DrawerSighting> now =
       SightDrawers(Eigen::Vector3d(label->x(), label->y(), near.z()));
   if (!now || (now->label - ledge_ref_->label).norm() > kFarLabel_m ||
@@ -166,7 +171,7 @@ std::optional<DrawerSighting> Executor::SightFarDrawers(const Eigen::Vector3d& n
  * where the map's edge cells are 2 cm. With only the label seen, its shift alone moves the
  * ledge. Logged as a `relocalized` perception event. @returns the ledge's pose now, or nullopt
  * when the drawers were not seen (then the map's). */
-std::optional<Pose2> Executor::RelocalizeLedge(const Pose2& mapped) {
+Result<std::optional<Pose2>> Executor::RelocalizeLedge(const Pose2& mapped) {
   if (!ledge_landmark_) return std::nullopt;
   // the camera's depth starts at 0.6 m: the placing stance is nearer than that to the label;
   // the label is looked at square to the drawers' front, from as far as when the ledge was
@@ -176,8 +181,9 @@ std::optional<Pose2> Executor::RelocalizeLedge(const Pose2& mapped) {
   // after far_label moved the map, the drawers are looked for where it saw them
   const Position2 expect = far_drift_ ? *far_drift_ * mapped_label : mapped_label;
   const Position2 view = expect - kDrawerView_m * n;
-  if (DriveTo(view, 0.05, std::atan2(n.y(), n.x()), "placeStructure") != Reach::kArrived)
-    return std::nullopt;
+  RAMPART_ASSIGN_OR_END(const Reach drove,
+                        DriveTo(view, 0.05, std::atan2(n.y(), n.x()), "placeStructure"));
+  if (drove != Reach::kArrived) return std::nullopt;
   std::optional<Pose2> drift;
   std::optional<DrawerSighting> now;
   const Eigen::Vector3d near(expect.x(), expect.y(), ledge_landmark_->z());
@@ -185,7 +191,9 @@ std::optional<Pose2> Executor::RelocalizeLedge(const Pose2& mapped) {
       ledge_ref_ ? ledge_ref_->front_yaw + far_drift_.value_or(Pose2()).yaw() : 0.0;
   if (ledge_ref_) {
     now = SightDrawers(near);
-    if (!now) now = SightDrawersFacingLabel(near);  // recovery: face_label
+    if (!now) {
+      RAMPART_ASSIGN_OR_END(now, SightDrawersFacingLabel(near));  // recovery: face_label
+    }
     const DrawerMatch match =
         now ? MatchDrawerSighting(expect, expect_yaw, now->label, now->front_yaw, kMaxDrift_m,
                                   kMaxDriftRad, kMaxTurnedFrontsRad)
@@ -213,7 +221,8 @@ std::optional<Pose2> Executor::RelocalizeLedge(const Pose2& mapped) {
   }
   if (!drift && ledge_ref_) {
     // recovery (far_label): nothing within kMaxDrift_m of the map's label
-    if (const std::optional<DrawerSighting> far = SightFarDrawers(near)) {
+    RAMPART_ASSIGN_OR_END(const std::optional<DrawerSighting> far, SightFarDrawers(near));
+    if (far) {
       now = far;
       drift =
           LandmarkPoseDrift(ledge_ref_->label, ledge_ref_->front_yaw, now->label, now->front_yaw);
@@ -265,11 +274,12 @@ std::optional<Pose2> Executor::RelocalizeLedge(const Pose2& mapped) {
  * it lies in the estimate's frame now. Logged as a `perception` event. @returns the ledge's
  * pose now, or nullopt (viewpoint not reached, the edge not fitted, or fitted more than
  * kLedgeRelookMax_m / 12 deg from @p mapped: then the map's). */
-std::optional<Pose2> Executor::RelookLedge(const Pose2& mapped, double height_m) {
+Result<std::optional<Pose2>> Executor::RelookLedge(const Pose2& mapped, double height_m) {
   if (ledge_landmark_) return std::nullopt;
   const Pose2 view = mapped * Pose2(-kLedgeView_m, 0, 0);
-  if (DriveTo(view.translation(), 0.05, view.yaw(), "placeStructure") != Reach::kArrived)
-    return std::nullopt;
+  RAMPART_ASSIGN_OR_END(const Reach drove,
+                        DriveTo(view.translation(), 0.05, view.yaw(), "placeStructure"));
+  if (drove != Reach::kArrived) return std::nullopt;
   const map::ElevationMap fresh = FreshFrontMap(kLedgeViewFrames, /*own_ground=*/false);
   const double top = robot_.EstimatedPose().z_m + height_m;
   const std::optional<Pose2> edge = FitLedgeEdge(fresh, mapped, top);

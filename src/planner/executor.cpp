@@ -33,6 +33,80 @@ const char* OutcomeName(Outcome o) {
   return "?";
 }
 
+const char* EndReasonName(EndReason r) {
+  switch (r) {
+    case EndReason::kDone:
+      return "done";
+    case EndReason::kUnrealizable:
+      return "unrealizable";
+    case EndReason::kNoInitialState:
+      return "no_initial_state";
+    case EndReason::kAssumptionsViolated:
+      return "assumptions_violated";
+    case EndReason::kNoProgress:
+      return "no_progress";
+    case EndReason::kTimeLimit:
+      return "time_limit";
+    case EndReason::kFell:
+      return "fell";
+    case EndReason::kNoBehaviour:
+      return "no_behaviour";
+    case EndReason::kReconfigurationFailed:
+      return "reconfiguration_failed";
+    case EndReason::kTurnFailed:
+      return "turn_failed";
+    case EndReason::kDriveFailed:
+      return "drive_failed";
+    case EndReason::kGoalNotFound:
+      return "goal_not_found";
+    case EndReason::kGoalUnknown:
+      return "goal_unknown";
+    case EndReason::kNotInZone:
+      return "not_in_zone";
+    case EndReason::kGoalUnreachable:
+      return "goal_unreachable";
+    case EndReason::kNoSite:
+      return "no_site";
+    case EndReason::kNoStanceAtPiece:
+      return "no_stance_at_piece";
+    case EndReason::kPieceUnreachable:
+      return "piece_unreachable";
+    case EndReason::kPickFailed:
+      return "pick_failed";
+    case EndReason::kPlaceStanceUnreachable:
+      return "place_stance_unreachable";
+    case EndReason::kPlaceFailed:
+      return "place_failed";
+    case EndReason::kPlacementOutOfTolerance:
+      return "placement_out_of_tolerance";
+    case EndReason::kStructureFellApart:
+      return "structure_fell_apart";
+    case EndReason::kStructureNotPlaced:
+      return "structure_not_placed";
+    case EndReason::kFootUnreachable:
+      return "foot_unreachable";
+    case EndReason::kTraverseFailed:
+      return "traverse_failed";
+    case EndReason::kClimbFailed:
+      return "climb_failed";
+    case EndReason::kLabelUnknown:
+      return "label_unknown";
+    case EndReason::kDrawerFrontUnreachable:
+      return "drawer_front_unreachable";
+    case EndReason::kOpenDrawerFailed:
+      return "open_drawer_failed";
+    case EndReason::kDrawerNotOpened:
+      return "drawer_not_opened";
+    case EndReason::kNoLedge:
+      return "no_ledge";
+    case EndReason::kNoAugmentation:
+      return "no_augmentation";
+    case EndReason::kContradictedByWorld:
+      return "contradicted_by_world";
+  }
+  return "?";
+}
+
 TaskController SynthesizeTask(const task::CompiledTask& task) {
   TaskController c;
   c.spec = task.spec;
@@ -84,11 +158,12 @@ void Executor::EmitEvent(MissionEvent e) {
   result_.events.push_back(std::move(e));
 }
 
-void Executor::CheckTime() {
+MaybeEnd Executor::CheckTime() {
   if (robot_.Now() >= options_.time_limit_s) {
-    End(Outcome::kFailed, fmt::format("time limit of {:.0f} s reached", options_.time_limit_s),
-        "navigation");
+    return End(Outcome::kFailed, EndReason::kTimeLimit,
+               fmt::format("time limit of {:.0f} s reached", options_.time_limit_s), "navigation");
   }
+  return {};
 }
 
 /** The value of the task's sensor proposition @p name by its binding (what the robot's belief
@@ -118,39 +193,40 @@ TaskGoal Executor::GoalOf(const std::string& action, const ActionBinding& b) {
 
 /** Carries out the task action @p action by its binding: resolved against the design library
  * first (its `actions:` requirement in the environment it is expected in), then the skill. */
-void Executor::Carry(const std::string& action) {
+MaybeEnd Executor::Carry(const std::string& action) {
   const ActionBinding& b = setup_.bindings.actions.at(action);
   const library::ActionRequirement req = setup_.library.Requirement(action);
   const TaskGoal g = GoalOf(action, b);
   switch (b.kind) {
     case ActionBinding::Kind::kExplore:
-      Ensure(req, req.environment, action);
-      Find(g);
+      RAMPART_RETURN_IF_ENDED(Ensure(req, req.environment, action));
+      RAMPART_RETURN_IF_ENDED(Find(g));
       break;
     case ActionBinding::Kind::kGoTo:
-      Ensure(req, req.environment, action);
-      Visit(g);
+      RAMPART_RETURN_IF_ENDED(Ensure(req, req.environment, action));
+      RAMPART_RETURN_IF_ENDED(Visit(g));
       break;
     case ActionBinding::Kind::kOpenDrawer:
-      OpenDrawerSkill(action, req, b.object);
+      RAMPART_RETURN_IF_ENDED(OpenDrawerSkill(action, req, b.object));
       break;
     case ActionBinding::Kind::kClimbOnto:
-      ClimbOnto(action, req, b.object);
+      RAMPART_RETURN_IF_ENDED(ClimbOnto(action, req, b.object));
       break;
     case ActionBinding::Kind::kInspect:
-      Inspect(action, req, b.object);
+      RAMPART_RETURN_IF_ENDED(Inspect(action, req, b.object));
       break;
   }
   done_.insert(action);
+  return {};
 }
 
-void Executor::Run() {
+MaybeEnd Executor::Run() {
   const task::CompiledTask& task = setup_.task;
   result_.controller = SynthesizeTask(task);
   const TaskController& c = result_.controller;
   if (!c.realizable) {
-    End(Outcome::kCannotComplete,
-        "the task cannot be synthesized (unrealizable): " + c.explanation);
+    return End(Outcome::kCannotComplete, EndReason::kUnrealizable,
+               "the task cannot be synthesized (unrealizable): " + c.explanation);
   }
   Emit("controller",
        fmt::format("synthesized the task controller: {} states", c.strategy->states.size()));
@@ -183,13 +259,15 @@ void Executor::Run() {
   belief_.MarkFootprint(robot_.EstimatedPose());
   synth::Assignment in = inputs();
   std::optional<synth::Assignment> out = stepper.Start(in);
-  if (!out) End(Outcome::kFailed, "the controller has no initial state for the sensed start");
+  if (!out)
+    return End(Outcome::kFailed, EndReason::kNoInitialState,
+               "the controller has no initial state for the sensed start");
   for (int step = 0; step < 100; ++step) {
     result_.controller_states.emplace_back(robot_.Now(), stepper.current());
     if (done(in, *out)) {
       Emit("controller", fmt::format("controller state {}: task done", stepper.current()), "", "",
            "", stepper.current());
-      return;
+      return {};
     }
     Emit("controller", fmt::format("controller state {}", stepper.current()), "", "", "",
          stepper.current());
@@ -198,23 +276,24 @@ void Executor::Run() {
       const ActionBinding& b = setup_.bindings.actions.at(a);
       Emit("action", fmt::format("action {} ({} {})", a, ActionBindingName(b.kind), b.object.text),
            a, "started");
-      Carry(a);
+      RAMPART_RETURN_IF_ENDED(Carry(a));
       Emit("action", fmt::format("action {} done", a), a, "completed");
     }
     in = inputs();
     auto next = stepper.Step(in);
     if (!next) {
       // the environment did something the controller did not assume: sense again after looking
-      LookAround(8);
+      RAMPART_RETURN_IF_ENDED(LookAround(8));
       in = inputs();
       next = stepper.Step(in);
       if (!next)
-        End(Outcome::kFailed, "the sensed propositions violate the task's assumptions",
-            "perception");
+        return End(Outcome::kFailed, EndReason::kAssumptionsViolated,
+                   "the sensed propositions violate the task's assumptions", "perception");
     }
     out = next;
   }
-  End(Outcome::kFailed, "the controller made no progress in 100 steps");
+  return End(Outcome::kFailed, EndReason::kNoProgress,
+             "the controller made no progress in 100 steps");
 }
 
 }  // namespace internal
@@ -223,15 +302,17 @@ MissionResult RunMission(RobotInterface& robot, SensorInterface& sensors, const 
                          const MissionOptions& options) {
   MissionResult result;
   internal::Executor ex(robot, sensors, setup, options, result);
-  try {
-    ex.Run();
+  if (internal::MaybeEnd run = ex.Run(); run.ended()) {
+    internal::Ending e = std::move(run).ending();
+    result.outcome = e.outcome;
+    result.end_reason = e.code;
+    result.reason = std::move(e.reason);
+    result.failure_category = e.outcome == Outcome::kFailed ? std::move(e.category) : "";
+  } else {
     result.outcome = Outcome::kCompleted;
+    result.end_reason = EndReason::kDone;
     result.reason = "the task is done";
     result.failure_category = "success";
-  } catch (const internal::MissionEnd& e) {
-    result.outcome = e.outcome;
-    result.reason = e.reason;
-    result.failure_category = e.outcome == Outcome::kFailed ? e.category : "";
   }
   result.t_s = robot.Now();
   result.final_map = ex.belief().map();

@@ -19,6 +19,8 @@
 #include <set>
 #include <string>
 #include <string_view>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "planner/assembly_plan_internal.hpp"
@@ -144,12 +146,83 @@ struct DrawerSighting {
   Position2 front_point;   ///< a point on the fronts' line (the label projected onto it)
 };
 
-/** Ends the mission from deep inside the executor. */
-struct MissionEnd {
-  Outcome outcome;
+/** How the mission ends, wherever in the executor it does: returned up to RunMission, which
+ * makes it the verdict. The category (MissionResult::failure_category) is kept for a failure. */
+struct [[nodiscard]] Ending {
+  Outcome outcome = Outcome::kFailed;
+  EndReason code = EndReason::kDone;
   std::string reason;
   std::string category;
 };
+
+/** What a step that may end the mission returns: nothing (go on) or the Ending. */
+class [[nodiscard]] MaybeEnd {
+ public:
+  MaybeEnd() = default;
+  MaybeEnd(Ending e) : end_(std::move(e)) {}  // NOLINT(google-explicit-constructor)
+  bool ended() const { return end_.has_value(); }
+  Ending ending() && { return std::move(*end_); }
+
+ private:
+  std::optional<Ending> end_;
+};
+
+/** What a function that may end the mission returns: its value (go on) or the Ending. */
+template <class T>
+class [[nodiscard]] Result {
+ public:
+  Result() requires std::is_default_constructible_v<T> : value_(std::in_place) {}
+  Result(Ending e) : end_(std::move(e)) {}  // NOLINT(google-explicit-constructor)
+  template <class U>
+  requires(!std::is_same_v<std::remove_cvref_t<U>, Ending> &&
+           !std::is_same_v<std::remove_cvref_t<U>, Result> && std::is_constructible_v<T, U&&>)
+      Result(U&& v)
+      : value_(std::in_place, std::forward<U>(v)) {}  // NOLINT
+  bool ended() const { return end_.has_value(); }
+  Ending ending() && { return std::move(*end_); }
+  /** @pre !ended() */
+  T value() && { return std::move(*value_); }
+
+ private:
+  std::optional<Ending> end_;
+  std::optional<T> value_;
+};
+
+/** A reference or the Ending. */
+template <class T>
+class [[nodiscard]] Result<T&> {
+ public:
+  Result(T& v) : value_(&v) {}              // NOLINT(google-explicit-constructor)
+  Result(Ending e) : end_(std::move(e)) {}  // NOLINT(google-explicit-constructor)
+  bool ended() const { return end_.has_value(); }
+  Ending ending() && { return std::move(*end_); }
+  /** @pre !ended() */
+  T& value() && { return *value_; }
+
+ private:
+  std::optional<Ending> end_;
+  T* value_ = nullptr;
+};
+
+#define RAMPART_END_CAT2(a, b) a##b
+#define RAMPART_END_CAT(a, b) RAMPART_END_CAT2(a, b)
+
+/** Returns the Ending from the enclosing function when @p expr (a MaybeEnd or Result) ends the
+ * mission. */
+#define RAMPART_RETURN_IF_ENDED(...)                                 \
+  do {                                                               \
+    if (auto rampart_ended_ = (__VA_ARGS__); rampart_ended_.ended()) \
+      return std::move(rampart_ended_).ending();                     \
+  } while (false)
+
+/** `lhs = value of expr` (a Result), or returns its Ending from the enclosing function; two
+ * statements (not for an unbraced if's body). */
+#define RAMPART_ASSIGN_OR_END(lhs, ...) \
+  RAMPART_ASSIGN_OR_END_(RAMPART_END_CAT(rampart_result_, __LINE__), lhs, __VA_ARGS__)
+#define RAMPART_ASSIGN_OR_END_(tmp, lhs, ...)      \
+  auto tmp = (__VA_ARGS__);                        \
+  if (tmp.ended()) return std::move(tmp).ending(); \
+  lhs = std::move(tmp).value()
 
 inline const char* CategoryOfFailure(FailureReason r) {
   switch (r) {
@@ -203,7 +276,7 @@ class Executor {
     modules_ = robot.State().module_count;
   }
 
-  void Run();
+  MaybeEnd Run();
   const Belief& belief() const { return belief_; }
 
  private:
@@ -255,9 +328,9 @@ class Executor {
     std::optional<Position2> normal, normal_at_ref, relocalized_label;
   };
 
-  /** Ends the mission with @p o (MissionEnd, caught by RunMission). */
-  [[noreturn]] void End(Outcome o, std::string reason, std::string category = {}) {
-    throw MissionEnd{o, std::move(reason), std::move(category)};
+  /** The mission's end with @p o for @p code (returned up to RunMission). */
+  static Ending End(Outcome o, EndReason code, std::string reason, std::string category = {}) {
+    return Ending{o, code, std::move(reason), std::move(category)};
   }
 
   // --- controller executor: the task controller stepped from the sensed propositions
@@ -265,13 +338,15 @@ class Executor {
   void Emit(std::string kind, std::string summary, std::string name = {}, std::string status = {},
             std::string detail = {}, int state = -1);
   void EmitEvent(MissionEvent e);
-  void CheckTime();
+  MaybeEnd CheckTime();
   bool Sensed(const std::string& name);
   static TaskGoal GoalOf(const std::string& action, const ActionBinding& b);
-  void Carry(const std::string& action);
+  MaybeEnd Carry(const std::string& action);
 
   // --- recovery budget (recovery.cpp)
   bool CanRecover(const std::string& kind) const;
+  /** Takes a recovery of @p kind when CanRecover, logged with @p why. The kind "replan" goes
+   * through RecoverReplan (its look around may end the mission). */
   bool Recover(const std::string& kind, const std::string& why);
   /** A confirmation step of the normal loop (look after or before acting), on whether or not
    * recovery is: logged as perception "confirm (@p kind): @p why". */
@@ -281,30 +356,37 @@ class Executor {
    * while @p within_bound (the caller's count against its kReplans, kPlaceCorrections, ...),
    * logged as a note "correction (kind): why". */
   bool Correct(const std::string& kind, const std::string& why, bool within_bound);
+  /** Recover("replan", @p why), then (when taken) a look around to re-perceive before planning
+   * again. */
+  Result<bool> RecoverReplan(const std::string& why);
+  /** Correct("replan", @p why, @p within_bound), then (when taken) a look around to re-perceive
+   * before planning again. */
+  Result<bool> CorrectReplan(const std::string& why, bool within_bound);
   /** Whether piece @p tag, seen off its target after its release (attempt @p attempt, from 0),
    * is picked up and placed again (Correct "retry_place", kPlaceCorrections). */
   bool PlaceAgain(int attempt, int tag);
 
   // --- action resolution and motion: behaviours resolved against the design library (resolve.cpp)
-  BehaviourStatus Execute(const BehaviourCommand& cmd, const std::string& behaviour,
-                          const std::string& action);
-  const library::Behaviour& Ensure(const library::ActionRequirement& req,
-                                   const library::Environment& env, const std::string& action);
-  const library::Behaviour& Ensure(const std::string& property, const std::string& env_type,
-                                   const std::string& action);
+  Result<BehaviourStatus> Execute(const BehaviourCommand& cmd, const std::string& behaviour,
+                                  const std::string& action);
+  Result<const library::Behaviour&> Ensure(const library::ActionRequirement& req,
+                                           const library::Environment& env,
+                                           const std::string& action);
+  Result<const library::Behaviour&> Ensure(const std::string& property, const std::string& env_type,
+                                           const std::string& action);
   NavGrid Grid(const map::ElevationMap& m, int ignore_tag = -1) const;
   NavGrid Grid(const map::ElevationMap& m, const std::vector<int>& ignore_tags) const;
-  Reach DriveTo(const Position2& goal, double tol, std::optional<double> yaw,
-                const std::string& action, int ignore_tag = -1);
+  Result<Reach> DriveTo(const Position2& goal, double tol, std::optional<double> yaw,
+                        const std::string& action, int ignore_tag = -1);
   bool IsFree(const Position2& p) const;
   bool IsStandable(const Position2& p) const;
-  bool StepOntoFreeGround(const NavGrid& g, const Position2& here, const std::string& what,
-                          const std::string& action);
+  Result<bool> StepOntoFreeGround(const NavGrid& g, const Position2& here, const std::string& what,
+                                  const std::string& action);
 
   // --- belief updates: observe, look around, characterize, working map (perceive.cpp)
   static BeliefOptions BeliefFor(const MissionOptions& o);
   void Observe();
-  void LookAround(int steps);
+  MaybeEnd LookAround(int steps);
   void CorrectFeltDrop();
   map::ElevationMap WorkingMap() const;
   void FeelEdge(bool step_up);
@@ -316,8 +398,8 @@ class Executor {
   static std::int32_t RegionNear(const terrain::RegionMap& r, const Position2& p, double radius,
                                  std::optional<double> level = std::nullopt);
   map::ElevationMap FreshFrontMap(int frames, bool own_ground);
-  void Reperceive(const Position2& goal);
-  int FreshCharacterization(const Position2& goal);
+  MaybeEnd Reperceive(const Position2& goal);
+  Result<int> FreshCharacterization(const Position2& goal);
   std::optional<double> FeltNearEdge(const Pose2& axis, double near_edge_m) const;
   std::optional<double> CameraNearEdge(const map::ElevationMap& m, const Pose2& axis,
                                        double lateral_m) const;
@@ -334,7 +416,7 @@ class Executor {
                std::string* why) const;
   static std::optional<Pose2> FitDesign(const Design& d, const std::vector<int>& tags,
                                         const std::map<int, Pose2>& poses);
-  bool ChooseAndBuild(int snap, const Position2& goal, NoPlan* why);
+  Result<bool> ChooseAndBuild(int snap, const Position2& goal, NoPlan* why);
 
   // --- gap measuring: edges, side room, remeasure (gap_edges.cpp)
   std::pair<std::optional<double>, std::optional<double>> GapEdges(
@@ -348,51 +430,52 @@ class Executor {
                                                             const std::string& name);
   std::optional<std::pair<double, double>> MeasureGap(const CharacterizationSnapshot& s,
                                                       const Pose2& axis, std::int32_t target) const;
-  std::optional<int> RemeasureGap(const Plan& plan, int snap, const Position2& goal);
+  Result<std::optional<int>> RemeasureGap(const Plan& plan, int snap, const Position2& goal);
   Pose2 AlongFeltEdge(const Plan& plan);
-  std::optional<map::ElevationMap> LookAtGap(const Pose2& feature, const char* name, int& count,
-                                             const std::string& reason, const char* drive_label,
-                                             const char* unreached);
+  Result<std::optional<map::ElevationMap>> LookAtGap(const Pose2& feature, const char* name,
+                                                     int& count, const std::string& reason,
+                                                     const char* drive_label,
+                                                     const char* unreached);
 
   // --- gap measuring: the gap seen again around a released or held bridge (gap_sight.cpp)
-  std::optional<Pose2> RelookGap(const Design& d, const Pose2& lies, const Pose2& feature,
-                                 double camera_shift_m);
-  std::optional<Pose2> SightGap(const Design& d, const Pose2& feature, double width_m,
-                                double narrowed_m, double camera_shift_m, bool felt);
+  Result<std::optional<Pose2>> RelookGap(const Design& d, const Pose2& lies, const Pose2& feature,
+                                         double camera_shift_m);
+  Result<std::optional<Pose2>> SightGap(const Design& d, const Pose2& feature, double width_m,
+                                        double narrowed_m, double camera_shift_m, bool felt);
 
   // --- gap measuring: front camera recalibration (gap_camera.cpp)
-  bool RecalibrateCamera(int snap, const Position2& goal, const std::string& color);
+  Result<bool> RecalibrateCamera(int snap, const Position2& goal, const std::string& color);
   int RecalibrateBeforeBuilding(int snap, const Position2& goal, Plan* plan);
   int ShortCameraBeforeBuilding(int snap, const Position2& goal, const CameraAxisBias& est,
                                 Plan* plan);
-  std::optional<int> LearnCameraBias(int snap, const Pose2& gap_pose, double felt);
+  Result<std::optional<int>> LearnCameraBias(int snap, const Pose2& gap_pose, double felt);
 
   // --- assembly executor: pick up and place pieces (assembly_pieces.cpp)
   bool OnRobotsGround(const SeenPiece& p) const;
   int Available(PieceKind k) const;
   bool AssignPieces(const Design& d, std::vector<int>* tags) const;
-  void PickUp(int tag, const std::string& action);
+  MaybeEnd PickUp(int tag, const std::string& action);
   void ClearUnder(int tag);
   static BehaviourCommand PickUpCmd(int tag);
-  PlaceCheck PlaceAt(int ref_tag, Pose2 target, Pose2 stance, const std::string& action,
-                     const std::vector<int>& carried_tags, double tol_m = kPlaceTol_m,
-                     double tol_rad = kPlaceTolRad, Learn learn = Learn::kAlways,
-                     std::optional<Pose2> blocked_step = std::nullopt,
-                     const std::function<std::optional<std::string>()>& joint = {});
+  Result<PlaceCheck> PlaceAt(int ref_tag, Pose2 target, Pose2 stance, const std::string& action,
+                             const std::vector<int>& carried_tags, double tol_m = kPlaceTol_m,
+                             double tol_rad = kPlaceTolRad, Learn learn = Learn::kAlways,
+                             std::optional<Pose2> blocked_step = std::nullopt,
+                             const std::function<std::optional<std::string>()>& joint = {});
   std::optional<std::string> JoinedNeighbour(const Design& d, const Pose2& site, std::size_t j,
                                              int tag_j, std::size_t k, int tag,
                                              double since_s) const;
   bool DraggedNeighbour(const Design& d, const Pose2& target, std::size_t j, int tag_j,
                         std::size_t k, int tag);
-  PlaceCheck PlaceJoinedPair(const Design& d, const Pose2& site, std::size_t j, std::size_t k,
-                             const std::vector<int>& tags, const Pose2& stance,
-                             const std::string& kind);
+  Result<PlaceCheck> PlaceJoinedPair(const Design& d, const Pose2& site, std::size_t j,
+                                     std::size_t k, const std::vector<int>& tags,
+                                     const Pose2& stance, const std::string& kind);
   std::optional<Pose2> TurnedPlaceStance(const Pose2& target, const Pose2& stance,
                                          const NavGrid& g) const;
 
   // --- assembly executor: joints, lifts, rejoin, replacement (assembly_joints.cpp)
   std::optional<Pose2> AssembledSite(const Design& d, const std::vector<int>& tags) const;
-  void RelookPieces(const Design& d, const std::vector<int>& tags);
+  MaybeEnd RelookPieces(const Design& d, const std::vector<int>& tags);
   std::optional<StandingSubset> PartlyAssembled(const Design& d,
                                                 const std::vector<int>& tags) const;
   static int CoveringTag(const Design& d, std::size_t k, const std::vector<int>& tags);
@@ -402,21 +485,24 @@ class Executor {
   Pose2 AgainstNeighbour(const Design& d, const Pose2& site, std::size_t j, int tag_j,
                          std::size_t k, bool as_designed = false,
                          double spare_m = kMagnetSpare_m) const;
-  std::vector<int> LeftBehind(const std::vector<int>& tags, int near_tag, const Pose2& frame,
-                              const std::map<int, Pose2>& as_built, std::set<int>& doubted);
-  void Rejoin(const Design& d, const std::vector<int>& tags, const std::vector<int>& left,
-              const Pose2& frame, const std::map<int, Pose2>& as_built);
+  Result<std::vector<int>> LeftBehind(const std::vector<int>& tags, int near_tag,
+                                      const Pose2& frame, const std::map<int, Pose2>& as_built,
+                                      std::set<int>& doubted);
+  MaybeEnd Rejoin(const Design& d, const std::vector<int>& tags, const std::vector<int>& left,
+                  const Pose2& frame, const std::map<int, Pose2>& as_built);
   std::optional<Pose2> FitFresh(const Design& d, const std::vector<int>& tags) const;
-  std::optional<Pose2> ReplaceRamp(const Design& d, const Plan& plan, int near_tag, int ref_tag,
-                                   const Pose2& axis, const Pose2& ref_in_structure, double x_min,
-                                   FailureReason why,
-                                   std::optional<Position2> felt_step = std::nullopt,
-                                   double stopped_above_foot_m = 0.0);
-  std::optional<Pose2> ReplaceBridge(const Design& d, const Plan& plan, int near_tag, int ref_tag,
-                                     const Pose2& lies, const Pose2& stopped, double foot_z);
+  Result<std::optional<Pose2>> ReplaceRamp(const Design& d, const Plan& plan, int near_tag,
+                                           int ref_tag, const Pose2& axis,
+                                           const Pose2& ref_in_structure, double x_min,
+                                           FailureReason why,
+                                           std::optional<Position2> felt_step = std::nullopt,
+                                           double stopped_above_foot_m = 0.0);
+  Result<std::optional<Pose2>> ReplaceBridge(const Design& d, const Plan& plan, int near_tag,
+                                             int ref_tag, const Pose2& lies, const Pose2& stopped,
+                                             double foot_z);
 
   // --- assembly executor: the structure built, carried, placed and used (assembly.cpp)
-  void Build(Plan& plan, int snap, const Position2& goal);
+  MaybeEnd Build(Plan& plan, int snap, const Position2& goal);
   /** Starts @p d's assembly plan for structure @p si: logged (result_.assembly_plans, an event
    * "assembly_plan" started) at its initial state. */
   AssemblyPlanRun StartAssemblyPlan(const Design& d, std::size_t si);
@@ -426,53 +512,55 @@ class Executor {
                         const std::string& action, std::size_t k, const std::string& how);
 
   // --- crossing: climb, cross, back off (crossing.cpp)
-  std::optional<double> ReachFoot(const Pose2& lies, double x_min, const std::string& action);
-  void BackOff(const Pose2& start, double foot_z, const std::string& action);
-  void BackOffBridge(const Pose2& start, double foot_z, const library::Behaviour& b,
-                     const std::string& action);
-  void BackDownRamp(const Pose2& start, double foot_z, const std::string& action);
-  void ClimbUnaided(const Plan& plan, int snap);
+  Result<std::optional<double>> ReachFoot(const Pose2& lies, double x_min,
+                                          const std::string& action);
+  MaybeEnd BackOff(const Pose2& start, double foot_z, const std::string& action);
+  MaybeEnd BackOffBridge(const Pose2& start, double foot_z, const library::Behaviour& b,
+                         const std::string& action);
+  MaybeEnd BackDownRamp(const Pose2& start, double foot_z, const std::string& action);
+  MaybeEnd ClimbUnaided(const Plan& plan, int snap);
 
   // --- drawer relocalization (drawers.cpp)
   std::vector<Position2> SightLandmark(const Eigen::Vector3d& near);
   std::optional<DrawerSighting> SightDrawers(const Eigen::Vector3d& near);
-  std::optional<DrawerSighting> SightDrawersFacingLabel(const Eigen::Vector3d& near);
-  std::optional<DrawerSighting> SightFarDrawers(const Eigen::Vector3d& near);
-  std::optional<Pose2> RelocalizeLedge(const Pose2& mapped);
-  std::optional<Pose2> RelookLedge(const Pose2& mapped, double height_m);
+  Result<std::optional<DrawerSighting>> SightDrawersFacingLabel(const Eigen::Vector3d& near);
+  Result<std::optional<DrawerSighting>> SightFarDrawers(const Eigen::Vector3d& near);
+  Result<std::optional<Pose2>> RelocalizeLedge(const Pose2& mapped);
+  Result<std::optional<Pose2>> RelookLedge(const Pose2& mapped, double height_m);
 
   // --- skill explore/find (skills/explore.cpp)
-  void CircleKnownPieces();
-  void FindMaterial(bool all = false);
-  void Find(const TaskGoal& g);
+  MaybeEnd CircleKnownPieces();
+  MaybeEnd FindMaterial(bool all = false);
+  MaybeEnd Find(const TaskGoal& g);
 
   // --- skill go_to/visit: zone approach (skills/go_to.cpp)
-  void ResightZone(const std::string& color, const Pose2& lies, const Design& d);
+  MaybeEnd ResightZone(const std::string& color, const Pose2& lies, const Design& d);
   static double ZoneMargin(const SeenLabel& l);
   bool ConfirmZone(const TaskGoal& g, const SeenLabel& l);
-  bool SeeZoneWhole(const std::string& color, const Position2& guess, const std::string& action);
-  Reach ApproachZone(const TaskGoal& g);
-  void Visit(const TaskGoal& g);
+  Result<bool> SeeZoneWhole(const std::string& color, const Position2& guess,
+                            const std::string& action);
+  Result<Reach> ApproachZone(const TaskGoal& g);
+  MaybeEnd Visit(const TaskGoal& g);
 
   // --- skill open_drawer (skills/open_drawer.cpp)
-  SeenLabel DrawerLabel(const std::string& action);
+  Result<SeenLabel> DrawerLabel(const std::string& action);
   Position2 TowardLabel(const SeenLabel& l) const;
-  void ApproachDrawerFront(const std::string& action);
-  void OpenDrawerSkill(const std::string& action, const library::ActionRequirement& req,
-                       const BoundObject& drawer);
-  bool FeelDrawerFront(const std::string& action);
+  MaybeEnd ApproachDrawerFront(const std::string& action);
+  MaybeEnd OpenDrawerSkill(const std::string& action, const library::ActionRequirement& req,
+                           const BoundObject& drawer);
+  Result<bool> FeelDrawerFront(const std::string& action);
   void ForgetSwept(const SeenLabel& l, double pull);
   void FillDrawerShadow(const SeenLabel& l, const Position2& dir);
 
   // --- skill climb_onto (skills/climb_onto.cpp)
-  void ClimbOnto(const std::string& action, const library::ActionRequirement& req,
-                 const BoundObject& drawer);
-  int SecondLook(const SeenLabel& l, const Position2& dir, int round, Position2* goal,
-                 std::optional<double> min_region_area_m2 = std::nullopt);
+  MaybeEnd ClimbOnto(const std::string& action, const library::ActionRequirement& req,
+                     const BoundObject& drawer);
+  Result<int> SecondLook(const SeenLabel& l, const Position2& dir, int round, Position2* goal,
+                         std::optional<double> min_region_area_m2 = std::nullopt);
 
   // --- skill inspect (skills/inspect.cpp)
-  void Inspect(const std::string& action, const library::ActionRequirement& req,
-               const BoundObject& drawer);
+  MaybeEnd Inspect(const std::string& action, const library::ActionRequirement& req,
+                   const BoundObject& drawer);
 
   // --- state
   RobotInterface& robot_;

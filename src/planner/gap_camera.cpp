@@ -17,7 +17,8 @@ namespace rampart::planner::internal {
  * regions kept. Only when the pieces would serve a gap kCameraDoubt_m narrower; at most twice
  * a mission. A gap truly too wide stays so: the camera then agrees with the felt edge.
  * @returns true when a structure was chosen and built on the corrected map. */
-bool Executor::RecalibrateCamera(int snap, const Position2& goal, const std::string& color) {
+Result<bool> Executor::RecalibrateCamera(int snap, const Position2& goal,
+                                         const std::string& color) {
   if (!options_.recovery || recalibrated_ >= 2 || unbridged_.empty()) return false;
   library::Materials have;
   have.blocks = Available(PieceKind::kBlock);
@@ -43,11 +44,11 @@ bool Executor::RecalibrateCamera(int snap, const Position2& goal, const std::str
                            gap->pose.ToString(), gap->width_m, kCameraDoubt_m)))
     return false;
   ++recalibrated_;
-  const std::optional<int> fresh = LearnCameraBias(snap, gap->pose, *felt);
+  RAMPART_ASSIGN_OR_END(const std::optional<int> fresh, LearnCameraBias(snap, gap->pose, *felt));
   if (!fresh) return false;
   NoPlan why;
   goal_color_ = color;
-  const bool built = ChooseAndBuild(*fresh, goal, &why);
+  RAMPART_ASSIGN_OR_END(const bool built, ChooseAndBuild(*fresh, goal, &why));
   goal_color_.reset();
   if (!built) Emit("note", "nothing to build on the corrected map either: " + why.text);
   return built;
@@ -170,11 +171,16 @@ int Executor::ShortCameraBeforeBuilding(int snap, const Position2& goal, const C
  * far, which reads a gap too wide) it is learnt (camera_bias_m_, the working map's later frames
  * corrected too) and @returns a new snapshot of @p snap on the working map overlaid with the
  * frames fused again corrected (CorrectedWorkingMap); nullopt when no bias is learnt. */
-std::optional<int> Executor::LearnCameraBias(int snap, const Pose2& gap_pose, double felt) {
+Result<std::optional<int>> Executor::LearnCameraBias(int snap, const Pose2& gap_pose, double felt) {
   const Position2 c = gap_pose.translation();
   const Position2 at =
       c - kGapView_m * Position2(std::cos(gap_pose.yaw()), std::sin(gap_pose.yaw()));
-  if (!IsStandable(at) || DriveTo(at, 0.05, gap_pose.yaw(), "look at the gap") != Reach::kArrived) {
+  bool viewed = IsStandable(at);
+  if (viewed) {
+    RAMPART_ASSIGN_OR_END(const Reach drove, DriveTo(at, 0.05, gap_pose.yaw(), "look at the gap"));
+    viewed = drove == Reach::kArrived;
+  }
+  if (!viewed) {
     Emit("note", "no free viewpoint before the gap: the camera is not recalibrated");
     return std::nullopt;
   }

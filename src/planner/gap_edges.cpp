@@ -146,7 +146,8 @@ std::optional<std::pair<double, double>> Executor::MeasureGap(const Characteriza
  * in the same frames, so an error of the pose estimate moves both alike and the width stays.
  * @returns the index of a new characterization snapshot: that of @p snap with the fresh map
  * (its regions and features kept), or nullopt (the viewpoint not reached). */
-std::optional<int> Executor::RemeasureGap(const Plan& plan, int snap, const Position2& goal) {
+Result<std::optional<int>> Executor::RemeasureGap(const Plan& plan, int snap,
+                                                  const Position2& goal) {
   const Pose2 view = plan.pose * Pose2(-kGapView_m, 0, 0);
   Confirm("remeasure_gap", fmt::format("measure the {:.3f} m gap at {} again in fresh frames "
                                        "from {:.2f} m before it",
@@ -172,16 +173,20 @@ std::optional<int> Executor::RemeasureGap(const Plan& plan, int snap, const Posi
     for (const double yaw : yaws) {
       const Position2 at = c - kGapView_m * Position2(std::cos(yaw), std::sin(yaw));
       if (!IsStandable(at)) continue;
-      if (DriveTo(at, 0.05, yaw, "look at the gap") == Reach::kArrived) {
+      RAMPART_ASSIGN_OR_END(const Reach drove, DriveTo(at, 0.05, yaw, "look at the gap"));
+      if (drove == Reach::kArrived) {
         arrived = true;
         break;
       }
     }
     // the robot hemmed in where it stands (at a table's edge): step out, then try again
-    if (!arrived && round == 0 &&
-        !StepOntoFreeGround(Grid(WorkingMap()), robot_.EstimatedPose().pose.translation(),
-                            "a viewpoint before the gap", "look at the gap"))
-      break;
+    if (!arrived && round == 0) {
+      RAMPART_ASSIGN_OR_END(
+          const bool stepped,
+          StepOntoFreeGround(Grid(WorkingMap()), robot_.EstimatedPose().pose.translation(),
+                             "a viewpoint before the gap", "look at the gap"));
+      if (!stepped) break;
+    }
   }
   if (!arrived) {
     Emit("note", "no free viewpoint before the gap: its width stays as measured");
@@ -230,16 +235,18 @@ Pose2 Executor::AlongFeltEdge(const Plan& plan) {
  * drives to the viewpoint (@p drive_label) and takes kGapViewFrames fresh front frames.
  * @returns their map, or nullopt when the bound is reached, the viewpoint is not standable, or
  * it is not reached (then @p unreached is noted). */
-std::optional<map::ElevationMap> Executor::LookAtGap(const Pose2& feature, const char* name,
-                                                     int& count, const std::string& reason,
-                                                     const char* drive_label,
-                                                     const char* unreached) {
+Result<std::optional<map::ElevationMap>> Executor::LookAtGap(const Pose2& feature, const char* name,
+                                                             int& count, const std::string& reason,
+                                                             const char* drive_label,
+                                                             const char* unreached) {
   if (count >= 2) return std::nullopt;
   const Pose2 view = feature * Pose2(-kGapView_m, 0, 0);
   if (!IsStandable(view.translation())) return std::nullopt;
   Confirm(name, reason);
   ++count;
-  if (DriveTo(view.translation(), 0.05, view.yaw(), drive_label) != Reach::kArrived) {
+  RAMPART_ASSIGN_OR_END(const Reach drove,
+                        DriveTo(view.translation(), 0.05, view.yaw(), drive_label));
+  if (drove != Reach::kArrived) {
     Emit("note", unreached);
     return std::nullopt;
   }

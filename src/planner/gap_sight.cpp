@@ -22,15 +22,17 @@ namespace rampart::planner::internal {
  * error could show). Only with a confident fit (each edge on 8 lines or more, 1 cm RMS, parallel
  * within 3 deg); at most twice a mission. @returns the gap's middle as seen now (the pose to
  * place the bridge on again) when the bridge is off it, else nullopt (it stays). */
-std::optional<Pose2> Executor::RelookGap(const Design& d, const Pose2& lies, const Pose2& feature,
-                                         double camera_shift_m) {
-  const std::optional<map::ElevationMap> seen = LookAtGap(
-      feature, "relook_gap", relooked_gap_,
-      fmt::format("the {} is down at {}: check it against the gap's edges seen again from "
-                  "{:.2f} m before the gap",
-                  d.name, lies.ToString(), kGapView_m),
-      "look at the bridge",
-      "no way back to the viewpoint before the gap: the bridge stays as it is");
+Result<std::optional<Pose2>> Executor::RelookGap(const Design& d, const Pose2& lies,
+                                                 const Pose2& feature, double camera_shift_m) {
+  RAMPART_ASSIGN_OR_END(
+      const std::optional<map::ElevationMap> seen,
+      LookAtGap(
+          feature, "relook_gap", relooked_gap_,
+          fmt::format("the {} is down at {}: check it against the gap's edges seen again from "
+                      "{:.2f} m before the gap",
+                      d.name, lies.ToString(), kGapView_m),
+          "look at the bridge",
+          "no way back to the viewpoint before the gap: the bridge stays as it is"));
   if (!seen) return std::nullopt;
   const map::ElevationMap& fresh = *seen;
   // the bridge as its tags were seen from the stance right after the release (from the
@@ -99,14 +101,17 @@ std::optional<Pose2> Executor::RelookGap(const Design& d, const Pose2& lies, con
  * way it is slid along the edges to keep kGapSideRoom_m from where the gap ends on the fresh
  * frames (SideRoomShift), and the labels move with the whole move. Not confident: the target
  * stays. At most twice a mission. @returns the gap to place on, or nullopt (the target stays). */
-std::optional<Pose2> Executor::SightGap(const Design& d, const Pose2& feature, double width_m,
-                                        double narrowed_m, double camera_shift_m, bool felt) {
-  const std::optional<map::ElevationMap> seen = LookAtGap(
-      feature, "sight_gap", sighted_gap_,
-      fmt::format("before setting the {} down, see the gap at {} again from {:.2f} m before it",
-                  d.name, feature.ToString(), kGapView_m),
-      "look at the gap",
-      "no way to the viewpoint before the gap: the bridge goes where it was sent");
+Result<std::optional<Pose2>> Executor::SightGap(const Design& d, const Pose2& feature,
+                                                double width_m, double narrowed_m,
+                                                double camera_shift_m, bool felt) {
+  RAMPART_ASSIGN_OR_END(
+      const std::optional<map::ElevationMap> seen,
+      LookAtGap(
+          feature, "sight_gap", sighted_gap_,
+          fmt::format("before setting the {} down, see the gap at {} again from {:.2f} m before it",
+                      d.name, feature.ToString(), kGapView_m),
+          "look at the gap",
+          "no way to the viewpoint before the gap: the bridge goes where it was sent"));
   if (!seen) return std::nullopt;
   const map::ElevationMap& fresh = *seen;
   const double z0 = robot_.EstimatedPose().z_m;

@@ -31,18 +31,19 @@ void Executor::Observe() {
 /** Turns a full circle in @p steps, observing at each. Successive look-arounds turn in
  * alternate directions: a turn's scale error (a per-run odometry error) then cancels instead of
  * adding up over many circles where no tag corrects the heading. */
-void Executor::LookAround(int steps) {
+MaybeEnd Executor::LookAround(int steps) {
   const double yaw0 = robot_.EstimatedPose().pose.yaw();
   const double sense = look_sense_;
   look_sense_ = -look_sense_;
-  Ensure("drive", "flat", "look around");
+  RAMPART_RETURN_IF_ENDED(Ensure("drive", "flat", "look around"));
   for (int k = 0; k < steps; ++k) {
     Observe();
-    const BehaviourStatus st =
-        Execute(TurnInPlace{yaw0 + sense * 2 * kPi * (k + 1) / steps}, "turn", "look around");
+    RAMPART_ASSIGN_OR_END(
+        const BehaviourStatus st,
+        Execute(TurnInPlace{yaw0 + sense * 2 * kPi * (k + 1) / steps}, "turn", "look around"));
     if (!st.succeeded() && !Recover("retry_turn", st.message)) {
-      End(Outcome::kFailed, "could not turn to look around: " + st.message,
-          CategoryOfFailure(st.failure));
+      return End(Outcome::kFailed, EndReason::kTurnFailed,
+                 "could not turn to look around: " + st.message, CategoryOfFailure(st.failure));
     }
   }
   Observe();
@@ -51,6 +52,7 @@ void Executor::LookAround(int steps) {
        fmt::format("looked around: {} map cells known, {} pieces seen", belief_.KnownCells(),
                    belief_.pieces().size()),
        "map_fused");
+  return {};
 }
 
 /** Recovery (`felt_edge_corrected`): a look-around where the robot stopped at a drop, turning in
@@ -242,14 +244,17 @@ map::ElevationMap Executor::FreshFrontMap(int frames, bool own_ground) {
  * re-perceived and re-characterized): the camera sees nothing nearer than 0.6 m, so the edge
  * the robot stopped at is seen from 0.75 m back, facing the goal, frame after frame (fresh
  * measurements take over cells a wrong frame corrupted: the fusion's multi-height rule). */
-void Executor::Reperceive(const Position2& goal) {
+MaybeEnd Executor::Reperceive(const Position2& goal) {
   const Position2 here = robot_.EstimatedPose().pose.translation();
   const Position2 to_goal = (goal - here).normalized();
   const Position2 view = here - 0.75 * to_goal;
   const double yaw = std::atan2(to_goal.y(), to_goal.x());
-  if (DriveTo(view, 0.06, yaw, "look again") != Reach::kArrived)
-    DriveTo(here - 0.45 * to_goal, 0.06, yaw, "look again");
+  RAMPART_ASSIGN_OR_END(const Reach drove, DriveTo(view, 0.06, yaw, "look again"));
+  if (drove != Reach::kArrived) {
+    RAMPART_RETURN_IF_ENDED(DriveTo(here - 0.45 * to_goal, 0.06, yaw, "look again"));
+  }
   for (int k = 0; k < 6; ++k) Observe();
+  return {};
 }
 
 /** Recovery `fresh_map` (re-perceive, paper §III-C): when the belief's map still shows no
@@ -259,13 +264,16 @@ void Executor::Reperceive(const Position2& goal) {
  * where the robot is, facing the goal, kGapViewFrames front frames fused into a map of the
  * belief's geometry, with the robot's own footprint (it stands there) and nothing else.
  * @returns the snapshot's index, or -1 when the viewpoint is not reached. */
-int Executor::FreshCharacterization(const Position2& goal) {
+Result<int> Executor::FreshCharacterization(const Position2& goal) {
   const Position2 here = robot_.EstimatedPose().pose.translation();
   const Position2 to_goal = (goal - here).normalized();
   const double yaw = std::atan2(to_goal.y(), to_goal.x());
-  if (DriveTo(here - 0.75 * to_goal, 0.06, yaw, "look again") != Reach::kArrived &&
-      DriveTo(here - 0.45 * to_goal, 0.06, yaw, "look again") != Reach::kArrived)
-    return -1;
+  RAMPART_ASSIGN_OR_END(const Reach drove, DriveTo(here - 0.75 * to_goal, 0.06, yaw, "look again"));
+  if (drove != Reach::kArrived) {
+    RAMPART_ASSIGN_OR_END(const Reach nearer,
+                          DriveTo(here - 0.45 * to_goal, 0.06, yaw, "look again"));
+    if (nearer != Reach::kArrived) return -1;
+  }
   map::ElevationMap fresh = FreshFrontMap(kGapViewFrames, /*own_ground=*/true);
   Observe();
   return Characterize(fmt::format("t = {:.0f} s: the way seen again in {} fresh frames alone",

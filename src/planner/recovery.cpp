@@ -14,7 +14,18 @@ bool Executor::Recover(const std::string& kind, const std::string& why) {
   if (!CanRecover(kind)) return false;
   budget_.Take(kind);
   Emit("recovery", fmt::format("recovery ({}): {}", kind, why), kind);
-  if (kind == "replan") LookAround(6);  // re-perceive before planning again
+  return true;
+}
+
+Result<bool> Executor::RecoverReplan(const std::string& why) {
+  if (!Recover("replan", why)) return false;
+  RAMPART_RETURN_IF_ENDED(LookAround(6));  // re-perceive before planning again
+  return true;
+}
+
+Result<bool> Executor::CorrectReplan(const std::string& why, bool within_bound) {
+  if (!Correct("replan", why, within_bound)) return false;
+  RAMPART_RETURN_IF_ENDED(LookAround(6));  // re-perceive before planning again
   return true;
 }
 
@@ -22,7 +33,6 @@ bool Executor::Correct(const std::string& kind, const std::string& why, bool wit
   if (options_.recovery) return Recover(kind, why);
   if (!within_bound) return false;
   Emit("note", fmt::format("correction ({}): {}", kind, why));
-  if (kind == "replan") LookAround(6);  // re-perceive before planning again
   return true;
 }
 

@@ -6,9 +6,9 @@
 
 namespace rampart::planner::internal {
 
-BehaviourStatus Executor::Execute(const BehaviourCommand& cmd, const std::string& behaviour,
-                                  const std::string& action) {
-  CheckTime();
+Result<BehaviourStatus> Executor::Execute(const BehaviourCommand& cmd, const std::string& behaviour,
+                                          const std::string& action) {
+  RAMPART_RETURN_IF_ENDED(CheckTime());
   // the robot leaves where it felt the last drop (felt_edge_corrected)
   if (!std::holds_alternative<TurnInPlace>(cmd)) felt_standing_.reset();
   Emit("behaviour", fmt::format("{} ({}) in {}", behaviour, CommandName(cmd), configuration_),
@@ -34,11 +34,13 @@ BehaviourStatus Executor::Execute(const BehaviourCommand& cmd, const std::string
          fmt::format("{} failed: {} ({})", behaviour, FailureReasonName(st.failure), st.message),
          behaviour, "failed", st.message);
     if (st.failure == FailureReason::kTimeLimit) {
-      End(Outcome::kFailed, fmt::format("time limit of {:.0f} s reached", options_.time_limit_s),
-          "navigation");
+      return End(Outcome::kFailed, EndReason::kTimeLimit,
+                 fmt::format("time limit of {:.0f} s reached", options_.time_limit_s),
+                 "navigation");
     }
     if (st.failure == FailureReason::kFell || st.failure == FailureReason::kStructureCollapsed) {
-      End(Outcome::kFailed, fmt::format("the robot fell: {}", st.message), "hardware");
+      return End(Outcome::kFailed, EndReason::kFell, fmt::format("the robot fell: {}", st.message),
+                 "hardware");
     }
   }
   return st;
@@ -48,9 +50,9 @@ BehaviourStatus Executor::Execute(const BehaviourCommand& cmd, const std::string
  * (paper §III-C, library::DesignLibrary::Resolve: a behaviour of the current configuration, else
  * the cheapest chain of reconfigurations); none → "cannot be completed" with the library's
  * reason. */
-const library::Behaviour& Executor::Ensure(const library::ActionRequirement& req,
-                                           const library::Environment& env,
-                                           const std::string& action) {
+Result<const library::Behaviour&> Executor::Ensure(const library::ActionRequirement& req,
+                                                   const library::Environment& env,
+                                                   const std::string& action) {
   const library::Resolution r = setup_.library.Resolve(configuration_, req, env);
   if (r.kind == library::Resolution::Kind::kBehaviour) return *r.behaviour;
   if (r.kind == library::Resolution::Kind::kReconfigure) {
@@ -60,12 +62,13 @@ const library::Behaviour& Executor::Ensure(const library::ActionRequirement& req
                        r.behaviour->name, r.behaviour->configuration),
            step->to, "started", configuration_);
       for (int attempt = 0;; ++attempt) {
-        const BehaviourStatus st = Execute(Reconfigure{step->to}, "reconfigure", action);
+        RAMPART_ASSIGN_OR_END(const BehaviourStatus st,
+                              Execute(Reconfigure{step->to}, "reconfigure", action));
         if (st.succeeded()) break;
         if (!Recover("retry_reconfigure", st.message) || attempt > options_.max_retries) {
-          End(Outcome::kFailed,
-              fmt::format("reconfiguration to {} failed: {}", step->to, st.message),
-              CategoryOfFailure(st.failure));
+          return End(Outcome::kFailed, EndReason::kReconfigurationFailed,
+                     fmt::format("reconfiguration to {} failed: {}", step->to, st.message),
+                     CategoryOfFailure(st.failure));
         }
       }
       result_.reconfigurations.push_back(configuration_ + "->" + step->to);
@@ -75,12 +78,14 @@ const library::Behaviour& Executor::Ensure(const library::ActionRequirement& req
     }
     return *r.behaviour;
   }
-  End(Outcome::kCannotComplete, fmt::format("no behaviour for action {} in environment {}: {}",
-                                            action, env.ToString(), r.reason));
+  return End(Outcome::kCannotComplete, EndReason::kNoBehaviour,
+             fmt::format("no behaviour for action {} in environment {}: {}", action, env.ToString(),
+                         r.reason));
 }
 
-const library::Behaviour& Executor::Ensure(const std::string& property, const std::string& env_type,
-                                           const std::string& action) {
+Result<const library::Behaviour&> Executor::Ensure(const std::string& property,
+                                                   const std::string& env_type,
+                                                   const std::string& action) {
   return Ensure(Requirement(property), Env(env_type), action);
 }
 
@@ -110,17 +115,19 @@ NavGrid Executor::Grid(const map::ElevationMap& m, const std::vector<int>& ignor
 }
 
 /** Drives to within @p tol of @p goal (then turns to @p yaw if given). */
-Executor::Reach Executor::DriveTo(const Position2& goal, double tol, std::optional<double> yaw,
-                                  const std::string& action, int ignore_tag) {
+Result<Executor::Reach> Executor::DriveTo(const Position2& goal, double tol,
+                                          std::optional<double> yaw, const std::string& action,
+                                          int ignore_tag) {
   for (int attempt = 0; attempt < 6; ++attempt) {
     const PoseEstimate est = robot_.EstimatedPose();
     if ((est.pose.translation() - goal).norm() <= tol) {
       if (yaw && std::abs(AngleDifference(*yaw, est.pose.yaw())) > 0.03) {
-        Ensure("drive", "flat", action);
-        const BehaviourStatus st = Execute(TurnInPlace{*yaw}, "turn", action);
+        RAMPART_RETURN_IF_ENDED(Ensure("drive", "flat", action));
+        RAMPART_ASSIGN_OR_END(const BehaviourStatus st, Execute(TurnInPlace{*yaw}, "turn", action));
         if (!st.succeeded()) {
           if (!Recover("retry_turn", st.message)) {
-            End(Outcome::kFailed, "turn failed: " + st.message, CategoryOfFailure(st.failure));
+            return End(Outcome::kFailed, EndReason::kTurnFailed, "turn failed: " + st.message,
+                       CategoryOfFailure(st.failure));
           }
           continue;
         }
@@ -132,11 +139,11 @@ Executor::Reach Executor::DriveTo(const Position2& goal, double tol, std::option
     const auto path = PlanPath(g, est.pose.translation(), goal, std::max(0.02, tol * 0.8),
                                options_.navigation.unknown_cost);
     if (!path) return Reach::kNoPath;
-    const library::Behaviour& b = Ensure("drive", "flat", action);
+    RAMPART_ASSIGN_OR_END(const library::Behaviour& b, Ensure("drive", "flat", action));
     DriveAlongPath cmd;
     cmd.waypoints = *path;
     cmd.final_yaw_rad = yaw;
-    const BehaviourStatus st = Execute(cmd, b.name, action);
+    RAMPART_ASSIGN_OR_END(const BehaviourStatus st, Execute(cmd, b.name, action));
     if (st.succeeded()) continue;
     if (st.failure == FailureReason::kDropAhead || st.failure == FailureReason::kBlockedByLedge ||
         st.failure == FailureReason::kTooSteep) {
@@ -144,9 +151,12 @@ Executor::Reach Executor::DriveTo(const Position2& goal, double tol, std::option
       Observe();
       return Reach::kStopped;
     }
-    if (!Recover("replan",
-                 fmt::format("drive failed ({}); re-plan from the new estimate", st.message))) {
-      End(Outcome::kFailed, "drive failed: " + st.message, CategoryOfFailure(st.failure));
+    RAMPART_ASSIGN_OR_END(
+        const bool replanned,
+        RecoverReplan(fmt::format("drive failed ({}); re-plan from the new estimate", st.message)));
+    if (!replanned) {
+      return End(Outcome::kFailed, EndReason::kDriveFailed, "drive failed: " + st.message,
+                 CategoryOfFailure(st.failure));
     }
     Observe();
   }
@@ -175,19 +185,19 @@ bool Executor::IsStandable(const Position2& p) const {
  * piece, and the planner clears only 6 cm round its start): drives straight to the nearest
  * free cell 8-35 cm away (NearestFreeCell; the robot stops by itself at a drop), looks around
  * and @returns true to search again; false with recovery off or no free cell near. */
-bool Executor::StepOntoFreeGround(const NavGrid& g, const Position2& here, const std::string& what,
-                                  const std::string& action) {
+Result<bool> Executor::StepOntoFreeGround(const NavGrid& g, const Position2& here,
+                                          const std::string& what, const std::string& action) {
   const std::optional<Position2> to = NearestFreeCell(g, here, 0.08, 0.35);
   if (!to || !Recover("free_ground", fmt::format("no way from {:.2f}, {:.2f} to reach {}: step "
                                                  "onto the free ground at {:.2f}, {:.2f}",
                                                  here.x(), here.y(), what, to->x(), to->y())))
     return false;
-  Ensure("drive", "flat", action);
+  RAMPART_RETURN_IF_ENDED(Ensure("drive", "flat", action));
   DriveAlongPath cmd;
   cmd.waypoints = {*to};
-  const BehaviourStatus st = Execute(cmd, "drive", action);
+  RAMPART_ASSIGN_OR_END(const BehaviourStatus st, Execute(cmd, "drive", action));
   if (!st.succeeded() && st.failure == FailureReason::kDropAhead) FeelEdge(false);
-  LookAround(8);
+  RAMPART_RETURN_IF_ENDED(LookAround(8));
   return true;
 }
 

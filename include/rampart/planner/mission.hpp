@@ -13,8 +13,10 @@
  */
 #pragma once
 
+#include <cstddef>
 #include <filesystem>
 #include <functional>
+#include <iterator>
 #include <map>
 #include <optional>
 #include <string>
@@ -39,6 +41,92 @@ namespace rampart::planner {
 /** How a mission ended. */
 enum class Outcome { kCompleted, kCannotComplete, kFailed };
 const char* OutcomeName(Outcome o);
+
+/**
+ * Why a mission ended: one value for each situation the executor ends a mission in, beside the
+ * outcome it ends with (MissionResult::end_reason; the mission log's verdict `code`,
+ * EndReasonName). The reason text (MissionResult::reason) gives the particulars.
+ */
+enum class EndReason {
+  kDone,                     ///< completed: the controller reached a state meeting the task's goals
+  kUnrealizable,             ///< cannot complete: the task's specification has no controller
+  kNoInitialState,           ///< failed: the controller has no initial state for the sensed start
+  kAssumptionsViolated,      ///< failed: the sensed propositions violate the task's assumptions
+  kNoProgress,               ///< failed: the controller made no progress in its step bound
+  kTimeLimit,                ///< failed: the simulated time limit was reached
+  kFell,                     ///< failed: the robot fell (or the structure under it collapsed)
+  kNoBehaviour,              ///< cannot complete: no behaviour or reconfiguration serves an action
+  kReconfigurationFailed,    ///< failed: a reconfiguration to the needed configuration failed
+  kTurnFailed,               ///< failed: a turn in place failed (looking around, facing a goal)
+  kDriveFailed,              ///< failed: a drive failed and no re-plan was left
+  kGoalNotFound,             ///< failed: exploring never saw the goal's zone or label
+  kGoalUnknown,              ///< failed: a go-to goal's zone is not in the belief
+  kNotInZone,                ///< failed: at the zone's estimated centre but outside its extent
+  kGoalUnreachable,          ///< cannot complete: no driveable way and no structure helps
+  kNoSite,                   ///< cannot complete: no site on the feature fits the chosen structure
+  kNoStanceAtPiece,          ///< failed: no free stance from which the arm reaches a piece
+  kPieceUnreachable,         ///< failed: no path reached a piece's stance in the re-plans allowed
+  kPickFailed,               ///< failed: picking a piece up failed
+  kPlaceStanceUnreachable,   ///< failed: no path reached a placing stance in the re-plans allowed
+  kPlaceFailed,              ///< failed: the place behaviour failed
+  kPlacementOutOfTolerance,  ///< failed: a piece stayed off its target after the corrections
+  kStructureFellApart,       ///< failed: the assembled structure does not hold together
+  kStructureNotPlaced,       ///< failed: the structure could not be set on its feature
+  kFootUnreachable,         ///< failed: no path reached the foot of a structure or a ledge to climb
+  kTraverseFailed,          ///< failed: crossing the bridge or climbing the ramp failed
+  kClimbFailed,             ///< failed: climbing a ledge unaided failed
+  kLabelUnknown,            ///< failed: the drawers' label is not in the belief
+  kDrawerFrontUnreachable,  ///< failed: no path reached the drawers' front
+  kOpenDrawerFailed,        ///< failed: the drawer could not be pulled open
+  kDrawerNotOpened,         ///< cannot complete: climbing onto a drawer the mission never opened
+  kNoLedge,                 ///< cannot complete: the drawer makes no ledge on the map to climb onto
+  kNoAugmentation,  ///< cannot complete: no structure (nor an unaided climb) serves the ledge
+  /** failed: the planner declared the mission completed and the world's check contradicts it
+   * (set by the caller that checks against the world, not by the executor) */
+  kContradictedByWorld,
+};
+/** Every EndReason, in declaration order. */
+inline constexpr EndReason kEndReasons[] = {
+    EndReason::kDone,
+    EndReason::kUnrealizable,
+    EndReason::kNoInitialState,
+    EndReason::kAssumptionsViolated,
+    EndReason::kNoProgress,
+    EndReason::kTimeLimit,
+    EndReason::kFell,
+    EndReason::kNoBehaviour,
+    EndReason::kReconfigurationFailed,
+    EndReason::kTurnFailed,
+    EndReason::kDriveFailed,
+    EndReason::kGoalNotFound,
+    EndReason::kGoalUnknown,
+    EndReason::kNotInZone,
+    EndReason::kGoalUnreachable,
+    EndReason::kNoSite,
+    EndReason::kNoStanceAtPiece,
+    EndReason::kPieceUnreachable,
+    EndReason::kPickFailed,
+    EndReason::kPlaceStanceUnreachable,
+    EndReason::kPlaceFailed,
+    EndReason::kPlacementOutOfTolerance,
+    EndReason::kStructureFellApart,
+    EndReason::kStructureNotPlaced,
+    EndReason::kFootUnreachable,
+    EndReason::kTraverseFailed,
+    EndReason::kClimbFailed,
+    EndReason::kLabelUnknown,
+    EndReason::kDrawerFrontUnreachable,
+    EndReason::kOpenDrawerFailed,
+    EndReason::kDrawerNotOpened,
+    EndReason::kNoLedge,
+    EndReason::kNoAugmentation,
+    EndReason::kContradictedByWorld,
+};
+static_assert(std::size(kEndReasons) ==
+                  static_cast<std::size_t>(EndReason::kContradictedByWorld) + 1,
+              "kEndReasons lists every EndReason");
+/** @p r's stable snake_case name ("time_limit", "no_site", ...): the mission log's verdict code. */
+const char* EndReasonName(EndReason r);
 
 /** One line of what the mission did, as it happens. */
 struct MissionEvent {
@@ -145,6 +233,7 @@ TaskController SynthesizeTask(const task::CompiledTask& task);
 
 struct MissionResult {
   Outcome outcome = Outcome::kFailed;
+  EndReason end_reason = EndReason::kDone;  ///< why it ended (the situation; reason: particulars)
   std::string reason;
   /** For a failed run: what failed as the robot saw it (perception, navigation, hardware, setup).
    */

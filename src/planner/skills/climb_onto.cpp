@@ -10,20 +10,22 @@ namespace rampart::planner::internal {
  * is the goal. An action no configuration can do there (library: climb in a ledge of the
  * measured height) is augmented with a ramp: characterize, choose, build, climb (paper §V-A).
  */
-void Executor::ClimbOnto(const std::string& action, const library::ActionRequirement& req,
-                         const BoundObject& drawer) {
-  const SeenLabel l = DrawerLabel(action);
+MaybeEnd Executor::ClimbOnto(const std::string& action, const library::ActionRequirement& req,
+                             const BoundObject& drawer) {
+  RAMPART_ASSIGN_OR_END(const SeenLabel l, DrawerLabel(action));
   const auto it = opened_.find(drawer.drawer);
   if (it == opened_.end())
-    End(Outcome::kCannotComplete,
-        fmt::format("{}: drawer {} was never opened, so there is nothing to climb onto", action,
-                    drawer.drawer));
+    return End(Outcome::kCannotComplete, EndReason::kDrawerNotOpened,
+               fmt::format("{}: drawer {} was never opened, so there is nothing to climb onto",
+                           action, drawer.drawer));
   const Position2 dir = TowardLabel(l);
   Position2 goal = l.position.head<2>() - (it->second / 2 + 0.02) * dir;
   ledge_pull_ = it->second;
   // the open drawer is nearer than the camera's 0.6 m minimum range: back off to see it
   const Position2 view = l.position.head<2>() - kDrawerView_m * dir;
-  if (DriveTo(view, 0.06, std::atan2(dir.y(), dir.x()), action) == Reach::kArrived) {
+  RAMPART_ASSIGN_OR_END(const Reach drove,
+                        DriveTo(view, 0.06, std::atan2(dir.y(), dir.x()), action));
+  if (drove == Reach::kArrived) {
     Observe();
     Observe();
     // the landmark as this map sees it (fresh frames, not the mean of every sighting since the
@@ -46,7 +48,7 @@ void Executor::ClimbOnto(const std::string& action, const library::ActionRequire
     int snap = fresh;
     fresh = -1;
     if (snap < 0) {
-      LookAround(8);
+      RAMPART_RETURN_IF_ENDED(LookAround(8));
       FillDrawerShadow(l, dir);
       snap =
           Characterize(fmt::format("t = {:.0f} s: drawer {} is open; can the robot climb onto it?",
@@ -54,7 +56,8 @@ void Executor::ClimbOnto(const std::string& action, const library::ActionRequire
                        goal);
     }
     const CharacterizationSnapshot& s = result_.characterizations[snap];
-    ledge_landmark_ = DrawerLabel(action).position;
+    RAMPART_ASSIGN_OR_END(const SeenLabel label, DrawerLabel(action));
+    ledge_landmark_ = label.position;
     // what the drawer holds: the top of its inside above the robot's ground
     double rise = 0;
     if (s.goal_region >= 0 && s.robot_region >= 0)
@@ -64,7 +67,7 @@ void Executor::ClimbOnto(const std::string& action, const library::ActionRequire
       // grazing angle splits them, and the footprint's erosion leaves too little): a second
       // look from another distance before concluding (always on: how a map is read, not
       // recovery from a fault)
-      fresh = SecondLook(l, dir, second_looks_++, &goal);
+      RAMPART_ASSIGN_OR_END(fresh, SecondLook(l, dir, second_looks_++, &goal));
       continue;
     }
     const bool no_ledge = s.goal_region < 0 || s.goal_region == s.robot_region || rise < 0.08;
@@ -98,11 +101,13 @@ void Executor::ClimbOnto(const std::string& action, const library::ActionRequire
                             rise, kSecondLook_m[relooked_drawer_ % 2]))) {
       // recovery: frames fused minutes apart (the estimate drifting between, looking for
       // material) smear the drawer into the floor's region; one fresh look may not show it
-      fresh = SecondLook(l, dir, relooked_drawer_++ % 2, &goal, kDrawerRegionArea_m2);
+      RAMPART_ASSIGN_OR_END(
+          fresh, SecondLook(l, dir, relooked_drawer_++ % 2, &goal, kDrawerRegionArea_m2));
       continue;
     }
     if (no_ledge) {
-      End(Outcome::kCannotComplete,
+      return End(
+          Outcome::kCannotComplete, EndReason::kNoLedge,
           fmt::format("no ledge feature: drawer {} holds nothing to climb onto (its inside is "
                       "{:.2f} m above the floor; {})",
                       drawer.drawer, rise,
@@ -123,13 +128,13 @@ void Executor::ClimbOnto(const std::string& action, const library::ActionRequire
                                here.environment.ToString()));
     }
     if (!unaided && Available(PieceKind::kWedge) + Available(PieceKind::kBlock) == 0)
-      FindMaterial();
+      RAMPART_RETURN_IF_ENDED(FindMaterial());
     NoPlan why;
     climb_yaw_ = std::atan2(dir.y(), dir.x());
     if (drawer_normal_) climb_yaw_ = std::atan2(drawer_normal_->y(), drawer_normal_->x());
-    const bool built = ChooseAndBuild(snap, goal, &why);
+    RAMPART_ASSIGN_OR_END(const bool built, ChooseAndBuild(snap, goal, &why));
     climb_yaw_.reset();
-    if (built) return;
+    if (built) return {};
     Emit("note", "no augmentation possible yet: " + why.text);
     // this map shows the ledge: kept for recovery (earlier_ledge) should a later one miss it
     // after the missing pieces are found
@@ -137,14 +142,16 @@ void Executor::ClimbOnto(const std::string& action, const library::ActionRequire
         EarlierLedge{snap,       goal,           rise,           belief_.pieces().size(),
                      ledge_ref_, drawer_normal_, normal_at_ref_, relocalized_label_};
     if (round == kRounds - 1)
-      End(Outcome::kCannotComplete, fmt::format("{}: {}", action, why.text));
+      return End(Outcome::kCannotComplete, EndReason::kNoAugmentation,
+                 fmt::format("{}: {}", action, why.text));
     // some of the robot's own pieces are unseen (the ramp's other wedge): look for them all
     // before deciding again
     if (belief_.pieces().size() < belief_.known_tags().size()) {
-      CircleKnownPieces();
-      FindMaterial(/*all=*/true);
+      RAMPART_RETURN_IF_ENDED(CircleKnownPieces());
+      RAMPART_RETURN_IF_ENDED(FindMaterial(/*all=*/true));
     }
   }
+  return {};
 }
 
 /** Perception step (the normal loop): the open drawer's inside hidden behind its front panel
@@ -178,8 +185,8 @@ void Executor::FillDrawerShadow(const SeenLabel& l, const Position2& dir) {
  * (`relook_drawer`) passes @p min_region_area_m2 (kDrawerRegionArea_m2): the drawer's top is
  * barely a region by the terrain's default.
  * @returns the fresh characterization's index when the goal is in a region of it, else -1. */
-int Executor::SecondLook(const SeenLabel& l, const Position2& dir, int round, Position2* goal,
-                         std::optional<double> min_region_area_m2) {
+Result<int> Executor::SecondLook(const SeenLabel& l, const Position2& dir, int round,
+                                 Position2* goal, std::optional<double> min_region_area_m2) {
   const Position2 n = drawer_normal_.value_or(dir);
   const double back = kSecondLook_m[std::min(round, 1)];
   Emit("perception",
@@ -189,7 +196,9 @@ int Executor::SecondLook(const SeenLabel& l, const Position2& dir, int round, Po
        "detected");
   const Position2 label = relocalized_label_.value_or(l.position.head<2>());
   const Position2 view = label - back * n;
-  if (DriveTo(view, 0.05, std::atan2(n.y(), n.x()), "look again") != Reach::kArrived) {
+  RAMPART_ASSIGN_OR_END(const Reach drove,
+                        DriveTo(view, 0.05, std::atan2(n.y(), n.x()), "look again"));
+  if (drove != Reach::kArrived) {
     for (int k = 0; k < 5; ++k) Observe();
     return -1;
   }

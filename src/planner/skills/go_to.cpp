@@ -16,9 +16,9 @@ namespace rampart::planner::internal {
  * frames show the zone whole. A sighting counts within 0.5 m of the old centre when its extent
  * measures as the old one did (ZoneSeenAgain, crossing_internal.hpp); otherwise the old sightings
  * are put back. */
-void Executor::ResightZone(const std::string& color, const Pose2& lies, const Design& d) {
+MaybeEnd Executor::ResightZone(const std::string& color, const Pose2& lies, const Design& d) {
   const std::optional<SeenLabel> before = belief_.Label(color);
-  if (!before || !before->extent) return;
+  if (!before || !before->extent) return {};
   const Position2 zone = before->Center();
   double x0 = 1e9, x1 = -1e9;
   for (const Design::Piece& p : d.pieces) {
@@ -42,7 +42,7 @@ void Executor::ResightZone(const std::string& color, const Pose2& lies, const De
       if (clear) views.push_back(v);
     }
   }
-  if (views.empty()) return;
+  if (views.empty()) return {};
   // bounded: at most kZoneResightViews viewpoints
   std::size_t tried = 0;
   for (const Position2& view : views) {
@@ -54,7 +54,9 @@ void Executor::ResightZone(const std::string& color, const Pose2& lies, const De
                         "centre {:.2f}, {:.2f} is the mean of {} sightings)",
                         color, view.x(), view.y(), zone.x(), zone.y(), before->sightings));
     const Position2 to = zone - view;
-    if (DriveTo(view, 0.05, std::atan2(to.y(), to.x()), "look at the goal") != Reach::kArrived) {
+    RAMPART_ASSIGN_OR_END(const Reach drove,
+                          DriveTo(view, 0.05, std::atan2(to.y(), to.x()), "look at the goal"));
+    if (drove != Reach::kArrived) {
       Emit("note", fmt::format("the viewpoint {:.2f}, {:.2f} was not reached", view.x(), view.y()));
       continue;
     }
@@ -81,8 +83,9 @@ void Executor::ResightZone(const std::string& color, const Pose2& lies, const De
                      color, now->Center().x(), now->Center().y(), zone.x(), zone.y(),
                      now->extent->Size().x(), now->extent->Size().y()),
          "detected");
-    return;
+    return {};
   }
+  return {};
 }
 
 double Executor::ZoneMargin(const SeenLabel& l) {
@@ -135,8 +138,8 @@ bool Executor::ConfirmZone(const TaskGoal& g, const SeenLabel& l) {
  * side (the shortest drive; from a stance already tried, the next one round), known free ground
  * first, else any cell not blocked. @returns true once the zone has an extent; at most
  * kZoneWholeViews stances a mission. */
-bool Executor::SeeZoneWhole(const std::string& color, const Position2& guess,
-                            const std::string& action) {
+Result<bool> Executor::SeeZoneWhole(const std::string& color, const Position2& guess,
+                                    const std::string& action) {
   std::vector<Position2> tried;
   auto whole = [&] {
     const auto l = belief_.Label(color);
@@ -173,7 +176,9 @@ bool Executor::SeeZoneWhole(const std::string& color, const Position2& guess,
                         color, kZoneBlind_m, view->x(), view->y(), kZoneWholeView_m, centre.x(),
                         centre.y()));
     const Position2 to = centre - *view;
-    if (DriveTo(*view, 0.05, std::atan2(to.y(), to.x()), action) != Reach::kArrived) {
+    RAMPART_ASSIGN_OR_END(const Reach drove,
+                          DriveTo(*view, 0.05, std::atan2(to.y(), to.x()), action));
+    if (drove != Reach::kArrived) {
       Emit("note", fmt::format("the stance {:.2f}, {:.2f} was not reached", view->x(), view->y()));
       continue;
     }
@@ -191,14 +196,15 @@ bool Executor::SeeZoneWhole(const std::string& color, const Position2& guess,
 /** Drives into the zone: to its centre as estimated from its perceived extent, first stopping
  * kZoneViewpoint_m before it (facing it) to see it from nearer when it is far, re-estimating
  * the centre on every round. */
-Executor::Reach Executor::ApproachZone(const TaskGoal& g) {
+Result<Executor::Reach> Executor::ApproachZone(const TaskGoal& g) {
   Reach r = Reach::kNoPath;
   // no extent, no goal test: the zone is seen whole from further back first
   if (const auto l = belief_.Label(g.color); l && !l->extent && zone_whole_views_ < kZoneWholeViews)
-    SeeZoneWhole(g.color, l->Center(), g.action);
+    RAMPART_RETURN_IF_ENDED(SeeZoneWhole(g.color, l->Center(), g.action));
   for (int leg = 0; leg < 4; ++leg) {
     const auto l = belief_.Label(g.color);
-    if (!l) End(Outcome::kFailed, "the goal is not known", "perception");
+    if (!l)
+      return End(Outcome::kFailed, EndReason::kGoalUnknown, "the goal is not known", "perception");
     const Position2 here = robot_.EstimatedPose().pose.translation();
     const Position2 centre = l->Center();
     // a zone the downward camera sees whole lies before the robot, not under it
@@ -208,7 +214,7 @@ Executor::Reach Executor::ApproachZone(const TaskGoal& g) {
     const Position2 view = centre - kZoneViewpoint_m * to.normalized();
     if (to.norm() > kZoneViewpoint_m + 0.2 && !viewed_ && IsFree(view)) {
       viewed_ = true;  // once per visit: later legs re-estimate on the way
-      r = DriveTo(view, 0.08, std::atan2(to.y(), to.x()), g.action);
+      RAMPART_ASSIGN_OR_END(r, DriveTo(view, 0.08, std::atan2(to.y(), to.x()), g.action));
       if (r != Reach::kArrived) return r;
       Observe();
       Observe();
@@ -226,7 +232,7 @@ Executor::Reach Executor::ApproachZone(const TaskGoal& g) {
     // to the centre itself, not within the margin of it: the zone's estimate and the robot's
     // own err by centimetres, and each one spent stopping short is lost to them
     const double tol = l->extent ? 0.015 : 0.05;
-    r = DriveTo(centre, tol, std::nullopt, g.action);
+    RAMPART_ASSIGN_OR_END(r, DriveTo(centre, tol, std::nullopt, g.action));
     if (r == Reach::kNoPath) {
       const map::ElevationMap m = WorkingMap();
       const NavGrid grid = Grid(m);
@@ -255,7 +261,7 @@ Executor::Reach Executor::ApproachZone(const TaskGoal& g) {
         if (best) {
           Emit("note", fmt::format("driving to {:.2f}, {:.2f} inside the zone instead", best->x(),
                                    best->y()));
-          r = DriveTo(*best, 0.02, std::nullopt, g.action);
+          RAMPART_ASSIGN_OR_END(r, DriveTo(*best, 0.02, std::nullopt, g.action));
         } else if (options_.recovery && crossed_bridge_ && straight_to_zone_ < 1 &&
                    ZoneWithinBlindReach(*l, here, robot_.EstimatedPose().z_m, kZoneBlind_m,
                                         kZoneLevel_m) &&
@@ -271,10 +277,10 @@ Executor::Reach Executor::ApproachZone(const TaskGoal& g) {
           // low, in stripes) while the zone lies nearer than the camera's minimum range: the
           // wheels stop at a drop, as anywhere
           ++straight_to_zone_;
-          Ensure("drive", "flat", g.action);
+          RAMPART_RETURN_IF_ENDED(Ensure("drive", "flat", g.action));
           DriveAlongPath cmd;
           cmd.waypoints = {centre};
-          const BehaviourStatus st = Execute(cmd, "drive", g.action);
+          RAMPART_ASSIGN_OR_END(const BehaviourStatus st, Execute(cmd, "drive", g.action));
           if (!st.succeeded() && st.failure == FailureReason::kDropAhead) FeelEdge(false);
           Observe();
           continue;
@@ -287,39 +293,41 @@ Executor::Reach Executor::ApproachZone(const TaskGoal& g) {
   if (l && InsideZone(*l, robot_.EstimatedPose().pose.translation(), ZoneMargin(*l)))
     return Reach::kArrived;
   if (r == Reach::kArrived) {
-    End(Outcome::kFailed,
-        fmt::format("the robot reached the {} zone's estimated centre but is not inside its "
-                    "perceived extent{}",
-                    g.color, l && l->extent ? "" : " (no complete sighting of the zone)"),
-        "perception");
+    return End(Outcome::kFailed, EndReason::kNotInZone,
+               fmt::format("the robot reached the {} zone's estimated centre but is not inside its "
+                           "perceived extent{}",
+                           g.color, l && l->extent ? "" : " (no complete sighting of the zone)"),
+               "perception");
   }
   return r;
 }
 
-void Executor::Visit(const TaskGoal& g) {
-  if (!belief_.Label(g.color)) End(Outcome::kFailed, "the goal is not known", "perception");
+MaybeEnd Executor::Visit(const TaskGoal& g) {
+  if (!belief_.Label(g.color))
+    return End(Outcome::kFailed, EndReason::kGoalUnknown, "the goal is not known", "perception");
   int stops = 0;
   for (int round = 0; round < 8; ++round) {
-    const Reach r = ApproachZone(g);
-    if (r == Reach::kArrived) return;
+    RAMPART_ASSIGN_OR_END(const Reach r, ApproachZone(g));
+    if (r == Reach::kArrived) return {};
     if (r == Reach::kStopped) ++stops;
     const Position2 goal = belief_.Label(g.color)->Center();
     // the way is not driveable: is there a feature a structure could augment?
-    LookAround(8);
+    RAMPART_RETURN_IF_ENDED(LookAround(8));
     const int snap = Characterize(
         fmt::format("t = {:.0f} s: the way to the goal is blocked", robot_.Now()), goal);
     NoPlan why;
     goal_color_ = g.color;
-    const bool built = ChooseAndBuild(snap, goal, &why);
+    RAMPART_ASSIGN_OR_END(const bool built, ChooseAndBuild(snap, goal, &why));
     goal_color_.reset();
     if (built) continue;
     Emit("note", "no augmentation possible yet: " + why.text);
-    if (RecalibrateCamera(snap, goal, g.color)) continue;
+    RAMPART_ASSIGN_OR_END(const bool recalibrated, RecalibrateCamera(snap, goal, g.color));
+    if (recalibrated) continue;
     if (why.NoFeatureSeen() && reperceived_ < 2 &&
         Recover("reperceive",
                 "no feature where the way is blocked: look at it again from further back")) {
       ++reperceived_;
-      Reperceive(goal);
+      RAMPART_RETURN_IF_ENDED(Reperceive(goal));
       continue;
     }
     if (why.NoFeatureSeen() && fresh_maps_ < 2 &&
@@ -327,10 +335,13 @@ void Executor::Visit(const TaskGoal& g) {
                 "still no feature on the map (frames of wrong poses may have blurred the "
                 "edges): characterize a map of fresh frames alone")) {
       ++fresh_maps_;
-      const int fs = FreshCharacterization(goal);
+      RAMPART_ASSIGN_OR_END(const int fs, FreshCharacterization(goal));
       NoPlan fresh_why;
       goal_color_ = g.color;
-      const bool fresh_built = fs >= 0 && ChooseAndBuild(fs, goal, &fresh_why);
+      bool fresh_built = false;
+      if (fs >= 0) {
+        RAMPART_ASSIGN_OR_END(fresh_built, ChooseAndBuild(fs, goal, &fresh_why));
+      }
       goal_color_.reset();
       if (fresh_built) continue;
       if (fs >= 0) Emit("note", "nothing to build on the fresh map either: " + fresh_why.text);
@@ -343,21 +354,22 @@ void Executor::Visit(const TaskGoal& g) {
                             belief_.known_tags().size() - belief_.pieces().size(),
                             belief_.known_tags().size()))) {
       circled_for_material_ = true;
-      CircleKnownPieces();
+      RAMPART_RETURN_IF_ENDED(CircleKnownPieces());
       continue;
     }
     if (belief_.pieces().size() < belief_.known_tags().size() && explored_for_material_ < 2) {
       // some of the robot's own pieces are unseen: look for them, then decide again
       ++explored_for_material_;
-      FindMaterial(/*all=*/true);
+      RAMPART_RETURN_IF_ENDED(FindMaterial(/*all=*/true));
       continue;
     }
     if (r == Reach::kNoPath || stops >= 3 || round >= 7) {
-      End(Outcome::kCannotComplete, fmt::format("the goal cannot be reached: {}", why.text));
+      return End(Outcome::kCannotComplete, EndReason::kGoalUnreachable,
+                 fmt::format("the goal cannot be reached: {}", why.text));
     }
   }
-  End(Outcome::kCannotComplete,
-      "the goal cannot be reached: no driveable way and no structure helps");
+  return End(Outcome::kCannotComplete, EndReason::kGoalUnreachable,
+             "the goal cannot be reached: no driveable way and no structure helps");
 }
 
 }  // namespace rampart::planner::internal

@@ -6,10 +6,11 @@
 namespace rampart::planner::internal {
 
 /** The drawers' label: where the drawers are (the only landmark the task names). */
-SeenLabel Executor::DrawerLabel(const std::string& action) {
+Result<SeenLabel> Executor::DrawerLabel(const std::string& action) {
   auto l = belief_.Label("pink");
   if (!l)
-    End(Outcome::kFailed, fmt::format("{}: the drawers' label is not known", action), "perception");
+    return End(Outcome::kFailed, EndReason::kLabelUnknown,
+               fmt::format("{}: the drawers' label is not known", action), "perception");
   // after a relocalization the label is where it appeared then, in the estimate's frame now
   if (relocalized_label_) l->position.head<2>() = *relocalized_label_;
   return *l;
@@ -24,16 +25,18 @@ Position2 Executor::TowardLabel(const SeenLabel& l) const {
 /** Drives (on the floor: by the path planner to 0.45 m, then straight in) or only turns and
  * edges forward (on a drawer's contents) so that the drawer front under the label is
  * kDrawerReach_m ahead of the robot, facing it. */
-void Executor::ApproachDrawerFront(const std::string& action) {
-  const SeenLabel l = DrawerLabel(action);
+MaybeEnd Executor::ApproachDrawerFront(const std::string& action) {
+  RAMPART_ASSIGN_OR_END(const SeenLabel l, DrawerLabel(action));
   const Position2 face = l.position.head<2>();
   Position2 dir = TowardLabel(l);
   const bool on_floor = robot_.EstimatedPose().z_m < 0.05;
   if (on_floor && (face - robot_.EstimatedPose().pose.translation()).norm() > 0.5) {
     const Position2 near = face - 0.45 * dir;
-    if (DriveTo(near, 0.04, std::atan2(dir.y(), dir.x()), action) != Reach::kArrived) {
-      End(Outcome::kFailed, fmt::format("{}: could not reach the drawers' front", action),
-          "navigation");
+    RAMPART_ASSIGN_OR_END(const Reach drove,
+                          DriveTo(near, 0.04, std::atan2(dir.y(), dir.x()), action));
+    if (drove != Reach::kArrived) {
+      return End(Outcome::kFailed, EndReason::kDrawerFrontUnreachable,
+                 fmt::format("{}: could not reach the drawers' front", action), "navigation");
     }
     dir = TowardLabel(l);
   }
@@ -42,11 +45,12 @@ void Executor::ApproachDrawerFront(const std::string& action) {
   if (on_floor && !drawer_normal_) drawer_normal_ = dir;
   if (drawer_normal_) dir = *drawer_normal_;
   const double yaw = std::atan2(dir.y(), dir.x());
-  Ensure("drive", "flat", action);
+  RAMPART_RETURN_IF_ENDED(Ensure("drive", "flat", action));
   if (std::abs(AngleDifference(yaw, robot_.EstimatedPose().pose.yaw())) > 0.03) {
-    const BehaviourStatus st = Execute(TurnInPlace{yaw}, "turn", action);
+    RAMPART_ASSIGN_OR_END(const BehaviourStatus st, Execute(TurnInPlace{yaw}, "turn", action));
     if (!st.succeeded() && !Recover("retry_turn", st.message))
-      End(Outcome::kFailed, "turn failed: " + st.message, CategoryOfFailure(st.failure));
+      return End(Outcome::kFailed, EndReason::kTurnFailed, "turn failed: " + st.message,
+                 CategoryOfFailure(st.failure));
   }
   // the last centimetres straight in: the front is an obstacle on the robot's map
   const Position2 stance = face - kDrawerReach_m * dir;
@@ -55,45 +59,57 @@ void Executor::ApproachDrawerFront(const std::string& action) {
     DriveAlongPath cmd;
     cmd.waypoints = {stance};
     cmd.final_yaw_rad = yaw;
-    const BehaviourStatus st = Execute(cmd, "drive", action);
-    if (!st.succeeded() && st.failure != FailureReason::kBlockedByLedge &&
-        !Recover("replan", "drive to the drawer front failed: " + st.message)) {
-      End(Outcome::kFailed, "drive to the drawer front failed: " + st.message,
-          CategoryOfFailure(st.failure));
+    RAMPART_ASSIGN_OR_END(const BehaviourStatus st, Execute(cmd, "drive", action));
+    if (!st.succeeded() && st.failure != FailureReason::kBlockedByLedge) {
+      RAMPART_ASSIGN_OR_END(const bool replanned,
+                            RecoverReplan("drive to the drawer front failed: " + st.message));
+      if (!replanned) {
+        return End(Outcome::kFailed, EndReason::kDriveFailed,
+                   "drive to the drawer front failed: " + st.message,
+                   CategoryOfFailure(st.failure));
+      }
     }
   }
+  return {};
 }
 
 /** open_drawer: stand before the drawers' front, resolve the action (the Arm's openDrawer),
  * pull open the drawer the binding names (`open_drawer: N`, its rank from the lowest front):
  * the arm grips fronts in its 2-18 cm band, so drawer 1 from the floor, drawer 2 from drawer
  * 1's contents; a drawer out of reach fails, naming it. */
-void Executor::OpenDrawerSkill(const std::string& action, const library::ActionRequirement& req,
-                               const BoundObject& drawer) {
-  ApproachDrawerFront(action);
-  const library::Behaviour& b = Ensure(req, req.environment, action);
+MaybeEnd Executor::OpenDrawerSkill(const std::string& action, const library::ActionRequirement& req,
+                                   const BoundObject& drawer) {
+  RAMPART_RETURN_IF_ENDED(ApproachDrawerFront(action));
+  RAMPART_ASSIGN_OR_END(const library::Behaviour& b, Ensure(req, req.environment, action));
   const double pull = robot_.EstimatedPose().z_m < 0.05 ? 0.25 : 0.08;
   bool felt_front = false;
   for (int attempt = 0;; ++attempt) {
-    const BehaviourStatus st = Execute(planner::OpenDrawer{pull, drawer.drawer}, b.name, action);
+    RAMPART_ASSIGN_OR_END(const BehaviourStatus st,
+                          Execute(planner::OpenDrawer{pull, drawer.drawer}, b.name, action));
     if (st.succeeded()) break;
     if (!Recover("retry_open_drawer", st.message) || attempt >= options_.max_retries)
-      End(Outcome::kFailed,
-          fmt::format("drawer {} could not be opened: {}", drawer.drawer, st.message),
-          st.failure == FailureReason::kNothingInReach ? "navigation"
-                                                       : CategoryOfFailure(st.failure));
+      return End(Outcome::kFailed, EndReason::kOpenDrawerFailed,
+                 fmt::format("drawer {} could not be opened: {}", drawer.drawer, st.message),
+                 st.failure == FailureReason::kNothingInReach ? "navigation"
+                                                              : CategoryOfFailure(st.failure));
+    bool moved = false;
     if (st.failure == FailureReason::kNothingInReach && !felt_front &&
-        robot_.EstimatedPose().z_m < 0.05 && FeelDrawerFront(action)) {
+        robot_.EstimatedPose().z_m < 0.05) {
+      RAMPART_ASSIGN_OR_END(moved, FeelDrawerFront(action));
+    }
+    if (moved) {
       felt_front = true;
       continue;
     }
-    ApproachDrawerFront(action);
+    RAMPART_RETURN_IF_ENDED(ApproachDrawerFront(action));
   }
   opened_[drawer.drawer] = pull;
-  ForgetSwept(DrawerLabel(action), pull);
+  RAMPART_ASSIGN_OR_END(const SeenLabel swept, DrawerLabel(action));
+  ForgetSwept(swept, pull);
   Emit("perception", fmt::format("drawer {} pulled open {:.2f} m", drawer.drawer, pull),
        "detected");
   Observe();
+  return {};
 }
 
 /** Recovery (`feel_front`, Experiment I): the arm found no drawer front in reach (2.5-17 cm
@@ -105,19 +121,20 @@ void Executor::OpenDrawerSkill(const std::string& action, const library::ActionR
  * meet the front (the simulator, like the hardware, stops at a step): the front is then
  * kStepFront_m ahead, within the arm's reach. Once per drawer opened from the floor.
  * @returns whether it moved (and so the drawer is to be tried again from here). */
-bool Executor::FeelDrawerFront(const std::string& action) {
-  const Position2 dir = drawer_normal_.value_or(TowardLabel(DrawerLabel(action)));
+Result<bool> Executor::FeelDrawerFront(const std::string& action) {
+  RAMPART_ASSIGN_OR_END(const SeenLabel l, DrawerLabel(action));
+  const Position2 dir = drawer_normal_.value_or(TowardLabel(l));
   const Pose2 here = robot_.EstimatedPose().pose;
   if (!Recover("feel_front",
                fmt::format("no drawer front in reach from {}: edge up to {:.2f} m straight "
                            "ahead until the wheels meet it",
                            here.ToString(), kFeelFront_m)))
     return false;
-  Ensure("drive", "flat", action);
+  RAMPART_RETURN_IF_ENDED(Ensure("drive", "flat", action));
   DriveAlongPath cmd;
   cmd.waypoints = {here.translation() + kFeelFront_m * dir};
   cmd.final_yaw_rad = std::atan2(dir.y(), dir.x());
-  const BehaviourStatus st = Execute(cmd, "drive", action);
+  RAMPART_ASSIGN_OR_END(const BehaviourStatus st, Execute(cmd, "drive", action));
   if (!st.succeeded() && st.failure != FailureReason::kBlockedByLedge) return false;
   Emit("perception",
        fmt::format("the wheels {} {:.3f} m on", st.succeeded() ? "met no front" : "met the front",
