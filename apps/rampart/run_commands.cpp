@@ -426,6 +426,7 @@ RunOutput RunScenario(const std::filesystem::path& scenario_path, std::optional<
       for (const auto& c : world_check->checks)
         if (!c.holds) why += (why.empty() ? "" : "; ") + c.goal + ": " + c.detail;
       out.result.outcome = planner::Outcome::kFailed;
+      out.result.end_reason = planner::EndReason::kContradictedByWorld;
       out.result.failure_category = "perception";
       out.result.reason = fmt::format(
           "the planner declared the mission completed ({}) but the world contradicts it: {}",
@@ -568,6 +569,7 @@ RunOutput RunScenario(const std::filesystem::path& scenario_path, std::optional<
   v.reason = r.reason;
   v.t_s = std::max(r.t_s, log.events.empty() ? 0.0 : log.events.back().t_s);
   v.category = out.category == "cannot" ? "" : out.category;
+  v.code = planner::EndReasonName(r.end_reason);
   v.world_check = world_check;
   v.judgement = out.judgement;
   if (scenario.expect) v.expectation = {scenario.expect->feasible, scenario.expect->reason};

@@ -683,6 +683,7 @@ nlohmann::json MissionLogToJson(const MissionLog& log) {
               {"reason", log.verdict->reason},
               {"t_s", log.verdict->t_s}};
     if (!log.verdict->category.empty()) v["category"] = log.verdict->category;
+    if (!log.verdict->code.empty()) v["code"] = log.verdict->code;
     if (const auto& wc = log.verdict->world_check) {
       json checks = json::array();
       for (const auto& c : wc->checks) {

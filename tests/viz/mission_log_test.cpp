@@ -233,8 +233,14 @@ MissionLog FullLog() {
       LogEvent{10, EventKind::kVerdict, "done", {{"outcome", "completed"}, {"reason", "at goal"}}},
   };
   log.events[3].fields["map"] = "robot-1";
-  log.verdict = LogVerdict{
-      LogVerdict::Outcome::kCompleted, "at goal", 10, "success", std::nullopt, std::nullopt, ""};
+  log.verdict = LogVerdict{LogVerdict::Outcome::kCompleted,
+                           "at goal",
+                           10,
+                           "success",
+                           std::nullopt,
+                           std::nullopt,
+                           "",
+                           "done"};
   log.pictures = {
       {LogPicture::Kind::kCharacterizedMap, "char-1.png", 2.5, "characterized map", "char-1"},
       {LogPicture::Kind::kKeyMoment, "moments.png", std::nullopt, "", ""}};
@@ -337,13 +343,15 @@ TEST(MissionLog, AVerdictTheWorldContradictsIsLoggedAndValidates) {
                            "perception",
                            wc,
                            std::nullopt,
-                           "false_completed"};
+                           "false_completed",
+                           "contradicted_by_world"};
   const fs::path path = testing::TempDir() / "world-check.json";
   WriteMissionLog(path, log);
   EXPECT_EQ(ValidateAgainstSchema({path}), 0);
   const json v = json::parse(ReadFileToString(path)).at("verdict");
   EXPECT_EQ(v.at("outcome"), "failed");
   EXPECT_EQ(v.at("category"), "perception");
+  EXPECT_EQ(v.at("code"), "contradicted_by_world");
   EXPECT_EQ(v.at("world_check").at("claimed"), "completed");
   EXPECT_EQ(v.at("world_check").at("confirmed"), false);
   EXPECT_EQ(v.at("world_check").at("checks")[0].at("what"), "robot_in_zone");
@@ -374,7 +382,8 @@ TEST(MissionLog, AVerdictAgainstTheWorldsStatedAnswerIsLoggedAndValidates) {
                            "",
                            std::nullopt,
                            LogVerdict::Expectation{true, "a bridge of two wedges and 1 block"},
-                           "false_cannot"};
+                           "false_cannot",
+                           "no_site"};
   const fs::path path = testing::TempDir() / "judged.json";
   WriteMissionLog(path, log);
   EXPECT_EQ(ValidateAgainstSchema({path}), 0);

@@ -312,6 +312,9 @@ struct LogVerdict {
    * when not judged.
    */
   std::string judgement;
+  /** Why it ended: planner::EndReasonName of the mission's EndReason ("done", "time_limit",
+   * ...); empty when not known. */
+  std::string code;
 };
 
 /** Every value LogVerdict::judgement takes. */
