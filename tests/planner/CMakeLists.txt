@@ -5,3 +5,8 @@ rampart_add_test(planner_tests
     assembly_plan_test.cpp
   DEPS rampart::planner
   LABELS planner)
+# Missions that end in known ways, in the simulator: their typed end reasons.
+rampart_add_test(planner_end_reason_tests
+  SOURCES end_reason_test.cpp
+  DEPS rampart::sim_mission rampart::sim rampart::planner
+  LABELS planner)
