@@ -215,8 +215,8 @@ class [[nodiscard]] Result<T&> {
       return std::move(rampart_ended_).ending();                     \
   } while (false)
 
-/** `lhs = value of expr` (a Result), or returns its Ending from the enclosing function; two
- * statements (not for an unbraced if's body). */
+/** `lhs = ` the value of `expr` (a Result), or returns its Ending from the enclosing function.
+ * Several statements (a temporary named by the line): not for an unbraced if's body. */
 #define RAMPART_ASSIGN_OR_END(lhs, ...) \
   RAMPART_ASSIGN_OR_END_(RAMPART_END_CAT(rampart_result_, __LINE__), lhs, __VA_ARGS__)
 #define RAMPART_ASSIGN_OR_END_(tmp, lhs, ...)      \
