@@ -310,6 +310,28 @@ Pose2 AbuttingTarget(const Pose2& neighbour_seen, bool neighbour_square,
   return target;
 }
 
+Pose2 ReleaseTarget(const Pose2& planned, const std::vector<AnchorSighting>& anchors,
+                    double max_move_m) {
+  const AnchorSighting* best = nullptr;
+  double best_d = std::numeric_limits<double>::infinity();
+  for (const AnchorSighting& a : anchors) {
+    const double d = (a.before.translation() - planned.translation()).norm();
+    if (d < best_d) {
+      best_d = d;
+      best = &a;
+    }
+  }
+  if (!best) return planned;
+  // the estimate's change: what maps the earlier sighting onto the present one (a block's
+  // heading taken in the quarter turn nearest the earlier one)
+  double yaw_now = best->now.yaw();
+  if (best->quarter_turn_symmetric)
+    yaw_now = best->before.yaw() + std::remainder(yaw_now - best->before.yaw(), kPi / 2);
+  const Pose2 moved = Pose2(best->now.translation(), yaw_now) * best->before.Inverse() * planned;
+  if ((moved.translation() - planned.translation()).norm() > max_move_m) return planned;
+  return moved;
+}
+
 std::optional<double> FirstTopAlong(const map::ElevationMap& map, const Pose2& ray, double top_z,
                                     double max_m) {
   const double step = map.resolution() / 4;

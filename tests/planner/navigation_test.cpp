@@ -234,5 +234,51 @@ TEST(AbuttingTarget, AnArmErrorInTheGrippersFrameMovesBlockAndWedgeAlike) {
   EXPECT_NEAR(((designed * error).translation() - wedge.translation()).norm(), 0.023, 1e-9);
 }
 
+TEST(ReleaseTarget, ThePlacedPiecesSeenAgainFromTheStanceCancelTheEstimatesDrift) {
+  // a block stands truly at `block`; the wedge goes against it, 83 mm along its -x (3 mm spare)
+  const Pose2 block(-0.49, 0.04, kPi);
+  const Pose2 rel(-0.08, 0, 0);
+  // the block was seen while the estimate was exact; by the release the estimate has drifted:
+  // the world is `drift` * the estimate (2 cm across and 1 degree, a fetch round trip's worth)
+  const Pose2 drift(0.004, 0.02, DegToRad(-1.0));
+  const Pose2 seen_before = block;
+  const Pose2 seen_now = drift.Inverse() * block;  // the same block in the present estimate
+  const Pose2 planned = AbuttingTarget(seen_before, true, kPi, rel, false);
+  // a second placed piece farther away (a wedge 16 cm on), seen with 1 cm of error: not used
+  const Pose2 far_before(-0.25, 0.04, 0.0);
+  const Pose2 far_now = Pose2(0.01, 0, 0) * drift.Inverse() * far_before;
+  const Pose2 dut =
+      ReleaseTarget(planned, {{far_before, far_now, false}, {seen_before, seen_now, true}}, 0.08);
+  // the arm works in the present estimate: a target lands at drift * target in the world
+  const Pose2 flush = block * rel;
+  const double off_fresh = ((drift * dut).translation() - flush.translation()).norm();
+  const double off_planned = ((drift * planned).translation() - flush.translation()).norm();
+  EXPECT_NEAR(off_fresh, 0.003, 1e-9);  // the magnets' spare only
+  EXPECT_GT(off_planned, 0.02);         // beyond the magnets' pull
+  EXPECT_NEAR(AngleDifference((drift * dut).yaw(), flush.yaw()), 0.0, 1e-9);
+}
+
+TEST(ReleaseTarget, ABlocksQuarterTurnDoesNotTurnTheTarget) {
+  // a block's tag read a quarter turn from before (its heading counts modulo 90 degrees), and the
+  // estimate moved 1 cm: the target moves 1 cm, not around the block
+  const Pose2 planned(0.10, 0.0, 0.0);
+  const Pose2 before(0.18, 0.0, 0.0), now(0.19, 0.0, kPi / 2);
+  const Pose2 dut = ReleaseTarget(planned, {{before, now, true}}, 0.08);
+  EXPECT_NEAR(dut.x(), 0.11, 1e-9);
+  EXPECT_NEAR(dut.y(), 0.0, 1e-9);
+  EXPECT_NEAR(dut.yaw(), 0.0, 1e-9);
+}
+
+TEST(ReleaseTarget, KeepsThePlannedTargetWithoutAnAnchorOrPastTheBound) {
+  const Pose2 planned(0.10, 0.20, 0.3);
+  const Pose2 none = ReleaseTarget(planned, {}, 0.08);
+  EXPECT_NEAR((none.translation() - planned.translation()).norm(), 0.0, 1e-12);
+  EXPECT_NEAR(none.yaw(), 0.3, 1e-12);
+  // an anchor seen 9 cm from before: not a drift but another sighting
+  const Pose2 refused =
+      ReleaseTarget(planned, {{Pose2(0.18, 0.2, 0.3), Pose2(0.18, 0.29, 0.3), false}}, 0.08);
+  EXPECT_NEAR((refused.translation() - planned.translation()).norm(), 0.0, 1e-12);
+}
+
 }  // namespace
 }  // namespace rampart::planner

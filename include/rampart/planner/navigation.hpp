@@ -128,6 +128,28 @@ Pose2 AbuttingTarget(const Pose2& neighbour_seen, bool neighbour_square,
                      double neighbour_expected_yaw, const Pose2& relative, bool piece_square,
                      bool as_designed = false, double spare_m = 0.003);
 
+/** A piece already placed, as sighted before the robot left to fetch the next one and as seen
+ * again from the placing stance (both in the pose estimate of their time). */
+struct AnchorSighting {
+  Pose2 before;
+  Pose2 now;
+  bool quarter_turn_symmetric = false;  ///< a block: its heading counts modulo a quarter turn
+};
+
+/**
+ * The target a piece is released at, from the placing stance: @p planned, computed from sightings
+ * taken before the robot drove away to fetch the piece, moved as the placed piece of @p anchors
+ * nearest to it moved between its two sightings. The pieces placed do not move, so what moved is
+ * the pose estimate: its drift over the fetch round trip (odometry random walk and scale error,
+ * 2-4 cm over minutes) puts the planned target off its neighbour, as the arm (working in the
+ * present estimate) reaches it, by as much as the magnets' 2 cm pull; a sighting from the stance
+ * shares the release's estimate, leaving the arm's 4 mm and the camera's few millimetres. A move
+ * of more than @p max_move_m is no drift (a piece pulled along, a confused tag): @p planned is
+ * kept, as it is without anchors.
+ */
+Pose2 ReleaseTarget(const Pose2& planned, const std::vector<AnchorSighting>& anchors,
+                    double max_move_m);
+
 /**
  * How far along @p ray's x (from its origin) the first known cell of @p map within 3 cm of
  * @p top_z (a ledge's top) lies, marching a quarter cell at a time while under @p max_m. The one
