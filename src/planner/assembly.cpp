@@ -217,8 +217,10 @@ void Executor::Build(Plan& plan, int snap, const Position2& goal) {
         const Learn learn = options_.recovery && nb && attempt > 0 ? Learn::kNever
                             : checkable                            ? Learn::kIfOff
                                                                    : Learn::kAlways;
+        // the pieces placed and seen, seen again from the stance (RetargetAtStance)
+        const std::vector<int> anchors(seen_placed.begin(), seen_placed.end());
         PlaceCheck c = PlaceAt(tag, target, stance, "place" + kind, {tag}, tol_m, tol_rad, learn,
-                               std::nullopt, joint);
+                               std::nullopt, joint, anchors);
         if (covered && !c.landed && c.seen) {
           // recovery covered_joint: off the joint's tolerance but within the loose one, which
           // would have taken it; past the recovery cap it is taken so, as without recovery

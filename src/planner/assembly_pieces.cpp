@@ -164,6 +164,32 @@ bool Executor::PlaceAgain(int attempt, int tag) {
   return Correct("retry_place", why, attempt < kPlaceCorrections) && attempt < options_.max_retries;
 }
 
+/** Perceive before the release: at the placing stance the robot looks again; the pieces of
+ * @p anchors (placed, seen) seen in this look say how far the pose estimate drifted since the
+ * target was computed, and the target moves with them (ReleaseTarget, within kRetargetMax_m). */
+Pose2 Executor::RetargetAtStance(const Pose2& target, const std::vector<int>& anchors) {
+  std::map<int, Pose2> before;
+  for (const int tag : anchors) {
+    const auto it = belief_.pieces().find(tag);
+    if (it != belief_.pieces().end() && it->second.sightings > 0 && !it->second.inferred)
+      before[tag] = it->second.pose;
+  }
+  Observe();
+  std::vector<AnchorSighting> seen;
+  for (const auto& [tag, pose] : before) {
+    const SeenPiece& p = belief_.pieces().at(tag);
+    if (p.sightings > 0 && robot_.Now() - p.seen_s <= 0.5)
+      seen.push_back({pose, p.pose, p.kind == PieceKind::kBlock});
+  }
+  const Pose2 release = ReleaseTarget(target, seen, kRetargetMax_m);
+  const double moved = (release.translation() - target.translation()).norm();
+  if (moved > 0.005)
+    Emit("perception", fmt::format("target moved {:.3f} m to {}: the pieces placed, seen again "
+                                   "from the stance, show the estimate's drift",
+                                   moved, release.ToString()));
+  return release;
+}
+
 /** Places the carried piece (or structure) so that the piece @p ref_tag lands on @p target,
  * standing at @p stance. @returns landed false when it did not land within tolerance (after
  * which the caller re-picks). With a @p blocked_step (a ramp against its ledge), a placement the
@@ -174,7 +200,8 @@ Executor::PlaceCheck Executor::PlaceAt(int ref_tag, Pose2 target, Pose2 stance,
                                        const std::vector<int>& carried_tags, double tol_m,
                                        double tol_rad, Learn learn,
                                        std::optional<Pose2> blocked_step,
-                                       const std::function<std::optional<std::string>()>& joint) {
+                                       const std::function<std::optional<std::string>()>& joint,
+                                       const std::vector<int>& anchors) {
   int turned_stances = 0;  // turned_stance recoveries of this placement
   for (int attempt = 0;; ++attempt) {
     // the arm reaches 0.035-0.445 m ahead: a stance up to 6 cm off still places the piece
@@ -209,6 +236,7 @@ Executor::PlaceCheck Executor::PlaceAt(int ref_tag, Pose2 target, Pose2 stance,
         End(Outcome::kFailed, why, "navigation");
       continue;
     }
+    if (!anchors.empty()) target = RetargetAtStance(target, anchors);
     const library::Behaviour& b = Ensure(action, "flat", action);
     planner::Place cmd;
     // what the last placements taught about the arm's bias (recovery: mis-calibrated encoders

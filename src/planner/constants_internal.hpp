@@ -48,6 +48,10 @@ constexpr double kJoinTol_m = 0.020;  // a piece of a structure must abut its ne
 constexpr double kJoinTolRad = 0.14;  // 8 degrees
 constexpr double kRampBackOff_m = 0.01;  // a ramp refused by its ledge is set this much back
 constexpr double kLooseTol_m = 0.05;     // against a neighbour that could not be seen
+// RetargetAtStance: a target re-computed from the stance farther than this from the first one is
+// against another sighting (a piece pulled along, a tag confused), not the estimate's drift (2-4 cm
+// between sightings minutes apart, twice that as a bound)
+constexpr double kRetargetMax_m = 0.08;
 // PlaceAgain: a piece seen off its target is placed again at most this many times without
 // recovery. A piece misses the 2 cm join tolerance by the arm's error (4 mm, 1.5 deg a placement),
 // a sighting's, or the estimate's drift since its neighbour was seen (2-4 cm): two more placements

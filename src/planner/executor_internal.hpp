@@ -374,11 +374,13 @@ class Executor {
   void PickUp(int tag, const std::string& action);
   void ClearUnder(int tag);
   static BehaviourCommand PickUpCmd(int tag);
+  Pose2 RetargetAtStance(const Pose2& target, const std::vector<int>& anchors);
   PlaceCheck PlaceAt(int ref_tag, Pose2 target, Pose2 stance, const std::string& action,
                      const std::vector<int>& carried_tags, double tol_m = kPlaceTol_m,
                      double tol_rad = kPlaceTolRad, Learn learn = Learn::kAlways,
                      std::optional<Pose2> blocked_step = std::nullopt,
-                     const std::function<std::optional<std::string>()>& joint = {});
+                     const std::function<std::optional<std::string>()>& joint = {},
+                     const std::vector<int>& anchors = {});
   std::optional<std::string> JoinedNeighbour(const Design& d, const Pose2& site, std::size_t j,
                                              int tag_j, std::size_t k, int tag,
                                              double since_s) const;
