@@ -219,8 +219,16 @@ void Executor::Build(Plan& plan, int snap, const Position2& goal) {
                                                                    : Learn::kAlways;
         // the pieces placed and seen, seen again from the stance (RetargetAtStance)
         const std::vector<int> anchors(seen_placed.begin(), seen_placed.end());
+        // the neighbour as seen in the look after the release, if it was (PlaceAt)
+        const auto seen_target = [&]() -> std::optional<Pose2> {
+          if (!nb) return std::nullopt;
+          const SeenPiece& n = belief_.pieces().at(plan.tags[*nb]);
+          if (n.sightings == 0 || n.inferred || robot_.Now() - n.seen_s > 0.5) return std::nullopt;
+          return AgainstNeighbour(d, site, *nb, plan.tags[*nb], k, false,
+                                  checkable ? kMagnetSpare_m : 0.0);
+        };
         PlaceCheck c = PlaceAt(tag, target, stance, "place" + kind, {tag}, tol_m, tol_rad, learn,
-                               std::nullopt, joint, anchors);
+                               std::nullopt, joint, anchors, seen_target);
         if (covered && !c.landed && c.seen) {
           // recovery covered_joint: off the joint's tolerance but within the loose one, which
           // would have taken it; past the recovery cap it is taken so, as without recovery

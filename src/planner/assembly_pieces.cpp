@@ -195,13 +195,11 @@ Pose2 Executor::RetargetAtStance(const Pose2& target, const std::vector<int>& an
  * which the caller re-picks). With a @p blocked_step (a ramp against its ledge), a placement the
  * target's solid refused (the structure would go into the ledge: the robot's estimate has
  * drifted toward it) is retried with the target moved by that step each time. */
-Executor::PlaceCheck Executor::PlaceAt(int ref_tag, Pose2 target, Pose2 stance,
-                                       const std::string& action,
-                                       const std::vector<int>& carried_tags, double tol_m,
-                                       double tol_rad, Learn learn,
-                                       std::optional<Pose2> blocked_step,
-                                       const std::function<std::optional<std::string>()>& joint,
-                                       const std::vector<int>& anchors) {
+Executor::PlaceCheck Executor::PlaceAt(
+    int ref_tag, Pose2 target, Pose2 stance, const std::string& action,
+    const std::vector<int>& carried_tags, double tol_m, double tol_rad, Learn learn,
+    std::optional<Pose2> blocked_step, const std::function<std::optional<std::string>()>& joint,
+    const std::vector<int>& anchors, const std::function<std::optional<Pose2>()>& seen_target) {
   int turned_stances = 0;  // turned_stance recoveries of this placement
   for (int attempt = 0;; ++attempt) {
     // the arm reaches 0.035-0.445 m ahead: a stance up to 6 cm off still places the piece
@@ -281,6 +279,13 @@ Executor::PlaceCheck Executor::PlaceAt(int ref_tag, Pose2 target, Pose2 stance,
     return {true, false};  // cannot check; go on
   }
   const auto it = belief_.pieces().find(ref_tag);
+  // confirm in one frame: the neighbour it is set against, seen in this same look, says where
+  // it must be; the target computed from that neighbour's older sighting is off by the drift of
+  // the pose estimate since (the joint closes only within the magnets' pull of the neighbour as
+  // it truly stands)
+  if (seen_target) {
+    if (const std::optional<Pose2> now = seen_target()) target = *now;
+  }
   const double err = (it->second.pose.translation() - target.translation()).norm();
   double yerr = std::abs(AngleDifference(it->second.pose.yaw(), target.yaw()));
   if (it->second.kind == PieceKind::kBlock)

@@ -380,7 +380,8 @@ class Executor {
                      double tol_rad = kPlaceTolRad, Learn learn = Learn::kAlways,
                      std::optional<Pose2> blocked_step = std::nullopt,
                      const std::function<std::optional<std::string>()>& joint = {},
-                     const std::vector<int>& anchors = {});
+                     const std::vector<int>& anchors = {},
+                     const std::function<std::optional<Pose2>()>& seen_target = {});
   std::optional<std::string> JoinedNeighbour(const Design& d, const Pose2& site, std::size_t j,
                                              int tag_j, std::size_t k, int tag,
                                              double since_s) const;
