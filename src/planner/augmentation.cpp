@@ -65,6 +65,13 @@ std::optional<Executor::Plan> Executor::ChooseFor(int snap_index, const Position
             "the robot's or the goal's region is not known on the map"};
     return std::nullopt;
   }
+  if (target == s.robot_region) {
+    *why = {NoPlan::Why::kSameRegion, false,
+            fmt::format("the robot and the goal are both in region {}: nothing lies between "
+                        "them to augment, yet no way was found on the map",
+                        target)};
+    return std::nullopt;
+  }
   bool any_feature = false;
   bool sides_meet = false;  // a gap feature measured less than a cell wide
   // one feature per group of equivalent ones (same template, same regions): its best match

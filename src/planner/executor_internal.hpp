@@ -176,6 +176,7 @@ struct NoPlan {
     kRegionUnknown,  ///< the robot's or the goal's region is not on the map
     kNoFeature,      ///< no feature links the robot's region to the goal's
     kNoStructure,    ///< features link them, but no structure fits or can be built there
+    kSameRegion,     ///< the robot stands in the goal's region: nothing lies between to augment
   };
   Why why = Why::kNoStructure;
   /** A gap feature whose two sides meet on the map along its axis (less than a cell apart):
@@ -184,7 +185,9 @@ struct NoPlan {
   std::string text;
   /** Nothing on the map looks like what lies between the regions: no feature, or only gaps
    * whose sides meet (frames of wrong poses may have blurred the edges). */
-  bool NoFeatureSeen() const { return why == Why::kNoFeature || sides_meet; }
+  bool NoFeatureSeen() const {
+    return why == Why::kNoFeature || why == Why::kSameRegion || sides_meet;
+  }
 };
 
 class Executor {

@@ -256,20 +256,23 @@ Executor::Reach Executor::ApproachZone(const TaskGoal& g) {
           Emit("note", fmt::format("driving to {:.2f}, {:.2f} inside the zone instead", best->x(),
                                    best->y()));
           r = DriveTo(*best, 0.02, std::nullopt, g.action);
-        } else if (options_.recovery && crossed_bridge_ && straight_to_zone_ < 1 &&
-                   ZoneWithinBlindReach(*l, here, robot_.EstimatedPose().z_m, kZoneBlind_m,
-                                        kZoneLevel_m) &&
-                   cls(here) == std::string("free") &&
-                   Recover("straight_to_zone",
-                           fmt::format("no cell of the {} zone is reachable on the map, its "
-                                       "centre {:.2f} m away on the robot's level: its cells "
-                                       "were seen from afar and no frame from here sees them "
-                                       "again; drive straight into it",
-                                       g.color, (centre - here).norm()))) {
-          // recovery: across a bridge, every cell of the zone blocked (a frame fused from the
-          // other table with its pose off by degrees leaves the far table's cells centimetres
-          // low, in stripes) while the zone lies nearer than the camera's minimum range: the
-          // wheels stop at a drop, as anywhere
+        }
+        if ((!best || r == Reach::kNoPath) && options_.recovery && crossed_bridge_ &&
+            straight_to_zone_ < 1 &&
+            ZoneWithinBlindReach(*l, here, robot_.EstimatedPose().z_m, kZoneBlind_m,
+                                 kZoneLevel_m) &&
+            cls(here) == std::string("free") &&
+            Recover("straight_to_zone",
+                    fmt::format("no way into the {} zone on the map, its centre {:.2f} m "
+                                "away on the robot's level: the cells between were seen "
+                                "from afar and no frame from here sees them again; "
+                                "drive straight into it",
+                                g.color, (centre - here).norm()))) {
+          // recovery: across a bridge, the way into the zone blocked on the map (a frame fused
+          // from the other table with its pose off by degrees leaves the far table's cells
+          // centimetres off, in the lines its rows landed on, and the fusion keeps them against
+          // later frames) while the zone lies nearer than the camera's minimum range, so no
+          // frame from here sees those cells again: the wheels stop at a drop, as anywhere
           ++straight_to_zone_;
           Ensure("drive", "flat", g.action);
           DriveAlongPath cmd;
