@@ -496,8 +496,11 @@ class Executor {
   bool viewed_ = false;           ///< the zone was re-estimated from its viewpoint
   std::map<int, double> opened_;  ///< drawer (from the floor) -> how far it was pulled, m
   bool inspected_ = false;
-  int explored_for_material_ = 0;          ///< Visit's explorations for unseen pieces
-  int reperceived_ = 0;                    ///< Visit's re-perceptions of a featureless way
+  int explored_for_material_ = 0;  ///< Visit's explorations for unseen pieces
+  int reperceived_ = 0;            ///< Visit's re-perceptions of a featureless way
+  /** The last characterization of Visit put the robot and the goal in one region */
+  bool goal_in_robots_region_ = false;
+  int same_region_approaches_ = 0;         ///< approaches again for that, before re-perceiving
   std::optional<std::string> goal_color_;  ///< the zone Visit goes to while it builds
   std::vector<Pose2> felt_drops_;          ///< the estimate where each drive stopped at a drop
   /// the last felt drop while the robot still stands there (only turned since): felt_drops_'s index

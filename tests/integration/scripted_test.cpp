@@ -334,6 +334,25 @@ TEST(ScriptedPlacement, ABridgeSetDownOffTheGapIsPickedUpAgainAndCrossed) {
   ExpectCompletedAsTheWorldConfirms(dut);
 }
 
+// Experiment II, the 40 front frames after the bridge is set down across the gap report the
+// camera 3 deg pitched up (a frame pose error, as perception.feature_pose_error): the far table,
+// seen from the near one in them, is fused centimetres high in the lines their rows land on, and
+// the zone with it. Across the bridge the zone lies nearer than the camera's minimum range and the
+// map blocks every way into it; the characterization puts the robot and the zone in one region
+// (NoPlan kSameRegion), so the zone is taken as on the robot's level and driven into straight
+// (straight_to_zone), the wheels feeling for drops.
+TEST(ScriptedFramePose, AFarTableMappedHighByPitchedFramesIsDrivenIntoAcrossTheBridge) {
+  const ScriptedRun dut = RunScripted("experiment2.yaml",
+                                      "  - {kind: frame_pose, piece: wedge_a, when: placement, n: "
+                                      "2, frames: 40, pitch_deg: 3.0}\n");
+  ASSERT_TRUE(dut.log.is_object()) << dut.cli.out << dut.cli.err;
+  ExpectOnlyTheScriptedFault(dut.log, "perception.feature_pose_error");
+  EXPECT_TRUE(AnySummary(dut.log, "structure", "crossed bridge-160"));
+  EXPECT_TRUE(AnySummary(dut.log, "note", "the robot and the goal are both in region"));
+  EXPECT_EQ(Recoveries(dut.log, "straight_to_zone"), 1);
+  ExpectCompletedAsTheWorldConfirms(dut);
+}
+
 // Experiment II, the block set down 3.1 cm and 6 deg off flush against the first wedge: the
 // magnets do not join them (they pull a piece flush from 2 cm, 10 deg), yet accept_joint takes
 // the joint as closed ("0.032 m from flush ... the magnets joined them"), and the bridge carried

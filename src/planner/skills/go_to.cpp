@@ -259,8 +259,9 @@ Executor::Reach Executor::ApproachZone(const TaskGoal& g) {
         }
         if ((!best || r == Reach::kNoPath) && options_.recovery && crossed_bridge_ &&
             straight_to_zone_ < 1 &&
-            ZoneWithinBlindReach(*l, here, robot_.EstimatedPose().z_m, kZoneBlind_m,
-                                 kZoneLevel_m) &&
+            (ZoneWithinBlindReach(*l, here, robot_.EstimatedPose().z_m, kZoneBlind_m,
+                                  kZoneLevel_m) ||
+             (goal_in_robots_region_ && (centre - here).norm() <= kZoneBlind_m)) &&
             cls(here) == std::string("free") &&
             Recover("straight_to_zone",
                     fmt::format("no way into the {} zone on the map, its centre {:.2f} m "
@@ -317,6 +318,14 @@ void Executor::Visit(const TaskGoal& g) {
     goal_color_.reset();
     if (built) continue;
     Emit("note", "no augmentation possible yet: " + why.text);
+    // the characterization puts the zone on the robot's level, whatever height the frames that
+    // saw it from afar gave it (a frame's pitch error raises a far label by centimetres)
+    goal_in_robots_region_ = why.why == NoPlan::Why::kSameRegion;
+    if (goal_in_robots_region_ && options_.recovery && straight_to_zone_ < 1 &&
+        same_region_approaches_ < 1) {
+      ++same_region_approaches_;  // approach once more from here, now on the zone's level
+      continue;
+    }
     if (RecalibrateCamera(snap, goal, g.color)) continue;
     if (why.NoFeatureSeen() && reperceived_ < 2 &&
         Recover("reperceive",
