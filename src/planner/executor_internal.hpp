@@ -249,6 +249,7 @@ struct NoPlan {
     kRegionUnknown,  ///< the robot's or the goal's region is not on the map
     kNoFeature,      ///< no feature links the robot's region to the goal's
     kNoStructure,    ///< features link them, but no structure fits or can be built there
+    kSameRegion,     ///< the robot stands in the goal's region: nothing lies between to augment
   };
   Why why = Why::kNoStructure;
   /** A gap feature whose two sides meet on the map along its axis (less than a cell apart):
@@ -257,7 +258,9 @@ struct NoPlan {
   std::string text;
   /** Nothing on the map looks like what lies between the regions: no feature, or only gaps
    * whose sides meet (frames of wrong poses may have blurred the edges). */
-  bool NoFeatureSeen() const { return why == Why::kNoFeature || sides_meet; }
+  bool NoFeatureSeen() const {
+    return why == Why::kNoFeature || why == Why::kSameRegion || sides_meet;
+  }
 };
 
 class Executor {
@@ -457,11 +460,14 @@ class Executor {
   MaybeEnd PickUp(int tag, const std::string& action);
   void ClearUnder(int tag);
   static BehaviourCommand PickUpCmd(int tag);
+  Pose2 RetargetAtStance(const Pose2& target, const std::vector<int>& anchors);
   Result<PlaceCheck> PlaceAt(int ref_tag, Pose2 target, Pose2 stance, const std::string& action,
                              const std::vector<int>& carried_tags, double tol_m = kPlaceTol_m,
                              double tol_rad = kPlaceTolRad, Learn learn = Learn::kAlways,
                              std::optional<Pose2> blocked_step = std::nullopt,
-                             const std::function<std::optional<std::string>()>& joint = {});
+                             const std::function<std::optional<std::string>()>& joint = {},
+                             const std::vector<int>& anchors = {},
+                             const std::function<std::optional<Pose2>()>& seen_target = {});
   std::optional<std::string> JoinedNeighbour(const Design& d, const Pose2& site, std::size_t j,
                                              int tag_j, std::size_t k, int tag,
                                              double since_s) const;
@@ -578,8 +584,11 @@ class Executor {
   bool viewed_ = false;           ///< the zone was re-estimated from its viewpoint
   std::map<int, double> opened_;  ///< drawer (from the floor) -> how far it was pulled, m
   bool inspected_ = false;
-  int explored_for_material_ = 0;          ///< Visit's explorations for unseen pieces
-  int reperceived_ = 0;                    ///< Visit's re-perceptions of a featureless way
+  int explored_for_material_ = 0;  ///< Visit's explorations for unseen pieces
+  int reperceived_ = 0;            ///< Visit's re-perceptions of a featureless way
+  /** The last characterization of Visit put the robot and the goal in one region */
+  bool goal_in_robots_region_ = false;
+  int same_region_approaches_ = 0;         ///< approaches again for that, before re-perceiving
   std::optional<std::string> goal_color_;  ///< the zone Visit goes to while it builds
   std::vector<Pose2> felt_drops_;          ///< the estimate where each drive stopped at a drop
   /// the last felt drop while the robot still stands there (only turned since): felt_drops_'s index

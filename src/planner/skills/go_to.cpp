@@ -262,20 +262,24 @@ Result<Executor::Reach> Executor::ApproachZone(const TaskGoal& g) {
           Emit("note", fmt::format("driving to {:.2f}, {:.2f} inside the zone instead", best->x(),
                                    best->y()));
           RAMPART_ASSIGN_OR_END(r, DriveTo(*best, 0.02, std::nullopt, g.action));
-        } else if (options_.recovery && crossed_bridge_ && straight_to_zone_ < 1 &&
-                   ZoneWithinBlindReach(*l, here, robot_.EstimatedPose().z_m, kZoneBlind_m,
-                                        kZoneLevel_m) &&
-                   cls(here) == std::string("free") &&
-                   Recover("straight_to_zone",
-                           fmt::format("no cell of the {} zone is reachable on the map, its "
-                                       "centre {:.2f} m away on the robot's level: its cells "
-                                       "were seen from afar and no frame from here sees them "
-                                       "again; drive straight into it",
-                                       g.color, (centre - here).norm()))) {
-          // recovery: across a bridge, every cell of the zone blocked (a frame fused from the
-          // other table with its pose off by degrees leaves the far table's cells centimetres
-          // low, in stripes) while the zone lies nearer than the camera's minimum range: the
-          // wheels stop at a drop, as anywhere
+        }
+        if ((!best || r == Reach::kNoPath) && options_.recovery && crossed_bridge_ &&
+            straight_to_zone_ < 1 &&
+            (ZoneWithinBlindReach(*l, here, robot_.EstimatedPose().z_m, kZoneBlind_m,
+                                  kZoneLevel_m) ||
+             (goal_in_robots_region_ && (centre - here).norm() <= kZoneBlind_m)) &&
+            cls(here) == std::string("free") &&
+            Recover("straight_to_zone",
+                    fmt::format("no way into the {} zone on the map, its centre {:.2f} m "
+                                "away on the robot's level: the cells between were seen "
+                                "from afar and no frame from here sees them again; "
+                                "drive straight into it",
+                                g.color, (centre - here).norm()))) {
+          // recovery: across a bridge, the way into the zone blocked on the map (a frame fused
+          // from the other table with its pose off by degrees leaves the far table's cells
+          // centimetres off, in the lines its rows landed on, and the fusion keeps them against
+          // later frames) while the zone lies nearer than the camera's minimum range, so no
+          // frame from here sees those cells again: the wheels stop at a drop, as anywhere
           ++straight_to_zone_;
           RAMPART_RETURN_IF_ENDED(Ensure("drive", "flat", g.action));
           DriveAlongPath cmd;
@@ -321,6 +325,14 @@ MaybeEnd Executor::Visit(const TaskGoal& g) {
     goal_color_.reset();
     if (built) continue;
     Emit("note", "no augmentation possible yet: " + why.text);
+    // the characterization puts the zone on the robot's level, whatever height the frames that
+    // saw it from afar gave it (a frame's pitch error raises a far label by centimetres)
+    goal_in_robots_region_ = why.why == NoPlan::Why::kSameRegion;
+    if (goal_in_robots_region_ && options_.recovery && straight_to_zone_ < 1 &&
+        same_region_approaches_ < 1) {
+      ++same_region_approaches_;  // approach once more from here, now on the zone's level
+      continue;
+    }
     RAMPART_ASSIGN_OR_END(const bool recalibrated, RecalibrateCamera(snap, goal, g.color));
     if (recalibrated) continue;
     if (why.NoFeatureSeen() && reperceived_ < 2 &&
