@@ -42,6 +42,7 @@ pybind11_add_module(rampart_python MODULE NO_EXTRAS
   src/analysis.cpp
   src/features.cpp
   src/synthesis.cpp
+  src/strategy.cpp
   src/missions.cpp
   src/reference.cpp
   ${PROJECT_SOURCE_DIR}/apps/rampart/batch_no_mpi.cpp)  # rampart_run's batch in one process

@@ -20,6 +20,7 @@ from ._rampart import (
     Features,
     Map,
     RegionMap,
+    StrategyStates,
     Structure,
     Template,
     __version__,

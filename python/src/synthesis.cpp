@@ -1,7 +1,9 @@
 // rampart.synth, rampart.task.compile, rampart.task.synth (docs/python.md, "Synthesis"): what
-// `rampart synth` and `rampart task compile|synth` do, with results as plain Python data.
+// `rampart synth` and `rampart task compile|synth` do, with results as plain Python data (a
+// strategy's states as a StrategyStates sequence, strategy.cpp).
 #include "rampart/synth/synthesis.hpp"
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -13,6 +15,7 @@
 #include "rampart/synth/check.hpp"
 #include "rampart/synth/parse.hpp"
 #include "rampart/task/task.hpp"
+#include "strategy.hpp"
 
 namespace rampart::python {
 
@@ -36,96 +39,17 @@ py::list Variables(const synth::Specification& spec) {
   return l;
 }
 
-/** A new reference, or py::error_already_set if the C API failed (it set the Python error). */
-py::object Checked(PyObject* o) {
-  if (o == nullptr) throw py::error_already_set();
-  return py::reinterpret_steal<py::object>(o);
-}
-
-/** d[key] = value, stealing @p value. */
-void SetStolen(PyObject* d, PyObject* key, PyObject* value) {
-  if (value == nullptr) throw py::error_already_set();
-  const int rc = PyDict_SetItem(d, key, value);
-  Py_DECREF(value);
-  if (rc != 0) throw py::error_already_set();
-}
-
-/** A strategy as plain data: variables, initial states, and per state its decoded values (bool for
- * Booleans, int for integers), goal and successors (state ids).
- *
- * Made with the CPython C API, not pybind11's accessors: a strategy may have thousands of states,
- * and its conversion is the part of synth() that C++ does not do. Every state's dicts have the
- * same keys in the same order, so each is a copy of a template dict (PyDict_Copy clones the key
- * table) whose values are then replaced. */
-py::dict StrategyToPython(const synth::Strategy& s, const synth::Specification& spec) {
+/** A strategy: its kind, variables, initial states and truncation as plain data, and its states as
+ * a StrategyStates sequence over the C++ strategy (strategy.cpp), each state's dict made when it
+ * is read. */
+py::dict StrategyToPython(synth::Strategy&& s,
+                          const std::shared_ptr<const synth::Specification>& spec) {
   py::dict d;
-  const bool env = s.kind == synth::Strategy::Kind::kEnvironment;
-  d["kind"] = env ? "environment" : "system";
+  d["kind"] = s.kind == synth::Strategy::Kind::kEnvironment ? "environment" : "system";
   d["truncated"] = s.truncated;
-  d["variables"] = Variables(spec);
+  d["variables"] = Variables(*spec);
   d["initial"] = s.InitialStates();
-  const std::vector<synth::Variable>& vars = spec.variables();
-  std::vector<py::object> names;
-  py::object values_template = Checked(PyDict_New());
-  for (const synth::Variable& v : vars) {
-    names.push_back(Checked(
-        PyUnicode_FromStringAndSize(v.name.data(), static_cast<Py_ssize_t>(v.name.size()))));
-    PyUnicode_InternInPlace(&names.back().ptr());
-    if (PyDict_SetItem(values_template.ptr(), names.back().ptr(), Py_None) != 0)
-      throw py::error_already_set();
-  }
-  const py::object k_id = Checked(PyUnicode_InternFromString("id")),
-                   k_initial = Checked(PyUnicode_InternFromString("initial")),
-                   k_values = Checked(PyUnicode_InternFromString("values")),
-                   k_goal = Checked(PyUnicode_InternFromString("goal")),
-                   k_env_goal = Checked(PyUnicode_InternFromString("env_goal")),
-                   k_rank = Checked(PyUnicode_InternFromString("rank")),
-                   k_stuck = Checked(PyUnicode_InternFromString("system_stuck")),
-                   k_successors = Checked(PyUnicode_InternFromString("successors"));
-  py::object state_template = Checked(PyDict_New());
-  for (const py::object* k : {&k_id, &k_initial, &k_values, &k_goal})
-    if (PyDict_SetItem(state_template.ptr(), k->ptr(), Py_None) != 0) throw py::error_already_set();
-  if (env)
-    for (const py::object* k : {&k_env_goal, &k_rank, &k_stuck})
-      if (PyDict_SetItem(state_template.ptr(), k->ptr(), Py_None) != 0)
-        throw py::error_already_set();
-  if (PyDict_SetItem(state_template.ptr(), k_successors.ptr(), Py_None) != 0)
-    throw py::error_already_set();
-
-  py::object states = Checked(PyList_New(static_cast<Py_ssize_t>(s.states.size())));
-  for (std::size_t i = 0; i < s.states.size(); ++i) {
-    const synth::StrategyState& st = s.states[i];
-    py::object values = Checked(PyDict_Copy(values_template.ptr()));
-    for (std::size_t v = 0; v < vars.size(); ++v) {
-      const std::int64_t x = s.Value(spec, static_cast<int>(i), static_cast<int>(v));
-      SetStolen(values.ptr(), names[v].ptr(),
-                vars[v].kind == synth::Variable::Kind::kBoolean ? PyBool_FromLong(x != 0)
-                                                                : PyLong_FromLongLong(x));
-    }
-    py::object sd = Checked(PyDict_Copy(state_template.ptr()));
-    SetStolen(sd.ptr(), k_id.ptr(), PyLong_FromSize_t(i));
-    SetStolen(sd.ptr(), k_initial.ptr(), PyBool_FromLong(st.initial));
-    SetStolen(sd.ptr(), k_values.ptr(), values.release().ptr());
-    SetStolen(sd.ptr(), k_goal.ptr(), PyLong_FromLong(st.goal));
-    if (env) {
-      SetStolen(sd.ptr(), k_env_goal.ptr(), PyLong_FromLong(st.env_goal));
-      SetStolen(sd.ptr(), k_rank.ptr(), PyLong_FromLong(st.rank));
-      SetStolen(sd.ptr(), k_stuck.ptr(), PyBool_FromLong(st.system_stuck));
-    }
-    PyObject* successors = PyList_New(static_cast<Py_ssize_t>(st.successors.size()));
-    if (successors == nullptr) throw py::error_already_set();
-    for (std::size_t j = 0; j < st.successors.size(); ++j) {
-      PyObject* n = PyLong_FromLong(st.successors[j]);
-      if (n == nullptr) {
-        Py_DECREF(successors);
-        throw py::error_already_set();
-      }
-      PyList_SET_ITEM(successors, static_cast<Py_ssize_t>(j), n);
-    }
-    SetStolen(sd.ptr(), k_successors.ptr(), successors);
-    PyList_SET_ITEM(states.ptr(), static_cast<Py_ssize_t>(i), sd.release().ptr());
-  }
-  d["states"] = states;
+  d["states"] = MakeStrategyStates(spec, std::make_shared<const synth::Strategy>(std::move(s)));
   return d;
 }
 
@@ -144,8 +68,9 @@ struct SynthRequest {
 
 /** Synthesis, the explanation, the checks (as `rampart synth`), the GIL released throughout, then
  * the result as a dict. */
-py::dict SynthesizeToPython(const synth::Specification& spec, const SynthRequest& q,
-                            const std::string& semantics) {
+py::dict SynthesizeToPython(const std::shared_ptr<const synth::Specification>& spec_ptr,
+                            const SynthRequest& q, const std::string& semantics) {
+  const synth::Specification& spec = *spec_ptr;
   synth::SynthesisResult r;
   std::optional<synth::Explanation> ex;
   {
@@ -169,9 +94,11 @@ py::dict SynthesizeToPython(const synth::Specification& spec, const SynthRequest
   d["realizable"] = r.realizable;
   d["semantics"] = semantics;
   d["checked"] = q.check;
-  d["strategy"] = r.strategy ? py::object(StrategyToPython(*r.strategy, spec)) : py::none();
-  d["counterstrategy"] =
-      r.counterstrategy ? py::object(StrategyToPython(*r.counterstrategy, spec)) : py::none();
+  d["strategy"] =
+      r.strategy ? py::object(StrategyToPython(std::move(*r.strategy), spec_ptr)) : py::none();
+  d["counterstrategy"] = r.counterstrategy
+                             ? py::object(StrategyToPython(std::move(*r.counterstrategy), spec_ptr))
+                             : py::none();
   d["explanation"] = ex ? py::object(py::str(ex->text)) : py::none();
   py::list core;
   if (ex) {
@@ -254,6 +181,7 @@ py::dict TaskToPython(const task::CompiledTask& t) {
 }  // namespace
 
 void AddSynthesis(py::module_& m) {
+  AddStrategyTypes(m);
   m.def(
       "synth",
       [](const py::handle& spec_path, const std::string& semantics, bool counterstrategy,
@@ -267,10 +195,10 @@ void AddSynthesis(py::module_& m) {
         q.explain = explain;
         q.check = check;
         q.explain_budget_s = explain_budget;
-        synth::Specification spec;
+        std::shared_ptr<const synth::Specification> spec;
         {
           py::gil_scoped_release release;
-          spec = synth::LoadSpecification(path);
+          spec = std::make_shared<const synth::Specification>(synth::LoadSpecification(path));
         }
         return SynthesizeToPython(spec, q, semantics);
       },
@@ -283,8 +211,9 @@ GR(1) synthesis of a slugs specification (.slugsin or .structuredslugs), as `ram
 Returns {'verdict': 'realizable'|'unrealizable', 'realizable', 'strategy' (dict or None),
 'counterstrategy' (dict or None; with counterstrategy=True), 'explanation' (text or None: when
 unrealizable and explain), 'core' (the conflicting guarantees), 'stats', ...}. A strategy is
-{'kind', 'variables', 'initial', 'states': [{'id', 'initial', 'values': {name: value}, 'goal',
-'successors'}], 'truncated'}. check=True verifies the strategy (or counter-strategy) with the
+{'kind', 'variables', 'initial', 'states', 'truncated'}, its 'states' a read-only sequence
+(StrategyStates: len, [i], slices, iteration) of dicts {'id', 'initial', 'values': {name: value},
+'goal', 'successors'}, each made as it is read (list(states) for a list). check=True verifies the strategy (or counter-strategy) with the
 independent explicit-state checker (InternalError if it fails).
 )doc");
 
@@ -304,13 +233,14 @@ independent explicit-state checker (InternalError if it fails).
       [](const py::handle& task_path, const py::handle& library, const std::string& semantics,
          bool explain, bool check, double explain_budget) {
         RequireFinitePositive(explain_budget, "explain_budget");
-        const task::CompiledTask ct = CompileTask(PathArgument(task_path, "task"), library);
+        task::CompiledTask ct = CompileTask(PathArgument(task_path, "task"), library);
         SynthRequest q;
         q.options.semantics = SemanticsArgument(semantics);
         q.explain = explain;
         q.check = check;
         q.explain_budget_s = explain_budget;
-        py::dict d = SynthesizeToPython(ct.spec, q, semantics);
+        py::dict d = SynthesizeToPython(
+            std::make_shared<const synth::Specification>(std::move(ct.spec)), q, semantics);
         d["forbidden_actions"] = ct.forbidden_actions;
         return d;
       },
