@@ -23,6 +23,7 @@ and pays their page faults whenever glibc had returned such blocks to the kernel
 the order of the calls to one side or the other.
 
     PYTHONPATH=build/python python3 python/bench/overhead.py [--pairs 40] [--blocks 8]
+        [--operations synth,run]
 """
 
 import argparse
@@ -104,6 +105,8 @@ def main():
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--pairs", type=int, default=40, help="pairs per operation and block")
     p.add_argument("--blocks", type=int, default=8)
+    p.add_argument("--operations", default=",".join(name for name, _, _ in OPERATIONS),
+                   help="comma-separated operations to time (default: all)")
     p.add_argument("--system-malloc", action="store_true",
                    help="keep glibc's default allocator settings (noisier)")
     a = p.parse_args()
@@ -111,14 +114,20 @@ def main():
         env = dict(os.environ, MALLOC_MMAP_THRESHOLD_=str(2 ** 31 - 1),
                    MALLOC_TRIM_THRESHOLD_=str(2 ** 62))
         os.execve(sys.executable, [sys.executable, *sys.argv], env)
+    chosen = a.operations.split(",")
+    unknown = sorted(set(chosen) - {name for name, _, _ in OPERATIONS})
+    if unknown:
+        p.error(f"--operations: unknown {', '.join(unknown)} "
+                f"(known: {', '.join(name for name, _, _ in OPERATIONS)})")
+    operations = [o for o in OPERATIONS if o[0] in chosen]
     reference = rampart._rampart._Reference(ROOT)
     calls = python_calls()
-    pairs = {name: [] for name, _, _ in OPERATIONS}  # [(C++ (wall, cpu), Python (wall, cpu))]
-    for name, op, _ in OPERATIONS:  # warm-up, not counted: first reads of files, first allocations
+    pairs = {name: [] for name, _, _ in operations}  # [(C++ (wall, cpu), Python (wall, cpu))]
+    for name, op, _ in operations:  # warm-up, not counted: first reads of files, first allocations
         reference.time(op)
         timed(calls[name])
     for block in range(a.blocks):
-        for name, op, share in OPERATIONS:
+        for name, op, share in operations:
             for i in range(max(1, round(a.pairs * share))):
                 if (i + block) % 2 == 0:
                     c = reference.time(op)
@@ -134,7 +143,7 @@ def main():
     print(f"{'':<22} {'CPU ms (median)':>17} {'CPU overhead':>26} {'wall overhead':>26}")
     print(f"{'operation':<22} {'C++':>8} {'Python':>8} {'median':>8} {'95% interval':>17} "
           f"{'median':>8} {'95% interval':>17} {'pairs':>6}")
-    for name, _, _ in OPERATIONS:
+    for name, _, _ in operations:
         ps = pairs[name]
         out = {}
         for k, what in ((1, "cpu"), (0, "wall")):
