@@ -52,6 +52,7 @@ __all__ = [
     "InternalError",
     "Map",
     "RegionMap",
+    "StrategyStates",
     "Structure",
     "Template",
     "__version__",
