@@ -3,7 +3,8 @@
 
 For each operation, the C++ reference (rampart._rampart._Reference, python/src/reference.cpp) and
 this script time the same call on the same inputs, reading its result (every feature's pose and
-score; every strategy state's values; the mission log as a dict / as JSON). Both run in this one
+score; every strategy state's values, or for "synth (unread)" the number of states only; the mission
+log as a dict / as JSON). Both run in this one
 process (the same library, allocator and caches).
 
 The measure is the CPU time of the process (time.process_time, CLOCK_PROCESS_CPUTIME_ID in C++:
@@ -42,7 +43,7 @@ ROOT = pathlib.Path(__file__).resolve().parents[2]
 OPERATIONS = [("load_map", "load_map", 1.0), ("regions", "regions", 1.0),
               ("characterize", "characterize", 1.0),
               ("characterize (arrays)", "characterize", 1.0), ("synth", "synth", 1.0),
-              ("run", "run", 0.1)]
+              ("synth (unread)", "synth_unread", 1.0), ("run", "run", 0.1)]
 
 
 def python_calls():
@@ -66,12 +67,16 @@ def python_calls():
         r = rampart.synth(spec)
         return sum(sum(s["values"].values()) for s in r["strategy"]["states"])
 
+    def synth_unread():
+        return len(rampart.synth(spec)["strategy"]["states"])
+
     return {
         "load_map": lambda: rampart.load_map(office_file, z_max=1.5).heights[0, 0],
         "regions": lambda: len(rampart.regions(office)),
         "characterize": characterize_objects,
         "characterize (arrays)": characterize_arrays,
         "synth": synth,
+        "synth (unread)": synth_unread,
         "run": lambda: len(rampart.run(scenario, 1)),
     }
 

@@ -56,7 +56,8 @@ class Reference {
     settings_.pictures = false;
   }
 
-  /** One call of @p op (load_map, regions, characterize, synth, run): {wall s, process CPU s}. */
+  /** One call of @p op (load_map, regions, characterize, synth, synth_unread: the strategy's size
+   * only, run): {wall s, process CPU s}. */
   std::pair<double, double> Time(const std::string& op) const {
     const std::function<void()> work = Work(op);
     py::gil_scoped_release release;
@@ -100,6 +101,12 @@ class Reference {
                 r.strategy->Value(spec, static_cast<int>(i), static_cast<int>(v)));
         sink = s;
       };
+    if (op == "synth_unread")
+      return [this] {
+        const synth::Specification spec =
+            synth::LoadSpecification(src_ / "tests/data/synth/counter.structuredslugs");
+        sink = static_cast<double>(synth::Synthesize(spec).strategy->states.size());
+      };
     if (op == "run")
       return [this] {
         const cli::RunOutput o =
@@ -107,7 +114,8 @@ class Reference {
         sink = static_cast<double>(viz::MissionLogToJson(o.log).size());
       };
     throw InputError(fmt::format(
-        "op: unknown operation '{}' (load_map, regions, characterize, synth, run)", op));
+        "op: unknown operation '{}' (load_map, regions, characterize, synth, synth_unread, run)",
+        op));
   }
 
   fs::path src_, office_file_;
