@@ -11,8 +11,7 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <exception>
-#include <new>
+#include <initializer_list>
 #include <utility>
 #include <vector>
 
