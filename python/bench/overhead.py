@@ -3,7 +3,8 @@
 
 For each operation, the C++ reference (rampart._rampart._Reference, python/src/reference.cpp) and
 this script time the same call on the same inputs, reading its result (every feature's pose and
-score; every strategy state's values; the mission log as a dict / as JSON). Both run in this one
+score; every strategy state's values, or for "synth (unread)" the number of states only; the mission
+log as a dict / as JSON). Both run in this one
 process (the same library, allocator and caches).
 
 The measure is the CPU time of the process (time.process_time, CLOCK_PROCESS_CPUTIME_ID in C++:
@@ -23,6 +24,7 @@ and pays their page faults whenever glibc had returned such blocks to the kernel
 the order of the calls to one side or the other.
 
     PYTHONPATH=build/python python3 python/bench/overhead.py [--pairs 40] [--blocks 8]
+        [--operations synth,run]
 """
 
 import argparse
@@ -41,7 +43,7 @@ ROOT = pathlib.Path(__file__).resolve().parents[2]
 OPERATIONS = [("load_map", "load_map", 1.0), ("regions", "regions", 1.0),
               ("characterize", "characterize", 1.0),
               ("characterize (arrays)", "characterize", 1.0), ("synth", "synth", 1.0),
-              ("run", "run", 0.1)]
+              ("synth (unread)", "synth_unread", 1.0), ("run", "run", 0.1)]
 
 
 def python_calls():
@@ -65,12 +67,16 @@ def python_calls():
         r = rampart.synth(spec)
         return sum(sum(s["values"].values()) for s in r["strategy"]["states"])
 
+    def synth_unread():
+        return len(rampart.synth(spec)["strategy"]["states"])
+
     return {
         "load_map": lambda: rampart.load_map(office_file, z_max=1.5).heights[0, 0],
         "regions": lambda: len(rampart.regions(office)),
         "characterize": characterize_objects,
         "characterize (arrays)": characterize_arrays,
         "synth": synth,
+        "synth (unread)": synth_unread,
         "run": lambda: len(rampart.run(scenario, 1)),
     }
 
@@ -104,6 +110,8 @@ def main():
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--pairs", type=int, default=40, help="pairs per operation and block")
     p.add_argument("--blocks", type=int, default=8)
+    p.add_argument("--operations", default=",".join(name for name, _, _ in OPERATIONS),
+                   help="comma-separated operations to time (default: all)")
     p.add_argument("--system-malloc", action="store_true",
                    help="keep glibc's default allocator settings (noisier)")
     a = p.parse_args()
@@ -111,14 +119,20 @@ def main():
         env = dict(os.environ, MALLOC_MMAP_THRESHOLD_=str(2 ** 31 - 1),
                    MALLOC_TRIM_THRESHOLD_=str(2 ** 62))
         os.execve(sys.executable, [sys.executable, *sys.argv], env)
+    chosen = a.operations.split(",")
+    unknown = sorted(set(chosen) - {name for name, _, _ in OPERATIONS})
+    if unknown:
+        p.error(f"--operations: unknown {', '.join(unknown)} "
+                f"(known: {', '.join(name for name, _, _ in OPERATIONS)})")
+    operations = [o for o in OPERATIONS if o[0] in chosen]
     reference = rampart._rampart._Reference(ROOT)
     calls = python_calls()
-    pairs = {name: [] for name, _, _ in OPERATIONS}  # [(C++ (wall, cpu), Python (wall, cpu))]
-    for name, op, _ in OPERATIONS:  # warm-up, not counted: first reads of files, first allocations
+    pairs = {name: [] for name, _, _ in operations}  # [(C++ (wall, cpu), Python (wall, cpu))]
+    for name, op, _ in operations:  # warm-up, not counted: first reads of files, first allocations
         reference.time(op)
         timed(calls[name])
     for block in range(a.blocks):
-        for name, op, share in OPERATIONS:
+        for name, op, share in operations:
             for i in range(max(1, round(a.pairs * share))):
                 if (i + block) % 2 == 0:
                     c = reference.time(op)
@@ -134,7 +148,7 @@ def main():
     print(f"{'':<22} {'CPU ms (median)':>17} {'CPU overhead':>26} {'wall overhead':>26}")
     print(f"{'operation':<22} {'C++':>8} {'Python':>8} {'median':>8} {'95% interval':>17} "
           f"{'median':>8} {'95% interval':>17} {'pairs':>6}")
-    for name, _, _ in OPERATIONS:
+    for name, _, _ in operations:
         ps = pairs[name]
         out = {}
         for k, what in ((1, "cpu"), (0, "wall")):
