@@ -17,6 +17,12 @@ namespace rampart::python {
 namespace py = pybind11;
 
 /** A JSON value as plain Python data: dict, list, str, int, float, bool, None. */
+/** The mp_subscript of a read-only sequence type written in the CPython API: `[i]` (negative
+ * counted from the end) is @p item (self, i), which checks the range; `[a:b:c]` is a list of those
+ * items. @p what names the elements in the TypeError for another key ("feature"). */
+PyObject* SequenceSubscript(PyObject* self, PyObject* key, Py_ssize_t length,
+                            PyObject* (*item)(PyObject*, Py_ssize_t), const char* what);
+
 py::object ToPython(const nlohmann::json& j);
 py::object ToPython(const nlohmann::ordered_json& j);
 

@@ -239,31 +239,7 @@ PyObject* FeaturesItem(PyObject* self, Py_ssize_t i) {
 
 /** [i] and [a:b:c] (a list of Feature). */
 PyObject* FeaturesSubscript(PyObject* self, PyObject* key) {
-  if (PySlice_Check(key)) {
-    Py_ssize_t start = 0, stop = 0, step = 0;
-    if (PySlice_Unpack(key, &start, &stop, &step) < 0) return nullptr;
-    const Py_ssize_t n = PySlice_AdjustIndices(FeaturesLength(self), &start, &stop, step);
-    PyObject* l = PyList_New(n);
-    if (l == nullptr) return nullptr;
-    for (Py_ssize_t k = 0, i = start; k < n; ++k, i += step) {
-      PyObject* f = MakeFeature(self, i);
-      if (f == nullptr) {
-        Py_DECREF(l);
-        return nullptr;
-      }
-      PyList_SET_ITEM(l, k, f);
-    }
-    return l;
-  }
-  if (!PyIndex_Check(key)) {
-    PyErr_Format(PyExc_TypeError, "feature indices must be integers or slices, not %.200s",
-                 Py_TYPE(key)->tp_name);
-    return nullptr;
-  }
-  Py_ssize_t i = PyNumber_AsSsize_t(key, PyExc_IndexError);
-  if (i == -1 && PyErr_Occurred()) return nullptr;
-  if (i < 0) i += FeaturesLength(self);
-  return FeaturesItem(self, i);
+  return SequenceSubscript(self, key, FeaturesLength(self), FeaturesItem, "feature");
 }
 
 PyObject* FeaturesRepr(PyObject* self) {
@@ -288,6 +264,35 @@ PyType_Spec features_spec = {"rampart._rampart.Features", sizeof(FeaturesObject)
                              Py_TPFLAGS_DEFAULT, features_slots};
 
 }  // namespace
+
+PyObject* SequenceSubscript(PyObject* self, PyObject* key, Py_ssize_t length,
+                            PyObject* (*item)(PyObject*, Py_ssize_t), const char* what) {
+  if (PySlice_Check(key)) {
+    Py_ssize_t start = 0, stop = 0, step = 0;
+    if (PySlice_Unpack(key, &start, &stop, &step) < 0) return nullptr;
+    const Py_ssize_t n = PySlice_AdjustIndices(length, &start, &stop, step);
+    PyObject* l = PyList_New(n);
+    if (l == nullptr) return nullptr;
+    for (Py_ssize_t k = 0, i = start; k < n; ++k, i += step) {
+      PyObject* e = item(self, i);
+      if (e == nullptr) {
+        Py_DECREF(l);
+        return nullptr;
+      }
+      PyList_SET_ITEM(l, k, e);
+    }
+    return l;
+  }
+  if (!PyIndex_Check(key)) {
+    PyErr_Format(PyExc_TypeError, "%s indices must be integers or slices, not %.200s", what,
+                 Py_TYPE(key)->tp_name);
+    return nullptr;
+  }
+  Py_ssize_t i = PyNumber_AsSsize_t(key, PyExc_IndexError);
+  if (i == -1 && PyErr_Occurred()) return nullptr;
+  if (i < 0) i += length;
+  return item(self, i);
+}
 
 py::dict RefinedToDict(const characterize::RefinedPose& r) {
   py::dict d;

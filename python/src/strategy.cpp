@@ -151,31 +151,7 @@ PyObject* StatesItem(PyObject* self, Py_ssize_t i) {
 
 /** [i] and [a:b:c] (a list of dicts). */
 PyObject* StatesSubscript(PyObject* self, PyObject* key) {
-  if (PySlice_Check(key)) {
-    Py_ssize_t start = 0, stop = 0, step = 0;
-    if (PySlice_Unpack(key, &start, &stop, &step) < 0) return nullptr;
-    const Py_ssize_t n = PySlice_AdjustIndices(StatesLength(self), &start, &stop, step);
-    PyObject* l = PyList_New(n);
-    if (l == nullptr) return nullptr;
-    for (Py_ssize_t k = 0, i = start; k < n; ++k, i += step) {
-      PyObject* d = StateDict(self, static_cast<std::size_t>(i));
-      if (d == nullptr) {
-        Py_DECREF(l);
-        return nullptr;
-      }
-      PyList_SET_ITEM(l, k, d);
-    }
-    return l;
-  }
-  if (!PyIndex_Check(key)) {
-    PyErr_Format(PyExc_TypeError, "strategy state indices must be integers or slices, not %.200s",
-                 Py_TYPE(key)->tp_name);
-    return nullptr;
-  }
-  Py_ssize_t i = PyNumber_AsSsize_t(key, PyExc_IndexError);
-  if (i == -1 && PyErr_Occurred()) return nullptr;
-  if (i < 0) i += StatesLength(self);
-  return StatesItem(self, i);
+  return SequenceSubscript(self, key, StatesLength(self), StatesItem, "strategy state");
 }
 
 PyObject* StatesRepr(PyObject* self) {
