@@ -10,6 +10,7 @@
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <thread>
+#include <tuple>
 
 #include "rampart/common/error.hpp"
 #include "rampart/common/file.hpp"
@@ -83,6 +84,7 @@ std::vector<BatchRun> RunBatchItems(const BatchPlan& plan, const std::vector<std
             plan.settings);
         r.category = o.category;
         r.outcome = OutcomeKey(o.result.outcome);
+        r.code = planner::EndReasonName(o.result.end_reason);
         r.reason = o.result.reason;
         r.t_s = o.result.t_s;
         r.faults = o.faults;
@@ -91,7 +93,7 @@ std::vector<BatchRun> RunBatchItems(const BatchPlan& plan, const std::vector<std
       } catch (const BatchCancelled&) {
         return;
       } catch (const std::exception& e) {
-        r.category = r.outcome = "error";
+        r.category = r.outcome = r.code = "error";
         r.reason = e.what();
         r.judgement = "failed";
       }
@@ -136,7 +138,58 @@ BatchTable TableOf(const BatchPlan& plan, const std::vector<BatchRun>& runs) {
                             shown ? r.judgement : ""});
   }
   if (shown) CountJudgements(t, judged, expected);
+  t.codes = CodeRowsOf(runs);
   return t;
+}
+
+std::vector<BatchTable::CodeRow> CodeRowsOf(const std::vector<BatchRun>& runs) {
+  std::vector<BatchTable::CodeRow> rows;
+  for (const BatchRun& r : runs) {
+    auto it = std::find_if(rows.begin(), rows.end(), [&](const BatchTable::CodeRow& row) {
+      return row.code == r.code && row.outcome == r.outcome;
+    });
+    if (it == rows.end()) {
+      BatchTable::CodeRow row;
+      row.code = r.code;
+      row.outcome = r.outcome;
+      it = rows.insert(rows.end(), std::move(row));
+    }
+    ++it->runs;
+    it->seeds.push_back(r.seed);
+  }
+  // a code's rank: its place among the EndReasons, then "error", then codes of no EndReason
+  auto rank = [](const std::string& code) {
+    std::size_t i = 0;
+    for (const planner::EndReason e : planner::kEndReasons) {
+      if (code == planner::EndReasonName(e)) return i;
+      ++i;
+    }
+    return code == "error" ? i : i + 1;
+  };
+  std::stable_sort(rows.begin(), rows.end(),
+                   [&](const BatchTable::CodeRow& a, const BatchTable::CodeRow& b) {
+                     if (a.runs != b.runs) return a.runs > b.runs;
+                     const std::size_t ra = rank(a.code), rb = rank(b.code);
+                     if (ra != rb) return ra < rb;
+                     return std::tie(a.code, a.outcome) < std::tie(b.code, b.outcome);
+                   });
+  return rows;
+}
+
+std::string FormatCodes(const BatchTable& t) {
+  if (t.codes.empty()) return "";
+  std::size_t width = std::string("ending code").size();
+  for (const auto& row : t.codes) width = std::max(width, row.code.size());
+  std::string s =
+      fmt::format("{:<{}} {:>6}  {:<15}  {}\n", "ending code", width, "runs", "outcome", "seeds");
+  for (const auto& row : t.codes) {
+    std::string seeds;
+    for (std::size_t i = 0; i < row.seeds.size() && i < kShownSeeds; ++i)
+      seeds += fmt::format("{}{}", i ? ", " : "", row.seeds[i]);
+    if (row.seeds.size() > kShownSeeds) seeds += ", …";
+    s += fmt::format("{:<{}} {:>6}  {:<15}  {}\n", row.code, width, row.runs, row.outcome, seeds);
+  }
+  return s;
 }
 
 namespace {
@@ -209,6 +262,7 @@ nlohmann::ordered_json BatchJson(const BatchPlan& plan, const BatchTable& table,
     }
     o["category"] = r.category;
     o["outcome"] = r.outcome;
+    o["code"] = r.code;
     if (judged) o["judgement"] = r.judgement;
     o["reason"] = r.reason;
     o["t_s"] = r.t_s;
@@ -231,6 +285,14 @@ nlohmann::ordered_json BatchJson(const BatchPlan& plan, const BatchTable& table,
   j["ranks"] = ranks;
   j["counts"] = counts;
   if (judged) j["judgements"] = judgements;
+  nlohmann::ordered_json codes = nlohmann::ordered_json::array();
+  for (const auto& row : table.codes)
+    codes.push_back({{"code", row.code},
+                     {"outcome", row.outcome},
+                     {"runs", row.runs},
+                     {"share", share(row.runs)},
+                     {"seeds", row.seeds}});
+  j["codes"] = codes;
   if (plan.generated) {
     const WorldSummary w = SummaryOf(plan, runs);
     j["worlds_summary"] = {{"feasible", w.feasible},

@@ -64,6 +64,8 @@ struct BatchRun {
   std::string scenario;  ///< the item's scenario file
   std::string category;  ///< the Table I category (RunOutput::category), or "error"
   std::string outcome;   ///< completed, cannot_complete, failed; "error" when the run threw
+  /** Why it ended: the verdict's code (planner::EndReasonName); "error" when the run threw. */
+  std::string code;
   std::string reason;
   double t_s = 0;                   ///< simulated time at the verdict
   std::vector<std::string> faults;  ///< categories of the faults injected, in order
@@ -95,6 +97,17 @@ std::vector<std::size_t> AllItems(const BatchPlan& plan);
  * "cannot" confirmed), with its false verdict when the verdicts are shown and its scenario file
  * when the batch is generated. */
 BatchTable TableOf(const BatchPlan& plan, const std::vector<BatchRun>& runs);
+
+/** The rows of BatchTable::codes for @p runs (in the run list's order): one per code and outcome
+ * that occurred, with its runs and their seeds; most runs first, equal counts in the order of
+ * planner::kEndReasons, then "error", then any other code by name. */
+std::vector<BatchTable::CodeRow> CodeRowsOf(const std::vector<BatchRun>& runs);
+
+/** The table's "ending code" rows (empty when t.codes is): code, runs, outcome and the first
+ * seeds (kShownSeeds of them, then "…"). */
+std::string FormatCodes(const BatchTable& t);
+/** How many seeds a row of FormatCodes lists before "…" (--json lists them all). */
+inline constexpr std::size_t kShownSeeds = 6;
 
 /** What stdout shows: the table and, for generated worlds, the line of worlds completed and
  * "cannot"s confirmed. */

@@ -38,6 +38,7 @@ std::string Encode(const BatchRun& r) {
                         {"scenario", r.scenario},
                         {"category", r.category},
                         {"outcome", r.outcome},
+                        {"code", r.code},
                         {"reason", r.reason},
                         {"t_s", r.t_s},
                         {"faults", r.faults},
@@ -54,6 +55,7 @@ BatchRun Decode(const std::string& text) {
   r.scenario = j.at("scenario").get<std::string>();
   r.category = j.at("category").get<std::string>();
   r.outcome = j.at("outcome").get<std::string>();
+  r.code = j.at("code").get<std::string>();
   r.reason = j.at("reason").get<std::string>();
   r.t_s = j.at("t_s").get<double>();
   r.faults = j.at("faults").get<std::vector<std::string>>();

@@ -716,6 +716,7 @@ std::string FormatBatchTable(const BatchTable& t) {
     s += fmt::format("{:<12} {:>6} {:>6.1f}%\n", k, n, 100.0 * n / std::max(1, t.runs));
   }
   s += FormatJudgements(t);
+  s += FormatCodes(t);
   for (const auto& f : t.failures) {
     // a false verdict is named after the reason, so that a line still starts "seed N: category:"
     const std::string verdict = f.judgement == "false_cannot" || f.judgement == "false_completed"

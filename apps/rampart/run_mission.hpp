@@ -69,6 +69,16 @@ struct BatchTable {
   /** Runs by verdict against the world (RunOutput::judgement), when some scenario states its
    * answer or some "completed" was contradicted; empty otherwise. */
   std::map<std::string, int> judgements;
+  /** Runs by why they ended: one row per verdict code (planner::EndReasonName, the mission log's
+   * verdict `code`) and outcome that occurred. */
+  struct CodeRow {
+    std::string code;     ///< "climb_failed", …; "error" for runs that threw before a verdict
+    std::string outcome;  ///< the runs' outcome: completed, cannot_complete, failed, error
+    int runs = 0;
+    std::vector<std::uint64_t> seeds;  ///< the runs' seeds, in the run list's order
+  };
+  /** Most runs first; equal counts in the order of planner::kEndReasons, "error" last. */
+  std::vector<CodeRow> codes;
 };
 
 /** Seeds first_seed … first_seed + runs - 1 of @p scenario on @p jobs threads, without progress:

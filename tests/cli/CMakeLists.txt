@@ -19,6 +19,11 @@ rampart_add_test(cli_batch_tests
   DEPS rampart::common nlohmann_json::nlohmann_json
   LABELS cli)
 add_dependencies(cli_batch_tests rampart_cli)
+# the batch table's rows from given runs (no mission run): the ending codes
+rampart_add_test(cli_batch_table_tests
+  SOURCES batch_table_test.cpp ${PROJECT_SOURCE_DIR}/apps/rampart/batch_no_mpi.cpp
+  DEPS rampart_run
+  LABELS cli)
 # rampart batch over two MPI ranks (docs/batch.md): the same table as --jobs, a killed rank reported
 if(RAMPART_WITH_MPI AND MPI_C_FOUND AND MPIEXEC_EXECUTABLE)
   add_test(NAME cli.BatchOverTwoMpiRanks

@@ -3,12 +3,15 @@
 // same with or without them.
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <regex>
 #include <set>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "rampart/common/file.hpp"
 #include "support/run_cli.hpp"
@@ -39,6 +42,35 @@ int Successes(const std::string& table) {
   std::smatch m;
   if (!std::regex_search(table, m, std::regex("\nsuccess +([0-9]+) "))) return -1;
   return std::stoi(m[1]);
+}
+
+// --json's "codes" against its "outcomes": every run's code counted once, in the row of its code
+// and outcome, with its seed in run-list order; most runs first; each row a line of the table
+void ExpectCodesOfTheOutcomes(const nlohmann::json& j) {
+  ASSERT_TRUE(j.contains("codes")) << j.dump();
+  std::map<std::pair<std::string, std::string>, std::vector<std::uint64_t>> seeds;
+  for (const auto& o : j["outcomes"]) {
+    ASSERT_TRUE(o.contains("code")) << o.dump();
+    EXPECT_FALSE(o["code"].get<std::string>().empty()) << o.dump();
+    seeds[{o["code"], o["outcome"]}].push_back(o["seed"]);
+  }
+  ASSERT_EQ(j["codes"].size(), seeds.size()) << j["codes"].dump();
+  int last = INT32_MAX;
+  for (const auto& row : j["codes"]) {
+    const auto it = seeds.find({row["code"], row["outcome"]});
+    ASSERT_NE(it, seeds.end()) << row.dump();
+    EXPECT_EQ(row["seeds"].get<std::vector<std::uint64_t>>(), it->second) << row.dump();
+    EXPECT_EQ(row["runs"], it->second.size()) << row.dump();
+    EXPECT_LE(row["runs"].get<int>(), last) << "most runs first: " << j["codes"].dump();
+    last = row["runs"].get<int>();
+    const std::regex line("\n" + row["code"].get<std::string>() + " +" +
+                          std::to_string(row["runs"].get<int>()) + "  " +
+                          row["outcome"].get<std::string>() + " +" +
+                          std::to_string(it->second.front()) + "[,\n]");
+    EXPECT_TRUE(std::regex_search(j["table"].get<std::string>(), line))
+        << row.dump() << "\n"
+        << j["table"].get<std::string>();
+  }
 }
 
 TEST(BatchCli, ProgressLinesCountRunsAndSuccessesAndTheTableIsUnchangedByJson) {
@@ -96,6 +128,30 @@ TEST(BatchCli, ProgressLinesCountRunsAndSuccessesAndTheTableIsUnchangedByJson) {
   }
   EXPECT_EQ(successes, j["counts"]["success"]["runs"]);
   EXPECT_EQ(successes, Successes(r.out));
+  ExpectCodesOfTheOutcomes(j);
+}
+
+TEST(BatchCli, TheJsonAndTheTableGroupTheRunsByTheirEndingCode) {
+  // the gap is wider than any bridge of the library: every seed ends "cannot", goal_unreachable
+  const fs::path json = testing::TempDir() / "codes.json";
+  const auto r = RunCli({"--quiet", "batch", Scenario("gap-too-wide.yaml"), "--runs", "2", "--seed",
+                         "1", "--jobs", "2", "--json", json.string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream in(json);
+  ASSERT_TRUE(in) << json;
+  const nlohmann::json j = nlohmann::json::parse(in);
+  for (const auto& o : j["outcomes"]) {
+    EXPECT_EQ(o["outcome"], "cannot_complete") << o.dump();
+    EXPECT_EQ(o["code"], "goal_unreachable") << o.dump();
+  }
+  ASSERT_EQ(j["codes"].size(), 1u) << j.dump();
+  EXPECT_EQ(j["codes"][0], nlohmann::json::parse(R"({"code": "goal_unreachable",
+      "outcome": "cannot_complete", "runs": 2, "share": 1.0, "seeds": [1, 2]})"));
+  EXPECT_NE(r.out.find("\nending code        runs  outcome          seeds\n"
+                       "goal_unreachable      2  cannot_complete  1, 2\n"),
+            std::string::npos)
+      << r.out;
+  ExpectCodesOfTheOutcomes(j);
 }
 
 TEST(BatchCli, TheGlobalQuietSilencesTheProgress) {
@@ -182,6 +238,7 @@ TEST(BatchCli, AGeneratedBatchWritesEachRunsJudgementAndScenarioFileToJson) {
   EXPECT_EQ(j["worlds_summary"]["feasible"], feasible);
   EXPECT_EQ(j["worlds_summary"]["feasible_completed"], feasible_completed);
   EXPECT_EQ(j["worlds_summary"]["infeasible"], 2 - feasible);
+  ExpectCodesOfTheOutcomes(j);
 }
 
 TEST(BatchCli, AGeneratedBatchWithAJsonPathInAMissingDirectoryDrawsNoWorld) {
