@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # `mpirun -np 2 rampart batch …` on this machine (docs/batch.md):
 #   1. the table on rank 0 equals the one `--jobs 2` prints for the same seeds, and --json holds the same
-#      outcomes, with "ranks": 2;
+#      outcomes and ending codes, with "ranks": 2;
 #   2. a generated batch (batch --generate): the same table and --json outcomes as --jobs 2, each world
 #      drawn and written by every rank;
 #   3. a rank killed mid-batch: rank 0 names the seeds missing, prints no table, the job exits non-zero.
@@ -33,6 +33,8 @@ import json, sys
 a, b = (json.load(open(p)) for p in sys.argv[1:3])
 assert a["outcomes"] == b["outcomes"], (a["outcomes"], b["outcomes"])
 assert a["table"] == b["table"] and a["counts"] == b["counts"]
+assert a["codes"] == b["codes"] and sum(r["runs"] for r in b["codes"]) == 4, (a["codes"], b["codes"])
+assert all(o["code"] for o in b["outcomes"]), b["outcomes"]
 assert (a["ranks"], b["ranks"]) == (1, 2), (a["ranks"], b["ranks"])
 assert [o["seed"] for o in b["outcomes"]] == [1, 2, 3, 4]
 PY
@@ -56,6 +58,7 @@ import json, os, sys
 a, b = (json.load(open(p)) for p in sys.argv[1:3])
 assert a["outcomes"] == b["outcomes"], (a["outcomes"], b["outcomes"])
 assert a["table"] == b["table"] and a["judgements"] == b["judgements"]
+assert a["codes"] == b["codes"] and sum(r["runs"] for r in b["codes"]) == 3, (a["codes"], b["codes"])
 assert (a["ranks"], b["ranks"]) == (1, 2), (a["ranks"], b["ranks"])
 assert [o["seed"] for o in b["outcomes"]] == [3, 4, 5]
 for o in b["outcomes"]:
