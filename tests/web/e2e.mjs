@@ -189,6 +189,10 @@ async function checkGoodPage(context, url, log, work, label) {
     const expected = log.verdict.world_check.confirmed ? /world: confirmed/ : /world: contradicts/;
     check(expected.test(shownVerdict), `${label}: the header shows the world's check of the verdict`, shownVerdict);
   }
+  if (log.verdict && log.verdict.code) {
+    const tags = await page.$$eval('#verdict .end-code', (els) => els.map((el) => el.textContent));
+    check(tags.length === 1 && tags[0] === log.verdict.code, `${label}: the header shows the verdict's code`, JSON.stringify(tags));
+  }
   if (log.verdict && log.verdict.expectation) {
     const shownVerdict = await page.locator('#verdict').innerText();
     check(/against the world: /.test(shownVerdict), `${label}: the header shows the verdict against the world's stated answer`, shownVerdict);
@@ -309,6 +313,9 @@ async function main() {
       const verdict = await page.locator('#verdict').innerText();
       check(state[0] === 'ready' && state[1] === null && listed === log.events.length && /setup/.test(verdict) && errors.length === 0,
         'file, no timeline: the events and the verdict are shown without errors', `${state} ${listed} "${verdict}" ${errors.join(' | ')}`);
+      // its verdict has no code: no tag
+      const tags = await page.$$eval('#verdict .end-code', (els) => els.length);
+      check(tags === 0, 'file, a verdict without a code: no code tag', `${tags} tags`);
       await page.close();
     }
     for (const [dir, pattern, label] of bad) {

@@ -5,7 +5,7 @@ import fs from 'node:fs';
 import path from 'node:path';
 import test from 'node:test';
 import { fileURLToPath } from 'node:url';
-import { LogError, checkLog, controllerStateAt, decodeAll, decodeLayer, decodeRegions, parseText, scrubberTime } from '../../web/src/log.js';
+import { LogError, checkLog, controllerStateAt, decodeAll, decodeLayer, decodeRegions, parseText, scrubberTime, verdictSummary } from '../../web/src/log.js';
 import { layerStates } from '../../web/src/graph.js';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
@@ -140,4 +140,18 @@ test('the scrubber at its end is the mission end, though the input keeps fewer d
   const log = realRunTail();
   log.events[2].t_s = t1;
   assert.equal(controllerStateAt(log, 'task', scrubberTime('269.650000000027', 0, t1)), 2);
+});
+
+test('the header shows the verdict\'s text and its code; a verdict without a code has none', () => {
+  const failed = { outcome: 'failed', reason: 'climbing the ledge failed', t_s: 212.5, category: 'perception', code: 'climb_failed' };
+  assert.deepEqual(verdictSummary(failed), { text: 'failed (perception) — climbing the ledge failed', code: 'climb_failed' });
+  assert.deepEqual(verdictSummary({ outcome: 'cannot_complete', reason: 'no site fits', t_s: 3, code: 'no_site' }),
+    { text: 'cannot complete — no site fits', code: 'no_site' });
+  // a log without `code` (the hand-made fixture's verdict has none), or with an empty or non-string one
+  const old = load().verdict;
+  assert.equal(old.code, undefined);
+  assert.deepEqual(verdictSummary(old), { text: 'completed (success) — reached the pink goal zone on the right table', code: null });
+  assert.equal(verdictSummary({ ...failed, code: '' }).code, null);
+  assert.equal(verdictSummary({ ...failed, code: 7 }).code, null);
+  assert.equal(verdictSummary({ ...failed, code: null }).code, null);
 });

@@ -225,3 +225,15 @@ export function scrubberTime(value, t0, t1) {
   if (t >= t1 - eps) return t1;
   return t;
 }
+
+/**
+ * What the header shows of a verdict: its text (outcome, category, reason) and its code — why the mission
+ * ended, the planner's EndReason name (docs/mission-log.md, Verdict) — or null when the verdict has no
+ * `code` (the field is optional) or it is not a non-empty string.
+ */
+export function verdictSummary(v) {
+  const outcome = typeof v.outcome === 'string' ? v.outcome.replace('_', ' ') : String(v.outcome);
+  const text = `${outcome}${v.category ? ` (${v.category})` : ''} — ${v.reason}`;
+  const code = typeof v.code === 'string' && v.code !== '' ? v.code : null;
+  return { text, code };
+}

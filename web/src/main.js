@@ -1,7 +1,7 @@
 // rampart mission viewer: loads a mission log (docs/mission-log.md) and shows what the robot saw, decided
 // and built. window.__rampart exposes the state for tests (tests/web/e2e.mjs).
 import './style.css';
-import { LogError, checkLog, controllerStateAt, decodeAll, findLog, parseText, scrubberTime } from './log.js';
+import { LogError, checkLog, controllerStateAt, decodeAll, findLog, parseText, scrubberTime, verdictSummary } from './log.js';
 import { FEATURE_COLOURS, MissionScene, NO_REGION_COLOUR, REGION_COLOURS, sampleIndex } from './scene.js';
 import { ControllerGraph } from './graph.js';
 
@@ -66,8 +66,17 @@ class Viewer {
     const v = this.log.verdict;
     const verdict = $('verdict');
     if (v) {
-      verdict.textContent = `${v.outcome.replace('_', ' ')}${v.category ? ` (${v.category})` : ''} — ${v.reason}`;
+      const summary = verdictSummary(v);
+      verdict.textContent = summary.text;
       verdict.classList.add(v.outcome);
+      // why it ended, as a small monospace tag (the planner's typed reason; absent from some logs)
+      if (summary.code) {
+        const tag = document.createElement('code');
+        tag.className = 'end-code';
+        tag.textContent = summary.code;
+        tag.title = 'why the mission ended: the verdict\'s code (docs/mission-log.md, Verdict)';
+        verdict.appendChild(tag);
+      }
       // the world's check of the planner's claim: hover for each check and its measurement
       const wc = v.world_check;
       if (wc) {
