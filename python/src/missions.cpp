@@ -207,9 +207,10 @@ generate=FAMILY (gap, ledge, drawer, two-structures, none) `runs` fresh worlds d
 written to `worlds` (default worlds-FAMILY-SEED) and run each at its own seed, as `rampart batch
 --generate FAMILY`; the range keywords are the CLI's range flags (gap_min is --gap-min, ...).
 Returns the document of `rampart batch --json` as a dict ('table': the text the CLI prints,
-'outcomes': one {'seed', 'category', 'outcome', 'reason', 't_s', 'faults'} per run, with
-'scenario', 'expect' and 'judgement' for generated worlds, ...), its 'counts' and 'judgements' as
-{name: runs}, plus 'failures': the table's failure lines. Ctrl-C stops the runs in flight at their
+'outcomes': one {'seed', 'category', 'outcome', 'code', 'reason', 't_s', 'faults'} per run,
+with 'scenario', 'expect' and 'judgement' for generated worlds; 'codes': the runs grouped by
+ending code, {'code', 'outcome', 'runs', 'share', 'seeds'} each; ...), its 'counts' and
+'judgements' as {name: runs}, plus 'failures': the table's failure lines. Ctrl-C stops the runs in flight at their
 next simulated command period, starts no other, and raises KeyboardInterrupt.
 )doc");
 }
