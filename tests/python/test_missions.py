@@ -62,6 +62,10 @@ def test_batch_over_generated_worlds_holds_the_json_of_rampart_batch(source, cli
     j = json.loads(out.read_text())
     assert t["table"] == stdout == j["table"]
     assert t["outcomes"] == j["outcomes"]
+    # the runs by ending code, as the CLI groups them: every run counted once
+    assert t["codes"] == j["codes"]
+    assert sum(r["runs"] for r in t["codes"]) == 2
+    assert all(o["code"] for o in t["outcomes"])
     for key in ("generate", "worlds", "runs", "first_seed", "fault_scale", "recovery",
                 "worlds_summary"):
         assert t[key] == j[key], key
