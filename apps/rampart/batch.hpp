@@ -93,9 +93,9 @@ std::vector<std::size_t> AllItems(const BatchPlan& plan);
 
 /** The outcome table of @p runs (one per item, in item order): the Table I counts, the verdicts
  * against the world (when some scenario states its answer, or plan.judge_contradicted and some
- * "completed" was contradicted), and every run that did not end right (completed and confirmed, or
- * "cannot" confirmed), with its false verdict when the verdicts are shown and its scenario file
- * when the batch is generated. */
+ * "completed" was contradicted), the runs by ending code (CodeRowsOf), and every run that did not
+ * end right (completed and confirmed, or "cannot" confirmed), with its false verdict when the
+ * verdicts are shown and its scenario file when the batch is generated. */
 BatchTable TableOf(const BatchPlan& plan, const std::vector<BatchRun>& runs);
 
 /** The rows of BatchTable::codes for @p runs (in the run list's order): one per code and outcome
