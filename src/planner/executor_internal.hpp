@@ -561,6 +561,7 @@ class Executor {
   // --- skill climb_onto (skills/climb_onto.cpp)
   MaybeEnd ClimbOnto(const std::string& action, const library::ActionRequirement& req,
                      const BoundObject& drawer);
+  int LedgeFeaturesToGoal(const CharacterizationSnapshot& s) const;
   Result<int> SecondLook(const SeenLabel& l, const Position2& dir, int round, Position2* goal,
                          std::optional<double> min_region_area_m2 = std::nullopt);
 

@@ -235,6 +235,16 @@ TEST(Experiment1Empty, AnEmptyDrawerMakesNoLedgeSoTheTaskCannotBeCompleted) {
   const std::string reason = dut.log["verdict"]["reason"];
   EXPECT_NE(reason.find("no ledge feature"), std::string::npos) << reason;
   EXPECT_NE(reason.find("holds nothing to climb onto"), std::string::npos) << reason;
+  EXPECT_EQ(dut.log["verdict"]["code"], "no_ledge");
+  // the verdict is characterization's: the map it was taken on holds no ledge feature that
+  // starts in the robot's region
+  ASSERT_FALSE(dut.log["characterizations"].empty());
+  const auto& last = dut.log["characterizations"].back();
+  for (const auto& f : last["features"]) {
+    const std::string name = f["template"];
+    EXPECT_FALSE(name.rfind("ledge", 0) == 0 && f["regions"][0] == last["robot_region"])
+        << f.dump().substr(0, 200);
+  }
   EXPECT_TRUE(Events(dut.log, "structure_decision").empty());
   EXPECT_TRUE(dut.log["structures"].empty());
   // it did open the drawer (as the Arm) before concluding

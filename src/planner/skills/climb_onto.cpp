@@ -6,6 +6,23 @@
 
 namespace rampart::planner::internal {
 
+/** How many feature groups of a ledge template the characterization @p s found from the robot's
+ * region up to the goal's (a ledge is climbed from its bottom: first end in the robot's region).
+ * None when either region is unknown or they are one region. */
+int Executor::LedgeFeaturesToGoal(const CharacterizationSnapshot& s) const {
+  if (s.robot_region == terrain::kNoRegion || s.goal_region == terrain::kNoRegion ||
+      s.robot_region == s.goal_region)
+    return 0;
+  int n = 0;
+  for (const characterize::FeatureGroup& group : s.result.groups) {
+    const characterize::Feature& f = s.result.features[group.members.front()];
+    if (setup_.templates[f.template_index].kind == "ledge" && f.first_region == s.robot_region &&
+        f.second_region == s.goal_region)
+      ++n;
+  }
+  return n;
+}
+
 /** climb_onto drawer N: the top of its contents, before the drawers' front by half the pull,
  * is the goal. An action no configuration can do there (library: climb in a ledge of the
  * measured height) is augmented with a ramp: characterize, choose, build, climb (paper §V-A).
@@ -62,15 +79,28 @@ MaybeEnd Executor::ClimbOnto(const std::string& action, const library::ActionReq
     double rise = 0;
     if (s.goal_region >= 0 && s.robot_region >= 0)
       rise = s.regions.regions[s.goal_region].height_m - s.regions.regions[s.robot_region].height_m;
-    if (s.goal_region < 0 && second_looks_ < 2 && round < kRounds - 1) {
+    // the paper's test (§V-A): characterization finds a ledge feature from the robot's region
+    // up to the drawer's inside, or the drawer holds nothing to climb onto. A region a block's
+    // height (the lowest ramp's) or more above the floor that no template matched is a map to
+    // read again, not an answer
+    const int ledges = LedgeFeaturesToGoal(s);
+    const bool rise_unmatched = s.goal_region >= 0 && s.goal_region != s.robot_region &&
+                                rise >= kBlockSide_m && ledges == 0;
+    if ((s.goal_region < 0 || rise_unmatched) && second_looks_ < 2 && round < kRounds - 1) {
       // the contents fall in no region of the map (a row of cells the camera missed at a
-      // grazing angle splits them, and the footprint's erosion leaves too little): a second
-      // look from another distance before concluding (always on: how a map is read, not
-      // recovery from a fault)
+      // grazing angle splits them, and the footprint's erosion leaves too little), or they
+      // make a region above the floor where no ledge template matched (the edge between them
+      // blurred by the frames fused): a second look from another distance before concluding
+      // (always on: how a map is read, not recovery from a fault)
+      if (rise_unmatched)
+        Emit("perception",
+             fmt::format("drawer {}'s inside is a region {:.2f} m above the floor, but no ledge "
+                         "feature links the floor to it on this map",
+                         drawer.drawer, rise));
       RAMPART_ASSIGN_OR_END(fresh, SecondLook(l, dir, second_looks_++, &goal));
       continue;
     }
-    const bool no_ledge = s.goal_region < 0 || s.goal_region == s.robot_region || rise < 0.08;
+    const bool no_ledge = ledges == 0;
     if (no_ledge && earlier_ledge_ && used_earlier_ledge_ < 2 && round < kRounds - 1 &&
         belief_.pieces().size() > earlier_ledge_->pieces &&
         Recover("earlier_ledge",
@@ -106,13 +136,14 @@ MaybeEnd Executor::ClimbOnto(const std::string& action, const library::ActionReq
       continue;
     }
     if (no_ledge) {
-      return End(
-          Outcome::kCannotComplete, EndReason::kNoLedge,
-          fmt::format("no ledge feature: drawer {} holds nothing to climb onto (its inside is "
-                      "{:.2f} m above the floor; {})",
-                      drawer.drawer, rise,
-                      s.goal_region < 0 ? "no region there on the map"
-                                        : "no ledge between the floor and it"));
+      return End(Outcome::kCannotComplete, EndReason::kNoLedge,
+                 fmt::format("no ledge feature: characterization finds none from the floor up to "
+                             "drawer {}'s inside ({}), so it holds nothing to climb onto",
+                             drawer.drawer,
+                             s.goal_region < 0 ? "no region there on the map"
+                             : s.goal_region == s.robot_region
+                                 ? "one region with the floor"
+                                 : fmt::format("a region {:.2f} m above the floor", rise)));
     }
     // can a configuration climb it unaided?
     const library::ActionRequirement here =
