@@ -79,28 +79,29 @@ MaybeEnd Executor::ClimbOnto(const std::string& action, const library::ActionReq
     double rise = 0;
     if (s.goal_region >= 0 && s.robot_region >= 0)
       rise = s.regions.regions[s.goal_region].height_m - s.regions.regions[s.robot_region].height_m;
-    // the paper's test (§V-A): characterization finds a ledge feature from the robot's region
-    // up to the drawer's inside, or the drawer holds nothing to climb onto. A region a block's
-    // height (the lowest ramp's) or more above the floor that no template matched is a map to
-    // read again, not an answer
-    const int ledges = LedgeFeaturesToGoal(s);
-    const bool rise_unmatched = s.goal_region >= 0 && s.goal_region != s.robot_region &&
-                                rise >= kBlockSide_m && ledges == 0;
-    if ((s.goal_region < 0 || rise_unmatched) && second_looks_ < 2 && round < kRounds - 1) {
+    if (s.goal_region < 0 && second_looks_ < 2 && round < kRounds - 1) {
       // the contents fall in no region of the map (a row of cells the camera missed at a
-      // grazing angle splits them, and the footprint's erosion leaves too little), or they
-      // make a region above the floor where no ledge template matched (the edge between them
-      // blurred by the frames fused): a second look from another distance before concluding
-      // (always on: how a map is read, not recovery from a fault)
-      if (rise_unmatched)
-        Emit("perception",
-             fmt::format("drawer {}'s inside is a region {:.2f} m above the floor, but no ledge "
-                         "feature links the floor to it on this map",
-                         drawer.drawer, rise));
+      // grazing angle splits them, and the footprint's erosion leaves too little): a second
+      // look from another distance before concluding (always on: how a map is read, not
+      // recovery from a fault)
       RAMPART_ASSIGN_OR_END(fresh, SecondLook(l, dir, second_looks_++, &goal));
       continue;
     }
-    const bool no_ledge = ledges == 0;
+    // the paper's test (§V-A): the drawer holds a ledge when characterization finds a ledge
+    // feature from the robot's region up to its inside. Without one, a region a block's height
+    // (the lowest ramp's) or more above the floor is a map to read again, not an answer: it
+    // goes on as a ledge would (the search for material, the choice, whose failure names the
+    // missing feature, and the next round's fresh look: the frames fused so far may blur the
+    // edge between them), and at the last round the choice's reason is the verdict
+    const int ledges = LedgeFeaturesToGoal(s);
+    const bool rise_unmatched = s.goal_region >= 0 && s.goal_region != s.robot_region &&
+                                rise >= kBlockSide_m && ledges == 0;
+    if (rise_unmatched)
+      Emit("perception",
+           fmt::format("drawer {}'s inside is a region {:.2f} m above the floor, but no ledge "
+                       "feature links the floor to it on this map",
+                       drawer.drawer, rise));
+    const bool no_ledge = ledges == 0 && !rise_unmatched;
     if (no_ledge && earlier_ledge_ && used_earlier_ledge_ < 2 && round < kRounds - 1 &&
         belief_.pieces().size() > earlier_ledge_->pieces &&
         Recover("earlier_ledge",
