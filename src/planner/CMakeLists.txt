@@ -7,6 +7,7 @@ rampart_add_library(planner
     bindings.cpp
     executor.cpp
     recovery.cpp
+    recovery_policies.cpp
     resolve.cpp
     perceive.cpp
     augmentation.cpp

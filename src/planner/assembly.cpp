@@ -91,7 +91,7 @@ MaybeEnd Executor::Build(Plan& plan, int snap, const Position2& goal) {
           std::find(partial->slots.begin(), partial->slots.end(), k) != partial->slots.end();
       (in ? standing : stray).push_back(plan.tags[k]);
     }
-    if (!Recover("partial_assembly",
+    if (!Recover(RecoveryKind::kPartialAssembly,
                  fmt::format("pieces {} of the {} already stand as designed at {}; only {} to "
                              "set against them",
                              fmt::join(standing, ", "), d.name, partial->site.ToString(),
@@ -168,7 +168,7 @@ MaybeEnd Executor::Build(Plan& plan, int snap, const Position2& goal) {
             if (c.seen) seen_placed.insert(tag);
             break;
           }
-          if (!Recover("retry_place",
+          if (!Recover(RecoveryKind::kRetryPlace,
                        fmt::format("piece {} landed off its target; pick it up again", tag)) ||
               attempt >= options_.max_retries) {
             return End(Outcome::kFailed, EndReason::kPlacementOutOfTolerance,
@@ -240,7 +240,7 @@ MaybeEnd Executor::Build(Plan& plan, int snap, const Position2& goal) {
           const double e = (at.translation() - target.translation()).norm();
           if (e <= kLooseTol_m &&
               std::abs(AngleDifference(at.yaw(), target.yaw())) <= kPlaceTolRad &&
-              !Recover("covered_joint",
+              !Recover(RecoveryKind::kCoveredJoint,
                        fmt::format("piece {} landed {:.3f} m off its place against piece {}, "
                                    "whose tag piece {} standing on it covers: the joint did "
                                    "not close",
@@ -352,7 +352,7 @@ MaybeEnd Executor::Build(Plan& plan, int snap, const Position2& goal) {
       }
       if (!left.empty()) {
         // the magnets did not hold a joint: set what came along against what stayed
-        if (!Recover("rejoin",
+        if (!Recover(RecoveryKind::kRejoin,
                      fmt::format("pieces {} stayed behind when the {} was lifted; set the "
                                  "rest against them again",
                                  fmt::join(left, ", "), d.name)) ||
@@ -450,7 +450,7 @@ MaybeEnd Executor::Build(Plan& plan, int snap, const Position2& goal) {
       }
     }
     if (c.landed) break;
-    if (!Recover("retry_place",
+    if (!Recover(RecoveryKind::kRetryPlace,
                  fmt::format("{} landed off the feature; pick it up again", d.name)) ||
         attempt >= options_.max_retries) {
       return End(Outcome::kFailed, EndReason::kStructureNotPlaced,
@@ -499,7 +499,7 @@ MaybeEnd Executor::Build(Plan& plan, int snap, const Position2& goal) {
       RAMPART_ASSIGN_OR_END(st, Execute(ClimbRamp{start, dist}, b.name, d.use_action));
     }
     if (st.succeeded()) break;
-    if (!Recover("retry_" + d.use_action, st.message) || attempt >= options_.max_retries) {
+    if (!Recover(RetryOfTraverse(d.use_action), st.message) || attempt >= options_.max_retries) {
       return End(
           Outcome::kFailed, EndReason::kTraverseFailed,
           fmt::format("{} failed: {}", d.use_action, st.message),

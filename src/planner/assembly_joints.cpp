@@ -36,7 +36,7 @@ MaybeEnd Executor::RelookPieces(const Design& d, const std::vector<int>& tags) {
   }
   c /= static_cast<double>(tags.size());
   if (!inferred || AssembledSite(d, tags)) return {};
-  if (!Recover("relook_pieces",
+  if (!Recover(RecoveryKind::kRelookPieces,
                fmt::format("the {}'s pieces do not stand as designed on the map (a block "
                            "inferred under a wedge; sightings minutes apart): look at them "
                            "again from {:.2f} m before {:.2f}, {:.2f}",
@@ -195,7 +195,7 @@ Result<std::vector<int>> Executor::LeftBehind(const std::vector<int>& tags, int 
     const Pose2 before = frame * as_built.at(tag);
     const Pose2 view = InclineViewpoint(before, kStance_m);
     if (!IsStandable(view.translation())) continue;
-    if (!Recover("look_behind",
+    if (!Recover(RecoveryKind::kLookBehind,
                  fmt::format("piece {}'s tag was not in view after the lift: look at it from "
                              "{} to tell whether it came along",
                              tag, view.ToString())))
@@ -306,9 +306,9 @@ Result<std::optional<Pose2>> Executor::ReplaceRamp(const Design& d, const Plan& 
         *ramp_ledge_, *felt_step, stopped_above_foot_m, kRampShort_m, kBlockSide_m);
     const double before = -(ramp_ledge_->Inverse() * *felt_step).x();
     // felt_ledge acts only through replace_ramp: logged only when that is accepted (review)
-    if (measured && *measured > short_of && CanRecover("replace_ramp") &&
+    if (measured && *measured > short_of && CanRecover(RecoveryKind::kReplaceRamp) &&
         Recover(
-            "felt_ledge",
+            RecoveryKind::kFeltLedge,
             fmt::format("the climb met a step {:.3f} m before the ledge's edge as located "
                         "(at {:.3f}, {:.3f}; stopped {:.3f} m up): the ramp's top goes "
                         "{:.3f} m short of that edge",
@@ -317,7 +317,7 @@ Result<std::optional<Pose2>> Executor::ReplaceRamp(const Design& d, const Plan& 
       felt_ledge_ = true;
     }
   }
-  if (!Recover("replace_ramp",
+  if (!Recover(RecoveryKind::kReplaceRamp,
                fmt::format("the climb {}: lift the {} again and set it against the ledge {:.3f} "
                            "m short of its edge",
                            why == FailureReason::kDropAhead        ? "met a drop at the top"
@@ -386,7 +386,7 @@ Result<std::optional<Pose2>> Executor::ReplaceBridge(const Design& d, const Plan
       BridgeShiftToFeltEdge(lies, x0, x1, plan.size_m, felt, stopped.yaw());
   if (!shift) return std::nullopt;
   if (!Recover(
-          "replace_bridge",
+          RecoveryKind::kReplaceBridge,
           fmt::format("the crossing met the gap's edge at {:.3f}, {:.3f}, {:.3f} m before "
                       "the {}'s near end as seen now: lift it and set it {:.3f} m back "
                       "along its axis",

@@ -125,7 +125,7 @@ MaybeEnd Executor::PickUp(int tag, const std::string& action) {
                  {tag}});
       return {};
     }
-    if (!Recover("retry_pickup", st.message) || attempt >= options_.max_retries) {
+    if (!Recover(RecoveryKind::kRetryPickup, st.message) || attempt >= options_.max_retries) {
       return End(Outcome::kFailed, EndReason::kPickFailed,
                  fmt::format("pick-up of piece {} failed: {}", tag, st.message),
                  st.failure == FailureReason::kNothingInReach ? "perception"
@@ -172,7 +172,8 @@ BehaviourCommand Executor::PickUpCmd(int tag) {
  * its cap and options_.max_retries. */
 bool Executor::PlaceAgain(int attempt, int tag) {
   const std::string why = fmt::format("piece {} landed off its target; pick it up again", tag);
-  return Correct("retry_place", why, attempt < kPlaceCorrections) && attempt < options_.max_retries;
+  return Correct(RecoveryKind::kRetryPlace, why, attempt < kPlaceCorrections) &&
+         attempt < options_.max_retries;
 }
 
 /** Perceive before the release: at the placing stance the robot looks again; the pieces of
@@ -232,7 +233,7 @@ Result<Executor::PlaceCheck> Executor::PlaceAt(
       // on another bearing, facing it, serves as well (turned_stance, twice a placement)
       if (turned_stances < 2 && std::string_view(cls) != "free") {
         if (const std::optional<Pose2> alt = TurnedPlaceStance(target, stance, g)) {
-          if (Correct("turned_stance",
+          if (Correct(RecoveryKind::kTurnedStance,
                       why + fmt::format(": place from {} instead, as far "
                                         "from the target, facing it",
                                         alt->ToString()),
@@ -258,7 +259,7 @@ Result<Executor::PlaceCheck> Executor::PlaceAt(
     RAMPART_ASSIGN_OR_END(const BehaviourStatus st, Execute(cmd, b.name, action));
     if (st.succeeded()) break;
     if (robot_.State().carried_tag < 0) break;  // released before the failure: it is down
-    if (!Recover("retry_place", st.message) || attempt >= options_.max_retries) {
+    if (!Recover(RecoveryKind::kRetryPlace, st.message) || attempt >= options_.max_retries) {
       return End(Outcome::kFailed, EndReason::kPlaceFailed,
                  fmt::format("placing failed: {}", st.message), CategoryOfFailure(st.failure));
     }
@@ -338,7 +339,7 @@ Result<Executor::PlaceCheck> Executor::PlaceAt(
              -1,
              -1,
              {ref_tag}});
-  if (joined) landed = Recover("accept_joint", *joined);
+  if (joined) landed = Recover(RecoveryKind::kAcceptJoint, *joined);
   return PlaceCheck{landed, true};
 }
 
@@ -384,7 +385,7 @@ bool Executor::DraggedNeighbour(const Design& d, const Pose2& target, std::size_
   const Position2 expect = (target * rel).translation();
   const double off = (p.pose.translation() - expect).norm();
   if (off > kJointSeenTol_m) return false;
-  return Recover("carry_joined",
+  return Recover(RecoveryKind::kCarryJoined,
                  fmt::format("piece {} came down {:.3f} m from where piece {} set at its target "
                              "would hold it: the two are joined and were set down by piece {}; "
                              "place the pair by piece {} at its own slot",

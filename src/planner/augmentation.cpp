@@ -417,7 +417,8 @@ Result<bool> Executor::ChooseAndBuild(int snap, const Position2& goal, NoPlan* w
   std::optional<Plan> plan = Choose(snap, goal, why);
   if (!plan) return false;
   gap_look_.reset();
-  if (plan->design && plan->design->kind == "bridge" && remeasured_ < 2) {
+  if (plan->design && plan->design->kind == "bridge" &&
+      remeasured_ < PolicyOf(ConfirmKind::kRemeasureGap).cap) {
     // recovery: the gap's width decides the bridge, and the map it was measured on mixes
     // frames from poses minutes apart (and the robot's own footprint at the edge): measure it
     // again in fresh frames from one viewpoint before building

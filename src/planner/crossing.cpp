@@ -19,7 +19,7 @@ Result<std::optional<double>> Executor::ReachFoot(const Pose2& lies, double x_mi
   if (drove == Reach::kArrived) return kRunUp_m;
   for (const double run_up : kAlternativeRunUps_m) {
     const Pose2 start = lies * Pose2(x_min - 0.04 - run_up, 0, 0);
-    if (!Recover("alternative_stance",
+    if (!Recover(RecoveryKind::kAlternativeStance,
                  fmt::format("the start {} before the structure is out of reach; try {} "
                              "({:.2f} m before it)",
                              nominal.ToString(), start.ToString(), run_up)))
@@ -38,9 +38,10 @@ Result<std::optional<double>> Executor::ReachFoot(const Pose2& lies, double x_mi
 MaybeEnd Executor::BackOff(const Pose2& start, double foot_z, const std::string& action) {
   const PoseEstimate est = robot_.EstimatedPose();
   if (est.z_m - foot_z <= options_.navigation.level_tolerance_m) return {};  // DriveTo plans
-  if (!Recover("back_off", fmt::format("stopped on the structure {:.3f} m above its foot; back "
-                                       "down to {}",
-                                       est.z_m - foot_z, start.ToString())))
+  if (!Recover(RecoveryKind::kBackOff,
+               fmt::format("stopped on the structure {:.3f} m above its foot; back "
+                           "down to {}",
+                           est.z_m - foot_z, start.ToString())))
     return {};
   RAMPART_RETURN_IF_ENDED(Ensure("drive", "flat", action));
   DriveAlongPath cmd;
@@ -65,9 +66,10 @@ MaybeEnd Executor::BackOffBridge(const Pose2& start, double foot_z, const librar
   if (est.z_m - foot_z <= options_.navigation.level_tolerance_m) return {};  // DriveTo plans
   const Position2 heading(std::cos(est.pose.yaw()), std::sin(est.pose.yaw()));
   const double back = std::max(0.0, (est.pose.translation() - start.translation()).dot(heading));
-  if (!Recover("back_off", fmt::format("stopped on the bridge {:.3f} m above its foot; reverse "
-                                       "{:.2f} m along it toward {}",
-                                       est.z_m - foot_z, back, start.ToString())))
+  if (!Recover(RecoveryKind::kBackOff,
+               fmt::format("stopped on the bridge {:.3f} m above its foot; reverse "
+                           "{:.2f} m along it toward {}",
+                           est.z_m - foot_z, back, start.ToString())))
     return {};
   RAMPART_ASSIGN_OR_END(const BehaviourStatus st,
                         Execute(CrossBridge{est.pose, -back}, b.name, action));
@@ -82,9 +84,10 @@ MaybeEnd Executor::BackDownRamp(const Pose2& start, double foot_z, const std::st
   const PoseEstimate est = robot_.EstimatedPose();
   if (est.z_m - foot_z <= options_.navigation.level_tolerance_m) return {};  // DriveTo plans
   const double back = (est.pose.translation() - start.translation()).norm();
-  if (!Recover("back_off", fmt::format("stopped on the ramp {:.3f} m above its foot; reverse "
-                                       "{:.2f} m down it to {}",
-                                       est.z_m - foot_z, back, start.ToString())))
+  if (!Recover(RecoveryKind::kBackOff,
+               fmt::format("stopped on the ramp {:.3f} m above its foot; reverse "
+                           "{:.2f} m down it to {}",
+                           est.z_m - foot_z, back, start.ToString())))
     return {};
   RAMPART_ASSIGN_OR_END(const library::Behaviour& b,
                         Ensure(Requirement(action), Env("ramp", "incline_deg", 45.0), action));
@@ -98,9 +101,10 @@ MaybeEnd Executor::BackDownRamp(const Pose2& start, double foot_z, const std::st
     const PoseEstimate now = robot_.EstimatedPose();
     if (now.z_m - foot_z <= options_.navigation.level_tolerance_m) break;
     const double rest = (now.pose.translation() - start.translation()).norm();
-    if (!Recover("retry_back_off", fmt::format("{} on the way down, {:.3f} m above the foot: "
-                                               "reverse the remaining {:.2f} m",
-                                               st.message, now.z_m - foot_z, rest)))
+    if (!Recover(RecoveryKind::kRetryBackOff,
+                 fmt::format("{} on the way down, {:.3f} m above the foot: "
+                             "reverse the remaining {:.2f} m",
+                             st.message, now.z_m - foot_z, rest)))
       break;
     RAMPART_ASSIGN_OR_END(st, Execute(ClimbRamp{now.pose, -rest}, b.name, action));
   }
@@ -136,7 +140,7 @@ MaybeEnd Executor::ClimbUnaided(const Plan& plan, int snap) {
     RAMPART_ASSIGN_OR_END(const BehaviourStatus st,
                           Execute(ClimbLedge{robot_.EstimatedPose().pose, 0.35}, b.name, "climb"));
     if (st.succeeded()) break;
-    if (!Recover("retry_climb", st.message) || attempt >= options_.max_retries)
+    if (!Recover(RecoveryKind::kRetryClimb, st.message) || attempt >= options_.max_retries)
       return End(Outcome::kFailed, EndReason::kClimbFailed,
                  fmt::format("climbing the ledge failed: {}", st.message),
                  CategoryOfFailure(st.failure));

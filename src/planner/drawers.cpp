@@ -84,7 +84,7 @@ Result<std::optional<DrawerSighting>> Executor::SightDrawersFacingLabel(
   if (!label) return std::nullopt;
   const Position2 d = *label - robot_.EstimatedPose().pose.translation();
   const double yaw = std::atan2(d.y(), d.x());
-  if (!Recover("face_label",
+  if (!Recover(RecoveryKind::kFaceLabel,
                fmt::format("the drawers' fronts not seen around the label at {:.3f}, {:.3f}: "
                            "turn {:+.1f} deg to face it and look again",
                            label->x(), label->y(),
@@ -110,7 +110,7 @@ Result<std::optional<DrawerSighting>> Executor::SightDrawersFacingLabel(
  * @returns the sighting, or nullopt. */
 Result<std::optional<DrawerSighting>> Executor::SightFarDrawers(const Eigen::Vector3d& near) {
   if (!options_.recovery || far_labels_ >= 2 || !ledge_ref_) return std::nullopt;
-  if (!Recover("far_label",
+  if (!Recover(RecoveryKind::kFarLabel,
                fmt::format("neither the drawers nor their label seen within {:.2f} m of the "
                            "map's label at {:.3f}, {:.3f}: look for it up to {:.2f} m off, "
                            "turning in place",
@@ -200,7 +200,7 @@ Result<std::optional<Pose2>> Executor::RelocalizeLedge(const Pose2& mapped) {
             : DrawerMatch::kOther;
     if (match == DrawerMatch::kDrift ||
         (match == DrawerMatch::kTurned &&
-         Recover("turned_fronts",
+         Recover(RecoveryKind::kTurnedFronts,
                  fmt::format("the drawers' fronts, seen around the label, face {:+.1f} deg "
                              "from their reference sighting (more than the {:.0f} deg of a "
                              "drift alone): the estimate's heading drifted before and since; "

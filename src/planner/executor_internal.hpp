@@ -346,19 +346,22 @@ class Executor {
   static TaskGoal GoalOf(const std::string& action, const ActionBinding& b);
   MaybeEnd Carry(const std::string& action);
 
-  // --- recovery budget (recovery.cpp)
-  bool CanRecover(const std::string& kind) const;
-  /** Takes a recovery of @p kind when CanRecover, logged with @p why. The kind "replan" goes
+  // --- recovery budget (recovery.cpp): the kinds and their caps are the policy registry's
+  // (recovery_policies_internal.hpp)
+  bool CanRecover(RecoveryKind kind) const;
+  /** Takes a recovery of @p kind when CanRecover, logged with @p why. The kind replan goes
    * through RecoverReplan (its look around may end the mission). */
-  bool Recover(const std::string& kind, const std::string& why);
+  bool Recover(RecoveryKind kind, const std::string& why);
+  /** Logs a recovery of @p kind taken: "recovery (name): @p why". */
+  void EmitRecovery(RecoveryKind kind, const std::string& why);
   /** A confirmation step of the normal loop (look after or before acting), on whether or not
-   * recovery is: logged as perception "confirm (@p kind): @p why". */
-  void Confirm(const std::string& kind, const std::string& why);
+   * recovery is: logged as perception "confirm (@p kind's name): @p why". */
+  void Confirm(ConfirmKind kind, const std::string& why);
   /** A correction of the normal loop (look and plan again, place from another stance, place
    * again): with recovery on, the recovery @p kind (its budget and cap); with recovery off, taken
    * while @p within_bound (the caller's count against its kReplans, kPlaceCorrections, ...),
-   * logged as a note "correction (kind): why". */
-  bool Correct(const std::string& kind, const std::string& why, bool within_bound);
+   * logged as a note "correction (kind): why" (RecoveryBudget::Correct). */
+  bool Correct(RecoveryKind kind, const std::string& why, bool within_bound);
   /** Recover("replan", @p why), then (when taken) a look around to re-perceive before planning
    * again. */
   Result<bool> RecoverReplan(const std::string& why);
@@ -435,7 +438,7 @@ class Executor {
                                                       const Pose2& axis, std::int32_t target) const;
   Result<std::optional<int>> RemeasureGap(const Plan& plan, int snap, const Position2& goal);
   Pose2 AlongFeltEdge(const Plan& plan);
-  Result<std::optional<map::ElevationMap>> LookAtGap(const Pose2& feature, const char* name,
+  Result<std::optional<map::ElevationMap>> LookAtGap(const Pose2& feature, ConfirmKind kind,
                                                      int& count, const std::string& reason,
                                                      const char* drive_label,
                                                      const char* unreached);
@@ -585,7 +588,6 @@ class Executor {
   std::map<int, double> opened_;  ///< drawer (from the floor) -> how far it was pulled, m
   bool inspected_ = false;
   int explored_for_material_ = 0;  ///< Visit's explorations for unseen pieces
-  int reperceived_ = 0;            ///< Visit's re-perceptions of a featureless way
   /** The last characterization of Visit put the robot and the goal in one region */
   bool goal_in_robots_region_ = false;
   int same_region_approaches_ = 0;         ///< approaches again for that, before re-perceiving
@@ -593,17 +595,14 @@ class Executor {
   std::vector<Pose2> felt_drops_;          ///< the estimate where each drive stopped at a drop
   /// the last felt drop while the robot still stands there (only turned since): felt_drops_'s index
   std::optional<std::size_t> felt_standing_;
-  int fresh_maps_ = 0;                   ///< Visit's characterizations of fresh frames alone
   int remeasured_ = 0;                   ///< gaps measured again before building
   std::vector<UnbridgedGap> unbridged_;  ///< filled by Choose
-  int recalibrated_ = 0;                 ///< recalibrate_camera recoveries so far
   int relooked_gap_ = 0;                 ///< relook_gap recoveries so far
   int sighted_gap_ = 0;                  ///< sight_gap recoveries so far
   int far_labels_ = 0;                   ///< far_label recoveries so far
   /** The drift far_label measured (since the reference sighting ledge_ref_), by which it moved
    * the map; later relocalizations look for the drawers where it put them. */
   std::optional<Pose2> far_drift_;
-  bool circled_for_material_ = false;          ///< search_material circled the seen pieces
   std::optional<map::ElevationMap> gap_look_;  ///< remeasure_gap's fresh map, this choice
   int looked_behind_ = 0;                      ///< look_behind recoveries so far
   std::optional<double> camera_bias_m_;  ///< the front camera's bias along its axis, as learnt
@@ -627,17 +626,14 @@ class Executor {
   double ramp_longer_ = 0;              ///< the carried ramp as built beyond its design, m
   int replaced_ramp_ = 0;               ///< replace_ramp recoveries so far
   int replaced_bridge_ = 0;             ///< replace_bridge recoveries so far
-  int straight_to_zone_ = 0;            ///< straight_to_zone recoveries so far
   int confirm_zone_ = 0;                ///< confirm_zone recoveries so far
   int zone_whole_views_ = 0;            ///< see_zone_whole stances tried so far
   bool crossed_bridge_ = false;         ///< a bridge was crossed (straight_to_zone's trigger)
   bool relooked_ = false;               ///< relook_pieces done (once a mission)
   int second_looks_ = 0;                ///< second looks at an open drawer so far
-  int relooked_drawer_ = 0;             ///< relook_drawer recoveries so far
   std::optional<EarlierLedge> earlier_ledge_;
-  int used_earlier_ledge_ = 0;  ///< earlier_ledge recoveries so far (at most two a mission)
-  double look_sense_ = 1.0;     ///< direction of the next look-around (alternates)
-  Pose2 place_bias_;            ///< the arm's placement error in the target's frame, as observed
+  double look_sense_ = 1.0;  ///< direction of the next look-around (alternates)
+  Pose2 place_bias_;         ///< the arm's placement error in the target's frame, as observed
   Pose2 last_command_;
   int bias_samples_ = 0;
 };

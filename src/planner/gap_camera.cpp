@@ -19,7 +19,7 @@ namespace rampart::planner::internal {
  * @returns true when a structure was chosen and built on the corrected map. */
 Result<bool> Executor::RecalibrateCamera(int snap, const Position2& goal,
                                          const std::string& color) {
-  if (!options_.recovery || recalibrated_ >= 2 || unbridged_.empty()) return false;
+  if (!CanRecover(RecoveryKind::kRecalibrateCamera) || unbridged_.empty()) return false;
   library::Materials have;
   have.blocks = Available(PieceKind::kBlock);
   have.wedges = Available(PieceKind::kWedge);
@@ -37,13 +37,12 @@ Result<bool> Executor::RecalibrateCamera(int snap, const Position2& goal,
     }
   }
   if (!gap) return false;
-  if (!Recover("recalibrate_camera",
+  if (!Recover(RecoveryKind::kRecalibrateCamera,
                fmt::format("the gap at {} measures {:.3f} m, wider than the pieces serve, within "
                            "{:.2f} m of a width they do: compare the camera's near edge with "
                            "the one the wheels felt",
                            gap->pose.ToString(), gap->width_m, kCameraDoubt_m)))
     return false;
-  ++recalibrated_;
   RAMPART_ASSIGN_OR_END(const std::optional<int> fresh, LearnCameraBias(snap, gap->pose, *felt));
   if (!fresh) return false;
   NoPlan why;
@@ -69,7 +68,7 @@ Result<bool> Executor::RecalibrateCamera(int snap, const Position2& goal,
  * plan stays as chosen. Shares recalibrate_camera's bound (twice a mission). @returns the
  * snapshot to build on. */
 int Executor::RecalibrateBeforeBuilding(int snap, const Position2& goal, Plan* plan) {
-  if (!options_.recovery || recalibrated_ >= 2 || camera_bias_m_ || !plan->design ||
+  if (!CanRecover(RecoveryKind::kRecalibrateCamera) || camera_bias_m_ || !plan->design ||
       plan->design->kind != "bridge")
     return snap;
   if (!BridgeAtItsLimit(plan->design->length_m, plan->size_m, library::kMinBridgeSupport_m,
@@ -78,14 +77,13 @@ int Executor::RecalibrateBeforeBuilding(int snap, const Position2& goal, Plan* p
   const double support = (plan->design->length_m - plan->size_m) / 2;
   const std::optional<double> felt = FeltNearEdge(plan->pose, -plan->size_m / 2);
   if (!felt || !gap_look_) return snap;
-  if (!Recover("recalibrate_camera",
+  if (!Recover(RecoveryKind::kRecalibrateCamera,
                fmt::format("the {} would rest {:.3f} m on each side of the gap at {} measured "
                            "{:.3f} m, less than {:.3f} m: compare the camera's near edge with "
                            "the one the wheels felt before building",
                            plan->design->name, support, plan->pose.ToString(), plan->size_m,
                            library::kMinBridgeSupport_m + kTightSupport_m)))
     return snap;
-  ++recalibrated_;
   // the camera's own near edge on remeasure_gap's fresh frames against the felt one (no drive,
   // no frames of its own: a second look moved the robot and re-rolled the rest of the mission)
   std::vector<double> edges;

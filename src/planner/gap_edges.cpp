@@ -109,7 +109,7 @@ double Executor::GapExtent(const CharacterizationSnapshot& s, const Pose2& axis,
 std::optional<std::pair<Pose2, double>> Executor::AwayFromSideEdges(
     const CharacterizationSnapshot& s, const Pose2& pose, std::int32_t target,
     const std::string& name) {
-  if (!CanRecover("gap_side_room")) return std::nullopt;
+  if (!CanRecover(RecoveryKind::kGapSideRoom)) return std::nullopt;
   const auto m0 = MeasureGap(s, pose, target);
   if (!m0) return std::nullopt;
   const double neg = GapExtent(s, pose, target, -1.0), pos = GapExtent(s, pose, target, 1.0);
@@ -123,7 +123,7 @@ std::optional<std::pair<Pose2, double>> Executor::AwayFromSideEdges(
   if (!f || (!n && !n0)) return std::nullopt;
   const double near = n ? *n : *n0, width = *f - near;
   if (std::abs(width - m0->first) > 0.05) return std::nullopt;
-  if (!Recover("gap_side_room",
+  if (!Recover(RecoveryKind::kGapSideRoom,
                fmt::format("the {} at {} lies {:.2f} m and {:.2f} m from where the gap ends to "
                            "either side: slide it {:+.2f} m along the edges ({:.3f} m wide there)",
                            name, pose.ToString(), neg, pos, shift, width)))
@@ -149,9 +149,10 @@ std::optional<std::pair<double, double>> Executor::MeasureGap(const Characteriza
 Result<std::optional<int>> Executor::RemeasureGap(const Plan& plan, int snap,
                                                   const Position2& goal) {
   const Pose2 view = plan.pose * Pose2(-kGapView_m, 0, 0);
-  Confirm("remeasure_gap", fmt::format("measure the {:.3f} m gap at {} again in fresh frames "
-                                       "from {:.2f} m before it",
-                                       plan.size_m, plan.pose.ToString(), kGapView_m));
+  Confirm(ConfirmKind::kRemeasureGap,
+          fmt::format("measure the {:.3f} m gap at {} again in fresh frames "
+                      "from {:.2f} m before it",
+                      plan.size_m, plan.pose.ToString(), kGapView_m));
   ++remeasured_;
   // facing the goal across the gap, else along the feature's axis (which a map that misled
   // the measurement may have turned off the gap's normal), else as the robot faces now
@@ -221,9 +222,10 @@ Pose2 Executor::AlongFeltEdge(const Plan& plan) {
   const std::optional<double> best =
       FeltEdgeShift(plan.pose, plan.size_m, felt_drops_, kFeltFront_m);
   if (!best) return plan.pose;
-  if (!Recover("felt_edge", fmt::format("the near edge was felt {:+.3f} m along the gap's axis "
-                                        "from where the map puts it: the bridge moves with it",
-                                        *best)))
+  if (!Recover(RecoveryKind::kFeltEdge,
+               fmt::format("the near edge was felt {:+.3f} m along the gap's axis "
+                           "from where the map puts it: the bridge moves with it",
+                           *best)))
     return plan.pose;
   return plan.pose * Pose2(*best, 0.0, 0.0);
 }
@@ -231,18 +233,19 @@ Pose2 Executor::AlongFeltEdge(const Plan& plan) {
 /** The look at a gap from kGapView_m before it along @p feature's axis that relook_gap and
  * sight_gap share: a confirmation step of the normal loop (on with recovery off too: the
  * estimate's drift between the map's look and the release is noise, not a fault), at most
- * twice a mission each (@p count), logged as perception @p name with @p reason; the robot
+ * twice a mission each (@p count against @p kind's cap), logged as perception @p kind with
+ * @p reason; the robot
  * drives to the viewpoint (@p drive_label) and takes kGapViewFrames fresh front frames.
  * @returns their map, or nullopt when the bound is reached, the viewpoint is not standable, or
  * it is not reached (then @p unreached is noted). */
-Result<std::optional<map::ElevationMap>> Executor::LookAtGap(const Pose2& feature, const char* name,
+Result<std::optional<map::ElevationMap>> Executor::LookAtGap(const Pose2& feature, ConfirmKind kind,
                                                              int& count, const std::string& reason,
                                                              const char* drive_label,
                                                              const char* unreached) {
-  if (count >= 2) return std::nullopt;
+  if (count >= PolicyOf(kind).cap) return std::nullopt;
   const Pose2 view = feature * Pose2(-kGapView_m, 0, 0);
   if (!IsStandable(view.translation())) return std::nullopt;
-  Confirm(name, reason);
+  Confirm(kind, reason);
   ++count;
   RAMPART_ASSIGN_OR_END(const Reach drove,
                         DriveTo(view.translation(), 0.05, view.yaw(), drive_label));

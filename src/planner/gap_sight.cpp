@@ -27,7 +27,7 @@ Result<std::optional<Pose2>> Executor::RelookGap(const Design& d, const Pose2& l
   RAMPART_ASSIGN_OR_END(
       const std::optional<map::ElevationMap> seen,
       LookAtGap(
-          feature, "relook_gap", relooked_gap_,
+          feature, ConfirmKind::kRelookGap, relooked_gap_,
           fmt::format("the {} is down at {}: check it against the gap's edges seen again from "
                       "{:.2f} m before the gap",
                       d.name, lies.ToString(), kGapView_m),
@@ -107,7 +107,7 @@ Result<std::optional<Pose2>> Executor::SightGap(const Design& d, const Pose2& fe
   RAMPART_ASSIGN_OR_END(
       const std::optional<map::ElevationMap> seen,
       LookAtGap(
-          feature, "sight_gap", sighted_gap_,
+          feature, ConfirmKind::kSightGap, sighted_gap_,
           fmt::format("before setting the {} down, see the gap at {} again from {:.2f} m before it",
                       d.name, feature.ToString(), kGapView_m),
           "look at the gap",

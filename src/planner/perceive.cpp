@@ -18,7 +18,7 @@ void Executor::Observe() {
   const int rejected = belief_.rejected_frames();
   belief_.Observe(sensors_, robot_.EstimatedPose());
   if (belief_.rejected_frames() > rejected) {
-    budget_.Take("reject_frame");
+    budget_.Take(RecoveryKind::kRejectFrame);
     const FrameAgreement& a = belief_.last_agreement();
     Emit("recovery",
          fmt::format("recovery (reject_frame): a frame disagrees with the map in {} of {} "
@@ -41,7 +41,7 @@ MaybeEnd Executor::LookAround(int steps) {
     RAMPART_ASSIGN_OR_END(
         const BehaviourStatus st,
         Execute(TurnInPlace{yaw0 + sense * 2 * kPi * (k + 1) / steps}, "turn", "look around"));
-    if (!st.succeeded() && !Recover("retry_turn", st.message)) {
+    if (!st.succeeded() && !Recover(RecoveryKind::kRetryTurn, st.message)) {
       return End(Outcome::kFailed, EndReason::kTurnFailed,
                  "could not turn to look around: " + st.message, CategoryOfFailure(st.failure));
     }
@@ -72,7 +72,7 @@ void Executor::CorrectFeltDrop() {
   const std::optional<Pose2> moved = CorrectedFeltDrop(was, now);
   if (!moved ||
       !Recover(
-          "felt_edge_corrected",
+          RecoveryKind::kFeltEdgeCorrected,
           fmt::format("the estimate moved {:.3f} m while the robot looked around where it "
                       "felt a drop at {:.2f}, {:.2f} (a tag corrected it): the felt edge "
                       "moves with it to {:.2f}, {:.2f}",

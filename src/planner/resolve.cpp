@@ -65,7 +65,8 @@ Result<const library::Behaviour&> Executor::Ensure(const library::ActionRequirem
         RAMPART_ASSIGN_OR_END(const BehaviourStatus st,
                               Execute(Reconfigure{step->to}, "reconfigure", action));
         if (st.succeeded()) break;
-        if (!Recover("retry_reconfigure", st.message) || attempt > options_.max_retries) {
+        if (!Recover(RecoveryKind::kRetryReconfigure, st.message) ||
+            attempt > options_.max_retries) {
           return End(Outcome::kFailed, EndReason::kReconfigurationFailed,
                      fmt::format("reconfiguration to {} failed: {}", step->to, st.message),
                      CategoryOfFailure(st.failure));
@@ -125,7 +126,7 @@ Result<Executor::Reach> Executor::DriveTo(const Position2& goal, double tol,
         RAMPART_RETURN_IF_ENDED(Ensure("drive", "flat", action));
         RAMPART_ASSIGN_OR_END(const BehaviourStatus st, Execute(TurnInPlace{*yaw}, "turn", action));
         if (!st.succeeded()) {
-          if (!Recover("retry_turn", st.message)) {
+          if (!Recover(RecoveryKind::kRetryTurn, st.message)) {
             return End(Outcome::kFailed, EndReason::kTurnFailed, "turn failed: " + st.message,
                        CategoryOfFailure(st.failure));
           }
@@ -188,9 +189,10 @@ bool Executor::IsStandable(const Position2& p) const {
 Result<bool> Executor::StepOntoFreeGround(const NavGrid& g, const Position2& here,
                                           const std::string& what, const std::string& action) {
   const std::optional<Position2> to = NearestFreeCell(g, here, 0.08, 0.35);
-  if (!to || !Recover("free_ground", fmt::format("no way from {:.2f}, {:.2f} to reach {}: step "
-                                                 "onto the free ground at {:.2f}, {:.2f}",
-                                                 here.x(), here.y(), what, to->x(), to->y())))
+  if (!to || !Recover(RecoveryKind::kFreeGround,
+                      fmt::format("no way from {:.2f}, {:.2f} to reach {}: step "
+                                  "onto the free ground at {:.2f}, {:.2f}",
+                                  here.x(), here.y(), what, to->x(), to->y())))
     return false;
   RAMPART_RETURN_IF_ENDED(Ensure("drive", "flat", action));
   DriveAlongPath cmd;

@@ -71,9 +71,9 @@ MaybeEnd Executor::ClimbOnto(const std::string& action, const library::ActionReq
       continue;
     }
     const bool no_ledge = s.goal_region < 0 || s.goal_region == s.robot_region || rise < 0.08;
-    if (no_ledge && earlier_ledge_ && used_earlier_ledge_ < 2 && round < kRounds - 1 &&
+    if (no_ledge && earlier_ledge_ && round < kRounds - 1 &&
         belief_.pieces().size() > earlier_ledge_->pieces &&
-        Recover("earlier_ledge",
+        Recover(RecoveryKind::kEarlierLedge,
                 fmt::format("drawer {}'s inside {} on this map, but the map of t = {:.0f} s "
                             "showed its ledge ({:.2f} m up) when pieces were missing; {} of "
                             "them are seen now: choose on that map",
@@ -83,7 +83,6 @@ MaybeEnd Executor::ClimbOnto(const std::string& action, const library::ActionReq
       // recovery: a map that showed the ledge was set aside only for want of material, which
       // has been found since; a later map that misses the drawer (frames fused minutes apart
       // smear it, or its top is a region by one cell only) does not close it
-      ++used_earlier_ledge_;
       fresh = earlier_ledge_->snap;
       goal = earlier_ledge_->goal;
       ledge_ref_ = earlier_ledge_->ref;
@@ -92,17 +91,18 @@ MaybeEnd Executor::ClimbOnto(const std::string& action, const library::ActionReq
       relocalized_label_ = earlier_ledge_->relocalized_label;
       continue;
     }
-    if (no_ledge && relooked_drawer_ < 2 && round < kRounds - 1 &&
-        Recover("relook_drawer",
+    if (no_ledge && round < kRounds - 1 &&
+        Recover(RecoveryKind::kRelookDrawer,
                 fmt::format("drawer {}'s inside {} on this map ({:.2f} m above the floor): look "
                             "at it again in fresh frames from {:.2f} m before the label before "
                             "concluding",
                             drawer.drawer, s.goal_region < 0 ? "is in no region" : "makes no ledge",
-                            rise, kSecondLook_m[relooked_drawer_ % 2]))) {
+                            rise, kSecondLook_m[budget_.Taken(RecoveryKind::kRelookDrawer) % 2]))) {
       // recovery: frames fused minutes apart (the estimate drifting between, looking for
       // material) smear the drawer into the floor's region; one fresh look may not show it
       RAMPART_ASSIGN_OR_END(
-          fresh, SecondLook(l, dir, relooked_drawer_++ % 2, &goal, kDrawerRegionArea_m2));
+          fresh, SecondLook(l, dir, (budget_.Taken(RecoveryKind::kRelookDrawer) - 1) % 2, &goal,
+                            kDrawerRegionArea_m2));
       continue;
     }
     if (no_ledge) {

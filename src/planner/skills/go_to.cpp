@@ -49,7 +49,7 @@ MaybeEnd Executor::ResightZone(const std::string& color, const Pose2& lies, cons
     // an edge felt on the way to an earlier viewpoint may have closed this one
     if (tried >= kZoneResightViews || (tried > 0 && !IsStandable(view))) continue;
     ++tried;
-    Confirm("resight_zone",
+    Confirm(ConfirmKind::kResightZone,
             fmt::format("see the {} zone again from {:.2f}, {:.2f} before crossing (its "
                         "centre {:.2f}, {:.2f} is the mean of {} sightings)",
                         color, view.x(), view.y(), zone.x(), zone.y(), before->sightings));
@@ -109,7 +109,7 @@ bool Executor::ConfirmZone(const TaskGoal& g, const SeenLabel& l) {
   if (std::abs(l.position.z() - ground_z) > kZoneLevel_m) return false;  // not on its level
   const auto seen = ZoneInDownFrame(*belief_.last_down(), perception::PinkClass(), ground_z);
   if (!seen || !ZoneSightingCorrects(*l.extent, *seen)) return false;
-  Confirm("confirm_zone",
+  Confirm(ConfirmKind::kConfirmZone,
           fmt::format("the downward camera sees the {} zone whole at {:.2f}, {:.2f} "
                       "({:.2f} x {:.2f} m), {:.3f} m from where it was believed "
                       "({:.2f}, {:.2f}): the robot is not in it; take it as seen from "
@@ -169,7 +169,7 @@ Result<bool> Executor::SeeZoneWhole(const std::string& color, const Position2& g
     if (!view) break;
     tried.push_back(*view);
     ++zone_whole_views_;
-    Confirm("see_zone_whole",
+    Confirm(ConfirmKind::kSeeZoneWhole,
             fmt::format("no complete sighting of the {} zone (within the camera's {:.1f} m "
                         "minimum range): look at it from {:.2f}, {:.2f}, {:.2f} m from its "
                         "estimated centre {:.2f}, {:.2f}",
@@ -264,12 +264,11 @@ Result<Executor::Reach> Executor::ApproachZone(const TaskGoal& g) {
           RAMPART_ASSIGN_OR_END(r, DriveTo(*best, 0.02, std::nullopt, g.action));
         }
         if ((!best || r == Reach::kNoPath) && options_.recovery && crossed_bridge_ &&
-            straight_to_zone_ < 1 &&
             (ZoneWithinBlindReach(*l, here, robot_.EstimatedPose().z_m, kZoneBlind_m,
                                   kZoneLevel_m) ||
              (goal_in_robots_region_ && (centre - here).norm() <= kZoneBlind_m)) &&
             cls(here) == std::string("free") &&
-            Recover("straight_to_zone",
+            Recover(RecoveryKind::kStraightToZone,
                     fmt::format("no way into the {} zone on the map, its centre {:.2f} m "
                                 "away on the robot's level: the cells between were seen "
                                 "from afar and no frame from here sees them again; "
@@ -280,7 +279,6 @@ Result<Executor::Reach> Executor::ApproachZone(const TaskGoal& g) {
           // centimetres off, in the lines its rows landed on, and the fusion keeps them against
           // later frames) while the zone lies nearer than the camera's minimum range, so no
           // frame from here sees those cells again: the wheels stop at a drop, as anywhere
-          ++straight_to_zone_;
           RAMPART_RETURN_IF_ENDED(Ensure("drive", "flat", g.action));
           DriveAlongPath cmd;
           cmd.waypoints = {centre};
@@ -328,25 +326,23 @@ MaybeEnd Executor::Visit(const TaskGoal& g) {
     // the characterization puts the zone on the robot's level, whatever height the frames that
     // saw it from afar gave it (a frame's pitch error raises a far label by centimetres)
     goal_in_robots_region_ = why.why == NoPlan::Why::kSameRegion;
-    if (goal_in_robots_region_ && options_.recovery && straight_to_zone_ < 1 &&
+    if (goal_in_robots_region_ && CanRecover(RecoveryKind::kStraightToZone) &&
         same_region_approaches_ < 1) {
       ++same_region_approaches_;  // approach once more from here, now on the zone's level
       continue;
     }
     RAMPART_ASSIGN_OR_END(const bool recalibrated, RecalibrateCamera(snap, goal, g.color));
     if (recalibrated) continue;
-    if (why.NoFeatureSeen() && reperceived_ < 2 &&
-        Recover("reperceive",
+    if (why.NoFeatureSeen() &&
+        Recover(RecoveryKind::kReperceive,
                 "no feature where the way is blocked: look at it again from further back")) {
-      ++reperceived_;
       RAMPART_RETURN_IF_ENDED(Reperceive(goal));
       continue;
     }
-    if (why.NoFeatureSeen() && fresh_maps_ < 2 &&
-        Recover("fresh_map",
+    if (why.NoFeatureSeen() &&
+        Recover(RecoveryKind::kFreshMap,
                 "still no feature on the map (frames of wrong poses may have blurred the "
                 "edges): characterize a map of fresh frames alone")) {
-      ++fresh_maps_;
       RAMPART_ASSIGN_OR_END(const int fs, FreshCharacterization(goal));
       NoPlan fresh_why;
       goal_color_ = g.color;
@@ -359,13 +355,12 @@ MaybeEnd Executor::Visit(const TaskGoal& g) {
       if (fs >= 0) Emit("note", "nothing to build on the fresh map either: " + fresh_why.text);
       continue;
     }
-    if (belief_.pieces().size() < belief_.known_tags().size() && !circled_for_material_ &&
-        Recover("search_material",
+    if (belief_.pieces().size() < belief_.known_tags().size() &&
+        Recover(RecoveryKind::kSearchMaterial,
                 fmt::format("{} of the robot's {} pieces unseen: look at the seen ones from all "
                             "sides (an unseen piece may lie beside one, its tag hidden)",
                             belief_.known_tags().size() - belief_.pieces().size(),
                             belief_.known_tags().size()))) {
-      circled_for_material_ = true;
       RAMPART_RETURN_IF_ENDED(CircleKnownPieces());
       continue;
     }

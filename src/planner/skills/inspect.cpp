@@ -15,7 +15,7 @@ MaybeEnd Executor::Inspect(const std::string& action, const library::ActionRequi
   const Position2 dir = TowardLabel(l);
   RAMPART_ASSIGN_OR_END(const BehaviourStatus st,
                         Execute(TurnInPlace{std::atan2(dir.y(), dir.x())}, "turn", action));
-  if (!st.succeeded() && !Recover("retry_turn", st.message))
+  if (!st.succeeded() && !Recover(RecoveryKind::kRetryTurn, st.message))
     return End(Outcome::kFailed, EndReason::kTurnFailed, "turn failed: " + st.message,
                CategoryOfFailure(st.failure));
   const std::size_t before = belief_.KnownCells();

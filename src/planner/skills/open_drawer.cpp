@@ -48,7 +48,7 @@ MaybeEnd Executor::ApproachDrawerFront(const std::string& action) {
   RAMPART_RETURN_IF_ENDED(Ensure("drive", "flat", action));
   if (std::abs(AngleDifference(yaw, robot_.EstimatedPose().pose.yaw())) > 0.03) {
     RAMPART_ASSIGN_OR_END(const BehaviourStatus st, Execute(TurnInPlace{yaw}, "turn", action));
-    if (!st.succeeded() && !Recover("retry_turn", st.message))
+    if (!st.succeeded() && !Recover(RecoveryKind::kRetryTurn, st.message))
       return End(Outcome::kFailed, EndReason::kTurnFailed, "turn failed: " + st.message,
                  CategoryOfFailure(st.failure));
   }
@@ -87,7 +87,7 @@ MaybeEnd Executor::OpenDrawerSkill(const std::string& action, const library::Act
     RAMPART_ASSIGN_OR_END(const BehaviourStatus st,
                           Execute(planner::OpenDrawer{pull, drawer.drawer}, b.name, action));
     if (st.succeeded()) break;
-    if (!Recover("retry_open_drawer", st.message) || attempt >= options_.max_retries)
+    if (!Recover(RecoveryKind::kRetryOpenDrawer, st.message) || attempt >= options_.max_retries)
       return End(Outcome::kFailed, EndReason::kOpenDrawerFailed,
                  fmt::format("drawer {} could not be opened: {}", drawer.drawer, st.message),
                  st.failure == FailureReason::kNothingInReach ? "navigation"
@@ -125,7 +125,7 @@ Result<bool> Executor::FeelDrawerFront(const std::string& action) {
   RAMPART_ASSIGN_OR_END(const SeenLabel l, DrawerLabel(action));
   const Position2 dir = drawer_normal_.value_or(TowardLabel(l));
   const Pose2 here = robot_.EstimatedPose().pose;
-  if (!Recover("feel_front",
+  if (!Recover(RecoveryKind::kFeelFront,
                fmt::format("no drawer front in reach from {}: edge up to {:.2f} m straight "
                            "ahead until the wheels meet it",
                            here.ToString(), kFeelFront_m)))
