@@ -291,6 +291,57 @@ TEST(ScriptedLostCommand, ACommandLostWhileReversingDownTheRampIsFollowedByTheRe
   ExpectCompletedAsTheWorldConfirms(dut);
 }
 
+// A wireless command lost 0.3 s into the second turn of the first look-around (the world of
+// no-build.yaml, nothing to build): with recovery the turn is commanded again (retry_turn) and the
+// goal reached; with recovery off the budget refuses it and the run ends at that turn.
+TEST(ScriptedLostCommand, ALostTurnIsTurnedAgainWithRecoveryAndEndsTheRunWithout) {
+  const std::string script = "  - {kind: lost_command, command: turn, n: 2, after_s: 0.3}\n";
+  const ScriptedRun on = RunScripted("no-build.yaml", script);
+  ASSERT_TRUE(on.log.is_object()) << on.cli.out << on.cli.err;
+  ExpectOnlyTheScriptedFault(on.log, "hardware.lost_command");
+  EXPECT_EQ(Recoveries(on.log, "retry_turn"), 1);
+  ExpectCompletedAsTheWorldConfirms(on);
+
+  const ScriptedRun off = RunScripted("no-build.yaml", script, {"--no-recovery"});
+  ASSERT_TRUE(off.log.is_object()) << off.cli.out << off.cli.err;
+  ExpectOnlyTheScriptedFault(off.log, "hardware.lost_command");
+  EXPECT_EQ(Recoveries(off.log, "retry_turn"), 0);
+  EXPECT_EQ(off.log["verdict"]["outcome"], "failed") << off.log["verdict"].dump();
+  EXPECT_EQ(off.log["verdict"]["code"], "turn_failed") << off.log["verdict"].dump();
+}
+
+// Experiment II, the command of the first reconfiguration (Car to Arm, to pick the first piece
+// up) lost 5 s into its 45 s: with recovery the modules are reconfigured again
+// (retry_reconfigure) and the bridge built and crossed; with recovery off the run ends there.
+TEST(ScriptedLostCommand, ALostReconfigurationIsDoneAgainWithRecoveryAndEndsTheRunWithout) {
+  const std::string script = "  - {kind: lost_command, command: reconfigure, after_s: 5.0}\n";
+  const ScriptedRun on = RunScripted("experiment2.yaml", script);
+  ASSERT_TRUE(on.log.is_object()) << on.cli.out << on.cli.err;
+  ExpectOnlyTheScriptedFault(on.log, "hardware.lost_command");
+  EXPECT_EQ(Recoveries(on.log, "retry_reconfigure"), 1);
+  ExpectTheBridgeOnTheTables(on.log);
+  ExpectCompletedAsTheWorldConfirms(on);
+
+  const ScriptedRun off = RunScripted("experiment2.yaml", script, {"--no-recovery"});
+  ASSERT_TRUE(off.log.is_object()) << off.cli.out << off.cli.err;
+  ExpectOnlyTheScriptedFault(off.log, "hardware.lost_command");
+  EXPECT_EQ(Recoveries(off.log, "retry_reconfigure"), 0);
+  EXPECT_EQ(off.log["verdict"]["outcome"], "failed") << off.log["verdict"].dump();
+  EXPECT_EQ(off.log["verdict"]["code"], "reconfiguration_failed") << off.log["verdict"].dump();
+}
+
+// Experiment II, the crossing's command lost 10 s into its 25 s: the robot returns to the
+// crossing's start and crosses again (retry_crossBridge).
+TEST(ScriptedLostCommand, ACrossingLostOnTheWayIsStartedAgainAndTheGoalReached) {
+  const ScriptedRun dut = RunScripted(
+      "experiment2.yaml", "  - {kind: lost_command, command: crossBridge, after_s: 10.0}\n");
+  ASSERT_TRUE(dut.log.is_object()) << dut.cli.out << dut.cli.err;
+  ExpectOnlyTheScriptedFault(dut.log, "hardware.lost_command");
+  EXPECT_GE(Recoveries(dut.log, "retry_crossBridge"), 1);
+  EXPECT_TRUE(AnySummary(dut.log, "structure", "crossed bridge-160"));
+  ExpectCompletedAsTheWorldConfirms(dut);
+}
+
 // --- placements that land off ---------------------------------------------------------------
 
 // Experiment I, the low wedge set up away from the rest (as above), and both of its first two
