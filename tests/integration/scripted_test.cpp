@@ -342,6 +342,39 @@ TEST(ScriptedLostCommand, ACrossingLostOnTheWayIsStartedAgainAndTheGoalReached) 
   ExpectCompletedAsTheWorldConfirms(dut);
 }
 
+// Experiment I, the command of the first openDrawer lost 3 s in: with recovery the drawer is
+// opened again (retry_open_drawer), the ramp built and climbed; with recovery off the run ends
+// at the drawer.
+TEST(ScriptedLostCommand, ALostOpenDrawerIsOpenedAgainWithRecoveryAndEndsTheRunWithout) {
+  const std::string script = "  - {kind: lost_command, command: openDrawer, after_s: 3.0}\n";
+  const ScriptedRun on = RunScripted("experiment1.yaml", script);
+  ASSERT_TRUE(on.log.is_object()) << on.cli.out << on.cli.err;
+  ExpectOnlyTheScriptedFault(on.log, "hardware.lost_command");
+  EXPECT_EQ(Recoveries(on.log, "retry_open_drawer"), 1);
+  ExpectOnTheOpenDrawer(on.log);
+  ExpectCompletedAsTheWorldConfirms(on);
+
+  const ScriptedRun off = RunScripted("experiment1.yaml", script, {"--no-recovery"});
+  ASSERT_TRUE(off.log.is_object()) << off.cli.out << off.cli.err;
+  ExpectOnlyTheScriptedFault(off.log, "hardware.lost_command");
+  EXPECT_EQ(Recoveries(off.log, "retry_open_drawer"), 0);
+  EXPECT_EQ(off.log["verdict"]["outcome"], "failed") << off.log["verdict"].dump();
+  EXPECT_EQ(off.log["verdict"]["code"], "open_drawer_failed") << off.log["verdict"].dump();
+}
+
+// Experiment I, the climb up the placed ramp lost 3 s in (the robot still at its foot): the
+// robot returns to the climb's start and climbs again (retry_climbRamp) onto the drawer.
+TEST(ScriptedLostCommand, ALostClimbUpTheRampIsStartedAgainOntoTheDrawer) {
+  const ScriptedRun dut = RunScripted(
+      "experiment1.yaml", "  - {kind: lost_command, command: climbRamp, after_s: 3.0}\n");
+  ASSERT_TRUE(dut.log.is_object()) << dut.cli.out << dut.cli.err;
+  ExpectOnlyTheScriptedFault(dut.log, "hardware.lost_command");
+  EXPECT_EQ(Recoveries(dut.log, "retry_climbRamp"), 1);
+  EXPECT_TRUE(AnySummary(dut.log, "structure", "climbed ramp-160"));
+  ExpectOnTheOpenDrawer(dut.log);
+  ExpectCompletedAsTheWorldConfirms(dut);
+}
+
 // --- placements that land off ---------------------------------------------------------------
 
 // Experiment I, the low wedge set up away from the rest (as above), and both of its first two
