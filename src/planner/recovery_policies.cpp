@@ -126,7 +126,9 @@ constexpr P kFarLabel[] = {
      "estimate tens of centimetres off"},
     {"kFarLabelTurnRad", kFarLabelTurnRad, "rad",
      "50 deg: the fronts' turn from the reference, the estimate's heading off by as much"},
-    {"heading steps", 0.45, "rad", "turns of 26 deg: the front camera's field of view overlaps"}};
+    {"kFarLabelYaws", kFarLabelYaws[1], "rad",
+     "turns of 0, +-26 and +-52 deg about the heading: 26 deg steps of the front camera's 60 deg "
+     "view overlap, 52 deg each side covers the estimate's heading error after a slip"}};
 constexpr P kReperceive[] = {
     {"viewpoint back", 0.75, "m",
      "the front camera sees nothing nearer than 0.6 m, so the edge the robot stopped at was never "
