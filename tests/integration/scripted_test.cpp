@@ -107,6 +107,27 @@ void ExpectThePiecesClearOfTheTablesSides(const nlohmann::json& log, double room
   }
 }
 
+/** The true distance of the robot's final position from the centre of the world's goal zone. */
+double FinalDistanceFromTheZonesCentre(const nlohmann::json& log) {
+  const auto& pose = log["timeline"].back()["pose"];
+  for (const auto& o : log["world"]["objects"]) {
+    if (o["kind"] != "goal_zone") continue;
+    return std::hypot(double(pose[0]) - double(o["pose"][0]),
+                      double(pose[1]) - double(o["pose"][1]));
+  }
+  ADD_FAILURE() << "no goal zone in the world";
+  return 1e9;
+}
+
+/** Half the smaller side of the world's goal zone. */
+double ZoneHalfSide(const nlohmann::json& log) {
+  for (const auto& o : log["world"]["objects"])
+    if (o["kind"] == "goal_zone")
+      return std::min(double(o["size_m"][0]), double(o["size_m"][1])) / 2;
+  ADD_FAILURE() << "no goal zone in the world";
+  return 0;
+}
+
 // Experiment I's end: the robot truly stands on the open drawer's contents, 16 cm up.
 void ExpectOnTheOpenDrawer(const nlohmann::json& log) {
   ASSERT_FALSE(log["timeline"].empty());
@@ -241,6 +262,31 @@ TEST(ScriptedCamera, AGapReadNarrowByACameraMountedShortGetsTheLongerBridge) {
   ExpectCompletedAsTheWorldConfirms(dut);
 }
 
+// Experiment II, the front camera believed turned 3 deg in yaw from how it is mounted (twice the
+// miscalibration's 1.5 deg): every zone sighting from the near table, 0.85 m or more away, puts
+// the zone 4 cm or more beside where it lies, and the sighting before crossing does too. Across
+// the bridge the downward camera, unaffected, sees the zone whole ahead: the zone is taken as it
+// measures it (confirm_zone), and the robot ends within the goal test's 3 cm of its true centre.
+TEST(ScriptedCamera, AZoneSeenOffByACameraMountedTurnedIsTakenAsTheDownwardCameraSeesIt) {
+  const ScriptedRun dut =
+      RunScripted("experiment2.yaml", "  - {kind: camera_mount, along: 0, yaw_deg: 3}\n");
+  ExpectOnlyTheScriptedFault(dut.log, "perception.camera_miscalibration");
+  ASSERT_GE(Confirmations(dut.log, "confirm_zone"), 1);
+  // "... whole at X, Y (W x H m), D m from where it was believed ..."
+  const std::regex moved(R"(\), ([0-9.]+) m from where it was believed)");
+  double shift = 0;
+  for (const auto& e : Events(dut.log, "perception")) {
+    std::smatch m;
+    const std::string text = e["summary"];
+    if (text.rfind("confirm (confirm_zone)", 0) == 0 && std::regex_search(text, m, moved))
+      shift = std::max(shift, std::stod(m[1]));
+  }
+  EXPECT_GT(shift, 0.04) << "the front camera's zone lay beside the downward camera's";
+  EXPECT_TRUE(AnySummary(dut.log, "structure", "crossed bridge-160"));
+  EXPECT_LT(FinalDistanceFromTheZonesCentre(dut.log), 0.03);
+  ExpectCompletedAsTheWorldConfirms(dut);
+}
+
 // --- missed detections ----------------------------------------------------------------------
 
 // Experiment I, the ramp's tags washed out (glare) in the first 220 frames, and the wheels
@@ -269,6 +315,34 @@ TEST(ScriptedMissedDetection, PiecesSeenOnlyInTheLastRoundStillGetTheLedgeAMapSh
   GTEST_SKIP() << "open gap: with Exp. I's ramp unseen for its first 260 frames (and the 12 cm "
                   "slip at the drawers), the pieces are seen in the last climb_onto round only; "
                   "earlier_ledge does not act and the verdict is cannot ('no ledge feature')";
+}
+
+// Experiment II, wedge_b's tag washed out (glare) in the first 60 frames: the first look-arounds
+// see the block and one wedge, and the gap is found, but one wedge does not make bridge-160. With
+// recovery the robot looks at the seen pieces from all sides (search_material); the glare is over
+// by then, all three pieces are seen without exploring for them, and the bridge is built and
+// crossed. With recovery off the robot explores for the missing piece instead, and completes too.
+TEST(ScriptedMissedDetection, APieceUnseenAtFirstIsLookedForBesideTheSeenOnes) {
+  const std::string script = "  - {kind: missed_detection, piece: wedge_b, frames: 60}\n";
+  const ScriptedRun on = RunScripted("experiment2.yaml", script);
+  ASSERT_TRUE(on.log.is_object()) << on.cli.out << on.cli.err;
+  ExpectOnlyTheScriptedFault(on.log, "perception.missed_detection");
+  EXPECT_EQ(Recoveries(on.log, "search_material"), 1);
+  EXPECT_FALSE(AnySummary(on.log, "note", "looking for augmentation modules"))
+      << "the pieces were found beside the seen ones, with no exploration";
+  ASSERT_EQ(on.log["structures"].size(), 1u);
+  std::vector<std::string> pieces = on.log["structures"][0]["pieces"];
+  std::sort(pieces.begin(), pieces.end());
+  EXPECT_EQ(pieces, (std::vector<std::string>{"block_a", "wedge_a", "wedge_b"}));
+  ExpectTheBridgeOnTheTables(on.log);
+  ExpectCompletedAsTheWorldConfirms(on);
+
+  const ScriptedRun off = RunScripted("experiment2.yaml", script, {"--no-recovery"});
+  ASSERT_TRUE(off.log.is_object()) << off.cli.out << off.cli.err;
+  ExpectOnlyTheScriptedFault(off.log, "perception.missed_detection");
+  EXPECT_EQ(Recoveries(off.log, "search_material"), 0);
+  EXPECT_TRUE(AnySummary(off.log, "note", "looking for augmentation modules"));
+  ExpectCompletedAsTheWorldConfirms(off);
 }
 
 // --- lost commands --------------------------------------------------------------------------
@@ -340,6 +414,30 @@ TEST(ScriptedLostCommand, ACrossingLostOnTheWayIsStartedAgainAndTheGoalReached) 
   EXPECT_GE(Recoveries(dut.log, "retry_crossBridge"), 1);
   EXPECT_TRUE(AnySummary(dut.log, "structure", "crossed bridge-160"));
   ExpectCompletedAsTheWorldConfirms(dut);
+}
+
+// Experiment II, the crossing's command lost 15 s into its 23 s, the robot on the bridge's block,
+// 8 cm above the near table: no path is planned over a structure, so the robot reverses along the
+// bridge the way it came (back_off) and crosses again (retry_crossBridge). With recovery off the
+// run ends at the crossing.
+TEST(ScriptedLostCommand, ACrossingLostOnTheBridgeIsReversedOffItAndStartedAgain) {
+  const std::string script = "  - {kind: lost_command, command: crossBridge, after_s: 15.0}\n";
+  const ScriptedRun on = RunScripted("experiment2.yaml", script);
+  ASSERT_TRUE(on.log.is_object()) << on.cli.out << on.cli.err;
+  ExpectOnlyTheScriptedFault(on.log, "hardware.lost_command");
+  EXPECT_EQ(Recoveries(on.log, "back_off"), 1);
+  EXPECT_TRUE(AnySummary(on.log, "recovery", "stopped on the bridge"));
+  EXPECT_GE(Recoveries(on.log, "retry_crossBridge"), 1);
+  EXPECT_TRUE(AnySummary(on.log, "structure", "crossed bridge-160"));
+  ExpectTheBridgeOnTheTables(on.log);
+  ExpectCompletedAsTheWorldConfirms(on);
+
+  const ScriptedRun off = RunScripted("experiment2.yaml", script, {"--no-recovery"});
+  ASSERT_TRUE(off.log.is_object()) << off.cli.out << off.cli.err;
+  ExpectOnlyTheScriptedFault(off.log, "hardware.lost_command");
+  EXPECT_EQ(Recoveries(off.log, "back_off"), 0);
+  EXPECT_EQ(off.log["verdict"]["outcome"], "failed") << off.log["verdict"].dump();
+  EXPECT_EQ(off.log["verdict"]["code"], "traverse_failed") << off.log["verdict"].dump();
 }
 
 // Experiment I, the command of the first openDrawer lost 3 s in: with recovery the drawer is
@@ -435,6 +533,17 @@ TEST(ScriptedFramePose, AFarTableMappedHighByPitchedFramesIsDrivenIntoAcrossTheB
   EXPECT_TRUE(AnySummary(dut.log, "note", "the robot and the goal are both in region"));
   EXPECT_EQ(Recoveries(dut.log, "straight_to_zone"), 1);
   ExpectCompletedAsTheWorldConfirms(dut);
+}
+
+// Experiment II, the first 40 front frames report the camera 3 deg pitched up (a frame pose
+// error, as perception.feature_pose_error): the far table is fused centimetres high and the map
+// shows no gap feature between the tables. The robot looks again from further back (reperceive)
+// and then on a map of fresh frames alone (fresh_map), finds the gap and bridges it: not yet.
+TEST(ScriptedFramePose, NoFeatureOnAMapOfPitchedFramesIsFoundAgainInFreshFrames) {
+  GTEST_SKIP() << "open gap: with Exp. II's first 40 (also 12) front frames pitched 3 deg (or "
+                  "-3 deg), reperceive (x2) and fresh_map (x2) act from a stance the map "
+                  "blocks, every map shows no feature between the tables, and the verdict is "
+                  "cannot ('no feature links the robot's region to the goal's')";
 }
 
 // Experiment II, the block set down 3.1 cm and 6 deg off flush against the first wedge: the
@@ -588,6 +697,31 @@ TEST(ScriptedSlip, ABridgeIsTurnedOntoTheGapSeenAgainAfterATurningSlip) {
   }
   EXPECT_GT(std::abs(turn_deg), 6.0) << "the target turned with the gap seen again";
   ExpectTheBridgeOnTheTables(dut.log);
+  ExpectCompletedAsTheWorldConfirms(dut);
+}
+
+// The same 12 deg slip: the zone was located from the start, and the estimate, turned by the slip,
+// now puts it beside where it lies, by more than half the zone's side. Seen again before crossing
+// (resight_zone), its centre moves by as much, and the robot, across the bridge, drives into the
+// zone as seen again.
+TEST(ScriptedSlip, TheZoneIsSeenAgainBeforeCrossingAfterATurningSlip) {
+  const ScriptedRun dut = RunScripted("experiment2.yaml",
+                                      "  - {kind: wheel_slip, drive: 1, carrying: [wedge_a, "
+                                      "wedge_b, block_a], move: [0, 0, 12]}\n");
+  ExpectOnlyTheScriptedFault(dut.log, "navigation.drift");
+  ASSERT_GE(Confirmations(dut.log, "resight_zone"), 1);
+  // "pink zone seen again: centre X, Y (was A, B), ..."
+  const std::regex seen(
+      R"(zone seen again: centre ([-+0-9.]+), ([-+0-9.]+) \(was ([-+0-9.]+), ([-+0-9.]+)\))");
+  double moved = -1;
+  for (const auto& e : Events(dut.log, "perception")) {
+    std::smatch m;
+    const std::string text = e["summary"];
+    if (std::regex_search(text, m, seen))
+      moved = std::hypot(std::stod(m[1]) - std::stod(m[3]), std::stod(m[2]) - std::stod(m[4]));
+  }
+  EXPECT_GT(moved, ZoneHalfSide(dut.log)) << "the zone's earlier estimate lay off the zone";
+  EXPECT_TRUE(AnySummary(dut.log, "structure", "crossed bridge-160"));
   ExpectCompletedAsTheWorldConfirms(dut);
 }
 
