@@ -25,7 +25,7 @@ std::optional<Pose2> Executor::AssembledSite(const Design& d, const std::vector<
  * their centre (toward it from where it is, else turned by up to 70 degrees), and moves each
  * inferred block under its wedge as seen now (Belief::FollowHiddenBlocks). Once a mission. */
 MaybeEnd Executor::RelookPieces(const Design& d, const std::vector<int>& tags) {
-  if (!options_.recovery || relooked_ || d.pieces.size() < 2) return {};
+  if (!CanRecover(RecoveryKind::kRelookPieces) || d.pieces.size() < 2) return {};
   bool inferred = false;
   Position2 c(0, 0);
   for (int tag : tags) {
@@ -42,7 +42,6 @@ MaybeEnd Executor::RelookPieces(const Design& d, const std::vector<int>& tags) {
                            "again from {:.2f} m before {:.2f}, {:.2f}",
                            d.name, kRelook_m, c.x(), c.y())))
     return {};
-  relooked_ = true;
   Position2 dir = c - robot_.EstimatedPose().pose.translation();
   dir = dir.norm() > 1e-6 ? Position2(dir / dir.norm()) : Position2(1, 0);
   const double a0 = std::atan2(dir.y(), dir.x());
@@ -189,7 +188,7 @@ Result<std::vector<int>> Executor::LeftBehind(const std::vector<int>& tags, int 
   // join the far wedge, and the bridge goes onto the gap without it) and whose tag,
   // on its incline, faces away from the lift was not seen: it is looked at from that side
   for (int tag : tags) {
-    if (tag == near_tag || !doubted.count(tag) || looked_behind_ >= kLookBehinds) continue;
+    if (tag == near_tag || !doubted.count(tag) || !CanRecover(RecoveryKind::kLookBehind)) continue;
     const SeenPiece& p = belief_.pieces().at(tag);
     if (p.kind != PieceKind::kWedge || robot_.Now() - p.seen_s <= 0.5) continue;
     const Pose2 before = frame * as_built.at(tag);
@@ -200,7 +199,6 @@ Result<std::vector<int>> Executor::LeftBehind(const std::vector<int>& tags, int 
                              "{} to tell whether it came along",
                              tag, view.ToString())))
       break;
-    ++looked_behind_;
     doubted.erase(tag);  // looked at once: seen or not, it is not looked at again
     RAMPART_ASSIGN_OR_END(const Reach drove,
                           DriveTo(view.translation(), 0.05, view.yaw(), "check the lift"));
@@ -292,7 +290,8 @@ Result<std::optional<Pose2>> Executor::ReplaceRamp(const Design& d, const Plan& 
                                                    FailureReason why,
                                                    std::optional<Position2> felt_step,
                                                    double stopped_above_foot_m) {
-  if (d.kind != "ramp" || d.pieces.size() < 2 || !ledge_landmark_ || replaced_ramp_ >= 3)
+  if (d.kind != "ramp" || d.pieces.size() < 2 || !ledge_landmark_ ||
+      !CanRecover(RecoveryKind::kReplaceRamp))
     return std::nullopt;
   // a drop means a gap wider than the 3 cm the wheels bridge: at least that much nearer (a
   // camera mounted off along its axis biases the ledge seen by as much as 5 cm)
@@ -325,7 +324,6 @@ Result<std::optional<Pose2>> Executor::ReplaceRamp(const Design& d, const Plan& 
                                                                    : "could not start",
                            d.name, short_of)))
     return std::nullopt;
-  ++replaced_ramp_;
   ramp_short_m_ = short_of;
   Observe();
   RAMPART_RETURN_IF_ENDED(PickUp(near_tag, "pickUpStructure"));
@@ -370,7 +368,7 @@ Result<std::optional<Pose2>> Executor::ReplaceRamp(const Design& d, const Plan& 
 Result<std::optional<Pose2>> Executor::ReplaceBridge(const Design& d, const Plan& plan,
                                                      int near_tag, int ref_tag, const Pose2& lies,
                                                      const Pose2& stopped, double foot_z) {
-  if (replaced_bridge_ >= 2) return std::nullopt;
+  if (!CanRecover(RecoveryKind::kReplaceBridge)) return std::nullopt;
   double x0 = 1e9, x1 = -1e9;
   for (const Design::Piece& p : d.pieces) {
     x0 = std::min(x0, p.pose.x() - 0.04);
@@ -392,7 +390,6 @@ Result<std::optional<Pose2>> Executor::ReplaceBridge(const Design& d, const Plan
                       "along its axis",
                       felt.x(), felt.y(), -((lies.Inverse() * felt).x() - x0), d.name, -*shift)))
     return std::nullopt;
-  ++replaced_bridge_;
   const Pose2 moved = lies * Pose2(*shift, 0.0, 0.0);
   const Pose2 ref_now = belief_.pieces().at(ref_tag).pose;
   RAMPART_RETURN_IF_ENDED(PickUp(near_tag, "pickUpStructure"));

@@ -109,14 +109,13 @@ Result<std::optional<DrawerSighting>> Executor::SightDrawersFacingLabel(
  * kFarLabelTurnRad from their reference sighting, give the drift. Twice a mission.
  * @returns the sighting, or nullopt. */
 Result<std::optional<DrawerSighting>> Executor::SightFarDrawers(const Eigen::Vector3d& near) {
-  if (!options_.recovery || far_labels_ >= 2 || !ledge_ref_) return std::nullopt;
+  if (!CanRecover(RecoveryKind::kFarLabel) || !ledge_ref_) return std::nullopt;
   if (!Recover(RecoveryKind::kFarLabel,
                fmt::format("neither the drawers nor their label seen within {:.2f} m of the "
                            "map's label at {:.3f}, {:.3f}: look for it up to {:.2f} m off, "
                            "turning in place",
                            kMaxDrift_m, near.x(), near.y(), kFarLabel_m)))
     return std::nullopt;
-  ++far_labels_;
   const double yaw0 = robot_.EstimatedPose().pose.yaw();
   const perception::ColorClass pink = perception::PinkClass();
   std::optional<Position2> label;

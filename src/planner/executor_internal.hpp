@@ -600,12 +600,10 @@ class Executor {
   std::vector<UnbridgedGap> unbridged_;  ///< filled by Choose
   int relooked_gap_ = 0;                 ///< relook_gap recoveries so far
   int sighted_gap_ = 0;                  ///< sight_gap recoveries so far
-  int far_labels_ = 0;                   ///< far_label recoveries so far (cap 2, as the registry)
   /** The drift far_label measured (since the reference sighting ledge_ref_), by which it moved
    * the map; later relocalizations look for the drawers where it put them. */
   std::optional<Pose2> far_drift_;
   std::optional<map::ElevationMap> gap_look_;  ///< remeasure_gap's fresh map, this choice
-  int looked_behind_ = 0;                      ///< look_behind recoveries (cap kLookBehinds)
   std::optional<double> camera_bias_m_;  ///< the front camera's bias along its axis, as learnt
   double fresh_wider_m_ = 0.0;  ///< while re-choosing: the widest gap measured on the fresh map
   std::optional<double> min_gap_m_;         ///< while re-choosing: the gap's width measured before
@@ -625,12 +623,9 @@ class Executor {
   std::optional<Pose2> ramp_ledge_;     ///< the ledge the carried ramp was last set against
   bool felt_ledge_ = false;             ///< the ramp was set back by a felt step (felt_ledge)
   double ramp_longer_ = 0;              ///< the carried ramp as built beyond its design, m
-  int replaced_ramp_ = 0;               ///< replace_ramp recoveries (cap 3, as the registry)
-  int replaced_bridge_ = 0;             ///< replace_bridge recoveries (cap 2, as the registry)
   int confirm_zone_ = 0;                ///< confirm_zone recoveries so far
   int zone_whole_views_ = 0;            ///< see_zone_whole stances tried so far
   bool crossed_bridge_ = false;         ///< a bridge was crossed (straight_to_zone's trigger)
-  bool relooked_ = false;               ///< relook_pieces done (cap 1, as the registry)
   int second_looks_ = 0;                ///< second looks at an open drawer so far
   std::optional<EarlierLedge> earlier_ledge_;
   double look_sense_ = 1.0;  ///< direction of the next look-around (alternates)
