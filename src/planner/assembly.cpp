@@ -463,97 +463,25 @@ MaybeEnd Executor::Build(Plan& plan, int snap, const Position2& goal) {
     AssemblyStepDone(assembly, d, si, assembly.Current()->action, 0, "placed on the feature");
   result_.structures[si].z_m = robot_.EstimatedPose().z_m;
   Emit("structure", fmt::format("{} placed at {}", d.name, plan.pose.ToString()), d.name, "placed");
-  // the two regions the feature links are now connected: use the structure
-  RAMPART_ASSIGN_OR_END(const library::Behaviour& b,
-                        Ensure(Requirement(d.use_action),
-                               d.kind == "bridge" ? Env("bridge", "length_m", d.length_m)
-                                                  : Env("ramp", "incline_deg", d.incline_deg),
-                               d.use_action));
-  // drive on along the structure as it lies, as the robot last saw it
-  Pose2 lies = frame * axis;
-  const double foot_z = robot_.EstimatedPose().z_m;  // the ground its near end stands on
-  if (d.kind == "bridge" && goal_color_) {
-    RAMPART_RETURN_IF_ENDED(ResightZone(*goal_color_, lies, d));
-  }
-  for (int attempt = 0;; ++attempt) {
-    RAMPART_ASSIGN_OR_END(const std::optional<double> run_up, ReachFoot(lies, x_min, d.use_action));
-    if (!run_up) {
-      RAMPART_ASSIGN_OR_END(
-          const bool replanned,
-          CorrectReplan("could not reach the structure's foot", attempt < kReplans));
-      if (!replanned || attempt >= options_.max_retries)
-        return End(Outcome::kFailed, EndReason::kFootUnreachable,
-                   "could not reach the structure's foot", "navigation");
-      RAMPART_ASSIGN_OR_END(const auto again,
-                            ReplaceRamp(d, plan, near_tag, ref_tag, axis, as_built.at(ref_tag),
-                                        x_min, FailureReason::kNone));
-      if (again) lies = *again;
-      continue;
-    }
-    const Pose2 start = lies * Pose2(x_min - 0.04 - *run_up, 0, 0);
-    const double dist = *run_up + d.length_m + (d.kind == "bridge" ? 0.20 : 0.12);
-    BehaviourStatus st;
-    if (d.kind == "bridge") {
-      RAMPART_ASSIGN_OR_END(st, Execute(CrossBridge{start, dist}, b.name, d.use_action));
-    } else {
-      RAMPART_ASSIGN_OR_END(st, Execute(ClimbRamp{start, dist}, b.name, d.use_action));
-    }
-    if (st.succeeded()) break;
-    if (!Recover(RetryOfTraverse(d.use_action), st.message) || attempt >= options_.max_retries) {
-      return End(
-          Outcome::kFailed, EndReason::kTraverseFailed,
-          fmt::format("{} failed: {}", d.use_action, st.message),
-          st.failure == FailureReason::kTooSteep ? "navigation" : CategoryOfFailure(st.failure));
-    }
-    // stopped on the structure (or before it): back down the way it came, look at the
-    // structure again and go on along where it now lies
-    const Pose2 stopped = robot_.EstimatedPose().pose;
-    const double stopped_z = robot_.EstimatedPose().z_m;
-    if (d.kind == "ramp") {
-      RAMPART_RETURN_IF_ENDED(BackDownRamp(start, foot_z, d.use_action));
-    } else if (d.kind == "bridge") {
-      RAMPART_RETURN_IF_ENDED(BackOffBridge(start, foot_z, b, d.use_action));
-    } else {
-      RAMPART_RETURN_IF_ENDED(BackOff(start, foot_z, d.use_action));
-    }
-    if (st.failure == FailureReason::kDropAhead || st.failure == FailureReason::kBlockedByLedge) {
-      RAMPART_ASSIGN_OR_END(
-          const auto again,
-          ReplaceRamp(d, plan, near_tag, ref_tag, axis, as_built.at(ref_tag), x_min, st.failure,
-                      stopped * Position2(kStepFront_m, 0.0), stopped_z - foot_z));
-      if (again) {
-        lies = *again;
-        // a ramp set down again is climbed afresh: a command lost on its climb is retried
-        // as on the first placement's (a lost command is as likely on any climb), the
-        // whole bounded by replace_ramp's three and the recovery cap (the loop's ++ makes
-        // this attempt 0)
-        attempt = -1;
-        continue;
-      }
-    }
-    Observe();
-    Observe();
-    const std::optional<Pose2> seen = single ? std::nullopt : FitFresh(d, plan.tags);
-    if (seen) {
-      lies = *seen;
-    } else if (single) {
-      const SeenPiece& p = belief_.pieces().at(ref_tag);
-      if (robot_.Now() - p.seen_s <= 0.5) lies = p.pose * d.pieces[0].pose.Inverse();
-    }
-    // stopped at the gap's edge before the bridge, seen now lying beyond it: lift it and set it
-    // across the edge the wheels felt
-    if (seen && d.kind == "bridge" && st.failure == FailureReason::kDropAhead &&
-        stopped_z - foot_z <= options_.navigation.level_tolerance_m) {
-      RAMPART_ASSIGN_OR_END(const auto again,
-                            ReplaceBridge(d, plan, near_tag, ref_tag, lies, stopped, foot_z));
-      if (again) lies = *again;
-    }
-  }
-  result_.structures[si].used = true;
-  if (d.kind == "bridge") crossed_bridge_ = true;
-  Emit("structure", fmt::format("{} {}", d.kind == "bridge" ? "crossed" : "climbed", d.name),
-       d.name, d.kind == "bridge" ? "crossed" : "climbed");
-  Observe();
+  // the feature's two regions are joined in the belief: the way between them is over the
+  // structure, as it lies (the next action is resolved against that: UseJoinedWay)
+  StructureLink link;
+  link.structure = d.name;
+  link.kind = d.kind;
+  link.parameter = d.kind == "bridge" ? "length_m" : "incline_deg";
+  link.size = d.kind == "bridge" ? d.length_m : d.incline_deg;
+  link.pose = frame * axis;
+  link.near_x_m = x_min - 0.04;
+  link.far_x_m = x_min - 0.04 + d.length_m;
+  link.near_z_m = robot_.EstimatedPose().z_m;  // the ground its near end stands on
+  belief_.JoinRegions(link);
+  const auto ref_built = as_built.find(ref_tag);
+  placed_.push_back(PlacedStructure{si, plan, near_tag, ref_tag, axis,
+                                    ref_built != as_built.end() ? ref_built->second : Pose2(),
+                                    x_min, single});
+  Emit("note", fmt::format("{} joins the two regions of {} in the belief: the way over it is a {} "
+                           "({} = {:.3f})",
+                           d.name, built.feature, link.kind, link.parameter, link.size));
   return {};
 }
 

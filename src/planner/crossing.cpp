@@ -151,4 +151,136 @@ MaybeEnd Executor::ClimbUnaided(const Plan& plan, int snap) {
   return {};
 }
 
+/** Uses the structure of belief link @p i (placed by Build): resolves its use action against
+ * the library in the structure's environment (a bridge of its length, a ramp of its incline),
+ * drives to its foot and crosses or climbs it. Before a bridge towards @p goal_color's zone,
+ * the zone is seen again (resight_zone). A crossing that stops on the structure backs off the
+ * way it came and goes on along where the structure is seen to lie; a ramp the wheels found
+ * short of its ledge, or a bridge found beyond its gap's edge, is set down again first. */
+MaybeEnd Executor::UseStructure(std::size_t i, const std::optional<std::string>& goal_color) {
+  // the two regions the feature links are now connected: use the structure
+  StructureLink& link = belief_.mutable_links()[i];
+  const PlacedStructure& ps = placed_[i];
+  const Plan& plan = ps.plan;
+  const Design& d = *plan.design;
+  const std::size_t si = ps.si;
+  const int near_tag = ps.near_tag;
+  const int ref_tag = ps.ref_tag;
+  const Pose2& axis = ps.axis;
+  const double x_min = ps.x_min;
+  const bool single = ps.single;
+  // the way over it: its use resolved against the library in its environment
+  RAMPART_ASSIGN_OR_END(const library::Behaviour& b,
+                        Ensure(Requirement(d.use_action),
+                               d.kind == "bridge" ? Env("bridge", "length_m", d.length_m)
+                                                  : Env("ramp", "incline_deg", d.incline_deg),
+                               d.use_action));
+  // drive on along the structure as it lies, as the robot last saw it
+  Pose2 lies = link.pose;
+  const double foot_z = link.near_z_m;
+  if (d.kind == "bridge" && goal_color) {
+    RAMPART_RETURN_IF_ENDED(ResightZone(*goal_color, lies, d));
+  }
+  for (int attempt = 0;; ++attempt) {
+    RAMPART_ASSIGN_OR_END(const std::optional<double> run_up, ReachFoot(lies, x_min, d.use_action));
+    if (!run_up) {
+      RAMPART_ASSIGN_OR_END(
+          const bool replanned,
+          CorrectReplan("could not reach the structure's foot", attempt < kReplans));
+      if (!replanned || attempt >= options_.max_retries)
+        return End(Outcome::kFailed, EndReason::kFootUnreachable,
+                   "could not reach the structure's foot", "navigation");
+      RAMPART_ASSIGN_OR_END(
+          const auto again,
+          ReplaceRamp(d, plan, near_tag, ref_tag, axis, ps.ref_built, x_min, FailureReason::kNone));
+      if (again) lies = *again;
+      continue;
+    }
+    const Pose2 start = lies * Pose2(x_min - 0.04 - *run_up, 0, 0);
+    const double dist = *run_up + d.length_m + (d.kind == "bridge" ? 0.20 : 0.12);
+    BehaviourStatus st;
+    if (d.kind == "bridge") {
+      RAMPART_ASSIGN_OR_END(st, Execute(CrossBridge{start, dist}, b.name, d.use_action));
+    } else {
+      RAMPART_ASSIGN_OR_END(st, Execute(ClimbRamp{start, dist}, b.name, d.use_action));
+    }
+    if (st.succeeded()) break;
+    if (!Recover(RetryOfTraverse(d.use_action), st.message) || attempt >= options_.max_retries) {
+      return End(
+          Outcome::kFailed, EndReason::kTraverseFailed,
+          fmt::format("{} failed: {}", d.use_action, st.message),
+          st.failure == FailureReason::kTooSteep ? "navigation" : CategoryOfFailure(st.failure));
+    }
+    // stopped on the structure (or before it): back down the way it came, look at the
+    // structure again and go on along where it now lies
+    const Pose2 stopped = robot_.EstimatedPose().pose;
+    const double stopped_z = robot_.EstimatedPose().z_m;
+    if (d.kind == "ramp") {
+      RAMPART_RETURN_IF_ENDED(BackDownRamp(start, foot_z, d.use_action));
+    } else if (d.kind == "bridge") {
+      RAMPART_RETURN_IF_ENDED(BackOffBridge(start, foot_z, b, d.use_action));
+    } else {
+      RAMPART_RETURN_IF_ENDED(BackOff(start, foot_z, d.use_action));
+    }
+    if (st.failure == FailureReason::kDropAhead || st.failure == FailureReason::kBlockedByLedge) {
+      RAMPART_ASSIGN_OR_END(
+          const auto again,
+          ReplaceRamp(d, plan, near_tag, ref_tag, axis, ps.ref_built, x_min, st.failure,
+                      stopped * Position2(kStepFront_m, 0.0), stopped_z - foot_z));
+      if (again) {
+        lies = *again;
+        // a ramp set down again is climbed afresh: a command lost on its climb is retried
+        // as on the first placement's (a lost command is as likely on any climb), the
+        // whole bounded by replace_ramp's three and the recovery cap (the loop's ++ makes
+        // this attempt 0)
+        attempt = -1;
+        continue;
+      }
+    }
+    Observe();
+    Observe();
+    const std::optional<Pose2> seen = single ? std::nullopt : FitFresh(d, plan.tags);
+    if (seen) {
+      lies = *seen;
+    } else if (single) {
+      const SeenPiece& p = belief_.pieces().at(ref_tag);
+      if (robot_.Now() - p.seen_s <= 0.5) lies = p.pose * d.pieces[0].pose.Inverse();
+    }
+    // stopped at the gap's edge before the bridge, seen now lying beyond it: lift it and set it
+    // across the edge the wheels felt
+    if (seen && d.kind == "bridge" && st.failure == FailureReason::kDropAhead &&
+        stopped_z - foot_z <= options_.navigation.level_tolerance_m) {
+      RAMPART_ASSIGN_OR_END(const auto again,
+                            ReplaceBridge(d, plan, near_tag, ref_tag, lies, stopped, foot_z));
+      if (again) lies = *again;
+    }
+  }
+  result_.structures[si].used = true;
+  link.pose = lies;
+  link.used = true;
+  if (d.kind == "bridge") crossed_bridge_ = true;
+  Emit("structure", fmt::format("{} {}", d.kind == "bridge" ? "crossed" : "climbed", d.name),
+       d.name, d.kind == "bridge" ? "crossed" : "climbed");
+  Observe();
+  return {};
+}
+
+/** The paper's loop after augmenting: the next action is resolved against the environment the
+ * belief now holds. When a structure placed for the way lies unused, entered from the ground
+ * the robot stands on, the way is over it (UseStructure). @returns whether one was used. */
+Result<bool> Executor::UseJoinedWay(const std::string& action,
+                                    const std::optional<std::string>& goal_color) {
+  const double z = robot_.EstimatedPose().z_m;
+  for (std::size_t i = 0; i < belief_.links().size(); ++i) {
+    const StructureLink& link = belief_.links()[i];
+    if (link.used || std::abs(z - link.near_z_m) > options_.navigation.level_tolerance_m) continue;
+    Emit("note", fmt::format("resolve {}: the belief joins the robot's region to the one {} leads "
+                             "to: the way is a {} ({} = {:.3f})",
+                             action, link.structure, link.kind, link.parameter, link.size));
+    RAMPART_RETURN_IF_ENDED(UseStructure(i, goal_color));
+    return true;
+  }
+  return false;
+}
+
 }  // namespace rampart::planner::internal

@@ -303,6 +303,20 @@ class Executor {
     double narrowed_m = 0;
   };
 
+  /** A structure Build placed on its feature, as UseStructure needs it to cross or climb it
+   * (and to set it down again); the belief's StructureLink of the same index says where it
+   * lies. */
+  struct PlacedStructure {
+    std::size_t si = 0;  ///< into result_.structures
+    Plan plan;
+    int near_tag = -1;  ///< the piece it is lifted by
+    int ref_tag = -1;   ///< the piece its frame is fitted to
+    Pose2 axis;         ///< its axis as built, in its frame
+    Pose2 ref_built;    ///< ref_tag's pose as built, in its frame
+    double x_min = 0;   ///< its near piece's centre along its axis
+    bool single = false;
+  };
+
   /** When a re-perceived placement teaches the arm's bias: always; only when it landed off
    * target (a piece that abuts a seen neighbour was pulled flush by the magnets, which hides the
    * arm's error); never. */
@@ -528,6 +542,9 @@ class Executor {
                          const std::string& action);
   MaybeEnd BackDownRamp(const Pose2& start, double foot_z, const std::string& action);
   MaybeEnd ClimbUnaided(const Plan& plan, int snap);
+  MaybeEnd UseStructure(std::size_t i, const std::optional<std::string>& goal_color);
+  Result<bool> UseJoinedWay(const std::string& action,
+                            const std::optional<std::string>& goal_color);
 
   // --- drawer relocalization (drawers.cpp)
   std::vector<Position2> SightLandmark(const Eigen::Vector3d& near);
@@ -549,6 +566,15 @@ class Executor {
   Result<bool> SeeZoneWhole(const std::string& color, const Position2& guess,
                             const std::string& action);
   Result<Reach> ApproachZone(const TaskGoal& g);
+  /** What ResolveWay decided: the characterization it made, whether it built (or climbed),
+   * and if not, why nothing could be built. */
+  struct WayResolution {
+    int snap = -1;
+    bool built = false;
+    NoPlan why;
+  };
+  Result<WayResolution> ResolveWay(const TaskGoal& g, const Position2& goal,
+                                   const std::string& caption, bool stopped);
   MaybeEnd Visit(const TaskGoal& g);
 
   // --- skill open_drawer (skills/open_drawer.cpp)
@@ -619,14 +645,15 @@ class Executor {
   /** The label where the last relocalization saw it (the current estimate's frame). */
   std::optional<Position2> relocalized_label_;
   double ledge_pull_ = 0;  ///< how far the drawer whose ledge is climbed was pulled out, m
-  double ramp_short_m_ = kRampShort_m;  ///< how far short of its ledge a ramp's top is set
-  std::optional<Pose2> ramp_ledge_;     ///< the ledge the carried ramp was last set against
-  bool felt_ledge_ = false;             ///< the ramp was set back by a felt step (felt_ledge)
-  double ramp_longer_ = 0;              ///< the carried ramp as built beyond its design, m
-  int confirm_zone_ = 0;                ///< confirm_zone recoveries so far
-  int zone_whole_views_ = 0;            ///< see_zone_whole stances tried so far
-  bool crossed_bridge_ = false;         ///< a bridge was crossed (straight_to_zone's trigger)
-  int second_looks_ = 0;                ///< second looks at an open drawer so far
+  double ramp_short_m_ = kRampShort_m;   ///< how far short of its ledge a ramp's top is set
+  std::optional<Pose2> ramp_ledge_;      ///< the ledge the carried ramp was last set against
+  bool felt_ledge_ = false;              ///< the ramp was set back by a felt step (felt_ledge)
+  double ramp_longer_ = 0;               ///< the carried ramp as built beyond its design, m
+  int confirm_zone_ = 0;                 ///< confirm_zone recoveries so far
+  int zone_whole_views_ = 0;             ///< see_zone_whole stances tried so far
+  std::vector<PlacedStructure> placed_;  ///< Build's structures, as belief_.links()
+  bool crossed_bridge_ = false;          ///< a bridge was crossed (straight_to_zone's trigger)
+  int second_looks_ = 0;                 ///< second looks at an open drawer so far
   std::optional<EarlierLedge> earlier_ledge_;
   double look_sense_ = 1.0;  ///< direction of the next look-around (alternates)
   Pose2 place_bias_;         ///< the arm's placement error in the target's frame, as observed

@@ -124,6 +124,23 @@ struct BeliefOptions {
   int registration_max_rejections = 3;
 };
 
+/** A structure placed across a feature (paper §III-C: augmenting changes the environment the
+ * next action is resolved in): the two regions the feature separated are joined, and the way
+ * from one to the other is over the structure, an environment of its kind and size. */
+struct StructureLink {
+  std::string structure;  ///< the design's name (bridge-160, ramp-2)
+  std::string kind;       ///< "bridge" or "ramp": the environment of the way over it
+  std::string parameter;  ///< "length_m" (bridge) or "incline_deg" (ramp)
+  double size = 0;        ///< the value of parameter
+  /** The structure's frame as last seen (world, estimate): x from the region it is entered from
+   * to the region it leads to. */
+  Pose2 pose;
+  double near_x_m = 0;  ///< where it is entered, along x of pose
+  double far_x_m = 0;   ///< where it is left, along x of pose
+  double near_z_m = 0;  ///< the ground its near end stands on (world, estimate)
+  bool used = false;    ///< crossed or climbed
+};
+
 /** How a depth frame agrees with a map (the registration check of Belief::Observe). */
 struct FrameAgreement {
   std::size_t overlap = 0;   ///< cells the frame measures that the map already knows well
@@ -223,6 +240,11 @@ class Belief {
   const std::optional<Eigen::Vector3d>& last_front_origin() const { return last_front_origin_; }
   /** The last blob of @p color seen with no depth (NearSighting), if any frame showed one. */
   std::optional<NearSighting> Near(const std::string& color) const;
+  /** Joins the two regions @p link's structure spans (see StructureLink). */
+  void JoinRegions(StructureLink link) { links_.push_back(std::move(link)); }
+  /** Every structure placed, in the order placed. */
+  const std::vector<StructureLink>& links() const { return links_; }
+  std::vector<StructureLink>& mutable_links() { return links_; }
 
  private:
   BeliefOptions options_;
@@ -240,6 +262,7 @@ class Belief {
   std::optional<DownFrame> last_down_;                ///< last_down
   std::vector<NearSighting> near_;                    ///< Near: the last of each colour
   std::optional<Eigen::Vector3d> last_front_origin_;  ///< last_front_origin
+  std::vector<StructureLink> links_;                  ///< JoinRegions
 };
 
 }  // namespace rampart::planner

@@ -166,7 +166,12 @@ MaybeEnd Executor::ClimbOnto(const std::string& action, const library::ActionReq
     if (drawer_normal_) climb_yaw_ = std::atan2(drawer_normal_->y(), drawer_normal_->x());
     RAMPART_ASSIGN_OR_END(const bool built, ChooseAndBuild(snap, goal, &why));
     climb_yaw_.reset();
-    if (built) return {};
+    if (built) {
+      // the ramp placed joins the floor to the drawer's inside: climbed over it
+      RAMPART_ASSIGN_OR_END(const bool climbed, UseJoinedWay(action, std::nullopt));
+      (void)climbed;  // false: the library climbed the ledge unaided (ClimbUnaided)
+      return {};
+    }
     Emit("note", "no augmentation possible yet: " + why.text);
     // this map shows the ledge: kept for recovery (earlier_ledge) should a later one miss it
     // after the missing pieces are found

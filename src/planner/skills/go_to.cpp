@@ -304,24 +304,112 @@ Result<Executor::Reach> Executor::ApproachZone(const TaskGoal& g) {
   return r;
 }
 
+/** The paper's decision loop for go_to (§III-C): the action resolved against the design library
+ * in the environment the robot's map shows now. The map is characterized towards the goal
+ * @p goal. When the robot's region and the goal's differ, the way between them is the
+ * environment of the feature that links them (a gap of its width, a ledge of its height), and
+ * going on needs the property that traverses it (cross, climb): a behaviour of the current
+ * configuration, else a reconfiguration to one (a ledge the Proboscis climbs), else
+ * augmentation (ChooseAndBuild: a structure chosen by the materials, the configuration and the
+ * distance, built there and used; with no feature between them, a structure onto a platform
+ * nearer the goal). When they are one region on the map, or either is not on the map yet, the
+ * environment is flat and the robot drives. Before the first drive (@p stopped false) that is
+ * the whole decision; after a drive stopped short (@p stopped: an edge felt, no path), the
+ * augmentation planner is asked whatever the regions, and its reason is the why. */
+Result<Executor::WayResolution> Executor::ResolveWay(const TaskGoal& g, const Position2& goal,
+                                                     const std::string& caption, bool stopped) {
+  WayResolution out;
+  out.snap = Characterize(caption, goal);
+  const CharacterizationSnapshot& s = result_.characterizations[out.snap];
+  const bool apart = s.robot_region != terrain::kNoRegion && s.goal_region != terrain::kNoRegion &&
+                     s.robot_region != s.goal_region;
+  if (apart) {
+    // the feature between the two regions: a ledge climbed from its bottom, a gap either way
+    const characterize::Template* kind = nullptr;
+    const characterize::Feature* link = nullptr;
+    for (const characterize::FeatureGroup& group : s.result.groups) {
+      const characterize::Feature& f = s.result.features[group.members.front()];
+      const characterize::Template& t = setup_.templates[f.template_index];
+      const bool forward = f.first_region == s.robot_region && f.second_region == s.goal_region;
+      const bool backward = f.first_region == s.goal_region && f.second_region == s.robot_region;
+      if (forward || (backward && t.kind == "gap")) {
+        kind = &t;
+        link = &f;
+        break;
+      }
+    }
+    if (link) {
+      const library::Environment env = kind->kind == "gap"
+                                           ? Env("gap", "width_m", FeatureSize(link->template_name))
+                                           : Env("ledge", "height_m",
+                                                 s.regions.regions[s.goal_region].height_m -
+                                                     s.regions.regions[s.robot_region].height_m);
+      const library::Resolution r = setup_.library.Resolve(
+          configuration_, Requirement(kind->kind == "gap" ? "cross" : "climb"), env);
+      Emit("note", fmt::format("resolve {}: {} between the robot's region {} and the goal's {}: {}",
+                               g.action, env.ToString(), s.robot_region, s.goal_region,
+                               r.kind == library::Resolution::Kind::kBehaviour
+                                   ? fmt::format("behaviour {} ({})", r.behaviour->name,
+                                                 r.behaviour->configuration)
+                               : r.kind == library::Resolution::Kind::kReconfigure
+                                   ? fmt::format("reconfigure to {} for {}",
+                                                 r.behaviour->configuration, r.behaviour->name)
+                                   : "no behaviour and no reconfiguration traverse it: augment"));
+    } else {
+      Emit("note", fmt::format("resolve {}: no feature links the robot's region {} to the goal's "
+                               "{}: a structure towards it, else drive",
+                               g.action, s.robot_region, s.goal_region));
+    }
+  } else {
+    Emit("note", fmt::format("resolve {}: {}: drive (flat)", g.action,
+                             s.robot_region != terrain::kNoRegion && s.robot_region == s.goal_region
+                                 ? "the goal lies in the robot's region on the map"
+                                 : "the robot's or the goal's region is not on the map yet"));
+    if (!stopped) return out;
+  }
+  goal_color_ = g.color;
+  RAMPART_ASSIGN_OR_END(out.built, ChooseAndBuild(out.snap, goal, &out.why));
+  goal_color_.reset();
+  return out;
+}
+
 MaybeEnd Executor::Visit(const TaskGoal& g) {
   if (!belief_.Label(g.color))
     return End(Outcome::kFailed, EndReason::kGoalUnknown, "the goal is not known", "perception");
   int stops = 0;
+  bool resolve = true;  // the way is resolved on the map before the first drive and after a build
   for (int round = 0; round < 8; ++round) {
+    // a structure placed for the way is the way (the belief joins its regions)
+    RAMPART_ASSIGN_OR_END(const bool crossed, UseJoinedWay(g.action, g.color));
+    if (resolve || crossed) {
+      resolve = false;
+      RAMPART_ASSIGN_OR_END(
+          const WayResolution w,
+          ResolveWay(g, belief_.Label(g.color)->Center(),
+                     fmt::format("t = {:.0f} s: {} resolved on the map", robot_.Now(), g.action),
+                     /*stopped=*/false));
+      if (w.built) {
+        resolve = true;
+        continue;
+      }
+    }
     RAMPART_ASSIGN_OR_END(const Reach r, ApproachZone(g));
     if (r == Reach::kArrived) return {};
     if (r == Reach::kStopped) ++stops;
     const Position2 goal = belief_.Label(g.color)->Center();
     // the way is not driveable: is there a feature a structure could augment?
     RAMPART_RETURN_IF_ENDED(LookAround(8));
-    const int snap = Characterize(
-        fmt::format("t = {:.0f} s: the way to the goal is blocked", robot_.Now()), goal);
-    NoPlan why;
-    goal_color_ = g.color;
-    RAMPART_ASSIGN_OR_END(const bool built, ChooseAndBuild(snap, goal, &why));
-    goal_color_.reset();
-    if (built) continue;
+    RAMPART_ASSIGN_OR_END(
+        const WayResolution w,
+        ResolveWay(g, goal,
+                   fmt::format("t = {:.0f} s: the way to the goal is blocked", robot_.Now()),
+                   /*stopped=*/true));
+    const int snap = w.snap;
+    const NoPlan& why = w.why;
+    if (w.built) {
+      resolve = true;
+      continue;
+    }
     Emit("note", "no augmentation possible yet: " + why.text);
     // the characterization puts the zone on the robot's level, whatever height the frames that
     // saw it from afar gave it (a frame's pitch error raises a far label by centimetres)
