@@ -139,6 +139,28 @@ TEST(Experiment2, BuildsTheBridgeFromTheThreePiecesCrossesAndReachesTheGoal) {
   for (const auto& e : Events(dut.log, "structure")) phases.push_back(e["phase"]);
   EXPECT_EQ(phases,
             (std::vector<std::string>{"assembly_started", "assembled", "placed", "crossed"}));
+  // the paper's loop: the gap resolved (no behaviour crosses it: augment) before the decision;
+  // the placed bridge joins the two regions in the belief, and the next resolution takes the
+  // way over it before the crossing
+  int resolved_gap = -1, decided = -1, joined = -1, way_over = -1, crossed = -1;
+  const auto& events = dut.log["events"];
+  for (int i = 0; i < static_cast<int>(events.size()); ++i) {
+    const std::string kind = events[i]["kind"];
+    const std::string text = events[i]["summary"];
+    if (kind == "note" && resolved_gap < 0 && text.rfind("resolve go_to_goal: gap", 0) == 0 &&
+        text.find("augment") != std::string::npos)
+      resolved_gap = i;
+    if (kind == "structure_decision") decided = i;
+    if (kind == "note" && text.find("joins the two regions") != std::string::npos) joined = i;
+    if (kind == "note" && text.find("the belief joins the robot's region") != std::string::npos)
+      way_over = i;
+    if (kind == "structure" && events[i]["phase"] == "crossed") crossed = i;
+  }
+  EXPECT_GE(resolved_gap, 0);
+  EXPECT_LT(resolved_gap, decided);
+  EXPECT_LT(decided, joined);
+  EXPECT_LT(joined, way_over);
+  EXPECT_LT(way_over, crossed);
   EXPECT_TRUE(std::filesystem::exists(dut.dir / "moments.png"));
   EXPECT_TRUE(std::filesystem::exists(dut.dir / "characterized-0.png"));
   EXPECT_TRUE(SchemaValid(dut.dir / "mission.json"));
@@ -360,6 +382,15 @@ TEST(SmallLedge, ClimbsALedgeTheLibraryClimbsUnaidedAndBuildsNothing) {
   for (const auto& e : Events(dut.log, "note"))
     climbed |= std::string(e["summary"]).find("climbed the 0.06") != std::string::npos;
   EXPECT_TRUE(climbed);
+  // the ledge is in view from the start: the go_to is resolved on the characterized map before
+  // any drive (a ledge the Proboscis climbs: reconfigure), so no drive stops at the ledge
+  bool resolved = false;
+  for (const auto& e : Events(dut.log, "note"))
+    resolved |= std::string(e["summary"]).rfind("resolve go_to_goal: ledge", 0) == 0 &&
+                std::string(e["summary"]).find("reconfigure to Proboscis") != std::string::npos;
+  EXPECT_TRUE(resolved);
+  for (const auto& e : Events(dut.log, "behaviour"))
+    EXPECT_NE(e["status"], "failed") << e["summary"];
   EXPECT_TRUE(SchemaValid(dut.dir / "mission.json"));
   ExpectEndsInsideTheGoalZone(dut.log);
 }
