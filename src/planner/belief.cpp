@@ -481,6 +481,7 @@ void Belief::MoveAll(const Pose2& t) {
   MoveLabels(t);
   for (auto& [tag, p] : pieces_)
     if (!p.carried) p.pose = t * p.pose;
+  for (StructureLink& l : links_) l.pose = t * l.pose;
 }
 
 std::size_t Belief::KnownCells() const {

@@ -158,8 +158,7 @@ MaybeEnd Executor::ClimbUnaided(const Plan& plan, int snap) {
  * way it came and goes on along where the structure is seen to lie; a ramp the wheels found
  * short of its ledge, or a bridge found beyond its gap's edge, is set down again first. */
 MaybeEnd Executor::UseStructure(std::size_t i, const std::optional<std::string>& goal_color) {
-  // the two regions the feature links are now connected: use the structure
-  StructureLink& link = belief_.mutable_links()[i];
+  const StructureLink& link = belief_.links()[i];
   const PlacedStructure& ps = placed_[i];
   const Plan& plan = ps.plan;
   const Design& d = *plan.design;
@@ -256,8 +255,8 @@ MaybeEnd Executor::UseStructure(std::size_t i, const std::optional<std::string>&
     }
   }
   result_.structures[si].used = true;
-  link.pose = lies;
-  link.used = true;
+  belief_.mutable_links()[i].pose = lies;
+  belief_.mutable_links()[i].used = true;
   if (d.kind == "bridge") crossed_bridge_ = true;
   Emit("structure", fmt::format("{} {}", d.kind == "bridge" ? "crossed" : "climbed", d.name),
        d.name, d.kind == "bridge" ? "crossed" : "climbed");

@@ -342,6 +342,32 @@ TEST(Belief, MoveAllMovesTheMapItsLayersAndThePiecesNotCarried) {
   EXPECT_NEAR(dut.pieces().at(12).pose.x(), 0.20, 1e-9) << "carried";
 }
 
+// a placed structure joins its two regions in the belief; it lies in the world, so a drift
+// correction moves it with the map
+TEST(Belief, AJoinedStructureIsKeptInOrderAndMovesWithTheMap) {
+  Belief dut(Pose2(0, 0, 0), {});
+  EXPECT_TRUE(dut.links().empty());
+  StructureLink bridge;
+  bridge.structure = "bridge-160";
+  bridge.kind = "bridge";
+  bridge.parameter = "length_m";
+  bridge.size = 0.24;
+  bridge.pose = Pose2(0.5, 0.0, 0.0);
+  dut.JoinRegions(bridge);
+  StructureLink ramp = bridge;
+  ramp.structure = "ramp-2";
+  ramp.kind = "ramp";
+  dut.JoinRegions(ramp);
+  ASSERT_EQ(dut.links().size(), 2u);
+  EXPECT_EQ(dut.links()[0].structure, "bridge-160");
+  EXPECT_EQ(dut.links()[1].structure, "ramp-2");
+  EXPECT_FALSE(dut.links()[0].used);
+  dut.MoveAll(Pose2(0.0, 0.0, kPi / 2));
+  EXPECT_NEAR(dut.links()[0].pose.x(), 0.0, 1e-9);
+  EXPECT_NEAR(dut.links()[0].pose.y(), 0.5, 1e-9);
+  EXPECT_NEAR(dut.links()[0].pose.yaw(), kPi / 2, 1e-9);
+}
+
 // The downward camera as the simulator mounts it (sim/render.cpp): 0.47 m above the robot's
 // ground at the robot's pose, looking straight down at the 1 m x 0.75 m from 4 cm before it, the
 // image's rows running backwards; 640 x 480 pixels. A pink square of half side @p half centred at

@@ -228,9 +228,10 @@ class Belief {
    * drifted by t^-1 since they were seen (relook_gap measures that drift on the gap's edges). */
   void MoveLabels(const Pose2& t);
   /** Moves the map (every layer, MovedCellSources; cells from off the map become unknown), the
-   * labels (MoveLabels) and the pieces not carried by @p t: what was fused before the estimate
-   * drifted by t^-1, as it would be seen now (recovery `far_label`: a drift of 50 cm and 30 deg
-   * left the drawers of the map where the relocalized ledge's stance is). */
+   * labels (MoveLabels), the pieces not carried and the structures placed (links) by @p t: what
+   * was fused before the estimate drifted by t^-1, as it would be seen now (recovery
+   * `far_label`: a drift of 50 cm and 30 deg left the drawers of the map where the relocalized
+   * ledge's stance is). */
   void MoveAll(const Pose2& t);
   /** The downward frame the last Observe captured (nullopt before the first). */
   const std::optional<DownFrame>& last_down() const { return last_down_; }
