@@ -131,7 +131,27 @@ MaybeEnd Executor::PickUp(int tag, const std::string& action) {
                  st.failure == FailureReason::kNothingInReach ? "perception"
                                                               : CategoryOfFailure(st.failure));
     }
+    // re-perceive the piece before the retry. A piece moved before the grasp (pushed, set up
+    // elsewhere, fallen off what it rested on) beyond the arm's reach (0.035-0.445 m ahead,
+    // 0.20 m to either side) lies mostly outside the front camera's 60 deg view from the
+    // stance (+-0.17 m at 0.30 m): where this look does not see it, the belief keeps it where
+    // it was and every retry would reach for the same spot; the robot looks around in place
+    // first. A piece seen off the robot's ground (on another piece, fallen from the table)
+    // stays out of the arm's 0.1 m of height: no retry reaches it.
+    const double looked_s = robot_.Now();
     Observe();
+    if (belief_.pieces().at(tag).seen_s < looked_s) {
+      RAMPART_RETURN_IF_ENDED(LookAround(8));
+    }
+    const SeenPiece& now = belief_.pieces().at(tag);
+    if (now.seen_s >= looked_s && !OnRobotsGround(now)) {
+      return End(
+          Outcome::kFailed, EndReason::kPickFailed,
+          fmt::format("pick-up of piece {} failed: its tag is seen {:.3f} m above the robot's "
+                      "ground: the piece lies off it, out of the arm's reach",
+                      tag, now.z_top_m - robot_.EstimatedPose().z_m),
+          "perception");
+    }
   }
   return {};
 }
