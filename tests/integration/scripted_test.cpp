@@ -473,6 +473,78 @@ TEST(ScriptedLostCommand, ALostClimbUpTheRampIsStartedAgainOntoTheDrawer) {
   ExpectCompletedAsTheWorldConfirms(dut);
 }
 
+// small-ledge.yaml (a 6 cm platform the robot climbs unaided as Proboscis), the command of the
+// first climbLedge lost a second in: with recovery the robot climbs again (retry_climb) onto the
+// platform and into the zone; with recovery off the run ends at the ledge.
+TEST(ScriptedLostCommand, ALostLedgeClimbIsClimbedAgainWithRecoveryAndEndsTheRunWithout) {
+  const std::string script = "  - {kind: lost_command, command: climbLedge, after_s: 1.0}\n";
+  const ScriptedRun on = RunScripted("small-ledge.yaml", script);
+  ASSERT_TRUE(on.log.is_object()) << on.cli.out << on.cli.err;
+  ExpectOnlyTheScriptedFault(on.log, "hardware.lost_command");
+  EXPECT_EQ(Recoveries(on.log, "retry_climb"), 1);
+  ASSERT_FALSE(on.log["timeline"].empty());
+  EXPECT_NEAR(double(on.log["timeline"].back()["pose"][2]), 0.06, 0.01) << "on the platform";
+  ExpectCompletedAsTheWorldConfirms(on);
+
+  const ScriptedRun off = RunScripted("small-ledge.yaml", script, {"--no-recovery"});
+  ASSERT_TRUE(off.log.is_object()) << off.cli.out << off.cli.err;
+  ExpectOnlyTheScriptedFault(off.log, "hardware.lost_command");
+  EXPECT_EQ(Recoveries(off.log, "retry_climb"), 0);
+  EXPECT_EQ(off.log["verdict"]["outcome"], "failed") << off.log["verdict"].dump();
+  EXPECT_EQ(off.log["verdict"]["code"], "climb_failed") << off.log["verdict"].dump();
+}
+
+// The world of no-build.yaml (the zone on the robot's own table, nothing to build), the command
+// of the first drive toward the zone lost 2 s in: with recovery the robot looks around and plans
+// again from where it stopped (replan) and reaches the zone; with recovery off a failed drive is
+// not planned again (the correction's bound covers a path not found, not a drive that failed)
+// and the run ends there.
+TEST(ScriptedLostCommand, ALostDriveIsPlannedAgainWithRecoveryAndEndsTheRunWithout) {
+  const std::string script = "  - {kind: lost_command, command: drive, n: 1, after_s: 2.0}\n";
+  const ScriptedRun on = RunScripted("no-build.yaml", script);
+  ASSERT_TRUE(on.log.is_object()) << on.cli.out << on.cli.err;
+  ExpectOnlyTheScriptedFault(on.log, "hardware.lost_command");
+  EXPECT_EQ(Recoveries(on.log, "replan"), 1);
+  EXPECT_TRUE(AnySummary(on.log, "recovery", "re-plan from the new estimate"));
+  ExpectCompletedAsTheWorldConfirms(on);
+
+  const ScriptedRun off = RunScripted("no-build.yaml", script, {"--no-recovery"});
+  ASSERT_TRUE(off.log.is_object()) << off.cli.out << off.cli.err;
+  ExpectOnlyTheScriptedFault(off.log, "hardware.lost_command");
+  EXPECT_EQ(Recoveries(off.log, "replan"), 0);
+  EXPECT_FALSE(AnySummary(off.log, "note", "correction (replan)"));
+  EXPECT_EQ(off.log["verdict"]["outcome"], "failed") << off.log["verdict"].dump();
+  EXPECT_EQ(off.log["verdict"]["code"], "drive_failed") << off.log["verdict"].dump();
+}
+
+// --- pick-ups that fail -----------------------------------------------------------------------
+
+// Experiment II, the first wedge pushed 0.32 m along the table, away from the gap, just before
+// the arm closes on it (its first lift): it now lies beyond the arm's reach from the stance, and
+// the pick-up fails. With recovery the robot sees it again (looking around where the stance's
+// view misses it), picks it up from a stance before where it lies (retry_pickup), and the bridge
+// is built and crossed; with recovery off the run ends at that pick-up.
+TEST(ScriptedLift, APiecePushedOutOfReachBeforeItsLiftIsSeenAgainAndPickedUp) {
+  const std::string script =
+      "  - {kind: displace_piece, piece: wedge_b, when: lift, n: 1, move: [-0.32, 0, 0]}\n";
+  const ScriptedRun on = RunScripted("experiment2.yaml", script);
+  ASSERT_TRUE(on.log.is_object()) << on.cli.out << on.cli.err;
+  ExpectOnlyTheScriptedFault(on.log, "setup.misplaced_object");
+  EXPECT_TRUE(AnySummary(on.log, "fault", "moved 0.320 m")) << "the whole push was made";
+  EXPECT_GE(Recoveries(on.log, "retry_pickup"), 1);
+  EXPECT_TRUE(AnySummary(on.log, "piece", "picked up wedge 2"));
+  ExpectTheBridgeOnTheTables(on.log);
+  EXPECT_TRUE(AnySummary(on.log, "structure", "crossed bridge-160"));
+  ExpectCompletedAsTheWorldConfirms(on);
+
+  const ScriptedRun off = RunScripted("experiment2.yaml", script, {"--no-recovery"});
+  ASSERT_TRUE(off.log.is_object()) << off.cli.out << off.cli.err;
+  ExpectOnlyTheScriptedFault(off.log, "setup.misplaced_object");
+  EXPECT_EQ(Recoveries(off.log, "retry_pickup"), 0);
+  EXPECT_EQ(off.log["verdict"]["outcome"], "failed") << off.log["verdict"].dump();
+  EXPECT_EQ(off.log["verdict"]["code"], "pick_failed") << off.log["verdict"].dump();
+}
+
 // --- placements that land off ---------------------------------------------------------------
 
 // Experiment I, the low wedge set up away from the rest (as above), and both of its first two
