@@ -28,3 +28,8 @@ rampart_add_test(integration_closed_loop
   DEPS nlohmann_json::nlohmann_json
   LABELS integration)
 add_dependencies(integration_closed_loop rampart_cli)
+# The registration check (reject_frame) on a scripted situation, in process (no CLI switch for it).
+rampart_add_test(integration_scripted_registration
+  SOURCES registration_test.cpp
+  DEPS rampart::sim_mission rampart::sim rampart::planner nlohmann_json::nlohmann_json
+  LABELS integration)

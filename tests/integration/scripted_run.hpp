@@ -22,10 +22,10 @@ struct ScriptedRun {
   nlohmann::json log;
 };
 
-/** Runs the shipped scenario @p shipped (under data/scenarios) with `script:` @p entries (YAML
- * list items, one per line) and no random fault. */
-inline ScriptedRun RunScripted(const std::string& shipped, const std::string& entries,
-                               const std::vector<std::string>& extra = {}) {
+/** Writes the shipped scenario @p shipped (under data/scenarios) with `script:` @p entries (YAML
+ * list items, one per line) into @p dir, its files named absolute. @returns the copy's path. */
+inline std::filesystem::path WriteScripted(const std::string& shipped, const std::string& entries,
+                                           const std::filesystem::path& dir) {
   const std::filesystem::path source = testing::SourceDir() / "data/scenarios" / shipped;
   std::ifstream in(source);
   std::stringstream text;
@@ -38,9 +38,17 @@ inline ScriptedRun RunScripted(const std::string& shipped, const std::string& en
     text << line << "\n";
   }
   text << "script:\n" << entries;
-  const std::filesystem::path dir = testing::TempDir();
   const std::filesystem::path scenario = dir / ("scripted-" + shipped);
   std::ofstream(scenario) << text.str();
+  return scenario;
+}
+
+/** Runs the shipped scenario @p shipped (under data/scenarios) with `script:` @p entries (YAML
+ * list items, one per line) and no random fault. */
+inline ScriptedRun RunScripted(const std::string& shipped, const std::string& entries,
+                               const std::vector<std::string>& extra = {}) {
+  const std::filesystem::path dir = testing::TempDir();
+  const std::filesystem::path scenario = WriteScripted(shipped, entries, dir);
   ScriptedRun r;
   std::vector<std::string> args{"run",     scenario.string(), "--out", (dir / "out").string(),
                                 "--quiet", "--fault-scale",   "0"};

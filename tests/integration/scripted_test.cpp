@@ -170,17 +170,35 @@ TEST(ScriptedSetUp, ABlockSetUpAgainstAWedgeIsTakenAsStandingAndTheBridgeComplet
 }
 
 // Experiment I, the ramp's low wedge set up 10 cm and 31 deg away from the block and the upper
-// wedge on it: only that wedge is set against the part still standing (partial_assembly), the
-// ramp is climbed and the second drawer opened.
+// wedge on it: the ramp does not stand as designed on the map, and the robot first looks at its
+// pieces again, all in the same frames (relook_pieces, once): they still do not, so only that
+// wedge is set against the part still standing (partial_assembly), the ramp is climbed and the
+// second drawer opened.
 TEST(ScriptedSetUp, ARampWhoseLowWedgeWasMovedIsCompletedFromThePartStillStanding) {
   const ScriptedRun dut = RunScripted(
       "experiment1.yaml",
       "  - {kind: displace_piece, piece: ramp_low, when: setup, move: [-0.08, -0.06, 31]}\n");
   ExpectOnlyTheScriptedFault(dut.log, "setup.misplaced_object");
+  EXPECT_EQ(Recoveries(dut.log, "relook_pieces"), 1);
+  EXPECT_TRUE(AnySummary(dut.log, "perception", "still not as designed"));
   EXPECT_GE(Recoveries(dut.log, "partial_assembly"), 1);
   ASSERT_EQ(dut.log["structures"].size(), 1u);
   EXPECT_EQ(dut.log["structures"][0]["library_entry"], "ramp-160");
   ExpectCompletedAsTheWorldConfirms(dut);
+}
+
+// Experiment I, the ramp's upper wedge set up 4 cm aside and turned 6 deg on the block: not
+// joined to it (the magnets hold a stacked piece within 1.2 cm), yet within the 5 cm a ramp
+// fetched assembled is taken as standing. Lifted by the low wedge, the low wedge and the block
+// come along; the upper wedge stays where it lay, 8 cm up with nothing under it (the simulator
+// settles only the structure it moves), and the ramp set against it lands against or on it: the
+// run fails (pick_failed, its tag seen 0.17 m above the robot's ground; place_failed; or the ramp
+// does not hold together, by the noise). Not yet: a piece left resting on a lifted structure does
+// not fall.
+TEST(ScriptedSetUp, ARampWhoseUpperWedgeWasSetAsideIsStillCarriedAndClimbed) {
+  GTEST_SKIP() << "open gap: Exp. I's ramp_high set up [0, 0.04] m and 6 deg on the block is not "
+                  "joined; the lift takes ramp_low and the block, ramp_high stays in the air "
+                  "where it lay (sim), the ramp is set against or onto it and the run fails";
 }
 
 // --- a front camera mounted off --------------------------------------------------------------
