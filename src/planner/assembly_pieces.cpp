@@ -133,11 +133,12 @@ MaybeEnd Executor::PickUp(int tag, const std::string& action) {
     }
     // re-perceive the piece before the retry. A piece moved before the grasp (pushed, set up
     // elsewhere, fallen off what it rested on) beyond the arm's reach (0.035-0.445 m ahead,
-    // 0.20 m to either side) lies mostly outside the front camera's 60 deg view from the
-    // stance (+-0.17 m at 0.30 m): where this look does not see it, the belief keeps it where
-    // it was and every retry would reach for the same spot; the robot looks around in place
-    // first. A piece seen off the robot's ground (on another piece, fallen from the table)
-    // stays out of the arm's 0.1 m of height: no retry reaches it.
+    // 0.20 m to either side) may lie beside the robot, outside the downward camera's footprint
+    // (1 m x 0.75 m ahead of the module), the one camera that sees the pieces' tags: where this
+    // look does not see it, the belief keeps it where it was and every retry would reach for the
+    // same spot; the robot looks around in place first. A piece seen off the robot's ground (on
+    // another piece, fallen from the table) stays out of the arm's 0.1 m of height: no retry
+    // reaches it.
     const double looked_s = robot_.Now();
     Observe();
     if (belief_.pieces().at(tag).seen_s < looked_s) {
