@@ -170,17 +170,35 @@ TEST(ScriptedSetUp, ABlockSetUpAgainstAWedgeIsTakenAsStandingAndTheBridgeComplet
 }
 
 // Experiment I, the ramp's low wedge set up 10 cm and 31 deg away from the block and the upper
-// wedge on it: only that wedge is set against the part still standing (partial_assembly), the
-// ramp is climbed and the second drawer opened.
+// wedge on it: the ramp does not stand as designed on the map, and the robot first looks at its
+// pieces again, all in the same frames (relook_pieces, once): they still do not, so only that
+// wedge is set against the part still standing (partial_assembly), the ramp is climbed and the
+// second drawer opened.
 TEST(ScriptedSetUp, ARampWhoseLowWedgeWasMovedIsCompletedFromThePartStillStanding) {
   const ScriptedRun dut = RunScripted(
       "experiment1.yaml",
       "  - {kind: displace_piece, piece: ramp_low, when: setup, move: [-0.08, -0.06, 31]}\n");
   ExpectOnlyTheScriptedFault(dut.log, "setup.misplaced_object");
+  EXPECT_EQ(Recoveries(dut.log, "relook_pieces"), 1);
+  EXPECT_TRUE(AnySummary(dut.log, "perception", "still not as designed"));
   EXPECT_GE(Recoveries(dut.log, "partial_assembly"), 1);
   ASSERT_EQ(dut.log["structures"].size(), 1u);
   EXPECT_EQ(dut.log["structures"][0]["library_entry"], "ramp-160");
   ExpectCompletedAsTheWorldConfirms(dut);
+}
+
+// Experiment I, the ramp's upper wedge set up 4 cm aside and turned 6 deg on the block: not
+// joined to it (the magnets hold a stacked piece within 1.2 cm), yet within the 5 cm a ramp
+// fetched assembled is taken as standing. Lifted by the low wedge, the low wedge and the block
+// come along; the upper wedge stays where it lay, 8 cm up with nothing under it (the simulator
+// settles only the structure it moves), and the ramp set against it lands against or on it: the
+// run fails (pick_failed, its tag seen 0.17 m above the robot's ground; place_failed; or the ramp
+// does not hold together, by the noise). Not yet: a piece left resting on a lifted structure does
+// not fall.
+TEST(ScriptedSetUp, ARampWhoseUpperWedgeWasSetAsideIsStillCarriedAndClimbed) {
+  GTEST_SKIP() << "open gap: Exp. I's ramp_high set up [0, 0.04] m and 6 deg on the block is not "
+                  "joined; the lift takes ramp_low and the block, ramp_high stays in the air "
+                  "where it lay (sim), the ramp is set against or onto it and the run fails";
 }
 
 // --- a front camera mounted off --------------------------------------------------------------
@@ -471,6 +489,78 @@ TEST(ScriptedLostCommand, ALostClimbUpTheRampIsStartedAgainOntoTheDrawer) {
   EXPECT_TRUE(AnySummary(dut.log, "structure", "climbed ramp-160"));
   ExpectOnTheOpenDrawer(dut.log);
   ExpectCompletedAsTheWorldConfirms(dut);
+}
+
+// small-ledge.yaml (a 6 cm platform the robot climbs unaided as Proboscis), the command of the
+// first climbLedge lost a second in: with recovery the robot climbs again (retry_climb) onto the
+// platform and into the zone; with recovery off the run ends at the ledge.
+TEST(ScriptedLostCommand, ALostLedgeClimbIsClimbedAgainWithRecoveryAndEndsTheRunWithout) {
+  const std::string script = "  - {kind: lost_command, command: climbLedge, after_s: 1.0}\n";
+  const ScriptedRun on = RunScripted("small-ledge.yaml", script);
+  ASSERT_TRUE(on.log.is_object()) << on.cli.out << on.cli.err;
+  ExpectOnlyTheScriptedFault(on.log, "hardware.lost_command");
+  EXPECT_EQ(Recoveries(on.log, "retry_climb"), 1);
+  ASSERT_FALSE(on.log["timeline"].empty());
+  EXPECT_NEAR(double(on.log["timeline"].back()["pose"][2]), 0.06, 0.01) << "on the platform";
+  ExpectCompletedAsTheWorldConfirms(on);
+
+  const ScriptedRun off = RunScripted("small-ledge.yaml", script, {"--no-recovery"});
+  ASSERT_TRUE(off.log.is_object()) << off.cli.out << off.cli.err;
+  ExpectOnlyTheScriptedFault(off.log, "hardware.lost_command");
+  EXPECT_EQ(Recoveries(off.log, "retry_climb"), 0);
+  EXPECT_EQ(off.log["verdict"]["outcome"], "failed") << off.log["verdict"].dump();
+  EXPECT_EQ(off.log["verdict"]["code"], "climb_failed") << off.log["verdict"].dump();
+}
+
+// The world of no-build.yaml (the zone on the robot's own table, nothing to build), the command
+// of the first drive toward the zone lost 2 s in: with recovery the robot looks around and plans
+// again from where it stopped (replan) and reaches the zone; with recovery off a failed drive is
+// not planned again (the correction's bound covers a path not found, not a drive that failed)
+// and the run ends there.
+TEST(ScriptedLostCommand, ALostDriveIsPlannedAgainWithRecoveryAndEndsTheRunWithout) {
+  const std::string script = "  - {kind: lost_command, command: drive, n: 1, after_s: 2.0}\n";
+  const ScriptedRun on = RunScripted("no-build.yaml", script);
+  ASSERT_TRUE(on.log.is_object()) << on.cli.out << on.cli.err;
+  ExpectOnlyTheScriptedFault(on.log, "hardware.lost_command");
+  EXPECT_EQ(Recoveries(on.log, "replan"), 1);
+  EXPECT_TRUE(AnySummary(on.log, "recovery", "re-plan from the new estimate"));
+  ExpectCompletedAsTheWorldConfirms(on);
+
+  const ScriptedRun off = RunScripted("no-build.yaml", script, {"--no-recovery"});
+  ASSERT_TRUE(off.log.is_object()) << off.cli.out << off.cli.err;
+  ExpectOnlyTheScriptedFault(off.log, "hardware.lost_command");
+  EXPECT_EQ(Recoveries(off.log, "replan"), 0);
+  EXPECT_FALSE(AnySummary(off.log, "note", "correction (replan)"));
+  EXPECT_EQ(off.log["verdict"]["outcome"], "failed") << off.log["verdict"].dump();
+  EXPECT_EQ(off.log["verdict"]["code"], "drive_failed") << off.log["verdict"].dump();
+}
+
+// --- pick-ups that fail -----------------------------------------------------------------------
+
+// Experiment II, the first wedge pushed 0.32 m along the table, away from the gap, just before
+// the arm closes on it (its first lift): it now lies beyond the arm's reach from the stance, and
+// the pick-up fails. With recovery the robot sees it again (looking around where the stance's
+// view misses it), picks it up from a stance before where it lies (retry_pickup), and the bridge
+// is built and crossed; with recovery off the run ends at that pick-up.
+TEST(ScriptedLift, APiecePushedOutOfReachBeforeItsLiftIsSeenAgainAndPickedUp) {
+  const std::string script =
+      "  - {kind: displace_piece, piece: wedge_b, when: lift, n: 1, move: [-0.32, 0, 0]}\n";
+  const ScriptedRun on = RunScripted("experiment2.yaml", script);
+  ASSERT_TRUE(on.log.is_object()) << on.cli.out << on.cli.err;
+  ExpectOnlyTheScriptedFault(on.log, "setup.misplaced_object");
+  EXPECT_TRUE(AnySummary(on.log, "fault", "moved 0.320 m")) << "the whole push was made";
+  EXPECT_GE(Recoveries(on.log, "retry_pickup"), 1);
+  EXPECT_TRUE(AnySummary(on.log, "piece", "picked up wedge 2"));
+  ExpectTheBridgeOnTheTables(on.log);
+  EXPECT_TRUE(AnySummary(on.log, "structure", "crossed bridge-160"));
+  ExpectCompletedAsTheWorldConfirms(on);
+
+  const ScriptedRun off = RunScripted("experiment2.yaml", script, {"--no-recovery"});
+  ASSERT_TRUE(off.log.is_object()) << off.cli.out << off.cli.err;
+  ExpectOnlyTheScriptedFault(off.log, "setup.misplaced_object");
+  EXPECT_EQ(Recoveries(off.log, "retry_pickup"), 0);
+  EXPECT_EQ(off.log["verdict"]["outcome"], "failed") << off.log["verdict"].dump();
+  EXPECT_EQ(off.log["verdict"]["code"], "pick_failed") << off.log["verdict"].dump();
 }
 
 // --- placements that land off ---------------------------------------------------------------
