@@ -31,6 +31,8 @@ struct SynthArgs {
   bool declaration_order = false;
   bool monolithic = false;
   bool no_interleave = false;
+  bool no_order_probe = false;
+  long order_probe_nodes = -1;
   bool no_safety_shortcut = false;
   long max_memory_mb = 0;
 };
@@ -88,6 +90,8 @@ int RunChecked(const SynthArgs& a) {
   o.dynamic_reordering = a.reorder;
   o.static_variable_order = !a.declaration_order;
   o.interleave_words = !a.no_interleave;
+  if (a.order_probe_nodes >= 0) o.order_probe_nodes = a.order_probe_nodes;
+  if (a.no_order_probe) o.order_probe_nodes = 0;
   if (a.monolithic) o.cluster_nodes = std::numeric_limits<int>::max();
   o.safety_shortcut = !a.no_safety_shortcut;
   o.progress = true;
@@ -131,6 +135,8 @@ int RunChecked(const SynthArgs& a) {
         spec.NumBits(synth::Player::kEnvironment), spec.NumBits(synth::Player::kSystem));
     j += fmt::format(", \"cox_calls\": {}, \"trans_clusters\": {}", r.stats.cox_calls,
                      r.stats.trans_clusters);
+    j += fmt::format(", \"variable_order\": \"{}\", \"order_probes\": {}", r.stats.variable_order,
+                     r.stats.order_probes);
     if (r.strategy) j += fmt::format(", \"strategy_states\": {}", r.strategy->states.size());
     if (r.counterstrategy)
       j += fmt::format(", \"counterstrategy_states\": {}", r.counterstrategy->states.size());
@@ -190,6 +196,13 @@ void AddSynthCommands(CLI::App& app, Action* action) {
   cmd->add_flag("--no-interleave", args->no_interleave,
                 "Keep each integer's bits together in the FORCE order instead of interleaving "
                 "paired integers (for measurements)");
+  cmd->add_flag("--no-order-probe", args->no_order_probe,
+                "Stay in the starting static order instead of probing the other one once the "
+                "fixpoint is under way (for measurements)");
+  cmd->add_option("--order-probe-nodes", args->order_probe_nodes,
+                  "New BDD nodes the fixpoint creates before the order probe runs (default "
+                  "1000000; 0: no probe)")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--monolithic", args->monolithic,
                 "Build each transition relation whole instead of partitioned (for measurements)");
   cmd->add_option("--max-memory", args->max_memory_mb,

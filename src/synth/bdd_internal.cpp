@@ -142,6 +142,7 @@ BddManager::BddManager(int num_vars, long max_memory_mb) : lock_(BuddyMutex()) {
 
 BddManager::~BddManager() {
   g_growth.active = false;
+  SetWorkLimit(0);
   bdd_autoreorder(BDD_REORDER_NONE);
   bdd_done();
 }
@@ -157,6 +158,28 @@ void BddManager::EnableReordering() {
 void BddManager::DisableReordering() { bdd_autoreorder(BDD_REORDER_NONE); }
 
 long BddManager::NodesInUse() const { return bdd_getnodenum(); }
+
+long BddManager::NodesProduced() {
+  bddStat st{};
+  bdd_stats(&st);
+  return st.produced;
+}
+
+void BddManager::Collect() {
+  const bool was_active = g_growth.active;
+  g_growth.active = false;
+  bdd_gbc();
+  g_growth.active = was_active;
+}
+
+void BddManager::SetOrder(const std::vector<int>& levels) {
+  // reordering collects and resizes on its own terms; OnGbc's growth must stay out of it
+  const bool was_active = g_growth.active;
+  g_growth.active = false;
+  bdd_setminfreenodes(kMinFreePercent);
+  bdd_setvarorder(const_cast<int*>(levels.data()));
+  g_growth.active = was_active;
+}
 
 namespace {
 void CollectVars(const Formula& f, std::unordered_set<const void*>* seen, std::set<int>* vars);
@@ -446,26 +469,22 @@ SymbolicGame::SymbolicGame(const Specification& spec, bool reordering, bool stat
     first_bit_.push_back(k);
     k += v.NumBits();
   }
-  if (static_order && interleave_words && num_bits() > 1) {
-    // levels follow the FORCE order of the bundles of words; each current variable directly above
-    // its next copy
-    std::vector<int> levels;
+  if (static_order && num_bits() > 1) {
+    // both orders put each current variable directly above its next copy. Interleaved: levels
+    // follow the FORCE order of the bundles of words. Grouped: the FORCE order of the variables,
+    // a variable's bits together, least significant first.
     for (int b : WordInterleavedOrder(spec, first_bit_)) {
-      levels.push_back(Cur(b));
-      levels.push_back(Next(b));
+      interleaved_levels_.push_back(Cur(b));
+      interleaved_levels_.push_back(Next(b));
     }
-    bdd_setvarorder(levels.data());
-  } else if (static_order && num_bits() > 1) {
-    // levels follow the FORCE order of the variables; a variable's bits stay together, least
-    // significant first, each current variable directly above its next copy
-    std::vector<int> levels;
     for (int v : ForceOrder(spec)) {
       for (int i = 0; i < spec.variable(v).NumBits(); ++i) {
-        levels.push_back(Cur(first_bit_[static_cast<std::size_t>(v)] + i));
-        levels.push_back(Next(first_bit_[static_cast<std::size_t>(v)] + i));
+        grouped_levels_.push_back(Cur(first_bit_[static_cast<std::size_t>(v)] + i));
+        grouped_levels_.push_back(Next(first_bit_[static_cast<std::size_t>(v)] + i));
       }
     }
-    bdd_setvarorder(levels.data());
+    order_ = interleave_words ? Order::kInterleaved : Order::kGrouped;
+    bdd_setvarorder((order_ == Order::kInterleaved ? interleaved_levels_ : grouped_levels_).data());
   }
   encoder_ = std::make_unique<FormulaEncoder>(spec, first_bit_);
   to_next_ = bdd_newpair();
@@ -485,6 +504,12 @@ SymbolicGame::SymbolicGame(const Specification& spec, bool reordering, bool stat
   cur_all = cur_in & cur_out;
   next_all = next_in & next_out;
   if (reordering) mgr_->EnableReordering();
+}
+
+void SymbolicGame::UseOrder(Order o) {
+  if (o == order_ || !HasAlternativeOrder()) return;
+  mgr_->SetOrder(o == Order::kInterleaved ? interleaved_levels_ : grouped_levels_);
+  order_ = o;
 }
 
 SymbolicGame::~SymbolicGame() {
@@ -811,10 +836,21 @@ ConjunctivePartition::ConjunctivePartition(const std::vector<bdd>& conjuncts, co
   }
 }
 
+namespace {
+long g_work_limit = 0;
+}  // namespace
+
+void SetWorkLimit(long produced) { g_work_limit = produced; }
+
+void CheckWorkLimit() {
+  if (g_work_limit > 0 && BddManager::NodesProduced() > g_work_limit) throw WorkLimitReached{};
+}
+
 bdd ConjunctivePartition::AndExists(const bdd& t) const {
   if (clusters_.empty()) return bdd_exist(t, quantified_);
   bdd acc = bdd_exist(t, unused_);
   for (std::size_t k = 0; k < clusters_.size(); ++k) {
+    CheckWorkLimit();
     acc = bdd_appex(acc, clusters_[k], bddop_and, cubes_[k]);
   }
   return acc;
@@ -824,6 +860,7 @@ bdd ConjunctivePartition::ImpliesForall(const bdd& t) const {
   if (clusters_.empty()) return bdd_forall(t, quantified_);
   bdd acc = bdd_forall(t, unused_);
   for (std::size_t k = 0; k < clusters_.size(); ++k) {
+    CheckWorkLimit();
     acc = bdd_appall(clusters_[k], acc, bddop_imp, cubes_[k]);
   }
   return acc;

@@ -35,6 +35,14 @@ class BddManager {
   void EnableReordering();
   void DisableReordering();
   long NodesInUse() const;
+  /** BDD nodes BuDDy has created since initialisation (a deterministic measure of work). */
+  static long NodesProduced();
+  /** Moves every live BDD to the variable order @p levels (level → variable) in place: handles,
+   * cubes and renaming pairs stay valid; the operation caches are emptied. Not with reordering on.
+   */
+  void SetOrder(const std::vector<int>& levels);
+  /** A garbage collection now (it empties the operation caches), outside the growth policy. */
+  void Collect();
 
  private:
   std::unique_lock<std::mutex> lock_;
@@ -105,6 +113,17 @@ class SymbolicGame {
 
   const Specification& spec() const { return spec_; }
   const std::vector<EncodingBit>& bits() const { return bits_; }
+
+  /** The two static orders (docs/synth.md): words interleaved, or each variable's bits kept
+   * together; both level → variable, both FORCE-ordered. */
+  enum class Order { kInterleaved, kGrouped };
+  /** Whether both static orders were computed and differ (the order probe can choose). */
+  bool HasAlternativeOrder() const {
+    return !interleaved_levels_.empty() && interleaved_levels_ != grouped_levels_;
+  }
+  Order order() const { return order_; }
+  /** Moves every live BDD to @p o (requires HasAlternativeOrder()). */
+  void UseOrder(Order o);
   int num_bits() const { return static_cast<int>(bits_.size()); }
   BddManager& manager() { return *mgr_; }
 
@@ -146,6 +165,8 @@ class SymbolicGame {
   bddPair* to_next_ = nullptr;
   bddPair* to_cur_ = nullptr;
   std::unique_ptr<FormulaEncoder> encoder_;
+  std::vector<int> interleaved_levels_, grouped_levels_;
+  Order order_ = Order::kGrouped;
 };
 
 /**
@@ -162,6 +183,15 @@ class SymbolicGame {
  *
  * without ever building ρ whole (valid because no later cluster mentions Q_k).
  */
+/** Thrown between BDD operations (never from inside BuDDy) once more nodes than the current work
+ * limit have been created; see SetWorkLimit. BuDDy stays consistent. */
+struct WorkLimitReached {};
+/** From now on, the partition products and the fixpoints throw WorkLimitReached at their next
+ * step once BddManager::NodesProduced() exceeds @p produced (0: no limit). */
+void SetWorkLimit(long produced);
+/** Throws WorkLimitReached if the work limit is set and exceeded. */
+void CheckWorkLimit();
+
 class ConjunctivePartition {
  public:
   ConjunctivePartition() = default;

@@ -4,8 +4,10 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
+#include <ctime>
 #include <deque>
 #include <unordered_map>
 #include <unordered_set>
@@ -19,6 +21,8 @@ namespace {
 
 using internal::SymbolicGame;
 using Clock = std::chrono::steady_clock;
+
+double CpuSeconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
 
 double Since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
@@ -141,6 +145,15 @@ class Solver {
     bdd x;
     bdd y_prev;
   };
+
+  /** Turns the order probe on for Run (docs/synth.md, SynthesisOptions::order_probe_nodes). */
+  void EnableOrderProbe() {
+    probe_ = o_.order_probe_nodes > 0 && o_.static_variable_order && !o_.dynamic_reordering &&
+             sg_.HasAlternativeOrder();
+    probe_start_ = internal::BddManager::NodesProduced();
+    next_probe_ = o_.order_probe_nodes;
+  }
+  int order_probes() const { return probes_; }
 
   bool Run(bool early, SynthesisStats* stats) {
     const int nj = static_cast<int>(g_.sys_live.size());
@@ -359,12 +372,74 @@ class Solver {
   }
 
  private:
+  bool ProbeDue() const {
+    return probe_ && internal::BddManager::NodesProduced() - probe_start_ >= next_probe_;
+  }
+
+  /**
+   * The order probe (docs/synth.md): computes cox(@p t) in the current static order, then moves
+   * every BDD to the other static order and computes the same function again, allowed at most
+   * as many new BDD nodes as the first computation created. If it finishes within that, the
+   * fixpoint goes on in the other order; otherwise every BDD moves back. Both computations start
+   * with empty operation caches (a collection, or the reordering). The next probe comes once the
+   * fixpoint has done kProbeGrowth times the work done so far (kProbeGrowthClear times after a
+   * clear decision), so the probes cost a bounded share of the whole and follow the fixpoint as
+   * its sets change.
+   */
+  bdd ProbeOrders(const bdd& t) {
+    ++probes_;
+    using Order = SymbolicGame::Order;
+    const Order first = sg_.order();
+    const Order other = first == Order::kInterleaved ? Order::kGrouped : Order::kInterleaved;
+    auto name = [](Order o) { return o == Order::kInterleaved ? "interleaved" : "grouped"; };
+    sg_.manager().Collect();  // empties the operation caches, as the reordering below does
+    const long w0 = internal::BddManager::NodesProduced();
+    const bdd r = CoxOnce(t);
+    const long first_work = internal::BddManager::NodesProduced() - w0;
+    const double c0 = CpuSeconds();
+    sg_.UseOrder(other);
+    const double c1 = CpuSeconds();
+    const long w1 = internal::BddManager::NodesProduced();
+    bool other_wins = true;
+    internal::SetWorkLimit(w1 + first_work);
+    try {
+      CoxOnce(t);  // the same function as r, computed in the other order
+    } catch (const internal::WorkLimitReached&) {
+      other_wins = false;
+    }
+    internal::SetWorkLimit(0);
+    const long other_work = internal::BddManager::NodesProduced() - w1;
+    // the limit is checked between operations, so a finished computation may have overshot it
+    other_wins = other_wins && other_work < first_work;
+    // the next probe once the fixpoint has done kProbeGrowth (or, after a clear decision,
+    // kProbeGrowthClear) times the work done so far
+    const bool clear = 2 * std::min(first_work, other_work) <= std::max(first_work, other_work);
+    next_probe_ = (clear ? kProbeGrowthClear : kProbeGrowth) *
+                  (internal::BddManager::NodesProduced() - probe_start_);
+    const double c2 = CpuSeconds();
+    if (!other_wins) sg_.UseOrder(first);
+    const double c3 = CpuSeconds();
+    if (o_.progress) {
+      spdlog::info(
+          "synth: order probe at cox {}: {} {} new nodes, {} {}{} -> {} (CPU s: reorder {:.2f}, "
+          "trial {:.2f}, back {:.2f})",
+          cox_calls_, name(first), first_work, name(other), other_wins ? "" : "over ", other_work,
+          name(sg_.order()), c1 - c0, c2 - c1, c3 - c2);
+    }
+    return r;
+  }
+
   /** cox(T) = ∀in'. (ρ_e → ∃out'. (ρ_s ∧ T ∧ care)), both over the partitions. */
-  bdd Cox(const bdd& t) const {
+  bdd Cox(const bdd& t) {
     ++cox_calls_;
+    if (ProbeDue()) return ProbeOrders(t);
+    return CoxOnce(t);
+  }
+  bdd CoxOnce(const bdd& t) const {
+    internal::CheckWorkLimit();
     return g_.env_trans.ImpliesForall(g_.sys_trans.AndExists(t & g_.care));
   }
-  mutable long cox_calls_ = 0;
+  long cox_calls_ = 0;
 
  public:
   long cox_calls() const { return cox_calls_; }
@@ -375,6 +450,10 @@ class Solver {
   const SynthesisOptions& o_;
   bdd winning_;
   std::vector<std::vector<Layer>> layers_;
+  static constexpr long kProbeGrowth = 2, kProbeGrowthClear = 16;
+  bool probe_ = false;
+  int probes_ = 0;
+  long probe_start_ = 0, next_probe_ = 0;
 };
 
 // --- the environment's fixpoint and counter-strategy ---------------------------------------------
@@ -609,8 +688,14 @@ SynthesisResult Synthesize(const Specification& spec, const SynthesisOptions& op
   result.stats.bdd_vars = 2 * sg.num_bits();
   {
     Solver solver(sg, game, options);
+    solver.EnableOrderProbe();
     const bool early = options.early_termination && !options.extract_counterstrategy;
     result.realizable = solver.Run(early, &result.stats);
+    result.stats.order_probes = solver.order_probes();
+    if (sg.HasAlternativeOrder() && !options.dynamic_reordering) {
+      result.stats.variable_order =
+          sg.order() == SymbolicGame::Order::kInterleaved ? "interleaved" : "grouped";
+    }
     result.stats.cox_calls = solver.cox_calls();
     result.stats.trans_clusters = static_cast<int>(game.sys_trans.clusters().size());
     if (result.realizable && options.extract_strategy) {

@@ -1,6 +1,7 @@
 // The engine's speed-ups must not change results: the partitioned transition relations against the
 // monolithic products they replace, the word-interleaved variable order, the safety-game shortcut
-// and every combination of them on suite specifications (verdicts and checked strategies).
+// the order probe's in-place switch between the two static orders and its work limit, and every
+// combination of them on suite specifications (verdicts and checked strategies).
 #include <gtest/gtest.h>
 
 #include <random>
@@ -103,6 +104,56 @@ TEST(WordInterleavedOrder, RegroupsSlugsBitsIntoWords) {
   EXPECT_EQ(dut, (std::vector<int>{0, 2, 1, 3}));
 }
 
+// Moving every BDD to the other static order keeps each handle's function: the encoded
+// transition formulas keep their models and equal their re-encoding in the new order.
+TEST(OrderProbe, SwitchingOrdersKeepsFunctions) {
+  const Specification spec = LoadSpecification(
+      testing::SourceDir() / "tests/data/slugs/specs/moving_obstacle_8x8_0glitches.slugsin");
+  internal::SymbolicGame sg(spec, false, true, true);
+  ASSERT_TRUE(sg.HasAlternativeOrder());
+  ASSERT_EQ(sg.order(), internal::SymbolicGame::Order::kInterleaved);
+  std::vector<bdd> fs;
+  std::vector<double> models;
+  for (const Property& p : spec.section(Section::kSysTrans)) {
+    fs.push_back(sg.Encode(p.formula));
+    models.push_back(bdd_satcount(fs.back()));
+  }
+  const bdd z = sg.ToNext(fs.front());
+  const std::vector<int> nodes_before = [&] {
+    std::vector<int> n;
+    for (const bdd& f : fs) n.push_back(bdd_nodecount(f));
+    return n;
+  }();
+  sg.UseOrder(internal::SymbolicGame::Order::kGrouped);
+  EXPECT_EQ(sg.order(), internal::SymbolicGame::Order::kGrouped);
+  bool some_size_changed = false;
+  for (std::size_t k = 0; k < fs.size(); ++k) {
+    EXPECT_EQ(bdd_satcount(fs[k]), models[k]) << k;
+    // a fresh encoder memoises nothing: the formula is built anew in the grouped order
+    internal::FormulaEncoder fresh = sg.EncoderFor(spec);
+    EXPECT_TRUE(fresh.Encode(spec.section(Section::kSysTrans)[k].formula) == fs[k]) << k;
+    some_size_changed |= bdd_nodecount(fs[k]) != nodes_before[k];
+  }
+  EXPECT_TRUE(some_size_changed);           // the two orders differ on this spec's comparisons
+  EXPECT_TRUE(sg.ToNext(fs.front()) == z);  // renaming pairs follow the reordering
+  sg.UseOrder(internal::SymbolicGame::Order::kInterleaved);
+  for (std::size_t k = 0; k < fs.size(); ++k) EXPECT_EQ(bdd_nodecount(fs[k]), nodes_before[k]) << k;
+}
+
+TEST(OrderProbe, WorkLimitStopsBetweenOperations) {
+  BddManager mgr(8);
+  internal::SetWorkLimit(BddManager::NodesProduced());
+  EXPECT_NO_THROW(internal::CheckWorkLimit());  // nothing produced since
+  const bdd f = bdd_ithvar(0) & bdd_ithvar(3) & bdd_nithvar(5);
+  EXPECT_GT(bdd_nodecount(f), 0);
+  EXPECT_THROW(internal::CheckWorkLimit(), internal::WorkLimitReached);
+  const ConjunctivePartition part({bdd_ithvar(1) | bdd_ithvar(2)}, bdd_ithvar(1), 100);
+  EXPECT_THROW(part.AndExists(f), internal::WorkLimitReached);
+  internal::SetWorkLimit(0);
+  EXPECT_NO_THROW(internal::CheckWorkLimit());
+  EXPECT_TRUE(part.AndExists(f) == (f & bdd_exist(bdd_ithvar(1) | bdd_ithvar(2), bdd_ithvar(1))));
+}
+
 // Suite specs that are fast under every combination of the techniques.
 const char* const kSpecs[] = {
     "simple_safety_example.slugsin",         "firefighting.slugsin",
@@ -118,11 +169,13 @@ TEST(Techniques, DoNotChangeVerdictsOrBreakStrategies) {
     plain.cluster_nodes = 1 << 30;
     plain.safety_shortcut = false;
     plain.interleave_words = false;
+    plain.order_probe_nodes = 0;
     plain.extract_strategy = false;
     const bool expected = Synthesize(spec, plain).realizable;
     // the defaults; monolithic relations; no safety shortcut; every conjunct alone in declared
-    // bit order
-    for (int variant = 0; variant < 4; ++variant) {
+    // bit order; the order probe from the first cox on (then at doubling thresholds), from either
+    // order, in the general loop and in the safety shortcut
+    for (int variant = 0; variant < 7; ++variant) {
       SynthesisOptions o;
       if (variant == 1) o.cluster_nodes = 1 << 30;
       if (variant == 2) o.safety_shortcut = false;
@@ -130,10 +183,16 @@ TEST(Techniques, DoNotChangeVerdictsOrBreakStrategies) {
         o.cluster_nodes = 0;
         o.interleave_words = false;
       }
+      if (variant >= 4) o.order_probe_nodes = 1;
+      if (variant == 5) o.interleave_words = false;
+      if (variant == 6) o.safety_shortcut = false;
       o.extract_strategy = true;
       o.extract_counterstrategy = true;
       const SynthesisResult dut = Synthesize(spec, o);
       ASSERT_EQ(dut.realizable, expected) << name << " variant " << variant;
+      const std::string spec_name = name;
+      if (variant >= 4 && (spec_name.rfind("moving", 0) == 0 || spec_name.rfind("factory", 0) == 0))
+        EXPECT_GT(dut.stats.order_probes, 0) << name << " variant " << variant;
       const CheckReport report =
           dut.realizable ? CheckStrategy(spec, *dut.strategy, o.semantics)
                          : CheckCounterStrategy(spec, *dut.counterstrategy, o.semantics);

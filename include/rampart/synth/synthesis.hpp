@@ -52,6 +52,12 @@ struct SynthesisOptions {
   /** With the static order: interleave the bits of related integers of equal width and order
    * those pairs by FORCE (docs/synth.md), instead of keeping each variable's bits together. */
   bool interleave_words = true;
+  /** Order probe (docs/synth.md): once the system's fixpoint has created this many BDD nodes, its
+   * next cox is computed in the static order it runs in and again in the other one (interleaved /
+   * grouped), and the fixpoint goes on in the order that needed fewer new nodes; later probes at
+   * growing thresholds. 0 turns the probe off. Only with the static order and without dynamic
+   * reordering. */
+  long order_probe_nodes = 1000000;
   /** Transition relations are kept as clusters of conjuncts of at most this many BDD nodes, with
    * early quantification of next values (docs/synth.md); a huge value builds them whole, ≤ 0
    * keeps every conjunct alone. */
@@ -92,6 +98,10 @@ struct SynthesisStats {
   long peak_nodes = 0;     ///< BuDDy nodes in use at the end
   long cox_calls = 0;      ///< controllable-predecessor computations of the system's fixpoint
   int trans_clusters = 0;  ///< clusters of ρ_s
+  /** The static order the system's fixpoint ended in: "interleaved", "grouped", or "" when there
+   * was no choice (declaration order, dynamic reordering, or both static orders the same). */
+  std::string variable_order;
+  int order_probes = 0;  ///< how many times the order probe ran
 };
 
 struct SynthesisResult {
