@@ -31,6 +31,7 @@ struct SynthArgs {
   bool declaration_order = false;
   bool monolithic = false;
   bool no_interleave = false;
+  bool interleave = false;
   bool no_order_probe = false;
   long order_probe_nodes = -1;
   bool no_safety_shortcut = false;
@@ -89,7 +90,7 @@ int RunChecked(const SynthArgs& a) {
   o.early_termination = !a.no_early;
   o.dynamic_reordering = a.reorder;
   o.static_variable_order = !a.declaration_order;
-  o.interleave_words = !a.no_interleave;
+  o.interleave_words = a.interleave && !a.no_interleave;
   if (a.order_probe_nodes >= 0) o.order_probe_nodes = a.order_probe_nodes;
   if (a.no_order_probe) o.order_probe_nodes = 0;
   if (a.monolithic) o.cluster_nodes = std::numeric_limits<int>::max();
@@ -193,9 +194,11 @@ void AddSynthCommands(CLI::App& app, Action* action) {
       "--declaration-order", args->declaration_order,
       "Keep BDD variables in declaration order (no FORCE static order; for measurements)");
   cmd->add_flag("--reorder", args->reorder, "Enable BuDDy's dynamic variable reordering (sifting)");
+  cmd->add_flag("--interleave", args->interleave,
+                "Start in the word-interleaved static order instead of the grouped one (for "
+                "measurements; the order probe may still switch)");
   cmd->add_flag("--no-interleave", args->no_interleave,
-                "Keep each integer's bits together in the FORCE order instead of interleaving "
-                "paired integers (for measurements)");
+                "Start in the grouped static order (the default; overrides --interleave)");
   cmd->add_flag("--no-order-probe", args->no_order_probe,
                 "Stay in the starting static order instead of probing the other one once the "
                 "fixpoint is under way (for measurements)");

@@ -795,6 +795,7 @@ Explanation Explain(const Specification& spec, const SynthesisOptions& options,
   auto realizable = [&](const Game& g) {
     SynthesisStats st;
     Solver solver(sg, g, options);
+    solver.EnableOrderProbe();  // the order it settles in is where the next check starts
     return solver.Run(true, &st);
   };
   RAMPART_THROW_IF(realizable(game_of()), (SourceLocation{}),

@@ -184,15 +184,17 @@ TEST(Techniques, DoNotChangeVerdictsOrBreakStrategies) {
         o.interleave_words = false;
       }
       if (variant >= 4) o.order_probe_nodes = 1;
-      if (variant == 5) o.interleave_words = false;
+      if (variant == 5) o.interleave_words = true;
       if (variant == 6) o.safety_shortcut = false;
       o.extract_strategy = true;
       o.extract_counterstrategy = true;
       const SynthesisResult dut = Synthesize(spec, o);
       ASSERT_EQ(dut.realizable, expected) << name << " variant " << variant;
       const std::string spec_name = name;
-      if (variant >= 4 && (spec_name.rfind("moving", 0) == 0 || spec_name.rfind("factory", 0) == 0))
+      if (variant >= 4 &&
+          (spec_name.rfind("moving", 0) == 0 || spec_name.rfind("factory", 0) == 0)) {
         EXPECT_GT(dut.stats.order_probes, 0) << name << " variant " << variant;
+      }
       const CheckReport report =
           dut.realizable ? CheckStrategy(spec, *dut.strategy, o.semantics)
                          : CheckCounterStrategy(spec, *dut.counterstrategy, o.semantics);
