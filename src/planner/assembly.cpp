@@ -471,8 +471,6 @@ MaybeEnd Executor::Build(Plan& plan, int snap, const Position2& goal) {
   link.parameter = d.kind == "bridge" ? "length_m" : "incline_deg";
   link.size = d.kind == "bridge" ? d.length_m : d.incline_deg;
   link.pose = frame * axis;
-  link.near_x_m = x_min - 0.04;
-  link.far_x_m = x_min - 0.04 + d.length_m;
   link.near_z_m = robot_.EstimatedPose().z_m;  // the ground its near end stands on
   belief_.JoinRegions(link);
   const auto ref_built = as_built.find(ref_tag);

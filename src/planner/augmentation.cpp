@@ -78,12 +78,9 @@ std::optional<Executor::Plan> Executor::ChooseFor(int snap_index, const Position
   for (const characterize::FeatureGroup& group : s.result.groups) {
     const std::size_t fi = group.members.front();
     const characterize::Feature& f = s.result.features[fi];
-    const bool forward = f.first_region == s.robot_region && f.second_region == target;
-    const bool backward = f.first_region == target && f.second_region == s.robot_region;
-    if (!forward && !backward) continue;
     const characterize::Template& t = setup_.templates[f.template_index];
-    // a ledge can only be climbed from its bottom
-    if (t.kind == "ledge" && !forward) continue;
+    if (!FeatureLeads(f, t.kind, s.robot_region, target)) continue;
+    const bool forward = f.first_region == s.robot_region;  // else the gap is met from its far end
     any_feature = true;
     Pose2 pose(f.pose.translation(), forward ? f.pose.yaw() : f.pose.yaw() + kPi);
     double size = FeatureSize(f.template_name);

@@ -93,6 +93,15 @@ inline library::ActionRequirement Requirement(const std::string& property) {
   return r;
 }
 
+/** Whether feature @p f, of a template of kind @p kind, is a way from region @p from to region
+ * @p to: a gap either way, a ledge only from its bottom (its first end). */
+inline bool FeatureLeads(const characterize::Feature& f, const std::string& kind, std::int32_t from,
+                         std::int32_t to) {
+  const bool forward = f.first_region == from && f.second_region == to;
+  const bool backward = f.first_region == to && f.second_region == from;
+  return forward || (backward && kind != "ledge");
+}
+
 inline library::Environment Env(const std::string& type, const std::string& parameter = {},
                                 double value = 0) {
   library::Environment e;

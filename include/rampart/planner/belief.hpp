@@ -135,8 +135,6 @@ struct StructureLink {
   /** The structure's frame as last seen (world, estimate): x from the region it is entered from
    * to the region it leads to. */
   Pose2 pose;
-  double near_x_m = 0;  ///< where it is entered, along x of pose
-  double far_x_m = 0;   ///< where it is left, along x of pose
   double near_z_m = 0;  ///< the ground its near end stands on (world, estimate)
   bool used = false;    ///< crossed or climbed
 };

@@ -16,9 +16,8 @@ int Executor::LedgeFeaturesToGoal(const CharacterizationSnapshot& s) const {
   int n = 0;
   for (const characterize::FeatureGroup& group : s.result.groups) {
     const characterize::Feature& f = s.result.features[group.members.front()];
-    if (setup_.templates[f.template_index].kind == "ledge" && f.first_region == s.robot_region &&
-        f.second_region == s.goal_region)
-      ++n;
+    const std::string& kind = setup_.templates[f.template_index].kind;
+    if (kind == "ledge" && FeatureLeads(f, kind, s.robot_region, s.goal_region)) ++n;
   }
   return n;
 }

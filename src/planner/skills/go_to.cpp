@@ -324,15 +324,13 @@ Result<Executor::WayResolution> Executor::ResolveWay(const TaskGoal& g, const Po
   const bool apart = s.robot_region != terrain::kNoRegion && s.goal_region != terrain::kNoRegion &&
                      s.robot_region != s.goal_region;
   if (apart) {
-    // the feature between the two regions: a ledge climbed from its bottom, a gap either way
+    // the feature between the two regions
     const characterize::Template* kind = nullptr;
     const characterize::Feature* link = nullptr;
     for (const characterize::FeatureGroup& group : s.result.groups) {
       const characterize::Feature& f = s.result.features[group.members.front()];
       const characterize::Template& t = setup_.templates[f.template_index];
-      const bool forward = f.first_region == s.robot_region && f.second_region == s.goal_region;
-      const bool backward = f.first_region == s.goal_region && f.second_region == s.robot_region;
-      if (forward || (backward && t.kind == "gap")) {
+      if (FeatureLeads(f, t.kind, s.robot_region, s.goal_region)) {
         kind = &t;
         link = &f;
         break;
