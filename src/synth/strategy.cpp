@@ -80,15 +80,20 @@ std::optional<Assignment> StrategyStepper::Start(const Assignment& inputs) {
   return std::nullopt;
 }
 
-std::optional<Assignment> StrategyStepper::Step(const Assignment& inputs) {
-  RAMPART_DEMAND(current_ >= 0, "StrategyStepper::Step before Start");
+std::optional<StrategyStepper::Successor> StrategyStepper::Peek(const Assignment& inputs) const {
+  RAMPART_DEMAND(current_ >= 0, "StrategyStepper::Peek before Start");
   for (int t : strategy_.states[static_cast<std::size_t>(current_)].successors) {
-    if (Matches(t, inputs)) {
-      current_ = t;
-      return strategy_.Values(spec_, t, Player::kSystem);
-    }
+    if (Matches(t, inputs)) return Successor{t, strategy_.Values(spec_, t, Player::kSystem)};
   }
   return std::nullopt;
+}
+
+std::optional<Assignment> StrategyStepper::Step(const Assignment& inputs) {
+  RAMPART_DEMAND(current_ >= 0, "StrategyStepper::Step before Start");
+  std::optional<Successor> next = Peek(inputs);
+  if (!next) return std::nullopt;
+  current_ = next->state;
+  return std::move(next->outputs);
 }
 
 int StrategyStepper::goal() const {

@@ -97,6 +97,45 @@ TEST(StrategyStepper, AnswersInputsAndRejectsForbiddenOnes) {
   EXPECT_THROW(dut.Step({{"room", 1}}), InputError);
 }
 
+TEST(StrategyStepper, PeekShowsTheSuccessorWithoutMoving) {
+  // the output follows the input in the same step: y' <-> a'
+  const Specification spec = ParseStructuredSlugs(
+      "[INPUT]\na\n[OUTPUT]\ny\n[SYS_TRANS]\ny' <-> a'\n[SYS_LIVENESS]\ny\n[ENV_LIVENESS]\na\n",
+      "follow.structuredslugs");
+  const SynthesisResult r = Synthesize(spec);
+  ASSERT_TRUE(r.realizable);
+  StrategyStepper dut(spec, *r.strategy);
+  ASSERT_TRUE(dut.Start({{"a", 0}}).has_value());
+  const int start = dut.current();
+  const auto up = dut.Peek({{"a", 1}});
+  ASSERT_TRUE(up.has_value());
+  EXPECT_EQ(up->outputs.at("y"), 1);
+  const auto down = dut.Peek({{"a", 0}});
+  ASSERT_TRUE(down.has_value());
+  EXPECT_EQ(down->outputs.at("y"), 0);
+  EXPECT_NE(up->state, down->state);
+  // peeking does not move the stepper: the step it then takes is the one peeked
+  EXPECT_EQ(dut.current(), start);
+  const auto stepped = dut.Step({{"a", 1}});
+  ASSERT_TRUE(stepped.has_value());
+  EXPECT_EQ(dut.current(), up->state);
+  EXPECT_EQ(*stepped, up->outputs);
+
+  // an input the environment may not give: no successor, and the stepper stays
+  const Specification counter = Load("counter.structuredslugs");
+  const SynthesisResult c = Synthesize(counter);
+  ASSERT_TRUE(c.realizable);
+  StrategyStepper stepper(counter, *c.strategy);
+  ASSERT_TRUE(stepper.Start({{"target", 0}, {"door", 0}}).has_value());
+  ASSERT_TRUE(stepper.Step({{"target", 0}, {"door", 1}}).has_value());
+  const int here = stepper.current();
+  EXPECT_FALSE(stepper.Peek({{"target", 1}, {"door", 1}}).has_value());
+  EXPECT_EQ(stepper.current(), here);
+  EXPECT_THROW((void)stepper.Peek({{"room", 1}}), InputError);
+  StrategyStepper unstarted(counter, *c.strategy);
+  EXPECT_THROW((void)unstarted.Peek({{"target", 0}, {"door", 0}}), InternalError);
+}
+
 TEST(Export, WritesSlugsJsonAutAndDot) {
   const Specification spec = Load("counter.structuredslugs");
   const SynthesisResult r = Synthesize(spec);

@@ -89,6 +89,14 @@ class StrategyStepper {
    * @returns the outputs of the new state, or nullopt (state unchanged) when the strategy has no
    * such successor: the inputs violate the environment's assumptions. @pre Start() succeeded. */
   std::optional<Assignment> Step(const Assignment& inputs);
+  /** The successor Step(@p inputs) would move to, without moving: its state and outputs, or
+   * nullopt when the strategy has no such successor. The stepper stays where it is.
+   * @pre Start() succeeded. */
+  struct Successor {
+    int state = -1;
+    Assignment outputs;
+  };
+  std::optional<Successor> Peek(const Assignment& inputs) const;
 
   int current() const { return current_; }
   /** The goal index the current state pursues. */
