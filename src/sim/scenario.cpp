@@ -46,9 +46,9 @@ class Parser {
   Scenario Run() {
     const YAML::Node& root = f_.root();
     f_.RequireMap(root, "a scenario");
-    f_.RejectUnknownKeys(
-        root, {"name", "seed", "task", "library", "structures", "time_limit_s", "world", "robot",
-               "materials", "sensors", "faults", "script", "bindings", "expect", "expect_reason"});
+    f_.RejectUnknownKeys(root, {"name", "seed", "task", "library", "structures", "time_limit_s",
+                                "world", "robot", "materials", "sensors", "faults", "script",
+                                "world_events", "bindings", "expect", "expect_reason"});
     Scenario s;
     s.file = f_.source();
     s.name = f_.Optional<std::string>(root, "name").value_or("scenario");
@@ -81,6 +81,7 @@ class Parser {
     if (root["sensors"]) s.sensors = ParseSensors(root["sensors"]);
     if (root["faults"]) s.faults = ParseFaults(root["faults"]);
     if (root["script"]) s.script = ParseScript(root["script"], s.world);
+    if (root["world_events"]) s.world_events = ParseWorldEvents(root["world_events"], &s.world);
     if (root["bindings"]) s.bindings = root["bindings"];  // the planner validates it
     s.expect = ParseExpectation(root);
     return s;
@@ -642,6 +643,44 @@ class Parser {
                       kind);
       }
       out.push_back(sf);
+    }
+    return out;
+  }
+
+  std::vector<WorldEvent> ParseWorldEvents(const YAML::Node& node, WorldModel* world) {
+    f_.RequireSequence(node, "'world_events'");
+    std::vector<WorldEvent> out;
+    for (const auto& n : node) {
+      f_.RequireMap(n, "a world event");
+      WorldEvent e;
+      e.where = f_.Where(n);
+      const std::string kind = f_.Required<std::string>(n, "kind");
+      RAMPART_THROW_IF(kind != "appear", f_.Where(n["kind"]),
+                       "unknown world event kind '{}' (expected one of: appear)", kind);
+      f_.RejectUnknownKeys(n, {"kind", "object", "at_s", "drive", "after_s"});
+      const std::string name = f_.Required<std::string>(n, "object");
+      std::string list;
+      for (std::size_t i = 0; i < world->labels.size(); ++i) {
+        if (world->labels[i].name == name) e.label = static_cast<int>(i);
+        list += (list.empty() ? "" : ", ") + world->labels[i].name;
+      }
+      RAMPART_THROW_IF(e.label < 0, f_.Where(n["object"]),
+                       "'{}' is not a label or goal zone of the world (its labels and zones: {})",
+                       name, list.empty() ? "none" : list);
+      RAMPART_THROW_IF(world->labels[e.label].hidden, f_.Where(n["object"]),
+                       "'{}' already appears by an earlier world event", name);
+      RAMPART_THROW_IF(n["at_s"] && (n["drive"] || n["after_s"]), f_.Where(n),
+                       "a world event happens at 'at_s' or by 'drive' (and 'after_s'), not both");
+      RAMPART_THROW_IF(!n["at_s"] && !n["drive"], f_.Where(n),
+                       "a world event needs 'at_s' (seconds) or 'drive' (the n-th drive command)");
+      if (n["at_s"]) {
+        e.at_s = NonNegative(n["at_s"], "at_s");
+      } else {
+        e.drive = Count(n, "drive");
+        if (n["after_s"]) e.after_s = NonNegative(n["after_s"], "after_s");
+      }
+      world->labels[e.label].hidden = true;  // absent until it appears
+      out.push_back(e);
     }
     return out;
   }

@@ -244,4 +244,33 @@ Eigen::Isometry3d Simulator::ScriptFramePose(const Eigen::Isometry3d& reported) 
   return out;
 }
 
+// --- scripted world events (Scenario::world_events): the world changes, nothing errs ----------
+
+/** Sets when each event happens once that is known: an `at_s` event from the start, a `drive`
+ * event when its drive command starts (@p drive: a drive command just started). */
+void Simulator::ScheduleWorldEvents(bool drive) {
+  if (drive) ++drives_started_;
+  for (std::size_t k = 0; k < scenario_.world_events.size(); ++k) {
+    const WorldEvent& e = scenario_.world_events[k];
+    if (world_event_at_s_[k]) continue;
+    if (e.at_s) world_event_at_s_[k] = *e.at_s;
+    if (drive && e.drive == drives_started_) world_event_at_s_[k] = time_s_ + e.after_s;
+  }
+}
+
+void Simulator::ApplyWorldEvents() {
+  for (std::size_t k = 0; k < scenario_.world_events.size(); ++k) {
+    if (world_event_done_[k] || !world_event_at_s_[k] || time_s_ < *world_event_at_s_[k]) continue;
+    world_event_done_[k] = true;
+    const WorldEvent& e = scenario_.world_events[k];
+    // a label is paint: no solid, no tag, nothing the localisation or the physics see changes
+    world_.SetLabelHidden(e.label, false);
+    const Label& l = world_.model().labels[static_cast<std::size_t>(e.label)];
+    world_changes_.push_back(
+        {time_s_, fmt::format("world event: '{}' appears at {:.2f}, {:.2f}, {:.2f}", l.name,
+                              l.center.x(), l.center.y(), l.center.z())});
+    spdlog::debug("sim: t={:.2f} s {}", time_s_, world_changes_.back().what);
+  }
+}
+
 }  // namespace rampart::sim

@@ -132,6 +132,9 @@ Simulator::Simulator(const Scenario& scenario, std::optional<std::uint64_t> seed
   script_glare_frames_.assign(scenario_.script.size(), 0);
   script_pose_frames_.assign(scenario_.script.size(), 0);
   ApplySetupScript();
+  world_event_done_.assign(scenario_.world_events.size(), false);
+  world_event_at_s_.assign(scenario_.world_events.size(), std::nullopt);
+  ScheduleWorldEvents(false);
   // pieces that touch are joined by their magnets; what is not supported falls
   for (int a = 0; a < next_assembly_; ++a) JoinAbutting(a);
   for (int a = 0; a < next_assembly_; ++a) {
@@ -332,7 +335,10 @@ void Simulator::Start(const planner::BehaviourCommand& command) {
     slip_at_s_ = time_s_ + rng_fault_.Uniform(0.5, 5.0);
     (void)magnitude;
   }
-  if (std::holds_alternative<planner::DriveAlongPath>(command) && status_.running()) ScriptDrive();
+  if (std::holds_alternative<planner::DriveAlongPath>(command) && status_.running()) {
+    ScriptDrive();
+    ScheduleWorldEvents(true);
+  }
   if (status_.running()) ScriptCommand(command);
   if (queue_.empty() && status_.running()) Succeed();
 }
@@ -349,6 +355,7 @@ void Simulator::WaitFor(double duration_s) {
 void Simulator::Tick() {
   time_s_ += kDt;
   ++ticks_;
+  ApplyWorldEvents();
   if (!status_.running()) return;
   if (time_s_ >= scenario_.time_limit_s) {
     Fail(planner::FailureReason::kTimeLimit,

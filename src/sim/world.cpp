@@ -423,10 +423,14 @@ Rgb8 World::Albedo(int solid, const Eigen::Vector3d& p_world, const Eigen::Vecto
   return TagAlbedo(s, l, n_local, tag);
 }
 
+void World::SetLabelHidden(int index, bool hidden) {
+  model_.labels.at(static_cast<std::size_t>(index)).hidden = hidden;
+}
+
 int World::LabelAt(const Eigen::Vector3d& p, const Eigen::Vector3d& n) const {
   for (std::size_t i = 0; i < model_.labels.size(); ++i) {
     const Label& label = model_.labels[i];
-    if (n.dot(label.normal) < 0.7) continue;
+    if (label.hidden || n.dot(label.normal) < 0.7) continue;
     const Eigen::Vector3d d = p - label.center;
     if (std::abs(d.dot(label.normal)) > 0.004) continue;
     const Eigen::Vector3d& v = label_v_[i];
@@ -645,7 +649,7 @@ std::optional<UniformSurface> RayCaster::UniformInCone(const std::array<Eigen::V
   // of the crossings q, each label's conditions linear in the point.
   for (std::size_t i = 0; i < world_->model_.labels.size(); ++i) {
     const Label& label = world_->model_.labels[i];
-    if (normal.dot(label.normal) < 0.7) continue;
+    if (label.hidden || normal.dot(label.normal) < 0.7) continue;
     const std::array<std::pair<const Eigen::Vector3d*, double>, 3> bands = {
         std::pair{&label.normal, 0.004}, std::pair{&label.axis_u, label.half_u_m},
         std::pair{&world_->label_v_[i], label.half_v_m}};
@@ -829,7 +833,7 @@ int ReferenceLabelAt(const std::vector<Label>& labels, const Eigen::Vector3d& p,
                      const Eigen::Vector3d& n) {
   for (std::size_t i = 0; i < labels.size(); ++i) {
     const Label& label = labels[i];
-    if (n.dot(label.normal) < 0.7) continue;
+    if (label.hidden || n.dot(label.normal) < 0.7) continue;
     const Eigen::Vector3d d = p - label.center;
     if (std::abs(d.dot(label.normal)) > 0.004) continue;
     const Eigen::Vector3d v = label.normal.cross(label.axis_u);

@@ -280,6 +280,63 @@ TEST(Scenario, ParsesAScriptOfStatedFaults) {
   EXPECT_EQ(scaled.script.size(), 8u);
 }
 
+const std::string kTwoZones =
+    "    - {type: goal_zone, name: green_zone, color: green, center: [0.9, 0], size: [0.2, 0.2]}\n"
+    "    - {type: label, name: sign, color: pink, center: [1.5, 0, 0.3], size: [0.1, 0.06], "
+    "facing_deg: 180}\n"
+    "    - {type: goal_zone, name: pink_zone, color: pink, center: [0.9, 0.5], size: [0.2, 0.2]}\n";
+
+TEST(Scenario, ParsesWorldEvents) {
+  const Scenario dut = Parse(ScenarioText(kTwoZones, "{pose: [0, 0, 0]}",
+                                          "world_events:\n"
+                                          "  - {kind: appear, object: green_zone, drive: 2, "
+                                          "after_s: 1.5}\n"
+                                          "  - {kind: appear, object: sign, at_s: 40}\n"));
+  ASSERT_EQ(dut.world_events.size(), 2u);
+  EXPECT_EQ(dut.world_events[0].kind, WorldEvent::Kind::kAppear);
+  EXPECT_EQ(dut.world_events[0].label, 0);
+  EXPECT_EQ(dut.world_events[0].drive, 2);
+  EXPECT_DOUBLE_EQ(dut.world_events[0].after_s, 1.5);
+  EXPECT_FALSE(dut.world_events[0].at_s.has_value());
+  EXPECT_EQ(dut.world_events[0].where.ToString(), "s.yaml:11:5");
+  EXPECT_EQ(dut.world_events[1].label, 1);
+  EXPECT_EQ(dut.world_events[1].drive, 0);
+  ASSERT_TRUE(dut.world_events[1].at_s.has_value());
+  EXPECT_DOUBLE_EQ(*dut.world_events[1].at_s, 40.0);
+  // what appears later starts hidden; the rest is painted from the start
+  ASSERT_EQ(dut.world.labels.size(), 3u);
+  EXPECT_TRUE(dut.world.labels[0].hidden);
+  EXPECT_TRUE(dut.world.labels[1].hidden);
+  EXPECT_FALSE(dut.world.labels[2].hidden);
+}
+
+TEST(Scenario, RejectsABadWorldEventWithItsLine) {
+  auto error = [](const std::string& entries) {
+    return ErrorOf(
+        [&] { Parse(ScenarioText(kTwoZones, "{pose: [0, 0, 0]}", "world_events:\n" + entries)); });
+  };
+  EXPECT_EQ(error("  - {kind: vanish, object: sign, at_s: 1}\n"),
+            "s.yaml:11:12: unknown world event kind 'vanish' (expected one of: appear)");
+  EXPECT_EQ(error("  - {kind: appear, object: table, at_s: 1}\n"),
+            "s.yaml:11:28: 'table' is not a label or goal zone of the world (its labels and "
+            "zones: green_zone, sign, pink_zone)");
+  EXPECT_EQ(error("  - {kind: appear, object: sign}\n"),
+            "s.yaml:11:5: a world event needs 'at_s' (seconds) or 'drive' (the n-th drive "
+            "command)");
+  EXPECT_EQ(error("  - {kind: appear, object: sign, at_s: 1, drive: 2}\n"),
+            "s.yaml:11:5: a world event happens at 'at_s' or by 'drive' (and 'after_s'), not "
+            "both");
+  EXPECT_EQ(error("  - {kind: appear, object: sign, at_s: -1}\n"),
+            "s.yaml:11:40: at_s must not be negative, got -1");
+  EXPECT_EQ(error("  - {kind: appear, object: sign, drive: 0}\n"),
+            "s.yaml:11:41: drive counts from 1, got 0");
+  EXPECT_EQ(error("  - {kind: appear, object: sign, at_s: 1}\n"
+                  "  - {kind: appear, object: sign, at_s: 2}\n"),
+            "s.yaml:12:28: 'sign' already appears by an earlier world event");
+  EXPECT_NE(error("  - {kind: appear, object: sign, at_s: 1, colour: red}\n").find("colour"),
+            std::string::npos);
+}
+
 TEST(Scenario, RejectsABadScriptEntryWithItsLine) {
   auto error = [](const std::string& entry) {
     return ErrorOf([&] {

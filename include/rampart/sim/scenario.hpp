@@ -30,6 +30,9 @@
  *     - {kind: wheel_slip, drive: 2, move: [0.1, 0, 5]}
  *     - {kind: lost_command, command: climbRamp, reversing: true, n: 1, after_s: 1.0}
  *     - {kind: missed_detection, piece: w1, when: placement, n: 1, frames: 20}
+ *   world_events:                         # the world changes while the robot works (WorldEvent)
+ *     - {kind: appear, object: pink_zone, drive: 1, after_s: 5}
+ *     - {kind: appear, object: a_label, at_s: 40}
  *   expect: cannot                        # the world's answer (generated worlds state it)
  *   expect_reason: "no bridge of at most 480 mm rests 2 cm on each side of the 0.600 m gap"
  * @endcode
@@ -196,6 +199,25 @@ struct ScriptedFault {
 };
 
 /**
+ * A scripted world event (`world_events:` in a scenario, docs/simulation.md "World events"): the
+ * world changes at a stated point of the run, drawing nothing from the random streams. Not a
+ * fault: nothing errs, the world itself changes while the robot works.
+ */
+struct WorldEvent {
+  enum class Kind {
+    kAppear,  ///< the label or goal zone `object`, absent until then, is painted where declared
+  };
+  Kind kind = Kind::kAppear;
+  int label = -1;  ///< index into WorldModel::labels
+  /** When: at this simulated time (s), or (drive > 0) `after_s` into the `drive`-th drive command
+   * (planner::DriveAlongPath, counted from 1; at its end if it is shorter). */
+  std::optional<double> at_s;
+  int drive = 0;
+  double after_s = 0.0;
+  SourceLocation where;  ///< the entry in the scenario
+};
+
+/**
  * The world's own answer to its task (`expect:` and `expect_reason:`), stated by a generated world
  * (rampart/sim/generate.hpp, docs/generated-worlds.md) from its true geometry and materials:
  * whether the task can be completed, and why. `rampart run/batch` set the planner's verdict
@@ -220,7 +242,8 @@ struct Scenario {
   std::vector<std::string> materials;  ///< names of the pieces the robot starts with
   SensorSpec sensors;
   std::vector<FaultSpec> faults;
-  std::vector<ScriptedFault> script;  ///< `script:`, in the order given
+  std::vector<ScriptedFault> script;     ///< `script:`, in the order given
+  std::vector<WorldEvent> world_events;  ///< `world_events:`, in the order given
   /** The `bindings:` node (the task's propositions to perception and skills), interpreted by the
    * planner (rampart/planner/bindings.hpp); null when absent. */
   YAML::Node bindings;

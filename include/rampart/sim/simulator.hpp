@@ -74,7 +74,8 @@ struct FaultEvent {
   std::string detail;
 };
 
-/** Something the physics decided (a structure fell, a bridge collapsed), for logs; not a fault. */
+/** Something the physics decided (a structure fell, a bridge collapsed), or a scripted world
+ * event (Scenario::world_events), for logs; not a fault. */
 struct PhysicsEvent {
   double time_s = 0.0;
   std::string what;
@@ -129,6 +130,8 @@ class Simulator final : public planner::RobotInterface, public planner::SensorIn
   bool RobotInside(const Label& label, double height_tolerance_m = 0.03) const;
   const std::vector<FaultEvent>& faults() const { return faults_; }
   const std::vector<PhysicsEvent>& events() const { return events_; }
+  /** The scripted world events that happened (Scenario::world_events), in order. */
+  const std::vector<PhysicsEvent>& world_changes() const { return world_changes_; }
   /** Ticks simulated so far. */
   std::int64_t ticks() const { return ticks_; }
   /** Down-camera frames processed for drift correction, and corrections applied. */
@@ -174,6 +177,9 @@ class Simulator final : public planner::RobotInterface, public planner::SensorIn
   void ApplyScriptedSlip();
   void ScriptCommand(const planner::BehaviourCommand& command);
   void StartGlare(int entry, const std::string& when);
+  // scripted world events (Scenario::world_events, scripted_faults.cpp)
+  void ScheduleWorldEvents(bool drive);
+  void ApplyWorldEvents();
   void ScriptGlare(RenderEffects* fx);
   void StartFramePose(int entry, const std::string& when);
   Eigen::Isometry3d ScriptFramePose(const Eigen::Isometry3d& reported);
@@ -222,6 +228,10 @@ class Simulator final : public planner::RobotInterface, public planner::SensorIn
   int script_slip_entry_ = -1;
   std::optional<double> script_lost_at_s_;
   int script_lost_entry_ = -1;
+  /** Per world event: when it happens (once known), and whether it has. */
+  std::vector<std::optional<double>> world_event_at_s_;
+  std::vector<bool> world_event_done_;
+  int drives_started_ = 0;
   double since_localise_s_ = 0.0;
   bool localisation_on_ = true;
   int localisation_frames_ = 0;
@@ -235,6 +245,7 @@ class Simulator final : public planner::RobotInterface, public planner::SensorIn
   std::unique_ptr<perception::TagLandmarks> landmarks_;
   std::vector<FaultEvent> faults_;
   std::vector<PhysicsEvent> events_;
+  std::vector<PhysicsEvent> world_changes_;
 };
 
 }  // namespace rampart::sim

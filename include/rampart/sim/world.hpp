@@ -133,6 +133,9 @@ struct Label {
   double half_u_m = 0.0;
   double half_v_m = 0.0;
   bool is_goal_zone = false;
+  /** Not painted (yet): no ray sees it. A scenario's `world_events:` label that appears later
+   * starts hidden (Simulator shows it then). */
+  bool hidden = false;
 };
 
 /** A drawer of a desk; it slides along the desk's local +x. */
@@ -226,6 +229,8 @@ class World {
   /** Changes the state; call Rebuild() after (done by the setters below). */
   WorldState& mutable_state() { return state_; }
   void Rebuild();
+  /** Paints label @p index (into model().labels) or hides it (Label::hidden). */
+  void SetLabelHidden(int index, bool hidden);
 
   /** Every solid now: fixed ones, desks and their drawers, and the pieces. */
   const std::vector<Solid>& solids() const { return solids_; }
@@ -273,7 +278,7 @@ class World {
   WorldState state_;
   std::vector<Solid> solids_;
   std::vector<ConvexPlanes> planes_;
-  /** Per label: normal x axis_u, the second in-plane axis (labels never change). */
+  /** Per label: normal x axis_u, the second in-plane axis (labels never move). */
   std::vector<Eigen::Vector3d> label_v_;
 };
 
