@@ -328,6 +328,7 @@ RunOutput RunScenario(const std::filesystem::path& scenario_path, std::optional<
   moment("start");
   std::size_t faults_seen = 0;
   int structures_decided = 0;
+  std::size_t world_events_seen = 0;
   options.on_event = [&](const planner::MissionEvent& e) {
     // faults the simulator logged since the last event (ground truth, for the log only)
     for (; faults_seen < sim.faults().size(); ++faults_seen) {
@@ -345,10 +346,17 @@ RunOutput RunScenario(const std::filesystem::path& scenario_path, std::optional<
     std::fflush(stdout);
     using viz::EventStatus;
     auto status = [&](const std::string& s) {
-      return s == "completed" ? EventStatus::kCompleted
-             : s == "failed"  ? EventStatus::kFailed
-                              : EventStatus::kStarted;
+      return s == "completed"   ? EventStatus::kCompleted
+             : s == "failed"    ? EventStatus::kFailed
+             : s == "preempted" ? EventStatus::kPreempted
+                                : EventStatus::kStarted;
     };
+    // the world's scripted events since the last event (ground truth, for the log only)
+    for (; world_events_seen < sim.world_changes().size(); ++world_events_seen) {
+      const sim::PhysicsEvent& w = sim.world_changes()[world_events_seen];
+      log.events.push_back({std::max(w.time_s, log.events.empty() ? 0.0 : log.events.back().t_s),
+                            viz::EventKind::kNote, w.what, nlohmann::json::object()});
+    }
     if (e.kind == "controller") {
       if (e.state >= 0) {
         controller_state = e.state;
@@ -368,6 +376,7 @@ RunOutput RunScenario(const std::filesystem::path& scenario_path, std::optional<
     } else if (e.kind == "action") {
       current_action = e.status == "started" ? e.name : "";
       log.events.push_back(viz::MakeActionEvent(t, e.name, status(e.status), e.summary));
+      if (e.status == "preempted") log.events.back().fields["reason"] = e.detail;
     } else if (e.kind == "behaviour") {
       current_behaviour = e.status == "started" ? e.name : "";
       log.events.push_back(viz::MakeBehaviourEvent(t, e.name, sim.State().configuration, e.detail,

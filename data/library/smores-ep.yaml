@@ -88,5 +88,7 @@ actions:
   patrol: {properties: [drive], environment: {type: flat}}
   go_a: {properties: [goTo], environment: {type: flat}}
   go_b: {properties: [goTo], environment: {type: flat}}
+  go_pink: {properties: [goTo], environment: {type: flat}}
+  go_green: {properties: [goTo], environment: {type: flat}}
   take_photo: {properties: [inspect], environment: {type: flat}}
   press_button: {properties: [pressButton], environment: {type: flat}}

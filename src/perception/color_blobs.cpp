@@ -17,6 +17,26 @@ ColorClass PinkClass() {
   return c;
 }
 
+ColorClass GreenClass() {
+  ColorClass c;
+  c.name = "green";
+  c.y_min = 30;
+  c.y_max = 255;
+  c.u_min = 40;
+  c.u_max = 118;
+  c.v_min = 0;
+  c.v_max = 108;
+  return c;
+}
+
+std::optional<ColorClass> ColorClassNamed(const std::string& name) {
+  if (name == "pink") return PinkClass();
+  if (name == "green") return GreenClass();
+  return std::nullopt;
+}
+
+std::vector<std::string> KnownColorNames() { return {"pink", "green"}; }
+
 namespace {
 
 struct Labelled {

@@ -193,9 +193,11 @@ void Belief::Observe(SensorInterface& sensors, const PoseEstimate& estimate) {
   }
   MarkFootprint(estimate);
   // coloured labels (CMVision-style blobs placed with the registered depth)
-  const perception::ColorClass pink = perception::PinkClass();
+  std::vector<perception::ColorClass> classes;
+  for (const std::string& c : options_.label_colors)
+    if (const auto cls = perception::ColorClassNamed(c)) classes.push_back(*cls);
   const std::vector<perception::Blob> blobs =
-      perception::DetectBlobs(front, {pink}, options_.min_blob_px);
+      perception::DetectBlobs(front, classes, options_.min_blob_px);
   for (const perception::Blob& b : blobs) {
     if (!b.position_world) {
       // nearer than the minimum range: where its centroid's ray meets the robot's ground
@@ -215,7 +217,10 @@ void Belief::Observe(SensorInterface& sensors, const PoseEstimate& estimate) {
       continue;
     }
     const Eigen::Vector3d p = *b.position_world;
-    const auto extent = BlobExtent(front, b, pink, options_.max_missing_depth_fraction);
+    const perception::ColorClass& cls =
+        *std::find_if(classes.begin(), classes.end(),
+                      [&](const perception::ColorClass& c) { return c.name == b.color; });
+    const auto extent = BlobExtent(front, b, cls, options_.max_missing_depth_fraction);
     SeenLabel* label = nullptr;
     for (SeenLabel& l : labels_) {
       if (l.color != b.color || (l.position - p).head<2>().norm() > 0.3) continue;

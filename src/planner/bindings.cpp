@@ -6,6 +6,8 @@
 #include <cctype>
 #include <sstream>
 
+#include "rampart/perception/color_blobs.hpp"
+
 namespace rampart::planner {
 
 const char* SensorBindingName(SensorBinding::Kind kind) {
@@ -85,8 +87,9 @@ BoundObject ParseObject(const YAML::Node& node, const std::string& source, bool 
     return o;
   }
   if (words.size() == 2 && (words[1] == "zone" || words[1] == "label")) {
-    RAMPART_THROW_IF(words[0] != "pink", Where(node, source),
-                     "'{}': the robot's perception knows the colour 'pink' only", text);
+    RAMPART_THROW_IF(!perception::ColorClassNamed(words[0]), Where(node, source),
+                     "'{}': the robot's perception knows the colours {} only", text,
+                     fmt::join(perception::KnownColorNames(), ", "));
     o.kind = words[1] == "zone" ? BoundObject::Kind::kZone : BoundObject::Kind::kLabel;
     o.color = words[0];
     return o;

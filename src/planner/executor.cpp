@@ -183,6 +183,50 @@ bool Executor::Sensed(const std::string& name) {
   return false;
 }
 
+synth::Assignment Executor::SensedInputs() {
+  synth::Assignment a;
+  for (const std::string& s : setup_.task.Names(task::PropositionKind::kSensor))
+    a[s] = Sensed(s) ? 1 : 0;
+  return a;
+}
+
+MaybeEnd Executor::Checkpoint(const char* where) {
+  if (!carried_) return {};
+  // a piece held is set down by the skill itself first: no stop mid-carry
+  for (const auto& [tag, p] : belief_.pieces())
+    if (p.carried) return {};
+  const synth::Assignment now = SensedInputs();
+  if (now == carried_->last_seen) return {};
+  carried_->last_seen = now;
+  if (now == carried_->stepped_on) return {};  // changed, then changed back
+  SensingChange change;
+  change.t_s = robot_.Now();
+  change.action = carried_->action;
+  change.checkpoint = where;
+  for (const std::string& s : setup_.task.Names(task::PropositionKind::kSensor)) {
+    if (now.at(s) != carried_->stepped_on.at(s))
+      change.changed.push_back(fmt::format("{} became {}", s, now.at(s) ? "true" : "false"));
+  }
+  // the action stops when the change withdraws it: the successor under the inputs sensed now
+  // does not ask for it, and the one under the inputs stepped on (where Run would step once the
+  // skill is done, had nothing changed) does. Inputs the controller has no successor for (its
+  // assumptions violated) do not stop the skill: Run meets them when the action is done.
+  auto asks = [&](const synth::Assignment& in) {
+    const std::optional<synth::StrategyStepper::Successor> next = carried_->stepper->Peek(in);
+    if (!next) return std::optional<bool>();
+    const auto it = next->outputs.find(carried_->action);
+    return std::optional<bool>(it != next->outputs.end() && it->second != 0);
+  };
+  const std::optional<bool> asked_now = asks(now);
+  change.preempted = asked_now && !*asked_now && asks(carried_->stepped_on).value_or(false);
+  result_.sensing_changes.push_back(change);
+  if (!change.preempted) return {};
+  Ending e;
+  e.preempted = true;
+  e.reason = fmt::format("{} (at {})", fmt::join(change.changed, ", "), where);
+  return e;
+}
+
 TaskGoal Executor::GoalOf(const std::string& action, const ActionBinding& b) {
   TaskGoal g;
   g.action = action;
@@ -236,13 +280,8 @@ MaybeEnd Executor::Run() {
                              fmt::join(task.forbidden_actions, ", ")));
   }
   synth::StrategyStepper stepper(c.spec, *c.strategy);
-  const std::vector<std::string> sensors = task.Names(task::PropositionKind::kSensor);
   const std::vector<std::string> actions = task.Names(task::PropositionKind::kAction);
-  auto inputs = [&] {
-    synth::Assignment a;
-    for (const std::string& s : sensors) a[s] = Sensed(s) ? 1 : 0;
-    return a;
-  };
+  auto inputs = [&] { return SensedInputs(); };
   // the task is done when the controller's state meets every system goal (SYS_LIVENESS)
   const auto& goals = c.spec.section(synth::Section::kSysLiveness);
   auto done = [&](const synth::Assignment& in, const synth::Assignment& out) {
@@ -276,7 +315,17 @@ MaybeEnd Executor::Run() {
       const ActionBinding& b = setup_.bindings.actions.at(a);
       Emit("action", fmt::format("action {} ({} {})", a, ActionBindingName(b.kind), b.object.text),
            a, "started");
-      RAMPART_RETURN_IF_ENDED(Carry(a));
+      carried_ = Carried{&stepper, a, in, in};
+      MaybeEnd carried = Carry(a);
+      carried_.reset();
+      if (carried.ended()) {
+        Ending e = std::move(carried).ending();
+        if (!e.preempted) return e;
+        // the sensed change withdrew the action: the controller steps on the inputs sensed now
+        Emit("action", fmt::format("action {} preempted: {}", a, e.reason), a, "preempted",
+             e.reason);
+        break;
+      }
       Emit("action", fmt::format("action {} done", a), a, "completed");
     }
     in = inputs();

@@ -162,6 +162,11 @@ struct [[nodiscard]] Ending {
   EndReason code = EndReason::kDone;
   std::string reason;
   std::string category;
+  /** Not the mission's end: the skill carrying the controller's action stopped at a checkpoint
+   * because the controller, under the inputs sensed there, no longer asks for that action
+   * (Executor::Checkpoint). It unwinds the skill as an Ending does; Executor::Run takes it and
+   * steps the controller. Never reaches RunMission. */
+  bool preempted = false;
 };
 
 /** What a step that may end the mission returns: nothing (go on) or the Ending. */
@@ -281,7 +286,7 @@ class Executor {
         setup_(setup),
         options_(options),
         result_(result),
-        belief_(robot.EstimatedPose().pose, setup.known_tags, BeliefFor(options)),
+        belief_(robot.EstimatedPose().pose, setup.known_tags, BeliefFor(options, setup)),
         budget_(options, result.recoveries) {
     felt_.assign(belief_.map().num_cells(), 0);
     configuration_ = robot.State().configuration;
@@ -366,8 +371,17 @@ class Executor {
   void EmitEvent(MissionEvent e);
   MaybeEnd CheckTime();
   bool Sensed(const std::string& name);
+  /** Every sensor proposition of the task as Sensed says now. */
+  synth::Assignment SensedInputs();
   static TaskGoal GoalOf(const std::string& action, const ActionBinding& b);
   MaybeEnd Carry(const std::string& action);
+  /** A skill's checkpoint (docs/planner.md, "Sensing during skills"), @p where naming it: the
+   * sensor propositions are evaluated on the belief; when they differ from those the controller
+   * last stepped on, the controller is asked (StrategyStepper::Peek, not committed) for its
+   * successor under them, and when that successor does not ask for the action being carried the
+   * skill stops here: a preempted Ending. Nothing happens while the robot holds a piece (the skill
+   * goes on until it has set its load down), nor outside Run's Carry. */
+  MaybeEnd Checkpoint(const char* where);
 
   // --- recovery budget (recovery.cpp): the kinds and their caps are the policy registry's
   // (recovery_policies_internal.hpp)
@@ -413,7 +427,7 @@ class Executor {
                                   const std::string& action);
 
   // --- belief updates: observe, look around, characterize, working map (perceive.cpp)
-  static BeliefOptions BeliefFor(const MissionOptions& o);
+  static BeliefOptions BeliefFor(const MissionOptions& o, const MissionSetup& setup);
   void Observe();
   MaybeEnd LookAround(int steps);
   void CorrectFeltDrop();
@@ -608,6 +622,15 @@ class Executor {
                    const BoundObject& drawer);
 
   // --- state
+  /** What Run carries while a skill runs: the controller, the action and the inputs it was
+   * asked for under (and the last inputs a checkpoint saw). */
+  struct Carried {
+    const synth::StrategyStepper* stepper = nullptr;
+    std::string action;
+    synth::Assignment stepped_on;
+    synth::Assignment last_seen;
+  };
+  std::optional<Carried> carried_;
   RobotInterface& robot_;
   SensorInterface& sensors_;
   const MissionSetup& setup_;
@@ -620,7 +643,7 @@ class Executor {
   int modules_ = 3;
   std::set<std::string> done_;
   std::deque<Design> designs_;    ///< the structures considered (Plan::design points here)
-  bool viewed_ = false;           ///< the zone was re-estimated from its viewpoint
+  std::set<std::string> viewed_;  ///< the zones (by colour) re-estimated from their viewpoint
   std::map<int, double> opened_;  ///< drawer (from the floor) -> how far it was pulled, m
   bool inspected_ = false;
   int explored_for_material_ = 0;  ///< Visit's explorations for unseen pieces

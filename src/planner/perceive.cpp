@@ -8,9 +8,17 @@ namespace rampart::planner::internal {
 /** The belief's settings: the registration check is recovery (never on without it; on with
  * it only when MissionOptions::belief asks: with recovery alone it rejected frames of a world
  * that changed as a structure was built, and taller-ledge then failed). */
-BeliefOptions Executor::BeliefFor(const MissionOptions& o) {
+BeliefOptions Executor::BeliefFor(const MissionOptions& o, const MissionSetup& setup) {
   BeliefOptions b = o.belief;
   b.check_registration = b.check_registration && o.recovery;
+  // the labels perceived: pink (the drawers' label) and every colour a binding names
+  auto add = [&b](const BoundObject& obj) {
+    if (!obj.color.empty() &&
+        std::find(b.label_colors.begin(), b.label_colors.end(), obj.color) == b.label_colors.end())
+      b.label_colors.push_back(obj.color);
+  };
+  for (const auto& [name, s] : setup.bindings.sensors) add(s.object);
+  for (const auto& [name, a] : setup.bindings.actions) add(a.object);
   return b;
 }
 

@@ -152,6 +152,8 @@ const char* StatusName(EventStatus s) {
       return "completed";
     case EventStatus::kFailed:
       return "failed";
+    case EventStatus::kPreempted:
+      return "preempted";
   }
   return "started";
 }

@@ -33,3 +33,8 @@ rampart_add_test(integration_scripted_registration
   SOURCES registration_test.cpp
   DEPS rampart::sim_mission rampart::sim rampart::planner nlohmann_json::nlohmann_json
   LABELS integration)
+# Sensing during skills: a scripted world event preempts a skill (data/scenarios/divert.yaml).
+rampart_add_test(integration_preemption
+  SOURCES preemption_test.cpp
+  DEPS rampart::sim_mission rampart::sim rampart::planner
+  LABELS integration planner)

@@ -57,6 +57,36 @@ TEST(ColorBlobs, FindsThePinkGoalZoneAcrossTheGap) {
   EXPECT_LT((dut[0].position_world->head<2>() - s.world.labels[0].center.head<2>()).norm(), 0.15);
 }
 
+TEST(ColorBlobs, TellsTheGreenZoneFromThePinkAndFindsNoGreenInExperimentTwo) {
+  // Experiment II's start: the pink zone across the gap, tables, pieces, wall: nothing green
+  const sim::Scenario two =
+      sim::LoadScenario(rampart::testing::SourceDir() / "data/scenarios/experiment2.yaml");
+  const sim::World world_two(two.world);
+  const std::vector<Blob> both = DetectBlobs(
+      testing::FrontFrame(world_two, two.sensors.front, two.robot.pose, two.robot.z_m, 4),
+      {PinkClass(), GreenClass()}, 10);
+  ASSERT_FALSE(both.empty());
+  for (const Blob& b : both) EXPECT_EQ(b.color, "pink");
+  // divert.yaml with its green zone painted, seen from the pink zone's viewpoint
+  sim::Scenario s = sim::LoadScenario(rampart::testing::SourceDir() / "data/scenarios/divert.yaml");
+  for (sim::Label& l : s.world.labels) l.hidden = false;
+  const sim::World world(s.world);
+  const Pose2 view(-0.15, 0.0, 0.0);
+  const std::vector<Blob> dut =
+      DetectBlobs(testing::FrontFrame(world, s.sensors.front, view, s.robot.z_m, 4),
+                  {PinkClass(), GreenClass()}, 10);
+  ASSERT_EQ(dut.size(), 2u);
+  for (const Blob& b : dut) {
+    ASSERT_TRUE(b.position_world.has_value());
+    const sim::Label& truth = s.world.labels[b.color == "pink" ? 0 : 1];
+    EXPECT_EQ(truth.color_name, b.color);
+    EXPECT_LT((b.position_world->head<2>() - truth.center.head<2>()).norm(), 0.1) << b.color;
+  }
+  EXPECT_NE(dut[0].color, dut[1].color);
+  EXPECT_FALSE(ColorClassNamed("blue").has_value());
+  EXPECT_EQ(ColorClassNamed("green")->name, "green");
+}
+
 TEST(ColorBlobs, SeparatesTwoPatchesIntoTwoBlobs) {
   planner::ColorImage img;
   img.width = 40;

@@ -117,7 +117,7 @@ TEST(ParseBindings, MalformedObjectsAndPredicatesAreErrors) {
   EXPECT_NE(ErrorOf(R"(bindings:
   sensors: {goal_seen: {seen: blue zone}}
 )")
-                .find("knows the colour 'pink' only"),
+                .find("knows the colours pink, green only"),
             std::string::npos);
   EXPECT_NE(ErrorOf(R"(bindings:
   sensors: {goal_seen: {seen: pink zoen}}

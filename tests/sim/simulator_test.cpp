@@ -10,6 +10,7 @@
 
 #include "experiment_two.hpp"
 #include "rampart/common/units.hpp"
+#include "rampart/perception/color_blobs.hpp"
 #include "rampart/perception/elevation_fusion.hpp"
 #include "sim_test_support.hpp"
 
@@ -234,6 +235,52 @@ TEST(Simulator, KnowsWhetherTheRobotIsTrulyInsideTheGoalZone) {
     raised.center.z() = 0.74;
     EXPECT_FALSE(dut.RobotInside(raised));
     EXPECT_TRUE(dut.RobotInside(raised, 0.75));
+  }
+}
+
+/** The colours of the blobs in the robot's front frame now. */
+std::vector<std::string> BlobColours(Simulator& dut) {
+  std::vector<std::string> out;
+  for (const perception::Blob& b : perception::DetectBlobs(
+           dut.CaptureFront(), {perception::PinkClass(), perception::GreenClass()}))
+    out.push_back(b.color);
+  return out;
+}
+
+TEST(Simulator, ALabelAppearsWhenItsWorldEventSays) {
+  const std::string world =
+      "    - {type: table, name: t, center: [0.5, 0], size: [2.0, 0.8, 0.74]}\n"
+      "    - {type: goal_zone, name: green_zone, color: green, center: [1.0, 0], size: [0.2, "
+      "0.2]}\n";
+  // 0.5 s into the first drive (a 0.1 m drive takes 1.25 s at 0.08 m/s)
+  {
+    Simulator dut(Parse(ScenarioText(world, "{pose: [0.1, 0, 0]}",
+                                     "world_events:\n"
+                                     "  - {kind: appear, object: green_zone, drive: 1, after_s: "
+                                     "0.5}\n")));
+    EXPECT_TRUE(BlobColours(dut).empty());
+    dut.WaitFor(5.0);  // time alone does not make it appear
+    EXPECT_TRUE(BlobColours(dut).empty());
+    EXPECT_TRUE(dut.world_changes().empty());
+    const double start = dut.Now();
+    ASSERT_TRUE(dut.RunToCompletion(planner::DriveAlongPath{{{0.2, 0.0}}, 0.0}).succeeded());
+    ASSERT_EQ(dut.world_changes().size(), 1u);
+    EXPECT_NEAR(dut.world_changes()[0].time_s - start, 0.5, 0.06);
+    EXPECT_NE(dut.world_changes()[0].what.find("'green_zone' appears"), std::string::npos);
+    EXPECT_EQ(BlobColours(dut), std::vector<std::string>{"green"});
+    EXPECT_FALSE(dut.world().model().labels[0].hidden);
+  }
+  // at a stated time, whatever the robot does
+  {
+    Simulator dut(
+        Parse(ScenarioText(world, "{pose: [0.2, 0, 0]}",
+                           "world_events:\n  - {kind: appear, object: green_zone, at_s: 3}\n")));
+    dut.WaitFor(2.9);
+    EXPECT_TRUE(BlobColours(dut).empty());
+    dut.WaitFor(0.2);
+    EXPECT_EQ(BlobColours(dut), std::vector<std::string>{"green"});
+    ASSERT_EQ(dut.world_changes().size(), 1u);
+    EXPECT_NEAR(dut.world_changes()[0].time_s, 3.0, 0.06);
   }
 }
 

@@ -31,6 +31,15 @@ struct ColorClass {
  * room lighting (measured on rendered frames, see tests/perception). */
 ColorClass PinkClass();
 
+/** The green of a goal zone (the simulator's `green`, RGB 40, 170, 60: U about 95, V about 72 lit,
+ * nearer 128 in shade), far in V from the greys, the wood of the pieces and the pink. */
+ColorClass GreenClass();
+
+/** The colour classes the robot's perception knows, by name: pink, green; nullopt otherwise. */
+std::optional<ColorClass> ColorClassNamed(const std::string& name);
+/** Their names, in a fixed order ("pink, green"). */
+std::vector<std::string> KnownColorNames();
+
 struct Blob {
   std::string color;
   int area_px = 0;

@@ -98,6 +98,9 @@ struct BeliefOptions {
   Position2 map_min{-3.0, -3.0};  ///< relative to the start pose's position
   Position2 map_max{3.0, 3.0};
   int min_blob_px = 12;
+  /** The colour classes (perception::ColorClassNamed) whose blobs are labels; the mission's are
+   * pink and those its bindings name. */
+  std::vector<std::string> label_colors{"pink"};
   int min_label_sightings = 2;  ///< a label counts as seen after this many frames saw it
   /** Fraction of a blob's pixels that may lack depth for the sighting to count as complete. */
   double max_missing_depth_fraction = 0.02;

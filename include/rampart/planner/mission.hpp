@@ -231,6 +231,17 @@ struct TaskController {
 /** Synthesizes @p task's specification; an unrealizable one gets synth::Explain's text. */
 TaskController SynthesizeTask(const task::CompiledTask& task);
 
+/** A change of the sensed propositions that a skill's checkpoint found while it carried an action
+ * (docs/planner.md, "Sensing during skills"): the inputs differed from those the controller last
+ * stepped on. */
+struct SensingChange {
+  double t_s = 0;
+  std::string action;                ///< the action the skill carried
+  std::string checkpoint;            ///< where in the skill (e.g. "go_to: before a drive leg")
+  std::vector<std::string> changed;  ///< "green_seen became true", in the task's sensor order
+  bool preempted = false;            ///< the controller's successor no longer asks for the action
+};
+
 struct MissionResult {
   Outcome outcome = Outcome::kFailed;
   EndReason end_reason = EndReason::kDone;  ///< why it ended (the situation; reason: particulars)
@@ -248,6 +259,7 @@ struct MissionResult {
   map::ElevationMap final_map;
   std::vector<std::pair<double, int>> controller_states;  ///< (t, state)
   std::vector<AssemblyPlanLog> assembly_plans;            ///< in the order they ran
+  std::vector<SensingChange> sensing_changes;             ///< found at the skills' checkpoints
 };
 
 /** Runs the mission to its end (completed, cannot be completed, failed) within the time limit. */

@@ -220,7 +220,7 @@ enum class EventKind {
 };
 
 /** Status of an action, behaviour or reconfiguration event. */
-enum class EventStatus { kStarted, kCompleted, kFailed };
+enum class EventStatus { kStarted, kCompleted, kFailed, kPreempted };
 
 /** One thing that happened. @p fields holds the kind's fields (see docs/mission-log.md). */
 struct LogEvent {

@@ -63,6 +63,8 @@ MaybeEnd Executor::Find(const TaskGoal& g) {
   if (const auto n = belief_.Near(g.color); g.zone && !belief_.Label(g.color) && n)
     RAMPART_RETURN_IF_ENDED(SeeZoneWhole(g.color, n->position, "explore"));
   for (int k = 0; k < options_.max_explorations && !belief_.Label(g.color); ++k) {
+    // still unseen: the controller may have moved on (after a look around)
+    RAMPART_RETURN_IF_ENDED(Checkpoint("explore: before an exploration drive"));
     // explore: drive half a metre where the map is least known, then look around
     const Pose2 p = robot_.EstimatedPose().pose;
     const Position2 target = p * Position2(0.5 * std::cos(k * 2.1), 0.5 * std::sin(k * 2.1));

@@ -107,7 +107,9 @@ bool Executor::ConfirmZone(const TaskGoal& g, const SeenLabel& l) {
     return false;
   const double ground_z = robot_.EstimatedPose().z_m;
   if (std::abs(l.position.z() - ground_z) > kZoneLevel_m) return false;  // not on its level
-  const auto seen = ZoneInDownFrame(*belief_.last_down(), perception::PinkClass(), ground_z);
+  const auto cls = perception::ColorClassNamed(g.color);
+  if (!cls) return false;
+  const auto seen = ZoneInDownFrame(*belief_.last_down(), *cls, ground_z);
   if (!seen || !ZoneSightingCorrects(*l.extent, *seen)) return false;
   Confirm(ConfirmKind::kConfirmZone,
           fmt::format("the downward camera sees the {} zone whole at {:.2f}, {:.2f} "
@@ -210,10 +212,12 @@ Result<Executor::Reach> Executor::ApproachZone(const TaskGoal& g) {
     // a zone the downward camera sees whole lies before the robot, not under it
     if (ConfirmZone(g, *l)) continue;
     if (InsideZone(*l, here, ZoneMargin(*l))) return Reach::kArrived;
+    // not there yet: the controller may have moved on (after the viewpoint's look, a leg driven)
+    RAMPART_RETURN_IF_ENDED(Checkpoint("go_to: before a drive leg"));
     const Position2 to = centre - here;
     const Position2 view = centre - kZoneViewpoint_m * to.normalized();
-    if (to.norm() > kZoneViewpoint_m + 0.2 && !viewed_ && IsFree(view)) {
-      viewed_ = true;  // once per visit: later legs re-estimate on the way
+    if (to.norm() > kZoneViewpoint_m + 0.2 && !viewed_.count(g.color) && IsFree(view)) {
+      viewed_.insert(g.color);  // once per zone: later legs re-estimate on the way
       RAMPART_ASSIGN_OR_END(r, DriveTo(view, 0.08, std::atan2(to.y(), to.x()), g.action));
       if (r != Reach::kArrived) return r;
       Observe();
@@ -397,6 +401,7 @@ MaybeEnd Executor::Visit(const TaskGoal& g) {
     const Position2 goal = belief_.Label(g.color)->Center();
     // the way is not driveable: is there a feature a structure could augment?
     RAMPART_RETURN_IF_ENDED(LookAround(8));
+    RAMPART_RETURN_IF_ENDED(Checkpoint("go_to: looked around where the way is blocked"));
     RAMPART_ASSIGN_OR_END(
         const WayResolution w,
         ResolveWay(g, goal,
