@@ -1,4 +1,4 @@
-# gap-320: a gap 280..360 mm wide (the widest a 480 mm bridge spans with 60 mm of support on each side)
+# gap-320: a gap 280..360 mm wide
 # between two surfaces at the same height, which a bridge of at most 480 mm (paper §III-B) spans.
 # Body x runs across the gap from the first end to the second. 40 mm cells: four columns of support on
 # each side, 8 columns of gap (at least one block deep, or unseen) in the middle, three rows wide.

@@ -190,7 +190,7 @@ TEST(LoadTemplates, ShippedSetHasLedgesAndGapsForTheStructureLibrary) {
   std::vector<std::string> names;
   for (const Template& t : dut) names.push_back(t.name);
   EXPECT_THAT(names, ::testing::UnorderedElementsAre("ledge-80", "ledge-160", "ledge-240", "gap-80",
-                                                     "gap-160", "gap-240", "gap-320"));
+                                                     "gap-160", "gap-240", "gap-320", "gap-400"));
   for (const Template& t : dut) {
     EXPECT_FALSE(t.structure.empty());
     EXPECT_TRUE(t.kind == "ledge" || t.kind == "gap") << t.name;
@@ -200,7 +200,8 @@ TEST(LoadTemplates, ShippedSetHasLedgesAndGapsForTheStructureLibrary) {
     if (t.kind == "gap") {
       int gap_cells = 0;
       for (int i = 0; i < t.nx; ++i) gap_cells += t.symbols[t.CellIndex({i, 0})] == 'G';
-      EXPECT_LE((gap_cells + 1) * t.cell_m, 0.36 + 1e-9) << t.name;
+      // (480 mm less the 20 mm each side rests, library::kMinBridgeSupport_m)
+      EXPECT_LE((gap_cells + 1) * t.cell_m, 0.48 - 2 * 0.02 + 1e-9) << t.name;
     }
   }
 }

@@ -10,7 +10,9 @@
 #include <map>
 #include <string>
 
+#include "rampart/characterize/template.hpp"
 #include "rampart/common/error.hpp"
+#include "rampart/library/structure.hpp"
 #include "rampart/sim/scenario.hpp"
 #include "rampart/sim/world.hpp"
 #include "support/test_support.hpp"
@@ -214,6 +216,44 @@ TEST(GeneratedWorlds, GapAnswersFollowTheBridgeRules) {
   EXPECT_FALSE(AnswerGap(0.445, 2, 6).feasible);
   EXPECT_FALSE(AnswerGap(0.30, 2, 2).feasible);  // 320 mm spans 0.28
   EXPECT_TRUE(AnswerGap(0.30, 2, 3).feasible);
+}
+
+// The answer and the planner must agree on which gaps a bridge spans: for every width from the
+// narrowest gap template's 40 mm (narrower, down to the wheels' 30 mm, the answer also calls for a
+// bridge) to 440 mm, and every number of blocks, a gap the answer calls bridgeable with two wedges
+// and k blocks has a shipped gap template whose range holds it, and a shipped bridge of those
+// pieces that rests at least kMinBridgeSupport_m on each side of it; one the answer calls cannot
+// has no such bridge.
+TEST(GeneratedWorlds, EveryBridgeableGapHasAShippedTemplateAndBridge) {
+  const library::StructureLibrary lib = library::StructureLibrary::LoadShipped();
+  const std::vector<characterize::Template> templates = characterize::LoadShippedTemplates();
+  int bridgeable = 0;
+  for (int mm = 40; mm <= 460; mm += 5) {
+    const double w = mm / 1000.0;
+    for (int k = 0; k <= 6; ++k) {
+      library::Materials have;
+      have.wedges = 2;
+      have.blocks = k;
+      const bool feasible = AnswerGap(w, 2, k).feasible;
+      const auto bridges = lib.CandidatesFor("gap", w, have);
+      EXPECT_EQ(!bridges.empty(), feasible) << mm << " mm, " << k << " blocks";
+      for (const library::Structure* b : bridges)
+        EXPECT_GE((b->length_m - w) / 2, library::kMinBridgeSupport_m - 1e-9) << b->name;
+      if (!feasible) continue;
+      ++bridgeable;
+      bool in_range = false;
+      for (const characterize::Template& t : templates) {
+        if (t.kind != "gap") continue;
+        int cells = 0;
+        for (int i = 0; i < t.nx; ++i) cells += t.symbols[t.CellIndex({i, 0})] == 'G';
+        in_range |= w >= (cells - 1) * t.cell_m - 1e-9 && w <= (cells + 1) * t.cell_m + 1e-9;
+      }
+      EXPECT_TRUE(in_range) << mm << " mm: no shipped gap template accepts it";
+    }
+  }
+  EXPECT_GT(bridgeable, 100);
+  EXPECT_TRUE(AnswerGap(0.43, 2, 4).feasible);  // the widest bridge, 480 mm, over 430 mm
+  EXPECT_NE(lib.Find("bridge-400"), nullptr);
 }
 
 TEST(GeneratedWorlds, LedgeAnswersFollowTheRampAndClimbingRules) {
