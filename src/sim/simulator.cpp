@@ -487,16 +487,22 @@ bool Simulator::StepStraight(Primitive& p, double dt) {
       queue_.push_front(pause);
     } else if (delta > run * std::tan(kEasySlope_rad) &&
                delta <= run * std::tan(paper::kMaxRampIncline_rad + 0.01) + 1e-9) {
-      // driving up an incline; a wedge's own slope names it
+      // driving up an incline; a wedge's own slope names it: of the wedges under the wheels'
+      // span, the one rising nearest the heading. Not merely one the span reaches: on two
+      // wedges back to back (bridge-80) the span about the apex reaches the down wedge, which
+      // rises the other way, while the wheels still climb the up wedge
       double incline = std::atan2(rise_window, 0.02);
       const Solid* wedge = nullptr;
-      for (const Solid& s : world_.solids()) {
-        if (s.shape != Shape::kWedge || s.piece < 0 || world_.state().pieces[s.piece].carried)
-          continue;
-        const Position2 ahead = front + kWheelSpan_m * u;
-        if (s.TopAt(ahead) || s.TopAt(front)) {
-          wedge = &s;
-          incline = std::atan2(s.size_m.z(), s.size_m.x());
+      for (const double span : {-kWheelSpan_m, 0.0, kWheelSpan_m}) {
+        for (const Solid& s : world_.solids()) {
+          if (s.shape != Shape::kWedge || s.piece < 0 || world_.state().pieces[s.piece].carried)
+            continue;
+          if (!s.TopAt(front + span * u)) continue;
+          if (!wedge || std::abs(AngleDifference(s.yaw_rad, pose_.yaw())) <
+                            std::abs(AngleDifference(wedge->yaw_rad, pose_.yaw()))) {
+            wedge = &s;
+            incline = std::atan2(s.size_m.z(), s.size_m.x());
+          }
         }
       }
       if (modules_ < paper::kMinModulesForRamp) {

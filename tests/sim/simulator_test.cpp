@@ -50,6 +50,22 @@ TEST(Simulator, CrossesASixteenCentimetreGapOnTheTwoFortyMillimetreBridge) {
   EXPECT_NEAR(dut.TrueZ(), 0.74, 1e-9);
 }
 
+TEST(Simulator, CrossesAnEightCentimetreGapOnTwoWedgesBackToBack) {
+  // bridge-80: a wedge up and a wedge down, their tall faces joined, 40 mm on each table; near
+  // the apex the wheels' span ahead reaches the down wedge while the front still climbs the up one
+  const Scenario s = Parse(ScenarioText(
+      Tables(0.08) +
+          "    - {type: wedge, name: up, center: [0.0, 0, 0.74], tag: 1}\n"
+          "    - {type: wedge, name: down, center: [0.08, 0, 0.74], yaw_deg: 180, tag: 2}\n",
+      "{pose: [-0.45, 0, 0], modules: 3}"));
+  Simulator dut(s);
+  EXPECT_TRUE(dut.events().empty()) << dut.events()[0].what;  // the bridge stands
+  const BehaviourStatus status = CrossTheGap(dut, 0.7);
+  ASSERT_TRUE(status.succeeded()) << status.message;
+  EXPECT_GT(dut.TruePose().x(), 0.2);  // on the right table
+  EXPECT_NEAR(dut.TrueZ(), 0.74, 1e-9);
+}
+
 TEST(Simulator, DoesNotCrossOnAOneTwentyMillimetreBridge) {
   // a 120 mm plank cannot rest on both tables: it falls into the gap, and the robot stops at the
   // edge
