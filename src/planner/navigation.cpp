@@ -52,6 +52,24 @@ void ForgetFeltDrops(map::ElevationMap& map, const std::vector<std::uint8_t>& fe
   }
 }
 
+void LevelLyingPieces(map::ElevationMap& map, const std::vector<LyingPiece>& pieces,
+                      double radius_m, double clearance_m) {
+  const int r = static_cast<int>(std::ceil(radius_m / map.resolution()));
+  for (const LyingPiece& p : pieces) {
+    const auto c = map.IndexAt(p.center);
+    if (!c) continue;
+    const float base = static_cast<float>(p.base_z_m);
+    for (int dy = -r; dy <= r; ++dy) {
+      for (int dx = -r; dx <= r; ++dx) {
+        const map::Index i(c->x() + dx, c->y() + dy);
+        if (!map.IsInside(i) || (map.CellCenter(i) - p.center).norm() > radius_m) continue;
+        const float h = map.at(i);
+        if (std::isfinite(h) && h > base + clearance_m) map.at(i) = base;
+      }
+    }
+  }
+}
+
 NavGrid BuildNavGrid(const map::ElevationMap& m, double ground_z,
                      const std::vector<std::uint8_t>& blocked, const NavigationOptions& o) {
   NavGrid g;

@@ -123,10 +123,23 @@ int Executor::Characterize(const std::string& caption, const Position2& goal,
   }
   terrain::RobotCapability cap;
   if (min_region_area_m2) cap.min_region_area_m2 = *min_region_area_m2;
-  snap.regions = terrain::SegmentRegions(snap.map, cap);
+  // regions and features of the terrain without the loose pieces on it (LevelLyingPieces): a
+  // tag's height above its piece's base is 8 cm (a block's top) or 4 cm (a wedge's mid-incline);
+  // the disc of 7 cm covers an 80 mm piece at any yaw (half its diagonal, 57 mm) and the
+  // centre's error of a tag's sightings (about a centimetre); 15 mm, the steps the wheels drive
+  // over, tells the piece from the ground under it
+  std::vector<LyingPiece> lying;
+  for (const auto& [tag, p] : belief_.pieces()) {
+    if (p.carried || p.used) continue;
+    lying.push_back(
+        {p.pose.translation(), p.z_top_m - (p.kind == PieceKind::kBlock ? 0.08 : 0.04)});
+  }
+  map::ElevationMap terrain_map = snap.map;
+  LevelLyingPieces(terrain_map, lying, 0.07, 0.015);
+  snap.regions = terrain::SegmentRegions(terrain_map, cap);
   if (!snap.regions.regions.empty()) {
     snap.result =
-        characterize::Characterize(snap.map, snap.regions, setup_.templates, options_.search);
+        characterize::Characterize(terrain_map, snap.regions, setup_.templates, options_.search);
   }
   snap.robot_region = RegionNear(snap.regions, robot_.EstimatedPose().pose.translation(), 0.08);
   if (snap.robot_region == terrain::kNoRegion) {
@@ -136,7 +149,7 @@ int Executor::Characterize(const std::string& caption, const Position2& goal,
     // the nearest: at a gap's edge the far table is nearer than the robot's own table's
     // region, which starts where the camera's minimum range let it see
     snap.robot_region =
-        RegionAlongGround(snap.map, snap.regions, robot_.EstimatedPose().pose.translation(),
+        RegionAlongGround(terrain_map, snap.regions, robot_.EstimatedPose().pose.translation(),
                           robot_.EstimatedPose().z_m, 0.9);
   }
   if (snap.robot_region == terrain::kNoRegion) {

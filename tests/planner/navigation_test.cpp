@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "rampart/common/units.hpp"
+#include "rampart/terrain/regions.hpp"
 
 namespace rampart::planner {
 namespace {
@@ -278,6 +279,57 @@ TEST(ReleaseTarget, KeepsThePlannedTargetWithoutAnAnchorOrPastTheBound) {
   const Pose2 refused =
       ReleaseTarget(planned, {{Pose2(0.18, 0.2, 0.3), Pose2(0.18, 0.29, 0.3), false}}, 0.08);
   EXPECT_NEAR((refused.translation() - planned.translation()).norm(), 0.0, 1e-12);
+}
+
+}  // namespace
+}  // namespace rampart::planner
+
+namespace rampart::planner {
+namespace {
+
+// A 0.5 m table (x < 1.6) beside the floor, and across it a row of 80 mm blocks 10 cm apart at
+// x = 0.8 (their tops at 0.58 m): a wall to the terrain, which splits the table into two regions.
+// Levelled, the table is one region again; a block at its edge does not extend it over the floor.
+TEST(LevelLyingPieces, JoinsATableARowOfPiecesSplitButNeverExtendsItPastItsEdge) {
+  map::ElevationMap m(100, 60, 0.02, {0, 0});
+  std::vector<LyingPiece> pieces;
+  for (int iy = 0; iy < m.size_y(); ++iy)
+    for (int ix = 0; ix < m.size_x(); ++ix) m.at(ix, iy) = ix < 80 ? 0.5f : 0.0f;
+  auto block = [&](const Position2& c) {
+    for (int iy = 0; iy < m.size_y(); ++iy) {
+      for (int ix = 0; ix < m.size_x(); ++ix) {
+        const Position2 p = m.CellCenter({ix, iy});
+        if (std::abs(p.x() - c.x()) < 0.04 && std::abs(p.y() - c.y()) < 0.04) m.at(ix, iy) = 0.58f;
+      }
+    }
+    pieces.push_back({c, 0.5});
+  };
+  for (double y = 0.05; y < 1.2; y += 0.10) block({0.81, y});
+  block({1.57, 0.61});  // at the table's edge, the disc reaching over the floor
+  const terrain::RegionMap split = terrain::SegmentRegions(m, {});
+  const std::int32_t left = split.RegionAt(20, 30), right = split.RegionAt(60, 30);
+  ASSERT_NE(left, terrain::kNoRegion);
+  ASSERT_NE(right, terrain::kNoRegion);
+  EXPECT_NE(left, right) << "the row of blocks is a wall";
+
+  map::ElevationMap dut = m;
+  LevelLyingPieces(dut, pieces, 0.07, 0.015);
+  EXPECT_FLOAT_EQ(dut.at(40, 30), 0.5f) << "a block's cell lowered to the table";
+  EXPECT_FLOAT_EQ(dut.at(81, 30), 0.0f) << "the floor beside the edge block is not raised";
+  EXPECT_FLOAT_EQ(dut.at(78, 30), 0.5f) << "the edge block lowered";
+  const terrain::RegionMap joined = terrain::SegmentRegions(dut, {});
+  EXPECT_EQ(joined.RegionAt(20, 30), joined.RegionAt(60, 30));
+  EXPECT_NE(joined.RegionAt(20, 30), terrain::kNoRegion);
+  EXPECT_NE(joined.RegionAt(20, 30), joined.RegionAt(90, 30)) << "the floor stays its own";
+
+  // a piece not seen standing there (the map shows the table) changes nothing
+  map::ElevationMap bare(100, 60, 0.02, {0, 0});
+  for (int iy = 0; iy < bare.size_y(); ++iy)
+    for (int ix = 0; ix < bare.size_x(); ++ix) bare.at(ix, iy) = ix < 80 ? 0.5f : 0.0f;
+  map::ElevationMap same = bare;
+  LevelLyingPieces(same, {{Position2(0.81, 0.61), 0.5}}, 0.07, 0.015);
+  for (std::size_t i = 0; i < same.num_cells(); ++i)
+    EXPECT_EQ(same.heights()[i], bare.heights()[i]);
 }
 
 }  // namespace

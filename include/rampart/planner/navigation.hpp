@@ -64,6 +64,23 @@ map::ElevationMap Inpaint(const map::ElevationMap& map, double radius_m, double 
  * what the robot felt there is all it knows. @p felt must have one entry per cell of @p map. */
 void ForgetFeltDrops(map::ElevationMap& map, const std::vector<std::uint8_t>& felt);
 
+/** A loose piece as the map sees it: its centre and the height of its bottom face (world). */
+struct LyingPiece {
+  Position2 center{0, 0};
+  double base_z_m = 0;
+};
+
+/**
+ * Lowers to its base every cell of @p map within @p radius_m of a lying piece's centre that stands
+ * more than @p clearance_m above that base: the piece itself, not the ground. The robot's own
+ * building material is no part of the terrain it must cross (it carries the pieces away), yet an
+ * 80 mm piece reads as a wall on the map, and a row of them splits a table into regions that no
+ * feature links. Cells at or below the base (a table's edge the disc overlaps, a gap beyond it) and
+ * unknown cells are left as they are: a surface is never raised nor extended past its edge.
+ */
+void LevelLyingPieces(map::ElevationMap& map, const std::vector<LyingPiece>& pieces,
+                      double radius_m, double clearance_m);
+
 NavGrid BuildNavGrid(const map::ElevationMap& map, double ground_z,
                      const std::vector<std::uint8_t>& blocked, const NavigationOptions& options);
 
