@@ -28,9 +28,19 @@ constexpr int kClimbModules = 4;          // Proboscis' modules
 constexpr double kArmLow_m = 0.02, kArmHigh_m = 0.18;  // the arm grips fronts in this band
 constexpr double kLabelHalfHeight_m = 0.03;            // the drawers' label is 0.10 x 0.06
 constexpr double kFullDrawer_m = 0.02;  // contents this close to the top are what is stood on
-constexpr int kMaxBridgeBlocks = 4;     // 2 wedges + 4 blocks = 480 mm
-constexpr double kZone_m = 0.25;        // the goal zone's side
-constexpr double kZoneInset_m = 0.18;   // its centre this far inside the surface (half diagonal)
+// What the simulator's climbRamp takes at a ramp's top (docs/simulation.md, "The robot and the
+// physics"): the behaviour lifts the front over no step, so the surface beyond may stand at most
+// the 15 mm any cluster drives over above the ramp's top; it may lie below it by at most the drop
+// the wheels take as the 45° slope they come off, over the 2 cm window they read a slope in
+// (0.02 tan 45° = 20 mm). A deeper drop or a higher step stops the robot at the top.
+constexpr double kRampTopRise_m = 0.015;
+constexpr double kRampTopDrop_m = 0.020;
+// A drawer's front panel is 2 cm deep (sim::World): the wheels come off it onto the contents as
+// off a ramp's top
+constexpr double kPanelDrop_m = kRampTopDrop_m;
+constexpr int kMaxBridgeBlocks = 4;    // 2 wedges + 4 blocks = 480 mm
+constexpr double kZone_m = 0.25;       // the goal zone's side
+constexpr double kZoneInset_m = 0.18;  // its centre this far inside the surface (half diagonal)
 
 const library::DesignOptions& Design() {
   static const library::DesignOptions d;
@@ -789,38 +799,44 @@ WorldAnswer AnswerGap(double gap_m, int wedges, int blocks) {
                       (2 + k) * kPiece_m - 2 * support, gap_m)};
 }
 
+bool RampTopReaches(int wedges, double surface_m) {
+  const double top = wedges * kPiece_m;
+  return surface_m - top <= kRampTopRise_m + 1e-9 && top - surface_m <= kRampTopDrop_m + 1e-9;
+}
+
 WorldAnswer AnswerLedge(double h, int modules, int wedges, int blocks, int assembled_wedges) {
   if (modules >= kClimbModules && h <= kClimbUnaided_m + 1e-9)
     return {true, fmt::format("Proboscis ({} modules) climbs the {:.3f} m ledge unaided (design "
                               "library: up to {:.2f} m)",
                               kClimbModules, h, kClimbUnaided_m)};
-  const double step = Design().max_top_step_m;
+  // the window is narrower than a wedge's rise: one ramp height at most reaches the ledge
   const int n = static_cast<int>(std::lround(h / kPiece_m));
-  const auto reaches = [&](int wedges_n) {
-    return wedges_n >= 1 && std::abs(wedges_n * kPiece_m - h) <= step + 1e-9;
-  };
+  const auto reaches = [&](int wedges_n) { return wedges_n >= 1 && RampTopReaches(wedges_n, h); };
+  const std::string window =
+      fmt::format("within the step climbRamp takes ({:.3f} m up, {:.3f} m down) of", kRampTopRise_m,
+                  kRampTopDrop_m);
   if (assembled_wedges > 0 && reaches(assembled_wedges))
-    return {true, fmt::format("the assembled ramp of {} wedges ({:.2f} m) reaches within {:.2f} m "
-                              "of the {:.3f} m ledge",
-                              assembled_wedges, assembled_wedges * kPiece_m, step, h)};
+    return {true, fmt::format("the assembled ramp of {} wedges ({:.2f} m) ends {} the {:.3f} m "
+                              "ledge",
+                              assembled_wedges, assembled_wedges * kPiece_m, window, h)};
   if (!reaches(n)) {
     return {false,
             fmt::format("the {:.3f} m ledge is too high to drive onto, {} and no ramp's top (a "
-                        "multiple of {:.2f} m) lies within {:.2f} m of it",
+                        "multiple of {:.2f} m) ends {} it",
                         h,
                         modules >= kClimbModules
                             ? "too high for Proboscis"
                             : fmt::format("no configuration of {} modules climbs a ledge", modules),
-                        kPiece_m, step)};
+                        kPiece_m, window)};
   }
   if (wedges >= n && blocks >= RampBlocks(n))
     return {true, fmt::format(
-                      "{} reaches within {:.2f} m of the {:.3f} m ledge",
+                      "{} ends {} the {:.3f} m ledge",
                       n == 1 ? std::string("a ramp of one wedge")
                              : fmt::format("a ramp of {} wedges on stacks of 0..{} blocks "
                                            "({} block{})",
                                            n, n - 1, RampBlocks(n), RampBlocks(n) == 1 ? "" : "s"),
-                      step, h)};
+                      window, h)};
   return {false, fmt::format("the {:.3f} m ledge needs a ramp of {}{}; the robot's ground has {} "
                              "loose{}",
                              h, Pieces(n, RampBlocks(n)),
@@ -846,7 +862,14 @@ WorldAnswer AnswerDrawer(const DrawerQuestion& q) {
                                "ledge of contents to climb onto",
                                q.lowest_contents_m)};
   const double ledge = b1 + q.lowest_contents_m;
-  const WorldAnswer climb = AnswerLedge(ledge, q.modules, q.wedges, q.blocks, q.assembled_wedges);
+  // onto the contents from the drawer's side, over its walls (2 cm under its top: no higher than
+  // full contents), or from its open end, over the front panel (its top t1) and down onto them
+  WorldAnswer climb = AnswerLedge(ledge, q.modules, q.wedges, q.blocks, q.assembled_wedges);
+  if (!climb.feasible && t1 - ledge <= kPanelDrop_m + 1e-9) {
+    const WorldAnswer front = AnswerLedge(t1, q.modules, q.wedges, q.blocks, q.assembled_wedges);
+    if (front.feasible)
+      climb = {true, fmt::format("over the front panel's top ({:.3f} m): {}", t1, front.reason)};
+  }
   if (!climb.feasible) return {false, "onto the lowest drawer's contents: " + climb.reason};
   const double b2 = q.second_bottom_m, t2 = b2 + q.second_height_m;
   if (!(b2 < ledge + kArmHigh_m && t2 > ledge + kArmLow_m))

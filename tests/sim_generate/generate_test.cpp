@@ -10,8 +10,10 @@
 #include <map>
 #include <string>
 
+#include "../sim/sim_test_support.hpp"
 #include "rampart/common/error.hpp"
 #include "rampart/sim/scenario.hpp"
+#include "rampart/sim/simulator.hpp"
 #include "rampart/sim/world.hpp"
 #include "support/test_support.hpp"
 
@@ -20,7 +22,7 @@ namespace {
 
 GenerateOptions Shipped() {
   GenerateOptions o;
-  o.base_dir = testing::SourceDir() / "data" / "tasks";
+  o.base_dir = rampart::testing::SourceDir() / "data" / "tasks";
   return o;
 }
 
@@ -226,6 +228,37 @@ TEST(GeneratedWorlds, LedgeAnswersFollowTheRampAndClimbingRules) {
   EXPECT_FALSE(AnswerLedge(0.06, 3, 0, 0).feasible);
   EXPECT_TRUE(AnswerLedge(0.06, 3, 1, 0).feasible);   // one wedge, top 2 cm above
   EXPECT_FALSE(AnswerLedge(0.03, 3, 6, 6).feasible);  // a wedge would stand 5 cm above it
+  // the step climbRamp takes at the ramp's top: 15 mm up, 20 mm down
+  EXPECT_TRUE(AnswerLedge(0.174, 3, 2, 1).feasible);
+  EXPECT_FALSE(AnswerLedge(0.18, 3, 2, 1).feasible);  // 2 cm above ramp-160's top
+  EXPECT_FALSE(AnswerLedge(0.13, 3, 2, 1).feasible);  // 3 cm below it
+  EXPECT_FALSE(AnswerLedge(0.13, 3, 6, 6).feasible);  // and 5 cm above ramp-80's
+  EXPECT_NE(AnswerLedge(0.13, 3, 6, 6)
+                .reason.find("within the step climbRamp takes (0.015 m up, 0.020 m down)"),
+            std::string::npos);
+}
+
+// The answer's ramp rule is the simulator's physics: a wedge set against a platform and climbed
+// with climbRamp gets onto it when RampTopReaches says so. The simulator's own edges in this
+// geometry lie a few millimetres beyond the rule's (14 mm up: the robot's height lags its 20 Hz
+// ticks on the slope; 25 mm down), inside the centimetre by which a generated world's deciding
+// height stays clear of the rule's edges, so the heights here stay 5 mm or more inside or 10 mm
+// or more outside the rule's window.
+TEST(GeneratedWorlds, TheRampRuleIsWhatTheSimulatorsClimbRampDoes) {
+  for (const double h : {0.045, 0.05, 0.065, 0.07, 0.08, 0.09, 0.105, 0.11, 0.12}) {
+    SCOPED_TRACE(h);
+    const Scenario s = testing::Parse(testing::ScenarioText(
+        "    - {type: wedge, name: ramp, center: [0.5, 0], tag: 4}\n" +
+            fmt::format("    - {{type: box, name: platform, center: [0.79, 0], size: [0.5, 0.6, "
+                        "{}]}}\n",
+                        h),
+        "{pose: [0.2, 0, 0], modules: 3}"));
+    Simulator dut(s);
+    const planner::BehaviourStatus st =
+        dut.RunToCompletion(planner::ClimbRamp{Pose2(0.3, 0, 0), 0.4});
+    EXPECT_EQ(st.succeeded(), RampTopReaches(1, h)) << st.message;
+    EXPECT_EQ(std::abs(dut.TrueZ() - h) < 1e-6, RampTopReaches(1, h));
+  }
 }
 
 TEST(GeneratedWorlds, DrawerAnswersFollowTheTask) {
@@ -243,6 +276,29 @@ TEST(GeneratedWorlds, DrawerAnswersFollowTheTask) {
   DrawerQuestion high = exp1;  // the second drawer's front above the arm's reach from the top
   high.second_bottom_m = 0.36;
   EXPECT_FALSE(AnswerDrawer(high).feasible);
+  // contents 2 cm under the top: ramp-160 ends 2.3 cm above them (too deep a drop from the
+  // side), but 0.3 mm above the front panel's top, whose 2 cm down onto them the wheels take
+  DrawerQuestion lip = exp1;
+  lip.lowest_bottom_m = 0.01;
+  lip.lowest_height_m = 0.147;
+  lip.lowest_contents_m = 0.127;
+  EXPECT_TRUE(AnswerDrawer(lip).feasible);
+  EXPECT_NE(AnswerDrawer(lip).reason.find("over the front panel's top (0.157 m)"),
+            std::string::npos);
+  // contents 1.7 cm under a 12.3 cm top: one wedge's top 2.6 cm under the contents, 4.3 cm under
+  // the panel; ramp-160's 5.4 cm above them: no ramp's top meets either
+  DrawerQuestion low = exp1;
+  low.lowest_bottom_m = 0.008;
+  low.lowest_height_m = 0.115;
+  low.lowest_contents_m = 0.098;
+  low.second_bottom_m = 0.132;
+  low.wedges = 3;
+  low.blocks = 6;
+  EXPECT_FALSE(AnswerDrawer(low).feasible);
+  low.lowest_contents_m = 0.108;  // 11.6 cm from the floor: under the panel's 12.3 cm
+  EXPECT_FALSE(AnswerDrawer(low).feasible);
+  low.lowest_height_m = low.lowest_contents_m = 0.087;  // 9.5 cm, flush: 1.5 cm above a wedge
+  EXPECT_TRUE(AnswerDrawer(low).feasible);
 }
 
 TEST(GeneratedWorlds, ADrawerWorldsLabelLiesWhollyOnTheSurfaceItIsStuckOn) {
@@ -300,19 +356,19 @@ TEST(GeneratedWorlds, TheLabelIsMovedTheLeastOntoOneSurface) {
 }
 
 TEST(GeneratedWorlds, UnknownFamiliesAndImpossibleRangesAreInputErrors) {
-  EXPECT_EQ(testing::InputErrorOf([] { ParseWorldFamily("bridge"); }),
+  EXPECT_EQ(rampart::testing::InputErrorOf([] { ParseWorldFamily("bridge"); }),
             "unknown world family 'bridge' (known: gap, ledge, drawer, two-structures, none)");
   GenerateOptions o = Shipped();
   o.gap_min_m = 7;
   o.gap_max_m = 8;
-  EXPECT_NE(testing::InputErrorOf([&] {
+  EXPECT_NE(rampart::testing::InputErrorOf([&] {
               GenerateWorld(WorldFamily::kGap, 1, o);
             }).find("does not fit in a 6 m room"),
             std::string::npos);
   o = Shipped();
   o.ledge_min_m = 0.2;
   o.ledge_max_m = 0.1;
-  EXPECT_NE(testing::InputErrorOf([&] { CheckGenerateOptions(o); }).find("ledge heights"),
+  EXPECT_NE(rampart::testing::InputErrorOf([&] { CheckGenerateOptions(o); }).find("ledge heights"),
             std::string::npos);
 }
 
@@ -324,7 +380,8 @@ TEST(GeneratedWorlds, RedrawsAreCountedAndTooManyAreReportedWithTheLastProblem) 
   while (g.redraws == 0 && seed < 100) g = GenerateWorld(WorldFamily::kGap, ++seed, o);
   ASSERT_GT(g.redraws, 0);
   o.max_redraws = g.redraws - 1;
-  const std::string e = testing::InputErrorOf([&] { GenerateWorld(WorldFamily::kGap, seed, o); });
+  const std::string e =
+      rampart::testing::InputErrorOf([&] { GenerateWorld(WorldFamily::kGap, seed, o); });
   EXPECT_NE(e.find(fmt::format("gap worlds: no valid world in {} draws", g.redraws)),
             std::string::npos)
       << e;
@@ -332,7 +389,7 @@ TEST(GeneratedWorlds, RedrawsAreCountedAndTooManyAreReportedWithTheLastProblem) 
 }
 
 TEST(ScenarioExpectation, IsReadAndBadValuesNameTheLine) {
-  const std::filesystem::path dir = testing::TempDir();
+  const std::filesystem::path dir = rampart::testing::TempDir();
   { std::ofstream(dir / "t.task") << "visit goal\n"; }
   const std::string head =
       "name: t\ntask: t.task\nworld:\n  objects: []\nrobot: {pose: [0, 0, 0]}\n";
@@ -342,11 +399,12 @@ TEST(ScenarioExpectation, IsReadAndBadValuesNameTheLine) {
   EXPECT_FALSE(s.expect->feasible);
   EXPECT_EQ(s.expect->reason, "too wide");
   EXPECT_FALSE(ParseScenario(head, "s.yaml", dir).expect.has_value());
-  EXPECT_EQ(testing::InputErrorOf([&] { ParseScenario(head + "expect: maybe\n", "s.yaml", dir); }),
+  EXPECT_EQ(rampart::testing::InputErrorOf(
+                [&] { ParseScenario(head + "expect: maybe\n", "s.yaml", dir); }),
             "s.yaml:6:9: expect must be 'complete' or 'cannot', got 'maybe'");
-  EXPECT_EQ(
-      testing::InputErrorOf([&] { ParseScenario(head + "expect_reason: why\n", "s.yaml", dir); }),
-      "s.yaml:6:16: 'expect_reason' without 'expect' (complete or cannot)");
+  EXPECT_EQ(rampart::testing::InputErrorOf(
+                [&] { ParseScenario(head + "expect_reason: why\n", "s.yaml", dir); }),
+            "s.yaml:6:16: 'expect_reason' without 'expect' (complete or cannot)");
 }
 
 }  // namespace

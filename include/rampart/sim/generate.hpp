@@ -93,11 +93,17 @@ std::filesystem::path ShippedTaskDir();
  */
 WorldAnswer AnswerGap(double gap_m, int wedges, int blocks);
 
+/** Whether the simulator's climbRamp gets from the top of a ramp of @p wedges 45° wedges
+ * (wedges × 80 mm high) onto a surface @p surface_m high: at most 15 mm above the top (the step
+ * any cluster drives over; climbRamp lifts the front over none) and at most 20 mm below it (the
+ * drop the wheels take as the wedge's 45° slope over their 2 cm window; docs/simulation.md). */
+bool RampTopReaches(int wedges, double surface_m);
+
 /**
  * A ledge of @p height_m from the robot's ground: feasible when a configuration of the design
- * library climbs it with @p modules (Proboscis: four modules, up to 7 cm), or when a ramp reaches
- * within library::DesignOptions::max_top_step_m of its top: n = round(h / 80 mm) 45° wedges on
- * stacks of 0 … n−1 blocks, from @p wedges and @p blocks lying loose, or an assembled ramp of
+ * library climbs it with @p modules (Proboscis: four modules, up to 7 cm), or when a ramp's top
+ * reaches it as climbRamp climbs (RampTopReaches): n = round(h / 80 mm) 45° wedges on stacks of
+ * 0 … n−1 blocks, from @p wedges and @p blocks lying loose, or an assembled ramp of
  * @p assembled_wedges wedges (0: none) used whole (its magnets hold it together; the arm carries
  * it as one).
  */
@@ -113,8 +119,10 @@ struct DrawerQuestion {
 };
 /** Feasible when the lowest drawer's front is in the arm's band (2-18 cm above the floor), it is
  * full (contents within 2 cm of its top, so that they, not its walls, are the ledge), the ledge
- * of its contents is climbed (AnswerLedge), and the second drawer's front is in the arm's band
- * from the top of those contents. */
+ * of its contents is climbed (AnswerLedge: from the drawer's side, over walls no higher than the
+ * contents; or from its open end onto the front panel's top, 0-2 cm above the contents, and down
+ * the 2 cm deep panel onto them), and the second drawer's front is in the arm's band from the top
+ * of those contents. */
 WorldAnswer AnswerDrawer(const DrawerQuestion& q);
 
 /** Where the drawer family's label is stuck: its centre's height and whether on a drawer's front
