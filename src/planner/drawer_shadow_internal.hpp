@@ -19,6 +19,9 @@ namespace rampart::planner {
 /** A front panel stands at least this high above the robot's ground (a drawer's front is 8 cm or
  * more; the floor's noise and a tag's relief are millimetres). */
 constexpr double kPanelMinRise_m = 0.05;
+/** A cell behind the panel no higher than this above the robot's ground reads the floor (its
+ * noise: millimetres), as the contents' test below takes it (z > ground + this). */
+constexpr double kUnderDrawerFloor_m = 0.01;
 /** Below this the panel's top and the contents are one level for the map already: Inpaint
  * (NavigationOptions::inpaint_flatness_m, 1 cm) fills an unknown cell between such cells. */
 constexpr double kPanelShadowMinStep_m = 0.01;
@@ -33,10 +36,12 @@ constexpr double kPanelShadowMinStep_m = 0.01;
  * pull). Along lines across @p fronts (origin on the drawers' fronts under the label, +x out of
  * the desk toward the robot), @p half_width_m either side, from @p reach_m out toward the desk:
  * the first known cell at least kPanelMinRise_m above @p ground_z is the panel; the run of unknown
- * cells after it, when the first known cell beyond lies at least kPanelShadowMinStep_m lower than
- * the panel (and above the ground) and the run is no longer than that shadow (plus one cell),
- * takes that cell's height. A filled cell keeps no variance and no count: the next frame that
- * sees it replaces it. @returns the number of cells filled.
+ * cells after it (and of cells at the ground's level: the floor under the drawer seen through the
+ * gap below its front, which lies in the same shadow), when the first known cell beyond lies at
+ * least kPanelShadowMinStep_m lower than the panel (and above the ground) and the run is no
+ * longer than that shadow (plus one cell), takes that cell's height. A filled cell keeps no
+ * variance and no count: the next frame that sees it replaces it. @returns the number of cells
+ * filled.
  */
 inline int FillPanelShadow(map::ElevationMap& m, const Pose2& fronts, double ground_z,
                            const Eigen::Vector3d& camera, double reach_m, double half_width_m) {
@@ -64,7 +69,12 @@ inline int FillPanelShadow(map::ElevationMap& m, const Pose2& fronts, double gro
         }
         continue;
       }
-      if (!std::isfinite(z)) {
+      // a cell at the ground's level behind the panel lies in its shadow too: from over the
+      // panel's top no ray reaches the ground within panel_z D / (z_camera - panel_z) behind it
+      // (longer than the contents' shadow the run is held to below), so such a reading is the
+      // floor under the drawer, seen through the gap below its front (a drawer on runners), not
+      // its inside
+      if (!std::isfinite(z) || z <= ground_z + kUnderDrawerFloor_m) {
         run.push_back(k);
         continue;
       }
@@ -78,7 +88,7 @@ inline int FillPanelShadow(map::ElevationMap& m, const Pose2& fronts, double gro
       const double rise = camera.z() - panel;
       const double shadow =
           rise > 0.02 ? (panel - z) * (panel_at - camera.head<2>()).norm() / rise : -1.0;
-      if (panel - z >= kPanelShadowMinStep_m && z > ground_z + 0.01 &&
+      if (panel - z >= kPanelShadowMinStep_m && z > ground_z + kUnderDrawerFloor_m &&
           static_cast<double>(run.size()) * res <= shadow + res) {
         for (const std::size_t r : run) {
           h[r] = static_cast<float>(z);

@@ -71,6 +71,44 @@ TEST(PanelShadow, ContentsUnderTheTopOfAShallowDrawerAreFilledBehindThePanel) {
   EXPECT_NEAR(m.heights()[m.LinearIndex(p->x(), p->y())], 0.123, 1e-6);
 }
 
+TEST(PanelShadow, TheFloorSeenUnderTheDrawerBehindItsPanelIsTakenAsItsShadow) {
+  // a drawer 2.5 cm above the floor: through the gap below its front the camera sees the floor
+  // under it, 6 cm behind the panel, where the contents are hidden from above
+  const Eigen::Vector3d camera(1.0, 0.0, 0.30);
+  map::ElevationMap m = Drawer(0.123, 0.106, camera);
+  for (int iy = 0; iy < m.size_y(); ++iy) {
+    for (int ix = 0; ix < m.size_x(); ++ix) {
+      const Position2 c = m.CellCenter(map::Index(ix, iy));
+      if (std::abs(c.y()) < 0.2 && c.x() >= 0.19 && c.x() < 0.23)
+        m.heights()[m.LinearIndex(ix, iy)] = 0.002f;
+    }
+  }
+  EXPECT_GT(FillPanelShadow(m, kFronts, 0.0, camera, 0.35, 0.30), 40);
+  const auto i = m.IndexAt(Position2(0.21, 0.0));
+  ASSERT_TRUE(i);
+  EXPECT_NEAR(m.heights()[m.LinearIndex(i->x(), i->y())], 0.106, 1e-6);
+  EXPECT_EQ(Unknown(m, 0.10, 0.23), 0);
+}
+
+TEST(PanelShadow, AnEmptyDrawersFloorLongerThanThePanelsShadowIsLeftAsSeen) {
+  // an empty drawer: its inside at the floor's level for 21 cm behind the panel, then its back
+  // wall 2 cm under the panel's top; the wall's shadow from 0.75 m is 9 cm: the floor is seen
+  // there, not hidden, and stays the floor
+  const Eigen::Vector3d camera(1.0, 0.0, 0.30);
+  map::ElevationMap m = Drawer(0.123, 0.103, camera);
+  for (int iy = 0; iy < m.size_y(); ++iy) {
+    for (int ix = 0; ix < m.size_x(); ++ix) {
+      const Position2 c = m.CellCenter(map::Index(ix, iy));
+      if (std::abs(c.y()) < 0.2 && c.x() >= 0.02 && c.x() < 0.23)
+        m.heights()[m.LinearIndex(ix, iy)] = 0.005f;
+    }
+  }
+  EXPECT_EQ(FillPanelShadow(m, kFronts, 0.0, camera, 0.35, 0.30), 0);
+  const auto i = m.IndexAt(Position2(0.15, 0.0));
+  ASSERT_TRUE(i);
+  EXPECT_NEAR(m.heights()[m.LinearIndex(i->x(), i->y())], 0.005, 1e-6);
+}
+
 TEST(PanelShadow, AnUnknownRunLongerThanThePanelsShadowIsLeftUnknown) {
   // an unknown strip of 12 cm where the heights explain 6 cm: not the panel's shadow (something
   // else hid it, a hole may be there)
