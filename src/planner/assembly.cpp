@@ -222,17 +222,43 @@ MaybeEnd Executor::Build(Plan& plan, int snap, const Position2& goal) {
                                                                    : Learn::kAlways;
         // the pieces placed and seen, seen again from the stance (RetargetAtStance)
         const std::vector<int> anchors(seen_placed.begin(), seen_placed.end());
-        // the neighbour as seen in the look after the release, if it was (PlaceAt)
-        const auto seen_target = [&]() -> std::optional<Pose2> {
+        // a piece set on its neighbour (a block below it) joins it only within kStackTol_m:
+        // no magnet pulls it over the block (they pull sideways, on the layer it rests on)
+        const bool stacked = nb && RestsOn(d)[k] == static_cast<int>(*nb);
+        // the neighbour as seen in the look after the release, if it was (PlaceAt); a block
+        // under the piece is covered by it, and the pieces of its level seen in that look say
+        // where it is (confirm_stack)
+        const auto seen_target = [&]() -> std::optional<SameLookTarget> {
           if (!nb) return std::nullopt;
-          const SeenPiece& n = belief_.pieces().at(plan.tags[*nb]);
-          if (n.sightings == 0 || n.inferred || robot_.Now() - n.seen_s > 0.5) return std::nullopt;
-          return AgainstNeighbour(d, site, *nb, plan.tags[*nb], k, false,
-                                  checkable ? kMagnetSpare_m : 0.0);
+          const int tag_nb = plan.tags[*nb];
+          const SeenPiece& n = belief_.pieces().at(tag_nb);
+          if (n.sightings > 0 && !n.inferred && robot_.Now() - n.seen_s <= 0.5)
+            return SameLookTarget{
+                AgainstNeighbour(d, site, *nb, tag_nb, k, false, checkable ? kMagnetSpare_m : 0.0),
+                stacked ? kStackTol_m : tol_m};
+          if (!stacked || !checkable) return std::nullopt;
+          const std::optional<Pose2> support = LayerSeenNow(d, site, *nb, placed, plan.tags);
+          if (!support) return std::nullopt;
+          const Pose2 was = n.pose;
+          // the block's belief follows: a placement again is aimed at it as seen now
+          belief_.mutable_pieces()[tag_nb].pose = *support;
+          const Pose2 on = AgainstNeighbour(d, site, *nb, tag_nb, k, false, 0.0);
+          const SeenPiece& p = belief_.pieces().at(tag);
+          Confirm(ConfirmKind::kStack,
+                  fmt::format("piece {} on block {}: the block, covered, is at {} as the pieces "
+                              "of its level seen now put it ({:.3f} m from its last sighting); "
+                              "the piece lies {:.3f} m from where the block puts it (within "
+                              "{:.3f} m joins)",
+                              tag, tag_nb, support->ToString(),
+                              (support->translation() - was.translation()).norm(),
+                              (p.pose.translation() - on.translation()).norm(), kStackTol_m));
+          return SameLookTarget{on, kStackTol_m};
         };
         RAMPART_ASSIGN_OR_END(
-            PlaceCheck c, PlaceAt(tag, target, stance, "place" + kind, {tag}, tol_m, tol_rad, learn,
-                                  std::nullopt, joint, anchors, seen_target));
+            PlaceCheck c,
+            PlaceAt(tag, target, stance, "place" + kind, {tag}, tol_m, tol_rad, learn, std::nullopt,
+                    joint, anchors, seen_target,
+                    stacked && checkable ? std::optional<int>(plan.tags[*nb]) : std::nullopt));
         if (covered && !c.landed && c.seen) {
           // recovery covered_joint: off the joint's tolerance but within the loose one, which
           // would have taken it; past the recovery cap it is taken so, as without recovery
@@ -269,6 +295,18 @@ MaybeEnd Executor::Build(Plan& plan, int snap, const Position2& goal) {
         }
         if (c.seen && nb && attempt > 0)
           joined_pair = DraggedNeighbour(d, target, *nb, plan.tags[*nb], k, tag);
+        // a piece that came to rest higher than the arm lifts from (a wedge on two blocks) is
+        // not picked up again: the pick-up would fail, and where it lies is the best it gets
+        if (c.seen && !WithinArmsLift(belief_.pieces().at(tag))) {
+          Emit("note",
+               fmt::format("piece {} landed off its target; its tag is seen {:.3f} m "
+                           "above the robot's ground, higher than the arm lifts from: "
+                           "it stays",
+                           tag, belief_.pieces().at(tag).z_top_m - robot_.EstimatedPose().z_m));
+          placed.push_back(k);
+          seen_placed.insert(tag);
+          break;
+        }
         if (!PlaceAgain(attempt, tag)) {
           return End(Outcome::kFailed, EndReason::kPlacementOutOfTolerance,
                      fmt::format("piece {} could not be placed within tolerance", tag), "hardware");

@@ -1,6 +1,8 @@
 /** @file
  * The mission executor's assembly executor: joints, lifts, rejoin, replacement.
  */
+#include <limits>
+
 #include "planner/executor_internal.hpp"
 
 namespace rampart::planner::internal {
@@ -125,8 +127,47 @@ std::vector<int> Executor::RestsOn(const Design& d) {
   return rests_on;
 }
 
-/** The slot already placed that slot @p k of @p d joins (the nearest one, beside or under it),
- * if any. */
+/** stacked_joint: where slot @p j of @p d stands, as a placed slot of its own level (of
+ * @p placed, pieces @p tags) seen in the look just taken puts it: that piece's sighting moved
+ * by the design's relative pose from its slot to @p j's (in the frame of @p site, a block's
+ * heading taken in the quarter turn of its slot's). A piece set on @p j covers its tag, but the
+ * pieces of its level were pulled flush against it by the magnets (side joints, within
+ * millimetres), so they say where it is in the same frame as the piece on it. Of those seen, the
+ * one whose sighting errs least at @p j: a tag's position within kTagSeen_m, its heading within
+ * kBlockHeadingRad for a block (a flat square tag seen from above) and kWedgeHeadingRad for a
+ * wedge (its tag on the 45 deg incline), the heading's error growing with the distance between
+ * the slots. @returns nullopt when none of them was seen in that look. */
+std::optional<Pose2> Executor::LayerSeenNow(const Design& d, const Pose2& site, std::size_t j,
+                                            const std::vector<std::size_t>& placed,
+                                            const std::vector<int>& tags) const {
+  std::optional<Pose2> best;
+  double best_err = std::numeric_limits<double>::infinity();
+  for (const std::size_t m : placed) {
+    if (m == j || d.pieces[m].level != d.pieces[j].level) continue;
+    const auto it = belief_.pieces().find(tags[m]);
+    if (it == belief_.pieces().end() || it->second.sightings == 0 || it->second.inferred ||
+        robot_.Now() - it->second.seen_s > 0.5)
+      continue;
+    const bool block = d.pieces[m].kind == PieceKind::kBlock;
+    const Pose2 rel = d.pieces[m].pose.Inverse() * d.pieces[j].pose;
+    const double err = std::hypot(
+        kTagSeen_m, rel.translation().norm() * (block ? kBlockHeadingRad : kWedgeHeadingRad));
+    if (err >= best_err) continue;
+    // the sighting in the site's frame, a block's heading in its slot's quarter turn
+    Pose2 seen = site.Inverse() * it->second.pose;
+    if (block)
+      seen = Pose2(
+          seen.translation(),
+          d.pieces[m].pose.yaw() + std::remainder(seen.yaw() - d.pieces[m].pose.yaw(), kPi / 2));
+    best_err = err;
+    best = site * seen * rel;
+  }
+  return best;
+}
+
+/** The slot already placed that slot @p k of @p d joins (the nearest one, beside or under it;
+ * of two as near, the one beside it on its level, whose face the magnets pull it against), if
+ * any. */
 std::optional<std::size_t> Executor::PlacedNeighbour(const Design& d, std::size_t k,
                                                      const std::vector<std::size_t>& placed) {
   std::optional<std::size_t> best;
@@ -135,7 +176,8 @@ std::optional<std::size_t> Executor::PlacedNeighbour(const Design& d, std::size_
     const double dz = 0.08 * (d.pieces[k].level - d.pieces[j].level);
     const double dist =
         std::hypot((d.pieces[k].pose.translation() - d.pieces[j].pose.translation()).norm(), dz);
-    if (dist <= best_d) {
+    const bool beside = d.pieces[j].level == d.pieces[k].level;
+    if (dist < best_d - 1e-6 || (dist <= best_d + 1e-6 && beside)) {
       best_d = dist;
       best = j;
     }

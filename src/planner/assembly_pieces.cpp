@@ -15,6 +15,14 @@ bool Executor::OnRobotsGround(const SeenPiece& p) const {
          (p.kind == PieceKind::kWedge && std::abs(base - 0.08 - z) < 0.03);
 }
 
+/** The arm can lift the piece again from the robot's ground: its base (the tag's height less
+ * the tag's height above it, as OnRobotsGround) lies at most kArmLift_m above that ground, as a
+ * piece set on one block does and one on two blocks does not. */
+bool Executor::WithinArmsLift(const SeenPiece& p) const {
+  const double base = p.z_top_m - (p.kind == PieceKind::kBlock ? 0.08 : 0.04);
+  return base - robot_.EstimatedPose().z_m <= kArmLift_m;
+}
+
 int Executor::Available(PieceKind k) const {
   int n = 0;
   for (const auto& [tag, p] : belief_.pieces())
@@ -223,6 +231,21 @@ Pose2 Executor::RetargetAtStance(const Pose2& target, const std::vector<int>& an
   return release;
 }
 
+/** The arm's bias as the targets are corrected for it: the running mean of the errors learnt
+ * (place_bias_, bias_samples_ samples), its position and its heading each only where they lie
+ * beyond kArmBiasSigmas standard errors of the placement's own noise (kArmNoise_m, kArmNoiseRad
+ * a sample). Less is what the noise alone gives: a mean of one sample of it, subtracted from
+ * every later target, adds that sample's error to all of them (a stacked piece, which no magnet
+ * pulls over its support, then lands off by both). */
+Pose2 Executor::ArmBias() const {
+  if (bias_samples_ == 0) return Pose2();
+  const double n = std::sqrt(static_cast<double>(bias_samples_));
+  const bool along = place_bias_.translation().norm() > kArmBiasSigmas * kArmNoise_m / n;
+  const bool turned = std::abs(place_bias_.yaw()) > kArmBiasSigmas * kArmNoiseRad / n;
+  return Pose2(along ? place_bias_.x() : 0.0, along ? place_bias_.y() : 0.0,
+               turned ? place_bias_.yaw() : 0.0);
+}
+
 /** Places the carried piece (or structure) so that the piece @p ref_tag lands on @p target,
  * standing at @p stance. @returns landed false when it did not land within tolerance (after
  * which the caller re-picks). With a @p blocked_step (a ramp against its ledge), a placement the
@@ -232,9 +255,22 @@ Result<Executor::PlaceCheck> Executor::PlaceAt(
     int ref_tag, Pose2 target, Pose2 stance, const std::string& action,
     const std::vector<int>& carried_tags, double tol_m, double tol_rad, Learn learn,
     std::optional<Pose2> blocked_step, const std::function<std::optional<std::string>()>& joint,
-    const std::vector<int>& anchors, const std::function<std::optional<Pose2>()>& seen_target) {
+    const std::vector<int>& anchors,
+    const std::function<std::optional<SameLookTarget>()>& seen_target,
+    std::optional<int> sight_first) {
   int turned_stances = 0;  // turned_stance recoveries of this placement
+  bool sighted = false;    // sight_first: once a placement
   for (int attempt = 0;; ++attempt) {
+    // the piece carried kStance_m ahead hides its target's neighbourhood from the downward
+    // camera at the stance: the neighbour the target is computed from is seen first from
+    // kSightBack_m further back, and the target moves with it; the last approach adds only its
+    // own odometry error (1 % of scale and 4 mm per sqrt(m) over kSightBack_m: 2-3 mm)
+    if (sight_first && !sighted) {
+      sighted = true;
+      const Pose2 back = stance * Pose2(-kSightBack_m, 0, 0);
+      RAMPART_ASSIGN_OR_END(const Reach r, DriveTo(back.translation(), 0.02, back.yaw(), action));
+      if (r == Reach::kArrived) target = RetargetAtStance(target, {*sight_first});
+    }
     // the arm reaches 0.035-0.445 m ahead: a stance up to 6 cm off still places the piece
     RAMPART_ASSIGN_OR_END(Reach reach, DriveTo(stance.translation(), 0.02, stance.yaw(), action));
     if (reach == Reach::kNoPath) {
@@ -270,12 +306,19 @@ Result<Executor::PlaceCheck> Executor::PlaceAt(
         return End(Outcome::kFailed, EndReason::kPlaceStanceUnreachable, why, "navigation");
       continue;
     }
-    if (!anchors.empty()) target = RetargetAtStance(target, anchors);
+    // after sight_first, only that neighbour moves the target (the others were seen with it
+    // since, and a wedge's heading, 2-3 deg off from its tag on the incline, turns a target
+    // 15 cm away by 5-8 mm)
+    if (sight_first && sighted) {
+      target = RetargetAtStance(target, {*sight_first});
+    } else if (!anchors.empty()) {
+      target = RetargetAtStance(target, anchors);
+    }
     RAMPART_ASSIGN_OR_END(const library::Behaviour& b, Ensure(action, "flat", action));
     planner::Place cmd;
     // what the last placements taught about the arm's bias (recovery: mis-calibrated encoders
     // put every piece off by the same amount)
-    cmd.target = target * place_bias_.Inverse();
+    cmd.target = target * ArmBias().Inverse();
     last_command_ = cmd.target;
     RAMPART_ASSIGN_OR_END(const BehaviourStatus st, Execute(cmd, b.name, action));
     if (st.succeeded()) break;
@@ -306,7 +349,7 @@ Result<Executor::PlaceCheck> Executor::PlaceAt(
     // its tag faces away (a wedge's incline seen from behind) or is hidden: the best estimate
     // of where it is is where it was sent, moved by the arm's bias learnt so far
     SeenPiece& s = belief_.mutable_pieces()[ref_tag];
-    s.pose = last_command_ * place_bias_;
+    s.pose = last_command_ * ArmBias();
     s.sightings = 0;
     Emit("perception",
          fmt::format("placed piece {} not seen afterwards; taken to be at {}", ref_tag,
@@ -320,7 +363,10 @@ Result<Executor::PlaceCheck> Executor::PlaceAt(
   // the pose estimate since (the joint closes only within the magnets' pull of the neighbour as
   // it truly stands)
   if (seen_target) {
-    if (const std::optional<Pose2> now = seen_target()) target = *now;
+    if (const std::optional<SameLookTarget> now = seen_target()) {
+      target = now->target;
+      tol_m = now->tol_m;
+    }
   }
   const double err = (it->second.pose.translation() - target.translation()).norm();
   double yerr = std::abs(AngleDifference(it->second.pose.yaw(), target.yaw()));

@@ -13,6 +13,9 @@
 namespace rampart::planner::internal {
 
 constexpr double kStance_m = 0.30;  // the arm works on targets this far ahead (reach 0.035-0.445)
+// the arm grasps a piece whose base lies at most this far above the robot's ground (a piece set
+// on one block, 8 cm up; not one on two blocks, 16 cm up)
+constexpr double kArmLift_m = 0.10;
 // "visit ZONE" is done when the robot's centre is inside the zone's perceived extent shrunk by this
 // on every side (at most a quarter of the extent's smaller side, so a small zone has an inside)
 constexpr double kInZoneMargin_m = 0.03;
@@ -48,6 +51,25 @@ constexpr double kJoinTol_m = 0.020;  // a piece of a structure must abut its ne
 constexpr double kJoinTolRad = 0.14;  // 8 degrees
 constexpr double kRampBackOff_m = 0.01;  // a ramp refused by its ledge is set this much back
 constexpr double kLooseTol_m = 0.05;     // against a neighbour that could not be seen
+/** stacked_joint: a piece set on a block is picked up and placed again only when it lies farther
+ * than this from where the block puts it. A stacked joint closes only within 1.2 cm of its
+ * support's centre, and no magnet pulls a piece over the block below it (they pull sideways,
+ * against a face of the layer it rests on); the piece's tag and its support, as a layer-mate 8 cm
+ * away shows it, err by 3 mm together (1-2 mm a tag, a wedge's heading 2 deg over 8 cm). A piece
+ * seen nearer may have joined, and picking it up again would lift its support and all on it. */
+constexpr double kStackTol_m = 0.015;
+// stacked_joint: how far a placed piece's sighting by its tag errs (the downward camera, 1-2 mm
+// in position) and in heading: a block's flat tag seen from above, 0.3 deg; a wedge's on its
+// 45 deg incline, 2.5 deg
+constexpr double kTagSeen_m = 0.0015;
+constexpr double kBlockHeadingRad = 0.3 * kPi / 180.0;
+constexpr double kWedgeHeadingRad = 2.5 * kPi / 180.0;
+/** A piece set on a block is aimed from its support seen this far behind the placing stance: the
+ * piece carried kStance_m ahead (its far face 0.34 m ahead), lifted from the ground or from a
+ * block (its top up to 0.17 m up), hides the ground out to 0.44 m ahead from the downward camera
+ * 0.47 m above the robot's centre; from 0.20 m further back the support's tag (5.6 cm) lies
+ * 0.47-0.53 m ahead, in view. */
+constexpr double kSightBack_m = 0.20;
 // RetargetAtStance: a target re-computed from the stance farther than this from the first one is
 // against another sighting (a piece pulled along, a tag confused), not the estimate's drift (2-4 cm
 // between sightings minutes apart, twice that as a bound)
@@ -67,9 +89,18 @@ constexpr int kReplans = 2;
 constexpr double kJointSeenTol_m = 0.04;
 constexpr double kFeltFront_m = 0.05;     // a drive stopped at a drop: the edge this far ahead
 constexpr double kMagnetSpare_m = 0.003;  // a piece is sent this far off flush (magnets close it)
-constexpr double kLedgeRoom_m = 0.25;     // a platform's top must continue this far beside the ramp
-constexpr double kLedgeView_m = 0.90;     // a platform's ledge is looked at again from this far
-constexpr int kLedgeViewFrames = 6;       // fresh frames fused for that look
+/** The arm's bias learnt from re-perceived placements is applied only where its running mean lies
+ * beyond kArmBiasSigmas standard errors of what the placement's own noise gives: the arm's 4 mm
+ * and 1.5 deg a placement with the landing's sighting (1-2 mm; a wedge's heading 1 deg) make
+ * kArmNoise_m and kArmNoiseRad a sample, over sqrt(samples) for their mean. Three standard
+ * errors pass a mean of noise alone 1 % of the time (its length, in the plane) and 0.3 % (its
+ * heading), and a mis-calibrated encoder's 3 cm and 8 deg at the first sample. */
+constexpr double kArmNoise_m = 0.0045;
+constexpr double kArmNoiseRad = 1.8 * kPi / 180.0;
+constexpr double kArmBiasSigmas = 3.0;
+constexpr double kLedgeRoom_m = 0.25;  // a platform's top must continue this far beside the ramp
+constexpr double kLedgeView_m = 0.90;  // a platform's ledge is looked at again from this far
+constexpr int kLedgeViewFrames = 6;    // fresh frames fused for that look
 constexpr double kLedgeRelookMax_m =
     0.12;                            // a fresh edge farther than this from the map's is not taken
 constexpr double kGapView_m = 0.80;  // a gap is looked at again from this far before its middle

@@ -336,6 +336,12 @@ class Executor {
     bool landed = false;  ///< within tolerance of the target (or not seen: cannot be checked)
     bool seen = false;    ///< the piece was re-perceived after its release
   };
+  /** Where a released piece must lie as the look after its release shows its neighbour (PlaceAt's
+   * confirm in one frame), and within what. */
+  struct SameLookTarget {
+    Pose2 target;
+    double tol_m = kJoinTol_m;
+  };
 
   /** A gap feature measured wider than any structure of the pieces serves (the last Choose). */
   struct UnbridgedGap {
@@ -481,19 +487,22 @@ class Executor {
 
   // --- assembly executor: pick up and place pieces (assembly_pieces.cpp)
   bool OnRobotsGround(const SeenPiece& p) const;
+  bool WithinArmsLift(const SeenPiece& p) const;
   int Available(PieceKind k) const;
   bool AssignPieces(const Design& d, std::vector<int>* tags) const;
   MaybeEnd PickUp(int tag, const std::string& action);
   void ClearUnder(int tag);
   static BehaviourCommand PickUpCmd(int tag);
   Pose2 RetargetAtStance(const Pose2& target, const std::vector<int>& anchors);
+  Pose2 ArmBias() const;
   Result<PlaceCheck> PlaceAt(int ref_tag, Pose2 target, Pose2 stance, const std::string& action,
                              const std::vector<int>& carried_tags, double tol_m = kPlaceTol_m,
                              double tol_rad = kPlaceTolRad, Learn learn = Learn::kAlways,
                              std::optional<Pose2> blocked_step = std::nullopt,
                              const std::function<std::optional<std::string>()>& joint = {},
                              const std::vector<int>& anchors = {},
-                             const std::function<std::optional<Pose2>()>& seen_target = {});
+                             const std::function<std::optional<SameLookTarget>()>& seen_target = {},
+                             std::optional<int> sight_first = std::nullopt);
   std::optional<std::string> JoinedNeighbour(const Design& d, const Pose2& site, std::size_t j,
                                              int tag_j, std::size_t k, int tag,
                                              double since_s) const;
@@ -512,6 +521,9 @@ class Executor {
                                                 const std::vector<int>& tags) const;
   static int CoveringTag(const Design& d, std::size_t k, const std::vector<int>& tags);
   static std::vector<int> RestsOn(const Design& d);
+  std::optional<Pose2> LayerSeenNow(const Design& d, const Pose2& site, std::size_t j,
+                                    const std::vector<std::size_t>& placed,
+                                    const std::vector<int>& tags) const;
   static std::optional<std::size_t> PlacedNeighbour(const Design& d, std::size_t k,
                                                     const std::vector<std::size_t>& placed);
   Pose2 AgainstNeighbour(const Design& d, const Pose2& site, std::size_t j, int tag_j,

@@ -228,6 +228,15 @@ constexpr P kSightGap[] = {
     {"kSightGapAlong_m", kSightGapAlong_m, "m", "the camera's 5 cm mounting error along its axis"},
     {"kSightGapWidth_m", kSightGapWidth_m, "m",
      "a fit this much wider or narrower than the gap mapped is another edge"}};
+constexpr P kStack[] = {
+    {"kStackTol_m", kStackTol_m, "m",
+     "a stacked joint closes within 1.2 cm of its support, which no magnet pulls it over; the "
+     "piece's tag and its support's from a layer-mate 8 cm away err by 3 mm together: a piece "
+     "seen nearer may have joined, and lifting it would lift its support"},
+    {"kSightBack_m", kSightBack_m, "m",
+     "the piece carried 0.3 m ahead (up to 0.17 m up) hides the ground out to 0.44 m from the "
+     "downward camera; 0.2 m further back the support is in view"},
+    {"kJoinTolRad", kJoinTolRad, "rad", "8 deg: the magnets join pieces turned under 10 deg"}};
 
 constexpr int kReplaceRampCap = 3, kReplaceBridgeCap = 2, kFarLabelCap = 2, kLookCap = 2;
 
@@ -356,6 +365,9 @@ const std::array<RecoveryPolicy, kConfirmKinds> kConfirmations = {{
      "after the release: see the gap again; a bridge off it is placed again", 2, kRelookGap},
     {"sight_gap", U::kConfirmation, S::kConfirm,
      "before the release, holding the bridge: see the gap again and move the target", 2, kSightGap},
+    {"stacked_joint", U::kConfirmation, S::kConfirm,
+     "a piece set on a block: judged against the block as its layer-mates show it in the same look",
+     kSharedCap, kStack},
 }};
 
 }  // namespace

@@ -72,8 +72,9 @@ enum class ConfirmKind : std::uint8_t {
   kRemeasureGap,
   kRelookGap,
   kSightGap,
+  kStack,
 };
-inline constexpr std::size_t kConfirmKinds = 6;
+inline constexpr std::size_t kConfirmKinds = 7;
 
 /** How a policy is taken. */
 enum class PolicyUse : std::uint8_t {

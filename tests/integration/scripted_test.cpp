@@ -8,10 +8,12 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <regex>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "scripted_run.hpp"
@@ -579,6 +581,60 @@ TEST(ScriptedPlacement, ALowWedgeShortOfACoveredBlockIsSetAgainUntilTheJointClos
   EXPECT_GE(Recoveries(dut.log, "covered_joint"), 1);
   ASSERT_EQ(dut.log["structures"].size(), 1u);
   EXPECT_EQ(dut.log["structures"][0]["library_entry"], "ramp-160");
+  ExpectCompletedAsTheWorldConfirms(dut);
+}
+
+/** At the moment ramp-240 is reported assembled (taller-ledge), every piece set on a block truly
+ * stands within the stacked joint's capture (1.2 cm, the simulator's magnets) of the block under
+ * it: the upper layers are joined to the lower. */
+void ExpectTheRampsLayersJoined(const nlohmann::json& log) {
+  double at = -1;
+  for (const auto& e : Events(log, "structure"))
+    if (std::string(e["summary"]) == "ramp-240 assembled") at = e["t_s"];
+  ASSERT_GE(at, 0.0) << "ramp-240 never assembled";
+  const nlohmann::json* sample = nullptr;
+  for (const auto& t : log["timeline"])
+    if (double(t["t_s"]) <= at + 1e-6) sample = &t;
+  ASSERT_NE(sample, nullptr);
+  std::map<std::string, std::pair<double, double>> at_xy;
+  for (const auto& p : (*sample)["pieces"]) at_xy[p["id"]] = {p["pose"][0], p["pose"][1]};
+  // the ramp's stacks: block_c on block_b, wedge_b on block_a, wedge_c on block_c (the order the
+  // pieces' tags give the slots)
+  for (const auto& [upper, lower] : std::vector<std::pair<std::string, std::string>>{
+           {"block_c", "block_b"}, {"wedge_b", "block_a"}, {"wedge_c", "block_c"}}) {
+    const auto& u = at_xy.at(upper);
+    const auto& l = at_xy.at(lower);
+    EXPECT_LT(std::hypot(u.first - l.first, u.second - l.second), 0.012)
+        << upper << " on " << lower;
+  }
+}
+
+// taller-ledge without recovery, block_c (set on block_b, the ramp's first stacked piece) landing
+// 1.8 cm back from its first placement: its block, covered, is located by the pieces of its level
+// seen in the same look (stacked_joint), the piece is picked up and placed again from its block
+// seen from behind the carried piece's shadow, and the ramp's layers join.
+TEST(ScriptedPlacement, APieceSetOffTheBlockUnderItIsPlacedAgainUntilTheStackJoins) {
+  const ScriptedRun off = RunScripted(
+      "taller-ledge.yaml",
+      "  - {kind: displace_piece, piece: block_c, when: placement, n: 1, move: [-0.018, 0, 0]}\n",
+      {"--no-recovery"});
+  ASSERT_TRUE(off.log.is_object()) << off.cli.out << off.cli.err;
+  EXPECT_GE(Confirmations(off.log, "stacked_joint"), 1);
+  EXPECT_TRUE(AnySummary(off.log, "note", "correction (retry_place): piece 26"));
+  ExpectTheRampsLayersJoined(off.log);
+  ExpectCompletedAsTheWorldConfirms(off);
+}
+
+// taller-ledge, the ramp's first piece (block_b, placed alone) landing 1.2 cm off where the arm
+// put it (a one-off error, three times the arm's 4 mm): one such sample is not taken for the arm's
+// bias (kArmBiasSigmas), so the pieces set on blocks later are not sent 1.2 cm off, and the
+// ramp's layers join.
+TEST(ScriptedPlacement, AOneOffArmErrorIsNotTakenForTheArmsBias) {
+  const ScriptedRun dut = RunScripted(
+      "taller-ledge.yaml",
+      "  - {kind: displace_piece, piece: block_b, when: placement, n: 1, move: [0.012, 0, 0]}\n");
+  ASSERT_TRUE(dut.log.is_object()) << dut.cli.out << dut.cli.err;
+  ExpectTheRampsLayersJoined(dut.log);
   ExpectCompletedAsTheWorldConfirms(dut);
 }
 
