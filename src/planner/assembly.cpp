@@ -415,6 +415,11 @@ MaybeEnd Executor::Build(Plan& plan, int snap, const Position2& goal) {
       far_built = std::max(far_built, (axis.Inverse() * as_built[plan.tags[k]]).x());
     }
     const double longer = single || d.kind != "ramp" ? 0.0 : std::max(0.0, far_built - far_design);
+    // a ramp's top is its highest wedge's far end: an upper layer set back on the block under it
+    // (a stacked joint closes within 1.2 cm, and no magnet pulls it flush) leaves the top short
+    // of the far end below by as much, on top of the aim's kRampShort_m
+    const double top_back =
+        single || d.kind != "ramp" ? 0.0 : TopSetBack(d, plan.tags, axis, as_built);
     // recovery: the estimate may have drifted since the map located the feature (no tag is in
     // view while the structure is carried): the feature moves with the landmark's shift
     Pose2 feature = plan.pose;
@@ -453,8 +458,12 @@ MaybeEnd Executor::Build(Plan& plan, int snap, const Position2& goal) {
     const double short_of = d.kind == "ramp" && !single ? ramp_short_m_ : 0.0;
     if (d.kind == "ramp") ramp_ledge_ = feature;
     ramp_longer_ = longer;
+    // the ramp goes nearer its ledge by its top's set-back, at most by the aim's own shortfall:
+    // its far end below then at the ledge at most, where a placement into it is refused and
+    // backed off (kRampBackOff_m)
+    const double forward = std::clamp(top_back, 0.0, short_of);
     const Pose2 target =
-        feature * Pose2(-longer - short_of, 0, 0) * axis.Inverse() * ref_in_structure;
+        feature * Pose2(-longer - short_of + forward, 0, 0) * axis.Inverse() * ref_in_structure;
     const Pose2 stance = feature * Pose2(x_min - kStance_m, 0, 0);
     // a ramp that would go into its ledge (the estimate drifted toward it) backs off 1 cm at a
     // time: the wheels bridge a gap of up to 3 cm between its top and the ledge

@@ -165,6 +165,31 @@ std::optional<Pose2> Executor::LayerSeenNow(const Design& d, const Pose2& site, 
   return best;
 }
 
+/** How far the top of ramp @p d (the far end of its highest wedge, the farthest on its level)
+ * as built (@p as_built, by tag @p tags, in the frame @p axis fitted to it) lies back from its
+ * far end below (the farthest piece's, the lowest of those as far), beyond the design's own
+ * difference: an upper layer set
+ * back on its blocks. Negative when the top lies forward. 0 with no wedge. */
+double Executor::TopSetBack(const Design& d, const std::vector<int>& tags, const Pose2& axis,
+                            const std::map<int, Pose2>& as_built) {
+  std::optional<std::size_t> top, far;
+  for (std::size_t k = 0; k < d.pieces.size() && k < tags.size(); ++k) {
+    if (!as_built.count(tags[k])) return 0.0;
+    if (!far || d.pieces[k].pose.x() > d.pieces[*far].pose.x() + 1e-9 ||
+        (d.pieces[k].pose.x() > d.pieces[*far].pose.x() - 1e-9 &&
+         d.pieces[k].level < d.pieces[*far].level))
+      far = k;
+    if (d.pieces[k].kind != PieceKind::kWedge) continue;
+    if (!top || d.pieces[k].level > d.pieces[*top].level ||
+        (d.pieces[k].level == d.pieces[*top].level &&
+         d.pieces[k].pose.x() > d.pieces[*top].pose.x()))
+      top = k;
+  }
+  if (!top || !far) return 0.0;
+  const auto built_x = [&](std::size_t k) { return (axis.Inverse() * as_built.at(tags[k])).x(); };
+  return (built_x(*far) - built_x(*top)) - (d.pieces[*far].pose.x() - d.pieces[*top].pose.x());
+}
+
 /** The slot already placed that slot @p k of @p d joins (the nearest one, beside or under it;
  * of two as near, the one beside it on its level, whose face the magnets pull it against), if
  * any. */

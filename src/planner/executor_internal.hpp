@@ -521,6 +521,8 @@ class Executor {
                                                 const std::vector<int>& tags) const;
   static int CoveringTag(const Design& d, std::size_t k, const std::vector<int>& tags);
   static std::vector<int> RestsOn(const Design& d);
+  static double TopSetBack(const Design& d, const std::vector<int>& tags, const Pose2& axis,
+                           const std::map<int, Pose2>& as_built);
   std::optional<Pose2> LayerSeenNow(const Design& d, const Pose2& site, std::size_t j,
                                     const std::vector<std::size_t>& placed,
                                     const std::vector<int>& tags) const;

@@ -638,6 +638,37 @@ TEST(ScriptedPlacement, AOneOffArmErrorIsNotTakenForTheArmsBias) {
   ExpectCompletedAsTheWorldConfirms(dut);
 }
 
+// taller-ledge, the ramp's top wedge (wedge_c, on two blocks) landing 1 cm back on the block
+// under it (within the stacked joint's capture, so it joins, and above the arm's lift, so it
+// stays): the ramp is set nearer its ledge by that set-back (TopSetBack), its top truly within the
+// 3 cm the wheels bridge of the platform's face, and climbed.
+TEST(ScriptedPlacement, ARampsTopSetBackOnItsBlockIsSetNearerItsLedge) {
+  const ScriptedRun dut = RunScripted(
+      "taller-ledge.yaml",
+      "  - {kind: displace_piece, piece: wedge_c, when: placement, n: 1, move: [-0.010, 0, 0]}\n");
+  ASSERT_TRUE(dut.log.is_object()) << dut.cli.out << dut.cli.err;
+  double placed_at = -1;
+  for (const auto& e : Events(dut.log, "structure"))
+    if (std::string(e["summary"]).rfind("ramp-240 placed", 0) == 0) placed_at = e["t_s"];
+  ASSERT_GE(placed_at, 0.0);
+  const nlohmann::json* sample = nullptr;
+  for (const auto& t : dut.log["timeline"])
+    if (double(t["t_s"]) <= placed_at + 1e-6) sample = &t;
+  ASSERT_NE(sample, nullptr);
+  double face = 0;  // the platform's face toward the robot (the world's box, along x)
+  for (const auto& o : dut.log["world"]["objects"])
+    if (o["kind"] == "box") face = double(o["pose"][0]) - double(o["size_m"][0]) / 2;
+  for (const auto& p : (*sample)["pieces"]) {
+    if (p["id"] != "wedge_c") continue;
+    const double top = double(p["pose"][0]) + 0.04 * std::cos(double(p["pose"][5]));
+    EXPECT_GT(top, face - 0.03) << "the top's far end short of the face by more than the wheels "
+                                   "bridge";
+    EXPECT_LE(top, face + 1e-3);
+  }
+  EXPECT_TRUE(AnySummary(dut.log, "structure", "climbed ramp-240"));
+  ExpectCompletedAsTheWorldConfirms(dut);
+}
+
 // The same low wedge landing 3.2 cm short once only (a one-off slip of the arm): not yet. The
 // joint is held to its tolerance (covered_joint) and the wedge picked up again, but every later
 // placement of it is refused, "the target is occupied", and the run fails.
