@@ -509,7 +509,10 @@ MaybeEnd Executor::Build(Plan& plan, int snap, const Position2& goal) {
   if (single && assembly.Current())
     AssemblyStepDone(assembly, d, si, assembly.Current()->action, 0, "placed on the feature");
   result_.structures[si].z_m = robot_.EstimatedPose().z_m;
-  Emit("structure", fmt::format("{} placed at {}", d.name, plan.pose.ToString()), d.name, "placed");
+  // where it lies (fitted after the release), not where the plan first sent it: the sighting of
+  // the gap before the release may have moved it
+  Emit("structure", fmt::format("{} placed at {}", d.name, (frame * axis).ToString()), d.name,
+       "placed");
   // the feature's two regions are joined in the belief: the way between them is over the
   // structure, as it lies (the next action is resolved against that: UseJoinedWay)
   StructureLink link;
