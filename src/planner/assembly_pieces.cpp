@@ -6,20 +6,18 @@
 namespace rampart::planner::internal {
 
 /** The piece rests on the robot's ground (or, a wedge, on a block that does): the arm can
- * reach it from where the robot drives. A tag's height above its piece's base: a block's top
- * 8 cm, a wedge's mid-incline 4 cm. */
+ * reach it from where the robot drives. */
 bool Executor::OnRobotsGround(const SeenPiece& p) const {
-  const double base = p.z_top_m - (p.kind == PieceKind::kBlock ? 0.08 : 0.04);
+  const double base = PieceBaseZ(p);
   const double z = robot_.EstimatedPose().z_m;
   return std::abs(base - z) < 0.03 ||
          (p.kind == PieceKind::kWedge && std::abs(base - 0.08 - z) < 0.03);
 }
 
-/** The arm can lift the piece again from the robot's ground: its base (the tag's height less
- * the tag's height above it, as OnRobotsGround) lies at most kArmLift_m above that ground, as a
- * piece set on one block does and one on two blocks does not. */
+/** The arm can lift the piece again from the robot's ground: its base (PieceBaseZ) lies at most
+ * kArmLift_m above that ground, as a piece set on one block does and one on two blocks does not. */
 bool Executor::WithinArmsLift(const SeenPiece& p) const {
-  const double base = p.z_top_m - (p.kind == PieceKind::kBlock ? 0.08 : 0.04);
+  const double base = PieceBaseZ(p);
   return base - robot_.EstimatedPose().z_m <= kArmLift_m;
 }
 

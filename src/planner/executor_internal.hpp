@@ -84,6 +84,12 @@ inline Design FromLibrary(const library::Structure& st, bool generated) {
 }
 
 /** "Block", "Wedge": the construction actions are pickUpBlock, placeWedge, ... (library). */
+/** The height of a seen piece's base: its tag's height less the tag's height above the base (a
+ * block's top 8 cm, a wedge's mid-incline 4 cm). */
+inline double PieceBaseZ(const SeenPiece& p) {
+  return p.z_top_m - (p.kind == PieceKind::kBlock ? 0.08 : 0.04);
+}
+
 inline std::string ActionNoun(PieceKind k) { return k == PieceKind::kWedge ? "Wedge" : "Block"; }
 
 inline library::ActionRequirement Requirement(const std::string& property) {

@@ -131,16 +131,14 @@ int Executor::Characterize(const std::string& caption, const Position2& goal,
   }
   terrain::RobotCapability cap;
   if (min_region_area_m2) cap.min_region_area_m2 = *min_region_area_m2;
-  // regions and features of the terrain without the loose pieces on it (LevelLyingPieces): a
-  // tag's height above its piece's base is 8 cm (a block's top) or 4 cm (a wedge's mid-incline);
-  // the disc of 7 cm covers an 80 mm piece at any yaw (half its diagonal, 57 mm) and the
-  // centre's error of a tag's sightings (about a centimetre); 15 mm, the steps the wheels drive
-  // over, tells the piece from the ground under it
+  // regions and features of the terrain without the loose pieces on it (LevelLyingPieces), each
+  // levelled to its base (PieceBaseZ); the disc of 7 cm covers an 80 mm piece at any yaw (half its
+  // diagonal, 57 mm) and the centre's error of a tag's sightings (about a centimetre); 15 mm, the
+  // steps the wheels drive over, tells the piece from the ground under it
   std::vector<LyingPiece> lying;
   for (const auto& [tag, p] : belief_.pieces()) {
     if (p.carried || p.used) continue;
-    lying.push_back(
-        {p.pose.translation(), p.z_top_m - (p.kind == PieceKind::kBlock ? 0.08 : 0.04)});
+    lying.push_back({p.pose.translation(), PieceBaseZ(p)});
   }
   map::ElevationMap terrain_map = snap.map;
   LevelLyingPieces(terrain_map, lying, 0.07, 0.015);
