@@ -204,7 +204,7 @@ void AddSynthCommands(CLI::App& app, Action* action) {
                 "fixpoint is under way (for measurements)");
   cmd->add_option("--order-probe-nodes", args->order_probe_nodes,
                   "New BDD nodes the fixpoint creates before the order probe runs (default "
-                  "1000000; 0: no probe)")
+                  "250000; 0: no probe)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--monolithic", args->monolithic,
                 "Build each transition relation whole instead of partitioned (for measurements)");

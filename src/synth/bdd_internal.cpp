@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdio>
 #include <cstdlib>
 #include <ctime>
 #include <iterator>
@@ -30,13 +31,10 @@ std::mutex& BuddyMutex() {
 // caches. Those caches are what makes the later iterations of a fixpoint cheap (each cox shares
 // most of its subproblems with the previous one), so a collection in the middle of a long fixpoint
 // costs about one iteration computed from scratch. A large table avoids collections but costs its
-// set-up (about 0.1 s per million nodes with the caches) whether the spec needs it or not. Policy:
-//  - start with kInitialNodes (a small spec never leaves it);
-//  - at each collection below kGrowCap, grow the table: ×4, or straight to kGrowCap once the game
-//    has run for kLateSeconds of CPU time (a spec still running then is likely to run much longer,
-//    and an early collection is cheap because the caches hold little yet);
-//  - from kGrowCap on, BuDDy's own rule (grow when less than kMinFreePercent is free after a
-//    collection).
+// set-up whether the spec needs it or not: about 92 bytes per node with the caches, written when
+// allocated, and fresh memory is dear (on the 2-core virtual machines of docs/PERFORMANCE.md about
+// 0.25 s of CPU per 100 MB). GrowthTarget (bdd_internal.hpp) is the policy; kMinFreePercent is
+// BuDDy's own rule from kGrowCap on.
 constexpr int kInitialNodes = 1 << 16;
 constexpr int kGrowCap = 1 << 22;
 constexpr double kLateSeconds = 0.25;
@@ -74,13 +72,9 @@ void OnGbc(int pre, bddGbcStat* st) {
     g_growth.active = false;
     throw MemoryLimitError(g_growth.max_memory_mb);
   }
-  // (BuDDy rounds sizes to primes, so a table grown to the cap may be a little under it)
-  if (st->nodes >= kGrowCap - kGrowCap / 64) return;
   const bool late = ThreadCpuSeconds() - g_growth.start_cpu >= kLateSeconds;
-  // early on, a collection that freed most of the table is cheap and needs no growth
-  if (!late && 2L * st->freenodes > st->nodes) return;
-  long target = late ? kGrowCap : 4L * st->nodes;
-  if (g_growth.max_nodes > 0 && target > g_growth.max_nodes) target = g_growth.max_nodes;
+  const long target = GrowthTarget(st->nodes, st->freenodes, late, g_growth.max_nodes);
+  if (target == 0) return;
   g_growth.growing = true;
   for (;;) {
     const long n = bdd_getallocnum();
@@ -113,6 +107,18 @@ void OnBuddyError(int code) {
 }
 
 }  // namespace
+
+long GrowthTarget(long nodes, long free_nodes, bool late, long max_nodes) {
+  // (BuDDy rounds sizes to primes, so a table grown to the cap may be a little under it)
+  if (nodes >= kGrowCap - kGrowCap / 64) return 0;
+  // a collection that freed most of the table is cheap and needs no growth: more than half of it
+  // early on, more than three quarters once the game has run a while (its fixpoint is then likely
+  // to run much longer, and each later collection costs an iteration from scratch)
+  if (late ? 4 * free_nodes > 3 * nodes : 2 * free_nodes > nodes) return 0;
+  long target = std::min<long>(4 * nodes, kGrowCap);
+  if (max_nodes > 0) target = std::min(target, max_nodes);
+  return target > nodes ? target : 0;
+}
 
 BddManager::BddManager(int num_vars, long max_memory_mb) : lock_(BuddyMutex()) {
   // the operation caches are sized with the table (one entry per 2 nodes), from the start

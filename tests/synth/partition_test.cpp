@@ -154,6 +154,25 @@ TEST(OrderProbe, WorkLimitStopsBetweenOperations) {
   EXPECT_TRUE(part.AndExists(f) == (f & bdd_exist(bdd_ithvar(1) | bdd_ithvar(2), bdd_ithvar(1))));
 }
 
+TEST(NodeTable, GrowsOnlyWhenACollectionFreesTooLittle) {
+  using internal::GrowthTarget;
+  // early on: a collection that freed more than half of the table needs no growth, else ×4
+  EXPECT_EQ(GrowthTarget(65536, 40000, false, 0), 0);
+  EXPECT_EQ(GrowthTarget(65536, 30000, false, 0), 4 * 65536);
+  // late: one that freed up to three quarters grows too, ×4 and not straight to the cap
+  EXPECT_EQ(GrowthTarget(262144, 150000, false, 0), 0);
+  EXPECT_EQ(GrowthTarget(262144, 150000, true, 0), 4 * 262144);
+  // one that freed nearly all of it does not, however late
+  EXPECT_EQ(GrowthTarget(1 << 20, 960000, true, 0), 0);
+  // up to 4 M nodes (BuDDy's own rule from there)
+  EXPECT_EQ(GrowthTarget(2 << 20, 0, true, 0), 4 << 20);
+  EXPECT_EQ(GrowthTarget(4 << 20, 0, true, 0), 0);
+  EXPECT_EQ(GrowthTarget((4 << 20) - 1000, 0, true, 0), 0);  // BuDDy's prime a little under it
+  // and up to the memory bound
+  EXPECT_EQ(GrowthTarget(1 << 20, 0, true, 1500000), 1500000);
+  EXPECT_EQ(GrowthTarget(1500000, 0, true, 1500000), 0);
+}
+
 // Suite specs that are fast under every combination of the techniques.
 const char* const kSpecs[] = {
     "simple_safety_example.slugsin",         "firefighting.slugsin",

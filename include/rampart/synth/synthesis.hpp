@@ -58,7 +58,7 @@ struct SynthesisOptions {
    * grouped), and the fixpoint goes on in the order that needed fewer new nodes; later probes at
    * growing thresholds. 0 turns the probe off. Only with the static order and without dynamic
    * reordering. */
-  long order_probe_nodes = 1000000;
+  long order_probe_nodes = 250000;
   /** Transition relations are kept as clusters of conjuncts of at most this many BDD nodes, with
    * early quantification of next values (docs/synth.md); a huge value builds them whole, ≤ 0
    * keeps every conjunct alone. */
