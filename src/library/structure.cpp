@@ -424,10 +424,12 @@ std::vector<std::string> CheckStructure(const Structure& s, const DesignOptions&
         break;
       }
     }
-  } else if (std::abs(s.height_m - s.target_m) > o.max_top_step_m + 1e-9) {
+  } else if (!o.RampTopReaches(s.height_m, s.target_m)) {
     problems.push_back(fmt::format(
-        "{}: its top at {:.3f} m leaves a step of {:.3f} m to a {:.3f} m ledge (at most {:.3f} m)",
-        s.name, s.height_m, std::abs(s.height_m - s.target_m), s.target_m, o.max_top_step_m));
+        "{}: its top at {:.3f} m leaves a step of {:.3f} m to a {:.3f} m ledge (the cluster takes "
+        "at most {:.3f} m up and {:.3f} m down at a ramp's top)",
+        s.name, s.height_m, std::abs(s.height_m - s.target_m), s.target_m, o.max_top_rise_m,
+        o.max_top_drop_m));
   }
   return problems;
 }
@@ -441,13 +443,16 @@ Structure DesignRamp(double h, const Materials& m, const DesignOptions& o) {
                    "ledge height must be a positive number of metres, got {}", h);
   const PieceGeometry& g = m.geometry;
   CheckShape(g, o, where);
-  RAMPART_THROW_IF(h <= o.max_top_step_m, where,
+  RAMPART_THROW_IF(h <= o.max_top_rise_m, where,
                    "a ledge of {} m is a step the cluster climbs without a ramp (at most {} m)",
-                   Num(h), Num(o.max_top_step_m));
+                   Num(h), Num(o.max_top_rise_m));
+  // the window (rise + drop) is narrower than a wedge's rise: at most one ramp height reaches
   const int n = std::max(1, static_cast<int>(std::lround(h / g.wedge_rise_m)));
-  RAMPART_THROW_IF(std::abs(n * g.wedge_rise_m - h) > o.max_top_step_m + 1e-9, where,
-                   "no ramp of {} m wedges ends within {} m of a {} m ledge", Num(g.wedge_rise_m),
-                   Num(o.max_top_step_m), Num(h));
+  RAMPART_THROW_IF(!o.RampTopReaches(n * g.wedge_rise_m, h), where,
+                   "no ramp of {} m wedges reaches a {} m ledge: the nearest top, {} m, leaves a "
+                   "step of more than the {} m up or {} m down the cluster takes at a ramp's top",
+                   Num(g.wedge_rise_m), Num(h), Num(n * g.wedge_rise_m), Num(o.max_top_rise_m),
+                   Num(o.max_top_drop_m));
   Structure s;
   s.kind = StructureKind::kRamp;
   s.name = "ramp-" + Mm(h);
@@ -471,8 +476,11 @@ Structure DesignRamp(double h, const Materials& m, const DesignOptions& o) {
     }
   }
   Summarize(&s);
-  s.feature = LedgeTemplate("ledge-" + Mm(h), s.name, n * g.wedge_rise_m - o.max_top_step_m,
-                            n * g.wedge_rise_m + o.max_top_step_m, s.length_m);
+  // the detection band is half a wedge's rise either side of the top, as the shipped ledge
+  // templates': the bands of successive heights cover every height, so a ledge no ramp reaches is
+  // found and answered "cannot", not missed
+  s.feature = LedgeTemplate("ledge-" + Mm(h), s.name, (n - 0.5) * g.wedge_rise_m,
+                            (n + 0.5) * g.wedge_rise_m, s.length_m);
   s.placement.approach_in_feature =
       s.placement.structure_in_feature * Pose2(-o.approach_distance_m, 0, 0);
   CheckMaterials(s, m, where);
@@ -765,7 +773,7 @@ std::vector<const Structure*> StructureLibrary::CandidatesFor(const std::string&
     if (size_m > 0) {
       const bool fits =
           s.kind == StructureKind::kRamp
-              ? std::abs(s.height_m - size_m) <= options.max_top_step_m + 1e-9
+              ? options.RampTopReaches(s.height_m, size_m)
               : size_m <= std::min(s.span_m, s.length_m - 2 * options.min_support_m) + 1e-9;
       if (!fits) continue;
     }

@@ -29,15 +29,11 @@ constexpr double kArmLow_m = 0.02, kArmHigh_m = 0.18;  // the arm grips fronts i
 constexpr double kLabelHalfHeight_m = 0.03;            // the drawers' label is 0.10 x 0.06
 constexpr double kFullDrawer_m = 0.02;  // contents this close to the top are what is stood on
 // What the simulator's climbRamp takes at a ramp's top (docs/simulation.md, "The robot and the
-// physics"): the behaviour lifts the front over no step, so the surface beyond may stand at most
-// the 15 mm any cluster drives over above the ramp's top; it may lie below it by at most the drop
-// the wheels take as the 45° slope they come off, over the 2 cm window they read a slope in
-// (0.02 tan 45° = 20 mm). A deeper drop or a higher step stops the robot at the top.
-constexpr double kRampTopRise_m = 0.015;
-constexpr double kRampTopDrop_m = 0.020;
-// A drawer's front panel is 2 cm deep (sim::World): the wheels come off it onto the contents as
-// off a ramp's top
-constexpr double kPanelDrop_m = kRampTopDrop_m;
+// physics") is the design library's window (library::DesignOptions::RampTopReaches): the behaviour
+// lifts the front over no step, so the surface beyond may stand at most the 15 mm any cluster
+// drives over above the ramp's top, and lie below it at most the 20 mm drop the wheels take coming
+// off the 45° slope. A deeper drop or a higher step stops the robot at the top. A drawer's front
+// panel is 2 cm deep (sim::World): the wheels come off it onto the contents as off a ramp's top.
 constexpr int kMaxBridgeBlocks = 4;    // 2 wedges + 4 blocks = 480 mm
 constexpr double kZone_m = 0.25;       // the goal zone's side
 constexpr double kZoneInset_m = 0.18;  // its centre this far inside the surface (half diagonal)
@@ -801,7 +797,7 @@ WorldAnswer AnswerGap(double gap_m, int wedges, int blocks) {
 
 bool RampTopReaches(int wedges, double surface_m) {
   const double top = wedges * kPiece_m;
-  return surface_m - top <= kRampTopRise_m + 1e-9 && top - surface_m <= kRampTopDrop_m + 1e-9;
+  return Design().RampTopReaches(top, surface_m);
 }
 
 WorldAnswer AnswerLedge(double h, int modules, int wedges, int blocks, int assembled_wedges) {
@@ -813,8 +809,8 @@ WorldAnswer AnswerLedge(double h, int modules, int wedges, int blocks, int assem
   const int n = static_cast<int>(std::lround(h / kPiece_m));
   const auto reaches = [&](int wedges_n) { return wedges_n >= 1 && RampTopReaches(wedges_n, h); };
   const std::string window =
-      fmt::format("within the step climbRamp takes ({:.3f} m up, {:.3f} m down) of", kRampTopRise_m,
-                  kRampTopDrop_m);
+      fmt::format("within the step climbRamp takes ({:.3f} m up, {:.3f} m down) of",
+                  Design().max_top_rise_m, Design().max_top_drop_m);
   if (assembled_wedges > 0 && reaches(assembled_wedges))
     return {true, fmt::format("the assembled ramp of {} wedges ({:.2f} m) ends {} the {:.3f} m "
                               "ledge",
@@ -865,7 +861,7 @@ WorldAnswer AnswerDrawer(const DrawerQuestion& q) {
   // onto the contents from the drawer's side, over its walls (2 cm under its top: no higher than
   // full contents), or from its open end, over the front panel (its top t1) and down onto them
   WorldAnswer climb = AnswerLedge(ledge, q.modules, q.wedges, q.blocks, q.assembled_wedges);
-  if (!climb.feasible && t1 - ledge <= kPanelDrop_m + 1e-9) {
+  if (!climb.feasible && t1 - ledge <= Design().max_top_drop_m + 1e-9) {
     const WorldAnswer front = AnswerLedge(t1, q.modules, q.wedges, q.blocks, q.assembled_wedges);
     if (front.feasible)
       climb = {true, fmt::format("over the front panel's top ({:.3f} m): {}", t1, front.reason)};

@@ -78,6 +78,15 @@ TEST(StructureLibrary, CandidatesAreTheStructuresThatFitTheFeatureAndTheMaterial
   const auto ledge = dut.CandidatesFor("ledge", 0.15, Materials{});
   ASSERT_EQ(ledge.size(), 1u);
   EXPECT_EQ(ledge[0]->name, "ramp-160");
+  // ramp-160 serves a ledge 20 mm below its top to 15 mm above it, and no ramp one between
+  // ramp-160's window and ramp-240's
+  ASSERT_EQ(dut.CandidatesFor("ledge", 0.140, Materials{}).size(), 1u);
+  ASSERT_EQ(dut.CandidatesFor("ledge", 0.175, Materials{}).size(), 1u);
+  EXPECT_TRUE(dut.CandidatesFor("ledge", 0.135, Materials{}).empty());
+  EXPECT_TRUE(dut.CandidatesFor("ledge", 0.180, Materials{}).empty());
+  EXPECT_TRUE(dut.CandidatesFor("ledge", 0.215, Materials{}).empty());
+  ASSERT_EQ(dut.CandidatesFor("ledge", 0.220, Materials{}).size(), 1u);
+  EXPECT_EQ(dut.CandidatesFor("ledge", 0.220, Materials{})[0]->name, "ramp-240");
   EXPECT_EQ(dut.CandidatesFor("ledge", 0, Materials{}).size(), 3u);
   EXPECT_EQ(dut.CandidatesFor("ledge", 0, Materials{})[0]->name, "ramp-80");  // fewest pieces
 }
@@ -165,15 +174,25 @@ TEST(StructureLibrary, ABridgeWhoseSpanClaimsItsWholeLengthIsNotOfferedForAGapTh
 }
 
 TEST(DesignRamp, RampsAcrossHeightsAreBuildableWithTheRightBillAndIncline) {
-  for (int mm = 50; mm <= 720; mm += 35) {
+  int built = 0;
+  for (int mm = 20; mm <= 720; mm += 5) {
     const double h = mm / 1000.0;
     SCOPED_TRACE(h);
-    const Structure dut = DesignRamp(h, {});
     const int n = static_cast<int>(std::lround(h / 0.08));
+    // the cluster takes a step of 15 mm up or 20 mm down at the ramp's top, no more
+    const bool reaches = h - n * 0.08 <= 0.015 + 1e-9 && n * 0.08 - h <= 0.020 + 1e-9;
+    if (!reaches) {
+      EXPECT_THAT(ErrorOf([&] { DesignRamp(h, {}); }),
+                  HasSubstr("no ramp of 0.08 m wedges reaches"));
+      continue;
+    }
+    ++built;
+    const Structure dut = DesignRamp(h, {});
     EXPECT_EQ(dut.Bill().wedges, n);
     EXPECT_EQ(dut.Bill().blocks, n * (n - 1) / 2);
     EXPECT_LE(dut.incline_rad, DegToRad(45) + 1e-12);
-    EXPECT_LE(std::abs(dut.height_m - h), 0.04 + 1e-12);
+    EXPECT_LE(h - dut.height_m, 0.015 + 1e-12);
+    EXPECT_LE(dut.height_m - h, 0.020 + 1e-12);
     EXPECT_NEAR(dut.length_m, n * 0.08, 1e-12);
     EXPECT_TRUE(CheckStructure(dut).empty());
     // its template accepts the ledge it was designed for
@@ -190,6 +209,8 @@ TEST(DesignRamp, RampsAcrossHeightsAreBuildableWithTheRightBillAndIncline) {
     EXPECT_NEAR(dut.placement.approach_in_feature.x(), -dut.length_m - 0.4, 1e-12);
     EXPECT_EQ(dut.placement.traverse_action, "climbRamp");
   }
+  // 8 heights (every 5 mm of the 35 mm window) for each ramp of 1-8 wedges, and 0.70-0.72 m for 9
+  EXPECT_EQ(built, 8 * 8 + 5);
 }
 
 TEST(DesignBridge, BridgesAcrossWidthsRestOnBothSidesAndAreAtMost480mm) {
@@ -247,7 +268,10 @@ TEST(DesignRamp, RefusesSteepWedgesMissingMaterialsAndNonsense) {
   none.wedges = 1;
   EXPECT_THAT(ErrorOf([&] { DesignBridge(0.16, none); }), HasSubstr("only 1 wedge(s) available"));
   EXPECT_THAT(ErrorOf([] { DesignRamp(-0.1, {}); }), HasSubstr("must be a positive number"));
-  EXPECT_THAT(ErrorOf([] { DesignRamp(0.03, {}); }), HasSubstr("climbs without a ramp"));
+  EXPECT_THAT(ErrorOf([] { DesignRamp(0.015, {}); }), HasSubstr("climbs without a ramp"));
+  EXPECT_THAT(ErrorOf([] { DesignRamp(0.03, {}); }),
+              HasSubstr("the nearest top, 0.08 m, leaves a step of more than the 0.015 m up or "
+                        "0.02 m down"));
   EXPECT_THAT(ErrorOf([] { DesignBridge(0, {}); }), HasSubstr("must be a positive number"));
 }
 
@@ -283,7 +307,7 @@ TEST(AssemblyPlan, IsARealizableControllerThatPassesTheIndependentCheck) {
 
 TEST(IdealBuilder, BuildsEveryGeneratedStructureInPlanOrder) {
   std::vector<Structure> all;
-  for (int mm = 60; mm <= 480; mm += 60) all.push_back(DesignRamp(mm / 1000.0, {}));
+  for (int mm = 80; mm <= 480; mm += 80) all.push_back(DesignRamp(mm / 1000.0, {}));
   for (int mm = 40; mm <= 400; mm += 40) all.push_back(DesignBridge(mm / 1000.0, {}));
   std::uint64_t seed = 7;
   for (const Structure& s : all) {

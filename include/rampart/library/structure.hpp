@@ -133,8 +133,17 @@ struct DesignOptions {
   double max_incline_rad = 0.7853981633974483;  ///< 45°
   /** A bridge rests at least this far on each side of the widest gap its template accepts. */
   double min_support_m = kMinBridgeSupport_m;
-  /** A ramp's top may lie this far above or below the ledge (the step left for the cluster). */
-  double max_top_step_m = 0.04;
+  /** The ledge may stand this far above a ramp's top: the step the climbing configurations drive
+   * onto unaided (Car's and Arm's max_step_m, data/library/smores-ep.yaml). */
+  double max_top_rise_m = 0.015;
+  /** The ledge may lie this far below a ramp's top: the drop the wheels take coming off the 45°
+   * slope, over the 2 cm in which they read a slope (0.02 m · tan 45°). */
+  double max_top_drop_m = 0.020;
+  /** Whether a ramp whose top is @p top_m reaches a ledge @p ledge_m high, within the step the
+   * cluster takes at the top (max_top_rise_m up, max_top_drop_m down). */
+  bool RampTopReaches(double top_m, double ledge_m) const {
+    return ledge_m - top_m <= max_top_rise_m + 1e-9 && top_m - ledge_m <= max_top_drop_m + 1e-9;
+  }
   double approach_distance_m = 0.40;  ///< from the structure's near end to the approach point
 };
 
@@ -173,11 +182,14 @@ struct Structure {
 
 /**
  * Generates a ramp up a ledge of @p ledge_height_m: n = round(h / rise) columns of 45° wedges on
- * stacks of 0 … n−1 blocks (n wedges, n(n−1)/2 blocks), its feature template (ledge-<mm>mm: floor,
- * then a top n·rise ± max_top_step above it), its assembly plan (layer by layer from the ledge end,
- * so that every piece rests on the ground or on a block and joins a placed piece) and its placement
- * (its top end against the ledge's edge).
- * @throws InputError (source "--ledge") for a height that is not positive or needs no ramp, a wedge
+ * stacks of 0 … n−1 blocks (n wedges, n(n−1)/2 blocks), the one n whose top reaches the ledge
+ * (DesignOptions::RampTopReaches), its feature template (ledge-<mm>mm: floor, then a top n·rise ±
+ * half a wedge's rise above it, so that the templates of successive ramp heights cover every
+ * height and a ledge no ramp reaches is still found, and answered), its assembly plan (layer by
+ * layer from the ledge end, so that every piece rests on the ground or on a block and joins a
+ * placed piece) and its placement (its top end against the ledge's edge).
+ * @throws InputError (source "--ledge") for a height that is not positive, needs no ramp or that no
+ * ramp's top reaches, a wedge
  * steeper than max_incline or of a shape the generator cannot stack, or more pieces than
  * @p materials has.
  */
@@ -242,7 +254,7 @@ class StructureLibrary {
   /**
    * Structures that can augment a feature of kind @p feature_kind (template kind: "ledge", "gap")
    * whose size (ledge height, gap width, metres) is @p size_m, and can be built from @p available:
-   * ramps whose top ends within options.max_top_step_m of the ledge's height, bridges whose span
+   * ramps whose top reaches the ledge (options.RampTopReaches), bridges whose span
    * covers the gap and that rest options.min_support_m on both sides of it (size_m <=
    * min(span_m, length_m - 2 min_support_m)); fewest pieces first, then shortest. The planner
    * orders these further by its own criteria (paper §III-C: the current configuration, the distance
