@@ -153,5 +153,46 @@ TEST(Preemption, AChangeTheActionDoesNotDependOnDoesNotStopIt) {
   EXPECT_LT(c.t_s, ActionEvents(r.result, "go_pink", "completed")[0]->t_s);
 }
 
+// Experiment I's world and task under a green zone that takes precedence (tests/integration/data/
+// drawer-divert.*): the zone appears on the floor behind the robot just after the drawer is
+// opened. climb_drawer's look around at the open drawer sees it, and the checkpoint there, before
+// a ramp is chosen, stops climb_drawer; the controller sends the robot to the green zone, where the
+// world says it ends, with no piece moved for a ramp.
+TEST(Preemption, AZoneSeenWhileClimbOntoLooksStopsItBeforeARampIsChosen) {
+  const std::filesystem::path file =
+      testing::SourceDir() / "tests/integration/data/drawer-divert.yaml";
+  // when the drawer is open, on the run in which the zone never appears (stopped soon after)
+  sim::Scenario first = sim::LoadScenario(file);
+  first.time_limit_s = 120;
+  const DivertRun opening = RunDivert(first, false);
+  const auto opened = ActionEvents(opening.result, "open_drawer", "completed");
+  ASSERT_EQ(opened.size(), 1u) << opening.result.reason;
+  const double t_open = opened[0]->t_s;
+
+  sim::Scenario scenario = sim::LoadScenario(file);
+  ASSERT_EQ(scenario.world_events.size(), 1u);
+  scenario.world_events[0].at_s = t_open + 0.5;
+  const DivertRun r = RunDivert(scenario, true);
+  ASSERT_TRUE(r.appeared_s.has_value());
+  EXPECT_NEAR(*r.appeared_s, t_open + 0.5, 0.1);
+  EXPECT_EQ(r.result.outcome, planner::Outcome::kCompleted) << r.result.reason;
+  EXPECT_EQ(r.inside, std::vector<std::string>{"green_zone"});
+  const auto preempted = ActionEvents(r.result, "climb_drawer", "preempted");
+  ASSERT_EQ(preempted.size(), 1u);
+  EXPECT_NE(preempted[0]->detail.find("green_seen became true (at climb_onto: looked around"),
+            std::string::npos)
+      << preempted[0]->detail;
+  EXPECT_TRUE(ActionEvents(r.result, "climb_drawer", "completed").empty());
+  EXPECT_EQ(ActionEvents(r.result, "go_green", "completed").size(), 1u);
+  // nothing picked up or placed: the skill stopped before the choice of a ramp
+  for (const planner::MissionEvent& e : r.result.events) {
+    EXPECT_NE(e.status, "picked_up") << e.summary;
+    EXPECT_EQ(e.summary.find("pickUp"), std::string::npos) << e.summary;
+  }
+  ASSERT_EQ(r.result.sensing_changes.size(), 1u);
+  EXPECT_EQ(r.result.sensing_changes[0].action, "climb_drawer");
+  EXPECT_TRUE(r.result.sensing_changes[0].preempted);
+}
+
 }  // namespace
 }  // namespace rampart

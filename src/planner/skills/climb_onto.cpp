@@ -56,6 +56,7 @@ MaybeEnd Executor::ClimbOnto(const std::string& action, const library::ActionReq
                        RadToDeg(ledge_ref_->front_yaw)),
            "detected");
     }
+    RAMPART_RETURN_IF_ENDED(Checkpoint("climb_onto: the open drawer looked at"));
   }
   // recovery (relook_drawer) may add two rounds of fresh looks before concluding
   const int kRounds = options_.recovery ? 7 : 5;
@@ -65,6 +66,7 @@ MaybeEnd Executor::ClimbOnto(const std::string& action, const library::ActionReq
     fresh = -1;
     if (snap < 0) {
       RAMPART_RETURN_IF_ENDED(LookAround(8));
+      RAMPART_RETURN_IF_ENDED(Checkpoint("climb_onto: looked around before choosing the way up"));
       FillDrawerShadow(l, dir);
       snap =
           Characterize(fmt::format("t = {:.0f} s: drawer {} is open; can the robot climb onto it?",
