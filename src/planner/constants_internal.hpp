@@ -30,6 +30,9 @@ constexpr double kZoneLevel_m = 0.03;
  * the camera's 4.5 cm ahead of the pose, the drive's 5 cm tolerance and 0.1 m for the error of
  * a centre estimated from the far pixels alone (the near ones have no depth). */
 constexpr double kZoneWholeView_m = 1.0;
+/** see_zone_whole's nearer stance, on known free ground only: the same bound without the 0.1 m
+ * for the centre's error (0.6 + 0.18 + 0.045 + 0.05 m), where no stance 1 m away is free. */
+constexpr double kZoneWholeNear_m = 0.88;
 // see_zone_whole: stances tried a mission (each reached one looks in kZoneWholeFrames frames)
 constexpr int kZoneWholeViews = 4;
 constexpr int kZoneWholeFrames = 3;

@@ -213,7 +213,9 @@ constexpr P kSeeZoneWhole[] = {
     {"kZoneWholeViews", kZoneWholeViews, "count", "stances tried a mission"},
     {"kZoneWholeView_m", kZoneWholeView_m, "m",
      "the 0.6 m minimum range, a 0.25 m zone's half-diagonal, the camera's 4.5 cm ahead, the "
-     "drive's 5 cm and 0.1 m for a centre estimated from the far pixels alone"}};
+     "drive's 5 cm and 0.1 m for a centre estimated from the far pixels alone"},
+    {"kZoneWholeNear_m", kZoneWholeNear_m, "m",
+     "the same less the centre's 0.1 m: on known free ground where no stance 1 m away is"}};
 constexpr P kRemeasureGap[] = {
     {"kGapView_m", kGapView_m, "m", "the whole gap beyond the camera's 0.6 m minimum range"},
     {"kGapRemeasureTol_m", kGapRemeasureTol_m, "m", "the map's cell noise on the gap's width"}};

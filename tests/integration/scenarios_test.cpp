@@ -288,6 +288,31 @@ TEST(NoBuild, AGoalOnTheRobotsOwnTableIsReachedWithoutBuilding) {
   ExpectEndsInsideTheGoalZone(dut.log);
 }
 
+// The zone 0.7 m ahead on a table too short for any stance 1 m from it (tests/integration/data/
+// small-table-zone.yaml): its first sighting has no extent (its near part within the camera's
+// 0.6 m minimum range), the 1 m stance on the robot's side lies off the table's end and stops the
+// drive at the edge; see_zone_whole looks from the nearer stance on known free ground instead,
+// and the robot ends in the zone, as the world says.
+TEST(SmallTableZone, AZoneNearerThanTheMinimumRangeIsSeenWholeFromANearerStance) {
+  for (const char* seed : {"1", "2"}) {
+    SCOPED_TRACE(seed);
+    const ScenarioRun dut =
+        RunScenario("tests/integration/data/small-table-zone.yaml", {"--seed", seed});
+    ExpectTheVerdictTheWorldJudges(dut, "completed");
+    ASSERT_EQ(dut.cli.exit_code, 0) << dut.cli.out << dut.cli.err;
+    ExpectEndsInsideTheGoalZone(dut.log);
+    bool nearer = false;
+    for (const nlohmann::json& e : dut.log["events"]) {
+      const std::string s = e.value("summary", "");
+      if (s.find("see_zone_whole") != std::string::npos &&
+          s.find(", 0.88 m from") != std::string::npos)
+        nearer = true;
+    }
+    EXPECT_TRUE(nearer) << "no stance 0.88 m from the zone";
+    EXPECT_TRUE(Events(dut.log, "structure_decision").empty());
+  }
+}
+
 TEST(GapTooWide, EndsCannotBeCompletedWithTheReason) {
   const ScenarioRun dut = RunScenario("data/scenarios/gap-too-wide.yaml");
   ExpectTheVerdictTheWorldJudges(dut, "cannot_complete");

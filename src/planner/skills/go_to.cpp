@@ -137,12 +137,15 @@ bool Executor::ConfirmZone(const TaskGoal& g, const SeenLabel& l) {
  * the centre of the incomplete sightings, or a depthless blob's ray cast on its ground; then the
  * label's centre as the stances' frames re-estimate it), facing it, and looks in
  * kZoneWholeFrames frames. Stances lie around the centre every 30 deg, starting on the robot's
- * side (the shortest drive; from a stance already tried, the next one round), known free ground
- * first, else any cell not blocked. @returns true once the zone has an extent; at most
- * kZoneWholeViews stances a mission. */
+ * side (the shortest drive; from a stance already tried, the next one round): on known free
+ * ground at kZoneWholeView_m or, nearer, at kZoneWholeNear_m (a small table holds no stance 1 m
+ * from a zone on it), else at kZoneWholeView_m on any cell not blocked. @returns true once the
+ * zone has an extent; at most kZoneWholeViews stances reached a mission, and kZoneWholeViews not
+ * reached a call (a stance off a table's edge stops the drive there). */
 Result<bool> Executor::SeeZoneWhole(const std::string& color, const Position2& guess,
                                     const std::string& action) {
   std::vector<Position2> tried;
+  int unreached = 0;
   auto whole = [&] {
     const auto l = belief_.Label(color);
     return l && l->extent;
@@ -158,32 +161,38 @@ Result<bool> Executor::SeeZoneWhole(const std::string& color, const Position2& g
       // 0, +30, -30, +60, -60, ... 180 deg from the robot's side
       const int step = (k + 1) / 2 * (k % 2 == 1 ? 1 : -1);
       const double a = a0 + DegToRad(30.0 * step);
-      const Position2 v = centre + kZoneWholeView_m * Position2(std::cos(a), std::sin(a));
-      if (std::any_of(tried.begin(), tried.end(),
-                      [&](const Position2& t) { return (t - v).norm() < 0.15; }))
-        continue;
-      if (IsFree(v))
-        free = v;
-      else if (!standable && IsStandable(v))
-        standable = v;
+      for (const double d : {kZoneWholeView_m, kZoneWholeNear_m}) {
+        const Position2 v = centre + d * Position2(std::cos(a), std::sin(a));
+        if (std::any_of(tried.begin(), tried.end(),
+                        [&](const Position2& t) { return (t - v).norm() < 0.08; }))
+          continue;
+        if (IsFree(v)) {
+          free = v;
+          break;
+        }
+        // ground not yet seen only at the full distance: a nearer stance is a second choice
+        // on ground known to hold it (a small table), not a guess
+        if (!standable && d == kZoneWholeView_m && IsStandable(v)) standable = v;
+      }
     }
     const std::optional<Position2> view = free ? free : standable;
-    if (!view) break;
+    if (!view || unreached >= kZoneWholeViews) break;
     tried.push_back(*view);
-    ++zone_whole_views_;
+    const double dist = (*view - centre).norm();
     Confirm(ConfirmKind::kSeeZoneWhole,
             fmt::format("no complete sighting of the {} zone (within the camera's {:.1f} m "
                         "minimum range): look at it from {:.2f}, {:.2f}, {:.2f} m from its "
                         "estimated centre {:.2f}, {:.2f}",
-                        color, kZoneBlind_m, view->x(), view->y(), kZoneWholeView_m, centre.x(),
-                        centre.y()));
+                        color, kZoneBlind_m, view->x(), view->y(), dist, centre.x(), centre.y()));
     const Position2 to = centre - *view;
     RAMPART_ASSIGN_OR_END(const Reach drove,
                           DriveTo(*view, 0.05, std::atan2(to.y(), to.x()), action));
     if (drove != Reach::kArrived) {
+      ++unreached;
       Emit("note", fmt::format("the stance {:.2f}, {:.2f} was not reached", view->x(), view->y()));
       continue;
     }
+    ++zone_whole_views_;
     for (int f = 0; f < kZoneWholeFrames; ++f) Observe();
   }
   const auto l = belief_.Label(color);
@@ -249,6 +258,19 @@ Result<Executor::Reach> Executor::ApproachZone(const TaskGoal& g) {
       Emit("note", fmt::format("no path from {:.2f}, {:.2f} ({}) to the zone's centre {:.2f}, "
                                "{:.2f} ({})",
                                here.x(), here.y(), cls(here), centre.x(), centre.y(), cls(centre)));
+      // the robot's own cell blocked (an edge felt beside it, or a piece: the planner clears only
+      // 6 cm round its start): no path starts from it, whatever the zone; onto free ground first
+      if (cls(here) == std::string("blocked")) {
+        RAMPART_ASSIGN_OR_END(const bool stepped,
+                              StepOntoFreeGround(grid, here, g.color + " zone", g.action));
+        if (stepped) {
+          // from the free ground, with the look around's cells known, a stance that sees the
+          // zone whole may be free now
+          if (const auto z = belief_.Label(g.color); z && !z->extent)
+            RAMPART_RETURN_IF_ENDED(SeeZoneWhole(g.color, z->Center(), g.action));
+          continue;
+        }
+      }
       // the centre's cell may be blocked on the map (a noisy height seen from afar): any
       // reachable point inside the zone (its extent less the margin) does, nearest the centre
       if (l->extent) {
