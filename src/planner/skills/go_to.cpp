@@ -138,13 +138,13 @@ bool Executor::ConfirmZone(const TaskGoal& g, const SeenLabel& l) {
  * label's centre as the stances' frames re-estimate it), facing it, and looks in
  * kZoneWholeFrames frames. Stances lie around the centre every 30 deg, starting on the robot's
  * side (the shortest drive; from a stance already tried, the next one round): on known free
- * ground at kZoneWholeView_m or, nearer, at kZoneWholeNear_m (a small table holds no stance 1 m
- * from a zone on it), else at kZoneWholeView_m on any cell not blocked. @returns true once the
+ * ground at kZoneWholeView_m, else on known free ground at kZoneWholeNear_m (a small table holds
+ * no stance 1 m from a zone on it), else at kZoneWholeView_m on any cell not blocked. @returns true once the
  * zone has an extent; at most kZoneWholeViews stances reached a mission, and kZoneWholeViews not
  * reached a call (a stance off a table's edge stops the drive there). */
 Result<bool> Executor::SeeZoneWhole(const std::string& color, const Position2& guess,
                                     const std::string& action) {
-  std::vector<Position2> tried;
+  std::vector<std::pair<double, Position2>> tried;  // distance from the centre, stance
   int unreached = 0;
   auto whole = [&] {
     const auto l = belief_.Label(color);
@@ -156,29 +156,32 @@ Result<bool> Executor::SeeZoneWhole(const std::string& color, const Position2& g
     const Position2 away = robot_.EstimatedPose().pose.translation() - centre;
     const double a0 = away.norm() > 1e-6 ? std::atan2(away.y(), away.x())
                                          : robot_.EstimatedPose().pose.yaw() + kPi;
+    // known free ground at the full distance at any angle first, then at the nearer one (a
+    // small table), then ground not yet seen at the full distance: a nearer stance only on
+    // ground known to hold it, not a guess
     std::optional<Position2> free, standable;
-    for (int k = 0; k < 12 && !free; ++k) {
-      // 0, +30, -30, +60, -60, ... 180 deg from the robot's side
-      const int step = (k + 1) / 2 * (k % 2 == 1 ? 1 : -1);
-      const double a = a0 + DegToRad(30.0 * step);
-      for (const double d : {kZoneWholeView_m, kZoneWholeNear_m}) {
+    for (const double d : {kZoneWholeView_m, kZoneWholeNear_m}) {
+      for (int k = 0; k < 12 && !free; ++k) {
+        // 0, +30, -30, +60, -60, ... 180 deg from the robot's side
+        const int step = (k + 1) / 2 * (k % 2 == 1 ? 1 : -1);
+        const double a = a0 + DegToRad(30.0 * step);
         const Position2 v = centre + d * Position2(std::cos(a), std::sin(a));
-        if (std::any_of(tried.begin(), tried.end(),
-                        [&](const Position2& t) { return (t - v).norm() < 0.08; }))
+        if (std::any_of(tried.begin(), tried.end(), [&](const std::pair<double, Position2>& t) {
+              return t.first == d && (t.second - v).norm() < 0.15;
+            }))
           continue;
-        if (IsFree(v)) {
+        if (IsFree(v))
           free = v;
-          break;
-        }
-        // ground not yet seen only at the full distance: a nearer stance is a second choice
-        // on ground known to hold it (a small table), not a guess
-        if (!standable && d == kZoneWholeView_m && IsStandable(v)) standable = v;
+        else if (!standable && d == kZoneWholeView_m && IsStandable(v))
+          standable = v;
       }
+      if (free) break;
     }
     const std::optional<Position2> view = free ? free : standable;
     if (!view || unreached >= kZoneWholeViews) break;
-    tried.push_back(*view);
     const double dist = (*view - centre).norm();
+    tried.emplace_back(free && dist < kZoneWholeView_m - 1e-6 ? kZoneWholeNear_m : kZoneWholeView_m,
+                       *view);
     Confirm(ConfirmKind::kSeeZoneWhole,
             fmt::format("no complete sighting of the {} zone (within the camera's {:.1f} m "
                         "minimum range): look at it from {:.2f}, {:.2f}, {:.2f} m from its "
