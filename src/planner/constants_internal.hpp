@@ -30,6 +30,12 @@ constexpr double kZoneLevel_m = 0.03;
  * the camera's 4.5 cm ahead of the pose, the drive's 5 cm tolerance and 0.1 m for the error of
  * a centre estimated from the far pixels alone (the near ones have no depth). */
 constexpr double kZoneWholeView_m = 1.0;
+/** A bump on the map that may be an unseen piece (UnexplainedPieceBumps) is looked at from this
+ * far: the downward camera's footprint runs 0.045-0.795 m ahead of the pose, so the piece lies
+ * mid-footprint, 0.35 m from either end, beyond a drive's 6 cm tolerance and the bump's few
+ * centimetres of error. At most kPieceBumpViews bumps a search. */
+constexpr double kPieceBumpView_m = 0.45;
+constexpr int kPieceBumpViews = 6;
 /** see_zone_whole's nearer stance, on known free ground only: the same bound without the 0.1 m
  * for the centre's error (0.6 + 0.18 + 0.045 + 0.05 m), where no stance 1 m away is free. */
 constexpr double kZoneWholeNear_m = 0.88;

@@ -599,6 +599,7 @@ class Executor {
 
   // --- skill explore/find (skills/explore.cpp)
   MaybeEnd CircleKnownPieces();
+  MaybeEnd ViewPieceBumps(bool all);
   MaybeEnd FindMaterial(bool all = false);
   MaybeEnd Find(const TaskGoal& g);
 
@@ -666,7 +667,8 @@ class Executor {
   std::set<std::string> viewed_;  ///< the zones (by colour) re-estimated from their viewpoint
   std::map<int, double> opened_;  ///< drawer (from the floor) -> how far it was pulled, m
   bool inspected_ = false;
-  int explored_for_material_ = 0;  ///< Visit's explorations for unseen pieces
+  int explored_for_material_ = 0;        ///< Visit's explorations for unseen pieces
+  std::vector<Position2> viewed_bumps_;  ///< ViewPieceBumps: bumps looked at (once each)
   /** The last characterization of Visit put the robot and the goal in one region */
   bool goal_in_robots_region_ = false;
   int same_region_approaches_ = 0;         ///< approaches again for that, before re-perceiving

@@ -2,6 +2,7 @@
  * The mission executor's skill explore/find.
  */
 #include "planner/executor_internal.hpp"
+#include "planner/piece_bumps_internal.hpp"
 
 namespace rampart::planner::internal {
 
@@ -37,9 +38,62 @@ MaybeEnd Executor::CircleKnownPieces() {
   return {};
 }
 
-/** Explores (half-metre moves, looking around after each) until some of the robot's own
- * augmentation modules are seen; bounded by MissionOptions::max_explorations. */
+/** Perception step of the search for material (the normal loop): the front camera maps a piece
+ * as a bump of a piece's size on the floor from metres away, long before the downward camera,
+ * whose footprint reaches 0.8 m ahead, reads its tag. Each bump on the robot's level that no seen
+ * piece explains (UnexplainedPieceBumps), nearest first, is looked at once from kPieceBumpView_m,
+ * facing it (from the robot's side, else turned 45 or 90 deg round it), until the pieces sought
+ * are seen; at most kPieceBumpViews bumps a call. A bump that is no piece (a small box) costs
+ * one drive. */
+MaybeEnd Executor::ViewPieceBumps(bool all) {
+  for (int k = 0; k < kPieceBumpViews; ++k) {
+    if (!all && Available(PieceKind::kWedge) + Available(PieceKind::kBlock) > 0) return {};
+    if (all && belief_.pieces().size() >= belief_.known_tags().size()) return {};
+    std::vector<Position2> explained = viewed_bumps_;
+    for (const auto& [tag, p] : belief_.pieces()) explained.push_back(p.pose.translation());
+    const PoseEstimate est = robot_.EstimatedPose();
+    const std::vector<PieceBump> bumps =
+        UnexplainedPieceBumps(WorkingMap(), est.z_m, explained, est.pose.translation());
+    if (bumps.empty()) return {};
+    const PieceBump& b = bumps.front();
+    viewed_bumps_.push_back(b.centre);
+    Emit("note",
+         fmt::format("a bump of a piece's size on the map at {:.2f}, {:.2f}, no seen piece's: "
+                     "look at it from {:.2f} m{}",
+                     b.centre.x(), b.centre.y(), kPieceBumpView_m,
+                     b.downhill ? " on its low side (a wedge's tag is on its incline)" : ""),
+         "explore");
+    // the stance's direction from the bump: a wedge's low side (its tag faces that way), else the
+    // robot's side; then turned round it where that stance is not reached. Once a stance looks,
+    // a second from the other side, should the first not read a tag
+    const Position2 back = b.downhill ? *b.downhill : Position2(est.pose.translation() - b.centre);
+    const double a0 = back.norm() > 1e-6 ? std::atan2(back.y(), back.x()) : est.pose.yaw() + kPi;
+    const std::size_t before = belief_.pieces().size();
+    int looks = 0;
+    for (const double turn : {0.0, kPi, kPi / 4, -kPi / 4, kPi / 2, -kPi / 2}) {
+      if (looks >= 2 || belief_.pieces().size() > before) break;
+      const double a = a0 + turn;
+      const Position2 stance = b.centre + kPieceBumpView_m * Position2(std::cos(a), std::sin(a));
+      if (!IsStandable(stance)) continue;
+      RAMPART_ASSIGN_OR_END(const Reach r, DriveTo(stance, 0.06, a + kPi, "explore"));
+      if (r != Reach::kArrived) continue;
+      ++looks;
+      Observe();
+      Observe();
+      Emit("perception",
+           fmt::format("looked at the bump: {} of the robot's {} pieces seen",
+                       belief_.pieces().size(), belief_.known_tags().size()),
+           "detected");
+    }
+  }
+  return {};
+}
+
+/** Explores until some of the robot's own augmentation modules are seen (all of them with
+ * @p all): first the bumps on the map that may be pieces (ViewPieceBumps), then half-metre
+ * moves, looking around after each; bounded by MissionOptions::max_explorations. */
 MaybeEnd Executor::FindMaterial(bool all) {
+  RAMPART_RETURN_IF_ENDED(ViewPieceBumps(all));
   const Position2 from = robot_.EstimatedPose().pose.translation();
   for (int k = 0; k < options_.max_explorations; ++k) {
     if (!all && Available(PieceKind::kWedge) + Available(PieceKind::kBlock) > 0) return {};
