@@ -30,8 +30,15 @@ struct PieceBumpOptions {
   double max_extent_m = 0.30;
   /** At least this much of it is mapped (a piece seen from one side: a 4 cm strip of its top). */
   double min_area_m2 = 0.0012;
-  /** A bump this near a piece the robot has seen is that piece. */
-  double known_radius_m = 0.12;
+  /** A bump whose centre lies this near a piece the robot has seen is that piece (within its
+   * footprint: half a side; the pieces lie 4 cm apart or more). */
+  double known_radius_m = 0.06;
+  /** A piece stands on the floor: in at least this many of eight directions from its centre, a
+   * known cell lower than min_rise_m lies within drop_within_m beyond its edge (all but the
+   * shadow it casts from the camera). A patch of a platform's or a table's top seen at a grazing
+   * angle drops to nothing known on most sides. */
+  int min_drop_sides = 4;
+  double drop_within_m = 0.06;
 };
 
 /** A cell beside a bump rising more than this above the floor (its noise: millimetres) is part
@@ -53,7 +60,9 @@ struct PieceBump {
  * (8-neighbour) known cells between min_rise_m and max_rise_m above @p ground_z, spanning at most
  * max_extent_m and mapped over at least min_area_m2, with no neighbouring cell higher than
  * max_rise_m above the ground (not the foot of something taller: a table's edge, a platform's
- * face), farther than known_radius_m from every position in @p known. Nearest @p from first.
+ * face), dropping to a known lower cell on min_drop_sides sides (standing on the floor, not a
+ * patch of a higher top seen over its edge), farther than known_radius_m from every position in
+ * @p known. Nearest @p from first.
  */
 inline std::vector<PieceBump> UnexplainedPieceBumps(const map::ElevationMap& m, double ground_z,
                                                     const std::vector<Position2>& known,
@@ -69,6 +78,8 @@ inline std::vector<PieceBump> UnexplainedPieceBumps(const map::ElevationMap& m, 
     return std::isfinite(r) && r >= o.min_rise_m && r <= o.max_rise_m;
   };
   std::vector<unsigned char> seen(m.num_cells(), 0);
+  std::vector<int> component(m.num_cells(), -1);  // the component a cell was taken into
+  int id = -1;
   std::vector<PieceBump> out;
   std::vector<map::Index> stack, cells, skirt;
   for (int y0 = 0; y0 < ny; ++y0) {
@@ -76,6 +87,7 @@ inline std::vector<PieceBump> UnexplainedPieceBumps(const map::ElevationMap& m, 
       if (seen[m.LinearIndex(x0, y0)] || !in_band(x0, y0)) continue;
       cells.clear();
       skirt.clear();
+      ++id;
       stack.assign(1, map::Index(x0, y0));
       seen[m.LinearIndex(x0, y0)] = 1;
       bool taller_beside = false;
@@ -83,6 +95,7 @@ inline std::vector<PieceBump> UnexplainedPieceBumps(const map::ElevationMap& m, 
         const map::Index c = stack.back();
         stack.pop_back();
         cells.push_back(c);
+        component[m.LinearIndex(c.x(), c.y())] = id;
         for (int dy = -1; dy <= 1; ++dy) {
           for (int dx = -1; dx <= 1; ++dx) {
             const int ix = c.x() + dx, iy = c.y() + dy;
@@ -110,6 +123,26 @@ inline std::vector<PieceBump> UnexplainedPieceBumps(const map::ElevationMap& m, 
       if ((hi - lo).norm() + res > o.max_extent_m + 1e-9) continue;
       if (static_cast<double>(cells.size()) * res * res < o.min_area_m2 - 1e-12) continue;
       const Position2 centre = sum / static_cast<double>(cells.size());
+      // it stands on the floor: from its centre outward, past its last cell, a lower known cell
+      int drops = 0;
+      for (int k = 0; k < 8; ++k) {
+        const Position2 d(std::cos(k * kPi / 4), std::sin(k * kPi / 4));
+        std::optional<double> edge;  // distance of the first cell out of the bump
+        for (double t = 0; t <= o.max_extent_m + o.drop_within_m; t += res / 2) {
+          const std::optional<map::Index> i = m.IndexAt(centre + t * d);
+          if (!i) break;
+          const std::size_t li = m.LinearIndex(i->x(), i->y());
+          if (component[li] == id) continue;
+          if (!edge) edge = t;
+          if (t > *edge + o.drop_within_m) break;
+          const double r = rise(i->x(), i->y());
+          if (std::isfinite(r) && r < o.min_rise_m) {
+            ++drops;
+            break;
+          }
+        }
+      }
+      if (drops < o.min_drop_sides) continue;
       if (std::any_of(known.begin(), known.end(),
                       [&](const Position2& k) { return (k - centre).norm() <= o.known_radius_m; }))
         continue;

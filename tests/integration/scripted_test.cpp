@@ -309,16 +309,17 @@ TEST(ScriptedCamera, AZoneSeenOffByACameraMountedTurnedIsTakenAsTheDownwardCamer
 
 // --- missed detections ----------------------------------------------------------------------
 
-// Experiment I, the ramp's tags washed out (glare) in the first 220 frames, and the wheels
+// Experiment I, the ramp's tags washed out (glare) in the first 320 frames, and the wheels
 // slipping 12 cm back at the drawers (feel_front; the frames before and after the slip smear the
-// drawer's top): the fresh look finds the ledge while no piece is seen yet, and the maps of the
-// search for the pieces miss the drawer. Once the pieces are seen, the structure is chosen on the
-// map that showed the ledge (earlier_ledge), and the ramp is climbed.
+// drawer's top): the fresh look finds the ledge while no piece is seen yet (the ramp's bump is
+// looked at while its tags are still washed out), and the maps of the search for the pieces miss
+// the drawer. Once the pieces are seen, the structure is chosen on the map that showed the ledge
+// (earlier_ledge), and the ramp is climbed.
 TEST(ScriptedMissedDetection, AMapThatShowedTheLedgeBeforeThePiecesWereSeenIsChosenOnAgain) {
   const ScriptedRun dut =
       RunScripted("experiment1.yaml",
-                  "  - {kind: missed_detection, piece: ramp_low, frames: 220}\n"
-                  "  - {kind: missed_detection, piece: ramp_high, frames: 220}\n"
+                  "  - {kind: missed_detection, piece: ramp_low, frames: 320}\n"
+                  "  - {kind: missed_detection, piece: ramp_high, frames: 320}\n"
                   "  - {kind: wheel_slip, drive: 2, after_s: 60, move: [-0.12, 0, 0]}\n");
   ASSERT_TRUE(dut.log.is_object()) << dut.cli.out << dut.cli.err;
   EXPECT_EQ(Events(dut.log, "fault").size(), 3u);
@@ -327,14 +328,19 @@ TEST(ScriptedMissedDetection, AMapThatShowedTheLedgeBeforeThePiecesWereSeenIsCho
   ExpectCompletedAsTheWorldConfirms(dut);
 }
 
-// The same with the ramp's tags washed out in the first 260 frames: not yet. The pieces are first
-// seen in the last round of climb_onto, on whose map the drawer is in no region; earlier_ledge
-// does not act, and the mission concludes "no ledge feature" (cannot), where the world holds the
-// ledge and the ramp.
-TEST(ScriptedMissedDetection, PiecesSeenOnlyInTheLastRoundStillGetTheLedgeAMapShowed) {
-  GTEST_SKIP() << "open gap: with Exp. I's ramp unseen for its first 260 frames (and the 12 cm "
-                  "slip at the drawers), the pieces are seen in the last climb_onto round only; "
-                  "earlier_ledge does not act and the verdict is cannot ('no ledge feature')";
+// The same with the ramp's tags washed out in the first 260 frames: the ramp's bump on the map is
+// looked at while the glare lasts (no tag read), the search's looks around read the tags once it
+// is over, and the ramp is built and climbed.
+TEST(ScriptedMissedDetection, ARampWhoseTagsAreWashedOutIsFoundAtItsBumpOnTheMap) {
+  const ScriptedRun dut =
+      RunScripted("experiment1.yaml",
+                  "  - {kind: missed_detection, piece: ramp_low, frames: 260}\n"
+                  "  - {kind: missed_detection, piece: ramp_high, frames: 260}\n"
+                  "  - {kind: wheel_slip, drive: 2, after_s: 60, move: [-0.12, 0, 0]}\n");
+  ASSERT_TRUE(dut.log.is_object()) << dut.cli.out << dut.cli.err;
+  EXPECT_TRUE(AnySummary(dut.log, "note", "a bump of a piece's size on the map"));
+  ExpectOnTheOpenDrawer(dut.log);
+  ExpectCompletedAsTheWorldConfirms(dut);
 }
 
 // Experiment II, wedge_b's tag washed out (glare) in the first 60 frames: the first look-arounds

@@ -48,6 +48,12 @@ TEST(UnexplainedPieceBumps, FindsPiecesNotPlatformsTablesOrSeenPieces) {
   Box(m, 0.2, 0.7, 1.4, 1.9, [](double) { return 0.70; });
   Box(m, 0.2, 0.7, 1.38, 1.4, [](double) { return 0.06; });
 
+  // a patch of a 24 cm platform's top seen over its edge at a grazing angle, the rest of the
+  // top and the floor behind it unseen: it drops to the floor on one side only
+  Box(m, 2.4, 2.9, 1.2, 1.8, [](double) { return std::nan(""); });
+  Box(m, 2.4, 2.48, 1.3, 1.38, [](double) { return 0.24; });
+  Box(m, 2.38, 2.4, 1.3, 1.38, [](double) { return 0.0; });
+
   const std::vector<PieceBump> dut =
       UnexplainedPieceBumps(m, 0.0, {Position2(2.01, 0.49)}, Position2(0.0, 0.5));
   ASSERT_EQ(dut.size(), 2u);

@@ -93,12 +93,14 @@ MaybeEnd Executor::ViewPieceBumps(bool all) {
  * @p all): first the bumps on the map that may be pieces (ViewPieceBumps), then half-metre
  * moves, looking around after each; bounded by MissionOptions::max_explorations. */
 MaybeEnd Executor::FindMaterial(bool all) {
-  RAMPART_RETURN_IF_ENDED(ViewPieceBumps(all));
+  // the moves go round where the search began, wherever the bumps took the robot
   const Position2 from = robot_.EstimatedPose().pose.translation();
+  const double yaw = robot_.EstimatedPose().pose.yaw();
+  RAMPART_RETURN_IF_ENDED(ViewPieceBumps(all));
   for (int k = 0; k < options_.max_explorations; ++k) {
     if (!all && Available(PieceKind::kWedge) + Available(PieceKind::kBlock) > 0) return {};
     if (all && belief_.pieces().size() >= belief_.known_tags().size()) return {};
-    const double a = robot_.EstimatedPose().pose.yaw() + kPi / 2 + k * 2.1;
+    const double a = (k == 0 ? yaw : robot_.EstimatedPose().pose.yaw()) + kPi / 2 + k * 2.1;
     const Position2 target = from + 0.5 * Position2(std::cos(a), std::sin(a));
     Emit("note",
          fmt::format("looking for augmentation modules towards {:.2f}, {:.2f}", target.x(),
