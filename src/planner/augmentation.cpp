@@ -169,7 +169,17 @@ std::optional<Executor::Plan> Executor::ChooseFor(int snap_index, const Position
       // climbed into that corner, with the drop 3-10 cm ahead and beside it, and found no way
       // round to the pieces lying there
       std::optional<Pose2> cornered;
-      for (double fr : {1.0, 0.75, 0.5, 0.25, 0.0}) {
+      // the slides tried, goal-ward first: a drawer's five quarter steps (its axis is the
+      // fronts' normal below, whatever the slide); a platform's every kLedgeSlide_m, since the
+      // room between a corner and the pieces lying on the top may be a few centimetres long
+      std::vector<double> slides;
+      if (ledge_landmark_) {
+        slides = {1.0, 0.75, 0.5, 0.25, 0.0};
+      } else {
+        const int n = static_cast<int>(std::ceil(std::abs(lateral) / kLedgeSlide_m));
+        for (int k = n; k >= 0; --k) slides.push_back(n > 0 ? static_cast<double>(k) / n : 0.0);
+      }
+      for (const double fr : slides) {
         const Pose2 at = pose * Pose2(0.0, fr * lateral, 0.0);
         if (const auto e = FitLedgeEdge(s.map, at, top)) {
           if (!ledge_landmark_ && !RoomOnTop(s.map, *e, top)) {

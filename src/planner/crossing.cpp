@@ -261,6 +261,20 @@ MaybeEnd Executor::UseStructure(std::size_t i, const std::optional<std::string>&
   Emit("structure", fmt::format("{} {}", d.kind == "bridge" ? "crossed" : "climbed", d.name),
        d.name, d.kind == "bridge" ? "crossed" : "climbed");
   Observe();
+  // perceive (`look_on_arrival`): the ground the structure led to was seen only by the front
+  // camera, from below its edge; the tags are read by the downward camera alone, 4-79 cm ahead,
+  // so pieces lying there are unseen until the robot stands on it (a wedge's tag, on its incline,
+  // only from its low side). Some of the robot's own pieces still unseen, it looks around where
+  // it arrived before deciding anything there. Not on a drawer's contents (no room to turn,
+  // and nothing is built from there).
+  if (!ledge_landmark_ && belief_.pieces().size() < belief_.known_tags().size()) {
+    Confirm(ConfirmKind::kLookOnArrival,
+            fmt::format("on the region {} led to, {} of the robot's {} pieces unseen: look around "
+                        "here",
+                        d.name, belief_.known_tags().size() - belief_.pieces().size(),
+                        belief_.known_tags().size()));
+    RAMPART_RETURN_IF_ENDED(LookAround(kArrivalLookSteps));
+  }
   return {};
 }
 

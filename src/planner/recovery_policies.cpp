@@ -237,6 +237,10 @@ constexpr P kStack[] = {
      "the piece carried 0.3 m ahead (up to 0.17 m up) hides the ground out to 0.44 m from the "
      "downward camera; 0.2 m further back the support is in view"},
     {"kJoinTolRad", kJoinTolRad, "rad", "8 deg: the magnets join pieces turned under 10 deg"}};
+constexpr P kLookOnArrival[] = {
+    {"kArrivalLookSteps", kArrivalLookSteps, "count",
+     "the downward camera, the one that reads the tags, sees 4-79 cm ahead over 1 m across: "
+     "eight eighth turns put every piece within 0.8 m of the robot in its view"}};
 
 constexpr int kReplaceRampCap = 3, kReplaceBridgeCap = 2, kFarLabelCap = 2, kLookCap = 2;
 
@@ -368,6 +372,9 @@ const std::array<RecoveryPolicy, kConfirmKinds> kConfirmations = {{
     {"stacked_joint", U::kConfirmation, S::kConfirm,
      "a piece set on a block: judged against the block as its layer-mates show it in the same look",
      kSharedCap, kStack},
+    {"look_on_arrival", U::kConfirmation, S::kPerceive,
+     "a region reached over a structure, some of the robot's pieces unseen: look around there",
+     kSharedCap, kLookOnArrival},
 }};
 
 }  // namespace

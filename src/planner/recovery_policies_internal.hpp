@@ -73,8 +73,9 @@ enum class ConfirmKind : std::uint8_t {
   kRelookGap,
   kSightGap,
   kStack,
+  kLookOnArrival,
 };
-inline constexpr std::size_t kConfirmKinds = 7;
+inline constexpr std::size_t kConfirmKinds = 8;
 
 /** How a policy is taken. */
 enum class PolicyUse : std::uint8_t {
