@@ -2,6 +2,7 @@
  * The mission executor's augmentation planner: structure and feature.
  */
 #include "planner/executor_internal.hpp"
+#include "planner/ledge_internal.hpp"
 
 namespace rampart::planner::internal {
 
@@ -167,31 +168,21 @@ std::optional<Executor::Plan> Executor::ChooseFor(int snap_index, const Position
       // a platform's ledge (no landmark: not a drawer) is climbed where its top continues
       // kLedgeRoom_m to each side (RoomOnTop): slid to its corner nearest the goal, the robot
       // climbed into that corner, with the drop 3-10 cm ahead and beside it, and found no way
-      // round to the pieces lying there
-      std::optional<Pose2> cornered;
-      // the slides tried, goal-ward first: a drawer's five quarter steps (its axis is the
-      // fronts' normal below, whatever the slide); a platform's every kLedgeSlide_m, since the
-      // room between a corner and the pieces lying on the top may be a few centimetres long
-      std::vector<double> slides;
+      // round to the pieces lying there. The slide is tried every kLedgeSlide_m: the room
+      // between a corner and the pieces lying on the top may be a few centimetres long. A
+      // drawer takes the first edge fitted of five quarter steps (its axis is the fronts'
+      // normal below, whatever the slide).
       if (ledge_landmark_) {
-        slides = {1.0, 0.75, 0.5, 0.25, 0.0};
-      } else {
-        const int n = static_cast<int>(std::ceil(std::abs(lateral) / kLedgeSlide_m));
-        for (int k = n; k >= 0; --k) slides.push_back(n > 0 ? static_cast<double>(k) / n : 0.0);
-      }
-      for (const double fr : slides) {
-        const Pose2 at = pose * Pose2(0.0, fr * lateral, 0.0);
-        if (const auto e = FitLedgeEdge(s.map, at, top)) {
-          if (!ledge_landmark_ && !RoomOnTop(s.map, *e, top)) {
-            if (!cornered) cornered = e;
-            continue;
+        for (const double fr : {1.0, 0.75, 0.5, 0.25, 0.0}) {
+          if (const auto e = FitLedgeEdge(s.map, pose * Pose2(0.0, fr * lateral, 0.0), top)) {
+            across = *e;
+            break;
           }
-          across = *e;
-          cornered.reset();
-          break;
         }
+      } else if (const auto e =
+                     LedgeClimbPoint(s.map, pose, lateral, top, kLedgeSlide_m, kLedgeRoom_m)) {
+        across = *e;
       }
-      if (cornered) across = *cornered;
       if (climb_yaw_) {
         // a drawer is climbed square to the fronts, into its open end in front of the goal
         // (not at its side, which the best match may meet as well): the axis along the fronts'
@@ -322,39 +313,6 @@ std::optional<Executor::Plan> Executor::ChooseFor(int snap_index, const Position
   return best;
 }
 
-/** Whether the top of a ledge whose edge lies at @p edge (x toward the top, at @p top_z on
- * @p m) continues kLedgeRoom_m to each side of it as one straight edge: rays every 5 cm up to
- * kLedgeRoom_m beside the edge's origin, from 0.25 m before it, meet a known cell within 3 cm
- * of the top within 4 cm of where the central ray does (FitLedgeEdge's test). A corner fails
- * (the rays past it meet nothing, or the other face far off), and so does a second platform
- * of the same height beyond a gap whose edge is in line (the rays across the gap meet
- * nothing). The first 0.4 m of the top beyond the edge must show nothing standing on it. */
-bool Executor::RoomOnTop(const map::ElevationMap& m, const Pose2& edge, double top_z) {
-  auto first_top = [&](double side) {
-    return FirstTopAlong(m, edge * Pose2(-0.25, side, 0.0), top_z, 0.50);
-  };
-  const std::optional<double> mid = first_top(0.0);
-  if (!mid) return false;
-  for (double o = 0.05; o <= kLedgeRoom_m + 1e-9; o += 0.05) {
-    for (const double side : {-o, o}) {
-      const std::optional<double> x = first_top(side);
-      if (!x || std::abs(*x - *mid) > 0.04) return false;
-    }
-  }
-  // and the way the climb lands on is clear: no known cell of the top's first 0.4 m, 10 cm to
-  // either side of the axis, stands 4 cm above it (a piece lying there: the bridge's wedge
-  // on platform A stopped the climb as a 0.08 m ledge)
-  for (double x = 0.0; x <= 0.40 + 1e-9; x += m.resolution()) {
-    for (double y = -0.10; y <= 0.10 + 1e-9; y += m.resolution()) {
-      const auto i = m.IndexAt(edge * Position2(*mid - 0.25 + x, y));
-      if (!i) continue;
-      const float z = m.at(*i);
-      if (std::isfinite(z) && z > top_z + 0.04) return false;
-    }
-  }
-  return true;
-}
-
 /** Where to assemble @p d for the feature at @p feature (ChooseAssemblySite on the current
  * map and grid). @returns nullopt with @p why when no candidate site fits. */
 std::optional<Pose2> Executor::ChooseSite(const Design& d, const Pose2& feature,
@@ -480,6 +438,52 @@ Result<bool> Executor::ChooseAndBuild(int snap, const Position2& goal, NoPlan* w
     RAMPART_RETURN_IF_ENDED(Build(*plan, snap, goal));
   }
   return true;
+}
+
+bool RoomOnTop(const map::ElevationMap& m, const Pose2& edge, double top_z, double room_m) {
+  auto first_top = [&](double side) {
+    return FirstTopAlong(m, edge * Pose2(-0.25, side, 0.0), top_z, 0.50);
+  };
+  const std::optional<double> mid = first_top(0.0);
+  if (!mid) return false;
+  for (double o = 0.05; o <= room_m + 1e-9; o += 0.05) {
+    for (const double side : {-o, o}) {
+      const std::optional<double> x = first_top(side);
+      if (!x || std::abs(*x - *mid) > 0.04) return false;
+    }
+  }
+  // and the way the climb lands on is clear: no known cell of the top's first 0.4 m, 10 cm to
+  // either side of the axis, stands 4 cm above it (a piece lying there stops the climb as a
+  // ledge of its height)
+  for (double x = 0.0; x <= 0.40 + 1e-9; x += m.resolution()) {
+    for (double y = -0.10; y <= 0.10 + 1e-9; y += m.resolution()) {
+      const auto i = m.IndexAt(edge * Position2(*mid - 0.25 + x, y));
+      if (!i) continue;
+      const float z = m.at(*i);
+      if (std::isfinite(z) && z > top_z + 0.04) return false;
+    }
+  }
+  return true;
+}
+
+std::optional<Pose2> LedgeClimbPoint(const map::ElevationMap& m, const Pose2& pose,
+                                     double lateral_m, double top_z, double step_m, double room_m,
+                                     bool* roomy) {
+  if (roomy) *roomy = false;
+  const int n = step_m > 0 ? static_cast<int>(std::ceil(std::abs(lateral_m) / step_m)) : 0;
+  std::optional<Pose2> cornered;
+  // goal-ward first: the farthest slide, then back toward the match
+  for (int k = n; k >= 0; --k) {
+    const double slide = n > 0 ? lateral_m * k / n : 0.0;
+    const std::optional<Pose2> e = FitLedgeEdge(m, pose * Pose2(0.0, slide, 0.0), top_z);
+    if (!e) continue;
+    if (RoomOnTop(m, *e, top_z, room_m)) {
+      if (roomy) *roomy = true;
+      return e;
+    }
+    if (!cornered) cornered = e;
+  }
+  return cornered;
 }
 
 }  // namespace rampart::planner::internal

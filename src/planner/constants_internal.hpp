@@ -99,8 +99,9 @@ constexpr double kArmNoise_m = 0.0045;
 constexpr double kArmNoiseRad = 1.8 * kPi / 180.0;
 constexpr double kArmBiasSigmas = 3.0;
 constexpr double kLedgeRoom_m = 0.25;  // a platform's top must continue this far beside the ramp
-// the step between the points a platform's ledge is tried at along its edge: the map's 2 cm cell
-// (the room RoomOnTop asks for can lie between a corner and a piece on the top in 6 cm)
+// the step between the points a platform's ledge is tried at along its edge (LedgeClimbPoint):
+// the map's 2 cm cell, as the room RoomOnTop asks for can lie between a corner and a piece on
+// the top in a few centimetres
 constexpr double kLedgeSlide_m = 0.02;
 // look_on_arrival: the turns of the look around where a structure led (eighth turns: the
 // downward camera's 1 m x 0.75 m view ahead covers the ground within 0.8 m of the robot)

@@ -465,7 +465,6 @@ class Executor {
   std::optional<Plan> Choose(int snap_index, const Position2& goal, NoPlan* why);
   std::optional<Plan> ChooseFor(int snap_index, const Position2& goal, std::int32_t target,
                                 NoPlan* why);
-  static bool RoomOnTop(const map::ElevationMap& m, const Pose2& edge, double top_z);
   std::optional<Pose2> ChooseSite(const Design& d, const Pose2& feature, std::string* why) const;
   bool SiteFor(const Design& d, const std::vector<int>& tags, const Pose2& feature,
                std::string* why) const;

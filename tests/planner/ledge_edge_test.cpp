@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 
+#include "planner/ledge_internal.hpp"
 #include "rampart/common/units.hpp"
 #include "rampart/planner/navigation.hpp"
 
@@ -67,6 +68,71 @@ TEST(FitLedgeEdge, NoEdgeWithinTheRaysIsNullopt) {
   // the edge 0.6 m beyond: the rays run 0.25 m before to 0.25 m past the pose
   const map::ElevationMap dut = Ledge(1.60, 0.0);
   EXPECT_FALSE(FitLedgeEdge(dut, Pose2(1.0, 1.0, 0.0), 0.16).has_value());
+}
+
+// A platform 0.16 m high over x in [1.0, 1.8] and y in [0.2, top_y1] (its face toward the robot
+// along x = 1.0), on a 2 m x 2 m map at 2 cm, with an 8 cm piece lying on its top at x in
+// [1.10, 1.18] and y in [piece_y0, piece_y0 + 0.08] (none when piece_y0 is NaN).
+map::ElevationMap Platform(double top_y1, double piece_y0) {
+  map::ElevationMap m(100, 100, 0.02, {0, 0});
+  for (int iy = 0; iy < m.size_y(); ++iy) {
+    for (int ix = 0; ix < m.size_x(); ++ix) {
+      const Position2 p = m.CellCenter(map::Index(ix, iy));
+      const bool top = p.x() > 1.0 && p.x() < 1.8 && p.y() > 0.2 && p.y() < top_y1;
+      const bool piece =
+          top && p.x() > 1.10 && p.x() < 1.18 && p.y() > piece_y0 && p.y() < piece_y0 + 0.08;
+      m.at(ix, iy) = piece ? 0.24f : top ? 0.16f : 0.0f;
+    }
+  }
+  return m;
+}
+
+TEST(LedgeClimbPoint, FindsTheFewCentimetresOfRoomBetweenACornerAndAPieceOnTheTop) {
+  // the best match at the face's corner (y = 0.24), the goal 0.6 m along the face: the top
+  // continues 25 cm to each side of the axis for y in [0.45, 0.70], and the piece at y
+  // 0.60-0.68 leaves the 10 cm beside the axis clear only below y = 0.50: the room is 5 cm long,
+  // between the quarter steps of the slide (0.39, 0.54)
+  const map::ElevationMap dut = Platform(0.95, 0.60);
+  bool roomy = false;
+  const std::optional<Pose2> e =
+      internal::LedgeClimbPoint(dut, Pose2(1.0, 0.24, 0.0), 0.6, 0.16, 0.02, 0.25, &roomy);
+  ASSERT_TRUE(e.has_value());
+  EXPECT_TRUE(roomy);
+  EXPECT_TRUE(internal::RoomOnTop(dut, *e, 0.16, 0.25));
+  EXPECT_NEAR(e->x(), 1.01, 0.012);
+  EXPECT_GE(e->y(), 0.44);
+  EXPECT_LE(e->y(), 0.51);
+  EXPECT_NEAR(e->yaw(), 0.0, DegToRad(2.0));
+  // the quarter steps alone find no such point
+  for (const double fr : {1.0, 0.75, 0.5, 0.25, 0.0}) {
+    const auto q = FitLedgeEdge(dut, Pose2(1.0, 0.24 + fr * 0.6, 0.0), 0.16);
+    if (q) {
+      EXPECT_FALSE(internal::RoomOnTop(dut, *q, 0.16, 0.25)) << q->ToString();
+    }
+  }
+}
+
+TEST(LedgeClimbPoint, APieceBesideTheAxisOnTheTopLeavesNoRoomThere) {
+  const map::ElevationMap dut = Platform(0.95, 0.60);
+  // the axis 4 cm beside the piece: the climb would meet it as an 8 cm ledge
+  EXPECT_FALSE(internal::RoomOnTop(dut, Pose2(1.01, 0.56, 0.0), 0.16, 0.25));
+  // with no piece the same axis has room
+  const map::ElevationMap clear = Platform(0.95, std::numeric_limits<double>::quiet_NaN());
+  EXPECT_TRUE(internal::RoomOnTop(clear, Pose2(1.01, 0.56, 0.0), 0.16, 0.25));
+}
+
+TEST(LedgeClimbPoint, WithNoRoomAnywhereTakesTheFittedEdgeNearestTheGoal) {
+  // a top 0.4 m long: never 25 cm of it to each side of an axis
+  const map::ElevationMap dut = Platform(0.60, std::numeric_limits<double>::quiet_NaN());
+  bool roomy = true;
+  const std::optional<Pose2> e =
+      internal::LedgeClimbPoint(dut, Pose2(1.0, 0.30, 0.0), 0.2, 0.16, 0.02, 0.25, &roomy);
+  ASSERT_TRUE(e.has_value());
+  EXPECT_FALSE(roomy);
+  // the farthest slide along the face (y 0.50) whose edge is fitted: the rays every 2 cm over
+  // +-12 cm meet the top (y < 0.60) on at least 9 of 13
+  EXPECT_GE(e->y(), 0.40);
+  EXPECT_LE(e->y(), 0.50 + 1e-9);
 }
 
 }  // namespace
