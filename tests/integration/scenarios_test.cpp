@@ -4,10 +4,12 @@
 // situation a recovery is for is scripted in scripted_test.cpp, not found by replaying a seed.
 #include <gtest/gtest.h>
 
+#include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <regex>
 #include <string>
@@ -364,6 +366,56 @@ TEST(RampAndBridge, ClimbsOntoTheFirstPlatformThenBridgesToTheGoal) {
   EXPECT_EQ(phases, (std::vector<std::string>{"assembled", "placed", "climbed", "assembly_started",
                                               "assembled", "placed", "crossed"}));
   ExpectEndsInsideTheGoalZone(dut.log);
+}
+
+// Where the ramp goes against platform A, judged against the world: A's top, 0.8 m x 0.9 m, holds
+// the bridge's three pieces near its far half and its sides, and the match of the ledge template
+// nearest the goal is at a corner. The ramp is set where the top continues to both sides and
+// nothing lies on the strip the climb lands on (LedgeClimbPoint): no bridge piece within 10 cm of
+// the ramp's axis over the 0.4 m beyond its top, and the axis at least 20 cm from A's corners
+// along its face.
+TEST(RampAndBridge, TheRampGoesWhereTheTopHasRoomBesideThePiecesLyingOnIt) {
+  const ScenarioRun dut = RunScenario("data/scenarios/ramp-and-bridge.yaml");
+  ASSERT_TRUE(dut.log.is_object()) << dut.cli.out << dut.cli.err;
+  double placed_at = -1;
+  for (const auto& e : Events(dut.log, "structure"))
+    if (placed_at < 0 && std::string(e["summary"]).rfind("ramp-160 placed", 0) == 0)
+      placed_at = e["t_s"];
+  ASSERT_GE(placed_at, 0.0);
+  const nlohmann::json* at = nullptr;
+  for (const auto& t : dut.log["timeline"])
+    if (double(t["t_s"]) <= placed_at + 1e-6) at = &t;
+  ASSERT_NE(at, nullptr);
+  std::map<std::string, Eigen::Vector2d> where;
+  double yaw = 0;
+  for (const auto& p : (*at)["pieces"]) {
+    where[p["id"]] = Eigen::Vector2d(double(p["pose"][0]), double(p["pose"][1]));
+    if (p["id"] == "ramp_high") yaw = p["pose"][5];
+  }
+  ASSERT_EQ(where.count("ramp_high"), 1u);
+  // the ramp's top (its high wedge's far end) and its rise direction
+  const Eigen::Vector2d u(std::cos(yaw), std::sin(yaw));
+  const Eigen::Vector2d top = where["ramp_high"] + 0.04 * u;
+  for (const std::string id : {"wedge_a", "wedge_b", "block_a"}) {
+    const Eigen::Vector2d q = where.at(id) - top;
+    const double along = q.dot(u), across = std::abs(q.x() * u.y() - q.y() * u.x());
+    // a piece's half-size (4 cm) beyond the 10 cm RoomOnTop keeps clear of the axis
+    EXPECT_FALSE(along > -0.04 && along < 0.44 && across < 0.10 + 0.04 - 0.02)
+        << id << " lies " << along << " m beyond the ramp's top and " << across
+        << " m beside its axis";
+  }
+  // platform A: centre (1.30, 0), 0.8 m x 0.9 m; the ramp's axis meets its face away from the
+  // corners
+  const double corner_x[] = {0.90, 1.70}, corner_y[] = {-0.45, 0.45};
+  for (const double cx : corner_x)
+    for (const double cy : corner_y) {
+      const Eigen::Vector2d c = Eigen::Vector2d(cx, cy) - top;
+      EXPECT_GT(std::abs(c.x() * u.y() - c.y() * u.x()), 0.20)
+          << "the ramp's axis passes within 20 cm of A's corner " << cx << ", " << cy;
+    }
+  const std::vector<nlohmann::json> structure = Events(dut.log, "structure");
+  EXPECT_TRUE(std::any_of(structure.begin(), structure.end(),
+                          [](const auto& e) { return e["summary"] == "climbed ramp-160"; }));
 }
 
 // A 6 cm platform: the design library's Proboscis climbs ledges up to 7 cm (climbUpLedge), so the
