@@ -379,8 +379,13 @@ std::optional<Pose2> Executor::FitDesign(const Design& d, const std::vector<int>
 /** Chooses a structure for characterization @p snap (Choose) and, if there is one, marks its
  * feature chosen and builds it. @returns false with @p why when nothing can be built. */
 Result<bool> Executor::ChooseAndBuild(int snap, const Position2& goal, NoPlan* why) {
+  fresh_wider_m_ = 0.0;
   std::optional<Plan> plan = Choose(snap, goal, why);
   if (!plan) return false;
+  // the widest any feature of this map measured the gap: the features linking the same two
+  // regions measure one gap, and the map reads a gap narrower, never wider, than it is where
+  // frames minutes apart and the robot's own footprint close its edge cells
+  const double map_widest_m = fresh_wider_m_;
   gap_look_.reset();
   if (plan->design && plan->design->kind == "bridge" &&
       remeasured_ < PolicyOf(ConfirmKind::kRemeasureGap).cap) {
@@ -421,6 +426,25 @@ Result<bool> Executor::ChooseAndBuild(int snap, const Position2& goal, NoPlan* w
                                                    plan->design->name)
                                      : "keeping " + plan->design->name));
         if (longer && longer->design) plan = longer;
+      } else if (!again && map_widest_m > plan->size_m + kGapRemeasureTol_m) {
+        // the fresh look decides nothing, and the first map's features disagree on the gap:
+        // as for two looks that disagree, the longest bridge the pieces allow that rests on
+        // both sides of a gap kGapDoubt_m wider, when it is longer than the one chosen
+        min_gap_m_ = plan->size_m + kGapDoubt_m;
+        NoPlan doubt_why;
+        std::optional<Plan> longer = Choose(snap, goal, &doubt_why);
+        min_gap_m_.reset();
+        const bool take =
+            longer && longer->design && longer->design->length_m > plan->design->length_m + 1e-9;
+        Emit("note",
+             fmt::format("the fresh look gave no plan ({}), and the map's features measured the "
+                         "gap up to {:.3f} m against {:.3f} m: {}",
+                         fresh_why.text, map_widest_m, plan->size_m,
+                         take ? fmt::format("{} for a gap up to {:.3f} m instead of {}",
+                                            longer->design->name, plan->size_m + kGapDoubt_m,
+                                            plan->design->name)
+                              : "keeping " + plan->design->name));
+        if (take) plan = longer;
       } else {
         Emit("note", fmt::format("the fresh look {}: keeping {} for the {:.3f} m gap",
                                  again ? fmt::format("measured {:.3f} m", again->size_m)
