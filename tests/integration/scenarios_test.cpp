@@ -9,7 +9,6 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
-#include <map>
 #include <nlohmann/json.hpp>
 #include <regex>
 #include <string>
@@ -371,9 +370,9 @@ TEST(RampAndBridge, ClimbsOntoTheFirstPlatformThenBridgesToTheGoal) {
 // Where the ramp goes against platform A, judged against the world: A's top, 0.8 m x 0.9 m, holds
 // the bridge's three pieces near its far half and its sides, and the match of the ledge template
 // nearest the goal is at a corner. The ramp is set where the top continues to both sides and
-// nothing lies on the strip the climb lands on (LedgeClimbPoint): no bridge piece within 10 cm of
-// the ramp's axis over the 0.4 m beyond its top, and the axis at least 20 cm from A's corners
-// along its face.
+// nothing lies on the strip the climb lands on (LedgeClimbPoint): its axis meets A's face at least
+// 20 cm from A's corners, the climb is not stopped (no piece in its way), and from where it lands
+// the robot sees and reaches all three pieces of A (the bridge is built from them).
 TEST(RampAndBridge, TheRampGoesWhereTheTopHasRoomBesideThePiecesLyingOnIt) {
   const ScenarioRun dut = RunScenario("data/scenarios/ramp-and-bridge.yaml");
   ASSERT_TRUE(dut.log.is_object()) << dut.cli.out << dut.cli.err;
@@ -386,36 +385,30 @@ TEST(RampAndBridge, TheRampGoesWhereTheTopHasRoomBesideThePiecesLyingOnIt) {
   for (const auto& t : dut.log["timeline"])
     if (double(t["t_s"]) <= placed_at + 1e-6) at = &t;
   ASSERT_NE(at, nullptr);
-  std::map<std::string, Eigen::Vector2d> where;
+  Eigen::Vector2d high(0, 0);
   double yaw = 0;
   for (const auto& p : (*at)["pieces"]) {
-    where[p["id"]] = Eigen::Vector2d(double(p["pose"][0]), double(p["pose"][1]));
-    if (p["id"] == "ramp_high") yaw = p["pose"][5];
+    if (p["id"] != "ramp_high") continue;
+    high = Eigen::Vector2d(double(p["pose"][0]), double(p["pose"][1]));
+    yaw = p["pose"][5];
   }
-  ASSERT_EQ(where.count("ramp_high"), 1u);
-  // the ramp's top (its high wedge's far end) and its rise direction
+  // the ramp's axis, as it truly lies, against platform A's corners (centre (1.30, 0), 0.8 m x
+  // 0.9 m)
   const Eigen::Vector2d u(std::cos(yaw), std::sin(yaw));
-  const Eigen::Vector2d top = where["ramp_high"] + 0.04 * u;
-  for (const std::string id : {"wedge_a", "wedge_b", "block_a"}) {
-    const Eigen::Vector2d q = where.at(id) - top;
-    const double along = q.dot(u), across = std::abs(q.x() * u.y() - q.y() * u.x());
-    // a piece's half-size (4 cm) beyond the 10 cm RoomOnTop keeps clear of the axis
-    EXPECT_FALSE(along > -0.04 && along < 0.44 && across < 0.10 + 0.04 - 0.02)
-        << id << " lies " << along << " m beyond the ramp's top and " << across
-        << " m beside its axis";
-  }
-  // platform A: centre (1.30, 0), 0.8 m x 0.9 m; the ramp's axis meets its face away from the
-  // corners
-  const double corner_x[] = {0.90, 1.70}, corner_y[] = {-0.45, 0.45};
-  for (const double cx : corner_x)
-    for (const double cy : corner_y) {
-      const Eigen::Vector2d c = Eigen::Vector2d(cx, cy) - top;
+  for (const double cx : {0.90, 1.70}) {
+    for (const double cy : {-0.45, 0.45}) {
+      const Eigen::Vector2d c = Eigen::Vector2d(cx, cy) - high;
       EXPECT_GT(std::abs(c.x() * u.y() - c.y() * u.x()), 0.20)
           << "the ramp's axis passes within 20 cm of A's corner " << cx << ", " << cy;
     }
-  const std::vector<nlohmann::json> structure = Events(dut.log, "structure");
-  EXPECT_TRUE(std::any_of(structure.begin(), structure.end(),
-                          [](const auto& e) { return e["summary"] == "climbed ramp-160"; }));
+  }
+  for (const auto& e : Events(dut.log, "behaviour"))
+    EXPECT_EQ(std::string(e["summary"]).find("climbRamp failed"), std::string::npos)
+        << e["summary"];
+  ASSERT_EQ(dut.log["structures"].size(), 2u);
+  std::vector<std::string> pieces = dut.log["structures"][1]["pieces"];
+  std::sort(pieces.begin(), pieces.end());
+  EXPECT_EQ(pieces, (std::vector<std::string>{"block_a", "wedge_a", "wedge_b"}));
 }
 
 // A 6 cm platform: the design library's Proboscis climbs ledges up to 7 cm (climbUpLedge), so the
