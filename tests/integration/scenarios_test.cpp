@@ -4,6 +4,7 @@
 // situation a recovery is for is scripted in scripted_test.cpp, not found by replaying a seed.
 #include <gtest/gtest.h>
 
+#include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -389,6 +390,50 @@ TEST(RampAndBridge, ClimbsOntoTheFirstPlatformThenBridgesToTheGoal) {
   EXPECT_EQ(phases, (std::vector<std::string>{"assembled", "placed", "climbed", "assembly_started",
                                               "assembled", "placed", "crossed"}));
   ExpectEndsInsideTheGoalZone(dut.log);
+}
+
+// Where the ramp goes against platform A, judged against the world: A's top, 0.8 m x 0.9 m, holds
+// the bridge's three pieces near its far half and its sides, and the match of the ledge template
+// nearest the goal is at a corner. The ramp is set where the top continues to both sides and
+// nothing lies on the strip the climb lands on (LedgeClimbPoint): its axis meets A's face at least
+// 20 cm from A's corners, the climb is not stopped (no piece in its way), and from where it lands
+// the robot sees and reaches all three pieces of A (the bridge is built from them).
+TEST(RampAndBridge, TheRampGoesWhereTheTopHasRoomBesideThePiecesLyingOnIt) {
+  const ScenarioRun dut = RunScenario("data/scenarios/ramp-and-bridge.yaml");
+  ASSERT_TRUE(dut.log.is_object()) << dut.cli.out << dut.cli.err;
+  double placed_at = -1;
+  for (const auto& e : Events(dut.log, "structure"))
+    if (placed_at < 0 && std::string(e["summary"]).rfind("ramp-160 placed", 0) == 0)
+      placed_at = e["t_s"];
+  ASSERT_GE(placed_at, 0.0);
+  const nlohmann::json* at = nullptr;
+  for (const auto& t : dut.log["timeline"])
+    if (double(t["t_s"]) <= placed_at + 1e-6) at = &t;
+  ASSERT_NE(at, nullptr);
+  Eigen::Vector2d high(0, 0);
+  double yaw = 0;
+  for (const auto& p : (*at)["pieces"]) {
+    if (p["id"] != "ramp_high") continue;
+    high = Eigen::Vector2d(double(p["pose"][0]), double(p["pose"][1]));
+    yaw = p["pose"][5];
+  }
+  // the ramp's axis, as it truly lies, against platform A's corners (centre (1.30, 0), 0.8 m x
+  // 0.9 m)
+  const Eigen::Vector2d u(std::cos(yaw), std::sin(yaw));
+  for (const double cx : {0.90, 1.70}) {
+    for (const double cy : {-0.45, 0.45}) {
+      const Eigen::Vector2d c = Eigen::Vector2d(cx, cy) - high;
+      EXPECT_GT(std::abs(c.x() * u.y() - c.y() * u.x()), 0.20)
+          << "the ramp's axis passes within 20 cm of A's corner " << cx << ", " << cy;
+    }
+  }
+  for (const auto& e : Events(dut.log, "behaviour"))
+    EXPECT_EQ(std::string(e["summary"]).find("climbRamp failed"), std::string::npos)
+        << e["summary"];
+  ASSERT_EQ(dut.log["structures"].size(), 2u);
+  std::vector<std::string> pieces = dut.log["structures"][1]["pieces"];
+  std::sort(pieces.begin(), pieces.end());
+  EXPECT_EQ(pieces, (std::vector<std::string>{"block_a", "wedge_a", "wedge_b"}));
 }
 
 // A 6 cm platform: the design library's Proboscis climbs ledges up to 7 cm (climbUpLedge), so the
