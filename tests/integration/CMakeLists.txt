@@ -16,6 +16,12 @@ rampart_add_test(integration_scripted
   DEPS nlohmann_json::nlohmann_json
   LABELS integration)
 add_dependencies(integration_scripted rampart_cli)
+# Recovery policies of the registry, each on the scripted situation it is for.
+rampart_add_test(integration_scripted_policies
+  SOURCES scripted_policies_test.cpp
+  DEPS nlohmann_json::nlohmann_json
+  LABELS integration)
+add_dependencies(integration_scripted_policies rampart_cli)
 # The assembly plan's controller drives construction and shows in mission.json.
 rampart_add_test(integration_assembly_plan
   SOURCES assembly_plan_test.cpp

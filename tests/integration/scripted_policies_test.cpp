@@ -1,0 +1,126 @@
+// Recovery policies of the registry (src/planner/recovery_policies.cpp) on scripted situations:
+// a shipped world with no random fault (`--fault-scale 0`: the sensor and odometry noise only)
+// and one stated error (`script:`, docs/simulation.md "Scripted faults") that calls for the
+// policy; the policy's recovery event appears in mission.json, and what it achieves is checked
+// against the world (where the pieces truly lie, the world's check of the verdict). Neither the
+// seed's trajectory nor the exact list of recoveries is asserted.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+#include <regex>
+#include <string>
+#include <vector>
+
+#include "scripted_run.hpp"
+
+namespace rampart {
+namespace {
+
+using testing::RunScripted;
+using testing::ScriptedRun;
+
+std::vector<nlohmann::json> Events(const nlohmann::json& log, const std::string& kind) {
+  std::vector<nlohmann::json> out;
+  for (const auto& e : log["events"])
+    if (e["kind"] == kind) out.push_back(e);
+  return out;
+}
+
+/** The recovery events of policy @p action, in order. */
+std::vector<std::string> RecoveriesOf(const nlohmann::json& log, const std::string& action) {
+  std::vector<std::string> out;
+  for (const auto& e : Events(log, "recovery"))
+    if (e["action"] == action) out.push_back(e["summary"]);
+  return out;
+}
+
+/** The scripted error happened (logged as a fault whose description says it was scripted), and
+ * no other fault did. */
+void ExpectOnlyTheScriptedFault(const nlohmann::json& log, const std::string& kind) {
+  const auto faults = Events(log, "fault");
+  ASSERT_EQ(faults.size(), 1u) << log["events"].dump().substr(0, 400);
+  EXPECT_EQ(faults[0]["fault"], kind);
+  EXPECT_EQ(std::string(faults[0]["summary"]).rfind("scripted: ", 0), 0u) << faults[0]["summary"];
+}
+
+/** The planner says completed and the world's check of it holds (the robot truly in the zone). */
+void ExpectCompletedAsTheWorldConfirms(const ScriptedRun& r) {
+  ASSERT_TRUE(r.log.is_object()) << r.cli.out << r.cli.err;
+  EXPECT_EQ(r.cli.exit_code, 0) << r.cli.out << r.cli.err;
+  EXPECT_EQ(r.log["verdict"]["outcome"], "completed") << r.log["verdict"].dump();
+  const auto& wc = r.log["verdict"]["world_check"];
+  ASSERT_TRUE(wc.is_object()) << r.log["verdict"].dump();
+  EXPECT_TRUE(wc["confirmed"].get<bool>()) << wc.dump();
+  ASSERT_FALSE(wc["checks"].empty());
+  for (const auto& c : wc["checks"]) EXPECT_TRUE(c["holds"].get<bool>()) << c.dump();
+}
+
+/** Every piece of the bridge truly rests at the tables' height (none fell into the gap), and the
+ * bridge built is bridge-160 of the three pieces. */
+void ExpectTheLongBridgeOnTheTables(const nlohmann::json& log) {
+  ASSERT_EQ(log["structures"].size(), 1u);
+  EXPECT_EQ(log["structures"][0]["library_entry"], "bridge-160");
+  ASSERT_FALSE(log["timeline"].empty());
+  int pieces = 0;
+  for (const auto& p : log["timeline"].back()["pieces"]) {
+    EXPECT_NEAR(double(p["pose"][2]), 0.74, 0.02) << p["id"];
+    ++pieces;
+  }
+  EXPECT_EQ(pieces, 3);
+}
+
+/** The shift along the gap's axis a felt_edge event states ("felt +0.086 m along"). */
+double FeltShift(const std::string& summary) {
+  const std::regex shift(R"(felt ([-+0-9.]+) m along the gap's axis)");
+  std::smatch m;
+  if (!std::regex_search(summary, m, shift)) {
+    ADD_FAILURE() << "no shift in: " << summary;
+    return 0;
+  }
+  return std::stod(m[1]);
+}
+
+// Experiment II, the robot believing its front camera 5 cm further back along its axis than it
+// is (a camera mounted short, as perception.camera_miscalibration): the map puts both edges of
+// the gap about 5 cm nearer, and the map's widening a little more. The drive towards the gap
+// stops where the wheels feel the drop, 5-10 cm beyond the near edge the map shows; the bridge
+// moves with the felt edge (felt_edge), so its near end rests on the near table and its far end
+// reaches the far one, and the robot crosses it. Without the policy the bridge is set where the
+// map puts the gap, short by the camera's error.
+TEST(ScriptedPolicy, TheBridgeMovesWithTheNearEdgeTheWheelsFeltBeyondTheMapsEdge) {
+  const ScriptedRun dut =
+      RunScripted("experiment2.yaml", "  - {kind: camera_mount, along: -0.05}\n");
+  ASSERT_TRUE(dut.log.is_object()) << dut.cli.out << dut.cli.err;
+  ExpectOnlyTheScriptedFault(dut.log, "perception.camera_miscalibration");
+  const std::vector<std::string> felt = RecoveriesOf(dut.log, "felt_edge");
+  ASSERT_FALSE(felt.empty());
+  // the wheels felt the edge beyond the map's by the camera's 5 cm, within the policy's window
+  EXPECT_GE(FeltShift(felt.front()), 0.04) << felt.front();
+  EXPECT_LE(FeltShift(felt.front()), 0.10) << felt.front();
+  ExpectTheLongBridgeOnTheTables(dut.log);
+  ExpectCompletedAsTheWorldConfirms(dut);
+}
+
+// Experiment II, the front camera believed 3 cm further back along its axis than it is (mounted
+// short, as perception.camera_miscalibration): the first map, from the robot's start, joins the
+// tables into one region, and the drive to the zone stops where the wheels feel the drop. The map
+// of the look around there shows the goal beyond a region the robot's does not join, and no gap
+// feature between them: the edge the robot stopped at lies nearer than the camera's 0.6 m minimum
+// range and was never seen from there. The robot looks again from 0.75 m further back
+// (reperceive); that map shows the gap, the bridge is built on it and crossed, with no map of
+// fresh frames alone (fresh_map) needed. Without the policy that map is the next step.
+TEST(ScriptedPolicy, NoFeatureWhereTheRobotStoppedAtTheGapIsSeenFromFurtherBack) {
+  const ScriptedRun dut =
+      RunScripted("experiment2.yaml", "  - {kind: camera_mount, along: -0.03}\n");
+  ASSERT_TRUE(dut.log.is_object()) << dut.cli.out << dut.cli.err;
+  ExpectOnlyTheScriptedFault(dut.log, "perception.camera_miscalibration");
+  const std::vector<std::string> looks = RecoveriesOf(dut.log, "reperceive");
+  ASSERT_EQ(looks.size(), 1u);
+  EXPECT_NE(looks[0].find("no feature where the way is blocked"), std::string::npos) << looks[0];
+  EXPECT_TRUE(RecoveriesOf(dut.log, "fresh_map").empty()) << "the look from further back sufficed";
+  ExpectTheLongBridgeOnTheTables(dut.log);
+  ExpectCompletedAsTheWorldConfirms(dut);
+}
+
+}  // namespace
+}  // namespace rampart
