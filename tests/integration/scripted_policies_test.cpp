@@ -6,9 +6,11 @@
 // seed's trajectory nor the exact list of recoveries is asserted.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <nlohmann/json.hpp>
 #include <regex>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "scripted_run.hpp"
@@ -69,6 +71,14 @@ void ExpectTheLongBridgeOnTheTables(const nlohmann::json& log) {
   EXPECT_EQ(pieces, 3);
 }
 
+/** How many structure events say @p part. */
+int StructureEvents(const nlohmann::json& log, const std::string& part) {
+  int n = 0;
+  for (const auto& e : Events(log, "structure"))
+    n += std::string(e["summary"]).find(part) != std::string::npos ? 1 : 0;
+  return n;
+}
+
 /** The shift along the gap's axis a felt_edge event states ("felt +0.086 m along"). */
 double FeltShift(const std::string& summary) {
   const std::regex shift(R"(felt ([-+0-9.]+) m along the gap's axis)");
@@ -119,6 +129,55 @@ TEST(ScriptedPolicy, NoFeatureWhereTheRobotStoppedAtTheGapIsSeenFromFurtherBack)
   EXPECT_NE(looks[0].find("no feature where the way is blocked"), std::string::npos) << looks[0];
   EXPECT_TRUE(RecoveriesOf(dut.log, "fresh_map").empty()) << "the look from further back sufficed";
   ExpectTheLongBridgeOnTheTables(dut.log);
+  ExpectCompletedAsTheWorldConfirms(dut);
+}
+
+/** The gap's near and far edges along x: the facing sides of the world's two tables
+ * (mission.json's world, axis-aligned, the near one at smaller x). */
+std::pair<double, double> GapEdges(const nlohmann::json& log) {
+  std::vector<std::pair<double, double>> tables;  // (min x, max x)
+  for (const auto& o : log["world"]["objects"]) {
+    if (o["kind"] != "table") continue;
+    const double cx = o["pose"][0], hx = double(o["size_m"][0]) / 2;
+    tables.emplace_back(cx - hx, cx + hx);
+  }
+  if (tables.size() != 2u) {
+    ADD_FAILURE() << "not two tables in the world";
+    return {0, 0};
+  }
+  if (tables[1].first < tables[0].first) std::swap(tables[0], tables[1]);
+  return {tables[0].second, tables[1].first};
+}
+
+// Experiment II, the wheels slip 13 cm forward, unseen by odometry, on the second drive carrying
+// the whole bridge: the drive to the release stance after the gap was seen again (sight_gap), so
+// the bridge goes down where the estimate says, 13 cm too far: on the far table, its near end
+// beyond the near edge. The look after the release does not fit the gap's edges and the bridge
+// stays; the crossing stops at the drop before the bridge. The edge the wheels felt there lies
+// before the bridge's near end as seen now: the bridge is lifted by its near piece and set back
+// along its axis (replace_bridge), rests on both tables, and is crossed. Without the policy every
+// crossing stops at the same drop and the run fails.
+TEST(ScriptedPolicy, ABridgeSetDownBeyondTheNearEdgeIsLiftedAndSetBackAcrossTheGap) {
+  const ScriptedRun dut = RunScripted("experiment2.yaml",
+                                      "  - {kind: wheel_slip, drive: 2, carrying: [wedge_a, "
+                                      "wedge_b, block_a], move: [0.13, 0, 0]}\n");
+  ASSERT_TRUE(dut.log.is_object()) << dut.cli.out << dut.cli.err;
+  ExpectOnlyTheScriptedFault(dut.log, "navigation.drift");
+  const std::vector<std::string> replaced = RecoveriesOf(dut.log, "replace_bridge");
+  ASSERT_EQ(replaced.size(), 1u);
+  EXPECT_NE(replaced[0].find("before the bridge-160's near end"), std::string::npos) << replaced[0];
+  ExpectTheLongBridgeOnTheTables(dut.log);
+  // the bridge truly spans the gap: its near end over the near table, its far end over the far
+  // one (a piece's centre is 4 cm from its ends along the bridge)
+  const auto [near_edge, far_edge] = GapEdges(dut.log);
+  double x0 = 1e9, x1 = -1e9;
+  for (const auto& p : dut.log["timeline"].back()["pieces"]) {
+    x0 = std::min(x0, double(p["pose"][0]) - 0.04);
+    x1 = std::max(x1, double(p["pose"][0]) + 0.04);
+  }
+  EXPECT_LT(x0, near_edge - 0.02) << "the near end rests on the near table";
+  EXPECT_GT(x1, far_edge + 0.02) << "the far end rests on the far table";
+  EXPECT_GE(StructureEvents(dut.log, "crossed bridge-160"), 1);
   ExpectCompletedAsTheWorldConfirms(dut);
 }
 
