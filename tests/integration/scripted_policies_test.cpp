@@ -18,15 +18,11 @@
 namespace rampart {
 namespace {
 
+using testing::Events;
+using testing::ExpectCompletedAsTheWorldConfirms;
+using testing::ExpectOnlyTheScriptedFault;
 using testing::RunScripted;
 using testing::ScriptedRun;
-
-std::vector<nlohmann::json> Events(const nlohmann::json& log, const std::string& kind) {
-  std::vector<nlohmann::json> out;
-  for (const auto& e : log["events"])
-    if (e["kind"] == kind) out.push_back(e);
-  return out;
-}
 
 /** The recovery events of policy @p action, in order. */
 std::vector<std::string> RecoveriesOf(const nlohmann::json& log, const std::string& action) {
@@ -36,39 +32,11 @@ std::vector<std::string> RecoveriesOf(const nlohmann::json& log, const std::stri
   return out;
 }
 
-/** The scripted error happened (logged as a fault whose description says it was scripted), and
- * no other fault did. */
-void ExpectOnlyTheScriptedFault(const nlohmann::json& log, const std::string& kind) {
-  const auto faults = Events(log, "fault");
-  ASSERT_EQ(faults.size(), 1u) << log["events"].dump().substr(0, 400);
-  EXPECT_EQ(faults[0]["fault"], kind);
-  EXPECT_EQ(std::string(faults[0]["summary"]).rfind("scripted: ", 0), 0u) << faults[0]["summary"];
-}
-
-/** The planner says completed and the world's check of it holds (the robot truly in the zone). */
-void ExpectCompletedAsTheWorldConfirms(const ScriptedRun& r) {
-  ASSERT_TRUE(r.log.is_object()) << r.cli.out << r.cli.err;
-  EXPECT_EQ(r.cli.exit_code, 0) << r.cli.out << r.cli.err;
-  EXPECT_EQ(r.log["verdict"]["outcome"], "completed") << r.log["verdict"].dump();
-  const auto& wc = r.log["verdict"]["world_check"];
-  ASSERT_TRUE(wc.is_object()) << r.log["verdict"].dump();
-  EXPECT_TRUE(wc["confirmed"].get<bool>()) << wc.dump();
-  ASSERT_FALSE(wc["checks"].empty());
-  for (const auto& c : wc["checks"]) EXPECT_TRUE(c["holds"].get<bool>()) << c.dump();
-}
-
-/** Every piece of the bridge truly rests at the tables' height (none fell into the gap), and the
- * bridge built is bridge-160 of the three pieces. */
+/** The bridge built is bridge-160 of the three pieces, all of them truly at the tables' height. */
 void ExpectTheLongBridgeOnTheTables(const nlohmann::json& log) {
   ASSERT_EQ(log["structures"].size(), 1u);
   EXPECT_EQ(log["structures"][0]["library_entry"], "bridge-160");
-  ASSERT_FALSE(log["timeline"].empty());
-  int pieces = 0;
-  for (const auto& p : log["timeline"].back()["pieces"]) {
-    EXPECT_NEAR(double(p["pose"][2]), 0.74, 0.02) << p["id"];
-    ++pieces;
-  }
-  EXPECT_EQ(pieces, 3);
+  testing::ExpectTheBridgeOnTheTables(log);
 }
 
 /** How many structure events say @p part. */

@@ -4,6 +4,8 @@
  */
 #pragma once
 
+#include <gtest/gtest.h>
+
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -57,6 +59,50 @@ inline ScriptedRun RunScripted(const std::string& shipped, const std::string& en
   std::ifstream log(dir / "out" / "mission.json");
   if (log) r.log = nlohmann::json::parse(log);
   return r;
+}
+
+/** The events of mission.json @p log of kind @p kind, in order. */
+inline std::vector<nlohmann::json> Events(const nlohmann::json& log, const std::string& kind) {
+  std::vector<nlohmann::json> out;
+  for (const auto& e : log["events"])
+    if (e["kind"] == kind) out.push_back(e);
+  return out;
+}
+
+/** The scripted error happened (logged as a fault whose description says it was scripted), and
+ * no other fault did. */
+inline void ExpectOnlyTheScriptedFault(const nlohmann::json& log, const std::string& kind) {
+  const auto faults = Events(log, "fault");
+  ASSERT_EQ(faults.size(), 1u) << log["events"].dump().substr(0, 400);
+  EXPECT_EQ(faults[0]["fault"], kind);
+  EXPECT_EQ(std::string(faults[0]["summary"]).rfind("scripted: ", 0), 0u) << faults[0]["summary"];
+}
+
+/** The planner says completed and the world's check of it holds (the robot truly in the zone,
+ * the drawers truly open). */
+inline void ExpectCompletedAsTheWorldConfirms(const ScriptedRun& r) {
+  ASSERT_TRUE(r.log.is_object()) << r.cli.out << r.cli.err;
+  EXPECT_EQ(r.cli.exit_code, 0) << r.cli.out << r.cli.err;
+  EXPECT_EQ(r.log["verdict"]["outcome"], "completed") << r.log["verdict"].dump();
+  if (r.log["verdict"].contains("judgement")) {
+    EXPECT_EQ(r.log["verdict"]["judgement"], "completed") << r.log["verdict"].dump();
+  }
+  const auto& wc = r.log["verdict"]["world_check"];
+  ASSERT_TRUE(wc.is_object()) << r.log["verdict"].dump();
+  EXPECT_TRUE(wc["confirmed"].get<bool>()) << wc.dump();
+  ASSERT_FALSE(wc["checks"].empty());
+  for (const auto& c : wc["checks"]) EXPECT_TRUE(c["holds"].get<bool>()) << c.dump();
+}
+
+/** Every piece of the bridge truly rests at the tables' height: none fell into the gap. */
+inline void ExpectTheBridgeOnTheTables(const nlohmann::json& log) {
+  ASSERT_FALSE(log["timeline"].empty());
+  int pieces = 0;
+  for (const auto& p : log["timeline"].back()["pieces"]) {
+    EXPECT_NEAR(double(p["pose"][2]), 0.74, 0.02) << p["id"];
+    ++pieces;
+  }
+  EXPECT_EQ(pieces, 3);
 }
 
 }  // namespace rampart::testing

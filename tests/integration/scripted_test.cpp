@@ -23,15 +23,12 @@
 namespace rampart {
 namespace {
 
+using testing::Events;
+using testing::ExpectCompletedAsTheWorldConfirms;
+using testing::ExpectOnlyTheScriptedFault;
+using testing::ExpectTheBridgeOnTheTables;
 using testing::RunScripted;
 using testing::ScriptedRun;
-
-std::vector<nlohmann::json> Events(const nlohmann::json& log, const std::string& kind) {
-  std::vector<nlohmann::json> out;
-  for (const auto& e : log["events"])
-    if (e["kind"] == kind) out.push_back(e);
-  return out;
-}
 
 int Recoveries(const nlohmann::json& log, const std::string& action) {
   int n = 0;
@@ -52,42 +49,6 @@ bool AnySummary(const nlohmann::json& log, const std::string& kind, const std::s
   for (const auto& e : Events(log, kind))
     if (std::string(e["summary"]).find(part) != std::string::npos) return true;
   return false;
-}
-
-/** The scripted error happened (logged as a fault whose description says it was scripted), and
- * no other fault did. */
-void ExpectOnlyTheScriptedFault(const nlohmann::json& log, const std::string& kind) {
-  const auto faults = Events(log, "fault");
-  ASSERT_EQ(faults.size(), 1u) << log["events"].dump().substr(0, 400);
-  EXPECT_EQ(faults[0]["fault"], kind);
-  EXPECT_EQ(std::string(faults[0]["summary"]).rfind("scripted: ", 0), 0u) << faults[0]["summary"];
-}
-
-/** The planner says completed and the world's check of it holds (the robot truly in the zone,
- * the drawers truly open). */
-void ExpectCompletedAsTheWorldConfirms(const ScriptedRun& r) {
-  ASSERT_TRUE(r.log.is_object()) << r.cli.out << r.cli.err;
-  EXPECT_EQ(r.cli.exit_code, 0) << r.cli.out << r.cli.err;
-  EXPECT_EQ(r.log["verdict"]["outcome"], "completed") << r.log["verdict"].dump();
-  if (r.log["verdict"].contains("judgement")) {
-    EXPECT_EQ(r.log["verdict"]["judgement"], "completed") << r.log["verdict"].dump();
-  }
-  const auto& wc = r.log["verdict"]["world_check"];
-  ASSERT_TRUE(wc.is_object()) << r.log["verdict"].dump();
-  EXPECT_TRUE(wc["confirmed"].get<bool>()) << wc.dump();
-  ASSERT_FALSE(wc["checks"].empty());
-  for (const auto& c : wc["checks"]) EXPECT_TRUE(c["holds"].get<bool>()) << c.dump();
-}
-
-/** Every piece of the bridge truly rests at the tables' height: none fell into the gap. */
-void ExpectTheBridgeOnTheTables(const nlohmann::json& log) {
-  ASSERT_FALSE(log["timeline"].empty());
-  int pieces = 0;
-  for (const auto& p : log["timeline"].back()["pieces"]) {
-    EXPECT_NEAR(double(p["pose"][2]), 0.74, 0.02) << p["id"];
-    ++pieces;
-  }
-  EXPECT_EQ(pieces, 3);
 }
 
 /** Every piece truly lies at least @p room m inside the side edges (y) of the table it rests on
