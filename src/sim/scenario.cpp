@@ -659,15 +659,27 @@ class Parser {
                        "unknown world event kind '{}' (expected one of: appear)", kind);
       f_.RejectUnknownKeys(n, {"kind", "object", "at_s", "drive", "after_s"});
       const std::string name = f_.Required<std::string>(n, "object");
-      std::string list;
+      std::vector<std::string> names;
       for (std::size_t i = 0; i < world->labels.size(); ++i) {
         if (world->labels[i].name == name) e.label = static_cast<int>(i);
-        list += (list.empty() ? "" : ", ") + world->labels[i].name;
+        names.push_back(world->labels[i].name);
       }
-      RAMPART_THROW_IF(e.label < 0, f_.Where(n["object"]),
-                       "'{}' is not a label or goal zone of the world (its labels and zones: {})",
+      bool hidden = e.label >= 0 && world->labels[e.label].hidden;
+      for (const Solid& s : world->fixed) {
+        const std::string& solid_name = world->object_names[static_cast<std::size_t>(s.object)];
+        if (std::find(names.begin(), names.end(), solid_name) == names.end())
+          names.push_back(solid_name);
+        if (solid_name != name) continue;
+        e.object = s.object;
+        hidden = hidden || s.hidden;
+      }
+      std::string list;
+      for (const std::string& x : names) list += (list.empty() ? "" : ", ") + x;
+      RAMPART_THROW_IF(e.label < 0 && e.object < 0, f_.Where(n["object"]),
+                       "'{}' is not a label, goal zone, table, box or wall of the world (its "
+                       "labels, zones, tables, boxes and walls: {})",
                        name, list.empty() ? "none" : list);
-      RAMPART_THROW_IF(world->labels[e.label].hidden, f_.Where(n["object"]),
+      RAMPART_THROW_IF(hidden, f_.Where(n["object"]),
                        "'{}' already appears by an earlier world event", name);
       RAMPART_THROW_IF(n["at_s"] && (n["drive"] || n["after_s"]), f_.Where(n),
                        "a world event happens at 'at_s' or by 'drive' (and 'after_s'), not both");
@@ -679,7 +691,9 @@ class Parser {
         e.drive = Count(n, "drive");
         if (n["after_s"]) e.after_s = NonNegative(n["after_s"], "after_s");
       }
-      world->labels[e.label].hidden = true;  // absent until it appears
+      // absent until it appears
+      if (e.label >= 0) world->labels[e.label].hidden = true;
+      for (Solid& s : world->fixed) s.hidden = s.hidden || s.object == e.object;
       out.push_back(e);
     }
     return out;

@@ -258,11 +258,46 @@ void Simulator::ScheduleWorldEvents(bool drive) {
   }
 }
 
+/** Whether a box or wall of scenario object @p object may be set down now: no piece overlaps
+ * its footprint where their heights meet, and it keeps 2 cm from the robot's body (the sensor
+ * module and up to four modules in a line behind it, 0.10 m wide: the simulation gives the robot
+ * no other body, and no person sets a box on it). */
+bool Simulator::ObjectClear(int object) const {
+  const Pose2 body_centre = pose_ * Pose2(kSensorFront_m - 0.41 / 2, 0, 0);
+  Solid body;
+  body.center = body_centre.translation();
+  body.yaw_rad = body_centre.yaw();
+  body.size_m = {0.41, 0.10, 0.10};
+  for (const Solid& s : world_.model().fixed) {
+    if (s.object != object) continue;
+    if (FootprintsOverlap(s, body, -0.01)) return false;
+    for (const Solid& p : world_.solids())
+      if (p.piece >= 0 && SolidsOverlap(s, p)) return false;
+  }
+  return true;
+}
+
 void Simulator::ApplyWorldEvents() {
   for (std::size_t k = 0; k < scenario_.world_events.size(); ++k) {
     if (world_event_done_[k] || !world_event_at_s_[k] || time_s_ < *world_event_at_s_[k]) continue;
-    world_event_done_[k] = true;
     const WorldEvent& e = scenario_.world_events[k];
+    if (e.object >= 0) {
+      // a solid is set down where it is declared once nothing is in its way there
+      if (!ObjectClear(e.object)) continue;
+      world_event_done_[k] = true;
+      world_.SetObjectHidden(e.object, false);
+      ++world_version_;
+      const Solid* s = nullptr;
+      for (const Solid& f : world_.model().fixed)
+        if (f.object == e.object) s = &f;
+      world_changes_.push_back(
+          {time_s_, fmt::format("world event: '{}' set down at {:.2f}, {:.2f}, {:.2f}",
+                                world_.model().object_names[static_cast<std::size_t>(e.object)],
+                                s->center.x(), s->center.y(), s->z_bottom_m)});
+      spdlog::debug("sim: t={:.2f} s {}", time_s_, world_changes_.back().what);
+      continue;
+    }
+    world_event_done_[k] = true;
     // a label is paint: no solid, no tag, nothing the localisation or the physics see changes
     world_.SetLabelHidden(e.label, false);
     const Label& l = world_.model().labels[static_cast<std::size_t>(e.label)];

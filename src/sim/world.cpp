@@ -281,7 +281,9 @@ World::World(WorldModel model) : model_(std::move(model)) {
 }
 
 void World::Rebuild() {
-  solids_ = model_.fixed;
+  solids_.clear();
+  for (const Solid& s : model_.fixed)
+    if (!s.hidden) solids_.push_back(s);
   for (std::size_t di = 0; di < model_.desks.size(); ++di) {
     const Desk& desk = model_.desks[di];
     Solid cab;
@@ -425,6 +427,12 @@ Rgb8 World::Albedo(int solid, const Eigen::Vector3d& p_world, const Eigen::Vecto
 
 void World::SetLabelHidden(int index, bool hidden) {
   model_.labels.at(static_cast<std::size_t>(index)).hidden = hidden;
+}
+
+void World::SetObjectHidden(int object, bool hidden) {
+  for (Solid& s : model_.fixed)
+    if (s.object == object) s.hidden = hidden;
+  Rebuild();
 }
 
 int World::LabelAt(const Eigen::Vector3d& p, const Eigen::Vector3d& n) const {

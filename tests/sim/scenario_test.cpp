@@ -310,6 +310,30 @@ TEST(Scenario, ParsesWorldEvents) {
   EXPECT_FALSE(dut.world.labels[2].hidden);
 }
 
+TEST(Scenario, ParsesABoxSetDownByAWorldEvent) {
+  const Scenario dut = Parse(ScenarioText(
+      "    - {type: table, name: t, center: [0.5, 0], size: [2.0, 0.8, 0.74]}\n"
+      "    - {type: box, name: crate, center: [0.9, 0.3, 0.74], size: [0.1, 0.1, 0.1]}\n",
+      "{pose: [0.1, 0, 0]}", "world_events:\n  - {kind: appear, object: crate, drive: 1}\n"));
+  ASSERT_EQ(dut.world_events.size(), 1u);
+  EXPECT_EQ(dut.world_events[0].label, -1);
+  EXPECT_EQ(dut.world_events[0].object, 1);
+  EXPECT_EQ(dut.world_events[0].drive, 1);
+  ASSERT_EQ(dut.world.fixed.size(), 2u);
+  EXPECT_FALSE(dut.world.fixed[0].hidden) << "the table is there from the start";
+  EXPECT_TRUE(dut.world.fixed[1].hidden) << "the crate is set down later";
+  // a box set down later may not overlap what the scenario declares either
+  EXPECT_NE(
+      ErrorOf([] {
+        Parse(ScenarioText(
+            "    - {type: table, name: t, center: [0.5, 0], size: [2.0, 0.8, 0.74]}\n"
+            "    - {type: box, name: crate, center: [0.9, 0.3, 0.7], size: [0.1, 0.1, "
+            "0.1]}\n",
+            "{pose: [0.1, 0, 0]}", "world_events:\n  - {kind: appear, object: crate, drive: 1}\n"));
+      }).find("object 'crate' overlaps object 't'"),
+      std::string::npos);
+}
+
 TEST(Scenario, RejectsABadWorldEventWithItsLine) {
   auto error = [](const std::string& entries) {
     return ErrorOf(
@@ -318,8 +342,8 @@ TEST(Scenario, RejectsABadWorldEventWithItsLine) {
   EXPECT_EQ(error("  - {kind: vanish, object: sign, at_s: 1}\n"),
             "s.yaml:11:12: unknown world event kind 'vanish' (expected one of: appear)");
   EXPECT_EQ(error("  - {kind: appear, object: table, at_s: 1}\n"),
-            "s.yaml:11:28: 'table' is not a label or goal zone of the world (its labels and "
-            "zones: green_zone, sign, pink_zone)");
+            "s.yaml:11:28: 'table' is not a label, goal zone, table, box or wall of the world "
+            "(its labels, zones, tables, boxes and walls: green_zone, sign, pink_zone)");
   EXPECT_EQ(error("  - {kind: appear, object: sign}\n"),
             "s.yaml:11:5: a world event needs 'at_s' (seconds) or 'drive' (the n-th drive "
             "command)");

@@ -300,6 +300,44 @@ TEST(Simulator, ALabelAppearsWhenItsWorldEventSays) {
   }
 }
 
+TEST(Simulator, ABoxIsSetDownWhenItsWorldEventSaysAndNothingIsInItsWay) {
+  const std::string world =
+      "    - {type: table, name: t, center: [0.5, 0], size: [2.0, 0.8, 0.74]}\n"
+      "    - {type: box, name: crate, center: [0.6, 0, 0.74], size: [0.1, 0.1, 0.1]}\n";
+  // at a stated time, in front of the robot: absent to the physics and the cameras until then
+  {
+    Simulator dut(Parse(ScenarioText(world, "{pose: [0.2, 0, 0]}",
+                                     "world_events:\n  - {kind: appear, object: crate, at_s: "
+                                     "3}\n")));
+    EXPECT_NEAR(dut.world().SurfaceHeight({0.6, 0}), 0.74, 1e-9);
+    dut.WaitFor(3.1);
+    ASSERT_EQ(dut.world_changes().size(), 1u);
+    EXPECT_NEAR(dut.world_changes()[0].time_s, 3.0, 0.06);
+    EXPECT_NE(dut.world_changes()[0].what.find("'crate' set down at 0.60, 0.00, 0.74"),
+              std::string::npos)
+        << dut.world_changes()[0].what;
+    EXPECT_NEAR(dut.world().SurfaceHeight({0.6, 0}), 0.84, 1e-9);
+    // a drive into it is stopped by its face, as by any solid's
+    const planner::BehaviourStatus st =
+        dut.RunToCompletion(planner::DriveAlongPath{{{0.8, 0.0}}, 0.0});
+    EXPECT_FALSE(st.succeeded());
+    EXPECT_LT(dut.TruePose().translation().x(), 0.51) << "the sensor module's front, 4.5 cm ahead";
+  }
+  // over the robot's body when its time comes (5.5 s into a drive at 0.08 m/s from x = 0.2: the
+  // sensor module's centre at 0.64 m, the modules behind it): set down once the robot drove off
+  {
+    Simulator dut(Parse(ScenarioText(world, "{pose: [0.2, 0, 0]}",
+                                     "world_events:\n  - {kind: appear, object: crate, drive: 1, "
+                                     "after_s: 5.5}\n")));
+    const planner::BehaviourStatus st =
+        dut.RunToCompletion(planner::DriveAlongPath{{{1.2, 0.0}}, 0.0});
+    ASSERT_TRUE(st.succeeded()) << st.message;
+    ASSERT_EQ(dut.world_changes().size(), 1u);
+    EXPECT_GT(dut.world_changes()[0].time_s, 5.5 + 1.0) << "not set down on the robot";
+    EXPECT_NEAR(dut.world().SurfaceHeight({0.6, 0}), 0.84, 1e-9);
+  }
+}
+
 TEST(Simulator, CameraMiscalibrationPutsTheFrontCameraOffWhereTheRobotBelievesItForTheRun) {
   const auto scenario = [](const char* probability) {
     return Parse(ScenarioText(

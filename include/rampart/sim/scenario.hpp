@@ -205,10 +205,14 @@ struct ScriptedFault {
  */
 struct WorldEvent {
   enum class Kind {
-    kAppear,  ///< the label or goal zone `object`, absent until then, is painted where declared
+    /** the label or goal zone `object`, absent until then, is painted where declared; or the box
+     * or wall `object`, absent until then, is set down where declared once nothing is in its way
+     * (Simulator: no piece overlaps its footprint, and it is 2 cm clear of the robot's body) */
+    kAppear,
   };
   Kind kind = Kind::kAppear;
-  int label = -1;  ///< index into WorldModel::labels
+  int label = -1;   ///< index into WorldModel::labels, or -1
+  int object = -1;  ///< a box or wall: its scenario object (Solid::object), or -1
   /** When: at this simulated time (s), or (drive > 0) `after_s` into the `drive`-th drive command
    * (planner::DriveAlongPath, counted from 1; at its end if it is shorter). */
   std::optional<double> at_s;

@@ -180,6 +180,7 @@ class Simulator final : public planner::RobotInterface, public planner::SensorIn
   // scripted world events (Scenario::world_events, scripted_faults.cpp)
   void ScheduleWorldEvents(bool drive);
   void ApplyWorldEvents();
+  bool ObjectClear(int object) const;
   void ScriptGlare(RenderEffects* fx);
   void StartFramePose(int entry, const std::string& when);
   Eigen::Isometry3d ScriptFramePose(const Eigen::Isometry3d& reported);

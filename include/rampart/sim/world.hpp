@@ -71,6 +71,9 @@ struct Solid {
   int object = -1;
   /** Index into WorldState::pieces for blocks and wedges, else -1. */
   int piece = -1;
+  /** Not there (yet): a fixed solid a scenario's `world_events:` sets down later starts hidden;
+   * World::solids() leaves it out, so no ray, support or collision meets it until it appears. */
+  bool hidden = false;
 
   double z_top_m() const { return z_bottom_m + size_m.z(); }
   /** Height of the top surface at world point @p p, or nullopt outside the footprint. */
@@ -231,8 +234,11 @@ class World {
   void Rebuild();
   /** Paints label @p index (into model().labels) or hides it (Label::hidden). */
   void SetLabelHidden(int index, bool hidden);
+  /** Sets down the fixed solids of scenario object @p object (WorldModel::fixed) or takes them
+   * away (Solid::hidden), and rebuilds. */
+  void SetObjectHidden(int object, bool hidden);
 
-  /** Every solid now: fixed ones, desks and their drawers, and the pieces. */
+  /** Every solid now: fixed ones (but hidden ones), desks and their drawers, and the pieces. */
   const std::vector<Solid>& solids() const { return solids_; }
 
   /** Nearest hit of the ray origin + t * dir (dir unit) with t in (t_min, t_max]; the floor is z =
