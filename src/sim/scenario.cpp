@@ -382,12 +382,7 @@ class Parser {
     r.modules = f_.Optional<int>(node, "modules").value_or(3);
     RAMPART_THROW_IF(r.modules < 1 || r.modules > 40, f_.Where(node["modules"]),
                      "modules must be 1..40, got {}", r.modules);
-    // the cluster: the sensor module at the pose, modules in a row behind it
-    Solid body;
-    const double length = paper::kSensorBodyLength_m + r.modules * paper::kModuleSide_m;
-    body.center = r.pose * Position2(paper::kSensorBodyLength_m / 2 - length / 2, 0.0);
-    body.yaw_rad = r.pose.yaw();
-    body.size_m = {length, paper::kModuleSide_m, paper::kModuleSide_m - 0.01};
+    Solid body = RobotBody(r.pose, r.modules);
     const World world(w);
     if (node["z"]) {
       r.z_m = f_.As<double>(node["z"], "z");
@@ -587,18 +582,7 @@ class Parser {
         f_.RejectUnknownKeys(n, {"kind", "drive", "carrying", "after_s", "move"});
         sf.kind = ScriptedFault::Kind::kWheelSlip;
         sf.n = Count(n, "drive");
-        if (n["carrying"]) {
-          f_.RequireSequence(n["carrying"], "'carrying'");
-          for (std::size_t i = 0; i < n["carrying"].size(); ++i) {
-            const std::string name = f_.As<std::string>(n["carrying"][i], "carrying");
-            int found = -1;
-            for (std::size_t k = 0; k < world.pieces.size(); ++k)
-              if (world.pieces[k].name == name) found = static_cast<int>(k);
-            RAMPART_THROW_IF(found < 0, f_.Where(n["carrying"][i]),
-                             "'{}' is not a block or wedge of the world", name);
-            sf.carrying.push_back(found);
-          }
-        }
+        if (n["carrying"]) sf.carrying = Carrying(n["carrying"], world);
         if (n["after_s"]) sf.after_s = NonNegative(n["after_s"], "after_s");
         move();
       } else if (kind == "lost_command") {
@@ -647,6 +631,22 @@ class Parser {
     return out;
   }
 
+  /** A `carrying:` list of pieces of @p world: their indices. */
+  std::vector<int> Carrying(const YAML::Node& node, const WorldModel& world) {
+    f_.RequireSequence(node, "'carrying'");
+    std::vector<int> out;
+    for (std::size_t i = 0; i < node.size(); ++i) {
+      const std::string name = f_.As<std::string>(node[i], "carrying");
+      int found = -1;
+      for (std::size_t k = 0; k < world.pieces.size(); ++k)
+        if (world.pieces[k].name == name) found = static_cast<int>(k);
+      RAMPART_THROW_IF(found < 0, f_.Where(node[i]), "'{}' is not a block or wedge of the world",
+                       name);
+      out.push_back(found);
+    }
+    return out;
+  }
+
   std::vector<WorldEvent> ParseWorldEvents(const YAML::Node& node, WorldModel* world) {
     f_.RequireSequence(node, "'world_events'");
     std::vector<WorldEvent> out;
@@ -657,7 +657,7 @@ class Parser {
       const std::string kind = f_.Required<std::string>(n, "kind");
       RAMPART_THROW_IF(kind != "appear", f_.Where(n["kind"]),
                        "unknown world event kind '{}' (expected one of: appear)", kind);
-      f_.RejectUnknownKeys(n, {"kind", "object", "at_s", "drive", "after_s"});
+      f_.RejectUnknownKeys(n, {"kind", "object", "at_s", "drive", "carrying", "after_s"});
       const std::string name = f_.Required<std::string>(n, "object");
       std::vector<std::string> names;
       for (std::size_t i = 0; i < world->labels.size(); ++i) {
@@ -681,8 +681,9 @@ class Parser {
                        name, list.empty() ? "none" : list);
       RAMPART_THROW_IF(hidden, f_.Where(n["object"]),
                        "'{}' already appears by an earlier world event", name);
-      RAMPART_THROW_IF(n["at_s"] && (n["drive"] || n["after_s"]), f_.Where(n),
-                       "a world event happens at 'at_s' or by 'drive' (and 'after_s'), not both");
+      RAMPART_THROW_IF(n["at_s"] && (n["drive"] || n["after_s"] || n["carrying"]), f_.Where(n),
+                       "a world event happens at 'at_s' or by 'drive' (and 'after_s', "
+                       "'carrying'), not both");
       RAMPART_THROW_IF(!n["at_s"] && !n["drive"], f_.Where(n),
                        "a world event needs 'at_s' (seconds) or 'drive' (the n-th drive command)");
       if (n["at_s"]) {
@@ -690,6 +691,7 @@ class Parser {
       } else {
         e.drive = Count(n, "drive");
         if (n["after_s"]) e.after_s = NonNegative(n["after_s"], "after_s");
+        if (n["carrying"]) e.carrying = Carrying(n["carrying"], *world);
       }
       // absent until it appears
       if (e.label >= 0) world->labels[e.label].hidden = true;

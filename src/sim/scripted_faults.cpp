@@ -249,25 +249,23 @@ Eigen::Isometry3d Simulator::ScriptFramePose(const Eigen::Isometry3d& reported) 
 /** Sets when each event happens once that is known: an `at_s` event from the start, a `drive`
  * event when its drive command starts (@p drive: a drive command just started). */
 void Simulator::ScheduleWorldEvents(bool drive) {
-  if (drive) ++drives_started_;
+  const auto& pieces = world_.state().pieces;
   for (std::size_t k = 0; k < scenario_.world_events.size(); ++k) {
     const WorldEvent& e = scenario_.world_events[k];
     if (world_event_at_s_[k]) continue;
     if (e.at_s) world_event_at_s_[k] = *e.at_s;
-    if (drive && e.drive == drives_started_) world_event_at_s_[k] = time_s_ + e.after_s;
+    if (!drive || !std::all_of(e.carrying.begin(), e.carrying.end(),
+                               [&pieces](int i) { return pieces[i].carried; }))
+      continue;
+    if (++world_event_drives_[k] == e.drive) world_event_at_s_[k] = time_s_ + e.after_s;
   }
 }
 
-/** Whether a box or wall of scenario object @p object may be set down now: no piece overlaps
- * its footprint where their heights meet, and it keeps 2 cm from the robot's body (the sensor
- * module and up to four modules in a line behind it, 0.10 m wide: the simulation gives the robot
- * no other body, and no person sets a box on it). */
+/** Whether a table, box or wall of scenario object @p object may be set down now: no piece
+ * overlaps it, and its footprint keeps 2 cm from the robot's cluster (RobotBody: no person sets
+ * a box on the robot). */
 bool Simulator::ObjectClear(int object) const {
-  const Pose2 body_centre = pose_ * Pose2(kSensorFront_m - 0.41 / 2, 0, 0);
-  Solid body;
-  body.center = body_centre.translation();
-  body.yaw_rad = body_centre.yaw();
-  body.size_m = {0.41, 0.10, 0.10};
+  const Solid body = RobotBody(pose_, modules_);
   for (const Solid& s : world_.model().fixed) {
     if (s.object != object) continue;
     if (FootprintsOverlap(s, body, -0.01)) return false;

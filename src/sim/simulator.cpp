@@ -134,6 +134,7 @@ Simulator::Simulator(const Scenario& scenario, std::optional<std::uint64_t> seed
   ApplySetupScript();
   world_event_done_.assign(scenario_.world_events.size(), false);
   world_event_at_s_.assign(scenario_.world_events.size(), std::nullopt);
+  world_event_drives_.assign(scenario_.world_events.size(), 0);
   ScheduleWorldEvents(false);
   // pieces that touch are joined by their magnets; what is not supported falls
   for (int a = 0; a < next_assembly_; ++a) JoinAbutting(a);

@@ -173,6 +173,15 @@ std::array<Position2, 4> Solid::FootprintCorners() const {
           pose * Position2(-hx, hy)};
 }
 
+Solid RobotBody(const Pose2& pose, int modules) {
+  Solid body;
+  const double length = paper::kSensorBodyLength_m + modules * paper::kModuleSide_m;
+  body.center = pose * Position2(paper::kSensorBodyLength_m / 2 - length / 2, 0.0);
+  body.yaw_rad = pose.yaw();
+  body.size_m = {length, paper::kModuleSide_m, paper::kModuleSide_m - 0.01};
+  return body;
+}
+
 bool FootprintsOverlap(const Solid& a, const Solid& b, double shrink_m) {
   const auto ca = a.FootprintCorners(), cb = b.FootprintCorners();
   auto separated_along = [&](const Position2& axis) {

@@ -29,7 +29,7 @@ struct InProcessRun {
 InProcessRun RunInProcess(const std::string& shipped, const std::string& entries,
                           bool check_registration) {
   sim::Scenario scenario =
-      sim::LoadScenario(testing::WriteScripted(shipped, entries, testing::TempDir()));
+      sim::LoadScenario(testing::WriteScripted(shipped, {entries, "", ""}, testing::TempDir()));
   sim::ScaleFaultRates(scenario, 0.0);
   const planner::MissionSetup setup = sim::MissionSetupFor(scenario);
   planner::MissionOptions options = sim::MissionOptionsFor(scenario);

@@ -22,7 +22,9 @@ using testing::Events;
 using testing::ExpectCompletedAsTheWorldConfirms;
 using testing::ExpectOnlyTheScriptedFault;
 using testing::RunScripted;
+using testing::RunSituation;
 using testing::ScriptedRun;
+using testing::Situation;
 
 /** The recovery events of policy @p action, in order. */
 std::vector<std::string> RecoveriesOf(const nlohmann::json& log, const std::string& action) {
@@ -145,6 +147,35 @@ TEST(ScriptedPolicy, ABridgeSetDownBeyondTheNearEdgeIsLiftedAndSetBackAcrossTheG
   }
   EXPECT_LT(x0, near_edge - 0.02) << "the near end rests on the near table";
   EXPECT_GT(x1, far_edge + 0.02) << "the far end rests on the far table";
+  EXPECT_GE(StructureEvents(dut.log, "crossed bridge-160"), 1);
+  ExpectCompletedAsTheWorldConfirms(dut);
+}
+
+// Experiment II, a 10 cm box set down on the robot's table (as a person would) once the robot
+// carries the block to the bridge's site, beside the stance the assembly planned for placing it:
+// the site was chosen on a map without it. The front camera sees it on the way; the stance's
+// cell is then inside its inflation, and no path reaches it. The arm places wherever the target
+// lies ahead of it, so the block is placed from a stance as far from its target on another
+// bearing (turned_stance), and so is the wedge after it. Without the policy every replan meets
+// the same blocked stance and the run fails there.
+TEST(ScriptedPolicy, APlacingStanceABoxWasSetDownBesideIsTurnedAboutTheTarget) {
+  const ScriptedRun dut = RunSituation(
+      "experiment2.yaml",
+      Situation{"",
+                "    - {type: box, name: crate, center: [-0.77, 0.13, 0.74], size: [0.1, 0.1, "
+                "0.1]}\n",
+                "  - {kind: appear, object: crate, drive: 1, carrying: [block_a]}\n"});
+  ASSERT_TRUE(dut.log.is_object()) << dut.cli.out << dut.cli.err;
+  EXPECT_TRUE(Events(dut.log, "fault").empty()) << "the world changes; nothing errs";
+  const std::vector<std::string> turned = RecoveriesOf(dut.log, "turned_stance");
+  ASSERT_FALSE(turned.empty());
+  EXPECT_NE(turned[0].find("(its cell is blocked)"), std::string::npos) << turned[0];
+  ExpectTheLongBridgeOnTheTables(dut.log);
+  // no piece stands inside the box: the placements came from the turned stances
+  for (const auto& p : dut.log["timeline"].back()["pieces"]) {
+    const double x = p["pose"][0], y = p["pose"][1];
+    EXPECT_FALSE(std::abs(x + 0.77) < 0.09 && std::abs(y - 0.13) < 0.09) << p["id"];
+  }
   EXPECT_GE(StructureEvents(dut.log, "crossed bridge-160"), 1);
   ExpectCompletedAsTheWorldConfirms(dut);
 }

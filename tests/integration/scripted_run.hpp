@@ -24,9 +24,16 @@ struct ScriptedRun {
   nlohmann::json log;
 };
 
-/** Writes the shipped scenario @p shipped (under data/scenarios) with `script:` @p entries (YAML
- * list items, one per line) into @p dir, its files named absolute. @returns the copy's path. */
-inline std::filesystem::path WriteScripted(const std::string& shipped, const std::string& entries,
+/** What a scripted situation adds to a shipped scenario: YAML lines, each ending in a newline. */
+struct Situation {
+  std::string script;        ///< `script:` list items: stated errors
+  std::string objects;       ///< more `world: objects:` items (a box a world event sets down)
+  std::string world_events;  ///< `world_events:` list items: changes of the world itself
+};
+
+/** Writes the shipped scenario @p shipped (under data/scenarios) with @p situation into @p dir,
+ * its files named absolute. @returns the copy's path. */
+inline std::filesystem::path WriteScripted(const std::string& shipped, const Situation& situation,
                                            const std::filesystem::path& dir) {
   const std::filesystem::path source = testing::SourceDir() / "data/scenarios" / shipped;
   std::ifstream in(source);
@@ -38,19 +45,21 @@ inline std::filesystem::path WriteScripted(const std::string& shipped, const std
     if (std::regex_match(line, m, relative) && std::filesystem::path(m[2].str()).is_relative())
       line = m[1].str() + ": " + (source.parent_path() / m[2].str()).string() + m[3].str();
     text << line << "\n";
+    if (line == "  objects:") text << situation.objects;
   }
-  text << "script:\n" << entries;
+  if (!situation.script.empty()) text << "script:\n" << situation.script;
+  if (!situation.world_events.empty()) text << "world_events:\n" << situation.world_events;
   const std::filesystem::path scenario = dir / ("scripted-" + shipped);
   std::ofstream(scenario) << text.str();
   return scenario;
 }
 
-/** Runs the shipped scenario @p shipped (under data/scenarios) with `script:` @p entries (YAML
- * list items, one per line) and no random fault. */
-inline ScriptedRun RunScripted(const std::string& shipped, const std::string& entries,
-                               const std::vector<std::string>& extra = {}) {
+/** Runs the shipped scenario @p shipped (under data/scenarios) with @p situation and no random
+ * fault. */
+inline ScriptedRun RunSituation(const std::string& shipped, const Situation& situation,
+                                const std::vector<std::string>& extra = {}) {
   const std::filesystem::path dir = testing::TempDir();
-  const std::filesystem::path scenario = WriteScripted(shipped, entries, dir);
+  const std::filesystem::path scenario = WriteScripted(shipped, situation, dir);
   ScriptedRun r;
   std::vector<std::string> args{"run",     scenario.string(), "--out", (dir / "out").string(),
                                 "--quiet", "--fault-scale",   "0"};
@@ -59,6 +68,13 @@ inline ScriptedRun RunScripted(const std::string& shipped, const std::string& en
   std::ifstream log(dir / "out" / "mission.json");
   if (log) r.log = nlohmann::json::parse(log);
   return r;
+}
+
+/** Runs the shipped scenario @p shipped (under data/scenarios) with `script:` @p entries (YAML
+ * list items, one per line) and no random fault. */
+inline ScriptedRun RunScripted(const std::string& shipped, const std::string& entries,
+                               const std::vector<std::string>& extra = {}) {
+  return RunSituation(shipped, Situation{entries, "", ""}, extra);
 }
 
 /** The events of mission.json @p log of kind @p kind, in order. */

@@ -313,12 +313,15 @@ TEST(Scenario, ParsesWorldEvents) {
 TEST(Scenario, ParsesABoxSetDownByAWorldEvent) {
   const Scenario dut = Parse(ScenarioText(
       "    - {type: table, name: t, center: [0.5, 0], size: [2.0, 0.8, 0.74]}\n"
-      "    - {type: box, name: crate, center: [0.9, 0.3, 0.74], size: [0.1, 0.1, 0.1]}\n",
-      "{pose: [0.1, 0, 0]}", "world_events:\n  - {kind: appear, object: crate, drive: 1}\n"));
+      "    - {type: box, name: crate, center: [0.9, 0.3, 0.74], size: [0.1, 0.1, 0.1]}\n"
+      "    - {type: block, name: b, center: [0.5, -0.2, 0.74], tag: 3}\n",
+      "{pose: [0.1, 0, 0]}",
+      "world_events:\n  - {kind: appear, object: crate, drive: 2, carrying: [b]}\n"));
   ASSERT_EQ(dut.world_events.size(), 1u);
   EXPECT_EQ(dut.world_events[0].label, -1);
   EXPECT_EQ(dut.world_events[0].object, 1);
-  EXPECT_EQ(dut.world_events[0].drive, 1);
+  EXPECT_EQ(dut.world_events[0].drive, 2);
+  EXPECT_EQ(dut.world_events[0].carrying, std::vector<int>{0});
   ASSERT_EQ(dut.world.fixed.size(), 2u);
   EXPECT_FALSE(dut.world.fixed[0].hidden) << "the table is there from the start";
   EXPECT_TRUE(dut.world.fixed[1].hidden) << "the crate is set down later";
@@ -348,8 +351,10 @@ TEST(Scenario, RejectsABadWorldEventWithItsLine) {
             "s.yaml:11:5: a world event needs 'at_s' (seconds) or 'drive' (the n-th drive "
             "command)");
   EXPECT_EQ(error("  - {kind: appear, object: sign, at_s: 1, drive: 2}\n"),
-            "s.yaml:11:5: a world event happens at 'at_s' or by 'drive' (and 'after_s'), not "
-            "both");
+            "s.yaml:11:5: a world event happens at 'at_s' or by 'drive' (and 'after_s', "
+            "'carrying'), not both");
+  EXPECT_EQ(error("  - {kind: appear, object: sign, drive: 1, carrying: [crate]}\n"),
+            "s.yaml:11:55: 'crate' is not a block or wedge of the world");
   EXPECT_EQ(error("  - {kind: appear, object: sign, at_s: -1}\n"),
             "s.yaml:11:40: at_s must not be negative, got -1");
   EXPECT_EQ(error("  - {kind: appear, object: sign, drive: 0}\n"),

@@ -214,11 +214,13 @@ struct WorldEvent {
   int label = -1;   ///< index into WorldModel::labels, or -1
   int object = -1;  ///< a box or wall: its scenario object (Solid::object), or -1
   /** When: at this simulated time (s), or (drive > 0) `after_s` into the `drive`-th drive command
-   * (planner::DriveAlongPath, counted from 1; at its end if it is shorter). */
+   * (planner::DriveAlongPath, counted from 1, counting only drives carrying all of `carrying` if
+   * given; at its end if it is shorter). */
   std::optional<double> at_s;
   int drive = 0;
   double after_s = 0.0;
-  SourceLocation where;  ///< the entry in the scenario
+  std::vector<int> carrying;  ///< indices into WorldModel::pieces
+  SourceLocation where;       ///< the entry in the scenario
 };
 
 /**

@@ -232,7 +232,7 @@ class Simulator final : public planner::RobotInterface, public planner::SensorIn
   /** Per world event: when it happens (once known), and whether it has. */
   std::vector<std::optional<double>> world_event_at_s_;
   std::vector<bool> world_event_done_;
-  int drives_started_ = 0;
+  std::vector<int> world_event_drives_;  // drives counted for each world event
   double since_localise_s_ = 0.0;
   bool localisation_on_ = true;
   int localisation_frames_ = 0;

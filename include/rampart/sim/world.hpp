@@ -87,6 +87,11 @@ struct Solid {
  * separating-axis test of two oriented rectangles; heights are not compared. */
 bool FootprintsOverlap(const Solid& a, const Solid& b, double shrink_m);
 
+/** The robot's cluster as a solid, for what must keep out of it: the sensor module at @p pose
+ * (its centre), @p modules modules in a row behind it, 70 mm high from the bottom (z_bottom_m 0:
+ * the caller sets it). */
+Solid RobotBody(const Pose2& pose, int modules);
+
 /** Whether @p a and @p b overlap by more than 1 mm in height and, each footprint shrunk by 1 mm on
  * every side, more than 2 mm in footprint: what a scenario may not declare (its objects may touch).
  */
