@@ -205,16 +205,22 @@ struct ScriptedFault {
  */
 struct WorldEvent {
   enum class Kind {
-    kAppear,  ///< the label or goal zone `object`, absent until then, is painted where declared
+    /** the label or goal zone `object`, absent until then, is painted where declared; or the box
+     * or wall `object`, absent until then, is set down where declared once nothing is in its way
+     * (Simulator: no piece overlaps its footprint, and it is 2 cm clear of the robot's body) */
+    kAppear,
   };
   Kind kind = Kind::kAppear;
-  int label = -1;  ///< index into WorldModel::labels
+  int label = -1;   ///< index into WorldModel::labels, or -1
+  int object = -1;  ///< a box or wall: its scenario object (Solid::object), or -1
   /** When: at this simulated time (s), or (drive > 0) `after_s` into the `drive`-th drive command
-   * (planner::DriveAlongPath, counted from 1; at its end if it is shorter). */
+   * (planner::DriveAlongPath, counted from 1, counting only drives carrying all of `carrying` if
+   * given; at its end if it is shorter). */
   std::optional<double> at_s;
   int drive = 0;
   double after_s = 0.0;
-  SourceLocation where;  ///< the entry in the scenario
+  std::vector<int> carrying;  ///< indices into WorldModel::pieces
+  SourceLocation where;       ///< the entry in the scenario
 };
 
 /**

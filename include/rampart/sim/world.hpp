@@ -71,6 +71,9 @@ struct Solid {
   int object = -1;
   /** Index into WorldState::pieces for blocks and wedges, else -1. */
   int piece = -1;
+  /** Not there (yet): a fixed solid a scenario's `world_events:` sets down later starts hidden;
+   * World::solids() leaves it out, so no ray, support or collision meets it until it appears. */
+  bool hidden = false;
 
   double z_top_m() const { return z_bottom_m + size_m.z(); }
   /** Height of the top surface at world point @p p, or nullopt outside the footprint. */
@@ -83,6 +86,11 @@ struct Solid {
  * @p shrink_m on every side (grown where it is negative: -c/2 asks for a gap of at least c). The
  * separating-axis test of two oriented rectangles; heights are not compared. */
 bool FootprintsOverlap(const Solid& a, const Solid& b, double shrink_m);
+
+/** The robot's cluster as a solid, for what must keep out of it: the sensor module at @p pose
+ * (its centre), @p modules modules in a row behind it, 70 mm high from the bottom (z_bottom_m 0:
+ * the caller sets it). */
+Solid RobotBody(const Pose2& pose, int modules);
 
 /** Whether @p a and @p b overlap by more than 1 mm in height and, each footprint shrunk by 1 mm on
  * every side, more than 2 mm in footprint: what a scenario may not declare (its objects may touch).
@@ -231,8 +239,11 @@ class World {
   void Rebuild();
   /** Paints label @p index (into model().labels) or hides it (Label::hidden). */
   void SetLabelHidden(int index, bool hidden);
+  /** Sets down the fixed solids of scenario object @p object (WorldModel::fixed) or takes them
+   * away (Solid::hidden), and rebuilds. */
+  void SetObjectHidden(int object, bool hidden);
 
-  /** Every solid now: fixed ones, desks and their drawers, and the pieces. */
+  /** Every solid now: fixed ones (but hidden ones), desks and their drawers, and the pieces. */
   const std::vector<Solid>& solids() const { return solids_; }
 
   /** Nearest hit of the ray origin + t * dir (dir unit) with t in (t_min, t_max]; the floor is z =
