@@ -687,6 +687,9 @@ class Executor {
   double fresh_wider_m_ = 0.0;  ///< while re-choosing: the widest gap measured on the fresh map
   std::optional<double> min_gap_m_;         ///< while re-choosing: the gap's width measured before
   std::optional<Position2> drawer_normal_;  ///< unit, from the robot into the drawers' front
+  /** The label as sighted from kDrawerView_m before the drawer being opened is approached, in
+   * the estimate's frame then; cleared once it is open. */
+  std::optional<Position2> approach_label_;
   std::optional<Position2> normal_at_ref_;  ///< drawer_normal_ as at the sighting ledge_ref_
   /** The drawers' label where the map that located a ledge put it (world, estimate): a landmark
    * fixed in the world by which a drift of the estimate since then shows (Experiment I). */

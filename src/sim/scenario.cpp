@@ -584,9 +584,13 @@ class Parser {
                          f_.Where(n["yaw_deg"] ? n["yaw_deg"] : n),
                          "yaw_deg must be within [-30, 30], got {}", RadToDeg(sf.yaw_rad));
       } else if (kind == "wheel_slip") {
-        f_.RejectUnknownKeys(n, {"kind", "drive", "carrying", "after_s", "move"});
+        f_.RejectUnknownKeys(n, {"kind", "drive", "turn", "carrying", "after_s", "move"});
         sf.kind = ScriptedFault::Kind::kWheelSlip;
-        sf.n = Count(n, "drive");
+        RAMPART_THROW_IF(n["drive"].IsDefined() == n["turn"].IsDefined(), f_.Where(n),
+                         "a wheel slip happens on the n-th 'drive' or the n-th 'turn', one of "
+                         "them");
+        sf.on_turn = n["turn"].IsDefined();
+        sf.n = Count(n, sf.on_turn ? "turn" : "drive");
         if (n["carrying"]) {
           f_.RequireSequence(n["carrying"], "'carrying'");
           for (std::size_t i = 0; i < n["carrying"].size(); ++i) {

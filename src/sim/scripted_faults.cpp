@@ -166,11 +166,11 @@ Pose2 Simulator::ScriptPlacement(const Pose2& robot_after) {
   return out;
 }
 
-void Simulator::ScriptDrive() {
+void Simulator::ScriptDrive(bool turn) {
   const auto& pieces = world_.state().pieces;
   for (std::size_t k = 0; k < scenario_.script.size(); ++k) {
     const ScriptedFault& f = scenario_.script[k];
-    if (f.kind != ScriptedFault::Kind::kWheelSlip) continue;
+    if (f.kind != ScriptedFault::Kind::kWheelSlip || f.on_turn != turn) continue;
     const bool carrying = std::all_of(f.carrying.begin(), f.carrying.end(),
                                       [&pieces](int i) { return pieces[i].carried; });
     if (!carrying || ++script_drives_[k] != f.n) continue;
@@ -184,9 +184,10 @@ void Simulator::ApplyScriptedSlip() {
   const ScriptedFault& f = scenario_.script[script_slip_entry_];
   pose_ = pose_ * Pose2(f.move_m.x(), f.move_m.y(), f.turn_rad);  // unseen by odometry
   LogFault(FaultKind::kDrift,
-           fmt::format("scripted: wheels slipped on drive {}: {:.3f} m, {:.3f} m, {:.1f} deg "
+           fmt::format("scripted: wheels slipped on {} {}: {:.3f} m, {:.3f} m, {:.1f} deg "
                        "unseen by odometry",
-                       f.n, f.move_m.x(), f.move_m.y(), RadToDeg(f.turn_rad)));
+                       f.on_turn ? "turn" : "drive", f.n, f.move_m.x(), f.move_m.y(),
+                       RadToDeg(f.turn_rad)));
 }
 
 void Simulator::ScriptCommand(const planner::BehaviourCommand& command) {

@@ -336,9 +336,10 @@ void Simulator::Start(const planner::BehaviourCommand& command) {
     (void)magnitude;
   }
   if (std::holds_alternative<planner::DriveAlongPath>(command) && status_.running()) {
-    ScriptDrive();
+    ScriptDrive(false);
     ScheduleWorldEvents(true);
   }
+  if (std::holds_alternative<planner::TurnInPlace>(command) && status_.running()) ScriptDrive(true);
   if (status_.running()) ScriptCommand(command);
   if (queue_.empty() && status_.running()) Succeed();
 }

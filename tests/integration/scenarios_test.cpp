@@ -314,6 +314,29 @@ TEST(SmallTableZone, AZoneNearerThanTheMinimumRangeIsSeenWholeFromANearerStance)
   }
 }
 
+// The drawers' label 7 cm from the desk's side edge, the estimate's heading 5 deg off after the
+// label was mapped (a scripted slip on the last turn of the look around, no random fault): the
+// robot faces the label and sights it again in fresh frames before it drives to the front, so
+// the drive shares the estimate's error and ends before the front, not beside the desk. The
+// lowest drawer is opened; it is empty, and the run ends "cannot" as the world says. Without
+// the sighting the robot drives 8-9 cm to the side, and no front is in the arm's reach.
+TEST(DrawerLabelNearSide, TheLabelIsSightedAgainBeforeTheApproachAndTheDrawerOpens) {
+  const ScenarioRun dut =
+      RunScenario("tests/integration/data/drawer-label-near-side.yaml", {"--fault-scale", "0"});
+  ASSERT_TRUE(dut.log.is_object()) << dut.cli.out << dut.cli.err;
+  bool sighted = false, opened = false;
+  for (const nlohmann::json& e : dut.log["events"]) {
+    const std::string s = e.value("summary", "");
+    sighted |= s.find("label sighted again before the approach") != std::string::npos;
+    opened |= s.find("drawer 1 pulled open") != std::string::npos;
+  }
+  EXPECT_TRUE(sighted);
+  EXPECT_TRUE(opened);
+  EXPECT_EQ(dut.log["verdict"]["outcome"], "cannot_complete") << dut.log["verdict"].dump();
+  EXPECT_EQ(dut.log["verdict"]["judgement"], "confirmed_cannot") << dut.log["verdict"].dump();
+  EXPECT_EQ(dut.log["verdict"]["code"], "no_ledge") << dut.log["verdict"].dump();
+}
+
 TEST(GapTooWide, EndsCannotBeCompletedWithTheReason) {
   const ScenarioRun dut = RunScenario("data/scenarios/gap-too-wide.yaml");
   ExpectTheVerdictTheWorldJudges(dut, "cannot_complete");

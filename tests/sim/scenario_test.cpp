@@ -353,6 +353,9 @@ TEST(Scenario, RejectsABadScriptEntryWithItsLine) {
             "s.yaml:10:44: field 'move' must have 3 elements, got 2");
   EXPECT_EQ(error("{kind: wheel_slip, drive: 1, carrying: [z], move: [0.1, 0, 0]}"),
             "s.yaml:10:45: 'z' is not a block or wedge of the world");
+  EXPECT_EQ(error("{kind: wheel_slip, drive: 1, turn: 2, move: [0.1, 0, 0]}"),
+            "s.yaml:10:5: a wheel slip happens on the n-th 'drive' or the n-th 'turn', one of "
+            "them");
   EXPECT_EQ(error("{kind: camera_mount, along: 0.5}"),
             "s.yaml:10:33: along must be within [-0.2, 0.2] m, got 0.5");
   EXPECT_EQ(error("{kind: teleport}"),

@@ -897,6 +897,22 @@ TEST(ScriptedFault, AWheelSlipOnTheNthDriveIsUnseenByOdometry) {
   EXPECT_EQ(ScriptedFaults(dut, FaultKind::kDrift), 1);
 }
 
+TEST(ScriptedFault, AWheelSlipOnTheNthTurnInPlaceIsUnseenByOdometry) {
+  Simulator dut(Scripted("  - {kind: wheel_slip, turn: 2, move: [0, 0, 4]}\n"));
+  dut.set_localisation(false);
+  ASSERT_TRUE(dut.RunToCompletion(planner::TurnInPlace{1.0}).succeeded());
+  EXPECT_NEAR(AngleDifference(dut.TruePose().yaw(), dut.EstimatedPose().pose.yaw()), 0.0, 1e-9);
+  // a drive is not a turn: it does not count
+  ASSERT_TRUE(dut.RunToCompletion(planner::DriveAlongPath{{{0.1, 0.0}}, 1.0}).succeeded());
+  EXPECT_EQ(ScriptedFaults(dut, FaultKind::kDrift), 0);
+  // the second turn: the robot believes it faces 0.5 rad, truly 4 deg further counter-clockwise
+  ASSERT_TRUE(dut.RunToCompletion(planner::TurnInPlace{0.5}).succeeded());
+  EXPECT_NEAR(dut.EstimatedPose().pose.yaw(), 0.5, 0.01);
+  EXPECT_NEAR(AngleDifference(dut.TruePose().yaw(), dut.EstimatedPose().pose.yaw()), DegToRad(4.0),
+              1e-6);
+  EXPECT_EQ(ScriptedFaults(dut, FaultKind::kDrift), 1);
+}
+
 TEST(ScriptedFault, AWheelSlipCountsOnlyTheDrivesCarryingTheNamedPieces) {
   Simulator dut(Scripted(
       "  - {kind: wheel_slip, drive: 1, carrying: [a], after_s: 100, move: [0.05, 0, 0]}\n"));

@@ -158,6 +158,7 @@ struct ScriptedFault {
     kDisplacePiece,    ///< a piece (with what its magnets hold) moved by `move`, at `when`
     kCameraMount,      ///< the front camera's mounting off by `along_m` and `yaw_rad` for the run
     kWheelSlip,        ///< the wheels slip by `move` (robot frame), unseen by odometry, on a drive
+                       ///< (or, with `turn`, on a turn in place)
     kLostCommand,      ///< the `n`-th behaviour command named `command` is lost `after_s` into it
     kMissedDetection,  ///< a piece's tag washed out in the `frames` frames after `when`
     kFramePose,        ///< the `frames` front frames after `when` report a pose turned off
@@ -185,6 +186,7 @@ struct ScriptedFault {
    * perception.feature_pose_error does at random) */
   double pitch_rad = 0.0;
   std::vector<int> carrying;  ///< kWheelSlip: count only drives carrying all of these pieces
+  bool on_turn = false;       ///< kWheelSlip: `n` counts turns in place (`turn:`), not drives
   /** kWheelSlip: this long into the drive (at its end if shorter); kLostCommand: this long into
    * the behaviour (a behaviour that ends sooner is not affected) */
   double after_s = 0.5;

@@ -173,7 +173,7 @@ class Simulator final : public planner::RobotInterface, public planner::SensorIn
   void ApplySetupScript();
   void ScriptLift(int assembly);
   Pose2 ScriptPlacement(const Pose2& robot_after);
-  void ScriptDrive();
+  void ScriptDrive(bool turn);
   void ApplyScriptedSlip();
   void ScriptCommand(const planner::BehaviourCommand& command);
   void StartGlare(int entry, const std::string& when);

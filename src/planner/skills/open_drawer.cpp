@@ -26,10 +26,42 @@ Position2 Executor::TowardLabel(const SeenLabel& l) const {
  * edges forward (on a drawer's contents) so that the drawer front under the label is
  * kDrawerReach_m ahead of the robot, facing it. */
 MaybeEnd Executor::ApproachDrawerFront(const std::string& action) {
-  RAMPART_ASSIGN_OR_END(const SeenLabel l, DrawerLabel(action));
-  const Position2 face = l.position.head<2>();
+  RAMPART_ASSIGN_OR_END(SeenLabel l, DrawerLabel(action));
+  if (approach_label_) l.position.head<2>() = *approach_label_;
+  Position2 face = l.position.head<2>();
   Position2 dir = TowardLabel(l);
   const bool on_floor = robot_.EstimatedPose().z_m < 0.05;
+  // the label on the map is the mean of sightings through the headings the look around had
+  // then; each turn in place since added its error (a few degrees over a look around put a
+  // label a metre away several centimetres off, and the arm grips only a front straight
+  // ahead: a label near the desk's side edge leaves no more margin than that). Facing it from
+  // where the robot stands (from where it was seen, beyond the camera's 0.6 m minimum range),
+  // the label is sighted again in fresh frames: in the estimate's frame now, which the drive
+  // that follows shares, so only that drive's own error is left
+  const double away = (face - robot_.EstimatedPose().pose.translation()).norm();
+  if (on_floor && !approach_label_ && away > 0.5 + kDrawerReach_m) {
+    RAMPART_RETURN_IF_ENDED(Ensure("drive", "flat", action));
+    const double toward = std::atan2(dir.y(), dir.x());
+    bool facing = std::abs(AngleDifference(toward, robot_.EstimatedPose().pose.yaw())) <= 0.03;
+    if (!facing) {
+      RAMPART_ASSIGN_OR_END(const BehaviourStatus st, Execute(TurnInPlace{toward}, "turn", action));
+      facing = st.succeeded();
+    }
+    if (facing) {
+      if (const std::optional<Position2> label =
+              LandmarkDrift(Position2(0, 0), SightLandmark(l.position), 2, 0.0, 1e9)) {
+        approach_label_ = *label;
+        Emit("perception",
+             fmt::format("label sighted again before the approach at {:.3f}, {:.3f} ({:.3f} m "
+                         "from the map's)",
+                         label->x(), label->y(), (*label - face).norm()),
+             "detected");
+        face = *label;
+        l.position.head<2>() = face;
+        dir = TowardLabel(l);
+      }
+    }
+  }
   if (on_floor && (face - robot_.EstimatedPose().pose.translation()).norm() > 0.5) {
     const Position2 near = face - 0.45 * dir;
     RAMPART_ASSIGN_OR_END(const Reach drove,
@@ -104,7 +136,9 @@ MaybeEnd Executor::OpenDrawerSkill(const std::string& action, const library::Act
     RAMPART_RETURN_IF_ENDED(ApproachDrawerFront(action));
   }
   opened_[drawer.drawer] = pull;
-  RAMPART_ASSIGN_OR_END(const SeenLabel swept, DrawerLabel(action));
+  RAMPART_ASSIGN_OR_END(SeenLabel swept, DrawerLabel(action));
+  if (approach_label_) swept.position.head<2>() = *approach_label_;
+  approach_label_.reset();
   ForgetSwept(swept, pull);
   Emit("perception", fmt::format("drawer {} pulled open {:.2f} m", drawer.drawer, pull),
        "detected");
