@@ -111,7 +111,9 @@ MaybeEnd Executor::Build(Plan& plan, int snap, const Position2& goal) {
                                       : partial ? std::optional<Pose2>(partial->site)
                                                 : ChooseSite(d, plan.pose, &no_site);
   if (!chosen) return End(Outcome::kCannotComplete, EndReason::kNoSite, no_site, "");
-  const Pose2 site = *chosen;
+  // the site as the present estimate puts it: stance_drift moves it with the estimate's drift
+  // the placed pieces show (PlaceCheck::drift)
+  Pose2 site = *chosen;
   const bool single = d.pieces.size() == 1;
   std::map<int, Pose2> as_built;    // tag -> pose in the structure's frame
   std::map<int, Pose2> seen_built;  // the same, of the pieces truly seen (not estimated)
@@ -150,9 +152,9 @@ MaybeEnd Executor::Build(Plan& plan, int snap, const Position2& goal) {
       }
       const int tag = plan.tags[k];
       const Design::Piece& piece = d.pieces[k];
-      const Pose2 stance = site * Pose2(piece.pose.x() - kStance_m, 0, 0);
       bool joined_pair = false;  // recovery carry_joined: the piece carries its neighbour along
       for (int attempt = 0;; ++attempt) {
+        const Pose2 stance = site * Pose2(piece.pose.x() - kStance_m, 0, 0);
         RAMPART_RETURN_IF_ENDED(PickUp(tag, "pickUp" + kind));
         // a piece picked up again (to place it again) is part of the place action
         if (attempt == 0) AssemblyStepDone(assembly, d, si, "pickUp" + kind, k, "picked up");
@@ -163,6 +165,7 @@ MaybeEnd Executor::Build(Plan& plan, int snap, const Position2& goal) {
         if (joined_pair && nb) {
           RAMPART_ASSIGN_OR_END(const PlaceCheck c,
                                 PlaceJoinedPair(d, site, *nb, k, plan.tags, stance, kind));
+          site = c.drift * site;
           if (c.landed) {
             placed.push_back(k);
             if (c.seen) seen_placed.insert(tag);
@@ -220,8 +223,11 @@ MaybeEnd Executor::Build(Plan& plan, int snap, const Position2& goal) {
         const Learn learn = options_.recovery && nb && attempt > 0 ? Learn::kNever
                             : checkable                            ? Learn::kIfOff
                                                                    : Learn::kAlways;
-        // the pieces placed and seen, seen again from the stance (RetargetAtStance)
+        // the pieces placed and seen, seen again from the stance (RetargetAtStance), and every
+        // piece placed, which the estimate's drift they show moves (stance_drift)
         const std::vector<int> anchors(seen_placed.begin(), seen_placed.end());
+        std::vector<int> placed_tags;
+        for (const std::size_t j : placed) placed_tags.push_back(plan.tags[j]);
         // a piece set on its neighbour (a block below it) joins it only within kStackTol_m:
         // no magnet pulls it over the block (they pull sideways, on the layer it rests on)
         const bool stacked = nb && RestsOn(d)[k] == static_cast<int>(*nb);
@@ -258,7 +264,9 @@ MaybeEnd Executor::Build(Plan& plan, int snap, const Position2& goal) {
             PlaceCheck c,
             PlaceAt(tag, target, stance, "place" + kind, {tag}, tol_m, tol_rad, learn, std::nullopt,
                     joint, anchors, seen_target,
-                    stacked && checkable ? std::optional<int>(plan.tags[*nb]) : std::nullopt));
+                    stacked && checkable ? std::optional<int>(plan.tags[*nb]) : std::nullopt,
+                    placed_tags));
+        site = c.drift * site;
         if (covered && !c.landed && c.seen) {
           // recovery covered_joint: off the joint's tolerance but within the loose one, which
           // would have taken it; past the recovery cap it is taken so, as without recovery

@@ -205,22 +205,71 @@ bool Executor::PlaceAgain(int attempt, int tag) {
 
 /** Perceive before the release: at the placing stance the robot looks again; the pieces of
  * @p anchors (placed, seen) seen in this look say how far the pose estimate drifted since the
- * target was computed, and the target moves with them (ReleaseTarget, within kRetargetMax_m). */
-Pose2 Executor::RetargetAtStance(const Pose2& target, const std::vector<int>& anchors) {
-  std::map<int, Pose2> before;
+ * target was computed, and the target moves with them (ReleaseTarget, within kRetargetMax_m).
+ * A move beyond that bound is taken when the placed pieces of @p placed and @p anchors seen in
+ * this look show it alike (AgreedDrift within kDriftAgree_m): the estimate drifted by more than a
+ * fetch's usual 2-4 cm (a turn's scale error over several look-arounds). Then the pieces of
+ * @p placed not seen in this look (covered, hidden by the carried piece, a tag facing away) move
+ * with it too, since they stand where they were, and the motion is returned in @p drift (for the
+ * stance and the site); else @p drift is left empty. */
+Pose2 Executor::RetargetAtStance(const Pose2& target, const std::vector<int>& anchors,
+                                 const std::vector<int>& placed, std::optional<Pose2>* drift) {
+  std::map<int, Pose2> before;  // the pieces that show the drift, as last seen
+  std::map<int, Pose2> held;    // every placed piece, as the belief holds it
   for (const int tag : anchors) {
     const auto it = belief_.pieces().find(tag);
     if (it != belief_.pieces().end() && it->second.sightings > 0 && !it->second.inferred)
       before[tag] = it->second.pose;
   }
-  Observe();
-  std::vector<AnchorSighting> seen;
-  for (const auto& [tag, pose] : before) {
-    const SeenPiece& p = belief_.pieces().at(tag);
-    if (p.sightings > 0 && robot_.Now() - p.seen_s <= 0.5)
-      seen.push_back({pose, p.pose, p.kind == PieceKind::kBlock});
+  std::map<int, Pose2> others;  // the placed pieces beside the anchors that may show it too
+  for (const int tag : placed) {
+    const auto it = belief_.pieces().find(tag);
+    if (it == belief_.pieces().end() || it->second.carried) continue;
+    held[tag] = it->second.pose;
+    if (it->second.sightings > 0 && !it->second.inferred && !before.count(tag))
+      others[tag] = it->second.pose;
   }
-  const Pose2 release = ReleaseTarget(target, seen, kRetargetMax_m);
+  Observe();
+  const auto fresh = [&](int tag) {
+    const SeenPiece& p = belief_.pieces().at(tag);
+    return p.sightings > 0 && robot_.Now() - p.seen_s <= 0.5;
+  };
+  std::vector<AnchorSighting> seen, all;
+  for (const auto& [tag, pose] : before) {
+    if (!fresh(tag)) continue;
+    const SeenPiece& p = belief_.pieces().at(tag);
+    seen.push_back({pose, p.pose, p.kind == PieceKind::kBlock});
+    all.push_back(seen.back());
+  }
+  for (const auto& [tag, pose] : others) {
+    if (!fresh(tag)) continue;
+    const SeenPiece& p = belief_.pieces().at(tag);
+    all.push_back({pose, p.pose, p.kind == PieceKind::kBlock});
+  }
+  Pose2 release = ReleaseTarget(target, seen, kRetargetMax_m);
+  // beyond the bound one piece's move may be another sighting; two or more alike are the drift
+  const std::optional<Pose2> agreed = AgreedDrift(target, all, kDriftAgree_m);
+  if (agreed && ((*agreed * target).translation() - target.translation()).norm() > kRetargetMax_m &&
+      ((*agreed * target).translation() - release.translation()).norm() > kDriftAgree_m) {
+    release = *agreed * target;
+    std::vector<int> moved;
+    for (const auto& [tag, pose] : held) {
+      if (fresh(tag)) continue;
+      belief_.mutable_pieces()[tag].pose = *agreed * pose;
+      moved.push_back(tag);
+    }
+    if (drift) *drift = *agreed;
+    Confirm(ConfirmKind::kDrift,
+            fmt::format("{} placed pieces seen from the stance moved alike since their last "
+                        "sighting (the target by {:.3f} m, {:.1f} deg): the estimate drifted; the "
+                        "target{} move{} with them",
+                        all.size(), (release.translation() - target.translation()).norm(),
+                        RadToDeg(agreed->yaw()),
+                        moved.empty()
+                            ? std::string()
+                            : fmt::format(" and pieces {}, unseen now,", fmt::join(moved, ", ")),
+                        moved.empty() ? "s" : ""));
+  }
   const double moved = (release.translation() - target.translation()).norm();
   if (moved > 0.005)
     Emit("perception", fmt::format("target moved {:.3f} m to {}: the pieces placed, seen again "
@@ -255,9 +304,21 @@ Result<Executor::PlaceCheck> Executor::PlaceAt(
     std::optional<Pose2> blocked_step, const std::function<std::optional<std::string>()>& joint,
     const std::vector<int>& anchors,
     const std::function<std::optional<SameLookTarget>()>& seen_target,
-    std::optional<int> sight_first) {
+    std::optional<int> sight_first, const std::vector<int>& placed) {
   int turned_stances = 0;  // turned_stance recoveries of this placement
   bool sighted = false;    // sight_first: once a placement
+  int restances = 0;       // stances driven to again after stance_drift
+  Pose2 drift;             // stance_drift: the estimate's drift taken at this placement
+  // stance_drift: the stance moves with the drift the placed pieces show, as the target did;
+  // @returns whether it moved beyond the arm's slack (then it is driven to again)
+  const auto follow = [&](const std::optional<Pose2>& step) {
+    if (!step) return false;
+    drift = *step * drift;
+    const Pose2 moved = *step * stance;
+    const bool far = (moved.translation() - stance.translation()).norm() > kStanceSlack_m;
+    stance = moved;
+    return far;
+  };
   for (int attempt = 0;; ++attempt) {
     // the piece carried kStance_m ahead hides its target's neighbourhood from the downward
     // camera at the stance: the neighbour the target is computed from is seen first from
@@ -267,7 +328,11 @@ Result<Executor::PlaceCheck> Executor::PlaceAt(
       sighted = true;
       const Pose2 back = stance * Pose2(-kSightBack_m, 0, 0);
       RAMPART_ASSIGN_OR_END(const Reach r, DriveTo(back.translation(), 0.02, back.yaw(), action));
-      if (r == Reach::kArrived) target = RetargetAtStance(target, {*sight_first});
+      if (r == Reach::kArrived) {
+        std::optional<Pose2> step;
+        target = RetargetAtStance(target, {*sight_first}, placed, &step);
+        follow(step);
+      }
     }
     // the arm reaches 0.035-0.445 m ahead: a stance up to 6 cm off still places the piece
     RAMPART_ASSIGN_OR_END(Reach reach, DriveTo(stance.translation(), 0.02, stance.yaw(), action));
@@ -307,10 +372,16 @@ Result<Executor::PlaceCheck> Executor::PlaceAt(
     // after sight_first, only that neighbour moves the target (the others were seen with it
     // since, and a wedge's heading, 2-3 deg off from its tag on the incline, turns a target
     // 15 cm away by 5-8 mm)
+    std::optional<Pose2> step;
     if (sight_first && sighted) {
-      target = RetargetAtStance(target, {*sight_first});
+      target = RetargetAtStance(target, {*sight_first}, placed, &step);
     } else if (!anchors.empty()) {
-      target = RetargetAtStance(target, anchors);
+      target = RetargetAtStance(target, anchors, placed, &step);
+    }
+    if (follow(step) && restances < kRestances) {
+      ++restances;
+      --attempt;  // the same attempt, from the stance the drift moved
+      continue;
     }
     RAMPART_ASSIGN_OR_END(const library::Behaviour& b, Ensure(action, "flat", action));
     planner::Place cmd;
@@ -353,7 +424,7 @@ Result<Executor::PlaceCheck> Executor::PlaceAt(
          fmt::format("placed piece {} not seen afterwards; taken to be at {}", ref_tag,
                      s.pose.ToString()),
          "lost");
-    return PlaceCheck{true, false};  // cannot check; go on
+    return PlaceCheck{true, false, drift};  // cannot check; go on
   }
   const auto it = belief_.pieces().find(ref_tag);
   // confirm in one frame: the neighbour it is set against, seen in this same look, says where
@@ -405,7 +476,7 @@ Result<Executor::PlaceCheck> Executor::PlaceAt(
              -1,
              {ref_tag}});
   if (joined) landed = Recover(RecoveryKind::kAcceptJoint, *joined);
-  return PlaceCheck{landed, true};
+  return PlaceCheck{landed, true, drift};
 }
 
 /** For recovery `accept_joint`: piece @p tag of slot @p k of @p d, placed against its neighbour
@@ -475,18 +546,18 @@ Result<Executor::PlaceCheck> Executor::PlaceJoinedPair(const Design& d, const Po
   RAMPART_ASSIGN_OR_END(const PlaceCheck cj,
                         PlaceAt(tag_j, target_j, stance, "place" + kind, {tag, tag_j}, kLooseTol_m,
                                 kPlaceTolRad, Learn::kNever));
-  if (!cj.landed) return PlaceCheck{false, cj.seen};
+  if (!cj.landed) return PlaceCheck{false, cj.seen, cj.drift};
   const SeenPiece& p = belief_.pieces().at(tag);
   const Pose2 flush = AgainstNeighbour(d, site, j, tag_j, k, false, 0.0);
   if (robot_.Now() - p.seen_s > 0.5) {
     SeenPiece& s = belief_.mutable_pieces()[tag];
     s.pose = flush;
     s.sightings = 0;
-    return PlaceCheck{true, false};
+    return PlaceCheck{true, false, cj.drift};
   }
   const bool ok =
       AbutsFlush(p.pose, flush, p.kind == PieceKind::kBlock, kJointSeenTol_m, kPlaceTolRad);
-  return PlaceCheck{ok, true};
+  return PlaceCheck{ok, true, cj.drift};
 }
 
 /** For recovery `turned_stance`: a stance as far from @p target as @p stance, turned about the

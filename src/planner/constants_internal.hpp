@@ -83,6 +83,18 @@ constexpr double kSightBack_m = 0.20;
 // against another sighting (a piece pulled along, a tag confused), not the estimate's drift (2-4 cm
 // between sightings minutes apart, twice that as a bound)
 constexpr double kRetargetMax_m = 0.08;
+/** RetargetAtStance: a move beyond kRetargetMax_m is the estimate's drift when two or more placed
+ * pieces seen from the stance show it alike: each one's motion between its two sightings puts the
+ * target within this of where the nearest one's does. Each implied target errs by the two
+ * sightings of its tag (1.5 mm each, kTagSeen_m) and by their headings' error over the distance
+ * from the piece to the target (a wedge's 2.5 deg, kWedgeHeadingRad, over up to 0.25 m: 1.1 cm,
+ * 1.5 cm for two sightings); a piece pulled along or a confused tag moves by its own motion. */
+constexpr double kDriftAgree_m = 0.02;
+/** A stance this far from where the drift the placed pieces show puts it is driven to again
+ * before the release (the arm's reach, 0.035-0.445 m ahead and 0.20 m to either side, leaves a
+ * target 0.30 m ahead some 6 cm either way, kStance_m); at most kRestances times a placement. */
+constexpr double kStanceSlack_m = 0.06;
+constexpr int kRestances = 2;
 // PlaceAgain: a piece seen off its target is placed again at most this many times without
 // recovery. A piece misses the 2 cm join tolerance by the arm's error (4 mm, 1.5 deg a placement),
 // a sighting's, or the estimate's drift since its neighbour was seen (2-4 cm): two more placements

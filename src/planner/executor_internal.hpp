@@ -346,6 +346,10 @@ class Executor {
   struct PlaceCheck {
     bool landed = false;  ///< within tolerance of the target (or not seen: cannot be checked)
     bool seen = false;    ///< the piece was re-perceived after its release
+    /** The estimate's drift the placed pieces showed from the stance (RetargetAtStance, beyond
+     * kRetargetMax_m and agreed by two or more of them): what maps the frame the placement was
+     * planned in onto the present one (identity when none was taken). */
+    Pose2 drift;
   };
   /** Where a released piece must lie as the look after its release shows its neighbour (PlaceAt's
    * confirm in one frame), and within what. */
@@ -512,7 +516,9 @@ class Executor {
   MaybeEnd PickUp(int tag, const std::string& action);
   void ClearUnder(int tag);
   static BehaviourCommand PickUpCmd(int tag);
-  Pose2 RetargetAtStance(const Pose2& target, const std::vector<int>& anchors);
+  Pose2 RetargetAtStance(const Pose2& target, const std::vector<int>& anchors,
+                         const std::vector<int>& placed = {},
+                         std::optional<Pose2>* drift = nullptr);
   Pose2 ArmBias() const;
   Result<PlaceCheck> PlaceAt(int ref_tag, Pose2 target, Pose2 stance, const std::string& action,
                              const std::vector<int>& carried_tags, double tol_m = kPlaceTol_m,
@@ -521,7 +527,8 @@ class Executor {
                              const std::function<std::optional<std::string>()>& joint = {},
                              const std::vector<int>& anchors = {},
                              const std::function<std::optional<SameLookTarget>()>& seen_target = {},
-                             std::optional<int> sight_first = std::nullopt);
+                             std::optional<int> sight_first = std::nullopt,
+                             const std::vector<int>& placed = {});
   std::optional<std::string> JoinedNeighbour(const Design& d, const Pose2& site, std::size_t j,
                                              int tag_j, std::size_t k, int tag,
                                              double since_s) const;

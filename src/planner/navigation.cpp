@@ -350,6 +350,38 @@ Pose2 ReleaseTarget(const Pose2& planned, const std::vector<AnchorSighting>& anc
   return moved;
 }
 
+namespace {
+
+/** The rigid motion taking anchor @p a's earlier sighting onto its present one. */
+Pose2 AnchorMotion(const AnchorSighting& a) {
+  double yaw_now = a.now.yaw();
+  if (a.quarter_turn_symmetric)
+    yaw_now = a.before.yaw() + std::remainder(yaw_now - a.before.yaw(), kPi / 2);
+  return Pose2(a.now.translation(), yaw_now) * a.before.Inverse();
+}
+
+}  // namespace
+
+std::optional<Pose2> AgreedDrift(const Pose2& at, const std::vector<AnchorSighting>& anchors,
+                                 double agree_m) {
+  if (anchors.size() < 2) return std::nullopt;
+  const AnchorSighting* best = nullptr;
+  double best_d = std::numeric_limits<double>::infinity();
+  for (const AnchorSighting& a : anchors) {
+    const double d = (a.before.translation() - at.translation()).norm();
+    if (d < best_d) {
+      best_d = d;
+      best = &a;
+    }
+  }
+  const Pose2 motion = AnchorMotion(*best);
+  const Position2 there = (motion * at).translation();
+  for (const AnchorSighting& a : anchors) {
+    if ((((AnchorMotion(a) * at).translation()) - there).norm() > agree_m) return std::nullopt;
+  }
+  return motion;
+}
+
 std::optional<double> FirstTopAlong(const map::ElevationMap& map, const Pose2& ray, double top_z,
                                     double max_m) {
   const double step = map.resolution() / 4;

@@ -243,6 +243,16 @@ constexpr P kLookOnArrival[] = {
     {"kArrivalLookSteps", kArrivalLookSteps, "count",
      "the downward camera, the one that reads the tags, sees 4-79 cm ahead over 1 m across: "
      "eight eighth turns put every piece within 0.8 m of the robot in its view"}};
+constexpr P kDrift[] = {
+    {"kDriftAgree_m", kDriftAgree_m, "m",
+     "each placed piece's implied target errs by its tag's two sightings (1.5 mm) and their "
+     "heading's error over the distance to the target (a wedge's 2.5 deg over 0.25 m): 1.5 cm"},
+    {"kRetargetMax_m", kRetargetMax_m, "m",
+     "the fetch round trip's drift is 2-4 cm: one piece seen farther may be another sighting"},
+    {"kStanceSlack_m", kStanceSlack_m, "m",
+     "the arm reaches 0.035-0.445 m ahead and 0.2 m aside: a target 0.3 m ahead allows 6 cm"},
+    {"kRestances", kRestances, "count",
+     "a stance driven to again is looked from again: a second drive bounds a drift seen twice"}};
 
 constexpr int kReplaceRampCap = 3, kReplaceBridgeCap = 2, kFarLabelCap = 2, kLookCap = 2;
 
@@ -377,6 +387,10 @@ const std::array<RecoveryPolicy, kConfirmKinds> kConfirmations = {{
     {"look_on_arrival", U::kConfirmation, S::kPerceive,
      "a region reached over a structure, some of the robot's pieces unseen: look around there",
      kSharedCap, kLookOnArrival},
+    {"stance_drift", U::kConfirmation, S::kConfirm,
+     "at the placing stance, two or more placed pieces seen moved alike beyond a fetch's drift: "
+     "the target, the stance, the unseen placed pieces and the site move with them",
+     kSharedCap, kDrift},
 }};
 
 }  // namespace

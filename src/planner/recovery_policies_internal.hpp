@@ -74,8 +74,9 @@ enum class ConfirmKind : std::uint8_t {
   kSightGap,
   kStack,
   kLookOnArrival,
+  kDrift,
 };
-inline constexpr std::size_t kConfirmKinds = 8;
+inline constexpr std::size_t kConfirmKinds = 9;
 
 /** How a policy is taken. */
 enum class PolicyUse : std::uint8_t {

@@ -900,6 +900,26 @@ TEST(ScriptedSlip, AnEdgeFeltWithADriftedEstimateMovesWithTheEstimatesCorrection
     EXPECT_NE(dut.cli.exit_code, 0);
 }
 
+// taller-ledge without recovery, the wheels slipping 30 cm sideways, unseen by odometry, as the
+// robot carries the ramp's last wedge (wedge_c, for the top of the stack) from where it lay: the
+// tags' correction refuses a jump that large as a misdetection, so the estimate stays off, and
+// from the placing stance every placed piece seen lies 27-30 cm from its last sighting, alike.
+// That is the estimate's drift (stance_drift, beyond one piece's 8 cm bound): the target and the
+// stance move with the pieces, the wedge lands on its block and the ramp's layers join. (Carried
+// to the ledge, mapped in the estimate before the slip, the ramp then goes by the map: the
+// verdict is not asserted.)
+TEST(ScriptedSlip, PlacedPiecesSeenMovedAlikeFromTheStanceMoveTheTargetWithThem) {
+  const ScriptedRun dut =
+      RunScripted("taller-ledge.yaml",
+                  "  - {kind: wheel_slip, drive: 1, carrying: [wedge_c], move: [0, 0.30, 0]}\n",
+                  {"--no-recovery"});
+  ASSERT_TRUE(dut.log.is_object()) << dut.cli.out << dut.cli.err;
+  ExpectOnlyTheScriptedFault(dut.log, "navigation.drift");
+  EXPECT_GE(Confirmations(dut.log, "stance_drift"), 1);
+  EXPECT_TRUE(Events(dut.log, "recovery").empty());
+  ExpectTheRampsLayersJoined(dut.log);
+}
+
 // The same slip, and the mission completed: not yet. After the slip the frames fused before the
 // tag's correction leave the gap read 0.24 m on the working map, wider than the three pieces
 // bridge; recalibrate_camera finds no free viewpoint before it, and the runs end three ways by the

@@ -281,6 +281,55 @@ TEST(ReleaseTarget, KeepsThePlannedTargetWithoutAnAnchorOrPastTheBound) {
   EXPECT_NEAR((refused.translation() - planned.translation()).norm(), 0.0, 1e-12);
 }
 
+TEST(AgreedDrift, TwoPlacedPiecesMovedAlikeShowADriftBeyondOnePiecesBound) {
+  // a block and a wedge stand still, 2 m from the estimate's origin; the estimate turned 9 deg
+  // about it since they were seen (the world is `drift` * the estimate): each is now seen ~30 cm
+  // from its last sighting, where one piece that far may be another sighting
+  const Pose2 block(1.50, -1.10, 1.8), wedge(1.54, -1.26, 1.8);
+  const Pose2 drift(0.0, 0.0, DegToRad(-9.0));
+  const Pose2 block_now = drift.Inverse() * block, wedge_now = drift.Inverse() * wedge;
+  ASSERT_GT((block_now.translation() - block.translation()).norm(), 0.25);
+  const Pose2 planned(1.52, -1.19, 1.8);  // computed from the earlier sightings
+  const std::vector<AnchorSighting> both = {{block, block_now, true}, {wedge, wedge_now, false}};
+  // one piece's bound refuses the move
+  const Pose2 refused = ReleaseTarget(planned, both, 0.08);
+  EXPECT_NEAR((refused.translation() - planned.translation()).norm(), 0.0, 1e-12);
+  // the two agree: the drift is taken, and the target lands on its place in the world
+  const std::optional<Pose2> dut = AgreedDrift(planned, both, 0.02);
+  ASSERT_TRUE(dut.has_value());
+  const Pose2 target = *dut * planned;
+  EXPECT_NEAR(((drift * target).translation() - planned.translation()).norm(), 0.0, 1e-9);
+  EXPECT_NEAR(AngleDifference((drift * target).yaw(), planned.yaw()), 0.0, 1e-9);
+  // the same with the block's tag read a quarter turn from before (its heading counts mod 90)
+  const Pose2 block_quarter(block_now.translation(), block_now.yaw() + kPi / 2);
+  const std::optional<Pose2> quarter =
+      AgreedDrift(planned, {{block, block_quarter, true}, {wedge, wedge_now, false}}, 0.02);
+  ASSERT_TRUE(quarter.has_value());
+  EXPECT_NEAR(((drift * *quarter * planned).translation() - planned.translation()).norm(), 0.0,
+              1e-9);
+}
+
+TEST(AgreedDrift, OnePieceOrPiecesThatDisagreeShowNoDrift) {
+  const Pose2 planned(0.10, 0.20, 0.3);
+  const Pose2 a(0.18, 0.20, 0.3), b(0.18, 0.28, 0.3);
+  // one piece seen 9 cm on: another sighting as likely as the estimate's drift
+  EXPECT_FALSE(AgreedDrift(planned, {{a, Pose2(0.18, 0.29, 0.3), false}}, 0.02).has_value());
+  EXPECT_FALSE(AgreedDrift(planned, {}, 0.02).has_value());
+  // two pieces, one moved 9 cm (pulled along), the other where it was: no drift
+  EXPECT_FALSE(
+      AgreedDrift(planned, {{a, Pose2(0.18, 0.29, 0.3), false}, {b, b, false}}, 0.02).has_value());
+  // the two moved alike but for 3 cm at the target: beyond the sightings' error, no drift
+  EXPECT_FALSE(AgreedDrift(planned,
+                           {{a, Pose2(0.18, 0.29, 0.3), false}, {b, Pose2(0.18, 0.40, 0.3), false}},
+                           0.02)
+                   .has_value());
+  // within it (1 cm), the nearest one's motion
+  const std::optional<Pose2> dut = AgreedDrift(
+      planned, {{a, Pose2(0.18, 0.29, 0.3), false}, {b, Pose2(0.18, 0.38, 0.3), false}}, 0.02);
+  ASSERT_TRUE(dut.has_value());
+  EXPECT_NEAR((*dut * planned).y(), 0.29, 1e-9);
+}
+
 }  // namespace
 }  // namespace rampart::planner
 

@@ -168,6 +168,21 @@ Pose2 ReleaseTarget(const Pose2& planned, const std::vector<AnchorSighting>& anc
                     double max_move_m);
 
 /**
+ * The estimate's drift that every placed piece of @p anchors shows alike: the rigid motion taking
+ * the earlier estimate to the present one (world points x seen then at p, now at motion * p),
+ * taken from the anchor nearest @p at, when two or more anchors are given and each one's own
+ * motion puts @p at within @p agree_m of where the nearest one's does (a block's heading counted
+ * in the quarter turn nearest its earlier one). The placed pieces stand still, so motions that
+ * agree over two tags seen apart are the estimate's, whatever their size: a heading error of
+ * 10 degrees (a turn's scale error over a few look-arounds) moves pieces 2 m from the
+ * estimate's origin by 30 cm, where one tag seen far off may be another sighting (a piece pulled
+ * along). A piece moved with another (joined and dragged) moves them alike too; the other pieces
+ * seen then disagree. @returns nullopt with fewer than two anchors or when any disagrees.
+ */
+std::optional<Pose2> AgreedDrift(const Pose2& at, const std::vector<AnchorSighting>& anchors,
+                                 double agree_m);
+
+/**
  * How far along @p ray's x (from its origin) the first known cell of @p map within 3 cm of
  * @p top_z (a ledge's top) lies, marching a quarter cell at a time while under @p max_m. The one
  * ray march of FitLedgeEdge, the planner's ledge axis and its room-on-top test.
