@@ -20,6 +20,7 @@ rampart_add_library(planner
     assembly.cpp
     crossing.cpp
     drawers.cpp
+    ramp_at_ledge.cpp
     skills/explore.cpp
     skills/go_to.cpp
     skills/open_drawer.cpp

@@ -342,6 +342,25 @@ MaybeEnd Executor::Build(Plan& plan, int snap, const Position2& goal) {
   std::optional<Pose2> seen_gap;  // relook_gap: the gap as seen again after a bridge set off it
   double camera_shift_m = 0.0;    // relook_gap: where the felt edge puts the camera's gap
   bool sighted = false;           // sight_gap: once per placement
+  // recovery (`trial_set_down`): a ramp fetched assembled has taught the arm nothing of its
+  // bias, and a ramp set with its far end over a ledge higher than the arm lifts from rests on
+  // it whole, never to be lifted again: it is set down once where it stands, and its landing
+  // teaches the arm's bias before the placement that cannot be undone
+  if (d.kind == "ramp" && !single && assembled && bias_samples_ == 0 &&
+      plan.size_m > kArmLift_m + kRampRideUp_m) {
+    const Pose2 ref_was = belief_.pieces().at(ref_tag).pose;
+    if (Recover(RecoveryKind::kTrialSetDown,
+                fmt::format("the {} was fetched assembled (no placement has shown the arm's "
+                            "bias) and its {:.2f} m ledge is higher than the arm lifts from: set "
+                            "it down once where it stands first",
+                            d.name, plan.size_m))) {
+      Observe();
+      RAMPART_RETURN_IF_ENDED(PickUp(near_tag, "pickUpStructure"));
+      for (int tag : plan.tags) belief_.mutable_pieces()[tag].carried = true;
+      RAMPART_RETURN_IF_ENDED(PlaceAt(ref_tag, ref_was, robot_.EstimatedPose().pose,
+                                      "placeStructure", plan.tags, 1.0, kPi, Learn::kAlways));
+    }
+  }
   for (int attempt = 0;; ++attempt) {
     // re-perceive the as-built structure (its shape in its own frame)
     Observe();
@@ -503,6 +522,13 @@ MaybeEnd Executor::Build(Plan& plan, int snap, const Position2& goal) {
       return End(Outcome::kFailed, EndReason::kStructureNotPlaced,
                  fmt::format("{} could not be placed on the feature", d.name), "hardware");
     }
+  }
+  // confirm (`ramp_at_ledge`): the tags seen after the release say whether the ramp stands on
+  // the robot's ground or rides its ledge, where no climb starts
+  if (d.kind == "ramp") {
+    RAMPART_ASSIGN_OR_END(const std::optional<Pose2> set_back,
+                          ConfirmRampAtLedge(d, plan, near_tag, ref_tag, frame * axis));
+    if (set_back) frame = *set_back * axis.Inverse();
   }
   for (int tag : plan.tags) belief_.mutable_pieces()[tag].used = true;
   result_.structures[si].t_placed_s = robot_.Now();

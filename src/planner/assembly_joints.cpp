@@ -357,8 +357,7 @@ Result<std::optional<Pose2>> Executor::ReplaceRamp(const Design& d, const Plan& 
                                                    FailureReason why,
                                                    std::optional<Position2> felt_step,
                                                    double stopped_above_foot_m) {
-  if (d.kind != "ramp" || d.pieces.size() < 2 || !ledge_landmark_ ||
-      !CanRecover(RecoveryKind::kReplaceRamp))
+  if (d.kind != "ramp" || d.pieces.size() < 2 || !CanRecover(RecoveryKind::kReplaceRamp))
     return std::nullopt;
   // a drop means a gap wider than the 3 cm the wheels bridge: at least that much nearer (a
   // camera mounted off along its axis biases the ledge seen by as much as 5 cm)
@@ -398,8 +397,16 @@ Result<std::optional<Pose2>> Executor::ReplaceRamp(const Design& d, const Plan& 
     belief_.mutable_pieces()[tag].carried = true;
     ClearUnder(tag);
   }
-  RAMPART_ASSIGN_OR_END(const std::optional<Pose2> relocalized, RelocalizeLedge(plan.pose));
-  const Pose2 feature = relocalized.value_or(plan.pose);
+  // the ledge located again: by the drawers' label and fronts, else (a platform's) seen again
+  // from behind it, as before the first placement
+  const Pose2 set_against = ramp_ledge_.value_or(plan.pose);
+  std::optional<Pose2> relocalized;
+  if (ledge_landmark_) {
+    RAMPART_ASSIGN_OR_END(relocalized, RelocalizeLedge(plan.pose));
+  } else {
+    RAMPART_ASSIGN_OR_END(relocalized, RelookLedge(set_against, plan.size_m));
+  }
+  const Pose2 feature = relocalized.value_or(ledge_landmark_ ? plan.pose : set_against);
   ramp_ledge_ = feature;
   const Pose2 target =
       feature * Pose2(-ramp_longer_ - short_of, 0, 0) * axis.Inverse() * ref_in_structure;
@@ -419,7 +426,10 @@ Result<std::optional<Pose2>> Executor::ReplaceRamp(const Design& d, const Plan& 
   }
   Emit("structure", fmt::format("{} placed again at {}", d.name, feature.ToString()), d.name,
        "placed");
-  return frame * axis;
+  // confirm (`ramp_at_ledge`) as after the first placement
+  RAMPART_ASSIGN_OR_END(const std::optional<Pose2> set_back,
+                        ConfirmRampAtLedge(d, plan, near_tag, ref_tag, frame * axis));
+  return set_back.value_or(frame * axis);
 }
 
 /** Recovery (`replace_bridge`, Experiment II): a crossing stopped at a drop on the near table

@@ -186,6 +186,27 @@ constexpr double kFarLabel_m = 1.0;
 constexpr double kFarLabelYaws[] = {0.0, 0.45, -0.45, 0.9, -0.9};
 constexpr double kFarLabelTurnRad = 0.87;
 constexpr double kRampShort_m = 0.015;  // a ramp's top is set this far short of its ledge
+/** Confirmation `ramp_at_ledge` (Executor::ConfirmRampAtLedge). A ramp's bottom-layer piece whose
+ * base is seen more than kRampRideUp_m above the robot's ground rides its ledge: at the stance a
+ * tag's height errs by well under a centimetre and the ground's estimate by about as much, and
+ * the lowest ledge a ramp is built for is 5 cm up. The ledge's edge is then fitted on rays
+ * kRampBeside_m to kRampBesideReach_m beside the ramp's axis (its 4 cm half-width and a cell of
+ * the map; a ledge is climbed where its top continues kLedgeRoom_m to each side). The edge found
+ * may lie kRampEdgeSlack_m (a cell) beyond the ramp's top, or up to its length and
+ * kRampRideBack_m behind it and be turned kRampEdgeTurn from
+ * the ramp's axis (the arm sets a ramp 5-6 deg off its target and the estimate's heading drifts
+ * a few degrees more between the map and the release). At most kRampAtLedgeCorrections
+ * re-placements a mission. */
+constexpr double kRampRideUp_m = 0.03;
+constexpr double kRampBeside_m = 0.06;
+constexpr double kRampBesideReach_m = 0.20;
+constexpr double kRampEdgeSlack_m = 0.02;
+// ramp_at_ledge: a ramp riding its ledge may lie on its top whole, beyond the edge by as much as
+// the estimate drifted between the map that located the ledge and the release: up to 20 cm after
+// a long carry whose fresh look at the ledge was refused (its heading off by 8-11 deg over 1.5 m)
+constexpr double kRampRideBack_m = 0.25;
+constexpr double kRampEdgeTurn = 15.0 * kPi / 180.0;
+constexpr int kRampAtLedgeCorrections = 2;
 /** A climb stopped by a step: the face the wheels met is this far ahead of the pose (the sensor
  * module's front half-length 3.5 cm, the 1.5 cm the wheels span ahead of it, the 0.5 cm probe and
  * about a tick of travel, 0.5 cm: 6 cm in all). */

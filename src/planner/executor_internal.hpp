@@ -565,6 +565,13 @@ class Executor {
   Result<std::optional<Pose2>> ReplaceBridge(const Design& d, const Plan& plan, int near_tag,
                                              int ref_tag, const Pose2& lies, const Pose2& stopped,
                                              double foot_z);
+  /** Confirmation `ramp_at_ledge` (ramp_at_ledge.cpp): the ramp @p d of @p plan, released and
+   * lying at @p lies (its design frame), is judged by its bottom layer's tags: riding its ledge,
+   * it is set back (lifted by @p near_tag, placed by @p ref_tag) so that its top lies
+   * kRampShort_m short of the edge fitted beside it in fresh frames. @returns where it lies
+   * after a correction, or nullopt when it was left as it lies. */
+  Result<std::optional<Pose2>> ConfirmRampAtLedge(const Design& d, const Plan& plan, int near_tag,
+                                                  int ref_tag, Pose2 lies);
 
   // --- assembly executor: the structure built, carried, placed and used (assembly.cpp)
   MaybeEnd Build(Plan& plan, int snap, const Position2& goal);
@@ -679,6 +686,7 @@ class Executor {
   std::vector<UnbridgedGap> unbridged_;  ///< filled by Choose
   int relooked_gap_ = 0;                 ///< relook_gap recoveries so far
   int sighted_gap_ = 0;                  ///< sight_gap recoveries so far
+  int ramp_at_ledge_ = 0;                ///< ramp_at_ledge re-placements so far
   /** The drift far_label measured (since the reference sighting ledge_ref_), by which it moved
    * the map; later relocalizations look for the drawers where it put them. */
   std::optional<Pose2> far_drift_;

@@ -30,4 +30,28 @@ std::optional<Pose2> LedgeClimbPoint(const map::ElevationMap& m, const Pose2& po
                                      double lateral_m, double top_z, double step_m, double room_m,
                                      bool* roomy = nullptr);
 
+/** The edge of a ledge whose top lies at @p top_z on @p m, fitted beside a ramp set against it
+ * (Executor::ConfirmRampAtLedge): rays parallel to @p at's x (the ramp's axis, through its top's
+ * far end) at lateral offsets from @p skip_m to @p reach_m on each side, 2 cm apart, start
+ * @p back_m before @p at and march along x to the first known cell within 3 cm of the top
+ * (FirstTopAlong, up to 2 @p back_m); the rays within @p skip_m of the axis would meet the ramp
+ * itself, which lies level with the top when it rides it. A least-squares line through the
+ * crossings, refitted once without those more than 2 cm off it, gives the edge's direction and
+ * its crossing of the axis (half a cell into the first high cell, as FitLedgeEdge).
+ * @returns the pose on the edge where the axis meets it, x square to it toward the top;
+ * nullopt when fewer than @p min_side_rays rays of either side meet the top (the line would be
+ * extrapolated across the ramp). */
+std::optional<Pose2> FitLedgeEdgeBeside(const map::ElevationMap& m, const Pose2& at, double top_z,
+                                        double skip_m, double reach_m, double back_m,
+                                        int min_side_rays);
+
+/** How far along its own axis a ramp whose top's far end lies at @p top (x up the ramp) must
+ * move so that its top lies @p short_m short of the ledge edge @p edge (FitLedgeEdgeBeside),
+ * measured where the ramp's axis meets the edge: negative moves it back. A ramp riding its
+ * ledge has the edge behind its top (under it, or behind its near end when it lies on the top
+ * whole): an edge more than @p behind_m behind the top, more than @p slack_m beyond it, or
+ * turned more than @p max_turn_rad from the ramp's axis is not the ledge it rides: nullopt. */
+std::optional<double> RampSetBack(const Pose2& top, const Pose2& edge, double behind_m,
+                                  double short_m, double slack_m, double max_turn_rad);
+
 }  // namespace rampart::planner::internal

@@ -95,6 +95,12 @@ constexpr P kFeltLedge[] = {
     {"kMaxRampShort_m", kMaxRampShort_m, "m",
      "a camera mounted 5 cm off along its axis shows the ledge as far off; 15 cm bounds it with "
      "the estimate's drift"}};
+constexpr P kTrialSetDown[] = {
+    {"kArmLift_m", kArmLift_m, "m",
+     "a ramp riding a ledge higher than this rests where the arm cannot lift it again"},
+    {"encoder bias", 0.03, "m",
+     "mis-calibrated encoders put every placement off by up to 3 cm and 8 deg, more than the "
+     "1.5 cm a ramp's top is aimed short: one landing shows it (kArmBiasSigmas)"}};
 constexpr P kRelookDrawer[] = {
     {"kDrawerRegionArea_m2", kDrawerRegionArea_m2, "m^2",
      "the open drawer's top, less the slope's baseline and the footprint's erosion, is "
@@ -244,6 +250,24 @@ constexpr P kLookOnArrival[] = {
      "the downward camera, the one that reads the tags, sees 4-79 cm ahead over 1 m across: "
      "eight eighth turns put every piece within 0.8 m of the robot in its view"}};
 
+constexpr P kRampAtLedge[] = {
+    {"kRampRideUp_m", kRampRideUp_m, "m",
+     "a tag's height at the stance errs by well under 1 cm, the ground's estimate as much; the "
+     "lowest ledge a ramp is built for is 5 cm up"},
+    {"kRampBeside_m", kRampBeside_m, "m",
+     "the edge is fitted on rays from here beside the ramp's axis: its 4 cm half-width and a "
+     "cell (a ramp riding the ledge lies level with its top)"},
+    {"kRampBesideReach_m", kRampBesideReach_m, "m",
+     "out to here: a ledge is climbed where its top continues 25 cm to each side"},
+    {"kRampRideBack_m", kRampRideBack_m, "m",
+     "a ramp riding its ledge may lie on the top whole, as far beyond the edge as the estimate "
+     "drifted since the map: up to 20 cm after a long carry"},
+    {"kRampEdgeTurn", kRampEdgeTurn, "rad",
+     "the arm sets a ramp 5-6 deg off and the estimate's heading drifts a few degrees more: an "
+     "edge turned more is another one"},
+    {"kRampAtLedgeCorrections", kRampAtLedgeCorrections, "count",
+     "re-placements a mission: the second checks the first's"}};
+
 constexpr int kReplaceRampCap = 3, kReplaceBridgeCap = 2, kFarLabelCap = 2, kLookCap = 2;
 
 const std::array<RecoveryPolicy, kRecoveryKinds> kPolicies = {{
@@ -302,6 +326,10 @@ const std::array<RecoveryPolicy, kRecoveryKinds> kPolicies = {{
     {"felt_ledge", U::kRecovery, S::kPerceive,
      "with replace_ramp after a step: set the ramp's top short of where the wheels felt it",
      kReplaceRampCap, kFeltLedge},
+    {"trial_set_down", U::kRecovery, S::kPerceive,
+     "a ramp fetched assembled, for a ledge higher than the arm lifts from: set it down once "
+     "where it stands to learn the arm's bias",
+     1, kTrialSetDown},
     {"relook_drawer", U::kRecovery, S::kPerceive,
      "no ledge in the open drawer on the map: look at it again in fresh frames", 2, kRelookDrawer},
     {"earlier_ledge", U::kRecovery, S::kDecide,
@@ -377,6 +405,10 @@ const std::array<RecoveryPolicy, kConfirmKinds> kConfirmations = {{
     {"look_on_arrival", U::kConfirmation, S::kPerceive,
      "a region reached over a structure, some of the robot's pieces unseen: look around there",
      kSharedCap, kLookOnArrival},
+    {"ramp_at_ledge", U::kConfirmation, S::kConfirm,
+     "a ramp released against its ledge: its bottom layer seen riding the ledge is set back "
+     "against the edge fitted beside it",
+     kRampAtLedgeCorrections, kRampAtLedge},
 }};
 
 }  // namespace

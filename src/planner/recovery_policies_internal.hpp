@@ -41,6 +41,7 @@ enum class RecoveryKind : std::uint8_t {
   kLookBehind,
   kReplaceRamp,
   kFeltLedge,
+  kTrialSetDown,
   kRelookDrawer,
   kEarlierLedge,
   kFeelFront,
@@ -61,7 +62,7 @@ enum class RecoveryKind : std::uint8_t {
   kAlternativeStance,
   kStraightToZone,
 };
-inline constexpr std::size_t kRecoveryKinds = 39;
+inline constexpr std::size_t kRecoveryKinds = 40;
 
 /** A confirmation step of the normal loop (a look after or before acting, on with recovery off
  * too): logged as a perception event "confirm (name): …", not counted as a recovery. */
@@ -74,8 +75,9 @@ enum class ConfirmKind : std::uint8_t {
   kSightGap,
   kStack,
   kLookOnArrival,
+  kRampAtLedge,
 };
-inline constexpr std::size_t kConfirmKinds = 8;
+inline constexpr std::size_t kConfirmKinds = 9;
 
 /** How a policy is taken. */
 enum class PolicyUse : std::uint8_t {

@@ -135,5 +135,81 @@ TEST(LedgeClimbPoint, WithNoRoomAnywhereTakesTheFittedEdgeNearestTheGoal) {
   EXPECT_LE(e->y(), 0.50 + 1e-9);
 }
 
+// Ledge()'s platform with a ramp riding it: a strip 8 cm wide about y = 1 from ramp_x0 to
+// ramp_x1 at the top's height (a ramp set with its far end over the top rests on it whole).
+map::ElevationMap RiddenLedge(double edge_x, double yaw_deg, double ramp_x0, double ramp_x1) {
+  map::ElevationMap m = Ledge(edge_x, yaw_deg);
+  for (int iy = 0; iy < m.size_y(); ++iy) {
+    for (int ix = 0; ix < m.size_x(); ++ix) {
+      const Position2 p = m.CellCenter(map::Index(ix, iy));
+      if (std::abs(p.y() - 1.0) < 0.04 && p.x() > ramp_x0 && p.x() < ramp_x1) m.at(ix, iy) = 0.16f;
+    }
+  }
+  return m;
+}
+
+TEST(FitLedgeEdgeBeside, FindsTheEdgeUnderARampThatRidesIt) {
+  // the ramp's top at x = 1.12, its near end 24 cm back at 0.88, level with the 0.16 m top
+  // whose edge is at x = 1.04: on the ramp's own axis the first high cell is its near end
+  const map::ElevationMap dut = RiddenLedge(1.04, 0.0, 0.88, 1.12);
+  const Pose2 top(1.12, 1.0, 0.0);
+  const std::optional<Pose2> along_axis = FitLedgeEdge(dut, top * Pose2(-0.24, 0, 0), 0.16);
+  ASSERT_TRUE(along_axis.has_value());
+  EXPECT_LT(along_axis->x(), 0.92);  // the ramp's near end, not the ledge
+  const std::optional<Pose2> e = internal::FitLedgeEdgeBeside(dut, top, 0.16, 0.06, 0.20, 0.34, 3);
+  ASSERT_TRUE(e.has_value());
+  EXPECT_NEAR(e->x(), 1.05, 0.006);
+  EXPECT_NEAR(e->y(), 1.0, 1e-9);
+  EXPECT_NEAR(e->yaw(), 0.0, DegToRad(1.0));
+}
+
+TEST(FitLedgeEdgeBeside, TurnsWithAnEdgeMetObliquely) {
+  const map::ElevationMap dut = RiddenLedge(1.00, 10.0, 0.86, 1.10);
+  const std::optional<Pose2> e =
+      internal::FitLedgeEdgeBeside(dut, Pose2(1.10, 1.0, 0.0), 0.16, 0.06, 0.20, 0.34, 3);
+  ASSERT_TRUE(e.has_value());
+  EXPECT_NEAR(RadToDeg(e->yaw()), 10.0, 2.0);
+  EXPECT_NEAR(e->y(), 1.0, 1e-9);  // where the ramp's axis meets the edge
+  EXPECT_NEAR(e->x(), 1.00, 0.02);
+}
+
+TEST(FitLedgeEdgeBeside, ARampAtACornerHasNoEdgeBesideItOnOneSide) {
+  // the platform known only for y < 1.04: every ray on the far side meets nothing
+  map::ElevationMap dut = Ledge(1.04, 0.0, 1.04);
+  EXPECT_FALSE(internal::FitLedgeEdgeBeside(dut, Pose2(1.12, 1.0, 0.0), 0.16, 0.06, 0.20, 0.34, 3)
+                   .has_value());
+}
+
+TEST(RampSetBack, SetsTheTopShortOfTheEdgeItRides) {
+  // the top 8 cm beyond the edge: back by that and the aim's 1.5 cm
+  const std::optional<double> dut = internal::RampSetBack(
+      Pose2(1.12, 1.0, 0.0), Pose2(1.04, 1.0, 0.0), 0.24, 0.015, 0.02, DegToRad(15.0));
+  ASSERT_TRUE(dut.has_value());
+  EXPECT_NEAR(*dut, -0.095, 1e-9);
+  // an edge turned 10 deg, its origin beside the axis: measured where the axis meets it
+  const Pose2 turned(1.04, 1.05, DegToRad(10.0));
+  const std::optional<double> oblique =
+      internal::RampSetBack(Pose2(1.12, 1.0, 0.0), turned, 0.24, 0.015, 0.02, DegToRad(15.0));
+  ASSERT_TRUE(oblique.has_value());
+  EXPECT_NEAR(*oblique, 1.04 + 0.05 * std::tan(DegToRad(10.0)) - 1.12 - 0.015, 1e-9);
+}
+
+TEST(RampSetBack, AnEdgeWhereRidingCannotPutItIsNotTheLedge) {
+  const Pose2 top(1.12, 1.0, 0.0);
+  const double turn = DegToRad(15.0);
+  // beyond the top by more than a cell: the ramp does not reach it
+  EXPECT_FALSE(internal::RampSetBack(top, Pose2(1.15, 1.0, 0.0), 0.24, 0.015, 0.02, turn));
+  // behind the top by more than the window asked for: another edge
+  EXPECT_FALSE(internal::RampSetBack(top, Pose2(0.85, 1.0, 0.0), 0.24, 0.015, 0.02, turn));
+  // a ramp lying on the top whole has the edge behind its near end, within a wider window
+  const std::optional<double> whole =
+      internal::RampSetBack(top, Pose2(0.85, 1.0, 0.0), 0.49, 0.015, 0.02, turn);
+  ASSERT_TRUE(whole.has_value());
+  EXPECT_NEAR(*whole, -0.285, 1e-9);
+  // turned 20 deg from its axis
+  EXPECT_FALSE(
+      internal::RampSetBack(top, Pose2(1.04, 1.0, DegToRad(20.0)), 0.24, 0.015, 0.02, turn));
+}
+
 }  // namespace
 }  // namespace rampart::planner
