@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <nlohmann/json.hpp>
 #include <regex>
 #include <string>
@@ -22,6 +23,7 @@ using testing::Events;
 using testing::ExpectCompletedAsTheWorldConfirms;
 using testing::ExpectOnlyTheScriptedFault;
 using testing::RunScripted;
+using testing::RunScriptedFrom;
 using testing::ScriptedRun;
 
 /** The recovery events of policy @p action, in order. */
@@ -146,6 +148,42 @@ TEST(ScriptedPolicy, ABridgeSetDownBeyondTheNearEdgeIsLiftedAndSetBackAcrossTheG
   EXPECT_LT(x0, near_edge - 0.02) << "the near end rests on the near table";
   EXPECT_GT(x1, far_edge + 0.02) << "the far end rests on the far table";
   EXPECT_GE(StructureEvents(dut.log, "crossed bridge-160"), 1);
+  ExpectCompletedAsTheWorldConfirms(dut);
+}
+
+// A platform 7.5 cm high (tests/integration/data/low-platform.yaml) reached by a ramp of one
+// wedge, the wheels slipping 3.5 cm forward, unseen by odometry, on the drive to the placing
+// stance: the wedge's far end comes down over the platform's top and the wedge rests on it whole,
+// its foot a 7.5 cm step no climb takes (every climb stops at it). The tags seen after the
+// release show the wedge 7.5 cm above the robot's ground (ramp_at_ledge); the edge fitted beside
+// it in fresh frames says how far back it must go, and it is set back and climbed. Without the
+// confirmation the climb fails at the step.
+TEST(ScriptedPolicy, ARampSetRidingUpItsLedgeIsSetBackAgainstTheEdgeAndClimbed) {
+  const ScriptedRun dut = RunScriptedFrom(
+      testing::SourceDir() / "tests/integration/data/low-platform.yaml",
+      "  - {kind: wheel_slip, drive: 2, carrying: [wedge_a], move: [0.035, 0, 0]}\n");
+  ASSERT_TRUE(dut.log.is_object()) << dut.cli.out << dut.cli.err;
+  ExpectOnlyTheScriptedFault(dut.log, "navigation.drift");
+  std::vector<std::string> confirmed;
+  for (const auto& e : Events(dut.log, "perception")) {
+    const std::string summary = e["summary"];
+    if (summary.rfind("confirm (ramp_at_ledge)", 0) == 0) confirmed.push_back(summary);
+  }
+  ASSERT_EQ(confirmed.size(), 1u);
+  EXPECT_NE(confirmed[0].find("rides its ledge"), std::string::npos) << confirmed[0];
+  EXPECT_NE(confirmed[0].find("back along its axis"), std::string::npos) << confirmed[0];
+  EXPECT_EQ(StructureEvents(dut.log, "ramp-80 set back"), 1);
+  // the wedge truly on the floor, its top short of the platform's face (y = -0.45) by no more
+  // than the 3 cm the wheels bridge
+  ASSERT_FALSE(dut.log["timeline"].empty());
+  const auto& pieces = dut.log["timeline"].back()["pieces"];
+  ASSERT_EQ(pieces.size(), 1u);
+  const auto& pose = pieces[0]["pose"];
+  EXPECT_NEAR(double(pose[2]), 0.0, 1e-6);
+  const double top_y = double(pose[1]) + 0.04 * std::sin(double(pose[5]));
+  EXPECT_LT(top_y, -0.45);
+  EXPECT_GT(top_y, -0.45 - 0.03);
+  EXPECT_GE(StructureEvents(dut.log, "climbed ramp-80"), 1);
   ExpectCompletedAsTheWorldConfirms(dut);
 }
 

@@ -24,11 +24,11 @@ struct ScriptedRun {
   nlohmann::json log;
 };
 
-/** Writes the shipped scenario @p shipped (under data/scenarios) with `script:` @p entries (YAML
- * list items, one per line) into @p dir, its files named absolute. @returns the copy's path. */
-inline std::filesystem::path WriteScripted(const std::string& shipped, const std::string& entries,
-                                           const std::filesystem::path& dir) {
-  const std::filesystem::path source = testing::SourceDir() / "data/scenarios" / shipped;
+/** Writes the scenario @p source with `script:` @p entries (YAML list items, one per line) into
+ * @p dir, its files named absolute. @returns the copy's path. */
+inline std::filesystem::path WriteScriptedFrom(const std::filesystem::path& source,
+                                               const std::string& entries,
+                                               const std::filesystem::path& dir) {
   std::ifstream in(source);
   std::stringstream text;
   // the scenario's files are named relative to it: make them absolute for the copy
@@ -40,17 +40,23 @@ inline std::filesystem::path WriteScripted(const std::string& shipped, const std
     text << line << "\n";
   }
   text << "script:\n" << entries;
-  const std::filesystem::path scenario = dir / ("scripted-" + shipped);
+  const std::filesystem::path scenario = dir / ("scripted-" + source.filename().string());
   std::ofstream(scenario) << text.str();
   return scenario;
 }
 
-/** Runs the shipped scenario @p shipped (under data/scenarios) with `script:` @p entries (YAML
- * list items, one per line) and no random fault. */
-inline ScriptedRun RunScripted(const std::string& shipped, const std::string& entries,
-                               const std::vector<std::string>& extra = {}) {
+/** WriteScriptedFrom for the shipped scenario @p shipped (under data/scenarios). */
+inline std::filesystem::path WriteScripted(const std::string& shipped, const std::string& entries,
+                                           const std::filesystem::path& dir) {
+  return WriteScriptedFrom(testing::SourceDir() / "data/scenarios" / shipped, entries, dir);
+}
+
+/** Runs the scenario @p source with `script:` @p entries (YAML list items, one per line) and no
+ * random fault. */
+inline ScriptedRun RunScriptedFrom(const std::filesystem::path& source, const std::string& entries,
+                                   const std::vector<std::string>& extra = {}) {
   const std::filesystem::path dir = testing::TempDir();
-  const std::filesystem::path scenario = WriteScripted(shipped, entries, dir);
+  const std::filesystem::path scenario = WriteScriptedFrom(source, entries, dir);
   ScriptedRun r;
   std::vector<std::string> args{"run",     scenario.string(), "--out", (dir / "out").string(),
                                 "--quiet", "--fault-scale",   "0"};
@@ -59,6 +65,12 @@ inline ScriptedRun RunScripted(const std::string& shipped, const std::string& en
   std::ifstream log(dir / "out" / "mission.json");
   if (log) r.log = nlohmann::json::parse(log);
   return r;
+}
+
+/** RunScriptedFrom for the shipped scenario @p shipped (under data/scenarios). */
+inline ScriptedRun RunScripted(const std::string& shipped, const std::string& entries,
+                               const std::vector<std::string>& extra = {}) {
+  return RunScriptedFrom(testing::SourceDir() / "data/scenarios" / shipped, entries, extra);
 }
 
 /** The events of mission.json @p log of kind @p kind, in order. */
