@@ -24,18 +24,18 @@ struct ScriptedRun {
   nlohmann::json log;
 };
 
-/** What a scripted situation adds to a shipped scenario: YAML lines, each ending in a newline. */
+/** What a scripted situation adds to a scenario: YAML lines, each ending in a newline. */
 struct Situation {
   std::string script;        ///< `script:` list items: stated errors
   std::string objects;       ///< more `world: objects:` items (a box a world event sets down)
   std::string world_events;  ///< `world_events:` list items: changes of the world itself
 };
 
-/** Writes the shipped scenario @p shipped (under data/scenarios) with @p situation into @p dir,
- * its files named absolute. @returns the copy's path. */
-inline std::filesystem::path WriteScripted(const std::string& shipped, const Situation& situation,
-                                           const std::filesystem::path& dir) {
-  const std::filesystem::path source = testing::SourceDir() / "data/scenarios" / shipped;
+/** Writes the scenario @p source with @p situation into @p dir, its files named absolute.
+ * @returns the copy's path. */
+inline std::filesystem::path WriteScriptedFrom(const std::filesystem::path& source,
+                                               const Situation& situation,
+                                               const std::filesystem::path& dir) {
   std::ifstream in(source);
   std::stringstream text;
   // the scenario's files are named relative to it: make them absolute for the copy
@@ -49,17 +49,22 @@ inline std::filesystem::path WriteScripted(const std::string& shipped, const Sit
   }
   if (!situation.script.empty()) text << "script:\n" << situation.script;
   if (!situation.world_events.empty()) text << "world_events:\n" << situation.world_events;
-  const std::filesystem::path scenario = dir / ("scripted-" + shipped);
+  const std::filesystem::path scenario = dir / ("scripted-" + source.filename().string());
   std::ofstream(scenario) << text.str();
   return scenario;
 }
 
-/** Runs the shipped scenario @p shipped (under data/scenarios) with @p situation and no random
- * fault. */
-inline ScriptedRun RunSituation(const std::string& shipped, const Situation& situation,
-                                const std::vector<std::string>& extra = {}) {
+/** WriteScriptedFrom for the shipped scenario @p shipped (under data/scenarios). */
+inline std::filesystem::path WriteScripted(const std::string& shipped, const Situation& situation,
+                                           const std::filesystem::path& dir) {
+  return WriteScriptedFrom(testing::SourceDir() / "data/scenarios" / shipped, situation, dir);
+}
+
+/** Runs the scenario @p source with @p situation and no random fault. */
+inline ScriptedRun RunSituationFrom(const std::filesystem::path& source, const Situation& situation,
+                                    const std::vector<std::string>& extra = {}) {
   const std::filesystem::path dir = testing::TempDir();
-  const std::filesystem::path scenario = WriteScripted(shipped, situation, dir);
+  const std::filesystem::path scenario = WriteScriptedFrom(source, situation, dir);
   ScriptedRun r;
   std::vector<std::string> args{"run",     scenario.string(), "--out", (dir / "out").string(),
                                 "--quiet", "--fault-scale",   "0"};
@@ -70,11 +75,23 @@ inline ScriptedRun RunSituation(const std::string& shipped, const Situation& sit
   return r;
 }
 
-/** Runs the shipped scenario @p shipped (under data/scenarios) with `script:` @p entries (YAML
- * list items, one per line) and no random fault. */
+/** RunSituationFrom for the shipped scenario @p shipped (under data/scenarios). */
+inline ScriptedRun RunSituation(const std::string& shipped, const Situation& situation,
+                                const std::vector<std::string>& extra = {}) {
+  return RunSituationFrom(testing::SourceDir() / "data/scenarios" / shipped, situation, extra);
+}
+
+/** Runs the scenario @p source with `script:` @p entries (YAML list items, one per line) and no
+ * random fault. */
+inline ScriptedRun RunScriptedFrom(const std::filesystem::path& source, const std::string& entries,
+                                   const std::vector<std::string>& extra = {}) {
+  return RunSituationFrom(source, Situation{entries, "", ""}, extra);
+}
+
+/** RunScriptedFrom for the shipped scenario @p shipped (under data/scenarios). */
 inline ScriptedRun RunScripted(const std::string& shipped, const std::string& entries,
                                const std::vector<std::string>& extra = {}) {
-  return RunSituation(shipped, Situation{entries, "", ""}, extra);
+  return RunScriptedFrom(testing::SourceDir() / "data/scenarios" / shipped, entries, extra);
 }
 
 /** The events of mission.json @p log of kind @p kind, in order. */
