@@ -52,6 +52,10 @@ constexpr double kDownZoneWeight = 1.0 / (0.002 * 0.002);
 constexpr std::size_t kZoneResightViews = 3;
 // the arm opens a drawer whose front is 2.5-17 cm ahead of the robot's pose (sensor module front)
 constexpr double kDrawerReach_m = 0.11;  // re-estimate a far zone from this far (min range 0.6 m)
+// the approach to a drawer front turns the robot to the drawers' normal (as first faced from the
+// floor) when its heading is further than this from it (1.7 deg): before its last leg, and again
+// after a step stopped that leg before its final turn
+constexpr double kDrawerFacing_rad = 0.03;
 // recovery feel_front: the robot edges at most this far ahead to meet a drawer front not in reach
 constexpr double kFeelFront_m = 0.20;
 constexpr double kPlaceTol_m = 0.03;   // a placed piece farther than this from its target is redone

@@ -23,8 +23,9 @@ Position2 Executor::TowardLabel(const SeenLabel& l) const {
 }
 
 /** Drives (on the floor: by the path planner to 0.45 m, then straight in) or only turns and
- * edges forward (on a drawer's contents) so that the drawer front under the label is
- * kDrawerReach_m ahead of the robot, facing it. */
+ * edges to the stance (on a drawer's contents) so that the drawer front under the label is
+ * kDrawerReach_m ahead of the robot, facing it: a drive stopped by a step before its final turn
+ * is turned to face the front from where it stopped. */
 MaybeEnd Executor::ApproachDrawerFront(const std::string& action) {
   RAMPART_ASSIGN_OR_END(const SeenLabel l, DrawerLabel(action));
   const Position2 face = l.position.head<2>();
@@ -46,7 +47,7 @@ MaybeEnd Executor::ApproachDrawerFront(const std::string& action) {
   if (drawer_normal_) dir = *drawer_normal_;
   const double yaw = std::atan2(dir.y(), dir.x());
   RAMPART_RETURN_IF_ENDED(Ensure("drive", "flat", action));
-  if (std::abs(AngleDifference(yaw, robot_.EstimatedPose().pose.yaw())) > 0.03) {
+  if (std::abs(AngleDifference(yaw, robot_.EstimatedPose().pose.yaw())) > kDrawerFacing_rad) {
     RAMPART_ASSIGN_OR_END(const BehaviourStatus st, Execute(TurnInPlace{yaw}, "turn", action));
     if (!st.succeeded() && !Recover(RecoveryKind::kRetryTurn, st.message))
       return End(Outcome::kFailed, EndReason::kTurnFailed, "turn failed: " + st.message,
@@ -68,6 +69,18 @@ MaybeEnd Executor::ApproachDrawerFront(const std::string& action) {
                    "drive to the drawer front failed: " + st.message,
                    CategoryOfFailure(st.failure));
       }
+    }
+    // a step stops the drive where it is met, before its last turn: straight in, that step is
+    // the front; met on a leg to the side (on a drawer's contents, the robot off the label's
+    // line: the contents' edge beside a side wall), it leaves the robot facing along that leg,
+    // and the arm grips only a front straight ahead. Face the front again from where it stopped.
+    if (st.failure == FailureReason::kBlockedByLedge &&
+        std::abs(AngleDifference(yaw, robot_.EstimatedPose().pose.yaw())) > kDrawerFacing_rad) {
+      RAMPART_ASSIGN_OR_END(const BehaviourStatus turned,
+                            Execute(TurnInPlace{yaw}, "turn", action));
+      if (!turned.succeeded() && !Recover(RecoveryKind::kRetryTurn, turned.message))
+        return End(Outcome::kFailed, EndReason::kTurnFailed, "turn failed: " + turned.message,
+                   CategoryOfFailure(turned.failure));
     }
   }
   return {};
