@@ -63,18 +63,20 @@ std::optional<Executor::Plan> Executor::ChooseFor(int snap_index, const Position
   std::vector<std::string> reasons;
   if (s.robot_region == terrain::kNoRegion || target == terrain::kNoRegion) {
     *why = {NoPlan::Why::kRegionUnknown, false,
-            "the robot's or the goal's region is not known on the map"};
+            "the robot's or the goal's region is not known on the map", std::nullopt};
     return std::nullopt;
   }
   if (target == s.robot_region) {
     *why = {NoPlan::Why::kSameRegion, false,
             fmt::format("the robot and the goal are both in region {}: nothing lies between "
                         "them to augment, yet no way was found on the map",
-                        target)};
+                        target),
+            std::nullopt};
     return std::nullopt;
   }
   bool any_feature = false;
   bool sides_meet = false;  // a gap feature measured less than a cell wide
+  std::optional<Pose2> meet_axis;
   // one feature per group of equivalent ones (same template, same regions): its best match
   for (const characterize::FeatureGroup& group : s.result.groups) {
     const std::size_t fi = group.members.front();
@@ -120,6 +122,7 @@ std::optional<Executor::Plan> Executor::ChooseFor(int snap_index, const Position
                           "gap to bridge there",
                           f.template_name, pose.ToString(), m->first));
           sides_meet = true;
+          if (!meet_axis) meet_axis = pose;
           continue;
         }
         size = m->first;
@@ -302,12 +305,14 @@ std::optional<Executor::Plan> Executor::ChooseFor(int snap_index, const Position
               fmt::format("no feature links the robot's region {} to the goal's region {}: none "
                           "of the templates ({}) matches what lies between them, so no "
                           "structure of the library applies",
-                          s.robot_region, target, fmt::join(names, ", "))};
+                          s.robot_region, target, fmt::join(names, ", ")),
+              std::nullopt};
     } else {
       *why = {NoPlan::Why::kNoStructure, sides_meet,
               reasons.empty()
                   ? "no structure of the library fits the features found"
-                  : fmt::format("no structure can be built: {}", fmt::join(reasons, "; "))};
+                  : fmt::format("no structure can be built: {}", fmt::join(reasons, "; ")),
+              meet_axis};
     }
   }
   return best;
@@ -381,13 +386,40 @@ std::optional<Pose2> Executor::FitDesign(const Design& d, const std::vector<int>
 Result<bool> Executor::ChooseAndBuild(int snap, const Position2& goal, NoPlan* why) {
   fresh_wider_m_ = 0.0;
   std::optional<Plan> plan = Choose(snap, goal, why);
+  bool measured_fresh = false;
+  if (!plan && why->sides_meet && why->meet_axis &&
+      remeasured_ < PolicyOf(ConfirmKind::kRemeasureGap).cap) {
+    // confirmation: the two sides meet on the map along the axis of a gap feature, yet the
+    // terrain keeps them two regions (no footprint crosses there): a strip of cells level with
+    // both sides lies across the gap, where the robot's own footprint at an edge met obliquely,
+    // frames minutes apart or the inpainting closed it. The gap is seen again in fresh frames
+    // from before it (no footprint, no old frame in them) before the verdict that nothing
+    // lies there to bridge is drawn
+    Plan look;
+    look.pose = *why->meet_axis;
+    RAMPART_ASSIGN_OR_END(const std::optional<int> fresh, RemeasureGap(look, snap, goal));
+    if (fresh) {
+      NoPlan fresh_why;
+      plan = Choose(*fresh, goal, &fresh_why);
+      if (plan) {
+        Emit("note", fmt::format("the fresh look measures the gap {:.3f} m wide where the "
+                                 "map's sides met: {} at {}",
+                                 plan->size_m, plan->design ? plan->design->name : "no structure",
+                                 plan->pose.ToString()));
+        snap = *fresh;
+        measured_fresh = true;
+      } else {
+        *why = fresh_why;
+      }
+    }
+  }
   if (!plan) return false;
   // the widest any feature of this map measured the gap: the features linking the same two
   // regions measure one gap, and the map reads a gap narrower, never wider, than it is where
   // frames minutes apart and the robot's own footprint close its edge cells
   const double map_widest_m = fresh_wider_m_;
   gap_look_.reset();
-  if (plan->design && plan->design->kind == "bridge" &&
+  if (plan->design && plan->design->kind == "bridge" && !measured_fresh &&
       remeasured_ < PolicyOf(ConfirmKind::kRemeasureGap).cap) {
     // recovery: the gap's width decides the bridge, and the map it was measured on mixes
     // frames from poses minutes apart (and the robot's own footprint at the edge): measure it

@@ -276,6 +276,9 @@ struct NoPlan {
    * whatever matched the template, nothing lies there to bridge. */
   bool sides_meet = false;
   std::string text;
+  /** With sides_meet: the first such feature's axis (its pose squared to the edges), where the
+   * gap is looked at again in fresh frames (ChooseAndBuild). */
+  std::optional<Pose2> meet_axis;
   /** Nothing on the map looks like what lies between the regions: no feature, or only gaps
    * whose sides meet (frames of wrong poses may have blurred the edges). */
   bool NoFeatureSeen() const {
