@@ -85,5 +85,22 @@ TEST(UnexplainedPieceBumps, MeasuresHeightsFromTheRobotsGroundAndSkipsTheUnknown
   EXPECT_TRUE(UnexplainedPieceBumps(speck, 0.0, {}, Position2(0, 0)).empty());
 }
 
+// The front camera mounted off along its axis maps every surface up to 5 cm off where the
+// downward camera reads the tags. Two blocks lie in a row along the view, 4 cm apart (edge to
+// edge), both mapped 4 cm nearer the robot: the near one's tag was read, the far one's not. The
+// seen block's bump is that block (its centre within known_radius_m of the tag); the far one's
+// bump is not explained by it, though its nearest cells lie 5 cm from the seen tag.
+TEST(UnexplainedPieceBumps, ABumpBesideASeenPieceIsStillUnexplainedUnderTheMapsShift) {
+  map::ElevationMap m = Floor();
+  const double shift = -0.04;  // mapped 4 cm nearer the robot (at x = 0)
+  Block(m, Position2(1.00 + shift, 0.5));
+  Block(m, Position2(1.12 + shift, 0.5));
+  const std::vector<PieceBump> dut =
+      UnexplainedPieceBumps(m, 0.0, {Position2(1.00, 0.5)}, Position2(0.0, 0.5));
+  ASSERT_EQ(dut.size(), 1u) << "the unseen block's bump taken for the seen one";
+  EXPECT_NEAR(dut[0].centre.x(), 1.12 + shift, 0.02);
+  EXPECT_NEAR(dut[0].centre.y(), 0.5, 0.02);
+}
+
 }  // namespace
 }  // namespace rampart::planner
