@@ -366,7 +366,9 @@ const std::array<RecoveryPolicy, kConfirmKinds> kConfirmations = {{
      "no complete sighting of the zone: look at it from beyond the minimum range", kZoneWholeViews,
      kSeeZoneWhole},
     {"remeasure_gap", U::kConfirmation, S::kConfirm,
-     "before building a bridge: measure the gap again in fresh frames", 2, kRemeasureGap},
+     "before building a bridge, or when a gap's sides meet on the map: measure the gap again in "
+     "fresh frames",
+     2, kRemeasureGap},
     {"relook_gap", U::kConfirmation, S::kConfirm,
      "after the release: see the gap again; a bridge off it is placed again", 2, kRelookGap},
     {"sight_gap", U::kConfirmation, S::kConfirm,
