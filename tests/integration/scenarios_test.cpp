@@ -250,6 +250,39 @@ TEST(Experiment1Recovery, ARampForADrawerThatCameOutLessIsSetAgainstItAndClimbed
   EXPECT_TRUE(SchemaValid(dut.dir / "mission.json"));
 }
 
+TEST(Experiment1LabelNearSide, ADriveToTheSecondDrawerStoppedOnItsWayIsTurnedToFaceTheFront) {
+  // the world scripts the situation (no faults): the label 0.20 m off the desk's middle, so from
+  // drawer 1's contents the stance before drawer 2 lies to the side of where the ramp left the
+  // robot, and the drive there stops at the drawer's side before its last turn. Turned to face
+  // the front where it stopped, the robot opens drawer 2 at the first attempt.
+  const ScenarioRun dut = RunScenario("tests/integration/data/experiment1-label-near-side.yaml");
+  ExpectTheVerdictTheWorldJudges(dut, "completed");
+  ASSERT_EQ(dut.cli.exit_code, 0) << dut.cli.out << dut.cli.err;
+  ExpectCompletedOnTheOpenDrawer(dut.log);
+  // the events of open_second_drawer: its drive stopped, then the robot turned (not a look
+  // around's turn), then openDrawer succeeded
+  bool in_action = false, stopped = false, faced = false, opened = false;
+  for (const nlohmann::json& e : Events(dut.log, "behaviour")) {
+    const std::string action = e.value("action", "");
+    if (action == "open_second_drawer") in_action = true;
+    if (!in_action || opened) continue;
+    if (e["behaviour"] == "drive" && e["status"] == "failed") stopped = true;
+    if (stopped && action == "open_second_drawer" && e["behaviour"] == "turn" &&
+        e["status"] == "completed")
+      faced = true;
+    if (action == "open_second_drawer" && e["behaviour"] == "openDrawer" &&
+        e["status"] != "started") {
+      EXPECT_EQ(e["status"], "completed") << "openDrawer attempted facing away from the front";
+      if (e["status"] == "completed") opened = true;
+    }
+  }
+  EXPECT_TRUE(stopped) << "the situation did not arise: the drive to drawer 2 was not stopped";
+  EXPECT_TRUE(faced) << "no turn to the front after the stopped drive";
+  EXPECT_TRUE(opened);
+  for (const nlohmann::json& e : Events(dut.log, "recovery"))
+    EXPECT_NE(e["action"], "retry_open_drawer") << e["summary"];
+}
+
 TEST(Experiment1Empty, AnEmptyDrawerMakesNoLedgeSoTheTaskCannotBeCompleted) {
   const ScenarioRun dut = RunScenario("data/scenarios/experiment1-empty.yaml");
   ExpectTheVerdictTheWorldJudges(dut, "cannot_complete");

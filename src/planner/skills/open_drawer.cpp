@@ -24,8 +24,8 @@ Position2 Executor::TowardLabel(const SeenLabel& l) const {
 
 /** Drives (on the floor: by the path planner to 0.45 m, then straight in) or only turns and
  * edges to the stance (on a drawer's contents) so that the drawer front under the label is
- * kDrawerReach_m ahead of the robot, facing it: a drive stopped by a step before its final turn
- * is turned to face the front from where it stopped. */
+ * kDrawerReach_m ahead of the robot, facing it: a drive stopped (by a step, or by a drop and then
+ * replanned) before its final turn is turned to face the front from where it stopped. */
 MaybeEnd Executor::ApproachDrawerFront(const std::string& action) {
   RAMPART_ASSIGN_OR_END(const SeenLabel l, DrawerLabel(action));
   const Position2 face = l.position.head<2>();
@@ -70,11 +70,12 @@ MaybeEnd Executor::ApproachDrawerFront(const std::string& action) {
                    CategoryOfFailure(st.failure));
       }
     }
-    // a step stops the drive where it is met, before its last turn: straight in, that step is
-    // the front; met on a leg to the side (on a drawer's contents, the robot off the label's
-    // line: the contents' edge beside a side wall), it leaves the robot facing along that leg,
-    // and the arm grips only a front straight ahead. Face the front again from where it stopped.
-    if (st.failure == FailureReason::kBlockedByLedge &&
+    // a drive stopped by a step or a drop (then replanned: looked around) stops where it is
+    // met, before its last turn: straight in, a step is the front; met on a leg to the side (on
+    // a drawer's contents, the robot off the label's line: the contents' edge beside a side
+    // wall, the drawer's side), it leaves the robot facing along that leg, and the arm grips
+    // only a front straight ahead. Face the front again from where it stopped.
+    if (!st.succeeded() &&
         std::abs(AngleDifference(yaw, robot_.EstimatedPose().pose.yaw())) > kDrawerFacing_rad) {
       RAMPART_ASSIGN_OR_END(const BehaviourStatus turned,
                             Execute(TurnInPlace{yaw}, "turn", action));

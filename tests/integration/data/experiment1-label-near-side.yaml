@@ -1,0 +1,55 @@
+# Experiment I with the drawers' label stuck near the desk's side (tests/integration): its centre 0.20 m
+# off the desk's middle, 5 mm inside the side of its 0.41 m wide drawers. The ramp is set where drawer 1's edge
+# continues toward the label, nearer the middle than the label; from drawer 1's contents the stance
+# before drawer 2 lies under the label, to the side, and the drive there meets the drawer's side
+# before its last turn. No injected faults. Otherwise data/scenarios/experiment1.yaml.
+name: experiment1-label-near-side
+seed: 2018
+task: ../../../data/tasks/experiment1.task
+time_limit_s: 2400
+world:
+  floor_color: [150, 150, 160]
+  objects:
+    - type: desk
+      name: drawers
+      center: [2.0, 0.0]
+      size: [0.5, 0.45, 0.72]
+      yaw_deg: 180
+      drawers:
+        # the lowest drawer runs on the floor (no gap under it: through a gap the robot's camera
+        # would see the floor under the open drawer and its map would lose the drawer's top)
+        - {bottom: 0.0, height: 0.16, contents: 0.16}
+        - {bottom: 0.20, height: 0.14, contents: 0.05}
+        - {bottom: 0.36, height: 0.14}
+        - {bottom: 0.52, height: 0.16}
+    - {type: label, name: drawer_label, color: pink, center: [1.73, 0.20, 0.43], size: [0.10, 0.06], facing_deg: 180}
+    # the ramp, assembled (as in the paper): a wedge, and a wedge on a block
+    - {type: wedge, name: ramp_low, center: [0.9, -0.8], yaw_deg: 0, tag: 11}
+    - {type: block, name: ramp_block, center: [0.98, -0.8], tag: 12}
+    - {type: wedge, name: ramp_high, center: [0.98, -0.8], yaw_deg: 0, tag: 13}
+    - {type: wall, name: back_wall, center: [2.5, 0.0], size: [0.05, 4.0, 1.2]}
+    - {type: box, name: bin, center: [1.6, 1.0], size: [0.3, 0.3, 0.35], color: [60, 90, 140]}
+robot:
+  pose: [0.6, 0.0, 0]
+  configuration: Car
+  modules: 3
+materials: [ramp_low, ramp_block, ramp_high]
+sensors:
+  # the front camera raised on a stem so that the top of the drawer's contents is seen (from the
+  # default 5 cm a ledge's top is never in view), level
+  front: {width: 320, height: 240, mount_height: 0.30}
+faults: []
+# The task's propositions (data/tasks/experiment1.task) bound to what the robot perceives and does
+# (rampart/planner/bindings.hpp).
+bindings:
+  sensors:
+    pink_drawer: {seen: pink label}           # the drawers' label in the robot's belief
+    drawer_open: {done: open_drawer}
+    on_drawer: {done: climb_drawer}
+    second_drawer_open: {done: open_second_drawer}
+  actions:
+    explore: {explore: pink label}
+    open_drawer: {open_drawer: 1}             # the lowest drawer, under the label
+    climb_drawer: {climb_onto: drawer 1}      # onto its contents; a ramp when no one climbs it
+    open_second_drawer: {open_drawer: 2}
+    inspect: {inspect: drawer 2}
