@@ -347,6 +347,46 @@ TEST(SmallTableZone, AZoneNearerThanTheMinimumRangeIsSeenWholeFromANearerStance)
   }
 }
 
+// A gap whose two sides meet on the map along the feature's axis (a cell level with both tables at
+// its origin, tests/integration/data/experiment2-oblique-edge.yaml) while the terrain keeps them
+// two regions: before "no gap to bridge there" is drawn, the gap is seen again in fresh frames from
+// before it (remeasure_gap), measured there, and bridged; the robot ends in the zone.
+TEST(Experiment2ObliqueEdge, AGapWhoseSidesMeetOnTheMapIsMeasuredAgainInFreshFrames) {
+  const ScenarioRun dut = RunScenario("tests/integration/data/experiment2-oblique-edge.yaml");
+  ExpectTheVerdictTheWorldJudges(dut, "completed");
+  ASSERT_EQ(dut.cli.exit_code, 0) << dut.cli.out << dut.cli.err;
+  ExpectEndsInsideTheGoalZone(dut.log);
+  const nlohmann::json& events = dut.log["events"];
+  std::size_t met = events.size();
+  for (std::size_t i = 0; i < events.size() && met == events.size(); ++i) {
+    const std::string s = events[i].value("summary", "");
+    if (s.find("measured 0.000 m wide") != std::string::npos) met = i;
+  }
+  ASSERT_LT(met, events.size()) << "the situation did not arise: no gap measured 0 m on the map";
+  // the next decision after the reading: the fresh look, not a recovery for a map without a
+  // feature (reperceive, fresh_map)
+  bool looked = false;
+  for (std::size_t i = met + 1; i < events.size() && !looked; ++i) {
+    const std::string s = events[i].value("summary", "");
+    ASSERT_NE(events[i]["kind"], "recovery") << s;
+    if (s.find("confirm (remeasure_gap)") != std::string::npos) looked = true;
+  }
+  ASSERT_TRUE(looked);
+  // measured on the fresh map near the gap's 0.16 m, and bridged
+  bool measured = false;
+  for (const nlohmann::json& e : Events(dut.log, "note")) {
+    const std::string s = e.value("summary", "");
+    std::smatch m;
+    if (std::regex_search(s, m,
+                          std::regex(R"(the fresh look measures the gap ([0-9.]+) m wide)"))) {
+      EXPECT_NEAR(std::stod(m[1].str()), 0.16, 0.03) << s;
+      measured = true;
+    }
+  }
+  EXPECT_TRUE(measured);
+  EXPECT_FALSE(Events(dut.log, "structure_decision").empty());
+}
+
 TEST(GapTooWide, EndsCannotBeCompletedWithTheReason) {
   const ScenarioRun dut = RunScenario("data/scenarios/gap-too-wide.yaml");
   ExpectTheVerdictTheWorldJudges(dut, "cannot_complete");
