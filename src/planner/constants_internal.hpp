@@ -53,9 +53,15 @@ constexpr std::size_t kZoneResightViews = 3;
 // the arm opens a drawer whose front is 2.5-17 cm ahead of the robot's pose (sensor module front)
 constexpr double kDrawerReach_m = 0.11;  // re-estimate a far zone from this far (min range 0.6 m)
 // the approach to a drawer front turns the robot to the drawers' normal (as first faced from the
-// floor) when its heading is further than this from it (1.7 deg): before its last leg, and again
-// after a step stopped that leg before its final turn
+// floor) when its heading is further than this from it (1.7 deg) before its last leg
 constexpr double kDrawerFacing_rad = 0.03;
+// a drive to the drawer front stopped (by a step, or by a drop and replanned) further than this
+// off the drawers' normal was on a leg to the side, and the robot is turned to the normal where
+// it stopped; nearer, it drove straight in and met the front (30 deg: the estimate's heading
+// drifts by up to about 20 deg over an Experiment I mission, the turns' scale error, so a normal
+// stored from the floor is no finer than that, and turning to it can turn the robot off a front
+// it met square)
+constexpr double kDrawerSideLeg_rad = 0.52;
 // recovery feel_front: the robot edges at most this far ahead to meet a drawer front not in reach
 constexpr double kFeelFront_m = 0.20;
 constexpr double kPlaceTol_m = 0.03;   // a placed piece farther than this from its target is redone

@@ -76,7 +76,7 @@ MaybeEnd Executor::ApproachDrawerFront(const std::string& action) {
     // wall, the drawer's side), it leaves the robot facing along that leg, and the arm grips
     // only a front straight ahead. Face the front again from where it stopped.
     if (!st.succeeded() &&
-        std::abs(AngleDifference(yaw, robot_.EstimatedPose().pose.yaw())) > kDrawerFacing_rad) {
+        std::abs(AngleDifference(yaw, robot_.EstimatedPose().pose.yaw())) > kDrawerSideLeg_rad) {
       RAMPART_ASSIGN_OR_END(const BehaviourStatus turned,
                             Execute(TurnInPlace{yaw}, "turn", action));
       if (!turned.succeeded() && !Recover(RecoveryKind::kRetryTurn, turned.message))
