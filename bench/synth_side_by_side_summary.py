@@ -21,7 +21,7 @@ def family(spec):
     return "small examples"
 
 
-def secs(text, limit=60.0):
+def secs(text):
     return float(text[1:]) if text.startswith(">") else float(text)
 
 
