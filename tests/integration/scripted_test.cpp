@@ -270,7 +270,7 @@ TEST(ScriptedCamera, AZoneSeenOffByACameraMountedTurnedIsTakenAsTheDownwardCamer
 
 // --- missed detections ----------------------------------------------------------------------
 
-// Experiment I, the ramp's tags washed out (glare) in the first 320 frames, and the wheels
+// Experiment I, the ramp's tags washed out (glare) in the first 380 frames, and the wheels
 // slipping 12 cm back at the drawers (feel_front; the frames before and after the slip smear the
 // drawer's top): the fresh look finds the ledge while no piece is seen yet (the ramp's bump is
 // looked at while its tags are still washed out), and the maps of the search for the pieces miss
@@ -279,8 +279,8 @@ TEST(ScriptedCamera, AZoneSeenOffByACameraMountedTurnedIsTakenAsTheDownwardCamer
 TEST(ScriptedMissedDetection, AMapThatShowedTheLedgeBeforeThePiecesWereSeenIsChosenOnAgain) {
   const ScriptedRun dut =
       RunScripted("experiment1.yaml",
-                  "  - {kind: missed_detection, piece: ramp_low, frames: 320}\n"
-                  "  - {kind: missed_detection, piece: ramp_high, frames: 320}\n"
+                  "  - {kind: missed_detection, piece: ramp_low, frames: 380}\n"
+                  "  - {kind: missed_detection, piece: ramp_high, frames: 380}\n"
                   "  - {kind: wheel_slip, drive: 2, after_s: 60, move: [-0.12, 0, 0]}\n");
   ASSERT_TRUE(dut.log.is_object()) << dut.cli.out << dut.cli.err;
   EXPECT_EQ(Events(dut.log, "fault").size(), 3u);
@@ -779,15 +779,16 @@ TEST(ScriptedSlip, ALabelFarFromTheMapsAfterASlipWhileCarryingIsLookedForAndTheM
   ExpectCompletedAsTheWorldConfirms(dut);
 }
 
-// Experiment I, the wheels turn 26 deg, unseen by odometry, as the first drive carrying the ramp
+// Experiment I, the wheels turn 27 deg, unseen by odometry, as the first drive carrying the ramp
 // ends: at the relocalization the drawers' fronts are seen turned more than the 23 deg a drift
-// is taken to be, the label still near where the map has it. The fronts are taken as the drawers'
+// is taken to be, the label still near where the map has it (within the 0.45 m the estimate's
+// drift allows; a few degrees more put it beyond, and far_label acts instead). The fronts are taken as the drawers'
 // (turned_fronts) and relocalize the ledge with the heading; the ramp is climbed.
 TEST(ScriptedSlip, FrontsSeenTurnedByASlipWhileCarryingStillRelocalizeTheLedge) {
   const ScriptedRun dut =
       RunScripted("experiment1.yaml",
                   "  - {kind: wheel_slip, drive: 1, carrying: [ramp_low, ramp_block, ramp_high], "
-                  "after_s: 60, move: [0, 0, -26]}\n");
+                  "after_s: 60, move: [0, 0, -27]}\n");
   ExpectOnlyTheScriptedFault(dut.log, "navigation.drift");
   EXPECT_GE(Recoveries(dut.log, "turned_fronts"), 1);
   ExpectOnTheOpenDrawer(dut.log);
