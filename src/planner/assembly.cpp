@@ -111,7 +111,9 @@ MaybeEnd Executor::Build(Plan& plan, int snap, const Position2& goal) {
                                       : partial ? std::optional<Pose2>(partial->site)
                                                 : ChooseSite(d, plan.pose, &no_site);
   if (!chosen) return End(Outcome::kCannotComplete, EndReason::kNoSite, no_site, "");
-  const Pose2 site = *chosen;
+  // the site as the present estimate puts it: stance_drift moves it with the estimate's drift
+  // the placed pieces show (PlaceCheck::drift)
+  Pose2 site = *chosen;
   const bool single = d.pieces.size() == 1;
   std::map<int, Pose2> as_built;    // tag -> pose in the structure's frame
   std::map<int, Pose2> seen_built;  // the same, of the pieces truly seen (not estimated)
@@ -150,9 +152,9 @@ MaybeEnd Executor::Build(Plan& plan, int snap, const Position2& goal) {
       }
       const int tag = plan.tags[k];
       const Design::Piece& piece = d.pieces[k];
-      const Pose2 stance = site * Pose2(piece.pose.x() - kStance_m, 0, 0);
       bool joined_pair = false;  // recovery carry_joined: the piece carries its neighbour along
       for (int attempt = 0;; ++attempt) {
+        const Pose2 stance = site * Pose2(piece.pose.x() - kStance_m, 0, 0);
         RAMPART_RETURN_IF_ENDED(PickUp(tag, "pickUp" + kind));
         // a piece picked up again (to place it again) is part of the place action
         if (attempt == 0) AssemblyStepDone(assembly, d, si, "pickUp" + kind, k, "picked up");
@@ -163,6 +165,7 @@ MaybeEnd Executor::Build(Plan& plan, int snap, const Position2& goal) {
         if (joined_pair && nb) {
           RAMPART_ASSIGN_OR_END(const PlaceCheck c,
                                 PlaceJoinedPair(d, site, *nb, k, plan.tags, stance, kind));
+          site = c.drift * site;
           if (c.landed) {
             placed.push_back(k);
             if (c.seen) seen_placed.insert(tag);
@@ -220,8 +223,11 @@ MaybeEnd Executor::Build(Plan& plan, int snap, const Position2& goal) {
         const Learn learn = options_.recovery && nb && attempt > 0 ? Learn::kNever
                             : checkable                            ? Learn::kIfOff
                                                                    : Learn::kAlways;
-        // the pieces placed and seen, seen again from the stance (RetargetAtStance)
+        // the pieces placed and seen, seen again from the stance (RetargetAtStance), and every
+        // piece placed, which the estimate's drift they show moves (stance_drift)
         const std::vector<int> anchors(seen_placed.begin(), seen_placed.end());
+        std::vector<int> placed_tags;
+        for (const std::size_t j : placed) placed_tags.push_back(plan.tags[j]);
         // a piece set on its neighbour (a block below it) joins it only within kStackTol_m:
         // no magnet pulls it over the block (they pull sideways, on the layer it rests on)
         const bool stacked = nb && RestsOn(d)[k] == static_cast<int>(*nb);
@@ -258,7 +264,9 @@ MaybeEnd Executor::Build(Plan& plan, int snap, const Position2& goal) {
             PlaceCheck c,
             PlaceAt(tag, target, stance, "place" + kind, {tag}, tol_m, tol_rad, learn, std::nullopt,
                     joint, anchors, seen_target,
-                    stacked && checkable ? std::optional<int>(plan.tags[*nb]) : std::nullopt));
+                    stacked && checkable ? std::optional<int>(plan.tags[*nb]) : std::nullopt,
+                    placed_tags));
+        site = c.drift * site;
         if (covered && !c.landed && c.seen) {
           // recovery covered_joint: off the joint's tolerance but within the loose one, which
           // would have taken it; past the recovery cap it is taken so, as without recovery
@@ -342,6 +350,25 @@ MaybeEnd Executor::Build(Plan& plan, int snap, const Position2& goal) {
   std::optional<Pose2> seen_gap;  // relook_gap: the gap as seen again after a bridge set off it
   double camera_shift_m = 0.0;    // relook_gap: where the felt edge puts the camera's gap
   bool sighted = false;           // sight_gap: once per placement
+  // recovery (`trial_set_down`): a ramp fetched assembled has taught the arm nothing of its
+  // bias, and a ramp set with its far end over a ledge higher than the arm lifts from rests on
+  // it whole, never to be lifted again: it is set down once where it stands, and its landing
+  // teaches the arm's bias before the placement that cannot be undone
+  if (d.kind == "ramp" && !single && assembled && bias_samples_ == 0 &&
+      plan.size_m > kArmLift_m + kRampRideUp_m) {
+    const Pose2 ref_was = belief_.pieces().at(ref_tag).pose;
+    if (Recover(RecoveryKind::kTrialSetDown,
+                fmt::format("the {} was fetched assembled (no placement has shown the arm's "
+                            "bias) and its {:.2f} m ledge is higher than the arm lifts from: set "
+                            "it down once where it stands first",
+                            d.name, plan.size_m))) {
+      Observe();
+      RAMPART_RETURN_IF_ENDED(PickUp(near_tag, "pickUpStructure"));
+      for (int tag : plan.tags) belief_.mutable_pieces()[tag].carried = true;
+      RAMPART_RETURN_IF_ENDED(PlaceAt(ref_tag, ref_was, robot_.EstimatedPose().pose,
+                                      "placeStructure", plan.tags, 1.0, kPi, Learn::kAlways));
+    }
+  }
   for (int attempt = 0;; ++attempt) {
     // re-perceive the as-built structure (its shape in its own frame)
     Observe();
@@ -503,6 +530,13 @@ MaybeEnd Executor::Build(Plan& plan, int snap, const Position2& goal) {
       return End(Outcome::kFailed, EndReason::kStructureNotPlaced,
                  fmt::format("{} could not be placed on the feature", d.name), "hardware");
     }
+  }
+  // confirm (`ramp_at_ledge`): the tags seen after the release say whether the ramp stands on
+  // the robot's ground or rides its ledge, where no climb starts
+  if (d.kind == "ramp") {
+    RAMPART_ASSIGN_OR_END(const std::optional<Pose2> set_back,
+                          ConfirmRampAtLedge(d, plan, near_tag, ref_tag, frame * axis));
+    if (set_back) frame = *set_back * axis.Inverse();
   }
   for (int tag : plan.tags) belief_.mutable_pieces()[tag].used = true;
   result_.structures[si].t_placed_s = robot_.Now();

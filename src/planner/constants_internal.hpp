@@ -52,6 +52,16 @@ constexpr double kDownZoneWeight = 1.0 / (0.002 * 0.002);
 constexpr std::size_t kZoneResightViews = 3;
 // the arm opens a drawer whose front is 2.5-17 cm ahead of the robot's pose (sensor module front)
 constexpr double kDrawerReach_m = 0.11;  // re-estimate a far zone from this far (min range 0.6 m)
+// the approach to a drawer front turns the robot to the drawers' normal (as first faced from the
+// floor) when its heading is further than this from it (1.7 deg) before its last leg
+constexpr double kDrawerFacing_rad = 0.03;
+// a drive to the drawer front stopped (by a step, or by a drop and replanned) further than this
+// off the drawers' normal was on a leg to the side, and the robot is turned to the normal where
+// it stopped; nearer, it drove straight in and met the front (30 deg: the estimate's heading
+// drifts by up to about 20 deg over an Experiment I mission, the turns' scale error, so a normal
+// stored from the floor is no finer than that, and turning to it can turn the robot off a front
+// it met square)
+constexpr double kDrawerSideLeg_rad = 0.52;
 // recovery feel_front: the robot edges at most this far ahead to meet a drawer front not in reach
 constexpr double kFeelFront_m = 0.20;
 constexpr double kPlaceTol_m = 0.03;   // a placed piece farther than this from its target is redone
@@ -83,6 +93,18 @@ constexpr double kSightBack_m = 0.20;
 // against another sighting (a piece pulled along, a tag confused), not the estimate's drift (2-4 cm
 // between sightings minutes apart, twice that as a bound)
 constexpr double kRetargetMax_m = 0.08;
+/** RetargetAtStance: a move beyond kRetargetMax_m is the estimate's drift when two or more placed
+ * pieces seen from the stance show it alike: each one's motion between its two sightings puts the
+ * target within this of where the nearest one's does. Each implied target errs by the two
+ * sightings of its tag (1.5 mm each, kTagSeen_m) and by their headings' error over the distance
+ * from the piece to the target (a wedge's 2.5 deg, kWedgeHeadingRad, over up to 0.25 m: 1.1 cm,
+ * 1.5 cm for two sightings); a piece pulled along or a confused tag moves by its own motion. */
+constexpr double kDriftAgree_m = 0.02;
+/** A stance this far from where the drift the placed pieces show puts it is driven to again
+ * before the release (the arm's reach, 0.035-0.445 m ahead and 0.20 m to either side, leaves a
+ * target 0.30 m ahead some 6 cm either way, kStance_m); at most kRestances times a placement. */
+constexpr double kStanceSlack_m = 0.06;
+constexpr int kRestances = 2;
 // PlaceAgain: a piece seen off its target is placed again at most this many times without
 // recovery. A piece misses the 2 cm join tolerance by the arm's error (4 mm, 1.5 deg a placement),
 // a sighting's, or the estimate's drift since its neighbour was seen (2-4 cm): two more placements
@@ -186,6 +208,27 @@ constexpr double kFarLabel_m = 1.0;
 constexpr double kFarLabelYaws[] = {0.0, 0.45, -0.45, 0.9, -0.9};
 constexpr double kFarLabelTurnRad = 0.87;
 constexpr double kRampShort_m = 0.015;  // a ramp's top is set this far short of its ledge
+/** Confirmation `ramp_at_ledge` (Executor::ConfirmRampAtLedge). A ramp's bottom-layer piece whose
+ * base is seen more than kRampRideUp_m above the robot's ground rides its ledge: at the stance a
+ * tag's height errs by well under a centimetre and the ground's estimate by about as much, and
+ * the lowest ledge a ramp is built for is 5 cm up. The ledge's edge is then fitted on rays
+ * kRampBeside_m to kRampBesideReach_m beside the ramp's axis (its 4 cm half-width and a cell of
+ * the map; a ledge is climbed where its top continues kLedgeRoom_m to each side). The edge found
+ * may lie kRampEdgeSlack_m (a cell) beyond the ramp's top, or up to its length and
+ * kRampRideBack_m behind it and be turned kRampEdgeTurn from
+ * the ramp's axis (the arm sets a ramp 5-6 deg off its target and the estimate's heading drifts
+ * a few degrees more between the map and the release). At most kRampAtLedgeCorrections
+ * re-placements a mission. */
+constexpr double kRampRideUp_m = 0.03;
+constexpr double kRampBeside_m = 0.06;
+constexpr double kRampBesideReach_m = 0.20;
+constexpr double kRampEdgeSlack_m = 0.02;
+// ramp_at_ledge: a ramp riding its ledge may lie on its top whole, beyond the edge by as much as
+// the estimate drifted between the map that located the ledge and the release: up to 20 cm after
+// a long carry whose fresh look at the ledge was refused (its heading off by 8-11 deg over 1.5 m)
+constexpr double kRampRideBack_m = 0.25;
+constexpr double kRampEdgeTurn = 15.0 * kPi / 180.0;
+constexpr int kRampAtLedgeCorrections = 2;
 /** A climb stopped by a step: the face the wheels met is this far ahead of the pose (the sensor
  * module's front half-length 3.5 cm, the 1.5 cm the wheels span ahead of it, the 0.5 cm probe and
  * about a tick of travel, 0.5 cm: 6 cm in all). */

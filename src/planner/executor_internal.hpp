@@ -276,6 +276,9 @@ struct NoPlan {
    * whatever matched the template, nothing lies there to bridge. */
   bool sides_meet = false;
   std::string text;
+  /** With sides_meet: the first such feature's axis (its pose squared to the edges), where the
+   * gap is looked at again in fresh frames (ChooseAndBuild). */
+  std::optional<Pose2> meet_axis;
   /** Nothing on the map looks like what lies between the regions: no feature, or only gaps
    * whose sides meet (frames of wrong poses may have blurred the edges). */
   bool NoFeatureSeen() const {
@@ -346,6 +349,10 @@ class Executor {
   struct PlaceCheck {
     bool landed = false;  ///< within tolerance of the target (or not seen: cannot be checked)
     bool seen = false;    ///< the piece was re-perceived after its release
+    /** The estimate's drift the placed pieces showed from the stance (RetargetAtStance, beyond
+     * kRetargetMax_m and agreed by two or more of them): what maps the frame the placement was
+     * planned in onto the present one (identity when none was taken). */
+    Pose2 drift;
   };
   /** Where a released piece must lie as the look after its release shows its neighbour (PlaceAt's
    * confirm in one frame), and within what. */
@@ -512,7 +519,9 @@ class Executor {
   MaybeEnd PickUp(int tag, const std::string& action);
   void ClearUnder(int tag);
   static BehaviourCommand PickUpCmd(int tag);
-  Pose2 RetargetAtStance(const Pose2& target, const std::vector<int>& anchors);
+  Pose2 RetargetAtStance(const Pose2& target, const std::vector<int>& anchors,
+                         const std::vector<int>& placed = {},
+                         std::optional<Pose2>* drift = nullptr);
   Pose2 ArmBias() const;
   Result<PlaceCheck> PlaceAt(int ref_tag, Pose2 target, Pose2 stance, const std::string& action,
                              const std::vector<int>& carried_tags, double tol_m = kPlaceTol_m,
@@ -521,7 +530,8 @@ class Executor {
                              const std::function<std::optional<std::string>()>& joint = {},
                              const std::vector<int>& anchors = {},
                              const std::function<std::optional<SameLookTarget>()>& seen_target = {},
-                             std::optional<int> sight_first = std::nullopt);
+                             std::optional<int> sight_first = std::nullopt,
+                             const std::vector<int>& placed = {});
   std::optional<std::string> JoinedNeighbour(const Design& d, const Pose2& site, std::size_t j,
                                              int tag_j, std::size_t k, int tag,
                                              double since_s) const;
@@ -565,6 +575,13 @@ class Executor {
   Result<std::optional<Pose2>> ReplaceBridge(const Design& d, const Plan& plan, int near_tag,
                                              int ref_tag, const Pose2& lies, const Pose2& stopped,
                                              double foot_z);
+  /** Confirmation `ramp_at_ledge` (ramp_at_ledge.cpp): the ramp @p d of @p plan, released and
+   * lying at @p lies (its design frame), is judged by its bottom layer's tags: riding its ledge,
+   * it is set back (lifted by @p near_tag, placed by @p ref_tag) so that its top lies
+   * kRampShort_m short of the edge fitted beside it in fresh frames. @returns where it lies
+   * after a correction, or nullopt when it was left as it lies. */
+  Result<std::optional<Pose2>> ConfirmRampAtLedge(const Design& d, const Plan& plan, int near_tag,
+                                                  int ref_tag, Pose2 lies);
 
   // --- assembly executor: the structure built, carried, placed and used (assembly.cpp)
   MaybeEnd Build(Plan& plan, int snap, const Position2& goal);
@@ -679,6 +696,7 @@ class Executor {
   std::vector<UnbridgedGap> unbridged_;  ///< filled by Choose
   int relooked_gap_ = 0;                 ///< relook_gap recoveries so far
   int sighted_gap_ = 0;                  ///< sight_gap recoveries so far
+  int ramp_at_ledge_ = 0;                ///< ramp_at_ledge re-placements so far
   /** The drift far_label measured (since the reference sighting ledge_ref_), by which it moved
    * the map; later relocalizations look for the drawers where it put them. */
   std::optional<Pose2> far_drift_;
@@ -687,6 +705,9 @@ class Executor {
   double fresh_wider_m_ = 0.0;  ///< while re-choosing: the widest gap measured on the fresh map
   std::optional<double> min_gap_m_;         ///< while re-choosing: the gap's width measured before
   std::optional<Position2> drawer_normal_;  ///< unit, from the robot into the drawers' front
+  /** The label as sighted from kDrawerView_m before the drawer being opened is approached, in
+   * the estimate's frame then; cleared once it is open. */
+  std::optional<Position2> approach_label_;
   std::optional<Position2> normal_at_ref_;  ///< drawer_normal_ as at the sighting ledge_ref_
   /** The drawers' label where the map that located a ledge put it (world, estimate): a landmark
    * fixed in the world by which a drift of the estimate since then shows (Experiment I). */

@@ -166,11 +166,11 @@ Pose2 Simulator::ScriptPlacement(const Pose2& robot_after) {
   return out;
 }
 
-void Simulator::ScriptDrive() {
+void Simulator::ScriptDrive(bool turn) {
   const auto& pieces = world_.state().pieces;
   for (std::size_t k = 0; k < scenario_.script.size(); ++k) {
     const ScriptedFault& f = scenario_.script[k];
-    if (f.kind != ScriptedFault::Kind::kWheelSlip) continue;
+    if (f.kind != ScriptedFault::Kind::kWheelSlip || f.on_turn != turn) continue;
     const bool carrying = std::all_of(f.carrying.begin(), f.carrying.end(),
                                       [&pieces](int i) { return pieces[i].carried; });
     if (!carrying || ++script_drives_[k] != f.n) continue;
@@ -184,9 +184,10 @@ void Simulator::ApplyScriptedSlip() {
   const ScriptedFault& f = scenario_.script[script_slip_entry_];
   pose_ = pose_ * Pose2(f.move_m.x(), f.move_m.y(), f.turn_rad);  // unseen by odometry
   LogFault(FaultKind::kDrift,
-           fmt::format("scripted: wheels slipped on drive {}: {:.3f} m, {:.3f} m, {:.1f} deg "
+           fmt::format("scripted: wheels slipped on {} {}: {:.3f} m, {:.3f} m, {:.1f} deg "
                        "unseen by odometry",
-                       f.n, f.move_m.x(), f.move_m.y(), RadToDeg(f.turn_rad)));
+                       f.on_turn ? "turn" : "drive", f.n, f.move_m.x(), f.move_m.y(),
+                       RadToDeg(f.turn_rad)));
 }
 
 void Simulator::ScriptCommand(const planner::BehaviourCommand& command) {
@@ -249,20 +250,53 @@ Eigen::Isometry3d Simulator::ScriptFramePose(const Eigen::Isometry3d& reported) 
 /** Sets when each event happens once that is known: an `at_s` event from the start, a `drive`
  * event when its drive command starts (@p drive: a drive command just started). */
 void Simulator::ScheduleWorldEvents(bool drive) {
-  if (drive) ++drives_started_;
+  const auto& pieces = world_.state().pieces;
   for (std::size_t k = 0; k < scenario_.world_events.size(); ++k) {
     const WorldEvent& e = scenario_.world_events[k];
     if (world_event_at_s_[k]) continue;
     if (e.at_s) world_event_at_s_[k] = *e.at_s;
-    if (drive && e.drive == drives_started_) world_event_at_s_[k] = time_s_ + e.after_s;
+    if (!drive || !std::all_of(e.carrying.begin(), e.carrying.end(),
+                               [&pieces](int i) { return pieces[i].carried; }))
+      continue;
+    if (++world_event_drives_[k] == e.drive) world_event_at_s_[k] = time_s_ + e.after_s;
   }
+}
+
+/** Whether a table, box or wall of scenario object @p object may be set down now: no piece
+ * overlaps it, and its footprint keeps 2 cm from the robot's cluster (RobotBody: no person sets
+ * a box on the robot). */
+bool Simulator::ObjectClear(int object) const {
+  const Solid body = RobotBody(pose_, modules_);
+  for (const Solid& s : world_.model().fixed) {
+    if (s.object != object) continue;
+    if (FootprintsOverlap(s, body, -0.01)) return false;
+    for (const Solid& p : world_.solids())
+      if (p.piece >= 0 && SolidsOverlap(s, p)) return false;
+  }
+  return true;
 }
 
 void Simulator::ApplyWorldEvents() {
   for (std::size_t k = 0; k < scenario_.world_events.size(); ++k) {
     if (world_event_done_[k] || !world_event_at_s_[k] || time_s_ < *world_event_at_s_[k]) continue;
-    world_event_done_[k] = true;
     const WorldEvent& e = scenario_.world_events[k];
+    if (e.object >= 0) {
+      // a solid is set down where it is declared once nothing is in its way there
+      if (!ObjectClear(e.object)) continue;
+      world_event_done_[k] = true;
+      world_.SetObjectHidden(e.object, false);
+      ++world_version_;
+      const Solid* s = nullptr;
+      for (const Solid& f : world_.model().fixed)
+        if (f.object == e.object) s = &f;
+      world_changes_.push_back(
+          {time_s_, fmt::format("world event: '{}' set down at {:.2f}, {:.2f}, {:.2f}",
+                                world_.model().object_names[static_cast<std::size_t>(e.object)],
+                                s->center.x(), s->center.y(), s->z_bottom_m)});
+      spdlog::debug("sim: t={:.2f} s {}", time_s_, world_changes_.back().what);
+      continue;
+    }
+    world_event_done_[k] = true;
     // a label is paint: no solid, no tag, nothing the localisation or the physics see changes
     world_.SetLabelHidden(e.label, false);
     const Label& l = world_.model().labels[static_cast<std::size_t>(e.label)];

@@ -134,6 +134,7 @@ Simulator::Simulator(const Scenario& scenario, std::optional<std::uint64_t> seed
   ApplySetupScript();
   world_event_done_.assign(scenario_.world_events.size(), false);
   world_event_at_s_.assign(scenario_.world_events.size(), std::nullopt);
+  world_event_drives_.assign(scenario_.world_events.size(), 0);
   ScheduleWorldEvents(false);
   // pieces that touch are joined by their magnets; what is not supported falls
   for (int a = 0; a < next_assembly_; ++a) JoinAbutting(a);
@@ -336,9 +337,10 @@ void Simulator::Start(const planner::BehaviourCommand& command) {
     (void)magnitude;
   }
   if (std::holds_alternative<planner::DriveAlongPath>(command) && status_.running()) {
-    ScriptDrive();
+    ScriptDrive(false);
     ScheduleWorldEvents(true);
   }
+  if (std::holds_alternative<planner::TurnInPlace>(command) && status_.running()) ScriptDrive(true);
   if (status_.running()) ScriptCommand(command);
   if (queue_.empty() && status_.running()) Succeed();
 }

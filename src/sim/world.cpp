@@ -173,6 +173,15 @@ std::array<Position2, 4> Solid::FootprintCorners() const {
           pose * Position2(-hx, hy)};
 }
 
+Solid RobotBody(const Pose2& pose, int modules) {
+  Solid body;
+  const double length = paper::kSensorBodyLength_m + modules * paper::kModuleSide_m;
+  body.center = pose * Position2(paper::kSensorBodyLength_m / 2 - length / 2, 0.0);
+  body.yaw_rad = pose.yaw();
+  body.size_m = {length, paper::kModuleSide_m, paper::kModuleSide_m - 0.01};
+  return body;
+}
+
 bool FootprintsOverlap(const Solid& a, const Solid& b, double shrink_m) {
   const auto ca = a.FootprintCorners(), cb = b.FootprintCorners();
   auto separated_along = [&](const Position2& axis) {
@@ -281,7 +290,9 @@ World::World(WorldModel model) : model_(std::move(model)) {
 }
 
 void World::Rebuild() {
-  solids_ = model_.fixed;
+  solids_.clear();
+  for (const Solid& s : model_.fixed)
+    if (!s.hidden) solids_.push_back(s);
   for (std::size_t di = 0; di < model_.desks.size(); ++di) {
     const Desk& desk = model_.desks[di];
     Solid cab;
@@ -425,6 +436,12 @@ Rgb8 World::Albedo(int solid, const Eigen::Vector3d& p_world, const Eigen::Vecto
 
 void World::SetLabelHidden(int index, bool hidden) {
   model_.labels.at(static_cast<std::size_t>(index)).hidden = hidden;
+}
+
+void World::SetObjectHidden(int object, bool hidden) {
+  for (Solid& s : model_.fixed)
+    if (s.object == object) s.hidden = hidden;
+  Rebuild();
 }
 
 int World::LabelAt(const Eigen::Vector3d& p, const Eigen::Vector3d& n) const {

@@ -250,6 +250,39 @@ TEST(Experiment1Recovery, ARampForADrawerThatCameOutLessIsSetAgainstItAndClimbed
   EXPECT_TRUE(SchemaValid(dut.dir / "mission.json"));
 }
 
+TEST(Experiment1LabelNearSide, ADriveToTheSecondDrawerStoppedOnItsWayIsTurnedToFaceTheFront) {
+  // the world scripts the situation (no faults): the label 0.20 m off the desk's middle, so from
+  // drawer 1's contents the stance before drawer 2 lies to the side of where the ramp left the
+  // robot, and the drive there stops at the drawer's side before its last turn. Turned to face
+  // the front where it stopped, the robot opens drawer 2 at the first attempt.
+  const ScenarioRun dut = RunScenario("tests/integration/data/experiment1-label-near-side.yaml");
+  ExpectTheVerdictTheWorldJudges(dut, "completed");
+  ASSERT_EQ(dut.cli.exit_code, 0) << dut.cli.out << dut.cli.err;
+  ExpectCompletedOnTheOpenDrawer(dut.log);
+  // the events of open_second_drawer: its drive stopped, then the robot turned (not a look
+  // around's turn), then openDrawer succeeded
+  bool in_action = false, stopped = false, faced = false, opened = false;
+  for (const nlohmann::json& e : Events(dut.log, "behaviour")) {
+    const std::string action = e.value("action", "");
+    if (action == "open_second_drawer") in_action = true;
+    if (!in_action || opened) continue;
+    if (e["behaviour"] == "drive" && e["status"] == "failed") stopped = true;
+    if (stopped && action == "open_second_drawer" && e["behaviour"] == "turn" &&
+        e["status"] == "completed")
+      faced = true;
+    if (action == "open_second_drawer" && e["behaviour"] == "openDrawer" &&
+        e["status"] != "started") {
+      EXPECT_EQ(e["status"], "completed") << "openDrawer attempted facing away from the front";
+      if (e["status"] == "completed") opened = true;
+    }
+  }
+  EXPECT_TRUE(stopped) << "the situation did not arise: the drive to drawer 2 was not stopped";
+  EXPECT_TRUE(faced) << "no turn to the front after the stopped drive";
+  EXPECT_TRUE(opened);
+  for (const nlohmann::json& e : Events(dut.log, "recovery"))
+    EXPECT_NE(e["action"], "retry_open_drawer") << e["summary"];
+}
+
 TEST(Experiment1Empty, AnEmptyDrawerMakesNoLedgeSoTheTaskCannotBeCompleted) {
   const ScenarioRun dut = RunScenario("data/scenarios/experiment1-empty.yaml");
   ExpectTheVerdictTheWorldJudges(dut, "cannot_complete");
@@ -312,6 +345,69 @@ TEST(SmallTableZone, AZoneNearerThanTheMinimumRangeIsSeenWholeFromANearerStance)
     EXPECT_TRUE(nearer) << "no stance 0.88 m from the zone";
     EXPECT_TRUE(Events(dut.log, "structure_decision").empty());
   }
+}
+
+// The drawers' label 7 cm from the desk's side edge, the estimate's heading 5 deg off after the
+// label was mapped (a scripted slip on the last turn of the look around, no random fault): the
+// robot faces the label and sights it again in fresh frames before it drives to the front, so
+// the drive shares the estimate's error and ends before the front, not beside the desk. The
+// lowest drawer is opened; it is empty, and the run ends "cannot" as the world says. Without
+// the sighting the robot drives 8-9 cm to the side, and no front is in the arm's reach.
+TEST(DrawerLabelNearSide, TheLabelIsSightedAgainBeforeTheApproachAndTheDrawerOpens) {
+  const ScenarioRun dut =
+      RunScenario("tests/integration/data/drawer-label-near-side.yaml", {"--fault-scale", "0"});
+  ASSERT_TRUE(dut.log.is_object()) << dut.cli.out << dut.cli.err;
+  bool sighted = false, opened = false;
+  for (const nlohmann::json& e : dut.log["events"]) {
+    const std::string s = e.value("summary", "");
+    sighted |= s.find("label sighted again before the approach") != std::string::npos;
+    opened |= s.find("drawer 1 pulled open") != std::string::npos;
+  }
+  EXPECT_TRUE(sighted);
+  EXPECT_TRUE(opened);
+  EXPECT_EQ(dut.log["verdict"]["outcome"], "cannot_complete") << dut.log["verdict"].dump();
+  EXPECT_EQ(dut.log["verdict"]["judgement"], "confirmed_cannot") << dut.log["verdict"].dump();
+  EXPECT_EQ(dut.log["verdict"]["code"], "no_ledge") << dut.log["verdict"].dump();
+}
+
+// A gap whose two sides meet on the map along the feature's axis (a cell level with both tables at
+// its origin, tests/integration/data/experiment2-oblique-edge.yaml) while the terrain keeps them
+// two regions: before "no gap to bridge there" is drawn, the gap is seen again in fresh frames from
+// before it (remeasure_gap), measured there, and bridged; the robot ends in the zone.
+TEST(Experiment2ObliqueEdge, AGapWhoseSidesMeetOnTheMapIsMeasuredAgainInFreshFrames) {
+  const ScenarioRun dut = RunScenario("tests/integration/data/experiment2-oblique-edge.yaml");
+  ExpectTheVerdictTheWorldJudges(dut, "completed");
+  ASSERT_EQ(dut.cli.exit_code, 0) << dut.cli.out << dut.cli.err;
+  ExpectEndsInsideTheGoalZone(dut.log);
+  const nlohmann::json& events = dut.log["events"];
+  std::size_t met = events.size();
+  for (std::size_t i = 0; i < events.size() && met == events.size(); ++i) {
+    const std::string s = events[i].value("summary", "");
+    if (s.find("measured 0.000 m wide") != std::string::npos) met = i;
+  }
+  ASSERT_LT(met, events.size()) << "the situation did not arise: no gap measured 0 m on the map";
+  // the next decision after the reading: the fresh look, not a recovery for a map without a
+  // feature (reperceive, fresh_map)
+  bool looked = false;
+  for (std::size_t i = met + 1; i < events.size() && !looked; ++i) {
+    const std::string s = events[i].value("summary", "");
+    ASSERT_NE(events[i]["kind"], "recovery") << s;
+    if (s.find("confirm (remeasure_gap)") != std::string::npos) looked = true;
+  }
+  ASSERT_TRUE(looked);
+  // measured on the fresh map near the gap's 0.16 m, and bridged
+  bool measured = false;
+  for (const nlohmann::json& e : Events(dut.log, "note")) {
+    const std::string s = e.value("summary", "");
+    std::smatch m;
+    if (std::regex_search(s, m,
+                          std::regex(R"(the fresh look measures the gap ([0-9.]+) m wide)"))) {
+      EXPECT_NEAR(std::stod(m[1].str()), 0.16, 0.03) << s;
+      measured = true;
+    }
+  }
+  EXPECT_TRUE(measured);
+  EXPECT_FALSE(Events(dut.log, "structure_decision").empty());
 }
 
 TEST(GapTooWide, EndsCannotBeCompletedWithTheReason) {

@@ -310,6 +310,33 @@ TEST(Scenario, ParsesWorldEvents) {
   EXPECT_FALSE(dut.world.labels[2].hidden);
 }
 
+TEST(Scenario, ParsesABoxSetDownByAWorldEvent) {
+  const Scenario dut = Parse(ScenarioText(
+      "    - {type: table, name: t, center: [0.5, 0], size: [2.0, 0.8, 0.74]}\n"
+      "    - {type: box, name: crate, center: [0.9, 0.3, 0.74], size: [0.1, 0.1, 0.1]}\n"
+      "    - {type: block, name: b, center: [0.5, -0.2, 0.74], tag: 3}\n",
+      "{pose: [0.1, 0, 0]}",
+      "world_events:\n  - {kind: appear, object: crate, drive: 2, carrying: [b]}\n"));
+  ASSERT_EQ(dut.world_events.size(), 1u);
+  EXPECT_EQ(dut.world_events[0].label, -1);
+  EXPECT_EQ(dut.world_events[0].object, 1);
+  EXPECT_EQ(dut.world_events[0].drive, 2);
+  EXPECT_EQ(dut.world_events[0].carrying, std::vector<int>{0});
+  ASSERT_EQ(dut.world.fixed.size(), 2u);
+  EXPECT_FALSE(dut.world.fixed[0].hidden) << "the table is there from the start";
+  EXPECT_TRUE(dut.world.fixed[1].hidden) << "the crate is set down later";
+  // a box set down later may not overlap what the scenario declares either
+  EXPECT_NE(
+      ErrorOf([] {
+        Parse(ScenarioText(
+            "    - {type: table, name: t, center: [0.5, 0], size: [2.0, 0.8, 0.74]}\n"
+            "    - {type: box, name: crate, center: [0.9, 0.3, 0.7], size: [0.1, 0.1, "
+            "0.1]}\n",
+            "{pose: [0.1, 0, 0]}", "world_events:\n  - {kind: appear, object: crate, drive: 1}\n"));
+      }).find("object 'crate' overlaps object 't'"),
+      std::string::npos);
+}
+
 TEST(Scenario, RejectsABadWorldEventWithItsLine) {
   auto error = [](const std::string& entries) {
     return ErrorOf(
@@ -318,14 +345,16 @@ TEST(Scenario, RejectsABadWorldEventWithItsLine) {
   EXPECT_EQ(error("  - {kind: vanish, object: sign, at_s: 1}\n"),
             "s.yaml:11:12: unknown world event kind 'vanish' (expected one of: appear)");
   EXPECT_EQ(error("  - {kind: appear, object: table, at_s: 1}\n"),
-            "s.yaml:11:28: 'table' is not a label or goal zone of the world (its labels and "
-            "zones: green_zone, sign, pink_zone)");
+            "s.yaml:11:28: 'table' is not a label, goal zone, table, box or wall of the world "
+            "(its labels, zones, tables, boxes and walls: green_zone, sign, pink_zone)");
   EXPECT_EQ(error("  - {kind: appear, object: sign}\n"),
             "s.yaml:11:5: a world event needs 'at_s' (seconds) or 'drive' (the n-th drive "
             "command)");
   EXPECT_EQ(error("  - {kind: appear, object: sign, at_s: 1, drive: 2}\n"),
-            "s.yaml:11:5: a world event happens at 'at_s' or by 'drive' (and 'after_s'), not "
-            "both");
+            "s.yaml:11:5: a world event happens at 'at_s' or by 'drive' (and 'after_s', "
+            "'carrying'), not both");
+  EXPECT_EQ(error("  - {kind: appear, object: sign, drive: 1, carrying: [crate]}\n"),
+            "s.yaml:11:55: 'crate' is not a block or wedge of the world");
   EXPECT_EQ(error("  - {kind: appear, object: sign, at_s: -1}\n"),
             "s.yaml:11:40: at_s must not be negative, got -1");
   EXPECT_EQ(error("  - {kind: appear, object: sign, drive: 0}\n"),
@@ -353,6 +382,9 @@ TEST(Scenario, RejectsABadScriptEntryWithItsLine) {
             "s.yaml:10:44: field 'move' must have 3 elements, got 2");
   EXPECT_EQ(error("{kind: wheel_slip, drive: 1, carrying: [z], move: [0.1, 0, 0]}"),
             "s.yaml:10:45: 'z' is not a block or wedge of the world");
+  EXPECT_EQ(error("{kind: wheel_slip, drive: 1, turn: 2, move: [0.1, 0, 0]}"),
+            "s.yaml:10:5: a wheel slip happens on the n-th 'drive' or the n-th 'turn', one of "
+            "them");
   EXPECT_EQ(error("{kind: camera_mount, along: 0.5}"),
             "s.yaml:10:33: along must be within [-0.2, 0.2] m, got 0.5");
   EXPECT_EQ(error("{kind: teleport}"),

@@ -158,6 +158,7 @@ struct ScriptedFault {
     kDisplacePiece,    ///< a piece (with what its magnets hold) moved by `move`, at `when`
     kCameraMount,      ///< the front camera's mounting off by `along_m` and `yaw_rad` for the run
     kWheelSlip,        ///< the wheels slip by `move` (robot frame), unseen by odometry, on a drive
+                       ///< (or, with `turn`, on a turn in place)
     kLostCommand,      ///< the `n`-th behaviour command named `command` is lost `after_s` into it
     kMissedDetection,  ///< a piece's tag washed out in the `frames` frames after `when`
     kFramePose,        ///< the `frames` front frames after `when` report a pose turned off
@@ -185,6 +186,7 @@ struct ScriptedFault {
    * perception.feature_pose_error does at random) */
   double pitch_rad = 0.0;
   std::vector<int> carrying;  ///< kWheelSlip: count only drives carrying all of these pieces
+  bool on_turn = false;       ///< kWheelSlip: `n` counts turns in place (`turn:`), not drives
   /** kWheelSlip: this long into the drive (at its end if shorter); kLostCommand: this long into
    * the behaviour (a behaviour that ends sooner is not affected) */
   double after_s = 0.5;
@@ -205,16 +207,22 @@ struct ScriptedFault {
  */
 struct WorldEvent {
   enum class Kind {
-    kAppear,  ///< the label or goal zone `object`, absent until then, is painted where declared
+    /** the label or goal zone `object`, absent until then, is painted where declared; or the box
+     * or wall `object`, absent until then, is set down where declared once nothing is in its way
+     * (Simulator: no piece overlaps its footprint, and it is 2 cm clear of the robot's body) */
+    kAppear,
   };
   Kind kind = Kind::kAppear;
-  int label = -1;  ///< index into WorldModel::labels
+  int label = -1;   ///< index into WorldModel::labels, or -1
+  int object = -1;  ///< a box or wall: its scenario object (Solid::object), or -1
   /** When: at this simulated time (s), or (drive > 0) `after_s` into the `drive`-th drive command
-   * (planner::DriveAlongPath, counted from 1; at its end if it is shorter). */
+   * (planner::DriveAlongPath, counted from 1, counting only drives carrying all of `carrying` if
+   * given; at its end if it is shorter). */
   std::optional<double> at_s;
   int drive = 0;
   double after_s = 0.0;
-  SourceLocation where;  ///< the entry in the scenario
+  std::vector<int> carrying;  ///< indices into WorldModel::pieces
+  SourceLocation where;       ///< the entry in the scenario
 };
 
 /**
