@@ -578,6 +578,17 @@ class Parser {
         RAMPART_THROW_IF(std::abs(sf.yaw_rad) > DegToRad(30) || !std::isfinite(sf.yaw_rad),
                          f_.Where(n["yaw_deg"] ? n["yaw_deg"] : n),
                          "yaw_deg must be within [-30, 30], got {}", RadToDeg(sf.yaw_rad));
+      } else if (kind == "arm_bias") {
+        f_.RejectUnknownKeys(n, {"kind", "along", "yaw_deg"});
+        sf.kind = ScriptedFault::Kind::kArmBias;
+        sf.along_m = f_.Optional<double>(n, "along").value_or(0.0);
+        sf.yaw_rad = DegToRad(f_.Optional<double>(n, "yaw_deg").value_or(0.0));
+        RAMPART_THROW_IF(std::abs(sf.along_m) > 0.1 || !std::isfinite(sf.along_m),
+                         f_.Where(n["along"] ? n["along"] : n),
+                         "along must be within [-0.1, 0.1] m, got {}", sf.along_m);
+        RAMPART_THROW_IF(std::abs(sf.yaw_rad) > DegToRad(30) || !std::isfinite(sf.yaw_rad),
+                         f_.Where(n["yaw_deg"] ? n["yaw_deg"] : n),
+                         "yaw_deg must be within [-30, 30], got {}", RadToDeg(sf.yaw_rad));
       } else if (kind == "wheel_slip") {
         f_.RejectUnknownKeys(n, {"kind", "drive", "turn", "carrying", "after_s", "move"});
         sf.kind = ScriptedFault::Kind::kWheelSlip;
@@ -627,7 +638,8 @@ class Parser {
       } else {
         RAMPART_THROW(f_.Where(n["kind"]),
                       "unknown scripted fault kind '{}' (expected one of: displace_piece, "
-                      "camera_mount, wheel_slip, lost_command, missed_detection, frame_pose)",
+                      "camera_mount, arm_bias, wheel_slip, lost_command, missed_detection, "
+                      "frame_pose)",
                       kind);
       }
       out.push_back(sf);

@@ -28,6 +28,16 @@ void Simulator::ApplySetupScript() {
                            f.along_m, RadToDeg(f.yaw_rad)));
       continue;
     }
+    if (f.kind == ScriptedFault::Kind::kArmBias) {
+      // as hardware.encoder_miscalibration: added to the placement's error in its own frame
+      encoder_fault_ = true;
+      encoder_bias_m_ += f.along_m;
+      encoder_bias_rad_ += f.yaw_rad;
+      LogFault(FaultKind::kEncoderMiscalibration,
+               fmt::format("scripted: arm encoders off: placements err by {:.3f} m and {:.1f} deg",
+                           f.along_m, RadToDeg(f.yaw_rad)));
+      continue;
+    }
     if (f.kind == ScriptedFault::Kind::kMissedDetection && f.when == ScriptedFault::When::kSetup) {
       StartGlare(static_cast<int>(&f - scenario_.script.data()), "from the start");
       continue;

@@ -234,8 +234,12 @@ TEST(Scenario, ParsesAScriptOfStatedFaults) {
       "  - {kind: lost_command, command: climbRamp, reversing: true, n: 2, after_s: 1.5}\n"
       "  - {kind: missed_detection, piece: b, when: placement, frames: 12}\n"
       "  - {kind: frame_pose, piece: a, when: placement, n: 2, frames: 40, pitch_deg: 3, "
-      "yaw_deg: -1}\n"));
-  ASSERT_EQ(dut.script.size(), 8u);
+      "yaw_deg: -1}\n"
+      "  - {kind: arm_bias, along: -0.02, yaw_deg: 5}\n"));
+  ASSERT_EQ(dut.script.size(), 9u);
+  EXPECT_EQ(dut.script[8].kind, ScriptedFault::Kind::kArmBias);
+  EXPECT_DOUBLE_EQ(dut.script[8].along_m, -0.02);
+  EXPECT_NEAR(dut.script[8].yaw_rad, DegToRad(5.0), 1e-12);
   EXPECT_EQ(dut.script[7].kind, ScriptedFault::Kind::kFramePose);
   EXPECT_EQ(dut.script[7].when, ScriptedFault::When::kPlacement);
   EXPECT_EQ(dut.script[7].piece, 0);
@@ -277,7 +281,7 @@ TEST(Scenario, ParsesAScriptOfStatedFaults) {
   // scaling the fault rates leaves a script alone
   Scenario scaled = dut;
   ScaleFaultRates(scaled, 0.0);
-  EXPECT_EQ(scaled.script.size(), 8u);
+  EXPECT_EQ(scaled.script.size(), 9u);
 }
 
 const std::string kTwoZones =
@@ -387,10 +391,12 @@ TEST(Scenario, RejectsABadScriptEntryWithItsLine) {
             "them");
   EXPECT_EQ(error("{kind: camera_mount, along: 0.5}"),
             "s.yaml:10:33: along must be within [-0.2, 0.2] m, got 0.5");
+  EXPECT_EQ(error("{kind: arm_bias, along: 0.2}"),
+            "s.yaml:10:29: along must be within [-0.1, 0.1] m, got 0.2");
   EXPECT_EQ(error("{kind: teleport}"),
             "s.yaml:10:12: unknown scripted fault kind 'teleport' (expected one of: "
-            "displace_piece, camera_mount, wheel_slip, lost_command, missed_detection, "
-            "frame_pose)");
+            "displace_piece, camera_mount, arm_bias, wheel_slip, lost_command, "
+            "missed_detection, frame_pose)");
   EXPECT_EQ(error("{kind: lost_command, command: fly}"),
             "s.yaml:10:35: unknown command 'fly' (expected one of: drive, climbRamp, crossBridge, "
             "climbLedge, descendLedge, pickUp, place, openDrawer, reconfigure, turn)");

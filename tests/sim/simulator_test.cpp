@@ -1042,6 +1042,26 @@ TEST(ScriptedFault, TheNthPlacementOfAPieceLandsOffByTheStatedMove) {
   EXPECT_EQ(ScriptedFaults(dut, FaultKind::kEncoderMiscalibration), 1);
 }
 
+TEST(ScriptedFault, AnArmBiasPutsEveryPlacementOffByTheStatedError) {
+  Simulator plain(Scripted("")), dut(Scripted("  - {kind: arm_bias, along: 0.03, yaw_deg: 8}\n"));
+  EXPECT_EQ(ScriptedFaults(dut, FaultKind::kEncoderMiscalibration), 1);
+  for (int k = 0; k < 2; ++k) {
+    for (Simulator* sim : {&plain, &dut}) {
+      ASSERT_TRUE(sim->RunToCompletion(planner::PickUp{7}).succeeded());
+      const Pose2 target = sim->EstimatedPose().pose * Pose2(0.3, -0.05 * k, 0.0);
+      ASSERT_TRUE(sim->RunToCompletion(planner::Place{target}).succeeded());
+    }
+    // each placement, not one: 3 cm along the placed piece's own x and 8 deg more turned
+    const PiecePose& p = plain.world().state().pieces[0];
+    const PiecePose& q = dut.world().state().pieces[0];
+    EXPECT_NEAR((Pose2(p.center, p.yaw_rad).Inverse() * Pose2(q.center, q.yaw_rad)).x(), 0.03,
+                1e-3)
+        << k;
+    EXPECT_NEAR(AngleDifference(q.yaw_rad, p.yaw_rad), DegToRad(8.0), 1e-9) << k;
+  }
+  EXPECT_EQ(ScriptedFaults(dut, FaultKind::kEncoderMiscalibration), 1);
+}
+
 TEST(ScriptedFault, APieceMovedBeforeItsLiftIsCarriedWhereItWasPushed) {
   Simulator plain(Scripted(""));
   Simulator dut(

@@ -27,6 +27,7 @@
  *   script:                               # stated errors at stated points (ScriptedFault)
  *     - {kind: displace_piece, piece: w1, when: setup, move: [0.05, 0, 20]}
  *     - {kind: camera_mount, along: 0.05, yaw_deg: 0}
+ *     - {kind: arm_bias, along: 0.03, yaw_deg: 8}
  *     - {kind: wheel_slip, drive: 2, move: [0.1, 0, 5]}
  *     - {kind: lost_command, command: climbRamp, reversing: true, n: 1, after_s: 1.0}
  *     - {kind: missed_detection, piece: w1, when: placement, n: 1, frames: 20}
@@ -162,6 +163,8 @@ struct ScriptedFault {
     kLostCommand,      ///< the `n`-th behaviour command named `command` is lost `after_s` into it
     kMissedDetection,  ///< a piece's tag washed out in the `frames` frames after `when`
     kFramePose,        ///< the `frames` front frames after `when` report a pose turned off
+    kArmBias,          ///< the arm's encoders off for the run: every placement errs by `along_m`
+                       ///< and `yaw_rad` (as hardware.encoder_miscalibration)
   };
   enum class When {
     kSetup,      ///< before the start, as a set-up error (not into another solid)
@@ -178,9 +181,13 @@ struct ScriptedFault {
   double turn_rad = 0.0;   ///< kDisplacePiece: about the piece's centre; kWheelSlip: heading
   /** kCameraMount: the robot believes its front camera this far further along its optical axis
    * than it is (positive: it maps surfaces too far, "mounted long") and turned this much about
-   * the camera's vertical, for the whole run (as perception.camera_miscalibration). */
+   * the camera's vertical, for the whole run (as perception.camera_miscalibration). kArmBias:
+   * every placement lands this much further along the placed (reference) piece's own x axis than
+   * the arm was sent, for the whole run. */
   double along_m = 0.0;
-  double yaw_rad = 0.0;  ///< kCameraMount; kFramePose: the reported pose turned about world z
+  /** kCameraMount; kFramePose: the reported pose turned about world z; kArmBias: every placed
+   * piece lands turned this much more than the arm was sent */
+  double yaw_rad = 0.0;
   /** kFramePose: the reported pose turned about the camera's own horizontal axis (positive: the
    * optical axis believed tilted up, so that far surfaces are mapped high, as
    * perception.feature_pose_error does at random) */
