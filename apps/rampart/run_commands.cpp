@@ -1,6 +1,7 @@
 // `rampart run SCENARIO` and `rampart batch SCENARIO`: the paper's experiments end to end (§V):
 // the simulator (sim) stands in for the robot, the planner perceives, decides, builds and reports.
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -232,6 +233,7 @@ RunOutput RunScenario(const std::filesystem::path& scenario_path, std::optional<
   // the mission, sampling the truth for the timeline as it goes
   planner::MissionOptions options = sim::MissionOptionsFor(scenario);
   options.recovery = settings.recovery;
+  options.without = settings.without;
   options.search.threads = settings.threads;
   std::vector<std::pair<std::string, double>> moments;  // caption, time
   std::vector<map::RgbImage> panels;
@@ -621,6 +623,21 @@ void WriteRunOutputs(const std::filesystem::path& dir, RunOutput& out,
   }
 }
 
+namespace {
+
+/** `--without KIND`: every name a recovery or correction of the registry (exit 2 otherwise). */
+void CheckWithout(const std::vector<std::string>& without) {
+  const std::vector<std::string> kinds = planner::RecoveryKindNames();
+  for (const std::string& name : without) {
+    if (std::find(kinds.begin(), kinds.end(), name) == kinds.end())
+      throw InputError(fmt::format("--without: '{}' is no recovery or correction (expected one "
+                                   "of: {})",
+                                   name, fmt::join(kinds, ", ")));
+  }
+}
+
+}  // namespace
+
 void AddRunCommands(CLI::App& app, Action* action) {
   auto* run = app.add_subcommand(
       "run", "Run a scenario end to end: perceive, decide, build, report (paper §V)");
@@ -634,6 +651,10 @@ void AddRunCommands(CLI::App& app, Action* action) {
   run->add_option("--out", out_dir, "write DIR/mission.json, a viewer and PNG pictures");
   run->add_flag("--no-recovery", no_recovery, "do not retry failed behaviours");
   run->add_flag("--quiet", quiet, "print only the verdict");
+  static std::vector<std::string> without;
+  run->add_option("--without", without,
+                  "refuse this recovery or correction whatever its cap (a kind of the policy "
+                  "registry, docs/planner.md; repeatable)");
   static double fault_scale = 1.0;
   run->add_option("--fault-scale", fault_scale,
                   "multiply every fault probability by S >= 0 (0 = no injected faults; noise "
@@ -643,6 +664,8 @@ void AddRunCommands(CLI::App& app, Action* action) {
       RunSettings settings;
       settings.recovery = !no_recovery;
       settings.fault_scale = fault_scale;
+      CheckWithout(without);
+      settings.without = without;
       settings.print = !quiet;
       settings.pictures = !out_dir.empty();
       RunOutput out = RunScenario(scenario, seed, settings);
@@ -682,6 +705,9 @@ void AddRunCommands(CLI::App& app, Action* action) {
   batch->add_option("--seed", first_seed, "first seed (runs use seed, seed+1, …)");
   batch->add_option("--jobs", jobs, "parallel runs")->check(CLI::Range(1, 64));
   batch->add_flag("--no-recovery", batch_no_recovery, "do not retry failed behaviours");
+  static std::vector<std::string> batch_without;
+  batch->add_option("--without", batch_without,
+                    "refuse this recovery or correction whatever its cap (repeatable)");
   static double batch_fault_scale = 1.0;
   batch->add_option("--fault-scale", batch_fault_scale,
                     "multiply every fault probability by S >= 0 (0 = no injected faults; noise "
@@ -697,6 +723,8 @@ void AddRunCommands(CLI::App& app, Action* action) {
       settings.pictures = false;
       settings.threads = 1;
       settings.fault_scale = batch_fault_scale;
+      CheckWithout(batch_without);
+      settings.without = batch_without;
       const std::optional<std::filesystem::path> json =
           batch_json.empty() ? std::nullopt : std::optional<std::filesystem::path>(batch_json);
       CheckJsonTarget(json);

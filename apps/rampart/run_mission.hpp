@@ -25,6 +25,9 @@ struct RunSettings {
   /** Every fault probability of the scenario times this (sim::ScaleFaultRates): 0 = no injected
    * faults, 1 = the scenario's rates (`--fault-scale`). */
   double fault_scale = 1.0;
+  /** Recoveries and corrections refused whatever their cap (planner::MissionOptions::without,
+   * `--without KIND`): to measure what one policy does. */
+  std::vector<std::string> without;
   /** When set, called after every command period of simulated motion; it may throw to abandon the
    * run, and the exception leaves RunScenario (the Python bindings stop a run on Ctrl-C so). */
   std::function<void()> interrupt_check;

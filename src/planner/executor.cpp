@@ -7,6 +7,7 @@
 #include <functional>
 #include <limits>
 #include <set>
+#include <stdexcept>
 #include <string_view>
 
 #include "planner/executor_internal.hpp"
@@ -349,6 +350,13 @@ MaybeEnd Executor::Run() {
 
 MissionResult RunMission(RobotInterface& robot, SensorInterface& sensors, const MissionSetup& setup,
                          const MissionOptions& options) {
+  const std::vector<std::string> kinds = RecoveryKindNames();
+  for (const std::string& name : options.without) {
+    if (std::find(kinds.begin(), kinds.end(), name) == kinds.end())
+      throw std::invalid_argument(fmt::format(
+          "MissionOptions::without: '{}' is no recovery or correction (expected one of: {})", name,
+          fmt::join(kinds, ", ")));
+  }
   MissionResult result;
   internal::Executor ex(robot, sensors, setup, options, result);
   if (internal::MaybeEnd run = ex.Run(); run.ended()) {

@@ -15,7 +15,8 @@
 namespace rampart::planner::internal {
 
 /** Counts the recoveries taken, by kind, in the mission result's store (by the policy's name),
- * and says whether one more of a kind is allowed: none with MissionOptions::recovery off, else
+ * and says whether one more of a kind is allowed: none with MissionOptions::recovery off, none of
+ * a kind MissionOptions::without names (nor as a correction), else
  * fewer than the kind's cap: its policy's own (RecoveryPolicy::cap) where the registry has one,
  * never more than MissionOptions::max_retries * 4 of each kind a mission (the shared cap). */
 class RecoveryBudget {
@@ -42,8 +43,15 @@ class RecoveryBudget {
     const auto it = store_.find(std::string(PolicyOf(kind).name));
     return it == store_.end() ? 0 : it->second;
   }
+  /** Whether MissionOptions::without names @p kind: then it is never taken. */
+  bool Withheld(RecoveryKind kind) const {
+    return std::find(options_.without.begin(), options_.without.end(), PolicyOf(kind).name) !=
+           options_.without.end();
+  }
   /** Whether a recovery of @p kind would be accepted now, without taking it. */
-  bool Allows(RecoveryKind kind) const { return options_.recovery && Taken(kind) < Cap(kind); }
+  bool Allows(RecoveryKind kind) const {
+    return options_.recovery && !Withheld(kind) && Taken(kind) < Cap(kind);
+  }
   /** Counts one recovery of @p kind as taken (also past its cap: for one the belief took
    * itself, reject_frame). */
   void Take(RecoveryKind kind) { ++store_[std::string(PolicyOf(kind).name)]; }
@@ -58,7 +66,7 @@ class RecoveryBudget {
    * kind is a correction (PolicyUse::kCorrection), never counted. */
   Correction Correct(RecoveryKind kind, bool within_bound) {
     if (options_.recovery) return TryTake(kind) ? Correction::kRecovery : Correction::kRefused;
-    return within_bound && PolicyOf(kind).use == PolicyUse::kCorrection ? Correction::kCorrection
+    return within_bound && !Withheld(kind) && PolicyOf(kind).use == PolicyUse::kCorrection ? Correction::kCorrection
                                                                         : Correction::kRefused;
   }
 

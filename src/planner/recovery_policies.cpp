@@ -12,10 +12,13 @@
 
 #include <array>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "planner/constants_internal.hpp"
 #include "planner/crossing_internal.hpp"
 #include "planner/recovery_policies_internal.hpp"
+#include "rampart/planner/mission.hpp"
 
 namespace rampart::planner::internal {
 namespace {
@@ -510,3 +513,14 @@ std::string PolicyTableMarkdown() {
 }
 
 }  // namespace rampart::planner::internal
+
+namespace rampart::planner {
+
+std::vector<std::string> RecoveryKindNames() {
+  std::vector<std::string> out;
+  for (const internal::RecoveryPolicy& p : internal::RecoveryPolicies())
+    out.emplace_back(p.name);
+  return out;
+}
+
+}  // namespace rampart::planner

@@ -184,6 +184,11 @@ struct AssemblyPlanLog {
 struct MissionOptions {
   bool recovery = true;          ///< re-perceive and retry failed behaviours
   int max_retries = 3;           ///< per behaviour
+  /** Recoveries and corrections (the policy registry's kind names, RecoveryKindNames: e.g.
+   * `trial_set_down`) refused whatever their cap, as with recovery off for those alone: to
+   * measure what one policy does (`rampart run --without KIND`). Confirmations are always on.
+   * @pre every name is one of RecoveryKindNames() (RunMission throws std::invalid_argument). */
+  std::vector<std::string> without;
   int max_explorations = 4;      ///< exploration moves per goal
   double time_limit_s = 1800.0;  ///< simulated time limit
   characterize::SearchOptions search;
@@ -219,6 +224,10 @@ struct MissionSetup {
  */
 MissionSetup LoadMissionSetup(const std::filesystem::path& task_file, const YAML::Node& bindings,
                               const std::string& scenario_source, library::DesignLibrary library);
+
+/** The kind names of the registry's recoveries and corrections (docs/planner.md, "The policy
+ * registry"), in the table's order: what MissionOptions::without may name. */
+std::vector<std::string> RecoveryKindNames();
 
 /** A synthesized task controller (robotics initial semantics, as LTLMoP ran slugs). */
 struct TaskController {
