@@ -218,5 +218,59 @@ TEST(ScriptedPolicy, ARampSetRidingUpItsLedgeIsSetBackAgainstTheEdgeAndClimbed) 
   ExpectCompletedAsTheWorldConfirms(dut);
 }
 
+/** The error the mission log states for the last piece placement before the first structure
+ * event that says @p placed ("ramp-160 placed at"): how far the arm put that placement off its
+ * target, as the robot saw it land. -1 when there is none. */
+double PlacementErrorBefore(const nlohmann::json& log, const std::string& placed) {
+  const std::regex error(R"(\(error ([0-9.]+) m,)");
+  double last = -1;
+  for (const auto& e : log["events"]) {
+    const std::string summary = e["summary"];
+    std::smatch m;
+    if (e["kind"] == "piece" && std::regex_search(summary, m, error)) last = std::stod(m[1]);
+    if (e["kind"] == "structure" && summary.find(placed) != std::string::npos) return last;
+  }
+  return -1;
+}
+
+// Experiment I, the arm's encoders off for the run by the error model's bound (every placement
+// 3 cm along the placed piece and 8 deg turned from where the arm was sent, as
+// hardware.encoder_miscalibration): the ramp is fetched assembled, so no placement has shown the
+// bias before the one against the 16 cm drawer, higher than the arm lifts from. The ramp is set
+// down once where it stands first (trial_set_down); its landing, 3 cm off, teaches the bias, and
+// the placement against the drawer lands within a centimetre of its target: the ramp is climbed
+// at the first attempt. Without the policy that placement is the first to show the bias: it
+// lands 3 cm off, and the ramp has to be picked up and placed again (from the drawer, where a
+// ramp riding the front could not be).
+TEST(ScriptedPolicy, ARampFetchedAssembledIsSetDownOnceToLearnTheArmsBiasBeforeTheDrawer) {
+  const std::string bias = "  - {kind: arm_bias, along: 0.03, yaw_deg: -8}\n";
+  const ScriptedRun dut = RunScripted("experiment1.yaml", bias);
+  ASSERT_TRUE(dut.log.is_object()) << dut.cli.out << dut.cli.err;
+  ExpectOnlyTheScriptedFault(dut.log, "hardware.encoder_miscalibration");
+  const std::vector<std::string> trial = RecoveriesOf(dut.log, "trial_set_down");
+  ASSERT_EQ(trial.size(), 1u);
+  EXPECT_NE(trial[0].find("0.16 m ledge is higher than the arm lifts from"), std::string::npos)
+      << trial[0];
+  // the bias learnt from the trial: the placement against the drawer lands on its target, once
+  const double at_drawer = PlacementErrorBefore(dut.log, "ramp-160 placed at");
+  EXPECT_GE(at_drawer, 0.0);
+  EXPECT_LT(at_drawer, 0.01);
+  EXPECT_EQ(StructureEvents(dut.log, "ramp-160 placed again"), 0);
+  for (const char* again : {"retry_place", "replace_ramp", "retry_climbRamp"})
+    EXPECT_TRUE(RecoveriesOf(dut.log, again).empty()) << again;
+  EXPECT_EQ(StructureEvents(dut.log, "climbed ramp-160"), 1);
+  ExpectCompletedAsTheWorldConfirms(dut);
+
+  // without it the placement against the drawer is the first to show the bias, and is redone
+  const ScriptedRun without =
+      RunScripted("experiment1.yaml", bias, {"--without", "trial_set_down"});
+  ASSERT_TRUE(without.log.is_object()) << without.cli.out << without.cli.err;
+  EXPECT_TRUE(RecoveriesOf(without.log, "trial_set_down").empty());
+  EXPECT_GT(PlacementErrorBefore(without.log, "ramp-160 placed at"), 0.02);
+  EXPECT_GE(RecoveriesOf(without.log, "retry_place").size() +
+                RecoveriesOf(without.log, "replace_ramp").size(),
+            1u);
+}
+
 }  // namespace
 }  // namespace rampart
