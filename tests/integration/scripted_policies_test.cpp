@@ -272,5 +272,79 @@ TEST(ScriptedPolicy, ARampFetchedAssembledIsSetDownOnceToLearnTheArmsBiasBeforeT
             1u);
 }
 
+/** The perception events of mission.json @p log that start "confirm (@p kind)", in order. */
+std::vector<std::string> ConfirmationsOf(const nlohmann::json& log, const std::string& kind) {
+  std::vector<std::string> out;
+  for (const auto& e : Events(log, "perception")) {
+    const std::string summary = e["summary"];
+    if (summary.rfind("confirm (" + kind + ")", 0) == 0) out.push_back(summary);
+  }
+  return out;
+}
+
+// Experiment II, a 10 cm box set down on the robot's table (as a person would) while the robot
+// lifts the assembled bridge, 7.5 cm to the side of the line the crossing starts on, 0.24 m
+// before the gap's near edge: the front camera sees nothing nearer than 0.6 m, so the box is
+// not on the map where the drive to the crossing's start passes it, and the wheels meet it (an
+// edge felt there, marked not driveable). The start 20 cm before the bridge's near end is then
+// out of reach; a start further back on the same axis is reached (alternative_stance), and the
+// bridge is crossed from there. Without the policy the robot looks around and plans again
+// (replan) before it crosses.
+TEST(ScriptedPolicy, ACrossingStartABoxWasSetDownBesideIsTakenFurtherBackOnTheAxis) {
+  const Situation box{"",
+                      "    - {type: box, name: crate, center: [-0.229, 0.097, 0.74], size: [0.04, "
+                      "0.04, 0.1]}\n",
+                      "  - {kind: appear, object: crate, at_s: 250}\n"};
+  const ScriptedRun dut = RunSituation("experiment2.yaml", box);
+  ASSERT_TRUE(dut.log.is_object()) << dut.cli.out << dut.cli.err;
+  EXPECT_TRUE(Events(dut.log, "fault").empty()) << "the world changes; nothing errs";
+  const std::vector<std::string> stances = RecoveriesOf(dut.log, "alternative_stance");
+  ASSERT_FALSE(stances.empty());
+  EXPECT_NE(stances[0].find("before the structure is out of reach"), std::string::npos)
+      << stances[0];
+  EXPECT_NE(stances[0].find("(0.26 m before it)"), std::string::npos) << stances[0];
+  ExpectTheLongBridgeOnTheTables(dut.log);
+  EXPECT_GE(StructureEvents(dut.log, "crossed bridge-160"), 1);
+  ExpectCompletedAsTheWorldConfirms(dut);
+
+  const ScriptedRun without =
+      RunSituation("experiment2.yaml", box, {"--without", "alternative_stance"});
+  ASSERT_TRUE(without.log.is_object()) << without.cli.out << without.cli.err;
+  EXPECT_TRUE(RecoveriesOf(without.log, "alternative_stance").empty());
+  EXPECT_GE(RecoveriesOf(without.log, "replan").size(), 1u) << "the start reached another way";
+}
+
+// ramp-and-bridge (shipped, no fault): the bridge's pieces lie on platform A, out of the
+// downward camera's view from the floor, so the ramp is carried to A and climbed with one of
+// the robot's six pieces never seen. On the region the ramp led to, the robot looks around
+// (look_on_arrival): that look sees every piece, the bridge is built from the pieces on A and
+// crossed. A confirmation is always on: the test fails if the look is not taken.
+TEST(ScriptedPolicy, ARegionReachedOverARampWithAPieceUnseenIsLookedAroundFirst) {
+  const ScriptedRun dut = RunScripted("ramp-and-bridge.yaml", "");
+  ASSERT_TRUE(dut.log.is_object()) << dut.cli.out << dut.cli.err;
+  EXPECT_TRUE(Events(dut.log, "fault").empty());
+  const std::vector<std::string> looks = ConfirmationsOf(dut.log, "look_on_arrival");
+  ASSERT_EQ(looks.size(), 1u);
+  EXPECT_NE(looks[0].find("on the region ramp-160 led to, 1 of the robot's 6 pieces unseen"),
+            std::string::npos)
+      << looks[0];
+  // the look around right after it sees all six, before any piece of the bridge is picked up
+  bool after = false, seen_all = false;
+  for (const auto& e : dut.log["events"]) {
+    const std::string summary = e["summary"];
+    if (summary.rfind("confirm (look_on_arrival)", 0) == 0) after = true;
+    if (!after) continue;
+    if (summary.rfind("looked around:", 0) == 0) {
+      seen_all = summary.find(", 6 pieces seen") != std::string::npos;
+      break;
+    }
+    ASSERT_NE(e["kind"], "piece") << "a piece handled before the look: " << summary;
+  }
+  EXPECT_TRUE(seen_all);
+  EXPECT_GE(StructureEvents(dut.log, "climbed ramp-160"), 1);
+  EXPECT_GE(StructureEvents(dut.log, "crossed bridge-160"), 1);
+  ExpectCompletedAsTheWorldConfirms(dut);
+}
+
 }  // namespace
 }  // namespace rampart
