@@ -346,5 +346,32 @@ TEST(ScriptedPolicy, ARegionReachedOverARampWithAPieceUnseenIsLookedAroundFirst)
   ExpectCompletedAsTheWorldConfirms(dut);
 }
 
+// Experiment I with its label 2.5 cm from the desk's side edge
+// (tests/integration/data/experiment1-label-near-side.yaml), the wheels slipping 0.4 m to the
+// left, unseen by odometry, as the first drive carrying the ramp ends: from the relocalization's
+// viewpoint the label is seen 0.44 m from the map's (within the 0.45 m drift bound) and the
+// fronts around it are not fitted, so the robot faces the label and sights the drawers again
+// (face_label), and the ramp is set against the drawer and climbed: not yet.
+TEST(ScriptedPolicy, DrawersWhoseFrontsAreNotSeenAroundTheLabelAreSightedFacingIt) {
+  GTEST_SKIP() << "open gap: face_label acts (the label 0.443 m off, turned -22 deg to face it), "
+                  "but the fronts' line then fitted within 0.22 m of a label 2.5 cm from the "
+                  "desk's side edge, seen from 0.4 m to the side, is turned -19.5 deg although "
+                  "the drift is a pure shift; the ramp goes beside the drawer and every climb "
+                  "fails (with a 0.35 m slip face_label does not act and turned_fronts takes "
+                  "fronts turned -26.7 deg: the same mis-fit)";
+}
+
+// `--without` names a recovery or correction of the registry; anything else is bad input.
+TEST(ScriptedPolicy, WithoutNamesOnlyARecoveryOfTheRegistry) {
+  const testing::CliResult dut =
+      testing::RunCli({"run", (testing::SourceDir() / "data/scenarios/no-build.yaml").string(),
+                       "--without", "sight_gap", "--quiet"});
+  EXPECT_EQ(dut.exit_code, 2) << dut.out << dut.err;
+  EXPECT_NE(dut.err.find("--without: 'sight_gap' is no recovery or correction (expected one of: "
+                         "retry_turn, "),
+            std::string::npos)
+      << dut.err;
+}
+
 }  // namespace
 }  // namespace rampart
