@@ -630,9 +630,10 @@ void CheckWithout(const std::vector<std::string>& without) {
   const std::vector<std::string> kinds = planner::RecoveryKindNames();
   for (const std::string& name : without) {
     if (std::find(kinds.begin(), kinds.end(), name) == kinds.end())
-      throw InputError(fmt::format("--without: '{}' is no recovery or correction (expected one "
-                                   "of: {})",
-                                   name, fmt::join(kinds, ", ")));
+      throw InputError(
+          fmt::format("--without: '{}' is no recovery or correction (expected one "
+                      "of: {})",
+                      name, fmt::join(kinds, ", ")));
   }
 }
 

@@ -66,8 +66,9 @@ class RecoveryBudget {
    * kind is a correction (PolicyUse::kCorrection), never counted. */
   Correction Correct(RecoveryKind kind, bool within_bound) {
     if (options_.recovery) return TryTake(kind) ? Correction::kRecovery : Correction::kRefused;
-    return within_bound && !Withheld(kind) && PolicyOf(kind).use == PolicyUse::kCorrection ? Correction::kCorrection
-                                                                        : Correction::kRefused;
+    return within_bound && !Withheld(kind) && PolicyOf(kind).use == PolicyUse::kCorrection
+               ? Correction::kCorrection
+               : Correction::kRefused;
   }
 
  private:

@@ -518,8 +518,7 @@ namespace rampart::planner {
 
 std::vector<std::string> RecoveryKindNames() {
   std::vector<std::string> out;
-  for (const internal::RecoveryPolicy& p : internal::RecoveryPolicies())
-    out.emplace_back(p.name);
+  for (const internal::RecoveryPolicy& p : internal::RecoveryPolicies()) out.emplace_back(p.name);
   return out;
 }
 

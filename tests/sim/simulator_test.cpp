@@ -1054,8 +1054,7 @@ TEST(ScriptedFault, AnArmBiasPutsEveryPlacementOffByTheStatedError) {
     // each placement, not one: 3 cm along the placed piece's own x and 8 deg more turned
     const PiecePose& p = plain.world().state().pieces[0];
     const PiecePose& q = dut.world().state().pieces[0];
-    EXPECT_NEAR((Pose2(p.center, p.yaw_rad).Inverse() * Pose2(q.center, q.yaw_rad)).x(), 0.03,
-                1e-3)
+    EXPECT_NEAR((Pose2(p.center, p.yaw_rad).Inverse() * Pose2(q.center, q.yaw_rad)).x(), 0.03, 1e-3)
         << k;
     EXPECT_NEAR(AngleDifference(q.yaw_rad, p.yaw_rad), DegToRad(8.0), 1e-9) << k;
   }

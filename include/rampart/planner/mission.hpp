@@ -184,16 +184,16 @@ struct AssemblyPlanLog {
 struct MissionOptions {
   bool recovery = true;          ///< re-perceive and retry failed behaviours
   int max_retries = 3;           ///< per behaviour
-  /** Recoveries and corrections (the policy registry's kind names, RecoveryKindNames: e.g.
-   * `trial_set_down`) refused whatever their cap, as with recovery off for those alone: to
-   * measure what one policy does (`rampart run --without KIND`). Confirmations are always on.
-   * @pre every name is one of RecoveryKindNames() (RunMission throws std::invalid_argument). */
-  std::vector<std::string> without;
   int max_explorations = 4;      ///< exploration moves per goal
   double time_limit_s = 1800.0;  ///< simulated time limit
   characterize::SearchOptions search;
   BeliefOptions belief;
   NavigationOptions navigation;
+  /** Recoveries and corrections (the policy registry's kind names, RecoveryKindNames: e.g.
+   * `trial_set_down`) refused whatever their cap, as with recovery off for those alone: to
+   * measure what one policy does (`rampart run --without KIND`). Confirmations are always on.
+   * @pre every name is one of RecoveryKindNames() (RunMission throws std::invalid_argument). */
+  std::vector<std::string> without;
   /** Called after every command period of simulated motion (for timeline samples). */
   std::function<void(double t_s)> on_tick;
   /** Called for every event as it happens (the CLI prints them). */
