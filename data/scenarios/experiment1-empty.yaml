@@ -40,7 +40,8 @@ sensors:
 # lost commands, per run for encoder and camera mis-calibration and set-up errors. The same
 # per-frame perception rates and camera mis-calibration as Experiment II; lost commands (twice), encoder
 # errors and wheel slip higher (the paper's Experiment I had more hardware and navigation failures);
-# set-up errors rarer (one pre-assembled ramp to set down, not three loose pieces).
+# set-up errors rarer (one pre-assembled ramp to set down, not three loose pieces). A set-up error is
+# an experimenter's misplacement: the piece stays on the surface it was set on.
 faults:
   - {kind: perception.missed_detection, probability: 0.01}
   - {kind: perception.false_detection, probability: 0.004}
@@ -48,7 +49,7 @@ faults:
   - {kind: navigation.drift, probability: 0.006}
   - {kind: hardware.lost_command, probability: 0.018}
   - {kind: hardware.encoder_miscalibration, probability: 0.2}
-  - {kind: setup.misplaced_object, probability: 0.05, magnitude: 2.0}
+  - {kind: setup.misplaced_object, probability: 0.05, magnitude: 2.0, on_its_surface: true}
   - {kind: perception.camera_miscalibration, probability: 0.45, magnitude: 2.0}
 # The task's propositions (data/tasks/experiment1.task) bound to what the robot perceives and does
 # (rampart/planner/bindings.hpp).

@@ -24,6 +24,7 @@ sensors:
 # Default noise and fault rates, calibrated by recovery-off batches against the paper's
 # Table I (docs/RESULTS.md, "Calibration"): per frame for perception, per behaviour for
 # drift and lost commands, per run for encoder and camera mis-calibration and set-up errors.
+# A set-up error is an experimenter's misplacement: the piece stays on the surface it was set on.
 faults:
   - {kind: perception.missed_detection, probability: 0.01}
   - {kind: perception.false_detection, probability: 0.004}
@@ -31,7 +32,7 @@ faults:
   - {kind: navigation.drift, probability: 0.003}
   - {kind: hardware.lost_command, probability: 0.009}
   - {kind: hardware.encoder_miscalibration, probability: 0.15}
-  - {kind: setup.misplaced_object, probability: 0.4, magnitude: 2.0}
+  - {kind: setup.misplaced_object, probability: 0.4, magnitude: 2.0, on_its_surface: true}
   - {kind: perception.camera_miscalibration, probability: 0.45, magnitude: 2.0}
 # The task's propositions (data/tasks/experiment2.task) bound to what the robot perceives and does
 # (rampart/planner/bindings.hpp).
