@@ -109,7 +109,6 @@ TEST(SlugsSuite, EverySpecificationParses) {
 const std::set<std::string>& Slow() {
   // clang-format off
   static const std::set<std::string> slow = {
-      "EvasionOnGrid_basicEvasion.slugsin",
       "cinderella_stepmother_n6c1_14_by_5.slugsin",
       "cinderella_stepmother_n6c1_29_by_10.slugsin",
       "cinderella_stepmother_n7c1_33_by_10.slugsin",
@@ -158,8 +157,25 @@ const std::set<std::string>& VerdictOnly() {
       "factory_assembly_7x3_1_0errors.slugsin",
       "factory_assembly_7x5_2_0errors.slugsin",
       "moving_obstacle_24x24_7glitches.slugsin",
+      // a verdict rampart found (expected.tsv: `rampart`); the strategy of 174 172 states passes
+      // the checker, which takes over a minute on it (docs/PERFORMANCE.md)
+      "EvasionOnGrid_basicEvasion.slugsin",
   };
   return big;
+}
+
+// A verdict no other engine gave (`rampart` in expected.tsv) stays under test: its spec is not left
+// to the benchmark.
+TEST(SlugsSuite, EveryVerdictRampartFoundIsChecked) {
+  int found = 0;
+  for (const Row& r : ReadExpected()) {
+    if (r.from != "rampart") continue;
+    SCOPED_TRACE(r.slugsin);
+    ++found;
+    EXPECT_TRUE(r.verdict == "realizable" || r.verdict == "unrealizable");
+    EXPECT_EQ(Slow().count(r.slugsin), 0u);
+  }
+  EXPECT_GE(found, 1);
 }
 
 void PrintTo(const Row& r, std::ostream* os) { *os << r.slugsin; }
