@@ -433,7 +433,10 @@ std::vector<int> WordInterleavedOrder(const Specification& spec, const std::vect
     const auto& ws = bundles[static_cast<std::size_t>(b)];
     std::size_t width = 0;
     for (int x : ws) width = std::max(width, w.bits[static_cast<std::size_t>(x)].size());
-    for (std::size_t i = 0; i < width; ++i) {
+    // most significant bits first: sets over two coordinates that depend on their difference and
+    // on the walls, such as moving_obstacle's winning region, are smaller that way (24x24_7: 21 K
+    // nodes against 48 K least significant first; docs/PERFORMANCE.md)
+    for (std::size_t i = width; i-- > 0;) {
       for (int x : ws) {
         const auto& bits = w.bits[static_cast<std::size_t>(x)];
         if (i < bits.size()) order.push_back(bits[i]);

@@ -72,12 +72,13 @@ std::vector<int> ForceOrder(const Specification& spec, int iterations = 40);
 /**
  * A static order of the encoding bits (indices into EncodingBits) that interleaves related
  * integers. Words are the integers of @p spec — an integer variable, or the Booleans `x@0.lo.hi`,
- * `x@1`, … that slugs' compiler makes of an integer `x` — each least significant bit first. Two
- * words of equal width are paired when many subformulas mention exactly these two words (e.g. the
- * adder and comparator of `robx < obsx`, or `y0' = y0 + x0'`), greedily, most such subformulas
- * first; a pair's bits are interleaved (a0 b0 a1 b1 …), which keeps comparisons and sums linear
- * instead of exponential in the width. Pairs and single words are then ordered by FORCE over the
- * top-level conjuncts. @p first_bit: per variable, its first encoding bit.
+ * `x@1`, … that slugs' compiler makes of an integer `x`. Two words of equal width are paired when
+ * many subformulas mention exactly these two words (e.g. the adder and comparator of `robx <
+ * obsx`, or `y0' = y0 + x0'`), greedily, most such subformulas first; a pair's bits are
+ * interleaved, most significant first (a_{n-1} b_{n-1} … a_0 b_0), which keeps comparisons and sums
+ * linear instead of exponential in the width; a single word's bits also go most significant
+ * first. Pairs and single words are then ordered by FORCE over the top-level conjuncts.
+ * @p first_bit: per variable, its first encoding bit.
  */
 std::vector<int> WordInterleavedOrder(const Specification& spec, const std::vector<int>& first_bit,
                                       int iterations = 40);

@@ -86,12 +86,12 @@ TEST(WordInterleavedOrder, InterleavesTheBitsOfComparedIntegers) {
   const std::vector<int> dut = internal::WordInterleavedOrder(spec, first_bit);
   ASSERT_EQ(dut.size(), 9u);
   EXPECT_EQ(std::set<int>(dut.begin(), dut.end()).size(), 9u);
-  // a is bits 0..2, c bits 3..5, b bits 6..8: a and b alternate, least significant first
+  // a is bits 0..2, c bits 3..5, b bits 6..8: a and b alternate, most significant first
   std::vector<int> ab;
   for (int b : dut) {
     if (b < 3 || b >= 6) ab.push_back(b);
   }
-  EXPECT_EQ(ab, (std::vector<int>{0, 6, 1, 7, 2, 8}));
+  EXPECT_EQ(ab, (std::vector<int>{2, 8, 1, 7, 0, 6}));
 }
 
 TEST(WordInterleavedOrder, RegroupsSlugsBitsIntoWords) {
@@ -101,7 +101,7 @@ TEST(WordInterleavedOrder, RegroupsSlugsBitsIntoWords) {
       "y@1\n",
       "t.slugsin");
   const std::vector<int> dut = internal::WordInterleavedOrder(spec, {0, 1, 2, 3});
-  EXPECT_EQ(dut, (std::vector<int>{0, 2, 1, 3}));
+  EXPECT_EQ(dut, (std::vector<int>{1, 3, 0, 2}));
 }
 
 // Moving every BDD to the other static order keeps each handle's function: the encoded
