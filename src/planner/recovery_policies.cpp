@@ -76,7 +76,8 @@ constexpr P kRejoin[] = {
      "the pieces that came along turn with the robot; one left behind stays where it lay"}};
 constexpr P kLookBehind[] = {
     {"kLookBehinds", kLookBehinds, "count",
-     "every look adds motion (and the estimate's drift); two bound a mission's"},
+     "every look adds motion (and the estimate's drift); two bound a mission's: the doubted "
+     "joint's and, a wedge seen left behind, the rejoined one's"},
     {"kLookBehind_m", kLookBehind_m, "m",
      "a wedge seen this near where it lay stayed behind: the tag's sighting errs by 2 cm, the "
      "lift carries a piece further"},
@@ -328,7 +329,9 @@ const std::array<RecoveryPolicy, kRecoveryKinds> kPolicies = {{
     {"rejoin", U::kRecovery, S::kConfirm,
      "a piece stayed behind at the lift: set the rest against it, lift again", kSharedCap, kRejoin},
     {"look_behind", U::kRecovery, S::kConfirm,
-     "a wedge whose joint is in doubt was not in view after the lift: look from its incline's side",
+     "a wedge whose joint is in doubt (a piece set against it unseen, outside the pull, or judged "
+     "on its sighting from before the fetch) was not in view after the lift: look from its "
+     "incline's side",
      kLookBehinds, kLookBehind},
     {"replace_ramp", U::kRecovery, S::kAct,
      "a climb stopped by the ramp (a drop, a step) or its foot out of reach: lift and set it again",
