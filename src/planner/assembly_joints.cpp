@@ -266,7 +266,7 @@ Result<std::vector<int>> Executor::LeftBehind(const std::vector<int>& tags, int 
                              "{} to tell whether it came along",
                              tag, view.ToString())))
       break;
-    doubted.erase(tag);  // looked at: not again unless it stayed behind
+    doubted.erase(tag);  // looked at once: seen or not, it is not looked at again
     RAMPART_ASSIGN_OR_END(const Reach drove,
                           DriveTo(view.translation(), 0.05, view.yaw(), "check the lift"));
     if (drove != Reach::kArrived) continue;
@@ -279,13 +279,7 @@ Result<std::vector<int>> Executor::LeftBehind(const std::vector<int>& tags, int 
                              !fresh   ? "not seen from there either: taken to have come along"
                              : stayed ? "still lies where it was: it stayed behind"
                                       : "not where it was: it came along"));
-    // the rest is set against it as seen from here (rejoin), then driven back to the lifting
-    // stance: the new joint rests on this sighting as the first did on its own, and the next
-    // lift looks again (within kLookBehinds)
-    if (stayed) {
-      left.push_back(tag);
-      doubted.insert(tag);
-    }
+    if (stayed) left.push_back(tag);
   }
   return left;
 }

@@ -76,8 +76,7 @@ constexpr P kRejoin[] = {
      "the pieces that came along turn with the robot; one left behind stays where it lay"}};
 constexpr P kLookBehind[] = {
     {"kLookBehinds", kLookBehinds, "count",
-     "every look adds motion (and the estimate's drift); two bound a mission's: the doubted "
-     "joint's and, a wedge seen left behind, the rejoined one's"},
+     "every look adds motion (and the estimate's drift); two bound a mission's"},
     {"kLookBehind_m", kLookBehind_m, "m",
      "a wedge seen this near where it lay stayed behind: the tag's sighting errs by 2 cm, the "
      "lift carries a piece further"},

@@ -218,20 +218,19 @@ TEST(ScriptedPolicy, ARampSetRidingUpItsLedgeIsSetBackAgainstTheEdgeAndClimbed) 
   ExpectCompletedAsTheWorldConfirms(dut);
 }
 
-// Experiment II, the wheels slipping 2.5 cm back, unseen by odometry, as the drive carrying the
-// block to its placing stance ends: the block goes down 2.5 cm short of the far wedge, beyond the
+// Experiment II, the wheels slipping 3.5 cm back, unseen by odometry, as the drive carrying the
+// block to its placing stance ends: the block goes down 3.5 cm short of the far wedge, beyond the
 // magnets' pull, yet lies where its target, set against the far wedge's sighting from before the
 // fetch, says (the carried block hid the wedge at the stance; set down, it covers the wedge's
 // tag). That joint rests on an old sighting and is in doubt: after the lift the robot looks at
 // the far wedge from its incline's side (look_behind), sees it still where it lay, sets the rest
-// against it (rejoin) and, that joint resting on a sighting from before a drive too, looks again
-// after the next lift; the bridge goes across the gap whole and is crossed. Without the doubt the
-// bridge goes onto the gap without its far wedge and every crossing stops at the drop.
+// against it (rejoin), and the bridge goes across the gap whole and is crossed. Without the doubt
+// the bridge goes onto the gap without its far wedge and every crossing stops at the drop.
 TEST(ScriptedPolicy, AFarWedgeWhoseJointWasJudgedOnAnOldSightingIsLookedAtAndRejoined) {
   const ScriptedRun dut =
       RunScripted("experiment2.yaml",
                   "  - {kind: wheel_slip, drive: 1, carrying: [block_a], after_s: 60, "
-                  "move: [-0.025, 0, 0]}\n");
+                  "move: [-0.035, 0, 0]}\n");
   ASSERT_TRUE(dut.log.is_object()) << dut.cli.out << dut.cli.err;
   ExpectOnlyTheScriptedFault(dut.log, "navigation.drift");
   bool doubted = false;
