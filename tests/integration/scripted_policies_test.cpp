@@ -121,8 +121,9 @@ std::pair<double, double> GapEdges(const nlohmann::json& log) {
   return {tables[0].second, tables[1].first};
 }
 
-// Experiment II, the wheels slip 13 cm forward, unseen by odometry, on the second drive carrying
-// the whole bridge: the drive to the release stance after the gap was seen again (sight_gap), so
+// Experiment II, the wheels slip 13 cm forward, unseen by odometry, on the third drive carrying
+// the whole bridge (the first is look_behind's, to the far wedge's incline): the drive to the
+// release stance after the gap was seen again (sight_gap), so
 // the bridge goes down where the estimate says, 13 cm too far: on the far table, its near end
 // beyond the near edge. The look after the release does not fit the gap's edges and the bridge
 // stays; the crossing stops at the drop before the bridge. The edge the wheels felt there lies
@@ -131,7 +132,7 @@ std::pair<double, double> GapEdges(const nlohmann::json& log) {
 // crossing stops at the same drop and the run fails.
 TEST(ScriptedPolicy, ABridgeSetDownBeyondTheNearEdgeIsLiftedAndSetBackAcrossTheGap) {
   const ScriptedRun dut = RunScripted("experiment2.yaml",
-                                      "  - {kind: wheel_slip, drive: 2, carrying: [wedge_a, "
+                                      "  - {kind: wheel_slip, drive: 3, carrying: [wedge_a, "
                                       "wedge_b, block_a], move: [0.13, 0, 0]}\n");
   ASSERT_TRUE(dut.log.is_object()) << dut.cli.out << dut.cli.err;
   ExpectOnlyTheScriptedFault(dut.log, "navigation.drift");
