@@ -331,7 +331,9 @@ const std::array<RecoveryPolicy, kRecoveryKinds> kPolicies = {{
     {"rejoin", U::kRecovery, S::kConfirm,
      "a piece stayed behind at the lift: set the rest against it, lift again", kSharedCap, kRejoin},
     {"look_behind", U::kRecovery, S::kConfirm,
-     "a wedge whose joint is in doubt was not in view after the lift: look from its incline's side",
+     "a wedge whose joint is in doubt (a piece set against it unseen, outside the pull, or judged "
+     "on its sighting from before the fetch) was not in view after the lift: look from its "
+     "incline's side",
      kLookBehinds, kLookBehind},
     {"replace_ramp", U::kRecovery, S::kAct,
      "a climb stopped by the ramp (a drop, a step) or its foot out of reach: lift and set it again",

@@ -121,8 +121,9 @@ std::pair<double, double> GapEdges(const nlohmann::json& log) {
   return {tables[0].second, tables[1].first};
 }
 
-// Experiment II, the wheels slip 13 cm forward, unseen by odometry, on the second drive carrying
-// the whole bridge: the drive to the release stance after the gap was seen again (sight_gap), so
+// Experiment II, the wheels slip 13 cm forward, unseen by odometry, on the third drive carrying
+// the whole bridge (the first is look_behind's, to the far wedge's incline): the drive to the
+// release stance after the gap was seen again (sight_gap), so
 // the bridge goes down where the estimate says, 13 cm too far: on the far table, its near end
 // beyond the near edge. The look after the release does not fit the gap's edges and the bridge
 // stays; the crossing stops at the drop before the bridge. The edge the wheels felt there lies
@@ -131,7 +132,7 @@ std::pair<double, double> GapEdges(const nlohmann::json& log) {
 // crossing stops at the same drop and the run fails.
 TEST(ScriptedPolicy, ABridgeSetDownBeyondTheNearEdgeIsLiftedAndSetBackAcrossTheGap) {
   const ScriptedRun dut = RunScripted("experiment2.yaml",
-                                      "  - {kind: wheel_slip, drive: 2, carrying: [wedge_a, "
+                                      "  - {kind: wheel_slip, drive: 3, carrying: [wedge_a, "
                                       "wedge_b, block_a], move: [0.13, 0, 0]}\n");
   ASSERT_TRUE(dut.log.is_object()) << dut.cli.out << dut.cli.err;
   ExpectOnlyTheScriptedFault(dut.log, "navigation.drift");
@@ -371,6 +372,35 @@ TEST(ScriptedPolicy, WithoutNamesOnlyARecoveryOfTheRegistry) {
                          "retry_turn, "),
             std::string::npos)
       << dut.err;
+}
+
+// Experiment II, the wheels slipping 3.5 cm back, unseen by odometry, as the drive carrying the
+// block to its placing stance ends: the block goes down 3.5 cm short of the far wedge, beyond the
+// magnets' pull, yet lies where its target, set against the far wedge's sighting from before the
+// fetch, says (the carried block hid the wedge at the stance; set down, it covers the wedge's
+// tag). That joint rests on an old sighting and is in doubt: after the lift the robot looks at
+// the far wedge from its incline's side (look_behind), sees it still where it lay, sets the rest
+// against it (rejoin), and the bridge goes across the gap whole and is crossed. Without the doubt
+// the bridge goes onto the gap without its far wedge and every crossing stops at the drop.
+TEST(ScriptedPolicy, AFarWedgeWhoseJointWasJudgedOnAnOldSightingIsLookedAtAndRejoined) {
+  const ScriptedRun dut =
+      RunScripted("experiment2.yaml",
+                  "  - {kind: wheel_slip, drive: 1, carrying: [block_a], after_s: 60, "
+                  "move: [-0.035, 0, 0]}\n");
+  ASSERT_TRUE(dut.log.is_object()) << dut.cli.out << dut.cli.err;
+  ExpectOnlyTheScriptedFault(dut.log, "navigation.drift");
+  bool doubted = false;
+  for (const auto& e : Events(dut.log, "note"))
+    doubted |= std::string(e["summary"])
+                   .find(
+                       "joint to piece 2 was judged against piece 2's "
+                       "sighting") != std::string::npos;
+  EXPECT_TRUE(doubted) << "the block's joint, judged on the far wedge's old sighting, in doubt";
+  EXPECT_GE(RecoveriesOf(dut.log, "look_behind").size(), 1u);
+  EXPECT_GE(RecoveriesOf(dut.log, "rejoin").size(), 1u);
+  EXPECT_GE(StructureEvents(dut.log, "crossed bridge-160"), 1);
+  ExpectTheLongBridgeOnTheTables(dut.log);
+  ExpectCompletedAsTheWorldConfirms(dut);
 }
 
 }  // namespace
