@@ -297,7 +297,8 @@ Pose2 Executor::ArmBias() const {
  * standing at @p stance. @returns landed false when it did not land within tolerance (after
  * which the caller re-picks). With a @p blocked_step (a ramp against its ledge), a placement the
  * target's solid refused (the structure would go into the ledge: the robot's estimate has
- * drifted toward it) is retried with the target moved by that step each time. */
+ * drifted toward it) is retried with the target moved by that step each time, at most
+ * kRampBackOffs times (ramp_back_off, with recovery off too). */
 Result<Executor::PlaceCheck> Executor::PlaceAt(
     int ref_tag, Pose2 target, Pose2 stance, const std::string& action,
     const std::vector<int>& carried_tags, double tol_m, double tol_rad, Learn learn,
@@ -308,6 +309,7 @@ Result<Executor::PlaceCheck> Executor::PlaceAt(
   int turned_stances = 0;  // turned_stance recoveries of this placement
   bool sighted = false;    // sight_first: once a placement
   int restances = 0;       // stances driven to again after stance_drift
+  int backed_off = 0;      // ramp_back_off: releases refused into the ledge
   Pose2 drift;             // stance_drift: the estimate's drift taken at this placement
   // stance_drift: the stance moves with the drift the placed pieces show, as the target did;
   // @returns whether it moved beyond the arm's slack (then it is driven to again)
@@ -392,11 +394,24 @@ Result<Executor::PlaceCheck> Executor::PlaceAt(
     RAMPART_ASSIGN_OR_END(const BehaviourStatus st, Execute(cmd, b.name, action));
     if (st.succeeded()) break;
     if (robot_.State().carried_tag < 0) break;  // released before the failure: it is down
-    if (!Recover(RecoveryKind::kRetryPlace, st.message) || attempt >= options_.max_retries) {
+    // act and correct (ramp_back_off): the release refused into the ledge is the measurement
+    // that the ledge lies nearer than the estimate has it; the ramp, still held, goes back a
+    // step, with recovery off too
+    const bool back_off = blocked_step && st.failure == FailureReason::kPlacementBlocked;
+    const bool again =
+        back_off ? Correct(RecoveryKind::kRampBackOff,
+                           fmt::format("{}: set it {:.2f} m back and release it again", st.message,
+                                       kRampBackOff_m),
+                           backed_off < kRampBackOffs) &&
+                       backed_off < kRampBackOffs
+                 : Recover(RecoveryKind::kRetryPlace, st.message) && attempt < options_.max_retries;
+    if (!again) {
       return End(Outcome::kFailed, EndReason::kPlaceFailed,
                  fmt::format("placing failed: {}", st.message), CategoryOfFailure(st.failure));
     }
-    if (blocked_step && st.failure == FailureReason::kPlacementBlocked) {
+    if (back_off) {
+      ++backed_off;
+      --attempt;  // the same attempt, from a target a step back
       // the stance moves with the target: the arm's reach from it stays the same
       const Pose2 moved = target * *blocked_step;
       stance = moved * target.Inverse() * stance;

@@ -357,10 +357,10 @@ bool Executor::SiteFor(const Design& d, const std::vector<int>& tags, const Pose
   const Pose2 stance = feature * Pose2(x_min - kStance_m, 0, 0);
   const auto i = m.IndexAt(stance.translation());
   if (!i || g.At(i->x(), i->y()) == NavCell::kBlocked) {
-    // with recovery the structure may be placed from a turned stance (turned_stance), when
-    // one is free and reached
+    // the structure may be placed from a turned stance (turned_stance, a correction of the
+    // normal loop: PlaceAt takes it with recovery off too), when one is free and reached
     const Pose2 target = feature * Pose2(x_min, 0, 0);
-    if (options_.recovery && TurnedPlaceStance(target, stance, g)) return true;
+    if (TurnedPlaceStance(target, stance, g)) return true;
     *why = fmt::format("{}: the stance {} from which it would be placed on the feature is {}",
                        d.name, stance.ToString(), i ? "blocked" : "off the map");
     return false;

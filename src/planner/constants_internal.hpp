@@ -69,7 +69,16 @@ constexpr double kPlaceTolRad = 0.21;  // 12 degrees
 constexpr double kJoinTol_m = 0.020;  // a piece of a structure must abut its neighbour this closely
 constexpr double kJoinTolRad = 0.14;  // 8 degrees
 constexpr double kRampBackOff_m = 0.01;  // a ramp refused by its ledge is set this much back
-constexpr double kLooseTol_m = 0.05;     // against a neighbour that could not be seen
+/** ramp_back_off: a ramp whose release the ledge refuses (the target occupied: its top would go
+ * into the ledge) is set kRampBackOff_m back and released again, at most this many times a
+ * placement without recovery. The top is aimed kRampShort_m (1.5 cm) short, less its top's
+ * set-back; it is refused when the ledge lies nearer than the estimate has it, by the estimate's
+ * drift since the ledge was last seen (2-4 cm between sightings minutes apart) and the map's edge
+ * cells (2 cm, read 1-2 cm into the top): 6 steps of 1 cm cover both. The structure stays in the
+ * gripper, so a step costs one release; the first accepted lies within 1 cm of the face, which
+ * the wheels bridge (3 cm). */
+constexpr int kRampBackOffs = 6;
+constexpr double kLooseTol_m = 0.05;  // against a neighbour that could not be seen
 /** stacked_joint: a piece set on a block is picked up and placed again only when it lies farther
  * than this from where the block puts it. A stacked joint closes only within 1.2 cm of its
  * support's centre, and no magnet pulls a piece over the block below it (they pull sideways,

@@ -38,6 +38,12 @@ constexpr P kRetryPlace[] = {
     {"kPlaceTol_m", kPlaceTol_m, "m",
      "a placed piece farther than this from its target is redone: 7 sigma of the arm's 4 mm"},
     {"kPlaceTolRad", kPlaceTolRad, "rad", "12 deg: 8 sigma of the arm's 1.5 deg"}};
+constexpr P kRampBackOff[] = {
+    {"kRampBackOff_m", kRampBackOff_m, "m",
+     "the first release accepted lies within this of the ledge's face; the wheels bridge 3 cm"},
+    {"kRampBackOffs", kRampBackOffs, "count",
+     "without recovery: the ledge lies nearer than the estimate has it by the drift since it was "
+     "seen (2-4 cm) and the map's 2 cm edge cells, against a top aimed 1.5 cm short"}};
 constexpr P kReplan[] = {
     {"kReplans", kReplans, "count",
      "without recovery: a path fails on a map that misreads a few cells (a carried piece's "
@@ -294,6 +300,10 @@ const std::array<RecoveryPolicy, kRecoveryKinds> kPolicies = {{
     {"retry_place", U::kCorrection, S::kAct,
      "a placement failed, or the piece landed off its target: pick it up and place it again",
      kSharedCap, kRetryPlace},
+    {"ramp_back_off", U::kCorrection, S::kAct,
+     "a ramp's release refused by its ledge (the target occupied): set it 1 cm back, release it "
+     "again",
+     kSharedCap, kRampBackOff},
     {"retry_crossBridge", U::kRecovery, S::kAct,
      "a crossing stopped: back off, re-fit the bridge, cross again, within max_retries", kSharedCap,
      kRetry},

@@ -27,6 +27,7 @@ enum class RecoveryKind : std::uint8_t {
   kRetryClimb,
   kRetryPickup,
   kRetryPlace,
+  kRampBackOff,
   kRetryCrossBridge,
   kRetryClimbRamp,
   kRetryBackOff,
@@ -62,7 +63,7 @@ enum class RecoveryKind : std::uint8_t {
   kAlternativeStance,
   kStraightToZone,
 };
-inline constexpr std::size_t kRecoveryKinds = 40;
+inline constexpr std::size_t kRecoveryKinds = 41;
 
 /** A confirmation step of the normal loop (a look after or before acting, on with recovery off
  * too): logged as a perception event "confirm (name): …", not counted as a recovery. */

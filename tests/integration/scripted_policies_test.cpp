@@ -218,5 +218,47 @@ TEST(ScriptedPolicy, ARampSetRidingUpItsLedgeIsSetBackAgainstTheEdgeAndClimbed) 
   ExpectCompletedAsTheWorldConfirms(dut);
 }
 
+// taller-ledge (ramp-240 from six loose pieces at a 24 cm platform), with recovery off, the
+// wheels slipping 3 cm forward, unseen by odometry, on the drive to the placing stance carrying
+// the assembled ramp: the ramp's top, aimed 1.5 cm short of the face from an estimate now 3 cm
+// behind the truth, would go 1.5 cm into the platform's side, and the release is refused ("the
+// target is occupied"). That refusal is the measurement that the ledge lies nearer than the
+// estimate has it: the ramp, still held, is set 1 cm back and released again (ramp_back_off, a
+// correction of the normal loop) until it is accepted, its top then within 1 cm of the face, and
+// climbed. Without the correction the run ends at the first refusal.
+TEST(ScriptedPolicy, ARampRefusedByItsLedgeIsSetBackAndReleasedAgainWithoutRecovery) {
+  const ScriptedRun dut = RunScripted(
+      "taller-ledge.yaml",
+      "  - {kind: wheel_slip, drive: 2, carrying: [wedge_a, wedge_b, wedge_c, block_a, block_b, "
+      "block_c], move: [0.03, 0, 0]}\n",
+      {"--no-recovery"});
+  ASSERT_TRUE(dut.log.is_object()) << dut.cli.out << dut.cli.err;
+  ExpectOnlyTheScriptedFault(dut.log, "navigation.drift");
+  int backed_off = 0;
+  for (const auto& e : Events(dut.log, "note")) {
+    const std::string summary = e["summary"];
+    if (summary.rfind("correction (ramp_back_off)", 0) == 0) ++backed_off;
+  }
+  // 1.5 cm into the face: two steps of 1 cm (the first leaves 0.5 cm in)
+  EXPECT_GE(backed_off, 1);
+  EXPECT_LE(backed_off, 3);
+  EXPECT_TRUE(Events(dut.log, "recovery").empty());
+  // the ramp truly on the floor before the platform's face (x = 1.10): its highest wedge's far
+  // end short of it by no more than the 3 cm the wheels bridge
+  ASSERT_FALSE(dut.log["timeline"].empty());
+  double top_x = -1.0;
+  for (const auto& p : dut.log["timeline"].back()["pieces"]) {
+    const auto& pose = p["pose"];
+    if (p["id"] == "wedge_c") top_x = double(pose[0]) + 0.04 * std::cos(double(pose[5]));
+    if (p["id"] == "wedge_a") {
+      EXPECT_NEAR(double(pose[2]), 0.0, 1e-6);
+    }
+  }
+  EXPECT_LT(top_x, 1.10);
+  EXPECT_GT(top_x, 1.10 - 0.03);
+  EXPECT_GE(StructureEvents(dut.log, "climbed ramp-240"), 1);
+  ExpectCompletedAsTheWorldConfirms(dut);
+}
+
 }  // namespace
 }  // namespace rampart

@@ -84,11 +84,12 @@ TEST(RecoveryPolicies, ARetrysBoundIsTheMissionOptionsDefault) {
   EXPECT_GE(retries, 7) << "the retries of the behaviours name their bound";
 }
 
-TEST(RecoveryPolicies, OnlyThePlacementThePlanAndTheStanceAreNormalLoopCorrections) {
+TEST(RecoveryPolicies, OnlyThePlacementTheRampsBackOffThePlanAndTheStanceAreNormalLoopCorrections) {
   std::set<std::string_view> corrections;
   for (const RecoveryPolicy& p : RecoveryPolicies())
     if (p.use == PolicyUse::kCorrection) corrections.insert(p.name);
-  EXPECT_EQ(corrections, (std::set<std::string_view>{"retry_place", "replan", "turned_stance"}));
+  EXPECT_EQ(corrections, (std::set<std::string_view>{"retry_place", "ramp_back_off", "replan",
+                                                     "turned_stance"}));
 }
 
 TEST(RecoveryBudget, EnforcesEachPolicysOwnCapUnderTheSharedOne) {
