@@ -39,7 +39,7 @@ sensors:
 # Fault rates calibrated by recovery-off batches against the paper's Table I
 # (docs/RESULTS.md, "Calibration"): per frame for perception, per behaviour for drift and
 # lost commands, per run for encoder and camera mis-calibration and set-up errors. The same
-# per-frame perception rates and camera mis-calibration as Experiment II; lost commands (twice), encoder
+# per-frame perception rates and camera mis-calibration as Experiment II; lost commands (2.7 times), encoder
 # errors and wheel slip higher (the paper's Experiment I had more hardware and navigation failures);
 # set-up errors rarer (one pre-assembled ramp to set down, not three loose pieces). A set-up error is
 # an experimenter's misplacement: the piece stays on the surface it was set on.
@@ -48,7 +48,7 @@ faults:
   - {kind: perception.false_detection, probability: 0.004}
   - {kind: perception.feature_pose_error, probability: 0.003}
   - {kind: navigation.drift, probability: 0.006}
-  - {kind: hardware.lost_command, probability: 0.018}
+  - {kind: hardware.lost_command, probability: 0.024}
   - {kind: hardware.encoder_miscalibration, probability: 0.2}
   - {kind: setup.misplaced_object, probability: 0.05, magnitude: 2.0, on_its_surface: true}
   - {kind: perception.camera_miscalibration, probability: 0.45, magnitude: 2.0}
