@@ -121,8 +121,9 @@ std::pair<double, double> GapEdges(const nlohmann::json& log) {
   return {tables[0].second, tables[1].first};
 }
 
-// Experiment II, the wheels slip 13 cm forward, unseen by odometry, on the second drive carrying
-// the whole bridge: the drive to the release stance after the gap was seen again (sight_gap), so
+// Experiment II, the wheels slip 13 cm forward, unseen by odometry, on the third drive carrying
+// the whole bridge (the first is look_behind's, to the far wedge's incline): the drive to the
+// release stance after the gap was seen again (sight_gap), so
 // the bridge goes down where the estimate says, 13 cm too far: on the far table, its near end
 // beyond the near edge. The look after the release does not fit the gap's edges and the bridge
 // stays; the crossing stops at the drop before the bridge. The edge the wheels felt there lies
@@ -131,7 +132,7 @@ std::pair<double, double> GapEdges(const nlohmann::json& log) {
 // crossing stops at the same drop and the run fails.
 TEST(ScriptedPolicy, ABridgeSetDownBeyondTheNearEdgeIsLiftedAndSetBackAcrossTheGap) {
   const ScriptedRun dut = RunScripted("experiment2.yaml",
-                                      "  - {kind: wheel_slip, drive: 2, carrying: [wedge_a, "
+                                      "  - {kind: wheel_slip, drive: 3, carrying: [wedge_a, "
                                       "wedge_b, block_a], move: [0.13, 0, 0]}\n");
   ASSERT_TRUE(dut.log.is_object()) << dut.cli.out << dut.cli.err;
   ExpectOnlyTheScriptedFault(dut.log, "navigation.drift");
@@ -215,6 +216,232 @@ TEST(ScriptedPolicy, ARampSetRidingUpItsLedgeIsSetBackAgainstTheEdgeAndClimbed) 
   EXPECT_LT(top_y, -0.45);
   EXPECT_GT(top_y, -0.45 - 0.03);
   EXPECT_GE(StructureEvents(dut.log, "climbed ramp-80"), 1);
+  ExpectCompletedAsTheWorldConfirms(dut);
+}
+
+/** The error the mission log states for the last piece placement before the first structure
+ * event that says @p placed ("ramp-160 placed at"): how far the arm put that placement off its
+ * target, as the robot saw it land. -1 when there is none. */
+double PlacementErrorBefore(const nlohmann::json& log, const std::string& placed) {
+  const std::regex error(R"(\(error ([0-9.]+) m,)");
+  double last = -1;
+  for (const auto& e : log["events"]) {
+    const std::string summary = e["summary"];
+    std::smatch m;
+    if (e["kind"] == "piece" && std::regex_search(summary, m, error)) last = std::stod(m[1]);
+    if (e["kind"] == "structure" && summary.find(placed) != std::string::npos) return last;
+  }
+  return -1;
+}
+
+// Experiment I, the arm's encoders off for the run by the error model's bound (every placement
+// 3 cm along the placed piece and 8 deg turned from where the arm was sent, as
+// hardware.encoder_miscalibration): the ramp is fetched assembled, so no placement has shown the
+// bias before the one against the 16 cm drawer, higher than the arm lifts from. The ramp is set
+// down once where it stands first (trial_set_down); its landing, 3 cm off, teaches the bias, and
+// the placement against the drawer lands within a centimetre of its target: the ramp is climbed
+// at the first attempt. Without the policy that placement is the first to show the bias: it
+// lands 3 cm off, and the ramp has to be picked up and placed again (from the drawer, where a
+// ramp riding the front could not be).
+TEST(ScriptedPolicy, ARampFetchedAssembledIsSetDownOnceToLearnTheArmsBiasBeforeTheDrawer) {
+  const std::string bias = "  - {kind: arm_bias, along: 0.03, yaw_deg: -8}\n";
+  const ScriptedRun dut = RunScripted("experiment1.yaml", bias);
+  ASSERT_TRUE(dut.log.is_object()) << dut.cli.out << dut.cli.err;
+  ExpectOnlyTheScriptedFault(dut.log, "hardware.encoder_miscalibration");
+  const std::vector<std::string> trial = RecoveriesOf(dut.log, "trial_set_down");
+  ASSERT_EQ(trial.size(), 1u);
+  EXPECT_NE(trial[0].find("0.16 m ledge is higher than the arm lifts from"), std::string::npos)
+      << trial[0];
+  // the bias learnt from the trial: the placement against the drawer lands on its target, once
+  const double at_drawer = PlacementErrorBefore(dut.log, "ramp-160 placed at");
+  EXPECT_GE(at_drawer, 0.0);
+  EXPECT_LT(at_drawer, 0.01);
+  EXPECT_EQ(StructureEvents(dut.log, "ramp-160 placed again"), 0);
+  for (const char* again : {"retry_place", "replace_ramp", "retry_climbRamp"})
+    EXPECT_TRUE(RecoveriesOf(dut.log, again).empty()) << again;
+  EXPECT_EQ(StructureEvents(dut.log, "climbed ramp-160"), 1);
+  ExpectCompletedAsTheWorldConfirms(dut);
+
+  // without it the placement against the drawer is the first to show the bias, and is redone
+  const ScriptedRun without =
+      RunScripted("experiment1.yaml", bias, {"--without", "trial_set_down"});
+  ASSERT_TRUE(without.log.is_object()) << without.cli.out << without.cli.err;
+  EXPECT_TRUE(RecoveriesOf(without.log, "trial_set_down").empty());
+  EXPECT_GT(PlacementErrorBefore(without.log, "ramp-160 placed at"), 0.02);
+  EXPECT_GE(RecoveriesOf(without.log, "retry_place").size() +
+                RecoveriesOf(without.log, "replace_ramp").size(),
+            1u);
+}
+
+/** The perception events of mission.json @p log that start "confirm (@p kind)", in order. */
+std::vector<std::string> ConfirmationsOf(const nlohmann::json& log, const std::string& kind) {
+  std::vector<std::string> out;
+  for (const auto& e : Events(log, "perception")) {
+    const std::string summary = e["summary"];
+    if (summary.rfind("confirm (" + kind + ")", 0) == 0) out.push_back(summary);
+  }
+  return out;
+}
+
+// Experiment II, a 10 cm box set down on the robot's table (as a person would) while the robot
+// lifts the assembled bridge, 7.5 cm to the side of the line the crossing starts on, 0.24 m
+// before the gap's near edge: the front camera sees nothing nearer than 0.6 m, so the box is
+// not on the map where the drive to the crossing's start passes it, and the wheels meet it (an
+// edge felt there, marked not driveable). The start 20 cm before the bridge's near end is then
+// out of reach; a start further back on the same axis is taken (alternative_stance). Without
+// the policy the robot looks around and plans again (replan). The crossing is not asserted: with
+// the far wedge looked at after the lift (look_behind) and the bridge moved by the felt edge, the
+// structure's foot is then not reached from either start beside the box (docs/RESULTS.md, "Open";
+// free_ground is not tried on the way to a foot).
+TEST(ScriptedPolicy, ACrossingStartABoxWasSetDownBesideIsTakenFurtherBackOnTheAxis) {
+  const Situation box{"",
+                      "    - {type: box, name: crate, center: [-0.229, 0.097, 0.74], size: [0.04, "
+                      "0.04, 0.1]}\n",
+                      "  - {kind: appear, object: crate, at_s: 250}\n"};
+  const ScriptedRun dut = RunSituation("experiment2.yaml", box);
+  ASSERT_TRUE(dut.log.is_object()) << dut.cli.out << dut.cli.err;
+  EXPECT_TRUE(Events(dut.log, "fault").empty()) << "the world changes; nothing errs";
+  const std::vector<std::string> stances = RecoveriesOf(dut.log, "alternative_stance");
+  ASSERT_FALSE(stances.empty());
+  EXPECT_NE(stances[0].find("before the structure is out of reach"), std::string::npos)
+      << stances[0];
+  EXPECT_NE(stances[0].find("(0.26 m before it)"), std::string::npos) << stances[0];
+  ExpectTheLongBridgeOnTheTables(dut.log);
+
+  const ScriptedRun without =
+      RunSituation("experiment2.yaml", box, {"--without", "alternative_stance"});
+  ASSERT_TRUE(without.log.is_object()) << without.cli.out << without.cli.err;
+  EXPECT_TRUE(RecoveriesOf(without.log, "alternative_stance").empty());
+  EXPECT_GE(RecoveriesOf(without.log, "replan").size(), 1u) << "the start reached another way";
+}
+
+// ramp-and-bridge (shipped, no fault): the bridge's pieces lie on platform A, out of the
+// downward camera's view from the floor, so the ramp is carried to A and climbed with one of
+// the robot's six pieces never seen. On the region the ramp led to, the robot looks around
+// (look_on_arrival): that look sees every piece, the bridge is built from the pieces on A and
+// crossed. A confirmation is always on: the test fails if the look is not taken.
+TEST(ScriptedPolicy, ARegionReachedOverARampWithAPieceUnseenIsLookedAroundFirst) {
+  const ScriptedRun dut = RunScripted("ramp-and-bridge.yaml", "");
+  ASSERT_TRUE(dut.log.is_object()) << dut.cli.out << dut.cli.err;
+  EXPECT_TRUE(Events(dut.log, "fault").empty());
+  const std::vector<std::string> looks = ConfirmationsOf(dut.log, "look_on_arrival");
+  ASSERT_EQ(looks.size(), 1u);
+  EXPECT_NE(looks[0].find("on the region ramp-160 led to, 1 of the robot's 6 pieces unseen"),
+            std::string::npos)
+      << looks[0];
+  // the look around right after it sees all six, before any piece of the bridge is picked up
+  bool after = false, seen_all = false;
+  for (const auto& e : dut.log["events"]) {
+    const std::string summary = e["summary"];
+    if (summary.rfind("confirm (look_on_arrival)", 0) == 0) after = true;
+    if (!after) continue;
+    if (summary.rfind("looked around:", 0) == 0) {
+      seen_all = summary.find(", 6 pieces seen") != std::string::npos;
+      break;
+    }
+    ASSERT_NE(e["kind"], "piece") << "a piece handled before the look: " << summary;
+  }
+  EXPECT_TRUE(seen_all);
+  EXPECT_GE(StructureEvents(dut.log, "climbed ramp-160"), 1);
+  EXPECT_GE(StructureEvents(dut.log, "crossed bridge-160"), 1);
+  ExpectCompletedAsTheWorldConfirms(dut);
+}
+
+// Experiment I with its label 2.5 cm from the desk's side edge
+// (tests/integration/data/experiment1-label-near-side.yaml), the wheels slipping 0.4 m to the
+// left, unseen by odometry, as the first drive carrying the ramp ends: from the relocalization's
+// viewpoint the label is seen 0.44 m from the map's (within the 0.45 m drift bound) and the
+// fronts around it are not fitted, so the robot faces the label and sights the drawers again
+// (face_label), and the ramp is set against the drawer and climbed: not yet.
+TEST(ScriptedPolicy, DrawersWhoseFrontsAreNotSeenAroundTheLabelAreSightedFacingIt) {
+  GTEST_SKIP() << "open gap: face_label acts (the label 0.443 m off, turned -22 deg to face it), "
+                  "but the fronts' line then fitted within 0.22 m of a label 2.5 cm from the "
+                  "desk's side edge, seen from 0.4 m to the side, is turned -19.5 deg although "
+                  "the drift is a pure shift; the ramp goes beside the drawer and every climb "
+                  "fails (with a 0.35 m slip face_label does not act and turned_fronts takes "
+                  "fronts turned -26.7 deg: the same mis-fit)";
+}
+
+// `--without` names a recovery or correction of the registry; anything else is bad input.
+TEST(ScriptedPolicy, WithoutNamesOnlyARecoveryOfTheRegistry) {
+  const testing::CliResult dut =
+      testing::RunCli({"run", (testing::SourceDir() / "data/scenarios/no-build.yaml").string(),
+                       "--without", "sight_gap", "--quiet"});
+  EXPECT_EQ(dut.exit_code, 2) << dut.out << dut.err;
+  EXPECT_NE(dut.err.find("--without: 'sight_gap' is no recovery or correction (expected one of: "
+                         "retry_turn, "),
+            std::string::npos)
+      << dut.err;
+}
+
+// Experiment II, the wheels slipping 3.5 cm back, unseen by odometry, as the drive carrying the
+// block to its placing stance ends: the block goes down 3.5 cm short of the far wedge, beyond the
+// magnets' pull, yet lies where its target, set against the far wedge's sighting from before the
+// fetch, says (the carried block hid the wedge at the stance; set down, it covers the wedge's
+// tag). That joint rests on an old sighting and is in doubt: after the lift the robot looks at
+// the far wedge from its incline's side (look_behind), sees it still where it lay, sets the rest
+// against it (rejoin), and the bridge goes across the gap whole and is crossed. Without the doubt
+// the bridge goes onto the gap without its far wedge and every crossing stops at the drop.
+TEST(ScriptedPolicy, AFarWedgeWhoseJointWasJudgedOnAnOldSightingIsLookedAtAndRejoined) {
+  const ScriptedRun dut =
+      RunScripted("experiment2.yaml",
+                  "  - {kind: wheel_slip, drive: 1, carrying: [block_a], after_s: 60, "
+                  "move: [-0.035, 0, 0]}\n");
+  ASSERT_TRUE(dut.log.is_object()) << dut.cli.out << dut.cli.err;
+  ExpectOnlyTheScriptedFault(dut.log, "navigation.drift");
+  bool doubted = false;
+  for (const auto& e : Events(dut.log, "note"))
+    doubted |= std::string(e["summary"])
+                   .find(
+                       "joint to piece 2 was judged against piece 2's "
+                       "sighting") != std::string::npos;
+  EXPECT_TRUE(doubted) << "the block's joint, judged on the far wedge's old sighting, in doubt";
+  EXPECT_GE(RecoveriesOf(dut.log, "look_behind").size(), 1u);
+  EXPECT_GE(RecoveriesOf(dut.log, "rejoin").size(), 1u);
+  EXPECT_GE(StructureEvents(dut.log, "crossed bridge-160"), 1);
+  ExpectTheLongBridgeOnTheTables(dut.log);
+  ExpectCompletedAsTheWorldConfirms(dut);
+}
+
+// taller-ledge (ramp-240 from six loose pieces at a 24 cm platform), with recovery off, the
+// wheels slipping 3 cm forward, unseen by odometry, on the drive to the placing stance carrying
+// the assembled ramp: the ramp's top, aimed 1.5 cm short of the face from an estimate now 3 cm
+// behind the truth, would go 1.5 cm into the platform's side, and the release is refused ("the
+// target is occupied"). That refusal is the measurement that the ledge lies nearer than the
+// estimate has it: the ramp, still held, is set 1 cm back and released again (ramp_back_off, a
+// correction of the normal loop) until it is accepted, its top then within 1 cm of the face, and
+// climbed. Without the correction the run ends at the first refusal.
+TEST(ScriptedPolicy, ARampRefusedByItsLedgeIsSetBackAndReleasedAgainWithoutRecovery) {
+  const ScriptedRun dut = RunScripted(
+      "taller-ledge.yaml",
+      "  - {kind: wheel_slip, drive: 2, carrying: [wedge_a, wedge_b, wedge_c, block_a, block_b, "
+      "block_c], move: [0.03, 0, 0]}\n",
+      {"--no-recovery"});
+  ASSERT_TRUE(dut.log.is_object()) << dut.cli.out << dut.cli.err;
+  ExpectOnlyTheScriptedFault(dut.log, "navigation.drift");
+  int backed_off = 0;
+  for (const auto& e : Events(dut.log, "note")) {
+    const std::string summary = e["summary"];
+    if (summary.rfind("correction (ramp_back_off)", 0) == 0) ++backed_off;
+  }
+  // 1.5 cm into the face: two steps of 1 cm (the first leaves 0.5 cm in)
+  EXPECT_GE(backed_off, 1);
+  EXPECT_LE(backed_off, 3);
+  EXPECT_TRUE(Events(dut.log, "recovery").empty());
+  // the ramp truly on the floor before the platform's face (x = 1.10): its highest wedge's far
+  // end short of it by no more than the 3 cm the wheels bridge
+  ASSERT_FALSE(dut.log["timeline"].empty());
+  double top_x = -1.0;
+  for (const auto& p : dut.log["timeline"].back()["pieces"]) {
+    const auto& pose = p["pose"];
+    if (p["id"] == "wedge_c") top_x = double(pose[0]) + 0.04 * std::cos(double(pose[5]));
+    if (p["id"] == "wedge_a") {
+      EXPECT_NEAR(double(pose[2]), 0.0, 1e-6);
+    }
+  }
+  EXPECT_LT(top_x, 1.10);
+  EXPECT_GT(top_x, 1.10 - 0.03);
+  EXPECT_GE(StructureEvents(dut.log, "climbed ramp-240"), 1);
   ExpectCompletedAsTheWorldConfirms(dut);
 }
 

@@ -189,6 +189,11 @@ struct MissionOptions {
   characterize::SearchOptions search;
   BeliefOptions belief;
   NavigationOptions navigation;
+  /** Recoveries and corrections (the policy registry's kind names, RecoveryKindNames: e.g.
+   * `trial_set_down`) refused whatever their cap, as with recovery off for those alone: to
+   * measure what one policy does (`rampart run --without KIND`). Confirmations are always on.
+   * @pre every name is one of RecoveryKindNames() (RunMission throws std::invalid_argument). */
+  std::vector<std::string> without;
   /** Called after every command period of simulated motion (for timeline samples). */
   std::function<void(double t_s)> on_tick;
   /** Called for every event as it happens (the CLI prints them). */
@@ -219,6 +224,10 @@ struct MissionSetup {
  */
 MissionSetup LoadMissionSetup(const std::filesystem::path& task_file, const YAML::Node& bindings,
                               const std::string& scenario_source, library::DesignLibrary library);
+
+/** The kind names of the registry's recoveries and corrections (docs/planner.md, "The policy
+ * registry"), in the table's order: what MissionOptions::without may name. */
+std::vector<std::string> RecoveryKindNames();
 
 /** A synthesized task controller (robotics initial semantics, as LTLMoP ran slugs). */
 struct TaskController {
