@@ -567,25 +567,18 @@ class Parser {
         }
         sf.n = Count(n, "n");
         move();
-      } else if (kind == "camera_mount") {
+      } else if (kind == "camera_mount" || kind == "arm_bias") {
+        // an offset along the camera's axis (the arm's reach) and of yaw, for the whole run
+        const bool camera = kind == "camera_mount";
+        const double max_along = camera ? 0.2 : 0.1;
         f_.RejectUnknownKeys(n, {"kind", "along", "yaw_deg"});
-        sf.kind = ScriptedFault::Kind::kCameraMount;
+        sf.kind = camera ? ScriptedFault::Kind::kCameraMount : ScriptedFault::Kind::kArmBias;
         sf.along_m = f_.Optional<double>(n, "along").value_or(0.0);
         sf.yaw_rad = DegToRad(f_.Optional<double>(n, "yaw_deg").value_or(0.0));
-        RAMPART_THROW_IF(std::abs(sf.along_m) > 0.2 || !std::isfinite(sf.along_m),
+        RAMPART_THROW_IF(std::abs(sf.along_m) > max_along || !std::isfinite(sf.along_m),
                          f_.Where(n["along"] ? n["along"] : n),
-                         "along must be within [-0.2, 0.2] m, got {}", sf.along_m);
-        RAMPART_THROW_IF(std::abs(sf.yaw_rad) > DegToRad(30) || !std::isfinite(sf.yaw_rad),
-                         f_.Where(n["yaw_deg"] ? n["yaw_deg"] : n),
-                         "yaw_deg must be within [-30, 30], got {}", RadToDeg(sf.yaw_rad));
-      } else if (kind == "arm_bias") {
-        f_.RejectUnknownKeys(n, {"kind", "along", "yaw_deg"});
-        sf.kind = ScriptedFault::Kind::kArmBias;
-        sf.along_m = f_.Optional<double>(n, "along").value_or(0.0);
-        sf.yaw_rad = DegToRad(f_.Optional<double>(n, "yaw_deg").value_or(0.0));
-        RAMPART_THROW_IF(std::abs(sf.along_m) > 0.1 || !std::isfinite(sf.along_m),
-                         f_.Where(n["along"] ? n["along"] : n),
-                         "along must be within [-0.1, 0.1] m, got {}", sf.along_m);
+                         "along must be within [-{}, {}] m, got {}", max_along, max_along,
+                         sf.along_m);
         RAMPART_THROW_IF(std::abs(sf.yaw_rad) > DegToRad(30) || !std::isfinite(sf.yaw_rad),
                          f_.Where(n["yaw_deg"] ? n["yaw_deg"] : n),
                          "yaw_deg must be within [-30, 30], got {}", RadToDeg(sf.yaw_rad));
