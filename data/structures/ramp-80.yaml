@@ -1,4 +1,4 @@
-# A one-block ramp: a single 45° wedge against a ledge of 50-120 mm (template ledge-80).
+# A one-block ramp: a single 45° wedge against a ledge of 35-120 mm (template ledge-80).
 name: ramp-80
 kind: ramp
 template: ledge-80

@@ -18,6 +18,12 @@ double Executor::FeatureSize(const std::string& name) {
   }
 }
 
+namespace {
+/** The lowest ledge top the shipped ledge templates take (ledge-80's band: from 35 mm, just over
+ * the floor band's 30 mm): a region this far above the robot's is a platform to climb onto. */
+constexpr double kMinLedgeTop_m = 0.035;
+}  // namespace
+
 /** Chooses feature and structure (paper §III-C: by the augmentation modules seen, the
  * configuration, and the distance from the build point to the goal). */
 /** Chooses feature and structure towards the goal's region; when no feature links the robot's
@@ -37,11 +43,13 @@ std::optional<Executor::Plan> Executor::Choose(int snap_index, const Position2& 
         f.second_region == s.robot_region || tried.count(f.second_region))
       continue;
     if ((f.pose.translation() - goal).norm() > here - 0.2) continue;
-    // only a climb onto a platform (a ledge up to a region well above the robot's): a gap to a
-    // region of the robot's level is as often a gap in the map as in the world
+    // only a climb onto a platform (a ledge up to a region above the robot's by at least the
+    // lowest top a ledge template takes, kMinLedgeTop_m): a gap to a region of the robot's level
+    // is as often a gap in the map as in the world. A step a configuration climbs unaided
+    // (Proboscis, up to 7 cm) is such a ledge too
     if (setup_.templates[f.template_index].kind != "ledge" ||
         s.regions.regions[f.second_region].height_m - s.regions.regions[s.robot_region].height_m <
-            0.08)
+            kMinLedgeTop_m)
       continue;
     tried.insert(f.second_region);
     NoPlan w;

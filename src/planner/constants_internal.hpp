@@ -39,6 +39,15 @@ constexpr int kPieceBumpViews = 6;
 /** see_zone_whole's nearer stance, on known free ground only: the same bound without the 0.1 m
  * for the centre's error (0.6 + 0.18 + 0.045 + 0.05 m), where no stance 1 m away is free. */
 constexpr double kZoneWholeNear_m = 0.88;
+/** A surface whose top lies less than this below the front camera (or above it) hides a zone on
+ * it: seen from 1.5 m its top is under 1.5 deg below the camera's axis, and a 25 cm zone on it
+ * spans about a pixel and a half of the camera's rows (0.19 deg each), at the blob detector's
+ * limit (BeliefOptions::min_blob_px) and under the grazing view's depth noise. */
+constexpr double kHiddenTopBelowCamera_m = 0.04;
+/** Such a surface counts where at least this much of it is on the map (known cells within 1 cm
+ * levels, each level at least a third of it): a platform's near strip, well above the scattered
+ * cells a wall's face or a box's side leaves at every height. */
+constexpr double kHiddenSurfaceMinArea_m2 = 0.04;
 // see_zone_whole: stances tried a mission (each reached one looks in kZoneWholeFrames frames)
 constexpr int kZoneWholeViews = 4;
 constexpr int kZoneWholeFrames = 3;

@@ -618,6 +618,7 @@ class Executor {
   MaybeEnd ViewPieceBumps(bool all);
   MaybeEnd FindMaterial(bool all = false);
   MaybeEnd Find(const TaskGoal& g);
+  std::optional<std::string> HiddenSurfacesUnclimbable();
 
   // --- skill go_to/visit: zone approach (skills/go_to.cpp)
   MaybeEnd ResightZone(const std::string& color, const Pose2& lies, const Design& d);

@@ -129,6 +129,14 @@ MaybeEnd Executor::Find(const TaskGoal& g) {
     RAMPART_RETURN_IF_ENDED(DriveTo(target, 0.1, std::nullopt, "explore"));
     RAMPART_RETURN_IF_ENDED(LookAround(12));
   }
+  if (!belief_.Label(g.color) && g.zone) {
+    // the zone was seen nowhere the camera looked: where it can hide from it, on a surface at or
+    // above the camera's height, and no structure raises the robot onto any such surface, the
+    // goal cannot be reached wherever it is
+    if (const std::optional<std::string> why = HiddenSurfacesUnclimbable())
+      return End(Outcome::kCannotComplete, EndReason::kGoalUnreachable,
+                 fmt::format("the {} zone was never seen: {}", g.color, *why), "perception");
+  }
   if (!belief_.Label(g.color)) {
     return End(Outcome::kFailed, EndReason::kGoalNotFound,
                fmt::format("the {} {} was never seen", g.color, g.zone ? "zone" : "label"),
@@ -140,6 +148,64 @@ MaybeEnd Executor::Find(const TaskGoal& g) {
                    l->position.x(), l->position.y(), l->position.z()),
        "detected");
   return {};
+}
+
+/** The verdict of a search that never saw its zone: the surfaces of the working map whose tops
+ * the front camera cannot see (within kHiddenTopBelowCamera_m of its height or above it; a level
+ * counts with kHiddenSurfaceMinArea_m2 of known cells), each with its height above the robot's
+ * ground. @returns why the goal cannot be reached when there is at least one such surface and no
+ * behaviour of the configuration climbs any of them nor any ramp's top reaches one (the design
+ * library's rule, whatever the pieces: DesignRamp with unbounded materials); nullopt otherwise,
+ * the search's failure standing (a surface a ramp reaches could be climbed to look from). */
+std::optional<std::string> Executor::HiddenSurfacesUnclimbable() {
+  const double z0 = robot_.EstimatedPose().z_m;
+  const double camera = sensors_.CaptureFront().world_from_camera.translation().z() - z0;
+  const map::ElevationMap m = WorkingMap();
+  const double cell = m.resolution() * m.resolution();
+  // known cells by 1 cm level above the robot's ground, from the hidden band up
+  const double low = camera - kHiddenTopBelowCamera_m;
+  std::map<int, int> levels;
+  for (const float h : m.heights()) {
+    if (std::isfinite(h) && h - z0 >= low) ++levels[static_cast<int>(std::lround((h - z0) * 100))];
+  }
+  const int min_cells = static_cast<int>(std::ceil(kHiddenSurfaceMinArea_m2 / cell));
+  // surfaces: runs of consecutive levels each holding a third of the minimum, the run all of it
+  std::vector<double> surfaces;
+  int run_cells = 0;
+  double run_sum = 0;
+  int prev = -1000;
+  auto close = [&] {
+    if (run_cells >= min_cells) surfaces.push_back(run_sum / run_cells);
+    run_cells = 0;
+    run_sum = 0;
+  };
+  for (const auto& [level, n] : levels) {
+    if (n < min_cells / 3) continue;
+    if (level != prev + 1) close();
+    run_cells += n;
+    run_sum += n * level / 100.0;
+    prev = level;
+  }
+  close();
+  if (surfaces.empty()) return std::nullopt;
+  library::Materials any;
+  any.geometry = setup_.library.pieces();
+  std::vector<std::string> heights;
+  for (const double h : surfaces) {
+    const library::Resolution r =
+        setup_.library.Resolve(configuration_, Requirement("climb"), Env("ledge", "height_m", h));
+    if (r.kind != library::Resolution::Kind::kNone) return std::nullopt;
+    try {
+      library::DesignRamp(h, any);
+      return std::nullopt;
+    } catch (const InputError&) {
+    }
+    heights.push_back(fmt::format("{:.2f}", h));
+  }
+  return fmt::format(
+      "the only surfaces hidden from the camera ({:.2f} m above the ground) stand {} m above the "
+      "robot's ground, which no behaviour of {} climbs and no ramp's top reaches",
+      camera, fmt::join(heights, ", "), configuration_);
 }
 
 }  // namespace rampart::planner::internal
