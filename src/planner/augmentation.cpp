@@ -190,9 +190,21 @@ std::optional<Executor::Plan> Executor::ChooseFor(int snap_index, const Position
             break;
           }
         }
-      } else if (const auto e =
-                     LedgeClimbPoint(s.map, pose, lateral, top, kLedgeSlide_m, kLedgeRoom_m)) {
-        across = *e;
+      } else {
+        // the point must lead onto the region chosen: a platform of the same height beyond a gap
+        // narrower than RoomOnTop's rays see (a few centimetres) is another region, and its
+        // walls stand where the slide towards a goal on it would climb; then no slide
+        auto onto = [&](const std::optional<Pose2>& e) {
+          return e && s.regions.RegionAt(*e * Position2(0.10, 0.0)) == target;
+        };
+        std::optional<Pose2> e =
+            LedgeClimbPoint(s.map, pose, lateral, top, kLedgeSlide_m, kLedgeRoom_m);
+        if (e && !onto(e) && lateral != 0.0) {
+          const std::optional<Pose2> here =
+              LedgeClimbPoint(s.map, pose, 0.0, top, kLedgeSlide_m, kLedgeRoom_m);
+          if (onto(here)) e = here;
+        }
+        if (e) across = *e;
       }
       if (climb_yaw_) {
         // a drawer is climbed square to the fronts, into its open end in front of the goal

@@ -939,19 +939,21 @@ TEST(ScriptedSlip, AfterASlipBeforeTheEdgeTheBridgeIsBuiltAndCrossed) {
 
 // --- a zone hidden from the camera ----------------------------------------------------------
 
-// A pink zone on a platform 0.296 m high, the robot's camera 0.30 m up on the floor before it
-// (tests/integration/data): the search never sees the zone, and no ramp's top reaches a 0.296 m
-// ledge (0.24 m is 5.6 cm below it, 0.32 m 2.4 cm above: more than the 2 cm drop climbRamp takes),
-// so the mission ends "cannot". On a 0.318 m platform, which a ramp of
-// four wedges reaches, the zone is as unseen but the verdict is not given: the search fails.
+// A pink zone on a platform 0.296 m high beyond another of that height, the robot's camera 0.30 m
+// up on the floor before them (tests/integration/data): the search never sees the zone, and no
+// ramp's top reaches a 0.296 m ledge (0.24 m is 5.6 cm below it, 0.32 m 2.4 cm above: more than
+// the 2 cm drop climbRamp takes), so the mission ends "cannot", as the world's answer says. With
+// the platforms 0.318 m high, which a ramp of four wedges reaches, the zone is as unseen but the
+// verdict is not given: the search fails.
 TEST(HiddenZone, AZoneOnAPlatformNoRampReachesIsCannotAndOnOneARampReachesIsNotFound) {
   const ScriptedRun high = testing::RunSituationFrom(
-      testing::SourceDir() / "tests/integration/data/zone-on-a-platform-0296.yaml", {});
+      testing::SourceDir() / "tests/integration/data/zone-hidden-0296.yaml", {});
   ASSERT_FALSE(high.log.is_null()) << high.cli.err;
   EXPECT_EQ(high.log["verdict"]["outcome"], "cannot_complete") << high.log["verdict"].dump();
   EXPECT_EQ(high.log["verdict"]["code"], "goal_unreachable") << high.log["verdict"].dump();
+  EXPECT_EQ(high.log["verdict"]["judgement"], "confirmed_cannot") << high.log["verdict"].dump();
   const ScriptedRun reachable = testing::RunSituationFrom(
-      testing::SourceDir() / "tests/integration/data/zone-on-a-platform-0318.yaml", {});
+      testing::SourceDir() / "tests/integration/data/zone-hidden-0318.yaml", {});
   ASSERT_FALSE(reachable.log.is_null()) << reachable.cli.err;
   EXPECT_EQ(reachable.log["verdict"]["outcome"], "failed") << reachable.log["verdict"].dump();
   EXPECT_EQ(reachable.log["verdict"]["code"], "goal_not_found") << reachable.log["verdict"].dump();
