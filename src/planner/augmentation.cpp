@@ -22,6 +22,15 @@ namespace {
 /** The lowest ledge top the shipped ledge templates take (ledge-80's band: from 35 mm, just over
  * the floor band's 30 mm): a region this far above the robot's is a platform to climb onto. */
 constexpr double kMinLedgeTop_m = 0.035;
+
+/** Whether the configuration @p r ends in has no more modules than the robot's @p modules: a
+ * cluster of three cannot become Proboscis (four), whose climb the library offers whatever the
+ * cluster's size. */
+bool ModulesSuffice(const library::DesignLibrary& lib, const library::Resolution& r, int modules) {
+  if (!r.behaviour) return true;
+  const library::Configuration* c = lib.FindConfiguration(r.behaviour->configuration);
+  return !c || c->modules <= modules;
+}
 }  // namespace
 
 /** Chooses feature and structure (paper §III-C: by the augmentation modules seen, the
@@ -231,7 +240,7 @@ std::optional<Executor::Plan> Executor::ChooseFor(int snap_index, const Position
         t.kind == "gap" ? Env("gap", "width_m", size) : Env("ledge", "height_m", size);
     const library::Resolution r = setup_.library.Resolve(
         configuration_, Requirement(t.kind == "gap" ? "cross" : "climb"), here);
-    if (r.kind != library::Resolution::Kind::kNone) {
+    if (r.kind != library::Resolution::Kind::kNone && ModulesSuffice(setup_.library, r, modules_)) {
       // a ledge the library climbs (climbUpLedge): climbed unaided, preferred to any structure
       if (t.kind == "ledge") {
         const double score = (pose.translation() - goal).norm() - 1.0 - 0.1 * f.score +

@@ -44,10 +44,6 @@ constexpr double kZoneWholeNear_m = 0.88;
  * spans about a pixel and a half of the camera's rows (0.19 deg each), at the blob detector's
  * limit (BeliefOptions::min_blob_px) and under the grazing view's depth noise. */
 constexpr double kHiddenTopBelowCamera_m = 0.04;
-/** Such a surface counts where at least this much of it is on the map (known cells within 1 cm
- * levels, each level at least a third of it): a platform's near strip, well above the scattered
- * cells a wall's face or a box's side leaves at every height. */
-constexpr double kHiddenSurfaceMinArea_m2 = 0.04;
 // see_zone_whole: stances tried a mission (each reached one looks in kZoneWholeFrames frames)
 constexpr int kZoneWholeViews = 4;
 constexpr int kZoneWholeFrames = 3;

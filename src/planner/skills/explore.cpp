@@ -5,6 +5,12 @@
 #include "planner/piece_bumps_internal.hpp"
 
 namespace rampart::planner::internal {
+namespace {
+/** A 1 cm level at or above the hidden band (kHiddenTopBelowCamera_m) counts as a surface the zone
+ * may lie on where it holds at least this length of known cells (the zone's side): a platform
+ * above the camera shows no more than its face's top edge, one cell deep. */
+constexpr double kHiddenSurfaceMinEdge_m = 0.25;
+}  // namespace
 
 /** Looks for the robot's unseen pieces beside the ones it has seen (the ramp's pieces are stored
  * together; one set up a little apart, a wedge whose tag faces away from every viewpoint so far,
@@ -151,45 +157,37 @@ MaybeEnd Executor::Find(const TaskGoal& g) {
 }
 
 /** The verdict of a search that never saw its zone: the surfaces of the working map whose tops
- * the front camera cannot see (within kHiddenTopBelowCamera_m of its height or above it; a level
- * counts with kHiddenSurfaceMinArea_m2 of known cells), each with its height above the robot's
+ * the front camera cannot see (within kHiddenTopBelowCamera_m of its height or above it; every
+ * 1 cm level with kHiddenSurfaceMinEdge_m of known cells), each with its height above the robot's
  * ground. @returns why the goal cannot be reached when there is at least one such surface and no
- * behaviour of the configuration climbs any of them nor any ramp's top reaches one (the design
- * library's rule, whatever the pieces: DesignRamp with unbounded materials); nullopt otherwise,
+ * behaviour of the configuration climbs any of them nor any ramp of the robot's pieces, seen or
+ * not, reaches one (the design library's rule: DesignRamp); nullopt otherwise,
  * the search's failure standing (a surface a ramp reaches could be climbed to look from). */
 std::optional<std::string> Executor::HiddenSurfacesUnclimbable() {
   const double z0 = robot_.EstimatedPose().z_m;
   const double camera = sensors_.CaptureFront().world_from_camera.translation().z() - z0;
   const map::ElevationMap m = WorkingMap();
-  const double cell = m.resolution() * m.resolution();
   // known cells by 1 cm level above the robot's ground, from the hidden band up
   const double low = camera - kHiddenTopBelowCamera_m;
   std::map<int, int> levels;
   for (const float h : m.heights()) {
     if (std::isfinite(h) && h - z0 >= low) ++levels[static_cast<int>(std::lround((h - z0) * 100))];
   }
-  const int min_cells = static_cast<int>(std::ceil(kHiddenSurfaceMinArea_m2 / cell));
-  // surfaces: runs of consecutive levels each holding a third of the minimum, the run all of it
+  // every level holding at least a zone's width of cells may be a surface the zone lies on (a
+  // platform above the camera shows no more than its face's top edge)
+  const int min_cells = static_cast<int>(std::ceil(kHiddenSurfaceMinEdge_m / m.resolution()));
   std::vector<double> surfaces;
-  int run_cells = 0;
-  double run_sum = 0;
-  int prev = -1000;
-  auto close = [&] {
-    if (run_cells >= min_cells) surfaces.push_back(run_sum / run_cells);
-    run_cells = 0;
-    run_sum = 0;
-  };
-  for (const auto& [level, n] : levels) {
-    if (n < min_cells / 3) continue;
-    if (level != prev + 1) close();
-    run_cells += n;
-    run_sum += n * level / 100.0;
-    prev = level;
-  }
-  close();
+  for (const auto& [level, n] : levels)
+    if (n >= min_cells) surfaces.push_back(level / 100.0);
   if (surfaces.empty()) return std::nullopt;
+  // the robot's pieces, seen or not (their tags and kinds are known from the start): no ramp of
+  // more than these, wherever they lie
   library::Materials any;
   any.geometry = setup_.library.pieces();
+  any.wedges = 0;
+  any.blocks = 0;
+  for (const auto& [tag, kind] : belief_.known_tags())
+    ++(kind == PieceKind::kWedge ? any.wedges : any.blocks);
   std::vector<std::string> heights;
   for (const double h : surfaces) {
     const library::Resolution r =
@@ -204,7 +202,7 @@ std::optional<std::string> Executor::HiddenSurfacesUnclimbable() {
   }
   return fmt::format(
       "the only surfaces hidden from the camera ({:.2f} m above the ground) stand {} m above the "
-      "robot's ground, which no behaviour of {} climbs and no ramp's top reaches",
+      "robot's ground, which no behaviour of {} climbs and no ramp of its pieces reaches",
       camera, fmt::join(heights, ", "), configuration_);
 }
 

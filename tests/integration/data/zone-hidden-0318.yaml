@@ -2,7 +2,8 @@
 # sides, the pink zone on B (a two-structures world, docs/generated-worlds.md), the robot (3 modules,
 # front camera 0.30 m up) on the floor 1.2 m before A (tests/integration/scripted_test.cpp,
 # HiddenZone): from the floor the camera looks along the platforms' tops and never sees the zone.
-# No injected faults.
+# Five blocks more on the floor than the 0.296 m world: six wedges and six blocks in all, a ramp of
+# four wedges on stacks of 0-3 blocks (its top 0.32 m). No injected faults.
 name: zone-hidden-0318
 seed: 6
 task: ../../../data/tasks/experiment2.task
@@ -22,9 +23,14 @@ world:
     - {type: wedge, name: wedge_5, center: [-0.361, 0.229], yaw_deg: 93.2, tag: 5}
     - {type: wedge, name: wedge_6, center: [-0.262, -0.026], yaw_deg: 79.2, tag: 6}
     - {type: block, name: block_7, center: [-0.392, 0.657], yaw_deg: -97.2, tag: 7}
+    - {type: block, name: block_8, center: [1.300, -0.350], yaw_deg: 0, tag: 8}
+    - {type: block, name: block_9, center: [1.450, -0.350], yaw_deg: 0, tag: 9}
+    - {type: block, name: block_10, center: [1.600, -0.350], yaw_deg: 0, tag: 10}
+    - {type: block, name: block_11, center: [1.300, -0.170], yaw_deg: 0, tag: 11}
+    - {type: block, name: block_12, center: [1.750, -0.350], yaw_deg: 0, tag: 12}
     - {type: goal_zone, name: goal, color: pink, center: [-1.016, 0.473], size: [0.250, 0.250], yaw_deg: 146.9}
 robot: {pose: [1.029, 0.680, 177.9], configuration: Car, modules: 3}
-materials: [wedge_1, wedge_2, wedge_3, wedge_4, wedge_5, wedge_6, block_7]
+materials: [wedge_1, wedge_2, wedge_3, wedge_4, wedge_5, wedge_6, block_7, block_8, block_9, block_10, block_11, block_12]
 sensors:
   front: {width: 320, height: 240, mount_height: 0.30}
 faults:
