@@ -161,8 +161,8 @@ TEST(TemplatesCli, ListsTheShippedTemplatesAndDrawsThem) {
   const fs::path dir = testing::TempDir();
   const auto r = RunCli({"templates", "--png-dir", dir.string()});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  for (const char* name : {"ledge-80", "ledge-160", "ledge-240", "gap-40", "gap-80", "gap-160",
-                           "gap-240", "gap-320", "gap-400"}) {
+  for (const char* name : {"ledge-80", "ledge-160", "ledge-240", "gap-80", "gap-160", "gap-240",
+                           "gap-320", "gap-400"}) {
     EXPECT_NE(r.out.find(name), std::string::npos) << name;
     EXPECT_TRUE(fs::exists(dir / (std::string(name) + ".png"))) << name;
   }

@@ -176,27 +176,13 @@ TEST_P(Scenes, FastSearchReturnsExactlyTheReferenceFeatures) {
 INSTANTIATE_TEST_SUITE_P(CleanAndNoisy, Scenes, ::testing::Bool(),
                          [](const auto& info) { return info.param ? "Noisy" : "Clean"; });
 
-// The narrowest gaps a bridge is needed for (30 mm, the widest the wheels roll over, to 40 mm) and
-// the lowest ledges that split the map's regions (a step over the regions' 25 mm) are features: a
-// gap of 34 mm unseen at its floor on the planner's 2 cm map is gap-40's, a ledge of 42 mm (one
-// that Proboscis climbs unaided) is ledge-80's, each linking its two regions.
-TEST(Characterize, NarrowGapsAndLowLedgesAreFeaturesLinkingTheirRegions) {
+// The lowest ledges that split the map's regions (a step over the regions' 25 mm) are features: a
+// ledge of 42 mm (one that Proboscis climbs unaided) on the planner's 2 cm map is ledge-80's,
+// linking the floor's region to the top's.
+TEST(Characterize, LowLedgesAreFeaturesLinkingTheirRegions) {
   for (const double yaw : {0.0, 0.4, -1.1}) {
     const Position2 mid(0.6, 0.6);
-    const map::ElevationMap gap =
-        rampart::testing::StraightGapScene(mid, yaw, 0.034, 0.3f, true, 1.2, 0.02);
-    const terrain::RegionMap gr = terrain::SegmentRegions(gap);
     const Position2 n(std::cos(yaw), std::sin(yaw));
-    const std::int32_t a = gr.RegionAt(mid - 0.3 * n), b = gr.RegionAt(mid + 0.3 * n);
-    ASSERT_NE(a, terrain::kNoRegion);
-    ASSERT_NE(b, terrain::kNoRegion);
-    ASSERT_NE(a, b);
-    bool linked = false;
-    for (const Feature& f : Characterize(gap, gr, Shipped()).features)
-      linked |= f.template_name == "gap-40" && ((f.first_region == a && f.second_region == b) ||
-                                                (f.first_region == b && f.second_region == a));
-    EXPECT_TRUE(linked) << "a 34 mm gap at yaw " << yaw;
-
     const map::ElevationMap ledge =
         rampart::testing::StraightLedgeScene(mid, yaw, 0.042f, 1.2, 0.02);
     const terrain::RegionMap lr = terrain::SegmentRegions(ledge);

@@ -189,9 +189,8 @@ TEST(LoadTemplates, ShippedSetHasLedgesAndGapsForTheStructureLibrary) {
   const std::vector<Template> dut = LoadShippedTemplates();
   std::vector<std::string> names;
   for (const Template& t : dut) names.push_back(t.name);
-  EXPECT_THAT(
-      names, ::testing::UnorderedElementsAre("ledge-80", "ledge-160", "ledge-240", "gap-40",
-                                             "gap-80", "gap-160", "gap-240", "gap-320", "gap-400"));
+  EXPECT_THAT(names, ::testing::UnorderedElementsAre("ledge-80", "ledge-160", "ledge-240", "gap-80",
+                                                     "gap-160", "gap-240", "gap-320", "gap-400"));
   for (const Template& t : dut) {
     EXPECT_FALSE(t.structure.empty());
     EXPECT_TRUE(t.kind == "ledge" || t.kind == "gap") << t.name;

@@ -39,8 +39,8 @@ TEST(LibraryCli, CheckOfABadLibraryIsExitTwoWithFileAndLine) {
 TEST(StructuresCli, ListShowsEveryShippedStructure) {
   const auto dut = RunCli({"structures", "list"});
   ASSERT_EQ(dut.exit_code, 0) << dut.err;
-  for (const char* s : {"ramp-80", "ramp-160", "ramp-240", "bridge-40", "bridge-80", "bridge-160",
-                        "bridge-240", "bridge-320", "bridge-400"}) {
+  for (const char* s : {"ramp-80", "ramp-160", "ramp-240", "bridge-80", "bridge-160", "bridge-240",
+                        "bridge-320", "bridge-400"}) {
     EXPECT_THAT(dut.out, HasSubstr(s));
   }
 }

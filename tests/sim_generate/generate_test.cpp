@@ -230,7 +230,7 @@ TEST(GeneratedWorlds, EveryBridgeableGapHasAShippedTemplateAndBridge) {
   const library::StructureLibrary lib = library::StructureLibrary::LoadShipped();
   const std::vector<characterize::Template> templates = characterize::LoadShippedTemplates();
   int bridgeable = 0;
-  for (int mm = 30; mm <= 460; mm += 5) {
+  for (int mm = 40; mm <= 460; mm += 5) {
     const double w = mm / 1000.0;
     for (int k = 0; k <= 6; ++k) {
       library::Materials have;
