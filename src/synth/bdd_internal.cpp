@@ -446,9 +446,6 @@ std::vector<int> WordInterleavedOrder(const Specification& spec, const std::vect
   return order;
 }
 
-// --- encoding
-// ---------------------------------------------------------------------------------------
-
 namespace {
 int CountBits(const Specification& spec) {
   int n = 0;
@@ -456,6 +453,38 @@ int CountBits(const Specification& spec) {
   return n;
 }
 }  // namespace
+
+std::vector<int> WordGroupedOrder(const Specification& spec, const std::vector<int>& first_bit,
+                                  int iterations) {
+  const Words w = FindWords(spec, first_bit);
+  // each word at the mean position its variables have in the FORCE order of the variables
+  const std::vector<int> force = ForceOrder(spec, iterations);
+  std::vector<double> pos_of_bit(static_cast<std::size_t>(CountBits(spec)));
+  for (std::size_t r = 0; r < force.size(); ++r) {
+    const int v = force[r];
+    for (int i = 0; i < spec.variable(v).NumBits(); ++i)
+      pos_of_bit[static_cast<std::size_t>(first_bit[static_cast<std::size_t>(v)] + i)] =
+          static_cast<double>(r);
+  }
+  std::vector<std::pair<double, int>> keyed;
+  for (std::size_t x = 0; x < w.bits.size(); ++x) {
+    double sum = 0;
+    for (int b : w.bits[x]) sum += pos_of_bit[static_cast<std::size_t>(b)];
+    keyed.push_back({sum / static_cast<double>(w.bits[x].size()), static_cast<int>(x)});
+  }
+  std::stable_sort(keyed.begin(), keyed.end());
+  std::vector<int> order;
+  for (const auto& [key, x] : keyed) {
+    // most significant bit first, as in the interleaved order: the two orders then differ only by
+    // the interleaving, and moving between them leaves each word's bits in place
+    const auto& bits = w.bits[static_cast<std::size_t>(x)];
+    order.insert(order.end(), bits.rbegin(), bits.rend());
+  }
+  return order;
+}
+
+// --- encoding
+// ---------------------------------------------------------------------------------------
 
 SymbolicGame::SymbolicGame(const Specification& spec, bool reordering, bool static_order,
                            bool interleave_words, long max_memory_mb)
@@ -480,17 +509,15 @@ SymbolicGame::SymbolicGame(const Specification& spec, bool reordering, bool stat
   }
   if (static_order && num_bits() > 1) {
     // both orders put each current variable directly above its next copy. Interleaved: levels
-    // follow the FORCE order of the bundles of words. Grouped: the FORCE order of the variables,
-    // a variable's bits together, least significant first.
+    // follow the FORCE order of the bundles of words. Grouped: each word's bits together, most
+    // significant first, the words in the FORCE order of the variables (WordGroupedOrder).
     for (int b : WordInterleavedOrder(spec, first_bit_)) {
       interleaved_levels_.push_back(Cur(b));
       interleaved_levels_.push_back(Next(b));
     }
-    for (int v : ForceOrder(spec)) {
-      for (int i = 0; i < spec.variable(v).NumBits(); ++i) {
-        grouped_levels_.push_back(Cur(first_bit_[static_cast<std::size_t>(v)] + i));
-        grouped_levels_.push_back(Next(first_bit_[static_cast<std::size_t>(v)] + i));
-      }
+    for (int b : WordGroupedOrder(spec, first_bit_)) {
+      grouped_levels_.push_back(Cur(b));
+      grouped_levels_.push_back(Next(b));
     }
     order_ = interleave_words ? Order::kInterleaved : Order::kGrouped;
     bdd_setvarorder((order_ == Order::kInterleaved ? interleaved_levels_ : grouped_levels_).data());

@@ -83,6 +83,14 @@ std::vector<int> ForceOrder(const Specification& spec, int iterations = 40);
 std::vector<int> WordInterleavedOrder(const Specification& spec, const std::vector<int>& first_bit,
                                       int iterations = 40);
 
+/**
+ * The grouped static order of the encoding bits: each word (as in WordInterleavedOrder) kept
+ * together, most significant bit first, the words ordered by the mean position of their variables
+ * in the FORCE order of the variables (ForceOrder).
+ */
+std::vector<int> WordGroupedOrder(const Specification& spec, const std::vector<int>& first_bit,
+                                  int iterations = 40);
+
 class FormulaEncoder {
  public:
   /** @p first_bit: per variable of @p spec, the layout index of its first encoding bit (its bits
