@@ -35,6 +35,7 @@ struct SynthArgs {
   bool no_order_probe = false;
   long order_probe_nodes = -1;
   bool no_safety_shortcut = false;
+  bool no_monotone_levels = false;
   long max_memory_mb = 0;
 };
 
@@ -95,6 +96,7 @@ int RunChecked(const SynthArgs& a) {
   if (a.no_order_probe) o.order_probe_nodes = 0;
   if (a.monolithic) o.cluster_nodes = std::numeric_limits<int>::max();
   o.safety_shortcut = !a.no_safety_shortcut;
+  o.monotone_levels = !a.no_monotone_levels;
   o.progress = true;
   o.max_memory_mb = a.max_memory_mb;
   const synth::SynthesisResult r = synth::Synthesize(spec, o);
@@ -214,6 +216,9 @@ void AddSynthCommands(CLI::App& app, Action* action) {
       ->check(CLI::PositiveNumber);
   cmd->add_flag("--no-safety-shortcut", args->no_safety_shortcut,
                 "Solve pure safety games with the general nested fixpoint (for measurements)");
+  cmd->add_flag("--no-monotone-levels", args->no_monotone_levels,
+                "Solve a safety game with a non-decreasing word in one fixpoint instead of level "
+                "by level of that word (for measurements)");
   cmd->callback([args, action] { *action = [args] { return Run(*args); }; });
 }
 

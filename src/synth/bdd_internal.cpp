@@ -542,6 +542,10 @@ SymbolicGame::SymbolicGame(const Specification& spec, bool reordering, bool stat
   if (reordering) mgr_->EnableReordering();
 }
 
+std::vector<std::vector<int>> SymbolicGame::Words() const {
+  return FindWords(spec_, first_bit_).bits;
+}
+
 void SymbolicGame::UseOrder(Order o) {
   if (o == order_ || !HasAlternativeOrder()) return;
   mgr_->SetOrder(o == Order::kInterleaved ? interleaved_levels_ : grouped_levels_);

@@ -144,6 +144,9 @@ class SymbolicGame {
   /** Moves every live BDD to @p o (requires HasAlternativeOrder()). */
   void UseOrder(Order o);
   int num_bits() const { return static_cast<int>(bits_.size()); }
+  /** The words of the specification (as in WordInterleavedOrder): per word, its encoding bits,
+   * least significant first. */
+  std::vector<std::vector<int>> Words() const;
   BddManager& manager() { return *mgr_; }
 
   static int Cur(int bit) { return 2 * bit; }

@@ -234,6 +234,10 @@ class Solver {
    * previous Y, is the one the nested loops would have found first.
    */
   bool RunSafety(bool early, SynthesisStats* stats) {
+    if (o_.monotone_levels) {
+      const std::vector<int> word = MonotoneWord();
+      if (!word.empty()) return RunSafetyByLevels(word, early, stats);
+    }
     bdd z = bddtrue;
     const auto t0 = Clock::now();
     double next_report_s = 2.0;
@@ -256,6 +260,75 @@ class Solver {
     winning_ = z;
     layers_.assign(1, {Layer{0, z, bddfalse}});
     return InitHolds(z);
+  }
+
+  /**
+   * The widest word c (encoding bits, least significant first) that never decreases: some
+   * cluster of ρ_e or of ρ_s implies c' ≥ c (e.g. a counter of the environment's errors). Empty if
+   * none.
+   */
+  std::vector<int> MonotoneWord() const {
+    std::vector<int> best;
+    for (const std::vector<int>& w : sg_.Words()) {
+      if (w.size() <= best.size()) continue;
+      bdd ge = bddtrue;  // c' >= c, from the least significant bit up
+      for (int b : w) {
+        const bdd x = bdd_ithvar(SymbolicGame::Cur(b)), xn = bdd_ithvar(SymbolicGame::Next(b));
+        ge = (xn & !x) | (bdd_biimp(xn, x) & ge);
+      }
+      bool implied = false;
+      for (const auto* part : {&g_.env_trans, &g_.sys_trans}) {
+        for (const bdd& c : part->clusters()) implied = implied || bdd_imp(c, ge) == bddtrue;
+      }
+      if (implied) best = w;
+    }
+    return best;
+  }
+
+  /**
+   * The safety game level by level of a word c that never decreases (MonotoneWord): a state with
+   * c = v moves only to states with c ≥ v, so W ∧ (c = v) = νZ. (c = v) ∧ cox((Z ∨ W_{>v})'), with
+   * W_{>v} the winning states of the levels above, solved first. Each level's fixpoint runs over
+   * the states of that level only (its cox restricted to them), and takes only as many iterations
+   * as that level needs. Early termination: the initial condition is checked against the levels
+   * solved, the current iterate, and every state of the levels below (an over-approximation).
+   */
+  bool RunSafetyByLevels(const std::vector<int>& word, bool early, SynthesisStats* stats) {
+    const int n = static_cast<int>(word.size());
+    stats->monotone_levels = 1 << n;
+    bdd above = bddfalse;     // W ∧ (c > v)
+    bdd at_least = bddfalse;  // c > v, then c ≥ v
+    const auto t0 = Clock::now();
+    double next_report_s = 2.0;
+    for (long v = (1L << n) - 1; v >= 0; --v) {
+      bdd level = bddtrue;
+      for (int i = 0; i < n; ++i) {
+        const bdd x = bdd_ithvar(SymbolicGame::Cur(word[static_cast<std::size_t>(i)]));
+        level &= ((v >> i) & 1) ? x : !x;
+      }
+      at_least |= level;
+      bdd z = level;
+      for (;;) {
+        ++stats->outer_iterations;
+        const bdd znext = Cox(sg_.ToNext(z | above), level);
+        if (early && !InitHolds(znext | above | !at_least)) {
+          stats->terminated_early = true;
+          winning_ = znext | above | !at_least;
+          return false;
+        }
+        if (o_.progress && Since(t0) > next_report_s) {
+          spdlog::info("synth: safety iteration {}, level {} ({:.1f} s, {} BDD nodes)",
+                       stats->outer_iterations, v, Since(t0), bdd_getnodenum());
+          next_report_s = Since(t0) + 5.0;
+        }
+        if (znext == z) break;
+        z = znext;
+      }
+      above |= z;
+    }
+    winning_ = above;
+    layers_.assign(1, {Layer{0, above, bddfalse}});
+    return InitHolds(above);
   }
 
   bool InitHolds(const bdd& w) const {
@@ -386,7 +459,7 @@ class Solver {
    * clear decision), so the probes cost a bounded share of the whole and follow the fixpoint as
    * its sets change.
    */
-  bdd ProbeOrders(const bdd& t) {
+  bdd ProbeOrders(const bdd& t, const bdd& within) {
     ++probes_;
     using Order = SymbolicGame::Order;
     const Order first = sg_.order();
@@ -394,7 +467,7 @@ class Solver {
     auto name = [](Order o) { return o == Order::kInterleaved ? "interleaved" : "grouped"; };
     sg_.manager().Collect();  // empties the operation caches, as the reordering below does
     const long w0 = internal::BddManager::NodesProduced();
-    const bdd r = CoxOnce(t);
+    const bdd r = CoxOnce(t, within);
     const long first_work = internal::BddManager::NodesProduced() - w0;
     const double c0 = CpuSeconds();
     sg_.UseOrder(other);
@@ -403,7 +476,7 @@ class Solver {
     bool other_wins = true;
     internal::SetWorkLimit(w1 + first_work);
     try {
-      CoxOnce(t);  // the same function as r, computed in the other order
+      CoxOnce(t, within);  // the same function as r, computed in the other order
     } catch (const internal::WorkLimitReached&) {
       other_wins = false;
     }
@@ -429,15 +502,19 @@ class Solver {
     return r;
   }
 
-  /** cox(T) = ∀in'. (ρ_e → ∃out'. (ρ_s ∧ T ∧ care)), both over the partitions. */
-  bdd Cox(const bdd& t) {
+  /** cox(T) = ∀in'. (ρ_e → ∃out'. (ρ_s ∧ T ∧ care)), both over the partitions; with @p within
+   * (a set of current states) the same function on those states only, FALSE elsewhere. */
+  bdd Cox(const bdd& t, const bdd& within = bddtrue) {
     ++cox_calls_;
-    if (ProbeDue()) return ProbeOrders(t);
-    return CoxOnce(t);
+    if (ProbeDue()) return ProbeOrders(t, within);
+    return CoxOnce(t, within);
   }
-  bdd CoxOnce(const bdd& t) const {
+  bdd CoxOnce(const bdd& t, const bdd& within) const {
     internal::CheckWorkLimit();
-    return g_.env_trans.ImpliesForall(g_.sys_trans.AndExists(t & g_.care));
+    if (within == bddtrue) return g_.env_trans.ImpliesForall(g_.sys_trans.AndExists(t & g_.care));
+    // outside `within` the ∀in' operand is TRUE, so the product there is trivial
+    return within &
+           g_.env_trans.ImpliesForall(g_.sys_trans.AndExists(t & g_.care & within) | !within);
   }
   long cox_calls_ = 0;
 

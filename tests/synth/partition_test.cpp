@@ -178,6 +178,7 @@ const char* const kSpecs[] = {
     "simple_safety_example.slugsin",         "firefighting.slugsin",
     "two_customer_waiter.slugsin",           "baby_network.slugsin",
     "moving_obstacle_8x8_0glitches.slugsin", "factory_assembly_3x3_1_1errors.slugsin",
+    "moving_obstacle_8x8_1glitches.slugsin",
 };
 
 TEST(Techniques, DoNotChangeVerdictsOrBreakStrategies) {
@@ -193,8 +194,9 @@ TEST(Techniques, DoNotChangeVerdictsOrBreakStrategies) {
     const bool expected = Synthesize(spec, plain).realizable;
     // the defaults; monolithic relations; no safety shortcut; every conjunct alone in declared
     // bit order; the order probe from the first cox on (then at doubling thresholds), from either
-    // order, in the general loop and in the safety shortcut
-    for (int variant = 0; variant < 7; ++variant) {
+    // order, in the general loop and in the safety shortcut; the safety game in one fixpoint
+    // instead of level by level of its non-decreasing word
+    for (int variant = 0; variant < 8; ++variant) {
       SynthesisOptions o;
       if (variant == 1) o.cluster_nodes = 1 << 30;
       if (variant == 2) o.safety_shortcut = false;
@@ -205,11 +207,18 @@ TEST(Techniques, DoNotChangeVerdictsOrBreakStrategies) {
       if (variant >= 4) o.order_probe_nodes = 1;
       if (variant == 5) o.interleave_words = true;
       if (variant == 6) o.safety_shortcut = false;
+      if (variant == 7) o.monotone_levels = false;
       o.extract_strategy = true;
       o.extract_counterstrategy = true;
       const SynthesisResult dut = Synthesize(spec, o);
       ASSERT_EQ(dut.realizable, expected) << name << " variant " << variant;
       const std::string spec_name = name;
+      // moving_obstacle's glitch counter and factory_assembly's error counter never decrease
+      const bool counted =
+          spec_name.rfind("moving_obstacle_8x8_1", 0) == 0 || spec_name.rfind("factory", 0) == 0;
+      EXPECT_EQ(dut.stats.monotone_levels > 0,
+                counted && variant != 2 && variant != 6 && variant != 7)
+          << name << " variant " << variant;
       if (variant >= 4 &&
           (spec_name.rfind("moving", 0) == 0 || spec_name.rfind("factory", 0) == 0)) {
         EXPECT_GT(dut.stats.order_probes, 0) << name << " variant " << variant;
@@ -219,6 +228,10 @@ TEST(Techniques, DoNotChangeVerdictsOrBreakStrategies) {
                          : CheckCounterStrategy(spec, *dut.counterstrategy, o.semantics);
       EXPECT_TRUE(report.ok()) << name << " variant " << variant << ": " << report.ToString();
     }
+    // the verdict alone, with early termination (which the counter-strategy turns off)
+    SynthesisOptions verdict_only;
+    verdict_only.extract_strategy = false;
+    EXPECT_EQ(Synthesize(spec, verdict_only).realizable, expected) << name;
   }
 }
 

@@ -66,6 +66,10 @@ struct SynthesisOptions {
   /** With one system goal and one environment assumption, both TRUE (or missing), solve the
    * safety game W = νZ. cox(Z') directly instead of the three nested fixpoints. */
   bool safety_shortcut = true;
+  /** In a safety game, when a word never decreases (some conjunct of ρ_e or ρ_s implies c' ≥ c,
+   * e.g. a counter of errors), solve it level by level of that word, the highest first
+   * (docs/synth.md). */
+  bool monotone_levels = true;
   /** BuDDy dynamic variable reordering (sifting over current/next pairs kept adjacent). */
   bool dynamic_reordering = false;
   /** Explicit extraction stops (Strategy::truncated) beyond this many states. */
@@ -103,6 +107,9 @@ struct SynthesisStats {
    * was no choice (declaration order, dynamic reordering, or both static orders the same). */
   std::string variable_order;
   int order_probes = 0;  ///< how many times the order probe ran
+  /** Levels of the non-decreasing word the safety game was solved by (SynthesisOptions::
+   * monotone_levels), 0 if it was solved in one fixpoint. */
+  int monotone_levels = 0;
 };
 
 struct SynthesisResult {
