@@ -138,8 +138,8 @@ int RunChecked(const SynthArgs& a) {
         spec.NumBits(synth::Player::kEnvironment), spec.NumBits(synth::Player::kSystem));
     j += fmt::format(", \"cox_calls\": {}, \"trans_clusters\": {}", r.stats.cox_calls,
                      r.stats.trans_clusters);
-    j += fmt::format(", \"variable_order\": \"{}\", \"order_probes\": {}", r.stats.variable_order,
-                     r.stats.order_probes);
+    j += fmt::format(", \"variable_order\": \"{}\", \"order_probes\": {}, \"monotone_levels\": {}",
+                     r.stats.variable_order, r.stats.order_probes, r.stats.monotone_levels);
     if (r.strategy) j += fmt::format(", \"strategy_states\": {}", r.strategy->states.size());
     if (r.counterstrategy)
       j += fmt::format(", \"counterstrategy_states\": {}", r.counterstrategy->states.size());

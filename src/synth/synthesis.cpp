@@ -264,13 +264,13 @@ class Solver {
 
   /**
    * The widest word c (encoding bits, least significant first) that never decreases: some
-   * cluster of ρ_e or of ρ_s implies c' ≥ c (e.g. a counter of the environment's errors). Empty if
-   * none.
+   * cluster of ρ_e or of ρ_s implies c' ≥ c (e.g. a counter of the environment's errors), of 2
+   * to kMaxLevelBits bits. Empty if none.
    */
   std::vector<int> MonotoneWord() const {
     std::vector<int> best;
     for (const std::vector<int>& w : sg_.Words()) {
-      if (w.size() <= best.size()) continue;
+      if (w.size() < 2 || w.size() <= best.size() || w.size() > kMaxLevelBits) continue;
       bdd ge = bddtrue;  // c' >= c, from the least significant bit up
       for (int b : w) {
         const bdd x = bdd_ithvar(SymbolicGame::Cur(b)), xn = bdd_ithvar(SymbolicGame::Next(b));
@@ -293,6 +293,13 @@ class Solver {
    * as that level needs. Early termination: the initial condition is checked against the levels
    * solved, the current iterate, and every state of the levels below (an over-approximation).
    */
+  /** Each level's fixpoint starts again from all of its states, so the iterations add up over
+   * the levels: with 32 levels (moving_obstacle 48x48_19, 5 bits) 352 iterations against 52 in
+   * one fixpoint, more than the slices save; with 4 to 16 levels they gained. Two levels (a
+   * Boolean that is never reset) gain nothing to pay the second fixpoint's start with
+   * (factory_assembly 7x5_2_0 took 3× longer; docs/PERFORMANCE.md). */
+  static constexpr std::size_t kMaxLevelBits = 4;
+
   bool RunSafetyByLevels(const std::vector<int>& word, bool early, SynthesisStats* stats) {
     const int n = static_cast<int>(word.size());
     stats->monotone_levels = 1 << n;

@@ -175,10 +175,13 @@ TEST(NodeTable, GrowsOnlyWhenACollectionFreesTooLittle) {
 
 // Suite specs that are fast under every combination of the techniques.
 const char* const kSpecs[] = {
-    "simple_safety_example.slugsin",         "firefighting.slugsin",
-    "two_customer_waiter.slugsin",           "baby_network.slugsin",
-    "moving_obstacle_8x8_0glitches.slugsin", "factory_assembly_3x3_1_1errors.slugsin",
-    "moving_obstacle_8x8_1glitches.slugsin",
+    "simple_safety_example.slugsin",
+    "firefighting.slugsin",
+    "two_customer_waiter.slugsin",
+    "baby_network.slugsin",
+    "moving_obstacle_8x8_0glitches.slugsin",
+    "factory_assembly_3x3_1_1errors.slugsin",
+    "factory_assembly_5x3_1_4errors.slugsin",
 };
 
 TEST(Techniques, DoNotChangeVerdictsOrBreakStrategies) {
@@ -213,9 +216,9 @@ TEST(Techniques, DoNotChangeVerdictsOrBreakStrategies) {
       const SynthesisResult dut = Synthesize(spec, o);
       ASSERT_EQ(dut.realizable, expected) << name << " variant " << variant;
       const std::string spec_name = name;
-      // moving_obstacle's glitch counter and factory_assembly's error counter never decrease
-      const bool counted =
-          spec_name.rfind("moving_obstacle_8x8_1", 0) == 0 || spec_name.rfind("factory", 0) == 0;
+      // factory_assembly's error counter (0...4: 3 bits) never decreases; the other specs have
+      // no such word of 2 bits or more
+      const bool counted = spec_name == "factory_assembly_5x3_1_4errors.slugsin";
       EXPECT_EQ(dut.stats.monotone_levels > 0,
                 counted && variant != 2 && variant != 6 && variant != 7)
           << name << " variant " << variant;
