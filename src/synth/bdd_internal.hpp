@@ -133,8 +133,8 @@ class SymbolicGame {
   const Specification& spec() const { return spec_; }
   const std::vector<EncodingBit>& bits() const { return bits_; }
 
-  /** The two static orders (docs/synth.md): words interleaved, or each variable's bits kept
-   * together; both level → variable, both FORCE-ordered. */
+  /** The two static orders (docs/synth.md): words interleaved, or each word's bits kept
+   * together (most significant first); both level → variable, both FORCE-ordered. */
   enum class Order { kInterleaved, kGrouped };
   /** Whether both static orders were computed and differ (the order probe can choose). */
   bool HasAlternativeOrder() const {

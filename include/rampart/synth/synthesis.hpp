@@ -51,7 +51,7 @@ struct SynthesisOptions {
   bool static_variable_order = true;
   /** With the static order: start in the interleaved order (the bits of related integers of equal
    * width interleaved, those pairs ordered by FORCE; docs/synth.md) instead of the grouped one
-   * (each variable's bits together). The order probe may move to the other one either way. */
+   * (each word's bits together). The order probe may move to the other one either way. */
   bool interleave_words = false;
   /** Order probe (docs/synth.md): once the system's fixpoint has created this many BDD nodes, its
    * next cox is computed in the static order it runs in and again in the other one (interleaved /
