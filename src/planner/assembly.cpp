@@ -153,10 +153,6 @@ MaybeEnd Executor::Build(Plan& plan, int snap, const Position2& goal) {
       const int tag = plan.tags[k];
       const Design::Piece& piece = d.pieces[k];
       bool joined_pair = false;  // recovery carry_joined: the piece carries its neighbour along
-      // stacked_joint: the piece's offset from the block under it, and where the block put the
-      // piece, as last seen after a release; the motion of the whole it moved with, if it did
-      std::optional<Position2> stack_off;
-      Pose2 stack_on;
       for (int attempt = 0;; ++attempt) {
         const Pose2 stance = site * Pose2(piece.pose.x() - kStance_m, 0, 0);
         RAMPART_RETURN_IF_ENDED(PickUp(tag, "pickUp" + kind));
@@ -238,8 +234,7 @@ MaybeEnd Executor::Build(Plan& plan, int snap, const Position2& goal) {
         // the neighbour as seen in the look after the release, if it was (PlaceAt); a block
         // under the piece is covered by it, and the pieces of its level seen in that look say
         // where it is (confirm_stack)
-        std::optional<Pose2> moved_by;  // stacked_joint: the whole moved with the piece
-        const auto seen_now = [&]() -> std::optional<SameLookTarget> {
+        const auto seen_target = [&]() -> std::optional<SameLookTarget> {
           if (!nb) return std::nullopt;
           const int tag_nb = plan.tags[*nb];
           const SeenPiece& n = belief_.pieces().at(tag_nb);
@@ -265,27 +260,6 @@ MaybeEnd Executor::Build(Plan& plan, int snap, const Position2& goal) {
                               (p.pose.translation() - on.translation()).norm(), kStackTol_m));
           return SameLookTarget{on, kStackTol_m};
         };
-        // a stacked piece placed again that lies off its block as it did before its pick-up
-        // moved with the block: the joint had closed, and the pick-up lifted both (and all
-        // joined to the block) as one (kStackMovedAlong_m)
-        const auto seen_target = [&]() -> std::optional<SameLookTarget> {
-          std::optional<SameLookTarget> t = seen_now();
-          if (!t || !stacked) return t;
-          const Position2 off = t->target.ToBody(belief_.pieces().at(tag).pose.translation());
-          if (attempt > 0 && stack_off && off.norm() > t->tol_m &&
-              (off - *stack_off).norm() <= kStackMovedAlong_m) {
-            t->joined = true;
-            moved_by = t->target * stack_on.Inverse();
-            Confirm(ConfirmKind::kStack,
-                    fmt::format("piece {} placed again lies {:.3f} m from where block {} puts "
-                                "it, as before its pick-up ({:.3f} m apart): it moved with the "
-                                "block, joined to it",
-                                tag, off.norm(), plan.tags[*nb], (off - *stack_off).norm()));
-          }
-          stack_off = off;
-          stack_on = t->target;
-          return t;
-        };
         RAMPART_ASSIGN_OR_END(
             PlaceCheck c,
             PlaceAt(tag, target, stance, "place" + kind, {tag}, tol_m, tol_rad, learn, std::nullopt,
@@ -293,17 +267,6 @@ MaybeEnd Executor::Build(Plan& plan, int snap, const Position2& goal) {
                     stacked && checkable ? std::optional<int>(plan.tags[*nb]) : std::nullopt,
                     placed_tags));
         site = c.drift * site;
-        if (moved_by) {
-          // the pieces placed moved with it (lifted as one, set down by this piece, turned with
-          // the stance it was placed from): the site and the ones not seen now follow
-          site = *moved_by * site;
-          // (the block under it already located as its level shows it now)
-          for (const std::size_t j : placed) {
-            if (j == *nb) continue;
-            SeenPiece& q = belief_.mutable_pieces()[plan.tags[j]];
-            if (robot_.Now() - q.seen_s > 0.5 || q.inferred) q.pose = *moved_by * q.pose;
-          }
-        }
         if (covered && !c.landed && c.seen) {
           // recovery covered_joint: off the joint's tolerance but within the loose one, which
           // would have taken it; past the recovery cap it is taken so, as without recovery

@@ -446,19 +446,17 @@ Result<Executor::PlaceCheck> Executor::PlaceAt(
   // it must be; the target computed from that neighbour's older sighting is off by the drift of
   // the pose estimate since (the joint closes only within the magnets' pull of the neighbour as
   // it truly stands)
-  bool moved_along = false;  // stacked_joint: it moved with its block, joined to it
   if (seen_target) {
     if (const std::optional<SameLookTarget> now = seen_target()) {
       target = now->target;
       tol_m = now->tol_m;
-      moved_along = now->joined;
     }
   }
   const double err = (it->second.pose.translation() - target.translation()).norm();
   double yerr = std::abs(AngleDifference(it->second.pose.yaw(), target.yaw()));
   if (it->second.kind == PieceKind::kBlock)
     yerr = std::abs(std::remainder(it->second.pose.yaw() - target.yaw(), kPi / 2));
-  bool landed = (err <= tol_m || moved_along) && yerr <= tol_rad;
+  bool landed = err <= tol_m && yerr <= tol_rad;
   // recovery (accept_joint): off its target but flush against its neighbour as seen now; where
   // it stands the magnets put it, not the arm, so nothing is learnt from it
   const std::optional<std::string> joined =

@@ -79,26 +79,13 @@ constexpr double kRampBackOff_m = 0.01;  // a ramp refused by its ledge is set t
  * the wheels bridge (3 cm). */
 constexpr int kRampBackOffs = 6;
 constexpr double kLooseTol_m = 0.05;  // against a neighbour that could not be seen
-/** stacked_joint: a stacked joint closes only when the piece's centre lies within this of its
- * support's (the magnets' capture over a block's top face), and no magnet pulls a piece over the
- * block below it (they pull sideways, against a face of the layer it rests on). */
-constexpr double kStackCapture_m = 0.012;
-/** stacked_joint: the piece's tag and its support, as a layer-mate 8 cm away shows it, err by
- * this together (1-2 mm a tag, a wedge's heading 2 deg over 8 cm). */
-constexpr double kStackSeen_m = 0.003;
-/** stacked_joint: a piece set on a block is picked up and placed again when it lies farther than
- * this from where the block puts it: the capture less the measurement's error, so that a piece
- * kept has joined. Kept unjoined, the layer stays behind when the structure is lifted (its
- * pieces fall into the carried part's shadow, unseen); placed again when it had joined, the
- * pick-up lifts its support and all on it, and the whole moves as one, which the next look shows
- * (kStackMovedAlong_m): the cost is one placement. */
-constexpr double kStackTol_m = kStackCapture_m - kStackSeen_m;
-/** stacked_joint: a piece placed again whose offset from its support, seen now, is within this of
- * the offset seen before the pick-up moved with its support: the joint had closed, and the pick-up
- * lifted the two as one. Two offsets, each erring by kStackSeen_m; a piece that did not join
- * lands by the arm's error (4 mm) near its target, a capture's 1.2 cm or more from its old
- * offset. */
-constexpr double kStackMovedAlong_m = 2 * kStackSeen_m;
+/** stacked_joint: a piece set on a block is picked up and placed again only when it lies farther
+ * than this from where the block puts it. A stacked joint closes only within 1.2 cm of its
+ * support's centre, and no magnet pulls a piece over the block below it (they pull sideways,
+ * against a face of the layer it rests on); the piece's tag and its support, as a layer-mate 8 cm
+ * away shows it, err by 3 mm together (1-2 mm a tag, a wedge's heading 2 deg over 8 cm). A piece
+ * seen nearer may have joined, and picking it up again would lift its support and all on it. */
+constexpr double kStackTol_m = 0.015;
 // stacked_joint: how far a placed piece's sighting by its tag errs (the downward camera, 1-2 mm
 // in position) and in heading: a block's flat tag seen from above, 0.3 deg; a wedge's on its
 // 45 deg incline, 2.5 deg

@@ -359,9 +359,6 @@ class Executor {
   struct SameLookTarget {
     Pose2 target;
     double tol_m = kJoinTol_m;
-    /** Off the target, but seen to have moved with the neighbour as one (a stacked piece placed
-     * again that kept its offset from its block): the joint had closed, and it is kept. */
-    bool joined = false;
   };
 
   /** A gap feature measured wider than any structure of the pieces serves (the last Choose). */

@@ -249,10 +249,7 @@ constexpr P kStack[] = {
     {"kStackTol_m", kStackTol_m, "m",
      "a stacked joint closes within 1.2 cm of its support, which no magnet pulls it over; the "
      "piece's tag and its support's from a layer-mate 8 cm away err by 3 mm together: a piece "
-     "kept has joined"},
-    {"kStackMovedAlong_m", kStackMovedAlong_m, "m",
-     "two offsets from the support, 3 mm each: a piece placed again that keeps its offset was "
-     "joined and lifted its support with it"},
+     "seen nearer may have joined, and lifting it would lift its support"},
     {"kSightBack_m", kSightBack_m, "m",
      "the piece carried 0.3 m ahead (up to 0.17 m up) hides the ground out to 0.44 m from the "
      "downward camera; 0.2 m further back the support is in view"},

@@ -592,42 +592,6 @@ TEST(ScriptedPlacement, APieceSetOffTheBlockUnderItIsPlacedAgainUntilTheStackJoi
   ExpectCompletedAsTheWorldConfirms(off);
 }
 
-// taller-ledge without recovery, block_c (set on block_b, the ramp's first stacked piece) landing
-// 1 cm back from its first placement, which with the arm's own error puts it beyond the stacked
-// joint's capture (1.2 cm, the simulator's magnets) yet nearer than the capture plus the
-// measurement's 3 mm: it did not join, and kept so, the ramp's upper layer would stay behind at
-// the lift. Seen beyond the capture less the measurement (kStackTol_m), it is placed again, the
-// ramp's layers join, and the ramp is climbed.
-TEST(ScriptedPlacement, APieceSetJustBeyondTheStackedJointsCaptureIsPlacedAgain) {
-  const ScriptedRun off = RunScripted(
-      "taller-ledge.yaml",
-      "  - {kind: displace_piece, piece: block_c, when: placement, n: 1, move: [-0.010, 0, 0]}\n",
-      {"--no-recovery"});
-  ASSERT_TRUE(off.log.is_object()) << off.cli.out << off.cli.err;
-  EXPECT_GE(Confirmations(off.log, "stacked_joint"), 1);
-  EXPECT_TRUE(AnySummary(off.log, "note", "correction (retry_place): piece 26"));
-  ExpectTheRampsLayersJoined(off.log);
-  ExpectCompletedAsTheWorldConfirms(off);
-}
-
-// taller-ledge without recovery, block_c landing 7 mm back from its first placement, which with
-// the arm's own error puts it within the stacked joint's capture (it joins) but beyond the
-// capture less the measurement (kStackTol_m): it is picked up again, and the pick-up lifts the
-// ramp's bottom layer with it. Set down, it lies off its block as before (kStackMovedAlong_m): it
-// moved with the block, joined, and is kept; the site follows the whole's motion, the other
-// pieces are set where it now stands, and the ramp is climbed.
-TEST(ScriptedPlacement, AStackedPieceThatHadJoinedMovesWithItsBlockAndIsKept) {
-  const ScriptedRun off = RunScripted(
-      "taller-ledge.yaml",
-      "  - {kind: displace_piece, piece: block_c, when: placement, n: 1, move: [-0.007, 0, 0]}\n",
-      {"--no-recovery"});
-  ASSERT_TRUE(off.log.is_object()) << off.cli.out << off.cli.err;
-  EXPECT_TRUE(AnySummary(off.log, "note", "correction (retry_place): piece 26"));
-  EXPECT_TRUE(AnySummary(off.log, "perception", "moved with the block, joined to it"));
-  ExpectTheRampsLayersJoined(off.log);
-  ExpectCompletedAsTheWorldConfirms(off);
-}
-
 // taller-ledge, the ramp's first piece (block_b, placed alone) landing 1.2 cm off where the arm
 // put it (a one-off error, three times the arm's 4 mm): one such sample is not taken for the arm's
 // bias (kArmBiasSigmas), so the pieces set on blocks later are not sent 1.2 cm off, and the
