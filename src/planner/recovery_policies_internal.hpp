@@ -78,8 +78,9 @@ enum class ConfirmKind : std::uint8_t {
   kLookOnArrival,
   kDrift,
   kRampAtLedge,
+  kSeePlaced,
 };
-inline constexpr std::size_t kConfirmKinds = 10;
+inline constexpr std::size_t kConfirmKinds = 11;
 
 /** How a policy is taken. */
 enum class PolicyUse : std::uint8_t {
