@@ -430,8 +430,11 @@ Result<Executor::PlaceCheck> Executor::PlaceAt(
   };
   for (int look = 0; look < 2 && !fresh(); ++look) Observe();
   // confirm (`see_placed`): not seen from the stance, it is looked at from where the downward
-  // camera images its tag whole (a tag facing away, or against the ledge's face behind it)
-  if (!fresh()) {
+  // camera images its tag whole (a tag facing away, or against the ledge's face behind it). A
+  // structure of several pieces is not: its pose is fitted from the others' tags (FitFresh), a
+  // bridge's is checked against the gap (relook_gap), and a view round a bridge across its gap
+  // lies on the gap's edges or beyond it
+  if (!fresh() && carried_tags.size() <= 1) {
     const auto it = belief_.pieces().find(ref_tag);
     if (it != belief_.pieces().end()) {
       RAMPART_ASSIGN_OR_END(const bool seen,
