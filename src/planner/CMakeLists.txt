@@ -21,7 +21,6 @@ rampart_add_library(planner
     crossing.cpp
     drawers.cpp
     ramp_at_ledge.cpp
-    see_placed.cpp
     skills/explore.cpp
     skills/go_to.cpp
     skills/open_drawer.cpp

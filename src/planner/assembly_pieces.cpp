@@ -429,19 +429,6 @@ Result<Executor::PlaceCheck> Executor::PlaceAt(
     return it != belief_.pieces().end() && robot_.Now() - it->second.seen_s <= 0.5;
   };
   for (int look = 0; look < 2 && !fresh(); ++look) Observe();
-  // confirm (`see_placed`): not seen from the stance, it is looked at from where the downward
-  // camera images its tag whole (a tag facing away, or against the ledge's face behind it). A
-  // structure of several pieces is not: its pose is fitted from the others' tags (FitFresh), a
-  // bridge's is checked against the gap (relook_gap), and a view round a bridge across its gap
-  // lies on the gap's edges or beyond it
-  if (!fresh() && carried_tags.size() <= 1) {
-    const auto it = belief_.pieces().find(ref_tag);
-    if (it != belief_.pieces().end()) {
-      RAMPART_ASSIGN_OR_END(const bool seen,
-                            SeePlaced(ref_tag, it->second.kind, last_command_ * ArmBias(), action));
-      (void)seen;
-    }
-  }
   if (!fresh()) {
     // its tag faces away (a wedge's incline seen from behind) or is hidden: the best estimate
     // of where it is is where it was sent, moved by the arm's bias learnt so far

@@ -119,24 +119,6 @@ constexpr int kRestances = 2;
 // a sighting's, or the estimate's drift since its neighbour was seen (2-4 cm): two more placements
 // from the same stance bound the cost of such a miss
 constexpr int kPlaceCorrections = 2;
-/** see_placed: a placed piece its stance's frames did not show is looked at from at most
- * kSeePlacedViews other viewpoints a placement, kSeePlacedFrames frames each (a missed detection
- * is a frame's; a view that shows the tag whole shows it in one of three). Viewpoints lie on rings
- * kSeePlacedRing_m apart round where the piece was sent (the drive's 3 cm tolerance, and finer
- * than the downward footprint's 0.75 m depth), and a view's bearing from the piece lies
- * kSeePlacedApart_rad or more from any tried (one nearer alike sees the tag past the same faces).
- * The tag, the black square of kTagBlack_m in a white border of kTagImageSide_m, is kept whole in
- * the image with kSeePlacedSlack_m to spare: a piece not seen lies off its target by up to the
- * arm's encoder error (3 cm, the error model's bound) and the magnets' 2 cm pull. Its 8 cells
- * are decoded at two pixels each at least (kTagCellMinPx: a cell sampled below twice aliases). */
-constexpr int kSeePlacedViews = 2;
-constexpr int kSeePlacedFrames = 3;
-constexpr double kSeePlacedRing_m = 0.05;
-constexpr double kSeePlacedApart_rad = 1.0471975511965976;  // 60 deg
-constexpr double kSeePlacedSlack_m = 0.05;
-constexpr double kTagBlack_m = 0.056;
-constexpr double kTagImageSide_m = 0.070;
-constexpr double kTagCellMinPx = 2.0;
 // Correct("replan") without recovery: a stance or a foot the path planner could not reach is
 // planned again from a fresh look around at most this many times. A path fails on a map that
 // misreads a few cells (a carried piece's shadow, a piece seen 2-4 cm off by the estimate's

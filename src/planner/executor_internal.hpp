@@ -427,9 +427,6 @@ class Executor {
   /** Whether piece @p tag, seen off its target after its release (attempt @p attempt, from 0),
    * is picked up and placed again (Correct "retry_place", kPlaceCorrections). */
   bool PlaceAgain(int attempt, int tag);
-  /** Confirmation `see_placed` (see_placed.cpp): piece @p tag of @p kind, sent to @p sent and
-   * not seen from the stance, looked at from other viewpoints; @returns whether it was seen. */
-  Result<bool> SeePlaced(int tag, PieceKind kind, const Pose2& sent, const std::string& action);
 
   // --- action resolution and motion: behaviours resolved against the design library (resolve.cpp)
   Result<BehaviourStatus> Execute(const BehaviourCommand& cmd, const std::string& behaviour,

@@ -287,19 +287,6 @@ constexpr P kRampAtLedge[] = {
     {"kRampAtLedgeCorrections", kRampAtLedgeCorrections, "count",
      "re-placements a mission: the second checks the first's"}};
 
-constexpr P kSeePlaced[] = {
-    {"kSeePlacedViews", kSeePlacedViews, "count",
-     "viewpoints a placement, each 60 deg or more round the piece from the others"},
-    {"kSeePlacedFrames", kSeePlacedFrames, "count",
-     "frames a viewpoint: a missed detection is one frame's"},
-    {"kSeePlacedSlack_m", kSeePlacedSlack_m, "m",
-     "the tag kept whole in the image with this to spare: the arm's 3 cm encoder bound and the "
-     "magnets' 2 cm pull"},
-    {"kSeePlacedApart_rad", kSeePlacedApart_rad, "rad",
-     "a view nearer in bearing to one tried sees the tag past the same faces"},
-    {"kTagCellMinPx", kTagCellMinPx, "count",
-     "pixels a tag cell at least: a cell sampled below twice aliases"}};
-
 constexpr int kReplaceRampCap = 3, kReplaceBridgeCap = 2, kFarLabelCap = 2, kLookCap = 2;
 
 const std::array<RecoveryPolicy, kRecoveryKinds> kPolicies = {{
@@ -453,10 +440,6 @@ const std::array<RecoveryPolicy, kConfirmKinds> kConfirmations = {{
      "a ramp released against its ledge: its bottom layer seen riding the ledge is set back "
      "against the edge fitted beside it",
      kRampAtLedgeCorrections, kRampAtLedge},
-    {"see_placed", U::kConfirmation, S::kConfirm,
-     "a placed piece not seen from its stance is looked at from a viewpoint whose downward "
-     "camera images its tag whole, and judged against its target as from the stance",
-     kSharedCap, kSeePlaced},
 }};
 
 }  // namespace

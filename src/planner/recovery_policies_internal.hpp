@@ -78,9 +78,8 @@ enum class ConfirmKind : std::uint8_t {
   kLookOnArrival,
   kDrift,
   kRampAtLedge,
-  kSeePlaced,
 };
-inline constexpr std::size_t kConfirmKinds = 11;
+inline constexpr std::size_t kConfirmKinds = 10;
 
 /** How a policy is taken. */
 enum class PolicyUse : std::uint8_t {

@@ -445,54 +445,5 @@ TEST(ScriptedPolicy, ARampRefusedByItsLedgeIsSetBackAndReleasedAgainWithoutRecov
   ExpectCompletedAsTheWorldConfirms(dut);
 }
 
-/** The errors the mission log states for the placements of piece @p tag, in order. */
-std::vector<double> PlacementErrorsOf(const nlohmann::json& log, int tag) {
-  const std::regex placed("^placed " + std::to_string(tag) + R"( at .*\(error ([0-9.]+) m,)");
-  std::vector<double> out;
-  for (const auto& e : Events(log, "piece")) {
-    const std::string summary = e["summary"];
-    std::smatch m;
-    if (std::regex_search(summary, m, placed)) out.push_back(std::stod(m[1]));
-  }
-  return out;
-}
-
-// Experiment II with recovery off, the bridge's first wedge set down 4 cm along the table from
-// where the arm put it (a placement error beyond the 3 cm a first piece is allowed, as
-// hardware.encoder_miscalibration): its tag, on the incline, faces away from the placing stance,
-// so the stance's frames do not show it. see_placed looks at it from a viewpoint whose downward
-// camera images its tag whole, sees it off its target, and it is placed again (retry_place, a
-// correction of the normal loop); the bridge is built, set across the gap and crossed. Without
-// the look the wedge is taken to be where it was sent, the block goes down 4 cm from it, the
-// magnets do not join them, and the bridge is lifted without it.
-TEST(ScriptedPolicy, APlacedWedgeItsStanceDoesNotSeeIsLookedAtFromAViewpointAndPlacedAgain) {
-  const ScriptedRun dut = RunScripted(
-      "experiment2.yaml",
-      "  - {kind: displace_piece, piece: wedge_b, when: placement, n: 1, move: [0.04, 0, 0]}\n",
-      {"--no-recovery"});
-  ASSERT_TRUE(dut.log.is_object()) << dut.cli.out << dut.cli.err;
-  ExpectOnlyTheScriptedFault(dut.log, "hardware.encoder_miscalibration");
-  const std::vector<std::string> looks = ConfirmationsOf(dut.log, "see_placed");
-  ASSERT_GE(looks.size(), 1u);
-  EXPECT_NE(looks[0].find("placed piece 2 not seen from the stance; look at it from"),
-            std::string::npos)
-      << looks[0];
-  // seen from the viewpoint off by the displacement, then placed again within tolerance
-  const std::vector<double> errors = PlacementErrorsOf(dut.log, 2);
-  ASSERT_GE(errors.size(), 2u);
-  EXPECT_GT(errors[0], 0.03);
-  EXPECT_LT(errors.back(), 0.03);
-  int again = 0;
-  for (const auto& e : Events(dut.log, "note")) {
-    const std::string summary = e["summary"];
-    if (summary.rfind("correction (retry_place): piece 2", 0) == 0) ++again;
-  }
-  EXPECT_EQ(again, static_cast<int>(errors.size()) - 1);
-  EXPECT_TRUE(Events(dut.log, "recovery").empty());
-  testing::ExpectTheBridgeOnTheTables(dut.log);
-  EXPECT_GE(StructureEvents(dut.log, "crossed bridge-160"), 1);
-  ExpectCompletedAsTheWorldConfirms(dut);
-}
-
 }  // namespace
 }  // namespace rampart
