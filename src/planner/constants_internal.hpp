@@ -148,8 +148,11 @@ constexpr double kLedgeSlide_m = 0.02;
 constexpr int kArrivalLookSteps = 8;
 constexpr double kLedgeView_m = 0.90;  // a platform's ledge is looked at again from this far
 constexpr int kLedgeViewFrames = 6;    // fresh frames fused for that look
-constexpr double kLedgeRelookMax_m =
-    0.12;                            // a fresh edge farther than this from the map's is not taken
+// a fresh edge farther than this from the map's is not taken: the estimate drifts up to 10 cm
+// and 9 deg between the map's look and the placement (the reconfiguration's and the carry's
+// turns, no tag of the world in view), and the edge's fit adds a cell; FitLedgeEdge searches
+// 0.25 m either side of the map's edge, and nothing else at the top's height lies that near
+constexpr double kLedgeRelookMax_m = 0.20;
 constexpr double kGapView_m = 0.80;  // a gap is looked at again from this far before its middle
 constexpr int kGapViewFrames = 6;    // fresh frames fused for that look
 constexpr double kGapRemeasureTol_m = 0.02;

@@ -265,7 +265,7 @@ Result<std::optional<Pose2>> Executor::RelocalizeLedge(const Pose2& mapped) {
 
 /** A ledge with no landmark (a platform's side, not Experiment I's drawers), located again
  * before the carried ramp is set against it: no tag is in view while the ramp is carried, and
- * the estimate drifts 3-5 cm in the minutes since the map located the ledge (the ramp's top
+ * the estimate drifts 3-10 cm in the minutes since the map located the ledge (the ramp's top
  * was set 8 cm short of a platform, and the climb met the drop). The robot looks at the edge
  * from kLedgeView_m before it along the feature's axis, in kLedgeViewFrames fresh front frames
  * fused into a map of their own (FreshFrontMap), and fits the edge there (FitLedgeEdge) at the

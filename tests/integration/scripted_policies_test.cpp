@@ -445,5 +445,29 @@ TEST(ScriptedPolicy, ARampRefusedByItsLedgeIsSetBackAndReleasedAgainWithoutRecov
   ExpectCompletedAsTheWorldConfirms(dut);
 }
 
+// ramp-and-bridge with recovery off, the wheels slipping 16 cm sideways, unseen by odometry, as the
+// drive that carries the assembled ramp to where platform A's face is looked at again sets off:
+// the estimate is then 14 cm off across the face. The fresh frames show the face 14 cm from the
+// map's edge (within kLedgeRelookMax_m), the ramp is set against the face as seen, and the climb
+// reaches the top. A bound under the drift keeps the map's edge: the ramp is set 14 cm short and
+// the climb meets the face.
+TEST(ScriptedPolicy, ARampCarriedWithTheEstimateDriftedIsSetAtTheFaceSeenAgain) {
+  const ScriptedRun dut =
+      RunScripted("ramp-and-bridge.yaml",
+                  "  - {kind: wheel_slip, drive: 1, carrying: [ramp_low, ramp_block, ramp_high], "
+                  "move: [0, 0.16, 0]}\n",
+                  {"--no-recovery"});
+  ASSERT_TRUE(dut.log.is_object()) << dut.cli.out << dut.cli.err;
+  ExpectOnlyTheScriptedFault(dut.log, "navigation.drift");
+  int seen_again = 0;
+  for (const auto& e : Events(dut.log, "perception")) {
+    const std::string summary = e["summary"];
+    if (summary.rfind("ledge seen again", 0) == 0) ++seen_again;
+  }
+  EXPECT_EQ(seen_again, 1);
+  EXPECT_TRUE(Events(dut.log, "recovery").empty());
+  EXPECT_GE(StructureEvents(dut.log, "climbed ramp-160"), 1);
+}
+
 }  // namespace
 }  // namespace rampart
