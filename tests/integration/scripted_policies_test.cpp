@@ -445,17 +445,17 @@ TEST(ScriptedPolicy, ARampRefusedByItsLedgeIsSetBackAndReleasedAgainWithoutRecov
   ExpectCompletedAsTheWorldConfirms(dut);
 }
 
-// ramp-and-bridge with recovery off, the wheels slipping 16 cm sideways, unseen by odometry, as the
-// drive that carries the assembled ramp to where platform A's face is looked at again sets off:
-// the estimate is then 14 cm off across the face. The fresh frames show the face 14 cm from the
-// map's edge (within kLedgeRelookMax_m), the ramp is set against the face as seen, and the climb
-// reaches the top. A bound under the drift keeps the map's edge: the ramp is set 14 cm short and
-// the climb meets the face.
+// ramp-and-bridge with recovery off, the wheels slipping 14 cm away from platform A's face, unseen
+// by odometry, on the drive that carries the assembled ramp to where the face is looked at again
+// (11 cm ahead and 8.6 cm to the left as the robot heads 52 deg: all of it along the face's
+// normal). The fresh frames show the face 14 cm beyond the map's edge (within kLedgeRelookMax_m),
+// the ramp is set against the face as seen, and the climb reaches the top. A bound under the
+// drift keeps the map's edge: the ramp is set 14 cm short and the climb meets the face.
 TEST(ScriptedPolicy, ARampCarriedWithTheEstimateDriftedIsSetAtTheFaceSeenAgain) {
   const ScriptedRun dut =
       RunScripted("ramp-and-bridge.yaml",
                   "  - {kind: wheel_slip, drive: 1, carrying: [ramp_low, ramp_block, ramp_high], "
-                  "move: [0, 0.16, 0]}\n",
+                  "move: [0.11, 0.086, 0], after_s: 4.0}\n",
                   {"--no-recovery"});
   ASSERT_TRUE(dut.log.is_object()) << dut.cli.out << dut.cli.err;
   ExpectOnlyTheScriptedFault(dut.log, "navigation.drift");
@@ -467,6 +467,7 @@ TEST(ScriptedPolicy, ARampCarriedWithTheEstimateDriftedIsSetAtTheFaceSeenAgain) 
   EXPECT_EQ(seen_again, 1);
   EXPECT_TRUE(Events(dut.log, "recovery").empty());
   EXPECT_GE(StructureEvents(dut.log, "climbed ramp-160"), 1);
+  ExpectCompletedAsTheWorldConfirms(dut);
 }
 
 }  // namespace
