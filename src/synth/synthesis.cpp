@@ -285,6 +285,13 @@ class Solver {
     return best;
   }
 
+  /** Each level's fixpoint starts again from all of its states, so the iterations add up over
+   * the levels: with 32 levels (moving_obstacle 48x48_19, 5 bits) 352 iterations against 52 in
+   * one fixpoint, more than the slices save; with 4 to 16 levels they gained. Two levels (a
+   * Boolean that is never reset) gain nothing to pay the second fixpoint's start with
+   * (factory_assembly 7x5_2_0 took 3× longer; docs/PERFORMANCE.md). */
+  static constexpr std::size_t kMaxLevelBits = 4;
+
   /**
    * The safety game level by level of a word c that never decreases (MonotoneWord): a state with
    * c = v moves only to states with c ≥ v, so W ∧ (c = v) = νZ. (c = v) ∧ cox((Z ∨ W_{>v})'), with
@@ -293,13 +300,6 @@ class Solver {
    * as that level needs. Early termination: the initial condition is checked against the levels
    * solved, the current iterate, and every state of the levels below (an over-approximation).
    */
-  /** Each level's fixpoint starts again from all of its states, so the iterations add up over
-   * the levels: with 32 levels (moving_obstacle 48x48_19, 5 bits) 352 iterations against 52 in
-   * one fixpoint, more than the slices save; with 4 to 16 levels they gained. Two levels (a
-   * Boolean that is never reset) gain nothing to pay the second fixpoint's start with
-   * (factory_assembly 7x5_2_0 took 3× longer; docs/PERFORMANCE.md). */
-  static constexpr std::size_t kMaxLevelBits = 4;
-
   bool RunSafetyByLevels(const std::vector<int>& word, bool early, SynthesisStats* stats) {
     const int n = static_cast<int>(word.size());
     stats->monotone_levels = 1 << n;

@@ -51,6 +51,15 @@ int StructureEvents(const nlohmann::json& log, const std::string& part) {
   return n;
 }
 
+/** How many events of kind @p kind have a summary starting with @p prefix. */
+int EventsStartingWith(const nlohmann::json& log, const std::string& kind,
+                       const std::string& prefix) {
+  int n = 0;
+  for (const auto& e : Events(log, kind))
+    n += std::string(e["summary"]).rfind(prefix, 0) == 0 ? 1 : 0;
+  return n;
+}
+
 /** The shift along the gap's axis a felt_edge event states ("felt +0.086 m along"). */
 double FeltShift(const std::string& summary) {
   const std::regex shift(R"(felt ([-+0-9.]+) m along the gap's axis)");
@@ -419,11 +428,7 @@ TEST(ScriptedPolicy, ARampRefusedByItsLedgeIsSetBackAndReleasedAgainWithoutRecov
       {"--no-recovery"});
   ASSERT_TRUE(dut.log.is_object()) << dut.cli.out << dut.cli.err;
   ExpectOnlyTheScriptedFault(dut.log, "navigation.drift");
-  int backed_off = 0;
-  for (const auto& e : Events(dut.log, "note")) {
-    const std::string summary = e["summary"];
-    if (summary.rfind("correction (ramp_back_off)", 0) == 0) ++backed_off;
-  }
+  const int backed_off = EventsStartingWith(dut.log, "note", "correction (ramp_back_off)");
   // 1.5 cm into the face: two steps of 1 cm (the first leaves 0.5 cm in)
   EXPECT_GE(backed_off, 1);
   EXPECT_LE(backed_off, 3);
@@ -459,12 +464,7 @@ TEST(ScriptedPolicy, ARampCarriedWithTheEstimateDriftedIsSetAtTheFaceSeenAgain) 
                   {"--no-recovery"});
   ASSERT_TRUE(dut.log.is_object()) << dut.cli.out << dut.cli.err;
   ExpectOnlyTheScriptedFault(dut.log, "navigation.drift");
-  int seen_again = 0;
-  for (const auto& e : Events(dut.log, "perception")) {
-    const std::string summary = e["summary"];
-    if (summary.rfind("ledge seen again", 0) == 0) ++seen_again;
-  }
-  EXPECT_EQ(seen_again, 1);
+  EXPECT_EQ(EventsStartingWith(dut.log, "perception", "ledge seen again"), 1);
   EXPECT_TRUE(Events(dut.log, "recovery").empty());
   EXPECT_GE(StructureEvents(dut.log, "climbed ramp-160"), 1);
   ExpectCompletedAsTheWorldConfirms(dut);
