@@ -83,6 +83,14 @@ std::vector<int> ForceOrder(const Specification& spec, int iterations = 40);
 std::vector<int> WordInterleavedOrder(const Specification& spec, const std::vector<int>& first_bit,
                                       int iterations = 40);
 
+/**
+ * The grouped static order of the encoding bits: each word (as in WordInterleavedOrder) kept
+ * together, most significant bit first, the words ordered by the mean position of their variables
+ * in the FORCE order of the variables (ForceOrder).
+ */
+std::vector<int> WordGroupedOrder(const Specification& spec, const std::vector<int>& first_bit,
+                                  int iterations = 40);
+
 class FormulaEncoder {
  public:
   /** @p first_bit: per variable of @p spec, the layout index of its first encoding bit (its bits
@@ -125,8 +133,8 @@ class SymbolicGame {
   const Specification& spec() const { return spec_; }
   const std::vector<EncodingBit>& bits() const { return bits_; }
 
-  /** The two static orders (docs/synth.md): words interleaved, or each variable's bits kept
-   * together; both level → variable, both FORCE-ordered. */
+  /** The two static orders (docs/synth.md): words interleaved, or each word's bits kept
+   * together (most significant first); both level → variable, both FORCE-ordered. */
   enum class Order { kInterleaved, kGrouped };
   /** Whether both static orders were computed and differ (the order probe can choose). */
   bool HasAlternativeOrder() const {
@@ -136,6 +144,9 @@ class SymbolicGame {
   /** Moves every live BDD to @p o (requires HasAlternativeOrder()). */
   void UseOrder(Order o);
   int num_bits() const { return static_cast<int>(bits_.size()); }
+  /** The words of the specification (as in WordInterleavedOrder): per word, its encoding bits,
+   * least significant first. */
+  std::vector<std::vector<int>> Words() const;
   BddManager& manager() { return *mgr_; }
 
   static int Cur(int bit) { return 2 * bit; }

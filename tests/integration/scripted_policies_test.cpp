@@ -51,6 +51,15 @@ int StructureEvents(const nlohmann::json& log, const std::string& part) {
   return n;
 }
 
+/** How many events of kind @p kind have a summary starting with @p prefix. */
+int EventsStartingWith(const nlohmann::json& log, const std::string& kind,
+                       const std::string& prefix) {
+  int n = 0;
+  for (const auto& e : Events(log, kind))
+    n += std::string(e["summary"]).rfind(prefix, 0) == 0 ? 1 : 0;
+  return n;
+}
+
 /** The shift along the gap's axis a felt_edge event states ("felt +0.086 m along"). */
 double FeltShift(const std::string& summary) {
   const std::regex shift(R"(felt ([-+0-9.]+) m along the gap's axis)");
@@ -419,11 +428,7 @@ TEST(ScriptedPolicy, ARampRefusedByItsLedgeIsSetBackAndReleasedAgainWithoutRecov
       {"--no-recovery"});
   ASSERT_TRUE(dut.log.is_object()) << dut.cli.out << dut.cli.err;
   ExpectOnlyTheScriptedFault(dut.log, "navigation.drift");
-  int backed_off = 0;
-  for (const auto& e : Events(dut.log, "note")) {
-    const std::string summary = e["summary"];
-    if (summary.rfind("correction (ramp_back_off)", 0) == 0) ++backed_off;
-  }
+  const int backed_off = EventsStartingWith(dut.log, "note", "correction (ramp_back_off)");
   // 1.5 cm into the face: two steps of 1 cm (the first leaves 0.5 cm in)
   EXPECT_GE(backed_off, 1);
   EXPECT_LE(backed_off, 3);
@@ -442,6 +447,26 @@ TEST(ScriptedPolicy, ARampRefusedByItsLedgeIsSetBackAndReleasedAgainWithoutRecov
   EXPECT_LT(top_x, 1.10);
   EXPECT_GT(top_x, 1.10 - 0.03);
   EXPECT_GE(StructureEvents(dut.log, "climbed ramp-240"), 1);
+  ExpectCompletedAsTheWorldConfirms(dut);
+}
+
+// ramp-and-bridge with recovery off, the wheels slipping 14 cm away from platform A's face, unseen
+// by odometry, on the drive that carries the assembled ramp to where the face is looked at again
+// (11 cm ahead and 8.6 cm to the left as the robot heads 52 deg: all of it along the face's
+// normal). The fresh frames show the face 14 cm beyond the map's edge (within kLedgeRelookMax_m),
+// the ramp is set against the face as seen, and the climb reaches the top. A bound under the
+// drift keeps the map's edge: the ramp is set 14 cm short and the climb meets the face.
+TEST(ScriptedPolicy, ARampCarriedWithTheEstimateDriftedIsSetAtTheFaceSeenAgain) {
+  const ScriptedRun dut =
+      RunScripted("ramp-and-bridge.yaml",
+                  "  - {kind: wheel_slip, drive: 1, carrying: [ramp_low, ramp_block, ramp_high], "
+                  "move: [0.11, 0.086, 0], after_s: 4.0}\n",
+                  {"--no-recovery"});
+  ASSERT_TRUE(dut.log.is_object()) << dut.cli.out << dut.cli.err;
+  ExpectOnlyTheScriptedFault(dut.log, "navigation.drift");
+  EXPECT_EQ(EventsStartingWith(dut.log, "perception", "ledge seen again"), 1);
+  EXPECT_TRUE(Events(dut.log, "recovery").empty());
+  EXPECT_GE(StructureEvents(dut.log, "climbed ramp-160"), 1);
   ExpectCompletedAsTheWorldConfirms(dut);
 }
 
