@@ -214,16 +214,20 @@ TEST(ScriptedPolicy, ARampSetRidingUpItsLedgeIsSetBackAgainstTheEdgeAndClimbed) 
   EXPECT_NE(confirmed[0].find("rides its ledge"), std::string::npos) << confirmed[0];
   EXPECT_NE(confirmed[0].find("back along its axis"), std::string::npos) << confirmed[0];
   EXPECT_EQ(StructureEvents(dut.log, "ramp-80 set back"), 1);
-  // the wedge truly on the floor, its top short of the platform's face (y = -0.45) by no more
-  // than the 3 cm the wheels bridge
+  // the wedge truly on the floor, facing one of the platform's two side faces (y = -0.45 and
+  // y = +0.45, alike by symmetry: characterization's matches at either serve), its top short of
+  // that face by no more than the 3 cm the wheels bridge
   ASSERT_FALSE(dut.log["timeline"].empty());
   const auto& pieces = dut.log["timeline"].back()["pieces"];
   ASSERT_EQ(pieces.size(), 1u);
   const auto& pose = pieces[0]["pose"];
   EXPECT_NEAR(double(pose[2]), 0.0, 1e-6);
   const double top_y = double(pose[1]) + 0.04 * std::sin(double(pose[5]));
-  EXPECT_LT(top_y, -0.45);
-  EXPECT_GT(top_y, -0.45 - 0.03);
+  const double face_y = top_y < 0 ? -0.45 : 0.45;
+  EXPECT_GT(std::abs(std::sin(double(pose[5]))), 0.95) << "the ramp faces a side face";
+  EXPECT_LT(std::sin(double(pose[5])) * face_y, 0) << "the ramp's top is toward its face";
+  EXPECT_GT(std::abs(top_y), 0.45);
+  EXPECT_LT(std::abs(top_y), 0.45 + 0.03);
   EXPECT_GE(StructureEvents(dut.log, "climbed ramp-80"), 1);
   ExpectCompletedAsTheWorldConfirms(dut);
 }
