@@ -743,22 +743,20 @@ void Simulator::DoPlace(const Pose2& target_est) {
     if (q.assembly == a) q.z_bottom_m = base + (q.z_bottom_m - 0.01);
   }
   world_.Rebuild();
-  // refuse a placement into a solid (the structure would intersect something)
+  // refuse a placement into a solid (the structure would intersect something): the footprints'
+  // separating-axis test, each shrunk by kPlaceContact_m on every side, so a piece set up to
+  // 2 kPlaceContact_m (one placement sigma, 4 mm) into what it is set against is taken to rest
+  // flush with it (the gripper's release lets it be pushed back by the face it meets), while a
+  // solid thinner than the piece passing under its footprint between its corners (a drawer's
+  // front, 1-2 cm) is refused
+  constexpr double kPlaceContact_m = 0.002;
   for (const Solid& s : world_.solids()) {
     if (s.piece >= 0 && world_.state().pieces[s.piece].assembly == a) continue;
     for (const Solid& t : world_.solids()) {
       if (t.piece < 0 || world_.state().pieces[t.piece].assembly != a) continue;
       const bool z_overlap = s.z_top_m() > t.z_bottom_m + 2e-3 && t.z_top_m() > s.z_bottom_m + 2e-3;
       if (!z_overlap) continue;
-      // a coarse footprint test: centre distance against half diagonals
-      const double reach = 0.5 * std::hypot(s.size_m.x(), s.size_m.y()) + 0.5 * 0.08 * 0.9;
-      if ((s.center - t.center).norm() >= reach) continue;
-      bool inside = false;
-      for (const auto& c : t.FootprintCorners()) {
-        const Position2 pt = t.center + 0.9 * (c - t.center);
-        if (s.TopAt(pt)) inside = true;
-      }
-      if (s.TopAt(t.center)) inside = true;
+      const bool inside = FootprintsOverlap(s, t, kPlaceContact_m);
       if (inside) {
         world_.mutable_state().pieces = backup;
         world_.Rebuild();

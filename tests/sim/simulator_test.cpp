@@ -162,6 +162,36 @@ TEST(Simulator, PicksUpAndPlacesAPieceWhereTheRobotBelievesTheTargetIs) {
   EXPECT_EQ(dut.RunToCompletion(planner::Place{target}).failure, FailureReason::kNotCarrying);
 }
 
+// A block set down straddling a wall 1 cm thick that passes under its footprint between its
+// centre and its corners (as a drawer's front does under a wedge set into it) is refused and stays
+// in the gripper; the same block set with its face 6 mm short of the wall is placed. The target is
+// given where the robot believes the true point is, so only the arm's placement error (4 mm, 1.5
+// deg) stands between the piece and the wall.
+TEST(Simulator, RefusesAPlacementOntoAThinWallBetweenThePiecesCornersButNotBesideIt) {
+  for (const double wall_x : {0.52, 0.551}) {
+    SCOPED_TRACE(fmt::format("wall's centre at x {}", wall_x));
+    Scenario s = Parse(ScenarioText(
+        fmt::format(
+            "    - {{type: block, name: b, center: [0.45, 0], tag: 7}}\n"
+            "    - {{type: wall, name: thin, center: [{}, 0.12], size: [0.01, 0.3, 0.2]}}\n",
+            wall_x),
+        "{pose: [0.2, 0, 0], modules: 3}"));
+    Simulator dut(s);
+    ASSERT_TRUE(dut.RunToCompletion(planner::PickUp{7}).succeeded());
+    const Pose2 truth(0.5, 0.12, 0.0);
+    const Pose2 target = dut.EstimatedPose().pose * dut.TruePose().Inverse() * truth;
+    const BehaviourStatus status = dut.RunToCompletion(planner::Place{target});
+    if (wall_x < 0.54) {
+      EXPECT_EQ(status.failure, FailureReason::kPlacementBlocked) << status.message;
+      EXPECT_EQ(dut.State().carried_tag, 7);
+    } else {
+      ASSERT_TRUE(status.succeeded()) << status.message;
+      EXPECT_EQ(dut.State().carried_tag, -1);
+      EXPECT_LT((dut.world().state().pieces[0].center - truth.translation()).norm(), 0.015);
+    }
+  }
+}
+
 // planner::Place's rule: a joined structure is placed by its lowest-tagged piece, whatever the
 // scenario's order of the pieces and whichever piece was grasped.
 TEST(Simulator, PlacesAJoinedStructureByItsLowestTaggedPiece) {
