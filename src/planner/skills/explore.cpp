@@ -165,7 +165,10 @@ MaybeEnd Executor::Find(const TaskGoal& g) {
  * the search's failure standing (a surface a ramp reaches could be climbed to look from). */
 std::optional<std::string> Executor::HiddenSurfacesUnclimbable() {
   const double z0 = robot_.EstimatedPose().z_m;
-  const double camera = sensors_.CaptureFront().world_from_camera.translation().z() - z0;
+  // the front camera's height as the last frame placed it (every look around captured one)
+  const std::optional<Eigen::Vector3d>& origin = belief_.last_front_origin();
+  if (!origin) return std::nullopt;
+  const double camera = origin->z() - z0;
   const map::ElevationMap m = WorkingMap();
   // known cells by 1 cm level above the robot's ground, from the hidden band up
   const double low = camera - kHiddenTopBelowCamera_m;
