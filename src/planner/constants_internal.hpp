@@ -132,7 +132,11 @@ constexpr int kReplans = 2;
 // accept_joint: a piece seen this close to flush against its seen neighbour was joined by the
 // magnets (their pull reaches 2 cm; each of the two sightings errs by up to 2 cm)
 constexpr double kJointSeenTol_m = 0.04;
-constexpr double kFeltFront_m = 0.05;     // a drive stopped at a drop: the edge this far ahead
+// a drive stopped at a drop: the edge this far ahead of the pose. The drop is sensed 5 mm before
+// the sensor module's front (4.5 cm ahead), and the wheels bridge 1.5 cm either side of that
+// point: the robot stops once the whole span is past the edge, 3.5 cm ahead, or up to 4 mm later
+// (the last control step)
+constexpr double kFeltFront_m = 0.037;
 constexpr double kMagnetSpare_m = 0.003;  // a piece is sent this far off flush (magnets close it)
 /** The arm's bias learnt from re-perceived placements is applied only where its running mean lies
  * beyond kArmBiasSigmas standard errors of what the placement's own noise gives: the arm's 4 mm

@@ -168,7 +168,9 @@ constexpr P kFeltEdge[] = {
     {"kFeltEdgeWindow_m", kFeltEdgeWindow_m, "m",
      "a camera mounted up to 5 cm off along its axis shifts both edges as much and the map "
      "widens the gap up to 2 cm: the near edge up to 7-8 cm off, 2 cm kept beyond"},
-    {"kFeltFront_m", kFeltFront_m, "m", "a drive stopped at a drop: the edge this far ahead"},
+    {"kFeltFront_m", kFeltFront_m, "m",
+     "a drive stopped at a drop: the edge this far ahead (the module's front and the 5 mm probe, "
+     "less the 1.5 cm the wheels bridge, plus up to 4 mm of the last step)"},
     {"noise floor", 0.015, "m", "less is the map's cell noise, not the camera's mounting"}};
 constexpr P kFeltEdgeCorrected[] = {
     {"kFeltCorrectionMin_m", kFeltCorrectionMin_m, "m",
