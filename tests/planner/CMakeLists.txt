@@ -8,6 +8,6 @@ rampart_add_test(planner_tests
   LABELS planner)
 # Missions that end in known ways, in the simulator: their typed end reasons.
 rampart_add_test(planner_end_reason_tests
-  SOURCES end_reason_test.cpp
+  SOURCES end_reason_test.cpp felt_front_test.cpp
   DEPS rampart::sim_mission rampart::sim rampart::planner
   LABELS planner)
