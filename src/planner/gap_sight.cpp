@@ -148,9 +148,8 @@ Result<std::optional<Pose2>> Executor::SightGap(const Design& d, const Pose2& fe
   // the fresh frames show both edges by the one camera, its width unbiased by the mounting
   // A camera bias read before building against the felt edge (@p narrowed_m: the gap taken that
   // much narrower, the bridge half that nearer) is checked too: the felt edge was felt minutes
-  // before, in another estimate, and the wheels stop with the edge nearer than kFeltFront_m, so
-  // the bias may be under-read (+1.6 cm read for a camera mounted 5 cm long). The trigger is
-  // the width as measured, the shift what the bridge's centring still lacks (SightGapNarrower)
+  // before, in another estimate, so the bias may be under-read. The trigger is the width as
+  // measured, the shift what the bridge's centring still lacks (SightGapNarrower)
   const double narrower =
       felt ? SightGapNarrower(width_m, narrowed_m, width, kSightGapNarrower_m) : 0.0;
   const double shift = std::abs(along) > kSightGapAlong_m ? along
