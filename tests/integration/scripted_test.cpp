@@ -203,27 +203,31 @@ TEST(ScriptedCamera, AGapReadWideByACameraMountedLongIsRecalibratedAndBridged) {
 
 // Experiment II, the camera 5 cm long, and the wheels slipping 3.5 cm back, unseen by odometry,
 // as the robot goes to look at the gap before building: the working map (the felt near edge, the
-// camera's far edge) still reads the gap wider than it is, and the bridge centred from the felt
-// edge would go too far. The fresh frames before the release, both edges by the one camera, show
-// it narrower by more than 4 cm: the bridge goes nearer, by half the excess (sight_gap), rests on
-// both tables and is crossed.
-TEST(ScriptedCamera, ABridgeGoesNearerByHalfWhatTheMapReadTheGapTooWide) {
+// camera's far edge) reads the gap wider than it is. The camera is checked against the felt edge
+// (recalibrate_camera): the bias it learns takes in the camera's 5 cm and the slip's 3.5 cm
+// (the felt edge was felt before the slip), and the fresh frames before the release, corrected
+// by it, show the gap within the bridge's rests of where it is sent: the bridge rests on both
+// tables and is crossed. (`sight_gap`'s move nearer by half a width read too wide,
+// SightGapNarrower, has its unit test in gap_perception_test.cpp.)
+TEST(ScriptedCamera, AGapReadTooWideByACameraMountedLongAfterASlipIsBridgedOnTheTables) {
   const ScriptedRun dut =
       RunScripted("experiment2.yaml",
                   "  - {kind: camera_mount, along: 0.05}\n"
                   "  - {kind: wheel_slip, drive: 4, after_s: 60, move: [-0.035, 0, 0]}\n");
   ASSERT_TRUE(dut.log.is_object()) << dut.cli.out << dut.cli.err;
   EXPECT_EQ(Events(dut.log, "fault").size(), 2u);
-  ASSERT_GE(Confirmations(dut.log, "sight_gap"), 1);
-  // the move the fresh frames set the target by: "(turned T deg, A m along, slid S m)"
-  const std::regex moved(R"(\(turned [-+0-9.]+ deg, ([-+0-9.]+) m along, slid [-+0-9.]+ m\))");
-  double along = 0;
+  ASSERT_GE(Recoveries(dut.log, "recalibrate_camera"), 1);
+  // "front camera recalibrated by the felt edge: it maps +B m along its axis"
+  const std::regex learnt(R"(it maps \+([0-9.]+) m along its axis)");
+  double bias = 0;
   for (const auto& e : Events(dut.log, "perception")) {
     std::smatch m;
     const std::string text = e["summary"];
-    if (std::regex_search(text, m, moved)) along = std::stod(m[1]);
+    if (std::regex_search(text, m, learnt)) bias = std::stod(m[1]);
   }
-  EXPECT_LT(along, 0.0) << "the bridge went nearer than the working map sent it";
+  EXPECT_GT(bias, 0.05 - 0.015) << "the camera's 5 cm";
+  EXPECT_LT(bias, 0.05 + 0.035 + 0.015) << "at most the camera's and the slip's";
+  ASSERT_GE(Confirmations(dut.log, "sight_gap"), 1);
   ExpectTheBridgeOnTheTables(dut.log);
   EXPECT_TRUE(AnySummary(dut.log, "structure", "crossed bridge-160"));
   ExpectCompletedAsTheWorldConfirms(dut);
