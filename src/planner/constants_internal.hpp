@@ -254,6 +254,9 @@ constexpr int kRampAtLedgeCorrections = 2;
  * module's front half-length 3.5 cm, the 1.5 cm the wheels span ahead of it, the 0.5 cm probe and
  * about a tick of travel, 0.5 cm: 6 cm in all). */
 constexpr double kStepFront_m = 0.06;
+// the sensor module's front half (paper: a 9 cm module, the robot's pose at its centre): the
+// wheels' support point this far ahead of the pose
+constexpr double kSensorFrontHalf_m = 0.045;
 constexpr double kMaxRampShort_m = 0.15;           // felt_ledge: a ramp's top never further back
 constexpr double kBlockSide_m = 0.08;              // a block's side (paper: 80 mm cubes)
 constexpr double kSecondLook_m[2] = {1.25, 1.45};  // the drawer looked at again from these

@@ -151,6 +151,33 @@ MaybeEnd Executor::ClimbUnaided(const Plan& plan, int snap) {
   return {};
 }
 
+namespace {
+
+/** The height of @p d's top above its foot: a bridge leads to ground level with its foot, a
+ * ramp to its top piece's top face. */
+double RiseOf(const Design& d) {
+  if (d.kind == "bridge") return 0.0;
+  int levels = 0;
+  for (const Design::Piece& p : d.pieces) levels = std::max(levels, p.level + 1);
+  return levels * kBlockSide_m;
+}
+
+}  // namespace
+
+/** Confirmation after a traverse of @p d (lying at @p lies, its near piece's centre at @p x_min
+ * along its axis, its foot on ground @p foot_z) stopped: the robot stands where the traverse was
+ * going when its pose is past the structure's far end by the sensor module's front half (the
+ * wheels' support point off the structure) and level with the ground the structure leads to. The
+ * structure is 24-56 cm long and the estimate drifts a few cm over one crossing, so a robot still
+ * on or before it is never taken for past it. */
+bool Executor::PastFarEnd(const Design& d, const Pose2& lies, double x_min, double foot_z) const {
+  const PoseEstimate est = robot_.EstimatedPose();
+  const double along = (lies.Inverse() * est.pose).x();
+  const double far_end = x_min - 0.04 + d.length_m;
+  return along >= far_end + kSensorFrontHalf_m &&
+         std::abs(est.z_m - (foot_z + RiseOf(d))) <= options_.navigation.level_tolerance_m;
+}
+
 /** Uses the structure of belief link @p i (placed by Build): resolves its use action against
  * the library in the structure's environment (a bridge of its length, a ramp of its incline),
  * drives to its foot and crosses or climbs it. Before a bridge towards @p goal_color's zone,
@@ -204,6 +231,12 @@ MaybeEnd Executor::UseStructure(std::size_t i, const std::optional<std::string>&
       RAMPART_ASSIGN_OR_END(st, Execute(ClimbRamp{start, dist}, b.name, d.use_action));
     }
     if (st.succeeded()) break;
+    if (PastFarEnd(d, lies, x_min, foot_z)) {
+      Emit("note", fmt::format("{} stopped ({}) with the robot past the {}'s far end, level with "
+                               "the ground it leads to: the traverse is done",
+                               d.use_action, st.message, d.name));
+      break;
+    }
     if (!Recover(RetryOfTraverse(d.use_action), st.message) || attempt >= options_.max_retries) {
       return End(
           Outcome::kFailed, EndReason::kTraverseFailed,

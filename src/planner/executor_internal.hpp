@@ -601,6 +601,7 @@ class Executor {
                          const std::string& action);
   MaybeEnd BackDownRamp(const Pose2& start, double foot_z, const std::string& action);
   MaybeEnd ClimbUnaided(const Plan& plan, int snap);
+  bool PastFarEnd(const Design& d, const Pose2& lies, double x_min, double foot_z) const;
   MaybeEnd UseStructure(std::size_t i, const std::optional<std::string>& goal_color);
   Result<bool> UseJoinedWay(const std::string& action,
                             const std::optional<std::string>& goal_color);

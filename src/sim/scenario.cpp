@@ -594,7 +594,8 @@ class Parser {
         if (n["after_s"]) sf.after_s = NonNegative(n["after_s"], "after_s");
         move();
       } else if (kind == "lost_command") {
-        f_.RejectUnknownKeys(n, {"kind", "command", "reversing", "n", "after_s"});
+        f_.RejectUnknownKeys(
+            n, {"kind", "command", "reversing", "n", "after_s", "above_m", "after_m"});
         sf.kind = ScriptedFault::Kind::kLostCommand;
         sf.command = f_.Required<std::string>(n, "command");
         static const std::vector<std::string> kCommands = {
@@ -611,6 +612,8 @@ class Parser {
                          sf.command);
         sf.n = Count(n, "n");
         if (n["after_s"]) sf.after_s = NonNegative(n["after_s"], "after_s");
+        if (n["above_m"]) sf.above_m = NonNegative(n["above_m"], "above_m");
+        if (n["after_m"]) sf.after_m = NonNegative(n["after_m"], "after_m");
       } else if (kind == "missed_detection") {
         f_.RejectUnknownKeys(n, {"kind", "piece", "when", "n", "frames"});
         sf.kind = ScriptedFault::Kind::kMissedDetection;

@@ -212,6 +212,8 @@ void Simulator::ScriptCommand(const planner::BehaviourCommand& command) {
       continue;
     script_lost_at_s_ = time_s_ + f.after_s;
     script_lost_entry_ = static_cast<int>(k);
+    script_lost_from_z_ = z_;
+    script_lost_from_ = pose_.translation();
   }
 }
 

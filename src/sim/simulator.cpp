@@ -369,11 +369,18 @@ void Simulator::Tick() {
     Fail(planner::FailureReason::kLostCommand, "a command to a module was lost");
     return;
   }
-  if (script_lost_at_s_ && time_s_ >= *script_lost_at_s_) {
+  if (script_lost_at_s_ && time_s_ >= *script_lost_at_s_ &&
+      z_ - script_lost_from_z_ >= scenario_.script[script_lost_entry_].above_m &&
+      (pose_.translation() - script_lost_from_).norm() >=
+          scenario_.script[script_lost_entry_].after_m) {
     const ScriptedFault& f = scenario_.script[script_lost_entry_];
-    LogFault(FaultKind::kLostCommand,
-             fmt::format("scripted: {} command {}{} lost {:.1f} s in; the behaviour aborted",
-                         f.command, f.n, f.reversing ? " (reversing)" : "", f.after_s));
+    LogFault(
+        FaultKind::kLostCommand,
+        fmt::format("scripted: {} command {}{} lost {:.1f} s and {:.3f} m in, {:.3f} m above "
+                    "its start; the behaviour aborted",
+                    f.command, f.n, f.reversing ? " (reversing)" : "",
+                    time_s_ - (*script_lost_at_s_ - f.after_s),
+                    (pose_.translation() - script_lost_from_).norm(), z_ - script_lost_from_z_));
     Fail(planner::FailureReason::kLostCommand, "a command to a module was lost");
     return;
   }

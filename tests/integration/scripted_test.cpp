@@ -407,12 +407,33 @@ TEST(ScriptedLostCommand, ACrossingLostOnTheWayIsStartedAgainAndTheGoalReached) 
   ExpectCompletedAsTheWorldConfirms(dut);
 }
 
-// Experiment II, the crossing's command lost 15 s into its 23 s, the robot on the bridge's block,
-// 8 cm above the near table: no path is planned over a structure, so the robot reverses along the
-// bridge the way it came (back_off) and crosses again (retry_crossBridge). With recovery off the
-// run ends at the crossing.
+// Experiment II, the crossing's command lost 0.55 m into its 0.64 m, the robot past the bridge's
+// far end (0.44 m from the start) and down on the far table: the traverse is done where it
+// stands (no retry_crossBridge, no back_off), also with recovery off.
+TEST(ScriptedLostCommand, ACrossingLostPastTheBridgeIsDone) {
+  const std::string script =
+      "  - {kind: lost_command, command: crossBridge, after_s: 0.5, after_m: 0.55}\n";
+  for (const bool recovery : {true, false}) {
+    const ScriptedRun dut = RunScripted(
+        "experiment2.yaml", script,
+        recovery ? std::vector<std::string>{} : std::vector<std::string>{"--no-recovery"});
+    ASSERT_TRUE(dut.log.is_object()) << dut.cli.out << dut.cli.err;
+    ExpectOnlyTheScriptedFault(dut.log, "hardware.lost_command");
+    EXPECT_EQ(Recoveries(dut.log, "retry_crossBridge"), 0);
+    EXPECT_EQ(Recoveries(dut.log, "back_off"), 0);
+    EXPECT_TRUE(AnySummary(dut.log, "note", "past the bridge-160's far end"));
+    EXPECT_TRUE(AnySummary(dut.log, "structure", "crossed bridge-160"));
+    ExpectCompletedAsTheWorldConfirms(dut);
+  }
+}
+
+// Experiment II, the crossing's command lost once the robot is 6 cm up, on the bridge's block
+// (8 cm above the near table): no path is planned over a structure, so the robot reverses along
+// the bridge the way it came (back_off) and crosses again (retry_crossBridge). With recovery off
+// the run ends at the crossing.
 TEST(ScriptedLostCommand, ACrossingLostOnTheBridgeIsReversedOffItAndStartedAgain) {
-  const std::string script = "  - {kind: lost_command, command: crossBridge, after_s: 15.0}\n";
+  const std::string script =
+      "  - {kind: lost_command, command: crossBridge, after_s: 0.5, above_m: 0.06}\n";
   const ScriptedRun on = RunScripted("experiment2.yaml", script);
   ASSERT_TRUE(on.log.is_object()) << on.cli.out << on.cli.err;
   ExpectOnlyTheScriptedFault(on.log, "hardware.lost_command");

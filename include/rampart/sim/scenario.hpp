@@ -30,6 +30,8 @@
  *     - {kind: arm_bias, along: 0.03, yaw_deg: 8}
  *     - {kind: wheel_slip, drive: 2, move: [0.1, 0, 5]}
  *     - {kind: lost_command, command: climbRamp, reversing: true, n: 1, after_s: 1.0}
+ *     - {kind: lost_command, command: crossBridge, n: 1, above_m: 0.06}
+ *     - {kind: lost_command, command: crossBridge, n: 1, after_m: 0.55}
  *     - {kind: missed_detection, piece: w1, when: placement, n: 1, frames: 20}
  *   world_events:                         # the world changes while the robot works (WorldEvent)
  *     - {kind: appear, object: pink_zone, drive: 1, after_s: 5}
@@ -197,6 +199,12 @@ struct ScriptedFault {
   /** kWheelSlip: this long into the drive (at its end if shorter); kLostCommand: this long into
    * the behaviour (a behaviour that ends sooner is not affected) */
   double after_s = 0.5;
+  /** kLostCommand: lost only once the robot also stands this high (m) above where the command
+   * started (on a structure it climbs or crosses), after after_s; 0: at after_s */
+  double above_m = 0.0;
+  /** kLostCommand: lost only once the robot has also come this far (m, straight) from where the
+   * command started, after after_s; 0: at after_s */
+  double after_m = 0.0;
   /** kLostCommand: the command's name (planner::CommandName: drive, climbRamp, crossBridge,
    * climbLedge, descendLedge, pickUp, place, openDrawer, reconfigure, turn) */
   std::string command;

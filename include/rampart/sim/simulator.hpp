@@ -229,6 +229,8 @@ class Simulator final : public planner::RobotInterface, public planner::SensorIn
   int script_slip_entry_ = -1;
   std::optional<double> script_lost_at_s_;
   int script_lost_entry_ = -1;
+  double script_lost_from_z_ = 0.0;   ///< the robot's height as the scripted command started
+  Position2 script_lost_from_{0, 0};  ///< and where it stood
   /** Per world event: when it happens (once known), and whether it has. */
   std::vector<std::optional<double>> world_event_at_s_;
   std::vector<bool> world_event_done_;
