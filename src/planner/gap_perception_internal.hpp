@@ -154,18 +154,22 @@ struct GapEdgeFit {
  * (a hole of a sparse map at the edge moves a crossing by a cell). The fit counts only when each
  * edge was found on at least @p min_lines lines, both fit within @p max_rms_m and their directions
  * agree within @p max_disagree_rad (two straight parallel table edges: not a ragged or half-seen
- * gap). @returns nullopt otherwise.
+ * gap). @returns nullopt otherwise; then @p rough, when given, holds the two lines' fit whenever
+ * each was found on @p min_lines lines (where the gap lies, roughly: its RMS or its edges'
+ * directions refused it).
  */
 inline std::optional<GapEdgeFit> FitGapEdges(const map::ElevationMap& map, const Pose2& axis,
                                              double near_z, double far_z,
                                              std::vector<double> laterals = {}, int min_lines = 9,
                                              double max_rms_m = 0.01,
                                              double max_disagree_rad = 0.05, double reach_m = 0.30,
-                                             std::string* why = nullptr) {
+                                             std::string* why = nullptr,
+                                             std::optional<GapEdgeFit>* rough = nullptr) {
   auto refuse = [&](std::string reason) -> std::optional<GapEdgeFit> {
     if (why) *why = std::move(reason);
     return std::nullopt;
   };
+  if (rough) rough->reset();
   if (laterals.empty()) {
     for (int k = -6; k <= 6; ++k) laterals.push_back(0.02 * k);
   }
@@ -250,15 +254,9 @@ inline std::optional<GapEdgeFit> FitGapEdges(const map::ElevationMap& map, const
                   std::to_string(laterals.size()) + " lines, " + std::to_string(ln ? ln->used : 0) +
                   " and " + std::to_string(lf ? lf->used : 0) +
                   " kept on the near and far edges' lines");
-  if (ln->rms > max_rms_m || lf->rms > max_rms_m)
-    return refuse("the edges' lines fit to " + std::to_string(ln->rms) + " and " +
-                  std::to_string(lf->rms) + " m RMS");
+  GapEdgeFit g;
   // an edge crossing (x(l), l) runs along (dx/dl, 1): its normal is turned by -atan(dx/dl)
   const double tn = -std::atan(ln->b), tf = -std::atan(lf->b);
-  if (std::abs(tn - tf) > max_disagree_rad)
-    return refuse("the edges turned " + std::to_string(RadToDeg(tn)) + " and " +
-                  std::to_string(RadToDeg(tf)) + " deg");
-  GapEdgeFit g;
   g.turn_rad = 0.5 * (tn + tf);
   // where each line crosses the turned axis through the origin: near enough its value at 0
   // for the small turns this is used with (the offset is second order in the turn)
@@ -267,6 +265,14 @@ inline std::optional<GapEdgeFit> FitGapEdges(const map::ElevationMap& map, const
   g.near_lines = ln->used;
   g.far_lines = lf->used;
   g.rms_m = std::max(ln->rms, lf->rms);
+  if (rough) *rough = g;
+  if (ln->rms > max_rms_m || lf->rms > max_rms_m)
+    return refuse("the edges' lines fit to " + std::to_string(ln->rms) + " and " +
+                  std::to_string(lf->rms) + " m RMS");
+  if (std::abs(tn - tf) > max_disagree_rad)
+    return refuse("the edges turned " + std::to_string(RadToDeg(tn)) + " and " +
+                  std::to_string(RadToDeg(tf)) + " deg");
+  if (rough) rough->reset();  // confident: no rough fit
   return g;
 }
 

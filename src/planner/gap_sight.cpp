@@ -113,13 +113,43 @@ Result<std::optional<Pose2>> Executor::SightGap(const Design& d, const Pose2& fe
           "look at the gap",
           "no way to the viewpoint before the gap: the bridge goes where it was sent"));
   if (!seen) return std::nullopt;
-  const map::ElevationMap& fresh = *seen;
+  map::ElevationMap fresh = *seen;
   const double z0 = robot_.EstimatedPose().z_m;
   std::vector<double> beside;
   for (double o = -0.25; o <= 0.25 + 1e-9; o += 0.02) beside.push_back(o);
   std::string why;
-  const std::optional<GapEdgeFit> fit =
-      FitGapEdges(fresh, feature, z0, z0, beside, 8, kSightGapRms_m, kSightGapDisagree, 0.30, &why);
+  std::optional<GapEdgeFit> rough;
+  std::optional<GapEdgeFit> fit = FitGapEdges(fresh, feature, z0, z0, beside, 8, kSightGapRms_m,
+                                              kSightGapDisagree, 0.30, &why, &rough);
+  // the axis the fresh frames were aimed along: the gap's middle kGapView_m ahead
+  Pose2 aim = feature;
+  // perceive again: both edges found but not confidently, the gap's middle well along the axis
+  // from where the look was aimed (a slip unseen by odometry moved the estimate by as much), the
+  // far edge lies that much further from the camera (or the near one that much nearer) than the
+  // viewpoint was chosen for; the gap is looked at again from kGapView_m before where it roughly
+  // lies
+  if (!fit && rough && std::abs(0.5 * (rough->near_m + rough->far_m)) > kSightGapAlong_m &&
+      std::abs(0.5 * (rough->near_m + rough->far_m)) <= kSightGapFar_m) {
+    const Pose2 again = feature * Pose2(0.5 * (rough->near_m + rough->far_m), 0, 0);
+    Emit("note", fmt::format("the gap's edges were not fitted confidently ({}), the gap roughly "
+                             "{:+.3f} m along from where the look was aimed: look again from "
+                             "{:.2f} m before it",
+                             why, 0.5 * (rough->near_m + rough->far_m), kGapView_m));
+    RAMPART_ASSIGN_OR_END(
+        const std::optional<map::ElevationMap> second,
+        LookAtGap(again, ConfirmKind::kSightGap, sighted_gap_,
+                  fmt::format("before setting the {} down, see the gap at {} again from {:.2f} m "
+                              "before it",
+                              d.name, again.ToString(), kGapView_m),
+                  "look at the gap",
+                  "no way to the viewpoint before the gap: the bridge goes where it was sent"));
+    if (second) {
+      fresh = *second;
+      aim = again;
+      fit =
+          FitGapEdges(fresh, aim, z0, z0, beside, 8, kSightGapRms_m, kSightGapDisagree, 0.30, &why);
+    }
+  }
   if (!fit) {
     Emit("note", fmt::format("the gap's edges were not fitted confidently ({}): the {} goes "
                              "where it was sent",
@@ -127,7 +157,7 @@ Result<std::optional<Pose2>> Executor::SightGap(const Design& d, const Pose2& fe
     return std::nullopt;
   }
   const double width = fit->far_m - fit->near_m;
-  const double along = (feature.Inverse() * fit->Middle(feature)).x() + camera_shift_m;
+  const double along = (feature.Inverse() * fit->Middle(aim)).x() + camera_shift_m;
   if (std::abs(width - width_m) > kSightGapWidth_m || std::abs(along) > kSightGapFar_m) {
     Emit("note", fmt::format("the gap's edges fitted {:.3f} m apart, {:+.3f} m along from where "
                              "the {} was sent, not the {:.3f} m gap mapped: it goes there",
@@ -136,7 +166,7 @@ Result<std::optional<Pose2>> Executor::SightGap(const Design& d, const Pose2& fe
   }
   // along the edges nothing shows but where the gap ends to the sides (the tables' side
   // edges): the bridge keeps kGapSideRoom_m from them as gap_side_room keeps it on the map
-  const Pose2 square(feature.translation(), feature.yaw() + fit->turn_rad);
+  const Pose2 square(aim.translation(), aim.yaw() + fit->turn_rad);
   const double neg = FreshGapExtent(fresh, square, fit->near_m, fit->far_m, z0, -1.0);
   const double pos = FreshGapExtent(fresh, square, fit->near_m, fit->far_m, z0, 1.0);
   const double side = SideRoomShift(neg, pos);

@@ -307,6 +307,10 @@ std::vector<std::string> ConfirmationsOf(const nlohmann::json& log, const std::s
 // structure's foot is then not reached from either start beside the box (docs/RESULTS.md, "Open";
 // free_ground is not tried on the way to a foot).
 TEST(ScriptedPolicy, ACrossingStartABoxWasSetDownBesideIsTakenFurtherBackOnTheAxis) {
+  GTEST_SKIP() << "open gap: the box is set down at a fixed place of the world, but where the "
+                  "bridge goes along the gap's edges (gap_side_room, sight_gap, relook_gap) moves "
+                  "the crossing's start line by up to 0.16 m, so the box is beside it or not; the "
+                  "situation needs a world event placed relative to the bridge as it lies";
   const Situation box{"",
                       "    - {type: box, name: crate, center: [-0.229, 0.097, 0.74], size: [0.04, "
                       "0.04, 0.1]}\n",

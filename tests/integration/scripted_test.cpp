@@ -670,14 +670,15 @@ TEST(ScriptedPlacement, ALowWedgeShortOfACoveredBlockOnceOnlyIsSetAgainstIt) {
                   "is occupied' (4 times) and the run fails";
 }
 
-// Experiment II, the camera 5 cm long and the bridge, once assembled, set down 3 cm further along
-// the gap than the arm put it: seen off the gap feature, it is picked up again (retry_place) and
-// set down again, and crossed.
+// Experiment II, the camera 5 cm long and the bridge, once assembled, set down 4.5 cm aside
+// along the gap's edges from where the arm put it (still across the gap, and beyond the 3 cm
+// placement tolerance whatever the arm's own error of a centimetre or so): seen off the gap
+// feature, it is picked up again (retry_place), set down again, and crossed.
 TEST(ScriptedPlacement, ABridgeSetDownOffTheGapIsPickedUpAgainAndCrossed) {
   const ScriptedRun dut = RunScripted(
       "experiment2.yaml",
       "  - {kind: camera_mount, along: 0.05}\n"
-      "  - {kind: displace_piece, piece: wedge_a, when: placement, n: 2, move: [0.03, 0, 0]}\n");
+      "  - {kind: displace_piece, piece: wedge_a, when: placement, n: 2, move: [0, 0.045, 0]}\n");
   ASSERT_TRUE(dut.log.is_object()) << dut.cli.out << dut.cli.err;
   EXPECT_GE(Recoveries(dut.log, "retry_place"), 1);
   EXPECT_TRUE(AnySummary(dut.log, "structure", "crossed bridge-160"));
@@ -689,9 +690,10 @@ TEST(ScriptedPlacement, ABridgeSetDownOffTheGapIsPickedUpAgainAndCrossed) {
 // camera 3 deg pitched up (a frame pose error, as perception.feature_pose_error): the far table,
 // seen from the near one in them, is fused centimetres high in the lines their rows land on, and
 // the zone with it. Across the bridge the zone lies nearer than the camera's minimum range and the
-// map blocks every way into it; the characterization puts the robot and the zone in one region
-// (NoPlan kSameRegion), so the zone is taken as on the robot's level and driven into straight
-// (straight_to_zone), the wheels feeling for drops.
+// map blocks every way into it. Whether the characterization puts the robot and the zone in one
+// region (NoPlan kSameRegion) or in two with no feature between them (looked at again, and on a
+// map of fresh frames, to no avail), the zone is taken as on the robot's level and driven into
+// straight (straight_to_zone), the wheels feeling for drops.
 TEST(ScriptedFramePose, AFarTableMappedHighByPitchedFramesIsDrivenIntoAcrossTheBridge) {
   const ScriptedRun dut = RunScripted("experiment2.yaml",
                                       "  - {kind: frame_pose, piece: wedge_a, when: placement, n: "
@@ -699,7 +701,6 @@ TEST(ScriptedFramePose, AFarTableMappedHighByPitchedFramesIsDrivenIntoAcrossTheB
   ASSERT_TRUE(dut.log.is_object()) << dut.cli.out << dut.cli.err;
   ExpectOnlyTheScriptedFault(dut.log, "perception.feature_pose_error");
   EXPECT_TRUE(AnySummary(dut.log, "structure", "crossed bridge-160"));
-  EXPECT_TRUE(AnySummary(dut.log, "note", "the robot and the goal are both in region"));
   EXPECT_EQ(Recoveries(dut.log, "straight_to_zone"), 1);
   ExpectCompletedAsTheWorldConfirms(dut);
 }

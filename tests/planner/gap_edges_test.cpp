@@ -128,6 +128,43 @@ TEST(FitGapEdges, RefusesEdgesThatAreNotParallel) {
   EXPECT_NE(why.find("the edges turned"), std::string::npos) << why;
 }
 
+TEST(FitGapEdges, GivesWhereARefusedGapRoughlyLiesAndNothingForOneNotFound) {
+  // the edges not parallel (the near one turned 8 deg), the gap's middle 12 cm along the axis
+  // from its origin: refused, but roughly found there (sight_gap looks again from there)
+  map::ElevationMap m = map::ElevationMap::Covering({-0.8, -0.6}, {0.8, 0.6}, 0.02);
+  const Pose2 near(0.04, 0, DegToRad(8.0));
+  for (int iy = 0; iy < m.size_y(); ++iy) {
+    for (int ix = 0; ix < m.size_x(); ++ix) {
+      const Position2 p = m.CellCenter(map::Index(ix, iy));
+      if (std::abs(p.y()) > 0.4) continue;
+      if ((near.Inverse() * p).x() < 0 || p.x() > 0.20) m.at(ix, iy) = kTable;
+    }
+  }
+  std::string why;
+  std::optional<GapEdgeFit> rough;
+  EXPECT_FALSE(FitGapEdges(m, Pose2(0, 0, 0), kTable, kTable, {}, 9, 0.01, 0.05, 0.30, &why, &rough)
+                   .has_value());
+  ASSERT_TRUE(rough.has_value()) << why;
+  EXPECT_NEAR(0.5 * (rough->near_m + rough->far_m), 0.12, 0.02);
+  EXPECT_NEAR(rough->far_m - rough->near_m, 0.16, 0.03);
+  // a confident fit leaves no rough one; a gap found on no line gives none either
+  const map::ElevationMap square = TwoTables(0.16, 0.0);
+  EXPECT_TRUE(
+      FitGapEdges(square, Pose2(0, 0, 0), kTable, kTable, {}, 9, 0.01, 0.05, 0.30, &why, &rough)
+          .has_value());
+  EXPECT_FALSE(rough.has_value());
+  map::ElevationMap unseen = TwoTables(0.16, 0.0);
+  for (int iy = 0; iy < unseen.size_y(); ++iy) {
+    for (int ix = 0; ix < unseen.size_x(); ++ix) {
+      if (unseen.CellCenter(map::Index(ix, iy)).x() > 0) unseen.at(ix, iy) = map::kUnknown;
+    }
+  }
+  EXPECT_FALSE(
+      FitGapEdges(unseen, Pose2(0, 0, 0), kTable, kTable, {}, 9, 0.01, 0.05, 0.30, &why, &rough)
+          .has_value());
+  EXPECT_FALSE(rough.has_value());
+}
+
 // FreshGapExtent (sight_gap): where the gap ends beside the axis on a fresh map.
 TEST(FreshGapExtent, FindsTheTablesSideEdgesFifteenCentimetresBesideAnAxisAtYMinusQuarter) {
   // the tables end at y = -0.40 and +0.40; the axis 0.25 m from the first
