@@ -370,7 +370,8 @@ void Simulator::Tick() {
     return;
   }
   if (script_lost_at_s_ && time_s_ >= *script_lost_at_s_ &&
-      z_ - script_lost_from_z_ >= scenario_.script[script_lost_entry_].above_m &&
+      (scenario_.script[script_lost_entry_].above_m <= 0.0 ||
+       z_ - script_lost_from_z_ >= scenario_.script[script_lost_entry_].above_m) &&
       (pose_.translation() - script_lost_from_).norm() >=
           scenario_.script[script_lost_entry_].after_m) {
     const ScriptedFault& f = scenario_.script[script_lost_entry_];
