@@ -235,8 +235,15 @@ TEST(Scenario, ParsesAScriptOfStatedFaults) {
       "  - {kind: missed_detection, piece: b, when: placement, frames: 12}\n"
       "  - {kind: frame_pose, piece: a, when: placement, n: 2, frames: 40, pitch_deg: 3, "
       "yaw_deg: -1}\n"
-      "  - {kind: arm_bias, along: -0.02, yaw_deg: 5}\n"));
-  ASSERT_EQ(dut.script.size(), 9u);
+      "  - {kind: arm_bias, along: -0.02, yaw_deg: 5}\n"
+      "  - {kind: lost_command, command: crossBridge, above_m: 0.06, after_m: 0.3}\n"));
+  ASSERT_EQ(dut.script.size(), 10u);
+  EXPECT_EQ(dut.script[9].kind, ScriptedFault::Kind::kLostCommand);
+  EXPECT_DOUBLE_EQ(dut.script[9].above_m, 0.06);
+  EXPECT_DOUBLE_EQ(dut.script[9].after_m, 0.3);
+  EXPECT_DOUBLE_EQ(dut.script[9].after_s, 0.5);  // the default
+  EXPECT_DOUBLE_EQ(dut.script[5].above_m, 0.0);  // none: lost at after_s
+  EXPECT_DOUBLE_EQ(dut.script[5].after_m, 0.0);
   EXPECT_EQ(dut.script[8].kind, ScriptedFault::Kind::kArmBias);
   EXPECT_DOUBLE_EQ(dut.script[8].along_m, -0.02);
   EXPECT_NEAR(dut.script[8].yaw_rad, DegToRad(5.0), 1e-12);
@@ -281,7 +288,7 @@ TEST(Scenario, ParsesAScriptOfStatedFaults) {
   // scaling the fault rates leaves a script alone
   Scenario scaled = dut;
   ScaleFaultRates(scaled, 0.0);
-  EXPECT_EQ(scaled.script.size(), 9u);
+  EXPECT_EQ(scaled.script.size(), 10u);
 }
 
 const std::string kTwoZones =
@@ -400,6 +407,8 @@ TEST(Scenario, RejectsABadScriptEntryWithItsLine) {
   EXPECT_EQ(error("{kind: lost_command, command: fly}"),
             "s.yaml:10:35: unknown command 'fly' (expected one of: drive, climbRamp, crossBridge, "
             "climbLedge, descendLedge, pickUp, place, openDrawer, reconfigure, turn)");
+  EXPECT_EQ(error("{kind: lost_command, command: crossBridge, above_m: -0.1}"),
+            "s.yaml:10:57: above_m must not be negative, got -0.1");
   EXPECT_EQ(error("{kind: lost_command, command: place, reversing: true}"),
             "s.yaml:10:53: 'reversing' counts climbRamp or crossBridge commands only, not 'place'");
   EXPECT_EQ(error("{kind: missed_detection, piece: a}"),
