@@ -507,6 +507,7 @@ class Executor {
   // --- gap measuring: front camera recalibration (gap_camera.cpp)
   Result<bool> RecalibrateCamera(int snap, const Position2& goal, const std::string& color);
   int RecalibrateBeforeBuilding(int snap, const Position2& goal, Plan* plan);
+  bool FeltAndFreshBeforeBuilding(int snap, const Position2& goal, Plan* plan);
   int ShortCameraBeforeBuilding(int snap, const Position2& goal, const CameraAxisBias& est,
                                 Plan* plan);
   Result<std::optional<int>> LearnCameraBias(int snap, const Pose2& gap_pose, double felt);

@@ -71,6 +71,7 @@ int Executor::RecalibrateBeforeBuilding(int snap, const Position2& goal, Plan* p
   if (!CanRecover(RecoveryKind::kRecalibrateCamera) || camera_bias_m_ || !plan->design ||
       plan->design->kind != "bridge")
     return snap;
+  if (FeltAndFreshBeforeBuilding(snap, goal, plan)) return snap;
   if (!BridgeAtItsLimit(plan->design->length_m, plan->size_m, library::kMinBridgeSupport_m,
                         kTightSupport_m))
     return snap;
@@ -121,6 +122,79 @@ int Executor::RecalibrateBeforeBuilding(int snap, const Position2& goal, Plan* p
   camera_bias_m_ = est->bias_m;
   belief_.SetFrontCameraAxisBias(camera_bias_m_);
   return snap;
+}
+
+/** Recovery (`recalibrate_camera`, before building, first): the gap of @p plan as the felt edge
+ * and one fresh look show it together. The wheels felt its near edge (truth, up to the estimate's
+ * drift since); remeasure_gap's fresh frames, from one viewpoint by one camera, show both edges
+ * shifted alike by the camera's mounting error along its axis (up to 5 cm), so their width is
+ * the gap's whatever that error. The working map mixes the two (its near edge partly felt, partly
+ * the camera's) and reads neither. When both edges fit confidently on the fresh frames
+ * (FitGapEdges: 9 lines each, 1 cm RMS, parallel within 3 deg), the gap is taken as wide as they
+ * show it, its near edge where it was felt: the bridge goes to that middle, chosen again for that
+ * width on the same map when the chosen one does not span it (none that does: the plan stays).
+ * The camera's own near edge on those frames less the felt one (EstimateCameraAxisBias), when
+ * 1.5-10 cm either way, is learnt as its bias (camera_bias_m_: later fresh frames and the working
+ * map's later frames corrected, and sight_gap and relook_gap take their fresh gap as they see it).
+ * @returns whether the plan was set from the felt edge and the fresh look. */
+bool Executor::FeltAndFreshBeforeBuilding(int snap, const Position2& goal, Plan* plan) {
+  const std::optional<double> felt = FeltNearEdge(plan->pose, -plan->size_m / 2);
+  if (!felt || !gap_look_) return false;
+  const double z0 = robot_.EstimatedPose().z_m;
+  std::string why;
+  const std::optional<GapEdgeFit> fit =
+      FitGapEdges(*gap_look_, plan->pose, z0, z0, {}, 9, 0.01, DegToRad(3.0), 0.30, &why);
+  if (!fit) return false;
+  const double width = fit->far_m - fit->near_m;
+  if (width < 0.5 * plan->size_m || width > plan->size_m + kSightGapWidth_m) return false;
+  std::vector<double> edges;
+  for (double lat = -0.12; lat <= 0.12 + 1e-9; lat += 0.02) {
+    if (const auto e = CameraNearEdge(*gap_look_, plan->pose, lat)) edges.push_back(*e);
+  }
+  const std::optional<CameraAxisBias> est = EstimateCameraAxisBias(edges, *felt);
+  if (!Recover(RecoveryKind::kRecalibrateCamera,
+               fmt::format("the gap at {} measured {:.3f} m: the wheels felt its near edge "
+                           "{:+.3f} m along its axis and the fresh look shows it {:.3f} m wide: "
+                           "place the {} from both",
+                           plan->pose.ToString(), plan->size_m, *felt, width,
+                           plan->design->name)))
+    return false;
+  Plan at = *plan;
+  at.pose = plan->pose * Pose2(*felt + width / 2, 0.0, 0.0);
+  at.size_m = width;
+  at.narrowed_m = 0.0;
+  std::string was;
+  if (!BridgeSpans(plan->design->length_m, width, library::kMinBridgeSupport_m)) {
+    min_gap_m_ = width;
+    NoPlan no;
+    const std::optional<Plan> longer = Choose(snap, goal, &no);
+    min_gap_m_.reset();
+    if (longer && longer->design && longer->design->kind == "bridge" &&
+        BridgeSpans(longer->design->length_m, width, library::kMinBridgeSupport_m)) {
+      was = fmt::format(", the {} instead of the {}", longer->design->name, plan->design->name);
+      const Pose2 pose = at.pose;
+      at = *longer;
+      at.pose = pose;
+      at.size_m = width;
+      at.narrowed_m = 0.0;
+    } else {
+      was = fmt::format(", keeping the {} (no bridge of the pieces spans it)", plan->design->name);
+    }
+  }
+  const bool learn = est && std::abs(est->bias_m) >= 0.015 && std::abs(est->bias_m) <= 0.10;
+  Emit("note", fmt::format("the gap taken {:.3f} m wide (was {:.3f} m), its middle {:+.3f} m "
+                           "along from the map's{}; {}",
+                           width, plan->size_m, *felt + width / 2, was,
+                           learn ? fmt::format("the camera puts the near edge {:+.3f} m from the "
+                                               "felt one ({} lines): its bias is learnt",
+                                               est->bias_m, est->lines)
+                                 : std::string("the camera agrees with the felt edge")));
+  *plan = at;
+  if (learn) {
+    camera_bias_m_ = est->bias_m;
+    belief_.SetFrontCameraAxisBias(camera_bias_m_);
+  }
+  return true;
 }
 
 /** RecalibrateBeforeBuilding for a camera mounted short (@p est: a bias of -1.5 to -10 cm): the
