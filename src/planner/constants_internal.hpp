@@ -186,6 +186,12 @@ constexpr double kRelookGapAlong_m = 0.065;
 // noise)
 constexpr double kSightGapTurn = 5.0 * kPi / 180.0;
 constexpr double kSightGapAlong_m = 0.065;
+// relook_gap and sight_gap once the camera's bias along its axis is learnt (its fresh frames
+// corrected): the gap seen then is off only by the bias's estimate (the median of 13 near-edge
+// crossings against the felt edge: about 1 cm) and the fit's middle (two lines of 8 or more
+// crossings at 1-1.5 cm RMS: under 1 cm); a bridge-160 on a 16 cm gap has 2 cm beyond its minimum
+// support on each side
+constexpr double kGapAlongCalibrated_m = 0.02;
 // sight_gap: a fit this much wider or narrower than the gap mapped, or its middle this far from
 // the target, is another edge (a table's far end), not the gap
 constexpr double kSightGapWidth_m = 0.06;

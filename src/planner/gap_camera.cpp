@@ -156,8 +156,7 @@ bool Executor::FeltAndFreshBeforeBuilding(int snap, const Position2& goal, Plan*
                fmt::format("the gap at {} measured {:.3f} m: the wheels felt its near edge "
                            "{:+.3f} m along its axis and the fresh look shows it {:.3f} m wide: "
                            "place the {} from both",
-                           plan->pose.ToString(), plan->size_m, *felt, width,
-                           plan->design->name)))
+                           plan->pose.ToString(), plan->size_m, *felt, width, plan->design->name)))
     return false;
   Plan at = *plan;
   at.pose = plan->pose * Pose2(*felt + width / 2, 0.0, 0.0);

@@ -63,7 +63,8 @@ Result<std::optional<Pose2>> Executor::RelookGap(const Design& d, const Pose2& l
   const Pose2 mid = bridge * Pose2(0.5 * (x0 + x1), 0, 0);
   const Pose2 rel = gap.Inverse() * mid;
   const double turn = AngleDifference(bridge.yaw(), gap.yaw());
-  const bool off = std::abs(turn) > kRelookGapTurn || std::abs(rel.x()) > kRelookGapAlong_m;
+  const double along_tol = camera_bias_m_ ? kGapAlongCalibrated_m : kRelookGapAlong_m;
+  const bool off = std::abs(turn) > kRelookGapTurn || std::abs(rel.x()) > along_tol;
   Emit("perception",
        fmt::format("gap seen again: {:.3f} m wide, middle {} ({} and {} lines, {:.3f} m RMS); "
                    "the {} lies {:+.1f} deg and {:+.3f} m along from it: {}",
@@ -182,10 +183,9 @@ Result<std::optional<Pose2>> Executor::SightGap(const Design& d, const Pose2& fe
   // measured, the shift what the bridge's centring still lacks (SightGapNarrower)
   const double narrower =
       felt ? SightGapNarrower(width_m, narrowed_m, width, kSightGapNarrower_m) : 0.0;
-  const double shift = std::abs(along) > kSightGapAlong_m ? along
-                       : narrower > 0.0                   ? -0.5 * narrower
-                                                          : 0.0;
-  if (narrowed_m > 0 && narrower > 0 && std::abs(along) <= kSightGapAlong_m &&
+  const double along_tol = camera_bias_m_ ? kGapAlongCalibrated_m : kSightGapAlong_m;
+  const double shift = std::abs(along) > along_tol ? along : narrower > 0.0 ? -0.5 * narrower : 0.0;
+  if (narrowed_m > 0 && narrower > 0 && std::abs(along) <= along_tol &&
       width_m - width <= kSightGapNarrower_m)
     Emit("note", fmt::format("the gap measured {:.3f} m on the map, taken {:.3f} m for the "
                              "camera's bias read against the felt edge, is seen {:.3f} m: the "

@@ -241,10 +241,15 @@ constexpr P kRelookGap[] = {
      "the arm sets a bridge 5-6 deg off, a 3 deg mounting yaw turns the gap as much: a bridge "
      "8-9 deg off still crossed"},
     {"kRelookGapAlong_m", kRelookGapAlong_m, "m",
-     "the camera's 5 cm mounting error along its axis moves the gap as much"}};
+     "the camera's 5 cm mounting error along its axis moves the gap as much"},
+    {"kGapAlongCalibrated_m", kGapAlongCalibrated_m, "m",
+     "with the camera's bias learnt: its estimate's 1 cm and the fit's, within a bridge-160's 2 cm "
+     "beyond its minimum support"}};
 constexpr P kSightGap[] = {
     {"kSightGapTurn", kSightGapTurn, "rad", "less is the fit's noise"},
     {"kSightGapAlong_m", kSightGapAlong_m, "m", "the camera's 5 cm mounting error along its axis"},
+    {"kGapAlongCalibrated_m", kGapAlongCalibrated_m, "m",
+     "with the camera's bias learnt: its estimate's 1 cm and the fit's"},
     {"kSightGapWidth_m", kSightGapWidth_m, "m",
      "a fit this much wider or narrower than the gap mapped is another edge"}};
 constexpr P kStack[] = {
@@ -393,8 +398,9 @@ const std::array<RecoveryPolicy, kRecoveryKinds> kPolicies = {{
      "a tag corrected the estimate where a drop was felt: the felt edge moves with it", kSharedCap,
      kFeltEdgeCorrected},
     {"recalibrate_camera", U::kRecovery, S::kPerceive,
-     "a gap read too wide, or a bridge at its limit: learn the camera's bias from the felt edge", 2,
-     kRecalibrateCamera},
+     "a gap read too wide, or a bridge about to be built: place it from the felt near edge and a "
+     "fresh look, and learn the camera's bias from the two",
+     2, kRecalibrateCamera},
     {"gap_side_room", U::kRecovery, S::kDecide,
      "a gap feature near where the gap ends to one side: slide it along the edges", kSharedCap,
      kGapSideRoom},

@@ -77,10 +77,12 @@ double FeltShift(const std::string& summary) {
 // stops where the wheels feel the drop, 5-10 cm beyond the near edge the map shows; the bridge
 // moves with the felt edge (felt_edge), so its near end rests on the near table and its far end
 // reaches the far one, and the robot crosses it. Without the policy the bridge is set where the
-// map puts the gap, short by the camera's error.
+// map puts the gap, short by the camera's error. (recalibrate_camera, which places the bridge
+// from the felt edge before building, is left out: felt_edge is the check at the placement.)
 TEST(ScriptedPolicy, TheBridgeMovesWithTheNearEdgeTheWheelsFeltBeyondTheMapsEdge) {
   const ScriptedRun dut =
-      RunScripted("experiment2.yaml", "  - {kind: camera_mount, along: -0.05}\n");
+      RunScripted("experiment2.yaml", "  - {kind: camera_mount, along: -0.05}\n",
+                  {"--without", "recalibrate_camera"});
   ASSERT_TRUE(dut.log.is_object()) << dut.cli.out << dut.cli.err;
   ExpectOnlyTheScriptedFault(dut.log, "perception.camera_miscalibration");
   const std::vector<std::string> felt = RecoveriesOf(dut.log, "felt_edge");
@@ -88,6 +90,37 @@ TEST(ScriptedPolicy, TheBridgeMovesWithTheNearEdgeTheWheelsFeltBeyondTheMapsEdge
   // the wheels felt the edge beyond the map's by the camera's 5 cm, within the policy's window
   EXPECT_GE(FeltShift(felt.front()), 0.04) << felt.front();
   EXPECT_LE(FeltShift(felt.front()), 0.10) << felt.front();
+  ExpectTheLongBridgeOnTheTables(dut.log);
+  ExpectCompletedAsTheWorldConfirms(dut);
+}
+
+// Experiment II, the camera 5 cm short: the map puts the gap's edges nearer (the far one by the
+// camera's 5 cm, the near one partly where the wheels felt it), and reads it narrow. Before
+// building, the wheels' near edge and remeasure_gap's fresh look (one camera: both edges shifted
+// alike, the width the gap's) place the bridge together (recalibrate_camera): the gap taken as
+// wide as the fresh look shows it, within 3 cm of its 16 cm, its near edge where it was felt, and
+// the camera's bias learnt within 2 cm of its -5 cm. The bridge rests on both tables and is
+// crossed; felt_edge, at the placement, then finds nothing to move.
+TEST(ScriptedPolicy, TheFeltNearEdgeAndAFreshLookPlaceTheBridgeAndLearnTheCamerasBias) {
+  const ScriptedRun dut =
+      RunScripted("experiment2.yaml", "  - {kind: camera_mount, along: -0.05}\n");
+  ASSERT_TRUE(dut.log.is_object()) << dut.cli.out << dut.cli.err;
+  ExpectOnlyTheScriptedFault(dut.log, "perception.camera_miscalibration");
+  ASSERT_GE(RecoveriesOf(dut.log, "recalibrate_camera").size(), 1u);
+  const std::regex taken(
+      R"(the gap taken ([0-9.]+) m wide .*the camera puts the near edge ([-+0-9.]+) m from the felt)");
+  double width = 0, bias = 0;
+  for (const auto& e : Events(dut.log, "note")) {
+    std::smatch m;
+    const std::string text = e["summary"];
+    if (std::regex_search(text, m, taken)) {
+      width = std::stod(m[1]);
+      bias = std::stod(m[2]);
+    }
+  }
+  EXPECT_NEAR(width, 0.16, 0.03);
+  EXPECT_NEAR(bias, -0.05, 0.02);
+  EXPECT_TRUE(RecoveriesOf(dut.log, "felt_edge").empty());
   ExpectTheLongBridgeOnTheTables(dut.log);
   ExpectCompletedAsTheWorldConfirms(dut);
 }
