@@ -18,6 +18,21 @@ double Executor::FeatureSize(const std::string& name) {
   }
 }
 
+namespace {
+/** The lowest ledge top the shipped ledge templates take (ledge-80's band: from 35 mm, just over
+ * the floor band's 30 mm): a region this far above the robot's is a platform to climb onto. */
+constexpr double kMinLedgeTop_m = 0.035;
+
+/** Whether the configuration @p r ends in has no more modules than the robot's @p modules: a
+ * cluster of three cannot become Proboscis (four), whose climb the library offers whatever the
+ * cluster's size. */
+bool ModulesSuffice(const library::DesignLibrary& lib, const library::Resolution& r, int modules) {
+  if (!r.behaviour) return true;
+  const library::Configuration* c = lib.FindConfiguration(r.behaviour->configuration);
+  return !c || c->modules <= modules;
+}
+}  // namespace
+
 /** Chooses feature and structure (paper §III-C: by the augmentation modules seen, the
  * configuration, and the distance from the build point to the goal). */
 /** Chooses feature and structure towards the goal's region; when no feature links the robot's
@@ -37,11 +52,13 @@ std::optional<Executor::Plan> Executor::Choose(int snap_index, const Position2& 
         f.second_region == s.robot_region || tried.count(f.second_region))
       continue;
     if ((f.pose.translation() - goal).norm() > here - 0.2) continue;
-    // only a climb onto a platform (a ledge up to a region well above the robot's): a gap to a
-    // region of the robot's level is as often a gap in the map as in the world
+    // only a climb onto a platform (a ledge up to a region above the robot's by at least the
+    // lowest top a ledge template takes, kMinLedgeTop_m): a gap to a region of the robot's level
+    // is as often a gap in the map as in the world. A step a configuration climbs unaided
+    // (Proboscis, up to 7 cm) is such a ledge too
     if (setup_.templates[f.template_index].kind != "ledge" ||
         s.regions.regions[f.second_region].height_m - s.regions.regions[s.robot_region].height_m <
-            0.08)
+            kMinLedgeTop_m)
       continue;
     tried.insert(f.second_region);
     NoPlan w;
@@ -182,9 +199,21 @@ std::optional<Executor::Plan> Executor::ChooseFor(int snap_index, const Position
             break;
           }
         }
-      } else if (const auto e =
-                     LedgeClimbPoint(s.map, pose, lateral, top, kLedgeSlide_m, kLedgeRoom_m)) {
-        across = *e;
+      } else {
+        // the point must lead onto the region chosen: a platform of the same height beyond a gap
+        // narrower than RoomOnTop's rays see (a few centimetres) is another region, and its
+        // walls stand where the slide towards a goal on it would climb; then no slide
+        auto onto = [&](const std::optional<Pose2>& e) {
+          return e && s.regions.RegionAt(*e * Position2(0.10, 0.0)) == target;
+        };
+        std::optional<Pose2> e =
+            LedgeClimbPoint(s.map, pose, lateral, top, kLedgeSlide_m, kLedgeRoom_m);
+        if (e && !onto(e) && lateral != 0.0) {
+          const std::optional<Pose2> here =
+              LedgeClimbPoint(s.map, pose, 0.0, top, kLedgeSlide_m, kLedgeRoom_m);
+          if (onto(here)) e = here;
+        }
+        if (e) across = *e;
       }
       if (climb_yaw_) {
         // a drawer is climbed square to the fronts, into its open end in front of the goal
@@ -211,7 +240,7 @@ std::optional<Executor::Plan> Executor::ChooseFor(int snap_index, const Position
         t.kind == "gap" ? Env("gap", "width_m", size) : Env("ledge", "height_m", size);
     const library::Resolution r = setup_.library.Resolve(
         configuration_, Requirement(t.kind == "gap" ? "cross" : "climb"), here);
-    if (r.kind != library::Resolution::Kind::kNone) {
+    if (r.kind != library::Resolution::Kind::kNone && ModulesSuffice(setup_.library, r, modules_)) {
       // a ledge the library climbs (climbUpLedge): climbed unaided, preferred to any structure
       if (t.kind == "ledge") {
         const double score = (pose.translation() - goal).norm() - 1.0 - 0.1 * f.score +

@@ -176,6 +176,25 @@ TEST_P(Scenes, FastSearchReturnsExactlyTheReferenceFeatures) {
 INSTANTIATE_TEST_SUITE_P(CleanAndNoisy, Scenes, ::testing::Bool(),
                          [](const auto& info) { return info.param ? "Noisy" : "Clean"; });
 
+// The lowest ledges that split the map's regions (a step over the regions' 25 mm) are features: a
+// ledge of 42 mm (one that Proboscis climbs unaided) on the planner's 2 cm map is ledge-80's,
+// linking the floor's region to the top's.
+TEST(Characterize, LowLedgesAreFeaturesLinkingTheirRegions) {
+  for (const double yaw : {0.0, 0.4, -1.1}) {
+    const Position2 mid(0.6, 0.6);
+    const Position2 n(std::cos(yaw), std::sin(yaw));
+    const map::ElevationMap ledge =
+        rampart::testing::StraightLedgeScene(mid, yaw, 0.042f, 1.2, 0.02);
+    const terrain::RegionMap lr = terrain::SegmentRegions(ledge);
+    const std::int32_t low = lr.RegionAt(mid - 0.3 * n), high = lr.RegionAt(mid + 0.3 * n);
+    ASSERT_NE(low, high);
+    bool up = false;
+    for (const Feature& f : Characterize(ledge, lr, Shipped()).features)
+      up |= f.template_name == "ledge-80" && f.first_region == low && f.second_region == high;
+    EXPECT_TRUE(up) << "a 42 mm ledge at yaw " << yaw;
+  }
+}
+
 TEST(Characterize, MapWithNoTraversableRegionGivesNothingAndAWarning) {
   map::ElevationMap m(60, 60, 0.02);  // all unknown
   const terrain::RegionMap regions = terrain::SegmentRegions(m);

@@ -5,6 +5,12 @@
 #include "planner/piece_bumps_internal.hpp"
 
 namespace rampart::planner::internal {
+namespace {
+/** A 1 cm level at or above the hidden band (kHiddenTopBelowCamera_m) counts as a surface the zone
+ * may lie on where it holds at least this length of known cells (the zone's side): a platform
+ * above the camera shows no more than its face's top edge, one cell deep. */
+constexpr double kHiddenSurfaceMinEdge_m = 0.25;
+}  // namespace
 
 /** Looks for the robot's unseen pieces beside the ones it has seen (the ramp's pieces are stored
  * together; one set up a little apart, a wedge whose tag faces away from every viewpoint so far,
@@ -129,6 +135,14 @@ MaybeEnd Executor::Find(const TaskGoal& g) {
     RAMPART_RETURN_IF_ENDED(DriveTo(target, 0.1, std::nullopt, "explore"));
     RAMPART_RETURN_IF_ENDED(LookAround(12));
   }
+  if (!belief_.Label(g.color) && g.zone) {
+    // the zone was seen nowhere the camera looked: where it can hide from it, on a surface at or
+    // above the camera's height, and no structure raises the robot onto any such surface, the
+    // goal cannot be reached wherever it is
+    if (const std::optional<std::string> why = HiddenSurfacesUnclimbable())
+      return End(Outcome::kCannotComplete, EndReason::kGoalUnreachable,
+                 fmt::format("the {} zone was never seen: {}", g.color, *why), "perception");
+  }
   if (!belief_.Label(g.color)) {
     return End(Outcome::kFailed, EndReason::kGoalNotFound,
                fmt::format("the {} {} was never seen", g.color, g.zone ? "zone" : "label"),
@@ -140,6 +154,59 @@ MaybeEnd Executor::Find(const TaskGoal& g) {
                    l->position.x(), l->position.y(), l->position.z()),
        "detected");
   return {};
+}
+
+/** The verdict of a search that never saw its zone: the surfaces of the working map whose tops
+ * the front camera cannot see (within kHiddenTopBelowCamera_m of its height or above it; every
+ * 1 cm level with kHiddenSurfaceMinEdge_m of known cells), each with its height above the robot's
+ * ground. @returns why the goal cannot be reached when there is at least one such surface and no
+ * behaviour of the configuration climbs any of them nor any ramp of the robot's pieces, seen or
+ * not, reaches one (the design library's rule: DesignRamp); nullopt otherwise,
+ * the search's failure standing (a surface a ramp reaches could be climbed to look from). */
+std::optional<std::string> Executor::HiddenSurfacesUnclimbable() {
+  const double z0 = robot_.EstimatedPose().z_m;
+  // the front camera's height as the last frame placed it (every look around captured one)
+  const std::optional<Eigen::Vector3d>& origin = belief_.last_front_origin();
+  if (!origin) return std::nullopt;
+  const double camera = origin->z() - z0;
+  const map::ElevationMap m = WorkingMap();
+  // known cells by 1 cm level above the robot's ground, from the hidden band up
+  const double low = camera - kHiddenTopBelowCamera_m;
+  std::map<int, int> levels;
+  for (const float h : m.heights()) {
+    if (std::isfinite(h) && h - z0 >= low) ++levels[static_cast<int>(std::lround((h - z0) * 100))];
+  }
+  // every level holding at least a zone's width of cells may be a surface the zone lies on (a
+  // platform above the camera shows no more than its face's top edge)
+  const int min_cells = static_cast<int>(std::ceil(kHiddenSurfaceMinEdge_m / m.resolution()));
+  std::vector<double> surfaces;
+  for (const auto& [level, n] : levels)
+    if (n >= min_cells) surfaces.push_back(level / 100.0);
+  if (surfaces.empty()) return std::nullopt;
+  // the robot's pieces, seen or not (their tags and kinds are known from the start): no ramp of
+  // more than these, wherever they lie
+  library::Materials any;
+  any.geometry = setup_.library.pieces();
+  any.wedges = 0;
+  any.blocks = 0;
+  for (const auto& [tag, kind] : belief_.known_tags())
+    ++(kind == PieceKind::kWedge ? any.wedges : any.blocks);
+  std::vector<std::string> heights;
+  for (const double h : surfaces) {
+    const library::Resolution r =
+        setup_.library.Resolve(configuration_, Requirement("climb"), Env("ledge", "height_m", h));
+    if (r.kind != library::Resolution::Kind::kNone) return std::nullopt;
+    try {
+      library::DesignRamp(h, any);
+      return std::nullopt;
+    } catch (const InputError&) {
+    }
+    heights.push_back(fmt::format("{:.2f}", h));
+  }
+  return fmt::format(
+      "the only surfaces hidden from the camera ({:.2f} m above the ground) stand {} m above the "
+      "robot's ground, which no behaviour of {} climbs and no ramp of its pieces reaches",
+      camera, fmt::join(heights, ", "), configuration_);
 }
 
 }  // namespace rampart::planner::internal
