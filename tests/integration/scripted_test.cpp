@@ -203,27 +203,31 @@ TEST(ScriptedCamera, AGapReadWideByACameraMountedLongIsRecalibratedAndBridged) {
 
 // Experiment II, the camera 5 cm long, and the wheels slipping 3.5 cm back, unseen by odometry,
 // as the robot goes to look at the gap before building: the working map (the felt near edge, the
-// camera's far edge) still reads the gap wider than it is, and the bridge centred from the felt
-// edge would go too far. The fresh frames before the release, both edges by the one camera, show
-// it narrower by more than 4 cm: the bridge goes nearer, by half the excess (sight_gap), rests on
-// both tables and is crossed.
-TEST(ScriptedCamera, ABridgeGoesNearerByHalfWhatTheMapReadTheGapTooWide) {
+// camera's far edge) reads the gap wider than it is. The camera is checked against the felt edge
+// (recalibrate_camera): the bias it learns takes in the camera's 5 cm and the slip's 3.5 cm
+// (the felt edge was felt before the slip), and the fresh frames before the release, corrected
+// by it, show the gap within the bridge's rests of where it is sent: the bridge rests on both
+// tables and is crossed. (`sight_gap`'s move nearer by half a width read too wide,
+// SightGapNarrower, has its unit test in gap_perception_test.cpp.)
+TEST(ScriptedCamera, AGapReadTooWideByACameraMountedLongAfterASlipIsBridgedOnTheTables) {
   const ScriptedRun dut =
       RunScripted("experiment2.yaml",
                   "  - {kind: camera_mount, along: 0.05}\n"
                   "  - {kind: wheel_slip, drive: 4, after_s: 60, move: [-0.035, 0, 0]}\n");
   ASSERT_TRUE(dut.log.is_object()) << dut.cli.out << dut.cli.err;
   EXPECT_EQ(Events(dut.log, "fault").size(), 2u);
-  ASSERT_GE(Confirmations(dut.log, "sight_gap"), 1);
-  // the move the fresh frames set the target by: "(turned T deg, A m along, slid S m)"
-  const std::regex moved(R"(\(turned [-+0-9.]+ deg, ([-+0-9.]+) m along, slid [-+0-9.]+ m\))");
-  double along = 0;
+  ASSERT_GE(Recoveries(dut.log, "recalibrate_camera"), 1);
+  // "front camera recalibrated by the felt edge: it maps +B m along its axis"
+  const std::regex learnt(R"(it maps \+([0-9.]+) m along its axis)");
+  double bias = 0;
   for (const auto& e : Events(dut.log, "perception")) {
     std::smatch m;
     const std::string text = e["summary"];
-    if (std::regex_search(text, m, moved)) along = std::stod(m[1]);
+    if (std::regex_search(text, m, learnt)) bias = std::stod(m[1]);
   }
-  EXPECT_LT(along, 0.0) << "the bridge went nearer than the working map sent it";
+  EXPECT_GT(bias, 0.05 - 0.015) << "the camera's 5 cm";
+  EXPECT_LT(bias, 0.05 + 0.035 + 0.015) << "at most the camera's and the slip's";
+  ASSERT_GE(Confirmations(dut.log, "sight_gap"), 1);
   ExpectTheBridgeOnTheTables(dut.log);
   EXPECT_TRUE(AnySummary(dut.log, "structure", "crossed bridge-160"));
   ExpectCompletedAsTheWorldConfirms(dut);
@@ -403,12 +407,33 @@ TEST(ScriptedLostCommand, ACrossingLostOnTheWayIsStartedAgainAndTheGoalReached) 
   ExpectCompletedAsTheWorldConfirms(dut);
 }
 
-// Experiment II, the crossing's command lost 15 s into its 23 s, the robot on the bridge's block,
-// 8 cm above the near table: no path is planned over a structure, so the robot reverses along the
-// bridge the way it came (back_off) and crosses again (retry_crossBridge). With recovery off the
-// run ends at the crossing.
+// Experiment II, the crossing's command lost 0.55 m into its 0.64 m, the robot past the bridge's
+// far end (0.44 m from the start) and down on the far table: the traverse is done where it
+// stands (no retry_crossBridge, no back_off), also with recovery off.
+TEST(ScriptedLostCommand, ACrossingLostPastTheBridgeIsDone) {
+  const std::string script =
+      "  - {kind: lost_command, command: crossBridge, after_s: 0.5, after_m: 0.55}\n";
+  for (const bool recovery : {true, false}) {
+    const ScriptedRun dut = RunScripted(
+        "experiment2.yaml", script,
+        recovery ? std::vector<std::string>{} : std::vector<std::string>{"--no-recovery"});
+    ASSERT_TRUE(dut.log.is_object()) << dut.cli.out << dut.cli.err;
+    ExpectOnlyTheScriptedFault(dut.log, "hardware.lost_command");
+    EXPECT_EQ(Recoveries(dut.log, "retry_crossBridge"), 0);
+    EXPECT_EQ(Recoveries(dut.log, "back_off"), 0);
+    EXPECT_TRUE(AnySummary(dut.log, "note", "past the bridge-160's far end"));
+    EXPECT_TRUE(AnySummary(dut.log, "structure", "crossed bridge-160"));
+    ExpectCompletedAsTheWorldConfirms(dut);
+  }
+}
+
+// Experiment II, the crossing's command lost once the robot is 6 cm up, on the bridge's block
+// (8 cm above the near table): no path is planned over a structure, so the robot reverses along
+// the bridge the way it came (back_off) and crosses again (retry_crossBridge). With recovery off
+// the run ends at the crossing.
 TEST(ScriptedLostCommand, ACrossingLostOnTheBridgeIsReversedOffItAndStartedAgain) {
-  const std::string script = "  - {kind: lost_command, command: crossBridge, after_s: 15.0}\n";
+  const std::string script =
+      "  - {kind: lost_command, command: crossBridge, after_s: 0.5, above_m: 0.06}\n";
   const ScriptedRun on = RunScripted("experiment2.yaml", script);
   ASSERT_TRUE(on.log.is_object()) << on.cli.out << on.cli.err;
   ExpectOnlyTheScriptedFault(on.log, "hardware.lost_command");
@@ -645,14 +670,15 @@ TEST(ScriptedPlacement, ALowWedgeShortOfACoveredBlockOnceOnlyIsSetAgainstIt) {
                   "is occupied' (4 times) and the run fails";
 }
 
-// Experiment II, the camera 5 cm long and the bridge, once assembled, set down 3 cm further along
-// the gap than the arm put it: seen off the gap feature, it is picked up again (retry_place) and
-// set down again, and crossed.
+// Experiment II, the camera 5 cm long and the bridge, once assembled, set down 4.5 cm aside
+// along the gap's edges from where the arm put it (still across the gap, and beyond the 3 cm
+// placement tolerance whatever the arm's own error of a centimetre or so): seen off the gap
+// feature, it is picked up again (retry_place), set down again, and crossed.
 TEST(ScriptedPlacement, ABridgeSetDownOffTheGapIsPickedUpAgainAndCrossed) {
   const ScriptedRun dut = RunScripted(
       "experiment2.yaml",
       "  - {kind: camera_mount, along: 0.05}\n"
-      "  - {kind: displace_piece, piece: wedge_a, when: placement, n: 2, move: [0.03, 0, 0]}\n");
+      "  - {kind: displace_piece, piece: wedge_a, when: placement, n: 2, move: [0, 0.045, 0]}\n");
   ASSERT_TRUE(dut.log.is_object()) << dut.cli.out << dut.cli.err;
   EXPECT_GE(Recoveries(dut.log, "retry_place"), 1);
   EXPECT_TRUE(AnySummary(dut.log, "structure", "crossed bridge-160"));
@@ -664,9 +690,10 @@ TEST(ScriptedPlacement, ABridgeSetDownOffTheGapIsPickedUpAgainAndCrossed) {
 // camera 3 deg pitched up (a frame pose error, as perception.feature_pose_error): the far table,
 // seen from the near one in them, is fused centimetres high in the lines their rows land on, and
 // the zone with it. Across the bridge the zone lies nearer than the camera's minimum range and the
-// map blocks every way into it; the characterization puts the robot and the zone in one region
-// (NoPlan kSameRegion), so the zone is taken as on the robot's level and driven into straight
-// (straight_to_zone), the wheels feeling for drops.
+// map blocks every way into it. Whether the characterization puts the robot and the zone in one
+// region (NoPlan kSameRegion) or in two with no feature between them (looked at again, and on a
+// map of fresh frames, to no avail), the zone is taken as on the robot's level and driven into
+// straight (straight_to_zone), the wheels feeling for drops.
 TEST(ScriptedFramePose, AFarTableMappedHighByPitchedFramesIsDrivenIntoAcrossTheBridge) {
   const ScriptedRun dut = RunScripted("experiment2.yaml",
                                       "  - {kind: frame_pose, piece: wedge_a, when: placement, n: "
@@ -674,7 +701,6 @@ TEST(ScriptedFramePose, AFarTableMappedHighByPitchedFramesIsDrivenIntoAcrossTheB
   ASSERT_TRUE(dut.log.is_object()) << dut.cli.out << dut.cli.err;
   ExpectOnlyTheScriptedFault(dut.log, "perception.feature_pose_error");
   EXPECT_TRUE(AnySummary(dut.log, "structure", "crossed bridge-160"));
-  EXPECT_TRUE(AnySummary(dut.log, "note", "the robot and the goal are both in region"));
   EXPECT_EQ(Recoveries(dut.log, "straight_to_zone"), 1);
   ExpectCompletedAsTheWorldConfirms(dut);
 }
