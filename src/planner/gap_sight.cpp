@@ -128,13 +128,14 @@ Result<std::optional<Pose2>> Executor::SightGap(const Design& d, const Pose2& fe
   // far edge lies that much further from the camera (or the near one that much nearer) than the
   // viewpoint was chosen for; the gap is looked at again from kGapView_m before where it roughly
   // lies
-  if (!fit && rough && std::abs(0.5 * (rough->near_m + rough->far_m)) > kSightGapAlong_m &&
-      std::abs(0.5 * (rough->near_m + rough->far_m)) <= kSightGapFar_m) {
-    const Pose2 again = feature * Pose2(0.5 * (rough->near_m + rough->far_m), 0, 0);
+  const double rough_along = rough ? 0.5 * (rough->near_m + rough->far_m) : 0.0;
+  if (!fit && rough && std::abs(rough_along) > kSightGapAlong_m &&
+      std::abs(rough_along) <= kSightGapFar_m) {
+    const Pose2 again = feature * Pose2(rough_along, 0, 0);
     Emit("note", fmt::format("the gap's edges were not fitted confidently ({}), the gap roughly "
                              "{:+.3f} m along from where the look was aimed: look again from "
                              "{:.2f} m before it",
-                             why, 0.5 * (rough->near_m + rough->far_m), kGapView_m));
+                             why, rough_along, kGapView_m));
     RAMPART_ASSIGN_OR_END(
         const std::optional<map::ElevationMap> second,
         LookAtGap(again, ConfirmKind::kSightGap, sighted_gap_,
