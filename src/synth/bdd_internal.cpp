@@ -34,9 +34,10 @@ std::mutex& BuddyMutex() {
 // set-up whether the spec needs it or not: about 92 bytes per node with the caches, written when
 // allocated, and fresh memory is dear (on the 2-core virtual machines of docs/PERFORMANCE.md about
 // 0.25 s of CPU per 100 MB). GrowthTarget (bdd_internal.hpp) is the policy; kMinFreePercent is
-// BuDDy's own rule from kGrowCap on.
+// BuDDy's own rule where that does not grow the table (from kLateGrowCap on).
 constexpr int kInitialNodes = 1 << 16;
 constexpr int kGrowCap = 1 << 22;
+constexpr int kLateGrowCap = 1 << 24;
 constexpr double kLateSeconds = 0.25;
 constexpr int kMinFreePercent = 30;
 
@@ -109,13 +110,20 @@ void OnBuddyError(int code) {
 }  // namespace
 
 long GrowthTarget(long nodes, long free_nodes, bool late, long max_nodes) {
-  // (BuDDy rounds sizes to primes, so a table grown to the cap may be a little under it)
-  if (nodes >= kGrowCap - kGrowCap / 64) return 0;
+  // (BuDDy rounds sizes to primes, so a table grown to a cap may be a little under it)
+  if (nodes >= kLateGrowCap - kLateGrowCap / 64) return 0;
   // a collection that freed most of the table is cheap and needs no growth: more than half of it
   // early on, more than three quarters once the game has run a while (its fixpoint is then likely
   // to run much longer, and each later collection costs an iteration from scratch)
   if (late ? 4 * free_nodes > 3 * nodes : 2 * free_nodes > nodes) return 0;
+  // ×4 up to kGrowCap; from there only late, in steps of kGrowCap (BuDDy's largest single
+  // increase): a fixpoint that fills a table of 4 M nodes runs long, and each collection of a
+  // full table empties the caches, so the next iteration creates its nodes again from scratch
   long target = std::min<long>(4 * nodes, kGrowCap);
+  if (nodes >= kGrowCap - kGrowCap / 64) {
+    if (!late) return 0;
+    target = std::min<long>(nodes + kGrowCap, kLateGrowCap);
+  }
   if (max_nodes > 0) target = std::min(target, max_nodes);
   return target > nodes ? target : 0;
 }

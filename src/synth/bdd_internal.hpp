@@ -23,9 +23,10 @@ namespace rampart::synth::internal {
  * The node table's growth policy, applied after each garbage collection (bdd_internal.cpp names
  * the costs it balances): a table of @p nodes that the collection left with @p free_nodes free
  * grows ×4 — unless the collection freed more than half of it, or more than three quarters once
- * the game has run for a while (@p late: 0.25 s of CPU) — up to 4 M nodes and up to @p max_nodes
- * (> 0: the memory bound). From 4 M nodes on, BuDDy's own rule applies (double when less than 30 %
- * is free). @returns the size to grow to, or 0 for none.
+ * the game has run for a while (@p late: 0.25 s of CPU) — up to 4 M nodes; from there only late,
+ * by 4 M nodes a step (under the same three quarters), up to 16 M nodes; always up to
+ * @p max_nodes (> 0: the memory bound). Where it does not grow the table, BuDDy's own rule
+ * applies (double when less than 30 % is free). @returns the size to grow to, or 0 for none.
  */
 long GrowthTarget(long nodes, long free_nodes, bool late, long max_nodes);
 

@@ -164,10 +164,18 @@ TEST(NodeTable, GrowsOnlyWhenACollectionFreesTooLittle) {
   EXPECT_EQ(GrowthTarget(262144, 150000, true, 0), 4 * 262144);
   // one that freed nearly all of it does not, however late
   EXPECT_EQ(GrowthTarget(1 << 20, 960000, true, 0), 0);
-  // up to 4 M nodes (BuDDy's own rule from there)
+  // ×4 up to 4 M nodes
   EXPECT_EQ(GrowthTarget(2 << 20, 0, true, 0), 4 << 20);
-  EXPECT_EQ(GrowthTarget(4 << 20, 0, true, 0), 0);
-  EXPECT_EQ(GrowthTarget((4 << 20) - 1000, 0, true, 0), 0);  // BuDDy's prime a little under it
+  // from there only late, by 4 M nodes a step, under the same three quarters, up to 16 M nodes
+  EXPECT_EQ(GrowthTarget(4 << 20, 0, false, 0), 0);
+  EXPECT_EQ(GrowthTarget((4 << 20) - 1000, 0, false, 0), 0);  // BuDDy's prime a little under it
+  EXPECT_EQ(GrowthTarget(4 << 20, 2 << 20, true, 0), 8 << 20);
+  EXPECT_EQ(GrowthTarget((4 << 20) - 1000, 0, true, 0), (8 << 20) - 1000);
+  EXPECT_EQ(GrowthTarget(4 << 20, 7 << 19, true, 0), 0);  // freed seven eighths
+  EXPECT_EQ(GrowthTarget(12 << 20, 0, true, 0), 16 << 20);
+  EXPECT_EQ(GrowthTarget(16 << 20, 0, true, 0), 0);  // BuDDy's own rule from there
+  EXPECT_EQ(GrowthTarget((16 << 20) - 1000, 0, true, 0), 0);
+  EXPECT_EQ(GrowthTarget(4 << 20, 0, true, 6 << 20), 6 << 20);
   // and up to the memory bound
   EXPECT_EQ(GrowthTarget(1 << 20, 0, true, 1500000), 1500000);
   EXPECT_EQ(GrowthTarget(1500000, 0, true, 1500000), 0);
