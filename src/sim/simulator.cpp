@@ -369,21 +369,19 @@ void Simulator::Tick() {
     Fail(planner::FailureReason::kLostCommand, "a command to a module was lost");
     return;
   }
-  if (script_lost_at_s_ && time_s_ >= *script_lost_at_s_ &&
-      (scenario_.script[script_lost_entry_].above_m <= 0.0 ||
-       z_ - script_lost_from_z_ >= scenario_.script[script_lost_entry_].above_m) &&
-      (pose_.translation() - script_lost_from_).norm() >=
-          scenario_.script[script_lost_entry_].after_m) {
+  if (script_lost_at_s_ && time_s_ >= *script_lost_at_s_) {
     const ScriptedFault& f = scenario_.script[script_lost_entry_];
-    LogFault(
-        FaultKind::kLostCommand,
-        fmt::format("scripted: {} command {}{} lost {:.1f} s and {:.3f} m in, {:.3f} m above "
-                    "its start; the behaviour aborted",
-                    f.command, f.n, f.reversing ? " (reversing)" : "",
-                    time_s_ - (*script_lost_at_s_ - f.after_s),
-                    (pose_.translation() - script_lost_from_).norm(), z_ - script_lost_from_z_));
-    Fail(planner::FailureReason::kLostCommand, "a command to a module was lost");
-    return;
+    const double up = z_ - script_lost_from_z_;
+    const double come = (pose_.translation() - script_lost_from_).norm();
+    if ((f.above_m <= 0.0 || up >= f.above_m) && come >= f.after_m) {
+      LogFault(FaultKind::kLostCommand,
+               fmt::format("scripted: {} command {}{} lost {:.1f} s and {:.3f} m in, {:.3f} m "
+                           "above its start; the behaviour aborted",
+                           f.command, f.n, f.reversing ? " (reversing)" : "",
+                           time_s_ - (*script_lost_at_s_ - f.after_s), come, up));
+      Fail(planner::FailureReason::kLostCommand, "a command to a module was lost");
+      return;
+    }
   }
   if (slip_at_s_ && time_s_ >= *slip_at_s_) {
     slip_at_s_.reset();
