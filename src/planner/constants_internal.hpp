@@ -192,6 +192,12 @@ constexpr double kSightGapAlong_m = 0.065;
 // crossings at 1-1.5 cm RMS: under 1 cm); a bridge-160 on a 16 cm gap has 2 cm beyond its minimum
 // support on each side
 constexpr double kGapAlongCalibrated_m = 0.02;
+// recalibrate_camera before building: the fresh look's two edges may disagree in direction by
+// this much and still give the gap's width. Only where each crosses the axis counts (a line of 9
+// or more crossings within 1 cm RMS: its intercept good to about 0.3 cm); the near edge lies at
+// the fresh frames' near end, where the 2 cm cells are sparse, and its slope over 24 cm of
+// crossings quantized to a cell is good only to about 2.5 deg (3.5 deg for the two's difference)
+constexpr double kFreshWidthDisagree = 12.0 * kPi / 180.0;
 // sight_gap: a fit this much wider or narrower than the gap mapped, or its middle this far from
 // the target, is another edge (a table's far end), not the gap
 constexpr double kSightGapWidth_m = 0.06;

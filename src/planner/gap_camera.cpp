@@ -130,7 +130,8 @@ int Executor::RecalibrateBeforeBuilding(int snap, const Position2& goal, Plan* p
  * shifted alike by the camera's mounting error along its axis (up to 5 cm), so their width is
  * the gap's whatever that error. The working map mixes the two (its near edge partly felt, partly
  * the camera's) and reads neither. When both edges fit confidently on the fresh frames
- * (FitGapEdges: 9 lines each, 1 cm RMS, parallel within 3 deg), the gap is taken as wide as they
+ * (FitGapEdges: 9 lines each, 1 cm RMS, parallel within kFreshWidthDisagree: only the two edges'
+ * crossings of the axis count, not their direction), the gap is taken as wide as they
  * show it, its near edge where it was felt: the bridge goes to that middle, chosen again for that
  * width on the same map when the chosen one does not span it (none that does: the plan stays).
  * The camera's own near edge on those frames less the felt one (EstimateCameraAxisBias), when
@@ -143,7 +144,7 @@ bool Executor::FeltAndFreshBeforeBuilding(int snap, const Position2& goal, Plan*
   const double z0 = robot_.EstimatedPose().z_m;
   std::string why;
   const std::optional<GapEdgeFit> fit =
-      FitGapEdges(*gap_look_, plan->pose, z0, z0, {}, 9, 0.01, DegToRad(3.0), 0.30, &why);
+      FitGapEdges(*gap_look_, plan->pose, z0, z0, {}, 9, 0.01, kFreshWidthDisagree, 0.30, &why);
   if (!fit) return false;
   const double width = fit->far_m - fit->near_m;
   if (width < 0.5 * plan->size_m || width > plan->size_m + kSightGapWidth_m) return false;
