@@ -295,17 +295,25 @@ MaybeEnd Executor::Build(Plan& plan, int snap, const Position2& goal) {
             doubted.insert(plan.tags[*nb]);
           // recovery (look_behind, bridges): a neighbour seen, but last before this piece was
           // fetched (no look since showed it: the carried piece hides it at the stance, the
-          // piece set against it covers its tag after the release) confirmed the joint only
-          // against that old sighting, off by the estimate's drift over the fetch round trip
-          // (2-4 cm, several degrees), more than the magnets' 2 cm and 10 deg pull
-          if (options_.recovery && d.kind == "bridge" && nb && checkable && c.seen &&
+          // piece set against it covers its tag after the release), or never seen since it
+          // was placed (taken to be where the arm sent it), confirmed the joint only against
+          // where the estimate put it before the fetch, off by the estimate's drift over the
+          // fetch round trip (2-4 cm, several degrees), more than the magnets' 2 cm and 10 deg
+          // pull
+          if (options_.recovery && d.kind == "bridge" && nb && c.seen &&
               belief_.pieces().at(plan.tags[*nb]).seen_s < picked_s &&
               doubted.insert(plan.tags[*nb]).second)
-            Emit("note", fmt::format("piece {}'s joint to piece {} was judged against piece {}'s "
-                                     "sighting of {:.0f} s before, from before the fetch: it "
-                                     "is in doubt until the lift",
-                                     tag, plan.tags[*nb], plan.tags[*nb],
-                                     robot_.Now() - belief_.pieces().at(plan.tags[*nb]).seen_s));
+            Emit("note",
+                 checkable
+                     ? fmt::format("piece {}'s joint to piece {} was judged against piece {}'s "
+                                   "sighting of {:.0f} s before, from before the fetch: it "
+                                   "is in doubt until the lift",
+                                   tag, plan.tags[*nb], plan.tags[*nb],
+                                   robot_.Now() - belief_.pieces().at(plan.tags[*nb]).seen_s)
+                     : fmt::format("piece {}'s joint to piece {} was judged against where piece "
+                                   "{} was sent, unseen since, from before the fetch: it is in "
+                                   "doubt until the lift",
+                                   tag, plan.tags[*nb], plan.tags[*nb]));
           if (nb && !checkable && c.seen) {
             // the unseen neighbour is where this piece, now seen, says it abuts
             SeenPiece& n = belief_.mutable_pieces()[plan.tags[*nb]];

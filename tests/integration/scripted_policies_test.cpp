@@ -427,8 +427,9 @@ TEST(ScriptedPolicy, WithoutNamesOnlyARecoveryOfTheRegistry) {
 // Experiment II, the wheels slipping 3.5 cm back, unseen by odometry, as the drive carrying the
 // block to its placing stance ends: the block goes down 3.5 cm short of the far wedge, beyond the
 // magnets' pull, yet lies where its target, set against the far wedge's sighting from before the
-// fetch, says (the carried block hid the wedge at the stance; set down, it covers the wedge's
-// tag). That joint rests on an old sighting and is in doubt: after the lift the robot looks at
+// fetch (or where the arm sent the wedge, when its tag was not seen after the release), says
+// (the carried block hid the wedge at the stance; set down, it covers the wedge's tag). That
+// joint rests on the estimate from before the fetch and is in doubt: after the lift the robot looks at
 // the far wedge from its incline's side (look_behind), sees it still where it lay, sets the rest
 // against it (rejoin), and the bridge goes across the gap whole and is crossed. Without the doubt
 // the bridge goes onto the gap without its far wedge and every crossing stops at the drop.
@@ -442,9 +443,7 @@ TEST(ScriptedPolicy, AFarWedgeWhoseJointWasJudgedOnAnOldSightingIsLookedAtAndRej
   bool doubted = false;
   for (const auto& e : Events(dut.log, "note"))
     doubted |= std::string(e["summary"])
-                   .find(
-                       "joint to piece 2 was judged against piece 2's "
-                       "sighting") != std::string::npos;
+                   .find("joint to piece 2 was judged against") != std::string::npos;
   EXPECT_TRUE(doubted) << "the block's joint, judged on the far wedge's old sighting, in doubt";
   EXPECT_GE(RecoveriesOf(dut.log, "look_behind").size(), 1u);
   EXPECT_GE(RecoveriesOf(dut.log, "rejoin").size(), 1u);
