@@ -691,9 +691,10 @@ TEST(ScriptedPlacement, ABridgeSetDownOffTheGapIsPickedUpAgainAndCrossed) {
 // seen from the near one in them, is fused centimetres high in the lines their rows land on, and
 // the zone with it. Across the bridge the zone lies nearer than the camera's minimum range and the
 // map blocks every way into it. Whether the characterization puts the robot and the zone in one
-// region (NoPlan kSameRegion) or in two with no feature between them (looked at again, and on a
-// map of fresh frames, to no avail), the zone is taken as on the robot's level and driven into
-// straight (straight_to_zone), the wheels feeling for drops.
+// region (NoPlan kSameRegion), in two with no feature between them (looked at again, and on a
+// map of fresh frames, to no avail) or the zone in no region at all (its cells blocked), the zone
+// is taken as on the robot's level and driven into straight (straight_to_zone), the wheels
+// feeling for drops.
 TEST(ScriptedFramePose, AFarTableMappedHighByPitchedFramesIsDrivenIntoAcrossTheBridge) {
   const ScriptedRun dut = RunScripted("experiment2.yaml",
                                       "  - {kind: frame_pose, piece: wedge_a, when: placement, n: "

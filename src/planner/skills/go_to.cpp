@@ -440,8 +440,14 @@ MaybeEnd Executor::Visit(const TaskGoal& g) {
     }
     Emit("note", "no augmentation possible yet: " + why.text);
     // the characterization puts the zone on the robot's level, whatever height the frames that
-    // saw it from afar gave it (a frame's pitch error raises a far label by centimetres)
-    goal_in_robots_region_ = why.why == NoPlan::Why::kSameRegion;
+    // saw it from afar gave it (a frame's pitch error raises a far label by centimetres); or,
+    // across a bridge, the robot stands in a known region and the zone's cells lie in none (the
+    // same frames left them blocked): the belief joined the robot's region to the goal's when
+    // the bridge was placed, and the robot crossed into it
+    goal_in_robots_region_ =
+        why.why == NoPlan::Why::kSameRegion ||
+        (why.why == NoPlan::Why::kRegionUnknown && crossed_bridge_ &&
+         result_.characterizations[snap].robot_region != terrain::kNoRegion);
     if (goal_in_robots_region_ && CanRecover(RecoveryKind::kStraightToZone) &&
         same_region_approaches_ < 1) {
       ++same_region_approaches_;  // approach once more from here, now on the zone's level
