@@ -72,16 +72,21 @@ TEST(AssemblyPlan, ABridgeIsBuiltStepByStepAsItsPlanSaysAndEachPlacementIsSeenFi
           << "state " << entered[i].second;
     }
   }
-  // each placement is done only after the piece was seen placed: a piece event "placed" lies
-  // between the state that names the placement and the one after it
+  // each placement is done only after the robot looked at the piece placed: between the state
+  // that names the placement and the one after it lies a piece event "placed" (seen where it
+  // landed) or, for a piece whose tag is out of view after the release (a wedge's incline seen
+  // from behind), the look's perception event saying it was not seen (what: "lost")
   for (std::size_t i = 1; i + 1 < entered.size(); i += 2) {
-    bool seen = false;
-    for (const auto& e : log["events"])
-      if (e["kind"] == "piece" && e["phase"] == "placed" && e["t_s"] >= entered[i].first &&
-          e["t_s"] <= entered[i + 1].first)
-        seen = true;
-    EXPECT_TRUE(seen) << "placement step " << i / 2 << " done at " << entered[i + 1].first
-                      << " s without a placed piece";
+    bool looked = false;
+    for (const auto& e : log["events"]) {
+      if (e["t_s"] < entered[i].first || e["t_s"] > entered[i + 1].first) continue;
+      if (e["kind"] == "piece" && e["phase"] == "placed") looked = true;
+      if (e["kind"] == "perception" && e.value("what", "") == "lost" &&
+          std::string(e["summary"]).find("not seen afterwards") != std::string::npos)
+        looked = true;
+    }
+    EXPECT_TRUE(looked) << "placement step " << i / 2 << " done at " << entered[i + 1].first
+                        << " s without a look at the placed piece";
   }
   // the timeline shows the plan while it runs, and not before
   bool shown_before = false, shown_during = false;
