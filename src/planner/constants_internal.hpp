@@ -192,6 +192,9 @@ constexpr double kSightGapAlong_m = 0.065;
 // crossings at 1-1.5 cm RMS: under 1 cm); a bridge-160 on a 16 cm gap has 2 cm beyond its minimum
 // support on each side
 constexpr double kGapAlongCalibrated_m = 0.02;
+// ...only for a learnt bias within the front camera's mounting error along its axis (5 cm,
+// perception.camera_miscalibration) and the estimate's 1.5 cm: a larger one holds a slip too
+constexpr double kCalibratedBiasMax_m = 0.065;
 // recalibrate_camera before building: the fresh look's two edges may disagree in direction by
 // this much and still give the gap's width. Only where each crosses the axis counts (a line of 9
 // or more crossings within 1 cm RMS: its intercept good to about 0.3 cm); the near edge lies at

@@ -499,7 +499,7 @@ class Executor {
                                                      const char* unreached);
 
   // --- gap measuring: the gap seen again around a released or held bridge (gap_sight.cpp)
-  double FreshAlongTolerance(const Pose2& axis, double near_m, double uncalibrated_m);
+  double FreshAlongTolerance(double uncalibrated_m) const;
   Result<std::optional<Pose2>> RelookGap(const Design& d, const Pose2& lies, const Pose2& feature,
                                          double camera_shift_m);
   Result<std::optional<Pose2>> SightGap(const Design& d, const Pose2& feature, double width_m,

@@ -6,24 +6,16 @@
 namespace rampart::planner::internal {
 
 /** How far along its axis a fresh look (sight_gap, relook_gap) must show the gap from where the
- * bridge was sent before it counts: kGapAlongCalibrated_m when the front camera's bias along its
- * axis is learnt and the fresh look's near edge (@p near_m along @p axis) lies within it of the
- * near edge the wheels felt, so that the calibration holds in the estimate now. Otherwise
- * @p uncalibrated_m, as for an unknown mounting error: the bias was read against a felt edge in
- * the estimate of that time, and a slip unseen by odometry between the feel and that look went
- * into it (and stays in it once the tags have corrected the estimate), or no edge was felt. */
-double Executor::FreshAlongTolerance(const Pose2& axis, double near_m, double uncalibrated_m) {
-  if (!camera_bias_m_) return uncalibrated_m;
-  const std::optional<double> felt = FeltNearEdge(axis, near_m);
-  if (!felt) return uncalibrated_m;
-  if (std::abs(near_m - *felt) > kGapAlongCalibrated_m) {
-    Emit("note", fmt::format("the fresh look puts the gap's near edge {:+.3f} m from the one "
-                             "the wheels felt: the camera's learnt bias ({:+.3f} m) does not "
-                             "hold in the estimate now, and the look counts beyond {:.3f} m",
-                             near_m - *felt, *camera_bias_m_, uncalibrated_m));
-    return uncalibrated_m;
-  }
-  return kGapAlongCalibrated_m;
+ * bridge was sent before it counts: kGapAlongCalibrated_m once the front camera's bias along its
+ * axis is learnt (the fresh frames corrected by it) and lies within kCalibratedBiasMax_m, the
+ * camera's mounting error's bound; @p uncalibrated_m, as for an unknown mounting error, when no
+ * bias is learnt or the one learnt exceeds that bound (a slip unseen by odometry between the feel
+ * of the edge and the look it was read on went into it, and the tags take it out of the estimate
+ * later, not out of the bias). */
+double Executor::FreshAlongTolerance(double uncalibrated_m) const {
+  return camera_bias_m_ && std::abs(*camera_bias_m_) <= kCalibratedBiasMax_m
+             ? kGapAlongCalibrated_m
+             : uncalibrated_m;
 }
 
 /** Confirmation after the release (`relook_gap`, always on): the bridge @p d was released and
@@ -84,7 +76,7 @@ Result<std::optional<Pose2>> Executor::RelookGap(const Design& d, const Pose2& l
   const Pose2 mid = bridge * Pose2(0.5 * (x0 + x1), 0, 0);
   const Pose2 rel = gap.Inverse() * mid;
   const double turn = AngleDifference(bridge.yaw(), gap.yaw());
-  const double along_tol = FreshAlongTolerance(feature, fit->near_m, kRelookGapAlong_m);
+  const double along_tol = FreshAlongTolerance(kRelookGapAlong_m);
   const bool off = std::abs(turn) > kRelookGapTurn || std::abs(rel.x()) > along_tol;
   Emit("perception",
        fmt::format("gap seen again: {:.3f} m wide, middle {} ({} and {} lines, {:.3f} m RMS); "
@@ -205,7 +197,7 @@ Result<std::optional<Pose2>> Executor::SightGap(const Design& d, const Pose2& fe
   // measured, the shift what the bridge's centring still lacks (SightGapNarrower)
   const double narrower =
       felt ? SightGapNarrower(width_m, narrowed_m, width, kSightGapNarrower_m) : 0.0;
-  const double along_tol = FreshAlongTolerance(aim, fit->near_m, kSightGapAlong_m);
+  const double along_tol = FreshAlongTolerance(kSightGapAlong_m);
   const double shift = std::abs(along) > along_tol ? along : narrower > 0.0 ? -0.5 * narrower : 0.0;
   if (narrowed_m > 0 && narrower > 0 && std::abs(along) <= along_tol &&
       width_m - width <= kSightGapNarrower_m)
