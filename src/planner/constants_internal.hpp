@@ -205,6 +205,10 @@ constexpr double kFreshWidthDisagree = 12.0 * kPi / 180.0;
 // the target, is another edge (a table's far end), not the gap
 constexpr double kSightGapWidth_m = 0.06;
 constexpr double kSightGapFar_m = 0.20;
+// sight_gap's second look: edges roughly turned more than this from where the look was aimed are
+// another edge (a table's side edge, square to the gap's), not the gap seen askew by an estimate
+// whose heading drifted (8-16 deg over an assembly's drives and a carry)
+constexpr double kSightGapFarTurn = 30.0 * kPi / 180.0;
 // sight_gap: a gap seen this much narrower than the working map measured it
 constexpr double kSightGapNarrower_m = 0.04;
 constexpr double kSightGapRms_m = 0.015;

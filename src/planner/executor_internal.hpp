@@ -706,6 +706,7 @@ class Executor {
   std::optional<Pose2> far_drift_;
   std::optional<map::ElevationMap> gap_look_;  ///< remeasure_gap's fresh map, this choice
   std::optional<double> camera_bias_m_;  ///< the front camera's bias along its axis, as learnt
+  bool camera_agrees_ = false;  ///< the fresh look put the near edge within 1.5 cm of the felt one
   double fresh_wider_m_ = 0.0;  ///< while re-choosing: the widest gap measured on the fresh map
   std::optional<double> min_gap_m_;         ///< while re-choosing: the gap's width measured before
   std::optional<Position2> drawer_normal_;  ///< unit, from the robot into the drawers' front

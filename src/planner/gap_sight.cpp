@@ -8,14 +8,14 @@ namespace rampart::planner::internal {
 /** How far along its axis a fresh look (sight_gap, relook_gap) must show the gap from where the
  * bridge was sent before it counts: kGapAlongCalibrated_m once the front camera's bias along its
  * axis is learnt (the fresh frames corrected by it) and lies within kCalibratedBiasMax_m, the
- * camera's mounting error's bound; @p uncalibrated_m, as for an unknown mounting error, when no
+ * camera's mounting error's bound, or the camera was found to agree with the felt near edge before
+ * building (camera_agrees_: its error under 1.5 cm); @p uncalibrated_m, as for an unknown mounting error, when no
  * bias is learnt or the one learnt exceeds that bound (a slip unseen by odometry between the feel
  * of the edge and the look it was read on went into it, and the tags take it out of the estimate
  * later, not out of the bias). */
 double Executor::FreshAlongTolerance(double uncalibrated_m) const {
-  return camera_bias_m_ && std::abs(*camera_bias_m_) <= kCalibratedBiasMax_m
-             ? kGapAlongCalibrated_m
-             : uncalibrated_m;
+  const bool calibrated = camera_bias_m_ && std::abs(*camera_bias_m_) <= kCalibratedBiasMax_m;
+  return calibrated || camera_agrees_ ? kGapAlongCalibrated_m : uncalibrated_m;
 }
 
 /** Confirmation after the release (`relook_gap`, always on): the bridge @p d was released and
@@ -140,16 +140,24 @@ Result<std::optional<Pose2>> Executor::SightGap(const Design& d, const Pose2& fe
   // perceive again: both edges found but not confidently, the gap's middle well along the axis
   // from where the look was aimed (a slip unseen by odometry moved the estimate by as much), the
   // far edge lies that much further from the camera (or the near one that much nearer) than the
-  // viewpoint was chosen for; the gap is looked at again from kGapView_m before where it roughly
-  // lies
+  // viewpoint was chosen for; or the edges roughly turned from the axis more than kSightGapTurn
+  // (the estimate's heading drifted: the look, aimed askew, sees the near edge on fewer lines and
+  // slanted across the frames' sparse near end). The gap is looked at again from kGapView_m
+  // before where it roughly lies, square to its rough edges when they were turned
   const double rough_along = rough ? 0.5 * (rough->near_m + rough->far_m) : 0.0;
-  if (!fit && rough && std::abs(rough_along) > kSightGapAlong_m &&
-      std::abs(rough_along) <= kSightGapFar_m) {
-    const Pose2 again = feature * Pose2(rough_along, 0, 0);
+  const double rough_turn = rough ? rough->turn_rad : 0.0;
+  const bool off_along =
+      std::abs(rough_along) > kSightGapAlong_m && std::abs(rough_along) <= kSightGapFar_m;
+  const bool off_turn = std::abs(rough_turn) > kSightGapTurn &&
+                        std::abs(rough_turn) <= kSightGapFarTurn &&
+                        std::abs(rough_along) <= kSightGapFar_m;
+  if (!fit && rough && (off_along || off_turn)) {
+    const Pose2 again = feature * Pose2(rough_along, 0, off_turn ? rough_turn : 0.0);
     Emit("note", fmt::format("the gap's edges were not fitted confidently ({}), the gap roughly "
-                             "{:+.3f} m along from where the look was aimed: look again from "
-                             "{:.2f} m before it",
-                             why, rough_along, kGapView_m));
+                             "{:+.3f} m along and turned {:+.1f} deg from where the look was "
+                             "aimed: look again from {:.2f} m before it{}",
+                             why, rough_along, RadToDeg(rough_turn), kGapView_m,
+                             off_turn ? ", square to its edges" : ""));
     RAMPART_ASSIGN_OR_END(
         const std::optional<map::ElevationMap> second,
         LookAtGap(again, ConfirmKind::kSightGap, sighted_gap_,
@@ -173,6 +181,8 @@ Result<std::optional<Pose2>> Executor::SightGap(const Design& d, const Pose2& fe
   }
   const double width = fit->far_m - fit->near_m;
   const double along = (feature.Inverse() * fit->Middle(aim)).x() + camera_shift_m;
+  // the edges' turn from where the bridge was sent (the second look may have been aimed turned)
+  const double fit_turn = AngleDifference(aim.yaw() + fit->turn_rad, feature.yaw());
   if (std::abs(width - width_m) > kSightGapWidth_m || std::abs(along) > kSightGapFar_m) {
     Emit("note", fmt::format("the gap's edges fitted {:.3f} m apart, {:+.3f} m along from where "
                              "the {} was sent, not the {:.3f} m gap mapped: it goes there",
@@ -187,7 +197,7 @@ Result<std::optional<Pose2>> Executor::SightGap(const Design& d, const Pose2& fe
   const double side = SideRoomShift(neg, pos);
   // the turn and the shift along the axis count beyond what the front camera's mounting (3 deg
   // of yaw, 5 cm along its axis) shows alone
-  const double turn = std::abs(fit->turn_rad) > kSightGapTurn ? fit->turn_rad : 0.0;
+  const double turn = std::abs(fit_turn) > kSightGapTurn ? fit_turn : 0.0;
   // a bridge centred from the felt near edge on the working map's width (the felt near edge,
   // the camera's far one: a camera mounted long reads it wide) goes half the excess too far;
   // the fresh frames show both edges by the one camera, its width unbiased by the mounting
@@ -211,7 +221,7 @@ Result<std::optional<Pose2>> Executor::SightGap(const Design& d, const Pose2& fe
        fmt::format("gap seen again: {:.3f} m wide ({} and {} lines, {:.3f} m RMS), turned "
                    "{:+.1f} deg and {:+.3f} m along from where the {} was sent, ending {:.2f} m "
                    "and {:.2f} m to either side: {}",
-                   width, fit->near_lines, fit->far_lines, fit->rms_m, RadToDeg(fit->turn_rad),
+                   width, fit->near_lines, fit->far_lines, fit->rms_m, RadToDeg(fit_turn),
                    along, d.name, neg, pos,
                    moved ? fmt::format("set it at {} (turned {:+.1f} deg, {:+.3f} m along, "
                                        "slid {:+.2f} m)",
