@@ -244,14 +244,22 @@ constexpr P kRelookGap[] = {
      "the camera's 5 cm mounting error along its axis moves the gap as much"},
     {"kGapAlongCalibrated_m", kGapAlongCalibrated_m, "m",
      "with the camera's bias learnt: its estimate's 1 cm and the fit's, within a bridge-160's 2 cm "
-     "beyond its minimum support"}};
+     "beyond its minimum support"},
+    {"kCalibratedBiasMax_m", kCalibratedBiasMax_m, "m",
+     "a learnt bias beyond the camera's 5 cm mounting error and the estimate's 1.5 cm holds a "
+     "slip"}};
 constexpr P kSightGap[] = {
     {"kSightGapTurn", kSightGapTurn, "rad", "less is the fit's noise"},
     {"kSightGapAlong_m", kSightGapAlong_m, "m", "the camera's 5 cm mounting error along its axis"},
     {"kGapAlongCalibrated_m", kGapAlongCalibrated_m, "m",
      "with the camera's bias learnt: its estimate's 1 cm and the fit's"},
+    {"kCalibratedBiasMax_m", kCalibratedBiasMax_m, "m",
+     "a learnt bias beyond the camera's 5 cm mounting error and the estimate's 1.5 cm holds a "
+     "slip"},
     {"kSightGapWidth_m", kSightGapWidth_m, "m",
-     "a fit this much wider or narrower than the gap mapped is another edge"}};
+     "a fit this much wider or narrower than the gap mapped is another edge"},
+    {"kSightGapFarTurn", kSightGapFarTurn, "rad",
+     "rough edges turned more are a table's side edge, not the gap seen askew"}};
 constexpr P kStack[] = {
     {"kStackTol_m", kStackTol_m, "m",
      "a stacked joint closes within 1.2 cm of its support, which no magnet pulls it over; the "
