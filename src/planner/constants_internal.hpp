@@ -251,8 +251,9 @@ constexpr double kRampRideBack_m = 0.25;
 constexpr double kRampEdgeTurn = 15.0 * kPi / 180.0;
 constexpr int kRampAtLedgeCorrections = 2;
 /** A climb stopped by a step: the face the wheels met is this far ahead of the pose (the sensor
- * module's front half-length 3.5 cm, the 1.5 cm the wheels span ahead of it, the 0.5 cm probe and
- * about a tick of travel, 0.5 cm: 6 cm in all). */
+ * module's front half-length 4.5 cm, the 0.5 cm probe beyond it and the 1.5 cm the wheels span
+ * ahead of that: 6.5 cm when the step is met, less up to a tick of travel, 0.5 cm, by which the
+ * face was passed before the tick that met it). */
 constexpr double kStepFront_m = 0.06;
 // the sensor module's front half (paper: a 9 cm module, the robot's pose at its centre): the
 // wheels' support point this far ahead of the pose

@@ -5,6 +5,14 @@
 
 namespace rampart::planner::internal {
 
+namespace {
+
+/** Where a structure whose near piece's centre lies @p x_min along its axis begins: half a
+ * piece before that centre. */
+double NearEnd(double x_min) { return x_min - kBlockSide_m / 2; }
+
+}  // namespace
+
 /** Drives to the foot of a placed structure lying at @p lies (its near piece's centre at
  * @p x_min along its axis), facing along it, from where the robot starts onto it: 20 cm before
  * its near end. When that start cannot be reached on the robot's map (its cell blocked: the
@@ -13,12 +21,12 @@ namespace rampart::planner::internal {
  * start's distance before the near end) of the start reached, or nullopt. */
 Result<std::optional<double>> Executor::ReachFoot(const Pose2& lies, double x_min,
                                                   const std::string& action) {
-  const Pose2 nominal = lies * Pose2(x_min - 0.04 - kRunUp_m, 0, 0);
+  const Pose2 nominal = lies * Pose2(NearEnd(x_min) - kRunUp_m, 0, 0);
   RAMPART_ASSIGN_OR_END(const Reach drove,
                         DriveTo(nominal.translation(), 0.02, nominal.yaw(), action));
   if (drove == Reach::kArrived) return kRunUp_m;
   for (const double run_up : kAlternativeRunUps_m) {
-    const Pose2 start = lies * Pose2(x_min - 0.04 - run_up, 0, 0);
+    const Pose2 start = lies * Pose2(NearEnd(x_min) - run_up, 0, 0);
     if (!Recover(RecoveryKind::kAlternativeStance,
                  fmt::format("the start {} before the structure is out of reach; try {} "
                              "({:.2f} m before it)",
@@ -173,7 +181,7 @@ double RiseOf(const Design& d) {
 bool Executor::PastFarEnd(const Design& d, const Pose2& lies, double x_min, double foot_z) const {
   const PoseEstimate est = robot_.EstimatedPose();
   const double along = (lies.Inverse() * est.pose).x();
-  const double far_end = x_min - 0.04 + d.length_m;
+  const double far_end = NearEnd(x_min) + d.length_m;
   return along >= far_end + kSensorFrontHalf_m &&
          std::abs(est.z_m - (foot_z + RiseOf(d))) <= options_.navigation.level_tolerance_m;
 }
@@ -222,7 +230,7 @@ MaybeEnd Executor::UseStructure(std::size_t i, const std::optional<std::string>&
       if (again) lies = *again;
       continue;
     }
-    const Pose2 start = lies * Pose2(x_min - 0.04 - *run_up, 0, 0);
+    const Pose2 start = lies * Pose2(NearEnd(x_min) - *run_up, 0, 0);
     const double dist = *run_up + d.length_m + (d.kind == "bridge" ? 0.20 : 0.12);
     BehaviourStatus st;
     if (d.kind == "bridge") {
