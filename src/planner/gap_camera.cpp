@@ -196,7 +196,7 @@ bool Executor::FeltAndFreshBeforeBuilding(int snap, const Position2& goal, Plan*
   }
   // a camera that puts the near edge where the wheels felt it is checked too: its error along
   // its axis is under the 1.5 cm a bias is learnt from
-  camera_agrees_ = est && !learn && std::abs(est->bias_m) < 0.015;
+  camera_agrees_ = est && std::abs(est->bias_m) < 0.015;
   return true;
 }
 

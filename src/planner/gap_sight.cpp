@@ -9,10 +9,10 @@ namespace rampart::planner::internal {
  * bridge was sent before it counts: kGapAlongCalibrated_m once the front camera's bias along its
  * axis is learnt (the fresh frames corrected by it) and lies within kCalibratedBiasMax_m, the
  * camera's mounting error's bound, or the camera was found to agree with the felt near edge before
- * building (camera_agrees_: its error under 1.5 cm); @p uncalibrated_m, as for an unknown mounting error, when no
- * bias is learnt or the one learnt exceeds that bound (a slip unseen by odometry between the feel
- * of the edge and the look it was read on went into it, and the tags take it out of the estimate
- * later, not out of the bias). */
+ * building (camera_agrees_: its error under 1.5 cm); @p uncalibrated_m, as for an unknown mounting
+ * error, when no bias is learnt or the one learnt exceeds that bound (a slip unseen by odometry
+ * between the feel of the edge and the look it was read on went into it, and the tags take it out
+ * of the estimate later, not out of the bias). */
 double Executor::FreshAlongTolerance(double uncalibrated_m) const {
   const bool calibrated = camera_bias_m_ && std::abs(*camera_bias_m_) <= kCalibratedBiasMax_m;
   return calibrated || camera_agrees_ ? kGapAlongCalibrated_m : uncalibrated_m;
@@ -221,8 +221,8 @@ Result<std::optional<Pose2>> Executor::SightGap(const Design& d, const Pose2& fe
        fmt::format("gap seen again: {:.3f} m wide ({} and {} lines, {:.3f} m RMS), turned "
                    "{:+.1f} deg and {:+.3f} m along from where the {} was sent, ending {:.2f} m "
                    "and {:.2f} m to either side: {}",
-                   width, fit->near_lines, fit->far_lines, fit->rms_m, RadToDeg(fit_turn),
-                   along, d.name, neg, pos,
+                   width, fit->near_lines, fit->far_lines, fit->rms_m, RadToDeg(fit_turn), along,
+                   d.name, neg, pos,
                    moved ? fmt::format("set it at {} (turned {:+.1f} deg, {:+.3f} m along, "
                                        "slid {:+.2f} m)",
                                        gap.ToString(), RadToDeg(turn), shift, side)

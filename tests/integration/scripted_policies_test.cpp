@@ -429,8 +429,8 @@ TEST(ScriptedPolicy, WithoutNamesOnlyARecoveryOfTheRegistry) {
 // magnets' pull, yet lies where its target, set against the far wedge's sighting from before the
 // fetch (or where the arm sent the wedge, when its tag was not seen after the release), says
 // (the carried block hid the wedge at the stance; set down, it covers the wedge's tag). That
-// joint rests on the estimate from before the fetch and is in doubt: after the lift the robot looks at
-// the far wedge from its incline's side (look_behind), sees it still where it lay, sets the rest
+// joint rests on the estimate from before the fetch and is in doubt: after the lift the robot looks
+// at the far wedge from its incline's side (look_behind), sees it still where it lay, sets the rest
 // against it (rejoin), and the bridge goes across the gap whole and is crossed. Without the doubt
 // the bridge goes onto the gap without its far wedge and every crossing stops at the drop.
 TEST(ScriptedPolicy, AFarWedgeWhoseJointWasJudgedOnAnOldSightingIsLookedAtAndRejoined) {
@@ -442,8 +442,8 @@ TEST(ScriptedPolicy, AFarWedgeWhoseJointWasJudgedOnAnOldSightingIsLookedAtAndRej
   ExpectOnlyTheScriptedFault(dut.log, "navigation.drift");
   bool doubted = false;
   for (const auto& e : Events(dut.log, "note"))
-    doubted |= std::string(e["summary"])
-                   .find("joint to piece 2 was judged against") != std::string::npos;
+    doubted |=
+        std::string(e["summary"]).find("joint to piece 2 was judged against") != std::string::npos;
   EXPECT_TRUE(doubted) << "the block's joint, judged on the far wedge's old sighting, in doubt";
   EXPECT_GE(RecoveriesOf(dut.log, "look_behind").size(), 1u);
   EXPECT_GE(RecoveriesOf(dut.log, "rejoin").size(), 1u);

@@ -139,9 +139,9 @@ bool Executor::ConfirmZone(const TaskGoal& g, const SeenLabel& l) {
  * kZoneWholeFrames frames. Stances lie around the centre every 30 deg, starting on the robot's
  * side (the shortest drive; from a stance already tried, the next one round): on known free
  * ground at kZoneWholeView_m, else on known free ground at kZoneWholeNear_m (a small table holds
- * no stance 1 m from a zone on it), else at kZoneWholeView_m on any cell not blocked. @returns true once the
- * zone has an extent; at most kZoneWholeViews stances reached a mission, and kZoneWholeViews not
- * reached a call (a stance off a table's edge stops the drive there). */
+ * no stance 1 m from a zone on it), else at kZoneWholeView_m on any cell not blocked. @returns true
+ * once the zone has an extent; at most kZoneWholeViews stances reached a mission, and
+ * kZoneWholeViews not reached a call (a stance off a table's edge stops the drive there). */
 Result<bool> Executor::SeeZoneWhole(const std::string& color, const Position2& guess,
                                     const std::string& action) {
   std::vector<std::pair<double, Position2>> tried;  // distance from the centre, stance
@@ -444,10 +444,9 @@ MaybeEnd Executor::Visit(const TaskGoal& g) {
     // across a bridge, the robot stands in a known region and the zone's cells lie in none (the
     // same frames left them blocked): the belief joined the robot's region to the goal's when
     // the bridge was placed, and the robot crossed into it
-    goal_in_robots_region_ =
-        why.why == NoPlan::Why::kSameRegion ||
-        (why.why == NoPlan::Why::kRegionUnknown && crossed_bridge_ &&
-         result_.characterizations[snap].robot_region != terrain::kNoRegion);
+    goal_in_robots_region_ = why.why == NoPlan::Why::kSameRegion ||
+                             (why.why == NoPlan::Why::kRegionUnknown && crossed_bridge_ &&
+                              result_.characterizations[snap].robot_region != terrain::kNoRegion);
     if (goal_in_robots_region_ && CanRecover(RecoveryKind::kStraightToZone) &&
         same_region_approaches_ < 1) {
       ++same_region_approaches_;  // approach once more from here, now on the zone's level
