@@ -192,6 +192,10 @@ constexpr double kSightGapAlong_m = 0.065;
 // crossings at 1-1.5 cm RMS: under 1 cm); a bridge-160 on a 16 cm gap has 2 cm beyond its minimum
 // support on each side
 constexpr double kGapAlongCalibrated_m = 0.02;
+// recalibrate_camera: a camera near edge this far from the felt one, either way, is the camera's
+// bias; less is the estimate's noise (the camera agrees), more is another edge
+constexpr double kCameraBiasMin_m = 0.015;
+constexpr double kCameraBiasMax_m = 0.10;
 // ...only for a learnt bias within the front camera's mounting error along its axis (5 cm,
 // perception.camera_miscalibration) and the estimate's 1.5 cm: a larger one holds a slip too
 constexpr double kCalibratedBiasMax_m = 0.065;

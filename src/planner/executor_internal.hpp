@@ -465,6 +465,9 @@ class Executor {
   std::optional<double> FeltNearEdge(const Pose2& axis, double near_edge_m) const;
   std::optional<double> CameraNearEdge(const map::ElevationMap& m, const Pose2& axis,
                                        double lateral_m) const;
+  std::optional<CameraAxisBias> CameraBiasAgainst(const map::ElevationMap& m, const Pose2& axis,
+                                                  double felt_m,
+                                                  std::size_t* lines = nullptr) const;
   map::ElevationMap CorrectedWorkingMap(const map::ElevationMap& corrected) const;
 
   // --- augmentation planner: structure and feature (augmentation.cpp)

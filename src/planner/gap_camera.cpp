@@ -5,6 +5,21 @@
 
 namespace rampart::planner::internal {
 
+/** The front camera's bias along its axis as @p m shows it against the near edge felt at
+ * @p felt_m along @p axis: the camera's own near edge (CameraNearEdge) on the 13 lines -12..+12 cm
+ * beside the axis, 2 cm apart, less the felt one (EstimateCameraAxisBias), or nullopt; @p lines,
+ * when given, the number of lines the camera's near edge was seen on. */
+std::optional<CameraAxisBias> Executor::CameraBiasAgainst(const map::ElevationMap& m,
+                                                          const Pose2& axis, double felt_m,
+                                                          std::size_t* lines) const {
+  std::vector<double> edges;
+  for (double lat = -0.12; lat <= 0.12 + 1e-9; lat += 0.02) {
+    if (const auto e = CameraNearEdge(m, axis, lat)) edges.push_back(*e);
+  }
+  if (lines) *lines = edges.size();
+  return EstimateCameraAxisBias(edges, felt_m);
+}
+
 /** Recovery (`recalibrate_camera`): no structure of the pieces serves a gap measured wider
  * than they allow, when the wheels felt its near edge. The front camera's mounting may be off
  * along its axis (§VI: features located not accurately enough): its map moves the far edge
@@ -87,20 +102,18 @@ int Executor::RecalibrateBeforeBuilding(int snap, const Position2& goal, Plan* p
     return snap;
   // the camera's own near edge on remeasure_gap's fresh frames against the felt one (no drive,
   // no frames of its own: a second look moved the robot and re-rolled the rest of the mission)
-  std::vector<double> edges;
-  for (double lat = -0.12; lat <= 0.12 + 1e-9; lat += 0.02) {
-    if (const auto e = CameraNearEdge(*gap_look_, plan->pose, lat)) edges.push_back(*e);
-  }
-  const std::optional<CameraAxisBias> est = EstimateCameraAxisBias(edges, *felt);
-  if (est && est->bias_m <= -0.015 && est->bias_m >= -0.10)
+  std::size_t lines = 0;
+  const std::optional<CameraAxisBias> est =
+      CameraBiasAgainst(*gap_look_, plan->pose, *felt, &lines);
+  if (est && est->bias_m <= -kCameraBiasMin_m && est->bias_m >= -kCameraBiasMax_m)
     return ShortCameraBeforeBuilding(snap, goal, *est, plan);
-  if (!est || est->bias_m < 0.015 || est->bias_m > 0.10) {
+  if (!est || est->bias_m < kCameraBiasMin_m || est->bias_m > kCameraBiasMax_m) {
     Emit("note", est ? fmt::format("the camera puts the near edge {:+.3f} m from where it was "
                                    "felt ({} lines): the gap is as measured",
                                    est->bias_m, est->lines)
                      : fmt::format("the camera's near edge was seen on {} lines, too few or "
                                    "too ragged to compare with the felt one",
-                                   edges.size()));
+                                   lines));
     return snap;
   }
   // the near edge is where the wheels felt it, the far edge where the camera put it: the camera
@@ -142,17 +155,12 @@ bool Executor::FeltAndFreshBeforeBuilding(int snap, const Position2& goal, Plan*
   const std::optional<double> felt = FeltNearEdge(plan->pose, -plan->size_m / 2);
   if (!felt || !gap_look_) return false;
   const double z0 = robot_.EstimatedPose().z_m;
-  std::string why;
   const std::optional<GapEdgeFit> fit =
-      FitGapEdges(*gap_look_, plan->pose, z0, z0, {}, 9, 0.01, kFreshWidthDisagree, 0.30, &why);
+      FitGapEdges(*gap_look_, plan->pose, z0, z0, {}, 9, 0.01, kFreshWidthDisagree, 0.30);
   if (!fit) return false;
   const double width = fit->far_m - fit->near_m;
   if (width < 0.5 * plan->size_m || width > plan->size_m + kSightGapWidth_m) return false;
-  std::vector<double> edges;
-  for (double lat = -0.12; lat <= 0.12 + 1e-9; lat += 0.02) {
-    if (const auto e = CameraNearEdge(*gap_look_, plan->pose, lat)) edges.push_back(*e);
-  }
-  const std::optional<CameraAxisBias> est = EstimateCameraAxisBias(edges, *felt);
+  const std::optional<CameraAxisBias> est = CameraBiasAgainst(*gap_look_, plan->pose, *felt);
   if (!Recover(RecoveryKind::kRecalibrateCamera,
                fmt::format("the gap at {} measured {:.3f} m: the wheels felt its near edge "
                            "{:+.3f} m along its axis and the fresh look shows it {:.3f} m wide: "
@@ -160,9 +168,6 @@ bool Executor::FeltAndFreshBeforeBuilding(int snap, const Position2& goal, Plan*
                            plan->pose.ToString(), plan->size_m, *felt, width, plan->design->name)))
     return false;
   Plan at = *plan;
-  at.pose = plan->pose * Pose2(*felt + width / 2, 0.0, 0.0);
-  at.size_m = width;
-  at.narrowed_m = 0.0;
   std::string was;
   if (!BridgeSpans(plan->design->length_m, width, library::kMinBridgeSupport_m)) {
     min_gap_m_ = width;
@@ -172,16 +177,16 @@ bool Executor::FeltAndFreshBeforeBuilding(int snap, const Position2& goal, Plan*
     if (longer && longer->design && longer->design->kind == "bridge" &&
         BridgeSpans(longer->design->length_m, width, library::kMinBridgeSupport_m)) {
       was = fmt::format(", the {} instead of the {}", longer->design->name, plan->design->name);
-      const Pose2 pose = at.pose;
       at = *longer;
-      at.pose = pose;
-      at.size_m = width;
-      at.narrowed_m = 0.0;
     } else {
       was = fmt::format(", keeping the {} (no bridge of the pieces spans it)", plan->design->name);
     }
   }
-  const bool learn = est && std::abs(est->bias_m) >= 0.015 && std::abs(est->bias_m) <= 0.10;
+  at.pose = plan->pose * Pose2(*felt + width / 2, 0.0, 0.0);
+  at.size_m = width;
+  at.narrowed_m = 0.0;
+  const bool learn =
+      est && std::abs(est->bias_m) >= kCameraBiasMin_m && std::abs(est->bias_m) <= kCameraBiasMax_m;
   Emit("note", fmt::format("the gap taken {:.3f} m wide (was {:.3f} m), its middle {:+.3f} m "
                            "along from the map's{}; {}",
                            width, plan->size_m, *felt + width / 2, was,
@@ -196,7 +201,7 @@ bool Executor::FeltAndFreshBeforeBuilding(int snap, const Position2& goal, Plan*
   }
   // a camera that puts the near edge where the wheels felt it is checked too: its error along
   // its axis is under the 1.5 cm a bias is learnt from
-  camera_agrees_ = est && std::abs(est->bias_m) < 0.015;
+  camera_agrees_ = est && std::abs(est->bias_m) < kCameraBiasMin_m;
   return true;
 }
 
@@ -274,27 +279,25 @@ Result<std::optional<int>> Executor::LearnCameraBias(int snap, const Pose2& gap_
   };
   const double prior = camera_bias_m_.value_or(0.0);
   const map::ElevationMap seen = fuse(prior);
-  std::vector<double> edges;
-  for (double lat = -0.12; lat <= 0.12 + 1e-9; lat += 0.02) {
-    if (const auto e = CameraNearEdge(seen, gap_pose, lat)) edges.push_back(*e);
-  }
-  const std::optional<CameraAxisBias> est = EstimateCameraAxisBias(edges, felt);
+  std::size_t lines = 0;
+  const std::optional<CameraAxisBias> est = CameraBiasAgainst(seen, gap_pose, felt, &lines);
   // a second look with the bias learnt before: the corrected camera agrees with the felt edge,
   // so the bias stands and the gap is chosen on the corrected map again (a first corrected
   // map may hold too little of the near table to measure the gap, and the working map, fused
   // before the bias was learnt, still reads it wide)
-  const bool confirmed = prior >= 0.015 && est && std::abs(est->bias_m) < 0.015;
+  const bool confirmed =
+      prior >= kCameraBiasMin_m && est && std::abs(est->bias_m) < kCameraBiasMin_m;
   // only a camera that maps surfaces too far explains a gap read too wide (one that maps them
   // too near makes the far edge nearer still): a shift the other way is the pose estimate's
   // (a tag's frame off by degrees moves every frame alike), not the camera's
-  if (!confirmed && (!est || est->bias_m < 0.015 || est->bias_m > 0.10)) {
+  if (!confirmed && (!est || est->bias_m < kCameraBiasMin_m || est->bias_m > kCameraBiasMax_m)) {
     Emit("note", est ? fmt::format("the camera puts the near edge {:+.3f} m from where it was "
                                    "felt ({} lines): no bias that explains the width, the gap "
                                    "is as measured",
                                    est->bias_m, est->lines)
                      : fmt::format("the camera's near edge was seen on {} lines, too few or "
                                    "too ragged to compare with the felt one",
-                                   edges.size()));
+                                   lines));
     return std::nullopt;
   }
   camera_bias_m_ = prior + est->bias_m;

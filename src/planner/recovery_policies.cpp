@@ -184,7 +184,8 @@ constexpr P kRecalibrateCamera[] = {
      "widens the gap 2 cm more"},
     {"kTightSupport_m", kTightSupport_m, "m",
      "a camera mounted long reads a gap up to 5 cm wide and sets the bridge half that too far"},
-    {"bias accepted", 0.015, "m", "between 1.5 and 10 cm: less is noise, more another edge"}};
+    {"bias accepted", kCameraBiasMin_m, "m",
+     "between 1.5 and 10 cm: less is noise, more another edge"}};
 constexpr P kGapSideRoom[] = {
     {"kGapSideRoom_m", kGapSideRoom_m, "m",
      "the estimate drifts 4-9 cm and up to 9 deg between mapping the gap and setting the bridge "
